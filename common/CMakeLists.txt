@@ -1,0 +1,5 @@
+# One folder per library, one target each (mato::<name>). See docs/ARCHITECTURE.md.
+add_subdirectory(core)
+add_subdirectory(model)
+add_subdirectory(motion)
+add_subdirectory(dds)

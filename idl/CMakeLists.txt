@@ -1,0 +1,1 @@
+# DDS message definitions: the only contract between processes.

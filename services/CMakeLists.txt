@@ -1,0 +1,2 @@
+# One folder per process; each is a thin shell around a library.
+add_subdirectory(cli)

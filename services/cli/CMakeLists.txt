@@ -1,0 +1,1 @@
+# the mato command line

@@ -1,0 +1,1 @@
+# Multi-process tests over real DDS on the loopback profile.

@@ -1,0 +1,5 @@
+# One folder per library; each registers its tests with the library's label (ctest -L <lib>).
+add_subdirectory(core)
+add_subdirectory(model)
+add_subdirectory(motion)
+add_subdirectory(dds)

@@ -1,0 +1,1 @@
+mato_add_test(test_core LABEL core SOURCES test_yaml.cpp test_clock.cpp DEPS mato::core)
