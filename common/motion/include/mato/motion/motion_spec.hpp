@@ -1,0 +1,68 @@
+#pragma once
+// What the user asks the planner for (Sec. II of the paper): a robot, a contact schedule with its
+// timings, the duration, initial / final / intermediate poses, the terrain, gravity, and options.
+// Plain data; load it from YAML with load_motion_spec (motion_spec_yaml.hpp).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mato/core/types.hpp"
+#include "mato/motion/contact_schedule.hpp"
+#include "mato/motion/legs.hpp"
+#include "mato/motion/terrain.hpp"
+
+namespace mato::motion {
+
+// A (partial) state target. Absent fields are left free to the planner. Orientation is kept as
+// roll-pitch-yaw (rad, R = Rz(yaw) Ry(pitch) Rx(roll)) rather than a quaternion so that the
+// winding survives: a 180 deg twist (yaw pi) is not the same request as yaw -pi.
+struct Pose {
+  std::optional<Vec3> position;          // base position, world frame, m
+  std::optional<Vec3> rpy;               // base orientation, rad
+  std::optional<Vec3> linear_velocity;   // base, world frame, m/s
+  std::optional<Vec3> angular_velocity;  // base, world frame, rad/s
+  std::optional<JointVector> joints;     // rad, leg order FR FL HR HL, abad hip knee
+  std::optional<LegVectors> feet;        // foot positions, world frame, m (column = leg)
+  bool operator==(const Pose&) const = default;
+};
+
+// An intermediate pose imposed at a knot (e.g. each landing of the parkour).
+struct Waypoint {
+  double time = 0.0;  // s, on the knot grid, inside (0, duration)
+  Pose pose;
+  bool operator==(const Waypoint&) const = default;
+};
+
+struct MotionOptions {
+  bool ellipsoid = false;         // equimomental-ellipsoid inertia variables in CEN (Sec. III-C)
+  double time_step = 0.01;        // s, knot spacing (the paper's universal 0.01 s, Sec. V-A)
+  double friction = 0.6;          // Coulomb coefficient of the friction pyramid (3h)
+  int consensus_iterations = 3;   // alternating CEN-WBD iterations (the paper runs 3)
+  bool operator==(const MotionOptions&) const = default;
+};
+
+struct MotionSpec {
+  std::string name;          // e.g. "twisting_jump"
+  std::string description;   // free text
+  std::string robot;         // e.g. "mini_cheetah"; <robots_dir>/<robot>.yaml
+  double duration = 0.0;     // s, T
+  ContactSchedule contacts;
+  Pose initial;              // position and rpy always present; velocities default to zero
+  Pose final;
+  std::vector<Waypoint> waypoints;  // sorted by time
+  Terrain terrain;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // m/s^2
+  MotionOptions options;
+
+  // Knots t_k = k * time_step, k = 0 .. knot_count() - 1 (both ends included).
+  int knot_count() const;
+  double knot_time(int k) const { return k * options.time_step; }
+  ContactSet contacts_at_knot(int k) const { return contacts.contacts_at_knot(k, options.time_step); }
+
+  bool operator==(const MotionSpec&) const = default;
+};
+
+// R = Rz(yaw) Ry(pitch) Rx(roll).
+Quat quaternion_from_rpy(const Vec3& rpy);
+
+}  // namespace mato::motion

@@ -1,0 +1,30 @@
+#pragma once
+// Consensus residuals between a centroidal (CEN) and a whole-body (WBD) trajectory, as reported in
+// Table I of the paper: the l2 norm of the error accumulated along the horizon, i.e. the sum over
+// knots of the Euclidean norm of the error at that knot.
+#include <span>
+
+#include "mato/core/types.hpp"
+#include "mato/motion/legs.hpp"
+#include "mato/motion/trajectory.hpp"
+
+namespace mato::motion {
+
+struct ConsensusResiduals {
+  double com = 0.0;  // m: sum_k |r_cen[k] - r_wbd[k]|
+  double ee = 0.0;   // m: sum_k sum_legs |p_j,cen[k] - p_j,wbd[k]|
+  double am = 0.0;   // kg m^2/s: sum_k |l_cen[k] - l_wbd[k]|
+};
+
+// sum_k |a[k] - b[k]|; the spans must have equal length.
+double accumulated_error(std::span<const Vec3> a, std::span<const Vec3> b);
+// sum_k sum_j |a[k].col(j) - b[k].col(j)|.
+double accumulated_error(std::span<const LegVectors> a, std::span<const LegVectors> b);
+
+double com_residual(const Trajectory& cen, const Trajectory& wbd);
+double ee_residual(const Trajectory& cen, const Trajectory& wbd);
+double am_residual(const Trajectory& cen, const Trajectory& wbd);
+// All three. The trajectories must have the same knot times (mato::Error otherwise).
+ConsensusResiduals consensus_residuals(const Trajectory& cen, const Trajectory& wbd);
+
+}  // namespace mato::motion
