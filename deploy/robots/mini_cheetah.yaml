@@ -1,0 +1,62 @@
+# MIT Mini Cheetah: everything about the robot that the URDF cannot say (schema agreed with the
+# RobotConfig loader). Sources: robots.md; choices are marked "chosen" with the reason.
+robot: mini_cheetah
+urdf: mini_cheetah.urdf
+base_link: trunk
+legs:                                   # order of q and v: FR, FL, HR, HL (= spine leg index 0..3)
+  - name: FR
+    joints: [FR_abad, FR_hip, FR_knee]
+    foot_frame: FR_foot
+  - name: FL
+    joints: [FL_abad, FL_hip, FL_knee]
+    foot_frame: FL_foot
+  - name: HR
+    joints: [HR_abad, HR_hip, HR_knee]
+    foot_frame: HR_foot
+  - name: HL
+    joints: [HL_abad, HL_hip, HL_knee]
+    foot_frame: HL_foot
+# Chosen: the foot frame is the centre of the rubber foot sphere; about 0.02 m radius.
+foot_radius: 0.0195
+# Operating limits, inside the URDF's hard limits (abad +-1.5, hip +-5.0, knee [-0.5, 2.8]).
+# Positions: chosen 0.1-0.2 rad inside the simulator soft stops so plans never lean on them.
+# Effort: the spine's torque clamps 17 / 17 / 26 N m (robots.md).
+# Velocity: speed at which the full 3 N m motor torque is still available, DC model
+#   w = (V - tau R / KT) / KT = (24 - 3 * 0.173 / 0.05) / 0.05 = 272 rad/s at the motor,
+#   over the gear 6 / 6 / 9.33 -> 45.4 / 45.4 / 29.2 rad/s, rounded down.
+joint_limits:
+  abad: {lower: -1.4, upper: 1.4, velocity: 45.0, effort: 17.0}
+  hip:  {lower: -4.8, upper: 4.8, velocity: 45.0, effort: 17.0}
+  knee: {lower: -0.2, upper: 2.7, velocity: 29.0, effort: 26.0}
+# Rotor spin inertia reflected through the gear: gear^2 * 63e-6 kg m^2 (the rotor masses and
+# their non-spinning inertia are links in the URDF).
+armature: [0.002268, 0.002268, 0.005484]
+# Chosen standing gains (joint side, N m/rad and N m s/rad). kp 80: the stance knee carries
+# about 22 N * 0.15 m = 3.3 N m, so a pure PD stand sags only 0.04 rad; the hip torque is near
+# zero with the feet under the hips. kd 2: damping ratio about 0.9 (hip) to 1.3 (knee) for a
+# swinging leg (joint inertia incl. armature 0.014 / 0.0075 kg m^2) and about 0.4 with the body
+# weight on the leg; kd / I * 0.002 s stays far below 2, so the 500 Hz loop is stable.
+pd_gains:
+  kp: [80.0, 80.0, 80.0]
+  kd: [2.0, 2.0, 2.0]
+# Feet (foot frames) straight under the hip joints, at z = foot_radius, trunk level at
+# base_height: hip-to-foot span 0.29 - 0.0195 = 0.2705 m, legs 0.209 / 0.195 m ->
+# knee = acos((0.2705^2 - 0.209^2 - 0.195^2) / (2 * 0.209 * 0.195)) = 1.675709,
+# hip = -atan2(0.195 sin(knee), 0.209 + 0.195 cos(knee)) = -0.799379. Checked by forward
+# kinematics of the URDF: feet at (+-0.19, +-0.115, 0.0195).
+standing_pose:
+  base_height: 0.29
+  joints: [0.0, -0.799379, 1.675709,
+           0.0, -0.799379, 1.675709,
+           0.0, -0.799379, 1.675709,
+           0.0, -0.799379, 1.675709]
+# Spine-board joint conversion (robots.md), per leg index 0..3 = FR, FL, HR, HL:
+#   spine_q = q * sign + offset (knee: q / sign + offset), spine_qd = qd * sign (knee: / sign),
+#   spine_tau = tau * sign; reply q = (spine_q - offset) * sign, qd = spine_qd * sign.
+spine:
+  abad_sign: [-1, -1, 1, 1]
+  abad_offset: [0, 0, 0, 0]
+  hip_sign: [-1, 1, -1, 1]
+  hip_offset: [1.5707963267948966, -1.5707963267948966, -1.5707963267948966, 1.5707963267948966]
+  knee_sign: [-0.6429, 0.6429, -0.6429, 0.6429]
+  knee_offset: [4.35, -4.35, -4.35, 4.35]
