@@ -8,11 +8,18 @@
 
 namespace mato::motion {
 
+// q of the robot at the origin, level, joints zero (identity quaternion: w = 1).
+inline ConfigVector neutral_configuration() {
+  ConfigVector q = ConfigVector::Zero();
+  q[6] = 1.0;
+  return q;
+}
+
 // The state of the robot at one knot. Conventions of DESIGN.md: q = [p, quaternion x y z w,
 // joints], v = [base linear velocity (world), base angular velocity (world), joint rates].
 struct TrajectoryKnot {
   double time = 0.0;                           // s
-  ConfigVector q = ConfigVector::Zero();       // 19
+  ConfigVector q = neutral_configuration();    // 19
   VelocityVector v = VelocityVector::Zero();   // 18
   JointVector tau = JointVector::Zero();       // 12, N m
   LegVectors forces = LegVectors::Zero();      // contact force on each foot, world frame, N

@@ -1,0 +1,18 @@
+#include "mato/motion/motion_spec.hpp"
+
+#include "mato/core/error.hpp"
+#include "time_grid.hpp"
+
+namespace mato::motion {
+
+int MotionSpec::knot_count() const {
+  ensure(options.time_step > 0.0, "motion '{}': time_step must be positive", name);
+  return static_cast<int>(detail::nearest_knot(duration, options.time_step)) + 1;
+}
+
+Quat quaternion_from_rpy(const Vec3& rpy) {
+  return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+              Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
+}
+
+}  // namespace mato::motion
