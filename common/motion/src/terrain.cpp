@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "mato/core/error.hpp"
+
 namespace mato::motion {
 
 double TerrainIncline::height_at(double x, double y) const {
@@ -49,6 +51,12 @@ Eigen::Vector2d Terrain::height_gradient(double x, double y) const {
   if (!point.supported) return Eigen::Vector2d::Zero();
   // The surface z = h(x, y) has normal proportional to (-dh/dx, -dh/dy, 1).
   return Eigen::Vector2d(-point.normal.x() / point.normal.z(), -point.normal.y() / point.normal.z());
+}
+
+Vec3 Terrain::foot_center(double x, double y, double radius) const {
+  const TerrainPoint point = at(x, y);
+  ensure(point.supported, "terrain: no support at (x, y) = ({}, {}) for a foot to rest on", x, y);
+  return Vec3(x, y, point.height) + radius * point.normal;
 }
 
 }  // namespace mato::motion

@@ -22,7 +22,9 @@ struct Pose {
   std::optional<Vec3> linear_velocity;   // base, world frame, m/s
   std::optional<Vec3> angular_velocity;  // base, world frame, rad/s
   std::optional<JointVector> joints;     // rad, leg order FR FL HR HL, abad hip knee
-  std::optional<LegVectors> feet;        // foot positions, world frame, m (column = leg)
+  // Footholds: each foot's contact point with the terrain (not the foot-sphere centre, which sits
+  // foot_radius along the terrain normal above it), world frame, m (column = leg).
+  std::optional<LegVectors> feet;
   bool operator==(const Pose&) const = default;
 };
 

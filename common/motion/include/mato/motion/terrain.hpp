@@ -69,6 +69,9 @@ struct Terrain {
   bool supported(double x, double y) const { return at(x, y).supported; }
   // (dh/dx, dh/dy) of the supporting surface, zero where unsupported.
   Eigen::Vector2d height_gradient(double x, double y) const;
+  // Centre of a foot sphere of `radius` whose contact point is the surface point above (x, y):
+  // (x, y, height) + radius * normal. Throws mato::Error where there is no support.
+  Vec3 foot_center(double x, double y, double radius) const;
 
   bool operator==(const Terrain&) const = default;
 };

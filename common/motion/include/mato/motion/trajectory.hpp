@@ -25,7 +25,8 @@ struct TrajectoryKnot {
   LegVectors forces = LegVectors::Zero();      // contact force on each foot, world frame, N
   Vec6 h = Vec6::Zero();                       // centroidal momentum [linear k; angular l] (eq. 2), kg m/s, kg m^2/s
   Vec3 com = Vec3::Zero();                     // CoM position, world frame, m
-  LegVectors feet = LegVectors::Zero();        // foot positions, world frame, m
+  LegVectors feet = LegVectors::Zero();        // foot frame origins of the robot model (the foot-sphere
+                                               // centres of deploy/robots), world frame, m
   ContactSet contacts{};                       // stance flags
 
   Quat orientation() const { return Quat(q[6], q[3], q[4], q[5]); }  // Eigen takes w first
