@@ -1,2 +1,3 @@
 # One folder per process; each is a thin shell around a library.
 add_subdirectory(cli)
+add_subdirectory(sim)
