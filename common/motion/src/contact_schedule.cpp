@@ -32,11 +32,23 @@ std::optional<ScheduleIssue> find_schedule_issue(const std::array<std::vector<In
           }
         }
       }
-      if (i > 0 && in.start <= intervals[i - 1].end + kTimeTolerance) {
-        return issue(fmt::format(
-            "starts at {} s, not after the previous interval ends ({} s): a leg's stance intervals must be "
-            "sorted and must neither overlap nor touch (merge touching ones)",
-            in.start, intervals[i - 1].end));
+      if (i > 0) {
+        const Interval& previous = intervals[i - 1];
+        if (in.start < previous.start) {
+          return issue(fmt::format("starts at {} s, before the previous interval [{}, {}]: list a leg's stance "
+                                   "intervals in time order",
+                                   in.start, previous.start, previous.end));
+        }
+        if (std::abs(in.start - previous.end) <= kTimeTolerance) {
+          return issue(fmt::format("starts at {} s where the previous interval ends: touching stance intervals "
+                                   "are one interval, merge them",
+                                   in.start));
+        }
+        if (in.start < previous.end) {
+          return issue(fmt::format("starts at {} s, before the previous interval [{}, {}] ends: stance intervals "
+                                   "of a leg must not overlap",
+                                   in.start, previous.start, previous.end));
+        }
       }
     }
   }
