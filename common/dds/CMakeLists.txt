@@ -1,1 +1,23 @@
-# owned by the dds library
+# mato::dds: RAII C++ over the Cyclone DDS C API, QoS profiles, sample validation, and
+# conversions between IDL samples and mato::motion types. The only library that knows DDS.
+mato_add_library(dds
+  SOURCES
+    src/entity.cpp
+    src/qos.cpp
+    src/domain.cpp
+    src/participant.cpp
+    src/listener.cpp
+    src/writer.cpp
+    src/reader.cpp
+    src/waitset.cpp
+    src/signal_stop.cpp
+    src/validate_common.cpp
+    src/validate_robot.cpp
+    src/validate_plan.cpp
+    src/validate_trajectory.cpp
+    src/validate_consensus.cpp
+    src/validate_status.cpp
+    src/convert_robot.cpp
+    src/convert_trajectory.cpp
+    src/convert_plan.cpp
+  DEPS mato::core mato::idl mato::motion CycloneDDS::ddsc Threads::Threads)

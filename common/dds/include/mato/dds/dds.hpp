@@ -1,0 +1,18 @@
+#pragma once
+// Everything of mato::dds.
+#include "mato/dds/convert_plan.hpp"
+#include "mato/dds/convert_robot.hpp"
+#include "mato/dds/convert_trajectory.hpp"
+#include "mato/dds/domain.hpp"
+#include "mato/dds/entity.hpp"
+#include "mato/dds/messages.hpp"
+#include "mato/dds/participant.hpp"
+#include "mato/dds/qos.hpp"
+#include "mato/dds/reader.hpp"
+#include "mato/dds/sample.hpp"
+#include "mato/dds/signal_stop.hpp"
+#include "mato/dds/status.hpp"
+#include "mato/dds/topics.hpp"
+#include "mato/dds/validate.hpp"
+#include "mato/dds/waitset.hpp"
+#include "mato/dds/writer.hpp"

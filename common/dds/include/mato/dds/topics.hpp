@@ -1,0 +1,22 @@
+#pragma once
+// Every topic between mato's processes: name, type and QoS profile (docs/dds.md has the
+// table with publishers and subscribers).
+#include "mato/dds/topic.hpp"
+
+namespace mato::dds::topics {
+
+inline constexpr TopicSpec<mato_msg_RobotState> robot_state{"mato/robot_state", profiles::sensor_data};
+inline constexpr TopicSpec<mato_msg_JointCommand> joint_command{"mato/joint_command", profiles::command};
+inline constexpr TopicSpec<mato_msg_EStop> estop{"mato/estop", profiles::latched};
+inline constexpr TopicSpec<mato_msg_PlanRequest> plan_request{"mato/plan_request", profiles::latched};
+inline constexpr TopicSpec<mato_msg_PlanStatus> plan_status{"mato/plan_status", profiles::latched};
+inline constexpr TopicSpec<mato_msg_Trajectory> trajectory{"mato/trajectory", profiles::latched};
+inline constexpr TopicSpec<mato_msg_CentroidalReference> centroidal_reference{
+    "mato/centroidal_reference", profiles::latched};
+inline constexpr TopicSpec<mato_msg_WholeBodyReference> wholebody_reference{
+    "mato/wholebody_reference", profiles::latched};
+inline constexpr TopicSpec<mato_msg_ControllerStatus> controller_status{
+    "mato/controller_status", profiles::latched};
+inline constexpr TopicSpec<mato_msg_GatewayStatus> gateway_status{"mato/gateway_status", profiles::latched};
+
+}  // namespace mato::dds::topics

@@ -1,0 +1,35 @@
+#pragma once
+// Checks of received samples: what the type system of the wire cannot say (NaN and Inf,
+// values out of range, unnormalised quaternions, knots not increasing in time, wrong counts,
+// enum values out of range, unterminated strings). Each returns the first problem as one
+// sentence naming the field, e.g. "RobotState.joints.position[7] is NaN", or nullopt when
+// the sample is fine, so that a service can drop a bad sample and carry on.
+#include <optional>
+#include <string>
+
+#include "mato/core/error.hpp"
+#include "mato/dds/messages.hpp"
+
+namespace mato::dds {
+
+// Quaternions on the wire must have |norm - 1| below this.
+inline constexpr double kQuaternionTolerance = 1e-6;
+
+std::optional<std::string> validate(const mato_msg_RobotState& msg);
+std::optional<std::string> validate(const mato_msg_JointCommand& msg);
+std::optional<std::string> validate(const mato_msg_EStop& msg);
+std::optional<std::string> validate(const mato_msg_PlanRequest& msg);
+std::optional<std::string> validate(const mato_msg_PlanStatus& msg);
+std::optional<std::string> validate(const mato_msg_Trajectory& msg);
+std::optional<std::string> validate(const mato_msg_CentroidalReference& msg);
+std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg);
+std::optional<std::string> validate(const mato_msg_ControllerStatus& msg);
+std::optional<std::string> validate(const mato_msg_GatewayStatus& msg);
+
+// Throws mato::Error with validate()'s message.
+template <Message T>
+void ensure_valid(const T& msg) {
+  if (std::optional<std::string> error = validate(msg)) throw Error(*error);
+}
+
+}  // namespace mato::dds

@@ -1,0 +1,63 @@
+// CentroidalReference, WholeBodyReference.
+#include "validator.hpp"
+
+namespace mato::dds {
+
+using detail::Validator;
+
+namespace {
+
+void check_stats(Validator& v, const mato_msg_SolveStats& stats) {
+  auto scope = v.field("stats");
+  v.non_negative("solve_time_s", stats.solve_time_s);
+  v.finite("cost", stats.cost);
+  v.non_negative("constraint_violation", stats.constraint_violation);
+  v.terminated("message", stats.message);
+}
+
+template <typename Msg>
+void check_reference_header(Validator& v, const Msg& msg) {
+  detail::check_header(v, msg.header);
+  if (v.ok() && msg.iteration == 0) v.fail("iteration", "is 0; iterations count from 1");
+  check_stats(v, msg.stats);
+  v.at_most("knots", msg.knots, mato_msg_MAX_KNOTS);
+  if (v.ok() && msg.knots._length == 0) v.fail("knots", "is empty");
+  detail::check_knot_times(v, msg.knots);
+}
+
+}  // namespace
+
+std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
+  Validator v("CentroidalReference");
+  check_reference_header(v, msg);
+  for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
+    auto scope = v.element("knots", i);
+    const mato_msg_CentroidalKnot& k = msg.knots._buffer[i];
+    v.finite("com", k.com);
+    v.finite("linear_momentum", k.linear_momentum);
+    v.finite("angular_momentum", k.angular_momentum);
+    detail::check_vec3s(v, "foot_position", k.foot_position);
+    detail::check_vec3s(v, "contact_force", k.contact_force);
+    detail::check_symmetric(v, "ellipsoid_inertia", k.ellipsoid_inertia);
+  }
+  return std::move(v).result();
+}
+
+std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg) {
+  Validator v("WholeBodyReference");
+  check_reference_header(v, msg);
+  for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
+    auto scope = v.element("knots", i);
+    const mato_msg_WholeBodyKnot& k = msg.knots._buffer[i];
+    v.finite("com", k.com);
+    v.finite("linear_momentum", k.linear_momentum);
+    v.finite("angular_momentum", k.angular_momentum);
+    detail::check_vec3s(v, "foot_position", k.foot_position);
+    detail::check_symmetric(v, "crb_inertia", k.crb_inertia);
+    detail::check_base(v, k.base);
+    detail::check_joints(v, k.joints);
+  }
+  return std::move(v).result();
+}
+
+}  // namespace mato::dds
