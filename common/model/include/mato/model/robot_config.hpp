@@ -1,0 +1,62 @@
+#pragma once
+// The per-robot YAML beside the URDF (deploy/robots/<robot>.yaml): leg order, joint names,
+// foot frames, operating limits, armature, gains, standing pose, spine conversions.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mato/core/types.hpp"
+#include "mato/core/yaml.hpp"
+
+namespace mato::model {
+
+// Joint kinds of a leg, in the order of RobotConfig::LegConfig::joints.
+enum class LegJoint { Abad = 0, Hip = 1, Knee = 2 };
+inline constexpr std::array<const char*, kJointsPerLeg> kLegJointNames = {"abad", "hip", "knee"};
+
+struct JointLimitConfig {
+  double lower = 0.0;
+  double upper = 0.0;
+  double velocity = 0.0;
+  double effort = 0.0;
+};
+
+struct LegConfig {
+  std::string name;                                  // FR, FL, HR, HL
+  std::array<std::string, kJointsPerLeg> joints;     // URDF joint names: abad, hip, knee
+  std::string foot_frame;                            // URDF link or frame at the foot point
+};
+
+// Spine-board conversions (Mini Cheetah only), per leg index 0..3.
+struct SpineConfig {
+  std::array<double, kNumLegs> abad_sign{}, abad_offset{};
+  std::array<double, kNumLegs> hip_sign{}, hip_offset{};
+  std::array<double, kNumLegs> knee_sign{}, knee_offset{};
+};
+
+struct RobotConfig {
+  std::string robot;
+  std::string yaml_path;      // the file this was read from ("" if from a string)
+  std::string urdf_path;      // resolved against the YAML's directory
+  std::string base_link;
+  std::array<LegConfig, kNumLegs> legs;  // THIS order is the joint order in q and v
+  double foot_radius = 0.0;
+  std::array<JointLimitConfig, kJointsPerLeg> joint_limits;  // per kind: abad, hip, knee
+  std::array<double, kJointsPerLeg> armature{};
+  std::array<double, kJointsPerLeg> kp{};
+  std::array<double, kJointsPerLeg> kd{};
+  double standing_base_height = 0.0;
+  std::array<double, kNumJoints> standing_joints{};  // leg order
+  std::optional<SpineConfig> spine;
+
+  // URDF joint names in q/v order (legs in order, abad/hip/knee within each).
+  std::vector<std::string> joint_order() const;
+};
+
+// Parses the schema of /deploy/robots/*.yaml (unknown keys are errors). `yaml_dir` is the
+// directory the `urdf:` entry is relative to.
+RobotConfig parse_robot_config(const YamlNode& root, const std::string& yaml_dir);
+RobotConfig load_robot_config(const std::string& yaml_path);
+
+}  // namespace mato::model
