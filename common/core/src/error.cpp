@@ -3,7 +3,10 @@
 namespace mato {
 
 std::string with_context(const std::string& context, const std::exception& e) {
-  return context + ": " + e.what();
+  // Appended piecewise: g++ 12 reports a false -Wrestrict on `context + ": " + what`.
+  std::string message = context;
+  message.append(": ").append(e.what());
+  return message;
 }
 
 }  // namespace mato
