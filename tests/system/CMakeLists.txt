@@ -1,1 +1,24 @@
-# Multi-process tests over real DDS on the loopback profile.
+# Multi-process tests over real DDS on the loopback profile. The gtest binaries spawn
+# mato_dds_peer (fork/exec) as the other processes; each test has its own domain id.
+add_library(mato_system_test_support STATIC child_process.cpp test_data.cpp)
+target_compile_options(mato_system_test_support PRIVATE ${MATO_WARNINGS})
+target_include_directories(mato_system_test_support PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/unit/dds)
+target_link_libraries(mato_system_test_support PUBLIC mato::dds)
+
+# A test helper, not a product: not installed.
+add_executable(mato_dds_peer peer.cpp)
+target_compile_options(mato_dds_peer PRIVATE ${MATO_WARNINGS})
+target_link_libraries(mato_dds_peer PRIVATE mato_system_test_support CLI11::CLI11)
+
+set(MATO_DDS_LOOPBACK "CYCLONEDDS_URI=file://${MATO_DEPLOY_DIR}/dds/loopback.xml")
+function(mato_add_system_test name domain_id)
+  mato_add_test(${name} LABEL system SOURCES ${name}.cpp DEPS mato_system_test_support
+    ENV ${MATO_DDS_LOOPBACK} MATO_DOMAIN_ID=${domain_id} TIMEOUT 240)
+  target_compile_definitions(${name} PRIVATE MATO_PEER_EXECUTABLE="$<TARGET_FILE:mato_dds_peer>")
+  add_dependencies(${name} mato_dds_peer)
+endfunction()
+
+mato_add_system_test(test_system_trajectory_late_joiner 21)
+mato_add_system_test(test_system_state_stream 22)
+mato_add_system_test(test_system_discovery 23)

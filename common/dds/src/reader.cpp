@@ -12,8 +12,10 @@ ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descripto
                        std::string_view topic_name, const QosProfile& qos, ReaderEvents events)
     : topic_name_(topic_name), events_(std::make_unique<ReaderEvents>(std::move(events))) {
   const QosPtr dds_qos = make_qos(qos);
+  // The topic keeps Cyclone's default QoS: a participant's handles on one topic must all agree
+  // on it, while readers and writers on the topic may use different profiles.
   topic_ = check_entity(
-      dds_create_topic(participant.handle(), descriptor, topic_name_.c_str(), dds_qos.get(), nullptr),
+      dds_create_topic(participant.handle(), descriptor, topic_name_.c_str(), nullptr, nullptr),
       fmt::format("creating topic {}", topic_name_));
   const detail::ListenerPtr listener = detail::make_listener(events_.get());
   reader_ = check_entity(

@@ -1,0 +1,240 @@
+// Validation of received samples: valid ones pass, each kind of fault gives one sentence that
+// names the field, and Reader::take_valid drops bad samples instead of handing them on.
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "dds_test_env.hpp"
+#include "mato/dds/reader.hpp"
+#include "mato/dds/topics.hpp"
+#include "mato/dds/validate.hpp"
+#include "mato/dds/writer.hpp"
+
+namespace mato::dds {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <typename T>
+T zeroed() {
+  T msg;
+  std::memset(&msg, 0, sizeof msg);
+  return msg;
+}
+
+mato_msg_RobotState valid_state() {
+  auto msg = zeroed<mato_msg_RobotState>();
+  msg.header.stamp_ns = 1;
+  msg.base.orientation[3] = 1.0;
+  msg.imu.orientation[3] = 1.0;
+  return msg;
+}
+
+Sample<mato_msg_Trajectory> valid_trajectory(std::uint32_t knots) {
+  Sample<mato_msg_Trajectory> sample;
+  resize(sample->knots, knots);
+  for (std::uint32_t i = 0; i < knots; ++i) {
+    sample->knots._buffer[i].time_ns = 10'000'000LL * i;
+    sample->knots._buffer[i].base.orientation[3] = 1.0;
+  }
+  return sample;
+}
+
+Sample<mato_msg_PlanRequest> valid_request() {
+  Sample<mato_msg_PlanRequest> sample;
+  assign(sample->motion, "trot");
+  assign(sample->robot, "mini_cheetah");
+  sample->duration_ns = 2'400'000'000LL;
+  sample->options.time_step_ns = 10'000'000LL;
+  sample->options.friction = 0.6;
+  sample->options.consensus_iterations = 3;
+  sample->initial_pose.has_position = true;
+  sample->initial_pose.has_rpy = true;
+  resize(sample->contacts[0].stance, 2);
+  sample->contacts[0].stance._buffer[0] = {0, 500'000'000};
+  sample->contacts[0].stance._buffer[1] = {800'000'000, 2'400'000'000LL};
+  sample->gravity[2] = -9.81;
+  return sample;
+}
+
+TEST(Validate, AcceptsWellFormedSamples) {
+  EXPECT_EQ(validate(valid_state()), std::nullopt);
+  EXPECT_EQ(validate(valid_trajectory(240).get()), std::nullopt);
+  EXPECT_EQ(validate(valid_request().get()), std::nullopt);
+  auto command = zeroed<mato_msg_JointCommand>();
+  command.kp[0] = 20.0;
+  EXPECT_EQ(validate(command), std::nullopt);
+}
+
+TEST(Validate, NamesTheNaNJoint) {
+  auto msg = valid_state();
+  msg.joints.position[7] = kNaN;
+  EXPECT_EQ(validate(msg), "RobotState.joints.position[7] is NaN");
+  EXPECT_THROW(ensure_valid(msg), Error);
+}
+
+TEST(Validate, NamesInfinitiesWithTheirSign) {
+  auto msg = valid_state();
+  msg.imu.angular_velocity[2] = -kInf;
+  EXPECT_EQ(validate(msg), "RobotState.imu.angular_velocity[2] is -Inf");
+  auto command = zeroed<mato_msg_JointCommand>();
+  command.tau_ff[11] = kInf;
+  EXPECT_EQ(validate(command), "JointCommand.tau_ff[11] is +Inf");
+}
+
+TEST(Validate, RejectsAQuaternionThatIsNotUnit) {
+  auto msg = valid_state();
+  msg.base.orientation[3] = 0.5;
+  EXPECT_EQ(validate(msg), "RobotState.base.orientation has norm 0.5, expected a unit quaternion (x y z w)");
+  msg.base_source = mato_msg_BASE_UNKNOWN;  // base fields then carry no meaning
+  EXPECT_EQ(validate(msg), std::nullopt);
+}
+
+TEST(Validate, RejectsNegativeGainsAndBadEnums) {
+  auto command = zeroed<mato_msg_JointCommand>();
+  command.kd[4] = -0.5;
+  EXPECT_EQ(validate(command), "JointCommand.kd[4] = -0.5 is negative");
+  command.kd[4] = 0.5;
+  command.leg_mode[2] = static_cast<mato_msg_LegMode>(7);
+  EXPECT_EQ(validate(command), "JointCommand.leg_mode[2] = 7 is not a valid enumerator");
+  auto state = valid_state();
+  state.base_source = static_cast<mato_msg_BaseSource>(3);
+  EXPECT_EQ(validate(state), "RobotState.base_source = 3 is not a valid enumerator");
+}
+
+TEST(Validate, RejectsKnotsNotIncreasingInTime) {
+  auto trajectory = valid_trajectory(240);
+  trajectory->knots._buffer[12].time_ns = trajectory->knots._buffer[11].time_ns;
+  EXPECT_EQ(validate(trajectory.get()),
+            "Trajectory.knots[12].time_ns = 110000000 is not after knots[11].time_ns = 110000000");
+  auto first = valid_trajectory(2);
+  first->knots._buffer[0].time_ns = -5;
+  EXPECT_EQ(validate(first.get()), "Trajectory.knots[0].time_ns = -5 ns is negative");
+}
+
+TEST(Validate, RejectsEmptyAndOverlongKnotLists) {
+  EXPECT_EQ(validate(valid_trajectory(0).get()), "Trajectory.knots is empty");
+  auto too_long = valid_trajectory(mato_msg_MAX_KNOTS + 1);
+  EXPECT_EQ(validate(too_long.get()), "Trajectory.knots has 1025 elements, at most 1024 allowed");
+}
+
+TEST(Validate, NamesTheBadFieldInsideAKnot) {
+  auto trajectory = valid_trajectory(240);
+  trajectory->knots._buffer[100].contact_force[2][1] = kNaN;
+  EXPECT_EQ(validate(trajectory.get()), "Trajectory.knots[100].contact_force[2][1] is NaN");
+  trajectory->knots._buffer[100].contact_force[2][1] = 0.0;
+  trajectory->knots._buffer[3].base.orientation[0] = 1.0;  // norm sqrt(2)
+  EXPECT_EQ(validate(trajectory.get()).value().rfind("Trajectory.knots[3].base.orientation has norm 1.414", 0), 0u);
+}
+
+TEST(Validate, ChecksTheJointNameCount) {
+  auto trajectory = valid_trajectory(2);
+  resize(trajectory->joint_names, 11);
+  for (std::uint32_t i = 0; i < 11; ++i) assign(trajectory->joint_names._buffer[i], "j" + std::to_string(i));
+  EXPECT_EQ(validate(trajectory.get()), "Trajectory.joint_names has 11 entries, expected 12 (or none)");
+  resize(trajectory->joint_names, 12);
+  assign(trajectory->joint_names._buffer[11], "j3");
+  EXPECT_EQ(validate(trajectory.get()), "Trajectory.joint_names[11] 'j3' repeats joint_names[3]");
+  assign(trajectory->joint_names._buffer[11], "j11");
+  EXPECT_EQ(validate(trajectory.get()), std::nullopt);
+}
+
+TEST(Validate, ChecksThePlanRequest) {
+  auto request = valid_request();
+  request->contacts[0].stance._buffer[1].start_ns = 400'000'000;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.contacts[0].stance[1].start_ns = 400000000 does not come after the previous "
+            "interval's end 500000000 (FR leg)");
+  request = valid_request();
+  request->options.time_step_ns = 1'000'000;  // 2401 knots
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.time_step_ns = 1000000 gives 2401 knots over 2400000000 ns, at most 1024 fit");
+  request = valid_request();
+  request->initial_pose.has_rpy = false;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.initial_pose.has_rpy is false: the initial pose needs an orientation");
+  request = valid_request();
+  resize(request->terrain.inclines, 1);
+  request->terrain.inclines._buffer[0].angle = 2.0;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.terrain.inclines[0].angle = 2 rad is not inside (-pi/2, pi/2)");
+  request = valid_request();
+  request->final_pose.has_joints = true;
+  request->final_pose.joints[5] = kNaN;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.final_pose.joints[5] is NaN");
+  request = valid_request();
+  request->motion[0] = '\0';
+  EXPECT_EQ(validate(request.get()), "PlanRequest.motion is empty");
+}
+
+TEST(Validate, ChecksStatusRangesAndTermination) {
+  Sample<mato_msg_PlanStatus> status;
+  status->max_iterations = 3;
+  status->progress = 1.5;
+  EXPECT_EQ(validate(status.get()), "PlanStatus.progress = 1.5 is outside [0, 1]");
+  status->progress = 0.5;
+  status->iteration = 4;
+  EXPECT_EQ(validate(status.get()), "PlanStatus.iteration = 4 is above max_iterations = 3");
+  status->iteration = 2;
+  std::memset(status->error, 'x', sizeof status->error);
+  EXPECT_EQ(validate(status.get()), "PlanStatus.error is not NUL-terminated within 256 bytes");
+
+  auto controller = zeroed<mato_msg_ControllerStatus>();
+  controller.com_error = -1e-3;
+  EXPECT_EQ(validate(controller), "ControllerStatus.com_error = -0.001 is negative");
+  auto stop = zeroed<mato_msg_EStop>();
+  EXPECT_EQ(validate(stop), "EStop.source is empty");
+}
+
+TEST(Validate, ChecksConsensusReferences) {
+  Sample<mato_msg_CentroidalReference> cen;
+  cen->iteration = 1;
+  resize(cen->knots, 3);
+  for (std::uint32_t i = 0; i < 3; ++i) cen->knots._buffer[i].time_ns = i;
+  EXPECT_EQ(validate(cen.get()), std::nullopt);
+  cen->knots._buffer[1].ellipsoid_inertia[1] = 0.2;  // (0, 1) without (1, 0)
+  EXPECT_EQ(validate(cen.get()),
+            "CentroidalReference.knots[1].ellipsoid_inertia is not symmetric: (0, 1) = 0.2 but (1, 0) = 0");
+  cen->iteration = 0;
+  EXPECT_EQ(validate(cen.get()), "CentroidalReference.iteration is 0; iterations count from 1");
+
+  Sample<mato_msg_WholeBodyReference> wbd;
+  wbd->iteration = 2;
+  resize(wbd->knots, 1);
+  wbd->knots._buffer[0].base.orientation[3] = 1.0;
+  wbd->knots._buffer[0].crb_inertia[0] = -0.1;
+  EXPECT_EQ(validate(wbd.get()),
+            "WholeBodyReference.knots[0].crb_inertia has a negative diagonal entry (0, 0) = -0.1");
+}
+
+class TakeValid : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { test::use_loopback_profile("14"); }
+  Participant participant{DomainConfig::from_environment()};
+};
+
+TEST_F(TakeValid, DropsBadSamplesAndKeepsGoodOnes) {
+  test::PrivateTopic topic(topics::robot_state);
+  const QosProfile keep_all = topic.qos.with_history_depth(0);
+  Reader<mato_msg_RobotState> reader(participant, topic.spec(), keep_all);
+  Writer<mato_msg_RobotState> writer(participant, topic.spec(), keep_all);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5 * test::kSecond));
+  for (int i = 0; i < 6; ++i) {
+    auto msg = valid_state();
+    if (i % 2 == 1) msg.joints.velocity[i] = kNaN;  // what a broken sender might put on the wire
+    writer.publish(msg);
+  }
+  std::vector<std::uint64_t> kept;
+  const Nanoseconds deadline = monotonic_ns() + 5 * test::kSecond;
+  while (kept.size() + reader.rejected_count() < 6 && monotonic_ns() < deadline) {
+    reader.wait_for_data(test::kSecond / 10);
+    for (const auto& r : reader.take_valid()) kept.push_back(r.data->header.seq);
+  }
+  EXPECT_EQ(kept, (std::vector<std::uint64_t>{1, 3, 5}));
+  EXPECT_EQ(reader.rejected_count(), 3u);
+}
+
+}  // namespace
+}  // namespace mato::dds
