@@ -19,5 +19,7 @@ mato_add_library(model
     src/cholesky.cpp
     src/forward_dynamics.cpp
     src/contact_dynamics.cpp
+    src/derivatives_rnea.cpp
+    src/derivatives_dynamics.cpp
   DEPS mato::core
   PRIVATE_DEPS mato_urdfdom ${MATO_TINYXML_LIBRARY})

@@ -18,3 +18,10 @@ mato_add_test(test_model_autodiff LABEL model
   DEPS mato::model Ceres::ceres)
 target_compile_definitions(test_model_autodiff PRIVATE
   MATO_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Analytic derivatives (forward, contact and impulse dynamics) against finite differences.
+mato_add_test(test_model_derivatives LABEL model
+  SOURCES test_derivatives_rnea.cpp test_derivatives_dynamics.cpp
+  DEPS mato::model)
+target_compile_definitions(test_model_derivatives PRIVATE
+  MATO_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,5 +1,7 @@
 // rnea_derivatives and frame_point_derivatives against central finite differences on the
 // manifold of rnea / frame kinematics, and M against crba.
+#include <gmock/gmock.h>
+
 #include <random>
 
 #include "mato/model/derivatives.hpp"

@@ -1,0 +1,47 @@
+// `mato`: the user's command line. Each subcommand is a mato::cli::Command from the registry
+// below; main only parses, dispatches and turns errors into exit statuses.
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "command.hpp"
+#include "mato/core/error.hpp"
+
+namespace {
+
+std::vector<std::unique_ptr<mato::cli::Command>> make_commands() {
+  std::vector<std::unique_ptr<mato::cli::Command>> commands;
+  commands.push_back(mato::cli::make_model_command());
+  return commands;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mato: momentum-aware trajectory optimization and MPC for quadrupeds", "mato"};
+  app.require_subcommand(1);
+  auto commands = make_commands();
+  std::vector<std::pair<CLI::App*, mato::cli::Command*>> subapps;
+  for (auto& command : commands) {
+    CLI::App* sub = app.add_subcommand(command->name(), command->summary());
+    command->configure(*sub);
+    subapps.emplace_back(sub, command.get());
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (auto& [sub, command] : subapps) {
+      if (sub->parsed()) return command->run();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mato: %s\n", e.what());
+    return 2;
+  }
+  return 2;
+}
