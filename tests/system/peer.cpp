@@ -53,7 +53,7 @@ int publish_trajectory(std::uint64_t plan_id, std::uint32_t knots, Nanoseconds l
   Participant participant;
   SignalStop stop(participant);
   Writer<mato_msg_Trajectory> writer(participant, topics::trajectory);
-  auto trajectory = test::make_trajectory(plan_id, knots);
+  auto trajectory = mato::test::make_trajectory(plan_id, knots);
   writer.publish(trajectory);
   say(fmt::format("published {}", knots));
   return wait_for_stop(participant, stop, lifetime);
@@ -68,9 +68,9 @@ int receive_trajectory(std::uint64_t plan_id, std::uint32_t knots, Nanoseconds t
     reader.wait_for_data(std::max<Nanoseconds>(deadline - monotonic_ns(), 0));
     for (auto& received : reader.take_valid()) {
       if (received.data->plan_id != plan_id) continue;
-      auto expected = test::make_trajectory(plan_id, knots);
+      auto expected = mato::test::make_trajectory(plan_id, knots);
       expected->header = received.data->header;  // stamped by the sender
-      const bool same = test::same_content(received.data.get(), expected.get());
+      const bool same = mato::dds::test::same_content(received.data.get(), expected.get());
       say(fmt::format("received knots {} match {} after_ms {:.1f}", received.data->knots._length, same ? 1 : 0,
                       static_cast<double>(monotonic_ns() - start) / 1e6));
       return same ? 0 : 2;
@@ -97,7 +97,7 @@ int stream_state(std::uint64_t count, double rate_hz, Nanoseconds timeout) {
   clock_gettime(CLOCK_MONOTONIC, &next);
   std::uint64_t late = 0;
   for (std::uint64_t seq = 1; seq <= count; ++seq) {
-    mato_msg_RobotState msg = test::make_robot_state(seq);
+    mato_msg_RobotState msg = mato::test::make_robot_state(seq);
     writer.publish(msg);  // seq 1, 2, ... as generated
     next.tv_nsec += period;
     while (next.tv_nsec >= kSecond) {
@@ -109,7 +109,7 @@ int stream_state(std::uint64_t count, double rate_hz, Nanoseconds timeout) {
     if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) ++late;
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
-  say(fmt::format("sent {} late {}", count, late));
+  say(fmt::format("sent count {} late {}", count, late));
   return 0;
 }
 
@@ -129,9 +129,9 @@ int receive_state(std::uint64_t count, Nanoseconds timeout) {
     for (const auto& r : reader.take_valid()) {
       const Nanoseconds now = wall_ns();
       const mato_msg_RobotState& got = r.data.get();
-      mato_msg_RobotState expected = test::make_robot_state(got.header.seq);
+      mato_msg_RobotState expected = mato::test::make_robot_state(got.header.seq);
       expected.header.stamp_ns = got.header.stamp_ns;
-      if (!test::same_content(got, expected)) ++mismatches;
+      if (!mato::dds::test::same_content(got, expected)) ++mismatches;
       if (got.header.seq <= last_seq) ++out_of_order;
       last_seq = got.header.seq;
       ++received;
@@ -147,7 +147,7 @@ int receive_state(std::uint64_t count, Nanoseconds timeout) {
   const auto percentile = [&](double p) {
     return latency_us.empty() ? 0.0 : latency_us[static_cast<std::size_t>(p * (latency_us.size() - 1))];
   };
-  say(fmt::format("received {} mismatches {} out_of_order {} rejected {} last_seq {} p50_us {:.1f} p99_us {:.1f} "
+  say(fmt::format("received count {} mismatches {} out_of_order {} rejected {} last_seq {} p50_us {:.1f} p99_us {:.1f} "
                   "max_us {:.1f}",
                   received, mismatches, out_of_order, reader.rejected_count(), last_seq, percentile(0.5),
                   percentile(0.99), latency_us.empty() ? 0.0 : latency_us.back()));

@@ -21,7 +21,7 @@ TEST(SystemStateStream, OneKilohertzStreamArrivesExactlyAndInOrder) {
 
   const auto sent = streamer.read_line(30 * kSecond);
   ASSERT_TRUE(sent.has_value());
-  EXPECT_EQ(fields_of(*sent).at("sent"), std::to_string(kCount)) << *sent;
+  EXPECT_EQ(fields_of(*sent).at("count"), std::to_string(kCount)) << *sent;
   EXPECT_EQ(streamer.wait_exit(10 * kSecond), 0);
 
   const auto report = receiver.read_line(30 * kSecond);
@@ -32,12 +32,12 @@ TEST(SystemStateStream, OneKilohertzStreamArrivesExactlyAndInOrder) {
   EXPECT_EQ(fields.at("out_of_order"), "0");
   EXPECT_EQ(fields.at("rejected"), "0");
   // Best effort may drop a few, but a stream on loopback that loses half is broken.
-  EXPECT_GE(std::stoi(fields.at("received")), kCount / 2) << *report;
+  EXPECT_GE(std::stoi(fields.at("count")), kCount / 2) << *report;
   EXPECT_EQ(receiver.wait_exit(10 * kSecond), 0);
   std::cout << "1 kHz RobotState: " << *report << "; sender: " << *sent << "\n";
   ::testing::Test::RecordProperty("latency_p50_us", fields.at("p50_us"));
   ::testing::Test::RecordProperty("latency_p99_us", fields.at("p99_us"));
-  ::testing::Test::RecordProperty("received", fields.at("received"));
+  ::testing::Test::RecordProperty("received", fields.at("count"));
 }
 
 }  // namespace
