@@ -1,1 +1,6 @@
-# tests of mato::wholebody
+# Tests of mato::wholebody (ctest -L wholebody).
+# Solver layer on problems with known answers (LQ vs a dense KKT solve, first-order optimality
+# by finite differences, gap closing, bad input).
+mato_add_test(test_wholebody_fddp LABEL wholebody
+  SOURCES test_fddp.cpp
+  DEPS mato::wholebody)

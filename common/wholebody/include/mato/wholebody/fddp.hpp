@@ -1,0 +1,135 @@
+#pragma once
+// Feasibility-driven differential dynamic programming (FDDP; Mastalli et al., "Crocoddyl: an
+// efficient and versatile framework for multi-contact optimal control", ICRA 2020), generic
+// over action models.
+//
+// Each iteration:
+//  1. derivatives of every node at the current (xs, us) (on the executor: nodes are independent);
+//  2. a backward Riccati pass on the gap-aware linear-quadratic model: the value gradient is
+//     carried across each defect f_{t+1} = f_t(x_t, u_t) (-) x_{t+1} (V'x + V'xx f), giving the
+//     policy du = alpha k + K dx; Levenberg-Marquardt regularization mu is added to Quu and Vxx;
+//  3. a nonlinear forward pass that may keep a fraction (1 - alpha) of every gap, so an
+//     infeasible guess becomes feasible after the first full step;
+//  4. a backtracking line search on the expected change of the cost predicted by the same LQ
+//     model, rolled out linearly with the gaps closing at rate alpha (dx_0 = alpha f_0,
+//     dx_{t+1} = Fx dx + Fu du + alpha f_{t+1}): cost(alpha) ~ cost + alpha g + alpha^2 H / 2.
+//     A step whose model predicts a decrease is accepted if it achieves `armijo` of it; one whose
+//     model predicts an increase (closing gaps can cost) if the cost rises at most
+//     `increase_tolerance` times the predicted rise.
+// Regularization falls after long steps and rises after short or failed ones. The solve stops
+// when the trajectory is feasible and the expected decrease -g is below `stop_tolerance`.
+//
+// Bad numbers never crash the solve nor loop forever: a trial point whose evaluation throws
+// or is not finite is rejected like a poor step; a failed line search raises mu; past
+// `max_regularization`, or on non-finite derivatives, the solve stops with a status saying why
+// and returns the last accepted iterate.
+#include <string>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "mato/wholebody/executor.hpp"
+#include "mato/wholebody/shooting_problem.hpp"
+
+namespace mato::wholebody {
+
+struct FddpOptions {
+  int max_iterations = 100;
+  double stop_tolerance = 1e-9;      // on the expected decrease -g of a full step
+  double gap_tolerance = 1e-9;       // feasible when the sum of gap norms is below this
+  double initial_regularization = 1e-9;
+  double min_regularization = 1e-9;
+  double max_regularization = 1e9;
+  double regularization_factor = 10.0;
+  double step_decrease_regularization = 0.5;  // accepted step >= this: mu /= factor
+  double step_increase_regularization = 0.01; // accepted step <= this: mu *= factor
+  double line_search_factor = 0.5;            // alpha = 1, f, f^2, ...
+  double min_step = 1.0 / 1024.0;
+  double armijo = 0.1;               // accept if decrease >= armijo * predicted decrease
+  double increase_tolerance = 2.0;   // accept if increase <= this * predicted increase
+  double max_cost = 1e15;            // trial points costing more are rejected (blow-up)
+};
+
+enum class SolveStatus {
+  Converged,           // feasible and expected decrease below stop_tolerance
+  MaxIterations,       // iteration budget used up (the last iterate is the best so far)
+  NoDescent,           // line search failed with regularization at its maximum
+  NumericalFailure,    // derivatives not finite (or threw) at the current iterate
+  InvalidInitialGuess  // the initial guess cannot be evaluated (throws or not finite)
+};
+const char* to_string(SolveStatus status);
+
+struct IterationLog {
+  int iteration = 0;
+  double cost = 0.0;            // after the iteration
+  double gap_norm = 0.0;        // sum over nodes of |f_t| after the iteration
+  double expected_decrease = 0; // -g of the LQ model before the step
+  double step = 0.0;            // accepted alpha, 0 if the line search failed
+  double regularization = 0.0;  // mu used in this iteration's backward pass
+  double seconds = 0.0;         // wall time of the iteration
+  bool accepted = false;
+};
+
+struct SolveTimes {
+  double derivatives = 0.0;  // calc_diff of every node
+  double backward = 0.0;     // Riccati passes (including the expected-improvement rollout)
+  double forward = 0.0;      // nonlinear trial rollouts of the line search
+  double total = 0.0;
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::MaxIterations;
+  std::string message;          // why it stopped, in words
+  int iterations = 0;
+  double cost = 0.0;
+  double gap_norm = 0.0;
+  double expected_decrease = 0.0;
+  std::vector<VecX> xs, us;     // the last accepted iterate
+  std::vector<IterationLog> log;
+  SolveTimes times;
+  bool converged() const { return status == SolveStatus::Converged; }
+};
+
+// The solver holds the workspaces for one problem (node data, value function, gains); it reads
+// the problem, which must outlive it. Not thread-safe; solve calls may be repeated.
+class FddpSolver {
+ public:
+  explicit FddpSolver(const ShootingProblem& problem, FddpOptions options = {});
+
+  // Solves from the guess (empty vectors: xs = x0 everywhere, us = 0). The guess may be
+  // infeasible (gaps between nodes, xs[0] != x0). Sizes are checked (mato::Error); evaluation
+  // problems give a status, not an exception. The executor runs the per-node derivatives.
+  SolveResult solve(std::vector<VecX> xs_init = {}, std::vector<VecX> us_init = {});
+  SolveResult solve(std::vector<VecX> xs_init, std::vector<VecX> us_init, Executor& executor);
+
+  const FddpOptions& options() const { return options_; }
+  // Feedback gains of the last backward pass, us = us* + K (x (-) xs*) near the solution.
+  const std::vector<MatX>& feedback_gains() const { return K_; }
+  const std::vector<VecX>& feedforward() const { return k_; }
+  // Node data at the last evaluated point (after a converged solve: the solution).
+  const ProblemData& data() const { return data_; }
+
+ private:
+  double evaluate_gaps(const std::vector<VecX>& xs);
+  bool backward_pass(double mu);
+  void expected_change(double& g, double& h) const;
+  bool forward_pass(double alpha, double& cost_try);
+
+  const ShootingProblem& problem_;
+  FddpOptions options_;
+  ProblemData data_;
+  std::vector<VecX> xs_, us_, xs_try_, us_try_;
+  std::vector<VecX> fs_;         // defects f_t, t = 0..T (f_0 = x0 (-) xs[0])
+  std::vector<VecX> Vx_;
+  std::vector<MatX> Vxx_;
+  std::vector<VecX> k_;
+  std::vector<MatX> K_;
+  std::vector<VecX> Qu_;
+  std::vector<Eigen::LLT<MatX>> Quu_llt_;
+  // Backward-pass scratch.
+  VecX vx_next_, Qx_;
+  MatX FxTV_, FuTV_, Qxx_, Qxu_, Quu_;
+  VecX dx_, xi_, xi_next_, zeta_;
+};
+
+}  // namespace mato::wholebody

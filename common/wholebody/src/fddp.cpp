@@ -1,0 +1,365 @@
+#include "mato/wholebody/fddp.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <utility>
+
+#include <spdlog/spdlog.h>
+
+#include "mato/core/error.hpp"
+
+namespace mato::wholebody {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+bool derivatives_finite(const ActionData& d) {
+  return d.Fx.allFinite() && d.Fu.allFinite() && d.Lx.allFinite() && d.Lu.allFinite() &&
+         d.Lxx.allFinite() && d.Luu.allFinite() && d.Lxu.allFinite();
+}
+
+}  // namespace
+
+const char* to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::MaxIterations: return "max_iterations";
+    case SolveStatus::NoDescent: return "no_descent";
+    case SolveStatus::NumericalFailure: return "numerical_failure";
+    case SolveStatus::InvalidInitialGuess: return "invalid_initial_guess";
+  }
+  return "unknown";
+}
+
+FddpSolver::FddpSolver(const ShootingProblem& problem, FddpOptions options)
+    : problem_(problem), options_(options), data_(problem) {
+  ensure(options_.max_iterations >= 0, "FddpOptions: max_iterations must be >= 0");
+  ensure(options_.regularization_factor > 1.0, "FddpOptions: regularization_factor must be > 1");
+  ensure(options_.line_search_factor > 0.0 && options_.line_search_factor < 1.0,
+         "FddpOptions: line_search_factor must be in (0, 1)");
+  ensure(options_.min_step > 0.0 && options_.min_step <= 1.0, "FddpOptions: min_step must be in (0, 1]");
+  ensure(options_.min_regularization >= 0.0 &&
+             options_.max_regularization >= options_.min_regularization,
+         "FddpOptions: need 0 <= min_regularization <= max_regularization");
+  const int T = problem.horizon();
+  const int ndx = problem.state().ndx();
+  const std::size_t n = static_cast<std::size_t>(T);
+  fs_.assign(n + 1, VecX::Zero(ndx));
+  Vx_.assign(n + 1, VecX::Zero(ndx));
+  Vxx_.assign(n + 1, MatX::Zero(ndx, ndx));
+  k_.resize(n);
+  K_.resize(n);
+  Qu_.resize(n);
+  Quu_llt_.reserve(n);
+  for (int t = 0; t < T; ++t) {
+    const int nu = problem.running(t).nu();
+    k_[t] = VecX::Zero(nu);
+    K_[t] = MatX::Zero(nu, ndx);
+    Qu_[t] = VecX::Zero(nu);
+    Quu_llt_.emplace_back(nu);
+  }
+  vx_next_ = VecX::Zero(ndx);
+  Qx_ = VecX::Zero(ndx);
+  FxTV_ = MatX::Zero(ndx, ndx);
+  Qxx_ = MatX::Zero(ndx, ndx);
+  dx_ = VecX::Zero(ndx);
+  xi_ = VecX::Zero(ndx);
+  xi_next_ = VecX::Zero(ndx);
+}
+
+double FddpSolver::evaluate_gaps(const std::vector<VecX>& xs) {
+  const int T = problem_.horizon();
+  problem_.state().difference(xs[0], problem_.x0(), fs_[0]);
+  double norm = fs_[0].norm();
+  for (int t = 0; t < T; ++t) {
+    problem_.running(t).state().difference(xs[t + 1], data_.running[t]->xnext, fs_[t + 1]);
+    norm += fs_[t + 1].norm();
+  }
+  return norm;
+}
+
+bool FddpSolver::backward_pass(double mu) {
+  const int T = problem_.horizon();
+  const ActionData& terminal = *data_.terminal;
+  Vx_[T] = terminal.Lx;
+  Vxx_[T] = terminal.Lxx;
+  Vxx_[T].diagonal().array() += mu;
+  if (!Vx_[T].allFinite() || !Vxx_[T].allFinite()) return false;
+  for (int t = T - 1; t >= 0; --t) {
+    const ActionData& d = *data_.running[t];
+    const int nu = problem_.running(t).nu();
+    // Value gradient at the far side of the defect.
+    vx_next_ = Vx_[t + 1];
+    vx_next_.noalias() += Vxx_[t + 1] * fs_[t + 1];
+    Qx_ = d.Lx;
+    Qx_.noalias() += d.Fx.transpose() * vx_next_;
+    FxTV_.noalias() = d.Fx.transpose() * Vxx_[t + 1];
+    Qxx_ = d.Lxx;
+    Qxx_.noalias() += FxTV_ * d.Fx;
+    if (nu > 0) {
+      VecX& Qu = Qu_[t];
+      Qu = d.Lu;
+      Qu.noalias() += d.Fu.transpose() * vx_next_;
+      Qxu_ = d.Lxu;
+      Qxu_.noalias() += FxTV_ * d.Fu;
+      FuTV_.noalias() = d.Fu.transpose() * Vxx_[t + 1];
+      Quu_ = d.Luu;
+      Quu_.noalias() += FuTV_ * d.Fu;
+      Quu_.diagonal().array() += mu;
+      Eigen::LLT<MatX>& llt = Quu_llt_[t];
+      llt.compute(Quu_);
+      if (llt.info() != Eigen::Success) return false;
+      k_[t] = llt.solve(Qu);
+      k_[t] *= -1.0;
+      K_[t] = llt.solve(Qxu_.transpose());
+      K_[t] *= -1.0;
+      Vx_[t] = Qx_;
+      Vx_[t].noalias() += Qxu_ * k_[t];
+      Qxx_.noalias() += Qxu_ * K_[t];
+    } else {
+      Vx_[t] = Qx_;
+    }
+    // Symmetrise (round-off) and regularise the value Hessian.
+    Vxx_[t] = Qxx_;
+    Vxx_[t] += Qxx_.transpose();
+    Vxx_[t] *= 0.5;
+    Vxx_[t].diagonal().array() += mu;
+    if (!Vx_[t].allFinite() || !Vxx_[t].allFinite() || !k_[t].allFinite()) return false;
+  }
+  return true;
+}
+
+void FddpSolver::expected_change(double& g, double& h) const {
+  // Linear rollout of the LQ model under the new policy with the gaps closing at rate 1; the
+  // model is exactly linear in alpha, so cost(alpha) - cost = alpha g + alpha^2 h / 2.
+  const int T = problem_.horizon();
+  VecX xi = fs_[0];
+  VecX xi_next(xi.size());
+  VecX zeta;
+  g = 0.0;
+  h = 0.0;
+  for (int t = 0; t < T; ++t) {
+    const ActionData& d = *data_.running[t];
+    zeta = k_[t];
+    zeta.noalias() += K_[t] * xi;
+    g += d.Lx.dot(xi) + d.Lu.dot(zeta);
+    h += xi.dot(d.Lxx * xi) + 2.0 * xi.dot(d.Lxu * zeta) + zeta.dot(d.Luu * zeta);
+    xi_next = fs_[t + 1];
+    xi_next.noalias() += d.Fx * xi;
+    xi_next.noalias() += d.Fu * zeta;
+    std::swap(xi, xi_next);
+  }
+  g += data_.terminal->Lx.dot(xi);
+  h += xi.dot(data_.terminal->Lxx * xi);
+}
+
+bool FddpSolver::forward_pass(double alpha, double& cost_try) {
+  const int T = problem_.horizon();
+  try {
+    const State& state0 = problem_.state();
+    state0.integrate(xs_[0], alpha * fs_[0], xs_try_[0]);
+    double cost = 0.0;
+    for (int t = 0; t < T; ++t) {
+      const ActionModel& model = problem_.running(t);
+      ActionData& d = *data_.running[t];
+      model.state().difference(xs_[t], xs_try_[t], dx_);
+      us_try_[t] = us_[t];
+      us_try_[t].noalias() += alpha * k_[t];
+      us_try_[t].noalias() += K_[t] * dx_;
+      model.calc(d, xs_try_[t], us_try_[t]);
+      if (!std::isfinite(d.cost) || !d.xnext.allFinite()) return false;
+      cost += d.cost;
+      if (!(cost <= options_.max_cost)) return false;
+      if (alpha == 1.0) {
+        xs_try_[t + 1] = d.xnext;
+      } else {
+        model.state().integrate(d.xnext, (alpha - 1.0) * fs_[t + 1], xs_try_[t + 1]);
+      }
+    }
+    problem_.terminal().calc(*data_.terminal, xs_try_[T], VecX());
+    cost += data_.terminal->cost;
+    cost_try = cost;
+    return std::isfinite(cost) && cost <= options_.max_cost;
+  } catch (const std::exception& e) {
+    spdlog::debug("fddp: trial step {} rejected: {}", alpha, e.what());
+    return false;
+  }
+}
+
+SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_init) {
+  SerialExecutor serial;
+  return solve(std::move(xs_init), std::move(us_init), serial);
+}
+
+SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_init,
+                              Executor& executor) {
+  const auto start = Clock::now();
+  const int T = problem_.horizon();
+  if (xs_init.empty()) xs_init = problem_.constant_states();
+  if (us_init.empty()) us_init = problem_.zero_controls();
+  problem_.check_sizes(xs_init, us_init);
+  xs_ = std::move(xs_init);
+  us_ = std::move(us_init);
+  xs_try_ = xs_;
+  us_try_ = us_;
+
+  SolveResult result;
+  auto finish = [&](SolveStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.xs = xs_;
+    result.us = us_;
+    result.times.total = seconds_since(start);
+    spdlog::debug("fddp: {} after {} iterations: {}", to_string(status), result.iterations,
+                  result.message);
+    return result;
+  };
+
+  // Initial evaluation: the guess must be evaluable.
+  double cost = 0.0;
+  double gap = 0.0;
+  try {
+    cost = problem_.calc(data_, xs_, us_, executor);
+    gap = evaluate_gaps(xs_);
+  } catch (const std::exception& e) {
+    return finish(SolveStatus::InvalidInitialGuess,
+                  std::string("evaluating the initial guess failed: ") + e.what());
+  }
+  for (int t = 0; t < T; ++t) {
+    const ActionData& d = *data_.running[t];
+    if (!std::isfinite(d.cost) || !d.xnext.allFinite()) {
+      return finish(SolveStatus::InvalidInitialGuess,
+                    fmt::format("the initial guess evaluates to non-finite values at node {} ('{}')",
+                                t, problem_.running(t).name()));
+    }
+  }
+  if (!std::isfinite(data_.terminal->cost) || !std::isfinite(cost) || !std::isfinite(gap)) {
+    return finish(SolveStatus::InvalidInitialGuess,
+                  "the initial guess has a non-finite terminal cost, total cost or gap");
+  }
+  result.cost = cost;
+  result.gap_norm = gap;
+
+  double mu = options_.initial_regularization;
+  bool need_derivatives = true;
+  bool data_at_iterate = true;  // data_ holds calc at (xs_, us_)
+  auto recalc_iterate = [&] {
+    if (!data_at_iterate) problem_.calc(data_, xs_, us_, executor);
+  };
+
+  for (int iter = 1; iter <= options_.max_iterations + 1; ++iter) {
+    const auto iter_start = Clock::now();
+    if (need_derivatives) {
+      const auto t0 = Clock::now();
+      try {
+        problem_.calc_diff(data_, xs_, us_, executor);
+      } catch (const std::exception& e) {
+        result.times.derivatives += seconds_since(t0);
+        return finish(SolveStatus::NumericalFailure, std::string("derivatives failed: ") + e.what());
+      }
+      result.times.derivatives += seconds_since(t0);
+      for (int t = 0; t <= T; ++t) {
+        const ActionData& d = t < T ? *data_.running[t] : *data_.terminal;
+        if (!derivatives_finite(d)) {
+          return finish(SolveStatus::NumericalFailure,
+                        fmt::format("non-finite derivatives at node {} ('{}')", t,
+                                    t < T ? problem_.running(t).name() : problem_.terminal().name()));
+        }
+      }
+      need_derivatives = false;
+    }
+
+    const auto t_back = Clock::now();
+    while (!backward_pass(mu)) {
+      mu *= options_.regularization_factor;
+      if (mu > options_.max_regularization) {
+        result.times.backward += seconds_since(t_back);
+        recalc_iterate();
+        return finish(SolveStatus::NoDescent,
+                      fmt::format("the backward pass found no positive-definite Quu even with "
+                                  "regularization {:g}", options_.max_regularization));
+      }
+    }
+    double g = 0.0;
+    double h = 0.0;
+    expected_change(g, h);
+    result.times.backward += seconds_since(t_back);
+    result.expected_decrease = -g;
+
+    if (gap <= options_.gap_tolerance && -g <= options_.stop_tolerance) {
+      return finish(SolveStatus::Converged,
+                    fmt::format("feasible (gaps {:.3g}) and expected decrease {:.3g} <= {:g}", gap,
+                                -g, options_.stop_tolerance));
+    }
+    if (iter > options_.max_iterations) break;
+
+    // Line search.
+    const auto t_fwd = Clock::now();
+    double alpha = 1.0;
+    bool accepted = false;
+    double cost_try = 0.0;
+    while (alpha >= options_.min_step) {
+      data_at_iterate = false;
+      if (forward_pass(alpha, cost_try)) {
+        const double predicted = -(alpha * g + 0.5 * alpha * alpha * h);
+        const double actual = cost - cost_try;
+        accepted = predicted > 0.0 ? actual >= options_.armijo * predicted
+                                   : actual >= options_.increase_tolerance * predicted;
+        if (accepted) break;
+      }
+      alpha *= options_.line_search_factor;
+    }
+    result.times.forward += seconds_since(t_fwd);
+    result.iterations = iter;
+
+    IterationLog entry;
+    entry.iteration = iter;
+    entry.expected_decrease = -g;
+    entry.regularization = mu;
+    if (accepted) {
+      std::swap(xs_, xs_try_);
+      std::swap(us_, us_try_);
+      data_at_iterate = true;
+      cost = cost_try;
+      gap = evaluate_gaps(xs_);
+      need_derivatives = true;
+      if (alpha >= options_.step_decrease_regularization) {
+        mu = std::max(mu / options_.regularization_factor, options_.min_regularization);
+      } else if (alpha <= options_.step_increase_regularization) {
+        mu *= options_.regularization_factor;
+      }
+      entry.step = alpha;
+      entry.accepted = true;
+    } else {
+      mu *= options_.regularization_factor;
+    }
+    entry.cost = cost;
+    entry.gap_norm = gap;
+    entry.seconds = seconds_since(iter_start);
+    result.log.push_back(entry);
+    result.cost = cost;
+    result.gap_norm = gap;
+    spdlog::debug("fddp: iter {:3d} cost {:.6e} gaps {:.3e} expected {:.3e} step {:.4f} mu {:.1e}",
+                  iter, cost, gap, -g, entry.step, entry.regularization);
+    if (!accepted && mu > options_.max_regularization) {
+      recalc_iterate();
+      return finish(SolveStatus::NoDescent,
+                    fmt::format("no step length down to {:g} decreased the cost, with "
+                                "regularization at its maximum {:g}", options_.min_step,
+                                options_.max_regularization));
+    }
+    if (accepted && mu > options_.max_regularization) mu = options_.max_regularization;
+  }
+  recalc_iterate();
+  return finish(SolveStatus::MaxIterations,
+                fmt::format("reached {} iterations (cost {:.6g}, gaps {:.3g}, expected decrease {:.3g})",
+                            options_.max_iterations, cost, gap, result.expected_decrease));
+}
+
+}  // namespace mato::wholebody

@@ -1,0 +1,337 @@
+// FDDP on problems whose answer is known independently: an LQ problem (dense KKT solve), and
+// nonlinear problems checked by first-order optimality (finite differences of the rollout cost).
+#include <atomic>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "mato/core/error.hpp"
+#include "mato/wholebody/fddp.hpp"
+#include "toy_models.hpp"
+
+namespace mato::wholebody {
+namespace {
+
+using test::FaultyModel;
+using test::LinearQuadraticModel;
+using test::PendulumModel;
+using test::UnicycleModel;
+
+struct LqProblem {
+  std::vector<std::shared_ptr<const LinearQuadraticModel>> nodes;
+  std::shared_ptr<const LinearQuadraticModel> terminal;
+  std::unique_ptr<ShootingProblem> problem;
+};
+
+LqProblem make_lq(int T, int nx, int nu) {
+  LqProblem lq;
+  std::vector<ModelPtr> running;
+  for (int t = 0; t < T; ++t) {
+    lq.nodes.push_back(std::make_shared<LinearQuadraticModel>(nx, nu, 100 + t));
+    running.push_back(lq.nodes.back());
+  }
+  lq.terminal = std::make_shared<LinearQuadraticModel>(nx, nu, 7, true);
+  VecX x0 = VecX::LinSpaced(nx, -1.0, 1.0);
+  lq.problem = std::make_unique<ShootingProblem>(x0, running, lq.terminal);
+  return lq;
+}
+
+// The optimum of the LQ problem from the dense KKT system of all states and controls.
+void solve_kkt(const LqProblem& lq, std::vector<VecX>& xs, std::vector<VecX>& us) {
+  const int T = lq.problem->horizon();
+  const int nx = lq.problem->state().nx();
+  const int nu = lq.nodes[0]->nu();
+  const int nz = (T + 1) * nx + T * nu;
+  const int nc = (T + 1) * nx;
+  auto xi = [&](int t) { return t * nx; };
+  auto ui = [&](int t) { return (T + 1) * nx + t * nu; };
+  MatX H = MatX::Zero(nz, nz);
+  VecX h = VecX::Zero(nz);
+  MatX C = MatX::Zero(nc, nz);
+  VecX d = VecX::Zero(nc);
+  for (int t = 0; t < T; ++t) {
+    const auto& m = *lq.nodes[t];
+    H.block(xi(t), xi(t), nx, nx) += m.Q;
+    H.block(ui(t), ui(t), nu, nu) += m.R;
+    H.block(xi(t), ui(t), nx, nu) += m.N;
+    H.block(ui(t), xi(t), nu, nx) += m.N.transpose();
+    h.segment(xi(t), nx) += m.q;
+    h.segment(ui(t), nu) += m.r;
+    // x_{t+1} - A x_t - B u_t = c
+    C.block((t + 1) * nx, xi(t + 1), nx, nx) = MatX::Identity(nx, nx);
+    C.block((t + 1) * nx, xi(t), nx, nx) = -m.A;
+    C.block((t + 1) * nx, ui(t), nx, nu) = -m.B;
+    d.segment((t + 1) * nx, nx) = m.c;
+  }
+  H.block(xi(T), xi(T), nx, nx) += lq.terminal->Q;
+  h.segment(xi(T), nx) += lq.terminal->q;
+  C.block(0, 0, nx, nx) = MatX::Identity(nx, nx);
+  d.head(nx) = lq.problem->x0();
+  MatX K = MatX::Zero(nz + nc, nz + nc);
+  K.topLeftCorner(nz, nz) = H;
+  K.topRightCorner(nz, nc) = C.transpose();
+  K.bottomLeftCorner(nc, nz) = C;
+  VecX rhs(nz + nc);
+  rhs << -h, d;
+  const VecX sol = K.fullPivLu().solve(rhs);
+  xs.assign(T + 1, VecX());
+  us.assign(T, VecX());
+  for (int t = 0; t <= T; ++t) xs[t] = sol.segment(xi(t), nx);
+  for (int t = 0; t < T; ++t) us[t] = sol.segment(ui(t), nu);
+}
+
+double max_difference(const std::vector<VecX>& a, const std::vector<VecX>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).lpNorm<Eigen::Infinity>());
+  return m;
+}
+
+TEST(Fddp, LqProblemEqualsTheRiccatiSolutionInOneIteration) {
+  const LqProblem lq = make_lq(15, 4, 2);
+  std::vector<VecX> xs_ref, us_ref;
+  solve_kkt(lq, xs_ref, us_ref);
+
+  FddpOptions one;
+  one.max_iterations = 1;
+  FddpSolver solver(*lq.problem, one);
+  const SolveResult r1 = solver.solve();
+  ASSERT_EQ(r1.iterations, 1);
+  EXPECT_EQ(r1.log.front().step, 1.0);
+  EXPECT_LT(max_difference(r1.xs, xs_ref), 1e-7);
+  EXPECT_LT(max_difference(r1.us, us_ref), 1e-7);
+  EXPECT_LT(r1.gap_norm, 1e-12);
+
+  // A full solve stops right after that step: nothing is left to gain.
+  FddpSolver full(*lq.problem);
+  const SolveResult r = full.solve();
+  EXPECT_EQ(r.status, SolveStatus::Converged) << r.message;
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_LT(max_difference(r.us, us_ref), 1e-7);
+}
+
+TEST(Fddp, LqProblemFromAnInfeasibleGuessIsSolvedInOneStep) {
+  const LqProblem lq = make_lq(12, 3, 2);
+  std::vector<VecX> xs_ref, us_ref;
+  solve_kkt(lq, xs_ref, us_ref);
+  std::vector<VecX> xs_guess = lq.problem->constant_states();
+  for (std::size_t t = 0; t < xs_guess.size(); ++t) xs_guess[t] = VecX::Constant(3, 0.3 * t);
+  std::vector<VecX> us_guess(12, VecX::Constant(2, 5.0));
+  FddpOptions one;
+  one.max_iterations = 1;
+  FddpSolver solver(*lq.problem, one);
+  const SolveResult r = solver.solve(xs_guess, us_guess);
+  EXPECT_LT(max_difference(r.xs, xs_ref), 1e-7);
+  EXPECT_LT(max_difference(r.us, us_ref), 1e-7);
+  EXPECT_LT(r.gap_norm, 1e-12);
+}
+
+struct NonlinearProblem {
+  std::unique_ptr<ShootingProblem> problem;
+};
+
+template <typename Model>
+std::unique_ptr<ShootingProblem> make_problem(int T, VecX x0, std::shared_ptr<Model> running,
+                                              std::shared_ptr<Model> terminal) {
+  std::vector<ModelPtr> nodes(static_cast<std::size_t>(T), running);
+  return std::make_unique<ShootingProblem>(std::move(x0), nodes, terminal);
+}
+
+// Gradient of the total cost of the rollout from x0 with respect to every control entry, by
+// central differences: independent of the solver's Riccati recursion.
+VecX rollout_gradient(const ShootingProblem& problem, const std::vector<VecX>& us, double step) {
+  ProblemData data(problem);
+  std::vector<VecX> xs;
+  int n = 0;
+  for (const auto& u : us) n += static_cast<int>(u.size());
+  VecX grad(n);
+  int k = 0;
+  std::vector<VecX> pert = us;
+  for (std::size_t t = 0; t < us.size(); ++t) {
+    for (int i = 0; i < us[t].size(); ++i) {
+      pert[t][i] = us[t][i] + step;
+      const double up = problem.rollout(data, pert, xs);
+      pert[t][i] = us[t][i] - step;
+      const double down = problem.rollout(data, pert, xs);
+      pert[t][i] = us[t][i];
+      grad[k++] = (up - down) / (2.0 * step);
+    }
+  }
+  return grad;
+}
+
+TEST(Fddp, UnicycleSolutionSatisfiesFirstOrderOptimality) {
+  auto running = std::make_shared<UnicycleModel>(false, 1.0);
+  auto terminal = std::make_shared<UnicycleModel>(true, 100.0);
+  auto problem = make_problem(30, Eigen::Vector3d(1.0, 1.0, 0.5), running, terminal);
+  // The zero-control guess is far from optimal: its gradient is large.
+  const VecX g0 = rollout_gradient(*problem, problem->zero_controls(), 1e-6);
+  EXPECT_GT(g0.lpNorm<Eigen::Infinity>(), 1.0);
+
+  FddpOptions options;
+  options.stop_tolerance = 1e-14;
+  FddpSolver solver(*problem, options);
+  const SolveResult r = solver.solve();
+  ASSERT_EQ(r.status, SolveStatus::Converged) << r.message;
+  EXPECT_LT(r.gap_norm, 1e-9);
+  const VecX g = rollout_gradient(*problem, r.us, 1e-6);
+  EXPECT_LT(g.lpNorm<Eigen::Infinity>(), 1e-6);
+  // The cost decreased monotonically (feasible start: every accepted step is a descent step).
+  for (std::size_t i = 1; i < r.log.size(); ++i) EXPECT_LE(r.log[i].cost, r.log[i - 1].cost + 1e-12);
+}
+
+TEST(Fddp, ClosesTheGapsOfAnInfeasibleWarmStart) {
+  auto running = std::make_shared<PendulumModel>(false);
+  auto terminal = std::make_shared<PendulumModel>(true);
+  const int T = 60;
+  auto problem = make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal);
+  // Guess: the angle interpolated straight up, zero torque: gaps everywhere.
+  std::vector<VecX> xs(T + 1);
+  for (int t = 0; t <= T; ++t) xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  FddpOptions options;
+  options.stop_tolerance = 1e-12;
+  options.max_iterations = 300;
+  FddpSolver solver(*problem, options);
+  ProblemData data(*problem);
+  problem->calc(data, xs, problem->zero_controls(), *std::make_unique<SerialExecutor>());
+  double initial_gap = 0.0;
+  for (int t = 0; t < T; ++t) initial_gap += (data.running[t]->xnext - xs[t + 1]).norm();
+  ASSERT_GT(initial_gap, 1.0);
+
+  const SolveResult r = solver.solve(xs, problem->zero_controls());
+  ASSERT_EQ(r.status, SolveStatus::Converged) << r.message;
+  EXPECT_LT(r.gap_norm, 1e-9);
+  // Once a full step is taken the trajectory is feasible and stays feasible.
+  bool feasible = false;
+  for (const auto& e : r.log) {
+    if (feasible) {
+      EXPECT_LT(e.gap_norm, 1e-9);
+    }
+    if (e.step == 1.0) feasible = true;
+  }
+  EXPECT_TRUE(feasible);
+  EXPECT_NEAR(r.xs.back()[0], M_PI, 0.05);
+  // The result is a real trajectory of the dynamics: the rollout of its controls reproduces it.
+  std::vector<VecX> xs_roll;
+  problem->rollout(data, r.us, xs_roll);
+  EXPECT_LT(max_difference(xs_roll, r.xs), 1e-8);
+  const VecX g = rollout_gradient(*problem, r.us, 1e-6);
+  EXPECT_LT(g.lpNorm<Eigen::Infinity>(), 1e-5);
+}
+
+TEST(Fddp, ParallelDerivativesGiveTheSameIterates) {
+  auto running = std::make_shared<UnicycleModel>(false, 1.0);
+  auto terminal = std::make_shared<UnicycleModel>(true, 100.0);
+  auto problem = make_problem(40, Eigen::Vector3d(1.0, -1.0, 0.3), running, terminal);
+  FddpSolver serial(*problem);
+  const SolveResult a = serial.solve();
+  ThreadPool pool(2);
+  FddpSolver parallel(*problem);
+  const SolveResult b = parallel.solve({}, {}, pool);
+  ASSERT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(max_difference(a.us, b.us), 0.0);
+}
+
+TEST(Executor, ThreadPoolVisitsEveryIndexOnceAndRethrows) {
+  ThreadPool pool(2);
+  EXPECT_EQ(pool.concurrency(), 2);
+  std::vector<std::atomic<int>> hits(101);
+  for (int round = 0; round < 3; ++round) {
+    pool.parallel_for(101, [&](int i) { hits[i]++; });
+  }
+  for (auto& h : hits) EXPECT_EQ(h.load(), 3);
+  EXPECT_THROW(pool.parallel_for(10, [](int i) {
+                 if (i == 7) throw Error("seven");
+               }),
+               Error);
+  // Still usable after an exception.
+  std::atomic<int> count{0};
+  pool.parallel_for(5, [&](int) { count++; });
+  EXPECT_EQ(count.load(), 5);
+  EXPECT_THROW(ThreadPool(0), Error);
+}
+
+// ---- bad input and diverging solves: a status, the last good iterate, never a crash ----
+
+std::unique_ptr<ShootingProblem> faulty_unicycle(std::shared_ptr<FaultyModel>& faulty,
+                                                 std::shared_ptr<FaultyModel>* terminal_out = nullptr) {
+  auto inner = std::make_shared<UnicycleModel>(false, 1.0);
+  faulty = std::make_shared<FaultyModel>(inner);
+  auto terminal = std::make_shared<FaultyModel>(std::make_shared<UnicycleModel>(true, 100.0));
+  if (terminal_out) *terminal_out = terminal;
+  std::vector<ModelPtr> nodes(20, faulty);
+  return std::make_unique<ShootingProblem>(Eigen::Vector3d(1.0, 1.0, 0.5), nodes, terminal);
+}
+
+TEST(FddpBadInput, GuessThatCannotBeEvaluated) {
+  std::shared_ptr<FaultyModel> faulty;
+  auto problem = faulty_unicycle(faulty);
+  faulty->throw_above = 1.0;
+  std::vector<VecX> us(20, Eigen::Vector2d(2.0, 0.0));
+  FddpSolver solver(*problem);
+  const SolveResult r = solver.solve({}, us);
+  EXPECT_EQ(r.status, SolveStatus::InvalidInitialGuess);
+  EXPECT_NE(r.message.find("control out of range"), std::string::npos) << r.message;
+  EXPECT_EQ(max_difference(r.us, us), 0.0);
+}
+
+TEST(FddpBadInput, NonFiniteDerivativesStopWithTheLastIterate) {
+  std::shared_ptr<FaultyModel> faulty;
+  auto problem = faulty_unicycle(faulty);
+  faulty->nan_derivatives = true;
+  FddpSolver solver(*problem);
+  const SolveResult r = solver.solve();
+  EXPECT_EQ(r.status, SolveStatus::NumericalFailure);
+  EXPECT_NE(r.message.find("node 0"), std::string::npos) << r.message;
+  EXPECT_EQ(max_difference(r.us, problem->zero_controls()), 0.0);
+}
+
+TEST(FddpBadInput, WrongGradientGivesNoDescent) {
+  std::shared_ptr<FaultyModel> faulty, terminal;
+  auto problem = faulty_unicycle(faulty, &terminal);
+  faulty->wrong_gradient = true;
+  terminal->wrong_gradient = true;
+  FddpSolver solver(*problem);
+  const SolveResult r = solver.solve();
+  EXPECT_EQ(r.status, SolveStatus::NoDescent) << r.message;
+  // Every trial was rejected: the returned iterate is the guess, with its cost.
+  ProblemData data(*problem);
+  std::vector<VecX> xs;
+  const double guess_cost = problem->rollout(data, problem->zero_controls(), xs);
+  EXPECT_DOUBLE_EQ(r.cost, guess_cost);
+  EXPECT_LE(r.iterations, FddpOptions{}.max_iterations);
+}
+
+TEST(FddpBadInput, NanRegionIsAvoidedAndTheSolveEnds) {
+  std::shared_ptr<FaultyModel> faulty;
+  auto problem = faulty_unicycle(faulty);
+  faulty->nan_above = 0.5;  // the optimum wants larger controls
+  faulty->throw_above = 0.8;
+  FddpOptions options;
+  options.max_iterations = 50;
+  FddpSolver solver(*problem, options);
+  const SolveResult r = solver.solve();
+  EXPECT_TRUE(std::isfinite(r.cost));
+  for (const auto& u : r.us) EXPECT_LE(u.lpNorm<Eigen::Infinity>(), 0.5);
+  ProblemData data(*problem);
+  std::vector<VecX> xs;
+  EXPECT_LT(r.cost, problem->rollout(data, problem->zero_controls(), xs));
+  EXPECT_LE(r.iterations, 50);
+}
+
+TEST(FddpBadInput, WrongSizesAreErrors) {
+  std::shared_ptr<FaultyModel> faulty;
+  auto problem = faulty_unicycle(faulty);
+  FddpSolver solver(*problem);
+  std::vector<VecX> us(20, Eigen::Vector3d::Zero());
+  try {
+    solver.solve({}, us);
+    FAIL() << "expected mato::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("control 0"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ShootingProblem(Eigen::Vector2d::Zero(), {faulty}, faulty), Error);
+}
+
+}  // namespace
+}  // namespace mato::wholebody
