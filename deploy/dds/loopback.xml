@@ -32,7 +32,7 @@
       </Peers>
     </Discovery>
     <Internal>
-      <SocketReceiveBufferSize min="4MB"/>
+      <SocketReceiveBufferSize max="4MiB"/>
     </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>

@@ -27,6 +27,7 @@ void WaitSet::attach(dds_entity_t condition, std::function<void()> handler, Enti
   check(dds_waitset_attach(waitset_.handle(), condition, static_cast<dds_attach_t>(attached_.size())),
         "attaching a condition to a waitset");
   attached_.push_back({condition, std::move(handler), std::move(owned)});
+  triggered_.resize(attached_.size());
 }
 
 void WaitSet::on_data(const ReaderBase& reader, std::function<void()> handler) {
@@ -53,11 +54,10 @@ bool WaitSet::stop_requested() const {
 }
 
 std::size_t WaitSet::dispatch(Nanoseconds timeout) {
-  std::vector<dds_attach_t> triggered(attached_.size());
   const dds_return_t n = check(
-      dds_waitset_wait(waitset_.handle(), triggered.data(), triggered.size(), timeout), "waiting on a waitset");
-  for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(triggered.size()); ++i) {
-    const auto& entry = attached_.at(static_cast<std::size_t>(triggered[i]));
+      dds_waitset_wait(waitset_.handle(), triggered_.data(), triggered_.size(), timeout), "waiting on a waitset");
+  for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(triggered_.size()); ++i) {
+    const auto& entry = attached_.at(static_cast<std::size_t>(triggered_[i]));
     if (entry.handler) entry.handler();
   }
   return static_cast<std::size_t>(n);

@@ -11,5 +11,6 @@ mato_add_test(test_dds_waitset LABEL dds SOURCES test_waitset.cpp DEPS mato::dds
 mato_add_test(test_dds_validate LABEL dds SOURCES test_validate.cpp DEPS mato::dds
   ENV ${MATO_DDS_LOOPBACK} MATO_DOMAIN_ID=14 TIMEOUT 120)
 # Uses domains 15 and 16 with explicit profiles.
-mato_add_test(test_dds_domain LABEL dds SOURCES test_domain.cpp DEPS mato::dds TIMEOUT 120)
+mato_add_test(test_dds_domain LABEL dds SOURCES test_domain.cpp DEPS mato::dds
+  ENV ${MATO_DDS_LOOPBACK} TIMEOUT 120)
 mato_add_test(test_dds_convert LABEL dds SOURCES test_convert.cpp DEPS mato::dds TIMEOUT 120)

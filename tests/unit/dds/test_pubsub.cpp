@@ -234,3 +234,16 @@ TEST_F(PubSub, WriteLoansFailClearlyWithoutSharedMemory) {
 
 }  // namespace
 }  // namespace mato::dds
+
+namespace mato::dds {
+namespace {
+
+TEST_F(PubSub, ASequencePastItsBoundIsNotWritten) {
+  PrivateTopic topic(topics::trajectory);
+  Writer<mato_msg_Trajectory> writer(participant, topic.spec());
+  Sample<mato_msg_Trajectory> too_long = trajectory(1, mato_msg_MAX_KNOTS + 1);
+  EXPECT_THROW(writer.write(too_long), Error);
+}
+
+}  // namespace
+}  // namespace mato::dds

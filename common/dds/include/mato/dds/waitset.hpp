@@ -58,6 +58,7 @@ class WaitSet {
   GuardCondition stop_guard_;
   std::vector<Attached> attached_;
   std::vector<dds_entity_t> stop_conditions_;
+  std::vector<dds_attach_t> triggered_;  // dispatch's buffer, one slot per attached condition
 };
 
 }  // namespace mato::dds
