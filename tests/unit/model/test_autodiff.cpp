@@ -55,10 +55,14 @@ TEST(Autodiff, RneaDerivativesMatchFiniteDifferences) {
   for (int k = 0; k < kDirections; ++k) {
     const VecX qp = integrate(model, q, VecX(dq.col(k)), eps), qm = integrate(model, q, VecX(dq.col(k)), -eps);
     const VecX vp = v + eps * dv.col(k), vm = v - eps * dv.col(k);
-    const VecX fd = (rnea(model, data, qp, vp, a) - rnea(model, data, qm, vm, a)) / (2 * eps);
+    const VecX plus = rnea(model, data, qp, vp, a);  // copies: rnea returns data.tau
+    const VecX minus = rnea(model, data, qm, vm, a);
+    const VecX fd = (plus - minus) / (2 * eps);
+    const VecX tau = rnea(model, data, q, v, a);
+    EXPECT_GT(fd.norm(), 1e-3);  // the direction does change tau
     for (int i = 0; i < model.nv; ++i) {
       EXPECT_NEAR(tau_j[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i]))) << "direction " << k << " row " << i;
-      EXPECT_NEAR(tau_j[i].a, rnea(model, data, q, v, a)[i], 1e-12);
+      EXPECT_NEAR(tau_j[i].a, tau[i], 1e-12);
     }
   }
 }
@@ -77,8 +81,10 @@ TEST(Autodiff, CentroidalMatrixDerivativeMatchesFiniteDifferences) {
   const Vec6T<Jet> h_j = centroidal_momentum(model_j, data_j, s.q, s.v);
   const double eps = 1e-6;
   for (int k = 0; k < kDirections; ++k) {
-    const Vec6 fd = (centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), eps), v) -
-                     centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), -eps), v)) / (2 * eps);
+    const Vec6 plus = centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), eps), v);
+    const Vec6 minus = centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), -eps), v);
+    const Vec6 fd = (plus - minus) / (2 * eps);
+    EXPECT_GT(fd.norm(), 1e-3);
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(h_j[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i])));
   }
 }
