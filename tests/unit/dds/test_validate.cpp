@@ -133,7 +133,7 @@ TEST(Validate, NamesTheBadFieldInsideAKnot) {
 TEST(Validate, ChecksTheJointNameCount) {
   auto trajectory = valid_trajectory(2);
   resize(trajectory->joint_names, 11);
-  for (std::uint32_t i = 0; i < 11; ++i) assign(trajectory->joint_names._buffer[i], "j" + std::to_string(i));
+  for (std::uint32_t i = 0; i < 11; ++i) assign(trajectory->joint_names._buffer[i], fmt::format("j{}", i));
   EXPECT_EQ(validate(trajectory.get()), "Trajectory.joint_names has 11 entries, expected 12 (or none)");
   resize(trajectory->joint_names, 12);
   assign(trajectory->joint_names._buffer[11], "j3");
