@@ -9,6 +9,7 @@ mato_add_test(test_model LABEL model
     test_dynamics.cpp
     test_centroidal.cpp
     test_contact.cpp
+    test_no_allocation.cpp
   DEPS mato::model)
 target_compile_definitions(test_model PRIVATE MATO_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
