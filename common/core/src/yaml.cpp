@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <spdlog/fmt/ranges.h>
+
 namespace mato {
 
 YamlNode YamlNode::load_file(const std::string& path) {
@@ -27,8 +29,8 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& sourc
 std::string YamlNode::where() const {
   std::string location = *source_;
   const YAML::Mark mark = node_.Mark();
-  if (!mark.is_null()) location += ":" + std::to_string(mark.line + 1);
-  if (!path_.empty()) location += ": " + path_;
+  if (!mark.is_null()) location.append(":").append(std::to_string(mark.line + 1));
+  if (!path_.empty()) location.append(": ").append(path_);
   return location;
 }
 
@@ -36,7 +38,7 @@ std::optional<YamlNode> YamlNode::find(const std::string& key) const {
   if (!node_.IsMap()) return std::nullopt;
   const YAML::Node child = node_[key];
   if (!child.IsDefined() || child.IsNull()) return std::nullopt;
-  return YamlNode(child, source_, path_.empty() ? key : path_ + "." + key);
+  return YamlNode(child, source_, path_.empty() ? key : fmt::format("{}.{}", path_, key));
 }
 
 bool YamlNode::has(const std::string& key) const { return find(key).has_value(); }
@@ -55,7 +57,7 @@ std::size_t YamlNode::size() const {
 
 YamlNode YamlNode::at(std::size_t index) const {
   if (index >= size()) fail_here("index {} out of range (size {})", index, size());
-  return YamlNode(node_[index], source_, path_ + "[" + std::to_string(index) + "]");
+  return YamlNode(node_[index], source_, fmt::format("{}[{}]", path_, index));
 }
 
 std::vector<YamlNode> YamlNode::elements() const {
@@ -76,9 +78,7 @@ std::vector<std::string> YamlNode::keys() const {
 void YamlNode::expect_only_keys(const std::vector<std::string>& allowed) const {
   for (const auto& key : keys()) {
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail_here("unknown field '{}' (allowed: {})", key, list);
+      fail_here("unknown field '{}' (allowed: {})", key, fmt::join(allowed, ", "));
     }
   }
 }
