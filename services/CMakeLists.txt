@@ -1,3 +1,4 @@
 # One folder per process; each is a thin shell around a library.
 add_subdirectory(cli)
 add_subdirectory(sim)
+add_subdirectory(gateway)
