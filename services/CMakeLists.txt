@@ -2,3 +2,4 @@
 add_subdirectory(cli)
 add_subdirectory(sim)
 add_subdirectory(gateway)
+add_subdirectory(mpc)

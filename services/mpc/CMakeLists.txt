@@ -1,0 +1,1 @@
+# mato-mpc
