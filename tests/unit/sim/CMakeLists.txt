@@ -1,1 +1,6 @@
-# tests of mato::sim
+# Tests of mato::sim (ctest -L sim): ODE against mato::model, physics laws, terrain, commands.
+mato_add_test(test_sim LABEL sim
+  SOURCES
+    test_world_state.cpp
+    test_dynamics.cpp
+  DEPS mato::sim mato::model mato::motion)
