@@ -10,5 +10,10 @@ mato_add_library(wholebody
     src/action_model.cpp
     src/shooting_problem.cpp
     src/fddp.cpp
+    src/centroidal_derivatives.cpp
+    src/centroidal_reference.cpp
+    src/knot_cost.cpp
+    src/wholebody_actions.cpp
+    src/wholebody_problem.cpp
   DEPS mato::core mato::model mato::motion
   PRIVATE_DEPS Ceres::ceres)

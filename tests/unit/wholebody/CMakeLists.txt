@@ -4,3 +4,8 @@
 mato_add_test(test_wholebody_fddp LABEL wholebody
   SOURCES test_fddp.cpp
   DEPS mato::wholebody)
+
+# Whole-body pieces against finite differences on the state manifold.
+mato_add_test(test_wholebody_actions LABEL wholebody
+  SOURCES test_actions.cpp
+  DEPS mato::wholebody)

@@ -19,6 +19,8 @@ class MultibodyState final : public State {
   int nq() const { return model_->nq; }
   int nv() const { return model_->nv; }
 
+  using State::difference;
+  using State::integrate;
   // [neutral configuration; zero velocity].
   VecX neutral() const override;
   void integrate(const ConstVecRef& x, const ConstVecRef& dx, VecRef out) const override;

@@ -49,6 +49,8 @@ class State {
 class VectorState final : public State {
  public:
   explicit VectorState(int n);
+  using State::difference;
+  using State::integrate;
   VecX neutral() const override;
   void integrate(const ConstVecRef& x, const ConstVecRef& dx, VecRef out) const override;
   void difference(const ConstVecRef& x0, const ConstVecRef& x1, VecRef out) const override;

@@ -1,0 +1,112 @@
+#pragma once
+// The cost of one knot of Formulation 2: the tracking cost Psi_wbd to the centroidal reference
+// (CoM X_r(q), centroidal momentum A(q) v, foot positions X_j(q)), the user cost L_wbd (torque
+// and state regularisation) and quadratic barriers for joint limits, torque limits and the
+// friction pyramid (4c)-(4d), as the paper encodes them.
+//
+// Every term is a weighted least-squares residual, cost = scale * sum_i w_i r_i^2 / 2, with
+// scale = dt on running knots (so weights do not depend on the time step) and 1 on impact and
+// terminal knots. Derivatives are Gauss-Newton (J^T W J), taken through the contact forces'
+// dependence on (x, u) for the friction barrier. A barrier's residual is its violation
+// r = g - clamp(g, lower, upper), zero inside the feasible set.
+#include <array>
+#include <vector>
+
+#include "mato/model/data.hpp"
+#include "mato/model/model.hpp"
+#include "mato/motion/legs.hpp"
+#include "mato/wholebody/action_model.hpp"
+#include "mato/wholebody/centroidal_derivatives.hpp"
+
+namespace mato::wholebody {
+
+struct CostWeights {
+  // Psi_wbd: Q_r, Q_h = [linear; angular], Q_p (swing / stance feet; impact knots use
+  // feet_touchdown on the landing feet).
+  double com = 1e4;
+  Vec6 momentum = (Vec6() << 10.0, 10.0, 10.0, 100.0, 100.0, 100.0).finished();
+  double feet_swing = 1e3;
+  double feet_stance = 1e3;
+  double feet_touchdown = 1e3;
+  // L_wbd: joint torques, and the state toward a posture (base orientation to the reference,
+  // joints to the standing pose, velocities to zero).
+  double torque = 1e-2;
+  double base_orientation = 10.0;
+  double joint_posture = 1.0;
+  double base_linear_velocity = 0.0;
+  double base_angular_velocity = 0.0;
+  double joint_velocity = 1e-2;
+  // Barriers (4c)-(4d).
+  double joint_limits = 1e5;
+  double torque_limits = 1e3;
+  double friction = 10.0;
+  // The terminal knot: tracking and posture weights times terminal_scale, plus the velocity
+  // toward zero (the motions end at rest).
+  double terminal_scale = 10.0;
+  double terminal_velocity = 10.0;
+};
+
+// What one knot tracks.
+struct KnotTarget {
+  Vec3 com = Vec3::Zero();
+  Vec6 momentum = Vec6::Zero();
+  Quat orientation = Quat::Identity();
+  motion::LegVectors feet = motion::LegVectors::Zero();  // foot-frame origins
+  VecX posture;        // nq: the configuration the state regularisation pulls to
+  VecX velocity;       // nv: the velocity it pulls to (usually zero)
+};
+
+enum class KnotKind { Running, Impact, Terminal };
+
+struct KnotCostSettings {
+  KnotKind kind = KnotKind::Running;
+  double scale = 1.0;                         // dt for running knots
+  motion::ContactSet stance{};                // legs in contact (running) or landing (impact)
+  std::array<Vec3, kNumLegs> normals{};       // terrain normal under each stance foot
+  double friction = 0.6;                      // pyramid coefficient
+  CostWeights weights;
+  KnotTarget target;
+};
+
+// Scratch for one evaluation (one per node and thread).
+struct KnotCostData {
+  KnotCostData(const model::Model& model, int nu);
+  MomentumDerivativeData momentum;
+  MatX dh_dq, dh_dv;  // 6 x nv
+  MatX Jfoot;         // 3 x nv
+  MatX Jrow;          // 6 x 2nv
+  VecX dq;            // nv
+};
+
+class KnotCost {
+ public:
+  KnotCost(std::shared_ptr<const model::Model> model, std::array<model::FrameIndex, kNumLegs> feet,
+           KnotCostSettings settings);
+
+  const KnotCostSettings& settings() const { return settings_; }
+
+  // q, v: state; u: joint torques (empty on impact / terminal knots); lambda: contact forces
+  // of the stance legs in leg order (3 each; empty if none).
+  double value(model::Data& data, KnotCostData& work, const ConstVecRef& q, const ConstVecRef& v,
+               const ConstVecRef& u, const ConstVecRef& lambda) const;
+  // Adds the Gauss-Newton gradient and Hessian to out.Lx, Lu, Lxx, Luu, Lxu (zeroed first).
+  // lambda_x (3 nc x 2 nv) and lambda_u (3 nc x nu): derivatives of the contact forces.
+  void derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
+                   const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
+                   const Eigen::Ref<const MatX>& lambda_x, const Eigen::Ref<const MatX>& lambda_u,
+                   ActionData& out) const;
+
+ private:
+  double feet_weight(int leg) const;
+
+  std::shared_ptr<const model::Model> model_;
+  std::array<model::FrameIndex, kNumLegs> feet_;
+  KnotCostSettings settings_;
+  // Weights after the knot kind's rules, per residual entry.
+  Vec6 momentum_w_;
+  VecX state_w_;   // 2 nv, on x (-) [posture; velocity]
+  double com_w_ = 0.0;
+  double torque_w_ = 0.0;
+};
+
+}  // namespace mato::wholebody

@@ -1,0 +1,112 @@
+#pragma once
+// Action models of the hybrid dynamics (4a)-(4b) of Formulation 2, on x = [q; v]:
+//
+//  * ContactActionModel: a running knot of length dt with a fixed set of stance feet (none =
+//    flight). u = joint torques (nu = nj), tau = [0; u]. The acceleration and contact forces
+//    solve M a + h = tau + J^T lambda with J a + dJ/dt v = -kd J v - kp (p - anchor) (Baumgarte
+//    stabilisation), or M a + h = tau in flight. Semi-implicit Euler on the manifold:
+//      v' = v + dt a,   q' = integrate(q, v', dt).
+//  * ImpulseActionModel: a touchdown (nu = 0): M (v+ - v-) = J^T Lambda, J v+ = 0 for the feet in
+//    contact at that instant (the landing ones and those already down); x' = [q; v+].
+//  * TerminalActionModel: the cost of the last knot.
+// Derivatives of the dynamics come from mato::model (derivatives.hpp), in the same tangent
+// convention as MultibodyState. Each model owns a KnotCost (knot_cost.hpp).
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "mato/model/contact_dynamics.hpp"
+#include "mato/model/data.hpp"
+#include "mato/model/derivatives.hpp"
+#include "mato/wholebody/knot_cost.hpp"
+#include "mato/wholebody/multibody_state.hpp"
+
+namespace mato::wholebody {
+
+struct ContactSettings {
+  double baumgarte_velocity = 20.0;   // kd, 1/s
+  double baumgarte_position = 100.0;  // kp, 1/s^2 (critically damped with kd at 10 rad/s)
+  double regularization = 1e-10;      // on J M^-1 J^T (rank-deficient legs stay solvable)
+  double restitution = 0.0;           // impacts are plastic
+};
+
+// Workspace of the whole-body action models (one per node).
+struct WholeBodyData : ActionData {
+  WholeBodyData(const model::Model& model, int nu);
+  model::Data pin;
+  model::DerivativeData deriv;
+  KnotCostData cost_work;
+  VecX tau;        // nv, generalised force [0; u]
+  VecX a;          // running: acceleration; impulse: v+
+  VecX lambda;     // 3 per contact: forces (running) or impulses
+  MatX lambda_x;   // 3 nc x 2 nv
+  MatX lambda_u;   // 3 nc x nu
+};
+
+// Legs in contact, as frame indices in leg order, with their anchors.
+struct StanceFeet {
+  std::vector<int> legs;
+  std::vector<model::FrameIndex> frames;
+  std::vector<Vec3> anchors;  // Baumgarte position targets (world)
+};
+
+class ContactActionModel final : public ActionModel {
+ public:
+  ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt, StanceFeet contacts,
+                     ContactSettings settings, KnotCost cost);
+
+  std::unique_ptr<ActionData> create_data() const override;
+  void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  std::string name() const override;
+
+  double dt() const { return dt_; }
+  const StanceFeet& contacts() const { return contacts_; }
+  const KnotCost& cost() const { return cost_; }
+  int num_contacts() const { return static_cast<int>(contacts_.frames.size()); }
+
+ private:
+  model::ContactOptions options() const;
+
+  std::shared_ptr<const MultibodyState> mstate_;
+  double dt_;
+  StanceFeet contacts_;
+  ContactSettings settings_;
+  KnotCost cost_;
+};
+
+class ImpulseActionModel final : public ActionModel {
+ public:
+  ImpulseActionModel(std::shared_ptr<const MultibodyState> state, StanceFeet contacts,
+                     ContactSettings settings, KnotCost cost);
+
+  std::unique_ptr<ActionData> create_data() const override;
+  void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  std::string name() const override;
+
+  const StanceFeet& contacts() const { return contacts_; }
+  int num_contacts() const { return static_cast<int>(contacts_.frames.size()); }
+
+ private:
+  std::shared_ptr<const MultibodyState> mstate_;
+  StanceFeet contacts_;
+  ContactSettings settings_;
+  KnotCost cost_;
+};
+
+class TerminalActionModel final : public ActionModel {
+ public:
+  TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost);
+
+  std::unique_ptr<ActionData> create_data() const override;
+  void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  std::string name() const override { return "terminal"; }
+
+ private:
+  std::shared_ptr<const MultibodyState> mstate_;
+  KnotCost cost_;
+};
+
+}  // namespace mato::wholebody

@@ -1,0 +1,76 @@
+#pragma once
+// Formulation 2 as a shooting problem: one running node per knot interval of the MotionSpec
+// (contact-constrained dynamics for the stance feet of the schedule at that knot, free dynamics
+// in flight), an impulse node at every touchdown knot, a terminal node at the last knot. Every
+// node tracks its knot of the CentroidalReference.
+//
+// State layout: xs has one state per knot, plus one before each impulse: at a touchdown knot k
+// the pre-impact state is xs[state_index(k) - 1] and the post-impact one xs[state_index(k)].
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mato/model/urdf_loader.hpp"
+#include "mato/motion/motion_spec.hpp"
+#include "mato/wholebody/centroidal_reference.hpp"
+#include "mato/wholebody/knot_cost.hpp"
+#include "mato/wholebody/shooting_problem.hpp"
+#include "mato/wholebody/wholebody_actions.hpp"
+
+namespace mato::wholebody {
+
+struct WholeBodyProblemSettings {
+  CostWeights weights;
+  ContactSettings contact;
+  bool impact_nodes = true;  // impulse nodes at touchdowns (else the contact just switches on)
+};
+
+enum class NodeKind { Contact, Flight, Impulse };
+
+struct NodeInfo {
+  NodeKind kind = NodeKind::Contact;
+  int knot = 0;                    // the knot the node starts from
+  motion::ContactSet contacts{};   // stance legs (running) or legs held by the impulse
+};
+
+class WholeBodyProblem {
+ public:
+  // x0: the initial state [q; v] (initial_state() in warm_start.hpp builds it from the spec).
+  // The reference is checked against the spec (check_reference). The model gets the spec's
+  // gravity.
+  WholeBodyProblem(const model::Robot& robot, const motion::MotionSpec& spec,
+                   const CentroidalReference& reference, const VecX& x0,
+                   WholeBodyProblemSettings settings = {});
+
+  const ShootingProblem& problem() const { return *problem_; }
+  const model::Model& model() const { return *model_; }
+  const std::shared_ptr<const model::Model>& model_ptr() const { return model_; }
+  const std::shared_ptr<const MultibodyState>& state() const { return state_; }
+  const std::array<model::FrameIndex, kNumLegs>& foot_frames() const { return feet_; }
+  const motion::MotionSpec& spec() const { return spec_; }
+  const CentroidalReference& reference() const { return reference_; }
+  const WholeBodyProblemSettings& settings() const { return settings_; }
+
+  const std::vector<NodeInfo>& nodes() const { return nodes_; }  // one per running node
+  int knot_count() const { return static_cast<int>(state_of_knot_.size()); }
+  // Index in xs of the state at knot k (the post-impact state at a touchdown).
+  int state_index(int knot) const { return state_of_knot_.at(static_cast<std::size_t>(knot)); }
+  // The running (contact or flight) node leaving knot k; nullopt for the last knot.
+  std::optional<int> step_node(int knot) const;
+  // The impulse node arriving at knot k, if k is a touchdown.
+  std::optional<int> impulse_node(int knot) const;
+
+ private:
+  motion::MotionSpec spec_;
+  CentroidalReference reference_;
+  WholeBodyProblemSettings settings_;
+  std::shared_ptr<const model::Model> model_;
+  std::shared_ptr<const MultibodyState> state_;
+  std::array<model::FrameIndex, kNumLegs> feet_{};
+  std::vector<NodeInfo> nodes_;
+  std::vector<int> state_of_knot_;
+  std::unique_ptr<ShootingProblem> problem_;
+};
+
+}  // namespace mato::wholebody

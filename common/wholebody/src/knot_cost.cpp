@@ -1,0 +1,250 @@
+#include "mato/wholebody/knot_cost.hpp"
+
+#include <algorithm>
+
+#include "mato/core/error.hpp"
+#include "mato/model/centroidal.hpp"
+#include "mato/model/configuration.hpp"
+#include "mato/model/jacobian.hpp"
+#include "so3.hpp"
+
+namespace mato::wholebody {
+
+namespace {
+
+// Unit tangents of the friction pyramid around the normal n.
+void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
+  const Vec3 seed = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  t1 = (seed - seed.dot(n) * n).normalized();
+  t2 = n.cross(t1);
+}
+
+// The five pyramid rows of a stance foot: n.f >= 0 and mu n.f -+ t_i.f >= 0.
+std::array<Vec3, 5> pyramid_rows(const Vec3& n, double mu) {
+  Vec3 t1, t2;
+  tangents(n, t1, t2);
+  return {n, mu * n - t1, mu * n + t1, mu * n - t2, mu * n + t2};
+}
+
+double violation(double value, double lower, double upper) {
+  return value - std::clamp(value, lower, upper);
+}
+
+Vec3 foot_position(const model::Model& m, const model::Data& data, model::FrameIndex f) {
+  const model::Frame& frame = m.frames[static_cast<std::size_t>(f)];
+  return data.oMi[static_cast<std::size_t>(frame.body)].act(frame.placement.translation);
+}
+
+}  // namespace
+
+KnotCostData::KnotCostData(const model::Model& model, int)
+    : momentum(model),
+      dh_dq(MatX::Zero(6, model.nv)),
+      dh_dv(MatX::Zero(6, model.nv)),
+      Jfoot(MatX::Zero(3, model.nv)),
+      Jrow(MatX::Zero(6, 2 * model.nv)),
+      dq(VecX::Zero(model.nv)) {}
+
+KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
+                   std::array<model::FrameIndex, kNumLegs> feet, KnotCostSettings settings)
+    : model_(std::move(model)), feet_(feet), settings_(std::move(settings)) {
+  ensure(model_ != nullptr, "KnotCost: model must not be null");
+  const int nq = model_->nq;
+  const int nv = model_->nv;
+  const KnotTarget& target = settings_.target;
+  ensure(target.posture.size() == nq, "KnotCost: posture has {} entries, expected nq = {}",
+         target.posture.size(), nq);
+  ensure(target.velocity.size() == nv, "KnotCost: target velocity has {} entries, expected nv = {}",
+         target.velocity.size(), nv);
+  ensure(settings_.scale > 0.0, "KnotCost: scale must be positive");
+  ensure(settings_.friction > 0.0, "KnotCost: friction coefficient must be positive");
+
+  const CostWeights& w = settings_.weights;
+  state_w_ = VecX::Zero(2 * nv);
+  switch (settings_.kind) {
+    case KnotKind::Running:
+      com_w_ = w.com;
+      momentum_w_ = w.momentum;
+      torque_w_ = w.torque;
+      state_w_.segment<3>(3).setConstant(w.base_orientation);
+      state_w_.segment(6, nv - 6).setConstant(w.joint_posture);
+      state_w_.segment<3>(nv).setConstant(w.base_linear_velocity);
+      state_w_.segment<3>(nv + 3).setConstant(w.base_angular_velocity);
+      state_w_.tail(nv - 6).setConstant(w.joint_velocity);
+      break;
+    case KnotKind::Impact:
+      com_w_ = 0.0;
+      momentum_w_.setZero();
+      torque_w_ = 0.0;
+      break;
+    case KnotKind::Terminal:
+      com_w_ = w.com * w.terminal_scale;
+      momentum_w_ = w.momentum * w.terminal_scale;
+      torque_w_ = 0.0;
+      state_w_.segment<3>(3).setConstant(w.base_orientation * w.terminal_scale);
+      state_w_.segment(6, nv - 6).setConstant(w.joint_posture * w.terminal_scale);
+      state_w_.tail(nv).setConstant(w.terminal_velocity);
+      break;
+  }
+}
+
+double KnotCost::feet_weight(int leg) const {
+  const bool stance = settings_.stance[static_cast<std::size_t>(leg)];
+  const CostWeights& w = settings_.weights;
+  switch (settings_.kind) {
+    case KnotKind::Running: return stance ? w.feet_stance : w.feet_swing;
+    case KnotKind::Impact: return stance ? w.feet_touchdown : 0.0;
+    case KnotKind::Terminal: return (stance ? w.feet_stance : w.feet_swing) * w.terminal_scale;
+  }
+  return 0.0;
+}
+
+double KnotCost::value(model::Data& data, KnotCostData& work, const ConstVecRef& q,
+                       const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda) const {
+  const model::Model& m = *model_;
+  const KnotTarget& target = settings_.target;
+  const int nv = m.nv;
+  double sum = 0.0;
+
+  model::centroidal_momentum(m, data, q, v);  // also the CoM and the placements
+  sum += com_w_ * (data.com - target.com).squaredNorm();
+  sum += (momentum_w_.array() * (data.hg - target.momentum).array().square()).sum();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double w = feet_weight(leg);
+    if (w > 0.0) sum += w * (foot_position(m, data, feet_[leg]) - target.feet.col(leg)).squaredNorm();
+  }
+  // State regularisation on x (-) [posture; velocity].
+  model::difference(m, target.posture, q, work.dq);
+  sum += (state_w_.head(nv).array() * work.dq.array().square()).sum();
+  sum += (state_w_.tail(nv).array() * (v - target.velocity).array().square()).sum();
+  // Joint-limit barrier.
+  const CostWeights& w = settings_.weights;
+  for (int i = 6; i < nv; ++i) {
+    const double r = violation(q[i + 1], m.lower_position_limit[i + 1], m.upper_position_limit[i + 1]);
+    sum += w.joint_limits * r * r;
+  }
+  if (u.size() > 0) {
+    sum += torque_w_ * u.squaredNorm();
+    for (int j = 0; j < u.size(); ++j) {
+      const double limit = m.effort_limit[6 + j];
+      const double r = violation(u[j], -limit, limit);
+      sum += w.torque_limits * r * r;
+    }
+  }
+  if (settings_.kind == KnotKind::Running && lambda.size() > 0) {
+    int c = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!settings_.stance[static_cast<std::size_t>(leg)]) continue;
+      const Vec3 f = lambda.segment<3>(3 * c++);
+      for (const Vec3& row : pyramid_rows(settings_.normals[leg], settings_.friction)) {
+        const double r = std::min(0.0, row.dot(f));
+        sum += w.friction * r * r;
+      }
+    }
+  }
+  return 0.5 * settings_.scale * sum;
+}
+
+void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
+                           const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
+                           const Eigen::Ref<const MatX>& lambda_x,
+                           const Eigen::Ref<const MatX>& lambda_u, ActionData& out) const {
+  const model::Model& m = *model_;
+  const KnotTarget& target = settings_.target;
+  const int nv = m.nv;
+  const int nu = static_cast<int>(u.size());
+  out.Lx.setZero();
+  out.Lxx.setZero();
+  out.Lu.setZero();
+  out.Luu.setZero();
+  out.Lxu.setZero();
+  auto Lq = out.Lx.head(nv);
+  auto Lqq = out.Lxx.topLeftCorner(nv, nv);
+
+  // CoM and momentum share one kinematics pass.
+  centroidal_momentum_derivatives(m, data, work.momentum, q, v, work.dh_dq, work.dh_dv);
+  if (com_w_ > 0.0) {
+    const Vec3 r = data.com - target.com;
+    const auto Jcom = work.dh_dv.topRows<3>() / data.mass;  // k = m dc/dt
+    Lq.noalias() += com_w_ * (Jcom.transpose() * r);
+    Lqq.noalias() += com_w_ * (Jcom.transpose() * Jcom);
+  }
+  if (momentum_w_.squaredNorm() > 0.0) {
+    const Vec6 wr = momentum_w_.cwiseProduct(data.hg - target.momentum);
+    work.Jrow.leftCols(nv) = work.dh_dq;
+    work.Jrow.rightCols(nv) = work.dh_dv;
+    out.Lx.noalias() += work.Jrow.transpose() * wr;
+    out.Lxx.noalias() += work.Jrow.transpose() * momentum_w_.asDiagonal() * work.Jrow;
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double w = feet_weight(leg);
+    if (w <= 0.0) continue;
+    const Vec3 r = foot_position(m, data, feet_[leg]) - target.feet.col(leg);
+    model::frame_point_jacobian(m, data, feet_[leg], work.Jfoot);
+    Lq.noalias() += w * (work.Jfoot.transpose() * r);
+    Lqq.noalias() += w * (work.Jfoot.transpose() * work.Jfoot);
+  }
+
+  // State regularisation: d(q (-) q_ref)/dq is the identity but for the base rotation block.
+  model::difference(m, target.posture, q, work.dq);
+  const VecX wq = state_w_.head(nv).cwiseProduct(work.dq);
+  Lq += wq;
+  Lqq.diagonal() += state_w_.head(nv);
+  {
+    const Mat3 jinv = so3::left_jacobian_inverse(work.dq.segment<3>(3));
+    const auto w3 = state_w_.segment<3>(3);
+    Lq.segment<3>(3) += jinv.transpose() * wq.segment<3>(3) - wq.segment<3>(3);
+    Lqq.block<3, 3>(3, 3) += jinv.transpose() * w3.asDiagonal() * jinv;
+    Lqq.block<3, 3>(3, 3).diagonal() -= w3;
+  }
+  out.Lx.tail(nv) += state_w_.tail(nv).cwiseProduct(v - target.velocity);
+  out.Lxx.bottomRightCorner(nv, nv).diagonal() += state_w_.tail(nv);
+
+  const CostWeights& w = settings_.weights;
+  for (int i = 6; i < nv; ++i) {
+    const double r = violation(q[i + 1], m.lower_position_limit[i + 1], m.upper_position_limit[i + 1]);
+    if (r == 0.0) continue;
+    Lq[i] += w.joint_limits * r;
+    Lqq(i, i) += w.joint_limits;
+  }
+  if (nu > 0) {
+    out.Lu += torque_w_ * u;
+    out.Luu.diagonal().array() += torque_w_;
+    for (int j = 0; j < nu; ++j) {
+      const double limit = m.effort_limit[6 + j];
+      const double r = violation(u[j], -limit, limit);
+      if (r == 0.0) continue;
+      out.Lu[j] += w.torque_limits * r;
+      out.Luu(j, j) += w.torque_limits;
+    }
+  }
+  if (settings_.kind == KnotKind::Running && lambda.size() > 0) {
+    int c = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!settings_.stance[static_cast<std::size_t>(leg)]) continue;
+      const Eigen::Index row0 = 3 * c++;
+      const Vec3 f = lambda.segment<3>(row0);
+      for (const Vec3& row : pyramid_rows(settings_.normals[leg], settings_.friction)) {
+        const double r = row.dot(f);
+        if (r >= 0.0) continue;
+        const Eigen::RowVectorXd jx = row.transpose() * lambda_x.middleRows(row0, 3);
+        out.Lx.noalias() += w.friction * r * jx.transpose();
+        out.Lxx.noalias() += w.friction * (jx.transpose() * jx);
+        if (nu > 0) {
+          const Eigen::RowVectorXd ju = row.transpose() * lambda_u.middleRows(row0, 3);
+          out.Lu.noalias() += w.friction * r * ju.transpose();
+          out.Luu.noalias() += w.friction * (ju.transpose() * ju);
+          out.Lxu.noalias() += w.friction * (jx.transpose() * ju);
+        }
+      }
+    }
+  }
+  const double s = settings_.scale;
+  out.Lx *= s;
+  out.Lxx *= s;
+  out.Lu *= s;
+  out.Luu *= s;
+  out.Lxu *= s;
+}
+
+}  // namespace mato::wholebody

@@ -1,0 +1,232 @@
+#include "mato/wholebody/wholebody_actions.hpp"
+
+#include <span>
+
+#include "mato/core/error.hpp"
+#include "mato/model/configuration.hpp"
+#include "mato/model/forward_dynamics.hpp"
+#include "mato/motion/legs.hpp"
+
+namespace mato::wholebody {
+
+namespace {
+
+std::string legs_name(const StanceFeet& feet) {
+  if (feet.legs.empty()) return "none";
+  std::string s;
+  for (int leg : feet.legs) {
+    if (!s.empty()) s += "+";
+    s += motion::leg_name(leg);
+  }
+  return s;
+}
+
+void check_feet(const StanceFeet& feet, const char* what) {
+  ensure(feet.legs.size() == feet.frames.size(), "{}: {} legs but {} contact frames", what,
+         feet.legs.size(), feet.frames.size());
+  ensure(feet.anchors.empty() || feet.anchors.size() == feet.frames.size(),
+         "{}: {} anchors for {} contacts", what, feet.anchors.size(), feet.frames.size());
+}
+
+WholeBodyData& cast(ActionData& data) { return static_cast<WholeBodyData&>(data); }
+
+}  // namespace
+
+WholeBodyData::WholeBodyData(const model::Model& model, int nu)
+    : ActionData(model.nq + model.nv, 2 * model.nv, nu),
+      pin(model, kNumLegs),
+      deriv(model, kNumLegs),
+      cost_work(model, nu),
+      tau(VecX::Zero(model.nv)),
+      a(VecX::Zero(model.nv)),
+      lambda(VecX::Zero(0)),
+      lambda_x(MatX::Zero(0, 2 * model.nv)),
+      lambda_u(MatX::Zero(0, nu)) {}
+
+// ---------------------------------------------------------------------------------------------
+
+ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt,
+                                       StanceFeet contacts, ContactSettings settings, KnotCost cost)
+    : ActionModel(state, state ? state->nv() - 6 : 0),
+      mstate_(std::move(state)),
+      dt_(dt),
+      contacts_(std::move(contacts)),
+      settings_(settings),
+      cost_(std::move(cost)) {
+  ensure(dt > 0.0, "ContactActionModel: time step must be positive, got {}", dt);
+  check_feet(contacts_, "ContactActionModel");
+  ensure(num_contacts() <= kNumLegs, "ContactActionModel: at most {} contacts", kNumLegs);
+  ensure(settings_.baumgarte_position == 0.0 || contacts_.anchors.size() == contacts_.frames.size(),
+         "ContactActionModel: Baumgarte position stabilisation needs one anchor per contact");
+}
+
+std::unique_ptr<ActionData> ContactActionModel::create_data() const {
+  auto d = std::make_unique<WholeBodyData>(mstate_->model(), nu());
+  const int n = 3 * num_contacts();
+  d->lambda = VecX::Zero(n);
+  d->lambda_x = MatX::Zero(n, 2 * mstate_->nv());
+  d->lambda_u = MatX::Zero(n, nu());
+  return d;
+}
+
+model::ContactOptions ContactActionModel::options() const {
+  model::ContactOptions o;
+  o.baumgarte_velocity = settings_.baumgarte_velocity;
+  o.baumgarte_position = settings_.baumgarte_position;
+  o.regularization = settings_.regularization;
+  return o;
+}
+
+std::string ContactActionModel::name() const {
+  return contacts_.legs.empty() ? "flight" : "contact " + legs_name(contacts_);
+}
+
+void ContactActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const {
+  WholeBodyData& d = cast(data);
+  const model::Model& m = mstate_->model();
+  const int nq = m.nq;
+  const int nv = m.nv;
+  const auto q = x.head(nq);
+  const auto v = x.tail(nv);
+  d.tau.tail(nv - 6) = u;
+  if (num_contacts() > 0) {
+    d.a = model::contact_dynamics(m, d.pin, q, v, d.tau, contacts_.frames, options(),
+                                  contacts_.anchors);
+    d.lambda = d.pin.contact_forces();
+  } else {
+    d.a = model::forward_dynamics(m, d.pin, q, v, d.tau);
+  }
+  auto v_next = d.xnext.tail(nv);
+  v_next = v + dt_ * d.a;
+  model::integrate(m, q, v_next, dt_, d.xnext.head(nq));
+  d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
+}
+
+void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
+                                   const ConstVecRef& u) const {
+  WholeBodyData& d = cast(data);
+  const model::Model& m = mstate_->model();
+  const int nq = m.nq;
+  const int nv = m.nv;
+  const int nj = nv - 6;
+  const auto q = x.head(nq);
+  const auto v = x.tail(nv);
+  d.tau.tail(nj) = u;
+  model::DerivativeData& dd = d.deriv;
+  if (num_contacts() > 0) {
+    model::contact_dynamics_derivatives(m, dd, q, v, d.tau, contacts_.frames, options(),
+                                        contacts_.anchors);
+    const int n = 3 * num_contacts();
+    d.lambda = dd.lambda.head(n);
+    d.lambda_x.leftCols(nv) = dd.lambda_dq.topRows(n);
+    d.lambda_x.rightCols(nv) = dd.lambda_dv.topRows(n);
+    d.lambda_u = dd.lambda_dtau.topRows(n).rightCols(nj);
+  } else {
+    model::forward_dynamics_derivatives(m, dd, q, v, d.tau);
+  }
+  d.a = dd.ddq;
+
+  // v' = v + dt a:  dv'/dq = dt a_q, dv'/dv = I + dt a_v, dv'/du = dt a_tau B.
+  auto Fv = d.Fx.bottomRows(nv);
+  Fv.leftCols(nv) = dt_ * dd.ddq_dq;
+  Fv.rightCols(nv) = dt_ * dd.ddq_dv;
+  Fv.rightCols(nv).diagonal().array() += 1.0;
+  auto Fuv = d.Fu.bottomRows(nv);
+  Fuv = dt_ * dd.ddq_dtau.rightCols(nj);
+  // q' = q (+) dt v': dq'/dq = I (base rotation: exp(dt w')), dq'/d(dt v') = I (base rotation:
+  // J_left(dt w')).
+  const Eigen::Vector3d w_step = dt_ * (v.segment<3>(3) + dt_ * d.a.segment<3>(3));
+  Eigen::Matrix3d r_q, r_w;
+  MultibodyState::integrate_rotation_blocks(w_step, r_q, r_w);
+  auto Fq = d.Fx.topRows(nv);
+  Fq = dt_ * Fv;
+  Fq.middleRows<3>(3) = (r_w * Fq.middleRows<3>(3)).eval();
+  Fq.leftCols(nv).diagonal().array() += 1.0;
+  Fq.block<3, 3>(3, 3) += r_q - Eigen::Matrix3d::Identity();
+  auto Fuq = d.Fu.topRows(nv);
+  Fuq = dt_ * Fuv;
+  Fuq.middleRows<3>(3) = (r_w * Fuq.middleRows<3>(3)).eval();
+
+  cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> state,
+                                       StanceFeet contacts, ContactSettings settings, KnotCost cost)
+    : ActionModel(state, 0),
+      mstate_(std::move(state)),
+      contacts_(std::move(contacts)),
+      settings_(settings),
+      cost_(std::move(cost)) {
+  check_feet(contacts_, "ImpulseActionModel");
+  ensure(num_contacts() >= 1 && num_contacts() <= kNumLegs,
+         "ImpulseActionModel: needs 1 to {} contacts, got {}", kNumLegs, num_contacts());
+}
+
+std::unique_ptr<ActionData> ImpulseActionModel::create_data() const {
+  auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
+  d->lambda = VecX::Zero(3 * num_contacts());
+  return d;
+}
+
+std::string ImpulseActionModel::name() const { return "impulse " + legs_name(contacts_); }
+
+void ImpulseActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
+  WholeBodyData& d = cast(data);
+  const model::Model& m = mstate_->model();
+  const auto q = x.head(m.nq);
+  const auto v = x.tail(m.nv);
+  d.a = model::impulse_dynamics(m, d.pin, q, v, contacts_.frames, settings_.restitution,
+                                settings_.regularization);
+  d.lambda = d.pin.contact_forces();
+  d.xnext.head(m.nq) = q;
+  d.xnext.tail(m.nv) = d.a;
+  d.cost = cost_.value(d.pin, d.cost_work, q, v, VecX(), VecX());
+}
+
+void ImpulseActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
+                                   const ConstVecRef&) const {
+  WholeBodyData& d = cast(data);
+  const model::Model& m = mstate_->model();
+  const int nv = m.nv;
+  const auto q = x.head(m.nq);
+  const auto v = x.tail(nv);
+  model::DerivativeData& dd = d.deriv;
+  model::impulse_dynamics_derivatives(m, dd, q, v, contacts_.frames, settings_.restitution,
+                                      settings_.regularization);
+  d.a = dd.v_plus;
+  d.lambda = dd.lambda.head(3 * num_contacts());
+  d.Fx.setZero();
+  d.Fx.topLeftCorner(nv, nv).setIdentity();
+  d.Fx.bottomLeftCorner(nv, nv) = dd.v_plus_dq;
+  d.Fx.bottomRightCorner(nv, nv) = dd.v_plus_dv;
+  cost_.derivatives(d.pin, d.cost_work, q, v, VecX(), VecX(), MatX(), MatX(), d);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost)
+    : ActionModel(state, 0), mstate_(std::move(state)), cost_(std::move(cost)) {}
+
+std::unique_ptr<ActionData> TerminalActionModel::create_data() const {
+  return std::make_unique<WholeBodyData>(mstate_->model(), 0);
+}
+
+void TerminalActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
+  WholeBodyData& d = cast(data);
+  const model::Model& m = mstate_->model();
+  d.xnext = x;
+  d.cost = cost_.value(d.pin, d.cost_work, x.head(m.nq), x.tail(m.nv), VecX(), VecX());
+}
+
+void TerminalActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
+                                    const ConstVecRef&) const {
+  WholeBodyData& d = cast(data);
+  const model::Model& m = mstate_->model();
+  d.Fx.setIdentity();
+  cost_.derivatives(d.pin, d.cost_work, x.head(m.nq), x.tail(m.nv), VecX(), VecX(), MatX(), MatX(),
+                    d);
+}
+
+}  // namespace mato::wholebody

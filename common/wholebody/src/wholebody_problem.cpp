@@ -1,0 +1,122 @@
+#include "mato/wholebody/wholebody_problem.hpp"
+
+#include "mato/core/error.hpp"
+#include "mato/model/configuration.hpp"
+
+namespace mato::wholebody {
+
+namespace {
+
+StanceFeet stance_feet(const motion::ContactSet& contacts,
+                       const std::array<model::FrameIndex, kNumLegs>& frames,
+                       const motion::LegVectors& anchors) {
+  StanceFeet feet;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!contacts[static_cast<std::size_t>(leg)]) continue;
+    feet.legs.push_back(leg);
+    feet.frames.push_back(frames[static_cast<std::size_t>(leg)]);
+    feet.anchors.push_back(anchors.col(leg));
+  }
+  return feet;
+}
+
+motion::ContactSet landing_legs(const motion::ContactSet& before, const motion::ContactSet& now) {
+  motion::ContactSet landing{};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    landing[static_cast<std::size_t>(leg)] =
+        now[static_cast<std::size_t>(leg)] && !before[static_cast<std::size_t>(leg)];
+  }
+  return landing;
+}
+
+}  // namespace
+
+WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::MotionSpec& spec,
+                                   const CentroidalReference& reference, const VecX& x0,
+                                   WholeBodyProblemSettings settings)
+    : spec_(spec), reference_(reference), settings_(std::move(settings)), feet_(robot.foot_frames) {
+  check_reference(reference_, spec_);
+  model::Model m = robot.model;
+  m.gravity = spec_.gravity;
+  model_ = std::make_shared<const model::Model>(std::move(m));
+  state_ = std::make_shared<const MultibodyState>(model_);
+  ensure(x0.size() == state_->nx(), "whole-body problem '{}': x0 has {} entries, expected {}",
+         spec_.name, x0.size(), state_->nx());
+  ensure(model_->nv - 6 == kNumJoints, "whole-body problem: robot '{}' has {} joints, expected {}",
+         model_->name, model_->nv - 6, kNumJoints);
+
+  const int n_knots = spec_.knot_count();
+  const double dt = spec_.options.time_step;
+  const int nv = model_->nv;
+  VecX standing = model::neutral(*model_);
+  for (int j = 0; j < kNumJoints; ++j) standing[7 + j] = robot.config.standing_joints[j];
+
+  auto knot_settings = [&](int k, KnotKind kind, const motion::ContactSet& stance) {
+    const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];
+    KnotCostSettings s;
+    s.kind = kind;
+    s.scale = kind == KnotKind::Running ? dt : 1.0;
+    s.stance = stance;
+    s.friction = spec_.options.friction;
+    s.weights = settings_.weights;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      s.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
+    }
+    s.target.com = ref.com;
+    s.target.momentum = ref.momentum;
+    s.target.orientation = ref.orientation;
+    s.target.feet = ref.feet;
+    s.target.posture = standing;
+    s.target.posture.head<3>() = ref.com;  // unweighted: the CoM term tracks the base
+    s.target.posture.segment<4>(3) = ref.orientation.coeffs();
+    s.target.velocity = VecX::Zero(nv);
+    return s;
+  };
+
+  std::vector<ModelPtr> running;
+  motion::ContactSet previous = spec_.contacts_at_knot(0);
+  for (int k = 0; k < n_knots; ++k) {
+    const motion::ContactSet now = spec_.contacts_at_knot(k);
+    const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];
+    const motion::ContactSet landing = landing_legs(previous, now);
+    if (k > 0 && settings_.impact_nodes && motion::count(landing) > 0) {
+      KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Impact, landing));
+      running.push_back(std::make_shared<ImpulseActionModel>(
+          state_, stance_feet(now, feet_, ref.feet), settings_.contact, std::move(cost)));
+      nodes_.push_back({NodeKind::Impulse, k, now});
+    }
+    state_of_knot_.push_back(static_cast<int>(running.size()));
+    if (k + 1 < n_knots) {
+      KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Running, now));
+      running.push_back(std::make_shared<ContactActionModel>(
+          state_, dt, stance_feet(now, feet_, ref.feet), settings_.contact, std::move(cost)));
+      nodes_.push_back({motion::count(now) > 0 ? NodeKind::Contact : NodeKind::Flight, k, now});
+    }
+    previous = now;
+  }
+  KnotCostSettings terminal = knot_settings(n_knots - 1, KnotKind::Terminal,
+                                            spec_.contacts_at_knot(n_knots - 1));
+  if (spec_.final.rpy) {
+    terminal.target.posture.segment<4>(3) = motion::quaternion_from_rpy(*spec_.final.rpy).coeffs();
+  }
+  auto terminal_model =
+      std::make_shared<TerminalActionModel>(state_, KnotCost(model_, feet_, std::move(terminal)));
+  problem_ = std::make_unique<ShootingProblem>(x0, std::move(running), std::move(terminal_model));
+}
+
+std::optional<int> WholeBodyProblem::step_node(int knot) const {
+  if (knot < 0 || knot + 1 >= knot_count()) return std::nullopt;
+  return state_index(knot);
+}
+
+std::optional<int> WholeBodyProblem::impulse_node(int knot) const {
+  if (knot <= 0 || knot >= knot_count()) return std::nullopt;
+  const int s = state_index(knot);
+  if (s - 1 >= 0 && nodes_[static_cast<std::size_t>(s - 1)].kind == NodeKind::Impulse &&
+      nodes_[static_cast<std::size_t>(s - 1)].knot == knot) {
+    return s - 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace mato::wholebody
