@@ -1,1 +1,13 @@
-# owned by the hardware library
+# mato::hardware: the Mini Cheetah's hardware interfaces (docs/gateway.md): spine-board SPI codec
+# and conversions, spidev and emulated transports, the emulated board logic, the VN-100 reader,
+# and the gateway's safety layer. No DDS, no threads, no simulator.
+mato_add_library(hardware
+  SOURCES
+    src/spine_frame.cpp
+    src/spine_conversion.cpp
+    src/spine_board_emulator.cpp
+    src/spine_link.cpp
+    src/file_descriptor.cpp
+    src/spidev_transport.cpp
+    src/socket_spi_transport.cpp
+  DEPS mato::core mato::model)

@@ -1,1 +1,9 @@
-# tests of mato::hardware
+# Tests of mato::hardware (ctest -L hardware): frames against hand-built byte vectors,
+# conversions against the robots.md table worked by hand, the emulated board's law, the
+# transports, the VN-100 parser, the safety layer, and the real-time loop accounting.
+mato_add_test(test_hardware LABEL hardware
+  SOURCES
+    test_spine_frame.cpp
+    test_spine_conversion.cpp
+    test_spine_board_emulator.cpp
+  DEPS mato::hardware)

@@ -1,0 +1,53 @@
+#pragma once
+// One SPI cycle with both spine boards: encode the command for each board, transfer, decode the
+// replies. A reply with a bad checksum (or a failed transfer) is counted and discarded: the
+// legs of that board keep their last good measurement, and its age tells the caller how stale
+// it is. A reply whose checksum matches but which holds a NaN or Inf is discarded the same way.
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "mato/hardware/joint_types.hpp"
+#include "mato/hardware/spi_transport.hpp"
+#include "mato/hardware/spine_conversion.hpp"
+
+namespace mato::hardware {
+
+struct SpineCounters {
+  std::uint64_t cycles = 0;
+  std::uint64_t transfer_errors = 0;  // transport failures (both boards summed)
+  std::uint64_t checksum_errors = 0;  // replies discarded for a bad checksum
+  std::uint64_t invalid_replies = 0;  // good checksum but a NaN or Inf inside: discarded too
+};
+
+class SpineLink {
+ public:
+  SpineLink(std::unique_ptr<SpiTransport> transport, SpineConversion conversion);
+
+  // Sends `command` to both boards at time `now` (monotonic seconds). Returns true if both
+  // replies were good.
+  bool exchange(const JointCommand& command, double now);
+
+  // The latest good measurement of every leg.
+  const JointMeasurement& measurement() const { return measurement_; }
+  // Time of the last good reply of each board (-inf before the first).
+  double last_reply(int board) const { return last_reply_.at(static_cast<std::size_t>(board)); }
+  // Seconds since the older of the two boards' last good replies (inf before both replied).
+  double measurement_age(double now) const;
+  const SpineCounters& counters() const { return counters_; }
+  const SpiTransport& transport() const { return *transport_; }
+  const SpineConversion& conversion() const { return conversion_; }
+  // The raw bytes of the last transfer with a board (for bench logging).
+  const SpineBuffer& last_sent(int board) const { return tx_.at(static_cast<std::size_t>(board)); }
+  const SpineBuffer& last_received(int board) const { return rx_.at(static_cast<std::size_t>(board)); }
+
+ private:
+  std::unique_ptr<SpiTransport> transport_;
+  SpineConversion conversion_;
+  JointMeasurement measurement_;
+  std::array<double, kSpineBoards> last_reply_;
+  std::array<SpineBuffer, kSpineBoards> tx_{}, rx_{};
+  SpineCounters counters_;
+};
+
+}  // namespace mato::hardware
