@@ -3,4 +3,5 @@ mato_add_test(test_sim LABEL sim
   SOURCES
     test_world_state.cpp
     test_dynamics.cpp
+    test_conservation.cpp
   DEPS mato::sim mato::model mato::motion)
