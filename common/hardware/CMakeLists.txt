@@ -10,4 +10,7 @@ mato_add_library(hardware
     src/file_descriptor.cpp
     src/spidev_transport.cpp
     src/socket_spi_transport.cpp
+    src/vn100.cpp
+    src/serial_port.cpp
+    src/imu.cpp
   DEPS mato::core mato::model)
