@@ -1,4 +1,5 @@
 // Building the ODE world from the Model, the URDF's extras and the terrain.
+#include <array>
 #include <cmath>
 
 #include "mato/model/configuration.hpp"
@@ -185,27 +186,36 @@ void World::Impl::build_terrain(const motion::Terrain& terrain) {
   convex_data.reserve(solids.prisms.size());  // the geoms keep pointers into these
   for (const SolidPrism& prism : solids.prisms) {
     ConvexData& c = convex_data.emplace_back();
-    const double x0 = prism.top[0].x(), y0 = prism.top[0].y();
-    const double x1 = prism.top[2].x(), y1 = prism.top[2].y();
-    // Points: top corners 0-3, then the bottom corners 4-7 below them.
-    for (const Vec3& p : prism.top) c.points.insert(c.points.end(), {p.x(), p.y(), p.z()});
-    for (const Vec3& p : prism.top) c.points.insert(c.points.end(), {p.x(), p.y(), prism.bottom});
-    // Faces (outward normal n, plane n.x = d) and their corners counter-clockwise from outside.
-    const Vec3& n = prism.normal;
-    c.planes = {n.x(), n.y(), n.z(), n.dot(prism.top[0]),  // top
-                0, 0, -1, -prism.bottom,                   // bottom
-                0, -1, 0, -y0,                             // y = y_min
-                1, 0, 0, x1,                               // x = x_max
-                0, 1, 0, y1,                               // y = y_max
-                -1, 0, 0, -x0};                            // x = x_min
-    c.polygons = {4, 0, 1, 2, 3,  //
-                  4, 4, 7, 6, 5,  //
-                  4, 4, 5, 1, 0,  //
-                  4, 5, 6, 2, 1,  //
-                  4, 6, 7, 3, 2,  //
-                  4, 7, 4, 0, 3};
-    terrain_geoms.push_back(dCreateConvex(terrain_space, c.planes.data(), 6, c.points.data(), 8,
-                                          c.polygons.data()));
+    // ODE wants the hull around its geom origin: put the origin at the corners' centroid.
+    std::array<Vec3, 8> corners;
+    for (std::size_t k = 0; k < 4; ++k) {
+      corners[k] = prism.top[k];
+      corners[k + 4] = Vec3(prism.top[k].x(), prism.top[k].y(), prism.bottom);
+    }
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& p : corners) centroid += p / 8.0;
+    for (const Vec3& p : corners) {
+      const Vec3 local = p - centroid;
+      c.points.insert(c.points.end(), {local.x(), local.y(), local.z()});
+    }
+    // Faces (outward normal n, plane n.x = d in local coordinates) and their corners
+    // counter-clockwise seen from outside; top corners 0-3, bottom corners 4-7 below them.
+    const std::array<Vec3, 6> normals{prism.normal, Vec3(0, 0, -1), Vec3(0, -1, 0),
+                                      Vec3(1, 0, 0), Vec3(0, 1, 0),  Vec3(-1, 0, 0)};
+    const std::array<std::size_t, 6> on_face{0, 4, 0, 1, 2, 3};  // a corner of each face
+    for (std::size_t f = 0; f < normals.size(); ++f) {
+      const Vec3& n = normals[f];
+      c.planes.insert(c.planes.end(), {n.x(), n.y(), n.z(), n.dot(corners[on_face[f]] - centroid)});
+    }
+    c.polygons = {4, 0, 1, 2, 3,  // top
+                  4, 4, 7, 6, 5,  // bottom
+                  4, 4, 5, 1, 0,  // y = y_min
+                  4, 5, 6, 2, 1,  // x = x_max
+                  4, 6, 7, 3, 2,  // y = y_max
+                  4, 7, 4, 0, 3}; // x = x_min
+    dGeomID geom = dCreateConvex(terrain_space, c.planes.data(), 6, c.points.data(), 8, c.polygons.data());
+    dGeomSetPosition(geom, centroid.x(), centroid.y(), centroid.z());
+    terrain_geoms.push_back(geom);
   }
   const std::size_t max_points = static_cast<std::size_t>(config.contact.max_points);
   contact_points.resize(max_points);

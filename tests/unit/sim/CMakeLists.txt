@@ -4,4 +4,5 @@ mato_add_test(test_sim LABEL sim
     test_world_state.cpp
     test_dynamics.cpp
     test_conservation.cpp
+    test_contact.cpp
   DEPS mato::sim mato::model mato::motion)
