@@ -1,0 +1,80 @@
+#include "reduction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cholesky.hpp"
+
+namespace mato::qp::detail {
+
+void eliminate_fixed_variables(const Problem& problem, Workspace& ws) {
+  const int n = ws.n;
+  int nf = 0;
+  ws.x.setZero();
+  for (int j = 0; j < n; ++j) {
+    if (problem.x_min[j] == problem.x_max[j]) {
+      ws.reduced_of[j] = -1;
+      ws.x[j] = problem.x_min[j];
+    } else {
+      ws.reduced_of[j] = nf;
+      ws.free_vars[nf++] = j;
+    }
+  }
+  ws.num_free = nf;
+  const bool has_fixed = nf < n;
+
+  if (ws.m > 0) {
+    if (has_fixed) ws.row_offset.noalias() = problem.C * ws.x;
+    else ws.row_offset.setZero();
+    ws.row_norm.setZero();
+    for (int k = 0; k < nf; ++k) ws.row_norm += problem.C.col(ws.free_vars[k]).cwiseAbs2();
+    ws.row_norm = ws.row_norm.cwiseSqrt();
+  }
+
+  if (has_fixed) {
+    ws.gradient.noalias() = problem.P * ws.x;
+    ws.gradient += problem.q;
+  } else {
+    ws.gradient = problem.q;
+  }
+  for (int k = 0; k < nf; ++k) ws.c_base[k] = ws.gradient[ws.free_vars[k]];
+}
+
+namespace {
+
+// Lower triangle of P_ff + delta I into ws.L; returns max diag(P_ff).
+double gather_hessian(const Problem& problem, double delta, Workspace& ws) {
+  const int nf = ws.num_free;
+  double max_diagonal = 0.0;
+  for (int b = 0; b < nf; ++b) {
+    const int jb = ws.free_vars[b];
+    for (int a = b; a < nf; ++a) ws.L(a, b) = problem.P(ws.free_vars[a], jb);
+    max_diagonal = std::max(max_diagonal, ws.L(b, b));
+    ws.L(b, b) += delta;
+  }
+  return max_diagonal;
+}
+
+}  // namespace
+
+HessianFactorization factorize_reduced_hessian(const Problem& problem, const Settings& settings,
+                                               Workspace& ws) {
+  const int nf = ws.num_free;
+  ws.delta = 0.0;
+  const double max_diagonal = gather_hessian(problem, 0.0, ws);
+  for (int b = 0; b < nf; ++b)
+    if (ws.L(b, b) < 0.0) return {HessianOutcome::kNotConvex, ws.free_vars[b]};
+
+  auto factor = ws.L.topLeftCorner(nf, nf);
+  if (cholesky_in_place(factor, settings.pivot_tolerance * max_diagonal) < 0) return {};
+
+  // Semidefinite (or nearly so): every pivot of P + delta I is at least delta when P is PSD,
+  // so a pivot below delta / 2 proves an eigenvalue of P below about -delta / 2.
+  ws.delta = settings.regularization * std::max(max_diagonal, 1.0);
+  gather_hessian(problem, ws.delta, ws);
+  const int failed = cholesky_in_place(factor, 0.5 * ws.delta);
+  if (failed >= 0) return {HessianOutcome::kNotConvex, ws.free_vars[failed]};
+  return {HessianOutcome::kRegularized, -1};
+}
+
+}  // namespace mato::qp::detail

@@ -1,0 +1,102 @@
+#include "validate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mato::qp::detail {
+namespace {
+
+using Kind = InputIssue::Kind;
+
+InputIssue issue(Kind kind, const char* field, int row = -1, int col = -1) {
+  return InputIssue{kind, field, row, col};
+}
+
+InputIssue check_settings(const Settings& s) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (s.max_iterations < 0) return issue(Kind::kBadSetting, "settings.max_iterations");
+  if (!positive(s.feasibility_tolerance)) return issue(Kind::kBadSetting, "settings.feasibility_tolerance");
+  if (!positive(s.dependency_tolerance) || s.dependency_tolerance >= 1.0)
+    return issue(Kind::kBadSetting, "settings.dependency_tolerance");
+  if (!(std::isfinite(s.symmetry_tolerance) && s.symmetry_tolerance >= 0.0))
+    return issue(Kind::kBadSetting, "settings.symmetry_tolerance");
+  if (!positive(s.pivot_tolerance)) return issue(Kind::kBadSetting, "settings.pivot_tolerance");
+  if (!positive(s.regularization)) return issue(Kind::kBadSetting, "settings.regularization");
+  if (s.max_proximal_iterations < 1) return issue(Kind::kBadSetting, "settings.max_proximal_iterations");
+  if (!positive(s.proximal_tolerance)) return issue(Kind::kBadSetting, "settings.proximal_tolerance");
+  if (!positive(s.unboundedness_tolerance))
+    return issue(Kind::kBadSetting, "settings.unboundedness_tolerance");
+  return {};
+}
+
+InputIssue check_sizes(const Problem& p, int n, int m) {
+  if (p.P.rows() != n || p.P.cols() != n) return issue(Kind::kSize, "P");
+  if (p.q.size() != n) return issue(Kind::kSize, "q");
+  if (p.C.rows() != m || (p.C.cols() != n && m > 0)) return issue(Kind::kSize, "C");
+  if (p.l.size() != m) return issue(Kind::kSize, "l");
+  if (p.u.size() != m) return issue(Kind::kSize, "u");
+  if (p.x_min.size() != n) return issue(Kind::kSize, "x_min");
+  if (p.x_max.size() != n) return issue(Kind::kSize, "x_max");
+  return {};
+}
+
+// Column-major scan so the reported element is the first in memory order.
+InputIssue check_finite(const MatX& a, const char* field) {
+  if (a.allFinite()) return {};  // vectorized fast path
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (!std::isfinite(a(i, j))) return issue(Kind::kNotFinite, field, int(i), int(j));
+  return {};
+}
+
+InputIssue check_finite(const VecX& v, const char* field) {
+  if (v.allFinite()) return {};
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return issue(Kind::kNotFinite, field, int(i));
+  return {};
+}
+
+// lower may be -inf and upper +inf; neither may be NaN, lower <= upper, and the interval must
+// contain a real number (lower < +inf, upper > -inf).
+InputIssue check_interval(const VecX& lower, const VecX& upper, const char* lower_name,
+                          const char* upper_name) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < lower.size(); ++i) {
+    if (std::isnan(lower[i])) return issue(Kind::kNotFinite, lower_name, int(i));
+    if (std::isnan(upper[i])) return issue(Kind::kNotFinite, upper_name, int(i));
+    if (lower[i] == kInf) return issue(Kind::kEmptyInterval, lower_name, int(i));
+    if (upper[i] == -kInf) return issue(Kind::kEmptyInterval, upper_name, int(i));
+    if (lower[i] > upper[i]) return issue(Kind::kEmptyInterval, lower_name, int(i));
+  }
+  return {};
+}
+
+InputIssue check_symmetric(const MatX& P, double tolerance) {
+  const double scale = P.size() > 0 ? P.cwiseAbs().maxCoeff() : 0.0;
+  for (Eigen::Index j = 0; j < P.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < P.rows(); ++i)
+      if (std::abs(P(i, j) - P(j, i)) > tolerance * scale)
+        return issue(Kind::kNotSymmetric, "P", int(i), int(j));
+  return {};
+}
+
+}  // namespace
+
+InputIssue validate(const Problem& problem, const Settings& settings, int n, int m) {
+  InputIssue found;
+  const auto failed = [&found](InputIssue candidate) {
+    found = candidate;
+    return found.kind != Kind::kNone;
+  };
+  if (failed(check_settings(settings)) || failed(check_sizes(problem, n, m)) ||
+      failed(check_finite(problem.P, "P")) || failed(check_finite(problem.q, "q")) ||
+      failed(check_finite(problem.C, "C")) ||
+      failed(check_interval(problem.l, problem.u, "l", "u")) ||
+      failed(check_interval(problem.x_min, problem.x_max, "x_min", "x_max")) ||
+      failed(check_symmetric(problem.P, settings.symmetry_tolerance)))
+    return found;
+  return {};
+}
+
+}  // namespace mato::qp::detail
