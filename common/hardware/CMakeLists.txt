@@ -13,4 +13,6 @@ mato_add_library(hardware
     src/vn100.cpp
     src/serial_port.cpp
     src/imu.cpp
+    src/safety.cpp
+    src/estop_sources.cpp
   DEPS mato::core mato::model)

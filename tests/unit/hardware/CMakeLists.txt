@@ -7,4 +7,5 @@ mato_add_test(test_hardware LABEL hardware
     test_spine_conversion.cpp
     test_spine_board_emulator.cpp
     test_vn100.cpp
+    test_safety.cpp
   DEPS mato::hardware)
