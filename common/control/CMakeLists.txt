@@ -1,1 +1,11 @@
-# owned by the control library
+# mato::control: full-centroidal MPC (eqs. 5-11), convex-MPC and joint-PD baselines, inverse
+# dynamics, touchdown handling, the safety supervisor. docs/control.md.
+mato_add_library(control
+  SOURCES
+    src/orientation.cpp
+    src/plan.cpp
+    src/reference_clock.cpp
+    src/centroidal_dynamics.cpp
+    src/condensing.cpp
+    src/centroidal_mpc.cpp
+  DEPS mato::model mato::motion mato::qp)

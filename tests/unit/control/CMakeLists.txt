@@ -1,1 +1,15 @@
-# tests of mato::control
+# Tests of mato::control (ctest -L control). Plans are built by hand (test_support): standing
+# plans, plans rolled out through an independent copy of the discrete model, ballistic twists
+# integrated from the model.
+add_library(mato_control_test_support STATIC test_support.cpp)
+target_include_directories(mato_control_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(mato_control_test_support PRIVATE ${MATO_WARNINGS})
+target_compile_definitions(mato_control_test_support PUBLIC MATO_DEPLOY_DIR="${MATO_DEPLOY_DIR}")
+target_link_libraries(mato_control_test_support PUBLIC mato::control)
+
+mato_add_test(test_control LABEL control
+  SOURCES
+    test_orientation.cpp
+    test_centroidal_dynamics.cpp
+    test_condensing.cpp
+  DEPS mato::control mato_control_test_support)

@@ -1,0 +1,103 @@
+#include "mato/control/plan.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "mato/control/orientation.hpp"
+#include "mato/core/error.hpp"
+
+namespace mato::control {
+
+void check_plan_robot(const motion::Trajectory& trajectory, const model::RobotConfig& robot,
+                      std::span<const std::string> joint_names) {
+  ensure(trajectory.robot == robot.robot,
+         "plan '{}' was made for robot '{}', this controller drives '{}'", trajectory.motion,
+         trajectory.robot, robot.robot);
+  if (joint_names.empty()) return;
+  const std::vector<std::string> expected = robot.joint_order();
+  ensure(joint_names.size() == expected.size(),
+         "plan '{}' names {} joints, robot '{}' has {}", trajectory.motion, joint_names.size(),
+         robot.robot, expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ensure(joint_names[i] == expected[i], "plan '{}': joint_names[{}] is '{}', expected '{}'",
+           trajectory.motion, i, joint_names[i], expected[i]);
+  }
+}
+
+Plan::Plan(motion::Trajectory trajectory, const model::RobotConfig& robot,
+           std::span<const std::string> joint_names, std::uint64_t id)
+    : id_(id), trajectory_(std::move(trajectory)) {
+  check_plan_robot(trajectory_, robot, joint_names);
+  ensure(trajectory_.knots.size() >= 2, "plan '{}' has {} knot(s); tracking needs at least 2",
+         trajectory_.motion, trajectory_.knots.size());
+  motion::check_trajectory(trajectory_, 1e-6);
+
+  const auto& knots = trajectory_.knots;
+  rpy_.reserve(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    const Vec3 rpy = rpy_from_quaternion(knots[i].orientation());
+    rpy_.push_back(i == 0 ? rpy : unwrap_rpy_near(rpy, rpy_.back()));
+  }
+  acceleration_.reserve(knots.size() - 1);
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const double dt = knots[i + 1].time - knots[i].time;
+    acceleration_.push_back((knots[i + 1].v.tail<kNumJoints>() - knots[i].v.tail<kNumJoints>()) / dt);
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    auto& intervals = stance_[static_cast<std::size_t>(leg)];
+    const auto flag = [leg](const motion::TrajectoryKnot& k) { return k.contacts[static_cast<std::size_t>(leg)]; };
+    for (std::size_t i = 0; i < knots.size(); ++i) {
+      if (!flag(knots[i]) || (i > 0 && flag(knots[i - 1]))) continue;
+      std::size_t j = i;
+      while (j < knots.size() && flag(knots[j])) ++j;
+      intervals.push_back({knots[i].time, j < knots.size() ? knots[j].time : knots.back().time});
+    }
+  }
+}
+
+void Plan::sample(double t, ReferencePoint& out) const {
+  const auto& knots = trajectory_.knots;
+  const double tc = std::clamp(t, start_time(), end_time());
+  out.plan_time = tc;
+  out.knot = motion::interpolate(trajectory_, tc);
+  const std::size_t i = motion::segment_index(trajectory_, tc);
+  const double alpha = (tc - knots[i].time) / (knots[i + 1].time - knots[i].time);
+  out.rpy = (1.0 - alpha) * rpy_[i] + alpha * rpy_[i + 1];
+  // At the knots the interpolated orientation is the knot's own; between them, slerp and the
+  // linear rpy differ at second order, so the rpy stay the plan's (continuous) angles.
+  if (t < start_time() || t >= end_time()) {
+    out.joint_acceleration.setZero();
+  } else {
+    out.joint_acceleration = acceleration_[i];
+  }
+}
+
+bool Plan::in_stance(int leg, double t) const {
+  for (const motion::Interval& s : stance(leg)) {
+    if (t >= s.start && (t < s.end || (s.end == end_time() && t >= end_time()))) return true;
+  }
+  return false;
+}
+
+bool Plan::all_in_stance(double t) const {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!in_stance(leg, t)) return false;
+  }
+  return true;
+}
+
+std::optional<Swing> Plan::swing_at(int leg, double t) const {
+  if (in_stance(leg, t)) return std::nullopt;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Swing swing{-kInf, kInf};
+  for (const motion::Interval& s : stance(leg)) {
+    if (s.end <= t) swing.liftoff = s.end;
+    if (s.start > t) {
+      swing.touchdown = s.start;
+      break;
+    }
+  }
+  return swing;
+}
+
+}  // namespace mato::control
