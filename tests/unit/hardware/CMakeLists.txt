@@ -8,4 +8,6 @@ mato_add_test(test_hardware LABEL hardware
     test_spine_board_emulator.cpp
     test_vn100.cpp
     test_safety.cpp
-  DEPS mato::hardware)
+    test_spine_link.cpp
+    test_realtime.cpp
+  DEPS mato::hardware Threads::Threads)
