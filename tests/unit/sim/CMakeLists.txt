@@ -5,4 +5,9 @@ mato_add_test(test_sim LABEL sim
     test_dynamics.cpp
     test_conservation.cpp
     test_contact.cpp
+    test_motor.cpp
+    test_command.cpp
+    test_terrain_solids.cpp
+    test_determinism.cpp
+    test_spawn_log_config.cpp
   DEPS mato::sim mato::model mato::motion)
