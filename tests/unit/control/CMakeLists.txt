@@ -12,4 +12,7 @@ mato_add_test(test_control LABEL control
     test_orientation.cpp
     test_centroidal_dynamics.cpp
     test_condensing.cpp
-  DEPS mato::control mato_control_test_support)
+    test_mpc_versus_ipopt.cpp
+    test_mpc_reference.cpp
+    test_prediction.cpp
+  DEPS mato::control mato_control_test_support PkgConfig::IPOPT)
