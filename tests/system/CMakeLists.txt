@@ -22,3 +22,10 @@ endfunction()
 mato_add_system_test(test_system_trajectory_late_joiner 21)
 mato_add_system_test(test_system_state_stream 22)
 mato_add_system_test(test_system_discovery 23)
+
+# mato-sim over DDS in lock-step (owned by the sim library's tests).
+mato_add_system_test(sim_system_lockstep 45)
+target_link_libraries(sim_system_lockstep PRIVATE mato_sim_service)
+target_compile_definitions(sim_system_lockstep PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
+add_dependencies(sim_system_lockstep mato-sim)
+set_property(TEST sim_system_lockstep APPEND PROPERTY LABELS sim)

@@ -24,6 +24,8 @@ class CommandGate {
   // changes nothing: the last valid one holds.
   std::optional<std::string> offer(const JointCommand& command, double now);
   void set_estop(bool engaged) { estop_ = engaged; }
+  // Counts a command refused before it could be offered (e.g. malformed on the wire).
+  void note_rejected() { ++rejected_; }
 
   // The drive mode at `now`; counts each entry into the timeout.
   MotorMode update(double now);

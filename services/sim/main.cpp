@@ -1,0 +1,102 @@
+// mato-sim: the ODE simulator as a process. JointCommand in, RobotState out; real time or
+// lock-step (docs/sim.md). main only parses, builds and turns errors into exit statuses:
+// anything wrong with the robot, motion or config files is one line on stderr and exit 2.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "control_signals.hpp"
+#include "mato/core/log.hpp"
+#include "mato/dds/participant.hpp"
+#include "mato/dds/signal_stop.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/sim/ode_runtime.hpp"
+#include "service_config.hpp"
+#include "sim_service.hpp"
+
+namespace {
+
+struct Options {
+  std::string motion;
+  std::string robots_dir;
+  std::string robot;
+  std::string config;
+  std::string clock;
+  std::optional<int> steps_per_command;
+  std::string spawn;
+  std::optional<double> drop_height;
+  std::optional<double> duration;
+  std::optional<double> command_timeout;
+  std::string log;
+  std::string log_level = "info";
+};
+
+mato::sim_service::ServiceConfig build_config(const Options& o, const mato::motion::MotionSpec& spec) {
+  using namespace mato::sim_service;
+  ServiceConfig config = default_config(spec);
+  if (!o.config.empty()) config = load_service_config(o.config, config);
+  if (!o.clock.empty()) config.clock = parse_clock_mode(o.clock);
+  if (o.steps_per_command) config.steps_per_command = *o.steps_per_command;
+  if (!o.spawn.empty()) config.spawn.mode = parse_spawn_mode(o.spawn);
+  if (o.drop_height) config.spawn.drop_height = *o.drop_height;
+  if (o.duration) config.duration = *o.duration;
+  if (o.command_timeout) config.command_timeout = *o.command_timeout;
+  if (!o.log.empty()) config.log_path = o.log;
+  validate(config);
+  return config;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Before any thread exists (DDS starts its own), so that every thread blocks them.
+  mato::sim_service::block_control_signals();
+
+  CLI::App app{"mato-sim: ODE simulator of a mato robot (JointCommand in, RobotState out)", "mato-sim"};
+  Options o;
+  app.add_option("--motion", o.motion, "motion spec (YAML): robot, terrain, gravity, initial pose")->required();
+  app.add_option("--robots-dir", o.robots_dir, "directory of <robot>.yaml (default: <motion dir>/../robots)");
+  app.add_option("--robot", o.robot, "robot YAML (default: <robots-dir>/<motion's robot>.yaml)");
+  app.add_option("--config", o.config, "sim config (YAML: sim, service, dds sections)");
+  app.add_option("--clock", o.clock, "realtime | lockstep");
+  app.add_option("--steps-per-command", o.steps_per_command, "lock-step: physics steps per JointCommand");
+  app.add_option("--spawn", o.spawn, "standing | air");
+  app.add_option("--drop-height", o.drop_height, "spawn in the air this high above the pose (m)");
+  app.add_option("--duration", o.duration, "stop after this much sim time (s); 0 runs until stopped");
+  app.add_option("--command-timeout", o.command_timeout, "sim time without a valid command before damping (s)");
+  app.add_option("--log", o.log, "write the full-rate CSV log here");
+  app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  mato::setup_logging("mato-sim", o.log_level);
+
+  try {
+    namespace fs = std::filesystem;
+    const std::string robots_dir =
+        !o.robots_dir.empty() ? o.robots_dir : (fs::path(o.motion).parent_path() / ".." / "robots").string();
+    const mato::motion::MotionSpec spec = mato::motion::load_motion_spec(o.motion, robots_dir);
+    const std::string robot_yaml = !o.robot.empty() ? o.robot : (fs::path(robots_dir) / (spec.robot + ".yaml")).string();
+    const mato::model::Robot robot = mato::model::load_robot(robot_yaml);
+    const mato::sim_service::ServiceConfig config = build_config(o, spec);
+    mato::sim::ensure_ode_initialized();
+
+    mato::dds::Participant participant(config.dds);
+    mato::dds::SignalStop stop(participant);
+    mato::sim_service::ControlSignals controls;
+    mato::sim_service::SimService service(config, robot, spec, participant);
+    const int status = service.run(stop, controls);
+    std::printf("%s\n", service.summary().c_str());
+    std::fflush(stdout);
+    return status;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mato-sim: error: %s\n", e.what());
+    return 2;
+  }
+}

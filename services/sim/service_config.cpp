@@ -1,0 +1,112 @@
+#include "service_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "mato/core/error.hpp"
+#include "mato/core/yaml.hpp"
+
+namespace mato::sim_service {
+
+const char* to_string(ClockMode mode) { return mode == ClockMode::RealTime ? "realtime" : "lockstep"; }
+
+ClockMode parse_clock_mode(const std::string& text) {
+  if (text == "realtime") return ClockMode::RealTime;
+  if (text == "lockstep") return ClockMode::LockStep;
+  fail("clock must be 'realtime' or 'lockstep', got '{}'", text);
+}
+
+sim::SpawnMode parse_spawn_mode(const std::string& text) {
+  if (text == "standing") return sim::SpawnMode::Standing;
+  if (text == "air") return sim::SpawnMode::InAir;
+  fail("spawn must be 'standing' or 'air', got '{}'", text);
+}
+
+ServiceConfig default_config(const motion::MotionSpec& spec) {
+  ServiceConfig config;
+  config.sim.gravity = spec.gravity;
+  config.sim.contact.friction = spec.options.friction;
+  return config;
+}
+
+namespace {
+
+double positive(const YamlNode& node, const char* key, double fallback) {
+  const std::optional<YamlNode> child = node.find(key);
+  if (!child) return fallback;
+  const double x = child->as<double>();
+  if (!(x > 0.0)) child->fail_here("must be > 0, got {}", x);
+  return x;
+}
+
+int positive_int(const YamlNode& node, const char* key, int fallback) {
+  const std::optional<YamlNode> child = node.find(key);
+  if (!child) return fallback;
+  const int x = child->as<int>();
+  if (x < 1) child->fail_here("must be >= 1, got {}", x);
+  return x;
+}
+
+}  // namespace
+
+ServiceConfig load_service_config(const std::string& path, const ServiceConfig& defaults) {
+  ServiceConfig config = defaults;
+  const YamlNode root = YamlNode::load_file(path);
+  root.expect_only_keys({"sim", "service", "dds"});
+  if (const auto sim = root.find("sim")) config.sim = sim::parse_sim_config(*sim, config.sim);
+  if (const auto s = root.find("service")) {
+    s->expect_only_keys({"clock", "steps_per_command", "publish_every", "command_timeout", "spawn", "drop_height",
+                         "hold_until_first_command", "log", "status_period", "lockstep_resend", "duration"});
+    if (const auto clock = s->find("clock")) {
+      try {
+        config.clock = parse_clock_mode(clock->as<std::string>());
+      } catch (const Error& e) {
+        clock->fail_here("{}", e.what());
+      }
+    }
+    if (const auto spawn = s->find("spawn")) {
+      try {
+        config.spawn.mode = parse_spawn_mode(spawn->as<std::string>());
+      } catch (const Error& e) {
+        spawn->fail_here("{}", e.what());
+      }
+    }
+    config.steps_per_command = positive_int(*s, "steps_per_command", config.steps_per_command);
+    config.publish_every = positive_int(*s, "publish_every", config.publish_every);
+    config.command_timeout = positive(*s, "command_timeout", config.command_timeout);
+    if (const auto drop = s->find("drop_height")) {
+      config.spawn.drop_height = drop->as<double>();
+      if (config.spawn.drop_height < 0.0) drop->fail_here("must be >= 0, got {}", config.spawn.drop_height);
+    }
+    config.hold_until_first_command = s->get_or("hold_until_first_command", config.hold_until_first_command);
+    if (const auto log = s->find("log")) config.log_path = log->as<std::string>();
+    config.status_period = positive(*s, "status_period", config.status_period);
+    config.lockstep_resend = positive(*s, "lockstep_resend", config.lockstep_resend);
+    if (const auto duration = s->find("duration")) {
+      config.duration = duration->as<double>();
+      if (config.duration < 0.0) duration->fail_here("must be >= 0, got {}", config.duration);
+    }
+  }
+  if (const auto dds = root.find("dds"))
+    config.dds = dds::DomainConfig::from_yaml(*dds, std::filesystem::path(path).parent_path());
+  validate(config);
+  return config;
+}
+
+void validate(const ServiceConfig& config) {
+  sim::validate(config.sim);
+  ensure(config.steps_per_command >= 1, "mato-sim: steps_per_command must be >= 1, got {}", config.steps_per_command);
+  ensure(config.publish_every >= 1, "mato-sim: publish_every must be >= 1, got {}", config.publish_every);
+  ensure(std::isfinite(config.command_timeout) && config.command_timeout > 0.0,
+         "mato-sim: command_timeout must be > 0 s, got {}", config.command_timeout);
+  ensure(std::isfinite(config.spawn.drop_height) && config.spawn.drop_height >= 0.0,
+         "mato-sim: drop_height must be >= 0 m, got {}", config.spawn.drop_height);
+  ensure(std::isfinite(config.status_period) && config.status_period > 0.0,
+         "mato-sim: status_period must be > 0 s, got {}", config.status_period);
+  ensure(std::isfinite(config.lockstep_resend) && config.lockstep_resend > 0.0,
+         "mato-sim: lockstep_resend must be > 0 s, got {}", config.lockstep_resend);
+  ensure(std::isfinite(config.duration) && config.duration >= 0.0, "mato-sim: duration must be >= 0 s, got {}",
+         config.duration);
+}
+
+}  // namespace mato::sim_service

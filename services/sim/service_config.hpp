@@ -1,0 +1,45 @@
+#pragma once
+// mato-sim's configuration: the world (mato::sim::SimConfig, section `sim`), how the service
+// drives it (section `service`) and where it meets the others (section `dds`). Defaults come
+// from the motion (gravity, friction) and are overridden by the file, then by the command line.
+#include <optional>
+#include <string>
+
+#include "mato/dds/domain.hpp"
+#include "mato/motion/motion_spec.hpp"
+#include "mato/sim/sim_config.hpp"
+#include "mato/sim/spawn.hpp"
+
+namespace mato::sim_service {
+
+// Real time: paced to the wall clock, publishes every `publish_every` steps, reports the
+// real-time factor and overruns. Lock-step: advances `steps_per_command` steps per received
+// JointCommand and then publishes, as fast as the commands come (deterministic).
+enum class ClockMode { RealTime, LockStep };
+
+struct ServiceConfig {
+  sim::SimConfig sim;
+  ClockMode clock = ClockMode::RealTime;
+  int steps_per_command = 2;          // lock-step: physics steps per command (2 = a 500 Hz controller)
+  int publish_every = 1;              // real time: RobotState every N physics steps
+  double command_timeout = 0.1;       // s of sim time without a valid command -> damping
+  sim::SpawnOptions spawn;            // standing or in the air
+  bool hold_until_first_command = true;  // hold the spawn pose with the YAML gains, else limp
+  std::string log_path;               // full-rate CSV; empty: none
+  double status_period = 1.0;         // s of wall time between status lines
+  double lockstep_resend = 0.1;       // s of wall time without a command before the state is re-sent
+  double duration = 0.0;              // s of sim time to run, 0 = until stopped
+  dds::DomainConfig dds = dds::DomainConfig::from_environment();
+};
+
+const char* to_string(ClockMode mode);
+ClockMode parse_clock_mode(const std::string& text);  // "realtime" | "lockstep"
+sim::SpawnMode parse_spawn_mode(const std::string& text);  // "standing" | "air"
+
+// Defaults seeded from the motion: gravity and the planner's friction coefficient.
+ServiceConfig default_config(const motion::MotionSpec& spec);
+// Reads `path` (sections sim, service, dds; all optional) over `defaults`.
+ServiceConfig load_service_config(const std::string& path, const ServiceConfig& defaults);
+void validate(const ServiceConfig& config);
+
+}  // namespace mato::sim_service
