@@ -22,13 +22,23 @@
 // and when k is a descendant, dtau_j/dq_k = S_j^T G_k with G_k = dF_k/dq_k. The base rows are
 // S_b^T F_0 with S_b = [I [p]x; 0 I], whose own derivative adds [0; -e x F_0,lin] for the
 // base translations.
+//
+// Call order (rnea_derivatives): forward_sweep, add_point_forces, backward_sweep, mass_matrix,
+// rnea_partials. The dynamics derivatives first sweep at a = 0, solve for ddq and the contact
+// forces, then add them with add_acceleration and add_point_forces_to_composites (the RNEA is
+// affine in both) before rnea_partials.
+#include <cmath>
+
 #include "mato/model/configuration.hpp"
 #include "mato/model/derivatives.hpp"
+#include "mato/model/derivatives_sweep.hpp"
 
 namespace mato::model {
 namespace {
 
 using Vec6 = mato::Vec6;
+
+std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
 Vec6 motion_cross(const Vec6& x, const Vec6& y) {
   Vec6 out;
@@ -57,10 +67,9 @@ Mat6 coriolis_matrix(const Mat6& inertia, const Vec6& v) {
   out.leftCols<3>().noalias() = -inertia.leftCols<3>() * w_hat;
   out.rightCols<3>().noalias() = -(inertia.leftCols<3>() * v_hat + inertia.rightCols<3>() * w_hat);
   const Mat3 hl_hat = skew(Vec3(h.head<3>()));
-  const Mat3 ha_hat = skew(Vec3(h.tail<3>()));
   out.block<3, 3>(0, 3) -= hl_hat;
   out.block<3, 3>(3, 0) -= hl_hat;
-  out.block<3, 3>(3, 3) -= ha_hat;
+  out.block<3, 3>(3, 3) -= skew(Vec3(h.tail<3>()));
   out.topRows<3>().noalias() += w_hat * inertia.topRows<3>();
   out.bottomRows<3>().noalias() += v_hat * inertia.topRows<3>() + w_hat * inertia.bottomRows<3>();
   return out;
@@ -68,9 +77,9 @@ Mat6 coriolis_matrix(const Mat6& inertia, const Vec6& v) {
 
 // Joint i's placement in its parent body at position qi.
 void joint_transform(const Model& model, int i, double qi, Mat3& rotation, Vec3& translation) {
-  const SE3& placement = model.joint_placements[static_cast<std::size_t>(i)];
-  const Vec3& axis = model.joint_axes[static_cast<std::size_t>(i)];
-  if (model.joint_types[static_cast<std::size_t>(i)] == JointType::Prismatic) {
+  const SE3& placement = model.joint_placements[at(i)];
+  const Vec3& axis = model.joint_axes[at(i)];
+  if (model.joint_types[at(i)] == JointType::Prismatic) {
     rotation = placement.rotation;
     translation = placement.translation + placement.rotation * (axis * qi);
     return;
@@ -83,11 +92,37 @@ void joint_transform(const Model& model, int i, double qi, Mat3& rotation, Vec3&
   translation = placement.translation;
 }
 
-// World-frame kinematics, body forces and the per-dof column terms; then the composites.
-// With `dynamics` false only the kinematics and the column terms are computed.
-void sweep(const Model& model, DerivativeData& d, const ConstVec& q, const ConstVec& v,
-           const ConstVec& a, const Vec3& gravity, std::span<const PointForce> forces,
-           bool dynamics) {
+// S_b^T x = [x_lin; x_ang - p x x_lin]: generalised force on the base (moment about p).
+Vec6 base_project(const Vec3& p, const Vec6& x) {
+  Vec6 out;
+  out << x.head<3>(), x.tail<3>() - p.cross(x.head<3>());
+  return out;
+}
+
+// The world point force lambda at p as a spatial force, and its rotation term Phi.
+void subtract_point_force(const Vec3& p, const Vec3& lambda, Vec6& force, Mat6x3& phi) {
+  force.head<3>() -= lambda;
+  force.tail<3>() -= p.cross(lambda);
+  const Mat3 l_hat = skew(lambda);
+  phi.topRows<3>() -= l_hat;
+  phi.bottomRows<3>().noalias() -= skew(p) * l_hat;
+}
+
+Vec3 frame_position(const Model& model, const DerivativeData& d, const PointForce& pf) {
+  ensure(pf.frame >= 0 && pf.frame < static_cast<FrameIndex>(model.frames.size()),
+         "rnea_derivatives: external force at frame index {} (model has {} frames)", pf.frame,
+         model.frames.size());
+  const Frame& frame = model.frames[at(pf.frame)];
+  const auto& body = d.bodies[at(frame.body)];
+  return body.rotation * frame.placement.translation + body.position;
+}
+
+}  // namespace
+
+namespace detail {
+
+void forward_sweep(const Model& model, DerivativeData& d, const ConstVec& q, const ConstVec& v,
+                   const ConstVec& a, const Vec3& gravity, bool dynamics) {
   check_sizes(model, "q", q.size(), model.nq);
   check_sizes(model, "v", v.size(), model.nv);
   check_sizes(model, "a", a.size(), model.nv);
@@ -99,14 +134,13 @@ void sweep(const Model& model, DerivativeData& d, const ConstVec& q, const Const
   const Vec3 pdd = a.head<3>(), omegad = a.segment<3>(3);
   base.v << pd + p.cross(omega), omega;
   base.a << pdd + pd.cross(omega) + p.cross(omegad) - gravity, omegad;
-  for (int m = 0; m < 6; ++m) {
-    d.S.col(m).setZero();
-    d.alpha.col(m).setZero();
-    d.w.col(m).setZero();
-    d.beta.col(m).setZero();
-    d.gamma.col(m).setZero();
-  }
+  d.S.leftCols<6>().setZero();
+  d.alpha.leftCols<6>().setZero();
+  d.w.leftCols<6>().setZero();
+  d.beta.leftCols<6>().setZero();
+  d.gamma.leftCols<6>().setZero();
   for (int m = 0; m < 3; ++m) {
+    // Translations move every world quantity rigidly: all their column terms vanish.
     const Vec3 e = Vec3::Unit(m);
     d.S(m, m) = 1.0;
     d.S.col(3 + m) << p.cross(e), e;
@@ -119,18 +153,18 @@ void sweep(const Model& model, DerivativeData& d, const ConstVec& q, const Const
     d.gamma.col(3 + m).head<3>() -= pd.cross(e);
   }
   for (int i = 0; i < model.nbodies; ++i) {
-    auto& body = d.bodies[static_cast<std::size_t>(i)];
+    auto& body = d.bodies[at(i)];
     if (i > 0) {
-      const auto& parent = d.bodies[static_cast<std::size_t>(model.parents[static_cast<std::size_t>(i)])];
-      const int k = model.idx_v[static_cast<std::size_t>(i)];
+      const auto& parent = d.bodies[at(model.parents[at(i)])];
+      const int k = model.idx_v[at(i)];
       Mat3 r;
       Vec3 t;
-      joint_transform(model, i, q[model.idx_q[static_cast<std::size_t>(i)]], r, t);
+      joint_transform(model, i, q[model.idx_q[at(i)]], r, t);
       body.rotation.noalias() = parent.rotation * r;
       body.position = parent.position + parent.rotation * t;
-      const Vec3 axis = body.rotation * model.joint_axes[static_cast<std::size_t>(i)];
+      const Vec3 axis = body.rotation * model.joint_axes[at(i)];
       Vec6 s;
-      if (model.joint_types[static_cast<std::size_t>(i)] == JointType::Prismatic) {
+      if (model.joint_types[at(i)] == JointType::Prismatic) {
         s << axis, Vec3::Zero();
       } else {
         s << body.position.cross(axis), axis;
@@ -145,98 +179,161 @@ void sweep(const Model& model, DerivativeData& d, const ConstVec& q, const Const
       d.gamma.col(k) = 2.0 * w;
     }
     if (!dynamics) continue;
-    const Inertia& local = model.inertias[static_cast<std::size_t>(i)];
+    const Inertia& local = model.inertias[at(i)];
     const Inertia world{local.mass, body.rotation * local.lever + body.position,
                         body.rotation * local.rotational * body.rotation.transpose()};
     body.inertia = world.matrix();
-    const Vec6 h = body.inertia * body.v;
-    body.force = body.inertia * body.a + force_cross(body.v, h);
+    body.Ic = body.inertia;
+    body.force.noalias() = body.inertia * body.a;
+    body.force += force_cross(body.v, body.inertia * body.v);
     body.Bc = coriolis_matrix(body.inertia, body.v);
     body.Phic.setZero();
   }
-  if (!dynamics) return;
+}
+
+void add_point_forces(const Model& model, DerivativeData& d, std::span<const PointForce> forces) {
   for (const PointForce& pf : forces) {
-    ensure(pf.frame >= 0 && pf.frame < static_cast<FrameIndex>(model.frames.size()),
-           "rnea_derivatives: external force at frame index {} (model has {} frames)", pf.frame,
-           model.frames.size());
-    const Frame& frame = model.frames[static_cast<std::size_t>(pf.frame)];
-    auto& body = d.bodies[static_cast<std::size_t>(frame.body)];
-    const Vec3 at = body.rotation * frame.placement.translation + body.position;
-    body.force.head<3>() -= pf.force;
-    body.force.tail<3>() -= at.cross(pf.force);
-    const Mat3 l_hat = skew(pf.force);
-    body.Phic.topRows<3>() -= l_hat;
-    body.Phic.bottomRows<3>() -= skew(at) * l_hat;
+    const Vec3 p = frame_position(model, d, pf);
+    auto& body = d.bodies[at(model.frames[at(pf.frame)].body)];
+    subtract_point_force(p, pf.force, body.force, body.Phic);
   }
+}
+
+void backward_sweep(const Model& model, DerivativeData& d) {
   for (int i = model.nbodies - 1; i > 0; --i) {
-    const auto& body = d.bodies[static_cast<std::size_t>(i)];
-    auto& parent = d.bodies[static_cast<std::size_t>(model.parents[static_cast<std::size_t>(i)])];
-    parent.inertia += body.inertia;
+    const auto& body = d.bodies[at(i)];
+    auto& parent = d.bodies[at(model.parents[at(i)])];
+    parent.Ic += body.Ic;
     parent.Bc += body.Bc;
     parent.force += body.force;
     parent.Phic += body.Phic;
   }
 }
 
-// S_b^T x = [x_lin; x_ang - p x x_lin]: generalised force on the base (moment about p).
-Vec6 base_project(const Vec3& p, const Vec6& x) {
-  Vec6 out;
-  out << x.head<3>(), x.tail<3>() - p.cross(x.head<3>());
-  return out;
+void add_acceleration(const Model& model, DerivativeData& d, const ConstVec& dv) {
+  check_sizes(model, "ddq", dv.size(), model.nv);
+  auto& base = d.bodies[0];
+  base.delta << dv.head<3>() + base.position.cross(dv.segment<3>(3)), dv.segment<3>(3);
+  for (int m = 3; m < 6; ++m) d.alpha.col(m) += motion_cross(d.S.col(m), base.delta);
+  for (int i = 1; i < model.nbodies; ++i) {
+    auto& body = d.bodies[at(i)];
+    const auto& parent = d.bodies[at(model.parents[at(i)])];
+    const int k = model.idx_v[at(i)];
+    d.alpha.col(k) += motion_cross(d.S.col(k), parent.delta);
+    body.delta = parent.delta + d.S.col(k) * dv[k];
+  }
+  for (int i = 0; i < model.nbodies; ++i) {
+    auto& body = d.bodies[at(i)];
+    body.a += body.delta;
+    body.delta = body.inertia * body.delta;  // now the body's extra force
+  }
+  for (int i = model.nbodies - 1; i > 0; --i) {
+    d.bodies[at(model.parents[at(i)])].delta += d.bodies[at(i)].delta;
+  }
+  for (auto& body : d.bodies) body.force += body.delta;
 }
 
-void assemble(const Model& model, DerivativeData& d) {
-  const int nv = model.nv;
+void add_point_forces_to_composites(const Model& model, DerivativeData& d,
+                                    std::span<const PointForce> forces) {
+  for (const PointForce& pf : forces) {
+    const Vec3 p = frame_position(model, d, pf);
+    for (int i = model.frames[at(pf.frame)].body; i >= 0; i = model.parents[at(i)]) {
+      auto& body = d.bodies[at(i)];
+      subtract_point_force(p, pf.force, body.force, body.Phic);
+    }
+  }
+}
+
+void mass_matrix(const Model& model, DerivativeData& d) {
+  const Vec3& p0 = d.bodies[0].position;
   for (int i = 1; i < model.nbodies; ++i) {
-    const auto& body = d.bodies[static_cast<std::size_t>(i)];
-    const int j = model.idx_v[static_cast<std::size_t>(i)];
-    d.u.col(j).noalias() = body.inertia * d.S.col(j);
+    const int j = model.idx_v[at(i)];
+    d.u.col(j).noalias() = d.bodies[at(i)].Ic * d.S.col(j);
+  }
+  // Base block and base-joint coupling: S_b^T Ic S_k for k on the body of the column.
+  for (int k = 0; k < model.nv; ++k) {
+    const int bk = d.dof_body[at(k)];
+    const Vec6 mc = k < 6 ? Vec6(d.bodies[0].Ic * d.S.col(k)) : Vec6(d.u.col(k));
+    d.M.col(k).head<6>() = base_project(p0, mc);
+    if (k >= 6) d.M.row(k).head<6>() = d.M.col(k).head<6>().transpose();
+    if (k < 6) continue;
+    // Joint rows of the body and its descendants: u_j . S_k, mirrored.
+    for (int i = bk; i <= model.subtree_last[at(bk)]; ++i) {
+      const int j = model.idx_v[at(i)];
+      d.M(j, k) = d.u.col(j).dot(d.S.col(k));
+      d.M(k, j) = d.M(j, k);
+    }
+    d.M(k, k) += model.armature[k];
+  }
+}
+
+void generalized_forces(const Model& model, const DerivativeData& d, VecX& tau) {
+  tau.head<6>() = base_project(d.bodies[0].position, d.bodies[0].force);
+  for (int i = 1; i < model.nbodies; ++i) {
+    const int j = model.idx_v[at(i)];
+    tau[j] = d.S.col(j).dot(d.bodies[at(i)].force);
+  }
+}
+
+void rnea_partials(const Model& model, DerivativeData& d) {
+  for (int i = 1; i < model.nbodies; ++i) {
+    const auto& body = d.bodies[at(i)];
+    const int j = model.idx_v[at(i)];
+    d.u.col(j).noalias() = body.Ic * d.S.col(j);
     d.b.col(j).noalias() = body.Bc.transpose() * d.S.col(j);
     d.phi.col(j).noalias() = body.Phic.transpose() * d.S.col(j);
   }
   const Vec3& p0 = d.bodies[0].position;
   const Vec6& f0 = d.bodies[0].force;
-  for (int k = 0; k < nv; ++k) {
-    const int bk = d.dof_body[static_cast<std::size_t>(k)];
-    const auto& body = d.bodies[static_cast<std::size_t>(bk)];
+  for (int k = 0; k < model.nv; ++k) {
+    const int bk = d.dof_body[at(k)];
+    const auto& body = d.bodies[at(bk)];
     const Vec6 s = d.S.col(k);
     const Vec6 x = d.beta.col(k) - d.alpha.col(k);
     const Vec6 wk = d.w.col(k);
-    const Vec6 g = force_cross(s, body.force) + body.inertia * x - body.Bc * wk +
-                   body.Phic * s.tail<3>();
-    const Vec6 h = body.Bc * s - body.inertia * d.gamma.col(k);
-    const Vec6 mc = body.inertia * s;
+    const Vec6 gk = d.gamma.col(k);
+    // G = dF_bk/dq_k and H = dF_bk/dv_k: the derivatives of the dof's subtree force.
+    Vec6 g = force_cross(s, body.force);
+    g.noalias() += body.Ic * x;
+    g.noalias() -= body.Bc * wk;
+    g.noalias() += body.Phic * s.tail<3>();
+    Vec6 h;
+    h.noalias() = body.Bc * s;
+    h.noalias() -= body.Ic * gk;
     // Base rows.
     d.dtau_dq.col(k).head<6>() = base_project(p0, g);
     if (k < 3) d.dtau_dq.col(k).segment<3>(3) -= Vec3::Unit(k).cross(f0.head<3>());
     d.dtau_dv.col(k).head<6>() = base_project(p0, h);
-    d.M.col(k).head<6>() = base_project(p0, mc);
-    // Joint rows of strict ancestors of the dof's body.
+    // Joint rows of strict ancestors of the dof's body: S_j . G, S_j . H.
     if (bk > 0) {
-      for (int i = model.parents[static_cast<std::size_t>(bk)]; i > 0; i = model.parents[static_cast<std::size_t>(i)]) {
-        const int j = model.idx_v[static_cast<std::size_t>(i)];
-        const Vec6 sj = d.S.col(j);
-        d.dtau_dq(j, k) = sj.dot(g);
-        d.dtau_dv(j, k) = sj.dot(h);
-        d.M(j, k) = sj.dot(mc);
+      for (int i = model.parents[at(bk)]; i > 0; i = model.parents[at(i)]) {
+        const int j = model.idx_v[at(i)];
+        d.dtau_dq(j, k) = d.S.col(j).dot(g);
+        d.dtau_dv(j, k) = d.S.col(j).dot(h);
       }
     }
     // Joint rows of the dof's body and its descendants.
-    const int last = model.subtree_last[static_cast<std::size_t>(bk)];
-    for (int i = bk > 0 ? bk : 1; i <= last; ++i) {
-      const int j = model.idx_v[static_cast<std::size_t>(i)];
+    for (int i = bk > 0 ? bk : 1; i <= model.subtree_last[at(bk)]; ++i) {
+      const int j = model.idx_v[at(i)];
       d.dtau_dq(j, k) = d.u.col(j).dot(x) - d.b.col(j).dot(wk) + d.phi.col(j).dot(s.tail<3>());
-      d.dtau_dv(j, k) = d.b.col(j).dot(s) - d.u.col(j).dot(d.gamma.col(k));
-      d.M(j, k) = d.u.col(j).dot(s);
+      d.dtau_dv(j, k) = d.b.col(j).dot(s) - d.u.col(j).dot(gk);
     }
-  }
-  for (int i = 1; i < model.nbodies; ++i) {
-    const int j = model.idx_v[static_cast<std::size_t>(i)];
-    d.M(j, j) += model.armature[j];
   }
 }
 
-}  // namespace
+PointState point_state(const Model& model, const DerivativeData& d, FrameIndex frame_index,
+                       const Vec3& gravity) {
+  const Frame& frame = model.frames[at(frame_index)];
+  const auto& body = d.bodies[at(frame.body)];
+  PointState out;
+  out.position = body.rotation * frame.placement.translation + body.position;
+  out.velocity = point_velocity(body.v, out.position);
+  out.acceleration = point_velocity(body.a, out.position) +
+                     Vec3(body.v.tail<3>()).cross(out.velocity) + gravity;
+  return out;
+}
+
+}  // namespace detail
 
 DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
     : max_contacts(max_contacts_in) {
@@ -257,7 +354,7 @@ DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
   v_plus = VecX::Zero(nv);
   v_plus_dq = MatX::Zero(nv, nv);
   v_plus_dv = MatX::Zero(nv, nv);
-  bodies.resize(static_cast<std::size_t>(model.nbodies));
+  bodies.resize(at(model.nbodies));
   S = Mat6X::Zero(6, nv);
   alpha = Mat6X::Zero(6, nv);
   w = Mat6X::Zero(6, nv);
@@ -272,19 +369,42 @@ DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
   dac_dv = MatX::Zero(nc, nv);
   Cq = MatX::Zero(nc, nv);
   Cv = MatX::Zero(nc, nv);
+  L = MatX::Zero(nv, nv);
+  U = MatX::Zero(nv, nv);
+  D = VecX::Zero(nv);
+  dof_ancestors.resize(at(nv));
+  dof_subtree_end.assign(at(nv), nv);
+  for (int k = 0; k < nv; ++k) {
+    for (int i = model.dof_parents[at(k)]; i >= 0; i = model.dof_parents[at(i)]) dof_ancestors[at(k)].push_back(i);
+  }
   Minv = MatX::Zero(nv, nv);
   Y = MatX::Zero(nv, nc);
   Lambda = MatX::Zero(nc, nc);
   Q = MatX::Zero(nv, nc);
   P = MatX::Zero(nv, nv);
-  llt_M = Eigen::LLT<MatX>(nv);
-  llt_schur = Eigen::LLT<MatX>(nc);
-  point_forces.reserve(static_cast<std::size_t>(max_contacts));
+  kkt = MatX::Zero(nv + nc, nv + nc);
+  kkt_rhs = MatX::Zero(nv + nc, 2 * nv);
+  kkt_out = MatX::Zero(nv + nc, 2 * nv);
+  point_forces.reserve(at(max_contacts));
   scratch_v = VecX::Zero(nv);
   scratch_a = VecX::Zero(nv);
-  dof_body.assign(static_cast<std::size_t>(nv), 0);
+  rhs = VecX::Zero(nc);
+  dof_body.assign(at(nv), 0);
+  dof_branch.assign(at(nv), -1);
   for (int i = 1; i < model.nbodies; ++i) {
-    dof_body[static_cast<std::size_t>(model.idx_v[static_cast<std::size_t>(i)])] = i;
+    dof_body[at(model.idx_v[at(i)])] = i;
+    if (model.parents[at(i)] != 0) continue;
+    // Bodies are depth-first with one dof each, so a subtree is a contiguous dof range.
+    const int last = model.subtree_last[at(i)];
+    const Branch branch{model.idx_v[at(i)], model.idx_v[at(last)] + 1};
+    ensure(branch.end - branch.first == last - i + 1,
+           "DerivativeData: model '{}' has a subtree whose dofs are not contiguous", model.name);
+    for (int k = branch.first; k < branch.end; ++k) dof_branch[at(k)] = static_cast<int>(branches.size());
+    branches.push_back(branch);
+  }
+  contact_branch.reserve(at(max_contacts));
+  for (int i = 1; i < model.nbodies; ++i) {
+    dof_subtree_end[at(model.idx_v[at(i)])] = model.idx_v[at(model.subtree_last[at(i)])] + 1;
   }
 }
 
@@ -297,13 +417,16 @@ void rnea_derivatives(const Model& model, DerivativeData& deriv, const ConstVec&
 void rnea_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
                       const ConstVec& v, const ConstVec& a,
                       std::span<const PointForce> external_forces, const Vec3& gravity) {
-  sweep(model, deriv, q, v, a, gravity, external_forces, true);
-  assemble(model, deriv);
+  detail::forward_sweep(model, deriv, q, v, a, gravity, true);
+  detail::add_point_forces(model, deriv, external_forces);
+  detail::backward_sweep(model, deriv);
+  detail::mass_matrix(model, deriv);
+  detail::rnea_partials(model, deriv);
 }
 
 void kinematics_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
                             const ConstVec& v, const ConstVec& a) {
-  sweep(model, deriv, q, v, a, model.gravity, {}, false);
+  detail::forward_sweep(model, deriv, q, v, a, model.gravity, false);
 }
 
 void frame_point_derivatives(const Model& model, const DerivativeData& d, FrameIndex frame_index,
@@ -316,8 +439,8 @@ void frame_point_derivatives(const Model& model, const DerivativeData& d, FrameI
     ensure(m->rows() == 3 && m->cols() == model.nv,
            "frame_point_derivatives: output is {}x{}, expected 3x{}", m->rows(), m->cols(), model.nv);
   }
-  const Frame& frame = model.frames[static_cast<std::size_t>(frame_index)];
-  const auto& body = d.bodies[static_cast<std::size_t>(frame.body)];
+  const Frame& frame = model.frames[at(frame_index)];
+  const auto& body = d.bodies[at(frame.body)];
   const Vec3 p = body.rotation * frame.placement.translation + body.position;
   const Vec3 omega = body.v.tail<3>();
   const Vec3 vp = point_velocity(body.v, p);
@@ -341,10 +464,10 @@ void frame_point_derivatives(const Model& model, const DerivativeData& d, FrameI
     da_dv.col(k) = point_velocity(motion_cross(s, body.v) - d.gamma.col(k), p) + s_ang.cross(vp) +
                    omega.cross(s_p);
   };
-  for (int k = 0; k < 6; ++k) column(k);
-  for (int i = frame.body; i > 0; i = model.parents[static_cast<std::size_t>(i)]) {
-    column(model.idx_v[static_cast<std::size_t>(i)]);
-  }
+  // Base translations move the point one-to-one and change no velocity or acceleration.
+  J.leftCols<3>().setIdentity();
+  for (int k = 3; k < 6; ++k) column(k);
+  for (int i = frame.body; i > 0; i = model.parents[at(i)]) column(model.idx_v[at(i)]);
 }
 
 }  // namespace mato::model

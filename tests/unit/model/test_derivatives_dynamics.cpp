@@ -41,16 +41,16 @@ class DynamicsDerivatives : public ::testing::TestWithParam<Scenario> {
 TEST_P(DynamicsDerivatives, ForwardDynamicsMatchesFiniteDifferences) {
   const Model& m = model();
   std::mt19937 rng(21);
-  Data data(m), fd_data(m);
+  Data fd_data(m);
   DerivativeData deriv(m);
   const VecX q = random_configuration(m, rng);
   const VecX v = random_vector(rng, m.nv, 2.0);
   const VecX tau = random_vector(rng, m.nv, 10.0);
-  forward_dynamics_derivatives(m, data, deriv, q, v, tau);
+  forward_dynamics_derivatives(m, deriv, q, v, tau);
   const auto ddq = [&](const VecX& qq, const VecX& vv, const VecX& tt) -> VecX {
     return forward_dynamics(m, fd_data, qq, vv, tt);
   };
-  EXPECT_TRUE(near_fd(deriv.ddq, ddq(q, v, tau), 1e-12));
+  EXPECT_TRUE(near_fd(deriv.ddq, ddq(q, v, tau), 1e-10));
   EXPECT_TRUE(near_fd(deriv.ddq_dq, fd_dq(m, q, [&](const VecX& x) { return ddq(x, v, tau); }), kTol));
   EXPECT_TRUE(near_fd(deriv.ddq_dv, fd_dx(v, [&](const VecX& x) { return ddq(q, x, tau); }), kTol));
   EXPECT_TRUE(near_fd(deriv.ddq_dtau, fd_dx(tau, [&](const VecX& x) { return ddq(q, v, x); }), kTol));
@@ -74,7 +74,7 @@ TEST_P(DynamicsDerivatives, ContactDynamicsMatchesFiniteDifferences) {
     for (const FrameIndex f : feet) anchors.push_back(frame_placement(m, data, f).translation + random_vector(rng, 3, 0.01));
     const std::span<const Vec3> anchor_span =
         options.baumgarte_position != 0.0 ? std::span<const Vec3>(anchors) : std::span<const Vec3>();
-    contact_dynamics_derivatives(m, data, deriv, q, v, tau, feet, options, anchor_span);
+    contact_dynamics_derivatives(m, deriv, q, v, tau, feet, options, anchor_span);
     const auto solve = [&](const VecX& qq, const VecX& vv, const VecX& tt, bool forces) -> VecX {
       contact_dynamics(m, fd_data, qq, vv, tt, feet, options, anchor_span);
       return forces ? VecX(fd_data.contact_forces()) : fd_data.ddq;
@@ -85,7 +85,7 @@ TEST_P(DynamicsDerivatives, ContactDynamicsMatchesFiniteDifferences) {
       const MatX& d_dv = forces ? deriv.lambda_dv : deriv.ddq_dv;
       const MatX& d_dtau = forces ? deriv.lambda_dtau : deriv.ddq_dtau;
       const auto rows = [&](const MatX& x) -> MatX { return forces ? MatX(x.topRows(n)) : x; };
-      EXPECT_TRUE(near_fd(forces ? VecX(deriv.lambda.head(n)) : deriv.ddq, solve(q, v, tau, forces), 1e-12)) << what;
+      EXPECT_TRUE(near_fd(forces ? VecX(deriv.lambda.head(n)) : deriv.ddq, solve(q, v, tau, forces), 1e-10)) << what;
       EXPECT_TRUE(near_fd(rows(d_dq), fd_dq(m, q, [&](const VecX& x) { return solve(x, v, tau, forces); }), kTol))
           << what << "/dq, trial " << trial;
       EXPECT_TRUE(near_fd(rows(d_dv), fd_dx(v, [&](const VecX& x) { return solve(q, x, tau, forces); }), kTol))
@@ -103,16 +103,17 @@ TEST_P(DynamicsDerivatives, ImpulseDynamicsMatchesFiniteDifferences) {
   const double e = GetParam().restitution;
   const double reg = GetParam().options.regularization;
   std::mt19937 rng(8);
-  Data data(m, 4), fd_data(m, 4);
+  Data fd_data(m, 4);
   DerivativeData deriv(m, 4);
   const VecX q = bent_leg_configuration(m, robot().config.standing_joints, rng);
   const VecX v = random_vector(rng, m.nv, 1.5);
-  impulse_dynamics_derivatives(m, data, deriv, q, v, feet, e, reg);
+  impulse_dynamics_derivatives(m, deriv, q, v, feet, e, reg);
   const auto solve = [&](const VecX& qq, const VecX& vv, bool impulses) -> VecX {
     impulse_dynamics(m, fd_data, qq, vv, feet, e, reg);
     return impulses ? VecX(fd_data.contact_forces()) : fd_data.dq_after;
   };
-  EXPECT_TRUE(near_fd(deriv.v_plus, solve(q, v, false), 1e-12));
+  EXPECT_TRUE(near_fd(deriv.v_plus, solve(q, v, false), 1e-10));
+  EXPECT_TRUE(near_fd(deriv.lambda.head(n), solve(q, v, true), 1e-10));
   EXPECT_TRUE(near_fd(deriv.v_plus_dq, fd_dq(m, q, [&](const VecX& x) { return solve(x, v, false); }), kTol));
   EXPECT_TRUE(near_fd(deriv.v_plus_dv, fd_dx(v, [&](const VecX& x) { return solve(q, x, false); }), kTol));
   EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(n), fd_dq(m, q, [&](const VecX& x) { return solve(x, v, true); }), kTol));
@@ -140,22 +141,27 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(DynamicsDerivativesErrors, TooManyContactsAndStraightLegsAreReported) {
   const Robot& r = mini_cheetah();
   const Model& m = r.model;
-  Data data(m, 4);
   DerivativeData deriv(m, 2);
   std::mt19937 rng(1);
   const VecX q = bent_leg_configuration(m, r.config.standing_joints, rng);
   const VecX zero = VecX::Zero(m.nv);
   const std::vector<FrameIndex> feet(r.foot_frames.begin(), r.foot_frames.end());
-  EXPECT_THAT(message_of([&] { contact_dynamics_derivatives(m, data, deriv, q, zero, zero, feet); }),
+  EXPECT_THAT(message_of([&] { contact_dynamics_derivatives(m, deriv, q, zero, zero, feet); }),
               ::testing::HasSubstr("4 contacts, but DerivativeData was built for at most 2"));
   // The same foot twice: J M^-1 J^T is singular.
   DerivativeData deriv4(m, 4);
   const std::vector<FrameIndex> twice{feet[0], feet[0]};
   ContactOptions regularized;
   regularized.regularization = 1e-8;
-  EXPECT_THAT(message_of([&] { impulse_dynamics_derivatives(m, data, deriv4, q, zero, twice, 0.0, 0.0); }),
+  EXPECT_THAT(message_of([&] { impulse_dynamics_derivatives(m, deriv4, q, zero, twice, 0.0, 0.0); }),
               ::testing::HasSubstr("rank"));
-  EXPECT_NO_THROW(contact_dynamics_derivatives(m, data, deriv4, q, zero, zero, twice, regularized));
+  EXPECT_THAT(message_of([&] { contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice); }),
+              ::testing::HasSubstr("rank deficient"));
+  EXPECT_NO_THROW(contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice, regularized));
+  ContactOptions with_position = regularized;
+  with_position.baumgarte_position = 10.0;
+  EXPECT_THAT(message_of([&] { contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice, with_position); }),
+              ::testing::HasSubstr("needs one anchor per contact"));
 }
 
 }  // namespace

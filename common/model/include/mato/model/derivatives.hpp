@@ -13,14 +13,15 @@
 // Ic, composite Coriolis matrices Bc and composite forces F in a backward sweep, then every
 // entry of dtau/dq and dtau/dv is a few dot products (O(nv * depth)). The dynamics derivatives
 // come from the KKT identity: with K = [M J^T; J 0] and R = rnea(q, v, ddq, lambda),
-//   [d ddq; -d lambda] = K^-1 [d tau - dR; -d a_c],
-// where a_c (the classical acceleration of the contact points at fixed ddq) is the constraint.
+//   [d ddq; -d lambda] = K^-1 [d tau - dR; -d C],
+// where C, the contact constraint at fixed ddq, is the classical acceleration of the contact
+// points plus the Baumgarte terms. The *_dynamics_derivatives functions also evaluate the
+// dynamics themselves (same equations and results as forward_dynamics, contact_dynamics and
+// impulse_dynamics), sharing one sweep and one factorisation with the derivatives.
 #include <span>
-
-#include <Eigen/Cholesky>
+#include <vector>
 
 #include "mato/model/contact_dynamics.hpp"
-#include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
 #include "mato/model/rnea.hpp"
 
@@ -36,7 +37,7 @@ struct DerivativeData {
   explicit DerivativeData(const Model& model, int max_contacts = 4);
 
   // rnea_derivatives: d tau / dq, d tau / dv, and M = d tau / da (armature included).
-  // Entries between dofs that do not share a branch of the tree are structurally zero.
+  // Entries between dofs on different branches of the tree are structurally zero.
   MatX dtau_dq, dtau_dv, M;
 
   // forward_dynamics_derivatives and contact_dynamics_derivatives (ddq = dv/dt).
@@ -55,15 +56,26 @@ struct DerivativeData {
 
   // ---- workspace (world frame: spatial vectors at the world origin, [linear; angular]) ----
   struct Body {
-    Mat3 rotation;                       // body frame in world
+    Mat3 rotation;                  // body frame in world
     Vec3 position;
-    Vec6 v, a;                           // twist and acceleration (a includes -gravity)
-    Vec6 force;                          // subtree force F after the backward sweep
-    Mat6 inertia, Bc;                    // composite inertia Ic and Coriolis matrix Bc
-    Mat6x3 Phic = Mat6x3::Zero();        // d(external forces)/d(rotation) composite
+    Vec6 v, a;                      // twist and acceleration (a includes -gravity)
+    Mat6 inertia;                   // the body's own spatial inertia
+    Mat6 Ic, Bc;                    // composite inertia and Coriolis matrix of the subtree
+    Vec6 force;                     // composite force F of the subtree
+    Mat6x3 Phic = Mat6x3::Zero();   // composite d(world point forces)/d(rotation)
+    Vec6 delta;                     // scratch
   };
   std::vector<Body> bodies;
   std::vector<int> dof_body;  // body whose joint owns velocity dof k (0 for the base)
+  // Branches: the subtrees hanging from the base (the legs), as dof ranges [first, end).
+  // Dynamics derivatives of a branch's dofs involve only the base, that branch and the
+  // contacts on it, which the KKT products exploit.
+  struct Branch {
+    int first = 0, end = 0;
+  };
+  std::vector<Branch> branches;
+  std::vector<int> dof_branch;      // branch of dof k (-1 for the base)
+  std::vector<int> contact_branch;  // branch of each contact of the last call (-1: on the base)
   // Per velocity dof k: motion axis S_k and the column terms of the q / v derivatives.
   Mat6X S, alpha, w, beta, gamma;
   // Per velocity dof j (rows): Ic S_j, Bc^T S_j, Phic^T S_j of the dof's own body.
@@ -72,20 +84,23 @@ struct DerivativeData {
   // Contact point derivatives (3 rows per contact): J, d v_c/dq, d a_c/dq, d a_c/dv, and
   // the constraint derivatives C_q, C_v (a_c plus the Baumgarte terms).
   MatX Jc, dvc_dq, dac_dq, dac_dv, Cq, Cv;
-  // KKT blocks: M^-1, Y = M^-1 J^T, Lambda = (J M^-1 J^T + reg)^-1, Q = Y Lambda,
-  // P = M^-1 - Q Y^T (so K^-1 = [P Q; Q^T -Lambda]).
-  MatX Minv, Y, Lambda, Q, P;
-  Eigen::LLT<MatX> llt_M, llt_schur;
+  // KKT blocks: M = L^T D L (tree-sparse), M^-1, Y = M^-1 J^T,
+  // Lambda = (J M^-1 J^T + reg)^-1, Q = Y Lambda, P = M^-1 - Q Y^T (so K^-1 = [P Q; Q^T -Lambda]),
+  // and kkt = [-P -Q; Q^T -Lambda], which maps [R_x; C_x] to [ddq_x; lambda_x].
+  MatX L, U, Minv, Y, Lambda, Q, P;  // U = L^-1
+  VecX D;
+  std::vector<std::vector<int>> dof_ancestors;  // strict ancestor dofs of each dof, nearest first
+  std::vector<int> dof_subtree_end;             // dof k's subtree is [k, dof_subtree_end[k])
+  MatX kkt, kkt_rhs, kkt_out;
   std::vector<PointForce> point_forces;
-  VecX scratch_v, scratch_a;  // nv
+  VecX scratch_v, scratch_a, rhs;  // nv, nv, 3 max_contacts
 };
 
 // dtau/dq, dtau/dv, M of rnea(q, v, a, external_forces) (gravity = model.gravity). Also
-// leaves the kinematics in `deriv` for frame_point_derivatives.
+// leaves the kinematics for frame_point_derivatives.
 void rnea_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
                       const ConstVec& v, const ConstVec& a,
                       std::span<const PointForce> external_forces = {});
-
 // The same with an explicit gravity (e.g. zero: then rnea(q, 0, a, f) = M a - sum J^T f).
 void rnea_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
                       const ConstVec& v, const ConstVec& a,
@@ -97,30 +112,31 @@ void kinematics_derivatives(const Model& model, DerivativeData& deriv, const Con
                             const ConstVec& v, const ConstVec& a);
 
 // Derivatives of a frame origin's world velocity v_c = J v and classical acceleration
-// a_c = J a + dJ/dt v at the state of the last rnea_derivatives or kinematics_derivatives call: J (3 x nv),
-// dv_c/dq, da_c/dq, da_c/dv (each 3 x nv, d a_c / da = J). Columns of dofs that do not move
-// the frame are zero.
+// a_c = J a + dJ/dt v at the state of the last rnea_derivatives or kinematics_derivatives call:
+// J (3 x nv), dv_c/dq, da_c/dq, da_c/dv (each 3 x nv; d a_c / da = J). Columns of dofs that
+// do not move the frame are zero.
 void frame_point_derivatives(const Model& model, const DerivativeData& deriv, FrameIndex frame,
                              Eigen::Ref<MatX> J, Eigen::Ref<MatX> dv_dq, Eigen::Ref<MatX> da_dq,
                              Eigen::Ref<MatX> da_dv);
 
 // ddq = forward_dynamics(q, v, tau) and ddq_dq, ddq_dv, ddq_dtau (= M^-1).
-void forward_dynamics_derivatives(const Model& model, Data& data, DerivativeData& deriv,
-                                  const ConstVec& q, const ConstVec& v, const ConstVec& tau);
+void forward_dynamics_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
+                                  const ConstVec& v, const ConstVec& tau);
 
 // ddq, lambda = contact_dynamics(q, v, tau, contacts, options, anchors) and their derivatives
-// (the Baumgarte terms and the regularisation included).
-void contact_dynamics_derivatives(const Model& model, Data& data, DerivativeData& deriv,
-                                  const ConstVec& q, const ConstVec& v, const ConstVec& tau,
+// ddq_dq, ddq_dv, ddq_dtau, lambda_dq, lambda_dv, lambda_dtau (Baumgarte terms and
+// regularisation included). Throws mato::Error for rank-deficient contacts without
+// regularisation, too many contacts, or a missing anchor.
+void contact_dynamics_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
+                                  const ConstVec& v, const ConstVec& tau,
                                   std::span<const FrameIndex> contacts,
                                   const ContactOptions& options = {},
                                   std::span<const Vec3> anchors = {});
 
 // v_plus, lambda (impulses) = impulse_dynamics(q, v_minus, contacts, restitution,
 // regularization) and v_plus_dq, v_plus_dv, lambda_dq, lambda_dv.
-void impulse_dynamics_derivatives(const Model& model, Data& data, DerivativeData& deriv,
-                                  const ConstVec& q, const ConstVec& v_minus,
-                                  std::span<const FrameIndex> contacts, double restitution = 0.0,
-                                  double regularization = 0.0);
+void impulse_dynamics_derivatives(const Model& model, DerivativeData& deriv, const ConstVec& q,
+                                  const ConstVec& v_minus, std::span<const FrameIndex> contacts,
+                                  double restitution = 0.0, double regularization = 0.0);
 
 }  // namespace mato::model
