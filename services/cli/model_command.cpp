@@ -44,7 +44,7 @@ class ModelCommand final : public Command {
   }
 
   void configure(CLI::App& app) override {
-    app.description(summary() + "\n\n" + kDescription);
+    app.footer(kDescription);
     app.add_option("urdf", urdf_path_, "robot description (URDF)")->required()->check(CLI::ExistingFile);
     app.add_option("--robot", yaml_path_, "robot YAML (deploy/robots/<robot>.yaml)")->check(CLI::ExistingFile);
     app.add_flag("--eval", eval_, "read JSON states from stdin, write JSON results to stdout");
