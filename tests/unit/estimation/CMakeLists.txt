@@ -7,3 +7,8 @@ mato_add_test(test_estimation LABEL estimation
     test_leg_odometry_filter.cpp
     test_state_estimator.cpp
   DEPS mato::estimation)
+
+# Against the simulator's ground truth (mato::sim, ODE).
+mato_add_test(test_estimation_sim LABEL estimation
+  SOURCES test_estimator_sim.cpp
+  DEPS mato::estimation mato::sim)
