@@ -138,6 +138,44 @@ INSTANTIATE_TEST_SUITE_P(
              (test_info.param.options.baumgarte_velocity != 0.0 ? "_baumgarte" : "");
     });
 
+// A generic tree (continuous, prismatic and revolute joints, fixed links) with one contact on
+// the floating base itself and one at the far end of a branch.
+TEST(DynamicsDerivativesTree, ContactAndImpulseOnBaseAndLeafMatchFiniteDifferences) {
+  const Model& m = tree();
+  const std::vector<FrameIndex> contacts{0, static_cast<FrameIndex>(m.frames.size() - 1)};
+  ASSERT_EQ(m.frames[static_cast<std::size_t>(contacts[0])].body, 0);
+  ASSERT_GT(m.frames[static_cast<std::size_t>(contacts[1])].body, 0);
+  std::mt19937 rng(17);
+  Data fd_data(m, 2);
+  DerivativeData deriv(m, 2);
+  const VecX q = random_configuration(m, rng);
+  const VecX v = random_vector(rng, m.nv, 1.5);
+  const VecX tau = random_vector(rng, m.nv, 5.0);
+  ContactOptions options;
+  options.baumgarte_velocity = 5.0;
+  contact_dynamics_derivatives(m, deriv, q, v, tau, contacts, options);
+  const auto solve = [&](const VecX& qq, const VecX& vv, const VecX& tt, bool forces) -> VecX {
+    contact_dynamics(m, fd_data, qq, vv, tt, contacts, options);
+    return forces ? VecX(fd_data.contact_forces()) : fd_data.ddq;
+  };
+  for (const bool forces : {false, true}) {
+    const MatX d_dq = forces ? MatX(deriv.lambda_dq.topRows(6)) : deriv.ddq_dq;
+    const MatX d_dv = forces ? MatX(deriv.lambda_dv.topRows(6)) : deriv.ddq_dv;
+    const MatX d_dtau = forces ? MatX(deriv.lambda_dtau.topRows(6)) : deriv.ddq_dtau;
+    EXPECT_TRUE(near_fd(d_dq, fd_dq(m, q, [&](const VecX& x) { return solve(x, v, tau, forces); }), kTol));
+    EXPECT_TRUE(near_fd(d_dv, fd_dx(v, [&](const VecX& x) { return solve(q, x, tau, forces); }), kTol));
+    EXPECT_TRUE(near_fd(d_dtau, fd_dx(tau, [&](const VecX& x) { return solve(q, v, x, forces); }), kTol));
+  }
+  impulse_dynamics_derivatives(m, deriv, q, v, contacts, 0.2);
+  const auto jump = [&](const VecX& qq, const VecX& vv, bool impulses) -> VecX {
+    impulse_dynamics(m, fd_data, qq, vv, contacts, 0.2);
+    return impulses ? VecX(fd_data.contact_forces()) : fd_data.dq_after;
+  };
+  EXPECT_TRUE(near_fd(deriv.v_plus_dq, fd_dq(m, q, [&](const VecX& x) { return jump(x, v, false); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(6), fd_dq(m, q, [&](const VecX& x) { return jump(x, v, true); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.v_plus_dv, fd_dx(v, [&](const VecX& x) { return jump(q, x, false); }), kTol));
+}
+
 TEST(DynamicsDerivativesErrors, TooManyContactsAndStraightLegsAreReported) {
   const Robot& r = mini_cheetah();
   const Model& m = r.model;
