@@ -16,3 +16,12 @@ mato_add_library(hardware
     src/safety.cpp
     src/estop_sources.cpp
   DEPS mato::core mato::model)
+
+# mato::hardware_emulator: the emulated robot (spine boards + VN-100 on the ODE simulator) for
+# running the gateway end to end without hardware. Separate so that mato::hardware stays free
+# of the simulator.
+mato_add_library(hardware_emulator
+  SOURCES emulator/src/emulated_robot.cpp
+  DEPS mato::hardware mato::sim mato::motion)
+target_include_directories(mato_hardware_emulator PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/emulator/include>)

@@ -243,6 +243,32 @@ TEST(SimSystemLockstep, ResetAndPauseBySignal) {
   EXPECT_EQ(summary.at("steps"), std::to_string(21 * kStepsPerCommand)) << "the paused command did not step";
 }
 
+TEST(SimSystemRealTime, RunsForItsDurationAndStreamsStates) {
+  // Real time, no controller: the spawn pose is held, states stream at 1 kHz (best effort),
+  // the run ends by itself after 0.5 s of sim time. (Real-time factor and overruns are in
+  // the summary; they depend on the machine's load and are not asserted.)
+  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kMotion, "--clock", "realtime", "--duration", "0.5",
+                                         "--log-level", "warn"});
+  dds::Participant participant;
+  dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state);
+  ASSERT_TRUE(states.wait_for_writers(1, 20 * kSecond));
+  std::size_t received = 0;
+  const Nanoseconds deadline = monotonic_ns() + 10 * kSecond;
+  std::optional<std::string> line;
+  while (monotonic_ns() < deadline && !line) {
+    states.wait_for_data(10'000'000);
+    received += states.take_valid(64).size();
+    line = sim.read_line(1'000'000);
+  }
+  ASSERT_TRUE(line) << "no summary";
+  const auto summary = summary_of(*line);
+  std::printf("real time 0.5 s: %s\n", line->c_str());
+  EXPECT_EQ(summary.at("steps"), "500");
+  EXPECT_GT(received, 50u);
+  EXPECT_EQ(summary.at("rejected"), "0");
+  EXPECT_EQ(sim.wait_exit(10 * kSecond), 0);
+}
+
 TEST(SimSystemLockstep, UnbuildableRobotIsExitTwo) {
   ChildProcess sim(MATO_SIM_EXECUTABLE, sim_args({"--robot", kDeploy + "/robots/no_such_robot.yaml"}));
   EXPECT_EQ(sim.wait_exit(20 * kSecond), 2);

@@ -11,3 +11,8 @@ mato_add_test(test_hardware LABEL hardware
     test_spine_link.cpp
     test_realtime.cpp
   DEPS mato::hardware Threads::Threads)
+
+# The emulated robot (simulator behind the spine and IMU protocols).
+mato_add_test(test_hardware_emulator LABEL hardware
+  SOURCES test_emulated_robot.cpp
+  DEPS mato::hardware_emulator Threads::Threads)

@@ -11,3 +11,9 @@ mato_add_test(test_sim LABEL sim
     test_determinism.cpp
     test_spawn_log_config.cpp
   DEPS mato::sim mato::model mato::motion)
+
+# mato-sim's service pieces (config file, conversions, pacer).
+mato_add_test(test_sim_service LABEL sim
+  SOURCES test_service.cpp
+  DEPS mato_sim_service)
+target_compile_definitions(test_sim_service PRIVATE MATO_SERVICE_DIR="${CMAKE_SOURCE_DIR}/services/sim")

@@ -1,0 +1,100 @@
+// mato-sim's own pieces: its config file, the wire conversions, the pacer's bookkeeping.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "convert.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "pacer.hpp"
+#include "service_config.hpp"
+
+namespace mato::sim_service {
+namespace {
+
+const std::string kDeploy = MATO_DEPLOY_DIR;
+
+motion::MotionSpec zero_g() {
+  return motion::load_motion_spec(kDeploy + "/motions/zero_g_reorientation.yaml", kDeploy + "/robots");
+}
+
+TEST(ServiceConfig, ShippedFileHasTheDefaultsAndKeepsTheMotionsGravity) {
+  const motion::MotionSpec spec = zero_g();
+  const ServiceConfig defaults = default_config(spec);
+  EXPECT_EQ(defaults.sim.gravity, spec.gravity);
+  EXPECT_DOUBLE_EQ(defaults.sim.contact.friction, spec.options.friction);
+  const ServiceConfig shipped = load_service_config(MATO_SERVICE_DIR "/mato-sim.yaml", defaults);
+  EXPECT_EQ(shipped.sim.gravity, spec.gravity) << "the file leaves gravity to the motion";
+  EXPECT_EQ(shipped.clock, ClockMode::RealTime);
+  EXPECT_EQ(shipped.steps_per_command, 2);
+  EXPECT_DOUBLE_EQ(shipped.command_timeout, 0.1);
+  const sim::SimConfig library_defaults;
+  EXPECT_DOUBLE_EQ(shipped.sim.contact.stiffness, library_defaults.contact.stiffness);
+  EXPECT_DOUBLE_EQ(shipped.sim.joint_stops.damping, library_defaults.joint_stops.damping);
+  EXPECT_EQ(shipped.sim.motors.max_kd, library_defaults.motors.max_kd);
+}
+
+TEST(ServiceConfig, ErrorsNameFileLineAndField) {
+  const std::string path = std::string(MATO_BINARY_DIR) + "/test_sim_service.yaml";
+  const auto error_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      load_service_config(path, ServiceConfig{});
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("service:\n  clock: fast\n").find("test_sim_service.yaml:2"), std::string::npos);
+  EXPECT_NE(error_of("service:\n  clock: fast\n").find("realtime"), std::string::npos);
+  EXPECT_NE(error_of("service:\n  steps_per_command: 0\n").find("steps_per_command"), std::string::npos);
+  EXPECT_NE(error_of("servce: {}\n").find("servce"), std::string::npos);
+  EXPECT_NE(error_of("sim:\n  contact: {damping: -1}\n").find("damping"), std::string::npos);
+  EXPECT_EQ(error_of("service: {clock: lockstep, spawn: air, drop_height: 0.5}\n"), "no error");
+  std::remove(path.c_str());
+}
+
+TEST(Convert, StateAndCommandCrossUnchanged) {
+  sim::SimState s;
+  s.q = VecX::LinSpaced(19, -1.0, 1.0);
+  s.q.segment<4>(3) = Quat(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized())).coeffs();
+  s.v = VecX::LinSpaced(18, 2.0, -2.0);
+  s.tau = VecX::LinSpaced(12, -5.0, 5.0);
+  s.foot_contact = {true, false, true, true};
+  s.imu.linear_acceleration = Vec3(0.1, 0.2, 9.7);
+  const dds::RobotStateData back = dds::from_msg([&] {
+    mato_msg_RobotState msg = dds::to_msg(robot_state_of(s));
+    msg.header.stamp_ns = 1;
+    msg.header.seq = 1;
+    return msg;
+  }());
+  EXPECT_EQ(back.q, motion::ConfigVector(s.q));
+  EXPECT_EQ(back.v, motion::VelocityVector(s.v));
+  EXPECT_EQ(back.tau, motion::JointVector(s.tau));
+  EXPECT_EQ(back.foot_contact, s.foot_contact);
+  EXPECT_EQ(back.base_source, dds::BaseSource::ground_truth);
+
+  dds::JointCommandData c;
+  c.q_des.setConstant(0.3);
+  c.kp.setConstant(40.0);
+  c.leg_mode = {dds::LegMode::enabled, dds::LegMode::low_torque, dds::LegMode::disabled, dds::LegMode::enabled};
+  const sim::JointCommand j = joint_command_of(c);
+  EXPECT_EQ(j.q_des, VecX(c.q_des));
+  EXPECT_EQ(j.kp, VecX(c.kp));
+  EXPECT_EQ(j.leg_mode[1], sim::LegMode::LowTorque);
+  EXPECT_EQ(j.leg_mode[2], sim::LegMode::Disabled);
+}
+
+TEST(Pacer, CountsOverrunsAndSkipsWhenFarBehind) {
+  RealTimePacer pacer(1'000'000, 5'000'000);  // 1 ms periods, skip ahead beyond 5 ms behind
+  pacer.start();
+  const Nanoseconds busy_until = monotonic_ns() + 20'000'000;
+  while (monotonic_ns() < busy_until) {
+  }
+  EXPECT_FALSE(pacer.wait());
+  EXPECT_EQ(pacer.overruns(), 1u);
+  EXPECT_EQ(pacer.skips(), 1u) << "20 ms behind: the schedule restarts instead of racing";
+  EXPECT_THROW(RealTimePacer(0), Error);
+}
+
+}  // namespace
+}  // namespace mato::sim_service
