@@ -35,6 +35,8 @@ Vn100Sample to_sensor(const ImuSample& sample, const ImuMounting& mounting) {
   return out;
 }
 
+std::string vn100_baud_command(const Vn100Setup& setup) { return vn100_command(fmt::format("VNWRG,05,{}", setup.baud)); }
+
 std::vector<std::string> vn100_setup_commands(const Vn100Setup& setup) {
   ensure(setup.async_port == 1 || setup.async_port == 2, "vn100: async_port must be 1 or 2, got {}",
          setup.async_port);
@@ -51,6 +53,10 @@ Vn100Reader::Vn100Reader(SerialPort port, ImuMounting mounting)
     : port_(std::move(port)), mounting_(std::move(mounting)) {}
 
 bool Vn100Reader::configure(const Vn100Setup& setup) {
+  if (setup.baud != setup.initial_baud) {
+    if (!port_.write_all(vn100_baud_command(setup))) return false;
+    port_.set_baud(setup.baud);  // waits for the command to leave at the old rate first
+  }
   for (const std::string& command : vn100_setup_commands(setup))
     if (!port_.write_all(command)) return false;
   return true;

@@ -127,6 +127,7 @@ TEST(Vn100, AsciiCommandsCarryTheXorChecksum) {
   const auto commands = vn100_setup_commands({.async_port = 1, .rate_divisor = 2});
   ASSERT_EQ(commands.size(), 2u);
   EXPECT_EQ(commands[1], "$VNWRG,75,1,2,01,0130*74\r\n");
+  EXPECT_EQ(vn100_baud_command({.baud = 921600}), vn100_command("VNWRG,05,921600"));
 }
 
 TEST(ImuFrames, LevelSensorMountedUpsideDownReadsGravityUpInTheBase) {

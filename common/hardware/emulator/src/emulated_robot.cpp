@@ -44,17 +44,6 @@ VecX spawn_configuration(const model::Robot& robot, double height) {
 
 }  // namespace
 
-SpineBoardLimits spine_board_limits(const model::RobotConfig& robot, double wimp_torque) {
-  ensure(robot.spine.has_value(), "robot '{}' has no spine table in its YAML", robot.robot);
-  const SpineConversion conversion(*robot.spine);
-  SpineBoardLimits limits;
-  for (int kind = 0; kind < 3; ++kind)
-    limits.max_torque[static_cast<std::size_t>(kind)] =
-        robot.joint_limits[static_cast<std::size_t>(kind)].effort / std::abs(conversion.map(0, kind).ratio);
-  limits.wimp_torque = wimp_torque;
-  return limits;
-}
-
 EmulatedRobot::EmulatedRobot(const model::Robot& robot, EmulatedRobotOptions options)
     : conversion_([&] {
         ensure(robot.config.spine.has_value(), "robot '{}' has no spine table in its YAML", robot.config.robot);

@@ -45,20 +45,28 @@ class ImuSource {
   virtual std::string describe() const = 0;
 };
 
-// The VN-100's startup configuration: stop ASCII output, then binary output 1 on `async_port`
-// with the common group's quaternion, rate and acceleration at 800 Hz / rate_divisor.
+// The VN-100's startup configuration (chosen values; the robot's own settings are not
+// published): switch the line from the sensor's factory 115200 baud to `baud`, stop ASCII
+// output, then binary output 1 on `async_port` with the common group's quaternion, rate and
+// acceleration at 800 Hz / rate_divisor.
 struct Vn100Setup {
-  int async_port = 1;    // VN-100 serial port 1 or 2 that the gateway is wired to
-  int rate_divisor = 2;  // 800 / 2 = 400 Hz (46 bytes each: 184 kbit/s with start/stop bits)
+  int initial_baud = 115200;  // the rate the sensor listens at when the gateway starts
+  int baud = 921600;          // 400 Hz x 46 bytes x 10 bits = 184 kbit/s needs more than 115200
+  int async_port = 1;         // VN-100 serial port 1 or 2 that the gateway is wired to
+  int rate_divisor = 2;       // 800 / 2 = 400 Hz
 };
-// The ASCII commands of that configuration, in the order they are sent.
+// The baud-rate command (register 5), sent at initial_baud.
+std::string vn100_baud_command(const Vn100Setup& setup);
+// The output commands (register 6, register 75), sent at the new rate.
 std::vector<std::string> vn100_setup_commands(const Vn100Setup& setup);
 
 class Vn100Reader final : public ImuSource {
  public:
   Vn100Reader(SerialPort port, ImuMounting mounting);
-  // Sends vn100_setup_commands; false (with the port's error) if the port refused them.
+  // Sends the baud command (if the rates differ), switches the port, then the output commands.
+  // False (with the port's error) if the port refused them. The port must be at initial_baud.
   bool configure(const Vn100Setup& setup);
+  const std::string& last_error() const { return port_.last_error(); }
   std::optional<ImuSample> poll() override;
   std::string describe() const override;
   const Vn100Counters& counters() const { return parser_.counters(); }

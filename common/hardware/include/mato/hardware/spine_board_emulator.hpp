@@ -12,6 +12,7 @@
 
 #include "mato/hardware/spine_conversion.hpp"
 #include "mato/hardware/spine_frame.hpp"
+#include "mato/model/robot_config.hpp"
 
 namespace mato::hardware {
 
@@ -20,7 +21,15 @@ struct SpineBoardLimits {
   double wimp_torque = 6.0;
 };
 
+// The boards' limits for a robot: its YAML joint efforts in spine units (effort / |ratio|), so
+// that the joint-side clamp is the YAML's, and the wimp limit as given.
+SpineBoardLimits spine_board_limits(const model::RobotConfig& robot, double wimp_torque = 6.0);
+
 using BoardTorques = std::array<std::array<double, kLegsPerBoard>, 3>;  // [kind][slot]
+
+// The board's joint law for `command` at `state` (spine units), with its clamps and flags.
+// The gateway evaluates it too: the spine reports no torque, so this is the measured effort.
+BoardTorques board_torques(const BoardCommand& command, const BoardJointState& state, const SpineBoardLimits& limits);
 
 class SpineBoardEmulator {
  public:
@@ -31,7 +40,7 @@ class SpineBoardEmulator {
   SpineBuffer transfer(const SpineBuffer& received, const BoardJointState& state);
 
   // Joint torques of the command in force at `state`.
-  BoardTorques torques(const BoardJointState& state) const;
+  BoardTorques torques(const BoardJointState& state) const { return board_torques(command_, state, limits_); }
 
   const BoardCommand& command() const { return command_; }
   std::uint64_t frames() const { return frames_; }

@@ -68,7 +68,4 @@ class EmulatedRobot {
   std::uint64_t imu_dropped_ = 0;
 };
 
-// The boards' per-kind torque limits (spine units) for a robot: effort / |ratio|.
-SpineBoardLimits spine_board_limits(const model::RobotConfig& robot, double wimp_torque);
-
 }  // namespace mato::hardware
