@@ -3,6 +3,7 @@
 // friction cone, the contact springs' physical stiffness, and the terrain's heights.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mato/motion/motion_spec.hpp"
@@ -206,6 +207,27 @@ TEST_P(Contact, FallsThroughAGapButNotBesideIt) {
       EXPECT_NEAR(world.state().q[2], stand, 0.04) << "beside the gap the ground holds";
     }
   }
+}
+
+TEST_P(Contact, LimpRobotCollapsesOntoItsTrunkBox) {
+  // Motors off: the legs give way and the URDF's trunk collision box lands on the ground.
+  const model::Robot& r = test::robot(GetParam());
+  World world(r, motion::Terrain::flat(), SimConfig{});
+  const VecX q0 = test::standing_q(r, r.config.standing_base_height + 0.05);
+  world.set_state(q0, VecX::Zero(r.model.nv));
+  world.set_motor_mode(MotorMode::Off);
+  world.step(3000);
+  const SimState& s = world.state();
+  const auto box = std::find_if(world.geometry().shapes.begin(), world.geometry().shapes.end(),
+                                [](const CollisionShape& c) { return c.kind == ShapeKind::Box && c.body == 0; });
+  ASSERT_NE(box, world.geometry().shapes.end()) << "the trunk has a collision box in the URDF";
+  const double half_height = 0.5 * box->size.z();
+  std::printf("[ limp %s ] base at %.4f m after 3 s (trunk box half height %.3f m), body contact %d\n",
+              GetParam().c_str(), s.q[2], half_height, s.body_contact);
+  EXPECT_TRUE(s.body_contact);
+  EXPECT_GT(s.q[2], half_height - 0.01) << "the trunk sank into the ground";
+  EXPECT_LT(s.q[2], 0.6 * r.config.standing_base_height) << "the robot did not collapse";
+  EXPECT_LT(s.v.head<3>().norm(), 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, Contact, ::testing::Values("mini_cheetah", "a1"));
