@@ -22,7 +22,7 @@ target_compile_definitions(test_model_autodiff PRIVATE
 
 # Analytic derivatives (forward, contact and impulse dynamics) against finite differences.
 mato_add_test(test_model_derivatives LABEL model
-  SOURCES test_derivatives_rnea.cpp test_derivatives_dynamics.cpp
-  DEPS mato::model)
+  SOURCES test_derivatives_rnea.cpp test_derivatives_dynamics.cpp test_derivatives_autodiff.cpp
+  DEPS mato::model Ceres::ceres)
 target_compile_definitions(test_model_derivatives PRIVATE
   MATO_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
