@@ -8,4 +8,11 @@ mato_add_library(control
     src/centroidal_dynamics.cpp
     src/condensing.cpp
     src/centroidal_mpc.cpp
+    src/inverse_dynamics.cpp
+    src/touchdown.cpp
+    src/convex_mpc.cpp
+    src/leg_kinematics.cpp
+    src/controllers.cpp
+    src/supervisor.cpp
+    src/config.cpp
   DEPS mato::model mato::motion mato::qp)

@@ -1,0 +1,110 @@
+#pragma once
+// The three Controller implementations and their settings (controller.hpp).
+#include <memory>
+
+#include "mato/control/centroidal_mpc.hpp"
+#include "mato/control/controller.hpp"
+#include "mato/control/convex_mpc.hpp"
+#include "mato/control/inverse_dynamics.hpp"
+#include "mato/control/leg_kinematics.hpp"
+#include "mato/control/touchdown.hpp"
+#include "mato/model/urdf_loader.hpp"
+
+namespace mato::control {
+
+// Joint targets of the command: the plan's joint positions and rates at each leg's clock.
+void plan_joint_targets(const ReferencePoint& reference, JointCommand& command);
+// Clamps each feed-forward torque to the model's effort limit.
+void clamp_torques(const model::Model& model, JointVector& tau);
+
+struct CentroidalMpcControllerSettings {
+  CentroidalMpcSettings mpc;
+  double solve_period = 0.01;  // s between re-solves (the paper: 100 Hz)
+  // Joint PD on the plan's q_j, qd_j around the ID feed-forward. Chosen: soft in stance,
+  // where the MPC's forces carry the body; the robot's stand gains in swing.
+  JointGains stance_gains{{20.0, 20.0, 20.0}, {1.0, 1.0, 1.0}};
+  JointGains swing_gains{{80.0, 80.0, 80.0}, {2.0, 2.0, 2.0}};
+};
+
+class CentroidalMpcController final : public Controller {
+ public:
+  CentroidalMpcController(const model::Robot& robot, CentroidalMpcControllerSettings settings,
+                          TouchdownSettings touchdown);
+  const char* name() const override { return "centroidal_mpc"; }
+  void start(const Plan& plan) override;
+  void compute(double t, const RobotState& state, ControlOutput& out) override;
+
+  const CentroidalMpc& mpc() const { return mpc_; }
+  const InverseDynamics& inverse_dynamics() const { return id_; }
+  const TouchdownHandler& touchdown() const { return touchdown_; }
+
+ private:
+  const model::Robot& robot_;
+  CentroidalMpcControllerSettings settings_;
+  CentroidalMpc mpc_;
+  InverseDynamics id_;
+  TouchdownHandler touchdown_;
+  const Plan* plan_ = nullptr;
+  VecX inputs_;           // the last good solution, u[0..N-1]
+  bool have_solution_ = false;
+  double solve_t_ = 0.0;  // plan time of that solution
+  qp::Status last_status_ = qp::Status::kSolved;
+  int last_iterations_ = 0;
+  double last_solve_time_ = 0.0;
+  ReferencePoint ref_, scratch_;
+};
+
+struct ConvexMpcControllerSettings {
+  ConvexMpcSettings mpc;
+  double solve_period = 0.026;  // s (the original: about every 26 ms)
+  CartesianGains swing;
+  JointGains joint_gains{{0.0, 0.0, 0.0}, {0.5, 0.5, 0.5}};  // sent with every command
+};
+
+class ConvexMpcController final : public Controller {
+ public:
+  ConvexMpcController(const model::Robot& robot, ConvexMpcControllerSettings settings,
+                      TouchdownSettings touchdown);
+  const char* name() const override { return "convex_mpc"; }
+  void start(const Plan& plan) override;
+  void compute(double t, const RobotState& state, ControlOutput& out) override;
+
+  const ConvexMpc& mpc() const { return mpc_; }
+
+ private:
+  const model::Robot& robot_;
+  ConvexMpcControllerSettings settings_;
+  ConvexMpc mpc_;
+  LegKinematics kin_, kin_ref_;
+  TouchdownHandler touchdown_;
+  const Plan* plan_ = nullptr;
+  LegVectors forces_ = LegVectors::Zero();
+  bool have_solution_ = false;
+  double solve_t_ = 0.0;
+  qp::Status last_status_ = qp::Status::kSolved;
+  int last_iterations_ = 0;
+  double last_solve_time_ = 0.0;
+  ReferencePoint ref_, scratch_;
+};
+
+struct JointPdSettings {
+  JointGains gains{{80.0, 80.0, 80.0}, {2.0, 2.0, 2.0}};
+  bool feedforward = false;  // add the plan's joint torques (off: a pure PD tracker)
+};
+
+class JointPdController final : public Controller {
+ public:
+  JointPdController(const model::Robot& robot, JointPdSettings settings, TouchdownSettings touchdown);
+  const char* name() const override { return "joint_pd"; }
+  void start(const Plan& plan) override;
+  void compute(double t, const RobotState& state, ControlOutput& out) override;
+
+ private:
+  const model::Robot& robot_;
+  JointPdSettings settings_;
+  TouchdownHandler touchdown_;
+  const Plan* plan_ = nullptr;
+  ReferencePoint ref_, scratch_;
+};
+
+}  // namespace mato::control

@@ -1,0 +1,82 @@
+#pragma once
+// The original convex MPC of Di Carlo et al. (2018), the paper's baseline (Fig. 8): a single
+// rigid body with constant inertia, 13 states x = [theta (rpy), p, omega, v, g] (g the scalar
+// gravity, the 13th state), inputs the four foot forces, dynamics linearized about the yaw:
+//   dtheta/dt = Rz(psi)' omega,  dp/dt = v,
+//   domega/dt = I_w^-1 sum r_j x f_j,  I_w = Rz(psi) I_body Rz(psi)',
+//   dv/dt = sum f_j / m + (0, 0, g).
+// Per horizon step the yaw psi and the lever arms r_j = p_foot - p_base come from the plan
+// (the body's position is the base's, as in the original code). Discretized exactly (the
+// system is nilpotent, as in centroidal_dynamics.hpp), condensed and solved as a dense QP
+//   min sum |x[i] - x_ref[i]|^2_Q + alpha |u[i]|^2,
+// friction pyramid mu, 0 <= f_z <= f_max, swing legs f = 0. Defaults from robots.md.
+#include <array>
+#include <vector>
+
+#include "mato/control/reference_clock.hpp"
+#include "mato/qp/qp.hpp"
+
+namespace mato::control {
+
+struct ConvexMpcSettings {
+  int horizon = 10;
+  double time_step = 0.026;
+  double mass = 9.0;
+  Vec3 inertia = Vec3(0.07, 0.26, 0.242);  // body frame, about the body's CoM
+  // Q on (rpy, p, omega, v), in that order.
+  std::array<double, 12> weights{0.25, 0.25, 10, 2, 2, 50, 0, 0, 0.3, 0.2, 0.2, 0.1};
+  double alpha = 4e-5;
+  double friction = 0.4;
+  double max_normal_force = 120.0;
+  qp::Settings qp;
+};
+
+using SrbState = Eigen::Matrix<double, 13, 1>;
+
+class ConvexMpc {
+ public:
+  static constexpr int kStates = 13;
+  static constexpr int kInputs = 12;
+  static constexpr int kRowsPerStep = 4 * kNumLegs;  // pyramid faces (f_z is a variable bound)
+
+  ConvexMpc(ConvexMpcSettings settings, double gravity_z);
+
+  const ConvexMpcSettings& settings() const { return settings_; }
+  int num_variables() const { return kInputs * settings_.horizon; }
+
+  // The SRB state of a robot state: rpy (unwrapped near rpy_hint), base position, world
+  // angular velocity, base linear velocity, g.
+  SrbState srb_state(const ConfigVector& q, const VelocityVector& v, const Vec3& rpy_hint) const;
+
+  qp::Status solve(const Plan& plan, const ReferenceClock& clock, const ConfigVector& q,
+                   const VelocityVector& v);
+  // Forces of the first step (column = leg).
+  LegVectors first_forces() const;
+  const qp::Problem& problem() const { return problem_; }
+  const qp::Result& result() const { return result_; }
+  const std::vector<ContactSet>& contacts() const { return contacts_; }
+
+  // Continuous and exactly discretized SRB dynamics at yaw psi with lever arms r (column = leg).
+  void continuous(double yaw, const LegVectors& lever, MatX& A, MatX& B) const;
+  void discretize(double yaw, const LegVectors& lever, MatX& Ad, MatX& Bd) const;
+
+ private:
+  ConvexMpcSettings settings_;
+  double gravity_z_;
+  Mat3 inertia_body_;
+  std::vector<MatX> Ad_, Bd_;
+  MatX A_, B_;                          // continuous scratch
+  MatX Bqp_;                            // 13 N x 12 N, block lower triangular
+  std::vector<SrbState> free_, x_ref_;  // free response x[1..N], reference x[1..N]
+  std::vector<ContactSet> contacts_;
+  VecX weights_;                        // Q diagonal (13)
+  VecX residual_;                       // 13 N
+  MatX weighted_;                       // 13 x 12 N
+  ReferencePoint ref_, scratch_;
+  qp::Problem problem_;
+  qp::Workspace workspace_;
+  qp::Result result_;
+  bool warm_ = false;
+};
+
+}  // namespace mato::control

@@ -1,0 +1,122 @@
+#pragma once
+// The safety layer around a Controller, and the one object a control loop calls each tick.
+//
+// Modes (the ControllerMode of idl/mato/msg/status.idl):
+//   Idle      no state yet: limp legs with joint damping
+//   Standing  joint PD on a pose, reached by a ramp from wherever the joints are: the
+//             robot's standing pose, or the first pose of a plan waiting to start
+//   Tracking  the controller follows the plan; after its end the last knot is held for
+//             hold_after_end, then Standing (ramping to the standing pose)
+//   Fault     bad input: the last safe command is repeated for at most hold_time
+//   Damping   a fault outlasted hold_time, or the e-stop is engaged: joint damping only
+// Bad input is a state with NaN/Inf or an unnormalised quaternion, a state older than
+// state_timeout, or a controller that cannot command (QP failed, non-finite output). The
+// command is always finite. When good input returns: within hold_time, the previous mode
+// resumes; later, an interrupted plan is aborted and the robot ramps to its stand.
+// update() never allocates; status().message says what happened, in one line.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "mato/control/controller.hpp"
+#include "mato/model/data.hpp"
+#include "mato/model/urdf_loader.hpp"
+
+namespace mato::control {
+
+enum class Mode { Idle, Standing, Tracking, Fault, Damping };
+const char* to_string(Mode mode);
+
+struct SupervisorSettings {
+  double state_timeout = 0.02;   // s without a new state before the stream counts as stale
+  double hold_time = 0.05;       // s the last safe command may be repeated
+  double ramp_time = 1.5;        // s for the joint targets to reach a stand pose
+  double settle_time = 0.5;      // s at a plan's first pose before it may start
+  bool auto_start = true;        // start a plan once settled; otherwise on request_start()
+  double hold_after_end = 0.5;   // s the plan's last knot is tracked after its end
+  JointGains stand_gains{{80.0, 80.0, 80.0}, {2.0, 2.0, 2.0}};
+  double damping_kd = 1.0;       // N m s/rad
+  double quaternion_tolerance = 1e-3;
+};
+
+struct SupervisorStatus {
+  Mode mode = Mode::Idle;
+  std::uint64_t plan_id = 0;    // plan tracked or waiting, 0 for none
+  double plan_time = 0.0;       // s into the plan
+  double com_error = 0.0;       // m, |CoM - plan CoM| (base clock)
+  double orientation_error = 0.0;  // rad, base vs plan orientation
+  double solve_time = 0.0;      // s, last MPC solve
+  int qp_iterations = 0;
+  qp::Status qp_status = qp::Status::kSolved;
+  std::uint64_t faults = 0;     // fault episodes since start
+  std::array<char, 256> text{};  // NUL-terminated
+  std::string_view message() const;
+};
+
+class Supervisor {
+ public:
+  Supervisor(const model::Robot& robot, std::unique_ptr<Controller> controller,
+             SupervisorSettings settings);
+
+  // A plan to run next (non-owning: it must stay alive while pending() or active() is it).
+  // Replaces a pending plan; while tracking, the new one waits for the current to finish.
+  void set_plan(const Plan* plan);
+  void request_start() { start_requested_ = true; }
+  void abort_plan();
+  void set_estop(bool engaged);
+
+  // One control tick at monotonic time `now` (s). `state` is the newest state, nullptr before
+  // the first; `state_age` is how long ago it arrived (s).
+  const JointCommand& update(double now, const RobotState* state, double state_age);
+
+  const JointCommand& command() const { return command_; }
+  const SupervisorStatus& status() const { return status_; }
+  const Plan* active() const { return active_; }
+  const Plan* pending() const { return pending_; }
+  const Controller& controller() const { return *controller_; }
+
+ private:
+  void step(double now, const RobotState* state, double state_age);
+  const char* check_state(const RobotState& state, double state_age) const;
+  void enter_standing(double now, const JointVector& from, const JointVector& to);
+  void stand_command(double now);
+  void damping_command();
+  void track(double now, const RobotState& state);
+  void fault(double now, const char* why);
+  void recover(double now, const RobotState& state);
+  template <typename... Args> void say(fmt::format_string<Args...> format, Args&&... args);
+
+  const model::Robot& robot_;
+  std::unique_ptr<Controller> controller_;
+  SupervisorSettings settings_;
+  model::Data data_;
+  const Plan* active_ = nullptr;
+  const Plan* pending_ = nullptr;
+  bool start_requested_ = false;
+  bool estop_ = false;
+
+  Mode mode_ = Mode::Idle;
+  Mode mode_before_fault_ = Mode::Idle;
+  double fault_since_ = 0.0;
+  static constexpr const char* kEstop = "e-stop";
+  const char* fault_reason_ = "";
+  double track_start_ = 0.0;
+
+  // Standing: ramp from ramp_from_ to ramp_to_ starting at ramp_start_.
+  JointVector ramp_from_ = JointVector::Zero();
+  JointVector ramp_to_ = JointVector::Zero();
+  double ramp_start_ = 0.0;
+  double settled_since_ = -1.0;
+
+  JointVector last_good_joints_ = JointVector::Zero();
+  bool have_state_ = false;
+  JointCommand command_;
+  JointCommand last_safe_;
+  bool have_safe_ = false;
+  ControlOutput output_;
+  ReferencePoint ref_;
+  SupervisorStatus status_;
+};
+
+}  // namespace mato::control

@@ -1,0 +1,212 @@
+#include "mato/control/controllers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mato/core/clock.hpp"
+#include "mato/core/error.hpp"
+
+namespace mato::control {
+
+void plan_joint_targets(const ReferencePoint& reference, JointCommand& command) {
+  command.q_des = reference.knot.q.tail<kNumJoints>();
+  command.qd_des = reference.knot.v.tail<kNumJoints>();
+}
+
+void clamp_torques(const model::Model& model, JointVector& tau) {
+  const auto limit = model.effort_limit.tail<kNumJoints>();
+  tau = tau.cwiseMax(-limit).cwiseMin(limit);
+}
+
+namespace {
+
+void set_gains(const JointGains& gains, int leg, JointCommand& command) {
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    command.kp[joint_index(leg, k)] = gains.kp[static_cast<std::size_t>(k)];
+    command.kd[joint_index(leg, k)] = gains.kd[static_cast<std::size_t>(k)];
+  }
+}
+
+bool due(bool have_solution, double t, double last, double period) {
+  return !have_solution || t - last >= period - 1e-9 || t < last;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+CentroidalMpcController::CentroidalMpcController(const model::Robot& robot,
+                                                 CentroidalMpcControllerSettings settings,
+                                                 TouchdownSettings touchdown)
+    : robot_(robot),
+      settings_(std::move(settings)),
+      mpc_(robot.model, robot.foot_frames, settings_.mpc),
+      id_(robot.model, robot.foot_frames),
+      touchdown_(touchdown),
+      inputs_(VecX::Zero(mpc_.num_variables())) {
+  ensure(settings_.solve_period > 0, "centroidal MPC: solve_period must be > 0");
+}
+
+void CentroidalMpcController::start(const Plan& plan) {
+  plan_ = &plan;
+  touchdown_.reset();
+  have_solution_ = false;
+}
+
+void CentroidalMpcController::compute(double t, const RobotState& state, ControlOutput& out) {
+  ensure(plan_ != nullptr, "centroidal MPC: compute() before start()");
+  out.ok = true;
+  out.problem = "";
+  out.solved = false;
+  const ReferenceClock& clock =
+      touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+  out.clock = clock;
+
+  if (due(have_solution_, t, solve_t_, settings_.solve_period)) {
+    const Nanoseconds start = monotonic_ns();
+    last_status_ = mpc_.solve(*plan_, clock, state.q, state.v);
+    last_solve_time_ = to_seconds(monotonic_ns() - start);
+    last_iterations_ = mpc_.result().iterations;
+    out.solved = true;
+    if (last_status_ == qp::Status::kSolved && mpc_.solution().allFinite()) {
+      inputs_ = mpc_.solution();
+      have_solution_ = true;
+      solve_t_ = t;
+    } else {
+      out.ok = false;
+      out.problem = "the MPC's QP has no solution";
+    }
+  }
+  out.qp_status = last_status_;
+  out.qp_iterations = last_iterations_;
+  out.solve_time = last_solve_time_;
+  if (!have_solution_) {
+    out.ok = false;
+    out.problem = "the MPC has not solved yet";
+    return;
+  }
+
+  // The input of the horizon step we are in, held (zero-order) as the model assumes.
+  const double dt = settings_.mpc.time_step;
+  const int step = std::clamp(static_cast<int>(std::floor((t - solve_t_) / dt + 1e-9)), 0, mpc_.horizon() - 1);
+  const auto u = inputs_.segment<layout::kInputSize>(layout::kInputSize * step);
+  LegVectors forces;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const bool stance = plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)]);
+    forces.col(leg) = stance ? Vec3(u.segment<3>(layout::kForces + 3 * leg)) : Vec3::Zero();
+  }
+  JointCommand& cmd = out.command;
+  cmd.tau_ff = id_.compute(state.q, state.v, forces, u.segment<kNumJoints>(layout::kJointAcceleration));
+  clamp_torques(robot_.model, cmd.tau_ff);
+  sample_reference(*plan_, clock, 0.0, ref_, scratch_);
+  plan_joint_targets(ref_, cmd);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const bool stance = plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)]);
+    set_gains(stance ? settings_.stance_gains : settings_.swing_gains, leg, cmd);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ConvexMpcController::ConvexMpcController(const model::Robot& robot, ConvexMpcControllerSettings settings,
+                                         TouchdownSettings touchdown)
+    : robot_(robot),
+      settings_(std::move(settings)),
+      mpc_(settings_.mpc, robot.model.gravity.z()),
+      kin_(robot.model, robot.foot_frames),
+      kin_ref_(robot.model, robot.foot_frames),
+      touchdown_(touchdown) {
+  ensure(settings_.solve_period > 0, "convex MPC: solve_period must be > 0");
+}
+
+void ConvexMpcController::start(const Plan& plan) {
+  plan_ = &plan;
+  touchdown_.reset();
+  have_solution_ = false;
+}
+
+void ConvexMpcController::compute(double t, const RobotState& state, ControlOutput& out) {
+  ensure(plan_ != nullptr, "convex MPC: compute() before start()");
+  out.ok = true;
+  out.problem = "";
+  out.solved = false;
+  const ReferenceClock& clock =
+      touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+  out.clock = clock;
+  if (due(have_solution_, t, solve_t_, settings_.solve_period)) {
+    const Nanoseconds start = monotonic_ns();
+    last_status_ = mpc_.solve(*plan_, clock, state.q, state.v);
+    last_solve_time_ = to_seconds(monotonic_ns() - start);
+    last_iterations_ = mpc_.result().iterations;
+    out.solved = true;
+    if (last_status_ == qp::Status::kSolved && mpc_.result().x.allFinite()) {
+      forces_ = mpc_.first_forces();
+      have_solution_ = true;
+      solve_t_ = t;
+    } else {
+      out.ok = false;
+      out.problem = "the convex MPC's QP has no solution";
+    }
+  }
+  out.qp_status = last_status_;
+  out.qp_iterations = last_iterations_;
+  out.solve_time = last_solve_time_;
+  if (!have_solution_) {
+    out.ok = false;
+    out.problem = "the convex MPC has not solved yet";
+    return;
+  }
+
+  sample_reference(*plan_, clock, 0.0, ref_, scratch_);
+  kin_.update(state.q);
+  kin_ref_.update(ref_.knot.q);
+  const JointVector qd = state.v.tail<kNumJoints>();
+  const JointVector qd_ref = ref_.knot.v.tail<kNumJoints>();
+  JointCommand& cmd = out.command;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int j = kJointsPerLeg * leg;
+    if (plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)])) {
+      // The foot pushes with -f so that the ground pushes the robot with f.
+      cmd.tau_ff.segment<kJointsPerLeg>(j) = -kin_.leg_jacobian(leg).transpose() * forces_.col(leg);
+    } else {
+      Vec3 p_des, v_des, p, v;
+      foot_in_base(kin_ref_, leg, qd_ref, p_des, v_des);
+      foot_in_base(kin_, leg, qd, p, v);
+      cmd.tau_ff.segment<kJointsPerLeg>(j) = swing_torque(kin_, leg, p_des, v_des, p, v, settings_.swing);
+    }
+    set_gains(settings_.joint_gains, leg, cmd);
+  }
+  clamp_torques(robot_.model, cmd.tau_ff);
+  plan_joint_targets(ref_, cmd);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+JointPdController::JointPdController(const model::Robot& robot, JointPdSettings settings,
+                                     TouchdownSettings touchdown)
+    : robot_(robot), settings_(settings), touchdown_(touchdown) {}
+
+void JointPdController::start(const Plan& plan) {
+  plan_ = &plan;
+  touchdown_.reset();
+}
+
+void JointPdController::compute(double t, const RobotState& state, ControlOutput& out) {
+  ensure(plan_ != nullptr, "joint PD: compute() before start()");
+  out.ok = true;
+  out.problem = "";
+  out.solved = false;
+  out.clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+  sample_reference(*plan_, out.clock, 0.0, ref_, scratch_);
+  JointCommand& cmd = out.command;
+  plan_joint_targets(ref_, cmd);
+  for (int leg = 0; leg < kNumLegs; ++leg) set_gains(settings_.gains, leg, cmd);
+  if (settings_.feedforward) {
+    cmd.tau_ff = ref_.knot.tau;
+    clamp_torques(robot_.model, cmd.tau_ff);
+  } else {
+    cmd.tau_ff.setZero();
+  }
+}
+
+}  // namespace mato::control

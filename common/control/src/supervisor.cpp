@@ -1,0 +1,230 @@
+#include "mato/control/supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mato/control/orientation.hpp"
+#include "mato/core/error.hpp"
+#include "mato/model/center_of_mass.hpp"
+
+namespace mato::control {
+
+const char* to_string(Mode mode) {
+  switch (mode) {
+    case Mode::Idle: return "idle";
+    case Mode::Standing: return "standing";
+    case Mode::Tracking: return "tracking";
+    case Mode::Fault: return "fault";
+    case Mode::Damping: return "damping";
+  }
+  return "unknown";
+}
+
+std::string_view SupervisorStatus::message() const { return std::string_view(text.data()); }
+
+Supervisor::Supervisor(const model::Robot& robot, std::unique_ptr<Controller> controller,
+                       SupervisorSettings settings)
+    : robot_(robot), controller_(std::move(controller)), settings_(settings), data_(robot.model) {
+  ensure(controller_ != nullptr, "supervisor: no controller");
+  ensure(settings_.state_timeout > 0 && settings_.hold_time >= 0 && settings_.ramp_time > 0 &&
+             settings_.settle_time >= 0 && settings_.hold_after_end >= 0 && settings_.damping_kd >= 0,
+         "supervisor: timeouts must be > 0 (hold, settle, hold_after_end and damping >= 0)");
+  for (int j = 0; j < kNumJoints; ++j) ramp_to_[j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
+  damping_command();
+  say("idle: waiting for the first robot state");
+}
+
+template <typename... Args>
+void Supervisor::say(fmt::format_string<Args...> format, Args&&... args) {
+  const auto result = fmt::format_to_n(status_.text.data(), status_.text.size() - 1, format,
+                                       std::forward<Args>(args)...);
+  *result.out = '\0';
+}
+
+void Supervisor::set_plan(const Plan* plan) {
+  pending_ = plan;
+  start_requested_ = false;
+}
+
+void Supervisor::abort_plan() {
+  pending_ = nullptr;
+  if (mode_ == Mode::Tracking) {
+    active_ = nullptr;
+    mode_ = Mode::Standing;
+    enter_standing(-1.0, last_good_joints_, ramp_to_);
+  }
+}
+
+void Supervisor::set_estop(bool engaged) { estop_ = engaged; }
+
+const char* Supervisor::check_state(const RobotState& state, double state_age) const {
+  if (!state.q.allFinite() || !state.v.allFinite()) return "robot state holds NaN or Inf";
+  if (std::abs(state.q.segment<4>(3).norm() - 1.0) > settings_.quaternion_tolerance)
+    return "robot state quaternion is not normalised";
+  if (!(state_age <= settings_.state_timeout)) return "robot state stream is stale";
+  return nullptr;
+}
+
+void Supervisor::enter_standing(double now, const JointVector& from, const JointVector& to) {
+  // now < 0: restart the ramp at the next stand_command (the caller has no clock).
+  ramp_from_ = from;
+  ramp_to_ = to;
+  ramp_start_ = now;
+  settled_since_ = -1.0;
+}
+
+void Supervisor::stand_command(double now) {
+  if (ramp_start_ < 0) ramp_start_ = now;
+  const double s = std::clamp((now - ramp_start_) / settings_.ramp_time, 0.0, 1.0);
+  // Smooth start and stop (cubic), so the targets never jump in velocity.
+  const double blend = s * s * (3.0 - 2.0 * s);
+  const double rate = 6.0 * s * (1.0 - s) / settings_.ramp_time;
+  command_.q_des = ramp_from_ + blend * (ramp_to_ - ramp_from_);
+  command_.qd_des = rate * (ramp_to_ - ramp_from_);
+  for (int j = 0; j < kNumJoints; ++j) {
+    command_.kp[j] = settings_.stand_gains.kp_of(j);
+    command_.kd[j] = settings_.stand_gains.kd_of(j);
+  }
+  command_.tau_ff.setZero();
+  if (s >= 1.0 && settled_since_ < 0) settled_since_ = now;
+}
+
+void Supervisor::damping_command() {
+  command_.q_des = last_good_joints_;
+  command_.qd_des.setZero();
+  command_.kp.setZero();
+  command_.kd.setConstant(settings_.damping_kd);
+  command_.tau_ff.setZero();
+}
+
+void Supervisor::fault(double now, const char* why) {
+  if (mode_ != Mode::Fault && mode_ != Mode::Damping) {
+    mode_before_fault_ = mode_;
+    fault_since_ = now;
+    ++status_.faults;
+  }
+  fault_reason_ = why;
+  if (have_safe_ && now - fault_since_ <= settings_.hold_time) {
+    mode_ = Mode::Fault;
+    command_ = last_safe_;
+    say("fault: {}; repeating the last safe command ({:.0f} ms)", why, 1e3 * (now - fault_since_));
+  } else {
+    mode_ = Mode::Damping;
+    damping_command();
+    say("damping: {} for {:.0f} ms", why, 1e3 * (now - fault_since_));
+  }
+}
+
+void Supervisor::recover(double now, const RobotState& state) {
+  const double duration = now - fault_since_;
+  if (duration <= settings_.hold_time && mode_ == Mode::Fault) {
+    mode_ = mode_before_fault_;
+    say("recovered after {:.0f} ms ({}); {}", 1e3 * duration, fault_reason_, to_string(mode_));
+    return;
+  }
+  // Too long: whatever was running is over; stand up from where the joints are.
+  const bool aborted = active_ != nullptr;
+  active_ = nullptr;
+  mode_ = Mode::Standing;
+  const JointVector stand = Eigen::Map<const JointVector>(robot_.config.standing_joints.data());
+  enter_standing(now, state.q.tail<kNumJoints>(), pending_ ? JointVector(pending_->trajectory().knots.front().q.tail<kNumJoints>()) : stand);
+  say("recovered after {:.0f} ms ({}){}; standing", 1e3 * duration, fault_reason_,
+      aborted ? ", plan aborted" : "");
+}
+
+void Supervisor::track(double now, const RobotState& state) {
+  const double t = now - track_start_;
+  if (t > active_->end_time() + settings_.hold_after_end) {
+    const std::uint64_t id = active_->id();
+    active_ = nullptr;
+    mode_ = Mode::Standing;
+    const JointVector stand = Eigen::Map<const JointVector>(robot_.config.standing_joints.data());
+    enter_standing(now, command_.q_des, pending_ ? JointVector(pending_->trajectory().knots.front().q.tail<kNumJoints>()) : stand);
+    say("plan {} finished; standing", id);
+    stand_command(now);
+    return;
+  }
+  controller_->compute(t, state, output_);
+  status_.solve_time = output_.solve_time;
+  status_.qp_iterations = output_.qp_iterations;
+  status_.qp_status = output_.qp_status;
+  status_.plan_time = t;
+  if (!output_.ok || !output_.command.all_finite()) {
+    fault(now, output_.ok ? "the controller's command is not finite" : output_.problem);
+    return;
+  }
+  command_ = output_.command;
+  active_->sample(output_.clock.base, ref_);
+  status_.com_error = (model::center_of_mass(robot_.model, data_, state.q) - ref_.knot.com).norm();
+  status_.orientation_error =
+      rotation_angle_between(Quat(state.q[6], state.q[3], state.q[4], state.q[5]), ref_.knot.orientation());
+}
+
+const JointCommand& Supervisor::update(double now, const RobotState* state, double state_age) {
+  step(now, state, state_age);
+  if (mode_ == Mode::Standing || mode_ == Mode::Tracking) {
+    last_safe_ = command_;
+    have_safe_ = true;
+  }
+  status_.mode = mode_;
+  status_.plan_id = active_ ? active_->id() : (pending_ ? pending_->id() : 0);
+  if (mode_ != Mode::Tracking) status_.plan_time = 0.0;
+  return command_;
+}
+
+void Supervisor::step(double now, const RobotState* state, double state_age) {
+  if (state == nullptr) {
+    mode_ = Mode::Idle;
+    damping_command();
+    return;
+  }
+  const char* bad = check_state(*state, state_age);
+  if (estop_) {
+    active_ = nullptr;
+    if (mode_ != Mode::Damping || fault_reason_ != kEstop) say("damping: e-stop engaged");
+    mode_ = Mode::Damping;
+    fault_since_ = now - settings_.hold_time - 1.0;  // a release is a fresh stand
+    fault_reason_ = kEstop;
+    if (!bad) last_good_joints_ = state->q.tail<kNumJoints>();
+    damping_command();
+    return;
+  }
+  if (bad) {
+    fault(now, bad);
+    return;
+  }
+  last_good_joints_ = state->q.tail<kNumJoints>();
+  if (!have_state_ || mode_ == Mode::Idle) {
+    have_state_ = true;
+    mode_ = Mode::Standing;
+    enter_standing(now, last_good_joints_, ramp_to_);
+    say("standing up");
+  }
+  if (mode_ == Mode::Fault || mode_ == Mode::Damping) recover(now, *state);
+
+  if (mode_ == Mode::Standing) {
+    if (pending_ != nullptr) {
+      const JointVector start = pending_->trajectory().knots.front().q.tail<kNumJoints>();
+      if (ramp_to_ != start) {
+        enter_standing(now, command_.q_des, start);
+        say("plan {} waiting: moving to its first pose", pending_->id());
+      }
+    }
+    stand_command(now);
+    const bool settled = settled_since_ >= 0 && now - settled_since_ >= settings_.settle_time;
+    if (pending_ != nullptr && settled && (settings_.auto_start || start_requested_)) {
+      active_ = pending_;
+      pending_ = nullptr;
+      start_requested_ = false;
+      controller_->start(*active_);
+      track_start_ = now;
+      mode_ = Mode::Tracking;
+      say("tracking plan {} ('{}') with {}", active_->id(), active_->motion(), controller_->name());
+      track(now, *state);
+    }
+  } else if (mode_ == Mode::Tracking) {
+    track(now, *state);
+  }
+}
+
+}  // namespace mato::control
