@@ -15,5 +15,8 @@ mato_add_library(wholebody
     src/knot_cost.cpp
     src/wholebody_actions.cpp
     src/wholebody_problem.cpp
+    src/solution.cpp
+    src/warm_start.cpp
+    src/wholebody_solver.cpp
   DEPS mato::core mato::model mato::motion
   PRIVATE_DEPS Ceres::ceres)

@@ -19,9 +19,12 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// One pass: a sum is finite only if every entry is (a NaN or an infinity propagates).
+template <typename M> bool finite(const M& m) { return std::isfinite(m.sum()); }
+
 bool derivatives_finite(const ActionData& d) {
-  return d.Fx.allFinite() && d.Fu.allFinite() && d.Lx.allFinite() && d.Lu.allFinite() &&
-         d.Lxx.allFinite() && d.Luu.allFinite() && d.Lxu.allFinite();
+  return finite(d.Fx) && finite(d.Fu) && finite(d.Lx) && finite(d.Lu) && finite(d.Lxx) &&
+         finite(d.Luu) && finite(d.Lxu);
 }
 
 }  // namespace
@@ -90,47 +93,49 @@ bool FddpSolver::backward_pass(double mu) {
   Vx_[T] = terminal.Lx;
   Vxx_[T] = terminal.Lxx;
   Vxx_[T].diagonal().array() += mu;
-  if (!Vx_[T].allFinite() || !Vxx_[T].allFinite()) return false;
+  if (!finite(Vx_[T]) || !finite(Vxx_[T])) return false;
   for (int t = T - 1; t >= 0; --t) {
     const ActionData& d = *data_.running[t];
     const int nu = problem_.running(t).nu();
+    const MatX& V = Vxx_[t + 1];
     // Value gradient at the far side of the defect.
     vx_next_ = Vx_[t + 1];
-    vx_next_.noalias() += Vxx_[t + 1] * fs_[t + 1];
+    vx_next_.noalias() += V * fs_[t + 1];
     Qx_ = d.Lx;
     Qx_.noalias() += d.Fx.transpose() * vx_next_;
-    FxTV_.noalias() = d.Fx.transpose() * Vxx_[t + 1];
+    // Qxx = Lxx + Fx^T V Fx: symmetric, so only its lower triangle is formed.
+    FxTV_.noalias() = d.Fx.transpose() * V;
     Qxx_ = d.Lxx;
-    Qxx_.noalias() += FxTV_ * d.Fx;
+    Qxx_.triangularView<Eigen::Lower>() += FxTV_ * d.Fx;
     if (nu > 0) {
       VecX& Qu = Qu_[t];
       Qu = d.Lu;
       Qu.noalias() += d.Fu.transpose() * vx_next_;
+      VFu_.noalias() = V * d.Fu;
       Qxu_ = d.Lxu;
-      Qxu_.noalias() += FxTV_ * d.Fu;
-      FuTV_.noalias() = d.Fu.transpose() * Vxx_[t + 1];
+      Qxu_.noalias() += d.Fx.transpose() * VFu_;
       Quu_ = d.Luu;
-      Quu_.noalias() += FuTV_ * d.Fu;
+      Quu_.noalias() += d.Fu.transpose() * VFu_;
       Quu_.diagonal().array() += mu;
       Eigen::LLT<MatX>& llt = Quu_llt_[t];
       llt.compute(Quu_);
       if (llt.info() != Eigen::Success) return false;
-      k_[t] = llt.solve(Qu);
-      k_[t] *= -1.0;
-      K_[t] = llt.solve(Qxu_.transpose());
-      K_[t] *= -1.0;
+      k_[t] = -Qu;
+      llt.solveInPlace(k_[t]);
+      K_[t] = -Qxu_.transpose();
+      llt.solveInPlace(K_[t]);
       Vx_[t] = Qx_;
       Vx_[t].noalias() += Qxu_ * k_[t];
-      Qxx_.noalias() += Qxu_ * K_[t];
+      // Vxx = Qxx - Qxu Quu^-1 Qxu^T = Qxx - W^T W with W = L^-1 Qxu^T (lower triangle).
+      W_ = Qxu_.transpose();
+      llt.matrixL().solveInPlace(W_);
+      Qxx_.selfadjointView<Eigen::Lower>().rankUpdate(W_.transpose(), -1.0);
     } else {
       Vx_[t] = Qx_;
     }
-    // Symmetrise (round-off) and regularise the value Hessian.
-    Vxx_[t] = Qxx_;
-    Vxx_[t] += Qxx_.transpose();
-    Vxx_[t] *= 0.5;
+    Vxx_[t] = Qxx_.selfadjointView<Eigen::Lower>();
     Vxx_[t].diagonal().array() += mu;
-    if (!Vx_[t].allFinite() || !Vxx_[t].allFinite() || !k_[t].allFinite()) return false;
+    if (!finite(Vx_[t]) || !finite(Vxx_[t]) || !finite(k_[t])) return false;
   }
   return true;
 }

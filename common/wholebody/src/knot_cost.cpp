@@ -37,13 +37,17 @@ Vec3 foot_position(const model::Model& m, const model::Data& data, model::FrameI
 
 }  // namespace
 
-KnotCostData::KnotCostData(const model::Model& model, int)
+KnotCostData::KnotCostData(const model::Model& model, int nu)
     : momentum(model),
       dh_dq(MatX::Zero(6, model.nv)),
       dh_dv(MatX::Zero(6, model.nv)),
       Jfoot(MatX::Zero(3, model.nv)),
       Jrow(MatX::Zero(6, 2 * model.nv)),
-      dq(VecX::Zero(model.nv)) {}
+      WJrow(MatX::Zero(6, 2 * model.nv)),
+      dq(VecX::Zero(model.nv)),
+      wq(VecX::Zero(model.nv)),
+      jx(Eigen::RowVectorXd::Zero(2 * model.nv)),
+      ju(Eigen::RowVectorXd::Zero(nu)) {}
 
 KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
                    std::array<model::FrameIndex, kNumLegs> feet, KnotCostSettings settings)
@@ -174,7 +178,8 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
     work.Jrow.leftCols(nv) = work.dh_dq;
     work.Jrow.rightCols(nv) = work.dh_dv;
     out.Lx.noalias() += work.Jrow.transpose() * wr;
-    out.Lxx.noalias() += work.Jrow.transpose() * momentum_w_.asDiagonal() * work.Jrow;
+    work.WJrow = momentum_w_.asDiagonal() * work.Jrow;
+    out.Lxx.noalias() += work.Jrow.transpose() * work.WJrow;
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double w = feet_weight(leg);
@@ -187,7 +192,8 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
 
   // State regularisation: d(q (-) q_ref)/dq is the identity but for the base rotation block.
   model::difference(m, target.posture, q, work.dq);
-  const VecX wq = state_w_.head(nv).cwiseProduct(work.dq);
+  VecX& wq = work.wq;
+  wq = state_w_.head(nv).cwiseProduct(work.dq);
   Lq += wq;
   Lqq.diagonal() += state_w_.head(nv);
   {
@@ -227,11 +233,13 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
       for (const Vec3& row : pyramid_rows(settings_.normals[leg], settings_.friction)) {
         const double r = row.dot(f);
         if (r >= 0.0) continue;
-        const Eigen::RowVectorXd jx = row.transpose() * lambda_x.middleRows(row0, 3);
+        Eigen::RowVectorXd& jx = work.jx;
+        jx.noalias() = row.transpose() * lambda_x.middleRows(row0, 3);
         out.Lx.noalias() += w.friction * r * jx.transpose();
         out.Lxx.noalias() += w.friction * (jx.transpose() * jx);
         if (nu > 0) {
-          const Eigen::RowVectorXd ju = row.transpose() * lambda_u.middleRows(row0, 3);
+          Eigen::RowVectorXd& ju = work.ju;
+          ju.noalias() = row.transpose() * lambda_u.middleRows(row0, 3);
           out.Lu.noalias() += w.friction * r * ju.transpose();
           out.Luu.noalias() += w.friction * (ju.transpose() * ju);
           out.Lxu.noalias() += w.friction * (jx.transpose() * ju);

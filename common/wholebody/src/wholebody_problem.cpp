@@ -47,9 +47,22 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
 
   const int n_knots = spec_.knot_count();
   const double dt = spec_.options.time_step;
+  const ContactSettings& contact = settings_.contact;
+  ensure(contact.baumgarte_velocity >= 0.0 && contact.baumgarte_velocity * dt <= 1.5,
+         "whole-body problem '{}': baumgarte_velocity {} with time step {} s gives kd dt = {}, "
+         "outside [0, 1.5]", spec_.name, contact.baumgarte_velocity, dt,
+         contact.baumgarte_velocity * dt);
+  ensure(contact.baumgarte_position >= 0.0 && contact.baumgarte_position * dt * dt <= 0.5,
+         "whole-body problem '{}': baumgarte_position {} with time step {} s gives kp dt^2 = {}, "
+         "outside [0, 0.5]", spec_.name, contact.baumgarte_position, dt,
+         contact.baumgarte_position * dt * dt);
+  ensure(contact.regularization >= 0.0 && contact.restitution >= 0.0 && contact.restitution <= 1.0,
+         "whole-body problem '{}': contact regularization must be >= 0 and restitution in [0, 1]",
+         spec_.name);
   const int nv = model_->nv;
   VecX standing = model::neutral(*model_);
   for (int j = 0; j < kNumJoints; ++j) standing[7 + j] = robot.config.standing_joints[j];
+  standing_ = standing;
 
   auto knot_settings = [&](int k, KnotKind kind, const motion::ContactSet& stance) {
     const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];

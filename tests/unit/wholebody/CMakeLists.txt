@@ -9,3 +9,8 @@ mato_add_test(test_wholebody_fddp LABEL wholebody
 mato_add_test(test_wholebody_actions LABEL wholebody
   SOURCES test_actions.cpp
   DEPS mato::wholebody)
+
+# The twisting jump against a hand-built CEN-like reference (jump_reference.hpp).
+mato_add_test(test_wholebody_jump LABEL wholebody
+  SOURCES test_jump.cpp
+  DEPS mato::wholebody mato::motion)

@@ -128,7 +128,7 @@ class FddpSolver {
   std::vector<Eigen::LLT<MatX>> Quu_llt_;
   // Backward-pass scratch.
   VecX vx_next_, Qx_;
-  MatX FxTV_, FuTV_, Qxx_, Qxu_, Quu_;
+  MatX FxTV_, VFu_, Qxx_, Qxu_, Quu_, W_;
   VecX dx_, xi_, xi_next_, zeta_;
 };
 

@@ -74,8 +74,9 @@ struct KnotCostData {
   MomentumDerivativeData momentum;
   MatX dh_dq, dh_dv;  // 6 x nv
   MatX Jfoot;         // 3 x nv
-  MatX Jrow;          // 6 x 2nv
-  VecX dq;            // nv
+  MatX Jrow, WJrow;   // 6 x 2nv
+  VecX dq, wq;        // nv
+  Eigen::RowVectorXd jx, ju;  // one barrier row: 2nv, nu
 };
 
 class KnotCost {

@@ -23,11 +23,15 @@
 
 namespace mato::wholebody {
 
+// Baumgarte gains of the contact constraint. The defaults suit the paper's dt = 0.01 s: with
+// kd dt = 1 a foot-velocity error is removed in one semi-implicit Euler step, with kp dt^2 = 0.25
+// a position error shrinks by a quarter per step. The problem builder refuses gains whose
+// discrete correction would overshoot (kd dt > 1.5 or kp dt^2 > 0.5).
 struct ContactSettings {
-  double baumgarte_velocity = 20.0;   // kd, 1/s
-  double baumgarte_position = 100.0;  // kp, 1/s^2 (critically damped with kd at 10 rad/s)
-  double regularization = 1e-10;      // on J M^-1 J^T (rank-deficient legs stay solvable)
-  double restitution = 0.0;           // impacts are plastic
+  double baumgarte_velocity = 100.0;   // kd, 1/s
+  double baumgarte_position = 2500.0;  // kp, 1/s^2
+  double regularization = 1e-10;       // on J M^-1 J^T (rank-deficient legs stay solvable)
+  double restitution = 0.0;            // impacts are plastic
 };
 
 // Workspace of the whole-body action models (one per node).

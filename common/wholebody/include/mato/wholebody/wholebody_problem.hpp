@@ -51,6 +51,8 @@ class WholeBodyProblem {
   const motion::MotionSpec& spec() const { return spec_; }
   const CentroidalReference& reference() const { return reference_; }
   const WholeBodyProblemSettings& settings() const { return settings_; }
+  // The robot's standing configuration (base at the origin, level): the posture target.
+  const VecX& standing_configuration() const { return standing_; }
 
   const std::vector<NodeInfo>& nodes() const { return nodes_; }  // one per running node
   int knot_count() const { return static_cast<int>(state_of_knot_.size()); }
@@ -68,6 +70,7 @@ class WholeBodyProblem {
   std::shared_ptr<const model::Model> model_;
   std::shared_ptr<const MultibodyState> state_;
   std::array<model::FrameIndex, kNumLegs> feet_{};
+  VecX standing_;
   std::vector<NodeInfo> nodes_;
   std::vector<int> state_of_knot_;
   std::unique_ptr<ShootingProblem> problem_;

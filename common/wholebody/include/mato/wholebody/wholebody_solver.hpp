@@ -1,0 +1,50 @@
+#pragma once
+// One whole-body solve (Formulation 2): build the problem from the robot, the motion spec and
+// the centroidal reference, make an initial guess, run FDDP, and extract the solution.
+#include <optional>
+
+#include "mato/wholebody/executor.hpp"
+#include "mato/wholebody/fddp.hpp"
+#include "mato/wholebody/solution.hpp"
+#include "mato/wholebody/warm_start.hpp"
+#include "mato/wholebody/wholebody_problem.hpp"
+
+namespace mato::wholebody {
+
+enum class GuessKind {
+  WarmStart,  // Ceres fit to the reference (warm_start.hpp)
+  Standing,   // the initial state everywhere (standing_guess)
+};
+
+struct WholeBodyOptions {
+  WholeBodyProblemSettings problem;
+  FddpOptions fddp = default_fddp_options();
+  WarmStartOptions warm_start;
+  GuessKind guess = GuessKind::WarmStart;
+
+  // FDDP settings suited to Formulation 2 (costs of order 1e0-1e3, 100 knots).
+  static FddpOptions default_fddp_options() {
+    FddpOptions o;
+    o.max_iterations = 200;
+    o.stop_tolerance = 1e-6;
+    o.gap_tolerance = 1e-8;
+    return o;
+  }
+};
+
+struct WholeBodyReport {
+  WarmStartReport warm_start;  // when the Ceres warm start ran
+  double guess_seconds = 0.0;  // building the guess
+  double solve_seconds = 0.0;  // FDDP
+};
+
+// `guess`: an explicit initial guess (e.g. the previous consensus iteration's xs / us); when
+// absent, options.guess decides. The executor evaluates the knots' derivatives (threads are the
+// caller's: SerialExecutor by default, a ThreadPool to use several cores).
+WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
+                                  const CentroidalReference& reference,
+                                  const WholeBodyOptions& options = {},
+                                  const std::optional<InitialGuess>& guess = std::nullopt,
+                                  Executor* executor = nullptr, WholeBodyReport* report = nullptr);
+
+}  // namespace mato::wholebody

@@ -1,0 +1,36 @@
+#include "mato/wholebody/wholebody_solver.hpp"
+
+#include <chrono>
+
+namespace mato::wholebody {
+
+WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
+                                  const CentroidalReference& reference,
+                                  const WholeBodyOptions& options,
+                                  const std::optional<InitialGuess>& guess, Executor* executor,
+                                  WholeBodyReport* report) {
+  using Clock = std::chrono::steady_clock;
+  const WholeBodyProblem problem(robot, spec, reference, initial_state(robot, spec),
+                                 options.problem);
+  const auto t0 = Clock::now();
+  WholeBodyReport local;
+  InitialGuess start;
+  if (guess) {
+    start = *guess;
+  } else if (options.guess == GuessKind::WarmStart) {
+    start = warm_start(problem, options.warm_start, &local.warm_start);
+  } else {
+    start = standing_guess(problem);
+  }
+  const auto t1 = Clock::now();
+  FddpSolver solver(problem.problem(), options.fddp);
+  SerialExecutor serial;
+  SolveResult result = solver.solve(std::move(start.xs), std::move(start.us),
+                                    executor ? *executor : serial);
+  local.guess_seconds = std::chrono::duration<double>(t1 - t0).count();
+  local.solve_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
+  if (report) *report = local;
+  return extract_solution(problem, std::move(result));
+}
+
+}  // namespace mato::wholebody

@@ -1,0 +1,109 @@
+// bench_wholebody: the whole-body FDDP on the 180 deg twisting jump (100 knots + 1 impact,
+// Mini Cheetah) against the hand-built CEN-like reference of the unit tests.
+//
+//   BM_Derivatives/<threads>   calc_diff of every node (what one FDDP iteration differentiates)
+//   BM_Rollout                 one nonlinear rollout (calc of every node, sequential)
+//   BM_Solve/<guess>/<threads> a full solve; counters: iterations, ms per iteration, and the
+//                              split of an iteration into derivatives, backward pass (Riccati +
+//                              expected-improvement rollout) and forward pass (line search)
+//   BM_WarmStart               the Ceres fit that builds the warm start
+// Paper, Table I: WBD 5.3 s over three consensus iterations for the twisting jump (Crocoddyl).
+#include <benchmark/benchmark.h>
+
+#include "../unit/wholebody/jump_reference.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/wholebody/wholebody.hpp"
+
+namespace {
+
+using namespace mato;
+using namespace mato::wholebody;
+
+struct Setup {
+  model::Robot robot = model::load_robot(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+  motion::MotionSpec spec = motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/twisting_jump.yaml",
+                                                     MATO_DEPLOY_DIR "/robots");
+  CentroidalReference reference = test::twisting_jump_reference(robot, spec);
+  WholeBodyProblem problem{robot, spec, reference, initial_state(robot, spec)};
+  InitialGuess warm = warm_start(problem);
+  InitialGuess standing = standing_guess(problem);
+  // The converged solution: a feasible trajectory to differentiate and roll out.
+  SolveResult solution = FddpSolver(problem.problem(), WholeBodyOptions::default_fddp_options())
+                             .solve(warm.xs, warm.us);
+};
+
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+std::unique_ptr<Executor> executor(int threads) {
+  if (threads <= 1) return std::make_unique<SerialExecutor>();
+  return std::make_unique<ThreadPool>(threads);
+}
+
+void BM_Derivatives(benchmark::State& state) {
+  const Setup& s = setup();
+  const ShootingProblem& problem = s.problem.problem();
+  ProblemData data(problem);
+  auto exec = executor(static_cast<int>(state.range(0)));
+  problem.calc(data, s.solution.xs, s.solution.us, *exec);
+  for (auto _ : state) {
+    problem.calc_diff(data, s.solution.xs, s.solution.us, *exec);
+    benchmark::ClobberMemory();
+  }
+  state.counters["nodes"] = problem.horizon() + 1;
+}
+BENCHMARK(BM_Derivatives)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Rollout(benchmark::State& state) {
+  const Setup& s = setup();
+  const ShootingProblem& problem = s.problem.problem();
+  ProblemData data(problem);
+  std::vector<VecX> xs;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(problem.rollout(data, s.solution.us, xs));
+  }
+}
+BENCHMARK(BM_Rollout)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// range(0): 0 = warm start, 1 = standing guess; range(1): threads.
+void BM_Solve(benchmark::State& state) {
+  const Setup& s = setup();
+  const InitialGuess& guess = state.range(0) == 0 ? s.warm : s.standing;
+  auto exec = executor(static_cast<int>(state.range(1)));
+  FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
+  SolveResult last;
+  for (auto _ : state) {
+    last = solver.solve(guess.xs, guess.us, *exec);
+    benchmark::DoNotOptimize(last.cost);
+  }
+  const double it = std::max(1, last.iterations);
+  state.counters["iterations"] = last.iterations;
+  state.counters["converged"] = last.converged() ? 1 : 0;
+  state.counters["ms_per_iter"] = 1e3 * last.times.total / it;
+  state.counters["deriv_ms_per_iter"] = 1e3 * last.times.derivatives / it;
+  state.counters["backward_ms_per_iter"] = 1e3 * last.times.backward / it;
+  state.counters["forward_ms_per_iter"] = 1e3 * last.times.forward / it;
+  state.counters["cost"] = last.cost;
+  state.SetLabel(state.range(0) == 0 ? "warm start" : "standing guess");
+}
+BENCHMARK(BM_Solve)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_WarmStart(benchmark::State& state) {
+  const Setup& s = setup();
+  WarmStartReport report;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(warm_start(s.problem, {}, &report));
+  }
+  state.counters["ceres_iterations"] = report.iterations;
+}
+BENCHMARK(BM_WarmStart)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
