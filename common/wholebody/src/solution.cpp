@@ -59,6 +59,7 @@ WholeBodySolution extract_solution(const WholeBodyProblem& wbp, SolveResult resu
       knot.v_before_impact = result.xs[static_cast<std::size_t>(*node)].tail(m.nv);
       if (evaluated) knot.impulses = per_leg(d.lambda, action.contacts().legs);
     }
+    if (!evaluated) continue;  // an unevaluable guess: only the raw state and torques
     model::centroidal_momentum(m, pin, knot.q, knot.v);
     knot.com = pin.com;
     knot.h = pin.hg;

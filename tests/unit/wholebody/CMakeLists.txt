@@ -14,3 +14,8 @@ mato_add_test(test_wholebody_actions LABEL wholebody
 mato_add_test(test_wholebody_jump LABEL wholebody
   SOURCES test_jump.cpp
   DEPS mato::wholebody mato::motion)
+
+# Problem builder, reference checks, initial state, warm start, bad input.
+mato_add_test(test_wholebody_problem LABEL wholebody
+  SOURCES test_problem.cpp
+  DEPS mato::wholebody mato::motion)

@@ -34,7 +34,8 @@ struct WholeBodySolution {
   SolveResult solver;  // status, message, per-iteration log, times, raw xs / us
 };
 
-// Evaluates the problem's nodes at the solver's iterate and fills every knot.
+// Evaluates the problem's nodes at the solver's iterate and fills every knot. If the iterate
+// cannot be evaluated (status InvalidInitialGuess) only q, v and tau are filled.
 WholeBodySolution extract_solution(const WholeBodyProblem& problem, SolveResult result);
 
 // The knots as a motion::Trajectory (q, v, tau, forces, h, com, feet, contacts).

@@ -1,0 +1,211 @@
+// The whole-body problem builder, the reference checks, the initial state and the warm start,
+// and bad input at the whole-body level.
+#include <gtest/gtest.h>
+
+#include "mato/core/error.hpp"
+#include "mato/model/algorithms.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/wholebody/wholebody_solver.hpp"
+#include "jump_reference.hpp"
+#include "test_support.hpp"
+
+namespace mato::wholebody {
+namespace {
+
+const motion::MotionSpec& twisting_jump() {
+  static const motion::MotionSpec spec = motion::load_motion_spec(
+      MATO_DEPLOY_DIR "/motions/twisting_jump.yaml", MATO_DEPLOY_DIR "/robots");
+  return spec;
+}
+
+const CentroidalReference& jump_reference() {
+  static const CentroidalReference ref =
+      test::twisting_jump_reference(test::mini_cheetah(), twisting_jump());
+  return ref;
+}
+
+std::string error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(WholeBodyProblem, NodesFollowTheContactSchedule) {
+  const model::Robot& robot = test::mini_cheetah();
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
+  // 100 knot intervals and one touchdown at t = 0.7 s.
+  EXPECT_EQ(p.knot_count(), 101);
+  EXPECT_EQ(p.problem().horizon(), 101);
+  int impulses = 0;
+  for (const NodeInfo& n : p.nodes()) {
+    if (n.kind == NodeKind::Impulse) {
+      ++impulses;
+      EXPECT_EQ(n.knot, 70);
+      EXPECT_EQ(motion::count(n.contacts), 4);
+    } else if (n.knot < 30 || n.knot >= 70) {
+      EXPECT_EQ(n.kind, NodeKind::Contact) << "knot " << n.knot;
+    } else {
+      EXPECT_EQ(n.kind, NodeKind::Flight) << "knot " << n.knot;
+    }
+  }
+  EXPECT_EQ(impulses, 1);
+  EXPECT_EQ(p.state_index(69), 69);
+  EXPECT_EQ(p.state_index(70), 71);  // after the impulse node
+  EXPECT_EQ(p.impulse_node(70), 70);
+  EXPECT_EQ(p.impulse_node(69), std::nullopt);
+  EXPECT_EQ(p.step_node(70), 71);
+  EXPECT_EQ(p.step_node(100), std::nullopt);
+  EXPECT_EQ(p.state_index(100), 101);
+  EXPECT_EQ(p.problem().running(70).name(), "impulse FR+FL+HR+HL");
+  EXPECT_EQ(p.problem().running(30).name(), "flight");
+  EXPECT_EQ(p.problem().running(0).name(), "contact FR+FL+HR+HL");
+
+  WholeBodyProblemSettings no_impacts;
+  no_impacts.impact_nodes = false;
+  const WholeBodyProblem q(robot, twisting_jump(), jump_reference(),
+                           initial_state(robot, twisting_jump()), no_impacts);
+  EXPECT_EQ(q.problem().horizon(), 100);
+}
+
+TEST(CentroidalReference, BadKnotsAreNamed) {
+  const motion::MotionSpec& spec = twisting_jump();
+  CentroidalReference r = jump_reference();
+  EXPECT_NO_THROW(check_reference(r, spec));
+
+  CentroidalReference short_ref = r;
+  short_ref.knots.pop_back();
+  EXPECT_NE(error_of([&] { check_reference(short_ref, spec); }).find("100 knots"), std::string::npos);
+
+  CentroidalReference bad = r;
+  bad.knots[30].contacts = {true, true, true, true};
+  std::string e = error_of([&] { check_reference(bad, spec); });
+  EXPECT_NE(e.find("knot 30"), std::string::npos) << e;
+  EXPECT_NE(e.find("contacts"), std::string::npos) << e;
+
+  bad = r;
+  bad.knots[5].com.y() = std::nan("");
+  e = error_of([&] { check_reference(bad, spec); });
+  EXPECT_NE(e.find("knot 5"), std::string::npos) << e;
+  EXPECT_NE(e.find("com"), std::string::npos) << e;
+
+  bad = r;
+  bad.knots[40].forces(2, 1) = 10.0;
+  e = error_of([&] { check_reference(bad, spec); });
+  EXPECT_NE(e.find("swing leg FL"), std::string::npos) << e;
+
+  bad = r;
+  bad.knots[7].orientation.coeffs() *= 2.0;
+  e = error_of([&] { check_reference(bad, spec); });
+  EXPECT_NE(e.find("orientation"), std::string::npos) << e;
+
+  bad = r;
+  bad.knots[3].time += 0.001;
+  e = error_of([&] { check_reference(bad, spec); });
+  EXPECT_NE(e.find("knot 3"), std::string::npos) << e;
+}
+
+TEST(WholeBodyProblem, RefusesGainsThatOvershoot) {
+  const model::Robot& robot = test::mini_cheetah();
+  WholeBodyProblemSettings settings;
+  settings.contact.baumgarte_velocity = 300.0;  // kd dt = 3
+  const std::string e = error_of([&] {
+    WholeBodyProblem(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()),
+                     settings);
+  });
+  EXPECT_NE(e.find("baumgarte_velocity"), std::string::npos) << e;
+}
+
+TEST(InitialState, PutsTheFeetOnTheSpecsFootholds) {
+  const model::Robot& robot = test::mini_cheetah();
+  const motion::MotionSpec& spec = twisting_jump();
+  const VecX x0 = initial_state(robot, spec);
+  const model::Model& m = robot.model;
+  EXPECT_LT((x0.head<3>() - *spec.initial.position).norm(), 1e-12);
+  EXPECT_LT(x0.tail(m.nv).norm(), 1e-12);
+  model::Data data(m);
+  model::forward_kinematics(m, data, x0.head(m.nq));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 hold = spec.initial.feet->col(leg);
+    const Vec3 centre = hold + Vec3(0, 0, robot.config.foot_radius);
+    EXPECT_LT((model::frame_placement(m, data, robot.foot_frames[leg]).translation - centre).norm(),
+              1e-5) << "leg " << leg;
+  }
+}
+
+TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
+  const model::Robot& robot = test::mini_cheetah();
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
+  WarmStartReport report;
+  const InitialGuess guess = warm_start(p, {}, &report);
+  std::cout << "warm start: " << report.iterations << " Ceres iterations, " << report.seconds
+            << " s, CoM fit " << report.max_com_error << " m, stance feet fit "
+            << report.max_feet_error << " m\n";
+  EXPECT_LT(report.max_com_error, 0.02);
+  EXPECT_LT(report.max_feet_error, 0.01);
+  EXPECT_LT(report.final_cost, report.initial_cost);
+  const model::Model& m = p.model();
+  const double dt = twisting_jump().options.time_step;
+  ASSERT_EQ(guess.xs.size(), 102u);
+  EXPECT_EQ(guess.xs[0], p.problem().x0());
+  // Semi-implicit Euler: q_{k+1} = integrate(q_k, v_{k+1}, dt) exactly (v_{k+1} before any impact).
+  for (int k = 0; k + 1 < p.knot_count(); ++k) {
+    const VecX& x = guess.xs[p.state_index(k)];
+    const int next = p.impulse_node(k + 1) ? *p.impulse_node(k + 1) : p.state_index(k + 1);
+    const VecX& y = guess.xs[next];
+    const VecX q1 = model::integrate(m, x.head(m.nq), y.tail(m.nv), dt);
+    EXPECT_LT(model::difference(m, y.head(m.nq), q1).norm(), 1e-9) << "knot " << k;
+  }
+  // After the touchdown the feet are at rest.
+  const VecX& post = guess.xs[p.state_index(70)];
+  model::Data data(m);
+  model::forward_kinematics(m, data, post.head(m.nq));
+  MatX J(3, m.nv);
+  for (model::FrameIndex f : robot.foot_frames) {
+    model::frame_point_jacobian(m, data, f, J);
+    EXPECT_LT((J * post.tail(m.nv)).norm(), 1e-8);
+  }
+  for (std::size_t t = 0; t < guess.us.size(); ++t) {
+    EXPECT_EQ(guess.us[t].size(), p.problem().running(static_cast<int>(t)).nu());
+    EXPECT_TRUE(guess.us[t].allFinite());
+  }
+}
+
+TEST(WholeBodyBadInput, UnevaluableGuessGivesAStatus) {
+  const model::Robot& robot = test::mini_cheetah();
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
+  InitialGuess guess = standing_guess(p);
+  guess.xs[40].segment<4>(3) *= 2.0;  // not a unit quaternion
+  WholeBodyOptions options;
+  const WholeBodySolution sol = solve_wholebody(robot, twisting_jump(), jump_reference(), options, guess);
+  EXPECT_EQ(sol.solver.status, SolveStatus::InvalidInitialGuess);
+  EXPECT_NE(sol.solver.message.find("quaternion"), std::string::npos) << sol.solver.message;
+
+  InitialGuess wrong = standing_guess(p);
+  wrong.us.pop_back();
+  EXPECT_THROW(solve_wholebody(robot, twisting_jump(), jump_reference(), options, wrong), Error);
+}
+
+TEST(WholeBodyBadInput, AbsurdReferenceEndsWithAFiniteIterate) {
+  // A reference the robot cannot follow: the CoM 1 m above the stand, spinning at 50 kg m^2/s.
+  const model::Robot& robot = test::mini_cheetah();
+  CentroidalReference ref = jump_reference();
+  for (auto& k : ref.knots) {
+    k.com.z() += 1.0;
+    k.momentum[5] = 50.0;
+  }
+  WholeBodyOptions options;
+  options.guess = GuessKind::Standing;
+  options.fddp.max_iterations = 15;
+  const WholeBodySolution sol = solve_wholebody(robot, twisting_jump(), ref, options);
+  EXPECT_NE(sol.solver.status, SolveStatus::Converged);
+  EXPECT_NE(sol.solver.status, SolveStatus::InvalidInitialGuess);
+  EXPECT_TRUE(std::isfinite(sol.solver.cost));
+  for (const auto& x : sol.solver.xs) EXPECT_TRUE(x.allFinite());
+  EXPECT_LE(sol.solver.iterations, 15);
+}
+
+}  // namespace
+}  // namespace mato::wholebody
