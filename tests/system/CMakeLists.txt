@@ -29,3 +29,13 @@ target_link_libraries(sim_system_lockstep PRIVATE mato_sim_service)
 target_compile_definitions(sim_system_lockstep PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
 add_dependencies(sim_system_lockstep mato-sim)
 set_property(TEST sim_system_lockstep APPEND PROPERTY LABELS sim)
+
+# mato-gateway (docs/gateway.md): the tests start the binary themselves.
+foreach(test_and_domain "test_system_gateway_safety;57" "test_system_gateway_inspect;58")
+  list(GET test_and_domain 0 name)
+  list(GET test_and_domain 1 domain)
+  mato_add_system_test(${name} ${domain})
+  target_compile_definitions(${name} PRIVATE MATO_GATEWAY_EXECUTABLE="$<TARGET_FILE:mato-gateway>")
+  target_link_libraries(${name} PRIVATE mato::model nlohmann_json::nlohmann_json)
+  add_dependencies(${name} mato-gateway)
+endforeach()

@@ -30,6 +30,7 @@ bool SpineLink::exchange(const JointCommand& command, double now) {
   bool all_good = true;
   for (int board = 0; board < kSpineBoards; ++board) {
     const auto b = static_cast<std::size_t>(board);
+    ++missed_[b];  // until this exchange proves otherwise
     tx_[b] = encode_command(conversion_.to_board(command, board));
     rx_[b].fill(0);
     if (!transport_->transfer(board, tx_[b], rx_[b])) {
@@ -50,6 +51,7 @@ bool SpineLink::exchange(const JointCommand& command, double now) {
     }
     conversion_.from_board(reply.frame, board, measurement_);
     last_reply_[b] = now;
+    missed_[b] = 0;
   }
   return all_good;
 }

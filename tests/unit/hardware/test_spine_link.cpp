@@ -80,6 +80,7 @@ struct Rig {
 
 TEST(SpineLink, CycleDeliversTheCommandAndReturnsTheMeasuredState) {
   Rig rig;
+  EXPECT_GT(rig.link->missed_in_a_row(), 0u);  // no reply yet
   JointCommand command;
   command.q_des.setConstant(0.2);
   command.kp.setConstant(10.0);
@@ -94,6 +95,7 @@ TEST(SpineLink, CycleDeliversTheCommandAndReturnsTheMeasuredState) {
   EXPECT_EQ(encode_command(rig.server->board(1).command()), rig.link->last_sent(1));
   EXPECT_EQ(rig.server->board(1).command().flags[0], 3);
   EXPECT_EQ(rig.link->counters().checksum_errors, 0u);
+  EXPECT_EQ(rig.link->missed_in_a_row(), 0u);
 }
 
 TEST(SpineLink, BadReplyChecksumIsCountedAndTheReplyDiscarded) {
@@ -105,6 +107,12 @@ TEST(SpineLink, BadReplyChecksumIsCountedAndTheReplyDiscarded) {
   EXPECT_EQ(rig.link->last_reply(0), 2.0);
   EXPECT_EQ(rig.link->last_reply(1), 1.0);  // board 1 kept its last good reply
   EXPECT_EQ(rig.link->measurement_age(2.0), 1.0);
+  EXPECT_EQ(rig.link->missed_in_a_row(), 1u);
+  EXPECT_FALSE(rig.link->exchange(JointCommand{}, 3.0));
+  EXPECT_EQ(rig.link->missed_in_a_row(), 2u);
+  rig.server->corrupt_board1 = false;
+  EXPECT_TRUE(rig.link->exchange(JointCommand{}, 4.0));
+  EXPECT_EQ(rig.link->missed_in_a_row(), 0u);
 }
 
 TEST(SpineLink, SilentBoardIsATransferErrorAndALateReplyIsNotTakenForTheNext) {

@@ -34,6 +34,10 @@ class SpineLink {
   double last_reply(int board) const { return last_reply_.at(static_cast<std::size_t>(board)); }
   // Seconds since the older of the two boards' last good replies (inf before both replied).
   double measurement_age(double now) const;
+  // Exchanges in a row without a good reply, for the board that has gone longest (a count of
+  // requests, so a late cycle of the caller's loop is not mistaken for a silent board; before
+  // the first good reply it counts every exchange and is never 0).
+  std::uint64_t missed_in_a_row() const { return std::max(missed_[0], missed_[1]); }
   const SpineCounters& counters() const { return counters_; }
   const SpiTransport& transport() const { return *transport_; }
   const SpineConversion& conversion() const { return conversion_; }
@@ -46,6 +50,7 @@ class SpineLink {
   SpineConversion conversion_;
   JointMeasurement measurement_;
   std::array<double, kSpineBoards> last_reply_;
+  std::array<std::uint64_t, kSpineBoards> missed_{1, 1};
   std::array<SpineBuffer, kSpineBoards> tx_{}, rx_{};
   SpineCounters counters_;
 };

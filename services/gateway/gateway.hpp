@@ -1,0 +1,83 @@
+#pragma once
+// mato-gateway's loop: DDS <-> spine SPI + IMU through the safety layer and the state
+// estimator, at a fixed rate on absolute deadlines (docs/gateway.md). A thin shell: every
+// decision is in mato::hardware (SafetyLayer, SpineLink, Vn100Reader) and mato::estimation.
+//
+// Each cycle: take JointCommand and EStop samples (invalid ones are counted and dropped), poll
+// the IMU, let the safety layer choose the command, exchange it with both boards, estimate the
+// base, publish RobotState; GatewayStatus at status_rate and on every mode change.
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "gateway_config.hpp"
+#include "mato/core/realtime.hpp"
+#include "mato/dds/dds.hpp"
+#include "mato/estimation/state_estimator.hpp"
+#include "mato/hardware/estop_sources.hpp"
+#include "mato/hardware/imu.hpp"
+#include "mato/hardware/safety.hpp"
+#include "mato/hardware/spine_board_emulator.hpp"
+#include "mato/hardware/spine_link.hpp"
+#include "mato/model/urdf_loader.hpp"
+
+namespace mato::hardware {
+class EmulatedRobot;
+}
+
+namespace mato::gateway {
+
+class Gateway {
+ public:
+  // Loads the robot, opens the spine and the IMU (or starts the emulated robot), joins DDS.
+  // Throws mato::Error naming what could not be set up.
+  explicit Gateway(GatewayConfig config);
+  ~Gateway();
+  Gateway(const Gateway&) = delete;
+  Gateway& operator=(const Gateway&) = delete;
+
+  // Runs until SIGINT / SIGTERM, or for `duration` seconds; leaves the legs disabled.
+  int run(std::optional<double> duration);
+
+ private:
+  struct Emulation;
+
+  void take_commands(double now);
+  void take_estops();
+  void poll_imu(double now);
+  hardware::SafetyState safety_state(double now) const;
+  hardware::JointVector measured_effort(const hardware::JointCommand& sent) const;
+  void publish_state(const hardware::JointVector& effort, double now, double dt);
+  void publish_status(double now, const hardware::SafetyOutput& out, bool stopped, PeriodicLoop& loop);
+  void log_throttled(double now, const std::string& text);
+
+  GatewayConfig config_;
+  model::Robot robot_;
+  hardware::SpineConversion conversion_;
+  hardware::SpineBoardLimits board_limits_;
+  hardware::SafetyLayer safety_;
+  estimation::StateEstimator estimator_;
+  std::unique_ptr<Emulation> emulation_;  // before link_: its thread outlives the sockets' use
+  std::unique_ptr<hardware::SpineLink> link_;
+  std::unique_ptr<hardware::ImuSource> imu_;
+
+  dds::Participant participant_;
+  dds::Reader<mato_msg_JointCommand> command_reader_;
+  dds::Reader<mato_msg_EStop> estop_reader_;
+  dds::Writer<mato_msg_RobotState> state_writer_;
+  dds::Writer<mato_msg_GatewayStatus> status_writer_;
+
+  hardware::EStopSources estops_;
+  std::optional<hardware::ImuSample> imu_sample_;
+  double imu_time_ = -1e9;
+  bool estimate_valid_ = false;
+  std::uint64_t invalid_states_ = 0;
+  std::uint64_t imu_samples_ = 0;
+  std::optional<hardware::SafetyMode> published_mode_;
+  double next_status_ = 0.0;
+  double last_log_ = -1e9;
+  RealtimeSetup realtime_;
+};
+
+}  // namespace mato::gateway

@@ -1,0 +1,196 @@
+// mato-gateway with the emulated spine (the ODE robot behind the same SPI bytes and VN-100
+// packets) against this test over DDS: commands stream in, the watchdog damps when they stop,
+// a latched e-stop disables every leg until it is cleared, bad samples are counted and
+// dropped, and the process stops cleanly on SIGTERM.
+#include <signal.h>
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "gateway_test_support.hpp"
+#include "mato/dds/dds.hpp"
+#include "mato/model/robot_config.hpp"
+
+namespace mato::test {
+namespace {
+
+using namespace mato::dds;
+
+class GatewayUnderTest : public ::testing::Test {
+ protected:
+  GatewayUnderTest()
+      : gateway_(gateway_executable(), {"--spine", "emulated", "--fifo-priority", "0", "--duration", "120"}),
+        commands_(participant_, topics::joint_command),
+        estops_(participant_, topics::estop),
+        status_(participant_, topics::gateway_status),
+        states_(participant_, topics::robot_state) {
+    const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+    for (int j = 0; j < kNumJoints; ++j) {
+      stand_.q_des[j] = robot.standing_joints[static_cast<std::size_t>(j)];
+      stand_.kp[j] = robot.kp[static_cast<std::size_t>(j % 3)];
+      stand_.kd[j] = robot.kd[static_cast<std::size_t>(j % 3)];
+    }
+    stand_.leg_mode.fill(LegMode::enabled);
+  }
+  ~GatewayUnderTest() override { stop_streaming(); }
+
+  // A 500 Hz command stream from a thread, as mato-mpc would send it.
+  void start_streaming() {
+    streaming_ = true;
+    streamer_ = std::thread([this] {
+      Nanoseconds next = monotonic_ns();
+      while (streaming_) {
+        mato_msg_JointCommand msg = to_msg(stand_);
+        {
+          std::lock_guard lock(writer_mutex_);
+          commands_.publish(msg);
+        }
+        next += 2'000'000;
+        while (monotonic_ns() < next) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    });
+  }
+  void stop_streaming() {
+    streaming_ = false;
+    if (streamer_.joinable()) streamer_.join();
+  }
+  void publish_command(mato_msg_JointCommand msg) {
+    std::lock_guard lock(writer_mutex_);
+    commands_.publish(msg);
+  }
+
+  void estop(bool engaged) {
+    mato_msg_EStop msg{};
+    assign(msg.source, "system_test", "source");
+    msg.engaged = engaged;
+    assign(msg.reason, engaged ? "test engages" : "test clears", "reason");
+    estops_.publish(msg);
+  }
+
+  // The first GatewayStatus (from now) that satisfies `pred`, within `timeout`.
+  std::optional<mato_msg_GatewayStatus> wait_status(const std::function<bool(const mato_msg_GatewayStatus&)>& pred,
+                                                    Nanoseconds timeout) {
+    const Nanoseconds deadline = monotonic_ns() + timeout;
+    while (monotonic_ns() < deadline) {
+      status_.wait_for_data(50'000'000);
+      for (auto& received : status_.take_valid()) {
+        last_status_ = received.data.get();
+        if (pred(*last_status_)) return last_status_;
+      }
+    }
+    return std::nullopt;
+  }
+  std::optional<mato_msg_GatewayStatus> wait_mode(mato_msg_GatewayMode mode, Nanoseconds timeout = 20 * kSecond) {
+    return wait_status([mode](const mato_msg_GatewayStatus& s) { return s.mode == mode; }, timeout);
+  }
+  std::optional<mato_msg_RobotState> latest_state(Nanoseconds timeout = 5 * kSecond) {
+    std::optional<mato_msg_RobotState> latest;
+    const Nanoseconds deadline = monotonic_ns() + timeout;
+    while (!latest && monotonic_ns() < deadline) {
+      states_.wait_for_data(50'000'000);
+      for (auto& received : states_.take_valid(64)) latest = received.data.get();
+    }
+    return latest;
+  }
+  std::map<std::string, std::string> fields() const {
+    return last_status_ ? status_fields(std::string(text_of(last_status_->message))) : std::map<std::string, std::string>{};
+  }
+
+  ChildProcess gateway_;
+  Participant participant_;
+  Writer<mato_msg_JointCommand> commands_;
+  Writer<mato_msg_EStop> estops_;
+  Reader<mato_msg_GatewayStatus> status_;
+  Reader<mato_msg_RobotState> states_;
+  JointCommandData stand_;
+  std::optional<mato_msg_GatewayStatus> last_status_;
+  std::mutex writer_mutex_;
+  std::atomic<bool> streaming_{false};
+  std::thread streamer_;
+};
+
+const char* mode_name(mato_msg_GatewayMode mode) {
+  static const char* names[] = {"DISABLED", "RUNNING", "DAMPING", "ESTOPPED", "FAULT"};
+  return names[static_cast<int>(mode)];
+}
+
+TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
+  // Starts with the legs off, and publishes its state and status.
+  auto status = wait_mode(mato_msg_GATEWAY_DISABLED, 60 * kSecond);
+  ASSERT_TRUE(status) << "no DISABLED status from mato-gateway";
+  for (bool enabled : status->leg_enabled) EXPECT_FALSE(enabled);
+  ASSERT_TRUE(commands_.wait_for_readers(1, 20 * kSecond));
+  auto state = latest_state();
+  ASSERT_TRUE(state) << "no RobotState";
+
+  // Commands stream in: running, every leg enabled, the base estimated from legs and IMU.
+  start_streaming();
+  status = wait_mode(mato_msg_GATEWAY_RUNNING);
+  ASSERT_TRUE(status) << "never RUNNING; last " << (last_status_ ? mode_name(last_status_->mode) : "none") << " "
+                      << (last_status_ ? text_of(last_status_->message) : "");
+  for (bool enabled : status->leg_enabled) EXPECT_TRUE(enabled);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // past the soft start
+  state = latest_state();
+  ASSERT_TRUE(state);
+  EXPECT_EQ(state->base_source, mato_msg_BASE_ESTIMATED);
+  EXPECT_GT(std::abs(state->joints.effort[2]), 0.1) << "a standing knee carries load";
+  EXPECT_TRUE(status->imu_ok);
+
+  // Silence: the watchdog damps and counts one timeout.
+  stop_streaming();
+  status = wait_mode(mato_msg_GATEWAY_DAMPING, 5 * kSecond);
+  ASSERT_TRUE(status) << "no DAMPING after the commands stopped";
+  EXPECT_EQ(status->command_timeouts, 1u);
+  EXPECT_GE(status->last_command_age_ns, 20'000'000) << "damped before the 20 ms timeout";
+  EXPECT_NE(fields()["faults"].find("command_timeout"), std::string::npos) << text_of(status->message);
+  for (bool enabled : status->leg_enabled) EXPECT_TRUE(enabled);  // damping drives the legs
+  std::cout << "watchdog: damping at command age " << status->last_command_age_ns / 1e6 << " ms\n";
+
+  // Commands again: running again.
+  start_streaming();
+  ASSERT_TRUE(wait_mode(mato_msg_GATEWAY_RUNNING));
+
+  // E-stop: every leg off at once, and it stays off while commands keep coming.
+  estop(true);
+  status = wait_mode(mato_msg_GATEWAY_ESTOPPED, 5 * kSecond);
+  ASSERT_TRUE(status) << "no ESTOPPED";
+  for (bool enabled : status->leg_enabled) EXPECT_FALSE(enabled);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  state = latest_state();
+  ASSERT_TRUE(state);
+  for (double effort : state->joints.effort) EXPECT_EQ(effort, 0.0);  // disabled legs: no torque
+  status = wait_status([](const mato_msg_GatewayStatus&) { return true; }, 5 * kSecond);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->mode, mato_msg_GATEWAY_ESTOPPED) << "the e-stop did not latch";
+
+  // Cleared: back to running on the commands that keep streaming.
+  estop(false);
+  status = wait_mode(mato_msg_GATEWAY_RUNNING, 10 * kSecond);
+  ASSERT_TRUE(status) << "not RUNNING after the e-stop was cleared";
+  EXPECT_EQ(fields()["estops"], "1");
+
+  // A NaN command is dropped and counted; the service carries on.
+  stop_streaming();
+  mato_msg_JointCommand nan = to_msg(stand_);
+  nan.kp[3] = std::numeric_limits<double>::quiet_NaN();
+  publish_command(nan);
+  status = wait_status([this](const mato_msg_GatewayStatus&) { return fields()["rejected"] == "1"; }, 5 * kSecond);
+  ASSERT_TRUE(status) << "the NaN command was not counted: " << (last_status_ ? text_of(last_status_->message) : "");
+  EXPECT_EQ(fields()["checksum_errors"], "");  // not a field of the message (it has its own)
+  EXPECT_EQ(status->spi_checksum_errors, 0u);
+
+  // SIGTERM: a final status, exit 0.
+  gateway_.send_signal(SIGTERM);
+  EXPECT_EQ(gateway_.wait_exit(20 * kSecond), 0);
+  std::cout << "last status: " << (last_status_ ? text_of(last_status_->message) : "") << "\n";
+}
+
+}  // namespace
+}  // namespace mato::test
