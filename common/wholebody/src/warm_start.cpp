@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <mutex>
 
 #include <ceres/ceres.h>
 #include <ceres/jet.h>
@@ -54,11 +55,31 @@ void rotation_error(const QuatT<T>& a, const QuatT<T>& b, T* out) {
   out[2] = T(2) * sign * e.z();
 }
 
+// Kinematics workspaces of one residual block, built once (a Data is costly to build in Jets).
+// Ceres evaluates a block on one thread at a time; the lock makes that a guarantee.
+struct KnotWorkspace {
+  explicit KnotWorkspace(const FitModel& fit) : plain(*fit.model, 0), jet(*fit.jet, 0) {}
+  model::DataTpl<double> plain;
+  model::DataTpl<Jet> jet;
+  std::mutex lock;
+  template <typename T> model::DataTpl<T>& get() {
+    if constexpr (std::is_same_v<T, double>) {
+      return plain;
+    } else {
+      return jet;
+    }
+  }
+};
+
 // CoM, orientation, feet and posture of one knot: 3 + 3 + 12 + 12 residuals.
 struct KnotResidual {
   static constexpr int kSize = 30;
   const FitModel* fit;
   FitTarget target;
+  std::unique_ptr<KnotWorkspace> work;
+
+  KnotResidual(const FitModel* f, FitTarget t)
+      : fit(f), target(std::move(t)), work(std::make_unique<KnotWorkspace>(*f)) {}
 
   template <typename T>
   bool operator()(const T* position, const T* quaternion, const T* joints, T* r) const {
@@ -67,7 +88,8 @@ struct KnotResidual {
     for (int i = 0; i < 3; ++i) q[i] = position[i];
     for (int i = 0; i < 4; ++i) q[3 + i] = quaternion[i];
     for (int i = 0; i < kNumJoints; ++i) q[7 + i] = joints[i];
-    model::DataTpl<T> data(m, 0);
+    std::lock_guard guard(work->lock);
+    model::DataTpl<T>& data = work->template get<T>();
     const Vec3T<T> com = model::center_of_mass(m, data, q);  // runs the kinematics
     for (int i = 0; i < 3; ++i) r[i] = T(target.com_scale) * (com[i] - T(target.com[i]));
     const QuatT<T> rotation(quaternion[3], quaternion[0], quaternion[1], quaternion[2]);
@@ -141,7 +163,7 @@ void configure_solver(ceres::Solver::Options& o, int max_iterations, double tole
 void add_knot(ceres::Problem& problem, const FitModel& fit, const FitTarget& target, KnotBlocks& b,
               const model::Model& m) {
   auto* cost = new ceres::AutoDiffCostFunction<KnotResidual, KnotResidual::kSize, 3, 4, kNumJoints>(
-      new KnotResidual{&fit, target});
+      new KnotResidual(&fit, target));
   problem.AddResidualBlock(cost, nullptr, b.position, b.quaternion, b.joints);
   problem.SetManifold(b.quaternion, new ceres::EigenQuaternionManifold);
   for (int j = 0; j < kNumJoints; ++j) {
