@@ -172,7 +172,6 @@ void Gateway::poll_imu(double now) {
   if (std::optional<hardware::ImuSample> sample = imu_->poll()) {
     imu_sample_ = sample;
     imu_time_ = now;
-    ++imu_samples_;
   }
 }
 
@@ -198,14 +197,19 @@ JointVector Gateway::measured_effort(const JointCommand& sent) const {
 }
 
 void Gateway::publish_state(const JointVector& effort, double now, double dt) {
+  const hardware::SafetyState s = safety_state(now);
+  if (!s.joints_valid) {  // no fresh joint state, no RobotState: a gap, never stale or made-up joints
+    if (estimate_valid_) estimator_.reset();  // start over from the feet when feedback returns
+    estimate_valid_ = false;
+    return;
+  }
   const hardware::JointMeasurement& m = link_->measurement();
   dds::RobotStateData state;
   state.base_source = dds::BaseSource::unknown;
   state.q.tail<kNumJoints>() = m.q;
   state.v.tail<kNumJoints>() = m.qd;
   state.tau = effort;
-  const hardware::SafetyState s = safety_state(now);
-  if (s.joints_valid && s.orientation_valid) {
+  if (s.orientation_valid) {
     estimation::ImuReading imu;
     imu.orientation = imu_sample_->orientation;
     imu.angular_velocity = imu_sample_->angular_velocity;
@@ -222,7 +226,7 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
     state.foot_contact = e.contact;
     estimate_valid_ = true;
   } else if (estimate_valid_) {
-    estimator_.reset();  // feedback lost: start over from the feet when it returns
+    estimator_.reset();  // IMU lost: start over from the feet when it returns
     estimate_valid_ = false;
   }
   mato_msg_RobotState msg = dds::to_msg(state);
@@ -258,13 +262,13 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   const LoopStats window = loop.take_stats();  // timing since the previous status
   const std::uint64_t rejected =
       sc.rejected_nonfinite + sc.rejected_invalid + sc.rejected_limits + command_reader_.rejected_count();
+  // Most important first: a long fault list can only cut the counters at the end.
   std::string text = fmt::format(
-      "{}faults={} rejected={} clamped={} accepted={} estops={} orientation_trips={} transfer_errors={} "
-      "invalid_replies={} imu_samples={} invalid_states={} cycles={} overruns={} latency_max_us={:.0f} "
-      "latency_mean_us={:.0f} work_max_us={:.0f}",
-      stopped ? "stopped " : "", hardware::describe_faults(out.faults), rejected, sc.clamped_commands, sc.accepted,
-      sc.estops, sc.orientation_trips, spine.transfer_errors, spine.invalid_replies, imu_samples_, invalid_states_,
-      window.cycles, window.overruns, window.max_latency / 1e3, window.mean_latency / 1e3, window.max_work / 1e3);
+      "{}faults={} rejected={} clamped={} cycles={} overruns={} latency_max_us={:.0f} latency_mean_us={:.0f} "
+      "work_max_us={:.0f} transfer_errors={} invalid_replies={} estops={} orientation_trips={} invalid_states={}",
+      stopped ? "stopped " : "", hardware::describe_faults(out.faults), rejected, sc.clamped_commands, window.cycles,
+      window.overruns, window.max_latency / 1e3, window.mean_latency / 1e3, window.max_work / 1e3,
+      spine.transfer_errors, spine.invalid_replies, sc.estops, sc.orientation_trips, invalid_states_);
   if (text.size() >= sizeof(msg.message)) text.resize(sizeof(msg.message) - 1);
   dds::assign(msg.message, text, "GatewayStatus.message");
   status_writer_.publish(msg);

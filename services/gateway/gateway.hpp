@@ -58,9 +58,9 @@ class Gateway {
   hardware::SpineBoardLimits board_limits_;
   hardware::SafetyLayer safety_;
   estimation::StateEstimator estimator_;
-  std::unique_ptr<Emulation> emulation_;  // before link_: its thread outlives the sockets' use
   std::unique_ptr<hardware::SpineLink> link_;
   std::unique_ptr<hardware::ImuSource> imu_;
+  std::unique_ptr<Emulation> emulation_;  // after link_ and imu_: its thread stops before they close
 
   dds::Participant participant_;
   dds::Reader<mato_msg_JointCommand> command_reader_;
@@ -73,7 +73,6 @@ class Gateway {
   double imu_time_ = -1e9;
   bool estimate_valid_ = false;
   std::uint64_t invalid_states_ = 0;
-  std::uint64_t imu_samples_ = 0;
   std::optional<hardware::SafetyMode> published_mode_;
   double next_status_ = 0.0;
   double last_log_ = -1e9;

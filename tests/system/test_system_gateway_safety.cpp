@@ -183,8 +183,8 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   publish_command(nan);
   status = wait_status([this](const mato_msg_GatewayStatus&) { return fields()["rejected"] == "1"; }, 5 * kSecond);
   ASSERT_TRUE(status) << "the NaN command was not counted: " << (last_status_ ? text_of(last_status_->message) : "");
-  EXPECT_EQ(fields()["checksum_errors"], "");  // not a field of the message (it has its own)
   EXPECT_EQ(status->spi_checksum_errors, 0u);
+  EXPECT_EQ(fields()["invalid_replies"], "0");
 
   // SIGTERM: a final status, exit 0.
   gateway_.send_signal(SIGTERM);
