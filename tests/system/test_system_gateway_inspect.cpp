@@ -102,5 +102,22 @@ TEST(SystemGatewayInspect, DecodeReportsAChecksumErrorAndFails) {
   EXPECT_TRUE(run.lines.empty());
 }
 
+TEST(SystemGatewayConfig, ShippedConfigRunsAndATypoIsRefused) {
+  // The shipped services/gateway/gateway.yaml, every section parsed, for a short emulated run.
+  const std::string config = std::string(MATO_DEPLOY_DIR) + "/../services/gateway/gateway.yaml";
+  ChildProcess good(gateway_executable(),
+                    {"--config", config, "--spine", "emulated", "--fifo-priority", "0", "--duration", "0.3"});
+  EXPECT_EQ(good.wait_exit(60 * kSecond), 0);
+  char path[] = "/tmp/mato_gateway_config_XXXXXX";
+  const int fd = mkstemp(path);
+  ASSERT_GE(fd, 0);
+  const std::string typo = "safety:\n  comand_timeout: 0.05\n";
+  ASSERT_EQ(::write(fd, typo.data(), typo.size()), static_cast<ssize_t>(typo.size()));
+  ::close(fd);
+  ChildProcess bad(gateway_executable(), {"--config", path, "--spine", "emulated", "--duration", "0.3"});
+  EXPECT_EQ(bad.wait_exit(60 * kSecond), 2);  // the message names file, line and field on stderr
+  std::remove(path);
+}
+
 }  // namespace
 }  // namespace mato::test

@@ -5,6 +5,7 @@
 // it is. A reply whose checksum matches but which holds a NaN or Inf is discarded the same way.
 #include <array>
 #include <cstdint>
+#include <algorithm>
 #include <memory>
 
 #include "mato/hardware/joint_types.hpp"
