@@ -5,6 +5,7 @@
 
 #include "mato/core/clock.hpp"
 #include "mato/core/error.hpp"
+#include "mato/model/rnea.hpp"
 
 namespace mato::control {
 
@@ -112,9 +113,10 @@ ConvexMpcController::ConvexMpcController(const model::Robot& robot, ConvexMpcCon
                                          TouchdownSettings touchdown)
     : robot_(robot),
       settings_(std::move(settings)),
-      mpc_(settings_.mpc, robot.model.gravity.z()),
+      mpc_(robot.model, robot.foot_frames, settings_.mpc),
       kin_(robot.model, robot.foot_frames),
       kin_ref_(robot.model, robot.foot_frames),
+      data_(robot.model),
       touchdown_(touchdown) {
   ensure(settings_.solve_period > 0, "convex MPC: solve_period must be > 0");
 }
@@ -162,12 +164,15 @@ void ConvexMpcController::compute(double t, const RobotState& state, ControlOutp
   kin_ref_.update(ref_.knot.q);
   const JointVector qd = state.v.tail<kNumJoints>();
   const JointVector qd_ref = ref_.knot.v.tail<kNumJoints>();
+  const auto gravity = model::gravity_terms(robot_.model, data_, state.q).tail<kNumJoints>();
   JointCommand& cmd = out.command;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const int j = kJointsPerLeg * leg;
     if (plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)])) {
-      // The foot pushes with -f so that the ground pushes the robot with f.
-      cmd.tau_ff.segment<kJointsPerLeg>(j) = -kin_.leg_jacobian(leg).transpose() * forces_.col(leg);
+      // The foot pushes with -f so that the ground pushes the robot with f; the leg's own
+      // weight is compensated (static inverse dynamics of the leg).
+      cmd.tau_ff.segment<kJointsPerLeg>(j) =
+          gravity.segment<kJointsPerLeg>(j) - kin_.leg_jacobian(leg).transpose() * forces_.col(leg);
     } else {
       Vec3 p_des, v_des, p, v;
       foot_in_base(kin_ref_, leg, qd_ref, p_des, v_des);

@@ -5,6 +5,8 @@
 
 #include "mato/control/orientation.hpp"
 #include "mato/core/error.hpp"
+#include "mato/model/center_of_mass.hpp"
+#include "mato/model/kinematics.hpp"
 #include "mato/model/spatial.hpp"
 
 namespace mato::control {
@@ -14,9 +16,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Mat3 rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
 }  // namespace
 
-ConvexMpc::ConvexMpc(ConvexMpcSettings settings, double gravity_z)
-    : settings_(std::move(settings)),
-      gravity_z_(gravity_z),
+ConvexMpc::ConvexMpc(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames,
+                     ConvexMpcSettings settings)
+    : model_(model),
+      data_(model),
+      foot_frames_(foot_frames),
+      settings_(std::move(settings)),
+      gravity_z_(model.gravity.z()),
+      model_mass_(model::total_mass(model)),
       inertia_body_(settings_.inertia.asDiagonal()),
       Ad_(static_cast<std::size_t>(settings_.horizon), MatX::Zero(kStates, kStates)),
       Bd_(static_cast<std::size_t>(settings_.horizon), MatX::Zero(kStates, kInputs)),
@@ -42,12 +49,17 @@ ConvexMpc::ConvexMpc(ConvexMpcSettings settings, double gravity_z)
   }
 }
 
-SrbState ConvexMpc::srb_state(const ConfigVector& q, const VelocityVector& v, const Vec3& rpy_hint) const {
+SrbState ConvexMpc::srb_state(const ConfigVector& q, const VelocityVector& v, const Vec3& rpy_hint) {
   SrbState x;
+  model::center_of_mass(model_, data_, q, v);  // also forward kinematics
+  com_now_ = data_.com;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    feet_now_.col(leg) = model::frame_placement(model_, data_, foot_frames_[static_cast<std::size_t>(leg)]).translation;
+  }
   x.segment<3>(0) = unwrap_rpy_near(rpy_from_quaternion(Quat(q[6], q[3], q[4], q[5])), rpy_hint);
-  x.segment<3>(3) = q.head<3>();
+  x.segment<3>(3) = data_.com;
   x.segment<3>(6) = v.segment<3>(3);
-  x.segment<3>(9) = v.head<3>();
+  x.segment<3>(9) = data_.vcom;
   x[12] = gravity_z_;
   return x;
 }
@@ -81,6 +93,8 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
   const double dt = settings_.time_step;
   sample_reference(plan, clock, 0.0, ref_, scratch_);
   const SrbState x0 = srb_state(q, v, ref_.rpy);
+  const ContactSet stance_now = ref_.knot.contacts;
+  const Vec3 plan_com_now = ref_.knot.com;
 
   // Linearize each step about the plan's yaw with the plan's lever arms (allocation-free
   // versions of continuous() / discretize()).
@@ -96,7 +110,9 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
     B_.setZero();
     const Mat3 inertia_world_inv = (Rz * inertia_body_ * Rz.transpose()).inverse();
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const Vec3 lever = ref_.knot.feet.col(leg) - ref_.knot.q.head<3>();
+      const Vec3 com = com_now_ + (ref_.knot.com - plan_com_now);
+      const bool planted = stance_now[static_cast<std::size_t>(leg)] && contacts_[ii][static_cast<std::size_t>(leg)];
+      const Vec3 lever = (planted ? Vec3(feet_now_.col(leg)) : Vec3(ref_.knot.feet.col(leg))) - com;
       B_.block<3, 3>(6, 3 * leg) = inertia_world_inv * model::skew<double>(lever);
       B_.block<3, 3>(9, 3 * leg) = Mat3::Identity() / settings_.mass;
     }
@@ -111,9 +127,9 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
     sample_reference(plan, clock, (i + 1) * dt, ref_, scratch_);
     SrbState& xr = x_ref_[ii];
     xr.segment<3>(0) = ref_.rpy;
-    xr.segment<3>(3) = ref_.knot.q.head<3>();
+    xr.segment<3>(3) = ref_.knot.com;
     xr.segment<3>(6) = ref_.knot.v.segment<3>(3);
-    xr.segment<3>(9) = ref_.knot.v.head<3>();
+    xr.segment<3>(9) = ref_.knot.h.head<3>() / model_mass_;
     xr[12] = gravity_z_;
   }
 

@@ -1,7 +1,7 @@
 # Tests of mato::control (ctest -L control). Plans are built by hand (test_support): standing
 # plans, plans rolled out through an independent copy of the discrete model, ballistic twists
 # integrated from the model.
-add_library(mato_control_test_support STATIC test_support.cpp)
+add_library(mato_control_test_support STATIC test_support.cpp contact_simulation.cpp)
 target_include_directories(mato_control_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(mato_control_test_support PRIVATE ${MATO_WARNINGS})
 target_compile_definitions(mato_control_test_support PUBLIC MATO_DEPLOY_DIR="${MATO_DEPLOY_DIR}")
@@ -15,4 +15,7 @@ mato_add_test(test_control LABEL control
     test_mpc_versus_ipopt.cpp
     test_mpc_reference.cpp
     test_prediction.cpp
+    test_inverse_dynamics.cpp
+    test_touchdown.cpp
+    test_baselines.cpp
   DEPS mato::control mato_control_test_support PkgConfig::IPOPT)

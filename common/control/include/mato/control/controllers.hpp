@@ -54,6 +54,8 @@ class CentroidalMpcController final : public Controller {
   ReferencePoint ref_, scratch_;
 };
 
+// Stance legs: tau = g_leg(q) - J_leg' f (the MPC's force, with the leg's own weight
+// compensated); swing legs: the Cartesian PD alone.
 struct ConvexMpcControllerSettings {
   ConvexMpcSettings mpc;
   double solve_period = 0.026;  // s (the original: about every 26 ms)
@@ -76,6 +78,7 @@ class ConvexMpcController final : public Controller {
   ConvexMpcControllerSettings settings_;
   ConvexMpc mpc_;
   LegKinematics kin_, kin_ref_;
+  model::Data data_;  // leg gravity torques
   TouchdownHandler touchdown_;
   const Plan* plan_ = nullptr;
   LegVectors forces_ = LegVectors::Zero();

@@ -5,8 +5,12 @@
 //   dtheta/dt = Rz(psi)' omega,  dp/dt = v,
 //   domega/dt = I_w^-1 sum r_j x f_j,  I_w = Rz(psi) I_body Rz(psi)',
 //   dv/dt = sum f_j / m + (0, 0, g).
-// Per horizon step the yaw psi and the lever arms r_j = p_foot - p_base come from the plan
-// (the body's position is the base's, as in the original code). Discretized exactly (the
+// The body's position p and velocity v are the robot's CoM (the rigid body's own, measured
+// through the model; on the plan, its com and linear momentum / mass), omega the base's.
+// Per horizon step the yaw psi comes from the plan; the lever arms are those of the original
+// code: a foot on the ground now stays where it is measured, a foot landing later is at the
+// plan's foothold, and the CoM moves from its measured position as the plan's does.
+// The controller's own mass and inertia are parameters (robots.md: 9 kg). Discretized exactly (the
 // system is nilpotent, as in centroidal_dynamics.hpp), condensed and solved as a dense QP
 //   min sum |x[i] - x_ref[i]|^2_Q + alpha |u[i]|^2,
 // friction pyramid mu, 0 <= f_z <= f_max, swing legs f = 0. Defaults from robots.md.
@@ -14,6 +18,8 @@
 #include <vector>
 
 #include "mato/control/reference_clock.hpp"
+#include "mato/model/data.hpp"
+#include "mato/model/model.hpp"
 #include "mato/qp/qp.hpp"
 
 namespace mato::control {
@@ -39,14 +45,15 @@ class ConvexMpc {
   static constexpr int kInputs = 12;
   static constexpr int kRowsPerStep = 4 * kNumLegs;  // pyramid faces (f_z is a variable bound)
 
-  ConvexMpc(ConvexMpcSettings settings, double gravity_z);
+  ConvexMpc(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames,
+            ConvexMpcSettings settings);
 
   const ConvexMpcSettings& settings() const { return settings_; }
   int num_variables() const { return kInputs * settings_.horizon; }
 
-  // The SRB state of a robot state: rpy (unwrapped near rpy_hint), base position, world
-  // angular velocity, base linear velocity, g.
-  SrbState srb_state(const ConfigVector& q, const VelocityVector& v, const Vec3& rpy_hint) const;
+  // The SRB state of a robot state: rpy (unwrapped near rpy_hint), CoM position, base angular
+  // velocity (world), CoM velocity, g.
+  SrbState srb_state(const ConfigVector& q, const VelocityVector& v, const Vec3& rpy_hint);
 
   qp::Status solve(const Plan& plan, const ReferenceClock& clock, const ConfigVector& q,
                    const VelocityVector& v);
@@ -61,8 +68,14 @@ class ConvexMpc {
   void discretize(double yaw, const LegVectors& lever, MatX& Ad, MatX& Bd) const;
 
  private:
+  const model::Model& model_;
+  model::Data data_;
+  std::array<model::FrameIndex, kNumLegs> foot_frames_;
+  LegVectors feet_now_ = LegVectors::Zero();  // measured, from srb_state()
+  Vec3 com_now_ = Vec3::Zero();
   ConvexMpcSettings settings_;
   double gravity_z_;
+  double model_mass_;
   Mat3 inertia_body_;
   std::vector<MatX> Ad_, Bd_;
   MatX A_, B_;                          // continuous scratch
