@@ -41,6 +41,12 @@ void Supervisor::say(fmt::format_string<Args...> format, Args&&... args) {
   *result.out = '\0';
 }
 
+JointVector Supervisor::standing_joints() const {
+  return Eigen::Map<const JointVector>(robot_.config.standing_joints.data());
+}
+
+JointVector Supervisor::first_joints(const Plan& plan) { return plan.trajectory().knots.front().q.tail<kNumJoints>(); }
+
 void Supervisor::set_plan(const Plan* plan) {
   pending_ = plan;
   start_requested_ = false;
@@ -97,13 +103,16 @@ void Supervisor::damping_command() {
   command_.tau_ff.setZero();
 }
 
-void Supervisor::fault(double now, const char* why) {
-  if (mode_ != Mode::Fault && mode_ != Mode::Damping) {
+void Supervisor::fault(double now, const char* why, bool from_controller) {
+  if (!in_fault_) {
+    in_fault_ = true;
     mode_before_fault_ = mode_;
     fault_since_ = now;
     ++status_.faults;
   }
   fault_reason_ = why;
+  fault_from_controller_ = from_controller;
+  faulted_this_tick_ = true;
   if (have_safe_ && now - fault_since_ <= settings_.hold_time) {
     mode_ = Mode::Fault;
     command_ = last_safe_;
@@ -115,21 +124,17 @@ void Supervisor::fault(double now, const char* why) {
   }
 }
 
-void Supervisor::recover(double now, const RobotState& state) {
+void Supervisor::resume_after_fault(double now, const RobotState& state) {
   const double duration = now - fault_since_;
   if (duration <= settings_.hold_time && mode_ == Mode::Fault) {
-    mode_ = mode_before_fault_;
-    say("recovered after {:.0f} ms ({}); {}", 1e3 * duration, fault_reason_, to_string(mode_));
+    mode_ = mode_before_fault_;  // the controller tries again this tick
     return;
   }
   // Too long: whatever was running is over; stand up from where the joints are.
-  const bool aborted = active_ != nullptr;
+  aborted_ = active_ != nullptr;
   active_ = nullptr;
   mode_ = Mode::Standing;
-  const JointVector stand = Eigen::Map<const JointVector>(robot_.config.standing_joints.data());
-  enter_standing(now, state.q.tail<kNumJoints>(), pending_ ? JointVector(pending_->trajectory().knots.front().q.tail<kNumJoints>()) : stand);
-  say("recovered after {:.0f} ms ({}){}; standing", 1e3 * duration, fault_reason_,
-      aborted ? ", plan aborted" : "");
+  enter_standing(now, state.q.tail<kNumJoints>(), pending_ ? first_joints(*pending_) : standing_joints());
 }
 
 void Supervisor::track(double now, const RobotState& state) {
@@ -138,8 +143,7 @@ void Supervisor::track(double now, const RobotState& state) {
     const std::uint64_t id = active_->id();
     active_ = nullptr;
     mode_ = Mode::Standing;
-    const JointVector stand = Eigen::Map<const JointVector>(robot_.config.standing_joints.data());
-    enter_standing(now, command_.q_des, pending_ ? JointVector(pending_->trajectory().knots.front().q.tail<kNumJoints>()) : stand);
+    enter_standing(now, command_.q_des, pending_ ? first_joints(*pending_) : standing_joints());
     say("plan {} finished; standing", id);
     stand_command(now);
     return;
@@ -150,7 +154,7 @@ void Supervisor::track(double now, const RobotState& state) {
   status_.qp_status = output_.qp_status;
   status_.plan_time = t;
   if (!output_.ok || !output_.command.all_finite()) {
-    fault(now, output_.ok ? "the controller's command is not finite" : output_.problem);
+    fault(now, output_.ok ? "the controller's command is not finite" : output_.problem, true);
     return;
   }
   command_ = output_.command;
@@ -180,9 +184,13 @@ void Supervisor::step(double now, const RobotState* state, double state_age) {
   }
   const char* bad = check_state(*state, state_age);
   if (estop_) {
+    if (mode_ != Mode::Damping || fault_reason_ != kEstop) {
+      say("damping: e-stop engaged{}", active_ ? ", plan aborted" : "");
+    }
     active_ = nullptr;
-    if (mode_ != Mode::Damping || fault_reason_ != kEstop) say("damping: e-stop engaged");
     mode_ = Mode::Damping;
+    in_fault_ = true;
+    fault_from_controller_ = false;
     fault_since_ = now - settings_.hold_time - 1.0;  // a release is a fresh stand
     fault_reason_ = kEstop;
     if (!bad) last_good_joints_ = state->q.tail<kNumJoints>();
@@ -190,7 +198,7 @@ void Supervisor::step(double now, const RobotState* state, double state_age) {
     return;
   }
   if (bad) {
-    fault(now, bad);
+    fault(now, bad, false);
     return;
   }
   last_good_joints_ = state->q.tail<kNumJoints>();
@@ -200,11 +208,13 @@ void Supervisor::step(double now, const RobotState* state, double state_age) {
     enter_standing(now, last_good_joints_, ramp_to_);
     say("standing up");
   }
-  if (mode_ == Mode::Fault || mode_ == Mode::Damping) recover(now, *state);
+  faulted_this_tick_ = false;
+  aborted_ = false;
+  if (in_fault_) resume_after_fault(now, *state);
 
   if (mode_ == Mode::Standing) {
     if (pending_ != nullptr) {
-      const JointVector start = pending_->trajectory().knots.front().q.tail<kNumJoints>();
+      const JointVector start = first_joints(*pending_);
       if (ramp_to_ != start) {
         enter_standing(now, command_.q_des, start);
         say("plan {} waiting: moving to its first pose", pending_->id());
@@ -224,6 +234,11 @@ void Supervisor::step(double now, const RobotState* state, double state_age) {
     }
   } else if (mode_ == Mode::Tracking) {
     track(now, *state);
+  }
+  if (in_fault_ && !faulted_this_tick_) {
+    in_fault_ = false;
+    say("recovered after {:.0f} ms ({}){}; {}", 1e3 * (now - fault_since_), fault_reason_,
+        aborted_ ? ", plan aborted" : "", to_string(mode_));
   }
 }
 

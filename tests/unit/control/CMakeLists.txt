@@ -18,4 +18,5 @@ mato_add_test(test_control LABEL control
     test_inverse_dynamics.cpp
     test_touchdown.cpp
     test_baselines.cpp
+    test_supervisor.cpp
   DEPS mato::control mato_control_test_support PkgConfig::IPOPT)

@@ -83,8 +83,10 @@ class Supervisor {
   void stand_command(double now);
   void damping_command();
   void track(double now, const RobotState& state);
-  void fault(double now, const char* why);
-  void recover(double now, const RobotState& state);
+  void fault(double now, const char* why, bool from_controller);
+  void resume_after_fault(double now, const RobotState& state);
+  JointVector standing_joints() const;
+  static JointVector first_joints(const Plan& plan);
   template <typename... Args> void say(fmt::format_string<Args...> format, Args&&... args);
 
   const model::Robot& robot_;
@@ -98,6 +100,10 @@ class Supervisor {
 
   Mode mode_ = Mode::Idle;
   Mode mode_before_fault_ = Mode::Idle;
+  bool in_fault_ = false;           // a fault episode is open (since fault_since_)
+  bool fault_from_controller_ = false;
+  bool faulted_this_tick_ = false;
+  bool aborted_ = false;            // this tick's recovery aborted a plan
   double fault_since_ = 0.0;
   static constexpr const char* kEstop = "e-stop";
   const char* fault_reason_ = "";
