@@ -33,7 +33,6 @@ ConvexMpc::ConvexMpc(const model::Model& model, std::array<model::FrameIndex, kN
       free_(static_cast<std::size_t>(settings_.horizon), SrbState::Zero()),
       x_ref_(static_cast<std::size_t>(settings_.horizon), SrbState::Zero()),
       contacts_(static_cast<std::size_t>(settings_.horizon)),
-      weights_(VecX::Zero(kStates)),
       residual_(VecX::Zero(kStates * settings_.horizon)),
       weighted_(MatX::Zero(kStates, kInputs * settings_.horizon)),
       problem_(num_variables(), kRowsPerStep * settings_.horizon),
@@ -147,7 +146,7 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
   }
   MatX& P = problem_.P;
   P.setZero();
-  const VecX sqrt_w = weights_.cwiseSqrt();
+  const SrbState sqrt_w = weights_.cwiseSqrt();
   for (int i = 0; i < n; ++i) {
     const int cols = kInputs * (i + 1);
     auto W = weighted_.leftCols(cols);

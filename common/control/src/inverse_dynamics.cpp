@@ -10,7 +10,7 @@ namespace mato::control {
 
 InverseDynamics::InverseDynamics(const model::Model& model,
                                  std::array<model::FrameIndex, kNumLegs> foot_frames)
-    : model_(model), data_(model), foot_frames_(foot_frames), A_(MatX::Zero(6, model.nv)) {
+    : model_(model), data_(model), foot_frames_(foot_frames) {
   ensure(model.nv == 6 + kNumJoints, "inverse dynamics: model '{}' has {} velocity dofs, expected {}",
          model.name, model.nv, 6 + kNumJoints);
   for (int leg = 0; leg < kNumLegs; ++leg) {

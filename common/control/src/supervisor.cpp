@@ -149,6 +149,7 @@ void Supervisor::track(double now, const RobotState& state) {
     return;
   }
   controller_->compute(t, state, output_);
+  status_.solved = output_.solved;
   status_.solve_time = output_.solve_time;
   status_.qp_iterations = output_.qp_iterations;
   status_.qp_status = output_.qp_status;
@@ -165,6 +166,7 @@ void Supervisor::track(double now, const RobotState& state) {
 }
 
 const JointCommand& Supervisor::update(double now, const RobotState* state, double state_age) {
+  status_.solved = false;
   step(now, state, state_age);
   if (mode_ == Mode::Standing || mode_ == Mode::Tracking) {
     last_safe_ = command_;

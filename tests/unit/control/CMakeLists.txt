@@ -20,3 +20,8 @@ mato_add_test(test_control LABEL control
     test_baselines.cpp
     test_supervisor.cpp
   DEPS mato::control mato_control_test_support PkgConfig::IPOPT)
+
+# Its own binary: it interposes malloc to count allocations in a control tick.
+mato_add_test(test_control_no_allocation LABEL control
+  SOURCES test_no_allocation.cpp
+  DEPS mato::control mato_control_test_support)

@@ -82,7 +82,7 @@ class ConvexMpc {
   MatX Bqp_;                            // 13 N x 12 N, block lower triangular
   std::vector<SrbState> free_, x_ref_;  // free response x[1..N], reference x[1..N]
   std::vector<ContactSet> contacts_;
-  VecX weights_;                        // Q diagonal (13)
+  SrbState weights_ = SrbState::Zero();  // Q diagonal
   VecX residual_;                       // 13 N
   MatX weighted_;                       // 13 x 12 N
   ReferencePoint ref_, scratch_;

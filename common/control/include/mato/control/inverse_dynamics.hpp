@@ -34,7 +34,7 @@ class InverseDynamics {
   model::Data data_;
   std::array<model::FrameIndex, kNumLegs> foot_frames_;
   std::array<model::PointForce, kNumLegs> point_forces_;
-  MatX A_;
+  Eigen::Matrix<double, 6, 6 + kNumJoints> A_ = Eigen::Matrix<double, 6, 6 + kNumJoints>::Zero();
   LegVectors feet_ = LegVectors::Zero();
   VelocityVector acceleration_ = VelocityVector::Zero();
   JointVector torque_ = JointVector::Zero();

@@ -47,6 +47,7 @@ struct SupervisorStatus {
   double com_error = 0.0;       // m, |CoM - plan CoM| (base clock)
   double orientation_error = 0.0;  // rad, base vs plan orientation
   double solve_time = 0.0;      // s, last MPC solve
+  bool solved = false;          // an MPC was solved in the last update()
   int qp_iterations = 0;
   qp::Status qp_status = qp::Status::kSolved;
   std::uint64_t faults = 0;     // fault episodes since start
