@@ -2,10 +2,12 @@
 // Mini Cheetah) against the hand-built CEN-like reference of the unit tests.
 //
 //   BM_Derivatives/<threads>   calc_diff of every node (what one FDDP iteration differentiates)
+//   BM_NodeDerivatives/<node>  calc_diff of one node (contact, flight, impact)
 //   BM_Rollout                 one nonlinear rollout (calc of every node, sequential)
 //   BM_Solve/<guess>/<threads> a full solve; counters: iterations, ms per iteration, and the
 //                              split of an iteration into derivatives, backward pass (Riccati +
 //                              expected-improvement rollout) and forward pass (line search)
+//   BM_SolveAtSolution/<thr>   evaluation + derivatives + backward pass at the optimum
 //   BM_WarmStart               the Ceres fit that builds the warm start
 // Paper, Table I: WBD 5.3 s over three consensus iterations for the twisting jump (Crocoddyl).
 #include <benchmark/benchmark.h>
@@ -56,6 +58,22 @@ void BM_Derivatives(benchmark::State& state) {
 }
 BENCHMARK(BM_Derivatives)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// One node's calc_diff: range(0) = node index (10: four feet in contact, 40: flight, 70: impact).
+void BM_NodeDerivatives(benchmark::State& state) {
+  const Setup& s = setup();
+  const ShootingProblem& problem = s.problem.problem();
+  const int t = static_cast<int>(state.range(0));
+  const ActionModel& model = problem.running(t);
+  auto data = model.create_data();
+  model.calc(*data, s.solution.xs[t], s.solution.us[t]);
+  for (auto _ : state) {
+    model.calc_diff(*data, s.solution.xs[t], s.solution.us[t]);
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(model.name());
+}
+BENCHMARK(BM_NodeDerivatives)->Arg(10)->Arg(40)->Arg(70)->Unit(benchmark::kMicrosecond);
+
 void BM_Rollout(benchmark::State& state) {
   const Setup& s = setup();
   const ShootingProblem& problem = s.problem.problem();
@@ -76,7 +94,7 @@ void BM_Solve(benchmark::State& state) {
   SolveResult last;
   for (auto _ : state) {
     last = solver.solve(guess.xs, guess.us, *exec);
-    benchmark::DoNotOptimize(last.cost);
+    benchmark::ClobberMemory();
   }
   const double it = std::max(1, last.iterations);
   state.counters["iterations"] = last.iterations;
@@ -95,6 +113,23 @@ BENCHMARK(BM_Solve)
     ->Args({1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// A solve started at the converged solution stops after one evaluation, one derivative pass and
+// one backward pass: with BM_Derivatives and BM_Rollout this isolates the backward pass.
+void BM_SolveAtSolution(benchmark::State& state) {
+  const Setup& s = setup();
+  auto exec = executor(static_cast<int>(state.range(0)));
+  FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
+  SolveResult last;
+  for (auto _ : state) {
+    last = solver.solve(s.solution.xs, s.solution.us, *exec);
+    benchmark::ClobberMemory();
+  }
+  state.counters["iterations"] = last.iterations;
+  state.counters["backward_ms"] = 1e3 * last.times.backward;
+  state.counters["deriv_ms"] = 1e3 * last.times.derivatives;
+}
+BENCHMARK(BM_SolveAtSolution)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_WarmStart(benchmark::State& state) {
   const Setup& s = setup();

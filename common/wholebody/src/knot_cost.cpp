@@ -41,7 +41,9 @@ KnotCostData::KnotCostData(const model::Model& model, int nu)
     : momentum(model),
       dh_dq(MatX::Zero(6, model.nv)),
       dh_dv(MatX::Zero(6, model.nv)),
-      Jfoot(MatX::Zero(3, model.nv)),
+      point_J(MatX::Zero(3 + 3 * kNumLegs, model.nv)),
+      point_WJ(MatX::Zero(3 + 3 * kNumLegs, model.nv)),
+      point_r(VecX::Zero(3 + 3 * kNumLegs)),
       Jrow(MatX::Zero(6, 2 * model.nv)),
       WJrow(MatX::Zero(6, 2 * model.nv)),
       dq(VecX::Zero(model.nv)),
@@ -90,6 +92,19 @@ KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
       state_w_.tail(nv).setConstant(w.terminal_velocity);
       break;
   }
+  // CoM and feet are point residuals stacked into one block (15 rows).
+  point_w_ = VecX::Zero(3 + 3 * kNumLegs);
+  point_w_.head<3>().setConstant(com_w_);
+  for (int leg = 0; leg < kNumLegs; ++leg) point_w_.segment<3>(3 + 3 * leg).setConstant(feet_weight(leg));
+  // Every weight carries the knot's scale, so derivatives need no final rescaling.
+  const double sc = settings_.scale;
+  point_w_ *= sc;
+  momentum_w_ *= sc;
+  state_w_ *= sc;
+  torque_w_ *= sc;
+  joint_limit_w_ = sc * w.joint_limits;
+  torque_limit_w_ = sc * w.torque_limits;
+  friction_w_ = sc * w.friction;
 }
 
 double KnotCost::feet_weight(int leg) const {
@@ -111,28 +126,26 @@ double KnotCost::value(model::Data& data, KnotCostData& work, const ConstVecRef&
   double sum = 0.0;
 
   model::centroidal_momentum(m, data, q, v);  // also the CoM and the placements
-  sum += com_w_ * (data.com - target.com).squaredNorm();
-  sum += (momentum_w_.array() * (data.hg - target.momentum).array().square()).sum();
+  sum += point_w_[0] * (data.com - target.com).squaredNorm();
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double w = feet_weight(leg);
+    const double w = point_w_[3 + 3 * leg];
     if (w > 0.0) sum += w * (foot_position(m, data, feet_[leg]) - target.feet.col(leg)).squaredNorm();
   }
+  sum += (momentum_w_.array() * (data.hg - target.momentum).array().square()).sum();
   // State regularisation on x (-) [posture; velocity].
   model::difference(m, target.posture, q, work.dq);
   sum += (state_w_.head(nv).array() * work.dq.array().square()).sum();
   sum += (state_w_.tail(nv).array() * (v - target.velocity).array().square()).sum();
-  // Joint-limit barrier.
-  const CostWeights& w = settings_.weights;
   for (int i = 6; i < nv; ++i) {
     const double r = violation(q[i + 1], m.lower_position_limit[i + 1], m.upper_position_limit[i + 1]);
-    sum += w.joint_limits * r * r;
+    sum += joint_limit_w_ * r * r;
   }
   if (u.size() > 0) {
     sum += torque_w_ * u.squaredNorm();
     for (int j = 0; j < u.size(); ++j) {
       const double limit = m.effort_limit[6 + j];
       const double r = violation(u[j], -limit, limit);
-      sum += w.torque_limits * r * r;
+      sum += torque_limit_w_ * r * r;
     }
   }
   if (settings_.kind == KnotKind::Running && lambda.size() > 0) {
@@ -142,11 +155,11 @@ double KnotCost::value(model::Data& data, KnotCostData& work, const ConstVecRef&
       const Vec3 f = lambda.segment<3>(3 * c++);
       for (const Vec3& row : pyramid_rows(settings_.normals[leg], settings_.friction)) {
         const double r = std::min(0.0, row.dot(f));
-        sum += w.friction * r * r;
+        sum += friction_w_ * r * r;
       }
     }
   }
-  return 0.5 * settings_.scale * sum;
+  return 0.5 * sum;
 }
 
 void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
@@ -157,22 +170,28 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
   const KnotTarget& target = settings_.target;
   const int nv = m.nv;
   const int nu = static_cast<int>(u.size());
-  out.Lx.setZero();
-  out.Lxx.setZero();
-  out.Lu.setZero();
-  out.Luu.setZero();
-  out.Lxu.setZero();
   auto Lq = out.Lx.head(nv);
   auto Lqq = out.Lxx.topLeftCorner(nv, nv);
 
-  // CoM and momentum share one kinematics pass.
+  // CoM, momentum and feet share one kinematics pass.
   centroidal_momentum_derivatives(m, data, work.momentum, q, v, work.dh_dq, work.dh_dv);
-  if (com_w_ > 0.0) {
-    const Vec3 r = data.com - target.com;
-    const auto Jcom = work.dh_dv.topRows<3>() / data.mass;  // k = m dc/dt
-    Lq.noalias() += com_w_ * (Jcom.transpose() * r);
-    Lqq.noalias() += com_w_ * (Jcom.transpose() * Jcom);
+
+  // Point residuals (CoM, feet): J^T W J in one product.
+  work.point_r.head<3>() = data.com - target.com;
+  work.point_J.topRows<3>() = work.dh_dv.topRows<3>() / data.mass;  // k = m dc/dt
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Eigen::Index row = 3 + 3 * leg;
+    work.point_r.segment<3>(row) = foot_position(m, data, feet_[leg]) - target.feet.col(leg);
+    model::frame_point_jacobian(m, data, feet_[leg], work.point_J.middleRows(row, 3));
   }
+  work.point_WJ = point_w_.asDiagonal() * work.point_J;
+  Lq.noalias() = work.point_WJ.transpose() * work.point_r;
+  Lqq.noalias() = work.point_J.transpose() * work.point_WJ;
+  out.Lx.tail(nv).setZero();
+  out.Lxx.rightCols(nv).setZero();
+  out.Lxx.bottomLeftCorner(nv, nv).setZero();
+
+  // Momentum: [dh/dq, A] over the whole state.
   if (momentum_w_.squaredNorm() > 0.0) {
     const Vec6 wr = momentum_w_.cwiseProduct(data.hg - target.momentum);
     work.Jrow.leftCols(nv) = work.dh_dq;
@@ -180,14 +199,6 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
     out.Lx.noalias() += work.Jrow.transpose() * wr;
     work.WJrow = momentum_w_.asDiagonal() * work.Jrow;
     out.Lxx.noalias() += work.Jrow.transpose() * work.WJrow;
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double w = feet_weight(leg);
-    if (w <= 0.0) continue;
-    const Vec3 r = foot_position(m, data, feet_[leg]) - target.feet.col(leg);
-    model::frame_point_jacobian(m, data, feet_[leg], work.Jfoot);
-    Lq.noalias() += w * (work.Jfoot.transpose() * r);
-    Lqq.noalias() += w * (work.Jfoot.transpose() * work.Jfoot);
   }
 
   // State regularisation: d(q (-) q_ref)/dq is the identity but for the base rotation block.
@@ -206,13 +217,15 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
   out.Lx.tail(nv) += state_w_.tail(nv).cwiseProduct(v - target.velocity);
   out.Lxx.bottomRightCorner(nv, nv).diagonal() += state_w_.tail(nv);
 
-  const CostWeights& w = settings_.weights;
   for (int i = 6; i < nv; ++i) {
     const double r = violation(q[i + 1], m.lower_position_limit[i + 1], m.upper_position_limit[i + 1]);
     if (r == 0.0) continue;
-    Lq[i] += w.joint_limits * r;
-    Lqq(i, i) += w.joint_limits;
+    Lq[i] += joint_limit_w_ * r;
+    Lqq(i, i) += joint_limit_w_;
   }
+  out.Lu.setZero();
+  out.Luu.setZero();
+  out.Lxu.setZero();
   if (nu > 0) {
     out.Lu += torque_w_ * u;
     out.Luu.diagonal().array() += torque_w_;
@@ -220,8 +233,8 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
       const double limit = m.effort_limit[6 + j];
       const double r = violation(u[j], -limit, limit);
       if (r == 0.0) continue;
-      out.Lu[j] += w.torque_limits * r;
-      out.Luu(j, j) += w.torque_limits;
+      out.Lu[j] += torque_limit_w_ * r;
+      out.Luu(j, j) += torque_limit_w_;
     }
   }
   if (settings_.kind == KnotKind::Running && lambda.size() > 0) {
@@ -235,24 +248,18 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
         if (r >= 0.0) continue;
         Eigen::RowVectorXd& jx = work.jx;
         jx.noalias() = row.transpose() * lambda_x.middleRows(row0, 3);
-        out.Lx.noalias() += w.friction * r * jx.transpose();
-        out.Lxx.noalias() += w.friction * (jx.transpose() * jx);
+        out.Lx.noalias() += friction_w_ * r * jx.transpose();
+        out.Lxx.noalias() += friction_w_ * (jx.transpose() * jx);
         if (nu > 0) {
           Eigen::RowVectorXd& ju = work.ju;
           ju.noalias() = row.transpose() * lambda_u.middleRows(row0, 3);
-          out.Lu.noalias() += w.friction * r * ju.transpose();
-          out.Luu.noalias() += w.friction * (ju.transpose() * ju);
-          out.Lxu.noalias() += w.friction * (jx.transpose() * ju);
+          out.Lu.noalias() += friction_w_ * r * ju.transpose();
+          out.Luu.noalias() += friction_w_ * (ju.transpose() * ju);
+          out.Lxu.noalias() += friction_w_ * (jx.transpose() * ju);
         }
       }
     }
   }
-  const double s = settings_.scale;
-  out.Lx *= s;
-  out.Lxx *= s;
-  out.Lu *= s;
-  out.Luu *= s;
-  out.Lxu *= s;
 }
 
 }  // namespace mato::wholebody

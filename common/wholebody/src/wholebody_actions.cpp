@@ -140,12 +140,12 @@ void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
   MultibodyState::integrate_rotation_blocks(w_step, r_q, r_w);
   auto Fq = d.Fx.topRows(nv);
   Fq = dt_ * Fv;
-  Fq.middleRows<3>(3) = (r_w * Fq.middleRows<3>(3)).eval();
+  Fq.middleRows<3>(3) = r_w.lazyProduct(dt_ * Fv.middleRows<3>(3));
   Fq.leftCols(nv).diagonal().array() += 1.0;
   Fq.block<3, 3>(3, 3) += r_q - Eigen::Matrix3d::Identity();
   auto Fuq = d.Fu.topRows(nv);
   Fuq = dt_ * Fuv;
-  Fuq.middleRows<3>(3) = (r_w * Fuq.middleRows<3>(3)).eval();
+  Fuq.middleRows<3>(3) = r_w.lazyProduct(dt_ * Fuv.middleRows<3>(3));
 
   cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
 }

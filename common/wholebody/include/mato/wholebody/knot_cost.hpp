@@ -73,8 +73,9 @@ struct KnotCostData {
   KnotCostData(const model::Model& model, int nu);
   MomentumDerivativeData momentum;
   MatX dh_dq, dh_dv;  // 6 x nv
-  MatX Jfoot;         // 3 x nv
-  MatX Jrow, WJrow;   // 6 x 2nv
+  MatX point_J, point_WJ;  // CoM and feet rows (15 x nv)
+  VecX point_r;            // 15
+  MatX Jrow, WJrow;        // momentum rows (6 x 2nv)
   VecX dq, wq;        // nv
   Eigen::RowVectorXd jx, ju;  // one barrier row: 2nv, nu
 };
@@ -103,11 +104,13 @@ class KnotCost {
   std::shared_ptr<const model::Model> model_;
   std::array<model::FrameIndex, kNumLegs> feet_;
   KnotCostSettings settings_;
-  // Weights after the knot kind's rules, per residual entry.
+  // Weights after the knot kind's rules, times the knot's scale, per residual entry.
+  VecX point_w_;   // CoM (3), feet (4 x 3)
   Vec6 momentum_w_;
   VecX state_w_;   // 2 nv, on x (-) [posture; velocity]
-  double com_w_ = 0.0;
+  double com_w_ = 0.0;  // before scaling (feet_weight() is too)
   double torque_w_ = 0.0;
+  double joint_limit_w_ = 0.0, torque_limit_w_ = 0.0, friction_w_ = 0.0;
 };
 
 }  // namespace mato::wholebody
