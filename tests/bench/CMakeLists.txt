@@ -5,4 +5,5 @@ mato_add_benchmark(bench_sim SOURCES bench_sim.cpp DEPS mato::sim mato_system_te
 target_include_directories(bench_sim PRIVATE ${CMAKE_SOURCE_DIR}/tests/system)
 target_compile_definitions(bench_sim PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
 add_dependencies(bench_sim mato-sim)
+mato_add_benchmark(bench_control SOURCES bench_control.cpp DEPS mato::control mato_control_test_support)
 get_property(MATO_BENCH_LIST GLOBAL PROPERTY MATO_BENCHMARKS)
