@@ -3,6 +3,11 @@
 #include <Eigen/Jacobi>
 
 namespace mato::qp::detail {
+namespace {
+
+constexpr double kReorthogonalizationThreshold = 0.70710678118654752;  // 1 / sqrt(2)
+
+}  // namespace
 
 double project_out_active(Workspace& ws, const VecX& transformed, VecX& coefficients,
                           VecX& projected) {
@@ -13,9 +18,14 @@ double project_out_active(Workspace& ws, const VecX& transformed, VecX& coeffici
   if (q == 0) return w.norm();
   const auto basis = ws.Q.topLeftCorner(nf, q);
   auto coef = coefficients.head(q);
-  auto correction = ws.scratch.head(q);
+  const double length = w.norm();
   coef.noalias() = basis.transpose() * w;
   w.noalias() -= basis * coef;
+  const double rho = w.norm();
+  // Daniel-Gragg-Kaufman-Stewart criterion: a second pass is needed only when the first one
+  // cancelled more than 1 - 1/sqrt(2) of the vector, i.e. lost digits to rounding.
+  if (rho >= kReorthogonalizationThreshold * length) return rho;
+  auto correction = ws.scratch.head(q);
   correction.noalias() = basis.transpose() * w;
   w.noalias() -= basis * correction;
   coef += correction;

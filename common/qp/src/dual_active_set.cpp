@@ -8,6 +8,7 @@
 #endif
 
 #include "active_factorization.hpp"
+#include "reduction.hpp"
 
 namespace mato::qp::detail {
 namespace {
@@ -84,7 +85,7 @@ double DualActiveSet::oriented_bound(int id, int sign) const {
 }
 
 double DualActiveSet::oriented_value(int id, int sign) const {
-  const double value = is_row(id) ? problem_.C.row(id).dot(ws_.x) : ws_.x[id - ws_.m];
+  const double value = is_row(id) ? row_times(problem_, ws_, id, ws_.x) : ws_.x[id - ws_.m];
   return sign * value;
 }
 
@@ -96,18 +97,26 @@ double DualActiveSet::reduced_rhs(int id, int sign) const {
 double DualActiveSet::transform_normal(int id, int sign) {
   const int nf = ws_.num_free;
   VecX& t = ws_.transformed;
+  // L^-1 n vanishes above the first nonzero of n, so only the trailing block of L from there
+  // is involved: a bound's normal is a unit vector, and MPC rows touch one foot's forces.
+  int first = nf;
   if (is_row(id)) {
-    for (int k = 0; k < nf; ++k) t[k] = sign * problem_.C(id, ws_.free_vars[k]);
-    solve_l(ws_, t);
-    return t.head(nf).norm();
+    t.head(nf).setZero();
+    for (int j = ws_.row_first[id]; j <= ws_.row_last[id]; ++j) {
+      const int k = ws_.reduced_of[j];
+      if (k < 0 || problem_.C(id, j) == 0.0) continue;
+      t[k] = sign * problem_.C(id, j);
+      first = std::min(first, k);
+    }
+  } else {
+    first = ws_.reduced_of[id - ws_.m];
+    t.head(nf).setZero();
+    t[first] = sign;
   }
-  // A bound's normal is a unit vector e_k: L^-1 e_k vanishes above k, so only the trailing
-  // block of L is involved.
-  const int k = ws_.reduced_of[id - ws_.m];
-  t.head(nf).setZero();
-  t[k] = sign;
-  ws_.L.block(k, k, nf - k, nf - k).triangularView<Eigen::Lower>().solveInPlace(t.segment(k, nf - k));
-  return t.segment(k, nf - k).norm();
+  if (first == nf) return 0.0;
+  const int tail = nf - first;
+  ws_.L.block(first, first, tail, tail).triangularView<Eigen::Lower>().solveInPlace(t.segment(first, tail));
+  return t.segment(first, tail).norm();
 }
 
 bool DualActiveSet::add_to_factorization(int id, int sign, bool equality) {
@@ -191,7 +200,8 @@ void DualActiveSet::refine() {
     const int id = ws_.active_id[j], sign = ws_.active_sign[j];
     const double u = ws_.active_mult[j];
     if (is_row(id)) {
-      for (int k = 0; k < nf; ++k) s[k] -= sign * u * problem_.C(id, ws_.free_vars[k]);
+      for (int col = ws_.row_first[id]; col <= ws_.row_last[id]; ++col)
+        if (const int k = ws_.reduced_of[col]; k >= 0) s[k] -= sign * u * problem_.C(id, col);
     } else {
       s[ws_.reduced_of[id - ws_.m]] -= sign * u;
     }
@@ -216,9 +226,7 @@ void DualActiveSet::scatter_reduced_x() {
   for (int k = 0; k < ws_.num_free; ++k) ws_.x[ws_.free_vars[k]] = ws_.x_reduced[k];
 }
 
-void DualActiveSet::refresh_row_values() {
-  if (ws_.m > 0) ws_.row_value.noalias() = problem_.C * ws_.x;
-}
+void DualActiveSet::refresh_row_values() { compute_row_values(problem_, ws_); }
 
 DualActiveSet::Candidate DualActiveSet::most_violated() const {
   const double tol = settings_.feasibility_tolerance;
@@ -387,7 +395,12 @@ void DualActiveSet::write_infeasibility_certificate(Result& result) const {
     else result.z[id - ws_.m] = value;
   };
   put(blocked_.id, -blocked_.sign);
-  for (int k = 0; k < ws_.num_active; ++k) put(ws_.active_id[k], ws_.active_sign[k] * ws_.dual_step[k]);
+  for (int k = 0; k < ws_.num_active; ++k) {
+    // An inequality's weight -r_k must be >= 0; positive r_k here are below the noise level
+    // that would have let them block, so they are rounding and are dropped.
+    const double r = ws_.active_equality[k] ? ws_.dual_step[k] : std::min(ws_.dual_step[k], 0.0);
+    put(ws_.active_id[k], ws_.active_sign[k] * r);
+  }
   close_fixed_stationarity(false, result.y, result.z);
   result.objective = std::numeric_limits<double>::quiet_NaN();
 }

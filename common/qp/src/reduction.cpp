@@ -7,6 +7,39 @@
 
 namespace mato::qp::detail {
 
+namespace {
+
+// Rows narrower than this fraction of n on average are multiplied span by span.
+constexpr double kNarrowRowFraction = 0.25;
+
+void find_row_spans(const Problem& problem, Workspace& ws) {
+  const int m = ws.m, n = ws.n;
+  std::fill(ws.row_first.begin(), ws.row_first.end(), n);
+  std::fill(ws.row_last.begin(), ws.row_last.end(), -1);
+  for (int j = 0; j < n; ++j) {
+    const double* column = problem.C.col(j).data();
+    for (int i = 0; i < m; ++i) {
+      if (column[i] == 0.0) continue;
+      ws.row_first[i] = std::min(ws.row_first[i], j);
+      ws.row_last[i] = j;
+    }
+  }
+  long long covered = 0;
+  for (int i = 0; i < m; ++i) covered += std::max(0, ws.row_last[i] - ws.row_first[i] + 1);
+  ws.narrow_rows = static_cast<double>(covered) < kNarrowRowFraction * m * static_cast<double>(n);
+}
+
+}  // namespace
+
+void compute_row_values(const Problem& problem, Workspace& ws) {
+  if (ws.m == 0) return;
+  if (!ws.narrow_rows) {
+    ws.row_value.noalias() = problem.C * ws.x;
+    return;
+  }
+  for (int i = 0; i < ws.m; ++i) ws.row_value[i] = row_times(problem, ws, i, ws.x);
+}
+
 void eliminate_fixed_variables(const Problem& problem, Workspace& ws) {
   const int n = ws.n;
   int nf = 0;
@@ -21,23 +54,25 @@ void eliminate_fixed_variables(const Problem& problem, Workspace& ws) {
     }
   }
   ws.num_free = nf;
-  const bool has_fixed = nf < n;
+
+  // The fixed variables' share of the rows and of the reduced linear term, from the columns
+  // of the nonzero fixed values only (the MPC's swing-foot forces are fixed at zero).
+  ws.gradient = problem.q;
+  if (ws.m > 0) ws.row_offset.setZero();
+  for (int j = 0; j < n; ++j) {
+    if (ws.reduced_of[j] >= 0 || ws.x[j] == 0.0) continue;
+    ws.gradient += ws.x[j] * problem.P.col(j);
+    if (ws.m > 0) ws.row_offset += ws.x[j] * problem.C.col(j);
+  }
+  for (int k = 0; k < nf; ++k) ws.c_base[k] = ws.gradient[ws.free_vars[k]];
 
   if (ws.m > 0) {
-    if (has_fixed) ws.row_offset.noalias() = problem.C * ws.x;
-    else ws.row_offset.setZero();
     ws.row_norm.setZero();
     for (int k = 0; k < nf; ++k) ws.row_norm += problem.C.col(ws.free_vars[k]).cwiseAbs2();
     ws.row_norm = ws.row_norm.cwiseSqrt();
+    find_row_spans(problem, ws);
   }
 
-  if (has_fixed) {
-    ws.gradient.noalias() = problem.P * ws.x;
-    ws.gradient += problem.q;
-  } else {
-    ws.gradient = problem.q;
-  }
-  for (int k = 0; k < nf; ++k) ws.c_base[k] = ws.gradient[ws.free_vars[k]];
 }
 
 namespace {

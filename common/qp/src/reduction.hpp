@@ -10,8 +10,18 @@ namespace mato::qp::detail {
 
 // Fills ws.free_vars / reduced_of / num_free, sets ws.x to the fixed values (0 for free
 // variables), ws.row_offset = C x (the fixed variables' share of each row), ws.row_norm = norm of
-// each row over the free columns and ws.c_base = q_f + P_fx x_x.
+// each row over the free columns, the rows' nonzero spans, and ws.c_base = q_f + P_fx x_x.
 void eliminate_fixed_variables(const Problem& problem, Workspace& ws);
+
+// Row i of C times x, over the row's nonzero span.
+inline double row_times(const Problem& problem, const Workspace& ws, int i, const VecX& x) {
+  double sum = 0.0;
+  for (int j = ws.row_first[i]; j <= ws.row_last[i]; ++j) sum += problem.C(i, j) * x[j];
+  return sum;
+}
+
+// ws.row_value = C ws.x, densely or over the row spans.
+void compute_row_values(const Problem& problem, Workspace& ws);
 
 enum class HessianOutcome { kDefinite, kRegularized, kNotConvex };
 

@@ -79,7 +79,13 @@ Status solve_proximal(const Problem& problem, const Settings& settings, Workspac
     result.proximal_iterations = k;
     ws.c.head(nf) = ws.c_base.head(nf) - ws.delta * ws.x_previous.head(nf);
     engine.restart();
-    const IterationOutcome outcome = engine.iterate(result.iterations, max_iterations);
+    IterationOutcome outcome = engine.iterate(result.iterations, max_iterations);
+    if (outcome == IterationOutcome::kOptimal) {
+      // With H + delta I nearly singular, x = L^-T (Q t - g) cancels large terms (g ~ c /
+      // sqrt(delta)); refinement recovers the digits so that the proximal steps can converge.
+      engine.refine();
+      outcome = engine.iterate(result.iterations, max_iterations);
+    }
     if (outcome != IterationOutcome::kOptimal) return finish(engine, outcome, result);
     ws.scratch.head(nf) = ws.x_reduced.head(nf) - ws.x_previous.head(nf);
     const double change = ws.scratch.head(nf).lpNorm<Eigen::Infinity>();
@@ -148,10 +154,9 @@ Status solve_impl(const Problem& problem, const Settings& settings, const Active
   engine.restart();
   IterationOutcome outcome = engine.iterate(result.iterations, max_iterations);
   if (outcome == IterationOutcome::kOptimal) {
-    // The steps accumulate rounding in x; recomputing x and the multipliers from the final
-    // factorization and refining them against the original data removes it (should that
-    // expose a violation, the iteration resumes from there).
-    engine.restart();
+    // The steps accumulate rounding in x and the multipliers; one step of iterative
+    // refinement against the original data removes it (should that expose a violation, the
+    // iteration resumes from there).
     engine.refine();
     outcome = engine.iterate(result.iterations, max_iterations);
   }

@@ -42,8 +42,15 @@ InputIssue check_sizes(const Problem& p, int n, int m) {
 }
 
 // Column-major scan so the reported element is the first in memory order.
+// Fast path: a product with zero is NaN exactly for NaN and infinite entries, and a vectorized
+// sum carries any NaN through.
+template <typename Dense>
+bool all_finite(const Dense& a) {
+  return !std::isnan((a.array() * 0.0).sum());
+}
+
 InputIssue check_finite(const MatX& a, const char* field) {
-  if (a.allFinite()) return {};  // vectorized fast path
+  if (all_finite(a)) return {};
   for (Eigen::Index j = 0; j < a.cols(); ++j)
     for (Eigen::Index i = 0; i < a.rows(); ++i)
       if (!std::isfinite(a(i, j))) return issue(Kind::kNotFinite, field, int(i), int(j));
@@ -51,7 +58,7 @@ InputIssue check_finite(const MatX& a, const char* field) {
 }
 
 InputIssue check_finite(const VecX& v, const char* field) {
-  if (v.allFinite()) return {};
+  if (all_finite(v)) return {};
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) return issue(Kind::kNotFinite, field, int(i));
   return {};

@@ -15,4 +15,11 @@ target_link_libraries(mato_qp_test_references PUBLIC mato::qp PRIVATE PkgConfig:
 mato_add_test(test_qp LABEL qp
   SOURCES
     test_versus_ipopt.cpp
+    test_infeasible.cpp
+    test_equality.cpp
+    test_warm_start.cpp
+    test_degenerate.cpp
+    test_invalid_input.cpp
+    test_mpc_shaped.cpp
+    test_semidefinite.cpp
   DEPS mato::qp mato_qp_test_problems mato_qp_test_references)

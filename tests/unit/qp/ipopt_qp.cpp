@@ -135,7 +135,8 @@ IpoptOutcome solve_with_ipopt(const Problem& problem, double tolerance) {
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DenseQp(problem, outcome);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   outcome.return_code = static_cast<int>(status);
-  outcome.verdict = status == Ipopt::Solve_Succeeded ? IpoptOutcome::Verdict::kSolved
+  const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  outcome.verdict = solved ? IpoptOutcome::Verdict::kSolved
                     : status == Ipopt::Infeasible_Problem_Detected ? IpoptOutcome::Verdict::kInfeasible
                                                                    : IpoptOutcome::Verdict::kOther;
   return outcome;

@@ -8,6 +8,7 @@
 namespace mato::qp::testing {
 
 struct IpoptOutcome {
+  // kSolved: Solve_Succeeded or Solved_To_Acceptable_Level (return_code tells which).
   enum class Verdict { kSolved, kInfeasible, kOther };
   Verdict verdict = Verdict::kOther;
   int return_code = 0;   // Ipopt::ApplicationReturnStatus

@@ -49,6 +49,11 @@ struct Workspace {
   VecX row_value;    // C x (m)
   VecX row_offset;   // C x with free variables zeroed (m): contribution of fixed variables
   VecX row_norm;     // norm of each row restricted to free variables (m)
+  // Columns [row_first, row_last] hold every nonzero of a row (row_first > row_last for a zero
+  // row). When the rows are narrow (the MPC's friction rows touch one foot), C x is computed
+  // row by row over these spans instead of as a dense product.
+  std::vector<int> row_first, row_last;
+  bool narrow_rows = false;
 
   // Vectors of length n used inside one iteration.
   VecX normal, transformed, projected, coefficients, dual_step, primal_step, scratch;
