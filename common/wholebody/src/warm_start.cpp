@@ -214,7 +214,11 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
     FitTarget target;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 hold = spec.initial.feet->col(leg);
-      target.feet.col(leg) = spec.terrain.foot_center(hold.x(), hold.y(), robot.config.foot_radius);
+      // The sphere sits on the terrain along its normal; with nothing underneath (zero-g
+      // motions) the foothold is read as the sphere's lowest point.
+      target.feet.col(leg) = spec.terrain.supported(hold.x(), hold.y())
+                                 ? spec.terrain.foot_center(hold.x(), hold.y(), robot.config.foot_radius)
+                                 : Vec3(hold + robot.config.foot_radius * Vec3::UnitZ());
     }
     target.feet_scale = 100.0;
     target.posture_scale = 1e-3;

@@ -19,3 +19,8 @@ mato_add_test(test_wholebody_jump LABEL wholebody
 mato_add_test(test_wholebody_problem LABEL wholebody
   SOURCES test_problem.cpp
   DEPS mato::wholebody mato::motion)
+
+# Other motions: trot (two-foot stances, five touchdowns), zero-gravity limb waving.
+mato_add_test(test_wholebody_gaits LABEL wholebody
+  SOURCES test_gaits.cpp
+  DEPS mato::wholebody mato::motion)

@@ -52,7 +52,8 @@ struct InitialGuess {
 };
 
 // x0 = [q; v] from the spec's initial pose: base position and rpy; joints given, or fitted to
-// the initial footholds (foot-sphere centres above them on the terrain), or the standing pose;
+// the initial footholds (foot-sphere centres above them on the terrain; foot_radius above them
+// where there is no terrain), or the standing pose;
 // base velocities as given (zero otherwise), joint rates zero.
 VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec);
 
