@@ -380,7 +380,8 @@ void DualActiveSet::write_solution(Result& result) const {
   result.x = ws_.x;
   full_multipliers(result);
   close_fixed_stationarity(true, result.y, result.z);
-  result.objective = 0.5 * ws_.x.dot(problem_.P * ws_.x) + problem_.q.dot(ws_.x);
+  ws_.gradient.noalias() = problem_.P * ws_.x;  // into the workspace: no temporary
+  result.objective = 0.5 * ws_.x.dot(ws_.gradient) + problem_.q.dot(ws_.x);
 }
 
 void DualActiveSet::write_infeasibility_certificate(Result& result) const {

@@ -79,12 +79,25 @@ InputIssue check_interval(const VecX& lower, const VecX& upper, const char* lowe
   return {};
 }
 
-InputIssue check_symmetric(const MatX& P, double tolerance) {
-  const double scale = P.size() > 0 ? P.cwiseAbs().maxCoeff() : 0.0;
-  for (Eigen::Index j = 0; j < P.cols(); ++j)
-    for (Eigen::Index i = j + 1; i < P.rows(); ++i)
-      if (std::abs(P(i, j) - P(j, i)) > tolerance * scale)
-        return issue(Kind::kNotSymmetric, "P", int(i), int(j));
+// One pass over P for finiteness and symmetry. The scale is max diag(P), which bounds every
+// |P(i, j)| when P is positive semidefinite (and a P that is not gets rejected later anyway).
+InputIssue check_hessian(const MatX& P, double tolerance) {
+  const Eigen::Index n = P.rows();
+  double scale = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!std::isfinite(P(j, j))) return issue(Kind::kNotFinite, "P", int(j), int(j));
+    scale = std::max(scale, std::abs(P(j, j)));
+  }
+  const double allowed = tolerance * scale;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      const double lower = P(i, j), upper = P(j, i);
+      if (std::abs(lower - upper) <= allowed) continue;  // false for NaN and infinities too
+      if (!std::isfinite(lower)) return issue(Kind::kNotFinite, "P", int(i), int(j));
+      if (!std::isfinite(upper)) return issue(Kind::kNotFinite, "P", int(j), int(i));
+      return issue(Kind::kNotSymmetric, "P", int(i), int(j));
+    }
+  }
   return {};
 }
 
@@ -97,11 +110,10 @@ InputIssue validate(const Problem& problem, const Settings& settings, int n, int
     return found.kind != Kind::kNone;
   };
   if (failed(check_settings(settings)) || failed(check_sizes(problem, n, m)) ||
-      failed(check_finite(problem.P, "P")) || failed(check_finite(problem.q, "q")) ||
-      failed(check_finite(problem.C, "C")) ||
+      failed(check_hessian(problem.P, settings.symmetry_tolerance)) ||
+      failed(check_finite(problem.q, "q")) || failed(check_finite(problem.C, "C")) ||
       failed(check_interval(problem.l, problem.u, "l", "u")) ||
-      failed(check_interval(problem.x_min, problem.x_max, "x_min", "x_max")) ||
-      failed(check_symmetric(problem.P, settings.symmetry_tolerance)))
+      failed(check_interval(problem.x_min, problem.x_max, "x_min", "x_max")))
     return found;
   return {};
 }

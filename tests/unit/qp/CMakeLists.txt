@@ -23,3 +23,8 @@ mato_add_test(test_qp LABEL qp
     test_mpc_shaped.cpp
     test_semidefinite.cpp
   DEPS mato::qp mato_qp_test_problems mato_qp_test_references)
+
+# Its own binary: it replaces the global allocation functions to count them.
+mato_add_test(test_qp_allocations LABEL qp
+  SOURCES test_allocations.cpp
+  DEPS mato::qp mato_qp_test_problems)

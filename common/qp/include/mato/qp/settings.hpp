@@ -13,7 +13,7 @@ struct Settings {
   // A new constraint normal is treated as linearly dependent on the active ones when the part
   // of it outside their span (in the P^-1 metric) is below this fraction of its length.
   double dependency_tolerance = 1e-10;
-  // |P(i,j) - P(j,i)| may be at most this times max |P| before P is rejected as asymmetric.
+  // |P(i,j) - P(j,i)| may be at most this times max diag(P) before P is rejected as asymmetric.
   double symmetry_tolerance = 1e-10;
   // A Cholesky pivot of P (not of P + delta I) below this times max diag(P) marks P as
   // (numerically) semidefinite.
