@@ -165,9 +165,10 @@ void Supervisor::track(double now, const RobotState& state) {
       rotation_angle_between(Quat(state.q[6], state.q[3], state.q[4], state.q[5]), ref_.knot.orientation());
 }
 
-const JointCommand& Supervisor::update(double now, const RobotState* state, double state_age) {
+const JointCommand& Supervisor::update(double now, const RobotState* state, double state_age,
+                                       std::string_view input_problem) {
   status_.solved = false;
-  step(now, state, state_age);
+  step(now, state, state_age, input_problem);
   if (mode_ == Mode::Standing || mode_ == Mode::Tracking) {
     last_safe_ = command_;
     have_safe_ = true;
@@ -178,7 +179,14 @@ const JointCommand& Supervisor::update(double now, const RobotState* state, doub
   return command_;
 }
 
-void Supervisor::step(double now, const RobotState* state, double state_age) {
+void Supervisor::step(double now, const RobotState* state, double state_age, std::string_view input_problem) {
+  if (!input_problem.empty() && !estop_) {
+    const std::size_t n = std::min(input_problem.size(), input_problem_.size() - 1);
+    std::copy_n(input_problem.data(), n, input_problem_.data());
+    input_problem_[n] = '\0';
+    fault(now, input_problem_.data(), false);
+    return;
+  }
   if (state == nullptr) {
     mode_ = Mode::Idle;
     damping_command();

@@ -130,6 +130,15 @@ TEST(Supervisor, StaleStateAndUnnormalisedQuaternionAreFaults) {
   bad.q[6] = 2.0;
   f.tick(0.0, &bad);
   EXPECT_THAT(f.message(), HasSubstr("quaternion"));
+  f.tick();
+  // A sample rejected upstream (the DDS validation) is a fault with its reason.
+  f.now += kDt;
+  f.supervisor->update(f.now, &f.state, 0.0, "RobotState.joints.position[7] is NaN");
+  EXPECT_EQ(f.mode(), Mode::Fault);
+  EXPECT_THAT(f.message(), HasSubstr("RobotState.joints.position[7] is NaN"));
+  EXPECT_TRUE(f.supervisor->command().all_finite());
+  f.tick();
+  EXPECT_EQ(f.mode(), Mode::Standing);
 }
 
 TEST(Supervisor, FailingQpFallsBackThenAbortsThePlan) {

@@ -68,8 +68,11 @@ class Supervisor {
   void set_estop(bool engaged);
 
   // One control tick at monotonic time `now` (s). `state` is the newest state, nullptr before
-  // the first; `state_age` is how long ago it arrived (s).
-  const JointCommand& update(double now, const RobotState* state, double state_age);
+  // the first; `state_age` is how long ago it arrived (s). `input_problem`, when not empty,
+  // says the newest sample was rejected before it became a state (e.g. the DDS validation's
+  // message): a fault with that reason (copied).
+  const JointCommand& update(double now, const RobotState* state, double state_age,
+                             std::string_view input_problem = {});
 
   const JointCommand& command() const { return command_; }
   const SupervisorStatus& status() const { return status_; }
@@ -78,7 +81,7 @@ class Supervisor {
   const Controller& controller() const { return *controller_; }
 
  private:
-  void step(double now, const RobotState* state, double state_age);
+  void step(double now, const RobotState* state, double state_age, std::string_view input_problem);
   const char* check_state(const RobotState& state, double state_age) const;
   void enter_standing(double now, const JointVector& from, const JointVector& to);
   void stand_command(double now);
@@ -107,6 +110,7 @@ class Supervisor {
   bool aborted_ = false;            // this tick's recovery aborted a plan
   double fault_since_ = 0.0;
   static constexpr const char* kEstop = "e-stop";
+  std::array<char, 160> input_problem_{};  // NUL-terminated copy of update()'s input_problem
   const char* fault_reason_ = "";
   double track_start_ = 0.0;
 

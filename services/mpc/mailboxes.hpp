@@ -1,0 +1,62 @@
+#pragma once
+// Hand-over between mato-mpc's DDS thread and its control loop. The loop never waits and never
+// allocates: it try-locks the newest state (on contention it keeps the copy it has, one period
+// old), takes new plans through an atomic pointer, and publishes which plans it still uses so
+// that the DDS thread can free the others.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string_view>
+
+#include "mato/control/plan.hpp"
+#include "mato/core/clock.hpp"
+
+namespace mato::mpc_service {
+
+struct StateSample {
+  control::RobotState state;
+  Nanoseconds arrival = 0;  // monotonic, when the DDS thread took it
+  std::uint64_t count = 0;  // samples posted so far (0: none yet)
+  bool valid = true;        // false: rejected, `problem` says why (`state` is the last good one)
+  std::array<char, 160> problem{};
+  std::string_view problem_text() const { return valid ? std::string_view() : std::string_view(problem.data()); }
+};
+
+class StateMailbox {
+ public:
+  void post(const control::RobotState& state, Nanoseconds arrival);
+  void post_rejected(std::string_view why, Nanoseconds arrival);
+  // Copies the newest sample into `out`; false (and `out` untouched) if the writer holds it.
+  bool try_read(StateSample& out) const;
+
+ private:
+  mutable std::mutex mutex_;
+  StateSample sample_;
+};
+
+class PlanStore {
+ public:
+  // DDS thread: keeps the plan and posts it to the loop (replacing one not yet taken).
+  const control::Plan* add(std::unique_ptr<control::Plan> plan);
+  // DDS thread: frees plans the loop no longer uses (never the newest two).
+  void collect();
+  // Loop: the plan posted since the last call, or nullptr.
+  const control::Plan* take_new() { return posted_.exchange(nullptr); }
+  // Loop: the plans it still refers to.
+  void set_in_use(const control::Plan* active, const control::Plan* pending) {
+    active_.store(active);
+    pending_.store(pending);
+  }
+  std::size_t size() const { return plans_.size(); }
+
+ private:
+  std::deque<std::unique_ptr<control::Plan>> plans_;  // DDS thread only
+  std::atomic<const control::Plan*> posted_{nullptr};
+  std::atomic<const control::Plan*> active_{nullptr};
+  std::atomic<const control::Plan*> pending_{nullptr};
+};
+
+}  // namespace mato::mpc_service

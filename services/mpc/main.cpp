@@ -1,0 +1,63 @@
+// mato-mpc: the online controller as a process (docs/control.md). main parses, builds and
+// turns errors into exit statuses: a bad robot or config file is one line on stderr, exit 2.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "mato/core/log.hpp"
+#include "mato/dds/participant.hpp"
+#include "mato/dds/signal_stop.hpp"
+#include "mpc_service.hpp"
+#include "operator_signals.hpp"
+#include "service_config.hpp"
+
+int main(int argc, char** argv) {
+  mato::mpc_service::block_operator_signals();  // before DDS starts its threads
+
+  CLI::App app{"mato-mpc: online controller (RobotState + Trajectory in, JointCommand out)", "mato-mpc"};
+  std::string robot, config_path, controller, log_level = "info";
+  double rate_hz = 0.0;
+  int fifo_priority = -1;
+  app.add_option("--robot", robot, "robot YAML (deploy/robots/<robot>.yaml); overrides the config's");
+  app.add_option("--config", config_path, "mato-mpc config (YAML; services/mpc/mato-mpc.yaml documents it)");
+  app.add_option("--controller", controller, "centroidal_mpc | convex_mpc | joint_pd (overrides the config)");
+  app.add_option("--rate-hz", rate_hz, "control rate (Hz)");
+  app.add_option("--fifo-priority", fifo_priority, "SCHED_FIFO priority 1..99, 0 for none");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  mato::setup_logging("mato-mpc", log_level);
+
+  using namespace mato::mpc_service;
+  ServiceConfig config;
+  try {
+    config = config_path.empty() ? default_service_config(robot) : load_service_config(config_path, robot);
+    if (!controller.empty()) {
+      if (controller == "centroidal_mpc") config.control.kind = mato::control::ControllerKind::CentroidalMpc;
+      else if (controller == "convex_mpc") config.control.kind = mato::control::ControllerKind::ConvexMpc;
+      else if (controller == "joint_pd") config.control.kind = mato::control::ControllerKind::JointPd;
+      else mato::fail("--controller '{}': expected centroidal_mpc, convex_mpc or joint_pd", controller);
+    }
+    if (rate_hz > 0) config.rate_hz = rate_hz;
+    if (fifo_priority >= 0) config.realtime.fifo_priority = fifo_priority;
+    validate(config);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mato-mpc: %s\n", e.what());
+    return 2;
+  }
+  try {
+    mato::dds::Participant participant(config.dds);
+    mato::dds::SignalStop stop(participant);
+    OperatorSignals operators;
+    MpcService service(config, participant);
+    return service.run(stop, operators);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mato-mpc: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,62 @@
+# mato-mpc configuration (docs/control.md). Every entry is optional except `robot` (or
+# --robot); shown are the defaults. Relative paths are relative to this file.
+robot: ../../deploy/robots/mini_cheetah.yaml
+loop:
+  rate_hz: 500            # JointCommand rate (the Mini Cheetah's loop)
+  fifo_priority: 80       # SCHED_FIFO where permitted (0: none); refusals are logged
+  cpu: -1                 # pin the loop to a CPU (-1: free)
+  lock_memory: true       # mlockall
+status_rate_hz: 5         # ControllerStatus
+# gravity: [0, 0, 0]      # overrides the model's (zero-gravity reorientation)
+contact_sensing: false    # use RobotState.foot_contact for touchdowns (the sim has it)
+# dds: {domain_id: 0, profile: ../../deploy/dds/loopback.xml}
+control:
+  controller: centroidal_mpc   # centroidal_mpc | convex_mpc | joint_pd
+  centroidal_mpc:
+    horizon: 5                 # steps: 50 ms as in the paper
+    time_step: 0.01            # s per step
+    solve_period: 0.01         # s: 100 Hz as in the paper (>= the control period)
+    weights:
+      linear_momentum: [10, 10, 10]
+      angular_momentum: [100, 100, 100]
+      position: [20000, 20000, 20000]
+      orientation: [2000, 2000, 2000]
+      joint_position: [400, 400, 400]   # abad, hip, knee
+      joint_velocity: [2, 2, 2]
+      force: 1.0e-3                     # on f - f_plan
+      joint_acceleration: 1.0e-5        # on a - a_plan
+    friction: 0.6
+    normal_force: [0, 150]     # N per foot
+    max_joint_acceleration: 500
+    stance_gains: {kp: [20, 20, 20], kd: [1, 1, 1]}
+    swing_gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains
+  convex_mpc:                  # the original (Di Carlo et al. 2018), robots.md
+    horizon: 10
+    time_step: 0.026
+    solve_period: 0.026
+    mass: 9.0
+    inertia: [0.07, 0.26, 0.242]
+    weights: [0.25, 0.25, 10, 2, 2, 50, 0, 0, 0.3, 0.2, 0.2, 0.1]   # rpy, p, omega, v
+    alpha: 4.0e-5
+    friction: 0.4
+    max_normal_force: 120
+    swing: {kp: [500, 500, 500], kd: [10, 10, 10]}   # Cartesian, N/m, N s/m
+    joint_gains: {kp: [0, 0, 0], kd: [0.5, 0.5, 0.5]}
+  joint_pd:
+    gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains
+    feedforward: false         # add the plan's torques
+  touchdown:
+    enabled: true
+    knee_velocity_jump: 3.0    # rad/s within the window
+    window: 0.006              # s
+    blanking: 0.05             # s after liftoff
+    use_contact_sensing: true  # (only with contact_sensing above)
+  supervisor:
+    state_timeout: 0.02        # s without a RobotState: fault
+    hold_time: 0.05            # s the last safe command is repeated, then damping
+    ramp_time: 1.5             # s to a stand pose
+    settle_time: 0.5           # s at a plan's first pose before it starts
+    auto_start: true           # false: start with SIGUSR1
+    hold_after_end: 0.5        # s the plan's last knot is held
+    damping_kd: 1.0
+    stand_gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains

@@ -1,0 +1,231 @@
+#include "mpc_service.hpp"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "mato/control/orientation.hpp"
+#include "mato/model/urdf_loader.hpp"
+
+namespace mato::mpc_service {
+
+namespace {
+
+model::Robot load(const ServiceConfig& config) {
+  model::Robot robot = model::load_robot(config.robot_yaml);
+  if (config.gravity) robot.model.gravity = *config.gravity;
+  return robot;
+}
+
+mato_msg_ControllerMode to_msg_mode(control::Mode mode) {
+  switch (mode) {
+    case control::Mode::Idle: return mato_msg_CONTROLLER_IDLE;
+    case control::Mode::Standing: return mato_msg_CONTROLLER_STANDING;
+    case control::Mode::Tracking: return mato_msg_CONTROLLER_TRACKING;
+    case control::Mode::Damping: return mato_msg_CONTROLLER_DAMPING;
+    case control::Mode::Fault: return mato_msg_CONTROLLER_FAULT;
+  }
+  return mato_msg_CONTROLLER_FAULT;
+}
+
+constexpr Nanoseconds kNoteLifetime = 5'000'000'000;
+
+}  // namespace
+
+MpcService::MpcService(const ServiceConfig& config, dds::Participant& participant)
+    : config_(config),
+      robot_(load(config)),
+      participant_(participant),
+      state_reader_(participant, dds::topics::robot_state),
+      trajectory_reader_(participant, dds::topics::trajectory),
+      estop_reader_(participant, dds::topics::estop),
+      command_writer_(participant, dds::topics::joint_command),
+      status_writer_(participant, dds::topics::controller_status),
+      supervisor_(robot_, control::make_controller(robot_, config_.control), config_.control.supervisor) {
+  spdlog::info("mato-mpc: robot '{}', controller {}, control at {} Hz, gravity ({}, {}, {})",
+               robot_.config.robot, control::to_string(config_.control.kind), config_.rate_hz,
+               robot_.model.gravity.x(), robot_.model.gravity.y(), robot_.model.gravity.z());
+  if (config_.control.kind == control::ControllerKind::CentroidalMpc) {
+    const auto& m = config_.control.centroidal_mpc;
+    spdlog::info("mato-mpc: full-centroidal MPC, horizon {} x {} s, re-solved every {} s", m.mpc.horizon,
+                 m.mpc.time_step, m.solve_period);
+  } else if (config_.control.kind == control::ControllerKind::ConvexMpc) {
+    const auto& m = config_.control.convex_mpc;
+    spdlog::info("mato-mpc: convex MPC, horizon {} x {} s, re-solved every {} s", m.mpc.horizon, m.mpc.time_step,
+                 m.solve_period);
+  }
+  dds_thread_ = std::thread([this] { dds_thread_main(); });
+}
+
+MpcService::~MpcService() {
+  running_ = false;
+  if (dds_thread_.joinable()) dds_thread_.join();
+}
+
+void MpcService::note(std::string text) {
+  spdlog::warn("mato-mpc: {}", text);
+  std::lock_guard lock(note_mutex_);
+  note_ = std::move(text);
+  note_time_ = monotonic_ns();
+}
+
+// ---------------------------------------------------------------------------------------------
+// DDS thread
+
+void MpcService::dds_thread_main() {
+  dds::WaitSet waitset(participant_);
+  waitset.on_data(state_reader_, [this] { take_states(); });
+  waitset.on_data(trajectory_reader_, [this] { take_trajectories(); });
+  waitset.on_data(estop_reader_, [this] { take_estops(); });
+  const Nanoseconds status_period = to_nanoseconds(1.0 / config_.status_rate_hz);
+  Nanoseconds next_status = monotonic_ns();
+  while (running_) {
+    try {
+      waitset.dispatch(std::min<Nanoseconds>(status_period, 50'000'000));
+      const Nanoseconds now = monotonic_ns();
+      if (now >= next_status) {
+        publish_status();
+        plans_.collect();
+        next_status = now + status_period;
+      }
+    } catch (const std::exception& e) {  // a bad sample or a DDS hiccup never ends the service
+      spdlog::error("mato-mpc: DDS thread: {}", e.what());
+    }
+  }
+}
+
+void MpcService::take_states() {
+  for (auto& r : state_reader_.take(16)) {
+    const Nanoseconds arrival = monotonic_ns();
+    const mato_msg_RobotState& msg = r.data.get();
+    if (std::optional<std::string> problem = dds::validate(msg)) {
+      states_.post_rejected(*problem, arrival);
+      continue;
+    }
+    const dds::RobotStateData data = dds::from_msg(msg);
+    if (data.base_source == dds::BaseSource::unknown) {
+      states_.post_rejected("RobotState.base_source is BASE_UNKNOWN: the controller needs the base state", arrival);
+      continue;
+    }
+    control::RobotState state;
+    state.q = data.q;
+    state.v = data.v;
+    state.foot_contact = data.foot_contact;
+    state.contact_sensing = config_.contact_sensing;
+    states_.post(state, arrival);
+  }
+}
+
+void MpcService::take_trajectories() {
+  for (auto& r : trajectory_reader_.take(4)) {
+    if (!r.meta.instance_alive) continue;
+    const std::uint64_t id = r.data->plan_id;
+    try {
+      const std::vector<std::string> names = dds::joint_names_of(r.data.get());
+      auto plan = std::make_unique<control::Plan>(dds::from_msg(r.data.get()), robot_.config, names, id);
+      spdlog::info("mato-mpc: plan {} ('{}', {} knots, {:.2f} s) accepted", id, plan->motion(),
+                   plan->trajectory().size(), plan->duration());
+      plans_.add(std::move(plan));
+    } catch (const std::exception& e) {
+      note(fmt::format("rejected plan {}: {}", id, e.what()));
+    }
+  }
+}
+
+void MpcService::take_estops() {
+  for (auto& r : estop_reader_.take(16)) {
+    const std::string source(dds::text_of(r.data->source));
+    estop_sources_[source] = r.meta.instance_alive && r.data->engaged;
+  }
+  bool engaged = false;
+  for (const auto& [source, on] : estop_sources_) engaged = engaged || on;
+  if (engaged != estop_.load()) spdlog::warn("mato-mpc: e-stop {}", engaged ? "engaged" : "released");
+  estop_ = engaged;
+}
+
+void MpcService::publish_status() {
+  StatusSnapshot s;
+  {
+    std::lock_guard lock(status_mutex_);
+    s = snapshot_;
+  }
+  dds::Sample<mato_msg_ControllerStatus> msg;
+  msg->mode = to_msg_mode(s.status.mode);
+  msg->plan_id = s.status.plan_id;
+  msg->plan_time_ns = to_nanoseconds(s.status.plan_time);
+  msg->com_error = s.status.com_error;
+  msg->orientation_error = s.status.orientation_error;
+  msg->qp_solve_time_s = s.status.solve_time;
+  msg->qp_iterations = static_cast<std::uint32_t>(std::max(0, s.status.qp_iterations));
+  msg->overruns = s.loop.overruns;
+  std::string text = fmt::format("{} [qp {}; loop overruns {}, max work {:.0f} us]", s.status.message(),
+                                 qp::to_string(s.status.qp_status), s.loop.overruns, 1e-3 * s.loop.max_work);
+  {
+    std::lock_guard lock(note_mutex_);
+    if (!note_.empty() && monotonic_ns() - note_time_ < kNoteLifetime) text = note_ + "; " + text;
+  }
+  if (text.size() > 255) text.resize(255);
+  dds::assign(msg->message, text, "ControllerStatus.message");
+  status_writer_.publish(msg);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Control loop
+
+void MpcService::publish_command(const control::JointCommand& command, control::Mode mode, std::uint64_t plan_id) {
+  dds::JointCommandData data;
+  data.plan_id = plan_id;
+  data.q_des = command.q_des;
+  data.qd_des = command.qd_des;
+  data.kp = command.kp;
+  data.kd = command.kd;
+  data.tau_ff = command.tau_ff;
+  data.leg_mode.fill(mode == control::Mode::Idle ? dds::LegMode::disabled : dds::LegMode::enabled);
+  mato_msg_JointCommand msg = dds::to_msg(data);
+  command_writer_.publish(msg);
+}
+
+int MpcService::run(const dds::SignalStop& stop, OperatorSignals& operators) {
+  const RealtimeSetup setup = enter_realtime(config_.realtime);
+  (void)setup;  // enter_realtime logged what was granted and what was refused
+  PeriodicLoop loop(to_nanoseconds(1.0 / config_.rate_hz));
+  StateSample sample;
+  bool have_state = false;
+  while (!stop.requested()) {
+    loop.wait_next();
+    const Nanoseconds now = monotonic_ns();
+    if (states_.try_read(sample)) have_state = sample.count > 0;
+    if (const control::Plan* plan = plans_.take_new()) supervisor_.set_plan(plan);
+    switch (operators.poll()) {
+      case OperatorRequest::Start: supervisor_.request_start(); break;
+      case OperatorRequest::Abort: supervisor_.abort_plan(); break;
+      case OperatorRequest::None: break;
+    }
+    supervisor_.set_estop(estop_.load());
+    const double age = have_state ? to_seconds(now - sample.arrival) : 0.0;
+    // A first sample that was rejected leaves no state at all: idle, saying why.
+    const bool usable = have_state && (sample.valid || sample.count > 1);
+    const control::JointCommand& command =
+        supervisor_.update(to_seconds(now), usable ? &sample.state : nullptr, age, sample.problem_text());
+    const control::SupervisorStatus& status = supervisor_.status();
+    publish_command(command, status.mode, status.plan_id);
+    plans_.set_in_use(supervisor_.active(), supervisor_.pending());
+    std::unique_lock lock(status_mutex_, std::try_to_lock);
+    if (lock.owns_lock()) {
+      snapshot_.status = status;
+      snapshot_.loop = loop.total_stats();
+    }
+  }
+  // Leave the robot damped, not holding the last command.
+  control::JointCommand damping;
+  damping.kd.setConstant(config_.control.supervisor.damping_kd);
+  if (have_state) damping.q_des = sample.state.q.tail<kNumJoints>();
+  publish_command(damping, control::Mode::Damping, 0);
+  const LoopStats& total = loop.total_stats();
+  spdlog::info("mato-mpc: stopped after {} cycles, {} overruns, max work {:.0f} us, max latency {:.0f} us",
+               total.cycles, total.overruns, 1e-3 * static_cast<double>(total.max_work),
+               1e-3 * static_cast<double>(total.max_latency));
+  return 0;
+}
+
+}  // namespace mato::mpc_service

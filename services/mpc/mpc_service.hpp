@@ -1,0 +1,75 @@
+#pragma once
+// mato-mpc: RobotState and Trajectory in, JointCommand out at a fixed rate, ControllerStatus a
+// few times per second. Two threads:
+//  * the control loop (the caller of run()): absolute-deadline periodic loop (core/realtime),
+//    SCHED_FIFO and mlockall where permitted; each tick takes the newest state and any new
+//    plan from the mailboxes, runs the supervisor (which re-solves the MPC at its own rate),
+//    publishes the command. Nothing in it allocates (Cyclone's write path aside, see
+//    docs/control.md);
+//  * a DDS thread: takes and validates samples, converts them, builds plans (checked against
+//    the robot), tracks e-stops, publishes the status, frees plans no longer used.
+#include <array>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "mailboxes.hpp"
+#include "mato/control/supervisor.hpp"
+#include "mato/dds/dds.hpp"
+#include "operator_signals.hpp"
+#include "service_config.hpp"
+
+namespace mato::mpc_service {
+
+class MpcService {
+ public:
+  MpcService(const ServiceConfig& config, dds::Participant& participant);
+  ~MpcService();
+  MpcService(const MpcService&) = delete;
+  MpcService& operator=(const MpcService&) = delete;
+
+  // Runs the control loop until `stop` is requested; returns the exit status.
+  int run(const dds::SignalStop& stop, OperatorSignals& operators);
+
+ private:
+  struct StatusSnapshot {
+    control::SupervisorStatus status;
+    LoopStats loop;
+  };
+
+  void dds_thread_main();
+  void take_states();
+  void take_trajectories();
+  void take_estops();
+  void publish_status();
+  void publish_command(const control::JointCommand& command, control::Mode mode, std::uint64_t plan_id);
+  void note(std::string text);  // shown in the status message for a while
+
+  ServiceConfig config_;
+  model::Robot robot_;
+  dds::Participant& participant_;
+  dds::Reader<mato_msg_RobotState> state_reader_;
+  dds::Reader<mato_msg_Trajectory> trajectory_reader_;
+  dds::Reader<mato_msg_EStop> estop_reader_;
+  dds::Writer<mato_msg_JointCommand> command_writer_;
+  dds::Writer<mato_msg_ControllerStatus> status_writer_;
+  control::Supervisor supervisor_;
+
+  StateMailbox states_;
+  PlanStore plans_;
+  std::atomic<bool> estop_{false};
+  std::map<std::string, bool> estop_sources_;  // DDS thread only
+
+  std::mutex status_mutex_;
+  StatusSnapshot snapshot_;  // written by the loop (try_lock), read by the DDS thread
+  std::mutex note_mutex_;
+  std::string note_;
+  Nanoseconds note_time_ = 0;
+
+  std::atomic<bool> running_{true};
+  std::thread dds_thread_;
+};
+
+}  // namespace mato::mpc_service

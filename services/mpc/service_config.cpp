@@ -1,0 +1,65 @@
+#include "service_config.hpp"
+
+#include <filesystem>
+
+#include "mato/core/error.hpp"
+#include "mato/model/robot_config.hpp"
+
+namespace mato::mpc_service {
+
+ServiceConfig default_service_config(const std::string& robot_yaml) {
+  ServiceConfig c;
+  c.robot_yaml = robot_yaml;
+  if (!robot_yaml.empty()) c.control = control::default_control_config(model::load_robot_config(robot_yaml));
+  return c;
+}
+
+ServiceConfig load_service_config(const std::string& path, const std::string& robot_override) {
+  const YamlNode root = YamlNode::load_file(path);
+  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing", "dds"});
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  std::string robot = robot_override;
+  if (robot.empty()) {
+    const YamlNode node = root["robot"];
+    std::filesystem::path p = node.as<std::string>();
+    robot = (p.is_relative() ? dir / p : p).string();
+  }
+  ServiceConfig c = default_service_config(robot);
+  const model::RobotConfig robot_config = model::load_robot_config(robot);
+  if (auto node = root.find("control")) c.control = control::parse_control_config(*node, robot_config);
+  if (auto loop = root.find("loop")) {
+    loop->expect_only_keys({"rate_hz", "fifo_priority", "cpu", "lock_memory"});
+    c.rate_hz = loop->get_or("rate_hz", c.rate_hz);
+    if (!(c.rate_hz > 0 && c.rate_hz <= 10000)) (*loop)["rate_hz"].fail_here("must be in (0, 10000] Hz");
+    c.realtime.fifo_priority = loop->get_or("fifo_priority", c.realtime.fifo_priority);
+    if (c.realtime.fifo_priority < 0 || c.realtime.fifo_priority > 99)
+      (*loop)["fifo_priority"].fail_here("must be in 0..99 (0: no SCHED_FIFO)");
+    c.realtime.cpu = loop->get_or("cpu", c.realtime.cpu);
+    c.realtime.lock_memory = loop->get_or("lock_memory", c.realtime.lock_memory);
+  }
+  if (auto rate = root.find("status_rate_hz")) {
+    c.status_rate_hz = rate->as<double>();
+    if (!(c.status_rate_hz > 0 && c.status_rate_hz <= 100)) rate->fail_here("must be in (0, 100] Hz");
+  }
+  if (auto g = root.find("gravity")) {
+    const std::vector<double> v = g->as_doubles(3);
+    c.gravity = Vec3(v[0], v[1], v[2]);
+  }
+  c.contact_sensing = root.get_or("contact_sensing", c.contact_sensing);
+  if (auto dds = root.find("dds")) c.dds = dds::DomainConfig::from_yaml(*dds, dir);
+  validate(c);
+  return c;
+}
+
+void validate(const ServiceConfig& c) {
+  ensure(!c.robot_yaml.empty(), "mato-mpc: no robot (give --robot or `robot:` in the config)");
+  ensure(c.rate_hz > 0, "mato-mpc: rate_hz must be > 0");
+  const double period = 1.0 / c.rate_hz;
+  const double solve = c.control.kind == control::ControllerKind::ConvexMpc ? c.control.convex_mpc.solve_period
+                                                                             : c.control.centroidal_mpc.solve_period;
+  ensure(solve >= period - 1e-12 || c.control.kind == control::ControllerKind::JointPd,
+         "mato-mpc: the MPC re-solves every {} s, faster than the control period {} s (at most every tick)",
+         solve, period);
+}
+
+}  // namespace mato::mpc_service

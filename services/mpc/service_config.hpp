@@ -1,0 +1,31 @@
+#pragma once
+// mato-mpc's configuration (services/mpc/mato-mpc.yaml documents every key): the robot, the
+// control library's settings (section `control`, see mato/control/config.hpp), the loop, the
+// status rate and the DDS domain. The file overrides the defaults, the command line the file.
+#include <optional>
+#include <string>
+
+#include "mato/control/config.hpp"
+#include "mato/core/realtime.hpp"
+#include "mato/dds/domain.hpp"
+
+namespace mato::mpc_service {
+
+struct ServiceConfig {
+  std::string robot_yaml;              // deploy/robots/<robot>.yaml
+  control::ControlConfig control;
+  double rate_hz = 500.0;              // JointCommand rate (the Mini Cheetah's 500 Hz loop)
+  double status_rate_hz = 5.0;         // ControllerStatus rate
+  RealtimeOptions realtime{.lock_memory = true, .fifo_priority = 80, .cpu = -1};
+  std::optional<Vec3> gravity;         // overrides the model's (e.g. zero for reorientation)
+  bool contact_sensing = false;        // trust RobotState.foot_contact for touchdowns
+  dds::DomainConfig dds = dds::DomainConfig::from_environment();
+};
+
+// The service's own keys; `control` holds a control config parsed against the robot.
+ServiceConfig load_service_config(const std::string& path, const std::string& robot_override);
+// Defaults for a robot (no file).
+ServiceConfig default_service_config(const std::string& robot_yaml);
+void validate(const ServiceConfig& config);
+
+}  // namespace mato::mpc_service
