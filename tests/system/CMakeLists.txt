@@ -39,3 +39,10 @@ foreach(test_and_domain "test_system_gateway_safety;57" "test_system_gateway_ins
   target_link_libraries(${name} PRIVATE mato::model nlohmann_json::nlohmann_json)
   add_dependencies(${name} mato-gateway)
 endforeach()
+
+# mato-mpc (docs/control.md): the test is the robot and the planner; it starts the binary.
+mato_add_system_test(mpc_system_service 61)
+target_compile_definitions(mpc_system_service PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")
+target_link_libraries(mpc_system_service PRIVATE mato_control_test_support)
+add_dependencies(mpc_system_service mato-mpc)
+set_property(TEST mpc_system_service APPEND PROPERTY LABELS control)
