@@ -40,10 +40,16 @@ if have mpc mato-mpc; then
   "$(bin sim mato-sim)" --motion "$motion" --spawn air --drop-height 0.1 --duration 3 \
     --log "$work/sim.csv" --log-level warn > "$work/sim.out" 2>&1 &
   pids+=($!)
-  "$(bin mpc mato-mpc)" --log-level warn > "$work/mpc.out" 2>&1 &
+  robot=$(sed -n 's/^robot: *\([a-z0-9_]*\).*/\1/p' "$motion")
+  "$(bin mpc mato-mpc)" --robot "$repo/deploy/robots/$robot.yaml" --log-level warn \
+    > "$work/mpc.out" 2>&1 &
   pids+=($!)
   wait "${pids[0]}" || true
   tail -n 1 "$work/sim.out"
+  # Final base height from the full-rate log.
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "base_z") z = i; next }
+           { last = $z } END { if (z) printf "final base height %.3f m (standing pose 0.29 m)\n", last }' \
+    "$work/sim.csv"
 else
   echo "-- mato-sim alone (no controller built yet): 1 s of the robot standing, motors time out to damping"
   "$(bin sim mato-sim)" --motion "$motion" --duration 1 --log-level warn 2>&1 | tail -n 1
