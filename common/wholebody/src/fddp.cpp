@@ -1,8 +1,11 @@
 #include "mato/wholebody/fddp.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <mutex>
+#include <thread>
 #include <utility>
 
 #include <spdlog/spdlog.h>
@@ -67,6 +70,7 @@ FddpSolver::FddpSolver(const ShootingProblem& problem, FddpOptions options)
     Qu_[t] = VecX::Zero(nu);
     Quu_llt_.emplace_back(nu);
   }
+  ready_ = std::make_unique<std::atomic<int>[]>(n + 1);
   vx_next_ = VecX::Zero(ndx);
   Qx_ = VecX::Zero(ndx);
   FxTV_ = MatX::Zero(ndx, ndx);
@@ -87,57 +91,115 @@ double FddpSolver::evaluate_gaps(const std::vector<VecX>& xs) {
   return norm;
 }
 
-bool FddpSolver::backward_pass(double mu) {
+bool FddpSolver::backward_terminal(double mu) {
   const int T = problem_.horizon();
   const ActionData& terminal = *data_.terminal;
   Vx_[T] = terminal.Lx;
   Vxx_[T] = terminal.Lxx;
   Vxx_[T].diagonal().array() += mu;
-  if (!finite(Vx_[T]) || !finite(Vxx_[T])) return false;
-  for (int t = T - 1; t >= 0; --t) {
-    const ActionData& d = *data_.running[t];
-    const int nu = problem_.running(t).nu();
-    const MatX& V = Vxx_[t + 1];
-    // Value gradient at the far side of the defect.
-    vx_next_ = Vx_[t + 1];
-    vx_next_.noalias() += V * fs_[t + 1];
-    Qx_ = d.Lx;
-    Qx_.noalias() += d.Fx.transpose() * vx_next_;
-    // Qxx = Lxx + Fx^T V Fx: symmetric, so only its lower triangle is formed.
-    FxTV_.noalias() = d.Fx.transpose() * V;
-    Qxx_ = d.Lxx;
-    Qxx_.triangularView<Eigen::Lower>() += FxTV_ * d.Fx;
-    if (nu > 0) {
-      VecX& Qu = Qu_[t];
-      Qu = d.Lu;
-      Qu.noalias() += d.Fu.transpose() * vx_next_;
-      VFu_.noalias() = V * d.Fu;
-      Qxu_ = d.Lxu;
-      Qxu_.noalias() += d.Fx.transpose() * VFu_;
-      Quu_ = d.Luu;
-      Quu_.noalias() += d.Fu.transpose() * VFu_;
-      Quu_.diagonal().array() += mu;
-      Eigen::LLT<MatX>& llt = Quu_llt_[t];
-      llt.compute(Quu_);
-      if (llt.info() != Eigen::Success) return false;
-      k_[t] = -Qu;
-      llt.solveInPlace(k_[t]);
-      K_[t] = -Qxu_.transpose();
-      llt.solveInPlace(K_[t]);
-      Vx_[t] = Qx_;
-      Vx_[t].noalias() += Qxu_ * k_[t];
-      // Vxx = Qxx - Qxu Quu^-1 Qxu^T = Qxx - W^T W with W = L^-1 Qxu^T (lower triangle).
-      W_ = Qxu_.transpose();
-      llt.matrixL().solveInPlace(W_);
-      Qxx_.selfadjointView<Eigen::Lower>().rankUpdate(W_.transpose(), -1.0);
-    } else {
-      Vx_[t] = Qx_;
-    }
-    Vxx_[t] = Qxx_.selfadjointView<Eigen::Lower>();
-    Vxx_[t].diagonal().array() += mu;
-    if (!finite(Vx_[t]) || !finite(Vxx_[t]) || !finite(k_[t])) return false;
+  return finite(Vx_[T]) && finite(Vxx_[T]);
+}
+
+bool FddpSolver::backward_step(int t, double mu) {
+  const ActionData& d = *data_.running[t];
+  const int nu = problem_.running(t).nu();
+  const MatX& V = Vxx_[t + 1];
+  // Value gradient at the far side of the defect.
+  vx_next_ = Vx_[t + 1];
+  vx_next_.noalias() += V * fs_[t + 1];
+  Qx_ = d.Lx;
+  Qx_.noalias() += d.Fx.transpose() * vx_next_;
+  // Qxx = Lxx + Fx^T V Fx: symmetric, so only its lower triangle is formed.
+  FxTV_.noalias() = d.Fx.transpose() * V;
+  Qxx_ = d.Lxx;
+  Qxx_.triangularView<Eigen::Lower>() += FxTV_ * d.Fx;
+  if (nu > 0) {
+    VecX& Qu = Qu_[t];
+    Qu = d.Lu;
+    Qu.noalias() += d.Fu.transpose() * vx_next_;
+    VFu_.noalias() = V * d.Fu;
+    Qxu_ = d.Lxu;
+    Qxu_.noalias() += d.Fx.transpose() * VFu_;
+    Quu_ = d.Luu;
+    Quu_.noalias() += d.Fu.transpose() * VFu_;
+    Quu_.diagonal().array() += mu;
+    Eigen::LLT<MatX>& llt = Quu_llt_[t];
+    llt.compute(Quu_);
+    if (llt.info() != Eigen::Success) return false;
+    k_[t] = -Qu;
+    llt.solveInPlace(k_[t]);
+    K_[t] = -Qxu_.transpose();
+    llt.solveInPlace(K_[t]);
+    Vx_[t] = Qx_;
+    Vx_[t].noalias() += Qxu_ * k_[t];
+    // Vxx = Qxx - Qxu Quu^-1 Qxu^T = Qxx - W^T W with W = L^-1 Qxu^T (lower triangle).
+    W_ = Qxu_.transpose();
+    llt.matrixL().solveInPlace(W_);
+    Qxx_.selfadjointView<Eigen::Lower>().rankUpdate(W_.transpose(), -1.0);
+  } else {
+    Vx_[t] = Qx_;
+  }
+  Vxx_[t] = Qxx_.selfadjointView<Eigen::Lower>();
+  Vxx_[t].diagonal().array() += mu;
+  return finite(Vx_[t]) && finite(Vxx_[t]) && finite(k_[t]);
+}
+
+bool FddpSolver::backward_pass(double mu) {
+  if (!backward_terminal(mu)) return false;
+  for (int t = problem_.horizon() - 1; t >= 0; --t) {
+    if (!backward_step(t, mu)) return false;
   }
   return true;
+}
+
+bool FddpSolver::derivatives_and_backward(double mu, Executor& executor) {
+  // Nodes are differentiated from the end of the horizon, by every task; task 0 also runs the
+  // Riccati recursion, one node behind the derivatives, and helps with them while it waits.
+  const int T = problem_.horizon();
+  for (int t = 0; t <= T; ++t) ready_[t].store(0, std::memory_order_relaxed);
+  std::atomic<int> next{T};
+  std::mutex error_lock;
+  std::exception_ptr error;
+  auto differentiate = [&](int t) {
+    try {
+      if (t < T) {
+        problem_.running(t).calc_diff(*data_.running[t], xs_[t], us_[t]);
+      } else {
+        problem_.terminal().calc_diff(*data_.terminal, xs_[T], VecX());
+      }
+      ready_[t].store(1, std::memory_order_release);
+    } catch (...) {
+      {
+        std::lock_guard guard(error_lock);
+        if (!error) error = std::current_exception();
+      }
+      ready_[t].store(2, std::memory_order_release);  // failed: the recursion stops there
+    }
+  };
+  bool backward_ok = true;
+  executor.parallel_for(executor.concurrency(), [&](int task) {
+    if (task != 0) {
+      for (int t = next.fetch_sub(1); t >= 0; t = next.fetch_sub(1)) differentiate(t);
+      return;
+    }
+    for (int b = T; b >= 0;) {
+      const int state = ready_[b].load(std::memory_order_acquire);
+      if (state != 0) {
+        if (state == 2) backward_ok = false;
+        if (backward_ok) backward_ok = b == T ? backward_terminal(mu) : backward_step(b, mu);
+        --b;
+        continue;
+      }
+      const int t = next.fetch_sub(1);
+      if (t >= 0) {
+        differentiate(t);
+      } else {
+        std::this_thread::yield();  // the last nodes are being differentiated elsewhere
+      }
+    }
+  });
+  if (error) std::rethrow_exception(error);
+  return backward_ok;
 }
 
 void FddpSolver::expected_change(double& g, double& h) const {
@@ -260,10 +322,18 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
 
   for (int iter = 1; iter <= options_.max_iterations + 1; ++iter) {
     const auto iter_start = Clock::now();
+    // With several tasks the derivatives and the Riccati recursion run pipelined.
+    bool backward_ok = false;
+    bool backward_tried = false;
     if (need_derivatives) {
       const auto t0 = Clock::now();
       try {
-        problem_.calc_diff(data_, xs_, us_, executor);
+        if (executor.concurrency() > 1) {
+          backward_ok = derivatives_and_backward(mu, executor);
+          backward_tried = true;
+        } else {
+          problem_.calc_diff(data_, xs_, us_, executor);
+        }
       } catch (const std::exception& e) {
         result.times.derivatives += seconds_since(t0);
         return finish(SolveStatus::NumericalFailure, std::string("derivatives failed: ") + e.what());
@@ -281,15 +351,22 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
     }
 
     const auto t_back = Clock::now();
-    while (!backward_pass(mu)) {
+    auto raise_regularization = [&] {
       mu *= options_.regularization_factor;
-      if (mu > options_.max_regularization) {
-        result.times.backward += seconds_since(t_back);
-        recalc_iterate();
-        return finish(SolveStatus::NoDescent,
-                      fmt::format("the backward pass found no positive-definite Quu even with "
-                                  "regularization {:g}", options_.max_regularization));
-      }
+      return mu <= options_.max_regularization;
+    };
+    bool regularization_left = true;
+    if (backward_tried && !backward_ok) regularization_left = raise_regularization();
+    while (regularization_left && !backward_ok) {
+      backward_ok = backward_pass(mu);
+      if (!backward_ok) regularization_left = raise_regularization();
+    }
+    if (!backward_ok) {
+      result.times.backward += seconds_since(t_back);
+      recalc_iterate();
+      return finish(SolveStatus::NoDescent,
+                    fmt::format("the backward pass found no positive-definite Quu even with "
+                                "regularization {:g}", options_.max_regularization));
     }
     double g = 0.0;
     double h = 0.0;

@@ -23,6 +23,8 @@
 // or is not finite is rejected like a poor step; a failed line search raises mu; past
 // `max_regularization`, or on non-finite derivatives, the solve stops with a status saying why
 // and returns the last accepted iterate.
+#include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -71,7 +73,9 @@ struct IterationLog {
 };
 
 struct SolveTimes {
-  double derivatives = 0.0;  // calc_diff of every node
+  // calc_diff of every node; with an executor of several tasks the first Riccati pass of the
+  // iteration runs pipelined behind the derivatives and is counted here.
+  double derivatives = 0.0;
   double backward = 0.0;     // Riccati passes (including the expected-improvement rollout)
   double forward = 0.0;      // nonlinear trial rollouts of the line search
   double total = 0.0;
@@ -111,7 +115,11 @@ class FddpSolver {
 
  private:
   double evaluate_gaps(const std::vector<VecX>& xs);
+  bool backward_terminal(double mu);
+  bool backward_step(int t, double mu);
   bool backward_pass(double mu);
+  // Derivatives of every node with the Riccati recursion pipelined behind them (several tasks).
+  bool derivatives_and_backward(double mu, Executor& executor);
   void expected_change(double& g, double& h) const;
   bool forward_pass(double alpha, double& cost_try);
 
@@ -130,6 +138,7 @@ class FddpSolver {
   VecX vx_next_, Qx_;
   MatX FxTV_, VFu_, Qxx_, Qxu_, Quu_, W_;
   VecX dx_, xi_, xi_next_, zeta_;
+  std::unique_ptr<std::atomic<int>[]> ready_;  // per node: 0 pending, 1 differentiated, 2 failed
 };
 
 }  // namespace mato::wholebody
