@@ -302,6 +302,29 @@ TEST(FddpBadInput, WrongGradientGivesNoDescent) {
   EXPECT_LE(r.iterations, FddpOptions{}.max_iterations);
 }
 
+// The pipelined path (several tasks) must not hang when a node fails to differentiate.
+TEST(FddpBadInput, FailingDerivativesOnTwoThreadsStopCleanly) {
+  ThreadPool pool(2);
+  for (int mode = 0; mode < 3; ++mode) {
+    std::shared_ptr<FaultyModel> faulty, terminal;
+    auto problem = faulty_unicycle(faulty, &terminal);
+    if (mode == 0) faulty->nan_derivatives = true;
+    if (mode == 1) faulty->throw_in_derivatives = true;
+    if (mode == 2) {
+      faulty->wrong_gradient = true;
+      terminal->wrong_gradient = true;
+    }
+    FddpSolver solver(*problem);
+    const SolveResult r = solver.solve({}, {}, pool);
+    EXPECT_EQ(r.status, mode == 2 ? SolveStatus::NoDescent : SolveStatus::NumericalFailure)
+        << "mode " << mode << ": " << r.message;
+    if (mode == 1) {
+      EXPECT_NE(r.message.find("derivatives unavailable"), std::string::npos);
+    }
+    EXPECT_EQ(max_difference(r.us, problem->zero_controls()), 0.0);
+  }
+}
+
 TEST(FddpBadInput, NanRegionIsAvoidedAndTheSolveEnds) {
   std::shared_ptr<FaultyModel> faulty;
   auto problem = faulty_unicycle(faulty);

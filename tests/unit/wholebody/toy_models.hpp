@@ -148,6 +148,7 @@ class FaultyModel final : public ActionModel {
   double throw_above = std::numeric_limits<double>::infinity();
   bool nan_derivatives = false;
   bool wrong_gradient = false;  // reports the cost gradient with the wrong sign
+  bool throw_in_derivatives = false;
 
   explicit FaultyModel(std::shared_ptr<const ActionModel> m)
       : ActionModel(m->state_ptr(), m->nu()), inner(std::move(m)) {}
@@ -160,6 +161,7 @@ class FaultyModel final : public ActionModel {
   }
   void calc_diff(ActionData& d, const ConstVecRef& x, const ConstVecRef& u) const override {
     inner->calc_diff(d, x, u);
+    if (throw_in_derivatives) throw std::runtime_error("faulty model: derivatives unavailable");
     if (nan_derivatives) d.Fx(0, 0) = std::numeric_limits<double>::quiet_NaN();
     if (wrong_gradient) {
       d.Lx = -d.Lx;
