@@ -28,6 +28,7 @@ control:
     friction: 0.6
     normal_force: [0, 150]     # N per foot
     max_joint_acceleration: 500
+    joint_targets: plan        # plan | prediction: what the joint PD tracks (docs/control.md)
     stance_gains: {kp: [20, 20, 20], kd: [1, 1, 1]}
     swing_gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains
   convex_mpc:                  # the original (Di Carlo et al. 2018), robots.md

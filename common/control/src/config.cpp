@@ -51,7 +51,17 @@ void read_gains(const YamlNode& node, const std::string& key, JointGains& gains)
 
 void read_centroidal(const YamlNode& node, CentroidalMpcControllerSettings& s) {
   node.expect_only_keys({"horizon", "time_step", "solve_period", "weights", "friction", "normal_force",
-                         "max_joint_acceleration", "stance_gains", "swing_gains"});
+                         "max_joint_acceleration", "joint_targets", "stance_gains", "swing_gains"});
+  if (auto jt = node.find("joint_targets")) {
+    const std::string v = jt->as<std::string>();
+    if (v == "plan") {
+      s.joint_targets = JointTargets::Plan;
+    } else if (v == "prediction") {
+      s.joint_targets = JointTargets::Prediction;
+    } else {
+      jt->fail_here("expected 'plan' or 'prediction', got '{}'", v);
+    }
+  }
   if (auto h = node.find("horizon")) {
     s.mpc.horizon = h->as<int>();
     if (s.mpc.horizon < 1 || s.mpc.horizon > 100) h->fail_here("must be in 1..100, got {}", s.mpc.horizon);

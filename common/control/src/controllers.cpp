@@ -44,7 +44,8 @@ CentroidalMpcController::CentroidalMpcController(const model::Robot& robot,
       mpc_(robot.model, robot.foot_frames, settings_.mpc),
       id_(robot.model, robot.foot_frames),
       touchdown_(touchdown),
-      inputs_(VecX::Zero(mpc_.num_variables())) {
+      inputs_(VecX::Zero(mpc_.num_variables())),
+      predicted_(static_cast<std::size_t>(mpc_.horizon()), CentroidalState::Zero()) {
   ensure(settings_.solve_period > 0, "centroidal MPC: solve_period must be > 0");
 }
 
@@ -71,6 +72,8 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
     out.solved = true;
     if (last_status_ == qp::Status::kSolved && mpc_.solution().allFinite()) {
       inputs_ = mpc_.solution();
+      solved_state_ = mpc_.initial_state();
+      mpc_.predict(inputs_, predicted_);
       have_solution_ = true;
       solve_t_ = t;
     } else {
@@ -99,8 +102,18 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
   JointCommand& cmd = out.command;
   cmd.tau_ff = id_.compute(state.q, state.v, forces, u.segment<kNumJoints>(layout::kJointAcceleration));
   clamp_torques(robot_.model, cmd.tau_ff);
-  sample_reference(*plan_, clock, 0.0, ref_, scratch_);
-  plan_joint_targets(ref_, cmd);
+  if (settings_.joint_targets == JointTargets::Plan) {
+    sample_reference(*plan_, clock, 0.0, ref_, scratch_);
+    plan_joint_targets(ref_, cmd);
+  } else {
+    // The predicted joints within step `step` (held acceleration: exact under (10)).
+    const CentroidalState& x = step == 0 ? solved_state_ : predicted_[static_cast<std::size_t>(step - 1)];
+    const double tau = std::max(0.0, t - solve_t_ - step * dt);
+    const auto a = u.segment<kNumJoints>(layout::kJointAcceleration);
+    cmd.q_des = x.segment<kNumJoints>(layout::kJointPosition) + tau * x.segment<kNumJoints>(layout::kJointVelocity) +
+                (0.5 * tau * tau) * a;
+    cmd.qd_des = x.segment<kNumJoints>(layout::kJointVelocity) + tau * a;
+  }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const bool stance = plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)]);
     set_gains(stance ? settings_.stance_gains : settings_.swing_gains, leg, cmd);

@@ -19,6 +19,7 @@ mato_add_test(test_control LABEL control
     test_touchdown.cpp
     test_baselines.cpp
     test_supervisor.cpp
+    test_flight_twist.cpp
   DEPS mato::control mato_control_test_support PkgConfig::IPOPT)
 
 # Its own binary: it interposes malloc to count allocations in a control tick.

@@ -202,7 +202,7 @@ TEST(Config, ParsesEveryControllerAndNamesBadFields) {
   const ControlConfig c = parse_control_config(YamlNode::load_string(R"(
 controller: convex_mpc
 convex_mpc: {horizon: 12, weights: [1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0], swing: {kp: [100, 100, 50]}}
-centroidal_mpc: {horizon: 10, time_step: 0.005, weights: {position: [1, 2, 3]}, normal_force: [5, 90]}
+centroidal_mpc: {horizon: 10, time_step: 0.005, weights: {position: [1, 2, 3]}, normal_force: [5, 90], joint_targets: prediction}
 touchdown: {enabled: false}
 supervisor: {hold_time: 0.1, stand_gains: {kp: [1, 2, 3], kd: [0.1, 0.2, 0.3]}}
 )", "test.yaml"), robot.config);
@@ -212,6 +212,7 @@ supervisor: {hold_time: 0.1, stand_gains: {kp: [1, 2, 3], kd: [0.1, 0.2, 0.3]}}
   EXPECT_EQ(c.centroidal_mpc.mpc.horizon, 10);
   EXPECT_EQ(c.centroidal_mpc.mpc.position_weight.z(), 3.0);
   EXPECT_EQ(c.centroidal_mpc.mpc.min_normal_force, 5.0);
+  EXPECT_EQ(c.centroidal_mpc.joint_targets, JointTargets::Prediction);
   EXPECT_FALSE(c.touchdown.enabled);
   EXPECT_EQ(c.supervisor.stand_gains.kd[2], 0.3);
   EXPECT_EQ(c.joint_pd.gains.kp[0], robot.config.kp[0]);  // default from the robot YAML
@@ -231,6 +232,7 @@ supervisor: {hold_time: 0.1, stand_gains: {kp: [1, 2, 3], kd: [0.1, 0.2, 0.3]}}
   EXPECT_THAT(error_of("centroidal_mpc:\n  horizon: 0\n"), HasSubstr("centroidal_mpc.horizon"));
   EXPECT_THAT(error_of("convex_mpc:\n  weights: [1, 2]\n"), HasSubstr("convex_mpc.weights"));
   EXPECT_THAT(error_of("centroidal_mpc:\n  normal_force: [50, 10]\n"), HasSubstr("0 <= min < max"));
+  EXPECT_THAT(error_of("centroidal_mpc:\n  joint_targets: mpc\n"), HasSubstr("expected 'plan' or 'prediction'"));
 }
 
 }  // namespace

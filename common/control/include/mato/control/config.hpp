@@ -15,6 +15,7 @@
 //     friction: 0.6
 //     normal_force: [min, max]          # N
 //     max_joint_acceleration: 500       # rad/s^2
+//     joint_targets: plan               # plan | prediction: what the joint PD tracks
 //     stance_gains: {kp: [3], kd: [3]}
 //     swing_gains: {kp: [3], kd: [3]}   # default: the robot's pd_gains
 //   convex_mpc:

@@ -1,6 +1,7 @@
 #pragma once
 // The three Controller implementations and their settings (controller.hpp).
 #include <memory>
+#include <vector>
 
 #include "mato/control/centroidal_mpc.hpp"
 #include "mato/control/controller.hpp"
@@ -17,11 +18,19 @@ void plan_joint_targets(const ReferencePoint& reference, JointCommand& command);
 // Clamps each feed-forward torque to the model's effort limit.
 void clamp_torques(const model::Model& model, JointVector& tau);
 
+// Where the joint PD of the command points.
+//   Plan        the plan's q_j, qd_j (at each leg's clock)
+//   Prediction  the MPC's own predicted q_j, qd_j at this instant (its last solution rolled out
+//               through (10) from the state it was solved at): the PD then stabilizes the joint
+//               motion the MPC chose instead of pulling it back to the plan
+enum class JointTargets { Plan, Prediction };
+
 struct CentroidalMpcControllerSettings {
   CentroidalMpcSettings mpc;
   double solve_period = 0.01;  // s between re-solves (the paper: 100 Hz)
-  // Joint PD on the plan's q_j, qd_j around the ID feed-forward. Chosen: soft in stance,
-  // where the MPC's forces carry the body; the robot's stand gains in swing.
+  JointTargets joint_targets = JointTargets::Plan;  // the paper's Fig. 2 reading; see docs
+  // Joint PD around the ID feed-forward. Chosen: soft in stance, where the MPC's forces carry
+  // the body; the robot's stand gains in swing.
   JointGains stance_gains{{20.0, 20.0, 20.0}, {1.0, 1.0, 1.0}};
   JointGains swing_gains{{80.0, 80.0, 80.0}, {2.0, 2.0, 2.0}};
 };
@@ -46,6 +55,8 @@ class CentroidalMpcController final : public Controller {
   TouchdownHandler touchdown_;
   const Plan* plan_ = nullptr;
   VecX inputs_;           // the last good solution, u[0..N-1]
+  std::vector<CentroidalState> predicted_;  // x[1..N] of that solution
+  CentroidalState solved_state_ = CentroidalState::Zero();  // x[0] it was solved from
   bool have_solution_ = false;
   double solve_t_ = 0.0;  // plan time of that solution
   qp::Status last_status_ = qp::Status::kSolved;
