@@ -9,14 +9,14 @@
 //   BM_DenseCold/<h>     random dense QPs of the same size (dense C, 20 h rows, all variables
 //                        boxed): no structure to exploit, many active constraints
 //   BM_DenseWarm/<h>     ... re-solved after a 1 % perturbation of q and the row bounds
-// Each reports the mean (Google Benchmark), the median and 99th percentile of single solves
-// (counters p50_us, p99_us) and active-set changes per solve (iterations). With
+// Each reports the mean (Google Benchmark), the median and 99th percentile of single solves in
+// thread CPU time (counters p50_us, p99_us) and active-set changes per solve (iterations). With
 // --benchmark_repetitions=N the aggregates include a p99 across repetitions as well.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <vector>
 
@@ -91,14 +91,21 @@ void shift_one_step(const ActiveSet& previous, int horizon, ActiveSet& out) {
   }
 }
 
+double thread_cpu_us() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e6 * static_cast<double>(now.tv_sec) + 1e-3 * static_cast<double>(now.tv_nsec);
+}
+
 class SolveTimer {
  public:
   explicit SolveTimer(benchmark::State& state) : state_(state) { times_.reserve(1 << 16); }
+  // Thread CPU time: on a shared machine, wall-clock percentiles measure the scheduler.
   template <typename F>
   void time(F&& solve_once) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = thread_cpu_us();
     solve_once();
-    times_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    times_.push_back(thread_cpu_us() - start);
   }
   void report(long iterations) {
     state_.counters["p50_us"] = percentile(times_, 0.5);

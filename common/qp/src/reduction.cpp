@@ -16,12 +16,14 @@ void find_row_spans(const Problem& problem, Workspace& ws) {
   const int m = ws.m, n = ws.n;
   std::fill(ws.row_first.begin(), ws.row_first.end(), n);
   std::fill(ws.row_last.begin(), ws.row_last.end(), -1);
+  int* first = ws.row_first.data();
+  int* last = ws.row_last.data();
   for (int j = 0; j < n; ++j) {
     const double* column = problem.C.col(j).data();
-    for (int i = 0; i < m; ++i) {
-      if (column[i] == 0.0) continue;
-      ws.row_first[i] = std::min(ws.row_first[i], j);
-      ws.row_last[i] = j;
+    for (int i = 0; i < m; ++i) {  // branch-free so that it vectorizes
+      const bool nonzero = column[i] != 0.0;
+      first[i] = std::min(first[i], nonzero ? j : n);
+      last[i] = nonzero ? j : last[i];
     }
   }
   long long covered = 0;

@@ -89,13 +89,19 @@ InputIssue check_hessian(const MatX& P, double tolerance) {
     scale = std::max(scale, std::abs(P(j, j)));
   }
   const double allowed = tolerance * scale;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      const double lower = P(i, j), upper = P(j, i);
-      if (std::abs(lower - upper) <= allowed) continue;  // false for NaN and infinities too
-      if (!std::isfinite(lower)) return issue(Kind::kNotFinite, "P", int(i), int(j));
-      if (!std::isfinite(upper)) return issue(Kind::kNotFinite, "P", int(j), int(i));
-      return issue(Kind::kNotSymmetric, "P", int(i), int(j));
+  // Tile by tile, so that reading the upper triangle row-wise stays in cache.
+  constexpr Eigen::Index kTile = 16;
+  for (Eigen::Index j0 = 0; j0 < n; j0 += kTile) {
+    for (Eigen::Index i0 = j0; i0 < n; i0 += kTile) {
+      for (Eigen::Index j = j0; j < std::min(j0 + kTile, n); ++j) {
+        for (Eigen::Index i = std::max(i0, j + 1); i < std::min(i0 + kTile, n); ++i) {
+          const double lower = P(i, j), upper = P(j, i);
+          if (std::abs(lower - upper) <= allowed) continue;  // false for NaN and infinities too
+          if (!std::isfinite(lower)) return issue(Kind::kNotFinite, "P", int(i), int(j));
+          if (!std::isfinite(upper)) return issue(Kind::kNotFinite, "P", int(j), int(i));
+          return issue(Kind::kNotSymmetric, "P", int(i), int(j));
+        }
+      }
     }
   }
   return {};
