@@ -77,7 +77,6 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     }
     s.target.com = ref.com;
     s.target.momentum = ref.momentum;
-    s.target.orientation = ref.orientation;
     s.target.feet = ref.feet;
     s.target.posture = standing;
     s.target.posture.head<3>() = ref.com;  // unweighted: the CoM term tracks the base

@@ -97,10 +97,9 @@ KnotCost busy_cost(KnotKind kind, const motion::ContactSet& stance, std::mt19937
   KnotTarget& t = s.target;
   t.com = Vec3(0.02, -0.01, 0.25);
   for (int i = 0; i < 6; ++i) t.momentum[i] = u(rng);
-  t.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
   for (int leg = 0; leg < kNumLegs; ++leg) t.feet.col(leg) = Vec3(u(rng), u(rng), 0.02);
   t.posture = test::standing_configuration(robot);
-  t.posture.segment<4>(3) = t.orientation.coeffs();
+  t.posture.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())).coeffs();
   t.velocity = VecX::Constant(robot.model.nv, 0.1);
   return KnotCost(shared_model(), robot.foot_frames, s);
 }

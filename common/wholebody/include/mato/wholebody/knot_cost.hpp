@@ -50,9 +50,9 @@ struct CostWeights {
 struct KnotTarget {
   Vec3 com = Vec3::Zero();
   Vec6 momentum = Vec6::Zero();
-  Quat orientation = Quat::Identity();
   motion::LegVectors feet = motion::LegVectors::Zero();  // foot-frame origins
-  VecX posture;        // nq: the configuration the state regularisation pulls to
+  VecX posture;        // nq: the configuration the state regularisation pulls to (its base
+                       // orientation is the reference orientation)
   VecX velocity;       // nv: the velocity it pulls to (usually zero)
 };
 
@@ -91,7 +91,7 @@ class KnotCost {
   // of the stance legs in leg order (3 each; empty if none).
   double value(model::Data& data, KnotCostData& work, const ConstVecRef& q, const ConstVecRef& v,
                const ConstVecRef& u, const ConstVecRef& lambda) const;
-  // Adds the Gauss-Newton gradient and Hessian to out.Lx, Lu, Lxx, Luu, Lxu (zeroed first).
+  // Writes the gradient and the Gauss-Newton Hessian into out.Lx, Lu, Lxx, Luu, Lxu.
   // lambda_x (3 nc x 2 nv) and lambda_u (3 nc x nu): derivatives of the contact forces.
   void derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
                    const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
