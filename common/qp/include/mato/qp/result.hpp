@@ -59,7 +59,9 @@ struct Result {
   VecX z;  // n
   double objective = 0.0;  // 1/2 x'Px + q'x when solved; NaN otherwise (-inf if unbounded)
   ActiveSet active;
-  int iterations = 0;            // active-set changes (additions + removals) in this solve
+  // Active-set changes (additions + removals) made by the dual iteration. Taking in a
+  // warm-start guess is counted separately, and dropping its wrong-signed members not at all.
+  int iterations = 0;
   int warm_start_accepted = 0;   // guessed constraints taken into the initial active set
   int proximal_iterations = 0;   // > 1 only for semidefinite P
   double regularization = 0.0;   // delta added to diag(P) (0 when P was definite)
