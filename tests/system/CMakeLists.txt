@@ -46,3 +46,10 @@ target_compile_definitions(mpc_system_service PRIVATE MATO_MPC_EXECUTABLE="$<TAR
 target_link_libraries(mpc_system_service PRIVATE mato_control_test_support)
 add_dependencies(mpc_system_service mato-mpc)
 set_property(TEST mpc_system_service APPEND PROPERTY LABELS control)
+# mato-mpc with mato-sim in closed loop.
+mato_add_system_test(mpc_system_sim_loop 62)
+target_compile_definitions(mpc_system_sim_loop PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>"
+                                                      MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
+target_link_libraries(mpc_system_sim_loop PRIVATE mato_control_test_support)
+add_dependencies(mpc_system_sim_loop mato-mpc mato-sim)
+set_property(TEST mpc_system_sim_loop APPEND PROPERTY LABELS control)
