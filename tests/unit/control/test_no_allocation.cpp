@@ -1,5 +1,6 @@
-// Nothing in a control tick allocates: each controller's compute() (MPC solves included) and
-// the supervisor's update(), counted by an interposed malloc once the objects exist.
+// Nothing in a control tick allocates: each controller's compute() (MPC and QP solves included)
+// and the supervisor's update() with faults and recoveries, counted by an interposed malloc once
+// the objects exist.
 #include <atomic>
 #include <cstdlib>
 
@@ -68,9 +69,7 @@ TEST(NoAllocation, ControllersAndSupervisorTicks) {
     for (int k = 1; k < 100; ++k) {
       Counter c;
       controller->compute(k * 0.002, state, out);
-      // mato::qp::solve itself allocates once per solve today (the objective's P x temporary
-      // in DualActiveSet::write_solution; reported to common/qp); everything else is zero.
-      EXPECT_LE(c.count(), out.solved ? 1 : 0) << to_string(kind) << " tick " << k;
+      EXPECT_EQ(c.count(), 0) << to_string(kind) << " tick " << k << (out.solved ? " (a solve)" : "");
     }
     EXPECT_TRUE(out.ok) << to_string(kind);
   }
@@ -80,15 +79,15 @@ TEST(NoAllocation, ControllersAndSupervisorTicks) {
   Supervisor supervisor(robot, make_controller(robot, config), config.supervisor);
   supervisor.update(0.0, &state, 0.0);
   supervisor.set_plan(&plan);
-  long excess = 0;
+  long allocations_in_ticks = 0;
   RobotState bad = state;
   bad.q[8] = std::nan("");
   for (int k = 1; k < 300; ++k) {
     Counter c;
     supervisor.update(k * 0.002, k % 50 == 0 ? &bad : &state, k % 70 == 0 ? 1.0 : 0.0);
-    excess += std::max(0L, c.count() - (supervisor.status().solved ? 1 : 0));
+    allocations_in_ticks += c.count();
   }
-  EXPECT_EQ(excess, 0);
+  EXPECT_EQ(allocations_in_ticks, 0);
   EXPECT_EQ(supervisor.status().mode, Mode::Tracking);
 }
 
