@@ -138,7 +138,7 @@ void Supervisor::resume_after_fault(double now, const RobotState& state) {
 }
 
 void Supervisor::track(double now, const RobotState& state) {
-  const double t = now - track_start_;
+  const double t = active_->start_time() + (now - track_start_);  // plans need not start at 0
   if (t > active_->end_time() + settings_.hold_after_end) {
     const std::uint64_t id = active_->id();
     active_ = nullptr;

@@ -84,6 +84,21 @@ TEST(Supervisor, TracksAPlanAfterSettlingThenStandsAgain) {
   EXPECT_EQ(f.supervisor->active(), nullptr);
 }
 
+TEST(Supervisor, APlanThatDoesNotStartAtZeroRunsOverItsOwnTimes) {
+  Fixture f;
+  f.run(0.3);
+  motion::Trajectory traj = testing::standing_trajectory(f.robot, f.state.q, 0.3, 0.01);
+  for (auto& k : traj.knots) k.time += 5.0;
+  const Plan plan(traj, f.robot.config, {}, 3);
+  f.supervisor->set_plan(&plan);
+  f.run(0.15);
+  ASSERT_EQ(f.mode(), Mode::Tracking) << f.message();
+  EXPECT_GE(f.supervisor->status().plan_time, 5.0);
+  EXPECT_LT(f.supervisor->status().plan_time, 5.1);
+  f.run(0.45);  // 0.3 s of plan + 0.1 s hold: over
+  EXPECT_EQ(f.mode(), Mode::Standing) << f.message();
+}
+
 TEST(Supervisor, NanStateHoldsTheLastSafeCommandThenDampsThenStandsAgain) {
   Fixture f;
   f.run(0.3);
