@@ -94,7 +94,7 @@ TEST(Supervisor, APlanThatDoesNotStartAtZeroRunsOverItsOwnTimes) {
   f.run(0.15);
   ASSERT_EQ(f.mode(), Mode::Tracking) << f.message();
   EXPECT_GE(f.supervisor->status().plan_time, 5.0);
-  EXPECT_LT(f.supervisor->status().plan_time, 5.1);
+  EXPECT_LT(f.supervisor->status().plan_time, 5.16);  // started at once: already at its first pose
   f.run(0.45);  // 0.3 s of plan + 0.1 s hold: over
   EXPECT_EQ(f.mode(), Mode::Standing) << f.message();
 }
