@@ -6,6 +6,8 @@
 //
 // A functor F provides kInputs, kOutputs, kNonlinear and
 //   template <typename T> void operator()(const T* in, T* out) const;
+// and optionally  static constexpr bool hessian_pair(int a, int b)  (b <= a < kNonlinear) to
+// leave pairs whose second derivative vanishes identically out of the sparsity.
 #include <array>
 #include <vector>
 
@@ -15,6 +17,14 @@
 #include "second_order.hpp"
 
 namespace mato::centroidal::detail {
+
+template <class F> constexpr bool declared_pair(int a, int b) {
+  if constexpr (requires { F::hessian_pair(a, b); }) {
+    return F::hessian_pair(a, b);
+  } else {
+    return true;
+  }
+}
 
 template <class F> class AutoDiffConstraint final : public ConstraintBlock {
  public:
@@ -33,7 +43,7 @@ template <class F> class AutoDiffConstraint final : public ConstraintBlock {
     for (int r = 0; r < M; ++r)
       for (int c = 0; c < N; ++c) jac_[r][c] = s.jacobian_entry(first_row + r, vars_[c]);
     for (int a = 0; a < K; ++a)
-      for (int b = 0; b <= a; ++b) hess_[a][b] = s.hessian_entry(vars_[a], vars_[b]);
+      for (int b = 0; b <= a; ++b) hess_[a][b] = declared_pair<F>(a, b) ? s.hessian_entry(vars_[a], vars_[b]) : -1;
   }
 
   bool evaluate(const double* x, double* g) const override {
@@ -66,7 +76,8 @@ template <class F> class AutoDiffConstraint final : public ConstraintBlock {
         const double w = lambda[first_row_ + r];
         if (w == 0.0) continue;
         for (int a = 0; a < K; ++a)
-          for (int b = 0; b <= a; ++b) values[hess_[a][b]] += w * out[r].h[D::packed(a, b)];
+          for (int b = 0; b <= a; ++b)
+            if (hess_[a][b] >= 0) values[hess_[a][b]] += w * out[r].h[D::packed(a, b)];
       }
     }
   }

@@ -19,6 +19,7 @@ template <typename T> void store(const Vec3T<T>& v, T* out) {
 // Inputs: theta, dtheta/dt, l.
 struct RigidMomentum {
   static constexpr int kInputs = 9, kOutputs = 3, kNonlinear = 6;
+  static constexpr bool hessian_pair(int a, int b) { return !(a >= 3 && b >= 3); }  // linear in dtheta/dt
   Mat3 body_inertia;
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> theta = vec3(in), rate = vec3(in + 3), l = vec3(in + 6);
@@ -32,6 +33,8 @@ struct RigidMomentum {
 // (3a) row 3 with the reference CRB inertia of the knot: l - I_crb W(theta) dtheta/dt.
 struct ReferenceMomentum {
   static constexpr int kInputs = 9, kOutputs = 3, kNonlinear = 6;
+  // Linear in dtheta/dt; W does not depend on roll.
+  static constexpr bool hessian_pair(int a, int b) { return !(a >= 3 && b >= 3) && a != 0 && b != 0; }
   Mat3 inertia;
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> theta = vec3(in), rate = vec3(in + 3), l = vec3(in + 6);
@@ -43,6 +46,8 @@ struct ReferenceMomentum {
 // Inputs: e, gamma, theta, dtheta/dt, l.
 struct EllipsoidMomentum {
   static constexpr int kInputs = 15, kOutputs = 3, kNonlinear = 12;
+  // Linear in dtheta/dt; roll does not enter W.
+  static constexpr bool hessian_pair(int a, int b) { return !(a >= 9 && b >= 9) && a != 6 && b != 6; }
   double mass = 0.0;
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> e = vec3(in), gamma = vec3(in + 3), theta = vec3(in + 6), rate = vec3(in + 9), l = vec3(in + 12);
@@ -68,6 +73,8 @@ struct FootInBase {
   static constexpr int kInputs = 9, kOutputs = 3, kNonlinear = 9;
   Mat3 offset = Mat3::Identity();
   bool with_offset = false;  // false: offset is the identity
+  // Linear in p - r: only pairs with an angle have a second derivative.
+  static constexpr bool hessian_pair(int a, int b) { return a < 3 || b < 3; }
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> a = vec3(in), r = vec3(in + 3), p = vec3(in + 6);
     const Vec3T<T> local = multiply_transposed(rotation_from_rpy(a), Vec3T<T>(p - r));
@@ -77,7 +84,7 @@ struct FootInBase {
 
 // Base position of a target from the CoM: r - R(a) offset^T com_offset. Inputs: a, r.
 struct BasePosition {
-  static constexpr int kInputs = 6, kOutputs = 3, kNonlinear = 3;
+  static constexpr int kInputs = 6, kOutputs = 3, kNonlinear = 3;  // r enters linearly
   Mat3 offset = Mat3::Identity();
   Vec3 com_offset = Vec3::Zero();
   template <typename T> void operator()(const T* in, T* out) const {
@@ -89,6 +96,7 @@ struct BasePosition {
 // Angular velocity W(theta) dtheta/dt. Inputs: theta, dtheta/dt.
 struct AngularVelocity {
   static constexpr int kInputs = 6, kOutputs = 3, kNonlinear = 6;
+  static constexpr bool hessian_pair(int a, int b) { return !(a >= 3 && b >= 3) && a != 0 && b != 0; }
   template <typename T> void operator()(const T* in, T* out) const {
     store<T>(multiply(angular_velocity_map(vec3(in)), vec3(in + 3)), out);
   }

@@ -47,6 +47,25 @@ bool any_contact(const CentroidalProblem& problem, int k) {
   return motion::count(problem.contacts[static_cast<std::size_t>(k)]) > 0;
 }
 
+// The supported terrain point nearest to (x, y) of `p` within the kinematic box (searched on a
+// 1 cm grid), at the terrain height; `p` itself where nothing nearby supports a foot.
+Vec3 supported_foothold(const motion::Terrain& terrain, const Vec3& p, const Vec3& half_extent) {
+  const motion::TerrainPoint here = terrain.at(p.x(), p.y());
+  if (here.supported) return Vec3(p.x(), p.y(), here.height);
+  constexpr double kStep = 0.01;
+  const int nx = static_cast<int>(half_extent.x() / kStep), ny = static_cast<int>(half_extent.y() / kStep);
+  std::optional<Vec3> best;
+  for (int i = -nx; i <= nx; ++i)
+    for (int k = -ny; k <= ny; ++k) {
+      const double x = p.x() + i * kStep, y = p.y() + k * kStep;
+      const motion::TerrainPoint point = terrain.at(x, y);
+      if (!point.supported) continue;
+      const Vec3 candidate(x, y, point.height);
+      if (!best || (candidate - p).head<2>().norm() < (*best - p).head<2>().norm()) best = candidate;
+    }
+  return best.value_or(p);
+}
+
 // Re-draws each flight phase as the ballistic arc between the stance knots around it: linear
 // interpolation plus the gravity sag 1/2 g (t - ta)(t - tb).
 void add_ballistic_arcs(const CentroidalProblem& problem, std::vector<Vec3>& com) {
@@ -157,12 +176,7 @@ CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool elli
       std::optional<Vec3> foothold;
       for (int i = first; i <= last && !foothold; ++i)
         if (keys.count(i)) foothold = keys[i];
-      if (!foothold) {
-        Vec3 p = nominal((first + last) / 2, j);
-        const motion::TerrainPoint ground = problem.spec.terrain.at(p.x(), p.y());
-        if (ground.supported) p.z() = ground.height;
-        foothold = p;
-      }
+      if (!foothold) foothold = supported_foothold(problem.spec.terrain, nominal((first + last) / 2, j), half_extent);
       for (int i = first; i <= last; ++i) keys[i] = *foothold;
     }
     feet[idx(j)].resize(idx(N));

@@ -242,6 +242,12 @@ struct CentroidalNlp::Impl {
       for (int row = 0; row < rows; ++row) {
         const auto i = static_cast<std::size_t>(row);
         const double violation = ok ? std::max({lower[i] - g[i], g[i] - upper[i], 0.0}) : kInf;
+        if (!ok) {
+          contradictions.push_back(
+              fmt::format("{} cannot hold: the spec fixes a stance foot where the terrain gives no support",
+                          describe(info_of(row))));
+          break;
+        }
         if (violation > 1e-9)
           contradictions.push_back(fmt::format("{} is violated by {:.4g} at the values the spec fixes",
                                                describe(info_of(row)), violation));

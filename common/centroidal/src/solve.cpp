@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <limits>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -96,6 +97,13 @@ void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
   o.SetNumericValue("acceptable_tol", s.acceptable_tolerance);
   o.SetNumericValue("acceptable_constr_viol_tol", 1e-6);
   o.SetStringValue("mu_strategy", s.adaptive_barrier ? "adaptive" : "monotone");
+  // Ipopt relaxes every bound by this factor of its size (default 1e-8); the normal-force limit
+  // is a few hundred newtons, so the default would allow a violation of a few 1e-6 N.
+  o.SetNumericValue("bound_relax_factor", 1e-10);
+  // The starting point is built to be near feasible: push it less into the interior than the
+  // default 1e-2 (about a third fewer iterations on the shipped motions).
+  o.SetNumericValue("bound_push", 1e-4);
+  o.SetNumericValue("bound_frac", 1e-4);
   if (s.derivative_test != SolverSettings::DerivativeTest::None) {
     o.SetStringValue("derivative_test",
                      s.derivative_test == SolverSettings::DerivativeTest::FirstOrder ? "first-order" : "second-order");
@@ -156,6 +164,16 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
                                c.size() > 1 ? fmt::format(" (and {} more)", c.size() - 1) : "",
                                "poses, footholds or velocities that no motion can satisfy together");
     stats.constraint_violation = nlp.max_violation(x0.data());
+    stats.objective = nlp.objective(x0.data());
+    result.trajectory = nlp.unpack(x0.data());
+    return result;
+  }
+
+  if (!nlp.constraints(x0.data(), VecX(nlp.num_constraints()).data())) {
+    stats.status = SolveStatus::Infeasible;
+    stats.ipopt_message = "not run";
+    stats.reason = detail::explain_failure(nlp, x0.data(), "the starting point cannot be evaluated", options);
+    stats.constraint_violation = std::numeric_limits<double>::infinity();
     stats.objective = nlp.objective(x0.data());
     result.trajectory = nlp.unpack(x0.data());
     return result;

@@ -81,7 +81,7 @@ Errors check(const CentroidalNlp& nlp, const VecX& x, unsigned seed) {
 
   VecX g_plus(m), g_minus(m);
   for (int i = 0; i < n; ++i) {
-    const double h = 1e-6 * nlp.variable_scale()[i];
+    const double h = 1e-5 * nlp.variable_scale()[i];
     VecX xp = x, xm = x;
     xp[i] += h;
     xm[i] -= h;
@@ -112,11 +112,13 @@ void expect_exact(const Errors& e, const std::string& what) {
   std::printf("%-28s max rel. error: gradient %.1e, Jacobian %.1e (outside structure %.1e), Hessian %.1e "
               "(outside structure %.1e)\n",
               what.c_str(), e.gradient, e.jacobian, e.jacobian_structure, e.hessian, e.hessian_structure);
-  EXPECT_LT(e.gradient, 1e-5) << what;
-  EXPECT_LT(e.jacobian, 1e-6) << what;
-  EXPECT_LT(e.jacobian_structure, 1e-6) << what;
-  EXPECT_LT(e.hessian, 1e-5) << what;
-  EXPECT_LT(e.hessian_structure, 1e-5) << what;
+  // Central differences with steps of 1e-5 of each variable's scale: the errors left are
+  // rounding (they shrink as the step grows), largest where the inertia tracking is large.
+  EXPECT_LT(e.gradient, 1e-6) << what;
+  EXPECT_LT(e.jacobian, 1e-7) << what;
+  EXPECT_LT(e.jacobian_structure, 1e-7) << what;
+  EXPECT_LT(e.hessian, 1e-6) << what;
+  EXPECT_LT(e.hessian_structure, 1e-7) << what;
 }
 
 // A whole-body-like reference: the guess perturbed, inertia the standing one turned with it.
