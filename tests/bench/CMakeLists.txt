@@ -7,4 +7,5 @@ target_compile_definitions(bench_sim PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:
 add_dependencies(bench_sim mato-sim)
 mato_add_benchmark(bench_control SOURCES bench_control.cpp DEPS mato::control mato_control_test_support)
 mato_add_benchmark(bench_qp SOURCES bench_qp.cpp DEPS mato::qp mato_qp_test_problems)
+mato_add_benchmark(bench_centroidal SOURCES bench_centroidal.cpp DEPS mato::centroidal)
 get_property(MATO_BENCH_LIST GLOBAL PROPERTY MATO_BENCHMARKS)

@@ -203,8 +203,8 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
                                stats.iterations, stats.solve_time, stats.constraint_violation);
   } else {
     stats.reason = detail::explain_failure(
-        nlp, x.data(), fmt::format("{} after {} iterations ({})", outcome.what, stats.iterations, stats.ipopt_message),
-        options);
+        nlp, x.data(),
+        fmt::format("{} (Ipopt: {} after {} iterations)", outcome.what, stats.ipopt_message, stats.iterations), options);
   }
   result.trajectory = nlp.unpack(x.data());
   result.warm_start = adapter->point;

@@ -116,4 +116,48 @@ inline void expect_physical(const CentroidalTrajectory& t, const CentroidalProbl
   EXPECT_LT(worst_height, 1e-6) << "stance feet off the terrain";
 }
 
+// The spec's targets, read back through the motion::Trajectory view (base pose from the CoM and
+// the trunk orientation), at each target knot.
+inline void expect_targets_met(const CentroidalTrajectory& t, const CentroidalProblem& p) {
+  const motion::Trajectory view = to_motion_trajectory(t, p);
+  for (const KnotTarget& target : p.targets) {
+    const motion::TrajectoryKnot& w = view.knots[static_cast<std::size_t>(target.knot)];
+    const CentroidalKnot& c = t.knots[static_cast<std::size_t>(target.knot)];
+    const motion::Pose& pose = target.pose;
+    SCOPED_TRACE("target knot " + std::to_string(target.knot));
+    if (pose.rpy) {
+      const Quat expected = motion::quaternion_from_rpy(*pose.rpy);
+      EXPECT_LT(expected.angularDistance(w.orientation()), 1e-6);
+    }
+    // (The conversion puts the base with the standing joints' CoM offset.)
+    if (pose.position && !pose.joints) {
+      EXPECT_LT((w.q.head<3>() - *pose.position).norm(), 1e-6);
+    }
+    if (pose.linear_velocity) {
+      EXPECT_LT((c.com_velocity - *pose.linear_velocity).norm(), 1e-6);
+    }
+    if (pose.angular_velocity) {
+      EXPECT_LT((c.angular_velocity() - *pose.angular_velocity).norm(), 1e-6);
+    }
+    if (pose.feet) {
+      EXPECT_LT((c.feet - *pose.feet).cwiseAbs().maxCoeff(), 1e-6);
+    }
+  }
+}
+
+// Solves a shipped motion and checks status, violation, physics and targets.
+inline CentroidalResult solve_and_check(const std::string& motion, const CentroidalOptions& options) {
+  const CentroidalProblem p = problem(motion);
+  const CentroidalResult result = solve(p, options);
+  const SolverStats& s = result.stats;
+  std::printf("%-24s %s, %d iterations, %.2f s wall, %.2f s CPU, violation %.1e, objective %.4f, %d vars, %d rows\n",
+              motion.c_str(), to_string(s.status), s.iterations, s.solve_time, s.cpu_time, s.constraint_violation,
+              s.objective, s.variables, s.constraints);
+  EXPECT_EQ(s.status, SolveStatus::Success) << motion << ": " << s.reason;
+  EXPECT_LE(s.constraint_violation, 1e-6) << motion;
+  expect_physical(result.trajectory, p);
+  expect_targets_met(result.trajectory, p);
+  return result;
+}
+
 }  // namespace mato::centroidal::test
