@@ -1,0 +1,1 @@
+# Reserved: being built (issue 7).
