@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The installed deployment is one that systemd accepts and that the binaries understand:
+#   1. `cmake --install` into a fresh prefix gives every unit, target, profile and env file;
+#   2. `systemd-analyze verify` passes on every unit and target (binaries exist, syntax, deps);
+#   3. every ${MATO_*} a unit uses is set by the environment file of each role that runs it;
+#   4. every --flag in an ExecStart= is one the installed binary's --help lists.
+# Usage: deploy_install_verify.sh <build dir>
+set -euo pipefail
+build=$1
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$prefix" >/dev/null
+units=$prefix/lib/systemd/system
+for f in mato-cen.service mato-wbd.service mato-mpc.service mato-gateway.service mato-sim.service \
+         mato-robot.target mato-workstation.target mato-sim.target; do
+  [ -f "$units/$f" ] || fail "cmake --install did not install $f"
+done
+for f in dds/robot.xml dds/workstation.xml dds/loopback.xml robots/mini_cheetah.yaml \
+         motions/twisting_jump.yaml env/robot.env env/workstation.env env/sim.env; do
+  [ -f "$prefix/share/mato/$f" ] || fail "cmake --install did not install share/mato/$f"
+done
+[ -f "$prefix/etc/mato/mato.env" ] || fail "no etc/mato/mato.env installed"
+
+# 2. systemd's own checks (it resolves ExecStart binaries and unit references).
+out=$(cd "$units" && systemd-analyze verify ./*.service ./*.target 2>&1) || fail "systemd-analyze verify: $out"
+[ -z "$out" ] || fail "systemd-analyze verify complained: $out"
+
+# 3. environment variables per role.
+role_env() {  # unit -> env files of the roles whose target wants it
+  local unit=$1 role
+  for role in robot workstation sim; do
+    grep -q "^Wants=.*\b$unit\b" "$units/mato-$role.target" && echo "$prefix/share/mato/env/$role.env"
+  done
+}
+for unit_file in "$units"/*.service; do
+  unit=$(basename "$unit_file")
+  envs=$(role_env "$unit")
+  [ -n "$envs" ] || fail "$unit is wanted by no role target"
+  for var in $(grep -o '\${MATO_[A-Z_]*}' "$unit_file" | tr -d '${}' | sort -u); do
+    for env in $envs; do
+      grep -q "^$var=" "$env" || fail "$unit uses \${$var} but $(basename "$env") does not set it"
+    done
+  done
+done
+
+# 4. flags against the binaries' --help.
+for unit_file in "$units"/*.service; do
+  exec_line=$(grep '^ExecStart=' "$unit_file" | head -1 | sed 's/^ExecStart=//')
+  binary=${exec_line%% *}
+  help=$("$binary" --help 2>&1) || fail "$binary --help failed: $help"
+  for flag in $(grep -o -- '--[a-z][a-z0-9-]*' <<<"$exec_line" | sort -u); do
+    grep -q -- "$flag" <<<"$help" || fail "$(basename "$unit_file"): $binary has no $flag option"
+  done
+done
+echo "deploy: $(ls "$units" | wc -l) units verified under $prefix"
