@@ -1,0 +1,64 @@
+#pragma once
+// How the alternating CEN-WBD scheme (Fig. 3 of the paper) is run: which planner, how many
+// iterations or until which residuals, and the options of the two solvers.
+#include <optional>
+
+#include "mato/centroidal/options.hpp"
+#include "mato/motion/motion_spec.hpp"
+#include "mato/motion/residuals.hpp"
+#include "mato/wholebody/wholebody_solver.hpp"
+
+namespace mato::consensus {
+
+// Per-quantity residual bounds (same units as motion::ConsensusResiduals: m, m, kg m^2/s).
+using Tolerances = motion::ConsensusResiduals;
+
+// When to stop alternating. One iteration = one CEN solve followed by one WBD solve.
+struct ConsensusPolicy {
+  int max_iterations = 3;                // the paper runs 3 (Sec. V-A)
+  std::optional<Tolerances> tolerances;  // stop early once every residual is at or below these
+
+  static ConsensusPolicy hierarchical() { return {1, std::nullopt}; }  // CEN then WBD, once
+  static ConsensusPolicy fixed(int iterations) { return {iterations, std::nullopt}; }
+  static ConsensusPolicy until(const Tolerances& tolerances, int max_iterations) {
+    return {max_iterations, tolerances};
+  }
+  // spec.options.consensus_iterations fixed iterations.
+  static ConsensusPolicy from_spec(const motion::MotionSpec& spec) {
+    return fixed(spec.options.consensus_iterations);
+  }
+};
+
+// Throws mato::Error when max_iterations < 1 or a tolerance is negative or not finite.
+void check_policy(const ConsensusPolicy& policy);
+
+// Every residual at or below its tolerance.
+bool within(const motion::ConsensusResiduals& residuals, const Tolerances& tolerances);
+
+// Whether another iteration follows `completed` iterations whose last residuals are `last`.
+bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last);
+
+enum class PlannerKind {
+  // The paper's CEN-WBD alternation. Hybrid inertia (Sec. III-C): the ellipsoid variables are on
+  // exactly when the spec asks for inertia shaping (spec.options.ellipsoid, unless
+  // centroidal.ellipsoid overrides it); otherwise CEN uses the WBD's I_crb directly.
+  Consensus,
+  // The SRBM+IK baseline of Sec. V-A: one CEN solve of a single rigid body with the constant
+  // inertia I_crb(q0) (ellipsoid forced off, no reference), then inverse kinematics (the Ceres
+  // fit of mato::wholebody::warm_start) to its trajectory. No DDP, no consensus.
+  SrbmIk,
+};
+const char* to_string(PlannerKind kind);
+
+struct ConsensusOptions {
+  PlannerKind planner = PlannerKind::Consensus;
+  ConsensusPolicy policy;
+  centroidal::CentroidalOptions centroidal;
+  wholebody::WholeBodyOptions wholebody;
+  // Start each CEN solve from the previous CEN result, each WBD solve from the previous WBD
+  // solution (its xs, us). The first WBD solve starts from options.wholebody.guess.
+  bool warm_start_centroidal = true;
+  bool warm_start_wholebody = true;
+};
+
+}  // namespace mato::consensus

@@ -1,0 +1,35 @@
+#pragma once
+// The WBD half of one alternating iteration, usable on its own (e.g. in the mato-wbd process):
+// one Formulation 2 solve tracking the CEN reference, and what it sends back to CEN.
+#include "mato/centroidal/reference.hpp"
+#include "mato/model/urdf_loader.hpp"
+#include "mato/motion/motion_spec.hpp"
+#include "mato/motion/trajectory.hpp"
+#include "mato/wholebody/centroidal_reference.hpp"
+#include "mato/wholebody/executor.hpp"
+#include "mato/wholebody/solution.hpp"
+#include "mato/wholebody/wholebody_solver.hpp"
+
+namespace mato::consensus {
+
+struct WbdStep {
+  wholebody::WholeBodySolution solution;       // knots, FDDP result (status, xs, us)
+  wholebody::WholeBodyReport report;           // warm-start and FDDP times
+  centroidal::WholeBodyReference feedback;     // for CEN; empty when the solution is not usable
+  motion::Trajectory trajectory;               // the whole-body trajectory
+  double seconds = 0.0;                        // wall clock of the whole step
+
+  // The solution can be used: FDDP converged, or stopped on its iteration budget or without
+  // further descent with a dynamically feasible last iterate (gaps closed).
+  bool usable() const;
+};
+
+// `previous`: the previous iteration's WBD solution, whose xs / us become the initial guess
+// (nullptr: options.guess decides). The executor runs the per-knot derivatives (nullptr:
+// serial). Never throws for an unsolvable reference (see solution.solver); throws mato::Error
+// for a reference that does not fit the spec or a robot the spec is not for.
+WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
+                 const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
+                 const wholebody::WholeBodySolution* previous = nullptr, wholebody::Executor* executor = nullptr);
+
+}  // namespace mato::consensus

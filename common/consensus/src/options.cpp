@@ -1,0 +1,39 @@
+#include "mato/consensus/options.hpp"
+
+#include <cmath>
+
+#include "mato/core/error.hpp"
+
+namespace mato::consensus {
+
+void check_policy(const ConsensusPolicy& policy) {
+  ensure(policy.max_iterations >= 1, "consensus policy: max_iterations is {}, must be at least 1",
+         policy.max_iterations);
+  if (!policy.tolerances) return;
+  const auto check = [](double value, const char* name) {
+    ensure(std::isfinite(value) && value >= 0.0,
+           "consensus policy: tolerance on the {} residual is {}, must be finite and >= 0", name, value);
+  };
+  check(policy.tolerances->com, "CoM");
+  check(policy.tolerances->ee, "EE");
+  check(policy.tolerances->am, "AM");
+}
+
+bool within(const motion::ConsensusResiduals& residuals, const Tolerances& tolerances) {
+  return residuals.com <= tolerances.com && residuals.ee <= tolerances.ee && residuals.am <= tolerances.am;
+}
+
+bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last) {
+  if (completed >= policy.max_iterations) return false;
+  return !(policy.tolerances && within(last, *policy.tolerances));
+}
+
+const char* to_string(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::Consensus: return "consensus";
+    case PlannerKind::SrbmIk: return "srbm_ik";
+  }
+  return "unknown";
+}
+
+}  // namespace mato::consensus

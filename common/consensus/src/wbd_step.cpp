@@ -1,0 +1,41 @@
+#include "mato/consensus/wbd_step.hpp"
+
+#include "mato/consensus/exchange.hpp"
+#include "mato/core/error.hpp"
+#include "stopwatch.hpp"
+
+namespace mato::consensus {
+
+namespace {
+// A last iterate whose gaps are this small is a dynamically consistent trajectory.
+constexpr double kFeasibleGaps = 1e-6;
+}  // namespace
+
+bool WbdStep::usable() const {
+  const wholebody::SolveResult& s = solution.solver;
+  if (solution.knots.empty() || trajectory.empty()) return false;
+  if (s.status == wholebody::SolveStatus::Converged) return true;
+  const bool stopped_early =
+      s.status == wholebody::SolveStatus::MaxIterations || s.status == wholebody::SolveStatus::NoDescent;
+  return stopped_early && s.gap_norm <= kFeasibleGaps;
+}
+
+WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
+                 const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
+                 const wholebody::WholeBodySolution* previous, wholebody::Executor* executor) {
+  ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the whole-body model is '{}'",
+         spec.name, spec.robot, robot.config.robot);
+  const Stopwatch clock;
+  WbdStep step;
+  std::optional<wholebody::InitialGuess> guess;
+  if (previous && !previous->solver.xs.empty())
+    guess = wholebody::InitialGuess{previous->solver.xs, previous->solver.us};
+  step.solution = wholebody::solve_wholebody(robot, spec, reference, options, guess, executor, &step.report);
+  if (step.solution.solver.status != wholebody::SolveStatus::InvalidInitialGuess)
+    step.trajectory = wholebody::to_trajectory(step.solution, robot.config.robot, spec.name);
+  if (step.usable()) step.feedback = centroidal_feedback(step.trajectory, robot, spec);
+  step.seconds = clock.seconds();
+  return step;
+}
+
+}  // namespace mato::consensus
