@@ -9,3 +9,12 @@ mato_add_benchmark(bench_control SOURCES bench_control.cpp DEPS mato::control ma
 mato_add_benchmark(bench_qp SOURCES bench_qp.cpp DEPS mato::qp mato_qp_test_problems)
 mato_add_benchmark(bench_centroidal SOURCES bench_centroidal.cpp DEPS mato::centroidal)
 get_property(MATO_BENCH_LIST GLOBAL PROPERTY MATO_BENCHMARKS)
+
+# Turns the bench_<lib> JSON files into build/bench/summary.md (deploy/mato-dev bench).
+add_executable(mato_bench_summary bench_summary.cpp)
+target_compile_options(mato_bench_summary PRIVATE ${MATO_WARNINGS})
+target_link_libraries(mato_bench_summary PRIVATE nlohmann_json::nlohmann_json)
+add_test(NAME bench_summary COMMAND ${CMAKE_COMMAND}
+  -DSUMMARY=$<TARGET_FILE:mato_bench_summary> -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/summary_fixture.json
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/summary_fixture.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.cmake)
+set_tests_properties(bench_summary PROPERTIES LABELS bench)
