@@ -21,3 +21,9 @@ mato_add_library(dds
     src/convert_trajectory.cpp
     src/convert_plan.cpp
   DEPS mato::core mato::idl mato::motion CycloneDDS::ddsc Threads::Threads)
+
+# The consensus references <-> the solvers' own types (convert_consensus.hpp). Separate so that
+# mato::dds does not link the solvers; the planning services and their tests use it.
+mato_add_library(dds_consensus
+  SOURCES src/convert_consensus.cpp
+  DEPS mato::dds mato::centroidal mato::wholebody)

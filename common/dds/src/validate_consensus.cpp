@@ -1,4 +1,5 @@
-// CentroidalReference, WholeBodyReference.
+// CentroidalReference, WholeBodyReference, WorkerStatus. The PlanRequest inside a
+// CentroidalReference is checked by the conversion (convert_consensus.cpp), which names it.
 #include "validator.hpp"
 
 namespace mato::dds {
@@ -21,8 +22,8 @@ void check_reference_header(Validator& v, const Msg& msg) {
   if (v.ok() && msg.iteration == 0) v.fail("iteration", "is 0; iterations count from 1");
   check_stats(v, msg.stats);
   v.at_most("knots", msg.knots, mato_msg_MAX_KNOTS);
-  if (v.ok() && msg.knots._length == 0) v.fail("knots", "is empty");
   detail::check_knot_times(v, msg.knots);
+  v.terminated("worker", msg.worker);
 }
 
 }  // namespace
@@ -30,6 +31,7 @@ void check_reference_header(Validator& v, const Msg& msg) {
 std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
   Validator v("CentroidalReference");
   check_reference_header(v, msg);
+  if (v.ok() && msg.knots._length == 0) v.fail("knots", "is empty");
   for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
     auto scope = v.element("knots", i);
     const mato_msg_CentroidalKnot& k = msg.knots._buffer[i];
@@ -39,6 +41,7 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
     detail::check_vec3s(v, "foot_position", k.foot_position);
     detail::check_vec3s(v, "contact_force", k.contact_force);
     detail::check_symmetric(v, "ellipsoid_inertia", k.ellipsoid_inertia);
+    v.finite("orientation", k.orientation);  // unit norm: checked by the conversion
   }
   return std::move(v).result();
 }
@@ -46,6 +49,8 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
 std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg) {
   Validator v("WholeBodyReference");
   check_reference_header(v, msg);
+  if (v.ok() && msg.usable && msg.knots._length == 0) v.fail("knots", "is empty although usable is true");
+  v.terminated("reason", msg.reason);
   for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
     auto scope = v.element("knots", i);
     const mato_msg_WholeBodyKnot& k = msg.knots._buffer[i];
@@ -56,7 +61,18 @@ std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg) {
     detail::check_symmetric(v, "crb_inertia", k.crb_inertia);
     detail::check_base(v, k.base);
     detail::check_joints(v, k.joints);
+    detail::check_vec3s(v, "foothold", k.foothold);
+    detail::check_vec3s(v, "contact_force", k.contact_force);
   }
+  return std::move(v).result();
+}
+
+std::optional<std::string> validate(const mato_msg_WorkerStatus& msg) {
+  Validator v("WorkerStatus");
+  detail::check_header(v, msg.header);
+  v.non_empty("worker", msg.worker);
+  v.enumerator("state", msg.state, mato_msg_WORKER_STOPPING);
+  v.positive("heartbeat_period_s", msg.heartbeat_period_s);
   return std::move(v).result();
 }
 

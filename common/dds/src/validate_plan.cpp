@@ -1,4 +1,4 @@
-// PlanRequest, PlanStatus.
+// PlanRequest, PlanStatus, PlanCancel.
 #include <numbers>
 #include <set>
 #include <string_view>
@@ -147,6 +147,17 @@ std::optional<std::string> validate(const mato_msg_PlanStatus& msg) {
     check_residuals(v, "residuals", it.residuals);
   }
   v.terminated("error", msg.error);
+  v.enumerator("phase", msg.phase, mato_msg_PLAN_PHASE_WHOLEBODY);
+  v.terminated("motion", msg.motion);
+  v.terminated("worker", msg.worker);
+  v.non_negative("elapsed_s", msg.elapsed_s);
+  return std::move(v).result();
+}
+
+std::optional<std::string> validate(const mato_msg_PlanCancel& msg) {
+  Validator v("PlanCancel");
+  detail::check_header(v, msg.header);
+  v.terminated("reason", msg.reason);
   return std::move(v).result();
 }
 

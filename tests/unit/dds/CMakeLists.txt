@@ -14,3 +14,5 @@ mato_add_test(test_dds_validate LABEL dds SOURCES test_validate.cpp DEPS mato::d
 mato_add_test(test_dds_domain LABEL dds SOURCES test_domain.cpp DEPS mato::dds
   ENV ${MATO_DDS_LOOPBACK} TIMEOUT 120)
 mato_add_test(test_dds_convert LABEL dds SOURCES test_convert.cpp DEPS mato::dds TIMEOUT 120)
+mato_add_test(test_dds_convert_consensus LABEL dds SOURCES test_convert_consensus.cpp DEPS mato::dds_consensus
+  TIMEOUT 120)

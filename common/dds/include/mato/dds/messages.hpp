@@ -30,6 +30,8 @@ MATO_DDS_MESSAGE(CentroidalReference)
 MATO_DDS_MESSAGE(WholeBodyReference)
 MATO_DDS_MESSAGE(ControllerStatus)
 MATO_DDS_MESSAGE(GatewayStatus)
+MATO_DDS_MESSAGE(PlanCancel)
+MATO_DDS_MESSAGE(WorkerStatus)
 #undef MATO_DDS_MESSAGE
 
 // A generated C struct that is the type of a topic.

@@ -25,6 +25,8 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg);
 std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg);
 std::optional<std::string> validate(const mato_msg_ControllerStatus& msg);
 std::optional<std::string> validate(const mato_msg_GatewayStatus& msg);
+std::optional<std::string> validate(const mato_msg_PlanCancel& msg);
+std::optional<std::string> validate(const mato_msg_WorkerStatus& msg);
 
 // Throws mato::Error with validate()'s message.
 template <Message T>
