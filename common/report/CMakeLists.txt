@@ -1,0 +1,6 @@
+# mato::report: what the reports and the demo compute from stored plans and sim logs (flight
+# metrics, tracking series, Table I against the paper) and the figures they draw (gnuplot
+# scripts). Running gnuplot and writing HTML is the `mato report` command's job.
+mato_add_library(report
+  SOURCES src/flight_log.cpp src/flight_metrics.cpp src/figure.cpp src/paper_values.cpp
+  DEPS mato::core mato::model mato::motion)
