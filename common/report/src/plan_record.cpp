@@ -1,0 +1,136 @@
+#include "mato/report/plan_record.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "mato/core/error.hpp"
+#include "mato/motion/trajectory_json.hpp"
+
+namespace mato::report {
+namespace {
+
+using nlohmann::json;
+
+json residuals_json(const motion::ConsensusResiduals& r) { return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}}; }
+
+motion::ConsensusResiduals residuals_from(const json& j) {
+  return {j.at("com").get<double>(), j.at("ee").get<double>(), j.at("am").get<double>()};
+}
+
+}  // namespace
+
+double PlanRecord::cen_seconds() const {
+  double s = 0.0;
+  for (const auto& it : iterations) s += it.cen_s;
+  return s;
+}
+
+double PlanRecord::wbd_seconds() const {
+  double s = 0.0;
+  for (const auto& it : iterations) s += it.wbd_s;
+  return s;
+}
+
+motion::ConsensusResiduals PlanRecord::final_residuals() const {
+  return iterations.empty() ? motion::ConsensusResiduals{} : iterations.back().residuals;
+}
+
+PlanRecord record_of(const consensus::PlanResult& result, const std::string& variant) {
+  PlanRecord r;
+  r.motion = result.trajectory.motion.empty() ? result.centroidal_trajectory.motion : result.trajectory.motion;
+  r.robot = result.trajectory.robot.empty() ? result.centroidal_trajectory.robot : result.trajectory.robot;
+  r.planner = consensus::to_string(result.planner);
+  r.variant = variant;
+  r.status = consensus::to_string(result.status);
+  r.reason = result.reason;
+  r.ellipsoid = result.ellipsoid;
+  for (const auto& it : result.iterations) {
+    r.iterations.push_back({it.iteration, it.cen_s, it.wbd_s, it.residuals});
+  }
+  r.semi_axes = result.semi_axes;
+  r.trajectory = result.trajectory;
+  if (!result.centroidal_trajectory.empty()) r.centroidal_trajectory = result.centroidal_trajectory;
+  return r;
+}
+
+std::string plan_record_to_json(const PlanRecord& r, int indent) {
+  json j;
+  j["format"] = "mato.plan";
+  j["version"] = 1;
+  j["motion"] = r.motion;
+  j["robot"] = r.robot;
+  j["planner"] = r.planner;
+  j["variant"] = r.variant;
+  j["status"] = r.status;
+  j["reason"] = r.reason;
+  j["ellipsoid"] = r.ellipsoid;
+  j["cen_s"] = r.cen_seconds();
+  j["wbd_s"] = r.wbd_seconds();
+  j["residuals"] = residuals_json(r.final_residuals());
+  j["iterations"] = json::array();
+  for (const auto& it : r.iterations) {
+    j["iterations"].push_back(
+        {{"iteration", it.iteration}, {"cen_s", it.cen_s}, {"wbd_s", it.wbd_s}, {"residuals", residuals_json(it.residuals)}});
+  }
+  j["semi_axes"] = json::array();
+  for (const Vec3& e : r.semi_axes) j["semi_axes"].push_back({e.x(), e.y(), e.z()});
+  j["trajectory"] = r.trajectory.empty() ? json() : json::parse(motion::trajectory_to_json(r.trajectory));
+  j["centroidal_trajectory"] =
+      r.centroidal_trajectory ? json::parse(motion::trajectory_to_json(*r.centroidal_trajectory)) : json();
+  return j.dump(indent);
+}
+
+PlanRecord plan_record_from_json(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    fail("plan record '{}': not JSON: {}", source, e.what());
+  }
+  ensure(j.is_object() && j.value("format", "") == "mato.plan", "plan record '{}': no \"format\": \"mato.plan\"",
+         source);
+  ensure(j.value("version", 0) == 1, "plan record '{}': version {} (this build reads 1)", source,
+         j.value("version", 0));
+  PlanRecord r;
+  try {
+    r.motion = j.at("motion").get<std::string>();
+    r.robot = j.at("robot").get<std::string>();
+    r.planner = j.at("planner").get<std::string>();
+    r.variant = j.at("variant").get<std::string>();
+    r.status = j.at("status").get<std::string>();
+    r.reason = j.at("reason").get<std::string>();
+    r.ellipsoid = j.at("ellipsoid").get<bool>();
+    for (const auto& it : j.at("iterations")) {
+      r.iterations.push_back({it.at("iteration").get<int>(), it.at("cen_s").get<double>(), it.at("wbd_s").get<double>(),
+                              residuals_from(it.at("residuals"))});
+    }
+    for (const auto& e : j.at("semi_axes")) r.semi_axes.emplace_back(e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>());
+  } catch (const json::exception& e) {
+    fail("plan record '{}': {}", source, e.what());
+  }
+  if (!j.at("trajectory").is_null()) r.trajectory = motion::trajectory_from_json(j.at("trajectory").dump(), source + ": trajectory");
+  if (!j.at("centroidal_trajectory").is_null()) {
+    r.centroidal_trajectory =
+        motion::trajectory_from_json(j.at("centroidal_trajectory").dump(), source + ": centroidal_trajectory");
+  }
+  return r;
+}
+
+void save_plan_record(const PlanRecord& record, const std::string& path) {
+  std::ofstream out(path);
+  ensure(out.good(), "plan record: cannot write '{}'", path);
+  out << plan_record_to_json(record) << '\n';
+  ensure(out.good(), "plan record: writing '{}' failed", path);
+}
+
+PlanRecord load_plan_record(const std::string& path) {
+  std::ifstream in(path);
+  ensure(in.good(), "plan record '{}': cannot open", path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return plan_record_from_json(text.str(), path);
+}
+
+}  // namespace mato::report

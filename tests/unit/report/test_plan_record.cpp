@@ -1,0 +1,86 @@
+// Plan records survive a JSON round trip exactly; bad files are named.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mato/core/error.hpp"
+#include "mato/report/plan_record.hpp"
+
+namespace mato::report {
+namespace {
+
+motion::Trajectory small_trajectory(double yaw_rate) {
+  motion::Trajectory t;
+  t.robot = "mini_cheetah";
+  t.motion = "twisting_jump";
+  for (int k = 0; k < 4; ++k) {
+    motion::TrajectoryKnot knot;
+    knot.time = 0.01 * k;
+    knot.q[2] = 0.3 + 0.001 * k;
+    knot.v[5] = yaw_rate;
+    knot.h[5] = 0.1 * k + 1.0 / 3.0;  // not a short decimal
+    knot.contacts = {k < 2, true, k < 2, true};
+    t.knots.push_back(knot);
+  }
+  return t;
+}
+
+TEST(PlanRecord, JsonRoundTripIsExact) {
+  PlanRecord r;
+  r.motion = "twisting_jump";
+  r.robot = "mini_cheetah";
+  r.planner = "consensus";
+  r.variant = "alternating";
+  r.status = "done";
+  r.ellipsoid = false;
+  r.iterations = {{1, 1.25, 0.5, {0.1, 0.2, 0.3}}, {2, 0.75, 0.25, {0.01, 0.02, 1.0 / 7.0}}};
+  r.semi_axes = {Vec3(0.1, 0.2, 0.3), Vec3(0.11, 0.21, 0.31)};
+  r.trajectory = small_trajectory(1.0);
+  r.centroidal_trajectory = small_trajectory(2.0);
+  const PlanRecord back = plan_record_from_json(plan_record_to_json(r), "test");
+  EXPECT_EQ(back.motion, r.motion);
+  EXPECT_EQ(back.variant, r.variant);
+  EXPECT_TRUE(back.done());
+  ASSERT_EQ(back.iterations.size(), 2u);
+  EXPECT_EQ(back.iterations[1].residuals.am, 1.0 / 7.0);
+  EXPECT_DOUBLE_EQ(back.cen_seconds(), 2.0);
+  EXPECT_DOUBLE_EQ(back.wbd_seconds(), 0.75);
+  EXPECT_EQ(back.final_residuals().ee, 0.02);
+  EXPECT_EQ(back.semi_axes, r.semi_axes);
+  EXPECT_EQ(back.trajectory, r.trajectory);
+  ASSERT_TRUE(back.centroidal_trajectory.has_value());
+  EXPECT_EQ(*back.centroidal_trajectory, *r.centroidal_trajectory);
+}
+
+TEST(PlanRecord, AFailedPlanHasNoTrajectory) {
+  PlanRecord r;
+  r.motion = "parkour";
+  r.robot = "mini_cheetah";
+  r.variant = "hierarchical";
+  r.reason = "CEN: infeasible (restoration failed)";
+  const PlanRecord back = plan_record_from_json(plan_record_to_json(r, 2), "test");
+  EXPECT_FALSE(back.done());
+  EXPECT_EQ(back.reason, r.reason);
+  EXPECT_TRUE(back.trajectory.empty());
+  EXPECT_FALSE(back.centroidal_trajectory.has_value());
+}
+
+TEST(PlanRecord, BadFilesAreNamed) {
+  auto message_of = [](const std::string& text) {
+    try {
+      plan_record_from_json(text, "plans/x.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message_of("{").find("plans/x.json': not JSON"), std::string::npos);
+  EXPECT_NE(message_of(R"({"format": "mato.trajectory"})").find("mato.plan"), std::string::npos);
+  EXPECT_NE(message_of(R"({"format": "mato.plan", "version": 2})").find("version 2"), std::string::npos);
+  EXPECT_NE(message_of(R"({"format": "mato.plan", "version": 1, "motion": "m"})").find("plans/x.json"),
+            std::string::npos);
+  EXPECT_THROW(load_plan_record("/nonexistent/plan.json"), Error);
+}
+
+}  // namespace
+}  // namespace mato::report
