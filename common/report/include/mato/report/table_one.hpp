@@ -1,0 +1,28 @@
+#pragma once
+// Table I of the paper next to ours: solve times and consensus residuals per motion, for the
+// alternating (3 iterations) and hierarchical (1 iteration) runs.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mato/report/paper_values.hpp"
+#include "mato/report/plan_record.hpp"
+
+namespace mato::report {
+
+struct TableOneRow {
+  PaperTableRow paper;
+  std::optional<PlanRecord> alternating, hierarchical;  // ours, when stored
+};
+
+// Markdown: one line per motion and variant, ours next to the paper's; "-" where a plan is
+// missing, "failed: <reason>" where it failed. Ends with the ratio of total planning times.
+std::string table_one_markdown(const std::vector<TableOneRow>& rows);
+// The same table as an HTML <table>.
+std::string table_one_html(const std::vector<TableOneRow>& rows);
+
+// Total (CEN + WBD) time of the paper's alternating runs over ours, for motions where ours is
+// done; nullopt when none is.
+std::optional<double> speedup_over_paper(const std::vector<TableOneRow>& rows);
+
+}  // namespace mato::report

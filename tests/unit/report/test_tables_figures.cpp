@@ -1,0 +1,74 @@
+// Table I rows and figure data from hand-made plan records.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "mato/core/error.hpp"
+#include "mato/motion/motion_spec.hpp"
+#include "mato/report/figures.hpp"
+#include "mato/report/table_one.hpp"
+
+namespace mato::report {
+namespace {
+
+PlanRecord done(double cen_s, double wbd_s) {
+  PlanRecord r;
+  r.status = "done";
+  r.iterations = {{1, cen_s / 2, wbd_s / 2, {9, 9, 9}}, {2, cen_s / 2, wbd_s / 2, {0.5, 1.5, 6.0}}};
+  return r;
+}
+
+TEST(TableOne, OursNextToThePapersAndTheSpeedup) {
+  std::vector<TableOneRow> rows;
+  rows.push_back({*paper_row("twisting_jump"), done(1.0, 0.6), std::nullopt});
+  PlanRecord failed;
+  failed.reason = "CEN: infeasible";
+  rows.push_back({*paper_row("parkour"), failed, std::nullopt});
+  const std::string md = table_one_markdown(rows);
+  EXPECT_NE(md.find("| Twisting jump | alternating (3) | 1.00, 0.60 | 45.3, 5.3 | 0.5, 1.5, 6 | 0.7, 1.5, 6.2 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("failed: CEN: infeasible"), std::string::npos) << md;
+  // Only the done motion counts: (45.3 + 5.3) / (1.0 + 0.6) = 31.6.
+  ASSERT_TRUE(speedup_over_paper(rows).has_value());
+  EXPECT_NEAR(*speedup_over_paper(rows), 50.6 / 1.6, 1e-12);
+  EXPECT_NE(table_one_html(rows).find("<td>failed: CEN: infeasible</td>"), std::string::npos);
+  EXPECT_FALSE(paper_row("trot").has_value());
+}
+
+motion::Trajectory turning(double total_deg, int knots) {
+  motion::Trajectory t;
+  for (int k = 0; k < knots; ++k) {
+    motion::TrajectoryKnot knot;
+    knot.time = 0.01 * k;
+    const Quat o = motion::quaternion_from_rpy(Vec3(0, 0, total_deg * std::numbers::pi / 180 * k / (knots - 1)));
+    knot.q.segment<4>(3) << o.x(), o.y(), o.z(), o.w();
+    knot.feet(2, 1) = 0.02 * k;
+    t.knots.push_back(knot);
+  }
+  return t;
+}
+
+TEST(Figures, YawIsUnwrappedAndFeetAreTheLegsAsked) {
+  const Figure yaw = yaw_figure("yaw", "yaw", {{"plan", turning(270, 28)}});
+  ASSERT_EQ(yaw.series.size(), 1u);
+  EXPECT_NEAR(yaw.series[0].y.back(), 270.0, 1e-9);
+  const Figure feet = foot_height_figure("feet", {{"alternating", turning(0, 5)}}, {1, 2}, 0.0);
+  ASSERT_EQ(feet.series.size(), 3u);  // FL, HR, ground
+  EXPECT_EQ(feet.series[0].title, "alternating FL");
+  EXPECT_NEAR(feet.series[0].y.back(), 0.08, 1e-12);
+  EXPECT_EQ(feet.series[1].y.back(), 0.0);
+}
+
+TEST(Figures, SemiAxesNeedTheirCentroidalKnots) {
+  PlanRecord r = done(1, 1);
+  r.semi_axes = {Vec3(0.1, 0.2, 0.3), Vec3(0.1, 0.2, 0.3)};
+  EXPECT_THROW(semi_axes_figure("axes", {{"cen-wbd", &r}}), Error);
+  r.centroidal_trajectory = turning(0, 2);
+  const Figure f = semi_axes_figure("axes", {{"cen-wbd", &r}});
+  ASSERT_EQ(f.series.size(), 3u);
+  EXPECT_EQ(f.series[2].y, (std::vector<double>{0.3, 0.3}));
+}
+
+}  // namespace
+}  // namespace mato::report
