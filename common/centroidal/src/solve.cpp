@@ -88,6 +88,10 @@ void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
   // only costs time here.
   o.SetIntegerValue("mumps_scaling", 0);
   o.SetIntegerValue("mumps_permuting_scaling", 0);
+  // Ipopt's default (1000) reserves eleven times MUMPS's workspace estimate, and allocating and
+  // touching that at every factorisation took a third (twisting jump) to a half (parkour) of the
+  // CPU time. 100 % extra is plenty; if MUMPS ever runs short, Ipopt raises it and refactorises.
+  o.SetIntegerValue("mumps_mem_percent", 100);
   o.SetStringValue("hessian_approximation", "exact");
   o.SetStringValue("nlp_scaling_method", "user-scaling");
   o.SetIntegerValue("max_iter", s.max_iterations);
