@@ -1,0 +1,179 @@
+// consensus_table_one: Table I of the paper reproduced. For each motion, the hierarchical plan
+// (one CEN-WBD iteration) and the alternating one (3 iterations): CEN / WBD solve times and the
+// CoM / EE / AM consensus residuals, side by side with the paper's values. Prints a Markdown
+// table; --json <file> also writes every run (per-iteration records included).
+//
+//   consensus_table_one [--motions twisting_jump,canter] [--iterations 3] [--threads 2]
+//                       [--json table_one.json] [--dump dir] [--srbm-ik]
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mato/consensus/consensus.hpp"
+#include "mato/core/error.hpp"
+#include "mato/model/urdf_loader.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/motion/trajectory_json.hpp"
+
+namespace {
+
+using namespace mato;
+
+// Table I of the paper: times CEN, WBD (s); residuals CoM (m), EE (m), AM (kg m^2/s).
+struct PaperRow {
+  const char* label;
+  double alt_cen, alt_wbd, hier_cen, hier_wbd;
+  motion::ConsensusResiduals alt, hier;
+};
+const std::map<std::string, PaperRow> kPaper = {
+    {"canter", {"Cantering", 36.8, 4.9, 14.0, 3.4, {1.3, 6.9, 9.9}, {1.4, 8.3, 12.7}}},
+    {"parkour", {"\"Parkour\"", 213.0, 10.3, 53.8, 7.4, {5.2, 11.3, 42.9}, {53.8, 49.7, 197.2}}},
+    {"zero_g_reorientation", {"Inertia shaping", 35.9, 48.1, 4.1, 45.8, {0, 12.9, 0}, {0, 290.0, 0}}},
+    {"twisting_jump", {"Twisting jump", 45.3, 5.3, 2.5, 2.4, {0.7, 1.5, 6.2}, {4.15, 22.1, 47.1}}},
+};
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+nlohmann::json to_json(const motion::ConsensusResiduals& r) { return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}}; }
+
+nlohmann::json to_json(const consensus::PlanResult& p) {
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const consensus::IterationRecord& r : p.iterations) {
+    iterations.push_back({{"iteration", r.iteration},
+                          {"cen_s", r.cen_s},
+                          {"wbd_s", r.wbd_s},
+                          {"residuals", to_json(r.residuals)},
+                          {"cen_status", centroidal::to_string(r.cen_status)},
+                          {"cen_iterations", r.cen_solver_iterations},
+                          {"wbd_status", r.wbd_ran ? wholebody::to_string(r.wbd_status) : "not run"},
+                          {"wbd_iterations", r.wbd_solver_iterations}});
+  }
+  return {{"planner", consensus::to_string(p.planner)},
+          {"status", consensus::to_string(p.status)},
+          {"reason", p.reason},
+          {"ellipsoid", p.ellipsoid},
+          {"cen_s", p.cen_seconds()},
+          {"wbd_s", p.wbd_seconds()},
+          {"residuals", to_json(p.final_residuals())},
+          {"iterations", iterations}};
+}
+
+std::string cell(double a, double b, int precision) {
+  return fmt::format("{:.{}f}, {:.{}f}", a, precision, b, precision);
+}
+std::string cell(const motion::ConsensusResiduals& r) { return fmt::format("{:.2f}, {:.2f}, {:.2f}", r.com, r.ee, r.am); }
+
+struct Args;
+void dump(const Args& args, const std::string& stem, const consensus::PlanResult& p);
+
+struct Args {
+  std::vector<std::string> motions{"twisting_jump", "zero_g_reorientation", "canter", "parkour"};
+  int iterations = 3;
+  int threads = 2;
+  std::string json;
+  std::string dump;  // directory for the final trajectories, <motion>_<run>_{wbd,cen}.json
+  bool srbm_ik = false;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      ensure(i + 1 < argc, "{} needs a value", arg);
+      return argv[++i];
+    };
+    if (arg == "--motions") a.motions = split(value());
+    else if (arg == "--iterations") a.iterations = std::stoi(value());
+    else if (arg == "--threads") a.threads = std::stoi(value());
+    else if (arg == "--json") a.json = value();
+    else if (arg == "--dump") a.dump = value();
+    else if (arg == "--srbm-ik") a.srbm_ik = true;
+    else fail("unknown argument '{}' (--motions a,b --iterations n --threads n --json file --dump dir --srbm-ik)", arg);
+  }
+  return a;
+}
+
+void dump(const Args& args, const std::string& stem, const consensus::PlanResult& p) {
+  if (args.dump.empty()) return;
+  if (!p.trajectory.empty()) motion::save_trajectory(p.trajectory, args.dump + "/" + stem + "_wbd.json");
+  if (!p.centroidal_trajectory.empty())
+    motion::save_trajectory(p.centroidal_trajectory, args.dump + "/" + stem + "_cen.json");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const Args args = parse(argc, argv);
+  const std::string deploy = MATO_DEPLOY_DIR;
+  wholebody::ThreadPool pool(args.threads);
+  nlohmann::json out = nlohmann::json::object();
+  std::string table =
+      "| Motion | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM | Hierarchical |\n"
+      "| --- | --- | --- | --- | --- |\n";
+  for (const std::string& name : args.motions) {
+    const motion::MotionSpec spec = motion::load_motion_spec(deploy + "/motions/" + name + ".yaml", deploy + "/robots");
+    const model::Robot robot = model::load_robot(deploy + "/robots/" + spec.robot + ".yaml");
+    const auto progress = [&](const consensus::Progress& p) {
+      const auto& r = p.record;
+      std::fprintf(stderr, "  %s it %d/%d %s: cen %.2f s (%s)%s", name.c_str(), r.iteration, p.max_iterations,
+                   p.stage == consensus::Progress::Stage::Centroidal ? "CEN" : "WBD", r.cen_s,
+                   centroidal::to_string(r.cen_status), r.wbd_ran ? "" : "\n");
+      if (r.wbd_ran)
+        std::fprintf(stderr, ", wbd %.2f s (%s, %d it), residuals %.3f %.3f %.3f, elapsed %.1f s\n", r.wbd_s,
+                     wholebody::to_string(r.wbd_status), r.wbd_solver_iterations, r.residuals.com, r.residuals.ee,
+                     r.residuals.am, p.elapsed_s);
+    };
+    std::map<std::string, consensus::PlanResult> runs;
+    for (const auto& [key, policy] : {std::pair{"hierarchical", consensus::ConsensusPolicy::hierarchical()},
+                                      std::pair{"alternating", consensus::ConsensusPolicy::fixed(args.iterations)}}) {
+      consensus::ConsensusOptions options;
+      options.policy = policy;
+      std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
+      runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
+      std::fprintf(stderr, "  -> %s %s\n", consensus::to_string(runs[key].status), runs[key].reason.c_str());
+      out[name][key] = to_json(runs[key]);
+      dump(args, name + "_" + key, runs[key]);
+    }
+    if (args.srbm_ik) {
+      consensus::ConsensusOptions options;
+      options.planner = consensus::PlannerKind::SrbmIk;
+      const consensus::PlanResult p = consensus::plan(robot, spec, options, progress, nullptr, &pool);
+      out[name]["srbm_ik"] = to_json(p);
+      dump(args, name + "_srbm_ik", p);
+    }
+    const consensus::PlanResult& alt = runs["alternating"];
+    const consensus::PlanResult& hier = runs["hierarchical"];
+    const auto it = kPaper.find(name);
+    const std::string label = it != kPaper.end() ? it->second.label : name;
+    const auto mark = [](const consensus::PlanResult& p) { return p.done() ? std::string() : " (failed)"; };
+    table += fmt::format("| {} (mato) | {}{} | {}{} | {} | {} |\n", label, cell(alt.cen_seconds(), alt.wbd_seconds(), 1),
+                         mark(alt), cell(hier.cen_seconds(), hier.wbd_seconds(), 1), mark(hier),
+                         cell(alt.final_residuals()), cell(hier.final_residuals()));
+    if (it != kPaper.end()) {
+      const PaperRow& p = it->second;
+      table += fmt::format("| {} (paper) | {} | {} | {} | {} |\n", label, cell(p.alt_cen, p.alt_wbd, 1),
+                           cell(p.hier_cen, p.hier_wbd, 1), cell(p.alt), cell(p.hier));
+    }
+  }
+  std::printf("%s", table.c_str());
+  if (!args.json.empty()) {
+    std::ofstream(args.json) << out.dump(2) << "\n";
+    std::fprintf(stderr, "wrote %s\n", args.json.c_str());
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "consensus_table_one: %s\n", e.what());
+  return 1;
+}

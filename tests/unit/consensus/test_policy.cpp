@@ -1,0 +1,111 @@
+// The iteration policy, the PlanResult bookkeeping, and the references exchanged between the
+// levels, on hand-made data (no solver).
+#include <gtest/gtest.h>
+
+#include "mato/centroidal/problem.hpp"
+#include "mato/consensus/consensus.hpp"
+#include "test_support.hpp"
+
+namespace mato::consensus {
+namespace {
+
+TEST(Policy, FixedIterationsStopAfterTheCount) {
+  const ConsensusPolicy p = ConsensusPolicy::fixed(3);
+  const motion::ConsensusResiduals r{1.0, 1.0, 1.0};
+  EXPECT_TRUE(another_iteration(p, 1, r));
+  EXPECT_TRUE(another_iteration(p, 2, r));
+  EXPECT_FALSE(another_iteration(p, 3, r));
+  EXPECT_FALSE(another_iteration(ConsensusPolicy::hierarchical(), 1, r));
+  EXPECT_EQ(ConsensusPolicy{}.max_iterations, 3);  // the paper's count
+}
+
+TEST(Policy, TolerancesStopEarlyOnlyWhenEveryResidualIsUnder) {
+  const ConsensusPolicy p = ConsensusPolicy::until({0.5, 2.0, 5.0}, 10);
+  EXPECT_TRUE(another_iteration(p, 1, {0.6, 1.0, 1.0}));
+  EXPECT_TRUE(another_iteration(p, 1, {0.1, 2.5, 1.0}));
+  EXPECT_TRUE(another_iteration(p, 1, {0.1, 1.0, 5.1}));
+  EXPECT_FALSE(another_iteration(p, 1, {0.5, 2.0, 5.0}));  // at the bound counts as within
+  EXPECT_FALSE(another_iteration(p, 10, {9.0, 9.0, 9.0}));  // budget used up
+}
+
+TEST(Policy, SpecGivesTheIterationCount) {
+  motion::MotionSpec s = test::spec("twisting_jump");
+  s.options.consensus_iterations = 5;
+  EXPECT_EQ(ConsensusPolicy::from_spec(s).max_iterations, 5);
+}
+
+TEST(Policy, BadPoliciesAreRefused) {
+  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::fixed(0)); }).find("max_iterations is 0"),
+            std::string::npos);
+  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::until({0.1, -1.0, 0.1}, 3)); }).find("EE"),
+            std::string::npos);
+  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::until({0.1, 0.1, std::nan("")}, 3)); }).find("AM"),
+            std::string::npos);
+  EXPECT_EQ(test::message_of([] { check_policy(ConsensusPolicy::until({0, 0, 0}, 1)); }), "");
+}
+
+TEST(PlanResult, SumsTimesAndReportsTheLastCompleteIteration) {
+  PlanResult p;
+  EXPECT_EQ(p.cen_seconds(), 0.0);
+  EXPECT_EQ(p.final_residuals().ee, 0.0);
+  IterationRecord a, b;
+  a.cen_s = 1.5, a.wbd_s = 0.25, a.wbd_ran = true, a.residuals = {1, 2, 3};
+  b.cen_s = 2.0, b.wbd_ran = false, b.residuals = {9, 9, 9};  // stopped after its CEN
+  p.iterations = {a, b};
+  EXPECT_DOUBLE_EQ(p.cen_seconds(), 3.5);
+  EXPECT_DOUBLE_EQ(p.wbd_seconds(), 0.25);
+  EXPECT_DOUBLE_EQ(p.final_residuals().am, 3.0);
+}
+
+// A CEN trajectory made by hand on the twisting jump's grid: the reference handed to WBD keeps
+// the CoM, momentum, feet (moved out by the foot radius) and contacts, has no swing forces, and
+// carries the CEN inertia only when CEN optimised the ellipsoid.
+TEST(Exchange, WholeBodyReferenceFromACentroidalTrajectory) {
+  const motion::MotionSpec s = test::spec("twisting_jump");
+  const model::Robot& robot = test::robot("mini_cheetah");
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(s, robot);
+  centroidal::CentroidalTrajectory cen;
+  cen.robot = s.robot;
+  cen.motion = s.name;
+  cen.mass = problem.robot.mass;
+  for (int k = 0; k < problem.knots; ++k) {
+    centroidal::CentroidalKnot knot;
+    knot.time = problem.time(k);
+    knot.com = problem.initial_com + Vec3(0, 0, 0.01 * k / problem.knots);
+    knot.com_velocity = Vec3(0, 0, 0.01);
+    knot.angular_momentum = Vec3(0, 0, 0.5);
+    knot.contacts = problem.contacts[static_cast<std::size_t>(k)];
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      knot.feet.col(leg) = Vec3(leg < 2 ? 0.19 : -0.19, leg % 2 ? 0.115 : -0.115, 0.0);
+      knot.forces.col(leg) = knot.contacts[static_cast<std::size_t>(leg)] ? Vec3(0, 0, 20) : Vec3(0, 0, 1e-12);
+    }
+    knot.inertia = problem.initial_inertia * (1.0 + 0.1 * k / problem.knots);
+    cen.knots.push_back(knot);
+  }
+  for (const bool ellipsoid : {false, true}) {
+    cen.ellipsoid = ellipsoid;
+    const wholebody::CentroidalReference ref = wholebody_reference(cen, problem);
+    ASSERT_EQ(ref.knots.size(), cen.knots.size());
+    EXPECT_NO_THROW(wholebody::check_reference(ref, s));
+    for (std::size_t k = 0; k < ref.knots.size(); ++k) {
+      const wholebody::CentroidalKnot& r = ref.knots[k];
+      EXPECT_LT((r.com - cen.knots[k].com).norm(), 1e-12);
+      EXPECT_NEAR(r.momentum[2], problem.robot.mass * 0.01, 1e-12);
+      EXPECT_NEAR(r.momentum[5], 0.5, 1e-12);
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        // Flat ground: the foot-sphere centre is the foothold raised by the foot radius.
+        EXPECT_NEAR(r.feet(2, leg), problem.robot.foot_radius, 1e-12);
+        if (!r.contacts[static_cast<std::size_t>(leg)]) {
+          EXPECT_TRUE(r.forces.col(leg).isZero(0.0));
+        }
+      }
+      EXPECT_EQ(r.inertia.has_value(), ellipsoid);
+      if (ellipsoid) {
+        EXPECT_LT((*r.inertia - cen.knots[k].inertia).norm(), 1e-12);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mato::consensus

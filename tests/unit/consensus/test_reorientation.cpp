@@ -1,0 +1,87 @@
+// Zero-gravity 90 deg reorientation ("inertia shaping", Sec. V-A): the one shipped motion whose
+// spec asks for the ellipsoid. The hierarchical plan is the first iteration of the alternating
+// one (same solves, same start), so one 3-iteration plan gives both columns of Table I.
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "mato/centroidal/problem.hpp"
+#include "mato/centroidal/to_trajectory.hpp"
+#include "mato/model/centroidal.hpp"
+#include "test_support.hpp"
+
+namespace mato::consensus {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual) {
+  const motion::MotionSpec s = test::spec("zero_g_reorientation");
+  const model::Robot& robot = test::robot("mini_cheetah");
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(s, robot);
+  wholebody::ThreadPool pool(2);
+  std::vector<centroidal::CentroidalTrajectory> cen;
+  std::vector<motion::Trajectory> wbd;
+  std::vector<motion::ConsensusResiduals> res;
+  // Keep every iteration's trajectories to check the feedback between them.
+  ConsensusOptions o = test::options(ConsensusPolicy::fixed(3));
+  std::optional<CenStep> c;
+  std::optional<WbdStep> w;
+  for (int i = 0; i < 3; ++i) {
+    CenStep cs = cen_step(problem, o.centroidal, w ? &w->feedback : nullptr, c ? &c->result : nullptr);
+    ASSERT_TRUE(cs.usable()) << "iteration " << i + 1 << ": " << cs.result.stats.reason;
+    EXPECT_TRUE(cs.result.trajectory.ellipsoid);  // hybrid choice: the spec asks for inertia shaping
+    ASSERT_TRUE(cs.reference.knots[1].inertia.has_value());  // WBD is told the ellipsoid inertia
+    WbdStep ws = wbd_step(robot, s, cs.reference, o.wholebody, w ? &w->solution : nullptr, &pool);
+    ASSERT_TRUE(ws.usable()) << "iteration " << i + 1 << ": " << ws.solution.solver.message;
+    const motion::ConsensusResiduals r = residuals(cs, ws);
+    std::printf("iteration %d: CEN %.1f s, WBD %.1f s (%s), residuals CoM %.3f, EE %.3f, AM %.3f, final yaw %.1f deg\n",
+                i + 1, cs.seconds, ws.seconds, wholebody::to_string(ws.solution.solver.status), r.com, r.ee, r.am,
+                test::yaw(ws.trajectory.knots.back()) * 180 / kPi);
+    res.push_back(r);
+    cen.push_back(cs.result.trajectory);
+    wbd.push_back(ws.trajectory);
+    c = std::move(cs);
+    w = std::move(ws);
+  }
+  EXPECT_LT(res.back().ee, 0.9 * res.front().ee);  // hierarchical (iteration 1) against alternating
+  // CEN itself turns the trunk (the ellipsoid frame) by 90 deg without angular momentum.
+  for (const auto& t : cen) {
+    EXPECT_NEAR(centroidal::trunk_rotation(t.knots.back(), problem, true).eulerAngles(2, 1, 0)[0], 0.5 * kPi, 1e-4);
+    for (const auto& k : t.knots) EXPECT_LT(k.angular_momentum.norm(), 1e-6);
+  }
+  // Inertia feedback: from iteration 2 on, the ellipsoid inertia of CEN follows the I_crb(q) of
+  // the previous WBD solution (computed here from the robot model, not taken from the library).
+  model::Data data(robot.model);
+  for (std::size_t i = 1; i < cen.size(); ++i) {
+    double worst = 0.0, first_iteration = 0.0;
+    for (std::size_t k = 1; k < cen[i].knots.size(); ++k) {
+      const VecX q = wbd[i - 1].knots[k].q;
+      const Mat3 icrb = model::composite_inertia_at_com(robot.model, data, q);
+      worst = std::max(worst, (cen[i].knots[k].inertia - icrb).norm() / icrb.norm());
+      first_iteration = std::max(first_iteration, (cen[0].knots[k].inertia - icrb).norm() / icrb.norm());
+    }
+    std::printf("iteration %zu: ellipsoid inertia within %.1f %% of the WBD I_crb (iteration 1: %.1f %%)\n", i + 1,
+                100 * worst, 100 * first_iteration);
+    EXPECT_LT(worst, 0.1);
+    EXPECT_LT(worst, first_iteration);
+  }
+}
+
+// SRBM+IK (a single rigid body with constant inertia) cannot turn without external torque: the
+// plan fails in its centroidal solve and says why; it does not throw.
+TEST(ZeroGravity, TheRigidBodyBaselineFailsWithAReason) {
+  ConsensusOptions o = test::options(ConsensusPolicy::hierarchical());
+  o.planner = PlannerKind::SrbmIk;
+  o.centroidal.solver.max_iterations = 200;
+  const PlanResult p = plan(test::robot("mini_cheetah"), test::spec("zero_g_reorientation"), o);
+  EXPECT_EQ(p.status, PlanStatus::Failed);
+  EXPECT_FALSE(p.ellipsoid);
+  EXPECT_NE(p.reason.find("iteration 1: the centroidal solve ended"), std::string::npos) << p.reason;
+  EXPECT_NE(p.reason.find("angular momentum"), std::string::npos) << p.reason;
+  EXPECT_TRUE(p.trajectory.empty());
+}
+
+}  // namespace
+}  // namespace mato::consensus
