@@ -17,9 +17,11 @@ mato_add_library(dds
     src/validate_trajectory.cpp
     src/validate_consensus.cpp
     src/validate_status.cpp
+    src/validate_execution.cpp
     src/convert_robot.cpp
     src/convert_trajectory.cpp
     src/convert_plan.cpp
+    src/convert_execution.cpp
   DEPS mato::core mato::idl mato::motion CycloneDDS::ddsc Threads::Threads)
 
 # The consensus references <-> the solvers' own types (convert_consensus.hpp). Separate so that

@@ -5,6 +5,7 @@
 // that the DDS thread can free the others.
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -20,6 +21,7 @@ struct StateSample {
   control::RobotState state;
   Nanoseconds arrival = 0;  // monotonic, when the DDS thread took it
   std::uint64_t count = 0;  // samples posted so far (0: none yet)
+  std::uint64_t seq = 0;    // header.seq of the newest sample
   bool valid = true;        // false: rejected, `problem` says why (`state` is the last good one)
   std::array<char, 160> problem{};
   std::string_view problem_text() const { return valid ? std::string_view() : std::string_view(problem.data()); }
@@ -27,14 +29,38 @@ struct StateSample {
 
 class StateMailbox {
  public:
-  void post(const control::RobotState& state, Nanoseconds arrival);
-  void post_rejected(std::string_view why, Nanoseconds arrival);
+  void post(const control::RobotState& state, std::uint64_t seq, Nanoseconds arrival);
+  void post_rejected(std::string_view why, std::uint64_t seq, Nanoseconds arrival);
   // Copies the newest sample into `out`; false (and `out` untouched) if the writer holds it.
   bool try_read(StateSample& out) const;
+  // Lock-step clock: waits until a sample newer than `out` (by count) is posted and copies it
+  // into `out`; false on timeout.
+  bool wait_newer(StateSample& out, Nanoseconds timeout) const;
 
  private:
   mutable std::mutex mutex_;
+  mutable std::condition_variable posted_;
   StateSample sample_;
+};
+
+// Operator requests (mato/execution_request, or the signals) from the DDS thread to the loop:
+// the newest one wins; the loop takes it without waiting.
+struct ExecutionOrder {
+  enum class Kind { None, Start, Abort };
+  Kind kind = Kind::None;
+  std::uint64_t plan_id = 0;  // 0: whichever plan is waiting (start) or running (abort)
+};
+
+class ExecutionMailbox {
+ public:
+  void post(ExecutionOrder order);
+  // The order posted since the last call (Kind::None if none, or if the poster holds the lock:
+  // it is then taken on the next tick).
+  ExecutionOrder try_take();
+
+ private:
+  std::mutex mutex_;
+  ExecutionOrder order_;
 };
 
 class PlanStore {

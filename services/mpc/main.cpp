@@ -17,13 +17,14 @@ int main(int argc, char** argv) {
   mato::mpc_service::block_operator_signals();  // before DDS starts its threads
 
   CLI::App app{"mato-mpc: online controller (RobotState + Trajectory in, JointCommand out)", "mato-mpc"};
-  std::string robot, config_path, controller, log_level = "info";
+  std::string robot, config_path, controller, clock, log_level = "info";
   double rate_hz = 0.0;
   int fifo_priority = -1;
   app.add_option("--robot", robot, "robot YAML (deploy/robots/<robot>.yaml); overrides the config's");
   app.add_option("--config", config_path, "mato-mpc config (YAML; services/mpc/mato-mpc.yaml documents it)");
   app.add_option("--controller", controller, "centroidal_mpc | convex_mpc | joint_pd (overrides the config)");
   app.add_option("--rate-hz", rate_hz, "control rate (Hz)");
+  app.add_option("--clock", clock, "realtime | lockstep (one tick per RobotState, for mato-sim --clock lockstep)");
   app.add_option("--fifo-priority", fifo_priority, "SCHED_FIFO priority 1..99, 0 for none");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
   try {
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
       else mato::fail("--controller '{}': expected centroidal_mpc, convex_mpc or joint_pd", controller);
     }
     if (rate_hz > 0) config.rate_hz = rate_hz;
+    if (!clock.empty()) config.clock = parse_loop_clock(clock);
     if (fifo_priority >= 0) config.realtime.fifo_priority = fifo_priority;
     validate(config);
   } catch (const std::exception& e) {

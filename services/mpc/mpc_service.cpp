@@ -28,7 +28,26 @@ mato_msg_ControllerMode to_msg_mode(control::Mode mode) {
   return mato_msg_CONTROLLER_FAULT;
 }
 
+mato_msg_QpStatus to_msg_qp_status(qp::Status status, bool ran) {
+  if (!ran) return mato_msg_QP_NOT_RUN;
+  switch (status) {
+    case qp::Status::kSolved: return mato_msg_QP_SOLVED;
+    case qp::Status::kPrimalInfeasible: return mato_msg_QP_PRIMAL_INFEASIBLE;
+    case qp::Status::kDualInfeasible: return mato_msg_QP_DUAL_INFEASIBLE;
+    case qp::Status::kIterationLimit: return mato_msg_QP_ITERATION_LIMIT;
+    case qp::Status::kInvalidInput: return mato_msg_QP_INVALID_INPUT;
+  }
+  return mato_msg_QP_INVALID_INPUT;
+}
+
+dds::QosProfile state_profile(const ServiceConfig& config) {
+  // Lock-step: every state must be answered exactly once, so it is read reliably (mato-sim
+  // writes it reliably then; a best-effort reader would still match but could lose one).
+  return config.clock == LoopClock::Lockstep ? dds::profiles::command : dds::topics::robot_state.qos;
+}
+
 constexpr Nanoseconds kNoteLifetime = 5'000'000'000;
+constexpr Nanoseconds kLockstepPoll = 50'000'000;  // lock-step: wake this often without states
 
 }  // namespace
 
@@ -36,14 +55,16 @@ MpcService::MpcService(const ServiceConfig& config, dds::Participant& participan
     : config_(config),
       robot_(load(config)),
       participant_(participant),
-      state_reader_(participant, dds::topics::robot_state),
+      state_reader_(participant, dds::topics::robot_state, state_profile(config)),
       trajectory_reader_(participant, dds::topics::trajectory),
       estop_reader_(participant, dds::topics::estop),
+      execution_reader_(participant, dds::topics::execution_request),
       command_writer_(participant, dds::topics::joint_command),
       status_writer_(participant, dds::topics::controller_status),
       supervisor_(robot_, control::make_controller(robot_, config_.control), config_.control.supervisor) {
-  spdlog::info("mato-mpc: robot '{}', controller {}, control at {} Hz, gravity ({}, {}, {})",
+  spdlog::info("mato-mpc: robot '{}', controller {}, control at {} Hz ({} clock), gravity ({}, {}, {})",
                robot_.config.robot, control::to_string(config_.control.kind), config_.rate_hz,
+               config_.clock == LoopClock::Lockstep ? "lock-step" : "real-time",
                robot_.model.gravity.x(), robot_.model.gravity.y(), robot_.model.gravity.z());
   if (config_.control.kind == control::ControllerKind::CentroidalMpc) {
     const auto& m = config_.control.centroidal_mpc;
@@ -77,6 +98,7 @@ void MpcService::dds_thread_main() {
   waitset.on_data(state_reader_, [this] { take_states(); });
   waitset.on_data(trajectory_reader_, [this] { take_trajectories(); });
   waitset.on_data(estop_reader_, [this] { take_estops(); });
+  waitset.on_data(execution_reader_, [this] { take_execution_requests(); });
   const Nanoseconds status_period = to_nanoseconds(1.0 / config_.status_rate_hz);
   Nanoseconds next_status = monotonic_ns();
   while (running_) {
@@ -98,13 +120,18 @@ void MpcService::take_states() {
   for (auto& r : state_reader_.take(16)) {
     const Nanoseconds arrival = monotonic_ns();
     const mato_msg_RobotState& msg = r.data.get();
+    // mato-sim re-sends an unanswered lock-step state with the same seq (a new simulator
+    // starts again from 1, which is not the same seq and is taken).
+    if (config_.clock == LoopClock::Lockstep && msg.header.seq == last_state_seq_) continue;
+    last_state_seq_ = msg.header.seq;
     if (std::optional<std::string> problem = dds::validate(msg)) {
-      states_.post_rejected(*problem, arrival);
+      states_.post_rejected(*problem, msg.header.seq, arrival);
       continue;
     }
     const dds::RobotStateData data = dds::from_msg(msg);
     if (data.base_source == dds::BaseSource::unknown) {
-      states_.post_rejected("RobotState.base_source is BASE_UNKNOWN: the controller needs the base state", arrival);
+      states_.post_rejected("RobotState.base_source is BASE_UNKNOWN: the controller needs the base state",
+                            msg.header.seq, arrival);
       continue;
     }
     control::RobotState state;
@@ -112,7 +139,26 @@ void MpcService::take_states() {
     state.v = data.v;
     state.foot_contact = data.foot_contact;
     state.contact_sensing = config_.contact_sensing;
-    states_.post(state, arrival);
+    states_.post(state, msg.header.seq, arrival);
+  }
+}
+
+void MpcService::take_execution_requests() {
+  for (auto& r : execution_reader_.take(8)) {
+    if (!r.meta.instance_alive) continue;
+    const mato_msg_ExecutionRequest& msg = r.data.get();
+    if (std::optional<std::string> problem = dds::validate(msg)) {
+      note(fmt::format("ignored execution request: {}", *problem));
+      continue;
+    }
+    const dds::ExecutionRequestData request = dds::from_msg(msg);
+    spdlog::info("mato-mpc: {} of plan {} requested by '{}'", dds::to_string(request.command),
+                 request.plan_id == 0 ? std::string("(any)") : std::to_string(request.plan_id), request.source);
+    ExecutionOrder order;
+    order.kind = request.command == dds::ExecutionCommand::start ? ExecutionOrder::Kind::Start
+                                                                  : ExecutionOrder::Kind::Abort;
+    order.plan_id = request.plan_id;
+    execution_.post(order);
   }
 }
 
@@ -157,6 +203,9 @@ void MpcService::publish_status() {
   msg->orientation_error = s.status.orientation_error;
   msg->qp_solve_time_s = s.status.solve_time;
   msg->qp_iterations = static_cast<std::uint32_t>(std::max(0, s.status.qp_iterations));
+  // A joint-PD controller never runs a QP; the MPCs report their last solve.
+  msg->qp_status = to_msg_qp_status(s.status.qp_status, s.status.qp_ran);
+  msg->qp_failures = s.status.qp_failures;
   msg->overruns = s.loop.overruns;
   std::string text = fmt::format("{} [qp {}; loop overruns {}, max work {:.0f} us]", s.status.message(),
                                  qp::to_string(s.status.qp_status), s.loop.overruns, 1e-3 * s.loop.max_work);
@@ -185,43 +234,91 @@ void MpcService::publish_command(const control::JointCommand& command, control::
   command_writer_.publish(msg);
 }
 
+void MpcService::apply(const ExecutionOrder& order) {
+  switch (order.kind) {
+    case ExecutionOrder::Kind::Start: {
+      const control::Plan* pending = supervisor_.pending();
+      if (pending != nullptr && (order.plan_id == 0 || order.plan_id == pending->id())) supervisor_.request_start();
+      break;
+    }
+    case ExecutionOrder::Kind::Abort: {
+      const control::Plan* plan = supervisor_.active() ? supervisor_.active() : supervisor_.pending();
+      if (plan != nullptr && (order.plan_id == 0 || order.plan_id == plan->id())) supervisor_.abort_plan();
+      break;
+    }
+    case ExecutionOrder::Kind::None: break;
+  }
+}
+
+void MpcService::tick(double now, const StateSample& sample, bool have_state, double state_age,
+                      OperatorSignals& operators) {
+  if (const control::Plan* plan = plans_.take_new()) supervisor_.set_plan(plan);
+  switch (operators.poll()) {
+    case OperatorRequest::Start: apply({ExecutionOrder::Kind::Start, 0}); break;
+    case OperatorRequest::Abort: apply({ExecutionOrder::Kind::Abort, 0}); break;
+    case OperatorRequest::None: break;
+  }
+  apply(execution_.try_take());
+  supervisor_.set_estop(estop_.load());
+  // A first sample that was rejected leaves no state at all: idle, saying why.
+  const bool usable = have_state && (sample.valid || sample.count > 1);
+  const control::JointCommand& command =
+      supervisor_.update(now, usable ? &sample.state : nullptr, state_age, sample.problem_text());
+  const control::SupervisorStatus& status = supervisor_.status();
+  // JointCommand.plan_id is the plan being tracked (idl/mato/msg/robot.idl), not one waiting.
+  publish_command(command, status.mode, supervisor_.active() ? supervisor_.active()->id() : 0);
+  plans_.set_in_use(supervisor_.active(), supervisor_.pending());
+  systemd_.watchdog();
+}
+
 int MpcService::run(const dds::SignalStop& stop, OperatorSignals& operators) {
   const RealtimeSetup setup = enter_realtime(config_.realtime);
   (void)setup;  // enter_realtime logged what was granted and what was refused
-  PeriodicLoop loop(to_nanoseconds(1.0 / config_.rate_hz));
+  const Nanoseconds period = to_nanoseconds(1.0 / config_.rate_hz);
+  PeriodicLoop loop(period);
   StateSample sample;
   bool have_state = false;
-  while (!stop.requested()) {
-    loop.wait_next();
-    const Nanoseconds now = monotonic_ns();
-    if (states_.try_read(sample)) have_state = sample.count > 0;
-    if (const control::Plan* plan = plans_.take_new()) supervisor_.set_plan(plan);
-    switch (operators.poll()) {
-      case OperatorRequest::Start: supervisor_.request_start(); break;
-      case OperatorRequest::Abort: supervisor_.abort_plan(); break;
-      case OperatorRequest::None: break;
-    }
-    supervisor_.set_estop(estop_.load());
-    const double age = have_state ? to_seconds(now - sample.arrival) : 0.0;
-    // A first sample that was rejected leaves no state at all: idle, saying why.
-    const bool usable = have_state && (sample.valid || sample.count > 1);
-    const control::JointCommand& command =
-        supervisor_.update(to_seconds(now), usable ? &sample.state : nullptr, age, sample.problem_text());
-    const control::SupervisorStatus& status = supervisor_.status();
-    publish_command(command, status.mode, status.plan_id);
-    plans_.set_in_use(supervisor_.active(), supervisor_.pending());
+  LoopStats lockstep_stats;  // lock-step: ticks only (no deadlines)
+  const auto snapshot = [&](const LoopStats& stats) {
     std::unique_lock lock(status_mutex_, std::try_to_lock);
     if (lock.owns_lock()) {
-      snapshot_.status = status;
-      snapshot_.loop = loop.total_stats();
+      snapshot_.status = supervisor_.status();
+      snapshot_.loop = stats;
+    }
+  };
+  systemd_.ready(config_.clock == LoopClock::Lockstep ? "controlling (lock-step)" : "controlling");
+  if (config_.clock == LoopClock::Realtime) {
+    while (!stop.requested()) {
+      loop.wait_next();
+      const Nanoseconds now = monotonic_ns();
+      if (states_.try_read(sample)) have_state = sample.count > 0;
+      const double age = have_state ? to_seconds(now - sample.arrival) : 0.0;
+      tick(to_seconds(now), sample, have_state, age, operators);
+      snapshot(loop.total_stats());
+    }
+  } else {
+    // One tick per state; the controller's clock is the tick count, so that a run is the same
+    // however fast the machine is. The state is as fresh as it can be (age 0).
+    std::uint64_t ticks = 0;
+    while (!stop.requested()) {
+      if (!states_.wait_newer(sample, kLockstepPoll)) {
+        systemd_.watchdog();
+        continue;
+      }
+      have_state = true;
+      tick(static_cast<double>(ticks) * to_seconds(period), sample, have_state, 0.0, operators);
+      ++ticks;
+      lockstep_stats.cycles = ticks;
+      snapshot(lockstep_stats);
     }
   }
+  systemd_.stopping();
   // Leave the robot damped, not holding the last command.
   control::JointCommand damping;
   damping.kd.setConstant(config_.control.supervisor.damping_kd);
   if (have_state) damping.q_des = sample.state.q.tail<kNumJoints>();
   publish_command(damping, control::Mode::Damping, 0);
-  const LoopStats& total = loop.total_stats();
+  const LoopStats& total = config_.clock == LoopClock::Realtime ? loop.total_stats() : lockstep_stats;
   spdlog::info("mato-mpc: stopped after {} cycles, {} overruns, max work {:.0f} us, max latency {:.0f} us",
                total.cycles, total.overruns, 1e-3 * static_cast<double>(total.max_work),
                1e-3 * static_cast<double>(total.max_latency));

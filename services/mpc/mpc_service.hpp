@@ -2,12 +2,14 @@
 // mato-mpc: RobotState and Trajectory in, JointCommand out at a fixed rate, ControllerStatus a
 // few times per second. Two threads:
 //  * the control loop (the caller of run()): absolute-deadline periodic loop (core/realtime),
-//    SCHED_FIFO and mlockall where permitted; each tick takes the newest state and any new
-//    plan from the mailboxes, runs the supervisor (which re-solves the MPC at its own rate),
-//    publishes the command. Nothing in it allocates (Cyclone's write path aside, see
-//    docs/control.md);
+//    SCHED_FIFO and mlockall where permitted, or one tick per new state with the lock-step
+//    clock; each tick takes the newest state, any new plan and operator request from the
+//    mailboxes, runs the supervisor (which re-solves the MPC at its own rate), publishes the
+//    command and pets the systemd watchdog. Nothing in it allocates (Cyclone's write path
+//    aside, see docs/control.md);
 //  * a DDS thread: takes and validates samples, converts them, builds plans (checked against
-//    the robot), tracks e-stops, publishes the status, frees plans no longer used.
+//    the robot), tracks e-stops and execution requests, publishes the status, frees plans no
+//    longer used.
 #include <array>
 #include <atomic>
 #include <map>
@@ -17,6 +19,8 @@
 
 #include "mailboxes.hpp"
 #include "mato/control/supervisor.hpp"
+#include "mato/core/systemd_notify.hpp"
+#include "mato/dds/convert_execution.hpp"
 #include "mato/dds/dds.hpp"
 #include "operator_signals.hpp"
 #include "service_config.hpp"
@@ -43,6 +47,10 @@ class MpcService {
   void take_states();
   void take_trajectories();
   void take_estops();
+  void take_execution_requests();
+  // One control tick at controller time `now` (s) with the newest state sample.
+  void tick(double now, const StateSample& sample, bool have_state, double state_age, OperatorSignals& operators);
+  void apply(const ExecutionOrder& order);
   void publish_status();
   void publish_command(const control::JointCommand& command, control::Mode mode, std::uint64_t plan_id);
   void note(std::string text);  // shown in the status message for a while
@@ -53,12 +61,16 @@ class MpcService {
   dds::Reader<mato_msg_RobotState> state_reader_;
   dds::Reader<mato_msg_Trajectory> trajectory_reader_;
   dds::Reader<mato_msg_EStop> estop_reader_;
+  dds::Reader<mato_msg_ExecutionRequest> execution_reader_;
   dds::Writer<mato_msg_JointCommand> command_writer_;
   dds::Writer<mato_msg_ControllerStatus> status_writer_;
   control::Supervisor supervisor_;
 
   StateMailbox states_;
+  std::uint64_t last_state_seq_ = 0;  // DDS thread: lock-step answers each state once
   PlanStore plans_;
+  ExecutionMailbox execution_;
+  SystemdNotifier systemd_;
   std::atomic<bool> estop_{false};
   std::map<std::string, bool> estop_sources_;  // DDS thread only
 

@@ -28,7 +28,14 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
   const model::RobotConfig robot_config = model::load_robot_config(robot);
   if (auto node = root.find("control")) c.control = control::parse_control_config(*node, robot_config);
   if (auto loop = root.find("loop")) {
-    loop->expect_only_keys({"rate_hz", "fifo_priority", "cpu", "lock_memory"});
+    loop->expect_only_keys({"rate_hz", "clock", "fifo_priority", "cpu", "lock_memory"});
+    if (auto clock = loop->find("clock")) {
+      try {
+        c.clock = parse_loop_clock(clock->as<std::string>());
+      } catch (const Error& e) {
+        clock->fail_here("{}", e.what());
+      }
+    }
     c.rate_hz = loop->get_or("rate_hz", c.rate_hz);
     if (!(c.rate_hz > 0 && c.rate_hz <= 10000)) (*loop)["rate_hz"].fail_here("must be in (0, 10000] Hz");
     c.realtime.fifo_priority = loop->get_or("fifo_priority", c.realtime.fifo_priority);
@@ -49,6 +56,12 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
   if (auto dds = root.find("dds")) c.dds = dds::DomainConfig::from_yaml(*dds, dir);
   validate(c);
   return c;
+}
+
+LoopClock parse_loop_clock(const std::string& text) {
+  if (text == "realtime") return LoopClock::Realtime;
+  if (text == "lockstep") return LoopClock::Lockstep;
+  fail("loop clock '{}': expected realtime or lockstep", text);
 }
 
 void validate(const ServiceConfig& c) {

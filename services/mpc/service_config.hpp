@@ -11,10 +11,18 @@
 
 namespace mato::mpc_service {
 
+// What paces the control loop.
+//   Realtime  absolute deadlines at rate_hz on the monotonic clock (the robot)
+//   Lockstep  one tick per new RobotState (by header.seq), the controller's time advancing by
+//             1 / rate_hz per tick: with mato-sim's lock-step clock (steps_per_command physics
+//             steps = one control period) the closed loop is deterministic whatever the load
+enum class LoopClock { Realtime, Lockstep };
+
 struct ServiceConfig {
   std::string robot_yaml;              // deploy/robots/<robot>.yaml
   control::ControlConfig control;
   double rate_hz = 500.0;              // JointCommand rate (the Mini Cheetah's 500 Hz loop)
+  LoopClock clock = LoopClock::Realtime;
   double status_rate_hz = 5.0;         // ControllerStatus rate
   RealtimeOptions realtime{.lock_memory = true, .fifo_priority = 80, .cpu = -1};
   std::optional<Vec3> gravity;         // overrides the model's (e.g. zero for reorientation)
@@ -27,5 +35,7 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
 // Defaults for a robot (no file).
 ServiceConfig default_service_config(const std::string& robot_yaml);
 void validate(const ServiceConfig& config);
+// "realtime" / "lockstep"; anything else throws mato::Error naming what is accepted.
+LoopClock parse_loop_clock(const std::string& text);
 
 }  // namespace mato::mpc_service

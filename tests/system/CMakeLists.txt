@@ -53,3 +53,20 @@ target_compile_definitions(mpc_system_sim_loop PRIVATE MATO_MPC_EXECUTABLE="$<TA
 target_link_libraries(mpc_system_sim_loop PRIVATE mato_control_test_support)
 add_dependencies(mpc_system_sim_loop mato-mpc mato-sim)
 set_property(TEST mpc_system_sim_loop APPEND PROPERTY LABELS control)
+
+# Planned maneuvers flown by mato-mpc on mato-sim, both on the lock-step clock
+# (flight_support.hpp; docs/control.md). The plans are made in-process by mato::consensus.
+add_library(mato_flight_test_support STATIC flight_support.cpp)
+target_compile_options(mato_flight_test_support PRIVATE ${MATO_WARNINGS})
+target_compile_definitions(mato_flight_test_support PUBLIC MATO_DEPLOY_DIR="${MATO_DEPLOY_DIR}"
+  MATO_BINARY_DIR="${CMAKE_BINARY_DIR}" MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>"
+  MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
+target_link_libraries(mato_flight_test_support PUBLIC mato_system_test_support mato::consensus GTest::gtest)
+foreach(test_and_domain "flight_twisting_jump;63")
+  list(GET test_and_domain 0 name)
+  list(GET test_and_domain 1 domain)
+  mato_add_system_test(${name} ${domain})
+  target_link_libraries(${name} PRIVATE mato_flight_test_support)
+  add_dependencies(${name} mato-mpc mato-sim)
+  set_property(TEST ${name} APPEND PROPERTY LABELS control flight)
+endforeach()

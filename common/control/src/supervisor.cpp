@@ -79,13 +79,21 @@ void Supervisor::enter_standing(double now, const JointVector& from, const Joint
   settled_since_ = -1.0;
 }
 
+double Supervisor::ramp_progress(double now) const {
+  return ramp_start_ < 0 ? 0.0 : std::clamp((now - ramp_start_) / settings_.ramp_time, 0.0, 1.0);
+}
+
+JointVector Supervisor::stand_target(double now) const {
+  // Smooth start and stop (cubic), so the targets never jump in velocity.
+  const double s = ramp_progress(now);
+  return ramp_from_ + (s * s * (3.0 - 2.0 * s)) * (ramp_to_ - ramp_from_);
+}
+
 void Supervisor::stand_command(double now) {
   if (ramp_start_ < 0) ramp_start_ = now;
-  const double s = std::clamp((now - ramp_start_) / settings_.ramp_time, 0.0, 1.0);
-  // Smooth start and stop (cubic), so the targets never jump in velocity.
-  const double blend = s * s * (3.0 - 2.0 * s);
+  const double s = ramp_progress(now);
   const double rate = 6.0 * s * (1.0 - s) / settings_.ramp_time;
-  command_.q_des = ramp_from_ + blend * (ramp_to_ - ramp_from_);
+  command_.q_des = stand_target(now);
   command_.qd_des = rate * (ramp_to_ - ramp_from_);
   for (int j = 0; j < kNumJoints; ++j) {
     command_.kp[j] = settings_.stand_gains.kp_of(j);
@@ -153,6 +161,10 @@ void Supervisor::track(double now, const RobotState& state) {
   status_.solve_time = output_.solve_time;
   status_.qp_iterations = output_.qp_iterations;
   status_.qp_status = output_.qp_status;
+  if (output_.solved) {
+    status_.qp_ran = true;
+    if (output_.qp_status != qp::Status::kSolved) ++status_.qp_failures;
+  }
   status_.plan_time = t;
   if (!output_.ok || !output_.command.all_finite()) {
     fault(now, output_.ok ? "the controller's command is not finite" : output_.problem, true);
@@ -226,7 +238,9 @@ void Supervisor::step(double now, const RobotState* state, double state_age, std
     if (pending_ != nullptr) {
       const JointVector start = first_joints(*pending_);
       if (ramp_to_ != start) {
-        enter_standing(now, command_.q_des, start);
+        // From where the stand's targets are now (not the last command: on the first state
+        // that is still the idle damping command).
+        enter_standing(now, stand_target(now), start);
         say("plan {} waiting: moving to its first pose", pending_->id());
       }
     }

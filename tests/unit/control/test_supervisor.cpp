@@ -156,6 +156,25 @@ TEST(Supervisor, StaleStateAndUnnormalisedQuaternionAreFaults) {
   EXPECT_EQ(f.mode(), Mode::Standing);
 }
 
+// A plan already waiting when the first state arrives (a latched trajectory, a lock-step
+// simulator): the stand still starts from the measured joints, not from the idle command.
+TEST(Supervisor, PlanWaitingBeforeTheFirstStateRampsFromTheMeasuredJoints) {
+  Fixture f;
+  JointVector start = Eigen::Map<const JointVector>(f.robot.config.standing_joints.data());
+  start[1] += 0.2;
+  ConfigVector q0 = f.state.q;
+  q0.tail<kNumJoints>() = start;
+  const Plan plan(testing::standing_trajectory(f.robot, q0, 1.0, 0.01), f.robot.config, {}, 4);
+  f.supervisor->set_plan(&plan);
+  f.state.q.tail<kNumJoints>().setConstant(0.5);
+  const JointCommand first = f.tick();
+  EXPECT_EQ(f.mode(), Mode::Standing);
+  EXPECT_LT((first.q_des - f.state.q.tail<kNumJoints>()).cwiseAbs().maxCoeff(), 1e-3);
+  f.run(0.25);
+  EXPECT_LT((f.supervisor->command().q_des - start).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_FALSE(f.supervisor->status().qp_ran);  // nothing tracked yet
+}
+
 TEST(Supervisor, FailingQpFallsBackThenAbortsThePlan) {
   ControlConfig c = default_control_config(testing::mini_cheetah().config);
   c.centroidal_mpc.mpc.qp.max_iterations = 1;  // any active constraint makes the solve fail
@@ -165,12 +184,15 @@ TEST(Supervisor, FailingQpFallsBackThenAbortsThePlan) {
   const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 2.0, 0.01), f.robot.config, {}, 9);
   f.supervisor->set_plan(&plan);
   f.run(0.3);
+  EXPECT_EQ(f.supervisor->status().qp_failures, 0u);
   // The robot is shoved: the MPC wants sideways forces the tiny friction cone refuses.
   f.state.v.head<3>() << 1.0, 1.0, 0.0;
   f.run(0.02);
   EXPECT_EQ(f.mode(), Mode::Fault) << f.message();
   EXPECT_THAT(f.message(), HasSubstr("QP"));
   EXPECT_NE(f.supervisor->status().qp_status, qp::Status::kSolved);
+  EXPECT_GE(f.supervisor->status().qp_failures, 1u);
+  EXPECT_TRUE(f.supervisor->status().qp_ran);
   f.run(0.1);
   EXPECT_EQ(f.mode(), Mode::Standing) << f.message();
   EXPECT_THAT(f.message(), HasSubstr("plan aborted"));

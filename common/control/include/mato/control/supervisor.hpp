@@ -49,8 +49,10 @@ struct SupervisorStatus {
   double solve_time = 0.0;      // s, last MPC solve
   bool solved = false;          // an MPC was solved in the last update()
   int qp_iterations = 0;
-  qp::Status qp_status = qp::Status::kSolved;
+  qp::Status qp_status = qp::Status::kSolved;  // of the last MPC solve (meaningful once qp_ran)
+  bool qp_ran = false;          // a controller has solved a QP since start
   std::uint64_t faults = 0;     // fault episodes since start
+  std::uint64_t qp_failures = 0;  // MPC solves (ticks) whose QP did not end kSolved, since start
   std::array<char, 256> text{};  // NUL-terminated
   std::string_view message() const;
 };
@@ -85,6 +87,8 @@ class Supervisor {
   const char* check_state(const RobotState& state, double state_age) const;
   void enter_standing(double now, const JointVector& from, const JointVector& to);
   void stand_command(double now);
+  double ramp_progress(double now) const;     // 0..1 along the current stand ramp
+  JointVector stand_target(double now) const;  // the stand's joint targets at `now`
   void damping_command();
   void track(double now, const RobotState& state);
   void fault(double now, const char* why, bool from_controller);

@@ -6,6 +6,7 @@
 
 #include "mato/msg/consensus.h"
 #include "mato/msg/estop.h"
+#include "mato/msg/execution.h"
 #include "mato/msg/plan.h"
 #include "mato/msg/robot.h"
 #include "mato/msg/status.h"
@@ -30,6 +31,7 @@ MATO_DDS_MESSAGE(CentroidalReference)
 MATO_DDS_MESSAGE(WholeBodyReference)
 MATO_DDS_MESSAGE(ControllerStatus)
 MATO_DDS_MESSAGE(GatewayStatus)
+MATO_DDS_MESSAGE(ExecutionRequest)
 MATO_DDS_MESSAGE(PlanCancel)
 MATO_DDS_MESSAGE(WorkerStatus)
 #undef MATO_DDS_MESSAGE

@@ -18,6 +18,8 @@ inline constexpr TopicSpec<mato_msg_WholeBodyReference> wholebody_reference{
 inline constexpr TopicSpec<mato_msg_ControllerStatus> controller_status{
     "mato/controller_status", profiles::latched};
 inline constexpr TopicSpec<mato_msg_GatewayStatus> gateway_status{"mato/gateway_status", profiles::latched};
+// Start / abort a plan on mato-mpc: volatile, so a restarted controller never replays a start.
+inline constexpr TopicSpec<mato_msg_ExecutionRequest> execution_request{"mato/execution_request", profiles::command};
 inline constexpr TopicSpec<mato_msg_PlanCancel> plan_cancel{"mato/plan_cancel", profiles::latched};
 inline constexpr TopicSpec<mato_msg_WorkerStatus> worker_status{"mato/worker_status", profiles::latched};
 

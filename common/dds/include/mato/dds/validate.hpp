@@ -25,6 +25,7 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg);
 std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg);
 std::optional<std::string> validate(const mato_msg_ControllerStatus& msg);
 std::optional<std::string> validate(const mato_msg_GatewayStatus& msg);
+std::optional<std::string> validate(const mato_msg_ExecutionRequest& msg);
 std::optional<std::string> validate(const mato_msg_PlanCancel& msg);
 std::optional<std::string> validate(const mato_msg_WorkerStatus& msg);
 

@@ -1,0 +1,283 @@
+#include "flight_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include "child_process.hpp"
+#include "mato/consensus/plan.hpp"
+#include "mato/core/error.hpp"
+#include "mato/dds/dds.hpp"
+#include "mato/model/centroidal.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/wholebody/executor.hpp"
+
+namespace mato::test::flight {
+
+namespace {
+
+constexpr Nanoseconds kSecond = 1'000'000'000;
+
+double yaw_of(const Quat& q) {
+  const Mat3 R = q.toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+// The continuous angle closest to `previous` among angle + 2 pi k.
+double unwrap(double angle, double previous) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  return angle + two_pi * std::round((previous - angle) / two_pi);
+}
+
+std::string mpc_config(const FlightOptions& o, double hold_after_end) {
+  const std::string path = output_path(o.tag + "_mpc.yaml");
+  std::ofstream out(path);
+  out << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\n"
+      << "loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}\n"
+      << "status_rate_hz: 20\n"
+      << "contact_sensing: true\n";  // the simulator's foot contact flags are measured
+  if (o.gravity) out << "gravity: [" << o.gravity->x() << ", " << o.gravity->y() << ", " << o.gravity->z() << "]\n";
+  out << "control:\n"
+      << "  controller: " << o.controller << "\n"
+      << "  supervisor: {ramp_time: 0.5, settle_time: 0.3, hold_after_end: " << hold_after_end << "}\n"
+      << o.extra_control_yaml;
+  return path;
+}
+
+}  // namespace
+
+const model::Robot& mini_cheetah() {
+  static const model::Robot robot = model::load_robot(kDeploy + "/robots/mini_cheetah.yaml");
+  return robot;
+}
+
+motion::MotionSpec motion_spec(const std::string& motion) {
+  return motion::load_motion_spec(kDeploy + "/motions/" + motion + ".yaml", kDeploy + "/robots");
+}
+
+std::string output_path(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(MATO_BINARY_DIR) / "flight";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+const OfflinePlan* offline_plan(const std::string& motion) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<OfflinePlan>> cache;
+  std::lock_guard lock(mutex);
+  if (auto it = cache.find(motion); it != cache.end()) return it->second.get();
+  const motion::MotionSpec spec = motion_spec(motion);
+  consensus::ConsensusOptions options;
+  options.policy = consensus::ConsensusPolicy::from_spec(spec);
+  wholebody::ThreadPool pool(2);
+  const consensus::PlanResult result = consensus::plan(mini_cheetah(), spec, options, {}, nullptr, &pool);
+  const motion::ConsensusResiduals res = result.final_residuals();
+  std::ostringstream summary;
+  summary << motion << ": planner " << consensus::to_string(result.status) << " after " << result.iterations.size()
+          << " iterations, CEN " << result.cen_seconds() << " s, WBD " << result.wbd_seconds()
+          << " s, residuals CoM " << res.com << " m, EE " << res.ee << " m, AM " << res.am
+          << (result.reason.empty() ? "" : "; ") << result.reason;
+  std::printf("%s\n", summary.str().c_str());
+  if (!result.done()) {
+    ADD_FAILURE() << summary.str();
+    cache[motion] = nullptr;
+    return nullptr;
+  }
+  auto plan = std::make_unique<OfflinePlan>();
+  plan->trajectory = result.trajectory;
+  plan->summary = summary.str();
+  return (cache[motion] = std::move(plan)).get();
+}
+
+FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
+  FlightRun run;
+  const std::string log_path = output_path(o.tag + "_sim.csv");
+  const double tail = o.tail;
+  dds::Participant participant;
+  dds::Writer<mato_msg_Trajectory> plan_writer(participant, dds::topics::trajectory);
+  // Every command, to find the first that tracks the plan: in lock-step, command number s
+  // answers the state at sim time (s - 1) x period.
+  dds::Reader<mato_msg_JointCommand> commands(participant, dds::topics::joint_command,
+                                              dds::profiles::command.with_history_depth(0));
+  dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(plan, o.plan_id, mini_cheetah().config.joint_order());
+  plan_writer.publish(msg);  // latched: mato-mpc gets it when it discovers us
+
+  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kDeploy + "/motions/" + o.motion + ".yaml", "--clock",
+                                         "lockstep", "--steps-per-command", "2", "--spawn", "standing", "--log",
+                                         log_path, "--log-level", "warn"});
+  ChildProcess mpc(MATO_MPC_EXECUTABLE,
+                   {"--config", mpc_config(o, tail + 1.0), "--log-level", "warn"});
+  const Nanoseconds deadline = monotonic_ns() + 150 * kSecond;
+  std::uint64_t last_seq = 0;
+  bool finished = false;
+  while (!finished) {
+    for (auto& s : commands.take(512)) {
+      const std::uint64_t seq = s.data->header.seq;
+      last_seq = std::max(last_seq, seq);
+      if (run.plan_start < 0 && s.data->plan_id == o.plan_id) run.plan_start = static_cast<double>(seq - 1) * kControlPeriod;
+    }
+    const double sim_time = static_cast<double>(last_seq) * kControlPeriod;
+    if (run.plan_start >= 0 && sim_time >= run.plan_start + plan.duration() + tail) finished = true;
+    if (!finished && run.plan_start < 0 && sim_time > 10.0) {
+      run.problem = "the plan never started (10 s of sim time)";
+      break;
+    }
+    if (!finished && monotonic_ns() > deadline) {
+      run.problem = "timed out after 150 s (wall) at sim time " + std::to_string(sim_time);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  sim.send_signal(SIGINT);
+  const auto summary = sim.read_line(20 * kSecond);
+  run.sim_summary = summary ? *summary : "(no summary)";
+  const auto sim_exit = sim.wait_exit(20 * kSecond);
+  mpc.send_signal(SIGINT);
+  const auto mpc_exit = mpc.wait_exit(20 * kSecond);
+  if (run.problem.empty() && sim_exit != 0) run.problem = "mato-sim did not exit cleanly";
+  if (run.problem.empty() && mpc_exit != 0) run.problem = "mato-mpc did not exit cleanly";
+  run.log = read_sim_log(log_path);
+  run.ok = run.problem.empty();
+  return run;
+}
+
+std::vector<LogRow> read_sim_log(const std::string& path) {
+  std::ifstream in(path);
+  ensure(in.good(), "{}: cannot open the simulator log", path);
+  std::string line;
+  ensure(static_cast<bool>(std::getline(in, line)), "{}: empty", path);
+  std::map<std::string, int> column;
+  {
+    std::istringstream header(line);
+    std::string name;
+    for (int i = 0; std::getline(header, name, ','); ++i) column[name] = i;
+  }
+  const auto index = [&](const std::string& name) {
+    const auto it = column.find(name);
+    ensure(it != column.end(), "{}: no column '{}'", path, name);
+    return it->second;
+  };
+  const model::Model& m = mini_cheetah().model;
+  std::vector<int> q_cols{index("base_x"), index("base_y"), index("base_z"), index("base_qx"),
+                          index("base_qy"), index("base_qz"), index("base_qw")};
+  std::vector<int> v_cols{index("base_vx"), index("base_vy"), index("base_vz"),
+                          index("base_wx"), index("base_wy"), index("base_wz")};
+  for (const std::string& joint : mini_cheetah().config.joint_order()) {
+    q_cols.push_back(index("q_" + joint));
+    v_cols.push_back(index("qd_" + joint));
+  }
+  ensure(static_cast<int>(q_cols.size()) == m.nq && static_cast<int>(v_cols.size()) == m.nv,
+         "{}: the log's joints are not the model's", path);
+  const int time_col = index("time"), mode_col = index("mode"), body_col = index("body_contact");
+  std::vector<LogRow> rows;
+  std::vector<double> values;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    values.clear();
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) values.push_back(std::strtod(field.c_str(), nullptr));
+    ensure(values.size() == column.size(), "{}:{}: {} fields, expected {}", path, line_no, values.size(),
+           column.size());
+    LogRow row;
+    row.time = values[static_cast<std::size_t>(time_col)];
+    row.drive_mode = static_cast<int>(values[static_cast<std::size_t>(mode_col)]);
+    row.body_contact = values[static_cast<std::size_t>(body_col)] != 0.0;
+    row.q.resize(m.nq);
+    row.v.resize(m.nv);
+    for (int i = 0; i < m.nq; ++i) row.q[i] = values[static_cast<std::size_t>(q_cols[static_cast<std::size_t>(i)])];
+    for (int i = 0; i < m.nv; ++i) row.v[i] = values[static_cast<std::size_t>(v_cols[static_cast<std::size_t>(i)])];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
+  Tracking out;
+  if (run.plan_start < 0 || run.log.empty()) return out;
+  const model::Model& m = mini_cheetah().model;
+  model::Data data(m);
+  const double yaw_plan0 = yaw_of(plan.knots.front().orientation());
+  double yaw_prev = 0.0, ref_prev = 0.0, yaw0 = 0.0;
+  bool first = true;
+  double sq_yaw = 0.0, sq_lz = 0.0;
+  int n_plan = 0;
+  double last_time = run.log.back().time;
+  for (const LogRow& row : run.log) {
+    const double t = row.time - run.plan_start;
+    if (t < -1e-9) continue;
+    // One sample per control period (the log has every 1 ms physics step).
+    const double ticks = t / kControlPeriod;
+    if (std::abs(ticks - std::round(ticks)) > 1e-6) continue;
+    const Quat q_base(row.q[6], row.q[3], row.q[4], row.q[5]);
+    const double yaw_raw = yaw_of(q_base);
+    const motion::TrajectoryKnot ref = motion::interpolate(plan, std::clamp(t + plan.start_time(), plan.start_time(), plan.end_time()));
+    const double ref_raw = yaw_of(ref.orientation()) - yaw_plan0;
+    TrackingSample s;
+    s.time = t;
+    if (first) {
+      yaw0 = yaw_raw;
+      yaw_prev = 0.0;
+      ref_prev = 0.0;
+      first = false;
+    }
+    s.yaw = unwrap(yaw_raw - yaw0, yaw_prev);
+    s.yaw_ref = unwrap(ref_raw, ref_prev);
+    yaw_prev = s.yaw;
+    ref_prev = s.yaw_ref;
+    const VecX q = row.q, v = row.v;
+    s.lz = model::centroidal_momentum(m, data, q, v)[5];
+    s.lz_ref = ref.h[5];
+    s.up = q_base.toRotationMatrix()(2, 2);
+    s.height = row.q[2];
+    out.samples.push_back(s);
+    out.min_up = std::min(out.min_up, s.up);
+    out.body_contact = out.body_contact || row.body_contact;
+    out.peak_lz = std::abs(s.lz) > std::abs(out.peak_lz) ? s.lz : out.peak_lz;
+    out.peak_lz_ref = std::abs(s.lz_ref) > std::abs(out.peak_lz_ref) ? s.lz_ref : out.peak_lz_ref;
+    if (t <= plan.duration() + 1e-9) {
+      const double e_yaw = std::abs(s.yaw - s.yaw_ref), e_lz = std::abs(s.lz - s.lz_ref);
+      out.max_yaw_error = std::max(out.max_yaw_error, e_yaw);
+      out.max_lz_error = std::max(out.max_lz_error, e_lz);
+      sq_yaw += e_yaw * e_yaw;
+      sq_lz += e_lz * e_lz;
+      ++n_plan;
+    }
+  }
+  if (n_plan > 0) {
+    out.rms_yaw_error = std::sqrt(sq_yaw / n_plan);
+    out.rms_lz_error = std::sqrt(sq_lz / n_plan);
+  }
+  double sum = 0.0;
+  int n = 0;
+  for (const TrackingSample& s : out.samples) {
+    if (s.time + run.plan_start >= last_time - 0.1) {
+      sum += s.yaw;
+      ++n;
+    }
+  }
+  out.final_yaw = n > 0 ? sum / n : 0.0;
+  out.final_height = out.samples.empty() ? 0.0 : out.samples.back().height;
+  return out;
+}
+
+void write_tracking_csv(const std::string& path, const Tracking& tracking) {
+  std::ofstream out(path);
+  ensure(out.good(), "{}: cannot write", path);
+  out << "time,yaw,yaw_ref,L_z,L_z_ref,up,height\n";
+  out.precision(9);
+  for (const TrackingSample& s : tracking.samples) {
+    out << s.time << ',' << s.yaw << ',' << s.yaw_ref << ',' << s.lz << ',' << s.lz_ref << ',' << s.up << ','
+        << s.height << '\n';
+  }
+}
+
+}  // namespace mato::test::flight

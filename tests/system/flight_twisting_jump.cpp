@@ -1,0 +1,76 @@
+// The paper's headline (Sec. V-B, Fig. 8): the 180 deg twisting jump of the Mini Cheetah,
+// planned offline (CEN-WBD consensus, in-process), flown in mato-sim (ODE, lock-step) by
+// mato-mpc. The full-centroidal MPC must reach 180 +- 15 deg and land upright; the original
+// convex MPC and the joint-PD tracker fly the same plan and their yaw is recorded. Each run's
+// yaw and angular momentum against the plan go to <build>/flight/fig8_<controller>.csv (the
+// Fig. 8 analog, docs/control.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "flight_support.hpp"
+
+namespace mato::test::flight {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+struct Flown {
+  FlightRun run;
+  Tracking tracking;
+};
+
+// Each controller flies the plan once per binary; the CSV is written as it lands.
+const Flown& flown(const std::string& controller, const std::string& extra = "", const std::string& tag = "") {
+  static std::map<std::string, Flown> cache;
+  const std::string name = tag.empty() ? controller : tag;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  Flown f;
+  const OfflinePlan* plan = offline_plan("twisting_jump");
+  if (plan == nullptr) return cache[name] = std::move(f);
+  FlightOptions o;
+  o.motion = "twisting_jump";
+  o.controller = controller;
+  o.extra_control_yaml = extra;
+  o.tail = 1.0;
+  o.tag = "twisting_jump_" + name;
+  f.run = fly(plan->trajectory, o);
+  f.tracking = track(f.run, plan->trajectory);
+  write_tracking_csv(output_path("fig8_" + name + ".csv"), f.tracking);
+  const Tracking& t = f.tracking;
+  std::printf("twisting jump, %s: yaw %.1f deg (plan %.1f), %s (min up %.2f, body contact %s, height %.3f m); "
+              "yaw error max %.1f rms %.1f deg; L_z peak %.2f (plan %.2f), error max %.2f rms %.2f kg m^2/s; "
+              "plan started at %.3f s; %s%s\n",
+              name.c_str(), t.final_yaw * kDeg, t.samples.empty() ? 0.0 : t.samples.back().yaw_ref * kDeg,
+              t.upright() ? "upright" : "NOT upright", t.min_up, t.body_contact ? "yes" : "no", t.final_height,
+              t.max_yaw_error * kDeg, t.rms_yaw_error * kDeg, t.peak_lz, t.peak_lz_ref, t.max_lz_error, t.rms_lz_error,
+              f.run.plan_start, f.run.sim_summary.c_str(), f.run.problem.empty() ? "" : (" PROBLEM: " + f.run.problem).c_str());
+  return cache[name] = std::move(f);
+}
+
+TEST(FlightTwistingJump, FullCentroidalMpcTurnsHalfARoundAndLandsUpright) {
+  const Flown& f = flown("centroidal_mpc");
+  ASSERT_TRUE(f.run.ok) << f.run.problem;
+  ASSERT_FALSE(f.tracking.samples.empty());
+  EXPECT_NEAR(f.tracking.final_yaw * kDeg, 180.0, 15.0);
+  EXPECT_TRUE(f.tracking.upright()) << "min up " << f.tracking.min_up << ", body contact " << f.tracking.body_contact
+                                    << ", final height " << f.tracking.final_height;
+}
+
+// The paper: both baselines fall short of the full turn. Recorded, and compared with the MPC.
+TEST(FlightTwistingJump, BaselinesFlyTheSamePlan) {
+  const Flown& mpc = flown("centroidal_mpc");
+  for (const char* controller : {"convex_mpc", "joint_pd"}) {
+    const Flown& f = flown(controller);
+    ASSERT_TRUE(f.run.ok) << controller << ": " << f.run.problem;
+    ASSERT_FALSE(f.tracking.samples.empty()) << controller;
+    // The full-centroidal MPC tracks the planned angular momentum best (Fig. 8).
+    EXPECT_LT(mpc.tracking.rms_lz_error, f.tracking.rms_lz_error) << controller;
+  }
+}
+
+}  // namespace
+}  // namespace mato::test::flight
