@@ -37,6 +37,20 @@ const std::map<std::string, PaperRow> kPaper = {
     {"twisting_jump", {"Twisting jump", 45.3, 5.3, 2.5, 2.4, {0.7, 1.5, 6.2}, {4.15, 22.1, 47.1}}},
 };
 
+// The CEN settings each motion is tuned with (tests/unit/centroidal: the parkour needs a larger
+// foot box and normal-force limit than the defaults); generous time limits for the long solves.
+consensus::ConsensusOptions options_for(const std::string& motion) {
+  consensus::ConsensusOptions o;
+  o.centroidal.solver.max_cpu_time = 600.0;
+  o.centroidal.solver.max_wall_time = 900.0;
+  o.centroidal.solver.max_iterations = 3000;
+  if (motion.rfind("parkour", 0) == 0) {
+    o.centroidal.constraints.box_half_extent = Vec3(0.225, 0.10, 0.15);
+    o.centroidal.constraints.max_normal_force_factor = 3.0;
+  }
+  return o;
+}
+
 std::vector<std::string> split(const std::string& list) {
   std::vector<std::string> out;
   std::stringstream in(list);
@@ -138,7 +152,7 @@ int main(int argc, char** argv) try {
     std::map<std::string, consensus::PlanResult> runs;
     for (const auto& [key, policy] : {std::pair{"hierarchical", consensus::ConsensusPolicy::hierarchical()},
                                       std::pair{"alternating", consensus::ConsensusPolicy::fixed(args.iterations)}}) {
-      consensus::ConsensusOptions options;
+      consensus::ConsensusOptions options = options_for(name);
       options.policy = policy;
       std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
       runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
@@ -147,7 +161,7 @@ int main(int argc, char** argv) try {
       dump(args, name + "_" + key, runs[key]);
     }
     if (args.srbm_ik) {
-      consensus::ConsensusOptions options;
+      consensus::ConsensusOptions options = options_for(name);
       options.planner = consensus::PlannerKind::SrbmIk;
       const consensus::PlanResult p = consensus::plan(robot, spec, options, progress, nullptr, &pool);
       out[name]["srbm_ik"] = to_json(p);

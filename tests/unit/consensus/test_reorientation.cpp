@@ -55,17 +55,18 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
   // the previous WBD solution (computed here from the robot model, not taken from the library).
   model::Data data(robot.model);
   for (std::size_t i = 1; i < cen.size(); ++i) {
-    double worst = 0.0, first_iteration = 0.0;
-    for (std::size_t k = 1; k < cen[i].knots.size(); ++k) {
+    double error = 0.0, first_iteration = 0.0;  // mean relative Frobenius error over the knots
+    const std::size_t n = cen[i].knots.size();
+    for (std::size_t k = 1; k < n; ++k) {
       const VecX q = wbd[i - 1].knots[k].q;
       const Mat3 icrb = model::composite_inertia_at_com(robot.model, data, q);
-      worst = std::max(worst, (cen[i].knots[k].inertia - icrb).norm() / icrb.norm());
-      first_iteration = std::max(first_iteration, (cen[0].knots[k].inertia - icrb).norm() / icrb.norm());
+      error += (cen[i].knots[k].inertia - icrb).norm() / icrb.norm() / static_cast<double>(n - 1);
+      first_iteration += (cen[0].knots[k].inertia - icrb).norm() / icrb.norm() / static_cast<double>(n - 1);
     }
-    std::printf("iteration %zu: ellipsoid inertia within %.1f %% of the WBD I_crb (iteration 1: %.1f %%)\n", i + 1,
-                100 * worst, 100 * first_iteration);
-    EXPECT_LT(worst, 0.1);
-    EXPECT_LT(worst, first_iteration);
+    std::printf("iteration %zu: ellipsoid inertia on average within %.1f %% of the WBD I_crb (iteration 1: %.1f %%)\n",
+                i + 1, 100 * error, 100 * first_iteration);
+    EXPECT_LT(error, 0.01);
+    EXPECT_LT(error, first_iteration);
   }
 }
 
