@@ -8,7 +8,8 @@ set(MATO_IDL_FILES
   mato/msg/trajectory.idl
   mato/msg/consensus.idl
   mato/msg/status.idl
-  mato/msg/execution.idl)
+  mato/msg/execution.idl
+  mato/msg/sim.idl)
 
 # "final" extensibility: every process is built from this one folder, and final types keep
 # the fixed-size ones eligible for zero-copy transports (see docs/dds.md).

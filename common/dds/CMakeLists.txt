@@ -17,6 +17,7 @@ mato_add_library(dds
     src/validate_trajectory.cpp
     src/validate_consensus.cpp
     src/validate_status.cpp
+    src/validate_sim.cpp
     src/validate_execution.cpp
     src/convert_robot.cpp
     src/convert_trajectory.cpp

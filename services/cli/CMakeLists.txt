@@ -1,5 +1,10 @@
 # the mato command line: one Command per subcommand (see command.hpp)
 mato_add_executable(mato
-  SOURCES main.cpp model_command.cpp model_eval.cpp
-  DEPS mato::model CLI11::CLI11 nlohmann_json::nlohmann_json)
+  SOURCES main.cpp deploy_dir.cpp model_command.cpp model_eval.cpp
+          report_command.cpp report_store.cpp
+  DEPS mato::model mato::report mato::consensus CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(mato PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mato PRIVATE MATO_SOURCE_DEPLOY_DIR="${MATO_DEPLOY_DIR}")
+# mato plan (plan_command.hpp): the DDS client and the in-process planner.
+target_sources(mato PRIVATE plan_command.cpp plan_command_remote.cpp plan_command_local.cpp plan_command_output.cpp)
+target_link_libraries(mato PRIVATE mato::consensus mato::dds)

@@ -21,5 +21,6 @@ class Command {
 };
 
 std::unique_ptr<Command> make_model_command();
+std::unique_ptr<Command> make_report_command();
 
 }  // namespace mato::cli

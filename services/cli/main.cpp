@@ -9,12 +9,15 @@
 
 #include "command.hpp"
 #include "mato/core/error.hpp"
+#include "plan_command.hpp"
 
 namespace {
 
 std::vector<std::unique_ptr<mato::cli::Command>> make_commands() {
   std::vector<std::unique_ptr<mato::cli::Command>> commands;
   commands.push_back(mato::cli::make_model_command());
+  commands.push_back(mato::cli::make_plan_command());
+  commands.push_back(mato::cli::make_report_command());
   return commands;
 }
 

@@ -18,6 +18,16 @@ using hardware::SafetyMode;
 
 double now_s() { return to_seconds(monotonic_ns()); }
 
+static_assert(hardware::fault::kCommandTimeout == mato_msg_GATEWAY_FAULT_COMMAND_TIMEOUT &&
+                  hardware::fault::kEStop == mato_msg_GATEWAY_FAULT_ESTOP &&
+                  hardware::fault::kOrientation == mato_msg_GATEWAY_FAULT_ORIENTATION &&
+                  hardware::fault::kNoJointState == mato_msg_GATEWAY_FAULT_NO_JOINT_STATE &&
+                  hardware::fault::kNoOrientation == mato_msg_GATEWAY_FAULT_NO_ORIENTATION &&
+                  hardware::fault::kCommandRejected == mato_msg_GATEWAY_FAULT_COMMAND_REJECTED &&
+                  hardware::fault::kCommandClamped == mato_msg_GATEWAY_FAULT_COMMAND_CLAMPED &&
+                  hardware::fault::kSoftStart == mato_msg_GATEWAY_FAULT_SOFT_START,
+              "the safety layer's fault bits are GatewayStatus.faults' (status.idl)");
+
 mato_msg_GatewayMode to_msg(SafetyMode mode) {
   switch (mode) {
     case SafetyMode::Disabled: return mato_msg_GATEWAY_DISABLED;
@@ -209,6 +219,8 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
   state.q.tail<kNumJoints>() = m.q;
   state.v.tail<kNumJoints>() = m.qd;
   state.tau = effort;
+  state.sim_time = to_nanoseconds(std::max(now - loop_start_, 0.0));  // the loop's clock, as mato-sim's
+  state.foot_force_source = dds::ForceSource::none;  // world-frame forces need the orientation
   if (s.orientation_valid) {
     estimation::ImuReading imu;
     imu.orientation = imu_sample_->orientation;
@@ -224,6 +236,8 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
     state.imu.angular_velocity = imu.angular_velocity;
     state.imu.linear_acceleration = imu.linear_acceleration;
     state.foot_contact = e.contact;
+    for (int leg = 0; leg < kNumLegs; ++leg) state.foot_force.col(leg) = e.foot_forces[static_cast<std::size_t>(leg)];
+    state.foot_force_source = dds::ForceSource::estimated;
     estimate_valid_ = true;
   } else if (estimate_valid_) {
     estimator_.reset();  // IMU lost: start over from the feet when it returns
@@ -258,17 +272,32 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   msg.last_command_age_ns = std::isfinite(age) ? to_nanoseconds(std::max(age, 0.0)) : std::numeric_limits<std::int64_t>::max();
   msg.imu_ok = safety_state(now).orientation_valid;
   for (std::size_t leg = 0; leg < kNumLegs; ++leg) msg.leg_enabled[leg] = (out.command.flags[leg] & hardware::kFlagEnable) != 0;
-  // The counters and timings the message has no field for, as "key=value" words.
-  const LoopStats window = loop.take_stats();  // timing since the previous status
-  const std::uint64_t rejected =
+  msg.faults = out.faults;  // the safety layer's bits are GatewayStatus's (checked at compile time above)
+  msg.stopped = stopped;
+  msg.realtime = realtime_.fifo && realtime_.memory_locked;
+  msg.commands_accepted = sc.accepted;
+  msg.commands_rejected =
       sc.rejected_nonfinite + sc.rejected_invalid + sc.rejected_limits + command_reader_.rejected_count();
-  // Most important first: a long fault list can only cut the counters at the end.
-  std::string text = fmt::format(
-      "{}faults={} rejected={} clamped={} cycles={} overruns={} latency_max_us={:.0f} latency_mean_us={:.0f} "
-      "work_max_us={:.0f} transfer_errors={} invalid_replies={} estops={} orientation_trips={} invalid_states={}",
-      stopped ? "stopped " : "", hardware::describe_faults(out.faults), rejected, sc.clamped_commands, window.cycles,
-      window.overruns, window.max_latency / 1e3, window.mean_latency / 1e3, window.max_work / 1e3,
-      spine.transfer_errors, spine.invalid_replies, sc.estops, sc.orientation_trips, invalid_states_);
+  msg.commands_clamped = sc.clamped_commands;
+  msg.spi_transfer_errors = spine.transfer_errors;
+  msg.spi_invalid_replies = spine.invalid_replies;
+  msg.estops = sc.estops;
+  msg.orientation_trips = sc.orientation_trips;
+  msg.invalid_states = invalid_states_;
+  const LoopStats window = loop.take_stats();  // timing since the previous status
+  msg.loop_cycles = window.cycles;
+  msg.loop_overruns = window.overruns;
+  msg.loop_missed_deadlines = window.missed_deadlines;
+  msg.loop_latency_max_ns = std::max<Nanoseconds>(window.max_latency, 0);
+  msg.loop_latency_mean_ns = std::max<Nanoseconds>(static_cast<Nanoseconds>(window.mean_latency), 0);
+  msg.loop_work_max_ns = std::max<Nanoseconds>(window.max_work, 0);
+  msg.loop_work_mean_ns = std::max<Nanoseconds>(static_cast<Nanoseconds>(window.mean_work), 0);
+  msg.total_overruns = loop.total_stats().overruns;
+  // For people: the mode and faults in words, and the most telling counters.
+  std::string text = fmt::format("{}{} faults={} rejected={} clamped={} timeouts={} overruns={} latency_max_us={:.0f}",
+                                 stopped ? "stopped " : "", hardware::to_string(out.mode),
+                                 hardware::describe_faults(out.faults), msg.commands_rejected, msg.commands_clamped,
+                                 sc.timeouts, window.overruns, window.max_latency / 1e3);
   if (text.size() >= sizeof(msg.message)) text.resize(sizeof(msg.message) - 1);
   dds::assign(msg.message, text, "GatewayStatus.message");
   status_writer_.publish(msg);
@@ -277,11 +306,14 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
 
 int Gateway::run(std::optional<double> duration) {
   dds::SignalStop stop(participant_);
+  SystemdNotifier notifier;
   realtime_ = enter_realtime(config_.realtime);
   PeriodicLoop loop(to_nanoseconds(config_.period));
   const double start = now_s();
+  loop_start_ = start;
   double previous = start;
   hardware::SafetyOutput out;
+  bool serving = false;
   while (!stop.requested() && (!duration || now_s() - start < *duration)) {
     loop.wait_next();
     const double now = now_s();
@@ -295,7 +327,13 @@ int Gateway::run(std::optional<double> duration) {
       log_throttled(now, "spine: " + link_->transport().last_error());
     publish_state(measured_effort(out.command), now, dt);
     publish_status(now, out, false, loop);
+    if (!serving) {  // one whole cycle done: the spine answered or not, DDS is up
+      notifier.ready(fmt::format("serving, mode {}", hardware::to_string(out.mode)));
+      serving = true;
+    }
+    notifier.watchdog();
   }
+  notifier.stopping();
   // Leave the legs off.
   out.command = JointCommand::disabled();
   out.mode = SafetyMode::Disabled;

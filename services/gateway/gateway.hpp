@@ -13,6 +13,7 @@
 
 #include "gateway_config.hpp"
 #include "mato/core/realtime.hpp"
+#include "mato/core/systemd_notify.hpp"
 #include "mato/dds/dds.hpp"
 #include "mato/estimation/state_estimator.hpp"
 #include "mato/hardware/estop_sources.hpp"
@@ -71,6 +72,7 @@ class Gateway {
   hardware::EStopSources estops_;
   std::optional<hardware::ImuSample> imu_sample_;
   double imu_time_ = -1e9;
+  double loop_start_ = 0.0;  // s, monotonic: RobotState.sim_time_ns counts from here
   bool estimate_valid_ = false;
   std::uint64_t invalid_states_ = 0;
   std::optional<hardware::SafetyMode> published_mode_;

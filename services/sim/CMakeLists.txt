@@ -5,6 +5,7 @@ add_library(mato_sim_service STATIC
   convert.cpp
   pacer.cpp
   control_signals.cpp
+  operator_request.cpp
   estop_monitor.cpp
   sim_service.cpp)
 target_compile_options(mato_sim_service PRIVATE ${MATO_WARNINGS})

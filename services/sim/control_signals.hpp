@@ -1,6 +1,7 @@
 #pragma once
-// Operator controls of the running simulator, until the IDL has a topic for them:
-//   SIGUSR1  reset to the spawn pose (time back to 0)
+// Operator controls of the running simulator by signal, for a shell without DDS tools (the
+// mato/sim_control topic can do the same and more):
+//   SIGUSR1  reset to the spawn pose mato-sim started with (time back to 0)
 //   SIGUSR2  pause / resume
 // Read through a signalfd, so there is no signal handler and no global flag. The signals must be
 // blocked in every thread, i.e. in main before any thread (DDS's included) is started:

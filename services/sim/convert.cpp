@@ -25,6 +25,9 @@ dds::RobotStateData robot_state_of(const sim::SimState& state) {
   out.imu.angular_velocity = state.imu.angular_velocity;
   out.imu.linear_acceleration = state.imu.linear_acceleration;
   out.foot_contact = state.foot_contact;
+  out.sim_time = to_nanoseconds(state.time);
+  out.foot_force = state.foot_force;
+  out.foot_force_source = dds::ForceSource::ground_truth;  // what ODE applied
   return out;
 }
 

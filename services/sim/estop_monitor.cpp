@@ -6,35 +6,33 @@ namespace mato::sim_service {
 
 EStopMonitor::EStopMonitor(const dds::Participant& participant) : reader_(participant, dds::topics::estop) {}
 
-bool EStopMonitor::poll() {
+EStopEvents EStopMonitor::poll() {
   const bool before = engaged();
-  dds::LoanedSamples<mato_msg_EStop> samples = reader_.take_loaned(32);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const dds::SampleMeta meta = samples.meta(i);
-    if (!samples.has_data(i)) {
-      if (!meta.instance_alive) engaged_sources_.erase(meta.instance);
-      continue;
-    }
-    const mato_msg_EStop& msg = samples[i];
+  EStopEvents events;
+  // take() skips instance-state changes without data: a vanished writer releases nothing.
+  for (const auto& received : reader_.take(32)) {
+    const mato_msg_EStop& msg = received.data.get();
     if (dds::validate(msg)) {
       ++malformed_;
       continue;
     }
-    if (msg.engaged && meta.instance_alive) {
-      engaged_sources_[meta.instance] =
-          std::string(dds::text_of(msg.source)) + ": " + std::string(dds::text_of(msg.reason));
+    const std::string_view source = dds::text_of(msg.source);
+    if (msg.engaged) {
+      engaged_sources_[std::string(source)] = std::string(dds::text_of(msg.reason));
     } else {
-      engaged_sources_.erase(meta.instance);
+      if (auto it = engaged_sources_.find(source); it != engaged_sources_.end()) engaged_sources_.erase(it);
+      events.clear_requested = true;
     }
   }
-  return engaged() != before;
+  events.changed = engaged() != before;
+  return events;
 }
 
 std::string EStopMonitor::describe() const {
   std::string out;
-  for (const auto& [instance, text] : engaged_sources_) {
+  for (const auto& [source, reason] : engaged_sources_) {
     if (!out.empty()) out += "; ";
-    out += text;
+    out += source + ": " + reason;
   }
   return out;
 }

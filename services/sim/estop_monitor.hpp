@@ -1,7 +1,9 @@
 #pragma once
-// The e-stop as the simulator sees it: engaged while any source's latest EStop sample says so
-// (sources are instances of the keyed topic; a disposed or unregistered source counts as
-// released). Malformed samples are ignored and counted.
+// The e-stop as the simulator sees it, with the gateway's semantics (docs/gateway.md): a source
+// (an instance of the keyed EStop topic) is engaged from an `engaged: true` sample until its
+// own `engaged: false`; a source whose writer disappears or disposes its instance stays
+// engaged. Every `engaged: false` sample is also a request to clear the latch, which the
+// command gate grants only once no source is engaged. Malformed samples are ignored and counted.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -11,11 +13,16 @@
 
 namespace mato::sim_service {
 
+struct EStopEvents {
+  bool changed = false;          // engaged() changed
+  bool clear_requested = false;  // an `engaged: false` sample arrived
+};
+
 class EStopMonitor {
  public:
   explicit EStopMonitor(const dds::Participant& participant);
-  // Takes what arrived; true if engaged() changed.
-  bool poll();
+  // Takes what arrived.
+  EStopEvents poll();
   bool engaged() const { return !engaged_sources_.empty(); }
   // "source: reason" of the engaged sources, for logs.
   std::string describe() const;
@@ -23,7 +30,7 @@ class EStopMonitor {
 
  private:
   dds::Reader<mato_msg_EStop> reader_;
-  std::map<dds_instance_handle_t, std::string> engaged_sources_;
+  std::map<std::string, std::string, std::less<>> engaged_sources_;  // source -> reason
   std::uint64_t malformed_ = 0;
 };
 

@@ -11,6 +11,7 @@
 
 #include "control_signals.hpp"
 #include "mato/core/log.hpp"
+#include "mato/core/systemd_notify.hpp"
 #include "mato/dds/participant.hpp"
 #include "mato/dds/signal_stop.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
@@ -91,7 +92,8 @@ int main(int argc, char** argv) {
     mato::dds::SignalStop stop(participant);
     mato::sim_service::ControlSignals controls;
     mato::sim_service::SimService service(config, robot, spec, participant);
-    const int status = service.run(stop, controls);
+    mato::SystemdNotifier notifier;
+    const int status = service.run(stop, controls, notifier);
     std::printf("%s\n", service.summary().c_str());
     std::fflush(stdout);
     return status;

@@ -19,18 +19,34 @@ dds::QosProfile state_qos(ClockMode clock) {
   return clock == ClockMode::LockStep ? dds::profiles::command : dds::topics::robot_state.qos;
 }
 
+mato_msg_SimDrives to_msg(sim::MotorMode mode) {
+  switch (mode) {
+    case sim::MotorMode::Command: return mato_msg_SIM_DRIVES_COMMAND;
+    case sim::MotorMode::Damping: return mato_msg_SIM_DRIVES_DAMPING;
+    case sim::MotorMode::Off: return mato_msg_SIM_DRIVES_OFF;
+  }
+  return mato_msg_SIM_DRIVES_OFF;
+}
+
+const char* spawn_name(const sim::SpawnOptions& spawn) {
+  return spawn.mode == sim::SpawnMode::Standing ? "standing" : "in the air";
+}
+
 }  // namespace
 
 SimService::SimService(ServiceConfig config, const model::Robot& robot, const motion::MotionSpec& spec,
                        const dds::Participant& participant)
     : config_(std::move(config)),
       robot_(robot),
-      spawn_(sim::spawn_state(robot_, spec, config_.spawn)),
-      world_(robot_, spec.terrain, config_.sim),
+      spec_(spec),
+      spawn_(sim::spawn_state(robot_, spec_, config_.spawn)),
+      world_(robot_, spec_.terrain, config_.sim),
       gate_(sim::CommandLimits::from_config(config_.sim.motors, kNumJoints), config_.command_timeout,
             initial_command()),
       state_writer_(participant, dds::topics::robot_state, state_qos(config_.clock)),
       command_reader_(participant, dds::topics::joint_command),
+      control_reader_(participant, dds::topics::sim_control),
+      status_writer_(participant, dds::topics::sim_status),
       estop_(participant) {
   validate(config_);
   world_.set_state(spawn_.q, spawn_.v);
@@ -38,10 +54,10 @@ SimService::SimService(ServiceConfig config, const model::Robot& robot, const mo
   if (!config_.log_path.empty()) log_.emplace(config_.log_path, robot_.model);
   spdlog::info("mato-sim: {} on motion '{}', {} clock, h = {} s, gravity ({}, {}, {}), "
                "friction {}, spawn {} at ({:.3f}, {:.3f}, {:.3f}){}",
-               robot_.model.name, spec.name, to_string(config_.clock),
-               config_.sim.time_step, config_.sim.gravity.x(), config_.sim.gravity.y(), config_.sim.gravity.z(),
-               config_.sim.contact.friction, config_.spawn.mode == sim::SpawnMode::Standing ? "standing" : "in the air",
-               spawn_.q[0], spawn_.q[1], spawn_.q[2], log_ ? ", logging to " + config_.log_path : "");
+               robot_.model.name, spec_.name, to_string(config_.clock), config_.sim.time_step,
+               config_.sim.gravity.x(), config_.sim.gravity.y(), config_.sim.gravity.z(),
+               config_.sim.contact.friction, spawn_name(config_.spawn), spawn_.q[0], spawn_.q[1], spawn_.q[2],
+               log_ ? ", logging to " + config_.log_path : "");
 }
 
 sim::JointCommand SimService::initial_command() const {
@@ -54,26 +70,32 @@ sim::JointCommand SimService::initial_command() const {
   return sim::JointCommand::hold(spawn_.q.tail(kNumJoints), kp, kd);
 }
 
-int SimService::run(const dds::SignalStop& stop, ControlSignals& controls) {
+int SimService::run(const dds::SignalStop& stop, ControlSignals& controls, SystemdNotifier& notifier) {
   wall_start_ = monotonic_ns();
   last_status_ = wall_start_;
   if (config_.clock == ClockMode::RealTime) {
-    run_realtime(stop, controls);
+    run_realtime(stop, controls, notifier);
   } else {
-    run_lockstep(stop, controls);
+    run_lockstep(stop, controls, notifier);
   }
+  notifier.stopping();
   stats_.wall_seconds = to_seconds(monotonic_ns() - wall_start_);
   if (log_) log_->flush();
+  status_due_ = true;
+  publish_status();
+  status_writer_.wait_for_acks(200'000'000);
   spdlog::info("{}", summary());
   return 0;
 }
 
 bool SimService::finished() const { return config_.duration > 0.0 && world_.time() >= config_.duration - 1e-12; }
 
-void SimService::run_realtime(const dds::SignalStop& stop, ControlSignals& controls) {
+void SimService::run_realtime(const dds::SignalStop& stop, ControlSignals& controls, SystemdNotifier& notifier) {
   RealTimePacer pacer(to_nanoseconds(config_.sim.time_step));
   int since_publish = 0;
   publish();
+  publish_status();
+  notifier.ready("simulating in real time");
   pacer.start();
   while (!stop.requested() && !finished()) {
     poll_controls(controls);
@@ -85,12 +107,15 @@ void SimService::run_realtime(const dds::SignalStop& stop, ControlSignals& contr
     }
     pacer.wait();
     overruns_ = pacer.overruns();
-    report_status();
+    notifier.watchdog();
+    report_status(notifier);
   }
 }
 
-void SimService::run_lockstep(const dds::SignalStop& stop, ControlSignals& controls) {
+void SimService::run_lockstep(const dds::SignalStop& stop, ControlSignals& controls, SystemdNotifier& notifier) {
   publish();
+  publish_status();
+  notifier.ready("simulating in lock-step");
   while (!stop.requested() && !finished()) {
     poll_controls(controls);
     command_reader_.wait_for_data(10'000'000);
@@ -111,27 +136,83 @@ void SimService::run_lockstep(const dds::SignalStop& stop, ControlSignals& contr
       }
     }
     if (taken == 0 && monotonic_ns() - last_publish_wall_ > to_nanoseconds(config_.lockstep_resend)) resend();
-    report_status();
+    notifier.watchdog();
+    report_status(notifier);
   }
 }
 
 void SimService::poll_controls(ControlSignals& controls) {
-  for (ControlRequest request = controls.poll(); request != ControlRequest::None; request = controls.poll()) {
-    if (request == ControlRequest::Reset) {
-      spdlog::info("mato-sim: reset to the spawn pose (SIGUSR1)");
-      reset();
-    } else {
-      paused_ = !paused_;
-      spdlog::info("mato-sim: {} at t = {:.3f} s (SIGUSR2)", paused_ ? "paused" : "resumed", world_.time());
+  for (ControlRequest signal = controls.poll(); signal != ControlRequest::None; signal = controls.poll())
+    handle(request_of(signal));
+  for (const auto& sample : control_reader_.take_valid(8)) handle(request_of(sample.data.get(), config_.spawn.drop_height));
+  poll_estop();
+}
+
+void SimService::handle(const OperatorRequest& request) {
+  const std::string problem = carry_out(request);
+  ++stats_.controls;
+  last_control_seq_ = request.seq.value_or(0);
+  last_control_request_ = to_msg(request.action, paused_);
+  last_control_ok_ = problem.empty();
+  last_control_problem_ = problem;
+  if (!problem.empty()) spdlog::warn("mato-sim: {} ({}) refused: {}", to_string(request.action), request.origin, problem);
+  status_due_ = true;
+  publish_status();  // answer every request at once
+}
+
+std::string SimService::carry_out(const OperatorRequest& request) {
+  switch (request.action) {
+    case OperatorAction::Reset: {
+      const sim::SpawnOptions spawn = request.spawn.value_or(config_.spawn);
+      try {
+        reset(spawn);
+      } catch (const std::exception& e) {  // e.g. a foothold out of reach: keep running as before
+        return std::string("cannot spawn ") + spawn_name(spawn) + ": " + e.what();
+      }
+      spdlog::info("mato-sim: reset ({}), spawn {} at ({:.3f}, {:.3f}, {:.3f})", request.origin, spawn_name(spawn),
+                   spawn_.q[0], spawn_.q[1], spawn_.q[2]);
+      return {};
     }
+    case OperatorAction::Pause:
+    case OperatorAction::Resume:
+    case OperatorAction::TogglePause: {
+      const bool was = paused_;
+      paused_ = request.action == OperatorAction::TogglePause ? !paused_ : request.action == OperatorAction::Pause;
+      if (paused_ != was)
+        spdlog::info("mato-sim: {} at t = {:.3f} s ({})", paused_ ? "paused" : "resumed", world_.time(), request.origin);
+      return {};
+    }
+    case OperatorAction::Step: {
+      if (config_.clock == ClockMode::RealTime && !paused_) return "stepping needs the real-time simulator paused";
+      if (request.steps > kMaxStepsPerRequest)
+        return fmt::format("{} steps asked, at most {} per request", request.steps, kMaxStepsPerRequest);
+      for (std::uint32_t k = 0; k < request.steps && !finished(); ++k) physics_step();
+      publish();
+      return {};
+    }
+    case OperatorAction::SetGravity:
+      world_.set_gravity(request.gravity);
+      spdlog::info("mato-sim: gravity ({}, {}, {}) from t = {:.3f} s ({})", request.gravity.x(), request.gravity.y(),
+                   request.gravity.z(), world_.time(), request.origin);
+      return {};
   }
-  if (estop_.poll()) {
+  return "unknown request";
+}
+
+void SimService::poll_estop() {
+  const EStopEvents events = estop_.poll();
+  if (events.changed) {
     gate_.set_estop(estop_.engaged());
-    if (estop_.engaged()) {
-      spdlog::warn("mato-sim: e-stop engaged ({}): drives damping", estop_.describe());
+    if (estop_.engaged()) spdlog::warn("mato-sim: e-stop engaged ({}): drives damping, latched", estop_.describe());
+    status_due_ = true;
+  }
+  if (events.clear_requested && gate_.estopped()) {
+    if (gate_.clear_estop()) {
+      spdlog::info("mato-sim: e-stop cleared: damping until the next valid command");
     } else {
-      spdlog::info("mato-sim: e-stop released: drives follow commands again");
+      spdlog::warn("mato-sim: e-stop clear refused, still engaged: {}", estop_.describe());
     }
+    status_due_ = true;
   }
 }
 
@@ -172,8 +253,11 @@ void SimService::reject(const std::string& reason) {
 void SimService::physics_step() {
   const sim::MotorMode mode = gate_.update(world_.time());
   if (mode != world_.motor_mode()) {
+    const char* why = gate_.estopped() ? " (e-stop)" : gate_.awaiting_command() ? " (e-stop cleared, no command since)"
+                                                                              : " (command timeout)";
     spdlog::warn("mato-sim: drives {} at t = {:.3f} s{}", sim::to_string(mode), world_.time(),
-                 mode == sim::MotorMode::Damping ? (gate_.estopped() ? " (e-stop)" : " (command timeout)") : "");
+                 mode == sim::MotorMode::Damping ? why : "");
+    status_due_ = true;
   }
   world_.set_motor_mode(mode);
   world_.set_command(gate_.command());
@@ -197,33 +281,77 @@ void SimService::resend() {
   ++stats_.resent;
 }
 
-void SimService::reset() {
+void SimService::reset(const sim::SpawnOptions& spawn) {
+  sim::SpawnState next = sim::spawn_state(robot_, spec_, spawn);  // throws before anything changes
+  spawn_ = std::move(next);
   world_.set_state(spawn_.q, spawn_.v);
   world_.reset_clock();
   gate_.reset(initial_command());
   world_.set_motor_mode(gate_.update(0.0));
+  ++stats_.resets;
   publish();
 }
 
-void SimService::report_status() {
+void SimService::report_status(SystemdNotifier& notifier) {
   const Nanoseconds now = monotonic_ns();
   const double wall = to_seconds(now - last_status_);
-  if (wall < config_.status_period) return;
-  const double rtf = wall > 0.0 ? (stats_.sim_seconds - status_sim_time_) / wall : 0.0;
-  spdlog::info("mato-sim: t = {:.3f} s, real-time factor {:.3f}, overruns {}, commands {} accepted / {} rejected, "
-               "timeouts {}, drives {}{}{}",
-               world_.time(), rtf, overruns_, gate_.accepted(), gate_.rejected(), gate_.timeouts(),
-               sim::to_string(world_.motor_mode()), gate_.estopped() ? ", e-stop" : "", paused_ ? ", paused" : "");
+  if (wall < config_.status_period) {
+    if (status_due_) publish_status();
+    return;
+  }
+  real_time_factor_ = wall > 0.0 ? (stats_.sim_seconds - status_sim_time_) / wall : 0.0;
+  const std::string line = fmt::format(
+      "t = {:.3f} s, real-time factor {:.3f}, overruns {}, commands {} accepted / {} rejected, timeouts {}, "
+      "drives {}{}{}",
+      world_.time(), real_time_factor_, overruns_, gate_.accepted(), gate_.rejected(), gate_.timeouts(),
+      sim::to_string(world_.motor_mode()), gate_.estopped() ? ", e-stop" : "", paused_ ? ", paused" : "");
+  spdlog::info("mato-sim: {}", line);
+  notifier.status(line);
   last_status_ = now;
   status_sim_time_ = stats_.sim_seconds;
+  status_due_ = true;
+  publish_status();
+}
+
+void SimService::publish_status() {
+  if (!status_due_) return;
+  status_due_ = false;
+  mato_msg_SimStatus msg{};
+  msg.clock = config_.clock == ClockMode::RealTime ? mato_msg_SIM_CLOCK_REALTIME : mato_msg_SIM_CLOCK_LOCKSTEP;
+  msg.paused = paused_;
+  msg.drives = to_msg(gate_.update(world_.time()));
+  msg.estopped = gate_.estopped();
+  msg.command_timed_out = gate_.timed_out();
+  msg.sim_time_ns = to_nanoseconds(world_.time());
+  msg.steps = world_.state().step;
+  msg.resets = stats_.resets;
+  msg.real_time_factor = real_time_factor_;
+  msg.overruns = overruns_;
+  msg.commands_received = stats_.commands_received;
+  msg.commands_accepted = gate_.accepted();
+  msg.commands_rejected = gate_.rejected();
+  msg.command_timeouts = gate_.timeouts();
+  for (int i = 0; i < 3; ++i) msg.gravity[i] = world_.gravity()[i];
+  msg.last_control_seq = last_control_seq_;
+  msg.last_control_request = last_control_request_;
+  msg.last_control_ok = last_control_ok_;
+  msg.controls_handled = stats_.controls;
+  std::string text = last_control_ok_ ? fmt::format("{}, drives {}{}", paused_ ? "paused" : "running",
+                                                    sim::to_string(world_.motor_mode()),
+                                                    gate_.estopped() ? ", e-stop: " + estop_.describe() : "")
+                                      : "last request refused: " + last_control_problem_;
+  if (text.size() >= sizeof(msg.message)) text.resize(sizeof(msg.message) - 1);
+  dds::assign(msg.message, text, "SimStatus.message");
+  status_writer_.publish(msg);
 }
 
 std::string SimService::summary() const {
   const double rtf = stats_.wall_seconds > 0.0 ? stats_.sim_seconds / stats_.wall_seconds : 0.0;
   return fmt::format("mato-sim: steps={} sim_time={:.6f} wall={:.3f} rtf={:.3f} overruns={} published={} resent={} "
-                     "received={} accepted={} rejected={} timeouts={}",
+                     "received={} accepted={} rejected={} timeouts={} estops={} resets={} controls={}",
                      stats_.steps, stats_.sim_seconds, stats_.wall_seconds, rtf, overruns_, stats_.published,
-                     stats_.resent, stats_.commands_received, gate_.accepted(), gate_.rejected(), gate_.timeouts());
+                     stats_.resent, stats_.commands_received, gate_.accepted(), gate_.rejected(), gate_.timeouts(),
+                     gate_.estops(), stats_.resets, stats_.controls);
 }
 
 }  // namespace mato::sim_service

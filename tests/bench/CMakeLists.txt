@@ -5,6 +5,7 @@ mato_add_benchmark(bench_sim SOURCES bench_sim.cpp DEPS mato::sim mato_system_te
 target_include_directories(bench_sim PRIVATE ${CMAKE_SOURCE_DIR}/tests/system)
 target_compile_definitions(bench_sim PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
 add_dependencies(bench_sim mato-sim)
+mato_add_benchmark(bench_hardware SOURCES bench_hardware.cpp DEPS mato::hardware mato::estimation mato::model)
 mato_add_benchmark(bench_control SOURCES bench_control.cpp DEPS mato::control mato_control_test_support)
 mato_add_benchmark(bench_qp SOURCES bench_qp.cpp DEPS mato::qp mato_qp_test_problems)
 mato_add_benchmark(bench_centroidal SOURCES bench_centroidal.cpp DEPS mato::centroidal)

@@ -29,6 +29,16 @@ target_link_libraries(sim_system_lockstep PRIVATE mato_sim_service)
 target_compile_definitions(sim_system_lockstep PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
 add_dependencies(sim_system_lockstep mato-sim)
 set_property(TEST sim_system_lockstep APPEND PROPERTY LABELS sim)
+# mato-sim's operator interface (sim_control / sim_status, e-stop latch) and its command watchdog.
+foreach(test_and_domain "sim_system_control;46" "sim_system_watchdog;47")
+  list(GET test_and_domain 0 name)
+  list(GET test_and_domain 1 domain)
+  mato_add_system_test(${name} ${domain})
+  target_link_libraries(${name} PRIVATE mato::model)
+  target_compile_definitions(${name} PRIVATE MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
+  add_dependencies(${name} mato-sim)
+  set_property(TEST ${name} APPEND PROPERTY LABELS sim)
+endforeach()
 
 # mato-gateway (docs/gateway.md): the tests start the binary themselves.
 foreach(test_and_domain "test_system_gateway_safety;57" "test_system_gateway_inspect;58")

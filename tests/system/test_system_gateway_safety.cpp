@@ -99,9 +99,6 @@ class GatewayUnderTest : public ::testing::Test {
     }
     return latest;
   }
-  std::map<std::string, std::string> fields() const {
-    return last_status_ ? status_fields(std::string(text_of(last_status_->message))) : std::map<std::string, std::string>{};
-  }
 
   ChildProcess gateway_;
   Participant participant_;
@@ -142,6 +139,18 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   EXPECT_EQ(state->base_source, mato_msg_BASE_ESTIMATED);
   EXPECT_GT(std::abs(state->joints.effort[2]), 0.1) << "a standing knee carries load";
   EXPECT_TRUE(status->imu_ok);
+  // Foot forces estimated from the joint torques: standing, they carry the robot's weight
+  // (8.9 kg; legs' own weight and the estimate's quasi-static assumption within 25 %).
+  EXPECT_EQ(state->foot_force_source, mato_msg_FORCE_ESTIMATED);
+  double vertical = 0.0;
+  for (const auto& f : state->foot_force) vertical += f[2];
+  EXPECT_NEAR(vertical, 8.9 * 9.81, 0.25 * 8.9 * 9.81) << "sum of the estimated vertical foot forces";
+  const std::int64_t loop_time = state->sim_time_ns;
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  state = latest_state();
+  ASSERT_TRUE(state);
+  EXPECT_GT(state->sim_time_ns, loop_time + 50'000'000) << "RobotState.sim_time_ns follows the loop's clock";
+  std::cout << "standing: estimated vertical foot forces sum to " << vertical << " N\n";
 
   // Silence: the watchdog damps and counts one timeout.
   stop_streaming();
@@ -149,7 +158,11 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   ASSERT_TRUE(status) << "no DAMPING after the commands stopped";
   EXPECT_EQ(status->command_timeouts, 1u);
   EXPECT_GE(status->last_command_age_ns, 20'000'000) << "damped before the 20 ms timeout";
-  EXPECT_NE(fields()["faults"].find("command_timeout"), std::string::npos) << text_of(status->message);
+  EXPECT_TRUE(status->faults & mato_msg_GATEWAY_FAULT_COMMAND_TIMEOUT) << text_of(status->message);
+  EXPECT_NE(std::string(text_of(status->message)).find("command_timeout"), std::string::npos) << text_of(status->message);
+  EXPECT_GT(status->loop_cycles, 0u) << "loop timing over the status window";
+  EXPECT_GE(status->loop_latency_max_ns, status->loop_latency_mean_ns);
+  EXPECT_GE(status->loop_work_max_ns, status->loop_work_mean_ns);
   for (bool enabled : status->leg_enabled) EXPECT_TRUE(enabled);  // damping drives the legs
   std::cout << "watchdog: damping at command age " << status->last_command_age_ns / 1e6 << " ms\n";
 
@@ -161,6 +174,7 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   estop(true);
   status = wait_mode(mato_msg_GATEWAY_ESTOPPED, 5 * kSecond);
   ASSERT_TRUE(status) << "no ESTOPPED";
+  EXPECT_TRUE(status->faults & mato_msg_GATEWAY_FAULT_ESTOP);
   for (bool enabled : status->leg_enabled) EXPECT_FALSE(enabled);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   state = latest_state();
@@ -174,20 +188,28 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   estop(false);
   status = wait_mode(mato_msg_GATEWAY_RUNNING, 10 * kSecond);
   ASSERT_TRUE(status) << "not RUNNING after the e-stop was cleared";
-  EXPECT_EQ(fields()["estops"], "1");
+  EXPECT_EQ(status->estops, 1u);
+  EXPECT_FALSE(status->faults & mato_msg_GATEWAY_FAULT_ESTOP);
 
   // A NaN command is dropped and counted; the service carries on.
   stop_streaming();
   mato_msg_JointCommand nan = to_msg(stand_);
   nan.kp[3] = std::numeric_limits<double>::quiet_NaN();
   publish_command(nan);
-  status = wait_status([this](const mato_msg_GatewayStatus&) { return fields()["rejected"] == "1"; }, 5 * kSecond);
+  const std::uint64_t accepted = last_status_->commands_accepted;
+  status = wait_status([](const mato_msg_GatewayStatus& s) { return s.commands_rejected == 1; }, 5 * kSecond);
   ASSERT_TRUE(status) << "the NaN command was not counted: " << (last_status_ ? text_of(last_status_->message) : "");
   EXPECT_EQ(status->spi_checksum_errors, 0u);
-  EXPECT_EQ(fields()["invalid_replies"], "0");
+  EXPECT_EQ(status->spi_invalid_replies, 0u);
+  EXPECT_EQ(status->spi_transfer_errors, 0u);
+  EXPECT_GE(status->commands_accepted, accepted);
 
   // SIGTERM: a final status, exit 0.
   gateway_.send_signal(SIGTERM);
+  status = wait_status([](const mato_msg_GatewayStatus& s) { return s.stopped; }, 10 * kSecond);
+  ASSERT_TRUE(status) << "no final status";
+  EXPECT_EQ(status->mode, mato_msg_GATEWAY_DISABLED);
+  for (bool enabled : status->leg_enabled) EXPECT_FALSE(enabled) << "the legs are left off";
   EXPECT_EQ(gateway_.wait_exit(20 * kSecond), 0);
   std::cout << "last status: " << (last_status_ ? text_of(last_status_->message) : "") << "\n";
 }

@@ -13,6 +13,9 @@ namespace {
 
 static_assert(mato_msg_NUM_JOINTS == kNumJoints && mato_msg_NUM_LEGS == kNumLegs,
               "idl/ and mato::core disagree on the robot's size");
+static_assert(static_cast<int>(BaseSource::unknown) == mato_msg_BASE_UNKNOWN &&
+                  static_cast<int>(ForceSource::none) == mato_msg_FORCE_NONE,
+              "the enums of convert_robot.hpp follow robot.idl's order");
 
 // Base and joints of (q, v, tau) into the shared message blocks, and back.
 void pack(const motion::ConfigVector& q, const motion::VelocityVector& v, const motion::JointVector& tau,
@@ -43,6 +46,9 @@ mato_msg_RobotState to_msg(const RobotStateData& state) {
   copy_to(state.imu.angular_velocity, msg.imu.angular_velocity);
   copy_to(state.imu.linear_acceleration, msg.imu.linear_acceleration);
   copy_to(state.foot_contact, msg.foot_contact);
+  msg.sim_time_ns = state.sim_time;
+  copy_to(state.foot_force, msg.foot_force);
+  msg.foot_force_source = static_cast<mato_msg_ForceSource>(state.foot_force_source);
   return msg;
 }
 
@@ -64,6 +70,9 @@ RobotStateData from_msg(const mato_msg_RobotState& msg) {
   state.imu.angular_velocity = vec3_of(msg.imu.angular_velocity);
   state.imu.linear_acceleration = vec3_of(msg.imu.linear_acceleration);
   state.foot_contact = contacts_of(msg.foot_contact);
+  state.sim_time = msg.sim_time_ns;
+  state.foot_force = legs_of(msg.foot_force);
+  state.foot_force_source = static_cast<ForceSource>(msg.foot_force_source);
   return state;
 }
 

@@ -26,6 +26,9 @@ std::optional<std::string> validate(const mato_msg_RobotState& msg) {
     v.finite("angular_velocity", msg.imu.angular_velocity);
     v.finite("linear_acceleration", msg.imu.linear_acceleration);
   }
+  v.non_negative_ns("sim_time_ns", msg.sim_time_ns);
+  detail::check_vec3s(v, "foot_force", msg.foot_force);
+  v.enumerator("foot_force_source", msg.foot_force_source, mato_msg_FORCE_NONE);
   return std::move(v).result();
 }
 

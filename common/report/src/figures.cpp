@@ -57,7 +57,9 @@ Figure foot_height_figure(const std::string& name, const Labelled<motion::Trajec
       f.series.push_back(std::move(s));
     }
   }
-  f.series.push_back({"ground", {t_min, t_max}, {ground_height, ground_height}, "lines lc rgb 'gray40' lw 3"});
+  if (!f.series.empty()) {
+    f.series.push_back({"ground", {t_min, t_max}, {ground_height, ground_height}, "lines lc rgb 'gray40' lw 3"});
+  }
   return f;
 }
 

@@ -14,12 +14,12 @@ Cells ours(const std::optional<PlanRecord>& record) {
   if (!record->done()) return {"failed: " + record->reason, "-"};
   const auto r = record->final_residuals();
   return {fmt::format("{:.2f}, {:.2f}", record->cen_seconds(), record->wbd_seconds()),
-          fmt::format("{:.3g}, {:.3g}, {:.3g}", r.com, r.ee, r.am)};
+          fmt::format("{:.4g}, {:.4g}, {:.4g}", r.com, r.ee, r.am)};
 }
 
 Cells paper(const PaperRun& run) {
   return {fmt::format("{:.1f}, {:.1f}", run.cen_s, run.wbd_s),
-          fmt::format("{:.3g}, {:.3g}, {:.3g}", run.residuals.com, run.residuals.ee, run.residuals.am)};
+          fmt::format("{:.4g}, {:.4g}, {:.4g}", run.residuals.com, run.residuals.ee, run.residuals.am)};
 }
 
 struct Line {

@@ -20,8 +20,22 @@ std::optional<std::string> CommandGate::offer(const JointCommand& command, doubl
   command_ = command;
   last_accepted_ = now;
   timed_out_ = false;
+  if (!estop_latched_) awaiting_command_ = false;
   ++accepted_;
   return std::nullopt;
+}
+
+void CommandGate::set_estop(bool engaged) {
+  if (engaged && !estop_latched_) ++estops_;
+  estop_engaged_ = engaged;
+  if (engaged) estop_latched_ = true;
+}
+
+bool CommandGate::clear_estop() {
+  if (!estop_latched_ || estop_engaged_) return false;
+  estop_latched_ = false;
+  awaiting_command_ = true;
+  return true;
 }
 
 MotorMode CommandGate::update(double now) {
@@ -29,7 +43,7 @@ MotorMode CommandGate::update(double now) {
     timed_out_ = true;
     ++timeouts_;
   }
-  return (estop_ || timed_out_) ? MotorMode::Damping : MotorMode::Command;
+  return (estop_latched_ || awaiting_command_ || timed_out_) ? MotorMode::Damping : MotorMode::Command;
 }
 
 void CommandGate::reset(JointCommand initial) {

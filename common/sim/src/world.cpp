@@ -27,6 +27,13 @@ void World::set_command(const JointCommand& command) {
 }
 
 void World::set_motor_mode(MotorMode mode) { impl_->mode = mode; }
+
+void World::set_gravity(const Vec3& gravity) {
+  ensure(gravity.allFinite(), "sim: gravity must be finite, got ({}, {}, {})", gravity.x(), gravity.y(), gravity.z());
+  impl_->config.gravity = gravity;
+  dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
+}
+const Vec3& World::gravity() const { return impl_->config.gravity; }
 MotorMode World::motor_mode() const { return impl_->mode; }
 const JointCommand& World::command() const { return impl_->command; }
 

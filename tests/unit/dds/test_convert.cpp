@@ -3,6 +3,7 @@
 // PlanRequest and back, and bad samples rejected with the field named.
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -11,6 +12,7 @@
 #include "mato/dds/convert_plan.hpp"
 #include "mato/dds/convert_robot.hpp"
 #include "mato/dds/convert_trajectory.hpp"
+#include "mato/dds/validate.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 
 namespace mato::dds {
@@ -125,8 +127,15 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   state.imu.angular_velocity = Vec3(1, 2, 3);
   state.imu.linear_acceleration = Vec3(0, 0, 9.81);
   state.foot_contact = {true, false, false, true};
+  state.sim_time = 2'500'000'001;
+  for (int leg = 0; leg < kNumLegs; ++leg) state.foot_force.col(leg) = Vec3(leg, -0.5 * leg, 20.0 + leg);
+  state.foot_force_source = ForceSource::estimated;
 
   const mato_msg_RobotState msg = to_msg(state);
+  EXPECT_EQ(msg.sim_time_ns, 2'500'000'001);
+  EXPECT_EQ(msg.foot_force[2][1], -1.0) << "foot_force[leg][axis]";
+  EXPECT_EQ(msg.foot_force[3][2], 23.0);
+  EXPECT_EQ(msg.foot_force_source, mato_msg_FORCE_ESTIMATED);
   EXPECT_EQ(msg.base_source, mato_msg_BASE_ESTIMATED);
   EXPECT_EQ(msg.joints.position[3], state.q[10]);
   EXPECT_EQ(msg.joints.velocity[3], state.v[9]);
@@ -144,6 +153,22 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   EXPECT_EQ(back.imu.angular_velocity, state.imu.angular_velocity);
   EXPECT_EQ(back.imu.linear_acceleration, state.imu.linear_acceleration);
   EXPECT_EQ(back.foot_contact, state.foot_contact);
+  EXPECT_EQ(back.sim_time, state.sim_time);
+  EXPECT_EQ(back.foot_force, state.foot_force);
+  EXPECT_EQ(back.foot_force_source, ForceSource::estimated);
+}
+
+TEST(ConvertRobot, BadSimTimeOrFootForceIsRejectedNamingTheField) {
+  mato_msg_RobotState msg = to_msg(RobotStateData{});
+  EXPECT_EQ(msg.foot_force_source, mato_msg_FORCE_NONE) << "by default no forces are claimed";
+  msg.foot_force[1][2] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(validate(msg), "RobotState.foot_force[1][2] is +Inf");
+  msg.foot_force[1][2] = 0.0;
+  msg.sim_time_ns = -1;
+  EXPECT_EQ(validate(msg), "RobotState.sim_time_ns = -1 ns is negative");
+  msg.sim_time_ns = 0;
+  msg.foot_force_source = static_cast<mato_msg_ForceSource>(7);
+  EXPECT_EQ(validate(msg), "RobotState.foot_force_source = 7 is not a valid enumerator");
 }
 
 TEST(ConvertRobot, CommandRoundTripsAndBadOnesAreRejected) {

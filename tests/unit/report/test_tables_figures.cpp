@@ -72,3 +72,15 @@ TEST(Figures, SemiAxesNeedTheirCentroidalKnots) {
 
 }  // namespace
 }  // namespace mato::report
+
+namespace mato::report {
+namespace {
+
+TEST(Figures, NoPlansNoSeries) {
+  // Nothing to compare: the report lists the figure as not drawn instead of drawing the ground.
+  EXPECT_TRUE(foot_height_figure("feet", {{"alternating", motion::Trajectory{}}}, {1, 2}, 0.0).series.empty());
+  EXPECT_TRUE(tracking_yaw_figure("yaw", {}).series.empty());
+}
+
+}  // namespace
+}  // namespace mato::report

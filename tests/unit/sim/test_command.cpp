@@ -1,4 +1,5 @@
-// Bad commands are rejected and the last valid one holds; silence and e-stops mean damping.
+// Bad commands are rejected and the last valid one holds; silence and e-stops mean damping
+// (the e-stop latched until an explicit clear, as in the gateway).
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -77,13 +78,41 @@ TEST(CommandGate, SilenceLongerThanTheTimeoutMeansDamping) {
   EXPECT_EQ(gate.timeouts(), 2u);
 }
 
-TEST(CommandGate, EstopMeansDampingUntilReleased) {
+TEST(CommandGate, EstopLatchesUntilAnExplicitClearAndAFreshCommand) {
   CommandGate gate(limits(), 0.1, JointCommand::zero(kNumJoints));
   ASSERT_FALSE(gate.offer(valid_command(), 0.0).has_value());
+  EXPECT_FALSE(gate.clear_estop()) << "nothing latched, nothing to clear";
   gate.set_estop(true);
   EXPECT_EQ(gate.update(0.01), MotorMode::Damping);
+  EXPECT_FALSE(gate.clear_estop()) << "a clear while a source is engaged does nothing";
+  gate.set_estop(false);  // the source released, but nobody cleared
+  ASSERT_FALSE(gate.offer(valid_command(), 0.02).has_value());
+  EXPECT_EQ(gate.update(0.02), MotorMode::Damping) << "released is not cleared: still latched";
+  EXPECT_TRUE(gate.estopped());
+  EXPECT_TRUE(gate.clear_estop());
+  EXPECT_FALSE(gate.estopped());
+  EXPECT_TRUE(gate.awaiting_command());
+  EXPECT_EQ(gate.update(0.03), MotorMode::Damping) << "a command from before the clear does not count";
+  ASSERT_FALSE(gate.offer(valid_command(), 0.04).has_value());
+  EXPECT_EQ(gate.update(0.04), MotorMode::Command);
+  EXPECT_EQ(gate.estops(), 1u);
+  // A second engagement counts once however often it is repeated, and survives a reset.
+  gate.set_estop(true);
+  gate.set_estop(true);
+  gate.reset(JointCommand::zero(kNumJoints));
+  EXPECT_EQ(gate.update(0.05), MotorMode::Damping);
+  EXPECT_EQ(gate.estops(), 2u);
+}
+
+TEST(CommandGate, RejectedCommandAfterAClearDoesNotReleaseTheDamping) {
+  CommandGate gate(limits(), 0.1, JointCommand::zero(kNumJoints));
+  gate.set_estop(true);
   gate.set_estop(false);
-  EXPECT_EQ(gate.update(0.02), MotorMode::Command);
+  ASSERT_TRUE(gate.clear_estop());
+  JointCommand bad = valid_command();
+  bad.kp[3] = -1.0;
+  ASSERT_TRUE(gate.offer(bad, 0.0).has_value());
+  EXPECT_EQ(gate.update(0.0), MotorMode::Damping);
 }
 
 TEST(CommandGate, ResetReturnsToTheInitialCommand) {

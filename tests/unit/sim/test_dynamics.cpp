@@ -1,6 +1,8 @@
 // ODE's dynamics against mato::model's: one step from rest under given torques, and free fall.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_support.hpp"
 
 namespace mato::sim {
@@ -92,6 +94,33 @@ TEST_P(Dynamics, FreeFallFollowsGravity) {
   }
   // The IMU of a falling body reads no specific force.
   EXPECT_LT(world.state().imu.linear_acceleration.norm(), 1e-6);
+}
+
+TEST_P(Dynamics, GravityChangedMidRunActsFromTheNextStep) {
+  // Earth for 100 steps, then a tilted lunar gravity: the CoM velocity gains exactly g h per
+  // step in each phase (free bodies, internal joint forces cancel), the IMU still reads zero
+  // specific force, and the potential energy uses the new field.
+  const model::Robot& r = test::robot(GetParam());
+  const SimConfig config = test::ideal_config();
+  World world(r, motion::Terrain::none(), config);
+  const VecX q0 = test::standing_q(r, 2.0);
+  world.set_state(q0, VecX::Zero(r.model.nv));
+  world.set_command(JointCommand::hold(q0.tail(kNumJoints), test::standing_gains(r, false), test::standing_gains(r, true)));
+  world.set_motor_mode(MotorMode::Command);
+  const double h = config.time_step;
+  const double mass = model::total_mass(r.model);
+  world.step(100);
+  const Vec3 v_earth = world.centroidal_momentum().head<3>() / mass;
+  EXPECT_LT((v_earth - 100 * h * Vec3(0, 0, -9.81)).norm(), 1e-9);
+  const Vec3 moon(0.3, -0.2, -1.62);
+  world.set_gravity(moon);
+  EXPECT_EQ(world.gravity(), moon);
+  world.step(200);
+  const Vec3 v = world.centroidal_momentum().head<3>() / mass;
+  EXPECT_LT((v - v_earth - 200 * h * moon).norm(), 1e-9);
+  EXPECT_LT(world.state().imu.linear_acceleration.norm(), 1e-6) << "still falling freely";
+  EXPECT_NEAR(world.potential_energy(), -mass * moon.dot(world.center_of_mass()), 1e-9);
+  EXPECT_THROW(world.set_gravity(Vec3(0, std::nan(""), 0)), Error);
 }
 
 TEST_P(Dynamics, ImuReadsGravityAtRest) {

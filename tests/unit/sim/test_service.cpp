@@ -1,10 +1,12 @@
-// mato-sim's own pieces: its config file, the wire conversions, the pacer's bookkeeping.
+// mato-sim's own pieces: its config file, the wire conversions, operator requests, the pacer's
+// bookkeeping.
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "convert.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
+#include "operator_request.hpp"
 #include "pacer.hpp"
 #include "service_config.hpp"
 
@@ -61,6 +63,9 @@ TEST(Convert, StateAndCommandCrossUnchanged) {
   s.tau = VecX::LinSpaced(12, -5.0, 5.0);
   s.foot_contact = {true, false, true, true};
   s.imu.linear_acceleration = Vec3(0.1, 0.2, 9.7);
+  s.step = 1234;
+  s.time = 1234 * 0.001;
+  for (int leg = 0; leg < kNumLegs; ++leg) s.foot_force.col(leg) = Vec3(0.5 * leg, -leg, 20.0 + leg);
   const dds::RobotStateData back = dds::from_msg([&] {
     mato_msg_RobotState msg = dds::to_msg(robot_state_of(s));
     msg.header.stamp_ns = 1;
@@ -72,6 +77,9 @@ TEST(Convert, StateAndCommandCrossUnchanged) {
   EXPECT_EQ(back.tau, motion::JointVector(s.tau));
   EXPECT_EQ(back.foot_contact, s.foot_contact);
   EXPECT_EQ(back.base_source, dds::BaseSource::ground_truth);
+  EXPECT_EQ(back.sim_time, 1'234'000'000) << "sim time in whole nanoseconds";
+  EXPECT_EQ(back.foot_force, s.foot_force);
+  EXPECT_EQ(back.foot_force_source, dds::ForceSource::ground_truth);
 
   dds::JointCommandData c;
   c.q_des.setConstant(0.3);
@@ -82,6 +90,48 @@ TEST(Convert, StateAndCommandCrossUnchanged) {
   EXPECT_EQ(j.kp, VecX(c.kp));
   EXPECT_EQ(j.leg_mode[1], sim::LegMode::LowTorque);
   EXPECT_EQ(j.leg_mode[2], sim::LegMode::Disabled);
+}
+
+TEST(OperatorRequest, SimControlAndSignalsMapToTheSameRequests) {
+  mato_msg_SimControl msg{};
+  msg.header.seq = 7;
+  msg.request = mato_msg_SIM_RESET;
+  msg.spawn = mato_msg_SIM_SPAWN_CONFIGURED;
+  OperatorRequest r = request_of(msg, 0.3);
+  EXPECT_EQ(r.action, OperatorAction::Reset);
+  EXPECT_FALSE(r.spawn.has_value()) << "configured: the spawn mato-sim started with";
+  EXPECT_EQ(r.seq, 7u);
+  msg.spawn = mato_msg_SIM_SPAWN_AIR;
+  r = request_of(msg, 0.3);
+  ASSERT_TRUE(r.spawn);
+  EXPECT_EQ(r.spawn->mode, sim::SpawnMode::InAir);
+  EXPECT_EQ(r.spawn->drop_height, 0.3) << "drop height 0: the configured one";
+  msg.drop_height = 0.05;
+  EXPECT_EQ(request_of(msg, 0.3).spawn->drop_height, 0.05);
+  msg.spawn = mato_msg_SIM_SPAWN_STANDING;
+  EXPECT_EQ(request_of(msg, 0.3).spawn->mode, sim::SpawnMode::Standing);
+  msg.request = mato_msg_SIM_STEP;
+  msg.steps = 12;
+  r = request_of(msg, 0.3);
+  EXPECT_EQ(r.action, OperatorAction::Step);
+  EXPECT_EQ(r.steps, 12u);
+  msg.request = mato_msg_SIM_SET_GRAVITY;
+  msg.gravity[2] = -1.62;
+  EXPECT_EQ(request_of(msg, 0.3).gravity, Vec3(0.0, 0.0, -1.62));
+  msg.request = mato_msg_SIM_PAUSE;
+  EXPECT_EQ(request_of(msg, 0.3).action, OperatorAction::Pause);
+  msg.request = mato_msg_SIM_RESUME;
+  EXPECT_EQ(request_of(msg, 0.3).action, OperatorAction::Resume);
+
+  r = request_of(ControlRequest::Reset);
+  EXPECT_EQ(r.action, OperatorAction::Reset);
+  EXPECT_FALSE(r.seq.has_value());
+  EXPECT_FALSE(r.spawn.has_value());
+  EXPECT_EQ(request_of(ControlRequest::TogglePause).action, OperatorAction::TogglePause);
+  EXPECT_THROW(request_of(ControlRequest::None), Error);
+  // A toggle reports what it did.
+  EXPECT_EQ(to_msg(OperatorAction::TogglePause, true), mato_msg_SIM_PAUSE);
+  EXPECT_EQ(to_msg(OperatorAction::TogglePause, false), mato_msg_SIM_RESUME);
 }
 
 TEST(Pacer, CountsOverrunsAndSkipsWhenFarBehind) {

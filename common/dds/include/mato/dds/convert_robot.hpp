@@ -11,6 +11,8 @@
 namespace mato::dds {
 
 enum class BaseSource { ground_truth, estimated, unknown };
+// Where RobotStateData::foot_force came from (simulator, estimator, nowhere).
+enum class ForceSource { ground_truth, estimated, none };
 enum class LegMode { disabled, enabled, low_torque };
 
 struct ImuData {
@@ -28,6 +30,11 @@ struct RobotStateData {
   motion::JointVector tau = motion::JointVector::Zero();  // measured joint torques
   ImuData imu;
   motion::ContactSet foot_contact{};
+  // The source's own clock: sim time since the last reset (mato-sim), loop time since start
+  // (mato-gateway). Monotonic within a run; header stamps are the wall clock.
+  Nanoseconds sim_time = 0;
+  motion::LegVectors foot_force = motion::LegVectors::Zero();  // N, world, ground on each foot
+  ForceSource foot_force_source = ForceSource::none;
 };
 
 struct JointCommandData {

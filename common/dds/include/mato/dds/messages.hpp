@@ -9,6 +9,7 @@
 #include "mato/msg/execution.h"
 #include "mato/msg/plan.h"
 #include "mato/msg/robot.h"
+#include "mato/msg/sim.h"
 #include "mato/msg/status.h"
 #include "mato/msg/trajectory.h"
 
@@ -34,6 +35,8 @@ MATO_DDS_MESSAGE(GatewayStatus)
 MATO_DDS_MESSAGE(ExecutionRequest)
 MATO_DDS_MESSAGE(PlanCancel)
 MATO_DDS_MESSAGE(WorkerStatus)
+MATO_DDS_MESSAGE(SimControl)
+MATO_DDS_MESSAGE(SimStatus)
 #undef MATO_DDS_MESSAGE
 
 // A generated C struct that is the type of a topic.

@@ -22,5 +22,11 @@ inline constexpr TopicSpec<mato_msg_GatewayStatus> gateway_status{"mato/gateway_
 inline constexpr TopicSpec<mato_msg_ExecutionRequest> execution_request{"mato/execution_request", profiles::command};
 inline constexpr TopicSpec<mato_msg_PlanCancel> plan_cancel{"mato/plan_cancel", profiles::latched};
 inline constexpr TopicSpec<mato_msg_WorkerStatus> worker_status{"mato/worker_status", profiles::latched};
+// Operator requests to mato-sim: reliable and volatile like commands, but every request counts
+// (a reset followed by "step 5" must do both), so both ends queue up to 32.
+inline constexpr TopicSpec<mato_msg_SimControl> sim_control{
+    "mato/sim_control", {.name = "command_queue", .reliability = Reliability::reliable,
+                         .durability = Durability::volatile_, .history_depth = 32}};
+inline constexpr TopicSpec<mato_msg_SimStatus> sim_status{"mato/sim_status", profiles::latched};
 
 }  // namespace mato::dds::topics

@@ -7,6 +7,10 @@
 // and no timeout runs: a simulator started before its controller keeps the robot standing.
 // Once commands have been received, silence longer than `timeout` means damping until the
 // next valid command.
+//
+// The e-stop latches, as the gateway's does: once engaged, damping until an explicit clear
+// while no source is engaged any more, and after the clear until the next valid command (a
+// command accepted before the clear does not count: the controller must show it is there).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,7 +27,10 @@ class CommandGate {
   // Accepts the command (returns nullopt) or rejects it with the reason; a rejected command
   // changes nothing: the last valid one holds.
   std::optional<std::string> offer(const JointCommand& command, double now);
-  void set_estop(bool engaged) { estop_ = engaged; }
+  // Whether any e-stop source is engaged now. Engaging latches; releasing alone does not clear.
+  void set_estop(bool engaged);
+  // An explicit clear: releases the latch if no source is engaged; returns whether it did.
+  bool clear_estop();
   // Counts a command refused before it could be offered (e.g. malformed on the wire).
   void note_rejected() { ++rejected_; }
 
@@ -31,15 +38,20 @@ class CommandGate {
   MotorMode update(double now);
   const JointCommand& command() const { return command_; }
 
-  // Back to `initial`, as before any command (a simulator reset).
+  // Back to `initial`, as before any command (a simulator reset). The e-stop stays as it is.
   void reset(JointCommand initial);
 
-  bool estopped() const { return estop_; }
+  // Latched: from the first engagement to the clear.
+  bool estopped() const { return estop_latched_; }
+  bool estop_engaged() const { return estop_engaged_; }
+  // After a clear, until the next valid command.
+  bool awaiting_command() const { return awaiting_command_; }
   bool timed_out() const { return timed_out_; }
   bool received_any() const { return last_accepted_.has_value(); }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
   std::uint64_t timeouts() const { return timeouts_; }
+  std::uint64_t estops() const { return estops_; }  // engagements (entries into the latch)
   double timeout() const { return timeout_; }
 
  private:
@@ -47,7 +59,10 @@ class CommandGate {
   double timeout_;
   JointCommand command_;
   std::optional<double> last_accepted_;  // time of the last valid command
-  bool estop_ = false;
+  bool estop_engaged_ = false;
+  bool estop_latched_ = false;
+  bool awaiting_command_ = false;
+  std::uint64_t estops_ = 0;
   bool timed_out_ = false;
   std::uint64_t accepted_ = 0;
   std::uint64_t rejected_ = 0;

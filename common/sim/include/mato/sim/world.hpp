@@ -47,6 +47,10 @@ class World {
   // (check with check_command first: this throws on a wrong size, clamps nothing else).
   void set_command(const JointCommand& command);
   void set_motor_mode(MotorMode mode);
+  // Gravity (world frame, m/s^2) from the next step on: the bodies, the IMU's specific force and
+  // potential_energy() all follow it. Throws if not finite.
+  void set_gravity(const Vec3& gravity);
+  const Vec3& gravity() const;
   MotorMode motor_mode() const;
   const JointCommand& command() const;
 

@@ -1,0 +1,141 @@
+// `mato plan --motion FILE [--iterations N | --hierarchical] [--out plan.json] [--json] [--local]
+// [--timeout S]`: plans a motion with the planning services over DDS (or in this process with
+// --local), shows the progress, writes the trajectory and prints its Table I row.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <random>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "mato/core/error.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/motion/trajectory_json.hpp"
+#include "plan_command.hpp"
+
+namespace mato::cli {
+namespace {
+
+constexpr const char* kDescription = R"(Sends the motion as a PlanRequest to mato-cen (which runs the centroidal solves and hands
+each whole-body solve to a mato-wbd worker) on the DDS domain of MATO_DOMAIN_ID (0 by default;
+CYCLONEDDS_URI picks the Cyclone profile), shows the progress on stderr, and once the plan is
+done writes the trajectory and prints its Table I row (CEN and WBD seconds summed over the
+iterations; CoM, EE and AM residuals of the last iteration: the sum over knots of the Euclidean
+norm of the CEN - WBD error). --local runs the same alternation in this process without DDS.
+
+--out plan.json writes the trajectory as JSON (mato.trajectory format) and as CSV beside it
+(plan.csv). --json prints one JSON line on stdout instead of the table:
+  {"status": "done"|"failed"|"cancelled", "reason", "cen_s", "wbd_s",
+   "residuals": {"com", "ee", "am"}, "final_yaw_deg", "iterations": [{"cen_s", "wbd_s", "residuals"}]}
+Exit status: 0 when the plan is done, 1 when it failed, was cancelled or timed out, 2 for bad
+arguments or files. Ctrl-C cancels the plan on mato-cen.)";
+
+std::uint64_t fresh_plan_id() {
+  std::random_device device;
+  std::uint64_t id = 0;
+  while (id == 0) id = (static_cast<std::uint64_t>(device()) << 32) ^ device() ^ static_cast<std::uint64_t>(getpid());
+  return id;
+}
+
+class PlanCommand final : public Command {
+ public:
+  std::string name() const override { return "plan"; }
+  std::string summary() const override {
+    return "plan a motion with mato-cen + mato-wbd over DDS (or --local), write the trajectory, print Table I";
+  }
+
+  void configure(CLI::App& app) override {
+    app.footer(kDescription);
+    app.add_option("--motion", motion_path_, "motion spec (deploy/motions/*.yaml)")->required()->check(CLI::ExistingFile);
+    auto* iterations = app.add_option("--iterations", iterations_, "alternating CEN-WBD iterations (default: the spec's)")
+                           ->check(CLI::Range(1, 64));
+    app.add_flag("--hierarchical", hierarchical_, "one iteration: CEN, then WBD tracking it")->excludes(iterations);
+    app.add_option("--out", out_path_, "trajectory file (JSON; a CSV is written beside it)");
+    app.add_flag("--json", json_, "print one machine-readable JSON line on stdout");
+    app.add_flag("--local", local_, "plan in this process, without DDS");
+    app.add_option("--timeout", timeout_s_, "seconds to wait for the plan (DDS)")->check(CLI::PositiveNumber);
+    app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
+    app.add_option("--plan-id", plan_id_, "plan id (default: random; re-using one gets that plan's result again)");
+    app.add_flag("--quiet", quiet_, "no progress line");
+  }
+
+  int run() override {
+    namespace fs = std::filesystem;
+    if (robots_dir_.empty()) robots_dir_ = (fs::path(motion_path_).parent_path() / ".." / "robots").lexically_normal().string();
+    motion::MotionSpec spec = motion::load_motion_spec(motion_path_, robots_dir_);
+    if (hierarchical_) spec.options.consensus_iterations = 1;
+    else if (iterations_ > 0) spec.options.consensus_iterations = iterations_;
+    const std::uint64_t id = plan_id_ != 0 ? plan_id_ : fresh_plan_id();
+    if (!quiet_)
+      std::fprintf(stderr, "mato plan: %s, %d iteration(s), %s\n", spec.name.c_str(), spec.options.consensus_iterations,
+                   local_ ? "in this process" : fmt::format("plan id {} over DDS", id).c_str());
+
+    const plan::Outcome outcome =
+        local_ ? plan::plan_local(spec, robots_dir_, quiet_)
+               : plan::plan_remote(spec, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
+    if (outcome.trajectory && !out_path_.empty()) {
+      motion::save_trajectory(*outcome.trajectory, out_path_);
+      fs::path csv = out_path_;
+      csv.replace_extension(".csv");
+      plan::write_csv(*outcome.trajectory, csv.string());
+      if (!quiet_) std::fprintf(stderr, "mato plan: wrote %s and %s\n", out_path_.c_str(), csv.c_str());
+    }
+    const std::string row = plan::table_row(spec.name, spec.options.consensus_iterations, outcome, true);
+    if (json_) {
+      std::fprintf(stderr, "%s\n", row.c_str());
+      std::cout << plan::json_line(outcome) << std::endl;
+    } else {
+      std::cout << row << std::endl;
+    }
+    if (!outcome.done()) std::fprintf(stderr, "mato plan: %s: %s\n", outcome.status.c_str(), outcome.reason.c_str());
+    return outcome.done() ? 0 : 1;
+  }
+
+ private:
+  std::string motion_path_;
+  int iterations_ = 0;
+  bool hierarchical_ = false;
+  std::string out_path_;
+  bool json_ = false;
+  bool local_ = false;
+  double timeout_s_ = 900.0;
+  std::string robots_dir_;
+  std::uint64_t plan_id_ = 0;
+  bool quiet_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> make_plan_command() { return std::make_unique<PlanCommand>(); }
+
+namespace plan {
+
+ProgressLine::ProgressLine() : tty_(isatty(STDERR_FILENO) == 1) {}
+
+void ProgressLine::show(const std::string& text, bool changed) {
+  if (tty_) {
+    std::fprintf(stderr, "\r%-*s", static_cast<int>(width_), text.c_str());
+    width_ = std::max(width_, text.size());
+    open_ = true;
+  } else if (changed) {
+    std::fprintf(stderr, "%s\n", text.c_str());
+  }
+  std::fflush(stderr);
+}
+
+void ProgressLine::finish() {
+  if (tty_ && open_) std::fprintf(stderr, "\n");
+  open_ = false;
+}
+
+std::string progress_text(int iteration, int max_iterations, const std::string& stage,
+                          const motion::ConsensusResiduals* residuals, double elapsed_s) {
+  std::string text = fmt::format("iteration {}/{} {}", iteration, max_iterations, stage);
+  if (residuals) text += fmt::format(" | CoM {:.3g} m, EE {:.3g} m, AM {:.3g}", residuals->com, residuals->ee, residuals->am);
+  return text + fmt::format(" | {:.1f} s", elapsed_s);
+}
+
+}  // namespace plan
+}  // namespace mato::cli

@@ -1,0 +1,71 @@
+#pragma once
+// `mato plan`: a motion spec in, a plan out, over DDS (mato-cen + mato-wbd) or in this process
+// (--local). The pieces: plan_command.cpp (options, flow), plan_command_remote.cpp (the DDS
+// client), plan_command_local.cpp (consensus::plan), plan_command_output.cpp (files, Table I
+// row, the --json line).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "mato/motion/motion_spec.hpp"
+#include "mato/motion/residuals.hpp"
+#include "mato/motion/trajectory.hpp"
+
+namespace mato::cli {
+
+std::unique_ptr<Command> make_plan_command();
+
+namespace plan {
+
+struct IterationLine {
+  int iteration = 0;
+  double cen_s = 0.0;
+  double wbd_s = 0.0;
+  motion::ConsensusResiduals residuals;
+};
+
+// What either pipeline produced.
+struct Outcome {
+  std::string status = "failed";  // done | failed | cancelled
+  std::string reason;
+  std::vector<IterationLine> iterations;
+  std::optional<motion::Trajectory> trajectory;  // when done
+  double elapsed_s = 0.0;                        // wall clock seen by the client
+  bool done() const { return status == "done"; }
+};
+
+// One live line on stderr: rewritten in place on a terminal, one line per change otherwise.
+class ProgressLine {
+ public:
+  ProgressLine();
+  void show(const std::string& text, bool changed);
+  void finish();
+
+ private:
+  bool tty_;
+  bool open_ = false;
+  std::size_t width_ = 0;
+};
+
+std::string progress_text(int iteration, int max_iterations, const std::string& stage,
+                          const motion::ConsensusResiduals* residuals, double elapsed_s);
+
+struct RemoteOptions {
+  std::uint64_t plan_id = 0;
+  double timeout_s = 900.0;
+  bool quiet = false;  // no progress line
+};
+Outcome plan_remote(const motion::MotionSpec& spec, const RemoteOptions& options);
+Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet);
+
+// Output.
+double final_yaw_deg(const motion::Trajectory& trajectory);  // unwrapped along the knots
+std::string json_line(const Outcome& outcome);
+std::string table_row(const std::string& motion, int iterations, const Outcome& outcome, bool with_header);
+void write_csv(const motion::Trajectory& trajectory, const std::string& path);
+
+}  // namespace plan
+}  // namespace mato::cli

@@ -1,0 +1,114 @@
+// `mato plan` output: the --json line, the Table I row, the CSV file, the final yaw.
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/fmt/fmt.h>
+
+#include "mato/core/error.hpp"
+#include "mato/motion/legs.hpp"
+#include "plan_command.hpp"
+
+namespace mato::cli::plan {
+
+namespace {
+
+nlohmann::json residuals_json(const motion::ConsensusResiduals& r) {
+  return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}};
+}
+
+double yaw_of(const motion::TrajectoryKnot& knot) {
+  const Mat3 r = knot.orientation().normalized().toRotationMatrix();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+}  // namespace
+
+double final_yaw_deg(const motion::Trajectory& trajectory) {
+  if (trajectory.empty()) return 0.0;
+  double yaw = yaw_of(trajectory.knots.front());
+  double previous = yaw;
+  for (std::size_t k = 1; k < trajectory.size(); ++k) {
+    const double wrapped = yaw_of(trajectory.knots[k]);
+    yaw += std::remainder(wrapped - previous, 2.0 * std::numbers::pi);  // shortest step: knots are close
+    previous = wrapped;
+  }
+  return yaw * 180.0 / std::numbers::pi;
+}
+
+std::string json_line(const Outcome& o) {
+  double cen = 0.0, wbd = 0.0;
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const IterationLine& it : o.iterations) {
+    cen += it.cen_s;
+    wbd += it.wbd_s;
+    iterations.push_back({{"cen_s", it.cen_s}, {"wbd_s", it.wbd_s}, {"residuals", residuals_json(it.residuals)}});
+  }
+  const motion::ConsensusResiduals last = o.iterations.empty() ? motion::ConsensusResiduals{} : o.iterations.back().residuals;
+  nlohmann::json j;
+  j["status"] = o.status;
+  j["reason"] = o.reason;
+  j["cen_s"] = cen;
+  j["wbd_s"] = wbd;
+  j["residuals"] = residuals_json(last);
+  j["final_yaw_deg"] = o.trajectory ? nlohmann::json(final_yaw_deg(*o.trajectory)) : nlohmann::json(nullptr);
+  j["iterations"] = iterations;
+  return j.dump();
+}
+
+std::string table_row(const std::string& motion, int iterations, const Outcome& o, bool with_header) {
+  double cen = 0.0, wbd = 0.0;
+  for (const IterationLine& it : o.iterations) {
+    cen += it.cen_s;
+    wbd += it.wbd_s;
+  }
+  const motion::ConsensusResiduals r = o.iterations.empty() ? motion::ConsensusResiduals{} : o.iterations.back().residuals;
+  const std::string planner = iterations == 1 ? "hierarchical" : fmt::format("alternating x{}", iterations);
+  std::string out;
+  if (with_header)
+    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>9}  {}\n", "motion", "planner", "CEN s", "WBD s",
+                       "CoM m", "EE m", "AM", "status");
+  out += fmt::format("{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>9.3f}  {}", motion, planner, cen, wbd, r.com,
+                     r.ee, r.am, o.status);
+  return out;
+}
+
+void write_csv(const motion::Trajectory& trajectory, const std::string& path) {
+  std::ofstream out(path);
+  ensure(out.good(), "cannot write '{}'", path);
+  static const char* kQ[] = {"px", "py", "pz", "qx", "qy", "qz", "qw"};
+  static const char* kV[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  static const char* kAxis[] = {"x", "y", "z"};
+  out << "t";
+  for (const char* n : kQ) out << ',' << n;
+  for (int j = 0; j < kNumJoints; ++j) out << ",q" << j;
+  for (const char* n : kV) out << ',' << n;
+  for (int j = 0; j < kNumJoints; ++j) out << ",dq" << j;
+  for (int j = 0; j < kNumJoints; ++j) out << ",tau" << j;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (const char* a : kAxis) out << ",f_" << motion::leg_name(leg) << '_' << a;
+  for (const char* n : {"kx", "ky", "kz", "lx", "ly", "lz"}) out << ',' << n;
+  for (const char* a : kAxis) out << ",com_" << a;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (const char* a : kAxis) out << ",foot_" << motion::leg_name(leg) << '_' << a;
+  for (int leg = 0; leg < kNumLegs; ++leg) out << ",contact_" << motion::leg_name(leg);
+  out << '\n';
+  for (const motion::TrajectoryKnot& k : trajectory.knots) {
+    out << fmt::format("{}", k.time);
+    for (int i = 0; i < k.q.size(); ++i) out << fmt::format(",{}", k.q[i]);
+    for (int i = 0; i < k.v.size(); ++i) out << fmt::format(",{}", k.v[i]);
+    for (int i = 0; i < k.tau.size(); ++i) out << fmt::format(",{}", k.tau[i]);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (int a = 0; a < 3; ++a) out << fmt::format(",{}", k.forces(a, leg));
+    for (int i = 0; i < 6; ++i) out << fmt::format(",{}", k.h[i]);
+    for (int a = 0; a < 3; ++a) out << fmt::format(",{}", k.com[a]);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (int a = 0; a < 3; ++a) out << fmt::format(",{}", k.feet(a, leg));
+    for (int leg = 0; leg < kNumLegs; ++leg) out << ',' << (k.contacts[static_cast<std::size_t>(leg)] ? 1 : 0);
+    out << '\n';
+  }
+  ensure(out.good(), "error writing '{}'", path);
+}
+
+}  // namespace mato::cli::plan

@@ -1,0 +1,251 @@
+// `mato report [--store DIR] [--out DIR] [--compute]`: the paper's Table I and figures from the
+// stored plans and sim flights (report_store.hpp), as an HTML page with PNG and SVG figures
+// (drawn by gnuplot) and a Markdown summary (results.md, for docs/RESULTS.md).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "deploy_dir.hpp"
+#include "mato/consensus/plan.hpp"
+#include "mato/core/error.hpp"
+#include "mato/model/urdf_loader.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/motion/trajectory_json.hpp"
+#include "mato/report/figures.hpp"
+#include "mato/report/flight_log.hpp"
+#include "mato/report/flight_metrics.hpp"
+#include "mato/report/table_one.hpp"
+#include "report_store.hpp"
+
+namespace mato::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Variant {
+  std::string name;
+  consensus::ConsensusOptions options;
+};
+
+std::vector<Variant> variants_for(const std::string& motion) {
+  consensus::ConsensusOptions alternating, hierarchical, srbm;
+  alternating.policy = consensus::ConsensusPolicy::fixed(3);
+  hierarchical.policy = consensus::ConsensusPolicy::hierarchical();
+  srbm.planner = consensus::PlannerKind::SrbmIk;
+  std::vector<Variant> v{{"alternating", alternating}, {"hierarchical", hierarchical}};
+  if (motion == "twisting_jump") v.push_back({"srbm_ik", srbm});
+  return v;
+}
+
+// A flight's plan file is a plan record or a bare trajectory.
+motion::Trajectory load_plan_trajectory(const std::string& path) {
+  std::ifstream in(path);
+  ensure(in.good(), "flight plan '{}': cannot open", path);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (text.find("\"mato.plan\"") != std::string::npos) return report::plan_record_from_json(text, path).trajectory;
+  return motion::trajectory_from_json(text, path);
+}
+
+struct Flight {
+  FlightEntry entry;
+  report::TrackingSeries series;
+  report::FlightMetrics metrics;
+};
+
+class ReportCommand final : public Command {
+ public:
+  std::string name() const override { return "report"; }
+  std::string summary() const override {
+    return "Table I and the paper's figures from stored plans and sim flights (HTML, PNG, SVG)";
+  }
+
+  void configure(CLI::App& app) override {
+    app.add_option("--store", store_, "report store: plans/ and flights/ (default ./mato-store)");
+    app.add_option("--out", out_, "where the page goes (default <store>/report)");
+    app.add_flag("--compute", compute_, "plan whatever Table I and Fig. 6 need and the store lacks, in-process");
+    app.add_option("--deploy", deploy_, "deploy directory with motions/ and robots/ (default: the installed one)");
+  }
+
+  int run() override {
+    if (out_.empty()) out_ = (fs::path(store_) / "report").string();
+    if (deploy_.empty()) deploy_ = default_deploy_dir();
+    fs::create_directories(out_);
+    fs::create_directories(fs::path(store_) / "plans");
+    if (compute_) compute_missing_plans();
+    write_table_one();
+    load_flights();
+    draw_plan_figures();
+    draw_flight_figures();
+    write_pages();
+    std::printf("report: %s/index.html (%zu figures), %s/results.md\n", out_.c_str(), figures_.size(), out_.c_str());
+    return 0;
+  }
+
+ private:
+  void compute_missing_plans() {
+    for (const auto& paper : report::paper_table_one()) {
+      for (const Variant& variant : variants_for(paper.motion)) {
+        const std::string path = plan_path(store_, paper.motion, variant.name);
+        if (fs::exists(path)) continue;
+        const std::string spec_path = deploy_ + "/motions/" + paper.motion + ".yaml";
+        const auto spec = motion::load_motion_spec(spec_path, deploy_ + "/robots");
+        const auto robot = model::load_robot(deploy_ + "/robots/" + spec.robot + ".yaml");
+        std::printf("report: planning %s (%s) ...\n", paper.motion.c_str(), variant.name.c_str());
+        std::fflush(stdout);
+        const auto start = std::chrono::steady_clock::now();
+        const consensus::PlanResult result = consensus::plan(robot, spec, variant.options);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        report::PlanRecord record = report::record_of(result, variant.name);
+        record.motion = paper.motion;
+        record.robot = spec.robot;
+        report::save_plan_record(record, path);
+        std::printf("report:   %s in %.1f s%s%s\n", record.status.c_str(), seconds, record.reason.empty() ? "" : ": ",
+                    record.reason.c_str());
+      }
+    }
+  }
+
+  std::optional<report::PlanRecord> plan(const std::string& motion, const std::string& variant) {
+    const std::string key = motion + "." + variant;
+    if (!plans_.count(key)) plans_[key] = find_plan(store_, motion, variant);
+    return plans_[key];
+  }
+
+  void write_table_one() {
+    for (const auto& paper : report::paper_table_one()) {
+      rows_.push_back({paper, plan(paper.motion, "alternating"), plan(paper.motion, "hierarchical")});
+    }
+  }
+
+  void load_flights() {
+    for (const FlightEntry& entry : find_flights(store_)) {
+      const auto robot = load_robot_named(entry.robot);
+      const motion::Trajectory trajectory = load_plan_trajectory(entry.plan_path);
+      const report::FlightLog log = report::load_flight_log(entry.log_path, robot.model);
+      Flight f{entry, report::tracking_series(log, trajectory, robot.model, entry.plan_start_s), {}};
+      f.metrics = report::flight_metrics(f.series, log, trajectory, entry.plan_start_s);
+      flights_.push_back(std::move(f));
+    }
+  }
+
+  const model::Robot& load_robot_named(const std::string& name) {
+    if (!robots_.count(name)) robots_.emplace(name, model::load_robot(deploy_ + "/robots/" + name + ".yaml"));
+    return robots_.at(name);
+  }
+
+  void draw(const report::Figure& figure, const std::string& caption) {
+    if (figure.series.empty()) {
+      missing_.push_back(caption);
+      return;
+    }
+    const std::string script = report::write_gnuplot(figure, out_);
+    const std::string command =
+        fmt::format("cd '{}' && gnuplot '{}' 2>&1", out_, fs::path(script).filename().string());
+    const int status = std::system(command.c_str());
+    ensure(status == 0, "report: gnuplot failed on {} (is gnuplot installed? `deploy/mato-dev deps`)", script);
+    figures_.push_back({figure.name, caption});
+  }
+
+  void draw_plan_figures() {
+    auto trajectory = [&](const std::string& motion, const std::string& variant) {
+      const auto record = plan(motion, variant);
+      return record && record->done() ? record->trajectory : motion::Trajectory{};
+    };
+    draw(report::foot_height_figure("fig4_canter_feet",
+                                    {{"one iteration", trajectory("canter", "hierarchical")},
+                                     {"alternating", trajectory("canter", "alternating")}},
+                                    {1, 2}, 0.0),
+         "Fig. 4 analog: FL and HR (the paper's RR) foot height in the canter, after one CEN-WBD iteration "
+         "and after three (the paper compares WBD alone with the alternation)");
+    report::Labelled<motion::Trajectory> zero_g{{"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
+                                                {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
+    draw(report::yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g),
+         "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations");
+    const auto consensus_plan = plan("twisting_jump", "alternating");
+    const auto srbm_plan = plan("twisting_jump", "srbm_ik");
+    report::Labelled<const report::PlanRecord*> axes;
+    if (consensus_plan && consensus_plan->done()) axes.push_back({"CEN-WBD", &*consensus_plan});
+    if (srbm_plan && srbm_plan->done()) axes.push_back({"SRBM+IK", &*srbm_plan});
+    draw(report::semi_axes_figure("fig6_semi_axes", axes),
+         "Fig. 6 analog (left): equimomental ellipsoid semi-axes of the twisting jump, CEN-WBD and SRBM+IK");
+    draw(report::angular_momentum_z_figure("fig6_momentum_z", "Twisting jump: centroidal angular momentum z",
+                                           {{"CEN-WBD", trajectory("twisting_jump", "alternating")},
+                                            {"SRBM+IK", trajectory("twisting_jump", "srbm_ik")}}),
+         "Fig. 6 analog (right): centroidal angular momentum about z, CEN-WBD and SRBM+IK");
+  }
+
+  void draw_flight_figures() {
+    report::Labelled<report::TrackingSeries> twist;
+    for (const Flight& f : flights_) {
+      if (f.entry.motion == "twisting_jump") twist.push_back({f.entry.controller, f.series});
+    }
+    draw(report::tracking_yaw_figure("fig8_yaw", twist),
+         "Fig. 8 analog (yaw): twisting jump executed in mato-sim by each controller against the plan");
+    draw(report::tracking_momentum_figure("fig8_momentum", twist),
+         "Fig. 8 analog (angular momentum): the same flights, angular momentum about z");
+  }
+
+  std::string flights_markdown() const {
+    if (flights_.empty()) return "No flights stored (deploy/mato-dev demo writes them).\n";
+    std::string md =
+        "| motion | controller | yaw change (deg) | planned (deg) | upright | final roll, pitch (deg) | "
+        "max yaw error (deg) | max CoM error (m) | max AM error (kg m^2/s) |\n"
+        "| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: |\n";
+    for (const Flight& f : flights_) {
+      const auto& m = f.metrics;
+      md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {} | {:.1f}, {:.1f} | {:.1f} | {:.3f} | {:.2f} |\n",
+                        f.entry.motion, f.entry.controller, m.yaw_change_deg, m.planned_yaw_change_deg,
+                        m.upright ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg,
+                        m.max_com_error, m.max_angular_momentum_error);
+    }
+    return md;
+  }
+
+  void write_pages() {
+    std::ofstream md(fs::path(out_) / "results.md");
+    md << "# mato results\n\n## Table I: solve times and consensus residuals\n\n"
+       << report::table_one_markdown(rows_) << "\n## Flights in mato-sim\n\n" << flights_markdown()
+       << "\n## Figures\n\n";
+    for (const auto& [name, caption] : figures_) md << "- " << name << ".svg: " << caption << "\n";
+    for (const auto& caption : missing_) md << "- not drawn (no data stored): " << caption << "\n";
+
+    std::ofstream html(fs::path(out_) / "index.html");
+    html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>mato report</title>\n"
+            "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
+            "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}img{max-width:100%}</style>"
+            "</head><body>\n<h1>mato report</h1>\n<h2>Table I: solve times and consensus residuals</h2>\n"
+         << report::table_one_html(rows_) << "<h2>Flights in mato-sim</h2>\n<pre>" << flights_markdown() << "</pre>\n"
+         << "<h2>Figures</h2>\n";
+    for (const auto& [name, caption] : figures_) {
+      html << "<figure><img src=\"" << name << ".svg\" alt=\"" << name << "\"><figcaption>" << caption
+           << " (<a href=\"" << name << ".png\">PNG</a>)</figcaption></figure>\n";
+    }
+    for (const auto& caption : missing_) html << "<p>Not drawn, no data stored: " << caption << "</p>\n";
+    html << "</body></html>\n";
+  }
+
+  std::string store_ = "mato-store";
+  std::string out_;
+  std::string deploy_;
+  bool compute_ = false;
+  std::map<std::string, std::optional<report::PlanRecord>> plans_;
+  std::map<std::string, model::Robot> robots_;
+  std::vector<report::TableOneRow> rows_;
+  std::vector<Flight> flights_;
+  std::vector<std::pair<std::string, std::string>> figures_;
+  std::vector<std::string> missing_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> make_report_command() { return std::make_unique<ReportCommand>(); }
+
+}  // namespace mato::cli

@@ -1,0 +1,68 @@
+#include "report_store.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "mato/core/error.hpp"
+
+namespace mato::cli {
+
+namespace fs = std::filesystem;
+
+std::string plan_path(const std::string& store, const std::string& motion, const std::string& variant) {
+  return (fs::path(store) / "plans" / (motion + "." + variant + ".json")).string();
+}
+
+std::optional<report::PlanRecord> find_plan(const std::string& store, const std::string& motion,
+                                            const std::string& variant) {
+  const std::string path = plan_path(store, motion, variant);
+  if (!fs::exists(path)) return std::nullopt;
+  return report::load_plan_record(path);
+}
+
+std::vector<FlightEntry> find_flights(const std::string& store) {
+  std::vector<FlightEntry> flights;
+  const fs::path root = fs::path(store) / "flights";
+  if (!fs::is_directory(root)) return flights;
+  for (const auto& dir : fs::directory_iterator(root)) {
+    const fs::path file = dir.path() / "flight.json";
+    if (!fs::exists(file)) continue;
+    std::ifstream in(file);
+    nlohmann::json j;
+    FlightEntry e;
+    try {
+      j = nlohmann::json::parse(in);
+      e.motion = j.at("motion").get<std::string>();
+      e.controller = j.at("controller").get<std::string>();
+      e.robot = j.at("robot").get<std::string>();
+      e.plan_start_s = j.at("plan_start_s").get<double>();
+      e.plan_path = (dir.path() / j.at("plan").get<std::string>()).string();
+      e.log_path = (dir.path() / j.at("log").get<std::string>()).string();
+    } catch (const nlohmann::json::exception& error) {
+      fail("flight '{}': {}", file.string(), error.what());
+    }
+    e.directory = dir.path().string();
+    flights.push_back(e);
+  }
+  std::sort(flights.begin(), flights.end(),
+            [](const FlightEntry& a, const FlightEntry& b) { return a.directory < b.directory; });
+  return flights;
+}
+
+void write_flight_entry(const FlightEntry& e) {
+  const nlohmann::json j = {{"motion", e.motion},
+                            {"controller", e.controller},
+                            {"robot", e.robot},
+                            {"plan_start_s", e.plan_start_s},
+                            {"plan", fs::path(e.plan_path).filename().string()},
+                            {"log", fs::path(e.log_path).filename().string()}};
+  const fs::path file = fs::path(e.directory) / "flight.json";
+  std::ofstream out(file);
+  ensure(out.good(), "flight: cannot write '{}'", file.string());
+  out << j.dump(2) << '\n';
+}
+
+}  // namespace mato::cli

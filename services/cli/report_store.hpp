@@ -1,0 +1,33 @@
+#pragma once
+// The report store: what `mato report` reads (and, with --compute, fills).
+//   <store>/plans/<motion>.<variant>.json       plan records (mato::report::PlanRecord);
+//                                               variants: alternating, hierarchical, srbm_ik
+//   <store>/flights/<name>/flight.json           one execution in mato-sim: {"motion",
+//                                               "controller", "robot", "plan_start_s",
+//                                               "plan": "plan.json", "log": "sim.csv"}
+// `deploy/mato-dev demo` writes flights; `mato plan --record` and `mato report --compute` write
+// plans.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mato/report/plan_record.hpp"
+
+namespace mato::cli {
+
+struct FlightEntry {
+  std::string directory;
+  std::string motion, controller, robot;
+  double plan_start_s = 0.0;
+  std::string plan_path, log_path;  // absolute
+};
+
+std::string plan_path(const std::string& store, const std::string& motion, const std::string& variant);
+std::optional<report::PlanRecord> find_plan(const std::string& store, const std::string& motion,
+                                            const std::string& variant);
+// Every <store>/flights/*/flight.json, sorted by directory name. Throws mato::Error naming the
+// file for a malformed one.
+std::vector<FlightEntry> find_flights(const std::string& store);
+void write_flight_entry(const FlightEntry& entry);
+
+}  // namespace mato::cli

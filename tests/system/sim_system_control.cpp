@@ -1,0 +1,181 @@
+// mato-sim's operator interface over DDS, in lock-step so that every number is exact: sim time
+// in RobotState, SIM_STEP while running and paused, pause, reset with a spawn choice, gravity
+// changed at run time, a refused request, ground-truth foot forces carrying the weight, and the
+// latched e-stop (released is not cleared; after the clear, damping until a fresh command).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mato/model/center_of_mass.hpp"
+#include "sim_lockstep_client.hpp"
+#include "sim_test_support.hpp"
+
+namespace mato::test {
+namespace {
+
+constexpr int kStepsPerCommand = 2;
+constexpr Nanoseconds kStepNs = 1'000'000;  // the default 1 kHz physics
+
+std::vector<std::string> lockstep_args() {
+  return {"--motion", kSimMotion, "--clock", "lockstep", "--steps-per-command", std::to_string(kStepsPerCommand),
+          "--spawn", "air", "--drop-height", "0.1", "--log-level", "warn"};
+}
+
+struct Fixture {
+  ChildProcess sim{MATO_SIM_EXECUTABLE, lockstep_args()};
+  dds::Participant participant;
+  LockstepClient client{participant};
+  SimOperator op{participant};
+
+  dds::RobotStateData next() {
+    std::optional<dds::RobotStateData> state = client.next_state(10 * kSecond);
+    if (!state) throw Error("no state from mato-sim");
+    return *state;
+  }
+  dds::RobotStateData tick(const dds::RobotStateData& state, int k) {
+    client.send(hold_command(state, sim_standing_joints(), 80.0, 2.0, k));
+    return next();
+  }
+};
+
+TEST(SimSystemControl, StepPauseResetGravityOverDds) {
+  Fixture f;
+  ASSERT_TRUE(f.client.connect(20 * kSecond)) << "mato-sim did not appear";
+  ASSERT_TRUE(f.op.connect(20 * kSecond));
+  dds::RobotStateData state = f.next();
+  const dds::RobotStateData air_spawn = state;
+  EXPECT_EQ(state.sim_time, 0);
+  EXPECT_EQ(state.foot_force_source, dds::ForceSource::ground_truth);
+  EXPECT_EQ(state.foot_force, motion::LegVectors::Zero()) << "spawned in the air";
+
+  for (int k = 0; k < 10; ++k) state = f.tick(state, k);
+  EXPECT_EQ(state.sim_time, 10 * kStepsPerCommand * kStepNs) << "sim time = ticks x steps x h, exactly";
+
+  // Lock-step, running: SIM_STEP advances now, with the command in force, and publishes.
+  std::uint64_t seq = f.op.send(mato_msg_SIM_STEP, 5);
+  state = f.next();
+  EXPECT_EQ(state.sim_time, 25 * kStepNs);
+  auto status = f.op.answer(seq);
+  ASSERT_TRUE(status) << "no SimStatus answering the step";
+  EXPECT_TRUE(status->last_control_ok);
+  EXPECT_EQ(status->last_control_request, mato_msg_SIM_STEP);
+  EXPECT_EQ(status->steps, 25u);
+  EXPECT_EQ(status->sim_time_ns, 25 * kStepNs);
+  EXPECT_EQ(status->clock, mato_msg_SIM_CLOCK_LOCKSTEP);
+  EXPECT_EQ(status->commands_accepted, 10u);
+  EXPECT_EQ(status->drives, mato_msg_SIM_DRIVES_COMMAND);
+
+  // Paused: a command is taken and does not tick; a step still steps.
+  ASSERT_TRUE(f.op.answer(f.op.send(mato_msg_SIM_PAUSE)).value().paused);
+  f.client.send(hold_command(state, sim_standing_joints(), 80.0, 2.0, 0));
+  EXPECT_FALSE(f.client.next_state(kSecond / 2).has_value()) << "paused, yet a command ticked";
+  f.op.send(mato_msg_SIM_STEP, 3);
+  state = f.next();
+  EXPECT_EQ(state.sim_time, 28 * kStepNs);
+  ASSERT_FALSE(f.op.answer(f.op.send(mato_msg_SIM_RESUME)).value().paused);
+
+  // A request beyond the per-request limit is refused, and says so.
+  status = f.op.answer(f.op.send(mato_msg_SIM_STEP, 1'000'000));
+  ASSERT_TRUE(status);
+  EXPECT_FALSE(status->last_control_ok);
+  EXPECT_NE(std::string(dds::text_of(status->message)).find("at most"), std::string::npos) << dds::text_of(status->message);
+
+  // Reset standing: time 0, the base exactly drop_height below the air spawn.
+  f.op.send(mato_msg_SIM_RESET, 0, mato_msg_SIM_SPAWN_STANDING);
+  state = f.next();
+  EXPECT_EQ(state.sim_time, 0);
+  EXPECT_NEAR(air_spawn.q[2] - state.q[2], 0.1, 1e-12);
+  EXPECT_EQ(state.q.tail<kNumJoints>(), air_spawn.q.tail<kNumJoints>());
+  // Standing still under PD: the ground-truth foot forces carry the weight.
+  dds::JointCommandData still;
+  still.q_des = sim_standing_joints();
+  still.kp.setConstant(80.0);
+  still.kd.setConstant(2.0);
+  still.leg_mode.fill(dds::LegMode::enabled);
+  for (int k = 0; k < 300; ++k) {
+    f.client.send(still);
+    state = f.next();
+  }
+  const double weight = model::total_mass(sim_test_robot().model) * 9.81;
+  EXPECT_NEAR(state.foot_force.row(2).sum(), weight, 0.05 * weight) << "vertical foot forces vs m g";
+  for (bool contact : state.foot_contact) EXPECT_TRUE(contact);
+  std::printf("standing: vertical foot forces %.3f N, m g %.3f N\n", state.foot_force.row(2).sum(), weight);
+
+  // Zero gravity from now on; reset in the air and step paused: the held robot floats in place
+  // (with gravity it would fall g t^2 / 2 = 49 mm in 0.1 s).
+  status = f.op.answer(f.op.send(mato_msg_SIM_SET_GRAVITY, 0, mato_msg_SIM_SPAWN_CONFIGURED, 0.0, Vec3::Zero()));
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->gravity[2], 0.0);
+  f.op.send(mato_msg_SIM_RESET, 0, mato_msg_SIM_SPAWN_AIR, 0.2);
+  const dds::RobotStateData floating = f.next();
+  EXPECT_NEAR(floating.q[2] - air_spawn.q[2], 0.1, 1e-12) << "drop height 0.2 instead of 0.1";
+  f.op.send(mato_msg_SIM_PAUSE);
+  f.op.send(mato_msg_SIM_STEP, 100);
+  state = f.next();
+  EXPECT_EQ(state.sim_time, 100 * kStepNs);
+  EXPECT_NEAR(state.q[2], floating.q[2], 1e-9) << "zero gravity: no fall";
+  EXPECT_NEAR(state.imu.linear_acceleration.norm(), 0.0, 1e-6) << "weightless: no specific force";
+
+  const auto summary = stop_sim(f.sim);
+  EXPECT_EQ(summary.at("resets"), "2");
+  EXPECT_EQ(summary.at("controls"), "10");
+}
+
+TEST(SimSystemControl, EstopLatchesUntilClearedAndAFreshCommand) {
+  Fixture f;
+  ASSERT_TRUE(f.client.connect(20 * kSecond));
+  ASSERT_TRUE(f.op.connect(20 * kSecond));
+  // A command whose torques are recognisable exactly: no gains, a known feed-forward. While it
+  // drives, RobotState's effort equals it bit for bit; damping (tau = -kd qd) never does.
+  const motion::JointVector feed_forward = motion::JointVector::LinSpaced(0.25, 3.0);
+  const auto driving_command = [&](const dds::RobotStateData&) {
+    dds::JointCommandData c;
+    c.tau_ff = feed_forward;
+    c.leg_mode.fill(dds::LegMode::enabled);
+    return c;
+  };
+  const auto damped = [&](const dds::RobotStateData& s) { return s.tau != feed_forward; };
+  dds::RobotStateData state = f.next();
+  f.client.send(driving_command(state));
+  state = f.next();
+  ASSERT_FALSE(damped(state));
+
+  auto engaging = std::make_unique<dds::Writer<mato_msg_EStop>>(f.participant, dds::topics::estop);
+  ASSERT_TRUE(engaging->wait_for_readers(1, 20 * kSecond));
+  mato_msg_EStop msg{};
+  dds::assign(msg.source, "sim_system_test");
+  dds::assign(msg.reason, "test");
+  msg.engaged = true;
+  engaging->publish(msg);
+  auto status = f.op.wait([](const mato_msg_SimStatus& s) { return s.estopped; }, 10 * kSecond);
+  ASSERT_TRUE(status) << "no e-stop in SimStatus";
+  f.client.send(driving_command(state));
+  state = f.next();
+  EXPECT_TRUE(damped(state)) << "e-stop: damping";
+
+  // The engaging writer goes away: released is not cleared.
+  engaging.reset();
+  for (int k = 0; k < 20; ++k) {
+    f.client.send(driving_command(state));
+    state = f.next();
+    ASSERT_TRUE(damped(state)) << "the e-stop did not latch (tick " << k << ")";
+  }
+
+  // An explicit clear: the latch opens, but the drives wait for a command sent after it.
+  dds::Writer<mato_msg_EStop> clearing(f.participant, dds::topics::estop);
+  ASSERT_TRUE(clearing.wait_for_readers(1, 20 * kSecond));
+  msg.engaged = false;
+  dds::assign(msg.reason, "test clears");
+  clearing.publish(msg);
+  status = f.op.wait([](const mato_msg_SimStatus& s) { return !s.estopped; }, 10 * kSecond);
+  ASSERT_TRUE(status) << "the clear did not arrive";
+  EXPECT_EQ(status->drives, mato_msg_SIM_DRIVES_DAMPING) << "cleared, and no command since";
+  f.client.send(driving_command(state));
+  state = f.next();
+  EXPECT_FALSE(damped(state)) << "a fresh command after the clear drives again";
+  const auto summary = stop_sim(f.sim);
+  EXPECT_EQ(summary.at("estops"), "1");
+}
+
+}  // namespace
+}  // namespace mato::test
