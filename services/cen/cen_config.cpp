@@ -1,0 +1,59 @@
+#include "cen_config.hpp"
+
+#include <filesystem>
+
+#include "mato/core/error.hpp"
+#include "mato/core/yaml.hpp"
+
+namespace mato::cen_service {
+
+namespace {
+double seconds_in(const YamlNode& root, const std::string& key, double fallback, double lo, double hi) {
+  const auto node = root.find(key);
+  if (!node) return fallback;
+  const double value = node->as<double>();
+  if (!(value >= lo && value <= hi)) node->fail_here("must be in [{}, {}] s", lo, hi);
+  return value;
+}
+}  // namespace
+
+CenConfig load_cen_config(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  root.expect_only_keys({"robots", "worker_timeout", "worker_wait", "wbd_timeout", "status_period", "keep_plans",
+                         "max_queue", "tolerances", "dds"});
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  CenConfig c;
+  if (auto robots = root.find("robots")) {
+    const std::filesystem::path p = robots->as<std::string>();
+    c.robots_dir = (p.is_relative() ? dir / p : p).lexically_normal().string();
+  }
+  c.worker_timeout = seconds_in(root, "worker_timeout", c.worker_timeout, 0.05, 600.0);
+  c.worker_wait = seconds_in(root, "worker_wait", c.worker_wait, 0.0, 86400.0);
+  c.wbd_timeout = seconds_in(root, "wbd_timeout", c.wbd_timeout, 0.1, 86400.0);
+  c.status_period = seconds_in(root, "status_period", c.status_period, 0.01, 60.0);
+  if (auto node = root.find("keep_plans")) {
+    c.keep_plans = node->as<int>();
+    if (c.keep_plans < 1 || c.keep_plans > 10000) node->fail_here("must be in 1..10000");
+  }
+  if (auto node = root.find("max_queue")) {
+    c.max_queue = node->as<int>();
+    if (c.max_queue < 1 || c.max_queue > 10000) node->fail_here("must be in 1..10000");
+  }
+  if (auto node = root.find("tolerances")) {
+    node->expect_only_keys({"com", "ee", "am"});
+    consensus::Tolerances t{node->get<double>("com"), node->get<double>("ee"), node->get<double>("am")};
+    if (!(t.com >= 0 && t.ee >= 0 && t.am >= 0)) node->fail_here("tolerances must be non-negative");
+    c.tolerances = t;
+  }
+  if (auto dds = root.find("dds")) c.dds = dds::DomainConfig::from_yaml(*dds, dir);
+  return c;
+}
+
+void validate(const CenConfig& c) {
+  ensure(!c.robots_dir.empty(), "mato-cen: no robots directory (give --robots or `robots:` in the config)");
+  ensure(c.worker_timeout > 0 && c.wbd_timeout > 0 && c.status_period > 0 && c.worker_wait >= 0,
+         "mato-cen: timeouts and periods must be positive");
+  ensure(c.keep_plans >= 1 && c.max_queue >= 1, "mato-cen: keep_plans and max_queue must be at least 1");
+}
+
+}  // namespace mato::cen_service

@@ -1,0 +1,28 @@
+#pragma once
+// mato-cen's configuration (services/cen/mato-cen.yaml documents every key). The file overrides
+// the defaults, the command line the file, the environment (MATO_DOMAIN_ID) the DDS domain.
+#include <optional>
+#include <string>
+
+#include "mato/consensus/options.hpp"
+#include "mato/dds/domain.hpp"
+
+namespace mato::cen_service {
+
+struct CenConfig {
+  std::string robots_dir;        // deploy/robots
+  double worker_timeout = 3.0;   // s of heartbeat silence after which a worker is dead
+  double worker_wait = 30.0;     // s a plan waits for a free worker
+  double wbd_timeout = 900.0;    // s one whole-body solve may take
+  double status_period = 1.0;    // s between PlanStatus samples while running
+  int keep_plans = 16;           // finished plans kept published
+  int max_queue = 64;            // waiting requests
+  std::optional<consensus::Tolerances> tolerances;  // early stop of the alternation
+  dds::DomainConfig dds = dds::DomainConfig::from_environment();
+};
+
+CenConfig load_cen_config(const std::string& path);
+// Throws mato::Error naming the bad setting.
+void validate(const CenConfig& config);
+
+}  // namespace mato::cen_service

@@ -1,0 +1,402 @@
+#include "cen_service.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <optional>
+
+#include <spdlog/spdlog.h>
+
+#include "mato/centroidal/problem.hpp"
+#include "mato/consensus/cen_step.hpp"
+#include "mato/consensus/options.hpp"
+#include "mato/dds/convert_consensus.hpp"
+#include "mato/motion/residuals.hpp"
+
+namespace mato::cen_service {
+
+namespace {
+
+constexpr Nanoseconds kPoll = 100'000'000;  // how often waits look at cancels and workers
+
+const char* state_name(mato_msg_PlanState state) {
+  switch (state) {
+    case mato_msg_PLAN_QUEUED: return "queued";
+    case mato_msg_PLAN_RUNNING: return "running";
+    case mato_msg_PLAN_CONVERGED: return "converged";
+    case mato_msg_PLAN_NOT_CONVERGED: return "done (iterations used up)";
+    case mato_msg_PLAN_FAILED: return "failed";
+    case mato_msg_PLAN_CANCELLED: return "cancelled";
+  }
+  return "?";
+}
+
+std::string cut(std::string text, std::size_t n = 255) {
+  if (text.size() > n) text.resize(n);
+  return text;
+}
+
+}  // namespace
+
+CenService::CenService(const CenConfig& config, dds::Participant& participant)
+    : config_(config),
+      participant_(participant),
+      robots_(config.robots_dir),
+      request_reader_(participant, dds::topics::plan_request),
+      cancel_reader_(participant, dds::topics::plan_cancel),
+      worker_reader_(participant, dds::topics::worker_status),
+      answer_reader_(participant, dds::topics::wholebody_reference),
+      reference_writer_(participant, dds::topics::centroidal_reference),
+      trajectory_writer_(participant, dds::topics::trajectory),
+      status_(participant),
+      book_(static_cast<std::size_t>(config.max_queue)),
+      workers_(to_nanoseconds(config.worker_timeout)) {
+  spdlog::info("mato-cen: domain {}, robots in {}, worker timeout {} s, worker wait {} s", participant.domain_id(),
+               robots_.directory(), config_.worker_timeout, config_.worker_wait);
+  planner_ = std::thread([this] { planner_main(); });
+}
+
+CenService::~CenService() {
+  running_ = false;
+  book_.close();
+  if (planner_.joinable()) planner_.join();
+}
+
+// ---------------------------------------------------------------------------------------------
+// DDS thread
+
+int CenService::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool& abandoned) {
+  dds::WaitSet waitset(participant_);
+  waitset.on_data(request_reader_, [this] { take_requests(); });
+  waitset.on_data(cancel_reader_, [this] { take_cancels(); });
+  waitset.on_data(worker_reader_, [this] { take_workers(); });
+  waitset.on_data(answer_reader_, [this] { take_answers(); });
+  waitset.stop_when(stop.guard());
+  const Nanoseconds status_period = to_nanoseconds(config_.status_period);
+  Nanoseconds next_status = monotonic_ns() + status_period;
+  notifier.ready("serving plan requests");
+  while (!stop.requested()) {
+    try {
+      waitset.dispatch(std::min(status_period, kPoll));
+      const Nanoseconds now = monotonic_ns();
+      if (now >= next_status) {
+        status_.refresh(now);
+        next_status = now + status_period;
+      }
+      notifier.watchdog();
+    } catch (const std::exception& e) {  // a bad sample or a DDS hiccup never ends the service
+      spdlog::error("mato-cen: {}", e.what());
+    }
+  }
+  notifier.stopping();
+  running_ = false;
+  book_.close();
+  if (const auto id = book_.running()) book_.cancel(*id, "mato-cen is shutting down");
+  // The planner stops at its next check (within kPoll while waiting for a worker); a CEN solve
+  // in progress cannot be interrupted.
+  for (int i = 0; i < 20 && book_.running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  abandoned = solving_.load() && book_.running().has_value();
+  if (abandoned) spdlog::warn("mato-cen: stopping during a centroidal solve: abandoned");
+  return 0;
+}
+
+void CenService::refuse(std::uint64_t plan_id, const std::string& motion, const std::string& reason) {
+  spdlog::warn("mato-cen: plan {} refused: {}", plan_id, reason);
+  PlanProgress p;
+  p.state = mato_msg_PLAN_FAILED;
+  p.motion = motion;
+  p.error = cut(reason);
+  status_.publish(plan_id, p);
+  retire(plan_id);
+}
+
+void CenService::take_requests() {
+  bool queue_changed = false;
+  for (auto& r : request_reader_.take(16)) {
+    if (!r.meta.instance_alive) continue;
+    const mato_msg_PlanRequest& msg = r.data.get();
+    const std::uint64_t id = msg.plan_id;
+    if (book_.known(id)) {
+      spdlog::info("mato-cen: plan {} requested again: ignored (a plan id is planned once)", id);
+      continue;
+    }
+    const std::string motion = std::memchr(msg.motion, '\0', sizeof msg.motion) ? std::string(dds::text_of(msg.motion)) : "";
+    std::optional<motion::MotionSpec> spec;
+    try {
+      spec = dds::from_msg(msg);  // validates: NaN, ranges, schedule, ...
+    } catch (const std::exception& e) {
+      book_.record_refused(id);
+      refuse(id, motion, fmt::format("invalid request: {}", e.what()));
+      continue;
+    }
+    if (!robots_.known(spec->robot)) {
+      book_.record_refused(id);
+      refuse(id, motion, robots_.unknown_robot_reason(spec->robot));
+      continue;
+    }
+    switch (book_.admit(id, std::move(*spec))) {
+      case PlanBook::Admission::Queued:
+        spdlog::info("mato-cen: plan {} ('{}') queued", id, motion);
+        queue_changed = true;
+        break;
+      case PlanBook::Admission::QueueFull:
+        refuse(id, motion, fmt::format("the queue is full ({} plans waiting)", config_.max_queue));
+        break;
+      case PlanBook::Admission::Duplicate: break;
+    }
+  }
+  if (queue_changed) publish_queue();
+}
+
+void CenService::publish_queue() {
+  const std::vector<std::uint64_t> queued = book_.queued();
+  for (std::size_t i = 0; i < queued.size(); ++i) {
+    PlanProgress p;
+    p.state = mato_msg_PLAN_QUEUED;
+    p.queue_position = static_cast<std::uint32_t>(i);
+    status_.publish(queued[i], p);
+  }
+}
+
+void CenService::take_cancels() {
+  for (auto& r : cancel_reader_.take_valid(16)) {
+    if (!r.meta.instance_alive) continue;
+    const std::uint64_t id = r.data->plan_id;
+    std::string reason(dds::text_of(r.data->reason));
+    if (reason.empty()) reason = "cancelled on request";
+    switch (book_.cancel(id, reason)) {
+      case PlanBook::Cancellation::Dropped: {
+        spdlog::info("mato-cen: queued plan {} cancelled", id);
+        PlanProgress p;
+        p.state = mato_msg_PLAN_CANCELLED;
+        p.error = cut(reason);
+        status_.publish(id, p);
+        retire(id);
+        publish_queue();
+        break;
+      }
+      case PlanBook::Cancellation::Signalled:
+        spdlog::info("mato-cen: running plan {} cancelled; it stops after the solve in progress", id);
+        break;
+      case PlanBook::Cancellation::NotActive: break;
+    }
+  }
+}
+
+void CenService::take_workers() {
+  const Nanoseconds now = monotonic_ns();
+  for (auto& r : worker_reader_.take_valid(32))
+    if (r.meta.instance_alive) workers_.heard(r.data.get(), now);
+}
+
+void CenService::take_answers() {
+  for (auto& r : answer_reader_.take(8)) {
+    if (!r.meta.instance_alive) continue;
+    const mato_msg_WholeBodyReference& msg = r.data.get();
+    try {
+      answers_.post(dds::from_msg(msg));
+    } catch (const std::exception& e) {  // a bad answer fails its iteration rather than hang it
+      dds::WholeBodyAnswer failed;
+      failed.plan_id = msg.plan_id;
+      failed.iteration = msg.iteration;
+      failed.reason = fmt::format("iteration {}: the whole-body answer was malformed: {}", msg.iteration, e.what());
+      spdlog::warn("mato-cen: plan {}: {}", msg.plan_id, failed.reason);
+      answers_.post(std::move(failed));
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Planner thread
+
+void CenService::planner_main() {
+  while (running_) {
+    std::optional<PlanJob> job = book_.next(std::chrono::milliseconds(200));
+    if (!job) continue;
+    publish_queue();
+    try {
+      run_plan(*job);
+    } catch (const std::exception& e) {  // never leaves a plan RUNNING for ever
+      PlanProgress p;
+      p.state = mato_msg_PLAN_FAILED;
+      p.motion = job->spec.name;
+      p.error = cut(fmt::format("mato-cen: {}", e.what()));
+      status_.finished(job->plan_id, p);
+      spdlog::error("mato-cen: plan {}: {}", job->plan_id, e.what());
+    }
+    book_.finish(job->plan_id);
+    retire(job->plan_id);
+  }
+}
+
+void CenService::run_plan(const PlanJob& job) {
+  const std::uint64_t id = job.plan_id;
+  const motion::MotionSpec& spec = job.spec;
+  const Nanoseconds started = monotonic_ns();
+  consensus::ConsensusOptions options;
+  options.policy = config_.tolerances
+                       ? consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations)
+                       : consensus::ConsensusPolicy::from_spec(spec);
+  PlanProgress p;
+  p.state = mato_msg_PLAN_RUNNING;
+  p.motion = spec.name;
+  p.max_iterations = static_cast<std::uint32_t>(options.policy.max_iterations);
+  const double solves = 2.0 * options.policy.max_iterations;
+  std::uint32_t sent_iterations = 0;
+
+  const auto end = [&](mato_msg_PlanState state, std::string reason) {
+    p.state = state;
+    p.phase = mato_msg_PLAN_PHASE_NONE;
+    p.error = cut(reason);
+    if (state == mato_msg_PLAN_CONVERGED || state == mato_msg_PLAN_NOT_CONVERGED) p.progress = 1.0;
+    status_.finished(id, p);
+    for (std::uint32_t i = 1; i <= sent_iterations; ++i) {  // the references served their purpose
+      dds::Sample<mato_msg_CentroidalReference> key;
+      key->plan_id = id;
+      key->iteration = i;
+      reference_writer_.dispose(key.get());
+    }
+    const double total = to_seconds(monotonic_ns() - started);
+    if (state == mato_msg_PLAN_FAILED) spdlog::warn("mato-cen: plan {} failed after {:.1f} s: {}", id, total, reason);
+    else spdlog::info("mato-cen: plan {} {} after {:.1f} s{}{}", id, state_name(state), total, reason.empty() ? "" : ": ", reason);
+  };
+  const auto cancelled = [&] { return job.cancel->load(); };
+
+  spdlog::info("mato-cen: plan {} ('{}', robot '{}', {} iterations) started", id, spec.name, spec.robot,
+               options.policy.max_iterations);
+  status_.running(id, p, started);
+  const model::Robot* robot = nullptr;
+  std::optional<centroidal::CentroidalProblem> problem;
+  try {
+    consensus::check_policy(options.policy);
+    robot = &robots_.get(spec.robot);
+    problem = centroidal::make_problem(spec, *robot);
+  } catch (const std::exception& e) {
+    return end(mato_msg_PLAN_FAILED, fmt::format("cannot set the plan up: {}", e.what()));
+  }
+
+  std::optional<consensus::CenStep> cen;
+  std::optional<dds::WholeBodyAnswer> wbd;
+  std::string worker;
+  for (std::uint32_t iteration = 1;; ++iteration) {
+    if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
+    p.iteration = iteration;
+    p.phase = mato_msg_PLAN_PHASE_CENTROIDAL;
+    status_.running(id, p, started);
+
+    consensus::IterationRecord record;
+    record.iteration = static_cast<int>(iteration);
+    std::optional<consensus::CenStep> step;
+    solving_ = true;
+    try {
+      step = consensus::cen_step(*problem, options.centroidal, wbd ? &wbd->feedback : nullptr,
+                                 options.warm_start_centroidal && cen ? &cen->result : nullptr);
+    } catch (const std::exception& e) {
+      solving_ = false;
+      return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: the centroidal solve threw: {}", iteration, e.what()));
+    }
+    solving_ = false;
+    const centroidal::SolverStats& cs = step->result.stats;
+    record.cen_s = step->seconds;
+    record.cen_status = cs.status;
+    record.cen_message = cs.reason;
+    record.cen_solver_iterations = cs.iterations;
+    p.iterations.push_back(record);
+    p.progress = (2.0 * iteration - 1.0) / solves;
+    if (!step->usable())
+      return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
+                                                   centroidal::to_string(cs.status), cs.reason));
+    if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
+
+    // A worker: the previous iteration's if it is free (it holds the warm start), else any.
+    p.phase = mato_msg_PLAN_PHASE_WHOLEBODY;
+    status_.running(id, p, started);
+    std::optional<std::string> chosen;
+    const Nanoseconds wait_until = monotonic_ns() + to_nanoseconds(config_.worker_wait);
+    while (!(chosen = workers_.pick(worker, monotonic_ns()))) {
+      if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
+      if (monotonic_ns() >= wait_until)
+        return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: no mato-wbd worker was free within {} s "
+                                                     "(is mato-wbd running on this DDS domain?)",
+                                                     iteration, config_.worker_wait));
+      std::this_thread::sleep_for(std::chrono::nanoseconds(kPoll / 2));
+    }
+    worker = *chosen;
+    p.worker = worker;
+    status_.running(id, p, started);
+
+    dds::CentroidalWork work;
+    work.plan_id = id;
+    work.iteration = iteration;
+    work.worker = worker;
+    work.stats = {step->usable(), cs.iterations, cs.solve_time, cs.objective, cs.constraint_violation, cs.ipopt_message};
+    work.spec = spec;
+    work.reference = step->reference;
+    const AnswerBox::Key key{id, iteration};
+    answers_.expect(key);
+    {
+      dds::Sample<mato_msg_CentroidalReference> msg = dds::to_msg(work);
+      reference_writer_.publish(msg);
+    }
+    sent_iterations = iteration;
+    const Nanoseconds sent = monotonic_ns();
+    spdlog::info("mato-cen: plan {} iteration {}: CEN {:.2f} s, reference sent to '{}'", id, iteration, step->seconds,
+                 worker);
+
+    std::optional<dds::WholeBodyAnswer> answer;
+    while (!(answer = answers_.wait(key, kPoll))) {
+      const Nanoseconds now = monotonic_ns();
+      if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
+      if (auto why = workers_.dead(worker, now))
+        return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: {} during the whole-body solve", iteration, *why));
+      if (now - sent > to_nanoseconds(config_.wbd_timeout))
+        return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: no whole-body answer from '{}' within {} s",
+                                                     iteration, worker, config_.wbd_timeout));
+    }
+    record.wbd_ran = !answer->trajectory.empty() || answer->usable;
+    record.wbd_s = answer->stats.solve_time_s;
+    record.wbd_message = answer->stats.message;
+    record.wbd_solver_iterations = answer->stats.solver_iterations;
+    if (!answer->trajectory.empty()) {
+      answer->trajectory.robot = spec.robot;
+      answer->trajectory.motion = spec.name;
+      record.residuals = motion::consensus_residuals(step->trajectory, answer->trajectory);
+      p.residuals = record.residuals;
+    }
+    p.iterations.back() = record;
+    p.progress = 2.0 * iteration / solves;
+    spdlog::info("mato-cen: plan {} iteration {}: WBD {:.2f} s on '{}' (answer after {:.2f} s), residuals CoM {:.3g} "
+                 "EE {:.3g} AM {:.3g}",
+                 id, iteration, record.wbd_s, worker, to_seconds(monotonic_ns() - sent), record.residuals.com,
+                 record.residuals.ee, record.residuals.am);
+    cen = std::move(step);
+    wbd = std::move(answer);
+    if (!wbd->usable) return end(mato_msg_PLAN_FAILED, wbd->reason);
+    if (!consensus::another_iteration(options.policy, static_cast<int>(iteration), record.residuals)) {
+      const std::vector<std::string> names = robot->config.joint_order();
+      dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(wbd->trajectory, id, names);
+      trajectory_writer_.publish(msg);
+      const bool converged = options.policy.tolerances && consensus::within(record.residuals, *options.policy.tolerances);
+      return end(converged ? mato_msg_PLAN_CONVERGED : mato_msg_PLAN_NOT_CONVERGED, "");
+    }
+    status_.running(id, p, started);
+  }
+}
+
+void CenService::retire(std::uint64_t plan_id) {
+  std::lock_guard lock(finished_mutex_);
+  finished_.push_back(plan_id);
+  while (finished_.size() > static_cast<std::size_t>(config_.keep_plans)) {
+    const std::uint64_t old = finished_.front();
+    finished_.pop_front();
+    try {
+      status_.dispose(old);
+      dds::Sample<mato_msg_Trajectory> key;
+      key->plan_id = old;
+      trajectory_writer_.dispose(key.get());  // also for plans that published none
+    } catch (const std::exception& e) {
+      spdlog::debug("mato-cen: retiring plan {}: {}", old, e.what());
+    }
+  }
+}
+
+}  // namespace mato::cen_service

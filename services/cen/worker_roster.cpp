@@ -1,0 +1,51 @@
+#include "worker_roster.hpp"
+
+#include <spdlog/fmt/fmt.h>
+
+#include "mato/dds/sample.hpp"
+
+namespace mato::cen_service {
+
+void WorkerRoster::heard(const mato_msg_WorkerStatus& status, Nanoseconds now) {
+  std::lock_guard lock(mutex_);
+  Worker& w = workers_[std::string(dds::text_of(status.worker))];
+  w.state = status.state;
+  w.last_heard = now;
+  w.solved = status.solved;
+}
+
+std::optional<std::string> WorkerRoster::pick(const std::string& preferred, Nanoseconds now) const {
+  std::lock_guard lock(mutex_);
+  const auto idle = [&](const Worker& w) { return alive(w, now) && w.state == mato_msg_WORKER_IDLE; };
+  if (auto it = workers_.find(preferred); it != workers_.end() && idle(it->second)) return preferred;
+  // Otherwise the idle worker heard most recently (a stale entry is the likeliest to be dead).
+  const std::string* best = nullptr;
+  Nanoseconds best_time = 0;
+  for (const auto& [name, w] : workers_)
+    if (idle(w) && w.last_heard > best_time) {
+      best = &name;
+      best_time = w.last_heard;
+    }
+  if (!best) return std::nullopt;
+  return *best;
+}
+
+std::optional<std::string> WorkerRoster::dead(const std::string& worker, Nanoseconds now) const {
+  std::lock_guard lock(mutex_);
+  auto it = workers_.find(worker);
+  if (it == workers_.end()) return fmt::format("mato-wbd worker '{}' was never heard", worker);
+  if (it->second.state == mato_msg_WORKER_STOPPING) return fmt::format("mato-wbd worker '{}' is stopping", worker);
+  if (now - it->second.last_heard > timeout_)
+    return fmt::format("mato-wbd worker '{}' went silent (no heartbeat for {:.1f} s, timeout {:.1f} s)", worker,
+                       to_seconds(now - it->second.last_heard), to_seconds(timeout_));
+  return std::nullopt;
+}
+
+int WorkerRoster::alive_count(Nanoseconds now) const {
+  std::lock_guard lock(mutex_);
+  int n = 0;
+  for (const auto& [name, w] : workers_) n += alive(w, now) ? 1 : 0;
+  return n;
+}
+
+}  // namespace mato::cen_service

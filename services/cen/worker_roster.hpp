@@ -1,0 +1,44 @@
+#pragma once
+// The mato-wbd workers mato-cen knows, from their WorkerStatus heartbeats (DDS thread writes,
+// planner thread reads). A worker is alive while it has been heard within the timeout and has
+// not said it is stopping; a plan's iteration goes to an alive idle worker, the one that solved
+// the plan's previous iteration when it can (it holds the warm start).
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "mato/core/clock.hpp"
+#include "mato/dds/messages.hpp"
+
+namespace mato::cen_service {
+
+class WorkerRoster {
+ public:
+  explicit WorkerRoster(Nanoseconds timeout) : timeout_(timeout) {}
+
+  void heard(const mato_msg_WorkerStatus& status, Nanoseconds now);
+  // An alive idle worker (`preferred` if it is one), or nullopt.
+  std::optional<std::string> pick(const std::string& preferred, Nanoseconds now) const;
+  // nullopt while `worker` is alive; otherwise why it is not ("no heartbeat for 3.2 s", ...).
+  std::optional<std::string> dead(const std::string& worker, Nanoseconds now) const;
+  // Counts for logs and status.
+  int alive_count(Nanoseconds now) const;
+
+ private:
+  struct Worker {
+    mato_msg_WorkerState state = mato_msg_WORKER_IDLE;
+    Nanoseconds last_heard = 0;
+    std::uint32_t solved = 0;
+  };
+  bool alive(const Worker& w, Nanoseconds now) const {
+    return w.state != mato_msg_WORKER_STOPPING && now - w.last_heard <= timeout_;
+  }
+
+  Nanoseconds timeout_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Worker> workers_;
+};
+
+}  // namespace mato::cen_service

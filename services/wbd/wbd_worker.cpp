@@ -1,0 +1,227 @@
+#include "wbd_worker.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+#include <spdlog/spdlog.h>
+
+#include "mato/consensus/wbd_step.hpp"
+#include "mato/core/clock.hpp"
+
+namespace mato::wbd_service {
+
+namespace {
+// Answers kept published (latched) per worker; older ones are disposed so that a long-running
+// worker does not hold every trajectory it ever computed.
+constexpr std::size_t kPublishedAnswers = 16;
+// (plan, iteration) pairs remembered to ignore replays of references already taken.
+constexpr std::size_t kRememberedKeys = 4096;
+}  // namespace
+
+WbdWorker::WbdWorker(const WorkerConfig& config, dds::Participant& participant)
+    : config_(config),
+      name_(config.worker.empty() ? planning::default_process_name() : config.worker),
+      robots_(config.robots_dir),
+      pool_(config.threads > 1 ? std::make_unique<wholebody::ThreadPool>(config.threads) : nullptr),
+      participant_(participant),
+      reference_reader_(participant, dds::topics::centroidal_reference),
+      answer_writer_(participant, dds::topics::wholebody_reference),
+      status_writer_(participant, dds::topics::worker_status) {
+  spdlog::info("mato-wbd: worker '{}' on domain {}, robots in {}, {} thread(s)", name_, participant.domain_id(),
+               robots_.directory(), config_.threads);
+  solver_ = std::thread([this] { solver_main(); });
+}
+
+WbdWorker::~WbdWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    running_ = false;
+  }
+  wake_.notify_all();
+  if (solver_.joinable()) solver_.join();
+}
+
+// ---------------------------------------------------------------------------------------------
+// DDS thread
+
+int WbdWorker::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool& abandoned) {
+  dds::WaitSet waitset(participant_);
+  waitset.on_data(reference_reader_, [this] { take_references(); });
+  waitset.stop_when(stop.guard());
+  const Nanoseconds period = to_nanoseconds(config_.heartbeat_period);
+  Nanoseconds next_heartbeat = 0;
+  publish_status();
+  notifier.ready(fmt::format("worker {} idle", name_));
+  while (!stop.requested()) {
+    try {
+      waitset.dispatch(std::min<Nanoseconds>(period, 100'000'000));
+      const Nanoseconds now = monotonic_ns();
+      bool changed = false;
+      {
+        std::lock_guard lock(mutex_);
+        changed = std::exchange(status_changed_, false);
+      }
+      if (changed || now >= next_heartbeat) {
+        publish_status();
+        next_heartbeat = now + period;
+      }
+      notifier.watchdog();
+    } catch (const std::exception& e) {  // a bad sample or a DDS hiccup never ends the worker
+      spdlog::error("mato-wbd: {}", e.what());
+    }
+  }
+  notifier.stopping();
+  publish_status(true);
+  status_writer_.wait_for_acks(1'000'000'000);
+  std::lock_guard lock(mutex_);
+  abandoned = current_ != Key{0, 0};
+  if (abandoned)
+    spdlog::warn("mato-wbd: stopping during the solve of plan {} iteration {}: abandoned", current_.first,
+                 current_.second);
+  return 0;
+}
+
+void WbdWorker::take_references() {
+  for (auto& r : reference_reader_.take(8)) {
+    if (!r.meta.instance_alive) continue;
+    const mato_msg_CentroidalReference& msg = r.data.get();
+    // Only the worker field is read before validation: it decides whether this is ours at all.
+    if (std::memchr(msg.worker, '\0', sizeof msg.worker) == nullptr || dds::text_of(msg.worker) != name_) continue;
+    const Key key{msg.plan_id, msg.iteration};
+    Job job{key, std::nullopt, {}};
+    try {
+      job.work = dds::from_msg(msg);
+    } catch (const std::exception& e) {
+      job.refusal = fmt::format("iteration {}: mato-wbd '{}' refused the centroidal reference: {}", msg.iteration,
+                                name_, e.what());
+      spdlog::warn("mato-wbd: plan {}: {}", msg.plan_id, job.refusal);
+    }
+    std::lock_guard lock(mutex_);
+    if (!accepted_.insert(key).second) continue;  // a replay of one already taken
+    if (accepted_.size() > kRememberedKeys) accepted_.erase(accepted_.begin());
+    jobs_.push_back(std::move(job));
+    status_changed_ = true;
+    wake_.notify_one();
+  }
+}
+
+void WbdWorker::publish_status(bool stopping) {
+  dds::Sample<mato_msg_WorkerStatus> msg;
+  dds::assign(msg->worker, name_, "WorkerStatus.worker");
+  msg->heartbeat_period_s = config_.heartbeat_period;
+  {
+    std::lock_guard lock(mutex_);
+    const bool busy = current_ != Key{0, 0} || !jobs_.empty();
+    msg->state = stopping ? mato_msg_WORKER_STOPPING : busy ? mato_msg_WORKER_BUSY : mato_msg_WORKER_IDLE;
+    const Key shown = current_ != Key{0, 0} ? current_ : jobs_.empty() ? Key{0, 0} : jobs_.front().key;
+    msg->plan_id = shown.first;
+    msg->iteration = shown.second;
+    msg->solved = solved_;
+  }
+  status_writer_.publish(msg);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solver thread
+
+void WbdWorker::solver_main() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [this] { return !running_ || !jobs_.empty(); });
+      if (!running_) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      current_ = job.key;
+      status_changed_ = true;
+    }
+    dds::WholeBodyAnswer answer;
+    if (job.work) {
+      answer = solve(*job.work);
+    } else {
+      answer.plan_id = job.key.first;
+      answer.iteration = std::max<std::uint32_t>(job.key.second, 1);
+      answer.reason = job.refusal;
+    }
+    answer.worker = name_;
+    try {
+      publish_answer(answer);
+    } catch (const std::exception& e) {  // mato-cen must still hear that this iteration failed
+      spdlog::error("mato-wbd: plan {} iteration {}: could not send the answer: {}", answer.plan_id,
+                    answer.iteration, e.what());
+      dds::WholeBodyAnswer failure;
+      failure.plan_id = answer.plan_id;
+      failure.iteration = answer.iteration;
+      failure.worker = name_;
+      failure.reason = fmt::format("iteration {}: mato-wbd '{}' could not send its answer: {}", answer.iteration,
+                                   name_, e.what());
+      try {
+        publish_answer(failure);
+      } catch (const std::exception& again) {
+        spdlog::error("mato-wbd: {}", again.what());
+      }
+    }
+    std::lock_guard lock(mutex_);
+    current_ = {0, 0};
+    ++solved_;
+    status_changed_ = true;
+  }
+}
+
+dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
+  dds::WholeBodyAnswer answer;
+  answer.plan_id = work.plan_id;
+  answer.iteration = work.iteration;
+  const wholebody::WholeBodySolution* previous = nullptr;
+  if (auto it = previous_.find(work.plan_id); it != previous_.end() && it->second.iteration + 1 == work.iteration)
+    previous = &it->second.solution;
+  spdlog::info("mato-wbd: plan {} ('{}') iteration {}: solving {} knots{}", work.plan_id, work.spec.name,
+               work.iteration, work.reference.knots.size(), previous ? " from the previous solution" : "");
+  try {
+    const model::Robot& robot = robots_.get(work.spec.robot);
+    consensus::WbdStep step = consensus::wbd_step(robot, work.spec, work.reference, options_.wholebody,
+                                                  options_.warm_start_wholebody ? previous : nullptr, pool_.get());
+    const wholebody::SolveResult& s = step.solution.solver;
+    answer.usable = step.usable();
+    answer.stats = {s.converged(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};
+    if (!answer.usable)
+      answer.reason = fmt::format("iteration {}: the whole-body solve ended {} (gaps {:.2e}): {}", work.iteration,
+                                  wholebody::to_string(s.status), s.gap_norm, s.message);
+    answer.trajectory = std::move(step.trajectory);
+    answer.feedback = std::move(step.feedback);
+    spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s", work.plan_id,
+                 work.iteration, wholebody::to_string(s.status), s.iterations, step.seconds);
+    if (config_.warm_start_plans > 0) {
+      if (!previous_.contains(work.plan_id)) previous_order_.push_back(work.plan_id);
+      previous_[work.plan_id] = {work.iteration, std::move(step.solution)};
+      while (previous_order_.size() > static_cast<std::size_t>(config_.warm_start_plans)) {
+        previous_.erase(previous_order_.front());
+        previous_order_.pop_front();
+      }
+    }
+  } catch (const std::exception& e) {
+    answer = {};
+    answer.plan_id = work.plan_id;
+    answer.iteration = work.iteration;
+    answer.reason = fmt::format("iteration {}: the whole-body solve threw: {}", work.iteration, e.what());
+    spdlog::warn("mato-wbd: plan {}: {}", work.plan_id, answer.reason);
+  }
+  return answer;
+}
+
+void WbdWorker::publish_answer(const dds::WholeBodyAnswer& answer) {
+  dds::Sample<mato_msg_WholeBodyReference> msg = dds::to_msg(answer);
+  answer_writer_.publish(msg);
+  answered_.push_back({answer.plan_id, answer.iteration});
+  while (answered_.size() > kPublishedAnswers) {
+    dds::Sample<mato_msg_WholeBodyReference> key;
+    key->plan_id = answered_.front().first;
+    key->iteration = answered_.front().second;
+    answer_writer_.dispose(key.get());
+    answered_.pop_front();
+  }
+}
+
+}  // namespace mato::wbd_service

@@ -1,0 +1,92 @@
+#pragma once
+// mato-wbd: a whole-body worker. It answers every CentroidalReference addressed to it (by
+// worker name; mato-cen assigns each iteration to one worker) with a WholeBodyReference of the
+// same plan id and iteration, and announces itself with a WorkerStatus heartbeat. Two threads:
+//  * the DDS thread (the caller of run()): takes references, queues the ones for this worker,
+//    publishes the heartbeat at a fixed period whatever the solver is doing (so that mato-cen
+//    can tell a long solve from a dead worker), pets the systemd watchdog;
+//  * the solver thread: one consensus::wbd_step at a time, started from the previous
+//    iteration's solution of the same plan when it has one (the warm start of the in-process
+//    planner), then publishes the answer.
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include "mato/consensus/options.hpp"
+#include "mato/core/systemd_notify.hpp"
+#include "mato/dds/convert_consensus.hpp"
+#include "mato/dds/dds.hpp"
+#include "mato/wholebody/executor.hpp"
+#include "robot_catalog.hpp"
+#include "worker_config.hpp"
+
+namespace mato::wbd_service {
+
+class WbdWorker {
+ public:
+  WbdWorker(const WorkerConfig& config, dds::Participant& participant);
+  ~WbdWorker();
+  WbdWorker(const WbdWorker&) = delete;
+  WbdWorker& operator=(const WbdWorker&) = delete;
+
+  const std::string& name() const { return name_; }
+  // Serves until `stop`; returns the exit status. A solve still running then is abandoned:
+  // run() reports WORKER_STOPPING and returns true in `abandoned` (the caller exits at once
+  // instead of waiting for it).
+  int run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool& abandoned);
+
+ private:
+  using Key = std::pair<std::uint64_t, std::uint32_t>;  // plan id, iteration
+  // A reference addressed to this worker: the work, or why it cannot be done (a bad sample).
+  struct Job {
+    Key key;
+    std::optional<dds::CentroidalWork> work;
+    std::string refusal;
+  };
+  struct Previous {
+    std::uint32_t iteration = 0;
+    wholebody::WholeBodySolution solution;
+  };
+
+  void take_references();
+  void publish_status(bool stopping = false);
+  void solver_main();
+  dds::WholeBodyAnswer solve(const dds::CentroidalWork& work);
+  void publish_answer(const dds::WholeBodyAnswer& answer);
+
+  WorkerConfig config_;
+  std::string name_;
+  planning::RobotCatalog robots_;  // solver thread only
+  consensus::ConsensusOptions options_;
+  std::unique_ptr<wholebody::ThreadPool> pool_;
+
+  dds::Participant& participant_;
+  dds::Reader<mato_msg_CentroidalReference> reference_reader_;
+  dds::Writer<mato_msg_WholeBodyReference> answer_writer_;  // solver thread
+  dds::Writer<mato_msg_WorkerStatus> status_writer_;        // DDS thread
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Job> jobs_;
+  std::set<Key> accepted_;            // every (plan, iteration) taken, so a replay is not solved twice
+  Key current_{0, 0};                 // being solved ({0, 0}: none)
+  std::uint32_t solved_ = 0;
+  bool status_changed_ = true;
+  bool running_ = true;
+
+  std::map<std::uint64_t, Previous> previous_;  // solver thread: warm starts by plan
+  std::deque<std::uint64_t> previous_order_;
+  std::deque<Key> answered_;                    // solver thread: answers still published
+  std::thread solver_;
+};
+
+}  // namespace mato::wbd_service

@@ -1,0 +1,23 @@
+#pragma once
+// mato-wbd's configuration (services/wbd/mato-wbd.yaml documents every key). The file overrides
+// the defaults, the command line the file, the environment (MATO_DOMAIN_ID) the DDS domain.
+#include <string>
+
+#include "mato/dds/domain.hpp"
+
+namespace mato::wbd_service {
+
+struct WorkerConfig {
+  std::string robots_dir;         // deploy/robots
+  std::string worker;             // "" -> <host>/<pid>
+  double heartbeat_period = 0.5;  // s
+  int threads = 1;
+  int warm_start_plans = 4;
+  dds::DomainConfig dds = dds::DomainConfig::from_environment();
+};
+
+WorkerConfig load_worker_config(const std::string& path);
+// Throws mato::Error naming the bad setting.
+void validate(const WorkerConfig& config);
+
+}  // namespace mato::wbd_service
