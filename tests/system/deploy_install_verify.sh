@@ -3,7 +3,8 @@
 #   1. `cmake --install` into a fresh prefix gives every unit, target, profile and env file;
 #   2. `systemd-analyze verify` passes on every unit and target (binaries exist, syntax, deps);
 #   3. every ${MATO_*} a unit uses is set by the environment file of each role that runs it;
-#   4. every --flag in an ExecStart= is one the installed binary's --help lists.
+#   4. every --flag in an ExecStart= is one the installed binary's --help lists;
+#   5. every service starts from the installed files and keeps running.
 # Usage: deploy_install_verify.sh <build dir>
 set -euo pipefail
 build=$1
@@ -53,5 +54,28 @@ for unit_file in "$units"/*.service; do
   for flag in $(grep -o -- '--[a-z][a-z0-9-]*' <<<"$exec_line" | sort -u); do
     grep -q -- "$flag" <<<"$help" || fail "$(basename "$unit_file"): $binary has no $flag option"
   done
+done
+# 5. each installed service starts from its unit's command line and the role's env file (with
+#    the loopback profile and the emulated spine standing in for the robot's network and SPI),
+#    and is still running 4 s later: configs and data resolve inside the installed layout.
+for unit_file in "$units"/*.service; do
+  unit=$(basename "$unit_file")
+  env=$(role_env "$unit" | head -1)
+  exec_line=$(grep '^ExecStart=' "$unit_file" | head -1 | sed 's/^ExecStart=//')
+  log=$(mktemp)
+  set +e
+  (
+    set -a
+    . "$env"
+    CYCLONEDDS_URI=file://$prefix/share/mato/dds/loopback.xml
+    MATO_DOMAIN_ID=${MATO_DEPLOY_TEST_DOMAIN:-79}
+    MATO_GATEWAY_SPINE=emulated
+    set +a
+    eval "exec timeout -s TERM 4 $exec_line"
+  ) >"$log" 2>&1
+  status=$?
+  set -e
+  [ $status -eq 124 ] || fail "$unit: '$exec_line' exited with $status within 4 s: $(tail -5 "$log")"
+  rm -f "$log"
 done
 echo "deploy: $(ls "$units" | wc -l) units verified under $prefix"
