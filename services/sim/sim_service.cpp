@@ -144,8 +144,27 @@ void SimService::run_lockstep(const dds::SignalStop& stop, ControlSignals& contr
 void SimService::poll_controls(ControlSignals& controls) {
   for (ControlRequest signal = controls.poll(); signal != ControlRequest::None; signal = controls.poll())
     handle(request_of(signal));
-  for (const auto& sample : control_reader_.take_valid(8)) handle(request_of(sample.data.get(), config_.spawn.drop_height));
+  for (const auto& sample : control_reader_.take(8)) {
+    const mato_msg_SimControl& msg = sample.data.get();
+    if (std::optional<std::string> error = dds::validate(msg)) {
+      refuse(msg, *error);  // answered, so the operator learns why nothing happened
+    } else {
+      handle(request_of(msg, config_.spawn.drop_height));
+    }
+  }
   poll_estop();
+}
+
+void SimService::refuse(const mato_msg_SimControl& msg, const std::string& problem) {
+  ++stats_.controls;
+  last_control_seq_ = msg.header.seq;
+  // An out-of-range request is reported as the previous one: SimStatus carries only valid enums.
+  if (msg.request >= mato_msg_SIM_RESET && msg.request <= mato_msg_SIM_SET_GRAVITY) last_control_request_ = msg.request;
+  last_control_ok_ = false;
+  last_control_problem_ = problem;
+  spdlog::warn("mato-sim: sim_control request refused: {}", problem);
+  status_due_ = true;
+  publish_status();
 }
 
 void SimService::handle(const OperatorRequest& request) {

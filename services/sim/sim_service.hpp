@@ -59,6 +59,8 @@ class SimService {
   // Signals, SimControl requests and e-stops that arrived.
   void poll_controls(ControlSignals& controls);
   void handle(const OperatorRequest& request);
+  // Answers a malformed SimControl (last_control_ok false, the reason in SimStatus.message).
+  void refuse(const mato_msg_SimControl& msg, const std::string& problem);
   // Carries out the request; returns why not, or an empty string.
   std::string carry_out(const OperatorRequest& request);
   void poll_estop();

@@ -80,6 +80,13 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
   EXPECT_FALSE(status->last_control_ok);
   EXPECT_NE(std::string(dds::text_of(status->message)).find("at most"), std::string::npos) << dds::text_of(status->message);
 
+  // A malformed request (a step of no steps) is answered too, naming the field.
+  status = f.op.answer(f.op.send(mato_msg_SIM_STEP, 0));
+  ASSERT_TRUE(status);
+  EXPECT_FALSE(status->last_control_ok);
+  EXPECT_NE(std::string(dds::text_of(status->message)).find("SimControl.steps"), std::string::npos)
+      << dds::text_of(status->message);
+
   // Reset standing: time 0, the base exactly drop_height below the air spawn.
   f.op.send(mato_msg_SIM_RESET, 0, mato_msg_SIM_SPAWN_STANDING);
   state = f.next();
@@ -118,7 +125,7 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
 
   const auto summary = stop_sim(f.sim);
   EXPECT_EQ(summary.at("resets"), "2");
-  EXPECT_EQ(summary.at("controls"), "10");
+  EXPECT_EQ(summary.at("controls"), "11");
 }
 
 TEST(SimSystemControl, EstopLatchesUntilClearedAndAFreshCommand) {
