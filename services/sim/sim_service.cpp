@@ -338,7 +338,7 @@ void SimService::publish_status() {
   mato_msg_SimStatus msg{};
   msg.clock = config_.clock == ClockMode::RealTime ? mato_msg_SIM_CLOCK_REALTIME : mato_msg_SIM_CLOCK_LOCKSTEP;
   msg.paused = paused_;
-  msg.drives = to_msg(gate_.update(world_.time()));
+  msg.drives = to_msg(world_.motor_mode());  // of the last step (a change is published after it)
   msg.estopped = gate_.estopped();
   msg.command_timed_out = gate_.timed_out();
   msg.sim_time_ns = to_nanoseconds(world_.time());
