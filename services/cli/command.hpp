@@ -22,5 +22,6 @@ class Command {
 
 std::unique_ptr<Command> make_model_command();
 std::unique_ptr<Command> make_report_command();
+std::unique_ptr<Command> make_execute_command();
 
 }  // namespace mato::cli
