@@ -134,6 +134,20 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   EXPECT_LT(worst, 1e-6);
 }
 
+// Tolerances above what the first iteration reaches (its residuals, printed by the plan above,
+// are about 0.39 m, 2.8 m, 7.5): the plan stops after one iteration, done.
+TEST(TwistingJump, ToleranceMetStopsEarly) {
+  const PlanResult& reference = alternating().plan;
+  ASSERT_FALSE(reference.iterations.empty());
+  const motion::ConsensusResiduals first = reference.iterations.front().residuals;
+  const Tolerances loose{1.01 * first.com, 1.01 * first.ee, 1.01 * first.am};
+  const PlanResult p = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"),
+                            test::options(ConsensusPolicy::until(loose, 3)));
+  ASSERT_EQ(p.status, PlanStatus::Done) << p.reason;
+  ASSERT_EQ(p.iterations.size(), 1u);
+  EXPECT_TRUE(within(p.final_residuals(), loose));
+}
+
 TEST(TwistingJump, CancelStopsBetweenSolves) {
   std::atomic<bool> cancel{false};
   int calls = 0;
