@@ -5,7 +5,9 @@
 //
 //   consensus_table_one [--motions twisting_jump,canter] [--iterations 3] [--threads 2]
 //                       [--json table_one.json] [--dump dir] [--srbm-ik] [--tight-tracking]
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -78,7 +80,23 @@ nlohmann::json to_json(const consensus::PlanResult& p) {
                           {"wbd_status", r.wbd_ran ? wholebody::to_string(r.wbd_status) : "not run"},
                           {"wbd_iterations", r.wbd_solver_iterations}});
   }
+  // Fig. 6 material: the ellipsoid semi-axes of the final CEN solution and the whole-body l_z.
+  nlohmann::json semi_axes = nlohmann::json::array(), time = nlohmann::json::array(), lz = nlohmann::json::array();
+  for (const Vec3& e : p.semi_axes) semi_axes.push_back({e.x(), e.y(), e.z()});
+  for (const motion::TrajectoryKnot& k : p.trajectory.knots) {
+    time.push_back(k.time);
+    lz.push_back(k.h[5]);
+  }
+  nlohmann::json final_yaw_deg = nullptr;
+  if (!p.trajectory.empty()) {
+    const Mat3 r = p.trajectory.knots.back().orientation().toRotationMatrix();
+    final_yaw_deg = std::atan2(r(1, 0), r(0, 0)) * 180.0 / std::numbers::pi;
+  }
   return {{"planner", consensus::to_string(p.planner)},
+          {"final_yaw_deg", final_yaw_deg},
+          {"semi_axes", semi_axes},
+          {"time", time},
+          {"angular_momentum_z", lz},
           {"status", consensus::to_string(p.status)},
           {"reason", p.reason},
           {"ellipsoid", p.ellipsoid},
