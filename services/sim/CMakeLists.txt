@@ -6,6 +6,7 @@ add_library(mato_sim_service STATIC
   pacer.cpp
   control_signals.cpp
   operator_request.cpp
+  control_client.cpp
   estop_monitor.cpp
   sim_service.cpp)
 target_compile_options(mato_sim_service PRIVATE ${MATO_WARNINGS})

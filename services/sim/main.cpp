@@ -3,12 +3,14 @@
 // anything wrong with the robot, motion or config files is one line on stderr and exit 2.
 #include <cstdio>
 #include <exception>
+#include <iostream>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "control_client.hpp"
 #include "control_signals.hpp"
 #include "mato/core/log.hpp"
 #include "mato/core/systemd_notify.hpp"
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"mato-sim: ODE simulator of a mato robot (JointCommand in, RobotState out)", "mato-sim"};
   Options o;
-  app.add_option("--motion", o.motion, "motion spec (YAML): robot, terrain, gravity, initial pose")->required();
+  app.add_option("--motion", o.motion, "motion spec (YAML): robot, terrain, gravity, initial pose (required to simulate)");
   app.add_option("--robots-dir", o.robots_dir, "directory of <robot>.yaml (default: <motion dir>/../robots)");
   app.add_option("--robot", o.robot, "robot YAML (default: <robots-dir>/<motion's robot>.yaml)");
   app.add_option("--config", o.config, "sim config (YAML: sim, service, dds sections)");
@@ -71,12 +73,39 @@ int main(int argc, char** argv) {
   app.add_option("--command-timeout", o.command_timeout, "sim time without a valid command before damping (s)");
   app.add_option("--log", o.log, "write the full-rate CSV log here");
   app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
+  // The operator's tools for a simulator that is already running (docs/sim.md).
+  app.require_subcommand(0, 1);
+  mato::sim_service::ControlClientOptions control;
+  CLI::App* control_cmd = app.add_subcommand("control", "send a SimControl request and print the SimStatus answering it");
+  control_cmd->add_option("request", control.request, "reset | pause | resume | step | gravity")->required();
+  control_cmd->add_option("--steps", control.steps, "step: physics steps");
+  control_cmd->add_option("--spawn", control.spawn, "reset: configured | standing | air");
+  control_cmd->add_option("--drop-height", control.drop_height, "reset, air: m (0: the simulator's own)");
+  control_cmd->add_option("--gravity", control.gravity, "gravity: x y z (m/s^2)")->expected(3);
+  control_cmd->add_option("--timeout", control.timeout, "s to wait for the simulator's answer");
+  double status_timeout = 10.0;
+  CLI::App* status_cmd = app.add_subcommand("status", "print the simulator's latest SimStatus");
+  status_cmd->add_option("--timeout", status_timeout, "s to wait for a SimStatus");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   mato::setup_logging("mato-sim", o.log_level);
+  if (control_cmd->parsed() || status_cmd->parsed()) {
+    try {
+      const mato::dds::DomainConfig domain = mato::dds::DomainConfig::from_environment();
+      return control_cmd->parsed() ? mato::sim_service::run_control_client(control, domain, std::cout, std::cerr)
+                                   : mato::sim_service::run_status_client(status_timeout, domain, std::cout, std::cerr);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mato-sim: error: %s\n", e.what());
+      return 2;
+    }
+  }
+  if (o.motion.empty()) {
+    std::fprintf(stderr, "mato-sim: error: --motion is required to simulate\n");
+    return 2;
+  }
 
   try {
     namespace fs = std::filesystem;

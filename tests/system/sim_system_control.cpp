@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "mato/model/center_of_mass.hpp"
 #include "sim_lockstep_client.hpp"
@@ -182,6 +184,33 @@ TEST(SimSystemControl, EstopLatchesUntilClearedAndAFreshCommand) {
   EXPECT_FALSE(damped(state)) << "a fresh command after the clear drives again";
   const auto summary = stop_sim(f.sim);
   EXPECT_EQ(summary.at("estops"), "1");
+}
+
+// `mato-sim control` / `mato-sim status` (the shell's side of the same topics) against a
+// running simulator: exit 0 and the answering status when carried out, 1 when refused.
+TEST(SimSystemControl, ShellToolAnswersWithTheSimulatorsStatus) {
+  Fixture f;
+  ASSERT_TRUE(f.op.connect(20 * kSecond));
+  const auto run_tool = [](const std::vector<std::string>& args) {
+    ChildProcess tool(MATO_SIM_EXECUTABLE, args);
+    const std::optional<std::string> line = tool.read_line(20 * kSecond);
+    const std::optional<int> status = tool.wait_exit(20 * kSecond);
+    return std::pair<std::string, int>(line.value_or(""), status.value_or(-1));
+  };
+  auto [line, status] = run_tool({"control", "pause"});
+  EXPECT_EQ(status, 0) << line;
+  EXPECT_NE(line.find("done"), std::string::npos) << line;
+  EXPECT_NE(line.find("paused=1"), std::string::npos) << line;
+  std::tie(line, status) = run_tool({"control", "step", "--steps", "7"});
+  EXPECT_EQ(status, 0) << line;
+  EXPECT_NE(line.find("steps=7 "), std::string::npos) << line;
+  std::tie(line, status) = run_tool({"control", "step", "--steps", "0"});
+  EXPECT_EQ(status, 1) << "a refused request: " << line;
+  EXPECT_NE(line.find("SimControl.steps"), std::string::npos) << line;
+  std::tie(line, status) = run_tool({"status"});
+  EXPECT_EQ(status, 0) << line;
+  EXPECT_NE(line.find("clock=lockstep"), std::string::npos) << line;
+  stop_sim(f.sim);
 }
 
 }  // namespace
