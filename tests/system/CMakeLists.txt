@@ -80,3 +80,15 @@ foreach(test_and_domain "flight_twisting_jump;63")
   add_dependencies(${name} mato-mpc mato-sim)
   set_property(TEST ${name} APPEND PROPERTY LABELS control flight)
 endforeach()
+
+# mato-cen + mato-wbd + mato plan (docs/planning.md): the tests start the binaries themselves.
+foreach(test_and_domain "planner_pipeline;31" "planner_worker_failure;32" "planner_requests;33")
+  list(GET test_and_domain 0 name)
+  list(GET test_and_domain 1 domain)
+  mato_add_system_test(${name} ${domain})
+  target_compile_definitions(${name} PRIVATE MATO_CEN_EXECUTABLE="$<TARGET_FILE:mato-cen>"
+    MATO_WBD_EXECUTABLE="$<TARGET_FILE:mato-wbd>" MATO_CLI_EXECUTABLE="$<TARGET_FILE:mato>")
+  target_link_libraries(${name} PRIVATE mato::motion nlohmann_json::nlohmann_json)
+  add_dependencies(${name} mato-cen mato-wbd mato)
+  set_property(TEST ${name} APPEND PROPERTY LABELS planning)
+endforeach()

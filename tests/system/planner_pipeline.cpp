@@ -1,0 +1,101 @@
+// mato-cen + mato-wbd + `mato plan` as separate processes on the loopback profile: the plan
+// that comes over DDS is the plan `mato plan --local` computes in one process (same residuals,
+// same trajectory, within the solvers' tolerance), for a hierarchical trot and for two
+// alternating iterations (where the worker must warm-start iteration 2 from its iteration-1
+// solution as the in-process planner does); re-sending a plan id returns that plan again.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mato/motion/trajectory_json.hpp"
+#include "planner_test_support.hpp"
+
+namespace mato::test::planner {
+namespace {
+
+class PlannerPipeline : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    cen_ = start_cen();
+    wbd_ = start_wbd("pipeline-wbd");
+  }
+  static void TearDownTestSuite() {
+    wbd_.reset();
+    cen_.reset();
+  }
+  static std::unique_ptr<ChildProcess> cen_, wbd_;
+};
+std::unique_ptr<ChildProcess> PlannerPipeline::cen_, PlannerPipeline::wbd_;
+
+// Largest relative difference of two non-negative numbers, floored at 1.
+double relative(double a, double b) { return std::abs(a - b) / std::max({1.0, std::abs(a), std::abs(b)}); }
+
+void expect_same_plan(const std::string& motion, const std::vector<std::string>& extra, const std::string& stem) {
+  const std::string local_path = std::string(MATO_BINARY_DIR) + "/" + stem + "_local.json";
+  const std::string dds_path = std::string(MATO_BINARY_DIR) + "/" + stem + "_dds.json";
+  std::vector<std::string> common{"--motion", motion, "--robots", kRobots};
+  common.insert(common.end(), extra.begin(), extra.end());
+  std::vector<std::string> local_args = common, dds_args = common;
+  local_args.insert(local_args.end(), {"--local", "--out", local_path});
+  dds_args.insert(dds_args.end(), {"--out", dds_path, "--timeout", "200"});
+  const CliPlan local = run_mato_plan(local_args, 240);
+  const CliPlan remote = run_mato_plan(dds_args, 240);
+  ASSERT_EQ(local.status, 0) << local.json.dump();
+  ASSERT_EQ(remote.status, 0) << remote.json.dump();
+  EXPECT_EQ(remote.json["status"], "done");
+  ASSERT_EQ(remote.json["iterations"].size(), local.json["iterations"].size());
+  for (std::size_t i = 0; i < local.json["iterations"].size(); ++i)
+    for (const char* q : {"com", "ee", "am"})
+      EXPECT_LT(relative(remote.json["iterations"][i]["residuals"][q], local.json["iterations"][i]["residuals"][q]), 1e-6)
+          << stem << " iteration " << i + 1 << " " << q;
+  EXPECT_LT(std::abs(remote.json["final_yaw_deg"].get<double>() - local.json["final_yaw_deg"].get<double>()), 1e-6);
+
+  const motion::Trajectory a = motion::load_trajectory(local_path);
+  const motion::Trajectory b = motion::load_trajectory(dds_path);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.robot, b.robot);
+  EXPECT_EQ(a.motion, b.motion);
+  double q = 0, v = 0, tau = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(a.knots[k].time, b.knots[k].time, 1e-9);
+    q = std::max(q, (a.knots[k].q - b.knots[k].q).lpNorm<Eigen::Infinity>());
+    v = std::max(v, (a.knots[k].v - b.knots[k].v).lpNorm<Eigen::Infinity>());
+    tau = std::max(tau, (a.knots[k].tau - b.knots[k].tau).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_LT(q, 1e-6) << stem;
+  EXPECT_LT(v, 1e-5) << stem;
+  EXPECT_LT(tau, 1e-4) << stem;
+  std::printf("%s: local %.2f s (CEN %.2f, WBD %.2f), DDS %.2f s (CEN %.2f, WBD %.2f); max |dq| %.1e |dv| %.1e "
+              "|dtau| %.1e\n",
+              stem.c_str(), local.json["cen_s"].get<double>() + local.json["wbd_s"].get<double>(),
+              local.json["cen_s"].get<double>(), local.json["wbd_s"].get<double>(),
+              remote.json["cen_s"].get<double>() + remote.json["wbd_s"].get<double>(),
+              remote.json["cen_s"].get<double>(), remote.json["wbd_s"].get<double>(), q, v, tau);
+}
+
+TEST_F(PlannerPipeline, HierarchicalTrotOverDdsIsTheLocalPlan) {
+  expect_same_plan(kDeploy + "/motions/trot.yaml", {"--hierarchical"}, "planner_pipeline_trot");
+}
+
+TEST_F(PlannerPipeline, TwoAlternatingIterationsOverDdsAreTheLocalPlan) {
+  expect_same_plan(write_stand_motion("planner_pipeline_stand", 2), {}, "planner_pipeline_stand");
+}
+
+TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {
+  const std::string motion = write_stand_motion("planner_pipeline_repeat", 1);
+  const std::vector<std::string> args{"--motion", motion, "--robots", kRobots, "--plan-id", "4242", "--timeout", "120"};
+  const CliPlan first = run_mato_plan(args, 150);
+  ASSERT_EQ(first.status, 0) << first.json.dump();
+  // The second client gets the latched status and trajectory of plan 4242; a second planning
+  // run would report other solve times.
+  const CliPlan second = run_mato_plan(args, 150);
+  ASSERT_EQ(second.status, 0) << second.json.dump();
+  EXPECT_EQ(second.json, first.json);
+  Observer observer;
+  const auto status = observer.wait_terminal(4242, 10);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state, mato_msg_PLAN_NOT_CONVERGED);  // one fixed iteration, no tolerances
+}
+
+}  // namespace
+}  // namespace mato::test::planner
