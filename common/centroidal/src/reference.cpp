@@ -1,6 +1,7 @@
 #include "mato/centroidal/reference.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "mato/centroidal/problem.hpp"
 #include "mato/core/error.hpp"
@@ -43,6 +44,13 @@ void check_reference(const WholeBodyReference& reference, const CentroidalProble
            "whole-body reference knot {}: inertia is not symmetric", k);
     ensure(Eigen::LLT<Mat3>(ref.inertia).info() == Eigen::Success,
            "whole-body reference knot {}: inertia is not positive definite", k);
+    // Every rigid body's principal moments satisfy I1 + I2 >= I3 (the equimomental ellipsoid
+    // needs it strictly: its squared semi-axes are 5/(2m) (I1 + I2 - I3) and so on).
+    const Vec3 moments = Eigen::SelfAdjointEigenSolver<Mat3>(ref.inertia).eigenvalues();  // ascending
+    ensure(moments[0] + moments[1] > moments[2],
+           "whole-body reference knot {}: inertia has principal moments {:.4g}, {:.4g}, {:.4g}, which break the "
+           "triangle inequality (no rigid body has them)",
+           k, moments[0], moments[1], moments[2]);
   }
 }
 

@@ -86,6 +86,13 @@ TEST(BadInput, MalformedReferenceOrWarmStartIsAnError) {
   inputs.reference = &bad_inertia;
   EXPECT_NE(test::message_of([&] { solve(p, bounded(), inputs); }).find("knot 4: inertia is not positive definite"),
             std::string::npos);
+  WholeBodyReference flat_inertia;  // positive definite, but I1 + I2 < I3: no rigid body
+  flat_inertia.knots.resize(11);
+  flat_inertia.knots[7].inertia = Vec3(0.01, 0.02, 0.05).asDiagonal();
+  inputs.reference = &flat_inertia;
+  EXPECT_NE(test::message_of([&] { solve(p, bounded(), inputs); }).find("knot 7: inertia has principal moments 0.01, "
+                                                                        "0.02, 0.05, which break the triangle"),
+            std::string::npos);
   CentroidalResult other;
   other.trajectory.knots.resize(5);
   SolveInputs warm;
