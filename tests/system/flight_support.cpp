@@ -70,12 +70,13 @@ std::string output_path(const std::string& name) {
   return (dir / name).string();
 }
 
-const OfflinePlan* offline_plan(const std::string& motion) {
+const OfflinePlan* offline_plan(const std::string& motion) { return offline_plan(motion, motion_spec(motion)); }
+
+const OfflinePlan* offline_plan(const std::string& motion, const motion::MotionSpec& spec) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<OfflinePlan>> cache;
   std::lock_guard lock(mutex);
   if (auto it = cache.find(motion); it != cache.end()) return it->second.get();
-  const motion::MotionSpec spec = motion_spec(motion);
   consensus::ConsensusOptions options;
   options.policy = consensus::ConsensusPolicy::from_spec(spec);
   wholebody::ThreadPool pool(2);
@@ -243,6 +244,10 @@ Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
     out.body_contact = out.body_contact || row.body_contact;
     out.peak_lz = std::abs(s.lz) > std::abs(out.peak_lz) ? s.lz : out.peak_lz;
     out.peak_lz_ref = std::abs(s.lz_ref) > std::abs(out.peak_lz_ref) ? s.lz_ref : out.peak_lz_ref;
+    if (std::abs(t - plan.duration()) < 0.5 * kControlPeriod) {
+      out.yaw_at_plan_end = s.yaw;
+      out.up_at_plan_end = s.up;
+    }
     if (t <= plan.duration() + 1e-9) {
       const double e_yaw = std::abs(s.yaw - s.yaw_ref), e_lz = std::abs(s.lz - s.lz_ref);
       out.max_yaw_error = std::max(out.max_yaw_error, e_yaw);

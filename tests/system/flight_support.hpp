@@ -29,6 +29,8 @@ struct OfflinePlan {
   std::string summary;  // one line: planner status, iterations, times, residuals
 };
 const OfflinePlan* offline_plan(const std::string& motion);
+// The same for a spec made in the test (cached under `key`).
+const OfflinePlan* offline_plan(const std::string& key, const motion::MotionSpec& spec);
 
 struct FlightOptions {
   std::string motion;                 // deploy/motions/<motion>.yaml: the sim's world, gravity, spawn
@@ -74,6 +76,8 @@ struct TrackingSample {
 struct Tracking {
   std::vector<TrackingSample> samples;  // every control period from the plan's start
   double final_yaw = 0.0;          // rad, mean over the last 0.1 s
+  double yaw_at_plan_end = 0.0;    // rad, at the plan's last knot (a jump: 0.3 s after touchdown)
+  double up_at_plan_end = 1.0;
   double min_up = 1.0;             // worst uprightness from the plan's start on
   double final_height = 0.0;       // m, at the end
   bool body_contact = false;       // anything but a foot touched the ground after the start

@@ -41,10 +41,10 @@ const Flown& flown(const std::string& controller, const std::string& extra = "",
   f.tracking = track(f.run, plan->trajectory);
   write_tracking_csv(output_path("fig8_" + name + ".csv"), f.tracking);
   const Tracking& t = f.tracking;
-  std::printf("twisting jump, %s: yaw %.1f deg (plan %.1f), %s (min up %.2f, body contact %s, height %.3f m); "
+  std::printf("twisting jump, %s: yaw %.1f deg at the plan's end (up %.2f), %.1f deg at the end (plan %.1f), %s (min up %.2f, body contact %s, height %.3f m); "
               "yaw error max %.1f rms %.1f deg; L_z peak %.2f (plan %.2f), error max %.2f rms %.2f kg m^2/s; "
               "plan started at %.3f s; %s%s\n",
-              name.c_str(), t.final_yaw * kDeg, t.samples.empty() ? 0.0 : t.samples.back().yaw_ref * kDeg,
+              name.c_str(), t.yaw_at_plan_end * kDeg, t.up_at_plan_end, t.final_yaw * kDeg, t.samples.empty() ? 0.0 : t.samples.back().yaw_ref * kDeg,
               t.upright() ? "upright" : "NOT upright", t.min_up, t.body_contact ? "yes" : "no", t.final_height,
               t.max_yaw_error * kDeg, t.rms_yaw_error * kDeg, t.peak_lz, t.peak_lz_ref, t.max_lz_error, t.rms_lz_error,
               f.run.plan_start, f.run.sim_summary.c_str(), f.run.problem.empty() ? "" : (" PROBLEM: " + f.run.problem).c_str());
@@ -70,6 +70,17 @@ TEST(FlightTwistingJump, BaselinesFlyTheSamePlan) {
     // The full-centroidal MPC tracks the planned angular momentum best (Fig. 8).
     EXPECT_LT(mpc.tracking.rms_lz_error, f.tracking.rms_lz_error) << controller;
   }
+}
+
+// The pending design question of docs/control.md, measured: the joint PD around the ID torques
+// tracks the plan's joints (the default) or the MPC's own prediction of them.
+TEST(FlightTwistingJump, JointTargetsFromThePlanOrFromThePrediction) {
+  const Flown& plan = flown("centroidal_mpc");
+  const Flown& prediction =
+      flown("centroidal_mpc", "  centroidal_mpc: {joint_targets: prediction}\n", "centroidal_mpc_prediction");
+  ASSERT_TRUE(prediction.run.ok) << prediction.run.problem;
+  // Both are recorded (fig8_centroidal_mpc_prediction.csv); the default must be the better one.
+  EXPECT_LE(plan.tracking.rms_yaw_error, prediction.tracking.rms_yaw_error + 0.5 / kDeg);
 }
 
 }  // namespace
