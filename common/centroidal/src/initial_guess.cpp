@@ -118,8 +118,6 @@ void keep_over_support(const CentroidalProblem& problem, const std::vector<Vec3>
   }
 }
 
-}  // namespace
-
 // Central differences, with the velocities the spec fixes at its target knots.
 std::vector<Vec3> differentiate_with_targets(const std::vector<Vec3>& x, double dt, const CentroidalProblem& problem,
                                              bool linear) {
@@ -131,6 +129,8 @@ std::vector<Vec3> differentiate_with_targets(const std::vector<Vec3>& x, double 
   }
   return rate;
 }
+
+}  // namespace
 
 CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool ellipsoid, const Vec3& half_extent) {
   const int N = problem.knots;
@@ -152,7 +152,6 @@ CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool elli
   bool has_contact = false;
   for (int k = 0; k < N; ++k) has_contact = has_contact || any_contact(problem, k);
   const std::vector<Vec3> theta = ellipsoid && !has_contact ? std::vector<Vec3>(idx(N), rpy0) : rpy;
-
 
   // Feet: keys from the stance phases and the spec's footholds, interpolated in between; before
   // the first and after the last key a foot moves with the trunk.
