@@ -35,21 +35,6 @@ const std::string kDeploy = MATO_DEPLOY_DIR;
 const std::vector<std::string> kMotions = {"twisting_jump", "canter",    "parkour",    "zero_g_reorientation",
                                            "trot",          "canter_a1", "parkour_a1", "zero_g_reorientation_a1"};
 
-// Default options, with limits that leave room for the slowest solve on a loaded machine; the
-// parkour needs a larger kinematic box and force limit (tests/unit/centroidal/test_parkour.cpp).
-CentroidalOptions options_for(const std::string& motion, bool ellipsoid) {
-  CentroidalOptions options;
-  options.ellipsoid = ellipsoid;
-  options.solver.max_iterations = 1000;
-  options.solver.max_cpu_time = 300.0;
-  options.solver.max_wall_time = 600.0;
-  if (motion.rfind("parkour", 0) == 0) {
-    options.constraints.box_half_extent = Vec3(0.225, 0.10, 0.15);
-    options.constraints.max_normal_force_factor = 3.0;
-  }
-  return options;
-}
-
 struct Setup {
   model::Robot robot;
   CentroidalProblem problem;
@@ -65,6 +50,26 @@ const Setup& setup(const std::string& motion) {
     it = cache.emplace(motion, Setup{std::move(robot), std::move(problem)}).first;
   }
   return it->second;
+}
+
+// Default options; the parkour needs a larger kinematic box and force limit
+// (tests/unit/centroidal/test_parkour.cpp). With the spec's ellipsoid setting the limits leave
+// room for the slowest solve on a loaded machine; the other setting keeps the library's default
+// limits (500 iterations, 60 s CPU, 120 s wall): the parkour with the ellipsoid and the zero-g
+// reorientation without it do not solve, and end there.
+CentroidalOptions options_for(const std::string& motion, bool ellipsoid) {
+  CentroidalOptions options;
+  options.ellipsoid = ellipsoid;
+  if (ellipsoid == setup(motion).problem.ellipsoid_default()) {
+    options.solver.max_iterations = 1000;
+    options.solver.max_cpu_time = 300.0;
+    options.solver.max_wall_time = 600.0;
+  }
+  if (motion.rfind("parkour", 0) == 0) {
+    options.constraints.box_half_extent = Vec3(0.225, 0.10, 0.15);
+    options.constraints.max_normal_force_factor = 3.0;
+  }
+  return options;
 }
 
 // Nearest-rank percentile of the repetitions (with few repetitions p99 is their maximum).
