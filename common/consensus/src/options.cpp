@@ -28,6 +28,14 @@ bool another_iteration(const ConsensusPolicy& policy, int completed, const motio
   return !(policy.tolerances && within(last, *policy.tolerances));
 }
 
+wholebody::WholeBodyOptions consensus_wholebody_options() {
+  wholebody::WholeBodyOptions options;
+  options.problem.weights.base_orientation = 100.0;
+  return options;
+}
+
+ConsensusOptions::ConsensusOptions() : wholebody(consensus_wholebody_options()) {}
+
 const char* to_string(PlannerKind kind) {
   switch (kind) {
     case PlannerKind::Consensus: return "consensus";

@@ -44,6 +44,16 @@ TEST(Policy, BadPoliciesAreRefused) {
   EXPECT_EQ(test::message_of([] { check_policy(ConsensusPolicy::until({0, 0, 0}, 1)); }), "");
 }
 
+// The consensus runs WBD with mato::wholebody's weights except the base orientation (x10).
+TEST(Options, WholeBodyDefaultsDifferOnlyInTheBaseOrientationWeight) {
+  const wholebody::CostWeights ours = ConsensusOptions{}.wholebody.problem.weights, theirs;
+  EXPECT_EQ(ours.base_orientation, 10.0 * theirs.base_orientation);
+  EXPECT_EQ(ours.com, theirs.com);
+  EXPECT_EQ(ours.feet_swing, theirs.feet_swing);
+  EXPECT_EQ(ours.momentum, theirs.momentum);
+  EXPECT_EQ(ConsensusOptions{}.wholebody.fddp.max_iterations, wholebody::WholeBodyOptions{}.fddp.max_iterations);
+}
+
 TEST(PlanResult, SumsTimesAndReportsTheLastCompleteIteration) {
   PlanResult p;
   EXPECT_EQ(p.cen_seconds(), 0.0);

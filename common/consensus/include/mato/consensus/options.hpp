@@ -50,7 +50,16 @@ enum class PlannerKind {
 };
 const char* to_string(PlannerKind kind);
 
+// The WBD options the consensus runs with: mato::wholebody's defaults, except the base
+// orientation tracked 10x harder (weight 100 instead of 10). With 10 the WBD of the canter ends
+// 20 deg off CEN's trunk yaw (feet and momentum tracking win over orientation), which is most of
+// its AM residual; with 100 the canter ends within 1 deg and the twisting jump within 0.5 deg of
+// its target (docs/consensus.md).
+wholebody::WholeBodyOptions consensus_wholebody_options();
+
 struct ConsensusOptions {
+  ConsensusOptions();  // wholebody = consensus_wholebody_options(), the rest as written here
+
   PlannerKind planner = PlannerKind::Consensus;
   ConsensusPolicy policy;
   centroidal::CentroidalOptions centroidal;
