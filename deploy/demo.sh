@@ -1,66 +1,174 @@
 #!/usr/bin/env bash
-# The end-to-end demo, called by `deploy/mato-dev demo` after the build.
-# It runs what is built, as separate processes over DDS on the loopback profile, and says
-# plainly what is not built yet. Usage: demo.sh BUILD_DIR [--motion FILE]
+# The end-to-end demo, called by `deploy/mato-dev demo` after the build: the paper's headline
+# result with every piece as its own process over DDS (loopback profile).
+#
+#   1. mato-cen and mato-wbd start; `mato plan` sends the motion to them and waits for the
+#      alternating CEN-WBD plan (3 iterations, the paper's);
+#   2. mato-sim (ODE, lock-step clock: deterministic whatever the machine's load) and mato-mpc
+#      start; mato-mpc receives the latched plan, stands the robot at its first pose and flies it;
+#      `mato execute` records when the plan started;
+#   3. everything is stopped with SIGTERM and must exit cleanly;
+#   4. `mato report` turns the plan and the sim log into a short report and figures (PNG + SVG).
+# The last line is one machine-readable summary:
+#   RESULT motion=... controller=... yaw_deg=... upright=yes|no plan_s=... cen_s=... wbd_s=...
+#          res_com=... res_ee=... res_am=...
+#
+# Usage: demo.sh BUILD_DIR [--motion NAME|FILE] [--controller centroidal_mpc|convex_mpc|joint_pd]
+#                          [--iterations N]
+# Files: BUILD_DIR/demo/<motion>.<controller>/ (logs, plan, sim log, report/).
 set -euo pipefail
-build_dir=$1
-shift || true
+build_dir=$(cd "$1" && pwd)
+shift
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-motion=$repo/deploy/motions/twisting_jump.yaml
+motion=twisting_jump
+controller=centroidal_mpc
+iterations=3
 while [ $# -gt 0 ]; do
   case "$1" in
     --motion) motion=$2; shift 2 ;;
-    *) echo "demo: unknown option $1" >&2; exit 2 ;;
+    --controller) controller=$2; shift 2 ;;
+    --iterations) iterations=$2; shift 2 ;;
+    *) echo "demo: unknown option $1 (--motion, --controller, --iterations)" >&2; exit 2 ;;
   esac
 done
+case "$motion" in
+  */*|*.yaml) motion_file=$(cd "$(dirname "$motion")" && pwd)/$(basename "$motion") ;;
+  *) motion_file=$repo/deploy/motions/$motion.yaml ;;
+esac
+[ -f "$motion_file" ] || { echo "demo: no motion file $motion_file" >&2; exit 2; }
+motion=$(basename "$motion_file" .yaml)
+case "$controller" in
+  centroidal_mpc|convex_mpc|joint_pd) ;;
+  *) echo "demo: unknown controller '$controller' (centroidal_mpc, convex_mpc, joint_pd)" >&2; exit 2 ;;
+esac
+robot=$(sed -n 's/^robot: *\([a-z0-9_]*\).*/\1/p' "$motion_file")
+duration=$(sed -n 's/^duration: *\([0-9.]*\).*/\1/p' "$motion_file")
+robot_yaml=$repo/deploy/robots/$robot.yaml
 
 export CYCLONEDDS_URI=file://$repo/deploy/dds/loopback.xml
 export MATO_DOMAIN_ID=${MATO_DOMAIN_ID:-42}
-work=$(mktemp -d)
+store=$build_dir/demo
+run=$store/flights/$motion.$controller
+rm -rf "$run"
+mkdir -p "$run"
+bin() { echo "$build_dir/services/$1/$2"; }
+mato=$(bin cli mato)
+for exe in "$mato" "$(bin cen mato-cen)" "$(bin wbd mato-wbd)" "$(bin sim mato-sim)" "$(bin mpc mato-mpc)"; do
+  [ -x "$exe" ] || { echo "demo: $exe is not built (deploy/mato-dev build)" >&2; exit 2; }
+done
+start_s=$(date +%s.%N)
+elapsed() { awk -v a="$start_s" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
+
 pids=()
+names=()
 cleanup() {
   for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
   for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
-  rm -rf "$work"
 }
 trap cleanup EXIT
-
-bin() { echo "$build_dir/services/$1/$2"; }
-have() { [ -x "$(bin "$1" "$2")" ]; }
-
-echo "== mato demo: $(basename "$motion" .yaml) on the loopback DDS profile, domain $MATO_DOMAIN_ID"
-
-echo "-- robot model (mato model)"
-"$(bin cli mato)" model "$repo/deploy/robots/mini_cheetah.urdf" \
-  --robot "$repo/deploy/robots/mini_cheetah.yaml" > "$work/model.txt"
-head -n 4 "$work/model.txt"
-
-if have mpc mato-mpc; then
-  echo "-- mato-sim + mato-mpc: the robot is dropped from 0.1 m and held standing for 3 s"
-  "$(bin sim mato-sim)" --motion "$motion" --spawn air --drop-height 0.1 --duration 3 \
-    --log "$work/sim.csv" --log-level warn > "$work/sim.out" 2>&1 &
+start() {  # name, command...: a background service whose output goes to $run/<name>.log
+  local name=$1
+  shift
+  "$@" >"$run/$name.log" 2>&1 &
   pids+=($!)
-  robot=$(sed -n 's/^robot: *\([a-z0-9_]*\).*/\1/p' "$motion")
-  "$(bin mpc mato-mpc)" --robot "$repo/deploy/robots/$robot.yaml" --log-level warn \
-    > "$work/mpc.out" 2>&1 &
-  pids+=($!)
-  wait "${pids[0]}" || true
-  tail -n 1 "$work/sim.out"
-  # Final base height from the full-rate log.
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "base_z") z = i; next }
-           { last = $z } END { if (z) printf "final base height %.3f m (standing pose 0.29 m)\n", last }' \
-    "$work/sim.csv"
+  names+=("$name")
+}
+# SIGTERM every service still running and check each exits with 0 within 10 s.
+stop_all() {
+  local i status ok=0
+  for i in "${!pids[@]}"; do kill -TERM "${pids[$i]}" 2>/dev/null || true; done
+  for i in "${!pids[@]}"; do
+    status=0
+    timeout 10 tail --pid="${pids[$i]}" -f /dev/null || { echo "demo: ${names[$i]} ignored SIGTERM, killing it"; kill -KILL "${pids[$i]}" 2>/dev/null || true; ok=1; }
+    wait "${pids[$i]}" || status=$?
+    if [ "$status" -ne 0 ]; then
+      echo "demo: ${names[$i]} exited with status $status (log: $run/${names[$i]}.log)"
+      tail -n 5 "$run/${names[$i]}.log" | sed 's/^/    /'
+      ok=1
+    fi
+  done
+  pids=()
+  names=()
+  return $ok
+}
+
+echo "== mato demo: $motion ($robot) with $controller; DDS loopback profile, domain $MATO_DOMAIN_ID"
+echo "   files: $run"
+
+echo "-- planning: mato-cen + mato-wbd, 'mato plan' ($iterations alternating iterations)"
+start mato-cen "$(bin cen mato-cen)" --robots "$repo/deploy/robots" --log-level info
+start mato-wbd "$(bin wbd mato-wbd)" --robots "$repo/deploy/robots" --threads 2 --log-level info
+plan_id=$(( $(date +%s) % 1000000 * 1000 + $$ % 1000 ))
+plan_started=$(date +%s.%N)
+if ! "$mato" plan --motion "$motion_file" --iterations "$iterations" --plan-id "$plan_id" --json \
+    --out "$run/plan.json" --timeout 600 >"$run/plan.jsonl" 2>"$run/plan.progress"; then
+  tail -n 3 "$run/plan.progress"
+  echo "RESULT motion=$motion controller=$controller yaw_deg=nan upright=no plan_s=nan cen_s=nan wbd_s=nan res_com=nan res_ee=nan res_am=nan"
+  exit 1
+fi
+plan_s=$(awk -v a="$plan_started" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+grep -v '^{' "$run/plan.progress" | tail -n 2
+plan_json=$(tail -n 1 "$run/plan.jsonl")
+# The --json line's keys are sorted (nlohmann::json): the top-level cen_s is the first "cen_s",
+# the top-level residuals and wbd_s are the last ones (after "iterations").
+first() { grep -o "\"$1\":[-0-9.eE+]*" <<<"$2" | head -1 | cut -d: -f2; }
+last() { grep -o "\"$1\":[-0-9.eE+]*" <<<"$2" | tail -1 | cut -d: -f2; }
+num() { awk -v x="$1" 'BEGIN { printf "%.4g", x }'; }
+cen_s=$(num "$(first cen_s "$plan_json")")
+wbd_s=$(num "$(last wbd_s "$plan_json")")
+res_com=$(num "$(last com "$plan_json")")
+res_ee=$(num "$(last ee "$plan_json")")
+res_am=$(num "$(last am "$plan_json")")
+printf '   planned in %s s (CEN %s s, WBD %s s); residuals CoM %s m, EE %s m, AM %s kg m^2/s\n' \
+  "$plan_s" "$cen_s" "$wbd_s" "$res_com" "$res_ee" "$res_am"
+
+echo "-- flight: mato-sim (ODE, lock-step) + mato-mpc ($controller), 'mato execute' records the start"
+gravity=$(sed -n 's/^gravity: *\[\(.*\)\].*/\1/p' "$motion_file")
+cat >"$run/mato-mpc.yaml" <<EOF
+# mato-mpc for the demo: the sim's lock-step clock, no real-time privileges needed.
+robot: $robot_yaml
+loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}
+status_rate_hz: 20
+contact_sensing: true
+${gravity:+gravity: [$gravity]}
+control:
+  controller: $controller
+  supervisor: {ramp_time: 0.5, settle_time: 0.3, hold_after_end: 1.5}   # the landing is judged 0.5 s after the plan
+EOF
+"$mato" execute --plan-id "$plan_id" --timeout 120 --record "$run" --motion "$motion" \
+  --controller "$controller" --robot "$robot" >"$run/execute.log" 2>&1 &
+execute_pid=$!
+sim_duration=$(awk -v d="$duration" 'BEGIN { print d + 3.5 }')
+start mato-sim "$(bin sim mato-sim)" --motion "$motion_file" --robot "$robot_yaml" --clock lockstep \
+  --steps-per-command 2 --spawn standing --duration "$sim_duration" --log "$run/sim.csv" --log-level warn
+start mato-mpc "$(bin mpc mato-mpc)" --config "$run/mato-mpc.yaml" --log-level warn
+sim_pid=${pids[-2]}
+# mato-sim ends by itself after its sim duration; the rest is stopped below.
+timeout 240 tail --pid="$sim_pid" -f /dev/null || echo "demo: mato-sim did not finish within 240 s"
+execute_status=0
+wait "$execute_pid" || execute_status=$?
+sed 's/^/   /' "$run/execute.log" | grep -v '^ *$' | tail -n 2
+echo "-- stopping every service (SIGTERM)"
+stopped=0
+stop_all || stopped=1
+[ $stopped -eq 0 ] && echo "   all exited cleanly"
+
+echo "-- report: mato report ($store)"
+"$mato" report --store "$store" --out "$run/report" >"$run/report.log" 2>&1 || { tail -n 5 "$run/report.log"; exit 1; }
+flight=$(grep "^FLIGHT motion=$motion controller=$controller " "$run/report.log" | tail -1 || true)
+value() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$flight"; }
+if [ $execute_status -ne 0 ] || [ -z "$flight" ]; then
+  echo "   the plan was not executed (mato execute: $(tail -n 1 "$run/execute.log"))"
+  yaw=nan upright=no
 else
-  echo "-- mato-sim alone (no controller built yet): 1 s of the robot standing, motors time out to damping"
-  "$(bin sim mato-sim)" --motion "$motion" --duration 1 --log-level warn 2>&1 | tail -n 1
+  yaw=$(value yaw_deg)
+  upright=$(value upright)
+  printf '   yaw %s deg (planned %s deg), upright: %s, final roll %s deg, pitch %s deg\n' "$yaw" \
+    "$(value planned_yaw_deg)" "$upright" "$(value final_roll_deg)" "$(value final_pitch_deg)"
+  printf '   worst tracking errors: yaw %s deg, CoM %s m, angular momentum %s kg m^2/s\n' \
+    "$(value max_yaw_error_deg)" "$(value max_com_error_m)" "$(value max_am_error)"
 fi
-
-if have gateway mato-gateway; then
-  echo "-- mato-gateway on the emulated spine (ODE behind the same SPI bytes), no commands: legs stay disabled"
-  "$(bin gateway mato-gateway)" --spine emulated --duration 1 > "$work/gateway.out" 2>&1 || true
-  grep -E "mode|stopped after" "$work/gateway.out" || tail -n 2 "$work/gateway.out"
-fi
-
-echo
-echo "not built yet: the offline planner (common/consensus, mato-cen, mato-wbd, 'mato plan'),"
-echo "so the twisting jump itself cannot run end to end; the demo will once they land."
+echo "   figures (PNG + SVG): $(cd "$run/report" && ls flight_"$motion.$controller"_*.svg 2>/dev/null | tr '\n' ' ')"
+echo "   page: $run/report/index.html; demo took $(elapsed) s"
+echo "RESULT motion=$motion controller=$controller yaw_deg=$yaw upright=$upright plan_s=$plan_s cen_s=$cen_s wbd_s=$wbd_s res_com=$res_com res_ee=$res_ee res_am=$res_am"
+[ "$upright" = yes ] && [ $stopped -eq 0 ]

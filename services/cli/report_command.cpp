@@ -22,6 +22,7 @@
 #include "mato/report/figures.hpp"
 #include "mato/report/flight_log.hpp"
 #include "mato/report/flight_metrics.hpp"
+#include "mato/report/inertia_shape.hpp"
 #include "mato/report/table_one.hpp"
 #include "report_store.hpp"
 
@@ -85,6 +86,7 @@ class ReportCommand final : public Command {
     draw_plan_figures();
     draw_flight_figures();
     write_pages();
+    print_flight_lines();
     std::printf("report: %s/index.html (%zu figures), %s/results.md\n", out_.c_str(), figures_.size(), out_.c_str());
     return 0;
   }
@@ -191,6 +193,38 @@ class ReportCommand final : public Command {
          "Fig. 8 analog (yaw): twisting jump executed in mato-sim by each controller against the plan");
     draw(report::tracking_momentum_figure("fig8_momentum", twist),
          "Fig. 8 analog (angular momentum): the same flights, angular momentum about z");
+    // Every flight on its own: yaw and angular momentum against its plan, and the equimomental
+    // ellipsoid of its plan (the demo's figures).
+    for (const Flight& f : flights_) {
+      const std::string stem = fs::path(f.entry.directory).filename().string();
+      const std::string what = f.entry.motion + " with " + f.entry.controller;
+      report::Figure yaw = report::tracking_yaw_figure("flight_" + stem + "_yaw", {{f.entry.controller, f.series}});
+      yaw.title = "Yaw: " + what;
+      draw(yaw, "Yaw against the plan: " + what);
+      report::Figure momentum =
+          report::tracking_momentum_figure("flight_" + stem + "_momentum", {{f.entry.controller, f.series}});
+      momentum.title = "Angular momentum z: " + what;
+      draw(momentum, "Angular momentum about z against the plan: " + what);
+      const auto& robot = load_robot_named(f.entry.robot);
+      report::PlanRecord shape;
+      shape.centroidal_trajectory = load_plan_trajectory(f.entry.plan_path);
+      shape.semi_axes = report::equimomental_semi_axes(*shape.centroidal_trajectory, robot.model);
+      draw(report::semi_axes_figure("flight_" + stem + "_semi_axes", {{"plan", &shape}}),
+           "Equimomental ellipsoid semi-axes of the plan's I_crb: " + f.entry.motion);
+    }
+  }
+
+  // One line per flight on stdout, for scripts (the demo's RESULT line).
+  void print_flight_lines() const {
+    for (const Flight& f : flights_) {
+      const auto& m = f.metrics;
+      std::printf(
+          "FLIGHT motion=%s controller=%s yaw_deg=%.1f planned_yaw_deg=%.1f upright=%s final_roll_deg=%.1f "
+          "final_pitch_deg=%.1f max_yaw_error_deg=%.1f max_com_error_m=%.3f max_am_error=%.2f\n",
+          f.entry.motion.c_str(), f.entry.controller.c_str(), m.yaw_change_deg, m.planned_yaw_change_deg,
+          m.upright ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg, m.max_com_error,
+          m.max_angular_momentum_error);
+    }
   }
 
   std::string flights_markdown() const {

@@ -68,24 +68,31 @@ FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
                              double plan_start, const UprightCriteria& criteria) {
   ensure(!series.plan_time.empty(), "flight metrics: empty tracking series");
   FlightMetrics m;
-  m.yaw_change_deg = (series.yaw.back() - series.yaw.front()) * kDegrees;
+  const double duration = plan.end_time() - plan.start_time();
+  // The last sample at or before the judging time.
+  std::size_t judged = 0;
+  while (judged + 1 < series.plan_time.size() && series.plan_time[judged + 1] <= duration + criteria.settle_time) ++judged;
+  m.judged_at = series.plan_time[judged];
+  m.yaw_change_deg = (series.yaw[judged] - series.yaw.front()) * kDegrees;
   double planned_yaw = yaw_of(plan.knots.front().orientation());
   const double planned_start = planned_yaw;
   for (const auto& knot : plan.knots) planned_yaw = unwrap_near(yaw_of(knot.orientation()), planned_yaw);
   m.planned_yaw_change_deg = (planned_yaw - planned_start) * kDegrees;
 
-  const FlightSample& last = log.samples.back();
+  const double judged_time = plan_start + m.judged_at;
+  const auto at = std::lower_bound(log.samples.begin(), log.samples.end(), judged_time - 1e-9,
+                                   [](const FlightSample& s, double t) { return s.time < t; });
+  const FlightSample& last = at == log.samples.end() ? log.samples.back() : *at;
   const Vec3 rpy = rpy_of(orientation_of(last.q));
   m.final_roll_deg = rpy[0] * kDegrees;
   m.final_pitch_deg = rpy[1] * kDegrees;
   m.final_height = last.q[2];
   m.planned_final_height = plan.knots.back().q[2];
-  for (const FlightSample& s : log.samples) m.body_contact |= s.time >= plan_start && s.body_contact;
+  for (const FlightSample& s : log.samples) m.body_contact |= s.time >= plan_start && s.time <= judged_time && s.body_contact;
   m.upright = !m.body_contact && std::abs(m.final_roll_deg) <= criteria.max_tilt_deg &&
               std::abs(m.final_pitch_deg) <= criteria.max_tilt_deg &&
               m.final_height >= m.planned_final_height - criteria.max_sag;
 
-  const double duration = plan.end_time() - plan.start_time();
   for (std::size_t i = 0; i < series.plan_time.size(); ++i) {
     if (series.plan_time[i] > duration) break;
     m.max_yaw_error_deg = std::max(m.max_yaw_error_deg, std::abs(series.yaw[i] - series.yaw_ref[i]) * kDegrees);

@@ -11,7 +11,12 @@ struct Cells {
 
 Cells ours(const std::optional<PlanRecord>& record) {
   if (!record) return {"-", "-"};
-  if (!record->done()) return {"failed: " + record->reason, "-"};
+  if (!record->done()) {
+    // The first clause of the reason fits a table cell; the plan record keeps all of it.
+    std::string reason = record->reason.substr(0, record->reason.find(';'));
+    if (reason.size() > 90) reason = reason.substr(0, 87) + "...";
+    return {"failed: " + reason, "-"};
+  }
   const auto r = record->final_residuals();
   return {fmt::format("{:.2f}, {:.2f}", record->cen_seconds(), record->wbd_seconds()),
           fmt::format("{:.4g}, {:.4g}, {:.4g}", r.com, r.ee, r.am)};

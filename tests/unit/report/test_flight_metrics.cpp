@@ -114,6 +114,26 @@ TEST(FlightMetrics, TiltedOrFallenIsNotUpright) {
   EXPECT_FALSE(m.upright);
 }
 
+TEST(FlightMetrics, TheLandingIsJudgedAfterTheSettleTimeNotAtTheLogsEnd) {
+  // 90 deg in 0.5 s, then the log goes on for 1.5 s: held for 0.7 s, then turned back to 0
+  // and fallen over (what a controller does after the plan is not the plan's result).
+  Spin s = spin(std::numbers::pi, 0.5);
+  const FlightSample held = s.log.samples.back();
+  for (int k = 1; k <= 1500; ++k) {
+    FlightSample later = held;
+    later.time = held.time + 0.001 * k;
+    later.v.setZero();
+    if (k > 700) later.q.segment<4>(3) << 0, 0, 0, 1, later.body_contact = true;
+    s.log.samples.push_back(later);
+  }
+  const TrackingSeries series = tracking_series(s.log, s.plan, robot().model, 2.0);
+  const FlightMetrics m = flight_metrics(series, s.log, s.plan, 2.0, UprightCriteria{.settle_time = 0.5});
+  EXPECT_NEAR(m.judged_at, 1.0, 1e-9);
+  EXPECT_NEAR(m.yaw_change_deg, 90.0, 1e-6);
+  EXPECT_TRUE(m.upright);
+  EXPECT_FALSE(m.body_contact);
+}
+
 TEST(FlightMetrics, APlanStartAfterTheLogIsAnError) {
   const Spin s = spin(0.0, 0.1);
   EXPECT_THROW(tracking_series(s.log, s.plan, robot().model, 10.0), Error);

@@ -30,18 +30,22 @@ Vec3 rpy_of(const Quat& orientation);
 TrackingSeries tracking_series(const FlightLog& log, const motion::Trajectory& plan, const model::Model& model,
                                double plan_start);
 
+// The landing is judged `settle_time` after the plan's end (or at the log's end, if sooner):
+// what the plan achieved, not what the controller does afterwards (standing up, walking off).
 struct UprightCriteria {
-  double max_tilt_deg = 30.0;     // |roll| and |pitch| at the end of the log
-  double max_sag = 0.10;          // m: final base height may be this much below the plan's final one
+  double settle_time = 0.5;       // s after the plan's last knot
+  double max_tilt_deg = 30.0;     // |roll| and |pitch| then
+  double max_sag = 0.10;          // m: base height may be this much below the plan's final one
 };
 
 struct FlightMetrics {
-  double yaw_change_deg = 0.0;          // executed: yaw at the end of the log - yaw at the plan's start
+  double judged_at = 0.0;               // plan time at which the landing is judged (s)
+  double yaw_change_deg = 0.0;          // executed: yaw then - yaw at the plan's start
   double planned_yaw_change_deg = 0.0;  // the plan's last knot - its first
-  double final_roll_deg = 0.0, final_pitch_deg = 0.0;
-  double final_height = 0.0;            // base z at the end of the log, m
+  double final_roll_deg = 0.0, final_pitch_deg = 0.0;  // then
+  double final_height = 0.0;            // base z then, m
   double planned_final_height = 0.0;    // base z of the plan's last knot, m
-  bool body_contact = false;            // a non-foot link touched the terrain after the start
+  bool body_contact = false;            // a non-foot link touched the terrain between the start and then
   bool upright = false;                 // tilt and sag within UprightCriteria and no body contact
   // Worst tracking errors over the plan's duration.
   double max_yaw_error_deg = 0.0;
