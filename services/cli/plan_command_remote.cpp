@@ -83,9 +83,9 @@ Outcome plan_remote(const motion::MotionSpec& spec, const RemoteOptions& options
       last_stage = stage + std::to_string(s.iteration);
     } else if (!status && !options.quiet) {
       const bool any = request_writer.matched().current_count > 0;
-      line.show(fmt::format("plan {}: {} ({:.0f} s)", id, any ? "sent, waiting for mato-cen" : "no mato-cen on this DDS domain yet",
-                            elapsed()),
-                false);
+      const std::string stage = any ? "sent, waiting for mato-cen" : "no mato-cen on this DDS domain yet";
+      line.show(fmt::format("plan {}: {} ({:.0f} s)", id, stage, elapsed()), stage != last_stage);
+      last_stage = stage;
     }
     if (status && terminal(status->get().state)) break;
     if (stop.requested() && !cancel_sent) {

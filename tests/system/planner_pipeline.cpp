@@ -1,7 +1,7 @@
 // mato-cen + mato-wbd + `mato plan` as separate processes on the loopback profile: the plan
-// that comes over DDS is the plan `mato plan --local` computes in one process (same residuals,
-// same trajectory, within the solvers' tolerance), for a hierarchical trot and for two
-// alternating iterations (where the worker must warm-start iteration 2 from its iteration-1
+// that comes over DDS is the plan `mato plan --local` computes in one process (same residuals
+// per iteration, same trajectory, within the solvers' tolerance) for the twisting jump with
+// three alternating iterations (the worker warm-starts iterations 2 and 3 from its previous
 // solution as the in-process planner does); re-sending a plan id returns that plan again.
 #include <gtest/gtest.h>
 
@@ -73,12 +73,8 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
               remote.json["cen_s"].get<double>(), remote.json["wbd_s"].get<double>(), q, v, tau);
 }
 
-TEST_F(PlannerPipeline, HierarchicalTrotOverDdsIsTheLocalPlan) {
-  expect_same_plan(kDeploy + "/motions/trot.yaml", {"--hierarchical"}, "planner_pipeline_trot");
-}
-
-TEST_F(PlannerPipeline, TwoAlternatingIterationsOverDdsAreTheLocalPlan) {
-  expect_same_plan(write_stand_motion("planner_pipeline_stand", 2), {}, "planner_pipeline_stand");
+TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
+  expect_same_plan(kDeploy + "/motions/twisting_jump.yaml", {"--iterations", "3"}, "planner_pipeline_twisting_jump");
 }
 
 TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {

@@ -4,3 +4,9 @@ mato_add_test(test_cli_model LABEL cli
   DEPS Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp mato_urdfdom)
 target_compile_definitions(test_cli_model PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
 add_dependencies(test_cli_model mato)
+# mato plan: --local runs the planner; the DDS path only meets an empty domain of its own.
+mato_add_test(test_cli_plan LABEL cli SOURCES test_cli_plan.cpp cli_runner.cpp DEPS nlohmann_json::nlohmann_json
+  ENV CYCLONEDDS_URI=file://${MATO_DEPLOY_DIR}/dds/loopback.xml MATO_DOMAIN_ID=34 TIMEOUT 240)
+target_compile_definitions(test_cli_plan PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
+add_dependencies(test_cli_plan mato)
+set_property(TEST test_cli_plan APPEND PROPERTY LABELS planning)

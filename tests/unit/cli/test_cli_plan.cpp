@@ -1,0 +1,126 @@
+// `mato plan` as a user runs it, without services: --local on a cheap motion writes a JSON
+// trajectory and a CSV of the same numbers and prints the JSON line (checked against
+// the files and against a yaw computed here another way); an unsolvable motion exits 1 with
+// the solver's reason; bad arguments exit non-zero; over DDS with no mato-cen on the domain the
+// timeout gives a clear failure.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace mato::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kDeploy = MATO_DEPLOY_DIR;
+
+std::string stand_motion(const std::string& final_position) {
+  std::string text = "name: cli_stand\nrobot: mini_cheetah\nduration: 0.2\ncontacts:\n";
+  for (const char* leg : {"FR", "FL", "HR", "HL"}) text += std::string("  ") + leg + ": [[0.0, 0.2]]\n";
+  text +=
+      "initial:\n  position: [0.0, 0.0, 0.29]\n  rpy: [0.0, 0.0, 0.0]\n  feet:\n"
+      "    FR: [0.19, -0.115, 0.0]\n    FL: [0.19, 0.115, 0.0]\n"
+      "    HR: [-0.19, -0.115, 0.0]\n    HL: [-0.19, 0.115, 0.0]\n"
+      "final:\n  position: " + final_position + "\n  rpy: [0.0, 0.0, 0.0]\n";
+  return write_temp_file("cli_stand", text, ".yaml");
+}
+
+std::string args_for(const std::string& motion) { return "plan --motion " + motion + " --robots " + kDeploy + "/robots"; }
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
+  const std::string out = write_temp_file("cli_plan", "", ".json");
+  const CliResult r = run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --hierarchical --local --json --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> lines = r.out_lines();
+  ASSERT_EQ(lines.size(), 1u) << r.out;  // with --json stdout holds the JSON line only
+  const nlohmann::json j = nlohmann::json::parse(lines[0]);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  EXPECT_THAT(keys, ::testing::UnorderedElementsAre("status", "reason", "cen_s", "wbd_s", "residuals", "final_yaw_deg",
+                                                    "iterations"));
+  EXPECT_EQ(j["status"], "done");
+  EXPECT_EQ(j["reason"], "");
+  ASSERT_EQ(j["iterations"].size(), 1u);  // --hierarchical
+  EXPECT_EQ(j["cen_s"], j["iterations"][0]["cen_s"]);
+  EXPECT_EQ(j["wbd_s"], j["iterations"][0]["wbd_s"]);
+  EXPECT_EQ(j["residuals"], j["iterations"][0]["residuals"]);
+  for (const char* q : {"com", "ee", "am"}) EXPECT_GE(j["residuals"][q].get<double>(), 0.0) << q;
+  EXPECT_THAT(r.err, HasSubstr("cli_stand"));  // the Table I row went to stderr
+  EXPECT_THAT(r.err, HasSubstr("hierarchical"));
+
+  std::ifstream file(out);
+  const nlohmann::json trajectory = nlohmann::json::parse(file);
+  EXPECT_EQ(trajectory["format"], "mato.trajectory");
+  const std::size_t knots = trajectory["time"].size();
+  EXPECT_EQ(knots, 21u);  // 0.2 s at 10 ms, both ends
+  // Final yaw another way: from the last quaternion directly (small angle: no unwrapping).
+  const auto& q = trajectory["q"][knots - 1];
+  const double x = q[3], y = q[4], z = q[5], w = q[6];
+  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)) * 180.0 / M_PI;
+  EXPECT_NEAR(j["final_yaw_deg"].get<double>(), yaw, 1e-9);
+
+  std::string csv = out;
+  csv.replace(csv.size() - 5, 5, ".csv");
+  const auto rows = read_csv(csv);
+  ASSERT_EQ(rows.size(), knots + 1);
+  EXPECT_EQ(rows[0].size(), 1u + 19 + 18 + 12 + 12 + 6 + 3 + 12 + 4);
+  EXPECT_EQ(rows[0][0], "t");
+  EXPECT_EQ(rows[0][7], "qw");
+  for (std::size_t k : {std::size_t{0}, std::size_t{7}, knots - 1}) {
+    ASSERT_EQ(rows[k + 1].size(), rows[0].size());
+    EXPECT_EQ(std::stod(rows[k + 1][0]), trajectory["time"][k].get<double>());
+    for (int i = 0; i < 19; ++i) EXPECT_EQ(std::stod(rows[k + 1][1 + i]), trajectory["q"][k][i].get<double>());
+    EXPECT_EQ(std::stod(rows[k + 1][1 + 19 + 18]), trajectory["tau"][k][0].get<double>());
+  }
+}
+
+TEST(CliPlan, AnUnsolvableMotionExitsOneWithTheReason) {
+  const CliResult r = run_mato(args_for(stand_motion("[1.0, 0.0, 0.29]")) + " --hierarchical --local --json");
+  EXPECT_EQ(r.status, 1);
+  const nlohmann::json j = nlohmann::json::parse(r.out_lines().at(0));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_THAT(j["reason"].get<std::string>(), HasSubstr("iteration 1: the centroidal solve ended infeasible"));
+  EXPECT_TRUE(j["final_yaw_deg"].is_null());
+  EXPECT_THAT(r.err, HasSubstr("mato plan: failed:"));
+}
+
+TEST(CliPlan, BadArgumentsAreRefused) {
+  const std::string motion = stand_motion("[0.0, 0.0, 0.30]");
+  EXPECT_NE(run_mato(args_for(motion) + " --iterations 3 --hierarchical --local").status, 0);
+  EXPECT_NE(run_mato(args_for(motion) + " --iterations 0 --local").status, 0);
+  EXPECT_NE(run_mato("plan --motion /no/such/motion.yaml --local").status, 0);
+  const std::string broken = write_temp_file("cli_broken", "name: x\nrobot: mini_cheetah\nduration: -1\n", ".yaml");
+  const CliResult r = run_mato(args_for(broken) + " --local");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, HasSubstr("cli_broken"));  // the error names the file
+}
+
+TEST(CliPlan, WithoutPlannerServicesTheTimeoutFailsClearly) {
+  const CliResult r = run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --json --timeout 1");
+  EXPECT_EQ(r.status, 1);
+  const nlohmann::json j = nlohmann::json::parse(r.out_lines().at(0));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["reason"], "no result within 1 s (--timeout); cancellation sent");
+  EXPECT_THAT(r.err, HasSubstr("no mato-cen on this DDS domain yet"));
+}
+
+}  // namespace
+}  // namespace mato::test
