@@ -2,10 +2,12 @@
 // that comes over DDS is the plan `mato plan --local` computes in one process (same residuals
 // per iteration, same trajectory, within the solvers' tolerance) for the twisting jump with
 // three alternating iterations (the worker warm-starts iterations 2 and 3 from its previous
-// solution as the in-process planner does); re-sending a plan id returns that plan again.
+// solution as the in-process planner does), with two workers on the domain of which exactly one
+// answers each iteration; re-sending a plan id returns that plan again.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "mato/motion/trajectory_json.hpp"
 #include "planner_test_support.hpp"
@@ -17,15 +19,33 @@ class PlannerPipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     cen_ = start_cen();
-    wbd_ = start_wbd("pipeline-wbd");
+    wbd_ = start_wbd("pipeline-wbd-1");
+    second_wbd_ = start_wbd("pipeline-wbd-2");
   }
   static void TearDownTestSuite() {
+    second_wbd_.reset();
     wbd_.reset();
     cen_.reset();
   }
-  static std::unique_ptr<ChildProcess> cen_, wbd_;
+  static std::unique_ptr<ChildProcess> cen_, wbd_, second_wbd_;
 };
-std::unique_ptr<ChildProcess> PlannerPipeline::cen_, PlannerPipeline::wbd_;
+std::unique_ptr<ChildProcess> PlannerPipeline::cen_, PlannerPipeline::wbd_, PlannerPipeline::second_wbd_;
+
+// Iterations each worker has answered, from the newest WorkerStatus of each (heartbeats come
+// every 0.5 s: waits for one after `settle_s`).
+std::map<std::string, std::uint32_t> solved_by_worker(double settle_s) {
+  dds::Participant participant(dds::DomainConfig::from_environment());
+  dds::Reader<mato_msg_WorkerStatus> reader(participant, dds::topics::worker_status);
+  std::map<std::string, std::uint32_t> solved;
+  const Nanoseconds end = monotonic_ns() + to_nanoseconds(settle_s);
+  while (monotonic_ns() < end || solved.size() < 2) {
+    reader.wait_for_data(100'000'000);
+    for (auto& r : reader.take_valid(16))
+      if (r.meta.instance_alive) solved[std::string(dds::text_of(r.data->worker))] = r.data->solved;
+    if (monotonic_ns() > end + 10 * kSecond) break;
+  }
+  return solved;
+}
 
 // Largest relative difference of two non-negative numbers, floored at 1.
 double relative(double a, double b) { return std::abs(a - b) / std::max({1.0, std::abs(a), std::abs(b)}); }
@@ -74,7 +94,18 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
 }
 
 TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
+  const auto before = solved_by_worker(1.0);
   expect_same_plan(kDeploy + "/motions/twisting_jump.yaml", {"--iterations", "3"}, "planner_pipeline_twisting_jump");
+  const auto after = solved_by_worker(1.0);
+  ASSERT_EQ(after.size(), 2u);
+  std::uint32_t answered = 0, workers_used = 0;
+  for (const auto& [name, count] : after) {
+    const std::uint32_t n = count - (before.contains(name) ? before.at(name) : 0);
+    answered += n;
+    workers_used += n > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(answered, 3u);      // one answer per iteration: no iteration solved twice
+  EXPECT_EQ(workers_used, 1u);  // all by the worker holding the plan's previous solution
 }
 
 TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {
