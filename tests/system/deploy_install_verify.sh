@@ -32,8 +32,9 @@ out=$(cd "$units" && systemd-analyze verify ./*.service ./*.target 2>&1) || fail
 role_env() {  # unit -> env files of the roles whose target wants it
   local unit=$1 role
   for role in robot workstation sim; do
-    grep -q "^Wants=.*\b$unit\b" "$units/mato-$role.target" && echo "$prefix/share/mato/env/$role.env"
+    if grep -q "^Wants=.*\b$unit\b" "$units/mato-$role.target"; then echo "$prefix/share/mato/env/$role.env"; fi
   done
+  return 0
 }
 for unit_file in "$units"/*.service; do
   unit=$(basename "$unit_file")
