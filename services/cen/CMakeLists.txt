@@ -1,8 +1,9 @@
-# The planning services' shared pieces (robot catalogue, process names), used by mato-wbd too.
-add_library(mato_planning_service STATIC robot_catalog.cpp)
+# The planning services' shared pieces (robot and motion catalogues, process names), used by
+# mato-wbd too.
+add_library(mato_planning_service STATIC robot_catalog.cpp motion_catalog.cpp)
 target_compile_options(mato_planning_service PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion)
+target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion mato::dds)
 
 # mato-cen: the planning front (docs/planning.md). The pieces live in a small static library so
 # that tests can build them; main only parses and runs.

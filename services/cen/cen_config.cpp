@@ -19,13 +19,17 @@ double seconds_in(const YamlNode& root, const std::string& key, double fallback,
 
 CenConfig load_cen_config(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path);
-  root.expect_only_keys({"robots", "worker_timeout", "worker_wait", "wbd_timeout", "status_period", "keep_plans",
+  root.expect_only_keys({"robots", "motions", "worker_timeout", "worker_wait", "wbd_timeout", "status_period", "keep_plans",
                          "max_queue", "tolerances", "dds"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   CenConfig c;
   if (auto robots = root.find("robots")) {
     const std::filesystem::path p = robots->as<std::string>();
     c.robots_dir = (p.is_relative() ? dir / p : p).lexically_normal().string();
+  }
+  if (auto motions = root.find("motions")) {
+    const std::filesystem::path p = motions->as<std::string>();
+    c.motions_dir = (p.is_relative() ? dir / p : p).lexically_normal().string();
   }
   c.worker_timeout = seconds_in(root, "worker_timeout", c.worker_timeout, 0.05, 600.0);
   c.worker_wait = seconds_in(root, "worker_wait", c.worker_wait, 0.0, 86400.0);

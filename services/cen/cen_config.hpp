@@ -11,6 +11,7 @@ namespace mato::cen_service {
 
 struct CenConfig {
   std::string robots_dir;        // deploy/robots
+  std::string motions_dir;       // deploy/motions: motions requested by name ("": none)
   double worker_timeout = 3.0;   // s of heartbeat silence after which a worker is dead
   double worker_wait = 30.0;     // s a plan waits for a free worker
   double wbd_timeout = 900.0;    // s one whole-body solve may take

@@ -41,6 +41,7 @@ CenService::CenService(const CenConfig& config, dds::Participant& participant)
     : config_(config),
       participant_(participant),
       robots_(config.robots_dir),
+      motions_(config.motions_dir, config.robots_dir),
       request_reader_(participant, dds::topics::plan_request),
       cancel_reader_(participant, dds::topics::plan_cancel),
       worker_reader_(participant, dds::topics::worker_status),
@@ -50,8 +51,9 @@ CenService::CenService(const CenConfig& config, dds::Participant& participant)
       status_(participant),
       book_(static_cast<std::size_t>(config.max_queue)),
       workers_(to_nanoseconds(config.worker_timeout)) {
-  spdlog::info("mato-cen: domain {}, robots in {}, worker timeout {} s, worker wait {} s", participant.domain_id(),
-               robots_.directory(), config_.worker_timeout, config_.worker_wait);
+  spdlog::info("mato-cen: domain {}, robots in {}, motions by name from {}, worker timeout {} s, worker wait {} s",
+               participant.domain_id(), robots_.directory(), config_.motions_dir.empty() ? "nowhere" : config_.motions_dir,
+               config_.worker_timeout, config_.worker_wait);
   planner_ = std::thread([this] { planner_main(); });
 }
 
@@ -121,12 +123,22 @@ void CenService::take_requests() {
     }
     const std::string motion = std::memchr(msg.motion, '\0', sizeof msg.motion) ? std::string(dds::text_of(msg.motion)) : "";
     std::optional<motion::MotionSpec> spec;
-    try {
-      spec = dds::from_msg(msg);  // validates: NaN, ranges, schedule, ...
-    } catch (const std::exception& e) {
-      book_.record_refused(id);
-      refuse(id, motion, fmt::format("invalid request: {}", e.what()));
-      continue;
+    if (planning::names_a_motion(msg)) {
+      try {
+        spec = motions_.load(msg);
+      } catch (const std::exception& e) {
+        book_.record_refused(id);
+        refuse(id, motion, e.what());
+        continue;
+      }
+    } else {
+      try {
+        spec = dds::from_msg(msg);  // validates: NaN, ranges, schedule, ...
+      } catch (const std::exception& e) {
+        book_.record_refused(id);
+        refuse(id, motion, fmt::format("invalid request: {}", e.what()));
+        continue;
+      }
     }
     if (!robots_.known(spec->robot)) {
       book_.record_refused(id);

@@ -19,6 +19,7 @@
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/dds.hpp"
 #include "plan_book.hpp"
+#include "motion_catalog.hpp"
 #include "robot_catalog.hpp"
 #include "status_board.hpp"
 #include "worker_roster.hpp"
@@ -53,6 +54,7 @@ class CenService {
   CenConfig config_;
   dds::Participant& participant_;
   planning::RobotCatalog robots_;  // planner thread (the DDS thread only asks known())
+  planning::MotionCatalog motions_;  // DDS thread
 
   dds::Reader<mato_msg_PlanRequest> request_reader_;
   dds::Reader<mato_msg_PlanCancel> cancel_reader_;

@@ -16,10 +16,11 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"mato-cen: planning front (PlanRequest in; PlanStatus, Trajectory out; WBD on mato-wbd)", "mato-cen"};
-  std::string config_path, robots, log_level = "info";
+  std::string config_path, robots, motions, log_level = "info";
   double worker_timeout = 0.0, worker_wait = -1.0;
   app.add_option("--config", config_path, "mato-cen config (YAML; services/cen/mato-cen.yaml documents it)");
   app.add_option("--robots", robots, "directory of robot YAMLs (deploy/robots); overrides the config's");
+  app.add_option("--motions", motions, "directory of motion YAMLs that requests may name (deploy/motions)");
   app.add_option("--worker-timeout", worker_timeout, "s of heartbeat silence after which a worker is dead");
   app.add_option("--worker-wait", worker_wait, "s a plan waits for a free worker");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     if (!config_path.empty()) config = load_cen_config(config_path);
     if (!robots.empty()) config.robots_dir = robots;
+    if (!motions.empty()) config.motions_dir = motions;
     if (worker_timeout > 0) config.worker_timeout = worker_timeout;
     if (worker_wait >= 0) config.worker_wait = worker_wait;
     validate(config);

@@ -1,6 +1,7 @@
 # mato-cen configuration (docs/planning.md). Every entry is optional; shown are the defaults.
 # Relative paths are relative to this file.
 robots: ../../deploy/robots   # <robot>.yaml (+ the URDF it names) for each robot it plans for
+motions: ../../deploy/motions # motions a request may name instead of carrying (omit: none)
 worker_timeout: 3.0           # s without a heartbeat from the worker of a running plan: it is dead
 worker_wait: 30.0             # s a plan waits for a free mato-wbd worker before it fails
 wbd_timeout: 900.0            # s one whole-body solve may take before the plan fails

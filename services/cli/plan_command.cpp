@@ -11,6 +11,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "mato/core/error.hpp"
+#include "mato/dds/convert_plan.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
 #include "plan_command.hpp"
@@ -48,7 +49,9 @@ class PlanCommand final : public Command {
 
   void configure(CLI::App& app) override {
     app.footer(kDescription);
-    app.add_option("--motion", motion_path_, "motion spec (deploy/motions/*.yaml)")->required()->check(CLI::ExistingFile);
+    app.add_option("--motion", motion_path_,
+                   "motion spec (deploy/motions/*.yaml), or the name of one in mato-cen's motions directory")
+        ->required();
     auto* iterations = app.add_option("--iterations", iterations_, "alternating CEN-WBD iterations (default: the spec's)")
                            ->check(CLI::Range(1, 64));
     app.add_flag("--hierarchical", hierarchical_, "one iteration: CEN, then WBD tracking it")->excludes(iterations);
@@ -63,6 +66,7 @@ class PlanCommand final : public Command {
 
   int run() override {
     namespace fs = std::filesystem;
+    if (!fs::exists(motion_path_)) return run_named();
     if (robots_dir_.empty()) robots_dir_ = (fs::path(motion_path_).parent_path() / ".." / "robots").lexically_normal().string();
     motion::MotionSpec spec = motion::load_motion_spec(motion_path_, robots_dir_);
     if (hierarchical_) spec.options.consensus_iterations = 1;
@@ -72,9 +76,34 @@ class PlanCommand final : public Command {
       std::fprintf(stderr, "mato plan: %s, %d iteration(s), %s\n", spec.name.c_str(), spec.options.consensus_iterations,
                    local_ ? "in this process" : fmt::format("plan id {} over DDS", id).c_str());
 
-    const plan::Outcome outcome =
-        local_ ? plan::plan_local(spec, robots_dir_, quiet_)
-               : plan::plan_remote(spec, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
+    plan::Outcome outcome;
+    if (local_) {
+      outcome = plan::plan_local(spec, robots_dir_, quiet_);
+    } else {
+      dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
+      outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
+    }
+    return report(spec.name, spec.options.consensus_iterations, outcome);
+  }
+
+ private:
+  // --motion NAME (no such file): mato-cen plans <its motions directory>/NAME.yaml.
+  int run_named() {
+    const bool plain = motion_path_.find('/') == std::string::npos && !motion_path_.ends_with(".yaml");
+    ensure(plain, "motion file '{}' does not exist", motion_path_);
+    ensure(!local_, "--local needs a motion file; '{}' is a name for mato-cen's motions directory", motion_path_);
+    const std::uint64_t id = plan_id_ != 0 ? plan_id_ : fresh_plan_id();
+    dds::Sample<mato_msg_PlanRequest> request;  // duration 0, no schedule: a motion by name
+    dds::assign(request->motion, motion_path_, "--motion");
+    request->options.consensus_iterations = hierarchical_ ? 1u : static_cast<std::uint32_t>(iterations_);
+    if (!quiet_) std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n", motion_path_.c_str(),
+                              static_cast<unsigned long long>(id));
+    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
+    return report(motion_path_, static_cast<int>(outcome.iterations.size()), outcome);
+  }
+
+  int report(const std::string& motion_name, int iterations, const plan::Outcome& outcome) {
+    namespace fs = std::filesystem;
     if (outcome.trajectory && !out_path_.empty()) {
       motion::save_trajectory(*outcome.trajectory, out_path_);
       fs::path csv = out_path_;
@@ -82,7 +111,7 @@ class PlanCommand final : public Command {
       plan::write_csv(*outcome.trajectory, csv.string());
       if (!quiet_) std::fprintf(stderr, "mato plan: wrote %s and %s\n", out_path_.c_str(), csv.c_str());
     }
-    const std::string row = plan::table_row(spec.name, spec.options.consensus_iterations, outcome, true);
+    const std::string row = plan::table_row(motion_name, iterations, outcome, true);
     if (json_) {
       std::fprintf(stderr, "%s\n", row.c_str());
       std::cout << plan::json_line(outcome) << std::endl;
@@ -93,7 +122,6 @@ class PlanCommand final : public Command {
     return outcome.done() ? 0 : 1;
   }
 
- private:
   std::string motion_path_;
   int iterations_ = 0;
   bool hierarchical_ = false;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "mato/dds/sample.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/residuals.hpp"
 #include "mato/motion/trajectory.hpp"
@@ -58,7 +59,8 @@ struct RemoteOptions {
   double timeout_s = 900.0;
   bool quiet = false;  // no progress line
 };
-Outcome plan_remote(const motion::MotionSpec& spec, const RemoteOptions& options);
+// `request`: a whole spec (dds::to_msg) or a motion named for mato-cen's motions directory.
+Outcome plan_remote(dds::Sample<mato_msg_PlanRequest>& request, const RemoteOptions& options);
 Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet);
 
 // Output.

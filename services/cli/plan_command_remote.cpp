@@ -36,7 +36,7 @@ std::string stage_of(const mato_msg_PlanStatus& s) {
 
 }  // namespace
 
-Outcome plan_remote(const motion::MotionSpec& spec, const RemoteOptions& options) {
+Outcome plan_remote(dds::Sample<mato_msg_PlanRequest>& request, const RemoteOptions& options) {
   dds::Participant participant(dds::DomainConfig::from_environment());
   dds::SignalStop stop(participant);
   dds::Reader<mato_msg_PlanStatus> status_reader(participant, dds::topics::plan_status);
@@ -44,8 +44,7 @@ Outcome plan_remote(const motion::MotionSpec& spec, const RemoteOptions& options
   dds::Writer<mato_msg_PlanRequest> request_writer(participant, dds::topics::plan_request);
   dds::Writer<mato_msg_PlanCancel> cancel_writer(participant, dds::topics::plan_cancel);
   const std::uint64_t id = options.plan_id;
-
-  dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
+  request->plan_id = id;
   request_writer.publish(request);
   const Nanoseconds start = monotonic_ns();
   const Nanoseconds deadline = start + to_nanoseconds(options.timeout_s);

@@ -1,7 +1,8 @@
-// What mato-cen does with requests it cannot plan and with cancels: an unknown robot, a NaN in
-// the sample, an invalid schedule, an unsolvable motion each end FAILED with a reason naming the
-// problem, in bounded time; a queued plan is cancelled without running, a running one stops at
-// its next step; through all of it the services keep serving.
+// What mato-cen does with requests it cannot plan and with cancels: an unknown robot or motion,
+// a NaN in the sample, an invalid schedule, an unsolvable motion each end FAILED with a reason
+// naming the problem, in bounded time; a queued plan is cancelled without running, a running one
+// stops at its next step; through all of it the services keep serving. A motion can also be
+// requested by name (`mato plan --motion twisting_jump`).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,6 +80,20 @@ TEST_F(PlannerRequests, BadRequestsFailWithTheirReasonAndServiceGoesOn) {
   EXPECT_EQ(failure(11, 5), "invalid request: PlanRequest.initial_pose.position[2] is NaN");
 
   expect_served(15);
+}
+
+TEST_F(PlannerRequests, MotionsCanBeRequestedByName) {
+  dds::Sample<mato_msg_PlanRequest> unknown;  // duration 0, no schedule: a name
+  unknown->plan_id = 30;
+  dds::assign(unknown->motion, "moonwalk");
+  observer_.request(unknown);
+  EXPECT_THAT(failure(30), HasSubstr("unknown motion 'moonwalk' (known: canter, canter_a1, parkour, parkour_a1, trot, "
+                                     "twisting_jump, zero_g_reorientation"));
+
+  const CliPlan named = run_mato_plan({"--motion", "twisting_jump", "--hierarchical", "--timeout", "120"}, 150);
+  ASSERT_EQ(named.status, 0) << named.json.dump();
+  EXPECT_EQ(named.json["iterations"].size(), 1u);            // --hierarchical replaced the file's 3
+  EXPECT_GT(named.json["final_yaw_deg"].get<double>(), 90.0);  // the twisting jump's half turn
 }
 
 TEST_F(PlannerRequests, QueuedAndRunningPlansCanBeCancelled) {

@@ -43,7 +43,7 @@ inline std::string write_stand_motion(const std::string& name, int iterations) {
 inline motion::MotionSpec load(const std::string& path) { return motion::load_motion_spec(path, kRobots); }
 
 inline std::unique_ptr<ChildProcess> start_cen(std::vector<std::string> args = {}) {
-  args.insert(args.begin(), {"--robots", kRobots, "--log-level", "info"});
+  args.insert(args.begin(), {"--robots", kRobots, "--motions", kDeploy + "/motions", "--log-level", "info"});
   return std::make_unique<ChildProcess>(MATO_CEN_EXECUTABLE, args);
 }
 

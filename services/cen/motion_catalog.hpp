@@ -1,0 +1,32 @@
+#pragma once
+// The motions mato-cen can plan by name: <motions_dir>/<name>.yaml (deploy/motions). A
+// PlanRequest normally carries the whole spec; one with duration_ns = 0 and no stance intervals
+// names a motion of this directory instead (`mato plan --motion twisting_jump`).
+#include <string>
+#include <vector>
+
+#include "mato/dds/messages.hpp"
+#include "mato/motion/motion_spec.hpp"
+
+namespace mato::planning {
+
+// Whether the request names a motion rather than carrying one.
+bool names_a_motion(const mato_msg_PlanRequest& msg);
+
+class MotionCatalog {
+ public:
+  // `motions_dir` may be empty: then no motion is known by name.
+  MotionCatalog(std::string motions_dir, std::string robots_dir);
+
+  std::vector<std::string> known() const;
+  // The spec of the named request: the file's, with options.consensus_iterations replaced when
+  // the request sets it. Throws mato::Error: "unknown motion 'x' (known: canter, ... in dir)",
+  // or the file's own error.
+  motion::MotionSpec load(const mato_msg_PlanRequest& msg) const;
+
+ private:
+  std::string motions_dir_;
+  std::string robots_dir_;
+};
+
+}  // namespace mato::planning
