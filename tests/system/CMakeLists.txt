@@ -91,7 +91,7 @@ foreach(test_and_domain "planner_pipeline;31" "planner_worker_failure;32" "plann
   mato_add_system_test(${name} ${domain})
   target_compile_definitions(${name} PRIVATE MATO_CEN_EXECUTABLE="$<TARGET_FILE:mato-cen>"
     MATO_WBD_EXECUTABLE="$<TARGET_FILE:mato-wbd>" MATO_CLI_EXECUTABLE="$<TARGET_FILE:mato>")
-  target_link_libraries(${name} PRIVATE mato::motion nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE mato::dds_consensus nlohmann_json::nlohmann_json)
   add_dependencies(${name} mato-cen mato-wbd mato)
   set_property(TEST ${name} APPEND PROPERTY LABELS planning)
 endforeach()

@@ -9,6 +9,7 @@
 
 #include <gmock/gmock.h>
 
+#include "mato/dds/convert_consensus.hpp"
 #include "planner_test_support.hpp"
 
 namespace mato::test::planner {
@@ -80,6 +81,40 @@ TEST_F(PlannerRequests, BadRequestsFailWithTheirReasonAndServiceGoesOn) {
   EXPECT_EQ(failure(11, 5), "invalid request: PlanRequest.initial_pose.position[2] is NaN");
 
   expect_served(15);
+}
+
+TEST_F(PlannerRequests, AWorkerRefusesAMalformedReferenceWithTheFieldAndGoesOn) {
+  const motion::MotionSpec stand = load(write_stand_motion("planner_requests_stand", 1));
+  dds::CentroidalWork work;
+  work.plan_id = 40;
+  work.iteration = 1;
+  work.worker = "requests-wbd";
+  work.spec = stand;
+  for (int k = 0; k < stand.knot_count(); ++k) {
+    wholebody::CentroidalKnot knot;
+    knot.time = stand.knot_time(k);
+    knot.contacts = stand.contacts_at_knot(k);
+    work.reference.knots.push_back(knot);
+  }
+  dds::Sample<mato_msg_CentroidalReference> msg = dds::to_msg(work);
+  msg->knots._buffer[3].com[1] = std::nan("");
+  dds::Participant participant(dds::DomainConfig::from_environment());
+  dds::Reader<mato_msg_WholeBodyReference> answers(participant, dds::topics::wholebody_reference);
+  dds::Writer<mato_msg_CentroidalReference> references(participant, dds::topics::centroidal_reference);
+  references.publish(msg);
+  std::optional<dds::WholeBodyAnswer> answer;
+  const Nanoseconds end = monotonic_ns() + 30 * kSecond;
+  while (!answer && monotonic_ns() < end) {
+    answers.wait_for_data(100'000'000);
+    for (auto& r : answers.take_valid(8))
+      if (r.meta.instance_alive && r.data->plan_id == 40) answer = dds::from_msg(r.data.get());
+  }
+  ASSERT_TRUE(answer) << "the worker did not answer";
+  EXPECT_FALSE(answer->usable);
+  EXPECT_EQ(answer->worker, "requests-wbd");
+  EXPECT_EQ(answer->reason,
+            "iteration 1: mato-wbd 'requests-wbd' refused the centroidal reference: CentroidalReference.knots[3].com[1] is NaN");
+  expect_served(41);
 }
 
 TEST_F(PlannerRequests, MotionsCanBeRequestedByName) {
