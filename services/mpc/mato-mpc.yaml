@@ -3,6 +3,7 @@
 robot: ../../deploy/robots/mini_cheetah.yaml
 loop:
   rate_hz: 500            # JointCommand rate (the Mini Cheetah's loop)
+  clock: realtime         # realtime | lockstep (one tick per RobotState, with mato-sim --clock lockstep)
   fifo_priority: 80       # SCHED_FIFO where permitted (0: none); refusals are logged
   cpu: -1                 # pin the loop to a CPU (-1: free)
   lock_memory: true       # mlockall
@@ -57,7 +58,7 @@ control:
     hold_time: 0.05            # s the last safe command is repeated, then damping
     ramp_time: 1.5             # s to a stand pose
     settle_time: 0.5           # s at a plan's first pose before it starts
-    auto_start: true           # false: start with SIGUSR1
+    auto_start: true           # false: start on mato/execution_request (or SIGUSR1)
     hold_after_end: 0.5        # s the plan's last knot is held
     damping_kd: 1.0
     stand_gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains
