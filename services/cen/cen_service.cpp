@@ -165,7 +165,7 @@ void CenService::publish_queue() {
     PlanProgress p;
     p.state = mato_msg_PLAN_QUEUED;
     p.queue_position = static_cast<std::uint32_t>(i);
-    status_.publish(queued[i], p);
+    status_.publish_queued(queued[i], p);
   }
 }
 

@@ -43,8 +43,14 @@ void StatusBoard::publish(std::uint64_t plan_id, const PlanProgress& progress) {
   write(plan_id, progress, 0.0);
 }
 
+void StatusBoard::publish_queued(std::uint64_t plan_id, const PlanProgress& progress) {
+  std::lock_guard lock(mutex_);
+  if (!started_.contains(plan_id)) write(plan_id, progress, 0.0);
+}
+
 void StatusBoard::running(std::uint64_t plan_id, const PlanProgress& progress, Nanoseconds started) {
   std::lock_guard lock(mutex_);
+  started_.insert(plan_id);
   running_ = Running{plan_id, progress, started};
   write(plan_id, progress, to_seconds(monotonic_ns() - started));
 }
@@ -66,6 +72,7 @@ void StatusBoard::finished(std::uint64_t plan_id, const PlanProgress& progress) 
 
 void StatusBoard::dispose(std::uint64_t plan_id) {
   std::lock_guard lock(mutex_);
+  started_.erase(plan_id);
   dds::Sample<mato_msg_PlanStatus> key;
   key->plan_id = plan_id;
   writer_.dispose(key.get());

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ class StatusBoard {
   explicit StatusBoard(const dds::Participant& participant);
 
   void publish(std::uint64_t plan_id, const PlanProgress& progress);
+  // A QUEUED status, unless the plan has started meanwhile (the list of queued plans may be a
+  // moment old when the planner takes the first).
+  void publish_queued(std::uint64_t plan_id, const PlanProgress& progress);
   // The running plan: published now, then again by refresh() with its elapsed time.
   void running(std::uint64_t plan_id, const PlanProgress& progress, Nanoseconds started);
   void refresh(Nanoseconds now);
@@ -53,6 +57,7 @@ class StatusBoard {
     Nanoseconds started;
   };
   std::optional<Running> running_;
+  std::set<std::uint64_t> started_;  // plans that have been running (until disposed)
 };
 
 }  // namespace mato::cen_service
