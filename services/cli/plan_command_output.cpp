@@ -64,7 +64,9 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
     wbd += it.wbd_s;
   }
   const motion::ConsensusResiduals r = o.iterations.empty() ? motion::ConsensusResiduals{} : o.iterations.back().residuals;
-  const std::string planner = iterations == 1 ? "hierarchical" : fmt::format("alternating x{}", iterations);
+  const std::string planner = iterations == 1  ? "hierarchical"
+                              : iterations > 1 ? fmt::format("alternating x{}", iterations)
+                                               : "-";  // a named motion that never ran
   std::string out;
   if (with_header)
     out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>9}  {}\n", "motion", "planner", "CEN s", "WBD s",
