@@ -186,5 +186,14 @@ TEST(MpcSystemService, BadConfigIsExitTwo) {
   EXPECT_EQ(mpc.wait_exit(20 * kSecond), 2);
 }
 
+TEST(MpcSystemService, UnknownLoopClockIsExitTwo) {
+  const std::string path = std::string(MATO_BINARY_DIR) + "/mpc_system_bad_clock.yaml";
+  std::ofstream(path) << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\nloop: {clock: sometimes}\n";
+  ChildProcess from_file(MATO_MPC_EXECUTABLE, {"--config", path});
+  EXPECT_EQ(from_file.wait_exit(20 * kSecond), 2);
+  ChildProcess from_flag(MATO_MPC_EXECUTABLE, {"--robot", kDeploy + "/robots/mini_cheetah.yaml", "--clock", "sometimes"});
+  EXPECT_EQ(from_flag.wait_exit(20 * kSecond), 2);
+}
+
 }  // namespace
 }  // namespace mato::test
