@@ -102,3 +102,20 @@ target_compile_definitions(mpc_system_execution PRIVATE MATO_MPC_EXECUTABLE="$<T
 target_link_libraries(mpc_system_execution PRIVATE mato_control_test_support)
 add_dependencies(mpc_system_execution mato-mpc mato-sim)
 set_property(TEST mpc_system_execution APPEND PROPERTY LABELS control)
+
+# Deployment (docs/deploy.md): every service speaks systemd's notify protocol, and the
+# installed units, env files and binaries fit together.
+mato_add_system_test(test_system_notify 71)
+target_compile_definitions(test_system_notify PRIVATE
+  MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>" MATO_GATEWAY_EXECUTABLE="$<TARGET_FILE:mato-gateway>"
+  MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>" MATO_CEN_EXECUTABLE="$<TARGET_FILE:mato-cen>"
+  MATO_WBD_EXECUTABLE="$<TARGET_FILE:mato-wbd>")
+add_dependencies(test_system_notify mato-sim mato-gateway mato-mpc mato-cen mato-wbd)
+add_test(NAME deploy_install_verify
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy_install_verify.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy_install_verify PROPERTIES LABELS "system;deploy" TIMEOUT 120
+  ENVIRONMENT "MATO_DEPLOY_TEST_DOMAIN=72")
+# Robot side and workstation side in two network namespaces over a veth pair, each with its own
+# Cyclone profile; skipped (77) where namespaces cannot be made.
+add_test(NAME two_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_host.sh ${CMAKE_BINARY_DIR} ${MATO_DEPLOY_DIR} 73)
+set_tests_properties(two_host PROPERTIES LABELS "system;deploy" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -11,6 +11,7 @@ build=$1
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+trap 'echo "FAIL: unexpected error at line $LINENO" >&2' ERR
 
 cmake --install "$build" --prefix "$prefix" >/dev/null
 units=$prefix/lib/systemd/system
@@ -61,7 +62,8 @@ done
 #    and is still running 4 s later: configs and data resolve inside the installed layout.
 for unit_file in "$units"/*.service; do
   unit=$(basename "$unit_file")
-  env=$(role_env "$unit" | head -1)
+  envs=$(role_env "$unit")
+  env=${envs%%$'\n'*}
   exec_line=$(grep '^ExecStart=' "$unit_file" | head -1 | sed 's/^ExecStart=//')
   log=$(mktemp)
   set +e
