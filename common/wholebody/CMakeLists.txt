@@ -13,6 +13,7 @@ mato_add_library(wholebody
     src/centroidal_derivatives.cpp
     src/centroidal_reference.cpp
     src/knot_cost.cpp
+    src/flight_step.cpp
     src/wholebody_actions.cpp
     src/wholebody_problem.cpp
     src/solution.cpp

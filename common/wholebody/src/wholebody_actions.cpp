@@ -37,6 +37,7 @@ WholeBodyData::WholeBodyData(const model::Model& model, int nu)
       pin(model, kNumLegs),
       deriv(model, kNumLegs),
       cost_work(model, nu),
+      flight(model),
       tau(VecX::Zero(model.nv)),
       a(VecX::Zero(model.nv)),
       lambda(VecX::Zero(0)),
@@ -95,6 +96,11 @@ void ContactActionModel::calc(ActionData& data, const ConstVecRef& x, const Cons
     d.lambda = d.pin.contact_forces();
   } else {
     d.a = model::forward_dynamics(m, d.pin, q, v, d.tau);
+    if (settings_.momentum_conserving_flight) {
+      flight_step(m, d.flight, q, v, d.a, dt_, d.xnext);
+      d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
+      return;
+    }
   }
   auto v_next = d.xnext.tail(nv);
   v_next = v + dt_ * d.a;
@@ -123,6 +129,13 @@ void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
     d.lambda_u = dd.lambda_dtau.topRows(n).rightCols(nj);
   } else {
     model::forward_dynamics_derivatives(m, dd, q, v, d.tau);
+    if (settings_.momentum_conserving_flight) {
+      d.a = dd.ddq;
+      flight_step_derivatives(m, d.flight, q, v, d.a, dd.ddq_dq, dd.ddq_dv,
+                              dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
+      cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
+      return;
+    }
   }
   d.a = dd.ddq;
 

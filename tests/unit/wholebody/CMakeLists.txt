@@ -24,3 +24,9 @@ mato_add_test(test_wholebody_problem LABEL wholebody
 mato_add_test(test_wholebody_gaits LABEL wholebody
   SOURCES test_gaits.cpp
   DEPS mato::wholebody mato::motion)
+
+# The momentum-conserving flight step: exact momentum, consistency and bang-bang torques against
+# a fine RK4 reference of the continuous dynamics (rk4_reference.hpp), next to Euler.
+mato_add_test(test_wholebody_flight_step LABEL wholebody
+  SOURCES test_flight_step.cpp
+  DEPS mato::wholebody)

@@ -165,24 +165,22 @@ TEST(ZeroGravity, LimbWavingConservesTheCentroidalMomentum) {
   model::Model m = robot.model;
   m.gravity.setZero();
   model::Data data(m);
-  const double dt = spec.options.time_step;
-  double rate = 0.0, scale = 0.0, drift = 0.0, torque = 0.0;
-  for (std::size_t k = 0; k + 1 < sol.knots.size(); ++k) {
+  // h = A(q) v recomputed from the knots (not the solution's own h): exactly conserved by the
+  // momentum-conserving flight step, while the joints' share A_j vj is far from zero.
+  double drift = 0.0, joint_share = 0.0, torque = 0.0;
+  for (std::size_t k = 0; k < sol.knots.size(); ++k) {
     const VecX& q = sol.knots[k].q;
     const VecX& v = sol.knots[k].v;
-    const VecX a = (sol.knots[k + 1].v - v) / dt;
     const MatX A = model::centroidal_momentum_matrix(m, data, q);
-    const Vec6 bias = model::centroidal_momentum_bias(m, data, q, v);
-    rate = std::max(rate, (A * a + bias).norm());
-    scale = std::max(scale, (A * a).norm());
-    drift = std::max(drift, sol.knots[k + 1].h.norm());
-    torque = std::max(torque, sol.knots[k].tau.lpNorm<Eigen::Infinity>());
+    drift = std::max(drift, (A * v).norm());
+    joint_share = std::max(joint_share, (A.rightCols(12) * v.tail(12)).norm());
+    if (k + 1 < sol.knots.size()) torque = std::max(torque, sol.knots[k].tau.lpNorm<Eigen::Infinity>());
   }
-  std::cout << "zero-g: max |dh/dt| " << rate << " (|A a| up to " << scale << "), max |h| " << drift
-            << ", max |tau| " << torque << "\n";
-  EXPECT_GT(torque, 0.05);          // the legs do work
-  EXPECT_GT(scale, 1.0);            // the momentum terms are not trivially zero
-  EXPECT_LT(rate, 1e-9 * scale);    // and they cancel
+  std::cout << "zero-g: max |h| " << drift << " (joints' share |A_j vj| up to " << joint_share
+            << "), max |tau| " << torque << "\n";
+  EXPECT_GT(torque, 0.05);              // the legs do work
+  EXPECT_GT(joint_share, 1e-2);         // the momentum terms are not trivially zero
+  EXPECT_LT(drift, 1e-9 * joint_share);  // and they cancel
 }
 
 }  // namespace

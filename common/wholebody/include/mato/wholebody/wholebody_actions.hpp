@@ -5,7 +5,9 @@
 //    flight). u = joint torques (nu = nj), tau = [0; u]. The acceleration and contact forces
 //    solve M a + h = tau + J^T lambda with J a + dJ/dt v = -kd J v - kp (p - anchor) (Baumgarte
 //    stabilisation), or M a + h = tau in flight. Semi-implicit Euler on the manifold:
-//      v' = v + dt a,   q' = integrate(q, v', dt).
+//      v' = v + dt a,   q' = integrate(q, v', dt);
+//    in flight (by default) the momentum-conserving step of flight_step.hpp instead: joints as
+//    above, the base moved so that A(q) v follows dh/dt = [m g; 0] exactly.
 //  * ImpulseActionModel: a touchdown (nu = 0): M (v+ - v-) = J^T Lambda, J v+ = 0 for the feet in
 //    contact at that instant (the landing ones and those already down); x' = [q; v+].
 //  * TerminalActionModel: the cost of the last knot.
@@ -18,6 +20,7 @@
 #include "mato/model/contact_dynamics.hpp"
 #include "mato/model/data.hpp"
 #include "mato/model/derivatives.hpp"
+#include "mato/wholebody/flight_step.hpp"
 #include "mato/wholebody/knot_cost.hpp"
 #include "mato/wholebody/multibody_state.hpp"
 
@@ -32,6 +35,9 @@ struct ContactSettings {
   double baumgarte_position = 2500.0;  // kp, 1/s^2
   double regularization = 1e-10;       // on J M^-1 J^T (rank-deficient legs stay solvable)
   double restitution = 0.0;            // impacts are plastic
+  // Flight knots: the momentum-conserving step (flight_step.hpp) instead of semi-implicit Euler,
+  // whose O(dt^2 |v| |a|) momentum error an optimiser can exploit (bang-bang joint torques).
+  bool momentum_conserving_flight = true;
 };
 
 // Workspace of the whole-body action models (one per node).
@@ -40,6 +46,7 @@ struct WholeBodyData : ActionData {
   model::Data pin;
   model::DerivativeData deriv;
   KnotCostData cost_work;
+  FlightStepData flight;  // flight knots only
   VecX tau;        // nv, generalised force [0; u]
   VecX a;          // running: acceleration; impulse: v+
   VecX lambda;     // 3 per contact: forces (running) or impulses
