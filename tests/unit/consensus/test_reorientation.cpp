@@ -9,6 +9,7 @@
 #include "mato/centroidal/problem.hpp"
 #include "mato/centroidal/to_trajectory.hpp"
 #include "mato/model/centroidal.hpp"
+#include "../wholebody/rk4_reference.hpp"
 #include "test_support.hpp"
 
 namespace mato::consensus {
@@ -46,6 +47,31 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     w = std::move(ws);
   }
   EXPECT_LT(res.back().ee, 0.9 * res.front().ee);  // hierarchical (iteration 1) against alternating
+  // The whole-body plans are physical: no contact and no gravity, so h = A(q) v (recomputed from
+  // the knots) stays zero, the AM residual against CEN's zero momentum is ~0, and the trunk turns
+  // ~90 deg by limb motion alone: as much as the plan's own joint path turns it when the base is
+  // moved by exact momentum conservation (wholebody test reference, RK4 between the knots).
+  model::Data hdata(robot.model);
+  for (std::size_t i = 0; i < wbd.size(); ++i) {
+    double h_max = 0.0;
+    std::vector<VecX> joints;
+    for (const auto& k : wbd[i].knots) {
+      h_max = std::max(h_max, model::centroidal_momentum(robot.model, hdata, VecX(k.q), VecX(k.v)).norm());
+      joints.push_back(k.q.tail<12>());
+    }
+    const std::vector<VecX> path = wholebody::test::follow_joint_path(
+        robot.model, wbd[i].knots.front().q, Vec6::Zero(), joints, s.options.time_step, 4);
+    motion::TrajectoryKnot end = wbd[i].knots.back();
+    end.q = path.back();
+    const double yaw_plan = test::yaw(wbd[i].knots.back()) * 180 / kPi;
+    const double yaw_path = test::yaw(end) * 180 / kPi;
+    std::printf("iteration %zu: WBD max |h| %.2e, final yaw %.2f deg, its joint path turns the trunk %.2f deg\n", i + 1,
+                h_max, yaw_plan, yaw_path);
+    EXPECT_LT(h_max, 1e-6);
+    EXPECT_LT(res[i].am, 1e-3);
+    EXPECT_NEAR(yaw_plan, 90.0, 10.0);
+    EXPECT_NEAR(yaw_plan, yaw_path, 1.0);
+  }
   // CEN itself turns the trunk (the ellipsoid frame) by 90 deg without angular momentum.
   for (const auto& t : cen) {
     EXPECT_NEAR(centroidal::trunk_rotation(t.knots.back(), problem, true).eulerAngles(2, 1, 0)[0], 0.5 * kPi, 1e-4);
