@@ -16,13 +16,13 @@
 # edge), slid its swing feet along the ground (the whole body's dipped 6 cm into it), and ended
 # 2.9 deg off in yaw; every controller fell on that plan within 1.5 s.
 name: trot
-description: walking trot at standing height, 0.32 m forward in 1.2 s, from rest to rest
+description: walking trot at standing height, 0.2 m forward in 1.2 s, from rest to rest
 robot: mini_cheetah
 duration: 1.2
 contacts:            # stance intervals [start, end] in s, per leg
   FR: [[0.0, 0.3], [0.5, 0.7], [0.9, 1.2]]
-  FL: [[0.0, 0.1], [0.3, 0.5], [0.7, 0.9], [1.1, 1.2]]
-  HR: [[0.0, 0.1], [0.3, 0.5], [0.7, 0.9], [1.1, 1.2]]
+  FL: [[0.0, 0.1], [0.3, 0.5], [0.7, 1.2]]
+  HR: [[0.0, 0.1], [0.3, 0.5], [0.7, 1.2]]
   HL: [[0.0, 0.3], [0.5, 0.7], [0.9, 1.2]]
 initial:
   position: [0.0, 0.0, 0.29]
@@ -40,28 +40,28 @@ waypoints:
   - time: 0.4
     position: [0.08, 0.0, 0.29]
     rpy: [0.0, 0.0, 0.0]
-    feet: {FR: [0.27, -0.115, 0.05], FL: [0.27, 0.115, 0.0], HR: [-0.11, -0.115, 0.0], HL: [-0.11, 0.115, 0.05]}
+    feet: {FR: [0.2689, -0.115, 0.05], FL: [0.27, 0.115, 0.0], HR: [-0.11, -0.115, 0.0], HL: [-0.1111, 0.115, 0.05]}
   - time: 0.6
-    position: [0.16, 0.0, 0.29]
+    position: [0.1578, 0.0, 0.29]
     rpy: [0.0, 0.0, 0.0]
-    feet: {FR: [0.35, -0.115, 0.0], FL: [0.35, 0.115, 0.05], HR: [-0.03, -0.115, 0.05], HL: [-0.03, 0.115, 0.0]}
+    feet: {FR: [0.3478, -0.115, 0.0], FL: [0.33, 0.115, 0.05], HR: [-0.05, -0.115, 0.05], HL: [-0.0322, 0.115, 0.0]}
   - time: 0.8
-    position: [0.24, 0.0, 0.29]
+    position: [0.1978, 0.0, 0.29]
     rpy: [0.0, 0.0, 0.0]
-    feet: {FR: [0.43, -0.115, 0.05], FL: [0.43, 0.115, 0.0], HR: [0.05, -0.115, 0.0], HL: [0.05, 0.115, 0.05]}
+    feet: {FR: [0.3689, -0.115, 0.05], FL: [0.39, 0.115, 0.0], HR: [0.01, -0.115, 0.0], HL: [-0.0111, 0.115, 0.05]}
   - time: 1
-    position: [0.305, 0.0, 0.29]
+    position: [0.2, 0.0, 0.29]
     rpy: [0.0, 0.0, 0.0]
-    feet: {FR: [0.51, -0.115, 0.0], FL: [0.47, 0.115, 0.05], HR: [0.09, -0.115, 0.05], HL: [0.13, 0.115, 0.0]}
+    feet: {FR: [0.39, -0.115, 0.0], FL: [0.39, 0.115, 0.0], HR: [0.01, -0.115, 0.0], HL: [0.01, 0.115, 0.0]}
 final:
-  position: [0.32, 0.0, 0.29]
+  position: [0.2, 0.0, 0.29]
   rpy: [0.0, 0.0, 0.0]
   linear_velocity: [0.0, 0.0, 0.0]
   feet:
-    FR: [0.51, -0.115, 0.0]
-    FL: [0.51, 0.115, 0.0]
-    HR: [0.13, -0.115, 0.0]
-    HL: [0.13, 0.115, 0.0]
+    FR: [0.39, -0.115, 0.0]
+    FL: [0.39, 0.115, 0.0]
+    HR: [0.01, -0.115, 0.0]
+    HL: [0.01, 0.115, 0.0]
 terrain:
   ground_height: 0.0
 gravity: [0.0, 0.0, -9.81]

@@ -81,8 +81,6 @@ foreach(test_and_domain "flight_twisting_jump;63" "flight_zero_g;64" "flight_tro
   set_property(TEST ${name} APPEND PROPERTY LABELS control flight)
   set_property(TEST ${name} PROPERTY SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
-# The trots do not stay up yet (flight_trot.cpp says where they fall): shown as not run.
-set_property(TEST flight_trot PROPERTY DISABLED TRUE)
 
 # mato-cen + mato-wbd + mato plan (docs/planning.md): the tests start the binaries themselves.
 foreach(test_and_domain "planner_pipeline;31" "planner_worker_failure;32" "planner_requests;33")

@@ -1,53 +1,51 @@
 // Trots flown in mato-sim by mato-mpc's full-centroidal MPC (issue 10). It must not fall:
 // upright throughout, nothing but the feet touching the ground, the base at walking height,
 // and the body where the plan takes it.
-//  * ShippedTrotThenStandsForFiveSeconds: deploy/motions/trot.yaml as planned (1.2 s,
-//    0.4 m), then its last pose held: 5 s in the simulator in all. Plans in 30 s.
-//  * FiveSecondTrot: the same gait repeated over 5 s and planned as one motion (2-4 min of
-//    planning on this machine).
-// Neither passes yet (docs/control.md, "Not done"): the robot falls (at 1.1 s on the shipped
-// plan, whose base rises to 0.39 m, near straight legs; at 3.6 s on the 5 s one, after its yaw
-// drifted from 1.2 s on). The ctest entry is therefore disabled (tests/system/CMakeLists.txt);
-// run the binary by hand to see where it stands.
+//  * ShippedTrotThenStandsForFiveSeconds: deploy/motions/trot.yaml as planned (1.2 s), then its
+//    last pose held: 5 s in the simulator in all.
+//  * FiveSecondTrot: deploy/motions/trot_5s.yaml, the same gait and rules over 5 s (1.72 m),
+//    planned as one motion, then 1 s of stand.
+// Both specs pin the base height, heading and footholds with waypoints (trot.yaml's header
+// says why: without them the plan rose to 0.395 m on near straight legs and every controller
+// fell). Planning takes about 8 s and 20-40 s on this 2-core machine; the test takes about a
+// minute. MATO_TROT_DUMP=1 prints the plans knot by knot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "flight_support.hpp"
 
 namespace mato::test::flight {
 namespace {
 
-// trot.yaml's gait over `duration`: pair B (FL, HR) lifts at 0.1 s, pair A (FR, HL) at 0.3 s,
-// each swings 0.2 s every 0.4 s, and the last 0.1 s is a four-leg stance again. The body
-// advances at the gait's own speed (0.4 m in 1.2 s).
-motion::MotionSpec long_trot(double duration) {
-  motion::MotionSpec spec = motion_spec("trot");
-  const double speed = spec.final.position->x() / spec.duration;
-  std::array<std::vector<motion::Interval>, kNumLegs> stance;
-  const auto add_swings = [&](std::vector<motion::Interval>& legs, double first_liftoff) {
-    double start = 0.0;
-    for (double lift = first_liftoff; lift + 0.2 <= duration - 0.1 + 1e-9; lift += 0.4) {
-      legs.push_back({start, lift});
-      start = lift + 0.2;
+// What the planner made of the spec: its highest base and its heading at the end.
+void print_plan_facts(const std::string& key, const motion::Trajectory& plan) {
+  double max_height = 0.0, min_height = 1.0;
+  for (const motion::TrajectoryKnot& k : plan.knots) {
+    max_height = std::max(max_height, k.q[2]);
+    min_height = std::min(min_height, k.q[2]);
+  }
+  if (std::getenv("MATO_TROT_DUMP") != nullptr) {
+    for (std::size_t i = 0; i < plan.knots.size(); i += 2) {
+      const motion::TrajectoryKnot& k = plan.knots[i];
+      std::printf("  t %.2f base %.3f %.3f %.3f feet z %.3f %.3f %.3f %.3f x %.3f %.3f %.3f %.3f c %d%d%d%d fz %.0f %.0f %.0f %.0f\n", k.time,
+                  k.q[0], k.q[1], k.q[2], k.feet(2, 0), k.feet(2, 1), k.feet(2, 2), k.feet(2, 3), k.feet(0, 0),
+                  k.feet(0, 1), k.feet(0, 2), k.feet(0, 3), k.contacts[0], k.contacts[1], k.contacts[2], k.contacts[3],
+                  k.forces(2, 0), k.forces(2, 1), k.forces(2, 2), k.forces(2, 3));
     }
-    legs.push_back({start, duration});
-  };
-  add_swings(stance[0], 0.3);  // FR
-  add_swings(stance[1], 0.1);  // FL
-  add_swings(stance[2], 0.1);  // HR
-  add_swings(stance[3], 0.3);  // HL
-  spec.name = "trot_long";
-  spec.duration = duration;
-  spec.contacts = motion::ContactSchedule(stance, duration, spec.options.time_step);
-  spec.final.position = Vec3(speed * duration, 0.0, spec.final.position->z());
-  return spec;
+  }
+  const Mat3 R = plan.knots.back().orientation().toRotationMatrix();
+  std::printf("%s plan: base height %.3f..%.3f m, final x %.3f m, final yaw %.2f deg\n", key.c_str(), min_height,
+              max_height, plan.knots.back().q[0], std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI);
 }
 
 void expect_trots_without_falling(const std::string& key, const motion::MotionSpec& spec, double tail) {
   const OfflinePlan* plan = offline_plan(key, spec);
   ASSERT_NE(plan, nullptr);
+  print_plan_facts(key, plan->trajectory);
   FlightOptions o;
   o.motion = "trot";  // the world: flat ground, the initial stand
   o.controller = "centroidal_mpc";
@@ -77,7 +75,7 @@ void expect_trots_without_falling(const std::string& key, const motion::MotionSp
 
 TEST(FlightTrot, ShippedTrotThenStandsForFiveSeconds) { expect_trots_without_falling("trot", motion_spec("trot"), 3.8); }
 
-TEST(FlightTrot, FiveSecondTrot) { expect_trots_without_falling("trot_long", long_trot(5.0), 0.5); }
+TEST(FlightTrot, FiveSecondTrot) { expect_trots_without_falling("trot_5s", motion_spec("trot_5s"), 1.0); }
 
 }  // namespace
 }  // namespace mato::test::flight
