@@ -1,11 +1,12 @@
-# Trot, Mini Cheetah, 5 s (trot.yaml's gait and rules, repeated). The paper names the trot as an input motion (Sec. II) but gives no timings;
-# everything here is chosen. Gait: 0.1 s four-leg stance to start, then the diagonal pairs
-# FR+HL and FL+HR alternate with 0.2 s swings (no flight phase, duty factor 0.5), a 0.1 s
-# four-leg stance to end. Nominal stand: base 0.29 m, feet under the hips at x = +-0.19,
-# y = +-0.115.
+# Trot, Mini Cheetah, 5 s: trot.yaml's gait and rules, repeated. The paper names the trot as an
+# input motion (Sec. II) but gives no timings; everything here is chosen. Gait: 0.1 s four-leg stance to start, then the diagonal pairs
+# FR+HL and FL+HR alternate with 0.2 s swings (no flight phase, duty factor 0.5), then a 0.3 s
+# four-leg stance at rest to end. Nominal stand: base 0.29 m, feet under the hips at
+# x = +-0.19, y = +-0.115.
 # Body: speed profile from rest to v = 0.4 m/s over T_r = 0.4 s (smoothstep velocity:
 # x = v T_r (u^3 - u^4/2), u = t / T_r; then x = v (T_r/2 + t - T_r)), and its mirror image over
-# the last 0.4 s, so the trot ends at rest, v (T - T_r) forward. Waypoints every 0.2 s (the
+# the 0.4 s before the final stance, so the body is at rest from T_e = T - 0.3 s on,
+# v (T_e - T_r) forward. Waypoints every 0.2 s (the
 # middle of every swing) hold the base on that profile at the standing height, level, facing +x,
 # and place the feet: each stance foothold under its hip at the middle of its stance
 # (x_base(mid) +- 0.19), each swing foot at the midpoint of its footholds, 0.05 m up.
@@ -14,7 +15,8 @@
 # centroidal plan then rose to the top of its kinematic box (base 0.395 m, legs near straight),
 # minimised foot travel by stepping short (the feet ended 0.15 m behind the hips, the box
 # edge), slid its swing feet along the ground (the whole body's dipped 6 cm into it), and ended
-# 2.9 deg off in yaw; every controller fell on that plan within 1.5 s.
+# 2.9 deg off in yaw; every controller fell on that plan within 1.5 s. A 0.1 s final stance
+# (the body still braking) made the 5 s trot roll 24 deg in its last steps; 0.3 s does not.
 name: trot_5s
 description: walking trot at standing height, 1.72 m forward in 5 s, from rest to rest
 robot: mini_cheetah
