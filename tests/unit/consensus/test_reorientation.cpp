@@ -53,8 +53,15 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
   // moved by exact momentum conservation (wholebody test reference, RK4 between the knots).
   model::Data hdata(robot.model);
   for (std::size_t i = 0; i < wbd.size(); ++i) {
-    double h_max = 0.0;
+    double h_max = 0.0, rate_max = 0.0, tau_max = 0.0, tau_jump = 0.0;
     std::vector<VecX> joints;
+    for (std::size_t n = 0; n + 1 < wbd[i].knots.size(); ++n) {
+      rate_max = std::max(rate_max, wbd[i].knots[n].v.tail<12>().lpNorm<Eigen::Infinity>());
+      tau_max = std::max(tau_max, wbd[i].knots[n].tau.lpNorm<Eigen::Infinity>());
+      if (n > 0) tau_jump = std::max(tau_jump, (wbd[i].knots[n].tau - wbd[i].knots[n - 1].tau).lpNorm<Eigen::Infinity>());
+    }
+    std::printf("iteration %zu: WBD joint rates up to %.1f rad/s, torques up to %.1f N m, knot-to-knot torque change up to %.1f N m\n",
+                i + 1, rate_max, tau_max, tau_jump);
     for (const auto& k : wbd[i].knots) {
       h_max = std::max(h_max, model::centroidal_momentum(robot.model, hdata, VecX(k.q), VecX(k.v)).norm());
       joints.push_back(k.q.tail<12>());
