@@ -70,6 +70,13 @@ void Plan::sample(double t, ReferencePoint& out) const {
   } else {
     out.joint_acceleration = acceleration_[i];
   }
+  // Beyond its end a plan is held: its last pose at rest. The last knot's rates and momentum
+  // are not (a whole-body plan may end with joints still moving and, e.g., L_z = 0.29 kg m^2/s
+  // on a standing trot), and tracking them from a standing robot turned it in place.
+  if (t > end_time()) {
+    out.knot.v.setZero();
+    out.knot.h.setZero();
+  }
 }
 
 bool Plan::in_stance(int leg, double t) const {

@@ -47,7 +47,8 @@ class Plan {
   double end_time() const { return trajectory_.knots.back().time; }
   double duration() const { return end_time() - start_time(); }
 
-  // The plan at time t (clamped to [start, end]).
+  // The plan at time t (clamped to [start, end]); after the end, its last pose at rest (base,
+  // joint rates and centroidal momentum zero).
   void sample(double t, ReferencePoint& out) const;
 
   // Stance flags as the knots hold them (the flag of the knot at or before t).
