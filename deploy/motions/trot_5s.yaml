@@ -18,6 +18,8 @@
 # edge), slid its swing feet along the ground (the whole body's dipped 6 cm into it), and ended
 # 2.9 deg off in yaw; every controller fell on that plan within 1.5 s. A 0.1 s final stance
 # (the body still braking) made the 5 s trot roll 24 deg in its last steps; 0.3 s does not.
+# The final pose also asks for zero angular velocity: without it the whole-body plan ended
+# with L_z = 0.29 kg m^2/s on a standing robot and its last stance's forces jumped between legs.
 name: trot_5s
 description: walking trot at standing height, 1.72 m forward in 5 s, from rest to rest
 robot: mini_cheetah
@@ -136,6 +138,7 @@ final:
   position: [1.72, 0.0, 0.29]
   rpy: [0.0, 0.0, 0.0]
   linear_velocity: [0.0, 0.0, 0.0]
+  angular_velocity: [0.0, 0.0, 0.0]
   feet:
     FR: [1.91, -0.115, 0.0]
     FL: [1.91, 0.115, 0.0]
