@@ -1,6 +1,7 @@
 # mato::centroidal: Formulation 1 of the paper (centroidal trajectory optimisation) on Ipopt.
 mato_add_library(centroidal
   SOURCES
+    src/options.cpp
     src/rotation.cpp
     src/ellipsoid.cpp
     src/problem.cpp

@@ -72,3 +72,7 @@ options:
   time_step: 0.01
   friction: 0.6
   consensus_iterations: 3
+  # The hops onto and off the inclines need the feet further from the hips and more push than
+  # a jump in place (the centroidal defaults: box 0.15 x 0.10 x 0.10 m, 2 x body weight per foot).
+  kinematic_box: [0.225, 0.10, 0.15]
+  max_normal_force: 3.0

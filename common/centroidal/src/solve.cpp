@@ -131,7 +131,8 @@ bool same_shape(const WarmStart& w, const CentroidalNlp& nlp) {
 
 }  // namespace
 
-CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions& options, const SolveInputs& inputs) {
+CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions& requested, const SolveInputs& inputs) {
+  const CentroidalOptions options = with_motion_limits(requested, problem.spec.options);
   const CentroidalNlp nlp(problem, options, inputs.reference);
   const bool ellipsoid = nlp.has_ellipsoid();
 

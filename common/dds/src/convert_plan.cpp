@@ -114,6 +114,9 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   ensure(spec.options.consensus_iterations >= 0, "motion '{}': consensus_iterations {} is negative", spec.name,
          spec.options.consensus_iterations);
   msg.options.consensus_iterations = static_cast<std::uint32_t>(spec.options.consensus_iterations);
+  msg.options.has_kinematic_box = spec.options.kinematic_box.has_value();
+  if (spec.options.kinematic_box) copy_to(*spec.options.kinematic_box, msg.options.kinematic_box);
+  msg.options.max_normal_force = spec.options.max_normal_force.value_or(0.0);
   return sample;
 }
 
@@ -128,6 +131,8 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
   spec.options.time_step = seconds_of(msg.options.time_step_ns);
   spec.options.friction = msg.options.friction;
   spec.options.consensus_iterations = static_cast<int>(msg.options.consensus_iterations);
+  if (msg.options.has_kinematic_box) spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
+  if (msg.options.max_normal_force > 0.0) spec.options.max_normal_force = msg.options.max_normal_force;
   std::array<std::vector<motion::Interval>, kNumLegs> stance;
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (const auto& interval : elements(msg.contacts[leg].stance))

@@ -105,6 +105,14 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
              msg.duration_ns / msg.options.time_step_ns + 1, msg.duration_ns, mato_msg_MAX_KNOTS);
     v.positive("friction", msg.options.friction);
     if (v.ok() && msg.options.consensus_iterations == 0) v.fail("consensus_iterations", "is 0, at least 1 needed");
+    if (msg.options.has_kinematic_box) {
+      v.finite("kinematic_box", msg.options.kinematic_box);
+      for (int i = 0; i < 3 && v.ok(); ++i)
+        if (msg.options.kinematic_box[i] <= 0.0) v.fail("kinematic_box", "[{}] = {} is not positive", i, msg.options.kinematic_box[i]);
+    }
+    v.finite("max_normal_force", msg.options.max_normal_force);
+    if (v.ok() && msg.options.max_normal_force < 0.0)
+      v.fail("max_normal_force", "= {} is negative (0 means the planner's default)", msg.options.max_normal_force);
   }
   if (v.ok()) check_schedule(v, msg.contacts, msg.duration_ns);
   if (v.ok() && !msg.initial_pose.has_position) v.fail("initial_pose.has_position", "is false: the initial pose needs a position");

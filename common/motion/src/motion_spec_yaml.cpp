@@ -74,7 +74,8 @@ std::string read_robot(const YamlNode& node, const std::string& robots_dir) {
 MotionOptions read_options(const std::optional<YamlNode>& node) {
   MotionOptions options;
   if (!node) return options;
-  reject_unknown_keys(*node, {"ellipsoid", "time_step", "friction", "consensus_iterations"});
+  reject_unknown_keys(*node, {"ellipsoid", "time_step", "friction", "consensus_iterations", "kinematic_box",
+                              "max_normal_force"});
   options.ellipsoid = node->get_or<bool>("ellipsoid", options.ellipsoid);
   if (auto n = node->find("time_step")) options.time_step = read_positive(*n);
   if (auto n = node->find("friction")) options.friction = read_positive(*n);
@@ -82,6 +83,12 @@ MotionOptions read_options(const std::optional<YamlNode>& node) {
     options.consensus_iterations = n->as<int>();
     if (options.consensus_iterations < 1) n->fail_here("must be at least 1, got {}", options.consensus_iterations);
   }
+  if (auto n = node->find("kinematic_box")) {
+    const Vec3 box = read_vec3(*n);
+    if (!(box.array() > 0.0).all()) n->fail_here("half extents must be positive, got [{}, {}, {}]", box.x(), box.y(), box.z());
+    options.kinematic_box = box;
+  }
+  if (auto n = node->find("max_normal_force")) options.max_normal_force = read_positive(*n);
   return options;
 }
 

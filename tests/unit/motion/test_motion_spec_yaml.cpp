@@ -80,7 +80,8 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
       "name: custom\n"
       "description: a test\n"
       "gravity: [0.0, 0.0, -1.62]\n"
-      "options: {ellipsoid: true, time_step: 0.02, friction: 0.8, consensus_iterations: 5}\n"
+      "options: {ellipsoid: true, time_step: 0.02, friction: 0.8, consensus_iterations: 5,\n"
+      "          kinematic_box: [0.2, 0.1, 0.125], max_normal_force: 2.5}\n"
       "terrain:\n"
       "  ground: true\n"
       "  ground_height: -0.1\n"
@@ -96,7 +97,7 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
   EXPECT_EQ(spec.name, "custom");
   EXPECT_EQ(spec.description, "a test");
   EXPECT_EQ(spec.gravity, Vec3(0.0, 0.0, -1.62));
-  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5}));
+  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5}));
   EXPECT_EQ(spec.knot_count(), 51);
   EXPECT_DOUBLE_EQ(spec.terrain.ground_height, -0.1);
   ASSERT_EQ(spec.terrain.boxes.size(), 1u);
@@ -190,6 +191,8 @@ TEST_F(MotionSpecYaml, TimeStepMustDivideTheDuration) {
                {"contacts.FR[0]", "0.305 s is not on the knot grid"});
   expect_error(kValid + "options: {time_step: 0}\n", {"options.time_step", "must be positive"});
   expect_error(kValid + "options: {consensus_iterations: 0}\n", {"options.consensus_iterations", "at least 1"});
+  expect_error(kValid + "options: {kinematic_box: [0.2, 0.0, 0.1]}\n", {"options.kinematic_box", "positive"});
+  expect_error(kValid + "options: {max_normal_force: -1}\n", {"options.max_normal_force"});
   expect_error(kValid + "options: {friction: -0.5}\n", {"options.friction", "must be positive"});
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mato/core/types.hpp"
+#include "mato/motion/motion_spec.hpp"
 
 namespace mato::centroidal {
 
@@ -69,5 +70,9 @@ struct CentroidalOptions {
   ConstraintSettings constraints;
   SolverSettings solver;
 };
+
+// `options` with the limits a motion asks for (MotionOptions::kinematic_box,
+// max_normal_force) in place of its own: the motion knows what its maneuver needs.
+CentroidalOptions with_motion_limits(const CentroidalOptions& options, const motion::MotionOptions& motion);
 
 }  // namespace mato::centroidal

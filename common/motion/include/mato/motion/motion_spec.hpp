@@ -40,6 +40,11 @@ struct MotionOptions {
   double time_step = 0.01;        // s, knot spacing (the paper's universal 0.01 s, Sec. V-A)
   double friction = 0.6;          // Coulomb coefficient of the friction pyramid (3h)
   int consensus_iterations = 3;   // alternating CEN-WBD iterations (the paper runs 3)
+  // Limits of the centroidal optimisation when the motion needs others than the planner's
+  // defaults (mato::centroidal::ConstraintSettings): the parkour's long hops need a larger
+  // kinematic box and more force per foot than a jump in place.
+  std::optional<Vec3> kinematic_box;        // half extents of each foot's range box, base frame, m
+  std::optional<double> max_normal_force;   // per foot, as a multiple of the robot's weight
   bool operator==(const MotionOptions&) const = default;
 };
 
