@@ -59,6 +59,14 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   ensure(contact.regularization >= 0.0 && contact.restitution >= 0.0 && contact.restitution <= 1.0,
          "whole-body problem '{}': contact regularization must be >= 0 and restitution in [0, 1]",
          spec_.name);
+  ContactSettings running_contact = contact;
+  bool ever_in_contact = false;
+  for (int k = 0; k < n_knots && !ever_in_contact; ++k) {
+    ever_in_contact = motion::count(spec_.contacts_at_knot(k)) > 0;
+  }
+  running_contact.momentum_conserving_flight =
+      settings_.flight_step == FlightStep::MomentumConserving ||
+      (settings_.flight_step == FlightStep::Auto && !ever_in_contact);
   const int nv = model_->nv;
   VecX standing = model::neutral(*model_);
   for (int j = 0; j < kNumJoints; ++j) standing[7 + j] = robot.config.standing_joints[j];
@@ -101,7 +109,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     if (k + 1 < n_knots) {
       KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Running, now));
       running.push_back(std::make_shared<ContactActionModel>(
-          state_, dt, stance_feet(now, feet_, ref.feet), settings_.contact, std::move(cost)));
+          state_, dt, stance_feet(now, feet_, ref.feet), running_contact, std::move(cost)));
       nodes_.push_back({motion::count(now) > 0 ? NodeKind::Contact : NodeKind::Flight, k, now});
     }
     previous = now;

@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "mato/model/algorithms.hpp"
@@ -122,26 +121,8 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
     options.regularization = contact.regularization;
     const VecX a = frames.empty() ? model::forward_dynamics(m, data, q, v, tau)
                                   : model::contact_dynamics(m, data, q, v, tau, frames, options, anchors);
-    if (frames.empty()) {
-      // Flight: joints by Euler, the base by the velocity that gives the momentum its exact
-      // ballistic value, at the step's midpoint and at its end (flight_step.hpp, written out).
-      Vec6 g6;
-      g6 << model::total_mass(m) * m.gravity, Vec3::Zero();
-      const Vec6 h = model::centroidal_momentum(m, data, q, v);
-      VecX vn = v + dt * a;
-      auto set_base = [&](const VecX& at, const Vec6& target) {
-        const MatX A = model::centroidal_momentum_matrix(m, data, at);
-        vn.head<6>() = A.leftCols<6>().partialPivLu().solve(target - A.rightCols(kNumJoints) * vn.tail(kNumJoints));
-      };
-      const VecX qm = model::integrate(m, q, vn, 0.5 * dt);
-      set_base(qm, h + 0.5 * dt * g6);
-      q = model::integrate(m, q, vn, dt);
-      set_base(q, h + dt * g6);
-      v = vn;
-    } else {
-      v = v + dt * a;
-      q = model::integrate(m, q, v, dt);
-    }
+    v = v + dt * a;
+    q = model::integrate(m, q, v, dt);
     const WholeBodyKnot& next = sol.knots[k + 1];
     if (next.v_before_impact) {
       worst = std::max(worst, (v - *next.v_before_impact).lpNorm<Eigen::Infinity>());

@@ -20,9 +20,16 @@
 
 namespace mato::wholebody {
 
+// The step of the flight knots (flight_step.hpp). Auto: momentum-conserving when the motion
+// never touches the ground (e.g. the zero-g reorientation, where momentum is the whole story),
+// semi-implicit Euler otherwise (short ballistic arcs between stances; the twisting jump's plan
+// with the conserving step was no longer landed by the full-centroidal MPC in mato-sim).
+enum class FlightStep { Auto, SemiImplicitEuler, MomentumConserving };
+
 struct WholeBodyProblemSettings {
   CostWeights weights;
-  ContactSettings contact;
+  ContactSettings contact;  // its momentum_conserving_flight is set from flight_step
+  FlightStep flight_step = FlightStep::Auto;
   bool impact_nodes = true;  // impulse nodes at touchdowns (else the contact just switches on)
 };
 
