@@ -1,5 +1,5 @@
-# Trot, Mini Cheetah, 5 s: trot.yaml's gait and rules, repeated. The paper names the trot as an
-# input motion (Sec. II) but gives no timings; everything here is chosen. Gait: 0.1 s four-leg
+# Trot, Mini Cheetah, 5 s: trot_walk.yaml's gait and rules, repeated. The paper names the trot as
+# an input motion (Sec. II) but gives no timings; everything here is chosen. Gait: 0.1 s four-leg
 # stance to start, then the diagonal pairs
 # FR+HL and FL+HR alternate with 0.2 s swings (no flight phase, duty factor 0.5), then a 0.3 s
 # four-leg stance at rest to end. Nominal stand: base 0.29 m, feet under the hips at

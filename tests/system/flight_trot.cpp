@@ -1,13 +1,14 @@
 // Trots flown in mato-sim by mato-mpc's full-centroidal MPC (issue 10). It must not fall:
 // upright throughout, nothing but the feet touching the ground, the base at walking height,
 // and the body where the plan takes it.
-//  * ShippedTrotThenStandsForFiveSeconds: deploy/motions/trot.yaml as planned (1.2 s), then its
-//    last pose held: 5 s in the simulator in all.
+//  * ShippedTrotThenStandsForFiveSeconds: deploy/motions/trot_walk.yaml (trot.yaml's 1.2 s,
+//    0.4 m gait with the body and feet pinned) as planned, then its last pose held: 5 s in the
+//    simulator in all.
 //  * FiveSecondTrot: deploy/motions/trot_5s.yaml, the same gait and rules over 5 s (1.72 m),
 //    planned as one motion, then 1 s of stand.
-// Both specs pin the base height, heading and footholds with waypoints (trot.yaml's header
-// says why: without them the plan rose to 0.395 m on near straight legs and every controller
-// fell). Planning takes about 8 s and 20-40 s on this 2-core machine; the test takes about a
+// Both specs pin the base height, heading and footholds with waypoints (their headers say why:
+// trot.yaml itself, without them, plans a base at 0.395 m on near straight legs, and every
+// controller fell on it). Planning takes about 8 s and 20-40 s on this 2-core machine; the test takes about a
 // minute. MATO_TROT_DUMP=1 prints the plans knot by knot.
 #include <gtest/gtest.h>
 
@@ -73,7 +74,7 @@ void expect_trots_without_falling(const std::string& key, const motion::MotionSp
   EXPECT_LT(position_error, 0.25);
 }
 
-TEST(FlightTrot, ShippedTrotThenStandsForFiveSeconds) { expect_trots_without_falling("trot", motion_spec("trot"), 3.8); }
+TEST(FlightTrot, ShippedTrotThenStandsForFiveSeconds) { expect_trots_without_falling("trot_walk", motion_spec("trot_walk"), 3.8); }
 
 TEST(FlightTrot, FiveSecondTrot) { expect_trots_without_falling("trot_5s", motion_spec("trot_5s"), 1.0); }
 
