@@ -1,5 +1,7 @@
 #include "mato/wholebody/wholebody_problem.hpp"
 
+#include <algorithm>
+
 #include "mato/core/error.hpp"
 #include "mato/model/configuration.hpp"
 
@@ -80,6 +82,9 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     s.stance = stance;
     s.friction = spec_.options.friction;
     s.weights = settings_.weights;
+    if (!ever_in_contact) {
+      s.weights.joint_velocity = std::max(s.weights.joint_velocity, settings_.contact_free_joint_velocity);
+    }
     for (int leg = 0; leg < kNumLegs; ++leg) {
       s.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
     }
