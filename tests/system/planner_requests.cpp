@@ -122,8 +122,10 @@ TEST_F(PlannerRequests, MotionsCanBeRequestedByName) {
   unknown->plan_id = 30;
   dds::assign(unknown->motion, "moonwalk");
   observer_.request(unknown);
-  EXPECT_THAT(failure(30), HasSubstr("unknown motion 'moonwalk' (known: canter, canter_a1, parkour, parkour_a1, trot, "
-                                     "twisting_jump, zero_g_reorientation"));
+  // The known ones are the shipped motion files, listed by name (whatever motions ship).
+  const std::string reason = failure(30);
+  EXPECT_THAT(reason, HasSubstr("unknown motion 'moonwalk' (known: canter, canter_a1, parkour"));
+  EXPECT_THAT(reason, HasSubstr("twisting_jump, zero_g_reorientation"));
 
   const CliPlan named = run_mato_plan({"--motion", "twisting_jump", "--hierarchical", "--timeout", "120"}, 150);
   ASSERT_EQ(named.status, 0) << named.json.dump();

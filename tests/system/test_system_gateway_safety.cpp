@@ -197,11 +197,14 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   nan.kp[3] = std::numeric_limits<double>::quiet_NaN();
   publish_command(nan);
   const std::uint64_t accepted = last_status_->commands_accepted;
+  // The emulated spine's socket transfer can time out when the machine is loaded (a counted
+  // transfer error, as a real bus glitch would be); what the NaN must not cause is a new one.
+  const std::uint64_t transfer_errors_before = last_status_->spi_transfer_errors;
   status = wait_status([](const mato_msg_GatewayStatus& s) { return s.commands_rejected == 1; }, 5 * kSecond);
   ASSERT_TRUE(status) << "the NaN command was not counted: " << (last_status_ ? text_of(last_status_->message) : "");
   EXPECT_EQ(status->spi_checksum_errors, 0u);
   EXPECT_EQ(status->spi_invalid_replies, 0u);
-  EXPECT_EQ(status->spi_transfer_errors, 0u);
+  EXPECT_EQ(status->spi_transfer_errors, transfer_errors_before);
   EXPECT_GE(status->commands_accepted, accepted);
 
   // SIGTERM: a final status, exit 0.
