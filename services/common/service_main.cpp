@@ -1,0 +1,27 @@
+#include "service_main.hpp"
+
+#include <cstdio>
+
+#include "mato/core/log.hpp"
+
+namespace mato::service {
+
+CommandLine::CommandLine(const std::string& description, const std::string& process)
+    : process_(process), app_(description, process) {}
+
+std::optional<int> CommandLine::parse(int argc, char** argv) {
+  app_.add_option("--log-level", log_level_, "trace, debug, info, warn, error, off");
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app_.exit(e);
+  }
+  setup_logging(process_, log_level_);
+  return std::nullopt;
+}
+
+void print_failure(const std::string& process, const std::exception& error) {
+  std::fprintf(stderr, "%s: %s\n", process.c_str(), error.what());
+}
+
+}  // namespace mato::service
