@@ -13,4 +13,4 @@ target_compile_options(mato_cen_service PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_cen_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_cen_service PUBLIC mato_planning_service mato::consensus mato::dds_consensus)
 
-mato_add_executable(mato-cen SOURCES main.cpp DEPS mato_cen_service CLI11::CLI11)
+mato_add_executable(mato-cen SOURCES main.cpp DEPS mato_cen_service mato_service_support)

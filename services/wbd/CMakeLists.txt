@@ -5,4 +5,4 @@ target_compile_options(mato_wbd_service PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_wbd_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_wbd_service PUBLIC mato_planning_service mato::consensus mato::dds_consensus)
 
-mato_add_executable(mato-wbd SOURCES main.cpp DEPS mato_wbd_service CLI11::CLI11)
+mato_add_executable(mato-wbd SOURCES main.cpp DEPS mato_wbd_service mato_service_support)
