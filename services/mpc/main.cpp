@@ -1,23 +1,23 @@
 // mato-mpc: the online controller as a process (docs/control.md). main parses, builds and
-// turns errors into exit statuses: a bad robot or config file is one line on stderr, exit 2.
-#include <cstdio>
-#include <exception>
+// turns errors into exit statuses (services/common/service_main.hpp): a bad robot or config
+// file is one line on stderr, exit 2.
 #include <string>
 
-#include <CLI/CLI.hpp>
-
-#include "mato/core/log.hpp"
 #include "mato/dds/participant.hpp"
 #include "mato/dds/signal_stop.hpp"
 #include "mpc_service.hpp"
 #include "operator_signals.hpp"
 #include "service_config.hpp"
+#include "service_main.hpp"
+#include "user_signals.hpp"
 
 int main(int argc, char** argv) {
-  mato::mpc_service::block_operator_signals();  // before DDS starts its threads
+  mato::service::block_user_signals();  // the operator signals, before DDS starts its threads
 
-  CLI::App app{"mato-mpc: online controller (RobotState + Trajectory in, JointCommand out)", "mato-mpc"};
-  std::string robot, config_path, controller, clock, log_level = "info";
+  mato::service::CommandLine command_line("mato-mpc: online controller (RobotState + Trajectory in, JointCommand out)",
+                                          "mato-mpc");
+  CLI::App& app = command_line.app();
+  std::string robot, config_path, controller, clock;
   double rate_hz = 0.0;
   int fifo_priority = -1;
   app.add_option("--robot", robot, "robot YAML (deploy/robots/<robot>.yaml); overrides the config's");
@@ -26,18 +26,11 @@ int main(int argc, char** argv) {
   app.add_option("--rate-hz", rate_hz, "control rate (Hz)");
   app.add_option("--clock", clock, "realtime | lockstep (one tick per RobotState, for mato-sim --clock lockstep)");
   app.add_option("--fifo-priority", fifo_priority, "SCHED_FIFO priority 1..99, 0 for none");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  mato::setup_logging("mato-mpc", log_level);
+  if (const auto exit_status = command_line.parse(argc, argv)) return *exit_status;
 
   using namespace mato::mpc_service;
-  ServiceConfig config;
-  try {
-    config = config_path.empty() ? default_service_config(robot) : load_service_config(config_path, robot);
+  const auto built = mato::service::build_config(command_line.process(), [&] {
+    ServiceConfig config = config_path.empty() ? default_service_config(robot) : load_service_config(config_path, robot);
     if (!controller.empty()) {
       if (controller == "centroidal_mpc") config.control.kind = mato::control::ControllerKind::CentroidalMpc;
       else if (controller == "convex_mpc") config.control.kind = mato::control::ControllerKind::ConvexMpc;
@@ -48,18 +41,15 @@ int main(int argc, char** argv) {
     if (!clock.empty()) config.clock = parse_loop_clock(clock);
     if (fifo_priority >= 0) config.realtime.fifo_priority = fifo_priority;
     validate(config);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mato-mpc: %s\n", e.what());
-    return 2;
-  }
-  try {
+    return config;
+  });
+  if (!built) return mato::service::kExitBadConfig;
+  const ServiceConfig& config = *built;
+  return mato::service::run_or_fail(command_line.process(), [&] {
     mato::dds::Participant participant(config.dds);
     mato::dds::SignalStop stop(participant);
     OperatorSignals operators;
     MpcService service(config, participant);
     return service.run(stop, operators);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "mato-mpc: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -3,25 +3,21 @@
 // arriving on mato/trajectory is the only request the IDL carries):
 //   SIGUSR1  start the waiting plan now (needed when control.supervisor.auto_start is false)
 //   SIGUSR2  abort the plan: ramp back to the stand
-// Read through a signalfd (no handler, no global flag). The signals must be blocked in every
-// thread: call block_operator_signals() in main before any thread (DDS's too) exists.
+// Read through a signalfd (services/common/user_signals.hpp). The signals must be blocked in
+// every thread: call mato::service::block_user_signals() in main before any thread (DDS's too)
+// exists.
+#include "user_signals.hpp"
+
 namespace mato::mpc_service {
 
 enum class OperatorRequest { None, Start, Abort };
 
-void block_operator_signals();
-
 class OperatorSignals {
  public:
-  OperatorSignals();  // throws mato::Error if the signalfd cannot be made
-  ~OperatorSignals();
-  OperatorSignals(const OperatorSignals&) = delete;
-  OperatorSignals& operator=(const OperatorSignals&) = delete;
-
   OperatorRequest poll();  // never blocks
 
  private:
-  int fd_ = -1;
+  service::UserSignals signals_;  // throws mato::Error if the signalfd cannot be made
 };
 
 }  // namespace mato::mpc_service

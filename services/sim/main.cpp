@@ -1,6 +1,7 @@
 // mato-sim: the ODE simulator as a process. JointCommand in, RobotState out; real time or
 // lock-step (docs/sim.md). main only parses, builds and turns errors into exit statuses:
-// anything wrong with the robot, motion or config files is one line on stderr and exit 2.
+// anything wrong with the robot, motion or config files is one line on stderr and exit 2
+// (its own, "mato-sim: error: ...": mato-sim also exits 2 when it fails while running).
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -12,14 +13,15 @@
 
 #include "control_client.hpp"
 #include "control_signals.hpp"
-#include "mato/core/log.hpp"
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/participant.hpp"
 #include "mato/dds/signal_stop.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/sim/ode_runtime.hpp"
 #include "service_config.hpp"
+#include "service_main.hpp"
 #include "sim_service.hpp"
+#include "user_signals.hpp"
 
 namespace {
 
@@ -35,7 +37,6 @@ struct Options {
   std::optional<double> duration;
   std::optional<double> command_timeout;
   std::string log;
-  std::string log_level = "info";
 };
 
 mato::sim_service::ServiceConfig build_config(const Options& o, const mato::motion::MotionSpec& spec) {
@@ -57,9 +58,11 @@ mato::sim_service::ServiceConfig build_config(const Options& o, const mato::moti
 
 int main(int argc, char** argv) {
   // Before any thread exists (DDS starts its own), so that every thread blocks them.
-  mato::sim_service::block_control_signals();
+  mato::service::block_user_signals();  // the control signals (control_signals.hpp)
 
-  CLI::App app{"mato-sim: ODE simulator of a mato robot (JointCommand in, RobotState out)", "mato-sim"};
+  mato::service::CommandLine command_line("mato-sim: ODE simulator of a mato robot (JointCommand in, RobotState out)",
+                                          "mato-sim");
+  CLI::App& app = command_line.app();
   Options o;
   app.add_option("--motion", o.motion, "motion spec (YAML): robot, terrain, gravity, initial pose (required to simulate)");
   app.add_option("--robots-dir", o.robots_dir, "directory of <robot>.yaml (default: <motion dir>/../robots)");
@@ -72,7 +75,6 @@ int main(int argc, char** argv) {
   app.add_option("--duration", o.duration, "stop after this much sim time (s); 0 runs until stopped");
   app.add_option("--command-timeout", o.command_timeout, "sim time without a valid command before damping (s)");
   app.add_option("--log", o.log, "write the full-rate CSV log here");
-  app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
   // The operator's tools for a simulator that is already running (docs/sim.md).
   app.require_subcommand(0, 1);
   mato::sim_service::ControlClientOptions control;
@@ -86,12 +88,7 @@ int main(int argc, char** argv) {
   double status_timeout = 10.0;
   CLI::App* status_cmd = app.add_subcommand("status", "print the simulator's latest SimStatus");
   status_cmd->add_option("--timeout", status_timeout, "s to wait for a SimStatus");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  mato::setup_logging("mato-sim", o.log_level);
+  if (const auto exit_status = command_line.parse(argc, argv)) return *exit_status;
   if (control_cmd->parsed() || status_cmd->parsed()) {
     try {
       const mato::dds::DomainConfig domain = mato::dds::DomainConfig::from_environment();
