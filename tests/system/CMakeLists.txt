@@ -65,13 +65,14 @@ add_dependencies(mpc_system_sim_loop mato-mpc mato-sim)
 set_property(TEST mpc_system_sim_loop APPEND PROPERTY LABELS control)
 
 # Planned maneuvers flown by mato-mpc on mato-sim, both on the lock-step clock
-# (flight_support.hpp; docs/control.md). The plans are made in-process by mato::consensus.
+# (flight_support.hpp; docs/control.md). The plans are made in-process by mato::consensus; the
+# simulator's log is read back and tracked by mato::report.
 add_library(mato_flight_test_support STATIC flight_support.cpp)
 target_compile_options(mato_flight_test_support PRIVATE ${MATO_WARNINGS})
 target_compile_definitions(mato_flight_test_support PUBLIC MATO_DEPLOY_DIR="${MATO_DEPLOY_DIR}"
   MATO_BINARY_DIR="${CMAKE_BINARY_DIR}" MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>"
   MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
-target_link_libraries(mato_flight_test_support PUBLIC mato_system_test_support mato::consensus GTest::gtest)
+target_link_libraries(mato_flight_test_support PUBLIC mato_system_test_support mato::consensus mato::report GTest::gtest)
 foreach(test_and_domain "flight_twisting_jump;63" "flight_zero_g;64" "flight_trot;65" "flight_fault;66")
   list(GET test_and_domain 0 name)
   list(GET test_and_domain 1 domain)

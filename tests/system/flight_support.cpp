@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -9,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -17,8 +17,8 @@
 #include "mato/consensus/plan.hpp"
 #include "mato/core/error.hpp"
 #include "mato/dds/dds.hpp"
-#include "mato/model/centroidal.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/report/flight_metrics.hpp"
 #include "mato/wholebody/executor.hpp"
 
 namespace mato::test::flight {
@@ -26,17 +26,6 @@ namespace mato::test::flight {
 namespace {
 
 constexpr Nanoseconds kSecond = 1'000'000'000;
-
-double yaw_of(const Quat& q) {
-  const Mat3 R = q.toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
-}
-
-// The continuous angle closest to `previous` among angle + 2 pi k.
-double unwrap(double angle, double previous) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  return angle + two_pi * std::round((previous - angle) / two_pi);
-}
 
 std::string mpc_config(const FlightOptions& o, double hold_after_end) {
   const std::string path = output_path(o.tag + "_mpc.yaml");
@@ -146,97 +135,41 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
   const auto mpc_exit = mpc.wait_exit(20 * kSecond);
   if (run.problem.empty() && sim_exit != 0) run.problem = "mato-sim did not exit cleanly";
   if (run.problem.empty() && mpc_exit != 0) run.problem = "mato-mpc did not exit cleanly";
-  run.log = read_sim_log(log_path);
+  try {
+    run.log = report::load_flight_log(log_path, mini_cheetah().model);
+  } catch (const Error& e) {
+    if (run.problem.empty()) run.problem = e.what();  // no log (or an empty one): nothing flown
+  }
   run.ok = run.problem.empty();
   return run;
 }
 
-std::vector<LogRow> read_sim_log(const std::string& path) {
-  std::ifstream in(path);
-  ensure(in.good(), "{}: cannot open the simulator log", path);
-  std::string line;
-  ensure(static_cast<bool>(std::getline(in, line)), "{}: empty", path);
-  std::map<std::string, int> column;
-  {
-    std::istringstream header(line);
-    std::string name;
-    for (int i = 0; std::getline(header, name, ','); ++i) column[name] = i;
-  }
-  const auto index = [&](const std::string& name) {
-    const auto it = column.find(name);
-    ensure(it != column.end(), "{}: no column '{}'", path, name);
-    return it->second;
-  };
-  const model::Model& m = mini_cheetah().model;
-  std::vector<int> q_cols{index("base_x"), index("base_y"), index("base_z"), index("base_qx"),
-                          index("base_qy"), index("base_qz"), index("base_qw")};
-  std::vector<int> v_cols{index("base_vx"), index("base_vy"), index("base_vz"),
-                          index("base_wx"), index("base_wy"), index("base_wz")};
-  for (const std::string& joint : mini_cheetah().config.joint_order()) {
-    q_cols.push_back(index("q_" + joint));
-    v_cols.push_back(index("qd_" + joint));
-  }
-  ensure(static_cast<int>(q_cols.size()) == m.nq && static_cast<int>(v_cols.size()) == m.nv,
-         "{}: the log's joints are not the model's", path);
-  const int time_col = index("time"), mode_col = index("mode"), body_col = index("body_contact");
-  std::vector<LogRow> rows;
-  std::vector<double> values;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    values.clear();
-    std::istringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ',')) values.push_back(std::strtod(field.c_str(), nullptr));
-    ensure(values.size() == column.size(), "{}:{}: {} fields, expected {}", path, line_no, values.size(),
-           column.size());
-    LogRow row;
-    row.time = values[static_cast<std::size_t>(time_col)];
-    row.drive_mode = static_cast<int>(values[static_cast<std::size_t>(mode_col)]);
-    row.body_contact = values[static_cast<std::size_t>(body_col)] != 0.0;
-    row.q.resize(m.nq);
-    row.v.resize(m.nv);
-    for (int i = 0; i < m.nq; ++i) row.q[i] = values[static_cast<std::size_t>(q_cols[static_cast<std::size_t>(i)])];
-    for (int i = 0; i < m.nv; ++i) row.v[i] = values[static_cast<std::size_t>(v_cols[static_cast<std::size_t>(i)])];
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
   Tracking out;
-  if (run.plan_start < 0 || run.log.empty()) return out;
-  const model::Model& m = mini_cheetah().model;
-  model::Data data(m);
-  const double yaw_plan0 = yaw_of(plan.knots.front().orientation());
-  double yaw_prev = 0.0, ref_prev = 0.0, yaw0 = 0.0;
-  bool first = true;
+  const std::vector<report::FlightSample>& log = run.log.samples;
+  if (run.plan_start < 0 || log.empty() || log.back().time < run.plan_start) return out;
+  const report::TrackingSeries series = report::tracking_series(run.log, plan, mini_cheetah().model, run.plan_start);
+  // The series covers the log from its first sample at or after the plan's start on.
+  const std::size_t first = log.size() - series.plan_time.size();
+  // Both yaws counted from the start: the robot's from where it stood, the plan's from its first knot.
+  const double yaw0 = series.yaw.front();
+  const double yaw_ref0 = report::yaw_of(plan.knots.front().orientation());
   double sq_yaw = 0.0, sq_lz = 0.0;
   int n_plan = 0;
-  double last_time = run.log.back().time;
-  for (const LogRow& row : run.log) {
-    const double t = row.time - run.plan_start;
-    if (t < -1e-9) continue;
+  const double last_time = log.back().time;
+  for (std::size_t i = 0; i < series.plan_time.size(); ++i) {
+    const double t = series.plan_time[i];
     // One sample per control period (the log has every 1 ms physics step).
     const double ticks = t / kControlPeriod;
     if (std::abs(ticks - std::round(ticks)) > 1e-6) continue;
+    const report::FlightSample& row = log[first + i];
     const Quat q_base(row.q[6], row.q[3], row.q[4], row.q[5]);
-    const double yaw_raw = yaw_of(q_base);
-    const motion::TrajectoryKnot ref = motion::interpolate(plan, std::clamp(t + plan.start_time(), plan.start_time(), plan.end_time()));
-    const double ref_raw = yaw_of(ref.orientation()) - yaw_plan0;
     TrackingSample s;
     s.time = t;
-    if (first) {
-      yaw0 = yaw_raw;
-      yaw_prev = 0.0;
-      ref_prev = 0.0;
-      first = false;
-    }
-    s.yaw = unwrap(yaw_raw - yaw0, yaw_prev);
-    s.yaw_ref = unwrap(ref_raw, ref_prev);
-    yaw_prev = s.yaw;
-    ref_prev = s.yaw_ref;
-    const VecX q = row.q, v = row.v;
-    s.lz = model::centroidal_momentum(m, data, q, v)[5];
-    s.lz_ref = ref.h[5];
+    s.yaw = series.yaw[i] - yaw0;
+    s.yaw_ref = series.yaw_ref[i] - yaw_ref0;
+    s.lz = series.angular_momentum[i].z();
+    s.lz_ref = series.angular_momentum_ref[i].z();
     s.up = q_base.toRotationMatrix()(2, 2);
     s.height = row.q[2];
     out.samples.push_back(s);

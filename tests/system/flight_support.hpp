@@ -3,7 +3,7 @@
 // in-process (mato::consensus, the CEN-WBD alternation), run mato-sim and mato-mpc as separate
 // processes over DDS, both on the lock-step clock (one control period of physics per command,
 // so a run does not depend on the machine's load), and read back what the robot did from the
-// simulator's full-rate log.
+// simulator's full-rate log (mato::report: the log, the unwrapped yaw and momentum series).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +12,7 @@
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/trajectory.hpp"
+#include "mato/report/flight_log.hpp"
 
 namespace mato::test::flight {
 
@@ -42,19 +43,11 @@ struct FlightOptions {
   std::string tag;                    // names the files in the build folder
 };
 
-// One row of the simulator's log, the columns a flight is judged by.
-struct LogRow {
-  double time = 0.0;
-  int drive_mode = 0;  // 0 command, 1 damping, 2 off
-  VecX q, v;           // 19, 18
-  bool body_contact = false;
-};
-
 struct FlightRun {
   bool ok = false;          // both processes ran and exited cleanly
   std::string problem;      // why not
   double plan_start = -1;   // sim time at which the plan's time 0 was commanded (-1: never)
-  std::vector<LogRow> log;  // every physics step
+  report::FlightLog log;    // every physics step (report::load_flight_log)
   std::string sim_summary;  // mato-sim's last line
 };
 
@@ -62,10 +55,11 @@ struct FlightRun {
 // records the commands' plan ids to find when the plan started, waits for the sim to finish.
 FlightRun fly(const motion::Trajectory& plan, const FlightOptions& options);
 
-// The simulator's CSV log (docs/sim.md); throws mato::Error naming the file and line.
-std::vector<LogRow> read_sim_log(const std::string& path);
-
-// Yaw and angular momentum over a flight against the plan (the Fig. 8 quantities).
+// Yaw and angular momentum over a flight against the plan (the Fig. 8 quantities), from
+// report::tracking_series, one sample per control period. The verdicts are the tests' own, not
+// report::flight_metrics': the robot's yaw counted from its own yaw at the plan's start (the
+// plan's from its first knot), uprightness over the whole flight, the final yaw over the last
+// 0.1 s (flight_metrics judges the landing once, 0.5 s after the plan's end, by tilt and sag).
 struct TrackingSample {
   double time = 0.0;       // s of plan time (may be negative before the start, beyond its end)
   double yaw = 0.0, yaw_ref = 0.0;  // rad, unwrapped, relative to the yaw at the plan's start

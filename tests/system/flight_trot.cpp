@@ -18,6 +18,7 @@
 #include <cstdlib>
 
 #include "flight_support.hpp"
+#include "mato/report/flight_metrics.hpp"
 
 namespace mato::test::flight {
 namespace {
@@ -38,9 +39,8 @@ void print_plan_facts(const std::string& key, const motion::Trajectory& plan) {
                   k.forces(2, 0), k.forces(2, 1), k.forces(2, 2), k.forces(2, 3));
     }
   }
-  const Mat3 R = plan.knots.back().orientation().toRotationMatrix();
   std::printf("%s plan: base height %.3f..%.3f m, final x %.3f m, final yaw %.2f deg\n", key.c_str(), min_height,
-              max_height, plan.knots.back().q[0], std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI);
+              max_height, plan.knots.back().q[0], report::yaw_of(plan.knots.back().orientation()) * 180.0 / M_PI);
 }
 
 void expect_trots_without_falling(const std::string& key, const motion::MotionSpec& spec, double tail) {
@@ -58,7 +58,7 @@ void expect_trots_without_falling(const std::string& key, const motion::MotionSp
   write_tracking_csv(output_path(key + "_centroidal_mpc.csv"), t);
   ASSERT_FALSE(t.samples.empty());
   // Where the body ends against the plan.
-  const LogRow& last = run.log.back();
+  const report::FlightSample& last = run.log.samples.back();
   const Vec3 planned = plan->trajectory.knots.back().q.head<3>();
   const double position_error = (last.q.head<2>() - planned.head<2>()).norm();
   double min_height = 1.0;
