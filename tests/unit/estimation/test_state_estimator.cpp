@@ -35,7 +35,7 @@ TEST(ContactEstimator, RecoversTheFootForceAndSwitchesWithHysteresis) {
   EXPECT_TRUE(contacts.contact(2));
   EXPECT_FALSE(contacts.contact(3));
   EXPECT_DOUBLE_EQ(contacts.trust(0), 1.0);
-  EXPECT_DOUBLE_EQ(contacts.trust(1), 3.0 / 7.0);
+  EXPECT_NEAR(contacts.trust(1), 3.0 / 7.0, 1e-9);  // the force is recovered to round-off, not exactly
   EXPECT_DOUBLE_EQ(contacts.trust(3), 0.0);
   // Leg 2 unloads to 8 N: still in contact (above force_off); to 4 N: released.
   std::array<Vec3, 4> lighter = forces;
