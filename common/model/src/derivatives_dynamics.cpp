@@ -187,30 +187,16 @@ void kkt_blocks(const Model& model, DerivativeData& d, int n, double regularizat
   d.P.noalias() -= Q * Y.transpose();
 }
 
-// K = [-P -Q; Q^T -Lambda] (after kkt_blocks), so that [x_dq; lambda_dq] = K [R_q; C_q].
-void kkt_assemble(const Model& model, DerivativeData& d, int n) {
-  const int nv = model.nv;
-  auto K = d.kkt.topLeftCorner(nv + n, nv + n);
-  K.topLeftCorner(nv, nv) = -d.P;
-  K.topRightCorner(nv, n) = -d.Q.leftCols(n);
-  K.bottomLeftCorner(n, nv) = d.Q.leftCols(n).transpose();
-  K.bottomRightCorner(n, n) = -d.Lambda.topLeftCorner(n, n);
-}
-
-// [ddq_x; lambda_x] = K [R_x; C_x] for x = q and v side by side: one product with a
-// (nv + n) x (2 nv) right-hand side (`blocks` = 2), or for q alone (`blocks` = 1).
-void kkt_apply(const Model& model, DerivativeData& d, int n, int blocks, const MatX& Rq,
-               const MatX& Cq, const MatX* Rv, const MatX* Cv) {
-  const int nv = model.nv;
-  const int m = nv + n;
-  d.kkt_rhs.block(0, 0, nv, nv) = Rq;
-  d.kkt_rhs.block(nv, 0, n, nv) = Cq.topRows(n);
-  if (blocks == 2) {
-    d.kkt_rhs.block(0, nv, nv, nv) = *Rv;
-    d.kkt_rhs.block(nv, nv, n, nv) = Cv->topRows(n);
-  }
-  d.kkt_out.topLeftCorner(m, blocks * nv).noalias() =
-      d.kkt.topLeftCorner(m, m) * d.kkt_rhs.topLeftCorner(m, blocks * nv);
+// [ddq_x; lambda_x] = [-P -Q; Q^T -Lambda] [R_x; C_x] (after kkt_blocks), block by block into
+// the outputs: no assembled KKT matrix, no copies of the right-hand side.
+void kkt_apply(DerivativeData& d, int n, const MatX& Rx, const Eigen::Ref<const MatX>& Cx,
+               MatX& ddq_x, Eigen::Ref<MatX> lambda_x) {
+  ddq_x.noalias() = -d.P * Rx;
+  if (n == 0) return;
+  const auto Q = d.Q.leftCols(n);
+  ddq_x.noalias() -= Q * Cx.topRows(n);
+  lambda_x.topRows(n).noalias() = Q.transpose() * Rx;
+  lambda_x.topRows(n).noalias() -= d.Lambda.topLeftCorner(n, n) * Cx.topRows(n);
 }
 
 void set_point_forces(DerivativeData& d, std::span<const FrameIndex> contacts) {
@@ -274,13 +260,8 @@ void constrained_dynamics_derivatives(const Model& model, DerivativeData& d, con
     if (use_anchors) Cq += options.baumgarte_position * d.Jc.topRows(n);
     Cv = d.dac_dv.topRows(n) + options.baumgarte_velocity * d.Jc.topRows(n);
   }
-  kkt_assemble(model, d, n);
-  kkt_apply(model, d, n, 2, d.dtau_dq, d.Cq, &d.dtau_dv, &d.Cv);
-  const int nv = model.nv;
-  d.ddq_dq = d.kkt_out.block(0, 0, nv, nv);
-  d.ddq_dv = d.kkt_out.block(0, nv, nv, nv);
-  d.lambda_dq.topRows(n) = d.kkt_out.block(nv, 0, n, nv);
-  d.lambda_dv.topRows(n) = d.kkt_out.block(nv, nv, n, nv);
+  kkt_apply(d, n, d.dtau_dq, d.Cq, d.ddq_dq, d.lambda_dq);
+  kkt_apply(d, n, d.dtau_dv, d.Cv, d.ddq_dv, d.lambda_dv);
   d.ddq_dtau = d.P;
   d.lambda_dtau.topRows(n) = -d.Q.leftCols(n).transpose();
 }
@@ -336,10 +317,7 @@ void impulse_dynamics_derivatives(const Model& model, DerivativeData& d, const C
   d.scratch_a.setZero();
   kinematics_derivatives(model, d, q, d.scratch_v, d.scratch_a);
   contact_point_derivatives(model, d, contacts);
-  kkt_assemble(model, d, n);
-  kkt_apply(model, d, n, 1, d.dtau_dq, d.dvc_dq, nullptr, nullptr);
-  d.v_plus_dq = d.kkt_out.block(0, 0, model.nv, model.nv);
-  d.lambda_dq.topRows(n) = d.kkt_out.block(model.nv, 0, n, model.nv);
+  kkt_apply(d, n, d.dtau_dq, d.dvc_dq, d.v_plus_dq, d.lambda_dq);
   const auto Q = d.Q.leftCols(n);
   const auto J = d.Jc.topRows(n);
   d.v_plus_dv.setIdentity();

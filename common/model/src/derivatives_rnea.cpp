@@ -382,9 +382,6 @@ DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
   Lambda = MatX::Zero(nc, nc);
   Q = MatX::Zero(nv, nc);
   P = MatX::Zero(nv, nv);
-  kkt = MatX::Zero(nv + nc, nv + nc);
-  kkt_rhs = MatX::Zero(nv + nc, 2 * nv);
-  kkt_out = MatX::Zero(nv + nc, 2 * nv);
   point_forces.reserve(at(max_contacts));
   scratch_v = VecX::Zero(nv);
   scratch_a = VecX::Zero(nv);

@@ -85,13 +85,12 @@ struct DerivativeData {
   // the constraint derivatives C_q, C_v (a_c plus the Baumgarte terms).
   MatX Jc, dvc_dq, dac_dq, dac_dv, Cq, Cv;
   // KKT blocks: M = L^T D L (tree-sparse), M^-1, Y = M^-1 J^T,
-  // Lambda = (J M^-1 J^T + reg)^-1, Q = Y Lambda, P = M^-1 - Q Y^T (so K^-1 = [P Q; Q^T -Lambda]),
-  // and kkt = [-P -Q; Q^T -Lambda], which maps [R_x; C_x] to [ddq_x; lambda_x].
+  // Lambda = (J M^-1 J^T + reg)^-1, Q = Y Lambda, P = M^-1 - Q Y^T (so K^-1 = [P Q; Q^T -Lambda]
+  // and [ddq_x; lambda_x] = [-P -Q; Q^T -Lambda] [R_x; C_x]).
   MatX L, U, Minv, Y, Lambda, Q, P;  // U = L^-1
   VecX D;
   std::vector<std::vector<int>> dof_ancestors;  // strict ancestor dofs of each dof, nearest first
   std::vector<int> dof_subtree_end;             // dof k's subtree is [k, dof_subtree_end[k])
-  MatX kkt, kkt_rhs, kkt_out;
   std::vector<PointForce> point_forces;
   VecX scratch_v, scratch_a, rhs;  // nv, nv, 3 max_contacts
 };
