@@ -14,7 +14,7 @@ constexpr double kFeasibleGaps = 1e-6;
 bool WbdStep::usable() const {
   const wholebody::SolveResult& s = solution.solver;
   if (solution.knots.empty() || trajectory.empty()) return false;
-  if (s.status == wholebody::SolveStatus::Converged) return true;
+  if (s.solved()) return true;
   const bool stopped_early =
       s.status == wholebody::SolveStatus::MaxIterations || s.status == wholebody::SolveStatus::NoDescent;
   return stopped_early && s.gap_norm <= kFeasibleGaps;

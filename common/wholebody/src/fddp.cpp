@@ -1,5 +1,6 @@
 #include "mato/wholebody/fddp.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -35,6 +36,7 @@ bool derivatives_finite(const ActionData& d) {
 const char* to_string(SolveStatus status) {
   switch (status) {
     case SolveStatus::Converged: return "converged";
+    case SolveStatus::Acceptable: return "acceptable";
     case SolveStatus::MaxIterations: return "max_iterations";
     case SolveStatus::NoDescent: return "no_descent";
     case SolveStatus::NumericalFailure: return "numerical_failure";
@@ -50,6 +52,8 @@ FddpSolver::FddpSolver(const ShootingProblem& problem, FddpOptions options)
   ensure(options_.line_search_factor > 0.0 && options_.line_search_factor < 1.0,
          "FddpOptions: line_search_factor must be in (0, 1)");
   ensure(options_.min_step > 0.0 && options_.min_step <= 1.0, "FddpOptions: min_step must be in (0, 1]");
+  ensure(options_.acceptable_iterations >= 0 && options_.acceptable_decrease >= 0.0,
+         "FddpOptions: acceptable_iterations and acceptable_decrease must be >= 0");
   ensure(options_.min_regularization >= 0.0 &&
              options_.max_regularization >= options_.min_regularization,
          "FddpOptions: need 0 <= min_regularization <= max_regularization");
@@ -89,6 +93,33 @@ double FddpSolver::evaluate_gaps(const std::vector<VecX>& xs) {
     norm += fs_[t + 1].norm();
   }
   return norm;
+}
+
+bool FddpSolver::stalled(const std::vector<IterationLog>& log, double gap) const {
+  const auto window = static_cast<std::size_t>(options_.acceptable_iterations);
+  if (window == 0 || log.size() <= window || gap > options_.gap_tolerance) return false;
+  const double before = log[log.size() - 1 - window].cost;
+  const double now = log.back().cost;
+  // Only feasible iterates count: a window that starts with gaps compares other problems.
+  if (log[log.size() - 1 - window].gap_norm > options_.gap_tolerance) return false;
+  return before - now <= options_.acceptable_decrease * std::abs(before);
+}
+
+void FddpSolver::log_initial_gaps(double cost, double gap) const {
+  // Where an infeasible guess is infeasible: the nodes with the largest defects.
+  std::vector<int> order(fs_.size());
+  for (std::size_t t = 0; t < order.size(); ++t) order[t] = static_cast<int>(t);
+  const std::size_t shown = std::min<std::size_t>(5, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(shown), order.end(),
+                    [&](int a, int b) { return fs_[a].norm() > fs_[b].norm(); });
+  std::string worst;
+  for (std::size_t i = 0; i < shown; ++i) {
+    const int t = order[i];
+    const std::string name = t == 0 ? std::string("x0") : problem_.running(t - 1).name();
+    worst += fmt::format("{}{} ({}) {:.3g}", i ? ", " : "", t, name, fs_[t].norm());
+  }
+  spdlog::debug("fddp: initial guess cost {:.6e}, gaps {:.3e}; largest defects at nodes {}", cost,
+                gap, worst);
 }
 
 bool FddpSolver::backward_terminal(double mu) {
@@ -312,6 +343,7 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
   }
   result.cost = cost;
   result.gap_norm = gap;
+  if (spdlog::should_log(spdlog::level::debug)) log_initial_gaps(cost, gap);
 
   double mu = options_.initial_regularization;
   bool need_derivatives = true;
@@ -429,6 +461,14 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
     result.gap_norm = gap;
     spdlog::debug("fddp: iter {:3d} cost {:.6e} gaps {:.3e} expected {:.3e} step {:.4f} mu {:.1e}",
                   iter, cost, gap, -g, entry.step, entry.regularization);
+    if (accepted && stalled(result.log, gap)) {
+      const int window = options_.acceptable_iterations;
+      const double before = result.log[result.log.size() - 1 - static_cast<std::size_t>(window)].cost;
+      return finish(SolveStatus::Acceptable,
+                    fmt::format("feasible (gaps {:.3g}) and the cost fell only {:.3g} (relative) over "
+                                "{} iterations, to {:.6g}; expected decrease {:.3g}", gap,
+                                (before - cost) / std::abs(before), window, cost, -g));
+    }
     if (!accepted && mu > options_.max_regularization) {
       recalc_iterate();
       return finish(SolveStatus::NoDescent,

@@ -219,6 +219,44 @@ TEST(Fddp, ClosesTheGapsOfAnInfeasibleWarmStart) {
   EXPECT_LT(g.lpNorm<Eigen::Infinity>(), 1e-5);
 }
 
+TEST(Fddp, AcceptableStopIsFeasibleStalledAndNearTheOptimum) {
+  auto running = std::make_shared<PendulumModel>(false);
+  auto terminal = std::make_shared<PendulumModel>(true);
+  const int T = 60;
+  auto problem = make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal);
+  std::vector<VecX> xs(T + 1);
+  for (int t = 0; t <= T; ++t) xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  FddpOptions exact;
+  exact.stop_tolerance = 1e-12;
+  exact.max_iterations = 300;
+  const SolveResult optimum = FddpSolver(*problem, exact).solve(xs, problem->zero_controls());
+  ASSERT_EQ(optimum.status, SolveStatus::Converged) << optimum.message;
+
+  FddpOptions options = exact;
+  options.stop_tolerance = 0.0;  // never "converged": only the stall test can end the solve
+  options.acceptable_iterations = 5;
+  options.acceptable_decrease = 1e-4;
+  const SolveResult r = FddpSolver(*problem, options).solve(xs, problem->zero_controls());
+  ASSERT_EQ(r.status, SolveStatus::Acceptable) << r.message;
+  EXPECT_TRUE(r.solved());
+  EXPECT_FALSE(r.converged());
+  EXPECT_LT(r.gap_norm, options.gap_tolerance);
+  // The rule, read off the log: feasible at both ends of the window, cost stalled across it.
+  ASSERT_GT(r.log.size(), 5u);
+  const IterationLog& first = r.log[r.log.size() - 6];
+  EXPECT_LT(first.gap_norm, options.gap_tolerance);
+  EXPECT_LE(first.cost - r.log.back().cost, 1e-4 * first.cost);
+  // ... and one iteration earlier it had not stalled yet.
+  const IterationLog& earlier = r.log[r.log.size() - 7];
+  const IterationLog& before_last = r.log[r.log.size() - 2];
+  EXPECT_TRUE(earlier.gap_norm > options.gap_tolerance ||
+              earlier.cost - before_last.cost > 1e-4 * earlier.cost);
+  // A stalled cost is near the optimum of the exact solve, never below it.
+  EXPECT_GE(r.cost, optimum.cost - 1e-9);
+  EXPECT_LE(r.cost - optimum.cost, 1e-3 * optimum.cost);
+  EXPECT_LE(r.iterations, optimum.iterations + 5);
+}
+
 TEST(Fddp, ParallelDerivativesGiveTheSameIterates) {
   auto running = std::make_shared<UnicycleModel>(false, 1.0);
   auto terminal = std::make_shared<UnicycleModel>(true, 100.0);

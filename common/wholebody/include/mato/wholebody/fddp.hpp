@@ -17,7 +17,8 @@
 //     model predicts an increase (closing gaps can cost) if the cost rises at most
 //     `increase_tolerance` times the predicted rise.
 // Regularization falls after long steps and rises after short or failed ones. The solve stops
-// when the trajectory is feasible and the expected decrease -g is below `stop_tolerance`.
+// when the trajectory is feasible and the expected decrease -g is below `stop_tolerance`
+// (Converged), or, when enabled, feasible with a cost that no longer falls (Acceptable).
 //
 // Bad numbers never crash the solve nor loop forever: a trial point whose evaluation throws
 // or is not finite is rejected like a poor step; a failed line search raises mu; past
@@ -50,10 +51,17 @@ struct FddpOptions {
   double armijo = 0.1;               // accept if decrease >= armijo * predicted decrease
   double increase_tolerance = 2.0;   // accept if increase <= this * predicted increase
   double max_cost = 1e15;            // trial points costing more are rejected (blow-up)
+  // Acceptable stop (like Ipopt's acceptable level): feasible, and the cost fell by less than
+  // acceptable_decrease * |cost| over the last acceptable_iterations iterations. Off when
+  // acceptable_iterations is 0. For ill-conditioned problems whose expected decrease creeps
+  // towards stop_tolerance over hundreds of iterations that no longer change the trajectory.
+  int acceptable_iterations = 0;
+  double acceptable_decrease = 1e-3;
 };
 
 enum class SolveStatus {
   Converged,           // feasible and expected decrease below stop_tolerance
+  Acceptable,          // feasible and the cost stalled (acceptable_iterations, _decrease)
   MaxIterations,       // iteration budget used up (the last iterate is the best so far)
   NoDescent,           // line search failed with regularization at its maximum
   NumericalFailure,    // derivatives not finite (or threw) at the current iterate
@@ -92,6 +100,8 @@ struct SolveResult {
   std::vector<IterationLog> log;
   SolveTimes times;
   bool converged() const { return status == SolveStatus::Converged; }
+  // Converged or stopped at an acceptable (feasible, stalled) iterate.
+  bool solved() const { return converged() || status == SolveStatus::Acceptable; }
 };
 
 // The solver holds the workspaces for one problem (node data, value function, gains); it reads
@@ -114,6 +124,8 @@ class FddpSolver {
   const ProblemData& data() const { return data_; }
 
  private:
+  bool stalled(const std::vector<IterationLog>& log, double gap) const;
+  void log_initial_gaps(double cost, double gap) const;
   double evaluate_gaps(const std::vector<VecX>& xs);
   bool backward_terminal(double mu);
   bool backward_step(int t, double mu);

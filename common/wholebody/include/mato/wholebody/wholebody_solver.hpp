@@ -28,6 +28,10 @@ struct WholeBodyOptions {
     o.max_iterations = 200;
     o.stop_tolerance = 1e-6;
     o.gap_tolerance = 1e-8;
+    // Feasible and less than 0.1 % cost decrease over 10 iterations: the zero-g
+    // reorientation otherwise spends 100+ iterations on the last 1 % of its cost.
+    o.acceptable_iterations = 10;
+    o.acceptable_decrease = 1e-3;
     return o;
   }
 };
