@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <ctime>
+#include <fstream>
 #include <limits>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
 
 #include "diagnosis.hpp"
 #include "ipopt_adapter.hpp"
@@ -184,13 +186,15 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
     return result;
   }
 
+  ensure(options.solver.options_file.empty() || std::ifstream(options.solver.options_file).good(),
+         "centroidal solver: the Ipopt options file '{}' cannot be read", options.solver.options_file);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   set_options(*app->Options(), options.solver, duals != nullptr);
   Ipopt::SmartPtr<detail::IpoptAdapter> adapter =
       new detail::IpoptAdapter(nlp, x0, duals, options.solver.max_wall_time);
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
-  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  Ipopt::ApplicationReturnStatus status = app->Initialize(options.solver.options_file);
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));
   stats.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.cpu_time = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -213,6 +217,10 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
   }
   result.trajectory = nlp.unpack(x.data());
   result.warm_start = adapter->point;
+  spdlog::debug("centroidal: {} after {} Ipopt iterations ({:.3f} s{}): objective {:.17g}, "
+                "constraint violation {:.3g}", stats.ipopt_message, stats.iterations,
+                stats.solve_time, stats.warm_started ? ", warm" : "", stats.objective,
+                stats.constraint_violation);
   return result;
 }
 

@@ -2,6 +2,9 @@
 // malformed inputs are one clear mato::Error.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "test_support.hpp"
 
 namespace mato::centroidal {
@@ -98,6 +101,33 @@ TEST(BadInput, MalformedReferenceOrWarmStartIsAnError) {
   SolveInputs warm;
   warm.warm_start = &other;
   EXPECT_NE(test::message_of([&] { solve(p, bounded(), warm); }).find("initial guess has 5 knots"), std::string::npos);
+}
+
+TEST(BadInput, IpoptOptionsFileIsReadOnlyWhenNamedAndMustExist) {
+  const CentroidalProblem p = test::problem(test::spec("twisting_jump"));
+  CentroidalOptions options = bounded();
+  options.solver.options_file = ::testing::TempDir() + "/mato_no_such_ipopt.opt";
+  EXPECT_THROW(solve(p, options), Error);
+  // A named file is read: one that caps Ipopt at 2 iterations stops the solve there.
+  options.solver.options_file = ::testing::TempDir() + "/mato_two_iterations.opt";
+  {
+    std::ofstream(options.solver.options_file) << "max_iter 2\n";
+  }
+  const CentroidalResult capped = solve(p, options);
+  EXPECT_EQ(capped.stats.status, SolveStatus::IterationLimit) << capped.stats.reason;
+  EXPECT_EQ(capped.stats.iterations, 2);
+  // An ipopt.opt in the working directory is not read unless named.
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "mato_cwd_ipopt";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(options.solver.options_file, dir / "ipopt.opt",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::current_path(dir);
+  options.solver.options_file.clear();
+  const CentroidalResult unaffected = solve(p, options);
+  std::filesystem::current_path(cwd);
+  EXPECT_TRUE(unaffected.success()) << unaffected.stats.reason;
+  EXPECT_GT(unaffected.stats.iterations, 2);
 }
 
 }  // namespace

@@ -52,6 +52,9 @@ struct SolverSettings {
   double acceptable_tolerance = 1e-4;  // Ipopt acceptable_tol
   int print_level = 0;                 // Ipopt print_level (0 = silent)
   std::string output_file;             // Ipopt log file ("" = none), written at file_print_level 5
+  // An Ipopt options file read on top of these settings, for experiments ("" = none). Ipopt's
+  // own default would read ./ipopt.opt from whatever directory a service runs in.
+  std::string options_file;
   bool adaptive_barrier = true;        // mu_strategy adaptive (else monotone)
   // Ipopt's derivative checker before iterating, at the starting point itself (no random
   // perturbation of it), with forward differences of step 1e-7 (relative); results in the log.
