@@ -3,12 +3,14 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "command.hpp"
 #include "mato/core/error.hpp"
+#include "mato/core/log.hpp"
 #include "plan_command.hpp"
 
 namespace {
@@ -27,6 +29,11 @@ std::vector<std::unique_ptr<mato::cli::Command>> make_commands() {
 int main(int argc, char** argv) {
   CLI::App app{"mato: momentum-aware trajectory optimization and MPC for quadrupeds", "mato"};
   app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level,
+                 "stderr log level of the libraries (trace, debug, info, warn, error, off); debug "
+                 "shows each CEN solve and every FDDP iteration of `plan --local`")
+      ->capture_default_str();
   auto commands = make_commands();
   std::vector<std::pair<CLI::App*, mato::cli::Command*>> subapps;
   for (auto& command : commands) {
@@ -38,6 +45,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  try {
+    mato::setup_logging("mato", log_level);
+  } catch (const std::exception& e) {  // an unknown --log-level
+    std::fprintf(stderr, "mato: %s\n", e.what());
+    return 2;
   }
   try {
     for (auto& [sub, command] : subapps) {

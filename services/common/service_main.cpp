@@ -16,7 +16,12 @@ std::optional<int> CommandLine::parse(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app_.exit(e);
   }
-  setup_logging(process_, log_level_);
+  try {
+    setup_logging(process_, log_level_);
+  } catch (const std::exception& e) {  // an unknown --log-level
+    print_failure(process_, e);
+    return kExitBadConfig;
+  }
   return std::nullopt;
 }
 
