@@ -290,6 +290,38 @@ bool FddpSolver::forward_pass(double alpha, double& cost_try) {
   }
 }
 
+bool FddpSolver::close_gaps(double& cost) {
+  // The iterate's own feedback (the last backward pass ran at it) tracks it from x0 through the
+  // nonlinear dynamics: us = us* + K (x (-) xs*), no feedforward step. The result is a trajectory
+  // of the dynamics; it replaces the iterate if its cost is at most `close_gaps_cost` higher.
+  const int T = problem_.horizon();
+  try {
+    xs_try_[0] = problem_.x0();
+    double total = 0.0;
+    for (int t = 0; t < T; ++t) {
+      const ActionModel& model = problem_.running(t);
+      ActionData& d = *data_.running[t];
+      model.state().difference(xs_[t], xs_try_[t], dx_);
+      us_try_[t] = us_[t];
+      us_try_[t].noalias() += K_[t] * dx_;
+      model.calc(d, xs_try_[t], us_try_[t]);
+      if (!std::isfinite(d.cost) || !d.xnext.allFinite()) return false;
+      total += d.cost;
+      xs_try_[t + 1] = d.xnext;
+    }
+    problem_.terminal().calc(*data_.terminal, xs_try_[T], VecX());
+    total += data_.terminal->cost;
+    if (!std::isfinite(total) || total > cost + options_.close_gaps_cost * std::abs(cost)) return false;
+    std::swap(xs_, xs_try_);
+    std::swap(us_, us_try_);
+    cost = total;
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::debug("fddp: the gap-closing rollout failed: {}", e.what());
+    return false;
+  }
+}
+
 SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_init) {
   SerialExecutor serial;
   return solve(std::move(xs_init), std::move(us_init), serial);
@@ -477,6 +509,17 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
                                 options_.max_regularization));
     }
     if (accepted && mu > options_.max_regularization) mu = options_.max_regularization;
+  }
+  if (gap > options_.gap_tolerance && options_.close_gaps_cost >= 0.0) {
+    data_at_iterate = false;  // the rollout overwrites the node data, kept or not
+    if (close_gaps(cost)) {
+      data_at_iterate = true;
+      spdlog::debug("fddp: gaps {:.3g} left at the iteration limit closed by a feedback rollout "
+                    "(cost {:.6g} -> {:.6g})", gap, result.cost, cost);
+      gap = evaluate_gaps(xs_);
+      result.cost = cost;
+      result.gap_norm = gap;
+    }
   }
   recalc_iterate();
   return finish(SolveStatus::MaxIterations,

@@ -257,6 +257,42 @@ TEST(Fddp, AcceptableStopIsFeasibleStalledAndNearTheOptimum) {
   EXPECT_LE(r.iterations, optimum.iterations + 5);
 }
 
+TEST(Fddp, GapsLeftAtTheIterationLimitAreClosedByTheFeedbackRollout) {
+  auto running = std::make_shared<PendulumModel>(false);
+  auto terminal = std::make_shared<PendulumModel>(true);
+  const int T = 60;
+  auto problem = make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal);
+  std::vector<VecX> xs(T + 1);
+  for (int t = 0; t <= T; ++t) xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  FddpOptions options;
+  options.max_iterations = 0;  // one backward pass at the infeasible guess, no step: gaps open
+  options.close_gaps_cost = -1.0;
+  const SolveResult open = FddpSolver(*problem, options).solve(xs, problem->zero_controls());
+  ASSERT_EQ(open.status, SolveStatus::MaxIterations);
+  ASSERT_GT(open.gap_norm, 1e-3);
+
+  options.close_gaps_cost = 1e6;  // accept any finite rollout here: the test is about feasibility
+  const SolveResult closed = FddpSolver(*problem, options).solve(xs, problem->zero_controls());
+  EXPECT_EQ(closed.status, SolveStatus::MaxIterations);
+  EXPECT_LT(closed.gap_norm, 1e-12);
+  // A trajectory of the dynamics: the rollout of its controls from x0 reproduces it, and its
+  // cost is the reported one.
+  ProblemData data(*problem);
+  std::vector<VecX> xs_roll;
+  const double cost = problem->rollout(data, closed.us, xs_roll);
+  EXPECT_LT(max_difference(xs_roll, closed.xs), 1e-12);
+  EXPECT_NEAR(cost, closed.cost, 1e-9 * std::abs(cost));
+
+  // A rollout costing more than close_gaps_cost allows is not taken.
+  options.close_gaps_cost = 0.0;
+  const SolveResult strict = FddpSolver(*problem, options).solve(xs, problem->zero_controls());
+  if (strict.gap_norm < 1e-12) {
+    EXPECT_LE(strict.cost, open.cost + 1e-12);  // taken only because it cost no more
+  } else {
+    EXPECT_NEAR(strict.gap_norm, open.gap_norm, 1e-12);
+  }
+}
+
 TEST(Fddp, ParallelDerivativesGiveTheSameIterates) {
   auto running = std::make_shared<UnicycleModel>(false, 1.0);
   auto terminal = std::make_shared<UnicycleModel>(true, 100.0);

@@ -23,7 +23,9 @@
 // Bad numbers never crash the solve nor loop forever: a trial point whose evaluation throws
 // or is not finite is rejected like a poor step; a failed line search raises mu; past
 // `max_regularization`, or on non-finite derivatives, the solve stops with a status saying why
-// and returns the last accepted iterate.
+// and returns the last accepted iterate. At the iteration limit an iterate with gaps left is
+// replaced by the rollout of its own feedback policy when that costs little more
+// (`close_gaps_cost`): a trajectory of the dynamics rather than one with defects.
 #include <atomic>
 #include <memory>
 #include <string>
@@ -57,6 +59,10 @@ struct FddpOptions {
   // towards stop_tolerance over hundreds of iterations that no longer change the trajectory.
   int acceptable_iterations = 0;
   double acceptable_decrease = 1e-3;
+  // At the iteration limit with gaps left, the iterate is replaced by the rollout of its own
+  // feedback policy (a trajectory of the dynamics) when that costs at most this much more
+  // (relative). Negative: never.
+  double close_gaps_cost = 0.05;
 };
 
 enum class SolveStatus {
@@ -96,7 +102,7 @@ struct SolveResult {
   double cost = 0.0;
   double gap_norm = 0.0;
   double expected_decrease = 0.0;
-  std::vector<VecX> xs, us;     // the last accepted iterate
+  std::vector<VecX> xs, us;     // the last accepted iterate (or its gap-closing rollout)
   std::vector<IterationLog> log;
   SolveTimes times;
   bool converged() const { return status == SolveStatus::Converged; }
@@ -124,6 +130,7 @@ class FddpSolver {
   const ProblemData& data() const { return data_; }
 
  private:
+  bool close_gaps(double& cost);
   bool stalled(const std::vector<IterationLog>& log, double gap) const;
   void log_initial_gaps(double cost, double gap) const;
   double evaluate_gaps(const std::vector<VecX>& xs);
