@@ -15,8 +15,12 @@ set(MATO_ARCH "auto" CACHE STRING "instruction set: auto, baseline or an -march 
 
 set(_mato_march "")
 if(MATO_ARCH STREQUAL "auto")
-  if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(CMAKE_CXX_FLAGS MATCHES "-march=")
+    message(STATUS "mato: CMAKE_CXX_FLAGS chooses the instruction set (${CMAKE_CXX_FLAGS})")
+  elseif(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     include(CheckCXXSourceRuns)
+    # Probed at every configure: a build directory may move to another machine.
+    unset(MATO_HOST_HAS_AVX2_FMA CACHE)
     set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
     check_cxx_source_runs([=[
       int main() {
@@ -29,6 +33,13 @@ if(MATO_ARCH STREQUAL "auto")
     endif()
   endif()
 elseif(NOT MATO_ARCH STREQUAL "baseline")
+  include(CheckCXXCompilerFlag)
+  unset(MATO_ARCH_ACCEPTED CACHE)
+  check_cxx_compiler_flag("-march=${MATO_ARCH}" MATO_ARCH_ACCEPTED)
+  if(NOT MATO_ARCH_ACCEPTED)
+    message(FATAL_ERROR "MATO_ARCH=${MATO_ARCH}: the compiler does not accept -march=${MATO_ARCH} "
+                        "(use auto, baseline or an -march value such as x86-64-v3)")
+  endif()
   set(_mato_march "${MATO_ARCH}")
 endif()
 

@@ -185,7 +185,7 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
                                                   options_.warm_start_wholebody ? previous : nullptr, pool_.get());
     const wholebody::SolveResult& s = step.solution.solver;
     answer.usable = step.usable();
-    answer.stats = {s.converged(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};
+    answer.stats = {s.solved(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};
     if (!answer.usable)
       answer.reason = fmt::format("iteration {}: the whole-body solve ended {} (gaps {:.2e}): {}", work.iteration,
                                   wholebody::to_string(s.status), s.gap_norm, s.message);

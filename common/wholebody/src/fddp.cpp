@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
 
@@ -52,8 +53,10 @@ FddpSolver::FddpSolver(const ShootingProblem& problem, FddpOptions options)
   ensure(options_.line_search_factor > 0.0 && options_.line_search_factor < 1.0,
          "FddpOptions: line_search_factor must be in (0, 1)");
   ensure(options_.min_step > 0.0 && options_.min_step <= 1.0, "FddpOptions: min_step must be in (0, 1]");
-  ensure(options_.acceptable_iterations >= 0 && options_.acceptable_decrease >= 0.0,
-         "FddpOptions: acceptable_iterations and acceptable_decrease must be >= 0");
+  ensure(options_.acceptable_iterations >= 0 && options_.acceptable_decrease >= 0.0 &&
+             options_.acceptable_expected_decrease >= 0.0,
+         "FddpOptions: acceptable_iterations, acceptable_decrease and acceptable_expected_decrease "
+         "must be >= 0");
   ensure(options_.min_regularization >= 0.0 &&
              options_.max_regularization >= options_.min_regularization,
          "FddpOptions: need 0 <= min_regularization <= max_regularization");
@@ -95,14 +98,26 @@ double FddpSolver::evaluate_gaps(const std::vector<VecX>& xs) {
   return norm;
 }
 
-bool FddpSolver::stalled(const std::vector<IterationLog>& log, double gap) const {
+std::optional<double> FddpSolver::stalled(const std::vector<IterationLog>& log, double gap,
+                                          double expected_decrease) const {
+  // The last `acceptable_iterations` accepted steps (rejected ones do not move the cost), all
+  // from feasible iterates, lowered the cost by less than acceptable_decrease, and the LQ model
+  // promises little more (like Ipopt's acceptable level, which also asks for a small KKT error).
   const auto window = static_cast<std::size_t>(options_.acceptable_iterations);
-  if (window == 0 || log.size() <= window || gap > options_.gap_tolerance) return false;
-  const double before = log[log.size() - 1 - window].cost;
+  if (window == 0 || gap > options_.gap_tolerance) return std::nullopt;
   const double now = log.back().cost;
-  // Only feasible iterates count: a window that starts with gaps compares other problems.
-  if (log[log.size() - 1 - window].gap_norm > options_.gap_tolerance) return false;
-  return before - now <= options_.acceptable_decrease * std::abs(before);
+  if (!(expected_decrease <= options_.acceptable_expected_decrease * std::abs(now))) return std::nullopt;
+  std::size_t steps = 0;
+  for (auto it = log.rbegin(); it != log.rend(); ++it) {
+    if (!it->accepted) continue;
+    if (it->gap_norm > options_.gap_tolerance) return std::nullopt;
+    if (steps++ == window) {
+      const double before = it->cost;
+      if (before - now <= options_.acceptable_decrease * std::abs(before)) return (before - now) / std::abs(before);
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
 }
 
 void FddpSolver::log_initial_gaps(double cost, double gap) const {
@@ -493,13 +508,13 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
     result.gap_norm = gap;
     spdlog::debug("fddp: iter {:3d} cost {:.6e} gaps {:.3e} expected {:.3e} step {:.4f} mu {:.1e}",
                   iter, cost, gap, -g, entry.step, entry.regularization);
-    if (accepted && stalled(result.log, gap)) {
-      const int window = options_.acceptable_iterations;
-      const double before = result.log[result.log.size() - 1 - static_cast<std::size_t>(window)].cost;
-      return finish(SolveStatus::Acceptable,
-                    fmt::format("feasible (gaps {:.3g}) and the cost fell only {:.3g} (relative) over "
-                                "{} iterations, to {:.6g}; expected decrease {:.3g}", gap,
-                                (before - cost) / std::abs(before), window, cost, -g));
+    if (accepted) {
+      if (const auto drop = stalled(result.log, gap, -g)) {
+        return finish(SolveStatus::Acceptable,
+                      fmt::format("feasible (gaps {:.3g}), the cost fell only {:.3g} (relative) over the "
+                                  "last {} steps, to {:.6g}; expected decrease {:.3g}", gap, *drop,
+                                  options_.acceptable_iterations, cost, -g));
+      }
     }
     if (!accepted && mu > options_.max_regularization) {
       recalc_iterate();
@@ -512,7 +527,10 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
   }
   if (gap > options_.gap_tolerance && options_.close_gaps_cost >= 0.0) {
     data_at_iterate = false;  // the rollout overwrites the node data, kept or not
-    if (close_gaps(cost)) {
+    const auto t_close = Clock::now();
+    const bool closed = close_gaps(cost);
+    result.times.forward += seconds_since(t_close);
+    if (closed) {
       data_at_iterate = true;
       spdlog::debug("fddp: gaps {:.3g} left at the iteration limit closed by a feedback rollout "
                     "(cost {:.6g} -> {:.6g})", gap, result.cost, cost);

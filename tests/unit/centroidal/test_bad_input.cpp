@@ -122,10 +122,13 @@ TEST(BadInput, IpoptOptionsFileIsReadOnlyWhenNamedAndMustExist) {
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(options.solver.options_file, dir / "ipopt.opt",
                              std::filesystem::copy_options::overwrite_existing);
-  std::filesystem::current_path(dir);
   options.solver.options_file.clear();
+  struct RestoreDirectory {
+    std::filesystem::path path;
+    ~RestoreDirectory() { std::filesystem::current_path(path); }
+  } restore{cwd};
+  std::filesystem::current_path(dir);
   const CentroidalResult unaffected = solve(p, options);
-  std::filesystem::current_path(cwd);
   EXPECT_TRUE(unaffected.success()) << unaffected.stats.reason;
   EXPECT_GT(unaffected.stats.iterations, 2);
 }

@@ -241,16 +241,21 @@ TEST(Fddp, AcceptableStopIsFeasibleStalledAndNearTheOptimum) {
   EXPECT_TRUE(r.solved());
   EXPECT_FALSE(r.converged());
   EXPECT_LT(r.gap_norm, options.gap_tolerance);
-  // The rule, read off the log: feasible at both ends of the window, cost stalled across it.
-  ASSERT_GT(r.log.size(), 5u);
-  const IterationLog& first = r.log[r.log.size() - 6];
+  // The rule, read off the log: the last 5 accepted steps from feasible iterates lowered the
+  // cost by less than 1e-4 together; one accepted step earlier the window had not stalled yet.
+  std::vector<IterationLog> accepted;
+  for (const IterationLog& e : r.log)
+    if (e.accepted) accepted.push_back(e);
+  ASSERT_GT(accepted.size(), 6u);
+  const IterationLog& first = accepted[accepted.size() - 6];
   EXPECT_LT(first.gap_norm, options.gap_tolerance);
-  EXPECT_LE(first.cost - r.log.back().cost, 1e-4 * first.cost);
-  // ... and one iteration earlier it had not stalled yet.
-  const IterationLog& earlier = r.log[r.log.size() - 7];
-  const IterationLog& before_last = r.log[r.log.size() - 2];
+  EXPECT_LE(first.cost - accepted.back().cost, 1e-4 * first.cost);
+  const IterationLog& earlier = accepted[accepted.size() - 7];
+  const IterationLog& before_last = accepted[accepted.size() - 2];
   EXPECT_TRUE(earlier.gap_norm > options.gap_tolerance ||
-              earlier.cost - before_last.cost > 1e-4 * earlier.cost);
+              earlier.cost - before_last.cost > 1e-4 * earlier.cost ||
+              r.log[r.log.size() - 2].expected_decrease > 1e-2 * before_last.cost);
+  EXPECT_LE(r.expected_decrease, 1e-2 * r.cost);
   // A stalled cost is near the optimum of the exact solve, never below it.
   EXPECT_GE(r.cost, optimum.cost - 1e-9);
   EXPECT_LE(r.cost - optimum.cost, 1e-3 * optimum.cost);
@@ -288,8 +293,11 @@ TEST(Fddp, GapsLeftAtTheIterationLimitAreClosedByTheFeedbackRollout) {
   const SolveResult strict = FddpSolver(*problem, options).solve(xs, problem->zero_controls());
   if (strict.gap_norm < 1e-12) {
     EXPECT_LE(strict.cost, open.cost + 1e-12);  // taken only because it cost no more
-  } else {
+  } else {  // not taken: the iterate is the one without the rollout
     EXPECT_NEAR(strict.gap_norm, open.gap_norm, 1e-12);
+    EXPECT_EQ(max_difference(strict.xs, open.xs), 0.0);
+    EXPECT_EQ(max_difference(strict.us, open.us), 0.0);
+    EXPECT_EQ(strict.cost, open.cost);
   }
 }
 

@@ -28,6 +28,7 @@
 // (`close_gaps_cost`): a trajectory of the dynamics rather than one with defects.
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,12 +54,14 @@ struct FddpOptions {
   double armijo = 0.1;               // accept if decrease >= armijo * predicted decrease
   double increase_tolerance = 2.0;   // accept if increase <= this * predicted increase
   double max_cost = 1e15;            // trial points costing more are rejected (blow-up)
-  // Acceptable stop (like Ipopt's acceptable level): feasible, and the cost fell by less than
-  // acceptable_decrease * |cost| over the last acceptable_iterations iterations. Off when
+  // Acceptable stop (like Ipopt's acceptable level): feasible, the last acceptable_iterations
+  // accepted steps lowered the cost by less than acceptable_decrease * |cost| together, and the
+  // expected decrease of a full step is below acceptable_expected_decrease * |cost|. Off when
   // acceptable_iterations is 0. For ill-conditioned problems whose expected decrease creeps
   // towards stop_tolerance over hundreds of iterations that no longer change the trajectory.
   int acceptable_iterations = 0;
   double acceptable_decrease = 1e-3;
+  double acceptable_expected_decrease = 1e-2;
   // At the iteration limit with gaps left, the iterate is replaced by the rollout of its own
   // feedback policy (a trajectory of the dynamics) when that costs at most this much more
   // (relative). Negative: never.
@@ -131,7 +134,9 @@ class FddpSolver {
 
  private:
   bool close_gaps(double& cost);
-  bool stalled(const std::vector<IterationLog>& log, double gap) const;
+  // The relative cost drop over the acceptable window when the solve may stop there.
+  std::optional<double> stalled(const std::vector<IterationLog>& log, double gap,
+                               double expected_decrease) const;
   void log_initial_gaps(double cost, double gap) const;
   double evaluate_gaps(const std::vector<VecX>& xs);
   bool backward_terminal(double mu);
