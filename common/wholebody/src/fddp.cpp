@@ -272,7 +272,7 @@ void FddpSolver::expected_change(double& g, double& h) const {
   h += xi.dot(data_.terminal->Lxx * xi);
 }
 
-bool FddpSolver::forward_pass(double alpha, double& cost_try) {
+bool FddpSolver::forward_pass(double alpha, double feedforward, double& cost_try) {
   const int T = problem_.horizon();
   try {
     const State& state0 = problem_.state();
@@ -283,7 +283,7 @@ bool FddpSolver::forward_pass(double alpha, double& cost_try) {
       ActionData& d = *data_.running[t];
       model.state().difference(xs_[t], xs_try_[t], dx_);
       us_try_[t] = us_[t];
-      us_try_[t].noalias() += alpha * k_[t];
+      if (feedforward != 0.0) us_try_[t].noalias() += feedforward * k_[t];
       us_try_[t].noalias() += K_[t] * dx_;
       model.calc(d, xs_try_[t], us_try_[t]);
       if (!std::isfinite(d.cost) || !d.xnext.allFinite()) return false;
@@ -309,32 +309,14 @@ bool FddpSolver::close_gaps(double& cost) {
   // The iterate's own feedback (the last backward pass ran at it) tracks it from x0 through the
   // nonlinear dynamics: us = us* + K (x (-) xs*), no feedforward step. The result is a trajectory
   // of the dynamics; it replaces the iterate if its cost is at most `close_gaps_cost` higher.
-  const int T = problem_.horizon();
-  try {
-    xs_try_[0] = problem_.x0();
-    double total = 0.0;
-    for (int t = 0; t < T; ++t) {
-      const ActionModel& model = problem_.running(t);
-      ActionData& d = *data_.running[t];
-      model.state().difference(xs_[t], xs_try_[t], dx_);
-      us_try_[t] = us_[t];
-      us_try_[t].noalias() += K_[t] * dx_;
-      model.calc(d, xs_try_[t], us_try_[t]);
-      if (!std::isfinite(d.cost) || !d.xnext.allFinite()) return false;
-      total += d.cost;
-      xs_try_[t + 1] = d.xnext;
-    }
-    problem_.terminal().calc(*data_.terminal, xs_try_[T], VecX());
-    total += data_.terminal->cost;
-    if (!std::isfinite(total) || total > cost + options_.close_gaps_cost * std::abs(cost)) return false;
-    std::swap(xs_, xs_try_);
-    std::swap(us_, us_try_);
-    cost = total;
-    return true;
-  } catch (const std::exception& e) {
-    spdlog::debug("fddp: the gap-closing rollout failed: {}", e.what());
-    return false;
-  }
+  // A full step (the gaps closed) without the feedforward term.
+  double total = 0.0;
+  if (!forward_pass(1.0, 0.0, total)) return false;
+  if (total > cost + options_.close_gaps_cost * std::abs(cost)) return false;
+  std::swap(xs_, xs_try_);
+  std::swap(us_, us_try_);
+  cost = total;
+  return true;
 }
 
 SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_init) {
@@ -467,7 +449,7 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
     double cost_try = 0.0;
     while (alpha >= options_.min_step) {
       data_at_iterate = false;
-      if (forward_pass(alpha, cost_try)) {
+      if (forward_pass(alpha, alpha, cost_try)) {
         const double predicted = -(alpha * g + 0.5 * alpha * alpha * h);
         const double actual = cost - cost_try;
         accepted = predicted > 0.0 ? actual >= options_.armijo * predicted

@@ -180,14 +180,24 @@ TEST(Fddp, UnicycleSolutionSatisfiesFirstOrderOptimality) {
   for (std::size_t i = 1; i < r.log.size(); ++i) EXPECT_LE(r.log[i].cost, r.log[i - 1].cost + 1e-12);
 }
 
-TEST(Fddp, ClosesTheGapsOfAnInfeasibleWarmStart) {
+// The pendulum swung up from rest in T knots, with an infeasible guess: the angle interpolated
+// straight up at constant rate, zero torque (gaps everywhere).
+struct SwingUp {
+  std::unique_ptr<ShootingProblem> problem;
+  std::vector<VecX> xs;
+};
+
+SwingUp pendulum_swing_up(int T) {
   auto running = std::make_shared<PendulumModel>(false);
   auto terminal = std::make_shared<PendulumModel>(true);
+  SwingUp s{make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal), std::vector<VecX>(T + 1)};
+  for (int t = 0; t <= T; ++t) s.xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  return s;
+}
+
+TEST(Fddp, ClosesTheGapsOfAnInfeasibleWarmStart) {
   const int T = 60;
-  auto problem = make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal);
-  // Guess: the angle interpolated straight up, zero torque: gaps everywhere.
-  std::vector<VecX> xs(T + 1);
-  for (int t = 0; t <= T; ++t) xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  auto [problem, xs] = pendulum_swing_up(T);
   FddpOptions options;
   options.stop_tolerance = 1e-12;
   options.max_iterations = 300;
@@ -220,12 +230,8 @@ TEST(Fddp, ClosesTheGapsOfAnInfeasibleWarmStart) {
 }
 
 TEST(Fddp, AcceptableStopIsFeasibleStalledAndNearTheOptimum) {
-  auto running = std::make_shared<PendulumModel>(false);
-  auto terminal = std::make_shared<PendulumModel>(true);
   const int T = 60;
-  auto problem = make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal);
-  std::vector<VecX> xs(T + 1);
-  for (int t = 0; t <= T; ++t) xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  auto [problem, xs] = pendulum_swing_up(T);
   FddpOptions exact;
   exact.stop_tolerance = 1e-12;
   exact.max_iterations = 300;
@@ -263,12 +269,8 @@ TEST(Fddp, AcceptableStopIsFeasibleStalledAndNearTheOptimum) {
 }
 
 TEST(Fddp, GapsLeftAtTheIterationLimitAreClosedByTheFeedbackRollout) {
-  auto running = std::make_shared<PendulumModel>(false);
-  auto terminal = std::make_shared<PendulumModel>(true);
   const int T = 60;
-  auto problem = make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal);
-  std::vector<VecX> xs(T + 1);
-  for (int t = 0; t <= T; ++t) xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
+  auto [problem, xs] = pendulum_swing_up(T);
   FddpOptions options;
   options.max_iterations = 0;  // one backward pass at the infeasible guess, no step: gaps open
   options.close_gaps_cost = -1.0;

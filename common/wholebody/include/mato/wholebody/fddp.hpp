@@ -145,7 +145,9 @@ class FddpSolver {
   // Derivatives of every node with the Riccati recursion pipelined behind them (several tasks).
   bool derivatives_and_backward(double mu, Executor& executor);
   void expected_change(double& g, double& h) const;
-  bool forward_pass(double alpha, double& cost_try);
+  // Nonlinear rollout of the policy us + feedforward k + K dx, keeping (1 - alpha) of each gap;
+  // the line search uses feedforward = alpha, close_gaps 0 with alpha = 1.
+  bool forward_pass(double alpha, double feedforward, double& cost_try);
 
   const ShootingProblem& problem_;
   FddpOptions options_;
