@@ -72,3 +72,7 @@ options:
   time_step: 0.01
   friction: 0.6
   consensus_iterations: 3
+  # The MPC flies this trot tilted up to 23 deg (min up 0.92) when the WBD tracks CEN's angular
+  # momentum with the planner's 1e3; with 1e2 it stays within 16 deg (flight_trot).
+  wholebody_tracking:
+    angular_momentum: 100

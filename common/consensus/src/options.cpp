@@ -30,7 +30,11 @@ bool another_iteration(const ConsensusPolicy& policy, int completed, const motio
 
 wholebody::WholeBodyOptions consensus_wholebody_options() {
   wholebody::WholeBodyOptions options;
-  options.problem.weights.base_orientation = 100.0;
+  wholebody::CostWeights& w = options.problem.weights;
+  w.base_orientation = 100.0;
+  w.com = 1e5;
+  w.feet_swing = 1e4;
+  w.momentum.tail<3>().setConstant(1e3);
   return options;
 }
 

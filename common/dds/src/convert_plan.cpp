@@ -117,6 +117,12 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   msg.options.has_kinematic_box = spec.options.kinematic_box.has_value();
   if (spec.options.kinematic_box) copy_to(*spec.options.kinematic_box, msg.options.kinematic_box);
   msg.options.max_normal_force = spec.options.max_normal_force.value_or(0.0);
+  static_assert(motion::kNumTrackingTerms == sizeof(msg.options.tracking_weight) / sizeof(double));
+  for (int i = 0; i < motion::kNumTrackingTerms; ++i) {
+    const std::optional<double>& weight = spec.options.wholebody_tracking.weights[static_cast<std::size_t>(i)];
+    msg.options.has_tracking_weight[i] = weight.has_value();
+    msg.options.tracking_weight[i] = weight.value_or(0.0);
+  }
   return sample;
 }
 
@@ -133,6 +139,9 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
   spec.options.consensus_iterations = static_cast<int>(msg.options.consensus_iterations);
   if (msg.options.has_kinematic_box) spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
   if (msg.options.max_normal_force > 0.0) spec.options.max_normal_force = msg.options.max_normal_force;
+  for (int i = 0; i < motion::kNumTrackingTerms; ++i)
+    if (msg.options.has_tracking_weight[i])
+      spec.options.wholebody_tracking.weights[static_cast<std::size_t>(i)] = msg.options.tracking_weight[i];
   std::array<std::vector<motion::Interval>, kNumLegs> stance;
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (const auto& interval : elements(msg.contacts[leg].stance))

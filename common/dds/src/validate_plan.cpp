@@ -3,6 +3,7 @@
 #include <set>
 #include <string_view>
 
+#include "mato/motion/motion_spec.hpp"
 #include "validator.hpp"
 
 namespace mato::dds {
@@ -113,6 +114,14 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
     v.finite("max_normal_force", msg.options.max_normal_force);
     if (v.ok() && msg.options.max_normal_force < 0.0)
       v.fail("max_normal_force", "= {} is negative (0 means the planner's default)", msg.options.max_normal_force);
+    v.finite("tracking_weight", msg.options.tracking_weight);
+    for (int i = 0; i < motion::kNumTrackingTerms && v.ok(); ++i) {
+      if (msg.options.tracking_weight[i] < 0.0) {
+        auto scope = v.element("tracking_weight", static_cast<std::size_t>(i));
+        v.fail("", "= {} is negative (the {} weight)", msg.options.tracking_weight[i],
+               motion::tracking_term_name(motion::TrackingTerm(i)));
+      }
+    }
   }
   if (v.ok()) check_schedule(v, msg.contacts, msg.duration_ns);
   if (v.ok() && !msg.initial_pose.has_position) v.fail("initial_pose.has_position", "is false: the initial pose needs a position");

@@ -10,6 +10,18 @@ int MotionSpec::knot_count() const {
   return static_cast<int>(detail::nearest_knot(duration, options.time_step)) + 1;
 }
 
+const char* tracking_term_name(TrackingTerm term) {
+  switch (term) {
+    case TrackingTerm::Com: return "com";
+    case TrackingTerm::LinearMomentum: return "linear_momentum";
+    case TrackingTerm::AngularMomentum: return "angular_momentum";
+    case TrackingTerm::FeetSwing: return "feet_swing";
+    case TrackingTerm::FeetStance: return "feet_stance";
+    case TrackingTerm::BaseOrientation: return "base_orientation";
+  }
+  return "unknown";
+}
+
 Quat quaternion_from_rpy(const Vec3& rpy) {
   return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
               Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));

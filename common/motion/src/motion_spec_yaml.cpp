@@ -71,11 +71,26 @@ std::string read_robot(const YamlNode& node, const std::string& robots_dir) {
   return robot;
 }
 
+WholeBodyTracking read_wholebody_tracking(const YamlNode& node) {
+  std::vector<std::string> names;
+  for (int i = 0; i < kNumTrackingTerms; ++i) names.emplace_back(tracking_term_name(TrackingTerm(i)));
+  reject_unknown_keys(node, names);
+  WholeBodyTracking tracking;
+  for (int i = 0; i < kNumTrackingTerms; ++i) {
+    if (auto n = node.find(names[static_cast<std::size_t>(i)])) {
+      const double weight = n->as<double>();
+      if (!(weight >= 0.0) || !std::isfinite(weight)) n->fail_here("must be a finite weight >= 0, got {}", weight);
+      tracking.weights[static_cast<std::size_t>(i)] = weight;
+    }
+  }
+  return tracking;
+}
+
 MotionOptions read_options(const std::optional<YamlNode>& node) {
   MotionOptions options;
   if (!node) return options;
   reject_unknown_keys(*node, {"ellipsoid", "time_step", "friction", "consensus_iterations", "kinematic_box",
-                              "max_normal_force"});
+                              "max_normal_force", "wholebody_tracking"});
   options.ellipsoid = node->get_or<bool>("ellipsoid", options.ellipsoid);
   if (auto n = node->find("time_step")) options.time_step = read_positive(*n);
   if (auto n = node->find("friction")) options.friction = read_positive(*n);
@@ -89,6 +104,7 @@ MotionOptions read_options(const std::optional<YamlNode>& node) {
     options.kinematic_box = box;
   }
   if (auto n = node->find("max_normal_force")) options.max_normal_force = read_positive(*n);
+  if (auto n = node->find("wholebody_tracking")) options.wholebody_tracking = read_wholebody_tracking(*n);
   return options;
 }
 

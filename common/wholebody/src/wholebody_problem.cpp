@@ -33,11 +33,23 @@ motion::ContactSet landing_legs(const motion::ContactSet& before, const motion::
 
 }  // namespace
 
+CostWeights with_motion_tracking(CostWeights weights, const motion::WholeBodyTracking& tracking) {
+  using motion::TrackingTerm;
+  if (auto w = tracking[TrackingTerm::Com]) weights.com = *w;
+  if (auto w = tracking[TrackingTerm::LinearMomentum]) weights.momentum.head<3>().setConstant(*w);
+  if (auto w = tracking[TrackingTerm::AngularMomentum]) weights.momentum.tail<3>().setConstant(*w);
+  if (auto w = tracking[TrackingTerm::FeetSwing]) weights.feet_swing = *w;
+  if (auto w = tracking[TrackingTerm::FeetStance]) weights.feet_stance = weights.feet_touchdown = *w;
+  if (auto w = tracking[TrackingTerm::BaseOrientation]) weights.base_orientation = *w;
+  return weights;
+}
+
 WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::MotionSpec& spec,
                                    const CentroidalReference& reference, const VecX& x0,
                                    WholeBodyProblemSettings settings)
     : spec_(spec), reference_(reference), settings_(std::move(settings)), feet_(robot.foot_frames) {
   check_reference(reference_, spec_);
+  settings_.weights = with_motion_tracking(settings_.weights, spec_.options.wholebody_tracking);
   model::Model m = robot.model;
   m.gravity = spec_.gravity;
   model_ = std::make_shared<const model::Model>(std::move(m));

@@ -44,13 +44,21 @@ TEST(Policy, BadPoliciesAreRefused) {
   EXPECT_EQ(test::message_of([] { check_policy(ConsensusPolicy::until({0, 0, 0}, 1)); }), "");
 }
 
-// The consensus runs WBD with mato::wholebody's weights except the base orientation (x10).
-TEST(Options, WholeBodyDefaultsDifferOnlyInTheBaseOrientationWeight) {
+// The consensus runs WBD with mato::wholebody's weights except the tracking of CEN: base
+// orientation, CoM and swing feet x10, angular momentum x10; the rest (stance feet, linear
+// momentum, regularisation, barriers, the solver) as mato::wholebody has them.
+TEST(Options, WholeBodyDefaultsDifferOnlyInTheTrackingOfCen) {
   const wholebody::CostWeights ours = ConsensusOptions{}.wholebody.problem.weights, theirs;
   EXPECT_EQ(ours.base_orientation, 10.0 * theirs.base_orientation);
-  EXPECT_EQ(ours.com, theirs.com);
-  EXPECT_EQ(ours.feet_swing, theirs.feet_swing);
-  EXPECT_EQ(ours.momentum, theirs.momentum);
+  EXPECT_EQ(ours.com, 10.0 * theirs.com);
+  EXPECT_EQ(ours.feet_swing, 10.0 * theirs.feet_swing);
+  EXPECT_EQ(ours.momentum.tail<3>(), 10.0 * theirs.momentum.tail<3>());
+  EXPECT_EQ(ours.momentum.head<3>(), theirs.momentum.head<3>());
+  EXPECT_EQ(ours.feet_stance, theirs.feet_stance);
+  EXPECT_EQ(ours.feet_touchdown, theirs.feet_touchdown);
+  EXPECT_EQ(ours.torque, theirs.torque);
+  EXPECT_EQ(ours.joint_velocity, theirs.joint_velocity);
+  EXPECT_EQ(ours.friction, theirs.friction);
   EXPECT_EQ(ConsensusOptions{}.wholebody.fddp.max_iterations, wholebody::WholeBodyOptions{}.fddp.max_iterations);
 }
 

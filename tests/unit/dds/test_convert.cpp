@@ -243,6 +243,8 @@ motion::MotionSpec small_spec() {
   spec.terrain.boxes.push_back({{0.5, 1.0, -0.5, 0.5}, 0.1});
   spec.terrain.inclines.push_back({{1.0, 2.0, -0.5, 0.5}, Vec3(1.0, 0, 0.1), 0.2, 0.1});
   spec.terrain.gaps.push_back({{2.0, 2.5, -1.0, 1.0}});
+  spec.options.wholebody_tracking[motion::TrackingTerm::FeetStance] = 0.0;  // set, and zero
+  spec.options.wholebody_tracking[motion::TrackingTerm::BaseOrientation] = 250.0;
   return spec;
 }
 
@@ -256,6 +258,10 @@ TEST(ConvertPlan, CarriesEveryPartOfTheSpec) {
   EXPECT_EQ(msg->terrain.inclines._buffer[0].origin[2], 0.1);
   EXPECT_EQ(msg->contacts[2].stance._buffer[1].start_ns, 300'000'000);
   EXPECT_EQ(msg->options.time_step_ns, 10'000'000);
+  EXPECT_TRUE(msg->options.has_tracking_weight[4]);  // feet_stance
+  EXPECT_EQ(msg->options.tracking_weight[4], 0.0);
+  EXPECT_EQ(msg->options.tracking_weight[5], 250.0);  // base_orientation
+  EXPECT_FALSE(msg->options.has_tracking_weight[0]);
   EXPECT_TRUE(from_msg(msg.get()) == spec);
 }
 

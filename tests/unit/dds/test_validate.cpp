@@ -167,6 +167,13 @@ TEST(Validate, ChecksThePlanRequest) {
   request = valid_request();
   request->motion[0] = '\0';
   EXPECT_EQ(validate(request.get()), "PlanRequest.motion is empty");
+  request = valid_request();
+  request->options.has_tracking_weight[3] = true;
+  request->options.tracking_weight[3] = -10.0;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[3] = -10 is negative (the feet_swing weight)");
+  request = valid_request();
+  request->options.tracking_weight[0] = kNaN;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[0] is NaN");
 }
 
 TEST(Validate, ChecksStatusRangesAndTermination) {

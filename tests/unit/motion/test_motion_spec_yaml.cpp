@@ -81,7 +81,8 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
       "description: a test\n"
       "gravity: [0.0, 0.0, -1.62]\n"
       "options: {ellipsoid: true, time_step: 0.02, friction: 0.8, consensus_iterations: 5,\n"
-      "          kinematic_box: [0.2, 0.1, 0.125], max_normal_force: 2.5}\n"
+      "          kinematic_box: [0.2, 0.1, 0.125], max_normal_force: 2.5,\n"
+      "          wholebody_tracking: {com: 2.0e5, feet_swing: 0, base_orientation: 50}}\n"
       "terrain:\n"
       "  ground: true\n"
       "  ground_height: -0.1\n"
@@ -97,7 +98,12 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
   EXPECT_EQ(spec.name, "custom");
   EXPECT_EQ(spec.description, "a test");
   EXPECT_EQ(spec.gravity, Vec3(0.0, 0.0, -1.62));
-  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5}));
+  WholeBodyTracking tracking;
+  tracking[TrackingTerm::Com] = 2.0e5;
+  tracking[TrackingTerm::FeetSwing] = 0.0;
+  tracking[TrackingTerm::BaseOrientation] = 50.0;
+  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5, tracking}));
+  EXPECT_FALSE(spec.options.wholebody_tracking[TrackingTerm::AngularMomentum].has_value());
   EXPECT_EQ(spec.knot_count(), 51);
   EXPECT_DOUBLE_EQ(spec.terrain.ground_height, -0.1);
   ASSERT_EQ(spec.terrain.boxes.size(), 1u);
@@ -193,6 +199,11 @@ TEST_F(MotionSpecYaml, TimeStepMustDivideTheDuration) {
   expect_error(kValid + "options: {consensus_iterations: 0}\n", {"options.consensus_iterations", "at least 1"});
   expect_error(kValid + "options: {kinematic_box: [0.2, 0.0, 0.1]}\n", {"options.kinematic_box", "positive"});
   expect_error(kValid + "options: {max_normal_force: -1}\n", {"options.max_normal_force"});
+  expect_error(kValid + "options: {wholebody_tracking: {feet_swing: -1}}\n",
+               {"options.wholebody_tracking.feet_swing", "finite weight >= 0", "-1"});
+  expect_error(kValid + "options: {wholebody_tracking: {com: .nan}}\n", {"options.wholebody_tracking.com"});
+  expect_error(kValid + "options: {wholebody_tracking: {feet: 10}}\n",
+               {"unknown field 'feet'", "feet_swing", "base_orientation"});
   expect_error(kValid + "options: {friction: -0.5}\n", {"options.friction", "must be positive"});
 }
 

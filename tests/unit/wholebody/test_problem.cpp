@@ -107,6 +107,43 @@ TEST(CentroidalReference, BadKnotsAreNamed) {
   EXPECT_NE(e.find("knot 3"), std::string::npos) << e;
 }
 
+// The spec's tracking weights replace the planner's (only the terms it names), and they reach the
+// knot costs: the spec's override and the same weights given as settings cost the same on the
+// same trajectory, and differ from the planner's weights.
+TEST(WholeBodyProblem, TheSpecsTrackingWeightsReachTheKnotCosts) {
+  const model::Robot& robot = test::mini_cheetah();
+  motion::MotionSpec spec = twisting_jump();
+  spec.options.wholebody_tracking[motion::TrackingTerm::FeetSwing] = 7e3;
+  spec.options.wholebody_tracking[motion::TrackingTerm::AngularMomentum] = 3e2;
+  spec.options.wholebody_tracking[motion::TrackingTerm::FeetStance] = 0.0;
+  const VecX x0 = initial_state(robot, spec);
+  const WholeBodyProblem from_spec(robot, spec, jump_reference(), x0);
+  const CostWeights defaults;
+  const CostWeights& w = from_spec.settings().weights;
+  EXPECT_EQ(w.feet_swing, 7e3);
+  EXPECT_EQ(w.momentum, (Vec6() << defaults.momentum.head<3>(), 3e2, 3e2, 3e2).finished());
+  EXPECT_EQ(w.feet_stance, 0.0);
+  EXPECT_EQ(w.feet_touchdown, 0.0);
+  EXPECT_EQ(w.com, defaults.com);
+  EXPECT_EQ(w.base_orientation, defaults.base_orientation);
+
+  WholeBodyProblemSettings by_hand;
+  by_hand.weights.feet_swing = 7e3;
+  by_hand.weights.momentum.tail<3>().setConstant(3e2);
+  by_hand.weights.feet_stance = by_hand.weights.feet_touchdown = 0.0;
+  const WholeBodyProblem from_settings(robot, twisting_jump(), jump_reference(), x0, by_hand);
+  const WholeBodyProblem planner(robot, twisting_jump(), jump_reference(), x0);
+
+  const InitialGuess guess = warm_start(planner);
+  auto cost = [&](const WholeBodyProblem& p) {
+    ProblemData data(p.problem());
+    SerialExecutor serial;
+    return p.problem().calc(data, guess.xs, guess.us, serial);
+  };
+  EXPECT_NEAR(cost(from_spec), cost(from_settings), 1e-12 * cost(from_settings));
+  EXPECT_GT(std::abs(cost(from_spec) - cost(planner)), 1e-3 * cost(planner));
+}
+
 TEST(WholeBodyProblem, RefusesGainsThatOvershoot) {
   const model::Robot& robot = test::mini_cheetah();
   WholeBodyProblemSettings settings;

@@ -50,11 +50,13 @@ enum class PlannerKind {
 };
 const char* to_string(PlannerKind kind);
 
-// The WBD options the consensus runs with: mato::wholebody's defaults, except the base
-// orientation tracked 10x harder (weight 100 instead of 10). With 10 the WBD of the canter ends
-// 20 deg off CEN's trunk yaw (feet and momentum tracking win over orientation), which is most of
-// its AM residual; with 100 the canter ends within 1 deg and the twisting jump within 0.5 deg of
-// its target (docs/consensus.md).
+// The WBD options the consensus runs with: mato::wholebody's defaults with CEN tracked harder.
+// Base orientation 100 instead of 10: with 10 the WBD of the canter ends 20 deg off CEN's trunk
+// yaw (feet and momentum tracking win over orientation). CoM 1e5 instead of 1e4, swing feet 1e4
+// instead of 1e3 and angular momentum 1e3 instead of 1e2: with the lighter weights the twisting
+// jump's EE residual, the canter's AM and the parkour's CoM stayed above the paper's Table I
+// (docs/consensus.md). A motion that needs other weights sets them in its spec
+// (MotionOptions::wholebody_tracking): the zero-g reorientation keeps swing feet at 1e3.
 wholebody::WholeBodyOptions consensus_wholebody_options();
 
 struct ConsensusOptions {

@@ -2,6 +2,7 @@
 // What the user asks the planner for (Sec. II of the paper): a robot, a contact schedule with its
 // timings, the duration, initial / final / intermediate poses, the terrain, gravity, and options.
 // Plain data; load it from YAML with load_motion_spec (motion_spec_yaml.hpp).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,23 @@ struct Waypoint {
   bool operator==(const Waypoint&) const = default;
 };
 
+// Tracking weights of the whole-body optimisation (Psi_wbd of Formulation 2) that a motion needs
+// other than the planner's: a term left empty keeps the planner's weight. Why a motion would: the
+// contact motions reach consensus by tracking CEN's feet closely, while the zero-g reorientation
+// must leave the WBD free to move its legs off CEN's feet, or it does not turn (docs/consensus.md).
+enum class TrackingTerm { Com, LinearMomentum, AngularMomentum, FeetSwing, FeetStance, BaseOrientation };
+inline constexpr int kNumTrackingTerms = 6;
+// YAML and message names: com, linear_momentum, angular_momentum, feet_swing, feet_stance,
+// base_orientation.
+const char* tracking_term_name(TrackingTerm term);
+
+struct WholeBodyTracking {
+  std::array<std::optional<double>, kNumTrackingTerms> weights{};  // by TrackingTerm, each >= 0
+  const std::optional<double>& operator[](TrackingTerm t) const { return weights[static_cast<int>(t)]; }
+  std::optional<double>& operator[](TrackingTerm t) { return weights[static_cast<int>(t)]; }
+  bool operator==(const WholeBodyTracking&) const = default;
+};
+
 struct MotionOptions {
   bool ellipsoid = false;         // equimomental-ellipsoid inertia variables in CEN (Sec. III-C)
   double time_step = 0.01;        // s, knot spacing (the paper's universal 0.01 s, Sec. V-A)
@@ -45,6 +63,7 @@ struct MotionOptions {
   // kinematic box and more force per foot than a jump in place.
   std::optional<Vec3> kinematic_box;        // half extents of each foot's range box, base frame, m
   std::optional<double> max_normal_force;   // per foot, as a multiple of the robot's weight
+  WholeBodyTracking wholebody_tracking;
   bool operator==(const MotionOptions&) const = default;
 };
 

@@ -38,6 +38,12 @@ struct WholeBodyProblemSettings {
   bool impact_nodes = true;  // impulse nodes at touchdowns (else the contact just switches on)
 };
 
+// `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
+// place of its own: com -> com, linear / angular momentum -> the three entries of each half of
+// momentum, feet_swing / feet_stance -> the same names (feet_touchdown follows feet_stance: a
+// landing foot is about to stand), base_orientation -> base_orientation.
+CostWeights with_motion_tracking(CostWeights weights, const motion::WholeBodyTracking& tracking);
+
 enum class NodeKind { Contact, Flight, Impulse };
 
 struct NodeInfo {
@@ -62,6 +68,7 @@ class WholeBodyProblem {
   const std::array<model::FrameIndex, kNumLegs>& foot_frames() const { return feet_; }
   const motion::MotionSpec& spec() const { return spec_; }
   const CentroidalReference& reference() const { return reference_; }
+  // The settings as given, except weights = with_motion_tracking(given, the spec's tracking).
   const WholeBodyProblemSettings& settings() const { return settings_; }
   // The robot's standing configuration (base at the origin, level): the posture target.
   const VecX& standing_configuration() const { return standing_; }
