@@ -38,3 +38,7 @@ options:
   # for contact motions (1e4) pins them to CEN's and the plan then turns 58 deg instead of 81.
   wholebody_tracking:
     feet_swing: 1000
+  # With nothing to stand on, CEN's foot box only stands for the legs' reach; the planner's
+  # (0.15, 0.10, 0.10) m kept CEN's feet far from where the WBD swings them to turn (EE residual
+  # 63 instead of 18 after 3 iterations).
+  kinematic_box: [0.40, 0.29, 0.32]

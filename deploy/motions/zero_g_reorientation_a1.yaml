@@ -35,6 +35,7 @@ options:
   friction: 0.6             # unused: no contacts
   consensus_iterations: 3   # Sec. V-A
   # The WBD turns the trunk by moving its legs off CEN's feet; the planner's swing-foot weight
-  # for contact motions (1e4) pins them to CEN's and the plan then turns 58 deg instead of 81.
+  # for contact motions (1e4) pins them to CEN's (measured on the Mini Cheetah: 58 deg instead of
+  # 81, zero_g_reorientation.yaml).
   wholebody_tracking:
     feet_swing: 1000

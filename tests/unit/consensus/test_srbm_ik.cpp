@@ -44,7 +44,9 @@ TEST(SrbmIk, TwistingJumpIsOneRigidBodySolveAndAnIkFit) {
   std::printf("SRBM+IK: CEN %.2f s, IK %.2f s, max CoM fit error %.1f mm, peak CEN l_z %.3f, residuals %.2f %.2f %.2f\n",
               p.iterations[0].cen_s, p.iterations[0].wbd_s, 1000 * com, peak_lz, p.final_residuals().com,
               p.final_residuals().ee, p.final_residuals().am);
-  EXPECT_LT(com, 0.02);
+  // 12.5 mm with CEN's former foot-velocity weight 1, 21 mm with 0.1 (its swing feet move faster
+  // and the fit trades some CoM for the feet).
+  EXPECT_LT(com, 0.03);
   EXPECT_NEAR(std::abs(test::yaw(p.trajectory.knots.back())), M_PI, 0.1);
 }
 

@@ -12,7 +12,9 @@ namespace mato::centroidal {
 // L_cen: the user heuristics. Every term is an integral over the horizon (sum over knots or
 // intervals times the time step), so weights do not depend on the knot count.
 struct HeuristicWeights {
-  double foot_velocity = 1.0;            // int |dp_j/dt|^2 dt over all feet
+  // int |dp_j/dt|^2 dt over all feet. 0.1 rather than 1: with 1 the swing feet could not follow
+  // the WBD's feet between iterations (docs/consensus.md, Table I).
+  double foot_velocity = 0.1;
   double force_rate = 2e-6;              // int |df_j/dt|^2 dt: force smoothness
   double force = 1e-4;                   // int |f_j|^2 dt: spreads the load over the stance feet
   double angular_rate = 1e-3;            // int |dtheta/dt|^2 dt
@@ -26,7 +28,7 @@ struct TrackingWeights {
   Vec3 com = Vec3::Constant(1e3);               // Q_r on r - r_ref
   Vec3 linear_momentum = Vec3::Constant(1.0);   // Q_k on m dr/dt - k_ref
   Vec3 angular_momentum = Vec3::Constant(10.0); // Q_l on l - l_ref
-  Vec3 feet = Vec3::Constant(1e3);              // Q_p on p_j - p_j,ref
+  Vec3 feet = Vec3::Constant(1e4);              // Q_p on p_j - p_j,ref (1e3 left EE residuals 2-4x larger)
   double inertia = 1e5;                         // Q_I on |I_ellip - I_crb|_F^2 (ellipsoid on)
 };
 
