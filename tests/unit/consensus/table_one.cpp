@@ -4,7 +4,7 @@
 // table; --json <file> also writes every run (per-iteration records included).
 //
 //   consensus_table_one [--motions twisting_jump,canter] [--iterations 3] [--threads 2]
-//                       [--json table_one.json] [--dump dir] [--srbm-ik] [--tight-tracking]
+//                       [--json table_one.json] [--dump dir] [--srbm-ik]
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -41,13 +41,8 @@ const std::map<std::string, PaperRow> kPaper = {
 
 // The CEN settings each motion is tuned with (tests/unit/centroidal: the parkour needs a larger
 // foot box and normal-force limit than the defaults); generous time limits for the long solves.
-consensus::ConsensusOptions options_for(const std::string& motion, bool tight_tracking) {
+consensus::ConsensusOptions options_for(const std::string& motion) {
   consensus::ConsensusOptions o;
-  if (tight_tracking) {
-    wholebody::CostWeights& w = o.wholebody.problem.weights;
-    w.feet_swing *= 10.0;
-    w.momentum.tail<3>() *= 10.0;
-  }
   o.centroidal.solver.max_cpu_time = 600.0;
   o.centroidal.solver.max_wall_time = 900.0;
   o.centroidal.solver.max_iterations = 3000;
@@ -121,7 +116,6 @@ struct Args {
   std::string json;
   std::string dump;  // directory for the final trajectories, <motion>_<run>_{wbd,cen}.json
   bool srbm_ik = false;
-  bool tight_tracking = false;  // WBD feet (swing) and angular-momentum tracking weights x 10
 };
 
 Args parse(int argc, char** argv) {
@@ -138,8 +132,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--json") a.json = value();
     else if (arg == "--dump") a.dump = value();
     else if (arg == "--srbm-ik") a.srbm_ik = true;
-    else if (arg == "--tight-tracking") a.tight_tracking = true;
-    else fail("unknown argument '{}' (--motions a,b --iterations n --threads n --json file --dump dir --srbm-ik --tight-tracking)", arg);
+    else fail("unknown argument '{}' (--motions a,b --iterations n --threads n --json file --dump dir --srbm-ik)", arg);
   }
   return a;
 }
@@ -177,7 +170,7 @@ int main(int argc, char** argv) try {
     std::map<std::string, consensus::PlanResult> runs;
     for (const auto& [key, policy] : {std::pair{"hierarchical", consensus::ConsensusPolicy::hierarchical()},
                                       std::pair{"alternating", consensus::ConsensusPolicy::fixed(args.iterations)}}) {
-      consensus::ConsensusOptions options = options_for(name, args.tight_tracking);
+      consensus::ConsensusOptions options = options_for(name);
       options.policy = policy;
       std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
       runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
@@ -186,7 +179,7 @@ int main(int argc, char** argv) try {
       dump(args, name + "_" + key, runs[key]);
     }
     if (args.srbm_ik) {
-      consensus::ConsensusOptions options = options_for(name, args.tight_tracking);
+      consensus::ConsensusOptions options = options_for(name);
       options.planner = consensus::PlannerKind::SrbmIk;
       const consensus::PlanResult p = consensus::plan(robot, spec, options, progress, nullptr, &pool);
       out[name]["srbm_ik"] = to_json(p);
