@@ -152,7 +152,8 @@ options:
   time_step: 0.01
   friction: 0.6
   consensus_iterations: 3
-  # The MPC flies this trot tilted up to 23 deg (min up 0.92) when the WBD tracks CEN's angular
-  # momentum with the planner's 1e3; with 1e2 it stays within 16 deg (flight_trot).
+  # As trot_walk.yaml (the same gait): there the MPC flew the trot tilted up to 23 deg (min up
+  # 0.92) when the WBD tracked CEN's angular momentum with the planner's 1e3, within 16 deg with
+  # 1e2 (flight_trot). This 5 s trot flew within 15 deg either way.
   wholebody_tracking:
     angular_momentum: 100

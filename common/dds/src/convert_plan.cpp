@@ -118,6 +118,7 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   if (spec.options.kinematic_box) copy_to(*spec.options.kinematic_box, msg.options.kinematic_box);
   msg.options.max_normal_force = spec.options.max_normal_force.value_or(0.0);
   static_assert(motion::kNumTrackingTerms == sizeof(msg.options.tracking_weight) / sizeof(double));
+  static_assert(motion::kNumTrackingTerms == sizeof(msg.options.has_tracking_weight) / sizeof(bool));
   for (int i = 0; i < motion::kNumTrackingTerms; ++i) {
     const std::optional<double>& weight = spec.options.wholebody_tracking.weights[static_cast<std::size_t>(i)];
     msg.options.has_tracking_weight[i] = weight.has_value();

@@ -1,6 +1,7 @@
 #include "mato/wholebody/wholebody_problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mato/core/error.hpp"
 #include "mato/model/configuration.hpp"
@@ -35,6 +36,12 @@ motion::ContactSet landing_legs(const motion::ContactSet& before, const motion::
 
 CostWeights with_motion_tracking(CostWeights weights, const motion::WholeBodyTracking& tracking) {
   using motion::TrackingTerm;
+  // Specs from YAML or a PlanRequest are checked on the way in; one built in code is not.
+  for (int i = 0; i < motion::kNumTrackingTerms; ++i) {
+    const std::optional<double>& w = tracking.weights[static_cast<std::size_t>(i)];
+    ensure(!w || (std::isfinite(*w) && *w >= 0.0), "whole-body tracking weight '{}' is {}: expected a finite weight >= 0",
+           motion::tracking_term_name(TrackingTerm(i)), w.value_or(0.0));
+  }
   if (auto w = tracking[TrackingTerm::Com]) weights.com = *w;
   if (auto w = tracking[TrackingTerm::LinearMomentum]) weights.momentum.head<3>().setConstant(*w);
   if (auto w = tracking[TrackingTerm::AngularMomentum]) weights.momentum.tail<3>().setConstant(*w);

@@ -57,8 +57,15 @@ TEST(Options, WholeBodyDefaultsDifferOnlyInTheTrackingOfCen) {
   EXPECT_EQ(ours.feet_stance, theirs.feet_stance);
   EXPECT_EQ(ours.feet_touchdown, theirs.feet_touchdown);
   EXPECT_EQ(ours.torque, theirs.torque);
+  EXPECT_EQ(ours.joint_posture, theirs.joint_posture);
+  EXPECT_EQ(ours.base_linear_velocity, theirs.base_linear_velocity);
+  EXPECT_EQ(ours.base_angular_velocity, theirs.base_angular_velocity);
   EXPECT_EQ(ours.joint_velocity, theirs.joint_velocity);
+  EXPECT_EQ(ours.joint_limits, theirs.joint_limits);
+  EXPECT_EQ(ours.torque_limits, theirs.torque_limits);
   EXPECT_EQ(ours.friction, theirs.friction);
+  EXPECT_EQ(ours.terminal_scale, theirs.terminal_scale);
+  EXPECT_EQ(ours.terminal_velocity, theirs.terminal_velocity);
   EXPECT_EQ(ConsensusOptions{}.wholebody.fddp.max_iterations, wholebody::WholeBodyOptions{}.fddp.max_iterations);
 }
 

@@ -174,6 +174,10 @@ TEST(Validate, ChecksThePlanRequest) {
   request = valid_request();
   request->options.tracking_weight[0] = kNaN;
   EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[0] is NaN");
+  request = valid_request();
+  request->options.tracking_weight[2] = 5.0;  // a weight without its flag would be dropped
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[2] = 5 but has_tracking_weight[2] is false "
+                                     "(the angular_momentum weight): set the flag or send 0");
 }
 
 TEST(Validate, ChecksStatusRangesAndTermination) {

@@ -144,6 +144,17 @@ TEST(WholeBodyProblem, TheSpecsTrackingWeightsReachTheKnotCosts) {
   EXPECT_GT(std::abs(cost(from_spec) - cost(planner)), 1e-3 * cost(planner));
 }
 
+TEST(WholeBodyProblem, RefusesATrackingWeightThatIsNotAWeight) {
+  const model::Robot& robot = test::mini_cheetah();
+  motion::MotionSpec spec = twisting_jump();  // built in code: no YAML or message check on the way
+  spec.options.wholebody_tracking[motion::TrackingTerm::Com] = -1.0;
+  std::string e = error_of([&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
+  EXPECT_NE(e.find("'com' is -1"), std::string::npos) << e;
+  spec.options.wholebody_tracking[motion::TrackingTerm::Com] = std::nan("");
+  e = error_of([&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
+  EXPECT_NE(e.find("'com' is nan"), std::string::npos) << e;
+}
+
 TEST(WholeBodyProblem, RefusesGainsThatOvershoot) {
   const model::Robot& robot = test::mini_cheetah();
   WholeBodyProblemSettings settings;

@@ -36,12 +36,14 @@ struct Waypoint {
   bool operator==(const Waypoint&) const = default;
 };
 
-// Tracking weights of the whole-body optimisation (Psi_wbd of Formulation 2) that a motion needs
-// other than the planner's: a term left empty keeps the planner's weight. Why a motion would: the
+// Weights of the whole-body optimisation's pull towards CEN (Psi_wbd of Formulation 2, and the
+// L_wbd posture term towards CEN's trunk orientation) that a motion needs other than the
+// planner's: a term left empty keeps the planner's weight. Why a motion would: the
 // contact motions reach consensus by tracking CEN's feet closely, while the zero-g reorientation
 // must leave the WBD free to move its legs off CEN's feet, or it does not turn (docs/consensus.md).
 enum class TrackingTerm { Com, LinearMomentum, AngularMomentum, FeetSwing, FeetStance, BaseOrientation };
 inline constexpr int kNumTrackingTerms = 6;
+static_assert(static_cast<int>(TrackingTerm::BaseOrientation) + 1 == kNumTrackingTerms);
 // YAML and message names: com, linear_momentum, angular_momentum, feet_swing, feet_stance,
 // base_orientation.
 const char* tracking_term_name(TrackingTerm term);

@@ -41,7 +41,8 @@ struct WholeBodyProblemSettings {
 // `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
 // place of its own: com -> com, linear / angular momentum -> the three entries of each half of
 // momentum, feet_swing / feet_stance -> the same names (feet_touchdown follows feet_stance: a
-// landing foot is about to stand), base_orientation -> base_orientation.
+// landing foot is about to stand), base_orientation -> base_orientation. Throws mato::Error
+// naming the term when a weight is negative or not finite.
 CostWeights with_motion_tracking(CostWeights weights, const motion::WholeBodyTracking& tracking);
 
 enum class NodeKind { Contact, Flight, Impulse };
