@@ -116,7 +116,7 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
       v.fail("max_normal_force", "= {} is negative (0 means the planner's default)", msg.options.max_normal_force);
     v.finite("tracking_weight", msg.options.tracking_weight);
     for (int i = 0; i < motion::kNumTrackingTerms && v.ok(); ++i) {
-      auto scope = v.element("tracking_weight", static_cast<std::size_t>(i));
+      auto weight_scope = v.element("tracking_weight", static_cast<std::size_t>(i));
       const char* term = motion::tracking_term_name(motion::TrackingTerm(i));
       if (msg.options.tracking_weight[i] < 0.0)
         v.fail("", "= {} is negative (the {} weight)", msg.options.tracking_weight[i], term);
