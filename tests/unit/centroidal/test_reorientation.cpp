@@ -1,6 +1,7 @@
 // Zero-gravity reorientation ("inertia shaping", Sec. V-A and III-C): a rigid body with a
 // constant inertia cannot turn without external torque; the equimomental ellipsoid, fed with
 // the inertia of a whole-body reference, can.
+#include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -49,11 +50,18 @@ motion::Trajectory turning_whole_body(const CentroidalProblem& p, const model::R
   return out;
 }
 
-void expect_no_momentum(const CentroidalTrajectory& t) {
-  for (const CentroidalKnot& k : t.knots) {
-    EXPECT_LT(k.angular_momentum.norm(), 1e-9);
-    EXPECT_LT(k.com_velocity.norm(), 1e-9);
-    EXPECT_LT(k.theta.norm(), 1e-9);  // the angular excursion cannot change without torque
+// Without contacts nothing can create momentum: what is left is the dynamics rows' own
+// violation (Ipopt stops at constr_viol_tol 1e-8, not at zero), summed knot by knot over the
+// three components of each vector.
+void expect_no_momentum(const CentroidalResult& r) {
+  ASSERT_LE(r.stats.constraint_violation, 1e-6);  // else the bound below says nothing
+  const double per_knot = std::sqrt(3.0) * r.stats.constraint_violation;
+  for (std::size_t i = 0; i < r.trajectory.knots.size(); ++i) {
+    const CentroidalKnot& k = r.trajectory.knots[i];
+    const double bound = 1e-10 + static_cast<double>(i) * per_knot;
+    EXPECT_LT(k.angular_momentum.norm(), bound) << "knot " << i;
+    EXPECT_LT(k.com_velocity.norm(), bound) << "knot " << i;
+    EXPECT_LT(k.theta.norm(), bound) << "knot " << i;  // the angular excursion cannot change without torque
   }
 }
 
@@ -74,7 +82,7 @@ TEST(ZeroGravity, RigidInertiaCannotTurn) {
   free.targets.back().pose.rpy.reset();
   const CentroidalResult stay = solve(free, options);
   EXPECT_EQ(stay.stats.status, SolveStatus::Success) << stay.stats.reason;
-  expect_no_momentum(stay.trajectory);
+  expect_no_momentum(stay);
   std::printf("rigid, no target: yaw reached %.2e rad\n", stay.trajectory.knots.back().theta.z());
 }
 
@@ -85,7 +93,7 @@ TEST_P(ShippedReorientation, FirstIterationSolvesWithTheEllipsoid) {
   const CentroidalResult result = test::solve_and_check(GetParam(), test::test_options());
   EXPECT_TRUE(result.trajectory.ellipsoid);
   EXPECT_EQ(result.stats.variables, 201 * 48);
-  expect_no_momentum(result.trajectory);
+  expect_no_momentum(result);
   const CentroidalProblem p = test::problem(GetParam());
   for (const CentroidalKnot& k : result.trajectory.knots)  // (3b): the ellipsoid keeps the mass
     EXPECT_NEAR(ellipsoid_mass(k.semi_axes, p.initial_ellipsoid.density), p.robot.mass, 1e-6);
@@ -107,7 +115,7 @@ TEST(ZeroGravity, EllipsoidFollowsTheInertiaOfAWholeBodyReference) {
   ASSERT_EQ(result.stats.status, SolveStatus::Success) << result.stats.reason;
   EXPECT_LE(result.stats.constraint_violation, 1e-6);
   test::expect_physical(result.trajectory, p);
-  expect_no_momentum(result.trajectory);
+  expect_no_momentum(result);
   // The trunk (the ellipsoid frame) turns the reference's way, and the ellipsoid's inertia is
   // the reference's I_crb, at every knot.
   double yaw_error = 0.0, inertia_error = 0.0, feet_error = 0.0;
