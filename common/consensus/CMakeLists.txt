@@ -9,5 +9,6 @@ mato_add_library(consensus
     src/residuals.cpp
     src/srbm_ik.cpp
     src/plan_result.cpp
+    src/alternation.cpp
     src/plan.cpp
   DEPS mato::core mato::model mato::motion mato::centroidal mato::wholebody)

@@ -7,10 +7,10 @@
 #include <spdlog/spdlog.h>
 
 #include "mato/centroidal/problem.hpp"
-#include "mato/consensus/cen_step.hpp"
+#include "mato/consensus/alternation.hpp"
 #include "mato/consensus/options.hpp"
 #include "mato/dds/convert_consensus.hpp"
-#include "mato/motion/residuals.hpp"
+#include "remote_wholebody.hpp"
 
 namespace mato::cen_service {
 
@@ -244,154 +244,83 @@ void CenService::run_plan(const PlanJob& job) {
   const std::uint64_t id = job.plan_id;
   const motion::MotionSpec& spec = job.spec;
   const Nanoseconds started = monotonic_ns();
-  consensus::ConsensusOptions options;
-  options.policy = config_.tolerances
-                       ? consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations)
-                       : consensus::ConsensusPolicy::from_spec(spec);
+  const consensus::ConsensusOptions defaults;
+  consensus::AlternationSettings settings{defaults.centroidal, consensus::ConsensusPolicy::from_spec(spec),
+                                          defaults.warm_start_centroidal};
+  if (config_.tolerances)
+    settings.policy = consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations);
   PlanProgress p;
   p.state = mato_msg_PLAN_RUNNING;
   p.motion = spec.name;
-  p.max_iterations = static_cast<std::uint32_t>(options.policy.max_iterations);
-  const double solves = 2.0 * options.policy.max_iterations;
-  std::uint32_t sent_iterations = 0;
+  p.max_iterations = static_cast<std::uint32_t>(settings.policy.max_iterations);
+  const double solves = 2.0 * settings.policy.max_iterations;
 
+  RemoteWholeBody wholebody(job, config_, workers_, answers_, reference_writer_, [&](const std::string& worker) {
+    p.phase = mato_msg_PLAN_PHASE_WHOLEBODY;
+    p.worker = worker;
+    status_.running(id, p, started);
+  });
   const auto end = [&](mato_msg_PlanState state, std::string reason) {
     p.state = state;
     p.phase = mato_msg_PLAN_PHASE_NONE;
     p.error = cut(reason);
     if (state == mato_msg_PLAN_CONVERGED || state == mato_msg_PLAN_NOT_CONVERGED) p.progress = 1.0;
     status_.finished(id, p);
-    for (std::uint32_t i = 1; i <= sent_iterations; ++i) {  // the references served their purpose
-      dds::Sample<mato_msg_CentroidalReference> key;
-      key->plan_id = id;
-      key->iteration = i;
-      reference_writer_.dispose(key.get());
-    }
+    wholebody.dispose_references();
     const double total = to_seconds(monotonic_ns() - started);
     if (state == mato_msg_PLAN_FAILED) spdlog::warn("mato-cen: plan {} failed after {:.1f} s: {}", id, total, reason);
     else spdlog::info("mato-cen: plan {} {} after {:.1f} s{}{}", id, state_name(state), total, reason.empty() ? "" : ": ", reason);
   };
-  const auto cancelled = [&] { return job.cancel->load(); };
 
   spdlog::info("mato-cen: plan {} ('{}', robot '{}', {} iterations) started", id, spec.name, spec.robot,
-               options.policy.max_iterations);
+               settings.policy.max_iterations);
   status_.running(id, p, started);
   const model::Robot* robot = nullptr;
   std::optional<centroidal::CentroidalProblem> problem;
   try {
-    consensus::check_policy(options.policy);
+    consensus::check_policy(settings.policy);
     robot = &robots_.get(spec.robot);
     problem = centroidal::make_problem(spec, *robot);
   } catch (const std::exception& e) {
     return end(mato_msg_PLAN_FAILED, fmt::format("cannot set the plan up: {}", e.what()));
   }
 
-  std::optional<consensus::CenStep> cen;
-  std::optional<dds::WholeBodyAnswer> wbd;
-  std::string worker;
-  for (std::uint32_t iteration = 1;; ++iteration) {
-    if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
-    p.iteration = iteration;
-    p.phase = mato_msg_PLAN_PHASE_CENTROIDAL;
-    status_.running(id, p, started);
-
-    consensus::IterationRecord record;
-    record.iteration = static_cast<int>(iteration);
-    std::optional<consensus::CenStep> step;
-    solving_ = true;
-    try {
-      step = consensus::cen_step(*problem, options.centroidal, wbd ? &wbd->feedback : nullptr,
-                                 options.warm_start_centroidal && cen ? &cen->result : nullptr);
-    } catch (const std::exception& e) {
-      solving_ = false;
-      return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: the centroidal solve threw: {}", iteration, e.what()));
-    }
-    solving_ = false;
-    const centroidal::SolverStats& cs = step->result.stats;
-    record.cen_s = step->seconds;
-    record.cen_status = cs.status;
-    record.cen_message = cs.reason;
-    record.cen_solver_iterations = cs.iterations;
-    p.iterations.push_back(record);
-    p.progress = (2.0 * iteration - 1.0) / solves;
-    if (!step->usable())
-      return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
-                                                   centroidal::to_string(cs.status), cs.reason));
-    if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
-
-    // A worker: the previous iteration's if it is free (it holds the warm start), else any.
-    p.phase = mato_msg_PLAN_PHASE_WHOLEBODY;
-    status_.running(id, p, started);
-    std::optional<std::string> chosen;
-    const Nanoseconds wait_until = monotonic_ns() + to_nanoseconds(config_.worker_wait);
-    while (!(chosen = workers_.pick(worker, monotonic_ns()))) {
-      if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
-      if (monotonic_ns() >= wait_until)
-        return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: no mato-wbd worker was free within {} s "
-                                                     "(is mato-wbd running on this DDS domain?)",
-                                                     iteration, config_.worker_wait));
-      std::this_thread::sleep_for(std::chrono::nanoseconds(kPoll / 2));
-    }
-    worker = *chosen;
-    p.worker = worker;
-    status_.running(id, p, started);
-
-    dds::CentroidalWork work;
-    work.plan_id = id;
-    work.iteration = iteration;
-    work.worker = worker;
-    work.stats = {step->usable(), cs.iterations, cs.solve_time, cs.objective, cs.constraint_violation, cs.ipopt_message};
-    work.spec = spec;
-    work.reference = step->reference;
-    const AnswerBox::Key key{id, iteration};
-    answers_.expect(key);
-    {
-      dds::Sample<mato_msg_CentroidalReference> msg = dds::to_msg(work);
-      reference_writer_.publish(msg);
-    }
-    sent_iterations = iteration;
-    const Nanoseconds sent = monotonic_ns();
-    spdlog::info("mato-cen: plan {} iteration {}: CEN {:.2f} s, reference sent to '{}'", id, iteration, step->seconds,
-                 worker);
-
-    std::optional<dds::WholeBodyAnswer> answer;
-    while (!(answer = answers_.wait(key, kPoll))) {
-      const Nanoseconds now = monotonic_ns();
-      if (cancelled()) return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
-      if (auto why = workers_.dead(worker, now))
-        return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: {} during the whole-body solve", iteration, *why));
-      if (now - sent > to_nanoseconds(config_.wbd_timeout))
-        return end(mato_msg_PLAN_FAILED, fmt::format("iteration {}: no whole-body answer from '{}' within {} s",
-                                                     iteration, worker, config_.wbd_timeout));
-    }
-    record.wbd_ran = !answer->trajectory.empty() || answer->usable;
-    record.wbd_s = answer->stats.solve_time_s;
-    record.wbd_message = answer->stats.message;
-    record.wbd_solver_iterations = answer->stats.solver_iterations;
-    if (!answer->trajectory.empty()) {
-      answer->trajectory.robot = spec.robot;
-      answer->trajectory.motion = spec.name;
-      record.residuals = motion::consensus_residuals(step->trajectory, answer->trajectory);
-      p.residuals = record.residuals;
-    }
-    p.iterations.back() = record;
-    p.progress = 2.0 * iteration / solves;
-    spdlog::info("mato-cen: plan {} iteration {}: WBD {:.2f} s on '{}' (answer after {:.2f} s), residuals CoM {:.3g} "
-                 "EE {:.3g} AM {:.3g}",
-                 id, iteration, record.wbd_s, worker, to_seconds(monotonic_ns() - sent), record.residuals.com,
-                 record.residuals.ee, record.residuals.am);
-    cen = std::move(step);
-    wbd = std::move(answer);
-    if (!wbd->usable) return end(mato_msg_PLAN_FAILED, wbd->reason);
-    if (!consensus::another_iteration(options.policy, static_cast<int>(iteration), record.residuals)) {
-      const std::vector<std::string> names = robot->config.joint_order();
-      dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(wbd->trajectory, id, names);
-      trajectory_writer_.publish(msg);
-      const bool converged = options.policy.tolerances && consensus::within(record.residuals, *options.policy.tolerances);
-      return end(converged ? mato_msg_PLAN_CONVERGED : mato_msg_PLAN_NOT_CONVERGED, "");
+  const auto progress = [&](const consensus::Progress& step) {
+    const consensus::IterationRecord& record = step.record;
+    const auto iteration = static_cast<std::uint32_t>(record.iteration);
+    switch (step.stage) {
+      case consensus::Progress::Stage::Starting:
+        p.iteration = iteration;
+        p.phase = mato_msg_PLAN_PHASE_CENTROIDAL;
+        solving_ = true;
+        break;
+      case consensus::Progress::Stage::Centroidal:
+        solving_ = false;
+        p.iterations.push_back(record);
+        p.progress = (2.0 * iteration - 1.0) / solves;
+        break;
+      case consensus::Progress::Stage::WholeBody:
+        p.iterations.back() = record;
+        p.residuals = record.residuals;
+        p.progress = 2.0 * iteration / solves;
+        spdlog::info("mato-cen: plan {} iteration {}: residuals CoM {:.3g} EE {:.3g} AM {:.3g}", id, iteration,
+                     record.residuals.com, record.residuals.ee, record.residuals.am);
+        break;
     }
     status_.running(id, p, started);
+  };
+  const consensus::PlanResult result = consensus::alternate(*problem, settings, wholebody, progress, job.cancel.get());
+  solving_ = false;
+  switch (result.status) {
+    case consensus::PlanStatus::Cancelled: return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
+    case consensus::PlanStatus::Failed: return end(mato_msg_PLAN_FAILED, result.reason);
+    case consensus::PlanStatus::Done: break;
   }
+  dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(result.trajectory, id, robot->config.joint_order());
+  trajectory_writer_.publish(msg);
+  const bool converged =
+      settings.policy.tolerances && consensus::within(result.final_residuals(), *settings.policy.tolerances);
+  end(converged ? mato_msg_PLAN_CONVERGED : mato_msg_PLAN_NOT_CONVERGED, "");
 }
 
 void CenService::retire(std::uint64_t plan_id) {

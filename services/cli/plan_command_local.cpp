@@ -15,7 +15,7 @@ Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir
   options.policy = consensus::ConsensusPolicy::from_spec(spec);
   ProgressLine line;
   const auto progress = [&](const consensus::Progress& p) {
-    if (quiet) return;
+    if (quiet || p.stage == consensus::Progress::Stage::Starting) return;
     const bool wbd = p.stage == consensus::Progress::Stage::WholeBody;
     line.show(progress_text(p.record.iteration, p.max_iterations, wbd ? "WBD done" : "CEN done",
                             wbd ? &p.record.residuals : nullptr, p.elapsed_s),

@@ -186,9 +186,7 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
     const wholebody::SolveResult& s = step.solution.solver;
     answer.usable = step.usable();
     answer.stats = {s.solved(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};
-    if (!answer.usable)
-      answer.reason = fmt::format("iteration {}: the whole-body solve ended {} (gaps {:.2e}): {}", work.iteration,
-                                  wholebody::to_string(s.status), s.gap_norm, s.message);
+    if (!answer.usable) answer.reason = step.failure(static_cast<int>(work.iteration));
     answer.trajectory = std::move(step.trajectory);
     answer.feedback = std::move(step.feedback);
     spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s", work.plan_id,

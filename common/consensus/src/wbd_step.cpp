@@ -1,5 +1,7 @@
 #include "mato/consensus/wbd_step.hpp"
 
+#include <fmt/format.h>
+
 #include "mato/consensus/exchange.hpp"
 #include "mato/core/error.hpp"
 #include "stopwatch.hpp"
@@ -18,6 +20,12 @@ bool WbdStep::usable() const {
   const bool stopped_early =
       s.status == wholebody::SolveStatus::MaxIterations || s.status == wholebody::SolveStatus::NoDescent;
   return stopped_early && s.gap_norm <= kFeasibleGaps;
+}
+
+std::string WbdStep::failure(int iteration) const {
+  const wholebody::SolveResult& s = solution.solver;
+  return fmt::format("iteration {}: the whole-body solve ended {} (gaps {:.2e}): {}", iteration,
+                     wholebody::to_string(s.status), s.gap_norm, s.message);
 }
 
 WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,

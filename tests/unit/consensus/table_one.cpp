@@ -158,6 +158,7 @@ int main(int argc, char** argv) try {
     const motion::MotionSpec spec = motion::load_motion_spec(deploy + "/motions/" + name + ".yaml", deploy + "/robots");
     const model::Robot robot = model::load_robot(deploy + "/robots/" + spec.robot + ".yaml");
     const auto progress = [&](const consensus::Progress& p) {
+      if (p.stage == consensus::Progress::Stage::Starting) return;
       const auto& r = p.record;
       std::fprintf(stderr, "  %s it %d/%d %s: cen %.2f s (%s)%s", name.c_str(), r.iteration, p.max_iterations,
                    p.stage == consensus::Progress::Stage::Centroidal ? "CEN" : "WBD", r.cen_s,

@@ -89,14 +89,16 @@ TEST(TwistingJump, ThePlanTurnsByPiAndEndsAtRest) {
   EXPECT_EQ(p.semi_axes.size(), p.trajectory.size());
 }
 
-TEST(TwistingJump, ProgressIsReportedAfterEverySolve) {
+TEST(TwistingJump, ProgressIsReportedAtEveryStartAndAfterEverySolve) {
   const JumpRun& run = alternating();
-  ASSERT_EQ(run.progress.size(), 6u);
+  ASSERT_EQ(run.progress.size(), 9u);
+  const Progress::Stage order[] = {Progress::Stage::Starting, Progress::Stage::Centroidal, Progress::Stage::WholeBody};
   for (std::size_t i = 0; i < run.progress.size(); ++i) {
     const Progress& p = run.progress[i];
-    EXPECT_EQ(p.record.iteration, static_cast<int>(i / 2) + 1);
-    EXPECT_EQ(p.stage, i % 2 ? Progress::Stage::WholeBody : Progress::Stage::Centroidal);
-    EXPECT_EQ(p.record.wbd_ran, i % 2 == 1);
+    EXPECT_EQ(p.record.iteration, static_cast<int>(i / 3) + 1);
+    EXPECT_EQ(p.stage, order[i % 3]);
+    EXPECT_EQ(p.record.wbd_ran, i % 3 == 2);
+    EXPECT_EQ(p.record.cen_solver_iterations > 0, i % 3 != 0);  // a start has no solve yet
     EXPECT_EQ(p.max_iterations, 3);
     if (i > 0) {
       EXPECT_GE(p.elapsed_s, run.progress[i - 1].elapsed_s);
@@ -150,17 +152,17 @@ TEST(TwistingJump, ToleranceMetStopsEarly) {
 
 TEST(TwistingJump, CancelStopsBetweenSolves) {
   std::atomic<bool> cancel{false};
-  int calls = 0;
+  std::vector<Progress::Stage> stages;
   const PlanResult p = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"),
                             test::options(ConsensusPolicy::fixed(3)),
-                            [&](const Progress&) {
-                              ++calls;
+                            [&](const Progress& progress) {
+                              stages.push_back(progress.stage);
                               cancel = true;  // as a DDS cancel request arriving during the CEN solve
                             },
                             &cancel);
   EXPECT_EQ(p.status, PlanStatus::Cancelled);
   EXPECT_NE(p.reason.find("after the centroidal solve of iteration 1"), std::string::npos) << p.reason;
-  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(stages, (std::vector{Progress::Stage::Starting, Progress::Stage::Centroidal}));
   ASSERT_EQ(p.iterations.size(), 1u);
   EXPECT_FALSE(p.iterations[0].wbd_ran);
   EXPECT_TRUE(p.trajectory.empty());

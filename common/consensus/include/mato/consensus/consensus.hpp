@@ -1,6 +1,7 @@
 #pragma once
 // Everything of mato::consensus: the alternating CEN-WBD scheme of the paper (Sec. III-C, Fig. 3)
 // as pure computation (docs/consensus.md).
+#include "mato/consensus/alternation.hpp"
 #include "mato/consensus/cen_step.hpp"
 #include "mato/consensus/exchange.hpp"
 #include "mato/consensus/options.hpp"

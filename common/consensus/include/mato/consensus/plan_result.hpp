@@ -52,10 +52,11 @@ struct PlanResult {
   motion::ConsensusResiduals final_residuals() const;
 };
 
-// Reported after each half of each iteration (the record is partial after CEN: wbd_ran false).
+// Reported when an iteration starts (the record holds only its number) and after each half of
+// it (the record is partial after CEN: wbd_ran false).
 struct Progress {
-  enum class Stage { Centroidal, WholeBody };
-  Stage stage = Stage::Centroidal;
+  enum class Stage { Starting, Centroidal, WholeBody };
+  Stage stage = Stage::Starting;
   int max_iterations = 0;
   double elapsed_s = 0.0;                     // since plan() started
   IterationRecord record;

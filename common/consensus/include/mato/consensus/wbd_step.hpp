@@ -1,6 +1,8 @@
 #pragma once
 // The WBD half of one alternating iteration, usable on its own (e.g. in the mato-wbd process):
 // one Formulation 2 solve tracking the CEN reference, and what it sends back to CEN.
+#include <string>
+
 #include "mato/centroidal/reference.hpp"
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
@@ -22,6 +24,8 @@ struct WbdStep {
   // The solution can be used: FDDP converged, or stopped on its iteration budget or without
   // further descent with a dynamically feasible last iterate (gaps closed).
   bool usable() const;
+  // Why the solution of `iteration` is not usable, as a plan's failure reason.
+  std::string failure(int iteration) const;
 };
 
 // `previous`: the previous iteration's WBD solution, whose xs / us become the initial guess

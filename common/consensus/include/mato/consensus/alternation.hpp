@@ -1,0 +1,57 @@
+#pragma once
+// The alternating scheme of Fig. 3 with its whole-body half as a parameter: CEN runs here, the
+// WholeBodyLevel runs each WBD solve wherever it lives (in this process for plan(), on a
+// mato-wbd worker over DDS for mato-cen). One loop, one policy, one set of stop reasons.
+#include <atomic>
+#include <string>
+
+#include "mato/centroidal/options.hpp"
+#include "mato/centroidal/problem.hpp"
+#include "mato/centroidal/reference.hpp"
+#include "mato/consensus/cen_step.hpp"
+#include "mato/consensus/options.hpp"
+#include "mato/consensus/plan_result.hpp"
+#include "mato/motion/trajectory.hpp"
+#include "mato/wholebody/fddp.hpp"
+
+namespace mato::consensus {
+
+// What the whole-body half of one iteration gives back.
+struct WholeBodyOutcome {
+  // A solve returned (its statistics below are real). False: none could be run or none
+  // answered (no worker, a dead worker, a timeout, a cancel); `reason` says which.
+  bool returned = false;
+  bool usable = false;                        // trajectory and feedback can be used
+  bool cancelled = false;                     // stopped on the plan's cancel flag
+  std::string reason;                         // a whole sentence, "iteration N: ...", when not usable
+  double seconds = 0.0;                       // wall clock of the solve
+  wholebody::SolveStatus status = wholebody::SolveStatus::MaxIterations;
+  std::string message;                        // the solver's own words
+  int solver_iterations = 0;
+  motion::Trajectory trajectory;              // may be present even when not usable
+  centroidal::WholeBodyReference feedback;    // for the next CEN solve; present when usable
+};
+
+class WholeBodyLevel {
+ public:
+  virtual ~WholeBodyLevel() = default;
+  // The WBD solve of `iteration` (1-based) tracking `cen`, a usable CEN step. An unsolvable
+  // reference is an outcome, not an exception; an exception fails the plan with its message.
+  virtual WholeBodyOutcome solve(int iteration, const CenStep& cen) = 0;
+};
+
+struct AlternationSettings {
+  centroidal::CentroidalOptions centroidal;
+  ConsensusPolicy policy;
+  bool warm_start_centroidal = true;          // CEN of iteration k+1 starts from that of k
+};
+
+// Runs iterations until the policy stops (Done), a solve fails (Failed) or `cancel` (may be
+// null; read between solves) is set (Cancelled). `progress` (may be empty) is called on the
+// calling thread before each iteration and after each solve. A solver exception fails the plan
+// with its message; only a bad policy (check_policy) throws mato::Error.
+PlanResult alternate(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
+                     WholeBodyLevel& wholebody, const ProgressCallback& progress = {},
+                     const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace mato::consensus

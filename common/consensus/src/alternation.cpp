@@ -1,0 +1,153 @@
+#include "mato/consensus/alternation.hpp"
+
+#include <fmt/format.h>
+
+#include <optional>
+#include <utility>
+
+#include "mato/motion/residuals.hpp"
+#include "stopwatch.hpp"
+
+namespace mato::consensus {
+
+namespace {
+
+bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(); }
+
+// The loop's state: the latest usable results of both levels and the PlanResult being built.
+class Alternation {
+ public:
+  Alternation(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
+              WholeBodyLevel& wholebody, const ProgressCallback& progress, const std::atomic<bool>* cancel)
+      : problem_(problem), settings_(settings), wholebody_(wholebody), progress_(progress), cancel_(cancel) {}
+
+  PlanResult run() {
+    check_policy(settings_.policy);
+    for (int iteration = 1;; ++iteration) {
+      if (!iterate(iteration)) break;
+      if (!another_iteration(settings_.policy, iteration, result_.iterations.back().residuals)) {
+        result_.status = PlanStatus::Done;
+        break;
+      }
+    }
+    return std::move(result_);
+  }
+
+ private:
+  // One CEN + WBD iteration; false when the plan stops here (failed or cancelled).
+  bool iterate(int iteration) {
+    if (cancelled(cancel_)) return stop(PlanStatus::Cancelled, fmt::format("cancelled before iteration {}", iteration));
+    IterationRecord record;
+    record.iteration = iteration;
+    report(Progress::Stage::Starting, record);
+    std::optional<CenStep> cen;
+    if (!guarded(iteration, "centroidal", [&] {
+          cen = cen_step(problem_, settings_.centroidal, feedback_ ? &*feedback_ : nullptr,
+                         settings_.warm_start_centroidal && cen_ ? &cen_->result : nullptr);
+        }))
+      return false;
+    record.cen_s = cen->seconds;
+    record.cen_status = cen->result.stats.status;
+    record.cen_message = cen->result.stats.reason;
+    record.cen_solver_iterations = cen->result.stats.iterations;
+    keep_centroidal(*cen);
+    report(Progress::Stage::Centroidal, record);
+    if (!cen->usable()) {
+      result_.iterations.push_back(record);
+      return stop(PlanStatus::Failed, fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
+                                                  centroidal::to_string(record.cen_status), record.cen_message));
+    }
+    if (cancelled(cancel_)) {
+      result_.iterations.push_back(record);
+      return stop(PlanStatus::Cancelled, fmt::format("cancelled after the centroidal solve of iteration {}", iteration));
+    }
+
+    std::optional<WholeBodyOutcome> wbd;
+    if (!guarded(iteration, "whole-body", [&] { wbd = wholebody_.solve(iteration, *cen); })) {
+      result_.iterations.push_back(record);
+      return false;
+    }
+    if (!wbd->returned) {
+      result_.iterations.push_back(record);
+      if (wbd->cancelled)
+        return stop(PlanStatus::Cancelled, fmt::format("cancelled during the whole-body solve of iteration {}", iteration));
+      return stop(PlanStatus::Failed, wbd->reason);
+    }
+    record.wbd_ran = true;
+    record.wbd_s = wbd->seconds;
+    record.wbd_status = wbd->status;
+    record.wbd_message = wbd->message;
+    record.wbd_solver_iterations = wbd->solver_iterations;
+    if (!wbd->trajectory.empty()) {
+      try {
+        record.residuals = motion::consensus_residuals(cen->trajectory, wbd->trajectory);
+      } catch (const std::exception& e) {  // e.g. an answer on another time grid
+        result_.iterations.push_back(record);
+        return stop(PlanStatus::Failed, fmt::format("iteration {}: the whole-body trajectory cannot be compared "
+                                                    "with the centroidal one: {}", iteration, e.what()));
+      }
+      result_.trajectory = std::move(wbd->trajectory);
+    }
+    result_.iterations.push_back(record);
+    report(Progress::Stage::WholeBody, record);
+    cen_ = std::move(cen);
+    if (!wbd->usable) return stop(PlanStatus::Failed, wbd->reason);
+    feedback_ = std::move(wbd->feedback);
+    return true;
+  }
+
+  // Runs a solve; an exception from inside a solver (not from the inputs, which are checked
+  // before the loop) fails the plan instead of escaping it.
+  template <typename Body>
+  bool guarded(int iteration, const char* level, Body&& body) {
+    try {
+      body();
+      return true;
+    } catch (const std::exception& e) {
+      return stop(PlanStatus::Failed, fmt::format("iteration {}: the {} solve threw: {}", iteration, level, e.what()));
+    }
+  }
+
+  void keep_centroidal(const CenStep& cen) {
+    if (cen.result.trajectory.knots.empty()) return;
+    result_.centroidal = cen.result.trajectory;
+    result_.centroidal_trajectory = cen.trajectory;
+    result_.semi_axes.clear();
+    for (const centroidal::CentroidalKnot& k : cen.result.trajectory.knots) result_.semi_axes.push_back(k.semi_axes);
+  }
+
+  void report(Progress::Stage stage, const IterationRecord& record) {
+    if (!progress_) return;
+    Progress p;
+    p.stage = stage;
+    p.max_iterations = settings_.policy.max_iterations;
+    p.elapsed_s = clock_.seconds();
+    p.record = record;
+    progress_(p);
+  }
+
+  bool stop(PlanStatus status, std::string reason) {
+    result_.status = status;
+    result_.reason = std::move(reason);
+    return false;
+  }
+
+  const centroidal::CentroidalProblem& problem_;
+  const AlternationSettings& settings_;
+  WholeBodyLevel& wholebody_;
+  const ProgressCallback& progress_;
+  const std::atomic<bool>* cancel_;
+  const Stopwatch clock_;
+  std::optional<CenStep> cen_;                             // the last usable CEN step
+  std::optional<centroidal::WholeBodyReference> feedback_; // the last usable WBD feedback
+  PlanResult result_;
+};
+
+}  // namespace
+
+PlanResult alternate(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
+                     WholeBodyLevel& wholebody, const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+  return Alternation(problem, settings, wholebody, progress, cancel).run();
+}
+
+}  // namespace mato::consensus

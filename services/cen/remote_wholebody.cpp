@@ -1,0 +1,111 @@
+#include "remote_wholebody.hpp"
+
+#include <chrono>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "mato/dds/convert_consensus.hpp"
+
+namespace mato::cen_service {
+
+namespace {
+constexpr Nanoseconds kPoll = 100'000'000;  // how often waits look at cancels and workers
+}  // namespace
+
+RemoteWholeBody::RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers,
+                                 AnswerBox& answers, dds::Writer<mato_msg_CentroidalReference>& references,
+                                 WorkerCallback on_worker)
+    : job_(job),
+      config_(config),
+      workers_(workers),
+      answers_(answers),
+      references_(references),
+      on_worker_(std::move(on_worker)) {}
+
+consensus::WholeBodyOutcome RemoteWholeBody::solve(int iteration, const consensus::CenStep& cen) {
+  consensus::WholeBodyOutcome out;
+  const auto cancelled = [&] { return job_.cancel->load(); };
+  on_worker_(worker_);
+
+  // A worker: the previous iteration's if it is free, else any.
+  std::optional<std::string> chosen;
+  const Nanoseconds wait_until = monotonic_ns() + to_nanoseconds(config_.worker_wait);
+  while (!(chosen = workers_.pick(worker_, monotonic_ns()))) {
+    if (cancelled()) {
+      out.cancelled = true;
+      return out;
+    }
+    if (monotonic_ns() >= wait_until) {
+      out.reason = fmt::format("iteration {}: no mato-wbd worker was free within {} s (is mato-wbd running on this "
+                               "DDS domain?)", iteration, config_.worker_wait);
+      return out;
+    }
+    std::this_thread::sleep_for(std::chrono::nanoseconds(kPoll / 2));
+  }
+  worker_ = *chosen;
+  on_worker_(worker_);
+
+  const centroidal::SolverStats& cs = cen.result.stats;
+  dds::CentroidalWork work;
+  work.plan_id = job_.plan_id;
+  work.iteration = static_cast<std::uint32_t>(iteration);
+  work.worker = worker_;
+  work.stats = {cen.usable(), cs.iterations, cs.solve_time, cs.objective, cs.constraint_violation, cs.ipopt_message};
+  work.spec = job_.spec;
+  work.reference = cen.reference;
+  const AnswerBox::Key key{work.plan_id, work.iteration};
+  answers_.expect(key);
+  {
+    dds::Sample<mato_msg_CentroidalReference> msg = dds::to_msg(work);
+    references_.publish(msg);
+  }
+  sent_iterations_ = work.iteration;
+  const Nanoseconds sent = monotonic_ns();
+  spdlog::info("mato-cen: plan {} iteration {}: CEN {:.2f} s, reference sent to '{}'", job_.plan_id, iteration,
+               cen.seconds, worker_);
+
+  std::optional<dds::WholeBodyAnswer> answer;
+  while (!(answer = answers_.wait(key, kPoll))) {
+    const Nanoseconds now = monotonic_ns();
+    if (cancelled()) {
+      out.cancelled = true;
+      return out;
+    }
+    if (auto why = workers_.dead(worker_, now)) {
+      out.reason = fmt::format("iteration {}: {} during the whole-body solve", iteration, *why);
+      return out;
+    }
+    if (now - sent > to_nanoseconds(config_.wbd_timeout)) {
+      out.reason = fmt::format("iteration {}: no whole-body answer from '{}' within {} s", iteration, worker_,
+                               config_.wbd_timeout);
+      return out;
+    }
+  }
+  spdlog::info("mato-cen: plan {} iteration {}: WBD {:.2f} s on '{}' (answer after {:.2f} s)", job_.plan_id, iteration,
+               answer->stats.solve_time_s, worker_, to_seconds(monotonic_ns() - sent));
+  out.returned = !answer->trajectory.empty() || answer->usable;  // else it could not solve at all
+  out.usable = answer->usable;
+  out.reason = answer->reason;
+  out.seconds = answer->stats.solve_time_s;
+  out.message = answer->stats.message;
+  out.solver_iterations = answer->stats.solver_iterations;
+  out.trajectory = std::move(answer->trajectory);
+  out.trajectory.robot = job_.spec.robot;  // names do not travel (the receiver knows the spec)
+  out.trajectory.motion = job_.spec.name;
+  out.feedback = std::move(answer->feedback);
+  return out;
+}
+
+void RemoteWholeBody::dispose_references() {
+  for (std::uint32_t i = 1; i <= sent_iterations_; ++i) {
+    dds::Sample<mato_msg_CentroidalReference> key;
+    key->plan_id = job_.plan_id;
+    key->iteration = i;
+    references_.dispose(key.get());
+  }
+}
+
+}  // namespace mato::cen_service

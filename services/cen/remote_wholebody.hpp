@@ -1,0 +1,44 @@
+#pragma once
+// The whole-body half of mato-cen's alternation: each WBD solve goes to a mato-wbd worker over
+// DDS (a CentroidalReference keyed by plan id and iteration) and its WholeBodyReference answer
+// comes back through the AnswerBox. Waits are bounded (no free worker, a worker gone silent, no
+// answer in time) and watch the plan's cancel flag; each ends the solve with a reason.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "answer_box.hpp"
+#include "cen_config.hpp"
+#include "mato/consensus/alternation.hpp"
+#include "mato/dds/dds.hpp"
+#include "plan_book.hpp"
+#include "worker_roster.hpp"
+
+namespace mato::cen_service {
+
+class RemoteWholeBody final : public consensus::WholeBodyLevel {
+ public:
+  // Called on the planner thread when the whole-body phase starts (with the worker that will
+  // be asked first, "" for none yet) and when a worker takes the solve.
+  using WorkerCallback = std::function<void(const std::string& worker)>;
+
+  RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers, AnswerBox& answers,
+                  dds::Writer<mato_msg_CentroidalReference>& references, WorkerCallback on_worker);
+
+  consensus::WholeBodyOutcome solve(int iteration, const consensus::CenStep& cen) override;
+
+  // Disposes of the references sent for this plan (they served their purpose).
+  void dispose_references();
+
+ private:
+  const PlanJob& job_;
+  const CenConfig& config_;
+  WorkerRoster& workers_;
+  AnswerBox& answers_;
+  dds::Writer<mato_msg_CentroidalReference>& references_;
+  WorkerCallback on_worker_;
+  std::string worker_;             // of the previous iteration: it holds the warm start
+  std::uint32_t sent_iterations_ = 0;
+};
+
+}  // namespace mato::cen_service

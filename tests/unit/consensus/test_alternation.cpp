@@ -1,0 +1,174 @@
+// The alternation with its whole-body half as a parameter (mato-cen plugs in a DDS worker):
+// a level built from wbd_step reproduces plan(), and every way a level can end an iteration
+// (no answer, a cancel, an exception, an unusable answer, an answer on another time grid)
+// stops the plan with the level's reason and keeps what the plan had. Real CEN solves.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "mato/centroidal/problem.hpp"
+#include "test_support.hpp"
+
+namespace mato::consensus {
+namespace {
+
+using Script = std::function<WholeBodyOutcome(int iteration, const CenStep& cen)>;
+
+class ScriptedLevel final : public WholeBodyLevel {
+ public:
+  explicit ScriptedLevel(Script script) : script_(std::move(script)) {}
+  WholeBodyOutcome solve(int iteration, const CenStep& cen) override {
+    iterations.push_back(iteration);
+    return script_(iteration, cen);
+  }
+  std::vector<int> iterations;  // the iterations it was asked to solve
+
+ private:
+  Script script_;
+};
+
+const motion::MotionSpec& jump() {
+  static const motion::MotionSpec spec = test::spec("twisting_jump");
+  return spec;
+}
+const model::Robot& cheetah() { return test::robot("mini_cheetah"); }
+
+AlternationSettings settings(ConsensusPolicy policy) {
+  const ConsensusOptions o = test::options(policy);
+  return {o.centroidal, o.policy, o.warm_start_centroidal};
+}
+
+PlanResult run(ScriptedLevel& level, ConsensusPolicy policy = ConsensusPolicy::hierarchical(),
+               const std::atomic<bool>* cancel = nullptr) {
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
+  return alternate(problem, settings(policy), level, {}, cancel);
+}
+
+// What plan() would have done with the CEN step, as a level: the real WBD, warm-started.
+Script real_wbd() {
+  auto previous = std::make_shared<std::optional<wholebody::WholeBodySolution>>();
+  return [previous](int iteration, const CenStep& cen) {
+    const ConsensusOptions o;
+    WbdStep step = wbd_step(cheetah(), jump(), cen.reference, o.wholebody, *previous ? &**previous : nullptr);
+    WholeBodyOutcome out;
+    out.returned = true;
+    out.usable = step.usable();
+    if (!out.usable) out.reason = step.failure(iteration);
+    out.seconds = step.seconds;
+    out.status = step.solution.solver.status;
+    out.message = step.solution.solver.message;
+    out.solver_iterations = step.solution.solver.iterations;
+    out.trajectory = step.trajectory;
+    out.feedback = step.feedback;
+    *previous = std::move(step.solution);
+    return out;
+  };
+}
+
+void expect_stopped_after_cen(const PlanResult& p, const ScriptedLevel& level) {
+  EXPECT_EQ(level.iterations, std::vector<int>{1});
+  ASSERT_EQ(p.iterations.size(), 1u);
+  EXPECT_FALSE(p.iterations[0].wbd_ran);
+  EXPECT_GT(p.iterations[0].cen_solver_iterations, 0);
+  EXPECT_FALSE(p.centroidal_trajectory.empty());  // what it had is kept
+  EXPECT_TRUE(p.trajectory.empty());
+}
+
+TEST(Alternation, AWbdStepLevelReproducesPlan) {
+  ScriptedLevel level(real_wbd());
+  const PlanResult mine = run(level, ConsensusPolicy::fixed(2));
+  const PlanResult theirs = plan(cheetah(), jump(), test::options(ConsensusPolicy::fixed(2)));
+  ASSERT_EQ(mine.status, PlanStatus::Done) << mine.reason;
+  ASSERT_EQ(theirs.status, PlanStatus::Done) << theirs.reason;
+  EXPECT_EQ(level.iterations, (std::vector<int>{1, 2}));
+  ASSERT_EQ(mine.iterations.size(), 2u);
+  ASSERT_EQ(theirs.iterations.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const motion::ConsensusResiduals& a = mine.iterations[i].residuals;
+    const motion::ConsensusResiduals& b = theirs.iterations[i].residuals;
+    EXPECT_NEAR(a.com, b.com, 1e-6 * b.com) << "iteration " << i + 1;
+    EXPECT_NEAR(a.ee, b.ee, 1e-6 * b.ee) << "iteration " << i + 1;
+    EXPECT_NEAR(a.am, b.am, 1e-6 * b.am) << "iteration " << i + 1;
+  }
+  // Iteration 2 tracked iteration 1's WBD: its residuals fell (Table I, twisting jump).
+  EXPECT_LT(mine.iterations[1].residuals.am, mine.iterations[0].residuals.am);
+  ASSERT_EQ(mine.trajectory.size(), theirs.trajectory.size());
+  EXPECT_LT((mine.trajectory.knots.back().com - theirs.trajectory.knots.back().com).norm(), 1e-6);
+}
+
+TEST(Alternation, NoAnswerFailsWithTheLevelsReason) {
+  ScriptedLevel level([](int iteration, const CenStep&) {
+    WholeBodyOutcome out;
+    out.reason = "iteration " + std::to_string(iteration) + ": no mato-wbd worker was free within 2 s";
+    return out;
+  });
+  const PlanResult p = run(level);
+  EXPECT_EQ(p.status, PlanStatus::Failed);
+  EXPECT_EQ(p.reason, "iteration 1: no mato-wbd worker was free within 2 s");
+  expect_stopped_after_cen(p, level);
+}
+
+TEST(Alternation, ACancelDuringTheWholeBodySolveCancels) {
+  std::atomic<bool> cancel{false};
+  ScriptedLevel level([&](int, const CenStep&) {
+    cancel = true;
+    WholeBodyOutcome out;
+    out.cancelled = true;
+    return out;
+  });
+  const PlanResult p = run(level, ConsensusPolicy::fixed(3), &cancel);
+  EXPECT_EQ(p.status, PlanStatus::Cancelled);
+  EXPECT_EQ(p.reason, "cancelled during the whole-body solve of iteration 1");
+  expect_stopped_after_cen(p, level);
+}
+
+TEST(Alternation, ALevelThatThrowsFailsThePlan) {
+  ScriptedLevel level([](int, const CenStep&) -> WholeBodyOutcome { throw std::runtime_error("worker exploded"); });
+  const PlanResult p = run(level);
+  EXPECT_EQ(p.status, PlanStatus::Failed);
+  EXPECT_EQ(p.reason, "iteration 1: the whole-body solve threw: worker exploded");
+  expect_stopped_after_cen(p, level);
+}
+
+TEST(Alternation, AnUnusableAnswerStopsWithItsReasonAndKeepsItsTrajectory) {
+  ScriptedLevel level([](int, const CenStep& cen) {
+    WholeBodyOutcome out;
+    out.returned = true;
+    out.reason = "iteration 1: the whole-body solve ended no_descent (gaps 3.00e-01): scripted";
+    out.trajectory = cen.trajectory;  // CEN against itself: every residual is zero
+    return out;
+  });
+  const PlanResult p = run(level, ConsensusPolicy::fixed(3));
+  EXPECT_EQ(p.status, PlanStatus::Failed);
+  EXPECT_EQ(p.reason, "iteration 1: the whole-body solve ended no_descent (gaps 3.00e-01): scripted");
+  ASSERT_EQ(p.iterations.size(), 1u);
+  EXPECT_TRUE(p.iterations[0].wbd_ran);
+  EXPECT_EQ(p.iterations[0].residuals.com, 0.0);
+  EXPECT_EQ(p.iterations[0].residuals.ee, 0.0);
+  EXPECT_EQ(p.iterations[0].residuals.am, 0.0);
+  EXPECT_EQ(p.trajectory.size(), p.centroidal_trajectory.size());  // kept for a post-mortem
+}
+
+TEST(Alternation, AnAnswerOnAnotherTimeGridFailsNamingIt) {
+  ScriptedLevel level([](int, const CenStep& cen) {
+    WholeBodyOutcome out;
+    out.returned = true;
+    out.usable = true;
+    out.trajectory = cen.trajectory;
+    for (motion::TrajectoryKnot& k : out.trajectory.knots) k.time += 0.01;
+    return out;
+  });
+  const PlanResult p = run(level, ConsensusPolicy::fixed(3));
+  EXPECT_EQ(p.status, PlanStatus::Failed);
+  EXPECT_NE(p.reason.find("iteration 1: the whole-body trajectory cannot be compared with the centroidal one"),
+            std::string::npos) << p.reason;
+  EXPECT_NE(p.reason.find("knot 0"), std::string::npos) << p.reason;
+  ASSERT_EQ(p.iterations.size(), 1u);
+  EXPECT_TRUE(p.trajectory.empty());
+}
+
+}  // namespace
+}  // namespace mato::consensus
