@@ -260,13 +260,26 @@ void CenService::run_plan(const PlanJob& job) {
     p.worker = worker;
     status_.running(id, p, started);
   });
+  // However the plan ends (an exception included): no CEN solve is running any more, and the
+  // references sent for it served their purpose.
+  struct Cleanup {
+    std::atomic<bool>& solving;
+    RemoteWholeBody& wholebody;
+    ~Cleanup() {
+      solving = false;
+      try {
+        wholebody.dispose_references();
+      } catch (const std::exception& e) {
+        spdlog::debug("mato-cen: disposing of a plan's references: {}", e.what());
+      }
+    }
+  } cleanup{solving_, wholebody};
   const auto end = [&](mato_msg_PlanState state, std::string reason) {
     p.state = state;
     p.phase = mato_msg_PLAN_PHASE_NONE;
     p.error = cut(reason);
     if (state == mato_msg_PLAN_CONVERGED || state == mato_msg_PLAN_NOT_CONVERGED) p.progress = 1.0;
     status_.finished(id, p);
-    wholebody.dispose_references();
     const double total = to_seconds(monotonic_ns() - started);
     if (state == mato_msg_PLAN_FAILED) spdlog::warn("mato-cen: plan {} failed after {:.1f} s: {}", id, total, reason);
     else spdlog::info("mato-cen: plan {} {} after {:.1f} s{}{}", id, state_name(state), total, reason.empty() ? "" : ": ", reason);
@@ -310,7 +323,6 @@ void CenService::run_plan(const PlanJob& job) {
     status_.running(id, p, started);
   };
   const consensus::PlanResult result = consensus::alternate(*problem, settings, wholebody, progress, job.cancel.get());
-  solving_ = false;
   switch (result.status) {
     case consensus::PlanStatus::Cancelled: return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
     case consensus::PlanStatus::Failed: return end(mato_msg_PLAN_FAILED, result.reason);

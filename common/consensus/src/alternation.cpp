@@ -67,6 +67,10 @@ class Alternation {
       result_.iterations.push_back(record);
       return false;
     }
+    record.wbd_s = wbd->seconds;
+    record.wbd_status = wbd->status;
+    record.wbd_message = wbd->message;
+    record.wbd_solver_iterations = wbd->solver_iterations;
     if (!wbd->returned) {
       result_.iterations.push_back(record);
       if (wbd->cancelled)
@@ -74,10 +78,6 @@ class Alternation {
       return stop(PlanStatus::Failed, wbd->reason);
     }
     record.wbd_ran = true;
-    record.wbd_s = wbd->seconds;
-    record.wbd_status = wbd->status;
-    record.wbd_message = wbd->message;
-    record.wbd_solver_iterations = wbd->solver_iterations;
     if (!wbd->trajectory.empty()) {
       try {
         record.residuals = motion::consensus_residuals(cen->trajectory, wbd->trajectory);

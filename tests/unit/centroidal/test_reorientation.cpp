@@ -50,18 +50,21 @@ motion::Trajectory turning_whole_body(const CentroidalProblem& p, const model::R
   return out;
 }
 
-// Without contacts nothing can create momentum: what is left is the dynamics rows' own
-// violation (Ipopt stops at constr_viol_tol 1e-8, not at zero), summed knot by knot over the
-// three components of each vector.
-void expect_no_momentum(const CentroidalResult& r) {
-  ASSERT_LE(r.stats.constraint_violation, 1e-6);  // else the bound below says nothing
-  const double per_knot = std::sqrt(3.0) * r.stats.constraint_violation;
+// Without contacts nothing can create momentum: what is left of the CoM velocity and the
+// angular momentum is the dynamics rows' own violation (Ipopt stops at constr_viol_tol 1e-8,
+// not at zero), at most one violation per row and knot (knot 0 included, its momentum rows
+// are constraints too; (1 + dt) for the rate rows), over the three components of each vector.
+// The angular excursion integrates that momentum through the inertia, so it gets a fixed bound a
+// torque leak would still break by orders of magnitude.
+void expect_no_momentum(const CentroidalResult& r, double dt) {
+  ASSERT_LE(r.stats.constraint_violation, 1e-7);  // else the bound below says little
+  const double per_knot = std::sqrt(3.0) * r.stats.constraint_violation * (1.0 + dt);
   for (std::size_t i = 0; i < r.trajectory.knots.size(); ++i) {
     const CentroidalKnot& k = r.trajectory.knots[i];
-    const double bound = 1e-10 + static_cast<double>(i) * per_knot;
+    const double bound = 1e-10 + static_cast<double>(i + 1) * per_knot;
     EXPECT_LT(k.angular_momentum.norm(), bound) << "knot " << i;
     EXPECT_LT(k.com_velocity.norm(), bound) << "knot " << i;
-    EXPECT_LT(k.theta.norm(), bound) << "knot " << i;  // the angular excursion cannot change without torque
+    EXPECT_LT(k.theta.norm(), 1e-6) << "knot " << i;  // rad: the trunk cannot turn without torque
   }
 }
 
@@ -82,7 +85,7 @@ TEST(ZeroGravity, RigidInertiaCannotTurn) {
   free.targets.back().pose.rpy.reset();
   const CentroidalResult stay = solve(free, options);
   EXPECT_EQ(stay.stats.status, SolveStatus::Success) << stay.stats.reason;
-  expect_no_momentum(stay);
+  expect_no_momentum(stay, p.spec.options.time_step);
   std::printf("rigid, no target: yaw reached %.2e rad\n", stay.trajectory.knots.back().theta.z());
 }
 
@@ -93,8 +96,8 @@ TEST_P(ShippedReorientation, FirstIterationSolvesWithTheEllipsoid) {
   const CentroidalResult result = test::solve_and_check(GetParam(), test::test_options());
   EXPECT_TRUE(result.trajectory.ellipsoid);
   EXPECT_EQ(result.stats.variables, 201 * 48);
-  expect_no_momentum(result);
   const CentroidalProblem p = test::problem(GetParam());
+  expect_no_momentum(result, p.spec.options.time_step);
   for (const CentroidalKnot& k : result.trajectory.knots)  // (3b): the ellipsoid keeps the mass
     EXPECT_NEAR(ellipsoid_mass(k.semi_axes, p.initial_ellipsoid.density), p.robot.mass, 1e-6);
 }
@@ -115,7 +118,7 @@ TEST(ZeroGravity, EllipsoidFollowsTheInertiaOfAWholeBodyReference) {
   ASSERT_EQ(result.stats.status, SolveStatus::Success) << result.stats.reason;
   EXPECT_LE(result.stats.constraint_violation, 1e-6);
   test::expect_physical(result.trajectory, p);
-  expect_no_momentum(result);
+  expect_no_momentum(result, p.spec.options.time_step);
   // The trunk (the ellipsoid frame) turns the reference's way, and the ellipsoid's inertia is
   // the reference's I_crb, at every knot.
   double yaw_error = 0.0, inertia_error = 0.0, feet_error = 0.0;

@@ -1,11 +1,11 @@
 // The alternation with its whole-body half as a parameter (mato-cen plugs in a DDS worker):
-// a level built from wbd_step reproduces plan(), and every way a level can end an iteration
-// (no answer, a cancel, an exception, an unusable answer, an answer on another time grid)
-// stops the plan with the level's reason and keeps what the plan had. Real CEN solves.
+// every way a level can end an iteration (no answer, a cancel, an exception, an unusable
+// answer, an answer on another time grid) stops the plan with the level's reason and keeps what
+// the plan had. Real CEN solves. (That plan() is the loop of the step functions composed by
+// hand is test_consensus_twisting_jump's.)
 #include <gtest/gtest.h>
 
 #include <functional>
-#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -47,27 +47,6 @@ PlanResult run(ScriptedLevel& level, ConsensusPolicy policy = ConsensusPolicy::h
   return alternate(problem, settings(policy), level, {}, cancel);
 }
 
-// What plan() would have done with the CEN step, as a level: the real WBD, warm-started.
-Script real_wbd() {
-  auto previous = std::make_shared<std::optional<wholebody::WholeBodySolution>>();
-  return [previous](int iteration, const CenStep& cen) {
-    const ConsensusOptions o;
-    WbdStep step = wbd_step(cheetah(), jump(), cen.reference, o.wholebody, *previous ? &**previous : nullptr);
-    WholeBodyOutcome out;
-    out.returned = true;
-    out.usable = step.usable();
-    if (!out.usable) out.reason = step.failure(iteration);
-    out.seconds = step.seconds;
-    out.status = step.solution.solver.status;
-    out.message = step.solution.solver.message;
-    out.solver_iterations = step.solution.solver.iterations;
-    out.trajectory = step.trajectory;
-    out.feedback = step.feedback;
-    *previous = std::move(step.solution);
-    return out;
-  };
-}
-
 void expect_stopped_after_cen(const PlanResult& p, const ScriptedLevel& level) {
   EXPECT_EQ(level.iterations, std::vector<int>{1});
   ASSERT_EQ(p.iterations.size(), 1u);
@@ -75,28 +54,6 @@ void expect_stopped_after_cen(const PlanResult& p, const ScriptedLevel& level) {
   EXPECT_GT(p.iterations[0].cen_solver_iterations, 0);
   EXPECT_FALSE(p.centroidal_trajectory.empty());  // what it had is kept
   EXPECT_TRUE(p.trajectory.empty());
-}
-
-TEST(Alternation, AWbdStepLevelReproducesPlan) {
-  ScriptedLevel level(real_wbd());
-  const PlanResult mine = run(level, ConsensusPolicy::fixed(2));
-  const PlanResult theirs = plan(cheetah(), jump(), test::options(ConsensusPolicy::fixed(2)));
-  ASSERT_EQ(mine.status, PlanStatus::Done) << mine.reason;
-  ASSERT_EQ(theirs.status, PlanStatus::Done) << theirs.reason;
-  EXPECT_EQ(level.iterations, (std::vector<int>{1, 2}));
-  ASSERT_EQ(mine.iterations.size(), 2u);
-  ASSERT_EQ(theirs.iterations.size(), 2u);
-  for (std::size_t i = 0; i < 2; ++i) {
-    const motion::ConsensusResiduals& a = mine.iterations[i].residuals;
-    const motion::ConsensusResiduals& b = theirs.iterations[i].residuals;
-    EXPECT_NEAR(a.com, b.com, 1e-6 * b.com) << "iteration " << i + 1;
-    EXPECT_NEAR(a.ee, b.ee, 1e-6 * b.ee) << "iteration " << i + 1;
-    EXPECT_NEAR(a.am, b.am, 1e-6 * b.am) << "iteration " << i + 1;
-  }
-  // Iteration 2 tracked iteration 1's WBD: its residuals fell (Table I, twisting jump).
-  EXPECT_LT(mine.iterations[1].residuals.am, mine.iterations[0].residuals.am);
-  ASSERT_EQ(mine.trajectory.size(), theirs.trajectory.size());
-  EXPECT_LT((mine.trajectory.knots.back().com - theirs.trajectory.knots.back().com).norm(), 1e-6);
 }
 
 TEST(Alternation, NoAnswerFailsWithTheLevelsReason) {
@@ -123,6 +80,25 @@ TEST(Alternation, ACancelDuringTheWholeBodySolveCancels) {
   EXPECT_EQ(p.status, PlanStatus::Cancelled);
   EXPECT_EQ(p.reason, "cancelled during the whole-body solve of iteration 1");
   expect_stopped_after_cen(p, level);
+}
+
+TEST(Alternation, ACancelDuringAUsableSolveStopsBeforeTheNextIteration) {
+  std::atomic<bool> cancel{false};
+  ScriptedLevel level([&](int, const CenStep& cen) {
+    cancel = true;  // arrives while the worker solves; the solve still answers
+    WholeBodyOutcome out;
+    out.returned = true;
+    out.usable = true;
+    out.trajectory = cen.trajectory;
+    return out;
+  });
+  const PlanResult p = run(level, ConsensusPolicy::fixed(3), &cancel);
+  EXPECT_EQ(p.status, PlanStatus::Cancelled);
+  EXPECT_EQ(p.reason, "cancelled before iteration 2");
+  EXPECT_EQ(level.iterations, std::vector<int>{1});
+  ASSERT_EQ(p.iterations.size(), 1u);
+  EXPECT_TRUE(p.iterations[0].wbd_ran);
+  EXPECT_EQ(p.trajectory.size(), p.centroidal_trajectory.size());  // the answer is kept
 }
 
 TEST(Alternation, ALevelThatThrowsFailsThePlan) {

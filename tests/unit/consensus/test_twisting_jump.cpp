@@ -157,7 +157,7 @@ TEST(TwistingJump, CancelStopsBetweenSolves) {
                             test::options(ConsensusPolicy::fixed(3)),
                             [&](const Progress& progress) {
                               stages.push_back(progress.stage);
-                              cancel = true;  // as a DDS cancel request arriving during the CEN solve
+                              cancel = true;  // as a DDS cancel arriving as iteration 1 starts
                             },
                             &cancel);
   EXPECT_EQ(p.status, PlanStatus::Cancelled);

@@ -18,13 +18,15 @@ namespace mato::consensus {
 
 // What the whole-body half of one iteration gives back.
 struct WholeBodyOutcome {
-  // A solve returned (its statistics below are real). False: none could be run or none
-  // answered (no worker, a dead worker, a timeout, a cancel); `reason` says which.
+  // A solve returned a trajectory or a usable answer. False: none could be run, none answered
+  // (no worker, a dead worker, a timeout, a cancel) or it could not solve at all (it threw, it
+  // refused the reference); `reason` says which. The statistics are kept either way.
   bool returned = false;
   bool usable = false;                        // trajectory and feedback can be used
   bool cancelled = false;                     // stopped on the plan's cancel flag
   std::string reason;                         // a whole sentence, "iteration N: ...", when not usable
   double seconds = 0.0;                       // wall clock of the solve
+  // FDDP's status when the solve ran here; a remote answer carries only its message.
   wholebody::SolveStatus status = wholebody::SolveStatus::MaxIterations;
   std::string message;                        // the solver's own words
   int solver_iterations = 0;
@@ -48,8 +50,9 @@ struct AlternationSettings {
 
 // Runs iterations until the policy stops (Done), a solve fails (Failed) or `cancel` (may be
 // null; read between solves) is set (Cancelled). `progress` (may be empty) is called on the
-// calling thread before each iteration and after each solve. A solver exception fails the plan
-// with its message; only a bad policy (check_policy) throws mato::Error.
+// calling thread before each iteration and after each solve. A solver or level exception fails
+// the plan with its message; a bad policy (check_policy) throws mato::Error, and an exception
+// from `progress` is the caller's and propagates.
 PlanResult alternate(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
                      WholeBodyLevel& wholebody, const ProgressCallback& progress = {},
                      const std::atomic<bool>* cancel = nullptr);

@@ -58,7 +58,7 @@ struct Progress {
   enum class Stage { Starting, Centroidal, WholeBody };
   Stage stage = Stage::Starting;
   int max_iterations = 0;
-  double elapsed_s = 0.0;                     // since plan() started
+  double elapsed_s = 0.0;                     // since the iterations started (alternate())
   IterationRecord record;
 };
 using ProgressCallback = std::function<void(const Progress&)>;

@@ -1,0 +1,199 @@
+// mato-cen's whole-body level: each WBD solve leaves as a CentroidalReference on real DDS and
+// its answer comes back through the AnswerBox (posted here by a thread playing the worker).
+// Every bounded wait ends with its own reason (no free worker, a worker gone silent, no answer
+// in time), a cancel ends any wait, and the references sent are disposed of afterwards.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mato/dds/convert_consensus.hpp"
+#include "mato/dds/dds.hpp"
+#include "mato/motion/motion_spec_yaml.hpp"
+#include "remote_wholebody.hpp"
+
+namespace mato::cen_service {
+namespace {
+
+constexpr Nanoseconds kSecond = 1'000'000'000;
+
+const motion::MotionSpec& jump() {
+  static const motion::MotionSpec spec =
+      motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/twisting_jump.yaml", MATO_DEPLOY_DIR "/robots");
+  return spec;
+}
+
+// A CEN step whose reference has the spec's grid (its numbers do not matter here).
+consensus::CenStep cen_step() {
+  consensus::CenStep step;
+  step.result.stats.status = centroidal::SolveStatus::Success;
+  step.seconds = 0.5;
+  for (int k = 0; k < jump().knot_count(); ++k) {
+    wholebody::CentroidalKnot knot;
+    knot.time = jump().knot_time(k);
+    knot.contacts = jump().contacts_at_knot(k);
+    step.reference.knots.push_back(knot);
+  }
+  return step;
+}
+
+mato_msg_WorkerStatus idle_worker(const char* name) {
+  mato_msg_WorkerStatus s{};
+  dds::assign(s.worker, name);
+  s.state = mato_msg_WORKER_IDLE;
+  return s;
+}
+
+class RemoteWholeBodyTest : public ::testing::Test {
+ protected:
+  RemoteWholeBodyTest() {
+    job_.plan_id = 7;
+    job_.spec = jump();
+    job_.cancel = std::make_shared<std::atomic<bool>>(false);
+    job_.cancel_reason = std::make_shared<std::string>();
+    config_.worker_timeout = 60.0;
+    config_.worker_wait = 0.3;
+    config_.wbd_timeout = 60.0;
+  }
+
+  RemoteWholeBody level() {
+    return RemoteWholeBody(job_, config_, workers_, answers_, writer_,
+                           [this](const std::string& worker) { told_.push_back(worker); });
+  }
+
+  // Waits for the reference of (plan 7, iteration) on DDS, as a worker would.
+  std::optional<dds::CentroidalWork> receive(std::uint32_t iteration) {
+    const Nanoseconds end = monotonic_ns() + 20 * kSecond;
+    while (monotonic_ns() < end) {
+      reader_.wait_for_data(50'000'000);
+      for (auto& r : reader_.take(8))
+        if (r.meta.instance_alive && r.data->plan_id == 7 && r.data->iteration == iteration)
+          return dds::from_msg(r.data.get());
+    }
+    return std::nullopt;
+  }
+
+  PlanJob job_;
+  CenConfig config_;
+  WorkerRoster workers_{to_nanoseconds(60.0)};
+  AnswerBox answers_;
+  dds::Participant participant_{dds::DomainConfig::from_environment()};
+  dds::Writer<mato_msg_CentroidalReference> writer_{participant_, dds::topics::centroidal_reference};
+  dds::Reader<mato_msg_CentroidalReference> reader_{participant_, dds::topics::centroidal_reference};
+  std::vector<std::string> told_;  // what the level reported as the plan's worker
+};
+
+TEST_F(RemoteWholeBodyTest, NoFreeWorkerEndsTheWaitWithAReason) {
+  RemoteWholeBody remote = level();
+  const Nanoseconds start = monotonic_ns();
+  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  EXPECT_FALSE(out.returned);
+  EXPECT_FALSE(out.cancelled);
+  EXPECT_EQ(out.reason, "iteration 1: no mato-wbd worker was free within 0.3 s (is mato-wbd running on this DDS domain?)");
+  EXPECT_GE(to_seconds(monotonic_ns() - start), 0.3);
+  EXPECT_EQ(told_, std::vector<std::string>{""});  // the phase started, nobody took it
+}
+
+TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForAWorker) {
+  config_.worker_wait = 30.0;
+  RemoteWholeBody remote = level();
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    *job_.cancel = true;
+  });
+  const Nanoseconds start = monotonic_ns();
+  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  canceller.join();
+  EXPECT_TRUE(out.cancelled);
+  EXPECT_FALSE(out.returned);
+  EXPECT_LT(to_seconds(monotonic_ns() - start), 5.0);  // not the 30 s worker wait
+}
+
+TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForTheAnswer) {
+  workers_.heard(idle_worker("busy-wbd"), monotonic_ns());
+  RemoteWholeBody remote = level();
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    *job_.cancel = true;
+  });
+  const Nanoseconds start = monotonic_ns();
+  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  canceller.join();
+  EXPECT_TRUE(out.cancelled);
+  EXPECT_FALSE(out.returned);
+  EXPECT_LT(to_seconds(monotonic_ns() - start), 5.0);  // not the 60 s answer timeout
+  EXPECT_EQ(told_, (std::vector<std::string>{"", "busy-wbd"}));  // it was sent before the cancel
+}
+
+TEST_F(RemoteWholeBodyTest, AWorkerThatGoesSilentFailsTheSolveNamingIt) {
+  WorkerRoster short_lived(to_nanoseconds(0.3));
+  short_lived.heard(idle_worker("quiet-wbd"), monotonic_ns());
+  RemoteWholeBody remote(job_, config_, short_lived, answers_, writer_, [](const std::string&) {});
+  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  EXPECT_FALSE(out.returned);
+  EXPECT_NE(out.reason.find("iteration 1: mato-wbd worker 'quiet-wbd'"), std::string::npos) << out.reason;
+  EXPECT_NE(out.reason.find("during the whole-body solve"), std::string::npos) << out.reason;
+}
+
+TEST_F(RemoteWholeBodyTest, NoAnswerInTimeFailsTheSolve) {
+  config_.wbd_timeout = 0.3;
+  workers_.heard(idle_worker("slow-wbd"), monotonic_ns());
+  RemoteWholeBody remote = level();
+  const consensus::WholeBodyOutcome out = remote.solve(2, cen_step());
+  EXPECT_FALSE(out.returned);
+  EXPECT_EQ(out.reason, "iteration 2: no whole-body answer from 'slow-wbd' within 0.3 s");
+  EXPECT_EQ(told_, (std::vector<std::string>{"", "slow-wbd"}));
+}
+
+TEST_F(RemoteWholeBodyTest, TheAnswerComesBackAndTheReferencesAreDisposedOf) {
+  workers_.heard(idle_worker("good-wbd"), monotonic_ns());
+  RemoteWholeBody remote = level();
+  std::optional<dds::CentroidalWork> sent;
+  std::thread worker([&] {
+    sent = receive(1);
+    if (!sent) return;
+    dds::WholeBodyAnswer answer;
+    answer.plan_id = sent->plan_id;
+    answer.iteration = sent->iteration;
+    answer.worker = "good-wbd";
+    answer.usable = true;
+    answer.stats.solve_time_s = 0.25;
+    answer.stats.solver_iterations = 12;
+    answer.stats.message = "converged";
+    answer.trajectory.knots.resize(3);
+    answers_.post(std::move(answer));
+  });
+  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  worker.join();
+  ASSERT_TRUE(sent) << "no CentroidalReference reached DDS";
+  EXPECT_EQ(sent->worker, "good-wbd");
+  EXPECT_EQ(sent->reference.knots.size(), static_cast<std::size_t>(jump().knot_count()));
+  EXPECT_EQ(sent->spec.name, "twisting_jump");
+  ASSERT_TRUE(out.returned) << out.reason;
+  EXPECT_TRUE(out.usable);
+  EXPECT_EQ(out.seconds, 0.25);
+  EXPECT_EQ(out.solver_iterations, 12);
+  EXPECT_EQ(out.message, "converged");
+  EXPECT_EQ(out.trajectory.size(), 3u);
+  EXPECT_EQ(out.trajectory.robot, "mini_cheetah");  // names do not travel; the level knows the spec
+  EXPECT_EQ(out.trajectory.motion, "twisting_jump");
+
+  remote.dispose_references();
+  bool disposed = false;
+  const Nanoseconds end = monotonic_ns() + 20 * kSecond;
+  while (!disposed && monotonic_ns() < end) {
+    reader_.wait_for_data(50'000'000);
+    auto samples = reader_.take_loaned();  // take() skips state changes without data
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      if (!samples.meta(i).instance_alive) disposed = true;
+  }
+  EXPECT_TRUE(disposed) << "the sent reference was not disposed of";
+}
+
+}  // namespace
+}  // namespace mato::cen_service
