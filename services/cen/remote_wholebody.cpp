@@ -25,7 +25,9 @@ RemoteWholeBody::RemoteWholeBody(const PlanJob& job, const CenConfig& config, Wo
       references_(references),
       on_worker_(std::move(on_worker)) {}
 
-consensus::WholeBodyOutcome RemoteWholeBody::solve(int iteration, const consensus::CenStep& cen) {
+consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTask& task,
+                                                   const consensus::CenStep& cen) {
+  const int iteration = task.iteration;
   consensus::WholeBodyOutcome out;
   const auto cancelled = [&] { return job_.cancel->load(); };
   on_worker_(worker_);
@@ -53,6 +55,7 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(int iteration, const consensu
   work.plan_id = job_.plan_id;
   work.iteration = static_cast<std::uint32_t>(iteration);
   work.worker = worker_;
+  work.continued = task.continued;
   work.stats = {cen.usable(), cs.iterations, cs.solve_time, cs.objective, cs.constraint_violation, cs.ipopt_message};
   work.spec = job_.spec;
   work.reference = cen.reference;

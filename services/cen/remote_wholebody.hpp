@@ -25,7 +25,7 @@ class RemoteWholeBody final : public consensus::WholeBodyLevel {
   RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers, AnswerBox& answers,
                   dds::Writer<mato_msg_CentroidalReference>& references, WorkerCallback on_worker);
 
-  consensus::WholeBodyOutcome solve(int iteration, const consensus::CenStep& cen) override;
+  consensus::WholeBodyOutcome solve(const consensus::WholeBodyTask& task, const consensus::CenStep& cen) override;
 
   // Disposes of the references sent for this plan (they served their purpose).
   void dispose_references();

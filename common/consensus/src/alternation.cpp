@@ -63,7 +63,9 @@ class Alternation {
     }
 
     std::optional<WholeBodyOutcome> wbd;
-    if (!guarded(iteration, "whole-body", [&] { wbd = wholebody_.solve(iteration, *cen); })) {
+    // With tolerances any iteration may be the last: only a fixed count says one is not.
+    const WholeBodyTask task{iteration, !settings_.policy.tolerances && iteration < settings_.policy.max_iterations};
+    if (!guarded(iteration, "whole-body", [&] { wbd = wholebody_.solve(task, *cen); })) {
       result_.iterations.push_back(record);
       return false;
     }

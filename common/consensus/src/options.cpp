@@ -1,5 +1,6 @@
 #include "mato/consensus/options.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mato/core/error.hpp"
@@ -39,6 +40,15 @@ wholebody::WholeBodyOptions consensus_wholebody_options() {
 }
 
 ConsensusOptions::ConsensusOptions() : wholebody(consensus_wholebody_options()) {}
+
+wholebody::WholeBodyOptions wholebody_options_for(const ConsensusOptions& options, bool continued) {
+  ensure(options.intermediate_fddp_iterations >= 0, "consensus options: intermediate_fddp_iterations is {}, must be "
+         "at least 0 (0: the full budget)", options.intermediate_fddp_iterations);
+  wholebody::WholeBodyOptions o = options.wholebody;
+  if (continued && options.intermediate_fddp_iterations > 0)
+    o.fddp.max_iterations = std::min(o.fddp.max_iterations, options.intermediate_fddp_iterations);
+  return o;
+}
 
 const char* to_string(PlannerKind kind) {
   switch (kind) {

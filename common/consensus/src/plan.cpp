@@ -20,16 +20,16 @@ class LocalWholeBody final : public WholeBodyLevel {
                  wholebody::Executor* executor)
       : robot_(robot), spec_(spec), options_(options), executor_(executor) {}
 
-  WholeBodyOutcome solve(int iteration, const CenStep& cen) override {
+  WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) override {
     const bool ik = options_.planner == PlannerKind::SrbmIk;
     WbdStep step = ik ? ik_step(robot_, spec_, cen.reference, options_.wholebody)
-                      : wbd_step(robot_, spec_, cen.reference, options_.wholebody,
+                      : wbd_step(robot_, spec_, cen.reference, wholebody_options_for(options_, task.continued),
                                  options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr, executor_);
     const wholebody::SolveResult& s = step.solution.solver;
     WholeBodyOutcome out;
     out.returned = true;
     out.usable = ik ? !step.trajectory.empty() : step.usable();  // the IK fit is the plan itself
-    if (!out.usable) out.reason = step.failure(iteration);
+    if (!out.usable) out.reason = step.failure(task.iteration);
     out.seconds = step.seconds;
     out.status = s.status;
     out.message = s.message;
@@ -63,6 +63,7 @@ AlternationSettings settings_for(const ConsensusOptions& options) {
 PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options,
                 const ProgressCallback& progress, const std::atomic<bool>* cancel, wholebody::Executor* executor) {
   check_policy(options.policy);
+  wholebody_options_for(options, true);  // a bad intermediate budget fails before any solve
   ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the planner was given robot '{}'",
          spec.name, spec.robot, robot.config.robot);
   const AlternationSettings settings = settings_for(options);

@@ -60,6 +60,7 @@ Sample<mato_msg_CentroidalReference> to_msg(const CentroidalWork& work) {
   mato_msg_CentroidalReference& msg = sample.get();
   msg.plan_id = work.plan_id;
   msg.iteration = work.iteration;
+  msg.continued = work.continued;
   msg.stats = stats_to_msg(work.stats);
   assign(msg.worker, work.worker, "CentroidalReference.worker");
   {
@@ -94,6 +95,7 @@ CentroidalWork from_msg(const mato_msg_CentroidalReference& msg) {
   CentroidalWork work;
   work.plan_id = msg.plan_id;
   work.iteration = msg.iteration;
+  work.continued = msg.continued;
   work.worker = text_of(msg.worker);
   work.stats = stats_from_msg(msg.stats);
   ensure(msg.request.plan_id == msg.plan_id, "CentroidalReference.request.plan_id = {} is not the plan_id {}",

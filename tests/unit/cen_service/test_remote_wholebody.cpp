@@ -91,7 +91,7 @@ class RemoteWholeBodyTest : public ::testing::Test {
 TEST_F(RemoteWholeBodyTest, NoFreeWorkerEndsTheWaitWithAReason) {
   RemoteWholeBody remote = level();
   const Nanoseconds start = monotonic_ns();
-  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   EXPECT_FALSE(out.returned);
   EXPECT_FALSE(out.cancelled);
   EXPECT_EQ(out.reason, "iteration 1: no mato-wbd worker was free within 0.3 s (is mato-wbd running on this DDS domain?)");
@@ -107,7 +107,7 @@ TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForAWorker) {
     *job_.cancel = true;
   });
   const Nanoseconds start = monotonic_ns();
-  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   canceller.join();
   EXPECT_TRUE(out.cancelled);
   EXPECT_FALSE(out.returned);
@@ -122,7 +122,7 @@ TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForTheAnswer) {
     *job_.cancel = true;
   });
   const Nanoseconds start = monotonic_ns();
-  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   canceller.join();
   EXPECT_TRUE(out.cancelled);
   EXPECT_FALSE(out.returned);
@@ -134,7 +134,7 @@ TEST_F(RemoteWholeBodyTest, AWorkerThatGoesSilentFailsTheSolveNamingIt) {
   WorkerRoster short_lived(to_nanoseconds(0.3));
   short_lived.heard(idle_worker("quiet-wbd"), monotonic_ns());
   RemoteWholeBody remote(job_, config_, short_lived, answers_, writer_, [](const std::string&) {});
-  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   EXPECT_FALSE(out.returned);
   EXPECT_NE(out.reason.find("iteration 1: mato-wbd worker 'quiet-wbd'"), std::string::npos) << out.reason;
   EXPECT_NE(out.reason.find("during the whole-body solve"), std::string::npos) << out.reason;
@@ -144,7 +144,7 @@ TEST_F(RemoteWholeBodyTest, NoAnswerInTimeFailsTheSolve) {
   config_.wbd_timeout = 0.3;
   workers_.heard(idle_worker("slow-wbd"), monotonic_ns());
   RemoteWholeBody remote = level();
-  const consensus::WholeBodyOutcome out = remote.solve(2, cen_step());
+  const consensus::WholeBodyOutcome out = remote.solve({2, false}, cen_step());
   EXPECT_FALSE(out.returned);
   EXPECT_EQ(out.reason, "iteration 2: no whole-body answer from 'slow-wbd' within 0.3 s");
   EXPECT_EQ(told_, (std::vector<std::string>{"", "slow-wbd"}));
@@ -168,10 +168,11 @@ TEST_F(RemoteWholeBodyTest, TheAnswerComesBackAndTheReferencesAreDisposedOf) {
     answer.trajectory.knots.resize(3);
     answers_.post(std::move(answer));
   });
-  const consensus::WholeBodyOutcome out = remote.solve(1, cen_step());
+  const consensus::WholeBodyOutcome out = remote.solve({1, true}, cen_step());
   worker.join();
   ASSERT_TRUE(sent) << "no CentroidalReference reached DDS";
   EXPECT_EQ(sent->worker, "good-wbd");
+  EXPECT_TRUE(sent->continued);  // the worker may stop this solve early
   EXPECT_EQ(sent->reference.knots.size(), static_cast<std::size_t>(jump().knot_count()));
   EXPECT_EQ(sent->spec.name, "twisting_jump");
   ASSERT_TRUE(out.returned) << out.reason;

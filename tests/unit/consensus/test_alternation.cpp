@@ -20,11 +20,13 @@ using Script = std::function<WholeBodyOutcome(int iteration, const CenStep& cen)
 class ScriptedLevel final : public WholeBodyLevel {
  public:
   explicit ScriptedLevel(Script script) : script_(std::move(script)) {}
-  WholeBodyOutcome solve(int iteration, const CenStep& cen) override {
-    iterations.push_back(iteration);
-    return script_(iteration, cen);
+  WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) override {
+    iterations.push_back(task.iteration);
+    continued.push_back(task.continued);
+    return script_(task.iteration, cen);
   }
   std::vector<int> iterations;  // the iterations it was asked to solve
+  std::vector<bool> continued;  // and whether a later one continues from each
 
  private:
   Script script_;
@@ -99,6 +101,34 @@ TEST(Alternation, ACancelDuringAUsableSolveStopsBeforeTheNextIteration) {
   ASSERT_EQ(p.iterations.size(), 1u);
   EXPECT_TRUE(p.iterations[0].wbd_ran);
   EXPECT_EQ(p.trajectory.size(), p.centroidal_trajectory.size());  // the answer is kept
+}
+
+// A usable answer made from CEN's own trajectory, with the feedback CEN takes from a WBD one.
+WholeBodyOutcome echo(const CenStep& cen) {
+  WholeBodyOutcome out;
+  out.returned = true;
+  out.usable = true;
+  out.trajectory = cen.trajectory;
+  out.feedback = centroidal_feedback(cen.trajectory, cheetah(), jump());
+  return out;
+}
+
+TEST(Alternation, OnlyAFixedCountSaysALaterIterationContinues) {
+  ScriptedLevel fixed([](int, const CenStep& cen) { return echo(cen); });
+  const PlanResult a = run(fixed, ConsensusPolicy::fixed(2));
+  ASSERT_EQ(a.status, PlanStatus::Done) << a.reason;
+  EXPECT_EQ(fixed.continued, (std::vector<bool>{true, false}));
+  // With tolerances any iteration may be the last: none is said to continue. (The answer's CoM
+  // is 1 cm off CEN's at knot 0, above the tolerances, so both iterations run.)
+  ScriptedLevel until([](int, const CenStep& cen) {
+    WholeBodyOutcome out = echo(cen);
+    out.trajectory.knots.front().com.x() += 0.01;
+    return out;
+  });
+  const PlanResult b = run(until, ConsensusPolicy::until({1e-6, 1e-6, 1e-6}, 2));
+  ASSERT_EQ(b.status, PlanStatus::Done) << b.reason;
+  EXPECT_EQ(until.iterations, (std::vector<int>{1, 2}));
+  EXPECT_EQ(until.continued, (std::vector<bool>{false, false}));
 }
 
 TEST(Alternation, ALevelThatThrowsFailsThePlan) {

@@ -132,5 +132,23 @@ TEST(Exchange, WholeBodyReferenceFromACentroidalTrajectory) {
   }
 }
 
+TEST(Options, AContinuedWholeBodySolveGetsTheIntermediateBudget) {
+  ConsensusOptions o;
+  const int full = o.wholebody.fddp.max_iterations;
+  ASSERT_GT(full, o.intermediate_fddp_iterations);
+  EXPECT_EQ(wholebody_options_for(o, true).fddp.max_iterations, o.intermediate_fddp_iterations);
+  EXPECT_EQ(wholebody_options_for(o, false).fddp.max_iterations, full);
+  // Everything else is the planner's: the tracking weights, the stop rules.
+  EXPECT_EQ(wholebody_options_for(o, true).problem.weights.com, o.wholebody.problem.weights.com);
+  EXPECT_EQ(wholebody_options_for(o, true).fddp.acceptable_iterations, o.wholebody.fddp.acceptable_iterations);
+  o.intermediate_fddp_iterations = 0;  // the full budget
+  EXPECT_EQ(wholebody_options_for(o, true).fddp.max_iterations, full);
+  o.intermediate_fddp_iterations = full + 50;  // never more than the full budget
+  EXPECT_EQ(wholebody_options_for(o, true).fddp.max_iterations, full);
+  o.intermediate_fddp_iterations = -1;
+  const std::string message = test::message_of([&] { wholebody_options_for(o, true); });
+  EXPECT_NE(message.find("intermediate_fddp_iterations is -1"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace mato::consensus

@@ -48,6 +48,7 @@ CentroidalWork random_work(const motion::MotionSpec& spec, bool with_inertia, un
   CentroidalWork work;
   work.plan_id = 41;
   work.iteration = 2;
+  work.continued = with_inertia;  // both values travel
   work.worker = "wbd-a";
   work.stats = {true, 37, 1.25, 12.5, 3e-9, "Solve_Succeeded"};
   work.spec = spec;
@@ -106,6 +107,7 @@ TEST(ConvertConsensus, CentroidalReferenceFollowsTheLayout) {
   ASSERT_EQ(msg->knots._length, work.reference.knots.size());
   EXPECT_EQ(msg->plan_id, 41u);
   EXPECT_EQ(msg->iteration, 2u);
+  EXPECT_TRUE(msg->continued);
   EXPECT_STREQ(msg->worker, "wbd-a");
   EXPECT_EQ(msg->request.plan_id, 41u);
   EXPECT_STREQ(msg->request.motion, "twisting_jump");
@@ -133,6 +135,7 @@ TEST(ConvertConsensus, CentroidalReferenceRoundTripsExactly) {
     const CentroidalWork back = from_msg(to_msg(work).get());
     EXPECT_EQ(back.plan_id, work.plan_id);
     EXPECT_EQ(back.iteration, work.iteration);
+    EXPECT_EQ(back.continued, work.continued);
     EXPECT_EQ(back.worker, work.worker);
     EXPECT_EQ(back.stats, work.stats);
     EXPECT_TRUE(back.spec == work.spec);

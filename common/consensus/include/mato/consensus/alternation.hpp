@@ -34,12 +34,20 @@ struct WholeBodyOutcome {
   centroidal::WholeBodyReference feedback;    // for the next CEN solve; present when usable
 };
 
+// Which WBD solve the alternation asks for.
+struct WholeBodyTask {
+  int iteration = 1;       // 1-based
+  // A later iteration continues from this solve (a fixed-count policy, not its last iteration):
+  // it may stop early (ConsensusOptions::intermediate_fddp_iterations).
+  bool continued = false;
+};
+
 class WholeBodyLevel {
  public:
   virtual ~WholeBodyLevel() = default;
-  // The WBD solve of `iteration` (1-based) tracking `cen`, a usable CEN step. An unsolvable
-  // reference is an outcome, not an exception; an exception fails the plan with its message.
-  virtual WholeBodyOutcome solve(int iteration, const CenStep& cen) = 0;
+  // The WBD solve of `task` tracking `cen`, a usable CEN step. An unsolvable reference is an
+  // outcome, not an exception; an exception fails the plan with its message.
+  virtual WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) = 0;
 };
 
 struct AlternationSettings {

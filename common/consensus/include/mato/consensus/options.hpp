@@ -70,6 +70,18 @@ struct ConsensusOptions {
   // solution (its xs, us). The first WBD solve starts from options.wholebody.guess.
   bool warm_start_centroidal = true;
   bool warm_start_wholebody = true;
+  // FDDP iteration budget of a WBD solve that a later iteration continues from (every iteration
+  // but the last of a fixed-count policy; 0: the full budget). Its iterate only has to be a
+  // dynamically feasible reference for the next CEN solve: the next WBD solve starts from it
+  // and the last one runs to its own stop. The first solves of the zero-g reorientation and the
+  // parkour otherwise take 128-131 iterations, the last 30 on a fraction of a percent of a cost
+  // that the next iteration changes anyway; 100 leaves every Table I residual within 3 % and 60
+  // would not (zero-g EE 18.2 -> 21.9; docs/consensus.md).
+  int intermediate_fddp_iterations = 100;
 };
+
+// The WBD options of one solve: `continued` (a later iteration continues from it) caps its
+// FDDP iterations at intermediate_fddp_iterations. Throws mato::Error when that is negative.
+wholebody::WholeBodyOptions wholebody_options_for(const ConsensusOptions& options, bool continued);
 
 }  // namespace mato::consensus

@@ -35,6 +35,7 @@ struct SolveStatsData {
 struct CentroidalWork {
   std::uint64_t plan_id = 0;
   std::uint32_t iteration = 1;  // from 1
+  bool continued = false;       // a later iteration continues from this solve (it may stop early)
   std::string worker;
   SolveStatsData stats;         // of the CEN solve that made the reference
   motion::MotionSpec spec;
