@@ -272,37 +272,89 @@ void FddpSolver::expected_change(double& g, double& h) const {
   h += xi.dot(data_.terminal->Lxx * xi);
 }
 
-bool FddpSolver::forward_pass(double alpha, double feedforward, double& cost_try) {
+FddpSolver::SecondTrial::SecondTrial(const ShootingProblem& problem)
+    : data(problem), xs(problem.constant_states()), us(problem.zero_controls()),
+      dx(VecX::Zero(problem.state().ndx())) {}
+
+bool FddpSolver::forward_pass(double alpha, double feedforward, double& cost_try, Trial trial) const {
   const int T = problem_.horizon();
+  std::vector<VecX>& xs_try = trial.xs;
+  std::vector<VecX>& us_try = trial.us;
   try {
     const State& state0 = problem_.state();
-    state0.integrate(xs_[0], alpha * fs_[0], xs_try_[0]);
+    state0.integrate(xs_[0], alpha * fs_[0], xs_try[0]);
     double cost = 0.0;
     for (int t = 0; t < T; ++t) {
       const ActionModel& model = problem_.running(t);
-      ActionData& d = *data_.running[t];
-      model.state().difference(xs_[t], xs_try_[t], dx_);
-      us_try_[t] = us_[t];
-      if (feedforward != 0.0) us_try_[t].noalias() += feedforward * k_[t];
-      us_try_[t].noalias() += K_[t] * dx_;
-      model.calc(d, xs_try_[t], us_try_[t]);
+      ActionData& d = *trial.data.running[t];
+      model.state().difference(xs_[t], xs_try[t], trial.dx);
+      us_try[t] = us_[t];
+      if (feedforward != 0.0) us_try[t].noalias() += feedforward * k_[t];
+      us_try[t].noalias() += K_[t] * trial.dx;
+      model.calc(d, xs_try[t], us_try[t]);
       if (!std::isfinite(d.cost) || !d.xnext.allFinite()) return false;
       cost += d.cost;
       if (!(cost <= options_.max_cost)) return false;
       if (alpha == 1.0) {
-        xs_try_[t + 1] = d.xnext;
+        xs_try[t + 1] = d.xnext;
       } else {
-        model.state().integrate(d.xnext, (alpha - 1.0) * fs_[t + 1], xs_try_[t + 1]);
+        model.state().integrate(d.xnext, (alpha - 1.0) * fs_[t + 1], xs_try[t + 1]);
       }
     }
-    problem_.terminal().calc(*data_.terminal, xs_try_[T], VecX());
-    cost += data_.terminal->cost;
+    problem_.terminal().calc(*trial.data.terminal, xs_try[T], VecX());
+    cost += trial.data.terminal->cost;
     cost_try = cost;
     return std::isfinite(cost) && cost <= options_.max_cost;
   } catch (const std::exception& e) {
     spdlog::debug("fddp: trial step {} rejected: {}", alpha, e.what());
     return false;
   }
+}
+
+double FddpSolver::line_search(double cost, double g, double h, double& cost_try, Executor& executor) {
+  const auto acceptable = [&](double alpha, double trial_cost) {
+    const double predicted = -(alpha * g + 0.5 * alpha * alpha * h);
+    const double actual = cost - trial_cost;
+    return predicted > 0.0 ? actual >= options_.armijo * predicted
+                           : actual >= options_.increase_tolerance * predicted;
+  };
+  const double f = options_.line_search_factor;
+  if (executor.concurrency() < 2) {
+    for (double alpha = 1.0; alpha >= options_.min_step; alpha *= f)
+      if (forward_pass(alpha, alpha, cost_try) && acceptable(alpha, cost_try)) return alpha;
+    return 0.0;
+  }
+  if (!second_) second_ = std::make_unique<SecondTrial>(problem_);
+  double alpha = 1.0;  // the serial sequence 1, f, f^2, ..., two at a time
+  while (alpha >= options_.min_step) {
+    double alphas[2] = {alpha, 0.0};
+    int n = 1;
+    alpha *= f;
+    if (alpha >= options_.min_step) {
+      alphas[n++] = alpha;
+      alpha *= f;
+    }
+    double costs[2] = {0.0, 0.0};
+    bool rolled[2] = {false, false};
+    executor.parallel_for(n, [&](int i) {
+      const Trial trial = i == 0 ? first_trial() : Trial{second_->data, second_->xs, second_->us, second_->dx};
+      rolled[i] = forward_pass(alphas[i], alphas[i], costs[i], trial);
+    });
+    // The larger step first: the same step as the serial search.
+    if (rolled[0] && acceptable(alphas[0], costs[0])) {
+      cost_try = costs[0];
+      return alphas[0];
+    }
+    if (n == 2 && rolled[1] && acceptable(alphas[1], costs[1])) {
+      std::swap(xs_try_, second_->xs);
+      std::swap(us_try_, second_->us);
+      std::swap(data_.running, second_->data.running);
+      std::swap(data_.terminal, second_->data.terminal);
+      cost_try = costs[1];
+      return alphas[1];
+    }
+  }
+  return 0.0;
 }
 
 bool FddpSolver::close_gaps(double& cost) {
@@ -444,20 +496,10 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
 
     // Line search.
     const auto t_fwd = Clock::now();
-    double alpha = 1.0;
-    bool accepted = false;
     double cost_try = 0.0;
-    while (alpha >= options_.min_step) {
-      data_at_iterate = false;
-      if (forward_pass(alpha, alpha, cost_try)) {
-        const double predicted = -(alpha * g + 0.5 * alpha * alpha * h);
-        const double actual = cost - cost_try;
-        accepted = predicted > 0.0 ? actual >= options_.armijo * predicted
-                                   : actual >= options_.increase_tolerance * predicted;
-        if (accepted) break;
-      }
-      alpha *= options_.line_search_factor;
-    }
+    data_at_iterate = false;  // the trials overwrite the node data
+    const double alpha = line_search(cost, g, h, cost_try, executor);
+    const bool accepted = alpha > 0.0;
     result.times.forward += seconds_since(t_fwd);
     result.iterations = iter;
 

@@ -440,5 +440,43 @@ TEST(FddpBadInput, WrongSizesAreErrors) {
   EXPECT_THROW(ShootingProblem(Eigen::Vector2d::Zero(), {faulty}, faulty), Error);
 }
 
+// On several tasks the line search rolls two step lengths out at once; it must take the same
+// steps as the serial search, so every iterate is the same to the last bit.
+void expect_same_solve(const ShootingProblem& problem, const FddpOptions& options) {
+  FddpSolver serial(problem, options);
+  const SolveResult a = serial.solve();
+  ThreadPool pool(2);
+  FddpSolver parallel(problem, options);
+  const SolveResult b = parallel.solve({}, {}, pool);
+  EXPECT_EQ(a.status, b.status);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  int partial = 0;
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    EXPECT_EQ(a.log[i].step, b.log[i].step) << "iteration " << i + 1;
+    EXPECT_EQ(a.log[i].accepted, b.log[i].accepted) << "iteration " << i + 1;
+    EXPECT_EQ(a.log[i].cost, b.log[i].cost) << "iteration " << i + 1;
+    if (a.log[i].accepted && a.log[i].step < 1.0) ++partial;
+  }
+  EXPECT_GT(partial, 0) << "no partial step: the two-trial search was not exercised";
+  EXPECT_EQ(max_difference(a.xs, b.xs), 0.0);
+  EXPECT_EQ(max_difference(a.us, b.us), 0.0);
+}
+
+TEST(Fddp, ParallelLineSearchTakesTheSerialSteps) {
+  // Far from the goal with a stiff terminal cost: the first steps are partial.
+  auto running = std::make_shared<UnicycleModel>(false, 1.0);
+  auto terminal = std::make_shared<UnicycleModel>(true, 1e4);
+  auto problem = make_problem(30, Eigen::Vector3d(4.0, -3.0, 2.5), running, terminal);
+  expect_same_solve(*problem, FddpOptions{});
+  // Trials that throw or return NaN on one task and not the other.
+  std::shared_ptr<FaultyModel> faulty;
+  auto faulty_problem = faulty_unicycle(faulty);
+  faulty->nan_above = 0.5;
+  faulty->throw_above = 0.8;
+  FddpOptions options;
+  options.max_iterations = 50;
+  expect_same_solve(*faulty_problem, options);
+}
+
 }  // namespace
 }  // namespace mato::wholebody

@@ -145,9 +145,32 @@ class FddpSolver {
   // Derivatives of every node with the Riccati recursion pipelined behind them (several tasks).
   bool derivatives_and_backward(double mu, Executor& executor);
   void expected_change(double& g, double& h) const;
+  // Where a trial rollout goes: its states, controls, node data and scratch.
+  struct Trial {
+    ProblemData& data;
+    std::vector<VecX>& xs;
+    std::vector<VecX>& us;
+    VecX& dx;
+  };
+  // A second trial's own buffers, for two step lengths evaluated at once on two tasks.
+  struct SecondTrial {
+    explicit SecondTrial(const ShootingProblem& problem);
+    ProblemData data;
+    std::vector<VecX> xs, us;
+    VecX dx;
+  };
+  Trial first_trial() { return {data_, xs_try_, us_try_, dx_}; }
   // Nonlinear rollout of the policy us + feedforward k + K dx, keeping (1 - alpha) of each gap;
   // the line search uses feedforward = alpha, close_gaps 0 with alpha = 1.
-  bool forward_pass(double alpha, double feedforward, double& cost_try);
+  bool forward_pass(double alpha, double feedforward, double& cost_try) {
+    return forward_pass(alpha, feedforward, cost_try, first_trial());
+  }
+  bool forward_pass(double alpha, double feedforward, double& cost_try, Trial trial) const;
+  // Backtracking from alpha = 1: the largest tried step that the Armijo / increase test accepts
+  // (0 when none down to min_step is). With several tasks two step lengths are rolled out at
+  // once, with the same result as one after the other; an accepted second trial is swapped into
+  // xs_try_, us_try_ and data_.
+  double line_search(double cost, double g, double h, double& cost_try, Executor& executor);
 
   const ShootingProblem& problem_;
   FddpOptions options_;
@@ -164,6 +187,7 @@ class FddpSolver {
   VecX vx_next_, Qx_;
   MatX FxTV_, VFu_, Qxx_, Qxu_, Quu_, W_;
   VecX dx_, xi_, xi_next_, zeta_;
+  std::unique_ptr<SecondTrial> second_;  // made on the first solve with several tasks
   std::unique_ptr<std::atomic<int>[]> ready_;  // per node: 0 pending, 1 differentiated, 2 failed
 };
 
