@@ -181,9 +181,8 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
                work.iteration, work.reference.knots.size(), previous ? " from the previous solution" : "");
   try {
     const model::Robot& robot = robots_.get(work.spec.robot);
-    consensus::WbdStep step = consensus::wbd_step(robot, work.spec, work.reference,
-                                                  consensus::wholebody_options_for(options_, work.continued),
-                                                  options_.warm_start_wholebody ? previous : nullptr, pool_.get());
+    consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, options_, work.continued,
+                                                       options_.warm_start_wholebody ? previous : nullptr, pool_.get());
     const wholebody::SolveResult& s = step.solution.solver;
     answer.usable = step.usable();
     answer.stats = {s.solved(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};

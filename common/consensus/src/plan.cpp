@@ -23,8 +23,8 @@ class LocalWholeBody final : public WholeBodyLevel {
   WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) override {
     const bool ik = options_.planner == PlannerKind::SrbmIk;
     WbdStep step = ik ? ik_step(robot_, spec_, cen.reference, options_.wholebody)
-                      : wbd_step(robot_, spec_, cen.reference, wholebody_options_for(options_, task.continued),
-                                 options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr, executor_);
+                      : wbd_iteration(robot_, spec_, cen.reference, options_, task.continued,
+                                      options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr, executor_);
     const wholebody::SolveResult& s = step.solution.solver;
     WholeBodyOutcome out;
     out.returned = true;

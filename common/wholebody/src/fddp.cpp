@@ -488,6 +488,7 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
     result.expected_decrease = -g;
 
     if (gap <= options_.gap_tolerance && -g <= options_.stop_tolerance) {
+      recalc_iterate();  // data() at the solution, also after a failed line search
       return finish(SolveStatus::Converged,
                     fmt::format("feasible (gaps {:.3g}) and expected decrease {:.3g} <= {:g}", gap,
                                 -g, options_.stop_tolerance));

@@ -176,5 +176,27 @@ TEST(Alternation, AnAnswerOnAnotherTimeGridFailsNamingIt) {
   EXPECT_TRUE(p.trajectory.empty());
 }
 
+// The intermediate budget never fails a plan: a continued solve that stops at it with gaps left
+// goes on to the full budget from where it stopped.
+TEST(Alternation, ACappedWholeBodySolveWithGapsLeftGoesOnToTheFullBudget) {
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
+  const CenStep cen = cen_step(problem, settings(ConsensusPolicy::fixed(3)).centroidal);
+  ASSERT_TRUE(cen.usable()) << cen.result.stats.reason;
+  ConsensusOptions o;
+  o.intermediate_fddp_iterations = 1;
+  o.wholebody.fddp.close_gaps_cost = -1.0;  // no gap-closing rollout at the limit
+  const WbdStep capped = wbd_step(cheetah(), jump(), cen.reference, wholebody_options_for(o, true));
+  ASSERT_FALSE(capped.usable()) << "one FDDP iteration closed the warm start's gaps: the case is not exercised";
+  const WbdStep step = wbd_iteration(cheetah(), jump(), cen.reference, o, true);
+  EXPECT_TRUE(step.usable()) << step.solution.solver.message;
+  EXPECT_GT(step.solution.solver.iterations, 1);
+  EXPECT_GE(step.seconds, capped.seconds * 0.5);  // both solves are counted
+  // Not continued: the full budget from the start, the same plan as wbd_step's.
+  const WbdStep last = wbd_iteration(cheetah(), jump(), cen.reference, o, false);
+  const WbdStep direct = wbd_step(cheetah(), jump(), cen.reference, o.wholebody);
+  EXPECT_EQ(last.solution.solver.iterations, direct.solution.solver.iterations);
+  EXPECT_EQ(last.solution.solver.cost, direct.solution.solver.cost);
+}
+
 }  // namespace
 }  // namespace mato::consensus

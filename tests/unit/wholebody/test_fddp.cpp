@@ -440,26 +440,32 @@ TEST(FddpBadInput, WrongSizesAreErrors) {
   EXPECT_THROW(ShootingProblem(Eigen::Vector2d::Zero(), {faulty}, faulty), Error);
 }
 
-// On several tasks the line search rolls two step lengths out at once; it must take the same
-// steps as the serial search, so every iterate is the same to the last bit.
+// On several tasks the line search rolls two step lengths out at once, alpha into the solver's
+// own buffers and alpha f into a second set that is swapped in when only it passes; it must take
+// the same steps as the serial search, so every iterate is the same to the last bit.
 void expect_same_solve(const ShootingProblem& problem, const FddpOptions& options) {
   FddpSolver serial(problem, options);
   const SolveResult a = serial.solve();
   ThreadPool pool(2);
   FddpSolver parallel(problem, options);
   const SolveResult b = parallel.solve({}, {}, pool);
+  const SolveResult again = parallel.solve({}, {}, pool);  // with the buffers the first swapped
   EXPECT_EQ(a.status, b.status);
   ASSERT_EQ(a.log.size(), b.log.size());
-  int partial = 0;
+  int second_trials = 0;  // accepted steps f, f^3, ...: those the second trial found
   for (std::size_t i = 0; i < a.log.size(); ++i) {
     EXPECT_EQ(a.log[i].step, b.log[i].step) << "iteration " << i + 1;
     EXPECT_EQ(a.log[i].accepted, b.log[i].accepted) << "iteration " << i + 1;
     EXPECT_EQ(a.log[i].cost, b.log[i].cost) << "iteration " << i + 1;
-    if (a.log[i].accepted && a.log[i].step < 1.0) ++partial;
+    if (!a.log[i].accepted || a.log[i].step == 1.0) continue;
+    const long halvings = std::lround(std::log(a.log[i].step) / std::log(options.line_search_factor));
+    if (halvings % 2 == 1) ++second_trials;
   }
-  EXPECT_GT(partial, 0) << "no partial step: the two-trial search was not exercised";
+  EXPECT_GT(second_trials, 0) << "no step was taken from the second trial: the swap was not exercised";
   EXPECT_EQ(max_difference(a.xs, b.xs), 0.0);
   EXPECT_EQ(max_difference(a.us, b.us), 0.0);
+  ASSERT_EQ(again.log.size(), a.log.size());
+  EXPECT_EQ(max_difference(again.us, a.us), 0.0);
 }
 
 TEST(Fddp, ParallelLineSearchTakesTheSerialSteps) {
@@ -476,6 +482,7 @@ TEST(Fddp, ParallelLineSearchTakesTheSerialSteps) {
   FddpOptions options;
   options.max_iterations = 50;
   expect_same_solve(*faulty_problem, options);
+  EXPECT_GT(faulty->faults.load(), 0) << "no trial threw or gave NaN";
 }
 
 }  // namespace

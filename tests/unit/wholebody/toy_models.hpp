@@ -1,6 +1,7 @@
 #pragma once
 // Small action models written for the solver tests: a linear-quadratic node (for the Riccati
 // check), a unicycle and a pendulum (nonlinear), and a model that misbehaves on purpose.
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -149,6 +150,7 @@ class FaultyModel final : public ActionModel {
   bool nan_derivatives = false;
   bool wrong_gradient = false;  // reports the cost gradient with the wrong sign
   bool throw_in_derivatives = false;
+  mutable std::atomic<int> faults{0};  // calc calls that threw or gave NaN (from any thread)
 
   explicit FaultyModel(std::shared_ptr<const ActionModel> m)
       : ActionModel(m->state_ptr(), m->nu()), inner(std::move(m)) {}
@@ -156,8 +158,14 @@ class FaultyModel final : public ActionModel {
   void calc(ActionData& d, const ConstVecRef& x, const ConstVecRef& u) const override {
     inner->calc(d, x, u);
     const double size = u.size() > 0 ? u.lpNorm<Eigen::Infinity>() : 0.0;
-    if (size > throw_above) throw std::runtime_error("faulty model: control out of range");
-    if (size > nan_above) d.cost = std::numeric_limits<double>::quiet_NaN();
+    if (size > throw_above) {
+      ++faults;
+      throw std::runtime_error("faulty model: control out of range");
+    }
+    if (size > nan_above) {
+      ++faults;
+      d.cost = std::numeric_limits<double>::quiet_NaN();
+    }
   }
   void calc_diff(ActionData& d, const ConstVecRef& x, const ConstVecRef& u) const override {
     inner->calc_diff(d, x, u);

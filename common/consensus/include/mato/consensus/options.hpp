@@ -73,9 +73,10 @@ struct ConsensusOptions {
   // FDDP iteration budget of a WBD solve that a later iteration continues from (every iteration
   // but the last of a fixed-count policy; 0: the full budget). Its iterate only has to be a
   // dynamically feasible reference for the next CEN solve: the next WBD solve starts from it
-  // and the last one runs to its own stop. The first solves of the zero-g reorientation and the
-  // parkour otherwise take 128-131 iterations, the last 30 on a fraction of a percent of a cost
-  // that the next iteration changes anyway; 100 leaves every Table I residual within 3 % and 60
+  // and the last one runs to its own stop (wbd_iteration: one stopped here with gaps left goes
+  // on to the full budget). The first solves of the parkour and the zero-g reorientation
+  // otherwise take 131 and 134 iterations, the last 30 on a fraction of a percent of a cost that
+  // the next iteration changes anyway; 100 leaves every Table I residual within 3 % and 60
   // would not (zero-g EE 18.2 -> 21.9; docs/consensus.md).
   int intermediate_fddp_iterations = 100;
 };

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mato/centroidal/reference.hpp"
+#include "mato/consensus/options.hpp"
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/trajectory.hpp"
@@ -35,5 +36,14 @@ struct WbdStep {
 WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
                  const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
                  const wholebody::WholeBodySolution* previous = nullptr, wholebody::Executor* executor = nullptr);
+
+// The WBD solve of one alternating iteration as plan() and mato-wbd run it: with the consensus
+// WBD options, and, when `continued` (a later iteration continues from it), stopped at
+// options.intermediate_fddp_iterations; a continued solve that stops there unusable (gaps
+// left) goes on from its last iterate with the full budget, so the cap never fails a plan.
+WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
+                      const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
+                      bool continued, const wholebody::WholeBodySolution* previous = nullptr,
+                      wholebody::Executor* executor = nullptr);
 
 }  // namespace mato::consensus
