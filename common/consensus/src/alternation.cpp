@@ -52,21 +52,18 @@ class Alternation {
     record.cen_solver_iterations = cen->result.stats.iterations;
     keep_centroidal(*cen);
     report(Progress::Stage::Centroidal, record);
-    if (!cen->usable()) {
-      result_.iterations.push_back(record);
-      return stop(PlanStatus::Failed, fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
-                                                  centroidal::to_string(record.cen_status), record.cen_message));
-    }
-    if (cancelled(cancel_)) {
-      result_.iterations.push_back(record);
-      return stop(PlanStatus::Cancelled, fmt::format("cancelled after the centroidal solve of iteration {}", iteration));
-    }
+    if (!cen->usable())
+      return stop(record, PlanStatus::Failed, fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
+                                                          centroidal::to_string(record.cen_status), record.cen_message));
+    if (cancelled(cancel_))
+      return stop(record, PlanStatus::Cancelled,
+                  fmt::format("cancelled after the centroidal solve of iteration {}", iteration));
 
     std::optional<WholeBodyOutcome> wbd;
     // With tolerances any iteration may be the last: only a fixed count says one is not.
     const WholeBodyTask task{iteration, !settings_.policy.tolerances && iteration < settings_.policy.max_iterations};
     if (!guarded(iteration, "whole-body", [&] { wbd = wholebody_.solve(task, *cen); })) {
-      result_.iterations.push_back(record);
+      result_.iterations.push_back(record);  // the CEN half of it
       return false;
     }
     record.wbd_s = wbd->seconds;
@@ -74,19 +71,18 @@ class Alternation {
     record.wbd_message = wbd->message;
     record.wbd_solver_iterations = wbd->solver_iterations;
     if (!wbd->returned) {
-      result_.iterations.push_back(record);
       if (wbd->cancelled)
-        return stop(PlanStatus::Cancelled, fmt::format("cancelled during the whole-body solve of iteration {}", iteration));
-      return stop(PlanStatus::Failed, wbd->reason);
+        return stop(record, PlanStatus::Cancelled,
+                    fmt::format("cancelled during the whole-body solve of iteration {}", iteration));
+      return stop(record, PlanStatus::Failed, wbd->reason);
     }
     record.wbd_ran = true;
     if (!wbd->trajectory.empty()) {
       try {
         record.residuals = motion::consensus_residuals(cen->trajectory, wbd->trajectory);
       } catch (const std::exception& e) {  // e.g. an answer on another time grid
-        result_.iterations.push_back(record);
-        return stop(PlanStatus::Failed, fmt::format("iteration {}: the whole-body trajectory cannot be compared "
-                                                    "with the centroidal one: {}", iteration, e.what()));
+        return stop(record, PlanStatus::Failed, fmt::format("iteration {}: the whole-body trajectory cannot be "
+                                                            "compared with the centroidal one: {}", iteration, e.what()));
       }
       result_.trajectory = std::move(wbd->trajectory);
     }
@@ -132,6 +128,11 @@ class Alternation {
     result_.status = status;
     result_.reason = std::move(reason);
     return false;
+  }
+  // Stops after an iteration that got this far: its record is kept.
+  bool stop(const IterationRecord& record, PlanStatus status, std::string reason) {
+    result_.iterations.push_back(record);
+    return stop(status, std::move(reason));
   }
 
   const centroidal::CentroidalProblem& problem_;

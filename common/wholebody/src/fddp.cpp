@@ -337,8 +337,7 @@ double FddpSolver::line_search(double cost, double g, double h, double& cost_try
     double costs[2] = {0.0, 0.0};
     bool rolled[2] = {false, false};
     executor.parallel_for(n, [&](int i) {
-      const Trial trial = i == 0 ? first_trial() : Trial{second_->data, second_->xs, second_->us, second_->dx};
-      rolled[i] = forward_pass(alphas[i], alphas[i], costs[i], trial);
+      rolled[i] = forward_pass(alphas[i], alphas[i], costs[i], i == 0 ? first_trial() : second_->view());
     });
     // The larger step first: the same step as the serial search.
     if (rolled[0] && acceptable(alphas[0], costs[0])) {
@@ -348,8 +347,7 @@ double FddpSolver::line_search(double cost, double g, double h, double& cost_try
     if (n == 2 && rolled[1] && acceptable(alphas[1], costs[1])) {
       std::swap(xs_try_, second_->xs);
       std::swap(us_try_, second_->us);
-      std::swap(data_.running, second_->data.running);
-      std::swap(data_.terminal, second_->data.terminal);
+      std::swap(data_, second_->data);
       cost_try = costs[1];
       return alphas[1];
     }

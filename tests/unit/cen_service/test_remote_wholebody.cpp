@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "mato/dds/convert_consensus.hpp"
@@ -66,6 +67,21 @@ class RemoteWholeBodyTest : public ::testing::Test {
                            [this](const std::string& worker) { told_.push_back(worker); });
   }
 
+  // Solves iteration 1 while another thread cancels the plan after `delay`; the outcome and
+  // how long the solve took.
+  std::pair<consensus::WholeBodyOutcome, double> solve_cancelled_after(std::chrono::milliseconds delay) {
+    RemoteWholeBody remote = level();
+    std::thread canceller([&] {
+      std::this_thread::sleep_for(delay);
+      *job_.cancel = true;
+    });
+    const Nanoseconds start = monotonic_ns();
+    consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
+    const double seconds = to_seconds(monotonic_ns() - start);
+    canceller.join();
+    return {std::move(out), seconds};
+  }
+
   // Waits for the reference of (plan 7, iteration) on DDS, as a worker would.
   std::optional<dds::CentroidalWork> receive(std::uint32_t iteration) {
     const Nanoseconds end = monotonic_ns() + 20 * kSecond;
@@ -101,32 +117,18 @@ TEST_F(RemoteWholeBodyTest, NoFreeWorkerEndsTheWaitWithAReason) {
 
 TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForAWorker) {
   config_.worker_wait = 30.0;
-  RemoteWholeBody remote = level();
-  std::thread canceller([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    *job_.cancel = true;
-  });
-  const Nanoseconds start = monotonic_ns();
-  const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
-  canceller.join();
+  const auto [out, seconds] = solve_cancelled_after(std::chrono::milliseconds(200));
   EXPECT_TRUE(out.cancelled);
   EXPECT_FALSE(out.returned);
-  EXPECT_LT(to_seconds(monotonic_ns() - start), 5.0);  // not the 30 s worker wait
+  EXPECT_LT(seconds, 5.0);  // not the 30 s worker wait
 }
 
 TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForTheAnswer) {
   workers_.heard(idle_worker("busy-wbd"), monotonic_ns());
-  RemoteWholeBody remote = level();
-  std::thread canceller([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    *job_.cancel = true;
-  });
-  const Nanoseconds start = monotonic_ns();
-  const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
-  canceller.join();
+  const auto [out, seconds] = solve_cancelled_after(std::chrono::milliseconds(300));
   EXPECT_TRUE(out.cancelled);
   EXPECT_FALSE(out.returned);
-  EXPECT_LT(to_seconds(monotonic_ns() - start), 5.0);  // not the 60 s answer timeout
+  EXPECT_LT(seconds, 5.0);  // not the 60 s answer timeout
   EXPECT_EQ(told_, (std::vector<std::string>{"", "busy-wbd"}));  // it was sent before the cancel
 }
 

@@ -155,6 +155,7 @@ class FddpSolver {
   // A second trial's own buffers, for two step lengths evaluated at once on two tasks.
   struct SecondTrial {
     explicit SecondTrial(const ShootingProblem& problem);
+    Trial view() { return {data, xs, us, dx}; }
     ProblemData data;
     std::vector<VecX> xs, us;
     VecX dx;
