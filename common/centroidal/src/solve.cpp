@@ -78,6 +78,21 @@ const char* ipopt_name(Ipopt::ApplicationReturnStatus status) {
   return "unknown";
 }
 
+// MUMPS's ICNTL(7) codes (1, an ordering given by the caller, is not offered by Ipopt).
+int mumps_pivot_order(SolverSettings::Ordering ordering) {
+  using O = SolverSettings::Ordering;
+  switch (ordering) {
+    case O::Amd: return 0;
+    case O::Amf: return 2;
+    case O::Scotch: return 3;
+    case O::Pord: return 4;
+    case O::Metis: return 5;
+    case O::Qamd: return 6;
+    case O::Automatic: return 7;
+  }
+  return 7;
+}
+
 void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
   o.SetStringValue("sb", "yes");  // no banner
   o.SetIntegerValue("print_level", s.print_level);
@@ -94,6 +109,7 @@ void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
   // touching that at every factorisation took a third (twisting jump) to a half (parkour) of the
   // CPU time. 100 % extra is plenty; if MUMPS ever runs short, Ipopt raises it and refactorises.
   o.SetIntegerValue("mumps_mem_percent", 100);
+  o.SetIntegerValue("mumps_pivot_order", mumps_pivot_order(s.ordering));
   o.SetStringValue("hessian_approximation", "exact");
   o.SetStringValue("nlp_scaling_method", "user-scaling");
   o.SetIntegerValue("max_iter", s.max_iterations);

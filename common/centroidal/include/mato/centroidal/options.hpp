@@ -62,8 +62,15 @@ struct SolverSettings {
   // perturbation of it), with forward differences of step 1e-7 (relative); results in the log.
   enum class DerivativeTest { None, FirstOrder, SecondOrder };
   DerivativeTest derivative_test = DerivativeTest::None;
-  // Barrier parameter to restart from when warm-starting from a previous solution.
+  // Barrier parameter to restart from when warm-starting from a previous solution. Ipopt reads
+  // it only with the monotone strategy; the adaptive one chooses its own (measured: the warm
+  // solves' iteration counts are the same for 1e-3 to 1e-8).
   double warm_start_mu = 1e-4;
+  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). SCOTCH
+  // factorises the canter's about a quarter faster than Automatic, which picks METIS here, and
+  // is no slower on the other motions (docs/centroidal.md, "Ipopt options").
+  enum class Ordering { Automatic, Amd, Amf, Scotch, Pord, Metis, Qamd };
+  Ordering ordering = Ordering::Scotch;
 };
 
 struct CentroidalOptions {
