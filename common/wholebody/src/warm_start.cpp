@@ -1,5 +1,6 @@
 #include "mato/wholebody/warm_start.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -10,6 +11,8 @@
 
 #include "mato/core/error.hpp"
 #include "mato/model/autodiff.hpp"
+#include "mato/model/jacobian.hpp"
+#include "mato/model/kinematics.hpp"
 
 namespace mato::wholebody {
 
@@ -193,6 +196,28 @@ VecX holding_torques(const model::Model& m, model::Data& data, const VecX& q, co
   return model::rnea(m, data, q, v, a, f).tail(m.nv - 6);
 }
 
+// Joint rates that keep the feet in contact at t = 0 at rest while the base moves with
+// base_velocity (world linear, world angular): J_c,joints qd = -J_c,base v_base over the stance
+// feet, least norm, so legs in swing get zero rates. Zero rates would make every stance foot
+// slide with the base, which no contact step can undo (the contact holds accelerations, not
+// velocities): the canter's first whole-body knots then carried defects of 20-30.
+VecX stance_joint_rates(const model::Model& m, const std::array<model::FrameIndex, kNumLegs>& feet, const VecX& q,
+                        const Vec6& base_velocity, const motion::ContactSet& contacts) {
+  const int stance = motion::count(contacts);
+  if (stance == 0 || base_velocity.isZero(0.0)) return VecX::Zero(kNumJoints);
+  model::Data data(m);
+  model::forward_kinematics(m, data, q);
+  MatX J = MatX::Zero(3 * stance, m.nv);
+  int row = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!contacts[static_cast<std::size_t>(leg)]) continue;
+    model::frame_point_jacobian(m, data, feet[static_cast<std::size_t>(leg)], J.middleRows(row, 3));
+    row += 3;
+  }
+  const VecX rhs = -J.leftCols<6>() * base_velocity;
+  return J.rightCols(kNumJoints).completeOrthogonalDecomposition().solve(rhs);
+}
+
 }  // namespace
 
 VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
@@ -242,6 +267,8 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
   x.head(m.nq) = q;
   if (spec.initial.linear_velocity) x.segment<3>(m.nq) = *spec.initial.linear_velocity;
   if (spec.initial.angular_velocity) x.segment<3>(m.nq + 3) = *spec.initial.angular_velocity;
+  x.tail(kNumJoints) =
+      stance_joint_rates(m, robot.foot_frames, q, x.segment<6>(m.nq), spec.contacts_at_knot(0));
   return x;
 }
 

@@ -183,6 +183,35 @@ TEST(InitialState, PutsTheFeetOnTheSpecsFootholds) {
   }
 }
 
+// The canter starts at 1 m/s with HR and HL in stance and FR, FL in swing: the stance feet are
+// at rest (their velocity from the kinematic recursion, not from the Jacobian the rates were
+// solved with), the swing legs' joints do not move, and the base keeps the spec's velocity.
+TEST(InitialState, HoldsTheStanceFeetStillUnderAMovingBase) {
+  const model::Robot& robot = test::mini_cheetah();
+  motion::MotionSpec spec = motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/canter.yaml", MATO_DEPLOY_DIR "/robots");
+  spec.initial.angular_velocity = Vec3(0.1, -0.2, 0.3);  // a turning base too
+  const VecX x0 = initial_state(robot, spec);
+  const model::Model& m = robot.model;
+  const VecX q = x0.head(m.nq), v = x0.tail(m.nv);
+  EXPECT_EQ(v.head<3>(), *spec.initial.linear_velocity);
+  EXPECT_EQ(v.segment<3>(3), *spec.initial.angular_velocity);
+  model::Data data(m);
+  model::forward_kinematics(m, data, q, v);
+  const motion::ContactSet contacts = spec.contacts_at_knot(0);
+  ASSERT_EQ(motion::count(contacts), 2);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 foot_velocity = model::frame_velocity(m, data, robot.foot_frames[leg]).linear;
+    const VecX leg_rates = v.segment<3>(6 + 3 * leg);
+    if (contacts[static_cast<std::size_t>(leg)]) {
+      EXPECT_LT(foot_velocity.norm(), 1e-9) << "stance leg " << leg;
+      EXPECT_GT(leg_rates.norm(), 1.0) << "stance leg " << leg;  // the legs do sweep back
+    } else {
+      EXPECT_LT(leg_rates.norm(), 1e-12) << "swing leg " << leg;
+      EXPECT_GT(foot_velocity.norm(), 0.9) << "swing leg " << leg;  // carried by the base
+    }
+  }
+}
+
 TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
   const model::Robot& robot = test::mini_cheetah();
   const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));

@@ -54,7 +54,8 @@ struct InitialGuess {
 // x0 = [q; v] from the spec's initial pose: base position and rpy; joints given, or fitted to
 // the initial footholds (foot-sphere centres above them on the terrain; foot_radius above them
 // where there is no terrain), or the standing pose;
-// base velocities as given (zero otherwise), joint rates zero.
+// base velocities as given (zero otherwise); joint rates that hold the feet in contact at t = 0
+// still (least norm: zero for the legs in swing, and for all when the base is at rest).
 VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec);
 
 InitialGuess standing_guess(const WholeBodyProblem& problem);
