@@ -96,32 +96,45 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
 
   // The controller dies (its last command recognisable by its torques).
   stream.stop_with_last_command();
-  std::optional<Nanoseconds> last_in_force, damped_at;
+  // Each change is seen at the first state that shows it; it happened after the state before
+  // that one (states can be lost on the best-effort topic when the machine is loaded).
+  std::optional<Nanoseconds> last_in_force, damped_at, previous, before_in_force, before_damped;
   double lowest = standing_height;
   const Nanoseconds deadline = monotonic_ns() + 20 * kSecond;
   while (!damped_at && monotonic_ns() < deadline) {
     states.wait_for_data(10'000'000);
     for (auto& received : states.take_valid(64)) {
       const dds::RobotStateData s = dds::from_msg(received.data.get());
-      if (!last_in_force && s.tau == CommandStream::last_torque()) last_in_force = s.sim_time;
+      if (!last_in_force && s.tau == CommandStream::last_torque()) {
+        last_in_force = s.sim_time;
+        before_in_force = previous;
+      }
       // The last command holds (tau exactly its feed-forward) until the drives change over.
       if (last_in_force && !damped_at && s.tau != CommandStream::last_torque()) {
         damped_at = s.sim_time;
+        before_damped = previous;
         EXPECT_TRUE(damping(s)) << "after the last command, damping";
       }
+      previous = s.sim_time;
       lowest = std::min(lowest, s.q[2]);
       latest = s;
     }
   }
   ASSERT_TRUE(last_in_force) << "the last command never showed in the torques";
   ASSERT_TRUE(damped_at) << "the drives never damped after the commands stopped";
+  ASSERT_TRUE(before_in_force && before_damped) << "no state before the changes";
   const double after = to_seconds(*damped_at - *last_in_force);
-  std::printf("damping %.3f s of sim time after the last command came into force (timeout %.3f s)\n", after,
-              kCommandTimeout);
-  // Exactly the timeout, to a step (the command counts from the step before it shows); the
-  // margin of 5 steps only covers states lost on the best-effort topic.
-  EXPECT_GE(after, kCommandTimeout - 0.005);
-  EXPECT_LE(after, kCommandTimeout + 0.005);
+  // What the states seen allow: the command came into force after before_in_force and damping
+  // began after before_damped.
+  const double shortest = to_seconds(*before_damped - *last_in_force);
+  const double longest = to_seconds(*damped_at - *before_in_force);
+  std::printf("damping %.3f s of sim time after the last command came into force (seen: between %.3f and %.3f s; "
+              "timeout %.3f s)\n", after, shortest, longest, kCommandTimeout);
+  // Exactly the timeout, to a step (the command counts from the step before it shows).
+  constexpr double kStep = 0.001;
+  EXPECT_GE(kCommandTimeout, shortest - kStep);
+  EXPECT_LE(kCommandTimeout, longest + kStep);
+  EXPECT_LE(longest - shortest, 0.02) << "too many states lost to judge the timeout";
   status = op.wait([](const mato_msg_SimStatus& s) { return s.drives == mato_msg_SIM_DRIVES_DAMPING; }, 10 * kSecond);
   ASSERT_TRUE(status);
   EXPECT_TRUE(status->command_timed_out);
