@@ -12,7 +12,12 @@
 #include "user_signals.hpp"
 
 int main(int argc, char** argv) {
-  mato::service::block_user_signals();  // the operator signals, before DDS starts its threads
+  // The operator signals, before DDS starts its threads; a failure is one line and exit 1.
+  if (const int status = mato::service::run_or_fail("mato-mpc", [] {
+        mato::service::block_user_signals();
+        return 0;
+      }))
+    return status;
 
   mato::service::CommandLine command_line("mato-mpc: online controller (RobotState + Trajectory in, JointCommand out)",
                                           "mato-mpc");

@@ -43,9 +43,10 @@ TEST(FlightZeroGravity, FullCentroidalMpcTurnsTheTrunkNinetyDegrees) {
   // The plan is physical (mato::wholebody's momentum-conserving flight step): h = 0 throughout.
   EXPECT_LT(plan_momentum, 0.02);
   // The simulator should conserve it too (a check of the setup); A(q) v leaves out the rotors'
-  // momentum (the armature), which the simulator has: hence not exactly zero. With this plan
-  // (joint rates up to ~70 rad/s) the simulated robot gains |L_z| ~ 0.11 and turns back after
-  // the plan's end (about 81 deg at the end, 70 deg 0.5 s later): a simulator / tracking issue.
+  // momentum (the armature), which the simulator has: hence not exactly zero. With the shipped
+  // plan (2026-12-15: joint rates up to ~27 rad/s) the simulated robot's |L_z| stays under 0.03
+  // and it ends 0.5 s after the plan at about 81 deg (plan 81.5). A plan that swung the legs at
+  // ~58 rad/s reached |L_z| 0.10 and turned back to 76 deg after the plan's end.
   EXPECT_LT(robot_momentum, 0.05);
   EXPECT_NEAR(t.yaw_at_plan_end * kDeg, 90.0, 10.0);
 }
