@@ -28,8 +28,10 @@ WbdWorker::WbdWorker(const WorkerConfig& config, dds::Participant& participant)
       reference_reader_(participant, dds::topics::centroidal_reference),
       answer_writer_(participant, dds::topics::wholebody_reference),
       status_writer_(participant, dds::topics::worker_status) {
-  spdlog::info("mato-wbd: worker '{}' on domain {}, robots in {}, {} thread(s)", name_, participant.domain_id(),
-               robots_.directory(), config_.threads);
+  spdlog::info("mato-wbd: worker '{}' on domain {}, robots in {}, {} thread(s), FDDP budget {} ({} when continued)",
+               name_, participant.domain_id(), robots_.directory(), config_.threads,
+               config_.consensus.wholebody.fddp.max_iterations,
+               consensus::wholebody_options_for(config_.consensus, true).fddp.max_iterations);
   solver_ = std::thread([this] { solver_main(); });
 }
 
@@ -181,8 +183,9 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
                work.iteration, work.reference.knots.size(), previous ? " from the previous solution" : "");
   try {
     const model::Robot& robot = robots_.get(work.spec.robot);
-    consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, options_, work.continued,
-                                                       options_.warm_start_wholebody ? previous : nullptr, pool_.get());
+    consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, config_.consensus, work.continued,
+                                                       config_.consensus.warm_start_wholebody ? previous : nullptr,
+                                                       pool_.get());
     const wholebody::SolveResult& s = step.solution.solver;
     answer.usable = step.usable();
     answer.stats = {s.solved(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};

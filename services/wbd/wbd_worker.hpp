@@ -66,7 +66,6 @@ class WbdWorker {
   WorkerConfig config_;
   std::string name_;
   planning::RobotCatalog robots_;  // solver thread only
-  consensus::ConsensusOptions options_;
   std::unique_ptr<wholebody::ThreadPool> pool_;
 
   dds::Participant& participant_;

@@ -7,9 +7,30 @@
 
 namespace mato::wbd_service {
 
+namespace {
+
+constexpr int kMaxFddpIterations = 100000;
+
+void read_solver(const YamlNode& solver, consensus::ConsensusOptions& o) {
+  solver.expect_only_keys({"fddp_iterations", "intermediate_fddp_iterations", "warm_start"});
+  if (auto node = solver.find("fddp_iterations")) {
+    o.wholebody.fddp.max_iterations = node->as<int>();
+    if (o.wholebody.fddp.max_iterations < 1 || o.wholebody.fddp.max_iterations > kMaxFddpIterations)
+      node->fail_here("must be in 1..{}", kMaxFddpIterations);
+  }
+  if (auto node = solver.find("intermediate_fddp_iterations")) {
+    o.intermediate_fddp_iterations = node->as<int>();
+    if (o.intermediate_fddp_iterations < 0 || o.intermediate_fddp_iterations > kMaxFddpIterations)
+      node->fail_here("must be in 0..{} (0: the full budget)", kMaxFddpIterations);
+  }
+  if (auto node = solver.find("warm_start")) o.warm_start_wholebody = node->as<bool>();
+}
+
+}  // namespace
+
 WorkerConfig load_worker_config(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path);
-  root.expect_only_keys({"robots", "worker", "heartbeat_period", "threads", "warm_start_plans", "dds"});
+  root.expect_only_keys({"robots", "worker", "heartbeat_period", "threads", "warm_start_plans", "solver", "dds"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   WorkerConfig c;
   if (auto robots = root.find("robots")) {
@@ -29,6 +50,7 @@ WorkerConfig load_worker_config(const std::string& path) {
     c.warm_start_plans = node->as<int>();
     if (c.warm_start_plans < 0 || c.warm_start_plans > 1000) node->fail_here("must be in 0..1000");
   }
+  if (auto solver = root.find("solver")) read_solver(*solver, c.consensus);
   if (auto dds = root.find("dds")) c.dds = dds::DomainConfig::from_yaml(*dds, dir);
   return c;
 }
@@ -40,6 +62,8 @@ void validate(const WorkerConfig& c) {
   ensure(c.threads >= 1, "mato-wbd: threads must be at least 1");
   ensure(c.warm_start_plans >= 0, "mato-wbd: warm_start_plans must not be negative");
   ensure(c.worker.size() < 64, "mato-wbd: worker name '{}' is longer than 63 characters", c.worker);
+  ensure(c.consensus.wholebody.fddp.max_iterations >= 1, "mato-wbd: solver.fddp_iterations must be at least 1");
+  consensus::wholebody_options_for(c.consensus, true);  // the intermediate budget
 }
 
 }  // namespace mato::wbd_service

@@ -3,6 +3,7 @@
 // the defaults, the command line the file, the environment (MATO_DOMAIN_ID) the DDS domain.
 #include <string>
 
+#include "mato/consensus/options.hpp"
 #include "mato/dds/domain.hpp"
 
 namespace mato::wbd_service {
@@ -13,6 +14,9 @@ struct WorkerConfig {
   double heartbeat_period = 0.5;  // s
   int threads = 1;
   int warm_start_plans = 4;
+  // The WBD half of the consensus options, as mato plan --local runs it unless the file's
+  // `solver:` section changes the FDDP budgets or the warm start.
+  consensus::ConsensusOptions consensus;
   dds::DomainConfig dds = dds::DomainConfig::from_environment();
 };
 
