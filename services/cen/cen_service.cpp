@@ -244,9 +244,8 @@ void CenService::run_plan(const PlanJob& job) {
   const std::uint64_t id = job.plan_id;
   const motion::MotionSpec& spec = job.spec;
   const Nanoseconds started = monotonic_ns();
-  const consensus::ConsensusOptions defaults;
-  consensus::AlternationSettings settings{defaults.centroidal, consensus::ConsensusPolicy::from_spec(spec),
-                                          defaults.warm_start_centroidal};
+  consensus::AlternationSettings settings = consensus::alternation_settings(consensus::ConsensusOptions());
+  settings.policy = consensus::ConsensusPolicy::from_spec(spec);
   if (config_.tolerances)
     settings.policy = consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations);
   PlanProgress p;

@@ -23,6 +23,7 @@ class Alternation {
 
   PlanResult run() {
     check_policy(settings_.policy);
+    centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal, true);  // fails before any solve
     for (int iteration = 1;; ++iteration) {
       if (!iterate(iteration)) break;
       if (!another_iteration(settings_.policy, iteration, result_.iterations.back().residuals)) {
@@ -40,9 +41,13 @@ class Alternation {
     IterationRecord record;
     record.iteration = iteration;
     report(Progress::Stage::Starting, record);
+    // With tolerances any iteration may be the last: only a fixed count says one is not.
+    const bool continued = !settings_.policy.tolerances && iteration < settings_.policy.max_iterations;
+    const centroidal::CentroidalOptions cen_options =
+        centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal, continued);
     std::optional<CenStep> cen;
     if (!guarded(iteration, "centroidal", [&] {
-          cen = cen_step(problem_, settings_.centroidal, feedback_ ? &*feedback_ : nullptr,
+          cen = cen_step(problem_, cen_options, feedback_ ? &*feedback_ : nullptr,
                          settings_.warm_start_centroidal && cen_ ? &cen_->result : nullptr);
         }))
       return false;
@@ -60,8 +65,7 @@ class Alternation {
                   fmt::format("cancelled after the centroidal solve of iteration {}", iteration));
 
     std::optional<WholeBodyOutcome> wbd;
-    // With tolerances any iteration may be the last: only a fixed count says one is not.
-    const WholeBodyTask task{iteration, !settings_.policy.tolerances && iteration < settings_.policy.max_iterations};
+    const WholeBodyTask task{iteration, continued};
     if (!guarded(iteration, "whole-body", [&] { wbd = wholebody_.solve(task, *cen); })) {
       result_.iterations.push_back(record);  // the CEN half of it
       return false;
@@ -147,6 +151,16 @@ class Alternation {
 };
 
 }  // namespace
+
+AlternationSettings alternation_settings(const ConsensusOptions& options) {
+  AlternationSettings s{options.centroidal, options.policy, options.warm_start_centroidal,
+                        options.intermediate_centroidal};
+  if (options.planner == PlannerKind::SrbmIk) {
+    s.centroidal.ellipsoid = false;  // a single rigid body with the constant I_crb(q0)
+    s.policy = ConsensusPolicy::hierarchical();
+  }
+  return s;
+}
 
 PlanResult alternate(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
                      WholeBodyLevel& wholebody, const ProgressCallback& progress, const std::atomic<bool>* cancel) {

@@ -41,6 +41,22 @@ wholebody::WholeBodyOptions consensus_wholebody_options() {
 
 ConsensusOptions::ConsensusOptions() : wholebody(consensus_wholebody_options()) {}
 
+centroidal::CentroidalOptions centroidal_options_for(const centroidal::CentroidalOptions& options,
+                                                     const IntermediateCentroidal& intermediate, bool continued) {
+  const auto check = [](double value, const char* name) {
+    ensure(std::isfinite(value) && value > 0.0, "consensus options: intermediate_centroidal.{} is {}, must be finite "
+           "and positive", name, value);
+  };
+  check(intermediate.tolerance, "tolerance");
+  check(intermediate.constraint_tolerance, "constraint_tolerance");
+  centroidal::CentroidalOptions o = options;
+  if (continued && intermediate.enabled) {
+    o.solver.tolerance = std::max(o.solver.tolerance, intermediate.tolerance);
+    o.solver.constraint_tolerance = std::max(o.solver.constraint_tolerance, intermediate.constraint_tolerance);
+  }
+  return o;
+}
+
 wholebody::WholeBodyOptions wholebody_options_for(const ConsensusOptions& options, bool continued) {
   ensure(options.intermediate_fddp_iterations >= 0, "consensus options: intermediate_fddp_iterations is {}, must be "
          "at least 0 (0: the full budget)", options.intermediate_fddp_iterations);

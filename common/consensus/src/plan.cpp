@@ -48,16 +48,6 @@ class LocalWholeBody final : public WholeBodyLevel {
   std::optional<wholebody::WholeBodySolution> previous_;  // the last WBD solution (warm start)
 };
 
-// The settings the chosen planner actually runs with.
-AlternationSettings settings_for(const ConsensusOptions& options) {
-  AlternationSettings s{options.centroidal, options.policy, options.warm_start_centroidal};
-  if (options.planner == PlannerKind::SrbmIk) {
-    s.centroidal.ellipsoid = false;  // a single rigid body with the constant I_crb(q0)
-    s.policy = ConsensusPolicy::hierarchical();
-  }
-  return s;
-}
-
 }  // namespace
 
 PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options,
@@ -66,7 +56,7 @@ PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const
   wholebody_options_for(options, true);  // a bad intermediate budget fails before any solve
   ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the planner was given robot '{}'",
          spec.name, spec.robot, robot.config.robot);
-  const AlternationSettings settings = settings_for(options);
+  const AlternationSettings settings = alternation_settings(options);
   const centroidal::CentroidalProblem problem = centroidal::make_problem(spec, robot);
   LocalWholeBody wholebody(robot, spec, options, executor);
   PlanResult result = alternate(problem, settings, wholebody, progress, cancel);

@@ -5,6 +5,7 @@
 // hand is test_consensus_twisting_jump's.)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <vector>
@@ -38,10 +39,7 @@ const motion::MotionSpec& jump() {
 }
 const model::Robot& cheetah() { return test::robot("mini_cheetah"); }
 
-AlternationSettings settings(ConsensusPolicy policy) {
-  const ConsensusOptions o = test::options(policy);
-  return {o.centroidal, o.policy, o.warm_start_centroidal};
-}
+AlternationSettings settings(ConsensusPolicy policy) { return alternation_settings(test::options(policy)); }
 
 PlanResult run(ScriptedLevel& level, ConsensusPolicy policy = ConsensusPolicy::hierarchical(),
                const std::atomic<bool>* cancel = nullptr) {
@@ -129,6 +127,51 @@ TEST(Alternation, OnlyAFixedCountSaysALaterIterationContinues) {
   ASSERT_EQ(b.status, PlanStatus::Done) << b.reason;
   EXPECT_EQ(until.iterations, (std::vector<int>{1, 2}));
   EXPECT_EQ(until.continued, (std::vector<bool>{false, false}));
+}
+
+// The first of two fixed iterations is continued: its CEN solve runs at the intermediate
+// tolerances (the same Ipopt iterations as that solve on its own, fewer than at the final ones);
+// the last runs at the final tolerances.
+TEST(Alternation, AContinuedCentroidalSolveStopsAtTheIntermediateTolerances) {
+  ScriptedLevel level([](int, const CenStep& cen) { return echo(cen); });
+  const PlanResult p = run(level, ConsensusPolicy::fixed(2));
+  ASSERT_EQ(p.status, PlanStatus::Done) << p.reason;
+  const AlternationSettings s = settings(ConsensusPolicy::fixed(2));
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
+  const CenStep loose = cen_step(problem, centroidal_options_for(s.centroidal, s.intermediate_centroidal, true),
+                                 nullptr, nullptr);
+  const CenStep tight = cen_step(problem, s.centroidal, nullptr, nullptr);
+  EXPECT_EQ(p.iterations[0].cen_solver_iterations, loose.result.stats.iterations);
+  EXPECT_LT(loose.result.stats.iterations, tight.result.stats.iterations);
+  EXPECT_LE(tight.result.stats.constraint_violation, s.centroidal.solver.constraint_tolerance);
+  // The last solve, from the first one and tracking the echo's feedback: the final tolerances.
+  const centroidal::WholeBodyReference feedback = centroidal_feedback(loose.trajectory, cheetah(), jump());
+  const CenStep last = cen_step(problem, s.centroidal, &feedback, &loose.result);
+  EXPECT_EQ(p.iterations[1].cen_solver_iterations, last.result.stats.iterations);
+  EXPECT_LE(last.result.stats.constraint_violation, s.centroidal.solver.constraint_tolerance);
+}
+
+TEST(Alternation, IntermediateCentroidalTolerancesOnlyLoosen) {
+  centroidal::CentroidalOptions final_options;
+  final_options.solver.tolerance = 1e-6;
+  final_options.solver.constraint_tolerance = 1e-3;  // looser than the intermediate 1e-5: kept
+  const IntermediateCentroidal intermediate;
+  const centroidal::CentroidalOptions c = centroidal_options_for(final_options, intermediate, true);
+  EXPECT_EQ(c.solver.tolerance, intermediate.tolerance);
+  EXPECT_EQ(c.solver.constraint_tolerance, 1e-3);
+  const centroidal::CentroidalOptions last = centroidal_options_for(final_options, intermediate, false);
+  EXPECT_EQ(last.solver.tolerance, 1e-6);
+  IntermediateCentroidal off;
+  off.enabled = false;
+  EXPECT_EQ(centroidal_options_for(final_options, off, true).solver.tolerance, 1e-6);
+  IntermediateCentroidal bad;
+  bad.constraint_tolerance = std::nan("");
+  try {
+    centroidal_options_for(final_options, bad, false);
+    ADD_FAILURE() << "a NaN tolerance was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("intermediate_centroidal.constraint_tolerance"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Alternation, ALevelThatThrowsFailsThePlan) {

@@ -38,7 +38,8 @@ struct WholeBodyOutcome {
 struct WholeBodyTask {
   int iteration = 1;       // 1-based
   // A later iteration continues from this solve (a fixed-count policy, not its last iteration):
-  // it may stop early (ConsensusOptions::intermediate_fddp_iterations).
+  // it may stop early (ConsensusOptions::intermediate_fddp_iterations), as the iteration's CEN
+  // solve did (ConsensusOptions::intermediate_centroidal).
   bool continued = false;
 };
 
@@ -54,7 +55,11 @@ struct AlternationSettings {
   centroidal::CentroidalOptions centroidal;
   ConsensusPolicy policy;
   bool warm_start_centroidal = true;          // CEN of iteration k+1 starts from that of k
+  IntermediateCentroidal intermediate_centroidal;  // CEN solves a later iteration continues from
 };
+
+// The settings ConsensusOptions stand for (SRBM+IK: one iteration, ellipsoid off).
+AlternationSettings alternation_settings(const ConsensusOptions& options);
 
 // Runs iterations until the policy stops (Done), a solve fails (Failed) or `cancel` (may be
 // null; read between solves) is set (Cancelled). `progress` (may be empty) is called on the

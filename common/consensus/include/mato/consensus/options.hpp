@@ -59,6 +59,24 @@ const char* to_string(PlannerKind kind);
 // (MotionOptions::wholebody_tracking): the zero-g reorientation keeps swing feet at 1e3.
 wholebody::WholeBodyOptions consensus_wholebody_options();
 
+// Ipopt tolerances (tol, constr_viol_tol) of a CEN solve that a later iteration continues from:
+// every iteration but the last of a fixed count, as for the WBD's intermediate_fddp_iterations.
+// Its solution is only the reference the next WBD solve tracks and the warm start of the next
+// CEN solve; the last CEN solve, whose trajectory the residuals and the plan compare, keeps
+// centroidal.solver's 1e-6 / 1e-8. Measured (docs/consensus.md): Ipopt iterations of the three
+// solves twisting jump 61 -> 46, canter 54 -> 48, zero-g 49 -> 40, every residual within 2 %.
+struct IntermediateCentroidal {
+  bool enabled = true;
+  double tolerance = 1e-4;             // Ipopt tol (scaled KKT error)
+  double constraint_tolerance = 1e-5;  // Ipopt constr_viol_tol (absolute)
+};
+
+// The CEN options of one solve: `continued` loosens the Ipopt tolerances to `intermediate`'s
+// (never tightens them). Throws mato::Error when an intermediate tolerance is not finite and
+// positive.
+centroidal::CentroidalOptions centroidal_options_for(const centroidal::CentroidalOptions& options,
+                                                     const IntermediateCentroidal& intermediate, bool continued);
+
 struct ConsensusOptions {
   ConsensusOptions();  // wholebody = consensus_wholebody_options(), the rest as written here
 
@@ -79,6 +97,7 @@ struct ConsensusOptions {
   // the next iteration changes anyway; 100 leaves every Table I residual within 3 % and 60
   // would not (zero-g EE 18.2 -> 21.9; docs/consensus.md).
   int intermediate_fddp_iterations = 100;
+  IntermediateCentroidal intermediate_centroidal;
 };
 
 // The WBD options of one solve: `continued` (a later iteration continues from it) caps its
