@@ -98,7 +98,8 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
   stream.stop_with_last_command();
   // Each change is seen at the first state that shows it; it happened after the state before
   // that one (states can be lost on the best-effort topic when the machine is loaded).
-  std::optional<Nanoseconds> last_in_force, damped_at, previous, before_in_force, before_damped;
+  std::optional<Nanoseconds> last_in_force, damped_at, before_in_force, before_damped;
+  std::optional<Nanoseconds> previous = latest->sim_time;  // the newest state before the stop
   double lowest = standing_height;
   const Nanoseconds deadline = monotonic_ns() + 20 * kSecond;
   while (!damped_at && monotonic_ns() < deadline) {

@@ -118,9 +118,12 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   const PlanResult& p = alternating().plan;
   ASSERT_EQ(p.iterations.size(), 3u);
   for (int i = 0; i < 3; ++i) {
-    CenStep c = cen_step(problem, o.centroidal, wbd ? &wbd->feedback : nullptr, cen ? &cen->result : nullptr);
+    const bool continued = i < 2;  // a later iteration continues from the first two
+    CenStep c = cen_step(problem, centroidal_options_for(o.centroidal, o.intermediate_centroidal, continued),
+                         wbd ? &wbd->feedback : nullptr, cen ? &cen->result : nullptr);
     ASSERT_TRUE(c.usable()) << c.result.stats.reason;
-    WbdStep w = wbd_step(robot, s, c.reference, o.wholebody, wbd ? &wbd->solution : nullptr, &pool);
+    WbdStep w = wbd_step(robot, s, c.reference, wholebody_options_for(o, continued), wbd ? &wbd->solution : nullptr,
+                         &pool);
     ASSERT_TRUE(w.usable()) << w.solution.solver.message;
     ASSERT_EQ(w.feedback.knots.size(), static_cast<std::size_t>(problem.knots));
     const motion::ConsensusResiduals r = residuals(c, w), expected = p.iterations[static_cast<std::size_t>(i)].residuals;
