@@ -244,10 +244,11 @@ void CenService::run_plan(const PlanJob& job) {
   const std::uint64_t id = job.plan_id;
   const motion::MotionSpec& spec = job.spec;
   const Nanoseconds started = monotonic_ns();
-  consensus::AlternationSettings settings = consensus::alternation_settings(consensus::ConsensusOptions());
-  settings.policy = consensus::ConsensusPolicy::from_spec(spec);
-  if (config_.tolerances)
-    settings.policy = consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations);
+  consensus::ConsensusOptions options;
+  options.policy = config_.tolerances
+                       ? consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations)
+                       : consensus::ConsensusPolicy::from_spec(spec);
+  const consensus::AlternationSettings settings = consensus::alternation_settings(options);
   PlanProgress p;
   p.state = mato_msg_PLAN_RUNNING;
   p.motion = spec.name;

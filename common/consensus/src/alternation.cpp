@@ -153,8 +153,11 @@ class Alternation {
 }  // namespace
 
 AlternationSettings alternation_settings(const ConsensusOptions& options) {
-  AlternationSettings s{options.centroidal, options.policy, options.warm_start_centroidal,
-                        options.intermediate_centroidal};
+  AlternationSettings s;
+  s.centroidal = options.centroidal;
+  s.policy = options.policy;
+  s.warm_start_centroidal = options.warm_start_centroidal;
+  s.intermediate_centroidal = options.intermediate_centroidal;
   if (options.planner == PlannerKind::SrbmIk) {
     s.centroidal.ellipsoid = false;  // a single rigid body with the constant I_crb(q0)
     s.policy = ConsensusPolicy::hierarchical();

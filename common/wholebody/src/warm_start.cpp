@@ -13,6 +13,7 @@
 #include "mato/model/autodiff.hpp"
 #include "mato/model/jacobian.hpp"
 #include "mato/model/kinematics.hpp"
+#include "mato/motion/legs.hpp"
 
 namespace mato::wholebody {
 
@@ -215,7 +216,16 @@ VecX stance_joint_rates(const model::Model& m, const std::array<model::FrameInde
     row += 3;
   }
   const VecX rhs = -J.leftCols<6>() * base_velocity;
-  return J.rightCols(kNumJoints).completeOrthogonalDecomposition().solve(rhs);
+  const VecX rates = J.rightCols(kNumJoints).completeOrthogonalDecomposition().solve(rhs);
+  // A stance leg at (or near) a singular pose cannot hold its foot under that base velocity.
+  const double slip = (J.rightCols(kNumJoints) * rates - rhs).norm();
+  ensure(slip <= 1e-6 * (1.0 + rhs.norm()), "initial state: a stance foot would slide at {:.3g} m/s under the "
+         "initial base velocity (a leg at a singular pose)", slip);
+  for (int j = 0; j < kNumJoints; ++j)
+    ensure(std::abs(rates[j]) <= m.velocity_limit[6 + j], "initial state: holding the {} foot still under the "
+           "initial base velocity needs {:.3g} rad/s at joint {} of that leg, beyond its limit {:.3g} rad/s (a leg "
+           "near a singular pose)", motion::leg_name(j / 3), rates[j], j % 3, m.velocity_limit[6 + j]);
+  return rates;
 }
 
 }  // namespace

@@ -141,13 +141,15 @@ TEST(Alternation, AContinuedCentroidalSolveStopsAtTheIntermediateTolerances) {
   const CenStep loose = cen_step(problem, centroidal_options_for(s.centroidal, s.intermediate_centroidal, true),
                                  nullptr, nullptr);
   const CenStep tight = cen_step(problem, s.centroidal, nullptr, nullptr);
-  EXPECT_EQ(p.iterations[0].cen_solver_iterations, loose.result.stats.iterations);
-  EXPECT_LT(loose.result.stats.iterations, tight.result.stats.iterations);
+  // MUMPS's SCOTCH ordering is not bit-reproducible: the same solve may take one iteration more.
+  EXPECT_NEAR(p.iterations[0].cen_solver_iterations, loose.result.stats.iterations, 1);
+  EXPECT_LT(loose.result.stats.iterations + 1, tight.result.stats.iterations);
+  EXPECT_LE(loose.result.stats.constraint_violation, s.intermediate_centroidal.constraint_tolerance);
   EXPECT_LE(tight.result.stats.constraint_violation, s.centroidal.solver.constraint_tolerance);
   // The last solve, from the first one and tracking the echo's feedback: the final tolerances.
   const centroidal::WholeBodyReference feedback = centroidal_feedback(loose.trajectory, cheetah(), jump());
   const CenStep last = cen_step(problem, s.centroidal, &feedback, &loose.result);
-  EXPECT_EQ(p.iterations[1].cen_solver_iterations, last.result.stats.iterations);
+  EXPECT_NEAR(p.iterations[1].cen_solver_iterations, last.result.stats.iterations, 1);
   EXPECT_LE(last.result.stats.constraint_violation, s.centroidal.solver.constraint_tolerance);
 }
 

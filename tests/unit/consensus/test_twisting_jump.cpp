@@ -118,12 +118,11 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   const PlanResult& p = alternating().plan;
   ASSERT_EQ(p.iterations.size(), 3u);
   for (int i = 0; i < 3; ++i) {
-    const bool continued = i < 2;  // a later iteration continues from the first two
+    const bool continued = i + 1 < o.policy.max_iterations;  // a later iteration continues from it
     CenStep c = cen_step(problem, centroidal_options_for(o.centroidal, o.intermediate_centroidal, continued),
                          wbd ? &wbd->feedback : nullptr, cen ? &cen->result : nullptr);
     ASSERT_TRUE(c.usable()) << c.result.stats.reason;
-    WbdStep w = wbd_step(robot, s, c.reference, wholebody_options_for(o, continued), wbd ? &wbd->solution : nullptr,
-                         &pool);
+    WbdStep w = wbd_iteration(robot, s, c.reference, o, continued, wbd ? &wbd->solution : nullptr, &pool);
     ASSERT_TRUE(w.usable()) << w.solution.solver.message;
     ASSERT_EQ(w.feedback.knots.size(), static_cast<std::size_t>(problem.knots));
     const motion::ConsensusResiduals r = residuals(c, w), expected = p.iterations[static_cast<std::size_t>(i)].residuals;
@@ -139,11 +138,13 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   EXPECT_LT(worst, 1e-6);
 }
 
-// Tolerances above what the first iteration reaches (its residuals, printed by the plan above,
-// are about 0.39 m, 2.8 m, 7.5): the plan stops after one iteration, done.
+// Tolerances just above what one iteration at the final CEN tolerances reaches (the hierarchical
+// plan's residuals, about 0.39 m, 0.89 m, 5.8): with tolerances every iteration may be the last,
+// so its first iteration is that plan's, and it stops there, done.
 TEST(TwistingJump, ToleranceMetStopsEarly) {
-  const PlanResult& reference = alternating().plan;
-  ASSERT_FALSE(reference.iterations.empty());
+  const PlanResult reference = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"),
+                                    test::options(ConsensusPolicy::hierarchical()));
+  ASSERT_EQ(reference.iterations.size(), 1u) << reference.reason;
   const motion::ConsensusResiduals first = reference.iterations.front().residuals;
   const Tolerances loose{1.01 * first.com, 1.01 * first.ee, 1.01 * first.am};
   const PlanResult p = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"),

@@ -212,6 +212,21 @@ TEST(InitialState, HoldsTheStanceFeetStillUnderAMovingBase) {
   }
 }
 
+// A straight stance leg cannot move its foot along itself: a base rising at that start is named.
+TEST(InitialState, RefusesAStanceLegThatCannotHoldItsFoot) {
+  const model::Robot& robot = test::mini_cheetah();
+  motion::MotionSpec spec = motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/canter.yaml", MATO_DEPLOY_DIR "/robots");
+  motion::JointVector joints = Eigen::Map<const motion::JointVector>(robot.config.standing_joints.data());
+  joints[3 * 2 + 1] = 0.0;  // HR (in stance at t = 0): hip and knee straight, the leg hangs down
+  joints[3 * 2 + 2] = 0.0;
+  spec.initial.joints = joints;
+  spec.initial.linear_velocity = Vec3(0.0, 0.0, 0.5);
+  const std::string e = error_of([&] { initial_state(robot, spec); });
+  EXPECT_NE(e.find("stance foot would slide"), std::string::npos) << e;
+  spec.initial.linear_velocity = Vec3::Zero();  // at rest it is a valid start
+  EXPECT_EQ(error_of([&] { initial_state(robot, spec); }), "");
+}
+
 TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
   const model::Robot& robot = test::mini_cheetah();
   const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));

@@ -66,9 +66,9 @@ struct SolverSettings {
   // it only with the monotone strategy; the adaptive one chooses its own (measured: the warm
   // solves' iteration counts are the same for 1e-3 to 1e-8).
   double warm_start_mu = 1e-4;
-  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). SCOTCH
-  // factorises the canter's about a quarter faster than Automatic, which picks METIS here, and
-  // is no slower on the other motions (docs/centroidal.md, "Ipopt options").
+  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). SCOTCH makes
+  // the canter's cold solve about a third faster than Automatic and the other motions' no
+  // slower, for about 40 ms more ordering per solve (docs/centroidal.md, "Ipopt options").
   enum class Ordering { Automatic, Amd, Amf, Scotch, Pord, Metis, Qamd };
   Ordering ordering = Ordering::Scotch;
 };

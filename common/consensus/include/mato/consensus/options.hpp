@@ -64,7 +64,7 @@ wholebody::WholeBodyOptions consensus_wholebody_options();
 // Its solution is only the reference the next WBD solve tracks and the warm start of the next
 // CEN solve; the last CEN solve, whose trajectory the residuals and the plan compare, keeps
 // centroidal.solver's 1e-6 / 1e-8. Measured (docs/consensus.md): Ipopt iterations of the three
-// solves twisting jump 61 -> 41, canter 54 -> 50, zero-g 49 -> 40-41, residuals within 6 %.
+// solves twisting jump 61 -> 41, canter 54 -> 50, zero-g 49 -> 40-41, residuals within 8 %.
 struct IntermediateCentroidal {
   bool enabled = true;
   double tolerance = 1e-4;             // Ipopt tol (scaled KKT error)
