@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "mato/core/log.hpp"
+#include "user_signals.hpp"
 
 namespace mato::service {
 
@@ -27,6 +28,13 @@ std::optional<int> CommandLine::parse(int argc, char** argv) {
 
 void print_failure(const std::string& process, const std::exception& error) {
   std::fprintf(stderr, "%s: %s\n", process.c_str(), error.what());
+}
+
+int block_user_signals_or_fail(const std::string& process) {
+  return run_or_fail(process, [] {
+    block_user_signals();
+    return 0;
+  });
 }
 
 }  // namespace mato::service

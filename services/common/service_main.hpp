@@ -63,6 +63,10 @@ int run_or_fail(const std::string& process, Body&& body) {
   }
 }
 
+// For main, before any thread exists: blocks SIGUSR1/SIGUSR2 (user_signals.hpp) in every
+// thread to come. Returns kExitFailed when they cannot be blocked (printed), 0 otherwise.
+int block_user_signals_or_fail(const std::string& process);
+
 // A planning service's whole life: systemd notifications, the participant of config.dds,
 // SIGINT/SIGTERM as the waitset's stop, then Service(config, participant).run(stop, notifier,
 // abandoned). When run had to abandon a solve that cannot be interrupted, the process leaves at

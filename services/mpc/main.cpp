@@ -13,11 +13,7 @@
 
 int main(int argc, char** argv) {
   // The operator signals, before DDS starts its threads; a failure is one line and exit 1.
-  if (const int status = mato::service::run_or_fail("mato-mpc", [] {
-        mato::service::block_user_signals();
-        return 0;
-      }))
-    return status;
+  if (const int status = mato::service::block_user_signals_or_fail("mato-mpc")) return status;
 
   mato::service::CommandLine command_line("mato-mpc: online controller (RobotState + Trajectory in, JointCommand out)",
                                           "mato-mpc");

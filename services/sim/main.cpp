@@ -59,11 +59,7 @@ mato::sim_service::ServiceConfig build_config(const Options& o, const mato::moti
 int main(int argc, char** argv) {
   // Before any thread exists (DDS starts its own), so that every thread blocks them.
   // The control signals (control_signals.hpp); a failure is one line and exit 1.
-  if (const int status = mato::service::run_or_fail("mato-sim", [] {
-        mato::service::block_user_signals();
-        return 0;
-      }))
-    return status;
+  if (const int status = mato::service::block_user_signals_or_fail("mato-sim")) return status;
 
   mato::service::CommandLine command_line("mato-sim: ODE simulator of a mato robot (JointCommand in, RobotState out)",
                                           "mato-sim");
