@@ -34,10 +34,13 @@ options:
   time_step: 0.01           # Sec. V-A
   friction: 0.6             # unused: no contacts
   consensus_iterations: 3   # Sec. V-A
-  # The WBD turns the trunk by moving its legs off CEN's feet; the planner's swing-foot weight
-  # for contact motions (1e4) pins them to CEN's and the plan then turns 58 deg instead of 81.
-  wholebody_tracking:
-    feet_swing: 1000
+  # The WBD turns the trunk by moving its legs off CEN's feet. In the first iteration CEN has no
+  # whole-body feedback and its swing feet say nothing of how the legs turn the body: tracking
+  # them loosely (100) lets the WBD find its own turn; from iteration 2 CEN's feet are the WBD's
+  # own, and the planner's 1e4 holds the two together (EE residual 4.9 instead of 18.7, turn 82.0
+  # deg instead of 81.6; 1e3 throughout: 18.7; 1e4 throughout: turns 58 deg; docs/consensus.md).
+  first_iteration_tracking:
+    feet_swing: 100
   # With nothing to stand on, CEN's foot box only stands for the legs' reach; the planner's
   # (0.15, 0.10, 0.10) m kept CEN's feet far from where the WBD swings them to turn (EE residual
   # 63 instead of 18 after 3 iterations).

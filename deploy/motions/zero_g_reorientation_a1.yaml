@@ -34,8 +34,9 @@ options:
   time_step: 0.01           # Sec. V-A
   friction: 0.6             # unused: no contacts
   consensus_iterations: 3   # Sec. V-A
-  # The WBD turns the trunk by moving its legs off CEN's feet; the planner's swing-foot weight
-  # for contact motions (1e4) pins them to CEN's (measured on the Mini Cheetah: 58 deg instead of
-  # 81, zero_g_reorientation.yaml).
-  wholebody_tracking:
+  # The WBD turns the trunk by moving its legs off CEN's feet: in the first iteration, whose CEN
+  # has no whole-body feedback, it tracks CEN's swing feet loosely; from iteration 2 CEN's feet
+  # are the WBD's own and the planner's 1e4 holds them together (zero_g_reorientation.yaml).
+  # The A1 turns best at 1e3 here (EE residual 11.6, 84.9 deg); 100 gave 23.1 and 81.7 deg.
+  first_iteration_tracking:
     feet_swing: 1000

@@ -183,7 +183,8 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
                work.iteration, work.reference.knots.size(), previous ? " from the previous solution" : "");
   try {
     const model::Robot& robot = robots_.get(work.spec.robot);
-    consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, config_.consensus, work.continued,
+    const consensus::WholeBodyTask task{static_cast<int>(work.iteration), work.continued};
+    consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, config_.consensus, task,
                                                        config_.consensus.warm_start_wholebody ? previous : nullptr,
                                                        pool_.get());
     const wholebody::SolveResult& s = step.solution.solver;

@@ -23,7 +23,7 @@ class LocalWholeBody final : public WholeBodyLevel {
   WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) override {
     const bool ik = options_.planner == PlannerKind::SrbmIk;
     WbdStep step = ik ? ik_step(robot_, spec_, cen.reference, options_.wholebody)
-                      : wbd_iteration(robot_, spec_, cen.reference, options_, task.continued,
+                      : wbd_iteration(robot_, spec_, cen.reference, options_, task,
                                       options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr, executor_);
     const wholebody::SolveResult& s = step.solution.solver;
     WholeBodyOutcome out;

@@ -48,11 +48,14 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
 
 WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
                       const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
-                      bool continued, const wholebody::WholeBodySolution* previous, wholebody::Executor* executor) {
-  WbdStep step = wbd_step(robot, spec, reference, wholebody_options_for(options, continued), previous, executor);
-  if (!continued || step.usable() || step.solution.solver.xs.empty()) return step;
+                      const WholeBodyTask& task, const wholebody::WholeBodySolution* previous,
+                      wholebody::Executor* executor) {
+  motion::MotionSpec tracked = spec;
+  tracked.options.wholebody_tracking = spec.options.tracking_in_iteration(task.iteration);
+  WbdStep step = wbd_step(robot, tracked, reference, wholebody_options_for(options, task.continued), previous, executor);
+  if (!task.continued || step.usable() || step.solution.solver.xs.empty()) return step;
   const double capped_seconds = step.seconds;
-  WbdStep resumed = wbd_step(robot, spec, reference, options.wholebody, &step.solution, executor);
+  WbdStep resumed = wbd_step(robot, tracked, reference, options.wholebody, &step.solution, executor);
   resumed.seconds += capped_seconds;
   resumed.solution.solver.iterations += step.solution.solver.iterations;
   return resumed;

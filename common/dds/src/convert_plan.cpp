@@ -82,6 +82,23 @@ motion::Terrain terrain_from_msg(const mato_msg_TerrainSpec& in) {
   return terrain;
 }
 
+void copy_to(const motion::WholeBodyTracking& from, mato_msg_TrackingWeights& to) {
+  static_assert(motion::kNumTrackingTerms == sizeof(to.weight) / sizeof(double));
+  static_assert(motion::kNumTrackingTerms == sizeof(to.has_weight) / sizeof(bool));
+  for (int i = 0; i < motion::kNumTrackingTerms; ++i) {
+    const std::optional<double>& weight = from.weights[static_cast<std::size_t>(i)];
+    to.has_weight[i] = weight.has_value();
+    to.weight[i] = weight.value_or(0.0);
+  }
+}
+
+motion::WholeBodyTracking tracking_of(const mato_msg_TrackingWeights& in) {
+  motion::WholeBodyTracking out;
+  for (int i = 0; i < motion::kNumTrackingTerms; ++i)
+    if (in.has_weight[i]) out.weights[static_cast<std::size_t>(i)] = in.weight[i];
+  return out;
+}
+
 }  // namespace
 
 Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_t plan_id) {
@@ -117,13 +134,8 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   msg.options.has_kinematic_box = spec.options.kinematic_box.has_value();
   if (spec.options.kinematic_box) copy_to(*spec.options.kinematic_box, msg.options.kinematic_box);
   msg.options.max_normal_force = spec.options.max_normal_force.value_or(0.0);
-  static_assert(motion::kNumTrackingTerms == sizeof(msg.options.tracking_weight) / sizeof(double));
-  static_assert(motion::kNumTrackingTerms == sizeof(msg.options.has_tracking_weight) / sizeof(bool));
-  for (int i = 0; i < motion::kNumTrackingTerms; ++i) {
-    const std::optional<double>& weight = spec.options.wholebody_tracking.weights[static_cast<std::size_t>(i)];
-    msg.options.has_tracking_weight[i] = weight.has_value();
-    msg.options.tracking_weight[i] = weight.value_or(0.0);
-  }
+  copy_to(spec.options.wholebody_tracking, msg.options.wholebody_tracking);
+  copy_to(spec.options.first_iteration_tracking, msg.options.first_iteration_tracking);
   return sample;
 }
 
@@ -140,9 +152,8 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
   spec.options.consensus_iterations = static_cast<int>(msg.options.consensus_iterations);
   if (msg.options.has_kinematic_box) spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
   if (msg.options.max_normal_force > 0.0) spec.options.max_normal_force = msg.options.max_normal_force;
-  for (int i = 0; i < motion::kNumTrackingTerms; ++i)
-    if (msg.options.has_tracking_weight[i])
-      spec.options.wholebody_tracking.weights[static_cast<std::size_t>(i)] = msg.options.tracking_weight[i];
+  spec.options.wholebody_tracking = tracking_of(msg.options.wholebody_tracking);
+  spec.options.first_iteration_tracking = tracking_of(msg.options.first_iteration_tracking);
   std::array<std::vector<motion::Interval>, kNumLegs> stance;
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (const auto& interval : elements(msg.contacts[leg].stance))

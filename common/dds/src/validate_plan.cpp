@@ -80,6 +80,21 @@ void check_schedule(Validator& v, const mato_msg_LegSchedule (&legs)[mato_msg_NU
   }
 }
 
+void check_tracking(Validator& v, std::string_view name, const mato_msg_TrackingWeights& tracking) {
+  if (!v.ok()) return;
+  auto scope = v.field(name);
+  v.finite("weight", tracking.weight);
+  for (int i = 0; i < motion::kNumTrackingTerms && v.ok(); ++i) {
+    auto weight_scope = v.element("weight", static_cast<std::size_t>(i));
+    const char* term = motion::tracking_term_name(motion::TrackingTerm(i));
+    if (tracking.weight[i] < 0.0)
+      v.fail("", "= {} is negative (the {} weight)", tracking.weight[i], term);
+    else if (!tracking.has_weight[i] && tracking.weight[i] != 0.0)
+      v.fail("", "= {} but has_weight[{}] is false (the {} weight): set the flag or send 0", tracking.weight[i], i,
+             term);
+  }
+}
+
 void check_residuals(Validator& v, std::string_view name, const mato_msg_Residuals& r) {
   auto scope = v.field(name);
   v.non_negative("com", r.com);
@@ -114,16 +129,8 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
     v.finite("max_normal_force", msg.options.max_normal_force);
     if (v.ok() && msg.options.max_normal_force < 0.0)
       v.fail("max_normal_force", "= {} is negative (0 means the planner's default)", msg.options.max_normal_force);
-    v.finite("tracking_weight", msg.options.tracking_weight);
-    for (int i = 0; i < motion::kNumTrackingTerms && v.ok(); ++i) {
-      auto weight_scope = v.element("tracking_weight", static_cast<std::size_t>(i));
-      const char* term = motion::tracking_term_name(motion::TrackingTerm(i));
-      if (msg.options.tracking_weight[i] < 0.0)
-        v.fail("", "= {} is negative (the {} weight)", msg.options.tracking_weight[i], term);
-      else if (!msg.options.has_tracking_weight[i] && msg.options.tracking_weight[i] != 0.0)
-        v.fail("", "= {} but has_tracking_weight[{}] is false (the {} weight): set the flag or send 0",
-               msg.options.tracking_weight[i], i, term);
-    }
+    check_tracking(v, "wholebody_tracking", msg.options.wholebody_tracking);
+    check_tracking(v, "first_iteration_tracking", msg.options.first_iteration_tracking);
   }
   if (v.ok()) check_schedule(v, msg.contacts, msg.duration_ns);
   if (v.ok() && !msg.initial_pose.has_position) v.fail("initial_pose.has_position", "is false: the initial pose needs a position");

@@ -22,6 +22,17 @@ const char* tracking_term_name(TrackingTerm term) {
   return "unknown";
 }
 
+WholeBodyTracking WholeBodyTracking::overridden_by(const WholeBodyTracking& overrides) const {
+  WholeBodyTracking out = *this;
+  for (std::size_t i = 0; i < out.weights.size(); ++i)
+    if (overrides.weights[i]) out.weights[i] = overrides.weights[i];
+  return out;
+}
+
+WholeBodyTracking MotionOptions::tracking_in_iteration(int iteration) const {
+  return iteration == 1 ? wholebody_tracking.overridden_by(first_iteration_tracking) : wholebody_tracking;
+}
+
 Quat quaternion_from_rpy(const Vec3& rpy) {
   return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
               Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));

@@ -90,7 +90,7 @@ MotionOptions read_options(const std::optional<YamlNode>& node) {
   MotionOptions options;
   if (!node) return options;
   reject_unknown_keys(*node, {"ellipsoid", "time_step", "friction", "consensus_iterations", "kinematic_box",
-                              "max_normal_force", "wholebody_tracking"});
+                              "max_normal_force", "wholebody_tracking", "first_iteration_tracking"});
   options.ellipsoid = node->get_or<bool>("ellipsoid", options.ellipsoid);
   if (auto n = node->find("time_step")) options.time_step = read_positive(*n);
   if (auto n = node->find("friction")) options.friction = read_positive(*n);
@@ -105,6 +105,7 @@ MotionOptions read_options(const std::optional<YamlNode>& node) {
   }
   if (auto n = node->find("max_normal_force")) options.max_normal_force = read_positive(*n);
   if (auto n = node->find("wholebody_tracking")) options.wholebody_tracking = read_wholebody_tracking(*n);
+  if (auto n = node->find("first_iteration_tracking")) options.first_iteration_tracking = read_wholebody_tracking(*n);
   return options;
 }
 

@@ -221,6 +221,33 @@ TEST(Alternation, AnAnswerOnAnotherTimeGridFailsNamingIt) {
   EXPECT_TRUE(p.trajectory.empty());
 }
 
+// Iteration 1 tracks CEN with the spec's first-iteration weights where it sets them, every
+// later iteration with its every-iteration weights: each solve is the one of a spec that sets
+// those weights outright.
+TEST(Alternation, OnlyTheFirstWholeBodySolveTracksWithTheFirstIterationWeights) {
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
+  const CenStep cen = cen_step(problem, settings(ConsensusPolicy::fixed(3)).centroidal);
+  ASSERT_TRUE(cen.usable()) << cen.result.stats.reason;
+  motion::MotionSpec staged = jump();
+  staged.options.wholebody_tracking[motion::TrackingTerm::BaseOrientation] = 50.0;
+  staged.options.first_iteration_tracking[motion::TrackingTerm::FeetSwing] = 10.0;
+  motion::MotionSpec first_alone = staged, later_alone = staged;
+  first_alone.options.first_iteration_tracking = {};
+  first_alone.options.wholebody_tracking[motion::TrackingTerm::FeetSwing] = 10.0;
+  later_alone.options.first_iteration_tracking = {};
+  const ConsensusOptions o = test::options(ConsensusPolicy::fixed(3));
+  const WbdStep first = wbd_iteration(cheetah(), staged, cen.reference, o, {1, false});
+  const WbdStep later = wbd_iteration(cheetah(), staged, cen.reference, o, {2, false});
+  const WbdStep first_expected = wbd_step(cheetah(), first_alone, cen.reference, o.wholebody);
+  const WbdStep later_expected = wbd_step(cheetah(), later_alone, cen.reference, o.wholebody);
+  ASSERT_TRUE(first.usable() && later.usable());
+  EXPECT_EQ(first.solution.solver.cost, first_expected.solution.solver.cost);
+  EXPECT_EQ(later.solution.solver.cost, later_expected.solution.solver.cost);
+  EXPECT_EQ(later.solution.solver.iterations, later_expected.solution.solver.iterations);
+  // The loose swing feet made a different plan: the weights reached the solve.
+  EXPECT_GT(std::abs(first.solution.solver.cost - later.solution.solver.cost), 1e-3 * later.solution.solver.cost);
+}
+
 // The intermediate budget never fails a plan: a continued solve that stops at it with gaps left
 // goes on to the full budget from where it stopped.
 TEST(Alternation, ACappedWholeBodySolveWithGapsLeftGoesOnToTheFullBudget) {
@@ -232,12 +259,12 @@ TEST(Alternation, ACappedWholeBodySolveWithGapsLeftGoesOnToTheFullBudget) {
   o.wholebody.fddp.close_gaps_cost = -1.0;  // no gap-closing rollout at the limit
   const WbdStep capped = wbd_step(cheetah(), jump(), cen.reference, wholebody_options_for(o, true));
   ASSERT_FALSE(capped.usable()) << "one FDDP iteration closed the warm start's gaps: the case is not exercised";
-  const WbdStep step = wbd_iteration(cheetah(), jump(), cen.reference, o, true);
+  const WbdStep step = wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = true});
   EXPECT_TRUE(step.usable()) << step.solution.solver.message;
   EXPECT_GT(step.solution.solver.iterations, 1);
   EXPECT_GE(step.seconds, capped.seconds * 0.5);  // both solves are counted
   // Not continued: the full budget from the start, the same plan as wbd_step's.
-  const WbdStep last = wbd_iteration(cheetah(), jump(), cen.reference, o, false);
+  const WbdStep last = wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = false});
   const WbdStep direct = wbd_step(cheetah(), jump(), cen.reference, o.wholebody);
   EXPECT_EQ(last.solution.solver.iterations, direct.solution.solver.iterations);
   EXPECT_EQ(last.solution.solver.cost, direct.solution.solver.cost);

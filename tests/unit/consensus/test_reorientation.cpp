@@ -29,12 +29,15 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
   ConsensusOptions o = test::options(ConsensusPolicy::fixed(3));
   std::optional<CenStep> c;
   std::optional<WbdStep> w;
+  // The solves plan() runs: intermediate tolerances and budgets, the iteration's tracking weights.
   for (int i = 0; i < 3; ++i) {
-    CenStep cs = cen_step(problem, o.centroidal, w ? &w->feedback : nullptr, c ? &c->result : nullptr);
+    const bool continued = i + 1 < o.policy.max_iterations;
+    CenStep cs = cen_step(problem, centroidal_options_for(o.centroidal, o.intermediate_centroidal, continued),
+                          w ? &w->feedback : nullptr, c ? &c->result : nullptr);
     ASSERT_TRUE(cs.usable()) << "iteration " << i + 1 << ": " << cs.result.stats.reason;
     EXPECT_TRUE(cs.result.trajectory.ellipsoid);  // hybrid choice: the spec asks for inertia shaping
     ASSERT_TRUE(cs.reference.knots[1].inertia.has_value());  // WBD is told the ellipsoid inertia
-    WbdStep ws = wbd_step(robot, s, cs.reference, o.wholebody, w ? &w->solution : nullptr, &pool);
+    WbdStep ws = wbd_iteration(robot, s, cs.reference, o, {i + 1, continued}, w ? &w->solution : nullptr, &pool);
     ASSERT_TRUE(ws.usable()) << "iteration " << i + 1 << ": " << ws.solution.solver.message;
     const motion::ConsensusResiduals r = residuals(cs, ws);
     std::printf("iteration %d: CEN %.1f s, WBD %.1f s (%s), residuals CoM %.3f, EE %.3f, AM %.3f, final yaw %.1f deg\n",
@@ -47,6 +50,7 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     w = std::move(ws);
   }
   EXPECT_LT(res.back().ee, 0.9 * res.front().ee);  // hierarchical (iteration 1) against alternating
+  EXPECT_LT(res.back().ee, 12.9);  // the paper's alternating EE residual (Table I)
   // The whole-body plans are physical: no contact and no gravity, so h = A(q) v (recomputed from
   // the knots) stays zero, the AM residual against CEN's zero momentum is ~0, and the trunk turns
   // ~90 deg by limb motion alone: as much as the plan's own joint path turns it when the base is
@@ -76,14 +80,15 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
                 h_max, yaw_plan, yaw_path);
     EXPECT_LT(h_max, 1e-6);
     EXPECT_LT(res[i].am, 1e-3);
-    // The alternation's plan turns by 90 +- 10 deg; the first (hierarchical) one may fall short
-    // (78.4 deg with the contact-free joint-velocity floor of 0.1), and no later iteration
-    // turns less than the first.
+    // The alternation's plan turns by 90 +- 10 deg, and consensus keeps the turn the first
+    // (hierarchical) solve found: that one tracks CEN's swing feet loosely (the spec's
+    // first_iteration_tracking) and turned 82.6-83.1 deg; binding the feet to CEN's in the later
+    // iterations costs about 1 deg of it (81.9-82.3 deg).
     if (i + 1 == wbd.size()) {
       EXPECT_NEAR(yaw_plan, 90.0, 10.0);
     }
     if (i > 0) {
-      EXPECT_GE(yaw_plan, test::yaw(wbd[0].knots.back()) * 180 / kPi - 0.5);
+      EXPECT_GE(yaw_plan, test::yaw(wbd[0].knots.back()) * 180 / kPi - 2.0);
     }
     EXPECT_NEAR(yaw_plan, yaw_path, 1.0);
   }
@@ -106,8 +111,10 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     }
     std::printf("iteration %zu: ellipsoid inertia on average within %.1f %% of the WBD I_crb (iteration 1: %.1f %%)\n",
                 i + 1, 100 * error, 100 * first_iteration);
-    EXPECT_LT(error, 0.01);
-    EXPECT_LT(error, first_iteration);
+    // Iteration 2 follows a first WBD solve far from CEN's feet (EE residual ~240): 1.3-1.4 %;
+    // iteration 3: 0.8-0.9 %.
+    EXPECT_LT(error, 0.02);
+    EXPECT_LT(error, first_iteration / 4);
   }
 }
 

@@ -122,7 +122,7 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
     CenStep c = cen_step(problem, centroidal_options_for(o.centroidal, o.intermediate_centroidal, continued),
                          wbd ? &wbd->feedback : nullptr, cen ? &cen->result : nullptr);
     ASSERT_TRUE(c.usable()) << c.result.stats.reason;
-    WbdStep w = wbd_iteration(robot, s, c.reference, o, continued, wbd ? &wbd->solution : nullptr, &pool);
+    WbdStep w = wbd_iteration(robot, s, c.reference, o, {i + 1, continued}, wbd ? &wbd->solution : nullptr, &pool);
     ASSERT_TRUE(w.usable()) << w.solution.solver.message;
     ASSERT_EQ(w.feedback.knots.size(), static_cast<std::size_t>(problem.knots));
     const motion::ConsensusResiduals r = residuals(c, w), expected = p.iterations[static_cast<std::size_t>(i)].residuals;

@@ -245,6 +245,7 @@ motion::MotionSpec small_spec() {
   spec.terrain.gaps.push_back({{2.0, 2.5, -1.0, 1.0}});
   spec.options.wholebody_tracking[motion::TrackingTerm::FeetStance] = 0.0;  // set, and zero
   spec.options.wholebody_tracking[motion::TrackingTerm::BaseOrientation] = 250.0;
+  spec.options.first_iteration_tracking[motion::TrackingTerm::FeetSwing] = 100.0;
   return spec;
 }
 
@@ -258,10 +259,14 @@ TEST(ConvertPlan, CarriesEveryPartOfTheSpec) {
   EXPECT_EQ(msg->terrain.inclines._buffer[0].origin[2], 0.1);
   EXPECT_EQ(msg->contacts[2].stance._buffer[1].start_ns, 300'000'000);
   EXPECT_EQ(msg->options.time_step_ns, 10'000'000);
-  EXPECT_TRUE(msg->options.has_tracking_weight[4]);  // feet_stance
-  EXPECT_EQ(msg->options.tracking_weight[4], 0.0);
-  EXPECT_EQ(msg->options.tracking_weight[5], 250.0);  // base_orientation
-  EXPECT_FALSE(msg->options.has_tracking_weight[0]);
+  EXPECT_TRUE(msg->options.wholebody_tracking.has_weight[4]);  // feet_stance
+  EXPECT_EQ(msg->options.wholebody_tracking.weight[4], 0.0);
+  EXPECT_EQ(msg->options.wholebody_tracking.weight[5], 250.0);  // base_orientation
+  EXPECT_FALSE(msg->options.wholebody_tracking.has_weight[0]);
+  EXPECT_FALSE(msg->options.wholebody_tracking.has_weight[3]);
+  EXPECT_TRUE(msg->options.first_iteration_tracking.has_weight[3]);  // feet_swing
+  EXPECT_EQ(msg->options.first_iteration_tracking.weight[3], 100.0);
+  EXPECT_FALSE(msg->options.first_iteration_tracking.has_weight[5]);
   EXPECT_TRUE(from_msg(msg.get()) == spec);
 }
 

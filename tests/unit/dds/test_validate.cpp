@@ -168,16 +168,25 @@ TEST(Validate, ChecksThePlanRequest) {
   request->motion[0] = '\0';
   EXPECT_EQ(validate(request.get()), "PlanRequest.motion is empty");
   request = valid_request();
-  request->options.has_tracking_weight[3] = true;
-  request->options.tracking_weight[3] = -10.0;
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[3] = -10 is negative (the feet_swing weight)");
+  request->options.wholebody_tracking.has_weight[3] = true;
+  request->options.wholebody_tracking.weight[3] = -10.0;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.wholebody_tracking.weight[3] = -10 is negative (the feet_swing weight)");
   request = valid_request();
-  request->options.tracking_weight[0] = kNaN;
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[0] is NaN");
+  request->options.wholebody_tracking.weight[0] = kNaN;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.wholebody_tracking.weight[0] is NaN");
   request = valid_request();
-  request->options.tracking_weight[2] = 5.0;  // a weight without its flag would be dropped
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.tracking_weight[2] = 5 but has_tracking_weight[2] is false "
+  request->options.wholebody_tracking.weight[2] = 5.0;  // a weight without its flag would be dropped
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.wholebody_tracking.weight[2] = 5 but has_weight[2] is false "
                                      "(the angular_momentum weight): set the flag or send 0");
+  request = valid_request();
+  request->options.first_iteration_tracking.has_weight[3] = true;
+  request->options.first_iteration_tracking.weight[3] = -1.0;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.first_iteration_tracking.weight[3] = -1 is negative (the feet_swing weight)");
+  request = valid_request();
+  request->options.first_iteration_tracking.weight[5] = kNaN;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.first_iteration_tracking.weight[5] is NaN");
 }
 
 TEST(Validate, ChecksStatusRangesAndTermination) {

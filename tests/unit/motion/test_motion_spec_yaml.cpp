@@ -82,7 +82,8 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
       "gravity: [0.0, 0.0, -1.62]\n"
       "options: {ellipsoid: true, time_step: 0.02, friction: 0.8, consensus_iterations: 5,\n"
       "          kinematic_box: [0.2, 0.1, 0.125], max_normal_force: 2.5,\n"
-      "          wholebody_tracking: {com: 2.0e5, feet_swing: 0, base_orientation: 50}}\n"
+      "          wholebody_tracking: {com: 2.0e5, feet_swing: 0, base_orientation: 50},\n"
+      "          first_iteration_tracking: {feet_swing: 100}}\n"
       "terrain:\n"
       "  ground: true\n"
       "  ground_height: -0.1\n"
@@ -102,8 +103,18 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
   tracking[TrackingTerm::Com] = 2.0e5;
   tracking[TrackingTerm::FeetSwing] = 0.0;
   tracking[TrackingTerm::BaseOrientation] = 50.0;
-  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5, tracking}));
+  WholeBodyTracking first;
+  first[TrackingTerm::FeetSwing] = 100.0;
+  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5, tracking, first}));
   EXPECT_FALSE(spec.options.wholebody_tracking[TrackingTerm::AngularMomentum].has_value());
+  // Iteration 1 takes the first-iteration weight where one is set, the others from every iteration's.
+  const WholeBodyTracking one = spec.options.tracking_in_iteration(1);
+  EXPECT_EQ(one[TrackingTerm::FeetSwing], 100.0);
+  EXPECT_EQ(one[TrackingTerm::Com], 2.0e5);
+  EXPECT_EQ(one[TrackingTerm::BaseOrientation], 50.0);
+  EXPECT_FALSE(one[TrackingTerm::AngularMomentum].has_value());
+  EXPECT_EQ(spec.options.tracking_in_iteration(2), tracking);
+  EXPECT_EQ(spec.options.tracking_in_iteration(3), tracking);
   EXPECT_EQ(spec.knot_count(), 51);
   EXPECT_DOUBLE_EQ(spec.terrain.ground_height, -0.1);
   ASSERT_EQ(spec.terrain.boxes.size(), 1u);
@@ -204,6 +215,9 @@ TEST_F(MotionSpecYaml, TimeStepMustDivideTheDuration) {
   expect_error(kValid + "options: {wholebody_tracking: {com: .nan}}\n", {"options.wholebody_tracking.com"});
   expect_error(kValid + "options: {wholebody_tracking: {feet: 10}}\n",
                {"unknown field 'feet'", "feet_swing", "base_orientation"});
+  expect_error(kValid + "options: {first_iteration_tracking: {feet_swing: -5}}\n",
+               {"options.first_iteration_tracking.feet_swing", "finite weight >= 0", "-5"});
+  expect_error(kValid + "options: {first_iteration_tracking: {swing: 10}}\n", {"unknown field 'swing'", "feet_swing"});
   expect_error(kValid + "options: {friction: -0.5}\n", {"options.friction", "must be positive"});
 }
 

@@ -11,6 +11,7 @@
 #include "mato/consensus/cen_step.hpp"
 #include "mato/consensus/options.hpp"
 #include "mato/consensus/plan_result.hpp"
+#include "mato/consensus/wbd_step.hpp"
 #include "mato/motion/trajectory.hpp"
 #include "mato/wholebody/fddp.hpp"
 
@@ -32,15 +33,6 @@ struct WholeBodyOutcome {
   int solver_iterations = 0;
   motion::Trajectory trajectory;              // may be present even when not usable
   centroidal::WholeBodyReference feedback;    // for the next CEN solve; present when usable
-};
-
-// Which WBD solve the alternation asks for.
-struct WholeBodyTask {
-  int iteration = 1;       // 1-based
-  // A later iteration continues from this solve (a fixed-count policy, not its last iteration):
-  // it may stop early (ConsensusOptions::intermediate_fddp_iterations), as the iteration's CEN
-  // solve did (ConsensusOptions::intermediate_centroidal).
-  bool continued = false;
 };
 
 class WholeBodyLevel {

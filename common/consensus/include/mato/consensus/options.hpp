@@ -56,7 +56,8 @@ const char* to_string(PlannerKind kind);
 // instead of 1e3 and angular momentum 1e3 instead of 1e2: with the lighter weights the twisting
 // jump's EE residual, the canter's AM and the parkour's CoM stayed above the paper's Table I
 // (docs/consensus.md). A motion that needs other weights sets them in its spec
-// (MotionOptions::wholebody_tracking): the zero-g reorientation keeps swing feet at 1e3.
+// (MotionOptions::wholebody_tracking, first_iteration_tracking): the zero-g reorientation tracks
+// CEN's swing feet at 100 in its first iteration only.
 wholebody::WholeBodyOptions consensus_wholebody_options();
 
 // Ipopt tolerances (tol, constr_viol_tol) of a CEN solve that a later iteration continues from:

@@ -15,6 +15,15 @@
 
 namespace mato::consensus {
 
+// Which WBD solve the alternation asks for.
+struct WholeBodyTask {
+  int iteration = 1;       // 1-based; iteration 1 tracks with MotionOptions::first_iteration_tracking
+  // A later iteration continues from this solve (a fixed-count policy, not its last iteration):
+  // it may stop early (ConsensusOptions::intermediate_fddp_iterations), as the iteration's CEN
+  // solve did (ConsensusOptions::intermediate_centroidal).
+  bool continued = false;
+};
+
 struct WbdStep {
   wholebody::WholeBodySolution solution;       // knots, FDDP result (status, xs, us)
   wholebody::WholeBodyReport report;           // warm-start and FDDP times
@@ -38,12 +47,14 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
                  const wholebody::WholeBodySolution* previous = nullptr, wholebody::Executor* executor = nullptr);
 
 // The WBD solve of one alternating iteration as plan() and mato-wbd run it: with the consensus
-// WBD options, and, when `continued` (a later iteration continues from it), stopped at
-// options.intermediate_fddp_iterations; a continued solve that stops there unusable (gaps
-// left) goes on from its last iterate with the full budget, so the cap never fails a plan.
+// WBD options and the motion's tracking weights of that iteration
+// (MotionOptions::tracking_in_iteration), and, when task.continued (a later iteration continues
+// from it), stopped at options.intermediate_fddp_iterations; a continued solve that stops there
+// unusable (gaps left) goes on from its last iterate with the full budget, so the cap never
+// fails a plan.
 WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
                       const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
-                      bool continued, const wholebody::WholeBodySolution* previous = nullptr,
+                      const WholeBodyTask& task, const wholebody::WholeBodySolution* previous = nullptr,
                       wholebody::Executor* executor = nullptr);
 
 }  // namespace mato::consensus

@@ -53,6 +53,8 @@ struct WholeBodyTracking {
   const std::optional<double>& operator[](TrackingTerm t) const { return weights[static_cast<int>(t)]; }
   std::optional<double>& operator[](TrackingTerm t) { return weights[static_cast<int>(t)]; }
   bool operator==(const WholeBodyTracking&) const = default;
+  // These weights with every term `overrides` sets replaced by its weight.
+  WholeBodyTracking overridden_by(const WholeBodyTracking& overrides) const;
 };
 
 struct MotionOptions {
@@ -66,6 +68,13 @@ struct MotionOptions {
   std::optional<Vec3> kinematic_box;        // half extents of each foot's range box, base frame, m
   std::optional<double> max_normal_force;   // per foot, as a multiple of the robot's weight
   WholeBodyTracking wholebody_tracking;
+  // Replaces terms of wholebody_tracking in the first alternating iteration only (and so in a
+  // hierarchical plan), whose CEN has no whole-body feedback yet: there CEN's swing feet say
+  // nothing of how the legs must move, and a motion may track them more loosely than once they
+  // are the WBD's own (the zero-g reorientation, docs/consensus.md).
+  WholeBodyTracking first_iteration_tracking;
+  // The weights of alternating iteration `iteration` (1-based).
+  WholeBodyTracking tracking_in_iteration(int iteration) const;
   bool operator==(const MotionOptions&) const = default;
 };
 
