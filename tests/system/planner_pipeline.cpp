@@ -3,7 +3,8 @@
 // per iteration, same trajectory, within the solvers' tolerance) for the twisting jump with
 // three alternating iterations (the worker warm-starts iterations 2 and 3 from its previous
 // solution as the in-process planner does), with two workers on the domain of which exactly one
-// answers each iteration; re-sending a plan id returns that plan again.
+// answers each iteration, and for the canter, whose tracking weights differ between iteration 1
+// and the later ones; re-sending a plan id returns that plan again.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +107,13 @@ TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
   }
   EXPECT_EQ(answered, 3u);      // one answer per iteration: no iteration solved twice
   EXPECT_EQ(workers_used, 1u);  // all by the worker holding the plan's previous solution
+}
+
+// The canter tracks CEN's swing feet at 1e4 in iteration 1 and 3e4 after (its spec's
+// first_iteration_tracking and wholebody_tracking): both travel in the PlanRequest, and the
+// worker applies the iteration's weights as plan() does, or iteration 1's residuals differ.
+TEST_F(PlannerPipeline, StagedTrackingWeightsTravelWithTheRequest) {
+  expect_same_plan(kDeploy + "/motions/canter.yaml", {"--iterations", "2"}, "planner_pipeline_canter");
 }
 
 TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {

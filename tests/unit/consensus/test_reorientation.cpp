@@ -1,6 +1,7 @@
 // Zero-gravity 90 deg reorientation ("inertia shaping", Sec. V-A): the one shipped motion whose
-// spec asks for the ellipsoid. The hierarchical plan is the first iteration of the alternating
-// one (same solves, same start), so one 3-iteration plan gives both columns of Table I.
+// spec asks for the ellipsoid. The solves are those of a 3-iteration plan; its iteration 1 tracks
+// like a hierarchical plan (the spec's first_iteration_tracking) but stops at the intermediate
+// tolerances and budget.
 #include <cstdio>
 #include <numbers>
 
@@ -49,7 +50,7 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     c = std::move(cs);
     w = std::move(ws);
   }
-  EXPECT_LT(res.back().ee, 0.9 * res.front().ee);  // hierarchical (iteration 1) against alternating
+  EXPECT_LT(res.back().ee, 0.9 * res.front().ee);  // iteration 1 against the last
   EXPECT_LT(res.back().ee, 12.9);  // the paper's alternating EE residual (Table I)
   // The whole-body plans are physical: no contact and no gravity, so h = A(q) v (recomputed from
   // the knots) stays zero, the AM residual against CEN's zero momentum is ~0, and the trunk turns
@@ -81,7 +82,7 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     EXPECT_LT(h_max, 1e-6);
     EXPECT_LT(res[i].am, 1e-3);
     // The alternation's plan turns by 90 +- 10 deg, and consensus keeps the turn the first
-    // (hierarchical) solve found: that one tracks CEN's swing feet loosely (the spec's
+    // iteration found: that one tracks CEN's swing feet loosely (the spec's
     // first_iteration_tracking) and turned 82.6-83.1 deg; binding the feet to CEN's in the later
     // iterations costs about 1 deg of it (81.9-82.3 deg).
     if (i + 1 == wbd.size()) {

@@ -187,6 +187,10 @@ TEST(Validate, ChecksThePlanRequest) {
   request = valid_request();
   request->options.first_iteration_tracking.weight[5] = kNaN;
   EXPECT_EQ(validate(request.get()), "PlanRequest.options.first_iteration_tracking.weight[5] is NaN");
+  request = valid_request();
+  request->options.first_iteration_tracking.weight[1] = 2.0;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.first_iteration_tracking.weight[1] = 2 but has_weight[1] is "
+                                     "false (the linear_momentum weight): set the flag or send 0");
 }
 
 TEST(Validate, ChecksStatusRangesAndTermination) {

@@ -115,6 +115,11 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
   EXPECT_FALSE(one[TrackingTerm::AngularMomentum].has_value());
   EXPECT_EQ(spec.options.tracking_in_iteration(2), tracking);
   EXPECT_EQ(spec.options.tracking_in_iteration(3), tracking);
+  // A first-iteration weight of 0 is a weight, not "unset": it switches the term off there.
+  WholeBodyTracking off;
+  off[TrackingTerm::Com] = 0.0;
+  EXPECT_EQ(tracking.overridden_by(off)[TrackingTerm::Com], 0.0);
+  EXPECT_EQ(tracking.overridden_by(off)[TrackingTerm::BaseOrientation], 50.0);
   EXPECT_EQ(spec.knot_count(), 51);
   EXPECT_DOUBLE_EQ(spec.terrain.ground_height, -0.1);
   ASSERT_EQ(spec.terrain.boxes.size(), 1u);

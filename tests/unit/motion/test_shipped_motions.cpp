@@ -71,6 +71,9 @@ TEST(ShippedMotions, ZeroGravityReorientation) {
     EXPECT_TRUE(spec.options.ellipsoid);
     EXPECT_DOUBLE_EQ(spec.final.rpy->z() - spec.initial.rpy->z(), 0.5 * std::numbers::pi);
     EXPECT_FALSE(spec.terrain.supported(0.0, 0.0));
+    // Swing feet loosely tracked in the first iteration only; the planner's weight after.
+    EXPECT_TRUE(spec.options.first_iteration_tracking[TrackingTerm::FeetSwing].has_value());
+    EXPECT_FALSE(spec.options.tracking_in_iteration(2)[TrackingTerm::FeetSwing].has_value());
   }
 }
 

@@ -57,7 +57,8 @@ const char* to_string(PlannerKind kind);
 // jump's EE residual, the canter's AM and the parkour's CoM stayed above the paper's Table I
 // (docs/consensus.md). A motion that needs other weights sets them in its spec
 // (MotionOptions::wholebody_tracking, first_iteration_tracking): the zero-g reorientation tracks
-// CEN's swing feet at 100 in its first iteration only.
+// CEN's swing feet at 100 (the A1's at 1e3) in its first iteration only, the canter at 3e4 after
+// its first.
 wholebody::WholeBodyOptions consensus_wholebody_options();
 
 // Ipopt tolerances (tol, constr_viol_tol) of a CEN solve that a later iteration continues from:

@@ -38,6 +38,8 @@ struct WbdStep {
   std::string failure(int iteration) const;
 };
 
+// One WBD solve with the spec's wholebody_tracking as given (first_iteration_tracking is the
+// alternation's business: wbd_iteration applies it).
 // `previous`: the previous iteration's WBD solution, whose xs / us become the initial guess
 // (nullptr: options.guess decides). The executor runs the per-knot derivatives (nullptr:
 // serial). Never throws for an unsolvable reference (see solution.solver); throws mato::Error

@@ -40,7 +40,8 @@ struct Waypoint {
 // L_wbd posture term towards CEN's trunk orientation) that a motion needs other than the
 // planner's: a term left empty keeps the planner's weight. Why a motion would: the
 // contact motions reach consensus by tracking CEN's feet closely, while the zero-g reorientation
-// must leave the WBD free to move its legs off CEN's feet, or it does not turn (docs/consensus.md).
+// must leave the WBD free to move its legs off CEN's feet in its first iteration, or it does not
+// turn (MotionOptions::first_iteration_tracking, docs/consensus.md).
 enum class TrackingTerm { Com, LinearMomentum, AngularMomentum, FeetSwing, FeetStance, BaseOrientation };
 inline constexpr int kNumTrackingTerms = 6;
 static_assert(static_cast<int>(TrackingTerm::BaseOrientation) + 1 == kNumTrackingTerms);
