@@ -113,8 +113,8 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     std::printf("iteration %zu: ellipsoid inertia on average within %.1f %% of the WBD I_crb (iteration 1: %.1f %%)\n",
                 i + 1, 100 * error, 100 * first_iteration);
     // Iteration 2 follows a first WBD solve far from CEN's feet (EE residual ~240): 1.3-1.4 %;
-    // iteration 3: 0.8-0.9 %.
-    EXPECT_LT(error, 0.02);
+    // the last, whose inertia the plan keeps, within 1 % (0.8-0.9 %).
+    EXPECT_LT(error, i + 1 == cen.size() ? 0.01 : 0.02);
     EXPECT_LT(error, first_iteration / 4);
   }
 }

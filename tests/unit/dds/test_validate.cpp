@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -167,30 +169,23 @@ TEST(Validate, ChecksThePlanRequest) {
   request = valid_request();
   request->motion[0] = '\0';
   EXPECT_EQ(validate(request.get()), "PlanRequest.motion is empty");
-  request = valid_request();
-  request->options.wholebody_tracking.has_weight[3] = true;
-  request->options.wholebody_tracking.weight[3] = -10.0;
-  EXPECT_EQ(validate(request.get()),
-            "PlanRequest.options.wholebody_tracking.weight[3] = -10 is negative (the feet_swing weight)");
-  request = valid_request();
-  request->options.wholebody_tracking.weight[0] = kNaN;
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.wholebody_tracking.weight[0] is NaN");
-  request = valid_request();
-  request->options.wholebody_tracking.weight[2] = 5.0;  // a weight without its flag would be dropped
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.wholebody_tracking.weight[2] = 5 but has_weight[2] is false "
-                                     "(the angular_momentum weight): set the flag or send 0");
-  request = valid_request();
-  request->options.first_iteration_tracking.has_weight[3] = true;
-  request->options.first_iteration_tracking.weight[3] = -1.0;
-  EXPECT_EQ(validate(request.get()),
-            "PlanRequest.options.first_iteration_tracking.weight[3] = -1 is negative (the feet_swing weight)");
-  request = valid_request();
-  request->options.first_iteration_tracking.weight[5] = kNaN;
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.first_iteration_tracking.weight[5] is NaN");
-  request = valid_request();
-  request->options.first_iteration_tracking.weight[1] = 2.0;
-  EXPECT_EQ(validate(request.get()), "PlanRequest.options.first_iteration_tracking.weight[1] = 2 but has_weight[1] is "
-                                     "false (the linear_momentum weight): set the flag or send 0");
+  // Both tracking-weight sets are checked alike, and the message names the set.
+  for (const auto& [set, name] : {std::pair{&mato_msg_PlanOptions::wholebody_tracking, "wholebody_tracking"},
+                                  std::pair{&mato_msg_PlanOptions::first_iteration_tracking, "first_iteration_tracking"}}) {
+    SCOPED_TRACE(name);
+    const std::string field = std::string("PlanRequest.options.") + name;
+    request = valid_request();
+    (request->options.*set).has_weight[3] = true;
+    (request->options.*set).weight[3] = -10.0;
+    EXPECT_EQ(validate(request.get()), field + ".weight[3] = -10 is negative (the feet_swing weight)");
+    request = valid_request();
+    (request->options.*set).weight[0] = kNaN;
+    EXPECT_EQ(validate(request.get()), field + ".weight[0] is NaN");
+    request = valid_request();
+    (request->options.*set).weight[2] = 5.0;  // a weight without its flag would be dropped
+    EXPECT_EQ(validate(request.get()), field + ".weight[2] = 5 but has_weight[2] is false (the angular_momentum "
+                                               "weight): set the flag or send 0");
+  }
 }
 
 TEST(Validate, ChecksStatusRangesAndTermination) {
