@@ -13,6 +13,8 @@ mato_add_library(wholebody
     src/centroidal_derivatives.cpp
     src/centroidal_reference.cpp
     src/knot_cost.cpp
+    src/knot_constraints.cpp
+    src/augmented_lagrangian.cpp
     src/flight_step.cpp
     src/wholebody_actions.cpp
     src/wholebody_problem.cpp

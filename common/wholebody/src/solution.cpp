@@ -49,6 +49,9 @@ WholeBodySolution extract_solution(const WholeBodyProblem& wbp, SolveResult resu
       const auto& d = static_cast<const WholeBodyData&>(*data.running[*node]);
       knot.tau = result.us[static_cast<std::size_t>(*node)];
       if (evaluated) knot.forces = per_leg(d.lambda, action.contacts().legs);
+      for (std::size_t c = 0; c < action.contacts().anchors.size(); ++c) {
+        knot.anchors.col(action.contacts().legs[c]) = action.contacts().anchors[c];
+      }
     } else {
       knot.tau = k > 0 ? solution.knots[k - 1].tau : VecX::Zero(m.nv - 6);
       knot.forces = k > 0 ? solution.knots[k - 1].forces : motion::LegVectors::Zero();

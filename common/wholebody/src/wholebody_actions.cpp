@@ -30,7 +30,38 @@ void check_feet(const StanceFeet& feet, const char* what) {
 
 WholeBodyData& cast(ActionData& data) { return static_cast<WholeBodyData&>(data); }
 
+void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
+                          int nu) {
+  if (constraints) d.constraint_work = constraints->create_data(nu);
+}
+
+// The augmented-Lagrangian term of the knot's constraints at the point of the last cost value.
+double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
+                       const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
+                       std::span<const Vec3> anchors = {}) {
+  if (!constraints) return 0.0;
+  constraints->evaluate(d.pin, *d.constraint_work, q, v, u, d.lambda, anchors);
+  return constraints->penalty_value(*d.constraint_work);
+}
+
+void constraint_derivatives(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
+                            const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
+                            std::span<const Vec3> anchors = {}) {
+  if (!constraints) return;
+  constraints->evaluate_diff(d.pin, *d.constraint_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u,
+                             anchors);
+  constraints->add_penalty_derivatives(*d.constraint_work, d);
+}
+
 }  // namespace
+
+const KnotConstraints* knot_constraints(const ActionModel& model) {
+  const std::optional<KnotConstraints>* c = nullptr;
+  if (auto* m = dynamic_cast<const ContactActionModel*>(&model)) c = &m->constraints();
+  if (auto* m = dynamic_cast<const ImpulseActionModel*>(&model)) c = &m->constraints();
+  if (auto* m = dynamic_cast<const TerminalActionModel*>(&model)) c = &m->constraints();
+  return c && *c ? &**c : nullptr;
+}
 
 WholeBodyData::WholeBodyData(const model::Model& model, int nu)
     : ActionData(model.nq + model.nv, 2 * model.nv, nu),
@@ -47,13 +78,15 @@ WholeBodyData::WholeBodyData(const model::Model& model, int nu)
 // ---------------------------------------------------------------------------------------------
 
 ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt,
-                                       StanceFeet contacts, ContactSettings settings, KnotCost cost)
+                                       StanceFeet contacts, ContactSettings settings, KnotCost cost,
+                                       std::optional<KnotConstraints> constraints)
     : ActionModel(state, state ? state->nv() - 6 : 0),
       mstate_(std::move(state)),
       dt_(dt),
       contacts_(std::move(contacts)),
       settings_(settings),
-      cost_(std::move(cost)) {
+      cost_(std::move(cost)),
+      constraints_(std::move(constraints)) {
   ensure(dt > 0.0, "ContactActionModel: time step must be positive, got {}", dt);
   check_feet(contacts_, "ContactActionModel");
   ensure(num_contacts() <= kNumLegs, "ContactActionModel: at most {} contacts", kNumLegs);
@@ -67,7 +100,14 @@ std::unique_ptr<ActionData> ContactActionModel::create_data() const {
   d->lambda = VecX::Zero(n);
   d->lambda_x = MatX::Zero(n, 2 * mstate_->nv());
   d->lambda_u = MatX::Zero(n, nu());
+  make_constraint_work(*d, constraints_, nu());
   return d;
+}
+
+void ContactActionModel::set_anchors(std::vector<Vec3> anchors) {
+  ensure(anchors.size() == contacts_.frames.size(), "ContactActionModel: {} anchors for {} contacts",
+         anchors.size(), contacts_.frames.size());
+  contacts_.anchors = std::move(anchors);
 }
 
 model::ContactOptions ContactActionModel::options() const {
@@ -99,6 +139,7 @@ void ContactActionModel::calc(ActionData& data, const ConstVecRef& x, const Cons
     if (settings_.momentum_conserving_flight) {
       flight_step(m, d.flight, q, v, d.a, dt_, d.xnext);
       d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
+      d.cost += constraint_cost(d, constraints_, q, v, u);
       return;
     }
   }
@@ -106,6 +147,7 @@ void ContactActionModel::calc(ActionData& data, const ConstVecRef& x, const Cons
   v_next = v + dt_ * d.a;
   model::integrate(m, q, v_next, dt_, d.xnext.head(nq));
   d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
+  d.cost += constraint_cost(d, constraints_, q, v, u, contacts_.anchors);
 }
 
 void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
@@ -134,6 +176,7 @@ void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
       flight_step_derivatives(m, d.flight, q, v, d.a, dd.ddq_dq, dd.ddq_dv,
                               dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
       cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
+      constraint_derivatives(d, constraints_, q, v, u);
       return;
     }
   }
@@ -161,17 +204,20 @@ void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
   Fuq.middleRows<3>(3) = r_w.lazyProduct(dt_ * Fuv.middleRows<3>(3));
 
   cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
+  constraint_derivatives(d, constraints_, q, v, u, contacts_.anchors);
 }
 
 // ---------------------------------------------------------------------------------------------
 
 ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> state,
-                                       StanceFeet contacts, ContactSettings settings, KnotCost cost)
+                                       StanceFeet contacts, ContactSettings settings, KnotCost cost,
+                                       std::optional<KnotConstraints> constraints)
     : ActionModel(state, 0),
       mstate_(std::move(state)),
       contacts_(std::move(contacts)),
       settings_(settings),
-      cost_(std::move(cost)) {
+      cost_(std::move(cost)),
+      constraints_(std::move(constraints)) {
   check_feet(contacts_, "ImpulseActionModel");
   ensure(num_contacts() >= 1 && num_contacts() <= kNumLegs,
          "ImpulseActionModel: needs 1 to {} contacts, got {}", kNumLegs, num_contacts());
@@ -180,6 +226,8 @@ ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> sta
 std::unique_ptr<ActionData> ImpulseActionModel::create_data() const {
   auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
   d->lambda = VecX::Zero(3 * num_contacts());
+  d->lambda_x = MatX::Zero(3 * num_contacts(), 2 * mstate_->nv());
+  make_constraint_work(*d, constraints_, 0);
   return d;
 }
 
@@ -196,6 +244,7 @@ void ImpulseActionModel::calc(ActionData& data, const ConstVecRef& x, const Cons
   d.xnext.head(m.nq) = q;
   d.xnext.tail(m.nv) = d.a;
   d.cost = cost_.value(d.pin, d.cost_work, q, v, VecX(), VecX());
+  d.cost += constraint_cost(d, constraints_, q, v, VecX());
 }
 
 void ImpulseActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
@@ -215,15 +264,27 @@ void ImpulseActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
   d.Fx.bottomLeftCorner(nv, nv) = dd.v_plus_dq;
   d.Fx.bottomRightCorner(nv, nv) = dd.v_plus_dv;
   cost_.derivatives(d.pin, d.cost_work, q, v, VecX(), VecX(), MatX(), MatX(), d);
+  if (constraints_) {
+    const int n = 3 * num_contacts();
+    d.lambda_x.leftCols(nv) = dd.lambda_dq.topRows(n);
+    d.lambda_x.rightCols(nv) = dd.lambda_dv.topRows(n);
+    constraint_derivatives(d, constraints_, q, v, VecX());
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
 
-TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost)
-    : ActionModel(state, 0), mstate_(std::move(state)), cost_(std::move(cost)) {}
+TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost,
+                                         std::optional<KnotConstraints> constraints)
+    : ActionModel(state, 0),
+      mstate_(std::move(state)),
+      cost_(std::move(cost)),
+      constraints_(std::move(constraints)) {}
 
 std::unique_ptr<ActionData> TerminalActionModel::create_data() const {
-  return std::make_unique<WholeBodyData>(mstate_->model(), 0);
+  auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
+  make_constraint_work(*d, constraints_, 0);
+  return d;
 }
 
 void TerminalActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
@@ -231,6 +292,7 @@ void TerminalActionModel::calc(ActionData& data, const ConstVecRef& x, const Con
   const model::Model& m = mstate_->model();
   d.xnext = x;
   d.cost = cost_.value(d.pin, d.cost_work, x.head(m.nq), x.tail(m.nv), VecX(), VecX());
+  d.cost += constraint_cost(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX());
 }
 
 void TerminalActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
@@ -240,6 +302,7 @@ void TerminalActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
   d.Fx.setIdentity();
   cost_.derivatives(d.pin, d.cost_work, x.head(m.nq), x.tail(m.nv), VecX(), VecX(), MatX(), MatX(),
                     d);
+  constraint_derivatives(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX());
 }
 
 }  // namespace mato::wholebody

@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "mato/core/error.hpp"
+#include "mato/model/center_of_mass.hpp"
 #include "mato/model/configuration.hpp"
+#include "mato/model/kinematics.hpp"
 
 namespace mato::wholebody {
 
@@ -93,6 +95,36 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   for (int j = 0; j < kNumJoints; ++j) standing[7 + j] = robot.config.standing_joints[j];
   standing_ = standing;
 
+  if (settings_.constraints) {
+    // The constraints take the barriers' place (penalties do not hold).
+    settings_.weights.joint_limits = 0.0;
+    settings_.weights.torque_limits = 0.0;
+    settings_.weights.friction = 0.0;
+  }
+  // Motions that never touch the ground have no terrain to keep the feet above.
+  const auto terrain = ever_in_contact ? std::make_shared<const motion::Terrain>(spec_.terrain) : nullptr;
+  const double body_weight =
+      model::total_mass(*model_) * std::max(spec_.gravity.norm(), 9.81);
+  auto constraints = [&](int k, KnotConstraintKind kind, const motion::ContactSet& contacts,
+                         const motion::ContactSet& landing) -> std::optional<KnotConstraints> {
+    if (!settings_.constraints) return std::nullopt;
+    const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];
+    KnotConstraintSettings c;
+    c.kind = kind;
+    c.contacts = contacts;
+    c.landing = landing;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      c.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
+    }
+    c.friction = spec_.options.friction;
+    c.time_step = dt;
+    c.body_weight = body_weight;
+    c.foot_radius = robot.config.foot_radius;
+    c.terrain = terrain;
+    c.torque_speed = settings_.torque_speed;
+    return KnotConstraints(model_, feet_, std::move(c));
+  };
+
   auto knot_settings = [&](int k, KnotKind kind, const motion::ContactSet& stance) {
     const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];
     KnotCostSettings s;
@@ -119,21 +151,36 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
 
   std::vector<ModelPtr> running;
   motion::ContactSet previous = spec_.contacts_at_knot(0);
+  std::array<int, kNumLegs> touchdown;  // per leg: the knot its current stance began, -1 in swing
+  touchdown.fill(-1);
   for (int k = 0; k < n_knots; ++k) {
     const motion::ContactSet now = spec_.contacts_at_knot(k);
     const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];
     const motion::ContactSet landing = landing_legs(previous, now);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!now[static_cast<std::size_t>(leg)]) touchdown[static_cast<std::size_t>(leg)] = -1;
+      else if (touchdown[static_cast<std::size_t>(leg)] < 0) touchdown[static_cast<std::size_t>(leg)] = k;
+    }
     if (k > 0 && settings_.impact_nodes && motion::count(landing) > 0) {
       KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Impact, landing));
       running.push_back(std::make_shared<ImpulseActionModel>(
-          state_, stance_feet(now, feet_, ref.feet), settings_.contact, std::move(cost)));
+          state_, stance_feet(now, feet_, ref.feet), settings_.contact, std::move(cost),
+          constraints(k, KnotConstraintKind::Impact, now, landing)));
       nodes_.push_back({NodeKind::Impulse, k, now});
     }
     state_of_knot_.push_back(static_cast<int>(running.size()));
     if (k + 1 < n_knots) {
       KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Running, now));
-      running.push_back(std::make_shared<ContactActionModel>(
-          state_, dt, stance_feet(now, feet_, ref.feet), running_contact, std::move(cost)));
+      auto node = std::make_shared<ContactActionModel>(
+          state_, dt, stance_feet(now, feet_, ref.feet), running_contact, std::move(cost),
+          constraints(k, KnotConstraintKind::Running, now, k > 0 ? landing : motion::ContactSet{}));
+      if (motion::count(now) > 0) {
+        std::vector<int> since;
+        for (int leg : node->contacts().legs) since.push_back(touchdown[static_cast<std::size_t>(leg)]);
+        contact_models_.push_back(node);
+        touchdown_knots_.push_back(std::move(since));
+      }
+      running.push_back(std::move(node));
       nodes_.push_back({motion::count(now) > 0 ? NodeKind::Contact : NodeKind::Flight, k, now});
     }
     previous = now;
@@ -143,9 +190,70 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   if (spec_.final.rpy) {
     terminal.target.posture.segment<4>(3) = motion::quaternion_from_rpy(*spec_.final.rpy).coeffs();
   }
-  auto terminal_model =
-      std::make_shared<TerminalActionModel>(state_, KnotCost(model_, feet_, std::move(terminal)));
+  auto terminal_model = std::make_shared<TerminalActionModel>(
+      state_, KnotCost(model_, feet_, std::move(terminal)),
+      constraints(n_knots - 1, KnotConstraintKind::Terminal, {}, {}));
   problem_ = std::make_unique<ShootingProblem>(x0, std::move(running), std::move(terminal_model));
+}
+
+std::vector<std::vector<Vec3>> WholeBodyProblem::touchdown_anchors(const std::vector<VecX>& xs,
+                                                                   double& offset) const {
+  ensure(static_cast<int>(xs.size()) == problem_->horizon() + 1,
+         "touchdown anchors: {} states for a horizon of {}", xs.size(), problem_->horizon());
+  const model::Model& m = *model_;
+  model::Data data(m);
+  // Foot positions at each touchdown knot, computed once per knot.
+  std::vector<std::optional<motion::LegVectors>> feet_at(static_cast<std::size_t>(knot_count()));
+  auto feet_at_knot = [&](int knot) -> const motion::LegVectors& {
+    auto& slot = feet_at[static_cast<std::size_t>(knot)];
+    if (!slot) {
+      const VecX& x = knot == 0 ? problem_->x0() : xs[static_cast<std::size_t>(state_index(knot))];
+      model::forward_kinematics(m, data, x.head(m.nq));
+      motion::LegVectors p;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        p.col(leg) = model::frame_placement(m, data, feet_[static_cast<std::size_t>(leg)]).translation;
+      }
+      slot = p;
+    }
+    return *slot;
+  };
+  offset = 0.0;
+  std::vector<std::vector<Vec3>> anchors(contact_models_.size());
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) {
+    const StanceFeet& feet = contact_models_[i]->contacts();
+    for (std::size_t c = 0; c < feet.legs.size(); ++c) {
+      anchors[i].push_back(feet_at_knot(touchdown_knots_[i][c]).col(feet.legs[c]));
+      offset = std::max(offset, (anchors[i].back() - feet.anchors[c]).norm());
+    }
+  }
+  return anchors;
+}
+
+double WholeBodyProblem::anchor_offset(const std::vector<VecX>& xs) const {
+  double offset = 0.0;
+  touchdown_anchors(xs, offset);
+  return offset;
+}
+
+std::vector<std::vector<Vec3>> WholeBodyProblem::anchors() const {
+  std::vector<std::vector<Vec3>> out;
+  for (const auto& node : contact_models_) out.push_back(node->contacts().anchors);
+  return out;
+}
+
+void WholeBodyProblem::restore_anchors(const std::vector<std::vector<Vec3>>& anchors) {
+  ensure(anchors.size() == contact_models_.size(), "restore_anchors: {} sets for {} contact nodes",
+         anchors.size(), contact_models_.size());
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) contact_models_[i]->set_anchors(anchors[i]);
+}
+
+double WholeBodyProblem::hold_feet_at_touchdown(const std::vector<VecX>& xs) {
+  double offset = 0.0;
+  std::vector<std::vector<Vec3>> anchors = touchdown_anchors(xs, offset);
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) {
+    contact_models_[i]->set_anchors(std::move(anchors[i]));
+  }
+  return offset;
 }
 
 std::optional<int> WholeBodyProblem::step_node(int knot) const {

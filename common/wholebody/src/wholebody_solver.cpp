@@ -10,8 +10,7 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
                                   const std::optional<InitialGuess>& guess, Executor* executor,
                                   WholeBodyReport* report) {
   using Clock = std::chrono::steady_clock;
-  const WholeBodyProblem problem(robot, spec, reference, initial_state(robot, spec),
-                                 options.problem);
+  WholeBodyProblem problem(robot, spec, reference, initial_state(robot, spec), options.problem);
   const auto t0 = Clock::now();
   WholeBodyReport local;
   InitialGuess start;
@@ -23,14 +22,23 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
     start = standing_guess(problem);
   }
   const auto t1 = Clock::now();
-  FddpSolver solver(problem.problem(), options.fddp);
   SerialExecutor serial;
-  SolveResult result = solver.solve(std::move(start.xs), std::move(start.us),
-                                    executor ? *executor : serial);
+  Executor& exec = executor ? *executor : serial;
+  SolveResult result;
+  ConstraintReport constraints;
+  if (options.problem.constraints) {
+    result = solve_augmented_lagrangian(problem, std::move(start), options.fddp,
+                                        options.augmented_lagrangian, exec, &constraints);
+  } else {
+    FddpSolver solver(problem.problem(), options.fddp);
+    result = solver.solve(std::move(start.xs), std::move(start.us), exec);
+  }
   local.guess_seconds = std::chrono::duration<double>(t1 - t0).count();
   local.solve_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
   if (report) *report = local;
-  return extract_solution(problem, std::move(result));
+  WholeBodySolution solution = extract_solution(problem, std::move(result));
+  solution.constraints = std::move(constraints);
+  return solution;
 }
 
 }  // namespace mato::wholebody

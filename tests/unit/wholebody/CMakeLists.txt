@@ -10,6 +10,12 @@ mato_add_test(test_wholebody_actions LABEL wholebody
   SOURCES test_actions.cpp
   DEPS mato::wholebody)
 
+# Knot constraints: rows against hand-computed geometry, Jacobians against finite differences,
+# the augmented-Lagrangian term and multiplier update against their formulas.
+mato_add_test(test_wholebody_constraints LABEL wholebody
+  SOURCES test_constraints.cpp
+  DEPS mato::wholebody)
+
 # The twisting jump against a hand-built CEN-like reference (jump_reference.hpp).
 mato_add_test(test_wholebody_jump LABEL wholebody
   SOURCES test_jump.cpp

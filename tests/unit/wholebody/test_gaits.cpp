@@ -107,8 +107,18 @@ TEST(Trot, ConvergesWithTwoFootStancesAndFiveTouchdowns) {
   const SolveResult& r = sol.solver;
   std::cout << "trot: " << to_string(r.status) << " after " << r.iterations << " iterations, "
             << report.solve_seconds << " s, cost " << r.cost << "\n";
-  EXPECT_EQ(r.status, SolveStatus::Converged) << r.message;
+  for (const OuterIterationLog& o : sol.constraints.log) {
+    std::cout << "  outer: " << o.fddp_iterations << " FDDP iterations, violation " << o.violation
+              << ", penalty " << o.penalty << ", gaps after, anchors moved " << o.anchor_moved << " m\n";
+  }
+  for (const GroupViolation& g : sol.constraints.groups) {
+    std::cout << "  " << g.name << " " << g.worst << " at node " << g.node << "\n";
+  }
+  // The last solve of the augmented-Lagrangian loop may stop at FDDP's acceptable level or on its
+  // inner budget: a feasible iterate whose constraints hold is what must come out.
+  EXPECT_NE(r.status, SolveStatus::NumericalFailure) << r.message;
   EXPECT_LT(r.gap_norm, 1e-8);
+  EXPECT_TRUE(sol.constraints.satisfied) << "violation " << sol.constraints.violation;
   double com_error = 0.0;
   int touchdowns = 0;
   const model::Model& m = robot.model;

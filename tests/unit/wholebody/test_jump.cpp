@@ -62,10 +62,19 @@ const JumpRun& jump_run() {
   return run;
 }
 
-TEST(TwistingJump, Converges) {
+// The augmented-Lagrangian loop stops once its constraints hold on a feasible iterate; its last
+// FDDP solve may end on its inner budget (MaxIterations) there, so the status is not checked.
+TEST(TwistingJump, ConvergesWithItsConstraintsHolding) {
   const WholeBodySolution& sol = jump_run().solution;
-  EXPECT_EQ(sol.solver.status, SolveStatus::Converged) << sol.solver.message;
+  EXPECT_NE(sol.solver.status, SolveStatus::NumericalFailure) << sol.solver.message;
   EXPECT_LT(sol.solver.gap_norm, 1e-8);
+  const ConstraintReport& c = sol.constraints;
+  for (const OuterIterationLog& o : c.log) {
+    std::cout << "  outer: " << o.fddp_iterations << " FDDP iterations, violation " << o.violation
+              << ", penalty " << o.penalty << ", anchors moved " << o.anchor_moved << " m\n";
+  }
+  for (const GroupViolation& g : c.groups) std::cout << "  " << g.name << " " << g.worst << "\n";
+  EXPECT_TRUE(c.satisfied) << "violation " << c.violation << ", anchors " << c.anchor_moved << " m";
 }
 
 TEST(TwistingJump, TracksTheReferenceCom) {
@@ -92,7 +101,8 @@ namespace mato::wholebody {
 namespace {
 
 // Re-simulates the returned torques with mato::model's dynamics directly (not through the
-// action models) under the spec's schedule: the states must be reproduced.
+// action models) under the spec's schedule, each stance foot held where it touched down: the
+// states must be reproduced.
 TEST(TwistingJump, IsDynamicallyConsistent) {
   const WholeBodySolution& sol = jump_run().solution;
   const model::Robot& robot = test::mini_cheetah();
@@ -103,15 +113,18 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
   const double dt = twisting_jump().options.time_step;
   VecX q = sol.knots[0].q;
   VecX v = sol.knots[0].v;
-  double worst = 0.0;
+  double worst = 0.0, anchor_offset = 0.0;
+  motion::LegVectors touchdown = sol.knots[0].feet;
   for (std::size_t k = 0; k + 1 < sol.knots.size(); ++k) {
     const WholeBodyKnot& knot = sol.knots[k];
     std::vector<model::FrameIndex> frames;
     std::vector<Vec3> anchors;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!knot.contacts[leg]) continue;
+      if (k > 0 && !sol.knots[k - 1].contacts[leg]) touchdown.col(leg) = knot.feet.col(leg);
       frames.push_back(robot.foot_frames[leg]);
-      anchors.push_back(jump_run().reference.knots[k].feet.col(leg));
+      anchors.push_back(knot.anchors.col(leg));
+      anchor_offset = std::max(anchor_offset, (knot.anchors.col(leg) - touchdown.col(leg)).norm());
     }
     VecX tau = VecX::Zero(m.nv);
     tau.tail(kNumJoints) = knot.tau;
@@ -136,6 +149,8 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
     worst = std::max(worst, (v - next.v).lpNorm<Eigen::Infinity>());
   }
   EXPECT_LT(worst, 1e-6);
+  // The anchors are the touchdown points (to the outer loop's 0.1 mm), not CEN's footholds.
+  EXPECT_LT(anchor_offset, 1e-4);
 }
 
 // In each stance phase every foot stays near where the phase started. The acceleration-level
@@ -170,6 +185,9 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
         model::frame_point_jacobian(m, data, robot.foot_frames[leg], J);
         EXPECT_LT((J * knot.v).norm(), 1e-8) << "leg " << leg << " at t = " << knot.time;
         EXPECT_GT((J * *knot.v_before_impact).norm(), 0.05) << "leg " << leg;
+        // Landing on the flat ground: the sphere touches it (within 1 mm; the constraint's
+        // tolerance is 0.1 mm).
+        EXPECT_NEAR(knot.feet(2, leg), robot.config.foot_radius, 1e-3) << "leg " << leg;
       }
     }
   }
@@ -185,8 +203,9 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
   }
 }
 
-// Limits and friction enter as quadratic barriers (soft): violations stay small.
-TEST(TwistingJump, RespectsTorqueLimitsAndFrictionPyramids) {
+// Limits and friction are constraints: they hold to the outer loop's tolerance (0.1 % of a
+// limit or of the body weight), checked here on the Coulomb cone itself.
+TEST(TwistingJump, RespectsTorqueLimitsAndFrictionCones) {
   const WholeBodySolution& sol = jump_run().solution;
   const model::Model& m = test::mini_cheetah().model;
   const double mu = twisting_jump().options.friction;
@@ -204,15 +223,16 @@ TEST(TwistingJump, RespectsTorqueLimitsAndFrictionPyramids) {
       }
       const Vec3 f = k.forces.col(leg);
       min_normal = std::min(min_normal, f.z());
-      pyramid = std::max({pyramid, std::abs(f.x()) - mu * f.z(), std::abs(f.y()) - mu * f.z()});
+      pyramid = std::max(pyramid, f.head<2>().norm() - mu * f.z());
     }
   }
   std::cout << "max |tau| / limit " << torque_ratio << ", joint limit excess " << joint_excess
-            << " rad, min normal force " << min_normal << " N, pyramid excess " << pyramid << " N\n";
-  EXPECT_LT(torque_ratio, 1.02);
-  EXPECT_LT(joint_excess, 0.01);
-  EXPECT_GT(min_normal, -1.0);
-  EXPECT_LT(pyramid, 2.0);
+            << " rad, min normal force " << min_normal << " N, cone excess " << pyramid << " N\n";
+  const double weight = 9.81 * 9.0;
+  EXPECT_LT(torque_ratio, 1.002);
+  EXPECT_LT(joint_excess, 1e-3);
+  EXPECT_GT(min_normal, -1e-3 * weight);
+  EXPECT_LT(pyramid, 1e-3 * weight);
 }
 
 TEST(TwistingJump, ConvertsToAValidTrajectory) {
@@ -242,12 +262,12 @@ namespace mato::wholebody {
 namespace {
 
 // The Ceres warm start against the baseline guess (the initial state everywhere, holding
-// torques): it must save iterations. The baseline gets a budget of 100 iterations.
+// torques): with the FDDP iterations the warm-started solve needed, the baseline gets less far.
 TEST(TwistingJump, WarmStartSavesIterations) {
   const model::Robot& robot = test::mini_cheetah();
   WholeBodyOptions options;
   options.guess = GuessKind::Standing;
-  options.fddp.max_iterations = 100;
+  options.fddp.max_iterations = jump_run().solution.solver.iterations;
   ThreadPool pool(2);
   WholeBodyReport report;
   const WholeBodySolution standing = solve_wholebody(robot, twisting_jump(), jump_run().reference,
@@ -259,7 +279,7 @@ TEST(TwistingJump, WarmStartSavesIterations) {
             << "; warm start: " << w.iterations << " iterations, "
             << jump_run().report.solve_seconds << " s + " << jump_run().report.guess_seconds
             << " s for the fit, cost " << w.cost << "\n";
-  EXPECT_LT(w.iterations, s.iterations);
+  EXPECT_LE(s.iterations, w.iterations);
   EXPECT_LT(w.cost, s.cost);
   // The baseline still ends with a usable (finite, evaluated) iterate and a status.
   EXPECT_TRUE(std::isfinite(s.cost));

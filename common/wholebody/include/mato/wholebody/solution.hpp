@@ -9,6 +9,7 @@
 #include "mato/core/types.hpp"
 #include "mato/motion/legs.hpp"
 #include "mato/motion/trajectory.hpp"
+#include "mato/wholebody/augmented_lagrangian.hpp"
 #include "mato/wholebody/fddp.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
@@ -19,6 +20,8 @@ struct WholeBodyKnot {
   VecX q, v;                    // v after the impact at a touchdown knot
   VecX tau;                     // joint torques over [t_k, t_k+1) (the last knot repeats the one before)
   motion::LegVectors forces = motion::LegVectors::Zero();  // contact forces over the step, world
+  // Where the contact dynamics held each stance foot over the step (Baumgarte anchors), world.
+  motion::LegVectors anchors = motion::LegVectors::Zero();
   motion::ContactSet contacts{};
   Vec3 com = Vec3::Zero();
   Vec6 h = Vec6::Zero();        // A(q) v = [linear; angular about the CoM]
@@ -32,6 +35,7 @@ struct WholeBodyKnot {
 struct WholeBodySolution {
   std::vector<WholeBodyKnot> knots;
   SolveResult solver;  // status, message, per-iteration log, times, raw xs / us
+  ConstraintReport constraints;  // violations of the problem's constraints (when it has them)
 };
 
 // Evaluates the problem's nodes at the solver's iterate and fills every knot. If the iterate

@@ -49,6 +49,10 @@ struct WarmStartReport {
 
 struct InitialGuess {
   std::vector<VecX> xs, us;  // laid out as WholeBodyProblem's nodes
+  // Constraint multipliers per node (running nodes, then the terminal one) and the penalty of a
+  // previous solve of the same motion (augmented_lagrangian.hpp); empty: start from zero.
+  std::vector<VecX> multipliers;
+  double penalty = 0.0;
 };
 
 // x0 = [q; v] from the spec's initial pose: base position and rpy; joints given, or fitted to

@@ -12,15 +12,18 @@
 //    contact at that instant (the landing ones and those already down); x' = [q; v+].
 //  * TerminalActionModel: the cost of the last knot.
 // Derivatives of the dynamics come from mato::model (derivatives.hpp), in the same tangent
-// convention as MultibodyState. Each model owns a KnotCost (knot_cost.hpp).
+// convention as MultibodyState. Each model owns a KnotCost (knot_cost.hpp) and, optionally, the
+// knot's KnotConstraints (knot_constraints.hpp), whose augmented-Lagrangian term joins the cost.
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "mato/model/contact_dynamics.hpp"
 #include "mato/model/data.hpp"
 #include "mato/model/derivatives.hpp"
 #include "mato/wholebody/flight_step.hpp"
+#include "mato/wholebody/knot_constraints.hpp"
 #include "mato/wholebody/knot_cost.hpp"
 #include "mato/wholebody/multibody_state.hpp"
 
@@ -46,6 +49,7 @@ struct WholeBodyData : ActionData {
   model::Data pin;
   model::DerivativeData deriv;
   KnotCostData cost_work;
+  std::unique_ptr<KnotConstraintData> constraint_work;  // when the model has constraints
   FlightStepData flight;  // flight knots only
   VecX tau;        // nv, generalised force [0; u]
   VecX a;          // running: acceleration; impulse: v+
@@ -58,13 +62,14 @@ struct WholeBodyData : ActionData {
 struct StanceFeet {
   std::vector<int> legs;
   std::vector<model::FrameIndex> frames;
-  std::vector<Vec3> anchors;  // Baumgarte position targets (world)
+  std::vector<Vec3> anchors;  // Baumgarte position targets (world): where each foot touched down
 };
 
 class ContactActionModel final : public ActionModel {
  public:
   ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt, StanceFeet contacts,
-                     ContactSettings settings, KnotCost cost);
+                     ContactSettings settings, KnotCost cost,
+                     std::optional<KnotConstraints> constraints = std::nullopt);
 
   std::unique_ptr<ActionData> create_data() const override;
   void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
@@ -74,7 +79,11 @@ class ContactActionModel final : public ActionModel {
   double dt() const { return dt_; }
   const StanceFeet& contacts() const { return contacts_; }
   const KnotCost& cost() const { return cost_; }
+  const std::optional<KnotConstraints>& constraints() const { return constraints_; }
   int num_contacts() const { return static_cast<int>(contacts_.frames.size()); }
+  // Moves the Baumgarte anchors (one per contact). Only between solves: models are read
+  // concurrently during one.
+  void set_anchors(std::vector<Vec3> anchors);
 
  private:
   model::ContactOptions options() const;
@@ -84,12 +93,14 @@ class ContactActionModel final : public ActionModel {
   StanceFeet contacts_;
   ContactSettings settings_;
   KnotCost cost_;
+  std::optional<KnotConstraints> constraints_;
 };
 
 class ImpulseActionModel final : public ActionModel {
  public:
   ImpulseActionModel(std::shared_ptr<const MultibodyState> state, StanceFeet contacts,
-                     ContactSettings settings, KnotCost cost);
+                     ContactSettings settings, KnotCost cost,
+                     std::optional<KnotConstraints> constraints = std::nullopt);
 
   std::unique_ptr<ActionData> create_data() const override;
   void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
@@ -97,6 +108,7 @@ class ImpulseActionModel final : public ActionModel {
   std::string name() const override;
 
   const StanceFeet& contacts() const { return contacts_; }
+  const std::optional<KnotConstraints>& constraints() const { return constraints_; }
   int num_contacts() const { return static_cast<int>(contacts_.frames.size()); }
 
  private:
@@ -104,20 +116,27 @@ class ImpulseActionModel final : public ActionModel {
   StanceFeet contacts_;
   ContactSettings settings_;
   KnotCost cost_;
+  std::optional<KnotConstraints> constraints_;
 };
 
 class TerminalActionModel final : public ActionModel {
  public:
-  TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost);
+  TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost,
+                      std::optional<KnotConstraints> constraints = std::nullopt);
 
   std::unique_ptr<ActionData> create_data() const override;
   void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
   void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
   std::string name() const override { return "terminal"; }
+  const std::optional<KnotConstraints>& constraints() const { return constraints_; }
 
  private:
   std::shared_ptr<const MultibodyState> mstate_;
   KnotCost cost_;
+  std::optional<KnotConstraints> constraints_;
 };
+
+// The constraints of a whole-body node (contact, impulse or terminal model), if it has any.
+const KnotConstraints* knot_constraints(const ActionModel& model);
 
 }  // namespace mato::wholebody

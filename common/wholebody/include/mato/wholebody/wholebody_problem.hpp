@@ -36,6 +36,12 @@ struct WholeBodyProblemSettings {
   // zero-g reorientation flies in mato-sim to 83 deg (79.6 deg 0.5 s later) instead of drifting.
   double contact_free_joint_velocity = 0.1;
   bool impact_nodes = true;  // impulse nodes at touchdowns (else the contact just switches on)
+  // Contacts, friction and motor limits as constraints (knot_constraints.hpp), solved by the
+  // augmented-Lagrangian loop of solve_wholebody. They replace the soft barriers of CostWeights
+  // (joint_limits, torque_limits, friction), which are then not added.
+  bool constraints = true;
+  // The motor torque-speed line per joint (absent: none), from the robot YAML.
+  std::array<TorqueSpeedLine, kNumJoints> torque_speed{};
 };
 
 // `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
@@ -83,6 +89,16 @@ class WholeBodyProblem {
   // The impulse node arriving at knot k, if k is a touchdown.
   std::optional<int> impulse_node(int knot) const;
 
+  // Holds every stance foot, through the contact dynamics' Baumgarte position term, at the point
+  // where that foot touched down in xs (feet standing at knot 0: where they are in x0). Returns
+  // the largest distance (m) an anchor moved. Call between solves only.
+  double hold_feet_at_touchdown(const std::vector<VecX>& xs);
+  // The largest distance (m) between a stance anchor and where that foot touched down in xs.
+  double anchor_offset(const std::vector<VecX>& xs) const;
+  // Every contact node's anchors, and putting them back (e.g. those a kept iterate was solved with).
+  std::vector<std::vector<Vec3>> anchors() const;
+  void restore_anchors(const std::vector<std::vector<Vec3>>& anchors);
+
  private:
   motion::MotionSpec spec_;
   CentroidalReference reference_;
@@ -93,6 +109,12 @@ class WholeBodyProblem {
   VecX standing_;
   std::vector<NodeInfo> nodes_;
   std::vector<int> state_of_knot_;
+  // The contact nodes (their anchors move between solves) and, per contact of each, the knot at
+  // which that foot touched down (0: standing from the start).
+  std::vector<std::shared_ptr<ContactActionModel>> contact_models_;
+  std::vector<std::vector<int>> touchdown_knots_;
+  // The anchors that would hold the feet at their touchdowns in xs, and their largest offset.
+  std::vector<std::vector<Vec3>> touchdown_anchors(const std::vector<VecX>& xs, double& offset) const;
   std::unique_ptr<ShootingProblem> problem_;
 };
 

@@ -1,8 +1,10 @@
 #pragma once
 // One whole-body solve (Formulation 2): build the problem from the robot, the motion spec and
-// the centroidal reference, make an initial guess, run FDDP, and extract the solution.
+// the centroidal reference, make an initial guess, run FDDP (inside the augmented-Lagrangian
+// loop when the problem has constraints), and extract the solution.
 #include <optional>
 
+#include "mato/wholebody/augmented_lagrangian.hpp"
 #include "mato/wholebody/executor.hpp"
 #include "mato/wholebody/fddp.hpp"
 #include "mato/wholebody/solution.hpp"
@@ -21,11 +23,13 @@ struct WholeBodyOptions {
   FddpOptions fddp = default_fddp_options();
   WarmStartOptions warm_start;
   GuessKind guess = GuessKind::WarmStart;
+  // The outer loop that makes problem.constraints hold (unused when they are off).
+  AugmentedLagrangianOptions augmented_lagrangian;
 
   // FDDP settings suited to Formulation 2 (costs of order 1e0-1e3, 100 knots).
   static FddpOptions default_fddp_options() {
     FddpOptions o;
-    o.max_iterations = 200;
+    o.max_iterations = 400;
     o.stop_tolerance = 1e-6;
     o.gap_tolerance = 1e-8;
     // Feasible and less than 0.1 % cost decrease over 10 iterations: the zero-g
@@ -39,7 +43,7 @@ struct WholeBodyOptions {
 struct WholeBodyReport {
   WarmStartReport warm_start;  // when the Ceres warm start ran
   double guess_seconds = 0.0;  // building the guess
-  double solve_seconds = 0.0;  // FDDP
+  double solve_seconds = 0.0;  // FDDP (all outer iterations)
 };
 
 // `guess`: an explicit initial guess (e.g. the previous consensus iteration's xs / us); when

@@ -1,0 +1,143 @@
+#pragma once
+// The constraints of one knot of Formulation 2, as rows g(x, u) that must be = 0 (equality) or
+// <= 0 (inequality), grouped by name:
+//
+//   friction          running stance feet: the pyramid inscribed in the Coulomb cone,
+//                     |t_i . f| <= (mu / sqrt 2) n . f, and n . f >= 0 (4c-4d)
+//   impulse_friction  impact knots: the same on every impulse of the touchdown
+//   touchdown         impact knots: every landing foot sphere on the terrain surface (= 0)
+//   clearance         running swing feet: the foot sphere never below the surface (>= 0)
+//   foothold          the first running knot of a stance: each foot that just landed is where
+//                     the contact dynamics hold it (its Baumgarte anchor, horizontally; = 0), so
+//                     a foot cannot land beside its anchor and slide to it
+//   joint_position    joint limits of the robot YAML
+//   joint_velocity    the operating speed limit of the robot YAML
+//   torque            the torque limit (effort)
+//   torque_speed      the motor's torque-speed line, |tau| + (stall / no_load) |w| <= stall
+//                     (where the robot YAML gives one)
+//
+// Rows are normalised so that one unit is a physically large violation: forces and impulses by
+// the body weight (impulses also by the time step), distances by 0.1 m, joint quantities by
+// their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or 1 % of a limit.
+//
+// The augmented-Lagrangian solver (augmented_lagrangian.hpp) adds, per row with multiplier
+// lambda and penalty rho, the Powell-Hestenes-Rockafellar term
+//   equality:    lambda g + rho g^2 / 2
+//   inequality:  (max(0, lambda + rho g)^2 - lambda^2) / (2 rho)
+// to the knot's cost, and updates lambda between FDDP solves. The multipliers live in a block
+// the constraints share with that solver (multipliers()); it changes only between solves.
+#include <array>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mato/model/data.hpp"
+#include "mato/model/model.hpp"
+#include "mato/motion/legs.hpp"
+#include "mato/motion/terrain.hpp"
+#include "mato/wholebody/action_model.hpp"
+
+namespace mato::wholebody {
+
+enum class ConstraintKind { Equality, Inequality };
+
+// A named group of consecutive rows.
+struct ConstraintGroup {
+  std::string name;
+  ConstraintKind kind = ConstraintKind::Inequality;
+  int offset = 0;
+  int size = 0;
+};
+
+// Multipliers and penalty of one knot's rows (one block per knot, shared with the solver).
+struct ConstraintMultipliers {
+  VecX lambda;          // one per row; >= 0 for inequalities
+  double penalty = 1.0;
+};
+
+// The motor's torque-speed line of one joint: |tau| <= stall (1 - |w| / no_load). Absent
+// (stall 0) when the robot YAML has none.
+struct TorqueSpeedLine {
+  double stall_torque = 0.0;   // N m
+  double no_load_speed = 0.0;  // rad/s
+  bool present() const { return stall_torque > 0.0 && no_load_speed > 0.0; }
+};
+
+enum class KnotConstraintKind { Running, Impact, Terminal };
+
+struct KnotConstraintSettings {
+  KnotConstraintKind kind = KnotConstraintKind::Running;
+  // Legs carrying forces (running) or impulses (impact) at this knot, in leg order; their
+  // terrain normals; landing legs (impact knots) and swing legs (running knots).
+  motion::ContactSet contacts{};
+  motion::ContactSet landing{};  // impact knots: landing legs; running knots: legs landed here
+  std::array<Vec3, kNumLegs> normals{};
+  double friction = 0.6;        // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
+  double time_step = 0.01;      // s, normalises impulses
+  double body_weight = 1.0;     // N, normalises forces (m |g|, or m 9.81 without gravity)
+  double foot_radius = 0.0;     // m
+  std::shared_ptr<const motion::Terrain> terrain;  // null: no terrain rows
+  std::array<TorqueSpeedLine, kNumJoints> torque_speed{};
+};
+
+// Scratch for one evaluation.
+struct KnotConstraintData {
+  KnotConstraintData(const model::Model& model, int rows, int nu);
+  VecX g;          // rows
+  MatX Gx, Gu;     // rows x 2 nv, rows x nu
+  MatX point_J;    // 3 x nv
+};
+
+class KnotConstraints {
+ public:
+  KnotConstraints(std::shared_ptr<const model::Model> model,
+                  std::array<model::FrameIndex, kNumLegs> feet, KnotConstraintSettings settings);
+
+  int size() const { return rows_; }
+  const std::vector<ConstraintGroup>& groups() const { return groups_; }
+  const KnotConstraintSettings& settings() const { return settings_; }
+  // The multiplier block the solver updates between solves (shared by copies of this object).
+  ConstraintMultipliers& multipliers() const { return *multipliers_; }
+  std::unique_ptr<KnotConstraintData> create_data(int nu) const;
+
+  // g at (q, v, u, lambda). `data` holds the placements of q (forward kinematics done).
+  // lambda: forces or impulses of the contact legs in leg order (3 each); anchors: the contact
+  // dynamics' anchors of those legs (running knots with a foothold group).
+  void evaluate(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
+                const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
+                std::span<const Vec3> anchors = {}) const;
+  // g and its Jacobians over the state tangent (Gx) and the controls (Gu). `data` also holds
+  // what frame_point_jacobian needs. lambda_x, lambda_u: derivatives of lambda.
+  void evaluate_diff(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
+                     const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
+                     const Eigen::Ref<const MatX>& lambda_x, const Eigen::Ref<const MatX>& lambda_u,
+                     std::span<const Vec3> anchors = {}) const;
+
+  // The augmented-Lagrangian term of the rows in work.g (after evaluate).
+  double penalty_value(const KnotConstraintData& work) const;
+  // Adds its gradient and Gauss-Newton Hessian to out (after evaluate_diff).
+  void add_penalty_derivatives(const KnotConstraintData& work, ActionData& out) const;
+  // Largest violation of each group at work.g: |g| for equalities, max(0, g) for inequalities.
+  std::vector<double> violations(const KnotConstraintData& work) const;
+  // lambda <- lambda + rho g (equalities), max(0, lambda + rho g) (inequalities).
+  void update_multipliers(const KnotConstraintData& work) const;
+
+ private:
+  void add_group(const std::string& name, ConstraintKind kind, int size);
+  using MatRefs = Eigen::Ref<const MatX>;
+  template <bool Diff>
+  void compute(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
+               const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
+               const MatRefs* lambda_x, const MatRefs* lambda_u, std::span<const Vec3> anchors) const;
+
+  std::shared_ptr<const model::Model> model_;
+  std::array<model::FrameIndex, kNumLegs> feet_;
+  KnotConstraintSettings settings_;
+  std::vector<ConstraintGroup> groups_;
+  std::vector<ConstraintKind> row_kind_;
+  int rows_ = 0;
+  std::shared_ptr<ConstraintMultipliers> multipliers_;
+};
+
+}  // namespace mato::wholebody

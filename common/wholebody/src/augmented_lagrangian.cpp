@@ -1,0 +1,185 @@
+#include "mato/wholebody/augmented_lagrangian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "mato/wholebody/wholebody_actions.hpp"
+
+namespace mato::wholebody {
+
+namespace {
+
+// Anchor offsets enter the kept-iterate comparison in the rows' distance unit (0.1 m).
+constexpr double kAnchorUnit = 0.1;
+
+// Calls f(constraints, their scratch, node index) for every node with constraints, after
+// problem.calc at (xs, us) filled `data`.
+template <typename F>
+void for_each_constrained(const ShootingProblem& problem, ProblemData& data, F&& f) {
+  for (int t = 0; t <= problem.horizon(); ++t) {
+    const ActionModel& model = t < problem.horizon() ? problem.running(t) : problem.terminal();
+    const KnotConstraints* c = knot_constraints(model);
+    if (!c) continue;
+    ActionData& d = t < problem.horizon() ? *data.running[static_cast<std::size_t>(t)] : *data.terminal;
+    f(*c, *static_cast<WholeBodyData&>(d).constraint_work, t);
+  }
+}
+
+const KnotConstraints* constraints_of(const ShootingProblem& problem, int t) {
+  return knot_constraints(t < problem.horizon() ? problem.running(t) : problem.terminal());
+}
+
+// Takes over the multipliers of a previous solve when they fit the problem's rows.
+bool adopt_multipliers(const ShootingProblem& problem, const std::vector<VecX>& multipliers) {
+  if (multipliers.size() != static_cast<std::size_t>(problem.horizon() + 1)) return false;
+  for (int t = 0; t <= problem.horizon(); ++t) {
+    const KnotConstraints* c = constraints_of(problem, t);
+    if ((c ? c->size() : 0) != multipliers[static_cast<std::size_t>(t)].size()) return false;
+  }
+  for (int t = 0; t <= problem.horizon(); ++t) {
+    if (const KnotConstraints* c = constraints_of(problem, t)) {
+      c->multipliers().lambda = multipliers[static_cast<std::size_t>(t)];
+    }
+  }
+  return true;
+}
+
+std::vector<VecX> multipliers_of(const ShootingProblem& problem) {
+  std::vector<VecX> out(static_cast<std::size_t>(problem.horizon() + 1));
+  for (int t = 0; t <= problem.horizon(); ++t) {
+    if (const KnotConstraints* c = constraints_of(problem, t)) out[static_cast<std::size_t>(t)] = c->multipliers().lambda;
+  }
+  return out;
+}
+
+void set_penalty(const ShootingProblem& problem, double penalty) {
+  for (int t = 0; t <= problem.horizon(); ++t) {
+    const ActionModel& model = t < problem.horizon() ? problem.running(t) : problem.terminal();
+    if (const KnotConstraints* c = knot_constraints(model)) c->multipliers().penalty = penalty;
+  }
+}
+
+ConstraintReport violations_at(const ShootingProblem& problem, ProblemData& data) {
+  ConstraintReport report;
+  for_each_constrained(problem, data, [&](const KnotConstraints& c, const KnotConstraintData& work, int t) {
+    const std::vector<double> v = c.violations(work);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string& name = c.groups()[i].name;
+      auto it = std::find_if(report.groups.begin(), report.groups.end(),
+                             [&](const GroupViolation& g) { return g.name == name; });
+      if (it == report.groups.end()) {
+        report.groups.push_back({name, 0.0, -1});
+        it = report.groups.end() - 1;
+      }
+      if (v[i] > it->worst || it->node < 0) {
+        if (v[i] > it->worst) it->worst = v[i];
+        if (it->node < 0 || v[i] >= it->worst) it->node = t;
+      }
+      report.violation = std::max(report.violation, v[i]);
+    }
+  });
+  return report;
+}
+
+}  // namespace
+
+ConstraintReport constraint_violations(const ShootingProblem& problem, const std::vector<VecX>& xs,
+                                       const std::vector<VecX>& us) {
+  ProblemData data(problem);
+  SerialExecutor serial;
+  problem.calc(data, xs, us, serial);
+  return violations_at(problem, data);
+}
+
+SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start,
+                                       const FddpOptions& fddp,
+                                       const AugmentedLagrangianOptions& options,
+                                       Executor& executor, ConstraintReport* report) {
+  const ShootingProblem& problem = wbp.problem();
+  double penalty = options.initial_penalty;
+  if (adopt_multipliers(problem, start.multipliers)) {
+    penalty = std::clamp(start.penalty, options.initial_penalty, options.max_penalty);
+  }
+  set_penalty(problem, penalty);
+  std::vector<VecX> xs = std::move(start.xs), us = std::move(start.us);
+  if (xs.size() == static_cast<std::size_t>(problem.horizon() + 1)) wbp.hold_feet_at_touchdown(xs);
+
+  ConstraintReport out;
+  SolveResult result;
+  int total_iterations = 0;
+  double previous = std::numeric_limits<double>::infinity();
+  ProblemData data(problem);
+  SerialExecutor serial;
+  // The iterate returned: the feasible one of least violation (a later solve at a higher penalty
+  // can be worse, e.g. when the anchors' fixed point moves), with the anchors and multipliers it
+  // was solved with.
+  struct Kept {
+    SolveResult result;
+    ConstraintReport report;
+    std::vector<std::vector<Vec3>> anchors;
+    std::vector<VecX> multipliers;
+    double penalty = 0.0;
+  };
+  std::optional<Kept> kept;
+  for (int outer = 0; outer < std::max(1, options.max_outer_iterations); ++outer) {
+    // fddp.max_iterations bounds the FDDP iterations of the whole constrained solve.
+    const int remaining = fddp.max_iterations - total_iterations;
+    if (outer > 0 && remaining <= 0) break;
+    FddpOptions inner = fddp;
+    inner.max_iterations = outer == 0 ? remaining : std::min(remaining, options.inner_iterations);
+    FddpSolver solver(problem, inner);
+    result = solver.solve(std::move(xs), std::move(us), executor);
+    total_iterations += result.iterations;
+    xs = result.xs;
+    us = result.us;
+    if (result.status == SolveStatus::NumericalFailure ||
+        result.status == SolveStatus::InvalidInitialGuess) {
+      break;
+    }
+    problem.calc(data, xs, us, serial);
+    ConstraintReport now = violations_at(problem, data);
+    const double moved = wbp.anchor_offset(xs);
+    out.log.push_back({result.iterations, result.cost, now.violation, penalty, moved});
+    now.anchor_moved = moved;
+    const bool feasible = result.gap_norm <= std::max(fddp.gap_tolerance, 1e-6);
+    const double measure = std::max(now.violation, moved / kAnchorUnit);
+    if (feasible && (!kept || measure < std::max(kept->report.violation, kept->report.anchor_moved / kAnchorUnit))) {
+      kept = Kept{result, now, wbp.anchors(), multipliers_of(problem), penalty};
+    }
+    if (now.violation <= options.tolerance && moved <= options.anchor_tolerance && feasible) break;
+    if (outer + 1 == options.max_outer_iterations) break;
+    wbp.hold_feet_at_touchdown(xs);
+    for_each_constrained(problem, data, [](const KnotConstraints& c, const KnotConstraintData& work, int) {
+      c.update_multipliers(work);
+    });
+    if (now.violation > options.required_decrease * previous) {
+      penalty = std::min(options.max_penalty, penalty * options.penalty_factor);
+      set_penalty(problem, penalty);
+    }
+    previous = now.violation;
+  }
+  if (kept) {
+    result = std::move(kept->result);
+    out.groups = std::move(kept->report.groups);
+    out.violation = kept->report.violation;
+    out.anchor_moved = kept->report.anchor_moved;
+    wbp.restore_anchors(kept->anchors);
+    adopt_multipliers(problem, kept->multipliers);
+    penalty = kept->penalty;
+    set_penalty(problem, penalty);
+  } else if (!out.log.empty()) {
+    ConstraintReport last = violations_at(problem, data);
+    out.groups = std::move(last.groups);
+    out.violation = last.violation;
+    out.anchor_moved = out.log.back().anchor_moved;
+  }
+  out.satisfied = out.violation <= options.tolerance && out.anchor_moved <= options.anchor_tolerance;
+  out.multipliers = multipliers_of(problem);
+  out.penalty = penalty;
+  result.iterations = total_iterations;
+  if (report) *report = std::move(out);
+  return result;
+}
+
+}  // namespace mato::wholebody
