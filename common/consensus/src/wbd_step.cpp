@@ -37,7 +37,8 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
   WbdStep step;
   std::optional<wholebody::InitialGuess> guess;
   if (previous && !previous->solver.xs.empty())
-    guess = wholebody::InitialGuess{previous->solver.xs, previous->solver.us};
+    guess = wholebody::InitialGuess{previous->solver.xs, previous->solver.us, previous->constraints.multipliers,
+                                    previous->constraints.penalty};
   step.solution = wholebody::solve_wholebody(robot, spec, reference, options, guess, executor, &step.report);
   if (step.solution.solver.status != wholebody::SolveStatus::InvalidInitialGuess)
     step.trajectory = wholebody::to_trajectory(step.solution, robot.config.robot, spec.name);
