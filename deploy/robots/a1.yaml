@@ -20,6 +20,8 @@ foot_radius: 0.02                       # robots.md: foot sphere radius about 0.
 # Operating limits. Positions and velocities: the published limits (= the URDF's).
 # Effort: hip 20 N m (published); thigh and calf 33.5 N m, the value controllers commonly use
 # (robots.md), inside the published 55 N m peak.
+# No torque-speed line (stall_torque / no_load_speed): the A1's motor constants are not
+# published (robots.md lists only the limits above), so only `effort` bounds the torque.
 joint_limits:
   abad: {lower: -0.803, upper: 0.803, velocity: 52.4, effort: 20.0}
   hip:  {lower: -1.047, upper: 4.189, velocity: 28.6, effort: 33.5}

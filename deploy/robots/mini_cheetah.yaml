@@ -24,10 +24,16 @@ foot_radius: 0.0195
 # Velocity: speed at which the full 3 N m motor torque is still available, DC model
 #   w = (V - tau R / KT) / KT = (24 - 3 * 0.173 / 0.05) / 0.05 = 272 rad/s at the motor,
 #   over the gear 6 / 6 / 9.33 -> 45.4 / 45.4 / 29.2 rad/s, rounded down.
+# Torque-speed line (optional fields, joint side): tau_max(w) = min(effort, stall_torque
+#   (1 - |w| / no_load_speed)), the DC motor at the full battery voltage (robots.md: KT 0.05
+#   N m/A, R 0.173 ohm, 24 V, gears G = 6 / 6 / 9.33):
+#   no_load_speed = V / (KT G) = 24 / (0.05 G) = 80.0 / 80.0 / 51.4 rad/s,
+#   stall_torque = G KT V / R = G * 0.05 * 24 / 0.173 = 41.6 / 41.6 / 64.7 N m.
+#   The effort clamp binds up to |w| = 47.3 / 47.3 / 30.7 rad/s, the line above that.
 joint_limits:
-  abad: {lower: -1.4, upper: 1.4, velocity: 45.0, effort: 17.0}
-  hip:  {lower: -4.8, upper: 4.8, velocity: 45.0, effort: 17.0}
-  knee: {lower: -0.2, upper: 2.7, velocity: 29.0, effort: 26.0}
+  abad: {lower: -1.4, upper: 1.4, velocity: 45.0, effort: 17.0, stall_torque: 41.6, no_load_speed: 80.0}
+  hip:  {lower: -4.8, upper: 4.8, velocity: 45.0, effort: 17.0, stall_torque: 41.6, no_load_speed: 80.0}
+  knee: {lower: -0.2, upper: 2.7, velocity: 29.0, effort: 26.0, stall_torque: 64.7, no_load_speed: 51.4}
 # Rotor spin inertia reflected through the gear: gear^2 * 63e-6 kg m^2 (the rotor masses and
 # their non-spinning inertia are links in the URDF).
 armature: [0.002268, 0.002268, 0.005484]

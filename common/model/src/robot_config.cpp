@@ -1,5 +1,7 @@
 #include "mato/model/robot_config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -36,19 +38,45 @@ LegConfig parse_leg(const YamlNode& node) {
   return leg;
 }
 
+double positive_field(const YamlNode& node, const std::string& key) {
+  const double value = node.get<double>(key);  // as<double> already refuses inf / nan
+  if (!(value > 0.0)) node[key].fail_here("must be positive, got {}", value);
+  return value;
+}
+
 JointLimitConfig parse_limit(const YamlNode& node) {
-  node.expect_only_keys({"lower", "upper", "velocity", "effort"});
-  JointLimitConfig limit{node.get<double>("lower"), node.get<double>("upper"),
-                         node.get<double>("velocity"), node.get<double>("effort")};
+  node.expect_only_keys({"lower", "upper", "velocity", "effort", "stall_torque", "no_load_speed"});
+  JointLimitConfig limit;
+  limit.lower = node.get<double>("lower");
+  limit.upper = node.get<double>("upper");
+  limit.velocity = node.get<double>("velocity");
+  limit.effort = node.get<double>("effort");
   if (!(limit.lower < limit.upper)) {
     node.fail_here("lower ({}) must be below upper ({})", limit.lower, limit.upper);
   }
   if (!(limit.velocity > 0.0)) node["velocity"].fail_here("must be positive, got {}", limit.velocity);
   if (!(limit.effort > 0.0)) node["effort"].fail_here("must be positive, got {}", limit.effort);
+  // A line needs both ends: half of it would silently mean "no line".
+  const bool has_stall = node.has("stall_torque"), has_no_load = node.has("no_load_speed");
+  if (has_stall != has_no_load) {
+    node.fail_here("stall_torque and no_load_speed go together: '{}' is missing",
+                   has_stall ? "no_load_speed" : "stall_torque");
+  }
+  if (has_stall) {
+    limit.torque_speed = TorqueSpeedLine{positive_field(node, "stall_torque"),
+                                         positive_field(node, "no_load_speed")};
+  }
   return limit;
 }
 
 }  // namespace
+
+double JointLimitConfig::max_torque(double speed) const {
+  if (!torque_speed) return effort;
+  const double line =
+      torque_speed->stall_torque * (1.0 - std::abs(speed) / torque_speed->no_load_speed);
+  return std::clamp(line, 0.0, effort);
+}
 
 std::vector<std::string> RobotConfig::joint_order() const {
   std::vector<std::string> order;

@@ -154,6 +154,33 @@ TEST(Loader, LimitsComeFromTheYaml) {
   }
 }
 
+TEST(Loader, TorqueSpeedLineOfTheMiniCheetahFromItsMotorData) {
+  // robots.md: KT 0.05 N m/A, R 0.173 ohm, 24 V, gears 6 / 6 / 9.33 -> no-load V / (KT G),
+  // stall G KT V / R (rounded to 0.1 in the YAML).
+  const std::array<double, 3> gear = {6.0, 6.0, 9.33};
+  for (int k = 0; k < 3; ++k) {
+    const JointLimitConfig& limit = mini_cheetah().config.joint_limits[k];
+    ASSERT_TRUE(limit.torque_speed.has_value()) << k;
+    EXPECT_NEAR(limit.torque_speed->no_load_speed, 24.0 / (0.05 * gear[k]), 0.05) << k;
+    EXPECT_NEAR(limit.torque_speed->stall_torque, gear[k] * 0.05 * 24.0 / 0.173, 0.05) << k;
+  }
+  // Knee: the effort clamp (26 N m) below 30.7 rad/s, the line above, zero at and past no-load.
+  const JointLimitConfig& knee = mini_cheetah().config.joint_limits[2];
+  EXPECT_EQ(knee.max_torque(0.0), 26.0);
+  EXPECT_EQ(knee.max_torque(-20.0), 26.0);
+  EXPECT_NEAR(knee.max_torque(40.0), 64.7 * (1.0 - 40.0 / 51.4), 1e-12);
+  EXPECT_NEAR(knee.max_torque(-40.0), 64.7 * (1.0 - 40.0 / 51.4), 1e-12);
+  EXPECT_EQ(knee.max_torque(60.0), 0.0);
+}
+
+TEST(Loader, A1HasNoTorqueSpeedLine) {
+  for (int k = 0; k < 3; ++k) {
+    const JointLimitConfig& limit = a1().config.joint_limits[k];
+    EXPECT_FALSE(limit.torque_speed.has_value()) << k;
+    EXPECT_EQ(limit.max_torque(25.0), limit.effort) << k;
+  }
+}
+
 // ---- bad URDFs ------------------------------------------------------------------------------
 
 TEST(LoaderErrors, LinkWithTwoParentsIsNotATree) {
@@ -244,6 +271,25 @@ TEST(LoaderErrors, YamlBaseLinkMustBeTheRoot) {
 TEST(LoaderErrors, YamlUnknownKey) {
   const std::string msg = message_of([&] { edited_config("foot_radius:", "foot_radus:"); });
   EXPECT_NE(msg.find("unknown field 'foot_radus'"), std::string::npos) << msg;
+}
+
+TEST(LoaderErrors, TorqueSpeedLineMustBePositiveAndFinite) {
+  std::string msg = message_of([&] { edited_config("stall_torque: 64.7", "stall_torque: 0.0"); });
+  EXPECT_NE(msg.find("edited.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint_limits.knee.stall_torque: must be positive, got 0"), std::string::npos) << msg;
+  msg = message_of([&] { edited_config("no_load_speed: 51.4", "no_load_speed: -51.4"); });
+  EXPECT_NE(msg.find("joint_limits.knee.no_load_speed: must be positive, got -51.4"), std::string::npos) << msg;
+  msg = message_of([&] { edited_config("no_load_speed: 51.4", "no_load_speed: .inf"); });
+  EXPECT_NE(msg.find("joint_limits.knee.no_load_speed: expected a finite number"), std::string::npos) << msg;
+  msg = message_of([&] { edited_config("stall_torque: 64.7", "stall_torque: .nan"); });
+  EXPECT_NE(msg.find("joint_limits.knee.stall_torque: expected a finite number"), std::string::npos) << msg;
+}
+
+TEST(LoaderErrors, TorqueSpeedLineNeedsBothEnds) {
+  const std::string msg =
+      message_of([&] { edited_config(", stall_torque: 64.7, no_load_speed: 51.4", ", stall_torque: 64.7"); });
+  EXPECT_NE(msg.find("joint_limits.knee: stall_torque and no_load_speed go together: 'no_load_speed' is missing"),
+            std::string::npos) << msg;
 }
 
 TEST(LoaderErrors, YamlOmittingAMovableJoint) {

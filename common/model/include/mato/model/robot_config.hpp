@@ -15,11 +15,26 @@ namespace mato::model {
 enum class LegJoint { Abad = 0, Hip = 1, Knee = 2 };
 inline constexpr std::array<const char*, kJointsPerLeg> kLegJointNames = {"abad", "hip", "knee"};
 
+// The motor's torque-speed line seen at the joint (DC motor at the battery voltage): full torque
+// `stall_torque` at rest, falling linearly to zero at `no_load_speed`. Optional in the YAML
+// (fields `stall_torque` and `no_load_speed` of a joint kind, both or neither) because not every
+// robot publishes its motor data.
+struct TorqueSpeedLine {
+  double stall_torque = 0.0;   // N m, joint side, > 0
+  double no_load_speed = 0.0;  // rad/s, joint side, > 0
+};
+
 struct JointLimitConfig {
-  double lower = 0.0;
-  double upper = 0.0;
-  double velocity = 0.0;
-  double effort = 0.0;
+  double lower = 0.0;     // rad
+  double upper = 0.0;     // rad
+  double velocity = 0.0;  // rad/s
+  double effort = 0.0;    // N m
+  std::optional<TorqueSpeedLine> torque_speed;  // absent: only `effort` bounds the torque
+
+  // The largest |tau| available at joint speed `speed` (rad/s, either sign):
+  // min(effort, stall_torque (1 - |speed| / no_load_speed)), never below 0; `effort` when the
+  // robot has no torque-speed line.
+  double max_torque(double speed) const;
 };
 
 struct LegConfig {
