@@ -44,7 +44,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints help (status 0) or the error; bad arguments are status 2, as the
+    // subcommands document (CLI11's own codes, e.g. 106, said nothing to scripts).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     mato::setup_logging("mato", log_level);
