@@ -23,5 +23,6 @@ class Command {
 std::unique_ptr<Command> make_model_command();
 std::unique_ptr<Command> make_report_command();
 std::unique_ptr<Command> make_execute_command();
+std::unique_ptr<Command> make_check_command();
 
 }  // namespace mato::cli

@@ -10,3 +10,7 @@ mato_add_test(test_cli_plan LABEL cli SOURCES test_cli_plan.cpp cli_runner.cpp D
 target_compile_definitions(test_cli_plan PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
 add_dependencies(test_cli_plan mato)
 set_property(TEST test_cli_plan APPEND PROPERTY LABELS planning)
+# mato check: hand-written plan files judged by the real binary (exit statuses 0 / 1 / 2).
+mato_add_test(test_cli_check LABEL cli SOURCES test_cli_check.cpp cli_runner.cpp DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_check PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
+add_dependencies(test_cli_check mato)
