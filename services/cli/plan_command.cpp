@@ -14,6 +14,7 @@
 #include "mato/dds/convert_plan.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
+#include "check_report_json.hpp"
 #include "plan_command.hpp"
 
 namespace mato::cli {
@@ -27,7 +28,9 @@ iterations; CoM, EE and AM residuals of the last iteration: the sum over knots o
 norm of the CEN - WBD error). --local runs the same alternation in this process without DDS.
 
 --out plan.json writes the trajectory as JSON (mato.trajectory format) and as CSV beside it
-(plan.csv). --json prints one JSON line on stdout instead of the table:
+(plan.csv). Every plan of a motion file is judged by `mato check` (docs/check.md): its table
+goes to stderr (only the verdict with --quiet) and its figures into plan.json as an extra
+"check" object; the exit status stays that of the planner. --json prints one JSON line on stdout instead of the table:
   {"status": "done"|"failed"|"cancelled", "reason", "cen_s", "wbd_s",
    "residuals": {"com", "ee", "am"}, "final_yaw_deg", "iterations": [{"cen_s", "wbd_s", "residuals"}]}
 Exit status: 0 when the plan is done, 1 when it failed, was cancelled or timed out, 2 for bad
@@ -83,6 +86,7 @@ class PlanCommand final : public Command {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
       outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
     }
+    plan::check_outcome(outcome, spec, robots_dir_);
     return report(spec.name, spec.options.consensus_iterations, outcome);
   }
 
@@ -104,8 +108,15 @@ class PlanCommand final : public Command {
 
   int report(const std::string& motion_name, int iterations, const plan::Outcome& outcome) {
     namespace fs = std::filesystem;
+    if (outcome.check && !quiet_) std::fprintf(stderr, "%s", check::format_table(*outcome.check).c_str());
+    if (outcome.check && quiet_) std::fprintf(stderr, "mato plan: check %s (%d checks fail)\n",
+                                              outcome.check->passed() ? "PASS" : "FAIL", outcome.check->failed_count());
     if (outcome.trajectory && !out_path_.empty()) {
-      motion::save_trajectory(*outcome.trajectory, out_path_);
+      if (outcome.check) {  // the trajectory with the checker's figures as an extra "check" object
+        save_trajectory_with_check(motion::trajectory_to_json(*outcome.trajectory), *outcome.check, out_path_);
+      } else {
+        motion::save_trajectory(*outcome.trajectory, out_path_);
+      }
       fs::path csv = out_path_;
       csv.replace_extension(".csv");
       plan::write_csv(*outcome.trajectory, csv.string());

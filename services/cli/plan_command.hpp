@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "mato/check/report.hpp"
 #include "mato/dds/sample.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/residuals.hpp"
@@ -34,6 +35,7 @@ struct Outcome {
   std::string reason;
   std::vector<IterationLine> iterations;
   std::optional<motion::Trajectory> trajectory;  // when done
+  std::optional<check::CheckReport> check;       // mato::check's report of the trajectory
   double elapsed_s = 0.0;                        // wall clock seen by the client
   bool done() const { return status == "done"; }
 };
@@ -68,6 +70,8 @@ double final_yaw_deg(const motion::Trajectory& trajectory);  // unwrapped along 
 std::string json_line(const Outcome& outcome);
 std::string table_row(const std::string& motion, int iterations, const Outcome& outcome, bool with_header);
 void write_csv(const motion::Trajectory& trajectory, const std::string& path);
+// Runs mato::check on the outcome's trajectory (robot <robots_dir>/<spec.robot>.yaml).
+void check_outcome(Outcome& outcome, const motion::MotionSpec& spec, const std::string& robots_dir);
 
 }  // namespace plan
 }  // namespace mato::cli

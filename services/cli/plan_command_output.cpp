@@ -1,12 +1,15 @@
 // `mato plan` output: the --json line, the Table I row, the CSV file, the final yaw.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
 
+#include "mato/check/check.hpp"
 #include "mato/core/error.hpp"
+#include "mato/model/urdf_loader.hpp"
 #include "mato/motion/legs.hpp"
 #include "plan_command.hpp"
 
@@ -111,6 +114,13 @@ void write_csv(const motion::Trajectory& trajectory, const std::string& path) {
     out << '\n';
   }
   ensure(out.good(), "error writing '{}'", path);
+}
+
+void check_outcome(Outcome& outcome, const motion::MotionSpec& spec, const std::string& robots_dir) {
+  if (!outcome.trajectory) return;
+  const model::Robot robot =
+      model::load_robot((std::filesystem::path(robots_dir) / (spec.robot + ".yaml")).string());
+  outcome.check = check::check_plan(robot, spec, *outcome.trajectory);
 }
 
 }  // namespace mato::cli::plan

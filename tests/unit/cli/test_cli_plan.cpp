@@ -1,6 +1,7 @@
 // `mato plan` as a user runs it, without services: --local on a cheap motion writes a JSON
 // trajectory and a CSV of the same numbers and prints the JSON line (checked against
-// the files and against a yaw computed here another way); an unsolvable motion exits 1 with
+// the files and against a yaw computed here another way) with mato check's figures in the JSON
+// file; an unsolvable motion exits 1 with
 // the solver's reason; bad arguments exit non-zero; over DDS with no mato-cen on the domain the
 // timeout gives a clear failure.
 #include <cmath>
@@ -71,6 +72,17 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   EXPECT_EQ(trajectory["format"], "mato.trajectory");
   const std::size_t knots = trajectory["time"].size();
   EXPECT_EQ(knots, 21u);  // 0.2 s at 10 ms, both ends
+  // mato check's figures ride along as an extra object; its table went to stderr, and
+  // `mato check` reads the file back (the loader ignores the "check" object).
+  ASSERT_TRUE(trajectory.contains("check"));
+  EXPECT_THAT(trajectory["check"]["verdict"].get<std::string>(), ::testing::AnyOf("pass", "fail"));
+  EXPECT_EQ(trajectory["check"]["knots"], 21);
+  EXPECT_TRUE(trajectory["check"]["checks"].contains("dynamics_base"));
+  EXPECT_THAT(r.err, HasSubstr("verdict: "));
+  const CliResult checked = run_mato("check " + out + " --motion " + stand_motion("[0.0, 0.0, 0.30]") +
+                                     " --robots " + kDeploy + "/robots --json");
+  ASSERT_NE(checked.status, 2) << checked.err;
+  EXPECT_EQ(nlohmann::json::parse(checked.out)["verdict"], trajectory["check"]["verdict"]);
   // Final yaw another way: from the last quaternion directly (small angle: no unwrapping).
   const auto& q = trajectory["q"][knots - 1];
   const double x = q[3], y = q[4], z = q[5], w = q[6];
