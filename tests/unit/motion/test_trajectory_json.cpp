@@ -50,6 +50,15 @@ TEST(TrajectoryJson, RoundTripIsExact) {
   EXPECT_EQ(trajectory_from_json(trajectory_to_json(t, 2), "memory"), t);  // indented too
 }
 
+TEST(TrajectoryJson, ExtraObjectsSuchAsACheckReportAreIgnored) {
+  // `mato plan --out` adds mato check's report as a "check" object; the file stays a trajectory.
+  const Trajectory t = awkward_trajectory(3);
+  std::string text = trajectory_to_json(t);
+  ASSERT_EQ(text.back(), '}');
+  text.insert(text.size() - 1, R"(,"check":{"verdict":"fail","checks":{"joint_effort":{"worst":30.0}}})");
+  EXPECT_EQ(trajectory_from_json(text, "memory"), t);
+}
+
 TEST(TrajectoryJson, FileRoundTrip) {
   TempDir dir;
   const Trajectory t = awkward_trajectory(4);
