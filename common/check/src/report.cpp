@@ -70,18 +70,18 @@ const char* verdict_word(const CheckResult& result) {
 std::string format_table(const CheckReport& report) {
   std::string out = fmt::format("check of '{}' on {} ({} knots)\n", report.motion, report.robot,
                                 report.knots);
-  out += fmt::format("{:<17} {:>13} {:>15} {:<12} {:<32} {}\n", "check", "worst", "bound", "unit",
+  out += fmt::format("{:<17} {:>13} {:>15} {:<12} {:<38} {}\n", "check", "worst", "bound", "unit",
                      "where", "verdict");
   for (const CheckResult& r : report.results) {
     if (!r.applies()) {
-      out += fmt::format("{:<17} {:>13} {:>15} {:<12} {:<32} {}\n", check_name(r.kind), "-", "-",
+      out += fmt::format("{:<17} {:>13} {:>15} {:<12} {:<38} {}\n", check_name(r.kind), "-", "-",
                          r.unit, r.note.empty() ? "no samples" : r.note, "n/a");
       continue;
     }
     const std::string where = fmt::format("knot {} (t {:.3f} s) {}", r.knot, r.time, r.where);
     const std::string bound = fmt::format("{} {:.4g}", r.sense == Sense::AtMost ? "<=" : ">=", r.bound);
     const std::string verdict = r.passed() ? "PASS" : fmt::format("FAIL ({} of {})", r.violations, r.samples);
-    out += fmt::format("{:<17} {:>13.6g} {:>15} {:<12} {:<32} {}\n", check_name(r.kind), r.worst, bound,
+    out += fmt::format("{:<17} {:>13.6g} {:>15} {:<12} {:<38} {}\n", check_name(r.kind), r.worst, bound,
                        r.unit, where, verdict);
   }
   out += fmt::format("verdict: {} ({} of {} checks fail)\n", report.passed() ? "PASS" : "FAIL",
