@@ -7,6 +7,7 @@
 #include "mato/check/force_checks.hpp"
 #include "mato/check/terrain_distance.hpp"
 #include "mato/model/center_of_mass.hpp"
+#include "mato/model/configuration.hpp"
 #include "test_check_support.hpp"
 
 namespace mato::check::test {
@@ -43,6 +44,28 @@ TEST(CheckContacts, SphereDistanceOnFlatGroundAndOnAnIncline) {
   EXPECT_TRUE(d.supported);
   EXPECT_NEAR(d.distance, incline.normal().dot(c - incline.origin) - 0.02, 1e-15);
   EXPECT_FALSE(sphere_distance(slope, Vec3(6, 0, 0), 0.02).supported);
+}
+
+TEST(CheckContacts, FootVelocityIsTheDerivativeOfTheFootPosition) {
+  // J v of compute_kinematics against a central difference of the foot positions along
+  // q (+) eps v (the configuration flow of v).
+  const auto& robot = mini_cheetah();
+  motion::Trajectory plan = standing_plan(robot, 2);
+  motion::TrajectoryKnot& knot = plan.knots[0];
+  knot.q.head<3>() << 0.1, -0.2, 0.35;
+  knot.q.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized())).coeffs();
+  knot.v << 0.3, -0.1, 0.2, 0.7, -0.5, 0.4, 1, -2, 3, 0.5, 1.5, -0.7, -1, 2, 0.3, 0.8, -0.2, 1.1;
+  const CheckModel cm = make_check_model(robot, stand_spec(robot, 2));
+  CheckData data(cm);
+  compute_kinematics(cm, data, plan);
+  const double eps = 1e-6;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const VecX q = VecX(knot.q), v = VecX(knot.v);
+    const motion::ConfigVector plus = model::integrate(robot.model, q, v, eps);
+    const motion::ConfigVector minus = model::integrate(robot.model, q, v, -eps);
+    const Vec3 fd = (foot_position(robot, plus, leg) - foot_position(robot, minus, leg)) / (2 * eps);
+    EXPECT_LT((Vec3(data.knots[0].foot_velocity.col(leg)) - fd).norm(), 1e-7) << leg;
+  }
 }
 
 TEST(CheckContacts, StanceFootRaisedThreeMillimetres) {
