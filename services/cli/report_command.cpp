@@ -214,31 +214,40 @@ class ReportCommand final : public Command {
     }
   }
 
-  // One line per flight on stdout, for scripts (the demo's RESULT line).
+  // One line per flight on stdout, for scripts (the demo's RESULT line). The verdict is the
+  // whole log's (report::flight_metrics: upright at every sample, at rest at the end, ...).
   void print_flight_lines() const {
     for (const Flight& f : flights_) {
       const auto& m = f.metrics;
       std::printf(
-          "FLIGHT motion=%s controller=%s yaw_deg=%.1f planned_yaw_deg=%.1f upright=%s final_roll_deg=%.1f "
-          "final_pitch_deg=%.1f max_yaw_error_deg=%.1f max_com_error_m=%.3f max_am_error=%.2f\n",
-          f.entry.motion.c_str(), f.entry.controller.c_str(), m.yaw_change_deg, m.planned_yaw_change_deg,
-          m.upright ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg, m.max_com_error,
-          m.max_angular_momentum_error);
+          "FLIGHT motion=%s controller=%s verdict=%s yaw_deg=%.1f planned_yaw_deg=%.1f yaw_err=%.1f yaw_err_after_end=%.1f xy_err=%.3f "
+          "min_up=%.2f min_up_t=%.2f min_height=%.3f end_speed=%.3f end_omega=%.3f after_end=%.2f zero_g=%s "
+          "final_roll_deg=%.1f final_pitch_deg=%.1f max_yaw_error_deg=%.1f max_com_error_m=%.3f max_am_error=%.2f "
+          "failure=\"%s\"\n",
+          f.entry.motion.c_str(), f.entry.controller.c_str(), m.verdict ? "pass" : "fail", m.yaw_change_deg,
+          m.planned_yaw_change_deg, m.yaw_error_deg, m.max_yaw_error_after_end_deg, m.xy_error,
+          m.min_up, m.min_up_time, m.min_height_after_end, m.end_speed, m.end_omega, m.time_after_end,
+          m.zero_gravity ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg, m.max_com_error,
+          m.max_angular_momentum_error, m.failure.c_str());
     }
   }
 
   std::string flights_markdown() const {
     if (flights_.empty()) return "No flights stored (deploy/mato-dev demo writes them).\n";
     std::string md =
-        "| motion | controller | yaw change (deg) | planned (deg) | upright | final roll, pitch (deg) | "
+        "Judged over the whole log, from the plan's start to the log's end (report::flight_metrics).\n\n"
+        "| motion | controller | verdict | yaw change (deg) | planned (deg) | final yaw error (deg) | xy error (m) | "
+        "min up-axis z | end speed (m/s) | end omega (rad/s) | flown after the end (s) | "
         "max yaw error (deg) | max CoM error (m) | max AM error (kg m^2/s) |\n"
-        "| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: |\n";
+        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const Flight& f : flights_) {
       const auto& m = f.metrics;
-      md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {} | {:.1f}, {:.1f} | {:.1f} | {:.3f} | {:.2f} |\n",
-                        f.entry.motion, f.entry.controller, m.yaw_change_deg, m.planned_yaw_change_deg,
-                        m.upright ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg,
-                        m.max_com_error, m.max_angular_momentum_error);
+      md += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.3f} | {:.2f} | {:.3f} | {:.3f} | {:.2f} | {:.1f} | {:.3f} | {:.2f} |\n",
+                        f.entry.motion, f.entry.controller, m.verdict ? "pass" : "fail: " + m.failure,
+                        m.yaw_change_deg, m.planned_yaw_change_deg,
+                        m.zero_gravity ? m.max_yaw_error_after_end_deg : m.yaw_error_deg, m.xy_error, m.min_up,
+                        m.end_speed, m.end_omega, m.time_after_end, m.max_yaw_error_deg, m.max_com_error,
+                        m.max_angular_momentum_error);
     }
     return md;
   }

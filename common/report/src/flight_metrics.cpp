@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "mato/core/error.hpp"
@@ -64,42 +65,91 @@ TrackingSeries tracking_series(const FlightLog& log, const motion::Trajectory& p
   return out;
 }
 
+double up_axis_z(const Quat& o) { return o.normalized().toRotationMatrix()(2, 2); }
+
 FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log, const motion::Trajectory& plan,
-                             double plan_start, const UprightCriteria& criteria) {
+                             double plan_start, const FlightCriteria& criteria) {
   ensure(!series.plan_time.empty(), "flight metrics: empty tracking series");
+  ensure(series.plan_time.size() <= log.samples.size(), "flight metrics: the series is longer than the log");
   FlightMetrics m;
-  const double duration = plan.end_time() - plan.start_time();
-  // The last sample at or before the judging time.
-  std::size_t judged = 0;
-  while (judged + 1 < series.plan_time.size() && series.plan_time[judged + 1] <= duration + criteria.settle_time) ++judged;
-  m.judged_at = series.plan_time[judged];
-  m.yaw_change_deg = (series.yaw[judged] - series.yaw.front()) * kDegrees;
+  m.plan_duration = plan.end_time() - plan.start_time();
+  m.zero_gravity = std::none_of(plan.knots.begin(), plan.knots.end(), [](const motion::TrajectoryKnot& k) {
+    return std::any_of(k.contacts.begin(), k.contacts.end(), [](bool c) { return c; });
+  });
+  // The series holds the log from its first sample at or after the plan's start on.
+  const std::size_t first = log.samples.size() - series.plan_time.size();
+  const std::size_t n = series.plan_time.size();
+  const FlightSample& last = log.samples.back();
+  m.time_after_end = series.plan_time.back() - m.plan_duration;
+
   double planned_yaw = yaw_of(plan.knots.front().orientation());
   const double planned_start = planned_yaw;
   for (const auto& knot : plan.knots) planned_yaw = unwrap_near(yaw_of(knot.orientation()), planned_yaw);
   m.planned_yaw_change_deg = (planned_yaw - planned_start) * kDegrees;
-
-  const double judged_time = plan_start + m.judged_at;
-  const auto at = std::lower_bound(log.samples.begin(), log.samples.end(), judged_time - 1e-9,
-                                   [](const FlightSample& s, double t) { return s.time < t; });
-  const FlightSample& last = at == log.samples.end() ? log.samples.back() : *at;
+  m.yaw_change_deg = (series.yaw.back() - series.yaw.front()) * kDegrees;
+  m.yaw_error_deg = (series.yaw.back() - planned_yaw) * kDegrees;
+  m.planned_final_height = plan.knots.back().q[2];
+  m.xy_error = (last.q.head<2>() - plan.knots.back().q.head<2>()).norm();
+  m.final_height = last.q[2];
   const Vec3 rpy = rpy_of(orientation_of(last.q));
   m.final_roll_deg = rpy[0] * kDegrees;
   m.final_pitch_deg = rpy[1] * kDegrees;
-  m.final_height = last.q[2];
-  m.planned_final_height = plan.knots.back().q[2];
-  for (const FlightSample& s : log.samples) m.body_contact |= s.time >= plan_start && s.time <= judged_time && s.body_contact;
-  m.upright = !m.body_contact && std::abs(m.final_roll_deg) <= criteria.max_tilt_deg &&
-              std::abs(m.final_pitch_deg) <= criteria.max_tilt_deg &&
-              m.final_height >= m.planned_final_height - criteria.max_sag;
 
-  for (std::size_t i = 0; i < series.plan_time.size(); ++i) {
-    if (series.plan_time[i] > duration) break;
-    m.max_yaw_error_deg = std::max(m.max_yaw_error_deg, std::abs(series.yaw[i] - series.yaw_ref[i]) * kDegrees);
-    m.max_com_error = std::max(m.max_com_error, (series.com[i] - series.com_ref[i]).norm());
-    m.max_angular_momentum_error =
-        std::max(m.max_angular_momentum_error, (series.angular_momentum[i] - series.angular_momentum_ref[i]).norm());
+  m.min_height_after_end = std::numeric_limits<double>::infinity();
+  double speed = 0.0, omega = 0.0;
+  int resting = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const FlightSample& s = log.samples[first + i];
+    const double t = series.plan_time[i];
+    const double up = up_axis_z(orientation_of(s.q));
+    if (up < m.min_up) {
+      m.min_up = up;
+      m.min_up_time = t;
+    }
+    m.body_contact = m.body_contact || s.body_contact;
+    if (t >= m.plan_duration) {
+      m.min_height_after_end = std::min(m.min_height_after_end, s.q[2]);
+      m.max_yaw_error_after_end_deg =
+          std::max(m.max_yaw_error_after_end_deg, std::abs(series.yaw[i] - planned_yaw) * kDegrees);
+    }
+    if (s.time >= last.time - criteria.rest_window - 1e-9) {
+      speed += s.v.head<3>().norm();
+      omega += s.v.segment<3>(3).norm();
+      ++resting;
+    }
+    if (t <= m.plan_duration) {
+      m.max_yaw_error_deg = std::max(m.max_yaw_error_deg, std::abs(series.yaw[i] - series.yaw_ref[i]) * kDegrees);
+      m.max_com_error = std::max(m.max_com_error, (series.com[i] - series.com_ref[i]).norm());
+      m.max_angular_momentum_error =
+          std::max(m.max_angular_momentum_error, (series.angular_momentum[i] - series.angular_momentum_ref[i]).norm());
+    }
   }
+  if (!std::isfinite(m.min_height_after_end)) m.min_height_after_end = m.final_height;
+  m.end_speed = speed / resting;  // resting >= 1: the last sample is always in the window
+  m.end_omega = omega / resting;
+  m.upright = m.zero_gravity || m.min_up >= criteria.min_up;
+
+  std::string& why = m.failure;
+  auto fail = [&why](const std::string& what) { why += (why.empty() ? "" : "; ") + what; };
+  if (m.time_after_end < criteria.min_time_after_end - 1e-6)
+    fail(fmt::format("the log ends {:.2f} s after the plan (< {:.2f} s)", m.time_after_end, criteria.min_time_after_end));
+  if (!m.upright) fail(fmt::format("tipped: up-axis z {:.2f} at plan time {:.2f} s (< {:.2f})", m.min_up, m.min_up_time, criteria.min_up));
+  if (m.body_contact) fail("a link other than a foot touched the ground");
+  if (!m.zero_gravity && m.min_height_after_end < criteria.min_height_fraction * m.planned_final_height)
+    fail(fmt::format("base down to {:.3f} m after the plan (< {:.2f} x {:.3f} m)", m.min_height_after_end,
+                     criteria.min_height_fraction, m.planned_final_height));
+  if (!(m.end_speed < criteria.max_end_speed)) fail(fmt::format("not at rest: |v| {:.3f} m/s at the end", m.end_speed));
+  if (!(m.end_omega < criteria.max_end_omega)) fail(fmt::format("not at rest: |omega| {:.3f} rad/s at the end", m.end_omega));
+  if (m.zero_gravity) {
+    if (!(m.max_yaw_error_after_end_deg <= criteria.max_zero_g_yaw_error_deg))
+      fail(fmt::format("yaw {:.1f} deg off the plan's final yaw after its end (> {:.1f})", m.max_yaw_error_after_end_deg,
+                       criteria.max_zero_g_yaw_error_deg));
+  } else if (!(std::abs(m.yaw_error_deg) <= criteria.max_yaw_error_deg)) {
+    fail(fmt::format("final yaw {:.1f} deg off the plan's (> {:.1f})", m.yaw_error_deg, criteria.max_yaw_error_deg));
+  }
+  if (!(m.xy_error <= criteria.max_xy_error))
+    fail(fmt::format("final base xy {:.3f} m off the plan's (> {:.3f})", m.xy_error, criteria.max_xy_error));
+  m.verdict = why.empty();
   return m;
 }
 
