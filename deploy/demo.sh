@@ -9,9 +9,17 @@
 #      `mato execute` records when the plan started;
 #   3. everything is stopped with SIGTERM and must exit cleanly;
 #   4. `mato report` turns the plan and the sim log into a short report and figures (PNG + SVG).
+#   The flight lasts until 5 s past the plan's duration (at least 2 s after the plan's end: the
+#   robot stands on the MPC after the plan) and is judged over the whole log (mato report).
 # The last line is one machine-readable summary:
-#   RESULT motion=... controller=... yaw_deg=... upright=yes|no plan_s=... cen_s=... wbd_s=...
-#          res_com=... res_ee=... res_am=...
+#   RESULT motion=... controller=... verdict=pass|fail yaw_deg=... planned_yaw_deg=... yaw_err=...
+#          xy_err=... min_up=... min_height=... end_speed=... end_omega=... after_end=... plan_s=...
+#          cen_s=... wbd_s=... res_com=... res_ee=... res_am=...
+#   verdict: the whole log from the plan's start to its end (report::flight_metrics, docs/control.md):
+#   upright at every sample (up-axis z >= 0.8; not for zero gravity), base above half the plan's
+#   final height after the plan, at rest at the end (mean |v| < 0.15 m/s, |omega| < 0.3 rad/s over
+#   the last 0.2 s), final yaw and base xy against the plan's (zero gravity: yaw within 5 deg of the
+#   plan's final yaw at every sample after its end), and at least 2 s flown after the plan.
 #
 # Usage: demo.sh BUILD_DIR [--motion NAME|FILE] [--controller centroidal_mpc|convex_mpc|joint_pd]
 #                          [--iterations N]
@@ -103,7 +111,7 @@ plan_started=$(date +%s.%N)
 if ! "$mato" plan --motion "$motion_file" --iterations "$iterations" --plan-id "$plan_id" --json \
     --out "$run/plan.json" --timeout 600 >"$run/plan.jsonl" 2>"$run/plan.progress"; then
   tail -n 3 "$run/plan.progress"
-  echo "RESULT motion=$motion controller=$controller yaw_deg=nan upright=no plan_s=nan cen_s=nan wbd_s=nan res_com=nan res_ee=nan res_am=nan"
+  echo "RESULT motion=$motion controller=$controller verdict=fail yaw_deg=nan planned_yaw_deg=nan yaw_err=nan xy_err=nan min_up=nan min_height=nan end_speed=nan end_omega=nan after_end=nan plan_s=nan cen_s=nan wbd_s=nan res_com=nan res_ee=nan res_am=nan"
   exit 1
 fi
 plan_s=$(awk -v a="$plan_started" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
@@ -133,12 +141,12 @@ contact_sensing: true
 ${gravity:+gravity: [$gravity]}
 control:
   controller: $controller
-  supervisor: {ramp_time: 0.5, settle_time: 0.3, hold_after_end: 1.5}   # the landing is judged 0.5 s after the plan
+  supervisor: {ramp_time: 0.5, settle_time: 0.3}   # after the plan: the MPC's stand, no timer
 EOF
 "$mato" execute --plan-id "$plan_id" --timeout 120 --record "$run" --motion "$motion" \
   --controller "$controller" --robot "$robot" >"$run/execute.log" 2>&1 &
 execute_pid=$!
-sim_duration=$(awk -v d="$duration" 'BEGIN { print d + 3.5 }')
+sim_duration=$(awk -v d="$duration" 'BEGIN { print d + 5.0 }')
 start mato-sim "$(bin sim mato-sim)" --motion "$motion_file" --robot "$robot_yaml" --clock lockstep \
   --steps-per-command 2 --spawn standing --duration "$sim_duration" --log "$run/sim.csv" --log-level warn
 start mato-mpc "$(bin mpc mato-mpc)" --config "$run/mato-mpc.yaml" --log-level warn
@@ -157,18 +165,26 @@ echo "-- report: mato report ($store)"
 "$mato" report --store "$store" --out "$run/report" >"$run/report.log" 2>&1 || { tail -n 5 "$run/report.log"; exit 1; }
 flight=$(grep "^FLIGHT motion=$motion controller=$controller " "$run/report.log" | tail -1 || true)
 value() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$flight"; }
+fields="yaw_deg planned_yaw_deg yaw_err xy_err min_up min_height end_speed end_omega after_end"
 if [ $execute_status -ne 0 ] || [ -z "$flight" ]; then
   echo "   the plan was not executed (mato execute: $(tail -n 1 "$run/execute.log"))"
-  yaw=nan upright=no
+  verdict=fail
+  summary=""
+  for f in $fields; do summary="$summary $f=nan"; done
 else
-  yaw=$(value yaw_deg)
-  upright=$(value upright)
-  printf '   yaw %s deg (planned %s deg), upright: %s, final roll %s deg, pitch %s deg\n' "$yaw" \
-    "$(value planned_yaw_deg)" "$upright" "$(value final_roll_deg)" "$(value final_pitch_deg)"
+  verdict=$(value verdict)
+  summary=""
+  for f in $fields; do summary="$summary $f=$(value "$f")"; done
+  printf '   yaw %s deg (planned %s deg, final error %s deg), base xy %s m off the plan at the end\n' \
+    "$(value yaw_deg)" "$(value planned_yaw_deg)" "$(value yaw_err)" "$(value xy_err)"
+  printf '   whole log (%s s past the plan): min up-axis z %s (at plan time %s s), base >= %s m after the plan, end |v| %s m/s, |omega| %s rad/s\n' \
+    "$(value after_end)" "$(value min_up)" "$(value min_up_t)" "$(value min_height)" "$(value end_speed)" "$(value end_omega)"
   printf '   worst tracking errors: yaw %s deg, CoM %s m, angular momentum %s kg m^2/s\n' \
     "$(value max_yaw_error_deg)" "$(value max_com_error_m)" "$(value max_am_error)"
+  failure=$(sed -n 's/.* failure="\(.*\)"$/\1/p' <<<"$flight")
+  if [ "$verdict" = pass ]; then echo "   verdict: pass"; else echo "   verdict: fail ($failure)"; fi
 fi
 echo "   figures (PNG + SVG): $(cd "$run/report" && ls flight_"$motion.$controller"_*.svg 2>/dev/null | tr '\n' ' ')"
 echo "   page: $run/report/index.html; demo took $(elapsed) s"
-echo "RESULT motion=$motion controller=$controller yaw_deg=$yaw upright=$upright plan_s=$plan_s cen_s=$cen_s wbd_s=$wbd_s res_com=$res_com res_ee=$res_ee res_am=$res_am"
-[ "$upright" = yes ] && [ $stopped -eq 0 ]
+echo "RESULT motion=$motion controller=$controller verdict=$verdict${summary} plan_s=$plan_s cen_s=$cen_s wbd_s=$wbd_s res_com=$res_com res_ee=$res_ee res_am=$res_am"
+[ "$verdict" = pass ] && [ $stopped -eq 0 ]
