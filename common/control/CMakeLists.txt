@@ -4,6 +4,7 @@ mato_add_library(control
   SOURCES
     src/orientation.cpp
     src/plan.cpp
+    src/stand.cpp
     src/reference_clock.cpp
     src/centroidal_dynamics.cpp
     src/condensing.cpp

@@ -59,6 +59,6 @@ control:
     ramp_time: 1.5             # s to a stand pose
     settle_time: 0.5           # s at a plan's first pose before it starts
     auto_start: true           # false: start on mato/execution_request (or SIGUSR1)
-    hold_after_end: 0.5        # s the plan's last knot is held
+    hold_after_end: 0.0        # s the plan's last knot is held (at rest) before the stand on the controller
     damping_kd: 1.0
     stand_gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains

@@ -79,6 +79,17 @@ void CentroidalMpc::build(const Plan& plan, const ReferenceClock& clock, const C
   for (int i = 0; i <= n; ++i) {
     sample_reference(plan, clock, i * dt, reference_[static_cast<std::size_t>(i)], scratch_);
   }
+  build_from_reference(q, v);
+}
+
+void CentroidalMpc::build(const ReferencePoint& stand, const ConfigVector& q, const VelocityVector& v) {
+  for (ReferencePoint& r : reference_) r = stand;
+  build_from_reference(q, v);
+}
+
+void CentroidalMpc::build_from_reference(const ConfigVector& q, const VelocityVector& v) {
+  const int n = settings_.horizon;
+  const double dt = settings_.time_step;
   centroidal_state(model_, data_, q, v, reference_[0].rpy, x0_);
   for (int i = 0; i < n; ++i) {
     const auto ii = static_cast<std::size_t>(i);
@@ -157,6 +168,11 @@ qp::Status CentroidalMpc::solve_built() {
 qp::Status CentroidalMpc::solve(const Plan& plan, const ReferenceClock& clock, const ConfigVector& q,
                                 const VelocityVector& v) {
   build(plan, clock, q, v);
+  return solve_built();
+}
+
+qp::Status CentroidalMpc::solve(const ReferencePoint& stand, const ConfigVector& q, const VelocityVector& v) {
+  build(stand, q, v);
   return solve_built();
 }
 

@@ -44,6 +44,7 @@ CentroidalMpcController::CentroidalMpcController(const model::Robot& robot,
       mpc_(robot.model, robot.foot_frames, settings_.mpc),
       id_(robot.model, robot.foot_frames),
       touchdown_(touchdown),
+      stand_maker_(robot.model, robot.foot_frames),
       inputs_(VecX::Zero(mpc_.num_variables())),
       predicted_(static_cast<std::size_t>(mpc_.horizon()), CentroidalState::Zero()) {
   ensure(settings_.solve_period > 0, "centroidal MPC: solve_period must be > 0");
@@ -53,6 +54,15 @@ void CentroidalMpcController::start(const Plan& plan) {
   plan_ = &plan;
   touchdown_.reset();
   have_solution_ = false;
+  standing_ = false;
+}
+
+bool CentroidalMpcController::stand(const RobotState& state) {
+  ensure(plan_ != nullptr, "centroidal MPC: stand() before start()");
+  stand_maker_.make(*plan_, state.q, stand_);
+  standing_ = true;
+  resolve_now_ = true;
+  return true;
 }
 
 void CentroidalMpcController::compute(double t, const RobotState& state, ControlOutput& out) {
@@ -60,13 +70,22 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
   out.ok = true;
   out.problem = "";
   out.solved = false;
-  const ReferenceClock& clock =
-      touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
-  out.clock = clock;
+  ContactSet stance{};
+  if (standing_) {
+    out.clock = ReferenceClock::uniform(t);
+    stance = stand_.knot.contacts;
+  } else {
+    out.clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      stance[static_cast<std::size_t>(leg)] = plan_->in_stance(leg, out.clock.legs[static_cast<std::size_t>(leg)]);
+    }
+  }
+  const ReferenceClock& clock = out.clock;
 
-  if (due(have_solution_, t, solve_t_, settings_.solve_period)) {
+  if (resolve_now_ || due(have_solution_, t, solve_t_, settings_.solve_period)) {
+    resolve_now_ = false;
     const Nanoseconds start = monotonic_ns();
-    last_status_ = mpc_.solve(*plan_, clock, state.q, state.v);
+    last_status_ = standing_ ? mpc_.solve(stand_, state.q, state.v) : mpc_.solve(*plan_, clock, state.q, state.v);
     last_solve_time_ = to_seconds(monotonic_ns() - start);
     last_iterations_ = mpc_.result().iterations;
     out.solved = true;
@@ -96,15 +115,18 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
   const auto u = inputs_.segment<layout::kInputSize>(layout::kInputSize * step);
   LegVectors forces;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const bool stance = plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)]);
-    forces.col(leg) = stance ? Vec3(u.segment<3>(layout::kForces + 3 * leg)) : Vec3::Zero();
+    forces.col(leg) = stance[static_cast<std::size_t>(leg)] ? Vec3(u.segment<3>(layout::kForces + 3 * leg)) : Vec3::Zero();
   }
   JointCommand& cmd = out.command;
   cmd.tau_ff = id_.compute(state.q, state.v, forces, u.segment<kNumJoints>(layout::kJointAcceleration));
   clamp_torques(robot_.model, cmd.tau_ff);
   if (settings_.joint_targets == JointTargets::Plan) {
-    sample_reference(*plan_, clock, 0.0, ref_, scratch_);
-    plan_joint_targets(ref_, cmd);
+    if (standing_) {
+      plan_joint_targets(stand_, cmd);
+    } else {
+      sample_reference(*plan_, clock, 0.0, ref_, scratch_);
+      plan_joint_targets(ref_, cmd);
+    }
   } else {
     // The predicted joints within step `step` (held acceleration: exact under (10)).
     const CentroidalState& x = step == 0 ? solved_state_ : predicted_[static_cast<std::size_t>(step - 1)];
@@ -115,8 +137,7 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
     cmd.qd_des = x.segment<kNumJoints>(layout::kJointVelocity) + tau * a;
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const bool stance = plan_->in_stance(leg, clock.legs[static_cast<std::size_t>(leg)]);
-    set_gains(stance ? settings_.stance_gains : settings_.swing_gains, leg, cmd);
+    set_gains(stance[static_cast<std::size_t>(leg)] ? settings_.stance_gains : settings_.swing_gains, leg, cmd);
   }
 }
 

@@ -54,6 +54,7 @@ void Supervisor::set_plan(const Plan* plan) {
 
 void Supervisor::abort_plan() {
   pending_ = nullptr;
+  controller_stand_ = false;  // an abort while standing: the joint PD stand where the joints are
   if (mode_ == Mode::Tracking) {
     active_ = nullptr;
     mode_ = Mode::Standing;
@@ -141,6 +142,7 @@ void Supervisor::resume_after_fault(double now, const RobotState& state) {
   // Too long: whatever was running is over; stand up from where the joints are.
   aborted_ = active_ != nullptr;
   active_ = nullptr;
+  controller_stand_ = false;
   mode_ = Mode::Standing;
   enter_standing(now, state.q.tail<kNumJoints>(), pending_ ? first_joints(*pending_) : standing_joints());
 }
@@ -151,11 +153,32 @@ void Supervisor::track(double now, const RobotState& state) {
     const std::uint64_t id = active_->id();
     active_ = nullptr;
     mode_ = Mode::Standing;
+    if (pending_ == nullptr && controller_->stand(state)) {
+      // No timer: the controller balances the robot until something else is asked of it.
+      controller_stand_ = true;
+      say("plan {} finished; standing on {}", id, controller_->name());
+      stand_on_controller(now, state);
+      return;
+    }
     enter_standing(now, command_.q_des, pending_ ? first_joints(*pending_) : standing_joints());
     say("plan {} finished; standing", id);
     stand_command(now);
     return;
   }
+  controller_tick(now, t, state);
+  if (mode_ != Mode::Tracking) return;  // faulted
+  status_.plan_time = t;
+  active_->sample(output_.clock.base, ref_);
+  status_.com_error = (model::center_of_mass(robot_.model, data_, state.q) - ref_.knot.com).norm();
+  status_.orientation_error =
+      rotation_angle_between(Quat(state.q[6], state.q[3], state.q[4], state.q[5]), ref_.knot.orientation());
+}
+
+void Supervisor::stand_on_controller(double now, const RobotState& state) {
+  controller_tick(now, plan_start_time_ + (now - track_start_), state);
+}
+
+void Supervisor::controller_tick(double now, double t, const RobotState& state) {
   controller_->compute(t, state, output_);
   status_.solved = output_.solved;
   status_.solve_time = output_.solve_time;
@@ -165,16 +188,11 @@ void Supervisor::track(double now, const RobotState& state) {
     status_.qp_ran = true;
     if (output_.qp_status != qp::Status::kSolved) ++status_.qp_failures;
   }
-  status_.plan_time = t;
   if (!output_.ok || !output_.command.all_finite()) {
     fault(now, output_.ok ? "the controller's command is not finite" : output_.problem, true);
     return;
   }
   command_ = output_.command;
-  active_->sample(output_.clock.base, ref_);
-  status_.com_error = (model::center_of_mass(robot_.model, data_, state.q) - ref_.knot.com).norm();
-  status_.orientation_error =
-      rotation_angle_between(Quat(state.q[6], state.q[3], state.q[4], state.q[5]), ref_.knot.orientation());
 }
 
 const JointCommand& Supervisor::update(double now, const RobotState* state, double state_age,
@@ -210,6 +228,7 @@ void Supervisor::step(double now, const RobotState* state, double state_age, std
       say("damping: e-stop engaged{}", active_ ? ", plan aborted" : "");
     }
     active_ = nullptr;
+    controller_stand_ = false;
     mode_ = Mode::Damping;
     in_fault_ = true;
     fault_from_controller_ = false;
@@ -234,7 +253,14 @@ void Supervisor::step(double now, const RobotState* state, double state_age, std
   aborted_ = false;
   if (in_fault_) resume_after_fault(now, *state);
 
-  if (mode_ == Mode::Standing) {
+  if (mode_ == Mode::Standing && controller_stand_ && pending_ == nullptr) {
+    stand_on_controller(now, *state);
+  } else if (mode_ == Mode::Standing) {
+    if (controller_stand_) {
+      // A new plan: from the controller's stand to the joint PD ramp, from where the joints are.
+      controller_stand_ = false;
+      enter_standing(now, last_good_joints_, last_good_joints_);
+    }
     if (pending_ != nullptr) {
       const JointVector start = first_joints(*pending_);
       if (ramp_to_ != start) {
@@ -252,6 +278,7 @@ void Supervisor::step(double now, const RobotState* state, double state_age, std
       start_requested_ = false;
       controller_->start(*active_);
       track_start_ = now;
+      plan_start_time_ = active_->start_time();
       mode_ = Mode::Tracking;
       say("tracking plan {} ('{}') with {}", active_->id(), active_->motion(), controller_->name());
       track(now, *state);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdlib>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "mato/control/config.hpp"
@@ -89,6 +90,21 @@ TEST(NoAllocation, ControllersAndSupervisorTicks) {
   }
   EXPECT_EQ(allocations_in_ticks, 0);
   EXPECT_EQ(supervisor.status().mode, Mode::Tracking);
+
+  // The end of a short plan and the MPC's stand after it (made and solved inside a tick).
+  const Plan short_plan = testing::make_plan(testing::standing_trajectory(robot, q, 0.1, 0.01));
+  Supervisor standing(robot, make_controller(robot, config), config.supervisor);
+  standing.update(0.0, &state, 0.0);
+  standing.set_plan(&short_plan);
+  allocations_in_ticks = 0;
+  for (int k = 1; k < 300; ++k) {
+    Counter c;
+    standing.update(k * 0.002, &state, 0.0);
+    allocations_in_ticks += c.count();
+  }
+  EXPECT_EQ(allocations_in_ticks, 0);
+  EXPECT_EQ(standing.status().mode, Mode::Standing);
+  EXPECT_THAT(std::string(standing.status().message()), ::testing::HasSubstr("standing on centroidal_mpc"));
 }
 
 }  // namespace

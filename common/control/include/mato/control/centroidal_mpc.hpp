@@ -60,10 +60,13 @@ class CentroidalMpc {
   // the previous solve. Never allocates. The result is in solution() / first_input().
   qp::Status solve(const Plan& plan, const ReferenceClock& clock, const ConfigVector& q,
                    const VelocityVector& v);
+  // The same with one reference held over the whole horizon (the stand after a plan, stand.hpp).
+  qp::Status solve(const ReferencePoint& stand, const ConfigVector& q, const VelocityVector& v);
 
   // The stages of solve(), for tests and benchmarks.
   void build(const Plan& plan, const ReferenceClock& clock, const ConfigVector& q,
              const VelocityVector& v);
+  void build(const ReferencePoint& stand, const ConfigVector& q, const VelocityVector& v);
   qp::Status solve_built();
 
   const qp::Problem& problem() const { return problem_; }
@@ -86,6 +89,7 @@ class CentroidalMpc {
   static constexpr int kRowsPerStep = kRowsPerLeg * kNumLegs;
 
  private:
+  void build_from_reference(const ConfigVector& q, const VelocityVector& v);  // reference_ filled
   void set_constraints();
 
   const model::Model& model_;

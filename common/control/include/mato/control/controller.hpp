@@ -3,7 +3,8 @@
 //   centroidal_mpc  the paper's full-centroidal MPC + inverse dynamics + joint PD on the plan
 //   convex_mpc      the original convex MPC (stance forces) + Cartesian PD for swing feet
 //   joint_pd        a pure joint PD tracker of the plan
-// All three follow the plan through the touchdown handler's clocks. compute() runs every
+// All three follow the plan through the touchdown handler's clocks; after the plan,
+// centroidal_mpc balances the robot on its stand (stand()). compute() runs every
 // control tick and never allocates; a controller that cannot produce a trustworthy command
 // (e.g. its QP failed) says so in ControlOutput::ok, and the supervisor falls back.
 #include <cstdint>
@@ -35,6 +36,14 @@ class Controller {
   virtual void start(const Plan& plan) = 0;
   // One control tick at plan time t.
   virtual void compute(double t, const RobotState& state, ControlOutput& out) = 0;
+  // The plan is over: from the next compute() on, balance the robot in place on the stand made
+  // from the plan's end and `state` (stand.hpp), until the next start(); compute()'s t then only
+  // paces the re-solves. False: this controller has no stand of its own, and the supervisor's
+  // joint PD stand takes over. Never allocates.
+  virtual bool stand(const RobotState& state) {
+    (void)state;
+    return false;
+  }
 };
 
 }  // namespace mato::control

@@ -8,6 +8,7 @@
 #include "mato/control/convex_mpc.hpp"
 #include "mato/control/inverse_dynamics.hpp"
 #include "mato/control/leg_kinematics.hpp"
+#include "mato/control/stand.hpp"
 #include "mato/control/touchdown.hpp"
 #include "mato/model/urdf_loader.hpp"
 
@@ -42,10 +43,13 @@ class CentroidalMpcController final : public Controller {
   const char* name() const override { return "centroidal_mpc"; }
   void start(const Plan& plan) override;
   void compute(double t, const RobotState& state, ControlOutput& out) override;
+  bool stand(const RobotState& state) override;
 
   const CentroidalMpc& mpc() const { return mpc_; }
   const InverseDynamics& inverse_dynamics() const { return id_; }
   const TouchdownHandler& touchdown() const { return touchdown_; }
+  bool standing() const { return standing_; }
+  const ReferencePoint& stand_reference() const { return stand_; }
 
  private:
   const model::Robot& robot_;
@@ -53,7 +57,11 @@ class CentroidalMpcController final : public Controller {
   CentroidalMpc mpc_;
   InverseDynamics id_;
   TouchdownHandler touchdown_;
+  StandReferenceMaker stand_maker_;
   const Plan* plan_ = nullptr;
+  bool standing_ = false;    // the plan is over: the MPC tracks stand_
+  bool resolve_now_ = false;  // the reference changed: solve at the next tick
+  ReferencePoint stand_;
   VecX inputs_;           // the last good solution, u[0..N-1]
   std::vector<CentroidalState> predicted_;  // x[1..N] of that solution
   CentroidalState solved_state_ = CentroidalState::Zero();  // x[0] it was solved from

@@ -3,10 +3,13 @@
 //
 // Modes (the ControllerMode of idl/mato/msg/status.idl):
 //   Idle      no state yet: limp legs with joint damping
-//   Standing  joint PD on a pose, reached by a ramp from wherever the joints are: the
-//             robot's standing pose, or the first pose of a plan waiting to start
-//   Tracking  the controller follows the plan; after its end the last knot is held for
-//             hold_after_end, then Standing (ramping to the standing pose)
+//   Standing  before a plan, or with a plan waiting: joint PD on a pose, reached by a ramp
+//             from wherever the joints are (the robot's standing pose, or the first pose of a
+//             plan waiting to start). After a plan: the controller's own stand
+//             (Controller::stand: the MPC balancing the robot on its footholds), for as long
+//             as no new plan arrives; controllers without one get the joint PD stand instead
+//   Tracking  the controller follows the plan; hold_after_end past its end (default 0: at
+//             once) the plan is over and the robot stands
 //   Fault     bad input: the last safe command is repeated for at most hold_time
 //   Damping   a fault outlasted hold_time, or the e-stop is engaged: joint damping only
 // Bad input is a state with NaN/Inf or an unnormalised quaternion, a state older than
@@ -34,7 +37,7 @@ struct SupervisorSettings {
   double ramp_time = 1.5;        // s for the joint targets to reach a stand pose
   double settle_time = 0.5;      // s at a plan's first pose before it may start
   bool auto_start = true;        // start a plan once settled; otherwise on request_start()
-  double hold_after_end = 0.5;   // s the plan's last knot is tracked after its end
+  double hold_after_end = 0.0;   // s the plan's last knot is tracked (at rest) before the stand
   JointGains stand_gains{{80.0, 80.0, 80.0}, {2.0, 2.0, 2.0}};
   double damping_kd = 1.0;       // N m s/rad
   double quaternion_tolerance = 1e-3;
@@ -91,6 +94,8 @@ class Supervisor {
   JointVector stand_target(double now) const;  // the stand's joint targets at `now`
   void damping_command();
   void track(double now, const RobotState& state);
+  void stand_on_controller(double now, const RobotState& state);
+  void controller_tick(double now, double t, const RobotState& state);
   void fault(double now, const char* why, bool from_controller);
   void resume_after_fault(double now, const RobotState& state);
   JointVector standing_joints() const;
@@ -117,6 +122,8 @@ class Supervisor {
   std::array<char, 160> input_problem_{};  // NUL-terminated copy of update()'s input_problem
   const char* fault_reason_ = "";
   double track_start_ = 0.0;
+  double plan_start_time_ = 0.0;    // the active (or last) plan's start_time()
+  bool controller_stand_ = false;   // Standing on the controller's own stand (after a plan)
 
   // Standing: ramp from ramp_from_ to ramp_to_ starting at ramp_start_.
   JointVector ramp_from_ = JointVector::Zero();
