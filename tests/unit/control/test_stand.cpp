@@ -20,7 +20,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-TEST(Stand, FeetWhereTheyAreBaseOverThemAsPlannedWeightSharedWithoutMoment) {
+TEST(Stand, FeetWhereTheyAreCoMOverTheirMiddleWeightSharedWithoutMoment) {
   const model::Robot& robot = testing::mini_cheetah();
   const ConfigVector planned = testing::standing_configuration(robot, Vec3(0.0, 0.0, 3.0));
   const Plan plan = testing::make_plan(testing::standing_trajectory(robot, planned, 0.2, 0.01));
@@ -43,13 +43,13 @@ TEST(Stand, FeetWhereTheyAreBaseOverThemAsPlannedWeightSharedWithoutMoment) {
     EXPECT_NEAR(stand.knot.feet(1, leg), kin.foot(leg).y(), 1e-6) << leg;
     EXPECT_NEAR(stand.knot.feet(2, leg), last.feet(2, leg), 1e-6) << leg;  // on the ground
   }
-  // The base: the plan's orientation and height over the footholds, moved with them in xy.
-  EXPECT_TRUE(stand.knot.orientation().isApprox(last.orientation(), 1e-12));
-  const Vec3 shift = stand.knot.feet.rowwise().mean() - last.feet.rowwise().mean();
-  EXPECT_NEAR(stand.knot.q[0], last.q[0] + shift.x(), 1e-6);
-  EXPECT_NEAR(stand.knot.q[1], last.q[1] + shift.y(), 1e-6);
+  // The base: the orientation it landed with, the plan's height; in xy where the CoM is over
+  // the middle of the support polygon.
+  EXPECT_TRUE(stand.knot.orientation().isApprox(Quat(q[6], q[3], q[4], q[5]), 1e-12));
   EXPECT_NEAR(stand.knot.q[2], last.q[2], 1e-6);
-  EXPECT_NEAR(stand.rpy.z(), 3.0, 1e-9);  // unwrapped as the plan's
+  const Vec2 centre = support_centroid(stand.knot.feet, stand.knot.contacts);
+  EXPECT_LT((stand.knot.com.head<2>() - centre).norm(), 1e-4);
+  EXPECT_NEAR(stand.rpy.z(), 2.95, 1e-9);  // unwrapped as the plan's
   // At rest.
   EXPECT_EQ(stand.knot.v.norm(), 0.0);
   EXPECT_EQ(stand.knot.h.norm(), 0.0);
@@ -67,6 +67,23 @@ TEST(Stand, FeetWhereTheyAreBaseOverThemAsPlannedWeightSharedWithoutMoment) {
   EXPECT_NEAR(force.z(), -data.mass * robot.model.gravity.z(), 1e-9);
   EXPECT_NEAR(force.head<2>().norm(), 0.0, 1e-12);
   EXPECT_LT(moment.norm(), 1e-9);
+}
+
+TEST(Stand, SupportCentroidIsTheHullsAreaCentroid) {
+  LegVectors feet;
+  // A 0.4 x 0.2 rectangle (in leg order FR, FL, HR, HL): its centre.
+  feet << 0.2, 0.2, -0.2, -0.2, -0.1, 0.1, -0.1, 0.1, 0, 0, 0, 0;
+  ContactSet all;
+  all.fill(true);
+  EXPECT_LT(support_centroid(feet, all).norm(), 1e-12);
+  // A foot inside the triangle of the other three does not count: the triangle's centroid.
+  feet.col(3) << 0.05, 0.0, 0.0;
+  feet.col(2) << -0.2, 0.0, 0.0;
+  const Vec2 triangle = (feet.col(0).head<2>() + feet.col(1).head<2>() + feet.col(2).head<2>()) / 3.0;
+  EXPECT_TRUE(support_centroid(feet, all).isApprox(triangle, 1e-12));
+  // Two feet: their midpoint.
+  ContactSet two{true, false, false, true};
+  EXPECT_TRUE(support_centroid(feet, two).isApprox(Vec2(0.125, -0.05), 1e-12));
 }
 
 TEST(Stand, WithoutGravityThePlansFinalPoseAroundTheMeasuredCom) {
