@@ -27,7 +27,7 @@ namespace {
 
 constexpr Nanoseconds kSecond = 1'000'000'000;
 
-std::string mpc_config(const FlightOptions& o, double hold_after_end) {
+std::string mpc_config(const FlightOptions& o) {
   const std::string path = output_path(o.tag + "_mpc.yaml");
   std::ofstream out(path);
   out << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\n"
@@ -37,7 +37,7 @@ std::string mpc_config(const FlightOptions& o, double hold_after_end) {
   if (o.gravity) out << "gravity: [" << o.gravity->x() << ", " << o.gravity->y() << ", " << o.gravity->z() << "]\n";
   out << "control:\n"
       << "  controller: " << o.controller << "\n"
-      << "  supervisor: {ramp_time: 0.5, settle_time: 0.3, hold_after_end: " << hold_after_end << "}\n"
+      << "  supervisor: {ramp_time: 0.5, settle_time: 0.3}\n"  // after the plan: the MPC's stand
       << o.extra_control_yaml;
   return path;
 }
@@ -105,7 +105,7 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
                                          "lockstep", "--steps-per-command", "2", "--spawn", "standing", "--log",
                                          log_path, "--log-level", "warn"});
   ChildProcess mpc(MATO_MPC_EXECUTABLE,
-                   {"--config", mpc_config(o, tail + 1.0), "--log-level", "warn"});
+                   {"--config", mpc_config(o), "--log-level", "warn"});
   const Nanoseconds deadline = monotonic_ns() + 150 * kSecond;
   std::uint64_t last_seq = 0;
   bool finished = false;
@@ -146,6 +146,7 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
 
 Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
   Tracking out;
+  out.metrics.failure = "nothing flown";
   const std::vector<report::FlightSample>& log = run.log.samples;
   if (run.plan_start < 0 || log.empty() || log.back().time < run.plan_start) return out;
   const report::TrackingSeries series = report::tracking_series(run.log, plan, mini_cheetah().model, run.plan_start);
@@ -204,7 +205,20 @@ Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
   }
   out.final_yaw = n > 0 ? sum / n : 0.0;
   out.final_height = out.samples.empty() ? 0.0 : out.samples.back().height;
+  out.metrics = report::flight_metrics(series, run.log, plan, run.plan_start);
   return out;
+}
+
+std::string verdict_line(const report::FlightMetrics& m) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "verdict %s: yaw %.1f deg (plan %.1f, final error %.1f, worst after the end %.1f), xy error %.3f m, "
+                "min up %.2f (plan time %.2f s), base >= %.3f m after the end, end |v| %.3f m/s |omega| %.3f rad/s, "
+                "%.2f s flown after the end%s",
+                m.verdict ? "pass" : "FAIL", m.yaw_change_deg, m.planned_yaw_change_deg, m.yaw_error_deg,
+                m.max_yaw_error_after_end_deg, m.xy_error, m.min_up, m.min_up_time, m.min_height_after_end, m.end_speed,
+                m.end_omega, m.time_after_end, m.zero_gravity ? " (zero gravity)" : "");
+  return std::string(line) + (m.failure.empty() ? "" : " [" + m.failure + "]");
 }
 
 void write_tracking_csv(const std::string& path, const Tracking& tracking) {

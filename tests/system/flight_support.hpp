@@ -13,6 +13,7 @@
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/trajectory.hpp"
 #include "mato/report/flight_log.hpp"
+#include "mato/report/flight_metrics.hpp"
 
 namespace mato::test::flight {
 
@@ -38,7 +39,7 @@ struct FlightOptions {
   std::string controller = "centroidal_mpc";  // centroidal_mpc | convex_mpc | joint_pd
   std::string extra_control_yaml;     // more keys under `control:` (indented by 2), e.g. weights
   std::optional<Vec3> gravity;        // mato-mpc's gravity override (zero-g)
-  double tail = 1.0;                  // s simulated after the plan's end
+  double tail = 2.5;                  // s simulated after the plan's end (the verdict needs >= 2)
   std::uint64_t plan_id = 1;
   std::string tag;                    // names the files in the build folder
 };
@@ -56,10 +57,11 @@ struct FlightRun {
 FlightRun fly(const motion::Trajectory& plan, const FlightOptions& options);
 
 // Yaw and angular momentum over a flight against the plan (the Fig. 8 quantities), from
-// report::tracking_series, one sample per control period. The verdicts are the tests' own, not
-// report::flight_metrics': the robot's yaw counted from its own yaw at the plan's start (the
-// plan's from its first knot), uprightness over the whole flight, the final yaw over the last
-// 0.1 s (flight_metrics judges the landing once, 0.5 s after the plan's end, by tilt and sag).
+// report::tracking_series, one sample per control period, with the robot's yaw counted from its
+// own yaw at the plan's start (the plan's from its first knot). The verdict is
+// report::flight_metrics' over the whole log (the demo's): upright at every sample, base above
+// half the plan's final height after the plan, at rest at the end, final yaw and xy against
+// the plan's (zero gravity: the plan's own final yaw within 5 deg after its end).
 struct TrackingSample {
   double time = 0.0;       // s of plan time (may be negative before the start, beyond its end)
   double yaw = 0.0, yaw_ref = 0.0;  // rad, unwrapped, relative to the yaw at the plan's start
@@ -80,9 +82,12 @@ struct Tracking {
   double max_lz_error = 0.0;       // kg m^2/s, over the plan
   double rms_lz_error = 0.0;
   double peak_lz = 0.0, peak_lz_ref = 0.0;  // largest |L_z| reached / planned
-  bool upright() const { return min_up > 0.8 && !body_contact && final_height > 0.15; }
+  report::FlightMetrics metrics;   // the whole-log verdict (metrics.verdict, metrics.failure)
 };
 Tracking track(const FlightRun& run, const motion::Trajectory& plan);
+
+// The whole-log figures in one line: "verdict pass|fail (...): yaw_err ... xy_err ... min_up ...".
+std::string verdict_line(const report::FlightMetrics& m);
 
 // time, yaw, yaw_ref, L_z, L_z_ref (and up, height) as CSV, one row per sample.
 void write_tracking_csv(const std::string& path, const Tracking& tracking);

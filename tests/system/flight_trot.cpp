@@ -1,11 +1,12 @@
 // Trots flown in mato-sim by mato-mpc's full-centroidal MPC (issue 10). It must not fall:
-// upright throughout, nothing but the feet touching the ground, the base at walking height,
-// and the body where the plan takes it.
+// the whole-log verdict (report::flight_metrics: upright throughout, nothing but the feet
+// touching the ground, at rest at the end, the body where the plan takes it), and the base at
+// walking height.
 //  * ShippedTrotThenStandsForFiveSeconds: deploy/motions/trot_walk.yaml (trot.yaml's 1.2 s,
 //    0.4 m gait with the body and feet pinned) as planned, then its last pose held: 5 s in the
 //    simulator in all.
 //  * FiveSecondTrot: deploy/motions/trot_5s.yaml, the same gait and rules over 5 s (1.72 m),
-//    planned as one motion, then 1 s of stand.
+//    planned as one motion, then 2.5 s of stand (the whole-log verdict needs 2 s past the end).
 // Both specs pin the base height, heading and footholds with waypoints (their headers say why:
 // trot.yaml itself, without them, plans a base at 0.395 m on near straight legs, and every
 // controller fell on it). Planning takes about 8 s and 20-40 s on this 2-core machine; the test takes about a
@@ -65,9 +66,9 @@ void expect_trots_without_falling(const std::string& key, const motion::MotionSp
   for (const TrackingSample& s : t.samples) min_height = std::min(min_height, s.height);
   std::printf("%s (%.1f s planned, %.1f s flown): %s (min up %.3f, body contact %s, base height >= %.3f m), ended at x = %.3f m "
               "(plan %.3f, horizontal error %.3f m), yaw error max %.2f deg; %s\n",
-              key.c_str(), spec.duration, spec.duration + tail, t.upright() ? "upright" : "FELL", t.min_up, t.body_contact ? "yes" : "no", min_height,
+              key.c_str(), spec.duration, spec.duration + tail, verdict_line(t.metrics).c_str(), t.min_up, t.body_contact ? "yes" : "no", min_height,
               last.q[0], planned.x(), position_error, t.max_yaw_error * 180.0 / M_PI, run.sim_summary.c_str());
-  EXPECT_TRUE(t.upright());
+  EXPECT_TRUE(t.metrics.verdict) << verdict_line(t.metrics);
   EXPECT_GT(t.min_up, 0.95);  // within 18 deg of level all the time
   EXPECT_GT(min_height, 0.2);
   EXPECT_GT(last.q[0], 0.5 * planned.x());  // it walked
@@ -76,7 +77,7 @@ void expect_trots_without_falling(const std::string& key, const motion::MotionSp
 
 TEST(FlightTrot, ShippedTrotThenStandsForFiveSeconds) { expect_trots_without_falling("trot_walk", motion_spec("trot_walk"), 3.8); }
 
-TEST(FlightTrot, FiveSecondTrot) { expect_trots_without_falling("trot_5s", motion_spec("trot_5s"), 1.0); }
+TEST(FlightTrot, FiveSecondTrot) { expect_trots_without_falling("trot_5s", motion_spec("trot_5s"), 2.5); }
 
 }  // namespace
 }  // namespace mato::test::flight

@@ -35,17 +35,17 @@ const Flown& flown(const std::string& controller, const std::string& extra = "",
   o.motion = "twisting_jump";
   o.controller = controller;
   o.extra_control_yaml = extra;
-  o.tail = 1.0;
+  o.tail = 2.5;
   o.tag = "twisting_jump_" + name;
   f.run = fly(plan->trajectory, o);
   f.tracking = track(f.run, plan->trajectory);
   write_tracking_csv(output_path("fig8_" + name + ".csv"), f.tracking);
   const Tracking& t = f.tracking;
-  std::printf("twisting jump, %s: yaw %.1f deg at the plan's end (up %.2f), %.1f deg at the end (plan %.1f), %s (min up %.2f, body contact %s, height %.3f m); "
+  std::printf("twisting jump, %s: yaw %.1f deg at the plan's end (up %.2f), %.1f deg at the end (plan %.1f), %s; "
               "yaw error max %.1f rms %.1f deg; L_z peak %.2f (plan %.2f), error max %.2f rms %.2f kg m^2/s; "
               "plan started at %.3f s; %s%s\n",
               name.c_str(), t.yaw_at_plan_end * kDeg, t.up_at_plan_end, t.final_yaw * kDeg, t.samples.empty() ? 0.0 : t.samples.back().yaw_ref * kDeg,
-              t.upright() ? "upright" : "NOT upright", t.min_up, t.body_contact ? "yes" : "no", t.final_height,
+              verdict_line(t.metrics).c_str(),
               t.max_yaw_error * kDeg, t.rms_yaw_error * kDeg, t.peak_lz, t.peak_lz_ref, t.max_lz_error, t.rms_lz_error,
               f.run.plan_start, f.run.sim_summary.c_str(), f.run.problem.empty() ? "" : (" PROBLEM: " + f.run.problem).c_str());
   return cache[name] = std::move(f);
@@ -56,8 +56,7 @@ TEST(FlightTwistingJump, FullCentroidalMpcTurnsHalfARoundAndLandsUpright) {
   ASSERT_TRUE(f.run.ok) << f.run.problem;
   ASSERT_FALSE(f.tracking.samples.empty());
   EXPECT_NEAR(f.tracking.final_yaw * kDeg, 180.0, 15.0);
-  EXPECT_TRUE(f.tracking.upright()) << "min up " << f.tracking.min_up << ", body contact " << f.tracking.body_contact
-                                    << ", final height " << f.tracking.final_height;
+  EXPECT_TRUE(f.tracking.metrics.verdict) << verdict_line(f.tracking.metrics);
 }
 
 // The paper: both baselines fall short of the full turn. Recorded, and compared with the MPC.

@@ -1,7 +1,10 @@
 // Zero-gravity reorientation (Sec. V-A, Fig. 5): the trunk turns 90 deg in 2 s with nothing to
 // push on, by limb motion alone. Planned offline (CEN with the equimomental ellipsoid + WBD,
 // consensus), flown in mato-sim with gravity off and no ground, by mato-mpc's full-centroidal
-// MPC told that gravity is zero. The yaw at the plan's end must be within +-10 deg of 90.
+// MPC told that gravity is zero. The yaw at the plan's end must be within +-10 deg of 90, and the
+// whole-log verdict (report::flight_metrics) must pass: after the plan the MPC holds its final
+// pose, and the flown yaw stays within 5 deg of the plan's own final yaw (the shipped plan ends
+// at ~82-83 deg, not 90: a planner matter, so the flight is judged against what was planned).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +25,7 @@ TEST(FlightZeroGravity, FullCentroidalMpcTurnsTheTrunkNinetyDegrees) {
   o.motion = "zero_g_reorientation";
   o.controller = "centroidal_mpc";
   o.gravity = Vec3::Zero();
-  o.tail = 0.5;
+  o.tail = 2.5;
   o.tag = "zero_g_centroidal_mpc";
   const FlightRun run = fly(plan->trajectory, o);
   ASSERT_TRUE(run.ok) << run.problem;
@@ -30,9 +33,10 @@ TEST(FlightZeroGravity, FullCentroidalMpcTurnsTheTrunkNinetyDegrees) {
   write_tracking_csv(output_path("zero_g_centroidal_mpc.csv"), t);
   ASSERT_FALSE(t.samples.empty());
   std::printf("zero-g reorientation: yaw %.1f deg (plan %.1f), at the plan's end %.1f deg; yaw error max %.1f rms %.1f "
-              "deg; L_z error max %.3f kg m^2/s; plan started at %.3f s; %s\n",
+              "deg; L_z error max %.3f kg m^2/s; plan started at %.3f s; %s; %s\n",
               t.final_yaw * kDeg, t.samples.back().yaw_ref * kDeg, t.yaw_at_plan_end * kDeg, t.max_yaw_error * kDeg,
-              t.rms_yaw_error * kDeg, t.max_lz_error, run.plan_start, run.sim_summary.c_str());
+              t.rms_yaw_error * kDeg, t.max_lz_error, run.plan_start, verdict_line(t.metrics).c_str(),
+              run.sim_summary.c_str());
   // Nothing to push on: the simulated robot's momentum stays zero whatever the legs do, so a
   // plan can only be flown if its own momentum is zero too (it turns by limb motion alone).
   double plan_momentum = 0.0, robot_momentum = 0.0;
@@ -49,6 +53,8 @@ TEST(FlightZeroGravity, FullCentroidalMpcTurnsTheTrunkNinetyDegrees) {
   // ~58 rad/s reached |L_z| 0.10 and turned back to 76 deg after the plan's end.
   EXPECT_LT(robot_momentum, 0.05);
   EXPECT_NEAR(t.yaw_at_plan_end * kDeg, 90.0, 10.0);
+  EXPECT_TRUE(t.metrics.zero_gravity);
+  EXPECT_TRUE(t.metrics.verdict) << verdict_line(t.metrics);
 }
 
 }  // namespace
