@@ -22,7 +22,10 @@
 #   plan's final yaw at every sample after its end), and at least 2 s flown after the plan.
 #
 # Usage: demo.sh BUILD_DIR [--motion NAME|FILE] [--controller centroidal_mpc|convex_mpc|joint_pd]
-#                          [--iterations N]
+#                          [--iterations N] [--contact ground_truth|estimated|none]
+#   --contact: where mato-mpc's touchdown handler gets contact flags besides its knee-impact
+#   detector: the simulator's flags (ground_truth, the default), its own estimate from the
+#   joint torques (estimated), or none.
 # Files: BUILD_DIR/demo/<motion>.<controller>/ (logs, plan, sim log, report/).
 set -euo pipefail
 build_dir=$(cd "$1" && pwd)
@@ -31,12 +34,14 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 motion=twisting_jump
 controller=centroidal_mpc
 iterations=3
+contact=ground_truth
 while [ $# -gt 0 ]; do
   case "$1" in
     --motion) motion=$2; shift 2 ;;
     --controller) controller=$2; shift 2 ;;
     --iterations) iterations=$2; shift 2 ;;
-    *) echo "demo: unknown option $1 (--motion, --controller, --iterations)" >&2; exit 2 ;;
+    --contact) contact=$2; shift 2 ;;
+    *) echo "demo: unknown option $1 (--motion, --controller, --iterations, --contact)" >&2; exit 2 ;;
   esac
 done
 case "$motion" in
@@ -137,7 +142,7 @@ cat >"$run/mato-mpc.yaml" <<EOF
 robot: $robot_yaml
 loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}
 status_rate_hz: 20
-contact_sensing: true
+contact_sensing: $contact
 ${gravity:+gravity: [$gravity]}
 control:
   controller: $controller

@@ -3,6 +3,6 @@
 add_library(mato_mpc_service STATIC service_config.cpp mailboxes.cpp operator_signals.cpp mpc_service.cpp)
 target_compile_options(mato_mpc_service PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_mpc_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mato_mpc_service PUBLIC mato::control mato::dds mato_service_support)
+target_link_libraries(mato_mpc_service PUBLIC mato::control mato::estimation mato::dds mato_service_support)
 
 mato_add_executable(mato-mpc SOURCES main.cpp DEPS mato_mpc_service CLI11::CLI11)

@@ -9,7 +9,9 @@ loop:
   lock_memory: true       # mlockall
 status_rate_hz: 5         # ControllerStatus
 # gravity: [0, 0, 0]      # overrides the model's (zero-gravity reorientation)
-contact_sensing: false    # use RobotState.foot_contact for touchdowns (the sim has it)
+contact_sensing: none     # touchdown flags besides knee impacts: none | ground_truth (RobotState.foot_contact,
+                          # the sim has it) | estimated (from the joint torques; contact_estimator below)
+contact_estimator: {force_on: 12.0, force_off: 5.0}   # N, world-vertical foot force (estimated only)
 # dds: {domain_id: 0, profile: ../../deploy/dds/loopback.xml}
 control:
   controller: centroidal_mpc   # centroidal_mpc | convex_mpc | joint_pd

@@ -61,7 +61,9 @@ MpcService::MpcService(const ServiceConfig& config, dds::Participant& participan
       execution_reader_(participant, dds::topics::execution_request),
       command_writer_(participant, dds::topics::joint_command),
       status_writer_(participant, dds::topics::controller_status),
-      supervisor_(robot_, control::make_controller(robot_, config_.control), config_.control.supervisor) {
+      supervisor_(robot_, control::make_controller(robot_, config_.control), config_.control.supervisor),
+      contact_kinematics_(robot_),
+      contact_estimator_(config_.contact_estimator) {
   spdlog::info("mato-mpc: robot '{}', controller {}, control at {} Hz ({} clock), gravity ({}, {}, {})",
                robot_.config.robot, control::to_string(config_.control.kind), config_.rate_hz,
                config_.clock == LoopClock::Lockstep ? "lock-step" : "real-time",
@@ -137,8 +139,24 @@ void MpcService::take_states() {
     control::RobotState state;
     state.q = data.q;
     state.v = data.v;
-    state.foot_contact = data.foot_contact;
-    state.contact_sensing = config_.contact_sensing;
+    switch (config_.contact_source) {
+      case ContactSource::None:
+        state.contact_sensing = false;
+        break;
+      case ContactSource::GroundTruth:
+        state.foot_contact = data.foot_contact;
+        state.contact_sensing = true;
+        break;
+      case ContactSource::Estimated: {
+        // From the measured joint torques, not the simulator's flags.
+        contact_kinematics_.update(data.q.tail<kNumJoints>());
+        const Quat orientation(data.q[6], data.q[3], data.q[4], data.q[5]);
+        contact_estimator_.update(contact_kinematics_, orientation.normalized().toRotationMatrix(), data.tau);
+        for (int leg = 0; leg < kNumLegs; ++leg) state.foot_contact[static_cast<std::size_t>(leg)] = contact_estimator_.contact(leg);
+        state.contact_sensing = true;
+        break;
+      }
+    }
     states_.post(state, msg.header.seq, arrival);
   }
 }

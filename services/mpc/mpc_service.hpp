@@ -22,6 +22,8 @@
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/convert_execution.hpp"
 #include "mato/dds/dds.hpp"
+#include "mato/estimation/contact_estimator.hpp"
+#include "mato/estimation/leg_kinematics.hpp"
 #include "operator_signals.hpp"
 #include "service_config.hpp"
 
@@ -65,6 +67,8 @@ class MpcService {
   dds::Writer<mato_msg_JointCommand> command_writer_;
   dds::Writer<mato_msg_ControllerStatus> status_writer_;
   control::Supervisor supervisor_;
+  estimation::LegKinematics contact_kinematics_;  // contact_source Estimated (DDS thread)
+  estimation::ContactEstimator contact_estimator_;
 
   StateMailbox states_;
   std::uint64_t last_state_seq_ = 0;  // DDS thread: lock-step answers each state once

@@ -14,9 +14,18 @@ ServiceConfig default_service_config(const std::string& robot_yaml) {
   return c;
 }
 
+const char* to_string(ContactSource source) {
+  switch (source) {
+    case ContactSource::None: return "none";
+    case ContactSource::GroundTruth: return "ground_truth";
+    case ContactSource::Estimated: return "estimated";
+  }
+  return "unknown";
+}
+
 ServiceConfig load_service_config(const std::string& path, const std::string& robot_override) {
   const YamlNode root = YamlNode::load_file(path);
-  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing", "dds"});
+  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing", "contact_estimator", "dds"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   std::string robot = robot_override;
   if (robot.empty()) {
@@ -52,7 +61,20 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
     const std::vector<double> v = g->as_doubles(3);
     c.gravity = Vec3(v[0], v[1], v[2]);
   }
-  c.contact_sensing = root.get_or("contact_sensing", c.contact_sensing);
+  if (auto n = root.find("contact_sensing")) {
+    // true / false (the simulator's flags or none), or none | ground_truth | estimated.
+    const std::string text = n->as<std::string>();
+    if (text == "true" || text == "ground_truth") {
+      c.contact_source = ContactSource::GroundTruth;
+    } else if (text == "false" || text == "none") {
+      c.contact_source = ContactSource::None;
+    } else if (text == "estimated") {
+      c.contact_source = ContactSource::Estimated;
+    } else {
+      fail("contact_sensing '{}': expected none, ground_truth, estimated (or true / false)", text);
+    }
+  }
+  if (auto n = root.find("contact_estimator")) c.contact_estimator = estimation::parse_contact_config(*n, c.contact_estimator);
   if (auto dds = root.find("dds")) c.dds = dds::DomainConfig::from_yaml(*dds, dir);
   validate(c);
   return c;

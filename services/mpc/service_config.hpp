@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mato/control/config.hpp"
+#include "mato/estimation/contact_estimator.hpp"
 #include "mato/core/realtime.hpp"
 #include "mato/dds/domain.hpp"
 
@@ -18,6 +19,9 @@ namespace mato::mpc_service {
 //             steps = one control period) the closed loop is deterministic whatever the load
 enum class LoopClock { Realtime, Lockstep };
 
+enum class ContactSource { None, GroundTruth, Estimated };
+const char* to_string(ContactSource source);
+
 struct ServiceConfig {
   std::string robot_yaml;              // deploy/robots/<robot>.yaml
   control::ControlConfig control;
@@ -26,7 +30,13 @@ struct ServiceConfig {
   double status_rate_hz = 5.0;         // ControllerStatus rate
   RealtimeOptions realtime{.lock_memory = true, .fifo_priority = 80, .cpu = -1};
   std::optional<Vec3> gravity;         // overrides the model's (e.g. zero for reorientation)
-  bool contact_sensing = false;        // trust RobotState.foot_contact for touchdowns
+  // Where the touchdown handler's contact flags come from, besides its knee-impact detector:
+  //   None         none (knee impacts alone)
+  //   GroundTruth  RobotState.foot_contact (the simulator's flags; YAML `true`)
+  //   Estimated    mato-mpc's own estimate from the measured joint torques and the leg
+  //                kinematics (estimation::ContactEstimator: f = -J^-T tau, hysteresis)
+  ContactSource contact_source = ContactSource::None;
+  estimation::ContactConfig contact_estimator;
   dds::DomainConfig dds = dds::DomainConfig::from_environment();
 };
 
