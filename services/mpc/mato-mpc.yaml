@@ -9,7 +9,9 @@ loop:
   lock_memory: true       # mlockall
 status_rate_hz: 5         # ControllerStatus
 # gravity: [0, 0, 0]      # overrides the model's (zero-gravity reorientation)
-contact_sensing: false    # use RobotState.foot_contact for touchdowns (the sim has it)
+contact_sensing: none     # touchdown flags besides knee impacts: none | ground_truth (RobotState.foot_contact,
+                          # the sim has it) | estimated (from the joint torques; contact_estimator below)
+contact_estimator: {force_on: 12.0, force_off: 5.0}   # N, world-vertical foot force (estimated only)
 # dds: {domain_id: 0, profile: ../../deploy/dds/loopback.xml}
 control:
   controller: centroidal_mpc   # centroidal_mpc | convex_mpc | joint_pd
@@ -59,6 +61,6 @@ control:
     ramp_time: 1.5             # s to a stand pose
     settle_time: 0.5           # s at a plan's first pose before it starts
     auto_start: true           # false: start on mato/execution_request (or SIGUSR1)
-    hold_after_end: 0.5        # s the plan's last knot is held
+    hold_after_end: 0.0        # s the plan's last knot is held (at rest) before the stand on the controller
     damping_kd: 1.0
     stand_gains: {kp: [80, 80, 80], kd: [2, 2, 2]}   # default: the robot YAML's pd_gains
