@@ -27,6 +27,7 @@ struct IterationLine {
   double cen_s = 0.0;
   double wbd_s = 0.0;
   motion::ConsensusResiduals residuals;
+  std::string wbd_message;  // the whole-body solver's words, with its constraint figures (local plans)
 };
 
 // What either pipeline produced.

@@ -46,7 +46,10 @@ std::string json_line(const Outcome& o) {
   for (const IterationLine& it : o.iterations) {
     cen += it.cen_s;
     wbd += it.wbd_s;
-    iterations.push_back({{"cen_s", it.cen_s}, {"wbd_s", it.wbd_s}, {"residuals", residuals_json(it.residuals)}});
+    iterations.push_back({{"cen_s", it.cen_s},
+                          {"wbd_s", it.wbd_s},
+                          {"residuals", residuals_json(it.residuals)},
+                          {"wbd_message", it.wbd_message}});
   }
   const motion::ConsensusResiduals last = o.iterations.empty() ? motion::ConsensusResiduals{} : o.iterations.back().residuals;
   nlohmann::json j;

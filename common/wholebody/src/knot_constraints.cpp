@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kDistanceUnit = 0.1;  // m: a row value of 0.01 is 1 mm
 constexpr double kAngleUnit = 1.0;     // rad
+constexpr double kSpeedUnit = 1.0;     // m/s: a row value of 0.01 is 1 cm/s
 
 void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
   const Vec3 seed = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
@@ -71,6 +72,7 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
         add_group("clearance", ConstraintKind::Inequality, kNumLegs - contacts);
       }
       add_group("foothold", ConstraintKind::Equality, 2 * motion::count(settings_.landing));
+      if (settings_.stance_speed > 0.0) add_group("stance_speed", ConstraintKind::Inequality, 6 * contacts);
       break;
     }
     case KnotConstraintKind::Impact:
@@ -86,7 +88,7 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
   if (settings_.kind == KnotConstraintKind::Running) {
     add_group("torque", ConstraintKind::Inequality, 2 * nj);
     int lines = 0;
-    for (const TorqueSpeedLine& l : settings_.torque_speed) lines += l.present() ? 1 : 0;
+    for (const auto& l : settings_.torque_speed) lines += l ? 1 : 0;
     add_group("torque_speed", ConstraintKind::Inequality, 4 * lines);
   }
   multipliers_ = std::make_shared<ConstraintMultipliers>();
@@ -107,7 +109,7 @@ std::unique_ptr<KnotConstraintData> KnotConstraints::create_data(int nu) const {
 void KnotConstraints::evaluate(const model::Data& data, KnotConstraintData& work,
                                const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
                                const ConstVecRef& lambda, std::span<const Vec3> anchors) const {
-  compute<false>(data, work, q, v, u, lambda, nullptr, nullptr, anchors);
+  compute<false>(data, work, q, v, u, lambda, nullptr, nullptr, anchors, nullptr, nullptr);
 }
 
 void KnotConstraints::evaluate_diff(const model::Data& data, KnotConstraintData& work,
@@ -115,15 +117,17 @@ void KnotConstraints::evaluate_diff(const model::Data& data, KnotConstraintData&
                                     const ConstVecRef& u, const ConstVecRef& lambda,
                                     const Eigen::Ref<const MatX>& lambda_x,
                                     const Eigen::Ref<const MatX>& lambda_u,
-                                    std::span<const Vec3> anchors) const {
-  compute<true>(data, work, q, v, u, lambda, &lambda_x, &lambda_u, anchors);
+                                    std::span<const Vec3> anchors, const MatX* contact_J,
+                                    const MatX* contact_dv_dq) const {
+  compute<true>(data, work, q, v, u, lambda, &lambda_x, &lambda_u, anchors, contact_J, contact_dv_dq);
 }
 
 template <bool Diff>
 void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
                               const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
                               const ConstVecRef& lambda, const MatRefs* lambda_x,
-                              const MatRefs* lambda_u, std::span<const Vec3> anchors) const {
+                              const MatRefs* lambda_u, std::span<const Vec3> anchors,
+                              const MatX* contact_J, const MatX* contact_dv_dq) const {
   const model::Model& m = *model_;
   const int nv = m.nv;
   const int nj = nv - 6;
@@ -196,6 +200,36 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
       row += 2;
     }
   }
+  // Stance feet (nearly) at rest at the knot's state: +-(J v)_i - band <= 0.
+  if (running && settings_.stance_speed > 0.0) {
+    const double band = settings_.stance_speed / kSpeedUnit;
+    int c = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!settings_.contacts[static_cast<std::size_t>(leg)]) continue;
+      Vec3 speed;
+      if (Diff) {
+        ensure(contact_J && contact_dv_dq, "KnotConstraints: stance_speed rows need the contact derivatives");
+        speed = contact_J->middleRows(3 * c, 3) * v / kSpeedUnit;
+      } else {
+        model::frame_point_jacobian(m, data, feet_[leg], work.point_J);
+        speed = work.point_J * v / kSpeedUnit;
+      }
+      for (int i = 0; i < 3; ++i) {
+        work.g[row + i] = speed[i] - band;
+        work.g[row + 3 + i] = -speed[i] - band;
+        if (Diff) {
+          const auto dq = contact_dv_dq->row(3 * c + i) / kSpeedUnit;
+          const auto dv = contact_J->row(3 * c + i) / kSpeedUnit;
+          work.Gx.row(row + i).head(nv) = dq;
+          work.Gx.row(row + i).tail(nv) = dv;
+          work.Gx.row(row + 3 + i).head(nv) = -dq;
+          work.Gx.row(row + 3 + i).tail(nv) = -dv;
+        }
+      }
+      row += 6;
+      ++c;
+    }
+  }
   // Joint positions (rad), velocities and torques (by their limits).
   for (int j = 0; j < nj; ++j) {
     const int iq = 7 + j, iv = 6 + j;
@@ -231,8 +265,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
     }
     // |tau| + k |w| <= stall as its four linear faces s1 tau + s2 k w <= stall.
     for (int j = 0; j < nj; ++j) {
-      const TorqueSpeedLine& line = settings_.torque_speed[static_cast<std::size_t>(j)];
-      if (!line.present()) continue;
+      if (!settings_.torque_speed[static_cast<std::size_t>(j)]) continue;
+      const model::TorqueSpeedLine& line = *settings_.torque_speed[static_cast<std::size_t>(j)];
       const double k = line.stall_torque / line.no_load_speed;
       for (const double s1 : {1.0, -1.0}) {
         for (const double s2 : {1.0, -1.0}) {
@@ -247,6 +281,11 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
     }
   }
   ensure(row == rows_, "KnotConstraints: {} rows computed for a layout of {}", row, rows_);
+  if (settings_.margin != 0.0) {
+    for (int i = 0; i < rows_; ++i) {
+      if (row_kind_[static_cast<std::size_t>(i)] == ConstraintKind::Inequality) work.g[i] += settings_.margin;
+    }
+  }
 }
 
 double KnotConstraints::penalty_value(const KnotConstraintData& work) const {

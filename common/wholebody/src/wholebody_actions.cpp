@@ -46,10 +46,11 @@ double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& c
 
 void constraint_derivatives(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                             const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
-                            std::span<const Vec3> anchors = {}) {
+                            std::span<const Vec3> anchors = {}, bool contact_derivatives = false) {
   if (!constraints) return;
   constraints->evaluate_diff(d.pin, *d.constraint_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u,
-                             anchors);
+                             anchors, contact_derivatives ? &d.deriv.Jc : nullptr,
+                             contact_derivatives ? &d.deriv.dvc_dq : nullptr);
   constraints->add_penalty_derivatives(*d.constraint_work, d);
 }
 
@@ -204,7 +205,8 @@ void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
   Fuq.middleRows<3>(3) = r_w.lazyProduct(dt_ * Fuv.middleRows<3>(3));
 
   cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
-  constraint_derivatives(d, constraints_, q, v, u, contacts_.anchors);
+  // contact_dynamics_derivatives left the contacts' Jc and dvc_dq in d.deriv.
+  constraint_derivatives(d, constraints_, q, v, u, contacts_.anchors, num_contacts() > 0);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -121,7 +121,12 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     c.body_weight = body_weight;
     c.foot_radius = robot.config.foot_radius;
     c.terrain = terrain;
-    c.torque_speed = settings_.torque_speed;
+    if (k == 0) c.stance_speed = 0.0;  // x0 is given
+    c.margin = settings_.constraint_margin;
+    for (int j = 0; j < kNumJoints; ++j) {
+      c.torque_speed[static_cast<std::size_t>(j)] =
+          robot.config.joint_limits[static_cast<std::size_t>(j % kJointsPerLeg)].torque_speed;
+    }
     return KnotConstraints(model_, feet_, std::move(c));
   };
 

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include <fmt/format.h>
+
 namespace mato::wholebody {
 
 WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
@@ -29,6 +31,16 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
   if (options.problem.constraints) {
     result = solve_augmented_lagrangian(problem, std::move(start), options.fddp,
                                         options.augmented_lagrangian, exec, &constraints);
+    // The constraint figures travel with the solver's words (also through mato-wbd).
+    const GroupViolation* worst = nullptr;
+    for (const GroupViolation& g : constraints.groups) {
+      if (!worst || g.worst > worst->worst) worst = &g;
+    }
+    result.message += fmt::format("; constraints {} after {} outer iterations: worst {} {:.2e} at node {}, "
+                                  "anchors {:.1e} m",
+                                  constraints.satisfied ? "hold" : "VIOLATED", constraints.log.size(),
+                                  worst ? worst->name : "-", worst ? worst->worst : 0.0,
+                                  worst ? worst->node : -1, constraints.anchor_moved);
   } else {
     FddpSolver solver(problem.problem(), options.fddp);
     result = solver.solve(std::move(start.xs), std::move(start.us), exec);

@@ -44,7 +44,7 @@ KnotConstraintSettings settings_for(KnotConstraintKind kind, const motion::Conta
   s.body_weight = body_weight();
   s.foot_radius = mini_cheetah().config.foot_radius;
   s.terrain = std::make_shared<const motion::Terrain>(motion::Terrain::flat());
-  s.torque_speed.fill(TorqueSpeedLine{40.0, 80.0});
+  s.torque_speed.fill(model::TorqueSpeedLine{40.0, 80.0});
   return s;
 }
 
@@ -197,6 +197,14 @@ void check_rows(const ActionModel& model, const KnotConstraints& c, const VecX& 
     fd.col(i) = (up - down) / (2.0 * h);
   }
   EXPECT_LT((work.Gx - fd).norm(), 1e-5 * (1.0 + fd.norm())) << model.name();
+  for (const ConstraintGroup& g : c.groups()) {
+    const double e = (work.Gx.middleRows(g.offset, g.size) - fd.middleRows(g.offset, g.size)).norm();
+    if (e > 1e-5 * (1.0 + fd.norm())) {
+      ADD_FAILURE() << model.name() << ": group " << g.name << " Gx off by " << e << "\nq part\n"
+                    << (work.Gx.middleRows(g.offset, g.size) - fd.middleRows(g.offset, g.size)).leftCols(18)
+                    << "\nfd\n" << fd.middleRows(g.offset, g.size).leftCols(18);
+    }
+  }
   if (u.size() > 0) {
     MatX fu(c.size(), u.size());
     for (int i = 0; i < u.size(); ++i) {

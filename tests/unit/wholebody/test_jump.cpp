@@ -166,6 +166,8 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
   int touchdowns = 0;
   std::array<Vec3, kNumLegs> start;
   std::array<double, 2> worst{0.0, 0.0};  // take-off, landing
+  double worst_speed = 0.0;
+  int worst_speed_knot = -1;
   int phase = -1;
   for (std::size_t k = 0; k < sol.knots.size(); ++k) {
     const WholeBodyKnot& knot = sol.knots[k];
@@ -175,8 +177,15 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
       ++phase;
       for (int leg = 0; leg < kNumLegs; ++leg) start[leg] = knot.feet.col(leg);
     }
+    model::forward_kinematics(m, data, knot.q);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       worst[phase] = std::max(worst[phase], (knot.feet.col(leg) - start[leg]).norm());
+      model::frame_point_jacobian(m, data, robot.foot_frames[leg], J);
+      const double speed = (J * knot.v).norm();
+      if (speed > worst_speed) {
+        worst_speed = speed;
+        worst_speed_knot = static_cast<int>(k);
+      }
     }
     if (knot.v_before_impact) {
       ++touchdowns;
@@ -191,7 +200,9 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
       }
     }
   }
-  std::cout << "stance foot drift: take-off " << worst[0] << " m, landing " << worst[1] << " m\n";
+  std::cout << "stance foot drift: take-off " << worst[0] << " m, landing " << worst[1]
+            << " m; fastest stance foot " << worst_speed << " m/s at knot " << worst_speed_knot << "\n";
+  EXPECT_LT(worst_speed, 0.1);
   EXPECT_EQ(touchdowns, 1);
   EXPECT_EQ(phase, 1);
   EXPECT_LT(worst[0], 2e-3);

@@ -7,6 +7,11 @@
 //   impulse_friction  impact knots: the same on every impulse of the touchdown
 //   touchdown         impact knots: every landing foot sphere on the terrain surface (= 0)
 //   clearance         running swing feet: the foot sphere never below the surface (>= 0)
+//   stance_speed      running stance feet after the first knot: each component of the foot's
+//                     velocity J(q) v within +-stance_speed (0.05 m/s) at the knot's own state.
+//                     The Euler step of the acceleration-level contact leaves O(dt |a|) there
+//                     (0.16-0.54 m/s after the twisting jump's touchdown); exactly zero is out
+//                     of reach of that discretisation, so it is a band, not an equality
 //   foothold          the first running knot of a stance: each foot that just landed is where
 //                     the contact dynamics hold it (its Baumgarte anchor, horizontally; = 0), so
 //                     a foot cannot land beside its anchor and slide to it
@@ -17,8 +22,8 @@
 //                     (where the robot YAML gives one)
 //
 // Rows are normalised so that one unit is a physically large violation: forces and impulses by
-// the body weight (impulses also by the time step), distances by 0.1 m, joint quantities by
-// their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or 1 % of a limit.
+// the body weight (impulses also by the time step), distances by 0.1 m, foot speeds by
+// 1 m/s, joint quantities by their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or 1 % of a limit.
 //
 // The augmented-Lagrangian solver (augmented_lagrangian.hpp) adds, per row with multiplier
 // lambda and penalty rho, the Powell-Hestenes-Rockafellar term
@@ -28,12 +33,14 @@
 // the constraints share with that solver (multipliers()); it changes only between solves.
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
+#include "mato/model/robot_config.hpp"
 #include "mato/motion/legs.hpp"
 #include "mato/motion/terrain.hpp"
 #include "mato/wholebody/action_model.hpp"
@@ -56,14 +63,6 @@ struct ConstraintMultipliers {
   double penalty = 1.0;
 };
 
-// The motor's torque-speed line of one joint: |tau| <= stall (1 - |w| / no_load). Absent
-// (stall 0) when the robot YAML has none.
-struct TorqueSpeedLine {
-  double stall_torque = 0.0;   // N m
-  double no_load_speed = 0.0;  // rad/s
-  bool present() const { return stall_torque > 0.0 && no_load_speed > 0.0; }
-};
-
 enum class KnotConstraintKind { Running, Impact, Terminal };
 
 struct KnotConstraintSettings {
@@ -72,13 +71,18 @@ struct KnotConstraintSettings {
   // terrain normals; landing legs (impact knots) and swing legs (running knots).
   motion::ContactSet contacts{};
   motion::ContactSet landing{};  // impact knots: landing legs; running knots: legs landed here
-  std::array<Vec3, kNumLegs> normals{};
+  std::array<Vec3, kNumLegs> normals{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};
   double friction = 0.6;        // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
   double time_step = 0.01;      // s, normalises impulses
   double body_weight = 1.0;     // N, normalises forces (m |g|, or m 9.81 without gravity)
   double foot_radius = 0.0;     // m
+  double stance_speed = 0.05;   // m/s, per velocity component; <= 0: no stance_speed rows
+  // Every inequality is tightened by this (normalised) margin, g + margin <= 0, so that an
+  // iterate the solver accepts at a violation up to its tolerance still meets the true bound.
+  double margin = 0.0;
   std::shared_ptr<const motion::Terrain> terrain;  // null: no terrain rows
-  std::array<TorqueSpeedLine, kNumJoints> torque_speed{};
+  // The motor's torque-speed line per joint (robot YAML; absent: only the effort bounds tau).
+  std::array<std::optional<model::TorqueSpeedLine>, kNumJoints> torque_speed{};
 };
 
 // Scratch for one evaluation.
@@ -108,11 +112,15 @@ class KnotConstraints {
                 const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
                 std::span<const Vec3> anchors = {}) const;
   // g and its Jacobians over the state tangent (Gx) and the controls (Gu). `data` also holds
-  // what frame_point_jacobian needs. lambda_x, lambda_u: derivatives of lambda.
+  // what frame_point_jacobian needs. lambda_x, lambda_u: derivatives of lambda. contact_J,
+  // contact_dv_dq (3 per contact x nv): the contact points' Jacobian and d(J v)/dq
+  // (model::DerivativeData::Jc, dvc_dq after contact_dynamics_derivatives), needed by running
+  // knots with stance_speed rows.
   void evaluate_diff(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
                      const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
                      const Eigen::Ref<const MatX>& lambda_x, const Eigen::Ref<const MatX>& lambda_u,
-                     std::span<const Vec3> anchors = {}) const;
+                     std::span<const Vec3> anchors = {}, const MatX* contact_J = nullptr,
+                     const MatX* contact_dv_dq = nullptr) const;
 
   // The augmented-Lagrangian term of the rows in work.g (after evaluate).
   double penalty_value(const KnotConstraintData& work) const;
@@ -129,7 +137,8 @@ class KnotConstraints {
   template <bool Diff>
   void compute(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
                const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
-               const MatRefs* lambda_x, const MatRefs* lambda_u, std::span<const Vec3> anchors) const;
+               const MatRefs* lambda_x, const MatRefs* lambda_u, std::span<const Vec3> anchors,
+               const MatX* contact_J, const MatX* contact_dv_dq) const;
 
   std::shared_ptr<const model::Model> model_;
   std::array<model::FrameIndex, kNumLegs> feet_;

@@ -62,7 +62,8 @@ struct KnotCostSettings {
   KnotKind kind = KnotKind::Running;
   double scale = 1.0;                         // dt for running knots
   motion::ContactSet stance{};                // legs in contact (running) or landing (impact)
-  std::array<Vec3, kNumLegs> normals{};       // terrain normal under each stance foot
+  // Terrain normal under each stance foot (Eigen leaves a value-initialised Vec3 undefined).
+  std::array<Vec3, kNumLegs> normals{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};
   double friction = 0.6;                      // pyramid coefficient
   CostWeights weights;
   KnotTarget target;

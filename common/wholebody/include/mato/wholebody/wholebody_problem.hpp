@@ -39,9 +39,12 @@ struct WholeBodyProblemSettings {
   // Contacts, friction and motor limits as constraints (knot_constraints.hpp), solved by the
   // augmented-Lagrangian loop of solve_wholebody. They replace the soft barriers of CostWeights
   // (joint_limits, torque_limits, friction), which are then not added.
+  // The motor torque-speed lines come from the robot YAML (joint_limits.*.stall_torque,
+  // no_load_speed).
   bool constraints = true;
-  // The motor torque-speed line per joint (absent: none), from the robot YAML.
-  std::array<TorqueSpeedLine, kNumJoints> torque_speed{};
+  // Inequalities are met with this normalised margin (KnotConstraintSettings::margin): the
+  // augmented-Lagrangian tolerance, so an accepted iterate holds the bounds themselves.
+  double constraint_margin = 2e-3;
 };
 
 // `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
