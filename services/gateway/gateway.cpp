@@ -140,7 +140,8 @@ Gateway::Gateway(GatewayConfig config)
   }
   spdlog::info("spine: {}; IMU: {}; robot {}; domain {}", transport->describe(),
                imu_ ? imu_->describe() : std::string("none"), robot_.config.robot, participant_.domain_id());
-  link_ = std::make_unique<hardware::SpineLink>(std::move(transport), conversion_);
+  link_ = std::make_unique<hardware::SpineLink>(std::move(transport), conversion_,
+                                                hardware::ReplyBounds::from_robot(robot_.config));
 }
 
 Gateway::~Gateway() = default;
@@ -281,6 +282,9 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   msg.commands_clamped = sc.clamped_commands;
   msg.spi_transfer_errors = spine.transfer_errors;
   msg.spi_invalid_replies = spine.invalid_replies;
+  msg.spi_zero_replies = spine.zero_replies;
+  msg.spi_frozen_replies = spine.frozen_replies;
+  msg.spi_out_of_range_replies = spine.out_of_range_replies;
   msg.estops = sc.estops;
   msg.orientation_trips = sc.orientation_trips;
   msg.invalid_states = invalid_states_;
@@ -298,6 +302,10 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
                                  stopped ? "stopped " : "", hardware::to_string(out.mode),
                                  hardware::describe_faults(out.faults), msg.commands_rejected, msg.commands_clamped,
                                  sc.timeouts, window.overruns, window.max_latency / 1e3);
+  // Spine replies refused despite a good checksum: named only when there were any.
+  if (spine.zero_replies + spine.frozen_replies + spine.out_of_range_replies > 0)
+    text += fmt::format(" spi_zero={} spi_frozen={} spi_out_of_range={}", spine.zero_replies, spine.frozen_replies,
+                        spine.out_of_range_replies);
   if (text.size() >= sizeof(msg.message)) text.resize(sizeof(msg.message) - 1);
   dds::assign(msg.message, text, "GatewayStatus.message");
   status_writer_.publish(msg);

@@ -2,6 +2,8 @@
 // (a thread here, the emulated robot in the gateway): bytes, conversions, reply handling,
 // checksum errors and a board that stops answering.
 #include <atomic>
+#include <functional>
+#include <limits>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -124,6 +126,126 @@ TEST(SpineLink, SilentBoardIsATransferErrorAndALateReplyIsNotTakenForTheNext) {
   rig.server->silent_board0 = false;
   EXPECT_TRUE(rig.link->exchange(JointCommand{}, 2.0));
   EXPECT_EQ(rig.link->counters().transfer_errors, 1u);
+}
+
+// A transport in this thread: each board replies with `reply[board]` (a function of the
+// exchange count), so a test can play stuck or frozen boards byte for byte.
+class ScriptedTransport : public SpiTransport {
+ public:
+  std::array<std::function<SpineBuffer(int)>, kSpineBoards> reply;
+  bool transfer(int board, const SpineBuffer&, SpineBuffer& rx) override {
+    rx = reply[static_cast<std::size_t>(board)](count_[static_cast<std::size_t>(board)]++);
+    return true;
+  }
+  const std::string& last_error() const override { return error_; }
+  std::string describe() const override { return "scripted"; }
+
+ private:
+  std::array<int, kSpineBoards> count_{};
+  std::string error_;
+};
+
+struct ScriptedRig {
+  ScriptedRig() : conversion(shipped_spine()) {
+    auto owned = std::make_unique<ScriptedTransport>();
+    transport = owned.get();
+    // A live board: a joint state that moves a little every exchange.
+    for (int board = 0; board < kSpineBoards; ++board) {
+      transport->reply[static_cast<std::size_t>(board)] = [this, board](int n) { return live(board, n); };
+    }
+    const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+    link = std::make_unique<SpineLink>(std::move(owned), conversion, ReplyBounds::from_robot(robot));
+  }
+  SpineBuffer live(int board, int n) const {
+    JointVector q = JointVector::Constant(0.3), qd = JointVector::Constant(1e-3 * n);
+    BoardJointState s = conversion.to_spine_state(q, qd, board);
+    BoardReply reply;
+    for (int k = 0; k < 3; ++k)
+      for (int slot = 0; slot < kLegsPerBoard; ++slot) {
+        reply.q[k][slot] = static_cast<float>(s.q[k][slot]);
+        reply.qd[k][slot] = static_cast<float>(s.qd[k][slot]);
+      }
+    return encode_reply(reply);
+  }
+  // A command that differs every call.
+  JointCommand next_command() {
+    JointCommand c;
+    c.tau_ff.setConstant(0.01 * ++commands);
+    return c;
+  }
+  SpineConversion conversion;
+  ScriptedTransport* transport = nullptr;
+  std::unique_ptr<SpineLink> link;
+  int commands = 0;
+};
+
+TEST(SpineLink, AllZeroReplyPassesTheChecksumButIsCountedAndDiscarded) {
+  ScriptedRig rig;
+  ASSERT_TRUE(rig.link->exchange(rig.next_command(), 1.0));
+  const SpineBuffer zero{};
+  ASSERT_TRUE(decode_reply(zero).valid()) << "the XOR of zeros is zero: the checksum cannot see MISO stuck low";
+  rig.transport->reply[1] = [&](int) { return zero; };
+  const JointMeasurement before = rig.link->measurement();
+  EXPECT_FALSE(rig.link->exchange(rig.next_command(), 2.0));
+  EXPECT_EQ(rig.link->counters().zero_replies, 1u);
+  EXPECT_EQ(rig.link->counters().checksum_errors, 0u);
+  EXPECT_EQ(rig.link->last_reply(1), 1.0) << "board 1 kept its last good reply";
+  EXPECT_EQ(rig.link->measurement().q, before.q);
+  for (int k = 0; k < 5; ++k) rig.link->exchange(rig.next_command(), 3.0 + k);
+  EXPECT_EQ(rig.link->missed_in_a_row(), 6u) << "counts towards the missed replies that end in damping";
+}
+
+TEST(SpineLink, ReplyFrozenWhileTheCommandsChangeIsAFault) {
+  ScriptedRig rig;
+  const SpineBuffer frozen = rig.live(0, 7);
+  rig.transport->reply[0] = [&](int) { return frozen; };
+  // Identical replies under changing commands: taken until kFrozenReplyCycles in a row.
+  for (int n = 0; n < kFrozenReplyCycles; ++n) ASSERT_TRUE(rig.link->exchange(rig.next_command(), n)) << n;
+  EXPECT_FALSE(rig.link->exchange(rig.next_command(), 100.0));
+  EXPECT_EQ(rig.link->counters().frozen_replies, 1u);
+  EXPECT_EQ(rig.link->missed_in_a_row(), 1u);
+  // The same reply while the command does not change is no evidence either way.
+  ScriptedRig still;
+  still.transport->reply[0] = [&](int) { return frozen; };
+  for (int n = 0; n < 3 * kFrozenReplyCycles; ++n) ASSERT_TRUE(still.link->exchange(JointCommand{}, n)) << n;
+  EXPECT_EQ(still.link->counters().frozen_replies, 0u);
+  // A reply that changes again is taken at once.
+  rig.transport->reply[0] = [&](int n) { return rig.live(0, n); };
+  EXPECT_TRUE(rig.link->exchange(rig.next_command(), 101.0));
+}
+
+TEST(SpineLink, MeasuredJointOutsideTheLimitsPlusMarginIsAFault) {
+  ScriptedRig rig;
+  const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+  const ReplyBounds bounds = ReplyBounds::from_robot(robot);
+  EXPECT_GT(bounds.q_upper[2], robot.joint_limits[2].upper) << "a margin beyond the operating limit";
+  auto reply_with = [&](int joint, double q, double qd) {
+    JointVector qs = JointVector::Constant(0.3), qds = JointVector::Zero();
+    qs[joint] = q;
+    qds[joint] = qd;
+    BoardJointState s = rig.conversion.to_spine_state(qs, qds, 1);
+    BoardReply reply;
+    for (int k = 0; k < 3; ++k)
+      for (int slot = 0; slot < kLegsPerBoard; ++slot) {
+        reply.q[k][slot] = static_cast<float>(s.q[k][slot]);
+        reply.qd[k][slot] = static_cast<float>(s.qd[k][slot]);
+      }
+    return encode_reply(reply);
+  };
+  const int knee = joint_index(3, 2);  // board 1
+  rig.transport->reply[1] = [&](int) { return reply_with(knee, bounds.q_upper[knee] + 0.01, 0.0); };
+  EXPECT_FALSE(rig.link->exchange(rig.next_command(), 1.0));
+  EXPECT_EQ(rig.link->counters().out_of_range_replies, 1u);
+  rig.transport->reply[1] = [&](int) { return reply_with(knee, bounds.q_lower[knee] - 0.01, 0.0); };
+  EXPECT_FALSE(rig.link->exchange(rig.next_command(), 2.0));
+  rig.transport->reply[1] = [&](int) { return reply_with(knee, 1.0, -1.01 * bounds.qd_max[knee]); };
+  EXPECT_FALSE(rig.link->exchange(rig.next_command(), 3.0));
+  EXPECT_EQ(rig.link->counters().out_of_range_replies, 3u);
+  EXPECT_EQ(rig.link->last_reply(1), -std::numeric_limits<double>::infinity());
+  // Inside the margin (on the hard stop beyond the operating limit): a true measurement.
+  rig.transport->reply[1] = [&](int) { return reply_with(knee, robot.joint_limits[2].upper + 0.1, 0.0); };
+  EXPECT_TRUE(rig.link->exchange(rig.next_command(), 4.0));
+  EXPECT_NEAR(rig.link->measurement().q[knee], robot.joint_limits[2].upper + 0.1, 1e-5);
 }
 
 }  // namespace
