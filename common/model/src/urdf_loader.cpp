@@ -1,5 +1,6 @@
 #include "mato/model/urdf_loader.hpp"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -40,6 +41,7 @@ class ModelBuilder {
     urdf_ = urdf::parseURDF(xml);
     ensure(urdf_ != nullptr, "{}: urdfdom could not parse the URDF (its message is printed above)",
            source_);
+    check_numbers();
   }
 
   Model build() {
@@ -58,6 +60,54 @@ class ModelBuilder {
   const urdf::Joint& joint(const std::string& name) const { return *urdf_->joints_.at(name); }
   int line(const std::string& joint_name) const { return tree_.joints.at(joint_name).line; }
   const std::string& yaml() const { return config_->yaml_path; }
+
+  // Every number the model takes from the file is finite, and no joint's limits are inverted.
+  void check_numbers() const {
+    auto finite_pose = [&](const urdf::Pose& pose, const std::string& where) {
+      double x = 0, y = 0, z = 0, w = 1;
+      pose.rotation.getQuaternion(x, y, z, w);
+      const std::array<std::pair<const char*, double>, 7> fields = {{{"xyz x", pose.position.x},
+                                                                     {"xyz y", pose.position.y},
+                                                                     {"xyz z", pose.position.z},
+                                                                     {"rpy (quaternion x)", x},
+                                                                     {"rpy (quaternion y)", y},
+                                                                     {"rpy (quaternion z)", z},
+                                                                     {"rpy (quaternion w)", w}}};
+      for (const auto& [field, value] : fields)
+        if (!std::isfinite(value)) fail("{}: {} <origin> {} is {}, not a finite number", source_, where, field, value);
+    };
+    for (const auto& [name, link] : urdf_->links_) {
+      if (!link || !link->inertial) continue;
+      const urdf::Inertial& in = *link->inertial;
+      const std::string where = fmt::format("link '{}' <inertial>", name);
+      const std::array<std::pair<const char*, double>, 7> fields = {{{"mass", in.mass},
+                                                                     {"ixx", in.ixx},
+                                                                     {"ixy", in.ixy},
+                                                                     {"ixz", in.ixz},
+                                                                     {"iyy", in.iyy},
+                                                                     {"iyz", in.iyz},
+                                                                     {"izz", in.izz}}};
+      for (const auto& [field, value] : fields)
+        if (!std::isfinite(value)) fail("{}: {} {} is {}, not a finite number", source_, where, field, value);
+      finite_pose(in.origin, where);
+    }
+    for (const auto& [name, j] : urdf_->joints_) {
+      if (!j) continue;
+      const std::string where = fmt::format("line {}: joint '{}'", line(name), name);
+      finite_pose(j->parent_to_joint_origin_transform, where);
+      const std::array<std::pair<const char*, double>, 3> axis = {{{"x", j->axis.x}, {"y", j->axis.y}, {"z", j->axis.z}}};
+      for (const auto& [field, value] : axis)
+        if (!std::isfinite(value)) fail("{}: {} <axis> {} is {}, not a finite number", source_, where, field, value);
+      if (!j->limits) continue;
+      const urdf::JointLimits& l = *j->limits;
+      const std::array<std::pair<const char*, double>, 4> limits = {
+          {{"lower", l.lower}, {"upper", l.upper}, {"effort", l.effort}, {"velocity", l.velocity}}};
+      for (const auto& [field, value] : limits)
+        if (!std::isfinite(value)) fail("{}: {} <limit> {} is {}, not a finite number", source_, where, field, value);
+      if ((j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) && l.lower > l.upper)
+        fail("{}: {} <limit> lower {} is above upper {} (inverted limits)", source_, where, l.lower, l.upper);
+    }
+  }
 
   void check_joint_types() const {
     for (const auto& [name, entry] : tree_.joints) {

@@ -1,6 +1,12 @@
 #include "urdf_structure.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <sstream>
 #include <set>
+#include <string>
 
 #include <tinyxml.h>
 
@@ -25,9 +31,96 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+// Bounds on what a robot file may hold (a quadruped has 13 links and 12 movable joints; the
+// shipped URDFs nest XML 5 deep and links 5 deep). Beyond them the file is refused before
+// anything recurses over it: TinyXML and the model builder recurse per level, and a 100k-deep
+// input overflows the stack; the builder's joint ordering is quadratic in the joint count.
+constexpr int kMaxXmlDepth = 64;     // nested XML elements
+constexpr int kMaxTreeDepth = 64;    // links from the root to the deepest leaf
+constexpr std::size_t kMaxLinks = 256;
+constexpr std::size_t kMaxJoints = 256;
+
+// The deepest element nesting of `xml`, by a linear scan (no recursion); stops counting at
+// kMaxXmlDepth + 1. Comments, CDATA, declarations and processing instructions are skipped.
+int xml_depth(const std::string& xml) {
+  int depth = 0, deepest = 0;
+  std::size_t i = 0;
+  auto skip_past = [&](const char* end) {
+    const std::size_t at = xml.find(end, i);
+    i = at == std::string::npos ? xml.size() : at + std::char_traits<char>::length(end);
+  };
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      skip_past("-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      skip_past("]]>");
+    } else if (xml.compare(i, 2, "<?") == 0 || xml.compare(i, 2, "<!") == 0) {
+      skip_past(">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      --depth;
+      skip_past(">");
+    } else {
+      // An opening tag: past its end, honouring quoted attribute values.
+      char quote = 0;
+      std::size_t k = i + 1;
+      for (; k < xml.size(); ++k) {
+        const char c = xml[k];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      const bool self_closing = k < xml.size() && k > i && xml[k - 1] == '/';
+      if (!self_closing) deepest = std::max(deepest, ++depth);
+      if (deepest > kMaxXmlDepth) return deepest;
+      i = k < xml.size() ? k + 1 : xml.size();
+    }
+  }
+  return deepest;
+}
+
+// Numeric attributes the model reads, per element. urdfdom reads them with its own parsers,
+// which refuse some non-finite values without naming them and read others (an <inertial>'s
+// "nan") as 0; here each is checked as written.
+bool numeric_attribute(const std::string& element, const std::string& attribute) {
+  static const std::map<std::string, std::set<std::string>> kNumeric = {
+      {"origin", {"xyz", "rpy"}},
+      {"mass", {"value"}},
+      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"axis", {"xyz"}},
+      {"limit", {"lower", "upper", "effort", "velocity"}},
+      {"dynamics", {"damping", "friction"}},
+  };
+  const auto it = kNumeric.find(element);
+  return it != kNumeric.end() && it->second.contains(attribute);
+}
+
+// Every number of those attributes is finite (the nesting is bounded by kMaxXmlDepth already).
+void check_numbers(const TiXmlElement* element, const std::string& source) {
+  for (const TiXmlElement* e = element->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+      if (!numeric_attribute(e->ValueStr(), a->Name())) continue;
+      std::istringstream words(a->ValueStr());
+      for (std::string word; words >> word;) {
+        char* end = nullptr;
+        const double value = std::strtod(word.c_str(), &end);
+        if (end == word.c_str() || *end != '\0' || !std::isfinite(value))
+          fail("{}:{}: <{}> {} = '{}': '{}' is not a finite number", source, e->Row(), e->ValueStr(), a->Name(),
+               a->ValueStr(), word);
+      }
+    }
+    check_numbers(e, source);
+  }
+}
+
 }  // namespace
 
 UrdfStructure read_urdf_structure(const std::string& xml, const std::string& source) {
+  if (xml_depth(xml) > kMaxXmlDepth)
+    fail("{}: XML elements are nested more than {} deep (the limit on XML depth)", source, kMaxXmlDepth);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -35,6 +128,16 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& sou
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   ensure(robot != nullptr, "{}: no <robot> element", source);
+
+  for (const char* element : {"link", "joint"}) {
+    std::size_t count = 0;
+    for (const TiXmlElement* e = robot->FirstChildElement(element); e != nullptr; e = e->NextSiblingElement(element))
+      ++count;
+    const std::size_t limit = element[0] == 'l' ? kMaxLinks : kMaxJoints;
+    if (count > limit) fail("{}: {} {}s, more than the limit of {} {}s", source, count, element, limit, element);
+  }
+
+  check_numbers(robot, source);
 
   UrdfStructure out;
   std::vector<std::string> links;
@@ -96,13 +199,17 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& sou
   out.root = roots.front();
 
   // Every link must hang from the root (a cycle elsewhere would leave links unreachable).
+  // And no deeper than kMaxTreeDepth (the root at depth 1).
   std::set<std::string> reached{out.root};
-  std::vector<std::string> stack{out.root};
+  std::vector<std::pair<std::string, int>> stack{{out.root, 1}};
   while (!stack.empty()) {
-    const std::string link = stack.back();
+    const auto [link, depth] = stack.back();
     stack.pop_back();
+    if (depth > kMaxTreeDepth)
+      fail("{}: link '{}' is {} links below the root '{}': the tree is deeper than {} (the limit on tree depth)",
+           source, link, depth - 1, out.root, kMaxTreeDepth);
     for (const auto& j : out.child_joints[link]) {
-      if (reached.insert(out.joints[j].child).second) stack.push_back(out.joints[j].child);
+      if (reached.insert(out.joints[j].child).second) stack.emplace_back(out.joints[j].child, depth + 1);
     }
   }
   if (reached.size() != links.size()) {

@@ -4,6 +4,7 @@
 mato_add_test(test_model LABEL model
   SOURCES
     test_loader.cpp
+    test_loader_bounds.cpp
     test_configuration.cpp
     test_kinematics.cpp
     test_dynamics.cpp
