@@ -114,7 +114,7 @@ Gateway::Gateway(GatewayConfig config)
       safety_(safety_config(config_, robot_)),
       estimator_(robot_, estimator_config(config_)),
       participant_(config_.dds),
-      command_reader_(participant_, dds::topics::joint_command),
+      command_reader_(participant_, dds::topics::joint_command, dds::Validation::on_arrival),
       estop_reader_(participant_, dds::topics::estop),
       state_writer_(participant_, dds::topics::robot_state),
       status_writer_(participant_, dds::topics::gateway_status) {

@@ -217,5 +217,46 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   std::cout << "last status: " << (last_status_ ? text_of(last_status_->message) : "") << "\n";
 }
 
+// A second writer streams NaN commands, each right after a good one from the first. A bad
+// sample must never displace the good one in the gateway's keep-last reader: no command
+// timeout, no damping, while the NaNs are counted.
+TEST_F(GatewayUnderTest, NanStreamBesideAGoodOneNeverCausesDamping) {
+  ASSERT_TRUE(wait_mode(mato_msg_GATEWAY_DISABLED, 60 * kSecond)) << "no DISABLED status from mato-gateway";
+  Writer<mato_msg_JointCommand> bad_writer(participant_, topics::joint_command);
+  ASSERT_TRUE(commands_.wait_for_readers(1, 20 * kSecond));
+  ASSERT_TRUE(bad_writer.wait_for_readers(1, 20 * kSecond));
+  mato_msg_JointCommand nan = to_msg(stand_);
+  nan.kp[3] = std::numeric_limits<double>::quiet_NaN();
+  std::atomic<bool> streaming{true};
+  std::thread both([&] {
+    Nanoseconds next = monotonic_ns();
+    while (streaming) {
+      mato_msg_JointCommand good = to_msg(stand_);
+      mato_msg_JointCommand bad = nan;
+      commands_.publish(good);
+      bad_writer.publish(bad);
+      next += 2'000'000;
+      while (monotonic_ns() < next) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  auto status = wait_mode(mato_msg_GATEWAY_RUNNING);
+  EXPECT_TRUE(status) << "never RUNNING; last " << (last_status_ ? mode_name(last_status_->mode) : "none") << " "
+                      << (last_status_ ? text_of(last_status_->message) : "");
+  // Three seconds of both streams: every status RUNNING, no timeout, the NaNs counted.
+  const Nanoseconds until = monotonic_ns() + 3 * kSecond;
+  std::uint64_t non_running = 0;
+  while (status && monotonic_ns() < until) {
+    status = wait_status([](const mato_msg_GatewayStatus&) { return true; }, 2 * kSecond);
+    if (status && status->mode != mato_msg_GATEWAY_RUNNING) ++non_running;
+  }
+  streaming = false;
+  both.join();
+  ASSERT_TRUE(last_status_);
+  EXPECT_EQ(non_running, 0u) << text_of(last_status_->message);
+  EXPECT_EQ(last_status_->command_timeouts, 0u) << text_of(last_status_->message);
+  EXPECT_GT(last_status_->commands_rejected, 100u) << "the NaN samples are counted";
+  EXPECT_GT(last_status_->commands_accepted, 1000u);
+}
+
 }  // namespace
 }  // namespace mato::test

@@ -9,14 +9,23 @@
 namespace mato::dds {
 
 ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descriptor_t* descriptor,
-                       std::string_view topic_name, const QosProfile& qos, ReaderEvents events)
-    : topic_name_(topic_name), events_(std::make_unique<ReaderEvents>(std::move(events))) {
+                       std::string_view topic_name, const QosProfile& qos, ReaderEvents events,
+                       ArrivalFilter filter)
+    : topic_name_(topic_name),
+      events_(std::make_unique<ReaderEvents>(std::move(events))),
+      arrival_(std::make_unique<ArrivalRejections>()) {
+  arrival_->topic_name = topic_name_;
   const QosPtr dds_qos = make_qos(qos);
   // The topic keeps Cyclone's default QoS: a participant's handles on one topic must all agree
   // on it, while readers and writers on the topic may use different profiles.
   topic_ = check_entity(
       dds_create_topic(participant.handle(), descriptor, topic_name_.c_str(), nullptr, nullptr),
       fmt::format("creating topic {}", topic_name_));
+  // This topic entity is the reader's own: its filter applies to this reader only, and is set
+  // before the reader exists (Cyclone's filters are not thread-safe against deliveries).
+  if (filter != nullptr)
+    check(dds_set_topic_filter_and_arg(topic_.handle(), filter, arrival_.get()),
+          fmt::format("setting the arrival filter of {}", topic_name_));
   const detail::ListenerPtr listener = detail::make_listener(events_.get());
   reader_ = check_entity(
       dds_create_reader(participant.handle(), topic_.handle(), dds_qos.get(), listener.get()),
@@ -38,6 +47,14 @@ std::size_t ReaderBase::take_raw(void** buffers, dds_sample_info_t* infos, std::
 void ReaderBase::return_loan(void** buffers, std::size_t count) const {
   check(dds_return_loan(reader_.handle(), buffers, static_cast<int32_t>(count)),
         fmt::format("returning loaned samples of {}", topic_name_));
+}
+
+void ReaderBase::ArrivalRejections::note(std::string_view error) {
+  const std::uint64_t n = rejected.fetch_add(1, std::memory_order_relaxed) + 1;
+  const Nanoseconds now = monotonic_ns();
+  Nanoseconds last = last_log.load(std::memory_order_relaxed);
+  if (now - last < 1'000'000'000 || !last_log.compare_exchange_strong(last, now)) return;
+  spdlog::warn("{}: dropped a received sample on arrival ({} so far): {}", topic_name, n, error);
 }
 
 void ReaderBase::note_rejected(std::string_view error) {

@@ -1,6 +1,7 @@
 #pragma once
 // Typed reader. take() copies samples out into owned Sample<T>s; take_loaned() gives
 // zero-copy views into the reader's cache that are returned when the LoanedSamples goes.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -32,6 +33,16 @@ struct Received {
   SampleMeta meta;
 };
 
+// Where a reader checks samples with validate().
+//  * on_take: every sample enters the reader's history; take_valid() drops the bad ones when
+//    they are taken. With a keep-last history a bad sample that arrives after a good one has
+//    already displaced it by then.
+//  * on_arrival: validate() runs as a content filter before a sample enters the history (in
+//    Cyclone's receive thread), so a bad sample never displaces a good one. The filtered ones
+//    are counted in rejected_count() and logged at most once a second.
+// For a reader that acts on the newest sample of a keep-last stream (commands, states).
+enum class Validation { on_take, on_arrival };
+
 class ReaderBase {
  public:
   dds_entity_t handle() const { return reader_.handle(); }
@@ -43,12 +54,24 @@ class ReaderBase {
   // Waits until a sample is available to take; false on timeout.
   bool wait_for_data(Nanoseconds timeout) const;
 
-  // Samples dropped by take_valid because validate() found them wrong.
-  std::uint64_t rejected_count() const { return rejected_; }
+  // Samples dropped because validate() found them wrong: by take_valid, and on arrival.
+  std::uint64_t rejected_count() const { return rejected_ + arrival_->rejected.load(std::memory_order_relaxed); }
 
  protected:
+  // Shared with the content filter of Validation::on_arrival (on the heap: its address is the
+  // filter's argument and must not move with the reader).
+  struct ArrivalRejections {
+    std::string topic_name;
+    std::atomic<std::uint64_t> rejected{0};
+    std::atomic<Nanoseconds> last_log{0};
+    void note(std::string_view error);
+  };
+  using ArrivalFilter = bool (*)(const void* sample, void* arrival);
+
+  // `filter` null: no content filter (Validation::on_take).
   ReaderBase(const Participant& participant, const dds_topic_descriptor_t* descriptor,
-             std::string_view topic_name, const QosProfile& qos, ReaderEvents events);
+             std::string_view topic_name, const QosProfile& qos, ReaderEvents events,
+             ArrivalFilter filter = nullptr);
   // dds_take into `buffers` (null entries: loans); returns the count.
   std::size_t take_raw(void** buffers, dds_sample_info_t* infos, std::size_t max) const;
   void return_loan(void** buffers, std::size_t count) const;
@@ -57,6 +80,7 @@ class ReaderBase {
  private:
   std::string topic_name_;
   std::unique_ptr<ReaderEvents> events_;  // outlives reader_: listeners point at it
+  std::unique_ptr<ArrivalRejections> arrival_;  // outlives reader_: its filter points at it
   Entity topic_;
   Entity reader_;
   Entity data_condition_;  // read condition: any sample present
@@ -76,6 +100,9 @@ class Reader : public ReaderBase {
   Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos,
          ReaderEvents events = {})
       : ReaderBase(participant, descriptor_of<T>(), topic.name, qos, std::move(events)) {}
+  Reader(const Participant& participant, const TopicSpec<T>& topic, Validation validation, ReaderEvents events = {})
+      : ReaderBase(participant, descriptor_of<T>(), topic.name, topic.qos, std::move(events),
+                   validation == Validation::on_arrival ? &accept_on_arrival : nullptr) {}
 
   // Takes up to `max` samples with data (instance state changes without data are consumed and
   // not returned), oldest first.
@@ -108,6 +135,18 @@ class Reader : public ReaderBase {
 
  private:
   friend class LoanedSamples<T>;
+
+  // The content filter of Validation::on_arrival: never throws into Cyclone.
+  static bool accept_on_arrival(const void* sample, void* arrival) {
+    try {
+      const std::optional<std::string> error = validate(*static_cast<const T*>(sample));
+      if (!error) return true;
+      static_cast<ArrivalRejections*>(arrival)->note(*error);
+    } catch (...) {
+      static_cast<ArrivalRejections*>(arrival)->note("validation failed with an exception");
+    }
+    return false;
+  }
 };
 
 // Samples lent by the reader's cache: no copy. Every entry is returned to Cyclone when this
