@@ -8,6 +8,7 @@
 #include "mato/dds/reader.hpp"
 #include "mato/dds/topics.hpp"
 #include "mato/dds/writer.hpp"
+#include "operator_request.hpp"
 
 namespace mato::sim_service {
 
@@ -47,6 +48,7 @@ mato_msg_SimControl control_of(const ControlClientOptions& o) {
   } else {
     fail("unknown request '{}': reset, pause, resume, step or gravity", o.request);
   }
+  if (std::optional<std::string> problem = out_of_range(msg)) fail("{}", *problem);  // mato-sim would refuse it
   return msg;
 }
 

@@ -30,6 +30,16 @@ OperatorRequest request_of(const mato_msg_SimControl& msg, double configured_dro
   return r;
 }
 
+std::optional<std::string> out_of_range(const mato_msg_SimControl& msg) {
+  const Vec3 g(msg.gravity[0], msg.gravity[1], msg.gravity[2]);
+  if (msg.request == mato_msg_SIM_SET_GRAVITY && !(g.allFinite() && g.norm() <= kMaxGravity))
+    return fmt::format("SimControl.gravity = ({}, {}, {}): its magnitude must be finite and at most {} m/s^2",
+                       g.x(), g.y(), g.z(), kMaxGravity);
+  if (msg.request == mato_msg_SIM_RESET && !(msg.drop_height >= 0.0 && msg.drop_height <= kMaxDropHeight))
+    return fmt::format("SimControl.drop_height = {} m: must be in [0, {}] m", msg.drop_height, kMaxDropHeight);
+  return std::nullopt;
+}
+
 OperatorRequest request_of(ControlRequest signal) {
   OperatorRequest r;
   switch (signal) {

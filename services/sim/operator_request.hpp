@@ -23,7 +23,17 @@ struct OperatorRequest {
   const char* origin = "signal";           // for logs: "signal" or "sim_control"
 };
 
-// From a SimControl sample that passed dds::validate. `configured` is the drop height of the
+// Bounds on a SimControl's numbers, beyond what dds::validate checks (finite, >= 0). ODE aborts
+// the process on a gravity of 1e300 (an assertion in its solver); 100 m/s^2 (about 10 g) is
+// far beyond any experiment with a legged robot and well inside what ODE integrates. A drop
+// from more than 10 m is an operator's typo (1e300 m puts the body where ODE's collision space
+// overflows). Step counts are bounded where they are carried out (kMaxStepsPerRequest).
+inline constexpr double kMaxGravity = 100.0;    // m/s^2, magnitude
+inline constexpr double kMaxDropHeight = 10.0;  // m
+// The first number of `msg` outside its range, naming the field and the range; nullopt if none.
+std::optional<std::string> out_of_range(const mato_msg_SimControl& msg);
+
+// From a SimControl sample that passed dds::validate and out_of_range. `configured` is the drop height of the
 // spawn mato-sim started with (used when an air spawn asks for drop height 0).
 OperatorRequest request_of(const mato_msg_SimControl& msg, double configured_drop_height);
 // From a signal (ControlRequest::None is not a request: it throws).

@@ -148,6 +148,8 @@ void SimService::poll_controls(ControlSignals& controls) {
     const mato_msg_SimControl& msg = sample.data.get();
     if (std::optional<std::string> error = dds::validate(msg)) {
       refuse(msg, *error);  // answered, so the operator learns why nothing happened
+    } else if (std::optional<std::string> range = out_of_range(msg)) {
+      refuse(msg, *range);
     } else {
       handle(request_of(msg, config_.spawn.drop_height));
     }

@@ -89,6 +89,14 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
   EXPECT_NE(std::string(dds::text_of(status->message)).find("SimControl.steps"), std::string::npos)
       << dds::text_of(status->message);
 
+  // A gravity ODE cannot take (it aborted mato-sim with SIGABRT) is refused, naming the range.
+  status = f.op.answer(f.op.send(mato_msg_SIM_SET_GRAVITY, 0, mato_msg_SIM_SPAWN_CONFIGURED, 0.0, Vec3(0, 0, -1e300)));
+  ASSERT_TRUE(status) << "no answer: mato-sim died?";
+  EXPECT_FALSE(status->last_control_ok);
+  EXPECT_NE(std::string(dds::text_of(status->message)).find("at most 100 m/s^2"), std::string::npos)
+      << dds::text_of(status->message);
+  EXPECT_GT(status->gravity[2], -20.0) << "gravity unchanged";
+
   // Reset standing: time 0, the base exactly drop_height below the air spawn.
   f.op.send(mato_msg_SIM_RESET, 0, mato_msg_SIM_SPAWN_STANDING);
   state = f.next();
@@ -127,7 +135,7 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
 
   const auto summary = stop_sim(f.sim);
   EXPECT_EQ(summary.at("resets"), "2");
-  EXPECT_EQ(summary.at("controls"), "11");
+  EXPECT_EQ(summary.at("controls"), "12");  // the refused ones count
 }
 
 TEST(SimSystemControl, EstopLatchesUntilClearedAndAFreshCommand) {

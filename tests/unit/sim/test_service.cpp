@@ -134,6 +134,35 @@ TEST(OperatorRequest, SimControlAndSignalsMapToTheSameRequests) {
   EXPECT_EQ(to_msg(OperatorAction::TogglePause, false), mato_msg_SIM_RESUME);
 }
 
+TEST(OperatorRequest, NumbersOutsideTheirRangesAreRefusedNamingFieldAndRange) {
+  mato_msg_SimControl msg{};
+  msg.request = mato_msg_SIM_SET_GRAVITY;
+  msg.gravity[2] = -9.81;
+  EXPECT_FALSE(out_of_range(msg));
+  msg.gravity[2] = -1e300;  // aborted mato-sim inside ODE
+  std::optional<std::string> problem = out_of_range(msg);
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->find("SimControl.gravity"), std::string::npos) << *problem;
+  EXPECT_NE(problem->find("at most 100 m/s^2"), std::string::npos) << *problem;
+  msg.gravity[0] = 80.0;
+  msg.gravity[2] = -80.0;  // each component fine, the magnitude 113 is not
+  EXPECT_TRUE(out_of_range(msg));
+  msg.gravity[0] = 0.0;
+  msg.gravity[2] = -100.0;
+  EXPECT_FALSE(out_of_range(msg));
+
+  msg = {};
+  msg.request = mato_msg_SIM_RESET;
+  msg.spawn = mato_msg_SIM_SPAWN_AIR;
+  msg.drop_height = 1e300;
+  problem = out_of_range(msg);
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->find("SimControl.drop_height"), std::string::npos) << *problem;
+  EXPECT_NE(problem->find("[0, 10] m"), std::string::npos) << *problem;
+  msg.drop_height = 0.5;
+  EXPECT_FALSE(out_of_range(msg));
+}
+
 TEST(Pacer, CountsOverrunsAndSkipsWhenFarBehind) {
   RealTimePacer pacer(1'000'000, 5'000'000);  // 1 ms periods, skip ahead beyond 5 ms behind
   pacer.start();
