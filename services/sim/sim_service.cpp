@@ -44,7 +44,11 @@ SimService::SimService(ServiceConfig config, const model::Robot& robot, const mo
       gate_(sim::CommandLimits::from_config(config_.sim.motors, kNumJoints), config_.command_timeout,
             initial_command()),
       state_writer_(participant, dds::topics::robot_state, state_qos(config_.clock)),
-      command_reader_(participant, dds::topics::joint_command),
+      // Real time: only the newest command counts, so a bad sample is dropped before it enters
+      // the keep-last reader and can never displace a good one (docs/sim.md). Lock-step: every
+      // sample is a tick of the controller, valid or not, so each is taken and judged.
+      command_reader_(participant, dds::topics::joint_command,
+                      config_.clock == ClockMode::LockStep ? dds::Validation::on_take : dds::Validation::on_arrival),
       control_reader_(participant, dds::topics::sim_control),
       status_writer_(participant, dds::topics::sim_status),
       estop_(participant) {
@@ -266,7 +270,7 @@ void SimService::reject(const std::string& reason) {
   if (now - last_reject_log_ < kSecond) return;  // at most one line a second
   spdlog::warn("mato-sim: rejected {} command(s) in the last second, the last valid command holds; latest: {} "
                "({} rejected in total)",
-               rejects_since_log_, reason, gate_.rejected());
+               rejects_since_log_, reason, commands_rejected());
   rejects_since_log_ = 0;
   last_reject_log_ = now;
 }
@@ -324,7 +328,7 @@ void SimService::report_status(SystemdNotifier& notifier) {
   const std::string line = fmt::format(
       "t = {:.3f} s, real-time factor {:.3f}, overruns {}, commands {} accepted / {} rejected, timeouts {}, "
       "drives {}{}{}",
-      world_.time(), real_time_factor_, overruns_, gate_.accepted(), gate_.rejected(), gate_.timeouts(),
+      world_.time(), real_time_factor_, overruns_, gate_.accepted(), commands_rejected(), gate_.timeouts(),
       sim::to_string(world_.motor_mode()), gate_.estopped() ? ", e-stop" : "", paused_ ? ", paused" : "");
   spdlog::info("mato-sim: {}", line);
   notifier.status(line);
@@ -348,9 +352,9 @@ void SimService::publish_status() {
   msg.resets = stats_.resets;
   msg.real_time_factor = real_time_factor_;
   msg.overruns = overruns_;
-  msg.commands_received = stats_.commands_received;
+  msg.commands_received = stats_.commands_received + command_reader_.rejected_count();
   msg.commands_accepted = gate_.accepted();
-  msg.commands_rejected = gate_.rejected();
+  msg.commands_rejected = commands_rejected();
   msg.command_timeouts = gate_.timeouts();
   for (int i = 0; i < 3; ++i) msg.gravity[i] = world_.gravity()[i];
   msg.last_control_seq = last_control_seq_;
@@ -371,7 +375,8 @@ std::string SimService::summary() const {
   return fmt::format("mato-sim: steps={} sim_time={:.6f} wall={:.3f} rtf={:.3f} overruns={} published={} resent={} "
                      "received={} accepted={} rejected={} timeouts={} estops={} resets={} controls={}",
                      stats_.steps, stats_.sim_seconds, stats_.wall_seconds, rtf, overruns_, stats_.published,
-                     stats_.resent, stats_.commands_received, gate_.accepted(), gate_.rejected(), gate_.timeouts(),
+                     stats_.resent, stats_.commands_received + command_reader_.rejected_count(), gate_.accepted(),
+                     commands_rejected(), gate_.timeouts(),
                      gate_.estops(), stats_.resets, stats_.controls);
 }
 

@@ -76,6 +76,8 @@ class SimService {
   void report_status(SystemdNotifier& notifier);
   void publish_status();
   sim::JointCommand initial_command() const;
+  // Commands refused: by the gate, or (real time) dropped on arrival by the command reader.
+  std::uint64_t commands_rejected() const { return gate_.rejected() + command_reader_.rejected_count(); }
 
   ServiceConfig config_;
   model::Robot robot_;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -164,6 +165,48 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
   second.stop();
   EXPECT_EQ(summary.at("timeouts"), "1");
   std::printf("summary: rtf %s, overruns %s\n", summary.at("rtf").c_str(), summary.at("overruns").c_str());
+}
+
+// A second writer streams NaN commands, each right after a good one from the first: in real
+// time the bad samples must never displace the good ones in mato-sim's keep-last reader, so
+// the drives stay on the commands and no timeout is counted.
+TEST(SimSystemWatchdog, NanStreamBesideAGoodOneNeverTimesOut) {
+  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kSimMotion, "--clock", "realtime", "--spawn", "standing",
+                                         "--command-timeout", std::to_string(kCommandTimeout), "--log-level", "warn"});
+  dds::Participant participant;
+  SimOperator op(participant);
+  dds::Writer<mato_msg_JointCommand> good(participant, dds::topics::joint_command);
+  dds::Writer<mato_msg_JointCommand> bad(participant, dds::topics::joint_command);
+  ASSERT_TRUE(op.connect(20 * kSecond)) << "mato-sim did not appear";
+  ASSERT_TRUE(good.wait_for_readers(1, 20 * kSecond));
+  ASSERT_TRUE(bad.wait_for_readers(1, 20 * kSecond));
+  dds::JointCommandData command;
+  command.q_des = sim_standing_joints();
+  command.kp.setConstant(80.0);
+  command.kd.setConstant(2.0);
+  command.leg_mode.fill(dds::LegMode::enabled);
+  std::atomic<bool> running{true};
+  std::thread both([&] {
+    Nanoseconds next = monotonic_ns();
+    while (running) {
+      mato_msg_JointCommand msg = dds::to_msg(command);
+      good.publish(msg);
+      msg.kd[5] = std::numeric_limits<double>::quiet_NaN();
+      bad.publish(msg);
+      next += 2'000'000;
+      while (running && monotonic_ns() < next) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  auto status = op.wait([](const mato_msg_SimStatus& s) { return s.commands_accepted > 100; }, 30 * kSecond);
+  EXPECT_TRUE(status) << "commands did not arrive";
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  status = op.wait([](const mato_msg_SimStatus&) { return true; }, 10 * kSecond);
+  running = false;
+  both.join();
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->command_timeouts, 0u) << dds::text_of(status->message);
+  EXPECT_EQ(status->drives, mato_msg_SIM_DRIVES_COMMAND);
+  EXPECT_GT(status->commands_rejected, 100u) << "the NaN samples are counted";
 }
 
 }  // namespace

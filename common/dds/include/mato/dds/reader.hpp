@@ -101,7 +101,10 @@ class Reader : public ReaderBase {
          ReaderEvents events = {})
       : ReaderBase(participant, descriptor_of<T>(), topic.name, qos, std::move(events)) {}
   Reader(const Participant& participant, const TopicSpec<T>& topic, Validation validation, ReaderEvents events = {})
-      : ReaderBase(participant, descriptor_of<T>(), topic.name, topic.qos, std::move(events),
+      : Reader(participant, topic, topic.qos, validation, std::move(events)) {}
+  Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos, Validation validation,
+         ReaderEvents events = {})
+      : ReaderBase(participant, descriptor_of<T>(), topic.name, qos, std::move(events),
                    validation == Validation::on_arrival ? &accept_on_arrival : nullptr) {}
 
   // Takes up to `max` samples with data (instance state changes without data are consumed and
