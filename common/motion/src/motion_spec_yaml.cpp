@@ -258,7 +258,15 @@ MotionSpec parse_motion_spec(const YamlNode& root, const std::string& robots_dir
     duration.fail_here("duration {} s is not a whole number of time steps (options.time_step = {} s)",
                        spec.duration, spec.options.time_step);
   }
-  if (auto gravity = root.find("gravity")) spec.gravity = read_vec3(*gravity);
+  if (auto gravity = root.find("gravity")) {
+    // Finite, and at most 100 m/s^2 (about 10 g): beyond any experiment with a legged robot,
+    // and ODE aborts the simulator on a gravity of 1e300.
+    spec.gravity = read_vec3(*gravity);
+    if (!spec.gravity.allFinite())
+      gravity->fail_here("must be finite, got [{}, {}, {}]", spec.gravity.x(), spec.gravity.y(), spec.gravity.z());
+    if (spec.gravity.norm() > 100.0)
+      gravity->fail_here("magnitude {} m/s^2: must be at most 100 m/s^2", spec.gravity.norm());
+  }
   spec.terrain = read_terrain(root.find("terrain"));
   spec.contacts = read_contacts(root["contacts"], spec.duration, spec.options.time_step);
 

@@ -135,6 +135,13 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
   EXPECT_FALSE(spec.waypoints[0].pose.rpy.has_value());
 }
 
+TEST_F(MotionSpecYaml, GravityMustBeFiniteAndBounded) {
+  expect_error(kValid + "gravity: [0.0, .nan, -9.81]\n", {"spec.yaml", "gravity", "finite"});
+  expect_error(kValid + "gravity: [0.0, 0.0, -.inf]\n", {"spec.yaml", "gravity", "finite"});
+  expect_error(kValid + "gravity: [0.0, 0.0, -1.0e300]\n", {"spec.yaml", "gravity", "at most 100"});
+  EXPECT_EQ(parse(kValid + "gravity: [0.0, 0.0, -100.0]\n").gravity, Vec3(0.0, 0.0, -100.0));
+}
+
 TEST_F(MotionSpecYaml, FileLoadNamesTheFileAndDefaultsTheName) {
   TempDir dir;
   const std::string good = dir.write("hop.yaml", kValid);
