@@ -90,6 +90,32 @@ TEST_F(PubSub, PublishNumbersSamplesFromOne) {
   EXPECT_EQ(writer.last_seq(), 3u);
 }
 
+TEST_F(PubSub, ValidationOnArrivalKeepsTheGoodSampleABadOneWouldDisplace) {
+  PrivateTopic topic(topics::joint_command);  // keep-last 1
+  Reader<mato_msg_JointCommand> on_take(participant, topic.spec());
+  Reader<mato_msg_JointCommand> on_arrival(participant, topic.spec(), Validation::on_arrival);
+  Writer<mato_msg_JointCommand> good(participant, topic.spec());
+  Writer<mato_msg_JointCommand> bad(participant, topic.spec());
+  ASSERT_TRUE(good.wait_for_readers(2, 5 * kSecond));
+  ASSERT_TRUE(bad.wait_for_readers(2, 5 * kSecond));
+  mato_msg_JointCommand command{};
+  command.kp[0] = 10.0;
+  good.publish(command);
+  ASSERT_TRUE(good.wait_for_acks(5 * kSecond));
+  command.kp[0] = std::nan("");
+  bad.publish(command);
+  ASSERT_TRUE(bad.wait_for_acks(5 * kSecond));
+
+  // Validated when taken: the NaN has displaced the good sample already.
+  EXPECT_TRUE(on_take.take_valid().empty());
+  EXPECT_EQ(on_take.rejected_count(), 1u);
+  // Validated on arrival: the NaN never entered the history.
+  auto kept = on_arrival.take_valid();
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].data->kp[0], 10.0);
+  EXPECT_EQ(on_arrival.rejected_count(), 1u);
+}
+
 TEST_F(PubSub, TrajectoryWith240KnotsRoundTripsOwnedAndLoaned) {
   PrivateTopic topic(topics::trajectory);
   Writer<mato_msg_Trajectory> writer(participant, topic.spec());
