@@ -70,7 +70,11 @@ class ModelCommand final : public Command {
       }
       model_ = model::build_model(urdf_path_, *config_);
     }
-    if (!gravity_.empty()) model_.gravity = Vec3(gravity_[0], gravity_[1], gravity_[2]);
+    if (!gravity_.empty()) {
+      const Vec3 g(gravity_[0], gravity_[1], gravity_[2]);
+      ensure(g.allFinite(), "--gravity {} {} {}: every component must be a finite number", g.x(), g.y(), g.z());
+      model_.gravity = g;
+    }
   }
 
   int run_eval() {

@@ -362,6 +362,15 @@ TEST(ModelCommand, MissingFileFailsWithoutOutput) {
   EXPECT_TRUE(result.out.empty());
 }
 
+TEST(ModelCommand, NonFiniteGravityIsRefusedNamingTheOption) {
+  for (const char* g : {"nan 0 0", "0 inf -9.81", "0 0 -inf"}) {
+    const auto result = run_mato("model " + kRobots + "mini_cheetah.urdf --gravity " + g);
+    EXPECT_NE(result.status, 0) << g;
+    EXPECT_TRUE(result.out.empty()) << g << ": " << result.out;
+    EXPECT_THAT(result.err, ::testing::HasSubstr("--gravity")) << g;
+  }
+}
+
 TEST(ModelCommand, HelpStatesTheStateConvention) {
   const auto result = run_mato("model --help");
   EXPECT_EQ(result.status, 0);
