@@ -19,7 +19,15 @@ ContactResults check_contacts(const CheckModel& cm, const CheckData& data,
       const int ik = static_cast<int>(k);
       const Vec3 p = kin.feet.col(leg);
       if (!knot.contacts[l]) {
-        if (surface.supported) out.swing.consider(surface.distance, b.swing_clearance, ik, knot.time, name);
+        // A knot's flags describe the interval that starts there, its state ends the one
+        // before: the first swing knot holds the lift-off point, which ends the stance (judged
+        // with the stance band), not a swing foot.
+        const bool lifts_off = k > 0 && trajectory.knots[k - 1].contacts[l];
+        if (lifts_off) {
+          out.distance.consider(std::abs(surface.distance), b.stance_distance, ik, knot.time, name);
+        } else if (surface.supported) {
+          out.swing.consider(surface.distance, b.swing_clearance, ik, knot.time, name);
+        }
         continue;
       }
       const bool starts = k == 0 || !trajectory.knots[k - 1].contacts[l];

@@ -156,7 +156,7 @@ TEST(CheckContacts, SwingFootTwoMillimetresIntoFlatGround) {
   EXPECT_FALSE(r.passed());
   EXPECT_NEAR(r.worst, -0.002, 2e-6);
   EXPECT_EQ(r.where, "FR");
-  EXPECT_EQ(r.bound, 0.0);
+  EXPECT_EQ(r.bound, -1e-9);  // zero up to round-off
 }
 
 TEST(CheckContacts, SwingFootTwoMillimetresIntoAnIncline) {
@@ -251,3 +251,28 @@ TEST(CheckForces, PullingFootAndLoadedSwingFoot) {
 
 }  // namespace
 }  // namespace mato::check::test
+
+namespace mato::check::test {
+namespace {
+
+// The first swing knot holds the lift-off point, which ends the stance: a foot 2 mm into the
+// ground there is judged with the stance band (passes), not as a swing foot.
+TEST(CheckContacts, TheLiftOffKnotBelongsToTheStance) {
+  const motion::Trajectory base = plan_with_foot(0, Vec3(0, 0, -0.002), {false, true, true, true});
+  motion::Trajectory plan = base;
+  for (std::size_t k = 0; k < plan.size(); ++k) plan.knots[k].contacts[0] = k < 5;
+  // FR stands until knot 4, lifts off at knot 5; the foot sits 2 mm deep at every knot.
+  motion::MotionSpec spec = stand_spec(mini_cheetah(), 11);
+  std::array<std::vector<motion::Interval>, kNumLegs> intervals;
+  for (int leg = 1; leg < kNumLegs; ++leg) intervals[leg].push_back({0.0, 0.1});
+  intervals[0].push_back({0.0, 0.05});
+  spec.contacts = motion::ContactSchedule(intervals, 0.1, 0.01);
+  const CheckReport report = check_plan(mini_cheetah(), spec, plan);
+  const CheckResult& swing = report[CheckKind::SwingClearance];
+  EXPECT_FALSE(swing.passed());  // knots 6.. are swing and 2 mm deep
+  EXPECT_GE(swing.knot, 6);
+  EXPECT_TRUE(report[CheckKind::StanceDistance].passed());  // 2 mm is inside the 5 mm band
+}
+
+}  // namespace
+}  // namespace mato::check
