@@ -69,7 +69,8 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
     case KnotConstraintKind::Running: {
       add_group("friction", ConstraintKind::Inequality, 5 * contacts);
       if (settings_.terrain) {
-        add_group("clearance", ConstraintKind::Inequality, kNumLegs - contacts);
+        add_group("clearance", ConstraintKind::Inequality,
+                  kNumLegs - contacts - motion::count(settings_.liftoff));
       }
       add_group("foothold", ConstraintKind::Equality, 2 * motion::count(settings_.landing));
       if (settings_.stance_speed > 0.0) add_group("stance_speed", ConstraintKind::Inequality, 6 * contacts);
@@ -163,7 +164,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const bool stance = settings_.contacts[static_cast<std::size_t>(leg)];
       const bool landing = settings_.landing[static_cast<std::size_t>(leg)];
-      if ((running && stance) || (impact && !landing)) continue;
+      const bool liftoff = settings_.liftoff[static_cast<std::size_t>(leg)];
+      if ((running && (stance || liftoff)) || (impact && !landing)) continue;
       Vec3 grad;
       const double d = sphere_distance(*settings_.terrain, foot_position(m, data, feet_[leg]),
                                        settings_.foot_radius, grad);

@@ -106,13 +106,15 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   const double body_weight =
       model::total_mass(*model_) * std::max(spec_.gravity.norm(), 9.81);
   auto constraints = [&](int k, KnotConstraintKind kind, const motion::ContactSet& contacts,
-                         const motion::ContactSet& landing) -> std::optional<KnotConstraints> {
+                         const motion::ContactSet& landing,
+                         const motion::ContactSet& liftoff = {}) -> std::optional<KnotConstraints> {
     if (!settings_.constraints) return std::nullopt;
     const CentroidalKnot& ref = reference_.knots[static_cast<std::size_t>(k)];
     KnotConstraintSettings c;
     c.kind = kind;
     c.contacts = contacts;
     c.landing = landing;
+    c.liftoff = liftoff;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       c.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
     }
@@ -178,7 +180,8 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
       KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Running, now));
       auto node = std::make_shared<ContactActionModel>(
           state_, dt, stance_feet(now, feet_, ref.feet), running_contact, std::move(cost),
-          constraints(k, KnotConstraintKind::Running, now, k > 0 ? landing : motion::ContactSet{}));
+          constraints(k, KnotConstraintKind::Running, now, k > 0 ? landing : motion::ContactSet{},
+                      landing_legs(now, previous)));
       if (motion::count(now) > 0) {
         std::vector<int> since;
         for (int leg : node->contacts().legs) since.push_back(touchdown[static_cast<std::size_t>(leg)]);

@@ -6,7 +6,9 @@
 //                     |t_i . f| <= (mu / sqrt 2) n . f, and n . f >= 0 (4c-4d)
 //   impulse_friction  impact knots: the same on every impulse of the touchdown
 //   touchdown         impact knots: every landing foot sphere on the terrain surface (= 0)
-//   clearance         running swing feet: the foot sphere never below the surface (>= 0)
+//   clearance         running swing feet: the foot sphere never below the surface (>= 0); not
+//                     at a leg's lift-off knot, whose state ends the stance (the foot is on the
+//                     ground there, held by the stance rows)
 //   stance_speed      running stance feet after the first knot: each component of the foot's
 //                     velocity J(q) v within +-stance_speed (0.05 m/s) at the knot's own state.
 //                     The Euler step of the acceleration-level contact leaves O(dt |a|) there
@@ -71,6 +73,7 @@ struct KnotConstraintSettings {
   // terrain normals; landing legs (impact knots) and swing legs (running knots).
   motion::ContactSet contacts{};
   motion::ContactSet landing{};  // impact knots: landing legs; running knots: legs landed here
+  motion::ContactSet liftoff{};  // running knots: legs in stance at the knot before, not at this one
   std::array<Vec3, kNumLegs> normals{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};
   double friction = 0.6;        // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
   double time_step = 0.01;      // s, normalises impulses
