@@ -1,5 +1,6 @@
 #include "mato/control/centroidal_mpc.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -153,7 +154,11 @@ void CentroidalMpc::set_constraints() {
       problem_.l.segment<4>(row).setConstant(-kInf);
       problem_.u.segment<4>(row).setZero();
       problem_.l[row + 4] = settings_.min_normal_force;
-      problem_.u[row + 4] = settings_.max_normal_force;
+      // The cap, or the plan's own normal force where that is larger: the plan's forces are
+      // within the motors' limits (the whole-body planner's constraints, mato check), and a push
+      // off capped below them leaves the robot without the momentum the flight needs.
+      const double planned = normal.dot(reference_[ss].knot.forces.col(leg));
+      problem_.u[row + 4] = std::max(settings_.max_normal_force, planned);
     }
   }
 }

@@ -7,8 +7,10 @@
 // qd_j) and R on (f, a). The paper regularizes |u|^2_R; this regularizes towards the plan's
 // forces and joint accelerations u_ref instead, so that on the plan the plan is the optimum.
 // Constraints, per step and per leg in stance on the plan (at the leg's clock): friction
-// pyramid |f . t_k| <= mu f . n (k = 1, 2) and f_min <= f . n <= f_max in the terrain's frame at
-// the planned foot (flat ground: n = z); legs in swing have f = 0. |a_i| <= a_max.
+// pyramid |f . t_k| <= mu f . n (k = 1, 2) and f_min <= f . n <= max(f_max, f_ref . n) (the
+// plan's own push where it is above the cap: the planner keeps it within the motor limits) in
+// the terrain's frame at the planned foot (flat ground: n = z); legs in swing have f = 0.
+// |a_i| <= a_max.
 #include <array>
 #include <optional>
 #include <vector>
@@ -37,7 +39,7 @@ struct CentroidalMpcSettings {
   double joint_acceleration_weight = 1.0e-5;  // 1 / (rad/s^2)^2, on a - a_ref
   double friction = 0.6;                      // pyramid coefficient (the plans' default)
   double min_normal_force = 0.0;              // N
-  double max_normal_force = 150.0;            // N, per foot
+  double max_normal_force = 150.0;            // N, per foot (raised to the plan's force where larger)
   double max_joint_acceleration = 500.0;      // rad/s^2
   std::optional<motion::Terrain> terrain;     // contact normals; none = flat, n = z
   qp::Settings qp;
