@@ -3,6 +3,7 @@
 // states x[1..N] are variables too, tied by x[i+1] = H~ x[i] + G~ u[i] with H~, G~ from a
 // general matrix exponential, and the cost is written on states and inputs directly. Both
 // must find the same inputs, with friction, force and acceleration bounds active.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -203,7 +204,7 @@ SparseMpc sparse_problem(const CentroidalMpcSettings& s, const Plan& plan, doubl
       p.rows.block<5, 3>(r, var) << 1, 0, -mu, -1, 0, -mu, 0, 1, -mu, 0, -1, -mu, 0, 0, 1;
       p.row_hi.segment<4>(r).setZero();
       p.row_lo[r + 4] = s.min_normal_force;
-      p.row_hi[r + 4] = s.max_normal_force;
+      p.row_hi[r + 4] = std::max(s.max_normal_force, ref.knot.forces(2, leg));  // or the plan's push
     }
     p.target.segment<kNumJoints>(ucol + kJointAcceleration) = ref.joint_acceleration;
     p.var_lo.segment<kNumJoints>(ucol + kJointAcceleration).setConstant(-s.max_joint_acceleration);
