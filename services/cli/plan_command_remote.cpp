@@ -109,7 +109,7 @@ Outcome plan_remote(dds::Sample<mato_msg_PlanRequest>& request, const RemoteOpti
   const mato_msg_PlanStatus& s = status->get();
   for (const auto& it : dds::elements(s.iterations))
     o.iterations.push_back({static_cast<int>(it.iteration), it.cen_solve_time_s, it.wbd_solve_time_s,
-                            dds::from_msg(it.residuals)});
+                            dds::from_msg(it.residuals), {}});  // PlanStatus carries no solver words
   o.reason = std::string(dds::text_of(s.error));
   if (s.state == mato_msg_PLAN_FAILED || s.state == mato_msg_PLAN_CANCELLED) {
     o.status = s.state == mato_msg_PLAN_FAILED ? "failed" : "cancelled";
