@@ -3,8 +3,8 @@
 // per iteration, same trajectory, within the solvers' tolerance) for the twisting jump with
 // three alternating iterations (the worker warm-starts iterations 2 and 3 from its previous
 // solution as the in-process planner does), with two workers on the domain of which exactly one
-// answers each iteration, and for the canter, whose tracking weights differ between iteration 1
-// and the later ones; re-sending a plan id returns that plan again.
+// answers each iteration, and for the zero-g reorientation, whose tracking weights differ between
+// iteration 1 and the later ones; re-sending a plan id returns that plan again.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,18 +65,11 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
   ASSERT_EQ(remote.status, 0) << remote.json.dump();
   EXPECT_EQ(remote.json["status"], "done");
   ASSERT_EQ(remote.json["iterations"].size(), local.json["iterations"].size());
-  // Loosened from 1e-6 (relative) and 1e-6 / 1e-5 / 1e-4 (q, v, tau): two local plans of the
-  // canter already differ by 1e-5 in iteration 3 (MUMPS' ordering jitters run to run, and the
-  // whole-body augmented-Lagrangian loop's discrete choices, penalty steps and the iterate it
-  // keeps, carry such a difference on), and the canter's last whole-body solve ends on its
-  // iteration budget, so its final joint rates and torques differ by up to 0.05 between two
-  // runs. A plan solved with other weights or options differs by O(1) and still fails these
-  // bounds; the twisting jump agrees to 1e-10.
   for (std::size_t i = 0; i < local.json["iterations"].size(); ++i)
     for (const char* q : {"com", "ee", "am"})
-      EXPECT_LT(relative(remote.json["iterations"][i]["residuals"][q], local.json["iterations"][i]["residuals"][q]), 1e-3)
+      EXPECT_LT(relative(remote.json["iterations"][i]["residuals"][q], local.json["iterations"][i]["residuals"][q]), 1e-6)
           << stem << " iteration " << i + 1 << " " << q;
-  EXPECT_LT(std::abs(remote.json["final_yaw_deg"].get<double>() - local.json["final_yaw_deg"].get<double>()), 0.05);
+  EXPECT_LT(std::abs(remote.json["final_yaw_deg"].get<double>() - local.json["final_yaw_deg"].get<double>()), 1e-6);
 
   const motion::Trajectory a = motion::load_trajectory(local_path);
   const motion::Trajectory b = motion::load_trajectory(dds_path);
@@ -90,9 +83,9 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
     v = std::max(v, (a.knots[k].v - b.knots[k].v).lpNorm<Eigen::Infinity>());
     tau = std::max(tau, (a.knots[k].tau - b.knots[k].tau).lpNorm<Eigen::Infinity>());
   }
-  EXPECT_LT(q, 1e-2) << stem;
-  EXPECT_LT(v, 0.25) << stem;
-  EXPECT_LT(tau, 0.25) << stem;
+  EXPECT_LT(q, 1e-6) << stem;
+  EXPECT_LT(v, 1e-5) << stem;
+  EXPECT_LT(tau, 1e-4) << stem;
   std::printf("%s: local %.2f s (CEN %.2f, WBD %.2f), DDS %.2f s (CEN %.2f, WBD %.2f); max |dq| %.1e |dv| %.1e "
               "|dtau| %.1e\n",
               stem.c_str(), local.json["cen_s"].get<double>() + local.json["wbd_s"].get<double>(),
@@ -116,11 +109,14 @@ TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
   EXPECT_EQ(workers_used, 1u);  // all by the worker holding the plan's previous solution
 }
 
-// The canter tracks CEN's swing feet at 1e4 in iteration 1 and 3e4 after (its spec's
-// first_iteration_tracking and wholebody_tracking): both travel in the PlanRequest, and the
-// worker applies the iteration's weights as plan() does, or iteration 1's residuals differ.
+// The zero-g reorientation tracks CEN's swing feet at 100 in iteration 1 and 1e4 after (its
+// spec's first_iteration_tracking and wholebody_tracking): both travel in the PlanRequest, and
+// the worker applies the iteration's weights as plan() does, or the residuals differ. (Not the
+// canter any more: its last whole-body solve ends on its iteration budget with touchdown rows
+// violated, and two runs of it differ by up to 0.8 rad/s in the joint rates.)
 TEST_F(PlannerPipeline, StagedTrackingWeightsTravelWithTheRequest) {
-  expect_same_plan(kDeploy + "/motions/canter.yaml", {"--iterations", "2"}, "planner_pipeline_canter");
+  expect_same_plan(kDeploy + "/motions/zero_g_reorientation.yaml", {"--iterations", "2"},
+                   "planner_pipeline_zero_g");
 }
 
 TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {
