@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact_geometry.hpp"
 #include "mato/core/error.hpp"
 #include "mato/model/jacobian.hpp"
 
@@ -10,15 +11,12 @@ namespace mato::wholebody {
 
 namespace {
 
+using detail::foot_position;
+using detail::tangents;
+
 constexpr double kDistanceUnit = 0.1;  // m: a row value of 0.01 is 1 mm
 constexpr double kAngleUnit = 1.0;     // rad
 constexpr double kSpeedUnit = 1.0;     // m/s: a row value of 0.01 is 1 cm/s
-
-void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
-  const Vec3 seed = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  t1 = (seed - seed.dot(n) * n).normalized();
-  t2 = n.cross(t1);
-}
 
 // The five rows a . f <= 0 of the pyramid inscribed in the cone |f_t| <= mu f_n.
 std::array<Vec3, 5> inscribed_pyramid(const Vec3& n, double mu) {
@@ -26,11 +24,6 @@ std::array<Vec3, 5> inscribed_pyramid(const Vec3& n, double mu) {
   tangents(n, t1, t2);
   const double m = mu / std::sqrt(2.0);
   return {-n, t1 - m * n, -t1 - m * n, t2 - m * n, -t2 - m * n};
-}
-
-Vec3 foot_position(const model::Model& m, const model::Data& data, model::FrameIndex f) {
-  const model::Frame& frame = m.frames[static_cast<std::size_t>(f)];
-  return data.oMi[static_cast<std::size_t>(frame.body)].act(frame.placement.translation);
 }
 
 // Signed distance of a sphere of `radius` at p to the surface under it (locally a plane), and

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "contact_geometry.hpp"
 #include "mato/core/error.hpp"
 #include "mato/model/centroidal.hpp"
 #include "mato/model/configuration.hpp"
@@ -12,12 +13,8 @@ namespace mato::wholebody {
 
 namespace {
 
-// Unit tangents of the friction pyramid around the normal n.
-void tangents(const Vec3& n, Vec3& t1, Vec3& t2) {
-  const Vec3 seed = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  t1 = (seed - seed.dot(n) * n).normalized();
-  t2 = n.cross(t1);
-}
+using detail::foot_position;
+using detail::tangents;
 
 // The five pyramid rows of a stance foot: n.f >= 0 and mu n.f -+ t_i.f >= 0.
 std::array<Vec3, 5> pyramid_rows(const Vec3& n, double mu) {
@@ -28,11 +25,6 @@ std::array<Vec3, 5> pyramid_rows(const Vec3& n, double mu) {
 
 double violation(double value, double lower, double upper) {
   return value - std::clamp(value, lower, upper);
-}
-
-Vec3 foot_position(const model::Model& m, const model::Data& data, model::FrameIndex f) {
-  const model::Frame& frame = m.frames[static_cast<std::size_t>(f)];
-  return data.oMi[static_cast<std::size_t>(frame.body)].act(frame.placement.translation);
 }
 
 }  // namespace

@@ -105,18 +105,7 @@ KnotCost busy_cost(KnotKind kind, const motion::ContactSet& stance, std::mt19937
 }
 
 StanceFeet feet_of(const motion::ContactSet& contacts) {
-  StanceFeet feet;
-  const model::Robot& robot = mini_cheetah();
-  model::Data data(robot.model);
-  model::forward_kinematics(robot.model, data, test::standing_configuration(robot));
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!contacts[static_cast<std::size_t>(leg)]) continue;
-    feet.legs.push_back(leg);
-    feet.frames.push_back(robot.foot_frames[leg]);
-    feet.anchors.push_back(model::frame_placement(robot.model, data, robot.foot_frames[leg]).translation +
-                           Vec3(0.01, -0.02, 0.005));
-  }
-  return feet;
+  return test::stance_feet_at_stand(mini_cheetah(), contacts, Vec3(0.01, -0.02, 0.005));
 }
 
 // Checks Fx, Fu, Lx, Lu of a model at (x, u) against finite differences.

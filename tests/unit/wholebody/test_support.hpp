@@ -8,7 +8,9 @@
 
 #include "mato/model/configuration.hpp"
 #include "mato/model/urdf_loader.hpp"
+#include "mato/model/kinematics.hpp"
 #include "mato/wholebody/knot_cost.hpp"
+#include "mato/wholebody/wholebody_actions.hpp"
 #include "mato/wholebody/multibody_state.hpp"
 
 namespace mato::wholebody::test {
@@ -35,6 +37,22 @@ inline VecX random_state(const model::Robot& robot, std::mt19937& rng, double si
   x.head(m.nq) = model::integrate(m, standing_configuration(robot), dq, 1.0);
   for (int i = 0; i < m.nv; ++i) x[m.nq + i] = 5.0 * size * u(rng);
   return x;
+}
+
+// The stance feet of `contacts` at the robot's stand, each anchored where its foot is there plus
+// `offset` (world).
+inline StanceFeet stance_feet_at_stand(const model::Robot& robot, const motion::ContactSet& contacts,
+                                       const Vec3& offset = Vec3::Zero()) {
+  StanceFeet feet;
+  model::Data data(robot.model);
+  model::forward_kinematics(robot.model, data, standing_configuration(robot));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!contacts[static_cast<std::size_t>(leg)]) continue;
+    feet.legs.push_back(leg);
+    feet.frames.push_back(robot.foot_frames[leg]);
+    feet.anchors.push_back(model::frame_placement(robot.model, data, robot.foot_frames[leg]).translation + offset);
+  }
+  return feet;
 }
 
 // Central differences on the manifold: column i is [f(x (+) h e_i) (-) f(x (+) -h e_i)] / 2h,
