@@ -32,7 +32,7 @@ bool another_iteration(const ConsensusPolicy& policy, int completed, const motio
 wholebody::WholeBodyOptions consensus_wholebody_options() {
   wholebody::WholeBodyOptions options;
   wholebody::CostWeights& w = options.problem.weights;
-  w.base_orientation = 100.0;
+  w.base_orientation = 1e3;
   w.com = 1e5;
   w.feet_swing = 1e4;
   w.momentum.tail<3>().setConstant(1e3);

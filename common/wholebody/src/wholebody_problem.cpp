@@ -87,9 +87,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   for (int k = 0; k < n_knots && !ever_in_contact; ++k) {
     ever_in_contact = motion::count(spec_.contacts_at_knot(k)) > 0;
   }
-  running_contact.momentum_conserving_flight =
-      settings_.flight_step == FlightStep::MomentumConserving ||
-      (settings_.flight_step == FlightStep::Auto && !ever_in_contact);
+  running_contact.momentum_conserving_flight = settings_.flight_step == FlightStep::MomentumConserving;
   const int nv = model_->nv;
   VecX standing = model::neutral(*model_);
   for (int j = 0; j < kNumJoints; ++j) standing[7 + j] = robot.config.standing_joints[j];

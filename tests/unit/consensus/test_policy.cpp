@@ -45,11 +45,11 @@ TEST(Policy, BadPoliciesAreRefused) {
 }
 
 // The consensus runs WBD with mato::wholebody's weights except the tracking of CEN: base
-// orientation, CoM and swing feet x10, angular momentum x10; the rest (stance feet, linear
+// orientation x100, CoM and swing feet x10, angular momentum x10; the rest (stance feet, linear
 // momentum, regularisation, barriers, the solver) as mato::wholebody has them.
 TEST(Options, WholeBodyDefaultsDifferOnlyInTheTrackingOfCen) {
   const wholebody::CostWeights ours = ConsensusOptions{}.wholebody.problem.weights, theirs;
-  EXPECT_EQ(ours.base_orientation, 10.0 * theirs.base_orientation);
+  EXPECT_EQ(ours.base_orientation, 100.0 * theirs.base_orientation);
   EXPECT_EQ(ours.com, 10.0 * theirs.com);
   EXPECT_EQ(ours.feet_swing, 10.0 * theirs.feet_swing);
   EXPECT_EQ(ours.momentum.tail<3>(), 10.0 * theirs.momentum.tail<3>());

@@ -112,9 +112,13 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     }
     std::printf("iteration %zu: ellipsoid inertia on average within %.1f %% of the WBD I_crb (iteration 1: %.1f %%)\n",
                 i + 1, 100 * error, 100 * first_iteration);
-    // Iteration 2 follows a first WBD solve far from CEN's feet (EE residual ~240): 1.3 %; the
-    // last, whose inertia the plan keeps, 0.9 % (the plan is deterministic: the test below).
-    EXPECT_LT(error, i + 1 == cen.size() ? 0.01 : 0.02);
+    // Iteration 2 follows a first WBD solve far from CEN's feet (EE residual ~240): 1.7 %; the
+    // last, whose inertia the plan keeps, 1.1 % (the plan is deterministic: the test below).
+    // The last bound was 1 % (0.9 % measured) until the WBD tracked CEN's trunk orientation 10x
+    // tighter (consensus_wholebody_options): the legs then sweep a little differently and the
+    // ellipsoid lags I_crb by 1.1 %, while the plans' orientations agree better (residual
+    // 23.8 -> 19.2 rad).
+    EXPECT_LT(error, i + 1 == cen.size() ? 0.015 : 0.02);
     EXPECT_LT(error, first_iteration / 4);
   }
 }

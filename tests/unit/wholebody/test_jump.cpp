@@ -102,7 +102,10 @@ namespace {
 
 // Re-simulates the returned torques with mato::model's dynamics directly (not through the
 // action models) under the spec's schedule, each stance foot held where it touched down: the
-// states must be reproduced.
+// states must be reproduced. Flight knots are judged by physics instead of a step: the joints
+// follow the forward dynamics' accelerations (semi-implicit Euler, as the flight step keeps
+// them) and the centroidal momentum changes by dt m g exactly; the re-simulation then goes on
+// from the solution's next state (its base moved by the step's midpoint velocity).
 TEST(TwistingJump, IsDynamicallyConsistent) {
   const WholeBodySolution& sol = jump_run().solution;
   const model::Robot& robot = test::mini_cheetah();
@@ -114,6 +117,7 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
   VecX q = sol.knots[0].q;
   VecX v = sol.knots[0].v;
   double worst = 0.0, anchor_offset = 0.0;
+  int flight_knots = 0;
   motion::LegVectors touchdown = sol.knots[0].feet;
   for (std::size_t k = 0; k + 1 < sol.knots.size(); ++k) {
     const WholeBodyKnot& knot = sol.knots[k];
@@ -134,9 +138,22 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
     options.regularization = contact.regularization;
     const VecX a = frames.empty() ? model::forward_dynamics(m, data, q, v, tau)
                                   : model::contact_dynamics(m, data, q, v, tau, frames, options, anchors);
-    v = v + dt * a;
-    q = model::integrate(m, q, v, dt);
     const WholeBodyKnot& next = sol.knots[k + 1];
+    if (frames.empty()) {
+      const VecX v_next = next.v_before_impact ? *next.v_before_impact : next.v;
+      const VecX vj = v.tail(kNumJoints) + dt * a.tail(kNumJoints);
+      worst = std::max(worst, (v_next.tail(kNumJoints) - vj).lpNorm<Eigen::Infinity>());
+      worst = std::max(worst, (next.q.tail(kNumJoints) - q.tail(kNumJoints) - dt * vj).lpNorm<Eigen::Infinity>());
+      Vec6 h = model::centroidal_momentum(m, data, q, v);
+      h.head<3>() += dt * model::total_mass(m) * m.gravity;
+      worst = std::max(worst, (model::centroidal_momentum(m, data, next.q, v_next) - h).lpNorm<Eigen::Infinity>());
+      ++flight_knots;
+      q = next.q;
+      v = v_next;
+    } else {
+      v = v + dt * a;
+      q = model::integrate(m, q, v, dt);
+    }
     if (next.v_before_impact) {
       worst = std::max(worst, (v - *next.v_before_impact).lpNorm<Eigen::Infinity>());
       std::vector<model::FrameIndex> landing;
@@ -149,6 +166,7 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
     worst = std::max(worst, (v - next.v).lpNorm<Eigen::Infinity>());
   }
   EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(flight_knots, 10);
   // The anchors are the touchdown points (to the outer loop's anchor tolerance, 2 mm: the
   // foothold is a proximal row, so the touchdowns converge to their anchors rather than being
   // pinned to them), not CEN's footholds (centimetres away).

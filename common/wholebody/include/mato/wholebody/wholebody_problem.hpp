@@ -20,16 +20,17 @@
 
 namespace mato::wholebody {
 
-// The step of the flight knots (flight_step.hpp). Auto: momentum-conserving when the motion
-// never touches the ground (e.g. the zero-g reorientation, where momentum is the whole story),
-// semi-implicit Euler otherwise (short ballistic arcs between stances; the twisting jump's plan
-// with the conserving step was no longer landed by the full-centroidal MPC in mato-sim).
-enum class FlightStep { Auto, SemiImplicitEuler, MomentumConserving };
+// The step of the flight knots (flight_step.hpp). Momentum-conserving by default, in every
+// motion: semi-implicit Euler changes the centroidal momentum by O(dt |v_j|^2) per knot, and
+// the optimiser whips the legs at their speed limit to make momentum from nothing (the parkour's
+// plan over the gap: h_x jumping 12.6-14.8 kg m/s in flight, 248 N of unexplained rate), which
+// no simulator or robot reproduces. Euler stays for comparison.
+enum class FlightStep { SemiImplicitEuler, MomentumConserving };
 
 struct WholeBodyProblemSettings {
   CostWeights weights;
   ContactSettings contact;  // its momentum_conserving_flight is set from flight_step
-  FlightStep flight_step = FlightStep::Auto;
+  FlightStep flight_step = FlightStep::MomentumConserving;
   // Joint-velocity weight floor for motions that never touch the ground. With nothing to push
   // on, the optimiser turns the trunk by whipping the light legs (65-72 rad/s, torques flipping
   // at the limit every knot), which a simulated or real robot does not reproduce: at 0.1 the
