@@ -75,18 +75,22 @@ DynamicsResults check_dynamics(const CheckModel& cm, CheckData& data,
     const bool into_touchdown = data.knots[k + 1].touchdown;
     const VecX v_next = into_touchdown ? data.knots[k + 1].v_before : VecX(next.v);
 
+    // No stance leg over [k, k+1]: the physics is momentum conservation, whatever step the
+    // planner took; any step that is not exactly Euler moves the base by other velocities.
+    const bool flight = motion::count(knot.contacts) == 0;
+
     // Positions follow the stored velocities (by construction of v- into a touchdown).
     if (!into_touchdown) {
       model::difference(cm.model, knot.q, next.q, tangent);
       const VecX e = tangent / dt - next.v;
-      for (int i = cm.contact_free ? 6 : 0; i < nv; ++i) {
+      for (int i = flight ? 6 : 0; i < nv; ++i) {
         out.integration.consider(std::abs(e[i]), cm.bounds.integration, ik + 1, next.time,
                                  i < 6 ? kBaseTangent[static_cast<std::size_t>(i)]
                                        : cm.joint_name(i - 6));
       }
     }
 
-    if (!cm.contact_free) {
+    if (!flight) {
       const VecX r = euler_residual(cm, data, knot, v_next, dt);
       for (int i = 0; i < 6; ++i) {
         out.base.consider(std::abs(r[i]), bound, ik, knot.time, kBaseRows[static_cast<std::size_t>(i)]);
@@ -97,10 +101,12 @@ DynamicsResults check_dynamics(const CheckModel& cm, CheckData& data,
       continue;
     }
 
-    // Contact-free: momentum balance of the base, free-flight torque of the joints.
+    // Flight: momentum balance of the base, free-flight torque of the joints.
     const Vec6 h0 = model::centroidal_momentum(cm.model, data.pin, knot.q, knot.v);
     const Vec3 com = data.pin.com;
-    const Vec6 h1 = model::centroidal_momentum(cm.model, data.pin, next.q, next.v);
+    // Into a touchdown v- carries the flight's momentum by construction (kinematics.hpp), so
+    // that interval judges only the joints.
+    const Vec6 h1 = model::centroidal_momentum(cm.model, data.pin, next.q, v_next);
     Vec6 expected = Vec6::Zero();
     expected.head<3>() = cm.mass * cm.spec.gravity;
     model::forward_kinematics(cm.model, data.pin, knot.q);
@@ -110,7 +116,7 @@ DynamicsResults check_dynamics(const CheckModel& cm, CheckData& data,
       expected.tail<3>() += (p - com).cross(Vec3(knot.forces.col(leg)));
     }
     const Vec6 r = (h1 - h0) / dt - expected;
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 6 && !into_touchdown; ++i) {
       // Rows 3-5: rate of the angular momentum about the CoM against the moment of the forces.
       out.momentum.consider(std::abs(r[i]), bound, ik, knot.time, kBaseRows[static_cast<std::size_t>(i)]);
     }
@@ -119,11 +125,7 @@ DynamicsResults check_dynamics(const CheckModel& cm, CheckData& data,
       out.joints.consider(std::abs(tau_needed[j] - knot.tau[j]), bound, ik, knot.time, cm.joint_name(j));
     }
   }
-  if (cm.contact_free) {
-    out.base.note = "contact-free motion: the base is judged by momentum";
-  } else {
-    out.momentum.note = "the motion has contacts: the base is judged by the Euler residual";
-  }
+  if (cm.contact_free) out.base.note = "contact-free motion: the base is judged by momentum";
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "mato/check/kinematics.hpp"
 
 #include "mato/core/error.hpp"
+#include "mato/model/centroidal.hpp"
 #include "mato/model/configuration.hpp"
 #include "mato/model/kinematics.hpp"
 
@@ -11,6 +12,15 @@ CheckData::CheckData(const CheckModel& cm) : pin(cm.model), scratch_v(VecX::Zero
 bool lands(const motion::Trajectory& trajectory, std::size_t k, int leg) {
   const auto l = static_cast<std::size_t>(leg);
   return k > 0 && trajectory.knots[k].contacts[l] && !trajectory.knots[k - 1].contacts[l];
+}
+
+Vec6 flight_base_velocity(const CheckModel& cm, CheckData& data, const motion::TrajectoryKnot& from,
+                          const VecX& q, const VecX& v, double dt) {
+  Vec6 h = model::centroidal_momentum(cm.model, data.pin, from.q, from.v);
+  h.head<3>() += dt * cm.mass * cm.spec.gravity;
+  const MatX& A = model::centroidal_momentum_matrix(cm.model, data.pin, q);
+  const int nj = cm.model.nv - 6;
+  return A.leftCols<6>().partialPivLu().solve(h - A.rightCols(nj) * v.tail(nj));
 }
 
 void compute_kinematics(const CheckModel& cm, CheckData& data, const motion::Trajectory& trajectory) {
@@ -32,9 +42,13 @@ void compute_kinematics(const CheckModel& cm, CheckData& data, const motion::Tra
       out.touchdown = out.touchdown || lands(trajectory, k, leg);
     }
     if (out.touchdown) {
-      const double dt = knot.time - trajectory.knots[k - 1].time;
-      model::difference(m, trajectory.knots[k - 1].q, knot.q, data.scratch_v);
+      const motion::TrajectoryKnot& before = trajectory.knots[k - 1];
+      const double dt = knot.time - before.time;
+      model::difference(m, before.q, knot.q, data.scratch_v);
       out.v_before = data.scratch_v / dt;
+      if (motion::count(before.contacts) == 0) {
+        out.v_before.head<6>() = flight_base_velocity(cm, data, before, knot.q, out.v_before, dt);
+      }
     }
   }
 }

@@ -6,7 +6,9 @@
 #include "mato/check/dynamics_checks.hpp"
 #include "mato/check/impulse_checks.hpp"
 #include "mato/model/center_of_mass.hpp"
+#include "mato/model/configuration.hpp"
 #include "mato/model/contact_dynamics.hpp"
+#include "mato/model/forward_dynamics.hpp"
 #include "mato/model/rnea.hpp"
 #include "test_check_support.hpp"
 
@@ -112,14 +114,52 @@ TEST(CheckDynamics, FreeFallUnderAnotherGravityFailsMomentumByTheMissingWeight) 
   EXPECT_EQ(r.where, "force z");
 }
 
-// A landing: the robot drops at 0.5 m/s onto its four feet at knot 2 and the plastic impact
-// gives v+ (model::impulse_dynamics, the library's KKT solve).
+// Semi-implicit Euler through the model's forward dynamics, torques +-amplitude flipped every
+// knot on hips and knees: the Euler residual is zero by construction, the momentum is not kept.
+motion::Trajectory whipping_flight(const model::Robot& robot, int knots, double dt, double amplitude) {
+  motion::Trajectory plan = free_fall(robot, 1, dt);
+  model::Data data(robot.model);
+  for (int k = 0; k + 1 < knots; ++k) {
+    motion::TrajectoryKnot& knot = plan.knots.back();
+    for (int j = 0; j < kNumJoints; ++j) {
+      knot.tau[j] = j % 3 == 0 ? 0.0 : ((k + j) % 2 == 0 ? amplitude : -amplitude);
+    }
+    VecX tau = VecX::Zero(robot.model.nv);
+    tau.tail(kNumJoints) = knot.tau;
+    motion::TrajectoryKnot next = knot;
+    next.time = knot.time + dt;
+    next.v = knot.v + dt * model::forward_dynamics(robot.model, data, VecX(knot.q), VecX(knot.v), tau);
+    next.q = model::integrate(robot.model, VecX(knot.q), VecX(next.v), dt);
+    plan.knots.push_back(next);
+  }
+  return plan;
+}
+
+TEST(CheckDynamics, EulerFlightThatWhipsTheLegsFailsMomentumNotTheEulerResidual) {
+  const auto& robot = mini_cheetah();
+  motion::MotionSpec spec = stand_spec(robot, 21, false);
+  spec.terrain = motion::Terrain::none();
+  const motion::Trajectory plan = whipping_flight(robot, 21, 0.01, 15.0);
+  const CheckModel cm = make_check_model(robot, spec);
+  CheckData data(cm);
+  for (std::size_t k = 0; k + 1 < plan.size(); ++k) {
+    EXPECT_LT(euler_residual(cm, data, plan.knots[k], VecX(plan.knots[k + 1].v), 0.01).norm(), 1e-8);
+  }
+  const CheckReport report = check_plan(robot, spec, plan);
+  EXPECT_FALSE(report[CheckKind::Momentum].passed()) << format_table(report);
+  EXPECT_GT(report[CheckKind::Momentum].worst, report[CheckKind::Momentum].bound);
+  EXPECT_TRUE(report[CheckKind::DynamicsJoints].passed()) << format_table(report);
+}
+
+// A landing: the robot falls freely for two knots onto its four feet at knot 2, arriving at
+// drop_speed, and the plastic impact gives v+ (model::impulse_dynamics, the library's KKT solve).
 motion::Trajectory landing_plan(const model::Robot& robot, double drop_speed, model::Data& data) {
   motion::Trajectory plan = standing_plan(robot, 5);
-  const double dt = 0.01;
+  const double dt = 0.01, g = 9.81;
   for (int k = 0; k < 2; ++k) {
-    plan.knots[k].q[2] += drop_speed * dt * (2 - k);
-    plan.knots[k].v[2] = -drop_speed;
+    // v_k = -drop_speed + (2 - k) g dt, q_{k+1} = q_k + dt v_{k+1} (v_2 = v- = -drop_speed).
+    plan.knots[k].v[2] = -drop_speed + (2 - k) * g * dt;
+    plan.knots[k].q[2] += drop_speed * dt * (2 - k) - g * dt * dt * (2 - k) * (1 - k) / 2.0;
     plan.knots[k].contacts = {false, false, false, false};
     plan.knots[k].forces.setZero();
     plan.knots[k].tau = plan.knots[2].tau;
@@ -158,6 +198,12 @@ TEST(CheckImpulses, PlasticLandingHasZeroResidualAndTheLibrarysImpulses) {
   EXPECT_TRUE(results.residual.passed());
   EXPECT_TRUE(results.normal.passed());
   EXPECT_EQ(results.residual.samples, 18);
+  // The fall before it is a flight of a motion with contacts, judged by momentum: six rows of
+  // the interval 0 -> 1 (1 -> 2 ends in the touchdown, whose v- carries the flight's momentum).
+  const CheckReport report = check_plan(robot, landing_spec(robot), plan);
+  const CheckResult& momentum = report[CheckKind::Momentum];
+  EXPECT_EQ(momentum.samples, 6);
+  EXPECT_LT(momentum.worst, 1e-6) << format_table(report);
 }
 
 TEST(CheckImpulses, ALandingThatStopsEverythingCannotBeExplainedByFootImpulses) {

@@ -7,11 +7,13 @@
 // rows 0-2 in N (force on the base), 3-5 in N m (moment about the base origin), joints in N m.
 // All four stored forces enter the sum (the lift-off check judges swing-foot forces).
 // Into a touchdown knot, v_{k+1} is the pre-impact v- (kinematics.hpp).
-// Contact-free motions (CheckModel::contact_free): the planner moves the base so that the
-// centroidal momentum h = A(q) v follows dh/dt = [m g; 0] exactly; the base is judged by
-// (h_{k+1} - h_k) / dt - [m g + sum f; sum (p - c) x f] instead (Momentum), and the joint rows by
-// the torque the stored joint accelerations need in free flight (base rows of M a + b = J^T f
-// solved for the base acceleration).
+// Flight intervals (no stance leg at knot k), in every motion: with nothing touching the ground
+// the centroidal momentum h = A(q) v must follow dh/dt = [m g; 0], whatever step the planner
+// took, so the base is judged by (h_{k+1} - h_k) / dt - [m g + sum f; sum (p - c) x f]
+// (Momentum; not into a touchdown, whose v- carries that momentum by construction), and the
+// joint rows by the torque the stored joint accelerations need in free flight (base rows of
+// M a + b = J^T f solved for the base acceleration). Euler's step fails this by O(dt |v_j|^2)
+// per knot, which an optimiser can turn into momentum from nothing.
 #include "mato/check/kinematics.hpp"
 #include "mato/check/report.hpp"
 
