@@ -24,8 +24,9 @@
 # Usage: demo.sh BUILD_DIR [--motion NAME|FILE] [--controller centroidal_mpc|convex_mpc|joint_pd]
 #                          [--iterations N] [--contact ground_truth|estimated|none]
 #   --contact: where mato-mpc's touchdown handler gets contact flags besides its knee-impact
-#   detector: the simulator's flags (ground_truth, the default), its own estimate from the
-#   joint torques (estimated), or none.
+#   detector: none (the default: the knee detector alone, from the measured joint rates, as on
+#   the Mini Cheetah, which has no foot sensors), its own estimate from the joint torques
+#   (estimated), or the simulator's flags (ground_truth, for comparison).
 # Files: BUILD_DIR/demo/flights/<motion>.<controller>/ (logs, plan, sim log, report/).
 set -euo pipefail
 build_dir=$(cd "$1" && pwd)
@@ -34,7 +35,7 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 motion=twisting_jump
 controller=centroidal_mpc
 iterations=3
-contact=ground_truth
+contact=none
 while [ $# -gt 0 ]; do
   case "$1" in
     --motion) motion=$2; shift 2 ;;

@@ -38,7 +38,9 @@ std::string mpc_config(const FlightOptions& o) {
       << "loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}\n"
       << "start_checks: {health: sim}\n"  // the sim role: mato-sim's status is the health
       << "status_rate_hz: 20\n"
-      << "contact_sensing: true\n";  // the simulator's foot contact flags are measured
+      // Touchdowns from the knee-impact detector alone, as on the Mini Cheetah (no foot sensors):
+      // never the simulator's contact flags.
+      << "contact_sensing: none\n";
   if (o.gravity) out << "gravity: [" << o.gravity->x() << ", " << o.gravity->y() << ", " << o.gravity->z() << "]\n";
   out << "control:\n"
       << "  controller: " << o.controller << "\n"
