@@ -83,7 +83,7 @@ class CampaignCommand final : public Command {
     app.add_option("--domain-base", domain_base_, "DDS domain of trial 0 (trial i: base + i mod the range left)")
         ->capture_default_str()
         ->check(service::whole_number_in(1, static_cast<long long>(dds::kMaxDomainId)));
-    app.add_option("--contact", contact_, "mato-mpc's contact_sensing: ground_truth | estimated | none")
+    app.add_option("--contact", contact_, "mato-mpc's contact_sensing: none (the knee detector alone) | estimated | ground_truth")
         ->capture_default_str()
         ->check(CLI::IsMember({"ground_truth", "estimated", "none"}));
     app.add_option("--base-state", base_state_,
@@ -181,7 +181,7 @@ class CampaignCommand final : public Command {
   }
 
   std::string motion_, controller_ = "centroidal_mpc", perturbation_, plan_file_, out_, bin_dir_;
-  std::string contact_ = "ground_truth", base_state_ = "ground_truth";
+  std::string contact_ = "none", base_state_ = "ground_truth";
   int trials_ = 1, workers_ = 1;
   std::uint64_t seed_ = 1;
   std::uint32_t domain_base_ = 100;

@@ -42,7 +42,7 @@ void arm_sim(const dds::Participant& participant, double timeout_s) {
 
 namespace fs = std::filesystem;
 constexpr Nanoseconds kSecond = 1'000'000'000;
-constexpr double kControlPeriod = 0.002;  // mato-mpc at 500 Hz, 2 physics steps per command
+constexpr double kControlPeriod = 0.002;  // mato-mpc at 500 Hz
 
 std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& spec, const fs::path& dir) {
   const fs::path path = dir / "mato-mpc.yaml";
@@ -111,12 +111,18 @@ TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot, const m
     std::ostringstream duration;
     duration.precision(9);
     duration << sim_duration;
-    Subprocess sim(s.sim_executable,
-                   {"--motion", s.motion_file, "--robot", s.robot_yaml, "--clock", "lockstep", "--steps-per-command",
-                    "2", "--spawn", "standing", "--duration", duration.str(), "--log", log_path, "--perturbation",
-                    s.perturbation_file, "--seed", std::to_string(seed), "--perturbation-record", record_path,
-                    "--log-level", "warn", "--estop-file", (dir / "mato-sim.estop").string()},
-                   env, (dir / "mato-sim.log").string());
+    std::vector<std::string> sim_args{"--motion", s.motion_file, "--robot", s.robot_yaml, "--clock", "lockstep",
+                                      "--spawn", "standing", "--duration", duration.str(), "--log", log_path,
+                                      "--perturbation", s.perturbation_file, "--seed", std::to_string(seed),
+                                      "--perturbation-record", record_path, "--log-level", "warn",
+                                      "--estop-file", (dir / "mato-sim.estop").string()};
+    // As the demo: a free-floating motion turns by the momentum ODE must conserve, and its
+    // first-order step drifts in proportion to the step (docs/sim.md, "Time step").
+    const std::vector<std::string> step = spec.gravity.isZero(0.0)
+                                              ? std::vector<std::string>{"--time-step", "0.00025", "--steps-per-command", "8"}
+                                              : std::vector<std::string>{"--steps-per-command", "2"};
+    sim_args.insert(sim_args.end(), step.begin(), step.end());
+    Subprocess sim(s.sim_executable, sim_args, env, (dir / "mato-sim.log").string());
     arm_sim(participant, s.wall_timeout);  // lock-step: nothing steps before mato-mpc commands
     Subprocess mpc(s.mpc_executable, {"--config", write_mpc_config(s, spec, dir), "--log-level", "warn"}, env,
                    (dir / "mato-mpc.log").string());

@@ -19,7 +19,7 @@ struct CampaignSetup {
   std::string robot_yaml;         // <robots>/<robot>.yaml
   std::string perturbation_file;  // ranges YAML
   std::string controller = "centroidal_mpc";
-  std::string contact = "ground_truth";  // mato-mpc's contact_sensing
+  std::string contact = "none";  // mato-mpc's contact_sensing (the knee detector alone, as on the robot)
   std::string base_state = "ground_truth";  // mato-mpc's base_state: ground_truth | estimated
   std::string sim_executable, mpc_executable;
   std::string cyclone_config;     // CYCLONEDDS_URI for the children (and this process)
