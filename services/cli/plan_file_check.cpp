@@ -2,37 +2,20 @@
 
 #include <filesystem>
 
-#include "deploy_dir.hpp"
 #include "mato/check/check.hpp"
 #include "mato/core/error.hpp"
-#include "mato/motion/motion_catalog.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
+#include "plan_file.hpp"
 
 namespace mato::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-// --motion FILE, --motion NAME, or the plan's motion name, in deploy/motions.
-std::string resolve_motion(const std::string& plan_path, const motion::Trajectory& plan, const std::string& motion) {
-  if (!motion.empty() && fs::exists(motion)) return motion;
-  const std::string name = motion.empty() ? plan.motion : motion;
-  ensure(!name.empty(), "plan '{}' names no motion: pass --motion", plan_path);
-  ensure(motion::MotionCatalog::is_name(name), "motion file '{}' does not exist", name);
-  try {
-    return motion::MotionCatalog(default_deploy_dir() + "/motions", "").path_of(name);
-  } catch (const Error& e) {
-    fail("plan '{}': {}: pass --motion", plan_path, e.what());
-  }
-}
-
-}  // namespace
 
 CheckedPlan check_plan_file(const std::string& plan_path, const std::string& motion, std::string robots_dir) {
   ensure(fs::is_regular_file(plan_path), "plan file '{}' does not exist", plan_path);
   motion::Trajectory plan = motion::load_trajectory(plan_path);
-  const std::string motion_path = resolve_motion(plan_path, plan, motion);
+  const std::string motion_path = resolve_motion_file(plan_path, plan, motion);
   if (robots_dir.empty()) robots_dir = (fs::path(motion_path).parent_path() / ".." / "robots").lexically_normal().string();
   motion::MotionSpec spec = motion::load_motion_spec(motion_path, robots_dir);
   ensure(plan.robot == spec.robot, "plan '{}' is for robot '{}', motion spec '{}' for '{}'", plan_path, plan.robot,

@@ -24,6 +24,7 @@
 #include "mato/report/flight_metrics.hpp"
 #include "mato/report/inertia_shape.hpp"
 #include "mato/report/table_one.hpp"
+#include "plan_file.hpp"
 #include "report_page.hpp"
 #include "report_store.hpp"
 
@@ -45,15 +46,6 @@ std::vector<Variant> variants_for(const std::string& motion) {
   std::vector<Variant> v{{"alternating", alternating}, {"hierarchical", hierarchical}};
   if (motion == "twisting_jump") v.push_back({"srbm_ik", srbm});
   return v;
-}
-
-// A flight's plan file is a plan record or a bare trajectory.
-motion::Trajectory load_plan_trajectory(const std::string& path) {
-  std::ifstream in(path);
-  ensure(in.good(), "flight plan '{}': cannot open", path);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
-  if (text.find("\"mato.plan\"") != std::string::npos) return report::plan_record_from_json(text, path).trajectory;
-  return motion::trajectory_from_json(text, path);
 }
 
 constexpr const char* kTableOneEmpty =
