@@ -23,29 +23,32 @@ std::optional<report::PlanRecord> find_plan(const std::string& store, const std:
   return report::load_plan_record(path);
 }
 
+FlightEntry read_flight_entry(const std::string& directory) {
+  const fs::path file = fs::path(directory) / "flight.json";
+  ensure(fs::is_regular_file(file), "flight '{}': no flight.json in it", directory);
+  std::ifstream in(file);
+  FlightEntry e;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    e.motion = j.at("motion").get<std::string>();
+    e.controller = j.at("controller").get<std::string>();
+    e.robot = j.at("robot").get<std::string>();
+    e.plan_start_s = j.at("plan_start_s").get<double>();
+    e.plan_path = (fs::path(directory) / j.at("plan").get<std::string>()).string();
+    e.log_path = (fs::path(directory) / j.at("log").get<std::string>()).string();
+  } catch (const nlohmann::json::exception& error) {
+    fail("flight '{}': {}", file.string(), error.what());
+  }
+  e.directory = directory;
+  return e;
+}
+
 std::vector<FlightEntry> find_flights(const std::string& store) {
   std::vector<FlightEntry> flights;
   const fs::path root = fs::path(store) / "flights";
   if (!fs::is_directory(root)) return flights;
   for (const auto& dir : fs::directory_iterator(root)) {
-    const fs::path file = dir.path() / "flight.json";
-    if (!fs::exists(file)) continue;
-    std::ifstream in(file);
-    nlohmann::json j;
-    FlightEntry e;
-    try {
-      j = nlohmann::json::parse(in);
-      e.motion = j.at("motion").get<std::string>();
-      e.controller = j.at("controller").get<std::string>();
-      e.robot = j.at("robot").get<std::string>();
-      e.plan_start_s = j.at("plan_start_s").get<double>();
-      e.plan_path = (dir.path() / j.at("plan").get<std::string>()).string();
-      e.log_path = (dir.path() / j.at("log").get<std::string>()).string();
-    } catch (const nlohmann::json::exception& error) {
-      fail("flight '{}': {}", file.string(), error.what());
-    }
-    e.directory = dir.path().string();
-    flights.push_back(e);
+    if (fs::exists(dir.path() / "flight.json")) flights.push_back(read_flight_entry(dir.path().string()));
   }
   std::sort(flights.begin(), flights.end(),
             [](const FlightEntry& a, const FlightEntry& b) { return a.directory < b.directory; });

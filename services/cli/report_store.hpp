@@ -25,6 +25,8 @@ struct FlightEntry {
 std::string plan_path(const std::string& store, const std::string& motion, const std::string& variant);
 std::optional<report::PlanRecord> find_plan(const std::string& store, const std::string& motion,
                                             const std::string& variant);
+// <directory>/flight.json. Throws mato::Error naming the file when it is missing or malformed.
+FlightEntry read_flight_entry(const std::string& directory);
 // Every <store>/flights/*/flight.json, sorted by directory name. Throws mato::Error naming the
 // file for a malformed one.
 std::vector<FlightEntry> find_flights(const std::string& store);
