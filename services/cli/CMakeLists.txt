@@ -13,3 +13,26 @@ target_link_libraries(mato PRIVATE mato::consensus mato::dds)
 target_sources(mato PRIVATE subprocess.cpp campaign_flight.cpp campaign_table.cpp campaign_command.cpp)
 # mato estop / arm / status: the operator's requests and every service's status over DDS.
 target_sources(mato PRIVATE estop_command.cpp arm_command.cpp status_command.cpp status_lines.cpp)
+# mato view: 3D replays in the browser. three.js is Debian's libjs-three, copied next to the
+# viewer's own scripts into <build>/share/mato/web (installed as share/mato/web).
+target_sources(mato PRIVATE robot_visuals.cpp sim_log_forces.cpp view_tracks.cpp view_scene.cpp view_build.cpp
+               view_page.cpp view_command.cpp)
+target_link_libraries(mato PRIVATE mato::centroidal mato_urdfdom)
+find_file(MATO_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+find_file(MATO_THREE_ORBIT_CONTROLS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH)
+if(NOT MATO_THREE_JS OR NOT MATO_THREE_ORBIT_CONTROLS)
+  message(FATAL_ERROR "mato view needs three.js from Debian's libjs-three (deploy/mato-dev deps installs it)")
+endif()
+set(MATO_WEB_BUILD_DIR ${CMAKE_BINARY_DIR}/share/mato/web)
+set(mato_web_files)
+foreach(source ${MATO_THREE_JS} ${MATO_THREE_ORBIT_CONTROLS} ${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.js
+               ${CMAKE_CURRENT_SOURCE_DIR}/web/viewer.css)
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${MATO_WEB_BUILD_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${MATO_WEB_BUILD_DIR}/${name} DEPENDS ${source})
+  list(APPEND mato_web_files ${MATO_WEB_BUILD_DIR}/${name})
+endforeach()
+add_custom_target(mato_web ALL DEPENDS ${mato_web_files})
+add_dependencies(mato mato_web)
+target_compile_definitions(mato PRIVATE MATO_BUILD_WEB_DIR="${MATO_WEB_BUILD_DIR}")
+install(FILES ${mato_web_files} DESTINATION share/mato/web)

@@ -22,6 +22,7 @@ class Command {
 
 std::unique_ptr<Command> make_model_command();
 std::unique_ptr<Command> make_report_command();
+std::unique_ptr<Command> make_view_command();
 std::unique_ptr<Command> make_execute_command();
 std::unique_ptr<Command> make_check_command();
 std::unique_ptr<Command> make_campaign_command();

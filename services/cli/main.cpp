@@ -21,6 +21,7 @@ std::vector<std::unique_ptr<mato::cli::Command>> make_commands() {
   commands.push_back(mato::cli::make_model_command());
   commands.push_back(mato::cli::make_plan_command());
   commands.push_back(mato::cli::make_report_command());
+  commands.push_back(mato::cli::make_view_command());
   commands.push_back(mato::cli::make_execute_command());
   commands.push_back(mato::cli::make_check_command());
   commands.push_back(mato::cli::make_campaign_command());

@@ -25,3 +25,8 @@ add_dependencies(test_cli_arguments mato mato-cen mato-wbd mato-mpc mato-sim mat
 mato_add_test(test_cli_report LABEL cli SOURCES test_cli_report.cpp cli_runner.cpp)
 target_compile_definitions(test_cli_report PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
 add_dependencies(test_cli_report mato)
+# mato view: the page's data against the plan and a real mato-sim log (domain 111).
+mato_add_test(test_cli_view LABEL cli SOURCES test_cli_view.cpp view_inputs.cpp cli_runner.cpp
+  DEPS nlohmann_json::nlohmann_json TIMEOUT 240)
+target_compile_definitions(test_cli_view PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>" MATO_SIM_EXE="$<TARGET_FILE:mato-sim>")
+add_dependencies(test_cli_view mato mato-sim)

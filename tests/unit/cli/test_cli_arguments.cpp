@@ -33,7 +33,7 @@ TEST(CliArguments, AnUnknownOptionIsNamedEvenWhenARequiredOneIsMissing) {
 }
 
 TEST(CliArguments, AnUnknownSubcommandIsNamed) {
-  expect_refused(run_mato("plann --motion x"), "mato: unknown subcommand 'plann' (one of: model, plan, report, execute, check, campaign, estop, arm, status)");
+  expect_refused(run_mato("plann --motion x"), "mato: unknown subcommand 'plann' (one of: model, plan, report, view, execute, check, campaign, estop, arm, status)");
   expect_refused(run_mato(""), "mato: a subcommand is required (one of: model, plan");
 }
 
