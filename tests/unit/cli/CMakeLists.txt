@@ -30,3 +30,18 @@ mato_add_test(test_cli_view LABEL cli SOURCES test_cli_view.cpp view_inputs.cpp 
   DEPS nlohmann_json::nlohmann_json TIMEOUT 240)
 target_compile_definitions(test_cli_view PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>" MATO_SIM_EXE="$<TARGET_FILE:mato-sim>")
 add_dependencies(test_cli_view mato mato-sim)
+# mato view's page in headless Chromium (Debian's chromium; deploy/mato-dev deps installs it):
+# screenshots at two times and with the robot or the terrain hidden, read with libpng (domain 112).
+find_program(MATO_CHROMIUM NAMES chromium chromium-browser)
+if(NOT MATO_CHROMIUM)
+  message(WARNING "chromium not found: test_cli_view_browser will fail until it is installed (deploy/mato-dev deps)")
+  set(MATO_CHROMIUM "")
+endif()
+find_package(PNG REQUIRED)
+mato_add_test(test_cli_view_browser LABEL cli
+  SOURCES test_cli_view_browser.cpp headless_chromium.cpp png_image.cpp view_inputs.cpp cli_runner.cpp
+  DEPS PNG::PNG TIMEOUT 300)
+target_compile_definitions(test_cli_view_browser PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>"
+  MATO_SIM_EXE="$<TARGET_FILE:mato-sim>" MATO_CHROMIUM="${MATO_CHROMIUM}")
+add_dependencies(test_cli_view_browser mato mato-sim)
+set_property(TEST test_cli_view_browser APPEND PROPERTY LABELS browser)
