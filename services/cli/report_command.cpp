@@ -27,6 +27,8 @@
 #include "plan_file.hpp"
 #include "report_page.hpp"
 #include "report_store.hpp"
+#include "view_build.hpp"
+#include "view_page.hpp"
 
 namespace mato::cli {
 namespace {
@@ -88,6 +90,7 @@ class ReportCommand final : public Command {
     load_flights();
     draw_plan_figures();
     draw_flight_figures();
+    write_replays();
     write_pages();
     print_flight_lines();
     if (table_one_empty()) std::printf("report: %s\n", kTableOneEmpty);
@@ -218,6 +221,27 @@ class ReportCommand final : public Command {
     }
   }
 
+  // Every flight's 3D replay (mato view) in <out>/view/, the pages sharing one copy of the scripts.
+  void write_replays() {
+    if (flights_.empty()) return;
+    const std::string dir = (fs::path(out_) / "view").string();
+    write_view_assets(default_web_dir(), dir);
+    for (const Flight& f : flights_) {
+      ViewInputs in;
+      in.plan_path = f.entry.plan_path;
+      in.flight = ViewFlight{f.entry.log_path, f.entry.plan_start_s, f.entry.controller, f.entry.robot};
+      in.motion = deploy_ + "/motions/" + f.entry.motion + ".yaml";
+      const std::string stem = fs::path(f.entry.directory).filename().string();
+      const std::string what = f.entry.motion + " with " + f.entry.controller;
+      try {
+        write_view_page(dir, stem, view_json(build_view_scene(in)));
+        replays_.push_back({"view/" + stem + ".html", what});
+      } catch (const Error& e) {  // e.g. a motion flown from a spec outside --deploy: the rest still shows
+        no_replays_.push_back(fmt::format("no 3D replay of {}: {}", what, e.what()));
+      }
+    }
+  }
+
   // One line per flight on stdout, for scripts (the demo's RESULT line). The verdict is the
   // whole log's (report::flight_metrics: upright at every sample, at rest at the end, ...).
   void print_flight_lines() const {
@@ -270,6 +294,8 @@ class ReportCommand final : public Command {
     md << report::table_one_markdown(rows_) << "\n## Flights in mato-sim\n\n";
     if (flights_.empty()) md << kNoFlights << "\n";
     else md << kFlightsJudged << "\n\n" << table_markdown(flights);
+    for (const auto& [page, what] : replays_) md << "\n3D replay of " << what << ": " << page << "\n";
+    for (const auto& note : no_replays_) md << "\n" << note << "\n";
     md << "\n## Figures\n\n";
     for (const auto& [name, caption] : figures_) md << "- " << name << ".svg: " << caption << "\n";
     for (const auto& caption : missing_) md << "- not drawn (no data stored): " << caption << "\n";
@@ -285,6 +311,14 @@ class ReportCommand final : public Command {
     html << report::table_one_html(rows_) << "<h2>Flights in mato-sim</h2>\n";
     if (flights_.empty()) html << "<p>" << text_html(kNoFlights) << "</p>\n";
     else html << "<p>" << text_html(kFlightsJudged) << "</p>\n" << table_html(flights);
+    if (!replays_.empty()) {
+      html << "<p>3D replays (plan as a ghost over the flight; mato view):";
+      for (const auto& [page, what] : replays_) {
+        html << " <a href=\"" << page << "\">" << html_escape(what) << "</a>";
+      }
+      html << "</p>\n";
+    }
+    for (const auto& note : no_replays_) html << "<p>" << html_escape(note) << "</p>\n";
     html << "<h2>Figures</h2>\n";
     for (const auto& [name, caption] : figures_) {
       html << "<figure><img src=\"" << name << ".svg\" alt=\"" << name << "\"><figcaption>" << caption
@@ -304,6 +338,8 @@ class ReportCommand final : public Command {
   std::vector<Flight> flights_;
   std::vector<std::pair<std::string, std::string>> figures_;
   std::vector<std::string> missing_;
+  std::vector<std::pair<std::string, std::string>> replays_;  // page, what it shows
+  std::vector<std::string> no_replays_;                        // why a flight has none
 };
 
 }  // namespace

@@ -177,6 +177,40 @@ TEST_F(CliView, ALinkDrawnByAMeshBecomesCapsulesToItsChildJoints) {
   EXPECT_EQ(capsules, 1);
 }
 
+TEST_F(CliView, TheReportLinksTheReplayOfEachStoredFlight) {
+  const fs::path flight = out("store/flights/twisting_jump.drop");
+  fs::create_directories(flight);
+  fs::copy_file(inputs_->plan, flight / "plan.json");
+  fs::copy_file(inputs_->sim_log, flight / "sim.csv");
+  std::ofstream(flight / "flight.json") << json{{"motion", "twisting_jump"}, {"controller", "none"},
+                                                {"robot", "mini_cheetah"}, {"plan_start_s", 0.0},
+                                                {"plan", "plan.json"}, {"log", "sim.csv"}};
+  // A flight of a motion whose spec is not in the deploy directory keeps its row, without a replay.
+  const fs::path elsewhere = out("store/flights/elsewhere");
+  fs::create_directories(elsewhere);
+  fs::copy_file(inputs_->plan, elsewhere / "plan.json");
+  fs::copy_file(inputs_->sim_log, elsewhere / "sim.csv");
+  std::ofstream(elsewhere / "flight.json") << json{{"motion", "cli_elsewhere"}, {"controller", "none"},
+                                                   {"robot", "mini_cheetah"}, {"plan_start_s", 0.0},
+                                                   {"plan", "plan.json"}, {"log", "sim.csv"}};
+  const CliResult r = run_mato("report --store " + out("store") + " --deploy " + MATO_DEPLOY_DIR);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path report = out("store/report");
+  EXPECT_THAT(read(report / "index.html"), HasSubstr("<p>no 3D replay of cli_elsewhere with none: motion file '"));
+  EXPECT_FALSE(fs::exists(report / "view/elsewhere.html"));
+  EXPECT_THAT(read(report / "index.html"),
+              HasSubstr("<a href=\"view/twisting_jump.drop.html\">twisting_jump with none</a>"));
+  EXPECT_THAT(read(report / "results.md"), HasSubstr("3D replay of twisting_jump with none: view/twisting_jump.drop.html"));
+  for (const char* file : {"twisting_jump.drop.html", "three.min.js", "OrbitControls.js", "viewer.js", "viewer.css"}) {
+    EXPECT_TRUE(fs::is_regular_file(report / "view" / file)) << file;
+  }
+  EXPECT_THAT(read(report / "view/twisting_jump.drop.html"), HasSubstr("<script src=\"twisting_jump.drop.data.js\">"));
+  const std::string data = read(report / "view/twisting_jump.drop.data.js");
+  const json view = json::parse(data.substr(data.find('{'), data.rfind(';') - data.find('{')));
+  ASSERT_EQ(view["tracks"].size(), 2u);
+  EXPECT_EQ(view["tracks"][1]["source"], (flight / "sim.csv").string());
+}
+
 TEST_F(CliView, EveryBadInputIsOneErrorNamingItAndExitTwo) {
   expect_refused(run_mato("view /nonexistent/plan.json"), "input '/nonexistent/plan.json' does not exist");
   const std::string bad = write_temp_file("cli_view_bad", "{not json", ".json");
