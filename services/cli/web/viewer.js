@@ -218,8 +218,8 @@
     var box = new THREE.Box3();
     tracks.forEach(function (tr) { tr.data.com.forEach(function (c) { box.expandByPoint(vec3(c)); }); });
     var centre = box.getCenter(new THREE.Vector3()), span = box.getSize(new THREE.Vector3()).length();
-    var d = Math.max(1.4, 1.6 * span);
-    camera.position.set(centre.x + 0.62 * d, centre.y - 0.9 * d, centre.z + 0.42 * d);
+    var d = Math.max(1.25, 1.4 * span);  // the robot (0.4 m) about a third of the view's width
+    camera.position.set(centre.x + 0.6 * d, centre.y - 0.85 * d, centre.z + 0.35 * d);
     camera.lookAt(centre);
     if (THREE.OrbitControls) {
       var controls = new THREE.OrbitControls(camera, renderer.domElement);
