@@ -71,6 +71,10 @@ class PlanCommand final : public Command {
     app.add_option("--timeout", timeout_s_, "seconds to wait for the plan (DDS)")
         ->check(service::wait_seconds())
         ->capture_default_str();
+    app.add_option("--planner-wait", planner_wait_s_,
+                   "seconds for a mato-cen to appear on the DDS domain before giving up (0: the whole --timeout)")
+        ->check(service::seconds_in(0.0, 86400.0))
+        ->capture_default_str();
     app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
     app.add_option("--plan-id", plan_id_, "plan id (default: random; re-using one gets that plan's result again)")
         ->check(service::whole_number());
@@ -101,7 +105,7 @@ class PlanCommand final : public Command {
       outcome = plan::plan_local(spec, robots_dir_, quiet_);
     } else {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
-      outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
+      outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
     }
     plan::check_outcome(outcome, spec, robots_dir_);
     return report(spec.name, spec.options.consensus_iterations, outcome);
@@ -117,7 +121,7 @@ class PlanCommand final : public Command {
     request->options.consensus_iterations = hierarchical_ ? 1u : static_cast<std::uint32_t>(iterations_);
     if (!quiet_) std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n", motion_path_.c_str(),
                               static_cast<unsigned long long>(id));
-    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
+    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
     return report(motion_path_, static_cast<int>(outcome.iterations.size()), outcome);
   }
 
@@ -154,7 +158,7 @@ class PlanCommand final : public Command {
       items.push_back(std::move(item));
     }
     if (!quiet_) std::fprintf(stderr, "mato plan: a batch of %zu motions over DDS\n", items.size());
-    std::vector<plan::Outcome> outcomes = plan::plan_remote(plans, {.timeout_s = timeout_s_, .quiet = quiet_});
+    std::vector<plan::Outcome> outcomes = plan::plan_remote(plans, {.timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
     bool all_done = true, header = true;
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (items[i].spec) plan::check_outcome(outcomes[i], *items[i].spec, items[i].robots_dir);
@@ -200,6 +204,7 @@ class PlanCommand final : public Command {
   bool json_ = false;
   bool local_ = false;
   double timeout_s_ = 900.0;
+  double planner_wait_s_ = 10.0;
   std::string robots_dir_;
   std::uint64_t plan_id_ = 0;
   bool quiet_ = false;

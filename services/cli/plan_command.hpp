@@ -61,6 +61,9 @@ std::string progress_text(int iteration, int max_iterations, const std::string& 
 struct RemoteOptions {
   std::uint64_t plan_id = 0;  // of the single plan (the batch form takes each plan's own)
   double timeout_s = 900.0;   // for all of them
+  // Without a reader of the requests (a mato-cen) after this long, no plan can come: give up
+  // with that reason instead of waiting out timeout_s. 0: wait for one the whole timeout.
+  double planner_wait_s = 10.0;
   bool quiet = false;         // no progress line
 };
 // `request`: a whole spec (dds::to_msg) or a motion named for mato-cen's motions directory.

@@ -75,7 +75,8 @@ Outcome outcome_of(const Followed& f) {
 }  // namespace
 
 std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOptions& options) {
-  dds::Participant participant(dds::DomainConfig::from_environment());
+  const dds::DomainConfig domain = dds::DomainConfig::from_environment();
+  dds::Participant participant(domain);
   dds::SignalStop stop(participant);
   dds::Reader<mato_msg_PlanStatus> status_reader(participant, dds::topics::plan_status);
   dds::Reader<mato_msg_Trajectory> trajectory_reader(participant, dds::topics::trajectory);
@@ -167,12 +168,27 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
 
   Nanoseconds give_up = deadline;
   std::string give_up_reason;
+  // A mato-cen shows by reading the requests (or, once gone, by the statuses it sent).
+  const Nanoseconds planner_deadline =
+      options.planner_wait_s > 0 ? start + to_nanoseconds(options.planner_wait_s) : deadline;
+  bool planner_seen = false;
   while (true) {
     status_reader.wait_for_data(100'000'000);
     take();
     const Nanoseconds now = monotonic_ns();
     show();
     if (std::all_of(followed.begin(), followed.end(), [](const Followed& f) { return f.terminal(); })) break;
+    planner_seen = planner_seen || request_writer.matched().current_count > 0 ||
+                   std::any_of(followed.begin(), followed.end(), [](const Followed& f) { return f.status.has_value(); });
+    if (!planner_seen && now >= planner_deadline && !cancel_sent) {
+      // The requests are latched: withdraw them, or a mato-cen started later plans for no one.
+      cancel("mato plan gave up: no mato-cen on the domain");
+      give_up_reason = fmt::format(
+          "no mato-cen on DDS domain {}: nothing read mato/plan_request within {} s (--planner-wait); is one "
+          "running with this MATO_DOMAIN_ID?",
+          domain.domain_id, options.planner_wait_s);
+      break;
+    }
     if (stop.requested() && !cancel_sent) {
       cancel("cancelled from mato plan (interrupted)");
       give_up = now + 5 * kSecond;  // for mato-cen to confirm
@@ -180,7 +196,7 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
     }
     if (now >= deadline && !cancel_sent) {
       cancel(fmt::format("mato plan gave up after {} s", options.timeout_s));
-      give_up = now + 5 * kSecond;
+      give_up = planner_seen ? now + 5 * kSecond : now;  // with no mato-cen, no one will confirm
       give_up_reason = fmt::format("no result within {} s (--timeout); cancellation sent", options.timeout_s);
     }
     if (now >= give_up) break;

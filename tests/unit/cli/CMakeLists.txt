@@ -45,3 +45,9 @@ target_compile_definitions(test_cli_view_browser PRIVATE MATO_CLI_EXE="$<TARGET_
   MATO_SIM_EXE="$<TARGET_FILE:mato-sim>" MATO_CHROMIUM="${MATO_CHROMIUM}")
 add_dependencies(test_cli_view_browser mato mato-sim)
 set_property(TEST test_cli_view_browser APPEND PROPERTY LABELS browser)
+# mato plan's waits with no mato-cen on the domain (113) end at once with the reason.
+mato_add_test(test_cli_plan_waits LABEL cli SOURCES test_cli_plan_waits.cpp cli_runner.cpp
+  DEPS nlohmann_json::nlohmann_json ENV CYCLONEDDS_URI=file://${MATO_DEPLOY_DIR}/dds/loopback.xml MATO_DOMAIN_ID=113)
+target_compile_definitions(test_cli_plan_waits PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
+add_dependencies(test_cli_plan_waits mato)
+set_property(TEST test_cli_plan_waits APPEND PROPERTY LABELS planning)
