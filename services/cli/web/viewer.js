@@ -67,10 +67,12 @@
       ground.position.z = t.ground.height;
       terrain.add(ground);
       var size = Math.max(a[1] - a[0], a[3] - a[2]);
-      var grid = new THREE.GridHelper(size, Math.round(size / 0.25), 0x8d8a84, 0xaeaaa2);
-      grid.rotation.x = Math.PI / 2;
-      grid.position.set((a[0] + a[1]) / 2, (a[2] + a[3]) / 2, t.ground.height + 0.0005);
-      terrain.add(grid);
+      if (t.ground.gaps.length === 0) {  // over a gap the grid would float in the air
+        var grid = new THREE.GridHelper(size, Math.round(size / 0.25), 0x8d8a84, 0xaeaaa2);
+        grid.rotation.x = Math.PI / 2;
+        grid.position.set((a[0] + a[1]) / 2, (a[2] + a[3]) / 2, t.ground.height + 0.0005);
+        terrain.add(grid);
+      }
     }
     t.boxes.forEach(function (b) {
       var r = b.area, h = b.top - b.bottom;
