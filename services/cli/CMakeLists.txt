@@ -1,7 +1,7 @@
 # the mato command line: one Command per subcommand (see command.hpp)
 mato_add_executable(mato
   SOURCES main.cpp deploy_dir.cpp model_command.cpp model_eval.cpp
-          report_command.cpp report_page.cpp report_store.cpp execute_command.cpp
+          report_command.cpp report_figures.cpp report_page.cpp report_store.cpp execute_command.cpp
           check_command.cpp check_report_json.cpp plan_file.cpp plan_file_check.cpp
   DEPS mato::model mato::report mato::consensus mato::check mato_command_line nlohmann_json::nlohmann_json)
 target_include_directories(mato PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "mato/report/inertia_shape.hpp"
 #include "mato/report/table_one.hpp"
 #include "plan_file.hpp"
+#include "report_figures.hpp"
 #include "report_page.hpp"
 #include "report_store.hpp"
 #include "view_build.hpp"
@@ -145,6 +147,10 @@ class ReportCommand final : public Command {
     }
   }
 
+  motion::MotionSpec load_spec(const std::string& motion) const {
+    return motion::load_motion_spec(deploy_ + "/motions/" + motion + ".yaml", deploy_ + "/robots");
+  }
+
   const model::Robot& load_robot_named(const std::string& name) {
     if (!robots_.count(name)) robots_.emplace(name, model::load_robot(deploy_ + "/robots/" + name + ".yaml"));
     return robots_.at(name);
@@ -168,16 +174,29 @@ class ReportCommand final : public Command {
       const auto record = plan(motion, variant);
       return record && record->done() ? record->trajectory : motion::Trajectory{};
     };
-    draw(report::foot_height_figure("fig4_canter_feet",
-                                    {{"one iteration", trajectory("canter", "hierarchical")},
-                                     {"alternating", trajectory("canter", "alternating")}},
-                                    {1, 2}, 0.0),
-         "Fig. 4 analog: FL and HR (the paper's RR) foot height in the canter, after one CEN-WBD iteration "
-         "and after three (the paper compares WBD alone with the alternation)");
-    report::Labelled<motion::Trajectory> zero_g{{"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
-                                                {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
-    draw(report::yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g),
-         "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations");
+    // The specs only when there is something to draw: a store may hold other motions.
+    const report::Labelled<motion::Trajectory> canter{{"one iteration", trajectory("canter", "hierarchical")},
+                                                      {"alternating", trajectory("canter", "alternating")}};
+    double ground = 0.0, foot_radius = 0.0;
+    if (!canter[0].second.empty() || !canter[1].second.empty()) {
+      const motion::MotionSpec spec = load_spec("canter");
+      ground = spec.terrain.ground_height;
+      foot_radius = load_robot_named(spec.robot).config.foot_radius;
+    }
+    draw(canter_feet_figure("fig4_canter_feet", canter, {1, 2}, ground, foot_radius),
+         "Fig. 4 analog: FL and HR (the paper's RR) foot-sphere centres in the canter, after one CEN-WBD "
+         "iteration and after three (the paper compares WBD alone with the alternation); the line is a "
+         "centre on the ground, shaded: no foot on the ground");
+    const report::Labelled<motion::Trajectory> zero_g{
+        {"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
+        {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
+    double target_deg = 0.0;
+    if (!zero_g[0].second.empty() || !zero_g[1].second.empty()) {
+      target_deg = load_spec("zero_g_reorientation").final.rpy.value_or(Vec3::Zero()).z() * 180.0 / std::numbers::pi;
+    }
+    draw(reorientation_yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g, target_deg),
+         "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations, "
+         "against the spec's final yaw");
     const auto consensus_plan = plan("twisting_jump", "alternating");
     const auto srbm_plan = plan("twisting_jump", "srbm_ik");
     report::Labelled<const report::PlanRecord*> axes;

@@ -51,3 +51,7 @@ mato_add_test(test_cli_plan_waits LABEL cli SOURCES test_cli_plan_waits.cpp cli_
 target_compile_definitions(test_cli_plan_waits PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
 add_dependencies(test_cli_plan_waits mato)
 set_property(TEST test_cli_plan_waits APPEND PROPERTY LABELS planning)
+# What mato report adds to Figs. 4 and 5 (services/cli/report_figures.cpp, compiled in).
+mato_add_test(test_cli_report_figures LABEL cli
+  SOURCES test_cli_report_figures.cpp ${PROJECT_SOURCE_DIR}/services/cli/report_figures.cpp DEPS mato::report)
+target_include_directories(test_cli_report_figures PRIVATE ${PROJECT_SOURCE_DIR}/services/cli)

@@ -1,0 +1,49 @@
+#include "report_figures.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace mato::cli {
+
+std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan, const std::string& label) {
+  std::vector<report::Figure::Band> bands;
+  bool open = false;
+  for (const motion::TrajectoryKnot& k : plan.knots) {
+    const bool flight = std::none_of(k.contacts.begin(), k.contacts.end(), [](bool c) { return c; });
+    if (flight && !open) bands.push_back({k.time, k.time, label});
+    if (flight) bands.back().to = k.time;
+    open = flight;
+  }
+  return bands;
+}
+
+report::Figure canter_feet_figure(const std::string& name, const report::Labelled<motion::Trajectory>& plans,
+                                  const std::vector<int>& legs, double ground_height, double foot_radius) {
+  report::Figure f = report::foot_height_figure(name, plans, legs, ground_height + foot_radius);
+  if (f.series.empty()) return f;
+  f.ylabel = "foot-sphere centre z (m)";
+  f.series.back().title = fmt::format("ground + {:.1f} mm foot radius", foot_radius * 1e3);
+  for (const auto& [label, plan] : plans) {
+    if (plan.empty()) continue;
+    f.bands = flight_bands(plan, "flight");
+    break;
+  }
+  return f;
+}
+
+report::Figure reorientation_yaw_figure(const std::string& name, const std::string& title,
+                                        const report::Labelled<motion::Trajectory>& plans, double target_yaw_deg) {
+  report::Figure f = report::yaw_figure(name, title, plans);
+  if (f.series.empty()) return f;
+  double t0 = f.series.front().x.front(), t1 = f.series.front().x.back();
+  for (const report::Series& s : f.series) {
+    t0 = std::min(t0, s.x.front());
+    t1 = std::max(t1, s.x.back());
+  }
+  f.series.push_back({fmt::format("target {:.0f} deg", target_yaw_deg), {t0, t1}, {target_yaw_deg, target_yaw_deg},
+                      "lines dt 2 lc rgb 'gray30' lw 2"});
+  return f;
+}
+
+}  // namespace mato::cli
