@@ -16,6 +16,7 @@ ChromiumRun run(const std::string& what, const std::string& url, int width, int 
   const std::string flags =
       "--headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-quic --no-first-run "
       "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars "
+      "--disable-dev-shm-usage "  // containers often give /dev/shm 64 MB, too little for the renderer
       "--enable-logging=stderr --v=0 --virtual-time-budget=2000 --user-data-dir=" + std::string(profile) +
       " --window-size=" + std::to_string(width) + "," + std::to_string(height) + " " + what + " '" + url + "'";
   const CliResult r = run_executable("timeout 90 " + chromium_path(), flags);

@@ -71,7 +71,9 @@ TEST_F(CliViewBrowser, TheRobotIsDrawnOnTheTerrainAndMovesWithTheSlider) {
   const double moved = differing_fraction(start, airborne, kViewRows);
   const double robot = differing_fraction(start, no_robot, kViewRows);
   const double terrain = differing_fraction(start, no_terrain, kViewRows);
-  RecordProperty("moved", std::to_string(moved));
+  RecordProperty("moved", std::to_string(moved));  // in the XML of --gtest_output, for the docs
+  RecordProperty("robot", std::to_string(robot));
+  RecordProperty("terrain", std::to_string(terrain));
   // Two standing robots (plan and dropped flight) are a few percent of the view; the jump's
   // takeoff moves the plan's and the flight's lies on the ground by then.
   EXPECT_GT(robot, 0.01) << "the robots are not drawn: hiding them changes " << robot;
