@@ -14,14 +14,19 @@ namespace mato::cli {
 
 namespace fs = std::filesystem;
 
-motion::Trajectory load_plan_trajectory(const std::string& path) {
+PlanFile load_plan_file(const std::string& path) {
   ensure(fs::is_regular_file(path), "plan file '{}' does not exist", path);
   std::ifstream in(path);
   ensure(in.good(), "plan file '{}': cannot open", path);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
-  if (text.find("\"mato.plan\"") != std::string::npos) return report::plan_record_from_json(text, path).trajectory;
-  return motion::trajectory_from_json(text, path);
+  if (text.find("\"mato.plan\"") != std::string::npos) {
+    report::PlanRecord record = report::plan_record_from_json(text, path);
+    return {std::move(record.trajectory), std::move(record.semi_axes)};
+  }
+  return {motion::trajectory_from_json(text, path), {}};
 }
+
+motion::Trajectory load_plan_trajectory(const std::string& path) { return load_plan_file(path).trajectory; }
 
 std::string resolve_motion_file(const std::string& plan_path, const motion::Trajectory& plan,
                                 const std::string& motion) {

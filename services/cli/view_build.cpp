@@ -11,7 +11,8 @@ namespace mato::cli {
 namespace fs = std::filesystem;
 
 ViewScene build_view_scene(const ViewInputs& in) {
-  const motion::Trajectory plan = load_plan_trajectory(in.plan_path);
+  const PlanFile plan_file = load_plan_file(in.plan_path);
+  const motion::Trajectory& plan = plan_file.trajectory;
   ensure(!plan.empty(), "plan '{}' has no knots (a failed plan?)", in.plan_path);
   const std::string spec_path = resolve_motion_file(in.plan_path, plan, in.motion);
   const std::string robots_dir = in.robots_dir.empty()
@@ -33,7 +34,7 @@ ViewScene build_view_scene(const ViewInputs& in) {
   scene.bodies = robot.model.body_names;
   scene.shapes = robot_visuals(robot.config.urdf_path, robot.model);
   scene.terrain = spec.terrain;
-  scene.tracks.push_back(plan_track(plan, robot, in.plan_path));
+  scene.tracks.push_back(plan_track(plan, robot, in.plan_path, plan_file.cen_semi_axes));
   if (in.flight) {
     const report::FlightLog log = report::load_flight_log(in.flight->log_path, robot.model);
     const FlightWindow window{in.flight->plan_start_s, -in.lead_s, plan.duration() + in.tail_s, 0.01};

@@ -107,7 +107,10 @@ json track_json(const ViewTrack& track) {
   }
   json out{{"name", track.name}, {"source", track.source}, {"time", time},       {"bodies", bodies},
            {"com", com},         {"feet", feet},           {"forces", forces}, {"contacts", contacts}};
-  if (!ellipsoid.empty()) out["ellipsoid"] = ellipsoid;
+  if (!ellipsoid.empty()) {
+    out["ellipsoid"] = ellipsoid;
+    out["ellipsoid_source"] = track.ellipsoid_source;
+  }
   return out;
 }
 

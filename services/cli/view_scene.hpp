@@ -9,7 +9,8 @@
 //    "force_scale": m per N, "time": [t0, t1],
 //    "tracks": [{"name", "source", "time": [N], "bodies": [N][7 x bodies] (x y z qx qy qz qw),
 //                "com": [N][3], "feet": [N][4][3], "forces": [N][4][3], "contacts": [N][4] (0/1),
-//                "ellipsoid": [N]{"centre", "semi_axes", "quaternion"} (plans only)}]}
+//                "ellipsoid": [N]{"centre", "semi_axes", "quaternion"}, "ellipsoid_source": "cen" | "icrb"
+//                (plans only: semi-axes of the plan record's CEN solution, or of the fit of I_crb(q))}]}
 // Lengths in m, rounded to 0.01 mm; the page reads no other units.
 #include <string>
 #include <vector>

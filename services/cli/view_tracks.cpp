@@ -52,17 +52,21 @@ class Poser {
 
 }  // namespace
 
-ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source) {
+ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source,
+                     const std::vector<Vec3>& cen_semi_axes) {
   ensure(!plan.empty(), "plan '{}' has no knots", source);
   Poser poser(robot);
-  ViewTrack track{"plan", source, {}};
+  const bool cen = cen_semi_axes.size() == plan.size();
+  ViewTrack track{"plan", source, {}, cen ? "cen" : "icrb"};
   const double t0 = plan.start_time();
-  for (const motion::TrajectoryKnot& knot : plan.knots) {
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const motion::TrajectoryKnot& knot = plan.knots[k];
     const VecX q = knot.q;
     ViewFrame f = poser.pose(knot.time - t0, q);
     f.forces = knot.forces;
     f.contacts = knot.contacts;
     f.ellipsoid = poser.ellipsoid(q);
+    if (cen) f.ellipsoid->semi_axes = cen_semi_axes[k];
     track.frames.push_back(std::move(f));
   }
   return track;
@@ -74,7 +78,7 @@ ViewTrack flight_track(const report::FlightLog& log, const std::vector<ForceSamp
   ensure(window.step > 0.0 && window.to >= window.from, "flight window [{}, {}] step {} is empty", window.from,
          window.to, window.step);
   Poser poser(robot);
-  ViewTrack track{"flight", source, {}};
+  ViewTrack track{"flight", source, {}, ""};
   std::size_t i = 0, j = 0;
   const int count = static_cast<int>(std::floor((window.to - window.from) / window.step + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {

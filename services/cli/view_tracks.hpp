@@ -33,10 +33,16 @@ struct ViewTrack {
   std::string name;    // "plan" or "flight"
   std::string source;  // the file it came from
   std::vector<ViewFrame> frames;  // increasing time
+  // Whose semi-axes the ellipsoids have: "cen" (the plan record's CEN solution) or "icrb" (the
+  // fit of I_crb(q)); empty without ellipsoids.
+  std::string ellipsoid_source;
 };
 
-// Every knot of the plan, with its ellipsoid.
-ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source);
+// Every knot of the plan, with its ellipsoid: oriented and centred by the fit of I_crb(q) at the
+// knot's CoM, with the CEN's semi-axes when `cen_semi_axes` has one per knot (a plan record
+// keeps no CEN orientation), else the fit's.
+ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source,
+                     const std::vector<Vec3>& cen_semi_axes = {});
 
 // The log's samples at plan_start_s + t for t from `from` to `to` (view clock) every `step`
 // seconds (the first sample at or after each such time), forces matched by sim time.

@@ -267,7 +267,10 @@
   }
   tracks.forEach(function (tr) { toggle(tr.data.name, tr.data.name); });
   toggle('robot', 'robot'); toggle('traces', 'CoM and foot traces'); toggle('forces', 'contact forces');
-  if (tracks.some(function (tr) { return tr.ellipsoid; })) toggle('ellipsoid', 'equimomental ellipsoid');
+  tracks.forEach(function (tr) {
+    if (!tr.ellipsoid) return;
+    toggle('ellipsoid', tr.data.ellipsoid_source === 'cen' ? 'CEN ellipsoid' : 'equimomental ellipsoid of I_crb(q)');
+  });
   if (tracks.length > 1) toggle('side', 'side by side');
   var timeline = el('canvas', { id: 'timeline' });
   var legend = el('div', { id: 'legend' });

@@ -133,6 +133,34 @@ TEST_F(CliView, ThePagesDataIsTheModelsKinematicsOfThePlanAndTheLog) {
   EXPECT_GT(loaded_frames, 10);  // it landed: the arrows have something to show
 }
 
+TEST_F(CliView, APlanRecordsEllipsoidHasTheSemiAxesOfItsCenSolution) {
+  // A plan record (report_store.hpp) around the plan, with semi-axes no fit of I_crb would give.
+  const json plan = json::parse(read(inputs_->plan));
+  json axes = json::array();
+  for (std::size_t k = 0; k < plan["time"].size(); ++k) axes.push_back({0.3, 0.2, 0.1 + 0.001 * static_cast<double>(k)});
+  const json record = {{"format", "mato.plan"}, {"version", 1}, {"motion", plan["motion"]}, {"robot", plan["robot"]},
+                       {"planner", "consensus"}, {"variant", "test"}, {"status", "done"}, {"reason", ""},
+                       {"ellipsoid", true}, {"iterations", json::array()}, {"semi_axes", axes},
+                       {"trajectory", plan}, {"centroidal_trajectory", nullptr}};
+  const std::string path = out("record.json");
+  std::ofstream(path) << record.dump();
+  const std::string dir = out("record");
+  const CliResult r = run_mato("view " + path + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json view = view_data(dir);
+  const json& track = view["tracks"][0];
+  EXPECT_EQ(track["ellipsoid_source"], "cen");
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(track["ellipsoid"][k]["semi_axes"][a].get<double>(), axes[k][a].get<double>(), 1e-9) << k;
+    }
+  }
+  // The bare plan's are the fit of its I_crb(q).
+  const CliResult bare = run_mato("view " + inputs_->plan + " --out " + out("bare"));
+  ASSERT_EQ(bare.status, 0) << bare.err;
+  EXPECT_EQ(view_data(out("bare"))["tracks"][0]["ellipsoid_source"], "icrb");
+}
+
 TEST_F(CliView, TheSpecsTerrainIsTheGroundWithItsGapAndTheRamps) {
   const std::string dir = out("parkour");
   const CliResult r = run_mato("view " + inputs_->plan + " --motion parkour --out " + dir);
