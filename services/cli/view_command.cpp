@@ -68,7 +68,8 @@ class ViewCommand final : public Command {
     const ViewScene scene = build_view_scene(in);
     write_view_assets(default_web_dir(), out_);
     const std::string page = write_view_page(out_, "index", view_json(scene));
-    std::printf("view: %s (%s)\n", page.c_str(), frames_summary(scene).c_str());
+    std::printf("view: %s (%s)\nview: open file://%s in a browser\n", page.c_str(), frames_summary(scene).c_str(),
+                fs::absolute(page).lexically_normal().c_str());
     return 0;
   }
 

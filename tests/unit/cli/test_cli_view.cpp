@@ -62,6 +62,7 @@ TEST_F(CliView, ThePagesDataIsTheModelsKinematicsOfThePlanAndTheLog) {
   const CliResult r = run_mato("view " + inputs_->plan + " " + inputs_->sim_log + " --plan-start 0 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("view: " + dir + "/index.html (plan 101 frames, flight "));
+  EXPECT_THAT(r.out, HasSubstr("view: open file://" + dir + "/index.html in a browser"));
   for (const char* file : {"index.html", "index.data.js", "three.min.js", "OrbitControls.js", "viewer.js", "viewer.css"}) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(dir) / file)) << file;
   }
