@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,12 @@
 #include "mato/report/flight_metrics.hpp"
 #include "mato/report/inertia_shape.hpp"
 #include "mato/report/table_one.hpp"
+#include "plan_file.hpp"
+#include "report_figures.hpp"
 #include "report_page.hpp"
 #include "report_store.hpp"
+#include "view_build.hpp"
+#include "view_page.hpp"
 
 namespace mato::cli {
 namespace {
@@ -45,15 +50,6 @@ std::vector<Variant> variants_for(const std::string& motion) {
   std::vector<Variant> v{{"alternating", alternating}, {"hierarchical", hierarchical}};
   if (motion == "twisting_jump") v.push_back({"srbm_ik", srbm});
   return v;
-}
-
-// A flight's plan file is a plan record or a bare trajectory.
-motion::Trajectory load_plan_trajectory(const std::string& path) {
-  std::ifstream in(path);
-  ensure(in.good(), "flight plan '{}': cannot open", path);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
-  if (text.find("\"mato.plan\"") != std::string::npos) return report::plan_record_from_json(text, path).trajectory;
-  return motion::trajectory_from_json(text, path);
 }
 
 constexpr const char* kTableOneEmpty =
@@ -96,6 +92,7 @@ class ReportCommand final : public Command {
     load_flights();
     draw_plan_figures();
     draw_flight_figures();
+    write_replays();
     write_pages();
     print_flight_lines();
     if (table_one_empty()) std::printf("report: %s\n", kTableOneEmpty);
@@ -150,6 +147,10 @@ class ReportCommand final : public Command {
     }
   }
 
+  motion::MotionSpec load_spec(const std::string& motion) const {
+    return motion::load_motion_spec(deploy_ + "/motions/" + motion + ".yaml", deploy_ + "/robots");
+  }
+
   const model::Robot& load_robot_named(const std::string& name) {
     if (!robots_.count(name)) robots_.emplace(name, model::load_robot(deploy_ + "/robots/" + name + ".yaml"));
     return robots_.at(name);
@@ -173,16 +174,29 @@ class ReportCommand final : public Command {
       const auto record = plan(motion, variant);
       return record && record->done() ? record->trajectory : motion::Trajectory{};
     };
-    draw(report::foot_height_figure("fig4_canter_feet",
-                                    {{"one iteration", trajectory("canter", "hierarchical")},
-                                     {"alternating", trajectory("canter", "alternating")}},
-                                    {1, 2}, 0.0),
-         "Fig. 4 analog: FL and HR (the paper's RR) foot height in the canter, after one CEN-WBD iteration "
-         "and after three (the paper compares WBD alone with the alternation)");
-    report::Labelled<motion::Trajectory> zero_g{{"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
-                                                {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
-    draw(report::yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g),
-         "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations");
+    // The specs only when there is something to draw: a store may hold other motions.
+    const report::Labelled<motion::Trajectory> canter{{"one iteration", trajectory("canter", "hierarchical")},
+                                                      {"alternating", trajectory("canter", "alternating")}};
+    double ground = 0.0, foot_radius = 0.0;
+    if (!canter[0].second.empty() || !canter[1].second.empty()) {
+      const motion::MotionSpec spec = load_spec("canter");
+      ground = spec.terrain.ground_height;
+      foot_radius = load_robot_named(spec.robot).config.foot_radius;
+    }
+    draw(canter_feet_figure("fig4_canter_feet", canter, {1, 2}, ground, foot_radius),
+         "Fig. 4 analog: FL and HR (the paper's RR) foot-sphere centres in the canter, after one CEN-WBD "
+         "iteration and after three (the paper compares WBD alone with the alternation); the line is a "
+         "centre on the ground, shaded: no foot on the ground");
+    const report::Labelled<motion::Trajectory> zero_g{
+        {"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
+        {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
+    double target_deg = 0.0;
+    if (!zero_g[0].second.empty() || !zero_g[1].second.empty()) {
+      target_deg = load_spec("zero_g_reorientation").final.rpy.value_or(Vec3::Zero()).z() * 180.0 / std::numbers::pi;
+    }
+    draw(reorientation_yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g, target_deg),
+         "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations, "
+         "against the spec's final yaw");
     const auto consensus_plan = plan("twisting_jump", "alternating");
     const auto srbm_plan = plan("twisting_jump", "srbm_ik");
     report::Labelled<const report::PlanRecord*> axes;
@@ -223,6 +237,27 @@ class ReportCommand final : public Command {
       shape.semi_axes = report::equimomental_semi_axes(*shape.centroidal_trajectory, robot.model);
       draw(report::semi_axes_figure("flight_" + stem + "_semi_axes", {{"plan", &shape}}),
            "Equimomental ellipsoid semi-axes of the plan's I_crb: " + f.entry.motion);
+    }
+  }
+
+  // Every flight's 3D replay (mato view) in <out>/view/, the pages sharing one copy of the scripts.
+  void write_replays() {
+    if (flights_.empty()) return;
+    const std::string dir = (fs::path(out_) / "view").string();
+    write_view_assets(default_web_dir(), dir);
+    for (const Flight& f : flights_) {
+      ViewInputs in;
+      in.plan_path = f.entry.plan_path;
+      in.flight = ViewFlight{f.entry.log_path, f.entry.plan_start_s, f.entry.controller, f.entry.robot};
+      in.motion = deploy_ + "/motions/" + f.entry.motion + ".yaml";
+      const std::string stem = fs::path(f.entry.directory).filename().string();
+      const std::string what = f.entry.motion + " with " + f.entry.controller;
+      try {
+        write_view_page(dir, stem, view_json(build_view_scene(in)));
+        replays_.push_back({"view/" + stem + ".html", what});
+      } catch (const Error& e) {  // e.g. a motion flown from a spec outside --deploy: the rest still shows
+        no_replays_.push_back(fmt::format("no 3D replay of {}: {}", what, e.what()));
+      }
     }
   }
 
@@ -278,6 +313,8 @@ class ReportCommand final : public Command {
     md << report::table_one_markdown(rows_) << "\n## Flights in mato-sim\n\n";
     if (flights_.empty()) md << kNoFlights << "\n";
     else md << kFlightsJudged << "\n\n" << table_markdown(flights);
+    for (const auto& [page, what] : replays_) md << "\n3D replay of " << what << ": " << page << "\n";
+    for (const auto& note : no_replays_) md << "\n" << note << "\n";
     md << "\n## Figures\n\n";
     for (const auto& [name, caption] : figures_) md << "- " << name << ".svg: " << caption << "\n";
     for (const auto& caption : missing_) md << "- not drawn (no data stored): " << caption << "\n";
@@ -293,6 +330,14 @@ class ReportCommand final : public Command {
     html << report::table_one_html(rows_) << "<h2>Flights in mato-sim</h2>\n";
     if (flights_.empty()) html << "<p>" << text_html(kNoFlights) << "</p>\n";
     else html << "<p>" << text_html(kFlightsJudged) << "</p>\n" << table_html(flights);
+    if (!replays_.empty()) {
+      html << "<p>3D replays (plan as a ghost over the flight; mato view):";
+      for (const auto& [page, what] : replays_) {
+        html << " <a href=\"" << page << "\">" << html_escape(what) << "</a>";
+      }
+      html << "</p>\n";
+    }
+    for (const auto& note : no_replays_) html << "<p>" << html_escape(note) << "</p>\n";
     html << "<h2>Figures</h2>\n";
     for (const auto& [name, caption] : figures_) {
       html << "<figure><img src=\"" << name << ".svg\" alt=\"" << name << "\"><figcaption>" << caption
@@ -312,6 +357,8 @@ class ReportCommand final : public Command {
   std::vector<Flight> flights_;
   std::vector<std::pair<std::string, std::string>> figures_;
   std::vector<std::string> missing_;
+  std::vector<std::pair<std::string, std::string>> replays_;  // page, what it shows
+  std::vector<std::string> no_replays_;                        // why a flight has none
 };
 
 }  // namespace

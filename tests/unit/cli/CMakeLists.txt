@@ -25,3 +25,33 @@ add_dependencies(test_cli_arguments mato mato-cen mato-wbd mato-mpc mato-sim mat
 mato_add_test(test_cli_report LABEL cli SOURCES test_cli_report.cpp cli_runner.cpp)
 target_compile_definitions(test_cli_report PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
 add_dependencies(test_cli_report mato)
+# mato view: the page's data against the plan and a real mato-sim log (domain 111).
+mato_add_test(test_cli_view LABEL cli SOURCES test_cli_view.cpp view_inputs.cpp cli_runner.cpp
+  DEPS nlohmann_json::nlohmann_json TIMEOUT 240)
+target_compile_definitions(test_cli_view PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>" MATO_SIM_EXE="$<TARGET_FILE:mato-sim>")
+add_dependencies(test_cli_view mato mato-sim)
+# mato view's page in headless Chromium (Debian's chromium; deploy/mato-dev deps installs it):
+# screenshots at two times and with the robot or the terrain hidden, read with libpng (domain 112).
+find_program(MATO_CHROMIUM NAMES chromium chromium-browser)
+if(NOT MATO_CHROMIUM)
+  message(WARNING "chromium not found: test_cli_view_browser will fail until it is installed (deploy/mato-dev deps)")
+  set(MATO_CHROMIUM "")
+endif()
+find_package(PNG REQUIRED)
+mato_add_test(test_cli_view_browser LABEL cli
+  SOURCES test_cli_view_browser.cpp headless_chromium.cpp png_image.cpp view_inputs.cpp cli_runner.cpp
+  DEPS PNG::PNG TIMEOUT 300)
+target_compile_definitions(test_cli_view_browser PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>"
+  MATO_SIM_EXE="$<TARGET_FILE:mato-sim>" MATO_CHROMIUM="${MATO_CHROMIUM}")
+add_dependencies(test_cli_view_browser mato mato-sim)
+set_property(TEST test_cli_view_browser APPEND PROPERTY LABELS browser)
+# mato plan's waits with no mato-cen on the domain (113) end at once with the reason.
+mato_add_test(test_cli_plan_waits LABEL cli SOURCES test_cli_plan_waits.cpp cli_runner.cpp
+  DEPS nlohmann_json::nlohmann_json ENV CYCLONEDDS_URI=file://${MATO_DEPLOY_DIR}/dds/loopback.xml MATO_DOMAIN_ID=113)
+target_compile_definitions(test_cli_plan_waits PRIVATE MATO_CLI_EXE="$<TARGET_FILE:mato>")
+add_dependencies(test_cli_plan_waits mato)
+set_property(TEST test_cli_plan_waits APPEND PROPERTY LABELS planning)
+# What mato report adds to Figs. 4 and 5 (services/cli/report_figures.cpp, compiled in).
+mato_add_test(test_cli_report_figures LABEL cli
+  SOURCES test_cli_report_figures.cpp ${PROJECT_SOURCE_DIR}/services/cli/report_figures.cpp DEPS mato::report)
+target_include_directories(test_cli_report_figures PRIVATE ${PROJECT_SOURCE_DIR}/services/cli)
