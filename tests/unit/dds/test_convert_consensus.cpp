@@ -324,5 +324,31 @@ TEST(ValidateConsensus, WorkerAndPlannerStatusClaimAndCancel) {
   EXPECT_EQ(validate(cancel.get()), "PlanCancel.reason is not NUL-terminated within 256 bytes");
 }
 
+// Values no mato-cen sends, refused before they reach the claim rule (a forged attempt of
+// 4e9 would make every planner wait on it, and wrap around when the plan moved).
+TEST(ValidateConsensus, FleetSamplesOutsideTheirRanges) {
+  Sample<mato_msg_PlannerStatus> planner;
+  assign(planner->planner, "cen-a");
+  planner->heartbeat_period_s = std::nan("");
+  EXPECT_EQ(validate(planner.get()), "PlannerStatus.heartbeat_period_s is NaN");
+  planner->heartbeat_period_s = 1e9;
+  EXPECT_EQ(validate(planner.get()), "PlannerStatus.heartbeat_period_s = 1000000000 is above 100 s");
+  planner->heartbeat_period_s = 100.0;
+  EXPECT_EQ(validate(planner.get()), std::nullopt);
+  planner->queued = kMaxPlannerLoad;
+  EXPECT_EQ(validate(planner.get()), "PlannerStatus.queued = 10001 is above the 10000 plans a planner may hold");
+
+  Sample<mato_msg_PlanClaim> claim;
+  assign(claim->planner, "cen-a");
+  claim->attempt = kMaxPlanAttempt;
+  claim->load = kMaxPlannerLoad;
+  EXPECT_EQ(validate(claim.get()), std::nullopt);
+  claim->attempt = 4'000'000'000u;
+  EXPECT_EQ(validate(claim.get()), "PlanClaim.attempt = 4000000000 is above 1000: no plan moves that often");
+  claim->attempt = 0;
+  claim->load = kMaxPlannerLoad + 1;
+  EXPECT_EQ(validate(claim.get()), "PlanClaim.load = 10002 is above the 10001 plans a planner may own");
+}
+
 }  // namespace
 }  // namespace mato::dds
