@@ -62,6 +62,8 @@ TEST_F(Origin, SamplesNameTheirWritersParticipant) {
   EXPECT_EQ(*a, *b) << "two writers of one participant are one sender";
   EXPECT_NE(*a, *f) << "another participant is another sender";
   EXPECT_FALSE(writer_participant(reader, 0));  // no such writer
+  EXPECT_EQ(participant_guid(participant), *a) << "a participant knows its own GUID in the same form";
+  EXPECT_EQ(participant_guid(other), *f);
 }
 
 // Counts the instances a fresh reader gets from the writer's history, alive or not.
