@@ -13,7 +13,11 @@
 //  * An owner that sees an alive planner own a later attempt of its plan (it was taken for
 //    dead), or lose the comparison of its own attempt, gives the plan up without a word.
 // A new planner listens for max(2 claim_window, 2 heartbeat periods) before it bids, so that
-// the claims already published reach it first. DDS thread, except finished() (either thread).
+// the claims already published reach it first.
+//  * Senders: a heartbeat or claim counts only from the participant that heartbeats its planner
+//    (planner_roster.hpp); claims of a planner not heard yet wait for its heartbeat
+//    (parked_claims.hpp). Refused samples are logged, at most one line a second.
+// DDS thread, except finished() (either thread).
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -25,6 +29,7 @@
 #include "claim_ledger.hpp"
 #include "mato/core/clock.hpp"
 #include "mato/dds/dds.hpp"
+#include "parked_claims.hpp"
 #include "planner_roster.hpp"
 
 namespace mato::cen_service {
@@ -73,13 +78,19 @@ class Fleet {
   void bid(std::uint64_t plan_id, std::uint32_t attempt, bool able, std::uint32_t load, std::string note,
            Nanoseconds now);
   std::string move_note(std::uint64_t plan_id, std::uint32_t attempt, Nanoseconds now) const;
+  // The participant GUID of a matched writer ("" once it has left), remembered per writer so
+  // that a writer's last samples, taken after it left, are still placed (mutex_ held).
+  std::string sender(const dds::ReaderBase& reader, dds_instance_handle_t publication);
+  void refused(const std::string& why, Nanoseconds now);  // mutex_ held
 
   std::string name_;
   Nanoseconds window_;
   Nanoseconds heartbeat_period_;
+  Nanoseconds timeout_;  // planner_timeout
   Nanoseconds listen_until_;
   Nanoseconds next_heartbeat_ = 0;
   std::uint32_t finished_count_ = 0;
+  std::string participant_;  // this planner's participant GUID
 
   dds::Reader<mato_msg_PlannerStatus> planner_reader_;
   dds::Reader<mato_msg_PlanClaim> claim_reader_;
@@ -88,7 +99,11 @@ class Fleet {
   dds::Writer<mato_msg_PlannerStatus> planner_writer_;
   dds::Writer<mato_msg_PlanClaim> claim_writer_;
   PlannerRoster roster_;
+  ParkedClaims parked_;
   ClaimLedger ledger_;
+  std::map<dds_instance_handle_t, std::string> senders_;  // writer -> its participant
+  Nanoseconds next_refusal_log_ = 0;
+  std::uint64_t refusals_unlogged_ = 0;
   std::map<std::uint64_t, Claim> mine_;       // this planner's latest claim on each plan
   std::map<std::uint64_t, Pending> pending_;  // bids not yet compared
 };
