@@ -120,7 +120,8 @@ mato_add_planner_test(planner_quotas 93 planning)
 mato_add_planner_test(planner_flood 94 planning)
 # The planner fleet (several mato-cen on one domain): claims and failover. Heartbeats and claim
 # windows are timed: not beside another CPU-bound test.
-foreach(test_and_domain "planner_fleet;38" "planner_fleet_failover;39")
+# planner_fleet_forged: claims and heartbeats written by a participant that is no mato-cen.
+foreach(test_and_domain "planner_fleet;38" "planner_fleet_failover;39" "planner_fleet_forged;100")
   list(GET test_and_domain 0 name)
   list(GET test_and_domain 1 domain)
   mato_add_planner_test(${name} ${domain} "planning;fleet")

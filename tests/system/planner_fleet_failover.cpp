@@ -25,19 +25,6 @@ using ::testing::HasSubstr;
 constexpr double kPlannerTimeout = 3.0;
 constexpr double kClaimWindow = 0.3;  // mato-cen's default
 
-// Waits until a PlannerStatus heartbeat of `planner` arrives.
-bool wait_for_planner(const std::string& planner, double timeout_s) {
-  dds::Participant participant(dds::DomainConfig::from_environment());
-  dds::Reader<mato_msg_PlannerStatus> reader(participant, dds::topics::planner_status);
-  const Nanoseconds end = monotonic_ns() + to_nanoseconds(timeout_s);
-  while (monotonic_ns() < end) {
-    reader.wait_for_data(50'000'000);
-    for (auto& r : reader.take_valid(16))
-      if (r.meta.instance_alive && dds::text_of(r.data->planner) == planner) return true;
-  }
-  return false;
-}
-
 TEST(PlannerFleetFailover, AKilledPlannersPlansFinishOnTheOther) {
   const std::string timeout = std::to_string(kPlannerTimeout);
   Observer observer;

@@ -54,6 +54,19 @@ inline std::unique_ptr<ChildProcess> start_wbd(const std::string& worker) {
                                         std::vector<std::string>{"--robots", kRobots, "--worker", worker});
 }
 
+// Waits until a PlannerStatus heartbeat of `planner` arrives.
+inline bool wait_for_planner(const std::string& planner, double timeout_s) {
+  dds::Participant participant(dds::DomainConfig::from_environment());
+  dds::Reader<mato_msg_PlannerStatus> reader(participant, dds::topics::planner_status);
+  const Nanoseconds end = monotonic_ns() + to_nanoseconds(timeout_s);
+  while (monotonic_ns() < end) {
+    reader.wait_for_data(50'000'000);
+    for (auto& r : reader.take_valid(16))
+      if (r.meta.instance_alive && dds::text_of(r.data->planner) == planner) return true;
+  }
+  return false;
+}
+
 // `mato plan ... --json` to its end: exit status and the JSON line it printed.
 struct CliPlan {
   int status = -1;
