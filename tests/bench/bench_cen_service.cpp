@@ -89,6 +89,7 @@ void BM_FleetBatchOfTen(benchmark::State& state) {
     return;
   }
   next_id += 1000;
+  const Nanoseconds started = monotonic_ns();
   for (auto _ : state) {
     if (plan_batch(requests, statuses, spec, next_id, kBatch) != 0) {
       state.SkipWithError("a plan of the batch did not finish done");
@@ -96,8 +97,10 @@ void BM_FleetBatchOfTen(benchmark::State& state) {
     }
     next_id += 1000;
   }
-  state.counters["plans/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * kBatch), benchmark::Counter::kIsRate);
+  const auto plans = static_cast<double>(state.iterations() * kBatch);
+  state.counters["plans/s"] = benchmark::Counter(plans, benchmark::Counter::kIsRate);
+  // The unit. Not a kIsRate counter: Google Benchmark would print it as "plans/min=.../s".
+  state.counters["plans/min"] = 60.0 * plans / to_seconds(monotonic_ns() - started);
   for (auto& p : processes) p->send_signal(SIGTERM);
   for (auto& p : processes) p->wait_exit(10 * kSecond);
 }
