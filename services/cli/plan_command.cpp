@@ -1,8 +1,9 @@
 // `mato plan --motion FILE [--iterations N | --hierarchical] [--out plan.json] [--json] [--local]
 // [--timeout S]`: plans a motion with the planning services over DDS (or in this process with
 // --local), shows the progress, writes the trajectory and prints its Table I row. Several
-// motions (`--motion A B C`) are a batch: sent at once over DDS, waited for together, one row
-// (one JSON line) each.
+// motions (`--motion A B C`) or iteration counts (`--iterations 1 2 3`) are a batch: every
+// motion with every count, sent at once over DDS, waited for together, one row (one JSON line)
+// each.
 #include <unistd.h>
 
 #include <cstdio>
@@ -46,8 +47,9 @@ arguments or files. Ctrl-C cancels the plan on mato-cen.
 Several motions (--motion A B C, files or names, a motion may repeat) are a batch: every
 request is sent at once with its own plan id, so the mato-cen of the domain plan them side by
 side; the progress line counts them; once all have ended, one row (with --json one line on
-stdout) per motion in the order given. Exit status 0 when every plan is done. A batch runs over
-DDS only and takes neither --out nor --plan-id.)";
+stdout) per motion in the order given. Several iteration counts (--iterations 1 2 3) make a batch
+too: each motion once per count, motion by motion in the order given. Exit status 0 when every
+plan is done. A batch runs over DDS only and takes neither --out nor --plan-id.)";
 
 class PlanCommand final : public Command {
  public:
@@ -62,7 +64,9 @@ class PlanCommand final : public Command {
                    "motion spec (deploy/motions/*.yaml), or the name of one: in mato-cen's motions directory, with "
                    "--local in deploy/motions; several: a batch over DDS")
         ->required();
-    auto* iterations = app.add_option("--iterations", iterations_, "alternating CEN-WBD iterations (default: the spec's)")
+    auto* iterations = app.add_option("--iterations", iterations_,
+                                      "alternating CEN-WBD iterations (default: the spec's); several: a batch, each "
+                                      "motion once per count")
                            ->check(service::whole_number_in(1, 64));
     app.add_flag("--hierarchical", hierarchical_, "one iteration: CEN, then WBD tracking it")->excludes(iterations);
     app.add_option("--out", out_path_, "trajectory file (JSON; a CSV is written beside it)");
@@ -79,7 +83,7 @@ class PlanCommand final : public Command {
 
   int run() override {
     namespace fs = std::filesystem;
-    if (motion_paths_.size() > 1) return run_batch();
+    if (motion_paths_.size() > 1 || iterations_.size() > 1) return run_batch();
     motion_path_ = motion_paths_.front();
     if (!fs::exists(motion_path_) && !local_) return run_named();
     if (!fs::exists(motion_path_)) {  // --local NAME: the file mato-cen would plan for NAME
@@ -90,7 +94,7 @@ class PlanCommand final : public Command {
     if (robots_dir_.empty()) robots_dir_ = (fs::path(motion_path_).parent_path() / ".." / "robots").lexically_normal().string();
     motion::MotionSpec spec = motion::load_motion_spec(motion_path_, robots_dir_);
     if (hierarchical_) spec.options.consensus_iterations = 1;
-    else if (iterations_ > 0) spec.options.consensus_iterations = iterations_;
+    else if (!iterations_.empty()) spec.options.consensus_iterations = iterations_.front();
     const std::uint64_t id = plan_id_ != 0 ? plan_id_ : fresh_plan_id();
     if (!quiet_)
       std::fprintf(stderr, "mato plan: %s, %d iteration(s), %s\n", spec.name.c_str(), spec.options.consensus_iterations,
@@ -114,19 +118,25 @@ class PlanCommand final : public Command {
     const std::uint64_t id = plan_id_ != 0 ? plan_id_ : fresh_plan_id();
     dds::Sample<mato_msg_PlanRequest> request;  // duration 0, no schedule: a motion by name
     dds::assign(request->motion, motion_path_, "--motion");
-    request->options.consensus_iterations = hierarchical_ ? 1u : static_cast<std::uint32_t>(iterations_);
+    request->options.consensus_iterations = requested_iterations(iterations_.empty() ? 0 : iterations_.front());
     if (!quiet_) std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n", motion_path_.c_str(),
                               static_cast<unsigned long long>(id));
     const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .quiet = quiet_});
     return report(motion_path_, static_cast<int>(outcome.iterations.size()), outcome);
   }
 
-  // Several --motion: all sent at once, followed together, reported in order.
+  // 0: the spec's (mato-cen's file's for a motion by name).
+  std::uint32_t requested_iterations(int count) const {
+    return hierarchical_ ? 1u : static_cast<std::uint32_t>(count);
+  }
+
+  // Several --motion or --iterations: all sent at once, followed together, reported in order.
   int run_batch() {
     namespace fs = std::filesystem;
-    ensure(!local_, "--local plans one motion; a batch (several --motion) runs over DDS");
-    ensure(out_path_.empty(), "--out writes one plan; a batch (several --motion) has no --out");
+    ensure(!local_, "--local plans one motion; a batch (several --motion or --iterations) runs over DDS");
+    ensure(out_path_.empty(), "--out writes one plan; a batch (several --motion or --iterations) has no --out");
     ensure(plan_id_ == 0, "--plan-id names one plan; each plan of a batch gets a fresh id");
+    const std::vector<int> counts = iterations_.empty() ? std::vector<int>{0} : iterations_;
     struct Item {
       std::string name;
       std::optional<motion::MotionSpec> spec;  // nullopt: named for mato-cen's motions directory
@@ -135,25 +145,27 @@ class PlanCommand final : public Command {
     std::vector<Item> items;
     std::vector<plan::RemotePlan> plans;
     for (const std::string& path : motion_paths_) {
-      Item item{path, std::nullopt, robots_dir_};
-      dds::Sample<mato_msg_PlanRequest> request;
-      if (fs::exists(path)) {
-        if (item.robots_dir.empty())
-          item.robots_dir = (fs::path(path).parent_path() / ".." / "robots").lexically_normal().string();
-        item.spec = motion::load_motion_spec(path, item.robots_dir);
-        if (hierarchical_) item.spec->options.consensus_iterations = 1;
-        else if (iterations_ > 0) item.spec->options.consensus_iterations = iterations_;
-        item.name = item.spec->name;
-        request = dds::to_msg(*item.spec, 0);
-      } else {
-        ensure(motion::MotionCatalog::is_name(path), "motion file '{}' does not exist", path);
-        dds::assign(request->motion, path, "--motion");
-        request->options.consensus_iterations = hierarchical_ ? 1u : static_cast<std::uint32_t>(iterations_);
+      for (const int count : counts) {
+        Item item{path, std::nullopt, robots_dir_};
+        dds::Sample<mato_msg_PlanRequest> request;
+        if (fs::exists(path)) {
+          if (item.robots_dir.empty())
+            item.robots_dir = (fs::path(path).parent_path() / ".." / "robots").lexically_normal().string();
+          item.spec = motion::load_motion_spec(path, item.robots_dir);
+          if (hierarchical_) item.spec->options.consensus_iterations = 1;
+          else if (count > 0) item.spec->options.consensus_iterations = count;
+          item.name = item.spec->name;
+          request = dds::to_msg(*item.spec, 0);
+        } else {
+          ensure(motion::MotionCatalog::is_name(path), "motion file '{}' does not exist", path);
+          dds::assign(request->motion, path, "--motion");
+          request->options.consensus_iterations = requested_iterations(count);
+        }
+        plans.push_back({std::move(request), fresh_plan_id()});
+        items.push_back(std::move(item));
       }
-      plans.push_back({std::move(request), fresh_plan_id()});
-      items.push_back(std::move(item));
     }
-    if (!quiet_) std::fprintf(stderr, "mato plan: a batch of %zu motions over DDS\n", items.size());
+    if (!quiet_) std::fprintf(stderr, "mato plan: a batch of %zu plans over DDS\n", items.size());
     std::vector<plan::Outcome> outcomes = plan::plan_remote(plans, {.timeout_s = timeout_s_, .quiet = quiet_});
     bool all_done = true, header = true;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -194,7 +206,7 @@ class PlanCommand final : public Command {
 
   std::vector<std::string> motion_paths_;
   std::string motion_path_;  // the one of a single plan
-  int iterations_ = 0;
+  std::vector<int> iterations_;  // empty: the spec's
   bool hierarchical_ = false;
   std::string out_path_;
   bool json_ = false;

@@ -2,7 +2,8 @@
 // requests at once are each planned exactly once, by one planner (one PlanStatus writer per
 // plan id, seen on the topic, and the planner it names), each whole-body iteration is answered
 // once, and both planners take a share. A worker busy with one planner declines another's
-// reference at once. `mato plan` with several motions sends them as one batch and waits for all.
+// reference at once. `mato plan` with several motions and iteration counts sends them as one
+// batch and waits for all.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -153,9 +154,10 @@ TEST(PlannerFleet, MatoPlanSendsABatchAndWaitsForAll) {
   auto cen_b = start_cen({"--planner", "cen-b"});
   auto wbd_1 = start_wbd("wbd-1");
   auto wbd_2 = start_wbd("wbd-2");
+  // Two motions (one file twice) times two iteration counts: four plans, motion by motion.
   const std::string stand = write_stand_motion("planner_fleet_batch_stand", 1);
   ChildProcess mato(MATO_CLI_EXECUTABLE, {"plan", "--json", "--quiet", "--robots", kRobots, "--motion", stand, stand,
-                                          stand, stand});
+                                          "--iterations", "1", "2"});
   std::vector<nlohmann::json> lines;
   const Nanoseconds end = monotonic_ns() + 120 * kSecond;
   while (monotonic_ns() < end) {
@@ -164,10 +166,10 @@ TEST(PlannerFleet, MatoPlanSendsABatchAndWaitsForAll) {
     if (!line->empty() && line->front() == '{') lines.push_back(nlohmann::json::parse(*line));
   }
   EXPECT_EQ(mato.wait_exit(5 * kSecond), 0);
-  ASSERT_EQ(lines.size(), 4u) << "one JSON line per motion";
-  for (const nlohmann::json& j : lines) {
-    EXPECT_EQ(j["status"], "done") << j.dump();
-    EXPECT_EQ(j["iterations"].size(), 1u);
+  ASSERT_EQ(lines.size(), 4u) << "one JSON line per motion and iteration count";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    EXPECT_EQ(lines[i]["status"], "done") << lines[i].dump();
+    EXPECT_EQ(lines[i]["iterations"].size(), i % 2 + 1) << "line " << i;
   }
 }
 

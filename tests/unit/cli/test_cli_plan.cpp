@@ -135,10 +135,15 @@ TEST(CliPlan, BadArgumentsAreRefused) {
   const CliResult r = run_mato(args_for(broken) + " --local");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("cli_broken"));  // the error names the file
-  // A batch (several motions) runs over DDS, and writes no single --out or --plan-id.
+  // A batch (several motions or iteration counts) runs over DDS, and writes no single --out or
+  // --plan-id.
   const CliResult local_batch = run_mato(batch_args_for(motion) + " --local");
   EXPECT_EQ(local_batch.status, 2);
-  EXPECT_THAT(local_batch.err, HasSubstr("a batch (several --motion) runs over DDS"));
+  EXPECT_THAT(local_batch.err, HasSubstr("a batch (several --motion or --iterations) runs over DDS"));
+  // So are several iteration counts of one motion.
+  const CliResult local_counts = run_mato(args_for(motion) + " --iterations 1 2 --local");
+  EXPECT_EQ(local_counts.status, 2);
+  EXPECT_THAT(local_counts.err, HasSubstr("a batch (several --motion or --iterations) runs over DDS"));
   EXPECT_EQ(run_mato(batch_args_for(motion) + " --out /tmp/x.json").status, 2);
   EXPECT_EQ(run_mato(batch_args_for(motion) + " --plan-id 5").status, 2);
 }
