@@ -13,7 +13,6 @@ namespace mato::cen_service {
 namespace {
 
 constexpr std::size_t kParkedClaims = 1024;  // claims of not-yet-heard planners kept at most
-constexpr std::size_t kSenders = 4096;       // writers remembered before the cache is cleared
 
 }  // namespace
 
@@ -40,9 +39,9 @@ void Fleet::take_planners(Nanoseconds now) {
   std::lock_guard lock(mutex_);
   for (auto& r : planner_reader_.take_valid(32)) {
     if (!r.meta.instance_alive) continue;  // a planner gone is noticed by its silence
-    const std::string from = sender(planner_reader_, r.meta.publication);
+    const std::string from = senders_.participant(planner_reader_, r.meta.publication);
     if (auto why = roster_.heard(r.data.get(), from, now)) {
-      refused(*why, now);
+      refusals_.refused(*why, now);
       continue;
     }
     const std::string planner(dds::text_of(r.data->planner));
@@ -50,10 +49,10 @@ void Fleet::take_planners(Nanoseconds now) {
     const ParkedClaims::Released released = parked_.release(planner, from);
     for (const auto& [id, claim] : released.claims) ledger_.record(id, planner, claim);
     if (released.refused > 0)
-      refused(fmt::format("{} PlanClaims naming mato-cen '{}' came from another participant than its heartbeat: "
-                          "refused",
-                          released.refused, planner),
-              now);
+      refusals_.refused(fmt::format("{} PlanClaims naming mato-cen '{}' came from another participant than its "
+                                    "heartbeat: refused",
+                                    released.refused, planner),
+                        now);
   }
 }
 
@@ -65,7 +64,7 @@ void Fleet::take_claims(Nanoseconds now) {
     if (!r.meta.instance_alive) continue;
     const mato_msg_PlanClaim& msg = r.data.get();
     const std::string planner(dds::text_of(msg.planner));
-    const std::string from = sender(claim_reader_, r.meta.publication);
+    const std::string from = senders_.participant(claim_reader_, r.meta.publication);
     const Claim claim{msg.attempt, msg.state, msg.able, msg.load};
     switch (roster_.claim_source(planner, from)) {
       case PlannerRoster::Source::Verified:
@@ -75,41 +74,19 @@ void Fleet::take_claims(Nanoseconds now) {
         break;
       case PlannerRoster::Source::Unbound:
         if (!parked_.park(msg.plan_id, planner, from, claim, now))
-          refused(fmt::format("a PlanClaim on plan {} naming mato-cen '{}', which has sent no heartbeat: refused, {} "
-                              "such claims wait already",
-                              msg.plan_id, planner, kParkedClaims),
-                  now);
+          refusals_.refused(fmt::format("a PlanClaim on plan {} naming mato-cen '{}', which has sent no heartbeat: "
+                                        "refused, {} such claims wait already",
+                                        msg.plan_id, planner, kParkedClaims),
+                            now);
         break;
       case PlannerRoster::Source::Forged:
-        refused(fmt::format("a PlanClaim on plan {} naming mato-cen '{}' from participant {}, which does not "
-                            "heartbeat that planner: refused",
-                            msg.plan_id, planner, short_guid(from)),
-                now);
+        refusals_.refused(fmt::format("a PlanClaim on plan {} naming mato-cen '{}' from participant {}, which does "
+                                      "not heartbeat that planner: refused",
+                                      msg.plan_id, planner, short_guid(from)),
+                          now);
         break;
     }
   }
-}
-
-std::string Fleet::sender(const dds::ReaderBase& reader, dds_instance_handle_t publication) {
-  if (auto it = senders_.find(publication); it != senders_.end()) return it->second;
-  const std::optional<std::string> participant = dds::writer_participant(reader, publication);
-  if (!participant) return "";
-  if (senders_.size() >= kSenders) senders_.clear();
-  senders_.emplace(publication, *participant);
-  return *participant;
-}
-
-void Fleet::refused(const std::string& why, Nanoseconds now) {
-  if (now < next_refusal_log_) {
-    ++refusals_unlogged_;
-    return;
-  }
-  if (refusals_unlogged_ > 0)
-    spdlog::warn("mato-cen: {} (and {} more fleet samples refused since the last such line)", why, refusals_unlogged_);
-  else
-    spdlog::warn("mato-cen: {}", why);
-  refusals_unlogged_ = 0;
-  next_refusal_log_ = now + 1'000'000'000;
 }
 
 void Fleet::write(std::uint64_t plan_id, const Claim& claim) {
@@ -146,10 +123,10 @@ Fleet::Decisions Fleet::tick(Nanoseconds now, const std::vector<std::pair<std::u
   std::lock_guard lock(mutex_);
   Decisions d;
   for (const ParkedClaims::Expired& e : parked_.expire(now))
-    refused(fmt::format("{} PlanClaims naming mato-cen '{}' (participant {}), which sent no heartbeat within {:.1f} s: "
-                        "dropped",
-                        e.count, e.planner, short_guid(e.participant), to_seconds(timeout_)),
-            now);
+    refusals_.refused(fmt::format("{} PlanClaims naming mato-cen '{}' (participant {}), which sent no heartbeat "
+                                  "within {:.1f} s: dropped",
+                                  e.count, e.planner, short_guid(e.participant), to_seconds(timeout_)),
+                      now);
   if (now < listen_until_) return d;
   const auto alive = [&](const std::string& planner) { return roster_.alive(planner, now); };
   auto load = static_cast<std::uint32_t>(owned.size());
@@ -200,7 +177,7 @@ Fleet::Decisions Fleet::tick(Nanoseconds now, const std::vector<std::pair<std::u
     }
     // Every claimant of the latest attempt is dead or withdrew: the plan moves.
     if (*latest >= dds::kMaxPlanAttempt) {  // the others would refuse the claim
-      refused(fmt::format("plan {} has moved {} times: not moved again", id, *latest), now);
+      refusals_.refused(fmt::format("plan {} has moved {} times: not moved again", id, *latest), now);
       continue;
     }
     const std::uint32_t attempt = *latest + 1;

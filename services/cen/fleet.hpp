@@ -31,6 +31,8 @@
 #include "mato/dds/dds.hpp"
 #include "parked_claims.hpp"
 #include "planner_roster.hpp"
+#include "refusal_log.hpp"
+#include "sender_cache.hpp"
 
 namespace mato::cen_service {
 
@@ -78,10 +80,6 @@ class Fleet {
   void bid(std::uint64_t plan_id, std::uint32_t attempt, bool able, std::uint32_t load, std::string note,
            Nanoseconds now);
   std::string move_note(std::uint64_t plan_id, std::uint32_t attempt, Nanoseconds now) const;
-  // The participant GUID of a matched writer ("" once it has left), remembered per writer so
-  // that a writer's last samples, taken after it left, are still placed (mutex_ held).
-  std::string sender(const dds::ReaderBase& reader, dds_instance_handle_t publication);
-  void refused(const std::string& why, Nanoseconds now);  // mutex_ held
 
   std::string name_;
   Nanoseconds window_;
@@ -101,9 +99,8 @@ class Fleet {
   PlannerRoster roster_;
   ParkedClaims parked_;
   ClaimLedger ledger_;
-  std::map<dds_instance_handle_t, std::string> senders_;  // writer -> its participant
-  Nanoseconds next_refusal_log_ = 0;
-  std::uint64_t refusals_unlogged_ = 0;
+  SenderCache senders_;
+  RefusalLog refusals_;
   std::map<std::uint64_t, Claim> mine_;       // this planner's latest claim on each plan
   std::map<std::uint64_t, Pending> pending_;  // bids not yet compared
 };
