@@ -281,14 +281,30 @@ void CenService::take_cancels() {
 
 void CenService::take_workers() {
   const Nanoseconds now = monotonic_ns();
-  for (auto& r : worker_reader_.take_valid(32))
-    if (r.meta.instance_alive) workers_.heard(r.data.get(), now);
+  for (auto& r : worker_reader_.take_valid(32)) {
+    if (!r.meta.instance_alive) continue;
+    const std::string from = senders_.participant(worker_reader_, r.meta.publication);
+    if (auto why = workers_.heard(r.data.get(), from, now)) refusals_.refused(*why, now);
+  }
 }
 
 void CenService::take_answers() {
+  const Nanoseconds now = monotonic_ns();
   for (auto& r : answer_reader_.take(8)) {
     if (!r.meta.instance_alive) continue;
     const mato_msg_WholeBodyReference& msg = r.data.get();
+    // Only the worker's own participant may answer in its name: anyone else could end a plan's
+    // iteration, or hand mato-cen a trajectory of its making, on an unsecured domain.
+    const std::string worker =
+        std::memchr(msg.worker, '\0', sizeof msg.worker) ? std::string(dds::text_of(msg.worker)) : "";
+    const std::string from = senders_.participant(answer_reader_, r.meta.publication);
+    if (!workers_.speaks_for(worker, from)) {
+      refusals_.refused(fmt::format("a whole-body answer to plan {} iteration {} naming mato-wbd '{}' from participant "
+                                    "{}, which does not heartbeat that worker: refused",
+                                    msg.plan_id, msg.iteration, worker, short_guid(from)),
+                        now);
+      continue;
+    }
     try {
       answers_.post(dds::from_msg(msg));
     } catch (const std::exception& e) {  // a bad answer fails its iteration rather than hang it

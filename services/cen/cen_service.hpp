@@ -22,6 +22,8 @@
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/dds.hpp"
 #include "plan_book.hpp"
+#include "refusal_log.hpp"
+#include "sender_cache.hpp"
 #include "motion_catalog.hpp"
 #include "robot_catalog.hpp"
 #include "status_board.hpp"
@@ -74,6 +76,8 @@ class CenService {
   PlanBook book_;
   WorkerRoster workers_;
   AnswerBox answers_;
+  SenderCache senders_;   // DDS thread: worker heartbeats and answers
+  RefusalLog refusals_;   // DDS thread
   std::mutex finished_mutex_;
   std::deque<std::uint64_t> finished_;  // plans whose status (and trajectory) is published, oldest first
 

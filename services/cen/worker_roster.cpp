@@ -3,16 +3,41 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "mato/dds/sample.hpp"
+#include "planner_roster.hpp"
 #include "rendezvous.hpp"
 
 namespace mato::cen_service {
 
-void WorkerRoster::heard(const mato_msg_WorkerStatus& status, Nanoseconds now) {
+std::optional<std::string> WorkerRoster::heard(const mato_msg_WorkerStatus& status, const std::string& participant,
+                                               Nanoseconds now) {
   std::lock_guard lock(mutex_);
-  Worker& w = workers_[std::string(dds::text_of(status.worker))];
+  const std::string name(dds::text_of(status.worker));
+  if (participant.empty())
+    return fmt::format("a WorkerStatus naming '{}' from a writer that has left: refused (its sender is unknown)", name);
+  auto it = workers_.find(name);
+  if (it == workers_.end()) {
+    if (workers_.size() >= kMaxWorkers)
+      std::erase_if(workers_, [&](const auto& entry) { return now - entry.second.last_heard > 10 * timeout_; });
+    if (workers_.size() >= kMaxWorkers)
+      return fmt::format("a WorkerStatus naming '{}': refused, {} workers are known already", name, kMaxWorkers);
+    it = workers_.emplace(name, Worker{}).first;
+  } else if (it->second.participant != participant && alive(it->second, now)) {
+    return fmt::format("a WorkerStatus naming '{}' from participant {}: refused, participant {} heartbeats that "
+                       "worker",
+                       name, short_guid(participant), short_guid(it->second.participant));
+  }
+  Worker& w = it->second;
+  w.participant = participant;
   w.state = status.state;
   w.last_heard = now;
   w.solved = status.solved;
+  return std::nullopt;
+}
+
+bool WorkerRoster::speaks_for(const std::string& worker, const std::string& participant) const {
+  std::lock_guard lock(mutex_);
+  auto it = workers_.find(worker);
+  return it != workers_.end() && !participant.empty() && it->second.participant == participant;
 }
 
 std::optional<std::string> WorkerRoster::pick(const std::string& preferred, std::uint64_t plan_id,

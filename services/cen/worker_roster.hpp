@@ -5,6 +5,10 @@
 // the plan's previous iteration when it can (it holds the warm start), else the idle worker
 // ranked first for the plan by rendezvous score (so that planners sharing the workers tend to
 // pick different ones for different plans).
+// A worker's name is bound to the DDS participant that heartbeats it (as a planner's is,
+// planner_roster.hpp): while that participant is alive, a WorkerStatus naming the worker from
+// another is refused, and mato-cen takes whole-body answers naming it only from that one, so
+// that nobody else on an unsecured domain can answer (end or fill) a plan's iteration.
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -18,9 +22,17 @@ namespace mato::cen_service {
 
 class WorkerRoster {
  public:
+  // Names kept at most; beyond it, workers silent for ten timeouts are forgotten first.
+  static constexpr std::size_t kMaxWorkers = 256;
+
   explicit WorkerRoster(Nanoseconds timeout) : timeout_(timeout) {}
 
-  void heard(const mato_msg_WorkerStatus& status, Nanoseconds now);
+  // A heartbeat from `participant` ("" when its writer has left): nullopt when taken, else why
+  // it was refused (one sentence for the log).
+  std::optional<std::string> heard(const mato_msg_WorkerStatus& status, const std::string& participant,
+                                   Nanoseconds now);
+  // Whether `participant` is the one that heartbeats `worker` (its answers count only then).
+  bool speaks_for(const std::string& worker, const std::string& participant) const;
   // An alive idle worker for plan `plan_id` (`preferred` if it is one), or nullopt.
   std::optional<std::string> pick(const std::string& preferred, std::uint64_t plan_id, Nanoseconds now) const;
   // The worker declined work (it serves another planner): busy until it next says otherwise.
@@ -35,6 +47,7 @@ class WorkerRoster {
     mato_msg_WorkerState state = mato_msg_WORKER_IDLE;
     Nanoseconds last_heard = 0;
     std::uint32_t solved = 0;
+    std::string participant;
   };
   bool alive(const Worker& w, Nanoseconds now) const {
     return w.state != mato_msg_WORKER_STOPPING && now - w.last_heard <= timeout_;

@@ -2,7 +2,8 @@
 // samples): a participant that is no mato-cen writes PlanClaims and PlannerStatus heartbeats
 // naming the two real planners and a planner that does not exist, before and during the plans.
 // None of it moves a plan: six requests are each planned once, in attempt 0, by one of the two
-// real planners, and the forger's writer never shows up on PlanStatus.
+// real planners, and the forger's writer never shows up on PlanStatus. A whole-body answer in a
+// worker's name from that participant does not end the iteration the worker is solving.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,6 +97,36 @@ TEST(PlannerFleetForged, ForgedClaimsAndHeartbeatsMoveNoPlan) {
     EXPECT_EQ(observer.planners(id).size(), 1u) << "plan " << id << " names more than one planner";
   }
   std::printf("six plans done in %.1f s beside the forged samples; plan 505 on %s\n", wall_s, owner.c_str());
+}
+
+TEST(PlannerFleetForged, AWholeBodyAnswerInAWorkersNameFromElsewhereIsRefused) {
+  Observer observer;
+  auto cen = start_cen({"--planner", "cen-a"});
+  auto wbd = start_wbd("wbd-1");
+  motion::MotionSpec trot = load(kDeploy + "/motions/trot.yaml");  // a whole-body solve of seconds
+  trot.options.consensus_iterations = 1;
+  observer.request(trot, 601);
+  const auto solving = observer.wait(
+      601, [](const mato_msg_PlanStatus& s) { return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0]; }, 120);
+  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY) << "the plan never reached its WBD solve";
+
+  // Well-formed, addressed exactly as wbd-1's answer will be: only its sender is wrong.
+  dds::Participant participant(dds::DomainConfig::from_environment());
+  dds::Writer<mato_msg_WholeBodyReference> writer(participant, dds::topics::wholebody_reference);
+  ASSERT_TRUE(writer.wait_for_readers(1, 10 * kSecond));
+  dds::Sample<mato_msg_WholeBodyReference> answer;
+  answer->plan_id = 601;
+  answer->iteration = solving->iteration;
+  answer->attempt = solving->attempt;
+  dds::assign(answer->worker, "wbd-1");
+  answer->usable = false;
+  dds::assign(answer->reason, "iteration 1: forged: the whole-body solve failed");
+  writer.publish(answer);
+
+  const auto done = observer.wait_terminal(601, 120);
+  ASSERT_TRUE(done && Observer::terminal(done->state)) << "plan 601 did not finish";
+  EXPECT_EQ(done->state, mato_msg_PLAN_NOT_CONVERGED) << Observer::error(*done);
+  std::printf("plan 601 ended in %.1f s beside the forged answer\n", done->elapsed_s);
 }
 
 }  // namespace

@@ -7,6 +7,6 @@ mato_add_test(test_cen_claim_ledger LABEL planning SOURCES test_claim_ledger.cpp
 mato_add_test(test_cen_config LABEL planning SOURCES test_cen_config.cpp DEPS mato_cen_service)
 # Quotas: request limits, a client's share of the queue, the config's ranges (pure logic).
 mato_add_test(test_cen_quotas LABEL planning SOURCES test_quotas.cpp DEPS mato_cen_service)
-# Who may speak for a planner of the fleet: names bound to their heartbeat's participant,
+# Who may speak for a planner or a worker: names bound to their heartbeat's participant,
 # claims of planners not heard yet parked (pure logic).
 mato_add_test(test_cen_fleet_senders LABEL planning SOURCES test_fleet_senders.cpp DEPS mato_cen_service)

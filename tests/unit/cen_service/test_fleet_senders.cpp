@@ -1,7 +1,8 @@
-// Who may speak for a planner of the fleet (planner_roster.hpp, parked_claims.hpp): a name is
-// bound to the participant that heartbeats it; heartbeats and claims naming it from another
-// participant are refused while that one is alive; claims of a planner not heard yet wait for
-// its heartbeat, bounded in number and age. Pure logic: no DDS.
+// Who may speak for a planner of the fleet or a worker (planner_roster.hpp, parked_claims.hpp,
+// worker_roster.hpp): a name is bound to the participant that heartbeats it; heartbeats, claims
+// and whole-body answers naming it from another participant are refused while that one is
+// alive; claims of a planner not heard yet wait for its heartbeat, bounded in number and age.
+// Pure logic: no DDS.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -11,6 +12,7 @@
 #include "mato/dds/sample.hpp"
 #include "parked_claims.hpp"
 #include "planner_roster.hpp"
+#include "worker_roster.hpp"
 
 namespace mato::cen_service {
 namespace {
@@ -137,6 +139,50 @@ TEST(ParkedClaims, ClaimsOfANameThatNeverHeartbeatsExpireAndAreBounded) {
   EXPECT_EQ(expired[0].count, 2u);
   EXPECT_EQ(parked.size(), 1u);
   EXPECT_TRUE(parked.park(4, "cen-ghost", kRogue, owned(), kTimeout + 3)) << "room again";
+}
+
+mato_msg_WorkerStatus worker(const std::string& name, mato_msg_WorkerState state = mato_msg_WORKER_IDLE) {
+  mato_msg_WorkerStatus s{};
+  dds::assign(s.worker, name);
+  s.state = state;
+  s.heartbeat_period_s = 0.5;
+  return s;
+}
+
+TEST(WorkerRoster, OnlyTheParticipantThatHeartbeatsAWorkerAnswersForIt) {
+  WorkerRoster roster(kTimeout);
+  EXPECT_FALSE(roster.speaks_for("wbd-1", kB)) << "never heard";
+  ASSERT_EQ(roster.heard(worker("wbd-1"), kB, 1), std::nullopt);
+  EXPECT_TRUE(roster.speaks_for("wbd-1", kB));
+  EXPECT_FALSE(roster.speaks_for("wbd-1", kRogue));
+  EXPECT_FALSE(roster.speaks_for("wbd-1", ""));
+
+  // A forged "wbd-1 is stopping" is refused: the worker stays alive and idle.
+  const auto why = roster.heard(worker("wbd-1", mato_msg_WORKER_STOPPING), kRogue, 2);
+  ASSERT_TRUE(why);
+  EXPECT_THAT(*why, HasSubstr("naming 'wbd-1' from participant cccccccccccccccc...: refused, participant "
+                              "bbbbbbbbbbbbbbbb... heartbeats that worker"));
+  EXPECT_EQ(roster.dead("wbd-1", 3), std::nullopt);
+  EXPECT_EQ(roster.pick("", 7, 3), "wbd-1");
+
+  // Once it went silent a new process may take the name (a restarted worker).
+  EXPECT_EQ(roster.heard(worker("wbd-1"), kRogue, kTimeout + 2), std::nullopt);
+  EXPECT_TRUE(roster.speaks_for("wbd-1", kRogue));
+  EXPECT_FALSE(roster.speaks_for("wbd-1", kB));
+  EXPECT_TRUE(roster.heard(worker("wbd-2"), "", 1)) << "a sender that has left is not bound";
+}
+
+TEST(WorkerRoster, ManyNamesAreBounded) {
+  WorkerRoster roster(kTimeout);
+  for (std::size_t i = 0; i < WorkerRoster::kMaxWorkers; ++i) {
+    const std::string n = std::to_string(i);
+    ASSERT_EQ(roster.heard(worker(std::string("w").append(n)), std::string(kB).append(n), 0), std::nullopt);
+  }
+  const auto full = roster.heard(worker("one-more"), kRogue, 1);
+  ASSERT_TRUE(full);
+  EXPECT_THAT(*full, HasSubstr("256 workers are known already"));
+  EXPECT_EQ(roster.heard(worker("one-more"), kRogue, 10 * kTimeout + 1), std::nullopt);
+  EXPECT_EQ(roster.alive_count(10 * kTimeout + 2), 1);
 }
 
 }  // namespace

@@ -43,6 +43,9 @@ consensus::CenStep cen_step() {
   return step;
 }
 
+// The workers here are heartbeats handed to the roster, not DDS peers: any participant GUID.
+const std::string kWorkerParticipant = "0123456789abcdef0123456789abcdef";
+
 mato_msg_WorkerStatus idle_worker(const char* name) {
   mato_msg_WorkerStatus s{};
   dds::assign(s.worker, name);
@@ -124,7 +127,7 @@ TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForAWorker) {
 }
 
 TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForTheAnswer) {
-  workers_.heard(idle_worker("busy-wbd"), monotonic_ns());
+  workers_.heard(idle_worker("busy-wbd"), kWorkerParticipant, monotonic_ns());
   const auto [out, seconds] = solve_cancelled_after(std::chrono::milliseconds(300));
   EXPECT_TRUE(out.cancelled);
   EXPECT_FALSE(out.returned);
@@ -136,7 +139,7 @@ TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForTheAnswer) {
 // to a plan whose cancel flag is set ends the solve as cancelled, not as a failure. (The flag is
 // set before the solve so that the answer, not the wait's own check, decides.)
 TEST_F(RemoteWholeBodyTest, AnUnusableAnswerToACancelledPlanIsTheCancel) {
-  workers_.heard(idle_worker("stopped-wbd"), monotonic_ns());
+  workers_.heard(idle_worker("stopped-wbd"), kWorkerParticipant, monotonic_ns());
   *job_.cancel = true;
   RemoteWholeBody remote = level();
   std::thread worker([&] {
@@ -161,7 +164,7 @@ TEST_F(RemoteWholeBodyTest, AnUnusableAnswerToACancelledPlanIsTheCancel) {
 
 TEST_F(RemoteWholeBodyTest, AWorkerThatGoesSilentFailsTheSolveNamingIt) {
   WorkerRoster short_lived(to_nanoseconds(0.3));
-  short_lived.heard(idle_worker("quiet-wbd"), monotonic_ns());
+  short_lived.heard(idle_worker("quiet-wbd"), kWorkerParticipant, monotonic_ns());
   RemoteWholeBody remote(job_, config_, short_lived, answers_, writer_, [](const std::string&) {});
   const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   EXPECT_FALSE(out.returned);
@@ -171,7 +174,7 @@ TEST_F(RemoteWholeBodyTest, AWorkerThatGoesSilentFailsTheSolveNamingIt) {
 
 TEST_F(RemoteWholeBodyTest, NoAnswerInTimeFailsTheSolve) {
   config_.wbd_timeout = 0.3;
-  workers_.heard(idle_worker("slow-wbd"), monotonic_ns());
+  workers_.heard(idle_worker("slow-wbd"), kWorkerParticipant, monotonic_ns());
   RemoteWholeBody remote = level();
   const consensus::WholeBodyOutcome out = remote.solve({2, false}, cen_step());
   EXPECT_FALSE(out.returned);
@@ -180,7 +183,7 @@ TEST_F(RemoteWholeBodyTest, NoAnswerInTimeFailsTheSolve) {
 }
 
 TEST_F(RemoteWholeBodyTest, TheAnswerComesBackAndTheReferencesAreDisposedOf) {
-  workers_.heard(idle_worker("good-wbd"), monotonic_ns());
+  workers_.heard(idle_worker("good-wbd"), kWorkerParticipant, monotonic_ns());
   RemoteWholeBody remote = level();
   std::optional<dds::CentroidalWork> sent;
   std::thread worker([&] {
