@@ -15,7 +15,7 @@ target_sources(mato PRIVATE subprocess.cpp campaign_flight.cpp campaign_table.cp
 target_sources(mato PRIVATE estop_command.cpp arm_command.cpp status_command.cpp status_lines.cpp)
 # mato view: 3D replays in the browser. three.js is Debian's libjs-three, copied next to the
 # viewer's own scripts into <build>/share/mato/web (installed as share/mato/web).
-target_sources(mato PRIVATE robot_visuals.cpp sim_log_forces.cpp view_tracks.cpp view_scene.cpp view_build.cpp
+target_sources(mato PRIVATE robot_visuals.cpp view_tracks.cpp view_scene.cpp view_build.cpp
                view_page.cpp view_command.cpp)
 target_link_libraries(mato PRIVATE mato::centroidal mato_urdfdom)
 find_file(MATO_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)

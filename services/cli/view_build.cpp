@@ -38,7 +38,7 @@ ViewScene build_view_scene(const ViewInputs& in) {
   if (in.flight) {
     const report::FlightLog log = report::load_flight_log(in.flight->log_path, robot.model);
     const FlightWindow window{in.flight->plan_start_s, -in.lead_s, plan.duration() + in.tail_s, 0.01};
-    scene.tracks.push_back(flight_track(log, load_foot_forces(in.flight->log_path), robot, window, in.flight->log_path));
+    scene.tracks.push_back(flight_track(log, robot, window, in.flight->log_path));
     scene.title += ", flight " + (in.flight->label.empty() ? fs::path(in.flight->log_path).filename().string()
                                                            : in.flight->label);
   }

@@ -72,14 +72,14 @@ ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, 
   return track;
 }
 
-ViewTrack flight_track(const report::FlightLog& log, const std::vector<ForceSample>& forces, const model::Robot& robot,
-                       const FlightWindow& window, const std::string& source) {
+ViewTrack flight_track(const report::FlightLog& log, const model::Robot& robot, const FlightWindow& window,
+                       const std::string& source) {
   ensure(!log.samples.empty(), "sim log '{}' has no samples", source);
   ensure(window.step > 0.0 && window.to >= window.from, "flight window [{}, {}] step {} is empty", window.from,
          window.to, window.step);
   Poser poser(robot);
   ViewTrack track{"flight", source, {}, ""};
-  std::size_t i = 0, j = 0;
+  std::size_t i = 0;
   const int count = static_cast<int>(std::floor((window.to - window.from) / window.step + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {
     const double sim_time = window.plan_start_s + window.from + k * window.step;
@@ -89,8 +89,7 @@ ViewTrack flight_track(const report::FlightLog& log, const std::vector<ForceSamp
     const report::FlightSample& s = log.samples[i];
     ViewFrame f = poser.pose(s.time - window.plan_start_s, s.q);
     f.contacts = s.contacts;
-    while (j < forces.size() && forces[j].time < s.time) ++j;
-    if (j < forces.size() && forces[j].time == s.time) f.forces = forces[j].forces;
+    f.forces = s.forces;
     track.frames.push_back(std::move(f));
   }
   ensure(!track.frames.empty(), "sim log '{}' has no sample in the view's window (sim time {} to {} s)", source,

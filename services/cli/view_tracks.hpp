@@ -9,7 +9,6 @@
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/trajectory.hpp"
 #include "mato/report/flight_log.hpp"
-#include "sim_log_forces.hpp"
 
 namespace mato::cli {
 
@@ -50,7 +49,7 @@ struct FlightWindow {
   double plan_start_s = 0.0;  // sim time of the plan's start
   double from = 0.0, to = 0.0, step = 0.01;
 };
-ViewTrack flight_track(const report::FlightLog& log, const std::vector<ForceSample>& forces, const model::Robot& robot,
+ViewTrack flight_track(const report::FlightLog& log, const model::Robot& robot,
                        const FlightWindow& window, const std::string& source);
 
 }  // namespace mato::cli

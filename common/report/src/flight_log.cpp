@@ -68,6 +68,14 @@ FlightLog load_flight_log(const std::string& path, const model::Model& model) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     contact_columns[static_cast<std::size_t>(leg)] = columns.at("contact_" + std::string(motion::leg_name(leg)));
   }
+  const bool has_forces = columns.has("force_FR_x");
+  std::array<std::array<std::size_t, 3>, kNumLegs> force_columns{};
+  for (int leg = 0; leg < kNumLegs && has_forces; ++leg) {
+    for (int axis = 0; axis < 3; ++axis) {
+      force_columns[static_cast<std::size_t>(leg)][static_cast<std::size_t>(axis)] =
+          columns.at("force_" + std::string(motion::leg_name(leg)) + "_" + "xyz"[axis]);
+    }
+  }
   const bool has_body_contact = columns.has("body_contact");
   const std::size_t body_contact_column = has_body_contact ? columns.at("body_contact") : 0;
 
@@ -93,6 +101,11 @@ FlightLog load_flight_log(const std::string& path, const model::Model& model) {
     for (const Source& src : v_sources) s.v[src.index] = number(src.column);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       s.contacts[static_cast<std::size_t>(leg)] = number(contact_columns[static_cast<std::size_t>(leg)]) != 0.0;
+    }
+    for (int leg = 0; leg < kNumLegs && has_forces; ++leg) {
+      for (int axis = 0; axis < 3; ++axis) {
+        s.forces(axis, leg) = number(force_columns[static_cast<std::size_t>(leg)][static_cast<std::size_t>(axis)]);
+      }
     }
     s.body_contact = has_body_contact && number(body_contact_column) != 0.0;
     ensure(log.samples.empty() || s.time >= log.samples.back().time, "sim log '{}' line {}: time {} before {}", path,

@@ -35,6 +35,7 @@ TEST(FlightLog, ReadsBackWhatTheSimulatorWrote) {
       s.v = VecX::Random(model.nv);
       s.tau = VecX::Zero(model.num_joints());
       s.foot_contact = {k % 2 == 0, true, false, k == 3};
+      s.foot_force = Eigen::Matrix<double, 3, kNumLegs>::Random() * 100.0;
       s.body_contact = k == 4;
       log.write(s, command);
       written.push_back(s);
@@ -47,6 +48,7 @@ TEST(FlightLog, ReadsBackWhatTheSimulatorWrote) {
     EXPECT_EQ(VecX(read.samples[k].q), written[k].q) << "sample " << k;  // %.17g is exact
     EXPECT_EQ(VecX(read.samples[k].v), written[k].v) << "sample " << k;
     EXPECT_EQ(read.samples[k].contacts, written[k].foot_contact);
+    EXPECT_TRUE(read.samples[k].forces == written[k].foot_force) << "sample " << k;
     EXPECT_EQ(read.samples[k].body_contact, written[k].body_contact);
   }
   std::remove(path.c_str());
