@@ -16,6 +16,40 @@ void check_stats(Validator& v, const mato_msg_SolveStats& stats) {
   v.terminated("message", stats.message);
 }
 
+// Ranges of a consensus reference, far outside any plan of a legged robot and far inside what
+// breaks a solver: a reference that passes them is a plan, one that fails them is an error or
+// an attack (a 1e300 m foothold would reach Ipopt or FDDP as a number).
+constexpr double kMaxPosition = 1e4;         // m (the robot's state bounds: 10 km from the origin)
+constexpr double kMaxLinearMomentum = 1e4;   // kg m/s (100 kg at 100 m/s)
+constexpr double kMaxAngularMomentum = 1e4;  // kg m^2/s
+constexpr double kMaxForce = 1e5;            // N per foot
+constexpr double kMaxInertia = 1e4;          // kg m^2 per entry
+constexpr double kMaxSpeed = 1e2;            // m/s of the base
+constexpr double kMaxTurnRate = 1e3;         // rad/s of the base or a joint
+constexpr double kMaxJointAngle = 1e2;       // rad (unwrapped joints stay within a few turns)
+constexpr double kMaxTorque = 1e4;           // N m
+
+void check_vec3s_bounded(Validator& v, std::string_view name, const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS],
+                         double limit) {
+  for (std::size_t leg = 0; leg < mato_msg_NUM_LEGS && v.ok(); ++leg) {
+    auto scope = v.element(name, leg);
+    v.bounded("", values[leg], limit);
+  }
+}
+
+void check_centroidal_ranges(Validator& v, const mato_msg_Vec3& com, const mato_msg_Vec3& linear_momentum,
+                             const mato_msg_Vec3& angular_momentum, const mato_msg_Vec3 (&feet)[mato_msg_NUM_LEGS],
+                             const mato_msg_Vec3 (&forces)[mato_msg_NUM_LEGS], const mato_msg_Mat3& inertia,
+                             std::string_view inertia_name) {
+  v.bounded("com", com, kMaxPosition);
+  v.bounded("linear_momentum", linear_momentum, kMaxLinearMomentum);
+  v.bounded("angular_momentum", angular_momentum, kMaxAngularMomentum);
+  check_vec3s_bounded(v, "foot_position", feet, kMaxPosition);
+  check_vec3s_bounded(v, "contact_force", forces, kMaxForce);
+  detail::check_symmetric(v, inertia_name, inertia);
+  v.bounded(inertia_name, inertia, kMaxInertia);
+}
+
 template <typename Msg>
 void check_reference_header(Validator& v, const Msg& msg) {
   detail::check_header(v, msg.header);
@@ -36,12 +70,8 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
   for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
     auto scope = v.element("knots", i);
     const mato_msg_CentroidalKnot& k = msg.knots._buffer[i];
-    v.finite("com", k.com);
-    v.finite("linear_momentum", k.linear_momentum);
-    v.finite("angular_momentum", k.angular_momentum);
-    detail::check_vec3s(v, "foot_position", k.foot_position);
-    detail::check_vec3s(v, "contact_force", k.contact_force);
-    detail::check_symmetric(v, "ellipsoid_inertia", k.ellipsoid_inertia);
+    check_centroidal_ranges(v, k.com, k.linear_momentum, k.angular_momentum, k.foot_position, k.contact_force,
+                            k.ellipsoid_inertia, "ellipsoid_inertia");
     v.finite("orientation", k.orientation);  // unit norm: checked by the conversion
   }
   return std::move(v).result();
@@ -56,15 +86,23 @@ std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg) {
   for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
     auto scope = v.element("knots", i);
     const mato_msg_WholeBodyKnot& k = msg.knots._buffer[i];
-    v.finite("com", k.com);
-    v.finite("linear_momentum", k.linear_momentum);
-    v.finite("angular_momentum", k.angular_momentum);
-    detail::check_vec3s(v, "foot_position", k.foot_position);
-    detail::check_symmetric(v, "crb_inertia", k.crb_inertia);
+    check_centroidal_ranges(v, k.com, k.linear_momentum, k.angular_momentum, k.foot_position, k.contact_force,
+                            k.crb_inertia, "crb_inertia");
     detail::check_base(v, k.base);
+    if (v.ok()) {
+      auto base = v.field("base");
+      v.bounded("position", k.base.position, kMaxPosition);
+      v.bounded("linear_velocity", k.base.linear_velocity, kMaxSpeed);
+      v.bounded("angular_velocity", k.base.angular_velocity, kMaxTurnRate);
+    }
     detail::check_joints(v, k.joints);
-    detail::check_vec3s(v, "foothold", k.foothold);
-    detail::check_vec3s(v, "contact_force", k.contact_force);
+    if (v.ok()) {
+      auto joints = v.field("joints");
+      v.bounded("position", k.joints.position, kMaxJointAngle);
+      v.bounded("velocity", k.joints.velocity, kMaxTurnRate);
+      v.bounded("effort", k.joints.effort, kMaxTorque);
+    }
+    check_vec3s_bounded(v, "foothold", k.foothold, kMaxPosition);
   }
   return std::move(v).result();
 }

@@ -77,6 +77,17 @@ class Validator {
     finite(name, value);
     if (ok() && !(value > 0.0)) fail(name, "= {} must be positive", value);
   }
+  // Every entry finite and |x| <= limit.
+  template <std::size_t N>
+  void bounded(std::string_view name, const double (&values)[N], double limit) {
+    finite(name, values);
+    for (std::size_t i = 0; i < N && ok(); ++i) {
+      if (std::abs(values[i]) > limit) {
+        auto scope = element(name, i);
+        fail("", "= {} is beyond +-{}", values[i], limit);
+      }
+    }
+  }
   void in_range(std::string_view name, double value, double lo, double hi) {
     finite(name, value);
     if (ok() && (value < lo || value > hi)) fail(name, "= {} is outside [{}, {}]", value, lo, hi);

@@ -228,6 +228,38 @@ TEST(Validate, ChecksConsensusReferences) {
             "WholeBodyReference.knots[0].crb_inertia has a negative diagonal entry (0, 0) = -0.1");
 }
 
+// Finite but absurd: each range names the field, the element and the bound.
+TEST(Validate, ConsensusReferencesOutsideTheirRanges) {
+  Sample<mato_msg_CentroidalReference> cen;
+  cen->iteration = 1;
+  resize(cen->knots, 2);
+  cen->knots._buffer[1].time_ns = 10;
+  cen->knots._buffer[1].foot_position[2][0] = 1e300;
+  EXPECT_EQ(validate(cen.get()), "CentroidalReference.knots[1].foot_position[2][0] = 1e+300 is beyond +-10000");
+  cen->knots._buffer[1].foot_position[2][0] = 9999.0;  // inside
+  cen->knots._buffer[0].contact_force[3][2] = 2e5;
+  EXPECT_EQ(validate(cen.get()), "CentroidalReference.knots[0].contact_force[3][2] = 200000 is beyond +-100000");
+  cen->knots._buffer[0].contact_force[3][2] = 100.0;
+  cen->knots._buffer[0].ellipsoid_inertia[4] = 1e5;
+  EXPECT_EQ(validate(cen.get()), "CentroidalReference.knots[0].ellipsoid_inertia[4] = 100000 is beyond +-10000");
+  cen->knots._buffer[0].ellipsoid_inertia[4] = 0.1;
+  EXPECT_EQ(validate(cen.get()), std::nullopt);
+
+  Sample<mato_msg_WholeBodyReference> wbd;
+  wbd->iteration = 2;
+  resize(wbd->knots, 1);
+  wbd->knots._buffer[0].base.orientation[3] = 1.0;
+  EXPECT_EQ(validate(wbd.get()), std::nullopt);
+  wbd->knots._buffer[0].joints.velocity[7] = -5e3;
+  EXPECT_EQ(validate(wbd.get()), "WholeBodyReference.knots[0].joints.velocity[7] = -5000 is beyond +-1000");
+  wbd->knots._buffer[0].joints.velocity[7] = 20.0;
+  wbd->knots._buffer[0].base.linear_velocity[0] = 300.0;
+  EXPECT_EQ(validate(wbd.get()), "WholeBodyReference.knots[0].base.linear_velocity[0] = 300 is beyond +-100");
+  wbd->knots._buffer[0].base.linear_velocity[0] = 1.0;
+  wbd->knots._buffer[0].angular_momentum[1] = 2e4;
+  EXPECT_EQ(validate(wbd.get()), "WholeBodyReference.knots[0].angular_momentum[1] = 20000 is beyond +-10000");
+}
+
 class TakeValid : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { test::use_loopback_profile("14"); }
