@@ -33,6 +33,7 @@ ConvexMpc::ConvexMpc(const model::Model& model, std::array<model::FrameIndex, kN
       free_(static_cast<std::size_t>(settings_.horizon), SrbState::Zero()),
       x_ref_(static_cast<std::size_t>(settings_.horizon), SrbState::Zero()),
       contacts_(static_cast<std::size_t>(settings_.horizon)),
+      planned_normal_(static_cast<std::size_t>(settings_.horizon)),
       residual_(VecX::Zero(kStates * settings_.horizon)),
       weighted_(MatX::Zero(kStates, kInputs * settings_.horizon)),
       problem_(num_variables(), kRowsPerStep * settings_.horizon),
@@ -101,6 +102,7 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
     const auto ii = static_cast<std::size_t>(i);
     sample_reference(plan, clock, i * dt, ref_, scratch_);
     contacts_[ii] = ref_.knot.contacts;
+    for (int leg = 0; leg < kNumLegs; ++leg) planned_normal_[ii][static_cast<std::size_t>(leg)] = ref_.knot.forces(2, leg);
     const Mat3 Rz = rot_z(ref_.rpy.z());
     A_.setZero();
     A_.block<3, 3>(0, 6) = Rz.transpose();
@@ -171,8 +173,10 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
         problem_.u.segment<4>(row).setConstant(kInf);
         continue;
       }
+      // The cap, or the plan's own push where larger: the same bound as the full-centroidal MPC's.
+      const double cap = std::max(settings_.max_normal_force, planned_normal_[static_cast<std::size_t>(s)][static_cast<std::size_t>(leg)]);
       problem_.x_min.segment<3>(var) << -kInf, -kInf, 0.0;
-      problem_.x_max.segment<3>(var) << kInf, kInf, settings_.max_normal_force;
+      problem_.x_max.segment<3>(var) << kInf, kInf, cap;
       problem_.C.block<4, 3>(row, var) << 1, 0, -mu, -1, 0, -mu, 0, 1, -mu, 0, -1, -mu;
       problem_.l.segment<4>(row).setConstant(-kInf);
       problem_.u.segment<4>(row).setZero();

@@ -26,8 +26,8 @@
 //     inertia: [0.07, 0.26, 0.242]
 //     weights: [12]                     # rpy, p, omega, v
 //     alpha: 4.0e-5
-//     friction: 0.4
-//     max_normal_force: 120
+//     friction: 0.6                     # as the full-centroidal MPC's (robots.md: 0.4)
+//     max_normal_force: 150             # raised to the plan's force where larger (robots.md: 120)
 //     swing: {kp: [3], kd: [3]}         # Cartesian, N/m and N s/m
 //     joint_gains: {kp: [3], kd: [3]}
 //   joint_pd: {gains: {kp: [3], kd: [3]}, feedforward: false}   # gains default: pd_gains

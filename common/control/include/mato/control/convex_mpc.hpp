@@ -32,8 +32,12 @@ struct ConvexMpcSettings {
   // Q on (rpy, p, omega, v), in that order.
   std::array<double, 12> weights{0.25, 0.25, 10, 2, 2, 50, 0, 0, 0.3, 0.2, 0.2, 0.1};
   double alpha = 4e-5;
-  double friction = 0.4;
-  double max_normal_force = 120.0;
+  // Friction and the force cap are the full-centroidal MPC's (CentroidalMpcSettings), so that
+  // the Fig. 8 comparison differs in the model only: the plans' mu 0.6 (robots.md's controller
+  // used 0.4) and 150 N per foot, raised to the plan's own normal force where that is larger
+  // (robots.md: 120 N, below the twisting jump's 160-291 N push-off).
+  double friction = 0.6;
+  double max_normal_force = 150.0;
   qp::Settings qp;
 };
 
@@ -82,6 +86,7 @@ class ConvexMpc {
   MatX Bqp_;                            // 13 N x 12 N, block lower triangular
   std::vector<SrbState> free_, x_ref_;  // free response x[1..N], reference x[1..N]
   std::vector<ContactSet> contacts_;
+  std::vector<std::array<double, kNumLegs>> planned_normal_;  // the plan's f_z per step and leg
   SrbState weights_ = SrbState::Zero();  // Q diagonal
   VecX residual_;                       // 13 N
   MatX weighted_;                       // 13 x 12 N
