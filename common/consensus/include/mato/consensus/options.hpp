@@ -51,8 +51,9 @@ enum class PlannerKind {
 const char* to_string(PlannerKind kind);
 
 // The WBD options the consensus runs with: mato::wholebody's defaults with CEN tracked harder.
-// Base orientation 100 instead of 10: with 10 the WBD of the canter ends 20 deg off CEN's trunk
-// yaw (feet and momentum tracking win over orientation). CoM 1e5 instead of 1e4, swing feet 1e4
+// Base orientation 1e3 instead of 10: with 10 the WBD of the canter ends 20 deg off CEN's trunk
+// yaw (feet and momentum tracking win over orientation); with 100 the parkour rolled 47 deg on
+// the first ramp, with 1e3 21 deg. CoM 1e5 instead of 1e4, swing feet 1e4
 // instead of 1e3 and angular momentum 1e3 instead of 1e2: with the lighter weights the twisting
 // jump's EE residual, the canter's AM and the parkour's CoM stayed above the paper's Table I
 // (docs/consensus.md). A motion that needs other weights sets them in its spec
@@ -65,8 +66,8 @@ wholebody::WholeBodyOptions consensus_wholebody_options();
 // every iteration but the last of a fixed count, as for the WBD's intermediate_fddp_iterations.
 // Its solution is only the reference the next WBD solve tracks and the warm start of the next
 // CEN solve; the last CEN solve, whose trajectory the residuals and the plan compare, keeps
-// centroidal.solver's 1e-6 / 1e-8. Measured (docs/consensus.md): Ipopt iterations of the three
-// solves twisting jump 61 -> 41, canter 54 -> 50, zero-g 49 -> 40-41, residuals within 8 %.
+// centroidal.solver's 1e-6 / 1e-8. The twisting jump's three CEN solves then take 41 Ipopt
+// iterations instead of 61, with residuals within 8 % (docs/consensus.md).
 struct IntermediateCentroidal {
   bool enabled = true;
   double tolerance = 1e-4;             // Ipopt tol (scaled KKT error)
@@ -97,7 +98,7 @@ struct ConsensusOptions {
   // on to the full budget). The first solves of the parkour and the zero-g reorientation
   // otherwise take 131 and 134 iterations, the last 30 on a fraction of a percent of a cost that
   // the next iteration changes anyway; 100 leaves every Table I residual within 3 % and 60
-  // would not (zero-g EE 18.2 -> 21.9; docs/consensus.md).
+  // would not (the zero-g EE about 20 % higher; docs/consensus.md).
   int intermediate_fddp_iterations = 100;
   IntermediateCentroidal intermediate_centroidal;
 };
