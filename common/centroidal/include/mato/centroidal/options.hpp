@@ -67,8 +67,8 @@ struct SolverSettings {
   enum class DerivativeTest { None, FirstOrder, SecondOrder };
   DerivativeTest derivative_test = DerivativeTest::None;
   // Barrier parameter to restart from when warm-starting from a previous solution. Ipopt reads
-  // it only with the monotone strategy; the adaptive one chooses its own (measured: the warm
-  // solves' iteration counts are the same for 1e-3 to 1e-8).
+  // it only with the monotone strategy; the adaptive one chooses its own, so under it the warm
+  // solves take the same iterations for any value from 1e-3 to 1e-8.
   double warm_start_mu = 1e-4;
   // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). PORD is
   // deterministic, so a request gives the same plan in every run; SCOTCH and METIS (Debian's
