@@ -71,7 +71,13 @@ class PlanCommand final : public Command {
     app.add_flag("--hierarchical", hierarchical_, "one iteration: CEN, then WBD tracking it")->excludes(iterations);
     app.add_option("--out", out_path_, "trajectory file (JSON; a CSV is written beside it)");
     app.add_flag("--json", json_, "print one machine-readable JSON line on stdout");
-    app.add_flag("--local", local_, "plan in this process, without DDS");
+    auto* local = app.add_flag("--local", local_, "plan in this process, without DDS");
+    app.add_option("--until-settled", settle_,
+                   "--local: stop before --iterations once every residual changed by at most this fraction "
+                   "between two iterations (e.g. 0.05)")
+        ->check(CLI::Range(1e-6, 1.0))
+        ->needs(local)
+        ->excludes("--hierarchical");
     app.add_option("--timeout", timeout_s_, "seconds to wait for the plan (DDS)")
         ->check(service::wait_seconds())
         ->capture_default_str();
@@ -106,13 +112,15 @@ class PlanCommand final : public Command {
 
     plan::Outcome outcome;
     if (local_) {
-      outcome = plan::plan_local(spec, robots_dir_, quiet_);
+      outcome = plan::plan_local(spec, robots_dir_, quiet_, settle_);
     } else {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
       outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
     }
     plan::check_outcome(outcome, spec, robots_dir_);
-    return report(spec.name, spec.options.consensus_iterations, outcome);
+    // A settled plan may stop before the spec's count: the row says how many ran.
+    return report(spec.name, settle_ ? static_cast<int>(outcome.iterations.size()) : spec.options.consensus_iterations,
+                  outcome);
   }
 
  private:
@@ -212,6 +220,7 @@ class PlanCommand final : public Command {
   std::string motion_path_;  // the one of a single plan
   std::vector<int> iterations_;  // empty: the spec's
   bool hierarchical_ = false;
+  std::optional<double> settle_;
   std::string out_path_;
   bool json_ = false;
   bool local_ = false;

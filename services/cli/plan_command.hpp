@@ -75,7 +75,10 @@ struct RemotePlan {
   std::uint64_t plan_id = 0;
 };
 std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOptions& options);
-Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet);
+// settle: ConsensusPolicy::converged's relative change (stop once the residuals settle, at
+// most the spec's iterations); none: the spec's fixed count.
+Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet,
+                   std::optional<double> settle = std::nullopt);
 
 // Output.
 double final_yaw_deg(const motion::Trajectory& trajectory);  // unwrapped along the knots

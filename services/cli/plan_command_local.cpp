@@ -9,10 +9,12 @@
 
 namespace mato::cli::plan {
 
-Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet) {
+Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet,
+                   std::optional<double> settle) {
   const model::Robot robot = model::load_robot((std::filesystem::path(robots_dir) / (spec.robot + ".yaml")).string());
   consensus::ConsensusOptions options;
-  options.policy = consensus::ConsensusPolicy::from_spec(spec);
+  options.policy = settle ? consensus::ConsensusPolicy::converged(*settle, spec.options.consensus_iterations)
+                          : consensus::ConsensusPolicy::from_spec(spec);
   ProgressLine line;
   const auto progress = [&](const consensus::Progress& p) {
     if (quiet || p.stage == consensus::Progress::Stage::Starting) return;

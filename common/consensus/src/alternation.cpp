@@ -26,7 +26,9 @@ class Alternation {
     centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal, true);  // fails before any solve
     for (int iteration = 1;; ++iteration) {
       if (!iterate(iteration)) break;
-      if (!another_iteration(settings_.policy, iteration, result_.iterations.back().residuals)) {
+      const std::size_t n = result_.iterations.size();
+      const motion::ConsensusResiduals* previous = n >= 2 ? &result_.iterations[n - 2].residuals : nullptr;
+      if (!another_iteration(settings_.policy, iteration, result_.iterations.back().residuals, previous)) {
         result_.status = PlanStatus::Done;
         break;
       }
@@ -42,7 +44,7 @@ class Alternation {
     record.iteration = iteration;
     report(Progress::Stage::Starting, record);
     // With tolerances any iteration may be the last: only a fixed count says one is not.
-    const bool continued = !settings_.policy.tolerances && iteration < settings_.policy.max_iterations;
+    const bool continued = !settings_.policy.adaptive() && iteration < settings_.policy.max_iterations;
     centroidal::CentroidalOptions cen_options =
         centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal, continued);
     if (cancel_) cen_options.solver.keep_going = [c = cancel_] { return !cancelled(c); };

@@ -10,6 +10,10 @@ namespace mato::consensus {
 void check_policy(const ConsensusPolicy& policy) {
   ensure(policy.max_iterations >= 1, "consensus policy: max_iterations is {}, must be at least 1",
          policy.max_iterations);
+  if (policy.relative_change) {
+    ensure(std::isfinite(*policy.relative_change) && *policy.relative_change > 0.0 && *policy.relative_change <= 1.0,
+           "consensus policy: relative_change is {}, must be in (0, 1]", *policy.relative_change);
+  }
   if (!policy.tolerances) return;
   const auto check = [](double value, const char* name) {
     ensure(std::isfinite(value) && value >= 0.0,
@@ -24,9 +28,19 @@ bool within(const motion::ConsensusResiduals& residuals, const Tolerances& toler
   return residuals.com <= tolerances.com && residuals.ee <= tolerances.ee && residuals.am <= tolerances.am;
 }
 
-bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last) {
+bool settled(const motion::ConsensusResiduals& previous, const motion::ConsensusResiduals& last, double relative_change) {
+  const auto steady = [&](double a, double b) {
+    const double scale = std::max(std::abs(a), std::abs(b));
+    return scale <= kNegligibleResidual || std::abs(a - b) <= relative_change * scale;
+  };
+  return steady(previous.com, last.com) && steady(previous.ee, last.ee) && steady(previous.am, last.am);
+}
+
+bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last,
+                       const motion::ConsensusResiduals* previous) {
   if (completed >= policy.max_iterations) return false;
-  return !(policy.tolerances && within(last, *policy.tolerances));
+  if (policy.tolerances && within(last, *policy.tolerances)) return false;
+  return !(policy.relative_change && previous && settled(*previous, last, *policy.relative_change));
 }
 
 wholebody::WholeBodyOptions consensus_wholebody_options() {

@@ -46,6 +46,24 @@ TEST(Policy, BadPoliciesAreRefused) {
 
 // The consensus runs WBD with mato::wholebody's weights except the tracking of CEN: base
 // orientation x100, CoM and swing feet x10, angular momentum x10; the rest (stance feet, linear
+// Settled: each residual moved by at most the fraction of the larger of its two values; the
+// zero-g's round-off AM (1e-13, changing by half) does not keep the alternation going.
+TEST(Policy, ConvergedStopsOnceEveryResidualHasSettled) {
+  const ConsensusPolicy p = ConsensusPolicy::converged(0.05, 8);
+  EXPECT_TRUE(p.adaptive());
+  const motion::ConsensusResiduals a{0.80, 0.40, 4.18}, b{0.78, 0.39, 4.03}, c{0.70, 0.39, 4.03};
+  EXPECT_TRUE(another_iteration(p, 1, a));       // one iteration: nothing to compare
+  EXPECT_FALSE(another_iteration(p, 2, b, &a));  // 2.5 %, 2.5 %, 3.6 %
+  EXPECT_TRUE(another_iteration(p, 2, c, &b));   // CoM moved 10 %
+  EXPECT_FALSE(another_iteration(p, 8, c, &b));  // budget used up
+  EXPECT_TRUE(settled({0.01, 7.2, 1.5e-13}, {0.0104, 7.24, 7.0e-14}, 0.05));
+  EXPECT_FALSE(settled({0.01, 12.0, 0.0}, {0.0104, 8.43, 0.0}, 0.05));
+  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::converged(0.0, 3)); }).find("relative_change"),
+            std::string::npos);
+  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::converged(1.5, 3)); }).find("relative_change"),
+            std::string::npos);
+}
+
 // momentum, regularisation, barriers, the solver) as mato::wholebody has them.
 TEST(Options, WholeBodyDefaultsDifferOnlyInTheTrackingOfCen) {
   const wholebody::CostWeights ours = ConsensusOptions{}.wholebody.problem.weights, theirs;

@@ -17,26 +17,44 @@ using Tolerances = motion::ConsensusResiduals;
 struct ConsensusPolicy {
   int max_iterations = 3;                // the paper runs 3 (Sec. V-A)
   std::optional<Tolerances> tolerances;  // stop early once every residual is at or below these
+  // Stop early once the alternation has settled: every residual changed by at most this
+  // fraction of the larger of its last two values (or both are below kNegligibleResidual).
+  std::optional<double> relative_change;
 
-  static ConsensusPolicy hierarchical() { return {1, std::nullopt}; }  // CEN then WBD, once
-  static ConsensusPolicy fixed(int iterations) { return {iterations, std::nullopt}; }
+  static ConsensusPolicy hierarchical() { return {1, std::nullopt, std::nullopt}; }  // CEN then WBD, once
+  static ConsensusPolicy fixed(int iterations) { return {iterations, std::nullopt, std::nullopt}; }
   static ConsensusPolicy until(const Tolerances& tolerances, int max_iterations) {
-    return {max_iterations, tolerances};
+    return {max_iterations, tolerances, std::nullopt};
   }
+  static ConsensusPolicy converged(double relative_change, int max_iterations) {
+    return {max_iterations, std::nullopt, relative_change};
+  }
+  // Whether any iteration may be the last (a stop that depends on the residuals).
+  bool adaptive() const { return tolerances.has_value() || relative_change.has_value(); }
   // spec.options.consensus_iterations fixed iterations.
   static ConsensusPolicy from_spec(const motion::MotionSpec& spec) {
     return fixed(spec.options.consensus_iterations);
   }
 };
 
-// Throws mato::Error when max_iterations < 1 or a tolerance is negative or not finite.
+// A residual this small (m, m, kg m^2/s summed over the knots) is round-off: the zero-g's AM of
+// 1e-13 changes by 50 % between iterations without meaning anything.
+inline constexpr double kNegligibleResidual = 1e-6;
+
+// Throws mato::Error when max_iterations < 1, a tolerance is negative or not finite, or
+// relative_change is not in (0, 1].
 void check_policy(const ConsensusPolicy& policy);
+
+// Every residual moved by at most `relative_change` of the larger of its two values.
+bool settled(const motion::ConsensusResiduals& previous, const motion::ConsensusResiduals& last, double relative_change);
 
 // Every residual at or below its tolerance.
 bool within(const motion::ConsensusResiduals& residuals, const Tolerances& tolerances);
 
-// Whether another iteration follows `completed` iterations whose last residuals are `last`.
-bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last);
+// Whether another iteration follows `completed` iterations whose last residuals are `last`
+// (and, from the second on, the iteration before's `previous`).
+bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last,
+                       const motion::ConsensusResiduals* previous = nullptr);
 
 enum class PlannerKind {
   // The paper's CEN-WBD alternation. Hybrid inertia (Sec. III-C): the ellipsoid variables are on
