@@ -38,8 +38,8 @@ options:
   consensus_iterations: 3
   # From iteration 2 CEN's swing feet are the WBD's own (CEN tracks them), so the WBD holds them
   # tighter than the planner's 1e4 of the first iteration: each later WBD solve then moves less
-  # from the previous one (FDDP iterations 87 / 40 / 42 -> 87 / 33 / 21) and the EE residual
-  # falls (2.68 -> 2.11; AM 5.81 -> 6.14, paper 9.9). docs/consensus.md.
+  # from the previous one and the EE residual is lower. A weight tuned for this motion (the
+  # figures it was chosen by: docs/RESULTS.md, "Measurements moved from the library pages").
   wholebody_tracking:
     feet_swing: 30000
   first_iteration_tracking:

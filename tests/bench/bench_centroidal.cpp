@@ -1,4 +1,5 @@
-// mato::centroidal solve times per shipped motion (docs/centroidal.md, "Measured"):
+// mato::centroidal solve times per shipped motion (figures: docs/RESULTS.md, "Measurements
+// moved from the library pages"):
 //   Cold/<motion>/ellipsoid_<on|off>             first alternating iteration: no reference, the
 //                                                spec guess
 //   Warm/<motion>/ellipsoid_<on|off>             the same problem re-solved from the previous
