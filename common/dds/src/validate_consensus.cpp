@@ -29,14 +29,6 @@ constexpr double kMaxTurnRate = 1e3;         // rad/s of the base or a joint
 constexpr double kMaxJointAngle = 1e2;       // rad (unwrapped joints stay within a few turns)
 constexpr double kMaxTorque = 1e4;           // N m
 
-void check_vec3s_bounded(Validator& v, std::string_view name, const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS],
-                         double limit) {
-  for (std::size_t leg = 0; leg < mato_msg_NUM_LEGS && v.ok(); ++leg) {
-    auto scope = v.element(name, leg);
-    v.bounded("", values[leg], limit);
-  }
-}
-
 void check_centroidal_ranges(Validator& v, const mato_msg_Vec3& com, const mato_msg_Vec3& linear_momentum,
                              const mato_msg_Vec3& angular_momentum, const mato_msg_Vec3 (&feet)[mato_msg_NUM_LEGS],
                              const mato_msg_Vec3 (&forces)[mato_msg_NUM_LEGS], const mato_msg_Mat3& inertia,
@@ -44,8 +36,8 @@ void check_centroidal_ranges(Validator& v, const mato_msg_Vec3& com, const mato_
   v.bounded("com", com, kMaxPosition);
   v.bounded("linear_momentum", linear_momentum, kMaxLinearMomentum);
   v.bounded("angular_momentum", angular_momentum, kMaxAngularMomentum);
-  check_vec3s_bounded(v, "foot_position", feet, kMaxPosition);
-  check_vec3s_bounded(v, "contact_force", forces, kMaxForce);
+  detail::check_vec3s(v, "foot_position", feet, kMaxPosition);
+  detail::check_vec3s(v, "contact_force", forces, kMaxForce);
   detail::check_symmetric(v, inertia_name, inertia);
   v.bounded(inertia_name, inertia, kMaxInertia);
 }
@@ -102,7 +94,7 @@ std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg) {
       v.bounded("velocity", k.joints.velocity, kMaxTurnRate);
       v.bounded("effort", k.joints.effort, kMaxTorque);
     }
-    check_vec3s_bounded(v, "foothold", k.foothold, kMaxPosition);
+    detail::check_vec3s(v, "foothold", k.foothold, kMaxPosition);
   }
   return std::move(v).result();
 }

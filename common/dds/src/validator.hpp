@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -150,7 +151,9 @@ class Validator {
 void check_header(Validator& v, const mato_msg_Header& header);
 void check_base(Validator& v, const mato_msg_BaseState& base);
 void check_joints(Validator& v, const mato_msg_JointState& joints);
-void check_vec3s(Validator& v, std::string_view name, const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS]);
+// Every leg's vector finite and, with a limit, each entry within +-limit.
+void check_vec3s(Validator& v, std::string_view name, const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS],
+                 double limit = std::numeric_limits<double>::infinity());
 void check_symmetric(Validator& v, std::string_view name, const mato_msg_Mat3& m);
 // Knot times strictly increasing and non-negative; `times(i)` gives knot i's time_ns.
 template <typename Knots>
