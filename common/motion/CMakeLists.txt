@@ -4,6 +4,7 @@ mato_add_library(motion
     src/legs.cpp
     src/contact_schedule.cpp
     src/terrain.cpp
+    src/terrain_distance.cpp
     src/motion_spec.cpp
     src/motion_spec_yaml.cpp
     src/trajectory.cpp

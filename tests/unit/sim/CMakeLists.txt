@@ -8,6 +8,7 @@ mato_add_test(test_sim LABEL sim
     test_motor.cpp
     test_command.cpp
     test_terrain_solids.cpp
+    test_terrain_distance.cpp
     test_determinism.cpp
     test_spawn_log_config.cpp
     test_perturbation.cpp
