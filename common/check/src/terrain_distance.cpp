@@ -1,20 +1,15 @@
 #include "mato/check/terrain_distance.hpp"
 
-#include <limits>
+#include "mato/motion/terrain_distance.hpp"
 
 namespace mato::check {
 
 SurfaceDistance sphere_distance(const motion::Terrain& terrain, const Vec3& centre, double radius) {
-  const motion::TerrainPoint point = terrain.at(centre.x(), centre.y());
+  const motion::TerrainDistance solid = motion::terrain_distance(terrain, centre);
   SurfaceDistance out;
-  out.normal = point.normal;
-  out.supported = point.supported;
-  if (!point.supported) {
-    out.distance = std::numeric_limits<double>::infinity();
-    return out;
-  }
-  // centre - (x, y, h) is vertical, so its projection on the normal is n_z (z - h).
-  out.distance = point.normal.z() * (centre.z() - point.height) - radius;
+  out.supported = terrain.at(centre.x(), centre.y()).supported;
+  out.distance = solid.distance - radius;
+  out.normal = solid.direction;
   return out;
 }
 

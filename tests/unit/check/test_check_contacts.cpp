@@ -191,20 +191,26 @@ TEST(CheckContacts, SwingFootTwoMillimetresIntoAnIncline) {
   EXPECT_GT(std::abs(vertical - res.worst), 5e-4);
 }
 
-TEST(CheckContacts, SwingFootOverAGapHasNoFloor) {
+TEST(CheckContacts, SwingFootInAGapIsJudgedAgainstItsRim) {
   const auto& robot = mini_cheetah();
   const Vec3 c = foot_position(robot, standing_q(robot), 0);
-  motion::MotionSpec spec = stand_spec(robot, 11);
-  spec.terrain.gaps.push_back({{c.x() - 0.05, c.x() + 0.05, c.y() - 0.05, c.y() + 0.05}});
   std::array<std::vector<motion::Interval>, kNumLegs> intervals;
   for (int leg = 1; leg < kNumLegs; ++leg) intervals[leg].push_back({0.0, 0.1});
-  spec.contacts = motion::ContactSchedule(intervals, 0.1, 0.01);
+  // FR, the only swing foot, 5 cm below the ground level inside a gap.
   const motion::Trajectory plan = plan_with_foot(0, Vec3(0, 0, -0.05), {false, true, true, true});
-  const CheckReport report = check_plan(robot, spec, plan);
-  const CheckResult& r = report[CheckKind::SwingClearance];
-  // FR, the only swing foot, is 5 cm below the ground level but over the gap: nothing to judge.
-  EXPECT_FALSE(r.applies());
-  EXPECT_TRUE(r.passed());
+  const double r = robot.config.foot_radius;
+  for (const double rim : {0.05, 0.01}) {
+    motion::MotionSpec spec = stand_spec(robot, 11);
+    spec.contacts = motion::ContactSchedule(intervals, 0.1, 0.01);
+    spec.terrain.gaps.push_back({{c.x() - 0.1, c.x() + rim, c.y() - 0.1, c.y() + 0.1}});
+    const CheckReport report = check_plan(robot, spec, plan);
+    const CheckResult& result = report[CheckKind::SwingClearance];
+    ASSERT_TRUE(result.applies()) << "a foot in a gap can still clip its rim";
+    // Nearest terrain: the rim's wall, `rim` away along +x (the sphere's centre is 3.1 cm
+    // below the ground level).
+    EXPECT_NEAR(result.worst, rim - r, 1e-6) << "rim " << rim;
+    EXPECT_EQ(result.passed(), rim > r) << "rim " << rim;
+  }
 }
 
 TEST(CheckForces, ForceOutsideTheConeByFiveNewtons) {

@@ -1,11 +1,9 @@
 #pragma once
-// Contract: signed distance of a foot sphere to the terrain surface below its centre.
-// Why not the vertical gap: on an incline of angle a the sphere touches the plane when the
-// perpendicular distance of its centre is the radius, i.e. at a vertical gap of r / cos(a).
-// The surface is the plane (ground, box top or incline) that supports the point under the
-// centre; the distance to that plane is exact for planes and approximate within a radius of a
-// box edge. Where nothing supports the point (a gap, or no terrain) there is no floor:
-// `supported` is false and the distance is +infinity.
+// Contract: signed distance of a foot sphere to the terrain, the solids the simulator collides
+// with (motion::terrain_distance): on a face the distance along its normal (on an incline of
+// angle a the sphere touches at a vertical gap of r / cos(a)), beside the edge of a gap, box or
+// ramp the distance to that edge. `supported`: whether terrain is under the centre (a stance
+// or landing foot needs it; a swing foot over a gap can still clip the gap's rim).
 #include "mato/core/types.hpp"
 #include "mato/motion/terrain.hpp"
 
@@ -13,8 +11,8 @@ namespace mato::check {
 
 struct SurfaceDistance {
   bool supported = false;
-  double distance = 0.0;       // m, n . (centre - surface point) - radius; < 0 = penetration
-  Vec3 normal = Vec3::UnitZ(); // unit outward surface normal
+  double distance = 0.0;       // m, distance of the centre to the terrain - radius; < 0 = penetration
+  Vec3 normal = Vec3::UnitZ(); // unit, from the nearest terrain point to the centre
 };
 
 SurfaceDistance sphere_distance(const motion::Terrain& terrain, const Vec3& centre, double radius);
