@@ -7,6 +7,7 @@
 #include "so3.hpp"
 #include "mato/core/error.hpp"
 #include "mato/model/jacobian.hpp"
+#include "mato/motion/terrain_distance.hpp"
 
 namespace mato::wholebody {
 
@@ -27,17 +28,12 @@ std::array<Vec3, 5> inscribed_pyramid(const Vec3& n, double mu) {
   return {-n, t1 - m * n, -t1 - m * n, t2 - m * n, -t2 - m * n};
 }
 
-// Signed distance of a sphere of `radius` at p to the surface under it (locally a plane), and
-// its gradient. Unsupported points (a gap, no terrain) have no floor: distance +inf.
+// Signed distance of a sphere of `radius` at p to the terrain's solids (faces, and the edges
+// of gaps, boxes and ramps), and its gradient. +inf where there is no terrain at all.
 double sphere_distance(const motion::Terrain& terrain, const Vec3& p, double radius, Vec3& grad) {
-  const motion::TerrainPoint s = terrain.at(p.x(), p.y());
-  if (!s.supported) {
-    grad.setZero();
-    return std::numeric_limits<double>::infinity();
-  }
-  // Distance to the plane through (x, y, h) with normal n: n_z (z - h(x, y)); its gradient is n.
-  grad = s.normal;
-  return s.normal.z() * (p.z() - s.height) - radius;
+  const motion::TerrainDistance solid = motion::terrain_distance(terrain, p);
+  grad = solid.direction;
+  return solid.distance - radius;
 }
 
 }  // namespace
@@ -167,16 +163,18 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
       const bool liftoff = settings_.liftoff[static_cast<std::size_t>(leg)];
       if ((running && (stance || liftoff)) || (impact && !landing) || (terminal && stance)) continue;
       Vec3 grad;
-      const double d = sphere_distance(*settings_.terrain, foot_position(m, data, feet_[leg]),
-                                       settings_.foot_radius, grad);
+      const Vec3 foot = foot_position(m, data, feet_[leg]);
+      const double d = sphere_distance(*settings_.terrain, foot, settings_.foot_radius, grad);
       const double sign = impact ? 1.0 : -1.0;  // clearance: -d <= 0; touchdown: d = 0
-      if (!std::isfinite(d)) {
-        // No floor under the foot: a swing foot is free. A landing foot over a gap has no surface
+      if (!std::isfinite(d) || (impact && !settings_.terrain->supported(foot.x(), foot.y()))) {
+        // No terrain anywhere: a swing foot is free. A landing foot over a gap has no surface
         // to move to; the row stays 0 (CEN places footholds on supported terrain, and mato check
         // reports a foot that lands in the air).
         work.g[row] = impact ? 0.0 : -1.0;
       } else {
-        work.g[row] = sign * d / kDistanceUnit;
+        // Clearance rows keep the per-leg margin: -(d - clearance) <= 0.
+        const double target = impact ? 0.0 : settings_.clearance[static_cast<std::size_t>(leg)];
+        work.g[row] = sign * (d - target) / kDistanceUnit;
         if (Diff) {
           model::frame_point_jacobian(m, data, feet_[leg], work.point_J);
           work.Gx.row(row).head(nv).noalias() = (sign / kDistanceUnit) * grad.transpose() * work.point_J;

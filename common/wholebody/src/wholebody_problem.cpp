@@ -79,6 +79,10 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
          "whole-body problem '{}': baumgarte_position {} with time step {} s gives kp dt^2 = {}, "
          "outside [0, 0.5]", spec_.name, contact.baumgarte_position, dt,
          contact.baumgarte_position * dt * dt);
+  ensure(std::isfinite(settings_.swing_clearance) && settings_.swing_clearance >= 0.0 &&
+             settings_.swing_clearance_ramp >= 0,
+         "whole-body problem '{}': swing_clearance must be a finite length >= 0 (got {}) and its ramp >= 0 "
+         "knots (got {})", spec_.name, settings_.swing_clearance, settings_.swing_clearance_ramp);
   ensure(contact.regularization >= 0.0 && contact.restitution >= 0.0 && contact.restitution <= 1.0,
          "whole-body problem '{}': contact regularization must be >= 0 and restitution in [0, 1]",
          spec_.name);
@@ -103,6 +107,20 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   const auto terrain = ever_in_contact ? std::make_shared<const motion::Terrain>(spec_.terrain) : nullptr;
   const double body_weight =
       model::total_mass(*model_) * std::max(spec_.gravity.norm(), 9.81);
+  // The clearance a swing foot keeps at knot k: swing_clearance, less near the swing's ends
+  // (knots since lift-off, or to touchdown when the leg lands again within the plan).
+  const int ramp = std::max(1, settings_.swing_clearance_ramp);
+  auto swing_clearance = [&](int k, int leg) {
+    const auto stance_at = [&](int i) { return spec_.contacts_at_knot(i)[static_cast<std::size_t>(leg)]; };
+    if (stance_at(k)) return 0.0;
+    int since = 0, until = ramp;
+    while (since < ramp && k - since - 1 >= 0 && !stance_at(k - since - 1)) ++since;
+    if (k - since - 1 < 0) since = ramp;  // swinging since the start: no lift-off to ramp from
+    for (int i = 1; i <= ramp && k + i < n_knots; ++i) {
+      if (stance_at(k + i)) { until = i - 1; break; }
+    }
+    return settings_.swing_clearance * std::min(1.0, std::min(since, until) / static_cast<double>(ramp));
+  };
   auto constraints = [&](int k, KnotConstraintKind kind, const motion::ContactSet& contacts,
                          const motion::ContactSet& landing,
                          const motion::ContactSet& liftoff = {}) -> std::optional<KnotConstraints> {
@@ -120,6 +138,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     c.time_step = dt;
     c.body_weight = body_weight;
     c.foot_radius = robot.config.foot_radius;
+    for (int leg = 0; leg < kNumLegs; ++leg) c.clearance[static_cast<std::size_t>(leg)] = swing_clearance(k, leg);
     c.terrain = terrain;
     if (k == 0) c.stance_speed = 0.0;  // x0 is given
     if (kind == KnotConstraintKind::Terminal && spec_.final.rpy) {

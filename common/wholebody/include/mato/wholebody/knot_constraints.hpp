@@ -93,6 +93,8 @@ struct KnotConstraintSettings {
   double time_step = 0.01;      // s, normalises impulses
   double body_weight = 1.0;     // N, normalises forces (m |g|, or m 9.81 without gravity)
   double foot_radius = 0.0;     // m
+  // Swing feet clear the terrain by this much (m, per leg): clearance rows are d >= clearance.
+  std::array<double, kNumLegs> clearance{};
   double stance_speed = 0.05;   // m/s, per velocity component; <= 0: no stance_speed rows
   // Every inequality is tightened by this (normalised) margin, g + margin <= 0, so that an
   // iterate the solver accepts at a violation up to its tolerance still meets the true bound.

@@ -46,6 +46,13 @@ struct WholeBodyProblemSettings {
   // Inequalities are met with this normalised margin (KnotConstraintSettings::margin): the
   // augmented-Lagrangian tolerance, so an accepted iterate holds the bounds themselves.
   double constraint_margin = 2e-3;
+  // Swing feet clear the terrain by swing_clearance (m) in mid-swing, ramping from 0 at
+  // lift-off and back to 0 at touchdown over swing_clearance_ramp knots: room for tracking
+  // error (the plan's feet otherwise graze edges they pass, d >= 0 only). Off by default: at
+  // 2 cm the parkour's front feet cleared the ramp's edge in mato-sim but canter_stop, which
+  // flies without it, fell (docs/RESULTS.md). mato check judges d >= 0 either way.
+  double swing_clearance = 0.0;
+  int swing_clearance_ramp = 5;
 };
 
 // `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
