@@ -97,6 +97,7 @@ KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
   joint_limit_w_ = sc * w.joint_limits;
   torque_limit_w_ = sc * w.torque_limits;
   friction_w_ = sc * w.friction;
+  force_w_ = settings_.kind == KnotKind::Running ? sc * w.contact_force : 0.0;
 }
 
 double KnotCost::feet_weight(int leg) const {
@@ -149,6 +150,7 @@ double KnotCost::value(model::Data& data, KnotCostData& work, const ConstVecRef&
         const double r = std::min(0.0, row.dot(f));
         sum += friction_w_ * r * r;
       }
+      sum += force_w_ * (f - target.forces.col(leg)).squaredNorm();
     }
   }
   return 0.5 * sum;
@@ -248,6 +250,18 @@ void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVec
           out.Lu.noalias() += friction_w_ * r * ju.transpose();
           out.Luu.noalias() += friction_w_ * (ju.transpose() * ju);
           out.Lxu.noalias() += friction_w_ * (jx.transpose() * ju);
+        }
+      }
+      if (force_w_ > 0.0) {
+        const Vec3 r = f - target.forces.col(leg);
+        const auto fx = lambda_x.middleRows(row0, 3);
+        out.Lx.noalias() += force_w_ * (fx.transpose() * r);
+        out.Lxx.noalias() += force_w_ * (fx.transpose() * fx);
+        if (nu > 0) {
+          const auto fu = lambda_u.middleRows(row0, 3);
+          out.Lu.noalias() += force_w_ * (fu.transpose() * r);
+          out.Luu.noalias() += force_w_ * (fu.transpose() * fu);
+          out.Lxu.noalias() += force_w_ * (fx.transpose() * fu);
         }
       }
     }

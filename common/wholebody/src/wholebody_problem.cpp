@@ -169,6 +169,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     s.target.com = ref.com;
     s.target.momentum = ref.momentum;
     s.target.feet = ref.feet;
+    s.target.forces = ref.forces;
     s.target.posture = standing;
     s.target.posture.head<3>() = ref.com;  // unweighted: the CoM term tracks the base
     s.target.posture.segment<4>(3) = ref.orientation.coeffs();

@@ -36,6 +36,13 @@ struct CostWeights {
   double base_linear_velocity = 0.0;
   double base_angular_velocity = 0.0;
   double joint_velocity = 1e-2;
+  // The stance feet's contact forces toward CEN's (running knots). Not in the paper's
+  // Psi_wbd. Without it FDDP trades CEN's smooth force profile for one-knot spikes (the
+  // parkour: 134 N on the front feet in the last 10 ms before lift-off after 0.4 N the knot
+  // before) that a compliant contact does not deliver. Off by default: at 0.1 the parkour's
+  // first hop flies as planned and the canter's AM residual drops below the paper's, but
+  // canter_stop falls in mato-sim and the A1 canter's residuals double (docs/RESULTS.md).
+  double contact_force = 0.0;
   // Barriers (4c)-(4d).
   double joint_limits = 1e5;
   double torque_limits = 1e3;
@@ -51,6 +58,7 @@ struct KnotTarget {
   Vec3 com = Vec3::Zero();
   Vec6 momentum = Vec6::Zero();
   motion::LegVectors feet = motion::LegVectors::Zero();  // foot-frame origins
+  motion::LegVectors forces = motion::LegVectors::Zero();  // contact forces on the feet, world, N
   VecX posture;        // nq: the configuration the state regularisation pulls to (its base
                        // orientation is the reference orientation)
   VecX velocity;       // nv: the velocity it pulls to (usually zero)
@@ -111,7 +119,7 @@ class KnotCost {
   VecX state_w_;   // 2 nv, on x (-) [posture; velocity]
   double com_w_ = 0.0;  // before scaling (feet_weight() is too)
   double torque_w_ = 0.0;
-  double joint_limit_w_ = 0.0, torque_limit_w_ = 0.0, friction_w_ = 0.0;
+  double joint_limit_w_ = 0.0, torque_limit_w_ = 0.0, friction_w_ = 0.0, force_w_ = 0.0;
 };
 
 }  // namespace mato::wholebody
