@@ -258,7 +258,7 @@ void ProgressLine::finish() {
 std::string progress_text(int iteration, int max_iterations, const std::string& stage,
                           const motion::ConsensusResiduals* residuals, double elapsed_s) {
   std::string text = fmt::format("iteration {}/{} {}", iteration, max_iterations, stage);
-  if (residuals) text += fmt::format(" | CoM {:.3g} m, EE {:.3g} m, AM {:.3g}", residuals->com, residuals->ee, residuals->am);
+  if (residuals) text += fmt::format(" | CoM {:.3f} m, EE {:.3f} m, AM {:.3f} kg m^2/s", residuals->com, residuals->ee, residuals->am);
   return text + fmt::format(" | {:.1f} s", elapsed_s);
 }
 

@@ -68,10 +68,11 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
                               : iterations > 1 ? fmt::format("alternating x{}", iterations)
                                                : "-";  // a named motion that never ran
   std::string out;
+  // Times to 0.01 s, every residual to 0.001 in its unit (as the report's Table I).
   if (with_header)
-    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}  {}\n", "motion", "planner", "CEN s",
-                       "WBD s", "CoM m", "EE m", "AM", "rot rad", "status");
-  out += fmt::format("{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  {}", motion, planner, cen,
+    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>13} {:>9}  {}\n", "motion", "planner", "CEN (s)",
+                       "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)", "rot (rad)", "status");
+  out += fmt::format("{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>13.3f} {:>9.3f}  {}", motion, planner, cen,
                      wbd, r.com, r.ee, r.am, r.orientation, o.status);
   return out;
 }

@@ -1,45 +1,60 @@
 #include "mato/report/table_one.hpp"
 
+#include <array>
+#include <tuple>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace mato::report {
 namespace {
 
-struct Cells {
-  std::string times, residuals, orientation = "-";
-};
+// One number format for every residual and one for every time, ours and the paper's alike.
+std::string residual(double value) { return fmt::format("{:.3f}", value); }
+std::string seconds(double value) { return fmt::format("{:.2f}", value); }
+
+// The cells after motion, run and source: CEN, WBD, CoM, EE, AM, orientation.
+using Cells = std::array<std::string, 6>;
 
 Cells ours(const std::optional<PlanRecord>& record) {
-  if (!record) return {"-", "-"};
+  if (!record) return {"-", "-", "-", "-", "-", "-"};
   if (!record->done()) {
     // The first clause of the reason fits a table cell; the plan record keeps all of it.
     std::string reason = record->reason.substr(0, record->reason.find(';'));
     if (reason.size() > 90) reason = reason.substr(0, 87) + "...";
-    return {"failed: " + reason, "-"};
+    return {"failed: " + reason, "-", "-", "-", "-", "-"};
   }
   const auto r = record->final_residuals();
-  return {fmt::format("{:.2f}, {:.2f}", record->cen_seconds(), record->wbd_seconds()),
-          fmt::format("{:.4g}, {:.4g}, {:.4g}", r.com, r.ee, r.am), fmt::format("{:.4g}", r.orientation)};
+  return {seconds(record->cen_seconds()), seconds(record->wbd_seconds()), residual(r.com), residual(r.ee),
+          residual(r.am), residual(r.orientation)};
 }
 
 Cells paper(const PaperRun& run) {
-  return {fmt::format("{:.1f}, {:.1f}", run.cen_s, run.wbd_s),
-          fmt::format("{:.4g}, {:.4g}, {:.4g}", run.residuals.com, run.residuals.ee, run.residuals.am)};
+  return {seconds(run.cen_s), seconds(run.wbd_s), residual(run.residuals.com), residual(run.residuals.ee),
+          residual(run.residuals.am), "-"};  // the paper has no orientation residual
 }
 
 struct Line {
-  std::string motion, variant;
-  Cells ours, paper;
+  std::string motion, variant, source;
+  Cells cells;
 };
 
 std::vector<Line> lines_of(const std::vector<TableOneRow>& rows) {
   std::vector<Line> lines;
   for (const auto& row : rows) {
-    lines.push_back({row.paper.paper_name, "alternating (3)", ours(row.alternating), paper(row.paper.alternating)});
-    lines.push_back({row.paper.paper_name, "hierarchical (1)", ours(row.hierarchical), paper(row.paper.hierarchical)});
+    for (const auto& [variant, record, run] :
+         {std::tuple{"alternating (3)", &row.alternating, &row.paper.alternating},
+          std::tuple{"hierarchical (1)", &row.hierarchical, &row.paper.hierarchical}}) {
+      lines.push_back({row.paper.paper_name, variant, "measured", ours(*record)});
+      lines.push_back({row.paper.paper_name, variant, "paper", paper(*run)});
+    }
   }
   return lines;
 }
+
+constexpr std::array<const char*, 9> kHeader = {"motion",         "run",    "source",       "CEN (s)",
+                                                "WBD (s)",        "CoM (m)", "EE (m)",      "AM (kg m^2/s)",
+                                                "orientation (rad)"};
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -69,12 +84,10 @@ std::optional<double> speedup_over_paper(const std::vector<TableOneRow>& rows) {
 }
 
 std::string table_one_markdown(const std::vector<TableOneRow>& rows) {
-  std::string md =
-      "| motion | run | CEN, WBD time (s), ours | paper | CoM, EE, AM residuals, ours | paper | orientation (rad), ours |\n"
-      "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+  std::string md = fmt::format("| {} |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+                               fmt::join(kHeader, " | "));
   for (const Line& l : lines_of(rows)) {
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", l.motion, l.variant, l.ours.times, l.paper.times,
-                      l.ours.residuals, l.paper.residuals, l.ours.orientation);
+    md += fmt::format("| {} | {} | {} | {} |\n", l.motion, l.variant, l.source, fmt::join(l.cells, " | "));
   }
   if (const auto speedup = speedup_over_paper(rows)) {
     md += fmt::format("\nTotal alternating planning time: the paper's is {:.1f} times ours (motions planned here).\n",
@@ -84,13 +97,14 @@ std::string table_one_markdown(const std::vector<TableOneRow>& rows) {
 }
 
 std::string table_one_html(const std::vector<TableOneRow>& rows) {
-  std::string html =
-      "<table>\n<tr><th>motion</th><th>run</th><th>CEN, WBD time (s), ours</th><th>paper</th>"
-      "<th>CoM, EE, AM residuals, ours</th><th>paper</th><th>orientation (rad), ours</th></tr>\n";
+  std::string html = "<table>\n<tr>";
+  for (const char* h : kHeader) html += fmt::format("<th>{}</th>", h);
+  html += "</tr>\n";
   for (const Line& l : lines_of(rows)) {
-    html += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                        html_escape(l.motion), l.variant, html_escape(l.ours.times), l.paper.times,
-                        l.ours.residuals, l.paper.residuals, l.ours.orientation);
+    html += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td>", l.source, html_escape(l.motion),
+                        l.variant, l.source);
+    for (const std::string& cell : l.cells) html += fmt::format("<td>{}</td>", html_escape(cell));
+    html += "</tr>\n";
   }
   html += "</table>\n";
   if (const auto speedup = speedup_over_paper(rows)) {

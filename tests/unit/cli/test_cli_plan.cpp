@@ -72,6 +72,9 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   for (const char* q : {"com", "ee", "am"}) EXPECT_GE(j["residuals"][q].get<double>(), 0.0) << q;
   EXPECT_THAT(r.err, HasSubstr("cli_stand"));  // the Table I row went to stderr
   EXPECT_THAT(r.err, HasSubstr("hierarchical"));
+  // Every residual of the row has its unit, and one number format (0.001).
+  EXPECT_THAT(r.err, HasSubstr("CoM (m)    EE (m) AM (kg m^2/s) rot (rad)"));
+  EXPECT_THAT(r.err, ::testing::ContainsRegex("hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){4}  done"));
 
   std::ifstream file(out);
   const nlohmann::json trajectory = nlohmann::json::parse(file);
@@ -118,12 +121,12 @@ TEST(CliPlan, AnUnsolvableMotionExitsOneWithTheReason) {
   EXPECT_THAT(j["reason"].get<std::string>(), HasSubstr("iteration 1: the centroidal solve ended infeasible"));
   EXPECT_TRUE(j["final_yaw_deg"].is_null());
   EXPECT_THAT(r.err, HasSubstr("mato plan: failed: iteration 1: the centroidal solve ended infeasible"));
-  EXPECT_THAT(r.err, Not(HasSubstr("CEN s")));  // no Table I row of zeros
+  EXPECT_THAT(r.err, Not(HasSubstr("CEN (s)")));  // no Table I row of zeros
   const CliResult table = run_mato(args_for(stand_motion("[1.0, 0.0, 0.29]")) + " --hierarchical --local --quiet");
   EXPECT_EQ(table.status, 1);
   EXPECT_EQ(table.out, "");
   EXPECT_THAT(table.err, HasSubstr("mato plan: failed: iteration 1: the centroidal solve ended infeasible"));
-  EXPECT_THAT(table.err, Not(HasSubstr("CEN s")));
+  EXPECT_THAT(table.err, Not(HasSubstr("CEN (s)")));
 }
 
 TEST(CliPlan, BadArgumentsAreRefused) {

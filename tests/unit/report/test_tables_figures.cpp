@@ -25,9 +25,18 @@ TEST(TableOne, OursNextToThePapersAndTheSpeedup) {
   failed.reason = "CEN: infeasible";
   rows.push_back({*paper_row("parkour"), failed, std::nullopt});
   const std::string md = table_one_markdown(rows);
-  EXPECT_NE(md.find("| Twisting jump | alternating (3) | 1.00, 0.60 | 45.3, 5.3 | 0.5, 1.5, 6 | 0.7, 1.5, 6.2 |"),
+  // Every quantity in its own column with its unit; one number format for ours and the paper's.
+  EXPECT_NE(md.find("| motion | run | source | CEN (s) | WBD (s) | CoM (m) | EE (m) | AM (kg m^2/s) | "
+                    "orientation (rad) |"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("| Twisting jump | alternating (3) | measured | 1.00 | 0.60 | 0.500 | 1.500 | 6.000 | 0.000 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| Twisting jump | alternating (3) | paper | 45.30 | 5.30 | 0.700 | 1.500 | 6.200 | - |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| Twisting jump | hierarchical (1) | measured | - | - | - | - | - | - |"), std::string::npos) << md;
   EXPECT_NE(md.find("failed: CEN: infeasible"), std::string::npos) << md;
   // Only the done motion counts: (45.3 + 5.3) / (1.0 + 0.6) = 31.6.
   ASSERT_TRUE(speedup_over_paper(rows).has_value());

@@ -15,7 +15,9 @@ struct TableOneRow {
   std::optional<PlanRecord> alternating, hierarchical;  // ours, when stored
 };
 
-// Markdown: one line per motion and variant, ours next to the paper's; "-" where a plan is
+// Markdown: per motion and variant two lines, source "measured" (ours, from the store) and
+// "paper"; a column per quantity with its unit (CEN, WBD s; CoM, EE m; AM kg m^2/s; orientation
+// rad, not in the paper), times to 0.01 s and residuals to 0.001 for both; "-" where a plan is
 // missing, "failed: <reason>" where it failed. Ends with the ratio of total planning times.
 std::string table_one_markdown(const std::vector<TableOneRow>& rows);
 // The same table as an HTML <table>.
