@@ -24,6 +24,7 @@
 #include "deploy_dir.hpp"
 #include "plan_command.hpp"
 #include "plan_id.hpp"
+#include "report_store.hpp"
 
 namespace mato::cli {
 namespace {
@@ -34,6 +35,13 @@ CYCLONEDDS_URI picks the Cyclone profile), shows the progress on stderr, and onc
 done writes the trajectory and prints its Table I row (CEN and WBD seconds summed over the
 iterations; CoM, EE and AM residuals of the last iteration: the sum over knots of the Euclidean
 norm of the CEN - WBD error); a plan that is not done prints its reason instead. --local runs the same alternation in this process without DDS.
+
+--store DIR keeps the plan in the report store DIR (an existing directory; `mato report --store
+DIR` reads it) as plans/<motion>.<variant>.json, the variant from the iteration count:
+hierarchical (1), alternating (3: Table I's), alternating_x<N>, settled (--until-settled). The
+report's Table I shows the four paper motions' alternating and hierarchical plans as its
+"measured" rows; every other stored plan is listed below it. A plan that no planner ran (no
+mato-cen, the timeout) is not stored.
 
 --out plan.json writes the trajectory as JSON (mato.trajectory format) and as CSV beside it
 (plan.csv). Every plan of a motion file is judged by `mato check` (docs/check.md): its table
@@ -88,11 +96,19 @@ class PlanCommand final : public Command {
     app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
     app.add_option("--plan-id", plan_id_, "plan id (default: random; re-using one gets that plan's result again)")
         ->check(service::whole_number());
+    app.add_option("--store", store_,
+                   "report store (an existing directory) that keeps the plan for `mato report`: "
+                   "<DIR>/plans/<motion>.<variant>.json");
     app.add_flag("--quiet", quiet_, "no progress line");
   }
 
   int run() override {
     namespace fs = std::filesystem;
+    // Before any planning: a plan made for a store that is not there would be lost.
+    ensure(store_.empty() || fs::is_directory(store_),
+           "report store '{}' is not a directory (--store keeps plans in an existing store, as `mato report "
+           "--store` reads it: create it first)",
+           store_);
     if (motion_paths_.size() > 1 || iterations_.size() > 1) return run_batch();
     motion_path_ = motion_paths_.front();
     if (!fs::exists(motion_path_) && !local_) return run_named();
@@ -119,8 +135,9 @@ class PlanCommand final : public Command {
     }
     plan::check_outcome(outcome, spec, robots_dir_);
     // A settled plan may stop before the spec's count: the row says how many ran.
-    return report(spec.name, settle_ ? static_cast<int>(outcome.iterations.size()) : spec.options.consensus_iterations,
-                  outcome);
+    const int iterations = settle_ ? static_cast<int>(outcome.iterations.size()) : spec.options.consensus_iterations;
+    store(spec.name, spec.robot, plan::store_variant(spec.options.consensus_iterations, settle_.has_value()), outcome);
+    return report(spec.name, iterations, outcome);
   }
 
  private:
@@ -134,7 +151,9 @@ class PlanCommand final : public Command {
     if (!quiet_) std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n", motion_path_.c_str(),
                               static_cast<unsigned long long>(id));
     const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
-    return report(motion_path_, static_cast<int>(outcome.iterations.size()), outcome);
+    const int iterations = static_cast<int>(outcome.iterations.size());
+    store(motion_path_, "", plan::store_variant(iterations, false), outcome);
+    return report(motion_path_, iterations, outcome);
   }
 
   // 0: the spec's (mato-cen's file's for a motion by name).
@@ -184,10 +203,29 @@ class PlanCommand final : public Command {
       if (items[i].spec) plan::check_outcome(outcomes[i], *items[i].spec, items[i].robots_dir);
       const int iterations = items[i].spec ? items[i].spec->options.consensus_iterations
                                            : static_cast<int>(outcomes[i].iterations.size());
+      store(items[i].name, items[i].spec ? items[i].spec->robot : "", plan::store_variant(iterations, false),
+            outcomes[i]);
       all_done = report(items[i].name, iterations, outcomes[i], header) == 0 && all_done;
       header = header && !outcomes[i].done();  // the header goes with the first row
     }
     return all_done ? 0 : 1;
+  }
+
+  // --store: the plan as a record of the report store. Only a plan the planner ran (done, or
+  // ended by it with its reason) is kept; a client-side give-up (no mato-cen, the timeout) is
+  // not a plan and leaves a stored one of the same motion and variant in place.
+  void store(const std::string& motion_name, const std::string& robot, const std::string& variant,
+             const plan::Outcome& outcome) const {
+    namespace fs = std::filesystem;
+    if (store_.empty()) return;
+    if (!outcome.done() && outcome.iterations.empty()) {
+      std::fprintf(stderr, "mato plan: not stored in %s: no planner ran the plan\n", store_.c_str());
+      return;
+    }
+    fs::create_directories(fs::path(store_) / "plans");  // inside a store that exists
+    const std::string path = plan_path(store_, motion_name, variant);
+    report::save_plan_record(plan::plan_record(motion_name, robot, variant, outcome), path);
+    if (!quiet_) std::fprintf(stderr, "mato plan: stored %s (mato report --store %s)\n", path.c_str(), store_.c_str());
   }
 
   int report(const std::string& motion_name, int iterations, const plan::Outcome& outcome, bool header = true) {
@@ -228,6 +266,7 @@ class PlanCommand final : public Command {
   double planner_wait_s_ = 10.0;
   std::string robots_dir_;
   std::uint64_t plan_id_ = 0;
+  std::string store_;
   bool quiet_ = false;
 };
 

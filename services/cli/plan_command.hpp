@@ -15,6 +15,7 @@
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/residuals.hpp"
 #include "mato/motion/trajectory.hpp"
+#include "mato/report/plan_record.hpp"
 
 namespace mato::cli {
 
@@ -39,6 +40,8 @@ struct Outcome {
   std::optional<motion::Trajectory> trajectory;  // when done
   std::optional<check::CheckReport> check;       // mato::check's report of the trajectory
   double elapsed_s = 0.0;                        // wall clock seen by the client
+  // The planner's whole result (with the CEN solution's ellipsoid) when it ran in this process.
+  std::optional<report::PlanRecord> record;
   bool done() const { return status == "done"; }
 };
 
@@ -85,6 +88,13 @@ double final_yaw_deg(const motion::Trajectory& trajectory);  // unwrapped along 
 std::string json_line(const Outcome& outcome);
 std::string table_row(const std::string& motion, int iterations, const Outcome& outcome, bool with_header);
 void write_csv(const motion::Trajectory& trajectory, const std::string& path);
+// The report store's name for a plan of `iterations` alternating iterations (0: unknown):
+// hierarchical (1), alternating (3, Table I's), alternating_x<N>, settled (--until-settled).
+std::string store_variant(int iterations, bool settled);
+// The outcome as a report::PlanRecord of `motion` (mato report's store, report_store.hpp): the
+// planner's own record when it ran here, else one made of the statuses and the trajectory.
+report::PlanRecord plan_record(const std::string& motion, const std::string& robot, const std::string& variant,
+                               const Outcome& outcome);
 // Runs mato::check on the outcome's trajectory (robot <robots_dir>/<spec.robot>.yaml).
 void check_outcome(Outcome& outcome, const motion::MotionSpec& spec, const std::string& robots_dir);
 

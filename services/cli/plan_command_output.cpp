@@ -114,6 +114,31 @@ void write_csv(const motion::Trajectory& trajectory, const std::string& path) {
   ensure(out.good(), "error writing '{}'", path);
 }
 
+std::string store_variant(int iterations, bool settled) {
+  if (settled) return "settled";
+  if (iterations == 1) return "hierarchical";
+  if (iterations == 3) return "alternating";
+  return fmt::format("alternating_x{}", iterations);
+}
+
+report::PlanRecord plan_record(const std::string& motion, const std::string& robot, const std::string& variant,
+                               const Outcome& o) {
+  report::PlanRecord r;
+  if (o.record) {
+    r = *o.record;
+  } else {  // over DDS: what PlanStatus and the Trajectory carried
+    r.status = o.status;
+    r.reason = o.reason;
+    for (const IterationLine& it : o.iterations)
+      r.iterations.push_back({it.iteration, it.cen_s, it.wbd_s, it.residuals, it.wbd_ran});
+    if (o.trajectory) r.trajectory = *o.trajectory;
+  }
+  r.motion = motion;
+  r.robot = !r.trajectory.robot.empty() ? r.trajectory.robot : robot;
+  r.variant = variant;
+  return r;
+}
+
 void check_outcome(Outcome& outcome, const motion::MotionSpec& spec, const std::string& robots_dir) {
   if (!outcome.trajectory) return;
   const model::Robot robot =

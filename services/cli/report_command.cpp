@@ -55,6 +55,11 @@ std::vector<Variant> variants_for(const std::string& motion) {
 constexpr const char* kTableOneEmpty =
     "No plans stored: `mato report --compute` plans the motions of Table I in this process (minutes) and "
     "fills it.";
+constexpr const char* kTableOneSources =
+    "Rows marked measured are the plans in this store (`mato plan --store`, `mato report --compute`); rows "
+    "marked paper are the paper's Table I.";
+constexpr const char* kOtherPlans =
+    "Measured plans of other motions or iteration counts in this store (`mato plan --store`).";
 constexpr const char* kNoFlights = "No flights stored (deploy/mato-dev demo and `mato execute --record` write them).";
 constexpr const char* kFlightsJudged =
     "Judged over the whole log, from the plan's start to the log's end (report::flight_metrics).";
@@ -134,6 +139,25 @@ class ReportCommand final : public Command {
     for (const auto& paper : report::paper_table_one()) {
       rows_.push_back({paper, plan(paper.motion, "alternating"), plan(paper.motion, "hierarchical")});
     }
+    // Whatever else the store holds (`mato plan --store` of any motion and iteration count).
+    for (const std::string& path : stored_plan_paths(store_)) {
+      report::PlanRecord record = report::load_plan_record(path);
+      const bool in_table_one = report::paper_row(record.motion).has_value() &&
+                                (record.variant == "alternating" || record.variant == "hierarchical");
+      if (!in_table_one) other_plans_.push_back(std::move(record));
+    }
+  }
+
+  TextTable other_plans_table() const {
+    TextTable t{{"motion", "variant", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)", "orientation (rad)"},
+                {false, false, true, true, true, true, true, true},
+                {}};
+    for (const report::PlanRecord& r : other_plans_) {
+      std::vector<std::string> row{r.motion, r.variant};
+      for (std::string& cell : report::measured_cells(r)) row.push_back(std::move(cell));
+      t.rows.push_back(std::move(row));
+    }
+    return t;
   }
 
   void load_flights() {
@@ -310,7 +334,10 @@ class ReportCommand final : public Command {
     std::ofstream md(fs::path(out_) / "results.md");
     md << "# mato results\n\n" << header_markdown(header) << "\n## Table I: solve times and consensus residuals\n\n";
     if (table_one_empty()) md << kTableOneEmpty << "\n\n";
-    md << report::table_one_markdown(rows_) << "\n## Flights in mato-sim\n\n";
+    md << kTableOneSources << "\n\n" << report::table_one_markdown(rows_);
+    if (!other_plans_.empty())
+      md << "\n## Other stored plans\n\n" << kOtherPlans << "\n\n" << table_markdown(other_plans_table());
+    md << "\n## Flights in mato-sim\n\n";
     if (flights_.empty()) md << kNoFlights << "\n";
     else md << kFlightsJudged << "\n\n" << table_markdown(flights);
     for (const auto& [page, what] : replays_) md << "\n3D replay of " << what << ": " << page << "\n";
@@ -327,7 +354,10 @@ class ReportCommand final : public Command {
             "</head><body>\n<h1>mato report</h1>\n"
          << header_html(header) << "<h2>Table I: solve times and consensus residuals</h2>\n";
     if (table_one_empty()) html << "<p>" << text_html(kTableOneEmpty) << "</p>\n";
-    html << report::table_one_html(rows_) << "<h2>Flights in mato-sim</h2>\n";
+    html << "<p>" << text_html(kTableOneSources) << "</p>\n" << report::table_one_html(rows_);
+    if (!other_plans_.empty())
+      html << "<h2>Other stored plans</h2>\n<p>" << text_html(kOtherPlans) << "</p>\n" << table_html(other_plans_table());
+    html << "<h2>Flights in mato-sim</h2>\n";
     if (flights_.empty()) html << "<p>" << text_html(kNoFlights) << "</p>\n";
     else html << "<p>" << text_html(kFlightsJudged) << "</p>\n" << table_html(flights);
     if (!replays_.empty()) {
@@ -354,6 +384,7 @@ class ReportCommand final : public Command {
   std::map<std::string, std::optional<report::PlanRecord>> plans_;
   std::map<std::string, model::Robot> robots_;
   std::vector<report::TableOneRow> rows_;
+  std::vector<report::PlanRecord> other_plans_;  // stored, not in Table I
   std::vector<Flight> flights_;
   std::vector<std::pair<std::string, std::string>> figures_;
   std::vector<std::string> missing_;

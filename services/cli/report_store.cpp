@@ -16,6 +16,17 @@ std::string plan_path(const std::string& store, const std::string& motion, const
   return (fs::path(store) / "plans" / (motion + "." + variant + ".json")).string();
 }
 
+std::vector<std::string> stored_plan_paths(const std::string& store) {
+  std::vector<std::string> paths;
+  const fs::path root = fs::path(store) / "plans";
+  if (!fs::is_directory(root)) return paths;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
 std::optional<report::PlanRecord> find_plan(const std::string& store, const std::string& motion,
                                             const std::string& variant) {
   const std::string path = plan_path(store, motion, variant);

@@ -5,7 +5,7 @@
 //   <store>/flights/<name>/flight.json           one execution in mato-sim: {"motion",
 //                                               "controller", "robot", "plan_start_s",
 //                                               "plan": "plan.json", "log": "sim.csv"}
-// `deploy/mato-dev demo` writes flights; `mato plan --record` and `mato report --compute` write
+// `deploy/mato-dev demo` writes flights; `mato plan --store` and `mato report --compute` write
 // plans.
 #include <optional>
 #include <string>
@@ -23,6 +23,8 @@ struct FlightEntry {
 };
 
 std::string plan_path(const std::string& store, const std::string& motion, const std::string& variant);
+// Every <store>/plans/*.json, sorted by file name.
+std::vector<std::string> stored_plan_paths(const std::string& store);
 std::optional<report::PlanRecord> find_plan(const std::string& store, const std::string& motion,
                                             const std::string& variant);
 // <directory>/flight.json. Throws mato::Error naming the file when it is missing or malformed.

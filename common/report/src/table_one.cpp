@@ -16,7 +16,9 @@ std::string seconds(double value) { return fmt::format("{:.2f}", value); }
 // The cells after motion, run and source: CEN, WBD, CoM, EE, AM, orientation.
 using Cells = std::array<std::string, 6>;
 
-Cells ours(const std::optional<PlanRecord>& record) {
+}  // namespace
+
+std::array<std::string, 6> measured_cells(const std::optional<PlanRecord>& record) {
   if (!record) return {"-", "-", "-", "-", "-", "-"};
   if (!record->done()) {
     // The first clause of the reason fits a table cell; the plan record keeps all of it.
@@ -28,6 +30,8 @@ Cells ours(const std::optional<PlanRecord>& record) {
   return {seconds(record->cen_seconds()), seconds(record->wbd_seconds()), residual(r.com), residual(r.ee),
           residual(r.am), residual(r.orientation)};
 }
+
+namespace {
 
 Cells paper(const PaperRun& run) {
   return {seconds(run.cen_s), seconds(run.wbd_s), residual(run.residuals.com), residual(run.residuals.ee),
@@ -45,7 +49,7 @@ std::vector<Line> lines_of(const std::vector<TableOneRow>& rows) {
     for (const auto& [variant, record, run] :
          {std::tuple{"alternating (3)", &row.alternating, &row.paper.alternating},
           std::tuple{"hierarchical (1)", &row.hierarchical, &row.paper.hierarchical}}) {
-      lines.push_back({row.paper.paper_name, variant, "measured", ours(*record)});
+      lines.push_back({row.paper.paper_name, variant, "measured", measured_cells(*record)});
       lines.push_back({row.paper.paper_name, variant, "paper", paper(*run)});
     }
   }

@@ -10,7 +10,6 @@
 #include <stdexcept>
 
 namespace mato::test {
-namespace {
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
@@ -18,8 +17,6 @@ std::string read_file(const std::string& path) {
   buffer << in.rdbuf();
   return buffer.str();
 }
-
-}  // namespace
 
 std::vector<std::string> CliResult::out_lines() const {
   std::vector<std::string> lines;

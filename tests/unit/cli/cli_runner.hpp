@@ -17,6 +17,9 @@ CliResult run_mato(const std::string& arguments, const std::string& stdin_text =
 CliResult run_executable(const std::string& executable, const std::string& arguments,
                          const std::string& stdin_text = "");
 
+// The whole file ("" when it cannot be read).
+std::string read_file(const std::string& path);
+
 // Writes `text` to a fresh file under the system temp directory and returns its path.
 std::string write_temp_file(const std::string& stem, const std::string& text,
                             const std::string& suffix = ".tmp");

@@ -5,7 +5,10 @@
 // the solver's reason; bad arguments exit non-zero (a batch of several motions only over DDS);
 // over DDS with no mato-cen on the domain the timeout gives a clear failure, one line per
 // motion for a batch.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -174,6 +177,49 @@ TEST(CliPlan, LocalPlansAMotionByNameAsMatoCenWould) {
   EXPECT_EQ(unknown.status, 2);
   EXPECT_THAT(unknown.err, HasSubstr("unknown motion 'moonwalk' (known: "));
   EXPECT_THAT(unknown.err, HasSubstr("twisting_jump"));
+}
+
+// --store: what the user planned shows in mato report, a Table I motion among Table I's
+// measured rows, any other motion in the table of other stored plans; a store that is not
+// there is refused, named, before any planning.
+TEST(CliPlan, StoreKeepsThePlanForTheReport) {
+  namespace fs = std::filesystem;
+  const fs::path store = fs::temp_directory_path() / ("cli_plan_store." + std::to_string(::getpid()));
+  fs::remove_all(store);
+  const CliResult missing = run_mato("plan --motion twisting_jump --local --hierarchical --quiet --store " + store.string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_THAT(missing.err, HasSubstr("report store '" + store.string() + "' is not a directory"));
+  EXPECT_THAT(missing.err, Not(HasSubstr("iteration")));  // refused before planning
+  EXPECT_FALSE(fs::exists(store));
+
+  fs::create_directories(store);
+  const CliResult jump = run_mato("plan --motion twisting_jump --local --hierarchical --store " + store.string());
+  ASSERT_EQ(jump.status, 0) << jump.err;
+  const std::string jump_record = (store / "plans" / "twisting_jump.hierarchical.json").string();
+  EXPECT_THAT(jump.err, HasSubstr("mato plan: stored " + jump_record));
+  const nlohmann::json record = nlohmann::json::parse(read_file(jump_record));
+  EXPECT_EQ(record["format"], "mato.plan");
+  EXPECT_EQ(record["motion"], "twisting_jump");
+  EXPECT_EQ(record["variant"], "hierarchical");
+  EXPECT_EQ(record["status"], "done");
+  EXPECT_FALSE(record["semi_axes"].empty());  // the CEN solution's, as --compute stores them
+  const CliResult stand =
+      run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --iterations 2 --local --quiet --store " + store.string());
+  ASSERT_EQ(stand.status, 0) << stand.err;
+  ASSERT_TRUE(fs::exists(store / "plans" / "cli_stand.alternating_x2.json"));
+
+  const CliResult report = run_mato("report --store " + store.string() + " --deploy " + kDeploy);
+  ASSERT_EQ(report.status, 0) << report.err;
+  const std::string md = read_file((store / "report" / "results.md").string());
+  EXPECT_THAT(md, ::testing::ContainsRegex("\\| Twisting jump \\| hierarchical \\(1\\) \\| measured \\| [0-9]+\\.[0-9]{2} \\|"));
+  EXPECT_THAT(md, HasSubstr("| Twisting jump | hierarchical (1) | paper | 2.50 | 2.40 | 4.150 | 22.100 | 47.100 | - |"));
+  EXPECT_THAT(md, HasSubstr("| Twisting jump | alternating (3) | measured | - |"));  // not planned
+  EXPECT_THAT(md, HasSubstr("## Other stored plans"));
+  EXPECT_THAT(md, ::testing::ContainsRegex("\\| cli_stand \\| alternating_x2 \\| [0-9]+\\.[0-9]{2} \\|"));
+  const std::string html = read_file((store / "report" / "index.html").string());
+  EXPECT_THAT(html, HasSubstr("<tr class=\"measured\"><td>Twisting jump</td><td>hierarchical (1)</td><td>measured</td>"));
+  EXPECT_THAT(html, HasSubstr(">cli_stand</td>"));
+  fs::remove_all(store);
 }
 
 TEST(CliPlan, WithoutPlannerServicesTheTimeoutFailsClearly) {

@@ -1,6 +1,6 @@
 #pragma once
 // A stored plan: what a report needs of one planner run, as one JSON file. Written by
-// `mato plan --record` and by `mato report` when it computes a missing plan itself.
+// `mato plan --store` and by `mato report` when it computes a missing plan itself.
 //   {"format": "mato.plan", "version": 1, "motion", "robot", "planner": "consensus" | "srbm_ik",
 //    "variant": "alternating" | "hierarchical" | ..., "status": "done" | "failed" | "cancelled",
 //    "reason", "ellipsoid", "cen_s", "wbd_s", "residuals": {"com", "ee", "am"},

@@ -1,6 +1,7 @@
 #pragma once
 // Table I of the paper next to ours: solve times and consensus residuals per motion, for the
 // alternating (3 iterations) and hierarchical (1 iteration) runs.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ struct TableOneRow {
 std::string table_one_markdown(const std::vector<TableOneRow>& rows);
 // The same table as an HTML <table>.
 std::string table_one_html(const std::vector<TableOneRow>& rows);
+
+// A stored plan's CEN, WBD, CoM, EE, AM and orientation cells in Table I's formats (all "-"
+// without a plan; "failed: <reason>" and "-" for a failed one), for other tables of plans.
+std::array<std::string, 6> measured_cells(const std::optional<PlanRecord>& record);
 
 // Total (CEN + WBD) time of the paper's alternating runs over ours, for motions where ours is
 // done; nullopt when none is.
