@@ -15,6 +15,9 @@ struct PlanFile {
   // A plan record's equimomental-ellipsoid semi-axes of its final CEN solution, per CEN knot
   // (report::PlanRecord::semi_axes); empty for a bare trajectory.
   std::vector<Vec3> cen_semi_axes;
+  // Its orientation gamma per CEN knot (report::PlanRecord::ellipsoid_rpy); empty for a bare
+  // trajectory or a record written before it was stored.
+  std::vector<Vec3> cen_ellipsoid_rpy;
 };
 
 // Either format. Throws mato::Error naming the file when it is missing, not JSON, or neither

@@ -34,7 +34,7 @@ ViewScene build_view_scene(const ViewInputs& in) {
   scene.bodies = robot.model.body_names;
   scene.shapes = robot_visuals(robot.config.urdf_path, robot.model);
   scene.terrain = spec.terrain;
-  scene.tracks.push_back(plan_track(plan, robot, in.plan_path, plan_file.cen_semi_axes));
+  scene.tracks.push_back(plan_track(plan, robot, in.plan_path, plan_file.cen_semi_axes, plan_file.cen_ellipsoid_rpy));
   if (in.flight) {
     const report::FlightLog log = report::load_flight_log(in.flight->log_path, robot.model);
     const FlightWindow window{in.flight->plan_start_s, -in.lead_s, plan.duration() + in.tail_s, 0.01};

@@ -53,10 +53,11 @@ class Poser {
 }  // namespace
 
 ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source,
-                     const std::vector<Vec3>& cen_semi_axes) {
+                     const std::vector<Vec3>& cen_semi_axes, const std::vector<Vec3>& cen_ellipsoid_rpy) {
   ensure(!plan.empty(), "plan '{}' has no knots", source);
   Poser poser(robot);
   const bool cen = cen_semi_axes.size() == plan.size();
+  const bool cen_orientation = cen && cen_ellipsoid_rpy.size() == plan.size();
   ViewTrack track{"plan", source, {}, cen ? "cen" : "icrb"};
   const double t0 = plan.start_time();
   for (std::size_t k = 0; k < plan.size(); ++k) {
@@ -67,6 +68,7 @@ ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, 
     f.contacts = knot.contacts;
     f.ellipsoid = poser.ellipsoid(q);
     if (cen) f.ellipsoid->semi_axes = cen_semi_axes[k];
+    if (cen_orientation) f.ellipsoid->orientation = Quat(centroidal::rotation_from_rpy(cen_ellipsoid_rpy[k]));
     track.frames.push_back(std::move(f));
   }
   return track;

@@ -37,11 +37,12 @@ struct ViewTrack {
   std::string ellipsoid_source;
 };
 
-// Every knot of the plan, with its ellipsoid: oriented and centred by the fit of I_crb(q) at the
-// knot's CoM, with the CEN's semi-axes when `cen_semi_axes` has one per knot (a plan record
-// keeps no CEN orientation), else the fit's.
+// Every knot of the plan, with its ellipsoid centred at the knot's CoM: the CEN's semi-axes
+// when `cen_semi_axes` has one per knot, and then the CEN's orientation gamma when
+// `cen_ellipsoid_rpy` has one per knot too (a plan record written before it was stored has
+// none: then the orientation of the fit of I_crb(q)); else the fit's semi-axes and orientation.
 ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source,
-                     const std::vector<Vec3>& cen_semi_axes = {});
+                     const std::vector<Vec3>& cen_semi_axes = {}, const std::vector<Vec3>& cen_ellipsoid_rpy = {});
 
 // The log's samples at plan_start_s + t for t from `from` to `to` (view clock) every `step`
 // seconds (the first sample at or after each such time), forces matched by sim time.

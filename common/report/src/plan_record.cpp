@@ -38,6 +38,7 @@ PlanRecord record_of(const consensus::PlanResult& result, const std::string& var
     r.iterations.push_back({it.iteration, it.cen_s, it.wbd_s, it.residuals, it.wbd_ran});
   }
   r.semi_axes = result.semi_axes;
+  for (const centroidal::CentroidalKnot& k : result.centroidal.knots) r.ellipsoid_rpy.push_back(k.ellipsoid_rpy);
   r.trajectory = result.trajectory;
   if (!result.centroidal_trajectory.empty()) r.centroidal_trajectory = result.centroidal_trajectory;
   return r;
@@ -65,6 +66,8 @@ std::string plan_record_to_json(const PlanRecord& r, int indent) {
   }
   j["semi_axes"] = json::array();
   for (const Vec3& e : r.semi_axes) j["semi_axes"].push_back({e.x(), e.y(), e.z()});
+  j["ellipsoid_rpy"] = json::array();
+  for (const Vec3& g : r.ellipsoid_rpy) j["ellipsoid_rpy"].push_back({g.x(), g.y(), g.z()});
   j["trajectory"] = r.trajectory.empty() ? json() : json::parse(motion::trajectory_to_json(r.trajectory));
   j["centroidal_trajectory"] =
       r.centroidal_trajectory ? json::parse(motion::trajectory_to_json(*r.centroidal_trajectory)) : json();
@@ -97,9 +100,15 @@ PlanRecord plan_record_from_json(const std::string& text, const std::string& sou
                               residuals_from(it.at("residuals")), it.value("wbd_ran", true)});
     }
     for (const auto& e : j.at("semi_axes")) r.semi_axes.emplace_back(e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>());
+    // Records written before the orientation was stored have none.
+    for (const auto& g : j.value("ellipsoid_rpy", json::array()))
+      r.ellipsoid_rpy.emplace_back(g.at(0).get<double>(), g.at(1).get<double>(), g.at(2).get<double>());
   } catch (const json::exception& e) {
     fail("plan record '{}': {}", source, e.what());
   }
+  ensure(r.ellipsoid_rpy.empty() || r.ellipsoid_rpy.size() == r.semi_axes.size(),
+         "plan record '{}': {} ellipsoid orientations for {} semi-axes", source, r.ellipsoid_rpy.size(),
+         r.semi_axes.size());
   if (!j.at("trajectory").is_null()) r.trajectory = motion::trajectory_from_json(j.at("trajectory").dump(), source + ": trajectory");
   if (!j.at("centroidal_trajectory").is_null()) {
     r.centroidal_trajectory =

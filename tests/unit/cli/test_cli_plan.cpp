@@ -203,6 +203,7 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
   EXPECT_EQ(record["variant"], "hierarchical");
   EXPECT_EQ(record["status"], "done");
   EXPECT_FALSE(record["semi_axes"].empty());  // the CEN solution's, as --compute stores them
+  EXPECT_EQ(record["ellipsoid_rpy"].size(), record["semi_axes"].size());  // and its orientation
   const CliResult stand =
       run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --iterations 2 --local --quiet --store " + store.string());
   ASSERT_EQ(stand.status, 0) << stand.err;

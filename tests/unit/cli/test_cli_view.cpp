@@ -137,11 +137,15 @@ TEST_F(CliView, ThePagesDataIsTheModelsKinematicsOfThePlanAndTheLog) {
 TEST_F(CliView, APlanRecordsEllipsoidHasTheSemiAxesOfItsCenSolution) {
   // A plan record (report_store.hpp) around the plan, with semi-axes no fit of I_crb would give.
   const json plan = json::parse(read(inputs_->plan));
-  json axes = json::array();
-  for (std::size_t k = 0; k < plan["time"].size(); ++k) axes.push_back({0.3, 0.2, 0.1 + 0.001 * static_cast<double>(k)});
+  json axes = json::array(), rpy = json::array();
+  const auto yaw = [](std::size_t k) { return 0.4 + 0.002 * static_cast<double>(k); };
+  for (std::size_t k = 0; k < plan["time"].size(); ++k) {
+    axes.push_back({0.3, 0.2, 0.1 + 0.001 * static_cast<double>(k)});
+    rpy.push_back({0.0, 0.0, yaw(k)});  // the CEN's orientation gamma: a yaw no fit would give
+  }
   const json record = {{"format", "mato.plan"}, {"version", 1}, {"motion", plan["motion"]}, {"robot", plan["robot"]},
                        {"planner", "consensus"}, {"variant", "test"}, {"status", "done"}, {"reason", ""},
-                       {"ellipsoid", true}, {"iterations", json::array()}, {"semi_axes", axes},
+                       {"ellipsoid", true}, {"iterations", json::array()}, {"semi_axes", axes}, {"ellipsoid_rpy", rpy},
                        {"trajectory", plan}, {"centroidal_trajectory", nullptr}};
   const std::string path = out("record.json");
   std::ofstream(path) << record.dump();
@@ -155,6 +159,12 @@ TEST_F(CliView, APlanRecordsEllipsoidHasTheSemiAxesOfItsCenSolution) {
     for (int a = 0; a < 3; ++a) {
       EXPECT_NEAR(track["ellipsoid"][k]["semi_axes"][a].get<double>(), axes[k][a].get<double>(), 1e-9) << k;
     }
+    // Drawn with the record's orientation: the unit quaternion (x, y, z, w) of Rz(yaw), either sign.
+    const json& q = track["ellipsoid"][k]["quaternion"];
+    const double dot = q[2].get<double>() * std::sin(yaw(k) / 2) + q[3].get<double>() * std::cos(yaw(k) / 2);
+    EXPECT_NEAR(std::abs(dot), 1.0, 2e-5) << k << ": " << q.dump();  // the page rounds to 1e-5
+    EXPECT_NEAR(q[0].get<double>(), 0.0, 1e-5) << k;
+    EXPECT_NEAR(q[1].get<double>(), 0.0, 1e-5) << k;
   }
   // The bare plan's are the fit of its I_crb(q).
   const CliResult bare = run_mato("view " + inputs_->plan + " --out " + out("bare"));

@@ -35,6 +35,7 @@ TEST(PlanRecord, JsonRoundTripIsExact) {
   r.ellipsoid = false;
   r.iterations = {{1, 1.25, 0.5, {0.1, 0.2, 0.3}}, {2, 0.75, 0.25, {0.01, 0.02, 1.0 / 7.0}}};
   r.semi_axes = {Vec3(0.1, 0.2, 0.3), Vec3(0.11, 0.21, 0.31)};
+  r.ellipsoid_rpy = {Vec3(0.01, -0.02, 1.0 / 3.0), Vec3(0.0, 0.05, 3.1)};
   r.trajectory = small_trajectory(1.0);
   r.centroidal_trajectory = small_trajectory(2.0);
   const PlanRecord back = plan_record_from_json(plan_record_to_json(r), "test");
@@ -47,6 +48,7 @@ TEST(PlanRecord, JsonRoundTripIsExact) {
   EXPECT_DOUBLE_EQ(back.wbd_seconds(), 0.75);
   EXPECT_EQ(back.final_residuals().ee, 0.02);
   EXPECT_EQ(back.semi_axes, r.semi_axes);
+  EXPECT_EQ(back.ellipsoid_rpy, r.ellipsoid_rpy);
   EXPECT_EQ(back.trajectory, r.trajectory);
   ASSERT_TRUE(back.centroidal_trajectory.has_value());
   EXPECT_EQ(*back.centroidal_trajectory, *r.centroidal_trajectory);
@@ -73,6 +75,25 @@ TEST(PlanRecord, FinalResidualsSkipAnIterationThatStoppedAfterCen) {
   const PlanRecord back = plan_record_from_json(plan_record_to_json(record), "test");
   EXPECT_FALSE(back.iterations[1].wbd_ran);
   EXPECT_TRUE(is_first(back.final_residuals()));
+}
+
+// The CEN solution's ellipsoid: its semi-axes and its orientation gamma, knot by knot.
+TEST(PlanRecord, RecordOfKeepsTheCenEllipsoidsOrientation) {
+  consensus::PlanResult result;
+  result.status = consensus::PlanStatus::Done;
+  result.ellipsoid = true;
+  for (int k = 0; k < 3; ++k) {
+    centroidal::CentroidalKnot knot;
+    knot.semi_axes = Vec3(0.3, 0.2, 0.1 + 0.01 * k);
+    knot.ellipsoid_rpy = Vec3(0.01 * k, -0.02, 0.5 * k);
+    result.centroidal.knots.push_back(knot);
+    result.semi_axes.push_back(knot.semi_axes);
+  }
+  const PlanRecord record = record_of(result, "alternating");
+  ASSERT_EQ(record.ellipsoid_rpy.size(), 3u);
+  EXPECT_EQ(record.ellipsoid_rpy[2], Vec3(0.02, -0.02, 1.0));
+  const PlanRecord back = plan_record_from_json(plan_record_to_json(record), "test");
+  EXPECT_EQ(back.ellipsoid_rpy, record.ellipsoid_rpy);
 }
 
 TEST(PlanRecord, AFailedPlanHasNoTrajectory) {

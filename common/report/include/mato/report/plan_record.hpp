@@ -5,7 +5,7 @@
 //    "variant": "alternating" | "hierarchical" | ..., "status": "done" | "failed" | "cancelled",
 //    "reason", "ellipsoid", "cen_s", "wbd_s", "residuals": {"com", "ee", "am"},
 //    "iterations": [{"iteration", "cen_s", "wbd_s", "wbd_ran", "residuals"}],
-//    "semi_axes": [N][3], "trajectory": {mato.trajectory}, "centroidal_trajectory": {...}}
+//    "semi_axes": [N][3], "ellipsoid_rpy": [N][3], "trajectory": {mato.trajectory}, "centroidal_trajectory": {...}}
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +33,10 @@ struct PlanRecord {
   bool ellipsoid = false;
   std::vector<IterationTimes> iterations;
   std::vector<Vec3> semi_axes;                         // per CEN knot, may be empty
+  // The ellipsoid's orientation gamma per CEN knot (roll-pitch-yaw of its axes in the world,
+  // rad; centroidal::CentroidalKnot::ellipsoid_rpy), as many as semi_axes; empty in records
+  // written before it was stored.
+  std::vector<Vec3> ellipsoid_rpy;
   motion::Trajectory trajectory;                       // whole-body plan (empty if failed)
   std::optional<motion::Trajectory> centroidal_trajectory;
 
