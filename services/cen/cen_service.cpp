@@ -12,6 +12,7 @@
 #include "mato/consensus/options.hpp"
 #include "mato/dds/convert_consensus.hpp"
 #include "mato/dds/origin.hpp"
+#include "mato/dds/plan_wait.hpp"
 #include "remote_wholebody.hpp"
 #include "request_limits.hpp"
 
@@ -364,11 +365,18 @@ void CenService::run_plan(const PlanJob& job) {
   p.max_iterations = static_cast<std::uint32_t>(settings.policy.max_iterations);
   const double solves = 2.0 * settings.policy.max_iterations;
 
-  RemoteWholeBody wholebody(job, config_, workers_, answers_, reference_writer_, [&](const std::string& worker) {
-    p.phase = mato_msg_PLAN_PHASE_WHOLEBODY;
-    p.worker = worker;
-    status_.running(id, p, started);
-  });
+  RemoteWholeBody wholebody(
+      job, config_, workers_, answers_, reference_writer_,
+      [&](const std::string& worker) {
+        p.phase = mato_msg_PLAN_PHASE_WHOLEBODY;
+        p.worker = worker;
+        p.error.clear();
+        status_.running(id, p, started);
+      },
+      [&](const std::string& why) {  // dds/plan_wait.hpp: what a client following the plan reads
+        p.error = cut(std::string(dds::kWaitingForWorker) + why);
+        status_.running(id, p, started);
+      });
   // However the plan ends (an exception included): no CEN solve is running any more, and the
   // references sent for it served their purpose.
   struct Cleanup {

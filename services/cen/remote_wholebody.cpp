@@ -17,13 +17,14 @@ constexpr Nanoseconds kPoll = 100'000'000;  // how often waits look at cancels a
 
 RemoteWholeBody::RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers,
                                  AnswerBox& answers, dds::Writer<mato_msg_CentroidalReference>& references,
-                                 WorkerCallback on_worker)
+                                 WorkerCallback on_worker, WaitCallback on_wait)
     : job_(job),
       config_(config),
       workers_(workers),
       answers_(answers),
       references_(references),
-      on_worker_(std::move(on_worker)) {}
+      on_worker_(std::move(on_worker)),
+      on_wait_(std::move(on_wait)) {}
 
 consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTask& task,
                                                    const consensus::CenStep& cen) {
@@ -50,14 +51,19 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
   std::optional<dds::WholeBodyAnswer> answer;
   while (!answer) {
     std::optional<std::string> chosen;
+    std::string waiting_for;  // the reason last told on_wait_
     while (!(chosen = workers_.pick(worker_, job_.plan_id, monotonic_ns()))) {
       if (cancelled()) {
         out.cancelled = true;
         return out;
       }
+      // A worker may still join (or free itself): the plan waits, and its status says why.
+      const std::string why = workers_.why_none_free(monotonic_ns());
+      if (why != waiting_for && on_wait_) on_wait_(why);
+      waiting_for = why;
       if (monotonic_ns() >= wait_until) {
-        out.reason = fmt::format("iteration {}: no mato-wbd worker was free within {} s (is mato-wbd running on this "
-                                 "DDS domain?)", iteration, config_.worker_wait);
+        out.reason = fmt::format("iteration {}: no mato-wbd worker was free within {} s ({}; is mato-wbd running on "
+                                 "this DDS domain?)", iteration, config_.worker_wait, why);
         return out;
       }
       std::this_thread::sleep_for(std::chrono::nanoseconds(kPoll / 2));

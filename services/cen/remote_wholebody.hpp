@@ -24,9 +24,13 @@ class RemoteWholeBody final : public consensus::WholeBodyLevel {
   // Called on the planner thread when the whole-body phase starts (with the worker that will
   // be asked first, "" for none yet) and when a worker takes the solve.
   using WorkerCallback = std::function<void(const std::string& worker)>;
+  // Called on the planner thread while no worker is free, each time the reason changes
+  // (WorkerRoster::why_none_free), so that the plan's status can say what it waits for.
+  using WaitCallback = std::function<void(const std::string& why)>;
 
   RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers, AnswerBox& answers,
-                  dds::Writer<mato_msg_CentroidalReference>& references, WorkerCallback on_worker);
+                  dds::Writer<mato_msg_CentroidalReference>& references, WorkerCallback on_worker,
+                  WaitCallback on_wait = {});
 
   consensus::WholeBodyOutcome solve(const consensus::WholeBodyTask& task, const consensus::CenStep& cen) override;
 
@@ -40,6 +44,7 @@ class RemoteWholeBody final : public consensus::WholeBodyLevel {
   AnswerBox& answers_;
   dds::Writer<mato_msg_CentroidalReference>& references_;
   WorkerCallback on_worker_;
+  WaitCallback on_wait_;
   std::string worker_;             // of the previous iteration: it holds the warm start
   std::uint32_t sent_iterations_ = 0;
 };

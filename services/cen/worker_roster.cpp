@@ -2,6 +2,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "mato/dds/plan_wait.hpp"
 #include "mato/dds/sample.hpp"
 #include "planner_roster.hpp"
 #include "rendezvous.hpp"
@@ -74,6 +75,15 @@ std::optional<std::string> WorkerRoster::dead(const std::string& worker, Nanosec
     return fmt::format("mato-wbd worker '{}' went silent (no heartbeat for {:.1f} s, timeout {:.1f} s)", worker,
                        to_seconds(now - it->second.last_heard), to_seconds(timeout_));
   return std::nullopt;
+}
+
+std::string WorkerRoster::why_none_free(Nanoseconds now) const {
+  std::lock_guard lock(mutex_);
+  int alive_workers = 0;
+  for (const auto& [name, w] : workers_) alive_workers += alive(w, now) ? 1 : 0;
+  if (alive_workers > 0) return fmt::format("all {} mato-wbd workers alive are busy", alive_workers);
+  if (workers_.empty()) return fmt::format("{}: none heard yet", dds::kNoWorkerOnRoster);
+  return fmt::format("{}: the {} known went silent or stopped", dds::kNoWorkerOnRoster, workers_.size());
 }
 
 int WorkerRoster::alive_count(Nanoseconds now) const {

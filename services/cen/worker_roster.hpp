@@ -39,6 +39,9 @@ class WorkerRoster {
   void mark_busy(const std::string& worker);
   // nullopt while `worker` is alive; otherwise why it is not ("no heartbeat for 3.2 s", ...).
   std::optional<std::string> dead(const std::string& worker, Nanoseconds now) const;
+  // Why pick() finds no worker: dds::kNoWorkerOnRoster and a detail when none is alive (none
+  // heard yet, or the known ones went silent or stopped), else that all alive ones are busy.
+  std::string why_none_free(Nanoseconds now) const;
   // Counts for logs and status.
   int alive_count(Nanoseconds now) const;
 

@@ -40,8 +40,8 @@ norm of the CEN - WBD error); a plan that is not done prints its reason instead.
 DIR` reads it) as plans/<motion>.<variant>.json, the variant from the iteration count:
 hierarchical (1), alternating (3: Table I's), alternating_x<N>, settled (--until-settled). The
 report's Table I shows the four paper motions' alternating and hierarchical plans as its
-"measured" rows; every other stored plan is listed below it. A plan that no planner ran (no
-mato-cen, the timeout) is not stored.
+"measured" rows; every other stored plan is listed below it. A plan that the planner did not end
+(no mato-cen, --timeout, --worker-wait, Ctrl-C) is not stored.
 
 --out plan.json writes the trajectory as JSON (mato.trajectory format) and as CSV beside it
 (plan.csv). Every plan of a motion file is judged by `mato check` (docs/check.md): its table
@@ -51,6 +51,11 @@ goes to stderr (only the verdict with --quiet) and its figures into plan.json as
    "residuals": {"com", "ee", "am"}, "final_yaw_deg", "iterations": [{"cen_s", "wbd_s", "residuals", "wbd_message"}]}
 Exit status: 0 when the plan is done, 1 when it failed, was cancelled or timed out, 2 for bad
 arguments or files. Ctrl-C cancels the plan on mato-cen.
+
+Waits that cannot succeed end with their reason: with no mato-cen on the domain after
+--planner-wait; while mato-cen says the plan waits with no mato-wbd worker on its roster (none
+alive; a worker may still join) for --worker-wait, the plan is cancelled there and fails with
+that reason.
 
 Several motions (--motion A B C, files or names, a motion may repeat) are a batch: every
 request is sent at once with its own plan id, so the mato-cen of the domain plan them side by
@@ -93,6 +98,11 @@ class PlanCommand final : public Command {
                    "seconds for a mato-cen to appear on the DDS domain before giving up (0: the whole --timeout)")
         ->check(service::seconds_in(0.0, 86400.0))
         ->capture_default_str();
+    app.add_option("--worker-wait", worker_wait_s_,
+                   "seconds a plan may wait while its mato-cen has no mato-wbd worker on its roster before giving up "
+                   "(0: as long as mato-cen waits)")
+        ->check(service::seconds_in(0.0, 86400.0))
+        ->capture_default_str();
     app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
     app.add_option("--plan-id", plan_id_, "plan id (default: random; re-using one gets that plan's result again)")
         ->check(service::whole_number());
@@ -131,7 +141,7 @@ class PlanCommand final : public Command {
       outcome = plan::plan_local(spec, robots_dir_, quiet_, settle_);
     } else {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
-      outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
+      outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .worker_wait_s = worker_wait_s_, .quiet = quiet_});
     }
     plan::check_outcome(outcome, spec, robots_dir_);
     // A settled plan may stop before the spec's count: the row says how many ran.
@@ -150,7 +160,7 @@ class PlanCommand final : public Command {
     request->options.consensus_iterations = requested_iterations(iterations_.empty() ? 0 : iterations_.front());
     if (!quiet_) std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n", motion_path_.c_str(),
                               static_cast<unsigned long long>(id));
-    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
+    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .worker_wait_s = worker_wait_s_, .quiet = quiet_});
     const int iterations = static_cast<int>(outcome.iterations.size());
     store(motion_path_, "", plan::store_variant(iterations, false), outcome);
     return report(motion_path_, iterations, outcome);
@@ -197,7 +207,7 @@ class PlanCommand final : public Command {
       }
     }
     if (!quiet_) std::fprintf(stderr, "mato plan: a batch of %zu plans over DDS\n", items.size());
-    std::vector<plan::Outcome> outcomes = plan::plan_remote(plans, {.timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .quiet = quiet_});
+    std::vector<plan::Outcome> outcomes = plan::plan_remote(plans, {.timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .worker_wait_s = worker_wait_s_, .quiet = quiet_});
     bool all_done = true, header = true;
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (items[i].spec) plan::check_outcome(outcomes[i], *items[i].spec, items[i].robots_dir);
@@ -211,15 +221,16 @@ class PlanCommand final : public Command {
     return all_done ? 0 : 1;
   }
 
-  // --store: the plan as a record of the report store. Only a plan the planner ran (done, or
-  // ended by it with its reason) is kept; a client-side give-up (no mato-cen, the timeout) is
-  // not a plan and leaves a stored one of the same motion and variant in place.
+  // --store: the plan as a record of the report store. Only a plan the planner ended (done, or
+  // failed with its reason) is kept; one given up here (no mato-cen, --timeout, --worker-wait)
+  // or cancelled is not a plan and leaves a stored one of the same motion and variant in place.
   void store(const std::string& motion_name, const std::string& robot, const std::string& variant,
              const plan::Outcome& outcome) const {
     namespace fs = std::filesystem;
     if (store_.empty()) return;
-    if (!outcome.done() && outcome.iterations.empty()) {
-      std::fprintf(stderr, "mato plan: not stored in %s: no planner ran the plan\n", store_.c_str());
+    if (!outcome.done() && !(outcome.status == "failed" && outcome.planner_ended)) {
+      std::fprintf(stderr, "mato plan: not stored in %s: the planner did not end the plan (%s)\n", store_.c_str(),
+                   outcome.status.c_str());
       return;
     }
     fs::create_directories(fs::path(store_) / "plans");  // inside a store that exists
@@ -264,6 +275,7 @@ class PlanCommand final : public Command {
   bool local_ = false;
   double timeout_s_ = 900.0;
   double planner_wait_s_ = 10.0;
+  double worker_wait_s_ = 10.0;
   std::string robots_dir_;
   std::uint64_t plan_id_ = 0;
   std::string store_;

@@ -40,6 +40,9 @@ struct Outcome {
   std::optional<motion::Trajectory> trajectory;  // when done
   std::optional<check::CheckReport> check;       // mato::check's report of the trajectory
   double elapsed_s = 0.0;                        // wall clock seen by the client
+  // The end came from the planner (done, or its own failure or cancel), not from this client
+  // giving up (no mato-cen, --timeout, --worker-wait).
+  bool planner_ended = false;
   // The planner's whole result (with the CEN solution's ellipsoid) when it ran in this process.
   std::optional<report::PlanRecord> record;
   bool done() const { return status == "done"; }
@@ -67,6 +70,10 @@ struct RemoteOptions {
   // Without a reader of the requests (a mato-cen) after this long, no plan can come: give up
   // with that reason instead of waiting out timeout_s. 0: wait for one the whole timeout.
   double planner_wait_s = 10.0;
+  // While mato-cen says a plan waits with no mato-wbd worker on its roster (dds/plan_wait.hpp)
+  // for this long, give that plan up (cancelled on mato-cen) with that reason; a worker may
+  // still join meanwhile. 0: wait as long as mato-cen does (its worker_wait).
+  double worker_wait_s = 10.0;
   bool quiet = false;         // no progress line
 };
 // `request`: a whole spec (dds::to_msg) or a motion named for mato-cen's motions directory.

@@ -36,6 +36,7 @@ Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir
     o.iterations.push_back({r.iteration, r.cen_s, r.wbd_s, r.residuals, r.wbd_message, r.wbd_ran});
   if (result.done()) o.trajectory = result.trajectory;
   o.record = report::record_of(result, "");
+  o.planner_ended = true;
   return o;
 }
 

@@ -9,6 +9,7 @@
 
 #include "mato/core/clock.hpp"
 #include "mato/dds/dds.hpp"
+#include "mato/dds/plan_wait.hpp"
 #include "plan_command.hpp"
 
 namespace mato::cli::plan {
@@ -27,8 +28,11 @@ std::string stage_of(const mato_msg_PlanStatus& s) {
     case mato_msg_PLAN_QUEUED: return fmt::format("queued ({} ahead)", s.queue_position);
     case mato_msg_PLAN_RUNNING:
       if (s.phase == mato_msg_PLAN_PHASE_CENTROIDAL) return "CEN";
-      if (s.phase == mato_msg_PLAN_PHASE_WHOLEBODY)
-        return s.worker[0] ? fmt::format("WBD on {}", dds::text_of(s.worker)) : "WBD: waiting for a worker";
+      if (s.phase == mato_msg_PLAN_PHASE_WHOLEBODY) {
+        if (s.worker[0]) return fmt::format("WBD on {}", dds::text_of(s.worker));
+        const std::string why(dds::text_of(s.error));  // dds/plan_wait.hpp: why no worker has it
+        return why.starts_with(dds::kWaitingForWorker) ? "WBD: " + why : "WBD: waiting for a worker";
+      }
       return "running";
     case mato_msg_PLAN_CONVERGED: return "converged";
     case mato_msg_PLAN_NOT_CONVERGED: return "done";
@@ -44,9 +48,21 @@ struct Followed {
   std::optional<dds::Sample<mato_msg_PlanStatus>> status;
   std::optional<motion::Trajectory> trajectory;
   std::string note;          // the last PlanStatus.note shown
-  double ended_s = 0.0;      // when its terminal status arrived
+  double ended_s = 0.0;      // when its terminal status arrived (or the client gave up on it)
+  double no_worker_since = -1.0;  // since when mato-cen says no worker is on its roster (-1: not)
+  std::string given_up;      // why the client gave up on it (--worker-wait), "" while followed
   bool terminal() const { return status && plan::terminal(status->get().state); }
+  bool ended() const { return terminal() || !given_up.empty(); }
 };
+
+// mato-cen's PlanStatus says the plan waits in its whole-body phase with no mato-wbd worker
+// alive at all (dds/plan_wait.hpp): the reason after the prefix, else "".
+std::string no_worker_reason(const mato_msg_PlanStatus& s) {
+  if (s.state != mato_msg_PLAN_RUNNING || s.phase != mato_msg_PLAN_PHASE_WHOLEBODY || s.worker[0]) return "";
+  const std::string error(dds::text_of(s.error));
+  if (!error.starts_with(dds::kWaitingForWorker) || error.find(dds::kNoWorkerOnRoster) == std::string::npos) return "";
+  return error.substr(dds::kWaitingForWorker.size());
+}
 
 // The outcome of a plan whose terminal status arrived.
 Outcome outcome_of(const Followed& f) {
@@ -58,6 +74,11 @@ Outcome outcome_of(const Followed& f) {
                             dds::from_msg(it.residuals), {}, it.wbd_solve_time_s > 0});
   o.reason = std::string(dds::text_of(s.error));
   o.elapsed_s = f.ended_s;
+  if (!f.given_up.empty() && !f.terminal()) {
+    o.reason = f.given_up;
+    return o;  // failed
+  }
+  o.planner_ended = true;
   if (s.state == mato_msg_PLAN_FAILED || s.state == mato_msg_PLAN_CANCELLED) {
     o.status = s.state == mato_msg_PLAN_FAILED ? "failed" : "cancelled";
     return o;
@@ -100,7 +121,7 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
     for (auto& r : status_reader.take_valid(64))
       if (auto it = index.find(r.data->plan_id); r.meta.instance_alive && it != index.end()) {
         Followed& f = followed[it->second];
-        if (f.terminal()) continue;
+        if (f.ended()) continue;
         f.status = std::move(r.data);
         if (f.terminal()) f.ended_s = elapsed();
       }
@@ -115,13 +136,37 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
   const auto cancel = [&](const std::string& reason) {
     if (cancel_sent) return;
     for (const Followed& f : followed) {
-      if (f.terminal()) continue;
+      if (f.ended()) continue;
       dds::Sample<mato_msg_PlanCancel> msg;
       msg->plan_id = f.id;
       dds::assign(msg->reason, reason.substr(0, sizeof msg->reason - 1));
       cancel_writer.publish(msg);
     }
     cancel_sent = true;
+  };
+  const auto cancel_one = [&](const Followed& f, const std::string& reason) {
+    dds::Sample<mato_msg_PlanCancel> msg;
+    msg->plan_id = f.id;
+    dds::assign(msg->reason, reason.substr(0, sizeof msg->reason - 1));
+    cancel_writer.publish(msg);
+  };
+  // --worker-wait: a plan whose mato-cen has no worker alive ends once that lasted so long.
+  const auto give_up_without_workers = [&] {
+    if (options.worker_wait_s <= 0) return;
+    for (Followed& f : followed) {
+      if (f.ended() || !f.status) continue;
+      const std::string why = no_worker_reason(f.status->get());
+      if (why.empty()) {
+        f.no_worker_since = -1.0;
+        continue;
+      }
+      if (f.no_worker_since < 0) f.no_worker_since = elapsed();
+      if (elapsed() - f.no_worker_since < options.worker_wait_s) continue;
+      cancel_one(f, "mato plan gave up: " + why);
+      f.given_up = fmt::format("mato-cen '{}': {} for {} s (--worker-wait); is mato-wbd running on DDS domain {}?",
+                               dds::text_of(f.status->get().planner), why, options.worker_wait_s, domain.domain_id);
+      f.ended_s = elapsed();
+    }
   };
   const auto show = [&] {
     if (options.quiet) return;
@@ -140,6 +185,7 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
       int done = 0, failed = 0, running = 0, queued = 0, waiting = 0;
       for (const Followed& f : followed) {
         if (!f.status) ++waiting;
+        else if (!f.given_up.empty()) ++failed;
         else if (f.terminal()) ++(f.status->get().state == mato_msg_PLAN_FAILED ||
                                           f.status->get().state == mato_msg_PLAN_CANCELLED ? failed : done);
         else if (f.status->get().state == mato_msg_PLAN_RUNNING) ++running;
@@ -177,7 +223,8 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
     take();
     const Nanoseconds now = monotonic_ns();
     show();
-    if (std::all_of(followed.begin(), followed.end(), [](const Followed& f) { return f.terminal(); })) break;
+    give_up_without_workers();
+    if (std::all_of(followed.begin(), followed.end(), [](const Followed& f) { return f.ended(); })) break;
     planner_seen = planner_seen || request_writer.matched().current_count > 0 ||
                    std::any_of(followed.begin(), followed.end(), [](const Followed& f) { return f.status.has_value(); });
     if (!planner_seen && now >= planner_deadline && !cancel_sent) {
@@ -216,7 +263,7 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
   }
   std::vector<Outcome> outcomes;
   for (const Followed& f : followed) {
-    if (f.terminal()) {
+    if (f.ended()) {
       outcomes.push_back(outcome_of(f));
       continue;
     }

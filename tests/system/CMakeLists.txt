@@ -110,6 +110,9 @@ function(mato_add_planner_test name domain labels)
 endfunction()
 mato_add_planner_test(planner_pipeline 31 planning)
 mato_add_planner_test(planner_worker_failure 32 planning)
+# No worker on the roster: the status says so, a late worker takes the plan, mato plan's
+# --worker-wait ends at once with the reason (issue 24).
+mato_add_planner_test(planner_no_worker 130 planning)
 mato_add_planner_test(planner_requests 33 planning)
 # A cancel during a long WBD solve ends it within 0.5 s (timed: not beside a CPU-bound test).
 mato_add_planner_test(planner_cancel 41 planning)

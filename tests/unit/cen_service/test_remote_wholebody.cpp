@@ -66,8 +66,9 @@ class RemoteWholeBodyTest : public ::testing::Test {
   }
 
   RemoteWholeBody level() {
-    return RemoteWholeBody(job_, config_, workers_, answers_, writer_,
-                           [this](const std::string& worker) { told_.push_back(worker); });
+    return RemoteWholeBody(
+        job_, config_, workers_, answers_, writer_, [this](const std::string& worker) { told_.push_back(worker); },
+        [this](const std::string& why) { waits_.push_back(why); });
   }
 
   // Solves iteration 1 while another thread cancels the plan after `delay`; the outcome and
@@ -105,6 +106,7 @@ class RemoteWholeBodyTest : public ::testing::Test {
   dds::Writer<mato_msg_CentroidalReference> writer_{participant_, dds::topics::centroidal_reference};
   dds::Reader<mato_msg_CentroidalReference> reader_{participant_, dds::topics::centroidal_reference};
   std::vector<std::string> told_;  // what the level reported as the plan's worker
+  std::vector<std::string> waits_;  // and why it waited for one
 };
 
 TEST_F(RemoteWholeBodyTest, NoFreeWorkerEndsTheWaitWithAReason) {
@@ -113,9 +115,25 @@ TEST_F(RemoteWholeBodyTest, NoFreeWorkerEndsTheWaitWithAReason) {
   const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   EXPECT_FALSE(out.returned);
   EXPECT_FALSE(out.cancelled);
-  EXPECT_EQ(out.reason, "iteration 1: no mato-wbd worker was free within 0.3 s (is mato-wbd running on this DDS domain?)");
+  EXPECT_EQ(out.reason, "iteration 1: no mato-wbd worker was free within 0.3 s (no mato-wbd worker on the roster: "
+                        "none heard yet; is mato-wbd running on this DDS domain?)");
   EXPECT_GE(to_seconds(monotonic_ns() - start), 0.3);
   EXPECT_EQ(told_, std::vector<std::string>{""});  // the phase started, nobody took it
+  EXPECT_EQ(waits_, std::vector<std::string>{"no mato-wbd worker on the roster: none heard yet"});  // said once
+}
+
+// Workers that are alive but busy (with another planner) are another wait than none at all.
+TEST_F(RemoteWholeBodyTest, TheWaitSaysWhetherAnyWorkerIsAlive) {
+  workers_.heard(idle_worker("taken-wbd"), kWorkerParticipant, monotonic_ns());
+  workers_.mark_busy("taken-wbd");
+  EXPECT_EQ(workers_.why_none_free(monotonic_ns()), "all 1 mato-wbd workers alive are busy");
+  const consensus::WholeBodyOutcome out = level().solve({1, false}, cen_step());
+  EXPECT_EQ(waits_, std::vector<std::string>{"all 1 mato-wbd workers alive are busy"});
+  EXPECT_NE(out.reason.find("(all 1 mato-wbd workers alive are busy;"), std::string::npos) << out.reason;
+  WorkerRoster silent(to_nanoseconds(0.05));
+  silent.heard(idle_worker("gone-wbd"), kWorkerParticipant, monotonic_ns());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(silent.why_none_free(monotonic_ns()), "no mato-wbd worker on the roster: the 1 known went silent or stopped");
 }
 
 TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForAWorker) {

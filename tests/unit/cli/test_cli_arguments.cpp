@@ -54,6 +54,7 @@ TEST(CliArguments, WaitsShowTheirDefaultsInHelp) {
   const CliResult execute = run_mato("execute --help");
   EXPECT_EQ(execute.status, 0);
   EXPECT_THAT(execute.out, ::testing::ContainsRegex("--timeout[^\n]*=60"));
+  EXPECT_THAT(plan.out, ::testing::ContainsRegex("--worker-wait[^\n]*=10"));
 }
 
 TEST(CliArguments, EveryBinaryPrintsItsVersionAndRefusesBadArguments) {
