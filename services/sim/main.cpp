@@ -120,10 +120,13 @@ int main(int argc, char** argv) {
       ->expected(3)
       ->check(mato::service::number_in(-ss::kMaxGravity, ss::kMaxGravity, "m/s^2"));
   control_cmd->add_option("--timeout", control.timeout, "s to wait for the simulator's answer")
-      ->check(mato::service::wait_seconds());
+      ->check(mato::service::wait_seconds())
+      ->capture_default_str();
   double status_timeout = 10.0;
   CLI::App* status_cmd = app.add_subcommand("status", "print the simulator's latest SimStatus");
-  status_cmd->add_option("--timeout", status_timeout, "s to wait for a SimStatus")->check(mato::service::wait_seconds());
+  status_cmd->add_option("--timeout", status_timeout, "s to wait for a SimStatus")
+      ->check(mato::service::wait_seconds())
+      ->capture_default_str();
   if (const auto exit_status = command_line.parse(argc, argv)) return *exit_status;
   if (control_cmd->parsed() || status_cmd->parsed()) {
     try {

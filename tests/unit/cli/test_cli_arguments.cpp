@@ -55,6 +55,11 @@ TEST(CliArguments, WaitsShowTheirDefaultsInHelp) {
   EXPECT_EQ(execute.status, 0);
   EXPECT_THAT(execute.out, ::testing::ContainsRegex("--timeout[^\n]*=60"));
   EXPECT_THAT(plan.out, ::testing::ContainsRegex("--worker-wait[^\n]*=10"));
+  for (const char* sub : {"control", "status"}) {  // mato-sim's operator tools wait too
+    const CliResult sim = run_executable(MATO_SIM_EXE, std::string(sub) + " --help");
+    EXPECT_EQ(sim.status, 0) << sub;
+    EXPECT_THAT(sim.out, ::testing::ContainsRegex("--timeout[^\n]*=10")) << sub;
+  }
 }
 
 TEST(CliArguments, EveryBinaryPrintsItsVersionAndRefusesBadArguments) {
