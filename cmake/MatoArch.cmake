@@ -56,4 +56,7 @@ if(_mato_march)
 else()
   message(STATUS "mato: building for the compiler's baseline target (MATO_ARCH=${MATO_ARCH})")
 endif()
+# For the development package (MatoInstall.cmake): a client compiles mato's headers for the same
+# target ("" : the baseline).
+set(MATO_MARCH "${_mato_march}")
 unset(_mato_march)

@@ -3,13 +3,18 @@
 set(MATO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
 # mato_add_library(<name> SOURCES ... [DEPS ...]) -> target mato_<name>, alias mato::<name>.
-# Public headers live in common/<name>/include/mato/<name>/.
+# Public headers live in common/<name>/include/mato/<name>/. Every such library is part of the
+# development package (MatoInstall.cmake): installed with its headers, and exported as
+# mato::<name> for find_package(mato).
 function(mato_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(mato_${name} ${ARG_SOURCES})
   add_library(mato::${name} ALIAS mato_${name})
+  set_target_properties(mato_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY MATO_LIBRARIES mato_${name})
+  set_property(GLOBAL APPEND PROPERTY MATO_HEADER_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_include_directories(mato_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_compile_options(mato_${name} PRIVATE ${MATO_WARNINGS})
   target_link_libraries(mato_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()

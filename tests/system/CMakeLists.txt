@@ -156,6 +156,11 @@ add_test(NAME deploy_install_paths
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy_install_paths.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(deploy_install_paths PROPERTIES LABELS "system;deploy" TIMEOUT 120
   ENVIRONMENT "MATO_DEPLOY_TEST_DOMAIN=83")
+# The development package (issue 24): installed from this build tree into a fresh prefix, a
+# client found by find_package(mato) and linked with mato::wholebody builds and runs.
+add_test(NAME deploy_install_dev
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deploy_install_dev.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy_install_dev PROPERTIES LABELS "system;deploy" TIMEOUT 180)
 # Robot side and workstation side in two network namespaces over a veth pair, each with its own
 # Cyclone profile; skipped (77) where namespaces cannot be made.
 add_test(NAME two_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_host.sh ${CMAKE_BINARY_DIR} ${MATO_DEPLOY_DIR} 73)
