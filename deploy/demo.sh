@@ -159,16 +159,8 @@ EOF
   --controller "$controller" --robot "$robot" >"$run/execute.log" 2>&1 &
 execute_pid=$!
 sim_duration=$(awk -v d="$duration" 'BEGIN { print d + 5.0 }')
-# A free-floating motion (zero gravity) turns by the angular momentum ODE has to conserve, and
-# ODE's first-order step lets it drift in proportion to the step (docs/sim.md, "Time step"):
-# such a motion steps at 0.25 ms, still one command per 2 ms.
-sim_step=(--steps-per-command 2)
-if [ -n "$gravity" ] && awk -v g="$gravity" 'BEGIN { n = split(g, c, /[ ,]+/); s = 0
-    for (i = 1; i <= n; i++) s += c[i] * c[i]; exit !(s == 0) }'; then
-  sim_step=(--time-step 0.00025 --steps-per-command 8)
-fi
 start mato-sim "$(bin sim mato-sim)" --motion "$motion_file" --robot "$robot_yaml" --clock lockstep \
-  "${sim_step[@]}" --spawn standing --duration "$sim_duration" --log "$run/sim.csv" --log-level warn \
+  --spawn standing --duration "$sim_duration" --log "$run/sim.csv" --log-level warn \
   --estop-file "$run/mato-sim.estop"
 # mato-sim starts disarmed, as the gateway does: the operator arms it (lock-step: nothing steps
 # before mato-mpc commands). This run's own e-stop latch, so that a demo never inherits another's.

@@ -116,12 +116,6 @@ TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot, const m
                                       "--perturbation", s.perturbation_file, "--seed", std::to_string(seed),
                                       "--perturbation-record", record_path, "--log-level", "warn",
                                       "--estop-file", (dir / "mato-sim.estop").string()};
-    // As the demo: a free-floating motion turns by the momentum ODE must conserve, and its
-    // first-order step drifts in proportion to the step (docs/sim.md, "Time step").
-    const std::vector<std::string> step = spec.gravity.isZero(0.0)
-                                              ? std::vector<std::string>{"--time-step", "0.00025", "--steps-per-command", "8"}
-                                              : std::vector<std::string>{"--steps-per-command", "2"};
-    sim_args.insert(sim_args.end(), step.begin(), step.end());
     Subprocess sim(s.sim_executable, sim_args, env, (dir / "mato-sim.log").string());
     arm_sim(participant, s.wall_timeout);  // lock-step: nothing steps before mato-mpc commands
     Subprocess mpc(s.mpc_executable, {"--config", write_mpc_config(s, spec, dir), "--log-level", "warn"}, env,

@@ -1,8 +1,11 @@
 # mato-sim configuration (docs/sim.md). Every entry is optional; shown are the defaults.
 # Gravity and the contact friction default to the motion's own (its `gravity` and
-# `options.friction`); set them here to override.
+# `options.friction`); set them here to override. So do the step and its rates: 1 ms, 2 steps
+# per command, RobotState every step; for a motion without gravity 0.25 ms, 8 and 4 (the same
+# 2 ms command period and 1 kHz state), because ODE's first-order step drifts a free-floating
+# robot's angular momentum in proportion to the step.
 sim:
-  time_step: 0.001            # s, one dWorldStep (1 kHz)
+  # time_step: 0.001          # s, one dWorldStep (default: from the motion's gravity)
   # gravity: [0, 0, -9.81]    # m/s^2 (default: the motion's)
   fixed_base: false           # weld the trunk to the world
   joint_friction: true        # URDF <dynamics damping friction>
@@ -29,8 +32,8 @@ sim:
     extent: 1000.0            # m, half-size of a ground with gaps
 service:
   clock: realtime             # realtime | lockstep
-  steps_per_command: 2        # lock-step: physics steps per JointCommand (500 Hz controller)
-  publish_every: 1            # real time: RobotState every N steps
+  # steps_per_command: 2      # lock-step: physics steps per JointCommand (500 Hz controller)
+  # publish_every: 1          # real time: RobotState every N steps
   command_timeout: 0.1        # s (sim time) without a valid command -> damping
   spawn: standing             # standing | air
   drop_height: 0.3            # m, spawn: air

@@ -26,6 +26,14 @@ ServiceConfig default_config(const motion::MotionSpec& spec) {
   ServiceConfig config;
   config.sim.gravity = spec.gravity;
   config.sim.contact.friction = spec.options.friction;
+  if (spec.gravity.isZero(0.0)) {
+    // A free-floating robot turns only by its angular momentum, which ODE's first-order step
+    // drifts in proportion to the step (docs/sim.md, "Time step"): a quarter of the step, the
+    // same 2 ms command period and 1 kHz RobotState.
+    config.sim.time_step = kFreeFloatingTimeStep;
+    config.steps_per_command = 8;
+    config.publish_every = 4;
+  }
   return config;
 }
 

@@ -56,7 +56,12 @@ ClockMode parse_clock_mode(const std::string& text);  // "realtime" | "lockstep"
 sim::SpawnMode parse_spawn_mode(const std::string& text);  // "standing" | "air"
 std::uint64_t parse_perturbation_seed(const std::string& text);  // decimal, [0, 2^64)
 
-// Defaults seeded from the motion: gravity and the planner's friction coefficient.
+// The physics step of a motion without gravity (s).
+inline constexpr double kFreeFloatingTimeStep = 2.5e-4;
+
+// Defaults seeded from the motion: gravity, the planner's friction coefficient, and the step:
+// 1 ms with 2 steps per command, or kFreeFloatingTimeStep with 8 (and RobotState every 4th)
+// for a motion without gravity.
 ServiceConfig default_config(const motion::MotionSpec& spec);
 // Reads `path` (sections sim, service, dds; all optional) over `defaults`.
 ServiceConfig load_service_config(const std::string& path, const ServiceConfig& defaults);

@@ -122,14 +122,19 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
       run.problem = "mato-mpc did not take the plan within 40 s";
     }
   }
-  // The MPC commands every 2 ms: a step that does not divide it would change the command rate.
-  const long steps_per_command = std::lround(2e-3 / o.sim_time_step);
-  ensure(steps_per_command >= 1 && std::abs(steps_per_command * o.sim_time_step - 2e-3) < 1e-12,
-               "FlightOptions::sim_time_step {} s does not divide the 2 ms command period", o.sim_time_step);
-  ChildProcess sim(MATO_SIM_EXECUTABLE,
-                   {"--motion", kDeploy + "/motions/" + o.motion + ".yaml", "--clock", "lockstep", "--time-step",
-                    fmt::format("{}", o.sim_time_step), "--steps-per-command", std::to_string(steps_per_command),
-                    "--spawn", "standing", "--log", log_path, "--log-level", "warn"});
+  std::vector<std::string> sim_args{"--motion", kDeploy + "/motions/" + o.motion + ".yaml", "--clock", "lockstep",
+                                    "--spawn", "standing", "--log", log_path, "--log-level", "warn"};
+  if (o.sim_time_step) {
+    // The MPC commands every 2 ms: a step that does not divide it would change the command rate.
+    const double step = *o.sim_time_step;
+    const long steps_per_command = std::lround(2e-3 / step);
+    ensure(steps_per_command >= 1 && std::abs(steps_per_command * step - 2e-3) < 1e-12,
+           "FlightOptions::sim_time_step {} s does not divide the 2 ms command period", step);
+    for (const std::string& a : {std::string("--time-step"), fmt::format("{}", step), std::string("--steps-per-command"),
+                                 std::to_string(steps_per_command)})
+      sim_args.push_back(a);
+  }
+  ChildProcess sim(MATO_SIM_EXECUTABLE, sim_args);
   // mato-sim starts disarmed: armed as an operator would, before it applies a command.
   if (const std::string problem = arm_sim(participant); !problem.empty() && run.problem.empty())
     run.problem = "mato-sim: " + problem;

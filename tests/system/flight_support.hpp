@@ -46,7 +46,8 @@ struct FlightOptions {
   // having spawned the robot in that state (mato-mpc's supervisor.flying_start, sim only).
   bool flying_start = false;
   // mato-sim's physics step; the MPC still commands every 2 ms (steps_per_command = 2 ms / step).
-  double sim_time_step = 1e-3;
+  // Unset: mato-sim's own choice from the motion's gravity (1 ms, or 0.25 ms without gravity).
+  std::optional<double> sim_time_step;
 };
 
 struct FlightRun {

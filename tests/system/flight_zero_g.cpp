@@ -28,8 +28,8 @@ TEST(FlightZeroGravity, FullCentroidalMpcTurnsTheTrunkNinetyDegrees) {
   o.tail = 2.5;
   // Nothing but the integrator can change the robot's momentum here, and ODE's first-order step
   // lets it drift in proportion to the step (docs/sim.md, "Time step"; at 1 ms the robot ends the
-  // plan with L_z = -0.009 and keeps turning at 2 deg/s).
-  o.sim_time_step = 2.5e-4;
+  // plan with L_z = -0.009 and keeps turning at 2 deg/s): mato-sim steps a motion without
+  // gravity at 0.25 ms by itself.
   o.tag = "zero_g_centroidal_mpc";
   const FlightRun run = fly(plan->trajectory, o);
   ASSERT_TRUE(run.ok) << run.problem;

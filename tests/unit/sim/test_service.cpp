@@ -27,7 +27,16 @@ TEST(ServiceConfig, ShippedFileHasTheDefaultsAndKeepsTheMotionsGravity) {
   const ServiceConfig shipped = load_service_config(MATO_SERVICE_DIR "/mato-sim.yaml", defaults);
   EXPECT_EQ(shipped.sim.gravity, spec.gravity) << "the file leaves gravity to the motion";
   EXPECT_EQ(shipped.clock, ClockMode::RealTime);
-  EXPECT_EQ(shipped.steps_per_command, 2);
+  // Without gravity: a quarter of the step, the same command period and state rate.
+  EXPECT_DOUBLE_EQ(shipped.sim.time_step, 2.5e-4);
+  EXPECT_EQ(shipped.steps_per_command, 8);
+  EXPECT_EQ(shipped.publish_every, 4);
+  const ServiceConfig jump = load_service_config(
+      MATO_SERVICE_DIR "/mato-sim.yaml",
+      default_config(motion::load_motion_spec(kDeploy + "/motions/twisting_jump.yaml", kDeploy + "/robots")));
+  EXPECT_DOUBLE_EQ(jump.sim.time_step, 1e-3);
+  EXPECT_EQ(jump.steps_per_command, 2);
+  EXPECT_EQ(jump.publish_every, 1);
   EXPECT_DOUBLE_EQ(shipped.command_timeout, 0.1);
   const sim::SimConfig library_defaults;
   EXPECT_DOUBLE_EQ(shipped.sim.contact.stiffness, library_defaults.contact.stiffness);
