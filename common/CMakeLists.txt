@@ -1,5 +1,6 @@
 # One folder per library, one target each (mato::<name>). See docs/ARCHITECTURE.md.
 add_subdirectory(core)
+add_subdirectory(ocp)
 add_subdirectory(model)
 add_subdirectory(motion)
 add_subdirectory(dds)

@@ -23,7 +23,7 @@ WbdWorker::WbdWorker(const WorkerConfig& config, dds::Participant& participant)
     : config_(config),
       name_(config.worker.empty() ? planning::default_process_name() : config.worker),
       robots_(config.robots_dir),
-      pool_(config.threads > 1 ? std::make_unique<wholebody::ThreadPool>(config.threads) : nullptr),
+      pool_(config.threads > 1 ? std::make_unique<ocp::ThreadPool>(config.threads) : nullptr),
       participant_(participant),
       reference_reader_(participant, dds::topics::centroidal_reference),
       cancel_reader_(participant, dds::topics::plan_cancel),
@@ -250,12 +250,12 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
     const model::Robot& robot = robots_.get(work.spec.robot);
     const consensus::WholeBodyTask task{static_cast<int>(work.iteration), work.continued};
     consensus::ConsensusOptions options = config_.consensus;  // with the cancel check of this job
-    options.wholebody.fddp.on_iteration = [this](const wholebody::IterationLog&) { return !cancel_current_.load(); };
+    options.wholebody.fddp.on_iteration = [this](const ocp::IterationLog&) { return !cancel_current_.load(); };
     consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, options, task,
                                                        config_.consensus.warm_start_wholebody ? previous : nullptr,
                                                        pool_.get());
-    const wholebody::SolveResult& s = step.solution.solver;
-    if (s.status == wholebody::SolveStatus::Cancelled) {
+    const ocp::SolveResult& s = step.solution.solver;
+    if (s.status == ocp::SolveStatus::Cancelled) {
       // mato-cen stopped waiting when it heard the same cancel; the answer only closes the job.
       std::string reason;
       {
@@ -266,7 +266,7 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
       answer.reason = fmt::format("iteration {}: {}; mato-wbd '{}' stopped the whole-body solve: {}", work.iteration,
                                   reason, name_, s.message);
       spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s", work.plan_id,
-                   work.iteration, wholebody::to_string(s.status), s.iterations, step.seconds);
+                   work.iteration, ocp::to_string(s.status), s.iterations, step.seconds);
       return answer;
     }
     answer.usable = step.usable();
@@ -275,7 +275,7 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
     answer.trajectory = std::move(step.trajectory);
     answer.feedback = std::move(step.feedback);
     spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s", work.plan_id,
-                 work.iteration, wholebody::to_string(s.status), s.iterations, step.seconds);
+                 work.iteration, ocp::to_string(s.status), s.iterations, step.seconds);
     if (config_.warm_start_plans > 0) {
       if (!previous_.contains(work.plan_id)) previous_order_.push_back(work.plan_id);
       previous_[work.plan_id] = {work.attempt, work.iteration, std::move(step.solution)};

@@ -30,7 +30,7 @@
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/convert_consensus.hpp"
 #include "mato/dds/dds.hpp"
-#include "mato/wholebody/executor.hpp"
+#include "mato/ocp/executor.hpp"
 #include "robot_catalog.hpp"
 #include "worker_config.hpp"
 
@@ -77,7 +77,7 @@ class WbdWorker {
   WorkerConfig config_;
   std::string name_;
   planning::RobotCatalog robots_;  // solver thread only
-  std::unique_ptr<wholebody::ThreadPool> pool_;
+  std::unique_ptr<ocp::ThreadPool> pool_;
 
   dds::Participant& participant_;
   dds::Reader<mato_msg_CentroidalReference> reference_reader_;

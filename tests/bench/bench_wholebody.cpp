@@ -30,7 +30,7 @@ struct Setup {
   InitialGuess warm = warm_start(problem);
   InitialGuess standing = standing_guess(problem);
   // The converged solution: a feasible trajectory to differentiate and roll out.
-  SolveResult solution = FddpSolver(problem.problem(), WholeBodyOptions::default_fddp_options())
+  ocp::SolveResult solution = ocp::FddpSolver(problem.problem(), WholeBodyOptions::default_fddp_options())
                              .solve(warm.xs, warm.us);
 };
 
@@ -39,15 +39,15 @@ const Setup& setup() {
   return s;
 }
 
-std::unique_ptr<Executor> executor(int threads) {
-  if (threads <= 1) return std::make_unique<SerialExecutor>();
-  return std::make_unique<ThreadPool>(threads);
+std::unique_ptr<ocp::Executor> executor(int threads) {
+  if (threads <= 1) return std::make_unique<ocp::SerialExecutor>();
+  return std::make_unique<ocp::ThreadPool>(threads);
 }
 
 void BM_Derivatives(benchmark::State& state) {
   const Setup& s = setup();
-  const ShootingProblem& problem = s.problem.problem();
-  ProblemData data(problem);
+  const ocp::ShootingProblem& problem = s.problem.problem();
+  ocp::ProblemData data(problem);
   auto exec = executor(static_cast<int>(state.range(0)));
   problem.calc(data, s.solution.xs, s.solution.us, *exec);
   for (auto _ : state) {
@@ -61,9 +61,9 @@ BENCHMARK(BM_Derivatives)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRea
 // One node's calc_diff: range(0) = node index (10: four feet in contact, 40: flight, 70: impact).
 void BM_NodeDerivatives(benchmark::State& state) {
   const Setup& s = setup();
-  const ShootingProblem& problem = s.problem.problem();
+  const ocp::ShootingProblem& problem = s.problem.problem();
   const int t = static_cast<int>(state.range(0));
-  const ActionModel& model = problem.running(t);
+  const ocp::ActionModel& model = problem.running(t);
   auto data = model.create_data();
   model.calc(*data, s.solution.xs[t], s.solution.us[t]);
   for (auto _ : state) {
@@ -76,8 +76,8 @@ BENCHMARK(BM_NodeDerivatives)->Arg(10)->Arg(40)->Arg(70)->Unit(benchmark::kMicro
 
 void BM_Rollout(benchmark::State& state) {
   const Setup& s = setup();
-  const ShootingProblem& problem = s.problem.problem();
-  ProblemData data(problem);
+  const ocp::ShootingProblem& problem = s.problem.problem();
+  ocp::ProblemData data(problem);
   std::vector<VecX> xs;
   for (auto _ : state) {
     benchmark::DoNotOptimize(problem.rollout(data, s.solution.us, xs));
@@ -90,8 +90,8 @@ void BM_Solve(benchmark::State& state) {
   const Setup& s = setup();
   const InitialGuess& guess = state.range(0) == 0 ? s.warm : s.standing;
   auto exec = executor(static_cast<int>(state.range(1)));
-  FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
-  SolveResult last;
+  ocp::FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
+  ocp::SolveResult last;
   for (auto _ : state) {
     last = solver.solve(guess.xs, guess.us, *exec);
     benchmark::ClobberMemory();
@@ -119,8 +119,8 @@ BENCHMARK(BM_Solve)
 void BM_SolveAtSolution(benchmark::State& state) {
   const Setup& s = setup();
   auto exec = executor(static_cast<int>(state.range(0)));
-  FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
-  SolveResult last;
+  ocp::FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
+  ocp::SolveResult last;
   for (auto _ : state) {
     last = solver.solve(s.solution.xs, s.solution.us, *exec);
     benchmark::ClobberMemory();

@@ -22,7 +22,7 @@
 #include "mato/dds/dds.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/report/flight_metrics.hpp"
-#include "mato/wholebody/executor.hpp"
+#include "mato/ocp/executor.hpp"
 #include "sim_arming.hpp"
 
 namespace mato::test::flight {
@@ -76,7 +76,7 @@ const OfflinePlan* offline_plan(const std::string& motion, const motion::MotionS
   if (auto it = cache.find(motion); it != cache.end()) return it->second.get();
   consensus::ConsensusOptions options;
   options.policy = consensus::ConsensusPolicy::from_spec(spec);
-  wholebody::ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   const consensus::PlanResult result = consensus::plan(mini_cheetah(), spec, options, {}, nullptr, &pool);
   const motion::ConsensusResiduals res = result.final_residuals();
   std::ostringstream summary;

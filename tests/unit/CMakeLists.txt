@@ -1,5 +1,6 @@
 # One folder per library; each registers its tests with the library's label (ctest -L <lib>).
 add_subdirectory(core)
+add_subdirectory(ocp)
 add_subdirectory(model)
 add_subdirectory(motion)
 add_subdirectory(dds)

@@ -20,10 +20,10 @@ namespace {
 class LocalWholeBody final : public WholeBodyLevel {
  public:
   LocalWholeBody(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options,
-                 wholebody::Executor* executor, const std::atomic<bool>* cancel)
+                 ocp::Executor* executor, const std::atomic<bool>* cancel)
       : robot_(robot), spec_(spec), options_(options), executor_(executor) {
     // A cancel stops the whole-body solve within one FDDP iteration, not only between solves.
-    if (cancel) options_.wholebody.fddp.on_iteration = [cancel](const wholebody::IterationLog&) { return !cancel->load(); };
+    if (cancel) options_.wholebody.fddp.on_iteration = [cancel](const ocp::IterationLog&) { return !cancel->load(); };
   }
 
   WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) override {
@@ -31,9 +31,9 @@ class LocalWholeBody final : public WholeBodyLevel {
     WbdStep step = ik ? ik_step(robot_, spec_, cen.reference, options_.wholebody)
                       : wbd_iteration(robot_, spec_, cen.reference, options_, task,
                                       options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr, executor_);
-    const wholebody::SolveResult& s = step.solution.solver;
+    const ocp::SolveResult& s = step.solution.solver;
     WholeBodyOutcome out;
-    if (s.status == wholebody::SolveStatus::Cancelled) {
+    if (s.status == ocp::SolveStatus::Cancelled) {
       out.cancelled = true;
       out.reason = fmt::format("iteration {}: {}", task.iteration, s.message);
       out.seconds = step.seconds;
@@ -58,14 +58,14 @@ class LocalWholeBody final : public WholeBodyLevel {
   const model::Robot& robot_;
   const motion::MotionSpec& spec_;
   ConsensusOptions options_;  // a copy: its FDDP options carry the cancel check
-  wholebody::Executor* executor_;
+  ocp::Executor* executor_;
   std::optional<wholebody::WholeBodySolution> previous_;  // the last WBD solution (warm start)
 };
 
 }  // namespace
 
 PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options,
-                const ProgressCallback& progress, const std::atomic<bool>* cancel, wholebody::Executor* executor) {
+                const ProgressCallback& progress, const std::atomic<bool>* cancel, ocp::Executor* executor) {
   check_policy(options.policy);
   wholebody_options_for(options, true);  // a bad intermediate budget fails before any solve
   ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the planner was given robot '{}'",

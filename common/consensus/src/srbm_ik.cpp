@@ -17,8 +17,8 @@ WbdStep ik_step(const model::Robot& robot, const motion::MotionSpec& spec,
   WbdStep step;
   wholebody::InitialGuess fit = wholebody::warm_start(problem, options.warm_start, &step.report.warm_start);
   step.report.guess_seconds = step.report.warm_start.seconds;
-  wholebody::SolveResult result;
-  result.status = wholebody::SolveStatus::MaxIterations;  // no DDP iteration at all
+  ocp::SolveResult result;
+  result.status = ocp::SolveStatus::MaxIterations;  // no DDP iteration at all
   result.iterations = 0;
   result.message = "inverse kinematics only (Ceres fit: " + step.report.warm_start.message + ")";
   result.xs = std::move(fit.xs);

@@ -21,23 +21,23 @@ bool rows_left_violated(const WbdStep& step, const wholebody::WholeBodyOptions& 
 }  // namespace
 
 bool WbdStep::usable() const {
-  const wholebody::SolveResult& s = solution.solver;
+  const ocp::SolveResult& s = solution.solver;
   if (solution.knots.empty() || trajectory.empty()) return false;
   if (s.solved()) return true;
   const bool stopped_early =
-      s.status == wholebody::SolveStatus::MaxIterations || s.status == wholebody::SolveStatus::NoDescent;
+      s.status == ocp::SolveStatus::MaxIterations || s.status == ocp::SolveStatus::NoDescent;
   return stopped_early && s.gap_norm <= kFeasibleGaps;
 }
 
 std::string WbdStep::failure(int iteration) const {
-  const wholebody::SolveResult& s = solution.solver;
+  const ocp::SolveResult& s = solution.solver;
   return fmt::format("iteration {}: the whole-body solve ended {} (gaps {:.2e}): {}", iteration,
-                     wholebody::to_string(s.status), s.gap_norm, s.message);
+                     ocp::to_string(s.status), s.gap_norm, s.message);
 }
 
 WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
                  const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
-                 const wholebody::WholeBodySolution* previous, wholebody::Executor* executor) {
+                 const wholebody::WholeBodySolution* previous, ocp::Executor* executor) {
   ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the whole-body model is '{}'",
          spec.name, spec.robot, robot.config.robot);
   const Stopwatch clock;
@@ -47,7 +47,7 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
     guess = wholebody::InitialGuess{previous->solver.xs, previous->solver.us, previous->constraints.multipliers,
                                     previous->constraints.penalty};
   step.solution = wholebody::solve_wholebody(robot, spec, reference, options, guess, executor, &step.report);
-  if (step.solution.solver.status != wholebody::SolveStatus::InvalidInitialGuess)
+  if (step.solution.solver.status != ocp::SolveStatus::InvalidInitialGuess)
     step.trajectory = wholebody::to_trajectory(step.solution, robot.config.robot, spec.name);
   if (step.usable()) step.feedback = centroidal_feedback(step.trajectory, robot, spec);
   step.seconds = clock.seconds();
@@ -57,11 +57,11 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
 WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
                       const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
                       const WholeBodyTask& task, const wholebody::WholeBodySolution* previous,
-                      wholebody::Executor* executor) {
+                      ocp::Executor* executor) {
   motion::MotionSpec tracked = spec;
   tracked.options.wholebody_tracking = spec.options.tracking_in_iteration(task.iteration);
   WbdStep step = wbd_step(robot, tracked, reference, wholebody_options_for(options, task.continued), previous, executor);
-  if (step.solution.solver.xs.empty() || step.solution.solver.status == wholebody::SolveStatus::Cancelled) return step;
+  if (step.solution.solver.xs.empty() || step.solution.solver.status == ocp::SolveStatus::Cancelled) return step;
   if (task.continued ? step.usable() : !rows_left_violated(step, options.wholebody)) return step;
   WbdStep resumed = wbd_step(robot, tracked, reference, options.wholebody, &step.solution, executor);
   resumed.seconds += step.seconds;

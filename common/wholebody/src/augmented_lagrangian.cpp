@@ -15,22 +15,22 @@ namespace {
 // Calls f(constraints, their scratch, node index) for every node with constraints, after
 // problem.calc at (xs, us) filled `data`.
 template <typename F>
-void for_each_constrained(const ShootingProblem& problem, ProblemData& data, F&& f) {
+void for_each_constrained(const ocp::ShootingProblem& problem, ocp::ProblemData& data, F&& f) {
   for (int t = 0; t <= problem.horizon(); ++t) {
-    const ActionModel& model = t < problem.horizon() ? problem.running(t) : problem.terminal();
+    const ocp::ActionModel& model = t < problem.horizon() ? problem.running(t) : problem.terminal();
     const KnotConstraints* c = knot_constraints(model);
     if (!c) continue;
-    ActionData& d = t < problem.horizon() ? *data.running[static_cast<std::size_t>(t)] : *data.terminal;
+    ocp::ActionData& d = t < problem.horizon() ? *data.running[static_cast<std::size_t>(t)] : *data.terminal;
     f(*c, *static_cast<WholeBodyData&>(d).constraint_work, t);
   }
 }
 
-const KnotConstraints* constraints_of(const ShootingProblem& problem, int t) {
+const KnotConstraints* constraints_of(const ocp::ShootingProblem& problem, int t) {
   return knot_constraints(t < problem.horizon() ? problem.running(t) : problem.terminal());
 }
 
 // Takes over the multipliers of a previous solve when they fit the problem's rows.
-bool adopt_multipliers(const ShootingProblem& problem, const std::vector<VecX>& multipliers) {
+bool adopt_multipliers(const ocp::ShootingProblem& problem, const std::vector<VecX>& multipliers) {
   if (multipliers.size() != static_cast<std::size_t>(problem.horizon() + 1)) return false;
   for (int t = 0; t <= problem.horizon(); ++t) {
     const KnotConstraints* c = constraints_of(problem, t);
@@ -44,7 +44,7 @@ bool adopt_multipliers(const ShootingProblem& problem, const std::vector<VecX>& 
   return true;
 }
 
-std::vector<VecX> multipliers_of(const ShootingProblem& problem) {
+std::vector<VecX> multipliers_of(const ocp::ShootingProblem& problem) {
   std::vector<VecX> out(static_cast<std::size_t>(problem.horizon() + 1));
   for (int t = 0; t <= problem.horizon(); ++t) {
     if (const KnotConstraints* c = constraints_of(problem, t)) out[static_cast<std::size_t>(t)] = c->multipliers().lambda;
@@ -52,9 +52,9 @@ std::vector<VecX> multipliers_of(const ShootingProblem& problem) {
   return out;
 }
 
-void set_penalty(const ShootingProblem& problem, double penalty, double proximal_penalty) {
+void set_penalty(const ocp::ShootingProblem& problem, double penalty, double proximal_penalty) {
   for (int t = 0; t <= problem.horizon(); ++t) {
-    const ActionModel& model = t < problem.horizon() ? problem.running(t) : problem.terminal();
+    const ocp::ActionModel& model = t < problem.horizon() ? problem.running(t) : problem.terminal();
     if (const KnotConstraints* c = knot_constraints(model)) {
       c->multipliers().penalty = penalty;
       c->multipliers().proximal_penalty = proximal_penalty;
@@ -62,7 +62,7 @@ void set_penalty(const ShootingProblem& problem, double penalty, double proximal
   }
 }
 
-ConstraintReport violations_at(const ShootingProblem& problem, ProblemData& data) {
+ConstraintReport violations_at(const ocp::ShootingProblem& problem, ocp::ProblemData& data) {
   ConstraintReport report;
   for_each_constrained(problem, data, [&](const KnotConstraints& c, const KnotConstraintData& work, int t) {
     const std::vector<double> v = c.violations(work);
@@ -87,19 +87,19 @@ ConstraintReport violations_at(const ShootingProblem& problem, ProblemData& data
 
 }  // namespace
 
-ConstraintReport constraint_violations(const ShootingProblem& problem, const std::vector<VecX>& xs,
+ConstraintReport constraint_violations(const ocp::ShootingProblem& problem, const std::vector<VecX>& xs,
                                        const std::vector<VecX>& us) {
-  ProblemData data(problem);
-  SerialExecutor serial;
+  ocp::ProblemData data(problem);
+  ocp::SerialExecutor serial;
   problem.calc(data, xs, us, serial);
   return violations_at(problem, data);
 }
 
-SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start,
-                                       const FddpOptions& fddp,
+ocp::SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start,
+                                       const ocp::FddpOptions& fddp,
                                        const AugmentedLagrangianOptions& options,
-                                       Executor& executor, ConstraintReport* report) {
-  const ShootingProblem& problem = wbp.problem();
+                                       ocp::Executor& executor, ConstraintReport* report) {
+  const ocp::ShootingProblem& problem = wbp.problem();
   double penalty = options.initial_penalty;
   if (adopt_multipliers(problem, start.multipliers)) {
     penalty = std::clamp(start.penalty, options.initial_penalty, options.max_penalty);
@@ -109,16 +109,16 @@ SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start
   if (xs.size() == static_cast<std::size_t>(problem.horizon() + 1)) wbp.hold_feet_at_touchdown(xs);
 
   ConstraintReport out;
-  SolveResult result;
+  ocp::SolveResult result;
   int total_iterations = 0;
   double previous = std::numeric_limits<double>::infinity();
-  ProblemData data(problem);
-  SerialExecutor serial;
+  ocp::ProblemData data(problem);
+  ocp::SerialExecutor serial;
   // The iterate returned: the feasible one of least violation (a later solve at a higher penalty
   // can be worse, e.g. when the anchors' fixed point moves), with the anchors and multipliers it
   // was solved with.
   struct Kept {
-    SolveResult result;
+    ocp::SolveResult result;
     ConstraintReport report;
     std::vector<std::vector<Vec3>> anchors;
     std::vector<VecX> multipliers;
@@ -129,15 +129,15 @@ SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start
     // fddp.max_iterations bounds the FDDP iterations of the whole constrained solve.
     const int remaining = fddp.max_iterations - total_iterations;
     if (outer > 0 && remaining <= 0) break;
-    FddpOptions inner = fddp;
+    ocp::FddpOptions inner = fddp;
     inner.max_iterations = outer == 0 ? remaining : std::min(remaining, options.inner_iterations);
-    FddpSolver solver(problem, inner);
+    ocp::FddpSolver solver(problem, inner);
     result = solver.solve(std::move(xs), std::move(us), executor);
     total_iterations += result.iterations;
     xs = result.xs;
     us = result.us;
-    if (result.status == SolveStatus::NumericalFailure ||
-        result.status == SolveStatus::InvalidInitialGuess || result.status == SolveStatus::Cancelled) {
+    if (result.status == ocp::SolveStatus::NumericalFailure ||
+        result.status == ocp::SolveStatus::InvalidInitialGuess || result.status == ocp::SolveStatus::Cancelled) {
       break;
     }
     problem.calc(data, xs, us, serial);
@@ -168,7 +168,7 @@ SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start
     }
     previous = now.violation;
   }
-  const bool cancelled = result.status == SolveStatus::Cancelled;
+  const bool cancelled = result.status == ocp::SolveStatus::Cancelled;
   std::string cancel_message = result.message;
   if (kept) {
     result = std::move(kept->result);
@@ -191,7 +191,7 @@ SolveResult solve_augmented_lagrangian(WholeBodyProblem& wbp, InitialGuess start
   result.iterations = total_iterations;
   if (cancelled) {
     // The best iterate so far is returned, but the solve did not end on its own.
-    result.status = SolveStatus::Cancelled;
+    result.status = ocp::SolveStatus::Cancelled;
     result.message = std::move(cancel_message);
   }
   if (report) *report = std::move(out);

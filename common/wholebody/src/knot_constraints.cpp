@@ -316,7 +316,7 @@ double KnotConstraints::penalty_value(const KnotConstraintData& work) const {
   return sum;
 }
 
-void KnotConstraints::add_penalty_derivatives(const KnotConstraintData& work, ActionData& out) const {
+void KnotConstraints::add_penalty_derivatives(const KnotConstraintData& work, ocp::ActionData& out) const {
   const ConstraintMultipliers& mu = *multipliers_;
   const double rho = mu.penalty;
   const bool has_u = work.Gu.cols() > 0;

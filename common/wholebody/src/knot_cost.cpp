@@ -159,7 +159,7 @@ double KnotCost::value(model::Data& data, KnotCostData& work, const ConstVecRef&
 void KnotCost::derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
                            const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
                            const Eigen::Ref<const MatX>& lambda_x,
-                           const Eigen::Ref<const MatX>& lambda_u, ActionData& out) const {
+                           const Eigen::Ref<const MatX>& lambda_u, ocp::ActionData& out) const {
   const model::Model& m = *model_;
   const KnotTarget& target = settings_.target;
   const int nv = m.nv;

@@ -18,13 +18,13 @@ motion::LegVectors per_leg(const VecX& stacked, const std::vector<int>& legs) {
 
 }  // namespace
 
-WholeBodySolution extract_solution(const WholeBodyProblem& wbp, SolveResult result) {
-  const ShootingProblem& problem = wbp.problem();
+WholeBodySolution extract_solution(const WholeBodyProblem& wbp, ocp::SolveResult result) {
+  const ocp::ShootingProblem& problem = wbp.problem();
   ensure(static_cast<int>(result.xs.size()) == problem.horizon() + 1 &&
              static_cast<int>(result.us.size()) == problem.horizon(),
          "extract_solution: the result does not match the problem's horizon");
-  ProblemData data(problem);
-  SerialExecutor serial;
+  ocp::ProblemData data(problem);
+  ocp::SerialExecutor serial;
   bool evaluated = true;  // false only for a guess that cannot be evaluated
   try {
     problem.calc(data, result.xs, result.us, serial);

@@ -285,7 +285,7 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
 }
 
 InitialGuess standing_guess(const WholeBodyProblem& wbp) {
-  const ShootingProblem& problem = wbp.problem();
+  const ocp::ShootingProblem& problem = wbp.problem();
   const model::Model& m = wbp.model();
   const VecX& x0 = problem.x0();
   const VecX q0 = x0.head(m.nq);
@@ -310,7 +310,7 @@ InitialGuess standing_guess(const WholeBodyProblem& wbp) {
 InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions& options,
                         WarmStartReport* report) {
   const auto start = std::chrono::steady_clock::now();
-  const ShootingProblem& problem = wbp.problem();
+  const ocp::ShootingProblem& problem = wbp.problem();
   const model::Model& m = wbp.model();
   const CentroidalReference& ref = wbp.reference();
   const motion::MotionSpec& spec = wbp.spec();

@@ -29,7 +29,7 @@ void check_feet(const StanceFeet& feet, const char* what) {
          "{}: {} anchors for {} contacts", what, feet.anchors.size(), feet.frames.size());
 }
 
-WholeBodyData& cast(ActionData& data) { return static_cast<WholeBodyData&>(data); }
+WholeBodyData& cast(ocp::ActionData& data) { return static_cast<WholeBodyData&>(data); }
 
 void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                           int nu) {
@@ -57,7 +57,7 @@ void constraint_derivatives(WholeBodyData& d, const std::optional<KnotConstraint
 
 }  // namespace
 
-const KnotConstraints* knot_constraints(const ActionModel& model) {
+const KnotConstraints* knot_constraints(const ocp::ActionModel& model) {
   const std::optional<KnotConstraints>* c = nullptr;
   if (auto* m = dynamic_cast<const ContactActionModel*>(&model)) c = &m->constraints();
   if (auto* m = dynamic_cast<const ImpulseActionModel*>(&model)) c = &m->constraints();
@@ -66,7 +66,7 @@ const KnotConstraints* knot_constraints(const ActionModel& model) {
 }
 
 WholeBodyData::WholeBodyData(const model::Model& model, int nu)
-    : ActionData(model.nq + model.nv, 2 * model.nv, nu),
+    : ocp::ActionData(model.nq + model.nv, 2 * model.nv, nu),
       pin(model, kNumLegs),
       deriv(model, kNumLegs),
       cost_work(model, nu),
@@ -82,7 +82,7 @@ WholeBodyData::WholeBodyData(const model::Model& model, int nu)
 ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt,
                                        StanceFeet contacts, ContactSettings settings, KnotCost cost,
                                        std::optional<KnotConstraints> constraints)
-    : ActionModel(state, state ? state->nv() - 6 : 0),
+    : ocp::ActionModel(state, state ? state->nv() - 6 : 0),
       mstate_(std::move(state)),
       dt_(dt),
       contacts_(std::move(contacts)),
@@ -96,7 +96,7 @@ ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> sta
          "ContactActionModel: Baumgarte position stabilisation needs one anchor per contact");
 }
 
-std::unique_ptr<ActionData> ContactActionModel::create_data() const {
+std::unique_ptr<ocp::ActionData> ContactActionModel::create_data() const {
   auto d = std::make_unique<WholeBodyData>(mstate_->model(), nu());
   const int n = 3 * num_contacts();
   d->lambda = VecX::Zero(n);
@@ -124,7 +124,7 @@ std::string ContactActionModel::name() const {
   return contacts_.legs.empty() ? "flight" : "contact " + legs_name(contacts_);
 }
 
-void ContactActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const {
+void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   const int nq = m.nq;
@@ -152,7 +152,7 @@ void ContactActionModel::calc(ActionData& data, const ConstVecRef& x, const Cons
   d.cost += constraint_cost(d, constraints_, q, v, u, contacts_.anchors);
 }
 
-void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
+void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
                                    const ConstVecRef& u) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
@@ -215,7 +215,7 @@ void ContactActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
 ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> state,
                                        StanceFeet contacts, ContactSettings settings, KnotCost cost,
                                        std::optional<KnotConstraints> constraints)
-    : ActionModel(state, 0),
+    : ocp::ActionModel(state, 0),
       mstate_(std::move(state)),
       contacts_(std::move(contacts)),
       settings_(settings),
@@ -226,7 +226,7 @@ ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> sta
          "ImpulseActionModel: needs 1 to {} contacts, got {}", kNumLegs, num_contacts());
 }
 
-std::unique_ptr<ActionData> ImpulseActionModel::create_data() const {
+std::unique_ptr<ocp::ActionData> ImpulseActionModel::create_data() const {
   auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
   d->lambda = VecX::Zero(3 * num_contacts());
   d->lambda_x = MatX::Zero(3 * num_contacts(), 2 * mstate_->nv());
@@ -236,7 +236,7 @@ std::unique_ptr<ActionData> ImpulseActionModel::create_data() const {
 
 std::string ImpulseActionModel::name() const { return "impulse " + legs_name(contacts_); }
 
-void ImpulseActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
+void ImpulseActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   const auto q = x.head(m.nq);
@@ -250,7 +250,7 @@ void ImpulseActionModel::calc(ActionData& data, const ConstVecRef& x, const Cons
   d.cost += constraint_cost(d, constraints_, q, v, VecX());
 }
 
-void ImpulseActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
+void ImpulseActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
                                    const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
@@ -279,18 +279,18 @@ void ImpulseActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
 
 TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost,
                                          std::optional<KnotConstraints> constraints)
-    : ActionModel(state, 0),
+    : ocp::ActionModel(state, 0),
       mstate_(std::move(state)),
       cost_(std::move(cost)),
       constraints_(std::move(constraints)) {}
 
-std::unique_ptr<ActionData> TerminalActionModel::create_data() const {
+std::unique_ptr<ocp::ActionData> TerminalActionModel::create_data() const {
   auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
   make_constraint_work(*d, constraints_, 0);
   return d;
 }
 
-void TerminalActionModel::calc(ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
+void TerminalActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   d.xnext = x;
@@ -298,7 +298,7 @@ void TerminalActionModel::calc(ActionData& data, const ConstVecRef& x, const Con
   d.cost += constraint_cost(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX());
 }
 
-void TerminalActionModel::calc_diff(ActionData& data, const ConstVecRef& x,
+void TerminalActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
                                     const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();

@@ -177,7 +177,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     return s;
   };
 
-  std::vector<ModelPtr> running;
+  std::vector<ocp::ModelPtr> running;
   motion::ContactSet previous = spec_.contacts_at_knot(0);
   std::array<int, kNumLegs> touchdown;  // per leg: the knot its current stance began, -1 in swing
   touchdown.fill(-1);
@@ -222,7 +222,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   auto terminal_model = std::make_shared<TerminalActionModel>(
       state_, KnotCost(model_, feet_, std::move(terminal)),
       constraints(n_knots - 1, KnotConstraintKind::Terminal, spec_.contacts_at_knot(n_knots - 1), {}));
-  problem_ = std::make_unique<ShootingProblem>(x0, std::move(running), std::move(terminal_model));
+  problem_ = std::make_unique<ocp::ShootingProblem>(x0, std::move(running), std::move(terminal_model));
 }
 
 std::vector<std::vector<Vec3>> WholeBodyProblem::touchdown_anchors(const std::vector<VecX>& xs,

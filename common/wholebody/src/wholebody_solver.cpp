@@ -9,7 +9,7 @@ namespace mato::wholebody {
 WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
                                   const CentroidalReference& reference,
                                   const WholeBodyOptions& options,
-                                  const std::optional<InitialGuess>& guess, Executor* executor,
+                                  const std::optional<InitialGuess>& guess, ocp::Executor* executor,
                                   WholeBodyReport* report) {
   using Clock = std::chrono::steady_clock;
   WholeBodyProblem problem(robot, spec, reference, initial_state(robot, spec), options.problem);
@@ -24,9 +24,9 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
     start = standing_guess(problem);
   }
   const auto t1 = Clock::now();
-  SerialExecutor serial;
-  Executor& exec = executor ? *executor : serial;
-  SolveResult result;
+  ocp::SerialExecutor serial;
+  ocp::Executor& exec = executor ? *executor : serial;
+  ocp::SolveResult result;
   ConstraintReport constraints;
   if (options.problem.constraints) {
     result = solve_augmented_lagrangian(problem, std::move(start), options.fddp,
@@ -49,7 +49,7 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
                                     worst ? worst->node : -1, constraints.anchor_moved);
     }
   } else {
-    FddpSolver solver(problem.problem(), options.fddp);
+    ocp::FddpSolver solver(problem.problem(), options.fddp);
     result = solver.solve(std::move(start.xs), std::move(start.us), exec);
   }
   local.guess_seconds = std::chrono::duration<double>(t1 - t0).count();

@@ -72,7 +72,7 @@ nlohmann::json to_json(const consensus::PlanResult& p) {
                           {"residuals", to_json(r.residuals)},
                           {"cen_status", centroidal::to_string(r.cen_status)},
                           {"cen_iterations", r.cen_solver_iterations},
-                          {"wbd_status", r.wbd_ran ? wholebody::to_string(r.wbd_status) : "not run"},
+                          {"wbd_status", r.wbd_ran ? ocp::to_string(r.wbd_status) : "not run"},
                           {"wbd_iterations", r.wbd_solver_iterations}});
   }
   // Fig. 6 material: the ellipsoid semi-axes of the final CEN solution and the whole-body l_z.
@@ -149,7 +149,7 @@ void dump(const Args& args, const std::string& stem, const consensus::PlanResult
 int main(int argc, char** argv) try {
   const Args args = parse(argc, argv);
   const std::string deploy = MATO_DEPLOY_DIR;
-  wholebody::ThreadPool pool(args.threads);
+  ocp::ThreadPool pool(args.threads);
   nlohmann::json out = nlohmann::json::object();
   std::string table =
       "| Motion | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM | Hierarchical |\n"
@@ -165,7 +165,7 @@ int main(int argc, char** argv) try {
                    centroidal::to_string(r.cen_status), r.wbd_ran ? "" : "\n");
       if (r.wbd_ran)
         std::fprintf(stderr, ", wbd %.2f s (%s, %d it), residuals %.3f %.3f %.3f, elapsed %.1f s\n", r.wbd_s,
-                     wholebody::to_string(r.wbd_status), r.wbd_solver_iterations, r.residuals.com, r.residuals.ee,
+                     ocp::to_string(r.wbd_status), r.wbd_solver_iterations, r.residuals.com, r.residuals.ee,
                      r.residuals.am, p.elapsed_s);
     };
     std::map<std::string, consensus::PlanResult> runs;

@@ -22,7 +22,7 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
   const motion::MotionSpec s = test::spec("zero_g_reorientation");
   const model::Robot& robot = test::robot("mini_cheetah");
   const centroidal::CentroidalProblem problem = centroidal::make_problem(s, robot);
-  wholebody::ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   std::vector<centroidal::CentroidalTrajectory> cen;
   std::vector<motion::Trajectory> wbd;
   std::vector<motion::ConsensusResiduals> res;
@@ -42,7 +42,7 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
     ASSERT_TRUE(ws.usable()) << "iteration " << i + 1 << ": " << ws.solution.solver.message;
     const motion::ConsensusResiduals r = residuals(cs, ws);
     std::printf("iteration %d: CEN %.1f s, WBD %.1f s (%s), residuals CoM %.3f, EE %.3f, AM %.3f, final yaw %.1f deg\n",
-                i + 1, cs.seconds, ws.seconds, wholebody::to_string(ws.solution.solver.status), r.com, r.ee, r.am,
+                i + 1, cs.seconds, ws.seconds, ocp::to_string(ws.solution.solver.status), r.com, r.ee, r.am,
                 test::yaw(ws.trajectory.knots.back()) * 180 / kPi);
     res.push_back(r);
     cen.push_back(cs.result.trajectory);
@@ -132,7 +132,7 @@ TEST(ZeroGravity, AlternatingFeedsTheWholeBodyInertiaBackAndLowersTheEeResidual)
 TEST(ZeroGravity, PlanningTwiceGivesTheSamePlan) {
   const motion::MotionSpec s = test::spec("zero_g_reorientation");
   const model::Robot& robot = test::robot("mini_cheetah");
-  wholebody::ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   const ConsensusOptions o = test::options(ConsensusPolicy::hierarchical());
   const PlanResult first = plan(robot, s, o, {}, nullptr, &pool);
   const PlanResult second = plan(robot, s, o, {}, nullptr, &pool);

@@ -25,12 +25,12 @@ struct JumpRun {
 const JumpRun& alternating() {
   static const JumpRun run = [] {
     JumpRun r;
-    wholebody::ThreadPool pool(2);
+    ocp::ThreadPool pool(2);
     r.plan = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), test::options(ConsensusPolicy::fixed(3)),
                   [&](const Progress& p) { r.progress.push_back(p); }, nullptr, &pool);
     for (const IterationRecord& i : r.plan.iterations)
       std::printf("iteration %d: CEN %.2f s (%s), WBD %.2f s (%s, %d it), residuals CoM %.3f m, EE %.3f m, AM %.3f\n",
-                  i.iteration, i.cen_s, centroidal::to_string(i.cen_status), i.wbd_s, wholebody::to_string(i.wbd_status),
+                  i.iteration, i.cen_s, centroidal::to_string(i.cen_status), i.wbd_s, ocp::to_string(i.wbd_status),
                   i.wbd_solver_iterations, i.residuals.com, i.residuals.ee, i.residuals.am);
     return r;
   }();
@@ -47,9 +47,9 @@ TEST(TwistingJump, ThreeIterationsAreDone) {
     EXPECT_EQ(i.cen_status, centroidal::SolveStatus::Success) << i.cen_message;
     // An iteration the next one continues from stops at intermediate_fddp_iterations by design
     // (MaxIterations, feasible); every solve ends on a usable status.
-    EXPECT_TRUE(i.wbd_status == wholebody::SolveStatus::Converged ||
-                i.wbd_status == wholebody::SolveStatus::Acceptable ||
-                i.wbd_status == wholebody::SolveStatus::MaxIterations)
+    EXPECT_TRUE(i.wbd_status == ocp::SolveStatus::Converged ||
+                i.wbd_status == ocp::SolveStatus::Acceptable ||
+                i.wbd_status == ocp::SolveStatus::MaxIterations)
         << i.wbd_message;
     EXPECT_TRUE(i.wbd_ran);
   }
@@ -123,7 +123,7 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   const model::Robot& robot = test::robot("mini_cheetah");
   const ConsensusOptions o = test::options(ConsensusPolicy::fixed(3));
   const centroidal::CentroidalProblem problem = centroidal::make_problem(s, robot);
-  wholebody::ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   std::optional<CenStep> cen;
   std::optional<WbdStep> wbd;
   const PlanResult& p = alternating().plan;
@@ -224,7 +224,7 @@ TEST(TwistingJump, CancelStopsTheWholeBodySolveWithinAnIteration) {
   EXPECT_EQ(c.plan.status, PlanStatus::Cancelled);
   EXPECT_NE(c.plan.reason.find("during the whole-body solve of iteration 1"), std::string::npos) << c.plan.reason;
   ASSERT_EQ(c.plan.iterations.size(), 1u);
-  EXPECT_EQ(c.plan.iterations[0].wbd_status, wholebody::SolveStatus::Cancelled);
+  EXPECT_EQ(c.plan.iterations[0].wbd_status, ocp::SolveStatus::Cancelled);
   // Cancelled inside the first augmented-Lagrangian outer iteration: no row was evaluated, and
   // the message does not claim they hold.
   EXPECT_NE(c.plan.iterations[0].wbd_message.find("constraints not evaluated"), std::string::npos)

@@ -1,10 +1,4 @@
-# Tests of mato::wholebody (ctest -L wholebody).
-# Solver layer on problems with known answers (LQ vs a dense KKT solve, first-order optimality
-# by finite differences, gap closing, bad input).
-mato_add_test(test_wholebody_fddp LABEL wholebody
-  SOURCES test_fddp.cpp
-  DEPS mato::wholebody)
-
+# Tests of mato::wholebody (ctest -L wholebody). The solver core has its own (tests/unit/ocp).
 # Whole-body pieces against finite differences on the state manifold.
 mato_add_test(test_wholebody_actions LABEL wholebody
   SOURCES test_actions.cpp

@@ -31,7 +31,7 @@ TEST(MultibodyState, IntegrateAndDifferenceJacobiansMatchFiniteDifferences) {
     state->integrate_jacobians(x, dx, Jx, Jd);
     const MatX Jx_fd = test::manifold_jacobian(*state, *state, x,
                                                [&](const VecX& y) { return state->integrate(y, dx); });
-    VectorState tangent(36);
+    ocp::VectorState tangent(36);
     const MatX Jd_fd = test::manifold_jacobian(tangent, *state, dx,
                                                [&](const VecX& d) { return state->integrate(x, d); });
     EXPECT_LT(relative_error(Jx, Jx_fd), 1e-7);
@@ -111,8 +111,8 @@ StanceFeet feet_of(const motion::ContactSet& contacts) {
 }
 
 // Checks Fx, Fu, Lx, Lu of a model at (x, u) against finite differences.
-void check_model(const ActionModel& model, const VecX& x, const VecX& u, double tol) {
-  const State& state = model.state();
+void check_model(const ocp::ActionModel& model, const VecX& x, const VecX& u, double tol) {
+  const ocp::State& state = model.state();
   auto data = model.create_data();
   model.calc(*data, x, u);
   model.calc_diff(*data, x, u);

@@ -148,7 +148,7 @@ TEST(KnotConstraints, JointAndMotorRowsAreRelativeToTheirLimits) {
 }
 
 // The rows an action model computed at (x, u), through its data.
-VecX rows_at(const ActionModel& model, ActionData& data, const VecX& x, const VecX& u) {
+VecX rows_at(const ocp::ActionModel& model, ocp::ActionData& data, const VecX& x, const VecX& u) {
   model.calc(data, x, u);
   return static_cast<WholeBodyData&>(data).constraint_work->g;
 }
@@ -169,8 +169,8 @@ KnotCost quiet_cost(KnotKind kind, const motion::ContactSet& stance) {
 
 // Jacobians of every row against central differences, and the cost's gradient (which now holds
 // the augmented-Lagrangian term, with multipliers and a penalty that make rows active).
-void check_rows(const ActionModel& model, const KnotConstraints& c, const VecX& x, const VecX& u) {
-  const State& state = model.state();
+void check_rows(const ocp::ActionModel& model, const KnotConstraints& c, const VecX& x, const VecX& u) {
+  const ocp::State& state = model.state();
   auto data = model.create_data();
   model.calc(*data, x, u);
   model.calc_diff(*data, x, u);

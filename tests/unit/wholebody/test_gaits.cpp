@@ -101,10 +101,10 @@ TEST(Trot, ConvergesWithTwoFootStancesAndFiveTouchdowns) {
   const model::Robot& robot = test::mini_cheetah();
   const motion::MotionSpec spec = load_spec("trot");
   const CentroidalReference ref = trot_reference(robot, spec);
-  ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   WholeBodyReport report;
   const WholeBodySolution sol = solve_wholebody(robot, spec, ref, {}, std::nullopt, &pool, &report);
-  const SolveResult& r = sol.solver;
+  const ocp::SolveResult& r = sol.solver;
   std::cout << "trot: " << to_string(r.status) << " after " << r.iterations << " iterations, "
             << report.solve_seconds << " s, cost " << r.cost << "\n";
   for (const OuterIterationLog& o : sol.constraints.log) {
@@ -116,7 +116,7 @@ TEST(Trot, ConvergesWithTwoFootStancesAndFiveTouchdowns) {
   }
   // The last solve of the augmented-Lagrangian loop may stop at FDDP's acceptable level or on its
   // inner budget: a feasible iterate whose constraints hold is what must come out.
-  EXPECT_NE(r.status, SolveStatus::NumericalFailure) << r.message;
+  EXPECT_NE(r.status, ocp::SolveStatus::NumericalFailure) << r.message;
   EXPECT_LT(r.gap_norm, 1e-8);
   EXPECT_TRUE(sol.constraints.satisfied) << "violation " << sol.constraints.violation;
   double com_error = 0.0;
@@ -166,11 +166,11 @@ TEST(ZeroGravity, LimbWavingConservesTheCentroidalMomentum) {
   }
   WholeBodyOptions options;
   options.fddp.max_iterations = 60;
-  ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   const WholeBodySolution sol = solve_wholebody(robot, spec, ref, options, std::nullopt, &pool);
-  const SolveResult& r = sol.solver;
+  const ocp::SolveResult& r = sol.solver;
   std::cout << "zero-g: " << to_string(r.status) << " after " << r.iterations << " iterations\n";
-  EXPECT_EQ(r.status, SolveStatus::Converged) << r.message;
+  EXPECT_EQ(r.status, ocp::SolveStatus::Converged) << r.message;
   EXPECT_EQ(sol.solver.xs.size(), 201u);  // flight only: no impulse node
   model::Model m = robot.model;
   m.gravity.setZero();

@@ -40,10 +40,10 @@ const JumpRun& jump_run() {
     const model::Robot& robot = test::mini_cheetah();
     r.reference = test::twisting_jump_reference(robot, twisting_jump());
     WholeBodyOptions options;
-    ThreadPool pool(2);  // both cores for the derivatives
+    ocp::ThreadPool pool(2);  // both cores for the derivatives
     r.solution = solve_wholebody(robot, twisting_jump(), r.reference, options, std::nullopt,
                                  &pool, &r.report);
-    const SolveResult& s = r.solution.solver;
+    const ocp::SolveResult& s = r.solution.solver;
     std::cout << "twisting jump: " << to_string(s.status) << " (" << s.message << ") after "
               << s.iterations << " iterations, cost " << s.cost << ", gaps " << s.gap_norm
               << "\n  warm start " << r.report.guess_seconds << " s (Ceres "
@@ -66,7 +66,7 @@ const JumpRun& jump_run() {
 // FDDP solve may end on its inner budget (MaxIterations) there, so the status is not checked.
 TEST(TwistingJump, ConvergesWithItsConstraintsHolding) {
   const WholeBodySolution& sol = jump_run().solution;
-  EXPECT_NE(sol.solver.status, SolveStatus::NumericalFailure) << sol.solver.message;
+  EXPECT_NE(sol.solver.status, ocp::SolveStatus::NumericalFailure) << sol.solver.message;
   EXPECT_LT(sol.solver.gap_norm, 1e-8);
   const ConstraintReport& c = sol.constraints;
   for (const OuterIterationLog& o : c.log) {
@@ -301,12 +301,12 @@ TEST(TwistingJump, WarmStartSavesIterations) {
   WholeBodyOptions options;
   options.guess = GuessKind::Standing;
   options.fddp.max_iterations = jump_run().solution.solver.iterations;
-  ThreadPool pool(2);
+  ocp::ThreadPool pool(2);
   WholeBodyReport report;
   const WholeBodySolution standing = solve_wholebody(robot, twisting_jump(), jump_run().reference,
                                                      options, std::nullopt, &pool, &report);
-  const SolveResult& s = standing.solver;
-  const SolveResult& w = jump_run().solution.solver;
+  const ocp::SolveResult& s = standing.solver;
+  const ocp::SolveResult& w = jump_run().solution.solver;
   std::cout << "standing guess: " << to_string(s.status) << " after " << s.iterations
             << " iterations, " << report.solve_seconds << " s, cost " << s.cost
             << "; warm start: " << w.iterations << " iterations, "
@@ -316,7 +316,7 @@ TEST(TwistingJump, WarmStartSavesIterations) {
   EXPECT_LT(w.cost, s.cost);
   // The baseline still ends with a usable (finite, evaluated) iterate and a status.
   EXPECT_TRUE(std::isfinite(s.cost));
-  EXPECT_NE(s.status, SolveStatus::InvalidInitialGuess);
+  EXPECT_NE(s.status, ocp::SolveStatus::InvalidInitialGuess);
 }
 
 }  // namespace

@@ -136,8 +136,8 @@ TEST(WholeBodyProblem, TheSpecsTrackingWeightsReachTheKnotCosts) {
 
   const InitialGuess guess = warm_start(planner);
   auto cost = [&](const WholeBodyProblem& p) {
-    ProblemData data(p.problem());
-    SerialExecutor serial;
+    ocp::ProblemData data(p.problem());
+    ocp::SerialExecutor serial;
     return p.problem().calc(data, guess.xs, guess.us, serial);
   };
   EXPECT_NEAR(cost(from_spec), cost(from_settings), 1e-12 * cost(from_settings));
@@ -294,7 +294,7 @@ TEST(WholeBodyBadInput, UnevaluableGuessGivesAStatus) {
   guess.xs[40].segment<4>(3) *= 2.0;  // not a unit quaternion
   WholeBodyOptions options;
   const WholeBodySolution sol = solve_wholebody(robot, twisting_jump(), jump_reference(), options, guess);
-  EXPECT_EQ(sol.solver.status, SolveStatus::InvalidInitialGuess);
+  EXPECT_EQ(sol.solver.status, ocp::SolveStatus::InvalidInitialGuess);
   EXPECT_NE(sol.solver.message.find("quaternion"), std::string::npos) << sol.solver.message;
 
   InitialGuess wrong = standing_guess(p);
@@ -314,8 +314,8 @@ TEST(WholeBodyBadInput, AbsurdReferenceEndsWithAFiniteIterate) {
   options.guess = GuessKind::Standing;
   options.fddp.max_iterations = 15;
   const WholeBodySolution sol = solve_wholebody(robot, twisting_jump(), ref, options);
-  EXPECT_NE(sol.solver.status, SolveStatus::Converged);
-  EXPECT_NE(sol.solver.status, SolveStatus::InvalidInitialGuess);
+  EXPECT_NE(sol.solver.status, ocp::SolveStatus::Converged);
+  EXPECT_NE(sol.solver.status, ocp::SolveStatus::InvalidInitialGuess);
   EXPECT_TRUE(std::isfinite(sol.solver.cost));
   for (const auto& x : sol.solver.xs) EXPECT_TRUE(x.allFinite());
   EXPECT_LE(sol.solver.iterations, 15);

@@ -58,7 +58,7 @@ inline StanceFeet stance_feet_at_stand(const model::Robot& robot, const motion::
 // Central differences on the manifold: column i is [f(x (+) h e_i) (-) f(x (+) -h e_i)] / 2h,
 // both measured from f(x). f maps a state to a point of `out_state`.
 template <typename F>
-MatX manifold_jacobian(const State& in_state, const State& out_state, const VecX& x, F&& f,
+MatX manifold_jacobian(const ocp::State& in_state, const ocp::State& out_state, const VecX& x, F&& f,
                        double h = 1e-6) {
   const VecX f0 = f(x);
   MatX J(out_state.ndx(), in_state.ndx());
@@ -76,7 +76,7 @@ MatX manifold_jacobian(const State& in_state, const State& out_state, const VecX
 
 // Gradient of a scalar function along tangent directions of x.
 template <typename F>
-VecX manifold_gradient(const State& state, const VecX& x, F&& f, double h = 1e-6) {
+VecX manifold_gradient(const ocp::State& state, const VecX& x, F&& f, double h = 1e-6) {
   VecX g(state.ndx());
   VecX dx = VecX::Zero(state.ndx());
   for (int i = 0; i < state.ndx(); ++i) {

@@ -13,7 +13,7 @@
 #include "mato/consensus/plan_result.hpp"
 #include "mato/consensus/wbd_step.hpp"
 #include "mato/motion/trajectory.hpp"
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/fddp.hpp"
 
 namespace mato::consensus {
 
@@ -28,7 +28,7 @@ struct WholeBodyOutcome {
   std::string reason;                         // a whole sentence, "iteration N: ...", when not usable
   double seconds = 0.0;                       // wall clock of the solve
   // FDDP's status when the solve ran here; a remote answer carries only its message.
-  wholebody::SolveStatus status = wholebody::SolveStatus::MaxIterations;
+  ocp::SolveStatus status = ocp::SolveStatus::MaxIterations;
   std::string message;                        // the solver's own words
   int solver_iterations = 0;
   motion::Trajectory trajectory;              // may be present even when not usable

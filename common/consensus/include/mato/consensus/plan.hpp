@@ -7,7 +7,7 @@
 #include "mato/consensus/plan_result.hpp"
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
-#include "mato/wholebody/executor.hpp"
+#include "mato/ocp/executor.hpp"
 
 namespace mato::consensus {
 
@@ -18,6 +18,6 @@ namespace mato::consensus {
 // plan stops with status Cancelled within one solver iteration and keeps what it has. The executor runs WBD's per-knot derivatives (nullptr: serial).
 PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options = {},
                 const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr,
-                wholebody::Executor* executor = nullptr);
+                ocp::Executor* executor = nullptr);
 
 }  // namespace mato::consensus

@@ -11,7 +11,7 @@
 #include "mato/core/types.hpp"
 #include "mato/motion/residuals.hpp"
 #include "mato/motion/trajectory.hpp"
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/fddp.hpp"
 
 namespace mato::consensus {
 
@@ -23,7 +23,7 @@ struct IterationRecord {
   centroidal::SolveStatus cen_status = centroidal::SolveStatus::InvalidProblem;
   std::string cen_message;                    // Ipopt's reason
   int cen_solver_iterations = 0;
-  wholebody::SolveStatus wbd_status = wholebody::SolveStatus::MaxIterations;
+  ocp::SolveStatus wbd_status = ocp::SolveStatus::MaxIterations;
   std::string wbd_message;                    // FDDP's reason (or the IK fit's)
   int wbd_solver_iterations = 0;
   bool wbd_ran = false;                       // false when the iteration stopped after CEN

@@ -9,7 +9,7 @@
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/trajectory.hpp"
 #include "mato/wholebody/centroidal_reference.hpp"
-#include "mato/wholebody/executor.hpp"
+#include "mato/ocp/executor.hpp"
 #include "mato/wholebody/solution.hpp"
 #include "mato/wholebody/wholebody_solver.hpp"
 
@@ -46,7 +46,7 @@ struct WbdStep {
 // for a reference that does not fit the spec or a robot the spec is not for.
 WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
                  const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
-                 const wholebody::WholeBodySolution* previous = nullptr, wholebody::Executor* executor = nullptr);
+                 const wholebody::WholeBodySolution* previous = nullptr, ocp::Executor* executor = nullptr);
 
 // The WBD solve of one alternating iteration as plan() and mato-wbd run it: with the consensus
 // WBD options and the motion's tracking weights of that iteration
@@ -59,6 +59,6 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
 WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
                       const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
                       const WholeBodyTask& task, const wholebody::WholeBodySolution* previous = nullptr,
-                      wholebody::Executor* executor = nullptr);
+                      ocp::Executor* executor = nullptr);
 
 }  // namespace mato::consensus

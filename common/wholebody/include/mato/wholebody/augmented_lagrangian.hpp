@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "mato/wholebody/executor.hpp"
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/executor.hpp"
+#include "mato/ocp/fddp.hpp"
 #include "mato/wholebody/warm_start.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
@@ -75,7 +75,7 @@ struct ConstraintReport {
 };
 
 // The violations of every constraint group at (xs, us) (evaluates the problem's nodes).
-ConstraintReport constraint_violations(const ShootingProblem& problem, const std::vector<VecX>& xs,
+ConstraintReport constraint_violations(const ocp::ShootingProblem& problem, const std::vector<VecX>& xs,
                                        const std::vector<VecX>& us);
 
 // Solves `problem` from `start` with its constraints. `fddp`: the FDDP options; its
@@ -84,9 +84,9 @@ ConstraintReport constraint_violations(const ShootingProblem& problem, const std
 // FDDP solve's with the iterations summed; `report` gets the constraint figures. Multipliers of
 // `start` whose layout matches the problem's are taken over with their penalty (at least
 // options.initial_penalty); otherwise every multiplier starts at zero.
-SolveResult solve_augmented_lagrangian(WholeBodyProblem& problem, InitialGuess start,
-                                       const FddpOptions& fddp,
+ocp::SolveResult solve_augmented_lagrangian(WholeBodyProblem& problem, InitialGuess start,
+                                       const ocp::FddpOptions& fddp,
                                        const AugmentedLagrangianOptions& options,
-                                       Executor& executor, ConstraintReport* report = nullptr);
+                                       ocp::Executor& executor, ConstraintReport* report = nullptr);
 
 }  // namespace mato::wholebody

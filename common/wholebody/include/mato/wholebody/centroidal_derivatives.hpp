@@ -13,7 +13,7 @@
 
 #include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
-#include "mato/wholebody/state.hpp"
+#include "mato/wholebody/eigen_refs.hpp"
 
 namespace mato::wholebody {
 

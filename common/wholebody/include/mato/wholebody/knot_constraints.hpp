@@ -58,7 +58,8 @@
 #include "mato/model/robot_config.hpp"
 #include "mato/motion/legs.hpp"
 #include "mato/motion/terrain.hpp"
-#include "mato/wholebody/action_model.hpp"
+#include "mato/ocp/action_model.hpp"
+#include "mato/wholebody/eigen_refs.hpp"
 
 namespace mato::wholebody {
 
@@ -145,7 +146,7 @@ class KnotConstraints {
   // The augmented-Lagrangian term of the rows in work.g (after evaluate).
   double penalty_value(const KnotConstraintData& work) const;
   // Adds its gradient and Gauss-Newton Hessian to out (after evaluate_diff).
-  void add_penalty_derivatives(const KnotConstraintData& work, ActionData& out) const;
+  void add_penalty_derivatives(const KnotConstraintData& work, ocp::ActionData& out) const;
   // Largest violation of each group at work.g: |g| for equalities, max(0, g) for inequalities.
   std::vector<double> violations(const KnotConstraintData& work) const;
   // lambda <- lambda + rho g (equalities), max(0, lambda + rho g) (inequalities).

@@ -15,7 +15,8 @@
 #include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
 #include "mato/motion/legs.hpp"
-#include "mato/wholebody/action_model.hpp"
+#include "mato/ocp/action_model.hpp"
+#include "mato/wholebody/eigen_refs.hpp"
 #include "mato/wholebody/centroidal_derivatives.hpp"
 
 namespace mato::wholebody {
@@ -105,7 +106,7 @@ class KnotCost {
   void derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
                    const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
                    const Eigen::Ref<const MatX>& lambda_x, const Eigen::Ref<const MatX>& lambda_u,
-                   ActionData& out) const;
+                   ocp::ActionData& out) const;
 
  private:
   double feet_weight(int leg) const;

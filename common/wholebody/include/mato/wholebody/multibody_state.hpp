@@ -5,11 +5,11 @@
 #include <memory>
 
 #include "mato/model/model.hpp"
-#include "mato/wholebody/state.hpp"
+#include "mato/wholebody/eigen_refs.hpp"
 
 namespace mato::wholebody {
 
-class MultibodyState final : public State {
+class MultibodyState final : public ocp::State {
  public:
   // The model must outlive the state (it is shared by every action model of a problem).
   explicit MultibodyState(std::shared_ptr<const model::Model> model);
@@ -19,8 +19,8 @@ class MultibodyState final : public State {
   int nq() const { return model_->nq; }
   int nv() const { return model_->nv; }
 
-  using State::difference;
-  using State::integrate;
+  using ocp::State::difference;
+  using ocp::State::integrate;
   // [neutral configuration; zero velocity].
   VecX neutral() const override;
   void integrate(const ConstVecRef& x, const ConstVecRef& dx, VecRef out) const override;

@@ -10,7 +10,7 @@
 #include "mato/motion/legs.hpp"
 #include "mato/motion/trajectory.hpp"
 #include "mato/wholebody/augmented_lagrangian.hpp"
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/fddp.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
 namespace mato::wholebody {
@@ -34,13 +34,13 @@ struct WholeBodyKnot {
 
 struct WholeBodySolution {
   std::vector<WholeBodyKnot> knots;
-  SolveResult solver;  // status, message, per-iteration log, times, raw xs / us
+  ocp::SolveResult solver;  // status, message, per-iteration log, times, raw xs / us
   ConstraintReport constraints;  // violations of the problem's constraints (when it has them)
 };
 
 // Evaluates the problem's nodes at the solver's iterate and fills every knot. If the iterate
 // cannot be evaluated (status InvalidInitialGuess) only q, v and tau are filled.
-WholeBodySolution extract_solution(const WholeBodyProblem& problem, SolveResult result);
+WholeBodySolution extract_solution(const WholeBodyProblem& problem, ocp::SolveResult result);
 
 // The knots as a motion::Trajectory (q, v, tau, forces, h, com, feet, contacts).
 motion::Trajectory to_trajectory(const WholeBodySolution& solution, const std::string& robot,

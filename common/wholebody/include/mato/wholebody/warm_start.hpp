@@ -19,7 +19,7 @@
 
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
-#include "mato/wholebody/state.hpp"
+#include "mato/core/types.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
 namespace mato::wholebody {

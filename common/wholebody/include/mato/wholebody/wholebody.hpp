@@ -1,15 +1,10 @@
 #pragma once
 // Everything of mato::wholebody (docs/wholebody.md).
-#include "mato/wholebody/action_model.hpp"
 #include "mato/wholebody/centroidal_derivatives.hpp"
 #include "mato/wholebody/centroidal_reference.hpp"
-#include "mato/wholebody/executor.hpp"
-#include "mato/wholebody/fddp.hpp"
 #include "mato/wholebody/knot_cost.hpp"
 #include "mato/wholebody/multibody_state.hpp"
-#include "mato/wholebody/shooting_problem.hpp"
 #include "mato/wholebody/solution.hpp"
-#include "mato/wholebody/state.hpp"
 #include "mato/wholebody/warm_start.hpp"
 #include "mato/wholebody/wholebody_actions.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"

@@ -44,7 +44,7 @@ struct ContactSettings {
 };
 
 // Workspace of the whole-body action models (one per node).
-struct WholeBodyData : ActionData {
+struct WholeBodyData : ocp::ActionData {
   WholeBodyData(const model::Model& model, int nu);
   model::Data pin;
   model::DerivativeData deriv;
@@ -65,15 +65,15 @@ struct StanceFeet {
   std::vector<Vec3> anchors;  // Baumgarte position targets (world): where each foot touched down
 };
 
-class ContactActionModel final : public ActionModel {
+class ContactActionModel final : public ocp::ActionModel {
  public:
   ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt, StanceFeet contacts,
                      ContactSettings settings, KnotCost cost,
                      std::optional<KnotConstraints> constraints = std::nullopt);
 
-  std::unique_ptr<ActionData> create_data() const override;
-  void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  std::unique_ptr<ocp::ActionData> create_data() const override;
+  void calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
   std::string name() const override;
 
   double dt() const { return dt_; }
@@ -96,15 +96,15 @@ class ContactActionModel final : public ActionModel {
   std::optional<KnotConstraints> constraints_;
 };
 
-class ImpulseActionModel final : public ActionModel {
+class ImpulseActionModel final : public ocp::ActionModel {
  public:
   ImpulseActionModel(std::shared_ptr<const MultibodyState> state, StanceFeet contacts,
                      ContactSettings settings, KnotCost cost,
                      std::optional<KnotConstraints> constraints = std::nullopt);
 
-  std::unique_ptr<ActionData> create_data() const override;
-  void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  std::unique_ptr<ocp::ActionData> create_data() const override;
+  void calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
   std::string name() const override;
 
   const StanceFeet& contacts() const { return contacts_; }
@@ -119,14 +119,14 @@ class ImpulseActionModel final : public ActionModel {
   std::optional<KnotConstraints> constraints_;
 };
 
-class TerminalActionModel final : public ActionModel {
+class TerminalActionModel final : public ocp::ActionModel {
  public:
   TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost,
                       std::optional<KnotConstraints> constraints = std::nullopt);
 
-  std::unique_ptr<ActionData> create_data() const override;
-  void calc(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  std::unique_ptr<ocp::ActionData> create_data() const override;
+  void calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
   std::string name() const override { return "terminal"; }
   const std::optional<KnotConstraints>& constraints() const { return constraints_; }
 
@@ -137,6 +137,6 @@ class TerminalActionModel final : public ActionModel {
 };
 
 // The constraints of a whole-body node (contact, impulse or terminal model), if it has any.
-const KnotConstraints* knot_constraints(const ActionModel& model);
+const KnotConstraints* knot_constraints(const ocp::ActionModel& model);
 
 }  // namespace mato::wholebody

@@ -15,7 +15,7 @@
 #include "mato/motion/motion_spec.hpp"
 #include "mato/wholebody/centroidal_reference.hpp"
 #include "mato/wholebody/knot_cost.hpp"
-#include "mato/wholebody/shooting_problem.hpp"
+#include "mato/ocp/shooting_problem.hpp"
 #include "mato/wholebody/wholebody_actions.hpp"
 
 namespace mato::wholebody {
@@ -79,7 +79,7 @@ class WholeBodyProblem {
                    const CentroidalReference& reference, const VecX& x0,
                    WholeBodyProblemSettings settings = {});
 
-  const ShootingProblem& problem() const { return *problem_; }
+  const ocp::ShootingProblem& problem() const { return *problem_; }
   const model::Model& model() const { return *model_; }
   const std::shared_ptr<const model::Model>& model_ptr() const { return model_; }
   const std::shared_ptr<const MultibodyState>& state() const { return state_; }
@@ -126,7 +126,7 @@ class WholeBodyProblem {
   std::vector<std::vector<int>> touchdown_knots_;
   // The anchors that would hold the feet at their touchdowns in xs, and their largest offset.
   std::vector<std::vector<Vec3>> touchdown_anchors(const std::vector<VecX>& xs, double& offset) const;
-  std::unique_ptr<ShootingProblem> problem_;
+  std::unique_ptr<ocp::ShootingProblem> problem_;
 };
 
 }  // namespace mato::wholebody

@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "mato/wholebody/augmented_lagrangian.hpp"
-#include "mato/wholebody/executor.hpp"
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/executor.hpp"
+#include "mato/ocp/fddp.hpp"
 #include "mato/wholebody/solution.hpp"
 #include "mato/wholebody/warm_start.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
@@ -20,15 +20,15 @@ enum class GuessKind {
 
 struct WholeBodyOptions {
   WholeBodyProblemSettings problem;
-  FddpOptions fddp = default_fddp_options();
+  ocp::FddpOptions fddp = default_fddp_options();
   WarmStartOptions warm_start;
   GuessKind guess = GuessKind::WarmStart;
   // The outer loop that makes problem.constraints hold (unused when they are off).
   AugmentedLagrangianOptions augmented_lagrangian;
 
   // FDDP settings suited to Formulation 2 (costs of order 1e0-1e3, 100 knots).
-  static FddpOptions default_fddp_options() {
-    FddpOptions o;
+  static ocp::FddpOptions default_fddp_options() {
+    ocp::FddpOptions o;
     o.max_iterations = 400;
     o.stop_tolerance = 1e-6;
     o.gap_tolerance = 1e-8;
@@ -53,6 +53,6 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
                                   const CentroidalReference& reference,
                                   const WholeBodyOptions& options = {},
                                   const std::optional<InitialGuess>& guess = std::nullopt,
-                                  Executor* executor = nullptr, WholeBodyReport* report = nullptr);
+                                  ocp::Executor* executor = nullptr, WholeBodyReport* report = nullptr);
 
 }  // namespace mato::wholebody

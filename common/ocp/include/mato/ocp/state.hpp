@@ -3,14 +3,14 @@
 //
 // A solver never adds or subtracts states directly: it moves along tangent vectors with
 // integrate (x (+) dx) and measures between states with difference (x1 (-) x0, the dx such that
-// x0 (+) dx = x1). Euclidean states have nx = ndx; a floating-base robot (MultibodyState) has a
-// unit quaternion inside x, so nx = ndx + 1.
+// x0 (+) dx = x1). Euclidean states have nx = ndx; a state with a unit quaternion inside x (a
+// floating base, mato::wholebody::MultibodyState) has nx = ndx + 1.
 #include <Eigen/Core>
 
-namespace mato::wholebody {
+#include "mato/core/types.hpp"
 
-using VecX = Eigen::VectorXd;
-using MatX = Eigen::MatrixXd;
+namespace mato::ocp {
+
 using ConstVecRef = Eigen::Ref<const Eigen::VectorXd>;
 using VecRef = Eigen::Ref<Eigen::VectorXd>;
 using MatRef = Eigen::Ref<Eigen::MatrixXd>;
@@ -23,7 +23,7 @@ class State {
   int nx() const { return nx_; }
   int ndx() const { return ndx_; }
 
-  // A valid point of the manifold (the origin for vectors, the neutral pose for a robot).
+  // A valid point of the manifold (the origin for vectors, a neutral pose for a floating base).
   virtual VecX neutral() const = 0;
   // out = x (+) dx.
   virtual void integrate(const ConstVecRef& x, const ConstVecRef& dx, VecRef out) const = 0;
@@ -60,4 +60,4 @@ class VectorState final : public State {
                             MatRef d_dx1) const override;
 };
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -1,8 +1,8 @@
-#include "mato/wholebody/action_model.hpp"
+#include "mato/ocp/action_model.hpp"
 
 #include "mato/core/error.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 ActionData::ActionData(int nx, int ndx, int nu)
     : xnext(VecX::Zero(nx)),
@@ -24,4 +24,4 @@ std::unique_ptr<ActionData> ActionModel::create_data() const {
   return std::make_unique<ActionData>(state_->nx(), state_->ndx(), nu_);
 }
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

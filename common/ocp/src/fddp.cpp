@@ -1,4 +1,4 @@
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/fddp.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -14,7 +14,7 @@
 
 #include "mato/core/error.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 namespace {
 
@@ -614,4 +614,4 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
                                 options_.max_iterations, p.cost, p.gap, p.result.expected_decrease)});
 }
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -14,9 +14,9 @@
 #include <memory>
 #include <string>
 
-#include "mato/wholebody/state.hpp"
+#include "mato/ocp/state.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 struct ActionData {
   ActionData(int nx, int ndx, int nu);
@@ -51,4 +51,4 @@ class ActionModel {
   int nu_;
 };
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 class Executor {
  public:
@@ -58,4 +58,4 @@ class ThreadPool final : public Executor {
   std::exception_ptr error_;
 };
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

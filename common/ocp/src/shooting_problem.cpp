@@ -1,8 +1,8 @@
-#include "mato/wholebody/shooting_problem.hpp"
+#include "mato/ocp/shooting_problem.hpp"
 
 #include "mato/core/error.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 ProblemData::ProblemData(const ShootingProblem& problem) {
   running.reserve(static_cast<std::size_t>(problem.horizon()));
@@ -101,4 +101,4 @@ std::vector<VecX> ShootingProblem::zero_controls() const {
   return us;
 }
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -35,10 +35,10 @@
 
 #include <Eigen/Cholesky>
 
-#include "mato/wholebody/executor.hpp"
-#include "mato/wholebody/shooting_problem.hpp"
+#include "mato/ocp/executor.hpp"
+#include "mato/ocp/shooting_problem.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 struct IterationLog;
 
@@ -216,4 +216,4 @@ class FddpSolver {
   std::unique_ptr<std::atomic<int>[]> ready_;  // per node: 0 pending, 1 differentiated, 2 failed
 };
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -1,8 +1,8 @@
-#include "mato/wholebody/state.hpp"
+#include "mato/ocp/state.hpp"
 
 #include "mato/core/error.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 State::State(int nx, int ndx) : nx_(nx), ndx_(ndx) {
   ensure(nx >= 0 && ndx >= 0 && ndx <= nx, "State: invalid dimensions nx = {}, ndx = {}", nx, ndx);
@@ -44,4 +44,4 @@ void VectorState::difference_jacobians(const ConstVecRef&, const ConstVecRef&, M
   d_dx1.setIdentity();
 }
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -8,10 +8,10 @@
 #include <memory>
 #include <vector>
 
-#include "mato/wholebody/action_model.hpp"
-#include "mato/wholebody/executor.hpp"
+#include "mato/ocp/action_model.hpp"
+#include "mato/ocp/executor.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 using ModelPtr = std::shared_ptr<const ActionModel>;
 
@@ -61,4 +61,4 @@ class ShootingProblem {
   ModelPtr terminal_;
 };
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

@@ -1,8 +1,8 @@
-#include "mato/wholebody/executor.hpp"
+#include "mato/ocp/executor.hpp"
 
 #include "mato/core/error.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 
 void SerialExecutor::parallel_for(int n, const std::function<void(int)>& body) {
   for (int i = 0; i < n; ++i) body(i);
@@ -81,4 +81,4 @@ void ThreadPool::parallel_for(int n, const std::function<void(int)>& body) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace mato::wholebody
+}  // namespace mato::ocp

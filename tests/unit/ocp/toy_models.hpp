@@ -8,10 +8,10 @@
 #include <random>
 #include <stdexcept>
 
-#include "mato/wholebody/action_model.hpp"
-#include "mato/wholebody/shooting_problem.hpp"
+#include "mato/ocp/action_model.hpp"
+#include "mato/ocp/shooting_problem.hpp"
 
-namespace mato::wholebody::test {
+namespace mato::ocp::test {
 
 // x' = A x + B u + c;  l = dt (x'Qx/2 + u'Ru/2 + x'N u + q'x + r'u).
 class LinearQuadraticModel final : public ActionModel {
@@ -179,4 +179,4 @@ class FaultyModel final : public ActionModel {
   std::string name() const override { return "faulty " + inner->name(); }
 };
 
-}  // namespace mato::wholebody::test
+}  // namespace mato::ocp::test

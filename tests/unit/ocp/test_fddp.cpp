@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "mato/core/error.hpp"
-#include "mato/wholebody/fddp.hpp"
+#include "mato/ocp/fddp.hpp"
 #include "toy_models.hpp"
 
-namespace mato::wholebody {
+namespace mato::ocp {
 namespace {
 
 using test::FaultyModel;
@@ -512,4 +512,4 @@ TEST(Fddp, ParallelLineSearchTakesTheSerialSteps) {
 }
 
 }  // namespace
-}  // namespace mato::wholebody
+}  // namespace mato::ocp
