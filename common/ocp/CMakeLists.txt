@@ -7,4 +7,5 @@ mato_add_library(ocp
     src/executor.cpp
     src/shooting_problem.cpp
     src/fddp.cpp
+    src/augmented_lagrangian.cpp
   DEPS mato::core)

@@ -9,7 +9,7 @@ mato_add_library(wholebody
     src/centroidal_reference.cpp
     src/knot_cost.cpp
     src/knot_constraints.cpp
-    src/augmented_lagrangian.cpp
+    src/constrained_wholebody_problem.cpp
     src/flight_step.cpp
     src/wholebody_actions.cpp
     src/wholebody_problem.cpp

@@ -27,8 +27,8 @@ struct Setup {
                                                      MATO_DEPLOY_DIR "/robots");
   CentroidalReference reference = test::twisting_jump_reference(robot, spec);
   WholeBodyProblem problem{robot, spec, reference, initial_state(robot, spec)};
-  InitialGuess warm = warm_start(problem);
-  InitialGuess standing = standing_guess(problem);
+  ocp::InitialGuess warm = warm_start(problem);
+  ocp::InitialGuess standing = standing_guess(problem);
   // The converged solution: a feasible trajectory to differentiate and roll out.
   ocp::SolveResult solution = ocp::FddpSolver(problem.problem(), WholeBodyOptions::default_fddp_options())
                              .solve(warm.xs, warm.us);
@@ -88,7 +88,7 @@ BENCHMARK(BM_Rollout)->Unit(benchmark::kMillisecond)->UseRealTime();
 // range(0): 0 = warm start, 1 = standing guess; range(1): threads.
 void BM_Solve(benchmark::State& state) {
   const Setup& s = setup();
-  const InitialGuess& guess = state.range(0) == 0 ? s.warm : s.standing;
+  const ocp::InitialGuess& guess = state.range(0) == 0 ? s.warm : s.standing;
   auto exec = executor(static_cast<int>(state.range(1)));
   ocp::FddpSolver solver(s.problem.problem(), WholeBodyOptions::default_fddp_options());
   ocp::SolveResult last;

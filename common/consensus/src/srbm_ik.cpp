@@ -15,7 +15,7 @@ WbdStep ik_step(const model::Robot& robot, const motion::MotionSpec& spec,
   const wholebody::WholeBodyProblem problem(robot, spec, reference, wholebody::initial_state(robot, spec),
                                             options.problem);
   WbdStep step;
-  wholebody::InitialGuess fit = wholebody::warm_start(problem, options.warm_start, &step.report.warm_start);
+  ocp::InitialGuess fit = wholebody::warm_start(problem, options.warm_start, &step.report.warm_start);
   step.report.guess_seconds = step.report.warm_start.seconds;
   ocp::SolveResult result;
   result.status = ocp::SolveStatus::MaxIterations;  // no DDP iteration at all

@@ -42,9 +42,9 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
          spec.name, spec.robot, robot.config.robot);
   const Stopwatch clock;
   WbdStep step;
-  std::optional<wholebody::InitialGuess> guess;
+  std::optional<ocp::InitialGuess> guess;
   if (previous && !previous->solver.xs.empty())
-    guess = wholebody::InitialGuess{previous->solver.xs, previous->solver.us, previous->constraints.multipliers,
+    guess = ocp::InitialGuess{previous->solver.xs, previous->solver.us, previous->constraints.multipliers,
                                     previous->constraints.penalty};
   step.solution = wholebody::solve_wholebody(robot, spec, reference, options, guess, executor, &step.report);
   if (step.solution.solver.status != ocp::SolveStatus::InvalidInitialGuess)

@@ -284,7 +284,7 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
   return x;
 }
 
-InitialGuess standing_guess(const WholeBodyProblem& wbp) {
+ocp::InitialGuess standing_guess(const WholeBodyProblem& wbp) {
   const ocp::ShootingProblem& problem = wbp.problem();
   const model::Model& m = wbp.model();
   const VecX& x0 = problem.x0();
@@ -299,7 +299,7 @@ InitialGuess standing_guess(const WholeBodyProblem& wbp) {
   }
   const VecX zero = VecX::Zero(m.nv);
   const VecX tau = holding_torques(m, data, q0, zero, zero, wbp.foot_frames(), forces, contacts);
-  InitialGuess guess;
+  ocp::InitialGuess guess;
   guess.xs = problem.constant_states();
   for (int t = 0; t < problem.horizon(); ++t) {
     guess.us.push_back(problem.running(t).nu() > 0 ? tau : VecX());
@@ -307,7 +307,7 @@ InitialGuess standing_guess(const WholeBodyProblem& wbp) {
   return guess;
 }
 
-InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions& options,
+ocp::InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions& options,
                         WarmStartReport* report) {
   const auto start = std::chrono::steady_clock::now();
   const ocp::ShootingProblem& problem = wbp.problem();
@@ -370,7 +370,7 @@ InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions& opt
   for (int k = 0; k < n; ++k) qs[k] = from_blocks(blocks[static_cast<std::size_t>(k)]);
 
   // Velocities by differentiation on the manifold; impulses at touchdowns.
-  InitialGuess guess;
+  ocp::InitialGuess guess;
   guess.xs.assign(static_cast<std::size_t>(problem.horizon() + 1), problem.x0());
   guess.us.assign(static_cast<std::size_t>(problem.horizon()), VecX());
   std::vector<VecX> v_after(static_cast<std::size_t>(n));  // velocity leaving knot k

@@ -4,18 +4,20 @@
 
 #include <fmt/format.h>
 
+#include "mato/wholebody/constrained_wholebody_problem.hpp"
+
 namespace mato::wholebody {
 
 WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
                                   const CentroidalReference& reference,
                                   const WholeBodyOptions& options,
-                                  const std::optional<InitialGuess>& guess, ocp::Executor* executor,
+                                  const std::optional<ocp::InitialGuess>& guess, ocp::Executor* executor,
                                   WholeBodyReport* report) {
   using Clock = std::chrono::steady_clock;
   WholeBodyProblem problem(robot, spec, reference, initial_state(robot, spec), options.problem);
   const auto t0 = Clock::now();
   WholeBodyReport local;
-  InitialGuess start;
+  ocp::InitialGuess start;
   if (guess) {
     start = *guess;
   } else if (options.guess == GuessKind::WarmStart) {
@@ -27,15 +29,16 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
   ocp::SerialExecutor serial;
   ocp::Executor& exec = executor ? *executor : serial;
   ocp::SolveResult result;
-  ConstraintReport constraints;
+  ocp::ConstraintReport constraints;
   if (options.problem.constraints) {
-    result = solve_augmented_lagrangian(problem, std::move(start), options.fddp,
-                                        options.augmented_lagrangian, exec, &constraints);
+    ConstrainedWholeBodyProblem constrained(problem);
+    result = ocp::solve_augmented_lagrangian(constrained, std::move(start), options.fddp,
+                                             options.augmented_lagrangian, exec, &constraints);
     // The constraint figures travel with the solver's words (also through mato-wbd).
-    const GroupViolation* worst = nullptr;
-    for (const GroupViolation& g : constraints.groups) {
+    const ocp::GroupViolation* worst = nullptr;
+    for (const ocp::GroupViolation& g : constraints.groups) {
       // The foothold's proximal rows are judged by the anchors' move, printed on its own.
-      if (g.kind == ConstraintKind::Proximal) continue;
+      if (g.kind == ocp::ConstraintKind::Proximal) continue;
       if (!worst || g.worst > worst->worst) worst = &g;
     }
     if (constraints.log.empty()) {

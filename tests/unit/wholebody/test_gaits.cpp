@@ -107,11 +107,11 @@ TEST(Trot, ConvergesWithTwoFootStancesAndFiveTouchdowns) {
   const ocp::SolveResult& r = sol.solver;
   std::cout << "trot: " << to_string(r.status) << " after " << r.iterations << " iterations, "
             << report.solve_seconds << " s, cost " << r.cost << "\n";
-  for (const OuterIterationLog& o : sol.constraints.log) {
+  for (const ocp::OuterIterationLog& o : sol.constraints.log) {
     std::cout << "  outer: " << o.fddp_iterations << " FDDP iterations, violation " << o.violation
               << ", penalty " << o.penalty << ", gaps after, anchors moved " << o.anchor_moved << " m\n";
   }
-  for (const GroupViolation& g : sol.constraints.groups) {
+  for (const ocp::GroupViolation& g : sol.constraints.groups) {
     std::cout << "  " << g.name << " " << g.worst << " at node " << g.node << "\n";
   }
   // The last solve of the augmented-Lagrangian loop may stop at FDDP's acceptable level or on its

@@ -68,12 +68,12 @@ TEST(TwistingJump, ConvergesWithItsConstraintsHolding) {
   const WholeBodySolution& sol = jump_run().solution;
   EXPECT_NE(sol.solver.status, ocp::SolveStatus::NumericalFailure) << sol.solver.message;
   EXPECT_LT(sol.solver.gap_norm, 1e-8);
-  const ConstraintReport& c = sol.constraints;
-  for (const OuterIterationLog& o : c.log) {
+  const ocp::ConstraintReport& c = sol.constraints;
+  for (const ocp::OuterIterationLog& o : c.log) {
     std::cout << "  outer: " << o.fddp_iterations << " FDDP iterations, violation " << o.violation
               << ", penalty " << o.penalty << ", anchors moved " << o.anchor_moved << " m\n";
   }
-  for (const GroupViolation& g : c.groups) std::cout << "  " << g.name << " " << g.worst << "\n";
+  for (const ocp::GroupViolation& g : c.groups) std::cout << "  " << g.name << " " << g.worst << "\n";
   EXPECT_TRUE(c.satisfied) << "violation " << c.violation << ", anchors " << c.anchor_moved << " m";
 }
 
@@ -170,7 +170,7 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
   // The anchors are the touchdown points (to the outer loop's anchor tolerance, 2 mm: the
   // foothold is a proximal row, so the touchdowns converge to their anchors rather than being
   // pinned to them), not CEN's footholds (centimetres away).
-  EXPECT_LE(anchor_offset, AugmentedLagrangianOptions{}.anchor_tolerance);
+  EXPECT_LE(anchor_offset, ocp::AugmentedLagrangianOptions{}.anchor_tolerance);
 }
 
 // In each stance phase every foot stays near where the phase started. The acceleration-level

@@ -134,7 +134,7 @@ TEST(WholeBodyProblem, TheSpecsTrackingWeightsReachTheKnotCosts) {
   const WholeBodyProblem from_settings(robot, twisting_jump(), jump_reference(), x0, by_hand);
   const WholeBodyProblem planner(robot, twisting_jump(), jump_reference(), x0);
 
-  const InitialGuess guess = warm_start(planner);
+  const ocp::InitialGuess guess = warm_start(planner);
   auto cost = [&](const WholeBodyProblem& p) {
     ocp::ProblemData data(p.problem());
     ocp::SerialExecutor serial;
@@ -253,7 +253,7 @@ TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
   const model::Robot& robot = test::mini_cheetah();
   const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
   WarmStartReport report;
-  const InitialGuess guess = warm_start(p, {}, &report);
+  const ocp::InitialGuess guess = warm_start(p, {}, &report);
   std::cout << "warm start: " << report.iterations << " Ceres iterations, " << report.seconds
             << " s, CoM fit " << report.max_com_error << " m, stance feet fit "
             << report.max_feet_error << " m\n";
@@ -290,14 +290,14 @@ TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
 TEST(WholeBodyBadInput, UnevaluableGuessGivesAStatus) {
   const model::Robot& robot = test::mini_cheetah();
   const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
-  InitialGuess guess = standing_guess(p);
+  ocp::InitialGuess guess = standing_guess(p);
   guess.xs[40].segment<4>(3) *= 2.0;  // not a unit quaternion
   WholeBodyOptions options;
   const WholeBodySolution sol = solve_wholebody(robot, twisting_jump(), jump_reference(), options, guess);
   EXPECT_EQ(sol.solver.status, ocp::SolveStatus::InvalidInitialGuess);
   EXPECT_NE(sol.solver.message.find("quaternion"), std::string::npos) << sol.solver.message;
 
-  InitialGuess wrong = standing_guess(p);
+  ocp::InitialGuess wrong = standing_guess(p);
   wrong.us.pop_back();
   EXPECT_THROW(solve_wholebody(robot, twisting_jump(), jump_reference(), options, wrong), Error);
 }

@@ -35,17 +35,12 @@
 // the body weight (impulses also by the time step), distances by 0.1 m, foot speeds by
 // 1 m/s, joint quantities by their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or 1 % of a limit.
 //
-// The augmented-Lagrangian solver (augmented_lagrangian.hpp) adds, per row with multiplier
-// lambda and penalty rho, the Powell-Hestenes-Rockafellar term
-//   equality:    lambda g + rho g^2 / 2
-//   inequality:  (max(0, lambda + rho g)^2 - lambda^2) / (2 rho)
-//   proximal:    proximal_penalty g^2 / 2 (lambda stays 0)
-// to the knot's cost, and updates lambda between FDDP solves. A proximal row is an equality
-// whose target moves between solves (the foothold's anchor); a multiplier or a growing penalty
-// would freeze the target where the first iterate put it, so it keeps a fixed, moderate penalty
-// and its agreement is judged by how far the targets move (augmented_lagrangian.hpp). The
-// multipliers live in a block the constraints share with that solver (multipliers()); it
-// changes only between solves.
+// The augmented-Lagrangian loop of mato::ocp (mato/ocp/augmented_lagrangian.hpp) solves with
+// these rows: the knot's action model adds their Powell-Hestenes-Rockafellar term
+// (mato/ocp/node_constraints.hpp) to its cost, and the loop updates the multipliers between FDDP
+// solves. The foothold rows are proximal: their target, the foothold's anchor, moves between
+// solves (constrained_wholebody_problem.hpp). The multipliers live in a block the constraints
+// share with that loop (multipliers()); it changes only between solves.
 #include <array>
 #include <memory>
 #include <optional>
@@ -59,26 +54,15 @@
 #include "mato/motion/legs.hpp"
 #include "mato/motion/terrain.hpp"
 #include "mato/ocp/action_model.hpp"
+#include "mato/ocp/node_constraints.hpp"
 #include "mato/wholebody/eigen_refs.hpp"
 
 namespace mato::wholebody {
 
-enum class ConstraintKind { Equality, Inequality, Proximal };
-
-// A named group of consecutive rows.
-struct ConstraintGroup {
-  std::string name;
-  ConstraintKind kind = ConstraintKind::Inequality;
-  int offset = 0;
-  int size = 0;
-};
-
-// Multipliers and penalty of one knot's rows (one block per knot, shared with the solver).
-struct ConstraintMultipliers {
-  VecX lambda;          // one per row; >= 0 for inequalities, 0 for proximal rows
-  double penalty = 1.0;
-  double proximal_penalty = 1.0;
-};
+// The rows' kinds, groups and multiplier block are the OCP core's (mato/ocp/node_constraints.hpp).
+using ocp::ConstraintGroup;
+using ocp::ConstraintKind;
+using ocp::ConstraintMultipliers;
 
 enum class KnotConstraintKind { Running, Impact, Terminal };
 

@@ -9,7 +9,7 @@
 #include "mato/core/types.hpp"
 #include "mato/motion/legs.hpp"
 #include "mato/motion/trajectory.hpp"
-#include "mato/wholebody/augmented_lagrangian.hpp"
+#include "mato/ocp/augmented_lagrangian.hpp"
 #include "mato/ocp/fddp.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
@@ -35,7 +35,7 @@ struct WholeBodyKnot {
 struct WholeBodySolution {
   std::vector<WholeBodyKnot> knots;
   ocp::SolveResult solver;  // status, message, per-iteration log, times, raw xs / us
-  ConstraintReport constraints;  // violations of the problem's constraints (when it has them)
+  ocp::ConstraintReport constraints;  // violations of the problem's constraints (when it has them)
 };
 
 // Evaluates the problem's nodes at the solver's iterate and fills every knot. If the iterate

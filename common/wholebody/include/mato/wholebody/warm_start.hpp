@@ -19,6 +19,7 @@
 
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
+#include "mato/ocp/initial_guess.hpp"
 #include "mato/core/types.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
@@ -47,14 +48,6 @@ struct WarmStartReport {
   double max_feet_error = 0.0; // m, fitted stance feet against the reference
 };
 
-struct InitialGuess {
-  std::vector<VecX> xs, us;  // laid out as WholeBodyProblem's nodes
-  // Constraint multipliers per node (running nodes, then the terminal one) and the penalty of a
-  // previous solve of the same motion (augmented_lagrangian.hpp); empty: start from zero.
-  std::vector<VecX> multipliers;
-  double penalty = 0.0;
-};
-
 // x0 = [q; v] from the spec's initial pose: base position and rpy; joints given, or fitted to
 // the initial footholds (foot-sphere centres above them on the terrain; foot_radius above them
 // where there is no terrain), or the standing pose;
@@ -62,9 +55,9 @@ struct InitialGuess {
 // still (least norm: zero for the legs in swing, and for all when the base is at rest).
 VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec);
 
-InitialGuess standing_guess(const WholeBodyProblem& problem);
+ocp::InitialGuess standing_guess(const WholeBodyProblem& problem);
 
-InitialGuess warm_start(const WholeBodyProblem& problem, const WarmStartOptions& options = {},
+ocp::InitialGuess warm_start(const WholeBodyProblem& problem, const WarmStartOptions& options = {},
                         WarmStartReport* report = nullptr);
 
 }  // namespace mato::wholebody

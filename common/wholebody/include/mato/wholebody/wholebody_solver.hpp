@@ -4,7 +4,7 @@
 // loop when the problem has constraints), and extract the solution.
 #include <optional>
 
-#include "mato/wholebody/augmented_lagrangian.hpp"
+#include "mato/ocp/augmented_lagrangian.hpp"
 #include "mato/ocp/executor.hpp"
 #include "mato/ocp/fddp.hpp"
 #include "mato/wholebody/solution.hpp"
@@ -23,8 +23,12 @@ struct WholeBodyOptions {
   ocp::FddpOptions fddp = default_fddp_options();
   WarmStartOptions warm_start;
   GuessKind guess = GuessKind::WarmStart;
-  // The outer loop that makes problem.constraints hold (unused when they are off).
-  AugmentedLagrangianOptions augmented_lagrangian;
+  // The outer loop that makes problem.constraints hold (unused when they are off). Its
+  // tolerance on the normalised rows (knot_constraints.hpp): 2e-3 = 0.2 % of body weight,
+  // 0.2 mm, 0.2 % of a limit (mato check's bounds are 1 %, 1 mm and 1 %); on the anchors, in m:
+  // a touchdown 2 mm from its anchor lets the contact dynamics drag the stance foot by as much,
+  // a fifth of mato check's 1 cm drift bound.
+  ocp::AugmentedLagrangianOptions augmented_lagrangian;
 
   // FDDP settings suited to Formulation 2 (costs of order 1e0-1e3, 100 knots).
   static ocp::FddpOptions default_fddp_options() {
@@ -52,7 +56,7 @@ struct WholeBodyReport {
 WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
                                   const CentroidalReference& reference,
                                   const WholeBodyOptions& options = {},
-                                  const std::optional<InitialGuess>& guess = std::nullopt,
+                                  const std::optional<ocp::InitialGuess>& guess = std::nullopt,
                                   ocp::Executor* executor = nullptr, WholeBodyReport* report = nullptr);
 
 }  // namespace mato::wholebody
