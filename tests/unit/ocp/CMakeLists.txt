@@ -4,3 +4,9 @@
 mato_add_test(test_ocp_fddp LABEL ocp
   SOURCES test_fddp.cpp
   DEPS mato::ocp)
+
+# The augmented-Lagrangian loop on a scalar integrator whose KKT points (controls and
+# multipliers of an equality, an active and an inactive bound) are known in closed form.
+mato_add_test(test_ocp_augmented_lagrangian LABEL ocp
+  SOURCES test_augmented_lagrangian.cpp
+  DEPS mato::ocp)
