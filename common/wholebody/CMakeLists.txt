@@ -10,6 +10,7 @@ mato_add_library(wholebody
     src/knot_cost.cpp
     src/knot_constraints.cpp
     src/constrained_wholebody_problem.cpp
+    src/semi_implicit_euler.cpp
     src/flight_step.cpp
     src/wholebody_actions.cpp
     src/wholebody_problem.cpp

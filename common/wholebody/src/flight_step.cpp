@@ -127,4 +127,24 @@ void flight_step_derivatives(const model::Model& m, FlightStepData& d, const Con
   Fu.bottomRows(nv) = Dvn.rightCols(nu);
 }
 
+std::unique_ptr<IntegratorData> MomentumConservingStep::create_data(const model::Model& m) const {
+  return std::make_unique<FlightStepData>(m);
+}
+
+void MomentumConservingStep::step(const model::Model& m, IntegratorData& data, const ConstVecRef& q,
+                                  const ConstVecRef& v, const ConstVecRef& a, double dt,
+                                  VecRef x_next) const {
+  flight_step(m, static_cast<FlightStepData&>(data), q, v, a, dt, x_next);
+}
+
+void MomentumConservingStep::step_derivatives(const model::Model& m, IntegratorData& data,
+                                              const ConstVecRef& q, const ConstVecRef& v,
+                                              const ConstVecRef& a, const ConstMatRef& a_q,
+                                              const ConstMatRef& a_v, const ConstMatRef& a_u,
+                                              double dt, VecRef x_next, MatRef Fx,
+                                              MatRef Fu) const {
+  flight_step_derivatives(m, static_cast<FlightStepData&>(data), q, v, a, a_q, a_v, a_u, dt,
+                          x_next, Fx, Fu);
+}
+
 }  // namespace mato::wholebody

@@ -7,6 +7,8 @@
 #include "mato/model/derivatives.hpp"
 #include "mato/model/forward_dynamics.hpp"
 #include "mato/motion/legs.hpp"
+#include "mato/wholebody/flight_step.hpp"
+#include "mato/wholebody/semi_implicit_euler.hpp"
 
 namespace mato::wholebody {
 
@@ -30,6 +32,14 @@ void check_feet(const StanceFeet& feet, const char* what) {
 }
 
 WholeBodyData& cast(ocp::ActionData& data) { return static_cast<WholeBodyData&>(data); }
+
+std::shared_ptr<const Integrator> default_integrator(const StanceFeet& contacts,
+                                                     const ContactSettings& settings) {
+  if (contacts.legs.empty() && settings.momentum_conserving_flight) {
+    return std::make_shared<MomentumConservingStep>();
+  }
+  return std::make_shared<SemiImplicitEuler>();
+}
 
 void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                           int nu) {
@@ -70,7 +80,6 @@ WholeBodyData::WholeBodyData(const model::Model& model, int nu)
       pin(model, kNumLegs),
       deriv(model, kNumLegs),
       cost_work(model, nu),
-      flight(model),
       tau(VecX::Zero(model.nv)),
       a(VecX::Zero(model.nv)),
       lambda(VecX::Zero(0)),
@@ -81,19 +90,24 @@ WholeBodyData::WholeBodyData(const model::Model& model, int nu)
 
 ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt,
                                        StanceFeet contacts, ContactSettings settings, KnotCost cost,
-                                       std::optional<KnotConstraints> constraints)
+                                       std::optional<KnotConstraints> constraints,
+                                       std::shared_ptr<const Integrator> integrator)
     : ocp::ActionModel(state, state ? state->nv() - 6 : 0),
       mstate_(std::move(state)),
       dt_(dt),
       contacts_(std::move(contacts)),
       settings_(settings),
       cost_(std::move(cost)),
-      constraints_(std::move(constraints)) {
+      constraints_(std::move(constraints)),
+      integrator_(integrator ? std::move(integrator) : default_integrator(contacts_, settings_)) {
   ensure(dt > 0.0, "ContactActionModel: time step must be positive, got {}", dt);
   check_feet(contacts_, "ContactActionModel");
   ensure(num_contacts() <= kNumLegs, "ContactActionModel: at most {} contacts", kNumLegs);
   ensure(settings_.baumgarte_position == 0.0 || contacts_.anchors.size() == contacts_.frames.size(),
          "ContactActionModel: Baumgarte position stabilisation needs one anchor per contact");
+  ensure(!integrator_->flight_only() || num_contacts() == 0,
+         "ContactActionModel: the {} step is for flight nodes, this one has {} contacts",
+         integrator_->name(), num_contacts());
 }
 
 std::unique_ptr<ocp::ActionData> ContactActionModel::create_data() const {
@@ -102,6 +116,7 @@ std::unique_ptr<ocp::ActionData> ContactActionModel::create_data() const {
   d->lambda = VecX::Zero(n);
   d->lambda_x = MatX::Zero(n, 2 * mstate_->nv());
   d->lambda_u = MatX::Zero(n, nu());
+  d->step = integrator_->create_data(mstate_->model());
   make_constraint_work(*d, constraints_, nu());
   return d;
 }
@@ -124,7 +139,8 @@ std::string ContactActionModel::name() const {
   return contacts_.legs.empty() ? "flight" : "contact " + legs_name(contacts_);
 }
 
-void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const {
+void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
+                              const ConstVecRef& u) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   const int nq = m.nq;
@@ -138,16 +154,8 @@ void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const
     d.lambda = d.pin.contact_forces();
   } else {
     d.a = model::forward_dynamics(m, d.pin, q, v, d.tau);
-    if (settings_.momentum_conserving_flight) {
-      flight_step(m, d.flight, q, v, d.a, dt_, d.xnext);
-      d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
-      d.cost += constraint_cost(d, constraints_, q, v, u);
-      return;
-    }
   }
-  auto v_next = d.xnext.tail(nv);
-  v_next = v + dt_ * d.a;
-  model::integrate(m, q, v_next, dt_, d.xnext.head(nq));
+  integrator_->step(m, *d.step, q, v, d.a, dt_, d.xnext);
   d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
   d.cost += constraint_cost(d, constraints_, q, v, u, contacts_.anchors);
 }
@@ -173,38 +181,10 @@ void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
     d.lambda_u = dd.lambda_dtau.topRows(n).rightCols(nj);
   } else {
     model::forward_dynamics_derivatives(m, dd, q, v, d.tau);
-    if (settings_.momentum_conserving_flight) {
-      d.a = dd.ddq;
-      flight_step_derivatives(m, d.flight, q, v, d.a, dd.ddq_dq, dd.ddq_dv,
-                              dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
-      cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
-      constraint_derivatives(d, constraints_, q, v, u);
-      return;
-    }
   }
   d.a = dd.ddq;
-
-  // v' = v + dt a:  dv'/dq = dt a_q, dv'/dv = I + dt a_v, dv'/du = dt a_tau B.
-  auto Fv = d.Fx.bottomRows(nv);
-  Fv.leftCols(nv) = dt_ * dd.ddq_dq;
-  Fv.rightCols(nv) = dt_ * dd.ddq_dv;
-  Fv.rightCols(nv).diagonal().array() += 1.0;
-  auto Fuv = d.Fu.bottomRows(nv);
-  Fuv = dt_ * dd.ddq_dtau.rightCols(nj);
-  // q' = q (+) dt v': dq'/dq = I (base rotation: exp(dt w')), dq'/d(dt v') = I (base rotation:
-  // J_left(dt w')).
-  const Eigen::Vector3d w_step = dt_ * (v.segment<3>(3) + dt_ * d.a.segment<3>(3));
-  Eigen::Matrix3d r_q, r_w;
-  MultibodyState::integrate_rotation_blocks(w_step, r_q, r_w);
-  auto Fq = d.Fx.topRows(nv);
-  Fq = dt_ * Fv;
-  Fq.middleRows<3>(3) = r_w.lazyProduct(dt_ * Fv.middleRows<3>(3));
-  Fq.leftCols(nv).diagonal().array() += 1.0;
-  Fq.block<3, 3>(3, 3) += r_q - Eigen::Matrix3d::Identity();
-  auto Fuq = d.Fu.topRows(nv);
-  Fuq = dt_ * Fuv;
-  Fuq.middleRows<3>(3) = r_w.lazyProduct(dt_ * Fuv.middleRows<3>(3));
-
+  integrator_->step_derivatives(m, *d.step, q, v, d.a, dd.ddq_dq, dd.ddq_dv,
+                                dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
   cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
   // contact_dynamics_derivatives left the contacts' Jc and dvc_dq in d.deriv.
   constraint_derivatives(d, constraints_, q, v, u, contacts_.anchors, num_contacts() > 0);
@@ -236,7 +216,8 @@ std::unique_ptr<ocp::ActionData> ImpulseActionModel::create_data() const {
 
 std::string ImpulseActionModel::name() const { return "impulse " + legs_name(contacts_); }
 
-void ImpulseActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
+void ImpulseActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
+                              const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   const auto q = x.head(m.nq);
@@ -290,7 +271,8 @@ std::unique_ptr<ocp::ActionData> TerminalActionModel::create_data() const {
   return d;
 }
 
-void TerminalActionModel::calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef&) const {
+void TerminalActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
+                               const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   d.xnext = x;

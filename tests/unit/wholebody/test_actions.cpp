@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "mato/model/algorithms.hpp"
+#include "mato/core/error.hpp"
 #include "mato/wholebody/centroidal_derivatives.hpp"
+#include "mato/wholebody/flight_step.hpp"
+#include "mato/wholebody/semi_implicit_euler.hpp"
 #include "mato/wholebody/wholebody_actions.hpp"
 #include "test_support.hpp"
 
@@ -178,6 +181,44 @@ TEST_P(ActionDerivatives, ContactAndFlightModelsMatchFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(StanceSets, ActionDerivatives, ::testing::Values(4, 2, 0));
+
+// The contact model steps with the integrator it is given (integrator.hpp); without one, flight
+// nodes take the momentum-conserving step and contact nodes semi-implicit Euler.
+TEST(ContactModelIntegrator, FlightNodeStepsWithTheIntegratorItIsGiven) {
+  std::mt19937 rng(17);
+  const auto state = std::make_shared<MultibodyState>(shared_model());
+  const motion::ContactSet flight{};
+  const ContactActionModel conserving(state, 0.01, feet_of(flight), ContactSettings{},
+                                      busy_cost(KnotKind::Running, flight, rng));
+  const ContactActionModel euler(state, 0.01, feet_of(flight), ContactSettings{},
+                                 busy_cost(KnotKind::Running, flight, rng), std::nullopt,
+                                 std::make_shared<SemiImplicitEuler>());
+  EXPECT_EQ(conserving.integrator().name(), "momentum-conserving");
+  EXPECT_EQ(euler.integrator().name(), "semi-implicit Euler");
+  VecX x = test::random_state(mini_cheetah(), rng, 0.15);
+  const VecX u = VecX::Constant(12, 5.0);
+  check_model(euler, x, u, 2e-5);
+  auto a = conserving.create_data();
+  auto b = euler.create_data();
+  conserving.calc(*a, x, u);
+  euler.calc(*b, x, u);
+  // Same joints, a different base: the step is the integrator's.
+  EXPECT_LT((a->xnext.tail(12) - b->xnext.tail(12)).norm(), 1e-12);
+  EXPECT_GT((a->xnext.head(7) - b->xnext.head(7)).norm(), 1e-9);
+}
+
+TEST(ContactModelIntegrator, FlightOnlyStepOnAStanceNodeIsAnError) {
+  std::mt19937 rng(19);
+  const auto state = std::make_shared<MultibodyState>(shared_model());
+  const motion::ContactSet stance{true, true, true, true};
+  EXPECT_THROW(ContactActionModel(state, 0.01, feet_of(stance), ContactSettings{},
+                                  busy_cost(KnotKind::Running, stance, rng), std::nullopt,
+                                  std::make_shared<MomentumConservingStep>()),
+               Error);
+  const ContactActionModel standing(state, 0.01, feet_of(stance), ContactSettings{},
+                                    busy_cost(KnotKind::Running, stance, rng));
+  EXPECT_EQ(standing.integrator().name(), "semi-implicit Euler");
+}
 
 TEST(ImpulseModel, DerivativesMatchAndFeetStopAfterTheImpact) {
   const motion::ContactSet stance{true, true, true, true};

@@ -20,13 +20,12 @@
 #include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
 #include "mato/wholebody/centroidal_derivatives.hpp"
+#include "mato/wholebody/integrator.hpp"
 
 namespace mato::wholebody {
 
-using ConstMatRef = Eigen::Ref<const Eigen::MatrixXd>;
-
 // Workspace (one per node): its own model::Data, so the caller's kinematics stay untouched.
-struct FlightStepData {
+struct FlightStepData final : IntegratorData {
   explicit FlightStepData(const model::Model& model);
   model::Data pin;
   MomentumDerivativeData momentum;
@@ -46,5 +45,20 @@ void flight_step_derivatives(const model::Model& model, FlightStepData& data, co
                              const ConstVecRef& v, const ConstVecRef& a, const ConstMatRef& a_q,
                              const ConstMatRef& a_v, const ConstMatRef& a_u, double dt,
                              VecRef x_next, MatRef Fx, MatRef Fu);
+
+// The step above as a flight node's integrator (wholebody_actions.hpp).
+class MomentumConservingStep final : public Integrator {
+ public:
+  std::unique_ptr<IntegratorData> create_data(const model::Model& model) const override;
+  void step(const model::Model& model, IntegratorData& data, const ConstVecRef& q,
+            const ConstVecRef& v, const ConstVecRef& a, double dt, VecRef x_next) const override;
+  // Writes x' into x_next.
+  void step_derivatives(const model::Model& model, IntegratorData& data, const ConstVecRef& q,
+                        const ConstVecRef& v, const ConstVecRef& a, const ConstMatRef& a_q,
+                        const ConstMatRef& a_v, const ConstMatRef& a_u, double dt, VecRef x_next,
+                        MatRef Fx, MatRef Fu) const override;
+  bool flight_only() const override { return true; }
+  std::string name() const override { return "momentum-conserving"; }
+};
 
 }  // namespace mato::wholebody

@@ -4,10 +4,9 @@
 //  * ContactActionModel: a running knot of length dt with a fixed set of stance feet (none =
 //    flight). u = joint torques (nu = nj), tau = [0; u]. The acceleration and contact forces
 //    solve M a + h = tau + J^T lambda with J a + dJ/dt v = -kd J v - kp (p - anchor) (Baumgarte
-//    stabilisation), or M a + h = tau in flight. Semi-implicit Euler on the manifold:
-//      v' = v + dt a,   q' = integrate(q, v', dt);
-//    in flight (by default) the momentum-conserving step of flight_step.hpp instead: joints as
-//    above, the base moved so that A(q) v follows dh/dt = [m g; 0] exactly.
+//    stabilisation), or M a + h = tau in flight. Its Integrator (integrator.hpp) takes the
+//    step from a: semi-implicit Euler, or in flight (by default) the momentum-conserving step
+//    of flight_step.hpp, whose base follows dh/dt = [m g; 0] exactly.
 //  * ImpulseActionModel: a touchdown (nu = 0): M (v+ - v-) = J^T Lambda, J v+ = 0 for the feet in
 //    contact at that instant (the landing ones and those already down); x' = [q; v+].
 //  * TerminalActionModel: the cost of the last knot.
@@ -22,7 +21,7 @@
 #include "mato/model/contact_dynamics.hpp"
 #include "mato/model/data.hpp"
 #include "mato/model/derivatives.hpp"
-#include "mato/wholebody/flight_step.hpp"
+#include "mato/wholebody/integrator.hpp"
 #include "mato/wholebody/knot_constraints.hpp"
 #include "mato/wholebody/knot_cost.hpp"
 #include "mato/wholebody/multibody_state.hpp"
@@ -40,6 +39,7 @@ struct ContactSettings {
   double restitution = 0.0;            // impacts are plastic
   // Flight knots: the momentum-conserving step (flight_step.hpp) instead of semi-implicit Euler,
   // whose O(dt^2 |v| |a|) momentum error an optimiser can exploit (bang-bang joint torques).
+  // Read when a ContactActionModel is given no integrator of its own.
   bool momentum_conserving_flight = true;
 };
 
@@ -50,7 +50,7 @@ struct WholeBodyData : ocp::ActionData {
   model::DerivativeData deriv;
   KnotCostData cost_work;
   std::unique_ptr<KnotConstraintData> constraint_work;  // when the model has constraints
-  FlightStepData flight;  // flight knots only
+  std::unique_ptr<IntegratorData> step;  // the running node's integrator workspace
   VecX tau;        // nv, generalised force [0; u]
   VecX a;          // running: acceleration; impulse: v+
   VecX lambda;     // 3 per contact: forces (running) or impulses
@@ -67,9 +67,13 @@ struct StanceFeet {
 
 class ContactActionModel final : public ocp::ActionModel {
  public:
+  // `integrator` null: the momentum-conserving step for a flight node when
+  // settings.momentum_conserving_flight, semi-implicit Euler otherwise. A flight-only
+  // integrator on a node with contacts is an error (mato::Error).
   ContactActionModel(std::shared_ptr<const MultibodyState> state, double dt, StanceFeet contacts,
                      ContactSettings settings, KnotCost cost,
-                     std::optional<KnotConstraints> constraints = std::nullopt);
+                     std::optional<KnotConstraints> constraints = std::nullopt,
+                     std::shared_ptr<const Integrator> integrator = nullptr);
 
   std::unique_ptr<ocp::ActionData> create_data() const override;
   void calc(ocp::ActionData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
@@ -80,6 +84,7 @@ class ContactActionModel final : public ocp::ActionModel {
   const StanceFeet& contacts() const { return contacts_; }
   const KnotCost& cost() const { return cost_; }
   const std::optional<KnotConstraints>& constraints() const { return constraints_; }
+  const Integrator& integrator() const { return *integrator_; }
   int num_contacts() const { return static_cast<int>(contacts_.frames.size()); }
   // Moves the Baumgarte anchors (one per contact). Only between solves: models are read
   // concurrently during one.
@@ -94,6 +99,7 @@ class ContactActionModel final : public ocp::ActionModel {
   ContactSettings settings_;
   KnotCost cost_;
   std::optional<KnotConstraints> constraints_;
+  std::shared_ptr<const Integrator> integrator_;
 };
 
 class ImpulseActionModel final : public ocp::ActionModel {
