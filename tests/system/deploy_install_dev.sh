@@ -11,8 +11,8 @@ trap '[ -n "${MATO_KEEP_PREFIX:-}" ] || rm -rf "$prefix"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" --component development >/dev/null
-for f in include/mato/wholebody/state.hpp include/mato/core/types.hpp include/mato/msg/plan.h \
-         lib/libmato_wholebody.a lib/libmato_core.a lib/libmato_idl.a share/mato/idl/mato/msg/plan.idl \
+for f in include/mato/ocp/state.hpp include/mato/wholebody/wholebody.hpp include/mato/core/types.hpp include/mato/msg/plan.h \
+         lib/libmato_wholebody.a lib/libmato_ocp.a lib/libmato_core.a lib/libmato_idl.a share/mato/idl/mato/msg/plan.idl \
          lib/cmake/mato/mato-config.cmake lib/cmake/mato/mato-config-version.cmake lib/cmake/mato/mato-targets.cmake; do
   [ -e "$prefix/$f" ] || fail "cmake --install --component development did not install $f"
 done
@@ -30,14 +30,15 @@ add_executable(app main.cpp)
 target_link_libraries(app mato::wholebody mato::idl)
 CMAKE
 cat >"$client/main.cpp" <<'CPP'
-// x (+) (x1 (-) x0) on R^3 from libmato_wholebody, and a message type from the IDL.
+// x (+) (x1 (-) x0) on R^3 from libmato_ocp (linked through mato::wholebody), and a message
+// type from the IDL.
 #include <cstdio>
 
 #include "mato/msg/plan.h"
-#include "mato/wholebody/state.hpp"
+#include "mato/ocp/state.hpp"
 
 int main() {
-  const mato::wholebody::VectorState state(3);
+  const mato::ocp::VectorState state(3);
   const Eigen::Vector3d x0(1.0, 2.0, 3.0), x1(1.5, 2.0, 2.0);
   const Eigen::VectorXd dx = state.difference(x0, x1);
   const Eigen::VectorXd back = state.integrate(x0, dx);
