@@ -6,12 +6,13 @@
 
 #include "mato/consensus/options.hpp"
 #include "mato/dds/domain.hpp"
+#include "mato/dds/validate.hpp"
 
 namespace mato::cen_service {
 
 // The most iterations any request may ask for: PlanStatus reports at most this many
 // (mato_msg_MAX_REPORTED_ITERATIONS), and `mato plan --iterations` offers 1..64.
-inline constexpr int kMaxIterations = 64;
+inline constexpr int kMaxIterations = static_cast<int>(dds::kMaxConsensusIterations);  // PlanStatus's range too
 
 // Ranges of the config's times, the same in the file, on the command line and in validate().
 namespace limits {

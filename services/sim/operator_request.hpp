@@ -8,6 +8,7 @@
 #include "control_signals.hpp"
 #include "mato/core/types.hpp"
 #include "mato/dds/messages.hpp"
+#include "mato/dds/validate.hpp"
 #include "mato/sim/spawn.hpp"
 
 namespace mato::sim_service {
@@ -28,7 +29,7 @@ struct OperatorRequest {
 // far beyond any experiment with a legged robot and well inside what ODE integrates. A drop
 // from more than 10 m is an operator's typo (1e300 m puts the body where ODE's collision space
 // overflows). Step counts are bounded where they are carried out (kMaxStepsPerRequest).
-inline constexpr double kMaxGravity = 100.0;    // m/s^2, magnitude
+inline constexpr double kMaxGravity = dds::kMaxGravity;  // m/s^2, magnitude (SimStatus's range too)
 inline constexpr double kMaxDropHeight = 10.0;  // m
 // The first number of `msg` outside its range, naming the field and the range; nullopt if none.
 std::optional<std::string> out_of_range(const mato_msg_SimControl& msg);

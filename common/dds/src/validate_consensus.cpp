@@ -105,6 +105,9 @@ std::optional<std::string> validate(const mato_msg_WorkerStatus& msg) {
   v.non_empty("worker", msg.worker);
   v.enumerator("state", msg.state, mato_msg_WORKER_STOPPING);
   v.positive("heartbeat_period_s", msg.heartbeat_period_s);
+  if (v.ok() && msg.heartbeat_period_s > kMaxHeartbeatPeriod)
+    v.fail("heartbeat_period_s", "= {} is outside (0, {}] s", msg.heartbeat_period_s, kMaxHeartbeatPeriod);
+  v.count_in("iteration", msg.iteration, 0, kMaxConsensusIterations);
   return std::move(v).result();
 }
 

@@ -11,8 +11,8 @@ std::optional<std::string> validate(const mato_msg_PlannerStatus& msg) {
   v.non_empty("planner", msg.planner);
   v.enumerator("state", msg.state, mato_msg_PLANNER_STOPPING);
   v.positive("heartbeat_period_s", msg.heartbeat_period_s);
-  if (v.ok() && msg.heartbeat_period_s > kMaxPlannerHeartbeatPeriod)
-    v.fail("heartbeat_period_s", "= {} is above {} s", msg.heartbeat_period_s, kMaxPlannerHeartbeatPeriod);
+  if (v.ok() && msg.heartbeat_period_s > kMaxHeartbeatPeriod)
+    v.fail("heartbeat_period_s", "= {} is above {} s", msg.heartbeat_period_s, kMaxHeartbeatPeriod);
   if (v.ok() && msg.running > 1) v.fail("running", "= {}; a planner runs one plan at a time", msg.running);
   if (v.ok() && msg.queued >= kMaxPlannerLoad)
     v.fail("queued", "= {} is above the {} plans a planner may hold", msg.queued, kMaxPlannerLoad - 1);

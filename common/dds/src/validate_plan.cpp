@@ -97,10 +97,10 @@ void check_tracking(Validator& v, std::string_view name, const mato_msg_Tracking
 
 void check_residuals(Validator& v, std::string_view name, const mato_msg_Residuals& r) {
   auto scope = v.field(name);
-  v.non_negative("com", r.com);
-  v.non_negative("ee", r.ee);
-  v.non_negative("am", r.am);
-  v.non_negative("orientation", r.orientation);
+  v.in_range("com", r.com, 0.0, kMaxResidual);
+  v.in_range("ee", r.ee, 0.0, kMaxResidual);
+  v.in_range("am", r.am, 0.0, kMaxResidual);
+  v.in_range("orientation", r.orientation, 0.0, kMaxResidual);
 }
 
 }  // namespace
@@ -159,6 +159,7 @@ std::optional<std::string> validate(const mato_msg_PlanStatus& msg) {
   detail::check_header(v, msg.header);
   v.enumerator("state", msg.state, mato_msg_PLAN_CANCELLED);
   v.in_range("progress", msg.progress, 0.0, 1.0);
+  v.count_in("max_iterations", msg.max_iterations, 0, kMaxConsensusIterations);
   if (v.ok() && msg.iteration > msg.max_iterations)
     v.fail("iteration", "= {} is above max_iterations = {}", msg.iteration, msg.max_iterations);
   check_residuals(v, "residuals", msg.residuals);
@@ -169,15 +170,18 @@ std::optional<std::string> validate(const mato_msg_PlanStatus& msg) {
     if (i > 0 && it.iteration <= msg.iterations._buffer[i - 1].iteration)
       v.fail("iteration", "= {} is not after the previous entry's {}", it.iteration,
              msg.iterations._buffer[i - 1].iteration);
-    v.non_negative("cen_solve_time_s", it.cen_solve_time_s);
-    v.non_negative("wbd_solve_time_s", it.wbd_solve_time_s);
+    v.count_in("iteration", it.iteration, 1, kMaxConsensusIterations);
+    v.in_range("cen_solve_time_s", it.cen_solve_time_s, 0.0, kMaxStatusSeconds);
+    v.in_range("wbd_solve_time_s", it.wbd_solve_time_s, 0.0, kMaxStatusSeconds);
     check_residuals(v, "residuals", it.residuals);
   }
   v.terminated("error", msg.error);
   v.enumerator("phase", msg.phase, mato_msg_PLAN_PHASE_WHOLEBODY);
   v.terminated("motion", msg.motion);
   v.terminated("worker", msg.worker);
-  v.non_negative("elapsed_s", msg.elapsed_s);
+  v.count_in("queue_position", msg.queue_position, 0, kMaxPlannerLoad - 1);
+  v.in_range("elapsed_s", msg.elapsed_s, 0.0, kMaxStatusSeconds);
+  v.count_in("attempt", msg.attempt, 0, kMaxPlanAttempt);
   v.terminated("planner", msg.planner);
   v.terminated("note", msg.note);
   return std::move(v).result();

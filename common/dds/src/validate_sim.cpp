@@ -1,4 +1,4 @@
-// SimControl, SimStatus.
+// SimControl, SimStatus (every numeric field of the status within its range, validate.hpp).
 #include "validator.hpp"
 
 namespace mato::dds {
@@ -21,9 +21,19 @@ std::optional<std::string> validate(const mato_msg_SimStatus& msg) {
   detail::check_header(v, msg.header);
   v.enumerator("clock", msg.clock, mato_msg_SIM_CLOCK_LOCKSTEP);
   v.enumerator("drives", msg.drives, mato_msg_SIM_DRIVES_OFF);
-  v.non_negative_ns("sim_time_ns", msg.sim_time_ns);
-  v.non_negative("real_time_factor", msg.real_time_factor);
-  v.finite("gravity", msg.gravity);
+  v.ns_in_range("sim_time_ns", msg.sim_time_ns, 0, kMaxStatusNs);
+  v.counts_at_most({{"arm_refusals", msg.arm_refusals},
+                    {"steps", msg.steps},
+                    {"resets", msg.resets},
+                    {"overruns", msg.overruns},
+                    {"commands_received", msg.commands_received},
+                    {"commands_accepted", msg.commands_accepted},
+                    {"commands_rejected", msg.commands_rejected},
+                    {"command_timeouts", msg.command_timeouts},
+                    {"controls_handled", msg.controls_handled}},
+                   kMaxStatusCount);
+  v.in_range("real_time_factor", msg.real_time_factor, 0.0, kMaxRealTimeFactor);
+  v.bounded("gravity", msg.gravity, kMaxGravity);
   v.enumerator("last_control_request", msg.last_control_request, mato_msg_SIM_SET_GRAVITY);
   v.terminated("message", msg.message);
   return std::move(v).result();

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <spdlog/fmt/fmt.h>
@@ -99,6 +101,17 @@ class Validator {
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (std::abs(norm - 1.0) > kQuaternionTolerance)
       fail(name, "has norm {}, expected a unit quaternion (x y z w)", norm);
+  }
+  // An unsigned number (a count, an iteration) in [lo, hi].
+  void count_in(std::string_view name, std::uint64_t value, std::uint64_t lo, std::uint64_t hi) {
+    if (value < lo || value > hi) fail(name, "= {} is outside [{}, {}]", value, lo, hi);
+  }
+  // Each named counter in [0, hi].
+  void counts_at_most(std::initializer_list<std::pair<std::string_view, std::uint64_t>> counters, std::uint64_t hi) {
+    for (const auto& [name, value] : counters) count_in(name, value, 0, hi);
+  }
+  void ns_in_range(std::string_view name, std::int64_t value, std::int64_t lo, std::int64_t hi) {
+    if (value < lo || value > hi) fail(name, "= {} ns is outside [{}, {}]", value, lo, hi);
   }
   void non_negative_ns(std::string_view name, std::int64_t value) {
     if (value < 0) fail(name, "= {} ns is negative", value);

@@ -202,9 +202,96 @@ TEST(Validate, ChecksStatusRangesAndTermination) {
 
   auto controller = zeroed<mato_msg_ControllerStatus>();
   controller.com_error = -1e-3;
-  EXPECT_EQ(validate(controller), "ControllerStatus.com_error = -0.001 is negative");
+  EXPECT_EQ(validate(controller), "ControllerStatus.com_error = -0.001 is outside [0, 100000]");
   auto stop = zeroed<mato_msg_EStop>();
   EXPECT_EQ(validate(stop), "EStop.source is empty");
+}
+
+// Every numeric field of a status has a range, and a rejection names the field and the range
+// (issue 23: statuses were only checked for NaN and sign, so a 1e300 error or a 2^64 - 1 counter
+// reached the start gate, mato-cen and the CLI).
+TEST(Validate, StatusNumbersOutsideTheirRanges) {
+  auto controller = zeroed<mato_msg_ControllerStatus>();
+  EXPECT_EQ(validate(controller), std::nullopt);
+  controller.com_error = 1e300;
+  EXPECT_EQ(validate(controller), "ControllerStatus.com_error = 1e+300 is outside [0, 100000]");
+  controller.com_error = 0.01;
+  controller.orientation_error = 4.0;
+  EXPECT_EQ(validate(controller), "ControllerStatus.orientation_error = 4 is outside [0, 3.141592653589793]");
+  controller.orientation_error = 0.1;
+  controller.qp_iterations = kMaxQpIterations + 1;
+  EXPECT_EQ(validate(controller), "ControllerStatus.qp_iterations = 1000001 is outside [0, 1000000]");
+  controller.qp_iterations = 12;
+  controller.qp_status = static_cast<mato_msg_QpStatus>(9);
+  EXPECT_EQ(validate(controller), "ControllerStatus.qp_status = 9 is not a valid enumerator");
+  controller.qp_status = mato_msg_QP_SOLVED;
+  controller.overruns = ~std::uint64_t{0};
+  EXPECT_EQ(validate(controller), "ControllerStatus.overruns = 18446744073709551615 is outside [0, 9007199254740992]");
+  controller.overruns = 3;
+  controller.plan_time_ns = kMaxStatusNs + 1;
+  EXPECT_EQ(validate(controller), "ControllerStatus.plan_time_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
+
+  auto gateway = zeroed<mato_msg_GatewayStatus>();
+  EXPECT_EQ(validate(gateway), std::nullopt);
+  gateway.spi_zero_replies = kMaxStatusCount + 1;
+  EXPECT_EQ(validate(gateway), "GatewayStatus.spi_zero_replies = 9007199254740993 is outside [0, 9007199254740992]");
+  gateway.spi_zero_replies = 0;
+  gateway.loop_latency_max_ns = 20'000;
+  gateway.loop_latency_mean_ns = 30'000;  // a mean above the window's maximum
+  EXPECT_EQ(validate(gateway), "GatewayStatus.loop_latency_mean_ns = 30000 ns is outside [0, 20000]");
+  gateway.loop_latency_mean_ns = 5'000;
+  gateway.loop_work_max_ns = kMaxStatusNs + 1;
+  EXPECT_EQ(validate(gateway), "GatewayStatus.loop_work_max_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
+  gateway.loop_work_max_ns = 0;
+  gateway.last_command_age_ns = std::numeric_limits<std::int64_t>::max();  // before any command
+  EXPECT_EQ(validate(gateway), std::nullopt);
+
+  Sample<mato_msg_PlanStatus> plan;
+  EXPECT_EQ(validate(plan.get()), std::nullopt);
+  plan->max_iterations = 65;
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.max_iterations = 65 is outside [0, 64]");
+  plan->max_iterations = 8;
+  plan->residuals.am = 1e200;
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.residuals.am = 1e+200 is outside [0, 1000000000000]");
+  plan->residuals.am = 0.5;
+  resize(plan->iterations, 1);
+  plan->iterations._buffer[0] = {1, 0.1, 1e9, {}};
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.iterations[0].wbd_solve_time_s = 1000000000 is outside [0, 31536000]");
+  plan->iterations._buffer[0].wbd_solve_time_s = 0.2;
+  plan->iterations._buffer[0].iteration = 0;
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.iterations[0].iteration = 0 is outside [1, 64]");
+  plan->iterations._buffer[0].iteration = 1;
+  plan->queue_position = kMaxPlannerLoad;
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.queue_position = 10001 is outside [0, 10000]");
+  plan->queue_position = 2;
+  plan->attempt = kMaxPlanAttempt + 1;
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.attempt = 1001 is outside [0, 1000]");
+  plan->attempt = 0;
+  plan->elapsed_s = -1.0;
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.elapsed_s = -1 is outside [0, 31536000]");
+
+  Sample<mato_msg_WorkerStatus> worker;
+  std::strcpy(worker->worker, "w");
+  worker->heartbeat_period_s = 0.5;
+  EXPECT_EQ(validate(worker.get()), std::nullopt);
+  worker->heartbeat_period_s = 1e9;
+  EXPECT_EQ(validate(worker.get()), "WorkerStatus.heartbeat_period_s = 1000000000 is outside (0, 100] s");
+  worker->heartbeat_period_s = 0.5;
+  worker->iteration = 100;
+  EXPECT_EQ(validate(worker.get()), "WorkerStatus.iteration = 100 is outside [0, 64]");
+
+  Sample<mato_msg_SimStatus> sim;
+  sim->real_time_factor = 1.0;
+  sim->gravity[2] = -9.81;
+  EXPECT_EQ(validate(sim.get()), std::nullopt);
+  sim->gravity[2] = -1e300;
+  EXPECT_EQ(validate(sim.get()), "SimStatus.gravity[2] = -1e+300 is beyond +-100");
+  sim->gravity[2] = -9.81;
+  sim->real_time_factor = 1e7;
+  EXPECT_EQ(validate(sim.get()), "SimStatus.real_time_factor = 10000000 is outside [0, 1000000]");
+  sim->real_time_factor = 1.0;
+  sim->controls_handled = ~std::uint64_t{0};
+  EXPECT_EQ(validate(sim.get()), "SimStatus.controls_handled = 18446744073709551615 is outside [0, 9007199254740992]");
 }
 
 TEST(Validate, ChecksConsensusReferences) {
