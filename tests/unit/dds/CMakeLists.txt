@@ -22,3 +22,6 @@ mato_add_test(test_dds_security LABEL dds SOURCES test_security.cpp DEPS mato::d
 # The writer's participant of a sample, and unregistered instances against late joiners.
 mato_add_test(test_dds_origin LABEL dds SOURCES test_origin.cpp DEPS mato::dds
   ENV ${MATO_DDS_LOOPBACK} MATO_DOMAIN_ID=18 TIMEOUT 120)
+# Status topics validated on arrival: a bad status never displaces a good one (domain 140).
+mato_add_test(test_dds_status_arrival LABEL dds SOURCES test_status_arrival.cpp DEPS mato::dds
+  ENV ${MATO_DDS_LOOPBACK} MATO_DOMAIN_ID=140 TIMEOUT 120)

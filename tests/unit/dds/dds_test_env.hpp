@@ -22,13 +22,15 @@ inline std::string unique_topic_name(const char* base) {
   return std::string("test/") + info->test_suite_name() + "/" + info->name() + "/" + base;
 }
 
-// A spec with the same type and profile as `spec` on a topic private to this test case.
+// A spec with the same type, profile and validation as `spec` on a topic private to this test case.
 template <Message T>
 struct PrivateTopic {
-  explicit PrivateTopic(const TopicSpec<T>& spec) : name(unique_topic_name(spec.name.data())), qos(spec.qos) {}
-  TopicSpec<T> spec() const { return {name, qos}; }
+  explicit PrivateTopic(const TopicSpec<T>& spec)
+      : name(unique_topic_name(spec.name.data())), qos(spec.qos), validation(spec.validation) {}
+  TopicSpec<T> spec() const { return {name, qos, validation}; }
   std::string name;
   QosProfile qos;
+  Validation validation;
 };
 
 inline constexpr Nanoseconds kSecond = 1'000'000'000;

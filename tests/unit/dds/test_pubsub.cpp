@@ -165,6 +165,8 @@ TEST_F(PubSub, LateJoinerGetsTheNewestSampleOfEveryInstance) {
       status->plan_id = plan;
       status->progress = 0.25 * step;
       resize(status->iterations, static_cast<std::uint32_t>(step));
+      for (int i = 0; i < step; ++i) status->iterations._buffer[i].iteration = static_cast<std::uint32_t>(i + 1);
+      status->max_iterations = 4;  // a valid status: the topic's readers filter on arrival
       writer.publish(status);
     }
   }

@@ -33,15 +33,6 @@ struct Received {
   SampleMeta meta;
 };
 
-// Where a reader checks samples with validate().
-//  * on_take: every sample enters the reader's history; take_valid() drops the bad ones when
-//    they are taken. With a keep-last history a bad sample that arrives after a good one has
-//    already displaced it by then.
-//  * on_arrival: validate() runs as a content filter before a sample enters the history (in
-//    Cyclone's receive thread), so a bad sample never displaces a good one. The filtered ones
-//    are counted in rejected_count() and logged at most once a second.
-// For a reader that acts on the newest sample of a keep-last stream (commands, states).
-enum class Validation { on_take, on_arrival };
 
 class ReaderBase {
  public:
@@ -97,11 +88,12 @@ template <Message T> class LoanedSamples;
 template <Message T>
 class Reader : public ReaderBase {
  public:
+  // Validation as the topic says (TopicSpec::validation).
   Reader(const Participant& participant, const TopicSpec<T>& topic, ReaderEvents events = {})
       : Reader(participant, topic, topic.qos, std::move(events)) {}
   Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos,
          ReaderEvents events = {})
-      : ReaderBase(participant, descriptor_of<T>(), topic.name, qos, std::move(events)) {}
+      : Reader(participant, topic, qos, topic.validation, std::move(events)) {}
   Reader(const Participant& participant, const TopicSpec<T>& topic, Validation validation, ReaderEvents events = {})
       : Reader(participant, topic, topic.qos, validation, std::move(events)) {}
   Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos, Validation validation,
