@@ -138,6 +138,14 @@ target_link_libraries(mpc_system_execution PRIVATE mato_control_test_support)
 add_dependencies(mpc_system_execution mato-mpc mato-sim)
 set_property(TEST mpc_system_execution APPEND PROPERTY LABELS control)
 
+# A SIGKILL at a plan's first tracking command: the id is already on disk, a restart refuses it.
+mato_add_system_test(mpc_system_crash_start 141)
+target_compile_definitions(mpc_system_crash_start PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>"
+                                                         MATO_SIM_EXECUTABLE="$<TARGET_FILE:mato-sim>")
+target_link_libraries(mpc_system_crash_start PRIVATE mato_control_test_support)
+add_dependencies(mpc_system_crash_start mato-mpc mato-sim)
+set_property(TEST mpc_system_crash_start APPEND PROPERTY LABELS control)
+
 # Deployment (docs/deploy.md): every service speaks systemd's notify protocol, and the
 # installed units, env files and binaries fit together.
 mato_add_system_test(test_system_notify 71)

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "mpc_execution_support.hpp"
 #include "mato/dds/convert_execution.hpp"
 #include "mato/dds/dds.hpp"
 #include "system_test_env.hpp"
@@ -28,14 +29,7 @@ const std::string kDeploy = MATO_DEPLOY_DIR;
 constexpr std::uint64_t kPlan = 7;
 
 std::string write_config(const std::string& health = "sim") {
-  const std::string path = std::string(MATO_BINARY_DIR) + "/mpc_system_execution_" + health + ".yaml";
-  std::ofstream out(path);
-  out << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\n"
-      << "loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}\n"
-      << "start_checks: {health: " << health << "}\n"
-      << "status_rate_hz: 50\n"
-      << "control:\n  supervisor: {ramp_time: 0.5, settle_time: 0.2, auto_start: false}\n";
-  return path;
+  return write_execution_config("mpc_system_execution_" + health, health);
 }
 
 struct Commands {
@@ -124,19 +118,7 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
 // executed plan ids); a controller that needs a gateway refuses while there is none. Each
 // refusal is named in ControllerStatus.start_refusal.
 TEST(MpcSystemExecution, ARestartedControllerNeverFliesAPlanAgain) {
-  const std::filesystem::path state = std::filesystem::temp_directory_path() /
-                                      ("mato_mpc_execution_state_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(state);
-  std::filesystem::create_directories(state);
-  ::setenv("STATE_DIRECTORY", state.c_str(), 1);  // every child of this test shares it
-  struct Unset {
-    std::filesystem::path dir;
-    ~Unset() {
-      ::unsetenv("STATE_DIRECTORY");
-      std::error_code ignored;
-      std::filesystem::remove_all(dir, ignored);
-    }
-  } unset{state};
+  const SharedStateDirectory state("mato_mpc_execution_state");  // every child of this test shares it
 
   const model::Robot& robot = control::testing::mini_cheetah();
   constexpr std::uint64_t kFlown = 9, kOther = 10;
@@ -168,11 +150,7 @@ TEST(MpcSystemExecution, ARestartedControllerNeverFliesAPlanAgain) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
   };
-  const auto start = [&](std::uint64_t id) {
-    mato_msg_ExecutionRequest r =
-        dds::to_msg(dds::ExecutionRequestData{dds::ExecutionCommand::start, id, "mpc_system_execution"});
-    requests.publish(r);
-  };
+  const auto start = [&](std::uint64_t id) { request_start(requests, id, "mpc_system_execution"); };
   {
     ChildProcess first(MATO_MPC_EXECUTABLE, {"--config", write_config(), "--log-level", "warn"});
     ASSERT_TRUE(requests.wait_for_readers(1, 10 * kSecond));
