@@ -76,8 +76,8 @@ class CenService {
   PlanBook book_;
   WorkerRoster workers_;
   AnswerBox answers_;
-  SenderCache senders_;   // DDS thread: worker heartbeats and answers
-  RefusalLog refusals_;   // DDS thread
+  planning::SenderCache senders_;             // DDS thread: worker heartbeats and answers
+  planning::RefusalLog refusals_{"mato-cen"};  // DDS thread
   std::mutex finished_mutex_;
   std::deque<std::uint64_t> finished_;  // plans whose status (and trajectory) is published, oldest first
 

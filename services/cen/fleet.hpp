@@ -99,8 +99,8 @@ class Fleet {
   PlannerRoster roster_;
   ParkedClaims parked_;
   ClaimLedger ledger_;
-  SenderCache senders_;
-  RefusalLog refusals_;
+  planning::SenderCache senders_;
+  planning::RefusalLog refusals_{"mato-cen"};
   std::map<std::uint64_t, Claim> mine_;       // this planner's latest claim on each plan
   std::map<std::uint64_t, Pending> pending_;  // bids not yet compared
 };

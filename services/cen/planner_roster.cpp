@@ -6,10 +6,6 @@
 
 namespace mato::cen_service {
 
-std::string short_guid(const std::string& participant) {
-  return participant.empty() ? "(a writer that has left)" : participant.substr(0, 16) + "...";
-}
-
 std::optional<std::string> PlannerRoster::heard(const mato_msg_PlannerStatus& status, const std::string& participant,
                                                 Nanoseconds now) {
   const std::string name(dds::text_of(status.planner));

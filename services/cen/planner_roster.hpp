@@ -15,11 +15,11 @@
 
 #include "mato/core/clock.hpp"
 #include "mato/dds/messages.hpp"
+#include "sender_cache.hpp"
 
 namespace mato::cen_service {
 
-// A participant GUID shortened for a log line ("0110a3f2c4d5e6f7..."), or "(a writer that has left)".
-std::string short_guid(const std::string& participant);
+using planning::short_guid;
 
 class PlannerRoster {
  public:

@@ -2,7 +2,12 @@
 
 #include "mato/dds/origin.hpp"
 
-namespace mato::cen_service {
+namespace mato::planning {
+
+std::string short_guid(const std::string& participant) {
+  return participant.empty() ? "(a writer that has left)" : participant.substr(0, 16) + "...";
+}
+
 
 std::string SenderCache::participant(const dds::ReaderBase& reader, dds_instance_handle_t publication) {
   if (auto it = known_.find(publication); it != known_.end()) return it->second;
@@ -13,4 +18,4 @@ std::string SenderCache::participant(const dds::ReaderBase& reader, dds_instance
   return *guid;
 }
 
-}  // namespace mato::cen_service
+}  // namespace mato::planning

@@ -2,12 +2,18 @@
 // The DDS participant behind each matched writer (dds::writer_participant, its GUID assigned by
 // discovery), remembered per writer: a writer's last samples can be taken just after it left,
 // when Cyclone no longer knows its participant. Bounded; not thread-safe (one per thread).
+// Shared by mato-cen and mato-wbd (mato_planning_service): both bind names to senders.
 #include <map>
+#include <optional>
 #include <string>
 
 #include "mato/dds/reader.hpp"
 
-namespace mato::cen_service {
+namespace mato::planning {
+
+// A participant GUID shortened for a log line ("0110a3f2c4d5e6f7..."), or "(a writer that has left)".
+std::string short_guid(const std::string& participant);
+
 
 class SenderCache {
  public:
@@ -20,4 +26,4 @@ class SenderCache {
   std::map<dds_instance_handle_t, std::string> known_;
 };
 
-}  // namespace mato::cen_service
+}  // namespace mato::planning
