@@ -18,7 +18,7 @@ case "$name" in
     subscribe="plan_request plan_cancel wholebody_reference worker_status planner_status plan_claim" ;;
   mato-wbd)
     publish="wholebody_reference worker_status"
-    subscribe="centroidal_reference plan_cancel" ;;
+    subscribe="centroidal_reference plan_cancel planner_status" ;;  # planner_status: whose work it takes
   mato-mpc)
     publish="joint_command controller_status"
     subscribe="robot_state trajectory estop execution_request gateway_status sim_status" ;;

@@ -17,6 +17,9 @@ namespace {
 constexpr std::size_t kPublishedAnswers = 16;
 // (plan, iteration) pairs remembered to ignore replays of references already taken.
 constexpr std::size_t kRememberedKeys = 4096;
+// References of a planner not heard yet, held for its heartbeat: more than a planner sends at once.
+constexpr std::size_t kParkedReferences = 16;
+constexpr Nanoseconds kParkTime = 5'000'000'000;  // discovery takes well under a second
 }  // namespace
 
 WbdWorker::WbdWorker(const WorkerConfig& config, dds::Participant& participant)
@@ -27,6 +30,8 @@ WbdWorker::WbdWorker(const WorkerConfig& config, dds::Participant& participant)
       participant_(participant),
       reference_reader_(participant, dds::topics::centroidal_reference),
       cancel_reader_(participant, dds::topics::plan_cancel),
+      planner_reader_(participant, dds::topics::planner_status),
+      gate_(kParkedReferences, kParkTime),
       answer_writer_(participant, dds::topics::wholebody_reference),
       status_writer_(participant, dds::topics::worker_status) {
   spdlog::info("mato-wbd: worker '{}' on domain {}, robots in {}, {} thread(s), FDDP budget {} ({} when continued)",
@@ -52,6 +57,7 @@ int WbdWorker::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool&
   dds::WaitSet waitset(participant_);
   waitset.on_data(reference_reader_, [this] { take_references(); });
   waitset.on_data(cancel_reader_, [this] { take_cancels(); });
+  waitset.on_data(planner_reader_, [this] { take_planners(); });
   waitset.stop_when(stop.guard());
   const Nanoseconds period = to_nanoseconds(config_.heartbeat_period);
   Nanoseconds next_heartbeat = 0;
@@ -61,6 +67,7 @@ int WbdWorker::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool&
     try {
       waitset.dispatch(std::min<Nanoseconds>(period, 100'000'000));
       const Nanoseconds now = monotonic_ns();
+      if (gate_.parked() > 0) pass(gate_.release(now), now);
       bool changed = false;
       {
         std::lock_guard lock(mutex_);
@@ -87,39 +94,60 @@ int WbdWorker::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool&
 }
 
 void WbdWorker::take_references() {
+  const Nanoseconds now = monotonic_ns();
   for (auto& r : reference_reader_.take(8)) {
     if (!r.meta.instance_alive) continue;
     const mato_msg_CentroidalReference& msg = r.data.get();
     // Only the worker field is read before validation: it decides whether this is ours at all.
     if (std::memchr(msg.worker, '\0', sizeof msg.worker) == nullptr || dds::text_of(msg.worker) != name_) continue;
-    const std::string planner =
+    std::string planner =
         std::memchr(msg.planner, '\0', sizeof msg.planner) ? std::string(dds::text_of(msg.planner)) : "";
-    const Key key{msg.plan_id, msg.attempt, msg.iteration};
-    bool busy = false;
-    {
-      std::lock_guard lock(mutex_);
-      if (accepted_.contains(key)) continue;  // a replay of one already taken
-      busy = busy_for(planner);
-    }
-    if (busy) {
-      decline(msg, planner);
-      continue;
-    }
-    Job job{key, planner, std::nullopt, {}};
-    try {
-      job.work = dds::from_msg(msg);
-    } catch (const std::exception& e) {
-      job.refusal = fmt::format("iteration {}: mato-wbd '{}' refused the centroidal reference: {}", msg.iteration,
-                                name_, e.what());
-      spdlog::warn("mato-wbd: plan {}: {}", msg.plan_id, job.refusal);
-    }
-    std::lock_guard lock(mutex_);
-    if (!accepted_.insert(key).second) continue;  // a replay of one already taken
-    if (accepted_.size() > kRememberedKeys) accepted_.erase(accepted_.begin());
-    jobs_.push_back(std::move(job));
-    status_changed_ = true;
-    wake_.notify_one();
+    std::string from = senders_.participant(reference_reader_, r.meta.publication);
+    pass(gate_.offer({std::move(r), std::move(planner), std::move(from)}, now), now);
   }
+}
+
+void WbdWorker::take_planners() {
+  const Nanoseconds now = monotonic_ns();
+  for (auto& r : planner_reader_.take_valid(32)) {
+    if (!r.meta.instance_alive) continue;  // a planner gone is noticed by its silence
+    const std::string from = senders_.participant(planner_reader_, r.meta.publication);
+    if (auto why = gate_.heard(r.data.get(), from, now)) refusals_.refused(*why, now);
+  }
+  if (gate_.parked() > 0) pass(gate_.release(now), now);
+}
+
+void WbdWorker::pass(PlannerGate::Outcome outcome, Nanoseconds now) {
+  for (const std::string& why : outcome.refused) refusals_.refused(why, now);
+  for (const PlannerGate::Reference& reference : outcome.serve) accept(reference.sample.data.get(), reference.planner);
+}
+
+void WbdWorker::accept(const mato_msg_CentroidalReference& msg, const std::string& planner) {
+  const Key key{msg.plan_id, msg.attempt, msg.iteration};
+  bool busy = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (accepted_.contains(key)) return;  // a replay of one already taken
+    busy = busy_for(planner);
+  }
+  if (busy) {
+    decline(msg, planner);
+    return;
+  }
+  Job job{key, planner, std::nullopt, {}};
+  try {
+    job.work = dds::from_msg(msg);
+  } catch (const std::exception& e) {
+    job.refusal = fmt::format("iteration {}: mato-wbd '{}' refused the centroidal reference: {}", msg.iteration,
+                              name_, e.what());
+    spdlog::warn("mato-wbd: plan {}: {}", msg.plan_id, job.refusal);
+  }
+  std::lock_guard lock(mutex_);
+  if (!accepted_.insert(key).second) return;  // a replay of one already taken
+  if (accepted_.size() > kRememberedKeys) accepted_.erase(accepted_.begin());
+  jobs_.push_back(std::move(job));
+  status_changed_ = true;
+  wake_.notify_one();
 }
 
 void WbdWorker::take_cancels() {

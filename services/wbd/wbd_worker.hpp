@@ -5,8 +5,10 @@
 // serves one planner at a time: a reference from another mato-cen while it is busy is declined
 // at once (an answer with `declined`), so that planner asks another worker. A PlanCancel of the
 // plan it solves stops that solve after the FDDP iteration in progress (the answer then says it
-// was cancelled), and drops the plan's references still queued. Two threads:
-//  * the DDS thread (the caller of run()): takes references and cancels, queues the references
+// was cancelled), and drops the plan's references still queued. Work is taken only from the
+// participant that heartbeats the planner a reference names (planner_gate.hpp). Two threads:
+//  * the DDS thread (the caller of run()): takes references, planner heartbeats and cancels,
+//    queues the references
 //    for this worker, publishes the heartbeat at a fixed period whatever the solver is doing (so
 //    that mato-cen can tell a long solve from a dead worker), pets the systemd watchdog;
 //  * the solver thread: one consensus::wbd_step at a time, started from the previous
@@ -31,7 +33,10 @@
 #include "mato/dds/convert_consensus.hpp"
 #include "mato/dds/dds.hpp"
 #include "mato/ocp/executor.hpp"
+#include "planner_gate.hpp"
+#include "refusal_log.hpp"
 #include "robot_catalog.hpp"
+#include "sender_cache.hpp"
 #include "worker_config.hpp"
 
 namespace mato::wbd_service {
@@ -65,6 +70,10 @@ class WbdWorker {
   };
 
   void take_references();
+  void take_planners();
+  // Queues what the gate lets through, logs what it refused.
+  void pass(PlannerGate::Outcome outcome, Nanoseconds now);
+  void accept(const mato_msg_CentroidalReference& msg, const std::string& planner);
   void take_cancels();
   // Whether a job of a planner other than `planner` is queued or being solved (mutex_ held).
   bool busy_for(const std::string& planner) const;
@@ -82,6 +91,10 @@ class WbdWorker {
   dds::Participant& participant_;
   dds::Reader<mato_msg_CentroidalReference> reference_reader_;
   dds::Reader<mato_msg_PlanCancel> cancel_reader_;
+  dds::Reader<mato_msg_PlannerStatus> planner_reader_;
+  planning::SenderCache senders_;                // DDS thread
+  planning::RefusalLog refusals_{"mato-wbd"};    // DDS thread
+  PlannerGate gate_;                             // DDS thread
   dds::Writer<mato_msg_WholeBodyReference> answer_writer_;  // both threads, under answer_mutex_
   dds::Writer<mato_msg_WorkerStatus> status_writer_;        // DDS thread
 

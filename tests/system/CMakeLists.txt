@@ -121,6 +121,8 @@ set_property(TEST planner_cancel PROPERTY RUN_SERIAL TRUE)
 # finished plans unregistered, so memory and late-joiner history stay flat.
 mato_add_planner_test(planner_quotas 93 planning)
 mato_add_planner_test(planner_flood 94 planning)
+# CentroidalReferences from a participant that is no mato-cen: mato-wbd solves none (issue 23).
+mato_add_planner_test(planner_worker_forged 150 planning)
 # The planner fleet (several mato-cen on one domain): claims and failover. Heartbeats and claim
 # windows are timed: not beside another CPU-bound test.
 # planner_fleet_forged: claims and heartbeats written by a participant that is no mato-cen.
