@@ -8,6 +8,8 @@ mato_add_library(dds
     src/participant.cpp
     src/security.cpp
     src/unverified_participants.cpp
+    src/announced.cpp
+    src/intruder_watch.cpp
     src/listener.cpp
     src/writer.cpp
     src/reader.cpp

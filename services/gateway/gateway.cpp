@@ -114,7 +114,10 @@ Gateway::Gateway(GatewayConfig config)
       estops_(participant_, config_.estop_file, "mato-gateway"),  // throws if the latch cannot be persisted
       arm_requests_(participant_, "mato-gateway"),
       state_writer_(participant_, dds::topics::robot_state),
-      status_writer_(participant_, dds::topics::gateway_status) {
+      status_writer_(participant_, dds::topics::gateway_status),
+      // Who commands the legs: mato-mpc alone; who arms them: an operator's `mato arm`.
+      intruders_(participant_, {{std::string(dds::topics::joint_command.name), {"mato-mpc"}},
+                                {std::string(dds::topics::arm.name), {"mato"}}}) {
   safety_.set_estop(estops_.engaged());
   spdlog::info("disarmed: damping until an operator arms (mato arm); e-stop latch in {}", config_.estop_file);
   std::unique_ptr<hardware::SpiTransport> transport;
@@ -284,6 +287,12 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   msg.spi_out_of_range_replies = spine.out_of_range_replies;
   msg.armed = safety_.armed();
   msg.arm_refusals = sc.arm_refusals;
+  msg.intruders = intruders_.count();
+  if (const std::optional<dds::Intruder> intruder = intruders_.latest()) {
+    std::string words = intruder->describe();
+    if (words.size() >= sizeof(msg.intruder)) words.resize(sizeof(msg.intruder) - 1);
+    dds::assign(msg.intruder, words, "GatewayStatus.intruder");
+  }
   msg.estops = sc.estops;
   msg.orientation_trips = sc.orientation_trips;
   msg.invalid_states = invalid_states_;
@@ -306,6 +315,7 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   if (spine.zero_replies + spine.frozen_replies + spine.out_of_range_replies > 0)
     text += fmt::format(" spi_zero={} spi_frozen={} spi_out_of_range={}", spine.zero_replies, spine.frozen_replies,
                         spine.out_of_range_replies);
+  if (msg.intruders > 0) text += fmt::format(" intruders={}", msg.intruders);
   if (text.size() >= sizeof(msg.message)) text.resize(sizeof(msg.message) - 1);
   dds::assign(msg.message, text, "GatewayStatus.message");
   status_writer_.publish(msg);

@@ -19,6 +19,7 @@
 #include "mato/core/realtime.hpp"
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/dds.hpp"
+#include "mato/dds/intruder_watch.hpp"
 #include "mato/estimation/state_estimator.hpp"
 #include "mato/hardware/imu.hpp"
 #include "mato/hardware/safety.hpp"
@@ -73,6 +74,7 @@ class Gateway {
   service::ArmRequests arm_requests_;
   dds::Writer<mato_msg_RobotState> state_writer_;
   dds::Writer<mato_msg_GatewayStatus> status_writer_;
+  dds::IntruderWatch intruders_;  // strangers writing JointCommand or ArmRequest, named in the status
 
   std::optional<hardware::ImuSample> imu_sample_;
   double imu_time_ = -1e9;

@@ -59,6 +59,13 @@ foreach(test_and_domain "test_system_gateway_safety;57" "test_system_gateway_ins
   add_dependencies(${name} mato-gateway mato)
 endforeach()
 
+# mato-gateway names writers of JointCommand / ArmRequest it does not expect (issue 23): the
+# real mato-mpc is not one, a stranger is.
+mato_add_system_test(test_system_gateway_intruders 151)
+target_compile_definitions(test_system_gateway_intruders PRIVATE MATO_GATEWAY_EXECUTABLE="$<TARGET_FILE:mato-gateway>"
+                                                                 MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")
+add_dependencies(test_system_gateway_intruders mato-gateway mato-mpc)
+set_property(TEST test_system_gateway_intruders APPEND PROPERTY LABELS gateway)
 # mato-mpc (docs/control.md): the test is the robot and the planner; it starts the binary.
 mato_add_system_test(mpc_system_service 61)
 target_compile_definitions(mpc_system_service PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")

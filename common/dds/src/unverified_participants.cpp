@@ -5,6 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "announced.hpp"
+
 namespace mato::dds::detail {
 
 namespace {
@@ -20,19 +22,6 @@ std::string key_text(const dds_guid_t& guid) {
     if (i % 4 == 3 && i + 1 < sizeof guid.v) text += ':';
   }
   return text;
-}
-
-// "udp/127.0.0.1:7412@1" and the process Cyclone names, where the announcement says.
-std::string where(const dds_qos_t* qos) {
-  std::string text;
-  for (const char* name : {"__NetworkAddresses", "__ProcessName", "__Pid", "__Hostname"}) {
-    char* value = nullptr;
-    if (qos != nullptr && dds_qget_prop(qos, name, &value) && value != nullptr) {
-      text += fmt::format("{}{}={}", text.empty() ? "" : ", ", name + 2, value);
-      dds_free(value);
-    }
-  }
-  return text.empty() ? "no address announced" : text;
 }
 
 }  // namespace
@@ -99,7 +88,7 @@ void UnverifiedParticipants::check(Nanoseconds now) {
     if (!infos[i].valid_data) continue;
     const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
     const std::string key = key_text(p->key);
-    if (key != self_) announced.emplace(key, where(p->qos));
+    if (key != self_) announced.emplace(key, announced_where(p->qos));
   }
   if (n > 0) dds_return_loan(participants_.handle(), samples.data(), n);
 

@@ -51,11 +51,13 @@ std::optional<std::string> validate(const mato_msg_GatewayStatus& msg) {
                     {"spi_zero_replies", msg.spi_zero_replies},
                     {"spi_frozen_replies", msg.spi_frozen_replies},
                     {"spi_out_of_range_replies", msg.spi_out_of_range_replies},
-                    {"arm_refusals", msg.arm_refusals}},
+                    {"arm_refusals", msg.arm_refusals},
+                    {"intruders", msg.intruders}},
                    kMaxStatusCount);
   // INT64_MAX before any command; any other age is as long as the gateway has run.
   v.ns_in_range("last_command_age_ns", msg.last_command_age_ns, 0, std::numeric_limits<std::int64_t>::max());
   v.terminated("message", msg.message);
+  v.terminated("intruder", msg.intruder);
   if (msg.faults >= 2 * mato_msg_GATEWAY_FAULT_NOT_ARMED)
     v.fail("faults", "= {:#x} has bits beyond GATEWAY_FAULT_NOT_ARMED", msg.faults);
   v.ns_in_range("loop_latency_max_ns", msg.loop_latency_max_ns, 0, kMaxStatusNs);
