@@ -10,7 +10,8 @@
 
 namespace mato::control {
 
-ExecutedPlans::ExecutedPlans(std::filesystem::path path) : path_(std::move(path)) {
+ExecutedPlans::ExecutedPlans(std::filesystem::path path, FileSync sync)
+    : path_(std::move(path)), sync_(std::move(sync)) {
   const StateFileContents contents = read_state_file(path_, kKind);
   if (contents.problem) {
     problem_ = *contents.problem;
@@ -36,7 +37,7 @@ std::string ExecutedPlans::record(std::uint64_t id) {
   for (const std::uint64_t known : ids_) lines.push_back(std::to_string(known));
   lines.push_back(std::to_string(id));
   try {
-    write_state_file(path_, kKind, lines);
+    write_state_file(path_, kKind, lines, sync_);
   } catch (const Error& e) {
     return std::string("the executed-plan record cannot be written: ") + e.what();
   }

@@ -23,11 +23,21 @@ void write_all(int fd, const std::string& text, const std::filesystem::path& pat
   }
 }
 
-void sync_directory(const std::filesystem::path& dir) {
-  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;  // the rename happened; a directory that cannot be opened is not fatal
-  ::fsync(fd);
+int sync(const FileSync& hook, int fd) { return hook ? hook(fd) : ::fsync(fd); }
+
+// The rename is durable only once the directory is: a failure here is the write's failure.
+void sync_directory(const std::filesystem::path& file, const FileSync& hook) {
+  const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0)
+    fail("{}: replaced, but its directory {} cannot be opened to make that durable: {}", file.string(), dir.string(),
+         std::strerror(errno));
+  const int rc = sync(hook, fd);
+  const int error = errno;
   ::close(fd);
+  if (rc != 0)
+    fail("{}: replaced, but the fsync of its directory {} failed: {} (the change may not survive a crash)",
+         file.string(), dir.string(), std::strerror(error));
 }
 
 }  // namespace
@@ -65,7 +75,7 @@ StateFileContents read_state_file(const std::filesystem::path& path, const std::
 }
 
 void write_state_file(const std::filesystem::path& path, const std::string& kind,
-                      const std::vector<std::string>& records) {
+                      const std::vector<std::string>& records, const FileSync& hook) {
   std::string text = kind + "\n";
   for (const std::string& record : records) text += state_record_text(record) + "\n";
   const std::filesystem::path temporary = path.string() + ".tmp";
@@ -73,7 +83,7 @@ void write_state_file(const std::filesystem::path& path, const std::string& kind
   if (fd < 0) fail("{}: cannot create: {}", temporary.string(), std::strerror(errno));
   try {
     write_all(fd, text, temporary);
-    if (::fsync(fd) != 0) fail("{}: fsync failed: {}", temporary.string(), std::strerror(errno));
+    if (sync(hook, fd) != 0) fail("{}: fsync failed: {}", temporary.string(), std::strerror(errno));
   } catch (...) {
     ::close(fd);
     throw;
@@ -81,7 +91,7 @@ void write_state_file(const std::filesystem::path& path, const std::string& kind
   ::close(fd);
   if (::rename(temporary.c_str(), path.c_str()) != 0)
     fail("{}: cannot replace with {}: {}", path.string(), temporary.string(), std::strerror(errno));
-  sync_directory(path.parent_path());
+  sync_directory(path, hook);
 }
 
 }  // namespace mato

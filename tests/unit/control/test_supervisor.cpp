@@ -1,13 +1,16 @@
 // The supervisor's modes and its answers to bad input: a state with NaN, a stale state stream,
 // a plan for another robot or other joints, a QP that fails. The command is always finite,
 // the status says why, and control recovers when good input returns.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -186,6 +189,32 @@ TEST(ExecutedPlans, AnUnreadableOrUnwritableRecordRefusesEveryStart) {
   EXPECT_EQ(nowhere.problem(), "");  // no record yet: nothing executed
   EXPECT_THAT(nowhere.record(9), HasSubstr("cannot be written"));
   EXPECT_FALSE(nowhere.contains(9));
+}
+
+// The disk says the directory's fsync failed (an injected ::fsync that fails on directories only,
+// as a failing disk or a full journal does): the rename may not survive a power cut, so the
+// plan must not start.
+TEST(ExecutedPlans, AFailedDirectoryFsyncRefusesTheStart) {
+  const auto file = fresh_record("directory_fsync");
+  int directory_syncs = 0;
+  ExecutedPlans record(file, [&](int fd) {
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+      ++directory_syncs;
+      errno = EIO;
+      return -1;
+    }
+    return ::fsync(fd);
+  });
+  const std::string refused = record.record(9);
+  EXPECT_THAT(refused, HasSubstr("the executed-plan record cannot be written"));
+  EXPECT_THAT(refused, HasSubstr("the fsync of its directory " + file.parent_path().string() + " failed: " +
+                                 std::strerror(EIO)));
+  EXPECT_FALSE(record.contains(9));
+  EXPECT_EQ(directory_syncs, 1);
+  EXPECT_TRUE(ExecutedPlans(file).contains(9));  // renamed all the same: a restart refuses it (fail safe)
+  ExecutedPlans healthy(fresh_record("directory_fsync_ok"));
+  EXPECT_EQ(healthy.record(9), "");
 }
 
 TEST(Supervisor, APlanThatDoesNotStartAtZeroRunsOverItsOwnTimes) {

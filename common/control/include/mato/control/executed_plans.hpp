@@ -2,17 +2,21 @@
 // The plan ids a controller has executed, persisted (mato/core/state_file.hpp) so that a
 // restarted mato-mpc never starts one of them again, even when the latched Trajectory reaches it
 // once more. Fail safe: a record that exists but cannot be read refuses every start; a plan is
-// recorded before it starts, and a record that cannot be written refuses the start.
+// recorded before it starts, and a record that cannot be written durably (its directory's fsync
+// included) refuses the start.
 #include <cstdint>
 #include <filesystem>
 #include <set>
 #include <string>
 
+#include "mato/core/state_file.hpp"
+
 namespace mato::control {
 
 class ExecutedPlans {
  public:
-  explicit ExecutedPlans(std::filesystem::path path);
+  // `sync` makes the record durable (::fsync by default; mato/core/state_file.hpp).
+  explicit ExecutedPlans(std::filesystem::path path, FileSync sync = {});
 
   // Empty if `id` may start (it has been recorded, durably), else why not.
   std::string record(std::uint64_t id);
@@ -28,6 +32,7 @@ class ExecutedPlans {
   std::filesystem::path path_;
   std::set<std::uint64_t> ids_;
   std::string problem_;
+  FileSync sync_;
 };
 
 }  // namespace mato::control
