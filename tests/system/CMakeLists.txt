@@ -59,6 +59,13 @@ foreach(test_and_domain "test_system_gateway_safety;57" "test_system_gateway_ins
   add_dependencies(${name} mato-gateway mato)
 endforeach()
 
+# mato-gateway names writers of JointCommand / ArmRequest it does not expect (issue 23): the
+# real mato-mpc is not one, a stranger is.
+mato_add_system_test(test_system_gateway_intruders 151)
+target_compile_definitions(test_system_gateway_intruders PRIVATE MATO_GATEWAY_EXECUTABLE="$<TARGET_FILE:mato-gateway>"
+                                                                 MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")
+add_dependencies(test_system_gateway_intruders mato-gateway mato-mpc)
+set_property(TEST test_system_gateway_intruders APPEND PROPERTY LABELS gateway)
 # mato-mpc (docs/control.md): the test is the robot and the planner; it starts the binary.
 mato_add_system_test(mpc_system_service 61)
 target_compile_definitions(mpc_system_service PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")
@@ -121,6 +128,8 @@ set_property(TEST planner_cancel PROPERTY RUN_SERIAL TRUE)
 # finished plans unregistered, so memory and late-joiner history stay flat.
 mato_add_planner_test(planner_quotas 93 planning)
 mato_add_planner_test(planner_flood 94 planning)
+# CentroidalReferences from a participant that is no mato-cen: mato-wbd solves none (issue 23).
+mato_add_planner_test(planner_worker_forged 150 planning)
 # The planner fleet (several mato-cen on one domain): claims and failover. Heartbeats and claim
 # windows are timed: not beside another CPU-bound test.
 # planner_fleet_forged: claims and heartbeats written by a participant that is no mato-cen.
