@@ -1,5 +1,6 @@
 #include "mato/control/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -48,10 +49,27 @@ Plan::Plan(motion::Trajectory trajectory, const model::RobotConfig& robot,
     const Vec3 rpy = rpy_from_quaternion(knots[i].orientation());
     rpy_.push_back(i == 0 ? rpy : unwrap_rpy_near(rpy, rpy_.back()));
   }
-  acceleration_.reserve(knots.size() - 1);
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const double dt = knots[i + 1].time - knots[i].time;
-    acceleration_.push_back((knots[i + 1].v.tail<kNumJoints>() - knots[i].v.tail<kNumJoints>()) / dt);
+  // Semi-implicit Euler throughout: every knot's joint rates are the secant into it.
+  secant_rates_ = true;
+  for (std::size_t i = 1; i < knots.size() && secant_rates_; ++i) {
+    const JointVector secant = (knots[i].q.tail<kNumJoints>() - knots[i - 1].q.tail<kNumJoints>()) /
+                               (knots[i].time - knots[i - 1].time);
+    const JointVector rate = knots[i].v.tail<kNumJoints>();
+    secant_rates_ = ((secant - rate).array().abs() <= 1e-9 * (1.0 + rate.array().abs())).all();
+  }
+  // Joint rates at the knots for the cubic (Plan::sample): the time-weighted mean of the
+  // neighbouring secants, the end knots' own rates.
+  joint_rate_.reserve(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (i == 0 || i + 1 == knots.size()) {
+      joint_rate_.push_back(knots[i].v.tail<kNumJoints>());
+      continue;
+    }
+    const double h0 = knots[i].time - knots[i - 1].time;
+    const double h1 = knots[i + 1].time - knots[i].time;
+    const JointVector s0 = (knots[i].q.tail<kNumJoints>() - knots[i - 1].q.tail<kNumJoints>()) / h0;
+    const JointVector s1 = (knots[i + 1].q.tail<kNumJoints>() - knots[i].q.tail<kNumJoints>()) / h1;
+    joint_rate_.push_back((h1 * s0 + h0 * s1) / (h0 + h1));
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     auto& intervals = stance_[static_cast<std::size_t>(leg)];
@@ -75,10 +93,36 @@ void Plan::sample(double t, ReferencePoint& out) const {
   out.rpy = (1.0 - alpha) * rpy_[i] + alpha * rpy_[i + 1];
   // At the knots the interpolated orientation is the knot's own; between them, slerp and the
   // linear rpy differ at second order, so the rpy stay the plan's (continuous) angles.
-  if (t < start_time() || t >= end_time()) {
-    out.joint_acceleration.setZero();
-  } else {
-    out.joint_acceleration = acceleration_[i];
+  // Joints. A plan whose rates are semi-implicit Euler's throughout (each knot's the secant
+  // into it, as mato-wbd's are when no impact resets them: the zero-g turns) lags its rates by
+  // half a step behind its positions; tracking both bent the A1's strokes and turned it 99 deg
+  // instead of 90, and in the air nothing but the joints' path turns the trunk. Its joints
+  // follow the C1 cubic through the knots' positions with joint_rate_ at the knots, whose rates
+  // and accelerations are those of its positions. Other plans keep the knots' rates, linear
+  // between knots, with their slope as acceleration (docs/control.md says why).
+  const double h = knots[i + 1].time - knots[i].time;
+  const bool inside = t >= start_time() && t < end_time();
+  const double s = alpha, s2 = alpha * alpha, s3 = s2 * alpha;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int j = kJointsPerLeg * leg;
+    const auto q0 = knots[i].q.segment<kJointsPerLeg>(7 + j);
+    const auto q1 = knots[i + 1].q.segment<kJointsPerLeg>(7 + j);
+    const auto v0 = knots[i].v.segment<kJointsPerLeg>(6 + j);
+    const auto v1 = knots[i + 1].v.segment<kJointsPerLeg>(6 + j);
+    auto acceleration = out.joint_acceleration.segment<kJointsPerLeg>(j);
+    if (!secant_rates_) {
+      acceleration = inside ? Vec3((v1 - v0) / h) : Vec3::Zero();
+      continue;
+    }
+    const Vec3 m0 = h * joint_rate_[i].segment<kJointsPerLeg>(j);
+    const Vec3 m1 = h * joint_rate_[i + 1].segment<kJointsPerLeg>(j);
+    out.knot.q.segment<kJointsPerLeg>(7 + j) =
+        (2 * s3 - 3 * s2 + 1) * q0 + (s3 - 2 * s2 + s) * m0 + (3 * s2 - 2 * s3) * q1 + (s3 - s2) * m1;
+    out.knot.v.segment<kJointsPerLeg>(6 + j) =
+        ((6 * s2 - 6 * s) * q0 + (3 * s2 - 4 * s + 1) * m0 + (6 * s - 6 * s2) * q1 + (3 * s2 - 2 * s) * m1) / h;
+    acceleration = inside ? Vec3(((12 * s - 6) * q0 + (6 * s - 4) * m0 + (6 - 12 * s) * q1 + (6 * s - 2) * m1) /
+                                 (h * h))
+                          : Vec3::Zero();
   }
   // Beyond its end a plan is held: its last pose at rest. The last knot's rates and momentum
   // are not (a whole-body plan may end with joints still moving and, e.g., L_z = 0.29 kg m^2/s

@@ -18,6 +18,7 @@ mato_add_test(test_control LABEL control
     test_inverse_dynamics.cpp
     test_touchdown.cpp
     test_plan_hold.cpp
+    test_plan_joint_reference.cpp
     test_stand.cpp
     test_baselines.cpp
     test_supervisor.cpp

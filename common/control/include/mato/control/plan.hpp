@@ -23,7 +23,8 @@ struct ReferencePoint {
   motion::TrajectoryKnot knot;  // interpolated as motion::interpolate does
   Vec3 rpy = Vec3::Zero();      // base (roll, pitch, yaw), unwrapped, linear between knots
   // Joint accelerations: the slope of the knots' joint velocities on the segment (the
-  // derivative of the linearly interpolated qd_j), zero beyond the ends.
+  // derivative of the linearly interpolated qd_j); for a plan of secant rates, those of the
+  // joints' cubic (Plan::sample). Zero beyond the ends.
   JointVector joint_acceleration = JointVector::Zero();
   double plan_time = 0.0;  // where on the plan this was sampled (clamped to its span)
 };
@@ -70,7 +71,8 @@ class Plan {
   std::uint64_t id_;
   motion::Trajectory trajectory_;
   std::vector<Vec3> rpy_;                    // per knot
-  std::vector<JointVector> acceleration_;    // per segment (knot i to i + 1)
+  std::vector<JointVector> joint_rate_;      // per knot: the cubic's joint rates
+  bool secant_rates_ = false;                // every knot's joint rates: the secant into it
   std::array<std::vector<motion::Interval>, kNumLegs> stance_;
 };
 
