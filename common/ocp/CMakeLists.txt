@@ -7,5 +7,6 @@ mato_add_library(ocp
     src/executor.cpp
     src/shooting_problem.cpp
     src/fddp.cpp
+    src/constraint_penalty.cpp
     src/augmented_lagrangian.cpp
   DEPS mato::core)

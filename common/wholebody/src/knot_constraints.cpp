@@ -1,6 +1,5 @@
 #include "mato/wholebody/knot_constraints.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "contact_geometry.hpp"
@@ -8,6 +7,7 @@
 #include "mato/core/error.hpp"
 #include "mato/model/jacobian.hpp"
 #include "mato/motion/terrain_distance.hpp"
+#include "mato/ocp/constraint_penalty.hpp"
 
 namespace mato::wholebody {
 
@@ -298,72 +298,19 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
 }
 
 double KnotConstraints::penalty_value(const KnotConstraintData& work) const {
-  const ConstraintMultipliers& mu = *multipliers_;
-  const double rho = mu.penalty;
-  double sum = 0.0;
-  for (int i = 0; i < rows_; ++i) {
-    const double g = work.g[i], l = mu.lambda[i];
-    const ConstraintKind kind = row_kind_[static_cast<std::size_t>(i)];
-    if (kind == ConstraintKind::Proximal) {
-      sum += 0.5 * mu.proximal_penalty * g * g;
-    } else if (kind == ConstraintKind::Equality) {
-      sum += l * g + 0.5 * rho * g * g;
-    } else {
-      const double s = std::max(0.0, l + rho * g);
-      sum += (s * s - l * l) / (2.0 * rho);
-    }
-  }
-  return sum;
+  return ocp::penalty_value(work.g, row_kind_, *multipliers_);
 }
 
 void KnotConstraints::add_penalty_derivatives(const KnotConstraintData& work, ocp::ActionData& out) const {
-  const ConstraintMultipliers& mu = *multipliers_;
-  const double rho = mu.penalty;
-  const bool has_u = work.Gu.cols() > 0;
-  for (int i = 0; i < rows_; ++i) {
-    const double g = work.g[i], l = mu.lambda[i];
-    const ConstraintKind kind = row_kind_[static_cast<std::size_t>(i)];
-    const double r = kind == ConstraintKind::Proximal ? mu.proximal_penalty : rho;
-    const double s = kind == ConstraintKind::Proximal   ? r * g
-                     : kind == ConstraintKind::Equality ? l + r * g
-                                                        : std::max(0.0, l + r * g);
-    if (s == 0.0 && kind == ConstraintKind::Inequality) continue;
-    const auto gx = work.Gx.row(i);
-    out.Lx.noalias() += s * gx.transpose();
-    out.Lxx.noalias() += r * (gx.transpose() * gx);
-    if (has_u) {
-      const auto gu = work.Gu.row(i);
-      out.Lu.noalias() += s * gu.transpose();
-      out.Luu.noalias() += r * (gu.transpose() * gu);
-      out.Lxu.noalias() += r * (gx.transpose() * gu);
-    }
-  }
+  ocp::add_penalty_derivatives(work.g, work.Gx, work.Gu, row_kind_, *multipliers_, out);
 }
 
 std::vector<double> KnotConstraints::violations(const KnotConstraintData& work) const {
-  std::vector<double> out;
-  out.reserve(groups_.size());
-  for (const ConstraintGroup& group : groups_) {
-    double worst = 0.0;
-    for (int i = group.offset; i < group.offset + group.size; ++i) {
-      const double g = work.g[i];
-      worst = std::max(worst, group.kind == ConstraintKind::Inequality ? std::max(0.0, g) : std::abs(g));
-    }
-    out.push_back(worst);
-  }
-  return out;
+  return ocp::group_violations(work.g, groups_);
 }
 
 void KnotConstraints::update_multipliers(const KnotConstraintData& work) const {
-  ConstraintMultipliers& mu = *multipliers_;
-  for (int i = 0; i < rows_; ++i) {
-    const double next = mu.lambda[i] + mu.penalty * work.g[i];
-    switch (row_kind_[static_cast<std::size_t>(i)]) {
-      case ConstraintKind::Equality: mu.lambda[i] = next; break;
-      case ConstraintKind::Inequality: mu.lambda[i] = std::max(0.0, next); break;
-      case ConstraintKind::Proximal: mu.lambda[i] = 0.0; break;
-    }
-  }
+  ocp::update_multipliers(work.g, row_kind_, *multipliers_);
 }
 
 }  // namespace mato::wholebody

@@ -10,3 +10,9 @@ mato_add_test(test_ocp_fddp LABEL ocp
 mato_add_test(test_ocp_augmented_lagrangian LABEL ocp
   SOURCES test_augmented_lagrangian.cpp
   DEPS mato::ocp)
+
+# The augmented-Lagrangian arithmetic of constraint rows against its formulas and finite
+# differences.
+mato_add_test(test_ocp_constraint_penalty LABEL ocp
+  SOURCES test_constraint_penalty.cpp
+  DEPS mato::ocp)
