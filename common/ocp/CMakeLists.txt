@@ -1,5 +1,6 @@
 # mato::ocp - the generic optimal-control core (docs/ocp.md): state manifold, action model,
-# shooting problem, executor, FDDP and the augmented-Lagrangian outer loop. Knows no robot.
+# shooting problem, executor, FDDP, the augmented-Lagrangian outer loop, and the cost vocabulary
+# (residuals, activations, named cost sums, finite-difference checks). Knows no robot.
 mato_add_library(ocp
   SOURCES
     src/state.cpp
@@ -8,5 +9,9 @@ mato_add_library(ocp
     src/shooting_problem.cpp
     src/fddp.cpp
     src/constraint_penalty.cpp
+    src/activation.cpp
+    src/residual.cpp
+    src/cost_sum.cpp
+    src/derivative_check.cpp
     src/augmented_lagrangian.cpp
   DEPS mato::core)

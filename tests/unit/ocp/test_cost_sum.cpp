@@ -1,0 +1,187 @@
+// The cost vocabulary of mato::ocp on robot-free residuals over R^3 with two controls: the
+// activations against their formulas, the finite-difference checker (it passes exact
+// Jacobians and fails a wrong entry or an undeclared column), and the cost sum: values by name,
+// their sum, the gradient against central differences and the Gauss-Newton Hessian against the
+// dense sum of the terms' R^T W R.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "mato/core/error.hpp"
+#include "mato/ocp/cost_sum.hpp"
+#include "mato/ocp/derivative_check.hpp"
+
+namespace mato::ocp {
+namespace {
+
+constexpr int kNx = 3, kNu = 2;
+
+// What the toy residuals share: sin(x0), refreshed by the node (here: the test) at each point.
+struct ToyShared final : SharedData {
+  double sin_x0 = 0.0;
+  double cos_x0 = 0.0;
+};
+
+// r = [sin(x0) u0; x1^2 + x2 u1] over all three columns and u. `error` spoils one Jacobian
+// entry (d r1 / d x2) to show that the checker notices.
+class ToyResidual final : public Residual {
+ public:
+  explicit ToyResidual(double error = 0.0) : Residual(2, kNx, kNu, {0, kNx}, true), error_(error) {}
+  void calc(ResidualData& d, const ConstVecRef& x, const ConstVecRef& u) const override {
+    const auto& s = static_cast<const ToyShared&>(*d.shared);
+    d.r << s.sin_x0 * u[0], x[1] * x[1] + x[2] * u[1];
+  }
+  void calc_diff(ResidualData& d, const ConstVecRef& x, const ConstVecRef& u) const override {
+    calc(d, x, u);
+    const auto& s = static_cast<const ToyShared&>(*d.shared);
+    d.Rx << s.cos_x0 * u[0], 0.0, 0.0, 0.0, 2.0 * x[1], u[1] + error_;
+    d.Ru << s.sin_x0, 0.0, 0.0, x[2];
+  }
+
+ private:
+  double error_;
+};
+
+// r = x1 x2 - 1 over the columns [1, 3) only; `depends_on_x0` adds x0 to it, a dependency the
+// residual does not declare.
+class TailResidual final : public Residual {
+ public:
+  explicit TailResidual(bool depends_on_x0 = false)
+      : Residual(1, kNx, kNu, {1, 2}, false), x0_(depends_on_x0 ? 1.0 : 0.0) {}
+  void calc(ResidualData& d, const ConstVecRef& x, const ConstVecRef&) const override {
+    d.r[0] = x[1] * x[2] - 1.0 + x0_ * x[0];
+  }
+  void calc_diff(ResidualData& d, const ConstVecRef& x, const ConstVecRef& u) const override {
+    calc(d, x, u);
+    d.Rx << x[2], x[1];
+  }
+
+ private:
+  double x0_;
+};
+
+struct Fixture {
+  VectorState state{kNx};
+  ToyShared shared;
+  VecX x = (VecX(kNx) << 0.4, -0.7, 1.3).finished();
+  VecX u = (VecX(kNu) << 0.9, -0.5).finished();
+  SharedUpdate update = [this](const ConstVecRef& xi, const ConstVecRef&, bool) {
+    shared.sin_x0 = std::sin(xi[0]);
+    shared.cos_x0 = std::cos(xi[0]);
+  };
+};
+
+TEST(Activation, QuadraticAndBarrierFollowTheirFormulas) {
+  const VecX r = (VecX(3) << -2.0, 0.5, 3.0).finished();
+  const QuadraticActivation quadratic((VecX(3) << 1.0, 2.0, 4.0).finished());
+  EXPECT_DOUBLE_EQ(quadratic.value(r), 0.5 * (4.0 + 0.5 + 36.0));
+  ActivationData d(3);
+  quadratic.derivatives(d, r);
+  EXPECT_EQ(d.Ar, (VecX(3) << -2.0, 1.0, 12.0).finished());
+  EXPECT_EQ(d.Arr, (VecX(3) << 1.0, 2.0, 4.0).finished());
+
+  // Bounds [-1, 1] on each entry, the last one-sided (r >= 0).
+  const double inf = std::numeric_limits<double>::infinity();
+  const QuadraticBarrierActivation barrier(VecX::Constant(3, 10.0), (VecX(3) << -1.0, -1.0, 0.0).finished(),
+                                           (VecX(3) << 1.0, 1.0, inf).finished());
+  EXPECT_DOUBLE_EQ(barrier.value(r), 0.5 * 10.0 * 1.0);  // only -2 is out, by 1
+  barrier.derivatives(d, r);
+  EXPECT_EQ(d.Ar, (VecX(3) << -10.0, 0.0, 0.0).finished());
+  EXPECT_EQ(d.Arr, (VecX(3) << 10.0, 0.0, 0.0).finished());  // flat inside: no curvature
+  EXPECT_THROW(QuadraticActivation(VecX::Constant(2, -1.0)), Error);
+}
+
+TEST(DerivativeCheck, PassesExactJacobiansAndCatchesWrongOnes) {
+  Fixture f;
+  const ToyResidual exact;
+  auto data = exact.create_data(&f.shared);
+  const DerivativeCheck ok = check_residual_jacobian(exact, *data, f.state, f.x, f.u, f.update);
+  EXPECT_LT(ok.worst_rel(), 1e-8);
+
+  const ToyResidual wrong(1e-3);
+  auto wrong_data = wrong.create_data(&f.shared);
+  const DerivativeCheck bad = check_residual_jacobian(wrong, *wrong_data, f.state, f.x, f.u, f.update);
+  EXPECT_NEAR(bad.x.abs, 1e-3, 1e-7);
+  EXPECT_LT(bad.u.abs, 1e-8);
+
+  const TailResidual tail;
+  auto tail_data = tail.create_data(nullptr);
+  EXPECT_LT(check_residual_jacobian(tail, *tail_data, f.state, f.x, f.u).worst_rel(), 1e-8);
+  // A dependency on a column the residual did not declare is an error of the Jacobian too.
+  const TailResidual leaky(true);
+  auto leaky_data = leaky.create_data(nullptr);
+  EXPECT_NEAR(check_residual_jacobian(leaky, *leaky_data, f.state, f.x, f.u).x.abs, 1.0, 1e-7);
+
+  const ControlResidual control(kNx, kNu);
+  auto control_data = control.create_data(nullptr);
+  EXPECT_LT(check_residual_jacobian(control, *control_data, f.state, f.x, f.u).worst_rel(), 1e-10);
+}
+
+CostSum toy_costs() {
+  CostSum costs(kNx, kNu);
+  costs.add("toy", std::make_shared<ToyResidual>(),
+            std::make_shared<QuadraticActivation>((VecX(2) << 3.0, 0.5).finished()), 0.1);
+  costs.add("tail", std::make_shared<TailResidual>(),
+            std::make_shared<QuadraticActivation>(VecX::Constant(1, 2.0)));
+  // |u_i| <= 0.6: the first control is out of bounds, the second inside.
+  costs.add("control_bounds", std::make_shared<ControlResidual>(kNx, kNu),
+            std::make_shared<QuadraticBarrierActivation>(VecX::Constant(2, 50.0), VecX::Constant(2, -0.6),
+                                                         VecX::Constant(2, 0.6)));
+  return costs;
+}
+
+TEST(CostSum, ValuesByNameAddUpToTheSum) {
+  Fixture f;
+  const CostSum costs = toy_costs();
+  CostSumData data = costs.create_data(&f.shared);
+  f.update(f.x, f.u, false);
+  const double total = costs.calc(data, f.x, f.u);
+  const double toy = 0.1 * 0.5 * (3.0 * std::pow(std::sin(0.4) * 0.9, 2) + 0.5 * std::pow(0.49 - 0.65, 2));
+  const double tail = 0.5 * 2.0 * std::pow(-0.7 * 1.3 - 1.0, 2);
+  const double bounds = 0.5 * 50.0 * 0.3 * 0.3;
+  EXPECT_NEAR(costs.value(data, "toy"), toy, 1e-15);
+  EXPECT_NEAR(costs.value(data, "tail"), tail, 1e-14);
+  EXPECT_NEAR(costs.value(data, "control_bounds"), bounds, 1e-14);
+  EXPECT_NEAR(total, toy + tail + bounds, 1e-14);
+  EXPECT_EQ(costs.find("tail"), 1);
+  EXPECT_EQ(costs.find("nothing"), -1);
+  EXPECT_THROW(costs.value(data, "nothing"), Error);
+}
+
+TEST(CostSum, GradientAndGaussNewtonHessianAreTheTermsSums) {
+  Fixture f;
+  const CostSum costs = toy_costs();
+  CostSumData data = costs.create_data(&f.shared);
+  EXPECT_LT(check_cost_gradient(costs, data, f.state, f.x, f.u, f.update).worst_rel(), 1e-8);
+
+  f.update(f.x, f.u, true);
+  ActionData out(kNx, kNx, kNu);
+  costs.calc_diff(data, f.x, f.u, out);
+  // Dense sum over the terms of w R^T diag(A'') R on the stacked [x, u] Jacobian.
+  MatX H = MatX::Zero(kNx + kNu, kNx + kNu);
+  for (std::size_t i = 0; i < costs.terms().size(); ++i) {
+    const CostTerm& term = costs.terms()[i];
+    const CostTermData& d = data.terms[i];
+    MatX R = MatX::Zero(term.residual->nr(), kNx + kNu);
+    R.middleCols(term.residual->x_columns().offset, term.residual->x_columns().size) = d.residual->Rx;
+    if (term.residual->uses_u()) R.rightCols(kNu) = d.residual->Ru;
+    H += term.weight * R.transpose() * d.activation.Arr.asDiagonal() * R;
+  }
+  EXPECT_LT((out.Lxx - H.topLeftCorner(kNx, kNx)).norm(), 1e-13);
+  EXPECT_LT((out.Luu - H.bottomRightCorner(kNu, kNu)).norm(), 1e-13);
+  EXPECT_LT((out.Lxu - H.topRightCorner(kNx, kNu)).norm(), 1e-13);
+  EXPECT_GT(out.Lxu.norm(), 0.1);  // the cross term is not trivially zero
+}
+
+TEST(CostSum, RefusesTermsThatDoNotFit) {
+  CostSum costs = toy_costs();
+  auto quadratic = std::make_shared<QuadraticActivation>(VecX::Ones(2));
+  EXPECT_THROW(costs.add("toy", std::make_shared<ToyResidual>(), quadratic), Error);  // name taken
+  EXPECT_THROW(costs.add("small", std::make_shared<ControlResidual>(kNx, 1), quadratic), Error);
+  EXPECT_THROW(costs.add("short", std::make_shared<TailResidual>(), quadratic), Error);
+  EXPECT_THROW(costs.add("negative", std::make_shared<ToyResidual>(), quadratic, -1.0), Error);
+}
+
+}  // namespace
+}  // namespace mato::ocp
