@@ -7,6 +7,11 @@ mato_add_library(wholebody
     src/multibody_state.cpp
     src/centroidal_derivatives.cpp
     src/centroidal_reference.cpp
+    src/knot_shared.cpp
+    src/centroidal_residuals.cpp
+    src/feet_residual.cpp
+    src/state_residuals.cpp
+    src/force_residuals.cpp
     src/knot_cost.cpp
     src/knot_constraints.cpp
     src/constrained_wholebody_problem.cpp

@@ -75,11 +75,11 @@ const KnotConstraints* knot_constraints(const ocp::ActionModel& model) {
   return c && *c ? &**c : nullptr;
 }
 
-WholeBodyData::WholeBodyData(const model::Model& model, int nu)
+WholeBodyData::WholeBodyData(const model::Model& model, int nu, const KnotCost& knot_cost)
     : ocp::ActionData(model.nq + model.nv, 2 * model.nv, nu),
       pin(model, kNumLegs),
       deriv(model, kNumLegs),
-      cost_work(model, nu),
+      cost_work(knot_cost.create_data()),
       tau(VecX::Zero(model.nv)),
       a(VecX::Zero(model.nv)),
       lambda(VecX::Zero(0)),
@@ -111,7 +111,7 @@ ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> sta
 }
 
 std::unique_ptr<ocp::ActionData> ContactActionModel::create_data() const {
-  auto d = std::make_unique<WholeBodyData>(mstate_->model(), nu());
+  auto d = std::make_unique<WholeBodyData>(mstate_->model(), nu(), cost_);
   const int n = 3 * num_contacts();
   d->lambda = VecX::Zero(n);
   d->lambda_x = MatX::Zero(n, 2 * mstate_->nv());
@@ -156,7 +156,7 @@ void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
     d.a = model::forward_dynamics(m, d.pin, q, v, d.tau);
   }
   integrator_->step(m, *d.step, q, v, d.a, dt_, d.xnext);
-  d.cost = cost_.value(d.pin, d.cost_work, q, v, u, d.lambda);
+  d.cost = cost_.value(d.pin, *d.cost_work, x, u, d.lambda);
   d.cost += constraint_cost(d, constraints_, q, v, u, contacts_.anchors);
 }
 
@@ -185,7 +185,7 @@ void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
   d.a = dd.ddq;
   integrator_->step_derivatives(m, *d.step, q, v, d.a, dd.ddq_dq, dd.ddq_dv,
                                 dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
-  cost_.derivatives(d.pin, d.cost_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u, d);
+  cost_.derivatives(d.pin, *d.cost_work, x, u, d.lambda, d.lambda_x, d.lambda_u, d);
   // contact_dynamics_derivatives left the contacts' Jc and dvc_dq in d.deriv.
   constraint_derivatives(d, constraints_, q, v, u, contacts_.anchors, num_contacts() > 0);
 }
@@ -207,7 +207,7 @@ ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> sta
 }
 
 std::unique_ptr<ocp::ActionData> ImpulseActionModel::create_data() const {
-  auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
+  auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0, cost_);
   d->lambda = VecX::Zero(3 * num_contacts());
   d->lambda_x = MatX::Zero(3 * num_contacts(), 2 * mstate_->nv());
   make_constraint_work(*d, constraints_, 0);
@@ -227,7 +227,7 @@ void ImpulseActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
   d.lambda = d.pin.contact_forces();
   d.xnext.head(m.nq) = q;
   d.xnext.tail(m.nv) = d.a;
-  d.cost = cost_.value(d.pin, d.cost_work, q, v, VecX(), VecX());
+  d.cost = cost_.value(d.pin, *d.cost_work, x, VecX(), d.lambda);
   d.cost += constraint_cost(d, constraints_, q, v, VecX());
 }
 
@@ -247,7 +247,7 @@ void ImpulseActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
   d.Fx.topLeftCorner(nv, nv).setIdentity();
   d.Fx.bottomLeftCorner(nv, nv) = dd.v_plus_dq;
   d.Fx.bottomRightCorner(nv, nv) = dd.v_plus_dv;
-  cost_.derivatives(d.pin, d.cost_work, q, v, VecX(), VecX(), MatX(), MatX(), d);
+  cost_.derivatives(d.pin, *d.cost_work, x, VecX(), d.lambda, d.lambda_x, d.lambda_u, d);
   if (constraints_) {
     const int n = 3 * num_contacts();
     d.lambda_x.leftCols(nv) = dd.lambda_dq.topRows(n);
@@ -266,7 +266,7 @@ TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> s
       constraints_(std::move(constraints)) {}
 
 std::unique_ptr<ocp::ActionData> TerminalActionModel::create_data() const {
-  auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0);
+  auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0, cost_);
   make_constraint_work(*d, constraints_, 0);
   return d;
 }
@@ -276,7 +276,7 @@ void TerminalActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   d.xnext = x;
-  d.cost = cost_.value(d.pin, d.cost_work, x.head(m.nq), x.tail(m.nv), VecX(), VecX());
+  d.cost = cost_.value(d.pin, *d.cost_work, x, VecX(), d.lambda);
   d.cost += constraint_cost(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX());
 }
 
@@ -285,8 +285,7 @@ void TerminalActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
   WholeBodyData& d = cast(data);
   const model::Model& m = mstate_->model();
   d.Fx.setIdentity();
-  cost_.derivatives(d.pin, d.cost_work, x.head(m.nq), x.tail(m.nv), VecX(), VecX(), MatX(), MatX(),
-                    d);
+  cost_.derivatives(d.pin, *d.cost_work, x, VecX(), d.lambda, d.lambda_x, d.lambda_u, d);
   if (!constraints_) return;
   // The stance feet's J and d(J v)/dq for the stance_speed rows (no contact dynamics here).
   const motion::ContactSet& stance = constraints_->settings().contacts;

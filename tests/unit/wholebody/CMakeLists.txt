@@ -4,6 +4,12 @@ mato_add_test(test_wholebody_actions LABEL wholebody
   SOURCES test_actions.cpp
   DEPS mato::wholebody)
 
+# The knot cost's named terms: each residual alone against finite differences
+# (ocp::check_residual_jacobian), the terms of each knot kind, values adding up, the gradient.
+mato_add_test(test_wholebody_knot_terms LABEL wholebody
+  SOURCES test_knot_terms.cpp
+  DEPS mato::wholebody)
+
 # Knot constraints: rows against hand-computed geometry, Jacobians against finite differences,
 # the augmented-Lagrangian term and multiplier update against their formulas.
 mato_add_test(test_wholebody_constraints LABEL wholebody

@@ -4,20 +4,34 @@
 // and state regularisation) and quadratic barriers for joint limits, torque limits and the
 // friction pyramid (4c)-(4d), as the paper encodes them.
 //
-// Every term is a weighted least-squares residual, cost = scale * sum_i w_i r_i^2 / 2, with
-// scale = dt on running knots (so weights do not depend on the time step) and 1 on impact and
-// terminal knots. Derivatives are Gauss-Newton (J^T W J), taken through the contact forces'
-// dependence on (x, u) for the friction barrier. A barrier's residual is its violation
-// r = g - clamp(g, lower, upper), zero inside the feasible set.
+// KnotCost builds the knot's ocp::CostSum (cost_sum.hpp) from CostWeights: one named term per
+// entry below, each a residual of its own (centroidal_residuals, feet_residual,
+// state_residuals, force_residuals, ocp::ControlResidual) with a weighted-squares or barrier
+// activation. Weights follow the knot kind's rules; every term carries the knot's scale (dt on
+// running knots, so weights do not depend on the time step; 1 on impact and terminal knots).
+// Terms whose weights are all zero are left out. Derivatives are Gauss-Newton (J^T W J), taken
+// through the contact forces' dependence on (x, u) for the force terms.
+//
+//   com            c(q) - c_ref                      running, terminal (x terminal_scale)
+//   feet           foot origins - p_ref, every leg   swing / stance / touchdown weights
+//   momentum       A(q) v - h_ref                    running, terminal (x terminal_scale)
+//   posture        q (-) posture                     base orientation, joints
+//   velocity       v - v_ref                         running; terminal: terminal_velocity
+//   joint_limits   joint angles outside their limits (barrier)
+//   torque         u                                 running
+//   torque_limits  u outside +-effort (barrier)      running
+//   friction       pyramid rows c_i . f_j < 0 (barrier), running stance feet
+//   contact_force  f_j - f_ref_j, running stance feet
 #include <array>
-#include <vector>
+#include <memory>
 
 #include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
 #include "mato/motion/legs.hpp"
 #include "mato/ocp/action_model.hpp"
+#include "mato/ocp/cost_sum.hpp"
 #include "mato/wholebody/eigen_refs.hpp"
-#include "mato/wholebody/centroidal_derivatives.hpp"
+#include "mato/wholebody/knot_shared.hpp"
 
 namespace mato::wholebody {
 
@@ -78,16 +92,11 @@ struct KnotCostSettings {
   KnotTarget target;
 };
 
-// Scratch for one evaluation (one per node and thread).
+// The workspace of one knot's cost (one per node): what its terms share and their data.
 struct KnotCostData {
-  KnotCostData(const model::Model& model, int nu);
-  MomentumDerivativeData momentum;
-  MatX dh_dq, dh_dv;  // 6 x nv
-  MatX point_J, point_WJ;  // CoM and feet rows (15 x nv)
-  VecX point_r;            // 15
-  MatX Jrow, WJrow;        // momentum rows (6 x 2nv)
-  VecX dq, wq;        // nv
-  Eigen::RowVectorXd jx, ju;  // one barrier row: 2nv, nu
+  explicit KnotCostData(const model::Model& model);
+  std::unique_ptr<KnotShared> shared;  // on the heap: the terms' data point to it
+  ocp::CostSumData terms;
 };
 
 class KnotCost {
@@ -96,31 +105,24 @@ class KnotCost {
            KnotCostSettings settings);
 
   const KnotCostSettings& settings() const { return settings_; }
+  // The named terms (nu = nv - 6 on running knots, 0 otherwise).
+  const ocp::CostSum& terms() const { return terms_; }
+  std::unique_ptr<KnotCostData> create_data() const;
 
-  // q, v: state; u: joint torques (empty on impact / terminal knots); lambda: contact forces
-  // of the stance legs in leg order (3 each; empty if none).
-  double value(model::Data& data, KnotCostData& work, const ConstVecRef& q, const ConstVecRef& v,
-               const ConstVecRef& u, const ConstVecRef& lambda) const;
+  // x = [q; v]; u: joint torques (empty on impact / terminal knots); lambda: contact forces of
+  // the stance legs in leg order (3 each; read by the force terms of running knots).
+  double value(model::Data& data, KnotCostData& work, const ConstVecRef& x, const ConstVecRef& u,
+               const VecX& lambda) const;
   // Writes the gradient and the Gauss-Newton Hessian into out.Lx, Lu, Lxx, Luu, Lxu.
   // lambda_x (3 nc x 2 nv) and lambda_u (3 nc x nu): derivatives of the contact forces.
-  void derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& q,
-                   const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
-                   const Eigen::Ref<const MatX>& lambda_x, const Eigen::Ref<const MatX>& lambda_u,
-                   ocp::ActionData& out) const;
+  void derivatives(model::Data& data, KnotCostData& work, const ConstVecRef& x,
+                   const ConstVecRef& u, const VecX& lambda, const MatX& lambda_x,
+                   const MatX& lambda_u, ocp::ActionData& out) const;
 
  private:
-  double feet_weight(int leg) const;
-
   std::shared_ptr<const model::Model> model_;
-  std::array<model::FrameIndex, kNumLegs> feet_;
   KnotCostSettings settings_;
-  // Weights after the knot kind's rules, times the knot's scale, per residual entry.
-  VecX point_w_;   // CoM (3), feet (4 x 3)
-  Vec6 momentum_w_;
-  VecX state_w_;   // 2 nv, on x (-) [posture; velocity]
-  double com_w_ = 0.0;  // before scaling (feet_weight() is too)
-  double torque_w_ = 0.0;
-  double joint_limit_w_ = 0.0, torque_limit_w_ = 0.0, friction_w_ = 0.0, force_w_ = 0.0;
+  ocp::CostSum terms_;
 };
 
 }  // namespace mato::wholebody

@@ -11,8 +11,8 @@
 //    contact at that instant (the landing ones and those already down); x' = [q; v+].
 //  * TerminalActionModel: the cost of the last knot.
 // Derivatives of the dynamics come from mato::model (derivatives.hpp), in the same tangent
-// convention as MultibodyState. Each model owns a KnotCost (knot_cost.hpp) and, optionally, the
-// knot's KnotConstraints (knot_constraints.hpp), whose augmented-Lagrangian term joins the cost.
+// convention as MultibodyState. Each model owns a KnotCost (knot_cost.hpp, its named cost terms)
+// and, optionally, the knot's KnotConstraints (knot_constraints.hpp), whose augmented-Lagrangian term joins the cost.
 #include <array>
 #include <memory>
 #include <optional>
@@ -45,10 +45,10 @@ struct ContactSettings {
 
 // Workspace of the whole-body action models (one per node).
 struct WholeBodyData : ocp::ActionData {
-  WholeBodyData(const model::Model& model, int nu);
+  WholeBodyData(const model::Model& model, int nu, const KnotCost& knot_cost);
   model::Data pin;
   model::DerivativeData deriv;
-  KnotCostData cost_work;
+  std::unique_ptr<KnotCostData> cost_work;
   std::unique_ptr<KnotConstraintData> constraint_work;  // when the model has constraints
   std::unique_ptr<IntegratorData> step;  // the running node's integrator workspace
   VecX tau;        // nv, generalised force [0; u]
