@@ -18,10 +18,7 @@ namespace {
 using test::mini_cheetah;
 using test::relative_error;
 
-std::shared_ptr<const model::Model> shared_model() {
-  static const auto m = std::make_shared<const model::Model>(mini_cheetah().model);
-  return m;
-}
+using test::shared_model;
 
 TEST(MultibodyState, IntegrateAndDifferenceJacobiansMatchFiniteDifferences) {
   const auto state = std::make_shared<MultibodyState>(shared_model());
@@ -83,30 +80,9 @@ TEST(CentroidalDerivatives, MatchFiniteDifferencesOfTheMomentum) {
   }
 }
 
-// A knot cost with every term active: targets away from the state (forces too), a tight
-// friction pyramid, one knee past its limit, large torques.
+// A knot cost with every term active (test_support.hpp).
 KnotCost busy_cost(KnotKind kind, const motion::ContactSet& stance, std::mt19937& rng) {
-  const model::Robot& robot = mini_cheetah();
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  KnotCostSettings s;
-  s.kind = kind;
-  s.scale = kind == KnotKind::Running ? 0.01 : 1.0;
-  s.stance = stance;
-  s.friction = 0.05;
-  for (auto& n : s.normals) n = Vec3(0.1, -0.05, 1.0).normalized();
-  s.weights.base_linear_velocity = 1.0;
-  s.weights.base_angular_velocity = 1.0;
-  s.weights.torque_limits = 10.0;
-  s.weights.contact_force = 1e-2;
-  KnotTarget& t = s.target;
-  t.com = Vec3(0.02, -0.01, 0.25);
-  for (int i = 0; i < 6; ++i) t.momentum[i] = u(rng);
-  for (int leg = 0; leg < kNumLegs; ++leg) t.feet.col(leg) = Vec3(u(rng), u(rng), 0.02);
-  for (int leg = 0; leg < kNumLegs; ++leg) t.forces.col(leg) = 30.0 * Vec3(u(rng), u(rng), 1.0 + u(rng));
-  t.posture = test::standing_configuration(robot);
-  t.posture.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())).coeffs();
-  t.velocity = VecX::Constant(robot.model.nv, 0.1);
-  return KnotCost(shared_model(), robot.foot_frames, s);
+  return KnotCost(shared_model(), mini_cheetah().foot_frames, test::busy_cost_settings(kind, stance, rng));
 }
 
 StanceFeet feet_of(const motion::ContactSet& contacts) {

@@ -20,10 +20,7 @@ namespace {
 
 using test::mini_cheetah;
 
-std::shared_ptr<const model::Model> shared_model() {
-  static const auto m = std::make_shared<const model::Model>(mini_cheetah().model);
-  return m;
-}
+using test::shared_model;
 
 const ConstraintGroup& group(const KnotConstraints& c, const std::string& name) {
   for (const ConstraintGroup& g : c.groups()) {

@@ -25,34 +25,14 @@ namespace {
 
 using test::mini_cheetah;
 
-std::shared_ptr<const model::Model> shared_model() {
-  static const auto m = std::make_shared<const model::Model>(mini_cheetah().model);
-  return m;
-}
+using test::shared_model;
 
 constexpr motion::ContactSet kTrotPair{true, false, false, true};
 
-// Targets away from the state, a tilted terrain normal, a tight pyramid, every weight on.
+// Every weight on, targets away from the state (test_support.hpp), the same for every call.
 KnotCostSettings busy_settings(KnotKind kind, const motion::ContactSet& stance) {
-  const model::Robot& robot = mini_cheetah();
-  KnotCostSettings s;
-  s.kind = kind;
-  s.scale = kind == KnotKind::Running ? 0.01 : 1.0;
-  s.stance = stance;
-  s.friction = 0.05;
-  for (auto& n : s.normals) n = Vec3(0.1, -0.05, 1.0).normalized();
-  s.weights.base_linear_velocity = 1.0;
-  s.weights.base_angular_velocity = 1.0;
-  s.weights.contact_force = 1e-2;
-  KnotTarget& t = s.target;
-  t.com = Vec3(0.02, -0.01, 0.25);
-  t.momentum << 0.3, -0.2, 0.1, 0.05, -0.4, 0.2;
-  for (int leg = 0; leg < kNumLegs; ++leg) t.feet.col(leg) = Vec3(0.1 * leg, -0.05, 0.02);
-  for (int leg = 0; leg < kNumLegs; ++leg) t.forces.col(leg) = Vec3(3.0, -2.0, 30.0 + leg);
-  t.posture = test::standing_configuration(robot);
-  t.posture.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())).coeffs();
-  t.velocity = VecX::Constant(robot.model.nv, 0.1);
-  return s;
+  std::mt19937 rng(29);
+  return test::busy_cost_settings(kind, stance, rng);
 }
 
 // A running trot-pair knot: its contact node gives lambda(x, u), the shared data the kinematics.
@@ -144,9 +124,7 @@ std::vector<std::string> term_names(const KnotCost& cost) {
 TEST(KnotCostTerms, EachKnotKindGetsItsTerms) {
   const auto m = shared_model();
   const auto feet = mini_cheetah().foot_frames;
-  KnotCostSettings running = busy_settings(KnotKind::Running, kTrotPair);
-  running.weights.torque_limits = 10.0;
-  EXPECT_EQ(term_names(KnotCost(m, feet, running)),
+  EXPECT_EQ(term_names(KnotCost(m, feet, busy_settings(KnotKind::Running, kTrotPair))),
             (std::vector<std::string>{"com", "feet", "momentum", "posture", "velocity", "joint_limits",
                                       "torque", "torque_limits", "friction", "contact_force"}));
   // Flight: no forces to weigh. Constraints on (their rows replace the barriers): no barriers.
@@ -164,8 +142,7 @@ TEST(KnotCostTerms, EachKnotKindGetsItsTerms) {
 
 TEST(KnotCostTerms, TermValuesAddUpAndTheGradientMatchesFiniteDifferences) {
   Knot knot;
-  KnotCostSettings settings = busy_settings(KnotKind::Running, kTrotPair);
-  settings.weights.torque_limits = 10.0;
+  const KnotCostSettings settings = busy_settings(KnotKind::Running, kTrotPair);
   const KnotCost cost(shared_model(), mini_cheetah().foot_frames, settings);
   auto work = cost.create_data();
   auto& d = static_cast<WholeBodyData&>(*knot.node_data);

@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the whole-body tests: the Mini Cheetah, states near its stand, knot costs
 // with every term active, and finite differences on the state manifold.
+#include <memory>
 #include <random>
 #include <string>
 
@@ -18,6 +19,12 @@ namespace mato::wholebody::test {
 inline const model::Robot& mini_cheetah() {
   static const model::Robot robot = model::load_robot(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
   return robot;
+}
+
+// The Mini Cheetah's model, shared by the knot costs, constraints and states of a test.
+inline std::shared_ptr<const model::Model> shared_model() {
+  static const auto m = std::make_shared<const model::Model>(mini_cheetah().model);
+  return m;
 }
 
 inline VecX standing_configuration(const model::Robot& robot) {
@@ -53,6 +60,33 @@ inline StanceFeet stance_feet_at_stand(const model::Robot& robot, const motion::
     feet.anchors.push_back(model::frame_placement(robot.model, data, robot.foot_frames[leg]).translation + offset);
   }
   return feet;
+}
+
+// Knot cost settings with every term active: targets away from the state (forces too), a tight
+// friction pyramid around a tilted normal, velocity and contact-force weights, torque limits.
+inline KnotCostSettings busy_cost_settings(KnotKind kind, const motion::ContactSet& stance,
+                                           std::mt19937& rng) {
+  const model::Robot& robot = mini_cheetah();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  KnotCostSettings s;
+  s.kind = kind;
+  s.scale = kind == KnotKind::Running ? 0.01 : 1.0;
+  s.stance = stance;
+  s.friction = 0.05;
+  for (auto& n : s.normals) n = Vec3(0.1, -0.05, 1.0).normalized();
+  s.weights.base_linear_velocity = 1.0;
+  s.weights.base_angular_velocity = 1.0;
+  s.weights.torque_limits = 10.0;
+  s.weights.contact_force = 1e-2;
+  KnotTarget& t = s.target;
+  t.com = Vec3(0.02, -0.01, 0.25);
+  for (int i = 0; i < 6; ++i) t.momentum[i] = u(rng);
+  for (int leg = 0; leg < kNumLegs; ++leg) t.feet.col(leg) = Vec3(u(rng), u(rng), 0.02);
+  for (int leg = 0; leg < kNumLegs; ++leg) t.forces.col(leg) = 30.0 * Vec3(u(rng), u(rng), 1.0 + u(rng));
+  t.posture = standing_configuration(robot);
+  t.posture.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())).coeffs();
+  t.velocity = VecX::Constant(robot.model.nv, 0.1);
+  return s;
 }
 
 // Central differences on the manifold: column i is [f(x (+) h e_i) (-) f(x (+) -h e_i)] / 2h,
