@@ -23,6 +23,27 @@ std::unique_ptr<ResidualData> Residual::create_data(SharedData* shared) const {
   return std::make_unique<ResidualData>(*this, shared);
 }
 
+CoordinateResidual::CoordinateResidual(int ndx, int nu, int first, int column, VecX target)
+    : Residual(static_cast<int>(target.size()), ndx, nu, {column, static_cast<int>(target.size())}, false),
+      first_(first),
+      target_(std::move(target)) {
+  ensure(first >= 0, "CoordinateResidual: first coordinate {} < 0", first);
+}
+
+std::unique_ptr<ResidualData> CoordinateResidual::create_data(SharedData* shared) const {
+  auto data = Residual::create_data(shared);
+  data->Rx.setIdentity();
+  return data;
+}
+
+void CoordinateResidual::calc(ResidualData& data, const ConstVecRef& x, const ConstVecRef&) const {
+  data.r = x.segment(first_, nr()) - target_;
+}
+
+void CoordinateResidual::calc_diff(ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const {
+  calc(data, x, u);  // Rx = I since create_data
+}
+
 ControlResidual::ControlResidual(int ndx, int nu) : Residual(nu, ndx, nu, {0, 0}, true) {}
 
 std::unique_ptr<ResidualData> ControlResidual::create_data(SharedData* shared) const {

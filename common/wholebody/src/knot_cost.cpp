@@ -99,10 +99,10 @@ KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
     terms_.add("posture", std::make_shared<PostureResidual>(model_, nu, target.posture), quadratic(posture), sc);
   }
   if ((velocity.array() > 0.0).any()) {
-    terms_.add("velocity", std::make_shared<VelocityResidual>(model_, nu, target.velocity), quadratic(velocity), sc);
+    terms_.add("velocity", velocity_residual(m, nu, target.velocity), quadratic(velocity), sc);
   }
   if (w.joint_limits > 0.0) {
-    terms_.add("joint_limits", std::make_shared<JointPositionResidual>(model_, nu),
+    terms_.add("joint_limits", joint_position_residual(m, nu),
                barrier(nj, w.joint_limits, m.lower_position_limit.tail(nj), m.upper_position_limit.tail(nj)), sc);
   }
   if (nu > 0 && w.torque > 0.0) {

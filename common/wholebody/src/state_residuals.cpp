@@ -30,47 +30,15 @@ void PostureResidual::calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
   data.Rx.block<3, 3>(3, 3) = so3::left_jacobian_inverse(data.r.segment<3>(3));
 }
 
-VelocityResidual::VelocityResidual(std::shared_ptr<const model::Model> model, int nu, VecX target)
-    : ocp::Residual(model->nv, 2 * model->nv, nu, {model->nv, model->nv}, false),
-      model_(std::move(model)),
-      target_(std::move(target)) {
-  ensure(target_.size() == model_->nv, "VelocityResidual: target has {} entries, expected nv = {}",
-         target_.size(), model_->nv);
+std::shared_ptr<const ocp::Residual> velocity_residual(const model::Model& model, int nu, VecX target) {
+  ensure(target.size() == model.nv, "velocity residual: target has {} entries, expected nv = {}",
+         target.size(), model.nv);
+  return std::make_shared<ocp::CoordinateResidual>(2 * model.nv, nu, model.nq, model.nv, std::move(target));
 }
 
-std::unique_ptr<ocp::ResidualData> VelocityResidual::create_data(ocp::SharedData* shared) const {
-  auto data = ocp::Residual::create_data(shared);
-  data->Rx.setIdentity();
-  return data;
-}
-
-void VelocityResidual::calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef&) const {
-  data.r = x.tail(model_->nv) - target_;
-}
-
-void VelocityResidual::calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
-                                 const ConstVecRef& u) const {
-  calc(data, x, u);  // Rx = I since create_data
-}
-
-JointPositionResidual::JointPositionResidual(std::shared_ptr<const model::Model> model, int nu)
-    : ocp::Residual(model->nv - 6, 2 * model->nv, nu, {6, model->nv - 6}, false),
-      model_(std::move(model)) {}
-
-std::unique_ptr<ocp::ResidualData> JointPositionResidual::create_data(ocp::SharedData* shared) const {
-  auto data = ocp::Residual::create_data(shared);
-  data->Rx.setIdentity();
-  return data;
-}
-
-void JointPositionResidual::calc(ocp::ResidualData& data, const ConstVecRef& x,
-                                 const ConstVecRef&) const {
-  data.r = x.segment(7, model_->nv - 6);  // after the base's position and quaternion
-}
-
-void JointPositionResidual::calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
-                                      const ConstVecRef& u) const {
-  calc(data, x, u);  // Rx = I since create_data
+std::shared_ptr<const ocp::Residual> joint_position_residual(const model::Model& model, int nu) {
+  // The joint angles follow the base's position and quaternion in q, its 6 columns in the tangent.
+  return std::make_shared<ocp::CoordinateResidual>(2 * model.nv, nu, 7, 6, VecX::Zero(model.nv - 6));
 }
 
 }  // namespace mato::wholebody

@@ -113,6 +113,12 @@ TEST(DerivativeCheck, PassesExactJacobiansAndCatchesWrongOnes) {
   auto leaky_data = leaky.create_data(nullptr);
   EXPECT_NEAR(check_residual_jacobian(leaky, *leaky_data, f.state, f.x, f.u).x.abs, 1.0, 1e-7);
 
+  // x1, x2 minus a target: columns [1, 3), Rx = I.
+  const CoordinateResidual coordinates(kNx, kNu, 1, 1, (VecX(2) << 0.5, -0.5).finished());
+  auto coordinate_data = coordinates.create_data(nullptr);
+  EXPECT_LT(check_residual_jacobian(coordinates, *coordinate_data, f.state, f.x, f.u).worst_rel(), 1e-10);
+  EXPECT_EQ(coordinate_data->r, (VecX(2) << -1.2, 1.8).finished());
+
   const ControlResidual control(kNx, kNu);
   auto control_data = control.create_data(nullptr);
   EXPECT_LT(check_residual_jacobian(control, *control_data, f.state, f.x, f.u).worst_rel(), 1e-10);

@@ -85,8 +85,8 @@ std::vector<ResidualCase> residual_cases() {
       {"feet", [=] { return std::make_shared<FeetResidual>(m, mini_cheetah().foot_frames, nu, s.target.feet); }, 1e-6},
       {"momentum", [=] { return std::make_shared<MomentumResidual>(m, nu, s.target.momentum); }, 1e-6},
       {"posture", [=] { return std::make_shared<PostureResidual>(m, nu, s.target.posture); }, 1e-6},
-      {"velocity", [=] { return std::make_shared<VelocityResidual>(m, nu, s.target.velocity); }, 1e-6},
-      {"joint_position", [=] { return std::make_shared<JointPositionResidual>(m, nu); }, 1e-6},
+      {"velocity", [=] { return velocity_residual(*m, nu, s.target.velocity); }, 1e-6},
+      {"joint_position", [=] { return joint_position_residual(*m, nu); }, 1e-6},
       {"control", [=] { return std::make_shared<ocp::ControlResidual>(ndx, nu); }, 1e-6},
       // Through the contact dynamics' derivatives, like the action models' test (2e-5).
       {"friction", [=] { return std::make_shared<FrictionPyramidResidual>(ndx, nu, kTrotPair, s.normals, s.friction); }, 2e-5},

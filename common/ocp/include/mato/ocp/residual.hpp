@@ -64,6 +64,20 @@ class Residual {
   bool uses_u_;
 };
 
+// r = x[first, first + n) - target for n coordinates of x that are Euclidean, so that their
+// tangent columns are the block [column, column + n) and Rx = I (a velocity, joint angles).
+class CoordinateResidual final : public Residual {
+ public:
+  CoordinateResidual(int ndx, int nu, int first, int column, VecX target);
+  std::unique_ptr<ResidualData> create_data(SharedData* shared) const override;
+  void calc(ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+
+ private:
+  int first_;
+  VecX target_;
+};
+
 // r = u: control regularisation, and with a barrier activation the control bounds.
 class ControlResidual final : public Residual {
  public:

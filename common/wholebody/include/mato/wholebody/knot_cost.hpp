@@ -6,9 +6,10 @@
 //
 // KnotCost builds the knot's ocp::CostSum (cost_sum.hpp) from CostWeights: one named term per
 // entry below, each a residual of its own (centroidal_residuals, feet_residual,
-// state_residuals, force_residuals, ocp::ControlResidual) with a weighted-squares or barrier
-// activation. Weights follow the knot kind's rules; every term carries the knot's scale (dt on
-// running knots, so weights do not depend on the time step; 1 on impact and terminal knots).
+// state_residuals, force_residuals, ocp::ControlResidual and CoordinateResidual) with a
+// weighted-squares or barrier activation. Weights follow the knot kind's rules; every term
+// carries the knot's scale (dt on running knots, so weights do not depend on the time step; 1 on
+// impact and terminal knots).
 // Terms whose weights are all zero are left out. Derivatives are Gauss-Newton (J^T W J), taken
 // through the contact forces' dependence on (x, u) for the force terms.
 //

@@ -1,7 +1,8 @@
 #pragma once
 // Residuals on the floating-base state x = [q; v] itself: the state regularisation of L_wbd
 // (posture and velocity toward their targets) and the joint angles (whose bounds a barrier
-// activation turns into the soft joint-limit term). They read nothing from the knot's kinematics.
+// activation turns into the soft joint-limit term). They read nothing from the knot's kinematics;
+// velocity and joint angles are coordinates of x (ocp::CoordinateResidual).
 #include <memory>
 
 #include "mato/model/model.hpp"
@@ -25,28 +26,9 @@ class PostureResidual final : public ocp::Residual {
 };
 
 // r = v - target (nv), over the velocity columns.
-class VelocityResidual final : public ocp::Residual {
- public:
-  VelocityResidual(std::shared_ptr<const model::Model> model, int nu, VecX target);
-  std::unique_ptr<ocp::ResidualData> create_data(ocp::SharedData* shared) const override;
-  void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-
- private:
-  std::shared_ptr<const model::Model> model_;
-  VecX target_;  // nv
-};
+std::shared_ptr<const ocp::Residual> velocity_residual(const model::Model& model, int nu, VecX target);
 
 // r = the joint angles q_j (nv - 6), over the joint columns of the configuration.
-class JointPositionResidual final : public ocp::Residual {
- public:
-  JointPositionResidual(std::shared_ptr<const model::Model> model, int nu);
-  std::unique_ptr<ocp::ResidualData> create_data(ocp::SharedData* shared) const override;
-  void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-
- private:
-  std::shared_ptr<const model::Model> model_;
-};
+std::shared_ptr<const ocp::Residual> joint_position_residual(const model::Model& model, int nu);
 
 }  // namespace mato::wholebody
