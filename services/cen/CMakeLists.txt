@@ -1,6 +1,7 @@
 # The planning services' shared pieces (robot and motion catalogues, process names, who sent a
-# sample, throttled refusals), used by mato-wbd too.
-add_library(mato_planning_service STATIC robot_catalog.cpp motion_catalog.cpp sender_cache.cpp refusal_log.cpp)
+# sample, throttled refusals, who may speak for a name), used by mato-wbd too.
+add_library(mato_planning_service STATIC robot_catalog.cpp motion_catalog.cpp sender_cache.cpp refusal_log.cpp
+  name_binding.cpp)
 target_compile_options(mato_planning_service PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion mato::dds)

@@ -13,42 +13,20 @@ constexpr double kLeasePeriods = 6.0;  // heartbeat periods of silence before a 
 
 std::optional<std::string> PlannerGate::heard(const mato_msg_PlannerStatus& status, const std::string& participant,
                                               Nanoseconds now) {
-  const std::string name(dds::text_of(status.planner));
-  if (participant.empty())
-    return fmt::format("a PlannerStatus naming '{}' from a writer that has left: refused (its sender is unknown)", name);
-  auto it = planners_.find(name);
-  if (it == planners_.end()) {
-    make_room(now);
-    if (planners_.size() >= kMaxPlanners)
-      return fmt::format("a PlannerStatus naming '{}': refused, {} planners are known already", name, kMaxPlanners);
-    it = planners_.emplace(name, Planner{}).first;
-  } else if (it->second.participant != participant && alive(it->second, now)) {
-    return fmt::format("a PlannerStatus naming '{}' from participant {}: refused, participant {} heartbeats that "
-                       "planner",
-                       name, planning::short_guid(participant), planning::short_guid(it->second.participant));
-  }
-  Planner& p = it->second;
-  p.participant = participant;
-  p.last_heard = now;
-  p.lease = to_nanoseconds(kLeasePeriods * status.heartbeat_period_s);
-  p.stopping = status.state == mato_msg_PLANNER_STOPPING;
-  return std::nullopt;
-}
-
-void PlannerGate::make_room(Nanoseconds now) {
-  if (planners_.size() < kMaxPlanners) return;
-  for (auto it = planners_.begin(); it != planners_.end();)
-    it = now - it->second.last_heard > 10 * it->second.lease ? planners_.erase(it) : std::next(it);
+  return planners_.heard(std::string(dds::text_of(status.planner)), participant,
+                         {to_nanoseconds(kLeasePeriods * status.heartbeat_period_s),
+                          status.state == mato_msg_PLANNER_STOPPING},
+                         now);
 }
 
 PlannerGate::Verdict PlannerGate::judge(const Reference& reference, Nanoseconds now) const {
   if (reference.planner.empty() || reference.participant.empty()) return Verdict::Refuse;
-  auto it = planners_.find(reference.planner);
-  if (it == planners_.end()) return Verdict::Wait;
-  if (it->second.participant == reference.participant) return Verdict::Serve;
+  const std::optional<std::string> bound = planners_.participant_of(reference.planner);
+  if (!bound) return Verdict::Wait;
+  if (*bound == reference.participant) return Verdict::Serve;
   // Another participant heartbeats the name: a forgery while it lives, maybe a restarted
   // planner (whose heartbeat is on its way) once it is dead.
-  return alive(it->second, now) ? Verdict::Refuse : Verdict::Wait;
+  return planners_.alive(reference.planner, now) ? Verdict::Refuse : Verdict::Wait;
 }
 
 std::string PlannerGate::describe(const Reference& reference) {

@@ -5,9 +5,8 @@
 // counterpart of mato-cen taking a worker's answer only from the worker's own participant.
 // Anyone else on an unsecured domain could otherwise keep the worker busy, or make it publish
 // an answer under its name for a real plan's key.
-//  * A planner's name is bound to the first participant that heartbeats it; while that one is
-//    alive (heard within 6 of its heartbeat periods, not stopping), a heartbeat naming it from
-//    another participant is refused. A dead planner's name may be taken by a new participant.
+//  * A planner's name belongs to the participant that heartbeats it (the planning services'
+//    binding rule, name_binding.hpp), dead after 6 of its heartbeat periods of silence.
 //  * A reference of a planner not heard yet (its heartbeat and its first reference may arrive
 //    in either order) is parked until the heartbeat binds it, at most `park_time`, at most
 //    `max_parked` at once; then it is served or refused.
@@ -15,7 +14,6 @@
 // Not thread-safe (the worker's DDS thread).
 #include <cstddef>
 #include <deque>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,12 +21,13 @@
 #include "mato/core/clock.hpp"
 #include "mato/dds/messages.hpp"
 #include "mato/dds/reader.hpp"
+#include "name_binding.hpp"
 
 namespace mato::wbd_service {
 
 class PlannerGate {
  public:
-  static constexpr std::size_t kMaxPlanners = 256;  // names kept; beyond it silent ones are forgotten
+  static constexpr std::size_t kMaxPlanners = 256;  // names kept at most (name_binding.hpp)
 
   struct Reference {
     dds::Received<mato_msg_CentroidalReference> sample;
@@ -40,7 +39,8 @@ class PlannerGate {
     std::vector<std::string> refused;  // one sentence each, for the log
   };
 
-  PlannerGate(std::size_t max_parked, Nanoseconds park_time) : max_parked_(max_parked), park_time_(park_time) {}
+  PlannerGate(std::size_t max_parked, Nanoseconds park_time)
+      : max_parked_(max_parked), park_time_(park_time), planners_({"PlannerStatus", "planner"}, kMaxPlanners) {}
 
   // A PlannerStatus from `participant`: nullopt when taken, else why it was refused.
   std::optional<std::string> heard(const mato_msg_PlannerStatus& status, const std::string& participant,
@@ -52,21 +52,13 @@ class PlannerGate {
   std::size_t parked() const { return parked_.size(); }
 
  private:
-  struct Planner {
-    std::string participant;
-    Nanoseconds last_heard = 0;
-    Nanoseconds lease = 0;
-    bool stopping = false;
-  };
   enum class Verdict { Serve, Wait, Refuse };
-  bool alive(const Planner& p, Nanoseconds now) const { return !p.stopping && now - p.last_heard <= p.lease; }
   Verdict judge(const Reference& reference, Nanoseconds now) const;
   static std::string describe(const Reference& reference);
-  void make_room(Nanoseconds now);
 
   std::size_t max_parked_;
   Nanoseconds park_time_;
-  std::map<std::string, Planner> planners_;
+  planning::NameBinding<> planners_;
   struct Parked {
     Reference reference;
     Nanoseconds since = 0;

@@ -10,3 +10,5 @@ mato_add_test(test_cen_quotas LABEL planning SOURCES test_quotas.cpp DEPS mato_c
 # Who may speak for a planner or a worker: names bound to their heartbeat's participant,
 # claims of planners not heard yet parked (pure logic).
 mato_add_test(test_cen_fleet_senders LABEL planning SOURCES test_fleet_senders.cpp DEPS mato_cen_service)
+# The planning services' rule binding a name to the participant that heartbeats it (pure logic).
+mato_add_test(test_planning_name_binding LABEL planning SOURCES test_name_binding.cpp DEPS mato_planning_service)

@@ -1,8 +1,9 @@
-// Who may speak for a planner of the fleet or a worker (planner_roster.hpp, parked_claims.hpp,
-// worker_roster.hpp): a name is bound to the participant that heartbeats it; heartbeats, claims
-// and whole-body answers naming it from another participant are refused while that one is
-// alive; claims of a planner not heard yet wait for its heartbeat, bounded in number and age.
-// Pure logic: no DDS.
+// Who may speak for a planner of the fleet or a worker, as mato-cen applies the binding rule
+// (tested itself in test_name_binding.cpp): claims count only from the participant bound to
+// their planner (planner_roster.hpp), this planner's own name only from its own participant;
+// claims of a planner not heard yet wait for its heartbeat, bounded in number and age
+// (parked_claims.hpp); whole-body answers count only from the worker's own participant, and a
+// forged heartbeat cannot stop or busy a worker (worker_roster.hpp). Pure logic: no DDS.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -33,49 +34,35 @@ mato_msg_PlannerStatus status(const std::string& planner, mato_msg_PlannerState 
   return s;
 }
 
-TEST(PlannerRoster, ANameBelongsToTheParticipantThatHeartbeatsIt) {
+TEST(PlannerRoster, ClaimsCountOnlyFromTheParticipantThatHeartbeatsThePlanner) {
   PlannerRoster roster("cen-a", kSelf, kTimeout);
   EXPECT_EQ(roster.claim_source("cen-b", kB), Source::Unbound);
   EXPECT_EQ(roster.heard(status("cen-b"), kB, 1), std::nullopt);
-  EXPECT_EQ(roster.participant_of("cen-b"), kB);
   EXPECT_EQ(roster.claim_source("cen-b", kB), Source::Verified);
   EXPECT_EQ(roster.claim_source("cen-b", kRogue), Source::Forged);
   EXPECT_EQ(roster.claim_source("cen-b", ""), Source::Forged);
-
-  // Another participant saying cen-b stops: refused, cen-b stays alive.
+  // A forged "cen-b stops" is refused in the binding's words.
   const auto why = roster.heard(status("cen-b", mato_msg_PLANNER_STOPPING), kRogue, 2);
   ASSERT_TRUE(why);
-  EXPECT_THAT(*why, HasSubstr("naming 'cen-b' from participant cccccccccccccccc..."));
   EXPECT_THAT(*why, HasSubstr("participant bbbbbbbbbbbbbbbb... heartbeats that planner"));
-  EXPECT_TRUE(roster.alive("cen-b", 3));
-  EXPECT_EQ(roster.participant_of("cen-b"), kB);
+  EXPECT_EQ(roster.others_alive(3), 1);
 }
 
-TEST(PlannerRoster, OnlyItsHeartbeatKeepsAPlannerAlive) {
+TEST(PlannerRoster, OnlyItsHeartbeatOrAVerifiedClaimKeepsAPlannerAlive) {
   PlannerRoster roster("cen-a", kSelf, kTimeout);
   roster.heard_from("cen-ghost", 1);  // a claim alone does not make a planner
   EXPECT_FALSE(roster.alive("cen-ghost", 2));
-  EXPECT_EQ(roster.others_alive(2), 0);
   EXPECT_EQ(*roster.dead("cen-ghost", 2), "was never heard");
 
-  ASSERT_EQ(roster.heard(status("cen-b"), kB, 0), std::nullopt);
+  mato_msg_PlannerStatus slow = status("cen-b");
+  slow.heartbeat_period_s = 10.0;  // the fleet's configured timeout counts, not the sender's period
+  ASSERT_EQ(roster.heard(slow, kB, 0), std::nullopt);
+  EXPECT_THAT(*roster.dead("cen-b", kTimeout + 1), HasSubstr("went silent: no heartbeat for 3.0 s, timeout 3.0 s"));
   roster.heard_from("cen-b", 2 * kTimeout);  // a verified claim refreshes it
   EXPECT_TRUE(roster.alive("cen-b", 2 * kTimeout + kTimeout / 2));
 }
 
-TEST(PlannerRoster, ADeadPlannersNameMayBeTakenByANewParticipant) {
-  PlannerRoster roster("cen-a", kSelf, kTimeout);
-  ASSERT_EQ(roster.heard(status("cen-b"), kB, 0), std::nullopt);
-  EXPECT_TRUE(roster.heard(status("cen-b"), kRogue, kTimeout));  // still alive: refused
-  // Restarted under the same name, after the old process went silent.
-  EXPECT_EQ(roster.heard(status("cen-b"), kRogue, kTimeout + 1), std::nullopt);
-  EXPECT_EQ(roster.participant_of("cen-b"), kRogue);
-  // Or at once once it said it stops.
-  ASSERT_EQ(roster.heard(status("cen-c", mato_msg_PLANNER_STOPPING), kB, 0), std::nullopt);
-  EXPECT_EQ(roster.heard(status("cen-c"), kSelf + "x", 1), std::nullopt);
-}
-
-TEST(PlannerRoster, ItsOwnNameFromElsewhereIsRefused) {
+TEST(PlannerRoster, ItsOwnNameIsItsOwnParticipantsForGood) {
   PlannerRoster roster("cen-a", kSelf, kTimeout);
   EXPECT_EQ(roster.heard(status("cen-a"), kSelf, 1), std::nullopt);  // its own heartbeat, looped back
   const auto why = roster.heard(status("cen-a"), kB, 1);
@@ -83,29 +70,9 @@ TEST(PlannerRoster, ItsOwnNameFromElsewhereIsRefused) {
   EXPECT_THAT(*why, HasSubstr("names this planner, 'cen-a': refused (give every mato-cen its own --planner)"));
   EXPECT_EQ(roster.claim_source("cen-a", kSelf), Source::Verified);
   EXPECT_EQ(roster.claim_source("cen-a", kB), Source::Forged);
+  EXPECT_TRUE(roster.alive("cen-a", 100 * kTimeout));
+  EXPECT_EQ(roster.dead("cen-a", 100 * kTimeout), std::nullopt);
   EXPECT_EQ(roster.others_alive(1), 0);
-}
-
-TEST(PlannerRoster, ASenderThatHasLeftIsNotBound) {
-  PlannerRoster roster("cen-a", kSelf, kTimeout);
-  const auto why = roster.heard(status("cen-b"), "", 1);
-  ASSERT_TRUE(why);
-  EXPECT_THAT(*why, HasSubstr("from a writer that has left"));
-  EXPECT_EQ(roster.claim_source("cen-b", kB), Source::Unbound);
-}
-
-TEST(PlannerRoster, ManyNamesAreBounded) {
-  PlannerRoster roster("cen-a", kSelf, kTimeout);
-  for (std::size_t i = 0; i < PlannerRoster::kMaxPlanners; ++i) {
-    const std::string n = std::to_string(i);  // (not "p" + n: GCC 12 warns a false -Wrestrict there)
-    ASSERT_EQ(roster.heard(status(std::string("p").append(n)), std::string(kB).append(n), 0), std::nullopt);
-  }
-  const auto full = roster.heard(status("one-more"), kRogue, 1);
-  ASSERT_TRUE(full);
-  EXPECT_THAT(*full, HasSubstr("256 planners are known already"));
-  // Once the others have been silent for ten timeouts they make room.
-  EXPECT_EQ(roster.heard(status("one-more"), kRogue, 10 * kTimeout + 1), std::nullopt);
-  EXPECT_TRUE(roster.alive("one-more", 10 * kTimeout + 2));
 }
 
 Claim owned(std::uint32_t attempt = 0) { return {attempt, mato_msg_CLAIM_OWNED, true, 0}; }
@@ -155,34 +122,31 @@ TEST(WorkerRoster, OnlyTheParticipantThatHeartbeatsAWorkerAnswersForIt) {
   ASSERT_EQ(roster.heard(worker("wbd-1"), kB, 1), std::nullopt);
   EXPECT_TRUE(roster.speaks_for("wbd-1", kB));
   EXPECT_FALSE(roster.speaks_for("wbd-1", kRogue));
-  EXPECT_FALSE(roster.speaks_for("wbd-1", ""));
 
-  // A forged "wbd-1 is stopping" is refused: the worker stays alive and idle.
+  // A forged "wbd-1 is stopping" or "busy" is refused: the worker stays alive and idle.
   const auto why = roster.heard(worker("wbd-1", mato_msg_WORKER_STOPPING), kRogue, 2);
   ASSERT_TRUE(why);
-  EXPECT_THAT(*why, HasSubstr("naming 'wbd-1' from participant cccccccccccccccc...: refused, participant "
-                              "bbbbbbbbbbbbbbbb... heartbeats that worker"));
+  EXPECT_THAT(*why, HasSubstr("a WorkerStatus naming 'wbd-1' from participant cccccccccccccccc...: refused, "
+                              "participant bbbbbbbbbbbbbbbb... heartbeats that worker"));
+  EXPECT_TRUE(roster.heard(worker("wbd-1", mato_msg_WORKER_BUSY), kRogue, 2));
   EXPECT_EQ(roster.dead("wbd-1", 3), std::nullopt);
   EXPECT_EQ(roster.pick("", 7, 3), "wbd-1");
-
-  // Once it went silent a new process may take the name (a restarted worker).
-  EXPECT_EQ(roster.heard(worker("wbd-1"), kRogue, kTimeout + 2), std::nullopt);
-  EXPECT_TRUE(roster.speaks_for("wbd-1", kRogue));
-  EXPECT_FALSE(roster.speaks_for("wbd-1", kB));
-  EXPECT_TRUE(roster.heard(worker("wbd-2"), "", 1)) << "a sender that has left is not bound";
 }
 
-TEST(WorkerRoster, ManyNamesAreBounded) {
+TEST(WorkerRoster, PicksAnAliveIdleWorkerAndSaysWhyNone) {
   WorkerRoster roster(kTimeout);
-  for (std::size_t i = 0; i < WorkerRoster::kMaxWorkers; ++i) {
-    const std::string n = std::to_string(i);
-    ASSERT_EQ(roster.heard(worker(std::string("w").append(n)), std::string(kB).append(n), 0), std::nullopt);
-  }
-  const auto full = roster.heard(worker("one-more"), kRogue, 1);
-  ASSERT_TRUE(full);
-  EXPECT_THAT(*full, HasSubstr("256 workers are known already"));
-  EXPECT_EQ(roster.heard(worker("one-more"), kRogue, 10 * kTimeout + 1), std::nullopt);
-  EXPECT_EQ(roster.alive_count(10 * kTimeout + 2), 1);
+  ASSERT_EQ(roster.heard(worker("wbd-1"), kB, 0), std::nullopt);
+  ASSERT_EQ(roster.heard(worker("wbd-2", mato_msg_WORKER_BUSY), kRogue, 0), std::nullopt);
+  EXPECT_EQ(roster.pick("wbd-2", 7, 1), "wbd-1") << "the preferred one is busy";
+  roster.mark_busy("wbd-1");
+  EXPECT_EQ(roster.pick("", 7, 1), std::nullopt);
+  EXPECT_EQ(roster.why_none_free(1), "all 2 mato-wbd workers alive are busy");
+  ASSERT_EQ(roster.heard(worker("wbd-1"), kB, 2), std::nullopt);  // its heartbeat says idle again
+  EXPECT_EQ(roster.pick("", 7, 2), "wbd-1");
+  ASSERT_EQ(roster.heard(worker("wbd-1", mato_msg_WORKER_STOPPING), kB, 3), std::nullopt);
+  EXPECT_EQ(roster.dead("wbd-1", 4), "mato-wbd worker 'wbd-1' stopped");
+  EXPECT_EQ(roster.dead("wbd-3", 4), "mato-wbd worker 'wbd-3' was never heard");
+  EXPECT_EQ(roster.alive_count(4), 1);
 }
 
 }  // namespace

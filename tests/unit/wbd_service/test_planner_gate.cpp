@@ -1,5 +1,6 @@
 // mato-wbd's planner gate by hand: a reference is served only from the participant that
-// heartbeats the planner it names; one of a planner not heard yet waits for the heartbeat.
+// heartbeats the planner it names (the binding rule, tested in test_name_binding.cpp); one of
+// a planner not heard yet, or of a dead planner's new participant, waits for the heartbeat.
 #include <gtest/gtest.h>
 
 #include "mato/dds/sample.hpp"
@@ -67,9 +68,12 @@ TEST(PlannerGate, ADeadPlannersNamePassesToANewParticipant) {
   EXPECT_TRUE(gate.offer(reference(1, "cen-a", "new"), 4 * kSecond).refused.empty());
   EXPECT_FALSE(gate.heard(heartbeat("cen-a"), "new", 4 * kSecond));
   EXPECT_EQ(gate.release(4 * kSecond).serve.size(), 1u);
+  // The lease is 6 of the planner's own heartbeat periods: within it, refused.
+  EXPECT_EQ(gate.offer(reference(2, "cen-a", "old"), 7 * kSecond).refused.size(), 1u);
+  EXPECT_TRUE(gate.offer(reference(3, "cen-a", "old"), 7 * kSecond + 1).refused.empty());
   // A stopping planner's name is free at once.
-  EXPECT_FALSE(gate.heard(heartbeat("cen-a", mato_msg_PLANNER_STOPPING), "new", 5 * kSecond));
-  EXPECT_FALSE(gate.heard(heartbeat("cen-a"), "newer", 5 * kSecond));
+  EXPECT_FALSE(gate.heard(heartbeat("cen-a", mato_msg_PLANNER_STOPPING), "new", 8 * kSecond));
+  EXPECT_FALSE(gate.heard(heartbeat("cen-a"), "newer", 8 * kSecond));
 }
 
 }  // namespace
