@@ -24,6 +24,9 @@ start_checks: {health: gateway, status_timeout: 0.5}   # s; 3 s by default with 
 # Every RobotState outside these is rejected before the controller (docs/safety.md); defaults:
 # state_bounds: {joint_position_margin: 0.5, joint_velocity_factor: 3.0, max_base_speed: 20.0,
 #                max_base_rate: 100.0, max_base_distance: 10000.0}   # rad, x limit, m/s, rad/s, m
+# Processes that may write mato/estop (an e-stop bridge, a dashboard); any other is named in
+# ControllerStatus.intruder (docs/safety.md, "Strangers on the domain").
+estop_writers: [mato]
 # dds: {domain_id: 0, profile: ../../deploy/dds/loopback.xml}
 control:
   controller: centroidal_mpc   # centroidal_mpc | convex_mpc | joint_pd

@@ -7,6 +7,7 @@
 #include "mato/control/orientation.hpp"
 #include "mato/model/urdf_loader.hpp"
 #include "state_directory.hpp"
+#include "watched_writers.hpp"
 
 namespace mato::mpc_service {
 
@@ -73,6 +74,7 @@ MpcService::MpcService(const ServiceConfig& config, dds::Participant& participan
       sim_status_reader_(participant, dds::topics::sim_status),
       command_writer_(participant, dds::topics::joint_command),
       status_writer_(participant, dds::topics::controller_status),
+      intruders_(participant, watched_writers(config)),
       start_conditions_(config_.health, config_.health_timeout, control::ExecutedPlans(executed_plans_path(config_))),
       supervisor_(robot_, control::make_controller(robot_, config_.control), config_.control.supervisor),
       contact_kinematics_(robot_),
@@ -312,12 +314,19 @@ void MpcService::publish_status() {
     if (rejection.size() >= sizeof(msg->state_rejection)) rejection.resize(sizeof(msg->state_rejection) - 1);
     dds::assign(msg->state_rejection, rejection, "ControllerStatus.state_rejection");
   }
+  msg->intruders = intruders_.count();
+  if (const std::optional<dds::Intruder> intruder = intruders_.latest()) {
+    std::string words = intruder->describe();
+    if (words.size() >= sizeof(msg->intruder)) words.resize(sizeof(msg->intruder) - 1);
+    dds::assign(msg->intruder, words, "ControllerStatus.intruder");
+  }
   std::string text = fmt::format("{} [qp {}; loop overruns {}, max work {:.0f} us]", s.status.message(),
                                  qp::to_string(s.status.qp_status), s.loop.overruns, 1e-3 * s.loop.max_work);
   {
     std::lock_guard lock(note_mutex_);
     if (!note_.empty() && monotonic_ns() - note_time_ < kNoteLifetime) text = note_ + "; " + text;
   }
+  if (msg->intruders > 0) text += fmt::format(" intruders={}", msg->intruders);
   if (text.size() > 255) text.resize(255);
   dds::assign(msg->message, text, "ControllerStatus.message");
   status_writer_.publish(msg);

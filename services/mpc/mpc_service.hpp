@@ -23,6 +23,7 @@
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/convert_execution.hpp"
 #include "mato/dds/dds.hpp"
+#include "mato/dds/intruder_watch.hpp"
 #include "mato/estimation/contact_estimator.hpp"
 #include "mato/estimation/leg_kinematics.hpp"
 #include "mato/estimation/state_estimator.hpp"
@@ -76,6 +77,7 @@ class MpcService {
   dds::Reader<mato_msg_SimStatus> sim_status_reader_;
   dds::Writer<mato_msg_JointCommand> command_writer_;
   dds::Writer<mato_msg_ControllerStatus> status_writer_;
+  dds::IntruderWatch intruders_;  // strangers writing plans, starts or e-stops, named in the status
   StartConditions start_conditions_;  // before supervisor_, which holds a pointer to it
   control::Supervisor supervisor_;
   estimation::LegKinematics contact_kinematics_;  // contact_source Estimated (DDS thread)

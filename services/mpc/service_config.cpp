@@ -27,7 +27,7 @@ const char* to_string(ContactSource source) {
 
 ServiceConfig load_service_config(const std::string& path, const std::string& robot_override) {
   const YamlNode root = YamlNode::load_file(path);
-  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing", "contact_estimator", "base_state", "estimator", "dds", "start_checks", "executed_plans_file", "state_bounds"});
+  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing", "contact_estimator", "base_state", "estimator", "dds", "start_checks", "executed_plans_file", "state_bounds", "estop_writers"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   std::string robot = robot_override;
   if (robot.empty()) {
@@ -116,6 +116,14 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
     const std::filesystem::path p = n->as<std::string>();
     if (p.empty()) n->fail_here("must name a file");
     c.executed_plans_file = (p.is_relative() ? dir / p : p).lexically_normal().string();
+  }
+  if (auto n = root.find("estop_writers")) {
+    if (!n->is_sequence()) n->fail_here("must be a list of process names ([mato])");
+    c.estop_writers.clear();
+    for (const YamlNode& e : n->elements()) {
+      c.estop_writers.push_back(e.as<std::string>());
+      if (c.estop_writers.back().empty()) e.fail_here("must name a process");
+    }
   }
   if (auto dds = root.find("dds")) c.dds = dds::DomainConfig::from_yaml(*dds, dir);
   validate(c);

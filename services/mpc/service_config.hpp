@@ -4,6 +4,7 @@
 // status rate and the DDS domain. The file overrides the defaults, the command line the file.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mato/control/config.hpp"
 #include "mato/estimation/contact_estimator.hpp"
@@ -60,6 +61,10 @@ struct ServiceConfig {
   std::string executed_plans_file;
   // Ranges every RobotState must be in before the controller sees it (YAML `state_bounds`).
   control::StateBounds state_bounds;
+  // The processes that may write mato/estop besides none (YAML `estop_writers`): any other is
+  // named as an intruder (watched_writers.hpp). An e-stop button's bridge or a dashboard that
+  // engages e-stops under its own process name belongs here.
+  std::vector<std::string> estop_writers{"mato"};
   dds::DomainConfig dds = dds::DomainConfig::from_environment();
 };
 

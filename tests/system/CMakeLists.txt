@@ -66,6 +66,12 @@ target_compile_definitions(test_system_gateway_intruders PRIVATE MATO_GATEWAY_EX
                                                                  MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")
 add_dependencies(test_system_gateway_intruders mato-gateway mato-mpc)
 set_property(TEST test_system_gateway_intruders APPEND PROPERTY LABELS gateway)
+# mato-mpc names strangers writing ExecutionRequest; the mato CLI is none (docs/safety.md).
+mato_add_system_test(mpc_system_intruders 152)
+target_compile_definitions(mpc_system_intruders PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>"
+                                                        MATO_CLI_EXE="$<TARGET_FILE:mato>")
+add_dependencies(mpc_system_intruders mato-mpc mato)
+set_property(TEST mpc_system_intruders APPEND PROPERTY LABELS control)
 # mato-mpc (docs/control.md): the test is the robot and the planner; it starts the binary.
 mato_add_system_test(mpc_system_service 61)
 target_compile_definitions(mpc_system_service PRIVATE MATO_MPC_EXECUTABLE="$<TARGET_FILE:mato-mpc>")

@@ -26,6 +26,8 @@ std::optional<std::string> validate(const mato_msg_ControllerStatus& msg) {
   v.count_in("start_refusals", msg.start_refusals, 0, kMaxStatusCount);
   v.count_in("states_rejected", msg.states_rejected, 0, kMaxStatusCount);
   v.terminated("state_rejection", msg.state_rejection);
+  v.count_in("intruders", msg.intruders, 0, kMaxStatusCount);
+  v.terminated("intruder", msg.intruder);
   return std::move(v).result();
 }
 

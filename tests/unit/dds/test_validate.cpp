@@ -230,6 +230,12 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   controller.overruns = 3;
   controller.plan_time_ns = kMaxStatusNs + 1;
   EXPECT_EQ(validate(controller), "ControllerStatus.plan_time_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
+  controller.plan_time_ns = 0;
+  controller.intruders = kMaxStatusCount + 1;
+  EXPECT_EQ(validate(controller), "ControllerStatus.intruders = 9007199254740993 is outside [0, 9007199254740992]");
+  controller.intruders = 1;
+  std::memset(controller.intruder, 'x', sizeof controller.intruder);
+  EXPECT_NE(validate(controller), std::nullopt) << "an unterminated intruder";
 
   auto gateway = zeroed<mato_msg_GatewayStatus>();
   EXPECT_EQ(validate(gateway), std::nullopt);
