@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <thread>
+#include <utility>
 
 #include "planner_test_support.hpp"
 
@@ -29,19 +30,28 @@ long resident_kb(pid_t pid) {
 // been answered.
 class Flooder {
  public:
-  explicit Flooder(const motion::MotionSpec& spec) : spec_(spec) { spec_.robot = "no_such_robot"; }
+  // `retire`: unregister each request once answered (a polite client); otherwise its instances
+  // stay registered in mato-cen's request reader while this writer lives.
+  Flooder(const motion::MotionSpec& spec, bool retire) : spec_(spec), retire_(retire) { spec_.robot = "no_such_robot"; }
 
   bool flood(std::uint64_t first, std::uint64_t count, double timeout_s) {
     for (std::uint64_t id = first; id < first + count; ++id) {
       dds::Sample<mato_msg_PlanRequest> msg = dds::to_msg(spec_, id);
       requests_.publish(msg);
     }
-    return statuses_.wait_all(first, count, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_FAILED; },
-                              timeout_s);
+    const bool answered = statuses_.wait_all(
+        first, count, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_FAILED; }, timeout_s);
+    for (std::uint64_t id = first; retire_ && id < first + count; ++id) {
+      mato_msg_PlanRequest key{};
+      key.plan_id = id;
+      requests_.unregister(key);
+    }
+    return answered;
   }
 
  private:
   motion::MotionSpec spec_;
+  bool retire_;
   StatusLog statuses_;
   dds::Participant participant_{dds::DomainConfig::from_environment()};
   dds::Writer<mato_msg_PlanRequest> requests_{participant_, dds::topics::plan_request};
@@ -69,18 +79,25 @@ std::size_t settled_late_joiner_entries(std::size_t wanted, double timeout_s) {
   return fewest;
 }
 
+// Resident memory of mato-cen after a first flood of 3,000 ids (it sets the high-water marks
+// of the heap and of Cyclone's caches) and after two more as large (kB).
+std::pair<long, long> memory_over_floods(Flooder& flooder, pid_t cen) {
+  std::pair<long, long> kb{-1, -1};
+  if (!flooder.flood(1, 3000, 300)) return kb;
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  kb.first = resident_kb(cen);
+  if (!flooder.flood(10'000, 3000, 300) || !flooder.flood(20'000, 3000, 300)) return {-1, -1};
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  kb.second = resident_kb(cen);
+  return kb;
+}
+
 TEST(PlannerFlood, FinishedPlansAreUnregisteredSoHistoryAndMemoryStayFlat) {
   auto cen = start_cen();
-  Flooder flooder(load(write_stand_motion("planner_flood_stand", 1)));
-  // The first flood sets the high-water marks of the heap and of Cyclone's caches; the next
-  // two, as large each, may only add what mato-cen keeps per id.
-  ASSERT_TRUE(flooder.flood(1, 3000, 300)) << "the first flood was not answered";
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  const long before_kb = resident_kb(cen->pid());
-  ASSERT_TRUE(flooder.flood(10'000, 3000, 300)) << "the second flood was not answered";
-  ASSERT_TRUE(flooder.flood(20'000, 3000, 300)) << "the third flood was not answered";
-  std::this_thread::sleep_for(std::chrono::seconds(2));
-  const long after_kb = resident_kb(cen->pid());
+  Flooder flooder(load(write_stand_motion("planner_flood_stand", 1)), false);
+
+  const auto [before_kb, after_kb] = memory_over_floods(flooder, cen->pid());
+  ASSERT_GE(before_kb, 0) << "a flood was not answered";
   const std::size_t entries = settled_late_joiner_entries(16, 20);
   std::printf("mato-cen resident memory %ld kB after 3000 refused ids, %ld kB after 6000 more (%+ld kB); "
               "a late status reader got %zu entries\n",
@@ -88,6 +105,21 @@ TEST(PlannerFlood, FinishedPlansAreUnregisteredSoHistoryAndMemoryStayFlat) {
   EXPECT_LE(entries, 16u) << "keep_plans (16) finished plans stay published, no more";
   // Measured: +3.3 to +7 MB with the instances unregistered, +21 MB (3.5 kB per id) without.
   EXPECT_LT(after_kb - before_kb, 10 * 1024) << "6000 refused ids grew mato-cen by " << after_kb - before_kb << " kB";
+}
+
+// Cyclone keeps a reader's instance per key while a writer that registered it lives, taken or
+// not. The same floods from a writer that unregisters each answered request, beside the live
+// flooder's figure above: measured +4.6 to +5.8 MB against +2.2 to +2.9 MB (three runs), so unregistering
+// does not make a flood cheaper (docs/planning.md, "Floods of ids").
+TEST(PlannerFlood, AFloodFromARetiringClientIsBoundedToo) {
+  auto cen = start_cen();
+  Flooder flooder(load(write_stand_motion("planner_flood_stand_retired", 1)), true);
+  const auto [before_kb, after_kb] = memory_over_floods(flooder, cen->pid());
+  ASSERT_GE(before_kb, 0) << "a flood was not answered";
+  std::printf("retiring client: mato-cen resident memory %ld kB after 3000 refused ids, %ld kB after 6000 more "
+              "(%+ld kB)\n",
+              before_kb, after_kb, after_kb - before_kb);
+  EXPECT_LT(after_kb - before_kb, 10 * 1024) << "6000 retired ids grew mato-cen by " << after_kb - before_kb << " kB";
 }
 
 }  // namespace
