@@ -32,11 +32,11 @@ mato_msg_ControllerMode to_msg_mode(control::Mode mode) {
 mato_msg_QpStatus to_msg_qp_status(qp::Status status, bool ran) {
   if (!ran) return mato_msg_QP_NOT_RUN;
   switch (status) {
-    case qp::Status::kSolved: return mato_msg_QP_SOLVED;
-    case qp::Status::kPrimalInfeasible: return mato_msg_QP_PRIMAL_INFEASIBLE;
-    case qp::Status::kDualInfeasible: return mato_msg_QP_DUAL_INFEASIBLE;
-    case qp::Status::kIterationLimit: return mato_msg_QP_ITERATION_LIMIT;
-    case qp::Status::kInvalidInput: return mato_msg_QP_INVALID_INPUT;
+    case qp::Status::Solved: return mato_msg_QP_SOLVED;
+    case qp::Status::PrimalInfeasible: return mato_msg_QP_PRIMAL_INFEASIBLE;
+    case qp::Status::DualInfeasible: return mato_msg_QP_DUAL_INFEASIBLE;
+    case qp::Status::IterationLimit: return mato_msg_QP_ITERATION_LIMIT;
+    case qp::Status::InvalidInput: return mato_msg_QP_INVALID_INPUT;
   }
   return mato_msg_QP_INVALID_INPUT;
 }

@@ -159,7 +159,7 @@ void BM_QpSolve(benchmark::State& state) {
   qp::solve(problems[0], qp::Settings{}, ws, result);
   long failures = 0;
   timed(state, [&](std::size_t i) {
-    if (qp::solve(problems[i % problems.size()], qp::Settings{}, result.active, ws, result) != qp::Status::kSolved) ++failures;
+    if (qp::solve(problems[i % problems.size()], qp::Settings{}, result.active, ws, result) != qp::Status::Solved) ++failures;
   });
   state.counters["failures"] = static_cast<double>(failures);
   state.counters["variables"] = n;
@@ -175,7 +175,7 @@ void mpc_step(benchmark::State& state, const std::vector<RobotState>& states, bo
     const std::size_t k = i % states.size();
     const RobotState& s = states[k];
     const double t = advance_clock ? 0.01 * static_cast<double>(k) : 0.5;
-    if (mpc.solve(f.plan, ReferenceClock::uniform(t), s.q, s.v) != qp::Status::kSolved) ++failures;
+    if (mpc.solve(f.plan, ReferenceClock::uniform(t), s.q, s.v) != qp::Status::Solved) ++failures;
     iterations += mpc.result().iterations;
     ++solves;
     const CentroidalInput u = mpc.first_input();

@@ -118,7 +118,7 @@ class SolveTimer {
   std::vector<double> times_;
 };
 
-enum class Warm { kCold, kShifted, kSame };
+enum class Warm { Cold, Shifted, Same };
 
 void run_mpc(benchmark::State& state, Warm warm) {
   const int horizon = static_cast<int>(state.range(0));
@@ -135,16 +135,16 @@ void run_mpc(benchmark::State& state, Warm warm) {
   for (auto _ : state) {
     const Problem& p = ticks[tick];
     timer.time([&] {
-      Status status = Status::kInvalidInput;
+      Status status = Status::InvalidInput;
       switch (warm) {
-        case Warm::kCold: status = solve(p, Settings{}, ws, result); break;
-        case Warm::kShifted:
+        case Warm::Cold: status = solve(p, Settings{}, ws, result); break;
+        case Warm::Shifted:
           shift_one_step(result.active, horizon, guess);
           status = solve(p, Settings{}, guess, ws, result);
           break;
-        case Warm::kSame: status = solve(p, Settings{}, result.active, ws, result); break;
+        case Warm::Same: status = solve(p, Settings{}, result.active, ws, result); break;
       }
-      failures += status != Status::kSolved;
+      failures += status != Status::Solved;
     });
     iterations += result.iterations;
     tick = (tick + 1) % ticks.size();
@@ -171,7 +171,7 @@ void run_dense(benchmark::State& state, bool warm) {
     timer.time([&] {
       const Status status = warm ? solve(pairs[k].next, Settings{}, first_active[k], ws, result)
                                  : solve(pairs[k].next, Settings{}, ws, result);
-      failures += status != Status::kSolved;
+      failures += status != Status::Solved;
     });
     iterations += result.iterations;
     k = (k + 1) % pairs.size();
@@ -180,9 +180,9 @@ void run_dense(benchmark::State& state, bool warm) {
   if (failures > 0) state.SkipWithError("a solve failed");
 }
 
-void BM_MpcCold(benchmark::State& state) { run_mpc(state, Warm::kCold); }
-void BM_MpcWarm(benchmark::State& state) { run_mpc(state, Warm::kShifted); }
-void BM_MpcWarmSame(benchmark::State& state) { run_mpc(state, Warm::kSame); }
+void BM_MpcCold(benchmark::State& state) { run_mpc(state, Warm::Cold); }
+void BM_MpcWarm(benchmark::State& state) { run_mpc(state, Warm::Shifted); }
+void BM_MpcWarmSame(benchmark::State& state) { run_mpc(state, Warm::Same); }
 void BM_DenseCold(benchmark::State& state) { run_dense(state, false); }
 void BM_DenseWarm(benchmark::State& state) { run_dense(state, true); }
 

@@ -166,7 +166,7 @@ void CentroidalMpc::set_constraints() {
 qp::Status CentroidalMpc::solve_built() {
   const qp::Status status = warm_ ? qp::solve(problem_, settings_.qp, result_.active, workspace_, result_)
                                   : qp::solve(problem_, settings_.qp, workspace_, result_);
-  warm_ = status == qp::Status::kSolved;
+  warm_ = status == qp::Status::Solved;
   return status;
 }
 

@@ -58,7 +58,7 @@ bool resolve(MpcSolves& s, const Mpc& mpc, double t, double period, bool force, 
     s.last_solve_time = to_seconds(monotonic_ns() - start);
     s.last_iterations = mpc.result().iterations;
     out.solved = true;
-    if (s.last_status == qp::Status::kSolved && keep()) {
+    if (s.last_status == qp::Status::Solved && keep()) {
       s.have_solution = true;
       s.solve_t = t;
     } else {

@@ -184,7 +184,7 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
   }
   const qp::Status status = warm_ ? qp::solve(problem_, settings_.qp, result_.active, workspace_, result_)
                                   : qp::solve(problem_, settings_.qp, workspace_, result_);
-  warm_ = status == qp::Status::kSolved;
+  warm_ = status == qp::Status::Solved;
   return status;
 }
 

@@ -186,7 +186,7 @@ void Supervisor::controller_tick(double now, double t, const RobotState& state) 
   status_.qp_status = output_.qp_status;
   if (output_.solved) {
     status_.qp_ran = true;
-    if (output_.qp_status != qp::Status::kSolved) ++status_.qp_failures;
+    if (output_.qp_status != qp::Status::Solved) ++status_.qp_failures;
   }
   if (!output_.ok || !output_.command.all_finite()) {
     fault(now, output_.ok ? "the controller's command is not finite" : output_.problem, true);

@@ -13,10 +13,10 @@ void active_set_at(const Problem& problem, const VecX& x, double tolerance, Acti
          "qp::active_set_at: the active set is sized for {} rows and {} variables, the problem has "
          "{} and {}", out.rows.size(), out.vars.size(), m, n);
   const auto side = [tolerance](double value, double lower, double upper, double scale) {
-    if (lower == upper) return Side::kEquality;
-    if (std::isfinite(lower) && value - lower <= tolerance * scale) return Side::kLower;
-    if (std::isfinite(upper) && upper - value <= tolerance * scale) return Side::kUpper;
-    return Side::kInactive;
+    if (lower == upper) return Side::Equality;
+    if (std::isfinite(lower) && value - lower <= tolerance * scale) return Side::Lower;
+    if (std::isfinite(upper) && upper - value <= tolerance * scale) return Side::Upper;
+    return Side::Inactive;
   };
   for (int i = 0; i < m; ++i) {
     const double norm = problem.C.row(i).norm();

@@ -139,8 +139,8 @@ int DualActiveSet::add_guess(const ActiveSet& guess) {
   int accepted = 0;
   const auto try_add = [&](int id, Side side, double lower, double upper) {
     if (ws_.state[id] != kInactive || lower == upper) return;
-    if (side == Side::kLower && std::isfinite(lower)) accepted += add_to_factorization(id, +1, false);
-    if (side == Side::kUpper && std::isfinite(upper)) accepted += add_to_factorization(id, -1, false);
+    if (side == Side::Lower && std::isfinite(lower)) accepted += add_to_factorization(id, +1, false);
+    if (side == Side::Upper && std::isfinite(upper)) accepted += add_to_factorization(id, -1, false);
   };
   // Bounds first: their transformed normals are the cheapest to compute.
   for (int j = 0; j < ws_.n; ++j) try_add(ws_.m + j, guess.vars[j], problem_.x_min[j], problem_.x_max[j]);
@@ -274,7 +274,7 @@ IterationOutcome DualActiveSet::enter(Candidate p, int& iterations, int max_iter
   const double length = transform_normal(p.id, p.sign);
   double multiplier = 0.0;  // of the entering constraint, grows with every step
   for (;;) {
-    if (iterations >= max_iterations) return IterationOutcome::kIterationLimit;
+    if (iterations >= max_iterations) return IterationOutcome::IterationLimit;
     ++iterations;
     const int q = ws_.num_active;
     const double rho = project_out_active(ws_, ws_.transformed, ws_.coefficients, ws_.projected);
@@ -299,7 +299,7 @@ IterationOutcome DualActiveSet::enter(Candidate p, int& iterations, int max_iter
       // The primal cannot move along the active constraints toward p.
       if (blocking < 0) {
         blocked_ = p;
-        return IterationOutcome::kInfeasible;
+        return IterationOutcome::Infeasible;
       }
       ws_.active_mult.head(q) -= dual_limit * ws_.dual_step.head(q);
       multiplier += dual_limit;
@@ -318,7 +318,7 @@ IterationOutcome DualActiveSet::enter(Candidate p, int& iterations, int max_iter
       append_active(ws_, rho, p.id, p.sign, equality, reduced_rhs(p.id, p.sign), multiplier);
       ws_.state[p.id] = equality ? kEqualityActive : static_cast<std::int8_t>(p.sign);
       check_invariants("enter");
-      return IterationOutcome::kOptimal;
+      return IterationOutcome::Optimal;
     }
     move(dual_limit);
     multiplier += dual_limit;
@@ -330,9 +330,9 @@ IterationOutcome DualActiveSet::iterate(int& iterations, int max_iterations) {
   for (;;) {
     refresh_row_values();
     const Candidate p = most_violated();
-    if (p.id < 0) return IterationOutcome::kOptimal;
+    if (p.id < 0) return IterationOutcome::Optimal;
     const IterationOutcome outcome = enter(p, iterations, max_iterations);
-    if (outcome != IterationOutcome::kOptimal) return outcome;
+    if (outcome != IterationOutcome::Optimal) return outcome;
   }
 }
 
@@ -362,17 +362,17 @@ void DualActiveSet::full_multipliers(Result& result) const {
   }
   for (int i = 0; i < ws_.m; ++i) {
     const std::int8_t s = ws_.state[i];
-    result.active.rows[i] = problem_.l[i] == problem_.u[i] ? Side::kEquality
-                            : s == 1                       ? Side::kLower
-                            : s == -1                      ? Side::kUpper
-                                                           : Side::kInactive;
+    result.active.rows[i] = problem_.l[i] == problem_.u[i] ? Side::Equality
+                            : s == 1                       ? Side::Lower
+                            : s == -1                      ? Side::Upper
+                                                           : Side::Inactive;
   }
   for (int j = 0; j < ws_.n; ++j) {
     const std::int8_t s = ws_.state[ws_.m + j];
-    result.active.vars[j] = ws_.reduced_of[j] < 0 ? Side::kEquality
-                            : s == 1              ? Side::kLower
-                            : s == -1             ? Side::kUpper
-                                                  : Side::kInactive;
+    result.active.vars[j] = ws_.reduced_of[j] < 0 ? Side::Equality
+                            : s == 1              ? Side::Lower
+                            : s == -1             ? Side::Upper
+                                                  : Side::Inactive;
   }
 }
 

@@ -20,7 +20,7 @@
 
 namespace mato::qp::detail {
 
-enum class IterationOutcome { kOptimal, kInfeasible, kIterationLimit };
+enum class IterationOutcome { Optimal, Infeasible, IterationLimit };
 
 class DualActiveSet {
  public:
@@ -65,7 +65,7 @@ class DualActiveSet {
   bool add_to_factorization(int id, int sign, bool equality);
   void refresh_row_values();
   Candidate most_violated() const;
-  // Steps until p is active (kOptimal), the problem is proven infeasible, or the limit is hit.
+  // Steps until p is active (Optimal), the problem is proven infeasible, or the limit is hit.
   IterationOutcome enter(Candidate p, int& iterations, int max_iterations);
   void drop(int k);
   void move(double step);  // x += step * primal_step, active multipliers -= step * dual_step

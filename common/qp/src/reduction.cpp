@@ -100,7 +100,7 @@ HessianFactorization factorize_reduced_hessian(const Problem& problem, const Set
   ws.delta = 0.0;
   const double max_diagonal = gather_hessian(problem, 0.0, ws);
   for (int b = 0; b < nf; ++b)
-    if (ws.L(b, b) < 0.0) return {HessianOutcome::kNotConvex, ws.free_vars[b]};
+    if (ws.L(b, b) < 0.0) return {HessianOutcome::NotConvex, ws.free_vars[b]};
 
   auto factor = ws.L.topLeftCorner(nf, nf);
   if (cholesky_in_place(factor, settings.pivot_tolerance * max_diagonal) < 0) return {};
@@ -110,8 +110,8 @@ HessianFactorization factorize_reduced_hessian(const Problem& problem, const Set
   ws.delta = settings.regularization * std::max(max_diagonal, 1.0);
   gather_hessian(problem, ws.delta, ws);
   const int failed = cholesky_in_place(factor, 0.5 * ws.delta);
-  if (failed >= 0) return {HessianOutcome::kNotConvex, ws.free_vars[failed]};
-  return {HessianOutcome::kRegularized, -1};
+  if (failed >= 0) return {HessianOutcome::NotConvex, ws.free_vars[failed]};
+  return {HessianOutcome::Regularized, -1};
 }
 
 }  // namespace mato::qp::detail

@@ -23,15 +23,15 @@ inline double row_times(const Problem& problem, const Workspace& ws, int i, cons
 // ws.row_value = C ws.x, densely or over the row spans.
 void compute_row_values(const Problem& problem, Workspace& ws);
 
-enum class HessianOutcome { kDefinite, kRegularized, kNotConvex };
+enum class HessianOutcome { Definite, Regularized, NotConvex };
 
 struct HessianFactorization {
-  HessianOutcome outcome = HessianOutcome::kDefinite;
-  int variable = -1;  // where the Cholesky broke down (kNotConvex)
+  HessianOutcome outcome = HessianOutcome::Definite;
+  int variable = -1;  // where the Cholesky broke down (NotConvex)
 };
 
 // ws.L = chol(P_ff) when the pivots stay above settings.pivot_tolerance * max diag, else
-// chol(P_ff + delta I) with ws.delta = settings.regularization * max(max diag, 1); kNotConvex
+// chol(P_ff + delta I) with ws.delta = settings.regularization * max(max diag, 1); NotConvex
 // when even that fails (P has an eigenvalue below about -delta).
 HessianFactorization factorize_reduced_hessian(const Problem& problem, const Settings& settings,
                                                Workspace& ws);

@@ -7,17 +7,17 @@
 namespace mato::qp {
 
 void ActiveSet::resize(int num_variables, int num_constraints) {
-  rows.assign(static_cast<std::size_t>(num_constraints), Side::kInactive);
-  vars.assign(static_cast<std::size_t>(num_variables), Side::kInactive);
+  rows.assign(static_cast<std::size_t>(num_constraints), Side::Inactive);
+  vars.assign(static_cast<std::size_t>(num_variables), Side::Inactive);
 }
 
 void ActiveSet::clear() {
-  std::fill(rows.begin(), rows.end(), Side::kInactive);
-  std::fill(vars.begin(), vars.end(), Side::kInactive);
+  std::fill(rows.begin(), rows.end(), Side::Inactive);
+  std::fill(vars.begin(), vars.end(), Side::Inactive);
 }
 
 int ActiveSet::count() const {
-  const auto active = [](Side s) { return s != Side::kInactive; };
+  const auto active = [](Side s) { return s != Side::Inactive; };
   return static_cast<int>(std::count_if(rows.begin(), rows.end(), active) +
                           std::count_if(vars.begin(), vars.end(), active));
 }
@@ -33,11 +33,11 @@ void Result::resize(int num_variables, int num_constraints) {
 
 const char* to_string(Status status) {
   switch (status) {
-    case Status::kSolved: return "solved";
-    case Status::kPrimalInfeasible: return "primal infeasible";
-    case Status::kDualInfeasible: return "dual infeasible (unbounded)";
-    case Status::kIterationLimit: return "iteration limit";
-    case Status::kInvalidInput: return "invalid input";
+    case Status::Solved: return "solved";
+    case Status::PrimalInfeasible: return "primal infeasible";
+    case Status::DualInfeasible: return "dual infeasible (unbounded)";
+    case Status::IterationLimit: return "iteration limit";
+    case Status::InvalidInput: return "invalid input";
   }
   return "unknown status";
 }
@@ -53,16 +53,16 @@ std::string element(const InputIssue& issue) {
 std::string explain(const InputIssue& issue) {
   using Kind = InputIssue::Kind;
   switch (issue.kind) {
-    case Kind::kNone: return "no issue recorded";
-    case Kind::kSize: return fmt::format("{} has the wrong size", element(issue));
-    case Kind::kNotFinite: return fmt::format("{} is not finite", element(issue));
-    case Kind::kEmptyInterval:
+    case Kind::None: return "no issue recorded";
+    case Kind::Size: return fmt::format("{} has the wrong size", element(issue));
+    case Kind::NotFinite: return fmt::format("{} is not finite", element(issue));
+    case Kind::EmptyInterval:
       return fmt::format("{} is an empty interval (lower bound above upper bound)", element(issue));
-    case Kind::kNotSymmetric: return fmt::format("{} differs from its transpose element", element(issue));
-    case Kind::kNotConvex:
+    case Kind::NotSymmetric: return fmt::format("{} differs from its transpose element", element(issue));
+    case Kind::NotConvex:
       return fmt::format("P is not positive semidefinite (Cholesky breaks down at variable {})",
                          issue.row);
-    case Kind::kBadSetting: return fmt::format("{} is out of range", issue.field);
+    case Kind::BadSetting: return fmt::format("{} is out of range", issue.field);
   }
   return "unknown issue";
 }
@@ -71,8 +71,8 @@ std::string explain(const InputIssue& issue) {
 
 std::string describe(const Result& result) {
   switch (result.status) {
-    case Status::kInvalidInput: return "invalid input: " + explain(result.issue);
-    case Status::kSolved:
+    case Status::InvalidInput: return "invalid input: " + explain(result.issue);
+    case Status::Solved:
       return fmt::format("solved in {} iterations, objective {:.9g}{}", result.iterations,
                          result.objective,
                          result.regularization > 0.0

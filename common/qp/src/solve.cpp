@@ -16,7 +16,7 @@ using detail::HessianOutcome;
 using detail::IterationOutcome;
 
 Status invalid(Result& result, InputIssue issue) {
-  result.status = Status::kInvalidInput;
+  result.status = Status::InvalidInput;
   result.issue = issue;
   result.objective = std::numeric_limits<double>::quiet_NaN();
   return result.status;
@@ -51,18 +51,18 @@ bool is_unbounded_direction(const Problem& problem, const Settings& settings, Wo
 
 Status finish(DualActiveSet& engine, IterationOutcome outcome, Result& result) {
   switch (outcome) {
-    case IterationOutcome::kOptimal:
+    case IterationOutcome::Optimal:
       engine.write_solution(result);
-      result.status = Status::kSolved;
+      result.status = Status::Solved;
       break;
-    case IterationOutcome::kInfeasible:
+    case IterationOutcome::Infeasible:
       engine.write_infeasibility_certificate(result);
-      result.status = Status::kPrimalInfeasible;
+      result.status = Status::PrimalInfeasible;
       break;
-    case IterationOutcome::kIterationLimit:
+    case IterationOutcome::IterationLimit:
       engine.write_solution(result);
       result.objective = std::numeric_limits<double>::quiet_NaN();
-      result.status = Status::kIterationLimit;
+      result.status = Status::IterationLimit;
       break;
   }
   return result.status;
@@ -80,13 +80,13 @@ Status solve_proximal(const Problem& problem, const Settings& settings, Workspac
     ws.c.head(nf) = ws.c_base.head(nf) - ws.delta * ws.x_previous.head(nf);
     engine.restart();
     IterationOutcome outcome = engine.iterate(result.iterations, max_iterations);
-    if (outcome == IterationOutcome::kOptimal) {
+    if (outcome == IterationOutcome::Optimal) {
       // With H + delta I nearly singular, x = L^-T (Q t - g) cancels large terms (g ~ c /
       // sqrt(delta)); refinement recovers the digits so that the proximal steps can converge.
       engine.refine();
       outcome = engine.iterate(result.iterations, max_iterations);
     }
-    if (outcome != IterationOutcome::kOptimal) return finish(engine, outcome, result);
+    if (outcome != IterationOutcome::Optimal) return finish(engine, outcome, result);
     ws.scratch.head(nf) = ws.x_reduced.head(nf) - ws.x_previous.head(nf);
     const double change = ws.scratch.head(nf).lpNorm<Eigen::Infinity>();
     const double size = nf > 0 ? ws.x_reduced.head(nf).lpNorm<Eigen::Infinity>() : 0.0;
@@ -99,14 +99,14 @@ Status solve_proximal(const Problem& problem, const Settings& settings, Workspac
       result.y.setZero();
       result.z.setZero();
       result.objective = -std::numeric_limits<double>::infinity();
-      result.status = Status::kDualInfeasible;
+      result.status = Status::DualInfeasible;
       return result.status;
     }
     ws.x_previous.head(nf) = ws.x_reduced.head(nf);
   }
   engine.write_solution(result);
   result.objective = std::numeric_limits<double>::quiet_NaN();
-  result.status = Status::kIterationLimit;
+  result.status = Status::IterationLimit;
   return result.status;
 }
 
@@ -120,11 +120,11 @@ Status solve_impl(const Problem& problem, const Settings& settings, const Active
   result.issue = {};
 
   if (InputIssue issue = detail::validate(problem, settings, ws.n, ws.m);
-      issue.kind != InputIssue::Kind::kNone)
+      issue.kind != InputIssue::Kind::None)
     return invalid(result, issue);
   if (guess != nullptr) {
     if (static_cast<int>(guess->rows.size()) != ws.m || static_cast<int>(guess->vars.size()) != ws.n)
-      return invalid(result, {InputIssue::Kind::kSize, "guess", -1, -1});
+      return invalid(result, {InputIssue::Kind::Size, "guess", -1, -1});
     // Copied first: the caller may pass result.active, which the solve overwrites.
     std::copy(guess->rows.begin(), guess->rows.end(), ws.guess.rows.begin());
     std::copy(guess->vars.begin(), guess->vars.end(), ws.guess.vars.begin());
@@ -134,26 +134,26 @@ Status solve_impl(const Problem& problem, const Settings& settings, const Active
 
   detail::eliminate_fixed_variables(problem, ws);
   const detail::HessianFactorization hessian = detail::factorize_reduced_hessian(problem, settings, ws);
-  if (hessian.outcome == HessianOutcome::kNotConvex)
-    return invalid(result, {InputIssue::Kind::kNotConvex, "P", hessian.variable, -1});
+  if (hessian.outcome == HessianOutcome::NotConvex)
+    return invalid(result, {InputIssue::Kind::NotConvex, "P", hessian.variable, -1});
   result.regularization = ws.delta;
 
   DualActiveSet engine(problem, settings, ws);
   engine.reset();
   if (const int row = engine.violated_constant_row(); row >= 0) {
     engine.write_constant_row_certificate(row, result);
-    result.status = Status::kPrimalInfeasible;
+    result.status = Status::PrimalInfeasible;
     return result.status;
   }
   engine.add_equalities();
   if (guess != nullptr) result.warm_start_accepted = engine.add_guess(ws.guess);
 
-  if (hessian.outcome == HessianOutcome::kRegularized)
+  if (hessian.outcome == HessianOutcome::Regularized)
     return solve_proximal(problem, settings, ws, engine, max_iterations, result);
   ws.c.head(ws.num_free) = ws.c_base.head(ws.num_free);
   engine.restart();
   IterationOutcome outcome = engine.iterate(result.iterations, max_iterations);
-  if (outcome == IterationOutcome::kOptimal) {
+  if (outcome == IterationOutcome::Optimal) {
     // The steps accumulate rounding in x and the multipliers; one step of iterative
     // refinement against the original data removes it (should that expose a violation, the
     // iteration resumes from there).

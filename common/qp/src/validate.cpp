@@ -15,29 +15,29 @@ InputIssue issue(Kind kind, const char* field, int row = -1, int col = -1) {
 
 InputIssue check_settings(const Settings& s) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (s.max_iterations < 0) return issue(Kind::kBadSetting, "settings.max_iterations");
-  if (!positive(s.feasibility_tolerance)) return issue(Kind::kBadSetting, "settings.feasibility_tolerance");
+  if (s.max_iterations < 0) return issue(Kind::BadSetting, "settings.max_iterations");
+  if (!positive(s.feasibility_tolerance)) return issue(Kind::BadSetting, "settings.feasibility_tolerance");
   if (!positive(s.dependency_tolerance) || s.dependency_tolerance >= 1.0)
-    return issue(Kind::kBadSetting, "settings.dependency_tolerance");
+    return issue(Kind::BadSetting, "settings.dependency_tolerance");
   if (!(std::isfinite(s.symmetry_tolerance) && s.symmetry_tolerance >= 0.0))
-    return issue(Kind::kBadSetting, "settings.symmetry_tolerance");
-  if (!positive(s.pivot_tolerance)) return issue(Kind::kBadSetting, "settings.pivot_tolerance");
-  if (!positive(s.regularization)) return issue(Kind::kBadSetting, "settings.regularization");
-  if (s.max_proximal_iterations < 1) return issue(Kind::kBadSetting, "settings.max_proximal_iterations");
-  if (!positive(s.proximal_tolerance)) return issue(Kind::kBadSetting, "settings.proximal_tolerance");
+    return issue(Kind::BadSetting, "settings.symmetry_tolerance");
+  if (!positive(s.pivot_tolerance)) return issue(Kind::BadSetting, "settings.pivot_tolerance");
+  if (!positive(s.regularization)) return issue(Kind::BadSetting, "settings.regularization");
+  if (s.max_proximal_iterations < 1) return issue(Kind::BadSetting, "settings.max_proximal_iterations");
+  if (!positive(s.proximal_tolerance)) return issue(Kind::BadSetting, "settings.proximal_tolerance");
   if (!positive(s.unboundedness_tolerance))
-    return issue(Kind::kBadSetting, "settings.unboundedness_tolerance");
+    return issue(Kind::BadSetting, "settings.unboundedness_tolerance");
   return {};
 }
 
 InputIssue check_sizes(const Problem& p, int n, int m) {
-  if (p.P.rows() != n || p.P.cols() != n) return issue(Kind::kSize, "P");
-  if (p.q.size() != n) return issue(Kind::kSize, "q");
-  if (p.C.rows() != m || (p.C.cols() != n && m > 0)) return issue(Kind::kSize, "C");
-  if (p.l.size() != m) return issue(Kind::kSize, "l");
-  if (p.u.size() != m) return issue(Kind::kSize, "u");
-  if (p.x_min.size() != n) return issue(Kind::kSize, "x_min");
-  if (p.x_max.size() != n) return issue(Kind::kSize, "x_max");
+  if (p.P.rows() != n || p.P.cols() != n) return issue(Kind::Size, "P");
+  if (p.q.size() != n) return issue(Kind::Size, "q");
+  if (p.C.rows() != m || (p.C.cols() != n && m > 0)) return issue(Kind::Size, "C");
+  if (p.l.size() != m) return issue(Kind::Size, "l");
+  if (p.u.size() != m) return issue(Kind::Size, "u");
+  if (p.x_min.size() != n) return issue(Kind::Size, "x_min");
+  if (p.x_max.size() != n) return issue(Kind::Size, "x_max");
   return {};
 }
 
@@ -53,14 +53,14 @@ InputIssue check_finite(const MatX& a, const char* field) {
   if (all_finite(a)) return {};
   for (Eigen::Index j = 0; j < a.cols(); ++j)
     for (Eigen::Index i = 0; i < a.rows(); ++i)
-      if (!std::isfinite(a(i, j))) return issue(Kind::kNotFinite, field, int(i), int(j));
+      if (!std::isfinite(a(i, j))) return issue(Kind::NotFinite, field, int(i), int(j));
   return {};
 }
 
 InputIssue check_finite(const VecX& v, const char* field) {
   if (all_finite(v)) return {};
   for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) return issue(Kind::kNotFinite, field, int(i));
+    if (!std::isfinite(v[i])) return issue(Kind::NotFinite, field, int(i));
   return {};
 }
 
@@ -70,11 +70,11 @@ InputIssue check_interval(const VecX& lower, const VecX& upper, const char* lowe
                           const char* upper_name) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < lower.size(); ++i) {
-    if (std::isnan(lower[i])) return issue(Kind::kNotFinite, lower_name, int(i));
-    if (std::isnan(upper[i])) return issue(Kind::kNotFinite, upper_name, int(i));
-    if (lower[i] == kInf) return issue(Kind::kEmptyInterval, lower_name, int(i));
-    if (upper[i] == -kInf) return issue(Kind::kEmptyInterval, upper_name, int(i));
-    if (lower[i] > upper[i]) return issue(Kind::kEmptyInterval, lower_name, int(i));
+    if (std::isnan(lower[i])) return issue(Kind::NotFinite, lower_name, int(i));
+    if (std::isnan(upper[i])) return issue(Kind::NotFinite, upper_name, int(i));
+    if (lower[i] == kInf) return issue(Kind::EmptyInterval, lower_name, int(i));
+    if (upper[i] == -kInf) return issue(Kind::EmptyInterval, upper_name, int(i));
+    if (lower[i] > upper[i]) return issue(Kind::EmptyInterval, lower_name, int(i));
   }
   return {};
 }
@@ -85,7 +85,7 @@ InputIssue check_hessian(const MatX& P, double tolerance) {
   const Eigen::Index n = P.rows();
   double scale = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    if (!std::isfinite(P(j, j))) return issue(Kind::kNotFinite, "P", int(j), int(j));
+    if (!std::isfinite(P(j, j))) return issue(Kind::NotFinite, "P", int(j), int(j));
     scale = std::max(scale, std::abs(P(j, j)));
   }
   const double allowed = tolerance * scale;
@@ -97,9 +97,9 @@ InputIssue check_hessian(const MatX& P, double tolerance) {
         for (Eigen::Index i = std::max(i0, j + 1); i < std::min(i0 + kTile, n); ++i) {
           const double lower = P(i, j), upper = P(j, i);
           if (std::abs(lower - upper) <= allowed) continue;  // false for NaN and infinities too
-          if (!std::isfinite(lower)) return issue(Kind::kNotFinite, "P", int(i), int(j));
-          if (!std::isfinite(upper)) return issue(Kind::kNotFinite, "P", int(j), int(i));
-          return issue(Kind::kNotSymmetric, "P", int(i), int(j));
+          if (!std::isfinite(lower)) return issue(Kind::NotFinite, "P", int(i), int(j));
+          if (!std::isfinite(upper)) return issue(Kind::NotFinite, "P", int(j), int(i));
+          return issue(Kind::NotSymmetric, "P", int(i), int(j));
         }
       }
     }
@@ -113,7 +113,7 @@ InputIssue validate(const Problem& problem, const Settings& settings, int n, int
   InputIssue found;
   const auto failed = [&found](InputIssue candidate) {
     found = candidate;
-    return found.kind != Kind::kNone;
+    return found.kind != Kind::None;
   };
   if (failed(check_settings(settings)) || failed(check_sizes(problem, n, m)) ||
       failed(check_hessian(problem.P, settings.symmetry_tolerance)) ||

@@ -7,7 +7,7 @@
 
 namespace mato::qp::detail {
 
-// The first problem found, or an issue of kind kNone.
+// The first problem found, or an issue of kind None.
 InputIssue validate(const Problem& problem, const Settings& settings, int n, int m);
 
 }  // namespace mato::qp::detail

@@ -92,7 +92,7 @@ TEST(Baselines, ConvexMpcBalancesGravityOnAStandingState) {
     s.mass = mass;
     s.alpha = 1e-9;
     ConvexMpc mpc(robot.model, robot.foot_frames, s);
-    ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()), qp::Status::kSolved);
+    ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()), qp::Status::Solved);
     ReferencePoint ref;
     plan.sample(0.1, ref);
     // The first step (the one applied); later ones matter less and less to the cost.
@@ -111,7 +111,7 @@ TEST(Baselines, ConvexMpcBalancesGravityOnAStandingState) {
   // With the original alpha = 4e-5 the forces shrink along the horizon (the last ones barely
   // move the predicted states), so the first step asks for more than the weight.
   ConvexMpc original(robot.model, robot.foot_frames, ConvexMpcSettings{});
-  ASSERT_EQ(original.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()), qp::Status::kSolved);
+  ASSERT_EQ(original.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()), qp::Status::Solved);
   EXPECT_GT(original.first_forces().row(2).sum(), 9.0 * 9.81);
 }
 

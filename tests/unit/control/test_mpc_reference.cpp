@@ -17,7 +17,7 @@ using namespace layout;
 
 void expect_reference_inputs(CentroidalMpc& mpc, const Plan& plan, double t, const ConfigVector& q,
                              const VelocityVector& v, double tolerance) {
-  ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(t), q, v), qp::Status::kSolved);
+  ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(t), q, v), qp::Status::Solved);
   for (int i = 0; i < mpc.horizon(); ++i) {
     const CentroidalInput& ur = mpc.input_reference()[static_cast<std::size_t>(i)];
     const CentroidalInput u = mpc.solution().segment<kInputSize>(kInputSize * i);

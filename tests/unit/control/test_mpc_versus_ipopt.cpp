@@ -261,7 +261,7 @@ TEST_P(MpcVersusIpopt, SameInputs) {
   for (int i = 0; i < v.size(); ++i) v[i] = 0.5 * u(rng);
 
   const double t = 0.01;
-  ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(t), q, v), qp::Status::kSolved);
+  ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(t), q, v), qp::Status::Solved);
   EXPECT_GT(mpc.result().active.count(), 0) << "the case should have active inequalities";
 
   const SparseMpc sparse = sparse_problem(s, plan, t, q, v);

@@ -336,7 +336,7 @@ TEST(Supervisor, FailingQpFallsBackThenAbortsThePlan) {
   f.run(0.02);
   EXPECT_EQ(f.mode(), Mode::Fault) << f.message();
   EXPECT_THAT(f.message(), HasSubstr("QP"));
-  EXPECT_NE(f.supervisor->status().qp_status, qp::Status::kSolved);
+  EXPECT_NE(f.supervisor->status().qp_status, qp::Status::Solved);
   EXPECT_GE(f.supervisor->status().qp_failures, 1u);
   EXPECT_TRUE(f.supervisor->status().qp_ran);
   f.run(0.1);

@@ -136,9 +136,9 @@ IpoptOutcome solve_with_ipopt(const Problem& problem, double tolerance) {
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   outcome.return_code = static_cast<int>(status);
   const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  outcome.verdict = solved ? IpoptOutcome::Verdict::kSolved
-                    : status == Ipopt::Infeasible_Problem_Detected ? IpoptOutcome::Verdict::kInfeasible
-                                                                   : IpoptOutcome::Verdict::kOther;
+  outcome.verdict = solved ? IpoptOutcome::Verdict::Solved
+                    : status == Ipopt::Infeasible_Problem_Detected ? IpoptOutcome::Verdict::Infeasible
+                                                                   : IpoptOutcome::Verdict::Other;
   return outcome;
 }
 

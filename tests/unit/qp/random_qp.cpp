@@ -90,7 +90,7 @@ Problem random_feasible_qp(Rng& rng, const RandomQpShape& shape, VecX* feasible_
 
 Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction contradiction) {
   RandomQpShape s = shape;
-  if (contradiction == Contradiction::kEmptyConstantRow) s.fixed_fraction = std::max(s.fixed_fraction, 0.2);
+  if (contradiction == Contradiction::EmptyConstantRow) s.fixed_fraction = std::max(s.fixed_fraction, 0.2);
   VecX x0;
   Problem p = random_feasible_qp(rng, s, &x0);
   const int m = p.num_constraints(), n = p.num_variables();
@@ -102,14 +102,14 @@ Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction
     p.u[i] = upper;
   };
   switch (contradiction) {
-    case Contradiction::kOpposedRows: {
+    case Contradiction::OpposedRows: {
       const VecX a = gaussian(rng, n, 1);
       const double t = a.dot(x0), scale = uniform(rng, 0.5, 3.0);
       set_row(r1, a, t + 1.0, kInf);                  // a'x >= t + 1
       set_row(r2, -scale * a, -scale * t, kInf);      // a'x <= t
       break;
     }
-    case Contradiction::kSumOfRows: {
+    case Contradiction::SumOfRows: {
       const VecX c1 = gaussian(rng, n, 1), c2 = gaussian(rng, n, 1);
       const double t1 = c1.dot(x0), t2 = c2.dot(x0);
       set_row(r1, c1, t1 + 1.0, kInf);
@@ -117,7 +117,7 @@ Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction
       set_row(r3, c1 + c2, -kInf, t1 + t2 + 1.5);
       break;
     }
-    case Contradiction::kBoundsVersusRow: {
+    case Contradiction::BoundsVersusRow: {
       std::vector<int> vars;
       for (int j : shuffled_indices(rng, n))
         if (p.x_min[j] != p.x_max[j] && vars.size() < 3) vars.push_back(j);
@@ -132,7 +132,7 @@ Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction
       set_row(r1, a, reach + 1.0, kInf);
       break;
     }
-    case Contradiction::kInconsistentEqualities: {
+    case Contradiction::InconsistentEqualities: {
       const VecX e1 = gaussian(rng, n, 1), e2 = gaussian(rng, n, 1);
       const double b1 = e1.dot(x0), b2 = e2.dot(x0);
       set_row(r1, e1, b1, b1);
@@ -140,7 +140,7 @@ Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction
       set_row(r3, e1 + e2, b1 + b2 + 1.0, b1 + b2 + 1.0);
       break;
     }
-    case Contradiction::kEmptyConstantRow: {
+    case Contradiction::EmptyConstantRow: {
       VecX a = VecX::Zero(n);
       for (int j = 0; j < n; ++j)
         if (p.x_min[j] == p.x_max[j]) a[j] = uniform(rng, -1.0, 1.0);
@@ -286,7 +286,7 @@ void MpcScenario::problem_at(int tick, Problem& out) const {
       out.C(r + 4, v + 2) = 1.0;  // normal force
       out.l[r + 4] = stance ? kMinNormal : 0.0;
       out.u[r + 4] = stance ? kMaxNormal : 0.0;
-      const bool fixed = !stance && swing_ == SwingForces::kBounds;
+      const bool fixed = !stance && swing_ == SwingForces::Bounds;
       for (int axis = 0; axis < 3; ++axis) {
         const double limit = axis == 2 ? kMaxVertical : kMaxTangential;
         out.x_min[v + axis] = fixed ? 0.0 : (axis == 2 ? 0.0 : -limit);

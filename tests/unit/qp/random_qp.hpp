@@ -30,11 +30,11 @@ Problem random_feasible_qp(Rng& rng, const RandomQpShape& shape, VecX* feasible_
 // Provably infeasible variants of random_feasible_qp; each hides a contradiction among
 // otherwise satisfiable constraints.
 enum class Contradiction {
-  kOpposedRows,        // a'x >= 1 and (-s a)'x >= 0
-  kSumOfRows,          // c1'x >= 1, c2'x >= 1, (c1 + c2)'x <= 1.5
-  kBoundsVersusRow,    // 0 <= x_j <= 1 on a subset S, sum_S x_j >= |S| + 1
-  kInconsistentEqualities,  // e1'x = b1, e2'x = b2, (e1 + e2)'x = b1 + b2 + 1
-  kEmptyConstantRow,   // a row whose every coefficient multiplies a fixed variable, violated
+  OpposedRows,        // a'x >= 1 and (-s a)'x >= 0
+  SumOfRows,          // c1'x >= 1, c2'x >= 1, (c1 + c2)'x <= 1.5
+  BoundsVersusRow,    // 0 <= x_j <= 1 on a subset S, sum_S x_j >= |S| + 1
+  InconsistentEqualities,  // e1'x = b1, e2'x = b2, (e1 + e2)'x = b1 + b2 + 1
+  EmptyConstantRow,   // a row whose every coefficient multiplies a fixed variable, violated
 };
 Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction contradiction);
 
@@ -43,11 +43,11 @@ Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction
 // momentum, base pose, joint positions and velocities, gravity; Euler steps of `dt`. Per foot
 // and step: four friction-pyramid rows and one normal-force row; variable bounds on joint
 // accelerations and forces. Feet in swing get zero force, through zero-width bounds
-// (kBounds) or through the rows alone (kRows: normal row fixed to 0, pyramid forces fx = fy = 0).
+// (Bounds) or through the rows alone (Rows: normal row fixed to 0, pyramid forces fx = fy = 0).
 class MpcScenario {
  public:
-  enum class SwingForces { kBounds, kRows };
-  MpcScenario(std::uint64_t seed, int horizon, SwingForces swing = SwingForces::kBounds);
+  enum class SwingForces { Bounds, Rows };
+  MpcScenario(std::uint64_t seed, int horizon, SwingForces swing = SwingForces::Bounds);
 
   int horizon() const { return horizon_; }
   int num_variables() const { return 24 * horizon_; }

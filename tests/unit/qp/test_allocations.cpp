@@ -132,10 +132,10 @@ TEST(QpAllocations, MpcTicksColdAndWarm) {
     Problem p;
     for (int tick = 0; tick < 4; ++tick) {
       scenario.problem_at(tick, p);
-      expect_no_allocation(p, nullptr, ws, result, Status::kSolved, "mpc cold");
+      expect_no_allocation(p, nullptr, ws, result, Status::Solved, "mpc cold");
       guess = result.active;  // copy assignment between equal sizes reuses the storage
-      expect_no_allocation(p, &guess, ws, result, Status::kSolved, "mpc warm");
-      expect_no_allocation(p, &result.active, ws, result, Status::kSolved, "mpc warm aliasing");
+      expect_no_allocation(p, &guess, ws, result, Status::Solved, "mpc warm");
+      expect_no_allocation(p, &result.active, ws, result, Status::Solved, "mpc warm aliasing");
     }
   }
 }
@@ -151,29 +151,29 @@ TEST(QpAllocations, EveryOutcome) {
   Result result(n, m);
 
   const Problem feasible = random_feasible_qp(rng, shape);
-  expect_no_allocation(feasible, nullptr, ws, result, Status::kSolved, "dense cold");
-  expect_no_allocation(feasible, &result.active, ws, result, Status::kSolved, "dense warm");
+  expect_no_allocation(feasible, nullptr, ws, result, Status::Solved, "dense cold");
+  expect_no_allocation(feasible, &result.active, ws, result, Status::Solved, "dense warm");
 
-  const Problem infeasible = random_infeasible_qp(rng, shape, Contradiction::kSumOfRows);
-  expect_no_allocation(infeasible, nullptr, ws, result, Status::kPrimalInfeasible, "infeasible");
-  const Problem constant = random_infeasible_qp(rng, shape, Contradiction::kEmptyConstantRow);
-  expect_no_allocation(constant, nullptr, ws, result, Status::kPrimalInfeasible, "constant row");
+  const Problem infeasible = random_infeasible_qp(rng, shape, Contradiction::SumOfRows);
+  expect_no_allocation(infeasible, nullptr, ws, result, Status::PrimalInfeasible, "infeasible");
+  const Problem constant = random_infeasible_qp(rng, shape, Contradiction::EmptyConstantRow);
+  expect_no_allocation(constant, nullptr, ws, result, Status::PrimalInfeasible, "constant row");
 
   Problem semidefinite = feasible;
   semidefinite.P.setZero();
   semidefinite.x_min.setConstant(-2.0);
   semidefinite.x_max.setConstant(2.0);
-  expect_no_allocation(semidefinite, nullptr, ws, result, Status::kSolved, "linear program");
+  expect_no_allocation(semidefinite, nullptr, ws, result, Status::Solved, "linear program");
   Problem unbounded = semidefinite;
   unbounded.x_max.setConstant(std::numeric_limits<double>::infinity());
   unbounded.x_min.setConstant(-std::numeric_limits<double>::infinity());
   unbounded.l.setConstant(-std::numeric_limits<double>::infinity());
   unbounded.u.setConstant(std::numeric_limits<double>::infinity());
-  expect_no_allocation(unbounded, nullptr, ws, result, Status::kDualInfeasible, "unbounded");
+  expect_no_allocation(unbounded, nullptr, ws, result, Status::DualInfeasible, "unbounded");
 
   Problem invalid = feasible;
   invalid.C(4, 5) = std::numeric_limits<double>::quiet_NaN();
-  expect_no_allocation(invalid, nullptr, ws, result, Status::kInvalidInput, "invalid");
+  expect_no_allocation(invalid, nullptr, ws, result, Status::InvalidInput, "invalid");
 
   Settings few;
   few.max_iterations = 3;
@@ -183,7 +183,7 @@ TEST(QpAllocations, EveryOutcome) {
     solve(feasible, few, ws, result);
     count = guard.count();
   }
-  EXPECT_EQ(result.status, Status::kIterationLimit);
+  EXPECT_EQ(result.status, Status::IterationLimit);
   EXPECT_EQ(count, 0);
 
   ActiveSet guess;

@@ -59,10 +59,10 @@ TEST(QpDegenerate, DuplicatedRowsChangeNothing) {
   for (int k = 0; k < 30; ++k) {
     const Problem p = random_feasible_qp(rng, shape);
     const Result base = solve_fresh(p);
-    ASSERT_EQ(base.status, Status::kSolved);
+    ASSERT_EQ(base.status, Status::Solved);
     const Problem d = with_duplicated_rows(p, 2, 0.0);
     const Result r = solve_fresh(d);
-    ASSERT_EQ(r.status, Status::kSolved) << "#" << k << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << "#" << k << ": " << describe(r);
     EXPECT_LT(relative_difference(r.x, base.x), 1e-10) << "#" << k;
     EXPECT_NEAR(r.objective, base.objective, 1e-10 * (1.0 + std::abs(base.objective)));
     EXPECT_LT(scaled_kkt_error(d, r), 1e-12) << "#" << k;
@@ -79,9 +79,9 @@ TEST(QpDegenerate, NearlyDuplicatedRowsStayAccurate) {
     const Problem p = random_feasible_qp(rng, shape);
     const Problem d = with_duplicated_rows(p, 1, 1e-9);
     const Result r = solve_fresh(d);
-    ASSERT_EQ(r.status, Status::kSolved) << "#" << k << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << "#" << k << ": " << describe(r);
     const IpoptOutcome ip = solve_with_ipopt(d);
-    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::kSolved);
+    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved);
     EXPECT_LT(std::abs(r.objective - ip.objective), 1e-8 * (1.0 + std::abs(ip.objective))) << "#" << k;
     // The stopping rule: each row within feasibility_tolerance * max(norm, |bound|).
     EXPECT_LT(worst_relative_violation(d, r.x), Settings{}.feasibility_tolerance) << "#" << k;
@@ -117,7 +117,7 @@ TEST(QpDegenerate, OverdeterminedVertex) {
     }
     p.q = -p.P * x_star - p.C.transpose() * y;  // stationarity at x* with these multipliers
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kSolved) << "#" << k << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << "#" << k << ": " << describe(r);
     EXPECT_LT(relative_difference(r.x, x_star), 1e-10) << "#" << k;
     EXPECT_LT(scaled_kkt_error(p, r), 1e-12) << "#" << k;
     EXPECT_LE(r.active.count(), n) << "an independent subset suffices";
@@ -134,15 +134,15 @@ TEST(QpDegenerate, ZeroWidthBoundsByHand) {
   p.u[0] = 2.0;
   p.x_min[1] = p.x_max[1] = 1.5;
   const Result r = solve_fresh(p);
-  ASSERT_EQ(r.status, Status::kSolved);
+  ASSERT_EQ(r.status, Status::Solved);
   EXPECT_NEAR(r.x[0], 0.25, 1e-14);
   EXPECT_NEAR(r.x[1], 1.5, 0.0);
   EXPECT_NEAR(r.x[2], 0.25, 1e-14);
   EXPECT_NEAR(r.y[0], 0.75, 1e-14);
   EXPECT_NEAR(r.z[1], -1.25, 1e-14);
   EXPECT_NEAR(r.objective, 0.5 * (0.0625 * 2 + 2.25) - 2.0, 1e-14);
-  EXPECT_EQ(r.active.vars[1], Side::kEquality);
-  EXPECT_EQ(r.active.rows[0], Side::kUpper);
+  EXPECT_EQ(r.active.vars[1], Side::Equality);
+  EXPECT_EQ(r.active.rows[0], Side::Upper);
 }
 
 TEST(QpDegenerate, ZeroRowsAreIgnoredOrInfeasible) {
@@ -162,14 +162,14 @@ TEST(QpDegenerate, ZeroRowsAreIgnoredOrInfeasible) {
   reference.l[3] = reference.l[5] = -kInf;  // what a zero row that holds amounts to
   reference.u[3] = reference.u[5] = kInf;
   const Result r = solve_fresh(z), expected = solve_fresh(reference);
-  ASSERT_EQ(base.status, Status::kSolved);
-  ASSERT_EQ(r.status, Status::kSolved);
+  ASSERT_EQ(base.status, Status::Solved);
+  ASSERT_EQ(r.status, Status::Solved);
   EXPECT_LT(relative_difference(r.x, expected.x), 1e-12);
   EXPECT_EQ(r.y[3], 0.0);
   z.l[3] = 1e-3;  // 0 >= 1e-3 is false
   z.u[3] = 1.0;
   const Result infeasible = solve_fresh(z);
-  ASSERT_EQ(infeasible.status, Status::kPrimalInfeasible);
+  ASSERT_EQ(infeasible.status, Status::PrimalInfeasible);
   const FarkasCheck f = farkas_check(z, infeasible.y, infeasible.z);
   EXPECT_LT(f.stationarity, 1e-14);
   EXPECT_LT(f.support, 0.0);
@@ -185,12 +185,12 @@ TEST(QpDegenerate, EverythingFixed) {
   p.l << 0, 1.5;
   p.u << 1, 3;
   const Result r = solve_fresh(p);
-  ASSERT_EQ(r.status, Status::kSolved);
+  ASSERT_EQ(r.status, Status::Solved);
   EXPECT_EQ(r.x, p.x_min);
   EXPECT_LT(kkt_residuals(p, r.x, r.y, r.z).stationarity, 1e-14);
   EXPECT_EQ(r.iterations, 0);
   p.l[1] = 2.5;  // x0 - x1 = 2 < 2.5
-  EXPECT_EQ(solve_fresh(p).status, Status::kPrimalInfeasible);
+  EXPECT_EQ(solve_fresh(p).status, Status::PrimalInfeasible);
 }
 
 TEST(QpDegenerate, TwoSidedRowActiveOnBothSidesAcrossSolves) {
@@ -202,10 +202,10 @@ TEST(QpDegenerate, TwoSidedRowActiveOnBothSidesAcrossSolves) {
   p.u[0] = 1.0;
   p.l[0] = 1.0 - 1e-15;
   const Result r = solve_fresh(p);
-  ASSERT_EQ(r.status, Status::kSolved);
+  ASSERT_EQ(r.status, Status::Solved);
   EXPECT_NEAR(r.x[0], 0.5, 1e-14);
   EXPECT_NEAR(r.y[0], 2.5, 1e-13);
-  EXPECT_EQ(r.active.rows[0], Side::kUpper);
+  EXPECT_EQ(r.active.rows[0], Side::Upper);
 }
 
 TEST(QpDegenerate, IterationLimitIsReported) {
@@ -217,7 +217,7 @@ TEST(QpDegenerate, IterationLimitIsReported) {
   Settings settings;
   settings.max_iterations = 2;
   const Result r = solve_fresh(p, settings);
-  EXPECT_EQ(r.status, Status::kIterationLimit);
+  EXPECT_EQ(r.status, Status::IterationLimit);
   EXPECT_EQ(r.iterations, 2);
   EXPECT_TRUE(std::isnan(r.objective));
 }

@@ -31,13 +31,13 @@ TEST(QpEquality, MatchesDirectKktSolve) {
     VecX x_direct, y_direct;
     solve_kkt_system(p, x_direct, y_direct);
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kSolved) << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << describe(r);
     worst_x = std::max(worst_x, relative_difference(r.x, x_direct));
     worst_y = std::max(worst_y, relative_difference(r.y, y_direct));
     EXPECT_LT(relative_difference(r.x, x_direct), 1e-10) << "#" << k;
     EXPECT_LT(relative_difference(r.y, y_direct), 1e-9) << "#" << k;
     EXPECT_EQ(r.iterations, 0) << "equalities enter the factorization directly";
-    for (Side side : r.active.rows) EXPECT_EQ(side, Side::kEquality);
+    for (Side side : r.active.rows) EXPECT_EQ(side, Side::Equality);
   }
   std::printf("[ qp equality ] 100 problems vs KKT solve: x %.1e  y %.1e\n", worst_x, worst_y);
 }
@@ -63,7 +63,7 @@ TEST(QpEquality, RedundantEqualitiesGiveTheSameSolution) {
     VecX x_direct, y_direct;
     solve_kkt_system(base, x_direct, y_direct);
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kSolved) << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << describe(r);
     EXPECT_LT(relative_difference(r.x, x_direct), 1e-9) << "#" << k;
     EXPECT_LT(scaled_kkt_error(p, r), 1e-10) << "#" << k;
   }
@@ -77,7 +77,7 @@ TEST(QpEquality, UnconstrainedIsNewtonStep) {
     p.q = VecX::Random(n);
     const VecX expected = -p.P.llt().solve(p.q);
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kSolved);
+    ASSERT_EQ(r.status, Status::Solved);
     EXPECT_LT(relative_difference(r.x, expected), 1e-10);
     EXPECT_NEAR(r.objective, -0.5 * p.q.dot(p.P.llt().solve(p.q)), 1e-10 * (1.0 + std::abs(r.objective)));
     EXPECT_EQ(r.iterations, 0);

@@ -30,7 +30,7 @@ TEST_P(QpInfeasible, StatusAndCertificateAgreeWithIpopt) {
     shape.m = shape.n + 4;
     const Problem p = random_infeasible_qp(rng, shape, c.contradiction);
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kPrimalInfeasible) << c.name << " #" << k << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::PrimalInfeasible) << c.name << " #" << k << ": " << describe(r);
     // Farkas: C'y + z = 0 and the support function of the bounds at (y, z) is negative.
     const FarkasCheck f = farkas_check(p, r.y, r.z);
     EXPECT_LT(f.stationarity, 1e-9) << c.name << " #" << k;
@@ -38,8 +38,8 @@ TEST_P(QpInfeasible, StatusAndCertificateAgreeWithIpopt) {
     worst_stationarity = std::max(worst_stationarity, f.stationarity);
     worst_support = std::max(worst_support, f.support);
     const IpoptOutcome ip = solve_with_ipopt(p, 1e-9);
-    EXPECT_NE(ip.verdict, IpoptOutcome::Verdict::kSolved) << c.name << " #" << k;
-    ipopt_agrees += ip.verdict == IpoptOutcome::Verdict::kInfeasible;
+    EXPECT_NE(ip.verdict, IpoptOutcome::Verdict::Solved) << c.name << " #" << k;
+    ipopt_agrees += ip.verdict == IpoptOutcome::Verdict::Infeasible;
   }
   std::printf("[ qp infeasible ] %-24s certificate |C'y+z| <= %.1e, support <= %.2f; Ipopt infeasible %d/%d\n",
               c.name, worst_stationarity, worst_support, ipopt_agrees, kProblems);
@@ -50,11 +50,11 @@ TEST_P(QpInfeasible, StatusAndCertificateAgreeWithIpopt) {
 
 INSTANTIATE_TEST_SUITE_P(
     Contradictions, QpInfeasible,
-    ::testing::Values(Case{"opposed rows", Contradiction::kOpposedRows},
-                      Case{"sum of rows", Contradiction::kSumOfRows},
-                      Case{"bounds versus row", Contradiction::kBoundsVersusRow},
-                      Case{"inconsistent equalities", Contradiction::kInconsistentEqualities},
-                      Case{"empty constant row", Contradiction::kEmptyConstantRow}),
+    ::testing::Values(Case{"opposed rows", Contradiction::OpposedRows},
+                      Case{"sum of rows", Contradiction::SumOfRows},
+                      Case{"bounds versus row", Contradiction::BoundsVersusRow},
+                      Case{"inconsistent equalities", Contradiction::InconsistentEqualities},
+                      Case{"empty constant row", Contradiction::EmptyConstantRow}),
     [](const ::testing::TestParamInfo<Case>& case_info) {
       std::string name = case_info.param.name;
       for (char& ch : name)
@@ -68,8 +68,8 @@ TEST(QpInfeasible, EmptyVariableIntervalIsInvalidInputNotInfeasible) {
   p.x_min << 0.0, 1.0;
   p.x_max << 1.0, 0.5;  // x_1 in [1, 0.5]
   const Result r = solve_fresh(p);
-  EXPECT_EQ(r.status, Status::kInvalidInput);
-  EXPECT_EQ(r.issue.kind, InputIssue::Kind::kEmptyInterval);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_EQ(r.issue.kind, InputIssue::Kind::EmptyInterval);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Bad data and bad settings give kInvalidInput naming the first offending element.
+// Bad data and bad settings give InvalidInput naming the first offending element.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -40,12 +40,12 @@ class QpInvalidInput : public ::testing::TestWithParam<Case> {};
 TEST_P(QpInvalidInput, IsReportedWithTheElement) {
   const Case& c = GetParam();
   Problem p = valid_problem();
-  ASSERT_EQ(solve_fresh(p).status, Status::kSolved);
+  ASSERT_EQ(solve_fresh(p).status, Status::Solved);
   c.damage(p);
   Workspace ws(3, 2);
   Result r;
-  EXPECT_EQ(solve(p, {}, ws, r), Status::kInvalidInput);
-  EXPECT_EQ(r.status, Status::kInvalidInput);
+  EXPECT_EQ(solve(p, {}, ws, r), Status::InvalidInput);
+  EXPECT_EQ(r.status, Status::InvalidInput);
   EXPECT_EQ(r.issue.kind, c.kind);
   EXPECT_STREQ(r.issue.field, c.field);
   EXPECT_EQ(r.issue.row, c.row);
@@ -57,22 +57,22 @@ using Kind = InputIssue::Kind;
 INSTANTIATE_TEST_SUITE_P(
     Data, QpInvalidInput,
     ::testing::Values(
-        Case{"NanInP", [](Problem& p) { p.P(2, 1) = p.P(1, 2) = kNan; }, Kind::kNotFinite, "P", 2, 1},
-        Case{"InfInP", [](Problem& p) { p.P(0, 0) = kInf; }, Kind::kNotFinite, "P", 0, 0},
-        Case{"NanInQ", [](Problem& p) { p.q[1] = kNan; }, Kind::kNotFinite, "q", 1, -1},
-        Case{"InfInC", [](Problem& p) { p.C(1, 2) = -kInf; }, Kind::kNotFinite, "C", 1, 2},
-        Case{"NanInL", [](Problem& p) { p.l[0] = kNan; }, Kind::kNotFinite, "l", 0, -1},
-        Case{"NanInXMax", [](Problem& p) { p.x_max[2] = kNan; }, Kind::kNotFinite, "x_max", 2, -1},
-        Case{"LAboveU", [](Problem& p) { p.l[0] = 1.5; }, Kind::kEmptyInterval, "l", 0, -1},
-        Case{"LIsPlusInf", [](Problem& p) { p.l[1] = kInf; p.u[1] = kInf; }, Kind::kEmptyInterval, "l", 1, -1},
-        Case{"UIsMinusInf", [](Problem& p) { p.u[1] = -kInf; }, Kind::kEmptyInterval, "u", 1, -1},
-        Case{"XMinAboveXMax", [](Problem& p) { p.x_min[0] = 6; }, Kind::kEmptyInterval, "x_min", 0, -1},
-        Case{"Asymmetric", [](Problem& p) { p.P(2, 0) = 0.1; }, Kind::kNotSymmetric, "P", 2, 0},
-        Case{"Indefinite", [](Problem& p) { p.P(2, 2) = -1.0; }, Kind::kNotConvex, "P", 2, -1},
-        Case{"IndefiniteOffDiagonal", [](Problem& p) { p.P(0, 1) = p.P(1, 0) = 2.0; }, Kind::kNotConvex, "P", 1, -1},
-        Case{"WrongQSize", [](Problem& p) { p.q.resize(4); p.q.setZero(); }, Kind::kSize, "q", -1, -1},
-        Case{"WrongCSize", [](Problem& p) { p.C.resize(2, 2); p.C.setZero(); }, Kind::kSize, "C", -1, -1},
-        Case{"WrongBoundSize", [](Problem& p) { p.u.resize(3); p.u.setZero(); }, Kind::kSize, "u", -1, -1}),
+        Case{"NanInP", [](Problem& p) { p.P(2, 1) = p.P(1, 2) = kNan; }, Kind::NotFinite, "P", 2, 1},
+        Case{"InfInP", [](Problem& p) { p.P(0, 0) = kInf; }, Kind::NotFinite, "P", 0, 0},
+        Case{"NanInQ", [](Problem& p) { p.q[1] = kNan; }, Kind::NotFinite, "q", 1, -1},
+        Case{"InfInC", [](Problem& p) { p.C(1, 2) = -kInf; }, Kind::NotFinite, "C", 1, 2},
+        Case{"NanInL", [](Problem& p) { p.l[0] = kNan; }, Kind::NotFinite, "l", 0, -1},
+        Case{"NanInXMax", [](Problem& p) { p.x_max[2] = kNan; }, Kind::NotFinite, "x_max", 2, -1},
+        Case{"LAboveU", [](Problem& p) { p.l[0] = 1.5; }, Kind::EmptyInterval, "l", 0, -1},
+        Case{"LIsPlusInf", [](Problem& p) { p.l[1] = kInf; p.u[1] = kInf; }, Kind::EmptyInterval, "l", 1, -1},
+        Case{"UIsMinusInf", [](Problem& p) { p.u[1] = -kInf; }, Kind::EmptyInterval, "u", 1, -1},
+        Case{"XMinAboveXMax", [](Problem& p) { p.x_min[0] = 6; }, Kind::EmptyInterval, "x_min", 0, -1},
+        Case{"Asymmetric", [](Problem& p) { p.P(2, 0) = 0.1; }, Kind::NotSymmetric, "P", 2, 0},
+        Case{"Indefinite", [](Problem& p) { p.P(2, 2) = -1.0; }, Kind::NotConvex, "P", 2, -1},
+        Case{"IndefiniteOffDiagonal", [](Problem& p) { p.P(0, 1) = p.P(1, 0) = 2.0; }, Kind::NotConvex, "P", 1, -1},
+        Case{"WrongQSize", [](Problem& p) { p.q.resize(4); p.q.setZero(); }, Kind::Size, "q", -1, -1},
+        Case{"WrongCSize", [](Problem& p) { p.C.resize(2, 2); p.C.setZero(); }, Kind::Size, "C", -1, -1},
+        Case{"WrongBoundSize", [](Problem& p) { p.u.resize(3); p.u.setZero(); }, Kind::Size, "u", -1, -1}),
     [](const ::testing::TestParamInfo<Case>& case_info) { return std::string(case_info.param.name); });
 
 TEST(QpInvalidInputSettings, OutOfRangeSettingsAreNamed) {
@@ -88,8 +88,8 @@ TEST(QpInvalidInputSettings, OutOfRangeSettingsAreNamed) {
     Settings settings;
     damage(settings);
     const Result r = solve_fresh(p, settings);
-    EXPECT_EQ(r.status, Status::kInvalidInput) << field;
-    EXPECT_EQ(r.issue.kind, InputIssue::Kind::kBadSetting) << field;
+    EXPECT_EQ(r.status, Status::InvalidInput) << field;
+    EXPECT_EQ(r.issue.kind, InputIssue::Kind::BadSetting) << field;
     EXPECT_STREQ(r.issue.field, field);
   }
 }
@@ -98,13 +98,13 @@ TEST(QpInvalidInputSettings, WorkspaceAndGuessSizesAreChecked) {
   const Problem p = valid_problem();
   Workspace small(2, 2);
   Result r;
-  EXPECT_EQ(solve(p, {}, small, r), Status::kInvalidInput);
-  EXPECT_EQ(r.issue.kind, InputIssue::Kind::kSize);
+  EXPECT_EQ(solve(p, {}, small, r), Status::InvalidInput);
+  EXPECT_EQ(r.issue.kind, InputIssue::Kind::Size);
   EXPECT_STREQ(r.issue.field, "P");
   Workspace ws(3, 2);
   ActiveSet guess;
   guess.resize(3, 5);
-  EXPECT_EQ(solve(p, {}, guess, ws, r), Status::kInvalidInput);
+  EXPECT_EQ(solve(p, {}, guess, ws, r), Status::InvalidInput);
   EXPECT_STREQ(r.issue.field, "guess");
   EXPECT_THROW(Workspace(-1, 2), mato::Error);
 }
@@ -113,7 +113,7 @@ TEST(QpInvalidInputSettings, DescribeNamesTheProblem) {
   Problem p = valid_problem();
   p.C(1, 2) = kNan;
   EXPECT_EQ(describe(solve_fresh(p)), "invalid input: C(1, 2) is not finite");
-  EXPECT_EQ(std::string(to_string(Status::kPrimalInfeasible)), "primal infeasible");
+  EXPECT_EQ(std::string(to_string(Status::PrimalInfeasible)), "primal infeasible");
 }
 
 }  // namespace

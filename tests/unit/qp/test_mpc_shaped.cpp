@@ -29,9 +29,9 @@ TEST_P(QpMpcShaped, MatchesIpoptAndRespectsContactPhysics) {
   for (int tick = 0; tick < 16; tick += 3) {
     scenario.problem_at(tick, p);
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kSolved) << "tick " << tick << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << "tick " << tick << ": " << describe(r);
     const IpoptOutcome ip = solve_with_ipopt(p);
-    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::kSolved) << "tick " << tick << " code " << ip.return_code;
+    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved) << "tick " << tick << " code " << ip.return_code;
     const double objective_error = std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective));
     EXPECT_LT(objective_error, 1e-9) << "tick " << tick;
     EXPECT_LT(relative_difference(r.x, ip.x), 1e-6) << "tick " << tick;
@@ -54,30 +54,30 @@ TEST_P(QpMpcShaped, MatchesIpoptAndRespectsContactPhysics) {
     }
   }
   std::printf("[ qp mpc ] h=%d swing by %s: objective %.1e  x %.1e  kkt %.1e vs Ipopt\n", c.horizon,
-              c.swing == MpcScenario::SwingForces::kBounds ? "bounds" : "rows", worst_objective, worst_x, worst_kkt);
+              c.swing == MpcScenario::SwingForces::Bounds ? "bounds" : "rows", worst_objective, worst_x, worst_kkt);
 }
 
 INSTANTIATE_TEST_SUITE_P(Horizons, QpMpcShaped,
-                         ::testing::Values(Case{1, MpcScenario::SwingForces::kBounds},
-                                           Case{3, MpcScenario::SwingForces::kBounds},
-                                           Case{5, MpcScenario::SwingForces::kBounds},
-                                           Case{3, MpcScenario::SwingForces::kRows},
-                                           Case{5, MpcScenario::SwingForces::kRows}),
+                         ::testing::Values(Case{1, MpcScenario::SwingForces::Bounds},
+                                           Case{3, MpcScenario::SwingForces::Bounds},
+                                           Case{5, MpcScenario::SwingForces::Bounds},
+                                           Case{3, MpcScenario::SwingForces::Rows},
+                                           Case{5, MpcScenario::SwingForces::Rows}),
                          [](const ::testing::TestParamInfo<Case>& case_info) {
-                           const bool bounds = case_info.param.swing == MpcScenario::SwingForces::kBounds;
+                           const bool bounds = case_info.param.swing == MpcScenario::SwingForces::Bounds;
                            return fmt::format("h{}_{}", case_info.param.horizon, bounds ? "bounds" : "rows");
                          });
 
 TEST(QpMpcShapedSwing, BothWaysOfForcingZeroForceAgree) {
-  const MpcScenario by_bounds(12, 4, MpcScenario::SwingForces::kBounds);
-  const MpcScenario by_rows(12, 4, MpcScenario::SwingForces::kRows);
+  const MpcScenario by_bounds(12, 4, MpcScenario::SwingForces::Bounds);
+  const MpcScenario by_rows(12, 4, MpcScenario::SwingForces::Rows);
   Problem a, b;
   for (int tick = 0; tick < 8; ++tick) {
     by_bounds.problem_at(tick, a);
     by_rows.problem_at(tick, b);
     const Result ra = solve_fresh(a), rb = solve_fresh(b);
-    ASSERT_EQ(ra.status, Status::kSolved);
-    ASSERT_EQ(rb.status, Status::kSolved) << describe(rb);
+    ASSERT_EQ(ra.status, Status::Solved);
+    ASSERT_EQ(rb.status, Status::Solved) << describe(rb);
     EXPECT_LT(relative_difference(ra.x, rb.x), 1e-9) << "tick " << tick;
   }
 }

@@ -36,10 +36,10 @@ TEST(QpSemidefinite, MatchesIpoptObjective) {
     const int n = 4 + k % 16, rank = k % 3 == 0 ? 0 : n / 2;
     const Problem p = random_semidefinite_qp(rng, n, n, rank);
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kSolved) << "#" << k << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::Solved) << "#" << k << ": " << describe(r);
     EXPECT_GT(r.regularization, 0.0);
     const IpoptOutcome ip = solve_with_ipopt(p);
-    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::kSolved);
+    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved);
     const double error = std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective));
     EXPECT_LT(error, 1e-8) << "#" << k << " rank " << rank;
     // The solution may not be unique; optimality is checked through the KKT conditions.
@@ -57,7 +57,7 @@ TEST(QpSemidefinite, FreeDirectionWithoutGradient) {
   p.P(0, 0) = 1.0;
   p.q << 1.0, 0.0;
   const Result r = solve_fresh(p);
-  ASSERT_EQ(r.status, Status::kSolved) << describe(r);
+  ASSERT_EQ(r.status, Status::Solved) << describe(r);
   EXPECT_NEAR(r.x[0], -1.0, 1e-9);
   EXPECT_NEAR(r.x[1], 0.0, 1e-9);
   EXPECT_NEAR(r.objective, -0.5, 1e-12);
@@ -71,7 +71,7 @@ TEST(QpSemidefinite, UnboundedLinearProgram) {
   p.u[0] = 1.0;
   p.x_min.setZero();
   const Result r = solve_fresh(p);
-  ASSERT_EQ(r.status, Status::kDualInfeasible) << describe(r);
+  ASSERT_EQ(r.status, Status::DualInfeasible) << describe(r);
   const VecX& d = r.x;  // the ray
   EXPECT_LT(p.q.dot(d), 0.0);
   EXPECT_LE((p.C * d)[0], 1e-9 * d.norm());
@@ -97,7 +97,7 @@ TEST(QpSemidefinite, UnboundedAlongNullSpaceOfP) {
       else p.u[i] = 1.0;
     }
     const Result r = solve_fresh(p);
-    ASSERT_EQ(r.status, Status::kDualInfeasible) << "#" << k << ": " << describe(r);
+    ASSERT_EQ(r.status, Status::DualInfeasible) << "#" << k << ": " << describe(r);
     EXPECT_LT((p.P * r.x).norm(), 1e-6 * r.x.norm());
     EXPECT_LT(p.q.dot(r.x), 0.0);
   }
@@ -107,8 +107,8 @@ TEST(QpSemidefinite, NegativeCurvatureIsRejected) {
   Problem p(2, 0);
   p.P << 1.0, 0.0, 0.0, -1e-3;
   const Result r = solve_fresh(p);
-  EXPECT_EQ(r.status, Status::kInvalidInput);
-  EXPECT_EQ(r.issue.kind, InputIssue::Kind::kNotConvex);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_EQ(r.issue.kind, InputIssue::Kind::NotConvex);
 }
 
 }  // namespace

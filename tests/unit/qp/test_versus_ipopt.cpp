@@ -48,8 +48,8 @@ void compare_family(const char* name, RandomQpShape shape, int count, std::uint6
     const Problem p = random_feasible_qp(rng, shape);
     const Result r = solve_fresh(p);
     const IpoptOutcome ip = solve_with_ipopt(p);
-    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::kSolved) << name << " #" << k << " ipopt code " << ip.return_code;
-    ASSERT_EQ(r.status, Status::kSolved) << name << " #" << k << ": " << describe(r);
+    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved) << name << " #" << k << " ipopt code " << ip.return_code;
+    ASSERT_EQ(r.status, Status::Solved) << name << " #" << k << ": " << describe(r);
     errors.record(p, r, ip);
     // Ipopt stops at tol = 1e-11, so the differences are mostly its own error.
     EXPECT_LT(std::abs(r.objective - ip.objective), 1e-9 * std::max(1.0, std::abs(ip.objective))) << name << " #" << k;

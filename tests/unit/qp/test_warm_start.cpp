@@ -31,9 +31,9 @@ TEST(QpWarmStart, FromOwnSolutionNeedsNoIteration) {
     const Problem p = random_feasible_qp(rng, shape);
     Workspace ws(shape.n, shape.m);
     Result cold, warm;
-    ASSERT_EQ(solve(p, {}, ws, cold), Status::kSolved);
+    ASSERT_EQ(solve(p, {}, ws, cold), Status::Solved);
     ASSERT_GT(cold.iterations, 0);
-    ASSERT_EQ(solve(p, {}, cold.active, ws, warm), Status::kSolved);
+    ASSERT_EQ(solve(p, {}, cold.active, ws, warm), Status::Solved);
     EXPECT_EQ(warm.iterations, 0) << "#" << k;
     EXPECT_LT(relative_difference(warm.x, cold.x), 1e-12);
     EXPECT_LT(relative_difference(warm.y, cold.y), 1e-10);
@@ -51,10 +51,10 @@ TEST(QpWarmStart, PerturbedProblemsSameAnswerFewerIterations) {
     const Problem next = perturbed(rng, p, 0.02);
     Workspace ws(shape.n, shape.m);
     Result previous, cold, warm;
-    ASSERT_EQ(solve(p, {}, ws, previous), Status::kSolved);
-    ASSERT_EQ(solve(next, {}, ws, cold), Status::kSolved);
+    ASSERT_EQ(solve(p, {}, ws, previous), Status::Solved);
+    ASSERT_EQ(solve(next, {}, ws, cold), Status::Solved);
     // The guess is the previous result's own active set, updated in place (aliasing).
-    ASSERT_EQ(solve(next, {}, previous.active, ws, previous), Status::kSolved);
+    ASSERT_EQ(solve(next, {}, previous.active, ws, previous), Status::Solved);
     warm = previous;
     EXPECT_LT(relative_difference(warm.x, cold.x), 1e-10) << "#" << k;
     EXPECT_LT(std::abs(warm.objective - cold.objective), 1e-10 * (1 + std::abs(cold.objective)));
@@ -78,14 +78,14 @@ TEST(QpWarmStart, ArbitraryGuessesAreSafe) {
   for (int k = 0; k < 40; ++k) {
     const Problem p = random_feasible_qp(rng, shape);
     const Result cold = solve_fresh(p);
-    ASSERT_EQ(cold.status, Status::kSolved);
+    ASSERT_EQ(cold.status, Status::Solved);
     ActiveSet guess;
     guess.resize(shape.n, shape.m);
     for (Side& s : guess.rows) s = static_cast<Side>(pick(rng));
     for (Side& s : guess.vars) s = static_cast<Side>(pick(rng));
     Workspace ws(shape.n, shape.m);
     Result warm;
-    ASSERT_EQ(solve(p, {}, guess, ws, warm), Status::kSolved) << describe(warm);
+    ASSERT_EQ(solve(p, {}, guess, ws, warm), Status::Solved) << describe(warm);
     EXPECT_LT(relative_difference(warm.x, cold.x), 1e-10) << "#" << k;
     EXPECT_LT(scaled_kkt_error(p, warm), 1e-12);
   }
@@ -99,13 +99,13 @@ TEST(QpWarmStart, GuessFromPrimalPoint) {
   for (int k = 0; k < 20; ++k) {
     const Problem p = random_feasible_qp(rng, shape);
     const Result cold = solve_fresh(p);
-    ASSERT_EQ(cold.status, Status::kSolved);
+    ASSERT_EQ(cold.status, Status::Solved);
     ActiveSet guess;
     guess.resize(shape.n, shape.m);
     active_set_at(p, cold.x, 1e-9, guess);
     Workspace ws(shape.n, shape.m);
     Result warm;
-    ASSERT_EQ(solve(p, {}, guess, ws, warm), Status::kSolved);
+    ASSERT_EQ(solve(p, {}, guess, ws, warm), Status::Solved);
     EXPECT_LT(relative_difference(warm.x, cold.x), 1e-10);
     EXPECT_LE(warm.iterations, 2) << "#" << k << " (a weakly active constraint may be re-decided)";
   }
@@ -122,7 +122,7 @@ TEST(QpWarmStart, MpcTicksWithShiftedActiveSet) {
   long cold_iterations = 0, warm_iterations = 0;
   for (int tick = 0; tick < 60; ++tick) {
     scenario.problem_at(tick, p);
-    ASSERT_EQ(solve(p, {}, ws, cold), Status::kSolved) << describe(cold);
+    ASSERT_EQ(solve(p, {}, ws, cold), Status::Solved) << describe(cold);
     if (tick > 0) {
       // Step k of this tick is step k + 1 of the previous one.
       const int h = scenario.horizon();
@@ -133,7 +133,7 @@ TEST(QpWarmStart, MpcTicksWithShiftedActiveSet) {
         for (int r = 0; r < MpcScenario::kRowsPerStep; ++r)
           shifted.rows[k * 20 + r] = warm.active.rows[from * 20 + r];
       }
-      ASSERT_EQ(solve(p, {}, shifted, ws, warm), Status::kSolved) << describe(warm);
+      ASSERT_EQ(solve(p, {}, shifted, ws, warm), Status::Solved) << describe(warm);
       EXPECT_LT(relative_difference(warm.x, cold.x), 1e-9) << "tick " << tick;
       cold_iterations += cold.iterations;
       warm_iterations += warm.iterations;

@@ -21,7 +21,7 @@ struct ControlOutput {
   bool ok = true;
   const char* problem = "";  // why not ok (static text)
   bool solved = false;       // an MPC was solved in this tick
-  qp::Status qp_status = qp::Status::kSolved;  // of the last solve
+  qp::Status qp_status = qp::Status::Solved;  // of the last solve
   int qp_iterations = 0;
   double solve_time = 0.0;  // s, of the last solve (sample + linearize + condense + QP)
   ReferenceClock clock;     // where on the plan the command came from

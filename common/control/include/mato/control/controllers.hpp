@@ -31,7 +31,7 @@ enum class JointTargets { Plan, Prediction };
 struct MpcSolves {
   bool have_solution = false;
   double solve_t = 0.0;  // plan time of the last good solution
-  qp::Status last_status = qp::Status::kSolved;
+  qp::Status last_status = qp::Status::Solved;
   int last_iterations = 0;
   double last_solve_time = 0.0;
 };

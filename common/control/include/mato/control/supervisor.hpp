@@ -67,10 +67,10 @@ struct SupervisorStatus {
   double solve_time = 0.0;      // s, last MPC solve
   bool solved = false;          // an MPC was solved in the last update()
   int qp_iterations = 0;
-  qp::Status qp_status = qp::Status::kSolved;  // of the last MPC solve (meaningful once qp_ran)
+  qp::Status qp_status = qp::Status::Solved;  // of the last MPC solve (meaningful once qp_ran)
   bool qp_ran = false;          // a controller has solved a QP since start
   std::uint64_t faults = 0;     // fault episodes since start
-  std::uint64_t qp_failures = 0;  // MPC solves (ticks) whose QP did not end kSolved, since start
+  std::uint64_t qp_failures = 0;  // MPC solves (ticks) whose QP did not end Solved, since start
   std::array<char, 256> text{};  // NUL-terminated
   std::string_view message() const;
   std::array<char, 128> start_refusal{};  // why the last start was refused (NUL-terminated; "" for none)

@@ -9,19 +9,19 @@
 namespace mato::qp {
 
 enum class Status : std::uint8_t {
-  kSolved,            // x optimal within the tolerances; y, z its multipliers
-  kPrimalInfeasible,  // no x satisfies the constraints; y, z hold a Farkas certificate
-  kDualInfeasible,    // objective unbounded below (only possible for semidefinite P); x is a ray
-  kIterationLimit,    // Settings::max_iterations reached; x, y, z are the last dual-feasible iterate
-  kInvalidInput,      // data rejected before solving; Result::issue says which element
+  Solved,            // x optimal within the tolerances; y, z its multipliers
+  PrimalInfeasible,  // no x satisfies the constraints; y, z hold a Farkas certificate
+  DualInfeasible,    // objective unbounded below (only possible for semidefinite P); x is a ray
+  IterationLimit,    // Settings::max_iterations reached; x, y, z are the last dual-feasible iterate
+  InvalidInput,      // data rejected before solving; Result::issue says which element
 };
 
 // Where a row or a variable bound stands at the solution.
 enum class Side : std::int8_t {
-  kInactive,  // strictly between its bounds (or not in the active set)
-  kLower,     // in the active set at its lower bound
-  kUpper,     // in the active set at its upper bound
-  kEquality,  // an equality (both bounds equal): always enforced
+  Inactive,  // strictly between its bounds (or not in the active set)
+  Lower,     // in the active set at its lower bound
+  Upper,     // in the active set at its upper bound
+  Equality,  // an equality (both bounds equal): always enforced
 };
 
 // One Side per row and per variable; the warm start of the next solve.
@@ -29,29 +29,29 @@ struct ActiveSet {
   std::vector<Side> rows;  // m
   std::vector<Side> vars;  // n
   void resize(int num_variables, int num_constraints);
-  void clear();  // everything kInactive
-  int count() const;  // entries that are not kInactive
+  void clear();  // everything Inactive
+  int count() const;  // entries that are not Inactive
 };
 
 // The first element that made the input invalid.
 struct InputIssue {
   enum class Kind : std::uint8_t {
-    kNone,
-    kSize,            // a dimension disagrees with the workspace or the rest of the problem
-    kNotFinite,       // NaN or infinity where a finite number is required
-    kEmptyInterval,   // lower bound above upper bound, l = +inf or u = -inf
-    kNotSymmetric,    // P(row, col) != P(col, row)
-    kNotConvex,       // P is not positive semidefinite (Cholesky pivot at row)
-    kBadSetting,      // a Settings field out of range (field names it)
+    None,
+    Size,            // a dimension disagrees with the workspace or the rest of the problem
+    NotFinite,       // NaN or infinity where a finite number is required
+    EmptyInterval,   // lower bound above upper bound, l = +inf or u = -inf
+    NotSymmetric,    // P(row, col) != P(col, row)
+    NotConvex,       // P is not positive semidefinite (Cholesky pivot at row)
+    BadSetting,      // a Settings field out of range (field names it)
   };
-  Kind kind = Kind::kNone;
+  Kind kind = Kind::None;
   const char* field = "";  // "P", "q", "C", "l", "u", "x_min", "x_max", "settings.<name>"
   int row = -1;
   int col = -1;
 };
 
 struct Result {
-  Status status = Status::kInvalidInput;
+  Status status = Status::InvalidInput;
   // Multiplier convention: stationarity reads P x + q + C' y + z = 0, with y_i > 0 only when
   // row i is at its upper bound and y_i < 0 only at its lower bound (same for z and x).
   VecX x;  // n
@@ -65,7 +65,7 @@ struct Result {
   int warm_start_accepted = 0;   // guessed constraints taken into the initial active set
   int proximal_iterations = 0;   // > 1 only for semidefinite P
   double regularization = 0.0;   // delta added to diag(P) (0 when P was definite)
-  InputIssue issue;              // set when status == kInvalidInput
+  InputIssue issue;              // set when status == InvalidInput
 
   Result() = default;
   Result(int num_variables, int num_constraints);
