@@ -20,12 +20,12 @@ namespace mato::test::security {
 // Who a participant is: nobody (no security at all), an identity of our CA, or one the
 // attacker made with a CA of its own.
 struct As {
-  enum Kind { unauthenticated, trusted, rogue } kind;
+  enum Kind { Unauthenticated, Trusted, Rogue } kind;
   std::string identity;
 };
-inline As nobody() { return {As::unauthenticated, ""}; }
-inline As trusted(const std::string& identity) { return {As::trusted, identity}; }
-inline As rogue(const std::string& identity) { return {As::rogue, identity}; }
+inline As nobody() { return {As::Unauthenticated, ""}; }
+inline As trusted(const std::string& identity) { return {As::Trusted, identity}; }
+inline As rogue(const std::string& identity) { return {As::Rogue, identity}; }
 
 inline std::filesystem::path work_dir() {
   static const std::filesystem::path dir = [] {
@@ -48,9 +48,9 @@ inline std::filesystem::path rogue_dir() { return work_dir() / "rogue"; }
 // The environment assignments that make a child process `who`.
 inline std::vector<std::string> environment_of(const As& who) {
   switch (who.kind) {
-    case As::unauthenticated: return {"MATO_DDS_SECURITY=", "MATO_DDS_IDENTITY="};
-    case As::trusted: return {"MATO_DDS_SECURITY=" + trusted_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
-    case As::rogue: return {"MATO_DDS_SECURITY=" + rogue_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
+    case As::Unauthenticated: return {"MATO_DDS_SECURITY=", "MATO_DDS_IDENTITY="};
+    case As::Trusted: return {"MATO_DDS_SECURITY=" + trusted_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
+    case As::Rogue: return {"MATO_DDS_SECURITY=" + rogue_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
   }
   return {};
 }
@@ -59,19 +59,19 @@ inline std::vector<std::string> environment_of(const As& who) {
 inline dds::DomainConfig domain_as(const As& who) {
   dds::DomainConfig config = dds::DomainConfig::from_environment();
   config.security.reset();
-  if (who.kind == As::trusted) config.security = dds::SecurityConfig::from_directory(trusted_dir(), who.identity);
-  if (who.kind == As::rogue) config.security = dds::SecurityConfig::from_directory(rogue_dir(), who.identity);
+  if (who.kind == As::Trusted) config.security = dds::SecurityConfig::from_directory(trusted_dir(), who.identity);
+  if (who.kind == As::Rogue) config.security = dds::SecurityConfig::from_directory(rogue_dir(), who.identity);
   return config;
 }
 
 // `executable args` run as `who`, its stderr written to `log` (Cyclone's messages), and with
-// `Output::log` its stdout too (a service's own log). exec keeps the pid, so ChildProcess still
+// `Output::Log` its stdout too (a service's own log). exec keeps the pid, so ChildProcess still
 // owns the process.
-enum class Output { pipe, log };
+enum class Output { Pipe, Log };
 inline std::unique_ptr<ChildProcess> start_as(const As& who, const std::filesystem::path& log,
                                               const std::string& executable, const std::vector<std::string>& args,
-                                              Output output = Output::pipe) {
-  const char* script = output == Output::log ? "log=$1; shift; exec \"$@\" >\"$log\" 2>&1"
+                                              Output output = Output::Pipe) {
+  const char* script = output == Output::Log ? "log=$1; shift; exec \"$@\" >\"$log\" 2>&1"
                                              : "log=$1; shift; exec \"$@\" 2>\"$log\"";
   std::vector<std::string> all{"-c", script, "sh", log.string(), "env"};
   for (const std::string& assignment : environment_of(who)) all.push_back(assignment);

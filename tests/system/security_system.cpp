@@ -76,7 +76,7 @@ void check_joint_command_path(const std::string& service, const std::filesystem:
     ClientReport r = run_client(who, {"--seconds", "7", "joint-command"}, kClientTimeout);
     EXPECT_FALSE(r.refused()) << r.text();
     EXPECT_EQ(r.matched(), 0) << "an unauthenticated JointCommand writer matched " << service << ": " << r.text();
-    if (who.kind == As::rogue) expect_handshake_refused(read_text(log), r.log);
+    if (who.kind == As::Rogue) expect_handshake_refused(read_text(log), r.log);
   }
   // Both intruders, and not the trusted operator watching all along.
   EXPECT_EQ(unverified_logged(read_text(log)), 2u) << read_text(log);
@@ -97,7 +97,7 @@ void check_joint_command_path(const std::string& service, const std::filesystem:
 TEST(SecuritySystem, GatewayTakesJointCommandsOnlyFromMpc) {
   const auto log = work_dir() / "gateway.log";
   auto gateway = start_as(trusted("mato-gateway"), log, MATO_GATEWAY_EXECUTABLE,
-                          {"--spine", "emulated", "--fifo-priority", "0", "--duration", "120"}, Output::log);
+                          {"--spine", "emulated", "--fifo-priority", "0", "--duration", "120"}, Output::Log);
   Participant participant(domain_as(trusted("operator")));
   Watch<mato_msg_GatewayStatus> watch(participant, topics::gateway_status);
   check_joint_command_path<mato_msg_GatewayStatus>("mato-gateway", log, watch, [](const mato_msg_GatewayStatus& s) {
@@ -109,7 +109,7 @@ TEST(SecuritySystem, SimTakesJointCommandsOnlyFromMpc) {
   const auto log = work_dir() / "sim.log";
   auto sim = start_as(trusted("mato-sim"), log, MATO_SIM_EXECUTABLE,
                       {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "realtime", "--duration", "0"},
-                      Output::log);
+                      Output::Log);
   Participant participant(domain_as(trusted("operator")));
   Watch<mato_msg_SimStatus> watch(participant, topics::sim_status);
   check_joint_command_path<mato_msg_SimStatus>("mato-sim", log, watch,
@@ -121,7 +121,7 @@ TEST(SecuritySystem, PlannerTakesPlansFromOperatorsAndWorkersFromWbd) {
   const auto log = work_dir() / "cen.log";
   auto cen = start_as(trusted("mato-cen"), log, MATO_CEN_EXECUTABLE,
                       {"--robots", kDeploy + "/robots", "--motions", kDeploy + "/motions", "--log-level", "info"},
-                      Output::log);
+                      Output::Log);
   Participant participant(domain_as(trusted("operator")));
   Watch<mato_msg_PlanStatus> plans(participant, topics::plan_status);
   const std::string motion = kDeploy + "/motions/twisting_jump.yaml";
@@ -138,7 +138,7 @@ TEST(SecuritySystem, PlannerTakesPlansFromOperatorsAndWorkersFromWbd) {
   for (auto [who, id] : {std::pair{nobody(), 501u}, std::pair{rogue("operator"), 502u}}) {
     ClientReport r = request(who, id);  // 7 s: logged by mato-cen after 5
     EXPECT_EQ(r.matched(), 0) << "plan " << id << ": " << r.text();
-    if (who.kind == As::rogue) expect_handshake_refused(read_text(log), r.log);
+    if (who.kind == As::Rogue) expect_handshake_refused(read_text(log), r.log);
   }
   EXPECT_EQ(unverified_logged(read_text(log)), 2u) << read_text(log);
   ClientReport submitted = request(trusted("operator"), 503);
