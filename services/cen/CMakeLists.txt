@@ -1,13 +1,6 @@
-# The planning services' shared pieces (robot and motion catalogues, process names), used by
-# mato-wbd too.
-add_library(mato_planning_service STATIC robot_catalog.cpp motion_catalog.cpp)
-target_compile_options(mato_planning_service PRIVATE ${MATO_WARNINGS})
-target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion mato::dds)
-
 # mato-cen: the planning front (docs/planning.md). The pieces live in a small static library so
 # that tests can build them; main only parses and runs.
-add_library(mato_cen_service STATIC cen_config.cpp plan_book.cpp worker_roster.cpp answer_box.cpp rendezvous.cpp
+add_library(mato_cen_service STATIC motion_catalog.cpp cen_config.cpp plan_book.cpp worker_roster.cpp answer_box.cpp rendezvous.cpp
   claim_ledger.cpp planner_roster.cpp parked_claims.cpp sender_cache.cpp refusal_log.cpp fleet.cpp
   status_board.cpp remote_wholebody.cpp request_limits.cpp cen_service.cpp)
 target_compile_options(mato_cen_service PRIVATE ${MATO_WARNINGS})

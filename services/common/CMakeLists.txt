@@ -19,3 +19,11 @@ add_library(mato_service_support STATIC service_main.cpp user_signals.cpp estop_
 target_compile_options(mato_service_support PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_service_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_service_support PUBLIC mato::core mato::dds mato::hardware mato_command_line)
+
+# What the planning services share (mato-cen and mato-wbd): the robot catalogue of deploy/robots
+# and the default process name <host>/<pid>. mato-cen's own pieces (its motion catalogue
+# included) stay in services/cen, so mato-wbd links nothing of it.
+add_library(mato_planning_service STATIC robot_catalog.cpp)
+target_compile_options(mato_planning_service PRIVATE ${MATO_WARNINGS})
+target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion)
