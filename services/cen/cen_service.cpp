@@ -441,6 +441,10 @@ void CenService::run_plan(const PlanJob& job) {
     status_.running(id, p, started);
   };
   const consensus::PlanResult result = consensus::alternate(*problem, settings, wholebody, progress, job.cancel.get());
+  // The terminal status lists the iterations as the plan ended them: one that stopped during
+  // its WBD solve keeps that solve's time, with wbd_ran false.
+  p.iterations = result.iterations;
+  p.residuals = result.final_residuals();
   switch (result.status) {
     case consensus::PlanStatus::Cancelled: return end(mato_msg_PLAN_CANCELLED, *job.cancel_reason);
     case consensus::PlanStatus::Failed: return end(mato_msg_PLAN_FAILED, result.reason);

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "mato/dds/convert_plan.hpp"
+#include "plan_iterations.hpp"
 
 namespace mato::cen_service {
 
@@ -28,10 +29,7 @@ void StatusBoard::write(std::uint64_t plan_id, const PlanProgress& p, double ela
   msg->residuals = dds::to_msg(p.residuals);
   const std::size_t reported = std::min<std::size_t>(p.iterations.size(), mato_msg_MAX_REPORTED_ITERATIONS);
   dds::resize(msg->iterations, static_cast<std::uint32_t>(reported));
-  for (std::size_t i = 0; i < reported; ++i) {
-    const consensus::IterationRecord& r = p.iterations[i];
-    msg->iterations._buffer[i] = {static_cast<std::uint32_t>(r.iteration), r.cen_s, r.wbd_s, dds::to_msg(r.residuals)};
-  }
+  for (std::size_t i = 0; i < reported; ++i) msg->iterations._buffer[i] = service::to_summary(p.iterations[i]);
   dds::assign(msg->error, std::string_view(p.error).substr(0, sizeof msg->error - 1));
   dds::assign(msg->motion, std::string_view(p.motion).substr(0, sizeof msg->motion - 1));
   dds::assign(msg->worker, std::string_view(p.worker).substr(0, sizeof msg->worker - 1));

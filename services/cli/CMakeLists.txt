@@ -8,7 +8,7 @@ target_include_directories(mato PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mato PRIVATE MATO_SOURCE_DEPLOY_DIR="${MATO_DEPLOY_DIR}")
 # mato plan (plan_command.hpp): the DDS client and the in-process planner.
 target_sources(mato PRIVATE plan_id.cpp plan_command.cpp plan_command_remote.cpp plan_command_local.cpp plan_command_output.cpp)
-target_link_libraries(mato PRIVATE mato::consensus mato::dds)
+target_link_libraries(mato PRIVATE mato::consensus mato::dds mato_plan_iterations)
 # mato campaign: perturbed flights of mato-sim and mato-mpc as child processes.
 target_sources(mato PRIVATE subprocess.cpp campaign_flight.cpp campaign_table.cpp campaign_command.cpp)
 # mato estop / arm / status: the operator's requests and every service's status over DDS.

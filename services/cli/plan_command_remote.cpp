@@ -11,6 +11,7 @@
 #include "mato/dds/dds.hpp"
 #include "mato/dds/plan_wait.hpp"
 #include "plan_command.hpp"
+#include "plan_iterations.hpp"
 
 namespace mato::cli::plan {
 
@@ -68,10 +69,10 @@ std::string no_worker_reason(const mato_msg_PlanStatus& s) {
 Outcome outcome_of(const Followed& f) {
   Outcome o;
   const mato_msg_PlanStatus& s = f.status->get();
-  for (const auto& it : dds::elements(s.iterations))
-    // PlanStatus carries no solver words, and says a WBD ran by the time it took.
-    o.iterations.push_back({static_cast<int>(it.iteration), it.cen_solve_time_s, it.wbd_solve_time_s,
-                            dds::from_msg(it.residuals), {}, it.wbd_solve_time_s > 0});
+  for (const auto& it : dds::elements(s.iterations)) {
+    const consensus::IterationRecord r = service::from_summary(it);  // no solver words in PlanStatus
+    o.iterations.push_back({r.iteration, r.cen_s, r.wbd_s, r.residuals, {}, r.wbd_ran});
+  }
   o.reason = std::string(dds::text_of(s.error));
   o.elapsed_s = f.ended_s;
   if (!f.given_up.empty() && !f.terminal()) {
@@ -199,7 +200,7 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
       stage = stage_of(s);
       const motion::ConsensusResiduals r = dds::from_msg(s.residuals);
       bool have_residuals = false;  // once a whole-body solve has finished
-      for (const auto& it : dds::elements(s.iterations)) have_residuals = have_residuals || it.wbd_solve_time_s > 0;
+      for (const auto& it : dds::elements(s.iterations)) have_residuals = have_residuals || it.wbd_ran;
       text = progress_text(static_cast<int>(s.iteration), static_cast<int>(s.max_iterations), stage,
                            have_residuals ? &r : nullptr, elapsed());
       stage += std::to_string(s.iteration);

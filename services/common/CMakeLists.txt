@@ -27,3 +27,10 @@ add_library(mato_planning_service STATIC robot_catalog.cpp)
 target_compile_options(mato_planning_service PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion)
+
+# A plan's iterations as PlanStatus carries them, one conversion each way: mato-cen writes them,
+# `mato plan` reads them (plan_iterations.hpp).
+add_library(mato_plan_iterations STATIC plan_iterations.cpp)
+target_compile_options(mato_plan_iterations PRIVATE ${MATO_WARNINGS})
+target_include_directories(mato_plan_iterations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mato_plan_iterations PUBLIC mato::consensus mato::dds)

@@ -85,6 +85,11 @@ TEST_F(PlannerCancel, CancelDuringTheWholeBodySolveEndsItWithinHalfASecond) {
   ASSERT_TRUE(status);
   EXPECT_EQ(status->state, mato_msg_PLAN_CANCELLED) << Observer::error(*status);
   EXPECT_EQ(Observer::error(*status), "test: cancelled mid-WBD");
+  // The terminal status lists iteration 1 as it ended: its WBD solve returned nothing
+  // (wbd_ran false), so a reader's final residuals are not its zeros.
+  const std::vector<mato_msg_IterationSummary>& listed = observer.iterations(kId);
+  ASSERT_EQ(listed.size(), 1u);
+  EXPECT_FALSE(listed[0].wbd_ran);
   ASSERT_TRUE(answer) << "mato-wbd never answered the cancelled iteration";
   EXPECT_FALSE(answer->usable);
   EXPECT_THAT(answer->reason, HasSubstr("test: cancelled mid-WBD"));

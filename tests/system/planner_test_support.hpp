@@ -120,6 +120,8 @@ class Observer {
   std::optional<mato_msg_PlanStatus> wait_terminal(std::uint64_t id, double timeout_s) {
     return wait(id, [](const mato_msg_PlanStatus& s) { return terminal(s.state); }, timeout_s);
   }
+  // The iterations listed by the latest status of plan `id` seen by wait().
+  const std::vector<mato_msg_IterationSummary>& iterations(std::uint64_t id) { return iterations_[id]; }
   // Every state plan `id` was seen in, in order (consecutive repeats merged).
   const std::vector<mato_msg_PlanState>& states(std::uint64_t id) { return states_[id]; }
   std::size_t running_samples(std::uint64_t id) const {
@@ -142,10 +144,12 @@ class Observer {
     for (auto& r : status_reader_.take_valid(64)) {
       if (!r.meta.instance_alive) continue;
       const mato_msg_PlanStatus& s = r.data.get();
-      // Sequences are not needed by the tests: keep the flat part only.
+      // The flat part is kept as a copy; the sequence of iterations apart, as plain values.
       mato_msg_PlanStatus flat = s;
       flat.iterations = {};
       latest_[s.plan_id] = flat;
+      const auto listed = dds::elements(s.iterations);
+      iterations_[s.plan_id].assign(listed.begin(), listed.end());
       std::vector<mato_msg_PlanState>& seen = states_[s.plan_id];
       if (seen.empty() || seen.back() != s.state) seen.push_back(s.state);
       if (s.state == mato_msg_PLAN_RUNNING) ++running_count_[s.plan_id];
@@ -159,6 +163,7 @@ class Observer {
   dds::Writer<mato_msg_PlanRequest> request_writer_{participant_, dds::topics::plan_request};
   dds::Writer<mato_msg_PlanCancel> cancel_writer_{participant_, dds::topics::plan_cancel};
   std::map<std::uint64_t, mato_msg_PlanStatus> latest_;
+  std::map<std::uint64_t, std::vector<mato_msg_IterationSummary>> iterations_;
   std::map<std::uint64_t, std::vector<mato_msg_PlanState>> states_;
   std::map<std::uint64_t, std::size_t> running_count_;
   std::map<std::uint64_t, std::set<dds_instance_handle_t>> writers_;

@@ -10,3 +10,5 @@ mato_add_test(test_cen_quotas LABEL planning SOURCES test_quotas.cpp DEPS mato_c
 # Who may speak for a planner or a worker: names bound to their heartbeat's participant,
 # claims of planners not heard yet parked (pure logic).
 mato_add_test(test_cen_fleet_senders LABEL planning SOURCES test_fleet_senders.cpp DEPS mato_cen_service)
+# A plan's iterations through PlanStatus and back (services/common/plan_iterations.hpp; pure logic).
+mato_add_test(test_cen_plan_iterations LABEL planning SOURCES test_plan_iterations.cpp DEPS mato_plan_iterations)

@@ -255,7 +255,7 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   EXPECT_EQ(validate(plan.get()), "PlanStatus.residuals.am = 1e+200 is outside [0, 1000000000000]");
   plan->residuals.am = 0.5;
   resize(plan->iterations, 1);
-  plan->iterations._buffer[0] = {1, 0.1, 1e9, {}};
+  plan->iterations._buffer[0] = {1, 0.1, 1e9, {}, true};
   EXPECT_EQ(validate(plan.get()), "PlanStatus.iterations[0].wbd_solve_time_s = 1000000000 is outside [0, 31536000]");
   plan->iterations._buffer[0].wbd_solve_time_s = 0.2;
   plan->iterations._buffer[0].iteration = 0;
