@@ -19,3 +19,19 @@ add_library(mato_service_support STATIC service_main.cpp user_signals.cpp estop_
 target_compile_options(mato_service_support PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_service_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_service_support PUBLIC mato::core mato::dds mato::hardware mato_command_line)
+
+# What the planning services share (mato-cen and mato-wbd): the robot catalogue of deploy/robots,
+# the default process name <host>/<pid>, who sent a sample, throttled refusals and who may speak
+# for a name. mato-cen's own pieces (its motion catalogue
+# included) stay in services/cen, so mato-wbd links nothing of it.
+add_library(mato_planning_service STATIC robot_catalog.cpp sender_cache.cpp refusal_log.cpp name_binding.cpp)
+target_compile_options(mato_planning_service PRIVATE ${MATO_WARNINGS})
+target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion mato::dds)
+
+# A plan's iterations as PlanStatus carries them, one conversion each way: mato-cen writes them,
+# `mato plan` reads them (plan_iterations.hpp).
+add_library(mato_plan_iterations STATIC plan_iterations.cpp)
+target_compile_options(mato_plan_iterations PRIVATE ${MATO_WARNINGS})
+target_include_directories(mato_plan_iterations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mato_plan_iterations PUBLIC mato::consensus mato::dds)

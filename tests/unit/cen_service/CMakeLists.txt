@@ -12,3 +12,5 @@ mato_add_test(test_cen_quotas LABEL planning SOURCES test_quotas.cpp DEPS mato_c
 mato_add_test(test_cen_fleet_senders LABEL planning SOURCES test_fleet_senders.cpp DEPS mato_cen_service)
 # The planning services' rule binding a name to the participant that heartbeats it (pure logic).
 mato_add_test(test_planning_name_binding LABEL planning SOURCES test_name_binding.cpp DEPS mato_planning_service)
+# A plan's iterations through PlanStatus and back (services/common/plan_iterations.hpp; pure logic).
+mato_add_test(test_cen_plan_iterations LABEL planning SOURCES test_plan_iterations.cpp DEPS mato_plan_iterations)
