@@ -33,7 +33,7 @@ constexpr const char* kDescription = R"(Flies one plan N times in mato-sim with 
 instance (masses, inertias, CoM, friction, torque limit, armature, ground height, a push, latency,
 sensor noise; --perturbation, default deploy/perturbations/nominal.yaml) from seed S + trial, and
 mato-mpc (--controller) flies the plan on the lock-step clock, on DDS domain --domain-base +
-trial. Each flight is judged over its whole log as the demo judges it (report::flight_metrics).
+worker (each of the --workers flies its trials one after another on its own domain). Each flight is judged over its whole log as the demo judges it (report::flight_metrics).
 The plan: --plan FILE (mato plan --out), else planned once here as `mato plan --local` does
 (saved as <out>/plan.json). Writes <out>/campaign.csv and <out>/campaign.md (one row per trial:
 seed, perturbation, verdict, yaw error, worst tracking errors) and <out>/trials/NNN/ (logs, the
@@ -80,7 +80,7 @@ class CampaignCommand final : public Command {
     app.add_option("--perturbation", perturbation_, "perturbation ranges YAML (default deploy/perturbations/nominal.yaml)");
     app.add_option("--plan", plan_file_, "plan file to fly (default: plan the motion here)");
     app.add_option("--out", out_, "output directory (default campaign/<motion>.<controller>)");
-    app.add_option("--domain-base", domain_base_, "DDS domain of trial 0 (trial i: base + i mod the range left)")
+    app.add_option("--domain-base", domain_base_, "DDS domain of worker 0 (worker w: base + w)")
         ->capture_default_str()
         ->check(service::whole_number_in(1, static_cast<long long>(dds::kMaxDomainId)));
     app.add_option("--contact", contact_, "mato-mpc's contact_sensing: none (the knee detector alone) | estimated | ground_truth")
@@ -99,6 +99,11 @@ class CampaignCommand final : public Command {
   }
 
   int run() override {
+    const int flights_at_once = std::min(workers_, trials_);
+    // One domain per worker, not per trial: two flights on one domain would hear each other.
+    ensure(domain_base_ + static_cast<std::uint32_t>(flights_at_once) - 1 <= dds::kMaxDomainId,
+           "--domain-base {} leaves {} DDS domain(s) below {} for {} flights at once (--workers)", domain_base_,
+           dds::kMaxDomainId + 1 - domain_base_, dds::kMaxDomainId + 1, flights_at_once);
     campaign::CampaignSetup setup;
     setup.motion_file = resolve_motion(motion_);
     const std::string robots_dir = (fs::path(setup.motion_file).parent_path() / ".." / "robots").lexically_normal().string();
@@ -129,11 +134,9 @@ class CampaignCommand final : public Command {
     std::vector<campaign::TrialResult> results(static_cast<std::size_t>(trials_));
     std::atomic<int> next{0};
     std::mutex print;
-    const std::uint32_t span = dds::kMaxDomainId + 1 - domain_base_;
-    const auto worker = [&] {
+    const auto worker = [&](std::uint32_t domain) {
       for (int i = next++; i < trials_; i = next++) {
         const std::uint64_t seed = seed_ + static_cast<std::uint64_t>(i);
-        const std::uint32_t domain = domain_base_ + static_cast<std::uint32_t>(i) % span;
         const std::string dir = (out / "trials" / fmt::format("{:03d}", i)).string();
         campaign::TrialResult r = campaign::fly_trial(setup, robot, plan, i, seed, domain, dir);
         std::lock_guard lock(print);
@@ -148,7 +151,7 @@ class CampaignCommand final : public Command {
       }
     };
     std::vector<std::thread> threads;
-    for (int k = 0; k < std::min(workers_, trials_); ++k) threads.emplace_back(worker);
+    for (int k = 0; k < flights_at_once; ++k) threads.emplace_back(worker, domain_base_ + static_cast<std::uint32_t>(k));
     for (std::thread& t : threads) t.join();
 
     campaign::write_csv(results, (out / "campaign.csv").string());

@@ -115,6 +115,9 @@ TEST(CliArguments, EveryNumericOptionHasARangeNamedWhenRefused) {
   expect_refused(run_mato("campaign --motion x --trials 1 --seed -1"), "--seed: '-1' is not a whole number from 0 to 2^64 - 1");
   expect_refused(run_mato("campaign --motion x --trials 1 --tail 1e12"), "--tail: '1e12' is not a number from 0.001 to 3600 (s)");
   expect_refused(run_mato("campaign --motion x --trials 100000"), "--trials: '100000' is not a whole number from 1 to 10000");
+  // Each worker flies on its own domain: two at once on 232 alone would share it.
+  expect_refused(run_mato("campaign --motion x --trials 4 --workers 2 --domain-base 232"),
+                 "--domain-base 232 leaves 1 DDS domain(s) below 233 for 2 flights at once (--workers)");
   expect_refused(run_mato("estop engage --timeout nan"), "--timeout: 'nan' is not a number from 0.001 to 86400 (s)");
   expect_refused(run_mato("arm --timeout 1e12"), "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
   expect_refused(run_mato("status --wait -1"), "--wait: '-1' is not a number from 0.001 to 86400 (s)");
