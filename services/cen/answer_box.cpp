@@ -13,7 +13,8 @@ void AnswerBox::post(dds::WholeBodyAnswer answer) {
 
 std::optional<dds::WholeBodyAnswer> AnswerBox::wait(Key key, Nanoseconds timeout) {
   std::unique_lock lock(mutex_);
-  if (!arrived_.wait_for(lock, std::chrono::nanoseconds(timeout), [&] { return answers_.contains(key); }))
+  if (!arrived_.wait_for(lock, std::chrono::nanoseconds(timeout),
+                         [&] { return answers_.contains(key); }))
     return std::nullopt;
   dds::WholeBodyAnswer answer = std::move(answers_.at(key));
   answers_.erase(key);

@@ -12,7 +12,8 @@ namespace mato::cen_service {
 
 // The most iterations any request may ask for: PlanStatus reports at most this many
 // (mato_msg_MAX_REPORTED_ITERATIONS), and `mato plan --iterations` offers 1..64.
-inline constexpr int kMaxIterations = static_cast<int>(dds::kMaxConsensusIterations);  // PlanStatus's range too
+inline constexpr int kMaxIterations =
+    static_cast<int>(dds::kMaxConsensusIterations);  // PlanStatus's range too
 
 // Ranges of the config's times, the same in the file, on the command line and in validate().
 namespace limits {

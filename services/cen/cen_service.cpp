@@ -47,28 +47,27 @@ CenConfig named(CenConfig config) {
 }  // namespace
 
 CenService::CenService(const CenConfig& config, dds::Participant& participant)
-    : config_(named(config)),
-      participant_(participant),
-      robots_(config.robots_dir),
+    : config_(named(config)), participant_(participant), robots_(config.robots_dir),
       motions_(config.motions_dir, config.robots_dir),
       request_reader_(participant, dds::topics::plan_request),
       cancel_reader_(participant, dds::topics::plan_cancel),
       worker_reader_(participant, dds::topics::worker_status),
       answer_reader_(participant, dds::topics::wholebody_reference),
       reference_writer_(participant, dds::topics::centroidal_reference),
-      trajectory_writer_(participant, dds::topics::trajectory),
-      fleet_(config_, participant),
-      status_(participant, config_.planner),
-      book_(static_cast<std::size_t>(config.max_queue), static_cast<std::size_t>(config.client_queue)),
+      trajectory_writer_(participant, dds::topics::trajectory), fleet_(config_, participant),
+      status_(participant, config_.planner), book_(static_cast<std::size_t>(config.max_queue),
+                                                   static_cast<std::size_t>(config.client_queue)),
       workers_(to_nanoseconds(config.worker_timeout)) {
-  spdlog::info("mato-cen: planner '{}' on domain {}, robots in {}, motions by name from {}, worker timeout {} s, "
-               "worker wait {} s, planner timeout {} s, claim window {} s",
-               config_.planner, participant.domain_id(), robots_.directory(),
-               config_.motions_dir.empty() ? "nowhere" : config_.motions_dir, config_.worker_timeout,
-               config_.worker_wait, config_.planner_timeout, config_.claim_window);
+  spdlog::info(
+      "mato-cen: planner '{}' on domain {}, robots in {}, motions by name from {}, worker timeout {} s, "
+      "worker wait {} s, planner timeout {} s, claim window {} s",
+      config_.planner, participant.domain_id(), robots_.directory(),
+      config_.motions_dir.empty() ? "nowhere" : config_.motions_dir, config_.worker_timeout,
+      config_.worker_wait, config_.planner_timeout, config_.claim_window);
   if (config_.motions_dir.empty())
-    spdlog::warn("mato-cen: no motions directory (--motions or `motions:`): a request that names a motion "
-                 "instead of carrying it is refused");
+    spdlog::warn(
+        "mato-cen: no motions directory (--motions or `motions:`): a request that names a motion "
+        "instead of carrying it is refused");
   planner_ = std::thread([this] { planner_main(); });
 }
 
@@ -100,7 +99,8 @@ int CenService::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool
       const std::vector<std::uint64_t> owned = book_.owned();
       apply(fleet_.tick(now, book_.held(), owned));
       const bool running = book_.running().has_value();
-      fleet_.heartbeat(now, static_cast<std::uint32_t>(owned.size()) - (running ? 1 : 0), running ? 1 : 0);
+      fleet_.heartbeat(now, static_cast<std::uint32_t>(owned.size()) - (running ? 1 : 0),
+                       running ? 1 : 0);
       if (now >= next_status) {
         status_.refresh(now);
         next_status = now + status_period;
@@ -132,7 +132,8 @@ int CenService::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool
   }
   // The planner stops at its next check (within kPoll while waiting for a worker); a CEN solve
   // in progress cannot be interrupted.
-  for (int i = 0; i < 20 && book_.running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (int i = 0; i < 20 && book_.running(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   abandoned = solving_.load() && book_.running().has_value();
   if (abandoned) spdlog::warn("mato-cen: stopping during a centroidal solve: abandoned");
   return 0;
@@ -162,7 +163,9 @@ void CenService::take_requests() {
     }
     // Checked here, refused by whichever planner the claim gives it to (it bids as unable).
     HeldRequest held;
-    held.motion = std::memchr(msg.motion, '\0', sizeof msg.motion) ? std::string(dds::text_of(msg.motion)) : "";
+    held.motion = std::memchr(msg.motion, '\0', sizeof msg.motion)
+                      ? std::string(dds::text_of(msg.motion))
+                      : "";
     held.client = dds::writer_participant(request_reader_, r.meta.publication).value_or("");
     const RequestLimits limits{config_.max_iterations, config_.max_knots};
     if (auto over = requested_iterations_over_limit(msg.options.consensus_iterations, limits)) {
@@ -222,16 +225,20 @@ void CenService::take_over(const Fleet::Won& won) {
   }
   switch (book_.admit(id, std::move(*held->spec), held->client, won.attempt, won.note)) {
     case PlanBook::Admission::Queued:
-      spdlog::info("mato-cen: plan {} ('{}') queued{}{}", id, held->motion, won.note.empty() ? "" : ": ", won.note);
+      spdlog::info("mato-cen: plan {} ('{}') queued{}{}", id, held->motion,
+                   won.note.empty() ? "" : ": ", won.note);
       break;
     case PlanBook::Admission::QueueFull:
-      refuse(id, held->motion, fmt::format("the queue is full ({} plans waiting)", config_.max_queue), won);
+      refuse(id, held->motion,
+             fmt::format("the queue is full ({} plans waiting)", config_.max_queue), won);
       break;
     case PlanBook::Admission::ClientShareFull:
-      refuse(id, held->motion,
-             fmt::format("client {} has {} plans waiting already, its share of the queue (mato-cen client_queue)",
-                         held->client.empty() ? "(writer gone)" : held->client, config_.client_queue),
-             won);
+      refuse(
+          id, held->motion,
+          fmt::format(
+              "client {} has {} plans waiting already, its share of the queue (mato-cen client_queue)",
+              held->client.empty() ? "(writer gone)" : held->client, config_.client_queue),
+          won);
       break;
   }
 }
@@ -255,7 +262,8 @@ void CenService::take_cancels() {
     std::string reason(dds::text_of(r.data->reason));
     if (reason.empty()) reason = "cancelled on request";
     const std::vector<QueuedPlan> queued = book_.queued();  // the attempt and note of a dropped one
-    const auto queued_plan = std::find_if(queued.begin(), queued.end(), [&](const QueuedPlan& q) { return q.plan_id == id; });
+    const auto queued_plan = std::find_if(queued.begin(), queued.end(),
+                                          [&](const QueuedPlan& q) { return q.plan_id == id; });
     switch (book_.cancel(id, reason)) {
       case PlanBook::Cancellation::Dropped: {
         spdlog::info("mato-cen: queued plan {} cancelled", id);
@@ -272,7 +280,9 @@ void CenService::take_cancels() {
         break;
       }
       case PlanBook::Cancellation::Signalled:
-        spdlog::info("mato-cen: running plan {} cancelled; its solve stops after the solver iteration in progress", id);
+        spdlog::info(
+            "mato-cen: running plan {} cancelled; its solve stops after the solver iteration in progress",
+            id);
         break;
       case PlanBook::Cancellation::Held:  // its owner (maybe this planner, later) ends it
       case PlanBook::Cancellation::NotActive: break;
@@ -296,14 +306,17 @@ void CenService::take_answers() {
     const mato_msg_WholeBodyReference& msg = r.data.get();
     // Only the worker's own participant may answer in its name: anyone else could end a plan's
     // iteration, or hand mato-cen a trajectory of its making, on an unsecured domain.
-    const std::string worker =
-        std::memchr(msg.worker, '\0', sizeof msg.worker) ? std::string(dds::text_of(msg.worker)) : "";
+    const std::string worker = std::memchr(msg.worker, '\0', sizeof msg.worker)
+                                   ? std::string(dds::text_of(msg.worker))
+                                   : "";
     const std::string from = senders_.participant(answer_reader_, r.meta.publication);
     if (!workers_.speaks_for(worker, from)) {
-      refusals_.refused(fmt::format("a whole-body answer to plan {} iteration {} naming mato-wbd '{}' from participant "
-                                    "{}, which does not heartbeat that worker: refused",
-                                    msg.plan_id, msg.iteration, worker, short_guid(from)),
-                        now);
+      refusals_.refused(
+          fmt::format(
+              "a whole-body answer to plan {} iteration {} naming mato-wbd '{}' from participant "
+              "{}, which does not heartbeat that worker: refused",
+              msg.plan_id, msg.iteration, worker, short_guid(from)),
+          now);
       continue;
     }
     try {
@@ -312,7 +325,8 @@ void CenService::take_answers() {
       dds::WholeBodyAnswer failed;
       failed.plan_id = msg.plan_id;
       failed.iteration = msg.iteration;
-      failed.reason = fmt::format("iteration {}: the whole-body answer was malformed: {}", msg.iteration, e.what());
+      failed.reason = fmt::format("iteration {}: the whole-body answer was malformed: {}",
+                                  msg.iteration, e.what());
       spdlog::warn("mato-cen: plan {}: {}", msg.plan_id, failed.reason);
       answers_.post(std::move(failed));
     }
@@ -353,9 +367,9 @@ void CenService::run_plan(const PlanJob& job) {
   const motion::MotionSpec& spec = job.spec;
   const Nanoseconds started = monotonic_ns();
   consensus::ConsensusOptions options;
-  options.policy = config_.tolerances
-                       ? consensus::ConsensusPolicy::until(*config_.tolerances, spec.options.consensus_iterations)
-                       : consensus::ConsensusPolicy::from_spec(spec);
+  options.policy = config_.tolerances ? consensus::ConsensusPolicy::until(
+                                            *config_.tolerances, spec.options.consensus_iterations)
+                                      : consensus::ConsensusPolicy::from_spec(spec);
   const consensus::AlternationSettings settings = consensus::alternation_settings(options);
   PlanProgress p;
   p.state = mato_msg_PLAN_RUNNING;
@@ -399,12 +413,15 @@ void CenService::run_plan(const PlanJob& job) {
     if (state == mato_msg_PLAN_CONVERGED || state == mato_msg_PLAN_NOT_CONVERGED) p.progress = 1.0;
     status_.finished(id, p);
     const double total = to_seconds(monotonic_ns() - started);
-    if (state == mato_msg_PLAN_FAILED) spdlog::warn("mato-cen: plan {} failed after {:.1f} s: {}", id, total, reason);
-    else spdlog::info("mato-cen: plan {} {} after {:.1f} s{}{}", id, state_name(state), total, reason.empty() ? "" : ": ", reason);
+    if (state == mato_msg_PLAN_FAILED)
+      spdlog::warn("mato-cen: plan {} failed after {:.1f} s: {}", id, total, reason);
+    else
+      spdlog::info("mato-cen: plan {} {} after {:.1f} s{}{}", id, state_name(state), total,
+                   reason.empty() ? "" : ": ", reason);
   };
 
-  spdlog::info("mato-cen: plan {} ('{}', robot '{}', {} iterations, attempt {}) started", id, spec.name, spec.robot,
-               settings.policy.max_iterations, job.attempt);
+  spdlog::info("mato-cen: plan {} ('{}', robot '{}', {} iterations, attempt {}) started", id,
+               spec.name, spec.robot, settings.policy.max_iterations, job.attempt);
   status_.running(id, p, started);
   const model::Robot* robot = nullptr;
   std::optional<centroidal::CentroidalProblem> problem;
@@ -434,13 +451,14 @@ void CenService::run_plan(const PlanJob& job) {
         p.iterations.back() = record;
         p.residuals = record.residuals;
         p.progress = 2.0 * iteration / solves;
-        spdlog::info("mato-cen: plan {} iteration {}: residuals CoM {:.3g} EE {:.3g} AM {:.3g}", id, iteration,
-                     record.residuals.com, record.residuals.ee, record.residuals.am);
+        spdlog::info("mato-cen: plan {} iteration {}: residuals CoM {:.3g} EE {:.3g} AM {:.3g}", id,
+                     iteration, record.residuals.com, record.residuals.ee, record.residuals.am);
         break;
     }
     status_.running(id, p, started);
   };
-  const consensus::PlanResult result = consensus::alternate(*problem, settings, wholebody, progress, job.cancel.get());
+  const consensus::PlanResult result =
+      consensus::alternate(*problem, settings, wholebody, progress, job.cancel.get());
   // The terminal status lists the iterations as the plan ended them: one that stopped during
   // its WBD solve keeps that solve's time, with wbd_ran false.
   p.iterations = result.iterations;
@@ -451,10 +469,11 @@ void CenService::run_plan(const PlanJob& job) {
     case consensus::PlanStatus::Done: break;
   }
   if (job.lost->load()) return;
-  dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(result.trajectory, id, robot->config.joint_order());
+  dds::Sample<mato_msg_Trajectory> msg =
+      dds::to_msg(result.trajectory, id, robot->config.joint_order());
   trajectory_writer_.publish(msg);
-  const bool converged =
-      settings.policy.tolerances && consensus::within(result.final_residuals(), *settings.policy.tolerances);
+  const bool converged = settings.policy.tolerances &&
+                         consensus::within(result.final_residuals(), *settings.policy.tolerances);
   end(converged ? mato_msg_PLAN_CONVERGED : mato_msg_PLAN_NOT_CONVERGED, "");
 }
 

@@ -21,11 +21,11 @@
 #include "fleet.hpp"
 #include "mato/core/systemd_notify.hpp"
 #include "mato/dds/dds.hpp"
+#include "motion_catalog.hpp"
 #include "plan_book.hpp"
 #include "refusal_log.hpp"
-#include "sender_cache.hpp"
-#include "motion_catalog.hpp"
 #include "robot_catalog.hpp"
+#include "sender_cache.hpp"
 #include "status_board.hpp"
 #include "worker_roster.hpp"
 
@@ -61,7 +61,7 @@ class CenService {
 
   CenConfig config_;
   dds::Participant& participant_;
-  planning::RobotCatalog robots_;  // planner thread (the DDS thread only asks known())
+  planning::RobotCatalog robots_;    // planner thread (the DDS thread only asks known())
   planning::MotionCatalog motions_;  // DDS thread
 
   dds::Reader<mato_msg_PlanRequest> request_reader_;
@@ -76,10 +76,11 @@ class CenService {
   PlanBook book_;
   WorkerRoster workers_;
   AnswerBox answers_;
-  planning::SenderCache senders_;             // DDS thread: worker heartbeats and answers
+  planning::SenderCache senders_;              // DDS thread: worker heartbeats and answers
   planning::RefusalLog refusals_{"mato-cen"};  // DDS thread
   std::mutex finished_mutex_;
-  std::deque<std::uint64_t> finished_;  // plans whose status (and trajectory) is published, oldest first
+  std::deque<std::uint64_t>
+      finished_;  // plans whose status (and trajectory) is published, oldest first
 
   std::atomic<bool> running_{true};
   std::atomic<bool> solving_{false};  // the planner is inside a CEN solve

@@ -2,19 +2,19 @@
 
 #include <algorithm>
 
-
 #include "rendezvous.hpp"
 
 namespace mato::cen_service {
 
-bool ranks_before(std::uint64_t plan_id, const std::string& a_name, const Claim& a, const std::string& b_name,
-                  const Claim& b) {
+bool ranks_before(std::uint64_t plan_id, const std::string& a_name, const Claim& a,
+                  const std::string& b_name, const Claim& b) {
   const bool a_owned = a.state == mato_msg_CLAIM_OWNED || a.state == mato_msg_CLAIM_DONE;
   const bool b_owned = b.state == mato_msg_CLAIM_OWNED || b.state == mato_msg_CLAIM_DONE;
   if (a_owned != b_owned) return a_owned;
   if (a.able != b.able) return a.able;
   if (a.load != b.load) return a.load < b.load;
-  const std::uint64_t sa = rendezvous_score(plan_id, a_name), sb = rendezvous_score(plan_id, b_name);
+  const std::uint64_t sa = rendezvous_score(plan_id, a_name),
+                      sb = rendezvous_score(plan_id, b_name);
   if (sa != sb) return sa > sb;
   return a_name < b_name;
 }
@@ -32,7 +32,8 @@ std::optional<std::string> ClaimLedger::winner(std::uint64_t plan_id, std::uint3
   const std::string* best_name = nullptr;
   const Claim* best = nullptr;
   for (const auto& [name, claim] : it->second) {
-    if (claim.attempt != attempt || claim.state == mato_msg_CLAIM_WITHDRAWN || !alive(name)) continue;
+    if (claim.attempt != attempt || claim.state == mato_msg_CLAIM_WITHDRAWN || !alive(name))
+      continue;
     if (!best || ranks_before(plan_id, name, claim, *best_name, *best)) {
       best_name = &name;
       best = &claim;
@@ -68,7 +69,8 @@ std::optional<std::string> ClaimLedger::owner(std::uint64_t plan_id, std::uint32
   auto it = claims_.find(plan_id);
   if (it == claims_.end()) return std::nullopt;
   for (const auto& [name, claim] : it->second)
-    if (claim.attempt == attempt && (claim.state == mato_msg_CLAIM_OWNED || claim.state == mato_msg_CLAIM_DONE))
+    if (claim.attempt == attempt &&
+        (claim.state == mato_msg_CLAIM_OWNED || claim.state == mato_msg_CLAIM_DONE))
       return name;
   return std::nullopt;
 }

@@ -26,8 +26,8 @@ struct Claim {
 
 // Whether claim `a` of planner `a_name` ranks before claim `b` of `b_name` for plan `plan_id`
 // (bids of one attempt; the order is total and the same in every process).
-bool ranks_before(std::uint64_t plan_id, const std::string& a_name, const Claim& a, const std::string& b_name,
-                  const Claim& b);
+bool ranks_before(std::uint64_t plan_id, const std::string& a_name, const Claim& a,
+                  const std::string& b_name, const Claim& b);
 
 class ClaimLedger {
  public:
@@ -38,7 +38,8 @@ class ClaimLedger {
   void forget(std::uint64_t plan_id);
 
   // The planner whose claim wins attempt `attempt`, among the alive ones; nullopt: none.
-  std::optional<std::string> winner(std::uint64_t plan_id, std::uint32_t attempt, const Alive& alive) const;
+  std::optional<std::string> winner(std::uint64_t plan_id, std::uint32_t attempt,
+                                    const Alive& alive) const;
   // The highest attempt any planner claimed the plan in; nullopt: nobody claimed it yet.
   std::optional<std::uint32_t> latest_attempt(std::uint64_t plan_id) const;
   // Whether a planner reported the plan finished (CLAIM_DONE).

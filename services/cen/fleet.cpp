@@ -17,8 +17,7 @@ constexpr std::size_t kParkedClaims = 1024;  // claims of not-yet-heard planners
 }  // namespace
 
 Fleet::Fleet(const CenConfig& config, dds::Participant& participant)
-    : name_(config.planner),
-      window_(to_nanoseconds(config.claim_window)),
+    : name_(config.planner), window_(to_nanoseconds(config.claim_window)),
       heartbeat_period_(to_nanoseconds(config.planner_timeout / 6.0)),
       timeout_(to_nanoseconds(config.planner_timeout)),
       listen_until_(monotonic_ns() + std::max(2 * window_, 2 * heartbeat_period_)),
@@ -27,12 +26,13 @@ Fleet::Fleet(const CenConfig& config, dds::Participant& participant)
       claim_reader_(participant, dds::topics::plan_claim),
       planner_writer_(participant, dds::topics::planner_status),
       claim_writer_(participant, dds::topics::plan_claim),
-      roster_(config.planner, participant_, timeout_),
-      parked_(kParkedClaims, timeout_) {
+      roster_(config.planner, participant_, timeout_), parked_(kParkedClaims, timeout_) {
   // A default <host>/<pid> name can be longer than the wire's Name; say so now rather than fail
   // every claim later.
-  ensure(!name_.empty() && name_.size() < sizeof(mato_msg_PlanClaim{}.planner),
-         "mato-cen: the planner name '{}' does not fit PlanClaim.planner (1 to 63 bytes); give --planner", name_);
+  ensure(
+      !name_.empty() && name_.size() < sizeof(mato_msg_PlanClaim{}.planner),
+      "mato-cen: the planner name '{}' does not fit PlanClaim.planner (1 to 63 bytes); give --planner",
+      name_);
 }
 
 void Fleet::take_planners(Nanoseconds now) {
@@ -49,10 +49,11 @@ void Fleet::take_planners(Nanoseconds now) {
     const ParkedClaims::Released released = parked_.release(planner, from);
     for (const auto& [id, claim] : released.claims) ledger_.record(id, planner, claim);
     if (released.refused > 0)
-      refusals_.refused(fmt::format("{} PlanClaims naming mato-cen '{}' came from another participant than its "
-                                    "heartbeat: refused",
-                                    released.refused, planner),
-                        now);
+      refusals_.refused(
+          fmt::format("{} PlanClaims naming mato-cen '{}' came from another participant than its "
+                      "heartbeat: refused",
+                      released.refused, planner),
+          now);
   }
 }
 
@@ -74,16 +75,20 @@ void Fleet::take_claims(Nanoseconds now) {
         break;
       case PlannerRoster::Source::Unbound:
         if (!parked_.park(msg.plan_id, planner, from, claim, now))
-          refusals_.refused(fmt::format("a PlanClaim on plan {} naming mato-cen '{}', which has sent no heartbeat: "
-                                        "refused, {} such claims wait already",
-                                        msg.plan_id, planner, kParkedClaims),
-                            now);
+          refusals_.refused(
+              fmt::format(
+                  "a PlanClaim on plan {} naming mato-cen '{}', which has sent no heartbeat: "
+                  "refused, {} such claims wait already",
+                  msg.plan_id, planner, kParkedClaims),
+              now);
         break;
       case PlannerRoster::Source::Forged:
-        refusals_.refused(fmt::format("a PlanClaim on plan {} naming mato-cen '{}' from participant {}, which does "
-                                      "not heartbeat that planner: refused",
-                                      msg.plan_id, planner, short_guid(from)),
-                          now);
+        refusals_.refused(
+            fmt::format(
+                "a PlanClaim on plan {} naming mato-cen '{}' from participant {}, which does "
+                "not heartbeat that planner: refused",
+                msg.plan_id, planner, short_guid(from)),
+            now);
         break;
     }
   }
@@ -102,31 +107,35 @@ void Fleet::write(std::uint64_t plan_id, const Claim& claim) {
   claim_writer_.publish(msg);
 }
 
-void Fleet::bid(std::uint64_t plan_id, std::uint32_t attempt, bool able, std::uint32_t load, std::string note,
-                Nanoseconds now) {
+void Fleet::bid(std::uint64_t plan_id, std::uint32_t attempt, bool able, std::uint32_t load,
+                std::string note, Nanoseconds now) {
   const Claim claim{attempt, mato_msg_CLAIM_BID, able, load};
   write(plan_id, claim);
   pending_[plan_id] = {claim, now + window_, std::move(note)};
-  spdlog::debug("mato-cen: plan {}: bid for attempt {} (load {}{})", plan_id, attempt, load, able ? "" : ", unable");
+  spdlog::debug("mato-cen: plan {}: bid for attempt {} (load {}{})", plan_id, attempt, load,
+                able ? "" : ", unable");
 }
 
 std::string Fleet::move_note(std::uint64_t plan_id, std::uint32_t attempt, Nanoseconds now) const {
   if (attempt == 0) return "";
   const std::optional<std::string> previous = ledger_.owner(plan_id, attempt - 1);
-  if (!previous) return "moved: its planner stopped answering before it started; restarted from iteration 1";
+  if (!previous)
+    return "moved: its planner stopped answering before it started; restarted from iteration 1";
   const std::string why = roster_.dead(*previous, now).value_or("gave it up");
   return fmt::format("moved from mato-cen '{}' ({}); restarted from iteration 1", *previous, why);
 }
 
-Fleet::Decisions Fleet::tick(Nanoseconds now, const std::vector<std::pair<std::uint64_t, bool>>& held,
+Fleet::Decisions Fleet::tick(Nanoseconds now,
+                             const std::vector<std::pair<std::uint64_t, bool>>& held,
                              const std::vector<std::uint64_t>& owned) {
   std::lock_guard lock(mutex_);
   Decisions d;
   for (const ParkedClaims::Expired& e : parked_.expire(now))
-    refusals_.refused(fmt::format("{} PlanClaims naming mato-cen '{}' (participant {}), which sent no heartbeat "
-                                  "within {:.1f} s: dropped",
-                                  e.count, e.planner, short_guid(e.participant), to_seconds(timeout_)),
-                      now);
+    refusals_.refused(
+        fmt::format("{} PlanClaims naming mato-cen '{}' (participant {}), which sent no heartbeat "
+                    "within {:.1f} s: dropped",
+                    e.count, e.planner, short_guid(e.participant), to_seconds(timeout_)),
+        now);
   if (now < listen_until_) return d;
   const auto alive = [&](const std::string& planner) { return roster_.alive(planner, now); };
   auto load = static_cast<std::uint32_t>(owned.size());
@@ -149,7 +158,8 @@ Fleet::Decisions Fleet::tick(Nanoseconds now, const std::vector<std::pair<std::u
     } else {
       claim.state = mato_msg_CLAIM_WITHDRAWN;
       write(id, claim);
-      spdlog::info("mato-cen: plan {}: '{}' plans it (attempt {})", id, winner.value_or("?"), claim.attempt);
+      spdlog::info("mato-cen: plan {}: '{}' plans it (attempt {})", id, winner.value_or("?"),
+                   claim.attempt);
     }
     it = pending_.erase(it);
   }
@@ -172,12 +182,14 @@ Fleet::Decisions Fleet::tick(Nanoseconds now, const std::vector<std::pair<std::u
     const bool took_part = mine != mine_.end() && mine->second.attempt == *latest;
     if (ledger_.held(id, alive)) {
       // Bidding still open (nobody owns this attempt yet): join it; the rule settles it.
-      if (!took_part && !ledger_.owner(id, *latest)) bid(id, *latest, able, load, move_note(id, *latest, now), now);
+      if (!took_part && !ledger_.owner(id, *latest))
+        bid(id, *latest, able, load, move_note(id, *latest, now), now);
       continue;
     }
     // Every claimant of the latest attempt is dead or withdrew: the plan moves.
     if (*latest >= dds::kMaxPlanAttempt) {  // the others would refuse the claim
-      refusals_.refused(fmt::format("plan {} has moved {} times: not moved again", id, *latest), now);
+      refusals_.refused(fmt::format("plan {} has moved {} times: not moved again", id, *latest),
+                        now);
       continue;
     }
     const std::uint32_t attempt = *latest + 1;

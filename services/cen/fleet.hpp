@@ -44,9 +44,9 @@ class Fleet {
     std::string note;  // why it moved here ("" in attempt 0)
   };
   struct Decisions {
-    std::vector<Won> won;                            // owned here now: queue, refuse or cancel them
-    std::vector<std::uint64_t> lost;                 // owned by another planner now: drop them
-    std::vector<std::uint64_t> finished_elsewhere;   // held here, finished by their owner
+    std::vector<Won> won;                           // owned here now: queue, refuse or cancel them
+    std::vector<std::uint64_t> lost;                // owned by another planner now: drop them
+    std::vector<std::uint64_t> finished_elsewhere;  // held here, finished by their owner
   };
 
   // `config.planner` must be set (the name of this planner).
@@ -63,7 +63,8 @@ class Fleet {
   Decisions tick(Nanoseconds now, const std::vector<std::pair<std::uint64_t, bool>>& held,
                  const std::vector<std::uint64_t>& owned);
   // The heartbeat, when it is due (or at once with `stopping`).
-  void heartbeat(Nanoseconds now, std::uint32_t queued, std::uint32_t running, bool stopping = false);
+  void heartbeat(Nanoseconds now, std::uint32_t queued, std::uint32_t running,
+                 bool stopping = false);
   // The plan ended here (its terminal PlanStatus is out): CLAIM_DONE.
   void finished(std::uint64_t plan_id);
   // Disposes of this planner's claim on a plan retired long ago.
@@ -77,8 +78,8 @@ class Fleet {
     std::string note;
   };
   void write(std::uint64_t plan_id, const Claim& claim);  // mutex_ held
-  void bid(std::uint64_t plan_id, std::uint32_t attempt, bool able, std::uint32_t load, std::string note,
-           Nanoseconds now);
+  void bid(std::uint64_t plan_id, std::uint32_t attempt, bool able, std::uint32_t load,
+           std::string note, Nanoseconds now);
   std::string move_note(std::uint64_t plan_id, std::uint32_t attempt, Nanoseconds now) const;
 
   std::string name_;

@@ -10,22 +10,31 @@
 
 int main(int argc, char** argv) {
   mato::service::CommandLine command_line(
-      "mato-cen: planning front (PlanRequest in; PlanStatus, Trajectory out; WBD on mato-wbd)", "mato-cen");
+      "mato-cen: planning front (PlanRequest in; PlanStatus, Trajectory out; WBD on mato-wbd)",
+      "mato-cen");
   CLI::App& app = command_line.app();
   std::string config_path, robots, motions, planner;
   double worker_timeout = 0.0, worker_wait = -1.0, planner_timeout = 0.0;
-  app.add_option("--config", config_path, "mato-cen config (YAML; services/cen/mato-cen.yaml documents it)");
-  app.add_option("--robots", robots, "directory of robot YAMLs (deploy/robots); overrides the config's");
-  app.add_option("--motions", motions, "directory of motion YAMLs that requests may name (deploy/motions)");
-  app.add_option("--planner", planner, "this mato-cen's name among the planners of the domain (default <host>/<pid>)");
+  app.add_option("--config", config_path,
+                 "mato-cen config (YAML; services/cen/mato-cen.yaml documents it)");
+  app.add_option("--robots", robots,
+                 "directory of robot YAMLs (deploy/robots); overrides the config's");
+  app.add_option("--motions", motions,
+                 "directory of motion YAMLs that requests may name (deploy/motions)");
+  app.add_option("--planner", planner,
+                 "this mato-cen's name among the planners of the domain (default <host>/<pid>)");
   using mato::service::seconds_in;
   using namespace mato::cen_service::limits;
-  app.add_option("--planner-timeout", planner_timeout,
-                 "s of heartbeat silence after which another mato-cen is dead (default: the config's, else 3)")
+  app.add_option(
+         "--planner-timeout", planner_timeout,
+         "s of heartbeat silence after which another mato-cen is dead (default: the config's, else 3)")
       ->check(seconds_in(kPlannerTimeout.lo, kPlannerTimeout.hi));
-  app.add_option("--worker-timeout", worker_timeout, "s of heartbeat silence after which a worker is dead (default: the config's, else 3)")
+  app.add_option(
+         "--worker-timeout", worker_timeout,
+         "s of heartbeat silence after which a worker is dead (default: the config's, else 3)")
       ->check(seconds_in(kWorkerTimeout.lo, kWorkerTimeout.hi));
-  app.add_option("--worker-wait", worker_wait, "s a plan waits for a free worker (default: the config's, else 30)")
+  app.add_option("--worker-wait", worker_wait,
+                 "s a plan waits for a free worker (default: the config's, else 30)")
       ->check(seconds_in(kWorkerWait.lo, kWorkerWait.hi));
   if (const auto exit_status = command_line.parse(argc, argv)) return *exit_status;
 

@@ -22,16 +22,17 @@ MotionCatalog::MotionCatalog(std::string motions_dir, std::string robots_dir)
 std::vector<std::string> MotionCatalog::known() const { return catalog_.known(); }
 
 motion::MotionSpec MotionCatalog::load(const mato_msg_PlanRequest& msg) const {
-  ensure(std::memchr(msg.motion, '\0', sizeof msg.motion) != nullptr, "PlanRequest.motion is not NUL-terminated");
+  ensure(std::memchr(msg.motion, '\0', sizeof msg.motion) != nullptr,
+         "PlanRequest.motion is not NUL-terminated");
   const std::string name(dds::text_of(msg.motion));
   ensure(!name.empty(), "PlanRequest names no motion (motion is empty and duration_ns is 0)");
-  ensure(!catalog_.motions_dir().empty(), "unknown motion '{}' (this mato-cen plans no motion by name: no motions directory)",
-         name);
+  ensure(!catalog_.motions_dir().empty(),
+         "unknown motion '{}' (this mato-cen plans no motion by name: no motions directory)", name);
   motion::MotionSpec spec = catalog_.load(name);
   // Passed on as asked (the planner's own limit refuses too many, naming it), not trimmed.
   if (msg.options.consensus_iterations > 0)
-    spec.options.consensus_iterations =
-        static_cast<int>(std::min<std::uint32_t>(msg.options.consensus_iterations, std::numeric_limits<int>::max()));
+    spec.options.consensus_iterations = static_cast<int>(
+        std::min<std::uint32_t>(msg.options.consensus_iterations, std::numeric_limits<int>::max()));
   return spec;
 }
 

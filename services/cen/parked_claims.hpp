@@ -18,11 +18,12 @@ namespace mato::cen_service {
 
 class ParkedClaims {
  public:
-  ParkedClaims(std::size_t capacity, Nanoseconds max_age) : capacity_(capacity), max_age_(max_age) {}
+  ParkedClaims(std::size_t capacity, Nanoseconds max_age)
+      : capacity_(capacity), max_age_(max_age) {}
 
   // false (nothing kept) when full.
-  bool park(std::uint64_t plan_id, const std::string& planner, const std::string& participant, const Claim& claim,
-            Nanoseconds now);
+  bool park(std::uint64_t plan_id, const std::string& planner, const std::string& participant,
+            const Claim& claim, Nanoseconds now);
 
   struct Released {
     std::vector<std::pair<std::uint64_t, Claim>> claims;  // in arrival order: record them so

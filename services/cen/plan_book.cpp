@@ -48,14 +48,15 @@ void PlanBook::release_held(std::uint64_t plan_id) {
   if (held_.erase(plan_id) > 0) mark_finished(plan_id);
 }
 
-PlanBook::Admission PlanBook::admit(std::uint64_t plan_id, motion::MotionSpec spec, std::string client,
-                                    std::uint32_t attempt, std::string note) {
+PlanBook::Admission PlanBook::admit(std::uint64_t plan_id, motion::MotionSpec spec,
+                                    std::string client, std::uint32_t attempt, std::string note) {
   std::lock_guard lock(mutex_);
   if (queue_.size() >= max_queue_) {
     mark_finished(plan_id);
     return Admission::QueueFull;
   }
-  const auto from_client = std::count_if(queue_.begin(), queue_.end(), [&](const PlanJob& j) { return j.client == client; });
+  const auto from_client = std::count_if(queue_.begin(), queue_.end(),
+                                         [&](const PlanJob& j) { return j.client == client; });
   if (static_cast<std::size_t>(from_client) >= client_queue_) {
     mark_finished(plan_id);
     return Admission::ClientShareFull;
@@ -69,7 +70,8 @@ PlanBook::Admission PlanBook::admit(std::uint64_t plan_id, motion::MotionSpec sp
 
 PlanBook::Cancellation PlanBook::cancel(std::uint64_t plan_id, const std::string& reason) {
   std::lock_guard lock(mutex_);
-  auto it = std::find_if(queue_.begin(), queue_.end(), [&](const PlanJob& j) { return j.plan_id == plan_id; });
+  auto it = std::find_if(queue_.begin(), queue_.end(),
+                         [&](const PlanJob& j) { return j.plan_id == plan_id; });
   if (it != queue_.end()) {
     queue_.erase(it);
     mark_finished(plan_id);
@@ -89,7 +91,8 @@ PlanBook::Cancellation PlanBook::cancel(std::uint64_t plan_id, const std::string
 
 bool PlanBook::lose(std::uint64_t plan_id) {
   std::lock_guard lock(mutex_);
-  auto it = std::find_if(queue_.begin(), queue_.end(), [&](const PlanJob& j) { return j.plan_id == plan_id; });
+  auto it = std::find_if(queue_.begin(), queue_.end(),
+                         [&](const PlanJob& j) { return j.plan_id == plan_id; });
   if (it != queue_.end()) {
     queue_.erase(it);
     mark_finished(plan_id);

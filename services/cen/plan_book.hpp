@@ -36,7 +36,7 @@ struct PlanJob {
 
 // A request as heard, before this planner owns it (or while another one does).
 struct HeldRequest {
-  std::string motion;                      // PlanRequest.motion
+  std::string motion;  // PlanRequest.motion
   // Who asked: the DDS participant GUID of the request's writer (dds::writer_participant), a
   // name the sender cannot choose; "" when the writer had left before the request was taken.
   std::string client;
@@ -62,7 +62,8 @@ class PlanBook {
   // At most `max_queue` plans wait, at most `client_queue` of them from one client. The ids of
   // the last `remembered` finished plans are known (their requests ignored); older ones are
   // forgotten, so a flood of ids does not grow the book without bound.
-  PlanBook(std::size_t max_queue, std::size_t client_queue, std::size_t remembered = kRememberedPlans)
+  PlanBook(std::size_t max_queue, std::size_t client_queue,
+           std::size_t remembered = kRememberedPlans)
       : max_queue_(max_queue), client_queue_(client_queue), remembered_(remembered) {}
 
   // Whether the id was seen (held, queued, running, or among the last `remembered` finished).
@@ -77,8 +78,8 @@ class PlanBook {
   void release_held(std::uint64_t plan_id);
   // Queues a plan this planner owns; QueueFull when max_queue wait, ClientShareFull when
   // client_queue of them are `client`'s (either way it is finished then).
-  Admission admit(std::uint64_t plan_id, motion::MotionSpec spec, std::string client, std::uint32_t attempt,
-                  std::string note);
+  Admission admit(std::uint64_t plan_id, motion::MotionSpec spec, std::string client,
+                  std::uint32_t attempt, std::string note);
   // Queued: removed (Dropped). Running: its flag is set (Signalled). Held: the reason is kept
   // for whoever ends up owning it here (Held). Otherwise NotActive.
   Cancellation cancel(std::uint64_t plan_id, const std::string& reason);

@@ -29,8 +29,8 @@ class PlannerRoster {
 
   // A heartbeat from `participant` ("" when its writer has left): nullopt when taken, else why
   // it was refused (one sentence for the log). This planner's own heartbeats are ignored.
-  std::optional<std::string> heard(const mato_msg_PlannerStatus& status, const std::string& participant,
-                                   Nanoseconds now);
+  std::optional<std::string> heard(const mato_msg_PlannerStatus& status,
+                                   const std::string& participant, Nanoseconds now);
 
   enum class Source {
     Verified,  // the participant that heartbeats this planner
@@ -46,7 +46,9 @@ class PlannerRoster {
   // A verified claim from `planner`: it is alive now (a stopping planner stays stopping).
   void heard_from(const std::string& planner, Nanoseconds now) { names_.refresh(planner, now); }
   // This planner is always alive to itself.
-  bool alive(const std::string& planner, Nanoseconds now) const { return names_.alive(planner, now); }
+  bool alive(const std::string& planner, Nanoseconds now) const {
+    return names_.alive(planner, now);
+  }
   // nullopt while `planner` is alive; otherwise why not ("went silent: no heartbeat for 3.2 s,
   // timeout 3.0 s", "stopped").
   std::optional<std::string> dead(const std::string& planner, Nanoseconds now) const {

@@ -16,15 +16,11 @@ constexpr Nanoseconds kPoll = 100'000'000;  // how often waits look at cancels a
 }  // namespace
 
 RemoteWholeBody::RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers,
-                                 AnswerBox& answers, dds::Writer<mato_msg_CentroidalReference>& references,
+                                 AnswerBox& answers,
+                                 dds::Writer<mato_msg_CentroidalReference>& references,
                                  WorkerCallback on_worker, WaitCallback on_wait)
-    : job_(job),
-      config_(config),
-      workers_(workers),
-      answers_(answers),
-      references_(references),
-      on_worker_(std::move(on_worker)),
-      on_wait_(std::move(on_wait)) {}
+    : job_(job), config_(config), workers_(workers), answers_(answers), references_(references),
+      on_worker_(std::move(on_worker)), on_wait_(std::move(on_wait)) {}
 
 consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTask& task,
                                                    const consensus::CenStep& cen) {
@@ -40,7 +36,8 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
   work.planner = config_.planner;
   work.attempt = job_.attempt;
   work.continued = task.continued;
-  work.stats = {cen.usable(), cs.iterations, cs.solve_time, cs.objective, cs.constraint_violation, cs.ipopt_message};
+  work.stats = {cen.usable(), cs.iterations,           cs.solve_time,
+                cs.objective, cs.constraint_violation, cs.ipopt_message};
   work.spec = job_.spec;
   work.reference = cen.reference;
   const AnswerBox::Key key{work.plan_id, work.attempt, work.iteration};
@@ -62,8 +59,10 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
       if (why != waiting_for && on_wait_) on_wait_(why);
       waiting_for = why;
       if (monotonic_ns() >= wait_until) {
-        out.reason = fmt::format("iteration {}: no mato-wbd worker was free within {} s ({}; is mato-wbd running on "
-                                 "this DDS domain?)", iteration, config_.worker_wait, why);
+        out.reason = fmt::format(
+            "iteration {}: no mato-wbd worker was free within {} s ({}; is mato-wbd running on "
+            "this DDS domain?)",
+            iteration, config_.worker_wait, why);
         return out;
       }
       std::this_thread::sleep_for(std::chrono::nanoseconds(kPoll / 2));
@@ -78,8 +77,8 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
     }
     sent_iterations_ = work.iteration;
     const Nanoseconds sent = monotonic_ns();
-    spdlog::info("mato-cen: plan {} iteration {}: CEN {:.2f} s, reference sent to '{}'", job_.plan_id, iteration,
-                 cen.seconds, worker_);
+    spdlog::info("mato-cen: plan {} iteration {}: CEN {:.2f} s, reference sent to '{}'",
+                 job_.plan_id, iteration, cen.seconds, worker_);
 
     while (!answer) {
       answer = answers_.wait(key, kPoll);
@@ -98,20 +97,22 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
         return out;
       }
       if (now - sent > to_nanoseconds(config_.wbd_timeout)) {
-        out.reason = fmt::format("iteration {}: no whole-body answer from '{}' within {} s", iteration, worker_,
-                                 config_.wbd_timeout);
+        out.reason = fmt::format("iteration {}: no whole-body answer from '{}' within {} s",
+                                 iteration, worker_, config_.wbd_timeout);
         return out;
       }
     }
     if (answer->declined) {
-      spdlog::info("mato-cen: plan {} iteration {}: '{}' is busy with another planner; asking another worker",
-                   job_.plan_id, iteration, worker_);
+      spdlog::info(
+          "mato-cen: plan {} iteration {}: '{}' is busy with another planner; asking another worker",
+          job_.plan_id, iteration, worker_);
       workers_.mark_busy(worker_);
       worker_.clear();
       answer.reset();
     } else {
-      spdlog::info("mato-cen: plan {} iteration {}: WBD {:.2f} s on '{}' (answer after {:.2f} s)", job_.plan_id,
-                   iteration, answer->stats.solve_time_s, worker_, to_seconds(monotonic_ns() - sent));
+      spdlog::info("mato-cen: plan {} iteration {}: WBD {:.2f} s on '{}' (answer after {:.2f} s)",
+                   job_.plan_id, iteration, answer->stats.solve_time_s, worker_,
+                   to_seconds(monotonic_ns() - sent));
     }
   }
   if (!answer->usable && cancelled()) {  // the worker heard the plan's cancel too and stopped

@@ -28,11 +28,12 @@ class RemoteWholeBody final : public consensus::WholeBodyLevel {
   // (WorkerRoster::why_none_free), so that the plan's status can say what it waits for.
   using WaitCallback = std::function<void(const std::string& why)>;
 
-  RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers, AnswerBox& answers,
-                  dds::Writer<mato_msg_CentroidalReference>& references, WorkerCallback on_worker,
-                  WaitCallback on_wait = {});
+  RemoteWholeBody(const PlanJob& job, const CenConfig& config, WorkerRoster& workers,
+                  AnswerBox& answers, dds::Writer<mato_msg_CentroidalReference>& references,
+                  WorkerCallback on_worker, WaitCallback on_wait = {});
 
-  consensus::WholeBodyOutcome solve(const consensus::WholeBodyTask& task, const consensus::CenStep& cen) override;
+  consensus::WholeBodyOutcome solve(const consensus::WholeBodyTask& task,
+                                    const consensus::CenStep& cen) override;
 
   // Disposes of the references sent for this plan (they served their purpose).
   void dispose_references();
@@ -45,7 +46,7 @@ class RemoteWholeBody final : public consensus::WholeBodyLevel {
   dds::Writer<mato_msg_CentroidalReference>& references_;
   WorkerCallback on_worker_;
   WaitCallback on_wait_;
-  std::string worker_;             // of the previous iteration: it holds the warm start
+  std::string worker_;  // of the previous iteration: it holds the warm start
   std::uint32_t sent_iterations_ = 0;
 };
 

@@ -16,8 +16,10 @@ struct RequestLimits {
 };
 
 // PlanRequest.options.consensus_iterations as sent (0: the named motion's own count).
-std::optional<std::string> requested_iterations_over_limit(std::uint32_t requested, const RequestLimits& limits);
+std::optional<std::string> requested_iterations_over_limit(std::uint32_t requested,
+                                                           const RequestLimits& limits);
 // The spec to be planned (a named motion's own iterations included).
-std::optional<std::string> spec_over_limits(const motion::MotionSpec& spec, const RequestLimits& limits);
+std::optional<std::string> spec_over_limits(const motion::MotionSpec& spec,
+                                            const RequestLimits& limits);
 
 }  // namespace mato::cen_service

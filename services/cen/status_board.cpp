@@ -10,8 +10,8 @@
 namespace mato::cen_service {
 
 bool terminal(mato_msg_PlanState state) {
-  return state == mato_msg_PLAN_CONVERGED || state == mato_msg_PLAN_NOT_CONVERGED || state == mato_msg_PLAN_FAILED ||
-         state == mato_msg_PLAN_CANCELLED;
+  return state == mato_msg_PLAN_CONVERGED || state == mato_msg_PLAN_NOT_CONVERGED ||
+         state == mato_msg_PLAN_FAILED || state == mato_msg_PLAN_CANCELLED;
 }
 
 StatusBoard::StatusBoard(const dds::Participant& participant, std::string planner)
@@ -27,9 +27,11 @@ void StatusBoard::write(std::uint64_t plan_id, const PlanProgress& p, double ela
   msg->max_iterations = std::max(p.max_iterations, p.iteration);
   msg->iteration = p.iteration;
   msg->residuals = dds::to_msg(p.residuals);
-  const std::size_t reported = std::min<std::size_t>(p.iterations.size(), mato_msg_MAX_REPORTED_ITERATIONS);
+  const std::size_t reported =
+      std::min<std::size_t>(p.iterations.size(), mato_msg_MAX_REPORTED_ITERATIONS);
   dds::resize(msg->iterations, static_cast<std::uint32_t>(reported));
-  for (std::size_t i = 0; i < reported; ++i) msg->iterations._buffer[i] = service::to_summary(p.iterations[i]);
+  for (std::size_t i = 0; i < reported; ++i)
+    msg->iterations._buffer[i] = service::to_summary(p.iterations[i]);
   dds::assign(msg->error, std::string_view(p.error).substr(0, sizeof msg->error - 1));
   dds::assign(msg->motion, std::string_view(p.motion).substr(0, sizeof msg->motion - 1));
   dds::assign(msg->worker, std::string_view(p.worker).substr(0, sizeof msg->worker - 1));
@@ -51,7 +53,8 @@ void StatusBoard::publish_queued(std::uint64_t plan_id, const PlanProgress& prog
   if (!started_.contains(plan_id)) write(plan_id, progress, 0.0);
 }
 
-void StatusBoard::running(std::uint64_t plan_id, const PlanProgress& progress, Nanoseconds started) {
+void StatusBoard::running(std::uint64_t plan_id, const PlanProgress& progress,
+                          Nanoseconds started) {
   std::lock_guard lock(mutex_);
   started_.insert(plan_id);
   running_ = Running{plan_id, progress, started};

@@ -22,12 +22,12 @@ struct PlanProgress {
   std::string motion;
   std::string worker;
   std::string error;
-  std::uint32_t iteration = 0;       // current (from 1), 0 before the first
+  std::uint32_t iteration = 0;  // current (from 1), 0 before the first
   std::uint32_t max_iterations = 0;
   std::uint32_t queue_position = 0;
-  std::uint32_t attempt = 0;         // PlanJob::attempt
-  std::string note;                  // PlanJob::note
-  double progress = 0.0;             // 0..1: finished solves over all solves
+  std::uint32_t attempt = 0;             // PlanJob::attempt
+  std::string note;                      // PlanJob::note
+  double progress = 0.0;                 // 0..1: finished solves over all solves
   motion::ConsensusResiduals residuals;  // of the latest finished iteration
   std::vector<consensus::IterationRecord> iterations;
 };

@@ -8,11 +8,12 @@
 
 namespace mato::cen_service {
 
-std::optional<std::string> WorkerRoster::heard(const mato_msg_WorkerStatus& status, const std::string& participant,
-                                               Nanoseconds now) {
+std::optional<std::string> WorkerRoster::heard(const mato_msg_WorkerStatus& status,
+                                               const std::string& participant, Nanoseconds now) {
   std::lock_guard lock(mutex_);
   const std::string name(dds::text_of(status.worker));
-  if (auto why = names_.heard(name, participant, {timeout_, status.state == mato_msg_WORKER_STOPPING}, now))
+  if (auto why = names_.heard(name, participant,
+                              {timeout_, status.state == mato_msg_WORKER_STOPPING}, now))
     return why;
   names_.find(name)->extra.busy = status.state == mato_msg_WORKER_BUSY;
   return std::nullopt;
@@ -49,7 +50,8 @@ void WorkerRoster::mark_busy(const std::string& worker) {
 
 std::optional<std::string> WorkerRoster::dead(const std::string& worker, Nanoseconds now) const {
   std::lock_guard lock(mutex_);
-  if (auto why = names_.dead(worker, now)) return fmt::format("mato-wbd worker '{}' {}", worker, *why);
+  if (auto why = names_.dead(worker, now))
+    return fmt::format("mato-wbd worker '{}' {}", worker, *why);
   return std::nullopt;
 }
 
@@ -57,9 +59,11 @@ std::string WorkerRoster::why_none_free(Nanoseconds now) const {
   std::lock_guard lock(mutex_);
   int alive_workers = 0;
   for (const auto& [name, w] : names_.entries()) alive_workers += w.alive(now) ? 1 : 0;
-  if (alive_workers > 0) return fmt::format("all {} mato-wbd workers alive are busy", alive_workers);
+  if (alive_workers > 0)
+    return fmt::format("all {} mato-wbd workers alive are busy", alive_workers);
   if (names_.entries().empty()) return fmt::format("{}: none heard yet", dds::kNoWorkerOnRoster);
-  return fmt::format("{}: the {} known went silent or stopped", dds::kNoWorkerOnRoster, names_.entries().size());
+  return fmt::format("{}: the {} known went silent or stopped", dds::kNoWorkerOnRoster,
+                     names_.entries().size());
 }
 
 int WorkerRoster::alive_count(Nanoseconds now) const {

@@ -25,16 +25,18 @@ class WorkerRoster {
  public:
   static constexpr std::size_t kMaxWorkers = 256;  // names kept at most (name_binding.hpp)
 
-  explicit WorkerRoster(Nanoseconds timeout) : timeout_(timeout), names_({"WorkerStatus", "worker"}, kMaxWorkers) {}
+  explicit WorkerRoster(Nanoseconds timeout)
+      : timeout_(timeout), names_({"WorkerStatus", "worker"}, kMaxWorkers) {}
 
   // A heartbeat from `participant` ("" when its writer has left): nullopt when taken, else why
   // it was refused (one sentence for the log).
-  std::optional<std::string> heard(const mato_msg_WorkerStatus& status, const std::string& participant,
-                                   Nanoseconds now);
+  std::optional<std::string> heard(const mato_msg_WorkerStatus& status,
+                                   const std::string& participant, Nanoseconds now);
   // Whether `participant` is the one that heartbeats `worker` (its answers count only then).
   bool speaks_for(const std::string& worker, const std::string& participant) const;
   // An alive idle worker for plan `plan_id` (`preferred` if it is one), or nullopt.
-  std::optional<std::string> pick(const std::string& preferred, std::uint64_t plan_id, Nanoseconds now) const;
+  std::optional<std::string> pick(const std::string& preferred, std::uint64_t plan_id,
+                                  Nanoseconds now) const;
   // The worker declined work (it serves another planner): busy until it next says otherwise.
   void mark_busy(const std::string& worker);
   // nullopt while `worker` is alive; otherwise why it is not ("mato-wbd worker 'w' went silent:

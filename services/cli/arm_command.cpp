@@ -10,8 +10,8 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "mato/dds/dds.hpp"
 #include "delivery.hpp"
+#include "mato/dds/dds.hpp"
 
 namespace mato::cli {
 namespace {
@@ -19,17 +19,21 @@ namespace {
 class ArmCommand final : public Command {
  public:
   std::string name() const override { return "arm"; }
-  std::string summary() const override { return "arm (or --disarm) the gateway or mato-sim: the legs follow the commands"; }
+  std::string summary() const override {
+    return "arm (or --disarm) the gateway or mato-sim: the legs follow the commands";
+  }
 
   void configure(CLI::App& app) override {
     app.add_flag("--disarm", disarm_, "back to damping");
     app.add_option("--source", source_, "who arms, for the services' logs")->capture_default_str();
     app.add_option("--reason", reason_, "said in the services' logs");
-    app.add_option("--timeout", timeout_s_, "seconds to wait for a service that reads mato/arm, and for its answer")
+    app.add_option("--timeout", timeout_s_,
+                   "seconds to wait for a service that reads mato/arm, and for its answer")
         ->check(service::wait_seconds())
         ->capture_default_str();
-    app.footer("Exit status: 0 when delivered (and confirmed by the gateway and mato-sim on the domain), 1 if "
-               "nothing reads mato/arm, a service refused (e-stop latched) or did not answer, 2 for bad arguments.");
+    app.footer(
+        "Exit status: 0 when delivered (and confirmed by the gateway and mato-sim on the domain), 1 if "
+        "nothing reads mato/arm, a service refused (e-stop latched) or did not answer, 2 for bad arguments.");
   }
 
   int run() override {
@@ -45,7 +49,8 @@ class ArmCommand final : public Command {
     mato_msg_ArmRequest msg{};
     msg.arm = !disarm_;
     dds::assign(msg.source, source_, "--source");
-    dds::assign(msg.reason, reason_.empty() ? std::string(disarm_ ? "mato arm --disarm" : "mato arm") : reason_,
+    dds::assign(msg.reason,
+                reason_.empty() ? std::string(disarm_ ? "mato arm --disarm" : "mato arm") : reason_,
                 "--reason");
     const std::uint32_t readers = deliver(writer, msg, timeout_s_);
     if (readers == 0) {
@@ -81,8 +86,7 @@ class ArmCommand final : public Command {
 
   // One service's answer in its status (GatewayStatus or SimStatus: both have armed,
   // arm_refusals and message).
-  template <typename Status>
-  struct Answer {
+  template <typename Status> struct Answer {
     Answer(const char* name, dds::Reader<Status>& statuses) : who(name), reader(statuses) {}
     const char* who;
     dds::Reader<Status>& reader;
@@ -114,7 +118,9 @@ class ArmCommand final : public Command {
       if (!before) return {};
       if (!answer) return {false, fmt::format("mato arm: the {} did not answer", who)};
       const std::string message(dds::text_of(answer->message));
-      if (refused) return {false, fmt::format("mato arm: refused by the {}, the e-stop is latched: {}", who, message)};
+      if (refused)
+        return {false, fmt::format("mato arm: refused by the {}, the e-stop is latched: {}", who,
+                                   message)};
       return {true, fmt::format("{} {}: {}", who, answer->armed ? "ARMED" : "disarmed", message)};
     }
   };

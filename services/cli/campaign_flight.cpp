@@ -25,7 +25,8 @@ void arm_sim(const dds::Participant& participant, double timeout_s) {
   const Nanoseconds timeout = to_nanoseconds(timeout_s);
   dds::Writer<mato_msg_ArmRequest> writer(participant, dds::topics::arm);
   dds::Reader<mato_msg_SimStatus> statuses(participant, dds::topics::sim_status);
-  if (!writer.wait_for_readers(1, timeout)) fail("mato-sim did not appear on mato/arm within {} s", timeout_s);
+  if (!writer.wait_for_readers(1, timeout))
+    fail("mato-sim did not appear on mato/arm within {} s", timeout_s);
   mato_msg_ArmRequest msg{};
   msg.arm = true;
   dds::assign(msg.source, std::string("mato campaign"), "source");
@@ -44,7 +45,8 @@ namespace fs = std::filesystem;
 constexpr Nanoseconds kSecond = 1'000'000'000;
 constexpr double kControlPeriod = 0.002;  // mato-mpc at 500 Hz
 
-std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& spec, const fs::path& dir) {
+std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& spec,
+                             const fs::path& dir) {
   const fs::path path = dir / "mato-mpc.yaml";
   std::ofstream out(path);
   out << "# mato-mpc for one campaign trial: the sim's lock-step clock (written by mato campaign)\n"
@@ -57,9 +59,11 @@ std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& s
       << "status_rate_hz: 20\n"
       << "contact_sensing: " << s.contact << "\n"
       << "base_state: " << s.base_state << "\n"
-      << "gravity: [" << spec.gravity.x() << ", " << spec.gravity.y() << ", " << spec.gravity.z() << "]\n"
+      << "gravity: [" << spec.gravity.x() << ", " << spec.gravity.y() << ", " << spec.gravity.z()
+      << "]\n"
       << "control:\n"
-      << "  controller: " << s.controller << "\n"
+      << "  controller: " << s.controller
+      << "\n"
       // As the demo: the MPC's stand after the plan; flying_start because mato-sim spawns the
       // motion's first state (a plan that starts moving starts at once, docs/control.md).
       << "  supervisor: {ramp_time: 0.5, settle_time: 0.3, flying_start: true}\n";
@@ -76,8 +80,9 @@ std::string read_first_line(const fs::path& path) {
 
 }  // namespace
 
-TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot, const motion::Trajectory& plan, int trial,
-                      std::uint64_t seed, std::uint32_t domain, const std::string& directory) {
+TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot,
+                      const motion::Trajectory& plan, int trial, std::uint64_t seed,
+                      std::uint32_t domain, const std::string& directory) {
   TrialResult r;
   r.trial = trial;
   r.seed = seed;
@@ -106,19 +111,38 @@ TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot, const m
     dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(plan, s.plan_id, robot.config.joint_order());
     plans.publish(msg);  // latched: mato-mpc gets it when it discovers this participant
 
-    const std::vector<std::string> env{"MATO_DOMAIN_ID=" + std::to_string(domain), "CYCLONEDDS_URI=" + s.cyclone_config};
+    const std::vector<std::string> env{"MATO_DOMAIN_ID=" + std::to_string(domain),
+                                       "CYCLONEDDS_URI=" + s.cyclone_config};
     const double sim_duration = plan.duration() + s.tail;
     std::ostringstream duration;
     duration.precision(9);
     duration << sim_duration;
-    std::vector<std::string> sim_args{"--motion", s.motion_file, "--robot", s.robot_yaml, "--clock", "lockstep",
-                                      "--spawn", "standing", "--duration", duration.str(), "--log", log_path,
-                                      "--perturbation", s.perturbation_file, "--seed", std::to_string(seed),
-                                      "--perturbation-record", record_path, "--log-level", "warn",
-                                      "--estop-file", (dir / "mato-sim.estop").string()};
+    std::vector<std::string> sim_args{"--motion",
+                                      s.motion_file,
+                                      "--robot",
+                                      s.robot_yaml,
+                                      "--clock",
+                                      "lockstep",
+                                      "--spawn",
+                                      "standing",
+                                      "--duration",
+                                      duration.str(),
+                                      "--log",
+                                      log_path,
+                                      "--perturbation",
+                                      s.perturbation_file,
+                                      "--seed",
+                                      std::to_string(seed),
+                                      "--perturbation-record",
+                                      record_path,
+                                      "--log-level",
+                                      "warn",
+                                      "--estop-file",
+                                      (dir / "mato-sim.estop").string()};
     Subprocess sim(s.sim_executable, sim_args, env, (dir / "mato-sim.log").string());
     arm_sim(participant, s.wall_timeout);  // lock-step: nothing steps before mato-mpc commands
-    Subprocess mpc(s.mpc_executable, {"--config", write_mpc_config(s, spec, dir), "--log-level", "warn"}, env,
+    Subprocess mpc(s.mpc_executable,
+                   {"--config", write_mpc_config(s, spec, dir), "--log-level", "warn"}, env,
                    (dir / "mato-mpc.log").string());
     const Nanoseconds deadline = monotonic_ns() + to_nanoseconds(s.wall_timeout);
     while (sim.running()) {
@@ -144,13 +168,16 @@ TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot, const m
     const std::optional<int> sim_exit = sim.wait_exit(20 * kSecond);
     mpc.signal(SIGTERM);
     const std::optional<int> mpc_exit = mpc.wait_exit(20 * kSecond);
-    if (r.problem.empty() && sim_exit != 0) r.problem = "mato-sim exited with an error (see mato-sim.log)";
-    if (r.problem.empty() && mpc_exit != 0) r.problem = "mato-mpc exited with an error (see mato-mpc.log)";
+    if (r.problem.empty() && sim_exit != 0)
+      r.problem = "mato-sim exited with an error (see mato-sim.log)";
+    if (r.problem.empty() && mpc_exit != 0)
+      r.problem = "mato-mpc exited with an error (see mato-mpc.log)";
     r.perturbation_json = read_first_line(record_path);
     if (r.problem.empty() && r.plan_start < 0) r.problem = "the plan never started";
     if (r.problem.empty()) {
       const report::FlightLog log = report::load_flight_log(log_path, robot.model);
-      const report::TrackingSeries series = report::tracking_series(log, plan, robot.model, r.plan_start);
+      const report::TrackingSeries series =
+          report::tracking_series(log, plan, robot.model, r.plan_start);
       r.metrics = report::flight_metrics(series, log, plan, r.plan_start);
       r.flown = true;
     }

@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
+#include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/trajectory.hpp"
-#include "mato/model/urdf_loader.hpp"
 #include "mato/report/flight_metrics.hpp"
 
 namespace mato::cli::campaign {
@@ -19,12 +19,13 @@ struct CampaignSetup {
   std::string robot_yaml;         // <robots>/<robot>.yaml
   std::string perturbation_file;  // ranges YAML
   std::string controller = "centroidal_mpc";
-  std::string contact = "none";  // mato-mpc's contact_sensing (the knee detector alone, as on the robot)
+  std::string contact =
+      "none";  // mato-mpc's contact_sensing (the knee detector alone, as on the robot)
   std::string base_state = "ground_truth";  // mato-mpc's base_state: ground_truth | estimated
   std::string sim_executable, mpc_executable;
-  std::string cyclone_config;     // CYCLONEDDS_URI for the children (and this process)
-  double tail = 5.0;              // s of sim time past the plan's duration (the demo's)
-  double wall_timeout = 300.0;    // s per flight
+  std::string cyclone_config;   // CYCLONEDDS_URI for the children (and this process)
+  double tail = 5.0;            // s of sim time past the plan's duration (the demo's)
+  double wall_timeout = 300.0;  // s per flight
   std::uint64_t plan_id = 1;
 };
 
@@ -43,7 +44,8 @@ struct TrialResult {
 
 // Runs one trial in `directory` (created): mato-sim.log, mato-mpc.log, mato-mpc.yaml, sim.csv,
 // perturbation.json. Never throws for a failed flight: the result says what went wrong.
-TrialResult fly_trial(const CampaignSetup& setup, const model::Robot& robot, const motion::Trajectory& plan,
-                      int trial, std::uint64_t seed, std::uint32_t domain, const std::string& directory);
+TrialResult fly_trial(const CampaignSetup& setup, const model::Robot& robot,
+                      const motion::Trajectory& plan, int trial, std::uint64_t seed,
+                      std::uint32_t domain, const std::string& directory);
 
 }  // namespace mato::cli::campaign

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <limits>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
+#include <nlohmann/json.hpp>
 
 #include "mato/core/error.hpp"
 
@@ -26,7 +26,9 @@ std::string csv_text(const std::string& text) {
   return out + "\"";
 }
 
-std::string number(double x, int digits) { return std::isfinite(x) ? fmt::format("{:.{}f}", x, digits) : "nan"; }
+std::string number(double x, int digits) {
+  return std::isfinite(x) ? fmt::format("{:.{}f}", x, digits) : "nan";
+}
 
 }  // namespace
 
@@ -35,7 +37,9 @@ PerturbationSummary summarise(const std::string& perturbation_json) {
   if (perturbation_json.empty()) return s;
   const nlohmann::json j = nlohmann::json::parse(perturbation_json, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return s;
-  const auto get = [&](const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNan; };
+  const auto get = [&](const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNan;
+  };
   s.total_mass_scale = get("total_mass_scale");
   s.friction = get("friction");
   s.torque_limit_scale = get("torque_limit_scale");
@@ -57,22 +61,29 @@ void write_csv(const std::vector<TrialResult>& results, const std::string& path)
   for (const TrialResult& r : results) {
     const PerturbationSummary p = summarise(r.perturbation_json);
     const report::FlightMetrics& m = r.metrics;
-    out << r.trial << ',' << r.seed << ',' << r.domain << ',' << number(p.total_mass_scale, 4) << ','
-        << number(p.friction, 3) << ',' << number(p.torque_limit_scale, 4) << ',' << number(1e3 * p.ground_height, 2)
-        << ',' << number(p.push_impulse, 3) << ',' << number(p.push_time, 3) << ',' << number(1e3 * p.latency, 2) << ','
+    out << r.trial << ',' << r.seed << ',' << r.domain << ',' << number(p.total_mass_scale, 4)
+        << ',' << number(p.friction, 3) << ',' << number(p.torque_limit_scale, 4) << ','
+        << number(1e3 * p.ground_height, 2) << ',' << number(p.push_impulse, 3) << ','
+        << number(p.push_time, 3) << ',' << number(1e3 * p.latency, 2) << ','
         << number(p.sensor_noise, 2) << ',' << (m.verdict ? "pass" : "fail") << ','
-        << number(r.flown ? m.yaw_change_deg : kNan, 2) << ',' << number(r.flown ? m.planned_yaw_change_deg : kNan, 2)
-        << ',' << number(r.flown ? m.yaw_error_deg : kNan, 2) << ',' << number(r.flown ? m.xy_error : kNan, 4) << ','
-        << number(r.flown ? m.min_up : kNan, 3) << ',' << number(r.flown ? m.max_yaw_error_deg : kNan, 2) << ','
-        << number(r.flown ? m.max_com_error : kNan, 4) << ',' << number(r.flown ? m.max_angular_momentum_error : kNan, 3)
-        << ',' << number(r.plan_start, 3) << ',' << number(r.wall_seconds, 1) << ',' << csv_text(m.failure) << '\n';
+        << number(r.flown ? m.yaw_change_deg : kNan, 2) << ','
+        << number(r.flown ? m.planned_yaw_change_deg : kNan, 2) << ','
+        << number(r.flown ? m.yaw_error_deg : kNan, 2) << ','
+        << number(r.flown ? m.xy_error : kNan, 4) << ',' << number(r.flown ? m.min_up : kNan, 3)
+        << ',' << number(r.flown ? m.max_yaw_error_deg : kNan, 2) << ','
+        << number(r.flown ? m.max_com_error : kNan, 4) << ','
+        << number(r.flown ? m.max_angular_momentum_error : kNan, 3) << ','
+        << number(r.plan_start, 3) << ',' << number(r.wall_seconds, 1) << ',' << csv_text(m.failure)
+        << '\n';
   }
   ensure(out.good(), "cannot write '{}'", path);
 }
 
-void write_markdown(const std::vector<TrialResult>& results, const std::string& title, const std::string& path) {
+void write_markdown(const std::vector<TrialResult>& results, const std::string& title,
+                    const std::string& path) {
   std::ofstream out(path);
-  out << "# " << title << "\n\n" << tally(results) << ".\n\n"
+  out << "# " << title << "\n\n"
+      << tally(results) << ".\n\n"
       << "| trial | seed | mass x | mu | torque x | ground mm | push N s @ s | latency ms | verdict | yaw deg (plan) "
          "| yaw err deg | xy err m | min up | worst yaw / CoM / AM err | failure |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -80,13 +91,15 @@ void write_markdown(const std::vector<TrialResult>& results, const std::string& 
     const PerturbationSummary p = summarise(r.perturbation_json);
     const report::FlightMetrics& m = r.metrics;
     const auto flown = [&](double x, int d) { return number(r.flown ? x : kNan, d); };
-    out << "| " << r.trial << " | " << r.seed << " | " << number(p.total_mass_scale, 3) << " | " << number(p.friction, 2)
-        << " | " << number(p.torque_limit_scale, 3) << " | " << number(1e3 * p.ground_height, 1) << " | "
-        << number(p.push_impulse, 2) << " @ " << number(p.push_time, 2) << " | " << number(1e3 * p.latency, 1) << " | "
+    out << "| " << r.trial << " | " << r.seed << " | " << number(p.total_mass_scale, 3) << " | "
+        << number(p.friction, 2) << " | " << number(p.torque_limit_scale, 3) << " | "
+        << number(1e3 * p.ground_height, 1) << " | " << number(p.push_impulse, 2) << " @ "
+        << number(p.push_time, 2) << " | " << number(1e3 * p.latency, 1) << " | "
         << (m.verdict ? "pass" : "**fail**") << " | " << flown(m.yaw_change_deg, 1) << " ("
-        << flown(m.planned_yaw_change_deg, 1) << ") | " << flown(m.yaw_error_deg, 1) << " | " << flown(m.xy_error, 3)
-        << " | " << flown(m.min_up, 2) << " | " << flown(m.max_yaw_error_deg, 1) << " / " << flown(m.max_com_error, 3)
-        << " / " << flown(m.max_angular_momentum_error, 2) << " | " << m.failure << " |\n";
+        << flown(m.planned_yaw_change_deg, 1) << ") | " << flown(m.yaw_error_deg, 1) << " | "
+        << flown(m.xy_error, 3) << " | " << flown(m.min_up, 2) << " | "
+        << flown(m.max_yaw_error_deg, 1) << " / " << flown(m.max_com_error, 3) << " / "
+        << flown(m.max_angular_momentum_error, 2) << " | " << m.failure << " |\n";
   }
   ensure(out.good(), "cannot write '{}'", path);
 }
@@ -98,7 +111,8 @@ std::string tally(const std::vector<TrialResult>& results) {
     flown += r.flown ? 1 : 0;
   }
   const double percent = results.empty() ? 0.0 : 100.0 * pass / static_cast<double>(results.size());
-  return fmt::format("{} of {} trials pass ({:.0f} %), {} flown to the end", pass, results.size(), percent, flown);
+  return fmt::format("{} of {} trials pass ({:.0f} %), {} flown to the end", pass, results.size(),
+                     percent, flown);
 }
 
 }  // namespace mato::cli::campaign

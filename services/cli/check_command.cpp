@@ -11,7 +11,8 @@
 namespace mato::cli {
 namespace {
 
-constexpr const char* kDescription = R"(Re-derives the plan's physics from the robot model (dynamics residual of every knot interval,
+constexpr const char* kDescription =
+    R"(Re-derives the plan's physics from the robot model (dynamics residual of every knot interval,
 touchdown impulses, stance and swing feet against the terrain, friction cone, lift-off,
 joint limits and the torque-speed line) and prints the worst value of each check against its
 bound (docs/check.md). The motion spec gives terrain, friction, gravity and the contact
@@ -28,9 +29,13 @@ class CheckCommand final : public Command {
 
   void configure(CLI::App& app) override {
     app.footer(kDescription);
-    app.add_option("plan", plan_path_, "plan file (mato.trajectory JSON, e.g. from mato plan --out)")->required();
-    app.add_option("--motion", motion_, "motion spec file, or a motion name in deploy/motions (default: the plan's)");
-    app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
+    app.add_option("plan", plan_path_,
+                   "plan file (mato.trajectory JSON, e.g. from mato plan --out)")
+        ->required();
+    app.add_option("--motion", motion_,
+                   "motion spec file, or a motion name in deploy/motions (default: the plan's)");
+    app.add_option("--robots", robots_dir_,
+                   "robot directory (default: robots/ beside the motion's folder)");
     app.add_flag("--json", json_, "print the report as JSON");
   }
 

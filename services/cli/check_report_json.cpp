@@ -40,8 +40,8 @@ nlohmann::json check_report_json(const check::CheckReport& report) {
           {"checks", std::move(checks)}};
 }
 
-void save_trajectory_with_check(const std::string& trajectory_json, const check::CheckReport& report,
-                                const std::string& path) {
+void save_trajectory_with_check(const std::string& trajectory_json,
+                                const check::CheckReport& report, const std::string& path) {
   nlohmann::json root = nlohmann::json::parse(trajectory_json);
   root["check"] = check_report_json(report);
   std::ofstream out(path);

@@ -17,7 +17,7 @@ nlohmann::json check_report_json(const check::CheckReport& report);
 
 // Writes the trajectory file with `report` as its extra "check" object (the trajectory loader
 // ignores the field, so the file still reads back as a trajectory).
-void save_trajectory_with_check(const std::string& trajectory_json, const check::CheckReport& report,
-                                const std::string& path);
+void save_trajectory_with_check(const std::string& trajectory_json,
+                                const check::CheckReport& report, const std::string& path);
 
 }  // namespace mato::cli

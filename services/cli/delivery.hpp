@@ -13,8 +13,7 @@ namespace mato::cli {
 
 // Waits up to `timeout_s` for a matched reader, publishes `msg`, waits for every reader's
 // acknowledgement. Returns the readers matched, 0 if none appeared (nothing was sent).
-template <typename T>
-std::uint32_t deliver(dds::Writer<T>& writer, T& msg, double timeout_s) {
+template <typename T> std::uint32_t deliver(dds::Writer<T>& writer, T& msg, double timeout_s) {
   const Nanoseconds deadline = monotonic_ns() + to_nanoseconds(timeout_s);
   while (writer.matched().current_count == 0) {
     if (monotonic_ns() > deadline) return 0;

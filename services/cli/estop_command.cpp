@@ -9,8 +9,8 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
-#include "mato/dds/dds.hpp"
 #include "delivery.hpp"
+#include "mato/dds/dds.hpp"
 
 namespace mato::cli {
 namespace {
@@ -18,19 +18,25 @@ namespace {
 class EStopCommand final : public Command {
  public:
   std::string name() const override { return "estop"; }
-  std::string summary() const override { return "engage or release the e-stop (mato/estop) of the robot or sim"; }
+  std::string summary() const override {
+    return "engage or release the e-stop (mato/estop) of the robot or sim";
+  }
 
   void configure(CLI::App& app) override {
-    app.add_option("action", action_, "engage | release")->required()->check(CLI::IsMember({"engage", "release"}));
-    app.add_option("--source", source_, "the e-stop source (a release names the source it releases)")
+    app.add_option("action", action_, "engage | release")
+        ->required()
+        ->check(CLI::IsMember({"engage", "release"}));
+    app.add_option("--source", source_,
+                   "the e-stop source (a release names the source it releases)")
         ->capture_default_str();
     app.add_option("--reason", reason_, "said in the services' logs");
     app.add_option("--timeout", timeout_s_, "seconds to wait for a service that reads mato/estop")
         ->check(service::wait_seconds())
         ->capture_default_str();
-    app.footer("The gateway and mato-sim keep the latch across their restarts; after a release both stay "
-               "disarmed until `mato arm`.\nExit status: 0 once every service reading mato/estop has the request, "
-               "1 if none appeared within --timeout, 2 for bad arguments.");
+    app.footer(
+        "The gateway and mato-sim keep the latch across their restarts; after a release both stay "
+        "disarmed until `mato arm`.\nExit status: 0 once every service reading mato/estop has the request, "
+        "1 if none appeared within --timeout, 2 for bad arguments.");
   }
 
   int run() override {
@@ -40,7 +46,9 @@ class EStopCommand final : public Command {
     mato_msg_EStop msg{};
     dds::assign(msg.source, source_, "--source");
     msg.engaged = engage;
-    dds::assign(msg.reason, reason_.empty() ? std::string(engage ? "mato estop engage" : "mato estop release") : reason_,
+    dds::assign(msg.reason,
+                reason_.empty() ? std::string(engage ? "mato estop engage" : "mato estop release")
+                                : reason_,
                 "--reason");
     const std::uint32_t readers = deliver(writer, msg, timeout_s_);
     if (readers == 0) {
@@ -48,8 +56,8 @@ class EStopCommand final : public Command {
                    participant.domain_id(), timeout_s_);
       return 1;
     }
-    std::printf("e-stop %s (source '%s'), delivered to %u reader(s)%s\n", engage ? "ENGAGED" : "released",
-                source_.c_str(), readers,
+    std::printf("e-stop %s (source '%s'), delivered to %u reader(s)%s\n",
+                engage ? "ENGAGED" : "released", source_.c_str(), readers,
                 engage ? "" : "; the gateway and mato-sim stay disarmed until `mato arm`");
     return 0;
   }

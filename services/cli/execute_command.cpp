@@ -19,12 +19,12 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
+#include "mato/check/report.hpp"
 #include "mato/core/clock.hpp"
 #include "mato/core/error.hpp"
 #include "mato/dds/convert_execution.hpp"
-#include "mato/dds/dds.hpp"
-#include "mato/check/report.hpp"
 #include "mato/dds/convert_trajectory.hpp"
+#include "mato/dds/dds.hpp"
 #include "plan_file_check.hpp"
 #include "plan_id.hpp"
 #include "report_store.hpp"
@@ -32,7 +32,8 @@
 namespace mato::cli {
 namespace {
 
-constexpr const char* kDescription = R"(Watches mato/joint_command and mato/robot_state on the DDS domain of MATO_DOMAIN_ID for the
+constexpr const char* kDescription =
+    R"(Watches mato/joint_command and mato/robot_state on the DDS domain of MATO_DOMAIN_ID for the
 plan's execution by mato-mpc: waits until the controller tracks the plan, then until it stops,
 and prints when it started (sim time) and how long it ran. --plan FILE flies a plan file (the
 JSON of `mato plan --out`): mato check judges it first (against --motion, else the plan's own
@@ -67,36 +68,48 @@ class ExecuteCommand final : public Command {
 
   void configure(CLI::App& app) override {
     app.footer(kDescription);
-    plan_id_option_ = app.add_option("--plan-id", plan_id_, "the plan (as given to `mato plan --plan-id`)")
-                          ->check(service::whole_number());
-    auto* plan = app.add_option("--plan", plan_file_, "plan file to fly (mato.trajectory JSON, from mato plan --out)");
+    plan_id_option_ =
+        app.add_option("--plan-id", plan_id_, "the plan (as given to `mato plan --plan-id`)")
+            ->check(service::whole_number());
+    auto* plan = app.add_option("--plan", plan_file_,
+                                "plan file to fly (mato.trajectory JSON, from mato plan --out)");
     app.add_flag("--force", force_, "fly the --plan file even when a check fails")->needs(plan);
-    app.add_option("--robots", robots_dir_, "--plan: robot directory (default: robots/ beside the motion's folder)")
+    app.add_option("--robots", robots_dir_,
+                   "--plan: robot directory (default: robots/ beside the motion's folder)")
         ->needs(plan);
     auto* start = app.add_flag("--start", start_, "ask mato-mpc to start the plan");
-    app.add_flag("--abort", abort_, "ask mato-mpc to abort the plan, then return")->excludes(start)->excludes(plan);
+    app.add_flag("--abort", abort_, "ask mato-mpc to abort the plan, then return")
+        ->excludes(start)
+        ->excludes(plan);
     app.add_option("--timeout", timeout_s_, "seconds to wait for the start and again for the end")
         ->check(service::wait_seconds())
         ->capture_default_str();
     app.add_option("--record", record_dir_, "write <DIR>/flight.json for mato report");
-    app.add_option("--motion", motion_,
-                   "--plan: the check's motion spec (file or deploy/motions name; default the plan's); "
-                   "else the flight record's motion name");
-    app.add_option("--controller", controller_, "flight record: controller name")->capture_default_str();
-    app.add_option("--robot", robot_, "flight record: robot name (with --plan: the plan's)")->capture_default_str();
-    app.add_option("--record-plan", record_plan_, "flight record: plan file in DIR")->capture_default_str();
-    app.add_option("--record-log", record_log_, "flight record: sim log in DIR")->capture_default_str();
+    app.add_option(
+        "--motion", motion_,
+        "--plan: the check's motion spec (file or deploy/motions name; default the plan's); "
+        "else the flight record's motion name");
+    app.add_option("--controller", controller_, "flight record: controller name")
+        ->capture_default_str();
+    app.add_option("--robot", robot_, "flight record: robot name (with --plan: the plan's)")
+        ->capture_default_str();
+    app.add_option("--record-plan", record_plan_, "flight record: plan file in DIR")
+        ->capture_default_str();
+    app.add_option("--record-log", record_log_, "flight record: sim log in DIR")
+        ->capture_default_str();
   }
 
   int run() override {
-    ensure(plan_id_option_->count() > 0 || !plan_file_.empty(), "execute needs --plan-id N or --plan FILE");
+    ensure(plan_id_option_->count() > 0 || !plan_file_.empty(),
+           "execute needs --plan-id N or --plan FILE");
     std::optional<CheckedPlan> checked;
     if (!plan_file_.empty()) {
       checked = check_plan_file(plan_file_, motion_, robots_dir_);
       std::fprintf(stderr, "%s", check::format_table(checked->report).c_str());
       if (!checked->report.passed()) {
-        std::fprintf(stderr, "mato execute: plan '%s' fails %d check(s): %s; %s\n", plan_file_.c_str(),
-                     checked->report.failed_count(), failed_check_names(checked->report).c_str(),
+        std::fprintf(stderr, "mato execute: plan '%s' fails %d check(s): %s; %s\n",
+                     plan_file_.c_str(), checked->report.failed_count(),
+                     failed_check_names(checked->report).c_str(),
                      force_ ? "flying it anyway (--force)" : "not flown (--force flies it anyway)");
         if (!force_) return 1;
       }
@@ -108,14 +121,16 @@ class ExecuteCommand final : public Command {
     dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state);
     dds::Reader<mato_msg_ControllerStatus> statuses(participant, dds::topics::controller_status);
     dds::Writer<mato_msg_ExecutionRequest> requests(participant, dds::topics::execution_request);
-    std::optional<dds::Writer<mato_msg_Trajectory>> plans;  // lives as long as the wait: latched for mato-mpc
+    std::optional<dds::Writer<mato_msg_Trajectory>>
+        plans;  // lives as long as the wait: latched for mato-mpc
     if (checked) {
       plans.emplace(participant, dds::topics::trajectory);
       dds::Sample<mato_msg_Trajectory> msg =
           dds::to_msg(checked->trajectory, plan_id_, checked->robot.config.joint_order());
       plans->publish(msg);
-      std::fprintf(stderr, "mato execute: plan '%s' (%s, %zu knots) published as plan id %llu\n", plan_file_.c_str(),
-                   checked->spec.name.c_str(), checked->trajectory.size(), static_cast<unsigned long long>(plan_id_));
+      std::fprintf(stderr, "mato execute: plan '%s' (%s, %zu knots) published as plan id %llu\n",
+                   plan_file_.c_str(), checked->spec.name.c_str(), checked->trajectory.size(),
+                   static_cast<unsigned long long>(plan_id_));
     }
     if (start_ || abort_) {
       if (checked && !wait_until_held(statuses, stop)) return 1;
@@ -127,7 +142,8 @@ class ExecuteCommand final : public Command {
     std::optional<std::int64_t> last_state_time, start_time, end_time;
     while (!end_time && !stop.requested()) {
       if (monotonic_ns() > deadline) {
-        std::fprintf(stderr, "mato execute: plan %llu %s within %.0f s\n", static_cast<unsigned long long>(plan_id_),
+        std::fprintf(stderr, "mato execute: plan %llu %s within %.0f s\n",
+                     static_cast<unsigned long long>(plan_id_),
                      start_time ? "did not end" : "did not start", timeout_s_);
         return 1;
       }
@@ -147,7 +163,8 @@ class ExecuteCommand final : public Command {
           start_time = last_state_time.value_or(0);
           deadline = monotonic_ns() + timeout;
           std::fprintf(stderr, "mato execute: plan %llu started at sim time %.3f s\n",
-                       static_cast<unsigned long long>(plan_id_), 1e-9 * static_cast<double>(*start_time));
+                       static_cast<unsigned long long>(plan_id_),
+                       1e-9 * static_cast<double>(*start_time));
         } else if (!tracking && start_time && !end_time) {
           end_time = last_state_time.value_or(*start_time);
         }
@@ -156,7 +173,8 @@ class ExecuteCommand final : public Command {
     if (!end_time) return 1;  // interrupted
     const double start_s = 1e-9 * static_cast<double>(*start_time);
     std::printf("plan %llu: started at sim time %.3f s, tracked for %.3f s\n",
-                static_cast<unsigned long long>(plan_id_), start_s, 1e-9 * static_cast<double>(*end_time - *start_time));
+                static_cast<unsigned long long>(plan_id_), start_s,
+                1e-9 * static_cast<double>(*end_time - *start_time));
     if (!record_dir_.empty()) record(start_s, checked);
     return 0;
   }
@@ -165,7 +183,12 @@ class ExecuteCommand final : public Command {
   void record(double start_s, const std::optional<CheckedPlan>& checked) const {
     namespace fs = std::filesystem;
     const fs::path dir = record_dir_;
-    FlightEntry entry{record_dir_, motion_, controller_, robot_, start_s, (dir / record_plan_).string(),
+    FlightEntry entry{record_dir_,
+                      motion_,
+                      controller_,
+                      robot_,
+                      start_s,
+                      (dir / record_plan_).string(),
                       (dir / record_log_).string()};
     fs::create_directories(dir);
     if (checked) {
@@ -180,7 +203,8 @@ class ExecuteCommand final : public Command {
 
   // --plan with --start: the start is sent once mato-mpc holds the plan (its ControllerStatus
   // names it), so that it cannot arrive before the plan does.
-  bool wait_until_held(dds::Reader<mato_msg_ControllerStatus>& statuses, const dds::SignalStop& stop) {
+  bool wait_until_held(dds::Reader<mato_msg_ControllerStatus>& statuses,
+                       const dds::SignalStop& stop) {
     const Nanoseconds deadline = monotonic_ns() + to_nanoseconds(timeout_s_);
     while (!stop.requested()) {
       for (auto& s : statuses.take_valid(16)) {
@@ -207,13 +231,15 @@ class ExecuteCommand final : public Command {
     const Nanoseconds deadline = monotonic_ns() + to_nanoseconds(timeout_s_);
     while (writer.matched().current_count == 0) {
       if (monotonic_ns() > deadline || stop.requested()) {
-        std::fprintf(stderr, "mato execute: no mato-mpc on this DDS domain within %.0f s\n", timeout_s_);
+        std::fprintf(stderr, "mato execute: no mato-mpc on this DDS domain within %.0f s\n",
+                     timeout_s_);
         return false;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     mato_msg_ExecutionRequest msg = dds::to_msg(dds::ExecutionRequestData{
-        abort_ ? dds::ExecutionCommand::abort : dds::ExecutionCommand::start, plan_id_, "mato execute"});
+        abort_ ? dds::ExecutionCommand::abort : dds::ExecutionCommand::start, plan_id_,
+        "mato execute"});
     writer.publish(msg);
     return true;
   }

@@ -18,7 +18,8 @@
 namespace mato::cli {
 namespace {
 
-constexpr const char* kDescription = R"(Loads a floating-base URDF tree (the root link becomes the floating base; links behind
+constexpr const char* kDescription =
+    R"(Loads a floating-base URDF tree (the root link becomes the floating base; links behind
 fixed joints are merged into their moving body and stay frames) and prints a summary: total
 mass, degrees of freedom, joint order, limits, frames. --robot adds the robot YAML (leg joint
 order, operating limits, armature).
@@ -46,8 +47,11 @@ class ModelCommand final : public Command {
 
   void configure(CLI::App& app) override {
     app.footer(kDescription);
-    app.add_option("urdf", urdf_path_, "robot description (URDF)")->required()->check(CLI::ExistingFile);
-    app.add_option("--robot", yaml_path_, "robot YAML (deploy/robots/<robot>.yaml)")->check(CLI::ExistingFile);
+    app.add_option("urdf", urdf_path_, "robot description (URDF)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    app.add_option("--robot", yaml_path_, "robot YAML (deploy/robots/<robot>.yaml)")
+        ->check(CLI::ExistingFile);
     app.add_flag("--eval", eval_, "read JSON states from stdin, write JSON results to stdout");
     // Each component within the motion spec's bound on gravity's magnitude (docs/motion.md).
     app.add_option("--gravity", gravity_, "gravity vector (world), default 0 0 -9.81")
@@ -76,7 +80,8 @@ class ModelCommand final : public Command {
     }
     if (!gravity_.empty()) {
       const Vec3 g(gravity_[0], gravity_[1], gravity_[2]);
-      ensure(g.allFinite(), "--gravity {} {} {}: every component must be a finite number", g.x(), g.y(), g.z());
+      ensure(g.allFinite(), "--gravity {} {} {}: every component must be a finite number", g.x(),
+             g.y(), g.z());
       model_.gravity = g;
     }
   }
@@ -113,29 +118,37 @@ class ModelCommand final : public Command {
                        config_ ? ", robot " + yaml_path_ : std::string());
     out += fmt::format("base       {} (floating)\n", m.body_names[0]);
     out += fmt::format("mass       {:.6g} kg\n", model::total_mass(m));
-    out += fmt::format("DoF        {} = 6 base + {} joints (nq {}, nv {})\n", m.nv, m.num_joints(), m.nq, m.nv);
-    out += fmt::format("gravity    [{:g}, {:g}, {:g}]\n", m.gravity.x(), m.gravity.y(), m.gravity.z());
-    out += fmt::format("com at q0  [{:.6g}, {:.6g}, {:.6g}] (base frame, zero joints)\n", com0.x(), com0.y(), com0.z());
-    out += "q = [p (3), quaternion x y z w (4), joints]; v = [world linear (3), world angular (3), joints]\n\n";
-    out += fmt::format("{:>3} {:>3}  {:<20} {:<11} {:<22} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "iq", "iv", "joint",
-                       "type", "axis (child frame)", "lower", "upper", "velocity", "effort", "armature");
+    out += fmt::format("DoF        {} = 6 base + {} joints (nq {}, nv {})\n", m.nv, m.num_joints(),
+                       m.nq, m.nv);
+    out +=
+        fmt::format("gravity    [{:g}, {:g}, {:g}]\n", m.gravity.x(), m.gravity.y(), m.gravity.z());
+    out += fmt::format("com at q0  [{:.6g}, {:.6g}, {:.6g}] (base frame, zero joints)\n", com0.x(),
+                       com0.y(), com0.z());
+    out +=
+        "q = [p (3), quaternion x y z w (4), joints]; v = [world linear (3), world angular (3), joints]\n\n";
+    out += fmt::format("{:>3} {:>3}  {:<20} {:<11} {:<22} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "iq",
+                       "iv", "joint", "type", "axis (child frame)", "lower", "upper", "velocity",
+                       "effort", "armature");
     for (int i = 1; i < m.nbodies; ++i) {
       const int iq = m.idx_q[i], iv = m.idx_v[i];
       const Vec3& axis = m.joint_axes[i];
-      out += fmt::format("{:>3} {:>3}  {:<20} {:<11} {:<22} {:>9.4g} {:>9.4g} {:>9.4g} {:>8.4g} {:>9.4g}\n", iq, iv,
-                         m.joint_names[i], joint_type_name(m.joint_types[i]),
-                         fmt::format("[{:g}, {:g}, {:g}]", axis.x() + 0.0, axis.y() + 0.0, axis.z() + 0.0),
-                         m.lower_position_limit[iq], m.upper_position_limit[iq], m.velocity_limit[iv],
-                         m.effort_limit[iv], m.armature[iv]);
+      out += fmt::format(
+          "{:>3} {:>3}  {:<20} {:<11} {:<22} {:>9.4g} {:>9.4g} {:>9.4g} {:>8.4g} {:>9.4g}\n", iq,
+          iv, m.joint_names[i], joint_type_name(m.joint_types[i]),
+          fmt::format("[{:g}, {:g}, {:g}]", axis.x() + 0.0, axis.y() + 0.0, axis.z() + 0.0),
+          m.lower_position_limit[iq], m.upper_position_limit[iq], m.velocity_limit[iv],
+          m.effort_limit[iv], m.armature[iv]);
     }
-    out += fmt::format("\n{:<26} {:<12} {:<20} {}\n", "frame", "type", "on body", "position at q0 (world)");
+    out += fmt::format("\n{:<26} {:<12} {:<20} {}\n", "frame", "type", "on body",
+                       "position at q0 (world)");
     model::forward_kinematics(m, data, q0);
     model::update_frame_placements(m, data);
     for (std::size_t i = 0; i < m.frames.size(); ++i) {
       const auto& f = m.frames[i];
       const Vec3& p = data.oMf[i].translation;
-      out += fmt::format("{:<26} {:<12} {:<20} [{:.6g}, {:.6g}, {:.6g}]\n", f.name, frame_type_name(f.type),
-                         m.body_names[static_cast<std::size_t>(f.body)], p.x(), p.y(), p.z());
+      out += fmt::format("{:<26} {:<12} {:<20} [{:.6g}, {:.6g}, {:.6g}]\n", f.name,
+                         frame_type_name(f.type), m.body_names[static_cast<std::size_t>(f.body)],
+                         p.x(), p.y(), p.z());
     }
     if (config_) out += robot_summary(*config_);
     std::fputs(out.c_str(), stdout);
@@ -143,16 +156,18 @@ class ModelCommand final : public Command {
   }
 
   static std::string robot_summary(const model::RobotConfig& c) {
-    std::string out = fmt::format("\nrobot      {}: foot radius {:g} m, standing base height {:g} m\n", c.robot,
-                                  c.foot_radius, c.standing_base_height);
+    std::string out =
+        fmt::format("\nrobot      {}: foot radius {:g} m, standing base height {:g} m\n", c.robot,
+                    c.foot_radius, c.standing_base_height);
     for (int l = 0; l < kNumLegs; ++l) {
       const auto& leg = c.legs[static_cast<std::size_t>(l)];
-      out += fmt::format("leg {}     {:<3} joints {}, {}, {}; foot {}; standing [{:g}, {:g}, {:g}]\n", l, leg.name,
-                         leg.joints[0], leg.joints[1], leg.joints[2], leg.foot_frame,
-                         c.standing_joints[3 * l], c.standing_joints[3 * l + 1], c.standing_joints[3 * l + 2]);
+      out += fmt::format(
+          "leg {}     {:<3} joints {}, {}, {}; foot {}; standing [{:g}, {:g}, {:g}]\n", l, leg.name,
+          leg.joints[0], leg.joints[1], leg.joints[2], leg.foot_frame, c.standing_joints[3 * l],
+          c.standing_joints[3 * l + 1], c.standing_joints[3 * l + 2]);
     }
-    out += fmt::format("pd gains   kp [{:g}, {:g}, {:g}], kd [{:g}, {:g}, {:g}]\n", c.kp[0], c.kp[1], c.kp[2], c.kd[0],
-                       c.kd[1], c.kd[2]);
+    out += fmt::format("pd gains   kp [{:g}, {:g}, {:g}], kd [{:g}, {:g}, {:g}]\n", c.kp[0],
+                       c.kp[1], c.kp[2], c.kd[0], c.kd[1], c.kd[2]);
     out += fmt::format("spine      {}\n", c.spine ? "sign/offset table present" : "none");
     return out;
   }

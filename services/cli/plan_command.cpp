@@ -14,14 +14,14 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "check_report_json.hpp"
+#include "command_line.hpp"
+#include "deploy_dir.hpp"
 #include "mato/core/error.hpp"
 #include "mato/dds/convert_plan.hpp"
 #include "mato/motion/motion_catalog.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
-#include "check_report_json.hpp"
-#include "command_line.hpp"
-#include "deploy_dir.hpp"
 #include "plan_command.hpp"
 #include "plan_id.hpp"
 #include "report_store.hpp"
@@ -29,7 +29,8 @@
 namespace mato::cli {
 namespace {
 
-constexpr const char* kDescription = R"(Sends the motion as a PlanRequest to mato-cen (which runs the centroidal solves and hands
+constexpr const char* kDescription =
+    R"(Sends the motion as a PlanRequest to mato-cen (which runs the centroidal solves and hands
 each whole-body solve to a mato-wbd worker) on the DDS domain of MATO_DOMAIN_ID (0 by default;
 CYCLONEDDS_URI picks the Cyclone profile), shows the progress on stderr, and once the plan is
 done writes the trajectory and prints its Table I row (CEN and WBD seconds summed over the
@@ -73,38 +74,47 @@ class PlanCommand final : public Command {
 
   void configure(CLI::App& app) override {
     app.footer(kDescription);
-    app.add_option("--motion", motion_paths_,
-                   "motion spec (deploy/motions/*.yaml), or the name of one: in mato-cen's motions directory, with "
-                   "--local in deploy/motions; several: a batch over DDS")
+    app.add_option(
+           "--motion", motion_paths_,
+           "motion spec (deploy/motions/*.yaml), or the name of one: in mato-cen's motions directory, with "
+           "--local in deploy/motions; several: a batch over DDS")
         ->required();
-    auto* iterations = app.add_option("--iterations", iterations_,
-                                      "alternating CEN-WBD iterations (default: the spec's); several: a batch, each "
-                                      "motion once per count")
-                           ->check(service::whole_number_in(1, 64));
-    app.add_flag("--hierarchical", hierarchical_, "one iteration: CEN, then WBD tracking it")->excludes(iterations);
+    auto* iterations =
+        app.add_option(
+               "--iterations", iterations_,
+               "alternating CEN-WBD iterations (default: the spec's); several: a batch, each "
+               "motion once per count")
+            ->check(service::whole_number_in(1, 64));
+    app.add_flag("--hierarchical", hierarchical_, "one iteration: CEN, then WBD tracking it")
+        ->excludes(iterations);
     app.add_option("--out", out_path_, "trajectory file (JSON; a CSV is written beside it)");
     app.add_flag("--json", json_, "print one machine-readable JSON line on stdout");
     auto* local = app.add_flag("--local", local_, "plan in this process, without DDS");
-    app.add_option("--until-settled", settle_,
-                   "--local: stop before --iterations once every residual changed by at most this fraction "
-                   "between two iterations (e.g. 0.05)")
+    app.add_option(
+           "--until-settled", settle_,
+           "--local: stop before --iterations once every residual changed by at most this fraction "
+           "between two iterations (e.g. 0.05)")
         ->check(CLI::Range(1e-6, 1.0))
         ->needs(local)
         ->excludes("--hierarchical");
     app.add_option("--timeout", timeout_s_, "seconds to wait for the plan (DDS)")
         ->check(service::wait_seconds())
         ->capture_default_str();
-    app.add_option("--planner-wait", planner_wait_s_,
-                   "seconds for a mato-cen to appear on the DDS domain before giving up (0: the whole --timeout)")
+    app.add_option(
+           "--planner-wait", planner_wait_s_,
+           "seconds for a mato-cen to appear on the DDS domain before giving up (0: the whole --timeout)")
         ->check(service::seconds_in(0.0, 86400.0))
         ->capture_default_str();
-    app.add_option("--worker-wait", worker_wait_s_,
-                   "seconds a plan may wait while its mato-cen has no mato-wbd worker on its roster before giving up "
-                   "(0: as long as mato-cen waits)")
+    app.add_option(
+           "--worker-wait", worker_wait_s_,
+           "seconds a plan may wait while its mato-cen has no mato-wbd worker on its roster before giving up "
+           "(0: as long as mato-cen waits)")
         ->check(service::seconds_in(0.0, 86400.0))
         ->capture_default_str();
-    app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
-    app.add_option("--plan-id", plan_id_, "plan id (default: random; re-using one gets that plan's result again)")
+    app.add_option("--robots", robots_dir_,
+                   "robot directory (default: robots/ beside the motion's folder)");
+    app.add_option("--plan-id", plan_id_,
+                   "plan id (default: random; re-using one gets that plan's result again)")
         ->check(service::whole_number());
     app.add_option("--store", store_,
                    "report store (an existing directory) that keeps the plan for `mato report`: "
@@ -115,25 +125,30 @@ class PlanCommand final : public Command {
   int run() override {
     namespace fs = std::filesystem;
     // Before any planning: a plan made for a store that is not there would be lost.
-    ensure(store_.empty() || fs::is_directory(store_),
-           "report store '{}' is not a directory (--store keeps plans in an existing store, as `mato report "
-           "--store` reads it: create it first)",
-           store_);
+    ensure(
+        store_.empty() || fs::is_directory(store_),
+        "report store '{}' is not a directory (--store keeps plans in an existing store, as `mato report "
+        "--store` reads it: create it first)",
+        store_);
     if (motion_paths_.size() > 1 || iterations_.size() > 1) return run_batch();
     motion_path_ = motion_paths_.front();
     if (!fs::exists(motion_path_) && !local_) return run_named();
     if (!fs::exists(motion_path_)) {  // --local NAME: the file mato-cen would plan for NAME
-      ensure(motion::MotionCatalog::is_name(motion_path_), "motion file '{}' does not exist", motion_path_);
+      ensure(motion::MotionCatalog::is_name(motion_path_), "motion file '{}' does not exist",
+             motion_path_);
       const std::string deploy = default_deploy_dir();
       motion_path_ = motion::MotionCatalog(deploy + "/motions", "").path_of(motion_path_);
     }
-    if (robots_dir_.empty()) robots_dir_ = (fs::path(motion_path_).parent_path() / ".." / "robots").lexically_normal().string();
+    if (robots_dir_.empty())
+      robots_dir_ =
+          (fs::path(motion_path_).parent_path() / ".." / "robots").lexically_normal().string();
     motion::MotionSpec spec = motion::load_motion_spec(motion_path_, robots_dir_);
     if (hierarchical_) spec.options.consensus_iterations = 1;
     else if (!iterations_.empty()) spec.options.consensus_iterations = iterations_.front();
     const std::uint64_t id = plan_id_ != 0 ? plan_id_ : fresh_plan_id();
     if (!quiet_)
-      std::fprintf(stderr, "mato plan: %s, %d iteration(s), %s\n", spec.name.c_str(), spec.options.consensus_iterations,
+      std::fprintf(stderr, "mato plan: %s, %d iteration(s), %s\n", spec.name.c_str(),
+                   spec.options.consensus_iterations,
                    local_ ? "in this process" : fmt::format("plan id {} over DDS", id).c_str());
 
     plan::Outcome outcome;
@@ -141,26 +156,39 @@ class PlanCommand final : public Command {
       outcome = plan::plan_local(spec, robots_dir_, quiet_, settle_);
     } else {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
-      outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .worker_wait_s = worker_wait_s_, .quiet = quiet_});
+      outcome = plan::plan_remote(request, {.plan_id = id,
+                                            .timeout_s = timeout_s_,
+                                            .planner_wait_s = planner_wait_s_,
+                                            .worker_wait_s = worker_wait_s_,
+                                            .quiet = quiet_});
     }
     plan::check_outcome(outcome, spec, robots_dir_);
     // A settled plan may stop before the spec's count: the row says how many ran.
-    const int iterations = settle_ ? static_cast<int>(outcome.iterations.size()) : spec.options.consensus_iterations;
-    store(spec.name, spec.robot, plan::store_variant(spec.options.consensus_iterations, settle_.has_value()), outcome);
+    const int iterations =
+        settle_ ? static_cast<int>(outcome.iterations.size()) : spec.options.consensus_iterations;
+    store(spec.name, spec.robot,
+          plan::store_variant(spec.options.consensus_iterations, settle_.has_value()), outcome);
     return report(spec.name, iterations, outcome);
   }
 
  private:
   // --motion NAME (no such file) over DDS: mato-cen plans <its motions directory>/NAME.yaml.
   int run_named() {
-    ensure(motion::MotionCatalog::is_name(motion_path_), "motion file '{}' does not exist", motion_path_);
+    ensure(motion::MotionCatalog::is_name(motion_path_), "motion file '{}' does not exist",
+           motion_path_);
     const std::uint64_t id = plan_id_ != 0 ? plan_id_ : fresh_plan_id();
     dds::Sample<mato_msg_PlanRequest> request;  // duration 0, no schedule: a motion by name
     dds::assign(request->motion, motion_path_, "--motion");
-    request->options.consensus_iterations = requested_iterations(iterations_.empty() ? 0 : iterations_.front());
-    if (!quiet_) std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n", motion_path_.c_str(),
-                              static_cast<unsigned long long>(id));
-    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id, .timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .worker_wait_s = worker_wait_s_, .quiet = quiet_});
+    request->options.consensus_iterations =
+        requested_iterations(iterations_.empty() ? 0 : iterations_.front());
+    if (!quiet_)
+      std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n",
+                   motion_path_.c_str(), static_cast<unsigned long long>(id));
+    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id,
+                                                              .timeout_s = timeout_s_,
+                                                              .planner_wait_s = planner_wait_s_,
+                                                              .worker_wait_s = worker_wait_s_,
+                                                              .quiet = quiet_});
     const int iterations = static_cast<int>(outcome.iterations.size());
     store(motion_path_, "", plan::store_variant(iterations, false), outcome);
     return report(motion_path_, iterations, outcome);
@@ -174,8 +202,10 @@ class PlanCommand final : public Command {
   // Several --motion or --iterations: all sent at once, followed together, reported in order.
   int run_batch() {
     namespace fs = std::filesystem;
-    ensure(!local_, "--local plans one motion; a batch (several --motion or --iterations) runs over DDS");
-    ensure(out_path_.empty(), "--out writes one plan; a batch (several --motion or --iterations) has no --out");
+    ensure(!local_,
+           "--local plans one motion; a batch (several --motion or --iterations) runs over DDS");
+    ensure(out_path_.empty(),
+           "--out writes one plan; a batch (several --motion or --iterations) has no --out");
     ensure(plan_id_ == 0, "--plan-id names one plan; each plan of a batch gets a fresh id");
     const std::vector<int> counts = iterations_.empty() ? std::vector<int>{0} : iterations_;
     struct Item {
@@ -191,7 +221,8 @@ class PlanCommand final : public Command {
         dds::Sample<mato_msg_PlanRequest> request;
         if (fs::exists(path)) {
           if (item.robots_dir.empty())
-            item.robots_dir = (fs::path(path).parent_path() / ".." / "robots").lexically_normal().string();
+            item.robots_dir =
+                (fs::path(path).parent_path() / ".." / "robots").lexically_normal().string();
           item.spec = motion::load_motion_spec(path, item.robots_dir);
           if (hierarchical_) item.spec->options.consensus_iterations = 1;
           else if (count > 0) item.spec->options.consensus_iterations = count;
@@ -207,14 +238,18 @@ class PlanCommand final : public Command {
       }
     }
     if (!quiet_) std::fprintf(stderr, "mato plan: a batch of %zu plans over DDS\n", items.size());
-    std::vector<plan::Outcome> outcomes = plan::plan_remote(plans, {.timeout_s = timeout_s_, .planner_wait_s = planner_wait_s_, .worker_wait_s = worker_wait_s_, .quiet = quiet_});
+    std::vector<plan::Outcome> outcomes =
+        plan::plan_remote(plans, {.timeout_s = timeout_s_,
+                                  .planner_wait_s = planner_wait_s_,
+                                  .worker_wait_s = worker_wait_s_,
+                                  .quiet = quiet_});
     bool all_done = true, header = true;
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (items[i].spec) plan::check_outcome(outcomes[i], *items[i].spec, items[i].robots_dir);
       const int iterations = items[i].spec ? items[i].spec->options.consensus_iterations
                                            : static_cast<int>(outcomes[i].iterations.size());
-      store(items[i].name, items[i].spec ? items[i].spec->robot : "", plan::store_variant(iterations, false),
-            outcomes[i]);
+      store(items[i].name, items[i].spec ? items[i].spec->robot : "",
+            plan::store_variant(iterations, false), outcomes[i]);
       all_done = report(items[i].name, iterations, outcomes[i], header) == 0 && all_done;
       header = header && !outcomes[i].done();  // the header goes with the first row
     }
@@ -229,44 +264,53 @@ class PlanCommand final : public Command {
     namespace fs = std::filesystem;
     if (store_.empty()) return;
     if (!outcome.done() && !(outcome.status == "failed" && outcome.planner_ended)) {
-      std::fprintf(stderr, "mato plan: not stored in %s: the planner did not end the plan (%s)\n", store_.c_str(),
-                   outcome.status.c_str());
+      std::fprintf(stderr, "mato plan: not stored in %s: the planner did not end the plan (%s)\n",
+                   store_.c_str(), outcome.status.c_str());
       return;
     }
     fs::create_directories(fs::path(store_) / "plans");  // inside a store that exists
     const std::string path = plan_path(store_, motion_name, variant);
     report::save_plan_record(plan::plan_record(motion_name, robot, variant, outcome), path);
-    if (!quiet_) std::fprintf(stderr, "mato plan: stored %s (mato report --store %s)\n", path.c_str(), store_.c_str());
+    if (!quiet_)
+      std::fprintf(stderr, "mato plan: stored %s (mato report --store %s)\n", path.c_str(),
+                   store_.c_str());
   }
 
-  int report(const std::string& motion_name, int iterations, const plan::Outcome& outcome, bool header = true) {
+  int report(const std::string& motion_name, int iterations, const plan::Outcome& outcome,
+             bool header = true) {
     namespace fs = std::filesystem;
-    if (outcome.check && !quiet_) std::fprintf(stderr, "%s", check::format_table(*outcome.check).c_str());
-    if (outcome.check && quiet_) std::fprintf(stderr, "mato plan: check %s (%d checks fail)\n",
-                                              outcome.check->passed() ? "PASS" : "FAIL", outcome.check->failed_count());
+    if (outcome.check && !quiet_)
+      std::fprintf(stderr, "%s", check::format_table(*outcome.check).c_str());
+    if (outcome.check && quiet_)
+      std::fprintf(stderr, "mato plan: check %s (%d checks fail)\n",
+                   outcome.check->passed() ? "PASS" : "FAIL", outcome.check->failed_count());
     if (outcome.trajectory && !out_path_.empty()) {
       if (outcome.check) {  // the trajectory with the checker's figures as an extra "check" object
-        save_trajectory_with_check(motion::trajectory_to_json(*outcome.trajectory), *outcome.check, out_path_);
+        save_trajectory_with_check(motion::trajectory_to_json(*outcome.trajectory), *outcome.check,
+                                   out_path_);
       } else {
         motion::save_trajectory(*outcome.trajectory, out_path_);
       }
       fs::path csv = out_path_;
       csv.replace_extension(".csv");
       plan::write_csv(*outcome.trajectory, csv.string());
-      if (!quiet_) std::fprintf(stderr, "mato plan: wrote %s and %s\n", out_path_.c_str(), csv.c_str());
+      if (!quiet_)
+        std::fprintf(stderr, "mato plan: wrote %s and %s\n", out_path_.c_str(), csv.c_str());
     }
-    // A plan that is not done has no Table I row (its figures would read as zeros), only its reason.
+    // A plan that is not done has no Table I row (its figures would read as zeros), only its
+    // reason.
     if (outcome.done()) {
       const std::string row = plan::table_row(motion_name, iterations, outcome, header);
       (json_ ? std::cerr : std::cout) << row << std::endl;
     }
     if (json_) std::cout << plan::json_line(outcome) << std::endl;
-    if (!outcome.done()) std::fprintf(stderr, "mato plan: %s: %s\n", outcome.status.c_str(), outcome.reason.c_str());
+    if (!outcome.done())
+      std::fprintf(stderr, "mato plan: %s: %s\n", outcome.status.c_str(), outcome.reason.c_str());
     return outcome.done() ? 0 : 1;
   }
 
   std::vector<std::string> motion_paths_;
-  std::string motion_path_;  // the one of a single plan
+  std::string motion_path_;      // the one of a single plan
   std::vector<int> iterations_;  // empty: the spec's
   bool hierarchical_ = false;
   std::optional<double> settle_;
@@ -309,7 +353,9 @@ void ProgressLine::finish() {
 std::string progress_text(int iteration, int max_iterations, const std::string& stage,
                           const motion::ConsensusResiduals* residuals, double elapsed_s) {
   std::string text = fmt::format("iteration {}/{} {}", iteration, max_iterations, stage);
-  if (residuals) text += fmt::format(" | CoM {:.3f} m, EE {:.3f} m, AM {:.3f} kg m^2/s", residuals->com, residuals->ee, residuals->am);
+  if (residuals)
+    text += fmt::format(" | CoM {:.3f} m, EE {:.3f} m, AM {:.3f} kg m^2/s", residuals->com,
+                        residuals->ee, residuals->am);
   return text + fmt::format(" | {:.1f} s", elapsed_s);
 }
 

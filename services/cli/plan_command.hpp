@@ -28,8 +28,9 @@ struct IterationLine {
   double cen_s = 0.0;
   double wbd_s = 0.0;
   motion::ConsensusResiduals residuals;
-  std::string wbd_message;  // the whole-body solver's words, with its constraint figures (local plans)
-  bool wbd_ran = true;      // false when the iteration stopped after its CEN solve
+  std::string
+      wbd_message;      // the whole-body solver's words, with its constraint figures (local plans)
+  bool wbd_ran = true;  // false when the iteration stopped after its CEN solve
 };
 
 // What either pipeline produced.
@@ -74,7 +75,7 @@ struct RemoteOptions {
   // for this long, give that plan up (cancelled on mato-cen) with that reason; a worker may
   // still join meanwhile. 0: wait as long as mato-cen does (its worker_wait).
   double worker_wait_s = 10.0;
-  bool quiet = false;         // no progress line
+  bool quiet = false;  // no progress line
 };
 // `request`: a whole spec (dds::to_msg) or a motion named for mato-cen's motions directory.
 Outcome plan_remote(dds::Sample<mato_msg_PlanRequest>& request, const RemoteOptions& options);
@@ -93,15 +94,16 @@ Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir
 // Output.
 double final_yaw_deg(const motion::Trajectory& trajectory);  // unwrapped along the knots
 std::string json_line(const Outcome& outcome);
-std::string table_row(const std::string& motion, int iterations, const Outcome& outcome, bool with_header);
+std::string table_row(const std::string& motion, int iterations, const Outcome& outcome,
+                      bool with_header);
 void write_csv(const motion::Trajectory& trajectory, const std::string& path);
 // The report store's name for a plan of `iterations` alternating iterations (0: unknown):
 // hierarchical (1), alternating (3, Table I's), alternating_x<N>, settled (--until-settled).
 std::string store_variant(int iterations, bool settled);
 // The outcome as a report::PlanRecord of `motion` (mato report's store, report_store.hpp): the
 // planner's own record when it ran here, else one made of the statuses and the trajectory.
-report::PlanRecord plan_record(const std::string& motion, const std::string& robot, const std::string& variant,
-                               const Outcome& outcome);
+report::PlanRecord plan_record(const std::string& motion, const std::string& robot,
+                               const std::string& variant, const Outcome& outcome);
 // Runs mato::check on the outcome's trajectory (robot <robots_dir>/<spec.robot>.yaml).
 void check_outcome(Outcome& outcome, const motion::MotionSpec& spec, const std::string& robots_dir);
 

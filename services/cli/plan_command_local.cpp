@@ -11,10 +11,12 @@ namespace mato::cli::plan {
 
 Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet,
                    std::optional<double> settle) {
-  const model::Robot robot = model::load_robot((std::filesystem::path(robots_dir) / (spec.robot + ".yaml")).string());
+  const model::Robot robot =
+      model::load_robot((std::filesystem::path(robots_dir) / (spec.robot + ".yaml")).string());
   consensus::ConsensusOptions options;
-  options.policy = settle ? consensus::ConsensusPolicy::converged(*settle, spec.options.consensus_iterations)
-                          : consensus::ConsensusPolicy::from_spec(spec);
+  options.policy =
+      settle ? consensus::ConsensusPolicy::converged(*settle, spec.options.consensus_iterations)
+             : consensus::ConsensusPolicy::from_spec(spec);
   ProgressLine line;
   const auto progress = [&](const consensus::Progress& p) {
     if (quiet || p.stage == consensus::Progress::Stage::Starting) return;
@@ -28,9 +30,9 @@ Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir
   line.finish();
   Outcome o;
   o.elapsed_s = to_seconds(monotonic_ns() - start);
-  o.status = result.status == consensus::PlanStatus::Done ? "done"
+  o.status = result.status == consensus::PlanStatus::Done        ? "done"
              : result.status == consensus::PlanStatus::Cancelled ? "cancelled"
-                                                                  : "failed";
+                                                                 : "failed";
   o.reason = result.reason;
   for (const consensus::IterationRecord& r : result.iterations)
     o.iterations.push_back({r.iteration, r.cen_s, r.wbd_s, r.residuals, r.wbd_message, r.wbd_ran});

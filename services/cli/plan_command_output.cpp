@@ -4,8 +4,8 @@
 #include <fstream>
 #include <numbers>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
+#include <nlohmann/json.hpp>
 
 #include "mato/check/check.hpp"
 #include "mato/consensus/plan_result.hpp"
@@ -35,7 +35,8 @@ double final_yaw_deg(const motion::Trajectory& trajectory) {
   double previous = yaw;
   for (std::size_t k = 1; k < trajectory.size(); ++k) {
     const double wrapped = yaw_of(trajectory.knots[k]);
-    yaw += std::remainder(wrapped - previous, 2.0 * std::numbers::pi);  // shortest step: knots are close
+    yaw += std::remainder(wrapped - previous,
+                          2.0 * std::numbers::pi);  // shortest step: knots are close
     previous = wrapped;
   }
   return yaw * 180.0 / std::numbers::pi;
@@ -56,13 +57,16 @@ std::string json_line(const Outcome& o) {
   j["cen_s"] = consensus::cen_seconds(o.iterations);
   j["wbd_s"] = consensus::wbd_seconds(o.iterations);
   j["residuals"] = residuals_json(last);
-  j["final_yaw_deg"] = o.trajectory ? nlohmann::json(final_yaw_deg(*o.trajectory)) : nlohmann::json(nullptr);
+  j["final_yaw_deg"] =
+      o.trajectory ? nlohmann::json(final_yaw_deg(*o.trajectory)) : nlohmann::json(nullptr);
   j["iterations"] = iterations;
   return j.dump();
 }
 
-std::string table_row(const std::string& motion, int iterations, const Outcome& o, bool with_header) {
-  const double cen = consensus::cen_seconds(o.iterations), wbd = consensus::wbd_seconds(o.iterations);
+std::string table_row(const std::string& motion, int iterations, const Outcome& o,
+                      bool with_header) {
+  const double cen = consensus::cen_seconds(o.iterations),
+               wbd = consensus::wbd_seconds(o.iterations);
   const motion::ConsensusResiduals r = consensus::final_residuals(o.iterations);
   const std::string planner = iterations == 1  ? "hierarchical"
                               : iterations > 1 ? fmt::format("alternating x{}", iterations)
@@ -70,10 +74,11 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
   std::string out;
   // Times to 0.01 s, every residual to 0.001 in its unit (as the report's Table I).
   if (with_header)
-    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>13} {:>9}  {}\n", "motion", "planner", "CEN (s)",
-                       "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)", "rot (rad)", "status");
-  out += fmt::format("{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>13.3f} {:>9.3f}  {}", motion, planner, cen,
-                     wbd, r.com, r.ee, r.am, r.orientation, o.status);
+    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>13} {:>9}  {}\n", "motion",
+                       "planner", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)",
+                       "rot (rad)", "status");
+  out += fmt::format("{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>13.3f} {:>9.3f}  {}",
+                     motion, planner, cen, wbd, r.com, r.ee, r.am, r.orientation, o.status);
   return out;
 }
 
@@ -108,7 +113,8 @@ void write_csv(const motion::Trajectory& trajectory, const std::string& path) {
     for (int a = 0; a < 3; ++a) out << fmt::format(",{}", k.com[a]);
     for (int leg = 0; leg < kNumLegs; ++leg)
       for (int a = 0; a < 3; ++a) out << fmt::format(",{}", k.feet(a, leg));
-    for (int leg = 0; leg < kNumLegs; ++leg) out << ',' << (k.contacts[static_cast<std::size_t>(leg)] ? 1 : 0);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      out << ',' << (k.contacts[static_cast<std::size_t>(leg)] ? 1 : 0);
     out << '\n';
   }
   ensure(out.good(), "error writing '{}'", path);
@@ -121,8 +127,8 @@ std::string store_variant(int iterations, bool settled) {
   return fmt::format("alternating_x{}", iterations);
 }
 
-report::PlanRecord plan_record(const std::string& motion, const std::string& robot, const std::string& variant,
-                               const Outcome& o) {
+report::PlanRecord plan_record(const std::string& motion, const std::string& robot,
+                               const std::string& variant, const Outcome& o) {
   report::PlanRecord r;
   if (o.record) {
     r = *o.record;
@@ -139,7 +145,8 @@ report::PlanRecord plan_record(const std::string& motion, const std::string& rob
   return r;
 }
 
-void check_outcome(Outcome& outcome, const motion::MotionSpec& spec, const std::string& robots_dir) {
+void check_outcome(Outcome& outcome, const motion::MotionSpec& spec,
+                   const std::string& robots_dir) {
   if (!outcome.trajectory) return;
   const model::Robot robot =
       model::load_robot((std::filesystem::path(robots_dir) / (spec.robot + ".yaml")).string());

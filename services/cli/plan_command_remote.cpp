@@ -20,8 +20,8 @@ namespace {
 constexpr Nanoseconds kSecond = 1'000'000'000;
 
 bool terminal(mato_msg_PlanState s) {
-  return s == mato_msg_PLAN_CONVERGED || s == mato_msg_PLAN_NOT_CONVERGED || s == mato_msg_PLAN_FAILED ||
-         s == mato_msg_PLAN_CANCELLED;
+  return s == mato_msg_PLAN_CONVERGED || s == mato_msg_PLAN_NOT_CONVERGED ||
+         s == mato_msg_PLAN_FAILED || s == mato_msg_PLAN_CANCELLED;
 }
 
 std::string stage_of(const mato_msg_PlanStatus& s) {
@@ -32,7 +32,8 @@ std::string stage_of(const mato_msg_PlanStatus& s) {
       if (s.phase == mato_msg_PLAN_PHASE_WHOLEBODY) {
         if (s.worker[0]) return fmt::format("WBD on {}", dds::text_of(s.worker));
         const std::string why(dds::text_of(s.error));  // dds/plan_wait.hpp: why no worker has it
-        return why.starts_with(dds::kWaitingForWorker) ? "WBD: " + why : "WBD: waiting for a worker";
+        return why.starts_with(dds::kWaitingForWorker) ? "WBD: " + why
+                                                       : "WBD: waiting for a worker";
       }
       return "running";
     case mato_msg_PLAN_CONVERGED: return "converged";
@@ -48,10 +49,10 @@ struct Followed {
   std::uint64_t id = 0;
   std::optional<dds::Sample<mato_msg_PlanStatus>> status;
   std::optional<motion::Trajectory> trajectory;
-  std::string note;          // the last PlanStatus.note shown
-  double ended_s = 0.0;      // when its terminal status arrived (or the client gave up on it)
+  std::string note;               // the last PlanStatus.note shown
+  double ended_s = 0.0;           // when its terminal status arrived (or the client gave up on it)
   double no_worker_since = -1.0;  // since when mato-cen says no worker is on its roster (-1: not)
-  std::string given_up;      // why the client gave up on it (--worker-wait), "" while followed
+  std::string given_up;           // why the client gave up on it (--worker-wait), "" while followed
   bool terminal() const { return status && plan::terminal(status->get().state); }
   bool ended() const { return terminal() || !given_up.empty(); }
 };
@@ -59,9 +60,12 @@ struct Followed {
 // mato-cen's PlanStatus says the plan waits in its whole-body phase with no mato-wbd worker
 // alive at all (dds/plan_wait.hpp): the reason after the prefix, else "".
 std::string no_worker_reason(const mato_msg_PlanStatus& s) {
-  if (s.state != mato_msg_PLAN_RUNNING || s.phase != mato_msg_PLAN_PHASE_WHOLEBODY || s.worker[0]) return "";
+  if (s.state != mato_msg_PLAN_RUNNING || s.phase != mato_msg_PLAN_PHASE_WHOLEBODY || s.worker[0])
+    return "";
   const std::string error(dds::text_of(s.error));
-  if (!error.starts_with(dds::kWaitingForWorker) || error.find(dds::kNoWorkerOnRoster) == std::string::npos) return "";
+  if (!error.starts_with(dds::kWaitingForWorker) ||
+      error.find(dds::kNoWorkerOnRoster) == std::string::npos)
+    return "";
   return error.substr(dds::kWaitingForWorker.size());
 }
 
@@ -70,7 +74,8 @@ Outcome outcome_of(const Followed& f) {
   Outcome o;
   const mato_msg_PlanStatus& s = f.status->get();
   for (const auto& it : dds::elements(s.iterations)) {
-    const consensus::IterationRecord r = service::from_summary(it);  // no solver words in PlanStatus
+    const consensus::IterationRecord r =
+        service::from_summary(it);  // no solver words in PlanStatus
     o.iterations.push_back({r.iteration, r.cen_s, r.wbd_s, r.residuals, {}, r.wbd_ran});
   }
   o.reason = std::string(dds::text_of(s.error));
@@ -164,8 +169,9 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
       if (f.no_worker_since < 0) f.no_worker_since = elapsed();
       if (elapsed() - f.no_worker_since < options.worker_wait_s) continue;
       cancel_one(f, "mato plan gave up: " + why);
-      f.given_up = fmt::format("mato-cen '{}': {} for {} s (--worker-wait); is mato-wbd running on DDS domain {}?",
-                               dds::text_of(f.status->get().planner), why, options.worker_wait_s, domain.domain_id);
+      f.given_up = fmt::format(
+          "mato-cen '{}': {} for {} s (--worker-wait); is mato-wbd running on DDS domain {}?",
+          dds::text_of(f.status->get().planner), why, options.worker_wait_s, domain.domain_id);
       f.ended_s = elapsed();
     }
   };
@@ -176,7 +182,8 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
       const mato_msg_PlanStatus& s = f.status->get();
       if (const std::string note(dds::text_of(s.note)); !note.empty() && note != f.note) {
         line.finish();
-        std::fprintf(stderr, "plan %llu: now on mato-cen '%s': %s\n", static_cast<unsigned long long>(f.id),
+        std::fprintf(stderr, "plan %llu: now on mato-cen '%s': %s\n",
+                     static_cast<unsigned long long>(f.id),
                      std::string(dds::text_of(s.planner)).c_str(), note.c_str());
         f.note = note;
       }
@@ -187,20 +194,25 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
       for (const Followed& f : followed) {
         if (!f.status) ++waiting;
         else if (!f.given_up.empty()) ++failed;
-        else if (f.terminal()) ++(f.status->get().state == mato_msg_PLAN_FAILED ||
-                                          f.status->get().state == mato_msg_PLAN_CANCELLED ? failed : done);
+        else if (f.terminal())
+          ++(f.status->get().state == mato_msg_PLAN_FAILED ||
+                     f.status->get().state == mato_msg_PLAN_CANCELLED
+                 ? failed
+                 : done);
         else if (f.status->get().state == mato_msg_PLAN_RUNNING) ++running;
         else ++queued;
       }
-      stage = fmt::format("{} plans: {} done, {} failed, {} running, {} queued, {} not yet seen by a mato-cen",
-                          followed.size(), done, failed, running, queued, waiting);
+      stage = fmt::format(
+          "{} plans: {} done, {} failed, {} running, {} queued, {} not yet seen by a mato-cen",
+          followed.size(), done, failed, running, queued, waiting);
       text = fmt::format("{} | {:.0f} s", stage, elapsed());
     } else if (const Followed& f = followed.front(); f.status) {
       const mato_msg_PlanStatus& s = f.status->get();
       stage = stage_of(s);
       const motion::ConsensusResiduals r = dds::from_msg(s.residuals);
       bool have_residuals = false;  // once a whole-body solve has finished
-      for (const auto& it : dds::elements(s.iterations)) have_residuals = have_residuals || it.wbd_ran;
+      for (const auto& it : dds::elements(s.iterations))
+        have_residuals = have_residuals || it.wbd_ran;
       text = progress_text(static_cast<int>(s.iteration), static_cast<int>(s.max_iterations), stage,
                            have_residuals ? &r : nullptr, elapsed());
       stage += std::to_string(s.iteration);
@@ -225,9 +237,11 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
     const Nanoseconds now = monotonic_ns();
     show();
     give_up_without_workers();
-    if (std::all_of(followed.begin(), followed.end(), [](const Followed& f) { return f.ended(); })) break;
+    if (std::all_of(followed.begin(), followed.end(), [](const Followed& f) { return f.ended(); }))
+      break;
     planner_seen = planner_seen || request_writer.matched().current_count > 0 ||
-                   std::any_of(followed.begin(), followed.end(), [](const Followed& f) { return f.status.has_value(); });
+                   std::any_of(followed.begin(), followed.end(),
+                               [](const Followed& f) { return f.status.has_value(); });
     if (!planner_seen && now >= planner_deadline && !cancel_sent) {
       // The requests are latched: withdraw them, or a mato-cen started later plans for no one.
       cancel("mato plan gave up: no mato-cen on the domain");
@@ -245,7 +259,8 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
     if (now >= deadline && !cancel_sent) {
       cancel(fmt::format("mato plan gave up after {} s", options.timeout_s));
       give_up = planner_seen ? now + 5 * kSecond : now;  // with no mato-cen, no one will confirm
-      give_up_reason = fmt::format("no result within {} s (--timeout); cancellation sent", options.timeout_s);
+      give_up_reason =
+          fmt::format("no result within {} s (--timeout); cancellation sent", options.timeout_s);
     }
     if (now >= give_up) break;
   }
@@ -253,8 +268,9 @@ std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOpt
   // Done plans: their trajectories are latched under the same plan ids.
   const auto missing = [&] {
     return std::any_of(followed.begin(), followed.end(), [](const Followed& f) {
-      return f.terminal() && !f.trajectory && (f.status->get().state == mato_msg_PLAN_NOT_CONVERGED ||
-                                               f.status->get().state == mato_msg_PLAN_CONVERGED);
+      return f.terminal() && !f.trajectory &&
+             (f.status->get().state == mato_msg_PLAN_NOT_CONVERGED ||
+              f.status->get().state == mato_msg_PLAN_CONVERGED);
     });
   };
   const Nanoseconds until = std::max(deadline, monotonic_ns() + 10 * kSecond);

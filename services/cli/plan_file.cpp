@@ -21,12 +21,15 @@ PlanFile load_plan_file(const std::string& path) {
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   if (text.find("\"mato.plan\"") != std::string::npos) {
     report::PlanRecord record = report::plan_record_from_json(text, path);
-    return {std::move(record.trajectory), std::move(record.semi_axes), std::move(record.ellipsoid_rpy)};
+    return {std::move(record.trajectory), std::move(record.semi_axes),
+            std::move(record.ellipsoid_rpy)};
   }
   return {motion::trajectory_from_json(text, path), {}, {}};
 }
 
-motion::Trajectory load_plan_trajectory(const std::string& path) { return load_plan_file(path).trajectory; }
+motion::Trajectory load_plan_trajectory(const std::string& path) {
+  return load_plan_file(path).trajectory;
+}
 
 std::string resolve_motion_file(const std::string& plan_path, const motion::Trajectory& plan,
                                 const std::string& motion) {

@@ -21,7 +21,8 @@ struct CheckedPlan {
 
 // `motion`: a spec file, a motion name or empty (the plan's); `robots_dir`: empty for robots/
 // beside the motion's folder. Throws mato::Error naming the file for what cannot be read.
-CheckedPlan check_plan_file(const std::string& plan_path, const std::string& motion, std::string robots_dir);
+CheckedPlan check_plan_file(const std::string& plan_path, const std::string& motion,
+                            std::string robots_dir);
 
 // "dynamics_base, friction_cone": the checks that fail.
 std::string failed_check_names(const check::CheckReport& report);

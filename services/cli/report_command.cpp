@@ -60,7 +60,8 @@ constexpr const char* kTableOneSources =
     "marked paper are the paper's Table I.";
 constexpr const char* kOtherPlans =
     "Measured plans of other motions or iteration counts in this store (`mato plan --store`).";
-constexpr const char* kNoFlights = "No flights stored (deploy/mato-dev demo and `mato execute --record` write them).";
+constexpr const char* kNoFlights =
+    "No flights stored (deploy/mato-dev demo and `mato execute --record` write them).";
 constexpr const char* kFlightsJudged =
     "Judged over the whole log, from the plan's start to the log's end (report::flight_metrics).";
 
@@ -78,16 +79,21 @@ class ReportCommand final : public Command {
   }
 
   void configure(CLI::App& app) override {
-    app.add_option("--store", store_, "report store, an existing directory: plans/ and flights/")->capture_default_str();
+    app.add_option("--store", store_, "report store, an existing directory: plans/ and flights/")
+        ->capture_default_str();
     app.add_option("--out", out_, "where the page goes (default <store>/report)");
-    app.add_flag("--compute", compute_, "plan whatever Table I and Fig. 6 need and the store lacks, in-process (fills an empty Table I)");
-    app.add_option("--deploy", deploy_, "deploy directory with motions/ and robots/ (default: the installed one)");
+    app.add_flag(
+        "--compute", compute_,
+        "plan whatever Table I and Fig. 6 need and the store lacks, in-process (fills an empty Table I)");
+    app.add_option("--deploy", deploy_,
+                   "deploy directory with motions/ and robots/ (default: the installed one)");
   }
 
   int run() override {
-    ensure(fs::is_directory(store_),
-           "report store '{}' is not a directory (it holds plans/ and flights/: create it, or name one with --store)",
-           store_);
+    ensure(
+        fs::is_directory(store_),
+        "report store '{}' is not a directory (it holds plans/ and flights/: create it, or name one with --store)",
+        store_);
     if (out_.empty()) out_ = (fs::path(store_) / "report").string();
     if (deploy_.empty()) deploy_ = default_deploy_dir();
     fs::create_directories(out_);
@@ -101,7 +107,8 @@ class ReportCommand final : public Command {
     write_pages();
     print_flight_lines();
     if (table_one_empty()) std::printf("report: %s\n", kTableOneEmpty);
-    std::printf("report: %s/index.html (%zu figures), %s/results.md\n", out_.c_str(), figures_.size(), out_.c_str());
+    std::printf("report: %s/index.html (%zu figures), %s/results.md\n", out_.c_str(),
+                figures_.size(), out_.c_str());
     return 0;
   }
 
@@ -118,13 +125,14 @@ class ReportCommand final : public Command {
         std::fflush(stdout);
         const auto start = std::chrono::steady_clock::now();
         const consensus::PlanResult result = consensus::plan(robot, spec, variant.options);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         report::PlanRecord record = report::record_of(result, variant.name);
         record.motion = paper.motion;
         record.robot = spec.robot;
         report::save_plan_record(record, path);
-        std::printf("report:   %s in %.1f s%s%s\n", record.status.c_str(), seconds, record.reason.empty() ? "" : ": ",
-                    record.reason.c_str());
+        std::printf("report:   %s in %.1f s%s%s\n", record.status.c_str(), seconds,
+                    record.reason.empty() ? "" : ": ", record.reason.c_str());
       }
     }
   }
@@ -137,19 +145,22 @@ class ReportCommand final : public Command {
 
   void write_table_one() {
     for (const auto& paper : report::paper_table_one()) {
-      rows_.push_back({paper, plan(paper.motion, "alternating"), plan(paper.motion, "hierarchical")});
+      rows_.push_back(
+          {paper, plan(paper.motion, "alternating"), plan(paper.motion, "hierarchical")});
     }
     // Whatever else the store holds (`mato plan --store` of any motion and iteration count).
     for (const std::string& path : stored_plan_paths(store_)) {
       report::PlanRecord record = report::load_plan_record(path);
-      const bool in_table_one = report::paper_row(record.motion).has_value() &&
-                                (record.variant == "alternating" || record.variant == "hierarchical");
+      const bool in_table_one =
+          report::paper_row(record.motion).has_value() &&
+          (record.variant == "alternating" || record.variant == "hierarchical");
       if (!in_table_one) other_plans_.push_back(std::move(record));
     }
   }
 
   TextTable other_plans_table() const {
-    TextTable t{{"motion", "variant", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)", "orientation (rad)"},
+    TextTable t{{"motion", "variant", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)",
+                 "orientation (rad)"},
                 {false, false, true, true, true, true, true, true},
                 {}};
     for (const report::PlanRecord& r : other_plans_) {
@@ -165,7 +176,8 @@ class ReportCommand final : public Command {
       const auto robot = load_robot_named(entry.robot);
       const motion::Trajectory trajectory = load_plan_trajectory(entry.plan_path);
       const report::FlightLog log = report::load_flight_log(entry.log_path, robot.model);
-      Flight f{entry, report::tracking_series(log, trajectory, robot.model, entry.plan_start_s), {}};
+      Flight f{
+          entry, report::tracking_series(log, trajectory, robot.model, entry.plan_start_s), {}};
       f.metrics = report::flight_metrics(f.series, log, trajectory, entry.plan_start_s);
       flights_.push_back(std::move(f));
     }
@@ -176,7 +188,8 @@ class ReportCommand final : public Command {
   }
 
   const model::Robot& load_robot_named(const std::string& name) {
-    if (!robots_.count(name)) robots_.emplace(name, model::load_robot(deploy_ + "/robots/" + name + ".yaml"));
+    if (!robots_.count(name))
+      robots_.emplace(name, model::load_robot(deploy_ + "/robots/" + name + ".yaml"));
     return robots_.at(name);
   }
 
@@ -189,7 +202,8 @@ class ReportCommand final : public Command {
     const std::string command =
         fmt::format("cd '{}' && gnuplot '{}' 2>&1", out_, fs::path(script).filename().string());
     const int status = std::system(command.c_str());
-    ensure(status == 0, "report: gnuplot failed on {} (is gnuplot installed? `deploy/mato-dev deps`)", script);
+    ensure(status == 0,
+           "report: gnuplot failed on {} (is gnuplot installed? `deploy/mato-dev deps`)", script);
     figures_.push_back({figure.name, caption});
   }
 
@@ -199,36 +213,43 @@ class ReportCommand final : public Command {
       return record && record->done() ? record->trajectory : motion::Trajectory{};
     };
     // The specs only when there is something to draw: a store may hold other motions.
-    const report::Labelled<motion::Trajectory> canter{{"one iteration", trajectory("canter", "hierarchical")},
-                                                      {"alternating", trajectory("canter", "alternating")}};
+    const report::Labelled<motion::Trajectory> canter{
+        {"one iteration", trajectory("canter", "hierarchical")},
+        {"alternating", trajectory("canter", "alternating")}};
     double ground = 0.0, foot_radius = 0.0;
     if (!canter[0].second.empty() || !canter[1].second.empty()) {
       const motion::MotionSpec spec = load_spec("canter");
       ground = spec.terrain.ground_height;
       foot_radius = load_robot_named(spec.robot).config.foot_radius;
     }
-    draw(canter_feet_figure("fig4_canter_feet", canter, {1, 2}, ground, foot_radius),
-         "Fig. 4 analog: FL and HR (the paper's RR) foot-sphere centres in the canter, after one CEN-WBD "
-         "iteration and after three (the paper compares WBD alone with the alternation); the line is a "
-         "centre on the ground, shaded: no foot on the ground");
+    draw(
+        canter_feet_figure("fig4_canter_feet", canter, {1, 2}, ground, foot_radius),
+        "Fig. 4 analog: FL and HR (the paper's RR) foot-sphere centres in the canter, after one CEN-WBD "
+        "iteration and after three (the paper compares WBD alone with the alternation); the line is a "
+        "centre on the ground, shaded: no foot on the ground");
     const report::Labelled<motion::Trajectory> zero_g{
         {"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
         {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
     double target_deg = 0.0;
     if (!zero_g[0].second.empty() || !zero_g[1].second.empty()) {
-      target_deg = load_spec("zero_g_reorientation").final.rpy.value_or(Vec3::Zero()).z() * 180.0 / std::numbers::pi;
+      target_deg = load_spec("zero_g_reorientation").final.rpy.value_or(Vec3::Zero()).z() * 180.0 /
+                   std::numbers::pi;
     }
-    draw(reorientation_yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g, target_deg),
-         "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations, "
-         "against the spec's final yaw");
+    draw(
+        reorientation_yaw_figure("fig5_zero_g_yaw", "Zero-gravity reorientation: trunk yaw", zero_g,
+                                 target_deg),
+        "Fig. 5 analog: trunk yaw of the zero-gravity 90 deg reorientation, planned one and three iterations, "
+        "against the spec's final yaw");
     const auto consensus_plan = plan("twisting_jump", "alternating");
     const auto srbm_plan = plan("twisting_jump", "srbm_ik");
     report::Labelled<const report::PlanRecord*> axes;
     if (consensus_plan && consensus_plan->done()) axes.push_back({"CEN-WBD", &*consensus_plan});
     if (srbm_plan && srbm_plan->done()) axes.push_back({"SRBM+IK", &*srbm_plan});
-    draw(report::semi_axes_figure("fig6_semi_axes", axes),
-         "Fig. 6 analog (left): equimomental ellipsoid semi-axes of the twisting jump, CEN-WBD and SRBM+IK");
-    draw(report::angular_momentum_z_figure("fig6_momentum_z", "Twisting jump: centroidal angular momentum z",
+    draw(
+        report::semi_axes_figure("fig6_semi_axes", axes),
+        "Fig. 6 analog (left): equimomental ellipsoid semi-axes of the twisting jump, CEN-WBD and SRBM+IK");
+    draw(report::angular_momentum_z_figure("fig6_momentum_z",
+                                           "Twisting jump: centroidal angular momentum z",
                                            {{"CEN-WBD", trajectory("twisting_jump", "alternating")},
                                             {"SRBM+IK", trajectory("twisting_jump", "srbm_ik")}}),
          "Fig. 6 analog (right): centroidal angular momentum about z, CEN-WBD and SRBM+IK");
@@ -239,8 +260,9 @@ class ReportCommand final : public Command {
     for (const Flight& f : flights_) {
       if (f.entry.motion == "twisting_jump") twist.push_back({f.entry.controller, f.series});
     }
-    draw(report::tracking_yaw_figure("fig8_yaw", twist),
-         "Fig. 8 analog (yaw): twisting jump executed in mato-sim by each controller against the plan");
+    draw(
+        report::tracking_yaw_figure("fig8_yaw", twist),
+        "Fig. 8 analog (yaw): twisting jump executed in mato-sim by each controller against the plan");
     draw(report::tracking_momentum_figure("fig8_momentum", twist),
          "Fig. 8 analog (angular momentum): the same flights, angular momentum about z");
     // Every flight on its own: yaw and angular momentum against its plan, and the equimomental
@@ -248,11 +270,12 @@ class ReportCommand final : public Command {
     for (const Flight& f : flights_) {
       const std::string stem = fs::path(f.entry.directory).filename().string();
       const std::string what = f.entry.motion + " with " + f.entry.controller;
-      report::Figure yaw = report::tracking_yaw_figure("flight_" + stem + "_yaw", {{f.entry.controller, f.series}});
+      report::Figure yaw =
+          report::tracking_yaw_figure("flight_" + stem + "_yaw", {{f.entry.controller, f.series}});
       yaw.title = "Yaw: " + what;
       draw(yaw, "Yaw against the plan: " + what);
-      report::Figure momentum =
-          report::tracking_momentum_figure("flight_" + stem + "_momentum", {{f.entry.controller, f.series}});
+      report::Figure momentum = report::tracking_momentum_figure("flight_" + stem + "_momentum",
+                                                                 {{f.entry.controller, f.series}});
       momentum.title = "Angular momentum z: " + what;
       draw(momentum, "Angular momentum about z against the plan: " + what);
       const auto& robot = load_robot_named(f.entry.robot);
@@ -272,14 +295,16 @@ class ReportCommand final : public Command {
     for (const Flight& f : flights_) {
       ViewInputs in;
       in.plan_path = f.entry.plan_path;
-      in.flight = ViewFlight{f.entry.log_path, f.entry.plan_start_s, f.entry.controller, f.entry.robot};
+      in.flight =
+          ViewFlight{f.entry.log_path, f.entry.plan_start_s, f.entry.controller, f.entry.robot};
       in.motion = deploy_ + "/motions/" + f.entry.motion + ".yaml";
       const std::string stem = fs::path(f.entry.directory).filename().string();
       const std::string what = f.entry.motion + " with " + f.entry.controller;
       try {
         write_view_page(dir, stem, view_json(build_view_scene(in)));
         replays_.push_back({"view/" + stem + ".html", what});
-      } catch (const Error& e) {  // e.g. a motion flown from a spec outside --deploy: the rest still shows
+      } catch (const Error&
+                   e) {  // e.g. a motion flown from a spec outside --deploy: the rest still shows
         no_replays_.push_back(fmt::format("no 3D replay of {}: {}", what, e.what()));
       }
     }
@@ -295,11 +320,12 @@ class ReportCommand final : public Command {
           "min_up=%.2f min_up_t=%.2f min_height=%.3f end_speed=%.3f end_omega=%.3f after_end=%.2f zero_g=%s "
           "final_roll_deg=%.1f final_pitch_deg=%.1f max_yaw_error_deg=%.1f max_com_error_m=%.3f max_am_error=%.2f "
           "failure=\"%s\"\n",
-          f.entry.motion.c_str(), f.entry.controller.c_str(), m.verdict ? "pass" : "fail", m.yaw_change_deg,
-          m.planned_yaw_change_deg, m.yaw_error_deg, m.max_yaw_error_after_end_deg, m.xy_error,
-          m.min_up, m.min_up_time, m.min_height_after_end, m.end_speed, m.end_omega, m.time_after_end,
-          m.zero_gravity ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg, m.max_com_error,
-          m.max_angular_momentum_error, m.failure.c_str());
+          f.entry.motion.c_str(), f.entry.controller.c_str(), m.verdict ? "pass" : "fail",
+          m.yaw_change_deg, m.planned_yaw_change_deg, m.yaw_error_deg,
+          m.max_yaw_error_after_end_deg, m.xy_error, m.min_up, m.min_up_time,
+          m.min_height_after_end, m.end_speed, m.end_omega, m.time_after_end,
+          m.zero_gravity ? "yes" : "no", m.final_roll_deg, m.final_pitch_deg, m.max_yaw_error_deg,
+          m.max_com_error, m.max_angular_momentum_error, m.failure.c_str());
     }
   }
 
@@ -310,20 +336,24 @@ class ReportCommand final : public Command {
   }
 
   TextTable flights_table() const {
-    TextTable t{{"motion", "controller", "verdict", "yaw change (deg)", "planned (deg)", "final yaw error (deg)",
-                 "xy error (m)", "min up-axis z", "end speed (m/s)", "end omega (rad/s)", "flown after the end (s)",
-                 "max yaw error (deg)", "max CoM error (m)", "max AM error (kg m^2/s)"},
-                {false, false, false, true, true, true, true, true, true, true, true, true, true, true},
-                {}};
+    TextTable t{
+        {"motion", "controller", "verdict", "yaw change (deg)", "planned (deg)",
+         "final yaw error (deg)", "xy error (m)", "min up-axis z", "end speed (m/s)",
+         "end omega (rad/s)", "flown after the end (s)", "max yaw error (deg)", "max CoM error (m)",
+         "max AM error (kg m^2/s)"},
+        {false, false, false, true, true, true, true, true, true, true, true, true, true, true},
+        {}};
     for (const Flight& f : flights_) {
       const auto& m = f.metrics;
-      t.rows.push_back({f.entry.motion, f.entry.controller, m.verdict ? "pass" : "fail: " + m.failure,
-                        fmt::format("{:.1f}", m.yaw_change_deg), fmt::format("{:.1f}", m.planned_yaw_change_deg),
-                        fmt::format("{:.1f}", m.zero_gravity ? m.max_yaw_error_after_end_deg : m.yaw_error_deg),
-                        fmt::format("{:.3f}", m.xy_error), fmt::format("{:.2f}", m.min_up),
-                        fmt::format("{:.3f}", m.end_speed), fmt::format("{:.3f}", m.end_omega),
-                        fmt::format("{:.2f}", m.time_after_end), fmt::format("{:.1f}", m.max_yaw_error_deg),
-                        fmt::format("{:.3f}", m.max_com_error), fmt::format("{:.2f}", m.max_angular_momentum_error)});
+      t.rows.push_back(
+          {f.entry.motion, f.entry.controller, m.verdict ? "pass" : "fail: " + m.failure,
+           fmt::format("{:.1f}", m.yaw_change_deg), fmt::format("{:.1f}", m.planned_yaw_change_deg),
+           fmt::format("{:.1f}", m.zero_gravity ? m.max_yaw_error_after_end_deg : m.yaw_error_deg),
+           fmt::format("{:.3f}", m.xy_error), fmt::format("{:.2f}", m.min_up),
+           fmt::format("{:.3f}", m.end_speed), fmt::format("{:.3f}", m.end_omega),
+           fmt::format("{:.2f}", m.time_after_end), fmt::format("{:.1f}", m.max_yaw_error_deg),
+           fmt::format("{:.3f}", m.max_com_error),
+           fmt::format("{:.2f}", m.max_angular_momentum_error)});
     }
     return t;
   }
@@ -332,31 +362,37 @@ class ReportCommand final : public Command {
     const ReportHeader header = current_report_header();
     const TextTable flights = flights_table();
     std::ofstream md(fs::path(out_) / "results.md");
-    md << "# mato results\n\n" << header_markdown(header) << "\n## Table I: solve times and consensus residuals\n\n";
+    md << "# mato results\n\n"
+       << header_markdown(header) << "\n## Table I: solve times and consensus residuals\n\n";
     if (table_one_empty()) md << kTableOneEmpty << "\n\n";
     md << kTableOneSources << "\n\n" << report::table_one_markdown(rows_);
     if (!other_plans_.empty())
-      md << "\n## Other stored plans\n\n" << kOtherPlans << "\n\n" << table_markdown(other_plans_table());
+      md << "\n## Other stored plans\n\n"
+         << kOtherPlans << "\n\n"
+         << table_markdown(other_plans_table());
     md << "\n## Flights in mato-sim\n\n";
     if (flights_.empty()) md << kNoFlights << "\n";
     else md << kFlightsJudged << "\n\n" << table_markdown(flights);
-    for (const auto& [page, what] : replays_) md << "\n3D replay of " << what << ": " << page << "\n";
+    for (const auto& [page, what] : replays_)
+      md << "\n3D replay of " << what << ": " << page << "\n";
     for (const auto& note : no_replays_) md << "\n" << note << "\n";
     md << "\n## Figures\n\n";
     for (const auto& [name, caption] : figures_) md << "- " << name << ".svg: " << caption << "\n";
     for (const auto& caption : missing_) md << "- not drawn (no data stored): " << caption << "\n";
 
     std::ofstream html(fs::path(out_) / "index.html");
-    html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>mato report</title>\n"
-            "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
-            "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}img{max-width:100%}"
-            ".made{color:#555}</style>"
-            "</head><body>\n<h1>mato report</h1>\n"
-         << header_html(header) << "<h2>Table I: solve times and consensus residuals</h2>\n";
+    html
+        << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>mato report</title>\n"
+           "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}"
+           "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}img{max-width:100%}"
+           ".made{color:#555}</style>"
+           "</head><body>\n<h1>mato report</h1>\n"
+        << header_html(header) << "<h2>Table I: solve times and consensus residuals</h2>\n";
     if (table_one_empty()) html << "<p>" << text_html(kTableOneEmpty) << "</p>\n";
     html << "<p>" << text_html(kTableOneSources) << "</p>\n" << report::table_one_html(rows_);
     if (!other_plans_.empty())
-      html << "<h2>Other stored plans</h2>\n<p>" << text_html(kOtherPlans) << "</p>\n" << table_html(other_plans_table());
+      html << "<h2>Other stored plans</h2>\n<p>" << text_html(kOtherPlans) << "</p>\n"
+           << table_html(other_plans_table());
     html << "<h2>Flights in mato-sim</h2>\n";
     if (flights_.empty()) html << "<p>" << text_html(kNoFlights) << "</p>\n";
     else html << "<p>" << text_html(kFlightsJudged) << "</p>\n" << table_html(flights);
@@ -370,10 +406,11 @@ class ReportCommand final : public Command {
     for (const auto& note : no_replays_) html << "<p>" << html_escape(note) << "</p>\n";
     html << "<h2>Figures</h2>\n";
     for (const auto& [name, caption] : figures_) {
-      html << "<figure><img src=\"" << name << ".svg\" alt=\"" << name << "\"><figcaption>" << caption
-           << " (<a href=\"" << name << ".png\">PNG</a>)</figcaption></figure>\n";
+      html << "<figure><img src=\"" << name << ".svg\" alt=\"" << name << "\"><figcaption>"
+           << caption << " (<a href=\"" << name << ".png\">PNG</a>)</figcaption></figure>\n";
     }
-    for (const auto& caption : missing_) html << "<p>Not drawn, no data stored: " << caption << "</p>\n";
+    for (const auto& caption : missing_)
+      html << "<p>Not drawn, no data stored: " << caption << "</p>\n";
     html << "</body></html>\n";
   }
 
@@ -389,7 +426,7 @@ class ReportCommand final : public Command {
   std::vector<std::pair<std::string, std::string>> figures_;
   std::vector<std::string> missing_;
   std::vector<std::pair<std::string, std::string>> replays_;  // page, what it shows
-  std::vector<std::string> no_replays_;                        // why a flight has none
+  std::vector<std::string> no_replays_;                       // why a flight has none
 };
 
 }  // namespace

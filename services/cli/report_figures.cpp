@@ -6,11 +6,13 @@
 
 namespace mato::cli {
 
-std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan, const std::string& label) {
+std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan,
+                                               const std::string& label) {
   std::vector<report::Figure::Band> bands;
   bool open = false;
   for (const motion::TrajectoryKnot& k : plan.knots) {
-    const bool flight = std::none_of(k.contacts.begin(), k.contacts.end(), [](bool c) { return c; });
+    const bool flight =
+        std::none_of(k.contacts.begin(), k.contacts.end(), [](bool c) { return c; });
     if (flight && !open) bands.push_back({k.time, k.time, label});
     if (flight) bands.back().to = k.time;
     open = flight;
@@ -18,8 +20,10 @@ std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan, c
   return bands;
 }
 
-report::Figure canter_feet_figure(const std::string& name, const report::Labelled<motion::Trajectory>& plans,
-                                  const std::vector<int>& legs, double ground_height, double foot_radius) {
+report::Figure canter_feet_figure(const std::string& name,
+                                  const report::Labelled<motion::Trajectory>& plans,
+                                  const std::vector<int>& legs, double ground_height,
+                                  double foot_radius) {
   report::Figure f = report::foot_height_figure(name, plans, legs, ground_height + foot_radius);
   if (f.series.empty()) return f;
   f.ylabel = "foot-sphere centre z (m)";
@@ -33,7 +37,8 @@ report::Figure canter_feet_figure(const std::string& name, const report::Labelle
 }
 
 report::Figure reorientation_yaw_figure(const std::string& name, const std::string& title,
-                                        const report::Labelled<motion::Trajectory>& plans, double target_yaw_deg) {
+                                        const report::Labelled<motion::Trajectory>& plans,
+                                        double target_yaw_deg) {
   report::Figure f = report::yaw_figure(name, title, plans);
   if (f.series.empty()) return f;
   double t0 = f.series.front().x.front(), t1 = f.series.front().x.back();
@@ -41,7 +46,9 @@ report::Figure reorientation_yaw_figure(const std::string& name, const std::stri
     t0 = std::min(t0, s.x.front());
     t1 = std::max(t1, s.x.back());
   }
-  f.series.push_back({fmt::format("target {:.0f} deg", target_yaw_deg), {t0, t1}, {target_yaw_deg, target_yaw_deg},
+  f.series.push_back({fmt::format("target {:.0f} deg", target_yaw_deg),
+                      {t0, t1},
+                      {target_yaw_deg, target_yaw_deg},
                       "lines dt 2 lc rgb 'gray30' lw 2"});
   return f;
 }

@@ -11,14 +11,18 @@ namespace mato::cli {
 // Fig. 4: foot-sphere centres against the line ground_height + foot_radius (a foot whose centre
 // is below it is inside the ground), with the intervals where the first plan has no foot on
 // the ground shaded as "flight".
-report::Figure canter_feet_figure(const std::string& name, const report::Labelled<motion::Trajectory>& plans,
-                                  const std::vector<int>& legs, double ground_height, double foot_radius);
+report::Figure canter_feet_figure(const std::string& name,
+                                  const report::Labelled<motion::Trajectory>& plans,
+                                  const std::vector<int>& legs, double ground_height,
+                                  double foot_radius);
 
 // Fig. 5: the plans' yaw and the spec's final yaw as a dashed target line over the plans' time.
 report::Figure reorientation_yaw_figure(const std::string& name, const std::string& title,
-                                        const report::Labelled<motion::Trajectory>& plans, double target_yaw_deg);
+                                        const report::Labelled<motion::Trajectory>& plans,
+                                        double target_yaw_deg);
 
 // Intervals [t_a, t_b] of consecutive knots with no foot in contact.
-std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan, const std::string& label);
+std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan,
+                                               const std::string& label);
 
 }  // namespace mato::cli

@@ -49,19 +49,23 @@ ReportHeader current_report_header() {
 }
 
 std::string header_markdown(const ReportHeader& h) {
-  return fmt::format("Made {} from commit {} ({} build) on {}.\n", h.date, h.commit, h.build_type, h.machine);
+  return fmt::format("Made {} from commit {} ({} build) on {}.\n", h.date, h.commit, h.build_type,
+                     h.machine);
 }
 
 std::string header_html(const ReportHeader& h) {
-  return fmt::format("<p class=\"made\">Made {} from commit <code>{}</code> ({} build) on {}.</p>\n", html_escape(h.date),
-                     html_escape(h.commit), html_escape(h.build_type), html_escape(h.machine));
+  return fmt::format(
+      "<p class=\"made\">Made {} from commit <code>{}</code> ({} build) on {}.</p>\n",
+      html_escape(h.date), html_escape(h.commit), html_escape(h.build_type),
+      html_escape(h.machine));
 }
 
 std::string table_markdown(const TextTable& t) {
   std::string md = "|";
   for (const auto& c : t.columns) md += " " + c + " |";
   md += "\n|";
-  for (std::size_t i = 0; i < t.columns.size(); ++i) md += i < t.numeric.size() && t.numeric[i] ? " ---: |" : " --- |";
+  for (std::size_t i = 0; i < t.columns.size(); ++i)
+    md += i < t.numeric.size() && t.numeric[i] ? " ---: |" : " --- |";
   md += "\n";
   for (const auto& row : t.rows) {
     md += "|";
@@ -79,7 +83,8 @@ std::string table_html(const TextTable& t) {
     html += "<tr>";
     for (std::size_t i = 0; i < row.size(); ++i) {
       const bool text = !(i < t.numeric.size() && t.numeric[i]);
-      html += std::string(text ? "<td style=\"text-align:left\">" : "<td>") + html_escape(row[i]) + "</td>";
+      html += std::string(text ? "<td style=\"text-align:left\">" : "<td>") + html_escape(row[i]) +
+              "</td>";
     }
     html += "</tr>\n";
   }

@@ -12,7 +12,8 @@ namespace mato::cli {
 
 namespace fs = std::filesystem;
 
-std::string plan_path(const std::string& store, const std::string& motion, const std::string& variant) {
+std::string plan_path(const std::string& store, const std::string& motion,
+                      const std::string& variant) {
   return (fs::path(store) / "plans" / (motion + "." + variant + ".json")).string();
 }
 
@@ -21,7 +22,8 @@ std::vector<std::string> stored_plan_paths(const std::string& store) {
   const fs::path root = fs::path(store) / "plans";
   if (!fs::is_directory(root)) return paths;
   for (const auto& entry : fs::directory_iterator(root)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") paths.push_back(entry.path().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      paths.push_back(entry.path().string());
   }
   std::sort(paths.begin(), paths.end());
   return paths;
@@ -59,7 +61,8 @@ std::vector<FlightEntry> find_flights(const std::string& store) {
   const fs::path root = fs::path(store) / "flights";
   if (!fs::is_directory(root)) return flights;
   for (const auto& dir : fs::directory_iterator(root)) {
-    if (fs::exists(dir.path() / "flight.json")) flights.push_back(read_flight_entry(dir.path().string()));
+    if (fs::exists(dir.path() / "flight.json"))
+      flights.push_back(read_flight_entry(dir.path().string()));
   }
   std::sort(flights.begin(), flights.end(),
             [](const FlightEntry& a, const FlightEntry& b) { return a.directory < b.directory; });

@@ -22,7 +22,8 @@ struct FlightEntry {
   std::string plan_path, log_path;  // absolute
 };
 
-std::string plan_path(const std::string& store, const std::string& motion, const std::string& variant);
+std::string plan_path(const std::string& store, const std::string& motion,
+                      const std::string& variant);
 // Every <store>/plans/*.json, sorted by file name.
 std::vector<std::string> stored_plan_paths(const std::string& store);
 std::optional<report::PlanRecord> find_plan(const std::string& store, const std::string& motion,

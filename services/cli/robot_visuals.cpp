@@ -32,8 +32,8 @@ std::array<double, 4> colour_of(const urdf::Visual& visual) {
 }
 
 // A link drawn by meshes: one capsule to each child joint; a leaf a sphere of the same radius.
-void add_capsules(const urdf::Link& link, const model::Frame& frame, const std::array<double, 4>& rgba,
-                  std::vector<VisualShape>& shapes) {
+void add_capsules(const urdf::Link& link, const model::Frame& frame,
+                  const std::array<double, 4>& rgba, std::vector<VisualShape>& shapes) {
   for (const auto& joint : link.child_joints) {
     const model::SE3 child = to_se3(joint->parent_to_joint_origin_transform);
     const double length = child.translation.norm();
@@ -70,7 +70,8 @@ std::vector<VisualShape> robot_visuals(const std::string& urdf_path, const model
 
   std::vector<VisualShape> shapes;
   for (const auto& [name, link] : urdf->links_) {
-    ensure(model.has_frame(name), "robot URDF '{}': link '{}' is not in model '{}'", urdf_path, name, model.name);
+    ensure(model.has_frame(name), "robot URDF '{}': link '{}' is not in model '{}'", urdf_path,
+           name, model.name);
     const model::Frame& frame = model.frames[static_cast<std::size_t>(model.frame_index(name))];
     bool drawn_as_capsules = false;  // once, however many meshes the link has
     for (const auto& visual : link->visual_array) {
@@ -80,17 +81,20 @@ std::vector<VisualShape> robot_visuals(const std::string& urdf_path, const model
       switch (visual->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& box = static_cast<const urdf::Box&>(*visual->geometry);
-          shapes.push_back({name, frame.body, placement, ShapeKind::Box, Vec3(box.dim.x, box.dim.y, box.dim.z), rgba});
+          shapes.push_back({name, frame.body, placement, ShapeKind::Box,
+                            Vec3(box.dim.x, box.dim.y, box.dim.z), rgba});
           break;
         }
         case urdf::Geometry::CYLINDER: {
           const auto& c = static_cast<const urdf::Cylinder&>(*visual->geometry);
-          shapes.push_back({name, frame.body, placement, ShapeKind::Cylinder, Vec3(c.radius, c.radius, c.length), rgba});
+          shapes.push_back({name, frame.body, placement, ShapeKind::Cylinder,
+                            Vec3(c.radius, c.radius, c.length), rgba});
           break;
         }
         case urdf::Geometry::SPHERE: {
           const auto& s = static_cast<const urdf::Sphere&>(*visual->geometry);
-          shapes.push_back({name, frame.body, placement, ShapeKind::Sphere, Vec3::Constant(s.radius), rgba});
+          shapes.push_back(
+              {name, frame.body, placement, ShapeKind::Sphere, Vec3::Constant(s.radius), rgba});
           break;
         }
         case urdf::Geometry::MESH:

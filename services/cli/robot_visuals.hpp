@@ -16,11 +16,13 @@ enum class ShapeKind { Box, Cylinder, Sphere, Capsule };
 const char* shape_kind_name(ShapeKind kind);
 
 struct VisualShape {
-  std::string link;                  // URDF link it is drawn for
-  model::BodyIndex body = 0;         // moving body it rides on
-  model::SE3 placement = model::SE3::Identity();  // shape in the body frame; cylinder and capsule along z
+  std::string link;           // URDF link it is drawn for
+  model::BodyIndex body = 0;  // moving body it rides on
+  model::SE3 placement =
+      model::SE3::Identity();  // shape in the body frame; cylinder and capsule along z
   ShapeKind kind = ShapeKind::Box;
-  Vec3 size = Vec3::Zero();          // box: edges; cylinder, capsule: (radius, radius, length); sphere: (r, r, r)
+  Vec3 size =
+      Vec3::Zero();  // box: edges; cylinder, capsule: (radius, radius, length); sphere: (r, r, r)
   std::array<double, 4> rgba{0.7, 0.7, 0.7, 1.0};  // the URDF material's colour, else grey
 };
 

@@ -20,11 +20,13 @@ class StatusCommand final : public Command {
   std::string summary() const override { return "every service's status on the DDS domain"; }
 
   void configure(CLI::App& app) override {
-    app.add_option("--wait", wait_s_, "seconds to listen for the services (their statuses are latched)")
+    app.add_option("--wait", wait_s_,
+                   "seconds to listen for the services (their statuses are latched)")
         ->check(service::wait_seconds())
         ->capture_default_str();
-    app.footer("One line per service: mato-gateway, mato-mpc, mato-sim, each mato-cen and mato-wbd. "
-               "Exit status: 0 if any service answered, 1 if none did, 2 for bad arguments.");
+    app.footer(
+        "One line per service: mato-gateway, mato-mpc, mato-sim, each mato-cen and mato-wbd. "
+        "Exit status: 0 if any service answered, 1 if none did, 2 for bad arguments.");
   }
 
   int run() override {

@@ -7,8 +7,7 @@
 namespace mato::cli {
 namespace {
 
-template <std::size_t N>
-const char* name_of(unsigned value, const char* const (&names)[N]) {
+template <std::size_t N> const char* name_of(unsigned value, const char* const (&names)[N]) {
   return value < N ? names[value] : "?";
 }
 
@@ -16,8 +15,9 @@ const char* name_of(unsigned value, const char* const (&names)[N]) {
 
 std::string status_line(const mato_msg_GatewayStatus& s) {
   static const char* const modes[] = {"disabled", "running", "damping", "estopped", "fault"};
-  return fmt::format("mato-gateway  {}{}, {}: {}", name_of(s.mode, modes), s.stopped ? " (stopped)" : "",
-                     s.armed ? "armed" : "NOT ARMED", dds::text_of(s.message));
+  return fmt::format("mato-gateway  {}{}, {}: {}", name_of(s.mode, modes),
+                     s.stopped ? " (stopped)" : "", s.armed ? "armed" : "NOT ARMED",
+                     dds::text_of(s.message));
 }
 
 std::string status_line(const mato_msg_ControllerStatus& s) {
@@ -36,14 +36,17 @@ std::string status_line(const mato_msg_SimStatus& s) {
 
 std::string status_line(const mato_msg_PlannerStatus& s) {
   static const char* const states[] = {"serving", "stopping"};
-  return fmt::format("mato-cen      {} {}: {} queued, {} running, {} finished", dds::text_of(s.planner),
-                     name_of(s.state, states), s.queued, s.running, s.finished);
+  return fmt::format("mato-cen      {} {}: {} queued, {} running, {} finished",
+                     dds::text_of(s.planner), name_of(s.state, states), s.queued, s.running,
+                     s.finished);
 }
 
 std::string status_line(const mato_msg_WorkerStatus& s) {
   static const char* const states[] = {"idle", "busy", "stopping"};
-  std::string line = fmt::format("mato-wbd      {} {}", dds::text_of(s.worker), name_of(s.state, states));
-  if (s.state == mato_msg_WORKER_BUSY) line += fmt::format(" (plan {}, iteration {})", s.plan_id, s.iteration);
+  std::string line =
+      fmt::format("mato-wbd      {} {}", dds::text_of(s.worker), name_of(s.state, states));
+  if (s.state == mato_msg_WORKER_BUSY)
+    line += fmt::format(" (plan {}, iteration {})", s.plan_id, s.iteration);
   return line + fmt::format(", {} solved", s.solved);
 }
 

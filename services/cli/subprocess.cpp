@@ -27,15 +27,18 @@ std::optional<int> status_of(int raw) {
 }  // namespace
 
 Subprocess::Subprocess(const std::string& executable, const std::vector<std::string>& args,
-                       const std::vector<std::string>& environment_overrides, const std::string& output_file) {
-  ensure(::access(executable.c_str(), X_OK) == 0, "cannot run '{}': not an executable file", executable);
+                       const std::vector<std::string>& environment_overrides,
+                       const std::string& output_file) {
+  ensure(::access(executable.c_str(), X_OK) == 0, "cannot run '{}': not an executable file",
+         executable);
   // Everything the child needs is prepared before fork: after it, only async-signal-safe calls.
   std::vector<std::string> env_strings;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry(*e);
     const std::string key = entry.substr(0, entry.find('='));
     bool overridden = false;
-    for (const std::string& o : environment_overrides) overridden = overridden || o.substr(0, o.find('=')) == key;
+    for (const std::string& o : environment_overrides)
+      overridden = overridden || o.substr(0, o.find('=')) == key;
     if (!overridden) env_strings.push_back(entry);
   }
   env_strings.insert(env_strings.end(), environment_overrides.begin(), environment_overrides.end());

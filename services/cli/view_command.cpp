@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kDescription = R"(Replays a plan and a flight in 3D in the browser: the robot from its URDF's visual shapes, on
+constexpr const char* kDescription =
+    R"(Replays a plan and a flight in 3D in the browser: the robot from its URDF's visual shapes, on
 the motion spec's terrain, with a time slider, play/pause/speed, contact forces as arrows, CoM
 and foot traces, stance shading on the timeline and the equimomental ellipsoid of the plan.
 Inputs: a plan file (mato plan --out, or a stored plan record), and/or a flight: a folder with
@@ -31,15 +32,23 @@ Exit status: 0 when the page is written, 2 for bad arguments or files.)";
 class ViewCommand final : public Command {
  public:
   std::string name() const override { return "view"; }
-  std::string summary() const override { return "3D replay of a plan and its flight in the browser (offline HTML)"; }
+  std::string summary() const override {
+    return "3D replay of a plan and its flight in the browser (offline HTML)";
+  }
 
   void configure(CLI::App& app) override {
     app.footer(kDescription);
-    app.add_option("inputs", inputs_, "PLAN.json and/or FLIGHT_DIR | sim.csv")->required()->expected(1, 2);
-    app.add_option("--motion", motion_, "motion spec file or name in deploy/motions (default: the plan's)");
-    app.add_option("--robots", robots_dir_, "robot directory (default: robots/ beside the motion's folder)");
-    app.add_option("--out", out_, "page directory (default: view/ beside the flight, else <plan>.view/)");
-    app.add_option("--plan-start", plan_start_s_, "sim time (s) of the plan's start in a bare sim.csv")
+    app.add_option("inputs", inputs_, "PLAN.json and/or FLIGHT_DIR | sim.csv")
+        ->required()
+        ->expected(1, 2);
+    app.add_option("--motion", motion_,
+                   "motion spec file or name in deploy/motions (default: the plan's)");
+    app.add_option("--robots", robots_dir_,
+                   "robot directory (default: robots/ beside the motion's folder)");
+    app.add_option("--out", out_,
+                   "page directory (default: view/ beside the flight, else <plan>.view/)");
+    app.add_option("--plan-start", plan_start_s_,
+                   "sim time (s) of the plan's start in a bare sim.csv")
         ->check(service::seconds_in(0.0, 1e6));
     app.add_option("--tail", tail_s_, "seconds of flight shown after the plan's end")
         ->check(service::seconds_in(0.0, 3600.0))
@@ -53,13 +62,16 @@ class ViewCommand final : public Command {
     in.tail_s = tail_s_;
     std::string flight_arg;
     for (const std::string& arg : inputs_) {
-      ensure(fs::exists(arg), "input '{}' does not exist (a plan file, a flight folder or a sim.csv)", arg);
+      ensure(fs::exists(arg),
+             "input '{}' does not exist (a plan file, a flight folder or a sim.csv)", arg);
       const bool is_plan = fs::is_regular_file(arg) && fs::path(arg).extension() == ".json";
       if (is_plan) {
-        ensure(in.plan_path.empty(), "two plans given ('{}', '{}'): name one plan and one flight", in.plan_path, arg);
+        ensure(in.plan_path.empty(), "two plans given ('{}', '{}'): name one plan and one flight",
+               in.plan_path, arg);
         in.plan_path = arg;
       } else {
-        ensure(flight_arg.empty(), "two flights given ('{}', '{}'): name one plan and one flight", flight_arg, arg);
+        ensure(flight_arg.empty(), "two flights given ('{}', '{}'): name one plan and one flight",
+               flight_arg, arg);
         flight_arg = arg;
       }
     }
@@ -68,8 +80,8 @@ class ViewCommand final : public Command {
     const ViewScene scene = build_view_scene(in);
     write_view_assets(default_web_dir(), out_);
     const std::string page = write_view_page(out_, "index", view_json(scene));
-    std::printf("view: %s (%s)\nview: open file://%s in a browser\n", page.c_str(), frames_summary(scene).c_str(),
-                fs::absolute(page).lexically_normal().c_str());
+    std::printf("view: %s (%s)\nview: open file://%s in a browser\n", page.c_str(),
+                frames_summary(scene).c_str(), fs::absolute(page).lexically_normal().c_str());
     return 0;
   }
 
@@ -84,9 +96,12 @@ class ViewCommand final : public Command {
       if (plan_start_s_) flight.plan_start_s = *plan_start_s_;
       return flight;
     }
-    ensure(!plan_path.empty(), "sim log '{}' alone has no plan: name the plan file too (or the flight's folder)", arg);
-    ensure(plan_start_s_.has_value(), "sim log '{}' is a bare log: --plan-start S gives the sim time of the plan's start "
-           "(a flight folder's flight.json has it)", arg);
+    ensure(!plan_path.empty(),
+           "sim log '{}' alone has no plan: name the plan file too (or the flight's folder)", arg);
+    ensure(plan_start_s_.has_value(),
+           "sim log '{}' is a bare log: --plan-start S gives the sim time of the plan's start "
+           "(a flight folder's flight.json has it)",
+           arg);
     flight.log_path = arg;
     flight.plan_start_s = *plan_start_s_;
     return flight;
@@ -94,7 +109,8 @@ class ViewCommand final : public Command {
 
   static std::string default_out(const std::string& flight_arg, const std::string& plan_path) {
     if (flight_arg.empty()) return fs::path(plan_path).replace_extension(".view").string();
-    const fs::path folder = fs::is_directory(flight_arg) ? fs::path(flight_arg) : fs::path(flight_arg).parent_path();
+    const fs::path folder =
+        fs::is_directory(flight_arg) ? fs::path(flight_arg) : fs::path(flight_arg).parent_path();
     return (folder / "view").string();
   }
 

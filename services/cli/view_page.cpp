@@ -60,24 +60,31 @@ void write_view_assets(const std::string& web_dir, const std::string& dir) {
   fs::create_directories(dir);
   for (const char* name : kAssets) {
     const fs::path from = fs::path(web_dir) / name;
-    ensure(fs::is_regular_file(from), "mato view: '{}' is missing (three.js comes from Debian's libjs-three: "
-           "deploy/mato-dev deps, then rebuild)", from.string());
+    ensure(fs::is_regular_file(from),
+           "mato view: '{}' is missing (three.js comes from Debian's libjs-three: "
+           "deploy/mato-dev deps, then rebuild)",
+           from.string());
     fs::copy_file(from, fs::path(dir) / name, fs::copy_options::overwrite_existing);
   }
 }
 
-std::string write_view_page(const std::string& dir, const std::string& stem, const nlohmann::json& view) {
+std::string write_view_page(const std::string& dir, const std::string& stem,
+                            const nlohmann::json& view) {
   const std::string data_name = stem + ".data.js";
   write_file(fs::path(dir) / data_name, "window.MATO_VIEW = " + view.dump() + ";\n");
   const std::string title = html_escape("mato view: " + view.value("title", std::string()));
   const fs::path page = fs::path(dir) / (stem + ".html");
-  write_file(page, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + title +
-                       "</title>\n<link rel=\"stylesheet\" href=\"viewer.css\">\n" + kErrorCatcher +
-                       "</head><body>\n<div id=\"view\"></div>\n<div id=\"panel\"><div id=\"title\">" + title +
-                       "</div><div id=\"status\" data-state=\"loading\">loading</div></div>\n"
-                       "<script src=\"three.min.js\"></script>\n<script src=\"OrbitControls.js\"></script>\n"
-                       "<script src=\"" + data_name + "\"></script>\n<script src=\"viewer.js\"></script>\n"
-                       "</body></html>\n");
+  write_file(
+      page,
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + title +
+          "</title>\n<link rel=\"stylesheet\" href=\"viewer.css\">\n" + kErrorCatcher +
+          "</head><body>\n<div id=\"view\"></div>\n<div id=\"panel\"><div id=\"title\">" + title +
+          "</div><div id=\"status\" data-state=\"loading\">loading</div></div>\n"
+          "<script src=\"three.min.js\"></script>\n<script src=\"OrbitControls.js\"></script>\n"
+          "<script src=\"" +
+          data_name +
+          "\"></script>\n<script src=\"viewer.js\"></script>\n"
+          "</body></html>\n");
   return page.string();
 }
 

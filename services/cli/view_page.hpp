@@ -18,6 +18,7 @@ std::string default_web_dir();
 void write_view_assets(const std::string& web_dir, const std::string& dir);
 
 // Writes <dir>/<stem>.html and <dir>/<stem>.data.js; returns the page's path.
-std::string write_view_page(const std::string& dir, const std::string& stem, const nlohmann::json& view);
+std::string write_view_page(const std::string& dir, const std::string& stem,
+                            const nlohmann::json& view);
 
 }  // namespace mato::cli

@@ -59,21 +59,27 @@ json terrain_json(const motion::Terrain& terrain, const std::vector<ViewTrack>& 
   if (terrain.has_ground) {
     json gaps = json::array();
     for (const auto& g : terrain.gaps) gaps.push_back(rect(g.area));
-    out["ground"] = {{"height", terrain.ground_height},
-                     {"area", {e.x0 - kGroundMargin, e.x1 + kGroundMargin, e.y0 - kGroundMargin, e.y1 + kGroundMargin}},
-                     {"gaps", gaps}};
+    out["ground"] = {
+        {"height", terrain.ground_height},
+        {"area",
+         {e.x0 - kGroundMargin, e.x1 + kGroundMargin, e.y0 - kGroundMargin, e.y1 + kGroundMargin}},
+        {"gaps", gaps}};
   }
   out["boxes"] = json::array();
   for (const auto& b : terrain.boxes) {
     // A box stands on the ground (or, without one, is a 5 cm slab).
-    const double bottom = terrain.has_ground ? std::min(terrain.ground_height, b.height - 0.005) : b.height - 0.05;
+    const double bottom =
+        terrain.has_ground ? std::min(terrain.ground_height, b.height - 0.005) : b.height - 0.05;
     out["boxes"].push_back({{"area", rect(b.area)}, {"bottom", bottom}, {"top", b.height}});
   }
   out["inclines"] = json::array();
   for (const auto& i : terrain.inclines) {
     const motion::Rectangle& a = i.area;
     json corners = json::array();
-    for (const auto& [x, y] : {std::pair{a.x_min, a.y_min}, {a.x_max, a.y_min}, {a.x_max, a.y_max}, {a.x_min, a.y_max}}) {
+    for (const auto& [x, y] : {std::pair{a.x_min, a.y_min},
+                               {a.x_max, a.y_min},
+                               {a.x_max, a.y_max},
+                               {a.x_min, a.y_max}}) {
       corners.push_back({x, y, rounded(i.height_at(x, y))});
     }
     out["inclines"].push_back({{"corners", corners}});
@@ -89,7 +95,8 @@ json track_json(const ViewTrack& track) {
     json placements = json::array();
     for (const model::SE3& b : f.bodies) {
       const Quat q(b.rotation);
-      for (const double x : {b.translation.x(), b.translation.y(), b.translation.z()}) placements.push_back(rounded(x));
+      for (const double x : {b.translation.x(), b.translation.y(), b.translation.z()})
+        placements.push_back(rounded(x));
       for (const double x : {q.x(), q.y(), q.z(), q.w()}) placements.push_back(rounded(x));
     }
     bodies.push_back(std::move(placements));
@@ -105,8 +112,9 @@ json track_json(const ViewTrack& track) {
                            {"quaternion", quat(f.ellipsoid->orientation)}});
     }
   }
-  json out{{"name", track.name}, {"source", track.source}, {"time", time},       {"bodies", bodies},
-           {"com", com},         {"feet", feet},           {"forces", forces}, {"contacts", contacts}};
+  json out{
+      {"name", track.name}, {"source", track.source}, {"time", time},     {"bodies", bodies},
+      {"com", com},         {"feet", feet},           {"forces", forces}, {"contacts", contacts}};
   if (!ellipsoid.empty()) {
     out["ellipsoid"] = ellipsoid;
     out["ellipsoid_source"] = track.ellipsoid_source;

@@ -3,14 +3,16 @@
 // on its bodies, the terrain as drawable pieces, and the tracks (plan, flight) as frames of
 // body placements. The page (services/cli/web/viewer.js) composes nothing but these transforms.
 //   {"format": "mato.view", "version": 1, "title", "motion", "robot",
-//    "bodies": [names], "shapes": [{"link", "body", "kind", "size", "position", "quaternion" (x y z w), "rgba"}],
-//    "terrain": {"ground": null | {"height", "area": [x0, x1, y0, y1], "gaps": [[x0, x1, y0, y1]]},
+//    "bodies": [names], "shapes": [{"link", "body", "kind", "size", "position", "quaternion" (x y z
+//    w), "rgba"}], "terrain": {"ground": null | {"height", "area": [x0, x1, y0, y1], "gaps": [[x0,
+//    x1, y0, y1]]},
 //                "boxes": [{"area", "bottom", "top"}], "inclines": [{"corners": [[x, y, z] x 4]}]},
 //    "force_scale": m per N, "time": [t0, t1],
 //    "tracks": [{"name", "source", "time": [N], "bodies": [N][7 x bodies] (x y z qx qy qz qw),
 //                "com": [N][3], "feet": [N][4][3], "forces": [N][4][3], "contacts": [N][4] (0/1),
-//                "ellipsoid": [N]{"centre", "semi_axes", "quaternion"}, "ellipsoid_source": "cen" | "icrb"
-//                (plans only: semi-axes of the plan record's CEN solution, or of the fit of I_crb(q))}]}
+//                "ellipsoid": [N]{"centre", "semi_axes", "quaternion"}, "ellipsoid_source": "cen" |
+//                "icrb" (plans only: semi-axes of the plan record's CEN solution, or of the fit of
+//                I_crb(q))}]}
 // Lengths in m, rounded to 0.01 mm; the page reads no other units.
 #include <string>
 #include <vector>

@@ -26,7 +26,8 @@ class Poser {
     f.bodies = data_.oMi;
     f.com = model::center_of_mass(robot_.model, data_, q);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      f.feet.col(leg) = model::frame_placement(robot_.model, data_, robot_.foot_frames[static_cast<std::size_t>(leg)])
+      f.feet.col(leg) = model::frame_placement(robot_.model, data_,
+                                               robot_.foot_frames[static_cast<std::size_t>(leg)])
                             .translation;
     }
     return f;
@@ -52,8 +53,9 @@ class Poser {
 
 }  // namespace
 
-ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source,
-                     const std::vector<Vec3>& cen_semi_axes, const std::vector<Vec3>& cen_ellipsoid_rpy) {
+ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot,
+                     const std::string& source, const std::vector<Vec3>& cen_semi_axes,
+                     const std::vector<Vec3>& cen_ellipsoid_rpy) {
   ensure(!plan.empty(), "plan '{}' has no knots", source);
   Poser poser(robot);
   const bool cen = cen_semi_axes.size() == plan.size();
@@ -68,33 +70,38 @@ ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, 
     f.contacts = knot.contacts;
     f.ellipsoid = poser.ellipsoid(q);
     if (cen) f.ellipsoid->semi_axes = cen_semi_axes[k];
-    if (cen_orientation) f.ellipsoid->orientation = Quat(centroidal::rotation_from_rpy(cen_ellipsoid_rpy[k]));
+    if (cen_orientation)
+      f.ellipsoid->orientation = Quat(centroidal::rotation_from_rpy(cen_ellipsoid_rpy[k]));
     track.frames.push_back(std::move(f));
   }
   return track;
 }
 
-ViewTrack flight_track(const report::FlightLog& log, const model::Robot& robot, const FlightWindow& window,
-                       const std::string& source) {
+ViewTrack flight_track(const report::FlightLog& log, const model::Robot& robot,
+                       const FlightWindow& window, const std::string& source) {
   ensure(!log.samples.empty(), "sim log '{}' has no samples", source);
-  ensure(window.step > 0.0 && window.to >= window.from, "flight window [{}, {}] step {} is empty", window.from,
-         window.to, window.step);
+  ensure(window.step > 0.0 && window.to >= window.from, "flight window [{}, {}] step {} is empty",
+         window.from, window.to, window.step);
   Poser poser(robot);
   ViewTrack track{"flight", source, {}, ""};
   std::size_t i = 0;
-  const int count = static_cast<int>(std::floor((window.to - window.from) / window.step + 1e-9)) + 1;
+  const int count =
+      static_cast<int>(std::floor((window.to - window.from) / window.step + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {
     const double sim_time = window.plan_start_s + window.from + k * window.step;
     while (i < log.samples.size() && log.samples[i].time < sim_time - 1e-9) ++i;
     if (i == log.samples.size()) break;
-    if (!track.frames.empty() && track.frames.back().time >= log.samples[i].time - window.plan_start_s) continue;
+    if (!track.frames.empty() &&
+        track.frames.back().time >= log.samples[i].time - window.plan_start_s)
+      continue;
     const report::FlightSample& s = log.samples[i];
     ViewFrame f = poser.pose(s.time - window.plan_start_s, s.q);
     f.contacts = s.contacts;
     f.forces = s.forces;
     track.frames.push_back(std::move(f));
   }
-  ensure(!track.frames.empty(), "sim log '{}' has no sample in the view's window (sim time {} to {} s)", source,
+  ensure(!track.frames.empty(),
+         "sim log '{}' has no sample in the view's window (sim time {} to {} s)", source,
          window.plan_start_s + window.from, window.plan_start_s + window.to);
   return track;
 }

@@ -13,15 +13,15 @@
 namespace mato::cli {
 
 struct ViewEllipsoid {
-  Vec3 centre = Vec3::Zero();     // the CoM, world, m
-  Vec3 semi_axes = Vec3::Zero();  // m
+  Vec3 centre = Vec3::Zero();           // the CoM, world, m
+  Vec3 semi_axes = Vec3::Zero();        // m
   Quat orientation = Quat::Identity();  // its axes in the world
 };
 
 struct ViewFrame {
-  double time = 0.0;                 // s, view clock
-  std::vector<model::SE3> bodies;    // world placement of each body of the model
-  Vec3 com = Vec3::Zero();           // world, m
+  double time = 0.0;               // s, view clock
+  std::vector<model::SE3> bodies;  // world placement of each body of the model
+  Vec3 com = Vec3::Zero();         // world, m
   motion::LegVectors feet = motion::LegVectors::Zero();    // foot frame origins, world, m
   motion::LegVectors forces = motion::LegVectors::Zero();  // on each foot, world, N
   motion::ContactSet contacts{};
@@ -29,8 +29,8 @@ struct ViewFrame {
 };
 
 struct ViewTrack {
-  std::string name;    // "plan" or "flight"
-  std::string source;  // the file it came from
+  std::string name;               // "plan" or "flight"
+  std::string source;             // the file it came from
   std::vector<ViewFrame> frames;  // increasing time
   // Whose semi-axes the ellipsoids have: "cen" (the plan record's CEN solution) or "icrb" (the
   // fit of I_crb(q)); empty without ellipsoids.
@@ -41,8 +41,9 @@ struct ViewTrack {
 // when `cen_semi_axes` has one per knot, and then the CEN's orientation gamma when
 // `cen_ellipsoid_rpy` has one per knot too (a plan record written before it was stored has
 // none: then the orientation of the fit of I_crb(q)); else the fit's semi-axes and orientation.
-ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot, const std::string& source,
-                     const std::vector<Vec3>& cen_semi_axes = {}, const std::vector<Vec3>& cen_ellipsoid_rpy = {});
+ViewTrack plan_track(const motion::Trajectory& plan, const model::Robot& robot,
+                     const std::string& source, const std::vector<Vec3>& cen_semi_axes = {},
+                     const std::vector<Vec3>& cen_ellipsoid_rpy = {});
 
 // The log's samples at plan_start_s + t for t from `from` to `to` (view clock) every `step`
 // seconds (the first sample at or after each such time), forces matched by sim time.

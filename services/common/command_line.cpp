@@ -37,7 +37,9 @@ std::string version_line(const std::string& process) {
          std::string(v.build_type) + ")";
 }
 
-void add_version_flag(CLI::App& app) { app.set_version_flag("--version", version_line(app.get_name())); }
+void add_version_flag(CLI::App& app) {
+  app.set_version_flag("--version", version_line(app.get_name()));
+}
 
 std::string describe_parse_error(const CLI::App& app, const CLI::ParseError& error) {
   const std::vector<const CLI::App*> chain = parsed_chain(app);
@@ -54,7 +56,8 @@ std::string describe_parse_error(const CLI::App& app, const CLI::ParseError& err
     for (const std::string& token : level->remaining()) {
       if (token.starts_with("-")) return where + ": unknown option '" + token + "'" + help;
       if (level == chain.back() && !subcommand_names(*level).empty()) {
-        return where + ": unknown subcommand '" + token + "' (one of: " + subcommand_names(*level) + ")";
+        return where + ": unknown subcommand '" + token + "' (one of: " + subcommand_names(*level) +
+               ")";
       }
       return where + ": unexpected argument '" + token + "'" + help;
     }
@@ -70,7 +73,8 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      return app.exit(e);  // --help, --version
     std::fprintf(stderr, "%s\n", describe_parse_error(app, e).c_str());
     return kExitBadArguments;
   }
@@ -83,7 +87,8 @@ CLI::Validator positive_number() {
         char* end = nullptr;
         errno = 0;
         const double value = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value) || !(value > 0.0))
+        if (text.empty() || end != text.c_str() + text.size() || errno != 0 ||
+            !std::isfinite(value) || !(value > 0.0))
           return "'" + text + "' is not a positive number";
         return {};
       },
@@ -93,10 +98,12 @@ CLI::Validator positive_number() {
 CLI::Validator whole_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
         errno = 0;
         if (digits) std::strtoull(text.c_str(), nullptr, 10);
-        if (!digits || errno == ERANGE) return "'" + text + "' is not a whole number from 0 to 2^64 - 1";
+        if (!digits || errno == ERANGE)
+          return "'" + text + "' is not a whole number from 0 to 2^64 - 1";
         return {};
       },
       "UINT");
@@ -110,7 +117,8 @@ std::optional<double> parse_finite(const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value)) return std::nullopt;
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(value))
+    return std::nullopt;
   return value;
 }
 
@@ -123,11 +131,13 @@ std::string shown(double value) {
 }  // namespace
 
 CLI::Validator number_in(double lo, double hi, const std::string& unit) {
-  const std::string range = "from " + shown(lo) + " to " + shown(hi) + (unit.empty() ? "" : " (" + unit + ")");
+  const std::string range =
+      "from " + shown(lo) + " to " + shown(hi) + (unit.empty() ? "" : " (" + unit + ")");
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         const std::optional<double> value = parse_finite(text);
-        if (!value || !(*value >= lo && *value <= hi)) return "'" + text + "' is not a number " + range;
+        if (!value || !(*value >= lo && *value <= hi))
+          return "'" + text + "' is not a number " + range;
         return {};
       },
       "NUMBER " + range);
@@ -142,7 +152,8 @@ CLI::Validator whole_number_in(long long lo, long long hi) {
   return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
         const std::size_t digits_from = !text.empty() && text.front() == '-' ? 1 : 0;
-        const bool digits = text.size() > digits_from && text.find_first_not_of("0123456789", digits_from) == std::string::npos;
+        const bool digits = text.size() > digits_from &&
+                            text.find_first_not_of("0123456789", digits_from) == std::string::npos;
         errno = 0;
         const long long value = digits ? std::strtoll(text.c_str(), nullptr, 10) : 0;
         if (!digits || errno == ERANGE || value < lo || value > hi)

@@ -7,15 +7,18 @@
 
 namespace mato::service {
 
-hardware::EStopState EStopLatch::restore(const std::filesystem::path& file, hardware::EStopSources& sources) {
+hardware::EStopState EStopLatch::restore(const std::filesystem::path& file,
+                                         hardware::EStopSources& sources) {
   return hardware::EStopState(file, sources);  // throws if the latch cannot be persisted
 }
 
-EStopLatch::EStopLatch(const dds::Participant& participant, const std::filesystem::path& file, std::string service)
-    : service_(std::move(service)), reader_(participant, dds::topics::estop), state_(restore(file, sources_)) {
+EStopLatch::EStopLatch(const dds::Participant& participant, const std::filesystem::path& file,
+                       std::string service)
+    : service_(std::move(service)), reader_(participant, dds::topics::estop),
+      state_(restore(file, sources_)) {
   if (!state_.restore_problem().empty())
-    spdlog::error("{}: e-stop state unreadable, starting e-stopped (any release clears it): {}", service_,
-                  state_.restore_problem());
+    spdlog::error("{}: e-stop state unreadable, starting e-stopped (any release clears it): {}",
+                  service_, state_.restore_problem());
   if (sources_.engaged())
     spdlog::warn("{}: e-stop latched before this start, still engaged: {} ({})", service_,
                  fmt::join(sources_.engaged_sources(), ", "), file.string());
@@ -35,13 +38,16 @@ EStopEvents EStopLatch::poll() {
     } else {
       events.clear_requested = true;
     }
-    spdlog::warn("{}: e-stop from '{}' (writer {:x}): {} ({})", service_, source, received.meta.publication,
-                 msg.engaged ? "ENGAGED" : "released", dds::text_of(msg.reason));
+    spdlog::warn("{}: e-stop from '{}' (writer {:x}): {} ({})", service_, source,
+                 received.meta.publication, msg.engaged ? "ENGAGED" : "released",
+                 dds::text_of(msg.reason));
     if (!msg.engaged && sources_.engaged())
-      spdlog::warn("{}: e-stop still engaged by: {}", service_, fmt::join(sources_.engaged_sources(), ", "));
+      spdlog::warn("{}: e-stop still engaged by: {}", service_,
+                   fmt::join(sources_.engaged_sources(), ", "));
   }
   // A latch whose writer is gone becomes releasable by its source name (estop_sources.hpp).
-  if (sources_.has_writer_latches() && sources_.writers_alive(reader_.matched_publications())) unsaved_ = true;
+  if (sources_.has_writer_latches() && sources_.writers_alive(reader_.matched_publications()))
+    unsaved_ = true;
   if (unsaved_) {
     if (state_.save(sources_)) {  // writes only when the engaged names changed
       unsaved_ = false;
@@ -59,7 +65,8 @@ std::string EStopLatch::describe() const {
   for (const std::string& source : sources_.engaged_sources()) {
     if (!out.empty()) out += "; ";
     const auto reason = reasons_.find(source);
-    out += source + ": " + (reason != reasons_.end() ? reason->second : std::string("latched before this start"));
+    out += source + ": " +
+           (reason != reasons_.end() ? reason->second : std::string("latched before this start"));
   }
   return out;
 }
@@ -75,9 +82,11 @@ std::size_t ArmRequests::poll(const std::function<bool()>& arm, const std::funct
     const std::string_view source = dds::text_of(msg.source);
     if (!msg.arm) {
       disarm();
-      spdlog::warn("{}: disarmed by '{}' ({}): damping", service_, source, dds::text_of(msg.reason));
+      spdlog::warn("{}: disarmed by '{}' ({}): damping", service_, source,
+                   dds::text_of(msg.reason));
     } else if (arm()) {
-      spdlog::warn("{}: ARMED by '{}' ({}): the legs follow the commands", service_, source, dds::text_of(msg.reason));
+      spdlog::warn("{}: ARMED by '{}' ({}): the legs follow the commands", service_, source,
+                   dds::text_of(msg.reason));
     } else {
       spdlog::warn("{}: arm from '{}' refused: e-stop latched ({})", service_, source,
                    fmt::join(latch.engaged_sources(), ", "));

@@ -36,7 +36,8 @@ class EStopLatch {
   // be read: then engaged until any release) and proves that it can be written. Throws
   // mato::Error naming the file if not: a latch is never only in memory. `service` prefixes
   // the log lines.
-  EStopLatch(const dds::Participant& participant, const std::filesystem::path& file, std::string service);
+  EStopLatch(const dds::Participant& participant, const std::filesystem::path& file,
+             std::string service);
 
   // Takes what arrived, applies it, and persists the engaged sources when they changed (a
   // failed write is retried on the next poll; persist_error() says why).
@@ -51,7 +52,8 @@ class EStopLatch {
   const std::filesystem::path& file() const { return state_.path(); }
 
  private:
-  static hardware::EStopState restore(const std::filesystem::path& file, hardware::EStopSources& sources);
+  static hardware::EStopState restore(const std::filesystem::path& file,
+                                      hardware::EStopSources& sources);
 
   std::string service_;
   dds::Reader<mato_msg_EStop> reader_;
@@ -67,7 +69,8 @@ class ArmRequests {
   ArmRequests(const dds::Participant& participant, std::string service);
   // Applies every ArmRequest that arrived: arm() (false: refused, the e-stop being latched) or
   // disarm(); logs each, a refusal with the sources of `latch` still engaged. Returns how many.
-  std::size_t poll(const std::function<bool()>& arm, const std::function<void()>& disarm, const EStopLatch& latch);
+  std::size_t poll(const std::function<bool()>& arm, const std::function<void()>& disarm,
+                   const EStopLatch& latch);
 
  private:
   std::string service_;

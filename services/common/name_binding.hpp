@@ -30,7 +30,9 @@ struct Bound {
   std::string participant;
   Nanoseconds last_heard = 0;
   Heartbeat heartbeat;
-  bool alive(Nanoseconds now) const { return !heartbeat.stopping && now - last_heard <= heartbeat.lease; }
+  bool alive(Nanoseconds now) const {
+    return !heartbeat.stopping && now - last_heard <= heartbeat.lease;
+  }
 };
 
 // Why a name is not alive, for a log line ("was never heard", "stopped", "went silent: no
@@ -44,20 +46,22 @@ struct BindingWords {
   std::string kind;
   std::string sender_left(const std::string& name) const;
   std::string full(const std::string& name, std::size_t capacity) const;
-  std::string taken(const std::string& name, const std::string& from, const std::string& holder) const;
-  std::string reserved(const std::string& name, const std::string& from, const std::string& hint) const;
+  std::string taken(const std::string& name, const std::string& from,
+                    const std::string& holder) const;
+  std::string reserved(const std::string& name, const std::string& from,
+                       const std::string& hint) const;
 };
 
 struct NoExtra {};
 
-template <class Extra = NoExtra>
-class NameBinding {
+template <class Extra = NoExtra> class NameBinding {
  public:
   struct Entry : Bound {
     Extra extra{};
   };
 
-  NameBinding(BindingWords words, std::size_t capacity) : words_(std::move(words)), capacity_(capacity) {}
+  NameBinding(BindingWords words, std::size_t capacity)
+      : words_(std::move(words)), capacity_(capacity) {}
 
   // `name` belongs to `participant` for good; heartbeats naming it from elsewhere are refused
   // with `hint` (what the operator should do). Its own heartbeats are ignored.
@@ -67,8 +71,8 @@ class NameBinding {
 
   // A heartbeat naming `name` from `participant` ("" when its writer has left): nullopt when
   // taken (find(name) then holds it), else why it was refused (one sentence for the log).
-  std::optional<std::string> heard(const std::string& name, const std::string& participant, Heartbeat heartbeat,
-                                   Nanoseconds now) {
+  std::optional<std::string> heard(const std::string& name, const std::string& participant,
+                                   Heartbeat heartbeat, Nanoseconds now) {
     if (reserved_ && name == reserved_->name) {
       if (participant == reserved_->participant) return std::nullopt;
       return words_.reserved(name, participant, reserved_->hint);
@@ -133,7 +137,9 @@ class NameBinding {
     std::string hint;
   };
   void forget_silent(Nanoseconds now) {
-    std::erase_if(names_, [&](const auto& n) { return now - n.second.last_heard > 10 * n.second.heartbeat.lease; });
+    std::erase_if(names_, [&](const auto& n) {
+      return now - n.second.last_heard > 10 * n.second.heartbeat.lease;
+    });
   }
 
   BindingWords words_;

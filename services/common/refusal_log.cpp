@@ -9,7 +9,9 @@ bool RefusalLog::refused(const std::string& why, Nanoseconds now) {
     ++left_out_;
     return false;
   }
-  if (left_out_ > 0) spdlog::warn("{}: {} (and {} more samples refused since the last such line)", service_, why, left_out_);
+  if (left_out_ > 0)
+    spdlog::warn("{}: {} (and {} more samples refused since the last such line)", service_, why,
+                 left_out_);
   else spdlog::warn("{}: {}", service_, why);
   left_out_ = 0;
   next_line_ = now + 1'000'000'000;

@@ -8,8 +8,8 @@ std::string short_guid(const std::string& participant) {
   return participant.empty() ? "(a writer that has left)" : participant.substr(0, 16) + "...";
 }
 
-
-std::string SenderCache::participant(const dds::ReaderBase& reader, dds_instance_handle_t publication) {
+std::string SenderCache::participant(const dds::ReaderBase& reader,
+                                     dds_instance_handle_t publication) {
   if (auto it = known_.find(publication); it != known_.end()) return it->second;
   const std::optional<std::string> guid = dds::writer_participant(reader, publication);
   if (!guid) return "";

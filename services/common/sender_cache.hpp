@@ -11,9 +11,9 @@
 
 namespace mato::planning {
 
-// A participant GUID shortened for a log line ("0110a3f2c4d5e6f7..."), or "(a writer that has left)".
+// A participant GUID shortened for a log line ("0110a3f2c4d5e6f7..."), or "(a writer that has
+// left)".
 std::string short_guid(const std::string& participant);
-
 
 class SenderCache {
  public:

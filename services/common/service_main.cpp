@@ -12,7 +12,8 @@ CommandLine::CommandLine(const std::string& description, const std::string& proc
     : process_(process), app_(description, process) {}
 
 std::optional<int> CommandLine::parse(int argc, char** argv) {
-  app_.add_option("--log-level", log_level_, "trace, debug, info, warn, error, off")->capture_default_str();
+  app_.add_option("--log-level", log_level_, "trace, debug, info, warn, error, off")
+      ->capture_default_str();
   add_version_flag(app_);
   if (const auto status = parse_command_line(app_, argc, argv)) return status;
   try {

@@ -54,8 +54,7 @@ auto build_config(const std::string& process, Build&& build) -> std::optional<de
 }
 
 // The exit status `body` returns, or kExitFailed when it throws (printed).
-template <class Body>
-int run_or_fail(const std::string& process, Body&& body) {
+template <class Body> int run_or_fail(const std::string& process, Body&& body) {
   try {
     return body();
   } catch (const std::exception& e) {

@@ -9,7 +9,8 @@ namespace mato::service {
 
 struct VersionInfo {
   std::string_view version;     // CMake project(VERSION), e.g. "0.1.0"
-  std::string_view commit;      // 12-digit git commit, "-dirty" appended when the tree differed; "unknown" without git
+  std::string_view commit;      // 12-digit git commit, "-dirty" appended when the tree differed;
+                                // "unknown" without git
   std::string_view build_type;  // CMAKE_BUILD_TYPE, e.g. "Release"
 };
 

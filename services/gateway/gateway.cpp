@@ -48,12 +48,14 @@ JointCommand from_dds(const dds::JointCommandData& d) {
   c.kp = d.kp;
   c.kd = d.kd;
   c.tau_ff = d.tau_ff;
-  for (std::size_t leg = 0; leg < c.flags.size(); ++leg) c.flags[leg] = hardware::spine_flags(d.leg_mode[leg]);
+  for (std::size_t leg = 0; leg < c.flags.size(); ++leg)
+    c.flags[leg] = hardware::spine_flags(d.leg_mode[leg]);
   return c;
 }
 
 const model::SpineConfig& spine_of(const model::Robot& robot) {
-  ensure(robot.config.spine.has_value(), "{}: the robot has no spine table; mato-gateway drives the Mini Cheetah",
+  ensure(robot.config.spine.has_value(),
+         "{}: the robot has no spine table; mato-gateway drives the Mini Cheetah",
          robot.config.yaml_path);
   return *robot.config.spine;
 }
@@ -61,14 +63,16 @@ const model::SpineConfig& spine_of(const model::Robot& robot) {
 hardware::SafetyConfig safety_config(const GatewayConfig& config, const model::Robot& robot) {
   hardware::SafetyConfig safety = hardware::SafetyConfig::from_robot(robot.config);
   if (config.safety) safety = hardware::parse_safety_config(*config.safety, safety);
-  ensure(config.imu.enabled || !safety.require_orientation,
-         "imu.enabled is false but safety.require_orientation is true: the legs could only ever be damped");
+  ensure(
+      config.imu.enabled || !safety.require_orientation,
+      "imu.enabled is false but safety.require_orientation is true: the legs could only ever be damped");
   return safety;
 }
 
 estimation::EstimatorConfig estimator_config(const GatewayConfig& config) {
   estimation::EstimatorConfig estimator;
-  if (config.estimator) estimator = estimation::parse_estimator_config(*config.estimator, estimator);
+  if (config.estimator)
+    estimator = estimation::parse_estimator_config(*config.estimator, estimator);
   return estimator;
 }
 
@@ -88,7 +92,8 @@ struct Gateway::Emulation {
   void start() {
     thread_ = std::thread([this] {
       if (fifo_priority_ > 0)
-        enter_realtime({.lock_memory = false, .fifo_priority = fifo_priority_, .prefault_stack_bytes = 0});
+        enter_realtime(
+            {.lock_memory = false, .fifo_priority = fifo_priority_, .prefault_stack_bytes = 0});
       while (!stop_.load(std::memory_order_relaxed)) robot_->serve(5'000'000);
     });
   }
@@ -103,15 +108,13 @@ struct Gateway::Emulation {
 };
 
 Gateway::Gateway(GatewayConfig config)
-    : config_(std::move(config)),
-      robot_(model::load_robot(config_.robot_yaml)),
-      conversion_(spine_of(robot_)),
-      board_limits_(hardware::spine_board_limits(robot_.config)),
-      safety_(safety_config(config_, robot_)),
-      estimator_(robot_, estimator_config(config_)),
+    : config_(std::move(config)), robot_(model::load_robot(config_.robot_yaml)),
+      conversion_(spine_of(robot_)), board_limits_(hardware::spine_board_limits(robot_.config)),
+      safety_(safety_config(config_, robot_)), estimator_(robot_, estimator_config(config_)),
       participant_(config_.dds),
       command_reader_(participant_, dds::topics::joint_command, dds::Validation::on_arrival),
-      estops_(participant_, config_.estop_file, "mato-gateway"),  // throws if the latch cannot be persisted
+      estops_(participant_, config_.estop_file,
+              "mato-gateway"),  // throws if the latch cannot be persisted
       arm_requests_(participant_, "mato-gateway"),
       state_writer_(participant_, dds::topics::robot_state),
       status_writer_(participant_, dds::topics::gateway_status),
@@ -119,29 +122,33 @@ Gateway::Gateway(GatewayConfig config)
       intruders_(participant_, {{std::string(dds::topics::joint_command.name), {"mato-mpc"}},
                                 {std::string(dds::topics::arm.name), {"mato"}}}) {
   safety_.set_estop(estops_.engaged());
-  spdlog::info("disarmed: damping until an operator arms (mato arm); e-stop latch in {}", config_.estop_file);
+  spdlog::info("disarmed: damping until an operator arms (mato arm); e-stop latch in {}",
+               config_.estop_file);
   std::unique_ptr<hardware::SpiTransport> transport;
   if (config_.spine_mode == SpineMode::Emulated) {
     emulation_ = std::make_unique<Emulation>(robot_, config_);
     const auto reply_timeout = static_cast<Nanoseconds>(0.5 * config_.period * 1e9);
-    transport = std::make_unique<hardware::SocketSpiTransport>(emulation_->robot_->take_host_spi(), reply_timeout);
+    transport = std::make_unique<hardware::SocketSpiTransport>(emulation_->robot_->take_host_spi(),
+                                                               reply_timeout);
     if (config_.imu.enabled) {
-      imu_ = std::make_unique<hardware::Vn100Reader>(hardware::SerialPort(emulation_->robot_->imu_device(), 921600),
-                                                     config_.imu.mounting);
+      imu_ = std::make_unique<hardware::Vn100Reader>(
+          hardware::SerialPort(emulation_->robot_->imu_device(), 921600), config_.imu.mounting);
     }
     emulation_->start();
   } else {
     transport = std::make_unique<hardware::SpidevTransport>(config_.spidev);
     if (config_.imu.enabled) {
       auto reader = std::make_unique<hardware::Vn100Reader>(
-          hardware::SerialPort(config_.imu.port, config_.imu.setup.initial_baud), config_.imu.mounting);
+          hardware::SerialPort(config_.imu.port, config_.imu.setup.initial_baud),
+          config_.imu.mounting);
       if (config_.imu.configure && !reader->configure(config_.imu.setup))
         fail("VN-100 on {}: configuration failed: {}", config_.imu.port, reader->last_error());
       imu_ = std::move(reader);
     }
   }
   spdlog::info("spine: {}; IMU: {}; robot {}; domain {}", transport->describe(),
-               imu_ ? imu_->describe() : std::string("none"), robot_.config.robot, participant_.domain_id());
+               imu_ ? imu_->describe() : std::string("none"), robot_.config.robot,
+               participant_.domain_id());
   link_ = std::make_unique<hardware::SpineLink>(std::move(transport), conversion_,
                                                 hardware::ReplyBounds::from_robot(robot_.config));
 }
@@ -157,10 +164,13 @@ void Gateway::log_throttled(double now, const std::string& text) {
 void Gateway::take_commands(double now) {
   for (auto& received : command_reader_.take_valid(8)) {
     try {
-      const hardware::OfferResult result = safety_.offer(from_dds(dds::from_msg(received.data.get())), now);
+      const hardware::OfferResult result =
+          safety_.offer(from_dds(dds::from_msg(received.data.get())), now);
       if (result.verdict != hardware::Verdict::Accepted)
-        log_throttled(now, fmt::format("JointCommand {}: {}", result.verdict == hardware::Verdict::Rejected ? "rejected" : "clamped",
-                                       result.reason));
+        log_throttled(
+            now, fmt::format("JointCommand {}: {}",
+                             result.verdict == hardware::Verdict::Rejected ? "rejected" : "clamped",
+                             result.reason));
     } catch (const std::exception& e) {  // from_msg re-validates; never let a sample end the loop
       log_throttled(now, fmt::format("JointCommand dropped: {}", e.what()));
     }
@@ -171,7 +181,8 @@ void Gateway::take_estops(double now) {
   const service::EStopEvents events = estops_.poll();
   safety_.set_estop(estops_.engaged());
   if (events.clear_requested) safety_.request_clear();
-  if (!estops_.persist_error().empty()) log_throttled(now, "e-stop latch not persisted: " + estops_.persist_error());
+  if (!estops_.persist_error().empty())
+    log_throttled(now, "e-stop latch not persisted: " + estops_.persist_error());
 }
 
 void Gateway::take_arm_requests() {
@@ -190,7 +201,8 @@ hardware::SafetyState Gateway::safety_state(double now) const {
   hardware::SafetyState state;
   state.q = link_->measurement().q;
   state.qd = link_->measurement().qd;
-  state.joints_valid = link_->missed_in_a_row() < static_cast<std::uint64_t>(config_.spine_max_missed);
+  state.joints_valid =
+      link_->missed_in_a_row() < static_cast<std::uint64_t>(config_.spine_max_missed);
   state.orientation_valid = imu_sample_.has_value() && now - imu_time_ <= config_.imu.stale_after;
   if (imu_sample_) state.orientation = imu_sample_->orientation;
   return state;
@@ -200,8 +212,9 @@ JointVector Gateway::measured_effort(const JointCommand& sent) const {
   const hardware::JointMeasurement& m = link_->measurement();
   JointVector tau = JointVector::Zero();
   for (int board = 0; board < hardware::kSpineBoards; ++board) {
-    const hardware::BoardTorques spine = hardware::board_torques(
-        conversion_.to_board(sent, board), conversion_.to_spine_state(m.q, m.qd, board), board_limits_);
+    const hardware::BoardTorques spine =
+        hardware::board_torques(conversion_.to_board(sent, board),
+                                conversion_.to_spine_state(m.q, m.qd, board), board_limits_);
     conversion_.torques_from_spine(spine, board, tau);
   }
   return tau;
@@ -209,7 +222,8 @@ JointVector Gateway::measured_effort(const JointCommand& sent) const {
 
 void Gateway::publish_state(const JointVector& effort, double now, double dt) {
   const hardware::SafetyState s = safety_state(now);
-  if (!s.joints_valid) {  // no fresh joint state, no RobotState: a gap, never stale or made-up joints
+  if (!s.joints_valid) {  // no fresh joint state, no RobotState: a gap, never stale or made-up
+                          // joints
     if (estimate_valid_) estimator_.reset();  // start over from the feet when feedback returns
     estimate_valid_ = false;
     return;
@@ -220,8 +234,9 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
   state.q.tail<kNumJoints>() = m.q;
   state.v.tail<kNumJoints>() = m.qd;
   state.tau = effort;
-  state.sim_time = to_nanoseconds(std::max(now - loop_start_, 0.0));  // the loop's clock, as mato-sim's
-  state.foot_force_source = dds::ForceSource::none;  // world-frame forces need the orientation
+  state.sim_time =
+      to_nanoseconds(std::max(now - loop_start_, 0.0));  // the loop's clock, as mato-sim's
+  state.foot_force_source = dds::ForceSource::none;      // world-frame forces need the orientation
   if (s.orientation_valid) {
     estimation::ImuReading imu;
     imu.orientation = imu_sample_->orientation;
@@ -237,7 +252,8 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
     state.imu.angular_velocity = imu.angular_velocity;
     state.imu.linear_acceleration = imu.linear_acceleration;
     state.foot_contact = e.contact;
-    for (int leg = 0; leg < kNumLegs; ++leg) state.foot_force.col(leg) = e.foot_forces[static_cast<std::size_t>(leg)];
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      state.foot_force.col(leg) = e.foot_forces[static_cast<std::size_t>(leg)];
     state.foot_force_source = dds::ForceSource::estimated;
     estimate_valid_ = true;
   } else if (estimate_valid_) {
@@ -245,7 +261,8 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
     estimate_valid_ = false;
   }
   mato_msg_RobotState msg = dds::to_msg(state);
-  msg.header.stamp_ns = wall_ns();  // as publish() will stamp it, so that validate sees a real header
+  msg.header.stamp_ns =
+      wall_ns();  // as publish() will stamp it, so that validate sees a real header
   msg.header.seq = state_writer_.last_seq() + 1;
   if (std::optional<std::string> problem = dds::validate(msg)) {
     ++invalid_states_;
@@ -257,7 +274,8 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
   state_writer_.publish(msg);
 }
 
-void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool stopped, PeriodicLoop& loop) {
+void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool stopped,
+                             PeriodicLoop& loop) {
   const bool mode_changed = !published_mode_ || *published_mode_ != out.mode;
   if (!stopped && !mode_changed && now < next_status_) return;
   next_status_ = now + 1.0 / config_.status_rate;
@@ -270,15 +288,18 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   msg.spi_checksum_errors = spine.checksum_errors;
   msg.command_timeouts = sc.timeouts;
   const double age = safety_.command_age(now);
-  msg.last_command_age_ns = std::isfinite(age) ? to_nanoseconds(std::max(age, 0.0)) : std::numeric_limits<std::int64_t>::max();
+  msg.last_command_age_ns = std::isfinite(age) ? to_nanoseconds(std::max(age, 0.0))
+                                               : std::numeric_limits<std::int64_t>::max();
   msg.imu_ok = safety_state(now).orientation_valid;
-  for (std::size_t leg = 0; leg < kNumLegs; ++leg) msg.leg_enabled[leg] = (out.command.flags[leg] & hardware::kFlagEnable) != 0;
-  msg.faults = out.faults;  // the safety layer's bits are GatewayStatus's (checked at compile time above)
+  for (std::size_t leg = 0; leg < kNumLegs; ++leg)
+    msg.leg_enabled[leg] = (out.command.flags[leg] & hardware::kFlagEnable) != 0;
+  msg.faults =
+      out.faults;  // the safety layer's bits are GatewayStatus's (checked at compile time above)
   msg.stopped = stopped;
   msg.realtime = realtime_.fifo && realtime_.memory_locked;
   msg.commands_accepted = sc.accepted;
-  msg.commands_rejected =
-      sc.rejected_nonfinite + sc.rejected_invalid + sc.rejected_limits + command_reader_.rejected_count();
+  msg.commands_rejected = sc.rejected_nonfinite + sc.rejected_invalid + sc.rejected_limits +
+                          command_reader_.rejected_count();
   msg.commands_clamped = sc.clamped_commands;
   msg.spi_transfer_errors = spine.transfer_errors;
   msg.spi_invalid_replies = spine.invalid_replies;
@@ -301,25 +322,30 @@ void Gateway::publish_status(double now, const hardware::SafetyOutput& out, bool
   msg.loop_overruns = window.overruns;
   msg.loop_missed_deadlines = window.missed_deadlines;
   msg.loop_latency_max_ns = std::max<Nanoseconds>(window.max_latency, 0);
-  msg.loop_latency_mean_ns = std::max<Nanoseconds>(static_cast<Nanoseconds>(window.mean_latency), 0);
+  msg.loop_latency_mean_ns =
+      std::max<Nanoseconds>(static_cast<Nanoseconds>(window.mean_latency), 0);
   msg.loop_work_max_ns = std::max<Nanoseconds>(window.max_work, 0);
   msg.loop_work_mean_ns = std::max<Nanoseconds>(static_cast<Nanoseconds>(window.mean_work), 0);
   msg.total_overruns = loop.total_stats().overruns;
   // For people: the mode and faults in words, and the most telling counters.
-  std::string text = fmt::format("{}{} faults={} rejected={} clamped={} timeouts={} overruns={} latency_max_us={:.0f}",
-                                 stopped ? "stopped " : "", hardware::to_string(out.mode),
-                                 hardware::describe_faults(out.faults), msg.commands_rejected, msg.commands_clamped,
-                                 sc.timeouts, window.overruns, window.max_latency / 1e3);
-  if (out.mode == SafetyMode::EStopped) text += fmt::format(" estop_by={}", fmt::join(estops_.engaged_sources(), ","));
+  std::string text = fmt::format(
+      "{}{} faults={} rejected={} clamped={} timeouts={} overruns={} latency_max_us={:.0f}",
+      stopped ? "stopped " : "", hardware::to_string(out.mode),
+      hardware::describe_faults(out.faults), msg.commands_rejected, msg.commands_clamped,
+      sc.timeouts, window.overruns, window.max_latency / 1e3);
+  if (out.mode == SafetyMode::EStopped)
+    text += fmt::format(" estop_by={}", fmt::join(estops_.engaged_sources(), ","));
   // Spine replies refused despite a good checksum: named only when there were any.
   if (spine.zero_replies + spine.frozen_replies + spine.out_of_range_replies > 0)
-    text += fmt::format(" spi_zero={} spi_frozen={} spi_out_of_range={}", spine.zero_replies, spine.frozen_replies,
-                        spine.out_of_range_replies);
+    text += fmt::format(" spi_zero={} spi_frozen={} spi_out_of_range={}", spine.zero_replies,
+                        spine.frozen_replies, spine.out_of_range_replies);
   if (msg.intruders > 0) text += fmt::format(" intruders={}", msg.intruders);
   if (text.size() >= sizeof(msg.message)) text.resize(sizeof(msg.message) - 1);
   dds::assign(msg.message, text, "GatewayStatus.message");
   status_writer_.publish(msg);
-  if (mode_changed) spdlog::info("mode {} ({})", hardware::to_string(out.mode), hardware::describe_faults(out.faults));
+  if (mode_changed)
+    spdlog::info("mode {} ({})", hardware::to_string(out.mode),
+                 hardware::describe_faults(out.faults));
 }
 
 int Gateway::run(std::optional<double> duration) {
@@ -360,8 +386,10 @@ int Gateway::run(std::optional<double> duration) {
   publish_status(now_s(), out, true, loop);
   status_writer_.wait_for_acks(500'000'000);
   const LoopStats& total = loop.total_stats();
-  spdlog::info("stopped after {} cycles: {} overruns, wake-up latency max {:.0f} us mean {:.0f} us, work max {:.0f} us",
-               total.cycles, total.overruns, total.max_latency / 1e3, total.mean_latency / 1e3, total.max_work / 1e3);
+  spdlog::info(
+      "stopped after {} cycles: {} overruns, wake-up latency max {:.0f} us mean {:.0f} us, work max {:.0f} us",
+      total.cycles, total.overruns, total.max_latency / 1e3, total.mean_latency / 1e3,
+      total.max_work / 1e3);
   return 0;
 }
 

@@ -6,9 +6,9 @@
 // It comes up disarmed (damping) and with the persisted e-stop latch restored; an ArmRequest
 // from an operator arms it (docs/gateway.md, "Arming and the e-stop latch").
 //
-// Each cycle: take EStop, ArmRequest and JointCommand samples (invalid ones are counted and dropped), poll
-// the IMU, let the safety layer choose the command, exchange it with both boards, estimate the
-// base, publish RobotState; GatewayStatus at status_rate and on every mode change.
+// Each cycle: take EStop, ArmRequest and JointCommand samples (invalid ones are counted and
+// dropped), poll the IMU, let the safety layer choose the command, exchange it with both boards,
+// estimate the base, publish RobotState; GatewayStatus at status_rate and on every mode change.
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -55,7 +55,8 @@ class Gateway {
   hardware::SafetyState safety_state(double now) const;
   hardware::JointVector measured_effort(const hardware::JointCommand& sent) const;
   void publish_state(const hardware::JointVector& effort, double now, double dt);
-  void publish_status(double now, const hardware::SafetyOutput& out, bool stopped, PeriodicLoop& loop);
+  void publish_status(double now, const hardware::SafetyOutput& out, bool stopped,
+                      PeriodicLoop& loop);
   void log_throttled(double now, const std::string& text);
 
   GatewayConfig config_;
@@ -66,7 +67,8 @@ class Gateway {
   estimation::StateEstimator estimator_;
   std::unique_ptr<hardware::SpineLink> link_;
   std::unique_ptr<hardware::ImuSource> imu_;
-  std::unique_ptr<Emulation> emulation_;  // after link_ and imu_: its thread stops before they close
+  std::unique_ptr<Emulation>
+      emulation_;  // after link_ and imu_: its thread stops before they close
 
   dds::Participant participant_;
   dds::Reader<mato_msg_JointCommand> command_reader_;
@@ -74,7 +76,8 @@ class Gateway {
   service::ArmRequests arm_requests_;
   dds::Writer<mato_msg_RobotState> state_writer_;
   dds::Writer<mato_msg_GatewayStatus> status_writer_;
-  dds::IntruderWatch intruders_;  // strangers writing JointCommand or ArmRequest, named in the status
+  dds::IntruderWatch
+      intruders_;  // strangers writing JointCommand or ArmRequest, named in the status
 
   std::optional<hardware::ImuSample> imu_sample_;
   double imu_time_ = -1e9;

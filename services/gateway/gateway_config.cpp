@@ -8,7 +8,8 @@ namespace {
 void parse_spine(const YamlNode& node, GatewayConfig& c) {
   node.expect_only_keys({"devices", "speed_hz", "max_missed_replies"});
   if (auto devices = node.find("devices")) {
-    if (devices->size() != hardware::kSpineBoards) devices->fail_here("expected 2 devices (board 0, board 1)");
+    if (devices->size() != hardware::kSpineBoards)
+      devices->fail_here("expected 2 devices (board 0, board 1)");
     for (std::size_t b = 0; b < 2; ++b) c.spidev.devices[b] = devices->at(b).as<std::string>();
   }
   const int speed = node.get_or("speed_hz", static_cast<int>(c.spidev.speed_hz));
@@ -19,8 +20,8 @@ void parse_spine(const YamlNode& node, GatewayConfig& c) {
 }
 
 void parse_imu(const YamlNode& node, ImuConfig& imu) {
-  node.expect_only_keys({"enabled", "port", "configure", "initial_baud", "baud", "async_port", "rate_divisor",
-                         "base_from_sensor", "stale_after"});
+  node.expect_only_keys({"enabled", "port", "configure", "initial_baud", "baud", "async_port",
+                         "rate_divisor", "base_from_sensor", "stale_after"});
   imu.enabled = node.get_or("enabled", imu.enabled);
   imu.port = node.get_or("port", imu.port);
   imu.configure = node.get_or("configure", imu.configure);
@@ -31,11 +32,13 @@ void parse_imu(const YamlNode& node, ImuConfig& imu) {
   imu.stale_after = node.get_or("stale_after", imu.stale_after);
   if (!(imu.stale_after > 0.0)) node["stale_after"].fail_here("must be positive");
   if (auto m = node.find("base_from_sensor")) {
-    if (m->size() != 3) m->fail_here("expected 3 rows of 3 numbers (sensor axes in the base frame, row-major)");
+    if (m->size() != 3)
+      m->fail_here("expected 3 rows of 3 numbers (sensor axes in the base frame, row-major)");
     Mat3 r;
     for (std::size_t i = 0; i < 3; ++i) {
       const std::vector<double> row = m->at(i).as_doubles(3);
-      for (std::size_t j = 0; j < 3; ++j) r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = row[j];
+      for (std::size_t j = 0; j < 3; ++j)
+        r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = row[j];
     }
     if (!(r.transpose() * r).isIdentity(1e-6) || r.determinant() < 0.0)
       m->fail_here("is not a rotation matrix (orthonormal, determinant +1)");
@@ -47,7 +50,8 @@ void parse_realtime(const YamlNode& node, RealtimeOptions& rt) {
   node.expect_only_keys({"lock_memory", "fifo_priority", "cpu"});
   rt.lock_memory = node.get_or("lock_memory", rt.lock_memory);
   rt.fifo_priority = node.get_or("fifo_priority", rt.fifo_priority);
-  if (rt.fifo_priority < 0 || rt.fifo_priority > 99) node["fifo_priority"].fail_here("must be 0..99");
+  if (rt.fifo_priority < 0 || rt.fifo_priority > 99)
+    node["fifo_priority"].fail_here("must be 0..99");
   rt.cpu = node.get_or("cpu", rt.cpu);
 }
 
@@ -59,20 +63,22 @@ SpineMode parse_spine_mode(const std::string& text) {
   fail("--spine: expected spidev or emulated, got '{}'", text);
 }
 
-GatewayConfig load_gateway_config(const std::optional<std::string>& path, const std::string& default_robot_yaml) {
+GatewayConfig load_gateway_config(const std::optional<std::string>& path,
+                                  const std::string& default_robot_yaml) {
   GatewayConfig c;
   c.robot_yaml = default_robot_yaml;
   if (!path) return c;
   const YamlNode root = YamlNode::load_file(*path);
-  root.expect_only_keys({"robot", "period", "status_rate", "realtime", "spine", "imu", "safety", "estimator",
-                         "emulator", "dds", "estop_file"});
+  root.expect_only_keys({"robot", "period", "status_rate", "realtime", "spine", "imu", "safety",
+                         "estimator", "emulator", "dds", "estop_file"});
   const std::filesystem::path dir = std::filesystem::path(*path).parent_path();
   if (auto robot = root.find("robot")) {
     const std::filesystem::path p = robot->as<std::string>();
     c.robot_yaml = (p.is_absolute() ? p : dir / p).lexically_normal().string();
   }
   c.period = root.get_or("period", c.period);
-  if (!(c.period >= 0.0005 && c.period <= 0.1)) root["period"].fail_here("must be within 0.0005 .. 0.1 s");
+  if (!(c.period >= 0.0005 && c.period <= 0.1))
+    root["period"].fail_here("must be within 0.0005 .. 0.1 s");
   c.status_rate = root.get_or("status_rate", c.status_rate);
   if (!(c.status_rate > 0.0)) root["status_rate"].fail_here("must be positive");
   if (auto n = root.find("realtime")) parse_realtime(*n, c.realtime);

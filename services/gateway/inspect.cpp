@@ -6,8 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
+#include <nlohmann/json.hpp>
 
 #include "mato/core/error.hpp"
 
@@ -21,7 +21,8 @@ using hardware::SpineBuffer;
 JointVector twelve(const nlohmann::json& line, const char* key) {
   ensure(line.contains(key), "missing \"{}\"", key);
   const nlohmann::json& values = line.at(key);
-  ensure(values.is_array() && values.size() == kNumJoints, "\"{}\" must be an array of {} numbers", key, kNumJoints);
+  ensure(values.is_array() && values.size() == kNumJoints, "\"{}\" must be an array of {} numbers",
+         key, kNumJoints);
   JointVector out;
   for (int j = 0; j < kNumJoints; ++j) {
     const nlohmann::json& v = values[static_cast<std::size_t>(j)];
@@ -36,7 +37,8 @@ JointCommand parse_command(const std::string& text) {
   ensure(line.is_object(), "expected a JSON object");
   for (const auto& item : line.items()) {
     const std::string& key = item.key();
-    ensure(key == "q_des" || key == "qd_des" || key == "kp" || key == "kd" || key == "tau_ff" || key == "flags",
+    ensure(key == "q_des" || key == "qd_des" || key == "kp" || key == "kd" || key == "tau_ff" ||
+               key == "flags",
            "unknown key \"{}\" (expected q_des, qd_des, kp, kd, tau_ff, flags)", key);
   }
   JointCommand c;
@@ -47,11 +49,13 @@ JointCommand parse_command(const std::string& text) {
   c.tau_ff = twelve(line, "tau_ff");
   ensure(line.contains("flags"), "missing \"flags\"");
   const nlohmann::json& flags = line.at("flags");
-  ensure(flags.is_array() && flags.size() == kNumLegs, "\"flags\" must be an array of {} integers", kNumLegs);
+  ensure(flags.is_array() && flags.size() == kNumLegs, "\"flags\" must be an array of {} integers",
+         kNumLegs);
   for (std::size_t leg = 0; leg < kNumLegs; ++leg) {
     ensure(flags[leg].is_number_integer(), "\"flags\"[{}] is not an integer", leg);
     const auto value = flags[leg].get<std::int64_t>();
-    ensure(value >= INT32_MIN && value <= INT32_MAX, "\"flags\"[{}] = {} does not fit int32", leg, value);
+    ensure(value >= INT32_MIN && value <= INT32_MAX, "\"flags\"[{}] = {} does not fit int32", leg,
+           value);
     c.flags[leg] = static_cast<std::int32_t>(value);
   }
   return c;
@@ -78,7 +82,8 @@ SpineBuffer from_hex(const std::string& hex) {
   SpineBuffer bytes{};
   for (std::size_t i = 0; i < hex.size() / 2; ++i) {
     const int high = hex_digit(hex[2 * i]), low = hex_digit(hex[2 * i + 1]);
-    ensure(high >= 0 && low >= 0, "'{}' at digit {} is not hexadecimal", hex.substr(2 * i, 2), 2 * i);
+    ensure(high >= 0 && low >= 0, "'{}' at digit {} is not hexadecimal", hex.substr(2 * i, 2),
+           2 * i);
     bytes[i] = static_cast<std::uint8_t>(16 * high + low);
   }
   return bytes;
@@ -86,7 +91,8 @@ SpineBuffer from_hex(const std::string& hex) {
 
 }  // namespace
 
-int run_encode(std::istream& in, std::ostream& out, std::ostream& err, const hardware::SpineConversion& conversion) {
+int run_encode(std::istream& in, std::ostream& out, std::ostream& err,
+               const hardware::SpineConversion& conversion) {
   int status = 0;
   std::string text;
   for (int line = 1; std::getline(in, text); ++line) {
@@ -94,7 +100,8 @@ int run_encode(std::istream& in, std::ostream& out, std::ostream& err, const har
     try {
       const JointCommand command = parse_command(text);
       for (int board = 0; board < hardware::kSpineBoards; ++board)
-        out << "board" << board << ' ' << to_hex(hardware::encode_command(conversion.to_board(command, board))) << '\n';
+        out << "board" << board << ' '
+            << to_hex(hardware::encode_command(conversion.to_board(command, board))) << '\n';
       out.flush();
     } catch (const std::exception& e) {
       err << "mato-gateway encode: line " << line << ": " << e.what() << '\n';
@@ -104,7 +111,8 @@ int run_encode(std::istream& in, std::ostream& out, std::ostream& err, const har
   return status;
 }
 
-int run_decode(std::istream& in, std::ostream& out, std::ostream& err, const hardware::SpineConversion& conversion) {
+int run_decode(std::istream& in, std::ostream& out, std::ostream& err,
+               const hardware::SpineConversion& conversion) {
   int status = 0;
   std::array<std::optional<SpineBuffer>, hardware::kSpineBoards> pending;
   std::string text;
@@ -113,8 +121,8 @@ int run_decode(std::istream& in, std::ostream& out, std::ostream& err, const har
     try {
       const std::size_t space = text.find(' ');
       const std::string label = text.substr(0, space);
-      ensure(label == "board0" || label == "board1", "expected 'board0 <hex>' or 'board1 <hex>', got '{}'",
-             label.substr(0, 20));
+      ensure(label == "board0" || label == "board1",
+             "expected 'board0 <hex>' or 'board1 <hex>', got '{}'", label.substr(0, 20));
       ensure(space != std::string::npos, "{}: no hex bytes", label);
       std::string hex = text.substr(space + 1);
       while (!hex.empty() && (hex.back() == '\r' || hex.back() == ' ')) hex.pop_back();
@@ -130,9 +138,10 @@ int run_decode(std::istream& in, std::ostream& out, std::ostream& err, const har
     for (int board = 0; board < hardware::kSpineBoards; ++board) {
       const auto decoded = hardware::decode_reply(*pending[static_cast<std::size_t>(board)]);
       if (!decoded.valid()) {
-        err << fmt::format("mato-gateway decode: line {}: board{} reply checksum error: received 0x{:08x}, computed "
-                           "0x{:08x} (XOR of words 0..13); reply discarded\n",
-                           line, board, decoded.received_checksum, decoded.computed_checksum);
+        err << fmt::format(
+            "mato-gateway decode: line {}: board{} reply checksum error: received 0x{:08x}, computed "
+            "0x{:08x} (XOR of words 0..13); reply discarded\n",
+            line, board, decoded.received_checksum, decoded.computed_checksum);
         good = false;
         continue;
       }
@@ -156,7 +165,8 @@ int run_decode(std::istream& in, std::ostream& out, std::ostream& err, const har
     out.flush();
   }
   if (pending[0] || pending[1]) {
-    err << "mato-gateway decode: input ended with an unpaired board" << (pending[0] ? 0 : 1) << " line\n";
+    err << "mato-gateway decode: input ended with an unpaired board" << (pending[0] ? 0 : 1)
+        << " line\n";
     status = 1;
   }
   return status;

@@ -37,7 +37,9 @@ void StateMailbox::post_rejected(std::string_view why, std::uint64_t seq) {
 bool StateMailbox::wait_newer(StateSample& out, Nanoseconds timeout) const {
   std::unique_lock lock(mutex_);
   const std::uint64_t seen = out.count;
-  if (!posted_.wait_for(lock, std::chrono::nanoseconds(timeout), [&] { return sample_.count > seen; })) return false;
+  if (!posted_.wait_for(lock, std::chrono::nanoseconds(timeout),
+                        [&] { return sample_.count > seen; }))
+    return false;
   out = sample_;
   return true;
 }

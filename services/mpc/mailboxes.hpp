@@ -21,15 +21,17 @@ namespace mato::mpc_service {
 // good sample, so the state's age keeps growing while only bad samples come, and the
 // supervisor's stale-state watchdog acts on a bad stream as on a silent one.
 struct StateSample {
-  control::RobotState state;        // the last good sample
-  Nanoseconds arrival = 0;          // monotonic, when the DDS thread took the last good sample
-  std::uint64_t count = 0;          // samples posted so far, good or rejected (0: none yet)
-  std::uint64_t good = 0;           // good samples posted so far
+  control::RobotState state;            // the last good sample
+  Nanoseconds arrival = 0;              // monotonic, when the DDS thread took the last good sample
+  std::uint64_t count = 0;              // samples posted so far, good or rejected (0: none yet)
+  std::uint64_t good = 0;               // good samples posted so far
   std::uint64_t rejected_in_a_row = 0;  // rejected since the last good one
-  std::uint64_t seq = 0;            // header.seq of the newest sample
-  bool valid = true;                // false: the newest was rejected, `problem` says why
+  std::uint64_t seq = 0;                // header.seq of the newest sample
+  bool valid = true;                    // false: the newest was rejected, `problem` says why
   std::array<char, 160> problem{};
-  std::string_view problem_text() const { return valid ? std::string_view() : std::string_view(problem.data()); }
+  std::string_view problem_text() const {
+    return valid ? std::string_view() : std::string_view(problem.data());
+  }
 };
 
 class StateMailbox {

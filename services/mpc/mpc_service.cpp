@@ -53,8 +53,9 @@ dds::QosProfile state_profile(const ServiceConfig& config) {
 }
 
 std::string executed_plans_path(const ServiceConfig& config) {
-  return config.executed_plans_file.empty() ? (service::state_directory() / "mato-mpc.executed").string()
-                                            : config.executed_plans_file;
+  return config.executed_plans_file.empty()
+             ? (service::state_directory() / "mato-mpc.executed").string()
+             : config.executed_plans_file;
 }
 
 constexpr Nanoseconds kNoteLifetime = 5'000'000'000;
@@ -63,9 +64,7 @@ constexpr Nanoseconds kLockstepPoll = 50'000'000;  // lock-step: wake this often
 }  // namespace
 
 MpcService::MpcService(const ServiceConfig& config, dds::Participant& participant)
-    : config_(config),
-      robot_(load(config)),
-      participant_(participant),
+    : config_(config), robot_(load(config)), participant_(participant),
       state_reader_(participant, dds::topics::robot_state, state_profile(config)),
       trajectory_reader_(participant, dds::topics::trajectory),
       estop_reader_(participant, dds::topics::estop),
@@ -75,35 +74,40 @@ MpcService::MpcService(const ServiceConfig& config, dds::Participant& participan
       command_writer_(participant, dds::topics::joint_command),
       status_writer_(participant, dds::topics::controller_status),
       intruders_(participant, watched_writers(config)),
-      start_conditions_(config_.health, config_.health_timeout, control::ExecutedPlans(executed_plans_path(config_))),
-      supervisor_(robot_, control::make_controller(robot_, config_.control), config_.control.supervisor),
-      contact_kinematics_(robot_),
-      contact_estimator_(config_.contact_estimator) {
+      start_conditions_(config_.health, config_.health_timeout,
+                        control::ExecutedPlans(executed_plans_path(config_))),
+      supervisor_(robot_, control::make_controller(robot_, config_.control),
+                  config_.control.supervisor),
+      contact_kinematics_(robot_), contact_estimator_(config_.contact_estimator) {
   supervisor_.set_start_gate(&start_conditions_);
   const control::ExecutedPlans& executed = start_conditions_.executed();
   if (!executed.problem().empty())
-    spdlog::error("mato-mpc: the executed-plan record is unreadable, no plan will start: {}", executed.problem());
-  spdlog::info("mato-mpc: plans start {} with {} health; {} executed plan id(s) in {}",
-               config_.control.supervisor.auto_start ? "once settled (auto_start)" : "only on request",
-               to_string(config_.health), executed.size(), executed.path().string());
+    spdlog::error("mato-mpc: the executed-plan record is unreadable, no plan will start: {}",
+                  executed.problem());
+  spdlog::info(
+      "mato-mpc: plans start {} with {} health; {} executed plan id(s) in {}",
+      config_.control.supervisor.auto_start ? "once settled (auto_start)" : "only on request",
+      to_string(config_.health), executed.size(), executed.path().string());
   if (config_.estimate_base) {
     estimation::EstimatorConfig estimator = config_.estimator;
     estimator.gravity = robot_.model.gravity;
     base_estimator_.emplace(robot_, estimator);
-    spdlog::info("mato-mpc: base state from the state estimator (IMU + leg odometry), not RobotState's base");
+    spdlog::info(
+        "mato-mpc: base state from the state estimator (IMU + leg odometry), not RobotState's base");
   }
-  spdlog::info("mato-mpc: robot '{}', controller {}, control at {} Hz ({} clock), gravity ({}, {}, {})",
-               robot_.config.robot, control::to_string(config_.control.kind), config_.rate_hz,
-               config_.clock == LoopClock::Lockstep ? "lock-step" : "real-time",
-               robot_.model.gravity.x(), robot_.model.gravity.y(), robot_.model.gravity.z());
+  spdlog::info(
+      "mato-mpc: robot '{}', controller {}, control at {} Hz ({} clock), gravity ({}, {}, {})",
+      robot_.config.robot, control::to_string(config_.control.kind), config_.rate_hz,
+      config_.clock == LoopClock::Lockstep ? "lock-step" : "real-time", robot_.model.gravity.x(),
+      robot_.model.gravity.y(), robot_.model.gravity.z());
   if (config_.control.kind == control::ControllerKind::CentroidalMpc) {
     const auto& m = config_.control.centroidal_mpc;
-    spdlog::info("mato-mpc: full-centroidal MPC, horizon {} x {} s, re-solved every {} s", m.mpc.horizon,
-                 m.mpc.time_step, m.solve_period);
+    spdlog::info("mato-mpc: full-centroidal MPC, horizon {} x {} s, re-solved every {} s",
+                 m.mpc.horizon, m.mpc.time_step, m.solve_period);
   } else if (config_.control.kind == control::ControllerKind::ConvexMpc) {
     const auto& m = config_.control.convex_mpc;
-    spdlog::info("mato-mpc: convex MPC, horizon {} x {} s, re-solved every {} s", m.mpc.horizon, m.mpc.time_step,
-                 m.solve_period);
+    spdlog::info("mato-mpc: convex MPC, horizon {} x {} s, re-solved every {} s", m.mpc.horizon,
+                 m.mpc.time_step, m.solve_period);
   }
   dds_thread_ = std::thread([this] { dds_thread_main(); });
 }
@@ -161,21 +165,21 @@ void MpcService::take_states() {
     }
     const dds::RobotStateData data = dds::from_msg(msg);
     if (data.base_source == dds::BaseSource::unknown) {
-      reject_state("RobotState.base_source is BASE_UNKNOWN: the controller needs the base state", msg.header.seq);
+      reject_state("RobotState.base_source is BASE_UNKNOWN: the controller needs the base state",
+                   msg.header.seq);
       continue;
     }
     control::RobotState state;
     state.q = data.q;
     state.v = data.v;
-    if (std::optional<std::string> problem = control::check_state_bounds(state, robot_.config, config_.state_bounds)) {
+    if (std::optional<std::string> problem =
+            control::check_state_bounds(state, robot_.config, config_.state_bounds)) {
       reject_state(*problem, msg.header.seq);
       continue;
     }
     if (base_estimator_) estimate_base(data, state);
     switch (config_.contact_source) {
-      case ContactSource::None:
-        state.contact_sensing = false;
-        break;
+      case ContactSource::None: state.contact_sensing = false; break;
       case ContactSource::GroundTruth:
         state.foot_contact = data.foot_contact;
         state.contact_sensing = true;
@@ -184,8 +188,10 @@ void MpcService::take_states() {
         // From the measured joint torques, not the simulator's flags.
         contact_kinematics_.update(data.q.tail<kNumJoints>());
         const Quat orientation(data.q[6], data.q[3], data.q[4], data.q[5]);
-        contact_estimator_.update(contact_kinematics_, orientation.normalized().toRotationMatrix(), data.tau);
-        for (int leg = 0; leg < kNumLegs; ++leg) state.foot_contact[static_cast<std::size_t>(leg)] = contact_estimator_.contact(leg);
+        contact_estimator_.update(contact_kinematics_, orientation.normalized().toRotationMatrix(),
+                                  data.tau);
+        for (int leg = 0; leg < kNumLegs; ++leg)
+          state.foot_contact[static_cast<std::size_t>(leg)] = contact_estimator_.contact(leg);
         state.contact_sensing = true;
         break;
       }
@@ -205,9 +211,10 @@ void MpcService::reject_state(const std::string& problem, std::uint64_t seq) {
   const Nanoseconds now = monotonic_ns();
   ++rejections_since_log_;
   if (total > 1 && now - last_rejection_log_ < 1'000'000'000) return;
-  spdlog::warn("mato-mpc: RobotState seq {} rejected, never given to the controller: {} ({} rejected in the last "
-               "second, {} in total; the last valid state stays in force until the state timeout)",
-               seq, problem, rejections_since_log_, total);
+  spdlog::warn(
+      "mato-mpc: RobotState seq {} rejected, never given to the controller: {} ({} rejected in the last "
+      "second, {} in total; the last valid state stays in force until the state timeout)",
+      seq, problem, rejections_since_log_, total);
   rejections_since_log_ = 0;
   last_rejection_log_ = now;
 }
@@ -217,8 +224,9 @@ void MpcService::estimate_base(const dds::RobotStateData& data, control::RobotSt
   // clock that goes back (a sim reset) starts the estimator again.
   const Nanoseconds now = data.sim_time;
   if (last_state_time_ >= 0 && now < last_state_time_) base_estimator_->reset();
-  const double dt = last_state_time_ >= 0 && now > last_state_time_ ? 1e-9 * static_cast<double>(now - last_state_time_)
-                                                                    : 1.0 / config_.rate_hz;
+  const double dt = last_state_time_ >= 0 && now > last_state_time_
+                        ? 1e-9 * static_cast<double>(now - last_state_time_)
+                        : 1.0 / config_.rate_hz;
   last_state_time_ = now;
   estimation::ImuReading imu;
   imu.orientation = data.imu.orientation;
@@ -244,10 +252,11 @@ void MpcService::take_execution_requests() {
     }
     const dds::ExecutionRequestData request = dds::from_msg(msg);
     spdlog::info("mato-mpc: {} of plan {} requested by '{}'", dds::to_string(request.command),
-                 request.plan_id == 0 ? std::string("(any)") : std::to_string(request.plan_id), request.source);
+                 request.plan_id == 0 ? std::string("(any)") : std::to_string(request.plan_id),
+                 request.source);
     ExecutionOrder order;
     order.kind = request.command == dds::ExecutionCommand::start ? ExecutionOrder::Kind::Start
-                                                                  : ExecutionOrder::Kind::Abort;
+                                                                 : ExecutionOrder::Kind::Abort;
     order.plan_id = request.plan_id;
     execution_.post(order);
   }
@@ -264,8 +273,8 @@ void MpcService::take_trajectories() {
     const std::uint64_t id = r.data->plan_id;
     try {
       const std::vector<std::string> names = dds::joint_names_of(r.data.get());
-      auto plan = std::make_unique<control::Plan>(dds::from_msg(r.data.get()), robot_.config, names, id,
-                                                  config_.state_bounds);
+      auto plan = std::make_unique<control::Plan>(dds::from_msg(r.data.get()), robot_.config, names,
+                                                  id, config_.state_bounds);
       spdlog::info("mato-mpc: plan {} ('{}', {} knots, {:.2f} s) accepted", id, plan->motion(),
                    plan->trajectory().size(), plan->duration());
       plans_.add(std::move(plan));
@@ -282,7 +291,8 @@ void MpcService::take_estops() {
   }
   bool engaged = false;
   for (const auto& [source, on] : estop_sources_) engaged = engaged || on;
-  if (engaged != estop_.load()) spdlog::warn("mato-mpc: e-stop {}", engaged ? "engaged" : "released");
+  if (engaged != estop_.load())
+    spdlog::warn("mato-mpc: e-stop {}", engaged ? "engaged" : "released");
   estop_ = engaged;
   start_conditions_.set_estop(engaged);
 }
@@ -305,13 +315,15 @@ void MpcService::publish_status() {
   msg->qp_status = to_msg_qp_status(s.status.qp_status, s.status.qp_ran);
   msg->qp_failures = s.status.qp_failures;
   msg->overruns = s.loop.overruns;
-  dds::assign(msg->start_refusal, std::string(s.status.start_refusal.data()), "ControllerStatus.start_refusal");
+  dds::assign(msg->start_refusal, std::string(s.status.start_refusal.data()),
+              "ControllerStatus.start_refusal");
   msg->start_refusals = s.status.start_refusals;
   msg->states_rejected = states_rejected_.load();
   {
     std::lock_guard lock(rejection_mutex_);
     std::string rejection = last_rejection_;
-    if (rejection.size() >= sizeof(msg->state_rejection)) rejection.resize(sizeof(msg->state_rejection) - 1);
+    if (rejection.size() >= sizeof(msg->state_rejection))
+      rejection.resize(sizeof(msg->state_rejection) - 1);
     dds::assign(msg->state_rejection, rejection, "ControllerStatus.state_rejection");
   }
   msg->intruders = intruders_.count();
@@ -320,8 +332,9 @@ void MpcService::publish_status() {
     if (words.size() >= sizeof(msg->intruder)) words.resize(sizeof(msg->intruder) - 1);
     dds::assign(msg->intruder, words, "ControllerStatus.intruder");
   }
-  std::string text = fmt::format("{} [qp {}; loop overruns {}, max work {:.0f} us]", s.status.message(),
-                                 qp::to_string(s.status.qp_status), s.loop.overruns, 1e-3 * s.loop.max_work);
+  std::string text =
+      fmt::format("{} [qp {}; loop overruns {}, max work {:.0f} us]", s.status.message(),
+                  qp::to_string(s.status.qp_status), s.loop.overruns, 1e-3 * s.loop.max_work);
   {
     std::lock_guard lock(note_mutex_);
     if (!note_.empty() && monotonic_ns() - note_time_ < kNoteLifetime) text = note_ + "; " + text;
@@ -335,7 +348,8 @@ void MpcService::publish_status() {
 // ---------------------------------------------------------------------------------------------
 // Control loop
 
-void MpcService::publish_command(const control::JointCommand& command, control::Mode mode, std::uint64_t plan_id) {
+void MpcService::publish_command(const control::JointCommand& command, control::Mode mode,
+                                 std::uint64_t plan_id) {
   dds::JointCommandData data;
   data.plan_id = plan_id;
   data.q_des = command.q_des;
@@ -352,12 +366,15 @@ void MpcService::apply(const ExecutionOrder& order) {
   switch (order.kind) {
     case ExecutionOrder::Kind::Start: {
       const control::Plan* pending = supervisor_.pending();
-      if (pending != nullptr && (order.plan_id == 0 || order.plan_id == pending->id())) supervisor_.request_start();
+      if (pending != nullptr && (order.plan_id == 0 || order.plan_id == pending->id()))
+        supervisor_.request_start();
       break;
     }
     case ExecutionOrder::Kind::Abort: {
-      const control::Plan* plan = supervisor_.active() ? supervisor_.active() : supervisor_.pending();
-      if (plan != nullptr && (order.plan_id == 0 || order.plan_id == plan->id())) supervisor_.abort_plan();
+      const control::Plan* plan =
+          supervisor_.active() ? supervisor_.active() : supervisor_.pending();
+      if (plan != nullptr && (order.plan_id == 0 || order.plan_id == plan->id()))
+        supervisor_.abort_plan();
       break;
     }
     case ExecutionOrder::Kind::None: break;
@@ -379,9 +396,11 @@ void MpcService::tick(double now, const StateSample& sample, bool have_state, do
   // timeout; past it, or with no good state at all yet, the newest rejection is the fault, naming
   // the field.
   const bool usable = have_state && sample.good > 0;
-  const bool stream_bad = !sample.valid && (!usable || state_age > config_.control.supervisor.state_timeout);
-  const control::JointCommand& command = supervisor_.update(now, usable ? &sample.state : nullptr, state_age,
-                                                            stream_bad ? sample.problem_text() : std::string_view());
+  const bool stream_bad =
+      !sample.valid && (!usable || state_age > config_.control.supervisor.state_timeout);
+  const control::JointCommand& command =
+      supervisor_.update(now, usable ? &sample.state : nullptr, state_age,
+                         stream_bad ? sample.problem_text() : std::string_view());
   const control::SupervisorStatus& status = supervisor_.status();
   // JointCommand.plan_id is the plan being tracked (idl/mato/msg/robot.idl), not one waiting.
   publish_command(command, status.mode, supervisor_.active() ? supervisor_.active()->id() : 0);
@@ -437,10 +456,12 @@ int MpcService::run(const dds::SignalStop& stop, OperatorSignals& operators) {
   damping.kd.setConstant(config_.control.supervisor.damping_kd);
   if (have_state) damping.q_des = sample.state.q.tail<kNumJoints>();
   publish_command(damping, control::Mode::Damping, 0);
-  const LoopStats& total = config_.clock == LoopClock::Realtime ? loop.total_stats() : lockstep_stats;
-  spdlog::info("mato-mpc: stopped after {} cycles, {} overruns, max work {:.0f} us, max latency {:.0f} us",
-               total.cycles, total.overruns, 1e-3 * static_cast<double>(total.max_work),
-               1e-3 * static_cast<double>(total.max_latency));
+  const LoopStats& total =
+      config_.clock == LoopClock::Realtime ? loop.total_stats() : lockstep_stats;
+  spdlog::info(
+      "mato-mpc: stopped after {} cycles, {} overruns, max work {:.0f} us, max latency {:.0f} us",
+      total.cycles, total.overruns, 1e-3 * static_cast<double>(total.max_work),
+      1e-3 * static_cast<double>(total.max_latency));
   return 0;
 }
 

@@ -13,8 +13,8 @@
 #include <array>
 #include <atomic>
 #include <map>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -58,10 +58,12 @@ class MpcService {
   void take_execution_requests();
   void take_health();
   // One control tick at controller time `now` (s) with the newest state sample.
-  void tick(double now, const StateSample& sample, bool have_state, double state_age, OperatorSignals& operators);
+  void tick(double now, const StateSample& sample, bool have_state, double state_age,
+            OperatorSignals& operators);
   void apply(const ExecutionOrder& order);
   void publish_status();
-  void publish_command(const control::JointCommand& command, control::Mode mode, std::uint64_t plan_id);
+  void publish_command(const control::JointCommand& command, control::Mode mode,
+                       std::uint64_t plan_id);
   void note(std::string text);  // shown in the status message for a while
   // Replaces state's base pose and twist by the state estimator's, from data's joints and IMU.
   void estimate_base(const dds::RobotStateData& data, control::RobotState& state);
@@ -83,7 +85,7 @@ class MpcService {
   estimation::LegKinematics contact_kinematics_;  // contact_source Estimated (DDS thread)
   estimation::ContactEstimator contact_estimator_;
   std::optional<estimation::StateEstimator> base_estimator_;  // estimate_base (DDS thread)
-  Nanoseconds last_state_time_ = -1;                         // sim time of the last estimator update
+  Nanoseconds last_state_time_ = -1;  // sim time of the last estimator update
 
   StateMailbox states_;
   std::uint64_t last_state_seq_ = 0;  // DDS thread: lock-step answers each state once

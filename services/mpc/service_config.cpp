@@ -12,7 +12,8 @@ namespace mato::mpc_service {
 ServiceConfig default_service_config(const std::string& robot_yaml) {
   ServiceConfig c;
   c.robot_yaml = robot_yaml;
-  if (!robot_yaml.empty()) c.control = control::default_control_config(model::load_robot_config(robot_yaml));
+  if (!robot_yaml.empty())
+    c.control = control::default_control_config(model::load_robot_config(robot_yaml));
   return c;
 }
 
@@ -27,7 +28,9 @@ const char* to_string(ContactSource source) {
 
 ServiceConfig load_service_config(const std::string& path, const std::string& robot_override) {
   const YamlNode root = YamlNode::load_file(path);
-  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing", "contact_estimator", "base_state", "estimator", "dds", "start_checks", "executed_plans_file", "state_bounds", "estop_writers"});
+  root.expect_only_keys({"robot", "control", "loop", "status_rate_hz", "gravity", "contact_sensing",
+                         "contact_estimator", "base_state", "estimator", "dds", "start_checks",
+                         "executed_plans_file", "state_bounds", "estop_writers"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   std::string robot = robot_override;
   if (robot.empty()) {
@@ -37,7 +40,8 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
   }
   ServiceConfig c = default_service_config(robot);
   const model::RobotConfig robot_config = model::load_robot_config(robot);
-  if (auto node = root.find("control")) c.control = control::parse_control_config(*node, robot_config);
+  if (auto node = root.find("control"))
+    c.control = control::parse_control_config(*node, robot_config);
   if (auto loop = root.find("loop")) {
     loop->expect_only_keys({"rate_hz", "clock", "fifo_priority", "cpu", "lock_memory"});
     if (auto clock = loop->find("clock")) {
@@ -48,7 +52,8 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
       }
     }
     c.rate_hz = loop->get_or("rate_hz", c.rate_hz);
-    if (!(c.rate_hz > 0 && c.rate_hz <= 10000)) (*loop)["rate_hz"].fail_here("must be in (0, 10000] Hz");
+    if (!(c.rate_hz > 0 && c.rate_hz <= 10000))
+      (*loop)["rate_hz"].fail_here("must be in (0, 10000] Hz");
     c.realtime.fifo_priority = loop->get_or("fifo_priority", c.realtime.fifo_priority);
     if (c.realtime.fifo_priority < 0 || c.realtime.fifo_priority > 99)
       (*loop)["fifo_priority"].fail_here("must be in 0..99 (0: no SCHED_FIFO)");
@@ -56,12 +61,13 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
     c.realtime.lock_memory = loop->get_or("lock_memory", c.realtime.lock_memory);
   }
   if (auto bounds = root.find("state_bounds")) {
-    bounds->expect_only_keys({"joint_position_margin", "joint_velocity_factor", "max_base_speed", "max_base_rate",
-                              "max_base_distance"});
+    bounds->expect_only_keys({"joint_position_margin", "joint_velocity_factor", "max_base_speed",
+                              "max_base_rate", "max_base_distance"});
     control::StateBounds& b = c.state_bounds;
     const auto positive = [&](const char* key, double& value) {
       value = bounds->get_or(key, value);
-      if (!(std::isfinite(value) && value > 0.0)) (*bounds)[key].fail_here("must be finite and > 0");
+      if (!(std::isfinite(value) && value > 0.0))
+        (*bounds)[key].fail_here("must be finite and > 0");
     };
     positive("joint_position_margin", b.joint_position_margin);
     positive("joint_velocity_factor", b.joint_velocity_factor);
@@ -71,7 +77,8 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
   }
   if (auto rate = root.find("status_rate_hz")) {
     c.status_rate_hz = rate->as<double>();
-    if (!(c.status_rate_hz > 0 && c.status_rate_hz <= 100)) rate->fail_here("must be in (0, 100] Hz");
+    if (!(c.status_rate_hz > 0 && c.status_rate_hz <= 100))
+      rate->fail_here("must be in (0, 100] Hz");
   }
   if (auto g = root.find("gravity")) {
     const std::vector<double> v = g->as_doubles(3);
@@ -90,13 +97,16 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
       fail("contact_sensing '{}': expected none, ground_truth, estimated (or true / false)", text);
     }
   }
-  if (auto n = root.find("contact_estimator")) c.contact_estimator = estimation::parse_contact_config(*n, c.contact_estimator);
+  if (auto n = root.find("contact_estimator"))
+    c.contact_estimator = estimation::parse_contact_config(*n, c.contact_estimator);
   if (auto n = root.find("base_state")) {
     const std::string text = n->as<std::string>();
-    if (text != "ground_truth" && text != "estimated") n->fail_here("expected ground_truth or estimated, got '{}'", text);
+    if (text != "ground_truth" && text != "estimated")
+      n->fail_here("expected ground_truth or estimated, got '{}'", text);
     c.estimate_base = text == "estimated";
   }
-  if (auto n = root.find("estimator")) c.estimator = estimation::parse_estimator_config(*n, c.estimator);
+  if (auto n = root.find("estimator"))
+    c.estimator = estimation::parse_estimator_config(*n, c.estimator);
   if (auto n = root.find("start_checks")) {
     n->expect_only_keys({"health", "status_timeout"});
     if (auto h = n->find("health")) {
@@ -109,7 +119,8 @@ ServiceConfig load_service_config(const std::string& path, const std::string& ro
     }
     if (auto t = n->find("status_timeout")) {
       c.health_timeout = t->as<double>();
-      if (!(c.health_timeout > 0.0 && c.health_timeout <= 60.0)) t->fail_here("must be within (0, 60] s");
+      if (!(c.health_timeout > 0.0 && c.health_timeout <= 60.0))
+        t->fail_here("must be within (0, 60] s");
     }
   }
   if (auto n = root.find("executed_plans_file")) {
@@ -150,11 +161,13 @@ void validate(const ServiceConfig& c) {
   ensure(c.rate_hz > 0, "mato-mpc: rate_hz must be > 0");
   control::validate(c.state_bounds);
   const double period = 1.0 / c.rate_hz;
-  const double solve = c.control.kind == control::ControllerKind::ConvexMpc ? c.control.convex_mpc.solve_period
-                                                                             : c.control.centroidal_mpc.solve_period;
-  ensure(solve >= period - 1e-12 || c.control.kind == control::ControllerKind::JointPd,
-         "mato-mpc: the MPC re-solves every {} s, faster than the control period {} s (at most every tick)",
-         solve, period);
+  const double solve = c.control.kind == control::ControllerKind::ConvexMpc
+                           ? c.control.convex_mpc.solve_period
+                           : c.control.centroidal_mpc.solve_period;
+  ensure(
+      solve >= period - 1e-12 || c.control.kind == control::ControllerKind::JointPd,
+      "mato-mpc: the MPC re-solves every {} s, faster than the control period {} s (at most every tick)",
+      solve, period);
 }
 
 }  // namespace mato::mpc_service

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "mato/control/config.hpp"
+#include "mato/control/state_bounds.hpp"
+#include "mato/core/realtime.hpp"
+#include "mato/dds/domain.hpp"
 #include "mato/estimation/contact_estimator.hpp"
 #include "mato/estimation/state_estimator.hpp"
-#include "mato/core/realtime.hpp"
-#include "mato/control/state_bounds.hpp"
-#include "mato/dds/domain.hpp"
 
 namespace mato::mpc_service {
 
@@ -35,13 +35,13 @@ const char* to_string(HealthSource source);
 const char* to_string(ContactSource source);
 
 struct ServiceConfig {
-  std::string robot_yaml;              // deploy/robots/<robot>.yaml
+  std::string robot_yaml;  // deploy/robots/<robot>.yaml
   control::ControlConfig control;
-  double rate_hz = 500.0;              // JointCommand rate (the Mini Cheetah's 500 Hz loop)
+  double rate_hz = 500.0;  // JointCommand rate (the Mini Cheetah's 500 Hz loop)
   LoopClock clock = LoopClock::Realtime;
-  double status_rate_hz = 5.0;         // ControllerStatus rate
+  double status_rate_hz = 5.0;  // ControllerStatus rate
   RealtimeOptions realtime{.lock_memory = true, .fifo_priority = 80, .cpu = -1};
-  std::optional<Vec3> gravity;         // overrides the model's (e.g. zero for reorientation)
+  std::optional<Vec3> gravity;  // overrides the model's (e.g. zero for reorientation)
   // Where the touchdown handler's contact flags come from, besides its knee-impact detector:
   //   None         none (knee impacts alone)
   //   GroundTruth  RobotState.foot_contact (the simulator's flags; YAML `true`)
@@ -55,7 +55,8 @@ struct ServiceConfig {
   bool estimate_base = false;
   estimation::EstimatorConfig estimator;
   HealthSource health = HealthSource::Gateway;
-  double health_timeout = 0.5;         // s: a status older than this is no health (sim: 3 s, its status is 1 Hz)
+  double health_timeout =
+      0.5;  // s: a status older than this is no health (sim: 3 s, its status is 1 Hz)
   // The executed plan ids (control::ExecutedPlans); empty: the state directory's
   // mato-mpc.executed (services/common/state_directory.hpp).
   std::string executed_plans_file;

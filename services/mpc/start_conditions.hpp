@@ -30,7 +30,16 @@ class StartConditions final : public control::StartGate {
  private:
   // Why the latest status is not healthy, as a code the loop turns into words (no strings
   // shared between the threads).
-  enum class Verdict : int { Healthy, Stopped, NotArmed, NotRunning, Faults, EStopped, Paused, DrivesNotCommanded };
+  enum class Verdict : int {
+    Healthy,
+    Stopped,
+    NotArmed,
+    NotRunning,
+    Faults,
+    EStopped,
+    Paused,
+    DrivesNotCommanded
+  };
   void store(Verdict verdict, std::uint32_t detail);
 
   HealthSource health_;
@@ -38,8 +47,8 @@ class StartConditions final : public control::StartGate {
   control::ExecutedPlans executed_;
   std::atomic<bool> estop_{false};
   std::atomic<int> verdict_{static_cast<int>(Verdict::Healthy)};
-  std::atomic<std::uint32_t> detail_{0};         // the mode, the fault bits or the drives
-  std::atomic<std::int64_t> status_time_{-1};    // monotonic ns of the latest status, -1: none yet
+  std::atomic<std::uint32_t> detail_{0};       // the mode, the fault bits or the drives
+  std::atomic<std::int64_t> status_time_{-1};  // monotonic ns of the latest status, -1: none yet
 };
 
 }  // namespace mato::mpc_service

@@ -25,9 +25,10 @@ struct ControlClientOptions {
   double timeout = 10.0;             // s to find the simulator and get the answer
 };
 
-int run_control_client(const ControlClientOptions& options, const dds::DomainConfig& domain, std::ostream& out,
-                       std::ostream& err);
-int run_status_client(double timeout, const dds::DomainConfig& domain, std::ostream& out, std::ostream& err);
+int run_control_client(const ControlClientOptions& options, const dds::DomainConfig& domain,
+                       std::ostream& out, std::ostream& err);
+int run_status_client(double timeout, const dds::DomainConfig& domain, std::ostream& out,
+                      std::ostream& err);
 
 // One line of a SimStatus: "paused=0 drives=command sim_time=1.234 ...".
 std::string describe(const mato_msg_SimStatus& status);

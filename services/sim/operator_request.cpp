@@ -11,9 +11,12 @@ OperatorRequest request_of(const mato_msg_SimControl& msg, double configured_dro
   switch (msg.request) {
     case mato_msg_SIM_RESET:
       r.action = OperatorAction::Reset;
-      if (msg.spawn == mato_msg_SIM_SPAWN_STANDING) r.spawn = sim::SpawnOptions{sim::SpawnMode::Standing, 0.0};
+      if (msg.spawn == mato_msg_SIM_SPAWN_STANDING)
+        r.spawn = sim::SpawnOptions{sim::SpawnMode::Standing, 0.0};
       if (msg.spawn == mato_msg_SIM_SPAWN_AIR)
-        r.spawn = sim::SpawnOptions{sim::SpawnMode::InAir, msg.drop_height > 0.0 ? msg.drop_height : configured_drop_height};
+        r.spawn =
+            sim::SpawnOptions{sim::SpawnMode::InAir,
+                              msg.drop_height > 0.0 ? msg.drop_height : configured_drop_height};
       break;
     case mato_msg_SIM_PAUSE: r.action = OperatorAction::Pause; break;
     case mato_msg_SIM_RESUME: r.action = OperatorAction::Resume; break;
@@ -33,10 +36,13 @@ OperatorRequest request_of(const mato_msg_SimControl& msg, double configured_dro
 std::optional<std::string> out_of_range(const mato_msg_SimControl& msg) {
   const Vec3 g(msg.gravity[0], msg.gravity[1], msg.gravity[2]);
   if (msg.request == mato_msg_SIM_SET_GRAVITY && !(g.allFinite() && g.norm() <= kMaxGravity))
-    return fmt::format("SimControl.gravity = ({}, {}, {}): its magnitude must be finite and at most {} m/s^2",
-                       g.x(), g.y(), g.z(), kMaxGravity);
-  if (msg.request == mato_msg_SIM_RESET && !(msg.drop_height >= 0.0 && msg.drop_height <= kMaxDropHeight))
-    return fmt::format("SimControl.drop_height = {} m: must be in [0, {}] m", msg.drop_height, kMaxDropHeight);
+    return fmt::format(
+        "SimControl.gravity = ({}, {}, {}): its magnitude must be finite and at most {} m/s^2",
+        g.x(), g.y(), g.z(), kMaxGravity);
+  if (msg.request == mato_msg_SIM_RESET &&
+      !(msg.drop_height >= 0.0 && msg.drop_height <= kMaxDropHeight))
+    return fmt::format("SimControl.drop_height = {} m: must be in [0, {}] m", msg.drop_height,
+                       kMaxDropHeight);
   return std::nullopt;
 }
 
@@ -55,7 +61,8 @@ mato_msg_SimRequest to_msg(OperatorAction action, bool paused_after) {
     case OperatorAction::Reset: return mato_msg_SIM_RESET;
     case OperatorAction::Pause: return mato_msg_SIM_PAUSE;
     case OperatorAction::Resume: return mato_msg_SIM_RESUME;
-    case OperatorAction::TogglePause: return paused_after ? mato_msg_SIM_PAUSE : mato_msg_SIM_RESUME;
+    case OperatorAction::TogglePause:
+      return paused_after ? mato_msg_SIM_PAUSE : mato_msg_SIM_RESUME;
     case OperatorAction::Step: return mato_msg_SIM_STEP;
     case OperatorAction::SetGravity: return mato_msg_SIM_SET_GRAVITY;
   }

@@ -30,12 +30,12 @@ struct OperatorRequest {
 // from more than 10 m is an operator's typo (1e300 m puts the body where ODE's collision space
 // overflows). Step counts are bounded where they are carried out (kMaxStepsPerRequest).
 inline constexpr double kMaxGravity = dds::kMaxGravity;  // m/s^2, magnitude (SimStatus's range too)
-inline constexpr double kMaxDropHeight = 10.0;  // m
+inline constexpr double kMaxDropHeight = 10.0;           // m
 // The first number of `msg` outside its range, naming the field and the range; nullopt if none.
 std::optional<std::string> out_of_range(const mato_msg_SimControl& msg);
 
-// From a SimControl sample that passed dds::validate and out_of_range. `configured` is the drop height of the
-// spawn mato-sim started with (used when an air spawn asks for drop height 0).
+// From a SimControl sample that passed dds::validate and out_of_range. `configured` is the drop
+// height of the spawn mato-sim started with (used when an air spawn asks for drop height 0).
 OperatorRequest request_of(const mato_msg_SimControl& msg, double configured_drop_height);
 // From a signal (ControlRequest::None is not a request: it throws).
 OperatorRequest request_of(ControlRequest signal);

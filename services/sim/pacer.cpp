@@ -6,7 +6,8 @@
 
 namespace mato::sim_service {
 
-RealTimePacer::RealTimePacer(Nanoseconds period, Nanoseconds max_lag) : period_(period), max_lag_(max_lag) {
+RealTimePacer::RealTimePacer(Nanoseconds period, Nanoseconds max_lag)
+    : period_(period), max_lag_(max_lag) {
   ensure(period_ > 0, "pacer: period must be > 0 ns, got {}", period_);
 }
 

@@ -8,7 +8,8 @@
 
 namespace mato::sim_service {
 
-WorldInputs world_inputs(const ServiceConfig& config, const model::Robot& robot, const motion::MotionSpec& spec) {
+WorldInputs world_inputs(const ServiceConfig& config, const model::Robot& robot,
+                         const motion::MotionSpec& spec) {
   WorldInputs in{robot, spec, config, std::nullopt};
   if (config.perturbation_ranges.empty()) return in;
   const sim::PerturbationRanges ranges = sim::load_perturbation_ranges(config.perturbation_ranges);
@@ -19,11 +20,13 @@ WorldInputs world_inputs(const ServiceConfig& config, const model::Robot& robot,
   in.perturbation = p;
   in.perturbation->friction = in.config.sim.contact.friction;  // the one in force, drawn or not
   const std::string json = sim::to_json(*in.perturbation);
-  spdlog::info("mato-sim: perturbation from {} (seed {}): {}", config.perturbation_ranges, p.seed, json);
+  spdlog::info("mato-sim: perturbation from {} (seed {}): {}", config.perturbation_ranges, p.seed,
+               json);
   if (!config.perturbation_record.empty()) {
     std::ofstream out(config.perturbation_record);
     out << json << '\n';
-    ensure(out.good(), "mato-sim: cannot write the perturbation record {}", config.perturbation_record);
+    ensure(out.good(), "mato-sim: cannot write the perturbation record {}",
+           config.perturbation_record);
   }
   return in;
 }

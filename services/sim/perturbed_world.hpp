@@ -13,13 +13,14 @@
 namespace mato::sim_service {
 
 struct WorldInputs {
-  model::Robot robot;        // the simulated robot (the true one)
-  motion::MotionSpec spec;   // terrain and spawn
-  ServiceConfig config;      // config.sim with the drawn friction
+  model::Robot robot;                             // the simulated robot (the true one)
+  motion::MotionSpec spec;                        // terrain and spawn
+  ServiceConfig config;                           // config.sim with the drawn friction
   std::optional<sim::Perturbation> perturbation;  // none: nominal
 };
 
 // Throws mato::Error for a ranges file that cannot be read or a record that cannot be written.
-WorldInputs world_inputs(const ServiceConfig& config, const model::Robot& robot, const motion::MotionSpec& spec);
+WorldInputs world_inputs(const ServiceConfig& config, const model::Robot& robot,
+                         const motion::MotionSpec& spec);
 
 }  // namespace mato::sim_service

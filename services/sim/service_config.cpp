@@ -8,7 +8,9 @@
 
 namespace mato::sim_service {
 
-const char* to_string(ClockMode mode) { return mode == ClockMode::RealTime ? "realtime" : "lockstep"; }
+const char* to_string(ClockMode mode) {
+  return mode == ClockMode::RealTime ? "realtime" : "lockstep";
+}
 
 ClockMode parse_clock_mode(const std::string& text) {
   if (text == "realtime") return ClockMode::RealTime;
@@ -85,9 +87,9 @@ ServiceConfig load_service_config(const std::string& path, const ServiceConfig& 
   root.expect_only_keys({"sim", "service", "perturbation", "dds"});
   if (const auto sim = root.find("sim")) config.sim = sim::parse_sim_config(*sim, config.sim);
   if (const auto s = root.find("service")) {
-    s->expect_only_keys({"clock", "steps_per_command", "publish_every", "command_timeout", "spawn", "drop_height",
-                         "hold_until_first_command", "log", "status_period", "lockstep_resend", "duration",
-                         "estop_file"});
+    s->expect_only_keys({"clock", "steps_per_command", "publish_every", "command_timeout", "spawn",
+                         "drop_height", "hold_until_first_command", "log", "status_period",
+                         "lockstep_resend", "duration", "estop_file"});
     if (const auto clock = s->find("clock")) {
       try {
         config.clock = parse_clock_mode(clock->as<std::string>());
@@ -107,14 +109,18 @@ ServiceConfig load_service_config(const std::string& path, const ServiceConfig& 
     config.command_timeout = positive(*s, "command_timeout", config.command_timeout);
     if (const auto drop = s->find("drop_height")) {
       config.spawn.drop_height = drop->as<double>();
-      if (config.spawn.drop_height < 0.0) drop->fail_here("must be >= 0, got {}", config.spawn.drop_height);
+      if (config.spawn.drop_height < 0.0)
+        drop->fail_here("must be >= 0, got {}", config.spawn.drop_height);
     }
-    config.hold_until_first_command = s->get_or("hold_until_first_command", config.hold_until_first_command);
+    config.hold_until_first_command =
+        s->get_or("hold_until_first_command", config.hold_until_first_command);
     if (const auto log = s->find("log")) config.log_path = log->as<std::string>();
     if (const auto file = s->find("estop_file")) {  // relative to this file, as the gateway's
       const std::filesystem::path p = file->as<std::string>();
       if (p.empty()) file->fail_here("must name a file");
-      config.estop_file = (p.is_absolute() ? p : std::filesystem::path(path).parent_path() / p).lexically_normal().string();
+      config.estop_file = (p.is_absolute() ? p : std::filesystem::path(path).parent_path() / p)
+                              .lexically_normal()
+                              .string();
     }
     config.status_period = positive(*s, "status_period", config.status_period);
     config.lockstep_resend = positive(*s, "lockstep_resend", config.lockstep_resend);
@@ -129,9 +135,11 @@ ServiceConfig load_service_config(const std::string& path, const ServiceConfig& 
     const auto relative = [&](const std::string& file) {
       return std::filesystem::path(file).is_absolute() ? file : (dir / file).string();
     };
-    if (const auto ranges = p->find("ranges")) config.perturbation_ranges = relative(ranges->as<std::string>());
+    if (const auto ranges = p->find("ranges"))
+      config.perturbation_ranges = relative(ranges->as<std::string>());
     if (const auto seed = p->find("seed")) config.perturbation_seed = parse_seed(*seed);
-    if (const auto record = p->find("record")) config.perturbation_record = relative(record->as<std::string>());
+    if (const auto record = p->find("record"))
+      config.perturbation_record = relative(record->as<std::string>());
   }
   if (const auto dds = root.find("dds"))
     config.dds = dds::DomainConfig::from_yaml(*dds, std::filesystem::path(path).parent_path());
@@ -142,20 +150,25 @@ ServiceConfig load_service_config(const std::string& path, const ServiceConfig& 
 void validate(const ServiceConfig& config) {
   sim::validate(config.sim);
   ensure(config.steps_per_command >= 1 && config.steps_per_command <= kMaxStepsPerCommand,
-         "mato-sim: steps_per_command must be in 1..{}, got {}", kMaxStepsPerCommand, config.steps_per_command);
+         "mato-sim: steps_per_command must be in 1..{}, got {}", kMaxStepsPerCommand,
+         config.steps_per_command);
   ensure(config.publish_every >= 1 && config.publish_every <= kMaxPublishEvery,
-         "mato-sim: publish_every must be in 1..{}, got {}", kMaxPublishEvery, config.publish_every);
-  ensure(config.command_timeout >= kMinCommandTimeout && config.command_timeout <= kMaxCommandTimeout,
-         "mato-sim: command_timeout must be in [{}, {}] s, got {}", kMinCommandTimeout, kMaxCommandTimeout,
-         config.command_timeout);
+         "mato-sim: publish_every must be in 1..{}, got {}", kMaxPublishEvery,
+         config.publish_every);
+  ensure(
+      config.command_timeout >= kMinCommandTimeout && config.command_timeout <= kMaxCommandTimeout,
+      "mato-sim: command_timeout must be in [{}, {}] s, got {}", kMinCommandTimeout,
+      kMaxCommandTimeout, config.command_timeout);
   ensure(config.spawn.drop_height >= 0.0 && config.spawn.drop_height <= kMaxSpawnDropHeight,
-         "mato-sim: drop_height must be in [0, {}] m, got {}", kMaxSpawnDropHeight, config.spawn.drop_height);
+         "mato-sim: drop_height must be in [0, {}] m, got {}", kMaxSpawnDropHeight,
+         config.spawn.drop_height);
   ensure(config.status_period > 0.0 && config.status_period <= kMaxPeriod,
          "mato-sim: status_period must be in (0, {}] s, got {}", kMaxPeriod, config.status_period);
   ensure(config.lockstep_resend > 0.0 && config.lockstep_resend <= kMaxPeriod,
-         "mato-sim: lockstep_resend must be in (0, {}] s, got {}", kMaxPeriod, config.lockstep_resend);
-  ensure(config.duration >= 0.0 && config.duration <= kMaxDuration, "mato-sim: duration must be in [0, {}] s, got {}",
-         kMaxDuration, config.duration);
+         "mato-sim: lockstep_resend must be in (0, {}] s, got {}", kMaxPeriod,
+         config.lockstep_resend);
+  ensure(config.duration >= 0.0 && config.duration <= kMaxDuration,
+         "mato-sim: duration must be in [0, {}] s, got {}", kMaxDuration, config.duration);
 }
 
 }  // namespace mato::sim_service

@@ -20,29 +20,29 @@ enum class ClockMode { RealTime, LockStep };
 
 // Ranges of the service's numbers, the same in the config file and on the command line (beyond
 // them a number is an operator's typo, and a duration of 1e300 s overflows the int64 ns clock).
-inline constexpr int kMaxStepsPerCommand = 1000;      // physics steps per JointCommand (lock-step)
-inline constexpr int kMaxPublishEvery = 1000;         // physics steps per RobotState
-inline constexpr double kMaxDuration = 1e6;           // s of sim time (11.6 days)
-inline constexpr double kMinCommandTimeout = 0.001;   // s of sim time
-inline constexpr double kMaxCommandTimeout = 10.0;    // s
-inline constexpr double kMaxPeriod = 60.0;            // s: status_period, lockstep_resend
-inline constexpr double kMaxSpawnDropHeight = 10.0;   // m (as a SimControl reset's, kMaxDropHeight)
+inline constexpr int kMaxStepsPerCommand = 1000;     // physics steps per JointCommand (lock-step)
+inline constexpr int kMaxPublishEvery = 1000;        // physics steps per RobotState
+inline constexpr double kMaxDuration = 1e6;          // s of sim time (11.6 days)
+inline constexpr double kMinCommandTimeout = 0.001;  // s of sim time
+inline constexpr double kMaxCommandTimeout = 10.0;   // s
+inline constexpr double kMaxPeriod = 60.0;           // s: status_period, lockstep_resend
+inline constexpr double kMaxSpawnDropHeight = 10.0;  // m (as a SimControl reset's, kMaxDropHeight)
 
 struct ServiceConfig {
   sim::SimConfig sim;
   ClockMode clock = ClockMode::RealTime;
-  int steps_per_command = 2;          // lock-step: physics steps per command (2 = a 500 Hz controller)
-  int publish_every = 1;              // real time: RobotState every N physics steps
-  double command_timeout = 0.1;       // s of sim time without a valid command -> damping
-  sim::SpawnOptions spawn;            // standing or in the air
+  int steps_per_command = 2;     // lock-step: physics steps per command (2 = a 500 Hz controller)
+  int publish_every = 1;         // real time: RobotState every N physics steps
+  double command_timeout = 0.1;  // s of sim time without a valid command -> damping
+  sim::SpawnOptions spawn;       // standing or in the air
   bool hold_until_first_command = true;  // hold the spawn pose with the YAML gains, else limp
-  std::string log_path;               // full-rate CSV; empty: none
+  std::string log_path;                  // full-rate CSV; empty: none
   // The persisted e-stop latch; empty: the state directory's mato-sim.estop
   // (services/common/state_directory.hpp), filled in by main.
   std::string estop_file;
-  double status_period = 1.0;         // s of wall time between status lines
-  double lockstep_resend = 0.1;       // s of wall time without a command before the state is re-sent
-  double duration = 0.0;              // s of sim time to run, 0 = until stopped
+  double status_period = 1.0;    // s of wall time between status lines
+  double lockstep_resend = 0.1;  // s of wall time without a command before the state is re-sent
+  double duration = 0.0;         // s of sim time to run, 0 = until stopped
   // Model error (sim/perturbation.hpp): ranges file (empty: the nominal robot), the seed that
   // draws the instance, and where to write the instance as JSON (empty: the log line only).
   std::string perturbation_ranges;
@@ -52,8 +52,8 @@ struct ServiceConfig {
 };
 
 const char* to_string(ClockMode mode);
-ClockMode parse_clock_mode(const std::string& text);  // "realtime" | "lockstep"
-sim::SpawnMode parse_spawn_mode(const std::string& text);  // "standing" | "air"
+ClockMode parse_clock_mode(const std::string& text);             // "realtime" | "lockstep"
+sim::SpawnMode parse_spawn_mode(const std::string& text);        // "standing" | "air"
 std::uint64_t parse_perturbation_seed(const std::string& text);  // decimal, [0, 2^64)
 
 // The physics step of a motion without gravity (s).

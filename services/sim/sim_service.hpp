@@ -48,7 +48,8 @@ class SimService {
   // With a perturbation, `robot` and `spec` are the perturbed ones (perturbed_world.hpp); its
   // run-time parts (push, latency, sensor noise: sim::Disturbances) act in the loop.
   SimService(ServiceConfig config, const model::Robot& robot, const motion::MotionSpec& spec,
-             const dds::Participant& participant, const std::optional<sim::Perturbation>& perturbation = std::nullopt);
+             const dds::Participant& participant,
+             const std::optional<sim::Perturbation>& perturbation = std::nullopt);
 
   // Runs until a stop signal or the configured duration; returns the process exit status.
   // Tells systemd READY once the first state is out, pings its watchdog every loop, and
@@ -58,8 +59,10 @@ class SimService {
   std::string summary() const;
 
  private:
-  void run_realtime(const dds::SignalStop& stop, ControlSignals& controls, SystemdNotifier& notifier);
-  void run_lockstep(const dds::SignalStop& stop, ControlSignals& controls, SystemdNotifier& notifier);
+  void run_realtime(const dds::SignalStop& stop, ControlSignals& controls,
+                    SystemdNotifier& notifier);
+  void run_lockstep(const dds::SignalStop& stop, ControlSignals& controls,
+                    SystemdNotifier& notifier);
   bool finished() const;
   // Signals, SimControl requests and e-stops that arrived.
   void poll_controls(ControlSignals& controls);
@@ -83,7 +86,9 @@ class SimService {
   void publish_status();
   sim::JointCommand initial_command() const;
   // Commands refused: by the gate, or (real time) dropped on arrival by the command reader.
-  std::uint64_t commands_rejected() const { return gate_.rejected() + command_reader_.rejected_count(); }
+  std::uint64_t commands_rejected() const {
+    return gate_.rejected() + command_reader_.rejected_count();
+  }
 
   ServiceConfig config_;
   model::Robot robot_;
@@ -108,7 +113,7 @@ class SimService {
   std::uint64_t rejects_since_log_ = 0;
   Nanoseconds last_persist_log_ = 0;
   Nanoseconds last_status_ = 0;
-  double status_sim_time_ = 0.0;  // stats_.sim_seconds at the last periodic status
+  double status_sim_time_ = 0.0;   // stats_.sim_seconds at the last periodic status
   double real_time_factor_ = 0.0;  // over the last status period
   bool status_due_ = true;         // something changed since the last SimStatus
   std::uint64_t overruns_ = 0;

@@ -14,8 +14,10 @@ int main(int argc, char** argv) {
   CLI::App& app = command_line.app();
   std::string config_path, robots, worker;
   int threads = 0;
-  app.add_option("--config", config_path, "mato-wbd config (YAML; services/wbd/mato-wbd.yaml documents it)");
-  app.add_option("--robots", robots, "directory of robot YAMLs (deploy/robots); overrides the config's");
+  app.add_option("--config", config_path,
+                 "mato-wbd config (YAML; services/wbd/mato-wbd.yaml documents it)");
+  app.add_option("--robots", robots,
+                 "directory of robot YAMLs (deploy/robots); overrides the config's");
   app.add_option("--worker", worker, "worker name (default <host>/<pid>)");
   app.add_option("--threads", threads, "threads for the whole-body derivatives")
       ->check(mato::service::whole_number_in(1, mato::wbd_service::kMaxThreads));

@@ -8,11 +8,12 @@
 namespace mato::wbd_service {
 
 namespace {
-constexpr double kLeasePeriods = 6.0;  // heartbeat periods of silence before a planner is dead (mato-cen's rule)
+constexpr double kLeasePeriods =
+    6.0;  // heartbeat periods of silence before a planner is dead (mato-cen's rule)
 }  // namespace
 
-std::optional<std::string> PlannerGate::heard(const mato_msg_PlannerStatus& status, const std::string& participant,
-                                              Nanoseconds now) {
+std::optional<std::string> PlannerGate::heard(const mato_msg_PlannerStatus& status,
+                                              const std::string& participant, Nanoseconds now) {
   return planners_.heard(std::string(dds::text_of(status.planner)), participant,
                          {to_nanoseconds(kLeasePeriods * status.heartbeat_period_s),
                           status.state == mato_msg_PLANNER_STOPPING},
@@ -31,8 +32,9 @@ PlannerGate::Verdict PlannerGate::judge(const Reference& reference, Nanoseconds 
 
 std::string PlannerGate::describe(const Reference& reference) {
   const mato_msg_CentroidalReference& msg = reference.sample.data.get();
-  return fmt::format("a CentroidalReference for plan {} iteration {} naming mato-cen '{}' from participant {}",
-                     msg.plan_id, msg.iteration, reference.planner, planning::short_guid(reference.participant));
+  return fmt::format(
+      "a CentroidalReference for plan {} iteration {} naming mato-cen '{}' from participant {}",
+      msg.plan_id, msg.iteration, reference.planner, planning::short_guid(reference.participant));
 }
 
 PlannerGate::Outcome PlannerGate::offer(Reference reference, Nanoseconds now) {
@@ -43,13 +45,15 @@ PlannerGate::Outcome PlannerGate::offer(Reference reference, Nanoseconds now) {
       out.refused.push_back(
           reference.planner.empty()
               ? fmt::format("{}: it names no planner: refused, not answered", describe(reference))
-              : fmt::format("{}, which does not heartbeat that planner: refused, not answered", describe(reference)));
+              : fmt::format("{}, which does not heartbeat that planner: refused, not answered",
+                            describe(reference)));
       break;
     case Verdict::Wait:
       if (parked_.size() >= max_parked_) {
-        out.refused.push_back(fmt::format("{}, which has sent no heartbeat: refused, not answered ({} such "
-                                          "references wait already)",
-                                          describe(reference), parked_.size()));
+        out.refused.push_back(
+            fmt::format("{}, which has sent no heartbeat: refused, not answered ({} such "
+                        "references wait already)",
+                        describe(reference), parked_.size()));
         break;
       }
       parked_.push_back({std::move(reference), now});
@@ -66,15 +70,16 @@ PlannerGate::Outcome PlannerGate::release(Nanoseconds now) {
       ++it;
       continue;
     }
-    if (verdict == Verdict::Serve)
-      out.serve.push_back(std::move(it->reference));
+    if (verdict == Verdict::Serve) out.serve.push_back(std::move(it->reference));
     else if (verdict == Verdict::Refuse)
       out.refused.push_back(
-          fmt::format("{}, which does not heartbeat that planner: refused, not answered", describe(it->reference)));
+          fmt::format("{}, which does not heartbeat that planner: refused, not answered",
+                      describe(it->reference)));
     else
-      out.refused.push_back(fmt::format("{}: no heartbeat of that planner from it within {:.1f} s: refused, not "
-                                        "answered",
-                                        describe(it->reference), to_seconds(park_time_)));
+      out.refused.push_back(
+          fmt::format("{}: no heartbeat of that planner from it within {:.1f} s: refused, not "
+                      "answered",
+                      describe(it->reference), to_seconds(park_time_)));
     it = parked_.erase(it);
   }
   return out;

@@ -35,16 +35,17 @@ class PlannerGate {
     std::string participant;  // its writer's ("" when the writer had left)
   };
   struct Outcome {
-    std::vector<Reference> serve;     // from their planner's own participant
+    std::vector<Reference> serve;      // from their planner's own participant
     std::vector<std::string> refused;  // one sentence each, for the log
   };
 
   PlannerGate(std::size_t max_parked, Nanoseconds park_time)
-      : max_parked_(max_parked), park_time_(park_time), planners_({"PlannerStatus", "planner"}, kMaxPlanners) {}
+      : max_parked_(max_parked), park_time_(park_time),
+        planners_({"PlannerStatus", "planner"}, kMaxPlanners) {}
 
   // A PlannerStatus from `participant`: nullopt when taken, else why it was refused.
-  std::optional<std::string> heard(const mato_msg_PlannerStatus& status, const std::string& participant,
-                                   Nanoseconds now);
+  std::optional<std::string> heard(const mato_msg_PlannerStatus& status,
+                                   const std::string& participant, Nanoseconds now);
   // A new reference addressed to this worker.
   Outcome offer(Reference reference, Nanoseconds now);
   // The parked references whose planner is now bound, or that waited too long.

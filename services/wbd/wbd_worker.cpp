@@ -27,17 +27,17 @@ WbdWorker::WbdWorker(const WorkerConfig& config, dds::Participant& participant)
       name_(config.worker.empty() ? planning::default_process_name() : config.worker),
       robots_(config.robots_dir),
       pool_(config.threads > 1 ? std::make_unique<ocp::ThreadPool>(config.threads) : nullptr),
-      participant_(participant),
-      reference_reader_(participant, dds::topics::centroidal_reference),
+      participant_(participant), reference_reader_(participant, dds::topics::centroidal_reference),
       cancel_reader_(participant, dds::topics::plan_cancel),
       planner_reader_(participant, dds::topics::planner_status),
       gate_(kParkedReferences, kParkTime),
       answer_writer_(participant, dds::topics::wholebody_reference),
       status_writer_(participant, dds::topics::worker_status) {
-  spdlog::info("mato-wbd: worker '{}' on domain {}, robots in {}, {} thread(s), FDDP budget {} ({} when continued)",
-               name_, participant.domain_id(), robots_.directory(), config_.threads,
-               config_.consensus.wholebody.fddp.max_iterations,
-               consensus::wholebody_options_for(config_.consensus, true).fddp.max_iterations);
+  spdlog::info(
+      "mato-wbd: worker '{}' on domain {}, robots in {}, {} thread(s), FDDP budget {} ({} when continued)",
+      name_, participant.domain_id(), robots_.directory(), config_.threads,
+      config_.consensus.wholebody.fddp.max_iterations,
+      consensus::wholebody_options_for(config_.consensus, true).fddp.max_iterations);
   solver_ = std::thread([this] { solver_main(); });
 }
 
@@ -88,8 +88,8 @@ int WbdWorker::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool&
   std::lock_guard lock(mutex_);
   abandoned = current_ != Key{0, 0, 0};
   if (abandoned)
-    spdlog::warn("mato-wbd: stopping during the solve of plan {} iteration {}: abandoned", std::get<0>(current_),
-                 std::get<2>(current_));
+    spdlog::warn("mato-wbd: stopping during the solve of plan {} iteration {}: abandoned",
+                 std::get<0>(current_), std::get<2>(current_));
   return 0;
 }
 
@@ -99,9 +99,12 @@ void WbdWorker::take_references() {
     if (!r.meta.instance_alive) continue;
     const mato_msg_CentroidalReference& msg = r.data.get();
     // Only the worker field is read before validation: it decides whether this is ours at all.
-    if (std::memchr(msg.worker, '\0', sizeof msg.worker) == nullptr || dds::text_of(msg.worker) != name_) continue;
-    std::string planner =
-        std::memchr(msg.planner, '\0', sizeof msg.planner) ? std::string(dds::text_of(msg.planner)) : "";
+    if (std::memchr(msg.worker, '\0', sizeof msg.worker) == nullptr ||
+        dds::text_of(msg.worker) != name_)
+      continue;
+    std::string planner = std::memchr(msg.planner, '\0', sizeof msg.planner)
+                              ? std::string(dds::text_of(msg.planner))
+                              : "";
     std::string from = senders_.participant(reference_reader_, r.meta.publication);
     pass(gate_.offer({std::move(r), std::move(planner), std::move(from)}, now), now);
   }
@@ -119,7 +122,8 @@ void WbdWorker::take_planners() {
 
 void WbdWorker::pass(PlannerGate::Outcome outcome, Nanoseconds now) {
   for (const std::string& why : outcome.refused) refusals_.refused(why, now);
-  for (const PlannerGate::Reference& reference : outcome.serve) accept(reference.sample.data.get(), reference.planner);
+  for (const PlannerGate::Reference& reference : outcome.serve)
+    accept(reference.sample.data.get(), reference.planner);
 }
 
 void WbdWorker::accept(const mato_msg_CentroidalReference& msg, const std::string& planner) {
@@ -138,8 +142,8 @@ void WbdWorker::accept(const mato_msg_CentroidalReference& msg, const std::strin
   try {
     job.work = dds::from_msg(msg);
   } catch (const std::exception& e) {
-    job.refusal = fmt::format("iteration {}: mato-wbd '{}' refused the centroidal reference: {}", msg.iteration,
-                              name_, e.what());
+    job.refusal = fmt::format("iteration {}: mato-wbd '{}' refused the centroidal reference: {}",
+                              msg.iteration, name_, e.what());
     spdlog::warn("mato-wbd: plan {}: {}", msg.plan_id, job.refusal);
   }
   std::lock_guard lock(mutex_);
@@ -159,7 +163,8 @@ void WbdWorker::take_cancels() {
     std::string reason(dds::text_of(r.data->reason));
     if (reason.empty()) reason = "cancelled on request";
     std::lock_guard lock(mutex_);
-    const auto queued = std::erase_if(jobs_, [&](const Job& j) { return std::get<0>(j.key) == id; });
+    const auto queued =
+        std::erase_if(jobs_, [&](const Job& j) { return std::get<0>(j.key) == id; });
     if (queued > 0) {
       spdlog::info("mato-wbd: plan {} cancelled: {} queued reference(s) dropped", id, queued);
       status_changed_ = true;
@@ -167,28 +172,33 @@ void WbdWorker::take_cancels() {
     if (std::get<0>(current_) == id && !cancel_current_.load()) {
       cancel_reason_ = reason;
       cancel_current_.store(true);
-      spdlog::info("mato-wbd: plan {} cancelled during the solve of iteration {}: it stops after this FDDP "
-                   "iteration", id, std::get<2>(current_));
+      spdlog::info(
+          "mato-wbd: plan {} cancelled during the solve of iteration {}: it stops after this FDDP "
+          "iteration",
+          id, std::get<2>(current_));
     }
   }
 }
 
 bool WbdWorker::busy_for(const std::string& planner) const {
   if (current_ != Key{0, 0, 0} && current_planner_ != planner) return true;
-  return std::any_of(jobs_.begin(), jobs_.end(), [&](const Job& j) { return j.planner != planner; });
+  return std::any_of(jobs_.begin(), jobs_.end(),
+                     [&](const Job& j) { return j.planner != planner; });
 }
 
 void WbdWorker::decline(const mato_msg_CentroidalReference& msg, const std::string& planner) {
   // Not remembered in accepted_: the same planner may send it again once this worker is free.
-  spdlog::info("mato-wbd: plan {} iteration {} from '{}' declined: busy with another planner's work", msg.plan_id,
-               msg.iteration, planner);
+  spdlog::info(
+      "mato-wbd: plan {} iteration {} from '{}' declined: busy with another planner's work",
+      msg.plan_id, msg.iteration, planner);
   dds::WholeBodyAnswer answer;
   answer.plan_id = msg.plan_id;
   answer.iteration = std::max<std::uint32_t>(msg.iteration, 1);
   answer.attempt = msg.attempt;
   answer.worker = name_;
   answer.declined = true;
-  answer.reason = fmt::format("iteration {}: mato-wbd '{}' is busy with another planner's work", answer.iteration, name_);
+  answer.reason = fmt::format("iteration {}: mato-wbd '{}' is busy with another planner's work",
+                              answer.iteration, name_);
   publish_answer(answer);
 }
 
@@ -199,8 +209,12 @@ void WbdWorker::publish_status(bool stopping) {
   {
     std::lock_guard lock(mutex_);
     const bool busy = current_ != Key{0, 0, 0} || !jobs_.empty();
-    msg->state = stopping ? mato_msg_WORKER_STOPPING : busy ? mato_msg_WORKER_BUSY : mato_msg_WORKER_IDLE;
-    const Key shown = current_ != Key{0, 0, 0} ? current_ : jobs_.empty() ? Key{0, 0, 0} : jobs_.front().key;
+    msg->state = stopping ? mato_msg_WORKER_STOPPING
+                 : busy   ? mato_msg_WORKER_BUSY
+                          : mato_msg_WORKER_IDLE;
+    const Key shown = current_ != Key{0, 0, 0} ? current_
+                      : jobs_.empty()          ? Key{0, 0, 0}
+                                               : jobs_.front().key;
     msg->plan_id = std::get<0>(shown);
     msg->iteration = std::get<2>(shown);
     msg->solved = solved_;
@@ -246,8 +260,8 @@ void WbdWorker::solver_main() {
       failure.iteration = answer.iteration;
       failure.attempt = answer.attempt;
       failure.worker = name_;
-      failure.reason = fmt::format("iteration {}: mato-wbd '{}' could not send its answer: {}", answer.iteration,
-                                   name_, e.what());
+      failure.reason = fmt::format("iteration {}: mato-wbd '{}' could not send its answer: {}",
+                                   answer.iteration, name_, e.what());
       try {
         publish_answer(failure);
       } catch (const std::exception& again) {
@@ -269,19 +283,23 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
   answer.attempt = work.attempt;
   // The warm start: the previous iteration of the same attempt (a moved plan starts afresh).
   const wholebody::WholeBodySolution* previous = nullptr;
-  if (auto it = previous_.find(work.plan_id); it != previous_.end() && it->second.attempt == work.attempt &&
+  if (auto it = previous_.find(work.plan_id); it != previous_.end() &&
+                                              it->second.attempt == work.attempt &&
                                               it->second.iteration + 1 == work.iteration)
     previous = &it->second.solution;
-  spdlog::info("mato-wbd: plan {} ('{}') iteration {}: solving {} knots{}", work.plan_id, work.spec.name,
-               work.iteration, work.reference.knots.size(), previous ? " from the previous solution" : "");
+  spdlog::info("mato-wbd: plan {} ('{}') iteration {}: solving {} knots{}", work.plan_id,
+               work.spec.name, work.iteration, work.reference.knots.size(),
+               previous ? " from the previous solution" : "");
   try {
     const model::Robot& robot = robots_.get(work.spec.robot);
     const consensus::WholeBodyTask task{static_cast<int>(work.iteration), work.continued};
     consensus::ConsensusOptions options = config_.consensus;  // with the cancel check of this job
-    options.wholebody.fddp.on_iteration = [this](const ocp::IterationLog&) { return !cancel_current_.load(); };
-    consensus::WbdStep step = consensus::wbd_iteration(robot, work.spec, work.reference, options, task,
-                                                       config_.consensus.warm_start_wholebody ? previous : nullptr,
-                                                       pool_.get());
+    options.wholebody.fddp.on_iteration = [this](const ocp::IterationLog&) {
+      return !cancel_current_.load();
+    };
+    consensus::WbdStep step = consensus::wbd_iteration(
+        robot, work.spec, work.reference, options, task,
+        config_.consensus.warm_start_wholebody ? previous : nullptr, pool_.get());
     const ocp::SolveResult& s = step.solution.solver;
     if (s.status == ocp::SolveStatus::Cancelled) {
       // mato-cen stopped waiting when it heard the same cancel; the answer only closes the job.
@@ -291,10 +309,12 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
         reason = cancel_reason_;
       }
       answer.stats = {false, s.iterations, step.seconds, s.cost, s.gap_norm, s.message};
-      answer.reason = fmt::format("iteration {}: {}; mato-wbd '{}' stopped the whole-body solve: {}", work.iteration,
-                                  reason, name_, s.message);
-      spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s", work.plan_id,
-                   work.iteration, ocp::to_string(s.status), s.iterations, step.seconds);
+      answer.reason =
+          fmt::format("iteration {}: {}; mato-wbd '{}' stopped the whole-body solve: {}",
+                      work.iteration, reason, name_, s.message);
+      spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s",
+                   work.plan_id, work.iteration, ocp::to_string(s.status), s.iterations,
+                   step.seconds);
       return answer;
     }
     answer.usable = step.usable();
@@ -302,8 +322,9 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
     if (!answer.usable) answer.reason = step.failure(static_cast<int>(work.iteration));
     answer.trajectory = std::move(step.trajectory);
     answer.feedback = std::move(step.feedback);
-    spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s", work.plan_id,
-                 work.iteration, ocp::to_string(s.status), s.iterations, step.seconds);
+    spdlog::info("mato-wbd: plan {} iteration {}: {} after {} FDDP iterations, {:.2f} s",
+                 work.plan_id, work.iteration, ocp::to_string(s.status), s.iterations,
+                 step.seconds);
     if (config_.warm_start_plans > 0) {
       if (!previous_.contains(work.plan_id)) previous_order_.push_back(work.plan_id);
       previous_[work.plan_id] = {work.attempt, work.iteration, std::move(step.solution)};
@@ -317,7 +338,8 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
     answer.plan_id = work.plan_id;
     answer.iteration = work.iteration;
     answer.attempt = work.attempt;
-    answer.reason = fmt::format("iteration {}: the whole-body solve threw: {}", work.iteration, e.what());
+    answer.reason =
+        fmt::format("iteration {}: the whole-body solve threw: {}", work.iteration, e.what());
     spdlog::warn("mato-wbd: plan {}: {}", work.plan_id, answer.reason);
   }
   return answer;

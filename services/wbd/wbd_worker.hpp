@@ -55,7 +55,8 @@ class WbdWorker {
   int run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool& abandoned);
 
  private:
-  using Key = std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>;  // plan id, attempt, iteration
+  using Key =
+      std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>;  // plan id, attempt, iteration
   // A reference addressed to this worker: the work, or why it cannot be done (a bad sample).
   struct Job {
     Key key;
@@ -92,18 +93,18 @@ class WbdWorker {
   dds::Reader<mato_msg_CentroidalReference> reference_reader_;
   dds::Reader<mato_msg_PlanCancel> cancel_reader_;
   dds::Reader<mato_msg_PlannerStatus> planner_reader_;
-  planning::SenderCache senders_;                // DDS thread
-  planning::RefusalLog refusals_{"mato-wbd"};    // DDS thread
-  PlannerGate gate_;                             // DDS thread
+  planning::SenderCache senders_;                           // DDS thread
+  planning::RefusalLog refusals_{"mato-wbd"};               // DDS thread
+  PlannerGate gate_;                                        // DDS thread
   dds::Writer<mato_msg_WholeBodyReference> answer_writer_;  // both threads, under answer_mutex_
   dds::Writer<mato_msg_WorkerStatus> status_writer_;        // DDS thread
 
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Job> jobs_;
-  std::set<Key> accepted_;            // every (plan, iteration) taken, so a replay is not solved twice
-  Key current_{0, 0, 0};              // being solved ({0, 0, 0}: none)
-  std::string current_planner_;       // the planner that sent it
+  std::set<Key> accepted_;       // every (plan, iteration) taken, so a replay is not solved twice
+  Key current_{0, 0, 0};         // being solved ({0, 0, 0}: none)
+  std::string current_planner_;  // the planner that sent it
   // Set (with the reason, under mutex_) by a PlanCancel of the current plan; read by the solve
   // after every FDDP iteration, cleared when the next job starts.
   std::atomic<bool> cancel_current_{false};
@@ -115,7 +116,8 @@ class WbdWorker {
   std::map<std::uint64_t, Previous> previous_;  // solver thread: warm starts by plan
   std::deque<std::uint64_t> previous_order_;
   std::mutex answer_mutex_;
-  std::deque<std::pair<std::uint64_t, std::uint32_t>> answered_;  // answers still published (answer_mutex_)
+  std::deque<std::pair<std::uint64_t, std::uint32_t>>
+      answered_;  // answers still published (answer_mutex_)
   std::thread solver_;
 };
 

@@ -30,7 +30,8 @@ void read_solver(const YamlNode& solver, consensus::ConsensusOptions& o) {
 
 WorkerConfig load_worker_config(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path);
-  root.expect_only_keys({"robots", "worker", "heartbeat_period", "threads", "warm_start_plans", "solver", "dds"});
+  root.expect_only_keys(
+      {"robots", "worker", "heartbeat_period", "threads", "warm_start_plans", "solver", "dds"});
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   WorkerConfig c;
   if (auto robots = root.find("robots")) {
@@ -40,7 +41,8 @@ WorkerConfig load_worker_config(const std::string& path) {
   c.worker = root.get_or("worker", c.worker);
   if (auto node = root.find("heartbeat_period")) {
     c.heartbeat_period = node->as<double>();
-    if (!(c.heartbeat_period >= 0.01 && c.heartbeat_period <= 10.0)) node->fail_here("must be in [0.01, 10] s");
+    if (!(c.heartbeat_period >= 0.01 && c.heartbeat_period <= 10.0))
+      node->fail_here("must be in [0.01, 10] s");
   }
   if (auto node = root.find("threads")) {
     c.threads = node->as<int>();
@@ -56,13 +58,16 @@ WorkerConfig load_worker_config(const std::string& path) {
 }
 
 void validate(const WorkerConfig& c) {
-  ensure(!c.robots_dir.empty(), "mato-wbd: no robots directory (give --robots or `robots:` in the config)");
-  ensure(c.heartbeat_period >= 0.01 && c.heartbeat_period <= 10.0, "mato-wbd: heartbeat_period {} s is not in [0.01, 10]",
-         c.heartbeat_period);
-  ensure(c.threads >= 1 && c.threads <= kMaxThreads, "mato-wbd: threads {} must be in 1..{}", c.threads, kMaxThreads);
+  ensure(!c.robots_dir.empty(),
+         "mato-wbd: no robots directory (give --robots or `robots:` in the config)");
+  ensure(c.heartbeat_period >= 0.01 && c.heartbeat_period <= 10.0,
+         "mato-wbd: heartbeat_period {} s is not in [0.01, 10]", c.heartbeat_period);
+  ensure(c.threads >= 1 && c.threads <= kMaxThreads, "mato-wbd: threads {} must be in 1..{}",
+         c.threads, kMaxThreads);
   ensure(c.warm_start_plans >= 0, "mato-wbd: warm_start_plans must not be negative");
   ensure(c.worker.size() < 64, "mato-wbd: worker name '{}' is longer than 63 characters", c.worker);
-  ensure(c.consensus.wholebody.fddp.max_iterations >= 1, "mato-wbd: solver.fddp_iterations must be at least 1");
+  ensure(c.consensus.wholebody.fddp.max_iterations >= 1,
+         "mato-wbd: solver.fddp_iterations must be at least 1");
   consensus::wholebody_options_for(c.consensus, true);  // the intermediate budget
 }
 

@@ -26,7 +26,8 @@ constexpr int kBatch = 10;
 constexpr Nanoseconds kSecond = 1'000'000'000;
 
 motion::MotionSpec stand() {
-  const std::string path = (std::filesystem::temp_directory_path() / "bench_cen_service_stand.yaml").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "bench_cen_service_stand.yaml").string();
   std::ofstream out(path);
   out << "name: bench_stand\nrobot: mini_cheetah\nduration: 0.3\ncontacts:\n";
   for (const char* leg : {"FR", "FL", "HR", "HL"}) out << "  " << leg << ": [[0.0, 0.3]]\n";
@@ -40,15 +41,17 @@ motion::MotionSpec stand() {
 }
 
 bool terminal(mato_msg_PlanState s) {
-  return s == mato_msg_PLAN_CONVERGED || s == mato_msg_PLAN_NOT_CONVERGED || s == mato_msg_PLAN_FAILED ||
-         s == mato_msg_PLAN_CANCELLED;
+  return s == mato_msg_PLAN_CONVERGED || s == mato_msg_PLAN_NOT_CONVERGED ||
+         s == mato_msg_PLAN_FAILED || s == mato_msg_PLAN_CANCELLED;
 }
 
 // Sends plans first..first+count-1 and waits for all; the number that did not finish done.
-int plan_batch(dds::Writer<mato_msg_PlanRequest>& requests, dds::Reader<mato_msg_PlanStatus>& statuses,
-               const motion::MotionSpec& spec, std::uint64_t first, int count) {
+int plan_batch(dds::Writer<mato_msg_PlanRequest>& requests,
+               dds::Reader<mato_msg_PlanStatus>& statuses, const motion::MotionSpec& spec,
+               std::uint64_t first, int count) {
   for (int i = 0; i < count; ++i) {
-    dds::Sample<mato_msg_PlanRequest> msg = dds::to_msg(spec, first + static_cast<std::uint64_t>(i));
+    dds::Sample<mato_msg_PlanRequest> msg =
+        dds::to_msg(spec, first + static_cast<std::uint64_t>(i));
     requests.publish(msg);
   }
   std::map<std::uint64_t, mato_msg_PlanState> ended;
@@ -60,7 +63,8 @@ int plan_batch(dds::Writer<mato_msg_PlanRequest>& requests, dds::Reader<mato_msg
         ended[r.data->plan_id] = r.data->state;
   }
   int bad = count - static_cast<int>(ended.size());
-  for (const auto& [id, s] : ended) bad += s == mato_msg_PLAN_NOT_CONVERGED || s == mato_msg_PLAN_CONVERGED ? 0 : 1;
+  for (const auto& [id, s] : ended)
+    bad += s == mato_msg_PLAN_NOT_CONVERGED || s == mato_msg_PLAN_CONVERGED ? 0 : 1;
   return bad;
 }
 
@@ -72,19 +76,22 @@ void BM_FleetBatchOfTen(benchmark::State& state) {
   std::vector<std::unique_ptr<test::ChildProcess>> processes;
   for (int p = 0; p < planners; ++p)
     processes.push_back(std::make_unique<test::ChildProcess>(
-        MATO_CEN_EXECUTABLE, std::vector<std::string>{"--robots", kDeploy + "/robots", "--planner",
-                                                      "bench-cen-" + std::to_string(p), "--log-level", "warn"}));
+        MATO_CEN_EXECUTABLE,
+        std::vector<std::string>{"--robots", kDeploy + "/robots", "--planner",
+                                 "bench-cen-" + std::to_string(p), "--log-level", "warn"}));
   for (int w = 0; w < workers; ++w)
     processes.push_back(std::make_unique<test::ChildProcess>(
-        MATO_WBD_EXECUTABLE, std::vector<std::string>{"--robots", kDeploy + "/robots", "--worker",
-                                                      "bench-wbd-" + std::to_string(w), "--log-level", "warn"}));
+        MATO_WBD_EXECUTABLE,
+        std::vector<std::string>{"--robots", kDeploy + "/robots", "--worker",
+                                 "bench-wbd-" + std::to_string(w), "--log-level", "warn"}));
   dds::Participant participant(dds::DomainConfig::from_environment());
   dds::Writer<mato_msg_PlanRequest> requests(participant, dds::topics::plan_request);
   dds::Reader<mato_msg_PlanStatus> statuses(participant, dds::topics::plan_status);
   const motion::MotionSpec spec = stand();
   // Ids from the clock, so that a planner never sees one twice across repetitions.
   std::uint64_t next_id = static_cast<std::uint64_t>(wall_ns());
-  if (plan_batch(requests, statuses, spec, next_id, planners) != 0) {  // warm-up: robots loaded, peers found
+  if (plan_batch(requests, statuses, spec, next_id, planners) !=
+      0) {  // warm-up: robots loaded, peers found
     state.SkipWithError("the warm-up plans did not finish");
     return;
   }

@@ -33,8 +33,9 @@ using namespace mato::centroidal;
 
 const std::string kDeploy = MATO_DEPLOY_DIR;
 
-const std::vector<std::string> kMotions = {"twisting_jump", "canter",    "parkour",    "zero_g_reorientation",
-                                           "trot",          "canter_a1", "parkour_a1", "zero_g_reorientation_a1"};
+const std::vector<std::string> kMotions = {
+    "twisting_jump", "canter",    "parkour",    "zero_g_reorientation",
+    "trot",          "canter_a1", "parkour_a1", "zero_g_reorientation_a1"};
 
 struct Setup {
   model::Robot robot;
@@ -45,7 +46,8 @@ const Setup& setup(const std::string& motion) {
   static std::map<std::string, Setup> cache;
   auto it = cache.find(motion);
   if (it == cache.end()) {
-    const motion::MotionSpec spec = motion::load_motion_spec(kDeploy + "/motions/" + motion + ".yaml", kDeploy + "/robots");
+    const motion::MotionSpec spec =
+        motion::load_motion_spec(kDeploy + "/motions/" + motion + ".yaml", kDeploy + "/robots");
     model::Robot robot = model::load_robot(kDeploy + "/robots/" + spec.robot + ".yaml");
     CentroidalProblem problem = make_problem(spec, robot);
     it = cache.emplace(motion, Setup{std::move(robot), std::move(problem)}).first;
@@ -158,9 +160,12 @@ void ThreeIterations(benchmark::State& state, const std::string& motion, bool el
 // in main (after static initialisation: loading a spec needs the YAML loader's tables).
 void register_benchmarks() {
   using Function = void (*)(benchmark::State&, const std::string&, bool);
-  const auto add = [](const char* kind, Function function, const std::string& motion, bool ellipsoid) {
-    const std::string name = std::string(kind) + "/" + motion + (ellipsoid ? "/ellipsoid_on" : "/ellipsoid_off");
-    benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) { function(state, motion, ellipsoid); })
+  const auto add = [](const char* kind, Function function, const std::string& motion,
+                      bool ellipsoid) {
+    const std::string name =
+        std::string(kind) + "/" + motion + (ellipsoid ? "/ellipsoid_on" : "/ellipsoid_off");
+    benchmark::RegisterBenchmark(
+        name.c_str(), [=](benchmark::State& state) { function(state, motion, ellipsoid); })
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1)
         ->ComputeStatistics("p99", p99);

@@ -22,10 +22,10 @@
 #include <random>
 #include <vector>
 
+#include "contact_simulation.hpp"
 #include "mato/control/config.hpp"
 #include "mato/core/clock.hpp"
 #include "mato/model/algorithms.hpp"
-#include "contact_simulation.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -35,7 +35,8 @@ using namespace mato::control;
 
 struct Fixture {
   const model::Robot& robot = testing::mini_cheetah();
-  Plan plan = testing::make_plan(testing::standing_trajectory(robot, testing::standing_configuration(robot), 5.0, 0.01));
+  Plan plan = testing::make_plan(
+      testing::standing_trajectory(robot, testing::standing_configuration(robot), 5.0, 0.01));
   std::vector<RobotState> states;  // random pushes
   std::vector<RobotState> trace;   // closed loop, every 10 ms
   Fixture() {
@@ -43,7 +44,8 @@ struct Fixture {
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < 256; ++i) {
       RobotState s;
-      s.q = testing::standing_configuration(robot, Vec3(0.05 * u(rng), 0.05 * u(rng), 0.1 * u(rng)), 0.29 + 0.02 * u(rng));
+      s.q = testing::standing_configuration(robot, Vec3(0.05 * u(rng), 0.05 * u(rng), 0.1 * u(rng)),
+                                            0.29 + 0.02 * u(rng));
       s.q.head<2>() << 0.02 * u(rng), 0.02 * u(rng);
       for (int j = 0; j < kNumJoints; ++j) s.q[7 + j] += 0.05 * u(rng);
       for (int k = 0; k < s.v.size(); ++k) s.v[k] = 0.4 * u(rng);
@@ -57,11 +59,14 @@ struct Fixture {
     model::forward_kinematics(robot.model, data, q0);
     MatX J(3, robot.model.nv);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      model::frame_point_jacobian(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)], J);
-      v0.segment<3>(6 + 3 * leg) = J.block<3, 3>(0, 6 + 3 * leg).lu().solve(-J.leftCols<6>() * v0.head<6>());
+      model::frame_point_jacobian(robot.model, data,
+                                  robot.foot_frames[static_cast<std::size_t>(leg)], J);
+      v0.segment<3>(6 + 3 * leg) =
+          J.block<3, 3>(0, 6 + 3 * leg).lu().solve(-J.leftCols<6>() * v0.head<6>());
     }
     testing::ContactSimulation sim(robot, q0, v0, {true, true, true, true});
-    CentroidalMpcController controller(robot, CentroidalMpcControllerSettings{}, TouchdownSettings{});
+    CentroidalMpcController controller(robot, CentroidalMpcControllerSettings{},
+                                       TouchdownSettings{});
     controller.start(plan);
     ControlOutput out;
     for (int k = 0; k < 1000; ++k) {
@@ -121,7 +126,8 @@ CentroidalMpcSettings mpc_settings(int horizon) {
 
 void BM_Linearize(benchmark::State& state) {
   const Fixture& f = fixture();
-  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames, mpc_settings(static_cast<int>(state.range(0))));
+  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames,
+                    mpc_settings(static_cast<int>(state.range(0))));
   model::Data data(f.robot.model);
   std::vector<StepLinearization> lin(static_cast<std::size_t>(state.range(0)));
   ReferencePoint ref;
@@ -136,7 +142,8 @@ void BM_Linearize(benchmark::State& state) {
 
 void BM_Condense(benchmark::State& state) {
   const Fixture& f = fixture();
-  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames, mpc_settings(static_cast<int>(state.range(0))));
+  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames,
+                    mpc_settings(static_cast<int>(state.range(0))));
   timed(state, [&](std::size_t i) {
     const RobotState& s = f.states[i % f.states.size()];
     mpc.build(f.plan, ReferenceClock::uniform(0.5), s.q, s.v);
@@ -146,11 +153,13 @@ void BM_Condense(benchmark::State& state) {
 
 void BM_QpSolve(benchmark::State& state) {
   const Fixture& f = fixture();
-  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames, mpc_settings(static_cast<int>(state.range(0))));
+  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames,
+                    mpc_settings(static_cast<int>(state.range(0))));
   // The problems are built outside the timing; the solves follow each other warm-started.
   std::vector<qp::Problem> problems;
   for (std::size_t k = 0; k < f.trace.size(); ++k) {
-    mpc.build(f.plan, ReferenceClock::uniform(0.01 * static_cast<double>(k)), f.trace[k].q, f.trace[k].v);
+    mpc.build(f.plan, ReferenceClock::uniform(0.01 * static_cast<double>(k)), f.trace[k].q,
+              f.trace[k].v);
     problems.push_back(mpc.problem());
   }
   const int n = mpc.num_variables(), m = mpc.num_constraints();
@@ -159,7 +168,9 @@ void BM_QpSolve(benchmark::State& state) {
   qp::solve(problems[0], qp::Settings{}, ws, result);
   long failures = 0;
   timed(state, [&](std::size_t i) {
-    if (qp::solve(problems[i % problems.size()], qp::Settings{}, result.active, ws, result) != qp::Status::Solved) ++failures;
+    if (qp::solve(problems[i % problems.size()], qp::Settings{}, result.active, ws, result) !=
+        qp::Status::Solved)
+      ++failures;
   });
   state.counters["failures"] = static_cast<double>(failures);
   state.counters["variables"] = n;
@@ -167,7 +178,8 @@ void BM_QpSolve(benchmark::State& state) {
 
 void mpc_step(benchmark::State& state, const std::vector<RobotState>& states, bool advance_clock) {
   const Fixture& f = fixture();
-  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames, mpc_settings(static_cast<int>(state.range(0))));
+  CentroidalMpc mpc(f.robot.model, f.robot.foot_frames,
+                    mpc_settings(static_cast<int>(state.range(0))));
   InverseDynamics id(f.robot.model, f.robot.foot_frames);
   long failures = 0;
   long iterations = 0, solves = 0;
@@ -183,7 +195,8 @@ void mpc_step(benchmark::State& state, const std::vector<RobotState>& states, bo
     benchmark::DoNotOptimize(id.compute(s.q, s.v, forces, u.tail<kNumJoints>()).data());
   });
   state.counters["failures"] = static_cast<double>(failures);
-  state.counters["qp_iterations"] = solves > 0 ? static_cast<double>(iterations) / static_cast<double>(solves) : 0.0;
+  state.counters["qp_iterations"] =
+      solves > 0 ? static_cast<double>(iterations) / static_cast<double>(solves) : 0.0;
 }
 
 void BM_MpcStep(benchmark::State& state) { mpc_step(state, fixture().trace, true); }
@@ -192,7 +205,8 @@ void BM_MpcStepRandom(benchmark::State& state) { mpc_step(state, fixture().state
 void BM_InverseDynamics(benchmark::State& state) {
   const Fixture& f = fixture();
   InverseDynamics id(f.robot.model, f.robot.foot_frames);
-  const LegVectors forces = testing::balancing_forces(f.robot, f.states[0].q, {true, true, true, true});
+  const LegVectors forces =
+      testing::balancing_forces(f.robot, f.states[0].q, {true, true, true, true});
   timed(state, [&](std::size_t i) {
     const RobotState& s = f.states[i % f.states.size()];
     benchmark::DoNotOptimize(id.compute(s.q, s.v, forces, JointVector::Constant(1.0)).data());

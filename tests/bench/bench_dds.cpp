@@ -28,9 +28,11 @@ constexpr Nanoseconds kSecond = 1'000'000'000;
 
 std::filesystem::path work_dir() {
   static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("bench_dds_" + std::to_string(::getpid()));
+    const auto d =
+        std::filesystem::temp_directory_path() / ("bench_dds_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
-    const std::string init = kDeploy + "/security/init.sh " + (d / "security").string() + " --days 2 2>/dev/null";
+    const std::string init =
+        kDeploy + "/security/init.sh " + (d / "security").string() + " --days 2 2>/dev/null";
     if (std::system(init.c_str()) != 0) throw std::runtime_error("security init failed: " + init);
     std::ofstream config(d / "mato-mpc.yaml");
     config << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\n"
@@ -43,24 +45,29 @@ std::filesystem::path work_dir() {
 dds::DomainConfig domain(bool secured) {
   dds::DomainConfig config = dds::DomainConfig::from_environment();
   config.security.reset();
-  if (secured) config.security = dds::SecurityConfig::from_directory(work_dir() / "security", "mato-sim");
+  if (secured)
+    config.security = dds::SecurityConfig::from_directory(work_dir() / "security", "mato-sim");
   return config;
 }
 
 // mato-mpc and the robot's side of its two topics.
 struct Loop {
   explicit Loop(bool secured)
-      : mpc("/usr/bin/env",
-            {std::string("MATO_DDS_SECURITY=") + (secured ? (work_dir() / "security").string() : ""),
-             "MATO_DDS_IDENTITY=mato-mpc", MATO_MPC_EXECUTABLE, "--config", (work_dir() / "mato-mpc.yaml").string(),
-             "--clock", "lockstep", "--log-level", "warn"}),
+      : mpc("/usr/bin/env", {std::string("MATO_DDS_SECURITY=") +
+                                 (secured ? (work_dir() / "security").string() : ""),
+                             "MATO_DDS_IDENTITY=mato-mpc", MATO_MPC_EXECUTABLE, "--config",
+                             (work_dir() / "mato-mpc.yaml").string(), "--clock", "lockstep",
+                             "--log-level", "warn"}),
         participant(domain(secured)),
         states(participant, dds::topics::robot_state, dds::profiles::command),
         commands(participant, dds::topics::joint_command) {
-    const model::RobotConfig robot = model::load_robot_config(kDeploy + "/robots/mini_cheetah.yaml");
+    const model::RobotConfig robot =
+        model::load_robot_config(kDeploy + "/robots/mini_cheetah.yaml");
     state.q[2] = 0.29;
-    for (int j = 0; j < kNumJoints; ++j) state.q[7 + j] = robot.standing_joints[static_cast<std::size_t>(j)];
-    if (!states.wait_for_readers(1, 60 * kSecond)) throw std::runtime_error("mato-mpc never read RobotState");
+    for (int j = 0; j < kNumJoints; ++j)
+      state.q[7 + j] = robot.standing_joints[static_cast<std::size_t>(j)];
+    if (!states.wait_for_readers(1, 60 * kSecond))
+      throw std::runtime_error("mato-mpc never read RobotState");
   }
   // One state out, one command back; the latency, or -1 after 100 ms.
   Nanoseconds round_trip() {
@@ -112,7 +119,12 @@ void BM_StateCommandRoundTrip(benchmark::State& bench) {
   bench.counters["lost"] = static_cast<double>(lost);
   bench.SetLabel(secured ? "security on" : "security off");
 }
-BENCHMARK(BM_StateCommandRoundTrip)->ArgName("secured")->Arg(0)->Arg(1)->Iterations(5000)->UseManualTime()
+BENCHMARK(BM_StateCommandRoundTrip)
+    ->ArgName("secured")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(5000)
+    ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -35,7 +35,8 @@ const SpineConversion& conversion() {
 
 JointVector standing_joints() {
   JointVector q;
-  for (int j = 0; j < kNumJoints; ++j) q[j] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    q[j] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(j)];
   return q;
 }
 
@@ -54,8 +55,7 @@ JointCommand standing_command() {
 }
 
 // Runs `call` in batches of `batch` per iteration; counters: median and p99 per call (ns).
-template <typename Call>
-void per_call(benchmark::State& state, int batch, Call&& call) {
+template <typename Call> void per_call(benchmark::State& state, int batch, Call&& call) {
   using Clock = std::chrono::steady_clock;
   std::vector<double> ns;
   ns.reserve(1 << 20);
@@ -63,7 +63,8 @@ void per_call(benchmark::State& state, int batch, Call&& call) {
     const Clock::time_point t0 = Clock::now();
     for (int i = 0; i < batch; ++i) call();
     const Clock::time_point t1 = Clock::now();
-    if (ns.size() < ns.capacity()) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
+    if (ns.size() < ns.capacity())
+      ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / batch);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * batch);
   if (ns.empty()) return;
@@ -78,7 +79,8 @@ void per_call(benchmark::State& state, int batch, Call&& call) {
 
 void BM_EncodeCommandBothBoards(benchmark::State& state) {
   const JointCommand command = standing_command();
-  const BoardCommand boards[2] = {conversion().to_board(command, 0), conversion().to_board(command, 1)};
+  const BoardCommand boards[2] = {conversion().to_board(command, 0),
+                                  conversion().to_board(command, 1)};
   per_call(state, 8, [&] {
     for (const BoardCommand& b : boards) {
       SpineBuffer wire = encode_command(b);
@@ -136,17 +138,21 @@ void BM_ConvertRepliesAndTorques(benchmark::State& state) {
   const SpineBoardLimits limits = spine_board_limits(mini_cheetah().config);
   BoardReply replies[2];
   for (int board = 0; board < kSpineBoards; ++board) {
-    const BoardJointState s = conversion().to_spine_state(standing_joints(), JointVector::Zero(), board);
+    const BoardJointState s =
+        conversion().to_spine_state(standing_joints(), JointVector::Zero(), board);
     for (int kind = 0; kind < 3; ++kind)
-      for (int slot = 0; slot < kLegsPerBoard; ++slot) replies[board].q[kind][slot] = static_cast<float>(s.q[kind][slot]);
+      for (int slot = 0; slot < kLegsPerBoard; ++slot)
+        replies[board].q[kind][slot] = static_cast<float>(s.q[kind][slot]);
   }
   JointMeasurement m;
   JointVector tau;
   per_call(state, 4, [&] {
-    for (int board = 0; board < kSpineBoards; ++board) conversion().from_board(replies[board], board, m);
+    for (int board = 0; board < kSpineBoards; ++board)
+      conversion().from_board(replies[board], board, m);
     for (int board = 0; board < kSpineBoards; ++board) {
-      const BoardTorques spine = board_torques(conversion().to_board(command, board),
-                                               conversion().to_spine_state(m.q, m.qd, board), limits);
+      const BoardTorques spine =
+          board_torques(conversion().to_board(command, board),
+                        conversion().to_spine_state(m.q, m.qd, board), limits);
       conversion().torques_from_spine(spine, board, tau);
     }
     benchmark::DoNotOptimize(tau.data());
@@ -211,7 +217,8 @@ void BM_EstimatorUpdateStanding(benchmark::State& state) {
 }
 
 // Median and spread over 5 repetitions of each (the p50_ns / p99_ns counters are within one).
-#define MATO_HW_BENCH(name) BENCHMARK(name)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.2)
+#define MATO_HW_BENCH(name) \
+  BENCHMARK(name)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.2)
 MATO_HW_BENCH(BM_EncodeCommandBothBoards);
 MATO_HW_BENCH(BM_DecodeReplyBothBoards);
 MATO_HW_BENCH(BM_XorChecksumCommand);

@@ -62,30 +62,35 @@ template <typename Body> void run(benchmark::State& bench, Body body) {
   }
 }
 
-#define MATO_BENCH(name, ...)                                                              \
-  void name(benchmark::State& bench) {                                                     \
-    run(bench, [](const Model& m, Data& data, DerivativeData& deriv, const State& s,       \
-                  std::span<const FrameIndex> feet) {                                      \
-      (void)data, (void)deriv, (void)feet;                                                 \
-      __VA_ARGS__;                                                                         \
-    });                                                                                    \
-  }                                                                                        \
+#define MATO_BENCH(name, ...)                                                        \
+  void name(benchmark::State& bench) {                                               \
+    run(bench, [](const Model& m, Data& data, DerivativeData& deriv, const State& s, \
+                  std::span<const FrameIndex> feet) {                                \
+      (void)data, (void)deriv, (void)feet;                                           \
+      __VA_ARGS__;                                                                   \
+    });                                                                              \
+  }                                                                                  \
   BENCHMARK(name)
 
 MATO_BENCH(BM_ForwardKinematics, forward_kinematics(m, data, s.q, s.v, s.a));
 MATO_BENCH(BM_Rnea, benchmark::DoNotOptimize(rnea(m, data, s.q, s.v, s.a).data()));
 MATO_BENCH(BM_Crba, benchmark::DoNotOptimize(crba(m, data, s.q).data()));
-MATO_BENCH(BM_CentroidalMap, benchmark::DoNotOptimize(centroidal_momentum_matrix(m, data, s.q).data()));
+MATO_BENCH(BM_CentroidalMap,
+           benchmark::DoNotOptimize(centroidal_momentum_matrix(m, data, s.q).data()));
 // forward_dynamics is CRBA + tree-sparse LTDL (the library has no ABA).
-MATO_BENCH(BM_ForwardDynamics, benchmark::DoNotOptimize(forward_dynamics(m, data, s.q, s.v, s.tau).data()));
-MATO_BENCH(BM_ContactDynamics, benchmark::DoNotOptimize(contact_dynamics(m, data, s.q, s.v, s.tau, feet).data()));
-MATO_BENCH(BM_ImpulseDynamics, benchmark::DoNotOptimize(impulse_dynamics(m, data, s.q, s.v, feet).data()));
+MATO_BENCH(BM_ForwardDynamics,
+           benchmark::DoNotOptimize(forward_dynamics(m, data, s.q, s.v, s.tau).data()));
+MATO_BENCH(BM_ContactDynamics,
+           benchmark::DoNotOptimize(contact_dynamics(m, data, s.q, s.v, s.tau, feet).data()));
+MATO_BENCH(BM_ImpulseDynamics,
+           benchmark::DoNotOptimize(impulse_dynamics(m, data, s.q, s.v, feet).data()));
 MATO_BENCH(BM_RneaDerivatives, rnea_derivatives(m, deriv, s.q, s.v, s.a);
            benchmark::DoNotOptimize(deriv.dtau_dq.data()));
 MATO_BENCH(BM_ForwardDynamicsDerivatives, forward_dynamics_derivatives(m, deriv, s.q, s.v, s.tau);
            benchmark::DoNotOptimize(deriv.ddq_dq.data()));
 // The full set: ddq and lambda with their q, v and tau derivatives, four feet.
-MATO_BENCH(BM_ContactDynamicsDerivatives, contact_dynamics_derivatives(m, deriv, s.q, s.v, s.tau, feet);
+MATO_BENCH(BM_ContactDynamicsDerivatives,
+           contact_dynamics_derivatives(m, deriv, s.q, s.v, s.tau, feet);
            benchmark::DoNotOptimize(deriv.lambda_dq.data()));
 MATO_BENCH(BM_ImpulseDynamicsDerivatives, impulse_dynamics_derivatives(m, deriv, s.q, s.v, feet);
            benchmark::DoNotOptimize(deriv.lambda_dq.data()));

@@ -32,7 +32,8 @@ using testing::MpcScenario;
 double percentile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size() - 1)));
+  const auto index =
+      static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size() - 1)));
   return values[std::min(index, values.size() - 1)];
 }
 
@@ -45,7 +46,8 @@ const std::vector<Problem>& mpc_ticks(int horizon) {
   if (ticks.empty()) {
     const MpcScenario scenario(2024, horizon);
     ticks.resize(horizon >= 20 ? 64 : 160);
-    for (std::size_t t = 0; t < ticks.size(); ++t) scenario.problem_at(static_cast<int>(t), ticks[t]);
+    for (std::size_t t = 0; t < ticks.size(); ++t)
+      scenario.problem_at(static_cast<int>(t), ticks[t]);
   }
   return ticks;
 }
@@ -84,7 +86,8 @@ const std::vector<DensePair>& dense_problems(int horizon) {
 void shift_one_step(const ActiveSet& previous, int horizon, ActiveSet& out) {
   for (int k = 0; k < horizon; ++k) {
     const int from = std::min(k + 1, horizon - 1);
-    std::copy_n(previous.vars.begin() + from * MpcScenario::kVariablesPerStep, MpcScenario::kVariablesPerStep,
+    std::copy_n(previous.vars.begin() + from * MpcScenario::kVariablesPerStep,
+                MpcScenario::kVariablesPerStep,
                 out.vars.begin() + k * MpcScenario::kVariablesPerStep);
     std::copy_n(previous.rows.begin() + from * MpcScenario::kRowsPerStep, MpcScenario::kRowsPerStep,
                 out.rows.begin() + k * MpcScenario::kRowsPerStep);
@@ -101,8 +104,7 @@ class SolveTimer {
  public:
   explicit SolveTimer(benchmark::State& state) : state_(state) { times_.reserve(1 << 16); }
   // Thread CPU time: on a shared machine, wall-clock percentiles measure the scheduler.
-  template <typename F>
-  void time(F&& solve_once) {
+  template <typename F> void time(F&& solve_once) {
     const double start = thread_cpu_us();
     solve_once();
     times_.push_back(thread_cpu_us() - start);
@@ -110,7 +112,8 @@ class SolveTimer {
   void report(long iterations) {
     state_.counters["p50_us"] = percentile(times_, 0.5);
     state_.counters["p99_us"] = percentile(times_, 0.99);
-    state_.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(std::max<std::size_t>(1, times_.size()));
+    state_.counters["iterations"] = static_cast<double>(iterations) /
+                                    static_cast<double>(std::max<std::size_t>(1, times_.size()));
   }
 
  private:
@@ -186,8 +189,13 @@ void BM_MpcWarmSame(benchmark::State& state) { run_mpc(state, Warm::Same); }
 void BM_DenseCold(benchmark::State& state) { run_dense(state, false); }
 void BM_DenseWarm(benchmark::State& state) { run_dense(state, true); }
 
-#define MATO_QP_BENCHMARK(name) \
-  BENCHMARK(name)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMicrosecond)->ComputeStatistics("p99", p99)
+#define MATO_QP_BENCHMARK(name)       \
+  BENCHMARK(name)                     \
+      ->Arg(5)                        \
+      ->Arg(10)                       \
+      ->Arg(20)                       \
+      ->Unit(benchmark::kMicrosecond) \
+      ->ComputeStatistics("p99", p99)
 
 MATO_QP_BENCHMARK(BM_MpcCold);
 MATO_QP_BENCHMARK(BM_MpcWarm);

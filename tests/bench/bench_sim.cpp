@@ -12,8 +12,8 @@
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/sim/state_log.hpp"
 #include "mato/sim/world.hpp"
-#include "sim_lockstep_client.hpp"
 #include "sim_arming.hpp"
+#include "sim_lockstep_client.hpp"
 
 namespace {
 
@@ -30,7 +30,8 @@ VecX standing_q(double z) {
   const model::Robot& r = mini_cheetah();
   VecX q = model::neutral(r.model);
   q[2] = z;
-  for (int j = 0; j < kNumJoints; ++j) q[7 + j] = r.config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    q[7 + j] = r.config.standing_joints[static_cast<std::size_t>(j)];
   return q;
 }
 
@@ -77,7 +78,8 @@ void BM_PhysicsStepFlight(benchmark::State& state) {
 BENCHMARK(BM_PhysicsStepFlight);
 
 void BM_PhysicsStepParkourCourse(benchmark::State& state) {
-  const motion::MotionSpec spec = motion::load_motion_spec(kDeploy + "/motions/parkour.yaml", kDeploy + "/robots");
+  const motion::MotionSpec spec =
+      motion::load_motion_spec(kDeploy + "/motions/parkour.yaml", kDeploy + "/robots");
   sim::World world(mini_cheetah(), spec.terrain, sim::SimConfig{});
   const VecX q = standing_q(mini_cheetah().config.standing_base_height);
   world.set_state(q, VecX::Zero(mini_cheetah().model.nv));
@@ -105,9 +107,10 @@ void BM_LockstepClosedLoopOverDds(benchmark::State& state) {
   const int steps_per_command = static_cast<int>(state.range(0));
   setenv("CYCLONEDDS_URI", ("file://" + kDeploy + "/dds/loopback.xml").c_str(), 0);
   setenv("MATO_DOMAIN_ID", "46", 0);
-  test::ChildProcess sim(MATO_SIM_EXECUTABLE,
-                         {"--motion", kDeploy + "/motions/parkour.yaml", "--clock", "lockstep", "--steps-per-command",
-                          std::to_string(steps_per_command), "--log-level", "warn"});
+  test::ChildProcess sim(
+      MATO_SIM_EXECUTABLE,
+      {"--motion", kDeploy + "/motions/parkour.yaml", "--clock", "lockstep", "--steps-per-command",
+       std::to_string(steps_per_command), "--log-level", "warn"});
   dds::Participant participant;
   test::LockstepClient client(participant);
   if (!client.connect(20'000'000'000)) {
@@ -119,7 +122,8 @@ void BM_LockstepClosedLoopOverDds(benchmark::State& state) {
     return;
   }
   motion::JointVector joints;
-  for (int j = 0; j < kNumJoints; ++j) joints[j] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    joints[j] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(j)];
   std::optional<dds::RobotStateData> robot = client.next_state(10'000'000'000);
   double tick = 0.0;
   for (auto _ : state) {
@@ -131,10 +135,16 @@ void BM_LockstepClosedLoopOverDds(benchmark::State& state) {
     robot = client.next_state(10'000'000'000);
   }
   state.SetItemsProcessed(state.iterations() * steps_per_command);
-  state.counters["ticks/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["ticks/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   sim.send_signal(SIGINT);
   sim.wait_exit(10'000'000'000);
 }
-BENCHMARK(BM_LockstepClosedLoopOverDds)->Arg(1)->Arg(2)->Arg(10)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LockstepClosedLoopOverDds)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(10)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

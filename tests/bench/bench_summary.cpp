@@ -25,7 +25,8 @@ using nlohmann::json;
 
 double nearest_rank(std::vector<double> values, double percent) {
   std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(percent / 100.0 * static_cast<double>(values.size())));
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(percent / 100.0 * static_cast<double>(values.size())));
   return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
 }
 
@@ -38,7 +39,11 @@ double median(std::vector<double> values) {
 // "1.23 ms" from a time in the benchmark's own unit.
 std::string with_unit(double value, const std::string& unit) {
   char text[64];
-  std::snprintf(text, sizeof text, value >= 100 ? "%.0f %s" : value >= 10 ? "%.1f %s" : "%.3g %s", value, unit.c_str());
+  std::snprintf(text, sizeof text,
+                value >= 100  ? "%.0f %s"
+                : value >= 10 ? "%.1f %s"
+                              : "%.3g %s",
+                value, unit.c_str());
   return text;
 }
 
@@ -65,7 +70,8 @@ int main(int argc, char** argv) {
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  out << "# mato benchmarks\n\n" << "Written " << date << " by `deploy/mato-dev bench`.\n";
+  out << "# mato benchmarks\n\n"
+      << "Written " << date << " by `deploy/mato-dev bench`.\n";
   bool machine_written = false;
   int status = 0;
   for (int i = 2; i < argc; ++i) {
@@ -82,9 +88,11 @@ int main(int argc, char** argv) {
     }
     const json& context = document.value("context", json::object());
     if (!machine_written) {
-      out << "\nMachine: " << context.value("host_name", "?") << ", " << context.value("num_cpus", 0) << " CPUs at "
-          << context.value("mhz_per_cpu", 0) << " MHz, load average";
-      for (const auto& load : context.value("load_avg", json::array())) out << " " << load.get<double>();
+      out << "\nMachine: " << context.value("host_name", "?") << ", "
+          << context.value("num_cpus", 0) << " CPUs at " << context.value("mhz_per_cpu", 0)
+          << " MHz, load average";
+      for (const auto& load : context.value("load_avg", json::array()))
+        out << " " << load.get<double>();
       out << " (at the start of the first benchmark); library build "
           << context.value("library_build_type", "?") << ".\n";
       machine_written = true;
@@ -122,9 +130,11 @@ int main(int argc, char** argv) {
                       median(s.percentile_counters.at(p99)));
         return text;
       };
-      out << "| " << name << " | " << s.real_time.size() << " | " << with_unit(median(s.real_time), s.unit) << " | "
-          << with_unit(nearest_rank(s.real_time, 99), s.unit) << " | " << counter_pair("p50_us", "p99_us") << " | "
-          << counter_pair("cpu_p50_us", "cpu_p99_us") << " |\n";
+      out << "| " << name << " | " << s.real_time.size() << " | "
+          << with_unit(median(s.real_time), s.unit) << " | "
+          << with_unit(nearest_rank(s.real_time, 99), s.unit) << " | "
+          << counter_pair("p50_us", "p99_us") << " | " << counter_pair("cpu_p50_us", "cpu_p99_us")
+          << " |\n";
     }
   }
   out << "\nmedian and p99: of the real time per iteration across repetitions (p99 by nearest rank; with "

@@ -30,8 +30,9 @@ struct Setup {
   ocp::InitialGuess warm = warm_start(problem);
   ocp::InitialGuess standing = standing_guess(problem);
   // The converged solution: a feasible trajectory to differentiate and roll out.
-  ocp::SolveResult solution = ocp::FddpSolver(problem.problem(), WholeBodyOptions::default_fddp_options())
-                             .solve(warm.xs, warm.us);
+  ocp::SolveResult solution =
+      ocp::FddpSolver(problem.problem(), WholeBodyOptions::default_fddp_options())
+          .solve(warm.xs, warm.us);
 };
 
 const Setup& setup() {

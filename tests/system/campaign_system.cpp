@@ -65,9 +65,10 @@ double yaw(const motion::ConfigVector& q) {
 TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
   const fs::path out = fs::path(MATO_BINARY_DIR) / "campaign_system";
   fs::remove_all(out);
-  ChildProcess mato(MATO_CLI_EXECUTABLE, {"campaign", "--motion", "twisting_jump", "--trials", std::to_string(kTrials),
-                                          "--workers", "2", "--seed", std::to_string(kSeed), "--domain-base", "190",
-                                          "--out", out.string()});
+  ChildProcess mato(
+      MATO_CLI_EXECUTABLE,
+      {"campaign", "--motion", "twisting_jump", "--trials", std::to_string(kTrials), "--workers",
+       "2", "--seed", std::to_string(kSeed), "--domain-base", "190", "--out", out.string()});
   std::vector<std::string> lines;
   for (auto line = mato.read_line(170 * kSecond); line; line = mato.read_line(170 * kSecond)) {
     std::printf("%s\n", line->c_str());
@@ -79,7 +80,8 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
   ASSERT_TRUE(fs::exists(out / "plan.json"));
   ASSERT_TRUE(fs::exists(out / "campaign.md"));
 
-  const model::Robot robot = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
+  const model::Robot robot =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
   const double nominal_mass = model::total_mass(robot.model);
   const auto rows = read_csv(out / "campaign.csv");
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(kTrials));
@@ -95,7 +97,8 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
     masses.insert(row.at("total_mass_scale"));
 
     // The instance mato-sim applied was drawn from this trial's seed.
-    const fs::path dir = out / "trials" / (i < 10 ? "00" + std::to_string(i) : "0" + std::to_string(i));
+    const fs::path dir =
+        out / "trials" / (i < 10 ? "00" + std::to_string(i) : "0" + std::to_string(i));
     std::ifstream record(dir / "perturbation.json");
     const nlohmann::json p = nlohmann::json::parse(record);
     EXPECT_EQ(p["seed"].get<std::uint64_t>(), kSeed + static_cast<std::uint64_t>(i));
@@ -131,8 +134,9 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
     }
     ASSERT_GT(n, 100);
     const double carried = force / n / 9.81;
-    std::printf("trial %d: feet carry %.3f kg before the plan, drawn %.4f x %.3f = %.3f kg\n", i, carried,
-                p["total_mass_scale"].get<double>(), nominal_mass, p["total_mass_scale"].get<double>() * nominal_mass);
+    std::printf("trial %d: feet carry %.3f kg before the plan, drawn %.4f x %.3f = %.3f kg\n", i,
+                carried, p["total_mass_scale"].get<double>(), nominal_mass,
+                p["total_mass_scale"].get<double>() * nominal_mass);
     EXPECT_NEAR(carried, p["total_mass_scale"].get<double>() * nominal_mass, 0.03 * nominal_mass);
 
     // Yaw turned from the plan's start to the log's end, unwrapped sample by sample, and the
@@ -155,7 +159,8 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
       EXPECT_GE(min_up, 0.8);
     }
   }
-  EXPECT_EQ(masses.size(), static_cast<std::size_t>(kTrials)) << "three seeds, three different robots";
+  EXPECT_EQ(masses.size(), static_cast<std::size_t>(kTrials))
+      << "three seeds, three different robots";
 }
 
 }  // namespace

@@ -8,8 +8,8 @@
 
 #include <cerrno>
 #include <csignal>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -19,7 +19,8 @@ namespace mato::test {
 
 ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& args) {
   int in[2], out[2];
-  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0) fail("pipe2: {}", std::strerror(errno));
+  if (pipe2(in, O_CLOEXEC) != 0 || pipe2(out, O_CLOEXEC) != 0)
+    fail("pipe2: {}", std::strerror(errno));
   // Everything the child needs is prepared before fork: after it only async-signal-safe calls.
   std::vector<std::string> argv_strings{executable};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());

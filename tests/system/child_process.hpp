@@ -38,7 +38,8 @@ class ChildProcess {
   int stdout_fd_ = -1;
   std::string buffer_;
   std::optional<int> exit_status_;
-  std::string state_dir_;  // the child's STATE_DIRECTORY when the test set none (removed at the end)
+  std::string
+      state_dir_;  // the child's STATE_DIRECTORY when the test set none (removed at the end)
 };
 
 }  // namespace mato::test

@@ -36,8 +36,10 @@ std::string stand_motion(const std::string& robot, double x, double y, double z)
   for (const char* end : {"initial", "final"}) {
     text << end << ":\n  position: [0.0, 0.0, " << z << "]\n  rpy: [0.0, 0.0, 0.0]\n";
     if (std::string(end) == "initial")
-      text << "  feet:\n    FR: [" << x << ", " << -y << ", 0.0]\n    FL: [" << x << ", " << y << ", 0.0]\n"
-           << "    HR: [" << -x << ", " << -y << ", 0.0]\n    HL: [" << -x << ", " << y << ", 0.0]\n";
+      text << "  feet:\n    FR: [" << x << ", " << -y << ", 0.0]\n    FL: [" << x << ", " << y
+           << ", 0.0]\n"
+           << "    HR: [" << -x << ", " << -y << ", 0.0]\n    HL: [" << -x << ", " << y
+           << ", 0.0]\n";
   }
   return write_temp_file("cli_stand_" + robot, text.str(), ".yaml");
 }
@@ -45,16 +47,18 @@ std::string stand_motion(const std::string& robot, double x, double y, double z)
 // `mato plan --local` of the motion into a plan file; its path.
 std::string plan_file(const std::string& motion) {
   const std::string out = write_temp_file("cli_execute_plan", "", ".json");
-  const CliResult r = run_mato("plan --motion " + motion + " --robots " + kRobots + " --local --hierarchical --quiet --out " + out);
+  const CliResult r = run_mato("plan --motion " + motion + " --robots " + kRobots +
+                               " --local --hierarchical --quiet --out " + out);
   EXPECT_EQ(r.status, 0) << r.err;
   return out;
 }
 
 std::string mpc_config() {
   const std::string path = std::string(MATO_BINARY_DIR) + "/cli_system_execute.yaml";
-  std::ofstream(path) << "robot: " << kRobots << "/mini_cheetah.yaml\n"
-                      << "loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}\n"
-                      << "start_checks: {health: sim}\n";
+  std::ofstream(path)
+      << "robot: " << kRobots << "/mini_cheetah.yaml\n"
+      << "loop: {rate_hz: 500, clock: lockstep, fifo_priority: 0, lock_memory: false}\n"
+      << "start_checks: {health: sim}\n";
   return path;
 }
 
@@ -69,7 +73,10 @@ TEST(CliSystemExecute, ArgumentsAndAFailingPlanAreRefusedBeforeAnythingFlies) {
   const std::string spec = " --motion " + motion + " --robots " + kRobots;
   CliResult r = run_mato("execute --plan " + bad + spec + " --timeout 2");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("fails 3 check(s): dynamics_joints, joint_effort, torque_speed; not flown (--force"));
+  EXPECT_THAT(
+      r.err,
+      HasSubstr(
+          "fails 3 check(s): dynamics_joints, joint_effort, torque_speed; not flown (--force"));
   EXPECT_THAT(r.err, Not(HasSubstr("published")));
   r = run_mato("execute");
   EXPECT_EQ(r.status, 2);
@@ -89,8 +96,9 @@ TEST(CliSystemExecute, APlanFileFliesToItsEndAndIsRecorded) {
   const fs::path record = store / "flights" / "stand";
   fs::remove_all(store);
   fs::create_directories(record);
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", motion, "--robots-dir", kRobots, "--clock", "lockstep", "--spawn",
-                                         "standing", "--log", (record / "sim.csv").string(), "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", motion, "--robots-dir", kRobots, "--clock", "lockstep", "--spawn",
+                    "standing", "--log", (record / "sim.csv").string(), "--log-level", "warn"});
   // mato-sim starts disarmed: the operator arms it (lock-step: nothing steps before mato-mpc).
   const CliResult armed = run_mato("arm --timeout 30");
   ASSERT_EQ(armed.status, 0) << armed.out << armed.err;
@@ -104,8 +112,9 @@ TEST(CliSystemExecute, APlanFileFliesToItsEndAndIsRecorded) {
   // the first and the last tracking command; it takes both topics in batches, so either may be a
   // few 1 ms sim steps off the plan's 0.6 s (0.598 s seen in CI).
   std::smatch tracked;
-  ASSERT_TRUE(std::regex_search(r.out, tracked,
-                                std::regex("plan [0-9]+: started at sim time [0-9.]+ s, tracked for ([0-9.]+) s")))
+  ASSERT_TRUE(std::regex_search(
+      r.out, tracked,
+      std::regex("plan [0-9]+: started at sim time [0-9.]+ s, tracked for ([0-9.]+) s")))
       << r.out;
   EXPECT_NEAR(std::stod(tracked[1].str()), 0.6, 0.01) << r.out;
   const nlohmann::json flight = nlohmann::json::parse(std::ifstream(record / "flight.json"));
@@ -116,7 +125,8 @@ TEST(CliSystemExecute, APlanFileFliesToItsEndAndIsRecorded) {
 
   // mato-mpc drives a Mini Cheetah: an A1 plan passes its checks and is rejected at once.
   const Nanoseconds before = monotonic_ns();
-  r = run_mato("execute --plan " + a1 + " --motion " + a1_motion + " --robots " + kRobots + " --timeout 30");
+  r = run_mato("execute --plan " + a1 + " --motion " + a1_motion + " --robots " + kRobots +
+               " --timeout 30");
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.err, HasSubstr("mato-mpc rejected plan"));
   EXPECT_THAT(r.err, HasSubstr("was made for robot 'a1', this controller drives 'mini_cheetah'"));

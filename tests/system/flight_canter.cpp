@@ -29,8 +29,8 @@ TEST(FlightCanter, CantersTwoStridesStopsAndStands) {
   const Tracking t = track(run, plan->trajectory);
   write_tracking_csv(output_path("canter_stop_centroidal_mpc.csv"), t);
   ASSERT_FALSE(t.samples.empty());
-  std::printf("canter_stop: %s; plan started at %.3f s; %s\n", verdict_line(t.metrics).c_str(), run.plan_start,
-              run.sim_summary.c_str());
+  std::printf("canter_stop: %s; plan started at %.3f s; %s\n", verdict_line(t.metrics).c_str(),
+              run.plan_start, run.sim_summary.c_str());
   EXPECT_TRUE(t.metrics.verdict) << verdict_line(t.metrics);
   // The flying start: the plan's time 0 is the first command, not after a settle.
   EXPECT_LT(run.plan_start, 0.05);

@@ -60,11 +60,13 @@ TEST(FlightFault, KilledControllerMeansDampingAndARestartStandsTheRobotAgain) {
   dds::Participant participant;
   dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state);
   dds::Reader<mato_msg_ControllerStatus> status_reader(participant, dds::topics::controller_status);
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "realtime",
-                                         "--spawn", "standing", "--command-timeout", "0.1", "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "realtime",
+                    "--spawn", "standing", "--command-timeout", "0.1", "--log-level", "warn"});
   ASSERT_EQ(arm_sim(participant), "") << "mato-sim not armed";
   const std::string config = write_config();
-  auto mpc = std::make_unique<ChildProcess>(MATO_MPC_EXECUTABLE, std::vector<std::string>{"--config", config, "--log-level", "warn"});
+  auto mpc = std::make_unique<ChildProcess>(
+      MATO_MPC_EXECUTABLE, std::vector<std::string>{"--config", config, "--log-level", "warn"});
 
   Observed last;
   mato_msg_ControllerStatus status{};
@@ -84,21 +86,24 @@ TEST(FlightFault, KilledControllerMeansDampingAndARestartStandsTheRobotAgain) {
     return false;
   };
   const auto standing = [&] {
-    return status.mode == mato_msg_CONTROLLER_STANDING && !last.damping && last.height > 0.23 && last.up > 0.98;
+    return status.mode == mato_msg_CONTROLLER_STANDING && !last.damping && last.height > 0.23 &&
+           last.up > 0.98;
   };
 
   // 1. The controller stands the robot (its ramp takes 1 s).
   pump(3.0, {});
-  ASSERT_TRUE(standing()) << "mode " << status.mode << ", height " << last.height << ", damping " << last.damping
-                          << ": " << dds::text_of(status.message);
+  ASSERT_TRUE(standing()) << "mode " << status.mode << ", height " << last.height << ", damping "
+                          << last.damping << ": " << dds::text_of(status.message);
 
   // 2. It dies without a word (no last damping command): the simulator damps on its own.
   mpc->send_signal(SIGKILL);
   const Nanoseconds killed = monotonic_ns();
   ASSERT_TRUE(pump(2.0, [&] { return last.damping; })) << "the simulator never went to damping";
   const double latency = to_seconds(monotonic_ns() - killed);
-  std::printf("mato-mpc killed: the simulator applies damping after %.0f ms (command timeout 100 ms)\n", 1e3 * latency);
-  EXPECT_LT(latency, 0.4);  // 0.1 s of sim time; the rest is this loaded machine's scheduling
+  std::printf(
+      "mato-mpc killed: the simulator applies damping after %.0f ms (command timeout 100 ms)\n",
+      1e3 * latency);
+  EXPECT_LT(latency, 0.4);   // 0.1 s of sim time; the rest is this loaded machine's scheduling
   EXPECT_GT(latency, 0.05);  // and not before the timeout
   pump(1.0, {});
   EXPECT_TRUE(last.damping);
@@ -107,12 +112,15 @@ TEST(FlightFault, KilledControllerMeansDampingAndARestartStandsTheRobotAgain) {
 
   // 3. A new controller: it starts from the sunk joints and stands the robot up again.
   status = {};
-  mpc = std::make_unique<ChildProcess>(MATO_MPC_EXECUTABLE, std::vector<std::string>{"--config", config, "--log-level", "warn"});
+  mpc = std::make_unique<ChildProcess>(
+      MATO_MPC_EXECUTABLE, std::vector<std::string>{"--config", config, "--log-level", "warn"});
   const Nanoseconds restarted = monotonic_ns();
   const bool stood = pump(10.0, [&] { return standing(); });
-  std::printf("after 1 s of damping the base was at %.3f m; the restarted mato-mpc stood it up to %.3f m in %.1f s\n",
-              sunk_to, last.height, to_seconds(monotonic_ns() - restarted));
-  ASSERT_TRUE(stood) << "mode " << status.mode << ", height " << last.height << ": " << dds::text_of(status.message);
+  std::printf(
+      "after 1 s of damping the base was at %.3f m; the restarted mato-mpc stood it up to %.3f m in %.1f s\n",
+      sunk_to, last.height, to_seconds(monotonic_ns() - restarted));
+  ASSERT_TRUE(stood) << "mode " << status.mode << ", height " << last.height << ": "
+                     << dds::text_of(status.message);
   pump(1.0, {});
   EXPECT_TRUE(standing()) << dds::text_of(status.message);
 

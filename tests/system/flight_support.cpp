@@ -21,8 +21,8 @@
 #include "mato/core/error.hpp"
 #include "mato/dds/dds.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
-#include "mato/report/flight_metrics.hpp"
 #include "mato/ocp/executor.hpp"
+#include "mato/report/flight_metrics.hpp"
 #include "sim_arming.hpp"
 
 namespace mato::test::flight {
@@ -41,11 +41,13 @@ std::string mpc_config(const FlightOptions& o) {
       // Touchdowns from the knee-impact detector alone, as on the Mini Cheetah (no foot sensors):
       // never the simulator's contact flags.
       << "contact_sensing: none\n";
-  if (o.gravity) out << "gravity: [" << o.gravity->x() << ", " << o.gravity->y() << ", " << o.gravity->z() << "]\n";
+  if (o.gravity)
+    out << "gravity: [" << o.gravity->x() << ", " << o.gravity->y() << ", " << o.gravity->z()
+        << "]\n";
   out << "control:\n"
       << "  controller: " << o.controller << "\n"
-      << "  supervisor: {ramp_time: 0.5, settle_time: 0.3" << (o.flying_start ? ", flying_start: true" : "")
-      << "}\n"  // after the plan: the MPC's stand
+      << "  supervisor: {ramp_time: 0.5, settle_time: 0.3"
+      << (o.flying_start ? ", flying_start: true" : "") << "}\n"  // after the plan: the MPC's stand
       << o.extra_control_yaml;
   return path;
 }
@@ -67,7 +69,9 @@ std::string output_path(const std::string& name) {
   return (dir / name).string();
 }
 
-const OfflinePlan* offline_plan(const std::string& motion) { return offline_plan(motion, motion_spec(motion)); }
+const OfflinePlan* offline_plan(const std::string& motion) {
+  return offline_plan(motion, motion_spec(motion));
+}
 
 const OfflinePlan* offline_plan(const std::string& motion, const motion::MotionSpec& spec) {
   static std::mutex mutex;
@@ -77,13 +81,14 @@ const OfflinePlan* offline_plan(const std::string& motion, const motion::MotionS
   consensus::ConsensusOptions options;
   options.policy = consensus::ConsensusPolicy::from_spec(spec);
   ocp::ThreadPool pool(2);
-  const consensus::PlanResult result = consensus::plan(mini_cheetah(), spec, options, {}, nullptr, &pool);
+  const consensus::PlanResult result =
+      consensus::plan(mini_cheetah(), spec, options, {}, nullptr, &pool);
   const motion::ConsensusResiduals res = result.final_residuals();
   std::ostringstream summary;
-  summary << motion << ": planner " << consensus::to_string(result.status) << " after " << result.iterations.size()
-          << " iterations, CEN " << result.cen_seconds() << " s, WBD " << result.wbd_seconds()
-          << " s, residuals CoM " << res.com << " m, EE " << res.ee << " m, AM " << res.am
-          << (result.reason.empty() ? "" : "; ") << result.reason;
+  summary << motion << ": planner " << consensus::to_string(result.status) << " after "
+          << result.iterations.size() << " iterations, CEN " << result.cen_seconds() << " s, WBD "
+          << result.wbd_seconds() << " s, residuals CoM " << res.com << " m, EE " << res.ee
+          << " m, AM " << res.am << (result.reason.empty() ? "" : "; ") << result.reason;
   std::printf("%s\n", summary.str().c_str());
   if (!result.done()) {
     ADD_FAILURE() << summary.str();
@@ -106,7 +111,8 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
   // answers the state at sim time (s - 1) x period.
   dds::Reader<mato_msg_JointCommand> commands(participant, dds::topics::joint_command,
                                               dds::profiles::command.with_history_depth(0));
-  dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(plan, o.plan_id, mini_cheetah().config.joint_order());
+  dds::Sample<mato_msg_Trajectory> msg =
+      dds::to_msg(plan, o.plan_id, mini_cheetah().config.joint_order());
   plan_writer.publish(msg);  // latched: mato-mpc gets it when it discovers us
 
   // A flying start must find the robot in the plan's first state: mato-mpc gets the plan before
@@ -114,24 +120,30 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
   // reaches it late finds the robot already 5 cm on and is refused.
   std::optional<ChildProcess> mpc;
   const auto start_mpc = [&] {
-    mpc.emplace(MATO_MPC_EXECUTABLE, std::vector<std::string>{"--config", mpc_config(o), "--log-level", "warn"});
+    mpc.emplace(MATO_MPC_EXECUTABLE,
+                std::vector<std::string>{"--config", mpc_config(o), "--log-level", "warn"});
   };
   if (o.flying_start) {
     start_mpc();
-    if (!plan_writer.wait_for_readers(1, 30 * kSecond) || !plan_writer.wait_for_acks(10 * kSecond)) {
+    if (!plan_writer.wait_for_readers(1, 30 * kSecond) ||
+        !plan_writer.wait_for_acks(10 * kSecond)) {
       run.problem = "mato-mpc did not take the plan within 40 s";
     }
   }
-  std::vector<std::string> sim_args{"--motion", kDeploy + "/motions/" + o.motion + ".yaml", "--clock", "lockstep",
-                                    "--spawn", "standing", "--log", log_path, "--log-level", "warn"};
+  std::vector<std::string> sim_args{"--motion",    kDeploy + "/motions/" + o.motion + ".yaml",
+                                    "--clock",     "lockstep",
+                                    "--spawn",     "standing",
+                                    "--log",       log_path,
+                                    "--log-level", "warn"};
   if (o.sim_time_step) {
     // The MPC commands every 2 ms: a step that does not divide it would change the command rate.
     const double step = *o.sim_time_step;
     const long steps_per_command = std::lround(2e-3 / step);
     ensure(steps_per_command >= 1 && std::abs(steps_per_command * step - 2e-3) < 1e-12,
            "FlightOptions::sim_time_step {} s does not divide the 2 ms command period", step);
-    for (const std::string& a : {std::string("--time-step"), fmt::format("{}", step), std::string("--steps-per-command"),
-                                 std::to_string(steps_per_command)})
+    for (const std::string& a :
+         {std::string("--time-step"), fmt::format("{}", step), std::string("--steps-per-command"),
+          std::to_string(steps_per_command)})
       sim_args.push_back(a);
   }
   ChildProcess sim(MATO_SIM_EXECUTABLE, sim_args);
@@ -146,7 +158,8 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
     for (auto& s : commands.take(512)) {
       const std::uint64_t seq = s.data->header.seq;
       last_seq = std::max(last_seq, seq);
-      if (run.plan_start < 0 && s.data->plan_id == o.plan_id) run.plan_start = static_cast<double>(seq - 1) * kControlPeriod;
+      if (run.plan_start < 0 && s.data->plan_id == o.plan_id)
+        run.plan_start = static_cast<double>(seq - 1) * kControlPeriod;
     }
     const double sim_time = static_cast<double>(last_seq) * kControlPeriod;
     if (run.plan_start >= 0 && sim_time >= run.plan_start + plan.duration() + tail) finished = true;
@@ -182,10 +195,12 @@ Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
   out.metrics.failure = "nothing flown";
   const std::vector<report::FlightSample>& log = run.log.samples;
   if (run.plan_start < 0 || log.empty() || log.back().time < run.plan_start) return out;
-  const report::TrackingSeries series = report::tracking_series(run.log, plan, mini_cheetah().model, run.plan_start);
+  const report::TrackingSeries series =
+      report::tracking_series(run.log, plan, mini_cheetah().model, run.plan_start);
   // The series covers the log from its first sample at or after the plan's start on.
   const std::size_t first = log.size() - series.plan_time.size();
-  // Both yaws counted from the start: the robot's from where it stood, the plan's from its first knot.
+  // Both yaws counted from the start: the robot's from where it stood, the plan's from its first
+  // knot.
   const double yaw0 = series.yaw.front();
   const double yaw_ref0 = report::yaw_of(plan.knots.front().orientation());
   double sq_yaw = 0.0, sq_lz = 0.0;
@@ -244,13 +259,14 @@ Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
 
 std::string verdict_line(const report::FlightMetrics& m) {
   char line[512];
-  std::snprintf(line, sizeof line,
-                "verdict %s: yaw %.1f deg (plan %.1f, final error %.1f, worst after the end %.1f), xy error %.3f m, "
-                "min up %.2f (plan time %.2f s), base >= %.3f m after the end, end |v| %.3f m/s |omega| %.3f rad/s, "
-                "%.2f s flown after the end%s",
-                m.verdict ? "pass" : "FAIL", m.yaw_change_deg, m.planned_yaw_change_deg, m.yaw_error_deg,
-                m.max_yaw_error_after_end_deg, m.xy_error, m.min_up, m.min_up_time, m.min_height_after_end, m.end_speed,
-                m.end_omega, m.time_after_end, m.zero_gravity ? " (zero gravity)" : "");
+  std::snprintf(
+      line, sizeof line,
+      "verdict %s: yaw %.1f deg (plan %.1f, final error %.1f, worst after the end %.1f), xy error %.3f m, "
+      "min up %.2f (plan time %.2f s), base >= %.3f m after the end, end |v| %.3f m/s |omega| %.3f rad/s, "
+      "%.2f s flown after the end%s",
+      m.verdict ? "pass" : "FAIL", m.yaw_change_deg, m.planned_yaw_change_deg, m.yaw_error_deg,
+      m.max_yaw_error_after_end_deg, m.xy_error, m.min_up, m.min_up_time, m.min_height_after_end,
+      m.end_speed, m.end_omega, m.time_after_end, m.zero_gravity ? " (zero gravity)" : "");
   return std::string(line) + (m.failure.empty() ? "" : " [" + m.failure + "]");
 }
 
@@ -260,8 +276,8 @@ void write_tracking_csv(const std::string& path, const Tracking& tracking) {
   out << "time,yaw,yaw_ref,L_z,L_z_ref,up,height\n";
   out.precision(9);
   for (const TrackingSample& s : tracking.samples) {
-    out << s.time << ',' << s.yaw << ',' << s.yaw_ref << ',' << s.lz << ',' << s.lz_ref << ',' << s.up << ','
-        << s.height << '\n';
+    out << s.time << ',' << s.yaw << ',' << s.yaw_ref << ',' << s.lz << ',' << s.lz_ref << ','
+        << s.up << ',' << s.height << '\n';
   }
 }
 

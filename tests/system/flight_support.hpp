@@ -35,13 +35,13 @@ const OfflinePlan* offline_plan(const std::string& motion);
 const OfflinePlan* offline_plan(const std::string& key, const motion::MotionSpec& spec);
 
 struct FlightOptions {
-  std::string motion;                 // deploy/motions/<motion>.yaml: the sim's world, gravity, spawn
+  std::string motion;  // deploy/motions/<motion>.yaml: the sim's world, gravity, spawn
   std::string controller = "centroidal_mpc";  // centroidal_mpc | convex_mpc | joint_pd
-  std::string extra_control_yaml;     // more keys under `control:` (indented by 2), e.g. weights
-  std::optional<Vec3> gravity;        // mato-mpc's gravity override (zero-g)
-  double tail = 2.5;                  // s simulated after the plan's end (the verdict needs >= 2)
+  std::string extra_control_yaml;  // more keys under `control:` (indented by 2), e.g. weights
+  std::optional<Vec3> gravity;     // mato-mpc's gravity override (zero-g)
+  double tail = 2.5;               // s simulated after the plan's end (the verdict needs >= 2)
   std::uint64_t plan_id = 1;
-  std::string tag;                    // names the files in the build folder
+  std::string tag;  // names the files in the build folder
   // The supervisor starts a plan whose first knot moves (the canter at 1 m/s) at once, the sim
   // having spawned the robot in that state (mato-mpc's supervisor.flying_start, sim only).
   bool flying_start = false;
@@ -69,26 +69,26 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& options);
 // half the plan's final height after the plan, at rest at the end, final yaw and xy against
 // the plan's (zero gravity: the plan's own final yaw within 5 deg after its end).
 struct TrackingSample {
-  double time = 0.0;       // s of plan time (may be negative before the start, beyond its end)
+  double time = 0.0;  // s of plan time (may be negative before the start, beyond its end)
   double yaw = 0.0, yaw_ref = 0.0;  // rad, unwrapped, relative to the yaw at the plan's start
   double lz = 0.0, lz_ref = 0.0;    // kg m^2/s, centroidal angular momentum about z
-  double up = 1.0;                  // z of the base's up axis in the world (1 upright, 0 on its side)
-  double height = 0.0;              // base height, m
+  double up = 1.0;      // z of the base's up axis in the world (1 upright, 0 on its side)
+  double height = 0.0;  // base height, m
 };
 struct Tracking {
   std::vector<TrackingSample> samples;  // every control period from the plan's start
-  double final_yaw = 0.0;          // rad, mean over the last 0.1 s
-  double yaw_at_plan_end = 0.0;    // rad, at the plan's last knot (a jump: 0.3 s after touchdown)
+  double final_yaw = 0.0;               // rad, mean over the last 0.1 s
+  double yaw_at_plan_end = 0.0;  // rad, at the plan's last knot (a jump: 0.3 s after touchdown)
   double up_at_plan_end = 1.0;
-  double min_up = 1.0;             // worst uprightness from the plan's start on
-  double final_height = 0.0;       // m, at the end
-  bool body_contact = false;       // anything but a foot touched the ground after the start
-  double max_yaw_error = 0.0;      // rad, over the plan
+  double min_up = 1.0;         // worst uprightness from the plan's start on
+  double final_height = 0.0;   // m, at the end
+  bool body_contact = false;   // anything but a foot touched the ground after the start
+  double max_yaw_error = 0.0;  // rad, over the plan
   double rms_yaw_error = 0.0;
-  double max_lz_error = 0.0;       // kg m^2/s, over the plan
+  double max_lz_error = 0.0;  // kg m^2/s, over the plan
   double rms_lz_error = 0.0;
   double peak_lz = 0.0, peak_lz_ref = 0.0;  // largest |L_z| reached / planned
-  report::FlightMetrics metrics;   // the whole-log verdict (metrics.verdict, metrics.failure)
+  report::FlightMetrics metrics;  // the whole-log verdict (metrics.verdict, metrics.failure)
 };
 Tracking track(const FlightRun& run, const motion::Trajectory& plan);
 

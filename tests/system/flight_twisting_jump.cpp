@@ -24,7 +24,8 @@ struct Flown {
 };
 
 // Each controller flies the plan once per binary; the CSV is written as it lands.
-const Flown& flown(const std::string& controller, const std::string& extra = "", const std::string& tag = "") {
+const Flown& flown(const std::string& controller, const std::string& extra = "",
+                   const std::string& tag = "") {
   static std::map<std::string, Flown> cache;
   const std::string name = tag.empty() ? controller : tag;
   if (auto it = cache.find(name); it != cache.end()) return it->second;
@@ -41,13 +42,15 @@ const Flown& flown(const std::string& controller, const std::string& extra = "",
   f.tracking = track(f.run, plan->trajectory);
   write_tracking_csv(output_path("fig8_" + name + ".csv"), f.tracking);
   const Tracking& t = f.tracking;
-  std::printf("twisting jump, %s: yaw %.1f deg at the plan's end (up %.2f), %.1f deg at the end (plan %.1f), %s; "
-              "yaw error max %.1f rms %.1f deg; L_z peak %.2f (plan %.2f), error max %.2f rms %.2f kg m^2/s; "
-              "plan started at %.3f s; %s%s\n",
-              name.c_str(), t.yaw_at_plan_end * kDeg, t.up_at_plan_end, t.final_yaw * kDeg, t.samples.empty() ? 0.0 : t.samples.back().yaw_ref * kDeg,
-              verdict_line(t.metrics).c_str(),
-              t.max_yaw_error * kDeg, t.rms_yaw_error * kDeg, t.peak_lz, t.peak_lz_ref, t.max_lz_error, t.rms_lz_error,
-              f.run.plan_start, f.run.sim_summary.c_str(), f.run.problem.empty() ? "" : (" PROBLEM: " + f.run.problem).c_str());
+  std::printf(
+      "twisting jump, %s: yaw %.1f deg at the plan's end (up %.2f), %.1f deg at the end (plan %.1f), %s; "
+      "yaw error max %.1f rms %.1f deg; L_z peak %.2f (plan %.2f), error max %.2f rms %.2f kg m^2/s; "
+      "plan started at %.3f s; %s%s\n",
+      name.c_str(), t.yaw_at_plan_end * kDeg, t.up_at_plan_end, t.final_yaw * kDeg,
+      t.samples.empty() ? 0.0 : t.samples.back().yaw_ref * kDeg, verdict_line(t.metrics).c_str(),
+      t.max_yaw_error * kDeg, t.rms_yaw_error * kDeg, t.peak_lz, t.peak_lz_ref, t.max_lz_error,
+      t.rms_lz_error, f.run.plan_start, f.run.sim_summary.c_str(),
+      f.run.problem.empty() ? "" : (" PROBLEM: " + f.run.problem).c_str());
   return cache[name] = std::move(f);
 }
 
@@ -76,7 +79,8 @@ TEST(FlightTwistingJump, BaselinesFlyTheSamePlan) {
 TEST(FlightTwistingJump, JointTargetsFromThePlanOrFromThePrediction) {
   const Flown& plan = flown("centroidal_mpc");
   const Flown& prediction =
-      flown("centroidal_mpc", "  centroidal_mpc: {joint_targets: prediction}\n", "centroidal_mpc_prediction");
+      flown("centroidal_mpc", "  centroidal_mpc: {joint_targets: prediction}\n",
+            "centroidal_mpc_prediction");
   ASSERT_TRUE(prediction.run.ok) << prediction.run.problem;
   // Both are recorded (fig8_centroidal_mpc_prediction.csv); the default must be the better one.
   EXPECT_LE(plan.tracking.rms_yaw_error, prediction.tracking.rms_yaw_error + 0.5 / kDeg);

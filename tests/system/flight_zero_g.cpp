@@ -36,18 +36,21 @@ TEST(FlightZeroGravity, FullCentroidalMpcTurnsTheTrunkNinetyDegrees) {
   const Tracking t = track(run, plan->trajectory);
   write_tracking_csv(output_path("zero_g_centroidal_mpc.csv"), t);
   ASSERT_FALSE(t.samples.empty());
-  std::printf("zero-g reorientation: yaw %.1f deg (plan %.1f), at the plan's end %.1f deg; yaw error max %.1f rms %.1f "
-              "deg; L_z error max %.3f kg m^2/s; plan started at %.3f s; %s; %s\n",
-              t.final_yaw * kDeg, t.samples.back().yaw_ref * kDeg, t.yaw_at_plan_end * kDeg, t.max_yaw_error * kDeg,
-              t.rms_yaw_error * kDeg, t.max_lz_error, run.plan_start, verdict_line(t.metrics).c_str(),
-              run.sim_summary.c_str());
+  std::printf(
+      "zero-g reorientation: yaw %.1f deg (plan %.1f), at the plan's end %.1f deg; yaw error max %.1f rms %.1f "
+      "deg; L_z error max %.3f kg m^2/s; plan started at %.3f s; %s; %s\n",
+      t.final_yaw * kDeg, t.samples.back().yaw_ref * kDeg, t.yaw_at_plan_end * kDeg,
+      t.max_yaw_error * kDeg, t.rms_yaw_error * kDeg, t.max_lz_error, run.plan_start,
+      verdict_line(t.metrics).c_str(), run.sim_summary.c_str());
   // Nothing to push on: the simulated robot's momentum stays zero whatever the legs do, so a
   // plan can only be flown if its own momentum is zero too (it turns by limb motion alone).
   double plan_momentum = 0.0, robot_momentum = 0.0;
-  for (const motion::TrajectoryKnot& k : plan->trajectory.knots) plan_momentum = std::max(plan_momentum, k.h.norm());
-  for (const TrackingSample& s : t.samples) robot_momentum = std::max(robot_momentum, std::abs(s.lz));
-  std::printf("zero-g: largest |h| of the plan %.3f, largest |L_z| of the simulated robot %.4f\n", plan_momentum,
-              robot_momentum);
+  for (const motion::TrajectoryKnot& k : plan->trajectory.knots)
+    plan_momentum = std::max(plan_momentum, k.h.norm());
+  for (const TrackingSample& s : t.samples)
+    robot_momentum = std::max(robot_momentum, std::abs(s.lz));
+  std::printf("zero-g: largest |h| of the plan %.3f, largest |L_z| of the simulated robot %.4f\n",
+              plan_momentum, robot_momentum);
   // The plan is physical (mato::wholebody's momentum-conserving flight step): h = 0 throughout.
   EXPECT_LT(plan_momentum, 0.02);
   // The simulator should conserve it too (a check of the setup). It does to first order in its

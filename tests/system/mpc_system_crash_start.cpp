@@ -46,13 +46,14 @@ TEST(MpcSystemCrashStart, AKillAtTheFirstTrackingCommandLeavesThePlanRecorded) {
   dds::Reader<mato_msg_JointCommand> command_reader(participant, dds::topics::joint_command,
                                                     dds::profiles::command.with_history_depth(0));
   dds::Reader<mato_msg_ControllerStatus> status_reader(participant, dds::topics::controller_status);
-  const motion::Trajectory plan =
-      control::testing::standing_trajectory(robot, control::testing::standing_configuration(robot), 20.0, 0.05);
+  const motion::Trajectory plan = control::testing::standing_trajectory(
+      robot, control::testing::standing_configuration(robot), 20.0, 0.05);
   dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(plan, kPlan, robot.config.joint_order());
   plans.publish(msg);  // latched: the restarted mato-mpc gets it again
 
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "lockstep",
-                                         "--spawn", "standing", "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "lockstep",
+                    "--spawn", "standing", "--log-level", "warn"});
   ASSERT_EQ(arm_sim(participant), "") << "mato-sim not armed";
 
   mato_msg_ControllerStatus status{};
@@ -91,7 +92,8 @@ TEST(MpcSystemCrashStart, AKillAtTheFirstTrackingCommandLeavesThePlanRecorded) {
   }
   EXPECT_EQ(on_disk_at_first_command, std::vector<std::string>{std::to_string(kPlan)})
       << "the plan id was not in " << record << " when its first command arrived";
-  EXPECT_FALSE(std::filesystem::exists(record.string() + ".tmp")) << "the record was not renamed into place";
+  EXPECT_FALSE(std::filesystem::exists(record.string() + ".tmp"))
+      << "the record was not renamed into place";
 
   // The restart after the crash: the latched plan arrives again, its start is refused.
   tracked = 0;
@@ -103,7 +105,8 @@ TEST(MpcSystemCrashStart, AKillAtTheFirstTrackingCommandLeavesThePlanRecorded) {
     EXPECT_EQ(status.plan_id, kPlan) << "the latched plan did not reach the restarted controller";
     start();
     pump(2.0);
-    EXPECT_EQ(tracked, 0u) << "the restarted controller flew plan " << kPlan << " again after the crash";
+    EXPECT_EQ(tracked, 0u) << "the restarted controller flew plan " << kPlan
+                           << " again after the crash";
     const std::string refusal(dds::text_of(status.start_refusal));
     EXPECT_NE(refusal.find("plan 4242 was already executed"), std::string::npos) << refusal;
     std::cout << "after the crash: " << refusal << "\n";

@@ -15,12 +15,12 @@
 #include <thread>
 
 #include "child_process.hpp"
-#include "mpc_execution_support.hpp"
 #include "mato/dds/convert_execution.hpp"
 #include "mato/dds/dds.hpp"
+#include "mpc_execution_support.hpp"
+#include "sim_arming.hpp"
 #include "system_test_env.hpp"
 #include "test_support.hpp"
-#include "sim_arming.hpp"
 
 namespace mato::test {
 namespace {
@@ -33,9 +33,9 @@ std::string write_config(const std::string& health = "sim") {
 }
 
 struct Commands {
-  std::uint64_t count = 0;          // commands seen
-  std::uint64_t last_plan_id = 0;   // of the newest
-  std::uint64_t tracking = 0;       // commands that tracked kPlan
+  std::uint64_t count = 0;         // commands seen
+  std::uint64_t last_plan_id = 0;  // of the newest
+  std::uint64_t tracking = 0;      // commands that tracked kPlan
 };
 
 TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
@@ -46,14 +46,16 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
   dds::Reader<mato_msg_JointCommand> command_reader(participant, dds::topics::joint_command,
                                                     dds::profiles::command.with_history_depth(0));
   dds::Reader<mato_msg_ControllerStatus> status_reader(participant, dds::topics::controller_status);
-  // A 40 s standing plan (knots every 50 ms) at the robot's stand: long enough that only an abort ends it here.
-  const motion::Trajectory plan =
-      control::testing::standing_trajectory(robot, control::testing::standing_configuration(robot), 40.0, 0.05);
+  // A 40 s standing plan (knots every 50 ms) at the robot's stand: long enough that only an abort
+  // ends it here.
+  const motion::Trajectory plan = control::testing::standing_trajectory(
+      robot, control::testing::standing_configuration(robot), 40.0, 0.05);
   dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(plan, kPlan, robot.config.joint_order());
   plans.publish(msg);
 
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "lockstep",
-                                         "--spawn", "standing", "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "lockstep",
+                    "--spawn", "standing", "--log-level", "warn"});
   ASSERT_EQ(arm_sim(participant), "") << "mato-sim not armed";
   ChildProcess mpc(MATO_MPC_EXECUTABLE, {"--config", write_config(), "--log-level", "warn"});
   Commands c;
@@ -71,12 +73,14 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
     }
   };
   const auto request = [&](dds::ExecutionCommand command, std::uint64_t id) {
-    mato_msg_ExecutionRequest r = dds::to_msg(dds::ExecutionRequestData{command, id, "mpc_system_execution"});
+    mato_msg_ExecutionRequest r =
+        dds::to_msg(dds::ExecutionRequestData{command, id, "mpc_system_execution"});
     requests.publish(r);
   };
   ASSERT_TRUE(requests.wait_for_readers(1, 10 * kSecond));
 
-  // Received, settled at its first pose (ramp 0.5 s + settle 0.2 s of controller time), not started.
+  // Received, settled at its first pose (ramp 0.5 s + settle 0.2 s of controller time), not
+  // started.
   pump(3.0);
   ASSERT_GT(c.count, 500u) << "the closed loop did not run";
   EXPECT_EQ(c.tracking, 0u);
@@ -109,7 +113,8 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
   EXPECT_EQ(mpc.wait_exit(10 * kSecond), 0);
   sim.send_signal(SIGINT);
   const auto summary = sim.read_line(10 * kSecond);
-  EXPECT_TRUE(summary && summary->find("rejected=0") != std::string::npos) << (summary ? *summary : "no summary");
+  EXPECT_TRUE(summary && summary->find("rejected=0") != std::string::npos)
+      << (summary ? *summary : "no summary");
   EXPECT_EQ(sim.wait_exit(10 * kSecond), 0);
 }
 
@@ -118,7 +123,8 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
 // executed plan ids); a controller that needs a gateway refuses while there is none. Each
 // refusal is named in ControllerStatus.start_refusal.
 TEST(MpcSystemExecution, ARestartedControllerNeverFliesAPlanAgain) {
-  const SharedStateDirectory state("mato_mpc_execution_state");  // every child of this test shares it
+  const SharedStateDirectory state(
+      "mato_mpc_execution_state");  // every child of this test shares it
 
   const model::Robot& robot = control::testing::mini_cheetah();
   constexpr std::uint64_t kFlown = 9, kOther = 10;
@@ -129,15 +135,16 @@ TEST(MpcSystemExecution, ARestartedControllerNeverFliesAPlanAgain) {
                                                     dds::profiles::command.with_history_depth(0));
   dds::Reader<mato_msg_ControllerStatus> status_reader(participant, dds::topics::controller_status);
   const auto publish_plan = [&](std::uint64_t id, double duration) {
-    const motion::Trajectory plan =
-        control::testing::standing_trajectory(robot, control::testing::standing_configuration(robot), duration, 0.05);
+    const motion::Trajectory plan = control::testing::standing_trajectory(
+        robot, control::testing::standing_configuration(robot), duration, 0.05);
     dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(plan, id, robot.config.joint_order());
     plans.publish(msg);
   };
   publish_plan(kFlown, 0.5);
 
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "lockstep",
-                                         "--spawn", "standing", "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "lockstep",
+                    "--spawn", "standing", "--log-level", "warn"});
   ASSERT_EQ(arm_sim(participant), "") << "mato-sim not armed";
   std::uint64_t tracked = 0;
   mato_msg_ControllerStatus status{};
@@ -158,7 +165,8 @@ TEST(MpcSystemExecution, ARestartedControllerNeverFliesAPlanAgain) {
     ASSERT_EQ(status.mode, mato_msg_CONTROLLER_STANDING) << dds::text_of(status.message);
     start(kFlown);
     pump(2.5, kFlown);
-    ASSERT_GT(tracked, 100u) << "the first controller did not fly the plan: " << dds::text_of(status.message);
+    ASSERT_GT(tracked, 100u) << "the first controller did not fly the plan: "
+                             << dds::text_of(status.message);
     EXPECT_EQ(std::string(dds::text_of(status.start_refusal)), "");
     first.send_signal(SIGTERM);
     ASSERT_EQ(first.wait_exit(10 * kSecond), 0);
@@ -187,7 +195,8 @@ TEST(MpcSystemExecution, ARestartedControllerNeverFliesAPlanAgain) {
   tracked = 0;
   status = {};
   {
-    ChildProcess robot_role(MATO_MPC_EXECUTABLE, {"--config", write_config("gateway"), "--log-level", "warn"});
+    ChildProcess robot_role(MATO_MPC_EXECUTABLE,
+                            {"--config", write_config("gateway"), "--log-level", "warn"});
     ASSERT_TRUE(requests.wait_for_readers(1, 10 * kSecond));
     pump(3.0, kOther);
     start(0);  // whichever plan waits (both are latched): the health check comes first

@@ -34,8 +34,8 @@ std::string write_config() {
 
 class StatusTap {
  public:
-  std::optional<mato_msg_ControllerStatus> wait(const std::function<bool(const mato_msg_ControllerStatus&)>& pred,
-                                                Nanoseconds timeout) {
+  std::optional<mato_msg_ControllerStatus> wait(
+      const std::function<bool(const mato_msg_ControllerStatus&)>& pred, Nanoseconds timeout) {
     const Nanoseconds deadline = monotonic_ns() + timeout;
     while (monotonic_ns() < deadline) {
       reader_.wait_for_data(20'000'000);
@@ -79,28 +79,34 @@ TEST(MpcIntruders, AStrangerAskingForAStartIsNamedTheCliIsNot) {
     EXPECT_EQ(std::string(text_of(request->source)), "mato execute");
     ASSERT_TRUE(cli.wait_exit(10 * kSecond));
   }
-  const auto quiet = status.wait([](const mato_msg_ControllerStatus&) { return true; }, 2 * kSecond);
+  const auto quiet =
+      status.wait([](const mato_msg_ControllerStatus&) { return true; }, 2 * kSecond);
   ASSERT_TRUE(quiet);
-  EXPECT_EQ(quiet->intruders, 0u) << "the mato CLI was taken for an intruder: " << text_of(quiet->intruder);
+  EXPECT_EQ(quiet->intruders, 0u) << "the mato CLI was taken for an intruder: "
+                                  << text_of(quiet->intruder);
 
   // A stranger's ExecutionRequest writer, asking for an abort.
   Participant stranger(DomainConfig::from_environment());
   Writer<mato_msg_ExecutionRequest> requests(stranger, topics::execution_request);
   const Nanoseconds written = monotonic_ns();
-  mato_msg_ExecutionRequest abort = to_msg(ExecutionRequestData{ExecutionCommand::abort, 0, "stranger"});
+  mato_msg_ExecutionRequest abort =
+      to_msg(ExecutionRequestData{ExecutionCommand::abort, 0, "stranger"});
   requests.publish(abort);
   ASSERT_TRUE(status.wait_request(5 * kSecond)) << "the stranger's request was not written";
-  const auto named = status.wait([](const mato_msg_ControllerStatus& s) { return s.intruders >= 1; }, 5 * kSecond);
+  const auto named =
+      status.wait([](const mato_msg_ControllerStatus& s) { return s.intruders >= 1; }, 5 * kSecond);
   ASSERT_TRUE(named) << "the stranger's ExecutionRequest writer was never counted";
   const double after = to_seconds(monotonic_ns() - written);
   const std::string words(text_of(named->intruder));
   std::printf("named %.2f s after its writer appeared: %s\n", after, words.c_str());
   EXPECT_LT(after, 1.0);
   EXPECT_EQ(named->intruders, 1u);
-  EXPECT_NE(words.find("mato/execution_request is written by participant"), std::string::npos) << words;
+  EXPECT_NE(words.find("mato/execution_request is written by participant"), std::string::npos)
+      << words;
   EXPECT_NE(words.find("ProcessName=mpc_system_intruders"), std::string::npos) << words;
   EXPECT_NE(words.find("not by mato"), std::string::npos) << words;
-  EXPECT_NE(std::string(text_of(named->message)).find("intruders=1"), std::string::npos) << text_of(named->message);
+  EXPECT_NE(std::string(text_of(named->message)).find("intruders=1"), std::string::npos)
+      << text_of(named->message);
 }
 
 }  // namespace

@@ -122,19 +122,22 @@ TEST(MpcSystemService, StandsTracksRejectsAndRecovers) {
   ASSERT_TRUE(robot.command_reader.wait_for_writers(1, 20 * kSecond));
 
   // No plan: a stand at the control rate.
-  ASSERT_TRUE(robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_STANDING; }, 10))
+  ASSERT_TRUE(
+      robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_STANDING; }, 10))
       << robot.message();
   robot.pump(1.0);
-  const double rate = static_cast<double>(robot.last_seq - robot.first_seq) / to_seconds(robot.last_time - robot.first_time);
-  std::printf("JointCommand rate %.1f Hz (sequence numbers), %ld received\n", rate, robot.commands.load());
+  const double rate = static_cast<double>(robot.last_seq - robot.first_seq) /
+                      to_seconds(robot.last_time - robot.first_time);
+  std::printf("JointCommand rate %.1f Hz (sequence numbers), %ld received\n", rate,
+              robot.commands.load());
   EXPECT_GT(rate, 450.0);
   EXPECT_LT(rate, 550.0);
   EXPECT_GT(robot.last_command.kp.minCoeff(), 0.0);  // standing PD
 
   // A plan for another robot is refused, and says so.
   const model::Robot& mc = control::testing::mini_cheetah();
-  motion::Trajectory stand =
-      control::testing::standing_trajectory(mc, control::testing::standing_configuration(mc), 1.0, 0.01);
+  motion::Trajectory stand = control::testing::standing_trajectory(
+      mc, control::testing::standing_configuration(mc), 1.0, 0.01);
   motion::Trajectory other = stand;
   other.robot = "a1";
   robot.publish_plan(other, 6);
@@ -153,25 +156,29 @@ TEST(MpcSystemService, StandsTracksRejectsAndRecovers) {
 
   // NaN in the state: a fault naming the field, then damping; then a stand again.
   robot.nan = true;
-  ASSERT_TRUE(robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_DAMPING; }, 5))
+  ASSERT_TRUE(
+      robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_DAMPING; }, 5))
       << robot.message();
   EXPECT_NE(robot.message().find("NaN"), std::string::npos) << robot.message();
   EXPECT_EQ(robot.last_command.kp.maxCoeff(), 0.0);
   robot.nan = false;
-  ASSERT_TRUE(robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_STANDING; }, 5))
+  ASSERT_TRUE(
+      robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_STANDING; }, 5))
       << robot.message();
   EXPECT_NE(robot.message().find("plan aborted"), std::string::npos) << robot.message();
 
   // A stale stream: damping, saying so; good states again: standing.
   robot.streaming = false;
-  ASSERT_TRUE(robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_DAMPING; }, 5))
+  ASSERT_TRUE(
+      robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_DAMPING; }, 5))
       << robot.message();
   EXPECT_NE(robot.message().find("stale"), std::string::npos) << robot.message();
   const long before = robot.commands;
   robot.pump(0.2);
   EXPECT_GT(robot.commands - before, 40) << "commands stop while the state is stale";
   robot.streaming = true;
-  ASSERT_TRUE(robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_STANDING; }, 5))
+  ASSERT_TRUE(
+      robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_STANDING; }, 5))
       << robot.message();
 
   EXPECT_EQ(robot.non_finite, 0);
@@ -182,17 +189,20 @@ TEST(MpcSystemService, StandsTracksRejectsAndRecovers) {
 
 TEST(MpcSystemService, BadConfigIsExitTwo) {
   const std::string path = std::string(MATO_BINARY_DIR) + "/mpc_system_bad.yaml";
-  std::ofstream(path) << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\ncontrol:\n  controller: wbc\n";
+  std::ofstream(path) << "robot: " << kDeploy
+                      << "/robots/mini_cheetah.yaml\ncontrol:\n  controller: wbc\n";
   ChildProcess mpc(MATO_MPC_EXECUTABLE, {"--config", path});
   EXPECT_EQ(mpc.wait_exit(20 * kSecond), 2);
 }
 
 TEST(MpcSystemService, UnknownLoopClockIsExitTwo) {
   const std::string path = std::string(MATO_BINARY_DIR) + "/mpc_system_bad_clock.yaml";
-  std::ofstream(path) << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\nloop: {clock: sometimes}\n";
+  std::ofstream(path) << "robot: " << kDeploy
+                      << "/robots/mini_cheetah.yaml\nloop: {clock: sometimes}\n";
   ChildProcess from_file(MATO_MPC_EXECUTABLE, {"--config", path});
   EXPECT_EQ(from_file.wait_exit(20 * kSecond), 2);
-  ChildProcess from_flag(MATO_MPC_EXECUTABLE, {"--robot", kDeploy + "/robots/mini_cheetah.yaml", "--clock", "sometimes"});
+  ChildProcess from_flag(MATO_MPC_EXECUTABLE, {"--robot", kDeploy + "/robots/mini_cheetah.yaml",
+                                               "--clock", "sometimes"});
   EXPECT_EQ(from_flag.wait_exit(20 * kSecond), 2);
 }
 

@@ -13,9 +13,9 @@
 #include <thread>
 
 #include "mato/dds/dds.hpp"
+#include "sim_arming.hpp"
 #include "system_test_env.hpp"
 #include "test_support.hpp"
-#include "sim_arming.hpp"
 
 namespace mato::test {
 namespace {
@@ -43,7 +43,9 @@ JointVector joints_at(double height) {
 motion::Trajectory squat(double duration, double depth) {
   const model::Robot& robot = control::testing::mini_cheetah();
   const double h0 = robot.config.standing_base_height;
-  const auto height = [&](double t) { return h0 - depth * 0.5 * (1 - std::cos(2 * std::numbers::pi * t / duration)); };
+  const auto height = [&](double t) {
+    return h0 - depth * 0.5 * (1 - std::cos(2 * std::numbers::pi * t / duration));
+  };
   motion::Trajectory traj;
   traj.robot = robot.config.robot;
   traj.motion = "squat";
@@ -56,20 +58,23 @@ motion::Trajectory squat(double duration, double depth) {
     VelocityVector v = VelocityVector::Zero();
     v[2] = (height(t + eps) - height(t - eps)) / (2 * eps);
     v.tail<kNumJoints>() = (joints_at(height(t + eps)) - joints_at(height(t - eps))) / (2 * eps);
-    traj.knots.push_back(control::testing::make_knot(robot, t, q, v, control::testing::balancing_forces(robot, q, all), all));
+    traj.knots.push_back(control::testing::make_knot(
+        robot, t, q, v, control::testing::balancing_forces(robot, q, all), all));
   }
   return traj;
 }
 
 std::string write_config(const std::string& controller) {
-  const std::string path = std::string(MATO_BINARY_DIR) + "/mpc_system_sim_loop_" + controller + ".yaml";
+  const std::string path =
+      std::string(MATO_BINARY_DIR) + "/mpc_system_sim_loop_" + controller + ".yaml";
   std::ofstream out(path);
   out << "robot: " << kDeploy << "/robots/mini_cheetah.yaml\n"
       << "loop: {rate_hz: 500, fifo_priority: 0}\n"
       << "start_checks: {health: sim}\n"
       << "status_rate_hz: 50\n"
       << "control:\n"
-      << "  controller: " << controller << "\n"
+      << "  controller: " << controller
+      << "\n"
       // The loaded test machine delays the sim's stream by more than the default 20 ms now
       // and then: that is mpc_system_service's subject, not this test's.
       << "  supervisor: {ramp_time: 0.5, settle_time: 0.3, hold_after_end: 0.3, state_timeout: 0.2}\n";
@@ -78,7 +83,7 @@ std::string write_config(const std::string& controller) {
 
 struct Result {
   double max_com_error = 0, max_orientation_error = 0;  // after the first 0.3 s of the plan
-  double initial_com_error = 0;                          // when tracking starts (the stand's sag)
+  double initial_com_error = 0;                         // when tracking starts (the stand's sag)
   long tracking_samples = 0, fault_samples = 0;
   std::string last_message, fault_message;
 };
@@ -87,10 +92,12 @@ Result run(const std::string& controller, std::uint64_t plan_id) {
   dds::Participant participant;
   dds::Writer<mato_msg_Trajectory> plan_writer(participant, dds::topics::trajectory);
   dds::Reader<mato_msg_ControllerStatus> status_reader(participant, dds::topics::controller_status);
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "realtime",
-                                         "--spawn", "standing", "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kDeploy + "/motions/twisting_jump.yaml", "--clock", "realtime",
+                    "--spawn", "standing", "--log-level", "warn"});
   EXPECT_EQ(arm_sim(participant), "") << "mato-sim not armed";
-  ChildProcess mpc(MATO_MPC_EXECUTABLE, {"--config", write_config(controller), "--log-level", "warn"});
+  ChildProcess mpc(MATO_MPC_EXECUTABLE,
+                   {"--config", write_config(controller), "--log-level", "warn"});
   Result r;
   mato_msg_ControllerStatus status{};
   const auto pump = [&](double seconds, bool record) {
@@ -107,7 +114,8 @@ Result run(const std::string& controller, std::uint64_t plan_id) {
             r.max_orientation_error = std::max(r.max_orientation_error, status.orientation_error);
           }
         }
-        if (status.mode == mato_msg_CONTROLLER_FAULT || status.mode == mato_msg_CONTROLLER_DAMPING) {
+        if (status.mode == mato_msg_CONTROLLER_FAULT ||
+            status.mode == mato_msg_CONTROLLER_DAMPING) {
           ++r.fault_samples;
           r.fault_message = r.last_message;
         }
@@ -118,7 +126,8 @@ Result run(const std::string& controller, std::uint64_t plan_id) {
   // Stand up, then the plan (transient-local: published once), then wait for it to run out.
   pump(2.0, false);
   EXPECT_EQ(status.mode, mato_msg_CONTROLLER_STANDING) << controller << ": " << r.last_message;
-  dds::Sample<mato_msg_Trajectory> msg = dds::to_msg(squat(2.0, 0.04), plan_id, control::testing::mini_cheetah().config.joint_order());
+  dds::Sample<mato_msg_Trajectory> msg =
+      dds::to_msg(squat(2.0, 0.04), plan_id, control::testing::mini_cheetah().config.joint_order());
   plan_writer.publish(msg);
   pump(1.8 + 2.0 + 0.3, true);
   pump(0.5, false);
@@ -127,13 +136,15 @@ Result run(const std::string& controller, std::uint64_t plan_id) {
   EXPECT_EQ(mpc.wait_exit(10 * kSecond), 0);
   sim.send_signal(SIGINT);
   const auto summary = sim.read_line(10 * kSecond);
-  EXPECT_TRUE(summary && summary->find("rejected=0") != std::string::npos) << (summary ? *summary : "no summary");
+  EXPECT_TRUE(summary && summary->find("rejected=0") != std::string::npos)
+      << (summary ? *summary : "no summary");
   EXPECT_EQ(sim.wait_exit(10 * kSecond), 0);
-  std::printf("%s: squat tracked with CoM error <= %.1f mm (%.1f mm at the start), orientation error <= %.4f rad"
-              " (%ld status samples); %s%s%s\n",
-              controller.c_str(), 1e3 * r.max_com_error, 1e3 * r.initial_com_error, r.max_orientation_error,
-              r.tracking_samples, r.last_message.c_str(), r.fault_message.empty() ? "" : "; fault: ",
-              r.fault_message.c_str());
+  std::printf(
+      "%s: squat tracked with CoM error <= %.1f mm (%.1f mm at the start), orientation error <= %.4f rad"
+      " (%ld status samples); %s%s%s\n",
+      controller.c_str(), 1e3 * r.max_com_error, 1e3 * r.initial_com_error, r.max_orientation_error,
+      r.tracking_samples, r.last_message.c_str(),
+      r.fault_message.empty() ? "" : "; fault: ", r.fault_message.c_str());
   return r;
 }
 

@@ -42,8 +42,9 @@ struct Robot {
   dds::Participant participant;
   dds::Writer<mato_msg_RobotState> good_writer{participant, dds::topics::robot_state};
   dds::Writer<mato_msg_RobotState> bad_writer{participant, dds::topics::robot_state};
-  dds::Reader<mato_msg_ControllerStatus> status_reader{participant, dds::topics::controller_status,
-                                                       dds::topics::controller_status.qos.with_history_depth(64)};
+  dds::Reader<mato_msg_ControllerStatus> status_reader{
+      participant, dds::topics::controller_status,
+      dds::topics::controller_status.qos.with_history_depth(64)};
   std::atomic<bool> good_on{true};
   std::atomic<Bad> bad{Bad::None};
   std::atomic<bool> stop{false};
@@ -63,7 +64,9 @@ struct Robot {
         switch (bad.load()) {
           case Bad::None: continue;
           case Bad::Nan: msg.joints.position[7] = std::nan(""); break;
-          case Bad::KneeOutOfRange: msg.joints.position[8] = -4.0; break;  // the knee: limits [-0.2, 2.7]
+          case Bad::KneeOutOfRange:
+            msg.joints.position[8] = -4.0;
+            break;  // the knee: limits [-0.2, 2.7]
         }
         bad_writer.publish(msg);
       }
@@ -78,7 +81,8 @@ struct Robot {
     while (monotonic_ns() < end) {
       for (auto& s : status_reader.take_valid(64)) {
         last = s.data.get();
-        if (last.mode == mato_msg_CONTROLLER_FAULT || last.mode == mato_msg_CONTROLLER_DAMPING) ++faulted;
+        if (last.mode == mato_msg_CONTROLLER_FAULT || last.mode == mato_msg_CONTROLLER_DAMPING)
+          ++faulted;
       }
       status_reader.wait_for_data(10'000'000);
     }
@@ -112,8 +116,9 @@ TEST(MpcSystemStateCheck, BadSamplesBesideGoodOnesAreRejectedNamedAndNeverFault)
     robot.pump(2.0);
     robot.bad = Bad::None;
     robot.pump(0.2);
-    EXPECT_EQ(robot.faulted, 0) << "a bad stream beside a good one made the controller leave its stand: "
-                                << robot.message();
+    EXPECT_EQ(robot.faulted, 0)
+        << "a bad stream beside a good one made the controller leave its stand: "
+        << robot.message();
     EXPECT_TRUE(standing(robot.last)) << robot.message();
     EXPECT_GT(robot.last.states_rejected - before, 500u) << "about 1000 bad samples in 2 s";
     const std::string named = bad == Bad::Nan
@@ -131,7 +136,8 @@ TEST(MpcSystemStateCheck, ABadStreamAloneIsAFaultNamingTheFieldAfterTheStateTime
   ASSERT_TRUE(robot.wait_status(standing, 30)) << robot.message();
   robot.good_on = false;
   robot.bad = Bad::KneeOutOfRange;
-  ASSERT_TRUE(robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_DAMPING; }, 5))
+  ASSERT_TRUE(
+      robot.wait_status([](const auto& s) { return s.mode == mato_msg_CONTROLLER_DAMPING; }, 5))
       << robot.message();
   EXPECT_NE(robot.message().find("RobotState.joints.position[8]"), std::string::npos)
       << "the fault names the field: " << robot.message();

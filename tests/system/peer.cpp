@@ -7,14 +7,14 @@
 //   stream-state --count N --rate-hz R          after "go" on stdin, publish N RobotStates
 //   receive-state --count N                     print "ready" once matched, check every sample
 //   discover --index I --expect N               find N participants and N announcements
+#include <poll.h>
+#include <time.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <set>
 #include <string>
-#include <poll.h>
-#include <time.h>
-#include <unistd.h>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -71,8 +71,8 @@ int receive_trajectory(std::uint64_t plan_id, std::uint32_t knots, Nanoseconds t
       auto expected = mato::test::make_trajectory(plan_id, knots);
       expected->header = received.data->header;  // stamped by the sender
       const bool same = mato::dds::test::same_content(received.data.get(), expected.get());
-      say(fmt::format("received knots {} match {} after_ms {:.1f}", received.data->knots._length, same ? 1 : 0,
-                      static_cast<double>(monotonic_ns() - start) / 1e6));
+      say(fmt::format("received knots {} match {} after_ms {:.1f}", received.data->knots._length,
+                      same ? 1 : 0, static_cast<double>(monotonic_ns() - start) / 1e6));
       return same ? 0 : 2;
     }
   }
@@ -106,7 +106,8 @@ int stream_state(std::uint64_t count, double rate_hz, Nanoseconds timeout) {
     }
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
-    if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) ++late;
+    if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec))
+      ++late;
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
   say(fmt::format("sent count {} late {}", count, late));
@@ -145,12 +146,14 @@ int receive_state(std::uint64_t count, Nanoseconds timeout) {
     if (waitset.dispatch(2 * kSecond) == 0 && received > 0) break;
   std::sort(latency_us.begin(), latency_us.end());
   const auto percentile = [&](double p) {
-    return latency_us.empty() ? 0.0 : latency_us[static_cast<std::size_t>(p * (latency_us.size() - 1))];
+    return latency_us.empty() ? 0.0
+                              : latency_us[static_cast<std::size_t>(p * (latency_us.size() - 1))];
   };
-  say(fmt::format("received count {} mismatches {} out_of_order {} rejected {} last_seq {} p50_us {:.1f} p99_us {:.1f} "
-                  "max_us {:.1f}",
-                  received, mismatches, out_of_order, reader.rejected_count(), last_seq, percentile(0.5),
-                  percentile(0.99), latency_us.empty() ? 0.0 : latency_us.back()));
+  say(fmt::format(
+      "received count {} mismatches {} out_of_order {} rejected {} last_seq {} p50_us {:.1f} p99_us {:.1f} "
+      "max_us {:.1f}",
+      received, mismatches, out_of_order, reader.rejected_count(), last_seq, percentile(0.5),
+      percentile(0.99), latency_us.empty() ? 0.0 : latency_us.back()));
   return mismatches == 0 && out_of_order == 0 && reader.rejected_count() == 0 ? 0 : 2;
 }
 
@@ -171,8 +174,8 @@ int discover(int index, std::size_t expect, Nanoseconds timeout, Nanoseconds lif
     for (const auto& r : reader.take_valid()) sources.emplace(text_of(r.data->source));
     participants = participant.discovered_participants();
     if (sources.size() >= expect && participants >= expect) {
-      say(fmt::format("discovered participants {} sources {} after_ms {:.1f}", participants, sources.size(),
-                      static_cast<double>(monotonic_ns() - start) / 1e6));
+      say(fmt::format("discovered participants {} sources {} after_ms {:.1f}", participants,
+                      sources.size(), static_cast<double>(monotonic_ns() - start) / 1e6));
       return wait_for_stop(participant, stop, lifetime);
     }
   }

@@ -29,7 +29,8 @@ class PlannerCancel : public ::testing::Test {
     const std::string config = std::string(MATO_BINARY_DIR) + "/planner_cancel_wbd.yaml";
     std::ofstream(config) << "solver:\n  intermediate_fddp_iterations: 0\n";
     wbd_ = std::make_unique<ChildProcess>(
-        MATO_WBD_EXECUTABLE, std::vector<std::string>{"--config", config, "--robots", kRobots, "--worker", kWorker});
+        MATO_WBD_EXECUTABLE,
+        std::vector<std::string>{"--config", config, "--robots", kRobots, "--worker", kWorker});
   }
   static void TearDownTestSuite() {
     wbd_.reset();
@@ -48,7 +49,8 @@ class Answers {
     const Nanoseconds end = monotonic_ns() + to_nanoseconds(timeout_s);
     for (;;) {
       for (auto& r : reader_.take_valid(16)) {
-        if (!r.meta.instance_alive || r.data->plan_id != id_ || r.data->iteration != iteration) continue;
+        if (!r.meta.instance_alive || r.data->plan_id != id_ || r.data->iteration != iteration)
+          continue;
         return dds::from_msg(r.data.get());
       }
       if (monotonic_ns() >= end) return std::nullopt;
@@ -67,14 +69,19 @@ TEST_F(PlannerCancel, CancelDuringTheWholeBodySolveEndsItWithinHalfASecond) {
   Observer observer;
   Answers answers(kId);
   observer.request(load(kDeploy + "/motions/parkour.yaml"), kId);
-  const auto wholebody = observer.wait(kId, [](const mato_msg_PlanStatus& s) {
-    return s.state == mato_msg_PLAN_RUNNING && s.phase == mato_msg_PLAN_PHASE_WHOLEBODY &&
-           std::string(dds::text_of(s.worker)) == kWorker;
-  }, 180);
-  ASSERT_TRUE(wholebody && wholebody->phase == mato_msg_PLAN_PHASE_WHOLEBODY) << "the WBD solve never started";
+  const auto wholebody = observer.wait(
+      kId,
+      [](const mato_msg_PlanStatus& s) {
+        return s.state == mato_msg_PLAN_RUNNING && s.phase == mato_msg_PLAN_PHASE_WHOLEBODY &&
+               std::string(dds::text_of(s.worker)) == kWorker;
+      },
+      180);
+  ASSERT_TRUE(wholebody && wholebody->phase == mato_msg_PLAN_PHASE_WHOLEBODY)
+      << "the WBD solve never started";
   // Past the warm start (a Ceres fit of about 2 s here, not interruptible) into the FDDP
   // iterations (tens of ms each): the cancel arrives mid-solve.
-  ASSERT_FALSE(answers.wait(1, 4.0)) << "iteration 1's WBD solve ended before the cancel; it is too short to test";
+  ASSERT_FALSE(answers.wait(1, 4.0))
+      << "iteration 1's WBD solve ended before the cancel; it is too short to test";
 
   const Nanoseconds cancelled_at = monotonic_ns();
   observer.cancel(kId, "test: cancelled mid-WBD");
@@ -95,8 +102,9 @@ TEST_F(PlannerCancel, CancelDuringTheWholeBodySolveEndsItWithinHalfASecond) {
   EXPECT_THAT(answer->reason, HasSubstr("test: cancelled mid-WBD"));
   EXPECT_THAT(answer->stats.message, HasSubstr("cancelled after"));
   EXPECT_GT(answer->stats.solver_iterations, 0);
-  std::printf("cancel -> CANCELLED status %.3f s, -> cancelled WBD answer %.3f s (%d FDDP iterations, '%s')\n",
-              status_s, answer_s, answer->stats.solver_iterations, answer->stats.message.c_str());
+  std::printf(
+      "cancel -> CANCELLED status %.3f s, -> cancelled WBD answer %.3f s (%d FDDP iterations, '%s')\n",
+      status_s, answer_s, answer->stats.solver_iterations, answer->stats.message.c_str());
   EXPECT_LT(status_s, 0.5);
   EXPECT_LT(answer_s, 0.5);
 

@@ -69,7 +69,8 @@ class AnswerCounter {
     return q;
   }
   dds::Participant participant_{dds::DomainConfig::from_environment()};
-  dds::Reader<mato_msg_WholeBodyReference> reader_{participant_, dds::topics::wholebody_reference, deep()};
+  dds::Reader<mato_msg_WholeBodyReference> reader_{participant_, dds::topics::wholebody_reference,
+                                                   deep()};
   std::map<std::tuple<std::uint64_t, std::uint32_t, std::uint32_t>, int> answers_;
   std::map<std::uint64_t, int> declined_;
   std::map<std::uint64_t, std::set<std::string>> workers_;
@@ -102,20 +103,25 @@ TEST(PlannerFleet, TenRequestsArePlannedOnceEachAndBothPlannersTakeAShare) {
   }
   const double wall_s = to_seconds(monotonic_ns() - start);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // late duplicates would show now
-  observer.wait(101, [](const mato_msg_PlanStatus&) { return false; }, 0.1);  // pump
+  observer.wait(
+      101, [](const mato_msg_PlanStatus&) { return false; }, 0.1);  // pump
   answers.pump();
 
   for (int i = 1; i <= kPlans; ++i) {
     const std::uint64_t id = 100 + i;
-    EXPECT_EQ(observer.writers(id).size(), 1u) << "plan " << id << " has PlanStatus from more than one writer";
+    EXPECT_EQ(observer.writers(id).size(), 1u)
+        << "plan " << id << " has PlanStatus from more than one writer";
     EXPECT_EQ(observer.planners(id).size(), 1u) << "plan " << id << " names more than one planner";
-    EXPECT_EQ(answers.answers(id, 0, 1), 1) << "plan " << id << ": iteration 1 answered other than once";
+    EXPECT_EQ(answers.answers(id, 0, 1), 1)
+        << "plan " << id << ": iteration 1 answered other than once";
   }
   EXPECT_EQ(answers.total_answers(), kPlans);
   EXPECT_EQ(share.size(), 2u) << "one planner took every plan";
-  for (const auto& [planner, n] : share) EXPECT_TRUE(planner == "cen-a" || planner == "cen-b") << planner;
-  std::printf("%d plans in %.1f s wall (plans' own times sum to %.1f s); cen-a %d, cen-b %d; %d declines\n", kPlans,
-              wall_s, busy_s, share["cen-a"], share["cen-b"], answers.declines());
+  for (const auto& [planner, n] : share)
+    EXPECT_TRUE(planner == "cen-a" || planner == "cen-b") << planner;
+  std::printf(
+      "%d plans in %.1f s wall (plans' own times sum to %.1f s); cen-a %d, cen-b %d; %d declines\n",
+      kPlans, wall_s, busy_s, share["cen-a"], share["cen-b"], answers.declines());
 }
 
 TEST(PlannerFleet, AWorkerBusyWithOnePlannerDeclinesAnother) {
@@ -125,8 +131,13 @@ TEST(PlannerFleet, AWorkerBusyWithOnePlannerDeclinesAnother) {
   auto wbd = start_wbd("wbd-1");
   observer.request(load(kDeploy + "/motions/trot.yaml"), 201);  // a whole-body solve of seconds
   const auto solving = observer.wait(
-      201, [](const mato_msg_PlanStatus& s) { return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0]; }, 120);
-  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY) << "the plan never reached its WBD solve";
+      201,
+      [](const mato_msg_PlanStatus& s) {
+        return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0];
+      },
+      120);
+  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY)
+      << "the plan never reached its WBD solve";
 
   // Another planner's reference to the same worker: declined at once, not queued.
   dds::Participant participant(dds::DomainConfig::from_environment());
@@ -156,8 +167,8 @@ TEST(PlannerFleet, MatoPlanSendsABatchAndWaitsForAll) {
   auto wbd_2 = start_wbd("wbd-2");
   // Two motions (one file twice) times two iteration counts: four plans, motion by motion.
   const std::string stand = write_stand_motion("planner_fleet_batch_stand", 1);
-  ChildProcess mato(MATO_CLI_EXECUTABLE, {"plan", "--json", "--quiet", "--robots", kRobots, "--motion", stand, stand,
-                                          "--iterations", "1", "2"});
+  ChildProcess mato(MATO_CLI_EXECUTABLE, {"plan", "--json", "--quiet", "--robots", kRobots,
+                                          "--motion", stand, stand, "--iterations", "1", "2"});
   std::vector<nlohmann::json> lines;
   const Nanoseconds end = monotonic_ns() + 120 * kSecond;
   while (monotonic_ns() < end) {

@@ -40,34 +40,45 @@ TEST(PlannerFleetFailover, AKilledPlannersPlansFinishOnTheOther) {
   observer.request(jump, 301);
   observer.request(stand, 302);
   observer.request(stand, 303);
-  const auto by_doomed = [](const mato_msg_PlanStatus& s) { return dds::text_of(s.planner) == "cen-doomed"; };
-  for (std::uint64_t id : ids) ASSERT_TRUE(observer.wait(id, by_doomed, 60)) << "cen-doomed did not claim " << id;
+  const auto by_doomed = [](const mato_msg_PlanStatus& s) {
+    return dds::text_of(s.planner) == "cen-doomed";
+  };
+  for (std::uint64_t id : ids)
+    ASSERT_TRUE(observer.wait(id, by_doomed, 60)) << "cen-doomed did not claim " << id;
 
   auto survivor = start_cen({"--planner", "cen-survivor", "--planner-timeout", timeout});
   ASSERT_TRUE(wait_for_planner("cen-survivor", 30));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // it listens, then watches the claims
-  const auto before = observer.wait(301, [](const mato_msg_PlanStatus&) { return true; }, 1);
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(1000));  // it listens, then watches the claims
+  const auto before = observer.wait(
+      301, [](const mato_msg_PlanStatus&) { return true; }, 1);
   ASSERT_TRUE(before);
-  ASSERT_EQ(before->state, mato_msg_PLAN_RUNNING) << "plan 301 ended before the kill; the test needs it running";
+  ASSERT_EQ(before->state, mato_msg_PLAN_RUNNING)
+      << "plan 301 ended before the kill; the test needs it running";
   std::printf("killing cen-doomed during plan 301 iteration %u\n", before->iteration);
   doomed->send_signal(SIGKILL);
   const Nanoseconds killed = monotonic_ns();
 
   for (std::uint64_t id : ids) {
     const auto done = observer.wait(
-        id, [](const mato_msg_PlanStatus& s) { return Observer::terminal(s.state) && s.attempt > 0; }, 120);
-    ASSERT_TRUE(done && Observer::terminal(done->state)) << "plan " << id << " did not finish after the move";
+        id,
+        [](const mato_msg_PlanStatus& s) { return Observer::terminal(s.state) && s.attempt > 0; },
+        120);
+    ASSERT_TRUE(done && Observer::terminal(done->state))
+        << "plan " << id << " did not finish after the move";
     const double since_kill = to_seconds(monotonic_ns() - killed);
     EXPECT_EQ(done->state, mato_msg_PLAN_NOT_CONVERGED) << id << ": " << Observer::error(*done);
     EXPECT_STREQ(done->planner, "cen-survivor");
     EXPECT_EQ(done->attempt, 1u);
     EXPECT_EQ(done->iteration, 3u);
-    EXPECT_THAT(std::string(done->note), HasSubstr("moved from mato-cen 'cen-doomed' (went silent"));
+    EXPECT_THAT(std::string(done->note),
+                HasSubstr("moved from mato-cen 'cen-doomed' (went silent"));
     EXPECT_THAT(std::string(done->note), HasSubstr("restarted from iteration 1"));
     // Both planners wrote this plan's status, one after the other.
     EXPECT_EQ(observer.writers(id).size(), 2u);
-    std::printf("plan %llu done on the survivor %.2f s after the kill (its run there: %.2f s): %s\n",
-                static_cast<unsigned long long>(id), since_kill, done->elapsed_s, done->note);
+    std::printf(
+        "plan %llu done on the survivor %.2f s after the kill (its run there: %.2f s): %s\n",
+        static_cast<unsigned long long>(id), since_kill, done->elapsed_s, done->note);
     if (id == ids.front()) {
       // The bound of the issue: the silence, the claim, one plan's time; 10 s of slack for
       // a machine shared with builds.
@@ -85,20 +96,25 @@ TEST(PlannerFleetFailover, AStoppedPlannerHandsItsPlanOverAtOnce) {
   auto stopping = start_cen({"--planner", "cen-stopping", "--planner-timeout", timeout});
   auto wbd = start_wbd("wbd-1");
   observer.request(load(kDeploy + "/motions/twisting_jump.yaml"), 401);
-  const auto by_stopping = [](const mato_msg_PlanStatus& s) { return dds::text_of(s.planner) == "cen-stopping"; };
+  const auto by_stopping = [](const mato_msg_PlanStatus& s) {
+    return dds::text_of(s.planner) == "cen-stopping";
+  };
   ASSERT_TRUE(observer.wait(401, by_stopping, 60)) << "cen-stopping did not claim the plan";
   auto taker = start_cen({"--planner", "cen-taker", "--planner-timeout", timeout});
   ASSERT_TRUE(wait_for_planner("cen-taker", 30));
   // cen-taker listens; cen-stopping must hear it too before the stop (or it would cancel).
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
-  const auto before = observer.wait(401, [](const mato_msg_PlanStatus&) { return true; }, 1);
+  const auto before = observer.wait(
+      401, [](const mato_msg_PlanStatus&) { return true; }, 1);
   ASSERT_TRUE(before);
-  ASSERT_EQ(before->state, mato_msg_PLAN_RUNNING) << "plan 401 ended before the stop; the test needs it running";
+  ASSERT_EQ(before->state, mato_msg_PLAN_RUNNING)
+      << "plan 401 ended before the stop; the test needs it running";
   stopping->send_signal(SIGTERM);
   const Nanoseconds stopped = monotonic_ns();
   EXPECT_EQ(stopping->wait_exit(10 * kSecond), 0);
 
-  const auto moved = observer.wait(401, [](const mato_msg_PlanStatus& s) { return s.attempt > 0; }, kLongTimeout);
+  const auto moved = observer.wait(
+      401, [](const mato_msg_PlanStatus& s) { return s.attempt > 0; }, kLongTimeout);
   ASSERT_TRUE(moved && moved->attempt > 0) << "the plan did not move before the planner timeout";
   const double move_s = to_seconds(monotonic_ns() - stopped);
   EXPECT_STREQ(moved->planner, "cen-taker");

@@ -18,7 +18,8 @@ namespace {
 
 class Forger {
  public:
-  void claim(std::uint64_t plan_id, const std::string& planner, mato_msg_ClaimState state, std::uint32_t attempt) {
+  void claim(std::uint64_t plan_id, const std::string& planner, mato_msg_ClaimState state,
+             std::uint32_t attempt) {
     dds::Sample<mato_msg_PlanClaim> msg;
     msg->plan_id = plan_id;
     dds::assign(msg->planner, planner);
@@ -72,7 +73,10 @@ TEST(PlannerFleetForged, ForgedClaimsAndHeartbeatsMoveNoPlan) {
   // During a plan: its owner hears that the other planner owns a later attempt and that it
   // is itself stopping; both are lies from a third participant.
   const auto running = observer.wait(
-      505, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_RUNNING || Observer::terminal(s.state); },
+      505,
+      [](const mato_msg_PlanStatus& s) {
+        return s.state == mato_msg_PLAN_RUNNING || Observer::terminal(s.state);
+      },
       60);
   ASSERT_TRUE(running) << "plan 505 was never claimed";
   const std::string owner(dds::text_of(running->planner));
@@ -90,13 +94,17 @@ TEST(PlannerFleetForged, ForgedClaimsAndHeartbeatsMoveNoPlan) {
     EXPECT_TRUE(planner == "cen-a" || planner == "cen-b") << id << ": " << planner;
   }
   const double wall_s = to_seconds(monotonic_ns() - start);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // late statuses of a second owner would show now
-  observer.wait(501, [](const mato_msg_PlanStatus&) { return false; }, 0.1);  // pump
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(500));  // late statuses of a second owner would show now
+  observer.wait(
+      501, [](const mato_msg_PlanStatus&) { return false; }, 0.1);  // pump
   for (std::uint64_t id = 501; id <= 506; ++id) {
-    EXPECT_EQ(observer.writers(id).size(), 1u) << "plan " << id << " has PlanStatus from more than one writer";
+    EXPECT_EQ(observer.writers(id).size(), 1u)
+        << "plan " << id << " has PlanStatus from more than one writer";
     EXPECT_EQ(observer.planners(id).size(), 1u) << "plan " << id << " names more than one planner";
   }
-  std::printf("six plans done in %.1f s beside the forged samples; plan 505 on %s\n", wall_s, owner.c_str());
+  std::printf("six plans done in %.1f s beside the forged samples; plan 505 on %s\n", wall_s,
+              owner.c_str());
 }
 
 TEST(PlannerFleetForged, AWholeBodyAnswerInAWorkersNameFromElsewhereIsRefused) {
@@ -107,8 +115,13 @@ TEST(PlannerFleetForged, AWholeBodyAnswerInAWorkersNameFromElsewhereIsRefused) {
   trot.options.consensus_iterations = 1;
   observer.request(trot, 601);
   const auto solving = observer.wait(
-      601, [](const mato_msg_PlanStatus& s) { return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0]; }, 120);
-  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY) << "the plan never reached its WBD solve";
+      601,
+      [](const mato_msg_PlanStatus& s) {
+        return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0];
+      },
+      120);
+  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY)
+      << "the plan never reached its WBD solve";
 
   // Well-formed, addressed exactly as wbd-1's answer will be: only its sender is wrong.
   dds::Participant participant(dds::DomainConfig::from_environment());

@@ -32,7 +32,9 @@ class Flooder {
  public:
   // `retire`: unregister each request once answered (a polite client); otherwise its instances
   // stay registered in mato-cen's request reader while this writer lives.
-  Flooder(const motion::MotionSpec& spec, bool retire) : spec_(spec), retire_(retire) { spec_.robot = "no_such_robot"; }
+  Flooder(const motion::MotionSpec& spec, bool retire) : spec_(spec), retire_(retire) {
+    spec_.robot = "no_such_robot";
+  }
 
   bool flood(std::uint64_t first, std::uint64_t count, double timeout_s) {
     for (std::uint64_t id = first; id < first + count; ++id) {
@@ -40,7 +42,8 @@ class Flooder {
       requests_.publish(msg);
     }
     const bool answered = statuses_.wait_all(
-        first, count, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_FAILED; }, timeout_s);
+        first, count, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_FAILED; },
+        timeout_s);
     for (std::uint64_t id = first; retire_ && id < first + count; ++id) {
       mato_msg_PlanRequest key{};
       key.plan_id = id;
@@ -99,27 +102,31 @@ TEST(PlannerFlood, FinishedPlansAreUnregisteredSoHistoryAndMemoryStayFlat) {
   const auto [before_kb, after_kb] = memory_over_floods(flooder, cen->pid());
   ASSERT_GE(before_kb, 0) << "a flood was not answered";
   const std::size_t entries = settled_late_joiner_entries(16, 20);
-  std::printf("mato-cen resident memory %ld kB after 3000 refused ids, %ld kB after 6000 more (%+ld kB); "
-              "a late status reader got %zu entries\n",
-              before_kb, after_kb, after_kb - before_kb, entries);
+  std::printf(
+      "mato-cen resident memory %ld kB after 3000 refused ids, %ld kB after 6000 more (%+ld kB); "
+      "a late status reader got %zu entries\n",
+      before_kb, after_kb, after_kb - before_kb, entries);
   EXPECT_LE(entries, 16u) << "keep_plans (16) finished plans stay published, no more";
   // Measured: +3.3 to +7 MB with the instances unregistered, +21 MB (3.5 kB per id) without.
-  EXPECT_LT(after_kb - before_kb, 10 * 1024) << "6000 refused ids grew mato-cen by " << after_kb - before_kb << " kB";
+  EXPECT_LT(after_kb - before_kb, 10 * 1024)
+      << "6000 refused ids grew mato-cen by " << after_kb - before_kb << " kB";
 }
 
 // Cyclone keeps a reader's instance per key while a writer that registered it lives, taken or
 // not. The same floods from a writer that unregisters each answered request, beside the live
-// flooder's figure above: measured +4.6 to +5.8 MB against +2.2 to +2.9 MB (three runs), so unregistering
-// does not make a flood cheaper (docs/planning.md, "Floods of ids").
+// flooder's figure above: measured +4.6 to +5.8 MB against +2.2 to +2.9 MB (three runs), so
+// unregistering does not make a flood cheaper (docs/planning.md, "Floods of ids").
 TEST(PlannerFlood, AFloodFromARetiringClientIsBoundedToo) {
   auto cen = start_cen();
   Flooder flooder(load(write_stand_motion("planner_flood_stand_retired", 1)), true);
   const auto [before_kb, after_kb] = memory_over_floods(flooder, cen->pid());
   ASSERT_GE(before_kb, 0) << "a flood was not answered";
-  std::printf("retiring client: mato-cen resident memory %ld kB after 3000 refused ids, %ld kB after 6000 more "
-              "(%+ld kB)\n",
-              before_kb, after_kb, after_kb - before_kb);
-  EXPECT_LT(after_kb - before_kb, 10 * 1024) << "6000 retired ids grew mato-cen by " << after_kb - before_kb << " kB";
+  std::printf(
+      "retiring client: mato-cen resident memory %ld kB after 3000 refused ids, %ld kB after 6000 more "
+      "(%+ld kB)\n",
+      before_kb, after_kb, after_kb - before_kb);
+  EXPECT_LT(after_kb - before_kb, 10 * 1024)
+      << "6000 retired ids grew mato-cen by " << after_kb - before_kb << " kB";
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ class PlannerPipeline : public ::testing::Test {
   }
   static std::unique_ptr<ChildProcess> cen_, wbd_, second_wbd_;
 };
-std::unique_ptr<ChildProcess> PlannerPipeline::cen_, PlannerPipeline::wbd_, PlannerPipeline::second_wbd_;
+std::unique_ptr<ChildProcess> PlannerPipeline::cen_, PlannerPipeline::wbd_,
+    PlannerPipeline::second_wbd_;
 
 // Iterations each worker has answered, from the newest WorkerStatus of each (heartbeats come
 // every 0.5 s: waits for one after `settle_s`).
@@ -49,7 +50,9 @@ std::map<std::string, std::uint32_t> solved_by_worker(double settle_s) {
 }
 
 // Largest relative difference of two non-negative numbers, floored at 1.
-double relative(double a, double b) { return std::abs(a - b) / std::max({1.0, std::abs(a), std::abs(b)}); }
+double relative(double a, double b) {
+  return std::abs(a - b) / std::max({1.0, std::abs(a), std::abs(b)});
+}
 
 // How close the DDS plan must be to the local one: residuals (relative), and the trajectories'
 // q, v, tau (absolute; negative: not compared).
@@ -58,8 +61,8 @@ struct Closeness {
   double q = 1e-6, v = 1e-5, tau = 1e-4;
 };
 
-void expect_same_plan(const std::string& motion, const std::vector<std::string>& extra, const std::string& stem,
-                      const Closeness& close = {}) {
+void expect_same_plan(const std::string& motion, const std::vector<std::string>& extra,
+                      const std::string& stem, const Closeness& close = {}) {
   const std::string local_path = std::string(MATO_BINARY_DIR) + "/" + stem + "_local.json";
   const std::string dds_path = std::string(MATO_BINARY_DIR) + "/" + stem + "_dds.json";
   std::vector<std::string> common{"--motion", motion, "--robots", kRobots};
@@ -75,10 +78,13 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
   ASSERT_EQ(remote.json["iterations"].size(), local.json["iterations"].size());
   for (std::size_t i = 0; i < local.json["iterations"].size(); ++i)
     for (const char* q : {"com", "ee", "am"})
-      EXPECT_LT(relative(remote.json["iterations"][i]["residuals"][q], local.json["iterations"][i]["residuals"][q]), close.residuals)
+      EXPECT_LT(relative(remote.json["iterations"][i]["residuals"][q],
+                         local.json["iterations"][i]["residuals"][q]),
+                close.residuals)
           << stem << " iteration " << i + 1 << " " << q;
   // Final yaw in degrees: 1e-3 deg for the identity, 10 deg for residuals within 1 %.
-  EXPECT_LT(std::abs(remote.json["final_yaw_deg"].get<double>() - local.json["final_yaw_deg"].get<double>()),
+  EXPECT_LT(std::abs(remote.json["final_yaw_deg"].get<double>() -
+                     local.json["final_yaw_deg"].get<double>()),
             close.residuals * 1e3);
 
   const motion::Trajectory a = motion::load_trajectory(local_path);
@@ -102,17 +108,19 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
   if (close.tau >= 0) {
     EXPECT_LT(tau, close.tau) << stem;
   }
-  std::printf("%s: local %.2f s (CEN %.2f, WBD %.2f), DDS %.2f s (CEN %.2f, WBD %.2f); max |dq| %.1e |dv| %.1e "
-              "|dtau| %.1e\n",
-              stem.c_str(), local.json["cen_s"].get<double>() + local.json["wbd_s"].get<double>(),
-              local.json["cen_s"].get<double>(), local.json["wbd_s"].get<double>(),
-              remote.json["cen_s"].get<double>() + remote.json["wbd_s"].get<double>(),
-              remote.json["cen_s"].get<double>(), remote.json["wbd_s"].get<double>(), q, v, tau);
+  std::printf(
+      "%s: local %.2f s (CEN %.2f, WBD %.2f), DDS %.2f s (CEN %.2f, WBD %.2f); max |dq| %.1e |dv| %.1e "
+      "|dtau| %.1e\n",
+      stem.c_str(), local.json["cen_s"].get<double>() + local.json["wbd_s"].get<double>(),
+      local.json["cen_s"].get<double>(), local.json["wbd_s"].get<double>(),
+      remote.json["cen_s"].get<double>() + remote.json["wbd_s"].get<double>(),
+      remote.json["cen_s"].get<double>(), remote.json["wbd_s"].get<double>(), q, v, tau);
 }
 
 TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
   const auto before = solved_by_worker(1.0);
-  expect_same_plan(kDeploy + "/motions/twisting_jump.yaml", {"--iterations", "3"}, "planner_pipeline_twisting_jump");
+  expect_same_plan(kDeploy + "/motions/twisting_jump.yaml", {"--iterations", "3"},
+                   "planner_pipeline_twisting_jump");
   const auto after = solved_by_worker(1.0);
   ASSERT_EQ(after.size(), 2u);
   std::uint32_t answered = 0, workers_used = 0;
@@ -134,13 +142,14 @@ TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
 // reproducible run to run; two local runs and clean-clone CI runs differed by up to 1.6e-3 in
 // the residuals and 0.8 rad/s in joint rates. So: residuals within 1 %, trajectories unchecked.
 TEST_F(PlannerPipeline, StagedTrackingWeightsTravelWithTheRequest) {
-  expect_same_plan(kDeploy + "/motions/canter.yaml", {"--iterations", "2"}, "planner_pipeline_canter",
-                   Closeness{1e-2, -1, -1, -1});
+  expect_same_plan(kDeploy + "/motions/canter.yaml", {"--iterations", "2"},
+                   "planner_pipeline_canter", Closeness{1e-2, -1, -1, -1});
 }
 
 TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {
   const std::string motion = write_stand_motion("planner_pipeline_repeat", 1);
-  const std::vector<std::string> args{"--motion", motion, "--robots", kRobots, "--plan-id", "4242", "--timeout", "120"};
+  const std::vector<std::string> args{"--motion",  motion, "--robots",  kRobots,
+                                      "--plan-id", "4242", "--timeout", "120"};
   const CliPlan first = run_mato_plan(args, 150);
   ASSERT_EQ(first.status, 0) << first.json.dump();
   // The second client gets the latched status and trajectory of plan 4242; a second planning

@@ -28,7 +28,8 @@ TEST_F(PlannerQuotas, OneClientCannotFillTheQueueForAnother) {
   StatusLog statuses;  // refused plans are disposed soon after: a log that keeps them
   Observer flooder;    // one participant: one client, whatever its writers
   Observer other;      // another participant
-  constexpr std::uint64_t kFirst = 1000, kFlood = 150;  // 150 fill the 64-plan queue without a share
+  constexpr std::uint64_t kFirst = 1000,
+                          kFlood = 150;  // 150 fill the 64-plan queue without a share
   for (std::uint64_t id = kFirst; id < kFirst + kFlood; ++id) flooder.request(stand, id);
   ASSERT_TRUE(statuses.wait_all(kFirst, kFlood, has_status, 60)) << "not every plan got a status";
   int queued_or_running = 0, refused = 0;
@@ -36,7 +37,9 @@ TEST_F(PlannerQuotas, OneClientCannotFillTheQueueForAnother) {
     const mato_msg_PlanStatus& status = statuses.at(id);
     if (status.state == mato_msg_PLAN_FAILED) {
       ++refused;
-      EXPECT_THAT(Observer::error(status), HasSubstr("plans waiting already, its share of the queue (mato-cen client_queue)"));
+      EXPECT_THAT(
+          Observer::error(status),
+          HasSubstr("plans waiting already, its share of the queue (mato-cen client_queue)"));
     } else {
       ++queued_or_running;
     }
@@ -55,14 +58,16 @@ TEST_F(PlannerQuotas, OneClientCannotFillTheQueueForAnother) {
 
 TEST_F(PlannerQuotas, IterationsAboveTheMaximumAreRefusedWithTheRange) {
   Observer client;
-  dds::Sample<mato_msg_PlanRequest> greedy = dds::to_msg(load(write_stand_motion("planner_quotas_stand", 1)), 6000);
+  dds::Sample<mato_msg_PlanRequest> greedy =
+      dds::to_msg(load(write_stand_motion("planner_quotas_stand", 1)), 6000);
   greedy->options.consensus_iterations = 2147483647;  // held the planner until cancelled
   client.request(greedy);
   const auto refused = client.wait_terminal(6000, 30);
   ASSERT_TRUE(refused);
   EXPECT_EQ(refused->state, mato_msg_PLAN_FAILED);
-  EXPECT_EQ(Observer::error(*refused),
-            "PlanRequest.options.consensus_iterations = 2147483647 is outside 1..16 (mato-cen max_iterations)");
+  EXPECT_EQ(
+      Observer::error(*refused),
+      "PlanRequest.options.consensus_iterations = 2147483647 is outside 1..16 (mato-cen max_iterations)");
 
   dds::Sample<mato_msg_PlanRequest> named;  // a motion by name, its iterations replaced
   named->plan_id = 6001;
@@ -72,8 +77,9 @@ TEST_F(PlannerQuotas, IterationsAboveTheMaximumAreRefusedWithTheRange) {
   const auto too_many = client.wait_terminal(6001, 30);
   ASSERT_TRUE(too_many);
   EXPECT_EQ(too_many->state, mato_msg_PLAN_FAILED);
-  EXPECT_EQ(Observer::error(*too_many),
-            "PlanRequest.options.consensus_iterations = 17 is outside 1..16 (mato-cen max_iterations)");
+  EXPECT_EQ(
+      Observer::error(*too_many),
+      "PlanRequest.options.consensus_iterations = 17 is outside 1..16 (mato-cen max_iterations)");
 
   named->plan_id = 6002;
   named->options.consensus_iterations = 16;  // at the maximum: accepted

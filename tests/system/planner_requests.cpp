@@ -63,7 +63,8 @@ TEST_F(PlannerRequests, BadRequestsFailWithTheirReasonAndServiceGoesOn) {
   dds::Sample<mato_msg_PlanRequest> no_step = dds::to_msg(stand, 12);
   no_step->options.time_step_ns = 0;
   observer_.request(no_step);
-  EXPECT_EQ(failure(12), "invalid request: PlanRequest.options.time_step_ns = 0 ns must be positive");
+  EXPECT_EQ(failure(12),
+            "invalid request: PlanRequest.options.time_step_ns = 0 ns must be positive");
 
   dds::Sample<mato_msg_PlanRequest> off_grid = dds::to_msg(stand, 13);
   off_grid->contacts[1].stance._buffer[0].end_ns = 123'456'789;  // not on the 10 ms knot grid
@@ -100,7 +101,8 @@ TEST_F(PlannerRequests, AWorkerRefusesAMalformedReferenceWithTheFieldAndGoesOn) 
   msg->knots._buffer[3].com[1] = std::nan("");
   dds::Participant participant(dds::DomainConfig::from_environment());
   dds::Reader<mato_msg_WholeBodyReference> answers(participant, dds::topics::wholebody_reference);
-  dds::Writer<mato_msg_CentroidalReference> references(participant, dds::topics::centroidal_reference);
+  dds::Writer<mato_msg_CentroidalReference> references(participant,
+                                                       dds::topics::centroidal_reference);
   references.publish(msg);
   std::optional<dds::WholeBodyAnswer> answer;
   const Nanoseconds end = monotonic_ns() + 30 * kSecond;
@@ -112,8 +114,9 @@ TEST_F(PlannerRequests, AWorkerRefusesAMalformedReferenceWithTheFieldAndGoesOn) 
   ASSERT_TRUE(answer) << "the worker did not answer";
   EXPECT_FALSE(answer->usable);
   EXPECT_EQ(answer->worker, "requests-wbd");
-  EXPECT_EQ(answer->reason,
-            "iteration 1: mato-wbd 'requests-wbd' refused the centroidal reference: CentroidalReference.knots[3].com[1] is NaN");
+  EXPECT_EQ(
+      answer->reason,
+      "iteration 1: mato-wbd 'requests-wbd' refused the centroidal reference: CentroidalReference.knots[3].com[1] is NaN");
   expect_served(41);
 }
 
@@ -124,20 +127,25 @@ TEST_F(PlannerRequests, MotionsCanBeRequestedByName) {
   observer_.request(unknown);
   // The known ones are the shipped motion files, listed by name (whatever motions ship).
   const std::string reason = failure(30);
-  EXPECT_THAT(reason, HasSubstr("unknown motion 'moonwalk' (known: canter, canter_a1, canter_stop, parkour"));
+  EXPECT_THAT(
+      reason,
+      HasSubstr("unknown motion 'moonwalk' (known: canter, canter_a1, canter_stop, parkour"));
   EXPECT_THAT(reason, HasSubstr("twisting_jump, zero_g_reorientation"));
 
-  const CliPlan named = run_mato_plan({"--motion", "twisting_jump", "--hierarchical", "--timeout", "120"}, 150);
+  const CliPlan named =
+      run_mato_plan({"--motion", "twisting_jump", "--hierarchical", "--timeout", "120"}, 150);
   ASSERT_EQ(named.status, 0) << named.json.dump();
-  EXPECT_EQ(named.json["iterations"].size(), 1u);            // --hierarchical replaced the file's 3
+  EXPECT_EQ(named.json["iterations"].size(), 1u);  // --hierarchical replaced the file's 3
   EXPECT_GT(named.json["final_yaw_deg"].get<double>(), 90.0);  // the twisting jump's half turn
 }
 
 TEST_F(PlannerRequests, QueuedAndRunningPlansCanBeCancelled) {
   observer_.request(load(kDeploy + "/motions/trot.yaml"), 20);  // seconds of work
-  ASSERT_TRUE(observer_.wait(20, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_RUNNING; }, 60));
+  ASSERT_TRUE(observer_.wait(
+      20, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_RUNNING; }, 60));
   observer_.request(load(write_stand_motion("planner_requests_stand", 1)), 21);
-  const auto queued = observer_.wait(21, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_QUEUED; }, 30);
+  const auto queued = observer_.wait(
+      21, [](const mato_msg_PlanStatus& s) { return s.state == mato_msg_PLAN_QUEUED; }, 30);
   ASSERT_TRUE(queued && queued->state == mato_msg_PLAN_QUEUED);
   EXPECT_EQ(queued->queue_position, 0u);
 
@@ -146,7 +154,8 @@ TEST_F(PlannerRequests, QueuedAndRunningPlansCanBeCancelled) {
   ASSERT_TRUE(dropped);
   EXPECT_EQ(dropped->state, mato_msg_PLAN_CANCELLED);
   EXPECT_EQ(Observer::error(*dropped), "not needed after all");
-  EXPECT_EQ(observer_.states(21), (std::vector<mato_msg_PlanState>{mato_msg_PLAN_QUEUED, mato_msg_PLAN_CANCELLED}));
+  EXPECT_EQ(observer_.states(21),
+            (std::vector<mato_msg_PlanState>{mato_msg_PLAN_QUEUED, mato_msg_PLAN_CANCELLED}));
 
   observer_.cancel(20, "");
   const auto stopped = observer_.wait_terminal(20, 60);  // after the solve in progress at most

@@ -41,17 +41,20 @@ inline std::string write_stand_motion(const std::string& name, int iterations) {
   return path;
 }
 
-inline motion::MotionSpec load(const std::string& path) { return motion::load_motion_spec(path, kRobots); }
+inline motion::MotionSpec load(const std::string& path) {
+  return motion::load_motion_spec(path, kRobots);
+}
 
 // `args` may name the planner (--planner) and set its timeouts.
 inline std::unique_ptr<ChildProcess> start_cen(std::vector<std::string> args = {}) {
-  args.insert(args.begin(), {"--robots", kRobots, "--motions", kDeploy + "/motions", "--log-level", "info"});
+  args.insert(args.begin(),
+              {"--robots", kRobots, "--motions", kDeploy + "/motions", "--log-level", "info"});
   return std::make_unique<ChildProcess>(MATO_CEN_EXECUTABLE, args);
 }
 
 inline std::unique_ptr<ChildProcess> start_wbd(const std::string& worker) {
-  return std::make_unique<ChildProcess>(MATO_WBD_EXECUTABLE,
-                                        std::vector<std::string>{"--robots", kRobots, "--worker", worker});
+  return std::make_unique<ChildProcess>(
+      MATO_WBD_EXECUTABLE, std::vector<std::string>{"--robots", kRobots, "--worker", worker});
 }
 
 // Waits until a PlannerStatus heartbeat of `planner` arrives.
@@ -118,10 +121,13 @@ class Observer {
     return it == latest_.end() ? std::nullopt : std::optional(it->second);
   }
   std::optional<mato_msg_PlanStatus> wait_terminal(std::uint64_t id, double timeout_s) {
-    return wait(id, [](const mato_msg_PlanStatus& s) { return terminal(s.state); }, timeout_s);
+    return wait(
+        id, [](const mato_msg_PlanStatus& s) { return terminal(s.state); }, timeout_s);
   }
   // The iterations listed by the latest status of plan `id` seen by wait().
-  const std::vector<mato_msg_IterationSummary>& iterations(std::uint64_t id) { return iterations_[id]; }
+  const std::vector<mato_msg_IterationSummary>& iterations(std::uint64_t id) {
+    return iterations_[id];
+  }
   // Every state plan `id` was seen in, in order (consecutive repeats merged).
   const std::vector<mato_msg_PlanState>& states(std::uint64_t id) { return states_[id]; }
   std::size_t running_samples(std::uint64_t id) const {
@@ -134,10 +140,12 @@ class Observer {
   const std::set<std::string>& planners(std::uint64_t id) { return planners_[id]; }
 
   static bool terminal(mato_msg_PlanState s) {
-    return s == mato_msg_PLAN_CONVERGED || s == mato_msg_PLAN_NOT_CONVERGED || s == mato_msg_PLAN_FAILED ||
-           s == mato_msg_PLAN_CANCELLED;
+    return s == mato_msg_PLAN_CONVERGED || s == mato_msg_PLAN_NOT_CONVERGED ||
+           s == mato_msg_PLAN_FAILED || s == mato_msg_PLAN_CANCELLED;
   }
-  static std::string error(const mato_msg_PlanStatus& s) { return std::string(dds::text_of(s.error)); }
+  static std::string error(const mato_msg_PlanStatus& s) {
+    return std::string(dds::text_of(s.error));
+  }
 
  private:
   void pump() {

@@ -23,9 +23,13 @@ TEST(PlannerWorkerFailure, ADeadWorkerFailsItsPlanAndANewWorkerServesTheNext) {
   // The trot's whole-body solve takes seconds: long enough to die in.
   observer.request(load(kDeploy + "/motions/trot.yaml"), 1);
   const auto solving = observer.wait(
-      1, [](const mato_msg_PlanStatus& s) { return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0] != '\0'; },
+      1,
+      [](const mato_msg_PlanStatus& s) {
+        return s.phase == mato_msg_PLAN_PHASE_WHOLEBODY && s.worker[0] != '\0';
+      },
       120);
-  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY) << "the plan never reached its WBD solve";
+  ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY)
+      << "the plan never reached its WBD solve";
   EXPECT_STREQ(solving->worker, "doomed-wbd");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   first_worker->send_signal(SIGKILL);
@@ -35,9 +39,11 @@ TEST(PlannerWorkerFailure, ADeadWorkerFailsItsPlanAndANewWorkerServesTheNext) {
   const auto failed = observer.wait_terminal(1, 20);
   ASSERT_TRUE(failed && Observer::terminal(failed->state)) << "no verdict after the worker died";
   EXPECT_EQ(failed->state, mato_msg_PLAN_FAILED);
-  EXPECT_THAT(Observer::error(*failed), HasSubstr("iteration 1: mato-wbd worker 'doomed-wbd' went silent"));
+  EXPECT_THAT(Observer::error(*failed),
+              HasSubstr("iteration 1: mato-wbd worker 'doomed-wbd' went silent"));
   EXPECT_THAT(Observer::error(*failed), HasSubstr("during the whole-body solve"));
-  std::printf("failed %.2f s after the kill: %s\n", to_seconds(monotonic_ns() - killed), failed->error);
+  std::printf("failed %.2f s after the kill: %s\n", to_seconds(monotonic_ns() - killed),
+              failed->error);
 
   // The next request waits for a worker; one arrives; the plan completes on it.
   observer.request(load(write_stand_motion("planner_worker_failure_stand", 1)), 2);

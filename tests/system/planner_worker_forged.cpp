@@ -45,7 +45,8 @@ class Tap {
 
  private:
   dds::Participant participant_{dds::DomainConfig::from_environment()};
-  dds::Reader<mato_msg_CentroidalReference> references_{participant_, dds::topics::centroidal_reference};
+  dds::Reader<mato_msg_CentroidalReference> references_{participant_,
+                                                        dds::topics::centroidal_reference};
   dds::Reader<mato_msg_WholeBodyReference> answers_{participant_, dds::topics::wholebody_reference};
   dds::Reader<mato_msg_WorkerStatus> workers_{participant_, dds::topics::worker_status};
   std::optional<dds::CentroidalWork> reference_;
@@ -71,11 +72,14 @@ class Stranger {
     msg->heartbeat_period_s = 0.5;
     heartbeats_.publish(msg);
   }
-  bool matched() { return references_.wait_for_readers(2, 10 * kSecond); }  // the worker and the tap
+  bool matched() {
+    return references_.wait_for_readers(2, 10 * kSecond);
+  }  // the worker and the tap
 
  private:
   dds::Participant participant_{dds::DomainConfig::from_environment()};
-  dds::Writer<mato_msg_CentroidalReference> references_{participant_, dds::topics::centroidal_reference};
+  dds::Writer<mato_msg_CentroidalReference> references_{participant_,
+                                                        dds::topics::centroidal_reference};
   dds::Writer<mato_msg_PlannerStatus> heartbeats_{participant_, dds::topics::planner_status};
 };
 

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
     }
     if (*request) {
       Writer<mato_msg_PlanRequest> writer(*participant, topics::plan_request);
-      Sample<mato_msg_PlanRequest> msg = to_msg(motion::load_motion_spec(motion_file, robots_dir), id);
+      Sample<mato_msg_PlanRequest> msg =
+          to_msg(motion::load_motion_spec(motion_file, robots_dir), id);
       bool sent = false;
       return run(writer, seconds, kSecond / 20, [&] {
         if (!sent && writer.matched().current_count > 0) writer.publish(msg), sent = true;

@@ -29,14 +29,16 @@ inline As rogue(const std::string& identity) { return {As::Rogue, identity}; }
 
 inline std::filesystem::path work_dir() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = std::filesystem::path(MATO_BINARY_DIR) / "security_test" /
-                                    std::to_string(::getpid());
+    const std::filesystem::path d =
+        std::filesystem::path(MATO_BINARY_DIR) / "security_test" / std::to_string(::getpid());
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     for (const char* which : {"trusted", "rogue"}) {
-      const std::string command = std::string(MATO_DEPLOY_DIR) + "/security/init.sh " + (d / which).string() +
+      const std::string command = std::string(MATO_DEPLOY_DIR) + "/security/init.sh " +
+                                  (d / which).string() +
                                   " --operator operator --days 2 2>/dev/null";
-      if (std::system(command.c_str()) != 0) throw std::runtime_error("security init failed: " + command);
+      if (std::system(command.c_str()) != 0)
+        throw std::runtime_error("security init failed: " + command);
     }
     return d;
   }();
@@ -49,8 +51,10 @@ inline std::filesystem::path rogue_dir() { return work_dir() / "rogue"; }
 inline std::vector<std::string> environment_of(const As& who) {
   switch (who.kind) {
     case As::Unauthenticated: return {"MATO_DDS_SECURITY=", "MATO_DDS_IDENTITY="};
-    case As::Trusted: return {"MATO_DDS_SECURITY=" + trusted_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
-    case As::Rogue: return {"MATO_DDS_SECURITY=" + rogue_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
+    case As::Trusted:
+      return {"MATO_DDS_SECURITY=" + trusted_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
+    case As::Rogue:
+      return {"MATO_DDS_SECURITY=" + rogue_dir().string(), "MATO_DDS_IDENTITY=" + who.identity};
   }
   return {};
 }
@@ -59,8 +63,10 @@ inline std::vector<std::string> environment_of(const As& who) {
 inline dds::DomainConfig domain_as(const As& who) {
   dds::DomainConfig config = dds::DomainConfig::from_environment();
   config.security.reset();
-  if (who.kind == As::Trusted) config.security = dds::SecurityConfig::from_directory(trusted_dir(), who.identity);
-  if (who.kind == As::Rogue) config.security = dds::SecurityConfig::from_directory(rogue_dir(), who.identity);
+  if (who.kind == As::Trusted)
+    config.security = dds::SecurityConfig::from_directory(trusted_dir(), who.identity);
+  if (who.kind == As::Rogue)
+    config.security = dds::SecurityConfig::from_directory(rogue_dir(), who.identity);
   return config;
 }
 
@@ -69,7 +75,8 @@ inline dds::DomainConfig domain_as(const As& who) {
 // owns the process.
 enum class Output { Pipe, Log };
 inline std::unique_ptr<ChildProcess> start_as(const As& who, const std::filesystem::path& log,
-                                              const std::string& executable, const std::vector<std::string>& args,
+                                              const std::string& executable,
+                                              const std::vector<std::string>& args,
                                               Output output = Output::Pipe) {
   const char* script = output == Output::Log ? "log=$1; shift; exec \"$@\" >\"$log\" 2>&1"
                                              : "log=$1; shift; exec \"$@\" 2>\"$log\"";
@@ -92,16 +99,19 @@ struct ClientReport {
   std::vector<std::string> lines;
   std::string log;
   bool refused() const {
-    for (const auto& l : lines) if (l.rfind("refused", 0) == 0) return true;
+    for (const auto& l : lines)
+      if (l.rfind("refused", 0) == 0) return true;
     return false;
   }
   std::string refusal() const {
-    for (const auto& l : lines) if (l.rfind("refused", 0) == 0) return l;
+    for (const auto& l : lines)
+      if (l.rfind("refused", 0) == 0) return l;
     return "";
   }
   // Readers its writer matched; -1 when it never got that far.
   int matched() const {
-    for (const auto& l : lines) if (l.rfind("matched ", 0) == 0) return std::stoi(l.substr(8));
+    for (const auto& l : lines)
+      if (l.rfind("matched ", 0) == 0) return std::stoi(l.substr(8));
     return -1;
   }
   std::string text() const {
@@ -111,7 +121,8 @@ struct ClientReport {
   }
 };
 
-inline ClientReport run_client(const As& who, const std::vector<std::string>& args, Nanoseconds timeout) {
+inline ClientReport run_client(const As& who, const std::vector<std::string>& args,
+                               Nanoseconds timeout) {
   const std::filesystem::path log = work_dir() / "client.log";
   auto client = start_as(who, log, MATO_SECURITY_CLIENT_EXECUTABLE, args);
   ClientReport report;

@@ -59,8 +59,9 @@ class LockstepClient {
 
 // The trivial controller: hold `joints` with gains kp, kd, every leg enabled, plus a small
 // feed-forward that depends on the state (so that a closed loop is exercised).
-inline dds::JointCommandData hold_command(const dds::RobotStateData& state, const motion::JointVector& joints,
-                                          double kp, double kd, double tick) {
+inline dds::JointCommandData hold_command(const dds::RobotStateData& state,
+                                          const motion::JointVector& joints, double kp, double kd,
+                                          double tick) {
   dds::JointCommandData c;
   c.q_des = joints;
   for (int j = 0; j < kNumJoints; ++j) c.q_des[j] += 0.1 * std::sin(0.05 * tick + j);

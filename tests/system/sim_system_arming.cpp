@@ -6,12 +6,12 @@
 // disarmed until armed again.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "sim_arming.hpp"
 #include "sim_lockstep_client.hpp"
@@ -21,14 +21,15 @@ namespace mato::test {
 namespace {
 
 std::vector<std::string> sim_args(const std::filesystem::path& estop_file) {
-  return {"--motion", kSimMotion, "--clock", "lockstep", "--steps-per-command", "2", "--spawn", "standing",
-          "--estop-file", estop_file.string(), "--log-level", "warn"};
+  return {"--motion",    kSimMotion, "--clock",  "lockstep",     "--steps-per-command",
+          "2",           "--spawn",  "standing", "--estop-file", estop_file.string(),
+          "--log-level", "warn"};
 }
 
 // A fresh directory for one test's e-stop latch (shared by its simulators, one after the other).
 std::filesystem::path latch_file(const std::string& test) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("mato_sim_arming_" + test + "_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("mato_sim_arming_" + test + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir / "mato-sim.estop";
@@ -59,7 +60,8 @@ bool damping(const dds::RobotStateData& s) {
 
 // One simulator and the test as its controller and operator.
 struct Sim {
-  explicit Sim(const std::filesystem::path& estop_file) : process(MATO_SIM_EXECUTABLE, sim_args(estop_file)) {}
+  explicit Sim(const std::filesystem::path& estop_file)
+      : process(MATO_SIM_EXECUTABLE, sim_args(estop_file)) {}
   ChildProcess process;
   dds::Participant participant;
   LockstepClient client{participant};
@@ -87,7 +89,8 @@ TEST(SimSystemArming, StartsDisarmedAndARestartNeverDrivesTheRobot) {
     auto status = sim.status();
     ASSERT_TRUE(status);
     EXPECT_FALSE(status->armed) << "a simulator starts disarmed";
-    for (int k = 0; k < 20; ++k) ASSERT_FALSE(applied(sim.tick())) << "disarmed, yet the command drove (tick " << k << ")";
+    for (int k = 0; k < 20; ++k)
+      ASSERT_FALSE(applied(sim.tick())) << "disarmed, yet the command drove (tick " << k << ")";
 
     const auto [armed, text] = mato({"arm", "--timeout", "30"});
     ASSERT_EQ(armed, 0) << text;
@@ -112,7 +115,8 @@ TEST(SimSystemArming, StartsDisarmedAndARestartNeverDrivesTheRobot) {
   // second), then the robot stands still whatever the controller sends.
   const double sag = (settled - spawn->q.head<3>()).norm();
   const double drift = (state.q.head<3>() - settled).norm();
-  std::printf("held after the restart: base sagged %.4f m in 1 s, then moved %.2e m in 1 s\n", sag, drift);
+  std::printf("held after the restart: base sagged %.4f m in 1 s, then moved %.2e m in 1 s\n", sag,
+              drift);
   EXPECT_LT(sag, 0.03) << "the held robot moved";
   EXPECT_LT(drift, 1e-3) << "the held robot did not stand still";
   auto status = sim.status();
@@ -132,7 +136,8 @@ TEST(SimSystemArming, AnEStopLatchSurvivesARestartAndArmingWaitsForItsRelease) {
     ASSERT_TRUE(sim.client.next_state(10 * kSecond));
     ASSERT_EQ(arm_sim(sim.participant), "");
     ASSERT_TRUE(applied(sim.tick()));
-    const auto [engaged, text] = mato({"estop", "engage", "--source", "operator", "--reason", "sim_system_arming"});
+    const auto [engaged, text] =
+        mato({"estop", "engage", "--source", "operator", "--reason", "sim_system_arming"});
     ASSERT_EQ(engaged, 0) << text;  // its writer is gone once it exits: the latch stays
     ASSERT_TRUE(sim.op.wait([](const mato_msg_SimStatus& s) { return s.estopped; }, 10 * kSecond));
     EXPECT_TRUE(damping(sim.tick())) << "e-stop: damping";
@@ -155,7 +160,8 @@ TEST(SimSystemArming, AnEStopLatchSurvivesARestartAndArmingWaitsForItsRelease) {
 
   const auto [refused, refused_text] = mato({"arm", "--timeout", "10"});
   EXPECT_EQ(refused, 1) << "armed while e-stopped: " << refused_text;
-  status = sim.op.wait([](const mato_msg_SimStatus& s) { return s.arm_refusals > 0; }, 10 * kSecond);
+  status =
+      sim.op.wait([](const mato_msg_SimStatus& s) { return s.arm_refusals > 0; }, 10 * kSecond);
   ASSERT_TRUE(status) << "the refusal is not in SimStatus";
   EXPECT_FALSE(status->armed);
 
@@ -164,7 +170,8 @@ TEST(SimSystemArming, AnEStopLatchSurvivesARestartAndArmingWaitsForItsRelease) {
   status = sim.op.wait([](const mato_msg_SimStatus& s) { return !s.estopped; }, 10 * kSecond);
   ASSERT_TRUE(status) << "the release by name did not release the restored latch";
   EXPECT_FALSE(status->armed);
-  for (int k = 0; k < 20; ++k) ASSERT_TRUE(damping(sim.tick())) << "released but not armed, tick " << k;
+  for (int k = 0; k < 20; ++k)
+    ASSERT_TRUE(damping(sim.tick())) << "released but not armed, tick " << k;
 
   const auto [armed, arm_text] = mato({"arm", "--timeout", "30"});
   ASSERT_EQ(armed, 0) << arm_text;

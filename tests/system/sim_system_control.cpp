@@ -10,9 +10,9 @@
 #include <utility>
 
 #include "mato/model/center_of_mass.hpp"
+#include "sim_arming.hpp"
 #include "sim_lockstep_client.hpp"
 #include "sim_test_support.hpp"
-#include "sim_arming.hpp"
 
 namespace mato::test {
 namespace {
@@ -21,8 +21,18 @@ constexpr int kStepsPerCommand = 2;
 constexpr Nanoseconds kStepNs = 1'000'000;  // the default 1 kHz physics
 
 std::vector<std::string> lockstep_args() {
-  return {"--motion", kSimMotion, "--clock", "lockstep", "--steps-per-command", std::to_string(kStepsPerCommand),
-          "--spawn", "air", "--drop-height", "0.1", "--log-level", "warn"};
+  return {"--motion",
+          kSimMotion,
+          "--clock",
+          "lockstep",
+          "--steps-per-command",
+          std::to_string(kStepsPerCommand),
+          "--spawn",
+          "air",
+          "--drop-height",
+          "0.1",
+          "--log-level",
+          "warn"};
 }
 
 struct Fixture {
@@ -54,7 +64,8 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
   EXPECT_EQ(state.foot_force, motion::LegVectors::Zero()) << "spawned in the air";
 
   for (int k = 0; k < 10; ++k) state = f.tick(state, k);
-  EXPECT_EQ(state.sim_time, 10 * kStepsPerCommand * kStepNs) << "sim time = ticks x steps x h, exactly";
+  EXPECT_EQ(state.sim_time, 10 * kStepsPerCommand * kStepNs)
+      << "sim time = ticks x steps x h, exactly";
 
   // Lock-step, running: SIM_STEP advances now, with the command in force, and publishes.
   std::uint64_t seq = f.op.send(mato_msg_SIM_STEP, 5);
@@ -83,7 +94,8 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
   status = f.op.answer(f.op.send(mato_msg_SIM_STEP, 1'000'000));
   ASSERT_TRUE(status);
   EXPECT_FALSE(status->last_control_ok);
-  EXPECT_NE(std::string(dds::text_of(status->message)).find("at most"), std::string::npos) << dds::text_of(status->message);
+  EXPECT_NE(std::string(dds::text_of(status->message)).find("at most"), std::string::npos)
+      << dds::text_of(status->message);
 
   // A malformed request (a step of no steps) is answered too, naming the field.
   status = f.op.answer(f.op.send(mato_msg_SIM_STEP, 0));
@@ -93,7 +105,8 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
       << dds::text_of(status->message);
 
   // A gravity ODE cannot take (it aborted mato-sim with SIGABRT) is refused, naming the range.
-  status = f.op.answer(f.op.send(mato_msg_SIM_SET_GRAVITY, 0, mato_msg_SIM_SPAWN_CONFIGURED, 0.0, Vec3(0, 0, -1e300)));
+  status = f.op.answer(f.op.send(mato_msg_SIM_SET_GRAVITY, 0, mato_msg_SIM_SPAWN_CONFIGURED, 0.0,
+                                 Vec3(0, 0, -1e300)));
   ASSERT_TRUE(status) << "no answer: mato-sim died?";
   EXPECT_FALSE(status->last_control_ok);
   EXPECT_NE(std::string(dds::text_of(status->message)).find("at most 100 m/s^2"), std::string::npos)
@@ -117,13 +130,16 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
     state = f.next();
   }
   const double weight = model::total_mass(sim_test_robot().model) * 9.81;
-  EXPECT_NEAR(state.foot_force.row(2).sum(), weight, 0.05 * weight) << "vertical foot forces vs m g";
+  EXPECT_NEAR(state.foot_force.row(2).sum(), weight, 0.05 * weight)
+      << "vertical foot forces vs m g";
   for (bool contact : state.foot_contact) EXPECT_TRUE(contact);
-  std::printf("standing: vertical foot forces %.3f N, m g %.3f N\n", state.foot_force.row(2).sum(), weight);
+  std::printf("standing: vertical foot forces %.3f N, m g %.3f N\n", state.foot_force.row(2).sum(),
+              weight);
 
   // Zero gravity from now on; reset in the air and step paused: the held robot floats in place
   // (with gravity it would fall g t^2 / 2 = 49 mm in 0.1 s).
-  status = f.op.answer(f.op.send(mato_msg_SIM_SET_GRAVITY, 0, mato_msg_SIM_SPAWN_CONFIGURED, 0.0, Vec3::Zero()));
+  status = f.op.answer(
+      f.op.send(mato_msg_SIM_SET_GRAVITY, 0, mato_msg_SIM_SPAWN_CONFIGURED, 0.0, Vec3::Zero()));
   ASSERT_TRUE(status);
   EXPECT_EQ(status->gravity[2], 0.0);
   f.op.send(mato_msg_SIM_RESET, 0, mato_msg_SIM_SPAWN_AIR, 0.2);
@@ -188,7 +204,8 @@ TEST(SimSystemControl, EstopLatchesUntilClearedAndAFreshCommand) {
     for (int k = 0; k < 20; ++k) {
       f.client.send(driving_command(state));
       state = f.next();
-      ASSERT_TRUE(damped(state)) << "released by a writer that did not engage it (tick " << k << ")";
+      ASSERT_TRUE(damped(state)) << "released by a writer that did not engage it (tick " << k
+                                 << ")";
     }
     status = f.op.wait([](const mato_msg_SimStatus&) { return true; }, 5 * kSecond);
     ASSERT_TRUE(status);
@@ -225,7 +242,8 @@ TEST(SimSystemControl, EstopLatchesUntilClearedAndAFreshCommand) {
 }
 
 // `mato-sim control` / `mato-sim status` (the shell's side of the same topics) against a
-// running simulator: exit 0 and the answering status when carried out, 2 for an argument out of range.
+// running simulator: exit 0 and the answering status when carried out, 2 for an argument out of
+// range.
 TEST(SimSystemControl, ShellToolAnswersWithTheSimulatorsStatus) {
   Fixture f;
   ASSERT_TRUE(f.op.connect(20 * kSecond));

@@ -26,9 +26,18 @@ const std::string kMotion = kDeploy + "/motions/parkour.yaml";
 constexpr int kStepsPerCommand = 2;
 
 std::vector<std::string> sim_args(std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{"--motion", kMotion, "--clock", "lockstep", "--steps-per-command",
-                                std::to_string(kStepsPerCommand), "--spawn", "air", "--drop-height", "0.1",
-                                "--log-level", "warn"};
+  std::vector<std::string> args{"--motion",
+                                kMotion,
+                                "--clock",
+                                "lockstep",
+                                "--steps-per-command",
+                                std::to_string(kStepsPerCommand),
+                                "--spawn",
+                                "air",
+                                "--drop-height",
+                                "0.1",
+                                "--log-level",
+                                "warn"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -60,7 +69,8 @@ const model::Robot& mini_cheetah() {
 
 motion::JointVector standing_joints() {
   motion::JointVector j;
-  for (int k = 0; k < kNumJoints; ++k) j[k] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(k)];
+  for (int k = 0; k < kNumJoints; ++k)
+    j[k] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(k)];
   return j;
 }
 
@@ -92,10 +102,13 @@ LockstepRun lockstep_run(int ticks) {
   return run;
 }
 
-bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+bool same_bits(const double* a, const double* b, std::size_t n) {
+  return std::memcmp(a, b, n * sizeof(double)) == 0;
+}
 
 bool bit_identical(const dds::RobotStateData& a, const dds::RobotStateData& b) {
-  return same_bits(a.q.data(), b.q.data(), a.q.size()) && same_bits(a.v.data(), b.v.data(), a.v.size()) &&
+  return same_bits(a.q.data(), b.q.data(), a.q.size()) &&
+         same_bits(a.v.data(), b.v.data(), a.v.size()) &&
          same_bits(a.tau.data(), b.tau.data(), a.tau.size()) && a.foot_contact == b.foot_contact &&
          same_bits(a.imu.linear_acceleration.data(), b.imu.linear_acceleration.data(), 3);
 }
@@ -119,7 +132,8 @@ TEST(SimSystemLockstep, RunsAreBitIdenticalAndEqualAnInProcessWorld) {
   // The same world in this process, through the same gate, fed the commands that crossed DDS.
   const motion::MotionSpec spec = motion::load_motion_spec(kMotion, kDeploy + "/robots");
   const sim_service::ServiceConfig config = sim_service::default_config(spec);
-  const sim::SpawnState spawn = sim::spawn_state(mini_cheetah(), spec, {sim::SpawnMode::InAir, 0.1});
+  const sim::SpawnState spawn =
+      sim::spawn_state(mini_cheetah(), spec, {sim::SpawnMode::InAir, 0.1});
   sim::World world(mini_cheetah(), spec.terrain, config.sim);
   world.set_state(spawn.q, spawn.v);
   VecX kp(kNumJoints), kd(kNumJoints);
@@ -127,12 +141,14 @@ TEST(SimSystemLockstep, RunsAreBitIdenticalAndEqualAnInProcessWorld) {
     kp[j] = mini_cheetah().config.kp[static_cast<std::size_t>(j % 3)];
     kd[j] = mini_cheetah().config.kd[static_cast<std::size_t>(j % 3)];
   }
-  sim::CommandGate gate(sim::CommandLimits::from_config(config.sim.motors, kNumJoints), config.command_timeout,
+  sim::CommandGate gate(sim::CommandLimits::from_config(config.sim.motors, kNumJoints),
+                        config.command_timeout,
                         sim::JointCommand::hold(spawn.q.tail(kNumJoints), kp, kd));
   ASSERT_TRUE(gate.arm());  // as the process was, before the first command
   EXPECT_TRUE(bit_identical(sim_service::robot_state_of(world.state()), first.states[0]));
   for (std::size_t k = 0; k < first.commands.size(); ++k) {
-    ASSERT_FALSE(gate.offer(sim_service::joint_command_of(first.commands[k]), world.time()).has_value());
+    ASSERT_FALSE(
+        gate.offer(sim_service::joint_command_of(first.commands[k]), world.time()).has_value());
     for (int s = 0; s < kStepsPerCommand; ++s) {
       world.set_motor_mode(gate.update(world.time()));
       world.set_command(gate.command());
@@ -158,7 +174,8 @@ TEST(SimSystemLockstep, BadCommandsAreRejectedAndTheLastValidOneHolds) {
   mato_msg_JointCommand nan = dds::to_msg(good);
   nan.q_des[4] = std::numeric_limits<double>::quiet_NaN();
   client.send_raw(nan);
-  ASSERT_TRUE(state = client.next_state(10 * kSecond)) << "a NaN command must not stop the simulator";
+  ASSERT_TRUE(state = client.next_state(10 * kSecond))
+      << "a NaN command must not stop the simulator";
   EXPECT_TRUE(state->q.allFinite() && state->tau.allFinite());
 
   dds::JointCommandData greedy = good;
@@ -178,7 +195,8 @@ TEST(SimSystemLockstep, BadCommandsAreRejectedAndTheLastValidOneHolds) {
   EXPECT_EQ(summary.at("received"), "3");
   EXPECT_EQ(summary.at("accepted"), "1");
   EXPECT_EQ(summary.at("rejected"), "2");
-  EXPECT_EQ(summary.at("steps"), std::to_string(3 * kStepsPerCommand)) << "rejected commands still tick";
+  EXPECT_EQ(summary.at("steps"), std::to_string(3 * kStepsPerCommand))
+      << "rejected commands still tick";
 }
 
 TEST(SimSystemLockstep, EstopDampsTheDrives) {
@@ -210,7 +228,8 @@ TEST(SimSystemLockstep, EstopDampsTheDrives) {
   client.send(c);
   ASSERT_TRUE(state = client.next_state(10 * kSecond));
   // Damping: tau = -kd qd with the default motors.damping_kd of 1 N m s/rad.
-  EXPECT_LT(state->tau.cwiseAbs().maxCoeff(), 1.5 * state->v.tail<kNumJoints>().cwiseAbs().maxCoeff() + 1e-6);
+  EXPECT_LT(state->tau.cwiseAbs().maxCoeff(),
+            1.5 * state->v.tail<kNumJoints>().cwiseAbs().maxCoeff() + 1e-6);
   stop(sim);
 }
 
@@ -246,15 +265,16 @@ TEST(SimSystemLockstep, ResetAndPauseBySignal) {
 
   const auto summary = stop(sim);
   EXPECT_EQ(summary.at("received"), "22");
-  EXPECT_EQ(summary.at("steps"), std::to_string(21 * kStepsPerCommand)) << "the paused command did not step";
+  EXPECT_EQ(summary.at("steps"), std::to_string(21 * kStepsPerCommand))
+      << "the paused command did not step";
 }
 
 TEST(SimSystemRealTime, RunsForItsDurationAndStreamsStates) {
   // Real time, no controller: the spawn pose is held, states stream at 1 kHz (best effort),
   // the run ends by itself after 0.5 s of sim time. (Real-time factor and overruns are in
   // the summary; they depend on the machine's load and are not asserted.)
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kMotion, "--clock", "realtime", "--duration", "0.5",
-                                         "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kMotion, "--clock", "realtime", "--duration",
+                                         "0.5", "--log-level", "warn"});
   dds::Participant participant;
   dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state);
   ASSERT_TRUE(states.wait_for_writers(1, 20 * kSecond));
@@ -276,7 +296,8 @@ TEST(SimSystemRealTime, RunsForItsDurationAndStreamsStates) {
 }
 
 TEST(SimSystemLockstep, UnbuildableRobotIsExitTwo) {
-  ChildProcess sim(MATO_SIM_EXECUTABLE, sim_args({"--robot", kDeploy + "/robots/no_such_robot.yaml"}));
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   sim_args({"--robot", kDeploy + "/robots/no_such_robot.yaml"}));
   EXPECT_EQ(sim.wait_exit(20 * kSecond), 2);
 }
 

@@ -11,8 +11,8 @@
 #include <mutex>
 #include <thread>
 
-#include "sim_test_support.hpp"
 #include "sim_arming.hpp"
+#include "sim_test_support.hpp"
 
 namespace mato::test {
 namespace {
@@ -22,7 +22,8 @@ constexpr double kCommandTimeout = 0.05;  // s of sim time
 // A 500 Hz stream of one standing command from a thread, as mato-mpc would send it.
 class CommandStream {
  public:
-  explicit CommandStream(const dds::Participant& participant) : writer_(participant, dds::topics::joint_command) {
+  explicit CommandStream(const dds::Participant& participant)
+      : writer_(participant, dds::topics::joint_command) {
     command_.q_des = sim_standing_joints();
     command_.kp.setConstant(80.0);
     command_.kd.setConstant(2.0);
@@ -38,7 +39,8 @@ class CommandStream {
         mato_msg_JointCommand msg = dds::to_msg(command_);
         writer_.publish(msg);
         next += 2'000'000;
-        while (running_ && monotonic_ns() < next) std::this_thread::sleep_for(std::chrono::microseconds(200));
+        while (running_ && monotonic_ns() < next)
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
       }
     });
   }
@@ -72,8 +74,9 @@ bool damping(const dds::RobotStateData& s) {
 }
 
 TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kSimMotion, "--clock", "realtime", "--spawn", "standing",
-                                         "--command-timeout", std::to_string(kCommandTimeout), "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kSimMotion, "--clock", "realtime", "--spawn", "standing",
+                    "--command-timeout", std::to_string(kCommandTimeout), "--log-level", "warn"});
   dds::Participant participant;
   SimOperator op(participant);
   dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state);
@@ -88,7 +91,8 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
   };
 
   stream.start();
-  auto status = op.wait([](const mato_msg_SimStatus& s) { return s.commands_accepted > 100; }, 30 * kSecond);
+  auto status =
+      op.wait([](const mato_msg_SimStatus& s) { return s.commands_accepted > 100; }, 30 * kSecond);
   ASSERT_TRUE(status) << "commands did not arrive";
   EXPECT_EQ(status->drives, mato_msg_SIM_DRIVES_COMMAND);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // settled on its feet
@@ -132,14 +136,18 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
   // began after before_damped.
   const double shortest = to_seconds(*before_damped - *last_in_force);
   const double longest = to_seconds(*damped_at - *before_in_force);
-  std::printf("damping %.3f s of sim time after the last command came into force (seen: between %.3f and %.3f s; "
-              "timeout %.3f s)\n", after, shortest, longest, kCommandTimeout);
+  std::printf(
+      "damping %.3f s of sim time after the last command came into force (seen: between %.3f and %.3f s; "
+      "timeout %.3f s)\n",
+      after, shortest, longest, kCommandTimeout);
   // Exactly the timeout, to a step (the command counts from the step before it shows).
   constexpr double kStep = 0.001;
   EXPECT_GE(kCommandTimeout, shortest - kStep);
   EXPECT_LE(kCommandTimeout, longest + kStep);
   EXPECT_LE(longest - shortest, 0.02) << "too many states lost to judge the timeout";
-  status = op.wait([](const mato_msg_SimStatus& s) { return s.drives == mato_msg_SIM_DRIVES_DAMPING; }, 10 * kSecond);
+  status =
+      op.wait([](const mato_msg_SimStatus& s) { return s.drives == mato_msg_SIM_DRIVES_DAMPING; },
+              10 * kSecond);
   ASSERT_TRUE(status);
   EXPECT_TRUE(status->command_timed_out);
   EXPECT_EQ(status->command_timeouts, 1u);
@@ -148,7 +156,9 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
   CommandStream second(participant);
   ASSERT_TRUE(second.connect(20 * kSecond));
   second.start();
-  status = op.wait([](const mato_msg_SimStatus& s) { return s.drives == mato_msg_SIM_DRIVES_COMMAND; }, 10 * kSecond);
+  status =
+      op.wait([](const mato_msg_SimStatus& s) { return s.drives == mato_msg_SIM_DRIVES_COMMAND; },
+              10 * kSecond);
   ASSERT_TRUE(status) << "the drives did not follow the new controller";
   const Nanoseconds resumed = latest->sim_time;
   while (monotonic_ns() < deadline + 20 * kSecond && latest->sim_time < resumed + 1'500'000'000) {
@@ -166,15 +176,17 @@ TEST(SimSystemWatchdog, ControllerDiesDrivesDampControllerReturnsRobotStands) {
   const auto summary = stop_sim(sim);  // while the stream still runs: no second timeout
   second.stop();
   EXPECT_EQ(summary.at("timeouts"), "1");
-  std::printf("summary: rtf %s, overruns %s\n", summary.at("rtf").c_str(), summary.at("overruns").c_str());
+  std::printf("summary: rtf %s, overruns %s\n", summary.at("rtf").c_str(),
+              summary.at("overruns").c_str());
 }
 
 // A second writer streams NaN commands, each right after a good one from the first: in real
 // time the bad samples must never displace the good ones in mato-sim's keep-last reader, so
 // the drives stay on the commands and no timeout is counted.
 TEST(SimSystemWatchdog, NanStreamBesideAGoodOneNeverTimesOut) {
-  ChildProcess sim(MATO_SIM_EXECUTABLE, {"--motion", kSimMotion, "--clock", "realtime", "--spawn", "standing",
-                                         "--command-timeout", std::to_string(kCommandTimeout), "--log-level", "warn"});
+  ChildProcess sim(MATO_SIM_EXECUTABLE,
+                   {"--motion", kSimMotion, "--clock", "realtime", "--spawn", "standing",
+                    "--command-timeout", std::to_string(kCommandTimeout), "--log-level", "warn"});
   dds::Participant participant;
   SimOperator op(participant);
   dds::Writer<mato_msg_JointCommand> good(participant, dds::topics::joint_command);
@@ -197,10 +209,12 @@ TEST(SimSystemWatchdog, NanStreamBesideAGoodOneNeverTimesOut) {
       msg.kd[5] = std::numeric_limits<double>::quiet_NaN();
       bad.publish(msg);
       next += 2'000'000;
-      while (running && monotonic_ns() < next) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      while (running && monotonic_ns() < next)
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
   });
-  auto status = op.wait([](const mato_msg_SimStatus& s) { return s.commands_accepted > 100; }, 30 * kSecond);
+  auto status =
+      op.wait([](const mato_msg_SimStatus& s) { return s.commands_accepted > 100; }, 30 * kSecond);
   EXPECT_TRUE(status) << "commands did not arrive";
   std::this_thread::sleep_for(std::chrono::seconds(2));
   status = op.wait([](const mato_msg_SimStatus&) { return true; }, 10 * kSecond);

@@ -48,7 +48,8 @@ inline const model::Robot& sim_test_robot() {
 
 inline motion::JointVector sim_standing_joints() {
   motion::JointVector j;
-  for (int k = 0; k < kNumJoints; ++k) j[k] = sim_test_robot().config.standing_joints[static_cast<std::size_t>(k)];
+  for (int k = 0; k < kNumJoints; ++k)
+    j[k] = sim_test_robot().config.standing_joints[static_cast<std::size_t>(k)];
   return j;
 }
 
@@ -57,14 +58,17 @@ class SimOperator {
  public:
   explicit SimOperator(const dds::Participant& participant)
       : control_(participant, dds::topics::sim_control),
-        status_(participant, dds::topics::sim_status, dds::topics::sim_status.qos.with_history_depth(64)) {}
+        status_(participant, dds::topics::sim_status,
+                dds::topics::sim_status.qos.with_history_depth(64)) {}
 
-  bool connect(Nanoseconds timeout) { return control_.wait_for_readers(1, timeout) && status_.wait_for_writers(1, timeout); }
+  bool connect(Nanoseconds timeout) {
+    return control_.wait_for_readers(1, timeout) && status_.wait_for_writers(1, timeout);
+  }
 
   // Sends a request; returns its header.seq.
   std::uint64_t send(mato_msg_SimRequest request, std::uint32_t steps = 0,
-                     mato_msg_SimSpawn spawn = mato_msg_SIM_SPAWN_CONFIGURED, double drop_height = 0.0,
-                     Vec3 gravity = Vec3::Zero()) {
+                     mato_msg_SimSpawn spawn = mato_msg_SIM_SPAWN_CONFIGURED,
+                     double drop_height = 0.0, Vec3 gravity = Vec3::Zero()) {
     mato_msg_SimControl msg{};
     msg.request = request;
     msg.steps = steps;

@@ -8,14 +8,12 @@
 namespace mato::test {
 namespace {
 
-template <std::size_t N>
-void fill(std::mt19937_64& rng, double (&values)[N]) {
+template <std::size_t N> void fill(std::mt19937_64& rng, double (&values)[N]) {
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (double& v : values) v = u(rng);
 }
 
-template <std::size_t N, std::size_t M>
-void fill(std::mt19937_64& rng, double (&values)[N][M]) {
+template <std::size_t N, std::size_t M> void fill(std::mt19937_64& rng, double (&values)[N][M]) {
   for (auto& row : values) fill(rng, row);
 }
 

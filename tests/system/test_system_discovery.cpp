@@ -20,8 +20,9 @@ TEST(SystemDiscovery, SixteenProcessesFindEachOther) {
   std::vector<std::unique_ptr<ChildProcess>> peers;
   for (int i = 0; i < kPeers; ++i)
     peers.push_back(std::make_unique<ChildProcess>(
-        peer_executable(), std::vector<std::string>{"--timeout-s", "60", "discover", "--index", std::to_string(i),
-                                                    "--expect", std::to_string(kPeers)}));
+        peer_executable(),
+        std::vector<std::string>{"--timeout-s", "60", "discover", "--index", std::to_string(i),
+                                 "--expect", std::to_string(kPeers)}));
   double slowest_ms = 0.0;
   for (int i = 0; i < kPeers; ++i) {
     const auto line = peers[i]->read_line(90 * kSecond);
@@ -33,8 +34,8 @@ TEST(SystemDiscovery, SixteenProcessesFindEachOther) {
     slowest_ms = std::max(slowest_ms, std::stod(fields.at("after_ms")));
   }
   const double all_ms = static_cast<double>(monotonic_ns() - start) / 1e6;
-  std::cout << "16-process discovery: slowest peer " << slowest_ms << " ms after its start, all done " << all_ms
-            << " ms after the first spawn\n";
+  std::cout << "16-process discovery: slowest peer " << slowest_ms
+            << " ms after its start, all done " << all_ms << " ms after the first spawn\n";
   ::testing::Test::RecordProperty("slowest_peer_ms", std::to_string(slowest_ms));
   for (auto& peer : peers) peer->send_signal(SIGTERM);
   for (int i = 0; i < kPeers; ++i) EXPECT_EQ(peers[i]->wait_exit(20 * kSecond), 0) << "peer " << i;

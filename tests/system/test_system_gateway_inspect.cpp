@@ -38,8 +38,9 @@ const std::string kZeros = "[0,0,0,0,0,0,0,0,0,0,0,0]";
 
 TEST(SystemGatewayInspect, EncodePrintsTheBytesEachBoardReceives) {
   // All zero but tau_ff of FR hip = 1 N m (spine -1.0f); flags FR 1, FL 3.
-  const std::string command = "{\"q_des\":" + kZeros + ",\"qd_des\":" + kZeros + ",\"kp\":" + kZeros +
-                              ",\"kd\":" + kZeros + ",\"tau_ff\":[0,1,0,0,0,0,0,0,0,0,0,0],\"flags\":[1,3,0,0]}\n";
+  const std::string command = "{\"q_des\":" + kZeros + ",\"qd_des\":" + kZeros +
+                              ",\"kp\":" + kZeros + ",\"kd\":" + kZeros +
+                              ",\"tau_ff\":[0,1,0,0,0,0,0,0,0,0,0,0],\"flags\":[1,3,0,0]}\n";
   const CommandRun run = run_gateway("encode", command);
   ASSERT_EQ(run.status, 0);
   ASSERT_EQ(run.lines.size(), 2u);
@@ -51,7 +52,10 @@ TEST(SystemGatewayInspect, EncodePrintsTheBytesEachBoardReceives) {
   for (int w = 6; w < 26; ++w) board0 += zeros8;
   board0 += "0000bf80";
   for (int w = 27; w < 30; ++w) board0 += zeros8;
-  board0 += "00010000" "00030000" "0002bf80";
+  board0 +=
+      "00010000"
+      "00030000"
+      "0002bf80";
   EXPECT_EQ(run.lines[0], "board0 " + board0);
   // Board 1 (HR, HL): hip offsets -pi/2, +pi/2; knee offsets -4.35, +4.35; all else zero, and
   // the offsets cancel in the checksum.
@@ -79,15 +83,20 @@ TEST(SystemGatewayInspect, DecodePrintsJointValues) {
   // 0x3F000000 ^ 0x3FC90FDB ^ 0x3F800000 = 0x3F490FDB (flags cancel).
   std::string w0 = "00003f00" + std::string(8, '0') + "0fdb3fc9";
   for (int w = 3; w < 11; ++w) w0 += std::string(8, '0');
-  w0 += "00003f80" "00010000" "00010000" "0fdb3f49";
+  w0 +=
+      "00003f80"
+      "00010000"
+      "00010000"
+      "0fdb3f49";
   // Board 1: all zero (spine zero = model -offset / ratio), flags 0, checksum 0.
   const std::string w1(120, '0');
-  const CommandRun run = run_gateway("decode", "board0 " + reply_hex(w0) + "\nboard1 " + reply_hex(w1) + "\n");
+  const CommandRun run =
+      run_gateway("decode", "board0 " + reply_hex(w0) + "\nboard1 " + reply_hex(w1) + "\n");
   ASSERT_EQ(run.status, 0);
   ASSERT_EQ(run.lines.size(), 1u);
   const nlohmann::json json = nlohmann::json::parse(run.lines[0]);
-  EXPECT_NEAR(json["q"][0].get<double>(), -0.5, 1e-7);   // FR abad sign -1
-  EXPECT_NEAR(json["q"][1].get<double>(), 0.0, 1e-7);    // FR hip at its offset
+  EXPECT_NEAR(json["q"][0].get<double>(), -0.5, 1e-7);     // FR abad sign -1
+  EXPECT_NEAR(json["q"][1].get<double>(), 0.0, 1e-7);      // FR hip at its offset
   EXPECT_NEAR(json["qd"][5].get<double>(), 0.6429, 1e-7);  // FL knee: 1.0 * +0.6429
   // HR knee: spine 0 -> (0 - (-4.35)) * -0.6429 = -2.796615
   EXPECT_NEAR(json["q"][8].get<double>(), -2.796615, 1e-6);
@@ -97,7 +106,8 @@ TEST(SystemGatewayInspect, DecodePrintsJointValues) {
 TEST(SystemGatewayInspect, DecodeReportsAChecksumErrorAndFails) {
   std::string w0(120, '0');
   w0[7] = '1';  // q_abad[0] = 0x00010000 but the checksum says 0
-  const CommandRun run = run_gateway("decode", "board0 " + reply_hex(w0) + "\nboard1 " + reply_hex(std::string(120, '0')) + "\n");
+  const CommandRun run = run_gateway(
+      "decode", "board0 " + reply_hex(w0) + "\nboard1 " + reply_hex(std::string(120, '0')) + "\n");
   EXPECT_EQ(run.status, 1);
   EXPECT_TRUE(run.lines.empty());
 }
@@ -105,8 +115,8 @@ TEST(SystemGatewayInspect, DecodeReportsAChecksumErrorAndFails) {
 TEST(SystemGatewayConfig, ShippedConfigRunsAndATypoIsRefused) {
   // The shipped services/gateway/gateway.yaml, every section parsed, for a short emulated run.
   const std::string config = std::string(MATO_DEPLOY_DIR) + "/../services/gateway/gateway.yaml";
-  ChildProcess good(gateway_executable(),
-                    {"--config", config, "--spine", "emulated", "--fifo-priority", "0", "--duration", "0.3"});
+  ChildProcess good(gateway_executable(), {"--config", config, "--spine", "emulated",
+                                           "--fifo-priority", "0", "--duration", "0.3"});
   EXPECT_EQ(good.wait_exit(60 * kSecond), 0);
   char path[] = "/tmp/mato_gateway_config_XXXXXX";
   const int fd = mkstemp(path);
@@ -114,7 +124,8 @@ TEST(SystemGatewayConfig, ShippedConfigRunsAndATypoIsRefused) {
   const std::string typo = "safety:\n  comand_timeout: 0.05\n";
   ASSERT_EQ(::write(fd, typo.data(), typo.size()), static_cast<ssize_t>(typo.size()));
   ::close(fd);
-  ChildProcess bad(gateway_executable(), {"--config", path, "--spine", "emulated", "--duration", "0.3"});
+  ChildProcess bad(gateway_executable(),
+                   {"--config", path, "--spine", "emulated", "--duration", "0.3"});
   EXPECT_EQ(bad.wait_exit(60 * kSecond), 2);  // the message names file, line and field on stderr
   std::remove(path);
 }

@@ -33,12 +33,11 @@ class GatewayUnderTest : public ::testing::Test {
       : state_dir_(std::filesystem::temp_directory_path() /
                    ("mato_gateway_test_" + std::to_string(::getpid()) + "_" +
                     ::testing::UnitTest::GetInstance()->current_test_info()->name())),
-        commands_(participant_, topics::joint_command),
-        estops_(participant_, topics::estop),
-        arms_(participant_, topics::arm),
-        status_(participant_, topics::gateway_status),
+        commands_(participant_, topics::joint_command), estops_(participant_, topics::estop),
+        arms_(participant_, topics::arm), status_(participant_, topics::gateway_status),
         states_(participant_, topics::robot_state) {
-    const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+    const model::RobotConfig robot =
+        model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
     for (int j = 0; j < kNumJoints; ++j) {
       stand_.q_des[j] = robot.standing_joints[static_cast<std::size_t>(j)];
       stand_.kp[j] = robot.kp[static_cast<std::size_t>(j % 3)];
@@ -59,8 +58,9 @@ class GatewayUnderTest : public ::testing::Test {
   // The e-stop latch lives in the test's own directory, so that a restarted gateway finds it.
   void start_gateway() {
     gateway_ = std::make_unique<ChildProcess>(
-        gateway_executable(), std::vector<std::string>{"--spine", "emulated", "--fifo-priority", "0", "--duration",
-                                                       "120", "--estop-file", (state_dir_ / "estop").string()});
+        gateway_executable(),
+        std::vector<std::string>{"--spine", "emulated", "--fifo-priority", "0", "--duration", "120",
+                                 "--estop-file", (state_dir_ / "estop").string()});
   }
 
   // An operator's arm (or disarm): sent until the gateway says it is armed (the topic is
@@ -115,8 +115,8 @@ class GatewayUnderTest : public ::testing::Test {
   }
 
   // The first GatewayStatus (from now) that satisfies `pred`, within `timeout`.
-  std::optional<mato_msg_GatewayStatus> wait_status(const std::function<bool(const mato_msg_GatewayStatus&)>& pred,
-                                                    Nanoseconds timeout) {
+  std::optional<mato_msg_GatewayStatus> wait_status(
+      const std::function<bool(const mato_msg_GatewayStatus&)>& pred, Nanoseconds timeout) {
     const Nanoseconds deadline = monotonic_ns() + timeout;
     while (monotonic_ns() < deadline) {
       status_.wait_for_data(50'000'000);
@@ -127,7 +127,8 @@ class GatewayUnderTest : public ::testing::Test {
     }
     return std::nullopt;
   }
-  std::optional<mato_msg_GatewayStatus> wait_mode(mato_msg_GatewayMode mode, Nanoseconds timeout = 20 * kSecond) {
+  std::optional<mato_msg_GatewayStatus> wait_mode(mato_msg_GatewayMode mode,
+                                                  Nanoseconds timeout = 20 * kSecond) {
     return wait_status([mode](const mato_msg_GatewayStatus& s) { return s.mode == mode; }, timeout);
   }
   std::optional<mato_msg_RobotState> latest_state(Nanoseconds timeout = 5 * kSecond) {
@@ -176,7 +177,8 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   start_streaming();
   ASSERT_TRUE(arm()) << "never armed";
   status = wait_mode(mato_msg_GATEWAY_RUNNING);
-  ASSERT_TRUE(status) << "never RUNNING; last " << (last_status_ ? mode_name(last_status_->mode) : "none") << " "
+  ASSERT_TRUE(status) << "never RUNNING; last "
+                      << (last_status_ ? mode_name(last_status_->mode) : "none") << " "
                       << (last_status_ ? text_of(last_status_->message) : "");
   for (bool enabled : status->leg_enabled) EXPECT_TRUE(enabled);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // past the soft start
@@ -190,25 +192,31 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   EXPECT_EQ(state->foot_force_source, mato_msg_FORCE_ESTIMATED);
   double vertical = 0.0;
   for (const auto& f : state->foot_force) vertical += f[2];
-  EXPECT_NEAR(vertical, 8.9 * 9.81, 0.25 * 8.9 * 9.81) << "sum of the estimated vertical foot forces";
+  EXPECT_NEAR(vertical, 8.9 * 9.81, 0.25 * 8.9 * 9.81)
+      << "sum of the estimated vertical foot forces";
   const std::int64_t loop_time = state->sim_time_ns;
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   state = latest_state();
   ASSERT_TRUE(state);
-  EXPECT_GT(state->sim_time_ns, loop_time + 50'000'000) << "RobotState.sim_time_ns follows the loop's clock";
+  EXPECT_GT(state->sim_time_ns, loop_time + 50'000'000)
+      << "RobotState.sim_time_ns follows the loop's clock";
   std::cout << "standing: estimated vertical foot forces sum to " << vertical << " N\n";
 
   // Silence: the watchdog damps and counts one timeout.
   stop_streaming();
   // (A late emulated-spine reply on a loaded machine damps too, with NO_JOINT_STATE: not this.)
-  status = wait_status([](const mato_msg_GatewayStatus& s) {
-    return s.mode == mato_msg_GATEWAY_DAMPING && (s.faults & mato_msg_GATEWAY_FAULT_COMMAND_TIMEOUT);
-  }, 5 * kSecond);
+  status = wait_status(
+      [](const mato_msg_GatewayStatus& s) {
+        return s.mode == mato_msg_GATEWAY_DAMPING &&
+               (s.faults & mato_msg_GATEWAY_FAULT_COMMAND_TIMEOUT);
+      },
+      5 * kSecond);
   ASSERT_TRUE(status) << "no DAMPING after the commands stopped";
   EXPECT_EQ(status->command_timeouts, 1u);
   EXPECT_GE(status->last_command_age_ns, 20'000'000) << "damped before the 20 ms timeout";
   EXPECT_TRUE(status->faults & mato_msg_GATEWAY_FAULT_COMMAND_TIMEOUT) << text_of(status->message);
-  EXPECT_NE(std::string(text_of(status->message)).find("command_timeout"), std::string::npos) << text_of(status->message);
+  EXPECT_NE(std::string(text_of(status->message)).find("command_timeout"), std::string::npos)
+      << text_of(status->message);
   EXPECT_GT(status->loop_cycles, 0u) << "loop timing over the status window";
   EXPECT_GE(status->loop_latency_max_ns, status->loop_latency_mean_ns);
   EXPECT_GE(status->loop_work_max_ns, status->loop_work_mean_ns);
@@ -254,8 +262,10 @@ TEST_F(GatewayUnderTest, WatchdogEStopAndBadSamplesEndToEnd) {
   // The emulated spine's socket transfer can time out when the machine is loaded (a counted
   // transfer error, as a real bus glitch would be); what the NaN must not cause is a new one.
   const std::uint64_t transfer_errors_before = last_status_->spi_transfer_errors;
-  status = wait_status([](const mato_msg_GatewayStatus& s) { return s.commands_rejected == 1; }, 5 * kSecond);
-  ASSERT_TRUE(status) << "the NaN command was not counted: " << (last_status_ ? text_of(last_status_->message) : "");
+  status = wait_status([](const mato_msg_GatewayStatus& s) { return s.commands_rejected == 1; },
+                       5 * kSecond);
+  ASSERT_TRUE(status) << "the NaN command was not counted: "
+                      << (last_status_ ? text_of(last_status_->message) : "");
   EXPECT_EQ(status->spi_checksum_errors, 0u);
   EXPECT_EQ(status->spi_invalid_replies, 0u);
   EXPECT_EQ(status->spi_transfer_errors, transfer_errors_before);
@@ -295,7 +305,8 @@ TEST_F(GatewayUnderTest, NanStreamBesideAGoodOneNeverCausesDamping) {
     }
   });
   auto status = wait_mode(mato_msg_GATEWAY_RUNNING);
-  EXPECT_TRUE(status) << "never RUNNING; last " << (last_status_ ? mode_name(last_status_->mode) : "none") << " "
+  EXPECT_TRUE(status) << "never RUNNING; last "
+                      << (last_status_ ? mode_name(last_status_->mode) : "none") << " "
                       << (last_status_ ? text_of(last_status_->message) : "");
   // Three seconds of both streams: every status RUNNING, no timeout, the NaNs counted.
   const Nanoseconds until = monotonic_ns() + 3 * kSecond;
@@ -331,16 +342,20 @@ TEST_F(GatewayUnderTest, ComesUpDampingAndDrivesTheLegsOnlyOnceArmed) {
     auto status = wait_status([](const mato_msg_GatewayStatus&) { return true; }, kSecond);
     if (!status) continue;
     ++held.statuses;
-    if (status->mode != mato_msg_GATEWAY_DAMPING || !(status->faults & mato_msg_GATEWAY_FAULT_NOT_ARMED)) ++held.other;
+    if (status->mode != mato_msg_GATEWAY_DAMPING ||
+        !(status->faults & mato_msg_GATEWAY_FAULT_NOT_ARMED))
+      ++held.other;
     held.last = text_of(status->message);
   }
   EXPECT_GT(held.statuses, 10u);
   EXPECT_EQ(held.other, 0u) << "the legs were driven before an arm: " << held.last;
   ASSERT_TRUE(arm());
   auto status = wait_mode(mato_msg_GATEWAY_RUNNING, 10 * kSecond);
-  ASSERT_TRUE(status) << "armed, commands streaming, not RUNNING: " << (last_status_ ? text_of(last_status_->message) : "");
+  ASSERT_TRUE(status) << "armed, commands streaming, not RUNNING: "
+                      << (last_status_ ? text_of(last_status_->message) : "");
   EXPECT_TRUE(status->armed);
-  std::cout << "disarmed for 2 s under a 500 Hz command stream: " << held.statuses << " statuses, all DAMPING\n";
+  std::cout << "disarmed for 2 s under a 500 Hz command stream: " << held.statuses
+            << " statuses, all DAMPING\n";
 }
 
 // A second participant writing source "operator", engaged false, does not release what the
@@ -375,13 +390,15 @@ TEST_F(GatewayUnderTest, ASecondWriterWithTheOperatorsNameCannotReleaseTheEStop)
   }
   EXPECT_GT(held.statuses, 5u);
   EXPECT_EQ(held.other, 0u) << "released by a writer that did not engage it: " << held.last;
-  EXPECT_NE(held.last.find("operator"), std::string::npos) << "the status names who holds the e-stop: " << held.last;
+  EXPECT_NE(held.last.find("operator"), std::string::npos)
+      << "the status names who holds the e-stop: " << held.last;
   // An arm is refused while latched.
   mato_msg_ArmRequest msg{};
   msg.arm = true;
   assign(msg.source, "system_test", "source");
   arms_.publish(msg);
-  auto status = wait_status([](const mato_msg_GatewayStatus& s) { return s.arm_refusals >= 1; }, 5 * kSecond);
+  auto status =
+      wait_status([](const mato_msg_GatewayStatus& s) { return s.arm_refusals >= 1; }, 5 * kSecond);
   ASSERT_TRUE(status) << "the arm while e-stopped was not refused";
   EXPECT_EQ(status->mode, mato_msg_GATEWAY_ESTOPPED);
   // The operator's own release: released, disarmed (damping) until armed again.
@@ -419,10 +436,12 @@ TEST_F(GatewayUnderTest, TheEStopLatchSurvivesAGatewayRestart) {
   while (!status_.take_valid(64).empty()) {
   }
   start_gateway();  // the command stream goes on
-  auto status = wait_status([](const mato_msg_GatewayStatus& s) { return !s.stopped; }, 60 * kSecond);
+  auto status =
+      wait_status([](const mato_msg_GatewayStatus& s) { return !s.stopped; }, 60 * kSecond);
   ASSERT_TRUE(status) << "no status from the restarted gateway";
   const Nanoseconds first = monotonic_ns();
-  EXPECT_EQ(status->mode, mato_msg_GATEWAY_ESTOPPED) << "the restart forgot the latch: " << text_of(status->message);
+  EXPECT_EQ(status->mode, mato_msg_GATEWAY_ESTOPPED)
+      << "the restart forgot the latch: " << text_of(status->message);
   mato_msg_ArmRequest arm_msg{};
   arm_msg.arm = true;
   assign(arm_msg.source, "system_test", "source");
@@ -447,7 +466,8 @@ TEST_F(GatewayUnderTest, TheEStopLatchSurvivesAGatewayRestart) {
   release.engaged = false;
   assign(release.reason, "operator releases after the restart", "reason");
   estops_.publish(release);
-  ASSERT_TRUE(wait_mode(mato_msg_GATEWAY_DAMPING, 5 * kSecond)) << "the release of the restored latch did not release";
+  ASSERT_TRUE(wait_mode(mato_msg_GATEWAY_DAMPING, 5 * kSecond))
+      << "the release of the restored latch did not release";
   ASSERT_TRUE(arm());
   EXPECT_TRUE(wait_mode(mato_msg_GATEWAY_RUNNING, 10 * kSecond));
 }
@@ -480,7 +500,8 @@ TEST_F(GatewayUnderTest, TheCommandLineEngagesReleasesArmsAndShowsStatus) {
   EXPECT_EQ(refused, 1) << "arming while e-stopped: " << refused_text;
   auto [released, release_text] = mato({"estop", "release"});
   ASSERT_EQ(released, 0) << release_text;
-  ASSERT_TRUE(wait_mode(mato_msg_GATEWAY_DAMPING, 5 * kSecond)) << "mato estop release did not release";
+  ASSERT_TRUE(wait_mode(mato_msg_GATEWAY_DAMPING, 5 * kSecond))
+      << "mato estop release did not release";
   auto [shown, status_text] = mato({"status", "--wait", "1"});
   EXPECT_EQ(shown, 0) << status_text;
   EXPECT_NE(status_text.find("mato-gateway  damping, NOT ARMED"), std::string::npos) << status_text;

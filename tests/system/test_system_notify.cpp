@@ -40,7 +40,8 @@ class NotifySocket {
     const Nanoseconds deadline = monotonic_ns() + timeout;
     while (monotonic_ns() < deadline) {
       const Nanoseconds left = deadline - monotonic_ns();
-      timeval tv{static_cast<time_t>(left / kSecond), static_cast<suseconds_t>((left % kSecond) / 1000)};
+      timeval tv{static_cast<time_t>(left / kSecond),
+                 static_cast<suseconds_t>((left % kSecond) / 1000)};
       ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
       char buffer[1024];
       const auto n = ::recv(fd_, buffer, sizeof(buffer), 0);
@@ -63,12 +64,16 @@ struct Service {
   std::vector<std::string> args;
 };
 
-std::string deploy(const std::string& relative) { return std::string(MATO_DEPLOY_DIR) + "/" + relative; }
+std::string deploy(const std::string& relative) {
+  return std::string(MATO_DEPLOY_DIR) + "/" + relative;
+}
 
 std::vector<Service> services() {
   const std::string robot = deploy("robots/mini_cheetah.yaml");
   return {
-      {"mato-sim", MATO_SIM_EXECUTABLE, {"--motion", deploy("motions/twisting_jump.yaml"), "--clock", "realtime"}},
+      {"mato-sim",
+       MATO_SIM_EXECUTABLE,
+       {"--motion", deploy("motions/twisting_jump.yaml"), "--clock", "realtime"}},
       {"mato-gateway", MATO_GATEWAY_EXECUTABLE, {"--spine", "emulated", "--robot", robot}},
       {"mato-mpc", MATO_MPC_EXECUTABLE, {"--robot", robot}},
       {"mato-cen", MATO_CEN_EXECUTABLE, {"--robots", deploy("robots")}},
@@ -88,7 +93,8 @@ TEST_P(ServiceNotifies, ReadyWatchdogStopping) {
   ::unsetenv("WATCHDOG_USEC");
 
   std::string seen;
-  ASSERT_TRUE(manager.wait_for("READY=1", 30 * kSecond, &seen)) << service.name << " never sent READY=1; got: " << seen;
+  ASSERT_TRUE(manager.wait_for("READY=1", 30 * kSecond, &seen))
+      << service.name << " never sent READY=1; got: " << seen;
   // Three heartbeats in 1.5 s: the main loop pings at the asked rate (one every 100 ms when
   // healthy; three allows for a loaded CI machine and still fails a service that never pings).
   for (int beat = 0; beat < 3; ++beat) {

@@ -12,9 +12,10 @@ namespace {
 
 TEST(SystemStateStream, OneKilohertzStreamArrivesExactlyAndInOrder) {
   constexpr int kCount = 2000;
-  ChildProcess receiver(peer_executable(), {"--timeout-s", "30", "receive-state", "--count", std::to_string(kCount)});
-  ChildProcess streamer(peer_executable(),
-                        {"--timeout-s", "30", "stream-state", "--count", std::to_string(kCount), "--rate-hz", "1000"});
+  ChildProcess receiver(peer_executable(),
+                        {"--timeout-s", "30", "receive-state", "--count", std::to_string(kCount)});
+  ChildProcess streamer(peer_executable(), {"--timeout-s", "30", "stream-state", "--count",
+                                            std::to_string(kCount), "--rate-hz", "1000"});
   ASSERT_EQ(streamer.read_line(30 * kSecond), "matched");
   ASSERT_EQ(receiver.read_line(30 * kSecond), "ready");
   streamer.write_line("go");

@@ -33,7 +33,8 @@ template <class F> class AutoDiffConstraint final : public ConstraintBlock {
   static constexpr int K = F::kNonlinear;
   static_assert(K >= 0 && K <= N);
 
-  AutoDiffConstraint(F functor, const std::array<int, N>& vars) : f_(std::move(functor)), vars_(vars) {}
+  AutoDiffConstraint(F functor, const std::array<int, N>& vars)
+      : f_(std::move(functor)), vars_(vars) {}
 
   int rows() const override { return M; }
   std::vector<int> variables() const override { return {vars_.begin(), vars_.end()}; }
@@ -43,7 +44,8 @@ template <class F> class AutoDiffConstraint final : public ConstraintBlock {
     for (int r = 0; r < M; ++r)
       for (int c = 0; c < N; ++c) jac_[r][c] = s.jacobian_entry(first_row + r, vars_[c]);
     for (int a = 0; a < K; ++a)
-      for (int b = 0; b <= a; ++b) hess_[a][b] = declared_pair<F>(a, b) ? s.hessian_entry(vars_[a], vars_[b]) : -1;
+      for (int b = 0; b <= a; ++b)
+        hess_[a][b] = declared_pair<F>(a, b) ? s.hessian_entry(vars_[a], vars_[b]) : -1;
   }
 
   bool evaluate(const double* x, double* g) const override {

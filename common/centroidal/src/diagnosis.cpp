@@ -34,7 +34,8 @@ std::string likely_cause(ConstraintKind kind, const CentroidalOptions& options) 
       return "the orientation targets need an angular momentum the contact forces cannot produce (without "
              "contacts, or with a constant inertia, the trunk cannot turn: a rigid body keeps its angular "
              "momentum)";
-    case ConstraintKind::EllipsoidMass: return "the equimomental ellipsoid cannot keep the robot's mass";
+    case ConstraintKind::EllipsoidMass:
+      return "the equimomental ellipsoid cannot keep the robot's mass";
     case ConstraintKind::NoSlip:
     case ConstraintKind::TerrainHeight:
       return "a stance foot cannot stay on the terrain where the contact schedule puts it";
@@ -54,9 +55,10 @@ std::string explain_failure(const CentroidalNlp& nlp, const double* x, const std
       if (info.kind != ConstraintKind::TerrainHeight) continue;
       const int p = nlp.indices(info.knot).p[static_cast<std::size_t>(info.leg)];
       if (!nlp.problem().spec.terrain.supported(x[p], x[p + 1]))
-        return fmt::format("{}; likely cause: stance foot {} is over unsupported terrain (a gap?) at ({:.3f}, {:.3f}) "
-                           "m, knot {}",
-                           what, motion::leg_name(info.leg), x[p], x[p + 1], info.knot);
+        return fmt::format(
+            "{}; likely cause: stance foot {} is over unsupported terrain (a gap?) at ({:.3f}, {:.3f}) "
+            "m, knot {}",
+            what, motion::leg_name(info.leg), x[p], x[p + 1], info.knot);
     }
     return what + "; the constraints cannot be evaluated at the final point";
   }
@@ -65,16 +67,18 @@ std::string explain_failure(const CentroidalNlp& nlp, const double* x, const std
   std::sort(rows.begin(), rows.end(), [&](int a, int b) { return violation[a] > violation[b]; });
   constexpr double kViolated = 1e-6;
   if (rows.empty() || violation[rows.front()] <= kViolated)
-    return fmt::format("{}; the constraints hold (violation {:.2g}) but the optimum was not reached: raise the "
-                       "iteration or time limit, or warm-start",
-                       what, rows.empty() ? 0.0 : violation[rows.front()]);
+    return fmt::format(
+        "{}; the constraints hold (violation {:.2g}) but the optimum was not reached: raise the "
+        "iteration or time limit, or warm-start",
+        what, rows.empty() ? 0.0 : violation[rows.front()]);
   std::string worst;
   std::set<ConstraintKind> kinds;
   for (int row : rows) {
     if (violation[row] <= kViolated || kinds.size() == 3) break;
     const ConstraintKind kind = nlp.constraint_info(row).kind;
     if (!kinds.insert(kind).second) continue;
-    worst += fmt::format("{}{} (by {:.3g})", worst.empty() ? "" : "; ", nlp.describe_constraint(row), violation[row]);
+    worst += fmt::format("{}{} (by {:.3g})", worst.empty() ? "" : "; ",
+                         nlp.describe_constraint(row), violation[row]);
   }
   return fmt::format("{}; likely cause: {}. Largest violations: {}", what,
                      likely_cause(nlp.constraint_info(rows.front()).kind, options), worst);

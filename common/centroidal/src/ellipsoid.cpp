@@ -13,7 +13,8 @@ double ellipsoid_mass(const Vec3& e, double density) {
   return 4.0 / 3.0 * std::numbers::pi * e.x() * e.y() * e.z() * density;
 }
 
-EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass, const Mat3& near_frame, const Vec3& near_rpy) {
+EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass, const Mat3& near_frame,
+                           const Vec3& near_rpy) {
   ensure(mass > 0.0, "equimomental ellipsoid: mass must be positive, got {}", mass);
   ensure(inertia.allFinite(), "equimomental ellipsoid: inertia has non-finite entries");
   const double asymmetry = (inertia - inertia.transpose()).cwiseAbs().maxCoeff();
@@ -21,8 +22,9 @@ EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass, const Mat3& near_fr
          "equimomental ellipsoid: inertia is not symmetric (off by {})", asymmetry);
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (inertia + inertia.transpose()));
   const Vec3 moments = eig.eigenvalues();
-  ensure(moments.minCoeff() > 0.0, "equimomental ellipsoid: inertia is not positive definite (moments {} {} {})",
-         moments[0], moments[1], moments[2]);
+  ensure(moments.minCoeff() > 0.0,
+         "equimomental ellipsoid: inertia is not positive definite (moments {} {} {})", moments[0],
+         moments[1], moments[2]);
 
   // Assign principal axes to the ellipsoid's x, y, z: the right-handed signed permutation of
   // the eigenvectors closest to near_frame.
@@ -53,8 +55,8 @@ EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass, const Mat3& near_fr
                      k * (best_moments[0] + best_moments[2] - best_moments[1]),
                      k * (best_moments[0] + best_moments[1] - best_moments[2]));
   ensure(squares.minCoeff() > 0.0,
-         "equimomental ellipsoid: principal moments {} {} {} break the triangle inequality", moments[0], moments[1],
-         moments[2]);
+         "equimomental ellipsoid: principal moments {} {} {} break the triangle inequality",
+         moments[0], moments[1], moments[2]);
   EllipsoidFit fit;
   fit.semi_axes = squares.cwiseSqrt();
   fit.rpy = rpy_from_rotation(best_frame, near_rpy);
@@ -62,6 +64,8 @@ EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass, const Mat3& near_fr
   return fit;
 }
 
-double density_from_inertia(const Mat3& inertia, double mass) { return fit_ellipsoid(inertia, mass).density; }
+double density_from_inertia(const Mat3& inertia, double mass) {
+  return fit_ellipsoid(inertia, mass).density;
+}
 
 }  // namespace mato::centroidal

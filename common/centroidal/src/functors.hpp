@@ -19,7 +19,9 @@ template <typename T> void store(const Vec3T<T>& v, T* out) {
 // Inputs: theta, dtheta/dt, l.
 struct RigidMomentum {
   static constexpr int kInputs = 9, kOutputs = 3, kNonlinear = 6;
-  static constexpr bool hessian_pair(int a, int b) { return !(a >= 3 && b >= 3); }  // linear in dtheta/dt
+  static constexpr bool hessian_pair(int a, int b) {
+    return !(a >= 3 && b >= 3);
+  }  // linear in dtheta/dt
   Mat3 body_inertia;
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> theta = vec3(in), rate = vec3(in + 3), l = vec3(in + 6);
@@ -34,7 +36,9 @@ struct RigidMomentum {
 struct ReferenceMomentum {
   static constexpr int kInputs = 9, kOutputs = 3, kNonlinear = 6;
   // Linear in dtheta/dt; W does not depend on roll.
-  static constexpr bool hessian_pair(int a, int b) { return !(a >= 3 && b >= 3) && a != 0 && b != 0; }
+  static constexpr bool hessian_pair(int a, int b) {
+    return !(a >= 3 && b >= 3) && a != 0 && b != 0;
+  }
   Mat3 inertia;
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> theta = vec3(in), rate = vec3(in + 3), l = vec3(in + 6);
@@ -47,10 +51,13 @@ struct ReferenceMomentum {
 struct EllipsoidMomentum {
   static constexpr int kInputs = 15, kOutputs = 3, kNonlinear = 12;
   // Linear in dtheta/dt; roll does not enter W.
-  static constexpr bool hessian_pair(int a, int b) { return !(a >= 9 && b >= 9) && a != 6 && b != 6; }
+  static constexpr bool hessian_pair(int a, int b) {
+    return !(a >= 9 && b >= 9) && a != 6 && b != 6;
+  }
   double mass = 0.0;
   template <typename T> void operator()(const T* in, T* out) const {
-    const Vec3T<T> e = vec3(in), gamma = vec3(in + 3), theta = vec3(in + 6), rate = vec3(in + 9), l = vec3(in + 12);
+    const Vec3T<T> e = vec3(in), gamma = vec3(in + 3), theta = vec3(in + 6), rate = vec3(in + 9),
+                   l = vec3(in + 12);
     const Mat3T<T> R = rotation_from_rpy(gamma);
     const Vec3T<T> d = ellipsoid_principal_moments(e, mass);
     const Vec3T<T> local = multiply_transposed(R, multiply(angular_velocity_map(theta), rate));
@@ -63,7 +70,8 @@ struct EllipsoidMass {
   static constexpr int kInputs = 3, kOutputs = 1, kNonlinear = 3;
   double density_over_mass = 0.0;
   template <typename T> void operator()(const T* in, T* out) const {
-    out[0] = constant<T>(4.0 / 3.0 * std::numbers::pi * density_over_mass) * in[0] * in[1] * in[2] - constant<T>(1.0);
+    out[0] = constant<T>(4.0 / 3.0 * std::numbers::pi * density_over_mass) * in[0] * in[1] * in[2] -
+             constant<T>(1.0);
   }
 };
 
@@ -89,14 +97,17 @@ struct BasePosition {
   Vec3 com_offset = Vec3::Zero();
   template <typename T> void operator()(const T* in, T* out) const {
     const Vec3T<T> a = vec3(in), r = vec3(in + 3);
-    store<T>(r - multiply(rotation_from_rpy(a), lift<T>(Vec3(offset.transpose() * com_offset))), out);
+    store<T>(r - multiply(rotation_from_rpy(a), lift<T>(Vec3(offset.transpose() * com_offset))),
+             out);
   }
 };
 
 // Angular velocity W(theta) dtheta/dt. Inputs: theta, dtheta/dt.
 struct AngularVelocity {
   static constexpr int kInputs = 6, kOutputs = 3, kNonlinear = 6;
-  static constexpr bool hessian_pair(int a, int b) { return !(a >= 3 && b >= 3) && a != 0 && b != 0; }
+  static constexpr bool hessian_pair(int a, int b) {
+    return !(a >= 3 && b >= 3) && a != 0 && b != 0;
+  }
   template <typename T> void operator()(const T* in, T* out) const {
     store<T>(multiply(angular_velocity_map(vec3(in)), vec3(in + 3)), out);
   }

@@ -12,7 +12,8 @@ namespace mato::centroidal {
 namespace {
 
 // Piecewise-linear interpolation over knots through sparse keys, held constant outside them.
-std::vector<Vec3> interpolate_keys(const std::map<int, Vec3>& keys, int knots, const Vec3& fallback) {
+std::vector<Vec3> interpolate_keys(const std::map<int, Vec3>& keys, int knots,
+                                   const Vec3& fallback) {
   std::vector<Vec3> out(static_cast<std::size_t>(knots), fallback);
   if (keys.empty()) return out;
   for (int k = 0; k < knots; ++k) {
@@ -53,7 +54,8 @@ Vec3 supported_foothold(const motion::Terrain& terrain, const Vec3& p, const Vec
   const motion::TerrainPoint here = terrain.at(p.x(), p.y());
   if (here.supported) return Vec3(p.x(), p.y(), here.height);
   constexpr double kStep = 0.01;
-  const int nx = static_cast<int>(half_extent.x() / kStep), ny = static_cast<int>(half_extent.y() / kStep);
+  const int nx = static_cast<int>(half_extent.x() / kStep),
+            ny = static_cast<int>(half_extent.y() / kStep);
   std::optional<Vec3> best;
   for (int i = -nx; i <= nx; ++i)
     for (int k = -ny; k <= ny; ++k) {
@@ -61,7 +63,8 @@ Vec3 supported_foothold(const motion::Terrain& terrain, const Vec3& p, const Vec
       const motion::TerrainPoint point = terrain.at(x, y);
       if (!point.supported) continue;
       const Vec3 candidate(x, y, point.height);
-      if (!best || (candidate - p).head<2>().norm() < (*best - p).head<2>().norm()) best = candidate;
+      if (!best || (candidate - p).head<2>().norm() < (*best - p).head<2>().norm())
+        best = candidate;
     }
   return best.value_or(p);
 }
@@ -81,11 +84,13 @@ void add_ballistic_arcs(const CentroidalProblem& problem, std::vector<Vec3>& com
     const int last = k - 1;
     if (first == 0 || k == N) continue;  // no stance on one side: nothing to arc between
     const double ta = problem.time(first - 1), tb = problem.time(last + 1);
-    const Vec3 a = com[static_cast<std::size_t>(first - 1)], b = com[static_cast<std::size_t>(last + 1)];
+    const Vec3 a = com[static_cast<std::size_t>(first - 1)],
+               b = com[static_cast<std::size_t>(last + 1)];
     for (int i = first; i <= last; ++i) {
       const double t = problem.time(i);
       const double s = (t - ta) / (tb - ta);
-      com[static_cast<std::size_t>(i)] = (1.0 - s) * a + s * b + 0.5 * problem.spec.gravity * (t - ta) * (t - tb);
+      com[static_cast<std::size_t>(i)] =
+          (1.0 - s) * a + s * b + 0.5 * problem.spec.gravity * (t - ta) * (t - tb);
     }
   }
 }
@@ -106,33 +111,37 @@ void keep_over_support(const CentroidalProblem& problem, const std::vector<Vec3>
       if (!problem.in_contact(k, j)) continue;
       any = true;
       // Foot in the trunk frame: R^T (p - r) in [c - b, c + b]  =>  R^T r in R^T p - c -+ b.
-      const Vec3 centre = R.transpose() * feet[static_cast<std::size_t>(j)][i] - problem.robot.nominal_feet.col(j);
+      const Vec3 centre =
+          R.transpose() * feet[static_cast<std::size_t>(j)][i] - problem.robot.nominal_feet.col(j);
       lower = lower.cwiseMax(centre - half_extent);
       upper = upper.cwiseMin(centre + half_extent);
     }
     if (!any) continue;
     Vec3 local = R.transpose() * com[i];
     for (int c = 0; c < 3; ++c)
-      local[c] = lower[c] <= upper[c] ? std::clamp(local[c], lower[c], upper[c]) : 0.5 * (lower[c] + upper[c]);
+      local[c] = lower[c] <= upper[c] ? std::clamp(local[c], lower[c], upper[c])
+                                      : 0.5 * (lower[c] + upper[c]);
     com[i] = R * local;
   }
 }
 
 // Central differences, with the velocities the spec fixes at its target knots.
-std::vector<Vec3> differentiate_with_targets(const std::vector<Vec3>& x, double dt, const CentroidalProblem& problem,
-                                             bool linear) {
+std::vector<Vec3> differentiate_with_targets(const std::vector<Vec3>& x, double dt,
+                                             const CentroidalProblem& problem, bool linear) {
   std::vector<Vec3> rate = differentiate(x, dt);
   for (const KnotTarget& t : problem.targets) {
     const auto i = static_cast<std::size_t>(t.knot);
     if (linear && t.pose.linear_velocity) rate[i] = *t.pose.linear_velocity;
-    if (!linear && t.pose.angular_velocity) rate[i] = rpy_rates_from_angular_velocity(x[i], *t.pose.angular_velocity);
+    if (!linear && t.pose.angular_velocity)
+      rate[i] = rpy_rates_from_angular_velocity(x[i], *t.pose.angular_velocity);
   }
   return rate;
 }
 
 }  // namespace
 
-CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool ellipsoid, const Vec3& half_extent) {
+CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool ellipsoid,
+                                     const Vec3& half_extent) {
   const int N = problem.knots;
   const double dt = problem.time_step;
   const double mass = problem.robot.mass;
@@ -146,7 +155,8 @@ CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool elli
   const std::vector<Vec3> rpy = interpolate_keys(rpy_keys, N, rpy0);
   std::map<int, Vec3> com_keys;
   for (const KnotTarget& t : problem.targets)
-    if (t.pose.position) com_keys[t.knot] = *t.pose.position + rotation_from_rpy(rpy[idx(t.knot)]) * t.com_offset;
+    if (t.pose.position)
+      com_keys[t.knot] = *t.pose.position + rotation_from_rpy(rpy[idx(t.knot)]) * t.com_offset;
   std::vector<Vec3> com = interpolate_keys(com_keys, N, problem.initial_com);
 
   bool has_contact = false;
@@ -175,7 +185,9 @@ CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool elli
       std::optional<Vec3> foothold;
       for (int i = first; i <= last && !foothold; ++i)
         if (keys.count(i)) foothold = keys[i];
-      if (!foothold) foothold = supported_foothold(problem.spec.terrain, nominal((first + last) / 2, j), half_extent);
+      if (!foothold)
+        foothold =
+            supported_foothold(problem.spec.terrain, nominal((first + last) / 2, j), half_extent);
       for (int i = first; i <= last; ++i) keys[i] = *foothold;
     }
     feet[idx(j)].resize(idx(N));
@@ -225,10 +237,12 @@ CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool elli
     const int stance = motion::count(knot.contacts);
     for (int j = 0; j < kNumLegs; ++j) {
       knot.feet.col(j) = feet[idx(j)][idx(k)];
-      knot.forces.col(j) = problem.in_contact(k, j) ? Vec3(-mass * problem.spec.gravity / stance) : Vec3::Zero();
+      knot.forces.col(j) =
+          problem.in_contact(k, j) ? Vec3(-mass * problem.spec.gravity / stance) : Vec3::Zero();
     }
     knot.semi_axes = problem.initial_ellipsoid.semi_axes;
-    knot.ellipsoid_rpy = rpy_from_rotation(rotation_from_rpy(rpy[idx(k)]) * problem.ellipsoid_offset, gamma_previous);
+    knot.ellipsoid_rpy = rpy_from_rotation(
+        rotation_from_rpy(rpy[idx(k)]) * problem.ellipsoid_offset, gamma_previous);
     gamma_previous = knot.ellipsoid_rpy;
     if (ellipsoid) {
       knot.inertia = ellipsoid_inertia(knot.semi_axes, knot.ellipsoid_rpy, mass);
@@ -244,8 +258,9 @@ CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool elli
   return out;
 }
 
-CentroidalTrajectory guess_from_reference(const CentroidalProblem& problem, const WholeBodyReference& reference,
-                                          bool ellipsoid, const Vec3& half_extent) {
+CentroidalTrajectory guess_from_reference(const CentroidalProblem& problem,
+                                          const WholeBodyReference& reference, bool ellipsoid,
+                                          const Vec3& half_extent) {
   check_reference(reference, problem);
   CentroidalTrajectory out = guess_from_spec(problem, ellipsoid, half_extent);
   const double mass = problem.robot.mass;
@@ -260,12 +275,14 @@ CentroidalTrajectory guess_from_reference(const CentroidalProblem& problem, cons
     knot.angular_momentum = ref.angular_momentum;
     knot.feet = ref.feet;
     if (ellipsoid) {
-      const EllipsoidFit fit = fit_ellipsoid(ref.inertia, mass, rotation_from_rpy(gamma_previous), gamma_previous);
+      const EllipsoidFit fit =
+          fit_ellipsoid(ref.inertia, mass, rotation_from_rpy(gamma_previous), gamma_previous);
       knot.semi_axes = fit.semi_axes;
       knot.ellipsoid_rpy = fit.rpy;
       gamma_previous = fit.rpy;
     }
-    knot.inertia = ellipsoid ? ellipsoid_inertia(knot.semi_axes, knot.ellipsoid_rpy, mass) : ref.inertia;
+    knot.inertia =
+        ellipsoid ? ellipsoid_inertia(knot.semi_axes, knot.ellipsoid_rpy, mass) : ref.inertia;
     momentum[k] = ref.angular_momentum;
     velocity[k] = knot.com_velocity;
   }
@@ -277,7 +294,8 @@ CentroidalTrajectory guess_from_reference(const CentroidalProblem& problem, cons
     const int stance = motion::count(knot.contacts);
     const Vec3 total = mass * (acceleration[k] - problem.spec.gravity);
     for (int j = 0; j < kNumLegs; ++j)
-      knot.forces.col(j) = knot.contacts[static_cast<std::size_t>(j)] ? Vec3(total / stance) : Vec3::Zero();
+      knot.forces.col(j) =
+          knot.contacts[static_cast<std::size_t>(j)] ? Vec3(total / stance) : Vec3::Zero();
   }
   return out;
 }

@@ -51,8 +51,8 @@ void LinearConstraint::jacobian(const double*, double* values) const {
 
 // ---- FrictionRows ----------------------------------------------------------------------------
 
-Eigen::Matrix<double, FrictionRows::kRows, 3> FrictionRows::coefficients(const motion::Terrain& terrain, double mu,
-                                                                         double x, double y) {
+Eigen::Matrix<double, FrictionRows::kRows, 3> FrictionRows::coefficients(
+    const motion::Terrain& terrain, double mu, double x, double y) {
   const Vec3 n = terrain.normal(x, y);
   // Tangents: the world x axis projected on the surface (y if the normal is horizontal).
   Vec3 t1 = Vec3::UnitX() - n.x() * n;
@@ -194,7 +194,8 @@ void QuadraticCost::declare(SparsityBuilder& s) {
   for (std::size_t t = 0; t < terms_.size(); ++t) {
     const auto& terms = terms_[t].terms;
     for (std::size_t a = 0; a < terms.size(); ++a)
-      for (std::size_t b = 0; b <= a; ++b) slots_[t].push_back(s.hessian_entry(terms[a].first, terms[b].first));
+      for (std::size_t b = 0; b <= a; ++b)
+        slots_[t].push_back(s.hessian_entry(terms[a].first, terms[b].first));
   }
 }
 
@@ -212,7 +213,8 @@ void QuadraticCost::add_gradient(const double* x, double* gradient) const {
   for (const QuadraticTerm& term : terms_) {
     double residual = -term.target;
     for (const auto& [index, coefficient] : term.terms) residual += coefficient * x[index];
-    for (const auto& [index, coefficient] : term.terms) gradient[index] += 2.0 * term.weight * residual * coefficient;
+    for (const auto& [index, coefficient] : term.terms)
+      gradient[index] += 2.0 * term.weight * residual * coefficient;
   }
 }
 
@@ -222,7 +224,8 @@ void QuadraticCost::add_hessian(const double*, double factor, double* values) co
     const double w = 2.0 * factor * terms_[t].weight;
     std::size_t k = 0;
     for (std::size_t a = 0; a < terms.size(); ++a)
-      for (std::size_t b = 0; b <= a; ++b) values[slots_[t][k++]] += w * terms[a].second * terms[b].second;
+      for (std::size_t b = 0; b <= a; ++b)
+        values[slots_[t][k++]] += w * terms[a].second * terms[b].second;
   }
 }
 

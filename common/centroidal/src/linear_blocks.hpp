@@ -48,7 +48,8 @@ class FrictionRows final : public ConstraintBlock {
   void jacobian(const double* x, double* values) const override;
 
   // Row coefficients (5 x 3) at the foot position (x, y).
-  static Eigen::Matrix<double, kRows, 3> coefficients(const motion::Terrain& terrain, double mu, double x, double y);
+  static Eigen::Matrix<double, kRows, 3> coefficients(const motion::Terrain& terrain, double mu,
+                                                      double x, double y);
 
  private:
   const motion::Terrain* terrain_;

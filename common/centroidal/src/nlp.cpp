@@ -38,7 +38,8 @@ const char* to_string(ConstraintKind kind) {
     case ConstraintKind::ThetaIntegration: return "orientation integration (3e)";
     case ConstraintKind::AngularMomentumIntegration: return "angular momentum integration (3f)";
     case ConstraintKind::AngularMomentumRate: return "angular momentum rate (3a)";
-    case ConstraintKind::AngularMomentumInertia: return "angular momentum = inertia x angular velocity (3a)";
+    case ConstraintKind::AngularMomentumInertia:
+      return "angular momentum = inertia x angular velocity (3a)";
     case ConstraintKind::EllipsoidMass: return "ellipsoid mass (3b)";
     case ConstraintKind::NormalForce: return "normal force (3g)";
     case ConstraintKind::FrictionPyramid: return "friction pyramid (3h)";
@@ -96,7 +97,9 @@ struct CentroidalNlp::Impl {
   int body_angles(int k) const { return model == InertiaModel::Ellipsoid ? gamma(k) : theta(k); }
   bool stance(int k, int j) const { return problem.in_contact(k, j); }
 
-  std::string where(int k) const { return fmt::format("knot {} (t = {:.3f} s)", k, problem.time(k)); }
+  std::string where(int k) const {
+    return fmt::format("knot {} (t = {:.3f} s)", k, problem.time(k));
+  }
 
   void fix(int index, double value) {
     x_lower[index] = value;
@@ -111,13 +114,15 @@ struct CentroidalNlp::Impl {
 
   void build() {
     mass = problem.robot.mass;
-    nvk = model == InertiaModel::Ellipsoid ? detail::kVariablesPerKnotEllipsoid : detail::kVariablesPerKnot;
+    nvk = model == InertiaModel::Ellipsoid ? detail::kVariablesPerKnotEllipsoid
+                                           : detail::kVariablesPerKnot;
     n = N() * nvk;
     if (model == InertiaModel::Ellipsoid) body_offset = problem.ellipsoid_offset;
     density.assign(static_cast<std::size_t>(N()), problem.initial_ellipsoid.density);
     if (reference && model == InertiaModel::Ellipsoid) {
       for (int k = 0; k < N(); ++k)
-        density[static_cast<std::size_t>(k)] = density_from_inertia(reference->knots[static_cast<std::size_t>(k)].inertia, mass);
+        density[static_cast<std::size_t>(k)] =
+            density_from_inertia(reference->knots[static_cast<std::size_t>(k)].inertia, mass);
     }
     x_lower = VecX::Constant(n, -kInf);
     x_upper = VecX::Constant(n, kInf);
@@ -195,7 +200,8 @@ struct CentroidalNlp::Impl {
         add_constraint(std::make_unique<detail::AutoDiffConstraint<detail::BasePosition>>(
                            functor, std::array<int, 6>{a, a + 1, a + 2, c, c + 1, c + 2}),
                        {pose.position->x(), pose.position->y(), pose.position->z()},
-                       {pose.position->x(), pose.position->y(), pose.position->z()}, ConstraintKind::PositionTarget, k);
+                       {pose.position->x(), pose.position->y(), pose.position->z()},
+                       ConstraintKind::PositionTarget, k);
       }
     }
     if (pose.linear_velocity) fix3(r_dot(k), *pose.linear_velocity);
@@ -208,10 +214,11 @@ struct CentroidalNlp::Impl {
         fix3(theta_dot(k), rpy_rates_from_angular_velocity(angles, omega));
       } else {
         const int a = theta(k), b = theta_dot(k);
-        add_constraint(std::make_unique<detail::AutoDiffConstraint<detail::AngularVelocity>>(
-                           detail::AngularVelocity{}, std::array<int, 6>{a, a + 1, a + 2, b, b + 1, b + 2}),
-                       {omega.x(), omega.y(), omega.z()}, {omega.x(), omega.y(), omega.z()},
-                       ConstraintKind::AngularVelocityTarget, k);
+        add_constraint(
+            std::make_unique<detail::AutoDiffConstraint<detail::AngularVelocity>>(
+                detail::AngularVelocity{}, std::array<int, 6>{a, a + 1, a + 2, b, b + 1, b + 2}),
+            {omega.x(), omega.y(), omega.z()}, {omega.x(), omega.y(), omega.z()},
+            ConstraintKind::AngularVelocityTarget, k);
       }
     }
     if (pose.feet)
@@ -243,14 +250,15 @@ struct CentroidalNlp::Impl {
         const auto i = static_cast<std::size_t>(row);
         const double violation = ok ? std::max({lower[i] - g[i], g[i] - upper[i], 0.0}) : kInf;
         if (!ok) {
-          contradictions.push_back(
-              fmt::format("{} cannot hold: the spec fixes a stance foot where the terrain gives no support",
-                          describe(info_of(row))));
+          contradictions.push_back(fmt::format(
+              "{} cannot hold: the spec fixes a stance foot where the terrain gives no support",
+              describe(info_of(row))));
           break;
         }
         if (violation > 1e-9)
-          contradictions.push_back(fmt::format("{} is violated by {:.4g} at the values the spec fixes",
-                                               describe(info_of(row)), violation));
+          contradictions.push_back(
+              fmt::format("{} is violated by {:.4g} at the values the spec fixes",
+                          describe(info_of(row)), violation));
       }
       return;
     }
@@ -272,8 +280,8 @@ struct CentroidalNlp::Impl {
       std::vector<std::pair<int, int>> feet;
       for (int j = 0; j < kNumLegs; ++j)
         if (stance(k, j)) feet.emplace_back(p(k, j), f(k, j));
-      add_constraint(std::make_unique<detail::MomentRows>(r(k), l_dot(k), std::move(feet)), {0, 0, 0}, {0, 0, 0},
-                     ConstraintKind::AngularMomentumRate, k);
+      add_constraint(std::make_unique<detail::MomentRows>(r(k), l_dot(k), std::move(feet)),
+                     {0, 0, 0}, {0, 0, 0}, ConstraintKind::AngularMomentumRate, k);
       add_momentum_relation(k);
       if (model == InertiaModel::Ellipsoid) {
         const int ei = e(k);
@@ -287,23 +295,26 @@ struct CentroidalNlp::Impl {
       for (int j = 0; j < kNumLegs; ++j) {
         const Vec3 centre = problem.robot.nominal_feet.col(j);
         const int a = body_angles(k), rc = r(k), pj = p(k, j);
-        add_constraint(std::make_unique<detail::AutoDiffConstraint<detail::FootInBase>>(
-                           detail::FootInBase{body_offset, model == InertiaModel::Ellipsoid},
-                           std::array<int, 9>{a, a + 1, a + 2, rc, rc + 1, rc + 2, pj, pj + 1, pj + 2}),
-                       {centre.x() - half.x(), centre.y() - half.y(), centre.z() - half.z()},
-                       {centre.x() + half.x(), centre.y() + half.y(), centre.z() + half.z()},
-                       ConstraintKind::KinematicRange, k, j);
+        add_constraint(
+            std::make_unique<detail::AutoDiffConstraint<detail::FootInBase>>(
+                detail::FootInBase{body_offset, model == InertiaModel::Ellipsoid},
+                std::array<int, 9>{a, a + 1, a + 2, rc, rc + 1, rc + 2, pj, pj + 1, pj + 2}),
+            {centre.x() - half.x(), centre.y() - half.y(), centre.z() - half.z()},
+            {centre.x() + half.x(), centre.y() + half.y(), centre.z() + half.z()},
+            ConstraintKind::KinematicRange, k, j);
       }
       // (3g), (3h), (3k) for the stance feet.
       for (int j = 0; j < kNumLegs; ++j) {
         if (!stance(k, j)) continue;
-        add_constraint(std::make_unique<detail::FrictionRows>(problem.spec.terrain, mu, p(k, j), f(k, j)),
-                       {0.0, -kInf, -kInf, -kInf, -kInf}, {f_max, 0.0, 0.0, 0.0, 0.0}, ConstraintKind::NormalForce, k,
-                       j,
-                       {ConstraintKind::NormalForce, ConstraintKind::FrictionPyramid, ConstraintKind::FrictionPyramid,
-                        ConstraintKind::FrictionPyramid, ConstraintKind::FrictionPyramid});
-        add_constraint(std::make_unique<detail::TerrainHeightRow>(problem.spec.terrain, p(k, j)), {0.0}, {0.0},
-                       ConstraintKind::TerrainHeight, k, j);
+        add_constraint(
+            std::make_unique<detail::FrictionRows>(problem.spec.terrain, mu, p(k, j), f(k, j)),
+            {0.0, -kInf, -kInf, -kInf, -kInf}, {f_max, 0.0, 0.0, 0.0, 0.0},
+            ConstraintKind::NormalForce, k, j,
+            {ConstraintKind::NormalForce, ConstraintKind::FrictionPyramid,
+             ConstraintKind::FrictionPyramid, ConstraintKind::FrictionPyramid,
+             ConstraintKind::FrictionPyramid});
+        add_constraint(std::make_unique<detail::TerrainHeightRow>(problem.spec.terrain, p(k, j)),
+                       {0.0}, {0.0}, ConstraintKind::TerrainHeight, k, j);
       }
     }
   }
@@ -313,23 +324,25 @@ struct CentroidalNlp::Impl {
     const std::vector<double> zero = {0, 0, 0};
     switch (model) {
       case InertiaModel::Rigid:
-        add_constraint(std::make_unique<detail::AutoDiffConstraint<detail::RigidMomentum>>(
-                           detail::RigidMomentum{problem.robot.standing_inertia},
-                           std::array<int, 9>{t, t + 1, t + 2, td, td + 1, td + 2, li, li + 1, li + 2}),
-                       zero, zero, ConstraintKind::AngularMomentumInertia, k);
+        add_constraint(
+            std::make_unique<detail::AutoDiffConstraint<detail::RigidMomentum>>(
+                detail::RigidMomentum{problem.robot.standing_inertia},
+                std::array<int, 9>{t, t + 1, t + 2, td, td + 1, td + 2, li, li + 1, li + 2}),
+            zero, zero, ConstraintKind::AngularMomentumInertia, k);
         break;
       case InertiaModel::Reference:
-        add_constraint(std::make_unique<detail::AutoDiffConstraint<detail::ReferenceMomentum>>(
-                           detail::ReferenceMomentum{reference->knots[static_cast<std::size_t>(k)].inertia},
-                           std::array<int, 9>{t, t + 1, t + 2, td, td + 1, td + 2, li, li + 1, li + 2}),
-                       zero, zero, ConstraintKind::AngularMomentumInertia, k);
+        add_constraint(
+            std::make_unique<detail::AutoDiffConstraint<detail::ReferenceMomentum>>(
+                detail::ReferenceMomentum{reference->knots[static_cast<std::size_t>(k)].inertia},
+                std::array<int, 9>{t, t + 1, t + 2, td, td + 1, td + 2, li, li + 1, li + 2}),
+            zero, zero, ConstraintKind::AngularMomentumInertia, k);
         break;
       case InertiaModel::Ellipsoid: {
         const int ei = e(k), g = gamma(k);
         add_constraint(std::make_unique<detail::AutoDiffConstraint<detail::EllipsoidMomentum>>(
                            detail::EllipsoidMomentum{mass},
-                           std::array<int, 15>{ei, ei + 1, ei + 2, g, g + 1, g + 2, t, t + 1, t + 2, td, td + 1,
-                                               td + 2, li, li + 1, li + 2}),
+                           std::array<int, 15>{ei, ei + 1, ei + 2, g, g + 1, g + 2, t, t + 1, t + 2,
+                                               td, td + 1, td + 2, li, li + 1, li + 2}),
                        zero, zero, ConstraintKind::AngularMomentumInertia, k);
         break;
       }
@@ -342,13 +355,15 @@ struct CentroidalNlp::Impl {
     for (int c = 0; c < 3; ++c)
       rows[static_cast<std::size_t>(c)].terms = {
           {x1 + c, 1.0}, {x0 + c, -1.0}, {d1 + c, -0.5 * dt()}, {d0 + c, -0.5 * dt()}};
-    add_constraint(std::make_unique<detail::LinearConstraint>(std::move(rows)), {0, 0, 0}, {0, 0, 0}, kind, k);
+    add_constraint(std::make_unique<detail::LinearConstraint>(std::move(rows)), {0, 0, 0},
+                   {0, 0, 0}, kind, k);
   }
 
   void add_interval_constraints() {
     const Vec3& g = problem.spec.gravity;
     for (int k = 0; k + 1 < N(); ++k) {
-      add_trapezoid(k, r(k), r(k + 1), r_dot(k), r_dot(k + 1), ConstraintKind::ComPositionIntegration);
+      add_trapezoid(k, r(k), r(k + 1), r_dot(k), r_dot(k + 1),
+                    ConstraintKind::ComPositionIntegration);
       // (3d) with m ddr = sum_j f_j + m g substituted.
       std::vector<LinearRow> rows(3);
       for (int c = 0; c < 3; ++c) {
@@ -359,10 +374,14 @@ struct CentroidalNlp::Impl {
           if (stance(k, j)) terms.emplace_back(f(k, j) + c, -0.5 * dt() / mass);
         }
       }
-      add_constraint(std::make_unique<detail::LinearConstraint>(std::move(rows)), {dt() * g.x(), dt() * g.y(), dt() * g.z()},
-                     {dt() * g.x(), dt() * g.y(), dt() * g.z()}, ConstraintKind::ComVelocityIntegration, k);
-      add_trapezoid(k, theta(k), theta(k + 1), theta_dot(k), theta_dot(k + 1), ConstraintKind::ThetaIntegration);
-      add_trapezoid(k, l(k), l(k + 1), l_dot(k), l_dot(k + 1), ConstraintKind::AngularMomentumIntegration);
+      add_constraint(std::make_unique<detail::LinearConstraint>(std::move(rows)),
+                     {dt() * g.x(), dt() * g.y(), dt() * g.z()},
+                     {dt() * g.x(), dt() * g.y(), dt() * g.z()},
+                     ConstraintKind::ComVelocityIntegration, k);
+      add_trapezoid(k, theta(k), theta(k + 1), theta_dot(k), theta_dot(k + 1),
+                    ConstraintKind::ThetaIntegration);
+      add_trapezoid(k, l(k), l(k + 1), l_dot(k), l_dot(k + 1),
+                    ConstraintKind::AngularMomentumIntegration);
       for (int j = 0; j < kNumLegs; ++j) {
         if (!(stance(k, j) && stance(k + 1, j))) continue;
         std::vector<LinearRow> slip(2);
@@ -411,7 +430,8 @@ struct CentroidalNlp::Impl {
       for (int k = 0; k < N(); ++k) {
         const int ei = e(k), g = gamma(k);
         costs.push_back(std::make_unique<detail::AutoDiffCost<detail::InertiaTracking>>(
-            detail::InertiaTracking{mass, options.tracking.inertia * dt(), reference->knots[static_cast<std::size_t>(k)].inertia},
+            detail::InertiaTracking{mass, options.tracking.inertia * dt(),
+                                    reference->knots[static_cast<std::size_t>(k)].inertia},
             std::array<int, 6>{ei, ei + 1, ei + 2, g, g + 1, g + 2}));
       }
     }
@@ -425,7 +445,8 @@ struct CentroidalNlp::Impl {
       const ReferenceKnot& ref = reference->knots[static_cast<std::size_t>(k)];
       for (int c = 0; c < 3; ++c) {
         auto add = [&](int index, double coefficient, double target, double weight) {
-          if (weight > 0.0 && !fixed(index)) terms.push_back({{{index, coefficient}}, target, weight * dt()});
+          if (weight > 0.0 && !fixed(index))
+            terms.push_back({{{index, coefficient}}, target, weight * dt()});
         };
         add(r(k) + c, 1.0, ref.com[c], q.com[c]);
         add(r_dot(k) + c, mass, ref.linear_momentum[c], q.linear_momentum[c]);
@@ -480,7 +501,8 @@ CentroidalNlp::CentroidalNlp(const CentroidalProblem& problem, const CentroidalO
     impl_->reference = *reference;
   }
   const bool ellipsoid = options.ellipsoid.value_or(problem.ellipsoid_default());
-  impl_->model = ellipsoid ? InertiaModel::Ellipsoid : (reference ? InertiaModel::Reference : InertiaModel::Rigid);
+  impl_->model = ellipsoid ? InertiaModel::Ellipsoid
+                           : (reference ? InertiaModel::Reference : InertiaModel::Rigid);
   impl_->build();
 }
 
@@ -539,8 +561,12 @@ bool CentroidalNlp::constraints(const double* x, double* g) const {
   return ok;
 }
 
-const std::vector<int>& CentroidalNlp::jacobian_rows() const { return impl_->sparsity.jacobian_rows; }
-const std::vector<int>& CentroidalNlp::jacobian_cols() const { return impl_->sparsity.jacobian_cols; }
+const std::vector<int>& CentroidalNlp::jacobian_rows() const {
+  return impl_->sparsity.jacobian_rows;
+}
+const std::vector<int>& CentroidalNlp::jacobian_cols() const {
+  return impl_->sparsity.jacobian_cols;
+}
 
 void CentroidalNlp::jacobian_values(const double* x, double* values) const {
   for (const auto& block : impl_->constraints) block->jacobian(x, values);
@@ -561,7 +587,9 @@ const ConstraintInfo& CentroidalNlp::constraint_info(int row) const {
   return impl_->infos.at(static_cast<std::size_t>(row));
 }
 
-std::string CentroidalNlp::describe_constraint(int row) const { return impl_->describe(constraint_info(row)); }
+std::string CentroidalNlp::describe_constraint(int row) const {
+  return impl_->describe(constraint_info(row));
+}
 
 std::string CentroidalNlp::describe_variable(int index) const {
   const Impl& m = *impl_;
@@ -582,7 +610,9 @@ std::string CentroidalNlp::describe_variable(int index) const {
   return name + ", " + m.where(k);
 }
 
-const std::vector<std::string>& CentroidalNlp::contradictions() const { return impl_->contradictions; }
+const std::vector<std::string>& CentroidalNlp::contradictions() const {
+  return impl_->contradictions;
+}
 
 VecX CentroidalNlp::row_violations(const double* x) const {
   const int m = num_constraints();
@@ -606,7 +636,8 @@ double CentroidalNlp::max_violation(const double* x) const {
 VecX CentroidalNlp::pack(const CentroidalTrajectory& trajectory) const {
   const Impl& m = *impl_;
   ensure(static_cast<int>(trajectory.knots.size()) == m.N(),
-         "centroidal NLP: initial guess has {} knots, the problem {}", trajectory.knots.size(), m.N());
+         "centroidal NLP: initial guess has {} knots, the problem {}", trajectory.knots.size(),
+         m.N());
   VecX x = VecX::Zero(m.n);
   auto put = [&x](int index, const Vec3& v) { x.segment<3>(index) = v; };
   for (int k = 0; k < m.N(); ++k) {
@@ -660,7 +691,8 @@ CentroidalTrajectory CentroidalNlp::unpack(const double* x) const {
       knot.ellipsoid_rpy = get(m.gamma(k));
     } else {
       const Mat3 R = rotation_from_rpy(knot.theta);
-      const EllipsoidFit fit = fit_ellipsoid(knot.inertia, m.mass, R * m.problem.ellipsoid_offset, previous_gamma);
+      const EllipsoidFit fit =
+          fit_ellipsoid(knot.inertia, m.mass, R * m.problem.ellipsoid_offset, previous_gamma);
       knot.semi_axes = fit.semi_axes;
       knot.ellipsoid_rpy = fit.rpy;
     }

@@ -9,7 +9,8 @@
 
 namespace mato::centroidal {
 
-WholeBodyReference reference_from_trajectory(const motion::Trajectory& trajectory, const model::Robot& robot,
+WholeBodyReference reference_from_trajectory(const motion::Trajectory& trajectory,
+                                             const model::Robot& robot,
                                              const motion::Terrain& terrain) {
   WholeBodyReference reference;
   model::Data data(robot.model);
@@ -36,8 +37,9 @@ void check_reference(const WholeBodyReference& reference, const CentroidalProble
          reference.knots.size(), problem.knots);
   for (std::size_t k = 0; k < reference.knots.size(); ++k) {
     const ReferenceKnot& ref = reference.knots[k];
-    const bool finite = ref.com.allFinite() && ref.linear_momentum.allFinite() && ref.angular_momentum.allFinite() &&
-                        ref.feet.allFinite() && ref.inertia.allFinite();
+    const bool finite = ref.com.allFinite() && ref.linear_momentum.allFinite() &&
+                        ref.angular_momentum.allFinite() && ref.feet.allFinite() &&
+                        ref.inertia.allFinite();
     ensure(finite, "whole-body reference knot {}: non-finite entries", k);
     const double scale = std::max(1e-12, ref.inertia.cwiseAbs().maxCoeff());
     ensure((ref.inertia - ref.inertia.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale,
@@ -46,11 +48,13 @@ void check_reference(const WholeBodyReference& reference, const CentroidalProble
            "whole-body reference knot {}: inertia is not positive definite", k);
     // Every rigid body's principal moments satisfy I1 + I2 >= I3 (the equimomental ellipsoid
     // needs it strictly: its squared semi-axes are 5/(2m) (I1 + I2 - I3) and so on).
-    const Vec3 moments = Eigen::SelfAdjointEigenSolver<Mat3>(ref.inertia).eigenvalues();  // ascending
-    ensure(moments[0] + moments[1] > moments[2],
-           "whole-body reference knot {}: inertia has principal moments {:.4g}, {:.4g}, {:.4g}, which break the "
-           "triangle inequality (no rigid body has them)",
-           k, moments[0], moments[1], moments[2]);
+    const Vec3 moments =
+        Eigen::SelfAdjointEigenSolver<Mat3>(ref.inertia).eigenvalues();  // ascending
+    ensure(
+        moments[0] + moments[1] > moments[2],
+        "whole-body reference knot {}: inertia has principal moments {:.4g}, {:.4g}, {:.4g}, which break the "
+        "triangle inequality (no rigid body has them)",
+        k, moments[0], moments[1], moments[2]);
   }
 }
 

@@ -5,7 +5,8 @@
 
 namespace mato::centroidal::detail {
 
-inline VecX configuration(const Vec3& position, const Vec3& rpy, const motion::JointVector& joints) {
+inline VecX configuration(const Vec3& position, const Vec3& rpy,
+                          const motion::JointVector& joints) {
   VecX q(motion::kConfigSize);
   const Quat orientation = motion::quaternion_from_rpy(rpy);
   q.head<3>() = position;

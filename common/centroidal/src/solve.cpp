@@ -5,10 +5,10 @@
 #include <fstream>
 #include <limits>
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 
 #include "diagnosis.hpp"
 #include "ipopt_adapter.hpp"
@@ -29,20 +29,25 @@ Outcome outcome_of(Ipopt::ApplicationReturnStatus status, bool wall_time_exceede
   using A = Ipopt::ApplicationReturnStatus;
   switch (status) {
     case A::Solve_Succeeded: return {SolveStatus::Success, "solved"};
-    case A::Solved_To_Acceptable_Level: return {SolveStatus::Acceptable, "solved to the acceptable tolerance"};
+    case A::Solved_To_Acceptable_Level:
+      return {SolveStatus::Acceptable, "solved to the acceptable tolerance"};
     case A::Infeasible_Problem_Detected:
       return {SolveStatus::Infeasible, "Ipopt converged to a point of local infeasibility"};
     case A::Not_Enough_Degrees_Of_Freedom:
-      return {SolveStatus::Infeasible, "the spec fixes more than the problem has degrees of freedom"};
+      return {SolveStatus::Infeasible,
+              "the spec fixes more than the problem has degrees of freedom"};
     case A::Maximum_Iterations_Exceeded:
-      return {SolveStatus::IterationLimit, fmt::format("no solution within {} iterations", s.max_iterations)};
+      return {SolveStatus::IterationLimit,
+              fmt::format("no solution within {} iterations", s.max_iterations)};
     case A::Maximum_CpuTime_Exceeded:
-      return {SolveStatus::TimeLimit, fmt::format("no solution within {} s of CPU time", s.max_cpu_time)};
+      return {SolveStatus::TimeLimit,
+              fmt::format("no solution within {} s of CPU time", s.max_cpu_time)};
     case A::User_Requested_Stop:
       if (cancelled && !wall_time_exceeded) return {SolveStatus::Cancelled, "cancelled"};
-      return {SolveStatus::TimeLimit, wall_time_exceeded
-                                          ? fmt::format("no solution within {} s of wall-clock time", s.max_wall_time)
-                                          : "stopped on request"};
+      return {SolveStatus::TimeLimit,
+              wall_time_exceeded
+                  ? fmt::format("no solution within {} s of wall-clock time", s.max_wall_time)
+                  : "stopped on request"};
     case A::Search_Direction_Becomes_Too_Small:
     case A::Diverging_Iterates:
     case A::Restoration_Failed:
@@ -130,7 +135,9 @@ void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
   o.SetNumericValue("bound_frac", 1e-4);
   if (s.derivative_test != SolverSettings::DerivativeTest::None) {
     o.SetStringValue("derivative_test",
-                     s.derivative_test == SolverSettings::DerivativeTest::FirstOrder ? "first-order" : "second-order");
+                     s.derivative_test == SolverSettings::DerivativeTest::FirstOrder
+                         ? "first-order"
+                         : "second-order");
     o.SetNumericValue("derivative_test_tol", 1e-4);
     o.SetNumericValue("derivative_test_perturbation", 1e-7);
     o.SetNumericValue("point_perturbation_radius", 0.0);
@@ -151,7 +158,8 @@ bool same_shape(const WarmStart& w, const CentroidalNlp& nlp) {
 
 }  // namespace
 
-CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions& requested, const SolveInputs& inputs) {
+CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions& requested,
+                       const SolveInputs& inputs) {
   const CentroidalOptions options = with_motion_limits(requested, problem.spec.options);
   const CentroidalNlp nlp(problem, options, inputs.reference);
   const bool ellipsoid = nlp.has_ellipsoid();
@@ -168,7 +176,8 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
       x0 = nlp.pack(inputs.warm_start->trajectory);
     }
   } else if (inputs.reference) {
-    x0 = nlp.pack(guess_from_reference(problem, *inputs.reference, ellipsoid, options.constraints.box_half_extent));
+    x0 = nlp.pack(guess_from_reference(problem, *inputs.reference, ellipsoid,
+                                       options.constraints.box_half_extent));
   } else {
     x0 = nlp.pack(guess_from_spec(problem, ellipsoid, options.constraints.box_half_extent));
   }
@@ -185,9 +194,10 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
     const auto& c = nlp.contradictions();
     stats.status = SolveStatus::Infeasible;
     stats.ipopt_message = "not run";
-    stats.reason = fmt::format("the spec contradicts itself: {}{}; likely cause: {}", c.front(),
-                               c.size() > 1 ? fmt::format(" (and {} more)", c.size() - 1) : "",
-                               "poses, footholds or velocities that no motion can satisfy together");
+    stats.reason =
+        fmt::format("the spec contradicts itself: {}{}; likely cause: {}", c.front(),
+                    c.size() > 1 ? fmt::format(" (and {} more)", c.size() - 1) : "",
+                    "poses, footholds or velocities that no motion can satisfy together");
     stats.constraint_violation = nlp.max_violation(x0.data());
     stats.objective = nlp.objective(x0.data());
     result.trajectory = nlp.unpack(x0.data());
@@ -197,7 +207,8 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
   if (!nlp.constraints(x0.data(), VecX(nlp.num_constraints()).data())) {
     stats.status = SolveStatus::Infeasible;
     stats.ipopt_message = "not run";
-    stats.reason = detail::explain_failure(nlp, x0.data(), "the starting point cannot be evaluated", options);
+    stats.reason =
+        detail::explain_failure(nlp, x0.data(), "the starting point cannot be evaluated", options);
     stats.constraint_violation = std::numeric_limits<double>::infinity();
     stats.objective = nlp.objective(x0.data());
     result.trajectory = nlp.unpack(x0.data());
@@ -205,40 +216,49 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
   }
 
   ensure(options.solver.options_file.empty() || std::ifstream(options.solver.options_file).good(),
-         "centroidal solver: the Ipopt options file '{}' cannot be read", options.solver.options_file);
+         "centroidal solver: the Ipopt options file '{}' cannot be read",
+         options.solver.options_file);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   set_options(*app->Options(), options.solver, duals != nullptr);
-  Ipopt::SmartPtr<detail::IpoptAdapter> adapter =
-      new detail::IpoptAdapter(nlp, x0, duals, options.solver.max_wall_time, options.solver.keep_going);
+  Ipopt::SmartPtr<detail::IpoptAdapter> adapter = new detail::IpoptAdapter(
+      nlp, x0, duals, options.solver.max_wall_time, options.solver.keep_going);
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   Ipopt::ApplicationReturnStatus status = app->Initialize(options.solver.options_file);
-  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));
-  stats.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (status == Ipopt::Solve_Succeeded)
+    status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));
+  stats.solve_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.cpu_time = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
-  const Outcome outcome = outcome_of(status, adapter->wall_time_exceeded, adapter->cancelled, options.solver);
+  const Outcome outcome =
+      outcome_of(status, adapter->wall_time_exceeded, adapter->cancelled, options.solver);
   stats.status = outcome.status;
   stats.ipopt_status = static_cast<int>(status);
   stats.ipopt_message = ipopt_name(status);
-  stats.iterations = IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : adapter->iterations;
+  stats.iterations =
+      IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : adapter->iterations;
   const VecX& x = adapter->point.x;
   stats.constraint_violation = nlp.max_violation(x.data());
   stats.objective = nlp.objective(x.data());
   if (result.success()) {
-    stats.reason = fmt::format("{} in {} iterations ({:.3f} s), constraint violation {:.2g}", outcome.what,
-                               stats.iterations, stats.solve_time, stats.constraint_violation);
+    stats.reason =
+        fmt::format("{} in {} iterations ({:.3f} s), constraint violation {:.2g}", outcome.what,
+                    stats.iterations, stats.solve_time, stats.constraint_violation);
   } else {
-    stats.reason = detail::explain_failure(
-        nlp, x.data(),
-        fmt::format("{} (Ipopt: {} after {} iterations)", outcome.what, stats.ipopt_message, stats.iterations), options);
+    stats.reason =
+        detail::explain_failure(nlp, x.data(),
+                                fmt::format("{} (Ipopt: {} after {} iterations)", outcome.what,
+                                            stats.ipopt_message, stats.iterations),
+                                options);
   }
   result.trajectory = nlp.unpack(x.data());
   result.warm_start = adapter->point;
-  spdlog::debug("centroidal: {} after {} Ipopt iterations ({:.3f} s{}): objective {:.17g}, "
-                "constraint violation {:.3g}", stats.ipopt_message, stats.iterations,
-                stats.solve_time, stats.warm_started ? ", warm" : "", stats.objective,
-                stats.constraint_violation);
+  spdlog::debug(
+      "centroidal: {} after {} Ipopt iterations ({:.3f} s{}): objective {:.17g}, "
+      "constraint violation {:.3g}",
+      stats.ipopt_message, stats.iterations, stats.solve_time, stats.warm_started ? ", warm" : "",
+      stats.objective, stats.constraint_violation);
   return result;
 }
 

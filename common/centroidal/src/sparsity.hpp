@@ -19,8 +19,10 @@ class SparsityBuilder {
   int hessian_entry(int i, int j) {
     const int row = i >= j ? i : j;
     const int col = i >= j ? j : i;
-    const std::int64_t key = (static_cast<std::int64_t>(row) << 32) | static_cast<std::uint32_t>(col);
-    const auto [it, inserted] = hessian_index_.try_emplace(key, static_cast<int>(hessian_rows.size()));
+    const std::int64_t key =
+        (static_cast<std::int64_t>(row) << 32) | static_cast<std::uint32_t>(col);
+    const auto [it, inserted] =
+        hessian_index_.try_emplace(key, static_cast<int>(hessian_rows.size()));
     if (inserted) {
       hessian_rows.push_back(row);
       hessian_cols.push_back(col);

@@ -5,11 +5,13 @@
 namespace mato::centroidal {
 
 Mat3 trunk_rotation(const CentroidalKnot& knot, const CentroidalProblem& problem, bool ellipsoid) {
-  return ellipsoid ? Mat3(rotation_from_rpy(knot.ellipsoid_rpy) * problem.ellipsoid_offset.transpose())
-                   : rotation_from_rpy(knot.theta);
+  return ellipsoid
+             ? Mat3(rotation_from_rpy(knot.ellipsoid_rpy) * problem.ellipsoid_offset.transpose())
+             : rotation_from_rpy(knot.theta);
 }
 
-motion::Trajectory to_motion_trajectory(const CentroidalTrajectory& trajectory, const CentroidalProblem& problem) {
+motion::Trajectory to_motion_trajectory(const CentroidalTrajectory& trajectory,
+                                        const CentroidalProblem& problem) {
   motion::Trajectory out;
   out.robot = trajectory.robot;
   out.motion = trajectory.motion;

@@ -34,7 +34,8 @@ CheckResult check_schedule(const CheckModel& cm, const motion::Trajectory& traje
   return out;
 }
 
-CheckReport check_plan(const CheckModel& cm, CheckData& data, const motion::Trajectory& trajectory) {
+CheckReport check_plan(const CheckModel& cm, CheckData& data,
+                       const motion::Trajectory& trajectory) {
   ensure(trajectory.robot.empty() || trajectory.robot == cm.config.robot,
          "check: plan '{}' is for robot '{}', the model is '{}'", trajectory.motion,
          trajectory.robot, cm.config.robot);
@@ -49,15 +50,14 @@ CheckReport check_plan(const CheckModel& cm, CheckData& data, const motion::Traj
   ForceResults frc = check_forces(cm, data, trajectory);
   JointResults jnt = check_joints(cm, trajectory);
   // CheckKind order.
-  report.results = {check_schedule(cm, trajectory),
-                    std::move(dyn.integration), std::move(dyn.base), std::move(dyn.joints),
-                    std::move(dyn.momentum), std::move(imp.residual),
-                    std::move(con.speed), std::move(con.distance), std::move(con.drift),
-                    std::move(con.landing), std::move(con.swing),
-                    std::move(frc.cone), std::move(frc.normal),
-                    std::move(imp.cone), std::move(imp.normal), std::move(frc.liftoff),
-                    std::move(jnt.position), std::move(jnt.velocity), std::move(jnt.effort),
-                    std::move(jnt.torque_speed)};
+  report.results = {
+      check_schedule(cm, trajectory), std::move(dyn.integration), std::move(dyn.base),
+      std::move(dyn.joints),          std::move(dyn.momentum),    std::move(imp.residual),
+      std::move(con.speed),           std::move(con.distance),    std::move(con.drift),
+      std::move(con.landing),         std::move(con.swing),       std::move(frc.cone),
+      std::move(frc.normal),          std::move(imp.cone),        std::move(imp.normal),
+      std::move(frc.liftoff),         std::move(jnt.position),    std::move(jnt.velocity),
+      std::move(jnt.effort),          std::move(jnt.torque_speed)};
   for (std::size_t i = 0; i < report.results.size(); ++i) {
     ensure(static_cast<std::size_t>(report.results[i].kind) == i, "check: results out of order");
   }

@@ -14,9 +14,9 @@ namespace mato::check {
 
 namespace {
 
-constexpr std::array<const char*, 6> kBaseRows = {"force x", "force y", "force z",
+constexpr std::array<const char*, 6> kBaseRows = {"force x",  "force y",  "force z",
                                                   "moment x", "moment y", "moment z"};
-constexpr std::array<const char*, 6> kBaseTangent = {"base x", "base y", "base z",
+constexpr std::array<const char*, 6> kBaseTangent = {"base x",     "base y",     "base z",
                                                      "base rot x", "base rot y", "base rot z"};
 
 // sum_legs J_leg(q)^T f_leg, nv. Needs forward_kinematics(q) on data.pin.
@@ -84,16 +84,17 @@ DynamicsResults check_dynamics(const CheckModel& cm, CheckData& data,
       model::difference(cm.model, knot.q, next.q, tangent);
       const VecX e = tangent / dt - next.v;
       for (int i = flight ? 6 : 0; i < nv; ++i) {
-        out.integration.consider(std::abs(e[i]), cm.bounds.integration, ik + 1, next.time,
-                                 i < 6 ? kBaseTangent[static_cast<std::size_t>(i)]
-                                       : cm.joint_name(i - 6));
+        out.integration.consider(
+            std::abs(e[i]), cm.bounds.integration, ik + 1, next.time,
+            i < 6 ? kBaseTangent[static_cast<std::size_t>(i)] : cm.joint_name(i - 6));
       }
     }
 
     if (!flight) {
       const VecX r = euler_residual(cm, data, knot, v_next, dt);
       for (int i = 0; i < 6; ++i) {
-        out.base.consider(std::abs(r[i]), bound, ik, knot.time, kBaseRows[static_cast<std::size_t>(i)]);
+        out.base.consider(std::abs(r[i]), bound, ik, knot.time,
+                          kBaseRows[static_cast<std::size_t>(i)]);
       }
       for (int j = 0; j < kNumJoints; ++j) {
         out.joints.consider(std::abs(r[6 + j]), bound, ik, knot.time, cm.joint_name(j));
@@ -111,18 +112,22 @@ DynamicsResults check_dynamics(const CheckModel& cm, CheckData& data,
     expected.head<3>() = cm.mass * cm.spec.gravity;
     model::forward_kinematics(cm.model, data.pin, knot.q);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const Vec3 p = model::frame_placement(cm.model, data.pin, cm.feet[static_cast<std::size_t>(leg)]).translation;
+      const Vec3 p =
+          model::frame_placement(cm.model, data.pin, cm.feet[static_cast<std::size_t>(leg)])
+              .translation;
       expected.head<3>() += knot.forces.col(leg);
       expected.tail<3>() += (p - com).cross(Vec3(knot.forces.col(leg)));
     }
     const Vec6 r = (h1 - h0) / dt - expected;
     for (int i = 0; i < 6 && !into_touchdown; ++i) {
       // Rows 3-5: rate of the angular momentum about the CoM against the moment of the forces.
-      out.momentum.consider(std::abs(r[i]), bound, ik, knot.time, kBaseRows[static_cast<std::size_t>(i)]);
+      out.momentum.consider(std::abs(r[i]), bound, ik, knot.time,
+                            kBaseRows[static_cast<std::size_t>(i)]);
     }
     const VecX tau_needed = flight_joint_torque(cm, data, knot, v_next, dt);
     for (int j = 0; j < kNumJoints; ++j) {
-      out.joints.consider(std::abs(tau_needed[j] - knot.tau[j]), bound, ik, knot.time, cm.joint_name(j));
+      out.joints.consider(std::abs(tau_needed[j] - knot.tau[j]), bound, ik, knot.time,
+                          cm.joint_name(j));
     }
   }
   if (cm.contact_free) out.base.note = "contact-free motion: the base is judged by momentum";

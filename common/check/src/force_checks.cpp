@@ -23,7 +23,8 @@ ForceResults check_forces(const CheckModel& cm, const CheckData& data,
         continue;
       }
       const Vec3& n = data.knots[k].surface[l].normal;
-      out.cone.consider(cone_excess(f, n, mu), cm.bounds.cone_fraction * cm.weight, ik, knot.time, name);
+      out.cone.consider(cone_excess(f, n, mu), cm.bounds.cone_fraction * cm.weight, ik, knot.time,
+                        name);
       out.normal.consider(f.dot(n), -cm.bounds.normal_fraction * cm.weight, ik, knot.time, name);
     }
   }

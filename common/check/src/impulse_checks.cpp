@@ -43,7 +43,7 @@ TouchdownImpulse solve_touchdown_impulse(const CheckModel& cm, CheckData& data,
 ImpulseResults check_impulses(const CheckModel& cm, CheckData& data,
                               const motion::Trajectory& trajectory) {
   ImpulseResults out;
-  static constexpr std::array<const char*, 6> kRows = {"force x", "force y", "force z",
+  static constexpr std::array<const char*, 6> kRows = {"force x",  "force y",  "force z",
                                                        "moment x", "moment y", "moment z"};
   const double mu = cm.spec.options.friction;
   for (std::size_t k = 1; k < trajectory.size(); ++k) {
@@ -54,7 +54,8 @@ ImpulseResults check_impulses(const CheckModel& cm, CheckData& data,
     const int ik = static_cast<int>(k);
     TouchdownImpulse impulse = solve_touchdown_impulse(cm, data, trajectory, k);
     for (Eigen::Index i = 0; i < impulse.residual.size(); ++i) {
-      out.residual.consider(std::abs(impulse.residual[i]), cm.bounds.dynamics_fraction * scale, ik, t,
+      out.residual.consider(std::abs(impulse.residual[i]), cm.bounds.dynamics_fraction * scale, ik,
+                            t,
                             i < 6 ? std::string_view(kRows[static_cast<std::size_t>(i)])
                                   : std::string_view(cm.joint_name(static_cast<int>(i) - 6)));
     }
@@ -65,7 +66,8 @@ ImpulseResults check_impulses(const CheckModel& cm, CheckData& data,
       const Vec3& n = data.knots[k].surface[l].normal;
       out.cone.consider(cone_excess(lambda, n, mu), cm.bounds.cone_fraction * scale, ik, t,
                         motion::leg_name(leg));
-      out.normal.consider(lambda.dot(n), -cm.bounds.normal_fraction * scale, ik, t, motion::leg_name(leg));
+      out.normal.consider(lambda.dot(n), -cm.bounds.normal_fraction * scale, ik, t,
+                          motion::leg_name(leg));
     }
     out.impulses.push_back(std::move(impulse));
   }

@@ -23,7 +23,8 @@ Vec6 flight_base_velocity(const CheckModel& cm, CheckData& data, const motion::T
   return A.leftCols<6>().partialPivLu().solve(h - A.rightCols(nj) * v.tail(nj));
 }
 
-void compute_kinematics(const CheckModel& cm, CheckData& data, const motion::Trajectory& trajectory) {
+void compute_kinematics(const CheckModel& cm, CheckData& data,
+                        const motion::Trajectory& trajectory) {
   ensure(trajectory.size() >= 2, "check: plan '{}' has {} knots, needs at least 2",
          trajectory.motion, trajectory.size());
   motion::check_trajectory(trajectory, model::kQuaternionTolerance);

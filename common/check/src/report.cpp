@@ -10,11 +10,11 @@ namespace mato::check {
 
 const char* check_name(CheckKind kind) {
   static constexpr std::array<const char*, kNumCheckKinds> kNames = {
-      "schedule",        "integration",     "dynamics_base",   "dynamics_joints",
-      "momentum",        "impulse_residual", "stance_speed",   "stance_distance",
-      "stance_drift",    "landing_distance", "swing_clearance", "friction_cone",
-      "normal_force",    "impulse_cone",    "impulse_normal",  "liftoff_force",
-      "joint_position",  "joint_velocity",  "joint_effort",    "torque_speed"};
+      "schedule",       "integration",      "dynamics_base",   "dynamics_joints",
+      "momentum",       "impulse_residual", "stance_speed",    "stance_distance",
+      "stance_drift",   "landing_distance", "swing_clearance", "friction_cone",
+      "normal_force",   "impulse_cone",     "impulse_normal",  "liftoff_force",
+      "joint_position", "joint_velocity",   "joint_effort",    "torque_speed"};
   return kNames.at(static_cast<std::size_t>(kind));
 }
 
@@ -68,8 +68,8 @@ const char* verdict_word(const CheckResult& result) {
 }
 
 std::string format_table(const CheckReport& report) {
-  std::string out = fmt::format("check of '{}' on {} ({} knots)\n", report.motion, report.robot,
-                                report.knots);
+  std::string out =
+      fmt::format("check of '{}' on {} ({} knots)\n", report.motion, report.robot, report.knots);
   out += fmt::format("{:<17} {:>13} {:>15} {:<12} {:<38} {}\n", "check", "worst", "bound", "unit",
                      "where", "verdict");
   for (const CheckResult& r : report.results) {
@@ -79,10 +79,12 @@ std::string format_table(const CheckReport& report) {
       continue;
     }
     const std::string where = fmt::format("knot {} (t {:.3f} s) {}", r.knot, r.time, r.where);
-    const std::string bound = fmt::format("{} {:.4g}", r.sense == Sense::AtMost ? "<=" : ">=", r.bound);
-    const std::string verdict = r.passed() ? "PASS" : fmt::format("FAIL ({} of {})", r.violations, r.samples);
-    out += fmt::format("{:<17} {:>13.6g} {:>15} {:<12} {:<38} {}\n", check_name(r.kind), r.worst, bound,
-                       r.unit, where, verdict);
+    const std::string bound =
+        fmt::format("{} {:.4g}", r.sense == Sense::AtMost ? "<=" : ">=", r.bound);
+    const std::string verdict =
+        r.passed() ? "PASS" : fmt::format("FAIL ({} of {})", r.violations, r.samples);
+    out += fmt::format("{:<17} {:>13.6g} {:>15} {:<12} {:<38} {}\n", check_name(r.kind), r.worst,
+                       bound, r.unit, where, verdict);
   }
   out += fmt::format("verdict: {} ({} of {} checks fail)\n", report.passed() ? "PASS" : "FAIL",
                      report.failed_count(), report.results.size());

@@ -18,17 +18,22 @@ bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(
 class Alternation {
  public:
   Alternation(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
-              WholeBodyLevel& wholebody, const ProgressCallback& progress, const std::atomic<bool>* cancel)
-      : problem_(problem), settings_(settings), wholebody_(wholebody), progress_(progress), cancel_(cancel) {}
+              WholeBodyLevel& wholebody, const ProgressCallback& progress,
+              const std::atomic<bool>* cancel)
+      : problem_(problem), settings_(settings), wholebody_(wholebody), progress_(progress),
+        cancel_(cancel) {}
 
   PlanResult run() {
     check_policy(settings_.policy);
-    centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal, true);  // fails before any solve
+    centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal,
+                           true);  // fails before any solve
     for (int iteration = 1;; ++iteration) {
       if (!iterate(iteration)) break;
       const std::size_t n = result_.iterations.size();
-      const motion::ConsensusResiduals* previous = n >= 2 ? &result_.iterations[n - 2].residuals : nullptr;
-      if (!another_iteration(settings_.policy, iteration, result_.iterations.back().residuals, previous)) {
+      const motion::ConsensusResiduals* previous =
+          n >= 2 ? &result_.iterations[n - 2].residuals : nullptr;
+      if (!another_iteration(settings_.policy, iteration, result_.iterations.back().residuals,
+                             previous)) {
         result_.status = PlanStatus::Done;
         break;
       }
@@ -39,12 +44,14 @@ class Alternation {
  private:
   // One CEN + WBD iteration; false when the plan stops here (failed or cancelled).
   bool iterate(int iteration) {
-    if (cancelled(cancel_)) return stop(PlanStatus::Cancelled, fmt::format("cancelled before iteration {}", iteration));
+    if (cancelled(cancel_))
+      return stop(PlanStatus::Cancelled, fmt::format("cancelled before iteration {}", iteration));
     IterationRecord record;
     record.iteration = iteration;
     report(Progress::Stage::Starting, record);
     // With tolerances any iteration may be the last: only a fixed count says one is not.
-    const bool continued = !settings_.policy.adaptive() && iteration < settings_.policy.max_iterations;
+    const bool continued =
+        !settings_.policy.adaptive() && iteration < settings_.policy.max_iterations;
     centroidal::CentroidalOptions cen_options =
         centroidal_options_for(settings_.centroidal, settings_.intermediate_centroidal, continued);
     if (cancel_) cen_options.solver.keep_going = [c = cancel_] { return !cancelled(c); };
@@ -64,8 +71,9 @@ class Alternation {
       return stop(record, PlanStatus::Cancelled,
                   fmt::format("cancelled during the centroidal solve of iteration {}", iteration));
     if (!cen->usable())
-      return stop(record, PlanStatus::Failed, fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
-                                                          centroidal::to_string(record.cen_status), record.cen_message));
+      return stop(record, PlanStatus::Failed,
+                  fmt::format("iteration {}: the centroidal solve ended {}: {}", iteration,
+                              centroidal::to_string(record.cen_status), record.cen_message));
     if (cancelled(cancel_))
       return stop(record, PlanStatus::Cancelled,
                   fmt::format("cancelled after the centroidal solve of iteration {}", iteration));
@@ -82,8 +90,9 @@ class Alternation {
     record.wbd_solver_iterations = wbd->solver_iterations;
     if (!wbd->returned) {
       if (wbd->cancelled)
-        return stop(record, PlanStatus::Cancelled,
-                    fmt::format("cancelled during the whole-body solve of iteration {}", iteration));
+        return stop(
+            record, PlanStatus::Cancelled,
+            fmt::format("cancelled during the whole-body solve of iteration {}", iteration));
       return stop(record, PlanStatus::Failed, wbd->reason);
     }
     record.wbd_ran = true;
@@ -91,8 +100,10 @@ class Alternation {
       try {
         record.residuals = motion::consensus_residuals(cen->trajectory, wbd->trajectory);
       } catch (const std::exception& e) {  // e.g. an answer on another time grid
-        return stop(record, PlanStatus::Failed, fmt::format("iteration {}: the whole-body trajectory cannot be "
-                                                            "compared with the centroidal one: {}", iteration, e.what()));
+        return stop(record, PlanStatus::Failed,
+                    fmt::format("iteration {}: the whole-body trajectory cannot be "
+                                "compared with the centroidal one: {}",
+                                iteration, e.what()));
       }
       result_.trajectory = std::move(wbd->trajectory);
     }
@@ -106,13 +117,13 @@ class Alternation {
 
   // Runs a solve; an exception from inside a solver (not from the inputs, which are checked
   // before the loop) fails the plan instead of escaping it.
-  template <typename Body>
-  bool guarded(int iteration, const char* level, Body&& body) {
+  template <typename Body> bool guarded(int iteration, const char* level, Body&& body) {
     try {
       body();
       return true;
     } catch (const std::exception& e) {
-      return stop(PlanStatus::Failed, fmt::format("iteration {}: the {} solve threw: {}", iteration, level, e.what()));
+      return stop(PlanStatus::Failed,
+                  fmt::format("iteration {}: the {} solve threw: {}", iteration, level, e.what()));
     }
   }
 
@@ -121,7 +132,8 @@ class Alternation {
     result_.centroidal = cen.result.trajectory;
     result_.centroidal_trajectory = cen.trajectory;
     result_.semi_axes.clear();
-    for (const centroidal::CentroidalKnot& k : cen.result.trajectory.knots) result_.semi_axes.push_back(k.semi_axes);
+    for (const centroidal::CentroidalKnot& k : cen.result.trajectory.knots)
+      result_.semi_axes.push_back(k.semi_axes);
   }
 
   void report(Progress::Stage stage, const IterationRecord& record) {
@@ -151,8 +163,8 @@ class Alternation {
   const ProgressCallback& progress_;
   const std::atomic<bool>* cancel_;
   const Stopwatch clock_;
-  std::optional<CenStep> cen_;                             // the last usable CEN step
-  std::optional<centroidal::WholeBodyReference> feedback_; // the last usable WBD feedback
+  std::optional<CenStep> cen_;                              // the last usable CEN step
+  std::optional<centroidal::WholeBodyReference> feedback_;  // the last usable WBD feedback
   PlanResult result_;
 };
 
@@ -171,8 +183,9 @@ AlternationSettings alternation_settings(const ConsensusOptions& options) {
   return s;
 }
 
-PlanResult alternate(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
-                     WholeBodyLevel& wholebody, const ProgressCallback& progress, const std::atomic<bool>* cancel) {
+PlanResult alternate(const centroidal::CentroidalProblem& problem,
+                     const AlternationSettings& settings, WholeBodyLevel& wholebody,
+                     const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   return Alternation(problem, settings, wholebody, progress, cancel).run();
 }
 

@@ -9,8 +9,10 @@
 
 namespace mato::consensus {
 
-CenStep cen_step(const centroidal::CentroidalProblem& problem, const centroidal::CentroidalOptions& options,
-                 const centroidal::WholeBodyReference* feedback, const centroidal::CentroidalResult* previous) {
+CenStep cen_step(const centroidal::CentroidalProblem& problem,
+                 const centroidal::CentroidalOptions& options,
+                 const centroidal::WholeBodyReference* feedback,
+                 const centroidal::CentroidalResult* previous) {
   const Stopwatch clock;
   CenStep step;
   // Knot 0 is the spec's initial configuration q0, which CEN fixes with its own I_crb(q0); the

@@ -4,8 +4,9 @@
 
 namespace mato::consensus {
 
-wholebody::CentroidalReference wholebody_reference(const centroidal::CentroidalTrajectory& trajectory,
-                                                   const centroidal::CentroidalProblem& problem) {
+wholebody::CentroidalReference wholebody_reference(
+    const centroidal::CentroidalTrajectory& trajectory,
+    const centroidal::CentroidalProblem& problem) {
   wholebody::CentroidalReference reference =
       wholebody::reference_from_trajectory(centroidal::to_motion_trajectory(trajectory, problem));
   for (std::size_t k = 0; k < reference.knots.size(); ++k) {
@@ -19,7 +20,8 @@ wholebody::CentroidalReference wholebody_reference(const centroidal::CentroidalT
 }
 
 centroidal::WholeBodyReference centroidal_feedback(const motion::Trajectory& wholebody_trajectory,
-                                                   const model::Robot& robot, const motion::MotionSpec& spec) {
+                                                   const model::Robot& robot,
+                                                   const motion::MotionSpec& spec) {
   return centroidal::reference_from_trajectory(wholebody_trajectory, robot, spec.terrain);
 }
 

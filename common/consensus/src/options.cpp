@@ -11,13 +11,15 @@ void check_policy(const ConsensusPolicy& policy) {
   ensure(policy.max_iterations >= 1, "consensus policy: max_iterations is {}, must be at least 1",
          policy.max_iterations);
   if (policy.relative_change) {
-    ensure(std::isfinite(*policy.relative_change) && *policy.relative_change > 0.0 && *policy.relative_change <= 1.0,
+    ensure(std::isfinite(*policy.relative_change) && *policy.relative_change > 0.0 &&
+               *policy.relative_change <= 1.0,
            "consensus policy: relative_change is {}, must be in (0, 1]", *policy.relative_change);
   }
   if (!policy.tolerances) return;
   const auto check = [](double value, const char* name) {
     ensure(std::isfinite(value) && value >= 0.0,
-           "consensus policy: tolerance on the {} residual is {}, must be finite and >= 0", name, value);
+           "consensus policy: tolerance on the {} residual is {}, must be finite and >= 0", name,
+           value);
   };
   check(policy.tolerances->com, "CoM");
   check(policy.tolerances->ee, "EE");
@@ -25,18 +27,22 @@ void check_policy(const ConsensusPolicy& policy) {
 }
 
 bool within(const motion::ConsensusResiduals& residuals, const Tolerances& tolerances) {
-  return residuals.com <= tolerances.com && residuals.ee <= tolerances.ee && residuals.am <= tolerances.am;
+  return residuals.com <= tolerances.com && residuals.ee <= tolerances.ee &&
+         residuals.am <= tolerances.am;
 }
 
-bool settled(const motion::ConsensusResiduals& previous, const motion::ConsensusResiduals& last, double relative_change) {
+bool settled(const motion::ConsensusResiduals& previous, const motion::ConsensusResiduals& last,
+             double relative_change) {
   const auto steady = [&](double a, double b) {
     const double scale = std::max(std::abs(a), std::abs(b));
     return scale <= kNegligibleResidual || std::abs(a - b) <= relative_change * scale;
   };
-  return steady(previous.com, last.com) && steady(previous.ee, last.ee) && steady(previous.am, last.am);
+  return steady(previous.com, last.com) && steady(previous.ee, last.ee) &&
+         steady(previous.am, last.am);
 }
 
-bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last,
+bool another_iteration(const ConsensusPolicy& policy, int completed,
+                       const motion::ConsensusResiduals& last,
                        const motion::ConsensusResiduals* previous) {
   if (completed >= policy.max_iterations) return false;
   if (policy.tolerances && within(last, *policy.tolerances)) return false;
@@ -56,24 +62,30 @@ wholebody::WholeBodyOptions consensus_wholebody_options() {
 ConsensusOptions::ConsensusOptions() : wholebody(consensus_wholebody_options()) {}
 
 centroidal::CentroidalOptions centroidal_options_for(const centroidal::CentroidalOptions& options,
-                                                     const IntermediateCentroidal& intermediate, bool continued) {
+                                                     const IntermediateCentroidal& intermediate,
+                                                     bool continued) {
   const auto check = [](double value, const char* name) {
-    ensure(std::isfinite(value) && value > 0.0, "consensus options: intermediate_centroidal.{} is {}, must be finite "
-           "and positive", name, value);
+    ensure(std::isfinite(value) && value > 0.0,
+           "consensus options: intermediate_centroidal.{} is {}, must be finite "
+           "and positive",
+           name, value);
   };
   check(intermediate.tolerance, "tolerance");
   check(intermediate.constraint_tolerance, "constraint_tolerance");
   centroidal::CentroidalOptions o = options;
   if (continued && intermediate.enabled) {
     o.solver.tolerance = std::max(o.solver.tolerance, intermediate.tolerance);
-    o.solver.constraint_tolerance = std::max(o.solver.constraint_tolerance, intermediate.constraint_tolerance);
+    o.solver.constraint_tolerance =
+        std::max(o.solver.constraint_tolerance, intermediate.constraint_tolerance);
   }
   return o;
 }
 
 wholebody::WholeBodyOptions wholebody_options_for(const ConsensusOptions& options, bool continued) {
-  ensure(options.intermediate_fddp_iterations >= 0, "consensus options: intermediate_fddp_iterations is {}, must be "
-         "at least 0 (0: the full budget)", options.intermediate_fddp_iterations);
+  ensure(options.intermediate_fddp_iterations >= 0,
+         "consensus options: intermediate_fddp_iterations is {}, must be "
+         "at least 0 (0: the full budget)",
+         options.intermediate_fddp_iterations);
   wholebody::WholeBodyOptions o = options.wholebody;
   if (continued && options.intermediate_fddp_iterations > 0)
     o.fddp.max_iterations = std::min(o.fddp.max_iterations, options.intermediate_fddp_iterations);

@@ -19,18 +19,24 @@ namespace {
 // iteration's solution, or the IK fit of the SRBM+IK baseline.
 class LocalWholeBody final : public WholeBodyLevel {
  public:
-  LocalWholeBody(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options,
-                 ocp::Executor* executor, const std::atomic<bool>* cancel)
+  LocalWholeBody(const model::Robot& robot, const motion::MotionSpec& spec,
+                 const ConsensusOptions& options, ocp::Executor* executor,
+                 const std::atomic<bool>* cancel)
       : robot_(robot), spec_(spec), options_(options), executor_(executor) {
     // A cancel stops the whole-body solve within one FDDP iteration, not only between solves.
-    if (cancel) options_.wholebody.fddp.on_iteration = [cancel](const ocp::IterationLog&) { return !cancel->load(); };
+    if (cancel)
+      options_.wholebody.fddp.on_iteration = [cancel](const ocp::IterationLog&) {
+        return !cancel->load();
+      };
   }
 
   WholeBodyOutcome solve(const WholeBodyTask& task, const CenStep& cen) override {
     const bool ik = options_.planner == PlannerKind::SrbmIk;
-    WbdStep step = ik ? ik_step(robot_, spec_, cen.reference, options_.wholebody)
-                      : wbd_iteration(robot_, spec_, cen.reference, options_, task,
-                                      options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr, executor_);
+    WbdStep step =
+        ik ? ik_step(robot_, spec_, cen.reference, options_.wholebody)
+           : wbd_iteration(robot_, spec_, cen.reference, options_, task,
+                           options_.warm_start_wholebody && previous_ ? &*previous_ : nullptr,
+                           executor_);
     const ocp::SolveResult& s = step.solution.solver;
     WholeBodyOutcome out;
     if (s.status == ocp::SolveStatus::Cancelled) {
@@ -64,12 +70,14 @@ class LocalWholeBody final : public WholeBodyLevel {
 
 }  // namespace
 
-PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options,
-                const ProgressCallback& progress, const std::atomic<bool>* cancel, ocp::Executor* executor) {
+PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec,
+                const ConsensusOptions& options, const ProgressCallback& progress,
+                const std::atomic<bool>* cancel, ocp::Executor* executor) {
   check_policy(options.policy);
   wholebody_options_for(options, true);  // a bad intermediate budget fails before any solve
-  ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the planner was given robot '{}'",
-         spec.name, spec.robot, robot.config.robot);
+  ensure(spec.robot == robot.config.robot,
+         "motion '{}' is for robot '{}', the planner was given robot '{}'", spec.name, spec.robot,
+         robot.config.robot);
   const AlternationSettings settings = alternation_settings(options);
   const centroidal::CentroidalProblem problem = centroidal::make_problem(spec, robot);
   LocalWholeBody wholebody(robot, spec, options, executor, cancel);

@@ -8,14 +8,17 @@
 namespace mato::consensus {
 
 WbdStep ik_step(const model::Robot& robot, const motion::MotionSpec& spec,
-                const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options) {
-  ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the whole-body model is '{}'",
-         spec.name, spec.robot, robot.config.robot);
+                const wholebody::CentroidalReference& reference,
+                const wholebody::WholeBodyOptions& options) {
+  ensure(spec.robot == robot.config.robot,
+         "motion '{}' is for robot '{}', the whole-body model is '{}'", spec.name, spec.robot,
+         robot.config.robot);
   const Stopwatch clock;
-  const wholebody::WholeBodyProblem problem(robot, spec, reference, wholebody::initial_state(robot, spec),
-                                            options.problem);
+  const wholebody::WholeBodyProblem problem(robot, spec, reference,
+                                            wholebody::initial_state(robot, spec), options.problem);
   WbdStep step;
-  ocp::InitialGuess fit = wholebody::warm_start(problem, options.warm_start, &step.report.warm_start);
+  ocp::InitialGuess fit =
+      wholebody::warm_start(problem, options.warm_start, &step.report.warm_start);
   step.report.guess_seconds = step.report.warm_start.seconds;
   ocp::SolveResult result;
   result.status = ocp::SolveStatus::MaxIterations;  // no DDP iteration at all

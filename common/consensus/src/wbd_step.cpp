@@ -36,17 +36,20 @@ std::string WbdStep::failure(int iteration) const {
 }
 
 WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
-                 const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
+                 const wholebody::CentroidalReference& reference,
+                 const wholebody::WholeBodyOptions& options,
                  const wholebody::WholeBodySolution* previous, ocp::Executor* executor) {
-  ensure(spec.robot == robot.config.robot, "motion '{}' is for robot '{}', the whole-body model is '{}'",
-         spec.name, spec.robot, robot.config.robot);
+  ensure(spec.robot == robot.config.robot,
+         "motion '{}' is for robot '{}', the whole-body model is '{}'", spec.name, spec.robot,
+         robot.config.robot);
   const Stopwatch clock;
   WbdStep step;
   std::optional<ocp::InitialGuess> guess;
   if (previous && !previous->solver.xs.empty())
-    guess = ocp::InitialGuess{previous->solver.xs, previous->solver.us, previous->constraints.multipliers,
-                                    previous->constraints.penalty};
-  step.solution = wholebody::solve_wholebody(robot, spec, reference, options, guess, executor, &step.report);
+    guess = ocp::InitialGuess{previous->solver.xs, previous->solver.us,
+                              previous->constraints.multipliers, previous->constraints.penalty};
+  step.solution =
+      wholebody::solve_wholebody(robot, spec, reference, options, guess, executor, &step.report);
   if (step.solution.solver.status != ocp::SolveStatus::InvalidInitialGuess)
     step.trajectory = wholebody::to_trajectory(step.solution, robot.config.robot, spec.name);
   if (step.usable()) step.feedback = centroidal_feedback(step.trajectory, robot, spec);
@@ -55,20 +58,24 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
 }
 
 WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
-                      const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
-                      const WholeBodyTask& task, const wholebody::WholeBodySolution* previous,
-                      ocp::Executor* executor) {
+                      const wholebody::CentroidalReference& reference,
+                      const ConsensusOptions& options, const WholeBodyTask& task,
+                      const wholebody::WholeBodySolution* previous, ocp::Executor* executor) {
   motion::MotionSpec tracked = spec;
   tracked.options.wholebody_tracking = spec.options.tracking_in_iteration(task.iteration);
-  WbdStep step = wbd_step(robot, tracked, reference, wholebody_options_for(options, task.continued), previous, executor);
-  if (step.solution.solver.xs.empty() || step.solution.solver.status == ocp::SolveStatus::Cancelled) return step;
+  WbdStep step = wbd_step(robot, tracked, reference, wholebody_options_for(options, task.continued),
+                          previous, executor);
+  if (step.solution.solver.xs.empty() || step.solution.solver.status == ocp::SolveStatus::Cancelled)
+    return step;
   if (task.continued ? step.usable() : !rows_left_violated(step, options.wholebody)) return step;
-  WbdStep resumed = wbd_step(robot, tracked, reference, options.wholebody, &step.solution, executor);
+  WbdStep resumed =
+      wbd_step(robot, tracked, reference, options.wholebody, &step.solution, executor);
   resumed.seconds += step.seconds;
   resumed.solution.solver.iterations += step.solution.solver.iterations;
   // A final solve is resumed for its rows; the resumed one is kept only if it is better there.
   if (!task.continued && step.usable() &&
-      !(resumed.usable() && resumed.solution.constraints.violation < step.solution.constraints.violation)) {
+      !(resumed.usable() &&
+        resumed.solution.constraints.violation < step.solution.constraints.violation)) {
     step.seconds = resumed.seconds;
     return step;
   }

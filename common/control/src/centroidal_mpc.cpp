@@ -44,28 +44,23 @@ CentroidalInput CentroidalMpcSettings::input_weights() const {
 CentroidalMpc::CentroidalMpc(const model::Model& model,
                              std::array<model::FrameIndex, kNumLegs> foot_frames,
                              CentroidalMpcSettings settings)
-    : model_(model),
-      data_(model),
-      feet_(foot_frames),
-      settings_(std::move(settings)),
-      state_weights_(settings_.state_weights()),
-      input_weights_(settings_.input_weights()),
+    : model_(model), data_(model), feet_(foot_frames), settings_(std::move(settings)),
+      state_weights_(settings_.state_weights()), input_weights_(settings_.input_weights()),
       reference_(static_cast<std::size_t>(settings_.horizon + 1)),
       steps_(static_cast<std::size_t>(settings_.horizon)),
       x_ref_(static_cast<std::size_t>(settings_.horizon), CentroidalState::Zero()),
       u_ref_(static_cast<std::size_t>(settings_.horizon), CentroidalInput::Zero()),
-      contacts_(static_cast<std::size_t>(settings_.horizon)),
-      condenser_(settings_.horizon),
-      problem_(num_variables(), num_constraints()),
-      workspace_(num_variables(), num_constraints()),
+      contacts_(static_cast<std::size_t>(settings_.horizon)), condenser_(settings_.horizon),
+      problem_(num_variables(), num_constraints()), workspace_(num_variables(), num_constraints()),
       result_(num_variables(), num_constraints()) {
-  ensure(model.nv == 6 + kNumJoints, "MPC: model '{}' has {} velocity dofs, expected {}", model.name,
-         model.nv, 6 + kNumJoints);
+  ensure(model.nv == 6 + kNumJoints, "MPC: model '{}' has {} velocity dofs, expected {}",
+         model.name, model.nv, 6 + kNumJoints);
   ensure(settings_.time_step > 0.0, "MPC: time_step must be > 0, got {}", settings_.time_step);
   ensure(settings_.friction > 0.0, "MPC: friction must be > 0, got {}", settings_.friction);
-  ensure(settings_.min_normal_force >= 0.0 && settings_.max_normal_force > settings_.min_normal_force,
-         "MPC: normal force bounds [{}, {}] N are not 0 <= min < max", settings_.min_normal_force,
-         settings_.max_normal_force);
+  ensure(
+      settings_.min_normal_force >= 0.0 && settings_.max_normal_force > settings_.min_normal_force,
+      "MPC: normal force bounds [{}, {}] N are not 0 <= min < max", settings_.min_normal_force,
+      settings_.max_normal_force);
   ensure(settings_.max_joint_acceleration > 0.0, "MPC: max_joint_acceleration must be > 0");
   ensure((state_weights_.array() >= 0.0).all() && state_weights_.allFinite(),
          "MPC: state weights must be finite and >= 0");
@@ -83,7 +78,8 @@ void CentroidalMpc::build(const Plan& plan, const ReferenceClock& clock, const C
   build_from_reference(q, v);
 }
 
-void CentroidalMpc::build(const ReferencePoint& stand, const ConfigVector& q, const VelocityVector& v) {
+void CentroidalMpc::build(const ReferencePoint& stand, const ConfigVector& q,
+                          const VelocityVector& v) {
   for (ReferencePoint& r : reference_) r = stand;
   build_from_reference(q, v);
 }
@@ -99,8 +95,9 @@ void CentroidalMpc::build_from_reference(const ConfigVector& q, const VelocityVe
     contacts_[ii] = now.knot.contacts;
     CentroidalInput& u = u_ref_[ii];
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      u.segment<3>(kForces + 3 * leg) =
-          contacts_[ii][static_cast<std::size_t>(leg)] ? Vec3(now.knot.forces.col(leg)) : Vec3::Zero();
+      u.segment<3>(kForces + 3 * leg) = contacts_[ii][static_cast<std::size_t>(leg)]
+                                            ? Vec3(now.knot.forces.col(leg))
+                                            : Vec3::Zero();
     }
     u.segment<kNumJoints>(kJointAcceleration) = now.joint_acceleration;
 
@@ -125,8 +122,10 @@ void CentroidalMpc::set_constraints() {
   for (int s = 0; s < n; ++s) {
     const auto ss = static_cast<std::size_t>(s);
     const int col = kInputSize * s;
-    problem_.x_min.segment<kNumJoints>(col + kJointAcceleration).setConstant(-settings_.max_joint_acceleration);
-    problem_.x_max.segment<kNumJoints>(col + kJointAcceleration).setConstant(settings_.max_joint_acceleration);
+    problem_.x_min.segment<kNumJoints>(col + kJointAcceleration)
+        .setConstant(-settings_.max_joint_acceleration);
+    problem_.x_max.segment<kNumJoints>(col + kJointAcceleration)
+        .setConstant(settings_.max_joint_acceleration);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const int row = kRowsPerStep * s + kRowsPerLeg * leg;
       const int var = col + kForces + 3 * leg;
@@ -164,26 +163,29 @@ void CentroidalMpc::set_constraints() {
 }
 
 qp::Status CentroidalMpc::solve_built() {
-  const qp::Status status = warm_ ? qp::solve(problem_, settings_.qp, result_.active, workspace_, result_)
-                                  : qp::solve(problem_, settings_.qp, workspace_, result_);
+  const qp::Status status =
+      warm_ ? qp::solve(problem_, settings_.qp, result_.active, workspace_, result_)
+            : qp::solve(problem_, settings_.qp, workspace_, result_);
   warm_ = status == qp::Status::Solved;
   return status;
 }
 
-qp::Status CentroidalMpc::solve(const Plan& plan, const ReferenceClock& clock, const ConfigVector& q,
-                                const VelocityVector& v) {
+qp::Status CentroidalMpc::solve(const Plan& plan, const ReferenceClock& clock,
+                                const ConfigVector& q, const VelocityVector& v) {
   build(plan, clock, q, v);
   return solve_built();
 }
 
-qp::Status CentroidalMpc::solve(const ReferencePoint& stand, const ConfigVector& q, const VelocityVector& v) {
+qp::Status CentroidalMpc::solve(const ReferencePoint& stand, const ConfigVector& q,
+                                const VelocityVector& v) {
   build(stand, q, v);
   return solve_built();
 }
 
 void CentroidalMpc::predict(const VecX& u, std::vector<CentroidalState>& states) const {
   const int n = settings_.horizon;
-  ensure(u.size() == num_variables(), "predict: u has {} entries, expected {}", u.size(), num_variables());
+  ensure(u.size() == num_variables(), "predict: u has {} entries, expected {}", u.size(),
+         num_variables());
   states.resize(static_cast<std::size_t>(n));
   CentroidalState x = x0_;
   for (int i = 0; i < n; ++i) {

@@ -14,11 +14,9 @@ constexpr int kNj = kNumJoints;
 }  // namespace
 
 CentroidalCondenser::CentroidalCondenser(int horizon)
-    : horizon_(horizon),
-      Sh_(static_cast<std::size_t>(horizon + 1), Mat6::Zero()),
+    : horizon_(horizon), Sh_(static_cast<std::size_t>(horizon + 1), Mat6::Zero()),
       Sj_(static_cast<std::size_t>(horizon + 1), Mat6x12::Zero()),
-      Bq_(MatX::Zero(6 * horizon, kNu * horizon)),
-      weighted_(MatX::Zero(6, kNu * horizon)),
+      Bq_(MatX::Zero(6 * horizon, kNu * horizon)), weighted_(MatX::Zero(6, kNu * horizon)),
       base_residual_(VecX::Zero(6 * horizon)),
       free_(static_cast<std::size_t>(horizon + 1), CentroidalState::Zero()),
       weighted_error_(static_cast<std::size_t>(horizon), CentroidalState::Zero()) {
@@ -26,7 +24,8 @@ CentroidalCondenser::CentroidalCondenser(int horizon)
 }
 
 void CentroidalCondenser::condense(std::span<const StepLinearization> steps, double dt,
-                                   const CentroidalState& x0, std::span<const CentroidalState> x_ref,
+                                   const CentroidalState& x0,
+                                   std::span<const CentroidalState> x_ref,
                                    std::span<const CentroidalInput> u_ref,
                                    const CentroidalState& state_weights,
                                    const CentroidalInput& input_weights, MatX& P, VecX& q) {
@@ -79,7 +78,8 @@ void CentroidalCondenser::condense(std::span<const StepLinearization> steps, dou
     for (int s = t; s < n; ++s) {
       const auto ss = static_cast<std::size_t>(s);
       // Momentum rows: x[i] for i > s sees dt F_s f_s and dt F_t f_t.
-      P.block<kNj, kNj>(kNu * s, kNu * t).noalias() += (dt2 * (n - s)) * steps[ss].F.transpose() * QF;
+      P.block<kNj, kNj>(kNu * s, kNu * t).noalias() +=
+          (dt2 * (n - s)) * steps[ss].F.transpose() * QF;
       // Joint rows: sum over i > s of dt^4 (i - s - 1/2)(i - t - 1/2) Q_j + dt^2 Q_v.
       double c = 0.0;
       for (int i = s + 1; i <= n; ++i) c += (i - s - 0.5) * (i - t - 0.5);
@@ -110,7 +110,8 @@ void CentroidalCondenser::condense(std::span<const StepLinearization> steps, dou
     auto qa = q.segment<kNj>(kNu * s + kNj);
     for (int i = s + 1; i <= n; ++i) {
       const CentroidalState& e = weighted_error_[static_cast<std::size_t>(i - 1)];
-      qa += (dt2 * (i - s - 0.5)) * e.segment<kNj>(kJointPosition) + dt * e.segment<kNj>(kJointVelocity);
+      qa += (dt2 * (i - s - 0.5)) * e.segment<kNj>(kJointPosition) +
+            dt * e.segment<kNj>(kJointVelocity);
     }
     q.segment<kNu>(kNu * s) -= input_weights.cwiseProduct(u_ref[ss]);
   }

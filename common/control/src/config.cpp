@@ -13,7 +13,8 @@ const char* to_string(ControllerKind kind) {
 
 namespace {
 
-template <std::size_t N> void read_array(const YamlNode& node, const std::string& key, std::array<double, N>& out) {
+template <std::size_t N>
+void read_array(const YamlNode& node, const std::string& key, std::array<double, N>& out) {
   if (auto child = node.find(key)) {
     const std::vector<double> values = child->as_doubles(N);
     std::copy(values.begin(), values.end(), out.begin());
@@ -50,8 +51,9 @@ void read_gains(const YamlNode& node, const std::string& key, JointGains& gains)
 }
 
 void read_centroidal(const YamlNode& node, CentroidalMpcControllerSettings& s) {
-  node.expect_only_keys({"horizon", "time_step", "solve_period", "weights", "friction", "normal_force",
-                         "max_joint_acceleration", "joint_targets", "stance_gains", "swing_gains"});
+  node.expect_only_keys({"horizon", "time_step", "solve_period", "weights", "friction",
+                         "normal_force", "max_joint_acceleration", "joint_targets", "stance_gains",
+                         "swing_gains"});
   if (auto jt = node.find("joint_targets")) {
     const std::string v = jt->as<std::string>();
     if (v == "plan") {
@@ -64,13 +66,14 @@ void read_centroidal(const YamlNode& node, CentroidalMpcControllerSettings& s) {
   }
   if (auto h = node.find("horizon")) {
     s.mpc.horizon = h->as<int>();
-    if (s.mpc.horizon < 1 || s.mpc.horizon > 100) h->fail_here("must be in 1..100, got {}", s.mpc.horizon);
+    if (s.mpc.horizon < 1 || s.mpc.horizon > 100)
+      h->fail_here("must be in 1..100, got {}", s.mpc.horizon);
   }
   read_positive(node, "time_step", s.mpc.time_step);
   read_positive(node, "solve_period", s.solve_period);
   if (auto w = node.find("weights")) {
-    w->expect_only_keys({"linear_momentum", "angular_momentum", "position", "orientation", "joint_position",
-                         "joint_velocity", "force", "joint_acceleration"});
+    w->expect_only_keys({"linear_momentum", "angular_momentum", "position", "orientation",
+                         "joint_position", "joint_velocity", "force", "joint_acceleration"});
     read_vec3(*w, "linear_momentum", s.mpc.linear_momentum_weight);
     read_vec3(*w, "angular_momentum", s.mpc.angular_momentum_weight);
     read_vec3(*w, "position", s.mpc.position_weight);
@@ -93,11 +96,12 @@ void read_centroidal(const YamlNode& node, CentroidalMpcControllerSettings& s) {
 }
 
 void read_convex(const YamlNode& node, ConvexMpcControllerSettings& s) {
-  node.expect_only_keys({"horizon", "time_step", "solve_period", "mass", "inertia", "weights", "alpha", "friction",
-                         "max_normal_force", "swing", "joint_gains"});
+  node.expect_only_keys({"horizon", "time_step", "solve_period", "mass", "inertia", "weights",
+                         "alpha", "friction", "max_normal_force", "swing", "joint_gains"});
   if (auto h = node.find("horizon")) {
     s.mpc.horizon = h->as<int>();
-    if (s.mpc.horizon < 1 || s.mpc.horizon > 100) h->fail_here("must be in 1..100, got {}", s.mpc.horizon);
+    if (s.mpc.horizon < 1 || s.mpc.horizon > 100)
+      h->fail_here("must be in 1..100, got {}", s.mpc.horizon);
   }
   read_positive(node, "time_step", s.mpc.time_step);
   read_positive(node, "solve_period", s.solve_period);
@@ -128,7 +132,8 @@ ControlConfig default_control_config(const model::RobotConfig& robot) {
 
 ControlConfig parse_control_config(const YamlNode& node, const model::RobotConfig& robot) {
   ControlConfig c = default_control_config(robot);
-  node.expect_only_keys({"controller", "centroidal_mpc", "convex_mpc", "joint_pd", "touchdown", "supervisor"});
+  node.expect_only_keys(
+      {"controller", "centroidal_mpc", "convex_mpc", "joint_pd", "touchdown", "supervisor"});
   if (auto k = node.find("controller")) {
     const std::string kind = k->as<std::string>();
     if (kind == "centroidal_mpc") {
@@ -149,7 +154,8 @@ ControlConfig parse_control_config(const YamlNode& node, const model::RobotConfi
     read(*n, "feedforward", c.joint_pd.feedforward);
   }
   if (auto n = node.find("touchdown")) {
-    n->expect_only_keys({"enabled", "knee_velocity_jump", "window", "blanking", "use_contact_sensing"});
+    n->expect_only_keys(
+        {"enabled", "knee_velocity_jump", "window", "blanking", "use_contact_sensing"});
     read(*n, "enabled", c.touchdown.enabled);
     read_positive(*n, "knee_velocity_jump", c.touchdown.knee_velocity_jump);
     read_positive(*n, "window", c.touchdown.window);
@@ -157,9 +163,10 @@ ControlConfig parse_control_config(const YamlNode& node, const model::RobotConfi
     read(*n, "use_contact_sensing", c.touchdown.use_contact_sensing);
   }
   if (auto n = node.find("supervisor")) {
-    n->expect_only_keys({"state_timeout", "hold_time", "ramp_time", "settle_time", "auto_start", "hold_after_end",
-                         "damping_kd", "stand_gains", "moving_start_speed", "flying_start",
-                         "flying_start_distance", "flying_start_speed", "start_max_tilt", "start_max_distance"});
+    n->expect_only_keys({"state_timeout", "hold_time", "ramp_time", "settle_time", "auto_start",
+                         "hold_after_end", "damping_kd", "stand_gains", "moving_start_speed",
+                         "flying_start", "flying_start_distance", "flying_start_speed",
+                         "start_max_tilt", "start_max_distance"});
     read_positive(*n, "state_timeout", c.supervisor.state_timeout);
     read(*n, "hold_time", c.supervisor.hold_time);
     read_positive(*n, "ramp_time", c.supervisor.ramp_time);
@@ -182,10 +189,12 @@ ControlConfig load_control_config(const std::string& path, const model::RobotCon
   return parse_control_config(YamlNode::load_file(path), robot);
 }
 
-std::unique_ptr<Controller> make_controller(const model::Robot& robot, const ControlConfig& config) {
+std::unique_ptr<Controller> make_controller(const model::Robot& robot,
+                                            const ControlConfig& config) {
   switch (config.kind) {
     case ControllerKind::CentroidalMpc:
-      return std::make_unique<CentroidalMpcController>(robot, config.centroidal_mpc, config.touchdown);
+      return std::make_unique<CentroidalMpcController>(robot, config.centroidal_mpc,
+                                                       config.touchdown);
     case ControllerKind::ConvexMpc:
       return std::make_unique<ConvexMpcController>(robot, config.convex_mpc, config.touchdown);
     case ControllerKind::JointPd:

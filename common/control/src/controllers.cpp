@@ -50,8 +50,8 @@ struct MpcProblems {
 // times it and, if it solved, asks keep() to take the solution (false: not finite, dropped).
 // Reports the last solve in out; false while there is no good solution to act on.
 template <typename Mpc, typename Solve, typename Keep>
-bool resolve(MpcSolves& s, const Mpc& mpc, double t, double period, bool force, const MpcProblems& problems,
-             ControlOutput& out, Solve&& solve, Keep&& keep) {
+bool resolve(MpcSolves& s, const Mpc& mpc, double t, double period, bool force,
+             const MpcProblems& problems, ControlOutput& out, Solve&& solve, Keep&& keep) {
   if (force || due(s, t, period)) {
     const Nanoseconds start = monotonic_ns();
     s.last_status = solve();
@@ -84,12 +84,9 @@ bool resolve(MpcSolves& s, const Mpc& mpc, double t, double period, bool force, 
 CentroidalMpcController::CentroidalMpcController(const model::Robot& robot,
                                                  CentroidalMpcControllerSettings settings,
                                                  TouchdownSettings touchdown)
-    : robot_(robot),
-      settings_(std::move(settings)),
-      mpc_(robot.model, robot.foot_frames, settings_.mpc),
-      id_(robot.model, robot.foot_frames),
-      touchdown_(touchdown),
-      stand_maker_(robot.model, robot.foot_frames),
+    : robot_(robot), settings_(std::move(settings)),
+      mpc_(robot.model, robot.foot_frames, settings_.mpc), id_(robot.model, robot.foot_frames),
+      touchdown_(touchdown), stand_maker_(robot.model, robot.foot_frames),
       inputs_(VecX::Zero(mpc_.num_variables())),
       predicted_(static_cast<std::size_t>(mpc_.horizon()), CentroidalState::Zero()) {
   ensure(settings_.solve_period > 0, "centroidal MPC: solve_period must be > 0");
@@ -118,9 +115,11 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
     out.clock = ReferenceClock::uniform(t);
     stance = stand_.knot.contacts;
   } else {
-    out.clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+    out.clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact,
+                                  state.contact_sensing);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      stance[static_cast<std::size_t>(leg)] = plan_->in_stance(leg, out.clock.legs[static_cast<std::size_t>(leg)]);
+      stance[static_cast<std::size_t>(leg)] =
+          plan_->in_stance(leg, out.clock.legs[static_cast<std::size_t>(leg)]);
     }
   }
   const ReferenceClock& clock = out.clock;
@@ -129,7 +128,10 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
   const bool solved = resolve(
       solves_, mpc_, t, settings_.solve_period, force,
       {"the MPC's QP has no solution", "the MPC has not solved yet"}, out,
-      [&] { return standing_ ? mpc_.solve(stand_, state.q, state.v) : mpc_.solve(*plan_, clock, state.q, state.v); },
+      [&] {
+        return standing_ ? mpc_.solve(stand_, state.q, state.v)
+                         : mpc_.solve(*plan_, clock, state.q, state.v);
+      },
       [&] {
         if (!mpc_.solution().allFinite()) return false;
         inputs_ = mpc_.solution();
@@ -142,14 +144,18 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
 
   // The input of the horizon step we are in, held (zero-order) as the model assumes.
   const double dt = settings_.mpc.time_step;
-  const int step = std::clamp(static_cast<int>(std::floor((t - solve_t) / dt + 1e-9)), 0, mpc_.horizon() - 1);
+  const int step =
+      std::clamp(static_cast<int>(std::floor((t - solve_t) / dt + 1e-9)), 0, mpc_.horizon() - 1);
   const auto u = inputs_.segment<layout::kInputSize>(layout::kInputSize * step);
   LegVectors forces;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    forces.col(leg) = stance[static_cast<std::size_t>(leg)] ? Vec3(u.segment<3>(layout::kForces + 3 * leg)) : Vec3::Zero();
+    forces.col(leg) = stance[static_cast<std::size_t>(leg)]
+                          ? Vec3(u.segment<3>(layout::kForces + 3 * leg))
+                          : Vec3::Zero();
   }
   JointCommand& cmd = out.command;
-  cmd.tau_ff = id_.compute(state.q, state.v, forces, u.segment<kNumJoints>(layout::kJointAcceleration));
+  cmd.tau_ff =
+      id_.compute(state.q, state.v, forces, u.segment<kNumJoints>(layout::kJointAcceleration));
   clamp_torques(robot_.model, cmd.tau_ff);
   if (settings_.joint_targets == JointTargets::Plan) {
     if (standing_) {
@@ -160,29 +166,29 @@ void CentroidalMpcController::compute(double t, const RobotState& state, Control
     }
   } else {
     // The predicted joints within step `step` (held acceleration: exact under (10)).
-    const CentroidalState& x = step == 0 ? solved_state_ : predicted_[static_cast<std::size_t>(step - 1)];
+    const CentroidalState& x =
+        step == 0 ? solved_state_ : predicted_[static_cast<std::size_t>(step - 1)];
     const double tau = std::max(0.0, t - solve_t - step * dt);
     const auto a = u.segment<kNumJoints>(layout::kJointAcceleration);
-    cmd.q_des = x.segment<kNumJoints>(layout::kJointPosition) + tau * x.segment<kNumJoints>(layout::kJointVelocity) +
-                (0.5 * tau * tau) * a;
+    cmd.q_des = x.segment<kNumJoints>(layout::kJointPosition) +
+                tau * x.segment<kNumJoints>(layout::kJointVelocity) + (0.5 * tau * tau) * a;
     cmd.qd_des = x.segment<kNumJoints>(layout::kJointVelocity) + tau * a;
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    set_gains(stance[static_cast<std::size_t>(leg)] ? settings_.stance_gains : settings_.swing_gains, leg, cmd);
+    set_gains(
+        stance[static_cast<std::size_t>(leg)] ? settings_.stance_gains : settings_.swing_gains, leg,
+        cmd);
   }
 }
 
 // ---------------------------------------------------------------------------------------------
 
-ConvexMpcController::ConvexMpcController(const model::Robot& robot, ConvexMpcControllerSettings settings,
+ConvexMpcController::ConvexMpcController(const model::Robot& robot,
+                                         ConvexMpcControllerSettings settings,
                                          TouchdownSettings touchdown)
-    : robot_(robot),
-      settings_(std::move(settings)),
-      mpc_(robot.model, robot.foot_frames, settings_.mpc),
-      kin_(robot.model, robot.foot_frames),
-      kin_ref_(robot.model, robot.foot_frames),
-      data_(robot.model),
-      touchdown_(touchdown) {
+    : robot_(robot), settings_(std::move(settings)),
+      mpc_(robot.model, robot.foot_frames, settings_.mpc), kin_(robot.model, robot.foot_frames),
+      kin_ref_(robot.model, robot.foot_frames), data_(robot.model), touchdown_(touchdown) {
   ensure(settings_.solve_period > 0, "convex MPC: solve_period must be > 0");
 }
 
@@ -195,8 +201,8 @@ void ConvexMpcController::start(const Plan& plan) {
 void ConvexMpcController::compute(double t, const RobotState& state, ControlOutput& out) {
   ensure(plan_ != nullptr, "convex MPC: compute() before start()");
   begin_tick(out);
-  const ReferenceClock& clock =
-      touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+  const ReferenceClock& clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(),
+                                                  state.foot_contact, state.contact_sensing);
   out.clock = clock;
   const bool solved = resolve(
       solves_, mpc_, t, settings_.solve_period, false,
@@ -227,7 +233,8 @@ void ConvexMpcController::compute(double t, const RobotState& state, ControlOutp
       Vec3 p_des, v_des, p, v;
       foot_in_base(kin_ref_, leg, qd_ref, p_des, v_des);
       foot_in_base(kin_, leg, qd, p, v);
-      cmd.tau_ff.segment<kJointsPerLeg>(j) = swing_torque(kin_, leg, p_des, v_des, p, v, settings_.swing);
+      cmd.tau_ff.segment<kJointsPerLeg>(j) =
+          swing_torque(kin_, leg, p_des, v_des, p, v, settings_.swing);
     }
     set_gains(settings_.joint_gains, leg, cmd);
   }
@@ -249,7 +256,8 @@ void JointPdController::start(const Plan& plan) {
 void JointPdController::compute(double t, const RobotState& state, ControlOutput& out) {
   ensure(plan_ != nullptr, "joint PD: compute() before start()");
   begin_tick(out);
-  out.clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact, state.contact_sensing);
+  out.clock = touchdown_.update(*plan_, t, state.v.tail<kNumJoints>(), state.foot_contact,
+                                state.contact_sensing);
   sample_reference(*plan_, out.clock, 0.0, ref_, scratch_);
   JointCommand& cmd = out.command;
   plan_joint_targets(ref_, cmd);

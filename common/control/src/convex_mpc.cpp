@@ -18,17 +18,12 @@ Mat3 rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotation
 
 ConvexMpc::ConvexMpc(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames,
                      ConvexMpcSettings settings)
-    : model_(model),
-      data_(model),
-      foot_frames_(foot_frames),
-      settings_(std::move(settings)),
-      gravity_z_(model.gravity.z()),
-      model_mass_(model::total_mass(model)),
+    : model_(model), data_(model), foot_frames_(foot_frames), settings_(std::move(settings)),
+      gravity_z_(model.gravity.z()), model_mass_(model::total_mass(model)),
       inertia_body_(settings_.inertia.asDiagonal()),
       Ad_(static_cast<std::size_t>(settings_.horizon), MatX::Zero(kStates, kStates)),
       Bd_(static_cast<std::size_t>(settings_.horizon), MatX::Zero(kStates, kInputs)),
-      A_(MatX::Zero(kStates, kStates)),
-      B_(MatX::Zero(kStates, kInputs)),
+      A_(MatX::Zero(kStates, kStates)), B_(MatX::Zero(kStates, kInputs)),
       Bqp_(MatX::Zero(kStates * settings_.horizon, kInputs * settings_.horizon)),
       free_(static_cast<std::size_t>(settings_.horizon), SrbState::Zero()),
       x_ref_(static_cast<std::size_t>(settings_.horizon), SrbState::Zero()),
@@ -41,20 +36,25 @@ ConvexMpc::ConvexMpc(const model::Model& model, std::array<model::FrameIndex, kN
       result_(num_variables(), kRowsPerStep * settings_.horizon) {
   ensure(settings_.horizon >= 1, "convex MPC: horizon must be >= 1, got {}", settings_.horizon);
   ensure(settings_.time_step > 0, "convex MPC: time_step must be > 0");
-  ensure(settings_.mass > 0 && (settings_.inertia.array() > 0).all(), "convex MPC: mass and inertia must be > 0");
+  ensure(settings_.mass > 0 && (settings_.inertia.array() > 0).all(),
+         "convex MPC: mass and inertia must be > 0");
   ensure(settings_.alpha > 0, "convex MPC: alpha must be > 0 (it keeps the QP definite)");
   for (int i = 0; i < 12; ++i) {
-    ensure(settings_.weights[static_cast<std::size_t>(i)] >= 0, "convex MPC: weights[{}] is negative", i);
+    ensure(settings_.weights[static_cast<std::size_t>(i)] >= 0,
+           "convex MPC: weights[{}] is negative", i);
     weights_[i] = settings_.weights[static_cast<std::size_t>(i)];
   }
 }
 
-SrbState ConvexMpc::srb_state(const ConfigVector& q, const VelocityVector& v, const Vec3& rpy_hint) {
+SrbState ConvexMpc::srb_state(const ConfigVector& q, const VelocityVector& v,
+                              const Vec3& rpy_hint) {
   SrbState x;
   model::center_of_mass(model_, data_, q, v);  // also forward kinematics
   com_now_ = data_.com;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    feet_now_.col(leg) = model::frame_placement(model_, data_, foot_frames_[static_cast<std::size_t>(leg)]).translation;
+    feet_now_.col(leg) =
+        model::frame_placement(model_, data_, foot_frames_[static_cast<std::size_t>(leg)])
+            .translation;
   }
   x.segment<3>(0) = unwrap_rpy_near(rpy_from_quaternion(Quat(q[6], q[3], q[4], q[5])), rpy_hint);
   x.segment<3>(3) = data_.com;
@@ -102,7 +102,8 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
     const auto ii = static_cast<std::size_t>(i);
     sample_reference(plan, clock, i * dt, ref_, scratch_);
     contacts_[ii] = ref_.knot.contacts;
-    for (int leg = 0; leg < kNumLegs; ++leg) planned_normal_[ii][static_cast<std::size_t>(leg)] = ref_.knot.forces(2, leg);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      planned_normal_[ii][static_cast<std::size_t>(leg)] = ref_.knot.forces(2, leg);
     const Mat3 Rz = rot_z(ref_.rpy.z());
     A_.setZero();
     A_.block<3, 3>(0, 6) = Rz.transpose();
@@ -112,7 +113,8 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
     const Mat3 inertia_world_inv = (Rz * inertia_body_ * Rz.transpose()).inverse();
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 com = com_now_ + (ref_.knot.com - plan_com_now);
-      const bool planted = stance_now[static_cast<std::size_t>(leg)] && contacts_[ii][static_cast<std::size_t>(leg)];
+      const bool planted =
+          stance_now[static_cast<std::size_t>(leg)] && contacts_[ii][static_cast<std::size_t>(leg)];
       const Vec3 lever = (planted ? Vec3(feet_now_.col(leg)) : Vec3(ref_.knot.feet.col(leg))) - com;
       B_.block<3, 3>(6, 3 * leg) = inertia_world_inv * model::skew<double>(lever);
       B_.block<3, 3>(9, 3 * leg) = Mat3::Identity() / settings_.mass;
@@ -174,7 +176,9 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
         continue;
       }
       // The cap, or the plan's own push where larger: the same bound as the full-centroidal MPC's.
-      const double cap = std::max(settings_.max_normal_force, planned_normal_[static_cast<std::size_t>(s)][static_cast<std::size_t>(leg)]);
+      const double cap =
+          std::max(settings_.max_normal_force,
+                   planned_normal_[static_cast<std::size_t>(s)][static_cast<std::size_t>(leg)]);
       problem_.x_min.segment<3>(var) << -kInf, -kInf, 0.0;
       problem_.x_max.segment<3>(var) << kInf, kInf, cap;
       problem_.C.block<4, 3>(row, var) << 1, 0, -mu, -1, 0, -mu, 0, 1, -mu, 0, -1, -mu;
@@ -182,8 +186,9 @@ qp::Status ConvexMpc::solve(const Plan& plan, const ReferenceClock& clock, const
       problem_.u.segment<4>(row).setZero();
     }
   }
-  const qp::Status status = warm_ ? qp::solve(problem_, settings_.qp, result_.active, workspace_, result_)
-                                  : qp::solve(problem_, settings_.qp, workspace_, result_);
+  const qp::Status status =
+      warm_ ? qp::solve(problem_, settings_.qp, result_.active, workspace_, result_)
+            : qp::solve(problem_, settings_.qp, workspace_, result_);
   warm_ = status == qp::Status::Solved;
   return status;
 }

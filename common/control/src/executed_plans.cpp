@@ -31,7 +31,8 @@ ExecutedPlans::ExecutedPlans(std::filesystem::path path, FileSync sync)
 
 std::string ExecutedPlans::record(std::uint64_t id) {
   if (!problem_.empty()) return "the executed-plan record is unreadable (" + problem_ + ")";
-  if (contains(id)) return fmt::format("plan {} was already executed (record {})", id, path_.string());
+  if (contains(id))
+    return fmt::format("plan {} was already executed (record {})", id, path_.string());
   std::vector<std::string> lines;
   lines.reserve(ids_.size() + 1);
   for (const std::uint64_t known : ids_) lines.push_back(std::to_string(known));

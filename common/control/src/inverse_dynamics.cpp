@@ -11,8 +11,9 @@ namespace mato::control {
 InverseDynamics::InverseDynamics(const model::Model& model,
                                  std::array<model::FrameIndex, kNumLegs> foot_frames)
     : model_(model), data_(model), foot_frames_(foot_frames) {
-  ensure(model.nv == 6 + kNumJoints, "inverse dynamics: model '{}' has {} velocity dofs, expected {}",
-         model.name, model.nv, 6 + kNumJoints);
+  ensure(model.nv == 6 + kNumJoints,
+         "inverse dynamics: model '{}' has {} velocity dofs, expected {}", model.name, model.nv,
+         6 + kNumJoints);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     point_forces_[static_cast<std::size_t>(leg)].frame = foot_frames[static_cast<std::size_t>(leg)];
   }
@@ -22,7 +23,9 @@ const JointVector& InverseDynamics::compute(const ConfigVector& q, const Velocit
                                             const LegVectors& forces, const JointVector& a) {
   model::forward_kinematics(model_, data_, q);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    feet_.col(leg) = model::frame_placement(model_, data_, foot_frames_[static_cast<std::size_t>(leg)]).translation;
+    feet_.col(leg) =
+        model::frame_placement(model_, data_, foot_frames_[static_cast<std::size_t>(leg)])
+            .translation;
   }
   A_ = model::centroidal_momentum_matrix(model_, data_, q);
   const Vec3 com = data_.com;

@@ -6,7 +6,8 @@
 
 namespace mato::control {
 
-LegKinematics::LegKinematics(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames)
+LegKinematics::LegKinematics(const model::Model& model,
+                             std::array<model::FrameIndex, kNumLegs> foot_frames)
     : model_(model), data_(model), foot_frames_(foot_frames), J_(MatX::Zero(3, model.nv)) {
   ensure(model.nv == 6 + kNumJoints, "leg kinematics: model '{}' has {} velocity dofs, expected {}",
          model.name, model.nv, 6 + kNumJoints);
@@ -24,14 +25,16 @@ void LegKinematics::update(const ConfigVector& q) {
   }
 }
 
-void foot_in_base(const LegKinematics& kin, int leg, const JointVector& qd, Vec3& position, Vec3& velocity) {
+void foot_in_base(const LegKinematics& kin, int leg, const JointVector& qd, Vec3& position,
+                  Vec3& velocity) {
   const Mat3& R = kin.base_rotation();
   position = R.transpose() * (kin.foot(leg) - kin.base_position());
-  velocity = R.transpose() * (kin.leg_jacobian(leg) * qd.segment<kJointsPerLeg>(kJointsPerLeg * leg));
+  velocity =
+      R.transpose() * (kin.leg_jacobian(leg) * qd.segment<kJointsPerLeg>(kJointsPerLeg * leg));
 }
 
-Vec3 swing_torque(const LegKinematics& kin, int leg, const Vec3& p_des, const Vec3& v_des, const Vec3& p,
-                  const Vec3& v, const CartesianGains& gains) {
+Vec3 swing_torque(const LegKinematics& kin, int leg, const Vec3& p_des, const Vec3& v_des,
+                  const Vec3& p, const Vec3& v, const CartesianGains& gains) {
   const Vec3 force_base = gains.kp.cwiseProduct(p_des - p) + gains.kd.cwiseProduct(v_des - v);
   return kin.leg_jacobian(leg).transpose() * (kin.base_rotation() * force_base);
 }

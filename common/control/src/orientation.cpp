@@ -17,7 +17,8 @@ Vec3 rpy_from_quaternion(const Quat& quat) {
 }
 
 Quat quaternion_from_rpy(const Vec3& rpy) {
-  return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+  return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) *
+              Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
               Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
 }
 
@@ -26,9 +27,7 @@ Mat3 angular_velocity_from_rpy_rate(const Vec3& rpy) {
   const double cp = std::cos(rpy.y()), sp = std::sin(rpy.y());
   const double cy = std::cos(rpy.z()), sy = std::sin(rpy.z());
   Mat3 e;
-  e << cy * cp, -sy, 0.0,
-       sy * cp, cy, 0.0,
-       -sp, 0.0, 1.0;
+  e << cy * cp, -sy, 0.0, sy * cp, cy, 0.0, -sp, 0.0, 1.0;
   return e;
 }
 
@@ -36,9 +35,7 @@ Mat3 rpy_rate_from_angular_velocity(const Vec3& rpy) {
   const double cp = std::cos(rpy.y()), tp = std::tan(rpy.y());
   const double cy = std::cos(rpy.z()), sy = std::sin(rpy.z());
   Mat3 w;
-  w << cy / cp, sy / cp, 0.0,
-       -sy, cy, 0.0,
-       cy * tp, sy * tp, 1.0;
+  w << cy / cp, sy / cp, 0.0, -sy, cy, 0.0, cy * tp, sy * tp, 1.0;
   return w;
 }
 

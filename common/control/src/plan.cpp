@@ -18,9 +18,8 @@ void check_plan_robot(const motion::Trajectory& trajectory, const model::RobotCo
          trajectory.robot, robot.robot);
   if (joint_names.empty()) return;
   const std::vector<std::string> expected = robot.joint_order();
-  ensure(joint_names.size() == expected.size(),
-         "plan '{}' names {} joints, robot '{}' has {}", trajectory.motion, joint_names.size(),
-         robot.robot, expected.size());
+  ensure(joint_names.size() == expected.size(), "plan '{}' names {} joints, robot '{}' has {}",
+         trajectory.motion, joint_names.size(), robot.robot, expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     ensure(joint_names[i] == expected[i], "plan '{}': joint_names[{}] is '{}', expected '{}'",
            trajectory.motion, i, joint_names[i], expected[i]);
@@ -35,11 +34,12 @@ Plan::Plan(motion::Trajectory trajectory, const model::RobotConfig& robot,
          trajectory_.motion, trajectory_.knots.size());
   motion::check_trajectory(trajectory_, 1e-6);
   const double span = trajectory_.knots.back().time - trajectory_.knots.front().time;
-  ensure(span <= kMaxPlanDuration, "plan '{}' lasts {:.6g} s, longer than {:.6g} s", trajectory_.motion, span,
-         kMaxPlanDuration);
+  ensure(span <= kMaxPlanDuration, "plan '{}' lasts {:.6g} s, longer than {:.6g} s",
+         trajectory_.motion, span, kMaxPlanDuration);
   for (std::size_t i = 0; i < trajectory_.knots.size(); ++i) {
     const motion::TrajectoryKnot& k = trajectory_.knots[i];
-    if (auto problem = check_state_bounds(k.q, k.v, robot, bounds, fmt::format("Trajectory.knots[{}]", i)))
+    if (auto problem =
+            check_state_bounds(k.q, k.v, robot, bounds, fmt::format("Trajectory.knots[{}]", i)))
       fail("plan '{}': {}", trajectory_.motion, *problem);
   }
 
@@ -73,7 +73,9 @@ Plan::Plan(motion::Trajectory trajectory, const model::RobotConfig& robot,
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     auto& intervals = stance_[static_cast<std::size_t>(leg)];
-    const auto flag = [leg](const motion::TrajectoryKnot& k) { return k.contacts[static_cast<std::size_t>(leg)]; };
+    const auto flag = [leg](const motion::TrajectoryKnot& k) {
+      return k.contacts[static_cast<std::size_t>(leg)];
+    };
     for (std::size_t i = 0; i < knots.size(); ++i) {
       if (!flag(knots[i]) || (i > 0 && flag(knots[i - 1]))) continue;
       std::size_t j = i;
@@ -116,13 +118,16 @@ void Plan::sample(double t, ReferencePoint& out) const {
     }
     const Vec3 m0 = h * joint_rate_[i].segment<kJointsPerLeg>(j);
     const Vec3 m1 = h * joint_rate_[i + 1].segment<kJointsPerLeg>(j);
-    out.knot.q.segment<kJointsPerLeg>(7 + j) =
-        (2 * s3 - 3 * s2 + 1) * q0 + (s3 - 2 * s2 + s) * m0 + (3 * s2 - 2 * s3) * q1 + (s3 - s2) * m1;
-    out.knot.v.segment<kJointsPerLeg>(6 + j) =
-        ((6 * s2 - 6 * s) * q0 + (3 * s2 - 4 * s + 1) * m0 + (6 * s - 6 * s2) * q1 + (3 * s2 - 2 * s) * m1) / h;
-    acceleration = inside ? Vec3(((12 * s - 6) * q0 + (6 * s - 4) * m0 + (6 - 12 * s) * q1 + (6 * s - 2) * m1) /
-                                 (h * h))
-                          : Vec3::Zero();
+    out.knot.q.segment<kJointsPerLeg>(7 + j) = (2 * s3 - 3 * s2 + 1) * q0 + (s3 - 2 * s2 + s) * m0 +
+                                               (3 * s2 - 2 * s3) * q1 + (s3 - s2) * m1;
+    out.knot.v.segment<kJointsPerLeg>(6 + j) = ((6 * s2 - 6 * s) * q0 + (3 * s2 - 4 * s + 1) * m0 +
+                                                (6 * s - 6 * s2) * q1 + (3 * s2 - 2 * s) * m1) /
+                                               h;
+    acceleration =
+        inside
+            ? Vec3(((12 * s - 6) * q0 + (6 * s - 4) * m0 + (6 - 12 * s) * q1 + (6 * s - 2) * m1) /
+                   (h * h))
+            : Vec3::Zero();
   }
   // Beyond its end a plan is held: its last pose at rest. The last knot's rates and momentum
   // are not (a whole-body plan may end with joints still moving and, e.g., L_z = 0.29 kg m^2/s

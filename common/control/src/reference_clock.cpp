@@ -14,10 +14,12 @@ void sample_reference(const Plan& plan, const ReferenceClock& clock, double offs
     out.knot.q.segment<kJointsPerLeg>(7 + j) = scratch.knot.q.segment<kJointsPerLeg>(7 + j);
     out.knot.v.segment<kJointsPerLeg>(6 + j) = scratch.knot.v.segment<kJointsPerLeg>(6 + j);
     out.knot.tau.segment<kJointsPerLeg>(j) = scratch.knot.tau.segment<kJointsPerLeg>(j);
-    out.joint_acceleration.segment<kJointsPerLeg>(j) = scratch.joint_acceleration.segment<kJointsPerLeg>(j);
+    out.joint_acceleration.segment<kJointsPerLeg>(j) =
+        scratch.joint_acceleration.segment<kJointsPerLeg>(j);
     out.knot.feet.col(leg) = scratch.knot.feet.col(leg);
     out.knot.forces.col(leg) = scratch.knot.forces.col(leg);
-    out.knot.contacts[static_cast<std::size_t>(leg)] = scratch.knot.contacts[static_cast<std::size_t>(leg)];
+    out.knot.contacts[static_cast<std::size_t>(leg)] =
+        scratch.knot.contacts[static_cast<std::size_t>(leg)];
   }
 }
 

@@ -14,25 +14,34 @@ Vec2 support_centroid(const LegVectors& feet, const ContactSet& stance) {
   std::array<Vec2, kNumLegs> p;
   int n = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (stance[static_cast<std::size_t>(leg)]) p[static_cast<std::size_t>(n++)] = feet.col(leg).head<2>();
+    if (stance[static_cast<std::size_t>(leg)])
+      p[static_cast<std::size_t>(n++)] = feet.col(leg).head<2>();
   }
   if (n == 0) return Vec2::Zero();
   Vec2 mean = Vec2::Zero();
   for (int i = 0; i < n; ++i) mean += p[static_cast<std::size_t>(i)];
   mean /= n;
   if (n < 3) return mean;
-  std::sort(p.begin(), p.begin() + n, [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.begin() + n, [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
   const auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
   };
   std::array<Vec2, 2 * kNumLegs> hull;
   int k = 0;
   for (int i = 0; i < n; ++i) {  // lower
-    while (k >= 2 && cross(hull[static_cast<std::size_t>(k - 2)], hull[static_cast<std::size_t>(k - 1)], p[static_cast<std::size_t>(i)]) <= 0) --k;
+    while (k >= 2 &&
+           cross(hull[static_cast<std::size_t>(k - 2)], hull[static_cast<std::size_t>(k - 1)],
+                 p[static_cast<std::size_t>(i)]) <= 0)
+      --k;
     hull[static_cast<std::size_t>(k++)] = p[static_cast<std::size_t>(i)];
   }
   for (int i = n - 2, lower = k + 1; i >= 0; --i) {  // upper
-    while (k >= lower && cross(hull[static_cast<std::size_t>(k - 2)], hull[static_cast<std::size_t>(k - 1)], p[static_cast<std::size_t>(i)]) <= 0) --k;
+    while (k >= lower &&
+           cross(hull[static_cast<std::size_t>(k - 2)], hull[static_cast<std::size_t>(k - 1)],
+                 p[static_cast<std::size_t>(i)]) <= 0)
+      --k;
     hull[static_cast<std::size_t>(k++)] = p[static_cast<std::size_t>(i)];
   }
   --k;  // the last point repeats the first
@@ -49,7 +58,8 @@ Vec2 support_centroid(const LegVectors& feet, const ContactSet& stance) {
   return centroid / (3.0 * area);
 }
 
-StandReferenceMaker::StandReferenceMaker(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames)
+StandReferenceMaker::StandReferenceMaker(const model::Model& model,
+                                         std::array<model::FrameIndex, kNumLegs> foot_frames)
     : model_(model), data_(model), kin_(model, foot_frames) {}
 
 double StandReferenceMaker::solve_legs(const LegVectors& footholds, ConfigVector& q) {
@@ -138,7 +148,8 @@ double StandReferenceMaker::make(const Plan& plan, const ConfigVector& q, Refere
   // Clamped to the joint limits the model has. to the joint limits the model has.
   for (int j = 0; j < kNumJoints; ++j) {
     const double lo = model_.lower_position_limit[7 + j], hi = model_.upper_position_limit[7 + j];
-    if (std::isfinite(lo) && std::isfinite(hi) && lo < hi) out.knot.q[7 + j] = std::clamp(out.knot.q[7 + j], lo, hi);
+    if (std::isfinite(lo) && std::isfinite(hi) && lo < hi)
+      out.knot.q[7 + j] = std::clamp(out.knot.q[7 + j], lo, hi);
   }
   kin_.update(out.knot.q);
   for (int leg = 0; leg < kNumLegs; ++leg) out.knot.feet.col(leg) = kin_.foot(leg);
@@ -154,8 +165,10 @@ double StandReferenceMaker::make(const Plan& plan, const ConfigVector& q, Refere
     A(2, leg) = out.knot.feet(1, leg) - out.knot.com.y();
   }
   const Mat3 AAt = A * A.transpose();
-  Eigen::Matrix<double, kNumLegs, 1> fz = Eigen::Matrix<double, kNumLegs, 1>::Constant(weight / kNumLegs);
-  if (std::abs(AAt.determinant()) > 1e-12) fz = A.transpose() * AAt.partialPivLu().solve(Vec3(weight, 0.0, 0.0));
+  Eigen::Matrix<double, kNumLegs, 1> fz =
+      Eigen::Matrix<double, kNumLegs, 1>::Constant(weight / kNumLegs);
+  if (std::abs(AAt.determinant()) > 1e-12)
+    fz = A.transpose() * AAt.partialPivLu().solve(Vec3(weight, 0.0, 0.0));
   fz = fz.cwiseMax(0.0);
   const Vec3 up = -model_.gravity.normalized();
   for (int leg = 0; leg < kNumLegs; ++leg) out.knot.forces.col(leg) = fz[leg] * up;

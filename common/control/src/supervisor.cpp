@@ -27,9 +27,11 @@ Supervisor::Supervisor(const model::Robot& robot, std::unique_ptr<Controller> co
     : robot_(robot), controller_(std::move(controller)), settings_(settings), data_(robot.model) {
   ensure(controller_ != nullptr, "supervisor: no controller");
   ensure(settings_.state_timeout > 0 && settings_.hold_time >= 0 && settings_.ramp_time > 0 &&
-             settings_.settle_time >= 0 && settings_.hold_after_end >= 0 && settings_.damping_kd >= 0,
+             settings_.settle_time >= 0 && settings_.hold_after_end >= 0 &&
+             settings_.damping_kd >= 0,
          "supervisor: timeouts must be > 0 (hold, settle, hold_after_end and damping >= 0)");
-  for (int j = 0; j < kNumJoints; ++j) ramp_to_[j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    ramp_to_[j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
   damping_command();
   say("idle: waiting for the first robot state");
 }
@@ -45,7 +47,9 @@ JointVector Supervisor::standing_joints() const {
   return Eigen::Map<const JointVector>(robot_.config.standing_joints.data());
 }
 
-JointVector Supervisor::first_joints(const Plan& plan) { return plan.trajectory().knots.front().q.tail<kNumJoints>(); }
+JointVector Supervisor::first_joints(const Plan& plan) {
+  return plan.trajectory().knots.front().q.tail<kNumJoints>();
+}
 
 void Supervisor::set_plan(const Plan* plan) {
   pending_ = plan;
@@ -144,7 +148,8 @@ void Supervisor::resume_after_fault(double now, const RobotState& state) {
   active_ = nullptr;
   controller_stand_ = false;
   mode_ = Mode::Standing;
-  enter_standing(now, state.q.tail<kNumJoints>(), pending_ ? first_joints(*pending_) : standing_joints());
+  enter_standing(now, state.q.tail<kNumJoints>(),
+                 pending_ ? first_joints(*pending_) : standing_joints());
 }
 
 void Supervisor::track(double now, const RobotState& state) {
@@ -170,8 +175,8 @@ void Supervisor::track(double now, const RobotState& state) {
   status_.plan_time = t;
   active_->sample(output_.clock.base, ref_);
   status_.com_error = (model::center_of_mass(robot_.model, data_, state.q) - ref_.knot.com).norm();
-  status_.orientation_error =
-      rotation_angle_between(Quat(state.q[6], state.q[3], state.q[4], state.q[5]), ref_.knot.orientation());
+  status_.orientation_error = rotation_angle_between(
+      Quat(state.q[6], state.q[3], state.q[4], state.q[5]), ref_.knot.orientation());
 }
 
 void Supervisor::stand_on_controller(double now, const RobotState& state) {
@@ -209,7 +214,8 @@ const JointCommand& Supervisor::update(double now, const RobotState* state, doub
   return command_;
 }
 
-void Supervisor::step(double now, const RobotState* state, double state_age, std::string_view input_problem) {
+void Supervisor::step(double now, const RobotState* state, double state_age,
+                      std::string_view input_problem) {
   if (!input_problem.empty() && !estop_) {
     const std::size_t n = std::min(input_problem.size(), input_problem_.size() - 1);
     std::copy_n(input_problem.data(), n, input_problem_.data());
@@ -275,7 +281,8 @@ void Supervisor::step(double now, const RobotState* state, double state_age, std
       }
       stand_command(now);
       const bool settled = settled_since_ >= 0 && now - settled_since_ >= settings_.settle_time;
-      if (pending_ != nullptr && settled && (settings_.auto_start || start_requested_) && may_start(*state)) {
+      if (pending_ != nullptr && settled && (settings_.auto_start || start_requested_) &&
+          may_start(*state)) {
         start_tracking(now, *state);
       }
     }
@@ -304,7 +311,8 @@ void Supervisor::start_tracking(double now, const RobotState& state) {
 template <typename... Args>
 bool Supervisor::refuse_start(fmt::format_string<Args...> format, Args&&... args) {
   std::array<char, 128>& why = status_.start_refusal;
-  const auto end = fmt::format_to_n(why.data(), why.size() - 1, format, std::forward<Args>(args)...);
+  const auto end =
+      fmt::format_to_n(why.data(), why.size() - 1, format, std::forward<Args>(args)...);
   *end.out = '\0';
   if (!refusing_) ++status_.start_refusals;
   refusing_ = true;
@@ -319,10 +327,12 @@ bool Supervisor::may_start(const RobotState& state) {
   const double up = std::clamp(orientation.normalized().toRotationMatrix()(2, 2), -1.0, 1.0);
   const double tilt = std::acos(up);
   if (tilt > settings_.start_max_tilt)
-    return refuse_start("robot not upright (tilt {:.2f} rad > {:.2f})", tilt, settings_.start_max_tilt);
+    return refuse_start("robot not upright (tilt {:.2f} rad > {:.2f})", tilt,
+                        settings_.start_max_tilt);
   const double distance = (state.q.head<3>() - plan.trajectory().knots.front().q.head<3>()).norm();
   if (distance > settings_.start_max_distance)
-    return refuse_start("robot {:.3f} m from the plan's first pose (> {:.3f})", distance, settings_.start_max_distance);
+    return refuse_start("robot {:.3f} m from the plan's first pose (> {:.3f})", distance,
+                        settings_.start_max_distance);
   if (gate_ != nullptr) {
     std::array<char, 128> reason{};
     if (!gate_->admit(plan, reason.data(), reason.size())) return refuse_start("{}", reason.data());
@@ -347,10 +357,12 @@ bool Supervisor::moving_start(double now, const RobotState& state) {
   }
   if (settings_.flying_start) {
     say("plan {} refused: a flying start needs the robot in its first state (base {:.3f} m away, "
-        "speed off by {:.2f} m/s)", pending_->id(), distance, speed_error);
+        "speed off by {:.2f} m/s)",
+        pending_->id(), distance, speed_error);
   } else {
     say("plan {} refused: it starts moving at {:.2f} m/s, which a standing robot cannot follow "
-        "(flying_start, in simulation, spawns into it)", pending_->id(), plan_speed);
+        "(flying_start, in simulation, spawns into it)",
+        pending_->id(), plan_speed);
   }
   pending_ = nullptr;
   return false;

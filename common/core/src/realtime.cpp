@@ -54,8 +54,8 @@ RealtimeSetup enter_realtime(const RealtimeOptions& options) {
       setup.memory_locked = true;
       granted.push_back("memory locked");
     } else {
-      refused.push_back(fmt::format("mlockall refused ({}; raise RLIMIT_MEMLOCK or grant CAP_IPC_LOCK)",
-                                    errno_text(errno)));
+      refused.push_back(fmt::format(
+          "mlockall refused ({}; raise RLIMIT_MEMLOCK or grant CAP_IPC_LOCK)", errno_text(errno)));
     }
   }
   prefault_stack(options.prefault_stack_bytes);
@@ -68,8 +68,9 @@ RealtimeSetup enter_realtime(const RealtimeOptions& options) {
       setup.fifo = true;
       granted.push_back(fmt::format("SCHED_FIFO {}", options.fifo_priority));
     } else {
-      refused.push_back(fmt::format("SCHED_FIFO {} refused ({}; needs CAP_SYS_NICE or an rtprio limit)",
-                                    options.fifo_priority, errno_text(rc)));
+      refused.push_back(
+          fmt::format("SCHED_FIFO {} refused ({}; needs CAP_SYS_NICE or an rtprio limit)",
+                      options.fifo_priority, errno_text(rc)));
     }
   }
 
@@ -92,7 +93,8 @@ RealtimeSetup enter_realtime(const RealtimeOptions& options) {
     return text;
   };
   if (refused.empty()) {
-    setup.summary = "realtime: " + (granted.empty() ? std::string("nothing requested") : join(granted));
+    setup.summary =
+        "realtime: " + (granted.empty() ? std::string("nothing requested") : join(granted));
     spdlog::info("{}", setup.summary);
   } else {
     setup.summary = "realtime: running WITHOUT full real-time guarantees: " + join(refused);

@@ -30,14 +30,15 @@ void sync_directory(const std::filesystem::path& file, const FileSync& hook) {
   const std::filesystem::path dir = file.parent_path().empty() ? "." : file.parent_path();
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0)
-    fail("{}: replaced, but its directory {} cannot be opened to make that durable: {}", file.string(), dir.string(),
-         std::strerror(errno));
+    fail("{}: replaced, but its directory {} cannot be opened to make that durable: {}",
+         file.string(), dir.string(), std::strerror(errno));
   const int rc = sync(hook, fd);
   const int error = errno;
   ::close(fd);
   if (rc != 0)
-    fail("{}: replaced, but the fsync of its directory {} failed: {} (the change may not survive a crash)",
-         file.string(), dir.string(), std::strerror(error));
+    fail(
+        "{}: replaced, but the fsync of its directory {} failed: {} (the change may not survive a crash)",
+        file.string(), dir.string(), std::strerror(error));
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ std::chrono::nanoseconds watchdog_from_environment() {
   const char* usec = std::getenv("WATCHDOG_USEC");
   if (usec == nullptr) return std::chrono::nanoseconds{0};
   // WATCHDOG_PID, when set, names the process the watchdog is for; a child must not answer.
-  if (const char* pid = std::getenv("WATCHDOG_PID"); pid != nullptr && std::atol(pid) != ::getpid()) {
+  if (const char* pid = std::getenv("WATCHDOG_PID");
+      pid != nullptr && std::atol(pid) != ::getpid()) {
     return std::chrono::nanoseconds{0};
   }
   char* end = nullptr;
@@ -36,8 +37,9 @@ SystemdNotifier::SystemdNotifier() {
   address_ = socket_path;
   if (address_[0] == '@') address_[0] = '\0';  // abstract namespace
   sockaddr_un probe{};
-  ensure(address_.size() < sizeof(probe.sun_path), "NOTIFY_SOCKET is longer than a unix socket path ({} bytes): '{}'",
-         address_.size(), socket_path);
+  ensure(address_.size() < sizeof(probe.sun_path),
+         "NOTIFY_SOCKET is longer than a unix socket path ({} bytes): '{}'", address_.size(),
+         socket_path);
   watchdog_period_ = watchdog_from_environment();
   fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   ensure(fd_ >= 0, "cannot open a socket for NOTIFY_SOCKET: {}", std::strerror(errno));

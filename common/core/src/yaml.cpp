@@ -83,9 +83,7 @@ void YamlNode::expect_only_keys(const std::vector<std::string>& allowed) const {
   }
 }
 
-void YamlNode::fail_type(const char* expected) const {
-  fail_here("expected {}", expected);
-}
+void YamlNode::fail_type(const char* expected) const { fail_here("expected {}", expected); }
 
 template <> double YamlNode::as<double>() const {
   if (!node_.IsScalar()) fail_type("a number");

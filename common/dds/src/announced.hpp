@@ -1,6 +1,7 @@
 #pragma once
-// GUIDs as text, and what a remote participant's announcement (its DCPSParticipant QoS) says about where it runs:
-// the `__NetworkAddresses`, `__ProcessName`, `__Pid` and `__Hostname` properties Cyclone adds.
+// GUIDs as text, and what a remote participant's announcement (its DCPSParticipant QoS) says about
+// where it runs: the `__NetworkAddresses`, `__ProcessName`, `__Pid` and `__Hostname` properties
+// Cyclone adds.
 #include <string>
 
 #include <dds/dds.h>

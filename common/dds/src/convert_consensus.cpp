@@ -27,8 +27,7 @@ Mat3 mat3_of(const double (&from)[9]) {
 using detail::copy_to;
 
 // Bounded text that may be cut (solver messages and reasons are for people, not for parsing).
-template <std::size_t N>
-void assign_cut(char (&field)[N], std::string_view text) {
+template <std::size_t N> void assign_cut(char (&field)[N], std::string_view text) {
   assign(field, text.substr(0, N - 1));
 }
 
@@ -44,12 +43,17 @@ mato_msg_SolveStats stats_to_msg(const SolveStatsData& s) {
 }
 
 SolveStatsData stats_from_msg(const mato_msg_SolveStats& s) {
-  return {s.converged, static_cast<int>(s.solver_iterations), s.solve_time_s, s.cost, s.constraint_violation,
+  return {s.converged,
+          static_cast<int>(s.solver_iterations),
+          s.solve_time_s,
+          s.cost,
+          s.constraint_violation,
           std::string(text_of(s.message))};
 }
 
 void check_knot_count(std::size_t count, std::string_view what) {
-  ensure(count <= mato_msg_MAX_KNOTS, "{} has {} knots, a message holds at most {}", what, count, mato_msg_MAX_KNOTS);
+  ensure(count <= mato_msg_MAX_KNOTS, "{} has {} knots, a message holds at most {}", what, count,
+         mato_msg_MAX_KNOTS);
 }
 
 }  // namespace
@@ -102,8 +106,9 @@ CentroidalWork from_msg(const mato_msg_CentroidalReference& msg) {
   work.planner = text_of(msg.planner);
   work.attempt = msg.attempt;
   work.stats = stats_from_msg(msg.stats);
-  ensure(msg.request.plan_id == msg.plan_id, "CentroidalReference.request.plan_id = {} is not the plan_id {}",
-         msg.request.plan_id, msg.plan_id);
+  ensure(msg.request.plan_id == msg.plan_id,
+         "CentroidalReference.request.plan_id = {} is not the plan_id {}", msg.request.plan_id,
+         msg.plan_id);
   try {
     work.spec = from_msg(msg.request);
   } catch (const std::exception& e) {
@@ -115,8 +120,10 @@ CentroidalWork from_msg(const mato_msg_CentroidalReference& msg) {
     wholebody::CentroidalKnot& out = work.reference.knots[i];
     const double* q = in.orientation;
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    ensure(std::abs(norm - 1.0) <= kQuaternionTolerance,
-           "CentroidalReference.knots[{}].orientation has norm {}, expected a unit quaternion (x y z w)", i, norm);
+    ensure(
+        std::abs(norm - 1.0) <= kQuaternionTolerance,
+        "CentroidalReference.knots[{}].orientation has norm {}, expected a unit quaternion (x y z w)",
+        i, norm);
     out.time = seconds_of(in.time_ns);
     out.com = vec3_of(in.com);
     copy_from(in.linear_momentum, out.momentum.head<3>());
@@ -134,11 +141,13 @@ Sample<mato_msg_WholeBodyReference> to_msg(const WholeBodyAnswer& answer) {
   const std::size_t n = answer.trajectory.size();
   check_knot_count(n, "the whole-body trajectory");
   ensure(!answer.usable || n > 0, "a usable whole-body answer needs a trajectory");
-  ensure(answer.usable == !answer.feedback.knots.empty(),
-         "whole-body answer: the feedback must be present exactly when the answer is usable (usable {}, {} knots)",
-         answer.usable, answer.feedback.knots.size());
+  ensure(
+      answer.usable == !answer.feedback.knots.empty(),
+      "whole-body answer: the feedback must be present exactly when the answer is usable (usable {}, {} knots)",
+      answer.usable, answer.feedback.knots.size());
   ensure(!answer.usable || answer.feedback.knots.size() == n,
-         "whole-body answer: {} feedback knots for {} trajectory knots", answer.feedback.knots.size(), n);
+         "whole-body answer: {} feedback knots for {} trajectory knots",
+         answer.feedback.knots.size(), n);
   Sample<mato_msg_WholeBodyReference> sample;
   mato_msg_WholeBodyReference& msg = sample.get();
   msg.plan_id = answer.plan_id;
@@ -158,8 +167,10 @@ Sample<mato_msg_WholeBodyReference> to_msg(const WholeBodyAnswer& answer) {
     if (!answer.usable) continue;
     // The feedback's CoM and momenta travel once, as the trajectory's: they must be the same.
     const centroidal::ReferenceKnot& f = answer.feedback.knots[i];
-    ensure(f.com == in.com && f.linear_momentum == in.h.head<3>() && f.angular_momentum == in.h.tail<3>(),
-           "whole-body answer: feedback knot {} has a CoM or momentum other than the trajectory's", i);
+    ensure(f.com == in.com && f.linear_momentum == in.h.head<3>() &&
+               f.angular_momentum == in.h.tail<3>(),
+           "whole-body answer: feedback knot {} has a CoM or momentum other than the trajectory's",
+           i);
     copy_to(f.feet, out.foothold);
     copy_to(f.inertia, out.crb_inertia);
   }

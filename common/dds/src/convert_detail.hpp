@@ -56,8 +56,9 @@ inline motion::ContactSet contacts_of(const bool (&from)[kNumLegs]) {
 }
 
 // Base and joints of (q, v, tau) into common.idl's BaseState and JointState, and back.
-inline void pack(const motion::ConfigVector& q, const motion::VelocityVector& v, const motion::JointVector& tau,
-                 mato_msg_BaseState& base, mato_msg_JointState& joints) {
+inline void pack(const motion::ConfigVector& q, const motion::VelocityVector& v,
+                 const motion::JointVector& tau, mato_msg_BaseState& base,
+                 mato_msg_JointState& joints) {
   copy_to(q.head<3>(), base.position);
   copy_to(q.segment<4>(3), base.orientation);
   copy_to(v.head<3>(), base.linear_velocity);
@@ -66,8 +67,8 @@ inline void pack(const motion::ConfigVector& q, const motion::VelocityVector& v,
   copy_to(v.tail<kNumJoints>(), joints.velocity);
   copy_to(tau, joints.effort);
 }
-inline void unpack(const mato_msg_BaseState& base, const mato_msg_JointState& joints, motion::ConfigVector& q,
-                   motion::VelocityVector& v, motion::JointVector& tau) {
+inline void unpack(const mato_msg_BaseState& base, const mato_msg_JointState& joints,
+                   motion::ConfigVector& q, motion::VelocityVector& v, motion::JointVector& tau) {
   copy_from(base.position, q.head<3>());
   copy_from(base.orientation, q.segment<4>(3));
   copy_from(joints.position, q.tail<kNumJoints>());
@@ -79,8 +80,7 @@ inline void unpack(const mato_msg_BaseState& base, const mato_msg_JointState& jo
 
 // A motion::TrajectoryKnot <-> an IDL knot that carries one: TrajectoryKnot, and the
 // WholeBodyKnot (which adds its own fields). The fields have the same names in both.
-template <typename MsgKnot>
-void knot_to_msg(const motion::TrajectoryKnot& in, MsgKnot& out) {
+template <typename MsgKnot> void knot_to_msg(const motion::TrajectoryKnot& in, MsgKnot& out) {
   out.time_ns = ns_of(in.time);
   pack(in.q, in.v, in.tau, out.base, out.joints);
   copy_to(in.forces, out.contact_force);
@@ -91,8 +91,7 @@ void knot_to_msg(const motion::TrajectoryKnot& in, MsgKnot& out) {
   copy_to(in.contacts, out.in_contact);
 }
 
-template <typename MsgKnot>
-void knot_from_msg(const MsgKnot& in, motion::TrajectoryKnot& out) {
+template <typename MsgKnot> void knot_from_msg(const MsgKnot& in, motion::TrajectoryKnot& out) {
   out.time = seconds_of(in.time_ns);
   unpack(in.base, in.joints, out.q, out.v, out.tau);
   out.forces = legs_of(in.contact_force);

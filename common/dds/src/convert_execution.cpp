@@ -11,7 +11,8 @@ const char* to_string(ExecutionCommand command) {
 
 mato_msg_ExecutionRequest to_msg(const ExecutionRequestData& request) {
   mato_msg_ExecutionRequest msg{};
-  msg.command = request.command == ExecutionCommand::start ? mato_msg_EXECUTION_START : mato_msg_EXECUTION_ABORT;
+  msg.command = request.command == ExecutionCommand::start ? mato_msg_EXECUTION_START
+                                                           : mato_msg_EXECUTION_ABORT;
   msg.plan_id = request.plan_id;
   assign(msg.source, request.source, "ExecutionRequest.source");
   return msg;
@@ -20,7 +21,8 @@ mato_msg_ExecutionRequest to_msg(const ExecutionRequestData& request) {
 ExecutionRequestData from_msg(const mato_msg_ExecutionRequest& msg) {
   ensure_valid(msg);
   ExecutionRequestData request;
-  request.command = msg.command == mato_msg_EXECUTION_START ? ExecutionCommand::start : ExecutionCommand::abort;
+  request.command =
+      msg.command == mato_msg_EXECUTION_START ? ExecutionCommand::start : ExecutionCommand::abort;
   request.plan_id = msg.plan_id;
   request.source = std::string(text_of(msg.source));
   return request;

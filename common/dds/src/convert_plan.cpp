@@ -10,7 +10,8 @@ using namespace detail;
 namespace {
 
 template <typename Derived>
-void set_optional(const std::optional<Derived>& from, bool& has, double (&to)[Derived::SizeAtCompileTime]) {
+void set_optional(const std::optional<Derived>& from, bool& has,
+                  double (&to)[Derived::SizeAtCompileTime]) {
   has = from.has_value();
   if (has) copy_to(*from, to);
 }
@@ -42,14 +43,21 @@ motion::Pose pose_from_msg(const mato_msg_PoseTarget& in) {
   return pose;
 }
 
-mato_msg_Rectangle rectangle_to_msg(const motion::Rectangle& r) { return {r.x_min, r.x_max, r.y_min, r.y_max}; }
-motion::Rectangle rectangle_from_msg(const mato_msg_Rectangle& r) { return {r.x_min, r.x_max, r.y_min, r.y_max}; }
-
-void check_fits(std::size_t count, std::uint32_t bound, std::string_view what, std::string_view motion) {
-  ensure(count <= bound, "motion '{}': {} {} do not fit a PlanRequest (at most {})", motion, count, what, bound);
+mato_msg_Rectangle rectangle_to_msg(const motion::Rectangle& r) {
+  return {r.x_min, r.x_max, r.y_min, r.y_max};
+}
+motion::Rectangle rectangle_from_msg(const mato_msg_Rectangle& r) {
+  return {r.x_min, r.x_max, r.y_min, r.y_max};
 }
 
-void terrain_to_msg(const motion::Terrain& terrain, mato_msg_TerrainSpec& out, std::string_view motion) {
+void check_fits(std::size_t count, std::uint32_t bound, std::string_view what,
+                std::string_view motion) {
+  ensure(count <= bound, "motion '{}': {} {} do not fit a PlanRequest (at most {})", motion, count,
+         what, bound);
+}
+
+void terrain_to_msg(const motion::Terrain& terrain, mato_msg_TerrainSpec& out,
+                    std::string_view motion) {
   check_fits(terrain.boxes.size(), mato_msg_MAX_TERRAIN_PARTS, "terrain boxes", motion);
   check_fits(terrain.inclines.size(), mato_msg_MAX_TERRAIN_PARTS, "terrain inclines", motion);
   check_fits(terrain.gaps.size(), mato_msg_MAX_TERRAIN_PARTS, "terrain gaps", motion);
@@ -68,16 +76,19 @@ void terrain_to_msg(const motion::Terrain& terrain, mato_msg_TerrainSpec& out, s
     o.heading = in.heading;
   }
   resize(out.gaps, static_cast<std::uint32_t>(terrain.gaps.size()));
-  for (std::size_t i = 0; i < terrain.gaps.size(); ++i) out.gaps._buffer[i] = {rectangle_to_msg(terrain.gaps[i].area)};
+  for (std::size_t i = 0; i < terrain.gaps.size(); ++i)
+    out.gaps._buffer[i] = {rectangle_to_msg(terrain.gaps[i].area)};
 }
 
 motion::Terrain terrain_from_msg(const mato_msg_TerrainSpec& in) {
   motion::Terrain terrain;
   terrain.has_ground = in.has_ground;
   terrain.ground_height = in.ground_height;
-  for (const auto& box : elements(in.boxes)) terrain.boxes.push_back({rectangle_from_msg(box.area), box.height});
+  for (const auto& box : elements(in.boxes))
+    terrain.boxes.push_back({rectangle_from_msg(box.area), box.height});
   for (const auto& incline : elements(in.inclines))
-    terrain.inclines.push_back({rectangle_from_msg(incline.area), vec3_of(incline.origin), incline.angle, incline.heading});
+    terrain.inclines.push_back({rectangle_from_msg(incline.area), vec3_of(incline.origin),
+                                incline.angle, incline.heading});
   for (const auto& gap : elements(in.gaps)) terrain.gaps.push_back({rectangle_from_msg(gap.area)});
   return terrain;
 }
@@ -112,10 +123,11 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::vector<motion::Interval>& stance = spec.contacts.stance(leg);
     check_fits(stance.size(), mato_msg_MAX_CONTACT_PHASES,
-                     fmt::format("stance intervals of leg {}", motion::leg_name(leg)), spec.name);
+               fmt::format("stance intervals of leg {}", motion::leg_name(leg)), spec.name);
     auto& out = msg.contacts[leg].stance;
     resize(out, static_cast<std::uint32_t>(stance.size()));
-    for (std::size_t i = 0; i < stance.size(); ++i) out._buffer[i] = {ns_of(stance[i].start), ns_of(stance[i].end)};
+    for (std::size_t i = 0; i < stance.size(); ++i)
+      out._buffer[i] = {ns_of(stance[i].start), ns_of(stance[i].end)};
   }
   msg.initial_pose = pose_to_msg(spec.initial);
   msg.final_pose = pose_to_msg(spec.final);
@@ -128,8 +140,8 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   msg.options.ellipsoid = spec.options.ellipsoid;
   msg.options.time_step_ns = ns_of(spec.options.time_step);
   msg.options.friction = spec.options.friction;
-  ensure(spec.options.consensus_iterations >= 0, "motion '{}': consensus_iterations {} is negative", spec.name,
-         spec.options.consensus_iterations);
+  ensure(spec.options.consensus_iterations >= 0, "motion '{}': consensus_iterations {} is negative",
+         spec.name, spec.options.consensus_iterations);
   msg.options.consensus_iterations = static_cast<std::uint32_t>(spec.options.consensus_iterations);
   msg.options.has_kinematic_box = spec.options.kinematic_box.has_value();
   if (spec.options.kinematic_box) copy_to(*spec.options.kinematic_box, msg.options.kinematic_box);
@@ -150,16 +162,20 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
   spec.options.time_step = seconds_of(msg.options.time_step_ns);
   spec.options.friction = msg.options.friction;
   spec.options.consensus_iterations = static_cast<int>(msg.options.consensus_iterations);
-  if (msg.options.has_kinematic_box) spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
-  if (msg.options.max_normal_force > 0.0) spec.options.max_normal_force = msg.options.max_normal_force;
+  if (msg.options.has_kinematic_box)
+    spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
+  if (msg.options.max_normal_force > 0.0)
+    spec.options.max_normal_force = msg.options.max_normal_force;
   spec.options.wholebody_tracking = tracking_of(msg.options.wholebody_tracking);
   spec.options.first_iteration_tracking = tracking_of(msg.options.first_iteration_tracking);
   std::array<std::vector<motion::Interval>, kNumLegs> stance;
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (const auto& interval : elements(msg.contacts[leg].stance))
-      stance[static_cast<std::size_t>(leg)].push_back({seconds_of(interval.start_ns), seconds_of(interval.end_ns)});
+      stance[static_cast<std::size_t>(leg)].push_back(
+          {seconds_of(interval.start_ns), seconds_of(interval.end_ns)});
   try {
-    spec.contacts = motion::ContactSchedule(std::move(stance), spec.duration, spec.options.time_step);
+    spec.contacts =
+        motion::ContactSchedule(std::move(stance), spec.duration, spec.options.time_step);
   } catch (const std::exception& e) {
     throw Error(with_context("PlanRequest.contacts", e));
   }

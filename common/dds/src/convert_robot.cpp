@@ -75,7 +75,8 @@ mato_msg_JointCommand to_msg(const JointCommandData& command) {
   copy_to(command.kd, msg.kd);
   copy_to(command.tau_ff, msg.tau_ff);
   for (int leg = 0; leg < kNumLegs; ++leg)
-    msg.leg_mode[leg] = static_cast<mato_msg_LegMode>(command.leg_mode[static_cast<std::size_t>(leg)]);
+    msg.leg_mode[leg] =
+        static_cast<mato_msg_LegMode>(command.leg_mode[static_cast<std::size_t>(leg)]);
   return msg;
 }
 

@@ -9,11 +9,12 @@ using namespace detail;
 
 Sample<mato_msg_Trajectory> to_msg(const motion::Trajectory& trajectory, std::uint64_t plan_id,
                                    std::span<const std::string> joint_names) {
-  ensure(trajectory.size() <= mato_msg_MAX_KNOTS, "trajectory of motion '{}' has {} knots, a message holds at most {}",
-         trajectory.motion, trajectory.size(), mato_msg_MAX_KNOTS);
+  ensure(trajectory.size() <= mato_msg_MAX_KNOTS,
+         "trajectory of motion '{}' has {} knots, a message holds at most {}", trajectory.motion,
+         trajectory.size(), mato_msg_MAX_KNOTS);
   ensure(joint_names.empty() || joint_names.size() == kNumJoints,
-         "trajectory of motion '{}': {} joint names given, expected {} (or none)", trajectory.motion,
-         joint_names.size(), kNumJoints);
+         "trajectory of motion '{}': {} joint names given, expected {} (or none)",
+         trajectory.motion, joint_names.size(), kNumJoints);
   Sample<mato_msg_Trajectory> sample;
   mato_msg_Trajectory& msg = sample.get();
   msg.plan_id = plan_id;

@@ -26,7 +26,8 @@ void apply_environment(DomainConfig& config) {
     config.domain_id = parse_domain_id(id, "MATO_DOMAIN_ID");
   if (const char* uri = std::getenv("CYCLONEDDS_URI"); uri != nullptr && *uri != '\0')
     config.cyclone_config.clear();
-  if (std::getenv("MATO_DDS_SECURITY") != nullptr) config.security = SecurityConfig::from_environment();
+  if (std::getenv("MATO_DDS_SECURITY") != nullptr)
+    config.security = SecurityConfig::from_environment();
 }
 
 }  // namespace
@@ -57,7 +58,8 @@ DomainConfig DomainConfig::from_yaml(const YamlNode& node, const std::filesystem
     std::filesystem::path dir = security->as<std::string>();
     if (dir.is_relative()) dir = base_dir / dir;
     const auto identity = node.find("identity");
-    if (!identity) security->fail_here("'security' needs 'identity' beside it (this process's identity)");
+    if (!identity)
+      security->fail_here("'security' needs 'identity' beside it (this process's identity)");
     try {
       config.security = SecurityConfig::from_directory(dir, identity->as<std::string>());
     } catch (const Error& e) {

@@ -23,17 +23,21 @@ std::string base_name(const std::string& process) {
 }  // namespace
 
 std::string Intruder::describe() const {
-  return fmt::format("{} is written by participant {} ({}), not by {}", topic, participant.substr(0, 16) + "...",
-                     where, expected);
+  return fmt::format("{} is written by participant {} ({}), not by {}", topic,
+                     participant.substr(0, 16) + "...", where, expected);
 }
 
 IntruderWatch::IntruderWatch(const Participant& participant, std::vector<ExpectedWriters> expected,
                              Callback on_intruder, Nanoseconds period)
     : self_(participant_guid(participant)), on_intruder_(std::move(on_intruder)), period_(period) {
-  for (ExpectedWriters& e : expected) expected_[e.topic].insert(e.processes.begin(), e.processes.end());
-  participants_ = Entity(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
-  publications_ = Entity(dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr));
-  ensure(participants_ && publications_, "DDS: cannot read the built-in topics to watch the writers of {} topic(s)",
+  for (ExpectedWriters& e : expected)
+    expected_[e.topic].insert(e.processes.begin(), e.processes.end());
+  participants_ = Entity(
+      dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
+  publications_ = Entity(
+      dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr));
+  ensure(participants_ && publications_,
+         "DDS: cannot read the built-in topics to watch the writers of {} topic(s)",
          expected_.size());
   thread_ = std::thread([this] { run(); });
 }
@@ -77,7 +81,8 @@ void IntruderWatch::check() {
   // Participants first, so that a writer announced in this round finds its participant.
   for (;;) {
     samples.fill(nullptr);
-    const dds_return_t n = dds_take(participants_.handle(), samples.data(), infos.data(), kBatch, kBatch);
+    const dds_return_t n =
+        dds_take(participants_.handle(), samples.data(), infos.data(), kBatch, kBatch);
     if (n <= 0) break;
     for (dds_return_t i = 0; i < n; ++i) {
       const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
@@ -95,7 +100,8 @@ void IntruderWatch::check() {
   pending_.clear();
   for (;;) {
     samples.fill(nullptr);
-    const dds_return_t n = dds_take(publications_.handle(), samples.data(), infos.data(), kBatch, kBatch);
+    const dds_return_t n =
+        dds_take(publications_.handle(), samples.data(), infos.data(), kBatch, kBatch);
     if (n <= 0) break;
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE) continue;
@@ -114,11 +120,13 @@ void IntruderWatch::check() {
     }
     if (expected_.at(w.topic).contains(who->second.process)) continue;
     std::string allowed;
-    for (const std::string& name : expected_.at(w.topic)) allowed += (allowed.empty() ? "" : " or ") + name;
+    for (const std::string& name : expected_.at(w.topic))
+      allowed += (allowed.empty() ? "" : " or ") + name;
     Intruder intruder{w.topic, w.participant, who->second.process, who->second.where, allowed};
     {
       std::lock_guard lock(mutex_);
-      if (reported_.size() >= kMaxReported || !reported_.insert({w.participant, w.topic}).second) continue;
+      if (reported_.size() >= kMaxReported || !reported_.insert({w.participant, w.topic}).second)
+        continue;
       ++count_;
       latest_ = intruder;
     }

@@ -46,7 +46,9 @@ void deliver(const Handler& handler, const Status& status, const char* what) {
 template <typename S> MatchedStatus matched(const S& s) {
   return {s.total_count, s.current_count, s.current_count_change};
 }
-template <typename S> CountStatus counted(const S& s) { return {s.total_count, s.total_count_change}; }
+template <typename S> CountStatus counted(const S& s) {
+  return {s.total_count, s.total_count_change};
+}
 template <typename S> IncompatibleQosStatus incompatible(const S& s) {
   return {s.total_count, s.total_count_change, qos_policy_name(s.last_policy_id)};
 }
@@ -62,21 +64,26 @@ ListenerPtr make_listener(WriterEvents* events) {
     return nullptr;
   ListenerPtr listener(dds_create_listener(events));
   if (events->on_matched)
-    dds_lset_publication_matched(listener.get(), [](dds_entity_t, const dds_publication_matched_status_t s, void* arg) {
-      deliver(writer_events(arg).on_matched, matched(s), "publication matched");
-    });
+    dds_lset_publication_matched(
+        listener.get(), [](dds_entity_t, const dds_publication_matched_status_t s, void* arg) {
+          deliver(writer_events(arg).on_matched, matched(s), "publication matched");
+        });
   if (events->on_deadline_missed)
-    dds_lset_offered_deadline_missed(listener.get(), [](dds_entity_t, const dds_offered_deadline_missed_status_t s, void* arg) {
-      deliver(writer_events(arg).on_deadline_missed, counted(s), "offered deadline missed");
-    });
+    dds_lset_offered_deadline_missed(
+        listener.get(), [](dds_entity_t, const dds_offered_deadline_missed_status_t s, void* arg) {
+          deliver(writer_events(arg).on_deadline_missed, counted(s), "offered deadline missed");
+        });
   if (events->on_incompatible_qos)
-    dds_lset_offered_incompatible_qos(listener.get(), [](dds_entity_t, const dds_offered_incompatible_qos_status_t s, void* arg) {
-      deliver(writer_events(arg).on_incompatible_qos, incompatible(s), "offered incompatible QoS");
-    });
+    dds_lset_offered_incompatible_qos(
+        listener.get(), [](dds_entity_t, const dds_offered_incompatible_qos_status_t s, void* arg) {
+          deliver(writer_events(arg).on_incompatible_qos, incompatible(s),
+                  "offered incompatible QoS");
+        });
   if (events->on_liveliness_lost)
-    dds_lset_liveliness_lost(listener.get(), [](dds_entity_t, const dds_liveliness_lost_status_t s, void* arg) {
-      deliver(writer_events(arg).on_liveliness_lost, counted(s), "liveliness lost");
-    });
+    dds_lset_liveliness_lost(
+        listener.get(), [](dds_entity_t, const dds_liveliness_lost_status_t s, void* arg) {
+          deliver(writer_events(arg).on_liveliness_lost, counted(s), "liveliness lost");
+        });
   return listener;
 }
 
@@ -86,32 +93,41 @@ ListenerPtr make_listener(ReaderEvents* events) {
     return nullptr;
   ListenerPtr listener(dds_create_listener(events));
   if (events->on_matched)
-    dds_lset_subscription_matched(listener.get(), [](dds_entity_t, const dds_subscription_matched_status_t s, void* arg) {
-      deliver(reader_events(arg).on_matched, matched(s), "subscription matched");
-    });
+    dds_lset_subscription_matched(
+        listener.get(), [](dds_entity_t, const dds_subscription_matched_status_t s, void* arg) {
+          deliver(reader_events(arg).on_matched, matched(s), "subscription matched");
+        });
   if (events->on_deadline_missed)
-    dds_lset_requested_deadline_missed(listener.get(), [](dds_entity_t, const dds_requested_deadline_missed_status_t s, void* arg) {
-      deliver(reader_events(arg).on_deadline_missed, counted(s), "requested deadline missed");
-    });
+    dds_lset_requested_deadline_missed(
+        listener.get(),
+        [](dds_entity_t, const dds_requested_deadline_missed_status_t s, void* arg) {
+          deliver(reader_events(arg).on_deadline_missed, counted(s), "requested deadline missed");
+        });
   if (events->on_incompatible_qos)
-    dds_lset_requested_incompatible_qos(listener.get(), [](dds_entity_t, const dds_requested_incompatible_qos_status_t s, void* arg) {
-      deliver(reader_events(arg).on_incompatible_qos, incompatible(s), "requested incompatible QoS");
-    });
+    dds_lset_requested_incompatible_qos(
+        listener.get(),
+        [](dds_entity_t, const dds_requested_incompatible_qos_status_t s, void* arg) {
+          deliver(reader_events(arg).on_incompatible_qos, incompatible(s),
+                  "requested incompatible QoS");
+        });
   if (events->on_liveliness_changed)
-    dds_lset_liveliness_changed(listener.get(), [](dds_entity_t, const dds_liveliness_changed_status_t s, void* arg) {
-      deliver(reader_events(arg).on_liveliness_changed,
-              LivelinessChangedStatus{s.alive_count, s.not_alive_count, s.alive_count_change,
-                                      s.not_alive_count_change},
-              "liveliness changed");
-    });
+    dds_lset_liveliness_changed(
+        listener.get(), [](dds_entity_t, const dds_liveliness_changed_status_t s, void* arg) {
+          deliver(reader_events(arg).on_liveliness_changed,
+                  LivelinessChangedStatus{s.alive_count, s.not_alive_count, s.alive_count_change,
+                                          s.not_alive_count_change},
+                  "liveliness changed");
+        });
   if (events->on_sample_lost)
-    dds_lset_sample_lost(listener.get(), [](dds_entity_t, const dds_sample_lost_status_t s, void* arg) {
-      deliver(reader_events(arg).on_sample_lost, counted(s), "sample lost");
-    });
+    dds_lset_sample_lost(listener.get(),
+                         [](dds_entity_t, const dds_sample_lost_status_t s, void* arg) {
+                           deliver(reader_events(arg).on_sample_lost, counted(s), "sample lost");
+                         });
   if (events->on_sample_rejected)
-    dds_lset_sample_rejected(listener.get(), [](dds_entity_t, const dds_sample_rejected_status_t s, void* arg) {
-      deliver(reader_events(arg).on_sample_rejected, counted(s), "sample rejected");
-    });
+    dds_lset_sample_rejected(
+        listener.get(), [](dds_entity_t, const dds_sample_rejected_status_t s, void* arg) {
+          deliver(reader_events(arg).on_sample_rejected, counted(s), "sample rejected");
+        });
   return listener;
 }
 

@@ -9,9 +9,11 @@
 
 namespace mato::dds {
 
-std::optional<std::string> writer_participant(const ReaderBase& reader, dds_instance_handle_t publication) {
-  const std::unique_ptr<dds_builtintopic_endpoint_t, void (*)(dds_builtintopic_endpoint_t*)> endpoint(
-      dds_get_matched_publication_data(reader.handle(), publication), &dds_builtintopic_free_endpoint);
+std::optional<std::string> writer_participant(const ReaderBase& reader,
+                                              dds_instance_handle_t publication) {
+  const std::unique_ptr<dds_builtintopic_endpoint_t, void (*)(dds_builtintopic_endpoint_t*)>
+      endpoint(dds_get_matched_publication_data(reader.handle(), publication),
+               &dds_builtintopic_free_endpoint);
   if (!endpoint) return std::nullopt;
   return detail::guid_hex(endpoint->participant_key);
 }

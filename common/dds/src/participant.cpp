@@ -15,14 +15,16 @@ Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_
   if (!config.cyclone_config.empty()) {
     const dds_entity_t domain = dds_create_domain(config.domain_id, config.cyclone_config.c_str());
     if (domain == DDS_RETCODE_PRECONDITION_NOT_MET)
-      fail("DDS domain {} already exists in this process; an explicit Cyclone configuration "
-           "needs the first participant of its domain",
-           config.domain_id);
+      fail(
+          "DDS domain {} already exists in this process; an explicit Cyclone configuration "
+          "needs the first participant of its domain",
+          config.domain_id);
     domain_ = check_entity(domain, fmt::format("creating DDS domain {} with configuration '{}'",
                                                config.domain_id, config.cyclone_config));
   }
   if (config.security) {
-    const std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)> qos(dds_create_qos(), &dds_delete_qos);
+    const std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)> qos(dds_create_qos(),
+                                                                    &dds_delete_qos);
     add_security_properties(qos.get(), *config.security);
     const SecurityConfig& s = *config.security;
     participant_ = check_entity(
@@ -42,8 +44,8 @@ Participant::Participant(const DomainConfig& config) : domain_id_(config.domain_
       dds_create_reader(participant_.handle(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
       "creating the participant discovery reader");
   if (config.security)
-    unverified_ = std::make_unique<detail::UnverifiedParticipants>(participant_.handle(), config.security->identity,
-                                                                   5'000'000'000);
+    unverified_ = std::make_unique<detail::UnverifiedParticipants>(
+        participant_.handle(), config.security->identity, 5'000'000'000);
 }
 
 Participant::~Participant() = default;
@@ -55,10 +57,10 @@ std::size_t Participant::discovered_participants() const {
   std::array<void*, kMax> samples{};
   std::array<dds_sample_info_t, kMax> infos{};
   // read (not take) keeps the instances; count each alive instance once.
-  const dds_return_t n = check(
-      dds_read_mask(participant_reader_.handle(), samples.data(), infos.data(), kMax, kMax,
-                    DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE),
-      "reading discovered participants");
+  const dds_return_t n =
+      check(dds_read_mask(participant_reader_.handle(), samples.data(), infos.data(), kMax, kMax,
+                          DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE),
+            "reading discovered participants");
   std::size_t alive = 0;
   for (dds_return_t i = 0; i < n; ++i) {
     bool seen = false;

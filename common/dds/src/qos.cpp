@@ -54,10 +54,8 @@ QosPtr make_qos(const QosProfile& profile) {
   dds_qset_durability(qos.get(), profile.durability == Durability::transient_local
                                      ? DDS_DURABILITY_TRANSIENT_LOCAL
                                      : DDS_DURABILITY_VOLATILE);
-  if (profile.history_depth == 0)
-    dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-  else
-    dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, profile.history_depth);
+  if (profile.history_depth == 0) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  else dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, profile.history_depth);
   dds_qset_deadline(qos.get(), profile.deadline > 0 ? profile.deadline : DDS_INFINITY);
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC,
                       profile.liveliness_lease > 0 ? profile.liveliness_lease : DDS_INFINITY);

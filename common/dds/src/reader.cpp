@@ -11,8 +11,7 @@ namespace mato::dds {
 ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descriptor_t* descriptor,
                        std::string_view topic_name, const QosProfile& qos, ReaderEvents events,
                        ArrivalFilter filter)
-    : topic_name_(topic_name),
-      events_(std::make_unique<ReaderEvents>(std::move(events))),
+    : topic_name_(topic_name), events_(std::make_unique<ReaderEvents>(std::move(events))),
       arrival_(std::make_unique<ArrivalRejections>()) {
   arrival_->topic_name = topic_name_;
   const QosPtr dds_qos = make_qos(qos);
@@ -39,8 +38,9 @@ ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descripto
 
 std::size_t ReaderBase::take_raw(void** buffers, dds_sample_info_t* infos, std::size_t max) const {
   if (max == 0) return 0;
-  const dds_return_t n = check(dds_take(reader_.handle(), buffers, infos, max, static_cast<uint32_t>(max)),
-                               fmt::format("taking samples of {}", topic_name_));
+  const dds_return_t n =
+      check(dds_take(reader_.handle(), buffers, infos, max, static_cast<uint32_t>(max)),
+            fmt::format("taking samples of {}", topic_name_));
   return static_cast<std::size_t>(n);
 }
 

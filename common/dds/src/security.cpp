@@ -34,8 +34,10 @@ std::string file_uri(const fs::path& path) { return "file:" + path.string(); }
 }  // namespace
 
 SecurityConfig SecurityConfig::from_directory(const fs::path& dir, std::string_view identity) {
-  ensure(fs::is_directory(dir), "DDS security: directory '{}' does not exist (make it with "
-         "`deploy/mato-dev security init {}`)", dir.string(), dir.string());
+  ensure(fs::is_directory(dir),
+         "DDS security: directory '{}' does not exist (make it with "
+         "`deploy/mato-dev security init {}`)",
+         dir.string(), dir.string());
   ensure(!identity.empty() && identity.find('/') == std::string_view::npos && identity != "." &&
              identity != "..",
          "DDS security: identity '{}' is not a name", identity);
@@ -47,9 +49,11 @@ SecurityConfig SecurityConfig::from_directory(const fs::path& dir, std::string_v
   c.identity_ca = checked_file(dir / "ca.pem", "CA certificate", "-----BEGIN CERTIFICATE-----");
   c.permissions_ca = c.identity_ca;
   c.governance = checked_file(dir / "governance.p7s", "signed governance document", "MIME-Version");
-  c.certificate = checked_file(id / "cert.pem", "identity certificate", "-----BEGIN CERTIFICATE-----");
+  c.certificate =
+      checked_file(id / "cert.pem", "identity certificate", "-----BEGIN CERTIFICATE-----");
   c.private_key = checked_file(id / "key.pem", "private key", "PRIVATE KEY-----");
-  c.permissions = checked_file(id / "permissions.p7s", "signed permissions document", "MIME-Version");
+  c.permissions =
+      checked_file(id / "permissions.p7s", "signed permissions document", "MIME-Version");
   return c;
 }
 
@@ -65,8 +69,8 @@ std::optional<SecurityConfig> SecurityConfig::from_environment() {
 
 fs::path security_plugin_directory() {
   const fs::path dir = MATO_DDS_SECURITY_PLUGIN_DIR;
-  for (const char* plugin : {"libdds_security_auth.so", "libdds_security_ac.so",
-                             "libdds_security_crypto.so"})
+  for (const char* plugin :
+       {"libdds_security_auth.so", "libdds_security_ac.so", "libdds_security_crypto.so"})
     ensure(fs::is_regular_file(dir / plugin),
            "DDS security: Cyclone's plugin '{}' is missing (Debian package libddsc0debian)",
            (dir / plugin).string());
@@ -86,7 +90,8 @@ void add_security_properties(dds_qos_t* qos, const SecurityConfig& s) {
     const std::string prefix = std::string("dds.sec.") + l.kind + ".library.";
     dds_qset_prop(qos, (prefix + "path").c_str(), (plugins / l.library).c_str());
     dds_qset_prop(qos, (prefix + "init").c_str(), (std::string("init_") + l.suffix).c_str());
-    dds_qset_prop(qos, (prefix + "finalize").c_str(), (std::string("finalize_") + l.suffix).c_str());
+    dds_qset_prop(qos, (prefix + "finalize").c_str(),
+                  (std::string("finalize_") + l.suffix).c_str());
   }
   dds_qset_prop(qos, "dds.sec.auth.identity_ca", file_uri(s.identity_ca).c_str());
   dds_qset_prop(qos, "dds.sec.auth.identity_certificate", file_uri(s.certificate).c_str());

@@ -1,9 +1,9 @@
 #include "mato/dds/signal_stop.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 #include "mato/core/error.hpp"
 

@@ -26,15 +26,20 @@ std::string key_text(const dds_guid_t& guid) {
 
 }  // namespace
 
-UnverifiedParticipants::UnverifiedParticipants(dds_entity_t participant, std::string identity, Nanoseconds grace)
+UnverifiedParticipants::UnverifiedParticipants(dds_entity_t participant, std::string identity,
+                                               Nanoseconds grace)
     : identity_(std::move(identity)), grace_(grace) {
   dds_guid_t guid{};
   if (dds_get_guid(participant, &guid) == DDS_RETCODE_OK) self_ = key_text(guid);
-  participants_ = Entity(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
-  publications_ = Entity(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr));
-  subscriptions_ = Entity(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr));
+  participants_ =
+      Entity(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
+  publications_ =
+      Entity(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr));
+  subscriptions_ =
+      Entity(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr));
   if (!participants_ || !publications_ || !subscriptions_) {
-    spdlog::warn("DDS security: cannot watch the domain's participants; unauthenticated ones are not logged");
+    spdlog::warn(
+        "DDS security: cannot watch the domain's participants; unauthenticated ones are not logged");
     return;
   }
   thread_ = std::thread([this] { run(); });
@@ -71,19 +76,21 @@ void UnverifiedParticipants::check(Nanoseconds now) {
   for (const Entity* endpoints : {&publications_, &subscriptions_}) {
     for (;;) {
       samples.fill(nullptr);
-      const dds_return_t n = dds_take(endpoints->handle(), samples.data(), infos.data(), kBatch, kBatch);
+      const dds_return_t n =
+          dds_take(endpoints->handle(), samples.data(), infos.data(), kBatch, kBatch);
       if (n <= 0) break;
       for (dds_return_t i = 0; i < n; ++i)
         if (infos[i].valid_data)
-          with_endpoints_.insert(
-              key_text(static_cast<const dds_builtintopic_endpoint_t*>(samples[i])->participant_key));
+          with_endpoints_.insert(key_text(
+              static_cast<const dds_builtintopic_endpoint_t*>(samples[i])->participant_key));
       dds_return_loan(endpoints->handle(), samples.data(), n);
     }
   }
   std::map<std::string, std::string> announced;  // alive participants: key -> where
   samples.fill(nullptr);
-  const dds_return_t n = dds_read_mask(participants_.handle(), samples.data(), infos.data(), kBatch, kBatch,
-                                       DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
+  const dds_return_t n =
+      dds_read_mask(participants_.handle(), samples.data(), infos.data(), kBatch, kBatch,
+                    DDS_ANY_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ALIVE_INSTANCE_STATE);
   for (dds_return_t i = 0; i < n; ++i) {
     if (!infos[i].valid_data) continue;
     const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
@@ -102,10 +109,11 @@ void UnverifiedParticipants::check(Nanoseconds now) {
     }
     if (now - it->second < grace_) continue;
     logged_.insert(key);
-    spdlog::warn("DDS security ({}): participant {} ({}) announced itself {:.0f} s ago, and no reader or "
-                 "writer of it was accepted: it has no identity signed by this CA, or no permission; "
-                 "nothing it sends is taken",
-                 identity_, key, place, static_cast<double>(now - it->second) / 1e9);
+    spdlog::warn(
+        "DDS security ({}): participant {} ({}) announced itself {:.0f} s ago, and no reader or "
+        "writer of it was accepted: it has no identity signed by this CA, or no permission; "
+        "nothing it sends is taken",
+        identity_, key, place, static_cast<double>(now - it->second) / 1e9);
   }
   // Forget participants that left (they may come back under the same key only as new ones).
   for (auto it = first_seen_.begin(); it != first_seen_.end();)

@@ -22,7 +22,8 @@ void check_joints(Validator& v, const mato_msg_JointState& joints) {
   v.finite("effort", joints.effort);
 }
 
-void check_vec3s(Validator& v, std::string_view name, const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS], double limit) {
+void check_vec3s(Validator& v, std::string_view name,
+                 const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS], double limit) {
   for (std::size_t leg = 0; leg < mato_msg_NUM_LEGS && v.ok(); ++leg) {
     auto scope = v.element(name, leg);
     v.bounded("", values[leg], limit);

@@ -29,10 +29,12 @@ constexpr double kMaxTurnRate = 1e3;         // rad/s of the base or a joint
 constexpr double kMaxJointAngle = 1e2;       // rad (unwrapped joints stay within a few turns)
 constexpr double kMaxTorque = 1e4;           // N m
 
-void check_centroidal_ranges(Validator& v, const mato_msg_Vec3& com, const mato_msg_Vec3& linear_momentum,
-                             const mato_msg_Vec3& angular_momentum, const mato_msg_Vec3 (&feet)[mato_msg_NUM_LEGS],
-                             const mato_msg_Vec3 (&forces)[mato_msg_NUM_LEGS], const mato_msg_Mat3& inertia,
-                             std::string_view inertia_name) {
+void check_centroidal_ranges(Validator& v, const mato_msg_Vec3& com,
+                             const mato_msg_Vec3& linear_momentum,
+                             const mato_msg_Vec3& angular_momentum,
+                             const mato_msg_Vec3 (&feet)[mato_msg_NUM_LEGS],
+                             const mato_msg_Vec3 (&forces)[mato_msg_NUM_LEGS],
+                             const mato_msg_Mat3& inertia, std::string_view inertia_name) {
   v.bounded("com", com, kMaxPosition);
   v.bounded("linear_momentum", linear_momentum, kMaxLinearMomentum);
   v.bounded("angular_momentum", angular_momentum, kMaxAngularMomentum);
@@ -42,8 +44,7 @@ void check_centroidal_ranges(Validator& v, const mato_msg_Vec3& com, const mato_
   v.bounded(inertia_name, inertia, kMaxInertia);
 }
 
-template <typename Msg>
-void check_reference_header(Validator& v, const Msg& msg) {
+template <typename Msg> void check_reference_header(Validator& v, const Msg& msg) {
   detail::check_header(v, msg.header);
   if (v.ok() && msg.iteration == 0) v.fail("iteration", "is 0; iterations count from 1");
   check_stats(v, msg.stats);
@@ -62,8 +63,8 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
   for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
     auto scope = v.element("knots", i);
     const mato_msg_CentroidalKnot& k = msg.knots._buffer[i];
-    check_centroidal_ranges(v, k.com, k.linear_momentum, k.angular_momentum, k.foot_position, k.contact_force,
-                            k.ellipsoid_inertia, "ellipsoid_inertia");
+    check_centroidal_ranges(v, k.com, k.linear_momentum, k.angular_momentum, k.foot_position,
+                            k.contact_force, k.ellipsoid_inertia, "ellipsoid_inertia");
     v.finite("orientation", k.orientation);  // unit norm: checked by the conversion
   }
   return std::move(v).result();
@@ -72,14 +73,15 @@ std::optional<std::string> validate(const mato_msg_CentroidalReference& msg) {
 std::optional<std::string> validate(const mato_msg_WholeBodyReference& msg) {
   Validator v("WholeBodyReference");
   check_reference_header(v, msg);
-  if (v.ok() && msg.usable && msg.knots._length == 0) v.fail("knots", "is empty although usable is true");
+  if (v.ok() && msg.usable && msg.knots._length == 0)
+    v.fail("knots", "is empty although usable is true");
   if (v.ok() && msg.usable && msg.declined) v.fail("declined", "is true although usable is true");
   v.terminated("reason", msg.reason);
   for (std::uint32_t i = 0; i < msg.knots._length && v.ok(); ++i) {
     auto scope = v.element("knots", i);
     const mato_msg_WholeBodyKnot& k = msg.knots._buffer[i];
-    check_centroidal_ranges(v, k.com, k.linear_momentum, k.angular_momentum, k.foot_position, k.contact_force,
-                            k.crb_inertia, "crb_inertia");
+    check_centroidal_ranges(v, k.com, k.linear_momentum, k.angular_momentum, k.foot_position,
+                            k.contact_force, k.crb_inertia, "crb_inertia");
     detail::check_base(v, k.base);
     if (v.ok()) {
       auto base = v.field("base");
@@ -106,7 +108,8 @@ std::optional<std::string> validate(const mato_msg_WorkerStatus& msg) {
   v.enumerator("state", msg.state, mato_msg_WORKER_STOPPING);
   v.positive("heartbeat_period_s", msg.heartbeat_period_s);
   if (v.ok() && msg.heartbeat_period_s > kMaxHeartbeatPeriod)
-    v.fail("heartbeat_period_s", "= {} is outside (0, {}] s", msg.heartbeat_period_s, kMaxHeartbeatPeriod);
+    v.fail("heartbeat_period_s", "= {} is outside (0, {}] s", msg.heartbeat_period_s,
+           kMaxHeartbeatPeriod);
   v.count_in("iteration", msg.iteration, 0, kMaxConsensusIterations);
   return std::move(v).result();
 }

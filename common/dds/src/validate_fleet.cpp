@@ -13,9 +13,11 @@ std::optional<std::string> validate(const mato_msg_PlannerStatus& msg) {
   v.positive("heartbeat_period_s", msg.heartbeat_period_s);
   if (v.ok() && msg.heartbeat_period_s > kMaxHeartbeatPeriod)
     v.fail("heartbeat_period_s", "= {} is above {} s", msg.heartbeat_period_s, kMaxHeartbeatPeriod);
-  if (v.ok() && msg.running > 1) v.fail("running", "= {}; a planner runs one plan at a time", msg.running);
+  if (v.ok() && msg.running > 1)
+    v.fail("running", "= {}; a planner runs one plan at a time", msg.running);
   if (v.ok() && msg.queued >= kMaxPlannerLoad)
-    v.fail("queued", "= {} is above the {} plans a planner may hold", msg.queued, kMaxPlannerLoad - 1);
+    v.fail("queued", "= {} is above the {} plans a planner may hold", msg.queued,
+           kMaxPlannerLoad - 1);
   return std::move(v).result();
 }
 

@@ -59,7 +59,8 @@ void check_terrain(Validator& v, const mato_msg_TerrainSpec& terrain) {
   }
 }
 
-void check_schedule(Validator& v, const mato_msg_LegSchedule (&legs)[mato_msg_NUM_LEGS], std::int64_t duration) {
+void check_schedule(Validator& v, const mato_msg_LegSchedule (&legs)[mato_msg_NUM_LEGS],
+                    std::int64_t duration) {
   constexpr std::string_view kLegs[] = {"FR", "FL", "HR", "HL"};
   for (std::size_t leg = 0; leg < mato_msg_NUM_LEGS && v.ok(); ++leg) {
     auto leg_scope = v.element("contacts", leg);
@@ -70,12 +71,14 @@ void check_schedule(Validator& v, const mato_msg_LegSchedule (&legs)[mato_msg_NU
       const mato_msg_StanceInterval& s = stance._buffer[i];
       if (s.start_ns < 0) v.fail("start_ns", "= {} is negative ({} leg)", s.start_ns, kLegs[leg]);
       else if (s.end_ns <= s.start_ns)
-        v.fail("end_ns", "= {} is not after start_ns = {} ({} leg)", s.end_ns, s.start_ns, kLegs[leg]);
+        v.fail("end_ns", "= {} is not after start_ns = {} ({} leg)", s.end_ns, s.start_ns,
+               kLegs[leg]);
       else if (s.end_ns > duration)
-        v.fail("end_ns", "= {} is after the duration {} ns ({} leg)", s.end_ns, duration, kLegs[leg]);
+        v.fail("end_ns", "= {} is after the duration {} ns ({} leg)", s.end_ns, duration,
+               kLegs[leg]);
       else if (i > 0 && s.start_ns <= stance._buffer[i - 1].end_ns)
-        v.fail("start_ns", "= {} does not come after the previous interval's end {} ({} leg)", s.start_ns,
-               stance._buffer[i - 1].end_ns, kLegs[leg]);
+        v.fail("start_ns", "= {} does not come after the previous interval's end {} ({} leg)",
+               s.start_ns, stance._buffer[i - 1].end_ns, kLegs[leg]);
     }
   }
 }
@@ -90,8 +93,8 @@ void check_tracking(Validator& v, std::string_view name, const mato_msg_Tracking
     if (tracking.weight[i] < 0.0)
       v.fail("", "= {} is negative (the {} weight)", tracking.weight[i], term);
     else if (!tracking.has_weight[i] && tracking.weight[i] != 0.0)
-      v.fail("", "= {} but has_weight[{}] is false (the {} weight): set the flag or send 0", tracking.weight[i], i,
-             term);
+      v.fail("", "= {} but has_weight[{}] is false (the {} weight): set the flag or send 0",
+             tracking.weight[i], i, term);
   }
 }
 
@@ -116,26 +119,33 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
     auto scope = v.field("options");
     v.positive_ns("time_step_ns", msg.options.time_step_ns);
     if (v.ok() && msg.options.time_step_ns > msg.duration_ns)
-      v.fail("time_step_ns", "= {} is longer than the duration {} ns", msg.options.time_step_ns, msg.duration_ns);
+      v.fail("time_step_ns", "= {} is longer than the duration {} ns", msg.options.time_step_ns,
+             msg.duration_ns);
     if (v.ok() && msg.duration_ns / msg.options.time_step_ns + 1 > mato_msg_MAX_KNOTS)
-      v.fail("time_step_ns", "= {} gives {} knots over {} ns, at most {} fit", msg.options.time_step_ns,
-             msg.duration_ns / msg.options.time_step_ns + 1, msg.duration_ns, mato_msg_MAX_KNOTS);
+      v.fail("time_step_ns", "= {} gives {} knots over {} ns, at most {} fit",
+             msg.options.time_step_ns, msg.duration_ns / msg.options.time_step_ns + 1,
+             msg.duration_ns, mato_msg_MAX_KNOTS);
     v.positive("friction", msg.options.friction);
-    if (v.ok() && msg.options.consensus_iterations == 0) v.fail("consensus_iterations", "is 0, at least 1 needed");
+    if (v.ok() && msg.options.consensus_iterations == 0)
+      v.fail("consensus_iterations", "is 0, at least 1 needed");
     if (msg.options.has_kinematic_box) {
       v.finite("kinematic_box", msg.options.kinematic_box);
       for (int i = 0; i < 3 && v.ok(); ++i)
-        if (msg.options.kinematic_box[i] <= 0.0) v.fail("kinematic_box", "[{}] = {} is not positive", i, msg.options.kinematic_box[i]);
+        if (msg.options.kinematic_box[i] <= 0.0)
+          v.fail("kinematic_box", "[{}] = {} is not positive", i, msg.options.kinematic_box[i]);
     }
     v.finite("max_normal_force", msg.options.max_normal_force);
     if (v.ok() && msg.options.max_normal_force < 0.0)
-      v.fail("max_normal_force", "= {} is negative (0 means the planner's default)", msg.options.max_normal_force);
+      v.fail("max_normal_force", "= {} is negative (0 means the planner's default)",
+             msg.options.max_normal_force);
     check_tracking(v, "wholebody_tracking", msg.options.wholebody_tracking);
     check_tracking(v, "first_iteration_tracking", msg.options.first_iteration_tracking);
   }
   if (v.ok()) check_schedule(v, msg.contacts, msg.duration_ns);
-  if (v.ok() && !msg.initial_pose.has_position) v.fail("initial_pose.has_position", "is false: the initial pose needs a position");
-  if (v.ok() && !msg.initial_pose.has_rpy) v.fail("initial_pose.has_rpy", "is false: the initial pose needs an orientation");
+  if (v.ok() && !msg.initial_pose.has_position)
+    v.fail("initial_pose.has_position", "is false: the initial pose needs a position");
+  if (v.ok() && !msg.initial_pose.has_rpy)
+    v.fail("initial_pose.has_rpy", "is false: the initial pose needs an orientation");
   check_pose_target(v, "initial_pose", msg.initial_pose);
   check_pose_target(v, "final_pose", msg.final_pose);
   v.at_most("waypoints", msg.waypoints, mato_msg_MAX_WAYPOINTS);

@@ -11,7 +11,8 @@ std::optional<std::string> validate(const mato_msg_SimControl& msg) {
   v.enumerator("request", msg.request, mato_msg_SIM_SET_GRAVITY);
   v.enumerator("spawn", msg.spawn, mato_msg_SIM_SPAWN_AIR);
   v.non_negative("drop_height", msg.drop_height);
-  if (msg.request == mato_msg_SIM_STEP && msg.steps == 0) v.fail("steps", "= 0: SIM_STEP needs at least one step");
+  if (msg.request == mato_msg_SIM_STEP && msg.steps == 0)
+    v.fail("steps", "= 0: SIM_STEP needs at least one step");
   v.finite("gravity", msg.gravity);
   return std::move(v).result();
 }

@@ -57,7 +57,8 @@ std::optional<std::string> validate(const mato_msg_GatewayStatus& msg) {
                     {"intruders", msg.intruders}},
                    kMaxStatusCount);
   // INT64_MAX before any command; any other age is as long as the gateway has run.
-  v.ns_in_range("last_command_age_ns", msg.last_command_age_ns, 0, std::numeric_limits<std::int64_t>::max());
+  v.ns_in_range("last_command_age_ns", msg.last_command_age_ns, 0,
+                std::numeric_limits<std::int64_t>::max());
   v.terminated("message", msg.message);
   v.terminated("intruder", msg.intruder);
   if (msg.faults >= 2 * mato_msg_GATEWAY_FAULT_NOT_ARMED)

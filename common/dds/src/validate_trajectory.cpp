@@ -15,7 +15,8 @@ std::optional<std::string> validate(const mato_msg_Trajectory& msg) {
   const auto& names = msg.joint_names;
   v.at_most("joint_names", names, 32);
   if (v.ok() && names._length != 0 && names._length != mato_msg_NUM_JOINTS)
-    v.fail("joint_names", "has {} entries, expected {} (or none)", names._length, mato_msg_NUM_JOINTS);
+    v.fail("joint_names", "has {} entries, expected {} (or none)", names._length,
+           mato_msg_NUM_JOINTS);
   for (std::uint32_t i = 0; i < names._length && v.ok(); ++i) {
     auto scope = v.element("joint_names", i);
     v.non_empty("", names._buffer[i]);

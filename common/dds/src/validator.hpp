@@ -31,7 +31,9 @@ class Validator {
   // Scoped descent into a field or an element; the path shrinks again at the end of scope.
   class Scope {
    public:
-    Scope(Validator& v, std::string_view name, std::int64_t index) : v_(v) { v_.path_.push_back({name, index}); }
+    Scope(Validator& v, std::string_view name, std::int64_t index) : v_(v) {
+      v_.path_.push_back({name, index});
+    }
     ~Scope() { v_.path_.pop_back(); }
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
@@ -52,10 +54,10 @@ class Validator {
   }
 
   void finite(std::string_view name, double value) {
-    if (!std::isfinite(value)) fail(name, "is {}", std::isnan(value) ? "NaN" : (value > 0 ? "+Inf" : "-Inf"));
+    if (!std::isfinite(value))
+      fail(name, "is {}", std::isnan(value) ? "NaN" : (value > 0 ? "+Inf" : "-Inf"));
   }
-  template <std::size_t N>
-  void finite(std::string_view name, const double (&values)[N]) {
+  template <std::size_t N> void finite(std::string_view name, const double (&values)[N]) {
     for (std::size_t i = 0; i < N && ok(); ++i) {
       if (!std::isfinite(values[i])) {
         auto scope = element(name, i);
@@ -67,8 +69,7 @@ class Validator {
     finite(name, value);
     if (ok() && value < 0.0) fail(name, "= {} is negative", value);
   }
-  template <std::size_t N>
-  void non_negative(std::string_view name, const double (&values)[N]) {
+  template <std::size_t N> void non_negative(std::string_view name, const double (&values)[N]) {
     for (std::size_t i = 0; i < N && ok(); ++i) {
       if (!(values[i] >= 0.0) || !std::isfinite(values[i])) {
         auto scope = element(name, i);
@@ -107,7 +108,8 @@ class Validator {
     if (value < lo || value > hi) fail(name, "= {} is outside [{}, {}]", value, lo, hi);
   }
   // Each named counter in [0, hi].
-  void counts_at_most(std::initializer_list<std::pair<std::string_view, std::uint64_t>> counters, std::uint64_t hi) {
+  void counts_at_most(std::initializer_list<std::pair<std::string_view, std::uint64_t>> counters,
+                      std::uint64_t hi) {
     for (const auto& [name, value] : counters) count_in(name, value, 0, hi);
   }
   void ns_in_range(std::string_view name, std::int64_t value, std::int64_t lo, std::int64_t hi) {
@@ -120,24 +122,23 @@ class Validator {
     if (value <= 0) fail(name, "= {} ns must be positive", value);
   }
   // Generated enums are C enums; a value past the last enumerator cannot be meant.
-  template <typename Enum>
-  void enumerator(std::string_view name, Enum value, Enum last) {
+  template <typename Enum> void enumerator(std::string_view name, Enum value, Enum last) {
     const auto v = static_cast<std::int64_t>(value);
-    if (v < 0 || v > static_cast<std::int64_t>(last)) fail(name, "= {} is not a valid enumerator", v);
+    if (v < 0 || v > static_cast<std::int64_t>(last))
+      fail(name, "= {} is not a valid enumerator", v);
   }
-  template <std::size_t N>
-  void terminated(std::string_view name, const char (&text)[N]) {
-    if (std::memchr(text, '\0', N) == nullptr) fail(name, "is not NUL-terminated within {} bytes", N);
+  template <std::size_t N> void terminated(std::string_view name, const char (&text)[N]) {
+    if (std::memchr(text, '\0', N) == nullptr)
+      fail(name, "is not NUL-terminated within {} bytes", N);
   }
-  template <std::size_t N>
-  void non_empty(std::string_view name, const char (&text)[N]) {
+  template <std::size_t N> void non_empty(std::string_view name, const char (&text)[N]) {
     terminated(name, text);
     if (ok() && text[0] == '\0') fail(name, "is empty");
   }
-  template <typename Seq>
-  void at_most(std::string_view name, const Seq& seq, std::uint32_t bound) {
+  template <typename Seq> void at_most(std::string_view name, const Seq& seq, std::uint32_t bound) {
     if (seq._length > bound) fail(name, "has {} elements, at most {} allowed", seq._length, bound);
-    else if (seq._length > 0 && seq._buffer == nullptr) fail(name, "has {} elements but no buffer", seq._length);
+    else if (seq._length > 0 && seq._buffer == nullptr)
+      fail(name, "has {} elements but no buffer", seq._length);
   }
 
  private:
@@ -165,18 +166,19 @@ void check_header(Validator& v, const mato_msg_Header& header);
 void check_base(Validator& v, const mato_msg_BaseState& base);
 void check_joints(Validator& v, const mato_msg_JointState& joints);
 // Every leg's vector finite and, with a limit, each entry within +-limit.
-void check_vec3s(Validator& v, std::string_view name, const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS],
+void check_vec3s(Validator& v, std::string_view name,
+                 const mato_msg_Vec3 (&values)[mato_msg_NUM_LEGS],
                  double limit = std::numeric_limits<double>::infinity());
 void check_symmetric(Validator& v, std::string_view name, const mato_msg_Mat3& m);
 // Knot times strictly increasing and non-negative; `times(i)` gives knot i's time_ns.
-template <typename Knots>
-void check_knot_times(Validator& v, const Knots& knots) {
+template <typename Knots> void check_knot_times(Validator& v, const Knots& knots) {
   for (std::uint32_t i = 0; i < knots._length && v.ok(); ++i) {
     const std::int64_t t = knots._buffer[i].time_ns;
     auto scope = v.element("knots", i);
     if (i == 0) v.non_negative_ns("time_ns", t);
     else if (t <= knots._buffer[i - 1].time_ns)
-      v.fail("time_ns", "= {} is not after knots[{}].time_ns = {}", t, i - 1, knots._buffer[i - 1].time_ns);
+      v.fail("time_ns", "= {} is not after knots[{}].time_ns = {}", t, i - 1,
+             knots._buffer[i - 1].time_ns);
   }
 }
 

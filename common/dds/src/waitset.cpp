@@ -5,10 +5,15 @@
 namespace mato::dds {
 
 GuardCondition::GuardCondition(const Participant& participant)
-    : guard_(check_entity(dds_create_guardcondition(participant.handle()), "creating a guard condition")) {}
+    : guard_(check_entity(dds_create_guardcondition(participant.handle()),
+                          "creating a guard condition")) {}
 
-void GuardCondition::trigger() const { check(dds_set_guardcondition(guard_.handle(), true), "triggering a guard condition"); }
-void GuardCondition::reset() const { check(dds_set_guardcondition(guard_.handle(), false), "resetting a guard condition"); }
+void GuardCondition::trigger() const {
+  check(dds_set_guardcondition(guard_.handle(), true), "triggering a guard condition");
+}
+void GuardCondition::reset() const {
+  check(dds_set_guardcondition(guard_.handle(), false), "resetting a guard condition");
+}
 
 bool GuardCondition::triggered() const {
   bool value = false;
@@ -24,8 +29,9 @@ WaitSet::WaitSet(const Participant& participant)
 
 void WaitSet::attach(dds_entity_t condition, std::function<void()> handler, Entity owned) {
   // The attach argument is the index of the entry, so a wakeup finds its handler directly.
-  check(dds_waitset_attach(waitset_.handle(), condition, static_cast<dds_attach_t>(attached_.size())),
-        "attaching a condition to a waitset");
+  check(
+      dds_waitset_attach(waitset_.handle(), condition, static_cast<dds_attach_t>(attached_.size())),
+      "attaching a condition to a waitset");
   attached_.push_back({condition, std::move(handler), std::move(owned)});
   triggered_.resize(attached_.size());
 }
@@ -54,8 +60,9 @@ bool WaitSet::stop_requested() const {
 }
 
 std::size_t WaitSet::dispatch(Nanoseconds timeout) {
-  const dds_return_t n = check(
-      dds_waitset_wait(waitset_.handle(), triggered_.data(), triggered_.size(), timeout), "waiting on a waitset");
+  const dds_return_t n =
+      check(dds_waitset_wait(waitset_.handle(), triggered_.data(), triggered_.size(), timeout),
+            "waiting on a waitset");
   for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(triggered_.size()); ++i) {
     const auto& entry = attached_.at(static_cast<std::size_t>(triggered_[i]));
     if (entry.handler) entry.handler();

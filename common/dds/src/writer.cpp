@@ -28,18 +28,23 @@ void WriterBase::write_raw(const void* sample) const {
 }
 
 void WriterBase::dispose_raw(const void* sample) const {
-  check(dds_dispose(writer_.handle(), sample), fmt::format("disposing an instance of {}", topic_name_));
+  check(dds_dispose(writer_.handle(), sample),
+        fmt::format("disposing an instance of {}", topic_name_));
 }
 
 void WriterBase::unregister_raw(const void* sample) const {
-  check(dds_unregister_instance(writer_.handle(), sample), fmt::format("unregistering an instance of {}", topic_name_));
+  check(dds_unregister_instance(writer_.handle(), sample),
+        fmt::format("unregistering an instance of {}", topic_name_));
 }
 
 void* WriterBase::loan_raw() const {
-  ensure(loans_available(), "{}: write loans need Cyclone's shared-memory transport, which this "
-         "build or configuration does not have", topic_name_);
+  ensure(loans_available(),
+         "{}: write loans need Cyclone's shared-memory transport, which this "
+         "build or configuration does not have",
+         topic_name_);
   void* sample = nullptr;
-  check(dds_loan_sample(writer_.handle(), &sample), fmt::format("loaning a sample of {}", topic_name_));
+  check(dds_loan_sample(writer_.handle(), &sample),
+        fmt::format("loaning a sample of {}", topic_name_));
   return sample;
 }
 

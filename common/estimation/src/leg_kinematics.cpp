@@ -8,8 +8,8 @@ namespace mato::estimation {
 
 LegKinematics::LegKinematics(const model::Robot& robot)
     : model_(robot.model), data_(model_), foot_frames_(robot.foot_frames) {
-  ensure(model_.nv == 6 + kNumJoints, "LegKinematics: model '{}' has {} joints, expected {}", model_.name,
-         model_.nv - 6, kNumJoints);
+  ensure(model_.nv == 6 + kNumJoints, "LegKinematics: model '{}' has {} joints, expected {}",
+         model_.name, model_.nv - 6, kNumJoints);
   q_ = model::neutral(model_);  // base at the origin, identity orientation: world = base frame
   point_jacobian_ = MatX::Zero(3, model_.nv);
   update(JointVector::Zero());

@@ -13,15 +13,17 @@ constexpr int kMaxMeasurements = 7 * kNumLegs;  // 3 offset + 3 velocity + 1 hei
 // Measurement-sized matrices with a fixed upper bound: no allocation in the loop.
 using MeasVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMeasurements, 1>;
 using MeasJacobian = Eigen::Matrix<double, Eigen::Dynamic, kN, 0, kMaxMeasurements, kN>;
-using MeasSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeasurements, kMaxMeasurements>;
+using MeasSquare =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeasurements, kMaxMeasurements>;
 using Gain = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kMaxMeasurements>;
 
 }  // namespace
 
-LegOdometryConfig parse_leg_odometry_config(const YamlNode& node, const LegOdometryConfig& defaults) {
-  node.expect_only_keys({"acceleration_noise", "position_noise", "stance_foot_noise", "swing_foot_noise",
-                         "kinematic_position_noise", "kinematic_velocity_noise", "foot_height_noise",
-                         "use_foot_height", "ground_height"});
+LegOdometryConfig parse_leg_odometry_config(const YamlNode& node,
+                                            const LegOdometryConfig& defaults) {
+  node.expect_only_keys({"acceleration_noise", "position_noise", "stance_foot_noise",
+                         "swing_foot_noise", "kinematic_position_noise", "kinematic_velocity_noise",
+                         "foot_height_noise", "use_foot_height", "ground_height"});
   LegOdometryConfig c = defaults;
   auto positive = [&](const char* key, double& value) {
     value = node.get_or(key, value);
@@ -45,11 +47,12 @@ LegOdometryFilter::LegOdometryFilter(LegOdometryConfig config) : config_(config)
   reset(Vec3::Zero(), Vec3::Zero(), feet);
 }
 
-void LegOdometryFilter::reset(const Vec3& position, const Vec3& velocity, const Legs& feet, double position_sigma,
-                              double velocity_sigma) {
+void LegOdometryFilter::reset(const Vec3& position, const Vec3& velocity, const Legs& feet,
+                              double position_sigma, double velocity_sigma) {
   x_.segment<3>(0) = position;
   x_.segment<3>(3) = velocity;
-  for (int leg = 0; leg < kNumLegs; ++leg) x_.segment<3>(6 + 3 * leg) = feet[static_cast<std::size_t>(leg)];
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    x_.segment<3>(6 + 3 * leg) = feet[static_cast<std::size_t>(leg)];
   P_.setZero();
   P_.diagonal().setConstant(position_sigma * position_sigma);
   P_.diagonal().segment<3>(3).setConstant(velocity_sigma * velocity_sigma);
@@ -69,12 +72,14 @@ void LegOdometryFilter::predict(const Vec3& acceleration_world, double dt, const
   P_.diagonal().segment<3>(3).array() += c.acceleration_noise * c.acceleration_noise * dt;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double t = trust[static_cast<std::size_t>(leg)];
-    const double sigma2 = c.stance_foot_noise * c.stance_foot_noise + (1.0 - t) * c.swing_foot_noise * c.swing_foot_noise;
+    const double sigma2 = c.stance_foot_noise * c.stance_foot_noise +
+                          (1.0 - t) * c.swing_foot_noise * c.swing_foot_noise;
     P_.diagonal().segment<3>(6 + 3 * leg).array() += sigma2 * dt;
   }
 }
 
-void LegOdometryFilter::correct(const Legs& foot_offsets, const Legs& leg_velocities, const Trust& trust) {
+void LegOdometryFilter::correct(const Legs& foot_offsets, const Legs& leg_velocities,
+                                const Trust& trust) {
   const LegOdometryConfig& c = config_;
   int stance = 0;
   for (double t : trust) stance += t > 0.0 ? 1 : 0;

@@ -22,14 +22,13 @@ StateEstimator::StateEstimator(const model::Robot& robot, EstimatorConfig config
         config.filter.foot_radius = robot.config.foot_radius;
         return config;
       }()),
-      kinematics_(robot),
-      contacts_(config_.contact),
-      filter_(config_.filter) {}
+      kinematics_(robot), contacts_(config_.contact), filter_(config_.filter) {}
 
 void StateEstimator::reset() { estimate_.initialized = false; }
 
-const BaseEstimate& StateEstimator::update(const JointVector& q, const JointVector& qd, const JointVector& tau,
-                                           const ImuReading& imu, double dt) {
+const BaseEstimate& StateEstimator::update(const JointVector& q, const JointVector& qd,
+                                           const JointVector& tau, const ImuReading& imu,
+                                           double dt) {
   kinematics_.update(q);
   if (!estimate_.initialized && config_.zero_initial_yaw) {
     const Mat3 r = imu.orientation.toRotationMatrix();
@@ -46,7 +45,8 @@ const BaseEstimate& StateEstimator::update(const JointVector& q, const JointVect
     const auto l = static_cast<std::size_t>(leg);
     const Vec3 r_world = R * kinematics_.foot(leg);
     offsets[l] = r_world;
-    velocities[l] = -(omega_world.cross(r_world) + R * (kinematics_.jacobian(leg) * qd.segment<3>(3 * leg)));
+    velocities[l] =
+        -(omega_world.cross(r_world) + R * (kinematics_.jacobian(leg) * qd.segment<3>(3 * leg)));
     trust[l] = contacts_.trust(leg);
   }
 

@@ -10,7 +10,8 @@ void EStopSources::apply(std::string_view source, std::uint64_t writer, bool eng
   writers_[{std::string(source), writer}] = engaged;
   if (!engaged) {
     // Restored names are stored as the state file stores them.
-    if (auto it = restored_.find(state_record_text(std::string(source))); it != restored_.end()) restored_.erase(it);
+    if (auto it = restored_.find(state_record_text(std::string(source))); it != restored_.end())
+      restored_.erase(it);
     unknown_ = false;
   }
 }
@@ -32,7 +33,8 @@ bool EStopSources::writers_alive(const std::vector<std::uint64_t>& alive) {
 }
 
 bool EStopSources::has_writer_latches() const {
-  return std::any_of(writers_.begin(), writers_.end(), [](const auto& entry) { return entry.second; });
+  return std::any_of(writers_.begin(), writers_.end(),
+                     [](const auto& entry) { return entry.second; });
 }
 
 void EStopSources::restore(const std::vector<std::string>& sources) {
@@ -48,7 +50,8 @@ void EStopSources::restore_unknown() { unknown_ = true; }
 
 bool EStopSources::engaged() const {
   if (unknown_ || !restored_.empty()) return true;
-  return std::any_of(writers_.begin(), writers_.end(), [](const auto& entry) { return entry.second; });
+  return std::any_of(writers_.begin(), writers_.end(),
+                     [](const auto& entry) { return entry.second; });
 }
 
 std::vector<std::string> EStopSources::engaged_sources() const {

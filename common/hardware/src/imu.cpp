@@ -20,7 +20,8 @@ const Mat3& up_from_ned() {
 ImuSample to_base(const Vn100Sample& sample, const ImuMounting& mounting) {
   const Mat3& r_bs = mounting.base_from_sensor;
   ImuSample out;
-  out.orientation = Quat(up_from_ned() * sample.orientation.toRotationMatrix() * r_bs.transpose()).normalized();
+  out.orientation =
+      Quat(up_from_ned() * sample.orientation.toRotationMatrix() * r_bs.transpose()).normalized();
   out.angular_velocity = r_bs * sample.angular_rate;
   out.linear_acceleration = r_bs * sample.acceleration;
   return out;
@@ -29,23 +30,26 @@ ImuSample to_base(const Vn100Sample& sample, const ImuMounting& mounting) {
 Vn100Sample to_sensor(const ImuSample& sample, const ImuMounting& mounting) {
   const Mat3& r_bs = mounting.base_from_sensor;
   Vn100Sample out;
-  out.orientation = Quat(up_from_ned().transpose() * sample.orientation.toRotationMatrix() * r_bs).normalized();
+  out.orientation =
+      Quat(up_from_ned().transpose() * sample.orientation.toRotationMatrix() * r_bs).normalized();
   out.angular_rate = r_bs.transpose() * sample.angular_velocity;
   out.acceleration = r_bs.transpose() * sample.linear_acceleration;
   return out;
 }
 
-std::string vn100_baud_command(const Vn100Setup& setup) { return vn100_command(fmt::format("VNWRG,05,{}", setup.baud)); }
+std::string vn100_baud_command(const Vn100Setup& setup) {
+  return vn100_command(fmt::format("VNWRG,05,{}", setup.baud));
+}
 
 std::vector<std::string> vn100_setup_commands(const Vn100Setup& setup) {
   ensure(setup.async_port == 1 || setup.async_port == 2, "vn100: async_port must be 1 or 2, got {}",
          setup.async_port);
-  ensure(setup.rate_divisor >= 1 && setup.rate_divisor <= 800, "vn100: rate_divisor must be 1..800, got {}",
-         setup.rate_divisor);
+  ensure(setup.rate_divisor >= 1 && setup.rate_divisor <= 800,
+         "vn100: rate_divisor must be 1..800, got {}", setup.rate_divisor);
   return {
       vn100_command("VNWRG,06,0"),  // async ASCII output off
-      vn100_command(fmt::format("VNWRG,75,{},{},{:02X},{:04X}", setup.async_port, setup.rate_divisor,
-                                kVn100CommonGroup, kVn100Fields)),
+      vn100_command(fmt::format("VNWRG,75,{},{},{:02X},{:04X}", setup.async_port,
+                                setup.rate_divisor, kVn100CommonGroup, kVn100Fields)),
   };
 }
 

@@ -19,7 +19,11 @@ double kind_value(const PerKind& values, int joint) {
 // First non-finite entry of a command, as "q_des[3] is NaN".
 std::optional<std::string> first_nonfinite(const JointCommand& c) {
   const std::array<std::pair<const char*, const JointVector*>, 5> fields = {
-      {{"q_des", &c.q_des}, {"qd_des", &c.qd_des}, {"kp", &c.kp}, {"kd", &c.kd}, {"tau_ff", &c.tau_ff}}};
+      {{"q_des", &c.q_des},
+       {"qd_des", &c.qd_des},
+       {"kp", &c.kp},
+       {"kd", &c.kd},
+       {"tau_ff", &c.tau_ff}}};
   for (const auto& [name, values] : fields)
     for (int j = 0; j < kNumJoints; ++j)
       if (!std::isfinite((*values)[j]))
@@ -32,7 +36,8 @@ PerKind parse_per_kind(const YamlNode& node, bool positive) {
   PerKind out{};
   for (std::size_t k = 0; k < out.size(); ++k) {
     if (positive ? !(values[k] > 0.0) : !(values[k] >= 0.0))
-      node.at(k).fail_here("{} must be {}, got {}", kKinds[k], positive ? "positive" : ">= 0", values[k]);
+      node.at(k).fail_here("{} must be {}, got {}", kKinds[k], positive ? "positive" : ">= 0",
+                           values[k]);
     out[k] = values[k];
   }
   return out;
@@ -54,22 +59,23 @@ SafetyConfig SafetyConfig::from_robot(const model::RobotConfig& robot) {
 }
 
 void validate(const SafetyConfig& c) {
-  ensure(c.command_timeout > 0.0, "safety.command_timeout must be positive, got {}", c.command_timeout);
+  ensure(c.command_timeout > 0.0, "safety.command_timeout must be positive, got {}",
+         c.command_timeout);
   ensure(c.soft_start >= 0.0, "safety.soft_start must be >= 0, got {}", c.soft_start);
   ensure(c.max_roll > 0.0 && c.max_pitch > 0.0, "safety.orientation limits must be positive");
   for (std::size_t k = 0; k < kJointsPerLeg; ++k) {
-    ensure(c.q_lower[k] < c.q_upper[k], "safety: {} position limits [{}, {}] are empty", kKinds[k], c.q_lower[k],
-           c.q_upper[k]);
-    ensure(c.velocity[k] > 0.0 && c.effort[k] > 0.0, "safety: {} velocity and effort limits must be positive",
-           kKinds[k]);
+    ensure(c.q_lower[k] < c.q_upper[k], "safety: {} position limits [{}, {}] are empty", kKinds[k],
+           c.q_lower[k], c.q_upper[k]);
+    ensure(c.velocity[k] > 0.0 && c.effort[k] > 0.0,
+           "safety: {} velocity and effort limits must be positive", kKinds[k]);
     ensure(c.max_kp[k] >= 0.0 && c.max_kd[k] >= 0.0 && c.damping_kd[k] >= 0.0,
            "safety: {} gain limits and damping must be >= 0", kKinds[k]);
   }
 }
 
 SafetyConfig parse_safety_config(const YamlNode& node, const SafetyConfig& defaults) {
-  node.expect_only_keys({"command_timeout", "damping_kd", "max_kp", "max_kd", "limit_policy", "soft_start",
-                         "orientation", "require_orientation"});
+  node.expect_only_keys({"command_timeout", "damping_kd", "max_kp", "max_kd", "limit_policy",
+                         "soft_start", "orientation", "require_orientation"});
   SafetyConfig c = defaults;
   c.command_timeout = node.get_or("command_timeout", c.command_timeout);
   if (auto n = node.find("damping_kd")) c.damping_kd = parse_per_kind(*n, false);
@@ -169,15 +175,16 @@ OfferResult SafetyLayer::check_and_limit(JointCommand& c) {
     const std::int32_t flags = c.flags[static_cast<std::size_t>(leg)];
     if ((flags & ~kKnownFlags) != 0) {
       ++counters_.rejected_invalid;
-      return {Verdict::Rejected,
-              fmt::format("flags[{}] = {} has bits other than enable (1) and wimp (2)", leg, flags)};
+      return {
+          Verdict::Rejected,
+          fmt::format("flags[{}] = {} has bits other than enable (1) and wimp (2)", leg, flags)};
     }
   }
   for (int j = 0; j < kNumJoints; ++j) {
     if (c.kp[j] < 0.0 || c.kd[j] < 0.0) {
       ++counters_.rejected_invalid;
-      return {Verdict::Rejected, fmt::format("{}[{}] = {} is negative", c.kp[j] < 0.0 ? "kp" : "kd", j,
-                                             c.kp[j] < 0.0 ? c.kp[j] : c.kd[j])};
+      return {Verdict::Rejected, fmt::format("{}[{}] = {} is negative", c.kp[j] < 0.0 ? "kp" : "kd",
+                                             j, c.kp[j] < 0.0 ? c.kp[j] : c.kd[j])};
     }
   }
   // Limits: each value into [low, high]; the first violation names the command's verdict.
@@ -187,17 +194,21 @@ OfferResult SafetyLayer::check_and_limit(JointCommand& c) {
     const double v = values[j];
     if (v >= low && v <= high) return;
     if (first.empty())
-      first = fmt::format("{}[{}] = {} is {} the limit {}", name, j, v, v < low ? "below" : "above", v < low ? low : high);
+      first = fmt::format("{}[{}] = {} is {} the limit {}", name, j, v, v < low ? "below" : "above",
+                          v < low ? low : high);
     values[j] = std::clamp(v, low, high);
     ++clamped;
   };
   JointCommand limited = c;
   for (int j = 0; j < kNumJoints; ++j) {
-    limit("q_des", limited.q_des, j, kind_value(config_.q_lower, j), kind_value(config_.q_upper, j));
-    limit("qd_des", limited.qd_des, j, -kind_value(config_.velocity, j), kind_value(config_.velocity, j));
+    limit("q_des", limited.q_des, j, kind_value(config_.q_lower, j),
+          kind_value(config_.q_upper, j));
+    limit("qd_des", limited.qd_des, j, -kind_value(config_.velocity, j),
+          kind_value(config_.velocity, j));
     limit("kp", limited.kp, j, 0.0, kind_value(config_.max_kp, j));
     limit("kd", limited.kd, j, 0.0, kind_value(config_.max_kd, j));
-    limit("tau_ff", limited.tau_ff, j, -kind_value(config_.effort, j), kind_value(config_.effort, j));
+    limit("tau_ff", limited.tau_ff, j, -kind_value(config_.effort, j),
+          kind_value(config_.effort, j));
   }
   if (clamped == 0) return {Verdict::Accepted, ""};
   if (config_.limit_policy == LimitPolicy::Reject) {
@@ -234,7 +245,8 @@ bool SafetyLayer::arm() {
 void SafetyLayer::disarm() { armed_ = false; }
 
 bool SafetyLayer::orientation_outside(const Quat& orientation) const {
-  return std::abs(roll_of(orientation)) > config_.max_roll || std::abs(pitch_of(orientation)) > config_.max_pitch;
+  return std::abs(roll_of(orientation)) > config_.max_roll ||
+         std::abs(pitch_of(orientation)) > config_.max_pitch;
 }
 
 JointCommand SafetyLayer::damping_command(const SafetyState& state) const {
@@ -257,7 +269,8 @@ bool SafetyLayer::apply_soft_start(JointCommand& c, double now, const SafetyStat
       const double cap = fraction * kind_value(config_.effort, j);
       double scale = fraction;  // without feedback: scale the whole law
       if (state.joints_valid) {
-        const double tau = c.kp[j] * (c.q_des[j] - state.q[j]) + c.kd[j] * (c.qd_des[j] - state.qd[j]) + c.tau_ff[j];
+        const double tau = c.kp[j] * (c.q_des[j] - state.q[j]) +
+                           c.kd[j] * (c.qd_des[j] - state.qd[j]) + c.tau_ff[j];
         scale = std::abs(tau) > cap ? cap / std::abs(tau) : 1.0;
       }
       if (scale < 1.0) {
@@ -283,7 +296,8 @@ SafetyOutput SafetyLayer::update(double now, const SafetyState& state) {
       estop_latched_ = false;
       released = true;
     }
-    if (orientation_latched_ && !estop_latched_ && state.orientation_valid && !orientation_outside(state.orientation)) {
+    if (orientation_latched_ && !estop_latched_ && state.orientation_valid &&
+        !orientation_outside(state.orientation)) {
       orientation_latched_ = false;
       released = true;
     }
@@ -299,8 +313,8 @@ SafetyOutput SafetyLayer::update(double now, const SafetyState& state) {
   timed_out_ = timed_out;
 
   // Would the legs be driven this cycle? Then the orientation may trip.
-  if (config_.orientation_check && state.orientation_valid && !estop_latched_ && !orientation_latched_ &&
-      have_command && orientation_outside(state.orientation)) {
+  if (config_.orientation_check && state.orientation_valid && !estop_latched_ &&
+      !orientation_latched_ && have_command && orientation_outside(state.orientation)) {
     orientation_latched_ = true;
     ++counters_.orientation_trips;
   }
@@ -320,11 +334,13 @@ SafetyOutput SafetyLayer::update(double now, const SafetyState& state) {
   } else if (!have_command) {
     out.mode = SafetyMode::Disabled;
     out.command = JointCommand::disabled();
-  } else if (timed_out || !state.joints_valid || (config_.require_orientation && !state.orientation_valid)) {
+  } else if (timed_out || !state.joints_valid ||
+             (config_.require_orientation && !state.orientation_valid)) {
     out.mode = SafetyMode::Damping;
     if (timed_out) out.faults |= fault::kCommandTimeout;
     if (!state.joints_valid) out.faults |= fault::kNoJointState;
-    if (config_.require_orientation && !state.orientation_valid) out.faults |= fault::kNoOrientation;
+    if (config_.require_orientation && !state.orientation_valid)
+      out.faults |= fault::kNoOrientation;
     out.command = damping_command(state);
   } else {
     out.mode = SafetyMode::Running;
@@ -343,7 +359,8 @@ SafetyOutput SafetyLayer::update(double now, const SafetyState& state) {
     if (enabled && (!leg_enabled_[l] || first_armed_cycle)) enabled_at_[l] = now;
     leg_enabled_[l] = enabled;
   }
-  if (out.mode == SafetyMode::Running && apply_soft_start(out.command, now, state)) out.faults |= fault::kSoftStart;
+  if (out.mode == SafetyMode::Running && apply_soft_start(out.command, now, state))
+    out.faults |= fault::kSoftStart;
   mode_ = out.mode;
   return out;
 }

@@ -27,7 +27,8 @@ speed_t speed_constant(int baud) {
     case 2000000: return B2000000;
     case 3000000: return B3000000;
     case 4000000: return B4000000;
-    default: fail("serial: unsupported baud rate {} (use 9600 .. 921600, 1000000 .. 4000000)", baud);
+    default:
+      fail("serial: unsupported baud rate {} (use 9600 .. 921600, 1000000 .. 4000000)", baud);
   }
 }
 
@@ -40,8 +41,8 @@ void configure_raw(int fd, int baud, const std::string& path) {
   tio.c_cc[VMIN] = 0;
   tio.c_cc[VTIME] = 0;
   const speed_t speed = speed_constant(baud);
-  ensure(cfsetispeed(&tio, speed) == 0 && cfsetospeed(&tio, speed) == 0, "serial {}: baud {}: {}", path, baud,
-         std::strerror(errno));
+  ensure(cfsetispeed(&tio, speed) == 0 && cfsetospeed(&tio, speed) == 0, "serial {}: baud {}: {}",
+         path, baud, std::strerror(errno));
   ensure(tcsetattr(fd, TCSANOW, &tio) == 0, "serial {}: tcsetattr: {}", path, std::strerror(errno));
 }
 
@@ -83,7 +84,8 @@ bool SerialPort::write_all(std::span<const std::uint8_t> bytes, int timeout_ms) 
 }
 
 bool SerialPort::write_all(const std::string& text, int timeout_ms) {
-  return write_all(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), timeout_ms);
+  return write_all(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()),
+                   timeout_ms);
 }
 
 void SerialPort::set_baud(int baud) {

@@ -9,7 +9,8 @@
 
 namespace mato::hardware {
 
-SocketSpiTransport::SocketSpiTransport(std::array<FileDescriptor, kSpineBoards> boards, Nanoseconds reply_timeout)
+SocketSpiTransport::SocketSpiTransport(std::array<FileDescriptor, kSpineBoards> boards,
+                                       Nanoseconds reply_timeout)
     : boards_(std::move(boards)), reply_timeout_(reply_timeout) {
   for (std::size_t b = 0; b < boards_.size(); ++b)
     ensure(boards_[b].valid(), "emulated spine: board {} has no socket", b);
@@ -39,12 +40,15 @@ bool SocketSpiTransport::transfer(int board, const SpineBuffer& tx, SpineBuffer&
   const ssize_t n = ::recv(fd, rx.data(), rx.size(), 0);
   if (n != static_cast<ssize_t>(rx.size())) {
     error_ = n < 0 ? fmt::format("emulated spine board {}: recv: {}", board, std::strerror(errno))
-                   : fmt::format("emulated spine board {}: reply of {} bytes, expected {}", board, n, rx.size());
+                   : fmt::format("emulated spine board {}: reply of {} bytes, expected {}", board,
+                                 n, rx.size());
     return false;
   }
   return true;
 }
 
-std::string SocketSpiTransport::describe() const { return "emulated spine (local SOCK_SEQPACKET sockets)"; }
+std::string SocketSpiTransport::describe() const {
+  return "emulated spine (local SOCK_SEQPACKET sockets)";
+}
 
 }  // namespace mato::hardware

@@ -25,8 +25,8 @@ void configure(int fd, const std::string& device, const SpidevOptions& options) 
   check(ioctl(fd, SPI_IOC_WR_MAX_SPEED_HZ, &speed), "max speed");
   check(ioctl(fd, SPI_IOC_RD_MAX_SPEED_HZ, &speed), "max speed (read back)");
   ensure(mode == options.mode && bits == options.bits_per_word,
-         "spidev {}: the driver kept mode {} / {} bits instead of mode {} / {} bits", device, mode, bits,
-         options.mode, options.bits_per_word);
+         "spidev {}: the driver kept mode {} / {} bits instead of mode {} / {} bits", device, mode,
+         bits, options.mode, options.bits_per_word);
 }
 
 }  // namespace
@@ -36,7 +36,8 @@ SpidevTransport::SpidevTransport(SpidevOptions options) : options_(std::move(opt
   for (std::size_t b = 0; b < devices_.size(); ++b) {
     const std::string& device = options_.devices[b];
     FileDescriptor fd(::open(device.c_str(), O_RDWR | O_CLOEXEC));
-    ensure(fd.valid(), "spidev: cannot open {} (spine board {}): {}", device, b, std::strerror(errno));
+    ensure(fd.valid(), "spidev: cannot open {} (spine board {}): {}", device, b,
+           std::strerror(errno));
     configure(fd.get(), device, options_);
     devices_[b] = std::move(fd);
   }
@@ -55,18 +56,20 @@ bool SpidevTransport::transfer(int board, const SpineBuffer& tx, SpineBuffer& rx
   message.bits_per_word = options_.bits_per_word;
   message.delay_usecs = 0;
   message.cs_change = 0;
-  const int rc = ioctl(devices_[static_cast<std::size_t>(board)].get(), SPI_IOC_MESSAGE(1), &message);
+  const int rc =
+      ioctl(devices_[static_cast<std::size_t>(board)].get(), SPI_IOC_MESSAGE(1), &message);
   if (rc < 0 || static_cast<std::size_t>(rc) != tx.size()) {
     error_ = options_.devices[static_cast<std::size_t>(board)] + ": SPI_IOC_MESSAGE " +
-             (rc < 0 ? std::string(std::strerror(errno)) : "transferred " + std::to_string(rc) + " bytes");
+             (rc < 0 ? std::string(std::strerror(errno))
+                     : "transferred " + std::to_string(rc) + " bytes");
     return false;
   }
   return true;
 }
 
 std::string SpidevTransport::describe() const {
-  return fmt::format("spidev {} {} mode {} {} bits {} Hz", options_.devices[0], options_.devices[1], options_.mode,
-                     options_.bits_per_word, options_.speed_hz);
+  return fmt::format("spidev {} {} mode {} {} bits {} Hz", options_.devices[0], options_.devices[1],
+                     options_.mode, options_.bits_per_word, options_.speed_hz);
 }
 
 }  // namespace mato::hardware

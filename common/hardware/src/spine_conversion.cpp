@@ -16,18 +16,20 @@ float wire_float(double value) { return static_cast<float>(value) + 0.0f; }
 }  // namespace
 
 SpineConversion::SpineConversion(const model::SpineConfig& config) {
-  const std::array<const std::array<double, kNumLegs>*, 3> signs = {&config.abad_sign, &config.hip_sign,
-                                                                     &config.knee_sign};
-  const std::array<const std::array<double, kNumLegs>*, 3> offsets = {&config.abad_offset, &config.hip_offset,
-                                                                       &config.knee_offset};
+  const std::array<const std::array<double, kNumLegs>*, 3> signs = {
+      &config.abad_sign, &config.hip_sign, &config.knee_sign};
+  const std::array<const std::array<double, kNumLegs>*, 3> offsets = {
+      &config.abad_offset, &config.hip_offset, &config.knee_offset};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int kind = 0; kind < 3; ++kind) {
       const auto l = static_cast<std::size_t>(leg);
       const double sign = (*signs[static_cast<std::size_t>(kind)])[l];
       const double offset = (*offsets[static_cast<std::size_t>(kind)])[l];
-      ensure(std::isfinite(sign) && sign != 0.0, "spine.{}_sign[{}] = {} must be finite and nonzero",
+      ensure(std::isfinite(sign) && sign != 0.0,
+             "spine.{}_sign[{}] = {} must be finite and nonzero",
              kKindNames[static_cast<std::size_t>(kind)], leg, sign);
-      ensure(std::isfinite(offset), "spine.{}_offset[{}] is not finite", kKindNames[static_cast<std::size_t>(kind)], leg);
+      ensure(std::isfinite(offset), "spine.{}_offset[{}] is not finite",
+             kKindNames[static_cast<std::size_t>(kind)], leg);
       // The knee's "sign" divides positions and velocities (robots.md), the others multiply.
       const double ratio = kind == 2 ? 1.0 / sign : sign;
       maps_[static_cast<std::size_t>(joint_index(leg, kind))] = {ratio, offset};
@@ -70,27 +72,31 @@ void SpineConversion::from_board(const BoardReply& reply, int board, JointMeasur
   }
 }
 
-BoardJointState SpineConversion::to_spine_state(const JointVector& q, const JointVector& qd, int board) const {
+BoardJointState SpineConversion::to_spine_state(const JointVector& q, const JointVector& qd,
+                                                int board) const {
   BoardJointState state;
   for (int slot = 0; slot < kLegsPerBoard; ++slot) {
     const int leg = leg_of(board, slot);
     for (int kind = 0; kind < 3; ++kind) {
       const int j = joint_index(leg, kind);
       const JointMap& m = map(leg, kind);
-      state.q[static_cast<std::size_t>(kind)][static_cast<std::size_t>(slot)] = m.ratio * q[j] + m.offset;
+      state.q[static_cast<std::size_t>(kind)][static_cast<std::size_t>(slot)] =
+          m.ratio * q[j] + m.offset;
       state.qd[static_cast<std::size_t>(kind)][static_cast<std::size_t>(slot)] = m.ratio * qd[j];
     }
   }
   return state;
 }
 
-void SpineConversion::torques_from_spine(const std::array<std::array<double, kLegsPerBoard>, 3>& spine_tau,
-                                         int board, JointVector& tau) const {
+void SpineConversion::torques_from_spine(
+    const std::array<std::array<double, kLegsPerBoard>, 3>& spine_tau, int board,
+    JointVector& tau) const {
   for (int slot = 0; slot < kLegsPerBoard; ++slot) {
     const int leg = leg_of(board, slot);
     for (int kind = 0; kind < 3; ++kind) {
       tau[joint_index(leg, kind)] =
-          spine_tau[static_cast<std::size_t>(kind)][static_cast<std::size_t>(slot)] * map(leg, kind).ratio;
+          spine_tau[static_cast<std::size_t>(kind)][static_cast<std::size_t>(slot)] *
+          map(leg, kind).ratio;
     }
   }
 }

@@ -56,7 +56,8 @@ SpineBuffer encode_command(const BoardCommand& command) {
   word = put_block(buffer, word, command.kp);
   word = put_block(buffer, word, command.kd);
   word = put_block(buffer, word, command.tau_ff);
-  for (std::int32_t flags : command.flags) write_word(buffer, word++, static_cast<std::uint32_t>(flags));
+  for (std::int32_t flags : command.flags)
+    write_word(buffer, word++, static_cast<std::uint32_t>(flags));
   write_word(buffer, word, xor_checksum(buffer, kCommandDataWords));
   return buffer;
 }
@@ -70,7 +71,8 @@ Decoded<BoardCommand> decode_command(const SpineBuffer& buffer) {
   word = get_block(buffer, word, command.kp);
   word = get_block(buffer, word, command.kd);
   word = get_block(buffer, word, command.tau_ff);
-  for (std::int32_t& flags : command.flags) flags = static_cast<std::int32_t>(read_word(buffer, word++));
+  for (std::int32_t& flags : command.flags)
+    flags = static_cast<std::int32_t>(read_word(buffer, word++));
   decoded.received_checksum = read_word(buffer, word);
   decoded.computed_checksum = xor_checksum(buffer, kCommandDataWords);
   return decoded;
@@ -81,7 +83,8 @@ SpineBuffer encode_reply(const BoardReply& reply) {
   std::size_t word = 0;
   word = put_block(buffer, word, reply.q);
   word = put_block(buffer, word, reply.qd);
-  for (std::int32_t flags : reply.flags) write_word(buffer, word++, static_cast<std::uint32_t>(flags));
+  for (std::int32_t flags : reply.flags)
+    write_word(buffer, word++, static_cast<std::uint32_t>(flags));
   write_word(buffer, word, xor_checksum(buffer, kReplyDataWords));
   return buffer;
 }
@@ -92,7 +95,8 @@ Decoded<BoardReply> decode_reply(const SpineBuffer& buffer) {
   std::size_t word = 0;
   word = get_block(buffer, word, reply.q);
   word = get_block(buffer, word, reply.qd);
-  for (std::int32_t& flags : reply.flags) flags = static_cast<std::int32_t>(read_word(buffer, word++));
+  for (std::int32_t& flags : reply.flags)
+    flags = static_cast<std::int32_t>(read_word(buffer, word++));
   decoded.received_checksum = read_word(buffer, word);
   decoded.computed_checksum = xor_checksum(buffer, kReplyDataWords);
   return decoded;

@@ -42,7 +42,8 @@ constexpr double kVelocityFactor = 3.0;
 ReplyBounds ReplyBounds::from_robot(const model::RobotConfig& robot) {
   ReplyBounds bounds;
   for (int j = 0; j < kNumJoints; ++j) {
-    const model::JointLimitConfig& limit = robot.joint_limits[static_cast<std::size_t>(j % kJointsPerLeg)];
+    const model::JointLimitConfig& limit =
+        robot.joint_limits[static_cast<std::size_t>(j % kJointsPerLeg)];
     bounds.q_lower[j] = limit.lower - kPositionMargin;
     bounds.q_upper[j] = limit.upper + kPositionMargin;
     bounds.qd_max[j] = kVelocityFactor * limit.velocity;
@@ -50,7 +51,8 @@ ReplyBounds ReplyBounds::from_robot(const model::RobotConfig& robot) {
   return bounds;
 }
 
-SpineLink::SpineLink(std::unique_ptr<SpiTransport> transport, SpineConversion conversion, ReplyBounds bounds)
+SpineLink::SpineLink(std::unique_ptr<SpiTransport> transport, SpineConversion conversion,
+                     ReplyBounds bounds)
     : transport_(std::move(transport)), conversion_(conversion), bounds_(std::move(bounds)) {
   ensure(transport_ != nullptr, "SpineLink: no transport");
   last_reply_.fill(-std::numeric_limits<double>::infinity());
@@ -102,7 +104,8 @@ bool SpineLink::exchange(const JointCommand& command, double now) {
   return all_good;
 }
 
-std::uint64_t* SpineLink::implausible(int board, const BoardReply& reply, JointMeasurement& converted) {
+std::uint64_t* SpineLink::implausible(int board, const BoardReply& reply,
+                                      JointMeasurement& converted) {
   const auto b = static_cast<std::size_t>(board);
   if (all_zero(rx_[b])) return &counters_.zero_replies;
   if (same_reply_[b] >= kFrozenReplyCycles) return &counters_.frozen_replies;

@@ -33,8 +33,8 @@ constexpr std::array<std::size_t, 16> kCommonFieldBytes = {
 };
 
 float read_float(const std::uint8_t* p) {
-  std::uint32_t bits = std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
-                       (std::uint32_t{p[3]} << 24);
+  std::uint32_t bits = std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) |
+                       (std::uint32_t{p[2]} << 16) | (std::uint32_t{p[3]} << 24);
   return std::bit_cast<float>(bits);
 }
 
@@ -50,7 +50,8 @@ std::uint16_t crc16_ccitt(std::span<const std::uint8_t> bytes) {
   for (std::uint8_t byte : bytes) {
     crc = static_cast<std::uint16_t>(crc ^ (std::uint16_t{byte} << 8));
     for (int bit = 0; bit < 8; ++bit)
-      crc = (crc & 0x8000u) != 0 ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u) : static_cast<std::uint16_t>(crc << 1);
+      crc = (crc & 0x8000u) != 0 ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u)
+                                 : static_cast<std::uint16_t>(crc << 1);
   }
   return crc;
 }
@@ -78,7 +79,8 @@ void Vn100Parser::drop(std::size_t count) {
 void Vn100Parser::parse_buffer() {
   while (size_ > 0) {
     if (buffer_[0] != kVn100Sync) {
-      const auto* sync = std::find(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(size_), kVn100Sync);
+      const auto* sync = std::find(
+          buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(size_), kVn100Sync);
       const auto skip = static_cast<std::size_t>(sync - buffer_.begin());
       counters_.skipped_bytes += skip;
       drop(skip);
@@ -115,7 +117,8 @@ void Vn100Parser::parse_buffer() {
       if (((fields >> bit) & 1u) == 0) continue;
       const std::uint16_t field = static_cast<std::uint16_t>(1u << bit);
       if (field == kVn100Quaternion) {
-        sample.orientation = Quat(read_float(p + 12), read_float(p), read_float(p + 4), read_float(p + 8));
+        sample.orientation =
+            Quat(read_float(p + 12), read_float(p), read_float(p + 4), read_float(p + 8));
       } else if (field == kVn100AngularRate) {
         sample.angular_rate = Vec3(read_float(p), read_float(p + 4), read_float(p + 8));
       } else if (field == kVn100Accel) {

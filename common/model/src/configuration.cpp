@@ -6,13 +6,14 @@ namespace mato::model {
 
 template QuatT<double> base_quaternion<double>(const Model&, const ConstVecRef<double>&);
 template VecX neutral<double>(const Model&);
-template void integrate<double>(const Model&, const ConstVecRef<double>&, const ConstVecRef<double>&,
-                                const double&, VecRef<double>);
-template VecX integrate<double>(const Model&, const ConstVecRef<double>&, const ConstVecRef<double>&,
-                                const double&);
-template void difference<double>(const Model&, const ConstVecRef<double>&, const ConstVecRef<double>&,
-                                 VecRef<double>);
-template VecX difference<double>(const Model&, const ConstVecRef<double>&, const ConstVecRef<double>&);
+template void integrate<double>(const Model&, const ConstVecRef<double>&,
+                                const ConstVecRef<double>&, const double&, VecRef<double>);
+template VecX integrate<double>(const Model&, const ConstVecRef<double>&,
+                                const ConstVecRef<double>&, const double&);
+template void difference<double>(const Model&, const ConstVecRef<double>&,
+                                 const ConstVecRef<double>&, VecRef<double>);
+template VecX difference<double>(const Model&, const ConstVecRef<double>&,
+                                 const ConstVecRef<double>&);
 template void normalize<double>(const Model&, VecRef<double>);
 
 VecX random_configuration(const Model& model, std::mt19937& rng, double base_box) {

@@ -2,7 +2,8 @@
 // one factorisation (see derivatives.hpp):
 //   K = [M J^T; J 0],  K^-1 = [P Q; Q^T -Lambda],  Lambda = (J M^-1 J^T + reg)^-1,
 //   Y = M^-1 J^T, Q = Y Lambda, P = M^-1 - Q Y^T.
-// Contact dynamics: M ddq + b - J^T lambda = tau, C = a_c(q, v, ddq) + kd v_c + kp (p - anchor) = 0:
+// Contact dynamics: M ddq + b - J^T lambda = tau, C = a_c(q, v, ddq) + kd v_c + kp (p - anchor) =
+// 0:
 //   lambda = Lambda (-C(ddq = 0) - J M^-1 (tau - b)),  ddq = M^-1 (tau - b) + Y lambda,
 //   ddq_x = -P R_x - Q C_x,  lambda_x = Q^T R_x - Lambda C_x  (x = q, v),
 //   ddq_tau = P,  lambda_tau = -Q^T,
@@ -49,7 +50,8 @@ void contact_jacobian(const Model& model, DerivativeData& d, std::span<const Fra
     };
     for (int k = 3; k < 6; ++k) column(k);
     for (int i = frame.body; i > 0; i = model.parents[at(i)]) column(model.idx_v[at(i)]);
-    d.contact_branch.push_back(frame.body == 0 ? -1 : d.dof_branch[at(model.idx_v[at(frame.body)])]);
+    d.contact_branch.push_back(frame.body == 0 ? -1
+                                               : d.dof_branch[at(model.idx_v[at(frame.body)])]);
   }
 }
 
@@ -166,7 +168,8 @@ void kkt_blocks(const Model& model, DerivativeData& d, int n, double regularizat
     if (b < 0) continue;
     const auto& br = d.branches[at(b)];
     const int len = br.end - br.first;
-    y.noalias() += d.Minv.middleCols(br.first, len).lazyProduct(d.Jc.block(3 * c, br.first, 3, len).transpose());
+    y.noalias() += d.Minv.middleCols(br.first, len)
+                       .lazyProduct(d.Jc.block(3 * c, br.first, 3, len).transpose());
   }
   for (int c = 0; c < nc; ++c) {
     auto rows = schur.middleRows(3 * c, 3);
@@ -180,7 +183,8 @@ void kkt_blocks(const Model& model, DerivativeData& d, int n, double regularizat
   schur.diagonal().array() += regularization;
   ensure(invert_spd(d.Lambda.topLeftCorner(n, n), n),
          "{} (model '{}'): the contact Jacobian is rank deficient (J M^-1 J^T is singular), e.g. "
-         "a straight leg or duplicated contacts; pass a positive regularization", algorithm, model.name);
+         "a straight leg or duplicated contacts; pass a positive regularization",
+         algorithm, model.name);
   auto Q = d.Q.leftCols(n);
   Q.noalias() = Y * schur;
   d.P = d.Minv;
@@ -238,7 +242,8 @@ void constrained_dynamics_derivatives(const Model& model, DerivativeData& d, con
   invert_mass_matrix(model, d);
   kkt_blocks(model, d, n, options.regularization, algorithm);
 
-  // Solve: ddq_free = M^-1 (tau - b), lambda = Lambda (rhs - J ddq_free), ddq = ddq_free + Y lambda.
+  // Solve: ddq_free = M^-1 (tau - b), lambda = Lambda (rhs - J ddq_free), ddq = ddq_free + Y
+  // lambda.
   d.scratch_v = tau - d.scratch_v;
   d.ddq.noalias() = d.Minv * d.scratch_v;
   if (n > 0) {
@@ -301,7 +306,8 @@ void impulse_dynamics_derivatives(const Model& model, DerivativeData& d, const C
   invert_mass_matrix(model, d);
   kkt_blocks(model, d, n, regularization, algorithm);
   d.lambda.head(n).noalias() = d.Jc.topRows(n) * v_minus;
-  d.rhs.head(n).noalias() = -(1.0 + restitution) * (d.Lambda.topLeftCorner(n, n) * d.lambda.head(n));
+  d.rhs.head(n).noalias() =
+      -(1.0 + restitution) * (d.Lambda.topLeftCorner(n, n) * d.lambda.head(n));
   d.lambda.head(n) = d.rhs.head(n);
   d.v_plus = v_minus;
   d.v_plus.noalias() += d.Y.leftCols(n) * d.lambda.head(n);

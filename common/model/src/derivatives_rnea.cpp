@@ -43,8 +43,12 @@ std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
 // The sweeps keep spatial vectors as [linear; angular] columns; their products are
 // spatial.hpp's.
-Vec6 motion_cross(const Vec6& x, const Vec6& y) { return Motion::from(x).cross(Motion::from(y)).vector(); }
-Vec6 force_cross(const Vec6& x, const Vec6& f) { return Motion::from(x).cross(Force::from(f)).vector(); }
+Vec6 motion_cross(const Vec6& x, const Vec6& y) {
+  return Motion::from(x).cross(Motion::from(y)).vector();
+}
+Vec6 force_cross(const Vec6& x, const Vec6& f) {
+  return Motion::from(x).cross(Force::from(f)).vector();
+}
 
 // Velocity of the point p under the twist m.
 Vec3 point_velocity(const Vec6& m, const Vec3& p) { return m.head<3>() + m.tail<3>().cross(p); }
@@ -302,8 +306,8 @@ PointState point_state(const Model& model, const DerivativeData& d, FrameIndex f
   PointState out;
   out.position = body.rotation * frame.placement.translation + body.position;
   out.velocity = point_velocity(body.v, out.position);
-  out.acceleration = point_velocity(body.a, out.position) +
-                     Vec3(body.v.tail<3>()).cross(out.velocity) + gravity;
+  out.acceleration =
+      point_velocity(body.a, out.position) + Vec3(body.v.tail<3>()).cross(out.velocity) + gravity;
   return out;
 }
 
@@ -311,7 +315,8 @@ PointState point_state(const Model& model, const DerivativeData& d, FrameIndex f
 
 DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
     : max_contacts(max_contacts_in) {
-  ensure(max_contacts_in >= 0, "DerivativeData: max_contacts must be >= 0, got {}", max_contacts_in);
+  ensure(max_contacts_in >= 0, "DerivativeData: max_contacts must be >= 0, got {}",
+         max_contacts_in);
   const int nv = model.nv;
   const int nc = 3 * max_contacts;
   dtau_dq = MatX::Zero(nv, nv);
@@ -349,7 +354,8 @@ DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
   dof_ancestors.resize(at(nv));
   dof_subtree_end.assign(at(nv), nv);
   for (int k = 0; k < nv; ++k) {
-    for (int i = model.dof_parents[at(k)]; i >= 0; i = model.dof_parents[at(i)]) dof_ancestors[at(k)].push_back(i);
+    for (int i = model.dof_parents[at(k)]; i >= 0; i = model.dof_parents[at(i)])
+      dof_ancestors[at(k)].push_back(i);
   }
   Minv = MatX::Zero(nv, nv);
   Y = MatX::Zero(nv, nc);
@@ -370,7 +376,8 @@ DerivativeData::DerivativeData(const Model& model, int max_contacts_in)
     const Branch branch{model.idx_v[at(i)], model.idx_v[at(last)] + 1};
     ensure(branch.end - branch.first == last - i + 1,
            "DerivativeData: model '{}' has a subtree whose dofs are not contiguous", model.name);
-    for (int k = branch.first; k < branch.end; ++k) dof_branch[at(k)] = static_cast<int>(branches.size());
+    for (int k = branch.first; k < branch.end; ++k)
+      dof_branch[at(k)] = static_cast<int>(branches.size());
     branches.push_back(branch);
   }
   contact_branch.reserve(at(max_contacts));
@@ -408,7 +415,8 @@ void frame_point_derivatives(const Model& model, const DerivativeData& d, FrameI
          frame_index, model.name, model.frames.size());
   for (const auto* m : {&J, &dv_dq, &da_dq, &da_dv}) {
     ensure(m->rows() == 3 && m->cols() == model.nv,
-           "frame_point_derivatives: output is {}x{}, expected 3x{}", m->rows(), m->cols(), model.nv);
+           "frame_point_derivatives: output is {}x{}, expected 3x{}", m->rows(), m->cols(),
+           model.nv);
   }
   const Frame& frame = model.frames[at(frame_index)];
   const auto& body = d.bodies[at(frame.body)];

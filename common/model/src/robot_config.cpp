@@ -54,7 +54,8 @@ JointLimitConfig parse_limit(const YamlNode& node) {
   if (!(limit.lower < limit.upper)) {
     node.fail_here("lower ({}) must be below upper ({})", limit.lower, limit.upper);
   }
-  if (!(limit.velocity > 0.0)) node["velocity"].fail_here("must be positive, got {}", limit.velocity);
+  if (!(limit.velocity > 0.0))
+    node["velocity"].fail_here("must be positive, got {}", limit.velocity);
   if (!(limit.effort > 0.0)) node["effort"].fail_here("must be positive, got {}", limit.effort);
   // A line needs both ends: half of it would silently mean "no line".
   const bool has_stall = node.has("stall_torque"), has_no_load = node.has("no_load_speed");
@@ -96,8 +97,8 @@ SensorConfig parse_sensors(const YamlNode& node) {
   node.expect_only_keys({"imu", "encoders"});
   SensorConfig sensors;
   const YamlNode imu = node["imu"];
-  imu.expect_only_keys({"gyro_noise_density", "gyro_bias", "accel_noise_density", "accel_bias", "attitude_error",
-                        "heading_error"});
+  imu.expect_only_keys({"gyro_noise_density", "gyro_bias", "accel_noise_density", "accel_bias",
+                        "attitude_error", "heading_error"});
   sensors.imu.gyro_noise_density = non_negative_number(imu, "gyro_noise_density");
   sensors.imu.gyro_bias = non_negative_number(imu, "gyro_bias");
   sensors.imu.accel_noise_density = non_negative_number(imu, "accel_noise_density");
@@ -135,7 +136,8 @@ RobotConfig parse_robot_config(const YamlNode& root, const std::string& yaml_dir
     }
     for (std::size_t j = 0; j < kJointsPerLeg; ++j) {
       if (!joint_names.insert(config.legs[l].joints[j]).second) {
-        legs.at(l)["joints"].at(j).fail_here("joint '{}' is listed twice", config.legs[l].joints[j]);
+        legs.at(l)["joints"].at(j).fail_here("joint '{}' is listed twice",
+                                             config.legs[l].joints[j]);
       }
     }
   }
@@ -172,8 +174,8 @@ RobotConfig parse_robot_config(const YamlNode& root, const std::string& yaml_dir
   }
 
   if (const auto spine = root.find("spine")) {
-    spine->expect_only_keys({"abad_sign", "abad_offset", "hip_sign", "hip_offset", "knee_sign",
-                             "knee_offset"});
+    spine->expect_only_keys(
+        {"abad_sign", "abad_offset", "hip_sign", "hip_offset", "knee_sign", "knee_offset"});
     SpineConfig s;
     s.abad_sign = fixed_doubles<kNumLegs>((*spine)["abad_sign"]);
     s.abad_offset = fixed_doubles<kNumLegs>((*spine)["abad_offset"]);

@@ -74,7 +74,8 @@ class ModelBuilder {
                                                                      {"rpy (quaternion z)", z},
                                                                      {"rpy (quaternion w)", w}}};
       for (const auto& [field, value] : fields)
-        if (!std::isfinite(value)) fail("{}: {} <origin> {} is {}, not a finite number", source_, where, field, value);
+        if (!std::isfinite(value))
+          fail("{}: {} <origin> {} is {}, not a finite number", source_, where, field, value);
     };
     for (const auto& [name, link] : urdf_->links_) {
       if (!link || !link->inertial) continue;
@@ -88,24 +89,30 @@ class ModelBuilder {
                                                                      {"iyz", in.iyz},
                                                                      {"izz", in.izz}}};
       for (const auto& [field, value] : fields)
-        if (!std::isfinite(value)) fail("{}: {} {} is {}, not a finite number", source_, where, field, value);
+        if (!std::isfinite(value))
+          fail("{}: {} {} is {}, not a finite number", source_, where, field, value);
       finite_pose(in.origin, where);
     }
     for (const auto& [name, j] : urdf_->joints_) {
       if (!j) continue;
       const std::string where = fmt::format("line {}: joint '{}'", line(name), name);
       finite_pose(j->parent_to_joint_origin_transform, where);
-      const std::array<std::pair<const char*, double>, 3> axis = {{{"x", j->axis.x}, {"y", j->axis.y}, {"z", j->axis.z}}};
+      const std::array<std::pair<const char*, double>, 3> axis = {
+          {{"x", j->axis.x}, {"y", j->axis.y}, {"z", j->axis.z}}};
       for (const auto& [field, value] : axis)
-        if (!std::isfinite(value)) fail("{}: {} <axis> {} is {}, not a finite number", source_, where, field, value);
+        if (!std::isfinite(value))
+          fail("{}: {} <axis> {} is {}, not a finite number", source_, where, field, value);
       if (!j->limits) continue;
       const urdf::JointLimits& l = *j->limits;
       const std::array<std::pair<const char*, double>, 4> limits = {
           {{"lower", l.lower}, {"upper", l.upper}, {"effort", l.effort}, {"velocity", l.velocity}}};
       for (const auto& [field, value] : limits)
-        if (!std::isfinite(value)) fail("{}: {} <limit> {} is {}, not a finite number", source_, where, field, value);
-      if ((j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) && l.lower > l.upper)
-        fail("{}: {} <limit> lower {} is above upper {} (inverted limits)", source_, where, l.lower, l.upper);
+        if (!std::isfinite(value))
+          fail("{}: {} <limit> {} is {}, not a finite number", source_, where, field, value);
+      if ((j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) &&
+          l.lower > l.upper)
+        fail("{}: {} <limit> lower {} is above upper {} (inverted limits)", source_, where, l.lower,
+             l.upper);
     }
   }
 
@@ -116,13 +123,15 @@ class ModelBuilder {
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::PRISMATIC:
-        case urdf::Joint::FIXED:
-          break;
+        case urdf::Joint::FIXED: break;
         default:
-          fail("{}:{}: joint '{}': only revolute, continuous, prismatic and fixed joints are "
-               "supported (the floating base is added at the root link)", source_, entry.line, name);
+          fail(
+              "{}:{}: joint '{}': only revolute, continuous, prismatic and fixed joints are "
+              "supported (the floating base is added at the root link)",
+              source_, entry.line, name);
       }
-      if (j.mimic) fail("{}:{}: joint '{}': mimic joints are not supported", source_, entry.line, name);
+      if (j.mimic)
+        fail("{}:{}: joint '{}': mimic joints are not supported", source_, entry.line, name);
     }
   }
 
@@ -149,7 +158,8 @@ class ModelBuilder {
       }
     }
     for (const auto& [name, entry] : tree_.joints) {
-      if (is_movable(joint(name)) && std::find(order_.begin(), order_.end(), name) == order_.end()) {
+      if (is_movable(joint(name)) &&
+          std::find(order_.begin(), order_.end(), name) == order_.end()) {
         fail("{}:{}: movable joint '{}' is not listed in the legs of {}", source_, entry.line, name,
              yaml());
       }
@@ -216,8 +226,10 @@ class ModelBuilder {
       const LinkPlacement& parent = joint_parent_.at(name);
       const BodyIndex body = k + 1;
       if (parent.body >= body) {
-        fail("{}: joint '{}' is listed before its parent joint '{}': list each leg's joints from "
-             "the base outwards", config_ ? yaml() : source_, name, order_[parent.body - 1]);
+        fail(
+            "{}: joint '{}' is listed before its parent joint '{}': list each leg's joints from "
+            "the base outwards",
+            config_ ? yaml() : source_, name, order_[parent.body - 1]);
       }
       m.body_names.push_back(j.child_link_name);
       m.joint_names.push_back(name);
@@ -226,7 +238,8 @@ class ModelBuilder {
                               : j.type == urdf::Joint::CONTINUOUS ? JointType::Continuous
                                                                   : JointType::Prismatic);
       Vec3 axis(j.axis.x, j.axis.y, j.axis.z);
-      if (!(axis.norm() > 1e-9)) fail("{}:{}: joint '{}' has a zero axis", source_, line(name), name);
+      if (!(axis.norm() > 1e-9))
+        fail("{}:{}: joint '{}' has a zero axis", source_, line(name), name);
       axis.normalize();
       set_axis(axis);
       m.joint_placements.push_back(parent.placement);
@@ -243,9 +256,10 @@ class ModelBuilder {
         BodyIndex a = d;
         while (a > i) a = m.parents[a];
         if (a != i) {
-          fail("{}: joint order is not depth-first: joint '{}' sits between the joints of the "
-               "subtree of '{}'; list one leg (branch) after another", config_ ? yaml() : source_,
-               m.joint_names[d], m.joint_names[i]);
+          fail(
+              "{}: joint order is not depth-first: joint '{}' sits between the joints of the "
+              "subtree of '{}'; list one leg (branch) after another",
+              config_ ? yaml() : source_, m.joint_names[d], m.joint_names[i]);
         }
       }
     }
@@ -338,13 +352,17 @@ class ModelBuilder {
         const JointLimitConfig& y = config_->joint_limits[k];
         const char* kind = kLegJointNames[k];
         auto outside = [&](const char* field, double value, double urdf_value) {
-          fail("{}: joint_limits.{}.{} = {} lies outside the URDF limit of joint '{}' ({} = {}, "
-               "{} line {})", yaml(), kind, field, value, name, field, urdf_value, source_,
-               line(name));
+          fail(
+              "{}: joint_limits.{}.{} = {} lies outside the URDF limit of joint '{}' ({} = {}, "
+              "{} line {})",
+              yaml(), kind, field, value, name, field, urdf_value, source_, line(name));
         };
-        if (y.lower < m.lower_position_limit[iq]) outside("lower", y.lower, m.lower_position_limit[iq]);
-        if (y.upper > m.upper_position_limit[iq]) outside("upper", y.upper, m.upper_position_limit[iq]);
-        if (y.velocity > m.velocity_limit[iv]) outside("velocity", y.velocity, m.velocity_limit[iv]);
+        if (y.lower < m.lower_position_limit[iq])
+          outside("lower", y.lower, m.lower_position_limit[iq]);
+        if (y.upper > m.upper_position_limit[iq])
+          outside("upper", y.upper, m.upper_position_limit[iq]);
+        if (y.velocity > m.velocity_limit[iv])
+          outside("velocity", y.velocity, m.velocity_limit[iv]);
         if (y.effort > m.effort_limit[iv]) outside("effort", y.effort, m.effort_limit[iv]);
         m.lower_position_limit[iq] = y.lower;
         m.upper_position_limit[iq] = y.upper;

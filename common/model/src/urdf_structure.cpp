@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <tinyxml.h>
@@ -35,8 +35,8 @@ std::string join(const std::vector<std::string>& names) {
 // shipped URDFs nest XML 5 deep and links 5 deep). Beyond them the file is refused before
 // anything recurses over it: TinyXML and the model builder recurse per level, and a 100k-deep
 // input overflows the stack; the builder's joint ordering is quadratic in the joint count.
-constexpr int kMaxXmlDepth = 64;     // nested XML elements
-constexpr int kMaxTreeDepth = 64;    // links from the root to the deepest leaf
+constexpr int kMaxXmlDepth = 64;   // nested XML elements
+constexpr int kMaxTreeDepth = 64;  // links from the root to the deepest leaf
 constexpr std::size_t kMaxLinks = 256;
 constexpr std::size_t kMaxJoints = 256;
 
@@ -100,7 +100,8 @@ bool numeric_attribute(const std::string& element, const std::string& attribute)
 
 // Every number of those attributes is finite (the nesting is bounded by kMaxXmlDepth already).
 void check_numbers(const TiXmlElement* element, const std::string& source) {
-  for (const TiXmlElement* e = element->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+  for (const TiXmlElement* e = element->FirstChildElement(); e != nullptr;
+       e = e->NextSiblingElement()) {
     for (const TiXmlAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
       if (!numeric_attribute(e->ValueStr(), a->Name())) continue;
       std::istringstream words(a->ValueStr());
@@ -108,8 +109,8 @@ void check_numbers(const TiXmlElement* element, const std::string& source) {
         char* end = nullptr;
         const double value = std::strtod(word.c_str(), &end);
         if (end == word.c_str() || *end != '\0' || !std::isfinite(value))
-          fail("{}:{}: <{}> {} = '{}': '{}' is not a finite number", source, e->Row(), e->ValueStr(), a->Name(),
-               a->ValueStr(), word);
+          fail("{}:{}: <{}> {} = '{}': '{}' is not a finite number", source, e->Row(),
+               e->ValueStr(), a->Name(), a->ValueStr(), word);
       }
     }
     check_numbers(e, source);
@@ -120,7 +121,8 @@ void check_numbers(const TiXmlElement* element, const std::string& source) {
 
 UrdfStructure read_urdf_structure(const std::string& xml, const std::string& source) {
   if (xml_depth(xml) > kMaxXmlDepth)
-    fail("{}: XML elements are nested more than {} deep (the limit on XML depth)", source, kMaxXmlDepth);
+    fail("{}: XML elements are nested more than {} deep (the limit on XML depth)", source,
+         kMaxXmlDepth);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -131,10 +133,12 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& sou
 
   for (const char* element : {"link", "joint"}) {
     std::size_t count = 0;
-    for (const TiXmlElement* e = robot->FirstChildElement(element); e != nullptr; e = e->NextSiblingElement(element))
+    for (const TiXmlElement* e = robot->FirstChildElement(element); e != nullptr;
+         e = e->NextSiblingElement(element))
       ++count;
     const std::size_t limit = element[0] == 'l' ? kMaxLinks : kMaxJoints;
-    if (count > limit) fail("{}: {} {}s, more than the limit of {} {}s", source, count, element, limit, element);
+    if (count > limit)
+      fail("{}: {} {}s, more than the limit of {} {}s", source, count, element, limit, element);
   }
 
   check_numbers(robot, source);
@@ -178,9 +182,10 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& sou
            out.joints[joint.name].line);
     }
     if (const auto it = parent_joint.find(joint.child); it != parent_joint.end()) {
-      fail("{}:{}: the URDF is not a tree: link '{}' has two parent joints, '{}' (line {}) and "
-           "'{}'", source, joint.line, joint.child, it->second, out.joints[it->second].line,
-           joint.name);
+      fail(
+          "{}:{}: the URDF is not a tree: link '{}' has two parent joints, '{}' (line {}) and "
+          "'{}'",
+          source, joint.line, joint.child, it->second, out.joints[it->second].line, joint.name);
     }
     parent_joint[joint.child] = joint.name;
     out.child_joints[joint.parent].push_back(joint.name);
@@ -193,8 +198,8 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& sou
   }
   if (roots.empty()) fail("{}: the URDF is not a tree: every link has a parent (a cycle)", source);
   if (roots.size() > 1) {
-    fail("{}: the URDF is not a single tree: {} root links ({}); connect them with joints",
-         source, roots.size(), join(roots));
+    fail("{}: the URDF is not a single tree: {} root links ({}); connect them with joints", source,
+         roots.size(), join(roots));
   }
   out.root = roots.front();
 
@@ -206,10 +211,12 @@ UrdfStructure read_urdf_structure(const std::string& xml, const std::string& sou
     const auto [link, depth] = stack.back();
     stack.pop_back();
     if (depth > kMaxTreeDepth)
-      fail("{}: link '{}' is {} links below the root '{}': the tree is deeper than {} (the limit on tree depth)",
-           source, link, depth - 1, out.root, kMaxTreeDepth);
+      fail(
+          "{}: link '{}' is {} links below the root '{}': the tree is deeper than {} (the limit on tree depth)",
+          source, link, depth - 1, out.root, kMaxTreeDepth);
     for (const auto& j : out.child_joints[link]) {
-      if (reached.insert(out.joints[j].child).second) stack.emplace_back(out.joints[j].child, depth + 1);
+      if (reached.insert(out.joints[j].child).second)
+        stack.emplace_back(out.joints[j].child, depth + 1);
     }
   }
   if (reached.size() != links.size()) {

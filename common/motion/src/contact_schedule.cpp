@@ -10,8 +10,8 @@ namespace mato::motion {
 
 using detail::kTimeTolerance;
 
-std::optional<ScheduleIssue> find_schedule_issue(const std::array<std::vector<Interval>, kNumLegs>& stance,
-                                                 double duration, double time_step) {
+std::optional<ScheduleIssue> find_schedule_issue(
+    const std::array<std::vector<Interval>, kNumLegs>& stance, double duration, double time_step) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const auto& intervals = stance[static_cast<std::size_t>(leg)];
     for (std::size_t i = 0; i < intervals.size(); ++i) {
@@ -28,26 +28,30 @@ std::optional<ScheduleIssue> find_schedule_issue(const std::array<std::vector<In
       if (time_step > 0.0) {
         for (double t : {in.start, in.end}) {
           if (!detail::on_grid(t, time_step)) {
-            return issue(fmt::format("{} s is not on the knot grid (a multiple of time_step {} s)", t, time_step));
+            return issue(fmt::format("{} s is not on the knot grid (a multiple of time_step {} s)",
+                                     t, time_step));
           }
         }
       }
       if (i > 0) {
         const Interval& previous = intervals[i - 1];
         if (in.start < previous.start) {
-          return issue(fmt::format("starts at {} s, before the previous interval [{}, {}]: list a leg's stance "
-                                   "intervals in time order",
-                                   in.start, previous.start, previous.end));
+          return issue(fmt::format(
+              "starts at {} s, before the previous interval [{}, {}]: list a leg's stance "
+              "intervals in time order",
+              in.start, previous.start, previous.end));
         }
         if (std::abs(in.start - previous.end) <= kTimeTolerance) {
-          return issue(fmt::format("starts at {} s where the previous interval ends: touching stance intervals "
-                                   "are one interval, merge them",
-                                   in.start));
+          return issue(fmt::format(
+              "starts at {} s where the previous interval ends: touching stance intervals "
+              "are one interval, merge them",
+              in.start));
         }
         if (in.start < previous.end) {
-          return issue(fmt::format("starts at {} s, before the previous interval [{}, {}] ends: stance intervals "
-                                   "of a leg must not overlap",
-                                   in.start, previous.start, previous.end));
+          return issue(fmt::format(
+              "starts at {} s, before the previous interval [{}, {}] ends: stance intervals "
+              "of a leg must not overlap",
+              in.start, previous.start, previous.end));
         }
       }
     }
@@ -55,11 +59,11 @@ std::optional<ScheduleIssue> find_schedule_issue(const std::array<std::vector<In
   return std::nullopt;
 }
 
-ContactSchedule::ContactSchedule(std::array<std::vector<Interval>, kNumLegs> stance, double duration,
-                                 double time_step)
+ContactSchedule::ContactSchedule(std::array<std::vector<Interval>, kNumLegs> stance,
+                                 double duration, double time_step)
     : stance_(std::move(stance)), duration_(duration) {
-  ensure(std::isfinite(duration) && duration > 0.0, "contact schedule: duration must be positive, got {}",
-         duration);
+  ensure(std::isfinite(duration) && duration > 0.0,
+         "contact schedule: duration must be positive, got {}", duration);
   if (auto issue = find_schedule_issue(stance_, duration_, time_step)) {
     fail("contact schedule: {}[{}]: {}", leg_name(issue->leg), issue->interval, issue->message);
   }
@@ -69,7 +73,8 @@ bool ContactSchedule::in_contact(int leg, double t) const {
   for (const Interval& in : stance(leg)) {
     const bool after_start = t >= in.start - kTimeTolerance;
     const bool before_end = t < in.end - kTimeTolerance;
-    const bool final_instant = std::abs(in.end - duration_) <= kTimeTolerance && std::abs(t - duration_) <= kTimeTolerance;
+    const bool final_instant =
+        std::abs(in.end - duration_) <= kTimeTolerance && std::abs(t - duration_) <= kTimeTolerance;
     if (after_start && (before_end || final_instant)) return true;
   }
   return false;
@@ -107,7 +112,8 @@ std::vector<Phase> ContactSchedule::phases() const {
     }
   }
   std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end(), [](double a, double b) { return b - a <= kTimeTolerance; }),
+  cuts.erase(std::unique(cuts.begin(), cuts.end(),
+                         [](double a, double b) { return b - a <= kTimeTolerance; }),
              cuts.end());
 
   std::vector<Phase> out;
@@ -141,7 +147,8 @@ std::vector<double> ContactSchedule::liftoffs(int leg) const {
 std::vector<int> ContactSchedule::touchdown_knots(int leg, double time_step) const {
   ensure(time_step > 0.0, "touchdown_knots: time_step must be positive, got {}", time_step);
   std::vector<int> out;
-  for (double t : touchdowns(leg)) out.push_back(static_cast<int>(detail::nearest_knot(t, time_step)));
+  for (double t : touchdowns(leg))
+    out.push_back(static_cast<int>(detail::nearest_knot(t, time_step)));
   return out;
 }
 

@@ -33,12 +33,15 @@ std::vector<std::string> MotionCatalog::known() const {
 std::string MotionCatalog::path_of(const std::string& name) const {
   const std::vector<std::string> names = known();
   if (std::find(names.begin(), names.end(), name) == names.end()) {
-    if (motions_dir_.empty()) fail("unknown motion '{}' (no motion is known by name: no motions directory)", name);
+    if (motions_dir_.empty())
+      fail("unknown motion '{}' (no motion is known by name: no motions directory)", name);
     fail("unknown motion '{}' (known: {} in {})", name, fmt::join(names, ", "), motions_dir_);
   }
   return (fs::path(motions_dir_) / (name + ".yaml")).string();
 }
 
-MotionSpec MotionCatalog::load(const std::string& name) const { return load_motion_spec(path_of(name), robots_dir_); }
+MotionSpec MotionCatalog::load(const std::string& name) const {
+  return load_motion_spec(path_of(name), robots_dir_);
+}
 
 }  // namespace mato::motion

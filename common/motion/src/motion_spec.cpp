@@ -30,11 +30,13 @@ WholeBodyTracking WholeBodyTracking::overridden_by(const WholeBodyTracking& over
 }
 
 WholeBodyTracking MotionOptions::tracking_in_iteration(int iteration) const {
-  return iteration == 1 ? wholebody_tracking.overridden_by(first_iteration_tracking) : wholebody_tracking;
+  return iteration == 1 ? wholebody_tracking.overridden_by(first_iteration_tracking)
+                        : wholebody_tracking;
 }
 
 Quat quaternion_from_rpy(const Vec3& rpy) {
-  return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+  return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) *
+              Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
               Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
 }
 

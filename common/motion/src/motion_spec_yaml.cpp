@@ -30,7 +30,8 @@ void reject_unknown_keys(const YamlNode& node, const std::vector<std::string>& a
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    if (auto child = node.find(key)) child->fail_here("unknown field '{}' (allowed: {})", key, list);
+    if (auto child = node.find(key))
+      child->fail_here("unknown field '{}' (allowed: {})", key, list);
     node.expect_only_keys(allowed);  // the entry has no value to point at; name the mapping
   }
 }
@@ -49,7 +50,8 @@ double read_positive(const YamlNode& node) {
 // [min, max] with min < max.
 std::pair<double, double> read_range(const YamlNode& node) {
   const std::vector<double> v = node.as_doubles(2);
-  if (!(v[0] < v[1])) node.fail_here("expected [min, max] with min < max, got [{}, {}]", v[0], v[1]);
+  if (!(v[0] < v[1]))
+    node.fail_here("expected [min, max] with min < max, got [{}, {}]", v[0], v[1]);
   return {v[0], v[1]};
 }
 
@@ -72,21 +74,23 @@ std::string read_robot(const YamlNode& node, const std::string& robots_dir) {
   for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
   if (list.empty()) list = "none";
   if (!is_robot_name(robot) || std::find(known.begin(), known.end(), robot) == known.end()) {
-    node.fail_here("unknown robot '{}': no {}.yaml in robots directory '{}' (known robots: {})", robot, robot,
-                   robots_dir, list);
+    node.fail_here("unknown robot '{}': no {}.yaml in robots directory '{}' (known robots: {})",
+                   robot, robot, robots_dir, list);
   }
   return robot;
 }
 
 WholeBodyTracking read_wholebody_tracking(const YamlNode& node) {
   std::vector<std::string> names;
-  for (int i = 0; i < kNumTrackingTerms; ++i) names.emplace_back(tracking_term_name(TrackingTerm(i)));
+  for (int i = 0; i < kNumTrackingTerms; ++i)
+    names.emplace_back(tracking_term_name(TrackingTerm(i)));
   reject_unknown_keys(node, names);
   WholeBodyTracking tracking;
   for (int i = 0; i < kNumTrackingTerms; ++i) {
     if (auto n = node.find(names[static_cast<std::size_t>(i)])) {
       const double weight = n->as<double>();
-      if (!(weight >= 0.0) || !std::isfinite(weight)) n->fail_here("must be a finite weight >= 0, got {}", weight);
+      if (!(weight >= 0.0) || !std::isfinite(weight))
+        n->fail_here("must be a finite weight >= 0, got {}", weight);
       tracking.weights[static_cast<std::size_t>(i)] = weight;
     }
   }
@@ -96,24 +100,29 @@ WholeBodyTracking read_wholebody_tracking(const YamlNode& node) {
 MotionOptions read_options(const std::optional<YamlNode>& node) {
   MotionOptions options;
   if (!node) return options;
-  reject_unknown_keys(*node, {"ellipsoid", "time_step", "friction", "consensus_iterations", "kinematic_box",
-                              "max_normal_force", "wholebody_tracking", "first_iteration_tracking"});
+  reject_unknown_keys(
+      *node, {"ellipsoid", "time_step", "friction", "consensus_iterations", "kinematic_box",
+              "max_normal_force", "wholebody_tracking", "first_iteration_tracking"});
   options.ellipsoid = node->get_or<bool>("ellipsoid", options.ellipsoid);
   if (auto n = node->find("time_step")) options.time_step = read_positive(*n);
   if (auto n = node->find("friction")) options.friction = read_positive(*n);
   if (auto n = node->find("consensus_iterations")) {
     options.consensus_iterations = n->as<int>();
     if (options.consensus_iterations < 1 || options.consensus_iterations > kMaxConsensusIterations)
-      n->fail_here("must be in 1..{}, got {}", kMaxConsensusIterations, options.consensus_iterations);
+      n->fail_here("must be in 1..{}, got {}", kMaxConsensusIterations,
+                   options.consensus_iterations);
   }
   if (auto n = node->find("kinematic_box")) {
     const Vec3 box = read_vec3(*n);
-    if (!(box.array() > 0.0).all()) n->fail_here("half extents must be positive, got [{}, {}, {}]", box.x(), box.y(), box.z());
+    if (!(box.array() > 0.0).all())
+      n->fail_here("half extents must be positive, got [{}, {}, {}]", box.x(), box.y(), box.z());
     options.kinematic_box = box;
   }
   if (auto n = node->find("max_normal_force")) options.max_normal_force = read_positive(*n);
-  if (auto n = node->find("wholebody_tracking")) options.wholebody_tracking = read_wholebody_tracking(*n);
-  if (auto n = node->find("first_iteration_tracking")) options.first_iteration_tracking = read_wholebody_tracking(*n);
+  if (auto n = node->find("wholebody_tracking"))
+    options.wholebody_tracking = read_wholebody_tracking(*n);
+  if (auto n = node->find("first_iteration_tracking"))
+    options.first_iteration_tracking = read_wholebody_tracking(*n);
   return options;
 }
 
@@ -159,7 +168,8 @@ ContactSchedule read_contacts(const YamlNode& node, double duration, double time
   std::array<std::vector<YamlNode>, kNumLegs> nodes;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const YamlNode list = node[std::string(leg_name(leg))];
-    if (!list.is_sequence()) list.fail_here("expected a list of stance intervals [start, end] (s); [] for none");
+    if (!list.is_sequence())
+      list.fail_here("expected a list of stance intervals [start, end] (s); [] for none");
     for (const YamlNode& element : list.elements()) {
       const std::vector<double> pair = element.as_doubles(2);
       stance[static_cast<std::size_t>(leg)].push_back(Interval{pair[0], pair[1]});
@@ -167,14 +177,14 @@ ContactSchedule read_contacts(const YamlNode& node, double duration, double time
     }
   }
   if (auto issue = find_schedule_issue(stance, duration, time_step)) {
-    nodes[static_cast<std::size_t>(issue->leg)][static_cast<std::size_t>(issue->interval)].fail_here(
-        "{}", issue->message);
+    nodes[static_cast<std::size_t>(issue->leg)][static_cast<std::size_t>(issue->interval)]
+        .fail_here("{}", issue->message);
   }
   return ContactSchedule(std::move(stance), duration, time_step);
 }
 
-const std::vector<std::string> kPoseKeys = {"position", "rpy", "linear_velocity", "angular_velocity", "joints",
-                                            "feet"};
+const std::vector<std::string> kPoseKeys = {"position",         "rpy",    "linear_velocity",
+                                            "angular_velocity", "joints", "feet"};
 
 Pose read_pose(const YamlNode& node) {
   Pose pose;
@@ -190,7 +200,8 @@ Pose read_pose(const YamlNode& node) {
     std::vector<std::string> names(kLegNames.begin(), kLegNames.end());
     reject_unknown_keys(*n, names);
     LegVectors feet;
-    for (int leg = 0; leg < kNumLegs; ++leg) feet.col(leg) = read_vec3((*n)[std::string(leg_name(leg))]);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      feet.col(leg) = read_vec3((*n)[std::string(leg_name(leg))]);
     pose.feet = feet;
   }
   return pose;
@@ -201,7 +212,8 @@ bool constrains_something(const Pose& p) {
 }
 
 // Stance feet on the terrain, swing feet not inside it: a pose the robot can actually take.
-void check_feet_on_terrain(const YamlNode& pose_node, const Pose& pose, const MotionSpec& spec, double t) {
+void check_feet_on_terrain(const YamlNode& pose_node, const Pose& pose, const MotionSpec& spec,
+                           double t) {
   if (!pose.feet) return;
   const YamlNode feet = pose_node["feet"];
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -210,17 +222,20 @@ void check_feet_on_terrain(const YamlNode& pose_node, const Pose& pose, const Mo
     const bool stance = spec.contacts.in_contact(leg, t);
     const YamlNode where = feet[std::string(leg_name(leg))];
     if (stance && !ground.supported) {
-      where.fail_here("leg {} is in stance at t = {} s but the terrain gives no support at (x, y) = ({}, {})",
-                      leg_name(leg), t, foot.x(), foot.y());
+      where.fail_here(
+          "leg {} is in stance at t = {} s but the terrain gives no support at (x, y) = ({}, {})",
+          leg_name(leg), t, foot.x(), foot.y());
     }
     if (stance && std::abs(foot.z() - ground.height) > kFootTolerance) {
-      where.fail_here("leg {} is in stance at t = {} s, so its foot must be on the terrain: z = {} m but the "
-                      "terrain height at ({}, {}) is {} m",
-                      leg_name(leg), t, foot.z(), foot.x(), foot.y(), ground.height);
+      where.fail_here(
+          "leg {} is in stance at t = {} s, so its foot must be on the terrain: z = {} m but the "
+          "terrain height at ({}, {}) is {} m",
+          leg_name(leg), t, foot.z(), foot.x(), foot.y(), ground.height);
     }
     if (!stance && ground.supported && foot.z() < ground.height - kFootTolerance) {
-      where.fail_here("leg {} is in swing at t = {} s but its foot is below the terrain: z = {} m, terrain {} m",
-                      leg_name(leg), t, foot.z(), ground.height);
+      where.fail_here(
+          "leg {} is in swing at t = {} s but its foot is below the terrain: z = {} m, terrain {} m",
+          leg_name(leg), t, foot.z(), ground.height);
     }
   }
 }
@@ -229,7 +244,8 @@ void check_feet_on_terrain(const YamlNode& pose_node, const Pose& pose, const Mo
 double read_waypoint_time(const YamlNode& node, const MotionSpec& spec) {
   const double t = node.as<double>();
   if (!(t > 0.0 && t < spec.duration)) {
-    node.fail_here("waypoint time {} s must lie strictly inside (0, duration = {} s)", t, spec.duration);
+    node.fail_here("waypoint time {} s must lie strictly inside (0, duration = {} s)", t,
+                   spec.duration);
   }
   if (!detail::on_grid(t, spec.options.time_step)) {
     node.fail_here("waypoint time {} s is not on the knot grid (a multiple of time_step {} s)", t,
@@ -245,15 +261,17 @@ std::vector<std::string> known_robots(const std::string& robots_dir) {
   std::error_code ec;
   if (!fs::is_directory(robots_dir, ec)) return out;
   for (const auto& entry : fs::directory_iterator(robots_dir, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") out.push_back(entry.path().stem().string());
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+      out.push_back(entry.path().stem().string());
   }
   std::sort(out.begin(), out.end());
   return out;
 }
 
-MotionSpec parse_motion_spec(const YamlNode& root, const std::string& robots_dir, const std::string& default_name) {
-  reject_unknown_keys(root, {"name", "description", "robot", "duration", "contacts", "initial", "final",
-                             "waypoints", "terrain", "gravity", "options"});
+MotionSpec parse_motion_spec(const YamlNode& root, const std::string& robots_dir,
+                             const std::string& default_name) {
+  reject_unknown_keys(root, {"name", "description", "robot", "duration", "contacts", "initial",
+                             "final", "waypoints", "terrain", "gravity", "options"});
   MotionSpec spec;
   spec.name = root.get_or<std::string>("name", default_name);
   spec.description = root.get_or<std::string>("description", "");
@@ -263,19 +281,21 @@ MotionSpec parse_motion_spec(const YamlNode& root, const std::string& robots_dir
   const YamlNode duration = root["duration"];
   spec.duration = read_positive(duration);
   if (!detail::on_grid(spec.duration, spec.options.time_step)) {
-    duration.fail_here("duration {} s is not a whole number of time steps (options.time_step = {} s)",
-                       spec.duration, spec.options.time_step);
+    duration.fail_here(
+        "duration {} s is not a whole number of time steps (options.time_step = {} s)",
+        spec.duration, spec.options.time_step);
   }
   if (spec.knot_count() > kMaxKnots) {
-    duration.fail_here("duration {} s at time_step {} s gives {} knots, at most {} are allowed", spec.duration,
-                       spec.options.time_step, spec.knot_count(), kMaxKnots);
+    duration.fail_here("duration {} s at time_step {} s gives {} knots, at most {} are allowed",
+                       spec.duration, spec.options.time_step, spec.knot_count(), kMaxKnots);
   }
   if (auto gravity = root.find("gravity")) {
     // Finite, and at most 100 m/s^2 (about 10 g): beyond any experiment with a legged robot,
     // and ODE aborts the simulator on a gravity of 1e300.
     spec.gravity = read_vec3(*gravity);
     if (!spec.gravity.allFinite())
-      gravity->fail_here("must be finite, got [{}, {}, {}]", spec.gravity.x(), spec.gravity.y(), spec.gravity.z());
+      gravity->fail_here("must be finite, got [{}, {}, {}]", spec.gravity.x(), spec.gravity.y(),
+                         spec.gravity.z());
     if (spec.gravity.norm() > 100.0)
       gravity->fail_here("magnitude {} m/s^2: must be at most 100 m/s^2", spec.gravity.norm());
   }
@@ -304,8 +324,10 @@ MotionSpec parse_motion_spec(const YamlNode& root, const std::string& robots_dir
       reject_unknown_keys(w, keys);
       const YamlNode time = w["time"];
       Waypoint waypoint{read_waypoint_time(time, spec), read_pose(w)};
-      if (!spec.waypoints.empty() && waypoint.time <= spec.waypoints.back().time + detail::kTimeTolerance) {
-        time.fail_here("waypoint times must increase: {} s follows {} s", waypoint.time, spec.waypoints.back().time);
+      if (!spec.waypoints.empty() &&
+          waypoint.time <= spec.waypoints.back().time + detail::kTimeTolerance) {
+        time.fail_here("waypoint times must increase: {} s follows {} s", waypoint.time,
+                       spec.waypoints.back().time);
       }
       if (!constrains_something(waypoint.pose)) w.fail_here("the waypoint constrains nothing");
       check_feet_on_terrain(w, waypoint.pose, spec, waypoint.time);
@@ -317,7 +339,8 @@ MotionSpec parse_motion_spec(const YamlNode& root, const std::string& robots_dir
 
 MotionSpec load_motion_spec(const std::string& path, const std::string& robots_dir) {
   const YamlNode root = YamlNode::load_file(path);
-  if (!root.is_map()) root.fail_here("a motion spec must be a mapping of fields (see docs/motion.md)");
+  if (!root.is_map())
+    root.fail_here("a motion spec must be a mapping of fields (see docs/motion.md)");
   return parse_motion_spec(root, robots_dir, fs::path(path).stem().string());
 }
 

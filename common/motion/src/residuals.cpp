@@ -23,13 +23,13 @@ double accumulated_error(std::span<const LegVectors> a, std::span<const LegVecto
 namespace {
 
 void check_same_grid(const Trajectory& cen, const Trajectory& wbd) {
-  ensure(cen.size() == wbd.size(), "consensus residuals: CEN trajectory has {} knots, WBD has {}", cen.size(),
-         wbd.size());
+  ensure(cen.size() == wbd.size(), "consensus residuals: CEN trajectory has {} knots, WBD has {}",
+         cen.size(), wbd.size());
   for (std::size_t k = 0; k < cen.size(); ++k) {
     const double tc = cen.knots[k].time;
     const double tw = wbd.knots[k].time;
-    ensure(std::abs(tc - tw) <= 1e-9, "consensus residuals: knot {} is at t = {} s in CEN but {} s in WBD", k, tc,
-           tw);
+    ensure(std::abs(tc - tw) <= 1e-9,
+           "consensus residuals: knot {} is at t = {} s in CEN but {} s in WBD", k, tc, tw);
   }
 }
 
@@ -44,7 +44,9 @@ double accumulate(const Trajectory& cen, const Trajectory& wbd, Field field) {
 }  // namespace
 
 double com_residual(const Trajectory& cen, const Trajectory& wbd) {
-  return accumulate(cen, wbd, [](const TrajectoryKnot& a, const TrajectoryKnot& b) { return (a.com - b.com).norm(); });
+  return accumulate(cen, wbd, [](const TrajectoryKnot& a, const TrajectoryKnot& b) {
+    return (a.com - b.com).norm();
+  });
 }
 
 double ee_residual(const Trajectory& cen, const Trajectory& wbd) {

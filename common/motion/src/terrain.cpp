@@ -12,7 +12,8 @@ double TerrainIncline::height_at(double x, double y) const {
 }
 
 Vec3 TerrainIncline::normal() const {
-  return Vec3(-std::sin(angle) * std::cos(heading), -std::sin(angle) * std::sin(heading), std::cos(angle));
+  return Vec3(-std::sin(angle) * std::cos(heading), -std::sin(angle) * std::sin(heading),
+              std::cos(angle));
 }
 
 Terrain Terrain::flat(double height) {
@@ -50,7 +51,8 @@ Eigen::Vector2d Terrain::height_gradient(double x, double y) const {
   const TerrainPoint point = at(x, y);
   if (!point.supported) return Eigen::Vector2d::Zero();
   // The surface z = h(x, y) has normal proportional to (-dh/dx, -dh/dy, 1).
-  return Eigen::Vector2d(-point.normal.x() / point.normal.z(), -point.normal.y() / point.normal.z());
+  return Eigen::Vector2d(-point.normal.x() / point.normal.z(),
+                         -point.normal.y() / point.normal.z());
 }
 
 Vec3 Terrain::foot_center(double x, double y, double radius) const {

@@ -49,9 +49,17 @@ Eigen::Vector2d closest_on_edge(const Column& c, const Vec3& point, const Eigen:
   double f1 = column_cost(c, point, at(t1)), f2 = column_cost(c, point, at(t2));
   for (int i = 0; i < 60; ++i) {
     if (f1 < f2) {
-      hi = t2; t2 = t1; f2 = f1; t1 = hi - g * (hi - lo); f1 = column_cost(c, point, at(t1));
+      hi = t2;
+      t2 = t1;
+      f2 = f1;
+      t1 = hi - g * (hi - lo);
+      f1 = column_cost(c, point, at(t1));
     } else {
-      lo = t1; t1 = t2; f1 = f2; t2 = lo + g * (hi - lo); f2 = column_cost(c, point, at(t2));
+      lo = t1;
+      t1 = t2;
+      f1 = f2;
+      t2 = lo + g * (hi - lo);
+      f2 = column_cost(c, point, at(t2));
     }
   }
   return at(0.5 * (lo + hi));
@@ -63,7 +71,8 @@ Eigen::Vector2d closest_on_edge(const Column& c, const Vec3& point, const Eigen:
 void offer_column(TerrainDistance& best, const Column& c, const Vec3& point) {
   const Eigen::Vector2d xy = point.head<2>();
   const Rectangle& r = c.area;
-  const Eigen::Vector2d nearest(std::clamp(xy.x(), r.x_min, r.x_max), std::clamp(xy.y(), r.y_min, r.y_max));
+  const Eigen::Vector2d nearest(std::clamp(xy.x(), r.x_min, r.x_max),
+                                std::clamp(xy.y(), r.y_min, r.y_max));
   if ((xy - nearest).norm() >= best.distance) return;  // no point of the column is closer
   const Vec3 normal = Vec3(-c.b.x(), -c.b.y(), 1.0).normalized();
   const double height = point.z() - c.top(xy);
@@ -85,7 +94,8 @@ void offer_column(TerrainDistance& best, const Column& c, const Vec3& point) {
       return;
     }
   }
-  const Eigen::Vector2d corners[4] = {{r.x_min, r.y_min}, {r.x_max, r.y_min}, {r.x_max, r.y_max}, {r.x_min, r.y_max}};
+  const Eigen::Vector2d corners[4] = {
+      {r.x_min, r.y_min}, {r.x_max, r.y_min}, {r.x_max, r.y_max}, {r.x_min, r.y_max}};
   for (int e = 0; e < 4; ++e) {
     const Eigen::Vector2d q = closest_on_edge(c, point, corners[e], corners[(e + 1) % 4]);
     offer(best, point, column_point(c, point, q));
@@ -138,7 +148,8 @@ void offer_ground(TerrainDistance& best, const Terrain& terrain, const Vec3& poi
           // Corners of this gap, and its vertical sides crossing the other's horizontal ones.
           const bool on_this = y >= r.y_min && y <= r.y_max;
           const bool on_other = (y == o.y_min || y == o.y_max) && x >= o.x_min && x <= o.x_max;
-          if (on_this && (y == r.y_min || y == r.y_max || on_other)) candidate(Eigen::Vector2d(x, y));
+          if (on_this && (y == r.y_min || y == r.y_max || on_other))
+            candidate(Eigen::Vector2d(x, y));
         }
       }
     }
@@ -151,11 +162,14 @@ TerrainDistance terrain_distance(const Terrain& terrain, const Vec3& point) {
   TerrainDistance best;
   best.distance = kInf;
   if (terrain.has_ground) offer_ground(best, terrain, point);
-  for (const TerrainBox& box : terrain.boxes) offer_column(best, Column{box.area, box.height, {0.0, 0.0}}, point);
+  for (const TerrainBox& box : terrain.boxes)
+    offer_column(best, Column{box.area, box.height, {0.0, 0.0}}, point);
   for (const TerrainIncline& incline : terrain.inclines) {
     // z = origin.z + tan(angle) ((x - ox) cos(heading) + (y - oy) sin(heading)).
-    const Eigen::Vector2d b = std::tan(incline.angle) * Eigen::Vector2d(std::cos(incline.heading), std::sin(incline.heading));
-    offer_column(best, Column{incline.area, incline.origin.z() - b.dot(incline.origin.head<2>()), b}, point);
+    const Eigen::Vector2d b = std::tan(incline.angle) *
+                              Eigen::Vector2d(std::cos(incline.heading), std::sin(incline.heading));
+    offer_column(
+        best, Column{incline.area, incline.origin.z() - b.dot(incline.origin.head<2>()), b}, point);
   }
   return best;
 }

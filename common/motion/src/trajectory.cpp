@@ -26,7 +26,9 @@ bool all_finite(const TrajectoryKnot& k) {
 
 // Blend of two knots at fraction alpha in (0, 1) of the way from a to b.
 TrajectoryKnot blend(const TrajectoryKnot& a, const TrajectoryKnot& b, double alpha, double t) {
-  const auto lerp = [alpha](const auto& x, const auto& y) { return ((1.0 - alpha) * x + alpha * y).eval(); };
+  const auto lerp = [alpha](const auto& x, const auto& y) {
+    return ((1.0 - alpha) * x + alpha * y).eval();
+  };
   TrajectoryKnot out;
   out.time = t;
   out.q = lerp(a.q, b.q);
@@ -46,17 +48,20 @@ TrajectoryKnot blend(const TrajectoryKnot& a, const TrajectoryKnot& b, double al
 }  // namespace
 
 void check_trajectory(const Trajectory& trajectory, double quaternion_tolerance) {
-  const std::string name = trajectory.motion.empty() ? "trajectory" : "trajectory '" + trajectory.motion + "'";
+  const std::string name =
+      trajectory.motion.empty() ? "trajectory" : "trajectory '" + trajectory.motion + "'";
   for (std::size_t i = 0; i < trajectory.knots.size(); ++i) {
     const TrajectoryKnot& k = trajectory.knots[i];
     ensure(all_finite(k), "{}: knot {} (t = {} s) holds a non-finite value", name, i, k.time);
     if (i > 0) {
-      ensure(k.time > trajectory.knots[i - 1].time, "{}: knot {}: time {} s is not after the previous knot's {} s",
-             name, i, k.time, trajectory.knots[i - 1].time);
+      ensure(k.time > trajectory.knots[i - 1].time,
+             "{}: knot {}: time {} s is not after the previous knot's {} s", name, i, k.time,
+             trajectory.knots[i - 1].time);
     }
     const double norm = k.q.segment<4>(3).norm();
     ensure(std::abs(norm - 1.0) <= quaternion_tolerance,
-           "{}: knot {} (t = {} s): base quaternion q[3..6] has norm {}, expected 1", name, i, k.time, norm);
+           "{}: knot {} (t = {} s): base quaternion q[3..6] has norm {}, expected 1", name, i,
+           k.time, norm);
   }
 }
 
@@ -64,9 +69,11 @@ std::size_t segment_index(const Trajectory& trajectory, double t) {
   const auto& knots = trajectory.knots;
   ensure(!knots.empty(), "trajectory '{}' has no knots", trajectory.motion);
   if (knots.size() == 1) return 0;
-  const auto after = std::upper_bound(knots.begin(), knots.end(), t,
-                                      [](double time, const TrajectoryKnot& k) { return time < k.time; });
-  const auto index = static_cast<std::size_t>(std::max<std::ptrdiff_t>(after - knots.begin() - 1, 0));
+  const auto after =
+      std::upper_bound(knots.begin(), knots.end(), t,
+                       [](double time, const TrajectoryKnot& k) { return time < k.time; });
+  const auto index =
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(after - knots.begin() - 1, 0));
   return std::min(index, knots.size() - 2);
 }
 

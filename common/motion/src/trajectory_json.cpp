@@ -16,8 +16,7 @@ using nlohmann::json;
 constexpr const char* kFormat = "mato.trajectory";
 constexpr int kVersion = 1;
 
-template <typename Derived>
-json vector_to_json(const Eigen::MatrixBase<Derived>& v) {
+template <typename Derived> json vector_to_json(const Eigen::MatrixBase<Derived>& v) {
   json out = json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
   return out;
@@ -45,8 +44,8 @@ class Reader {
   const json& column(const std::string& key, std::size_t n) const {
     const json& value = field(key);
     ensure(value.is_array(), "{}: field '{}' must be an array (one entry per knot)", source_, key);
-    ensure(value.size() == n, "{}: field '{}' has {} entries, expected {} (one per knot)", source_, key, value.size(),
-           n);
+    ensure(value.size() == n, "{}: field '{}' has {} entries, expected {} (one per knot)", source_,
+           key, value.size(), n);
     return value;
   }
 
@@ -57,10 +56,11 @@ class Reader {
 
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const json& value, const std::string& where) const {
-    ensure(value.is_array() && value.size() == static_cast<std::size_t>(N), "{}: {}: expected an array of {} numbers",
-           source_, where, N);
+    ensure(value.is_array() && value.size() == static_cast<std::size_t>(N),
+           "{}: {}: expected an array of {} numbers", source_, where, N);
     Eigen::Matrix<double, N, 1> out;
-    for (int i = 0; i < N; ++i) out[i] = number(value[static_cast<std::size_t>(i)], fmt::format("{}[{}]", where, i));
+    for (int i = 0; i < N; ++i)
+      out[i] = number(value[static_cast<std::size_t>(i)], fmt::format("{}[{}]", where, i));
     return out;
   }
 
@@ -69,7 +69,8 @@ class Reader {
            "{}: {}: expected {} legs of 3 numbers", source_, where, kNumLegs);
     LegVectors out;
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      out.col(leg) = vector<3>(value[static_cast<std::size_t>(leg)], fmt::format("{}[{}]", where, leg));
+      out.col(leg) =
+          vector<3>(value[static_cast<std::size_t>(leg)], fmt::format("{}[{}]", where, leg));
     }
     return out;
   }
@@ -100,8 +101,9 @@ class Reader {
 
 std::string trajectory_to_json(const Trajectory& trajectory, int indent) {
   check_trajectory(trajectory);
-  json time = json::array(), q = json::array(), v = json::array(), tau = json::array(), forces = json::array(),
-       h = json::array(), com = json::array(), feet = json::array(), contacts = json::array();
+  json time = json::array(), q = json::array(), v = json::array(), tau = json::array(),
+       forces = json::array(), h = json::array(), com = json::array(), feet = json::array(),
+       contacts = json::array();
   for (const TrajectoryKnot& k : trajectory.knots) {
     time.push_back(k.time);
     q.push_back(vector_to_json(k.q));
@@ -113,9 +115,19 @@ std::string trajectory_to_json(const Trajectory& trajectory, int indent) {
     feet.push_back(legs_to_json(k.feet));
     contacts.push_back(json(std::vector<bool>(k.contacts.begin(), k.contacts.end())));
   }
-  json root = {{"format", kFormat}, {"version", kVersion}, {"robot", trajectory.robot},
-               {"motion", trajectory.motion}, {"time", time}, {"q", q}, {"v", v}, {"tau", tau},
-               {"forces", forces}, {"h", h}, {"com", com}, {"feet", feet}, {"contacts", contacts}};
+  json root = {{"format", kFormat},
+               {"version", kVersion},
+               {"robot", trajectory.robot},
+               {"motion", trajectory.motion},
+               {"time", time},
+               {"q", q},
+               {"v", v},
+               {"tau", tau},
+               {"forces", forces},
+               {"h", h},
+               {"com", com},
+               {"feet", feet},
+               {"contacts", contacts}};
   return root.dump(indent);
 }
 
@@ -127,11 +139,12 @@ Trajectory trajectory_from_json(const std::string& text, const std::string& sour
     fail("{}: JSON syntax error at byte {}: {}", source, e.byte, e.what());
   }
   const Reader read(root, source);
-  ensure(read.text("format") == kFormat, "{}: field 'format' is '{}', expected '{}'", source, read.text("format"),
-         kFormat);
+  ensure(read.text("format") == kFormat, "{}: field 'format' is '{}', expected '{}'", source,
+         read.text("format"), kFormat);
   const json& version = read.field("version");
   ensure(version.is_number_integer() && version.get<int>() == kVersion,
-         "{}: field 'version' is {}, this build reads version {}", source, version.dump(), kVersion);
+         "{}: field 'version' is {}, this build reads version {}", source, version.dump(),
+         kVersion);
 
   Trajectory out;
   out.robot = read.text("robot");

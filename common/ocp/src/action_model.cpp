@@ -5,13 +5,8 @@
 namespace mato::ocp {
 
 ActionData::ActionData(int nx, int ndx, int nu)
-    : xnext(VecX::Zero(nx)),
-      Fx(MatX::Zero(ndx, ndx)),
-      Fu(MatX::Zero(ndx, nu)),
-      Lx(VecX::Zero(ndx)),
-      Lu(VecX::Zero(nu)),
-      Lxx(MatX::Zero(ndx, ndx)),
-      Luu(MatX::Zero(nu, nu)),
+    : xnext(VecX::Zero(nx)), Fx(MatX::Zero(ndx, ndx)), Fu(MatX::Zero(ndx, nu)), Lx(VecX::Zero(ndx)),
+      Lu(VecX::Zero(nu)), Lxx(MatX::Zero(ndx, ndx)), Luu(MatX::Zero(nu, nu)),
       Lxu(MatX::Zero(ndx, nu)) {}
 
 ActionModel::ActionModel(std::shared_ptr<const State> state, int nu)

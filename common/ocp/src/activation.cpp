@@ -8,9 +8,7 @@ namespace mato::ocp {
 
 ActivationData::ActivationData(int nr) : Ar(VecX::Zero(nr)), Arr(VecX::Zero(nr)) {}
 
-Activation::Activation(int nr) : nr_(nr) {
-  ensure(nr >= 0, "Activation: {} entries", nr);
-}
+Activation::Activation(int nr) : nr_(nr) { ensure(nr >= 0, "Activation: {} entries", nr); }
 
 QuadraticActivation::QuadraticActivation(VecX weights)
     : Activation(static_cast<int>(weights.size())), weights_(std::move(weights)) {
@@ -28,16 +26,15 @@ void QuadraticActivation::derivatives(ActivationData& data, const ConstVecRef& r
 }
 
 QuadraticBarrierActivation::QuadraticBarrierActivation(VecX weights, VecX lower, VecX upper)
-    : Activation(static_cast<int>(weights.size())),
-      weights_(std::move(weights)),
-      lower_(std::move(lower)),
-      upper_(std::move(upper)) {
+    : Activation(static_cast<int>(weights.size())), weights_(std::move(weights)),
+      lower_(std::move(lower)), upper_(std::move(upper)) {
   ensure(lower_.size() == nr() && upper_.size() == nr(),
          "QuadraticBarrierActivation: {} weights but {} lower and {} upper bounds", nr(),
          lower_.size(), upper_.size());
   ensure((weights_.array() >= 0.0).all() && weights_.allFinite(),
          "QuadraticBarrierActivation: weights must be finite and >= 0");
-  ensure((lower_.array() <= upper_.array()).all(), "QuadraticBarrierActivation: a lower bound above its upper");
+  ensure((lower_.array() <= upper_.array()).all(),
+         "QuadraticBarrierActivation: a lower bound above its upper");
 }
 
 double QuadraticBarrierActivation::excess(int i, double r) const {

@@ -153,9 +153,9 @@ SolveResult solve_augmented_lagrangian(ConstrainedProblem& cp, InitialGuess star
     // Rows that hold (their margin then keeps the true bounds) beat rows that do not, whatever
     // the anchors; then violations and anchor moves count relative to their tolerances.
     const auto rank = [&](double violation, double anchor_moved) {
-      return std::pair(violation > options.tolerance,
-                       std::max(violation / options.tolerance,
-                                anchor_moved / options.anchor_tolerance));
+      return std::pair(
+          violation > options.tolerance,
+          std::max(violation / options.tolerance, anchor_moved / options.anchor_tolerance));
     };
     if (feasible && (!kept || rank(now.violation, moved) <
                                   rank(kept->report.violation, kept->report.anchor_moved))) {

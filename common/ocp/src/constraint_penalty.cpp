@@ -26,8 +26,8 @@ double penalty_value(const ConstVecRef& g, std::span<const ConstraintKind> kinds
 
 void add_penalty_derivatives(const ConstVecRef& g, const Eigen::Ref<const MatX>& Gx,
                              const Eigen::Ref<const MatX>& Gu,
-                             std::span<const ConstraintKind> kinds,
-                             const ConstraintMultipliers& mu, ActionData& out) {
+                             std::span<const ConstraintKind> kinds, const ConstraintMultipliers& mu,
+                             ActionData& out) {
   const double rho = mu.penalty;
   const bool has_u = Gu.cols() > 0;
   for (Eigen::Index i = 0; i < g.size(); ++i) {
@@ -51,14 +51,16 @@ void add_penalty_derivatives(const ConstVecRef& g, const Eigen::Ref<const MatX>&
   }
 }
 
-std::vector<double> group_violations(const ConstVecRef& g, const std::vector<ConstraintGroup>& groups) {
+std::vector<double> group_violations(const ConstVecRef& g,
+                                     const std::vector<ConstraintGroup>& groups) {
   std::vector<double> out;
   out.reserve(groups.size());
   for (const ConstraintGroup& group : groups) {
     double worst = 0.0;
     for (int i = group.offset; i < group.offset + group.size; ++i) {
       const double gi = g[i];
-      worst = std::max(worst, group.kind == ConstraintKind::Inequality ? std::max(0.0, gi) : std::abs(gi));
+      worst = std::max(worst,
+                       group.kind == ConstraintKind::Inequality ? std::max(0.0, gi) : std::abs(gi));
     }
     out.push_back(worst);
   }

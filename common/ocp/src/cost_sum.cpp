@@ -7,10 +7,8 @@
 namespace mato::ocp {
 
 CostTermData::CostTermData(const CostTerm& term, SharedData* shared)
-    : residual(term.residual->create_data(shared)),
-      activation(term.residual->nr()),
-      wAr(VecX::Zero(term.residual->nr())),
-      wArr(VecX::Zero(term.residual->nr())),
+    : residual(term.residual->create_data(shared)), activation(term.residual->nr()),
+      wAr(VecX::Zero(term.residual->nr())), wArr(VecX::Zero(term.residual->nr())),
       WRx(MatX::Zero(term.residual->nr(), term.residual->x_columns().size)),
       WRu(MatX::Zero(term.residual->nr(), term.residual->uses_u() ? term.residual->nu() : 0)) {}
 
@@ -25,8 +23,9 @@ void CostSum::add(std::string name, std::shared_ptr<const Residual> residual,
   ensure(residual->ndx() == ndx_ && residual->nu() == nu_,
          "CostSum: term '{}' is for ndx {}, nu {}; the sum for ndx {}, nu {}", name,
          residual->ndx(), residual->nu(), ndx_, nu_);
-  ensure(activation->nr() == residual->nr(), "CostSum: term '{}': activation of {} entries on a residual of {}",
-         name, activation->nr(), residual->nr());
+  ensure(activation->nr() == residual->nr(),
+         "CostSum: term '{}': activation of {} entries on a residual of {}", name, activation->nr(),
+         residual->nr());
   ensure(std::isfinite(weight) && weight >= 0.0, "CostSum: term '{}' has weight {}", name, weight);
   terms_.push_back({std::move(name), std::move(residual), std::move(activation), weight});
 }

@@ -14,8 +14,8 @@ DerivativeError compare(const MatX& analytic, const MatX& fd) {
 
 // Central differences of f (a vector function of (x, u)) along the tangent of x and along u.
 template <typename F>
-void central_differences(const State& state, const ConstVecRef& x, const ConstVecRef& u,
-                         double h, F&& f, MatX& fd_x, MatX& fd_u) {
+void central_differences(const State& state, const ConstVecRef& x, const ConstVecRef& u, double h,
+                         F&& f, MatX& fd_x, MatX& fd_u) {
   VecX dx = VecX::Zero(state.ndx());
   VecX xp(state.nx()), xm(state.nx());
   for (int i = 0; i < state.ndx(); ++i) {

@@ -53,7 +53,8 @@ FddpSolver::FddpSolver(const ShootingProblem& problem, FddpOptions options)
   ensure(options_.regularization_factor > 1.0, "FddpOptions: regularization_factor must be > 1");
   ensure(options_.line_search_factor > 0.0 && options_.line_search_factor < 1.0,
          "FddpOptions: line_search_factor must be in (0, 1)");
-  ensure(options_.min_step > 0.0 && options_.min_step <= 1.0, "FddpOptions: min_step must be in (0, 1]");
+  ensure(options_.min_step > 0.0 && options_.min_step <= 1.0,
+         "FddpOptions: min_step must be in (0, 1]");
   ensure(options_.acceptable_iterations >= 0 && options_.acceptable_decrease >= 0.0 &&
              options_.acceptable_expected_decrease >= 0.0,
          "FddpOptions: acceptable_iterations, acceptable_decrease and acceptable_expected_decrease "
@@ -107,14 +108,16 @@ std::optional<double> FddpSolver::stalled(const std::vector<IterationLog>& log, 
   const auto window = static_cast<std::size_t>(options_.acceptable_iterations);
   if (window == 0 || gap > options_.gap_tolerance) return std::nullopt;
   const double now = log.back().cost;
-  if (!(expected_decrease <= options_.acceptable_expected_decrease * std::abs(now))) return std::nullopt;
+  if (!(expected_decrease <= options_.acceptable_expected_decrease * std::abs(now)))
+    return std::nullopt;
   std::size_t steps = 0;
   for (auto it = log.rbegin(); it != log.rend(); ++it) {
     if (!it->accepted) continue;
     if (it->gap_norm > options_.gap_tolerance) return std::nullopt;
     if (steps++ == window) {
       const double before = it->cost;
-      if (before - now <= options_.acceptable_decrease * std::abs(before)) return (before - now) / std::abs(before);
+      if (before - now <= options_.acceptable_decrease * std::abs(before))
+        return (before - now) / std::abs(before);
       return std::nullopt;
     }
   }
@@ -277,7 +280,8 @@ FddpSolver::SecondTrial::SecondTrial(const ShootingProblem& problem)
     : data(problem), xs(problem.constant_states()), us(problem.zero_controls()),
       dx(VecX::Zero(problem.state().ndx())) {}
 
-bool FddpSolver::forward_pass(double alpha, double feedforward, double& cost_try, Trial trial) const {
+bool FddpSolver::forward_pass(double alpha, double feedforward, double& cost_try,
+                              Trial trial) const {
   const int T = problem_.horizon();
   std::vector<VecX>& xs_try = trial.xs;
   std::vector<VecX>& us_try = trial.us;
@@ -312,7 +316,8 @@ bool FddpSolver::forward_pass(double alpha, double feedforward, double& cost_try
   }
 }
 
-double FddpSolver::line_search(double cost, double g, double h, double& cost_try, Executor& executor) {
+double FddpSolver::line_search(double cost, double g, double h, double& cost_try,
+                               Executor& executor) {
   const auto acceptable = [&](double alpha, double trial_cost) {
     const double predicted = -(alpha * g + 0.5 * alpha * alpha * h);
     const double actual = cost - trial_cost;
@@ -338,7 +343,8 @@ double FddpSolver::line_search(double cost, double g, double h, double& cost_try
     double costs[2] = {0.0, 0.0};
     bool rolled[2] = {false, false};
     executor.parallel_for(n, [&](int i) {
-      rolled[i] = forward_pass(alphas[i], alphas[i], costs[i], i == 0 ? first_trial() : second_->view());
+      rolled[i] =
+          forward_pass(alphas[i], alphas[i], costs[i], i == 0 ? first_trial() : second_->view());
     });
     // The larger step first: the same step as the serial search.
     if (rolled[0] && acceptable(alphas[0], costs[0])) {
@@ -383,12 +389,12 @@ struct FddpSolver::Progress {
   double cost = 0.0;
   double gap = 0.0;
   double mu = 0.0;
-  double g = 0.0;                  // this iteration's LQ model: cost(alpha) - cost = alpha g + ...
-  double h = 0.0;                  // ... + alpha^2 h / 2
-  bool need_derivatives = true;    // the iterate moved since the last derivatives
-  bool data_at_iterate = true;     // data_ holds calc at (xs_, us_)
-  bool backward_tried = false;     // this iteration's derivatives ran the Riccati pass along
-  bool backward_ok = false;        // ... and it succeeded
+  double g = 0.0;                // this iteration's LQ model: cost(alpha) - cost = alpha g + ...
+  double h = 0.0;                // ... + alpha^2 h / 2
+  bool need_derivatives = true;  // the iterate moved since the last derivatives
+  bool data_at_iterate = true;   // data_ holds calc at (xs_, us_)
+  bool backward_tried = false;   // this iteration's derivatives ran the Riccati pass along
+  bool backward_ok = false;      // ... and it succeeded
   Clock::time_point iteration_start;
 };
 
@@ -403,7 +409,8 @@ SolveResult FddpSolver::finish(Progress& p, Stop stop) {
   result.xs = xs_;
   result.us = us_;
   result.times.total = seconds_since(p.start);
-  spdlog::debug("fddp: {} after {} iterations: {}", to_string(stop.status), result.iterations, result.message);
+  spdlog::debug("fddp: {} after {} iterations: {}", to_string(stop.status), result.iterations,
+                result.message);
   return std::move(result);
 }
 
@@ -415,18 +422,20 @@ std::optional<FddpSolver::Stop> FddpSolver::evaluate_guess(Progress& p) {
     p.cost = problem_.calc(data_, xs_, us_, p.executor);
     p.gap = evaluate_gaps(xs_);
   } catch (const std::exception& e) {
-    return Stop{SolveStatus::InvalidInitialGuess, std::string("evaluating the initial guess failed: ") + e.what()};
+    return Stop{SolveStatus::InvalidInitialGuess,
+                std::string("evaluating the initial guess failed: ") + e.what()};
   }
   for (int t = 0; t < T; ++t) {
     const ActionData& d = *data_.running[t];
     if (!std::isfinite(d.cost) || !d.xnext.allFinite()) {
       return Stop{SolveStatus::InvalidInitialGuess,
-                  fmt::format("the initial guess evaluates to non-finite values at node {} ('{}')", t,
-                              problem_.running(t).name())};
+                  fmt::format("the initial guess evaluates to non-finite values at node {} ('{}')",
+                              t, problem_.running(t).name())};
     }
   }
   if (!std::isfinite(data_.terminal->cost) || !std::isfinite(p.cost) || !std::isfinite(p.gap)) {
-    return Stop{SolveStatus::InvalidInitialGuess, "the initial guess has a non-finite terminal cost, total cost or gap"};
+    return Stop{SolveStatus::InvalidInitialGuess,
+                "the initial guess has a non-finite terminal cost, total cost or gap"};
   }
   p.result.cost = p.cost;
   p.result.gap_norm = p.gap;
@@ -483,8 +492,10 @@ std::optional<FddpSolver::Stop> FddpSolver::compute_direction(Progress& p) {
   }
   if (!p.backward_ok) {
     p.result.times.backward += seconds_since(t_back);
-    return Stop{SolveStatus::NoDescent, fmt::format("the backward pass found no positive-definite Quu even with "
-                                                    "regularization {:g}", options_.max_regularization)};
+    return Stop{SolveStatus::NoDescent,
+                fmt::format("the backward pass found no positive-definite Quu even with "
+                            "regularization {:g}",
+                            options_.max_regularization)};
   }
   expected_change(p.g, p.h);
   p.result.times.backward += seconds_since(t_back);
@@ -495,8 +506,9 @@ std::optional<FddpSolver::Stop> FddpSolver::compute_direction(Progress& p) {
 // Converged is decided on the fresh direction, before a step that would only cost time.
 std::optional<FddpSolver::Stop> FddpSolver::converged(const Progress& p) const {
   if (p.gap <= options_.gap_tolerance && -p.g <= options_.stop_tolerance) {
-    return Stop{SolveStatus::Converged, fmt::format("feasible (gaps {:.3g}) and expected decrease {:.3g} <= {:g}",
-                                                    p.gap, -p.g, options_.stop_tolerance)};
+    return Stop{SolveStatus::Converged,
+                fmt::format("feasible (gaps {:.3g}) and expected decrease {:.3g} <= {:g}", p.gap,
+                            -p.g, options_.stop_tolerance)};
   }
   return std::nullopt;
 }
@@ -539,8 +551,8 @@ IterationLog FddpSolver::try_step(Progress& p, int iteration) {
   p.result.log.push_back(entry);
   p.result.cost = p.cost;
   p.result.gap_norm = p.gap;
-  spdlog::debug("fddp: iter {:3d} cost {:.6e} gaps {:.3e} expected {:.3e} step {:.4f} mu {:.1e}", iteration, p.cost,
-                p.gap, -p.g, entry.step, entry.regularization);
+  spdlog::debug("fddp: iter {:3d} cost {:.6e} gaps {:.3e} expected {:.3e} step {:.4f} mu {:.1e}",
+                iteration, p.cost, p.gap, -p.g, entry.step, entry.regularization);
   return entry;
 }
 
@@ -549,20 +561,24 @@ IterationLog FddpSolver::try_step(Progress& p, int iteration) {
 std::optional<FddpSolver::Stop> FddpSolver::decide_stop(Progress& p, const IterationLog& entry) {
   if (entry.accepted) {
     if (const auto drop = stalled(p.result.log, p.gap, -p.g)) {
-      return Stop{SolveStatus::Acceptable,
-                  fmt::format("feasible (gaps {:.3g}), the cost fell only {:.3g} (relative) over the last {} steps, "
-                              "to {:.6g}; expected decrease {:.3g}", p.gap, *drop, options_.acceptable_iterations,
-                              p.cost, -p.g)};
+      return Stop{
+          SolveStatus::Acceptable,
+          fmt::format(
+              "feasible (gaps {:.3g}), the cost fell only {:.3g} (relative) over the last {} steps, "
+              "to {:.6g}; expected decrease {:.3g}",
+              p.gap, *drop, options_.acceptable_iterations, p.cost, -p.g)};
     }
   }
   if (options_.on_iteration && !options_.on_iteration(entry)) {
     return Stop{SolveStatus::Cancelled,
-                fmt::format("cancelled after {} iterations (cost {:.6g}, gaps {:.3g})", entry.iteration, p.cost, p.gap)};
+                fmt::format("cancelled after {} iterations (cost {:.6g}, gaps {:.3g})",
+                            entry.iteration, p.cost, p.gap)};
   }
   if (!entry.accepted && p.mu > options_.max_regularization) {
-    return Stop{SolveStatus::NoDescent, fmt::format("no step length down to {:g} decreased the cost, with "
-                                                    "regularization at its maximum {:g}", options_.min_step,
-                                                    options_.max_regularization)};
+    return Stop{SolveStatus::NoDescent,
+                fmt::format("no step length down to {:g} decreased the cost, with "
+                            "regularization at its maximum {:g}",
+                            options_.min_step, options_.max_regularization)};
   }
   if (entry.accepted && p.mu > options_.max_regularization) p.mu = options_.max_regularization;
   return std::nullopt;
@@ -578,8 +594,9 @@ void FddpSolver::close_gaps_at_limit(Progress& p) {
   p.result.times.forward += seconds_since(t_close);
   if (!closed) return;
   p.data_at_iterate = true;
-  spdlog::debug("fddp: gaps {:.3g} left at the iteration limit closed by a feedback rollout (cost {:.6g} -> {:.6g})",
-                p.gap, p.result.cost, p.cost);
+  spdlog::debug(
+      "fddp: gaps {:.3g} left at the iteration limit closed by a feedback rollout (cost {:.6g} -> {:.6g})",
+      p.gap, p.result.cost, p.cost);
   p.gap = evaluate_gaps(xs_);
   p.result.cost = p.cost;
   p.result.gap_norm = p.gap;
@@ -609,9 +626,10 @@ SolveResult FddpSolver::solve(std::vector<VecX> xs_init, std::vector<VecX> us_in
     if (auto stop = decide_stop(p, entry)) return finish(p, std::move(*stop));
   }
   close_gaps_at_limit(p);
-  return finish(p, {SolveStatus::MaxIterations,
-                    fmt::format("reached {} iterations (cost {:.6g}, gaps {:.3g}, expected decrease {:.3g})",
-                                options_.max_iterations, p.cost, p.gap, p.result.expected_decrease)});
+  return finish(
+      p, {SolveStatus::MaxIterations,
+          fmt::format("reached {} iterations (cost {:.6g}, gaps {:.3g}, expected decrease {:.3g})",
+                      options_.max_iterations, p.cost, p.gap, p.result.expected_decrease)});
 }
 
 }  // namespace mato::ocp

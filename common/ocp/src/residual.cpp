@@ -5,8 +5,7 @@
 namespace mato::ocp {
 
 ResidualData::ResidualData(const Residual& residual, SharedData* shared_data)
-    : shared(shared_data),
-      r(VecX::Zero(residual.nr())),
+    : shared(shared_data), r(VecX::Zero(residual.nr())),
       Rx(MatX::Zero(residual.nr(), residual.x_columns().size)),
       Ru(MatX::Zero(residual.nr(), residual.uses_u() ? residual.nu() : 0)) {}
 
@@ -24,9 +23,9 @@ std::unique_ptr<ResidualData> Residual::create_data(SharedData* shared) const {
 }
 
 CoordinateResidual::CoordinateResidual(int ndx, int nu, int first, int column, VecX target)
-    : Residual(static_cast<int>(target.size()), ndx, nu, {column, static_cast<int>(target.size())}, false),
-      first_(first),
-      target_(std::move(target)) {
+    : Residual(static_cast<int>(target.size()), ndx, nu, {column, static_cast<int>(target.size())},
+               false),
+      first_(first), target_(std::move(target)) {
   ensure(first >= 0, "CoordinateResidual: first coordinate {} < 0", first);
 }
 
@@ -40,7 +39,8 @@ void CoordinateResidual::calc(ResidualData& data, const ConstVecRef& x, const Co
   data.r = x.segment(first_, nr()) - target_;
 }
 
-void CoordinateResidual::calc_diff(ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const {
+void CoordinateResidual::calc_diff(ResidualData& data, const ConstVecRef& x,
+                                   const ConstVecRef& u) const {
   calc(data, x, u);  // Rx = I since create_data
 }
 
@@ -56,7 +56,8 @@ void ControlResidual::calc(ResidualData& data, const ConstVecRef&, const ConstVe
   data.r = u;
 }
 
-void ControlResidual::calc_diff(ResidualData& data, const ConstVecRef&, const ConstVecRef& u) const {
+void ControlResidual::calc_diff(ResidualData& data, const ConstVecRef&,
+                                const ConstVecRef& u) const {
   data.r = u;  // Ru = I since create_data
 }
 

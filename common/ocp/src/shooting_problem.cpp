@@ -20,10 +20,11 @@ ShootingProblem::ShootingProblem(VecX x0, std::vector<ModelPtr> running, ModelPt
     const State& s = running_[t]->state();
     ensure(s.nx() == nx && s.ndx() == ndx,
            "ShootingProblem: node {} ('{}') has state dimensions nx = {}, ndx = {}; the "
-           "terminal model has {}, {}", t, running_[t]->name(), s.nx(), s.ndx(), nx, ndx);
+           "terminal model has {}, {}",
+           t, running_[t]->name(), s.nx(), s.ndx(), nx, ndx);
   }
-  ensure(x0_.size() == nx, "ShootingProblem: x0 has {} entries, the state has nx = {}",
-         x0_.size(), nx);
+  ensure(x0_.size() == nx, "ShootingProblem: x0 has {} entries, the state has nx = {}", x0_.size(),
+         nx);
   ensure(x0_.allFinite(), "ShootingProblem: x0 is not finite");
 }
 
@@ -41,8 +42,8 @@ void ShootingProblem::check_sizes(const std::vector<VecX>& xs, const std::vector
   }
   for (int t = 0; t < T; ++t) {
     ensure(us[t].size() == running(t).nu(),
-           "shooting problem: control {} ('{}') has {} entries, expected {}", t,
-           running(t).name(), us[t].size(), running(t).nu());
+           "shooting problem: control {} ('{}') has {} entries, expected {}", t, running(t).name(),
+           us[t].size(), running(t).nu());
     ensure(us[t].allFinite(), "shooting problem: control {} is not finite", t);
   }
 }

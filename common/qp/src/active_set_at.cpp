@@ -8,10 +8,12 @@ namespace mato::qp {
 
 void active_set_at(const Problem& problem, const VecX& x, double tolerance, ActiveSet& out) {
   const int n = problem.num_variables(), m = problem.num_constraints();
-  ensure(x.size() == n, "qp::active_set_at: x has {} entries, the problem {} variables", x.size(), n);
+  ensure(x.size() == n, "qp::active_set_at: x has {} entries, the problem {} variables", x.size(),
+         n);
   ensure(static_cast<int>(out.rows.size()) == m && static_cast<int>(out.vars.size()) == n,
          "qp::active_set_at: the active set is sized for {} rows and {} variables, the problem has "
-         "{} and {}", out.rows.size(), out.vars.size(), m, n);
+         "{} and {}",
+         out.rows.size(), out.vars.size(), m, n);
   const auto side = [tolerance](double value, double lower, double upper, double scale) {
     if (lower == upper) return Side::Equality;
     if (std::isfinite(lower) && value - lower <= tolerance * scale) return Side::Lower;

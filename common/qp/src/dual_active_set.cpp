@@ -37,13 +37,17 @@ void DualActiveSet::check_invariants(const char* where) const {
       n_matrix(ws_.reduced_of[id - ws_.m], k) = sign;
     }
   }
-  const MatX transformed = ws_.L.topLeftCorner(nf, nf).triangularView<Eigen::Lower>().solve(n_matrix);
-  const MatX qr = ws_.Q.topLeftCorner(nf, q) * ws_.R.topLeftCorner(q, q).triangularView<Eigen::Upper>();
+  const MatX transformed =
+      ws_.L.topLeftCorner(nf, nf).triangularView<Eigen::Lower>().solve(n_matrix);
+  const MatX qr =
+      ws_.Q.topLeftCorner(nf, q) * ws_.R.topLeftCorner(q, q).triangularView<Eigen::Upper>();
   const double factor_error = (transformed - qr).norm();
-  const double orthogonality = (ws_.Q.topLeftCorner(nf, q).transpose() * ws_.Q.topLeftCorner(nf, q) -
-                                MatX::Identity(q, q)).norm();
+  const double orthogonality =
+      (ws_.Q.topLeftCorner(nf, q).transpose() * ws_.Q.topLeftCorner(nf, q) - MatX::Identity(q, q))
+          .norm();
   if (factor_error > 1e-8 * (1.0 + transformed.norm()) || orthogonality > 1e-10)
-    std::fprintf(stderr, "qp invariant broken at %s: |L^-1 N - Q R| = %g, |Q'Q - I| = %g (q = %d)\n", where,
+    std::fprintf(stderr,
+                 "qp invariant broken at %s: |L^-1 N - Q R| = %g, |Q'Q - I| = %g (q = %d)\n", where,
                  factor_error, orthogonality, q);
 }
 #else
@@ -56,7 +60,8 @@ DualActiveSet::DualActiveSet(const Problem& problem, const Settings& settings, W
 void DualActiveSet::reset() {
   ws_.num_active = 0;
   for (int i = 0; i < ws_.m; ++i) ws_.state[i] = ws_.row_norm[i] == 0.0 ? kIgnored : kInactive;
-  for (int j = 0; j < ws_.n; ++j) ws_.state[ws_.m + j] = ws_.reduced_of[j] < 0 ? kIgnored : kInactive;
+  for (int j = 0; j < ws_.n; ++j)
+    ws_.state[ws_.m + j] = ws_.reduced_of[j] < 0 ? kIgnored : kInactive;
   ws_.x_reduced.setZero();
 }
 
@@ -66,7 +71,8 @@ int DualActiveSet::violated_constant_row() const {
     if (ws_.state[i] != kIgnored) continue;
     const double value = ws_.row_offset[i];
     const double l = problem_.l[i], u = problem_.u[i];
-    if (value < l - tol * std::max(1.0, std::abs(l)) || value > u + tol * std::max(1.0, std::abs(u)))
+    if (value < l - tol * std::max(1.0, std::abs(l)) ||
+        value > u + tol * std::max(1.0, std::abs(u)))
       return i;
   }
   return -1;
@@ -115,7 +121,9 @@ double DualActiveSet::transform_normal(int id, int sign) {
   }
   if (first == nf) return 0.0;
   const int tail = nf - first;
-  ws_.L.block(first, first, tail, tail).triangularView<Eigen::Lower>().solveInPlace(t.segment(first, tail));
+  ws_.L.block(first, first, tail, tail)
+      .triangularView<Eigen::Lower>()
+      .solveInPlace(t.segment(first, tail));
   return t.segment(first, tail).norm();
 }
 
@@ -132,18 +140,22 @@ bool DualActiveSet::add_to_factorization(int id, int sign, bool equality) {
 
 void DualActiveSet::add_equalities() {
   for (int i = 0; i < ws_.m; ++i)
-    if (ws_.state[i] == kInactive && problem_.l[i] == problem_.u[i]) add_to_factorization(i, +1, true);
+    if (ws_.state[i] == kInactive && problem_.l[i] == problem_.u[i])
+      add_to_factorization(i, +1, true);
 }
 
 int DualActiveSet::add_guess(const ActiveSet& guess) {
   int accepted = 0;
   const auto try_add = [&](int id, Side side, double lower, double upper) {
     if (ws_.state[id] != kInactive || lower == upper) return;
-    if (side == Side::Lower && std::isfinite(lower)) accepted += add_to_factorization(id, +1, false);
-    if (side == Side::Upper && std::isfinite(upper)) accepted += add_to_factorization(id, -1, false);
+    if (side == Side::Lower && std::isfinite(lower))
+      accepted += add_to_factorization(id, +1, false);
+    if (side == Side::Upper && std::isfinite(upper))
+      accepted += add_to_factorization(id, -1, false);
   };
   // Bounds first: their transformed normals are the cheapest to compute.
-  for (int j = 0; j < ws_.n; ++j) try_add(ws_.m + j, guess.vars[j], problem_.x_min[j], problem_.x_max[j]);
+  for (int j = 0; j < ws_.n; ++j)
+    try_add(ws_.m + j, guess.vars[j], problem_.x_min[j], problem_.x_max[j]);
   for (int i = 0; i < ws_.m; ++i) try_add(i, guess.rows[i], problem_.l[i], problem_.u[i]);
   return accepted;
 }
@@ -205,7 +217,8 @@ void DualActiveSet::refine() {
     } else {
       s[ws_.reduced_of[id - ws_.m]] -= sign * u;
     }
-    activity[j] = ws_.active_rhs[j] - (oriented_value(id, sign) - (is_row(id) ? sign * ws_.row_offset[id] : 0.0));
+    activity[j] = ws_.active_rhs[j] -
+                  (oriented_value(id, sign) - (is_row(id) ? sign * ws_.row_offset[id] : 0.0));
   }
   // The correction solves the same equality-constrained problem with linear term s and
   // right-hand side b - N' x: g = L^-1 s, t = R^-T (b - N'x) + Q' g, du = R^-1 t,

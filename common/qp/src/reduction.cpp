@@ -74,7 +74,6 @@ void eliminate_fixed_variables(const Problem& problem, Workspace& ws) {
     ws.row_norm = ws.row_norm.cwiseSqrt();
     find_row_spans(problem, ws);
   }
-
 }
 
 namespace {

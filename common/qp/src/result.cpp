@@ -45,7 +45,8 @@ const char* to_string(Status status) {
 namespace {
 
 std::string element(const InputIssue& issue) {
-  if (issue.row >= 0 && issue.col >= 0) return fmt::format("{}({}, {})", issue.field, issue.row, issue.col);
+  if (issue.row >= 0 && issue.col >= 0)
+    return fmt::format("{}({}, {})", issue.field, issue.row, issue.col);
   if (issue.row >= 0) return fmt::format("{}({})", issue.field, issue.row);
   return issue.field;
 }
@@ -58,7 +59,8 @@ std::string explain(const InputIssue& issue) {
     case Kind::NotFinite: return fmt::format("{} is not finite", element(issue));
     case Kind::EmptyInterval:
       return fmt::format("{} is an empty interval (lower bound above upper bound)", element(issue));
-    case Kind::NotSymmetric: return fmt::format("{} differs from its transpose element", element(issue));
+    case Kind::NotSymmetric:
+      return fmt::format("{} differs from its transpose element", element(issue));
     case Kind::NotConvex:
       return fmt::format("P is not positive semidefinite (Cholesky breaks down at variable {})",
                          issue.row);
@@ -79,7 +81,8 @@ std::string describe(const Result& result) {
                              ? fmt::format(" ({} proximal iterations, delta {:.1e})",
                                            result.proximal_iterations, result.regularization)
                              : std::string());
-    default: return fmt::format("{} after {} iterations", to_string(result.status), result.iterations);
+    default:
+      return fmt::format("{} after {} iterations", to_string(result.status), result.iterations);
   }
 }
 

@@ -34,7 +34,8 @@ bool is_unbounded_direction(const Problem& problem, const Settings& settings, Wo
   if (!(problem.q.dot(direction) < -eps * std::max(1.0, problem.q.lpNorm<Eigen::Infinity>())))
     return false;
   ws.gradient.noalias() = problem.P * direction;
-  if (ws.gradient.lpNorm<Eigen::Infinity>() > eps * std::max(1.0, problem.P.lpNorm<Eigen::Infinity>()))
+  if (ws.gradient.lpNorm<Eigen::Infinity>() >
+      eps * std::max(1.0, problem.P.lpNorm<Eigen::Infinity>()))
     return false;
   for (int j = 0; j < ws.n; ++j) {
     if (std::isfinite(problem.x_max[j]) && direction[j] > eps) return false;
@@ -90,7 +91,8 @@ Status solve_proximal(const Problem& problem, const Settings& settings, Workspac
     ws.scratch.head(nf) = ws.x_reduced.head(nf) - ws.x_previous.head(nf);
     const double change = ws.scratch.head(nf).lpNorm<Eigen::Infinity>();
     const double size = nf > 0 ? ws.x_reduced.head(nf).lpNorm<Eigen::Infinity>() : 0.0;
-    if (change <= settings.proximal_tolerance * std::max(1.0, size)) return finish(engine, outcome, result);
+    if (change <= settings.proximal_tolerance * std::max(1.0, size))
+      return finish(engine, outcome, result);
     // The full-length step (zero on fixed variables) as a candidate ray.
     ws.primal_step.setZero();
     for (int r = 0; r < nf; ++r) ws.primal_step[ws.free_vars[r]] = ws.scratch[r];
@@ -123,7 +125,8 @@ Status solve_impl(const Problem& problem, const Settings& settings, const Active
       issue.kind != InputIssue::Kind::None)
     return invalid(result, issue);
   if (guess != nullptr) {
-    if (static_cast<int>(guess->rows.size()) != ws.m || static_cast<int>(guess->vars.size()) != ws.n)
+    if (static_cast<int>(guess->rows.size()) != ws.m ||
+        static_cast<int>(guess->vars.size()) != ws.n)
       return invalid(result, {InputIssue::Kind::Size, "guess", -1, -1});
     // Copied first: the caller may pass result.active, which the solve overwrites.
     std::copy(guess->rows.begin(), guess->rows.end(), ws.guess.rows.begin());
@@ -133,7 +136,8 @@ Status solve_impl(const Problem& problem, const Settings& settings, const Active
       settings.max_iterations > 0 ? settings.max_iterations : 10 * (ws.n + ws.m) + 100;
 
   detail::eliminate_fixed_variables(problem, ws);
-  const detail::HessianFactorization hessian = detail::factorize_reduced_hessian(problem, settings, ws);
+  const detail::HessianFactorization hessian =
+      detail::factorize_reduced_hessian(problem, settings, ws);
   if (hessian.outcome == HessianOutcome::NotConvex)
     return invalid(result, {InputIssue::Kind::NotConvex, "P", hessian.variable, -1});
   result.regularization = ws.delta;

@@ -16,15 +16,18 @@ InputIssue issue(Kind kind, const char* field, int row = -1, int col = -1) {
 InputIssue check_settings(const Settings& s) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (s.max_iterations < 0) return issue(Kind::BadSetting, "settings.max_iterations");
-  if (!positive(s.feasibility_tolerance)) return issue(Kind::BadSetting, "settings.feasibility_tolerance");
+  if (!positive(s.feasibility_tolerance))
+    return issue(Kind::BadSetting, "settings.feasibility_tolerance");
   if (!positive(s.dependency_tolerance) || s.dependency_tolerance >= 1.0)
     return issue(Kind::BadSetting, "settings.dependency_tolerance");
   if (!(std::isfinite(s.symmetry_tolerance) && s.symmetry_tolerance >= 0.0))
     return issue(Kind::BadSetting, "settings.symmetry_tolerance");
   if (!positive(s.pivot_tolerance)) return issue(Kind::BadSetting, "settings.pivot_tolerance");
   if (!positive(s.regularization)) return issue(Kind::BadSetting, "settings.regularization");
-  if (s.max_proximal_iterations < 1) return issue(Kind::BadSetting, "settings.max_proximal_iterations");
-  if (!positive(s.proximal_tolerance)) return issue(Kind::BadSetting, "settings.proximal_tolerance");
+  if (s.max_proximal_iterations < 1)
+    return issue(Kind::BadSetting, "settings.max_proximal_iterations");
+  if (!positive(s.proximal_tolerance))
+    return issue(Kind::BadSetting, "settings.proximal_tolerance");
   if (!positive(s.unboundedness_tolerance))
     return issue(Kind::BadSetting, "settings.unboundedness_tolerance");
   return {};
@@ -44,8 +47,7 @@ InputIssue check_sizes(const Problem& p, int n, int m) {
 // Column-major scan so the reported element is the first in memory order.
 // Fast path: a product with zero is NaN exactly for NaN and infinite entries, and a vectorized
 // sum carries any NaN through.
-template <typename Dense>
-bool all_finite(const Dense& a) {
+template <typename Dense> bool all_finite(const Dense& a) {
   return !std::isnan((a.array() * 0.0).sum());
 }
 

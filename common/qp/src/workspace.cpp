@@ -23,7 +23,8 @@ Workspace::Workspace(int num_variables, int num_constraints)
   row_value = row_offset = row_norm = VecX::Zero(m);
   row_first.assign(static_cast<std::size_t>(m), 0);
   row_last.assign(static_cast<std::size_t>(m), -1);
-  normal = transformed = projected = coefficients = dual_step = primal_step = scratch = VecX::Zero(n);
+  normal = transformed = projected = coefficients = dual_step = primal_step = scratch =
+      VecX::Zero(n);
   gradient = VecX::Zero(n);
   guess.resize(n, m);
 }

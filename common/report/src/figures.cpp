@@ -22,14 +22,16 @@ std::vector<double> unwrapped_yaw_deg(const motion::Trajectory& t) {
   double previous = 0.0;
   for (std::size_t i = 0; i < t.knots.size(); ++i) {
     double yaw = yaw_of(t.knots[i].orientation());
-    if (i > 0) yaw += 2.0 * std::numbers::pi * std::round((previous - yaw) / (2.0 * std::numbers::pi));
+    if (i > 0)
+      yaw += 2.0 * std::numbers::pi * std::round((previous - yaw) / (2.0 * std::numbers::pi));
     previous = yaw;
     y.push_back(yaw * kDegrees);
   }
   return y;
 }
 
-Figure base(const std::string& name, const std::string& title, const std::string& xlabel, const std::string& ylabel) {
+Figure base(const std::string& name, const std::string& title, const std::string& xlabel,
+            const std::string& ylabel) {
   Figure f;
   f.name = name;
   f.title = title;
@@ -58,12 +60,14 @@ Figure foot_height_figure(const std::string& name, const Labelled<motion::Trajec
     }
   }
   if (!f.series.empty()) {
-    f.series.push_back({"ground", {t_min, t_max}, {ground_height, ground_height}, "lines lc rgb 'gray40' lw 3"});
+    f.series.push_back(
+        {"ground", {t_min, t_max}, {ground_height, ground_height}, "lines lc rgb 'gray40' lw 3"});
   }
   return f;
 }
 
-Figure yaw_figure(const std::string& name, const std::string& title, const Labelled<motion::Trajectory>& plans) {
+Figure yaw_figure(const std::string& name, const std::string& title,
+                  const Labelled<motion::Trajectory>& plans) {
   Figure f = base(name, title, "time (s)", "yaw (deg)");
   for (const auto& [label, plan] : plans) {
     if (!plan.empty()) f.series.push_back({label, times_of(plan), unwrapped_yaw_deg(plan)});
@@ -79,8 +83,8 @@ Figure semi_axes_figure(const std::string& name, const Labelled<const PlanRecord
     if (record == nullptr || record->semi_axes.empty()) continue;
     ensure(record->centroidal_trajectory.has_value() &&
                record->centroidal_trajectory->size() == record->semi_axes.size(),
-           "semi-axes figure: plan '{}' has {} semi-axes but no CEN trajectory of that many knots", label,
-           record->semi_axes.size());
+           "semi-axes figure: plan '{}' has {} semi-axes but no CEN trajectory of that many knots",
+           label, record->semi_axes.size());
     const auto x = times_of(*record->centroidal_trajectory);
     for (int a = 0; a < 3; ++a) {
       Series s{label + " " + axes[a], x, {}, record_index == 0 ? "lines lw 2" : kDashed};
@@ -121,7 +125,8 @@ Figure tracking_yaw_figure(const std::string& name, const Labelled<TrackingSerie
 }
 
 Figure tracking_momentum_figure(const std::string& name, const Labelled<TrackingSeries>& flights) {
-  Figure f = base(name, "Angular momentum tracking in simulation", "plan time (s)", "angular momentum z (kg m^2/s)");
+  Figure f = base(name, "Angular momentum tracking in simulation", "plan time (s)",
+                  "angular momentum z (kg m^2/s)");
   for (std::size_t i = 0; i < flights.size(); ++i) {
     const auto& [label, series] = flights[i];
     if (i == 0) {

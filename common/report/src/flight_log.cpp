@@ -15,7 +15,8 @@ std::vector<std::string_view> split(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    fields.push_back(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (comma == std::string_view::npos) return fields;
     start = comma + 1;
   }
@@ -66,7 +67,8 @@ FlightLog load_flight_log(const std::string& path, const model::Model& model) {
   const std::size_t time_column = columns.at("time");
   std::array<std::size_t, kNumLegs> contact_columns{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    contact_columns[static_cast<std::size_t>(leg)] = columns.at("contact_" + std::string(motion::leg_name(leg)));
+    contact_columns[static_cast<std::size_t>(leg)] =
+        columns.at("contact_" + std::string(motion::leg_name(leg)));
   }
   const bool has_forces = columns.has("force_FR_x");
   std::array<std::array<std::size_t, 3>, kNumLegs> force_columns{};
@@ -86,13 +88,14 @@ FlightLog load_flight_log(const std::string& path, const model::Model& model) {
     if (line.empty()) continue;
     const auto fields = split(line);
     auto number = [&](std::size_t column) {
-      ensure(column < fields.size(), "sim log '{}' line {}: {} fields, column {} missing", path, line_number,
-             fields.size(), column + 1);
+      ensure(column < fields.size(), "sim log '{}' line {}: {} fields, column {} missing", path,
+             line_number, fields.size(), column + 1);
       double value = 0.0;
       const std::string_view text = fields[column];
       const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-      ensure(error == std::errc() && end == text.data() + text.size(), "sim log '{}' line {} column {}: '{}' is not a number",
-             path, line_number, column + 1, text);
+      ensure(error == std::errc() && end == text.data() + text.size(),
+             "sim log '{}' line {} column {}: '{}' is not a number", path, line_number, column + 1,
+             text);
       return value;
     };
     FlightSample s;
@@ -100,16 +103,19 @@ FlightLog load_flight_log(const std::string& path, const model::Model& model) {
     for (const Source& src : q_sources) s.q[src.index] = number(src.column);
     for (const Source& src : v_sources) s.v[src.index] = number(src.column);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      s.contacts[static_cast<std::size_t>(leg)] = number(contact_columns[static_cast<std::size_t>(leg)]) != 0.0;
+      s.contacts[static_cast<std::size_t>(leg)] =
+          number(contact_columns[static_cast<std::size_t>(leg)]) != 0.0;
     }
     for (int leg = 0; leg < kNumLegs && has_forces; ++leg) {
       for (int axis = 0; axis < 3; ++axis) {
-        s.forces(axis, leg) = number(force_columns[static_cast<std::size_t>(leg)][static_cast<std::size_t>(axis)]);
+        s.forces(axis, leg) =
+            number(force_columns[static_cast<std::size_t>(leg)][static_cast<std::size_t>(axis)]);
       }
     }
     s.body_contact = has_body_contact && number(body_contact_column) != 0.0;
-    ensure(log.samples.empty() || s.time >= log.samples.back().time, "sim log '{}' line {}: time {} before {}", path,
-           line_number, s.time, log.samples.back().time);
+    ensure(log.samples.empty() || s.time >= log.samples.back().time,
+           "sim log '{}' line {}: time {} before {}", path, line_number, s.time,
+           log.samples.back().time);
     log.samples.push_back(s);
   }
   ensure(!log.samples.empty(), "sim log '{}': no samples after the header", path);

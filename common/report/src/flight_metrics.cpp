@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "mato/core/error.hpp"
-#include "mato/model/centroidal.hpp"
 #include "mato/model/center_of_mass.hpp"
+#include "mato/model/centroidal.hpp"
 #include "mato/model/data.hpp"
 
 namespace mato::report {
@@ -25,21 +25,24 @@ Quat orientation_of(const motion::ConfigVector& q) { return Quat(q[6], q[3], q[4
 }  // namespace
 
 double yaw_of(const Quat& o) {
-  return std::atan2(2.0 * (o.w() * o.z() + o.x() * o.y()), 1.0 - 2.0 * (o.y() * o.y() + o.z() * o.z()));
+  return std::atan2(2.0 * (o.w() * o.z() + o.x() * o.y()),
+                    1.0 - 2.0 * (o.y() * o.y() + o.z() * o.z()));
 }
 
 Vec3 rpy_of(const Quat& o) {
-  const double roll = std::atan2(2.0 * (o.w() * o.x() + o.y() * o.z()), 1.0 - 2.0 * (o.x() * o.x() + o.y() * o.y()));
+  const double roll = std::atan2(2.0 * (o.w() * o.x() + o.y() * o.z()),
+                                 1.0 - 2.0 * (o.x() * o.x() + o.y() * o.y()));
   const double pitch = std::asin(std::clamp(2.0 * (o.w() * o.y() - o.z() * o.x()), -1.0, 1.0));
   return Vec3(roll, pitch, yaw_of(o));
 }
 
-TrackingSeries tracking_series(const FlightLog& log, const motion::Trajectory& plan, const model::Model& model,
-                               double plan_start) {
+TrackingSeries tracking_series(const FlightLog& log, const motion::Trajectory& plan,
+                               const model::Model& model, double plan_start) {
   ensure(!plan.empty(), "tracking: the plan has no knots");
   const auto first = std::lower_bound(log.samples.begin(), log.samples.end(), plan_start,
                                       [](const FlightSample& s, double t) { return s.time < t; });
-  ensure(first != log.samples.end(), "tracking: the log ends at {:.3f} s, before the plan starts at {:.3f} s",
+  ensure(first != log.samples.end(),
+         "tracking: the log ends at {:.3f} s, before the plan starts at {:.3f} s",
          log.samples.back().time, plan_start);
   model::Data data(model);
   TrackingSeries out;
@@ -67,15 +70,18 @@ TrackingSeries tracking_series(const FlightLog& log, const motion::Trajectory& p
 
 double up_axis_z(const Quat& o) { return o.normalized().toRotationMatrix()(2, 2); }
 
-FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log, const motion::Trajectory& plan,
-                             double plan_start, const FlightCriteria& criteria) {
+FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
+                             const motion::Trajectory& plan, double plan_start,
+                             const FlightCriteria& criteria) {
   ensure(!series.plan_time.empty(), "flight metrics: empty tracking series");
-  ensure(series.plan_time.size() <= log.samples.size(), "flight metrics: the series is longer than the log");
+  ensure(series.plan_time.size() <= log.samples.size(),
+         "flight metrics: the series is longer than the log");
   FlightMetrics m;
   m.plan_duration = plan.end_time() - plan.start_time();
-  m.zero_gravity = std::none_of(plan.knots.begin(), plan.knots.end(), [](const motion::TrajectoryKnot& k) {
-    return std::any_of(k.contacts.begin(), k.contacts.end(), [](bool c) { return c; });
-  });
+  m.zero_gravity =
+      std::none_of(plan.knots.begin(), plan.knots.end(), [](const motion::TrajectoryKnot& k) {
+        return std::any_of(k.contacts.begin(), k.contacts.end(), [](bool c) { return c; });
+      });
   // The series holds the log from its first sample at or after the plan's start on.
   const std::size_t first = log.samples.size() - series.plan_time.size();
   const std::size_t n = series.plan_time.size();
@@ -84,7 +90,8 @@ FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
 
   double planned_yaw = yaw_of(plan.knots.front().orientation());
   const double planned_start = planned_yaw;
-  for (const auto& knot : plan.knots) planned_yaw = unwrap_near(yaw_of(knot.orientation()), planned_yaw);
+  for (const auto& knot : plan.knots)
+    planned_yaw = unwrap_near(yaw_of(knot.orientation()), planned_yaw);
   m.planned_yaw_change_deg = (planned_yaw - planned_start) * kDegrees;
   m.yaw_change_deg = (series.yaw.back() - series.yaw.front()) * kDegrees;
   m.yaw_error_deg = (series.yaw.back() - planned_yaw) * kDegrees;
@@ -118,10 +125,12 @@ FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
       ++resting;
     }
     if (t <= m.plan_duration) {
-      m.max_yaw_error_deg = std::max(m.max_yaw_error_deg, std::abs(series.yaw[i] - series.yaw_ref[i]) * kDegrees);
+      m.max_yaw_error_deg =
+          std::max(m.max_yaw_error_deg, std::abs(series.yaw[i] - series.yaw_ref[i]) * kDegrees);
       m.max_com_error = std::max(m.max_com_error, (series.com[i] - series.com_ref[i]).norm());
       m.max_angular_momentum_error =
-          std::max(m.max_angular_momentum_error, (series.angular_momentum[i] - series.angular_momentum_ref[i]).norm());
+          std::max(m.max_angular_momentum_error,
+                   (series.angular_momentum[i] - series.angular_momentum_ref[i]).norm());
     }
   }
   if (!std::isfinite(m.min_height_after_end)) m.min_height_after_end = m.final_height;
@@ -132,23 +141,31 @@ FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
   std::string& why = m.failure;
   auto fail = [&why](const std::string& what) { why += (why.empty() ? "" : "; ") + what; };
   if (m.time_after_end < criteria.min_time_after_end - 1e-6)
-    fail(fmt::format("the log ends {:.2f} s after the plan (< {:.2f} s)", m.time_after_end, criteria.min_time_after_end));
-  if (!m.upright) fail(fmt::format("tipped: up-axis z {:.2f} at plan time {:.2f} s (< {:.2f})", m.min_up, m.min_up_time, criteria.min_up));
+    fail(fmt::format("the log ends {:.2f} s after the plan (< {:.2f} s)", m.time_after_end,
+                     criteria.min_time_after_end));
+  if (!m.upright)
+    fail(fmt::format("tipped: up-axis z {:.2f} at plan time {:.2f} s (< {:.2f})", m.min_up,
+                     m.min_up_time, criteria.min_up));
   if (m.body_contact) fail("a link other than a foot touched the ground");
-  if (!m.zero_gravity && m.min_height_after_end < criteria.min_height_fraction * m.planned_final_height)
-    fail(fmt::format("base down to {:.3f} m after the plan (< {:.2f} x {:.3f} m)", m.min_height_after_end,
-                     criteria.min_height_fraction, m.planned_final_height));
-  if (!(m.end_speed < criteria.max_end_speed)) fail(fmt::format("not at rest: |v| {:.3f} m/s at the end", m.end_speed));
-  if (!(m.end_omega < criteria.max_end_omega)) fail(fmt::format("not at rest: |omega| {:.3f} rad/s at the end", m.end_omega));
+  if (!m.zero_gravity &&
+      m.min_height_after_end < criteria.min_height_fraction * m.planned_final_height)
+    fail(fmt::format("base down to {:.3f} m after the plan (< {:.2f} x {:.3f} m)",
+                     m.min_height_after_end, criteria.min_height_fraction, m.planned_final_height));
+  if (!(m.end_speed < criteria.max_end_speed))
+    fail(fmt::format("not at rest: |v| {:.3f} m/s at the end", m.end_speed));
+  if (!(m.end_omega < criteria.max_end_omega))
+    fail(fmt::format("not at rest: |omega| {:.3f} rad/s at the end", m.end_omega));
   if (m.zero_gravity) {
     if (!(m.max_yaw_error_after_end_deg <= criteria.max_zero_g_yaw_error_deg))
-      fail(fmt::format("yaw {:.1f} deg off the plan's final yaw after its end (> {:.1f})", m.max_yaw_error_after_end_deg,
-                       criteria.max_zero_g_yaw_error_deg));
+      fail(fmt::format("yaw {:.1f} deg off the plan's final yaw after its end (> {:.1f})",
+                       m.max_yaw_error_after_end_deg, criteria.max_zero_g_yaw_error_deg));
   } else if (!(std::abs(m.yaw_error_deg) <= criteria.max_yaw_error_deg)) {
-    fail(fmt::format("final yaw {:.1f} deg off the plan's (> {:.1f})", m.yaw_error_deg, criteria.max_yaw_error_deg));
+    fail(fmt::format("final yaw {:.1f} deg off the plan's (> {:.1f})", m.yaw_error_deg,
+                     criteria.max_yaw_error_deg));
   }
   if (!(m.xy_error <= criteria.max_xy_error))
-    fail(fmt::format("final base xy {:.3f} m off the plan's (> {:.3f})", m.xy_error, criteria.max_xy_error));
+    fail(fmt::format("final base xy {:.3f} m off the plan's (> {:.3f})", m.xy_error,
+                     criteria.max_xy_error));
   m.verdict = why.empty();
   return m;
 }

@@ -8,7 +8,8 @@
 
 namespace mato::report {
 
-std::vector<Vec3> equimomental_semi_axes(const motion::Trajectory& trajectory, const model::Model& model) {
+std::vector<Vec3> equimomental_semi_axes(const motion::Trajectory& trajectory,
+                                         const model::Model& model) {
   model::Data data(model);
   const double mass = model::total_mass(model);
   std::vector<Vec3> axes;

@@ -27,8 +27,10 @@ motion::ConsensusResiduals residuals_from(const json& j) {
 
 PlanRecord record_of(const consensus::PlanResult& result, const std::string& variant) {
   PlanRecord r;
-  r.motion = result.trajectory.motion.empty() ? result.centroidal_trajectory.motion : result.trajectory.motion;
-  r.robot = result.trajectory.robot.empty() ? result.centroidal_trajectory.robot : result.trajectory.robot;
+  r.motion = result.trajectory.motion.empty() ? result.centroidal_trajectory.motion
+                                              : result.trajectory.motion;
+  r.robot = result.trajectory.robot.empty() ? result.centroidal_trajectory.robot
+                                            : result.trajectory.robot;
   r.planner = consensus::to_string(result.planner);
   r.variant = variant;
   r.status = consensus::to_string(result.status);
@@ -38,7 +40,8 @@ PlanRecord record_of(const consensus::PlanResult& result, const std::string& var
     r.iterations.push_back({it.iteration, it.cen_s, it.wbd_s, it.residuals, it.wbd_ran});
   }
   r.semi_axes = result.semi_axes;
-  for (const centroidal::CentroidalKnot& k : result.centroidal.knots) r.ellipsoid_rpy.push_back(k.ellipsoid_rpy);
+  for (const centroidal::CentroidalKnot& k : result.centroidal.knots)
+    r.ellipsoid_rpy.push_back(k.ellipsoid_rpy);
   r.trajectory = result.trajectory;
   if (!result.centroidal_trajectory.empty()) r.centroidal_trajectory = result.centroidal_trajectory;
   return r;
@@ -60,17 +63,21 @@ std::string plan_record_to_json(const PlanRecord& r, int indent) {
   j["residuals"] = residuals_json(r.final_residuals());
   j["iterations"] = json::array();
   for (const auto& it : r.iterations) {
-    j["iterations"].push_back(
-        {{"iteration", it.iteration}, {"cen_s", it.cen_s}, {"wbd_s", it.wbd_s}, {"wbd_ran", it.wbd_ran},
-         {"residuals", residuals_json(it.residuals)}});
+    j["iterations"].push_back({{"iteration", it.iteration},
+                               {"cen_s", it.cen_s},
+                               {"wbd_s", it.wbd_s},
+                               {"wbd_ran", it.wbd_ran},
+                               {"residuals", residuals_json(it.residuals)}});
   }
   j["semi_axes"] = json::array();
   for (const Vec3& e : r.semi_axes) j["semi_axes"].push_back({e.x(), e.y(), e.z()});
   j["ellipsoid_rpy"] = json::array();
   for (const Vec3& g : r.ellipsoid_rpy) j["ellipsoid_rpy"].push_back({g.x(), g.y(), g.z()});
-  j["trajectory"] = r.trajectory.empty() ? json() : json::parse(motion::trajectory_to_json(r.trajectory));
+  j["trajectory"] =
+      r.trajectory.empty() ? json() : json::parse(motion::trajectory_to_json(r.trajectory));
   j["centroidal_trajectory"] =
-      r.centroidal_trajectory ? json::parse(motion::trajectory_to_json(*r.centroidal_trajectory)) : json();
+      r.centroidal_trajectory ? json::parse(motion::trajectory_to_json(*r.centroidal_trajectory))
+                              : json();
   return j.dump(indent);
 }
 
@@ -81,8 +88,8 @@ PlanRecord plan_record_from_json(const std::string& text, const std::string& sou
   } catch (const json::parse_error& e) {
     fail("plan record '{}': not JSON: {}", source, e.what());
   }
-  ensure(j.is_object() && j.value("format", "") == "mato.plan", "plan record '{}': no \"format\": \"mato.plan\"",
-         source);
+  ensure(j.is_object() && j.value("format", "") == "mato.plan",
+         "plan record '{}': no \"format\": \"mato.plan\"", source);
   ensure(j.value("version", 0) == 1, "plan record '{}': version {} (this build reads 1)", source,
          j.value("version", 0));
   PlanRecord r;
@@ -96,23 +103,27 @@ PlanRecord plan_record_from_json(const std::string& text, const std::string& sou
     r.ellipsoid = j.at("ellipsoid").get<bool>();
     for (const auto& it : j.at("iterations")) {
       // Records written before "wbd_ran" existed count every iteration, as they were read then.
-      r.iterations.push_back({it.at("iteration").get<int>(), it.at("cen_s").get<double>(), it.at("wbd_s").get<double>(),
-                              residuals_from(it.at("residuals")), it.value("wbd_ran", true)});
+      r.iterations.push_back({it.at("iteration").get<int>(), it.at("cen_s").get<double>(),
+                              it.at("wbd_s").get<double>(), residuals_from(it.at("residuals")),
+                              it.value("wbd_ran", true)});
     }
-    for (const auto& e : j.at("semi_axes")) r.semi_axes.emplace_back(e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>());
+    for (const auto& e : j.at("semi_axes"))
+      r.semi_axes.emplace_back(e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>());
     // Records written before the orientation was stored have none.
     for (const auto& g : j.value("ellipsoid_rpy", json::array()))
-      r.ellipsoid_rpy.emplace_back(g.at(0).get<double>(), g.at(1).get<double>(), g.at(2).get<double>());
+      r.ellipsoid_rpy.emplace_back(g.at(0).get<double>(), g.at(1).get<double>(),
+                                   g.at(2).get<double>());
   } catch (const json::exception& e) {
     fail("plan record '{}': {}", source, e.what());
   }
   ensure(r.ellipsoid_rpy.empty() || r.ellipsoid_rpy.size() == r.semi_axes.size(),
-         "plan record '{}': {} ellipsoid orientations for {} semi-axes", source, r.ellipsoid_rpy.size(),
-         r.semi_axes.size());
-  if (!j.at("trajectory").is_null()) r.trajectory = motion::trajectory_from_json(j.at("trajectory").dump(), source + ": trajectory");
+         "plan record '{}': {} ellipsoid orientations for {} semi-axes", source,
+         r.ellipsoid_rpy.size(), r.semi_axes.size());
+  if (!j.at("trajectory").is_null())
+    r.trajectory = motion::trajectory_from_json(j.at("trajectory").dump(), source + ": trajectory");
   if (!j.at("centroidal_trajectory").is_null()) {
-    r.centroidal_trajectory =
-        motion::trajectory_from_json(j.at("centroidal_trajectory").dump(), source + ": centroidal_trajectory");
+    r.centroidal_trajectory = motion::trajectory_from_json(j.at("centroidal_trajectory").dump(),
+                                                           source + ": centroidal_trajectory");
   }
   return r;
 }

@@ -27,15 +27,20 @@ std::array<std::string, 6> measured_cells(const std::optional<PlanRecord>& recor
     return {"failed: " + reason, "-", "-", "-", "-", "-"};
   }
   const auto r = record->final_residuals();
-  return {seconds(record->cen_seconds()), seconds(record->wbd_seconds()), residual(r.com), residual(r.ee),
-          residual(r.am), residual(r.orientation)};
+  return {seconds(record->cen_seconds()),
+          seconds(record->wbd_seconds()),
+          residual(r.com),
+          residual(r.ee),
+          residual(r.am),
+          residual(r.orientation)};
 }
 
 namespace {
 
 Cells paper(const PaperRun& run) {
-  return {seconds(run.cen_s), seconds(run.wbd_s), residual(run.residuals.com), residual(run.residuals.ee),
-          residual(run.residuals.am), "-"};  // the paper has no orientation residual
+  return {seconds(run.cen_s),          seconds(run.wbd_s),
+          residual(run.residuals.com), residual(run.residuals.ee),
+          residual(run.residuals.am),  "-"};  // the paper has no orientation residual
 }
 
 struct Line {
@@ -56,9 +61,9 @@ std::vector<Line> lines_of(const std::vector<TableOneRow>& rows) {
   return lines;
 }
 
-constexpr std::array<const char*, 9> kHeader = {"motion",         "run",    "source",       "CEN (s)",
-                                                "WBD (s)",        "CoM (m)", "EE (m)",      "AM (kg m^2/s)",
-                                                "orientation (rad)"};
+constexpr std::array<const char*, 9> kHeader = {"motion",  "run",           "source",
+                                                "CEN (s)", "WBD (s)",       "CoM (m)",
+                                                "EE (m)",  "AM (kg m^2/s)", "orientation (rad)"};
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -88,14 +93,17 @@ std::optional<double> speedup_over_paper(const std::vector<TableOneRow>& rows) {
 }
 
 std::string table_one_markdown(const std::vector<TableOneRow>& rows) {
-  std::string md = fmt::format("| {} |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n",
-                               fmt::join(kHeader, " | "));
+  std::string md =
+      fmt::format("| {} |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+                  fmt::join(kHeader, " | "));
   for (const Line& l : lines_of(rows)) {
-    md += fmt::format("| {} | {} | {} | {} |\n", l.motion, l.variant, l.source, fmt::join(l.cells, " | "));
+    md += fmt::format("| {} | {} | {} | {} |\n", l.motion, l.variant, l.source,
+                      fmt::join(l.cells, " | "));
   }
   if (const auto speedup = speedup_over_paper(rows)) {
-    md += fmt::format("\nTotal alternating planning time: the paper's is {:.1f} times ours (motions planned here).\n",
-                      *speedup);
+    md += fmt::format(
+        "\nTotal alternating planning time: the paper's is {:.1f} times ours (motions planned here).\n",
+        *speedup);
   }
   return md;
 }
@@ -105,14 +113,15 @@ std::string table_one_html(const std::vector<TableOneRow>& rows) {
   for (const char* h : kHeader) html += fmt::format("<th>{}</th>", h);
   html += "</tr>\n";
   for (const Line& l : lines_of(rows)) {
-    html += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td>", l.source, html_escape(l.motion),
-                        l.variant, l.source);
+    html += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td>", l.source,
+                        html_escape(l.motion), l.variant, l.source);
     for (const std::string& cell : l.cells) html += fmt::format("<td>{}</td>", html_escape(cell));
     html += "</tr>\n";
   }
   html += "</table>\n";
   if (const auto speedup = speedup_over_paper(rows)) {
-    html += fmt::format("<p>Total alternating planning time: the paper's is {:.1f} times ours.</p>\n", *speedup);
+    html += fmt::format(
+        "<p>Total alternating planning time: the paper's is {:.1f} times ours.</p>\n", *speedup);
   }
   return html;
 }

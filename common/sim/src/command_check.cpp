@@ -21,7 +21,8 @@ namespace {
 
 std::optional<std::string> check_field(const VecX& values, const char* name, int expected) {
   if (values.size() != expected)
-    return fmt::format("{} has {} entries, expected {} (one per joint)", name, values.size(), expected);
+    return fmt::format("{} has {} entries, expected {} (one per joint)", name, values.size(),
+                       expected);
   for (int j = 0; j < expected; ++j) {
     if (std::isnan(values[j])) return fmt::format("{}[{}] is NaN", name, j);
     if (!std::isfinite(values[j])) return fmt::format("{}[{}] is infinite", name, j);
@@ -42,9 +43,10 @@ std::optional<std::string> check_gain(const VecX& values, const char* name, cons
 
 std::optional<std::string> check_command(const JointCommand& command, const CommandLimits& limits) {
   const int n = limits.size();
-  for (const auto& [values, name] : {std::pair{&command.q_des, "q_des"}, std::pair{&command.qd_des, "qd_des"},
-                                     std::pair{&command.kp, "kp"}, std::pair{&command.kd, "kd"},
-                                     std::pair{&command.tau_ff, "tau_ff"}}) {
+  for (const auto& [values, name] :
+       {std::pair{&command.q_des, "q_des"}, std::pair{&command.qd_des, "qd_des"},
+        std::pair{&command.kp, "kp"}, std::pair{&command.kd, "kd"},
+        std::pair{&command.tau_ff, "tau_ff"}}) {
     if (auto error = check_field(*values, name, n)) return error;
   }
   if (auto error = check_gain(command.kp, "kp", limits.max_kp)) return error;

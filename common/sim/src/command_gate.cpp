@@ -7,9 +7,12 @@
 namespace mato::sim {
 
 CommandGate::CommandGate(CommandLimits limits, double timeout, JointCommand initial)
-    : limits_(std::move(limits)), timeout_(timeout), command_(initial), initial_(std::move(initial)) {
-  ensure(std::isfinite(timeout_) && timeout_ > 0.0, "command gate: timeout must be > 0 s, got {}", timeout_);
-  if (auto error = check_command(command_, limits_)) fail("command gate: the initial command is invalid: {}", *error);
+    : limits_(std::move(limits)), timeout_(timeout), command_(initial),
+      initial_(std::move(initial)) {
+  ensure(std::isfinite(timeout_) && timeout_ > 0.0, "command gate: timeout must be > 0 s, got {}",
+         timeout_);
+  if (auto error = check_command(command_, limits_))
+    fail("command gate: the initial command is invalid: {}", *error);
 }
 
 bool CommandGate::arm() {
@@ -64,7 +67,8 @@ MotorMode CommandGate::update(double now) {
 }
 
 void CommandGate::reset(JointCommand initial) {
-  if (auto error = check_command(initial, limits_)) fail("command gate: the reset command is invalid: {}", *error);
+  if (auto error = check_command(initial, limits_))
+    fail("command gate: the reset command is invalid: {}", *error);
   command_ = initial;
   initial_ = std::move(initial);
   last_accepted_.reset();

@@ -11,11 +11,12 @@ namespace {
 constexpr std::uint64_t kSensorStream = 0x5e5505e5505e55ULL;
 }  // namespace
 
-Disturbances::Disturbances(const Perturbation& perturbation, const model::RobotConfig& robot, double time_step,
-                           double sample_period)
+Disturbances::Disturbances(const Perturbation& perturbation, const model::RobotConfig& robot,
+                           double time_step, double sample_period)
     : perturbation_(perturbation),
       noise_(robot, perturbation.sensor_noise, sample_period, perturbation.seed ^ kSensorStream) {
-  ensure(std::isfinite(time_step) && time_step > 0.0, "disturbances: time step must be > 0 s, got {}", time_step);
+  ensure(std::isfinite(time_step) && time_step > 0.0,
+         "disturbances: time step must be > 0 s, got {}", time_step);
   ensure(std::isfinite(perturbation.latency) && perturbation.latency >= 0.0,
          "disturbances: latency must be >= 0 s, got {}", perturbation.latency);
   latency_steps_ = static_cast<int>(std::lround(perturbation.latency / time_step));
@@ -32,7 +33,8 @@ const JointCommand& Disturbances::before_step(World& world, const JointCommand& 
   line_[head_] = command;
   ++filled_;
   const std::size_t size = line_.size();
-  const std::size_t out = filled_ >= size ? (head_ + 1) % size : 0;  // before it fills: the first command
+  const std::size_t out =
+      filled_ >= size ? (head_ + 1) % size : 0;  // before it fills: the first command
   head_ = (head_ + 1) % size;
   return line_[out];
 }

@@ -58,7 +58,8 @@ double available_torque(const DriveLimits& limits, int joint, double qd, double 
   double limit = limits.effort[joint];
   const bool motoring = direction * qd > 0.0;  // torque along the motion: the back-EMF limits it
   if (motoring && limits.stall_torque.size() > 0) {
-    const double line = limits.stall_torque[joint] * (1.0 - std::abs(qd) / limits.no_load_velocity[joint]);
+    const double line =
+        limits.stall_torque[joint] * (1.0 - std::abs(qd) / limits.no_load_velocity[joint]);
     limit = std::min(limit, std::max(0.0, line));
   }
   return limit;
@@ -68,7 +69,8 @@ void drive_torques(const DriveLimits& limits, MotorMode mode, const JointCommand
                    const VecX& q, const VecX& qd, VecX& tau) {
   const Eigen::Index n = limits.effort.size();
   ensure(q.size() == n && qd.size() == n && tau.size() == n,
-         "drive_torques: {} joints, but q has {}, qd {}, tau {}", n, q.size(), qd.size(), tau.size());
+         "drive_torques: {} joints, but q has {}, qd {}, tau {}", n, q.size(), qd.size(),
+         tau.size());
   for (Eigen::Index j = 0; j < n; ++j) {
     double wanted = 0.0;
     double mode_limit = limits.effort[j];
@@ -78,8 +80,8 @@ void drive_torques(const DriveLimits& limits, MotorMode mode, const JointCommand
         if (leg == LegMode::Disabled) {
           mode_limit = 0.0;
         } else {
-          wanted = command.kp[j] * (command.q_des[j] - q[j]) + command.kd[j] * (command.qd_des[j] - qd[j]) +
-                   command.tau_ff[j];
+          wanted = command.kp[j] * (command.q_des[j] - q[j]) +
+                   command.kd[j] * (command.qd_des[j] - qd[j]) + command.tau_ff[j];
           if (leg == LegMode::LowTorque) mode_limit = std::min(mode_limit, limits.low_torque);
         }
         break;
@@ -87,7 +89,8 @@ void drive_torques(const DriveLimits& limits, MotorMode mode, const JointCommand
       case MotorMode::Damping: wanted = -limits.damping_kd[j] * qd[j]; break;
       case MotorMode::Off: mode_limit = 0.0; break;
     }
-    const double limit = std::min(mode_limit, available_torque(limits, static_cast<int>(j), qd[j], wanted));
+    const double limit =
+        std::min(mode_limit, available_torque(limits, static_cast<int>(j), qd[j], wanted));
     tau[j] = std::clamp(wanted, -limit, limit);
   }
 }

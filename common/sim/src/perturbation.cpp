@@ -37,7 +37,8 @@ Perturbation nominal_perturbation(const model::Model& model) {
   return p;
 }
 
-Perturbation draw_perturbation(const PerturbationRanges& r, std::uint64_t seed, const model::Model& model) {
+Perturbation draw_perturbation(const PerturbationRanges& r, std::uint64_t seed,
+                               const model::Model& model) {
   validate(r);
   Perturbation p = nominal_perturbation(model);
   p.seed = seed;
@@ -76,8 +77,8 @@ model::Robot perturbed_robot(const model::Robot& robot, const Perturbation& p) {
   model::Model& m = out.model;
   ensure(p.mass_scale.size() == static_cast<std::size_t>(m.nbodies) &&
              p.armature_scale.size() == static_cast<std::size_t>(m.num_joints()),
-         "perturbation: drawn for {} bodies and {} joints, robot '{}' has {} and {}", p.mass_scale.size(),
-         p.armature_scale.size(), m.name, m.nbodies, m.num_joints());
+         "perturbation: drawn for {} bodies and {} joints, robot '{}' has {} and {}",
+         p.mass_scale.size(), p.armature_scale.size(), m.name, m.nbodies, m.num_joints());
   for (int i = 0; i < m.nbodies; ++i) {
     const auto k = static_cast<std::size_t>(i);
     model::Inertia& y = m.inertias[k];
@@ -85,7 +86,8 @@ model::Robot perturbed_robot(const model::Robot& robot, const Perturbation& p) {
     y.lever += p.com_offset[k];
     y.rotational *= p.inertia_scale[k];
   }
-  for (int j = 0; j < m.num_joints(); ++j) m.armature[6 + j] *= p.armature_scale[static_cast<std::size_t>(j)];
+  for (int j = 0; j < m.num_joints(); ++j)
+    m.armature[6 + j] *= p.armature_scale[static_cast<std::size_t>(j)];
   m.effort_limit.tail(m.num_joints()) *= p.torque_limit_scale;
   for (auto& limit : out.config.joint_limits) {
     limit.effort *= p.torque_limit_scale;

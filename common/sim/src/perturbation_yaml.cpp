@@ -10,8 +10,8 @@ namespace mato::sim {
 namespace {
 
 void check_width(double width, const char* field, double below) {
-  ensure(std::isfinite(width) && width >= 0.0 && width < below, "perturbation: {} must be in [0, {}), got {}", field,
-         below, width);
+  ensure(std::isfinite(width) && width >= 0.0 && width < below,
+         "perturbation: {} must be in [0, {}), got {}", field, below, width);
 }
 
 void check_range(const UniformRange& r, const char* field, double lower) {
@@ -71,7 +71,8 @@ void validate(const PerturbationRanges& r) {
          "perturbation: sensor_noise must be in [0, 100], got {}", r.sensor_noise);
   if (r.friction_set) check_range(r.friction, "friction", 0.0);
   check_range(r.torque_limit, "torque_limit", 1e-3);
-  ensure(r.torque_limit.max <= 1.5, "perturbation: torque_limit.max must be <= 1.5, got {}", r.torque_limit.max);
+  ensure(r.torque_limit.max <= 1.5, "perturbation: torque_limit.max must be <= 1.5, got {}",
+         r.torque_limit.max);
   check_range(r.push_impulse, "push.impulse", 0.0);
   check_range(r.push_time, "push.time", 0.0);
   check_range(r.latency, "latency", 0.0);
@@ -79,8 +80,9 @@ void validate(const PerturbationRanges& r) {
 }
 
 PerturbationRanges parse_perturbation_ranges(const YamlNode& node) {
-  node.expect_only_keys({"total_mass", "link_mass", "link_inertia", "com_offset", "friction", "torque_limit",
-                         "armature", "ground_height", "push", "latency", "sensor_noise"});
+  node.expect_only_keys({"total_mass", "link_mass", "link_inertia", "com_offset", "friction",
+                         "torque_limit", "armature", "ground_height", "push", "latency",
+                         "sensor_noise"});
   PerturbationRanges r;
   r.total_mass = width(node, "total_mass", r.total_mass);
   r.link_mass = width(node, "link_mass", r.link_mass);
@@ -116,9 +118,12 @@ std::string to_json(const Perturbation& p) {
   std::ostringstream out;
   out.precision(9);
   out << "{\"seed\": " << p.seed << ", \"total_mass_scale\": " << p.total_mass_scale
-      << ", \"mass_scale\": " << list(p.mass_scale) << ", \"inertia_scale\": " << list(p.inertia_scale)
+      << ", \"mass_scale\": " << list(p.mass_scale)
+      << ", \"inertia_scale\": " << list(p.inertia_scale)
       << ", \"com_offset\": " << list(p.com_offset) << ", \"friction\": " << p.friction
-      << ", \"friction_drawn\": " << (p.friction_set ? "true" : "false") << ", \"torque_limit_scale\": " << p.torque_limit_scale << ", \"armature_scale\": " << list(p.armature_scale)
+      << ", \"friction_drawn\": " << (p.friction_set ? "true" : "false")
+      << ", \"torque_limit_scale\": " << p.torque_limit_scale
+      << ", \"armature_scale\": " << list(p.armature_scale)
       << ", \"ground_height\": " << p.ground_height << ", \"push_impulse\": " << vec(p.push_impulse)
       << ", \"push_time\": " << p.push_time << ", \"latency\": " << p.latency
       << ", \"sensor_noise\": " << p.sensor_noise << "}";

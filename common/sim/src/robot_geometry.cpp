@@ -27,7 +27,8 @@ bool is_foot_link(const model::Robot& robot, const std::string& link) {
   return false;
 }
 
-CollisionShape shape_of(const urdf::Geometry& geometry, const std::string& link, const std::string& urdf) {
+CollisionShape shape_of(const urdf::Geometry& geometry, const std::string& link,
+                        const std::string& urdf) {
   CollisionShape shape;
   shape.link = link;
   switch (geometry.type) {
@@ -48,14 +49,16 @@ CollisionShape shape_of(const urdf::Geometry& geometry, const std::string& link,
       break;
     }
     default:
-      fail("{}: link '{}': collision meshes are not supported by the simulator (use boxes, spheres, cylinders)",
-           urdf, link);
+      fail(
+          "{}: link '{}': collision meshes are not supported by the simulator (use boxes, spheres, cylinders)",
+          urdf, link);
   }
-  const bool positive = shape.kind == ShapeKind::Box    ? (shape.size.array() > 0.0).all()
-                        : shape.kind == ShapeKind::Sphere ? shape.size.x() > 0.0
-                                                          : shape.size.x() > 0.0 && shape.size.y() > 0.0;
-  ensure(shape.size.allFinite() && positive, "{}: link '{}': collision geometry must have positive sizes", urdf,
-         link);
+  const bool positive = shape.kind == ShapeKind::Box ? (shape.size.array() > 0.0).all()
+                        : shape.kind == ShapeKind::Sphere
+                            ? shape.size.x() > 0.0
+                            : shape.size.x() > 0.0 && shape.size.y() > 0.0;
+  ensure(shape.size.allFinite() && positive,
+         "{}: link '{}': collision geometry must have positive sizes", urdf, link);
   return shape;
 }
 
@@ -67,8 +70,8 @@ RobotGeometry read_robot_geometry(const model::Robot& robot) {
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_path);
   ensure(urdf != nullptr, "{}: urdfdom could not parse the file", urdf_path);
   const double radius = robot.config.foot_radius;
-  ensure(std::isfinite(radius) && radius > 0.0, "{}: foot_radius must be > 0, got {}", robot.config.yaml_path,
-         radius);
+  ensure(std::isfinite(radius) && radius > 0.0, "{}: foot_radius must be > 0, got {}",
+         robot.config.yaml_path, radius);
 
   RobotGeometry out;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -86,13 +89,15 @@ RobotGeometry read_robot_geometry(const model::Robot& robot) {
   urdf->getLinks(links);
   // Document order is not kept by urdfdom's map; sort by name so the world is built the same
   // way every time (ODE's contact order, hence bit-exact reruns, depends on it).
-  std::sort(links.begin(), links.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
+  std::sort(links.begin(), links.end(),
+            [](const auto& a, const auto& b) { return a->name < b->name; });
   for (const urdf::LinkSharedPtr& link : links) {
     if (is_foot_link(robot, link->name)) continue;
     for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
       if (!collision || !collision->geometry) continue;
       CollisionShape shape = shape_of(*collision->geometry, link->name, urdf_path);
-      const model::Frame& frame = model.frames.at(static_cast<std::size_t>(model.frame_index(link->name)));
+      const model::Frame& frame =
+          model.frames.at(static_cast<std::size_t>(model.frame_index(link->name)));
       shape.body = frame.body;
       shape.placement = frame.placement * to_se3(collision->origin);
       out.shapes.push_back(shape);
@@ -102,7 +107,8 @@ RobotGeometry read_robot_geometry(const model::Robot& robot) {
   out.joints.resize(static_cast<std::size_t>(model.num_joints()));
   for (int i = 1; i < model.nbodies; ++i) {
     const urdf::JointConstSharedPtr joint = urdf->getJoint(model.joint_names[i]);
-    ensure(joint != nullptr, "{}: joint '{}' of the model is missing", urdf_path, model.joint_names[i]);
+    ensure(joint != nullptr, "{}: joint '{}' of the model is missing", urdf_path,
+           model.joint_names[i]);
     JointPhysics physics;
     const double inf = std::numeric_limits<double>::infinity();
     physics.hard_lower = -inf;
@@ -111,17 +117,19 @@ RobotGeometry read_robot_geometry(const model::Robot& robot) {
       ensure(joint->limits != nullptr, "{}: joint '{}' has no <limit>", urdf_path, joint->name);
       physics.hard_lower = joint->limits->lower;
       physics.hard_upper = joint->limits->upper;
-      ensure(physics.hard_lower < physics.hard_upper, "{}: joint '{}': <limit> lower {} is not below upper {}",
-             urdf_path, joint->name, physics.hard_lower, physics.hard_upper);
+      ensure(physics.hard_lower < physics.hard_upper,
+             "{}: joint '{}': <limit> lower {} is not below upper {}", urdf_path, joint->name,
+             physics.hard_lower, physics.hard_upper);
     }
-    ensure(joint->type != urdf::Joint::PRISMATIC, "{}: joint '{}': prismatic joints are not simulated", urdf_path,
-           joint->name);
+    ensure(joint->type != urdf::Joint::PRISMATIC,
+           "{}: joint '{}': prismatic joints are not simulated", urdf_path, joint->name);
     if (joint->dynamics) {
       physics.damping = joint->dynamics->damping;
       physics.friction = joint->dynamics->friction;
-      ensure(std::isfinite(physics.damping) && physics.damping >= 0.0 && std::isfinite(physics.friction) &&
-                 physics.friction >= 0.0,
-             "{}: joint '{}': <dynamics> damping and friction must be >= 0", urdf_path, joint->name);
+      ensure(std::isfinite(physics.damping) && physics.damping >= 0.0 &&
+                 std::isfinite(physics.friction) && physics.friction >= 0.0,
+             "{}: joint '{}': <dynamics> damping and friction must be >= 0", urdf_path,
+             joint->name);
     }
     out.joints[static_cast<std::size_t>(model.idx_v[i] - 6)] = physics;
   }

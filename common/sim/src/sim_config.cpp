@@ -50,19 +50,19 @@ void validate(const SimConfig& config) {
   ensure(std::isfinite(config.joint_cfm) && config.joint_cfm >= 0.0 && config.joint_cfm <= 1e-3,
          "sim config: joint_cfm must be in [0, 1e-3], got {}", config.joint_cfm);
   const ContactConfig& c = config.contact;
-  ensure(std::isfinite(c.friction) && c.friction >= 0.0, "sim config: contact.friction must be >= 0, got {}",
-         c.friction);
-  ensure(std::isfinite(c.stiffness) && c.stiffness > 0.0, "sim config: contact.stiffness must be > 0, got {}",
-         c.stiffness);
-  ensure(std::isfinite(c.damping) && c.damping >= 0.0, "sim config: contact.damping must be >= 0, got {}",
-         c.damping);
-  ensure(c.max_points >= 1 && c.max_points <= 16, "sim config: contact.max_points must be in [1, 16], got {}",
-         c.max_points);
+  ensure(std::isfinite(c.friction) && c.friction >= 0.0,
+         "sim config: contact.friction must be >= 0, got {}", c.friction);
+  ensure(std::isfinite(c.stiffness) && c.stiffness > 0.0,
+         "sim config: contact.stiffness must be > 0, got {}", c.stiffness);
+  ensure(std::isfinite(c.damping) && c.damping >= 0.0,
+         "sim config: contact.damping must be >= 0, got {}", c.damping);
+  ensure(c.max_points >= 1 && c.max_points <= 16,
+         "sim config: contact.max_points must be in [1, 16], got {}", c.max_points);
   const JointStopConfig& s = config.joint_stops;
   ensure(std::isfinite(s.stiffness) && s.stiffness > 0.0,
          "sim config: joint_stops.stiffness must be > 0, got {}", s.stiffness);
-  ensure(std::isfinite(s.damping) && s.damping >= 0.0, "sim config: joint_stops.damping must be >= 0, got {}",
-         s.damping);
+  ensure(std::isfinite(s.damping) && s.damping >= 0.0,
+         "sim config: joint_stops.damping must be >= 0, got {}", s.damping);
   const MotorConfig& m = config.motors;
   ensure(std::isfinite(m.low_torque_limit) && m.low_torque_limit >= 0.0,
          "sim config: motors.low_torque_limit must be >= 0, got {}", m.low_torque_limit);
@@ -81,10 +81,11 @@ void validate(const SimConfig& config) {
 
 SimConfig parse_sim_config(const YamlNode& node, const SimConfig& defaults) {
   SimConfig config = defaults;
-  node.expect_only_keys({"time_step", "gravity", "fixed_base", "joint_friction", "armature", "joint_cfm", "contact",
-                         "joint_stops", "motors", "terrain"});
+  node.expect_only_keys({"time_step", "gravity", "fixed_base", "joint_friction", "armature",
+                         "joint_cfm", "contact", "joint_stops", "motors", "terrain"});
   read_number(node, "time_step", config.time_step, 0.0, true);
-  if (config.time_step > 0.01) node["time_step"].fail_here("must be at most 0.01 s, got {}", config.time_step);
+  if (config.time_step > 0.01)
+    node["time_step"].fail_here("must be at most 0.01 s, got {}", config.time_step);
   if (const auto g = node.find("gravity")) {
     const std::vector<double> xyz = g->as_doubles(3);
     config.gravity = Vec3(xyz[0], xyz[1], xyz[2]);
@@ -110,7 +111,8 @@ SimConfig parse_sim_config(const YamlNode& node, const SimConfig& defaults) {
     read_number(*stops, "damping", config.joint_stops.damping, 0.0, false);
   }
   if (const auto motors = node.find("motors")) {
-    motors->expect_only_keys({"low_torque_limit", "damping_kd", "max_kp", "max_kd", "torque_speed"});
+    motors->expect_only_keys(
+        {"low_torque_limit", "damping_kd", "max_kp", "max_kd", "torque_speed"});
     read_number(*motors, "low_torque_limit", config.motors.low_torque_limit, 0.0, false);
     read_kinds(*motors, "damping_kd", config.motors.damping_kd, true);
     read_kinds(*motors, "max_kp", config.motors.max_kp, true);

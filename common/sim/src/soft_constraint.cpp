@@ -7,8 +7,8 @@
 namespace mato::sim {
 
 SoftConstraint soft_constraint(double stiffness, double damping, double time_step) {
-  ensure(std::isfinite(time_step) && time_step > 0.0, "soft constraint: time step must be > 0, got {}",
-         time_step);
+  ensure(std::isfinite(time_step) && time_step > 0.0,
+         "soft constraint: time step must be > 0, got {}", time_step);
   ensure(std::isfinite(stiffness) && stiffness >= 0.0,
          "soft constraint: stiffness must be finite and >= 0, got {}", stiffness);
   ensure(std::isfinite(damping) && damping >= 0.0,

@@ -11,7 +11,8 @@
 
 namespace mato::sim {
 
-void solve_feet(const model::Robot& robot, VecX& q, const Eigen::Matrix<double, 3, kNumLegs>& foot_centers) {
+void solve_feet(const model::Robot& robot, VecX& q,
+                const Eigen::Matrix<double, 3, kNumLegs>& foot_centers) {
   const model::Model& model = robot.model;
   model::Data data(model);
   MatX jacobian = MatX::Zero(3, model.nv);
@@ -28,7 +29,8 @@ void solve_feet(const model::Robot& robot, VecX& q, const Eigen::Matrix<double, 
     double residual = 0.0;
     for (int it = 0; it < kMaxIterations; ++it) {
       model::forward_kinematics(model, data, q);
-      const Vec3 error = foot_centers.col(leg) - model::frame_placement(model, data, foot).translation;
+      const Vec3 error =
+          foot_centers.col(leg) - model::frame_placement(model, data, foot).translation;
       residual = error.norm();
       if (residual < kTolerance) break;
       model::frame_point_jacobian(model, data, foot, jacobian);
@@ -36,22 +38,28 @@ void solve_feet(const model::Robot& robot, VecX& q, const Eigen::Matrix<double, 
       for (int k = 0; k < kJointsPerLeg; ++k) j_leg.col(k) = jacobian.col(iv[k]);
       // Damped least squares: a straight leg (singular Jacobian) still takes a finite step.
       const double damping = 1e-6;
-      const Vec3 step = (j_leg.transpose() * j_leg + damping * Mat3::Identity()).ldlt().solve(j_leg.transpose() * error);
+      const Vec3 step = (j_leg.transpose() * j_leg + damping * Mat3::Identity())
+                            .ldlt()
+                            .solve(j_leg.transpose() * error);
       for (int k = 0; k < kJointsPerLeg; ++k) q[iq[k]] += std::clamp(step[k], -0.5, 0.5);
     }
-    ensure(residual < 1e-6, "spawn: the foothold of leg {} is out of reach (foot centre misses it by {:.4g} m)",
+    ensure(residual < 1e-6,
+           "spawn: the foothold of leg {} is out of reach (foot centre misses it by {:.4g} m)",
            robot.config.legs[leg].name, residual);
     for (int k = 0; k < kJointsPerLeg; ++k) {
       const double angle = q[iq[k]];
-      ensure(angle >= model.lower_position_limit[iq[k]] - 1e-9 && angle <= model.upper_position_limit[iq[k]] + 1e-9,
-             "spawn: reaching the foothold of leg {} needs joint '{}' at {:.4f} rad, outside its limits [{}, {}]",
-             robot.config.legs[leg].name, robot.config.legs[leg].joints[k], angle,
-             model.lower_position_limit[iq[k]], model.upper_position_limit[iq[k]]);
+      ensure(
+          angle >= model.lower_position_limit[iq[k]] - 1e-9 &&
+              angle <= model.upper_position_limit[iq[k]] + 1e-9,
+          "spawn: reaching the foothold of leg {} needs joint '{}' at {:.4f} rad, outside its limits [{}, {}]",
+          robot.config.legs[leg].name, robot.config.legs[leg].joints[k], angle,
+          model.lower_position_limit[iq[k]], model.upper_position_limit[iq[k]]);
     }
   }
 }
 
-SpawnState spawn_state(const model::Robot& robot, const motion::MotionSpec& spec, const SpawnOptions& options) {
+SpawnState spawn_state(const model::Robot& robot, const motion::MotionSpec& spec,
+                       const SpawnOptions& options) {
   const model::Model& model = robot.model;
   ensure(std::isfinite(options.drop_height) && options.drop_height >= 0.0,
          "spawn: drop_height must be >= 0, got {}", options.drop_height);
@@ -66,13 +74,16 @@ SpawnState spawn_state(const model::Robot& robot, const motion::MotionSpec& spec
   const std::vector<std::string> order = robot.config.joint_order();
   for (int j = 0; j < kNumJoints; ++j) {
     const model::BodyIndex body = model.body_of_joint(order[static_cast<std::size_t>(j)]);
-    out.q[model.idx_q[body]] = initial.joints ? (*initial.joints)[j] : robot.config.standing_joints[static_cast<std::size_t>(j)];
+    out.q[model.idx_q[body]] = initial.joints
+                                   ? (*initial.joints)[j]
+                                   : robot.config.standing_joints[static_cast<std::size_t>(j)];
   }
   if (!initial.joints && initial.feet) {
     Eigen::Matrix<double, 3, kNumLegs> centers;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 foothold = initial.feet->col(leg);
-      centers.col(leg) = foothold + robot.config.foot_radius * spec.terrain.normal(foothold.x(), foothold.y());
+      centers.col(leg) =
+          foothold + robot.config.foot_radius * spec.terrain.normal(foothold.x(), foothold.y());
     }
     solve_feet(robot, out.q, centers);
   }

@@ -13,14 +13,15 @@ namespace {
 using motion::Rectangle;
 
 void check_rectangle(const Rectangle& r, const char* what, std::size_t index) {
-  ensure(std::isfinite(r.x_min) && std::isfinite(r.x_max) && std::isfinite(r.y_min) && std::isfinite(r.y_max) &&
-             r.x_min < r.x_max && r.y_min < r.y_max,
-         "terrain: {}[{}] has an empty or non-finite rectangle x [{}, {}], y [{}, {}]", what, index, r.x_min,
-         r.x_max, r.y_min, r.y_max);
+  ensure(std::isfinite(r.x_min) && std::isfinite(r.x_max) && std::isfinite(r.y_min) &&
+             std::isfinite(r.y_max) && r.x_min < r.x_max && r.y_min < r.y_max,
+         "terrain: {}[{}] has an empty or non-finite rectangle x [{}, {}], y [{}, {}]", what, index,
+         r.x_min, r.x_max, r.y_min, r.y_max);
 }
 
 // Sorted, unique edges of the gaps along one axis, clipped into (-extent, extent) and bracketed.
-std::vector<double> grid_lines(const std::vector<motion::TerrainGap>& gaps, double extent, bool along_x) {
+std::vector<double> grid_lines(const std::vector<motion::TerrainGap>& gaps, double extent,
+                               bool along_x) {
   std::vector<double> lines{-extent, extent};
   for (const motion::TerrainGap& gap : gaps) {
     const double lo = along_x ? gap.area.x_min : gap.area.y_min;
@@ -35,10 +36,12 @@ std::vector<double> grid_lines(const std::vector<motion::TerrainGap>& gaps, doub
 }
 
 bool inside_any_gap(const std::vector<motion::TerrainGap>& gaps, double x, double y) {
-  return std::any_of(gaps.begin(), gaps.end(), [&](const motion::TerrainGap& g) { return g.area.contains(x, y); });
+  return std::any_of(gaps.begin(), gaps.end(),
+                     [&](const motion::TerrainGap& g) { return g.area.contains(x, y); });
 }
 
-void add_tiled_ground(const motion::Terrain& terrain, double depth, double extent, TerrainSolids& out) {
+void add_tiled_ground(const motion::Terrain& terrain, double depth, double extent,
+                      TerrainSolids& out) {
   const std::vector<double> xs = grid_lines(terrain.gaps, extent, true);
   const std::vector<double> ys = grid_lines(terrain.gaps, extent, false);
   const double top = terrain.ground_height;
@@ -66,11 +69,13 @@ void add_tiled_ground(const motion::Terrain& terrain, double depth, double exten
 
 TerrainSolids terrain_solids(const motion::Terrain& terrain, double depth, double extent) {
   ensure(std::isfinite(depth) && depth > 0.0, "terrain solids: depth must be > 0, got {}", depth);
-  ensure(std::isfinite(extent) && extent > 0.0, "terrain solids: extent must be > 0, got {}", extent);
+  ensure(std::isfinite(extent) && extent > 0.0, "terrain solids: extent must be > 0, got {}",
+         extent);
   ensure(std::isfinite(terrain.ground_height), "terrain: ground_height must be finite");
   TerrainSolids out;
   if (terrain.has_ground) {
-    for (std::size_t i = 0; i < terrain.gaps.size(); ++i) check_rectangle(terrain.gaps[i].area, "gaps", i);
+    for (std::size_t i = 0; i < terrain.gaps.size(); ++i)
+      check_rectangle(terrain.gaps[i].area, "gaps", i);
     if (terrain.gaps.empty()) {
       out.half_space = terrain.ground_height;
     } else {
@@ -82,19 +87,20 @@ TerrainSolids terrain_solids(const motion::Terrain& terrain, double depth, doubl
     check_rectangle(b.area, "boxes", i);
     ensure(std::isfinite(b.height), "terrain: boxes[{}].height must be finite", i);
     // Down to `depth` below the lower of its top and the ground, so it stands on the ground.
-    const double bottom = std::min(b.height, terrain.has_ground ? terrain.ground_height : b.height) - depth;
+    const double bottom =
+        std::min(b.height, terrain.has_ground ? terrain.ground_height : b.height) - depth;
     SolidBox box;
     box.center = Vec3(0.5 * (b.area.x_min + b.area.x_max), 0.5 * (b.area.y_min + b.area.y_max),
                       0.5 * (b.height + bottom));
-    box.half_extents = Vec3(0.5 * (b.area.x_max - b.area.x_min), 0.5 * (b.area.y_max - b.area.y_min),
-                            0.5 * (b.height - bottom));
+    box.half_extents = Vec3(0.5 * (b.area.x_max - b.area.x_min),
+                            0.5 * (b.area.y_max - b.area.y_min), 0.5 * (b.height - bottom));
     out.boxes.push_back(box);
   }
   for (std::size_t i = 0; i < terrain.inclines.size(); ++i) {
     const motion::TerrainIncline& incline = terrain.inclines[i];
     check_rectangle(incline.area, "inclines", i);
-    ensure(incline.origin.allFinite() && std::isfinite(incline.angle) && std::isfinite(incline.heading) &&
-               std::abs(incline.angle) < 0.5 * M_PI,
+    ensure(incline.origin.allFinite() && std::isfinite(incline.angle) &&
+               std::isfinite(incline.heading) && std::abs(incline.angle) < 0.5 * M_PI,
            "terrain: inclines[{}] needs a finite origin, heading and |angle| < pi/2", i);
     const Rectangle& r = incline.area;
     SolidPrism prism;
@@ -119,7 +125,8 @@ double solids_height(const TerrainSolids& solids, double x, double y) {
   double best = -std::numeric_limits<double>::infinity();
   if (solids.half_space) best = *solids.half_space;
   for (const SolidBox& b : solids.boxes) {
-    if (std::abs(x - b.center.x()) <= b.half_extents.x() && std::abs(y - b.center.y()) <= b.half_extents.y())
+    if (std::abs(x - b.center.x()) <= b.half_extents.x() &&
+        std::abs(y - b.center.y()) <= b.half_extents.y())
       best = std::max(best, b.center.z() + b.half_extents.z());
   }
   for (const SolidPrism& p : solids.prisms) {
@@ -127,7 +134,8 @@ double solids_height(const TerrainSolids& solids, double x, double y) {
     const Vec3& hi = p.top[2];
     if (x < lo.x() || x > hi.x() || y < lo.y() || y > hi.y()) continue;
     // The top is the plane through corner 0 with normal n: n . (p - top0) = 0.
-    const double z = lo.z() - (p.normal.x() * (x - lo.x()) + p.normal.y() * (y - lo.y())) / p.normal.z();
+    const double z =
+        lo.z() - (p.normal.x() * (x - lo.x()) + p.normal.y() * (y - lo.y())) / p.normal.z();
     best = std::max(best, z);
   }
   return best;

@@ -29,7 +29,8 @@ void World::set_command(const JointCommand& command) {
 void World::set_motor_mode(MotorMode mode) { impl_->mode = mode; }
 
 void World::set_gravity(const Vec3& gravity) {
-  ensure(gravity.allFinite(), "sim: gravity must be finite, got ({}, {}, {})", gravity.x(), gravity.y(), gravity.z());
+  ensure(gravity.allFinite(), "sim: gravity must be finite, got ({}, {}, {})", gravity.x(),
+         gravity.y(), gravity.z());
   impl_->config.gravity = gravity;
   dWorldSetGravity(impl_->world, gravity.x(), gravity.y(), gravity.z());
 }
@@ -38,8 +39,8 @@ MotorMode World::motor_mode() const { return impl_->mode; }
 const JointCommand& World::command() const { return impl_->command; }
 
 void World::add_base_impulse(const Vec3& impulse) {
-  ensure(impulse.allFinite(), "sim: a base impulse must be finite, got ({}, {}, {})", impulse.x(), impulse.y(),
-         impulse.z());
+  ensure(impulse.allFinite(), "sim: a base impulse must be finite, got ({}, {}, {})", impulse.x(),
+         impulse.y(), impulse.z());
   impl_->pending_impulse += impulse;
 }
 
@@ -113,7 +114,8 @@ double World::kinetic_energy() const {
     const dBodyID body = impl_->bodies[i];
     const Vec3 v = linear_velocity_of(body);
     const Vec3 w = angular_velocity_of(body);
-    energy += 0.5 * impl_->body_mass[i] * v.squaredNorm() + 0.5 * w.dot(world_inertia(body, impl_->body_inertia[i]) * w);
+    energy += 0.5 * impl_->body_mass[i] * v.squaredNorm() +
+              0.5 * w.dot(world_inertia(body, impl_->body_inertia[i]) * w);
   }
   for (int j = 0; j < impl_->num_joints; ++j) {
     const double qd = impl_->joint_qd[j];

@@ -24,23 +24,27 @@ constexpr double kWrapMargin = 0.05;
 
 }  // namespace
 
-World::Impl::Impl(const model::Robot& robot, const motion::Terrain& terrain, const SimConfig& sim_config)
+World::Impl::Impl(const model::Robot& robot, const motion::Terrain& terrain,
+                  const SimConfig& sim_config)
     : model(robot.model), data(model), robot_config(robot.config), config(sim_config) {
   ensure_ode_initialized();
   validate(config);
   num_joints = model.num_joints();
-  ensure(num_joints == kNumJoints, "sim: robot '{}' has {} joints, the simulator needs {} (4 legs x 3)",
-         model.name, num_joints, kNumJoints);
+  ensure(num_joints == kNumJoints,
+         "sim: robot '{}' has {} joints, the simulator needs {} (4 legs x 3)", model.name,
+         num_joints, kNumJoints);
   for (int i = 1; i < model.nbodies; ++i) {
     const model::JointType type = model.joint_types[i];
     ensure(type == model::JointType::Revolute || type == model::JointType::Continuous,
-           "sim: joint '{}' of '{}' is not revolute; the simulator builds hinges only", model.joint_names[i],
-           model.name);
+           "sim: joint '{}' of '{}' is not revolute; the simulator builds hinges only",
+           model.joint_names[i], model.name);
   }
   geometry = read_robot_geometry(robot);
   drives = DriveLimits::from_config(config.motors, model.effort_limit.tail(num_joints));
-  stop_soft = soft_constraint(config.joint_stops.stiffness, config.joint_stops.damping, config.time_step);
-  contact_soft = soft_constraint(config.contact.stiffness, config.contact.damping, config.time_step);
+  stop_soft =
+      soft_constraint(config.joint_stops.stiffness, config.joint_stops.damping, config.time_step);
+  contact_soft =
+      soft_constraint(config.contact.stiffness, config.contact.damping, config.time_step);
 
   world = dWorldCreate();
   dWorldSetGravity(world, config.gravity.x(), config.gravity.y(), config.gravity.z());
@@ -79,14 +83,17 @@ World::Impl::~Impl() {
 void World::Impl::build_bodies() {
   for (int i = 0; i < model.nbodies; ++i) {
     const model::Inertia& y = model.inertias[i];
-    ensure(y.mass > 0.0, "sim: body '{}' of '{}' has no mass (fixed-jointed links included); every moving "
-           "body needs mass in ODE", model.body_names[i], model.name);
+    ensure(y.mass > 0.0,
+           "sim: body '{}' of '{}' has no mass (fixed-jointed links included); every moving "
+           "body needs mass in ODE",
+           model.body_names[i], model.name);
     dMass mass;
     dMassSetZero(&mass);
     const Mat3& I = y.rotational;
-    dMassSetParameters(&mass, y.mass, 0.0, 0.0, 0.0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
-    ensure(dMassCheck(&mass) != 0, "sim: ODE refuses the inertia of body '{}' of '{}'", model.body_names[i],
-           model.name);
+    dMassSetParameters(&mass, y.mass, 0.0, 0.0, 0.0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                       I(1, 2));
+    ensure(dMassCheck(&mass) != 0, "sim: ODE refuses the inertia of body '{}' of '{}'",
+           model.body_names[i], model.name);
     dBodyID body = dBodyCreate(world);
     dBodySetMass(body, &mass);
     bodies.push_back(body);
@@ -123,11 +130,13 @@ void World::Impl::build_joints() {
     const Vec3 axis = pose.rotation * model.joint_axes[i];
     joint.hinge = dJointCreateHinge(world, nullptr);
     dJointAttach(joint.hinge, bodies[i], bodies[model.parents[i]]);
-    dJointSetHingeAnchor(joint.hinge, pose.translation.x(), pose.translation.y(), pose.translation.z());
+    dJointSetHingeAnchor(joint.hinge, pose.translation.x(), pose.translation.y(),
+                         pose.translation.z());
     dJointSetHingeAxis(joint.hinge, axis.x(), axis.y(), axis.z());
 
     joint.ode_stops = std::isfinite(joint.hard_lower) && std::isfinite(joint.hard_upper) &&
-                      joint.hard_lower > -M_PI + kWrapMargin && joint.hard_upper < M_PI - kWrapMargin;
+                      joint.hard_lower > -M_PI + kWrapMargin &&
+                      joint.hard_upper < M_PI - kWrapMargin;
     if (joint.ode_stops) {
       dJointSetHingeParam(joint.hinge, dParamHiStop, joint.hard_upper);
       dJointSetHingeParam(joint.hinge, dParamLoStop, joint.hard_lower);
@@ -160,8 +169,12 @@ void World::Impl::build_robot_geoms() {
     dGeomID geom = nullptr;
     switch (shape.kind) {
       case ShapeKind::Sphere: geom = dCreateSphere(robot_space, shape.size.x()); break;
-      case ShapeKind::Box: geom = dCreateBox(robot_space, shape.size.x(), shape.size.y(), shape.size.z()); break;
-      case ShapeKind::Cylinder: geom = dCreateCylinder(robot_space, shape.size.x(), shape.size.y()); break;
+      case ShapeKind::Box:
+        geom = dCreateBox(robot_space, shape.size.x(), shape.size.y(), shape.size.z());
+        break;
+      case ShapeKind::Cylinder:
+        geom = dCreateCylinder(robot_space, shape.size.x(), shape.size.y());
+        break;
     }
     dGeomSetBody(geom, bodies[shape.body]);
     const Vec3 offset = shape.placement.translation - com_offset[shape.body];
@@ -176,7 +189,8 @@ void World::Impl::build_robot_geoms() {
 
 void World::Impl::build_terrain(const motion::Terrain& terrain) {
   const TerrainSolids solids = terrain_solids(terrain, config.terrain.depth, config.terrain.extent);
-  if (solids.half_space) terrain_geoms.push_back(dCreatePlane(terrain_space, 0.0, 0.0, 1.0, *solids.half_space));
+  if (solids.half_space)
+    terrain_geoms.push_back(dCreatePlane(terrain_space, 0.0, 0.0, 1.0, *solids.half_space));
   for (const SolidBox& box : solids.boxes) {
     dGeomID geom = dCreateBox(terrain_space, 2.0 * box.half_extents.x(), 2.0 * box.half_extents.y(),
                               2.0 * box.half_extents.z());
@@ -200,26 +214,28 @@ void World::Impl::build_terrain(const motion::Terrain& terrain) {
     }
     // Faces (outward normal n, plane n.x = d in local coordinates) and their corners
     // counter-clockwise seen from outside; top corners 0-3, bottom corners 4-7 below them.
-    const std::array<Vec3, 6> normals{prism.normal, Vec3(0, 0, -1), Vec3(0, -1, 0),
+    const std::array<Vec3, 6> normals{prism.normal,  Vec3(0, 0, -1), Vec3(0, -1, 0),
                                       Vec3(1, 0, 0), Vec3(0, 1, 0),  Vec3(-1, 0, 0)};
     const std::array<std::size_t, 6> on_face{0, 4, 0, 1, 2, 3};  // a corner of each face
     for (std::size_t f = 0; f < normals.size(); ++f) {
       const Vec3& n = normals[f];
       c.planes.insert(c.planes.end(), {n.x(), n.y(), n.z(), n.dot(corners[on_face[f]] - centroid)});
     }
-    c.polygons = {4, 0, 1, 2, 3,  // top
-                  4, 4, 7, 6, 5,  // bottom
-                  4, 4, 5, 1, 0,  // y = y_min
-                  4, 5, 6, 2, 1,  // x = x_max
-                  4, 6, 7, 3, 2,  // y = y_max
-                  4, 7, 4, 0, 3}; // x = x_min
-    dGeomID geom = dCreateConvex(terrain_space, c.planes.data(), 6, c.points.data(), 8, c.polygons.data());
+    c.polygons = {4, 0, 1, 2, 3,   // top
+                  4, 4, 7, 6, 5,   // bottom
+                  4, 4, 5, 1, 0,   // y = y_min
+                  4, 5, 6, 2, 1,   // x = x_max
+                  4, 6, 7, 3, 2,   // y = y_max
+                  4, 7, 4, 0, 3};  // x = x_min
+    dGeomID geom =
+        dCreateConvex(terrain_space, c.planes.data(), 6, c.points.data(), 8, c.polygons.data());
     dGeomSetPosition(geom, centroid.x(), centroid.y(), centroid.z());
     terrain_geoms.push_back(geom);
   }
   const std::size_t max_points = static_cast<std::size_t>(config.contact.max_points);
   contact_points.resize(max_points);
-  const std::size_t capacity = robot_geoms.size() * max_points * std::max<std::size_t>(1, terrain_geoms.size());
+  const std::size_t capacity =
+      robot_geoms.size() * max_points * std::max<std::size_t>(1, terrain_geoms.size());
   feedback.resize(capacity);
   feedback_owner.resize(capacity, -1);
 }

@@ -13,16 +13,17 @@ namespace mato::sim {
 
 // Per joint, in the model's joint order.
 struct JointRuntime {
-  model::BodyIndex body = 0;    // child body (Model index)
-  int iq = 0;                   // index in q
-  int iv = 0;                   // index in v
-  double armature = 0.0;        // kg m^2, reflected rotor inertia (0 if disabled)
-  double damping = 0.0;         // N m s/rad (0 if joint friction is disabled)
-  double friction = 0.0;        // N m
-  double hard_lower = 0.0;      // rad
+  model::BodyIndex body = 0;  // child body (Model index)
+  int iq = 0;                 // index in q
+  int iv = 0;                 // index in v
+  double armature = 0.0;      // kg m^2, reflected rotor inertia (0 if disabled)
+  double damping = 0.0;       // N m s/rad (0 if joint friction is disabled)
+  double friction = 0.0;      // N m
+  double hard_lower = 0.0;    // rad
   double hard_upper = 0.0;
-  bool ode_stops = false;       // stops as ODE hinge limits (range inside (-pi, pi)), else penalty torques
-  double angle = 0.0;           // unwrapped joint angle (ODE's hinge angle lives in (-pi, pi])
+  bool ode_stops =
+      false;           // stops as ODE hinge limits (range inside (-pi, pi)), else penalty torques
+  double angle = 0.0;  // unwrapped joint angle (ODE's hinge angle lives in (-pi, pi])
   dJointID hinge = nullptr;
   dJointID friction_motor = nullptr;
 };
@@ -69,7 +70,7 @@ struct World::Impl {
   dSpaceID robot_space = nullptr;
   dSpaceID terrain_space = nullptr;
   dJointGroupID contact_group = nullptr;
-  std::vector<dBodyID> bodies;  // per Model body, at its centre of mass with the link's axes
+  std::vector<dBodyID> bodies;   // per Model body, at its centre of mass with the link's axes
   std::vector<Vec3> com_offset;  // centre of mass in the link frame
   std::vector<double> body_mass;
   std::vector<Mat3> body_inertia;  // about the centre of mass, link axes

@@ -43,7 +43,9 @@ void near_callback(void* data, dGeomID a, dGeomID b) {
 
 }  // namespace
 
-double World::Impl::hinge_angle(const JointRuntime& joint) const { return dJointGetHingeAngle(joint.hinge); }
+double World::Impl::hinge_angle(const JointRuntime& joint) const {
+  return dJointGetHingeAngle(joint.hinge);
+}
 
 void World::Impl::set_state(const VecX& q_in, const VecX& v) {
   model::check_sizes(model, "q", q_in.size(), model.nq);
@@ -140,8 +142,8 @@ void World::Impl::prepare_joint_rows() {
 void World::Impl::collide() {
   dJointGroupEmpty(contact_group);
   contacts_used = 0;
-  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(terrain_space), this,
-                 &near_callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(terrain_space),
+                 this, &near_callback);
 }
 
 void World::Impl::collide_pair(dGeomID robot_geom, dGeomID terrain_geom) {

@@ -10,15 +10,16 @@ void check_reference(const CentroidalReference& reference, const motion::MotionS
   const int n = spec.knot_count();
   ensure(static_cast<int>(reference.knots.size()) == n,
          "centroidal reference for '{}': {} knots, the spec's grid (duration {} s, time step {} s) "
-         "has {}", spec.name, reference.knots.size(), spec.duration, spec.options.time_step, n);
+         "has {}",
+         spec.name, reference.knots.size(), spec.duration, spec.options.time_step, n);
   for (int k = 0; k < n; ++k) {
     const CentroidalKnot& knot = reference.knots[static_cast<std::size_t>(k)];
     const auto where = [&](const char* field) {
       return fmt::format("centroidal reference for '{}', knot {} (t = {} s), {}", spec.name, k,
                          knot.time, field);
     };
-    ensure(std::abs(knot.time - spec.knot_time(k)) <= 1e-9, "{}: expected t = {} s",
-           where("time"), spec.knot_time(k));
+    ensure(std::abs(knot.time - spec.knot_time(k)) <= 1e-9, "{}: expected t = {} s", where("time"),
+           spec.knot_time(k));
     ensure(knot.com.allFinite(), "{} is not finite", where("com"));
     ensure(knot.momentum.allFinite(), "{} is not finite", where("momentum"));
     ensure(knot.feet.allFinite(), "{} is not finite", where("feet"));
@@ -31,8 +32,8 @@ void check_reference(const CentroidalReference& reference, const motion::MotionS
            where("contacts"), motion::to_string(knot.contacts), motion::to_string(expected));
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!knot.contacts[static_cast<std::size_t>(leg)]) {
-        ensure(knot.forces.col(leg).isZero(1e-9), "{}: swing leg {} has a force",
-               where("forces"), motion::leg_name(leg));
+        ensure(knot.forces.col(leg).isZero(1e-9), "{}: swing leg {} has a force", where("forces"),
+               motion::leg_name(leg));
       }
     }
   }

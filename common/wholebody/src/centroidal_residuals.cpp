@@ -11,8 +11,7 @@ const KnotShared& shared_of(const ocp::ResidualData& data) {
 }  // namespace
 
 ComResidual::ComResidual(std::shared_ptr<const model::Model> model, int nu, Vec3 target)
-    : ocp::Residual(3, 2 * model->nv, nu, {0, model->nv}, false),
-      model_(std::move(model)),
+    : ocp::Residual(3, 2 * model->nv, nu, {0, model->nv}, false), model_(std::move(model)),
       target_(std::move(target)) {}
 
 void ComResidual::calc(ocp::ResidualData& data, const ConstVecRef&, const ConstVecRef&) const {
@@ -26,8 +25,7 @@ void ComResidual::calc_diff(ocp::ResidualData& data, const ConstVecRef&, const C
 }
 
 MomentumResidual::MomentumResidual(std::shared_ptr<const model::Model> model, int nu, Vec6 target)
-    : ocp::Residual(6, 2 * model->nv, nu, {0, 2 * model->nv}, false),
-      model_(std::move(model)),
+    : ocp::Residual(6, 2 * model->nv, nu, {0, 2 * model->nv}, false), model_(std::move(model)),
       target_(std::move(target)) {}
 
 void MomentumResidual::calc(ocp::ResidualData& data, const ConstVecRef&, const ConstVecRef&) const {

@@ -52,19 +52,12 @@ void base_velocity_linearisation(const model::Model& m, FlightStepData& d,
 }  // namespace
 
 FlightStepData::FlightStepData(const model::Model& model)
-    : pin(model),
-      momentum(model),
-      vbar(VecX::Zero(model.nv)),
-      vm(VecX::Zero(model.nv)),
-      qm(VecX::Zero(model.nq)),
-      qn(VecX::Zero(model.nq)),
-      vn(VecX::Zero(model.nv)),
-      h0(Vec6::Zero()),
-      A(MatX::Zero(6, model.nv)),
-      Hq(MatX::Zero(6, model.nv)) {}
+    : pin(model), momentum(model), vbar(VecX::Zero(model.nv)), vm(VecX::Zero(model.nv)),
+      qm(VecX::Zero(model.nq)), qn(VecX::Zero(model.nq)), vn(VecX::Zero(model.nv)),
+      h0(Vec6::Zero()), A(MatX::Zero(6, model.nv)), Hq(MatX::Zero(6, model.nv)) {}
 
-void flight_step(const model::Model& m, FlightStepData& d, const ConstVecRef& q, const ConstVecRef& v,
-                 const ConstVecRef& a, double dt, VecRef x_next) {
+void flight_step(const model::Model& m, FlightStepData& d, const ConstVecRef& q,
+                 const ConstVecRef& v, const ConstVecRef& a, double dt, VecRef x_next) {
   const Vec6 g = gravity_rate(m);
   d.vbar = v + dt * a;
   d.h0 = model::centroidal_momentum(m, d.pin, q, v);
@@ -143,8 +136,8 @@ void MomentumConservingStep::step_derivatives(const model::Model& m, IntegratorD
                                               const ConstMatRef& a_v, const ConstMatRef& a_u,
                                               double dt, VecRef x_next, MatRef Fx,
                                               MatRef Fu) const {
-  flight_step_derivatives(m, static_cast<FlightStepData&>(data), q, v, a, a_q, a_v, a_u, dt,
-                          x_next, Fx, Fu);
+  flight_step_derivatives(m, static_cast<FlightStepData&>(data), q, v, a, a_q, a_v, a_u, dt, x_next,
+                          Fx, Fu);
 }
 
 }  // namespace mato::wholebody

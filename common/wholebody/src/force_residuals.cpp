@@ -13,7 +13,8 @@ const KnotShared& shared_of(const ocp::ResidualData& data) {
 
 void check_forces(const KnotShared& s, int rows) {
   ensure(s.lambda && s.lambda->size() == rows,
-         "force residual: {} contact forces for {} stance entries", s.lambda ? s.lambda->size() : 0, rows);
+         "force residual: {} contact forces for {} stance entries", s.lambda ? s.lambda->size() : 0,
+         rows);
 }
 
 void check_force_derivatives(const KnotShared& s) {
@@ -56,20 +57,23 @@ void FrictionPyramidResidual::calc_diff(ocp::ResidualData& data, const ConstVecR
   for (int i = 0; i < nr(); ++i) {
     const Vec3& row = rows_[static_cast<std::size_t>(i)];
     data.Rx.row(i).noalias() = row.transpose() * s.lambda_x->middleRows(3 * (i / 5), 3);
-    if (uses_u()) data.Ru.row(i).noalias() = row.transpose() * s.lambda_u->middleRows(3 * (i / 5), 3);
+    if (uses_u())
+      data.Ru.row(i).noalias() = row.transpose() * s.lambda_u->middleRows(3 * (i / 5), 3);
   }
 }
 
 ContactForceResidual::ContactForceResidual(int ndx, int nu, const motion::ContactSet& stance,
                                            const motion::LegVectors& targets)
-    : ocp::Residual(3 * motion::count(stance), ndx, nu, {0, ndx}, nu > 0), target_(VecX::Zero(nr())) {
+    : ocp::Residual(3 * motion::count(stance), ndx, nu, {0, ndx}, nu > 0),
+      target_(VecX::Zero(nr())) {
   int c = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (stance[static_cast<std::size_t>(leg)]) target_.segment<3>(3 * c++) = targets.col(leg);
   }
 }
 
-void ContactForceResidual::calc(ocp::ResidualData& data, const ConstVecRef&, const ConstVecRef&) const {
+void ContactForceResidual::calc(ocp::ResidualData& data, const ConstVecRef&,
+                                const ConstVecRef&) const {
   const KnotShared& s = shared_of(data);
   check_forces(s, nr());
   data.r = *s.lambda - target_;

@@ -3,11 +3,11 @@
 #include <cmath>
 
 #include "contact_geometry.hpp"
-#include "so3.hpp"
 #include "mato/core/error.hpp"
 #include "mato/model/jacobian.hpp"
 #include "mato/motion/terrain_distance.hpp"
 #include "mato/ocp/constraint_penalty.hpp"
+#include "so3.hpp"
 
 namespace mato::wholebody {
 
@@ -39,9 +39,7 @@ double sphere_distance(const motion::Terrain& terrain, const Vec3& p, double rad
 }  // namespace
 
 KnotConstraintData::KnotConstraintData(const model::Model& model, int rows, int nu)
-    : g(VecX::Zero(rows)),
-      Gx(MatX::Zero(rows, 2 * model.nv)),
-      Gu(MatX::Zero(rows, nu)),
+    : g(VecX::Zero(rows)), Gx(MatX::Zero(rows, 2 * model.nv)), Gu(MatX::Zero(rows, nu)),
       point_J(MatX::Zero(3, model.nv)) {}
 
 KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
@@ -63,7 +61,8 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
                   kNumLegs - contacts - motion::count(settings_.liftoff));
       }
       add_group("foothold", ConstraintKind::Proximal, 2 * motion::count(settings_.landing));
-      if (settings_.stance_speed > 0.0) add_group("stance_speed", ConstraintKind::Inequality, 6 * contacts);
+      if (settings_.stance_speed > 0.0)
+        add_group("stance_speed", ConstraintKind::Inequality, 6 * contacts);
       break;
     }
     case KnotConstraintKind::Impact:
@@ -74,8 +73,10 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
       break;
     case KnotConstraintKind::Terminal:
       // The last state ends the plan: its swing feet above the terrain, its stance feet at rest.
-      if (settings_.terrain) add_group("clearance", ConstraintKind::Inequality, kNumLegs - contacts);
-      if (settings_.stance_speed > 0.0) add_group("stance_speed", ConstraintKind::Inequality, 6 * contacts);
+      if (settings_.terrain)
+        add_group("clearance", ConstraintKind::Inequality, kNumLegs - contacts);
+      if (settings_.stance_speed > 0.0)
+        add_group("stance_speed", ConstraintKind::Inequality, 6 * contacts);
       if (settings_.final_orientation) add_group("final_orientation", ConstraintKind::Equality, 3);
       break;
   }
@@ -115,7 +116,8 @@ void KnotConstraints::evaluate_diff(const model::Data& data, KnotConstraintData&
                                     const Eigen::Ref<const MatX>& lambda_u,
                                     std::span<const Vec3> anchors, const MatX* contact_J,
                                     const MatX* contact_dv_dq) const {
-  compute<true>(data, work, q, v, u, lambda, &lambda_x, &lambda_u, anchors, contact_J, contact_dv_dq);
+  compute<true>(data, work, q, v, u, lambda, &lambda_x, &lambda_u, anchors, contact_J,
+                contact_dv_dq);
 }
 
 template <bool Diff>
@@ -147,7 +149,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
         work.g[row] = a.dot(f) / unit;
         if (Diff) {
           work.Gx.row(row).noalias() = (a.transpose() / unit) * lambda_x->middleRows(3 * c, 3);
-          if (nu > 0) work.Gu.row(row).noalias() = (a.transpose() / unit) * lambda_u->middleRows(3 * c, 3);
+          if (nu > 0)
+            work.Gu.row(row).noalias() = (a.transpose() / unit) * lambda_u->middleRows(3 * c, 3);
         }
         ++row;
       }
@@ -161,7 +164,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
       const bool stance = settings_.contacts[static_cast<std::size_t>(leg)];
       const bool landing = settings_.landing[static_cast<std::size_t>(leg)];
       const bool liftoff = settings_.liftoff[static_cast<std::size_t>(leg)];
-      if ((running && (stance || liftoff)) || (impact && !landing) || (terminal && stance)) continue;
+      if ((running && (stance || liftoff)) || (impact && !landing) || (terminal && stance))
+        continue;
       Vec3 grad;
       const Vec3 foot = foot_position(m, data, feet_[leg]);
       const double d = sphere_distance(*settings_.terrain, foot, settings_.foot_radius, grad);
@@ -177,7 +181,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
         work.g[row] = sign * (d - target) / kDistanceUnit;
         if (Diff) {
           model::frame_point_jacobian(m, data, feet_[leg], work.point_J);
-          work.Gx.row(row).head(nv).noalias() = (sign / kDistanceUnit) * grad.transpose() * work.point_J;
+          work.Gx.row(row).head(nv).noalias() =
+              (sign / kDistanceUnit) * grad.transpose() * work.point_J;
         }
       }
       ++row;
@@ -190,8 +195,11 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
       if (!settings_.contacts[static_cast<std::size_t>(leg)]) continue;
       const int contact = c++;
       if (!settings_.landing[static_cast<std::size_t>(leg)]) continue;
-      ensure(static_cast<int>(anchors.size()) > contact, "KnotConstraints: no anchor for leg {}", leg);
-      const Vec3 e = (foot_position(m, data, feet_[leg]) - anchors[static_cast<std::size_t>(contact)]) / kDistanceUnit;
+      ensure(static_cast<int>(anchors.size()) > contact, "KnotConstraints: no anchor for leg {}",
+             leg);
+      const Vec3 e =
+          (foot_position(m, data, feet_[leg]) - anchors[static_cast<std::size_t>(contact)]) /
+          kDistanceUnit;
       work.g.segment<2>(row) = e.head<2>();
       if (Diff) {
         model::frame_point_jacobian(m, data, feet_[leg], work.point_J);
@@ -208,7 +216,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
       if (!settings_.contacts[static_cast<std::size_t>(leg)]) continue;
       Vec3 speed;
       if (Diff) {
-        ensure(contact_J && contact_dv_dq, "KnotConstraints: stance_speed rows need the contact derivatives");
+        ensure(contact_J && contact_dv_dq,
+               "KnotConstraints: stance_speed rows need the contact derivatives");
         speed = contact_J->middleRows(3 * c, 3) * v / kSpeedUnit;
       } else {
         model::frame_point_jacobian(m, data, feet_[leg], work.point_J);
@@ -292,7 +301,8 @@ void KnotConstraints::compute(const model::Data& data, KnotConstraintData& work,
   ensure(row == rows_, "KnotConstraints: {} rows computed for a layout of {}", row, rows_);
   if (settings_.margin != 0.0) {
     for (int i = 0; i < rows_; ++i) {
-      if (row_kind_[static_cast<std::size_t>(i)] == ConstraintKind::Inequality) work.g[i] += settings_.margin;
+      if (row_kind_[static_cast<std::size_t>(i)] == ConstraintKind::Inequality)
+        work.g[i] += settings_.margin;
     }
   }
 }
@@ -301,7 +311,8 @@ double KnotConstraints::penalty_value(const KnotConstraintData& work) const {
   return ocp::penalty_value(work.g, row_kind_, *multipliers_);
 }
 
-void KnotConstraints::add_penalty_derivatives(const KnotConstraintData& work, ocp::ActionData& out) const {
+void KnotConstraints::add_penalty_derivatives(const KnotConstraintData& work,
+                                              ocp::ActionData& out) const {
   ocp::add_penalty_derivatives(work.g, work.Gx, work.Gu, row_kind_, *multipliers_, out);
 }
 

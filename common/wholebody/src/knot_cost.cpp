@@ -36,12 +36,12 @@ std::shared_ptr<const ocp::Activation> barrier(int n, double weight, VecX lower,
 
 }  // namespace
 
-KnotCostData::KnotCostData(const model::Model& model) : shared(std::make_unique<KnotShared>(model)) {}
+KnotCostData::KnotCostData(const model::Model& model)
+    : shared(std::make_unique<KnotShared>(model)) {}
 
 KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
                    std::array<model::FrameIndex, kNumLegs> feet, KnotCostSettings settings)
-    : model_(std::move(model)),
-      settings_(std::move(settings)),
+    : model_(std::move(model)), settings_(std::move(settings)),
       terms_(model_ ? 2 * model_->nv : 0,
              model_ && settings_.kind == KnotKind::Running ? model_->nv - 6 : 0) {
   ensure(model_ != nullptr, "KnotCost: model must not be null");
@@ -82,31 +82,39 @@ KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
     velocity.setConstant(w.terminal_velocity);  // the motions end at rest
   }
   VecX feet_w(3 * kNumLegs);
-  for (int leg = 0; leg < kNumLegs; ++leg) feet_w.segment<3>(3 * leg).setConstant(feet_weight(settings_, leg));
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    feet_w.segment<3>(3 * leg).setConstant(feet_weight(settings_, leg));
 
   // Every term carries the knot's scale; a term with no weight is not added.
   const double sc = settings_.scale;
   if (com > 0.0) {
-    terms_.add("com", std::make_shared<ComResidual>(model_, nu, target.com), quadratic(VecX::Constant(3, com)), sc);
+    terms_.add("com", std::make_shared<ComResidual>(model_, nu, target.com),
+               quadratic(VecX::Constant(3, com)), sc);
   }
   if ((feet_w.array() > 0.0).any()) {
-    terms_.add("feet", std::make_shared<FeetResidual>(model_, feet, nu, target.feet), quadratic(feet_w), sc);
+    terms_.add("feet", std::make_shared<FeetResidual>(model_, feet, nu, target.feet),
+               quadratic(feet_w), sc);
   }
   if ((momentum.array() > 0.0).any()) {
-    terms_.add("momentum", std::make_shared<MomentumResidual>(model_, nu, target.momentum), quadratic(momentum), sc);
+    terms_.add("momentum", std::make_shared<MomentumResidual>(model_, nu, target.momentum),
+               quadratic(momentum), sc);
   }
   if ((posture.array() > 0.0).any()) {
-    terms_.add("posture", std::make_shared<PostureResidual>(model_, nu, target.posture), quadratic(posture), sc);
+    terms_.add("posture", std::make_shared<PostureResidual>(model_, nu, target.posture),
+               quadratic(posture), sc);
   }
   if ((velocity.array() > 0.0).any()) {
     terms_.add("velocity", velocity_residual(m, nu, target.velocity), quadratic(velocity), sc);
   }
   if (w.joint_limits > 0.0) {
     terms_.add("joint_limits", joint_position_residual(m, nu),
-               barrier(nj, w.joint_limits, m.lower_position_limit.tail(nj), m.upper_position_limit.tail(nj)), sc);
+               barrier(nj, w.joint_limits, m.lower_position_limit.tail(nj),
+                       m.upper_position_limit.tail(nj)),
+               sc);
   }
   if (nu > 0 && w.torque > 0.0) {
-    terms_.add("torque", std::make_shared<ocp::ControlResidual>(ndx, nu), quadratic(VecX::Constant(nu, w.torque)), sc);
+    terms_.add("torque", std::make_shared<ocp::ControlResidual>(ndx, nu),
+               quadratic(VecX::Constant(nu, w.torque)), sc);
   }
   if (nu > 0 && w.torque_limits > 0.0) {
     const VecX effort = m.effort_limit.tail(nj);
@@ -116,13 +124,16 @@ KnotCost::KnotCost(std::shared_ptr<const model::Model> model,
   const int stance = motion::count(settings_.stance);
   if (running && stance > 0 && w.friction > 0.0) {
     const double inf = std::numeric_limits<double>::infinity();
-    terms_.add("friction",
-               std::make_shared<FrictionPyramidResidual>(ndx, nu, settings_.stance, settings_.normals,
-                                                         settings_.friction),
-               barrier(5 * stance, w.friction, VecX::Zero(5 * stance), VecX::Constant(5 * stance, inf)), sc);
+    terms_.add(
+        "friction",
+        std::make_shared<FrictionPyramidResidual>(ndx, nu, settings_.stance, settings_.normals,
+                                                  settings_.friction),
+        barrier(5 * stance, w.friction, VecX::Zero(5 * stance), VecX::Constant(5 * stance, inf)),
+        sc);
   }
   if (running && stance > 0 && w.contact_force > 0.0) {
-    terms_.add("contact_force", std::make_shared<ContactForceResidual>(ndx, nu, settings_.stance, target.forces),
+    terms_.add("contact_force",
+               std::make_shared<ContactForceResidual>(ndx, nu, settings_.stance, target.forces),
                quadratic(VecX::Constant(3 * stance, w.contact_force)), sc);
   }
 }

@@ -7,7 +7,8 @@
 namespace mato::wholebody {
 
 MultibodyState::MultibodyState(std::shared_ptr<const model::Model> model)
-    : State(model ? model->nq + model->nv : 0, model ? 2 * model->nv : 0), model_(std::move(model)) {
+    : State(model ? model->nq + model->nv : 0, model ? 2 * model->nv : 0),
+      model_(std::move(model)) {
   ensure(model_ != nullptr, "MultibodyState: model must not be null");
 }
 

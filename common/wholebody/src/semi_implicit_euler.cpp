@@ -17,11 +17,11 @@ void SemiImplicitEuler::step(const model::Model& m, IntegratorData&, const Const
   model::integrate(m, q, v_next, dt, x_next.head(m.nq));
 }
 
-void SemiImplicitEuler::step_derivatives(const model::Model& m, IntegratorData&,
-                                         const ConstVecRef&, const ConstVecRef& v,
-                                         const ConstVecRef& a, const ConstMatRef& a_q,
-                                         const ConstMatRef& a_v, const ConstMatRef& a_u, double dt,
-                                         VecRef, MatRef Fx, MatRef Fu) const {
+void SemiImplicitEuler::step_derivatives(const model::Model& m, IntegratorData&, const ConstVecRef&,
+                                         const ConstVecRef& v, const ConstVecRef& a,
+                                         const ConstMatRef& a_q, const ConstMatRef& a_v,
+                                         const ConstMatRef& a_u, double dt, VecRef, MatRef Fx,
+                                         MatRef Fu) const {
   const int nv = m.nv;
   auto Fv = Fx.bottomRows(nv);
   Fv.leftCols(nv) = dt * a_q;

@@ -50,8 +50,7 @@ struct FitModel {
 
 // 2 vec(a^* b) with the sign of the short way round: the rotation vector from a to b for small
 // angles (the quaternion of the error is taken on the near hemisphere).
-template <typename T>
-void rotation_error(const QuatT<T>& a, const QuatT<T>& b, T* out) {
+template <typename T> void rotation_error(const QuatT<T>& a, const QuatT<T>& b, T* out) {
   const QuatT<T> e = a.conjugate() * b;
   const T sign = e.w() < T(0) ? T(-1) : T(1);
   out[0] = T(2) * sign * e.x();
@@ -119,7 +118,8 @@ struct SmoothResidual {
   bool operator()(const T* p0, const T* q0, const T* j0, const T* p1, const T* q1, const T* j1,
                   T* r) const {
     for (int i = 0; i < 3; ++i) r[i] = T(scale) * (p1[i] - p0[i]);
-    rotation_error(QuatT<T>(q0[3], q0[0], q0[1], q0[2]), QuatT<T>(q1[3], q1[0], q1[1], q1[2]), r + 3);
+    rotation_error(QuatT<T>(q0[3], q0[0], q0[1], q0[2]), QuatT<T>(q1[3], q1[0], q1[1], q1[2]),
+                   r + 3);
     for (int i = 3; i < 6; ++i) r[i] *= T(scale);
     for (int j = 0; j < kNumJoints; ++j) r[6 + j] = T(scale) * (j1[j] - j0[j]);
     return true;
@@ -147,7 +147,8 @@ VecX from_blocks(const KnotBlocks& b) {
   return q;
 }
 
-void configure_solver(ceres::Solver::Options& o, int max_iterations, double tolerance, int threads) {
+void configure_solver(ceres::Solver::Options& o, int max_iterations, double tolerance,
+                      int threads) {
   o.max_num_iterations = max_iterations;
   o.function_tolerance = tolerance;
   o.num_threads = std::max(1, threads);
@@ -202,8 +203,9 @@ VecX holding_torques(const model::Model& m, model::Data& data, const VecX& q, co
 // feet, least norm, so legs in swing get zero rates. Zero rates would make every stance foot
 // slide with the base, which no contact step can undo (the contact holds accelerations, not
 // velocities): the canter's first whole-body knots then carried defects of 20-30.
-VecX stance_joint_rates(const model::Model& m, const std::array<model::FrameIndex, kNumLegs>& feet, const VecX& q,
-                        const Vec6& base_velocity, const motion::ContactSet& contacts) {
+VecX stance_joint_rates(const model::Model& m, const std::array<model::FrameIndex, kNumLegs>& feet,
+                        const VecX& q, const Vec6& base_velocity,
+                        const motion::ContactSet& contacts) {
   const int stance = motion::count(contacts);
   if (stance == 0 || base_velocity.isZero(0.0)) return VecX::Zero(kNumJoints);
   model::Data data(m);
@@ -219,12 +221,17 @@ VecX stance_joint_rates(const model::Model& m, const std::array<model::FrameInde
   const VecX rates = J.rightCols(kNumJoints).completeOrthogonalDecomposition().solve(rhs);
   // A stance leg at (or near) a singular pose cannot hold its foot under that base velocity.
   const double slip = (J.rightCols(kNumJoints) * rates - rhs).norm();
-  ensure(slip <= 1e-6 * (1.0 + rhs.norm()), "initial state: a stance foot would slide at {:.3g} m/s under the "
-         "initial base velocity (a leg at a singular pose)", slip);
+  ensure(slip <= 1e-6 * (1.0 + rhs.norm()),
+         "initial state: a stance foot would slide at {:.3g} m/s under the "
+         "initial base velocity (a leg at a singular pose)",
+         slip);
   for (int j = 0; j < kNumJoints; ++j)
-    ensure(std::abs(rates[j]) <= m.velocity_limit[6 + j], "initial state: holding the {} foot still under the "
-           "initial base velocity needs {:.3g} rad/s at joint {} of that leg, beyond its limit {:.3g} rad/s (a leg "
-           "near a singular pose)", motion::leg_name(j / 3), rates[j], j % 3, m.velocity_limit[6 + j]);
+    ensure(
+        std::abs(rates[j]) <= m.velocity_limit[6 + j],
+        "initial state: holding the {} foot still under the "
+        "initial base velocity needs {:.3g} rad/s at joint {} of that leg, beyond its limit {:.3g} rad/s (a leg "
+        "near a singular pose)",
+        motion::leg_name(j / 3), rates[j], j % 3, m.velocity_limit[6 + j]);
   return rates;
 }
 
@@ -253,8 +260,9 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
       // normal (up where nothing is underneath, as in the zero-g motions). The foothold's own
       // height is kept, so a foot that starts in swing (the canter's FR and FL) starts in the
       // air, where CEN's first knot has it.
-      const Vec3 normal = spec.terrain.supported(hold.x(), hold.y()) ? spec.terrain.normal(hold.x(), hold.y())
-                                                                     : Vec3(Vec3::UnitZ());
+      const Vec3 normal = spec.terrain.supported(hold.x(), hold.y())
+                              ? spec.terrain.normal(hold.x(), hold.y())
+                              : Vec3(Vec3::UnitZ());
       target.feet.col(leg) = hold + robot.config.foot_radius * normal;
     }
     target.feet_scale = 100.0;
@@ -271,9 +279,10 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec) {
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     q = from_blocks(b);
-    ensure(summary.final_cost < 0.5 * 1e4 * 1e-6,
-           "motion '{}': the initial footholds are out of reach of the legs (fit residual {:.3g} m)",
-           spec.name, std::sqrt(2.0 * summary.final_cost) / 100.0);
+    ensure(
+        summary.final_cost < 0.5 * 1e4 * 1e-6,
+        "motion '{}': the initial footholds are out of reach of the legs (fit residual {:.3g} m)",
+        spec.name, std::sqrt(2.0 * summary.final_cost) / 100.0);
   }
   VecX x = VecX::Zero(m.nq + m.nv);
   x.head(m.nq) = q;
@@ -308,7 +317,7 @@ ocp::InitialGuess standing_guess(const WholeBodyProblem& wbp) {
 }
 
 ocp::InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions& options,
-                        WarmStartReport* report) {
+                             WarmStartReport* report) {
   const auto start = std::chrono::steady_clock::now();
   const ocp::ShootingProblem& problem = wbp.problem();
   const model::Model& m = wbp.model();
@@ -348,9 +357,9 @@ ocp::InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions
     if (k > 0) {
       KnotBlocks& a = blocks[static_cast<std::size_t>(k - 1)];
       KnotBlocks& b = blocks[static_cast<std::size_t>(k)];
-      auto* smooth = new ceres::AutoDiffCostFunction<SmoothResidual, 6 + kNumJoints, 3, 4,
-                                                     kNumJoints, 3, 4, kNumJoints>(
-          new SmoothResidual{options.smoothness});
+      auto* smooth =
+          new ceres::AutoDiffCostFunction<SmoothResidual, 6 + kNumJoints, 3, 4, kNumJoints, 3, 4,
+                                          kNumJoints>(new SmoothResidual{options.smoothness});
       fit_problem.AddResidualBlock(smooth, nullptr, a.position, a.quaternion, a.joints, b.position,
                                    b.quaternion, b.joints);
     }
@@ -373,8 +382,8 @@ ocp::InitialGuess warm_start(const WholeBodyProblem& wbp, const WarmStartOptions
   ocp::InitialGuess guess;
   guess.xs.assign(static_cast<std::size_t>(problem.horizon() + 1), problem.x0());
   guess.us.assign(static_cast<std::size_t>(problem.horizon()), VecX());
-  std::vector<VecX> v_after(static_cast<std::size_t>(n));  // velocity leaving knot k
-  std::vector<VecX> v_before(static_cast<std::size_t>(n)); // velocity arriving at knot k
+  std::vector<VecX> v_after(static_cast<std::size_t>(n));   // velocity leaving knot k
+  std::vector<VecX> v_before(static_cast<std::size_t>(n));  // velocity arriving at knot k
   v_before[0] = problem.x0().tail(m.nv);
   v_after[0] = v_before[0];
   for (int k = 1; k < n; ++k) {

@@ -76,14 +76,9 @@ const KnotConstraints* knot_constraints(const ocp::ActionModel& model) {
 }
 
 WholeBodyData::WholeBodyData(const model::Model& model, int nu, const KnotCost& knot_cost)
-    : ocp::ActionData(model.nq + model.nv, 2 * model.nv, nu),
-      pin(model, kNumLegs),
-      deriv(model, kNumLegs),
-      cost_work(knot_cost.create_data()),
-      tau(VecX::Zero(model.nv)),
-      a(VecX::Zero(model.nv)),
-      lambda(VecX::Zero(0)),
-      lambda_x(MatX::Zero(0, 2 * model.nv)),
+    : ocp::ActionData(model.nq + model.nv, 2 * model.nv, nu), pin(model, kNumLegs),
+      deriv(model, kNumLegs), cost_work(knot_cost.create_data()), tau(VecX::Zero(model.nv)),
+      a(VecX::Zero(model.nv)), lambda(VecX::Zero(0)), lambda_x(MatX::Zero(0, 2 * model.nv)),
       lambda_u(MatX::Zero(0, nu)) {}
 
 // ---------------------------------------------------------------------------------------------
@@ -92,12 +87,8 @@ ContactActionModel::ContactActionModel(std::shared_ptr<const MultibodyState> sta
                                        StanceFeet contacts, ContactSettings settings, KnotCost cost,
                                        std::optional<KnotConstraints> constraints,
                                        std::shared_ptr<const Integrator> integrator)
-    : ocp::ActionModel(state, state ? state->nv() - 6 : 0),
-      mstate_(std::move(state)),
-      dt_(dt),
-      contacts_(std::move(contacts)),
-      settings_(settings),
-      cost_(std::move(cost)),
+    : ocp::ActionModel(state, state ? state->nv() - 6 : 0), mstate_(std::move(state)), dt_(dt),
+      contacts_(std::move(contacts)), settings_(settings), cost_(std::move(cost)),
       constraints_(std::move(constraints)),
       integrator_(integrator ? std::move(integrator) : default_integrator(contacts_, settings_)) {
   ensure(dt > 0.0, "ContactActionModel: time step must be positive, got {}", dt);
@@ -122,8 +113,8 @@ std::unique_ptr<ocp::ActionData> ContactActionModel::create_data() const {
 }
 
 void ContactActionModel::set_anchors(std::vector<Vec3> anchors) {
-  ensure(anchors.size() == contacts_.frames.size(), "ContactActionModel: {} anchors for {} contacts",
-         anchors.size(), contacts_.frames.size());
+  ensure(anchors.size() == contacts_.frames.size(),
+         "ContactActionModel: {} anchors for {} contacts", anchors.size(), contacts_.frames.size());
   contacts_.anchors = std::move(anchors);
 }
 
@@ -195,12 +186,8 @@ void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
 ImpulseActionModel::ImpulseActionModel(std::shared_ptr<const MultibodyState> state,
                                        StanceFeet contacts, ContactSettings settings, KnotCost cost,
                                        std::optional<KnotConstraints> constraints)
-    : ocp::ActionModel(state, 0),
-      mstate_(std::move(state)),
-      contacts_(std::move(contacts)),
-      settings_(settings),
-      cost_(std::move(cost)),
-      constraints_(std::move(constraints)) {
+    : ocp::ActionModel(state, 0), mstate_(std::move(state)), contacts_(std::move(contacts)),
+      settings_(settings), cost_(std::move(cost)), constraints_(std::move(constraints)) {
   check_feet(contacts_, "ImpulseActionModel");
   ensure(num_contacts() >= 1 && num_contacts() <= kNumLegs,
          "ImpulseActionModel: needs 1 to {} contacts, got {}", kNumLegs, num_contacts());
@@ -260,9 +247,7 @@ void ImpulseActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
 
 TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> state, KnotCost cost,
                                          std::optional<KnotConstraints> constraints)
-    : ocp::ActionModel(state, 0),
-      mstate_(std::move(state)),
-      cost_(std::move(cost)),
+    : ocp::ActionModel(state, 0), mstate_(std::move(state)), cost_(std::move(cost)),
       constraints_(std::move(constraints)) {}
 
 std::unique_ptr<ocp::ActionData> TerminalActionModel::create_data() const {
@@ -295,13 +280,15 @@ void TerminalActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
     int c = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!stance[static_cast<std::size_t>(leg)]) continue;
-      model::frame_point_derivatives(m, d.deriv, constraints_->feet()[static_cast<std::size_t>(leg)],
-                                     d.deriv.Jc.middleRows(3 * c, 3), d.deriv.dvc_dq.middleRows(3 * c, 3),
-                                     d.deriv.dac_dq.middleRows(3 * c, 3), d.deriv.dac_dv.middleRows(3 * c, 3));
+      model::frame_point_derivatives(
+          m, d.deriv, constraints_->feet()[static_cast<std::size_t>(leg)],
+          d.deriv.Jc.middleRows(3 * c, 3), d.deriv.dvc_dq.middleRows(3 * c, 3),
+          d.deriv.dac_dq.middleRows(3 * c, 3), d.deriv.dac_dv.middleRows(3 * c, 3));
       ++c;
     }
   }
-  constraint_derivatives(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX(), {}, motion::count(stance) > 0);
+  constraint_derivatives(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX(), {},
+                         motion::count(stance) > 0);
 }
 
 }  // namespace mato::wholebody

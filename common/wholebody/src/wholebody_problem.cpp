@@ -41,14 +41,16 @@ CostWeights with_motion_tracking(CostWeights weights, const motion::WholeBodyTra
   // Specs from YAML or a PlanRequest are checked on the way in; one built in code is not.
   for (int i = 0; i < motion::kNumTrackingTerms; ++i) {
     const std::optional<double>& w = tracking.weights[static_cast<std::size_t>(i)];
-    ensure(!w || (std::isfinite(*w) && *w >= 0.0), "whole-body tracking weight '{}' is {}: expected a finite weight >= 0",
+    ensure(!w || (std::isfinite(*w) && *w >= 0.0),
+           "whole-body tracking weight '{}' is {}: expected a finite weight >= 0",
            motion::tracking_term_name(TrackingTerm(i)), w.value_or(0.0));
   }
   if (auto w = tracking[TrackingTerm::Com]) weights.com = *w;
   if (auto w = tracking[TrackingTerm::LinearMomentum]) weights.momentum.head<3>().setConstant(*w);
   if (auto w = tracking[TrackingTerm::AngularMomentum]) weights.momentum.tail<3>().setConstant(*w);
   if (auto w = tracking[TrackingTerm::FeetSwing]) weights.feet_swing = *w;
-  if (auto w = tracking[TrackingTerm::FeetStance]) weights.feet_stance = weights.feet_touchdown = *w;
+  if (auto w = tracking[TrackingTerm::FeetStance])
+    weights.feet_stance = weights.feet_touchdown = *w;
   if (auto w = tracking[TrackingTerm::BaseOrientation]) weights.base_orientation = *w;
   return weights;
 }
@@ -73,16 +75,18 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   const ContactSettings& contact = settings_.contact;
   ensure(contact.baumgarte_velocity >= 0.0 && contact.baumgarte_velocity * dt <= 1.5,
          "whole-body problem '{}': baumgarte_velocity {} with time step {} s gives kd dt = {}, "
-         "outside [0, 1.5]", spec_.name, contact.baumgarte_velocity, dt,
-         contact.baumgarte_velocity * dt);
+         "outside [0, 1.5]",
+         spec_.name, contact.baumgarte_velocity, dt, contact.baumgarte_velocity * dt);
   ensure(contact.baumgarte_position >= 0.0 && contact.baumgarte_position * dt * dt <= 0.5,
          "whole-body problem '{}': baumgarte_position {} with time step {} s gives kp dt^2 = {}, "
-         "outside [0, 0.5]", spec_.name, contact.baumgarte_position, dt,
-         contact.baumgarte_position * dt * dt);
-  ensure(std::isfinite(settings_.swing_clearance) && settings_.swing_clearance >= 0.0 &&
-             settings_.swing_clearance_ramp >= 0,
-         "whole-body problem '{}': swing_clearance must be a finite length >= 0 (got {}) and its ramp >= 0 "
-         "knots (got {})", spec_.name, settings_.swing_clearance, settings_.swing_clearance_ramp);
+         "outside [0, 0.5]",
+         spec_.name, contact.baumgarte_position, dt, contact.baumgarte_position * dt * dt);
+  ensure(
+      std::isfinite(settings_.swing_clearance) && settings_.swing_clearance >= 0.0 &&
+          settings_.swing_clearance_ramp >= 0,
+      "whole-body problem '{}': swing_clearance must be a finite length >= 0 (got {}) and its ramp >= 0 "
+      "knots (got {})",
+      spec_.name, settings_.swing_clearance, settings_.swing_clearance_ramp);
   ensure(contact.regularization >= 0.0 && contact.restitution >= 0.0 && contact.restitution <= 1.0,
          "whole-body problem '{}': contact regularization must be >= 0 and restitution in [0, 1]",
          spec_.name);
@@ -91,7 +95,8 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   for (int k = 0; k < n_knots && !ever_in_contact; ++k) {
     ever_in_contact = motion::count(spec_.contacts_at_knot(k)) > 0;
   }
-  running_contact.momentum_conserving_flight = settings_.flight_step == FlightStep::MomentumConserving;
+  running_contact.momentum_conserving_flight =
+      settings_.flight_step == FlightStep::MomentumConserving;
   const int nv = model_->nv;
   VecX standing = model::neutral(*model_);
   for (int j = 0; j < kNumJoints; ++j) standing[7 + j] = robot.config.standing_joints[j];
@@ -104,22 +109,28 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     settings_.weights.friction = 0.0;
   }
   // Motions that never touch the ground have no terrain to keep the feet above.
-  const auto terrain = ever_in_contact ? std::make_shared<const motion::Terrain>(spec_.terrain) : nullptr;
-  const double body_weight =
-      model::total_mass(*model_) * std::max(spec_.gravity.norm(), 9.81);
+  const auto terrain =
+      ever_in_contact ? std::make_shared<const motion::Terrain>(spec_.terrain) : nullptr;
+  const double body_weight = model::total_mass(*model_) * std::max(spec_.gravity.norm(), 9.81);
   // The clearance a swing foot keeps at knot k: swing_clearance, less near the swing's ends
   // (knots since lift-off, or to touchdown when the leg lands again within the plan).
   const int ramp = std::max(1, settings_.swing_clearance_ramp);
   auto swing_clearance = [&](int k, int leg) {
-    const auto stance_at = [&](int i) { return spec_.contacts_at_knot(i)[static_cast<std::size_t>(leg)]; };
+    const auto stance_at = [&](int i) {
+      return spec_.contacts_at_knot(i)[static_cast<std::size_t>(leg)];
+    };
     if (stance_at(k)) return 0.0;
     int since = 0, until = ramp;
     while (since < ramp && k - since - 1 >= 0 && !stance_at(k - since - 1)) ++since;
     if (k - since - 1 < 0) since = ramp;  // swinging since the start: no lift-off to ramp from
     for (int i = 1; i <= ramp && k + i < n_knots; ++i) {
-      if (stance_at(k + i)) { until = i - 1; break; }
+      if (stance_at(k + i)) {
+        until = i - 1;
+        break;
+      }
     }
-    return settings_.swing_clearance * std::min(1.0, std::min(since, until) / static_cast<double>(ramp));
+    return settings_.swing_clearance *
+           std::min(1.0, std::min(since, until) / static_cast<double>(ramp));
   };
   auto constraints = [&](int k, KnotConstraintKind kind, const motion::ContactSet& contacts,
                          const motion::ContactSet& landing,
@@ -138,7 +149,8 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     c.time_step = dt;
     c.body_weight = body_weight;
     c.foot_radius = robot.config.foot_radius;
-    for (int leg = 0; leg < kNumLegs; ++leg) c.clearance[static_cast<std::size_t>(leg)] = swing_clearance(k, leg);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      c.clearance[static_cast<std::size_t>(leg)] = swing_clearance(k, leg);
     c.terrain = terrain;
     if (k == 0) c.stance_speed = 0.0;  // x0 is given
     if (kind == KnotConstraintKind::Terminal && spec_.final.rpy) {
@@ -161,7 +173,8 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     s.friction = spec_.options.friction;
     s.weights = settings_.weights;
     if (!ever_in_contact) {
-      s.weights.joint_velocity = std::max(s.weights.joint_velocity, settings_.contact_free_joint_velocity);
+      s.weights.joint_velocity =
+          std::max(s.weights.joint_velocity, settings_.contact_free_joint_velocity);
     }
     for (int leg = 0; leg < kNumLegs; ++leg) {
       s.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
@@ -187,7 +200,8 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     const motion::ContactSet landing = landing_legs(previous, now);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!now[static_cast<std::size_t>(leg)]) touchdown[static_cast<std::size_t>(leg)] = -1;
-      else if (touchdown[static_cast<std::size_t>(leg)] < 0) touchdown[static_cast<std::size_t>(leg)] = k;
+      else if (touchdown[static_cast<std::size_t>(leg)] < 0)
+        touchdown[static_cast<std::size_t>(leg)] = k;
     }
     if (k > 0 && settings_.impact_nodes && motion::count(landing) > 0) {
       KnotCost cost(model_, feet_, knot_settings(k, KnotKind::Impact, landing));
@@ -205,7 +219,8 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
                       landing_legs(now, previous)));
       if (motion::count(now) > 0) {
         std::vector<int> since;
-        for (int leg : node->contacts().legs) since.push_back(touchdown[static_cast<std::size_t>(leg)]);
+        for (int leg : node->contacts().legs)
+          since.push_back(touchdown[static_cast<std::size_t>(leg)]);
         contact_models_.push_back(node);
         touchdown_knots_.push_back(std::move(since));
       }
@@ -214,15 +229,17 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     }
     previous = now;
   }
-  KnotCostSettings terminal = knot_settings(n_knots - 1, KnotKind::Terminal,
-                                            spec_.contacts_at_knot(n_knots - 1));
+  KnotCostSettings terminal =
+      knot_settings(n_knots - 1, KnotKind::Terminal, spec_.contacts_at_knot(n_knots - 1));
   if (spec_.final.rpy) {
     terminal.target.posture.segment<4>(3) = motion::quaternion_from_rpy(*spec_.final.rpy).coeffs();
   }
-  auto terminal_model = std::make_shared<TerminalActionModel>(
-      state_, KnotCost(model_, feet_, std::move(terminal)),
-      constraints(n_knots - 1, KnotConstraintKind::Terminal, spec_.contacts_at_knot(n_knots - 1), {}));
-  problem_ = std::make_unique<ocp::ShootingProblem>(x0, std::move(running), std::move(terminal_model));
+  auto terminal_model =
+      std::make_shared<TerminalActionModel>(state_, KnotCost(model_, feet_, std::move(terminal)),
+                                            constraints(n_knots - 1, KnotConstraintKind::Terminal,
+                                                        spec_.contacts_at_knot(n_knots - 1), {}));
+  problem_ =
+      std::make_unique<ocp::ShootingProblem>(x0, std::move(running), std::move(terminal_model));
 }
 
 std::vector<std::vector<Vec3>> WholeBodyProblem::touchdown_anchors(const std::vector<VecX>& xs,
@@ -240,7 +257,8 @@ std::vector<std::vector<Vec3>> WholeBodyProblem::touchdown_anchors(const std::ve
       model::forward_kinematics(m, data, x.head(m.nq));
       motion::LegVectors p;
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        p.col(leg) = model::frame_placement(m, data, feet_[static_cast<std::size_t>(leg)]).translation;
+        p.col(leg) =
+            model::frame_placement(m, data, feet_[static_cast<std::size_t>(leg)]).translation;
       }
       slot = p;
     }
@@ -273,7 +291,8 @@ std::vector<std::vector<Vec3>> WholeBodyProblem::anchors() const {
 void WholeBodyProblem::restore_anchors(const std::vector<std::vector<Vec3>>& anchors) {
   ensure(anchors.size() == contact_models_.size(), "restore_anchors: {} sets for {} contact nodes",
          anchors.size(), contact_models_.size());
-  for (std::size_t i = 0; i < contact_models_.size(); ++i) contact_models_[i]->set_anchors(anchors[i]);
+  for (std::size_t i = 0; i < contact_models_.size(); ++i)
+    contact_models_[i]->set_anchors(anchors[i]);
 }
 
 double WholeBodyProblem::hold_feet_at_touchdown(const std::vector<VecX>& xs) {

@@ -11,8 +11,8 @@ namespace mato::wholebody {
 WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::MotionSpec& spec,
                                   const CentroidalReference& reference,
                                   const WholeBodyOptions& options,
-                                  const std::optional<ocp::InitialGuess>& guess, ocp::Executor* executor,
-                                  WholeBodyReport* report) {
+                                  const std::optional<ocp::InitialGuess>& guess,
+                                  ocp::Executor* executor, WholeBodyReport* report) {
   using Clock = std::chrono::steady_clock;
   WholeBodyProblem problem(robot, spec, reference, initial_state(robot, spec), options.problem);
   const auto t0 = Clock::now();
@@ -45,11 +45,12 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
       // The first FDDP solve ended (cancelled, failed) before its rows were ever evaluated.
       result.message += "; constraints not evaluated (no outer iteration finished)";
     } else {
-      result.message += fmt::format("; constraints {} after {} outer iterations: worst {} {:.2e} at node {}, "
-                                    "anchors {:.1e} m",
-                                    constraints.satisfied ? "hold" : "VIOLATED", constraints.log.size(),
-                                    worst ? worst->name : "-", worst ? worst->worst : 0.0,
-                                    worst ? worst->node : -1, constraints.anchor_moved);
+      result.message += fmt::format(
+          "; constraints {} after {} outer iterations: worst {} {:.2e} at node {}, "
+          "anchors {:.1e} m",
+          constraints.satisfied ? "hold" : "VIOLATED", constraints.log.size(),
+          worst ? worst->name : "-", worst ? worst->worst : 0.0, worst ? worst->node : -1,
+          constraints.anchor_moved);
     }
   } else {
     ocp::FddpSolver solver(problem.problem(), options.fddp);

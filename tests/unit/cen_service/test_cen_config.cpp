@@ -20,12 +20,14 @@ CenConfig config_with_motions(const std::string& motions) {
 }
 
 TEST(CenConfig, AMissingMotionsDirectoryIsRefusedByName) {
-  const std::string missing = (std::filesystem::path(::testing::TempDir()) / "no_such_motions").string();
+  const std::string missing =
+      (std::filesystem::path(::testing::TempDir()) / "no_such_motions").string();
   try {
     validate(config_with_motions(missing));
     FAIL() << "a missing motions directory was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("motions directory '" + missing + "' does not exist"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("motions directory '" + missing + "' does not exist"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -26,7 +26,8 @@ const std::string kSelf = "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa";
 const std::string kB = "bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb";
 const std::string kRogue = "cccccccccccccccccccccccccccccccc";
 
-mato_msg_PlannerStatus status(const std::string& planner, mato_msg_PlannerState state = mato_msg_PLANNER_SERVING) {
+mato_msg_PlannerStatus status(const std::string& planner,
+                              mato_msg_PlannerState state = mato_msg_PLANNER_SERVING) {
   mato_msg_PlannerStatus s{};
   dds::assign(s.planner, planner);
   s.state = state;
@@ -57,17 +58,21 @@ TEST(PlannerRoster, OnlyItsHeartbeatOrAVerifiedClaimKeepsAPlannerAlive) {
   mato_msg_PlannerStatus slow = status("cen-b");
   slow.heartbeat_period_s = 10.0;  // the fleet's configured timeout counts, not the sender's period
   ASSERT_EQ(roster.heard(slow, kB, 0), std::nullopt);
-  EXPECT_THAT(*roster.dead("cen-b", kTimeout + 1), HasSubstr("went silent: no heartbeat for 3.0 s, timeout 3.0 s"));
+  EXPECT_THAT(*roster.dead("cen-b", kTimeout + 1),
+              HasSubstr("went silent: no heartbeat for 3.0 s, timeout 3.0 s"));
   roster.heard_from("cen-b", 2 * kTimeout);  // a verified claim refreshes it
   EXPECT_TRUE(roster.alive("cen-b", 2 * kTimeout + kTimeout / 2));
 }
 
 TEST(PlannerRoster, ItsOwnNameIsItsOwnParticipantsForGood) {
   PlannerRoster roster("cen-a", kSelf, kTimeout);
-  EXPECT_EQ(roster.heard(status("cen-a"), kSelf, 1), std::nullopt);  // its own heartbeat, looped back
+  EXPECT_EQ(roster.heard(status("cen-a"), kSelf, 1),
+            std::nullopt);  // its own heartbeat, looped back
   const auto why = roster.heard(status("cen-a"), kB, 1);
   ASSERT_TRUE(why);
-  EXPECT_THAT(*why, HasSubstr("names this planner, 'cen-a': refused (give every mato-cen its own --planner)"));
+  EXPECT_THAT(
+      *why,
+      HasSubstr("names this planner, 'cen-a': refused (give every mato-cen its own --planner)"));
   EXPECT_EQ(roster.claim_source("cen-a", kSelf), Source::Verified);
   EXPECT_EQ(roster.claim_source("cen-a", kB), Source::Forged);
   EXPECT_TRUE(roster.alive("cen-a", 100 * kTimeout));
@@ -86,7 +91,8 @@ TEST(ParkedClaims, ClaimsWaitForTheirPlannersHeartbeatAndCountOnlyFromItsPartici
   const ParkedClaims::Released released = parked.release("cen-b", kB);
   ASSERT_EQ(released.claims.size(), 2u);
   EXPECT_EQ(released.claims[0].first, 1u);
-  EXPECT_EQ(released.claims[0].second.state, mato_msg_CLAIM_BID);  // arrival order: the later one wins
+  EXPECT_EQ(released.claims[0].second.state,
+            mato_msg_CLAIM_BID);  // arrival order: the later one wins
   EXPECT_EQ(released.claims[1].second.state, mato_msg_CLAIM_OWNED);
   EXPECT_EQ(released.refused, 1u);
   EXPECT_EQ(parked.size(), 1u);  // cen-c's still waits
@@ -108,7 +114,8 @@ TEST(ParkedClaims, ClaimsOfANameThatNeverHeartbeatsExpireAndAreBounded) {
   EXPECT_TRUE(parked.park(4, "cen-ghost", kRogue, owned(), kTimeout + 3)) << "room again";
 }
 
-mato_msg_WorkerStatus worker(const std::string& name, mato_msg_WorkerState state = mato_msg_WORKER_IDLE) {
+mato_msg_WorkerStatus worker(const std::string& name,
+                             mato_msg_WorkerState state = mato_msg_WORKER_IDLE) {
   mato_msg_WorkerStatus s{};
   dds::assign(s.worker, name);
   s.state = state;
@@ -126,8 +133,10 @@ TEST(WorkerRoster, OnlyTheParticipantThatHeartbeatsAWorkerAnswersForIt) {
   // A forged "wbd-1 is stopping" or "busy" is refused: the worker stays alive and idle.
   const auto why = roster.heard(worker("wbd-1", mato_msg_WORKER_STOPPING), kRogue, 2);
   ASSERT_TRUE(why);
-  EXPECT_THAT(*why, HasSubstr("a WorkerStatus naming 'wbd-1' from participant cccccccccccccccc...: refused, "
-                              "participant bbbbbbbbbbbbbbbb... heartbeats that worker"));
+  EXPECT_THAT(
+      *why,
+      HasSubstr("a WorkerStatus naming 'wbd-1' from participant cccccccccccccccc...: refused, "
+                "participant bbbbbbbbbbbbbbbb... heartbeats that worker"));
   EXPECT_TRUE(roster.heard(worker("wbd-1", mato_msg_WORKER_BUSY), kRogue, 2));
   EXPECT_EQ(roster.dead("wbd-1", 3), std::nullopt);
   EXPECT_EQ(roster.pick("", 7, 3), "wbd-1");

@@ -37,8 +37,10 @@ TEST(NameBinding, ANameBelongsToTheParticipantThatHeartbeatsIt) {
   // Another participant saying cen-b stops: refused, cen-b stays alive and bound.
   const auto why = names.heard("cen-b", kRogue, kStopping, 2);
   ASSERT_TRUE(why);
-  EXPECT_EQ(*why, "a PlannerStatus naming 'cen-b' from participant cccccccccccccccc...: refused, participant "
-                  "bbbbbbbbbbbbbbbb... heartbeats that planner");
+  EXPECT_EQ(
+      *why,
+      "a PlannerStatus naming 'cen-b' from participant cccccccccccccccc...: refused, participant "
+      "bbbbbbbbbbbbbbbb... heartbeats that planner");
   EXPECT_TRUE(names.alive("cen-b", 3));
   EXPECT_EQ(names.participant_of("cen-b"), kB);
 }
@@ -74,8 +76,10 @@ TEST(NameBinding, AReservedNameFromElsewhereIsRefused) {
   EXPECT_EQ(names.heard("cen-a", kA, kServing, 1), std::nullopt);  // its own heartbeat, looped back
   const auto why = names.heard("cen-a", kB, kServing, 1);
   ASSERT_TRUE(why);
-  EXPECT_EQ(*why, "a PlannerStatus from participant bbbbbbbbbbbbbbbb... names this planner, 'cen-a': refused (give "
-                  "every mato-cen its own --planner)");
+  EXPECT_EQ(
+      *why,
+      "a PlannerStatus from participant bbbbbbbbbbbbbbbb... names this planner, 'cen-a': refused (give "
+      "every mato-cen its own --planner)");
   EXPECT_TRUE(names.heard("cen-a", kB, kServing, 100 * kLease)) << "never dead";
   EXPECT_TRUE(names.speaks_for("cen-a", kA));
   EXPECT_FALSE(names.speaks_for("cen-a", kB));
@@ -94,13 +98,16 @@ TEST(NameBinding, ASenderThatHasLeftIsNotBound) {
 TEST(NameBinding, ManyNamesAreBounded) {
   NameBinding<> names({"WorkerStatus", "worker"}, 4);
   for (int i = 0; i < 4; ++i) {
-    const std::string n = std::to_string(i);  // (not "w" + n: GCC 12 warns a false -Wrestrict there)
-    ASSERT_EQ(names.heard(std::string("w").append(n), std::string(kB).append(n), kServing, 0), std::nullopt);
+    const std::string n =
+        std::to_string(i);  // (not "w" + n: GCC 12 warns a false -Wrestrict there)
+    ASSERT_EQ(names.heard(std::string("w").append(n), std::string(kB).append(n), kServing, 0),
+              std::nullopt);
   }
   const auto full = names.heard("one-more", kRogue, kServing, 1);
   ASSERT_TRUE(full);
   EXPECT_EQ(*full, "a WorkerStatus naming 'one-more': refused, 4 workers are known already");
-  EXPECT_TRUE(names.heard("one-more", kRogue, kServing, 10 * kLease)) << "silent, but not for ten leases";
+  EXPECT_TRUE(names.heard("one-more", kRogue, kServing, 10 * kLease))
+      << "silent, but not for ten leases";
   // Once the others have been silent for ten leases they make room.
   EXPECT_EQ(names.heard("one-more", kRogue, kServing, 10 * kLease + 1), std::nullopt);
   EXPECT_EQ(names.entries().size(), 1u);

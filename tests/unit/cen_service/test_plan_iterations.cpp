@@ -10,7 +10,8 @@
 namespace mato::service {
 namespace {
 
-std::vector<consensus::IterationRecord> through_status(const std::vector<consensus::IterationRecord>& records) {
+std::vector<consensus::IterationRecord> through_status(
+    const std::vector<consensus::IterationRecord>& records) {
   std::vector<consensus::IterationRecord> back;
   for (const consensus::IterationRecord& r : records) back.push_back(from_summary(to_summary(r)));
   return back;

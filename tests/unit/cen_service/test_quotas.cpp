@@ -30,10 +30,12 @@ TEST(RequestLimits, IterationsAboveTheMaximumAreRefusedWithTheRange) {
   const RequestLimits limits{16, 1024};
   EXPECT_FALSE(requested_iterations_over_limit(0, limits));  // 0: the named motion's own
   EXPECT_FALSE(requested_iterations_over_limit(16, limits));
-  EXPECT_EQ(requested_iterations_over_limit(2147483647u, limits),
-            "PlanRequest.options.consensus_iterations = 2147483647 is outside 1..16 (mato-cen max_iterations)");
-  EXPECT_EQ(requested_iterations_over_limit(4294967295u, limits),
-            "PlanRequest.options.consensus_iterations = 4294967295 is outside 1..16 (mato-cen max_iterations)");
+  EXPECT_EQ(
+      requested_iterations_over_limit(2147483647u, limits),
+      "PlanRequest.options.consensus_iterations = 2147483647 is outside 1..16 (mato-cen max_iterations)");
+  EXPECT_EQ(
+      requested_iterations_over_limit(4294967295u, limits),
+      "PlanRequest.options.consensus_iterations = 4294967295 is outside 1..16 (mato-cen max_iterations)");
   EXPECT_FALSE(spec_over_limits(spec(1.0, 16), limits));
   EXPECT_EQ(spec_over_limits(spec(1.0, 17), limits),
             "motion 'm': consensus_iterations = 17 is outside 1..16 (mato-cen max_iterations)");
@@ -42,14 +44,16 @@ TEST(RequestLimits, IterationsAboveTheMaximumAreRefusedWithTheRange) {
 TEST(RequestLimits, KnotsAboveTheMaximumAreRefused) {
   const RequestLimits limits{16, 101};
   EXPECT_FALSE(spec_over_limits(spec(1.0, 3), limits));  // 101 knots
-  EXPECT_EQ(spec_over_limits(spec(1.01, 3), limits),
-            "motion 'm': 102 knots (1.01 s at time_step 0.01 s) is more than the 101 allowed (mato-cen max_knots)");
+  EXPECT_EQ(
+      spec_over_limits(spec(1.01, 3), limits),
+      "motion 'm': 102 knots (1.01 s at time_step 0.01 s) is more than the 101 allowed (mato-cen max_knots)");
 }
 
 TEST(PlanBook, OneClientHasAShareOfTheQueueAndOthersStillGetIn) {
   PlanBook book(8, 3);
   std::uint64_t id = 1;
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(book.admit(id++, spec(1.0, 1), "a", 0, ""), PlanBook::Admission::Queued);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(book.admit(id++, spec(1.0, 1), "a", 0, ""), PlanBook::Admission::Queued);
   EXPECT_EQ(book.admit(id++, spec(1.0, 1), "a", 0, ""), PlanBook::Admission::ClientShareFull);
   EXPECT_EQ(book.admit(id++, spec(1.0, 1), "b", 0, ""), PlanBook::Admission::Queued);
   EXPECT_EQ(book.queued().size(), 4u);
@@ -82,7 +86,8 @@ TEST(PlanBook, OnlyTheLastFinishedIdsAreRemembered) {
 }
 
 std::string config_error(const std::string& text) {
-  const std::string path = (std::filesystem::path(::testing::TempDir()) / "mato_cen_quota.yaml").string();
+  const std::string path =
+      (std::filesystem::path(::testing::TempDir()) / "mato_cen_quota.yaml").string();
   std::ofstream(path) << "robots: .\n" << text;
   try {
     validate(load_cen_config(path));
@@ -94,11 +99,16 @@ std::string config_error(const std::string& text) {
 
 TEST(CenConfig, QuotasHaveRanges) {
   EXPECT_EQ(config_error("client_queue: 64\nmax_iterations: 64\nmax_knots: 1024\n"), "");
-  EXPECT_THAT(config_error("client_queue: 65\n"), HasSubstr("client_queue: must be in 1..64, got 65"));
-  EXPECT_THAT(config_error("max_queue: 8\nclient_queue: 9\n"), HasSubstr("client_queue: must be in 1..8, got 9"));
-  EXPECT_THAT(config_error("max_iterations: 0\n"), HasSubstr("max_iterations: must be in 1..64, got 0"));
-  EXPECT_THAT(config_error("max_knots: 1025\n"), HasSubstr("max_knots: must be in 2..1024, got 1025"));
-  EXPECT_THAT(config_error("worker_wait: 1e12\n"), HasSubstr("worker_wait: must be in [0, 86400] s"));
+  EXPECT_THAT(config_error("client_queue: 65\n"),
+              HasSubstr("client_queue: must be in 1..64, got 65"));
+  EXPECT_THAT(config_error("max_queue: 8\nclient_queue: 9\n"),
+              HasSubstr("client_queue: must be in 1..8, got 9"));
+  EXPECT_THAT(config_error("max_iterations: 0\n"),
+              HasSubstr("max_iterations: must be in 1..64, got 0"));
+  EXPECT_THAT(config_error("max_knots: 1025\n"),
+              HasSubstr("max_knots: must be in 2..1024, got 1025"));
+  EXPECT_THAT(config_error("worker_wait: 1e12\n"),
+              HasSubstr("worker_wait: must be in [0, 86400] s"));
 }
 
 TEST(CenConfig, ValidateChecksTheRangesOfEveryTime) {

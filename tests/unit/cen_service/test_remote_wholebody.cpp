@@ -24,8 +24,8 @@ namespace {
 constexpr Nanoseconds kSecond = 1'000'000'000;
 
 const motion::MotionSpec& jump() {
-  static const motion::MotionSpec spec =
-      motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/twisting_jump.yaml", MATO_DEPLOY_DIR "/robots");
+  static const motion::MotionSpec spec = motion::load_motion_spec(
+      MATO_DEPLOY_DIR "/motions/twisting_jump.yaml", MATO_DEPLOY_DIR "/robots");
   return spec;
 }
 
@@ -67,13 +67,15 @@ class RemoteWholeBodyTest : public ::testing::Test {
 
   RemoteWholeBody level() {
     return RemoteWholeBody(
-        job_, config_, workers_, answers_, writer_, [this](const std::string& worker) { told_.push_back(worker); },
+        job_, config_, workers_, answers_, writer_,
+        [this](const std::string& worker) { told_.push_back(worker); },
         [this](const std::string& why) { waits_.push_back(why); });
   }
 
   // Solves iteration 1 while another thread cancels the plan after `delay`; the outcome and
   // how long the solve took.
-  std::pair<consensus::WholeBodyOutcome, double> solve_cancelled_after(std::chrono::milliseconds delay) {
+  std::pair<consensus::WholeBodyOutcome, double> solve_cancelled_after(
+      std::chrono::milliseconds delay) {
     RemoteWholeBody remote = level();
     std::thread canceller([&] {
       std::this_thread::sleep_for(delay);
@@ -103,9 +105,11 @@ class RemoteWholeBodyTest : public ::testing::Test {
   WorkerRoster workers_{to_nanoseconds(60.0)};
   AnswerBox answers_;
   dds::Participant participant_{dds::DomainConfig::from_environment()};
-  dds::Writer<mato_msg_CentroidalReference> writer_{participant_, dds::topics::centroidal_reference};
-  dds::Reader<mato_msg_CentroidalReference> reader_{participant_, dds::topics::centroidal_reference};
-  std::vector<std::string> told_;  // what the level reported as the plan's worker
+  dds::Writer<mato_msg_CentroidalReference> writer_{participant_,
+                                                    dds::topics::centroidal_reference};
+  dds::Reader<mato_msg_CentroidalReference> reader_{participant_,
+                                                    dds::topics::centroidal_reference};
+  std::vector<std::string> told_;   // what the level reported as the plan's worker
   std::vector<std::string> waits_;  // and why it waited for one
 };
 
@@ -115,11 +119,14 @@ TEST_F(RemoteWholeBodyTest, NoFreeWorkerEndsTheWaitWithAReason) {
   const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   EXPECT_FALSE(out.returned);
   EXPECT_FALSE(out.cancelled);
-  EXPECT_EQ(out.reason, "iteration 1: no mato-wbd worker was free within 0.3 s (no mato-wbd worker on the roster: "
-                        "none heard yet; is mato-wbd running on this DDS domain?)");
+  EXPECT_EQ(
+      out.reason,
+      "iteration 1: no mato-wbd worker was free within 0.3 s (no mato-wbd worker on the roster: "
+      "none heard yet; is mato-wbd running on this DDS domain?)");
   EXPECT_GE(to_seconds(monotonic_ns() - start), 0.3);
   EXPECT_EQ(told_, std::vector<std::string>{""});  // the phase started, nobody took it
-  EXPECT_EQ(waits_, std::vector<std::string>{"no mato-wbd worker on the roster: none heard yet"});  // said once
+  EXPECT_EQ(waits_, std::vector<std::string>{
+                        "no mato-wbd worker on the roster: none heard yet"});  // said once
 }
 
 // Workers that are alive but busy (with another planner) are another wait than none at all.
@@ -129,11 +136,13 @@ TEST_F(RemoteWholeBodyTest, TheWaitSaysWhetherAnyWorkerIsAlive) {
   EXPECT_EQ(workers_.why_none_free(monotonic_ns()), "all 1 mato-wbd workers alive are busy");
   const consensus::WholeBodyOutcome out = level().solve({1, false}, cen_step());
   EXPECT_EQ(waits_, std::vector<std::string>{"all 1 mato-wbd workers alive are busy"});
-  EXPECT_NE(out.reason.find("(all 1 mato-wbd workers alive are busy;"), std::string::npos) << out.reason;
+  EXPECT_NE(out.reason.find("(all 1 mato-wbd workers alive are busy;"), std::string::npos)
+      << out.reason;
   WorkerRoster silent(to_nanoseconds(0.05));
   silent.heard(idle_worker("gone-wbd"), kWorkerParticipant, monotonic_ns());
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(silent.why_none_free(monotonic_ns()), "no mato-wbd worker on the roster: the 1 known went silent or stopped");
+  EXPECT_EQ(silent.why_none_free(monotonic_ns()),
+            "no mato-wbd worker on the roster: the 1 known went silent or stopped");
 }
 
 TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForAWorker) {
@@ -149,7 +158,7 @@ TEST_F(RemoteWholeBodyTest, ACancelEndsTheWaitForTheAnswer) {
   const auto [out, seconds] = solve_cancelled_after(std::chrono::milliseconds(300));
   EXPECT_TRUE(out.cancelled);
   EXPECT_FALSE(out.returned);
-  EXPECT_LT(seconds, 5.0);  // not the 60 s answer timeout
+  EXPECT_LT(seconds, 5.0);                                       // not the 60 s answer timeout
   EXPECT_EQ(told_, (std::vector<std::string>{"", "busy-wbd"}));  // it was sent before the cancel
 }
 
@@ -186,7 +195,8 @@ TEST_F(RemoteWholeBodyTest, AWorkerThatGoesSilentFailsTheSolveNamingIt) {
   RemoteWholeBody remote(job_, config_, short_lived, answers_, writer_, [](const std::string&) {});
   const consensus::WholeBodyOutcome out = remote.solve({1, false}, cen_step());
   EXPECT_FALSE(out.returned);
-  EXPECT_NE(out.reason.find("iteration 1: mato-wbd worker 'quiet-wbd'"), std::string::npos) << out.reason;
+  EXPECT_NE(out.reason.find("iteration 1: mato-wbd worker 'quiet-wbd'"), std::string::npos)
+      << out.reason;
   EXPECT_NE(out.reason.find("during the whole-body solve"), std::string::npos) << out.reason;
 }
 

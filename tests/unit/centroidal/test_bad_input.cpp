@@ -23,8 +23,9 @@ TEST(BadInput, JumpLongerThanTheLegsAllowEndsWithAReason) {
   motion::MotionSpec s = test::spec("twisting_jump");
   s.final.position = Vec3(2.5, 0.0, 0.29);
   const CentroidalResult result = solve(test::problem(s), bounded());
-  std::printf("long jump: %s after %d iterations (%.2f s CPU): %s\n", to_string(result.stats.status),
-              result.stats.iterations, result.stats.cpu_time, result.stats.reason.c_str());
+  std::printf("long jump: %s after %d iterations (%.2f s CPU): %s\n",
+              to_string(result.stats.status), result.stats.iterations, result.stats.cpu_time,
+              result.stats.reason.c_str());
   EXPECT_FALSE(result.success());
   EXPECT_LE(result.stats.iterations, 150);
   EXPECT_NE(result.stats.reason.find("likely cause"), std::string::npos);
@@ -41,8 +42,10 @@ TEST(BadInput, ContradictoryPosesAreReportedWithoutSolving) {
   EXPECT_EQ(result.stats.status, SolveStatus::Infeasible);
   EXPECT_EQ(result.stats.iterations, 0);
   EXPECT_EQ(result.stats.ipopt_message, "not run");
-  EXPECT_NE(result.stats.reason.find("contradicts itself"), std::string::npos) << result.stats.reason;
-  EXPECT_NE(result.stats.reason.find("kinematic range (3l), FR, z, knot 0"), std::string::npos) << result.stats.reason;
+  EXPECT_NE(result.stats.reason.find("contradicts itself"), std::string::npos)
+      << result.stats.reason;
+  EXPECT_NE(result.stats.reason.find("kinematic range (3l), FR, z, knot 0"), std::string::npos)
+      << result.stats.reason;
 }
 
 TEST(BadInput, FinalFootholdsFarFromTheFinalPose) {
@@ -52,7 +55,8 @@ TEST(BadInput, FinalFootholdsFarFromTheFinalPose) {
   s.final.feet = feet;  // 0.8 m ahead of where the final pose puts the hips
   const CentroidalResult result = solve(test::problem(s), bounded());
   EXPECT_EQ(result.stats.status, SolveStatus::Infeasible);
-  EXPECT_NE(result.stats.reason.find("kinematic range (3l)"), std::string::npos) << result.stats.reason;
+  EXPECT_NE(result.stats.reason.find("kinematic range (3l)"), std::string::npos)
+      << result.stats.reason;
   EXPECT_NE(result.stats.reason.find("knot 120"), std::string::npos) << result.stats.reason;
 }
 
@@ -81,26 +85,32 @@ TEST(BadInput, MalformedReferenceOrWarmStartIsAnError) {
   short_reference.knots.resize(3);
   SolveInputs inputs;
   inputs.reference = &short_reference;
-  EXPECT_NE(test::message_of([&] { solve(p, bounded(), inputs); }).find("has 3 knots, the centroidal problem 11"),
+  EXPECT_NE(test::message_of([&] {
+              solve(p, bounded(), inputs);
+            }).find("has 3 knots, the centroidal problem 11"),
             std::string::npos);
   WholeBodyReference bad_inertia;
   bad_inertia.knots.resize(11);
   bad_inertia.knots[4].inertia(2, 2) = -1.0;
   inputs.reference = &bad_inertia;
-  EXPECT_NE(test::message_of([&] { solve(p, bounded(), inputs); }).find("knot 4: inertia is not positive definite"),
+  EXPECT_NE(test::message_of([&] {
+              solve(p, bounded(), inputs);
+            }).find("knot 4: inertia is not positive definite"),
             std::string::npos);
   WholeBodyReference flat_inertia;  // positive definite, but I1 + I2 < I3: no rigid body
   flat_inertia.knots.resize(11);
   flat_inertia.knots[7].inertia = Vec3(0.01, 0.02, 0.05).asDiagonal();
   inputs.reference = &flat_inertia;
-  EXPECT_NE(test::message_of([&] { solve(p, bounded(), inputs); }).find("knot 7: inertia has principal moments 0.01, "
-                                                                        "0.02, 0.05, which break the triangle"),
+  EXPECT_NE(test::message_of([&] { solve(p, bounded(), inputs); })
+                .find("knot 7: inertia has principal moments 0.01, "
+                      "0.02, 0.05, which break the triangle"),
             std::string::npos);
   CentroidalResult other;
   other.trajectory.knots.resize(5);
   SolveInputs warm;
   warm.warm_start = &other;
-  EXPECT_NE(test::message_of([&] { solve(p, bounded(), warm); }).find("initial guess has 5 knots"), std::string::npos);
+  EXPECT_NE(test::message_of([&] { solve(p, bounded(), warm); }).find("initial guess has 5 knots"),
+            std::string::npos);
 }
 
 TEST(BadInput, IpoptOptionsFileIsReadOnlyWhenNamedAndMustExist) {
@@ -110,9 +120,7 @@ TEST(BadInput, IpoptOptionsFileIsReadOnlyWhenNamedAndMustExist) {
   EXPECT_THROW(solve(p, options), Error);
   // A named file is read: one that caps Ipopt at 2 iterations stops the solve there.
   options.solver.options_file = ::testing::TempDir() + "/mato_two_iterations.opt";
-  {
-    std::ofstream(options.solver.options_file) << "max_iter 2\n";
-  }
+  { std::ofstream(options.solver.options_file) << "max_iter 2\n"; }
   const CentroidalResult capped = solve(p, options);
   EXPECT_EQ(capped.stats.status, SolveStatus::IterationLimit) << capped.stats.reason;
   EXPECT_EQ(capped.stats.iterations, 2);

@@ -16,7 +16,8 @@ namespace mato::centroidal {
 namespace {
 
 struct Errors {
-  double gradient = 0.0, jacobian = 0.0, jacobian_structure = 0.0, hessian = 0.0, hessian_structure = 0.0;
+  double gradient = 0.0, jacobian = 0.0, jacobian_structure = 0.0, hessian = 0.0,
+         hessian_structure = 0.0;
 };
 
 // A generic point near the spec guess: every variable moved by up to 5 % of its scale.
@@ -25,7 +26,8 @@ VecX perturbed_guess(const CentroidalNlp& nlp, const CentroidalTrajectory& guess
   std::uniform_real_distribution<double> u(-0.05, 0.05);
   VecX x = nlp.pack(guess);
   for (int i = 0; i < x.size(); ++i)
-    if (nlp.variable_lower()[i] != nlp.variable_upper()[i]) x[i] += u(rng) * nlp.variable_scale()[i];
+    if (nlp.variable_lower()[i] != nlp.variable_upper()[i])
+      x[i] += u(rng) * nlp.variable_scale()[i];
   return x;
 }
 
@@ -48,7 +50,8 @@ VecX lagrangian_gradient(const CentroidalNlp& nlp, const VecX& x, const VecX& la
   VecX values(static_cast<Eigen::Index>(nlp.jacobian_rows().size()));
   nlp.jacobian_values(x.data(), values.data());
   for (std::size_t k = 0; k < nlp.jacobian_rows().size(); ++k)
-    grad[nlp.jacobian_cols()[k]] += values[static_cast<Eigen::Index>(k)] * lambda[nlp.jacobian_rows()[k]];
+    grad[nlp.jacobian_cols()[k]] +=
+        values[static_cast<Eigen::Index>(k)] * lambda[nlp.jacobian_rows()[k]];
   return grad;
 }
 
@@ -69,7 +72,8 @@ Errors check(const CentroidalNlp& nlp, const VecX& x, unsigned seed) {
   MatX H = MatX::Zero(n, n);
   MatX in_structure = MatX::Zero(n, n);
   for (Eigen::Index k = 0; k < hv.size(); ++k) {
-    const int r = nlp.hessian_rows()[static_cast<std::size_t>(k)], c = nlp.hessian_cols()[static_cast<std::size_t>(k)];
+    const int r = nlp.hessian_rows()[static_cast<std::size_t>(k)],
+              c = nlp.hessian_cols()[static_cast<std::size_t>(k)];
     EXPECT_GE(r, c) << "Hessian entry above the diagonal";
     EXPECT_EQ(in_structure(r, c), 0.0) << "duplicate Hessian entry";
     in_structure(r, c) = in_structure(c, r) = 1.0;
@@ -95,7 +99,8 @@ Errors check(const CentroidalNlp& nlp, const VecX& x, unsigned seed) {
       if (J_structure(r, i) != 0.0) e.jacobian = std::max(e.jacobian, error);
       else e.jacobian_structure = std::max(e.jacobian_structure, std::abs(dg[r]));
     }
-    const VecX dl = (lagrangian_gradient(nlp, xp, lambda) - lagrangian_gradient(nlp, xm, lambda)) / (2 * h);
+    const VecX dl =
+        (lagrangian_gradient(nlp, xp, lambda) - lagrangian_gradient(nlp, xm, lambda)) / (2 * h);
     for (int r = 0; r < n; ++r) {
       const double error = std::abs(dl[r] - H(r, i)) / (1.0 + std::abs(H(r, i)));
       if (in_structure(r, i) != 0.0) e.hessian = std::max(e.hessian, error);
@@ -109,9 +114,10 @@ void expect_exact(const Errors& e, const std::string& what) {
   ::testing::Test::RecordProperty(what + "_gradient", std::to_string(e.gradient));
   ::testing::Test::RecordProperty(what + "_jacobian", std::to_string(e.jacobian));
   ::testing::Test::RecordProperty(what + "_hessian", std::to_string(e.hessian));
-  std::printf("%-28s max rel. error: gradient %.1e, Jacobian %.1e (outside structure %.1e), Hessian %.1e "
-              "(outside structure %.1e)\n",
-              what.c_str(), e.gradient, e.jacobian, e.jacobian_structure, e.hessian, e.hessian_structure);
+  std::printf(
+      "%-28s max rel. error: gradient %.1e, Jacobian %.1e (outside structure %.1e), Hessian %.1e "
+      "(outside structure %.1e)\n",
+      what.c_str(), e.gradient, e.jacobian, e.jacobian_structure, e.hessian, e.hessian_structure);
   // Central differences with steps of 1e-5 of each variable's scale: the errors left are
   // rounding (they shrink as the step grows), largest where the inertia tracking is large.
   EXPECT_LT(e.gradient, 1e-6) << what;
@@ -122,7 +128,8 @@ void expect_exact(const Errors& e, const std::string& what) {
 }
 
 // A whole-body-like reference: the guess perturbed, inertia the standing one turned with it.
-WholeBodyReference synthetic_reference(const CentroidalProblem& p, const CentroidalTrajectory& guess) {
+WholeBodyReference synthetic_reference(const CentroidalProblem& p,
+                                       const CentroidalTrajectory& guess) {
   WholeBodyReference ref;
   for (const CentroidalKnot& k : guess.knots) {
     ReferenceKnot r;
@@ -142,7 +149,8 @@ TEST(Derivatives, RigidInertiaOnFlatGround) {
   const CentroidalNlp nlp(p, test::test_options());
   ASSERT_EQ(nlp.inertia_model(), InertiaModel::Rigid);
   EXPECT_EQ(nlp.variables_per_knot(), 42);
-  expect_exact(check(nlp, perturbed_guess(nlp, guess_from_spec(p, false), 1), 2), "rigid, twisting jump");
+  expect_exact(check(nlp, perturbed_guess(nlp, guess_from_spec(p, false), 1), 2),
+               "rigid, twisting jump");
 }
 
 TEST(Derivatives, RigidInertiaOnRampsWithWaypoints) {
@@ -170,7 +178,8 @@ TEST(Derivatives, EllipsoidWithAndWithoutReference) {
   expect_exact(check(first, perturbed_guess(first, guess, 7), 8), "ellipsoid, zero-g");
   const WholeBodyReference ref = synthetic_reference(p, guess);
   const CentroidalNlp tracking(p, test::test_options(), &ref);
-  expect_exact(check(tracking, perturbed_guess(tracking, guess, 9), 10), "ellipsoid + reference, zero-g");
+  expect_exact(check(tracking, perturbed_guess(tracking, guess, 9), 10),
+               "ellipsoid + reference, zero-g");
 }
 
 TEST(Derivatives, EllipsoidWithContacts) {
@@ -200,11 +209,13 @@ TEST(Derivatives, TargetsWithFreeOrientation) {
   }
   EXPECT_EQ(position, 3);
   EXPECT_EQ(angular, 3);
-  expect_exact(check(nlp, perturbed_guess(nlp, guess_from_spec(p, false), 13), 14), "free final orientation");
+  expect_exact(check(nlp, perturbed_guess(nlp, guess_from_spec(p, false), 13), 14),
+               "free final orientation");
 }
 
 // Ipopt's log of a derivative check (max_iter 0) of the problem.
-std::string ipopt_derivative_check(const CentroidalProblem& p, SolverSettings::DerivativeTest test) {
+std::string ipopt_derivative_check(const CentroidalProblem& p,
+                                   SolverSettings::DerivativeTest test) {
   CentroidalOptions options = test::test_options();
   options.solver.derivative_test = test;
   options.solver.max_iterations = 0;
@@ -221,8 +232,8 @@ std::string ipopt_derivative_check(const CentroidalProblem& p, SolverSettings::D
 }
 
 TEST(Derivatives, IpoptFirstOrderCheckerFindsNoError) {
-  const std::string log =
-      ipopt_derivative_check(test::coarse_problem("twisting_jump", 0.1), SolverSettings::DerivativeTest::FirstOrder);
+  const std::string log = ipopt_derivative_check(test::coarse_problem("twisting_jump", 0.1),
+                                                 SolverSettings::DerivativeTest::FirstOrder);
   EXPECT_NE(log.find("Starting derivative checker for first derivatives"), std::string::npos);
   EXPECT_NE(log.find("No errors detected by derivative checker"), std::string::npos) << log;
 }
@@ -239,12 +250,16 @@ TEST(Derivatives, IpoptSecondOrderCheckerFindsNoError) {
   s.final = motion::Pose{};
   s.final.position = Vec3(0.02, 0.0, 0.31);
   s.final.rpy = Vec3(0.0, 0.05, 0.2);
-  const std::string contacts = ipopt_derivative_check(test::problem(s), SolverSettings::DerivativeTest::SecondOrder);
+  const std::string contacts =
+      ipopt_derivative_check(test::problem(s), SolverSettings::DerivativeTest::SecondOrder);
   EXPECT_NE(contacts.find("Starting derivative checker for second derivatives"), std::string::npos);
-  EXPECT_NE(contacts.find("No errors detected by derivative checker"), std::string::npos) << contacts;
-  const std::string ellipsoid = ipopt_derivative_check(test::coarse_problem("zero_g_reorientation", 0.5),
-                                                       SolverSettings::DerivativeTest::SecondOrder);
-  EXPECT_NE(ellipsoid.find("No errors detected by derivative checker"), std::string::npos) << ellipsoid;
+  EXPECT_NE(contacts.find("No errors detected by derivative checker"), std::string::npos)
+      << contacts;
+  const std::string ellipsoid =
+      ipopt_derivative_check(test::coarse_problem("zero_g_reorientation", 0.5),
+                             SolverSettings::DerivativeTest::SecondOrder);
+  EXPECT_NE(ellipsoid.find("No errors detected by derivative checker"), std::string::npos)
+      << ellipsoid;
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ TEST(Rotation, AngularVelocityMapIsTheDerivativeOfTheRotation) {
     const Vec3 a = random_angles(rng);
     const Vec3 rate(normal(rng), normal(rng), normal(rng));
     const double h = 1e-6;
-    const Mat3 dR = (rotation_from_rpy(Vec3(a + h * rate)) - rotation_from_rpy(Vec3(a - h * rate))) / (2 * h);
+    const Mat3 dR =
+        (rotation_from_rpy(Vec3(a + h * rate)) - rotation_from_rpy(Vec3(a - h * rate))) / (2 * h);
     const Mat3 omega_hat = dR * rotation_from_rpy(a).transpose();
     EXPECT_LT((omega_hat - skew(angular_velocity_map(a) * rate)).cwiseAbs().maxCoeff(), 1e-8);
   }
@@ -56,8 +57,10 @@ TEST(Rotation, AnglesFromRotationRoundTripOnTheRequestedBranch) {
     EXPECT_LT((rpy_from_rotation(rotation_from_rpy(a), a) - a).norm(), 1e-10);
   }
   // A half turn stays pi (not -pi) next to pi, and windings survive.
-  EXPECT_NEAR(rpy_from_rotation(rotation_from_rpy(Vec3(0, 0, kPi)), Vec3(0, 0, 3.0)).z(), kPi, 1e-12);
-  EXPECT_NEAR(rpy_from_rotation(rotation_from_rpy(Vec3(0, 0, 1.5 * kPi)), Vec3(0, 0, 4.5)).z(), 1.5 * kPi, 1e-12);
+  EXPECT_NEAR(rpy_from_rotation(rotation_from_rpy(Vec3(0, 0, kPi)), Vec3(0, 0, 3.0)).z(), kPi,
+              1e-12);
+  EXPECT_NEAR(rpy_from_rotation(rotation_from_rpy(Vec3(0, 0, 1.5 * kPi)), Vec3(0, 0, 4.5)).z(),
+              1.5 * kPi, 1e-12);
   // The other Euler branch (roll + pi, pi - pitch, yaw + pi) when it is the closer one.
   const Vec3 b(kPi, kPi - 0.2, kPi + 0.1);
   EXPECT_LT((rpy_from_rotation(rotation_from_rpy(b), b) - b).norm(), 1e-10);
@@ -65,7 +68,8 @@ TEST(Rotation, AnglesFromRotationRoundTripOnTheRequestedBranch) {
 
 TEST(Rotation, RatesFromAngularVelocityInvertTheMap) {
   const Vec3 a(0.3, -0.4, 2.0), omega(0.5, -1.0, 2.0);
-  EXPECT_LT((angular_velocity_map(a) * rpy_rates_from_angular_velocity(a, omega) - omega).norm(), 1e-12);
+  EXPECT_LT((angular_velocity_map(a) * rpy_rates_from_angular_velocity(a, omega) - omega).norm(),
+            1e-12);
   EXPECT_THROW(rpy_rates_from_angular_velocity(Vec3(0, kPi / 2, 0), omega), Error);
 }
 
@@ -97,7 +101,10 @@ TEST(Ellipsoid, FitOfTheRobotReproducesItsCompositeInertia) {
     const model::Robot& robot = test::robot(name);
     const RobotFacts facts = robot_facts(robot);
     const EllipsoidFit fit = fit_ellipsoid(facts.standing_inertia, facts.mass);
-    EXPECT_LT((ellipsoid_inertia(fit.semi_axes, fit.rpy, facts.mass) - facts.standing_inertia).norm(), 1e-12) << name;
+    EXPECT_LT(
+        (ellipsoid_inertia(fit.semi_axes, fit.rpy, facts.mass) - facts.standing_inertia).norm(),
+        1e-12)
+        << name;
     // The trunk is long in x and flat in z: semi-axes ordered x > y > z, frame near the base.
     EXPECT_GT(fit.semi_axes.x(), fit.semi_axes.y()) << name;
     EXPECT_GT(fit.semi_axes.y(), fit.semi_axes.z()) << name;
@@ -106,15 +113,18 @@ TEST(Ellipsoid, FitOfTheRobotReproducesItsCompositeInertia) {
 }
 
 TEST(Ellipsoid, RefusesInertiasNoSolidHas) {
-  EXPECT_NE(test::message_of([] { fit_ellipsoid(Vec3(1.0, 1.0, 3.0).asDiagonal().toDenseMatrix(), 1.0); })
-                .find("triangle inequality"),
+  EXPECT_NE(test::message_of([] {
+              fit_ellipsoid(Vec3(1.0, 1.0, 3.0).asDiagonal().toDenseMatrix(), 1.0);
+            }).find("triangle inequality"),
             std::string::npos);
-  EXPECT_NE(test::message_of([] { fit_ellipsoid(Vec3(1.0, -1.0, 1.0).asDiagonal().toDenseMatrix(), 1.0); })
-                .find("positive definite"),
+  EXPECT_NE(test::message_of([] {
+              fit_ellipsoid(Vec3(1.0, -1.0, 1.0).asDiagonal().toDenseMatrix(), 1.0);
+            }).find("positive definite"),
             std::string::npos);
   Mat3 asymmetric = Mat3::Identity();
   asymmetric(0, 1) = 0.1;
-  EXPECT_NE(test::message_of([&] { fit_ellipsoid(asymmetric, 1.0); }).find("symmetric"), std::string::npos);
+  EXPECT_NE(test::message_of([&] { fit_ellipsoid(asymmetric, 1.0); }).find("symmetric"),
+            std::string::npos);
 }
 
 TEST(Problem, RobotFactsOfTheStandingRobot) {
@@ -124,7 +134,9 @@ TEST(Problem, RobotFactsOfTheStandingRobot) {
     EXPECT_NEAR(facts.mass, model::total_mass(robot.model), 1e-12);
     // Standing feet rest on the ground: CoM height plus the nominal foothold height is zero.
     for (int j = 0; j < kNumLegs; ++j)
-      EXPECT_NEAR(robot.config.standing_base_height + facts.standing_com.z() + facts.nominal_feet(2, j), 0.0, 1e-3)
+      EXPECT_NEAR(
+          robot.config.standing_base_height + facts.standing_com.z() + facts.nominal_feet(2, j),
+          0.0, 1e-3)
           << name << " leg " << j;
     // Left and right feet mirror each other.
     EXPECT_NEAR(facts.nominal_feet(1, 0), -facts.nominal_feet(1, 1), 2e-3) << name;
@@ -155,7 +167,8 @@ TEST(Problem, KnotsContactsAndTargetsFollowTheSpec) {
 
 TEST(Problem, RefusesAnotherRobotsModel) {
   const motion::MotionSpec s = test::spec("twisting_jump");
-  EXPECT_NE(test::message_of([&] { make_problem(s, test::robot("a1")); }).find("mini_cheetah"), std::string::npos);
+  EXPECT_NE(test::message_of([&] { make_problem(s, test::robot("a1")); }).find("mini_cheetah"),
+            std::string::npos);
 }
 
 }  // namespace

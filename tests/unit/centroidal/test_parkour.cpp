@@ -27,10 +27,12 @@ TEST_P(ShippedParkour, SolvesPhysicallyThroughItsWaypoints) {
   for (const CentroidalKnot& k : result.trajectory.knots)
     for (int j = 0; j < kNumLegs; ++j)
       if (k.contacts[static_cast<std::size_t>(j)]) {
-        EXPECT_FALSE(k.feet(0, j) > 0.9 && k.feet(0, j) < 1.3) << "foot in the gap at t = " << k.time;
+        EXPECT_FALSE(k.feet(0, j) > 0.9 && k.feet(0, j) < 1.3)
+            << "foot in the gap at t = " << k.time;
       }
   const CentroidalKnot& on_ramp = result.trajectory.knots[80];
-  EXPECT_NEAR(p.spec.terrain.normal(on_ramp.feet(0, 0), on_ramp.feet(1, 0)).x(), -std::sin(0.2617993877991494), 1e-12);
+  EXPECT_NEAR(p.spec.terrain.normal(on_ramp.feet(0, 0), on_ramp.feet(1, 0)).x(),
+              -std::sin(0.2617993877991494), 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Centroidal, ShippedParkour, ::testing::Values("parkour", "parkour_a1"));

@@ -43,7 +43,9 @@ motion::Trajectory turning_whole_body(const CentroidalProblem& p, const model::R
     knot.com = model::center_of_mass(robot.model, data, q);
     model::forward_kinematics(robot.model, data, q);
     for (int j = 0; j < kNumLegs; ++j)
-      knot.feet.col(j) = model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(j)]).translation;
+      knot.feet.col(j) =
+          model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(j)])
+              .translation;
     knot.contacts = p.contacts[static_cast<std::size_t>(k)];
     out.knots.push_back(knot);
   }
@@ -75,8 +77,9 @@ TEST(ZeroGravity, RigidInertiaCannotTurn) {
   options.solver.max_iterations = 200;
   options.solver.max_cpu_time = 30.0;
   const CentroidalResult turn = solve(p, options);
-  std::printf("rigid, 90 deg target: %s after %d iterations (%.2f s CPU): %s\n", to_string(turn.stats.status),
-              turn.stats.iterations, turn.stats.cpu_time, turn.stats.reason.c_str());
+  std::printf("rigid, 90 deg target: %s after %d iterations (%.2f s CPU): %s\n",
+              to_string(turn.stats.status), turn.stats.iterations, turn.stats.cpu_time,
+              turn.stats.reason.c_str());
   EXPECT_FALSE(turn.success());
   EXPECT_LE(turn.stats.iterations, 200);
   EXPECT_NE(turn.stats.reason.find("angular momentum"), std::string::npos) << turn.stats.reason;
@@ -113,8 +116,9 @@ TEST(ZeroGravity, EllipsoidFollowsTheInertiaOfAWholeBodyReference) {
   SolveInputs inputs;
   inputs.reference = &reference;
   const CentroidalResult result = solve(p, test::test_options(), inputs);
-  std::printf("ellipsoid + reference: %s, %d iterations, %.2f s CPU, violation %.1e\n", to_string(result.stats.status),
-              result.stats.iterations, result.stats.cpu_time, result.stats.constraint_violation);
+  std::printf("ellipsoid + reference: %s, %d iterations, %.2f s CPU, violation %.1e\n",
+              to_string(result.stats.status), result.stats.iterations, result.stats.cpu_time,
+              result.stats.constraint_violation);
   ASSERT_EQ(result.stats.status, SolveStatus::Success) << result.stats.reason;
   EXPECT_LE(result.stats.constraint_violation, 1e-6);
   test::expect_physical(result.trajectory, p);
@@ -126,13 +130,18 @@ TEST(ZeroGravity, EllipsoidFollowsTheInertiaOfAWholeBodyReference) {
     const CentroidalKnot& c = result.trajectory.knots[k];
     const Mat3 trunk = trunk_rotation(c, p, true);
     yaw_error = std::max(yaw_error, Eigen::AngleAxisd(trunk.transpose() *
-                                                      wbd.knots[k].orientation().toRotationMatrix()).angle());
-    inertia_error = std::max(inertia_error, (c.inertia - reference.knots[k].inertia).norm() / reference.knots[k].inertia.norm());
-    feet_error = std::max(feet_error, (c.feet - reference.knots[k].feet).colwise().norm().maxCoeff());
+                                                      wbd.knots[k].orientation().toRotationMatrix())
+                                        .angle());
+    inertia_error = std::max(inertia_error, (c.inertia - reference.knots[k].inertia).norm() /
+                                                reference.knots[k].inertia.norm());
+    feet_error =
+        std::max(feet_error, (c.feet - reference.knots[k].feet).colwise().norm().maxCoeff());
   }
-  std::printf("tracking: trunk orientation within %.2f deg, inertia within %.1f %%, feet within %.1f mm\n",
-              yaw_error * 180 / kPi, 100 * inertia_error, 1000 * feet_error);
-  EXPECT_NEAR(trunk_rotation(result.trajectory.knots.back(), p, true).eulerAngles(2, 1, 0)[0], 0.5 * kPi, 1e-6);
+  std::printf(
+      "tracking: trunk orientation within %.2f deg, inertia within %.1f %%, feet within %.1f mm\n",
+      yaw_error * 180 / kPi, 100 * inertia_error, 1000 * feet_error);
+  EXPECT_NEAR(trunk_rotation(result.trajectory.knots.back(), p, true).eulerAngles(2, 1, 0)[0],
+              0.5 * kPi, 1e-6);
   EXPECT_LT(yaw_error, 5.0 * kPi / 180);
   EXPECT_LT(inertia_error, 0.05);
 }

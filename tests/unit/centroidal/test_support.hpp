@@ -19,7 +19,8 @@ inline const std::string kDeploy = MATO_DEPLOY_DIR;
 inline const model::Robot& robot(const std::string& name) {
   static std::map<std::string, model::Robot> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, model::load_robot(kDeploy + "/robots/" + name + ".yaml")).first;
+  if (it == cache.end())
+    it = cache.emplace(name, model::load_robot(kDeploy + "/robots/" + name + ".yaml")).first;
   return it->second;
 }
 
@@ -27,7 +28,9 @@ inline motion::MotionSpec spec(const std::string& motion) {
   return motion::load_motion_spec(kDeploy + "/motions/" + motion + ".yaml", kDeploy + "/robots");
 }
 
-inline CentroidalProblem problem(const motion::MotionSpec& s) { return make_problem(s, robot(s.robot)); }
+inline CentroidalProblem problem(const motion::MotionSpec& s) {
+  return make_problem(s, robot(s.robot));
+}
 inline CentroidalProblem problem(const std::string& motion) { return problem(spec(motion)); }
 
 // The same motion on a coarser knot grid (its schedule must lie on that grid).
@@ -68,12 +71,13 @@ inline Vec3 total_moment(const CentroidalKnot& k) {
 // Newton-Euler (eq. 2) in trapezoidal form between consecutive knots, the friction pyramid on
 // the terrain normal, zero swing forces, and stance feet fixed on the terrain. `tolerance`
 // applies to the momentum balance in kg m/s and kg m^2/s.
-inline void expect_physical(const CentroidalTrajectory& t, const CentroidalProblem& p, double tolerance = 1e-5) {
+inline void expect_physical(const CentroidalTrajectory& t, const CentroidalProblem& p,
+                            double tolerance = 1e-5) {
   const double dt = p.time_step;
   const double m = t.mass;
   const double mu = p.spec.options.friction;
-  double worst_linear = 0.0, worst_angular = 0.0, worst_pyramid = 0.0, worst_swing = 0.0, worst_slip = 0.0,
-         worst_height = 0.0;
+  double worst_linear = 0.0, worst_angular = 0.0, worst_pyramid = 0.0, worst_swing = 0.0,
+         worst_slip = 0.0, worst_height = 0.0;
   for (std::size_t k = 0; k < t.knots.size(); ++k) {
     const CentroidalKnot& a = t.knots[k];
     for (int j = 0; j < kNumLegs; ++j) {
@@ -106,7 +110,8 @@ inline void expect_physical(const CentroidalTrajectory& t, const CentroidalProbl
     const Vec3 angular_impulse = 0.5 * dt * (total_moment(a) + total_moment(b));
     worst_angular = std::max(worst_angular, (dl - angular_impulse).norm());
     const Vec3 dr = b.com - a.com;
-    worst_linear = std::max(worst_linear, m * (dr - 0.5 * dt * (a.com_velocity + b.com_velocity)).norm() / dt);
+    worst_linear =
+        std::max(worst_linear, m * (dr - 0.5 * dt * (a.com_velocity + b.com_velocity)).norm() / dt);
   }
   EXPECT_LT(worst_linear, tolerance) << "linear momentum balance";
   EXPECT_LT(worst_angular, tolerance) << "angular momentum balance";
@@ -146,13 +151,15 @@ inline void expect_targets_met(const CentroidalTrajectory& t, const CentroidalPr
 }
 
 // Solves a shipped motion and checks status, violation, physics and targets.
-inline CentroidalResult solve_and_check(const std::string& motion, const CentroidalOptions& options) {
+inline CentroidalResult solve_and_check(const std::string& motion,
+                                        const CentroidalOptions& options) {
   const CentroidalProblem p = problem(motion);
   const CentroidalResult result = solve(p, options);
   const SolverStats& s = result.stats;
-  std::printf("%-24s %s, %d iterations, %.2f s wall, %.2f s CPU, violation %.1e, objective %.4f, %d vars, %d rows\n",
-              motion.c_str(), to_string(s.status), s.iterations, s.solve_time, s.cpu_time, s.constraint_violation,
-              s.objective, s.variables, s.constraints);
+  std::printf(
+      "%-24s %s, %d iterations, %.2f s wall, %.2f s CPU, violation %.1e, objective %.4f, %d vars, %d rows\n",
+      motion.c_str(), to_string(s.status), s.iterations, s.solve_time, s.cpu_time,
+      s.constraint_violation, s.objective, s.variables, s.constraints);
   EXPECT_EQ(s.status, SolveStatus::Success) << motion << ": " << s.reason;
   EXPECT_LE(s.constraint_violation, 1e-6) << motion;
   expect_physical(result.trajectory, p);

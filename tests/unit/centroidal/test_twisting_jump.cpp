@@ -22,7 +22,9 @@ class TwistingJump : public ::testing::Test {
     delete result_;
     delete problem_;
   }
-  static const CentroidalKnot& at(double t) { return result_->trajectory.knots[static_cast<std::size_t>(std::lround(t / 0.01))]; }
+  static const CentroidalKnot& at(double t) {
+    return result_->trajectory.knots[static_cast<std::size_t>(std::lround(t / 0.01))];
+  }
   static CentroidalProblem* problem_;
   static CentroidalResult* result_;
 };
@@ -31,8 +33,10 @@ CentroidalResult* TwistingJump::result_ = nullptr;
 
 TEST_F(TwistingJump, SolvesToIpoptSuccess) {
   const SolverStats& s = result_->stats;
-  std::printf("twisting jump (cold): %s, %d iterations, %.2f s wall, %.2f s CPU, violation %.1e, objective %.4f\n",
-              to_string(s.status), s.iterations, s.solve_time, s.cpu_time, s.constraint_violation, s.objective);
+  std::printf(
+      "twisting jump (cold): %s, %d iterations, %.2f s wall, %.2f s CPU, violation %.1e, objective %.4f\n",
+      to_string(s.status), s.iterations, s.solve_time, s.cpu_time, s.constraint_violation,
+      s.objective);
   EXPECT_EQ(s.status, SolveStatus::Success) << s.reason;
   EXPECT_LE(s.constraint_violation, 1e-6);
   EXPECT_EQ(s.variables, 101 * 42);
@@ -47,27 +51,32 @@ TEST_F(TwistingJump, TurnsHalfARoundOnAngularMomentumGainedInTakeoff) {
   // impulse of the take-off forces about the CoM, computed here from the forces.
   Vec3 impulse = Vec3::Zero();
   for (int k = 0; k < 30; ++k)
-    impulse += 0.5 * 0.01 * (test::total_moment(knots[static_cast<std::size_t>(k)]) +
-                             test::total_moment(knots[static_cast<std::size_t>(k + 1)]));
+    impulse += 0.5 * 0.01 *
+               (test::total_moment(knots[static_cast<std::size_t>(k)]) +
+                test::total_moment(knots[static_cast<std::size_t>(k + 1)]));
   const Vec3 l_flight = at(0.3).angular_momentum;
   EXPECT_LT((l_flight - impulse).norm(), 1e-6);
   EXPECT_GT(l_flight.z(), 1.0);  // kg m^2/s: a spin about the vertical
   // No torque in flight: the momentum holds until touchdown at 0.7 s.
-  for (int k = 30; k < 70; ++k) EXPECT_LT((knots[static_cast<std::size_t>(k)].angular_momentum - l_flight).norm(), 1e-8);
+  for (int k = 30; k < 70; ++k)
+    EXPECT_LT((knots[static_cast<std::size_t>(k)].angular_momentum - l_flight).norm(), 1e-8);
   // The yaw gained in flight integrates the yaw rate of omega = I^-1 l (rigid inertia).
   double yaw_gain = 0.0;
   for (int k = 30; k < 70; ++k) {
     const auto yaw_rate = [&](int i) {
       const CentroidalKnot& c = knots[static_cast<std::size_t>(i)];
       const Mat3 R = motion::quaternion_from_rpy(c.theta).toRotationMatrix();
-      const Vec3 omega = R * problem_->robot.standing_inertia.inverse() * R.transpose() * c.angular_momentum;
+      const Vec3 omega =
+          R * problem_->robot.standing_inertia.inverse() * R.transpose() * c.angular_momentum;
       return rpy_rates_from_angular_velocity(c.theta, omega).z();
     };
     yaw_gain += 0.5 * 0.01 * (yaw_rate(k) + yaw_rate(k + 1));
   }
-  const double yaw_takeoff = at(0.3).theta.z(), yaw_touchdown = at(0.7).theta.z(), yaw_final = at(1.0).theta.z();
-  std::printf("yaw at take-off %.1f deg, at touchdown %.1f deg, final %.1f deg; flight l_z %.3f kg m^2/s\n",
-              yaw_takeoff * 180 / kPi, yaw_touchdown * 180 / kPi, yaw_final * 180 / kPi, l_flight.z());
+  const double yaw_takeoff = at(0.3).theta.z(), yaw_touchdown = at(0.7).theta.z(),
+               yaw_final = at(1.0).theta.z();
+  std::printf(
+      "yaw at take-off %.1f deg, at touchdown %.1f deg, final %.1f deg; flight l_z %.3f kg m^2/s\n",
+      yaw_takeoff * 180 / kPi, yaw_touchdown * 180 / kPi, yaw_final * 180 / kPi, l_flight.z());
   EXPECT_NEAR(yaw_touchdown - yaw_takeoff, yaw_gain, 1e-6);
   EXPECT_GT(yaw_touchdown - yaw_takeoff, 0.5 * kPi);  // most of the turn is airborne
   EXPECT_GT(yaw_touchdown, 0.75 * kPi);
@@ -81,8 +90,8 @@ TEST_F(TwistingJump, WarmStartFromThePreviousSolution) {
   SolveInputs inputs;
   inputs.warm_start = result_;
   const CentroidalResult again = solve(*problem_, test::test_options(), inputs);
-  std::printf("twisting jump (warm): %s, %d iterations, %.2f s CPU\n", to_string(again.stats.status),
-              again.stats.iterations, again.stats.cpu_time);
+  std::printf("twisting jump (warm): %s, %d iterations, %.2f s CPU\n",
+              to_string(again.stats.status), again.stats.iterations, again.stats.cpu_time);
   EXPECT_TRUE(again.stats.warm_started);
   EXPECT_EQ(again.stats.status, SolveStatus::Success) << again.stats.reason;
   EXPECT_LE(again.stats.iterations, 5);
@@ -92,13 +101,15 @@ TEST_F(TwistingJump, SecondIterationTracksAWholeBodyReference) {
   // The reference a whole-body solve would hand back, here made from this solution itself:
   // tracking it keeps the solution, with I_crb in l = I omega.
   const motion::Trajectory wbd = to_motion_trajectory(result_->trajectory, *problem_);
-  const WholeBodyReference reference = reference_from_trajectory(wbd, test::robot("mini_cheetah"), problem_->spec.terrain);
+  const WholeBodyReference reference =
+      reference_from_trajectory(wbd, test::robot("mini_cheetah"), problem_->spec.terrain);
   SolveInputs inputs;
   inputs.reference = &reference;
   inputs.warm_start = result_;
   const CentroidalResult second = solve(*problem_, test::test_options(), inputs);
-  std::printf("twisting jump (2nd iteration, reference + warm start): %s, %d iterations, %.2f s CPU\n",
-              to_string(second.stats.status), second.stats.iterations, second.stats.cpu_time);
+  std::printf(
+      "twisting jump (2nd iteration, reference + warm start): %s, %d iterations, %.2f s CPU\n",
+      to_string(second.stats.status), second.stats.iterations, second.stats.cpu_time);
   EXPECT_EQ(second.stats.status, SolveStatus::Success) << second.stats.reason;
   test::expect_physical(second.trajectory, *problem_);
   double com = 0.0;
@@ -123,7 +134,8 @@ TEST_F(TwistingJump, MotionTrajectoryAgreesWithTheRobotModel) {
     EXPECT_LT((h - w.h).norm(), 1e-8) << "knot " << k;
     EXPECT_EQ(w.contacts, c.contacts);
     for (int j = 0; j < kNumLegs; ++j)
-      EXPECT_LT((w.feet.col(j) - c.feet.col(j) - Vec3(0, 0, robot.config.foot_radius)).norm(), 1e-12);
+      EXPECT_LT((w.feet.col(j) - c.feet.col(j) - Vec3(0, 0, robot.config.foot_radius)).norm(),
+                1e-12);
   }
   EXPECT_NO_THROW(motion::check_trajectory(t));
 }

@@ -63,7 +63,8 @@ TEST(CheckContacts, FootVelocityIsTheDerivativeOfTheFootPosition) {
     const VecX q = VecX(knot.q), v = VecX(knot.v);
     const motion::ConfigVector plus = model::integrate(robot.model, q, v, eps);
     const motion::ConfigVector minus = model::integrate(robot.model, q, v, -eps);
-    const Vec3 fd = (foot_position(robot, plus, leg) - foot_position(robot, minus, leg)) / (2 * eps);
+    const Vec3 fd =
+        (foot_position(robot, plus, leg) - foot_position(robot, minus, leg)) / (2 * eps);
     EXPECT_LT((Vec3(data.knots[0].foot_velocity.col(leg)) - fd).norm(), 1e-7) << leg;
   }
 }
@@ -116,7 +117,8 @@ TEST(CheckContacts, SlidingFootFailsTheDriftButNotTheSpeed) {
   const auto& robot = mini_cheetah();
   motion::Trajectory plan = standing_plan(robot, 101);
   for (std::size_t k = 0; k < plan.size(); ++k) {
-    plan.knots[k].q = move_foot(robot, standing_q(robot), 3, Vec3(0.015 * plan.knots[k].time, 0, 0));
+    plan.knots[k].q =
+        move_foot(robot, standing_q(robot), 3, Vec3(0.015 * plan.knots[k].time, 0, 0));
   }
   velocities_from_positions(robot, plan);
   const CheckReport report = check_plan(robot, stand_spec(robot, 101), plan);
@@ -281,4 +283,4 @@ TEST(CheckContacts, TheLiftOffKnotBelongsToTheStance) {
 }
 
 }  // namespace
-}  // namespace mato::check
+}  // namespace mato::check::test

@@ -45,10 +45,12 @@ TEST(CheckDynamics, ResidualIsRneaWithTheContactForcesAsExternalForces) {
   const double dt = 0.01;
   const VecX r = euler_residual(cm, data, knot, v_next, dt);
   std::vector<model::PointForce> forces;
-  for (int leg = 0; leg < kNumLegs; ++leg) forces.push_back({robot.foot_frames[leg], knot.forces.col(leg)});
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    forces.push_back({robot.foot_frames[leg], knot.forces.col(leg)});
   model::Data other(cm.model);
-  VecX expected = model::rnea(cm.model, other, VecX(knot.q), VecX(knot.v), VecX((v_next - knot.v) / dt),
-                              std::span<const model::PointForce>(forces));
+  VecX expected =
+      model::rnea(cm.model, other, VecX(knot.q), VecX(knot.v), VecX((v_next - knot.v) / dt),
+                  std::span<const model::PointForce>(forces));
   expected.tail(kNumJoints) -= knot.tau;
   EXPECT_LT((r - expected).norm(), 1e-9 * (1.0 + expected.norm()));
 }
@@ -116,7 +118,8 @@ TEST(CheckDynamics, FreeFallUnderAnotherGravityFailsMomentumByTheMissingWeight) 
 
 // Semi-implicit Euler through the model's forward dynamics, torques +-amplitude flipped every
 // knot on hips and knees: the Euler residual is zero by construction, the momentum is not kept.
-motion::Trajectory whipping_flight(const model::Robot& robot, int knots, double dt, double amplitude) {
+motion::Trajectory whipping_flight(const model::Robot& robot, int knots, double dt,
+                                   double amplitude) {
   motion::Trajectory plan = free_fall(robot, 1, dt);
   model::Data data(robot.model);
   for (int k = 0; k + 1 < knots; ++k) {
@@ -128,7 +131,8 @@ motion::Trajectory whipping_flight(const model::Robot& robot, int knots, double 
     tau.tail(kNumJoints) = knot.tau;
     motion::TrajectoryKnot next = knot;
     next.time = knot.time + dt;
-    next.v = knot.v + dt * model::forward_dynamics(robot.model, data, VecX(knot.q), VecX(knot.v), tau);
+    next.v =
+        knot.v + dt * model::forward_dynamics(robot.model, data, VecX(knot.q), VecX(knot.v), tau);
     next.q = model::integrate(robot.model, VecX(knot.q), VecX(next.v), dt);
     plan.knots.push_back(next);
   }
@@ -143,7 +147,8 @@ TEST(CheckDynamics, EulerFlightThatWhipsTheLegsFailsMomentumNotTheEulerResidual)
   const CheckModel cm = make_check_model(robot, spec);
   CheckData data(cm);
   for (std::size_t k = 0; k + 1 < plan.size(); ++k) {
-    EXPECT_LT(euler_residual(cm, data, plan.knots[k], VecX(plan.knots[k + 1].v), 0.01).norm(), 1e-8);
+    EXPECT_LT(euler_residual(cm, data, plan.knots[k], VecX(plan.knots[k + 1].v), 0.01).norm(),
+              1e-8);
   }
   const CheckReport report = check_plan(robot, spec, plan);
   EXPECT_FALSE(report[CheckKind::Momentum].passed()) << format_table(report);
@@ -167,7 +172,8 @@ motion::Trajectory landing_plan(const model::Robot& robot, double drop_speed, mo
   std::vector<model::FrameIndex> frames(robot.foot_frames.begin(), robot.foot_frames.end());
   VecX v_minus = VecX::Zero(robot.model.nv);
   v_minus[2] = -drop_speed;
-  plan.knots[2].v = model::impulse_dynamics(robot.model, data, VecX(plan.knots[2].q), v_minus, frames);
+  plan.knots[2].v =
+      model::impulse_dynamics(robot.model, data, VecX(plan.knots[2].q), v_minus, frames);
   return plan;
 }
 
@@ -191,7 +197,8 @@ TEST(CheckImpulses, PlasticLandingHasZeroResidualAndTheLibrarysImpulses) {
   const TouchdownImpulse impulse = solve_touchdown_impulse(cm, cd, plan, 2);
   EXPECT_LT(impulse.residual.norm(), 1e-9);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    EXPECT_LT((impulse.impulses.col(leg) - data.contact_forces().segment<3>(3 * leg)).norm(), 1e-8) << leg;
+    EXPECT_LT((impulse.impulses.col(leg) - data.contact_forces().segment<3>(3 * leg)).norm(), 1e-8)
+        << leg;
     EXPECT_GT(impulse.impulses(2, leg), 0.0) << leg;
   }
   const ImpulseResults results = check_impulses(cm, cd, plan);

@@ -50,7 +50,8 @@ TEST(CheckJoints, TorqueAboveTheTorqueSpeedLineButUnderEffort) {
 
 TEST(CheckJoints, A1HasNoTorqueSpeedLine) {
   const auto& robot = a1();
-  const JointResults r = check_joints(make_check_model(robot, stand_spec(robot, 11)), standing_plan(robot, 11));
+  const JointResults r =
+      check_joints(make_check_model(robot, stand_spec(robot, 11)), standing_plan(robot, 11));
   EXPECT_FALSE(r.torque_speed.applies());
   EXPECT_FALSE(r.torque_speed.note.empty());
   EXPECT_TRUE(r.effort.passed());
@@ -78,7 +79,9 @@ TEST(CheckSchedule, FlagsThatDifferFromTheSpec) {
   EXPECT_EQ(r.worst, 1.0);
   EXPECT_EQ(r.knot, 6);
   // And a plan of another length.
-  EXPECT_EQ(check_schedule(make_check_model(robot, stand_spec(robot, 13)), standing_plan(robot, 11)).worst, 2.0);
+  EXPECT_EQ(check_schedule(make_check_model(robot, stand_spec(robot, 13)), standing_plan(robot, 11))
+                .worst,
+            2.0);
 }
 
 TEST(CheckReport, TableAndVerdict) {
@@ -98,7 +101,9 @@ TEST(CheckReport, PlanOfAnotherRobotIsRefused) {
   motion::Trajectory plan = standing_plan(mini_cheetah(), 3);
   plan.robot = "a1";
   EXPECT_THROW(check_plan(mini_cheetah(), stand_spec(mini_cheetah(), 3), plan), Error);
-  EXPECT_THROW(check_plan(mini_cheetah(), stand_spec(mini_cheetah(), 2), standing_plan(mini_cheetah(), 1)), Error);
+  EXPECT_THROW(
+      check_plan(mini_cheetah(), stand_spec(mini_cheetah(), 2), standing_plan(mini_cheetah(), 1)),
+      Error);
 }
 
 }  // namespace

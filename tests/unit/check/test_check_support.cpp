@@ -10,12 +10,14 @@
 namespace mato::check::test {
 
 const model::Robot& mini_cheetah() {
-  static const model::Robot robot = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
+  static const model::Robot robot =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
   return robot;
 }
 
 const model::Robot& a1() {
-  static const model::Robot robot = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/a1.yaml");
+  static const model::Robot robot =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/a1.yaml");
   return robot;
 }
 
@@ -38,14 +40,16 @@ motion::MotionSpec stand_spec(const model::Robot& robot, int knots, bool stance)
 motion::ConfigVector standing_q(const model::Robot& robot) {
   motion::ConfigVector q = motion::neutral_configuration();
   q[2] = robot.config.standing_base_height;
-  for (int j = 0; j < kNumJoints; ++j) q[7 + j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    q[7 + j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
   return q;
 }
 
 Vec3 foot_position(const model::Robot& robot, const motion::ConfigVector& q, int leg) {
   model::Data data(robot.model);
   model::forward_kinematics(robot.model, data, q);
-  return model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)]).translation;
+  return model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)])
+      .translation;
 }
 
 void balance(const model::Robot& robot, const motion::ConfigVector& q, const Vec3& gravity,
@@ -92,10 +96,13 @@ motion::ConfigVector move_foot(const model::Robot& robot, const motion::ConfigVe
   const int first = 6 + 3 * leg;  // the leg's velocity columns
   for (int it = 0; it < 50; ++it) {
     model::forward_kinematics(robot.model, data, out);
-    const Vec3 p = model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)]).translation;
+    const Vec3 p =
+        model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)])
+            .translation;
     if ((target - p).norm() < 1e-13) break;
     MatX J = MatX::Zero(3, robot.model.nv);
-    model::frame_point_jacobian(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)], J);
+    model::frame_point_jacobian(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)],
+                                J);
     const Vec3 step = J.middleCols(first, 3).partialPivLu().solve(target - p);
     out.segment<3>(7 + 3 * leg) += step;
   }
@@ -106,7 +113,8 @@ motion::ConfigVector move_foot(const model::Robot& robot, const motion::ConfigVe
 void velocities_from_positions(const model::Robot& robot, motion::Trajectory& plan) {
   for (std::size_t k = 1; k < plan.size(); ++k) {
     const double dt = plan.knots[k].time - plan.knots[k - 1].time;
-    plan.knots[k].v = model::difference(robot.model, VecX(plan.knots[k - 1].q), VecX(plan.knots[k].q)) / dt;
+    plan.knots[k].v =
+        model::difference(robot.model, VecX(plan.knots[k - 1].q), VecX(plan.knots[k].q)) / dt;
   }
 }
 

@@ -27,10 +27,12 @@ std::vector<std::string> CliResult::out_lines() const {
   return lines;
 }
 
-std::string write_temp_file(const std::string& stem, const std::string& text, const std::string& suffix) {
+std::string write_temp_file(const std::string& stem, const std::string& text,
+                            const std::string& suffix) {
   static int counter = 0;
-  const auto path = std::filesystem::temp_directory_path() /
-                    (stem + "." + std::to_string(::getpid()) + "." + std::to_string(counter++) + suffix);
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      (stem + "." + std::to_string(::getpid()) + "." + std::to_string(counter++) + suffix);
   std::ofstream(path) << text;
   return path.string();
 }
@@ -39,7 +41,8 @@ CliResult run_mato(const std::string& arguments, const std::string& stdin_text) 
   return run_executable(MATO_CLI_EXE, arguments, stdin_text);
 }
 
-CliResult run_executable(const std::string& executable, const std::string& arguments, const std::string& stdin_text) {
+CliResult run_executable(const std::string& executable, const std::string& arguments,
+                         const std::string& stdin_text) {
   const std::string in = write_temp_file("mato_cli_in", stdin_text);
   const std::string out = write_temp_file("mato_cli_out", "");
   const std::string err = write_temp_file("mato_cli_err", "");

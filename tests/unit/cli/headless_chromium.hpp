@@ -17,7 +17,8 @@ struct ChromiumRun {
 // The chromium found when the build was configured; empty when there was none.
 std::string chromium_path();
 
-ChromiumRun chromium_screenshot(const std::string& url, const std::string& png, int width, int height);
+ChromiumRun chromium_screenshot(const std::string& url, const std::string& png, int width,
+                                int height);
 ChromiumRun chromium_dump_dom(const std::string& url, int width, int height);
 
 // Console messages and uncaught exceptions of the page in a run's log, except the GPU driver's

@@ -25,7 +25,8 @@ RgbImage read_png(const std::string& path) {
 }
 
 double differing_fraction(const RgbImage& a, const RgbImage& b, int rows, int tolerance) {
-  if (a.width != b.width || a.height != b.height) throw std::runtime_error("images of different sizes");
+  if (a.width != b.width || a.height != b.height)
+    throw std::runtime_error("images of different sizes");
   if (rows > a.height) rows = a.height;
   long differing = 0;
   for (int y = 0; y < rows; ++y) {

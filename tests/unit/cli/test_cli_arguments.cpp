@@ -33,17 +33,23 @@ TEST(CliArguments, AnUnknownOptionIsNamedEvenWhenARequiredOneIsMissing) {
 }
 
 TEST(CliArguments, AnUnknownSubcommandIsNamed) {
-  expect_refused(run_mato("plann --motion x"), "mato: unknown subcommand 'plann' (one of: model, plan, report, view, execute, check, campaign, estop, arm, status)");
+  expect_refused(
+      run_mato("plann --motion x"),
+      "mato: unknown subcommand 'plann' (one of: model, plan, report, view, execute, check, campaign, estop, arm, status)");
   expect_refused(run_mato(""), "mato: a subcommand is required (one of: model, plan");
 }
 
 TEST(CliArguments, BadValuesExitTwoNamingTheValue) {
-  expect_refused(run_mato("plan --motion x --iterations 0"), "--iterations: '0' is not a whole number from 1 to 64");
-  expect_refused(run_mato("plan --motion x --timeout -1"), "--timeout: '-1' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("execute --plan-id 7 --timeout abc"), "--timeout: 'abc' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("plan --motion x --iterations 0"),
+                 "--iterations: '0' is not a whole number from 1 to 64");
+  expect_refused(run_mato("plan --motion x --timeout -1"),
+                 "--timeout: '-1' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("execute --plan-id 7 --timeout abc"),
+                 "--timeout: 'abc' is not a number from 0.001 to 86400 (s)");
   // CLI11 alone took "-3" as 2^64 - 3 and waited a minute for that plan.
   expect_refused(run_mato("execute --plan-id -3"), "--plan-id: '-3' is not a whole number");
-  expect_refused(run_mato("plan --motion x --plan-id 0x10"), "--plan-id: '0x10' is not a whole number");
+  expect_refused(run_mato("plan --motion x --plan-id 0x10"),
+                 "--plan-id: '0x10' is not a whole number");
   expect_refused(run_mato("--log-level loud plan --motion x"), "loud");
 }
 
@@ -63,8 +69,10 @@ TEST(CliArguments, WaitsShowTheirDefaultsInHelp) {
 }
 
 TEST(CliArguments, EveryBinaryPrintsItsVersionAndRefusesBadArguments) {
-  const std::regex version(R"(^(\S+) \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(-dirty)?|unknown), \w+\)\n$)");
-  for (const std::string exe : {MATO_CLI_EXE, MATO_CEN_EXE, MATO_WBD_EXE, MATO_MPC_EXE, MATO_SIM_EXE, MATO_GATEWAY_EXE}) {
+  const std::regex version(
+      R"(^(\S+) \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(-dirty)?|unknown), \w+\)\n$)");
+  for (const std::string exe :
+       {MATO_CLI_EXE, MATO_CEN_EXE, MATO_WBD_EXE, MATO_MPC_EXE, MATO_SIM_EXE, MATO_GATEWAY_EXE}) {
     const std::string name = exe.substr(exe.find_last_of('/') + 1);
     const CliResult r = run_executable(exe, "--version");
     EXPECT_EQ(r.status, 0) << name << ": " << r.err;
@@ -75,8 +83,10 @@ TEST(CliArguments, EveryBinaryPrintsItsVersionAndRefusesBadArguments) {
     expect_refused(run_executable(exe, "--bogus"), name + ": unknown option '--bogus'");
   }
   // A value CLI11 cannot convert exited 105 from a service before.
-  expect_refused(run_executable(MATO_MPC_EXE, "--rate-hz fast"), "mato-mpc: --rate-hz: 'fast' is not a number from 1 to 10000 (Hz)");
-  expect_refused(run_executable(MATO_GATEWAY_EXE, "--fifo-priority 200"), "--fifo-priority: '200' is not a whole number from 0 to 99");
+  expect_refused(run_executable(MATO_MPC_EXE, "--rate-hz fast"),
+                 "mato-mpc: --rate-hz: 'fast' is not a number from 1 to 10000 (Hz)");
+  expect_refused(run_executable(MATO_GATEWAY_EXE, "--fifo-priority 200"),
+                 "--fifo-priority: '200' is not a whole number from 0 to 99");
 }
 
 // A service given an option outside its range exits 2 at once naming it; before, each of these
@@ -86,9 +96,12 @@ CliResult run_service(const std::string& exe, const std::string& arguments) {
 }
 
 TEST(CliArguments, EveryNumericOptionHasARangeNamedWhenRefused) {
-  // 5000 threads were started; NaN and 1e12 s waits were taken; 1e300 m/s^2 aborted mato-sim in ODE.
-  expect_refused(run_service(MATO_WBD_EXE, "--threads 5000"), "mato-wbd: --threads: '5000' is not a whole number from 1 to 64");
-  expect_refused(run_service(MATO_WBD_EXE, "--threads 0"), "--threads: '0' is not a whole number from 1 to 64");
+  // 5000 threads were started; NaN and 1e12 s waits were taken; 1e300 m/s^2 aborted mato-sim in
+  // ODE.
+  expect_refused(run_service(MATO_WBD_EXE, "--threads 5000"),
+                 "mato-wbd: --threads: '5000' is not a whole number from 1 to 64");
+  expect_refused(run_service(MATO_WBD_EXE, "--threads 0"),
+                 "--threads: '0' is not a whole number from 1 to 64");
   expect_refused(run_service(MATO_CEN_EXE, "--robots . --worker-timeout nan"),
                  "mato-cen: --worker-timeout: 'nan' is not a number from 0.05 to 600 (s)");
   expect_refused(run_service(MATO_CEN_EXE, "--robots . --worker-wait 1e12"),
@@ -105,23 +118,38 @@ TEST(CliArguments, EveryNumericOptionHasARangeNamedWhenRefused) {
                  "mato-sim control: --gravity: '-1e300' is not a number from -100 to 100 (m/s^2)");
   expect_refused(run_service(MATO_SIM_EXE, "control step --steps 4294967296"),
                  "--steps: '4294967296' is not a whole number from 1 to 100000");
-  expect_refused(run_service(MATO_SIM_EXE, "status --timeout 1e12"), "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_service(MATO_MPC_EXE, "--fifo-priority -1"), "--fifo-priority: '-1' is not a whole number from 0 to 99");
-  expect_refused(run_service(MATO_MPC_EXE, "--rate-hz 1e9"), "--rate-hz: '1e9' is not a number from 1 to 10000 (Hz)");
-  expect_refused(run_service(MATO_GATEWAY_EXE, "--duration -5"), "--duration: '-5' is not a number from 0 to 1e+06 (s)");
-  expect_refused(run_mato("plan --motion x --timeout 1e12"), "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("plan --motion x --timeout nan"), "--timeout: 'nan' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("execute --plan-id 7 --timeout inf"), "--timeout: 'inf' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("campaign --motion x --trials 1 --seed -1"), "--seed: '-1' is not a whole number from 0 to 2^64 - 1");
-  expect_refused(run_mato("campaign --motion x --trials 1 --tail 1e12"), "--tail: '1e12' is not a number from 0.001 to 3600 (s)");
-  expect_refused(run_mato("campaign --motion x --trials 100000"), "--trials: '100000' is not a whole number from 1 to 10000");
+  expect_refused(run_service(MATO_SIM_EXE, "status --timeout 1e12"),
+                 "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_service(MATO_MPC_EXE, "--fifo-priority -1"),
+                 "--fifo-priority: '-1' is not a whole number from 0 to 99");
+  expect_refused(run_service(MATO_MPC_EXE, "--rate-hz 1e9"),
+                 "--rate-hz: '1e9' is not a number from 1 to 10000 (Hz)");
+  expect_refused(run_service(MATO_GATEWAY_EXE, "--duration -5"),
+                 "--duration: '-5' is not a number from 0 to 1e+06 (s)");
+  expect_refused(run_mato("plan --motion x --timeout 1e12"),
+                 "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("plan --motion x --timeout nan"),
+                 "--timeout: 'nan' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("execute --plan-id 7 --timeout inf"),
+                 "--timeout: 'inf' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("campaign --motion x --trials 1 --seed -1"),
+                 "--seed: '-1' is not a whole number from 0 to 2^64 - 1");
+  expect_refused(run_mato("campaign --motion x --trials 1 --tail 1e12"),
+                 "--tail: '1e12' is not a number from 0.001 to 3600 (s)");
+  expect_refused(run_mato("campaign --motion x --trials 100000"),
+                 "--trials: '100000' is not a whole number from 1 to 10000");
   // Each worker flies on its own domain: two at once on 232 alone would share it.
-  expect_refused(run_mato("campaign --motion x --trials 4 --workers 2 --domain-base 232"),
-                 "--domain-base 232 leaves 1 DDS domain(s) below 233 for 2 flights at once (--workers)");
-  expect_refused(run_mato("estop engage --timeout nan"), "--timeout: 'nan' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("arm --timeout 1e12"), "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("status --wait -1"), "--wait: '-1' is not a number from 0.001 to 86400 (s)");
-  expect_refused(run_mato("model /dev/null --gravity 0 0 -1e300"), "--gravity: '-1e300' is not a number from -100 to 100 (m/s^2)");
+  expect_refused(
+      run_mato("campaign --motion x --trials 4 --workers 2 --domain-base 232"),
+      "--domain-base 232 leaves 1 DDS domain(s) below 233 for 2 flights at once (--workers)");
+  expect_refused(run_mato("estop engage --timeout nan"),
+                 "--timeout: 'nan' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("arm --timeout 1e12"),
+                 "--timeout: '1e12' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("status --wait -1"),
+                 "--wait: '-1' is not a number from 0.001 to 86400 (s)");
+  expect_refused(run_mato("model /dev/null --gravity 0 0 -1e300"),
+                 "--gravity: '-1e300' is not a number from -100 to 100 (m/s^2)");
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ std::string fall_motion() {
 nlohmann::json fall_plan(double knee_torque = 0.0) {
   const int n = 21;
   const double dt = 0.01;
-  nlohmann::json j = {{"format", "mato.trajectory"}, {"version", 1}, {"robot", "mini_cheetah"},
+  nlohmann::json j = {{"format", "mato.trajectory"},
+                      {"version", 1},
+                      {"robot", "mini_cheetah"},
                       {"motion", "cli_fall"}};
   const std::vector<double> joints = {0.0, -0.799379, 1.675709};
   double z = 1.0, vz = 0.0;
@@ -43,7 +45,8 @@ nlohmann::json fall_plan(double knee_torque = 0.0) {
     v[2] = vz;
     std::vector<double> tau(12, 0.0);
     if (k == 5) tau[2] = knee_torque;
-    const nlohmann::json zero3 = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    const nlohmann::json zero3 = {
+        {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
     j["time"].push_back(dt * k);
     j["q"].push_back(q);
     j["v"].push_back(v);
@@ -110,7 +113,8 @@ TEST(CliCheck, UnknownMotionAndBadArgumentsAreStatusTwo) {
   EXPECT_THAT(r.err, HasSubstr("plan"));
   r = run_mato("check " + plan + " --no-such-option");
   EXPECT_EQ(r.status, 2);
-  const std::string broken = write_temp_file("cli_broken", "{\"format\": \"mato.trajectory\"", ".json");
+  const std::string broken =
+      write_temp_file("cli_broken", "{\"format\": \"mato.trajectory\"", ".json");
   r = run_mato(check_args(broken, fall_motion()));
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr(broken));

@@ -8,23 +8,23 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
 
 namespace {
 
-using mato::test::run_mato;
-using nlohmann::json;
 using Eigen::MatrixXd;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
+using mato::test::run_mato;
+using nlohmann::json;
 
 const std::string kRobots = std::string(MATO_DEPLOY_DIR) + "/robots/";
 
@@ -66,7 +66,8 @@ VectorXd vec(const json& j) {
 
 MatrixXd mat(const json& j) {
   MatrixXd out(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size()));
-  for (std::size_t r = 0; r < j.size(); ++r) out.row(static_cast<Eigen::Index>(r)) = vec(j[r]).transpose();
+  for (std::size_t r = 0; r < j.size(); ++r)
+    out.row(static_cast<Eigen::Index>(r)) = vec(j[r]).transpose();
   return out;
 }
 
@@ -97,7 +98,8 @@ VectorXd step(const VectorXd& q, const VectorXd& dv) {
   const Vector3d w = dv.segment<3>(3);
   const Quaterniond r(q[6], q[3], q[4], q[5]);
   const double angle = w.norm();
-  const Quaterniond dr = angle > 0 ? Quaterniond(Eigen::AngleAxisd(angle, w / angle)) : Quaterniond::Identity();
+  const Quaterniond dr =
+      angle > 0 ? Quaterniond(Eigen::AngleAxisd(angle, w / angle)) : Quaterniond::Identity();
   const Quaterniond next = (dr * r).normalized();
   out.segment<4>(3) << next.x(), next.y(), next.z(), next.w();
   out.tail(q.size() - 7) += dv.tail(dv.size() - 6);
@@ -151,22 +153,30 @@ std::string arm_urdf_path() {
 
 class RemoveTemporaryFiles : public ::testing::Environment {
  public:
-  void TearDown() override { fprintf(stderr, "TD %s %d\n", arm_urdf_path().c_str(), (int)std::filesystem::remove(arm_urdf_path())); }
+  void TearDown() override {
+    fprintf(stderr, "TD %s %d\n", arm_urdf_path().c_str(),
+            (int)std::filesystem::remove(arm_urdf_path()));
+  }
 };
-[[maybe_unused]] const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new RemoveTemporaryFiles);
+[[maybe_unused]] const auto* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new RemoveTemporaryFiles);
 
 TEST(ArmModel, MassComAndFramesMatchHandComputation) {
   const double s = std::sin(0.5), c = std::cos(0.5);
   const Quaterniond yaw90(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()));
   VectorXd joints(2);
   joints << 0.5, 0.0;
-  const auto out = eval_states(arm_urdf_path(), {state_line(base_pose({0, 0, 0}, Quaterniond::Identity(), VectorXd::Zero(2))),
-                                      state_line(base_pose({0.3, -0.2, 1.0}, yaw90, joints))});
+  const auto out =
+      eval_states(arm_urdf_path(),
+                  {state_line(base_pose({0, 0, 0}, Quaterniond::Identity(), VectorXd::Zero(2))),
+                   state_line(base_pose({0.3, -0.2, 1.0}, yaw90, joints))});
   ASSERT_EQ(out.size(), 2u);
   // 2 + 1 + 0.5 (welded tip) + 0.3 kg.
   EXPECT_NEAR(out[0]["mass"].get<double>(), 3.8, 1e-12);
-  EXPECT_THAT(out[0]["joints"].get<std::vector<std::string>>(), ::testing::ElementsAre("shoulder", "elbow"));
-  // Zero pose: sum m c = 2 (0.1, 0, 0) + 1 (0.2, 0, -0.3) + 0.5 (0.2, 0, -0.5) + 0.3 (0.2, 0, -0.7).
+  EXPECT_THAT(out[0]["joints"].get<std::vector<std::string>>(),
+              ::testing::ElementsAre("shoulder", "elbow"));
+  // Zero pose: sum m c = 2 (0.1, 0, 0) + 1 (0.2, 0, -0.3) + 0.5 (0.2, 0, -0.5) + 0.3 (0.2, 0,
+  // -0.7).
   EXPECT_TRUE(vec(out[0]["com"]).isApprox(Vector3d(0.56, 0, -0.76) / 3.8, 1e-12)) << out[0]["com"];
   // Shoulder 0.5 rad about y swings the arm points (0, 0, -d) to (0.2 - d sin, 0, -d cos); the
   // base is yawed 90 deg ((x, y, z) -> (-y, x, z)) and moved to (0.3, -0.2, 1).
@@ -174,7 +184,8 @@ TEST(ArmModel, MassComAndFramesMatchHandComputation) {
   const Vector3d com_world = Vector3d(0.3, -0.2, 1.0) + yaw90 * (com_local / 3.8);
   EXPECT_TRUE(vec(out[1]["com"]).isApprox(com_world, 1e-12)) << out[1]["com"];
   const auto& frames = out[1]["frames"];
-  EXPECT_TRUE(vec(frames["tip"]).isApprox(Vector3d(0.3, -0.2 + 0.2 - 0.5 * s, 1.0 - 0.5 * c), 1e-12));
+  EXPECT_TRUE(
+      vec(frames["tip"]).isApprox(Vector3d(0.3, -0.2 + 0.2 - 0.5 * s, 1.0 - 0.5 * c), 1e-12));
   EXPECT_TRUE(vec(frames["marker"]).isApprox(Vector3d(0.2, -0.2, 1.0), 1e-12));
   EXPECT_TRUE(vec(frames["body"]).isApprox(Vector3d(0.3, -0.2, 1.0), 1e-12));
   EXPECT_TRUE(vec(out[1]["gravity"]).isApprox(Vector3d(0, 0, -9.81)));
@@ -191,9 +202,7 @@ struct Case {
 
 class Dynamics : public ::testing::TestWithParam<Case> {
  protected:
-  std::string args() const {
-    return GetParam().args.empty() ? arm_urdf_path() : GetParam().args;
-  }
+  std::string args() const { return GetParam().args.empty() ? arm_urdf_path() : GetParam().args; }
   // A generic state: tilted, moving base and joints away from any symmetry.
   VectorXd q() const {
     const int n = GetParam().num_joints;
@@ -204,7 +213,8 @@ class Dynamics : public ::testing::TestWithParam<Case> {
   }
   VectorXd v() const {
     VectorXd out(6 + GetParam().num_joints);
-    for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = std::cos(0.9 * static_cast<double>(i) + 0.2);
+    for (Eigen::Index i = 0; i < out.size(); ++i)
+      out[i] = std::cos(0.9 * static_cast<double>(i) + 0.2);
     return out;
   }
 };
@@ -223,7 +233,8 @@ TEST_P(Dynamics, MassMatrixSymmetricPositiveDefiniteAndTranslationBlockIsMass) {
 TEST_P(Dynamics, MomentumIsAvAndLinearMomentumIsMassTimesComRate) {
   const double eps = 1e-6;
   const VectorXd q0 = q(), v0 = v();
-  const auto out = eval_states(args(), {state_line(q0, v0), state_line(step(q0, eps * v0)), state_line(step(q0, -eps * v0))});
+  const auto out = eval_states(args(), {state_line(q0, v0), state_line(step(q0, eps * v0)),
+                                        state_line(step(q0, -eps * v0))});
   const MatrixXd A = mat(out[0]["A"]);
   const VectorXd h = vec(out[0]["h"]);
   const double m = out[0]["mass"].get<double>();
@@ -274,11 +285,11 @@ TEST_P(Dynamics, ZeroGravityOptionRemovesStaticTorque) {
   EXPECT_LT(vec(out["tau"]).norm(), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, Dynamics,
-                         ::testing::Values(Case{"arm", "", 2},
-                                           Case{"mini_cheetah", kRobots + "mini_cheetah.urdf", 12},
-                                           Case{"a1_with_yaml", kRobots + "a1.urdf --robot " + kRobots + "a1.yaml", 12}),
-                         [](const auto& test_info) { return test_info.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    Models, Dynamics,
+    ::testing::Values(Case{"arm", "", 2}, Case{"mini_cheetah", kRobots + "mini_cheetah.urdf", 12},
+                      Case{"a1_with_yaml", kRobots + "a1.urdf --robot " + kRobots + "a1.yaml", 12}),
+    [](const auto& test_info) { return test_info.param.name; });
 
 // ------------------------------------------------------------------------------------------
 // The shipped robot files.
@@ -294,7 +305,8 @@ TEST_P(ShippedRobot, MassAndZeroPoseComMatchTheUrdf) {
   const std::string urdf = kRobots + GetParam().name + ".urdf";
   const UrdfFacts facts = urdf_facts(urdf);
   EXPECT_NEAR(facts.mass, GetParam().mass, 1e-9);
-  const auto out = eval_states(urdf, {state_line(base_pose({0, 0, 0}, Quaterniond::Identity(), VectorXd::Zero(12)))});
+  const auto out = eval_states(
+      urdf, {state_line(base_pose({0, 0, 0}, Quaterniond::Identity(), VectorXd::Zero(12)))});
   EXPECT_NEAR(out[0]["mass"].get<double>(), facts.mass, 1e-12);
   EXPECT_TRUE(vec(out[0]["com"]).isApprox(facts.com, 1e-12)) << out[0]["com"];
 }
@@ -305,8 +317,10 @@ TEST_P(ShippedRobot, StandingPosePutsFeetUnderTheHipsOnTheGround) {
   const auto joints = yaml["standing_pose"]["joints"].as<std::vector<double>>();
   const double height = yaml["standing_pose"]["base_height"].as<double>();
   const double radius = yaml["foot_radius"].as<double>();
-  const VectorXd q = base_pose({0, 0, height}, Quaterniond::Identity(), Eigen::Map<const VectorXd>(joints.data(), 12));
-  const auto out = eval_states(kRobots + name + ".urdf --robot " + kRobots + name + ".yaml", {state_line(q)});
+  const VectorXd q = base_pose({0, 0, height}, Quaterniond::Identity(),
+                               Eigen::Map<const VectorXd>(joints.data(), 12));
+  const auto out =
+      eval_states(kRobots + name + ".urdf --robot " + kRobots + name + ".yaml", {state_line(q)});
   const auto& frames = out[0]["frames"];
   std::vector<std::string> yaml_joints;
   for (const auto& leg : yaml["legs"]) {
@@ -322,7 +336,8 @@ TEST_P(ShippedRobot, StandingPosePutsFeetUnderTheHipsOnTheGround) {
 
 TEST_P(ShippedRobot, SummaryNamesMassDofAndJoints) {
   const std::string name = GetParam().name;
-  const auto result = run_mato("model " + kRobots + name + ".urdf --robot " + kRobots + name + ".yaml");
+  const auto result =
+      run_mato("model " + kRobots + name + ".urdf --robot " + kRobots + name + ".yaml");
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_THAT(result.out, ::testing::HasSubstr("DoF        18 = 6 base + 12 joints"));
   std::ostringstream mass_line;
@@ -340,9 +355,16 @@ INSTANTIATE_TEST_SUITE_P(Robots, ShippedRobot,
 
 TEST(ModelCommand, MalformedLinesAreReportedWithLineNumbersAndSkipped) {
   const VectorXd q = base_pose({0, 0, 0.3}, Quaterniond::Identity(), VectorXd::Zero(12));
-  const std::string input = state_line(q) + R"({"q": [1, 2]})" "\n" "not json\n" "\n" +
-                            R"({"q": [0,0,0, 0,0,0,2, 0,0,0,0,0,0,0,0,0,0,0,0]})" "\n" +
-                            R"({"q": [0,0,0, 0,0,0,1, 0,0,0,0,0,0,0,0,0,0,0,0], "qd": []})" "\n" + state_line(q);
+  const std::string input = state_line(q) +
+                            R"({"q": [1, 2]})"
+                            "\n"
+                            "not json\n"
+                            "\n" +
+                            R"({"q": [0,0,0, 0,0,0,2, 0,0,0,0,0,0,0,0,0,0,0,0]})"
+                            "\n" +
+                            R"({"q": [0,0,0, 0,0,0,1, 0,0,0,0,0,0,0,0,0,0,0,0], "qd": []})"
+                            "\n" +
+                            state_line(q);
   const auto result = run_mato("model " + kRobots + "mini_cheetah.urdf --eval", input);
   EXPECT_EQ(result.status, 1);
   EXPECT_THAT(result.err, ::testing::HasSubstr("stdin line 2: \"q\" has 2 entries, expected 19"));
@@ -374,8 +396,11 @@ TEST(ModelCommand, NonFiniteGravityIsRefusedNamingTheOption) {
 TEST(ModelCommand, HelpStatesTheStateConvention) {
   const auto result = run_mato("model --help");
   EXPECT_EQ(result.status, 0);
-  EXPECT_THAT(result.out, ::testing::HasSubstr("q = [p (3, world), base quaternion x y z w (4), joints (n)]"));
-  EXPECT_THAT(result.out, ::testing::HasSubstr("v = [base linear velocity (3, world), base angular velocity (3, world)"));
+  EXPECT_THAT(result.out,
+              ::testing::HasSubstr("q = [p (3, world), base quaternion x y z w (4), joints (n)]"));
+  EXPECT_THAT(result.out,
+              ::testing::HasSubstr(
+                  "v = [base linear velocity (3, world), base angular velocity (3, world)"));
 }
 
 }  // namespace

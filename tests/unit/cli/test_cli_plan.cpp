@@ -28,16 +28,20 @@ const std::string kDeploy = MATO_DEPLOY_DIR;
 
 std::string stand_motion(const std::string& final_position) {
   std::string text = "name: cli_stand\nrobot: mini_cheetah\nduration: 0.2\ncontacts:\n";
-  for (const char* leg : {"FR", "FL", "HR", "HL"}) text += std::string("  ") + leg + ": [[0.0, 0.2]]\n";
+  for (const char* leg : {"FR", "FL", "HR", "HL"})
+    text += std::string("  ") + leg + ": [[0.0, 0.2]]\n";
   text +=
       "initial:\n  position: [0.0, 0.0, 0.29]\n  rpy: [0.0, 0.0, 0.0]\n  feet:\n"
       "    FR: [0.19, -0.115, 0.0]\n    FL: [0.19, 0.115, 0.0]\n"
       "    HR: [-0.19, -0.115, 0.0]\n    HL: [-0.19, 0.115, 0.0]\n"
-      "final:\n  position: " + final_position + "\n  rpy: [0.0, 0.0, 0.0]\n";
+      "final:\n  position: " +
+      final_position + "\n  rpy: [0.0, 0.0, 0.0]\n";
   return write_temp_file("cli_stand", text, ".yaml");
 }
 
-std::string args_for(const std::string& motion) { return "plan --motion " + motion + " --robots " + kDeploy + "/robots"; }
+std::string args_for(const std::string& motion) {
+  return "plan --motion " + motion + " --robots " + kDeploy + "/robots";
+}
 // The same motion twice: a batch of two.
 std::string batch_args_for(const std::string& motion) {
   return "plan --motion " + motion + " " + motion + " --robots " + kDeploy + "/robots";
@@ -57,15 +61,16 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 
 TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   const std::string out = write_temp_file("cli_plan", "", ".json");
-  const CliResult r = run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --hierarchical --local --json --out " + out);
+  const CliResult r = run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) +
+                               " --hierarchical --local --json --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> lines = r.out_lines();
   ASSERT_EQ(lines.size(), 1u) << r.out;  // with --json stdout holds the JSON line only
   const nlohmann::json j = nlohmann::json::parse(lines[0]);
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.items()) keys.push_back(key);
-  EXPECT_THAT(keys, ::testing::UnorderedElementsAre("status", "reason", "cen_s", "wbd_s", "residuals", "final_yaw_deg",
-                                                    "iterations"));
+  EXPECT_THAT(keys, ::testing::UnorderedElementsAre("status", "reason", "cen_s", "wbd_s",
+                                                    "residuals", "final_yaw_deg", "iterations"));
   EXPECT_EQ(j["status"], "done");
   EXPECT_EQ(j["reason"], "");
   ASSERT_EQ(j["iterations"].size(), 1u);  // --hierarchical
@@ -77,7 +82,10 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   EXPECT_THAT(r.err, HasSubstr("hierarchical"));
   // Every residual of the row has its unit, and one number format (0.001).
   EXPECT_THAT(r.err, HasSubstr("CoM (m)    EE (m) AM (kg m^2/s) rot (rad)"));
-  EXPECT_THAT(r.err, ::testing::ContainsRegex("hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){4}  done"));
+  EXPECT_THAT(
+      r.err,
+      ::testing::ContainsRegex(
+          "hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){4}  done"));
 
   std::ifstream file(out);
   const nlohmann::json trajectory = nlohmann::json::parse(file);
@@ -91,8 +99,9 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   EXPECT_EQ(trajectory["check"]["knots"], 21);
   EXPECT_TRUE(trajectory["check"]["checks"].contains("dynamics_base"));
   EXPECT_THAT(r.err, HasSubstr("verdict: "));
-  const CliResult checked = run_mato("check " + out + " --motion " + stand_motion("[0.0, 0.0, 0.30]") +
-                                     " --robots " + kDeploy + "/robots --json");
+  const CliResult checked =
+      run_mato("check " + out + " --motion " + stand_motion("[0.0, 0.0, 0.30]") + " --robots " +
+               kDeploy + "/robots --json");
   ASSERT_NE(checked.status, 2) << checked.err;
   EXPECT_EQ(nlohmann::json::parse(checked.out)["verdict"], trajectory["check"]["verdict"]);
   // Final yaw another way: from the last quaternion directly (small angle: no unwrapping).
@@ -111,24 +120,30 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   for (std::size_t k : {std::size_t{0}, std::size_t{7}, knots - 1}) {
     ASSERT_EQ(rows[k + 1].size(), rows[0].size());
     EXPECT_EQ(std::stod(rows[k + 1][0]), trajectory["time"][k].get<double>());
-    for (int i = 0; i < 19; ++i) EXPECT_EQ(std::stod(rows[k + 1][1 + i]), trajectory["q"][k][i].get<double>());
+    for (int i = 0; i < 19; ++i)
+      EXPECT_EQ(std::stod(rows[k + 1][1 + i]), trajectory["q"][k][i].get<double>());
     EXPECT_EQ(std::stod(rows[k + 1][1 + 19 + 18]), trajectory["tau"][k][0].get<double>());
   }
 }
 
 TEST(CliPlan, AnUnsolvableMotionExitsOneWithTheReason) {
-  const CliResult r = run_mato(args_for(stand_motion("[1.0, 0.0, 0.29]")) + " --hierarchical --local --json");
+  const CliResult r =
+      run_mato(args_for(stand_motion("[1.0, 0.0, 0.29]")) + " --hierarchical --local --json");
   EXPECT_EQ(r.status, 1);
   const nlohmann::json j = nlohmann::json::parse(r.out_lines().at(0));
   EXPECT_EQ(j["status"], "failed");
-  EXPECT_THAT(j["reason"].get<std::string>(), HasSubstr("iteration 1: the centroidal solve ended infeasible"));
+  EXPECT_THAT(j["reason"].get<std::string>(),
+              HasSubstr("iteration 1: the centroidal solve ended infeasible"));
   EXPECT_TRUE(j["final_yaw_deg"].is_null());
-  EXPECT_THAT(r.err, HasSubstr("mato plan: failed: iteration 1: the centroidal solve ended infeasible"));
+  EXPECT_THAT(r.err,
+              HasSubstr("mato plan: failed: iteration 1: the centroidal solve ended infeasible"));
   EXPECT_THAT(r.err, Not(HasSubstr("CEN (s)")));  // no Table I row of zeros
-  const CliResult table = run_mato(args_for(stand_motion("[1.0, 0.0, 0.29]")) + " --hierarchical --local --quiet");
+  const CliResult table =
+      run_mato(args_for(stand_motion("[1.0, 0.0, 0.29]")) + " --hierarchical --local --quiet");
   EXPECT_EQ(table.status, 1);
   EXPECT_EQ(table.out, "");
-  EXPECT_THAT(table.err, HasSubstr("mato plan: failed: iteration 1: the centroidal solve ended infeasible"));
+  EXPECT_THAT(table.err,
+              HasSubstr("mato plan: failed: iteration 1: the centroidal solve ended infeasible"));
   EXPECT_THAT(table.err, Not(HasSubstr("CEN (s)")));
 }
 
@@ -137,7 +152,8 @@ TEST(CliPlan, BadArgumentsAreRefused) {
   EXPECT_NE(run_mato(args_for(motion) + " --iterations 3 --hierarchical --local").status, 0);
   EXPECT_NE(run_mato(args_for(motion) + " --iterations 0 --local").status, 0);
   EXPECT_NE(run_mato("plan --motion /no/such/motion.yaml --local").status, 0);
-  const std::string broken = write_temp_file("cli_broken", "name: x\nrobot: mini_cheetah\nduration: -1\n", ".yaml");
+  const std::string broken =
+      write_temp_file("cli_broken", "name: x\nrobot: mini_cheetah\nduration: -1\n", ".yaml");
   const CliResult r = run_mato(args_for(broken) + " --local");
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("cli_broken"));  // the error names the file
@@ -145,11 +161,13 @@ TEST(CliPlan, BadArgumentsAreRefused) {
   // --plan-id.
   const CliResult local_batch = run_mato(batch_args_for(motion) + " --local");
   EXPECT_EQ(local_batch.status, 2);
-  EXPECT_THAT(local_batch.err, HasSubstr("a batch (several --motion or --iterations) runs over DDS"));
+  EXPECT_THAT(local_batch.err,
+              HasSubstr("a batch (several --motion or --iterations) runs over DDS"));
   // So are several iteration counts of one motion.
   const CliResult local_counts = run_mato(args_for(motion) + " --iterations 1 2 --local");
   EXPECT_EQ(local_counts.status, 2);
-  EXPECT_THAT(local_counts.err, HasSubstr("a batch (several --motion or --iterations) runs over DDS"));
+  EXPECT_THAT(local_counts.err,
+              HasSubstr("a batch (several --motion or --iterations) runs over DDS"));
   EXPECT_EQ(run_mato(batch_args_for(motion) + " --out /tmp/x.json").status, 2);
   EXPECT_EQ(run_mato(batch_args_for(motion) + " --plan-id 5").status, 2);
 }
@@ -164,7 +182,9 @@ TEST(CliPlan, ABatchWithoutPlannerServicesFailsEachPlanClearly) {
     EXPECT_EQ(j["status"], "failed");
     EXPECT_EQ(j["reason"], "no result within 1 s (--timeout); cancellation sent");
   }
-  EXPECT_THAT(r.err, HasSubstr("2 plans: 0 done, 0 failed, 0 running, 0 queued, 2 not yet seen by a mato-cen"));
+  EXPECT_THAT(
+      r.err,
+      HasSubstr("2 plans: 0 done, 0 failed, 0 running, 0 queued, 2 not yet seen by a mato-cen"));
 }
 
 TEST(CliPlan, LocalPlansAMotionByNameAsMatoCenWould) {
@@ -184,16 +204,19 @@ TEST(CliPlan, LocalPlansAMotionByNameAsMatoCenWould) {
 // there is refused, named, before any planning.
 TEST(CliPlan, StoreKeepsThePlanForTheReport) {
   namespace fs = std::filesystem;
-  const fs::path store = fs::temp_directory_path() / ("cli_plan_store." + std::to_string(::getpid()));
+  const fs::path store =
+      fs::temp_directory_path() / ("cli_plan_store." + std::to_string(::getpid()));
   fs::remove_all(store);
-  const CliResult missing = run_mato("plan --motion twisting_jump --local --hierarchical --quiet --store " + store.string());
+  const CliResult missing = run_mato(
+      "plan --motion twisting_jump --local --hierarchical --quiet --store " + store.string());
   EXPECT_EQ(missing.status, 2);
   EXPECT_THAT(missing.err, HasSubstr("report store '" + store.string() + "' is not a directory"));
   EXPECT_THAT(missing.err, Not(HasSubstr("iteration")));  // refused before planning
   EXPECT_FALSE(fs::exists(store));
 
   fs::create_directories(store);
-  const CliResult jump = run_mato("plan --motion twisting_jump --local --hierarchical --store " + store.string());
+  const CliResult jump =
+      run_mato("plan --motion twisting_jump --local --hierarchical --store " + store.string());
   ASSERT_EQ(jump.status, 0) << jump.err;
   const std::string jump_record = (store / "plans" / "twisting_jump.hierarchical.json").string();
   EXPECT_THAT(jump.err, HasSubstr("mato plan: stored " + jump_record));
@@ -204,21 +227,30 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
   EXPECT_EQ(record["status"], "done");
   EXPECT_FALSE(record["semi_axes"].empty());  // the CEN solution's, as --compute stores them
   EXPECT_EQ(record["ellipsoid_rpy"].size(), record["semi_axes"].size());  // and its orientation
-  const CliResult stand =
-      run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --iterations 2 --local --quiet --store " + store.string());
+  const CliResult stand = run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) +
+                                   " --iterations 2 --local --quiet --store " + store.string());
   ASSERT_EQ(stand.status, 0) << stand.err;
   ASSERT_TRUE(fs::exists(store / "plans" / "cli_stand.alternating_x2.json"));
 
   const CliResult report = run_mato("report --store " + store.string() + " --deploy " + kDeploy);
   ASSERT_EQ(report.status, 0) << report.err;
   const std::string md = read_file((store / "report" / "results.md").string());
-  EXPECT_THAT(md, ::testing::ContainsRegex("\\| Twisting jump \\| hierarchical \\(1\\) \\| measured \\| [0-9]+\\.[0-9]{2} \\|"));
-  EXPECT_THAT(md, HasSubstr("| Twisting jump | hierarchical (1) | paper | 2.50 | 2.40 | 4.150 | 22.100 | 47.100 | - |"));
+  EXPECT_THAT(
+      md, ::testing::ContainsRegex(
+              "\\| Twisting jump \\| hierarchical \\(1\\) \\| measured \\| [0-9]+\\.[0-9]{2} \\|"));
+  EXPECT_THAT(
+      md,
+      HasSubstr(
+          "| Twisting jump | hierarchical (1) | paper | 2.50 | 2.40 | 4.150 | 22.100 | 47.100 | - |"));
   EXPECT_THAT(md, HasSubstr("| Twisting jump | alternating (3) | measured | - |"));  // not planned
   EXPECT_THAT(md, HasSubstr("## Other stored plans"));
-  EXPECT_THAT(md, ::testing::ContainsRegex("\\| cli_stand \\| alternating_x2 \\| [0-9]+\\.[0-9]{2} \\|"));
+  EXPECT_THAT(
+      md, ::testing::ContainsRegex("\\| cli_stand \\| alternating_x2 \\| [0-9]+\\.[0-9]{2} \\|"));
   const std::string html = read_file((store / "report" / "index.html").string());
-  EXPECT_THAT(html, HasSubstr("<tr class=\"measured\"><td>Twisting jump</td><td>hierarchical (1)</td><td>measured</td>"));
+  EXPECT_THAT(
+      html,
+      HasSubstr(
+          "<tr class=\"measured\"><td>Twisting jump</td><td>hierarchical (1)</td><td>measured</td>"));
   EXPECT_THAT(html, HasSubstr(">cli_stand</td>"));
   fs::remove_all(store);
 }

@@ -32,8 +32,10 @@ TEST(CliPlanWaits, WithNoMatoCenThePlannerWaitEndsThePlanNamingTheDomain) {
   EXPECT_EQ(t.result.status, 1) << t.result.err;
   const nlohmann::json j = nlohmann::json::parse(t.result.out_lines().at(0));
   EXPECT_EQ(j["status"], "failed");
-  EXPECT_THAT(j["reason"].get<std::string>(),
-              HasSubstr("no mato-cen on DDS domain 113: nothing read mato/plan_request within 1 s (--planner-wait)"));
+  EXPECT_THAT(
+      j["reason"].get<std::string>(),
+      HasSubstr(
+          "no mato-cen on DDS domain 113: nothing read mato/plan_request within 1 s (--planner-wait)"));
   EXPECT_LT(t.seconds, 4.0);  // 1 s and the process's start, not 600 s
 }
 

@@ -47,7 +47,8 @@ TEST(CliReportFigures, TheFeetFigureDrawsTheGroundAtTheFootRadiusAndShadesFlight
   EXPECT_NEAR(f.series[0].y[0] - ground.y[0], 0.02, 1e-12);  // 2 cm above the line, not 3.95
   EXPECT_EQ(f.bands.size(), 2u);
   EXPECT_EQ(f.ylabel, "foot-sphere centre z (m)");
-  EXPECT_TRUE(canter_feet_figure("fig4", {{"plan", motion::Trajectory{}}}, {1, 2}, 0.0, 0.0195).series.empty());
+  EXPECT_TRUE(canter_feet_figure("fig4", {{"plan", motion::Trajectory{}}}, {1, 2}, 0.0, 0.0195)
+                  .series.empty());
 }
 
 TEST(CliReportFigures, TheYawFigureHasTheTargetOverThePlansTime) {
@@ -56,7 +57,8 @@ TEST(CliReportFigures, TheYawFigureHasTheTargetOverThePlansTime) {
   EXPECT_EQ(f.series.back().title, "target 90 deg");
   EXPECT_EQ(f.series.back().x, (std::vector<double>{0.0, 1.0}));
   EXPECT_EQ(f.series.back().y, (std::vector<double>{90.0, 90.0}));
-  EXPECT_TRUE(reorientation_yaw_figure("fig5", "yaw", {{"plan", motion::Trajectory{}}}, 90.0).series.empty());
+  EXPECT_TRUE(reorientation_yaw_figure("fig5", "yaw", {{"plan", motion::Trajectory{}}}, 90.0)
+                  .series.empty());
 }
 
 }  // namespace

@@ -59,18 +59,20 @@ void expect_refused(const CliResult& r, const std::string& message) {
 
 TEST_F(CliView, ThePagesDataIsTheModelsKinematicsOfThePlanAndTheLog) {
   const std::string dir = out("page");
-  const CliResult r = run_mato("view " + inputs_->plan + " " + inputs_->sim_log + " --plan-start 0 --out " + dir);
+  const CliResult r =
+      run_mato("view " + inputs_->plan + " " + inputs_->sim_log + " --plan-start 0 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("view: " + dir + "/index.html (plan 101 frames, flight "));
   EXPECT_THAT(r.out, HasSubstr("view: open file://" + dir + "/index.html in a browser"));
-  for (const char* file : {"index.html", "index.data.js", "three.min.js", "OrbitControls.js", "viewer.js", "viewer.css"}) {
+  for (const char* file : {"index.html", "index.data.js", "three.min.js", "OrbitControls.js",
+                           "viewer.js", "viewer.css"}) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(dir) / file)) << file;
   }
   const json view = view_data(dir);
   EXPECT_EQ(view["format"], "mato.view");
   EXPECT_EQ(view["robot"], "mini_cheetah");
   const std::size_t bodies = view["bodies"].size();
-  EXPECT_EQ(bodies, 13u);  // trunk + 12 leg links
+  EXPECT_EQ(bodies, 13u);                 // trunk + 12 leg links
   EXPECT_EQ(view["shapes"].size(), 17u);  // the URDF's 17 <visual>s, all boxes, cylinders, spheres
   for (const json& s : view["shapes"]) EXPECT_LT(s["body"].get<std::size_t>(), bodies);
   EXPECT_EQ(view["terrain"]["ground"]["height"], 0.0);
@@ -83,19 +85,23 @@ TEST_F(CliView, ThePagesDataIsTheModelsKinematicsOfThePlanAndTheLog) {
     const json& b = track["bodies"][k];
     const json& q = plan["q"][k];
     ASSERT_EQ(b.size(), 7 * bodies);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(b[i].get<double>(), q[i].get<double>(), 1e-5) << "knot " << k;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(b[i].get<double>(), q[i].get<double>(), 1e-5) << "knot " << k;
     double dot = 0.0;  // q and -q are one rotation
     for (int i = 3; i < 7; ++i) dot += b[i].get<double>() * q[i].get<double>();
     EXPECT_NEAR(std::abs(dot), 1.0, 1e-4) << "knot " << k;
     for (int leg = 0; leg < 4; ++leg) {
       for (int a = 0; a < 3; ++a) {
-        EXPECT_NEAR(track["feet"][k][leg][a].get<double>(), plan["feet"][k][leg][a].get<double>(), 1e-4)
+        EXPECT_NEAR(track["feet"][k][leg][a].get<double>(), plan["feet"][k][leg][a].get<double>(),
+                    1e-4)
             << "knot " << k << " leg " << leg;
-        EXPECT_NEAR(track["forces"][k][leg][a].get<double>(), plan["forces"][k][leg][a].get<double>(), 1e-4);
+        EXPECT_NEAR(track["forces"][k][leg][a].get<double>(),
+                    plan["forces"][k][leg][a].get<double>(), 1e-4);
       }
       EXPECT_EQ(track["contacts"][k][leg].get<int>() == 1, plan["contacts"][k][leg].get<bool>());
     }
-    for (int a = 0; a < 3; ++a) EXPECT_GT(track["ellipsoid"][k]["semi_axes"][a].get<double>(), 0.05);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_GT(track["ellipsoid"][k]["semi_axes"][a].get<double>(), 0.05);
   }
 
   // The flight: every 10 ms of the log, the forces of the log's row at that time.
@@ -128,7 +134,8 @@ TEST_F(CliView, ThePagesDataIsTheModelsKinematicsOfThePlanAndTheLog) {
     EXPECT_NEAR(flight["bodies"][k][2].get<double>(), std::stod(row[column("base_z")]), 1e-5);
     const double fz = std::stod(row[column("force_FR_z")]);
     EXPECT_NEAR(flight["forces"][k][0][2].get<double>(), fz, 1e-4) << "t " << t;
-    EXPECT_EQ(flight["contacts"][k][0].get<int>(), std::stoi(row[column("contact_FR")])) << "t " << t;
+    EXPECT_EQ(flight["contacts"][k][0].get<int>(), std::stoi(row[column("contact_FR")]))
+        << "t " << t;
     if (fz > 5.0) ++loaded_frames;
   }
   EXPECT_GT(loaded_frames, 10);  // it landed: the arrows have something to show
@@ -143,10 +150,13 @@ TEST_F(CliView, APlanRecordsEllipsoidHasTheSemiAxesOfItsCenSolution) {
     axes.push_back({0.3, 0.2, 0.1 + 0.001 * static_cast<double>(k)});
     rpy.push_back({0.0, 0.0, yaw(k)});  // the CEN's orientation gamma: a yaw no fit would give
   }
-  const json record = {{"format", "mato.plan"}, {"version", 1}, {"motion", plan["motion"]}, {"robot", plan["robot"]},
-                       {"planner", "consensus"}, {"variant", "test"}, {"status", "done"}, {"reason", ""},
-                       {"ellipsoid", true}, {"iterations", json::array()}, {"semi_axes", axes}, {"ellipsoid_rpy", rpy},
-                       {"trajectory", plan}, {"centroidal_trajectory", nullptr}};
+  const json record = {{"format", "mato.plan"},    {"version", 1},
+                       {"motion", plan["motion"]}, {"robot", plan["robot"]},
+                       {"planner", "consensus"},   {"variant", "test"},
+                       {"status", "done"},         {"reason", ""},
+                       {"ellipsoid", true},        {"iterations", json::array()},
+                       {"semi_axes", axes},        {"ellipsoid_rpy", rpy},
+                       {"trajectory", plan},       {"centroidal_trajectory", nullptr}};
   const std::string path = out("record.json");
   std::ofstream(path) << record.dump();
   const std::string dir = out("record");
@@ -157,11 +167,15 @@ TEST_F(CliView, APlanRecordsEllipsoidHasTheSemiAxesOfItsCenSolution) {
   EXPECT_EQ(track["ellipsoid_source"], "cen");
   for (std::size_t k = 0; k < axes.size(); ++k) {
     for (int a = 0; a < 3; ++a) {
-      EXPECT_NEAR(track["ellipsoid"][k]["semi_axes"][a].get<double>(), axes[k][a].get<double>(), 1e-9) << k;
+      EXPECT_NEAR(track["ellipsoid"][k]["semi_axes"][a].get<double>(), axes[k][a].get<double>(),
+                  1e-9)
+          << k;
     }
-    // Drawn with the record's orientation: the unit quaternion (x, y, z, w) of Rz(yaw), either sign.
+    // Drawn with the record's orientation: the unit quaternion (x, y, z, w) of Rz(yaw), either
+    // sign.
     const json& q = track["ellipsoid"][k]["quaternion"];
-    const double dot = q[2].get<double>() * std::sin(yaw(k) / 2) + q[3].get<double>() * std::cos(yaw(k) / 2);
+    const double dot =
+        q[2].get<double>() * std::sin(yaw(k) / 2) + q[3].get<double>() * std::cos(yaw(k) / 2);
     EXPECT_NEAR(std::abs(dot), 1.0, 2e-5) << k << ": " << q.dump();  // the page rounds to 1e-5
     EXPECT_NEAR(q[0].get<double>(), 0.0, 1e-5) << k;
     EXPECT_NEAR(q[1].get<double>(), 0.0, 1e-5) << k;
@@ -193,7 +207,8 @@ TEST_F(CliView, TheSpecsTerrainIsTheGroundWithItsGapAndTheRamps) {
 TEST_F(CliView, ALinkDrawnByAMeshBecomesCapsulesToItsChildJoints) {
   const fs::path robots = out("mesh_robots");
   fs::create_directories(robots);
-  fs::copy_file(fs::path(MATO_DEPLOY_DIR) / "robots/mini_cheetah.yaml", robots / "mini_cheetah.yaml");
+  fs::copy_file(fs::path(MATO_DEPLOY_DIR) / "robots/mini_cheetah.yaml",
+                robots / "mini_cheetah.yaml");
   std::string urdf = read(fs::path(MATO_DEPLOY_DIR) / "robots/mini_cheetah.urdf");
   const std::string thigh = R"(<box size="0.03 0.03 0.209"/>)";
   const std::size_t at = urdf.find(thigh);  // the FR thigh's, the first in the file
@@ -201,7 +216,8 @@ TEST_F(CliView, ALinkDrawnByAMeshBecomesCapsulesToItsChildJoints) {
   urdf.replace(at, thigh.size(), R"(<mesh filename="package://mini_cheetah/thigh.stl"/>)");
   std::ofstream(robots / "mini_cheetah.urdf") << urdf;
   const std::string dir = out("mesh");
-  const CliResult r = run_mato("view " + inputs_->plan + " --robots " + robots.string() + " --out " + dir);
+  const CliResult r =
+      run_mato("view " + inputs_->plan + " --robots " + robots.string() + " --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   int capsules = 0;
   const json view = view_data(dir);
@@ -221,29 +237,33 @@ TEST_F(CliView, TheReportLinksTheReplayOfEachStoredFlight) {
   fs::create_directories(flight);
   fs::copy_file(inputs_->plan, flight / "plan.json");
   fs::copy_file(inputs_->sim_log, flight / "sim.csv");
-  std::ofstream(flight / "flight.json") << json{{"motion", "twisting_jump"}, {"controller", "none"},
-                                                {"robot", "mini_cheetah"}, {"plan_start_s", 0.0},
-                                                {"plan", "plan.json"}, {"log", "sim.csv"}};
+  std::ofstream(flight / "flight.json")
+      << json{{"motion", "twisting_jump"}, {"controller", "none"}, {"robot", "mini_cheetah"},
+              {"plan_start_s", 0.0},       {"plan", "plan.json"},  {"log", "sim.csv"}};
   // A flight of a motion whose spec is not in the deploy directory keeps its row, without a replay.
   const fs::path elsewhere = out("store/flights/elsewhere");
   fs::create_directories(elsewhere);
   fs::copy_file(inputs_->plan, elsewhere / "plan.json");
   fs::copy_file(inputs_->sim_log, elsewhere / "sim.csv");
-  std::ofstream(elsewhere / "flight.json") << json{{"motion", "cli_elsewhere"}, {"controller", "none"},
-                                                   {"robot", "mini_cheetah"}, {"plan_start_s", 0.0},
-                                                   {"plan", "plan.json"}, {"log", "sim.csv"}};
+  std::ofstream(elsewhere / "flight.json")
+      << json{{"motion", "cli_elsewhere"}, {"controller", "none"}, {"robot", "mini_cheetah"},
+              {"plan_start_s", 0.0},       {"plan", "plan.json"},  {"log", "sim.csv"}};
   const CliResult r = run_mato("report --store " + out("store") + " --deploy " + MATO_DEPLOY_DIR);
   ASSERT_EQ(r.status, 0) << r.err;
   const fs::path report = out("store/report");
-  EXPECT_THAT(read(report / "index.html"), HasSubstr("<p>no 3D replay of cli_elsewhere with none: motion file '"));
+  EXPECT_THAT(read(report / "index.html"),
+              HasSubstr("<p>no 3D replay of cli_elsewhere with none: motion file '"));
   EXPECT_FALSE(fs::exists(report / "view/elsewhere.html"));
   EXPECT_THAT(read(report / "index.html"),
               HasSubstr("<a href=\"view/twisting_jump.drop.html\">twisting_jump with none</a>"));
-  EXPECT_THAT(read(report / "results.md"), HasSubstr("3D replay of twisting_jump with none: view/twisting_jump.drop.html"));
-  for (const char* file : {"twisting_jump.drop.html", "three.min.js", "OrbitControls.js", "viewer.js", "viewer.css"}) {
+  EXPECT_THAT(read(report / "results.md"),
+              HasSubstr("3D replay of twisting_jump with none: view/twisting_jump.drop.html"));
+  for (const char* file :
+       {"twisting_jump.drop.html", "three.min.js", "OrbitControls.js", "viewer.js", "viewer.css"}) {
     EXPECT_TRUE(fs::is_regular_file(report / "view" / file)) << file;
   }
-  EXPECT_THAT(read(report / "view/twisting_jump.drop.html"), HasSubstr("<script src=\"twisting_jump.drop.data.js\">"));
+  EXPECT_THAT(read(report / "view/twisting_jump.drop.html"),
+              HasSubstr("<script src=\"twisting_jump.drop.data.js\">"));
   const std::string data = read(report / "view/twisting_jump.drop.data.js");
   const json view = json::parse(data.substr(data.find('{'), data.rfind(';') - data.find('{')));
   ASSERT_EQ(view["tracks"].size(), 2u);
@@ -251,14 +271,16 @@ TEST_F(CliView, TheReportLinksTheReplayOfEachStoredFlight) {
 }
 
 TEST_F(CliView, EveryBadInputIsOneErrorNamingItAndExitTwo) {
-  expect_refused(run_mato("view /nonexistent/plan.json"), "input '/nonexistent/plan.json' does not exist");
+  expect_refused(run_mato("view /nonexistent/plan.json"),
+                 "input '/nonexistent/plan.json' does not exist");
   const std::string bad = write_temp_file("cli_view_bad", "{not json", ".json");
   const CliResult malformed = run_mato("view " + bad);
   expect_refused(malformed, bad);
   expect_refused(run_mato("view " + inputs_->plan + " --motion canter_a1"),
                  "is for robot 'mini_cheetah', motion spec");
   expect_refused(run_mato("view " + inputs_->sim_log), "alone has no plan");
-  expect_refused(run_mato("view " + inputs_->plan + " " + inputs_->sim_log), "--plan-start S gives the sim time");
+  expect_refused(run_mato("view " + inputs_->plan + " " + inputs_->sim_log),
+                 "--plan-start S gives the sim time");
   expect_refused(run_mato("view " + inputs_->plan + " " + inputs_->plan), "two plans given");
 
   // A log with a field that is not a number, on its third line.
@@ -267,16 +289,18 @@ TEST_F(CliView, EveryBadInputIsOneErrorNamingItAndExitTwo) {
   std::getline(in, header);
   std::getline(in, first);
   std::getline(in, second);
-  const std::string broken = write_temp_file("cli_view_log", header + "\n" + first + "\nabc" +
-                                                                 second.substr(second.find(',')) + "\n", ".csv");
+  const std::string broken = write_temp_file(
+      "cli_view_log", header + "\n" + first + "\nabc" + second.substr(second.find(',')) + "\n",
+      ".csv");
   expect_refused(run_mato("view " + inputs_->plan + " " + broken + " --plan-start 0"),
                  "line 3 column 1: 'abc' is not a number");
 
   const fs::path folder = out("empty_flight");
   fs::create_directories(folder);
   expect_refused(run_mato("view " + folder.string()), "no flight.json in it");
-  std::ofstream(folder / "flight.json") << json{{"motion", "twisting_jump"}, {"controller", "c"}, {"robot", "a1"},
-                                                {"plan_start_s", 0.0}, {"plan", "../plan.json"}, {"log", "../drop.csv"}};
+  std::ofstream(folder / "flight.json")
+      << json{{"motion", "twisting_jump"}, {"controller", "c"},      {"robot", "a1"},
+              {"plan_start_s", 0.0},       {"plan", "../plan.json"}, {"log", "../drop.csv"}};
   expect_refused(run_mato("view " + folder.string()), "is of robot 'a1', plan");
   EXPECT_EQ(run_mato("view").status, 2);
   EXPECT_EQ(run_mato("view " + inputs_->plan + " --tail -1").status, 2);

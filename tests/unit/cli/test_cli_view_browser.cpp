@@ -30,8 +30,8 @@ class CliViewBrowser : public ::testing::Test {
   static void SetUpTestSuite() {
     inputs_ = new ViewInputs(make_view_inputs("cli_view_browser", 112));
     page_dir_ = inputs_->dir + "/page";
-    const CliResult r =
-        run_mato("view " + inputs_->plan + " " + inputs_->sim_log + " --plan-start 0 --out " + page_dir_);
+    const CliResult r = run_mato("view " + inputs_->plan + " " + inputs_->sim_log +
+                                 " --plan-start 0 --out " + page_dir_);
     ASSERT_EQ(r.status, 0) << r.err;
   }
   static void TearDownTestSuite() {
@@ -49,7 +49,8 @@ class CliViewBrowser : public ::testing::Test {
   // A screenshot of the page at `query`, checked for page errors.
   static RgbImage shot(const std::string& query, const std::string& name) {
     const std::string png = inputs_->dir + "/" + name + ".png";
-    const ChromiumRun run = chromium_screenshot("file://" + page_dir_ + "/index.html?" + query, png, kWidth, kHeight);
+    const ChromiumRun run =
+        chromium_screenshot("file://" + page_dir_ + "/index.html?" + query, png, kWidth, kHeight);
     EXPECT_EQ(run.status, 0) << run.log;
     EXPECT_THAT(page_errors(run.log), IsEmpty()) << query;
     return read_png(png);
@@ -79,11 +80,13 @@ TEST_F(CliViewBrowser, TheRobotIsDrawnOnTheTerrainAndMovesWithTheSlider) {
   EXPECT_GT(robot, 0.01) << "the robots are not drawn: hiding them changes " << robot;
   EXPECT_GT(moved, 0.01) << "the robot does not move between t = 0 and 0.45 s: " << moved;
   EXPECT_GT(terrain, 0.2) << "the ground is not drawn: hiding it changes " << terrain;
-  EXPECT_LT(differing_fraction(start, shot("t=0", "start_again"), kViewRows), 0.001) << "the picture is not repeatable";
+  EXPECT_LT(differing_fraction(start, shot("t=0", "start_again"), kViewRows), 0.001)
+      << "the picture is not repeatable";
 }
 
 TEST_F(CliViewBrowser, ThePageSaysItDrewTheFrameOfTheSlidersTime) {
-  const ChromiumRun run = chromium_dump_dom("file://" + page_dir_ + "/index.html?t=0.45", kWidth, kHeight);
+  const ChromiumRun run =
+      chromium_dump_dom("file://" + page_dir_ + "/index.html?t=0.45", kWidth, kHeight);
   EXPECT_EQ(run.status, 0) << run.log;
   EXPECT_THAT(page_errors(run.log), IsEmpty());
   EXPECT_THAT(run.out, HasSubstr("data-state=\"drawn\""));
@@ -97,7 +100,8 @@ TEST_F(CliViewBrowser, APageWhoseDataDidNotLoadSaysSo) {
   const std::string broken = inputs_->dir + "/broken";
   fs::copy(page_dir_, broken);
   fs::remove(broken + "/index.data.js");
-  const ChromiumRun run = chromium_dump_dom("file://" + broken + "/index.html?t=0", kWidth, kHeight);
+  const ChromiumRun run =
+      chromium_dump_dom("file://" + broken + "/index.html?t=0", kWidth, kHeight);
   EXPECT_EQ(run.status, 0) << run.log;
   EXPECT_THAT(run.out, HasSubstr("data-state=\"error\""));
   EXPECT_THAT(run.out, HasSubstr("cannot load file://" + broken + "/index.data.js"));

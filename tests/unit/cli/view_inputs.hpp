@@ -8,9 +8,9 @@
 namespace mato::test {
 
 struct ViewInputs {
-  std::string dir;       // a fresh temp directory holding both
-  std::string plan;      // <dir>/plan.json
-  std::string sim_log;   // <dir>/drop.csv
+  std::string dir;      // a fresh temp directory holding both
+  std::string plan;     // <dir>/plan.json
+  std::string sim_log;  // <dir>/drop.csv
 };
 
 // Throws std::runtime_error with the tool's stderr when a tool fails.

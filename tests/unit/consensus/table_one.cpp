@@ -7,9 +7,9 @@
 //                       [--json table_one.json] [--dump dir] [--srbm-ik]
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,7 +35,8 @@ struct PaperRow {
 const std::map<std::string, PaperRow> kPaper = {
     {"canter", {"Cantering", 36.8, 4.9, 14.0, 3.4, {1.3, 6.9, 9.9}, {1.4, 8.3, 12.7}}},
     {"parkour", {"\"Parkour\"", 213.0, 10.3, 53.8, 7.4, {5.2, 11.3, 42.9}, {53.8, 49.7, 197.2}}},
-    {"zero_g_reorientation", {"Inertia shaping", 35.9, 48.1, 4.1, 45.8, {0, 12.9, 0}, {0, 290.0, 0}}},
+    {"zero_g_reorientation",
+     {"Inertia shaping", 35.9, 48.1, 4.1, 45.8, {0, 12.9, 0}, {0, 290.0, 0}}},
     {"twisting_jump", {"Twisting jump", 45.3, 5.3, 2.5, 2.4, {0.7, 1.5, 6.2}, {4.15, 22.1, 47.1}}},
 };
 
@@ -61,7 +62,9 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
-nlohmann::json to_json(const motion::ConsensusResiduals& r) { return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}}; }
+nlohmann::json to_json(const motion::ConsensusResiduals& r) {
+  return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}};
+}
 
 nlohmann::json to_json(const consensus::PlanResult& p) {
   nlohmann::json iterations = nlohmann::json::array();
@@ -76,7 +79,8 @@ nlohmann::json to_json(const consensus::PlanResult& p) {
                           {"wbd_iterations", r.wbd_solver_iterations}});
   }
   // Fig. 6 material: the ellipsoid semi-axes of the final CEN solution and the whole-body l_z.
-  nlohmann::json semi_axes = nlohmann::json::array(), time = nlohmann::json::array(), lz = nlohmann::json::array();
+  nlohmann::json semi_axes = nlohmann::json::array(), time = nlohmann::json::array(),
+                 lz = nlohmann::json::array();
   for (const Vec3& e : p.semi_axes) semi_axes.push_back({e.x(), e.y(), e.z()});
   for (const motion::TrajectoryKnot& k : p.trajectory.knots) {
     time.push_back(k.time);
@@ -104,7 +108,9 @@ nlohmann::json to_json(const consensus::PlanResult& p) {
 std::string cell(double a, double b, int precision) {
   return fmt::format("{:.{}f}, {:.{}f}", a, precision, b, precision);
 }
-std::string cell(const motion::ConsensusResiduals& r) { return fmt::format("{:.2f}, {:.2f}, {:.2f}", r.com, r.ee, r.am); }
+std::string cell(const motion::ConsensusResiduals& r) {
+  return fmt::format("{:.2f}, {:.2f}, {:.2f}", r.com, r.ee, r.am);
+}
 
 struct Args;
 void dump(const Args& args, const std::string& stem, const consensus::PlanResult& p);
@@ -132,14 +138,18 @@ Args parse(int argc, char** argv) {
     else if (arg == "--json") a.json = value();
     else if (arg == "--dump") a.dump = value();
     else if (arg == "--srbm-ik") a.srbm_ik = true;
-    else fail("unknown argument '{}' (--motions a,b --iterations n --threads n --json file --dump dir --srbm-ik)", arg);
+    else
+      fail(
+          "unknown argument '{}' (--motions a,b --iterations n --threads n --json file --dump dir --srbm-ik)",
+          arg);
   }
   return a;
 }
 
 void dump(const Args& args, const std::string& stem, const consensus::PlanResult& p) {
   if (args.dump.empty()) return;
-  if (!p.trajectory.empty()) motion::save_trajectory(p.trajectory, args.dump + "/" + stem + "_wbd.json");
+  if (!p.trajectory.empty())
+    motion::save_trajectory(p.trajectory, args.dump + "/" + stem + "_wbd.json");
   if (!p.centroidal_trajectory.empty())
     motion::save_trajectory(p.centroidal_trajectory, args.dump + "/" + stem + "_cen.json");
 }
@@ -155,34 +165,39 @@ int main(int argc, char** argv) try {
       "| Motion | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM | Hierarchical |\n"
       "| --- | --- | --- | --- | --- |\n";
   for (const std::string& name : args.motions) {
-    const motion::MotionSpec spec = motion::load_motion_spec(deploy + "/motions/" + name + ".yaml", deploy + "/robots");
+    const motion::MotionSpec spec =
+        motion::load_motion_spec(deploy + "/motions/" + name + ".yaml", deploy + "/robots");
     const model::Robot robot = model::load_robot(deploy + "/robots/" + spec.robot + ".yaml");
     const auto progress = [&](const consensus::Progress& p) {
       if (p.stage == consensus::Progress::Stage::Starting) return;
       const auto& r = p.record;
-      std::fprintf(stderr, "  %s it %d/%d %s: cen %.2f s (%s)%s", name.c_str(), r.iteration, p.max_iterations,
+      std::fprintf(stderr, "  %s it %d/%d %s: cen %.2f s (%s)%s", name.c_str(), r.iteration,
+                   p.max_iterations,
                    p.stage == consensus::Progress::Stage::Centroidal ? "CEN" : "WBD", r.cen_s,
                    centroidal::to_string(r.cen_status), r.wbd_ran ? "" : "\n");
       if (r.wbd_ran)
-        std::fprintf(stderr, ", wbd %.2f s (%s, %d it), residuals %.3f %.3f %.3f, elapsed %.1f s\n", r.wbd_s,
-                     ocp::to_string(r.wbd_status), r.wbd_solver_iterations, r.residuals.com, r.residuals.ee,
-                     r.residuals.am, p.elapsed_s);
+        std::fprintf(stderr, ", wbd %.2f s (%s, %d it), residuals %.3f %.3f %.3f, elapsed %.1f s\n",
+                     r.wbd_s, ocp::to_string(r.wbd_status), r.wbd_solver_iterations,
+                     r.residuals.com, r.residuals.ee, r.residuals.am, p.elapsed_s);
     };
     std::map<std::string, consensus::PlanResult> runs;
-    for (const auto& [key, policy] : {std::pair{"hierarchical", consensus::ConsensusPolicy::hierarchical()},
-                                      std::pair{"alternating", consensus::ConsensusPolicy::fixed(args.iterations)}}) {
+    for (const auto& [key, policy] :
+         {std::pair{"hierarchical", consensus::ConsensusPolicy::hierarchical()},
+          std::pair{"alternating", consensus::ConsensusPolicy::fixed(args.iterations)}}) {
       consensus::ConsensusOptions options = options_for(name);
       options.policy = policy;
       std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
       runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
-      std::fprintf(stderr, "  -> %s %s\n", consensus::to_string(runs[key].status), runs[key].reason.c_str());
+      std::fprintf(stderr, "  -> %s %s\n", consensus::to_string(runs[key].status),
+                   runs[key].reason.c_str());
       out[name][key] = to_json(runs[key]);
       dump(args, name + "_" + key, runs[key]);
     }
     if (args.srbm_ik) {
       consensus::ConsensusOptions options = options_for(name);
       options.planner = consensus::PlannerKind::SrbmIk;
-      const consensus::PlanResult p = consensus::plan(robot, spec, options, progress, nullptr, &pool);
+      const consensus::PlanResult p =
+          consensus::plan(robot, spec, options, progress, nullptr, &pool);
       out[name]["srbm_ik"] = to_json(p);
       dump(args, name + "_srbm_ik", p);
     }
@@ -190,14 +205,18 @@ int main(int argc, char** argv) try {
     const consensus::PlanResult& hier = runs["hierarchical"];
     const auto it = kPaper.find(name);
     const std::string label = it != kPaper.end() ? it->second.label : name;
-    const auto mark = [](const consensus::PlanResult& p) { return p.done() ? std::string() : " (failed)"; };
-    table += fmt::format("| {} (mato) | {}{} | {}{} | {} | {} |\n", label, cell(alt.cen_seconds(), alt.wbd_seconds(), 1),
-                         mark(alt), cell(hier.cen_seconds(), hier.wbd_seconds(), 1), mark(hier),
+    const auto mark = [](const consensus::PlanResult& p) {
+      return p.done() ? std::string() : " (failed)";
+    };
+    table += fmt::format("| {} (mato) | {}{} | {}{} | {} | {} |\n", label,
+                         cell(alt.cen_seconds(), alt.wbd_seconds(), 1), mark(alt),
+                         cell(hier.cen_seconds(), hier.wbd_seconds(), 1), mark(hier),
                          cell(alt.final_residuals()), cell(hier.final_residuals()));
     if (it != kPaper.end()) {
       const PaperRow& p = it->second;
-      table += fmt::format("| {} (paper) | {} | {} | {} | {} |\n", label, cell(p.alt_cen, p.alt_wbd, 1),
-                           cell(p.hier_cen, p.hier_wbd, 1), cell(p.alt), cell(p.hier));
+      table +=
+          fmt::format("| {} (paper) | {} | {} | {} | {} |\n", label, cell(p.alt_cen, p.alt_wbd, 1),
+                      cell(p.hier_cen, p.hier_wbd, 1), cell(p.alt), cell(p.hier));
     }
   }
   std::printf("%s", table.c_str());

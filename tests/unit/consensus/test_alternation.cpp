@@ -39,7 +39,9 @@ const motion::MotionSpec& jump() {
 }
 const model::Robot& cheetah() { return test::robot("mini_cheetah"); }
 
-AlternationSettings settings(ConsensusPolicy policy) { return alternation_settings(test::options(policy)); }
+AlternationSettings settings(ConsensusPolicy policy) {
+  return alternation_settings(test::options(policy));
+}
 
 PlanResult run(ScriptedLevel& level, ConsensusPolicy policy = ConsensusPolicy::hierarchical(),
                const std::atomic<bool>* cancel = nullptr) {
@@ -59,7 +61,8 @@ void expect_stopped_after_cen(const PlanResult& p, const ScriptedLevel& level) {
 TEST(Alternation, NoAnswerFailsWithTheLevelsReason) {
   ScriptedLevel level([](int iteration, const CenStep&) {
     WholeBodyOutcome out;
-    out.reason = "iteration " + std::to_string(iteration) + ": no mato-wbd worker was free within 2 s";
+    out.reason =
+        "iteration " + std::to_string(iteration) + ": no mato-wbd worker was free within 2 s";
     return out;
   });
   const PlanResult p = run(level);
@@ -138,16 +141,19 @@ TEST(Alternation, AContinuedCentroidalSolveStopsAtTheIntermediateTolerances) {
   ASSERT_EQ(p.status, PlanStatus::Done) << p.reason;
   const AlternationSettings s = settings(ConsensusPolicy::fixed(2));
   const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
-  const CenStep loose = cen_step(problem, centroidal_options_for(s.centroidal, s.intermediate_centroidal, true),
-                                 nullptr, nullptr);
+  const CenStep loose =
+      cen_step(problem, centroidal_options_for(s.centroidal, s.intermediate_centroidal, true),
+               nullptr, nullptr);
   const CenStep tight = cen_step(problem, s.centroidal, nullptr, nullptr);
   // MUMPS's SCOTCH ordering is not bit-reproducible: the same solve may take one iteration more.
   EXPECT_NEAR(p.iterations[0].cen_solver_iterations, loose.result.stats.iterations, 1);
   EXPECT_LT(loose.result.stats.iterations + 1, tight.result.stats.iterations);
-  EXPECT_LE(loose.result.stats.constraint_violation, s.intermediate_centroidal.constraint_tolerance);
+  EXPECT_LE(loose.result.stats.constraint_violation,
+            s.intermediate_centroidal.constraint_tolerance);
   EXPECT_LE(tight.result.stats.constraint_violation, s.centroidal.solver.constraint_tolerance);
   // The last solve, from the first one and tracking the echo's feedback: the final tolerances.
-  const centroidal::WholeBodyReference feedback = centroidal_feedback(loose.trajectory, cheetah(), jump());
+  const centroidal::WholeBodyReference feedback =
+      centroidal_feedback(loose.trajectory, cheetah(), jump());
   const CenStep last = cen_step(problem, s.centroidal, &feedback, &loose.result);
   EXPECT_NEAR(p.iterations[1].cen_solver_iterations, last.result.stats.iterations, 1);
   EXPECT_LE(last.result.stats.constraint_violation, s.centroidal.solver.constraint_tolerance);
@@ -161,7 +167,8 @@ TEST(Alternation, IntermediateCentroidalTolerancesOnlyLoosen) {
   const centroidal::CentroidalOptions c = centroidal_options_for(final_options, intermediate, true);
   EXPECT_EQ(c.solver.tolerance, intermediate.tolerance);
   EXPECT_EQ(c.solver.constraint_tolerance, 1e-3);
-  const centroidal::CentroidalOptions last = centroidal_options_for(final_options, intermediate, false);
+  const centroidal::CentroidalOptions last =
+      centroidal_options_for(final_options, intermediate, false);
   EXPECT_EQ(last.solver.tolerance, 1e-6);
   IntermediateCentroidal off;
   off.enabled = false;
@@ -172,12 +179,15 @@ TEST(Alternation, IntermediateCentroidalTolerancesOnlyLoosen) {
     centroidal_options_for(final_options, bad, false);
     ADD_FAILURE() << "a NaN tolerance was taken";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("intermediate_centroidal.constraint_tolerance"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("intermediate_centroidal.constraint_tolerance"),
+              std::string::npos)
+        << e.what();
   }
 }
 
 TEST(Alternation, ALevelThatThrowsFailsThePlan) {
-  ScriptedLevel level([](int, const CenStep&) -> WholeBodyOutcome { throw std::runtime_error("worker exploded"); });
+  ScriptedLevel level(
+      [](int, const CenStep&) -> WholeBodyOutcome { throw std::runtime_error("worker exploded"); });
   const PlanResult p = run(level);
   EXPECT_EQ(p.status, PlanStatus::Failed);
   EXPECT_EQ(p.reason, "iteration 1: the whole-body solve threw: worker exploded");
@@ -194,7 +204,8 @@ TEST(Alternation, AnUnusableAnswerStopsWithItsReasonAndKeepsItsTrajectory) {
   });
   const PlanResult p = run(level, ConsensusPolicy::fixed(3));
   EXPECT_EQ(p.status, PlanStatus::Failed);
-  EXPECT_EQ(p.reason, "iteration 1: the whole-body solve ended no_descent (gaps 3.00e-01): scripted");
+  EXPECT_EQ(p.reason,
+            "iteration 1: the whole-body solve ended no_descent (gaps 3.00e-01): scripted");
   ASSERT_EQ(p.iterations.size(), 1u);
   EXPECT_TRUE(p.iterations[0].wbd_ran);
   EXPECT_EQ(p.iterations[0].residuals.com, 0.0);
@@ -214,8 +225,11 @@ TEST(Alternation, AnAnswerOnAnotherTimeGridFailsNamingIt) {
   });
   const PlanResult p = run(level, ConsensusPolicy::fixed(3));
   EXPECT_EQ(p.status, PlanStatus::Failed);
-  EXPECT_NE(p.reason.find("iteration 1: the whole-body trajectory cannot be compared with the centroidal one"),
-            std::string::npos) << p.reason;
+  EXPECT_NE(
+      p.reason.find(
+          "iteration 1: the whole-body trajectory cannot be compared with the centroidal one"),
+      std::string::npos)
+      << p.reason;
   EXPECT_NE(p.reason.find("knot 0"), std::string::npos) << p.reason;
   ASSERT_EQ(p.iterations.size(), 1u);
   EXPECT_TRUE(p.trajectory.empty());
@@ -245,7 +259,8 @@ TEST(Alternation, OnlyTheFirstWholeBodySolveTracksWithTheFirstIterationWeights) 
   EXPECT_EQ(later.solution.solver.cost, later_expected.solution.solver.cost);
   EXPECT_EQ(later.solution.solver.iterations, later_expected.solution.solver.iterations);
   // The loose swing feet made a different plan: the weights reached the solve.
-  EXPECT_GT(std::abs(first.solution.solver.cost - later.solution.solver.cost), 1e-3 * later.solution.solver.cost);
+  EXPECT_GT(std::abs(first.solution.solver.cost - later.solution.solver.cost),
+            1e-3 * later.solution.solver.cost);
 }
 
 // The intermediate budget never fails a plan: a continued solve that stops at it with gaps left
@@ -258,13 +273,16 @@ TEST(Alternation, ACappedWholeBodySolveWithGapsLeftGoesOnToTheFullBudget) {
   o.intermediate_fddp_iterations = 1;
   o.wholebody.fddp.close_gaps_cost = -1.0;  // no gap-closing rollout at the limit
   const WbdStep capped = wbd_step(cheetah(), jump(), cen.reference, wholebody_options_for(o, true));
-  ASSERT_FALSE(capped.usable()) << "one FDDP iteration closed the warm start's gaps: the case is not exercised";
-  const WbdStep step = wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = true});
+  ASSERT_FALSE(capped.usable())
+      << "one FDDP iteration closed the warm start's gaps: the case is not exercised";
+  const WbdStep step =
+      wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = true});
   EXPECT_TRUE(step.usable()) << step.solution.solver.message;
   EXPECT_GT(step.solution.solver.iterations, 1);
   EXPECT_GE(step.seconds, capped.seconds * 0.5);  // both solves are counted
   // Not continued: the full budget from the start, the same plan as wbd_step's.
-  const WbdStep last = wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = false});
+  const WbdStep last =
+      wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = false});
   const WbdStep direct = wbd_step(cheetah(), jump(), cen.reference, o.wholebody);
   EXPECT_EQ(last.solution.solver.iterations, direct.solution.solver.iterations);
   EXPECT_EQ(last.solution.solver.cost, direct.solution.solver.cost);
@@ -283,7 +301,8 @@ TEST(Alternation, AFinalSolveLeftViolatingItsRowsGoesOnOnce) {
   const double tolerance = o.wholebody.augmented_lagrangian.tolerance;
   ASSERT_GT(direct.solution.constraints.violation, tolerance)
       << "15 FDDP iterations made the rows hold: the case is not exercised";
-  const WbdStep last = wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = false});
+  const WbdStep last =
+      wbd_iteration(cheetah(), jump(), cen.reference, o, {.iteration = 1, .continued = false});
   EXPECT_GT(last.solution.solver.iterations, direct.solution.solver.iterations);
   EXPECT_LT(last.solution.constraints.violation, direct.solution.constraints.violation);
   EXPECT_GE(last.seconds, direct.seconds * 0.5);  // both solves are counted

@@ -11,17 +11,20 @@ namespace {
 TEST(BadInput, SpecForAnotherRobot) {
   const motion::MotionSpec a1 = test::spec("zero_g_reorientation_a1");
   const std::string message = test::message_of([&] { plan(test::robot("mini_cheetah"), a1); });
-  EXPECT_NE(message.find("'zero_g_reorientation_a1' is for robot 'a1'"), std::string::npos) << message;
+  EXPECT_NE(message.find("'zero_g_reorientation_a1' is for robot 'a1'"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("'mini_cheetah'"), std::string::npos) << message;
   wholebody::CentroidalReference empty;
-  const std::string wbd = test::message_of([&] { wbd_step(test::robot("mini_cheetah"), a1, empty, {}); });
+  const std::string wbd =
+      test::message_of([&] { wbd_step(test::robot("mini_cheetah"), a1, empty, {}); });
   EXPECT_NE(wbd.find("is for robot 'a1'"), std::string::npos) << wbd;
 }
 
 TEST(BadInput, BadPolicy) {
   ConsensusOptions o;
   o.policy.max_iterations = 0;
-  const std::string message = test::message_of([&] { plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), o); });
+  const std::string message =
+      test::message_of([&] { plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), o); });
   EXPECT_NE(message.find("max_iterations is 0"), std::string::npos) << message;
 }
 
@@ -52,7 +55,8 @@ TEST(BadInput, AnUnsolvableSpecFailsWithAReason) {
   PlanResult p;
   EXPECT_NO_THROW(p = plan(test::robot("mini_cheetah"), s, o));
   EXPECT_EQ(p.status, PlanStatus::Failed);
-  EXPECT_NE(p.reason.find("iteration 1: the centroidal solve ended"), std::string::npos) << p.reason;
+  EXPECT_NE(p.reason.find("iteration 1: the centroidal solve ended"), std::string::npos)
+      << p.reason;
   ASSERT_EQ(p.iterations.size(), 1u);
   EXPECT_FALSE(p.iterations[0].wbd_ran);
   EXPECT_TRUE(p.trajectory.empty());

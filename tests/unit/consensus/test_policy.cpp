@@ -24,7 +24,7 @@ TEST(Policy, TolerancesStopEarlyOnlyWhenEveryResidualIsUnder) {
   EXPECT_TRUE(another_iteration(p, 1, {0.6, 1.0, 1.0}));
   EXPECT_TRUE(another_iteration(p, 1, {0.1, 2.5, 1.0}));
   EXPECT_TRUE(another_iteration(p, 1, {0.1, 1.0, 5.1}));
-  EXPECT_FALSE(another_iteration(p, 1, {0.5, 2.0, 5.0}));  // at the bound counts as within
+  EXPECT_FALSE(another_iteration(p, 1, {0.5, 2.0, 5.0}));   // at the bound counts as within
   EXPECT_FALSE(another_iteration(p, 10, {9.0, 9.0, 9.0}));  // budget used up
 }
 
@@ -35,11 +35,16 @@ TEST(Policy, SpecGivesTheIterationCount) {
 }
 
 TEST(Policy, BadPoliciesAreRefused) {
-  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::fixed(0)); }).find("max_iterations is 0"),
+  EXPECT_NE(
+      test::message_of([] { check_policy(ConsensusPolicy::fixed(0)); }).find("max_iterations is 0"),
+      std::string::npos);
+  EXPECT_NE(test::message_of([] {
+              check_policy(ConsensusPolicy::until({0.1, -1.0, 0.1}, 3));
+            }).find("EE"),
             std::string::npos);
-  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::until({0.1, -1.0, 0.1}, 3)); }).find("EE"),
-            std::string::npos);
-  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::until({0.1, 0.1, std::nan("")}, 3)); }).find("AM"),
+  EXPECT_NE(test::message_of([] {
+              check_policy(ConsensusPolicy::until({0.1, 0.1, std::nan("")}, 3));
+            }).find("AM"),
             std::string::npos);
   EXPECT_EQ(test::message_of([] { check_policy(ConsensusPolicy::until({0, 0, 0}, 1)); }), "");
 }
@@ -58,9 +63,13 @@ TEST(Policy, ConvergedStopsOnceEveryResidualHasSettled) {
   EXPECT_FALSE(another_iteration(p, 8, c, &b));  // budget used up
   EXPECT_TRUE(settled({0.01, 7.2, 1.5e-13}, {0.0104, 7.24, 7.0e-14}, 0.05));
   EXPECT_FALSE(settled({0.01, 12.0, 0.0}, {0.0104, 8.43, 0.0}, 0.05));
-  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::converged(0.0, 3)); }).find("relative_change"),
+  EXPECT_NE(test::message_of([] {
+              check_policy(ConsensusPolicy::converged(0.0, 3));
+            }).find("relative_change"),
             std::string::npos);
-  EXPECT_NE(test::message_of([] { check_policy(ConsensusPolicy::converged(1.5, 3)); }).find("relative_change"),
+  EXPECT_NE(test::message_of([] {
+              check_policy(ConsensusPolicy::converged(1.5, 3));
+            }).find("relative_change"),
             std::string::npos);
 }
 
@@ -84,7 +93,8 @@ TEST(Options, WholeBodyDefaultsDifferOnlyInTheTrackingOfCen) {
   EXPECT_EQ(ours.friction, theirs.friction);
   EXPECT_EQ(ours.terminal_scale, theirs.terminal_scale);
   EXPECT_EQ(ours.terminal_velocity, theirs.terminal_velocity);
-  EXPECT_EQ(ConsensusOptions{}.wholebody.fddp.max_iterations, wholebody::WholeBodyOptions{}.fddp.max_iterations);
+  EXPECT_EQ(ConsensusOptions{}.wholebody.fddp.max_iterations,
+            wholebody::WholeBodyOptions{}.fddp.max_iterations);
 }
 
 TEST(PlanResult, SumsTimesAndReportsTheLastCompleteIteration) {
@@ -120,7 +130,8 @@ TEST(Exchange, WholeBodyReferenceFromACentroidalTrajectory) {
     knot.contacts = problem.contacts[static_cast<std::size_t>(k)];
     for (int leg = 0; leg < kNumLegs; ++leg) {
       knot.feet.col(leg) = Vec3(leg < 2 ? 0.19 : -0.19, leg % 2 ? 0.115 : -0.115, 0.0);
-      knot.forces.col(leg) = knot.contacts[static_cast<std::size_t>(leg)] ? Vec3(0, 0, 20) : Vec3(0, 0, 1e-12);
+      knot.forces.col(leg) =
+          knot.contacts[static_cast<std::size_t>(leg)] ? Vec3(0, 0, 20) : Vec3(0, 0, 1e-12);
     }
     knot.inertia = problem.initial_inertia * (1.0 + 0.1 * k / problem.knots);
     cen.knots.push_back(knot);
@@ -158,7 +169,8 @@ TEST(Options, AContinuedWholeBodySolveGetsTheIntermediateBudget) {
   EXPECT_EQ(wholebody_options_for(o, false).fddp.max_iterations, full);
   // Everything else is the planner's: the tracking weights, the stop rules.
   EXPECT_EQ(wholebody_options_for(o, true).problem.weights.com, o.wholebody.problem.weights.com);
-  EXPECT_EQ(wholebody_options_for(o, true).fddp.acceptable_iterations, o.wholebody.fddp.acceptable_iterations);
+  EXPECT_EQ(wholebody_options_for(o, true).fddp.acceptable_iterations,
+            o.wholebody.fddp.acceptable_iterations);
   o.intermediate_fddp_iterations = 0;  // the full budget
   EXPECT_EQ(wholebody_options_for(o, true).fddp.max_iterations, full);
   o.intermediate_fddp_iterations = full + 50;  // never more than the full budget

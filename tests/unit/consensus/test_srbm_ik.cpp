@@ -2,8 +2,8 @@
 // constant inertia of the initial configuration, then inverse kinematics only.
 #include <cstdio>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "mato/centroidal/problem.hpp"
 #include "test_support.hpp"
@@ -30,7 +30,8 @@ TEST(SrbmIk, TwistingJumpIsOneRigidBodySolveAndAnIkFit) {
   ASSERT_EQ(p.centroidal.knots.size(), static_cast<std::size_t>(problem.knots));
   ASSERT_EQ(p.semi_axes.size(), p.centroidal.knots.size());
   for (std::size_t k = 0; k < p.centroidal.knots.size(); ++k) {
-    const Vec3 moments = Eigen::SelfAdjointEigenSolver<Mat3>(p.centroidal.knots[k].inertia).eigenvalues();
+    const Vec3 moments =
+        Eigen::SelfAdjointEigenSolver<Mat3>(p.centroidal.knots[k].inertia).eigenvalues();
     EXPECT_LT((moments - moments0).norm(), 1e-9 * moments0.norm()) << "knot " << k;
     EXPECT_LT((p.semi_axes[k] - p.semi_axes[0]).norm(), 1e-9);
   }
@@ -41,9 +42,10 @@ TEST(SrbmIk, TwistingJumpIsOneRigidBodySolveAndAnIkFit) {
     com = std::max(com, (p.trajectory.knots[k].com - p.centroidal_trajectory.knots[k].com).norm());
     peak_lz = std::max(peak_lz, std::abs(p.centroidal_trajectory.knots[k].h[5]));
   }
-  std::printf("SRBM+IK: CEN %.2f s, IK %.2f s, max CoM fit error %.1f mm, peak CEN l_z %.3f, residuals %.2f %.2f %.2f\n",
-              p.iterations[0].cen_s, p.iterations[0].wbd_s, 1000 * com, peak_lz, p.final_residuals().com,
-              p.final_residuals().ee, p.final_residuals().am);
+  std::printf(
+      "SRBM+IK: CEN %.2f s, IK %.2f s, max CoM fit error %.1f mm, peak CEN l_z %.3f, residuals %.2f %.2f %.2f\n",
+      p.iterations[0].cen_s, p.iterations[0].wbd_s, 1000 * com, peak_lz, p.final_residuals().com,
+      p.final_residuals().ee, p.final_residuals().am);
   // 12.5 mm with CEN's former foot-velocity weight 1, 21 mm with 0.1 (its swing feet move faster
   // and the fit trades some CoM for the feet).
   EXPECT_LT(com, 0.03);

@@ -16,7 +16,8 @@ inline const std::string kDeploy = MATO_DEPLOY_DIR;
 inline const model::Robot& robot(const std::string& name) {
   static std::map<std::string, model::Robot> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, model::load_robot(kDeploy + "/robots/" + name + ".yaml")).first;
+  if (it == cache.end())
+    it = cache.emplace(name, model::load_robot(kDeploy + "/robots/" + name + ".yaml")).first;
   return it->second;
 }
 

@@ -26,12 +26,16 @@ const JumpRun& alternating() {
   static const JumpRun run = [] {
     JumpRun r;
     ocp::ThreadPool pool(2);
-    r.plan = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), test::options(ConsensusPolicy::fixed(3)),
-                  [&](const Progress& p) { r.progress.push_back(p); }, nullptr, &pool);
+    r.plan = plan(
+        test::robot("mini_cheetah"), test::spec("twisting_jump"),
+        test::options(ConsensusPolicy::fixed(3)),
+        [&](const Progress& p) { r.progress.push_back(p); }, nullptr, &pool);
     for (const IterationRecord& i : r.plan.iterations)
-      std::printf("iteration %d: CEN %.2f s (%s), WBD %.2f s (%s, %d it), residuals CoM %.3f m, EE %.3f m, AM %.3f\n",
-                  i.iteration, i.cen_s, centroidal::to_string(i.cen_status), i.wbd_s, ocp::to_string(i.wbd_status),
-                  i.wbd_solver_iterations, i.residuals.com, i.residuals.ee, i.residuals.am);
+      std::printf(
+          "iteration %d: CEN %.2f s (%s), WBD %.2f s (%s, %d it), residuals CoM %.3f m, EE %.3f m, AM %.3f\n",
+          i.iteration, i.cen_s, centroidal::to_string(i.cen_status), i.wbd_s,
+          ocp::to_string(i.wbd_status), i.wbd_solver_iterations, i.residuals.com, i.residuals.ee,
+          i.residuals.am);
     return r;
   }();
   return run;
@@ -61,7 +65,8 @@ TEST(TwistingJump, ThreeIterationsAreDone) {
 TEST(TwistingJump, ResidualsDecreaseAcrossIterations) {
   const PlanResult& p = alternating().plan;
   ASSERT_EQ(p.iterations.size(), 3u);
-  const motion::ConsensusResiduals first = p.iterations.front().residuals, last = p.iterations.back().residuals;
+  const motion::ConsensusResiduals first = p.iterations.front().residuals,
+                                   last = p.iterations.back().residuals;
   EXPECT_LT(last.ee, 0.9 * first.ee);
   EXPECT_LT(last.am, 0.75 * first.am);
   EXPECT_LE(last.com, 1.02 * first.com);  // the CoM is tracked tightly from the start
@@ -103,7 +108,8 @@ TEST(TwistingJump, ThePlanTurnsByPiAndEndsAtRest) {
 TEST(TwistingJump, ProgressIsReportedAtEveryStartAndAfterEverySolve) {
   const JumpRun& run = alternating();
   ASSERT_EQ(run.progress.size(), 9u);
-  const Progress::Stage order[] = {Progress::Stage::Starting, Progress::Stage::Centroidal, Progress::Stage::WholeBody};
+  const Progress::Stage order[] = {Progress::Stage::Starting, Progress::Stage::Centroidal,
+                                   Progress::Stage::WholeBody};
   for (std::size_t i = 0; i < run.progress.size(); ++i) {
     const Progress& p = run.progress[i];
     EXPECT_EQ(p.record.iteration, static_cast<int>(i / 3) + 1);
@@ -130,13 +136,16 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   ASSERT_EQ(p.iterations.size(), 3u);
   for (int i = 0; i < 3; ++i) {
     const bool continued = i + 1 < o.policy.max_iterations;  // a later iteration continues from it
-    CenStep c = cen_step(problem, centroidal_options_for(o.centroidal, o.intermediate_centroidal, continued),
+    CenStep c = cen_step(problem,
+                         centroidal_options_for(o.centroidal, o.intermediate_centroidal, continued),
                          wbd ? &wbd->feedback : nullptr, cen ? &cen->result : nullptr);
     ASSERT_TRUE(c.usable()) << c.result.stats.reason;
-    WbdStep w = wbd_iteration(robot, s, c.reference, o, {i + 1, continued}, wbd ? &wbd->solution : nullptr, &pool);
+    WbdStep w = wbd_iteration(robot, s, c.reference, o, {i + 1, continued},
+                              wbd ? &wbd->solution : nullptr, &pool);
     ASSERT_TRUE(w.usable()) << w.solution.solver.message;
     ASSERT_EQ(w.feedback.knots.size(), static_cast<std::size_t>(problem.knots));
-    const motion::ConsensusResiduals r = residuals(c, w), expected = p.iterations[static_cast<std::size_t>(i)].residuals;
+    const motion::ConsensusResiduals r = residuals(c, w),
+                                     expected = p.iterations[static_cast<std::size_t>(i)].residuals;
     EXPECT_NEAR(r.com, expected.com, 1e-6 * expected.com) << "iteration " << i + 1;
     EXPECT_NEAR(r.ee, expected.ee, 1e-6 * expected.ee) << "iteration " << i + 1;
     EXPECT_NEAR(r.am, expected.am, 1e-6 * expected.am) << "iteration " << i + 1;
@@ -145,7 +154,8 @@ TEST(TwistingJump, StepsComposedByHandGiveThePlan) {
   }
   double worst = 0.0;
   for (std::size_t k = 0; k < p.trajectory.size(); ++k)
-    worst = std::max(worst, (wbd->trajectory.knots[k].q - p.trajectory.knots[k].q).cwiseAbs().maxCoeff());
+    worst = std::max(worst,
+                     (wbd->trajectory.knots[k].q - p.trajectory.knots[k].q).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 1e-6);
 }
 
@@ -168,23 +178,26 @@ TEST(TwistingJump, ToleranceMetStopsEarly) {
 TEST(TwistingJump, CancelStopsBetweenSolves) {
   std::atomic<bool> cancel{false};
   std::vector<Progress::Stage> stages;
-  const PlanResult p = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"),
-                            test::options(ConsensusPolicy::fixed(3)),
-                            [&](const Progress& progress) {
-                              stages.push_back(progress.stage);
-                              cancel = true;  // as a DDS cancel arriving as iteration 1 starts
-                            },
-                            &cancel);
+  const PlanResult p = plan(
+      test::robot("mini_cheetah"), test::spec("twisting_jump"),
+      test::options(ConsensusPolicy::fixed(3)),
+      [&](const Progress& progress) {
+        stages.push_back(progress.stage);
+        cancel = true;  // as a DDS cancel arriving as iteration 1 starts
+      },
+      &cancel);
   EXPECT_EQ(p.status, PlanStatus::Cancelled);
   // The CEN solve reads the flag after its first Ipopt iteration.
-  EXPECT_NE(p.reason.find("during the centroidal solve of iteration 1"), std::string::npos) << p.reason;
+  EXPECT_NE(p.reason.find("during the centroidal solve of iteration 1"), std::string::npos)
+      << p.reason;
   EXPECT_EQ(stages, (std::vector{Progress::Stage::Starting, Progress::Stage::Centroidal}));
   ASSERT_EQ(p.iterations.size(), 1u);
   EXPECT_FALSE(p.iterations[0].wbd_ran);
   EXPECT_TRUE(p.trajectory.empty());
   EXPECT_FALSE(p.centroidal_trajectory.empty());  // what it had is kept
   // A flag already set: nothing runs.
-  const PlanResult none = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), {}, {}, &cancel);
+  const PlanResult none =
+      plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), {}, {}, &cancel);
   EXPECT_EQ(none.status, PlanStatus::Cancelled);
   EXPECT_TRUE(none.iterations.empty());
 }
@@ -201,16 +214,18 @@ CancelledPlan cancel_after(Progress::Stage stage, std::chrono::milliseconds dela
   std::thread canceller;
   std::chrono::steady_clock::time_point set_at;
   CancelledPlan out;
-  out.plan = plan(test::robot("mini_cheetah"), test::spec("twisting_jump"), test::options(ConsensusPolicy::fixed(3)),
-                  [&](const Progress& progress) {
-                    if (progress.stage != stage || canceller.joinable()) return;
-                    canceller = std::thread([&] {
-                      std::this_thread::sleep_for(delay);
-                      set_at = std::chrono::steady_clock::now();
-                      cancel = true;
-                    });
-                  },
-                  &cancel);
+  out.plan = plan(
+      test::robot("mini_cheetah"), test::spec("twisting_jump"),
+      test::options(ConsensusPolicy::fixed(3)),
+      [&](const Progress& progress) {
+        if (progress.stage != stage || canceller.joinable()) return;
+        canceller = std::thread([&] {
+          std::this_thread::sleep_for(delay);
+          set_at = std::chrono::steady_clock::now();
+          cancel = true;
+        });
+      },
+      &cancel);
   const auto returned = std::chrono::steady_clock::now();
   canceller.join();
   out.seconds_to_return = std::chrono::duration<double>(returned - set_at).count();
@@ -222,7 +237,8 @@ CancelledPlan cancel_after(Progress::Stage stage, std::chrono::milliseconds dela
 TEST(TwistingJump, CancelStopsTheWholeBodySolveWithinAnIteration) {
   const CancelledPlan c = cancel_after(Progress::Stage::Centroidal, std::chrono::milliseconds(50));
   EXPECT_EQ(c.plan.status, PlanStatus::Cancelled);
-  EXPECT_NE(c.plan.reason.find("during the whole-body solve of iteration 1"), std::string::npos) << c.plan.reason;
+  EXPECT_NE(c.plan.reason.find("during the whole-body solve of iteration 1"), std::string::npos)
+      << c.plan.reason;
   ASSERT_EQ(c.plan.iterations.size(), 1u);
   EXPECT_EQ(c.plan.iterations[0].wbd_status, ocp::SolveStatus::Cancelled);
   // Cancelled inside the first augmented-Lagrangian outer iteration: no row was evaluated, and
@@ -237,7 +253,8 @@ TEST(TwistingJump, CancelStopsTheWholeBodySolveWithinAnIteration) {
 TEST(TwistingJump, CancelStopsTheCentroidalSolveWithinAnIteration) {
   const CancelledPlan c = cancel_after(Progress::Stage::Starting, std::chrono::milliseconds(20));
   EXPECT_EQ(c.plan.status, PlanStatus::Cancelled);
-  EXPECT_NE(c.plan.reason.find("during the centroidal solve of iteration 1"), std::string::npos) << c.plan.reason;
+  EXPECT_NE(c.plan.reason.find("during the centroidal solve of iteration 1"), std::string::npos)
+      << c.plan.reason;
   ASSERT_EQ(c.plan.iterations.size(), 1u);
   EXPECT_EQ(c.plan.iterations[0].cen_status, centroidal::SolveStatus::Cancelled);
   EXPECT_LT(c.seconds_to_return, 0.5);

@@ -4,8 +4,8 @@
 
 namespace mato::control::testing {
 
-ContactSimulation::ContactSimulation(const model::Robot& robot, const ConfigVector& q, const VelocityVector& v,
-                                     const ContactSet& contacts)
+ContactSimulation::ContactSimulation(const model::Robot& robot, const ConfigVector& q,
+                                     const VelocityVector& v, const ContactSet& contacts)
     : robot_(robot), data_(robot.model), q_(q), v_(v) {
   set_contacts(contacts);
 }
@@ -14,7 +14,8 @@ void ContactSimulation::set_contacts(const ContactSet& contacts) {
   model::forward_kinematics(robot_.model, data_, q_);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const auto l = static_cast<std::size_t>(leg);
-    if (contacts[l] && !contacts_[l]) anchors_[l] = model::frame_placement(robot_.model, data_, robot_.foot_frames[l]).translation;
+    if (contacts[l] && !contacts_[l])
+      anchors_[l] = model::frame_placement(robot_.model, data_, robot_.foot_frames[l]).translation;
   }
   contacts_ = contacts;
 }
@@ -42,9 +43,11 @@ void ContactSimulation::step(const JointCommand& command, double dt) {
     model::ContactOptions options;
     options.baumgarte_velocity = 40.0;
     options.baumgarte_position = 400.0;
-    ddq = model::contact_dynamics(robot_.model, data_, q_, v_, generalized, frames, options, anchors);
+    ddq =
+        model::contact_dynamics(robot_.model, data_, q_, v_, generalized, frames, options, anchors);
     const VecX lambda = data_.contact_forces();
-    for (std::size_t k = 0; k < legs.size(); ++k) forces_.col(legs[k]) = lambda.segment<3>(3 * static_cast<Eigen::Index>(k));
+    for (std::size_t k = 0; k < legs.size(); ++k)
+      forces_.col(legs[k]) = lambda.segment<3>(3 * static_cast<Eigen::Index>(k));
   }
   v_ += dt * ddq;
   q_ = model::integrate(robot_.model, q_, v_, dt);

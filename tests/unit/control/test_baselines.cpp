@@ -7,9 +7,9 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "contact_simulation.hpp"
-#include "mato/model/algorithms.hpp"
 #include "mato/control/config.hpp"
 #include "mato/control/orientation.hpp"
+#include "mato/model/algorithms.hpp"
 #include "test_support.hpp"
 
 namespace mato::control {
@@ -22,17 +22,18 @@ struct StandResult {
   double final_position_error = 0;     // m
   double final_orientation_error = 0;  // rad
   double max_position_error = 0;
-  double min_normal_force = 1e9;       // N, over the run
+  double min_normal_force = 1e9;  // N, over the run
   double min_normal_force_time = 0;
-  double final_vertical_force = 0;     // N, sum over the feet at the end
-  double final_speed = 0;              // m/s, base
+  double final_vertical_force = 0;  // N, sum over the feet at the end
+  double final_speed = 0;           // m/s, base
 };
 
 // Runs `controller` on a standing plan from a pushed start for `duration` s.
 StandResult run_stand(Controller& controller, const model::Robot& robot, double duration,
                       const VelocityVector& push) {
   const ConfigVector q0 = testing::standing_configuration(robot);
-  const Plan plan = testing::make_plan(testing::standing_trajectory(robot, q0, duration + 0.5, 0.01));
+  const Plan plan =
+      testing::make_plan(testing::standing_trajectory(robot, q0, duration + 0.5, 0.01));
   testing::ContactSimulation sim(robot, q0, push, {true, true, true, true});
   controller.start(plan);
   ControlOutput out;
@@ -50,10 +51,12 @@ StandResult run_stand(Controller& controller, const model::Robot& robot, double 
         r.min_normal_force_time = t;
       }
     }
-    r.max_position_error = std::max(r.max_position_error, (sim.q().head<3>() - q0.head<3>()).norm());
+    r.max_position_error =
+        std::max(r.max_position_error, (sim.q().head<3>() - q0.head<3>()).norm());
   }
   r.final_position_error = (sim.q().head<3>() - q0.head<3>()).norm();
-  r.final_orientation_error = rotation_angle_between(Quat(sim.q()[6], sim.q()[3], sim.q()[4], sim.q()[5]), Quat::Identity());
+  r.final_orientation_error = rotation_angle_between(
+      Quat(sim.q()[6], sim.q()[3], sim.q()[4], sim.q()[5]), Quat::Identity());
   r.final_vertical_force = sim.contact_forces().row(2).sum();
   r.final_speed = sim.v().head<3>().norm();
   return r;
@@ -68,7 +71,8 @@ VelocityVector push(const model::Robot& robot, const ConfigVector& q) {
   model::forward_kinematics(robot.model, data, q);
   MatX J(3, robot.model.nv);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    model::frame_point_jacobian(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)], J);
+    model::frame_point_jacobian(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)],
+                                J);
     const Mat3 Jleg = J.block<3, 3>(0, 6 + 3 * leg);
     v.segment<3>(6 + 3 * leg) = Jleg.lu().solve(-J.leftCols<6>() * v.head<6>());
   }
@@ -76,9 +80,11 @@ VelocityVector push(const model::Robot& robot, const ConfigVector& q) {
 }
 
 void report(const char* name, const StandResult& r) {
-  std::cout << name << ": final error " << 1e3 * r.final_position_error << " mm, " << r.final_orientation_error
-            << " rad; worst " << 1e3 * r.max_position_error << " mm; min foot normal force " << r.min_normal_force
-            << " N at " << r.min_normal_force_time << " s; final total vertical force " << r.final_vertical_force << " N\n";
+  std::cout << name << ": final error " << 1e3 * r.final_position_error << " mm, "
+            << r.final_orientation_error << " rad; worst " << 1e3 * r.max_position_error
+            << " mm; min foot normal force " << r.min_normal_force << " N at "
+            << r.min_normal_force_time << " s; final total vertical force "
+            << r.final_vertical_force << " N\n";
 }
 
 TEST(Baselines, ConvexMpcBalancesGravityOnAStandingState) {
@@ -92,7 +98,8 @@ TEST(Baselines, ConvexMpcBalancesGravityOnAStandingState) {
     s.mass = mass;
     s.alpha = 1e-9;
     ConvexMpc mpc(robot.model, robot.foot_frames, s);
-    ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()), qp::Status::Solved);
+    ASSERT_EQ(mpc.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()),
+              qp::Status::Solved);
     ReferencePoint ref;
     plan.sample(0.1, ref);
     // The first step (the one applied); later ones matter less and less to the cost.
@@ -103,7 +110,8 @@ TEST(Baselines, ConvexMpcBalancesGravityOnAStandingState) {
         force += f;
         moment += (ref.knot.feet.col(leg) - ref.knot.com).cross(f);
       }
-      EXPECT_NEAR(force.z(), -mass * robot.model.gravity.z(), 1e-3 * mass) << "mass " << mass << " step " << i;
+      EXPECT_NEAR(force.z(), -mass * robot.model.gravity.z(), 1e-3 * mass)
+          << "mass " << mass << " step " << i;
       EXPECT_LT(force.head<2>().norm(), 1e-3);
       EXPECT_LT(moment.norm(), 3e-3);
     }
@@ -111,12 +119,14 @@ TEST(Baselines, ConvexMpcBalancesGravityOnAStandingState) {
   // With the original alpha = 4e-5 the forces shrink along the horizon (the last ones barely
   // move the predicted states), so the first step asks for more than the weight.
   ConvexMpc original(robot.model, robot.foot_frames, ConvexMpcSettings{});
-  ASSERT_EQ(original.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()), qp::Status::Solved);
+  ASSERT_EQ(original.solve(plan, ReferenceClock::uniform(0.1), q, VelocityVector::Zero()),
+            qp::Status::Solved);
   EXPECT_GT(original.first_forces().row(2).sum(), 9.0 * 9.81);
 }
 
 TEST(Baselines, ConvexMpcDiscretizationIsTheMatrixExponential) {
-  ConvexMpc mpc(testing::mini_cheetah().model, testing::mini_cheetah().foot_frames, ConvexMpcSettings{});
+  ConvexMpc mpc(testing::mini_cheetah().model, testing::mini_cheetah().foot_frames,
+                ConvexMpcSettings{});
   LegVectors lever;
   lever << 0.19, 0.19, -0.19, -0.19, -0.11, 0.11, -0.11, 0.11, -0.27, -0.27, -0.27, -0.27;
   MatX A, B, Ad, Bd;
@@ -134,10 +144,12 @@ TEST(Baselines, EveryControllerHoldsAPushedStand) {
   const model::Robot& robot = testing::mini_cheetah();
   const double weight = -model::total_mass(robot.model) * robot.model.gravity.z();
   ControlConfig config = default_control_config(robot.config);
-  for (ControllerKind kind : {ControllerKind::CentroidalMpc, ControllerKind::ConvexMpc, ControllerKind::JointPd}) {
+  for (ControllerKind kind :
+       {ControllerKind::CentroidalMpc, ControllerKind::ConvexMpc, ControllerKind::JointPd}) {
     config.kind = kind;
     std::unique_ptr<Controller> controller = make_controller(robot, config);
-    const StandResult r = run_stand(*controller, robot, 2.0, push(robot, testing::standing_configuration(robot)));
+    const StandResult r =
+        run_stand(*controller, robot, 2.0, push(robot, testing::standing_configuration(robot)));
     report(to_string(kind), r);
     EXPECT_GT(r.min_normal_force, 0.0) << to_string(kind) << " pulled on the ground";
     EXPECT_NEAR(r.final_vertical_force, weight, 0.01 * weight) << to_string(kind);
@@ -194,15 +206,18 @@ TEST(Baselines, CartesianSwingPdTracksTheFeetInFlight) {
   const JointVector stand = q0.tail<kNumJoints>();
   testing::JointMotion joints{[stand](double t) {
                                 JointVector q = stand;
-                                for (int j = 0; j < kNumJoints; ++j) q[j] += 0.2 * std::sin(3 * t + j);
+                                for (int j = 0; j < kNumJoints; ++j)
+                                  q[j] += 0.2 * std::sin(3 * t + j);
                                 return q;
                               },
                               [](double t) {
                                 JointVector qd;
-                                for (int j = 0; j < kNumJoints; ++j) qd[j] = 0.6 * std::cos(3 * t + j);
+                                for (int j = 0; j < kNumJoints; ++j)
+                                  qd[j] = 0.6 * std::cos(3 * t + j);
                                 return qd;
                               }};
-  const Plan plan(testing::ballistic_trajectory(robot, q0, Vec6::Zero(), joints, 1.5, 0.01), robot.config);
+  const Plan plan(testing::ballistic_trajectory(robot, q0, Vec6::Zero(), joints, 1.5, 0.01),
+                  robot.config);
   ConvexMpcControllerSettings s;
   ConvexMpcController controller(robot, s, TouchdownSettings{});
   ConfigVector q = plan.trajectory().knots.front().q;
@@ -232,8 +247,8 @@ TEST(Baselines, CartesianSwingPdTracksTheFeetInFlight) {
     if (t > 0.8) final = std::max(final, err);
     for (int k = 0; k < kSubsteps; ++k) sim.step(out.command, kControlDt / kSubsteps);
   }
-  std::cout << "swing PD: foot error " << 1e3 * initial << " mm at the start, at most " << 1e3 * final
-            << " mm after 0.8 s\n";
+  std::cout << "swing PD: foot error " << 1e3 * initial << " mm at the start, at most "
+            << 1e3 * final << " mm after 0.8 s\n";
   EXPECT_GT(initial, 0.02);
   EXPECT_LT(final, 0.3 * initial);
 }

@@ -47,7 +47,8 @@ TEST(CentroidalDynamics, TransformedCmmsMapMomentumToBaseCoordinateRates) {
     // eq. (7): dq_b/dt = A~_h h - A~_j qd_j, and dq_b/dt = [dp/dt; W omega] (eq. 5).
     Vec6 qb_rate;
     qb_rate << v.head<3>(), rpy_rate_from_angular_velocity(s.rpy) * v.segment<3>(3);
-    EXPECT_LT((lin.Ah * h - lin.Aj * v.tail<kNumJoints>() - qb_rate).norm(), 1e-9 * (1 + qb_rate.norm()));
+    EXPECT_LT((lin.Ah * h - lin.Aj * v.tail<kNumJoints>() - qb_rate).norm(),
+              1e-9 * (1 + qb_rate.norm()));
     // Force block: sum of forces, and moments about the model's CoM at q.
     LegVectors f;
     for (int i = 0; i < f.size(); ++i) f.data()[i] = 50 * u(rng);
@@ -80,8 +81,10 @@ TEST(CentroidalDynamics, ExactDiscretizationEqualsTheMatrixExponential) {
     M.topRightCorner(kStateSize, kInputSize) = G * dt;
     const MatX E = M.exp();
     const double scale = 1.0 + E.cwiseAbs().maxCoeff();
-    EXPECT_LT((E.topLeftCorner(kStateSize, kStateSize) - Hd).cwiseAbs().maxCoeff(), 1e-12 * scale) << dt;
-    EXPECT_LT((E.topRightCorner(kStateSize, kInputSize) - Gd).cwiseAbs().maxCoeff(), 1e-12 * scale) << dt;
+    EXPECT_LT((E.topLeftCorner(kStateSize, kStateSize) - Hd).cwiseAbs().maxCoeff(), 1e-12 * scale)
+        << dt;
+    EXPECT_LT((E.topRightCorner(kStateSize, kInputSize) - Gd).cwiseAbs().maxCoeff(), 1e-12 * scale)
+        << dt;
     // The structured step equals the matrices.
     CentroidalState x, next;
     CentroidalInput in;
@@ -89,7 +92,8 @@ TEST(CentroidalDynamics, ExactDiscretizationEqualsTheMatrixExponential) {
     for (int i = 0; i < in.size(); ++i) in[i] = 10 * u(rng);
     discrete_step(lin, dt, x, in, next);
     const VecX expected = Hd * x + Gd * in;
-    EXPECT_LT((next - expected).cwiseAbs().maxCoeff(), 1e-12 * (1 + expected.cwiseAbs().maxCoeff()));
+    EXPECT_LT((next - expected).cwiseAbs().maxCoeff(),
+              1e-12 * (1 + expected.cwiseAbs().maxCoeff()));
   }
 }
 
@@ -103,7 +107,8 @@ TEST(CentroidalDynamics, StateOfARobotStateUnwrapsTheYaw) {
   centroidal_state(robot.model, data, q, v, Vec3(0, 0, 3.2), x);
   EXPECT_NEAR(x[kBaseOrientation + 2], 2 * std::numbers::pi - 3.0, 1e-9);
   EXPECT_NEAR(x[kBaseOrientation + 1], 0.1, 1e-9);
-  EXPECT_LT((x.segment<6>(kMomentum) - model::centroidal_momentum(robot.model, data, q, v)).norm(), 1e-12);
+  EXPECT_LT((x.segment<6>(kMomentum) - model::centroidal_momentum(robot.model, data, q, v)).norm(),
+            1e-12);
   EXPECT_LT((x.segment<3>(kGravity) - robot.model.gravity).norm(), 0.0 + 1e-15);
 }
 

@@ -45,7 +45,8 @@ TEST_P(CondensingTest, EqualsTheDefinition) {
     const Vec3 rpy(0.2 * u(rng), 0.2 * u(rng), 3 * u(rng));
     ConfigVector q = testing::standing_configuration(robot, rpy);
     for (int j = 0; j < kNumJoints; ++j) q[7 + j] += 0.2 * u(rng);
-    const LegVectors feet = testing::make_knot(robot, 0, q, VelocityVector::Zero(), LegVectors::Zero(), {}).feet;
+    const LegVectors feet =
+        testing::make_knot(robot, 0, q, VelocityVector::Zero(), LegVectors::Zero(), {}).feet;
     linearize(robot.model, data, q, rpy, feet, step);
   }
   CentroidalState x0, Q;
@@ -98,7 +99,10 @@ TEST_P(CondensingTest, EqualsTheDefinition) {
   // Free response.
   for (int i = 0; i < n; ++i) {
     const VecX expected = HA.block(nx * i, 0, nx, nx) * x0;
-    EXPECT_LT((condenser.free_response()[static_cast<std::size_t>(i + 1)] - expected).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((condenser.free_response()[static_cast<std::size_t>(i + 1)] - expected)
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-10);
   }
 }
 

@@ -71,13 +71,15 @@ struct FlightRun {
 
 // Starts on the plan's first knot with the joints `joint_offset` rad off (and the base twist
 // that keeps the momentum zero), and flies the plan.
-FlightRun fly(Controller& controller, const model::Robot& robot, const Plan& plan, double joint_offset) {
+FlightRun fly(Controller& controller, const model::Robot& robot, const Plan& plan,
+              double joint_offset) {
   const motion::TrajectoryKnot& k0 = plan.trajectory().knots.front();
   ConfigVector q = k0.q;
   for (int j = 0; j < kNumJoints; ++j) q[7 + j] += joint_offset;
   VelocityVector v = k0.v;
   model::Data data(robot.model);
-  v.head<6>() = testing::base_velocity_for_momentum(robot, data, q, Vec6::Zero(), v.tail<kNumJoints>());
+  v.head<6>() =
+      testing::base_velocity_for_momentum(robot, data, q, Vec6::Zero(), v.tail<kNumJoints>());
   testing::ContactSimulation sim(robot, q, v, {});
   controller.start(plan);
   ControlOutput out;
@@ -89,11 +91,13 @@ FlightRun fly(Controller& controller, const model::Robot& robot, const Plan& pla
     EXPECT_TRUE(out.ok) << out.problem;
     for (int s = 0; s < 4; ++s) sim.step(out.command, kControlDt / 4);
     plan.sample(t + kControlDt, ref);
-    r.max_joint_error = std::max(r.max_joint_error, (sim.q().tail<kNumJoints>() - ref.knot.q.tail<kNumJoints>()).cwiseAbs().maxCoeff());
+    r.max_joint_error = std::max(
+        r.max_joint_error,
+        (sim.q().tail<kNumJoints>() - ref.knot.q.tail<kNumJoints>()).cwiseAbs().maxCoeff());
   }
   plan.sample(duration, ref);
-  r.final_orientation_error =
-      rotation_angle_between(Quat(sim.q()[6], sim.q()[3], sim.q()[4], sim.q()[5]), ref.knot.orientation());
+  r.final_orientation_error = rotation_angle_between(
+      Quat(sim.q()[6], sim.q()[3], sim.q()[4], sim.q()[5]), ref.knot.orientation());
   r.plan_rotation = rotation_angle_between(ref.knot.orientation(), k0.orientation());
   return r;
 }
@@ -109,13 +113,15 @@ TEST(FlightTwist, WithItsOwnJointTargetsTheMpcKeepsTheBodyOnThePlan) {
   config.centroidal_mpc.joint_targets = JointTargets::Prediction;
   config.centroidal_mpc.mpc.orientation_weight.setConstant(2e5);
   std::map<ControllerKind, FlightRun> runs;
-  for (ControllerKind kind : {ControllerKind::CentroidalMpc, ControllerKind::ConvexMpc, ControllerKind::JointPd}) {
+  for (ControllerKind kind :
+       {ControllerKind::CentroidalMpc, ControllerKind::ConvexMpc, ControllerKind::JointPd}) {
     config.kind = kind;
     std::unique_ptr<Controller> controller = make_controller(robot, config);
     runs[kind] = fly(*controller, robot, plan, 0.15);
     const FlightRun& r = runs[kind];
-    std::cout << to_string(kind) << ": the plan turns the body " << r.plan_rotation << " rad; final orientation error "
-              << r.final_orientation_error << " rad, largest joint deviation " << r.max_joint_error << " rad\n";
+    std::cout << to_string(kind) << ": the plan turns the body " << r.plan_rotation
+              << " rad; final orientation error " << r.final_orientation_error
+              << " rad, largest joint deviation " << r.max_joint_error << " rad\n";
   }
   EXPECT_GT(runs[ControllerKind::JointPd].plan_rotation, 0.2);  // a real twist
   for (const auto& [kind, r] : runs) EXPECT_LT(r.max_joint_error, 0.35) << to_string(kind);
@@ -134,7 +140,8 @@ TEST(FlightTwist, OnThePlanTheMpcStaysOnIt) {
   std::unique_ptr<Controller> controller = make_controller(robot, config);
   const FlightRun r = fly(*controller, robot, plan, 0.0);
   std::cout << "centroidal_mpc on the plan: final orientation error " << r.final_orientation_error
-            << " rad of a " << r.plan_rotation << " rad turn, joints within " << r.max_joint_error << " rad\n";
+            << " rad of a " << r.plan_rotation << " rad turn, joints within " << r.max_joint_error
+            << " rad\n";
   EXPECT_LT(r.final_orientation_error, 0.02);
   EXPECT_LT(r.max_joint_error, 0.05);
 }

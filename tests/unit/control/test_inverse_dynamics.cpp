@@ -21,7 +21,8 @@ TEST(InverseDynamics, ForwardDynamicsReproducesTheCommandedAccelerations) {
   std::uniform_real_distribution<double> u(-1, 1);
   MatX J(3, robot.model.nv);
   for (int trial = 0; trial < 20; ++trial) {
-    ConfigVector q = testing::standing_configuration(robot, Vec3(0.3 * u(rng), 0.3 * u(rng), 3 * u(rng)));
+    ConfigVector q =
+        testing::standing_configuration(robot, Vec3(0.3 * u(rng), 0.3 * u(rng), 3 * u(rng)));
     for (int j = 0; j < kNumJoints; ++j) q[7 + j] += 0.3 * u(rng);
     VelocityVector v;
     for (int i = 0; i < v.size(); ++i) v[i] = u(rng);
@@ -39,17 +40,21 @@ TEST(InverseDynamics, ForwardDynamicsReproducesTheCommandedAccelerations) {
     generalized.tail<kNumJoints>() = tau;
     model::forward_kinematics(robot.model, data, q);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      model::frame_point_jacobian(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)], J);
+      model::frame_point_jacobian(robot.model, data,
+                                  robot.foot_frames[static_cast<std::size_t>(leg)], J);
       generalized += J.transpose() * f.col(leg);
     }
     const VecX ddq = model::forward_dynamics(robot.model, data, q, v, generalized);
-    EXPECT_LT((ddq.tail<kNumJoints>() - a).cwiseAbs().maxCoeff(), 1e-8 * (1 + a.cwiseAbs().maxCoeff()));
-    EXPECT_LT((ddq - id.acceleration()).cwiseAbs().maxCoeff(), 1e-8 * (1 + ddq.cwiseAbs().maxCoeff()));
+    EXPECT_LT((ddq.tail<kNumJoints>() - a).cwiseAbs().maxCoeff(),
+              1e-8 * (1 + a.cwiseAbs().maxCoeff()));
+    EXPECT_LT((ddq - id.acceleration()).cwiseAbs().maxCoeff(),
+              1e-8 * (1 + ddq.cwiseAbs().maxCoeff()));
     // And the momentum rate the MPC asked for.
     const MatX A = model::centroidal_momentum_matrix(robot.model, data, q);
     const Vec6 hdot = A * ddq + model::centroidal_momentum_bias(robot.model, data, q, v);
     const double m = model::total_mass(robot.model);
-    EXPECT_LT((hdot.head<3>() - (f.rowwise().sum() + m * robot.model.gravity)).norm(), 1e-8 * (1 + hdot.norm()));
+    EXPECT_LT((hdot.head<3>() - (f.rowwise().sum() + m * robot.model.gravity)).norm(),
+              1e-8 * (1 + hdot.norm()));
   }
 }
 
@@ -65,8 +70,8 @@ TEST(InverseDynamics, ContactDynamicsReturnsTheCommandedForcesWhenTheFeetStaySti
     VecX generalized = VecX::Zero(robot.model.nv);
     generalized.tail<kNumJoints>() = tau;
     const std::array<model::FrameIndex, kNumLegs> feet = robot.foot_frames;
-    const VecX ddq = model::contact_dynamics(robot.model, data, q, VecX(VecX::Zero(robot.model.nv)), generalized,
-                                             std::span<const model::FrameIndex>(feet));
+    const VecX ddq = model::contact_dynamics(robot.model, data, q, VecX(VecX::Zero(robot.model.nv)),
+                                             generalized, std::span<const model::FrameIndex>(feet));
     EXPECT_LT(ddq.cwiseAbs().maxCoeff(), 1e-8);
     const VecX lambda = data.contact_forces();
     for (int leg = 0; leg < kNumLegs; ++leg) {

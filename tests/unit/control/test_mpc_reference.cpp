@@ -48,7 +48,8 @@ TEST(MpcOnReference, StandingPlansGiveTheBalancingForces) {
 motion::Trajectory rolled_out_plan(bool flight, int knots, double dt) {
   const model::Robot& robot = testing::mini_cheetah();
   model::Data data(robot.model);
-  const ContactSet contacts = flight ? ContactSet{false, false, false, false} : ContactSet{true, true, true, true};
+  const ContactSet contacts =
+      flight ? ContactSet{false, false, false, false} : ContactSet{true, true, true, true};
   ConfigVector q = testing::standing_configuration(robot, Vec3(0.02, -0.03, 0.4));
   const LegVectors f0 = flight ? LegVectors::Zero() : testing::balancing_forces(robot, q, contacts);
   VelocityVector v = VelocityVector::Zero();
@@ -65,11 +66,13 @@ motion::Trajectory rolled_out_plan(bool flight, int knots, double dt) {
     LegVectors f = f0;
     if (!flight) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        f.col(leg) += Vec3(2.0 * std::sin(7 * t + leg), 1.5 * std::cos(5 * t + leg), 3.0 * std::sin(9 * t));
+        f.col(leg) +=
+            Vec3(2.0 * std::sin(7 * t + leg), 1.5 * std::cos(5 * t + leg), 3.0 * std::sin(9 * t));
       }
     }
     for (int leg = 0; leg < kNumLegs; ++leg) u.segment<3>(3 * leg) = f.col(leg);
-    for (int j = 0; j < kNumJoints; ++j) u[kJointAcceleration + j] = 8.0 * std::sin(6 * t + 0.5 * j);
+    for (int j = 0; j < kNumJoints; ++j)
+      u[kJointAcceleration + j] = 8.0 * std::sin(6 * t + 0.5 * j);
     traj.knots.push_back(testing::make_knot(robot, t, q, v, f, contacts));
     traj.knots.back().h = x.segment<6>(kMomentum);
     if (k == knots) break;
@@ -105,7 +108,8 @@ TEST(MpcOnReference, ModelConsistentPlansGiveTheirInputs) {
       const Plan plan = testing::make_plan(rolled_out_plan(flight, 30, s.time_step));
       for (int k : {0, 4, 13}) {
         const motion::TrajectoryKnot& knot = plan.trajectory().knots[static_cast<std::size_t>(k)];
-        SCOPED_TRACE(::testing::Message() << (flight ? "flight" : "stance") << " N " << horizon << " knot " << k);
+        SCOPED_TRACE(::testing::Message()
+                     << (flight ? "flight" : "stance") << " N " << horizon << " knot " << k);
         expect_reference_inputs(mpc, plan, knot.time, knot.q, knot.v, 1e-5);
       }
     }

@@ -8,9 +8,9 @@
 #include <limits>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
-#include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "mato/control/centroidal_mpc.hpp"
@@ -26,13 +26,13 @@ using Ipopt::Number;
 
 // minimize sum_i |x_i - xr_i|^2_Q + |u_i - ur_i|^2_R  s.t.  dynamics, row bounds, variable bounds.
 struct SparseMpc {
-  int n = 0;                               // horizon
-  MatX dyn;                                // (39 N) x (63 N): [dynamics wrt u | wrt x]
-  VecX dyn_rhs;                            // H~_0 x0 for the first step, 0 after
-  MatX rows;                               // inequality rows on the u variables
+  int n = 0;     // horizon
+  MatX dyn;      // (39 N) x (63 N): [dynamics wrt u | wrt x]
+  VecX dyn_rhs;  // H~_0 x0 for the first step, 0 after
+  MatX rows;     // inequality rows on the u variables
   VecX row_lo, row_hi;
-  VecX var_lo, var_hi;                     // 63 N
-  VecX weight, target;                     // diagonal cost on all variables
+  VecX var_lo, var_hi;  // 63 N
+  VecX weight, target;  // diagonal cost on all variables
   int nu() const { return kInputSize * n; }
   int nz() const { return (kInputSize + kStateSize) * n; }
 };
@@ -50,7 +50,8 @@ class SparseMpcNlp final : public Ipopt::TNLP {
       for (Index r = 0; r < full_.rows(); ++r)
         if (full_(r, c) != 0.0) nz_.push_back({r, c});
   }
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
     n = p_.nz();
     m = static_cast<Index>(full_.rows());
     nnz_jac = static_cast<Index>(nz_.size());
@@ -74,7 +75,8 @@ class SparseMpcNlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
     for (Index i = 0; i < n; ++i) x[i] = 0.0;
     return true;
   }
@@ -92,7 +94,8 @@ class SparseMpcNlp final : public Ipopt::TNLP {
     Eigen::Map<VecX>(g, m) = full_ * z;
     return true;
   }
-  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index* ir, Index* jc, Number* values) override {
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index* ir, Index* jc,
+                  Number* values) override {
     for (std::size_t k = 0; k < nz_.size(); ++k) {
       if (values == nullptr) {
         ir[k] = nz_[k].first;
@@ -103,8 +106,8 @@ class SparseMpcNlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  bool eval_h(Index n, const Number*, bool, Number sigma, Index, const Number*, bool, Index, Index* ir,
-              Index* jc, Number* values) override {
+  bool eval_h(Index n, const Number*, bool, Number sigma, Index, const Number*, bool, Index,
+              Index* ir, Index* jc, Number* values) override {
     for (Index i = 0; i < n; ++i) {
       if (values == nullptr) {
         ir[i] = jc[i] = i;
@@ -114,9 +117,9 @@ class SparseMpcNlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*,
-                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     ok_ = status == Ipopt::SUCCESS;
     solution_ = Eigen::Map<const VecX>(x, n);
   }
@@ -148,8 +151,8 @@ VecX solve_with_ipopt(const SparseMpc& p) {
 }
 
 // The sparse problem for a plan, clock time t and robot state, from first principles.
-SparseMpc sparse_problem(const CentroidalMpcSettings& s, const Plan& plan, double t, const ConfigVector& q,
-                         const VelocityVector& v) {
+SparseMpc sparse_problem(const CentroidalMpcSettings& s, const Plan& plan, double t,
+                         const ConfigVector& q, const VelocityVector& v) {
   const model::Robot& robot = testing::mini_cheetah();
   model::Data data(robot.model);
   const int n = s.horizon, nx = kStateSize, nu = kInputSize;
@@ -204,7 +207,8 @@ SparseMpc sparse_problem(const CentroidalMpcSettings& s, const Plan& plan, doubl
       p.rows.block<5, 3>(r, var) << 1, 0, -mu, -1, 0, -mu, 0, 1, -mu, 0, -1, -mu, 0, 0, 1;
       p.row_hi.segment<4>(r).setZero();
       p.row_lo[r + 4] = s.min_normal_force;
-      p.row_hi[r + 4] = std::max(s.max_normal_force, ref.knot.forces(2, leg));  // or the plan's push
+      p.row_hi[r + 4] =
+          std::max(s.max_normal_force, ref.knot.forces(2, leg));  // or the plan's push
     }
     p.target.segment<kNumJoints>(ucol + kJointAcceleration) = ref.joint_acceleration;
     p.var_lo.segment<kNumJoints>(ucol + kJointAcceleration).setConstant(-s.max_joint_acceleration);
@@ -233,7 +237,8 @@ class MpcVersusIpopt : public ::testing::TestWithParam<Case> {};
 TEST_P(MpcVersusIpopt, SameInputs) {
   const Case c = GetParam();
   const model::Robot& robot = testing::mini_cheetah();
-  motion::Trajectory traj = testing::standing_trajectory(robot, testing::standing_configuration(robot), 0.5, 0.01);
+  motion::Trajectory traj =
+      testing::standing_trajectory(robot, testing::standing_configuration(robot), 0.5, 0.01);
   if (c.swing_leg) {
     for (auto& k : traj.knots) {
       if (k.time > 0.015) {
@@ -247,7 +252,7 @@ TEST_P(MpcVersusIpopt, SameInputs) {
   CentroidalMpcSettings s;
   s.horizon = c.horizon;
   s.friction = 0.3;
-  s.max_normal_force = 40.0;     // the weight is ~87 N: some feet must hit the bound
+  s.max_normal_force = 40.0;  // the weight is ~87 N: some feet must hit the bound
   s.max_joint_acceleration = 30.0;
   CentroidalMpc mpc(robot.model, robot.foot_frames, s);
 
@@ -278,7 +283,8 @@ TEST_P(MpcVersusIpopt, SameInputs) {
   mpc.predict(u_mpc, predicted);
   for (int i = 0; i < c.horizon; ++i) {
     const VecX x_ipopt = z.segment(sparse.nu() + kStateSize * i, kStateSize);
-    EXPECT_LT((predicted[static_cast<std::size_t>(i)] - x_ipopt).cwiseAbs().maxCoeff(), 1e-6 * (1 + x_ipopt.cwiseAbs().maxCoeff()));
+    EXPECT_LT((predicted[static_cast<std::size_t>(i)] - x_ipopt).cwiseAbs().maxCoeff(),
+              1e-6 * (1 + x_ipopt.cwiseAbs().maxCoeff()));
   }
 }
 

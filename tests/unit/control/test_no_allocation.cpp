@@ -61,7 +61,8 @@ TEST(NoAllocation, ControllersAndSupervisorTicks) {
   state.v[0] = 0.1;  // off the plan, so constraints and warm starts do work
   state.v[4] = 0.2;
   ControlConfig config = default_control_config(robot.config);
-  for (ControllerKind kind : {ControllerKind::CentroidalMpc, ControllerKind::ConvexMpc, ControllerKind::JointPd}) {
+  for (ControllerKind kind :
+       {ControllerKind::CentroidalMpc, ControllerKind::ConvexMpc, ControllerKind::JointPd}) {
     config.kind = kind;
     std::unique_ptr<Controller> controller = make_controller(robot, config);
     controller->start(plan);
@@ -70,7 +71,8 @@ TEST(NoAllocation, ControllersAndSupervisorTicks) {
     for (int k = 1; k < 100; ++k) {
       Counter c;
       controller->compute(k * 0.002, state, out);
-      EXPECT_EQ(c.count(), 0) << to_string(kind) << " tick " << k << (out.solved ? " (a solve)" : "");
+      EXPECT_EQ(c.count(), 0) << to_string(kind) << " tick " << k
+                              << (out.solved ? " (a solve)" : "");
     }
     EXPECT_TRUE(out.ok) << to_string(kind);
   }
@@ -104,7 +106,8 @@ TEST(NoAllocation, ControllersAndSupervisorTicks) {
   }
   EXPECT_EQ(allocations_in_ticks, 0);
   EXPECT_EQ(standing.status().mode, Mode::Standing);
-  EXPECT_THAT(std::string(standing.status().message()), ::testing::HasSubstr("standing on centroidal_mpc"));
+  EXPECT_THAT(std::string(standing.status().message()),
+              ::testing::HasSubstr("standing on centroidal_mpc"));
 }
 
 }  // namespace

@@ -18,8 +18,10 @@ TEST(Orientation, RpyRoundTripAndConvention) {
     const Vec3 rpy(angle(rng), pitch(rng), angle(rng));
     const Quat q = quaternion_from_rpy(rpy);
     // Convention R = Rz(yaw) Ry(pitch) Rx(roll), built independently.
-    const Mat3 R = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-                    Eigen::AngleAxisd(rpy.x(), Vec3::UnitX())).toRotationMatrix();
+    const Mat3 R =
+        (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+         Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+            .toRotationMatrix();
     EXPECT_LT((q.toRotationMatrix() - R).norm(), 1e-12);
     EXPECT_LT((rpy_from_quaternion(q) - rpy).norm(), 1e-9) << rpy.transpose();
   }
@@ -39,7 +41,9 @@ TEST(Orientation, AngularVelocityMapMatchesFiniteDifferences) {
     const Vec3 omega(omega_hat(2, 1), omega_hat(0, 2), omega_hat(1, 0));
     EXPECT_LT((angular_velocity_from_rpy_rate(rpy) * rpy_rate - omega).norm(), 1e-7);
     EXPECT_LT((rpy_rate_from_angular_velocity(rpy) * omega - rpy_rate).norm(), 1e-6);
-    EXPECT_LT((rpy_rate_from_angular_velocity(rpy) * angular_velocity_from_rpy_rate(rpy) - Mat3::Identity()).norm(),
+    EXPECT_LT((rpy_rate_from_angular_velocity(rpy) * angular_velocity_from_rpy_rate(rpy) -
+               Mat3::Identity())
+                  .norm(),
               1e-12);
   }
 }
@@ -53,7 +57,8 @@ TEST(Orientation, UnwrapKeepsTheRotationAndComesClosest) {
   const Vec3 un = unwrap_rpy_near(rpy, Vec3(0, 0, pi));
   EXPECT_NEAR(un.z(), pi + 0.05, 1e-12);
   EXPECT_NEAR(rotation_angle_between(quaternion_from_rpy(un), quaternion_from_rpy(rpy)), 0.0, 1e-9);
-  EXPECT_NEAR(rotation_angle_between(quaternion_from_rpy(Vec3(0, 0, 0.4)), Quat::Identity()), 0.4, 1e-12);
+  EXPECT_NEAR(rotation_angle_between(quaternion_from_rpy(Vec3(0, 0, 0.4)), Quat::Identity()), 0.4,
+              1e-12);
 }
 
 }  // namespace

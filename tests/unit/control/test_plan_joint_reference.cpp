@@ -32,8 +32,9 @@ Plan sinusoidal_plan(bool exact_rates = false) {
     VelocityVector v = VelocityVector::Zero();
     for (int j = 0; j < kNumJoints; ++j) {
       q[7 + j] += joint_angle(j, knot.time);
-      v[6 + j] = (k == 0 || exact_rates) ? joint_rate(j, knot.time)
-                                         : (joint_angle(j, knot.time) - joint_angle(j, knot.time - kDt)) / kDt;
+      v[6 + j] = (k == 0 || exact_rates)
+                     ? joint_rate(j, knot.time)
+                     : (joint_angle(j, knot.time) - joint_angle(j, knot.time - kDt)) / kDt;
     }
     knot = testing::make_knot(robot, knot.time, q, v, knot.forces, knot.contacts);
   }
@@ -48,7 +49,8 @@ TEST(PlanJointReference, PassesThroughTheKnots) {
   ReferencePoint ref;
   for (const motion::TrajectoryKnot& knot : plan.trajectory().knots) {
     plan.sample(knot.time, ref);
-    EXPECT_LT((joints(ref) - knot.q.tail<kNumJoints>()).cwiseAbs().maxCoeff(), 1e-12) << "t " << knot.time;
+    EXPECT_LT((joints(ref) - knot.q.tail<kNumJoints>()).cwiseAbs().maxCoeff(), 1e-12)
+        << "t " << knot.time;
   }
 }
 
@@ -87,8 +89,9 @@ TEST(PlanJointReference, FollowsTheSampledMotionToSecondOrder) {
   for (double t = 0.02; t < plan.end_time() - 0.02; t += 0.0017) {
     plan.sample(t, ref);
     for (int j = 0; j < kNumJoints; ++j) {
-      worst_angle = std::max(worst_angle, std::abs(joints(ref)[j] - plan.trajectory().knots[0].q[7 + j] +
-                                                   joint_angle(j, 0.0) - joint_angle(j, t)));
+      worst_angle =
+          std::max(worst_angle, std::abs(joints(ref)[j] - plan.trajectory().knots[0].q[7 + j] +
+                                         joint_angle(j, 0.0) - joint_angle(j, t)));
       worst_rate = std::max(worst_rate, std::abs(rates(ref)[j] - joint_rate(j, t)));
     }
   }
@@ -103,7 +106,8 @@ TEST(PlanJointReference, APlanOfOtherRatesKeepsTheKnotsRates) {
   ReferencePoint ref;
   const double t = knots[7].time + 0.3 * kDt;
   plan.sample(t, ref);
-  const JointVector linear = 0.7 * knots[7].v.tail<kNumJoints>() + 0.3 * knots[8].v.tail<kNumJoints>();
+  const JointVector linear =
+      0.7 * knots[7].v.tail<kNumJoints>() + 0.3 * knots[8].v.tail<kNumJoints>();
   EXPECT_LT((rates(ref) - linear).cwiseAbs().maxCoeff(), 1e-12);
   const JointVector slope = (knots[8].v.tail<kNumJoints>() - knots[7].v.tail<kNumJoints>()) / kDt;
   EXPECT_LT((ref.joint_acceleration - slope).cwiseAbs().maxCoeff(), 1e-9);

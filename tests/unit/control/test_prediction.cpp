@@ -28,7 +28,8 @@ struct Rate {
   JointVector qdd;
 };
 
-Rate rate(const model::Robot& robot, model::Data& data, const NonlinearState& s, const CentroidalInput& u) {
+Rate rate(const model::Robot& robot, model::Data& data, const NonlinearState& s,
+          const CentroidalInput& u) {
   Rate r;
   r.v.head<6>() = testing::base_velocity_for_momentum(robot, data, s.q, s.h, s.qd);
   r.v.tail<kNumJoints>() = s.qd;
@@ -38,7 +39,9 @@ Rate rate(const model::Robot& robot, model::Data& data, const NonlinearState& s,
   r.dh.head<3>() = model::total_mass(robot.model) * robot.model.gravity;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 f = u.segment<3>(3 * leg);
-    const Vec3 p = model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)]).translation;
+    const Vec3 p =
+        model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)])
+            .translation;
     r.dh.head<3>() += f;
     r.dh.tail<3>() += (p - com).cross(f);
   }
@@ -46,7 +49,8 @@ Rate rate(const model::Robot& robot, model::Data& data, const NonlinearState& s,
   return r;
 }
 
-NonlinearState advance(const model::Robot& robot, const NonlinearState& s, const Rate& r, double h) {
+NonlinearState advance(const model::Robot& robot, const NonlinearState& s, const Rate& r,
+                       double h) {
   NonlinearState out;
   out.q = model::integrate(robot.model, s.q, r.v, h);
   out.h = s.h + h * r.dh;
@@ -78,8 +82,10 @@ struct Errors {
 
 // Largest prediction errors over the horizon, and in `travel` how far the nonlinear motion
 // went from the initial state in the same time (what the errors are judged against).
-Errors compare(const Plan& plan, double t0, const ConfigVector& q, const VelocityVector& v, int horizon,
-               const std::function<CentroidalInput(int, const CentroidalInput&)>& input, Errors& travel) {
+Errors compare(const Plan& plan, double t0, const ConfigVector& q, const VelocityVector& v,
+               int horizon,
+               const std::function<CentroidalInput(int, const CentroidalInput&)>& input,
+               Errors& travel) {
   const model::Robot& robot = testing::mini_cheetah();
   model::Data data(robot.model);
   CentroidalMpcSettings s;
@@ -88,11 +94,13 @@ Errors compare(const Plan& plan, double t0, const ConfigVector& q, const Velocit
   mpc.build(plan, ReferenceClock::uniform(t0), q, v);
   VecX u(kInputSize * horizon);
   for (int i = 0; i < horizon; ++i)
-    u.segment<kInputSize>(kInputSize * i) = input(i, mpc.input_reference()[static_cast<std::size_t>(i)]);
+    u.segment<kInputSize>(kInputSize * i) =
+        input(i, mpc.input_reference()[static_cast<std::size_t>(i)]);
   std::vector<CentroidalState> predicted;
   mpc.predict(u, predicted);
 
-  const NonlinearState start{q, model::centroidal_momentum(robot.model, data, q, v), v.tail<kNumJoints>()};
+  const NonlinearState start{q, model::centroidal_momentum(robot.model, data, q, v),
+                             v.tail<kNumJoints>()};
   const Quat start_orientation(q[6], q[3], q[4], q[5]);
   NonlinearState x = start;
   Errors e;
@@ -104,8 +112,10 @@ Errors compare(const Plan& plan, double t0, const ConfigVector& q, const Velocit
     const Quat orientation(x.q[6], x.q[3], x.q[4], x.q[5]);
     upd(e.momentum, (p.segment<6>(kMomentum) - x.h).norm());
     upd(e.position, (p.segment<3>(kBasePosition) - x.q.head<3>()).norm());
-    upd(e.orientation, rotation_angle_between(quaternion_from_rpy(p.segment<3>(kBaseOrientation)), orientation));
-    upd(e.joints, (p.segment<kNumJoints>(kJointPosition) - x.q.tail<kNumJoints>()).cwiseAbs().maxCoeff());
+    upd(e.orientation,
+        rotation_angle_between(quaternion_from_rpy(p.segment<3>(kBaseOrientation)), orientation));
+    upd(e.joints,
+        (p.segment<kNumJoints>(kJointPosition) - x.q.tail<kNumJoints>()).cwiseAbs().maxCoeff());
     upd(e.joint_rates, (p.segment<kNumJoints>(kJointVelocity) - x.qd).cwiseAbs().maxCoeff());
     upd(travel.momentum, (x.h - start.h).norm());
     upd(travel.position, (x.q.head<3>() - start.q.head<3>()).norm());
@@ -127,9 +137,10 @@ void deviate(const ReferencePoint& ref, double scale, ConfigVector& q, VelocityV
 }
 
 void report(const char* what, int horizon, const Errors& e, const Errors& travel) {
-  std::cout << what << " N " << horizon << ": prediction error |h| " << e.momentum << ", |p| " << e.position
-            << " m, angle " << e.orientation << " rad; the motion meanwhile: |h| " << travel.momentum << ", |p| "
-            << travel.position << " m, angle " << travel.orientation << " rad\n";
+  std::cout << what << " N " << horizon << ": prediction error |h| " << e.momentum << ", |p| "
+            << e.position << " m, angle " << e.orientation << " rad; the motion meanwhile: |h| "
+            << travel.momentum << ", |p| " << travel.position << " m, angle " << travel.orientation
+            << " rad\n";
 }
 
 // In flight (a twist at about 8 rad/s), with inputs off the plan's.
@@ -140,18 +151,20 @@ TEST(Prediction, FlightTwistStaysCloseToTheNonlinearModel) {
   Vec6 h0;
   h0 << m * 0.5, 0.0, m * 2.0, 0.0, 0.0, 1.2;  // moving forward and up, spinning about z
   const JointVector stand = q0.tail<kNumJoints>();
-  testing::JointMotion joints{
-      [stand](double t) {
-        JointVector q = stand;
-        for (int j = 0; j < kNumJoints; ++j) q[j] += 0.4 * std::sin(9 * t + 0.7 * j);
-        return q;
-      },
-      [](double t) {
-        JointVector qd;
-        for (int j = 0; j < kNumJoints; ++j) qd[j] = 0.4 * 9 * std::cos(9 * t + 0.7 * j);
-        return qd;
-      }};
-  const Plan plan = testing::make_plan(testing::ballistic_trajectory(robot, q0, h0, joints, 0.4, 0.01));
+  testing::JointMotion joints{[stand](double t) {
+                                JointVector q = stand;
+                                for (int j = 0; j < kNumJoints; ++j)
+                                  q[j] += 0.4 * std::sin(9 * t + 0.7 * j);
+                                return q;
+                              },
+                              [](double t) {
+                                JointVector qd;
+                                for (int j = 0; j < kNumJoints; ++j)
+                                  qd[j] = 0.4 * 9 * std::cos(9 * t + 0.7 * j);
+                                return qd;
+                              }};
+  const Plan plan =
+      testing::make_plan(testing::ballistic_trajectory(robot, q0, h0, joints, 0.4, 0.01));
   const auto inputs = [](int i, const CentroidalInput& ur) {
     CentroidalInput u = ur;
     for (int j = 0; j < kNumJoints; ++j) u[kJointAcceleration + j] += 20.0 * std::sin(i + j);
@@ -183,7 +196,8 @@ TEST(Prediction, FlightTwistStaysCloseToTheNonlinearModel) {
     EXPECT_LT(off.joint_rates, 1e-10);
     EXPECT_LT(off.position, 0.01 * travel.position);
     EXPECT_LT(off.orientation, (horizon == 5 ? 0.06 : 0.1) * travel.orientation);
-    const double ratio = (quarter.orientation - on_plan.orientation) / (off.orientation - on_plan.orientation);
+    const double ratio =
+        (quarter.orientation - on_plan.orientation) / (off.orientation - on_plan.orientation);
     EXPECT_GT(ratio, 0.4) << "not first order in the deviation";
     EXPECT_LT(ratio, 0.6) << "not first order in the deviation";
   }
@@ -192,11 +206,13 @@ TEST(Prediction, FlightTwistStaysCloseToTheNonlinearModel) {
 // In stance, with forces off the plan's: the moment arms are the plan's feet and CoM (eq. 9).
 TEST(Prediction, StanceWithForcesStaysCloseToTheNonlinearModel) {
   const model::Robot& robot = testing::mini_cheetah();
-  const Plan plan = testing::make_plan(testing::standing_trajectory(robot, testing::standing_configuration(robot), 0.3, 0.01));
+  const Plan plan = testing::make_plan(
+      testing::standing_trajectory(robot, testing::standing_configuration(robot), 0.3, 0.01));
   const auto inputs = [](int i, const CentroidalInput& ur) {
     CentroidalInput u = ur;
     // Joint accelerations stay the plan's (zero), so the stance feet stay where they are.
-    for (int leg = 0; leg < kNumLegs; ++leg) u.segment<3>(3 * leg) += Vec3(3, -2, 10) * std::cos(i + leg);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      u.segment<3>(3 * leg) += Vec3(3, -2, 10) * std::cos(i + leg);
     return u;
   };
   ReferencePoint ref;
@@ -224,7 +240,8 @@ TEST(Prediction, StanceWithForcesStaysCloseToTheNonlinearModel) {
     EXPECT_LT(off.momentum, horizon == 5 ? 0.05 : 0.15);
     EXPECT_LT(off.position, horizon == 5 ? 2e-4 : 8e-4);
     EXPECT_LT(off.orientation, horizon == 5 ? 0.012 : 0.06);
-    const double ratio = (off.orientation - on_plan.orientation) / (twice.orientation - on_plan.orientation);
+    const double ratio =
+        (off.orientation - on_plan.orientation) / (twice.orientation - on_plan.orientation);
     EXPECT_GT(ratio, 0.35) << "not first order in the deviation";
     EXPECT_LT(ratio, 0.65) << "not first order in the deviation";
   }

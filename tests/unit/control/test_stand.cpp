@@ -79,7 +79,8 @@ TEST(Stand, SupportCentroidIsTheHullsAreaCentroid) {
   // A foot inside the triangle of the other three does not count: the triangle's centroid.
   feet.col(3) << 0.05, 0.0, 0.0;
   feet.col(2) << -0.2, 0.0, 0.0;
-  const Vec2 triangle = (feet.col(0).head<2>() + feet.col(1).head<2>() + feet.col(2).head<2>()) / 3.0;
+  const Vec2 triangle =
+      (feet.col(0).head<2>() + feet.col(1).head<2>() + feet.col(2).head<2>()) / 3.0;
   EXPECT_TRUE(support_centroid(feet, all).isApprox(triangle, 1e-12));
   // Two feet: their midpoint.
   ContactSet two{true, false, false, true};
@@ -137,7 +138,8 @@ TEST_P(StandAfterPlan, TheMpcKeepsTheRobotStandingWithNoTimer) {
   }
   ASSERT_TRUE(tracked);
   EXPECT_EQ(supervisor.status().mode, Mode::Standing);
-  EXPECT_THAT(std::string(supervisor.status().message()), HasSubstr("plan 7 finished; standing on centroidal_mpc"));
+  EXPECT_THAT(std::string(supervisor.status().message()),
+              HasSubstr("plan 7 finished; standing on centroidal_mpc"));
   EXPECT_EQ(supervisor.active(), nullptr);
   EXPECT_EQ(supervisor.status().plan_id, 0u);
   const auto& mpc = dynamic_cast<const CentroidalMpcController&>(supervisor.controller());

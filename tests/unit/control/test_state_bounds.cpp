@@ -14,15 +14,19 @@ namespace {
 
 model::RobotConfig robot_with_limits() {
   model::RobotConfig robot;
-  robot.joint_limits[0] = {.lower = -1.0, .upper = 1.0, .velocity = 30.0, .effort = 18.0, .torque_speed = {}};
-  robot.joint_limits[1] = {.lower = -1.5, .upper = 2.0, .velocity = 30.0, .effort = 18.0, .torque_speed = {}};
-  robot.joint_limits[2] = {.lower = -2.7, .upper = -0.5, .velocity = 20.0, .effort = 26.0, .torque_speed = {}};
+  robot.joint_limits[0] = {
+      .lower = -1.0, .upper = 1.0, .velocity = 30.0, .effort = 18.0, .torque_speed = {}};
+  robot.joint_limits[1] = {
+      .lower = -1.5, .upper = 2.0, .velocity = 30.0, .effort = 18.0, .torque_speed = {}};
+  robot.joint_limits[2] = {
+      .lower = -2.7, .upper = -0.5, .velocity = 20.0, .effort = 26.0, .torque_speed = {}};
   return robot;
 }
 
 RobotState inside() {
   RobotState s;  // the neutral configuration: joints at 0, base at the origin, at rest
-  for (int leg = 0; leg < kNumLegs; ++leg) s.q[7 + 3 * leg + 2] = -1.0;  // knees inside [-2.7, -0.5]
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    s.q[7 + 3 * leg + 2] = -1.0;  // knees inside [-2.7, -0.5]
   return s;
 }
 
@@ -36,12 +40,14 @@ TEST(StateBounds, JointPositionsAreNamedBeyondTheLimitPlusTheMargin) {
   s.q[7 + 8] = -3.1;  // joint 8, the HR knee: lower limit -2.7, bound -3.2
   EXPECT_EQ(check_state_bounds(s, robot_with_limits(), b), std::nullopt) << "inside the margin";
   s.q[7 + 8] = -3.25;
-  EXPECT_EQ(check_state_bounds(s, robot_with_limits(), b).value(),
-            "RobotState.joints.position[8] = -3.25 is beyond the limits [-2.7, -0.5] by more than 0.5 rad");
+  EXPECT_EQ(
+      check_state_bounds(s, robot_with_limits(), b).value(),
+      "RobotState.joints.position[8] = -3.25 is beyond the limits [-2.7, -0.5] by more than 0.5 rad");
   s = inside();
   s.q[7 + 4] = 2.6;  // a hip: upper 2.0 + 0.5
-  EXPECT_EQ(check_state_bounds(s, robot_with_limits(), b).value(),
-            "RobotState.joints.position[4] = 2.6 is beyond the limits [-1.5, 2] by more than 0.5 rad");
+  EXPECT_EQ(
+      check_state_bounds(s, robot_with_limits(), b).value(),
+      "RobotState.joints.position[4] = 2.6 is beyond the limits [-1.5, 2] by more than 0.5 rad");
 }
 
 TEST(StateBounds, VelocitiesAreNamedBeyondTheirBounds) {
@@ -81,7 +87,8 @@ TEST(StateBounds, APlanKnotOutsideTheBoundsIsRefusedByName) {
     Plan plan(bad, robot.config);
     ADD_FAILURE() << "a knot at 200 rad/s was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("Trajectory.knots[3].joints.velocity[5] = 200 rad/s is beyond 87 rad/s"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "Trajectory.knots[3].joints.velocity[5] = 200 rad/s is beyond 87 rad/s"),
               std::string::npos)
         << e.what();
   }

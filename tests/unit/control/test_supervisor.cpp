@@ -9,8 +9,8 @@
 #include <cstring>
 #include <limits>
 
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -33,11 +33,13 @@ struct Fixture {
   RobotState state;
   double now = 10.0;
 
-  explicit Fixture(ControlConfig c = default_control_config(testing::mini_cheetah().config)) : config(std::move(c)) {
+  explicit Fixture(ControlConfig c = default_control_config(testing::mini_cheetah().config))
+      : config(std::move(c)) {
     config.supervisor.ramp_time = 0.2;
     config.supervisor.settle_time = 0.1;
     config.supervisor.hold_after_end = 0.1;
-    supervisor = std::make_unique<Supervisor>(robot, make_controller(robot, config), config.supervisor);
+    supervisor =
+        std::make_unique<Supervisor>(robot, make_controller(robot, config), config.supervisor);
     state.q = testing::standing_configuration(robot);
   }
   const JointCommand& tick(double age = 0.0, const RobotState* s = nullptr) {
@@ -98,7 +100,8 @@ TEST(Supervisor, TracksAPlanAfterSettlingThenStandsAgain) {
 TEST(Supervisor, APlanStartsOnlyUprightAndNearItsFirstPose) {
   Fixture f;
   f.run(0.3);
-  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 0.3, 0.01), f.robot.config, {}, 5);
+  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 0.3, 0.01), f.robot.config, {},
+                  5);
   f.supervisor->set_plan(&plan);
   RobotState upside_down = f.state;
   const Quat flipped(Eigen::AngleAxisd(M_PI, Vec3::UnitX()));
@@ -106,7 +109,8 @@ TEST(Supervisor, APlanStartsOnlyUprightAndNearItsFirstPose) {
   upside_down.q[2] = 0.05;  // lying on its back, as in issue 23
   for (double t = 0; t < 0.5; t += kDt) f.tick(0.0, &upside_down);
   EXPECT_EQ(f.mode(), Mode::Standing) << f.message();
-  EXPECT_THAT(std::string(f.supervisor->status().start_refusal.data()), HasSubstr("robot not upright (tilt 3.14 rad"));
+  EXPECT_THAT(std::string(f.supervisor->status().start_refusal.data()),
+              HasSubstr("robot not upright (tilt 3.14 rad"));
   EXPECT_THAT(f.message(), HasSubstr("plan 5 start refused"));
   EXPECT_EQ(f.supervisor->status().start_refusals, 1u) << "one refusal episode, not one per tick";
   RobotState away = f.state;
@@ -140,7 +144,8 @@ TEST(Supervisor, ARefusedStartRequestIsNotKeptForLater) {
   RefusingGate gate;
   f.supervisor->set_start_gate(&gate);
   f.run(0.3);
-  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 0.3, 0.01), f.robot.config, {}, 8);
+  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 0.3, 0.01), f.robot.config, {},
+                  8);
   f.supervisor->set_plan(&plan);
   f.run(0.2);
   EXPECT_EQ(gate.asked, 0) << "nobody asked for a start";
@@ -148,7 +153,8 @@ TEST(Supervisor, ARefusedStartRequestIsNotKeptForLater) {
   f.run(0.1);
   EXPECT_EQ(gate.asked, 1);
   EXPECT_EQ(f.mode(), Mode::Standing);
-  EXPECT_THAT(std::string(f.supervisor->status().start_refusal.data()), HasSubstr("gateway not healthy"));
+  EXPECT_THAT(std::string(f.supervisor->status().start_refusal.data()),
+              HasSubstr("gateway not healthy"));
   gate.open = true;
   f.run(0.3);
   EXPECT_EQ(f.mode(), Mode::Standing) << "started without a new request";
@@ -158,7 +164,8 @@ TEST(Supervisor, ARefusedStartRequestIsNotKeptForLater) {
 }
 
 std::filesystem::path fresh_record(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / fmt::format("mato_executed_{}_{}", name, ::getpid());
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("mato_executed_{}_{}", name, ::getpid());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir / "executed";
@@ -208,11 +215,12 @@ TEST(ExecutedPlans, AFailedDirectoryFsyncRefusesTheStart) {
   });
   const std::string refused = record.record(9);
   EXPECT_THAT(refused, HasSubstr("the executed-plan record cannot be written"));
-  EXPECT_THAT(refused, HasSubstr("the fsync of its directory " + file.parent_path().string() + " failed: " +
-                                 std::strerror(EIO)));
+  EXPECT_THAT(refused, HasSubstr("the fsync of its directory " + file.parent_path().string() +
+                                 " failed: " + std::strerror(EIO)));
   EXPECT_FALSE(record.contains(9));
   EXPECT_EQ(directory_syncs, 1);
-  EXPECT_TRUE(ExecutedPlans(file).contains(9));  // renamed all the same: a restart refuses it (fail safe)
+  EXPECT_TRUE(
+      ExecutedPlans(file).contains(9));  // renamed all the same: a restart refuses it (fail safe)
   ExecutedPlans healthy(fresh_record("directory_fsync_ok"));
   EXPECT_EQ(healthy.record(9), "");
 }
@@ -228,7 +236,7 @@ TEST(Supervisor, APlanThatDoesNotStartAtZeroRunsOverItsOwnTimes) {
   ASSERT_EQ(f.mode(), Mode::Tracking) << f.message();
   EXPECT_GE(f.supervisor->status().plan_time, 5.0);
   EXPECT_LT(f.supervisor->status().plan_time, 5.16);  // started at once: already at its first pose
-  f.run(0.45);  // 0.3 s of plan + 0.1 s hold: over
+  f.run(0.45);                                        // 0.3 s of plan + 0.1 s hold: over
   EXPECT_EQ(f.mode(), Mode::Standing) << f.message();
 }
 
@@ -270,14 +278,16 @@ TEST(Supervisor, FlyingStartTracksAtOnceFromThePlansFirstState) {
   g.supervisor->set_plan(&plan);
   g.tick();
   EXPECT_EQ(g.mode(), Mode::Standing);
-  EXPECT_THAT(g.message(), HasSubstr("plan 8 refused: a flying start needs the robot in its first state"));
+  EXPECT_THAT(g.message(),
+              HasSubstr("plan 8 refused: a flying start needs the robot in its first state"));
   EXPECT_EQ(g.supervisor->pending(), nullptr);
 }
 
 TEST(Supervisor, NanStateHoldsTheLastSafeCommandThenDampsThenStandsAgain) {
   Fixture f;
   f.run(0.3);
-  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 2.0, 0.01), f.robot.config, {}, 7);
+  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 2.0, 0.01), f.robot.config, {},
+                  7);
   f.supervisor->set_plan(&plan);
   f.run(0.5);
   ASSERT_EQ(f.mode(), Mode::Tracking);
@@ -356,7 +366,8 @@ TEST(Supervisor, FailingQpFallsBackThenAbortsThePlan) {
   c.centroidal_mpc.mpc.friction = 0.05;
   Fixture f(c);
   f.run(0.3);
-  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 2.0, 0.01), f.robot.config, {}, 9);
+  const Plan plan(testing::standing_trajectory(f.robot, f.state.q, 2.0, 0.01), f.robot.config, {},
+                  9);
   f.supervisor->set_plan(&plan);
   f.run(0.3);
   EXPECT_EQ(f.supervisor->status().qp_failures, 0u);
@@ -387,25 +398,31 @@ TEST(Supervisor, EstopDampsAndReleaseStands) {
 
 TEST(Plan, RefusesAnotherRobotOtherJointsAndBadTrajectories) {
   const model::Robot& robot = testing::mini_cheetah();
-  motion::Trajectory traj = testing::standing_trajectory(robot, testing::standing_configuration(robot), 0.2, 0.01);
+  motion::Trajectory traj =
+      testing::standing_trajectory(robot, testing::standing_configuration(robot), 0.2, 0.01);
   motion::Trajectory other = traj;
   other.robot = "a1";
   EXPECT_THAT([&] { Plan(other, robot.config); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("made for robot 'a1', this controller drives 'mini_cheetah'")));
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("made for robot 'a1', this controller drives 'mini_cheetah'")));
   std::vector<std::string> names = robot.config.joint_order();
   names.pop_back();
-  EXPECT_THAT([&] { Plan(traj, robot.config, names); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("names 11 joints, robot 'mini_cheetah' has 12")));
+  EXPECT_THAT(
+      [&] { Plan(traj, robot.config, names); },
+      ::testing::ThrowsMessage<Error>(HasSubstr("names 11 joints, robot 'mini_cheetah' has 12")));
   names = robot.config.joint_order();
   std::swap(names[0], names[1]);
-  EXPECT_THAT([&] { Plan(traj, robot.config, names); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("joint_names[0] is 'FR_hip', expected 'FR_abad'")));
+  EXPECT_THAT(
+      [&] { Plan(traj, robot.config, names); },
+      ::testing::ThrowsMessage<Error>(HasSubstr("joint_names[0] is 'FR_hip', expected 'FR_abad'")));
   motion::Trajectory nan = traj;
   nan.knots[3].v[4] = std::nan("");
-  EXPECT_THAT([&] { Plan(nan, robot.config); }, ::testing::ThrowsMessage<Error>(HasSubstr("knot 3")));
+  EXPECT_THAT([&] { Plan(nan, robot.config); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("knot 3")));
   motion::Trajectory one = traj;
   one.knots.resize(1);
-  EXPECT_THAT([&] { Plan(one, robot.config); }, ::testing::ThrowsMessage<Error>(HasSubstr("at least 2")));
+  EXPECT_THAT([&] { Plan(one, robot.config); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("at least 2")));
   EXPECT_NO_THROW(Plan(traj, robot.config, robot.config.joint_order()));
 }
 
@@ -417,7 +434,9 @@ convex_mpc: {horizon: 12, weights: [1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0], swing: 
 centroidal_mpc: {horizon: 10, time_step: 0.005, weights: {position: [1, 2, 3]}, normal_force: [5, 90], joint_targets: prediction}
 touchdown: {enabled: false}
 supervisor: {hold_time: 0.1, stand_gains: {kp: [1, 2, 3], kd: [0.1, 0.2, 0.3]}}
-)", "test.yaml"), robot.config);
+)",
+                                                                     "test.yaml"),
+                                               robot.config);
   EXPECT_EQ(c.kind, ControllerKind::ConvexMpc);
   EXPECT_EQ(c.convex_mpc.mpc.horizon, 12);
   EXPECT_EQ(c.convex_mpc.swing.kp.z(), 50.0);
@@ -444,7 +463,8 @@ supervisor: {hold_time: 0.1, stand_gains: {kp: [1, 2, 3], kd: [0.1, 0.2, 0.3]}}
   EXPECT_THAT(error_of("centroidal_mpc:\n  horizon: 0\n"), HasSubstr("centroidal_mpc.horizon"));
   EXPECT_THAT(error_of("convex_mpc:\n  weights: [1, 2]\n"), HasSubstr("convex_mpc.weights"));
   EXPECT_THAT(error_of("centroidal_mpc:\n  normal_force: [50, 10]\n"), HasSubstr("0 <= min < max"));
-  EXPECT_THAT(error_of("centroidal_mpc:\n  joint_targets: mpc\n"), HasSubstr("expected 'plan' or 'prediction'"));
+  EXPECT_THAT(error_of("centroidal_mpc:\n  joint_targets: mpc\n"),
+              HasSubstr("expected 'plan' or 'prediction'"));
 }
 
 }  // namespace

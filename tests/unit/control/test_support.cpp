@@ -7,7 +7,8 @@
 namespace mato::control::testing {
 
 const model::Robot& mini_cheetah() {
-  static const model::Robot robot = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
+  static const model::Robot robot =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
   return robot;
 }
 
@@ -16,7 +17,8 @@ ConfigVector standing_configuration(const model::Robot& robot, const Vec3& rpy, 
   q[2] = height > 0 ? height : robot.config.standing_base_height;
   const Quat o = quaternion_from_rpy(rpy);
   q.segment<4>(3) << o.x(), o.y(), o.z(), o.w();
-  for (int j = 0; j < kNumJoints; ++j) q[7 + j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    q[7 + j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
   return q;
 }
 
@@ -34,14 +36,18 @@ motion::TrajectoryKnot make_knot(const model::Robot& robot, double t, const Conf
   k.com = data.com;
   model::forward_kinematics(robot.model, data, q);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    k.feet.col(leg) = model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)]).translation;
+    k.feet.col(leg) =
+        model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)])
+            .translation;
   }
   return k;
 }
 
-LegVectors balancing_forces(const model::Robot& robot, const ConfigVector& q, const ContactSet& contacts) {
+LegVectors balancing_forces(const model::Robot& robot, const ConfigVector& q,
+                            const ContactSet& contacts) {
   model::Data data(robot.model);
-  const motion::TrajectoryKnot k = make_knot(robot, 0.0, q, VelocityVector::Zero(), LegVectors::Zero(), contacts);
+  const motion::TrajectoryKnot k =
+      make_knot(robot, 0.0, q, VelocityVector::Zero(), LegVectors::Zero(), contacts);
   const double weight = -total_mass(robot.model) * robot.model.gravity.z();
   // Rows: sum fz = weight; sum (y_j - cy) fz = 0 (moment about x); sum (x_j - cx) fz = 0.
   Eigen::Matrix<double, 3, kNumLegs> M = Eigen::Matrix<double, 3, kNumLegs>::Zero();
@@ -58,15 +64,16 @@ LegVectors balancing_forces(const model::Robot& robot, const ConfigVector& q, co
   return f;
 }
 
-motion::Trajectory standing_trajectory(const model::Robot& robot, const ConfigVector& q, double duration,
-                                       double dt) {
+motion::Trajectory standing_trajectory(const model::Robot& robot, const ConfigVector& q,
+                                       double duration, double dt) {
   motion::Trajectory traj;
   traj.robot = robot.config.robot;
   traj.motion = "stand";
   const ContactSet all{true, true, true, true};
   const LegVectors f = balancing_forces(robot, q, all);
   const int n = static_cast<int>(std::lround(duration / dt));
-  for (int i = 0; i <= n; ++i) traj.knots.push_back(make_knot(robot, i * dt, q, VelocityVector::Zero(), f, all));
+  for (int i = 0; i <= n; ++i)
+    traj.knots.push_back(make_knot(robot, i * dt, q, VelocityVector::Zero(), f, all));
   return traj;
 }
 
@@ -77,8 +84,9 @@ Vec6 base_velocity_for_momentum(const model::Robot& robot, model::Data& data, co
   return Ab.fullPivLu().solve(h - A.rightCols<kNumJoints>() * qd_j);
 }
 
-motion::Trajectory ballistic_trajectory(const model::Robot& robot, const ConfigVector& q0, const Vec6& h0,
-                                        const JointMotion& joints, double duration, double dt, int substeps) {
+motion::Trajectory ballistic_trajectory(const model::Robot& robot, const ConfigVector& q0,
+                                        const Vec6& h0, const JointMotion& joints, double duration,
+                                        double dt, int substeps) {
   motion::Trajectory traj;
   traj.robot = robot.config.robot;
   traj.motion = "ballistic";

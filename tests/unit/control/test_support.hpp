@@ -25,7 +25,8 @@ motion::TrajectoryKnot make_knot(const model::Robot& robot, double t, const Conf
 
 // Vertical foot forces that balance gravity and have zero moment about the CoM (least-norm
 // solution of the three balance equations), for the legs in `contacts`.
-LegVectors balancing_forces(const model::Robot& robot, const ConfigVector& q, const ContactSet& contacts);
+LegVectors balancing_forces(const model::Robot& robot, const ConfigVector& q,
+                            const ContactSet& contacts);
 
 // A plan that stands still at q for `duration` s with knots every dt.
 motion::Trajectory standing_trajectory(const model::Robot& robot, const ConfigVector& q,
@@ -39,8 +40,8 @@ struct JointMotion {
   std::function<JointVector(double)> velocity;
 };
 motion::Trajectory ballistic_trajectory(const model::Robot& robot, const ConfigVector& q0,
-                                        const Vec6& h0, const JointMotion& joints,
-                                        double duration, double dt, int substeps = 20);
+                                        const Vec6& h0, const JointMotion& joints, double duration,
+                                        double dt, int substeps = 20);
 
 // The base twist (world) that gives momentum h at (q, qd_j).
 Vec6 base_velocity_for_momentum(const model::Robot& robot, model::Data& data, const ConfigVector& q,

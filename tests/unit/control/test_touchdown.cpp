@@ -42,7 +42,8 @@ TEST(KneeImpactDetector, NeedsTheChangeWithinTheWindow) {
 // Jump plan: joints fixed, contacts as in the twisting jump.
 Plan jump_plan(bool trot = false) {
   const model::Robot& robot = testing::mini_cheetah();
-  motion::Trajectory traj = testing::standing_trajectory(robot, testing::standing_configuration(robot), 1.0, 0.01);
+  motion::Trajectory traj =
+      testing::standing_trajectory(robot, testing::standing_configuration(robot), 1.0, 0.01);
   for (auto& k : traj.knots) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       bool stance = k.time < 0.3 - 1e-9 || k.time >= 0.7 - 1e-9;
@@ -55,7 +56,9 @@ Plan jump_plan(bool trot = false) {
 }
 
 // Knee velocity trace of one leg: smooth, with an impact at t_impact.
-double knee(double t, double t_impact) { return 0.5 * std::sin(5 * t) + (t >= t_impact ? -8.0 : 0.0); }
+double knee(double t, double t_impact) {
+  return 0.5 * std::sin(5 * t) + (t >= t_impact ? -8.0 : 0.0);
+}
 
 TEST(TouchdownHandler, ShiftsEachEarlyLegThenTheBase) {
   const Plan plan = jump_plan();
@@ -64,7 +67,8 @@ TEST(TouchdownHandler, ShiftsEachEarlyLegThenTheBase) {
   double t = 0.0;
   for (; t < 0.8; t += kDt) {
     JointVector qd = JointVector::Zero();
-    for (int leg = 0; leg < kNumLegs; ++leg) qd[joint_index(leg, kKnee)] = knee(t, impact[static_cast<std::size_t>(leg)]);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      qd[joint_index(leg, kKnee)] = knee(t, impact[static_cast<std::size_t>(leg)]);
     const ReferenceClock& c = handler.update(plan, t, qd, {}, false);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const auto l = static_cast<std::size_t>(leg);
@@ -102,7 +106,8 @@ TEST(TouchdownHandler, IgnoresTheTakeoffAndUsesContactFlags) {
   EXPECT_NEAR(handler.base_shift(), 0.08, kDt + 1e-9);
   // Without sensing the flags are ignored.
   TouchdownHandler blind;
-  for (double t = 0.0; t < 0.69; t += kDt) blind.update(plan, t, JointVector::Zero(), {true, true, true, true}, false);
+  for (double t = 0.0; t < 0.69; t += kDt)
+    blind.update(plan, t, JointVector::Zero(), {true, true, true, true}, false);
   EXPECT_EQ(blind.early_touchdowns(), 0);
 }
 
@@ -128,7 +133,8 @@ TEST(TouchdownHandler, DisabledKeepsTheNominalClock) {
   s.enabled = false;
   TouchdownHandler handler(s);
   for (double t = 0.0; t < 0.8; t += kDt) {
-    const ReferenceClock& c = handler.update(plan, t, JointVector::Constant(t > 0.6 ? 10.0 : 0.0), {true, true, true, true}, true);
+    const ReferenceClock& c = handler.update(plan, t, JointVector::Constant(t > 0.6 ? 10.0 : 0.0),
+                                             {true, true, true, true}, true);
     EXPECT_TRUE(c.is_uniform());
     EXPECT_EQ(c.base, t);
   }

@@ -23,8 +23,7 @@ inline std::string unique_topic_name(const char* base) {
 }
 
 // A spec with the same type, profile and validation as `spec` on a topic private to this test case.
-template <Message T>
-struct PrivateTopic {
+template <Message T> struct PrivateTopic {
   explicit PrivateTopic(const TopicSpec<T>& spec)
       : name(unique_topic_name(spec.name.data())), qos(spec.qos), validation(spec.validation) {}
   TopicSpec<T> spec() const { return {name, qos, validation}; }

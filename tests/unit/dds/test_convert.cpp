@@ -59,10 +59,10 @@ TEST(ConvertTrajectory, PutsEachQuantityWhereTheConventionsSay) {
   const mato_msg_TrajectoryKnot& out = msg->knots._buffer[2];
   EXPECT_EQ(out.time_ns, 20'000'000);
   EXPECT_EQ(out.base.position[2], in.q[2]);
-  EXPECT_EQ(out.base.orientation[0], in.q[3]);  // x
-  EXPECT_EQ(out.base.orientation[3], in.q[6]);  // w
-  EXPECT_EQ(out.joints.position[0], in.q[7]);   // FR abad
-  EXPECT_EQ(out.joints.position[11], in.q[18]); // HL knee
+  EXPECT_EQ(out.base.orientation[0], in.q[3]);   // x
+  EXPECT_EQ(out.base.orientation[3], in.q[6]);   // w
+  EXPECT_EQ(out.joints.position[0], in.q[7]);    // FR abad
+  EXPECT_EQ(out.joints.position[11], in.q[18]);  // HL knee
   EXPECT_EQ(out.base.linear_velocity[1], in.v[1]);
   EXPECT_EQ(out.base.angular_velocity[0], in.v[3]);
   EXPECT_EQ(out.joints.velocity[5], in.v[11]);
@@ -77,8 +77,9 @@ TEST(ConvertTrajectory, PutsEachQuantityWhereTheConventionsSay) {
 
 TEST(ConvertTrajectory, RoundTripsA240KnotPlan) {
   const motion::Trajectory trajectory = random_trajectory(240, 2);
-  const std::vector<std::string> names = {"FR_abad", "FR_hip", "FR_knee", "FL_abad", "FL_hip", "FL_knee",
-                                          "HR_abad", "HR_hip", "HR_knee", "HL_abad", "HL_hip", "HL_knee"};
+  const std::vector<std::string> names = {"FR_abad", "FR_hip",  "FR_knee", "FL_abad",
+                                          "FL_hip",  "FL_knee", "HR_abad", "HR_hip",
+                                          "HR_knee", "HL_abad", "HL_hip",  "HL_knee"};
   const auto msg = to_msg(trajectory, 1, names);
   EXPECT_EQ(joint_names_of(msg.get()), names);
   const motion::Trajectory back = from_msg(msg.get());
@@ -128,7 +129,8 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   state.imu.linear_acceleration = Vec3(0, 0, 9.81);
   state.foot_contact = {true, false, false, true};
   state.sim_time = 2'500'000'001;
-  for (int leg = 0; leg < kNumLegs; ++leg) state.foot_force.col(leg) = Vec3(leg, -0.5 * leg, 20.0 + leg);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    state.foot_force.col(leg) = Vec3(leg, -0.5 * leg, 20.0 + leg);
   state.foot_force_source = ForceSource::estimated;
 
   const mato_msg_RobotState msg = to_msg(state);
@@ -202,7 +204,8 @@ class ShippedMotion : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedMotion, RoundTripsThroughAPlanRequest) {
   const std::string path = std::string(MATO_DEPLOY_DIR) + "/motions/" + GetParam();
-  const motion::MotionSpec spec = motion::load_motion_spec(path, std::string(MATO_DEPLOY_DIR) + "/robots");
+  const motion::MotionSpec spec =
+      motion::load_motion_spec(path, std::string(MATO_DEPLOY_DIR) + "/robots");
   const auto msg = to_msg(spec, 77);
   EXPECT_EQ(msg->plan_id, 77u);
   EXPECT_EQ(msg->duration_ns, to_nanoseconds(spec.duration));
@@ -216,14 +219,17 @@ TEST_P(ShippedMotion, RoundTripsThroughAPlanRequest) {
 
 std::vector<std::string> shipped_motions() {
   std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(MATO_DEPLOY_DIR) + "/motions"))
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(MATO_DEPLOY_DIR) + "/motions"))
     if (entry.path().extension() == ".yaml") names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
 
 INSTANTIATE_TEST_SUITE_P(Deploy, ShippedMotion, ::testing::ValuesIn(shipped_motions()),
-                         [](const auto& param_info) { return param_info.param.substr(0, param_info.param.size() - 5); });
+                         [](const auto& param_info) {
+                           return param_info.param.substr(0, param_info.param.size() - 5);
+                         });
 
 motion::MotionSpec small_spec() {
   motion::MotionSpec spec;

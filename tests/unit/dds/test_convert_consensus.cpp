@@ -124,7 +124,7 @@ TEST(ConvertConsensus, CentroidalReferenceFollowsTheLayout) {
   EXPECT_EQ(out.angular_momentum[0], in.momentum[3]);  // h = [k; l]
   EXPECT_EQ(out.orientation[0], in.orientation.x());   // x y z w
   EXPECT_EQ(out.orientation[3], in.orientation.w());
-  EXPECT_EQ(out.foot_position[2][1], in.feet(1, 2));   // leg HR, y
+  EXPECT_EQ(out.foot_position[2][1], in.feet(1, 2));  // leg HR, y
   EXPECT_EQ(out.contact_force[3][0], in.forces(0, 3));
   EXPECT_TRUE(out.has_ellipsoid_inertia);
   EXPECT_EQ(out.ellipsoid_inertia[1], (*in.inertia)(0, 1));  // row-major
@@ -240,7 +240,8 @@ TEST(ConvertConsensus, InconsistentAnswersAreRefused) {
               ::testing::ThrowsMessage<Error>(HasSubstr("feedback knot 2 has a CoM or momentum")));
   answer = random_answer(4, true, 7);
   answer.feedback.knots.pop_back();
-  EXPECT_THAT([&] { (void)to_msg(answer); }, ::testing::ThrowsMessage<Error>(HasSubstr("3 feedback knots for 4")));
+  EXPECT_THAT([&] { (void)to_msg(answer); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("3 feedback knots for 4")));
   answer = random_answer(4, false, 7);
   answer.feedback.knots.resize(4);
   EXPECT_THROW((void)to_msg(answer), Error);
@@ -250,33 +251,40 @@ TEST(ConvertConsensus, BadSamplesAreRejectedNamingTheField) {
   const CentroidalWork work = random_work(twisting_jump(), false, 8);
   auto msg = to_msg(work);
   msg->knots._buffer[3].com[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THAT([&] { (void)from_msg(msg.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("CentroidalReference.knots[3].com[1] is NaN")));
+  EXPECT_THAT(
+      [&] { (void)from_msg(msg.get()); },
+      ::testing::ThrowsMessage<Error>(HasSubstr("CentroidalReference.knots[3].com[1] is NaN")));
   msg = to_msg(work);
   msg->knots._buffer[4].orientation[3] *= 1.5;
   EXPECT_THAT([&] { (void)from_msg(msg.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("CentroidalReference.knots[4].orientation has norm")));
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("CentroidalReference.knots[4].orientation has norm")));
   msg = to_msg(work);
   msg->request.duration_ns = 0;
   EXPECT_THAT([&] { (void)from_msg(msg.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("CentroidalReference.request: PlanRequest.duration_ns")));
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("CentroidalReference.request: PlanRequest.duration_ns")));
   msg = to_msg(work);
   msg->request.plan_id = 5;
-  EXPECT_THAT([&] { (void)from_msg(msg.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("request.plan_id = 5 is not the plan_id 41")));
+  EXPECT_THAT(
+      [&] { (void)from_msg(msg.get()); },
+      ::testing::ThrowsMessage<Error>(HasSubstr("request.plan_id = 5 is not the plan_id 41")));
 
   auto answer = to_msg(random_answer(6, true, 9));
   answer->knots._buffer[2].foothold[0][2] = std::numeric_limits<double>::infinity();
   EXPECT_THAT([&] { (void)from_msg(answer.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("WholeBodyReference.knots[2].foothold[0][2] is +Inf")));
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("WholeBodyReference.knots[2].foothold[0][2] is +Inf")));
   answer = to_msg(random_answer(0, false, 9));
   answer->usable = true;
   EXPECT_THAT([&] { (void)from_msg(answer.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("WholeBodyReference.knots is empty although usable")));
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("WholeBodyReference.knots is empty although usable")));
   answer = to_msg(random_answer(6, true, 9));
   answer->declined = true;
   EXPECT_THAT([&] { (void)from_msg(answer.get()); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("WholeBodyReference.declined is true although usable")));
+              ::testing::ThrowsMessage<Error>(
+                  HasSubstr("WholeBodyReference.declined is true although usable")));
 }
 
 TEST(ConvertConsensus, ADeclineTravels) {
@@ -288,8 +296,9 @@ TEST(ConvertConsensus, ADeclineTravels) {
   EXPECT_EQ(back.attempt, 3u);
   WholeBodyAnswer impossible = random_answer(4, true, 3);
   impossible.declined = true;
-  EXPECT_THAT([&] { (void)to_msg(impossible); },
-              ::testing::ThrowsMessage<Error>(HasSubstr("a declined whole-body answer cannot be usable")));
+  EXPECT_THAT(
+      [&] { (void)to_msg(impossible); },
+      ::testing::ThrowsMessage<Error>(HasSubstr("a declined whole-body answer cannot be usable")));
 }
 
 TEST(ValidateConsensus, WorkerAndPlannerStatusClaimAndCancel) {
@@ -309,7 +318,8 @@ TEST(ValidateConsensus, WorkerAndPlannerStatusClaimAndCancel) {
   planner->heartbeat_period_s = 0.5;
   EXPECT_EQ(validate(planner.get()), std::nullopt);
   planner->running = 2;
-  EXPECT_EQ(validate(planner.get()), "PlannerStatus.running = 2; a planner runs one plan at a time");
+  EXPECT_EQ(validate(planner.get()),
+            "PlannerStatus.running = 2; a planner runs one plan at a time");
 
   Sample<mato_msg_PlanClaim> claim;
   EXPECT_EQ(validate(claim.get()), "PlanClaim.planner is empty");
@@ -332,11 +342,13 @@ TEST(ValidateConsensus, FleetSamplesOutsideTheirRanges) {
   planner->heartbeat_period_s = std::nan("");
   EXPECT_EQ(validate(planner.get()), "PlannerStatus.heartbeat_period_s is NaN");
   planner->heartbeat_period_s = 1e9;
-  EXPECT_EQ(validate(planner.get()), "PlannerStatus.heartbeat_period_s = 1000000000 is above 100 s");
+  EXPECT_EQ(validate(planner.get()),
+            "PlannerStatus.heartbeat_period_s = 1000000000 is above 100 s");
   planner->heartbeat_period_s = 100.0;
   EXPECT_EQ(validate(planner.get()), std::nullopt);
   planner->queued = kMaxPlannerLoad;
-  EXPECT_EQ(validate(planner.get()), "PlannerStatus.queued = 10001 is above the 10000 plans a planner may hold");
+  EXPECT_EQ(validate(planner.get()),
+            "PlannerStatus.queued = 10001 is above the 10000 plans a planner may hold");
 
   Sample<mato_msg_PlanClaim> claim;
   assign(claim->planner, "cen-a");
@@ -344,10 +356,12 @@ TEST(ValidateConsensus, FleetSamplesOutsideTheirRanges) {
   claim->load = kMaxPlannerLoad;
   EXPECT_EQ(validate(claim.get()), std::nullopt);
   claim->attempt = 4'000'000'000u;
-  EXPECT_EQ(validate(claim.get()), "PlanClaim.attempt = 4000000000 is above 1000: no plan moves that often");
+  EXPECT_EQ(validate(claim.get()),
+            "PlanClaim.attempt = 4000000000 is above 1000: no plan moves that often");
   claim->attempt = 0;
   claim->load = kMaxPlannerLoad + 1;
-  EXPECT_EQ(validate(claim.get()), "PlanClaim.load = 10002 is above the 10001 plans a planner may own");
+  EXPECT_EQ(validate(claim.get()),
+            "PlanClaim.load = 10002 is above the 10001 plans a planner may own");
 }
 
 }  // namespace

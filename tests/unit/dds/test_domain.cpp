@@ -14,8 +14,8 @@
 namespace mato::dds {
 namespace {
 
-using ::testing::HasSubstr;
 using test::ScopedEnv;
+using ::testing::HasSubstr;
 
 TEST(DomainId, ParsesOnlyWholeNumbersInRange) {
   EXPECT_EQ(parse_domain_id("0", "x"), 0u);
@@ -45,10 +45,12 @@ TEST(DomainConfig, ComesFromTheEnvironment) {
 TEST(DomainConfig, ComesFromYamlAndTheEnvironmentOverrides) {
   ScopedEnv id("MATO_DOMAIN_ID", nullptr);
   ScopedEnv uri("CYCLONEDDS_URI", nullptr);
-  const YamlNode node = YamlNode::load_string("domain_id: 17\nprofile: dds/loopback.xml\n", "service.yaml");
+  const YamlNode node =
+      YamlNode::load_string("domain_id: 17\nprofile: dds/loopback.xml\n", "service.yaml");
   const DomainConfig config = DomainConfig::from_yaml(node, MATO_DEPLOY_DIR);
   EXPECT_EQ(config.domain_id, 17u);
-  EXPECT_EQ(config.cyclone_config, "file://" + (std::filesystem::path(MATO_DEPLOY_DIR) / "dds/loopback.xml").string());
+  EXPECT_EQ(config.cyclone_config,
+            "file://" + (std::filesystem::path(MATO_DEPLOY_DIR) / "dds/loopback.xml").string());
 
   ScopedEnv env_id("MATO_DOMAIN_ID", "3");
   ScopedEnv env_uri("CYCLONEDDS_URI", "file:///elsewhere.xml");
@@ -60,15 +62,19 @@ TEST(DomainConfig, ComesFromYamlAndTheEnvironmentOverrides) {
 TEST(DomainConfig, YamlErrorsNameFileLineAndField) {
   ScopedEnv id("MATO_DOMAIN_ID", nullptr);
   try {
-    DomainConfig::from_yaml(YamlNode::load_string("domain_id: 1\nprofile: nope.xml\n", "svc.yaml"), "/tmp");
+    DomainConfig::from_yaml(YamlNode::load_string("domain_id: 1\nprofile: nope.xml\n", "svc.yaml"),
+                            "/tmp");
     FAIL();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("svc.yaml:2"));
     EXPECT_THAT(e.what(), HasSubstr("profile"));
     EXPECT_THAT(e.what(), HasSubstr("/tmp/nope.xml' does not exist"));
   }
-  EXPECT_THROW(DomainConfig::from_yaml(YamlNode::load_string("domain_id: 300\n", "svc.yaml"), "/tmp"), Error);
-  EXPECT_THROW(DomainConfig::from_yaml(YamlNode::load_string("domian_id: 3\n", "svc.yaml"), "/tmp"), Error);
+  EXPECT_THROW(
+      DomainConfig::from_yaml(YamlNode::load_string("domain_id: 300\n", "svc.yaml"), "/tmp"),
+      Error);
+  EXPECT_THROW(DomainConfig::from_yaml(YamlNode::load_string("domian_id: 3\n", "svc.yaml"), "/tmp"),
+               Error);
 }
 
 TEST(ParticipantOnAnExplicitProfile, DiscoversItselfAndRefusesASecondExplicitDomain) {
@@ -90,7 +96,8 @@ TEST(ParticipantOnAnExplicitProfile, DiscoversItselfAndRefusesASecondExplicitDom
 TEST(ParticipantOnAnExplicitProfile, ABrokenProfileFailsClearly) {
   DomainConfig config;
   config.domain_id = 16;
-  config.cyclone_config = "<CycloneDDS><Domain><General><NoSuchSetting>1</NoSuchSetting></General></Domain></CycloneDDS>";
+  config.cyclone_config =
+      "<CycloneDDS><Domain><General><NoSuchSetting>1</NoSuchSetting></General></Domain></CycloneDDS>";
   try {
     Participant participant(config);
     FAIL();

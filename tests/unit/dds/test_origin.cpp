@@ -62,12 +62,14 @@ TEST_F(Origin, SamplesNameTheirWritersParticipant) {
   EXPECT_EQ(*a, *b) << "two writers of one participant are one sender";
   EXPECT_NE(*a, *f) << "another participant is another sender";
   EXPECT_FALSE(writer_participant(reader, 0));  // no such writer
-  EXPECT_EQ(participant_guid(participant), *a) << "a participant knows its own GUID in the same form";
+  EXPECT_EQ(participant_guid(participant), *a)
+      << "a participant knows its own GUID in the same form";
   EXPECT_EQ(participant_guid(other), *f);
 }
 
 // Counts the instances a fresh reader gets from the writer's history, alive or not.
-std::size_t instances_seen_by_late_joiner(const Participant& participant, const TopicSpec<mato_msg_PlanCancel>& spec) {
+std::size_t instances_seen_by_late_joiner(const Participant& participant,
+                                          const TopicSpec<mato_msg_PlanCancel>& spec) {
   Reader<mato_msg_PlanCancel> late(participant, spec);
   std::size_t seen = 0;
   const Nanoseconds end = monotonic_ns() + kSecond;

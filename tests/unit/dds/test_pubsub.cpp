@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "dds_test_env.hpp"
-#include "sample_equal.hpp"
 #include "mato/dds/reader.hpp"
 #include "mato/dds/topics.hpp"
 #include "mato/dds/writer.hpp"
+#include "sample_equal.hpp"
 
 namespace mato::dds {
 namespace {
@@ -165,7 +165,8 @@ TEST_F(PubSub, LateJoinerGetsTheNewestSampleOfEveryInstance) {
       status->plan_id = plan;
       status->progress = 0.25 * step;
       resize(status->iterations, static_cast<std::uint32_t>(step));
-      for (int i = 0; i < step; ++i) status->iterations._buffer[i].iteration = static_cast<std::uint32_t>(i + 1);
+      for (int i = 0; i < step; ++i)
+        status->iterations._buffer[i].iteration = static_cast<std::uint32_t>(i + 1);
       status->max_iterations = 4;  // a valid status: the topic's readers filter on arrival
       writer.publish(status);
     }

@@ -75,7 +75,8 @@ class QosMatching : public ::testing::Test {
   // Waits until `flag` is set; every wait in a test has a timeout.
   static bool eventually(const std::atomic<bool>& flag, Nanoseconds timeout = 5 * kSecond) {
     const Nanoseconds deadline = monotonic_ns() + timeout;
-    while (!flag && monotonic_ns() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (!flag && monotonic_ns() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     return flag;
   }
 };
@@ -107,8 +108,8 @@ TEST_F(QosMatching, ReaderRequestingADeadlineRejectsAWriterOfferingNone) {
     requested_policy = std::string(s.last_policy);
     requested_incompatible = true;
   };
-  Reader<mato_msg_RobotState> reader(participant, topic.spec(), topic.qos.with_deadline(10 * kMillisecond),
-                                     reader_events);
+  Reader<mato_msg_RobotState> reader(participant, topic.spec(),
+                                     topic.qos.with_deadline(10 * kMillisecond), reader_events);
   Writer<mato_msg_RobotState> writer(participant, topic.spec(), topic.qos, writer_events);
   ASSERT_TRUE(eventually(requested_incompatible));
   ASSERT_TRUE(eventually(offered_incompatible));
@@ -120,14 +121,16 @@ TEST_F(QosMatching, ReaderRequestingADeadlineRejectsAWriterOfferingNone) {
 
 TEST_F(QosMatching, ALooserOfferedDeadlineIsIncompatibleAStricterOneMatches) {
   PrivateTopic topic(topics::robot_state);
-  Reader<mato_msg_RobotState> reader(participant, topic.spec(), topic.qos.with_deadline(10 * kMillisecond));
+  Reader<mato_msg_RobotState> reader(participant, topic.spec(),
+                                     topic.qos.with_deadline(10 * kMillisecond));
   std::atomic<bool> incompatible{false};
   WriterEvents loose_events;
   loose_events.on_incompatible_qos = [&](const IncompatibleQosStatus&) { incompatible = true; };
-  Writer<mato_msg_RobotState> loose(participant, topic.spec(), topic.qos.with_deadline(20 * kMillisecond),
-                                    loose_events);
+  Writer<mato_msg_RobotState> loose(participant, topic.spec(),
+                                    topic.qos.with_deadline(20 * kMillisecond), loose_events);
   ASSERT_TRUE(eventually(incompatible));
-  Writer<mato_msg_RobotState> strict(participant, topic.spec(), topic.qos.with_deadline(5 * kMillisecond));
+  Writer<mato_msg_RobotState> strict(participant, topic.spec(),
+                                     topic.qos.with_deadline(5 * kMillisecond));
   ASSERT_TRUE(strict.wait_for_readers(1, 5 * kSecond));
   EXPECT_EQ(reader.matched().current_count, 1u);
   EXPECT_EQ(loose.matched().current_count, 0u);
@@ -167,9 +170,13 @@ TEST_F(QosMatching, MissedDeadlinesAreReportedOnBothSides) {
   PrivateTopic topic(topics::robot_state);
   std::atomic<bool> offered_missed{false}, requested_missed{false};
   WriterEvents writer_events;
-  writer_events.on_deadline_missed = [&](const CountStatus& s) { offered_missed = s.total_count > 0; };
+  writer_events.on_deadline_missed = [&](const CountStatus& s) {
+    offered_missed = s.total_count > 0;
+  };
   ReaderEvents reader_events;
-  reader_events.on_deadline_missed = [&](const CountStatus& s) { requested_missed = s.total_count > 0; };
+  reader_events.on_deadline_missed = [&](const CountStatus& s) {
+    requested_missed = s.total_count > 0;
+  };
   const QosProfile qos = topic.qos.with_deadline(20 * kMillisecond);
   Reader<mato_msg_RobotState> reader(participant, topic.spec(), qos, reader_events);
   Writer<mato_msg_RobotState> writer(participant, topic.spec(), qos, writer_events);
@@ -184,18 +191,22 @@ TEST_F(QosMatching, LivelinessChangesWhenTheWriterGoes) {
   PrivateTopic topic(topics::controller_status);
   std::atomic<int> alive{-1};
   ReaderEvents events;
-  events.on_liveliness_changed = [&](const LivelinessChangedStatus& s) { alive = static_cast<int>(s.alive_count); };
+  events.on_liveliness_changed = [&](const LivelinessChangedStatus& s) {
+    alive = static_cast<int>(s.alive_count);
+  };
   Reader<mato_msg_ControllerStatus> reader(participant, topic.spec(), events);
   {
     Writer<mato_msg_ControllerStatus> writer(participant, topic.spec());
     mato_msg_ControllerStatus status{};
     writer.publish(status);
     const Nanoseconds deadline = monotonic_ns() + 5 * kSecond;
-    while (alive != 1 && monotonic_ns() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (alive != 1 && monotonic_ns() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_EQ(alive, 1);
   }
   const Nanoseconds deadline = monotonic_ns() + 5 * kSecond;
-  while (alive != 0 && monotonic_ns() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (alive != 0 && monotonic_ns() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_EQ(alive, 0);
 }
 

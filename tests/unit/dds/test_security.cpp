@@ -28,9 +28,11 @@ using test::ScopedEnv;
 
 // A fresh `security init` directory per name (trusted: our CA; rogue: another one).
 fs::path made(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("mato_security_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("mato_security_" + name + "_" + std::to_string(::getpid()));
   if (!fs::exists(dir / "ca.pem")) {
-    const std::string command = std::string(MATO_DEPLOY_DIR) + "/security/init.sh " + dir.string() + " --days 2 2>/dev/null";
+    const std::string command = std::string(MATO_DEPLOY_DIR) + "/security/init.sh " + dir.string() +
+                                " --days 2 2>/dev/null";
     if (std::system(command.c_str()) != 0) throw std::runtime_error("failed: " + command);
   }
   return dir;
@@ -63,17 +65,22 @@ TEST(SecurityConfig, EachMissingOrWrongFileIsNamed) {
               HasSubstr("directory '" + (dir / "nope").string() + "' does not exist"));
   EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "mallory"); }),
               HasSubstr("no identity 'mallory'"));
-  EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "../x"); }), HasSubstr("is not a name"));
+  EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "../x"); }),
+              HasSubstr("is not a name"));
 
   std::ofstream(dir / "identities/mato-cen/cert.pem") << "not a certificate\n";
   EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "mato-cen"); }),
-              HasSubstr("identity certificate '" + (dir / "identities/mato-cen/cert.pem").string() + "' is not one"));
+              HasSubstr("identity certificate '" + (dir / "identities/mato-cen/cert.pem").string() +
+                        "' is not one"));
   fs::remove(dir / "identities/mato-wbd/permissions.p7s");
-  EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "mato-wbd"); }),
-              HasSubstr("signed permissions document '" + (dir / "identities/mato-wbd/permissions.p7s").string() +
-                        "' does not exist"));
-  fs::copy_file(dir / "governance.xml", dir / "identities/mato-sim/key.pem", fs::copy_options::overwrite_existing);
-  EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "mato-sim"); }), HasSubstr("private key"));
+  EXPECT_THAT(
+      error_of([&] { SecurityConfig::from_directory(dir, "mato-wbd"); }),
+      HasSubstr("signed permissions document '" +
+                (dir / "identities/mato-wbd/permissions.p7s").string() + "' does not exist"));
+  fs::copy_file(dir / "governance.xml", dir / "identities/mato-sim/key.pem",
+                fs::copy_options::overwrite_existing);
+  EXPECT_THAT(error_of([&] { SecurityConfig::from_directory(dir, "mato-sim"); }),
+              HasSubstr("private key"));
 }
 
 TEST(SecurityConfig, ComesFromTheEnvironment) {
@@ -89,7 +96,8 @@ TEST(SecurityConfig, ComesFromTheEnvironment) {
   ScopedEnv sec("MATO_DDS_SECURITY", dir.c_str());
   {
     ScopedEnv id("MATO_DDS_IDENTITY", nullptr);
-    EXPECT_THAT(error_of([] { SecurityConfig::from_environment(); }), HasSubstr("MATO_DDS_IDENTITY"));
+    EXPECT_THAT(error_of([] { SecurityConfig::from_environment(); }),
+                HasSubstr("MATO_DDS_IDENTITY"));
   }
   ScopedEnv id("MATO_DDS_IDENTITY", "operator");
   auto c = DomainConfig::from_environment().security;
@@ -104,10 +112,13 @@ TEST(SecurityConfig, ComesFromYamlAndTheEnvironmentOverridesIt) {
   auto c = DomainConfig::from_yaml(YamlNode::load_string(yaml, "svc.yaml"), "/tmp").security;
   ASSERT_TRUE(c);
   EXPECT_EQ(c->identity, "mato-wbd");
-  EXPECT_THAT(error_of([&] { DomainConfig::from_yaml(YamlNode::load_string("identity: x\n", "svc.yaml"), "/tmp"); }),
+  EXPECT_THAT(error_of([&] {
+                DomainConfig::from_yaml(YamlNode::load_string("identity: x\n", "svc.yaml"), "/tmp");
+              }),
               HasSubstr("'identity' without 'security'"));
   EXPECT_THAT(error_of([&] {
-                DomainConfig::from_yaml(YamlNode::load_string("security: " + dir.string() + "\n", "svc.yaml"), "/tmp");
+                DomainConfig::from_yaml(
+                    YamlNode::load_string("security: " + dir.string() + "\n", "svc.yaml"), "/tmp");
               }),
               HasSubstr("needs 'identity'"));
   ScopedEnv off("MATO_DDS_SECURITY", "");

@@ -24,8 +24,8 @@ class StatusArrival : public ::testing::Test {
 // Publishes `good` from one writer and then `bad` from another, and returns what a reader that
 // was there all along holds afterwards.
 template <Message T>
-std::vector<Received<T>> held_after(const Participant& participant, const TopicSpec<T>& topic, T& good, T& bad,
-                                    Reader<T>& reader) {
+std::vector<Received<T>> held_after(const Participant& participant, const TopicSpec<T>& topic,
+                                    T& good, T& bad, Reader<T>& reader) {
   Writer<T> healthy(participant, topic);
   Writer<T> rogue(participant, topic);
   EXPECT_TRUE(healthy.wait_for_readers(1, 5 * test::kSecond));

@@ -20,8 +20,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-template <typename T>
-T zeroed() {
+template <typename T> T zeroed() {
   T msg;
   std::memset(&msg, 0, sizeof msg);
   return msg;
@@ -90,7 +89,8 @@ TEST(Validate, NamesInfinitiesWithTheirSign) {
 TEST(Validate, RejectsAQuaternionThatIsNotUnit) {
   auto msg = valid_state();
   msg.base.orientation[3] = 0.5;
-  EXPECT_EQ(validate(msg), "RobotState.base.orientation has norm 0.5, expected a unit quaternion (x y z w)");
+  EXPECT_EQ(validate(msg),
+            "RobotState.base.orientation has norm 0.5, expected a unit quaternion (x y z w)");
   msg.base_source = mato_msg_BASE_UNKNOWN;  // base fields then carry no meaning
   EXPECT_EQ(validate(msg), std::nullopt);
 }
@@ -129,14 +129,19 @@ TEST(Validate, NamesTheBadFieldInsideAKnot) {
   EXPECT_EQ(validate(trajectory.get()), "Trajectory.knots[100].contact_force[2][1] is NaN");
   trajectory->knots._buffer[100].contact_force[2][1] = 0.0;
   trajectory->knots._buffer[3].base.orientation[0] = 1.0;  // norm sqrt(2)
-  EXPECT_EQ(validate(trajectory.get()).value().rfind("Trajectory.knots[3].base.orientation has norm 1.414", 0), 0u);
+  EXPECT_EQ(validate(trajectory.get())
+                .value()
+                .rfind("Trajectory.knots[3].base.orientation has norm 1.414", 0),
+            0u);
 }
 
 TEST(Validate, ChecksTheJointNameCount) {
   auto trajectory = valid_trajectory(2);
   resize(trajectory->joint_names, 11);
-  for (std::uint32_t i = 0; i < 11; ++i) assign(trajectory->joint_names._buffer[i], fmt::format("j{}", i));
-  EXPECT_EQ(validate(trajectory.get()), "Trajectory.joint_names has 11 entries, expected 12 (or none)");
+  for (std::uint32_t i = 0; i < 11; ++i)
+    assign(trajectory->joint_names._buffer[i], fmt::format("j{}", i));
+  EXPECT_EQ(validate(trajectory.get()),
+            "Trajectory.joint_names has 11 entries, expected 12 (or none)");
   resize(trajectory->joint_names, 12);
   assign(trajectory->joint_names._buffer[11], "j3");
   EXPECT_EQ(validate(trajectory.get()), "Trajectory.joint_names[11] 'j3' repeats joint_names[3]");
@@ -147,13 +152,15 @@ TEST(Validate, ChecksTheJointNameCount) {
 TEST(Validate, ChecksThePlanRequest) {
   auto request = valid_request();
   request->contacts[0].stance._buffer[1].start_ns = 400'000'000;
-  EXPECT_EQ(validate(request.get()),
-            "PlanRequest.contacts[0].stance[1].start_ns = 400000000 does not come after the previous "
-            "interval's end 500000000 (FR leg)");
+  EXPECT_EQ(
+      validate(request.get()),
+      "PlanRequest.contacts[0].stance[1].start_ns = 400000000 does not come after the previous "
+      "interval's end 500000000 (FR leg)");
   request = valid_request();
   request->options.time_step_ns = 1'000'000;  // 2401 knots
-  EXPECT_EQ(validate(request.get()),
-            "PlanRequest.options.time_step_ns = 1000000 gives 2401 knots over 2400000000 ns, at most 1024 fit");
+  EXPECT_EQ(
+      validate(request.get()),
+      "PlanRequest.options.time_step_ns = 1000000 gives 2401 knots over 2400000000 ns, at most 1024 fit");
   request = valid_request();
   request->initial_pose.has_rpy = false;
   EXPECT_EQ(validate(request.get()),
@@ -161,7 +168,8 @@ TEST(Validate, ChecksThePlanRequest) {
   request = valid_request();
   resize(request->terrain.inclines, 1);
   request->terrain.inclines._buffer[0].angle = 2.0;
-  EXPECT_EQ(validate(request.get()), "PlanRequest.terrain.inclines[0].angle = 2 rad is not inside (-pi/2, pi/2)");
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.terrain.inclines[0].angle = 2 rad is not inside (-pi/2, pi/2)");
   request = valid_request();
   request->final_pose.has_joints = true;
   request->final_pose.joints[5] = kNaN;
@@ -170,21 +178,25 @@ TEST(Validate, ChecksThePlanRequest) {
   request->motion[0] = '\0';
   EXPECT_EQ(validate(request.get()), "PlanRequest.motion is empty");
   // Both tracking-weight sets are checked alike, and the message names the set.
-  for (const auto& [set, name] : {std::pair{&mato_msg_PlanOptions::wholebody_tracking, "wholebody_tracking"},
-                                  std::pair{&mato_msg_PlanOptions::first_iteration_tracking, "first_iteration_tracking"}}) {
+  for (const auto& [set, name] :
+       {std::pair{&mato_msg_PlanOptions::wholebody_tracking, "wholebody_tracking"},
+        std::pair{&mato_msg_PlanOptions::first_iteration_tracking, "first_iteration_tracking"}}) {
     SCOPED_TRACE(name);
     const std::string field = std::string("PlanRequest.options.") + name;
     request = valid_request();
     (request->options.*set).has_weight[3] = true;
     (request->options.*set).weight[3] = -10.0;
-    EXPECT_EQ(validate(request.get()), field + ".weight[3] = -10 is negative (the feet_swing weight)");
+    EXPECT_EQ(validate(request.get()),
+              field + ".weight[3] = -10 is negative (the feet_swing weight)");
     request = valid_request();
     (request->options.*set).weight[0] = kNaN;
     EXPECT_EQ(validate(request.get()), field + ".weight[0] is NaN");
     request = valid_request();
     (request->options.*set).weight[2] = 5.0;  // a weight without its flag would be dropped
-    EXPECT_EQ(validate(request.get()), field + ".weight[2] = 5 but has_weight[2] is false (the angular_momentum "
-                                               "weight): set the flag or send 0");
+    EXPECT_EQ(validate(request.get()),
+              field +
+                  ".weight[2] = 5 but has_weight[2] is false (the angular_momentum "
+                  "weight): set the flag or send 0");
   }
 }
 
@@ -217,22 +229,28 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   EXPECT_EQ(validate(controller), "ControllerStatus.com_error = 1e+300 is outside [0, 100000]");
   controller.com_error = 0.01;
   controller.orientation_error = 4.0;
-  EXPECT_EQ(validate(controller), "ControllerStatus.orientation_error = 4 is outside [0, 3.141592653589793]");
+  EXPECT_EQ(validate(controller),
+            "ControllerStatus.orientation_error = 4 is outside [0, 3.141592653589793]");
   controller.orientation_error = 0.1;
   controller.qp_iterations = kMaxQpIterations + 1;
-  EXPECT_EQ(validate(controller), "ControllerStatus.qp_iterations = 1000001 is outside [0, 1000000]");
+  EXPECT_EQ(validate(controller),
+            "ControllerStatus.qp_iterations = 1000001 is outside [0, 1000000]");
   controller.qp_iterations = 12;
   controller.qp_status = static_cast<mato_msg_QpStatus>(9);
   EXPECT_EQ(validate(controller), "ControllerStatus.qp_status = 9 is not a valid enumerator");
   controller.qp_status = mato_msg_QP_SOLVED;
   controller.overruns = ~std::uint64_t{0};
-  EXPECT_EQ(validate(controller), "ControllerStatus.overruns = 18446744073709551615 is outside [0, 9007199254740992]");
+  EXPECT_EQ(validate(controller),
+            "ControllerStatus.overruns = 18446744073709551615 is outside [0, 9007199254740992]");
   controller.overruns = 3;
   controller.plan_time_ns = kMaxStatusNs + 1;
-  EXPECT_EQ(validate(controller), "ControllerStatus.plan_time_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
+  EXPECT_EQ(
+      validate(controller),
+      "ControllerStatus.plan_time_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
   controller.plan_time_ns = 0;
   controller.intruders = kMaxStatusCount + 1;
-  EXPECT_EQ(validate(controller), "ControllerStatus.intruders = 9007199254740993 is outside [0, 9007199254740992]");
+  EXPECT_EQ(validate(controller),
+            "ControllerStatus.intruders = 9007199254740993 is outside [0, 9007199254740992]");
   controller.intruders = 1;
   std::memset(controller.intruder, 'x', sizeof controller.intruder);
   EXPECT_NE(validate(controller), std::nullopt) << "an unterminated intruder";
@@ -240,14 +258,18 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   auto gateway = zeroed<mato_msg_GatewayStatus>();
   EXPECT_EQ(validate(gateway), std::nullopt);
   gateway.spi_zero_replies = kMaxStatusCount + 1;
-  EXPECT_EQ(validate(gateway), "GatewayStatus.spi_zero_replies = 9007199254740993 is outside [0, 9007199254740992]");
+  EXPECT_EQ(validate(gateway),
+            "GatewayStatus.spi_zero_replies = 9007199254740993 is outside [0, 9007199254740992]");
   gateway.spi_zero_replies = 0;
   gateway.loop_latency_max_ns = 20'000;
   gateway.loop_latency_mean_ns = 30'000;  // a mean above the window's maximum
-  EXPECT_EQ(validate(gateway), "GatewayStatus.loop_latency_mean_ns = 30000 ns is outside [0, 20000]");
+  EXPECT_EQ(validate(gateway),
+            "GatewayStatus.loop_latency_mean_ns = 30000 ns is outside [0, 20000]");
   gateway.loop_latency_mean_ns = 5'000;
   gateway.loop_work_max_ns = kMaxStatusNs + 1;
-  EXPECT_EQ(validate(gateway), "GatewayStatus.loop_work_max_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
+  EXPECT_EQ(
+      validate(gateway),
+      "GatewayStatus.loop_work_max_ns = 31536000000000001 ns is outside [0, 31536000000000000]");
   gateway.loop_work_max_ns = 0;
   gateway.last_command_age_ns = std::numeric_limits<std::int64_t>::max();  // before any command
   EXPECT_EQ(validate(gateway), std::nullopt);
@@ -262,7 +284,8 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   plan->residuals.am = 0.5;
   resize(plan->iterations, 1);
   plan->iterations._buffer[0] = {1, 0.1, 1e9, {}, true};
-  EXPECT_EQ(validate(plan.get()), "PlanStatus.iterations[0].wbd_solve_time_s = 1000000000 is outside [0, 31536000]");
+  EXPECT_EQ(validate(plan.get()),
+            "PlanStatus.iterations[0].wbd_solve_time_s = 1000000000 is outside [0, 31536000]");
   plan->iterations._buffer[0].wbd_solve_time_s = 0.2;
   plan->iterations._buffer[0].iteration = 0;
   EXPECT_EQ(validate(plan.get()), "PlanStatus.iterations[0].iteration = 0 is outside [1, 64]");
@@ -281,7 +304,8 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   worker->heartbeat_period_s = 0.5;
   EXPECT_EQ(validate(worker.get()), std::nullopt);
   worker->heartbeat_period_s = 1e9;
-  EXPECT_EQ(validate(worker.get()), "WorkerStatus.heartbeat_period_s = 1000000000 is outside (0, 100] s");
+  EXPECT_EQ(validate(worker.get()),
+            "WorkerStatus.heartbeat_period_s = 1000000000 is outside (0, 100] s");
   worker->heartbeat_period_s = 0.5;
   worker->iteration = 100;
   EXPECT_EQ(validate(worker.get()), "WorkerStatus.iteration = 100 is outside [0, 64]");
@@ -297,7 +321,8 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   EXPECT_EQ(validate(sim.get()), "SimStatus.real_time_factor = 10000000 is outside [0, 1000000]");
   sim->real_time_factor = 1.0;
   sim->controls_handled = ~std::uint64_t{0};
-  EXPECT_EQ(validate(sim.get()), "SimStatus.controls_handled = 18446744073709551615 is outside [0, 9007199254740992]");
+  EXPECT_EQ(validate(sim.get()),
+            "SimStatus.controls_handled = 18446744073709551615 is outside [0, 9007199254740992]");
 }
 
 TEST(Validate, ChecksConsensusReferences) {
@@ -307,8 +332,9 @@ TEST(Validate, ChecksConsensusReferences) {
   for (std::uint32_t i = 0; i < 3; ++i) cen->knots._buffer[i].time_ns = i;
   EXPECT_EQ(validate(cen.get()), std::nullopt);
   cen->knots._buffer[1].ellipsoid_inertia[1] = 0.2;  // (0, 1) without (1, 0)
-  EXPECT_EQ(validate(cen.get()),
-            "CentroidalReference.knots[1].ellipsoid_inertia is not symmetric: (0, 1) = 0.2 but (1, 0) = 0");
+  EXPECT_EQ(
+      validate(cen.get()),
+      "CentroidalReference.knots[1].ellipsoid_inertia is not symmetric: (0, 1) = 0.2 but (1, 0) = 0");
   cen->iteration = 0;
   EXPECT_EQ(validate(cen.get()), "CentroidalReference.iteration is 0; iterations count from 1");
 
@@ -328,13 +354,16 @@ TEST(Validate, ConsensusReferencesOutsideTheirRanges) {
   resize(cen->knots, 2);
   cen->knots._buffer[1].time_ns = 10;
   cen->knots._buffer[1].foot_position[2][0] = 1e300;
-  EXPECT_EQ(validate(cen.get()), "CentroidalReference.knots[1].foot_position[2][0] = 1e+300 is beyond +-10000");
+  EXPECT_EQ(validate(cen.get()),
+            "CentroidalReference.knots[1].foot_position[2][0] = 1e+300 is beyond +-10000");
   cen->knots._buffer[1].foot_position[2][0] = 9999.0;  // inside
   cen->knots._buffer[0].contact_force[3][2] = 2e5;
-  EXPECT_EQ(validate(cen.get()), "CentroidalReference.knots[0].contact_force[3][2] = 200000 is beyond +-100000");
+  EXPECT_EQ(validate(cen.get()),
+            "CentroidalReference.knots[0].contact_force[3][2] = 200000 is beyond +-100000");
   cen->knots._buffer[0].contact_force[3][2] = 100.0;
   cen->knots._buffer[0].ellipsoid_inertia[4] = 1e5;
-  EXPECT_EQ(validate(cen.get()), "CentroidalReference.knots[0].ellipsoid_inertia[4] = 100000 is beyond +-10000");
+  EXPECT_EQ(validate(cen.get()),
+            "CentroidalReference.knots[0].ellipsoid_inertia[4] = 100000 is beyond +-10000");
   cen->knots._buffer[0].ellipsoid_inertia[4] = 0.1;
   EXPECT_EQ(validate(cen.get()), std::nullopt);
 
@@ -344,13 +373,16 @@ TEST(Validate, ConsensusReferencesOutsideTheirRanges) {
   wbd->knots._buffer[0].base.orientation[3] = 1.0;
   EXPECT_EQ(validate(wbd.get()), std::nullopt);
   wbd->knots._buffer[0].joints.velocity[7] = -5e3;
-  EXPECT_EQ(validate(wbd.get()), "WholeBodyReference.knots[0].joints.velocity[7] = -5000 is beyond +-1000");
+  EXPECT_EQ(validate(wbd.get()),
+            "WholeBodyReference.knots[0].joints.velocity[7] = -5000 is beyond +-1000");
   wbd->knots._buffer[0].joints.velocity[7] = 20.0;
   wbd->knots._buffer[0].base.linear_velocity[0] = 300.0;
-  EXPECT_EQ(validate(wbd.get()), "WholeBodyReference.knots[0].base.linear_velocity[0] = 300 is beyond +-100");
+  EXPECT_EQ(validate(wbd.get()),
+            "WholeBodyReference.knots[0].base.linear_velocity[0] = 300 is beyond +-100");
   wbd->knots._buffer[0].base.linear_velocity[0] = 1.0;
   wbd->knots._buffer[0].angular_momentum[1] = 2e4;
-  EXPECT_EQ(validate(wbd.get()), "WholeBodyReference.knots[0].angular_momentum[1] = 20000 is beyond +-10000");
+  EXPECT_EQ(validate(wbd.get()),
+            "WholeBodyReference.knots[0].angular_momentum[1] = 20000 is beyond +-10000");
 }
 
 class TakeValid : public ::testing::Test {

@@ -98,7 +98,8 @@ TEST_F(WaitSetTest, SigintIsHandledAndOnlyTheFirstSignalIsRemembered) {
   raise(SIGINT);
   raise(SIGTERM);
   const Nanoseconds deadline = monotonic_ns() + 5 * kSecond;
-  while (!stop.guard().triggered() && monotonic_ns() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!stop.guard().triggered() && monotonic_ns() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   EXPECT_TRUE(stop.guard().triggered());
   EXPECT_EQ(stop.signal_number(), SIGINT);
 }

@@ -19,12 +19,14 @@ inline const model::Robot& mini_cheetah() {
 
 inline JointVector standing_joints() {
   JointVector q;
-  for (int j = 0; j < kNumJoints; ++j) q[j] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    q[j] = mini_cheetah().config.standing_joints[static_cast<std::size_t>(j)];
   return q;
 }
 
 // Joint angles putting every foot at `feet` (base frame), from `q` (Newton, per leg).
-inline JointVector solve_legs(LegKinematics& kinematics, const std::array<Vec3, kNumLegs>& feet, JointVector q) {
+inline JointVector solve_legs(LegKinematics& kinematics, const std::array<Vec3, kNumLegs>& feet,
+                              JointVector q) {
   for (int iteration = 0; iteration < 50; ++iteration) {
     kinematics.update(q);
     double worst = 0.0;
@@ -45,7 +47,8 @@ struct SwayingBase {
   double w = 2.0 * std::numbers::pi;  // 1 Hz
 
   Vec3 position(double t) const {
-    return p0 + Vec3(0.03 * std::sin(w * t), 0.02 * std::sin(1.3 * w * t), 0.03 * std::sin(0.8 * w * t));
+    return p0 +
+           Vec3(0.03 * std::sin(w * t), 0.02 * std::sin(1.3 * w * t), 0.03 * std::sin(0.8 * w * t));
   }
   Vec3 velocity(double t) const {
     return Vec3(0.03 * w * std::cos(w * t), 0.02 * 1.3 * w * std::cos(1.3 * w * t),
@@ -56,14 +59,16 @@ struct SwayingBase {
                  0.03 * 0.64 * w * w * std::sin(0.8 * w * t));
   }
   Quat orientation(double t) const {
-    const double roll = 0.05 * std::sin(w * t), pitch = 0.08 * std::sin(1.1 * w * t), yaw = 0.1 * std::sin(0.7 * w * t);
+    const double roll = 0.05 * std::sin(w * t), pitch = 0.08 * std::sin(1.1 * w * t),
+                 yaw = 0.1 * std::sin(0.7 * w * t);
     return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
                 Eigen::AngleAxisd(roll, Vec3::UnitX()));
   }
   // World angular velocity from dR/dt R^T by central differences (h = 1e-6: error ~1e-10).
   Vec3 angular_velocity(double t) const {
     const double h = 1e-6;
-    const Mat3 dR = (orientation(t + h).toRotationMatrix() - orientation(t - h).toRotationMatrix()) / (2 * h);
+    const Mat3 dR =
+        (orientation(t + h).toRotationMatrix() - orientation(t - h).toRotationMatrix()) / (2 * h);
     const Mat3 W = dR * orientation(t).toRotationMatrix().transpose();
     return Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) / 2.0;
   }

@@ -54,7 +54,8 @@ TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
     imu.orientation = s.imu.orientation;
     imu.angular_velocity = s.imu.angular_velocity;
     imu.linear_acceleration = s.imu.linear_acceleration;
-    const BaseEstimate& e = estimator.update(s.q.tail<kNumJoints>(), s.v.tail<kNumJoints>(), s.tau, imu, 0.002);
+    const BaseEstimate& e =
+        estimator.update(s.q.tail<kNumJoints>(), s.v.tail<kNumJoints>(), s.tau, imu, 0.002);
     const Quat truth(s.q[6], s.q[3], s.q[4], s.q[5]);
     if (k == 0) p_start = s.q.head<3>() - e.position;
     if (k < 50) continue;  // the first 0.1 s: the filter converging from its initial guess
@@ -66,12 +67,14 @@ TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
     worst_angle = std::max(worst_angle, e.orientation.angularDistance(truth));
     drift = (s.q.head<3>() - e.position) - p_start;
     ++samples;
-    for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(e.contact[static_cast<std::size_t>(leg)]) << "t " << t;
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      EXPECT_TRUE(e.contact[static_cast<std::size_t>(leg)]) << "t " << t;
   }
   const double rms_v = std::sqrt(sum_v2 / samples);
-  std::printf("[ estimator vs sim ] base speed up to %.3f m/s; velocity error rms %.4f max %.4f m/s, height max error %.4f m, xy drift %.4f m, "
-              "orientation %.1e rad\n",
-              fastest, rms_v, worst_v, worst_z, drift.head<2>().norm(), worst_angle);
+  std::printf(
+      "[ estimator vs sim ] base speed up to %.3f m/s; velocity error rms %.4f max %.4f m/s, height max error %.4f m, xy drift %.4f m, "
+      "orientation %.1e rad\n",
+      fastest, rms_v, worst_v, worst_z, drift.head<2>().norm(), worst_angle);
   // The sim's IMU is exact and its base starts with yaw 0: the orientation is the truth.
   EXPECT_LT(worst_angle, 1e-6);
   EXPECT_GT(fastest, 0.2);  // the motion is not trivially slow

@@ -26,8 +26,11 @@ TEST(LegKinematics, FeetMatchTheFullModelAtAnyBasePose) {
   model::Data data(robot.model);
   model::forward_kinematics(robot.model, data, q_full);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 world = model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)]).translation;
-    EXPECT_TRUE(world.isApprox(q_full.head<3>() + base * kinematics.foot(leg), 1e-12)) << "leg " << leg;
+    const Vec3 world =
+        model::frame_placement(robot.model, data, robot.foot_frames[static_cast<std::size_t>(leg)])
+            .translation;
+    EXPECT_TRUE(world.isApprox(q_full.head<3>() + base * kinematics.foot(leg), 1e-12))
+        << "leg " << leg;
   }
 }
 
@@ -35,10 +38,12 @@ TEST(LegKinematics, StandingFeetAreUnderTheHips) {
   // deploy/robots/mini_cheetah.yaml: feet at (+-0.19, +-0.115, 0.0195) with the base at 0.29.
   LegKinematics kinematics(test::mini_cheetah());
   kinematics.update(test::standing_joints());
-  const std::array<Vec3, 4> expected = {Vec3(0.19, -0.115, 0.0195 - 0.29), Vec3(0.19, 0.115, 0.0195 - 0.29),
-                                        Vec3(-0.19, -0.115, 0.0195 - 0.29), Vec3(-0.19, 0.115, 0.0195 - 0.29)};
+  const std::array<Vec3, 4> expected = {
+      Vec3(0.19, -0.115, 0.0195 - 0.29), Vec3(0.19, 0.115, 0.0195 - 0.29),
+      Vec3(-0.19, -0.115, 0.0195 - 0.29), Vec3(-0.19, 0.115, 0.0195 - 0.29)};
   for (int leg = 0; leg < kNumLegs; ++leg)
-    EXPECT_LT((kinematics.foot(leg) - expected[static_cast<std::size_t>(leg)]).norm(), 1e-5) << "leg " << leg;
+    EXPECT_LT((kinematics.foot(leg) - expected[static_cast<std::size_t>(leg)]).norm(), 1e-5)
+        << "leg " << leg;
 }
 
 TEST(LegKinematics, JacobianMatchesCentralDifferences) {
@@ -47,7 +52,8 @@ TEST(LegKinematics, JacobianMatchesCentralDifferences) {
   for (int j = 0; j < kNumJoints; ++j) q[j] += 0.05 * (j % 5) - 0.1;
   kinematics.update(q);
   std::array<Mat3, kNumLegs> J;
-  for (int leg = 0; leg < kNumLegs; ++leg) J[static_cast<std::size_t>(leg)] = kinematics.jacobian(leg);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    J[static_cast<std::size_t>(leg)] = kinematics.jacobian(leg);
   const double h = 1e-6;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int k = 0; k < 3; ++k) {

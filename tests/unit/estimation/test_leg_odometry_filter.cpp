@@ -14,9 +14,10 @@ using Trust = LegOdometryFilter::Trust;
 
 Legs square_feet(const Vec3& base, double height) {
   Legs feet;
-  const std::array<Vec3, 4> offsets = {Vec3(0.19, -0.115, 0), Vec3(0.19, 0.115, 0), Vec3(-0.19, -0.115, 0),
-                                       Vec3(-0.19, 0.115, 0)};
-  for (std::size_t l = 0; l < feet.size(); ++l) feet[l] = Vec3(base.x(), base.y(), height) + offsets[l];
+  const std::array<Vec3, 4> offsets = {Vec3(0.19, -0.115, 0), Vec3(0.19, 0.115, 0),
+                                       Vec3(-0.19, -0.115, 0), Vec3(-0.19, 0.115, 0)};
+  for (std::size_t l = 0; l < feet.size(); ++l)
+    feet[l] = Vec3(base.x(), base.y(), height) + offsets[l];
   return feet;
 }
 
@@ -48,7 +49,9 @@ TEST(LegOdometryFilter, CovarianceStaysSymmetricPositiveDefinite) {
   }
   const auto& P = filter.covariance();
   EXPECT_LT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_GT(Eigen::SelfAdjointEigenSolver<LegOdometryFilter::Covariance>(P).eigenvalues().minCoeff(), 0.0);
+  EXPECT_GT(
+      Eigen::SelfAdjointEigenSolver<LegOdometryFilter::Covariance>(P).eigenvalues().minCoeff(),
+      0.0);
 }
 
 TEST(LegOdometryFilter, StanceFeetPinTheBaseHeightAndVelocity) {
@@ -59,7 +62,8 @@ TEST(LegOdometryFilter, StanceFeetPinTheBaseHeightAndVelocity) {
   LegOdometryFilter filter(config);
   const Vec3 truth(0, 0, 0.29);
   const Legs feet = square_feet(truth, 0.0195);
-  filter.reset(truth + Vec3(0, 0, 0.05), Vec3(0.3, 0, 0), square_feet(truth + Vec3(0, 0, 0.05), 0.0695), 0.1, 1.0);
+  filter.reset(truth + Vec3(0, 0, 0.05), Vec3(0.3, 0, 0),
+               square_feet(truth + Vec3(0, 0, 0.05), 0.0695), 0.1, 1.0);
   Legs offsets, velocities;
   for (std::size_t l = 0; l < 4; ++l) {
     offsets[l] = feet[l] - truth;
@@ -86,7 +90,7 @@ TEST(LegOdometryFilter, SwingFootFollowsTheKinematicsAndDoesNotMoveTheBase) {
     offsets[l] = feet[l] - truth;
     velocities[l].setZero();
   }
-  offsets[1] += Vec3(0.0, 0.0, 0.08);  // FL lifted 8 cm
+  offsets[1] += Vec3(0.0, 0.0, 0.08);    // FL lifted 8 cm
   velocities[1] = Vec3(0.0, 0.0, -2.0);  // and moving: its leg velocity says nothing of the base
   const Trust trust = {1, 0, 1, 1};
   for (int k = 0; k < 200; ++k) {
@@ -100,11 +104,13 @@ TEST(LegOdometryFilter, SwingFootFollowsTheKinematicsAndDoesNotMoveTheBase) {
 
 TEST(LegOdometryFilter, ConfigFromYamlNamesBadFields) {
   const LegOdometryConfig parsed = parse_leg_odometry_config(
-      YamlNode::load_string("acceleration_noise: 1.5\nuse_foot_height: false\n", "f.yaml"), LegOdometryConfig{});
+      YamlNode::load_string("acceleration_noise: 1.5\nuse_foot_height: false\n", "f.yaml"),
+      LegOdometryConfig{});
   EXPECT_EQ(parsed.acceleration_noise, 1.5);
   EXPECT_FALSE(parsed.use_foot_height);
   try {
-    parse_leg_odometry_config(YamlNode::load_string("foot_height_noise: -1\n", "f.yaml"), LegOdometryConfig{});
+    parse_leg_odometry_config(YamlNode::load_string("foot_height_noise: -1\n", "f.yaml"),
+                              LegOdometryConfig{});
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("foot_height_noise"), std::string::npos) << e.what();

@@ -13,10 +13,12 @@ namespace {
 constexpr double kDt = 0.002;
 
 // The joint torques that hold `force` (world, ground on foot) on each foot: tau = -J^T R^T f.
-JointVector holding_torques(const LegKinematics& k, const Mat3& R, const std::array<Vec3, 4>& force) {
+JointVector holding_torques(const LegKinematics& k, const Mat3& R,
+                            const std::array<Vec3, 4>& force) {
   JointVector tau;
   for (int leg = 0; leg < kNumLegs; ++leg)
-    tau.segment<3>(3 * leg) = -k.jacobian(leg).transpose() * (R.transpose() * force[static_cast<std::size_t>(leg)]);
+    tau.segment<3>(3 * leg) =
+        -k.jacobian(leg).transpose() * (R.transpose() * force[static_cast<std::size_t>(leg)]);
   return tau;
 }
 
@@ -26,16 +28,19 @@ TEST(ContactEstimator, RecoversTheFootForceAndSwitchesWithHysteresis) {
   k.update(test::standing_joints());
   const Mat3 R = Eigen::AngleAxisd(0.2, Vec3(1, 1, 0).normalized()).toRotationMatrix();
   ContactEstimator contacts(ContactConfig{.force_on = 12.0, .force_off = 5.0});
-  const std::array<Vec3, 4> forces = {Vec3(1, 2, 30), Vec3(0, 0, 8), Vec3(-3, 1, 13), Vec3(0, 0, 2)};
+  const std::array<Vec3, 4> forces = {Vec3(1, 2, 30), Vec3(0, 0, 8), Vec3(-3, 1, 13),
+                                      Vec3(0, 0, 2)};
   contacts.update(k, R, holding_torques(k, R, forces));
   for (int leg = 0; leg < kNumLegs; ++leg)
-    EXPECT_TRUE(contacts.force(leg).isApprox(forces[static_cast<std::size_t>(leg)], 1e-9)) << "leg " << leg;
+    EXPECT_TRUE(contacts.force(leg).isApprox(forces[static_cast<std::size_t>(leg)], 1e-9))
+        << "leg " << leg;
   EXPECT_TRUE(contacts.contact(0));
   EXPECT_FALSE(contacts.contact(1));  // 8 N: between the thresholds, never switched on
   EXPECT_TRUE(contacts.contact(2));
   EXPECT_FALSE(contacts.contact(3));
   EXPECT_DOUBLE_EQ(contacts.trust(0), 1.0);
-  EXPECT_NEAR(contacts.trust(1), 3.0 / 7.0, 1e-9);  // the force is recovered to round-off, not exactly
+  EXPECT_NEAR(contacts.trust(1), 3.0 / 7.0,
+              1e-9);  // the force is recovered to round-off, not exactly
   EXPECT_DOUBLE_EQ(contacts.trust(3), 0.0);
   // Leg 2 unloads to 8 N: still in contact (above force_off); to 4 N: released.
   std::array<Vec3, 4> lighter = forces;
@@ -60,8 +65,8 @@ TEST(StateEstimator, TracksASwayingBaseOverFixedFeet) {
     feet_world[static_cast<std::size_t>(leg)] = f;
   }
   const double weight = model::total_mass(robot.model) * 9.81;
-  const std::array<Vec3, 4> load = {Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4),
-                                    Vec3(0, 0, weight / 4)};
+  const std::array<Vec3, 4> load = {Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4),
+                                    Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4)};
   // The IMU's world yaw is arbitrary: the estimator must take it out.
   const Quat imu_yaw(Eigen::AngleAxisd(0.9, Vec3::UnitZ()));
 
@@ -79,7 +84,8 @@ TEST(StateEstimator, TracksASwayingBaseOverFixedFeet) {
     JointVector qd;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 r = kinematics.foot(leg);
-      qd.segment<3>(3 * leg) = -kinematics.jacobian(leg).lu().solve(R.transpose() * v + (R.transpose() * omega).cross(r));
+      qd.segment<3>(3 * leg) = -kinematics.jacobian(leg).lu().solve(
+          R.transpose() * v + (R.transpose() * omega).cross(r));
     }
     ImuReading imu;
     imu.orientation = imu_yaw * orientation;
@@ -93,8 +99,9 @@ TEST(StateEstimator, TracksASwayingBaseOverFixedFeet) {
     worst_v = std::max(worst_v, (e.linear_velocity - v).norm());
     EXPECT_TRUE(e.angular_velocity.isApprox(omega, 1e-8));
   }
-  std::printf("[ swaying base ] worst position error %.2e m, velocity error %.2e m/s, orientation %.1e rad\n",
-              worst_p, worst_v, worst_angle);
+  std::printf(
+      "[ swaying base ] worst position error %.2e m, velocity error %.2e m/s, orientation %.1e rad\n",
+      worst_p, worst_v, worst_angle);
   EXPECT_LT(worst_angle, 1e-9);
   // Exact measurements: the errors left are the filter's prediction lag within a 2 ms step.
   EXPECT_LT(worst_p, 1e-4);
@@ -112,9 +119,10 @@ TEST(StateEstimator, FreeFallFollowsTheImuWhenNoFootIsLoaded) {
   LegKinematics k(robot);
   k.update(q);
   const double weight = model::total_mass(robot.model) * 9.81;
-  const std::array<Vec3, 4> load = {Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4),
-                                    Vec3(0, 0, weight / 4)};
-  for (int i = 0; i < 250; ++i) estimator.update(q, zero, holding_torques(k, Mat3::Identity(), load), standing, kDt);
+  const std::array<Vec3, 4> load = {Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4),
+                                    Vec3(0, 0, weight / 4), Vec3(0, 0, weight / 4)};
+  for (int i = 0; i < 250; ++i)
+    estimator.update(q, zero, holding_torques(k, Mat3::Identity(), load), standing, kDt);
   const double z0 = estimator.estimate().position.z();
   EXPECT_NEAR(z0, robot.config.standing_base_height, 1e-5);
   ImuReading falling;  // free fall: the accelerometer reads nothing
@@ -122,8 +130,8 @@ TEST(StateEstimator, FreeFallFollowsTheImuWhenNoFootIsLoaded) {
   const double t = 150 * kDt;
   const BaseEstimate& e = estimator.estimate();
   for (bool c : e.contact) EXPECT_FALSE(c);
-  std::printf("[ free fall ] after %.1f s: v_z %.4f (truth %.4f), z %.4f (truth %.4f)\n", t, e.linear_velocity.z(),
-              -9.81 * t, e.position.z(), z0 - 0.5 * 9.81 * t * t);
+  std::printf("[ free fall ] after %.1f s: v_z %.4f (truth %.4f), z %.4f (truth %.4f)\n", t,
+              e.linear_velocity.z(), -9.81 * t, e.position.z(), z0 - 0.5 * 9.81 * t * t);
   // Unloaded legs say nothing about the base velocity: the fall is the IMU's, integrated by the
   // process model. Only in the first cycles after release, while the feet are still believed on
   // the ground (their variance grows at swing_foot_noise^2 per second), the kinematic offsets

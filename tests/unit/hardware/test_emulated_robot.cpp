@@ -23,8 +23,9 @@ const model::Robot& robot() {
 class Bench {
  public:
   Bench() : emulated_(robot(), EmulatedRobotOptions{}) {
-    link_ = std::make_unique<SpineLink>(std::make_unique<SocketSpiTransport>(emulated_.take_host_spi(), 50'000'000),
-                                        SpineConversion(*robot().config.spine));
+    link_ = std::make_unique<SpineLink>(
+        std::make_unique<SocketSpiTransport>(emulated_.take_host_spi(), 50'000'000),
+        SpineConversion(*robot().config.spine));
     imu_ = std::make_unique<Vn100Reader>(SerialPort(emulated_.imu_device(), 921600), ImuMounting{});
     // The counter's release / acquire orders the emulator's world updates before the test's
     // reads of them: between cycles the emulator waits in poll and touches nothing.

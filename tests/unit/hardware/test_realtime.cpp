@@ -56,7 +56,7 @@ TEST(PeriodicLoop, OverrunSkipsToTheNextFutureDeadlineAndCountsTheMissedOnes) {
   ScriptedClock clock(0);
   PeriodicLoop loop(kPeriod, clock);
   const Nanoseconds d0 = loop.wait_next();  // 2 ms
-  clock.work(5'100'000);                     // until 7.1 ms: deadlines 4 and 6 ms are gone
+  clock.work(5'100'000);                    // until 7.1 ms: deadlines 4 and 6 ms are gone
   const Nanoseconds d1 = loop.wait_next();
   EXPECT_EQ(d1, d0 + 3 * kPeriod);  // 8 ms
   EXPECT_EQ(loop.total_stats().overruns, 1u);
@@ -113,13 +113,16 @@ TEST(PeriodicLoop, RejectsANonPositivePeriod) { EXPECT_THROW(PeriodicLoop(0), Er
 
 TEST(EnterRealtime, SaysWhatItGotInOneLine) {
   EXPECT_THROW(enter_realtime({.lock_memory = false, .fifo_priority = 150}), Error);
-  const RealtimeSetup nothing = enter_realtime({.lock_memory = false, .fifo_priority = 0, .prefault_stack_bytes = 0});
+  const RealtimeSetup nothing =
+      enter_realtime({.lock_memory = false, .fifo_priority = 0, .prefault_stack_bytes = 0});
   EXPECT_EQ(nothing.summary, "realtime: nothing requested");
   // SCHED_FIFO on a thread of its own (granted or refused depending on privileges; either way
   // the summary says so, and the test's own thread keeps its scheduler).
   RealtimeSetup fifo;
-  std::thread([&] { fifo = enter_realtime({.lock_memory = false, .fifo_priority = 10, .prefault_stack_bytes = 4096}); })
-      .join();
+  std::thread([&] {
+    fifo =
+        enter_realtime({.lock_memory = false, .fifo_priority = 10, .prefault_stack_bytes = 4096});
+  }).join();
   EXPECT_NE(fifo.summary.find("SCHED_FIFO 10"), std::string::npos) << fifo.summary;
   EXPECT_EQ(fifo.summary.find('\n'), std::string::npos);
   if (!fifo.fifo) {

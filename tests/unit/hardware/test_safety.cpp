@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "mato/core/state_file.hpp"
 #include "mato/hardware/estop_sources.hpp"
@@ -273,7 +273,8 @@ TEST(Safety, UnknownFlagsAndNegativeGainsAreRejected) {
   SafetyLayer safety = armed_layer(test_config());
   JointCommand flags = stand_command();
   flags.flags[2] = 5;
-  EXPECT_EQ(safety.offer(flags, 0.0).reason, "flags[2] = 5 has bits other than enable (1) and wimp (2)");
+  EXPECT_EQ(safety.offer(flags, 0.0).reason,
+            "flags[2] = 5 has bits other than enable (1) and wimp (2)");
   JointCommand negative = stand_command();
   negative.kp[1] = -1.0;
   EXPECT_EQ(safety.offer(negative, 0.0).reason, "kp[1] = -1 is negative");
@@ -367,7 +368,8 @@ TEST(Safety, SoftStartRestartsWhenALegIsEnabledAgain) {
   safety.offer(command, 1.502);
   const SafetyOutput out = safety.update(1.502, state);
   for (int j = 3; j < 6; ++j) EXPECT_EQ(law(out.command, state, j), 0.0);  // FL ramp restarts at 0
-  for (int j = 0; j < 3; ++j) EXPECT_EQ(law(out.command, state, j), law(command, state, j));  // FR unaffected
+  for (int j = 0; j < 3; ++j)
+    EXPECT_EQ(law(out.command, state, j), law(command, state, j));  // FR unaffected
 }
 
 TEST(Safety, RollOrPitchBeyondTheLimitDampsAndLatches) {
@@ -439,7 +441,8 @@ TEST(Safety, MissingFeedbackDamps) {
 }
 
 TEST(Safety, ConfigFromTheRobotYamlAndFromYaml) {
-  const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+  const model::RobotConfig robot =
+      model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
   const SafetyConfig from_robot = SafetyConfig::from_robot(robot);
   EXPECT_EQ(from_robot.q_upper[2], 2.7);
   EXPECT_EQ(from_robot.q_lower[1], -4.8);
@@ -466,7 +469,8 @@ TEST(Safety, ConfigFromTheRobotYamlAndFromYaml) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(error_of("max_kd: [1, -2, 3]\n").find("max_kd[1]"), std::string::npos) << error_of("max_kd: [1, -2, 3]\n");
+  EXPECT_NE(error_of("max_kd: [1, -2, 3]\n").find("max_kd[1]"), std::string::npos)
+      << error_of("max_kd: [1, -2, 3]\n");
   EXPECT_NE(error_of("limit_policy: ignore\n").find("limit_policy"), std::string::npos);
   EXPECT_NE(error_of("comand_timeout: 1\n").find("comand_timeout"), std::string::npos);
   EXPECT_NE(error_of("command_timeout: 0\n").find("command_timeout"), std::string::npos);
@@ -524,7 +528,7 @@ TEST(EStopSources, RestoredSourcesAreReleasedByTheirName) {
   EXPECT_TRUE(sources.engaged());
   sources.apply("operator", 5, false);
   EXPECT_EQ(sources.engaged_sources(), std::vector<std::string>{"gamepad"});
-  sources.apply("gamepad", 6, true);  // the gamepad's writer is alive and re-sends: its own latch
+  sources.apply("gamepad", 6, true);   // the gamepad's writer is alive and re-sends: its own latch
   sources.apply("gamepad", 7, false);  // the restored entry goes, the live writer's stays
   EXPECT_TRUE(sources.engaged());
   sources.apply("gamepad", 6, false);
@@ -536,7 +540,8 @@ TEST(EStopSources, RestoredSourcesAreReleasedByTheirName) {
 }
 
 std::filesystem::path fresh_dir(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() / fmt::format("mato_estop_{}_{}", name, ::getpid());
+  const auto dir =
+      std::filesystem::temp_directory_path() / fmt::format("mato_estop_{}_{}", name, ::getpid());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -46,7 +46,8 @@ TEST(SpineBoardEmulator, JointLawByHand) {
 
 TEST(SpineBoardEmulator, ClampsToTheJointLimitAndToWimpMode) {
   SpineBoardEmulator board(SpineBoardLimits{{17.0, 17.0, 26.0}, 6.0});
-  board.transfer(encode_command(pd_command(kFlagEnable, kFlagEnable | kFlagWimp)), state_at(0.0, 0.0));
+  board.transfer(encode_command(pd_command(kFlagEnable, kFlagEnable | kFlagWimp)),
+                 state_at(0.0, 0.0));
   // q = -9: 10 * 10 + 2 * 0.5 + 0.25 = 101.25 -> clamped.
   const BoardTorques up = board.torques(state_at(-9.0, 0.0));
   EXPECT_DOUBLE_EQ(up[0][0], 17.0);

@@ -29,14 +29,16 @@ void put(SpineBuffer& buffer, std::size_t offset, std::array<std::uint8_t, 4> by
 }
 
 TEST(SpineConversion, ShippedYamlHoldsTheRobotsMdTable) {
-  const model::RobotConfig config = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+  const model::RobotConfig config =
+      model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
   ASSERT_TRUE(config.spine.has_value());
   const model::SpineConfig expected = robots_md_table();
   EXPECT_EQ(config.spine->abad_sign, expected.abad_sign);
   EXPECT_EQ(config.spine->hip_sign, expected.hip_sign);
   EXPECT_EQ(config.spine->knee_sign, expected.knee_sign);
   EXPECT_EQ(config.spine->knee_offset, expected.knee_offset);
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(config.spine->hip_offset[i], expected.hip_offset[i]);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_DOUBLE_EQ(config.spine->hip_offset[i], expected.hip_offset[i]);
 }
 
 TEST(SpineConversion, CommandValuesByHand) {
@@ -55,7 +57,7 @@ TEST(SpineConversion, CommandValuesByHand) {
 
   const BoardCommand front = conversion.to_board(command, 0);
   EXPECT_FLOAT_EQ(front.q_des[0][0], -0.1f);
-  EXPECT_FLOAT_EQ(front.q_des[1][0], static_cast<float>(0.8 + kPi / 2));        // 2.3707963
+  EXPECT_FLOAT_EQ(front.q_des[1][0], static_cast<float>(0.8 + kPi / 2));         // 2.3707963
   EXPECT_FLOAT_EQ(front.q_des[2][0], static_cast<float>(1.6 / -0.6429 + 4.35));  // 1.8612770
   EXPECT_FLOAT_EQ(front.qd_des[0][0], -1.0f);
   EXPECT_FLOAT_EQ(front.qd_des[1][0], -2.0f);
@@ -110,8 +112,8 @@ TEST(SpineConversion, ReplyValuesByHand) {
   reply.q[1][0] = static_cast<float>(-kPi / 2 - 0.7);  // hip q = (s - o) * -1 = 0.7
   reply.q[2][0] = -6.0f;                               // knee q = (-6 + 4.35) * -0.6429 = 1.060785
   reply.qd[0][0] = 1.5f;
-  reply.qd[1][0] = -3.0f;                              // hip qd = 3
-  reply.qd[2][0] = 4.0f;                               // knee qd = 4 * -0.6429 = -2.5716
+  reply.qd[1][0] = -3.0f;  // hip qd = 3
+  reply.qd[2][0] = 4.0f;   // knee qd = 4 * -0.6429 = -2.5716
   reply.flags = {1, 0};
   JointMeasurement m;
   m.q.setConstant(99.0);

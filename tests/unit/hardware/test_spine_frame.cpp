@@ -44,10 +44,10 @@ TEST(SpineFrame, CommandOfZerosAndOneFloat) {
 
 TEST(SpineFrame, CommandFieldOrder) {
   BoardCommand command;
-  command.q_des[1][1] = 0.1f;     // q_des_hip[1]: word 3, bytes 12..15
-  command.kd[1][0] = 0.5f;        // kd_hip[0]: word 18 + 2 = 20, bytes 80..83
-  command.tau_ff[2][1] = -2.5f;   // tau_knee_ff[1]: word 24 + 5 = 29, bytes 116..119
-  command.flags = {0, 3};         // flags[1]: word 31, bytes 124..127
+  command.q_des[1][1] = 0.1f;    // q_des_hip[1]: word 3, bytes 12..15
+  command.kd[1][0] = 0.5f;       // kd_hip[0]: word 18 + 2 = 20, bytes 80..83
+  command.tau_ff[2][1] = -2.5f;  // tau_knee_ff[1]: word 24 + 5 = 29, bytes 116..119
+  command.flags = {0, 3};        // flags[1]: word 31, bytes 124..127
   SpineBuffer expected{};
   put(expected, 12, {0xCC, 0xCD, 0x3D, 0xCC});
   put(expected, 80, {0x00, 0x00, 0x3F, 0x00});
@@ -127,7 +127,8 @@ TEST(SpineFrame, ReplyChecksumMismatchIsReportedExactly) {
 
 TEST(SpineFrame, ReplyIgnoresBytesAfterTheFifteenthWord) {
   SpineBuffer buffer = hand_built_reply();
-  for (std::size_t i = kReplyBytes; i < buffer.size(); ++i) buffer[i] = static_cast<std::uint8_t>(i);
+  for (std::size_t i = kReplyBytes; i < buffer.size(); ++i)
+    buffer[i] = static_cast<std::uint8_t>(i);
   EXPECT_TRUE(decode_reply(buffer).valid());
 }
 

@@ -7,8 +7,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <sys/socket.h>
 #include <poll.h>
+#include <sys/socket.h>
 
 #include "mato/hardware/spine_board_emulator.hpp"
 #include "mato/hardware/spine_link.hpp"
@@ -25,7 +25,8 @@ model::SpineConfig shipped_spine() {
 // optionally corrupting replies of one board or going silent.
 class BoardServer {
  public:
-  BoardServer(std::array<FileDescriptor, 2> fds, SpineConversion conversion, JointVector q, JointVector qd)
+  BoardServer(std::array<FileDescriptor, 2> fds, SpineConversion conversion, JointVector q,
+              JointVector qd)
       : fds_(std::move(fds)), conversion_(conversion), q_(q), qd_(qd), thread_([this] { run(); }) {}
   ~BoardServer() {
     stop_ = true;
@@ -43,9 +44,11 @@ class BoardServer {
       for (int b = 0; b < 2; ++b) {
         if ((p[b].revents & POLLIN) == 0) continue;
         SpineBuffer rx{};
-        if (::recv(fds_[static_cast<std::size_t>(b)].get(), rx.data(), rx.size(), 0) != static_cast<ssize_t>(rx.size()))
+        if (::recv(fds_[static_cast<std::size_t>(b)].get(), rx.data(), rx.size(), 0) !=
+            static_cast<ssize_t>(rx.size()))
           continue;
-        SpineBuffer reply = boards_[static_cast<std::size_t>(b)].transfer(rx, conversion_.to_spine_state(q_, qd_, b));
+        SpineBuffer reply = boards_[static_cast<std::size_t>(b)].transfer(
+            rx, conversion_.to_spine_state(q_, qd_, b));
         if (b == 0 && silent_board0) continue;
         if (b == 1 && corrupt_board1) reply[7] ^= 0x40;
         ::send(fds_[static_cast<std::size_t>(b)].get(), reply.data(), reply.size(), MSG_NOSIGNAL);
@@ -72,7 +75,8 @@ struct Rig {
     std::array<FileDescriptor, 2> host{std::move(b0.first), std::move(b1.first)};
     std::array<FileDescriptor, 2> boards{std::move(b0.second), std::move(b1.second)};
     server = std::make_unique<BoardServer>(std::move(boards), conversion, q, qd);
-    link = std::make_unique<SpineLink>(std::make_unique<SocketSpiTransport>(std::move(host), 20'000'000), conversion);
+    link = std::make_unique<SpineLink>(
+        std::make_unique<SocketSpiTransport>(std::move(host), 20'000'000), conversion);
   }
   SpineConversion conversion;
   JointVector q, qd;
@@ -151,10 +155,14 @@ struct ScriptedRig {
     transport = owned.get();
     // A live board: a joint state that moves a little every exchange.
     for (int board = 0; board < kSpineBoards; ++board) {
-      transport->reply[static_cast<std::size_t>(board)] = [this, board](int n) { return live(board, n); };
+      transport->reply[static_cast<std::size_t>(board)] = [this, board](int n) {
+        return live(board, n);
+      };
     }
-    const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
-    link = std::make_unique<SpineLink>(std::move(owned), conversion, ReplyBounds::from_robot(robot));
+    const model::RobotConfig robot =
+        model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+    link =
+        std::make_unique<SpineLink>(std::move(owned), conversion, ReplyBounds::from_robot(robot));
   }
   SpineBuffer live(int board, int n) const {
     JointVector q = JointVector::Constant(0.3), qd = JointVector::Constant(1e-3 * n);
@@ -183,7 +191,8 @@ TEST(SpineLink, AllZeroReplyPassesTheChecksumButIsCountedAndDiscarded) {
   ScriptedRig rig;
   ASSERT_TRUE(rig.link->exchange(rig.next_command(), 1.0));
   const SpineBuffer zero{};
-  ASSERT_TRUE(decode_reply(zero).valid()) << "the XOR of zeros is zero: the checksum cannot see MISO stuck low";
+  ASSERT_TRUE(decode_reply(zero).valid())
+      << "the XOR of zeros is zero: the checksum cannot see MISO stuck low";
   rig.transport->reply[1] = [&](int) { return zero; };
   const JointMeasurement before = rig.link->measurement();
   EXPECT_FALSE(rig.link->exchange(rig.next_command(), 2.0));
@@ -192,7 +201,8 @@ TEST(SpineLink, AllZeroReplyPassesTheChecksumButIsCountedAndDiscarded) {
   EXPECT_EQ(rig.link->last_reply(1), 1.0) << "board 1 kept its last good reply";
   EXPECT_EQ(rig.link->measurement().q, before.q);
   for (int k = 0; k < 5; ++k) rig.link->exchange(rig.next_command(), 3.0 + k);
-  EXPECT_EQ(rig.link->missed_in_a_row(), 6u) << "counts towards the missed replies that end in damping";
+  EXPECT_EQ(rig.link->missed_in_a_row(), 6u)
+      << "counts towards the missed replies that end in damping";
 }
 
 TEST(SpineLink, ReplyFrozenWhileTheCommandsChangeIsAFault) {
@@ -200,14 +210,16 @@ TEST(SpineLink, ReplyFrozenWhileTheCommandsChangeIsAFault) {
   const SpineBuffer frozen = rig.live(0, 7);
   rig.transport->reply[0] = [&](int) { return frozen; };
   // Identical replies under changing commands: taken until kFrozenReplyCycles in a row.
-  for (int n = 0; n < kFrozenReplyCycles; ++n) ASSERT_TRUE(rig.link->exchange(rig.next_command(), n)) << n;
+  for (int n = 0; n < kFrozenReplyCycles; ++n)
+    ASSERT_TRUE(rig.link->exchange(rig.next_command(), n)) << n;
   EXPECT_FALSE(rig.link->exchange(rig.next_command(), 100.0));
   EXPECT_EQ(rig.link->counters().frozen_replies, 1u);
   EXPECT_EQ(rig.link->missed_in_a_row(), 1u);
   // The same reply while the command does not change is no evidence either way.
   ScriptedRig still;
   still.transport->reply[0] = [&](int) { return frozen; };
-  for (int n = 0; n < 3 * kFrozenReplyCycles; ++n) ASSERT_TRUE(still.link->exchange(JointCommand{}, n)) << n;
+  for (int n = 0; n < 3 * kFrozenReplyCycles; ++n)
+    ASSERT_TRUE(still.link->exchange(JointCommand{}, n)) << n;
   EXPECT_EQ(still.link->counters().frozen_replies, 0u);
   // A reply that changes again is taken at once.
   rig.transport->reply[0] = [&](int n) { return rig.live(0, n); };
@@ -216,9 +228,11 @@ TEST(SpineLink, ReplyFrozenWhileTheCommandsChangeIsAFault) {
 
 TEST(SpineLink, MeasuredJointOutsideTheLimitsPlusMarginIsAFault) {
   ScriptedRig rig;
-  const model::RobotConfig robot = model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
+  const model::RobotConfig robot =
+      model::load_robot_config(MATO_DEPLOY_DIR "/robots/mini_cheetah.yaml");
   const ReplyBounds bounds = ReplyBounds::from_robot(robot);
-  EXPECT_GT(bounds.q_upper[2], robot.joint_limits[2].upper) << "a margin beyond the operating limit";
+  EXPECT_GT(bounds.q_upper[2], robot.joint_limits[2].upper)
+      << "a margin beyond the operating limit";
   auto reply_with = [&](int joint, double q, double qd) {
     JointVector qs = JointVector::Constant(0.3), qds = JointVector::Zero();
     qs[joint] = q;
@@ -243,7 +257,9 @@ TEST(SpineLink, MeasuredJointOutsideTheLimitsPlusMarginIsAFault) {
   EXPECT_EQ(rig.link->counters().out_of_range_replies, 3u);
   EXPECT_EQ(rig.link->last_reply(1), -std::numeric_limits<double>::infinity());
   // Inside the margin (on the hard stop beyond the operating limit): a true measurement.
-  rig.transport->reply[1] = [&](int) { return reply_with(knee, robot.joint_limits[2].upper + 0.1, 0.0); };
+  rig.transport->reply[1] = [&](int) {
+    return reply_with(knee, robot.joint_limits[2].upper + 0.1, 0.0);
+  };
   EXPECT_TRUE(rig.link->exchange(rig.next_command(), 4.0));
   EXPECT_NEAR(rig.link->measurement().q[knee], robot.joint_limits[2].upper + 0.1, 1e-5);
 }

@@ -17,7 +17,8 @@ struct Seeded {
   VecJ q, v;
 };
 
-Seeded seed(const ModelTpl<Jet>& model_j, const VecX& q, const VecX& v, const MatX& dq, const MatX& dv) {
+Seeded seed(const ModelTpl<Jet>& model_j, const VecX& q, const VecX& v, const MatX& dq,
+            const MatX& dv) {
   VecJ tangent(model_j.nv), vj(model_j.nv);
   for (int i = 0; i < model_j.nv; ++i) {
     tangent[i] = Jet(0.0);
@@ -53,7 +54,8 @@ TEST(Autodiff, RneaDerivativesMatchFiniteDifferences) {
 
   const double eps = 1e-6;
   for (int k = 0; k < kDirections; ++k) {
-    const VecX qp = integrate(model, q, VecX(dq.col(k)), eps), qm = integrate(model, q, VecX(dq.col(k)), -eps);
+    const VecX qp = integrate(model, q, VecX(dq.col(k)), eps),
+               qm = integrate(model, q, VecX(dq.col(k)), -eps);
     const VecX vp = v + eps * dv.col(k), vm = v - eps * dv.col(k);
     const VecX plus = rnea(model, data, qp, vp, a);  // copies: rnea returns data.tau
     const VecX minus = rnea(model, data, qm, vm, a);
@@ -61,7 +63,8 @@ TEST(Autodiff, RneaDerivativesMatchFiniteDifferences) {
     const VecX tau = rnea(model, data, q, v, a);
     EXPECT_GT(fd.norm(), 1e-3);  // the direction does change tau
     for (int i = 0; i < model.nv; ++i) {
-      EXPECT_NEAR(tau_j[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i]))) << "direction " << k << " row " << i;
+      EXPECT_NEAR(tau_j[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i])))
+          << "direction " << k << " row " << i;
       EXPECT_NEAR(tau_j[i].a, tau[i], 1e-12);
     }
   }
@@ -81,8 +84,10 @@ TEST(Autodiff, CentroidalMatrixDerivativeMatchesFiniteDifferences) {
   const Vec6T<Jet> h_j = centroidal_momentum(model_j, data_j, s.q, s.v);
   const double eps = 1e-6;
   for (int k = 0; k < kDirections; ++k) {
-    const Vec6 plus = centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), eps), v);
-    const Vec6 minus = centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), -eps), v);
+    const Vec6 plus =
+        centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), eps), v);
+    const Vec6 minus =
+        centroidal_momentum(model, data, integrate(model, q, VecX(dq.col(k)), -eps), v);
     const Vec6 fd = (plus - minus) / (2 * eps);
     EXPECT_GT(fd.norm(), 1e-3);
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(h_j[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i])));
@@ -110,13 +115,26 @@ TEST(Autodiff, EveryAlgorithmRunsOnJets) {
     return out;
   };
   EXPECT_LT((values(crba(mj, dj, qj)) - crba(model, d, q)).norm(), 1e-12);
-  EXPECT_LT((values(forward_dynamics(mj, dj, qj, vj, tj)) - forward_dynamics(model, d, q, v, tau)).norm(), 1e-9);
-  EXPECT_LT((values(contact_dynamics(mj, dj, qj, vj, tj, feet)) - contact_dynamics(model, d, q, v, tau, feet)).norm(), 1e-9);
-  EXPECT_LT((values(impulse_dynamics(mj, dj, qj, vj, feet)) - impulse_dynamics(model, d, q, v, feet)).norm(), 1e-9);
+  EXPECT_LT(
+      (values(forward_dynamics(mj, dj, qj, vj, tj)) - forward_dynamics(model, d, q, v, tau)).norm(),
+      1e-9);
+  EXPECT_LT((values(contact_dynamics(mj, dj, qj, vj, tj, feet)) -
+             contact_dynamics(model, d, q, v, tau, feet))
+                .norm(),
+            1e-9);
+  EXPECT_LT(
+      (values(impulse_dynamics(mj, dj, qj, vj, feet)) - impulse_dynamics(model, d, q, v, feet))
+          .norm(),
+      1e-9);
   EXPECT_LT((values(com_jacobian(mj, dj, qj)) - com_jacobian(model, d, q)).norm(), 1e-12);
-  EXPECT_LT((values(centroidal_momentum_bias(mj, dj, qj, vj)) - centroidal_momentum_bias(model, d, q, v)).norm(), 1e-12);
+  EXPECT_LT(
+      (values(centroidal_momentum_bias(mj, dj, qj, vj)) - centroidal_momentum_bias(model, d, q, v))
+          .norm(),
+      1e-12);
   EXPECT_LT((values(frame_acceleration_bias(mj, dj, qj, vj, feet[0])) -
-             frame_acceleration_bias(model, d, q, v, feet[0])).norm(), 1e-12);
+             frame_acceleration_bias(model, d, q, v, feet[0]))
+                .norm(),
+            1e-12);
   EXPECT_LT((values(gravity_terms(mj, dj, qj)) - gravity_terms(model, d, q)).norm(), 1e-12);
   EXPECT_LT((values(difference(mj, qj, integrate(mj, qj, vj, Jet(0.1)))) - 0.1 * v).norm(), 1e-12);
 }

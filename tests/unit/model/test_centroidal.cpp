@@ -67,7 +67,8 @@ TEST_P(Centroidal, ComJacobianAndVelocityMatchFiniteDifferences) {
   const MatX Jcom = com_jacobian(model, data, q);
   const double eps = 1e-6;
   const Vec3 fd = (com_by_hand(model, integrate(model, q, v, eps)) -
-                   com_by_hand(model, integrate(model, q, v, -eps))) / (2 * eps);
+                   com_by_hand(model, integrate(model, q, v, -eps))) /
+                  (2 * eps);
   EXPECT_LT((Jcom * v - fd).norm(), 1e-8);
   center_of_mass(model, data, q, v);
   EXPECT_LT((data.vcom - fd).norm(), 1e-8);
@@ -83,7 +84,8 @@ TEST_P(Centroidal, MomentumMatrixTimesVIsTheSumOfBodyMomenta) {
     const Vec6 expected = momentum_by_hand(model, q, v);
     const MatX A = centroidal_momentum_matrix(model, data, q);
     EXPECT_LT((A * v - expected).norm(), 1e-7 * (1 + expected.norm()))
-        << (A * v).transpose() << "\n" << expected.transpose();
+        << (A * v).transpose() << "\n"
+        << expected.transpose();
     EXPECT_LT((centroidal_momentum(model, data, q, v) - A * v).norm(), 1e-13);
   }
 }
@@ -110,7 +112,8 @@ TEST_P(Centroidal, CompositeInertiaIsTheParallelAxisSum) {
     const Inertia& y = model.inertias[i];
     const Mat3 r = data.oMi[i].rotation;
     const Vec3 d = data.oMi[i].act(y.lever) - c;
-    expected += r * y.rotational * r.transpose() + y.mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+    expected += r * y.rotational * r.transpose() +
+                y.mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
   }
   const Mat3 Icrb = composite_inertia_at_com(model, data, q);
   EXPECT_LT((Icrb - expected).norm(), 1e-13);
@@ -131,7 +134,8 @@ TEST_P(Centroidal, MomentumRateBiasMatchesFiniteDifferences) {
     const MatX Am = centroidal_momentum_matrix(model, data, integrate(model, q, v, -eps));
     const Vec6 fd = (Ap - Am) * v / (2 * eps);
     const Vec6 bias = centroidal_momentum_bias(model, data, q, v);
-    EXPECT_LT((bias - fd).norm(), 1e-6 * (1 + fd.norm())) << bias.transpose() << "\n" << fd.transpose();
+    EXPECT_LT((bias - fd).norm(), 1e-6 * (1 + fd.norm())) << bias.transpose() << "\n"
+                                                          << fd.transpose();
   }
 }
 

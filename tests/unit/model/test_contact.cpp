@@ -28,7 +28,8 @@ MatX stacked_jacobian(const Model& model, const VecX& q, const std::vector<Frame
   return J;
 }
 
-VecX stacked_bias(const Model& model, const VecX& q, const VecX& v, const std::vector<FrameIndex>& frames) {
+VecX stacked_bias(const Model& model, const VecX& q, const VecX& v,
+                  const std::vector<FrameIndex>& frames) {
   Data data(model);
   VecX out(3 * frames.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -83,7 +84,8 @@ TEST(ContactDynamicsOptions, BaumgarteTermsEnterTheConstraint) {
   VecX expected = -stacked_bias(model, q, v, contacts) - 20.0 * J * v;
   forward_kinematics(model, data, q);
   for (int k = 0; k < 4; ++k) {
-    expected.segment<3>(3 * k) -= 100.0 * (frame_placement(model, data, contacts[k]).translation - anchors[k]);
+    expected.segment<3>(3 * k) -=
+        100.0 * (frame_placement(model, data, contacts[k]).translation - anchors[k]);
   }
   EXPECT_LT((J * ddq - expected).norm(), 1e-9);
 }
@@ -112,7 +114,8 @@ TEST(ContactDynamicsOptions, SingularContactJacobianIsAnErrorUnlessRegularised) 
   const VecX q = neutral(robot.model);
   const VecX zero = VecX::Zero(robot.model.nv);
   const std::vector<FrameIndex> contacts = {robot.foot_frames[0], robot.foot_frames[0]};
-  const std::string msg = message_of([&] { contact_dynamics(robot.model, data, q, zero, zero, contacts); });
+  const std::string msg =
+      message_of([&] { contact_dynamics(robot.model, data, q, zero, zero, contacts); });
   EXPECT_NE(msg.find("rank deficient"), std::string::npos) << msg;
   EXPECT_NO_THROW(contact_dynamics(robot.model, data, q, zero, zero, contacts,
                                    ContactOptions{.regularization = 1e-8}));
@@ -124,7 +127,8 @@ TEST(ContactDynamicsOptions, TooManyContactsForTheWorkspaceIsAnError) {
   Data data(robot.model, 2);
   const VecX q = neutral(robot.model);
   const VecX zero = VecX::Zero(robot.model.nv);
-  const std::string msg = message_of([&] { contact_dynamics(robot.model, data, q, zero, zero, feet(robot, 3)); });
+  const std::string msg =
+      message_of([&] { contact_dynamics(robot.model, data, q, zero, zero, feet(robot, 3)); });
   EXPECT_NE(msg.find("at most 2"), std::string::npos) << msg;
 }
 

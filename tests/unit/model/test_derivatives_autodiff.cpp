@@ -55,7 +55,8 @@ TEST(DerivativesAutodiff, ContactDynamicsWithBaumgarteMatchesJets) {
   options.baumgarte_velocity = 10.0;
   contact_dynamics_derivatives(m, deriv, q, v, tau, feet, options);
   // d/dq
-  VecJ ddq = contact_dynamics(model_j, data_j, seeded_configuration(model_j, q), constant(v), constant(tau), feet, options);
+  VecJ ddq = contact_dynamics(model_j, data_j, seeded_configuration(model_j, q), constant(v),
+                              constant(tau), feet, options);
   EXPECT_TRUE(near_fd(deriv.ddq_dq, jacobian(ddq), kTol));
   EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(12), jacobian(data_j.contact_forces()), kTol));
   // d/dv
@@ -79,7 +80,8 @@ TEST(DerivativesAutodiff, ImpulseDynamicsMatchesJets) {
   const VecX q = bent_leg_configuration(m, robot.config.standing_joints, rng);
   const VecX v = random_vector(rng, m.nv, 1.5);
   impulse_dynamics_derivatives(m, deriv, q, v, feet, 0.1);
-  VecJ v_plus = impulse_dynamics(model_j, data_j, seeded_configuration(model_j, q), constant(v), feet, 0.1);
+  VecJ v_plus =
+      impulse_dynamics(model_j, data_j, seeded_configuration(model_j, q), constant(v), feet, 0.1);
   EXPECT_TRUE(near_fd(deriv.v_plus_dq, jacobian(v_plus), kTol));
   EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(9), jacobian(data_j.contact_forces()), kTol));
   v_plus = impulse_dynamics(model_j, data_j, constant(q), seeded(v), feet, 0.1);

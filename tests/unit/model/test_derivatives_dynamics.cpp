@@ -16,15 +16,15 @@ constexpr double kTol = 1e-6;
 
 struct Scenario {
   std::string robot;
-  int contacts;           // the first n feet
+  int contacts;  // the first n feet
   ContactOptions options;
   double restitution;
 };
 
 void PrintTo(const Scenario& s, std::ostream* os) {
-  *os << s.robot << " with " << s.contacts << " contacts, kd " << s.options.baumgarte_velocity << ", kp "
-      << s.options.baumgarte_position << ", regularization " << s.options.regularization << ", restitution "
-      << s.restitution;
+  *os << s.robot << " with " << s.contacts << " contacts, kd " << s.options.baumgarte_velocity
+      << ", kp " << s.options.baumgarte_position << ", regularization " << s.options.regularization
+      << ", restitution " << s.restitution;
 }
 
 const Robot& robot_named(const std::string& name) { return name == "a1" ? a1() : mini_cheetah(); }
@@ -51,9 +51,11 @@ TEST_P(DynamicsDerivatives, ForwardDynamicsMatchesFiniteDifferences) {
     return forward_dynamics(m, fd_data, qq, vv, tt);
   };
   EXPECT_TRUE(near_fd(deriv.ddq, ddq(q, v, tau), 1e-10));
-  EXPECT_TRUE(near_fd(deriv.ddq_dq, fd_dq(m, q, [&](const VecX& x) { return ddq(x, v, tau); }), kTol));
+  EXPECT_TRUE(
+      near_fd(deriv.ddq_dq, fd_dq(m, q, [&](const VecX& x) { return ddq(x, v, tau); }), kTol));
   EXPECT_TRUE(near_fd(deriv.ddq_dv, fd_dx(v, [&](const VecX& x) { return ddq(q, x, tau); }), kTol));
-  EXPECT_TRUE(near_fd(deriv.ddq_dtau, fd_dx(tau, [&](const VecX& x) { return ddq(q, v, x); }), kTol));
+  EXPECT_TRUE(
+      near_fd(deriv.ddq_dtau, fd_dx(tau, [&](const VecX& x) { return ddq(q, v, x); }), kTol));
 }
 
 TEST_P(DynamicsDerivatives, ContactDynamicsMatchesFiniteDifferences) {
@@ -71,9 +73,11 @@ TEST_P(DynamicsDerivatives, ContactDynamicsMatchesFiniteDifferences) {
     // Anchors a little away from the feet so that the position term acts.
     std::vector<Vec3> anchors;
     forward_kinematics(m, data, q);
-    for (const FrameIndex f : feet) anchors.push_back(frame_placement(m, data, f).translation + random_vector(rng, 3, 0.01));
-    const std::span<const Vec3> anchor_span =
-        options.baumgarte_position != 0.0 ? std::span<const Vec3>(anchors) : std::span<const Vec3>();
+    for (const FrameIndex f : feet)
+      anchors.push_back(frame_placement(m, data, f).translation + random_vector(rng, 3, 0.01));
+    const std::span<const Vec3> anchor_span = options.baumgarte_position != 0.0
+                                                  ? std::span<const Vec3>(anchors)
+                                                  : std::span<const Vec3>();
     contact_dynamics_derivatives(m, deriv, q, v, tau, feet, options, anchor_span);
     const auto solve = [&](const VecX& qq, const VecX& vv, const VecX& tt, bool forces) -> VecX {
       contact_dynamics(m, fd_data, qq, vv, tt, feet, options, anchor_span);
@@ -85,12 +89,17 @@ TEST_P(DynamicsDerivatives, ContactDynamicsMatchesFiniteDifferences) {
       const MatX& d_dv = forces ? deriv.lambda_dv : deriv.ddq_dv;
       const MatX& d_dtau = forces ? deriv.lambda_dtau : deriv.ddq_dtau;
       const auto rows = [&](const MatX& x) -> MatX { return forces ? MatX(x.topRows(n)) : x; };
-      EXPECT_TRUE(near_fd(forces ? VecX(deriv.lambda.head(n)) : deriv.ddq, solve(q, v, tau, forces), 1e-10)) << what;
-      EXPECT_TRUE(near_fd(rows(d_dq), fd_dq(m, q, [&](const VecX& x) { return solve(x, v, tau, forces); }), kTol))
+      EXPECT_TRUE(
+          near_fd(forces ? VecX(deriv.lambda.head(n)) : deriv.ddq, solve(q, v, tau, forces), 1e-10))
+          << what;
+      EXPECT_TRUE(near_fd(
+          rows(d_dq), fd_dq(m, q, [&](const VecX& x) { return solve(x, v, tau, forces); }), kTol))
           << what << "/dq, trial " << trial;
-      EXPECT_TRUE(near_fd(rows(d_dv), fd_dx(v, [&](const VecX& x) { return solve(q, x, tau, forces); }), kTol))
+      EXPECT_TRUE(near_fd(rows(d_dv),
+                          fd_dx(v, [&](const VecX& x) { return solve(q, x, tau, forces); }), kTol))
           << what << "/dv, trial " << trial;
-      EXPECT_TRUE(near_fd(rows(d_dtau), fd_dx(tau, [&](const VecX& x) { return solve(q, v, x, forces); }), kTol))
+      EXPECT_TRUE(near_fd(rows(d_dtau),
+                          fd_dx(tau, [&](const VecX& x) { return solve(q, v, x, forces); }), kTol))
           << what << "/dtau, trial " << trial;
     }
   }
@@ -114,10 +123,14 @@ TEST_P(DynamicsDerivatives, ImpulseDynamicsMatchesFiniteDifferences) {
   };
   EXPECT_TRUE(near_fd(deriv.v_plus, solve(q, v, false), 1e-10));
   EXPECT_TRUE(near_fd(deriv.lambda.head(n), solve(q, v, true), 1e-10));
-  EXPECT_TRUE(near_fd(deriv.v_plus_dq, fd_dq(m, q, [&](const VecX& x) { return solve(x, v, false); }), kTol));
-  EXPECT_TRUE(near_fd(deriv.v_plus_dv, fd_dx(v, [&](const VecX& x) { return solve(q, x, false); }), kTol));
-  EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(n), fd_dq(m, q, [&](const VecX& x) { return solve(x, v, true); }), kTol));
-  EXPECT_TRUE(near_fd(deriv.lambda_dv.topRows(n), fd_dx(v, [&](const VecX& x) { return solve(q, x, true); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.v_plus_dq,
+                      fd_dq(m, q, [&](const VecX& x) { return solve(x, v, false); }), kTol));
+  EXPECT_TRUE(
+      near_fd(deriv.v_plus_dv, fd_dx(v, [&](const VecX& x) { return solve(q, x, false); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(n),
+                      fd_dq(m, q, [&](const VecX& x) { return solve(x, v, true); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.lambda_dv.topRows(n),
+                      fd_dx(v, [&](const VecX& x) { return solve(q, x, true); }), kTol));
   EXPECT_TRUE(deriv.lambda_dtau.topRows(n).isZero());
 }
 
@@ -129,14 +142,17 @@ ContactOptions baumgarte() {
   return o;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenarios, DynamicsDerivatives,
-    ::testing::Values(Scenario{"mini_cheetah", 4, {}, 0.0}, Scenario{"mini_cheetah", 2, baumgarte(), 0.3},
-                      Scenario{"a1", 4, baumgarte(), 0.0}, Scenario{"a1", 1, {}, 0.5}),
-    [](const auto& test_info) {
-      return test_info.param.robot + "_" + std::to_string(test_info.param.contacts) + "_contacts" +
-             (test_info.param.options.baumgarte_velocity != 0.0 ? "_baumgarte" : "");
-    });
+INSTANTIATE_TEST_SUITE_P(Scenarios, DynamicsDerivatives,
+                         ::testing::Values(Scenario{"mini_cheetah", 4, {}, 0.0},
+                                           Scenario{"mini_cheetah", 2, baumgarte(), 0.3},
+                                           Scenario{"a1", 4, baumgarte(), 0.0},
+                                           Scenario{"a1", 1, {}, 0.5}),
+                         [](const auto& test_info) {
+                           return test_info.param.robot + "_" +
+                                  std::to_string(test_info.param.contacts) + "_contacts" +
+                                  (test_info.param.options.baumgarte_velocity != 0.0 ? "_baumgarte"
+                                                                                     : "");
+                         });
 
 // A generic tree (continuous, prismatic and revolute joints, fixed links) with one contact on
 // the floating base itself and one at the far end of a branch.
@@ -162,18 +178,24 @@ TEST(DynamicsDerivativesTree, ContactAndImpulseOnBaseAndLeafMatchFiniteDifferenc
     const MatX d_dq = forces ? MatX(deriv.lambda_dq.topRows(6)) : deriv.ddq_dq;
     const MatX d_dv = forces ? MatX(deriv.lambda_dv.topRows(6)) : deriv.ddq_dv;
     const MatX d_dtau = forces ? MatX(deriv.lambda_dtau.topRows(6)) : deriv.ddq_dtau;
-    EXPECT_TRUE(near_fd(d_dq, fd_dq(m, q, [&](const VecX& x) { return solve(x, v, tau, forces); }), kTol));
-    EXPECT_TRUE(near_fd(d_dv, fd_dx(v, [&](const VecX& x) { return solve(q, x, tau, forces); }), kTol));
-    EXPECT_TRUE(near_fd(d_dtau, fd_dx(tau, [&](const VecX& x) { return solve(q, v, x, forces); }), kTol));
+    EXPECT_TRUE(
+        near_fd(d_dq, fd_dq(m, q, [&](const VecX& x) { return solve(x, v, tau, forces); }), kTol));
+    EXPECT_TRUE(
+        near_fd(d_dv, fd_dx(v, [&](const VecX& x) { return solve(q, x, tau, forces); }), kTol));
+    EXPECT_TRUE(
+        near_fd(d_dtau, fd_dx(tau, [&](const VecX& x) { return solve(q, v, x, forces); }), kTol));
   }
   impulse_dynamics_derivatives(m, deriv, q, v, contacts, 0.2);
   const auto jump = [&](const VecX& qq, const VecX& vv, bool impulses) -> VecX {
     impulse_dynamics(m, fd_data, qq, vv, contacts, 0.2);
     return impulses ? VecX(fd_data.contact_forces()) : fd_data.dq_after;
   };
-  EXPECT_TRUE(near_fd(deriv.v_plus_dq, fd_dq(m, q, [&](const VecX& x) { return jump(x, v, false); }), kTol));
-  EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(6), fd_dq(m, q, [&](const VecX& x) { return jump(x, v, true); }), kTol));
-  EXPECT_TRUE(near_fd(deriv.v_plus_dv, fd_dx(v, [&](const VecX& x) { return jump(q, x, false); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.v_plus_dq,
+                      fd_dq(m, q, [&](const VecX& x) { return jump(x, v, false); }), kTol));
+  EXPECT_TRUE(near_fd(deriv.lambda_dq.topRows(6),
+                      fd_dq(m, q, [&](const VecX& x) { return jump(x, v, true); }), kTol));
+  EXPECT_TRUE(
+      near_fd(deriv.v_plus_dv, fd_dx(v, [&](const VecX& x) { return jump(q, x, false); }), kTol));
 }
 
 TEST(DynamicsDerivativesErrors, TooManyContactsAndStraightLegsAreReported) {
@@ -191,14 +213,17 @@ TEST(DynamicsDerivativesErrors, TooManyContactsAndStraightLegsAreReported) {
   const std::vector<FrameIndex> twice{feet[0], feet[0]};
   ContactOptions regularized;
   regularized.regularization = 1e-8;
-  EXPECT_THAT(message_of([&] { impulse_dynamics_derivatives(m, deriv4, q, zero, twice, 0.0, 0.0); }),
-              ::testing::HasSubstr("rank"));
+  EXPECT_THAT(
+      message_of([&] { impulse_dynamics_derivatives(m, deriv4, q, zero, twice, 0.0, 0.0); }),
+      ::testing::HasSubstr("rank"));
   EXPECT_THAT(message_of([&] { contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice); }),
               ::testing::HasSubstr("rank deficient"));
   EXPECT_NO_THROW(contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice, regularized));
   ContactOptions with_position = regularized;
   with_position.baumgarte_position = 10.0;
-  EXPECT_THAT(message_of([&] { contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice, with_position); }),
+  EXPECT_THAT(message_of([&] {
+                contact_dynamics_derivatives(m, deriv4, q, zero, zero, twice, with_position);
+              }),
               ::testing::HasSubstr("needs one anchor per contact"));
 }
 

@@ -39,7 +39,8 @@ TEST_P(RneaDerivatives, MatchFiniteDifferencesAtRandomStates) {
     const auto tau = [&](const VecX& qq, const VecX& vv, const VecX& aa) -> VecX {
       return rnea(m, data, qq, vv, aa, std::span<const PointForce>(forces));
     };
-    EXPECT_TRUE(near_fd(deriv.dtau_dq, fd_dq(m, q, [&](const VecX& x) { return tau(x, v, a); }), kTol))
+    EXPECT_TRUE(
+        near_fd(deriv.dtau_dq, fd_dq(m, q, [&](const VecX& x) { return tau(x, v, a); }), kTol))
         << "dtau/dq, trial " << trial;
     EXPECT_TRUE(near_fd(deriv.dtau_dv, fd_dx(v, [&](const VecX& x) { return tau(q, x, a); }), kTol))
         << "dtau/dv, trial " << trial;
@@ -62,7 +63,8 @@ TEST_P(RneaDerivatives, GravityArgumentMatchesAModelWithThatGravity) {
   EXPECT_TRUE(near_fd(with_argument.dtau_dq, with_model.dtau_dq, 1e-13));
   Data data(m);
   EXPECT_TRUE(near_fd(with_argument.dtau_dq,
-                      fd_dq(m, q, [&](const VecX& x) -> VecX { return rnea(m, data, x, v, a); }), kTol));
+                      fd_dq(m, q, [&](const VecX& x) -> VecX { return rnea(m, data, x, v, a); }),
+                      kTol));
 }
 
 TEST_P(RneaDerivatives, FramePointDerivativesMatchFiniteDifferences) {
@@ -90,7 +92,8 @@ TEST_P(RneaDerivatives, FramePointDerivativesMatchFiniteDifferences) {
     };
     EXPECT_TRUE(near_fd(dv_dq, fd_dq(m, q, [&](const VecX& x) { return velocity(x, v); }), kTol))
         << "dv/dq, frame " << m.frames[f].name;
-    EXPECT_TRUE(near_fd(da_dq, fd_dq(m, q, [&](const VecX& x) { return acceleration(x, v); }), kTol))
+    EXPECT_TRUE(
+        near_fd(da_dq, fd_dq(m, q, [&](const VecX& x) { return acceleration(x, v); }), kTol))
         << "da/dq, frame " << m.frames[f].name;
     EXPECT_TRUE(near_fd(da_dv, fd_dx(v, [&](const VecX& x) { return acceleration(q, x); }), kTol))
         << "da/dv, frame " << m.frames[f].name;

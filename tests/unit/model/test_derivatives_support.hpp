@@ -56,9 +56,10 @@ inline ::testing::AssertionResult near_fd(const MatX& analytic, const MatX& fd, 
     }
   }
   if (worst <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "worst relative error " << worst << " at (" << wr << ", "
-                                       << wc << "): analytic " << analytic(wr, wc) << ", finite "
-                                       << "difference " << fd(wr, wc) << " (tolerance " << tol << ")";
+  return ::testing::AssertionFailure()
+         << "worst relative error " << worst << " at (" << wr << ", " << wc << "): analytic "
+         << analytic(wr, wc) << ", finite "
+         << "difference " << fd(wr, wc) << " (tolerance " << tol << ")";
 }
 
 // A configuration near the standing pose of a quadruped (legs bent: contact Jacobians well

@@ -55,7 +55,8 @@ TEST_P(Dynamics, KineticEnergyMatchesSumOfBodyEnergiesFromFiniteDifferences) {
     });
     const Mat3 r = data.oMi[i].rotation;
     const Vec3 w = rate.tail<3>();
-    energy += 0.5 * y.mass * rate.head<3>().squaredNorm() + 0.5 * w.dot(r * y.rotational * r.transpose() * w);
+    energy += 0.5 * y.mass * rate.head<3>().squaredNorm() +
+              0.5 * w.dot(r * y.rotational * r.transpose() * w);
   }
   // Armature stores rotor energy the bodies do not see.
   energy += 0.5 * (model.armature.array() * v.array().square()).sum();
@@ -163,7 +164,9 @@ State derivative(const Model& model, Data& data, const State& s) {
 }
 
 State rk4_step(const Model& model, Data& data, const State& s, double dt) {
-  auto add = [](const State& a, const State& b, double k) { return State{a.q + k * b.q, a.v + k * b.v}; };
+  auto add = [](const State& a, const State& b, double k) {
+    return State{a.q + k * b.q, a.v + k * b.v};
+  };
   const State k1 = derivative(model, data, s);
   const State k2 = derivative(model, data, add(s, k1, dt / 2));
   const State k3 = derivative(model, data, add(s, k2, dt / 2));

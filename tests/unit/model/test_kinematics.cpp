@@ -52,9 +52,9 @@ TEST_P(Kinematics, FrameJacobianMatchesFiniteDifferences) {
       for (int k = 0; k < model.nv; ++k) {
         const VecX dir = VecX::Unit(model.nv, k);
         const Vec6 fd = placement_rate([&](double t) { return frame_at(model, q, dir, t, f); });
-        EXPECT_LT((J.col(k) - fd).norm(), 1e-7)
-            << model.frames[f].name << " column " << k << "\n" << J.col(k).transpose() << "\n"
-            << fd.transpose();
+        EXPECT_LT((J.col(k) - fd).norm(), 1e-7) << model.frames[f].name << " column " << k << "\n"
+                                                << J.col(k).transpose() << "\n"
+                                                << fd.transpose();
       }
     }
   }
@@ -110,7 +110,8 @@ TEST_P(Kinematics, ClassicalAccelerationIsJaPlusBias) {
     const Vec6 bias = frame_acceleration_bias(model, data, q, v, f);
     forward_kinematics(model, data, q, v, a);
     frame_jacobian(model, data, f, J);
-    EXPECT_LT((frame_classical_acceleration(model, data, f).vector() - (J * a + bias)).norm(), 1e-11);
+    EXPECT_LT((frame_classical_acceleration(model, data, f).vector() - (J * a + bias)).norm(),
+              1e-11);
   }
 }
 

@@ -9,9 +9,11 @@ namespace mato::model::test {
 namespace {
 
 std::string inertial(double mass, const std::string& moments) {
-  return "<inertial><mass value=\"" + std::to_string(mass) + "\"/><inertia " + moments + "/></inertial>";
+  return "<inertial><mass value=\"" + std::to_string(mass) + "\"/><inertia " + moments +
+         "/></inertial>";
 }
-const std::string kGoodMoments = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.025\"";
+const std::string kGoodMoments =
+    "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.025\"";
 
 std::string link(const std::string& name, const std::string& inner = inertial(1.0, kGoodMoments)) {
   return "<link name=\"" + name + "\">" + inner + "</link>";
@@ -41,8 +43,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 // The shipped Mini Cheetah config, edited, parsed from a string (its URDF path still resolves).
 RobotConfig edited_config(const std::string& from, const std::string& to) {
   const std::string text = replaced(read(deploy_path("robots/mini_cheetah.yaml")), from, to);
-  RobotConfig config = parse_robot_config(YamlNode::load_string(text, "edited.yaml"),
-                                          deploy_path("robots"));
+  RobotConfig config =
+      parse_robot_config(YamlNode::load_string(text, "edited.yaml"), deploy_path("robots"));
   config.yaml_path = "edited.yaml";
   return config;
 }
@@ -74,14 +76,15 @@ TEST(Loader, JointOrderFollowsTheYamlNotTheNames) {
 
 TEST(Loader, ReorderedYamlReordersTheJoints) {
   // Swap legs FR and HL in the YAML; q[7..9] must then move the HL foot.
-  const RobotConfig config = edited_config("  - name: FR\n    joints: [FR_abad, FR_hip, FR_knee]\n    foot_frame: FR_foot\n"
-                         "  - name: FL\n    joints: [FL_abad, FL_hip, FL_knee]\n    foot_frame: FL_foot\n"
-                         "  - name: HR\n    joints: [HR_abad, HR_hip, HR_knee]\n    foot_frame: HR_foot\n"
-                         "  - name: HL\n    joints: [HL_abad, HL_hip, HL_knee]\n    foot_frame: HL_foot",
-                         "  - name: HL\n    joints: [HL_abad, HL_hip, HL_knee]\n    foot_frame: HL_foot\n"
-                         "  - name: FL\n    joints: [FL_abad, FL_hip, FL_knee]\n    foot_frame: FL_foot\n"
-                         "  - name: HR\n    joints: [HR_abad, HR_hip, HR_knee]\n    foot_frame: HR_foot\n"
-                         "  - name: FR\n    joints: [FR_abad, FR_hip, FR_knee]\n    foot_frame: FR_foot");
+  const RobotConfig config = edited_config(
+      "  - name: FR\n    joints: [FR_abad, FR_hip, FR_knee]\n    foot_frame: FR_foot\n"
+      "  - name: FL\n    joints: [FL_abad, FL_hip, FL_knee]\n    foot_frame: FL_foot\n"
+      "  - name: HR\n    joints: [HR_abad, HR_hip, HR_knee]\n    foot_frame: HR_foot\n"
+      "  - name: HL\n    joints: [HL_abad, HL_hip, HL_knee]\n    foot_frame: HL_foot",
+      "  - name: HL\n    joints: [HL_abad, HL_hip, HL_knee]\n    foot_frame: HL_foot\n"
+      "  - name: FL\n    joints: [FL_abad, FL_hip, FL_knee]\n    foot_frame: FL_foot\n"
+      "  - name: HR\n    joints: [HR_abad, HR_hip, HR_knee]\n    foot_frame: HR_foot\n"
+      "  - name: FR\n    joints: [FR_abad, FR_hip, FR_knee]\n    foot_frame: FR_foot");
   const Model model = build_model(config.urdf_path, config);
   EXPECT_EQ(model.joint_names[1], "HL_abad");
   EXPECT_EQ(model.joint_names[12], "FR_knee");
@@ -92,7 +95,8 @@ TEST(Loader, ReorderedYamlReordersTheJoints) {
   const Vec3 fr0 = frame_placement(model, data, model.frame_index("FR_foot")).translation;
   q[8] = 0.3;  // second joint: HL_hip
   forward_kinematics(model, data, q);
-  EXPECT_GT((frame_placement(model, data, model.frame_index("HL_foot")).translation - hl0).norm(), 0.05);
+  EXPECT_GT((frame_placement(model, data, model.frame_index("HL_foot")).translation - hl0).norm(),
+            0.05);
   EXPECT_EQ(frame_placement(model, data, model.frame_index("FR_foot")).translation, fr0);
 }
 
@@ -111,7 +115,8 @@ TEST(Loader, UrdfOnlyOrderIsDepthFirstInDocumentOrder) {
   // The fixed "tip" (0.1 kg) is merged into arm2 (0.3 kg); the marker is a massless frame.
   EXPECT_NEAR(model.inertias[2].mass, 0.4, 1e-15);
   EXPECT_NEAR(total_mass(model), 2.0 + 0.5 + 0.3 + 0.1 + 0.4 + 0.2, 1e-14);
-  for (const char* name : {"base", "arm1", "arm2", "tip", "arm2_tip_fixed", "marker", "marker_fixed", "gamma"}) {
+  for (const char* name :
+       {"base", "arm1", "arm2", "tip", "arm2_tip_fixed", "marker", "marker_fixed", "gamma"}) {
     EXPECT_TRUE(model.has_frame(name)) << name;
   }
 }
@@ -184,8 +189,9 @@ TEST(Loader, A1HasNoTorqueSpeedLine) {
 // ---- bad URDFs ------------------------------------------------------------------------------
 
 TEST(LoaderErrors, LinkWithTwoParentsIsNotATree) {
-  const std::string xml = robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "a", "c") +
-                                joint("j2", "revolute", "b", "c") + joint("j3", "revolute", "a", "b"));
+  const std::string xml =
+      robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "a", "c") +
+            joint("j2", "revolute", "b", "c") + joint("j3", "revolute", "a", "b"));
   const std::string msg = message_of([&] { build_model_from_string(xml, "loop.urdf"); });
   EXPECT_NE(msg.find("loop.urdf"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not a tree"), std::string::npos) << msg;
@@ -193,23 +199,26 @@ TEST(LoaderErrors, LinkWithTwoParentsIsNotATree) {
 }
 
 TEST(LoaderErrors, TwoRootsIsNotASingleTree) {
-  const std::string xml = robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "a", "c"));
+  const std::string xml =
+      robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "a", "c"));
   const std::string msg = message_of([&] { build_model_from_string(xml, "forest.urdf"); });
   EXPECT_NE(msg.find("not a single tree"), std::string::npos) << msg;
   EXPECT_NE(msg.find("'a', 'b'"), std::string::npos) << msg;
 }
 
 TEST(LoaderErrors, NonPositiveMass) {
-  const std::string xml = robot(link("a") + link("b", inertial(0.0, kGoodMoments)) +
-                                joint("j", "revolute", "a", "b"));
+  const std::string xml =
+      robot(link("a") + link("b", inertial(0.0, kGoodMoments)) + joint("j", "revolute", "a", "b"));
   const std::string msg = message_of([&] { build_model_from_string(xml, "m.urdf"); });
   EXPECT_NE(msg.find("link 'b'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("mass 0 must be positive"), std::string::npos) << msg;
 }
 
 TEST(LoaderErrors, InertiaNotPositiveDefinite) {
-  const std::string moments = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"-0.001\"";
-  const std::string xml = robot(link("a") + link("b", inertial(1.0, moments)) + joint("j", "revolute", "a", "b"));
+  const std::string moments =
+      "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"-0.001\"";
+  const std::string xml =
+      robot(link("a") + link("b", inertial(1.0, moments)) + joint("j", "revolute", "a", "b"));
   const std::string msg = message_of([&] { build_model_from_string(xml, "pd.urdf"); });
   EXPECT_NE(msg.find("link 'b'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not positive definite"), std::string::npos) << msg;
@@ -244,7 +253,8 @@ TEST(LoaderErrors, MasslessMovingSubtree) {
 // ---- bad YAML against a good URDF -----------------------------------------------------------
 
 TEST(LoaderErrors, YamlJointMissingFromUrdf) {
-  const RobotConfig config = edited_config("[FL_abad, FL_hip, FL_knee]", "[FL_abad, FL_hip, FL_kne]");
+  const RobotConfig config =
+      edited_config("[FL_abad, FL_hip, FL_knee]", "[FL_abad, FL_hip, FL_kne]");
   const std::string msg = message_of([&] { build_model(config.urdf_path, config); });
   EXPECT_NE(msg.find("edited.yaml"), std::string::npos) << msg;
   EXPECT_NE(msg.find("legs[1].joints[2] = 'FL_kne' is not a joint"), std::string::npos) << msg;
@@ -257,9 +267,12 @@ TEST(LoaderErrors, YamlFootFrameMissingFromUrdf) {
 }
 
 TEST(LoaderErrors, YamlLimitsOutsideUrdfLimits) {
-  const RobotConfig config = edited_config("knee: {lower: -0.2, upper: 2.7", "knee: {lower: -0.2, upper: 3.5");
+  const RobotConfig config =
+      edited_config("knee: {lower: -0.2, upper: 2.7", "knee: {lower: -0.2, upper: 3.5");
   const std::string msg = message_of([&] { build_model(config.urdf_path, config); });
-  EXPECT_NE(msg.find("joint_limits.knee.upper = 3.5 lies outside the URDF limit"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint_limits.knee.upper = 3.5 lies outside the URDF limit"),
+            std::string::npos)
+      << msg;
 }
 
 TEST(LoaderErrors, YamlBaseLinkMustBeTheRoot) {
@@ -276,26 +289,36 @@ TEST(LoaderErrors, YamlUnknownKey) {
 TEST(LoaderErrors, TorqueSpeedLineMustBePositiveAndFinite) {
   std::string msg = message_of([&] { edited_config("stall_torque: 64.7", "stall_torque: 0.0"); });
   EXPECT_NE(msg.find("edited.yaml"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("joint_limits.knee.stall_torque: must be positive, got 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint_limits.knee.stall_torque: must be positive, got 0"), std::string::npos)
+      << msg;
   msg = message_of([&] { edited_config("no_load_speed: 51.4", "no_load_speed: -51.4"); });
-  EXPECT_NE(msg.find("joint_limits.knee.no_load_speed: must be positive, got -51.4"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint_limits.knee.no_load_speed: must be positive, got -51.4"),
+            std::string::npos)
+      << msg;
   msg = message_of([&] { edited_config("no_load_speed: 51.4", "no_load_speed: .inf"); });
-  EXPECT_NE(msg.find("joint_limits.knee.no_load_speed: expected a finite number"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint_limits.knee.no_load_speed: expected a finite number"),
+            std::string::npos)
+      << msg;
   msg = message_of([&] { edited_config("stall_torque: 64.7", "stall_torque: .nan"); });
-  EXPECT_NE(msg.find("joint_limits.knee.stall_torque: expected a finite number"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("joint_limits.knee.stall_torque: expected a finite number"), std::string::npos)
+      << msg;
 }
 
 TEST(LoaderErrors, TorqueSpeedLineNeedsBothEnds) {
-  const std::string msg =
-      message_of([&] { edited_config(", stall_torque: 64.7, no_load_speed: 51.4", ", stall_torque: 64.7"); });
-  EXPECT_NE(msg.find("joint_limits.knee: stall_torque and no_load_speed go together: 'no_load_speed' is missing"),
-            std::string::npos) << msg;
+  const std::string msg = message_of(
+      [&] { edited_config(", stall_torque: 64.7, no_load_speed: 51.4", ", stall_torque: 64.7"); });
+  EXPECT_NE(
+      msg.find(
+          "joint_limits.knee: stall_torque and no_load_speed go together: 'no_load_speed' is missing"),
+      std::string::npos)
+      << msg;
 }
 
 TEST(LoaderErrors, YamlOmittingAMovableJoint) {
   // A URDF with a fifth movable joint that the YAML does not list.
   std::string xml = read(mini_cheetah().config.urdf_path);
-  xml = replaced(xml, "</robot>", link("tail") + joint("tail_joint", "revolute", "trunk", "tail") + "</robot>");
+  xml = replaced(xml, "</robot>",
+                 link("tail") + joint("tail_joint", "revolute", "trunk", "tail") + "</robot>");
   const RobotConfig& config = mini_cheetah().config;
   const std::string msg = message_of([&] { build_model_from_string(xml, "tailed.urdf", config); });
   EXPECT_NE(msg.find("movable joint 'tail_joint' is not listed"), std::string::npos) << msg;

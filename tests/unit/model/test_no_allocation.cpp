@@ -43,7 +43,8 @@ TEST(NoAllocation, AlgorithmsUseOnlyTheirData) {
   VecX q_out(model.nq), v_out(model.nv);
   MatX J(6, model.nv), J3(3, model.nv);
   const std::array<FrameIndex, 4> feet = robot.foot_frames;
-  const std::array<PointForce, 2> forces = {PointForce{feet[0], Vec3(1, 2, 3)}, PointForce{feet[3], Vec3(0, 0, 9)}};
+  const std::array<PointForce, 2> forces = {PointForce{feet[0], Vec3(1, 2, 3)},
+                                            PointForce{feet[3], Vec3(0, 0, 9)}};
   const std::function<void()> actions[] = {
       [&] { forward_kinematics(model, data, q, v, a); },
       [&] { update_frame_placements(model, data); },

@@ -84,7 +84,8 @@ inline SE3 frame_at(const Model& model, const VecX& q, const VecX& v, double t, 
 // Every frame of the model (links, fixed joints, joints).
 inline std::vector<FrameIndex> test_frames(const Model& model) {
   std::vector<FrameIndex> frames;
-  for (std::size_t k = 0; k < model.frames.size(); ++k) frames.push_back(static_cast<FrameIndex>(k));
+  for (std::size_t k = 0; k < model.frames.size(); ++k)
+    frames.push_back(static_cast<FrameIndex>(k));
   return frames;
 }
 

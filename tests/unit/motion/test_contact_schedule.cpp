@@ -60,7 +60,8 @@ TEST(ContactSchedule, KnotQueries) {
 
 TEST(ContactSchedule, KnotAndTimeQueriesAgreeOnTheGrid) {
   const ContactSchedule s = trot();
-  for (int k = 0; k <= 120; ++k) EXPECT_EQ(s.contacts_at_knot(k, 0.01), s.contacts(k * 0.01)) << "knot " << k;
+  for (int k = 0; k <= 120; ++k)
+    EXPECT_EQ(s.contacts_at_knot(k, 0.01), s.contacts(k * 0.01)) << "knot " << k;
 }
 
 TEST(ContactSchedule, TouchdownsAndLiftoffs) {
@@ -81,8 +82,9 @@ TEST(ContactSchedule, TouchdownsAndLiftoffs) {
 TEST(ContactSchedule, TrotPhasesByHand) {
   const ContactSet diagonal_a = {true, false, false, true};  // FR + HL
   const ContactSet diagonal_b = {false, true, true, false};  // FL + HR
-  const std::vector<Phase> expected = {{0.0, 0.1, kAll},        {0.1, 0.3, diagonal_a}, {0.3, 0.5, diagonal_b},
-                                       {0.5, 0.7, diagonal_a}, {0.7, 0.9, diagonal_b}, {0.9, 1.1, diagonal_a},
+  const std::vector<Phase> expected = {{0.0, 0.1, kAll},       {0.1, 0.3, diagonal_a},
+                                       {0.3, 0.5, diagonal_b}, {0.5, 0.7, diagonal_a},
+                                       {0.7, 0.9, diagonal_b}, {0.9, 1.1, diagonal_a},
                                        {1.1, 1.2, kAll}};
   EXPECT_EQ(trot().phases(), expected);
 }

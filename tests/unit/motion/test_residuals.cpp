@@ -59,9 +59,10 @@ TEST(Residuals, OrientationIsTheSumOfGeodesicAngles) {
   set(cen.knots[0], Quat::Identity());
   set(wbd.knots[0], turned);
   set(cen.knots[1], Quat(Eigen::AngleAxisd(3.0, Vec3::UnitZ())));
-  set(wbd.knots[1], Quat(Eigen::AngleAxisd(-3.0, Vec3::UnitZ())));   // 2 pi - 6 = 0.283 rad the short way
+  set(wbd.knots[1],
+      Quat(Eigen::AngleAxisd(-3.0, Vec3::UnitZ())));  // 2 pi - 6 = 0.283 rad the short way
   set(cen.knots[2], turned);
-  set(wbd.knots[2], Quat(-turned.coeffs()));                          // the same rotation
+  set(wbd.knots[2], Quat(-turned.coeffs()));  // the same rotation
   const ConsensusResiduals r = consensus_residuals(cen, wbd);
   EXPECT_NEAR(r.orientation, 0.3 + (2.0 * M_PI - 6.0), 1e-12);
   EXPECT_DOUBLE_EQ(orientation_residual(wbd, cen), r.orientation);
@@ -80,16 +81,20 @@ TEST(Residuals, ArrayFormsAgree) {
   EXPECT_NEAR(accumulated_error(com_a, com_b), 6.0, 1e-12);
   EXPECT_NEAR(accumulated_error(feet_a, feet_b), 9.0, 1e-12);
   com_b.pop_back();
-  EXPECT_NE(test::message_of([&] { accumulated_error(com_a, com_b); }).find("3 knots against 2"), std::string::npos);
+  EXPECT_NE(test::message_of([&] { accumulated_error(com_a, com_b); }).find("3 knots against 2"),
+            std::string::npos);
 }
 
 TEST(Residuals, TrajectoriesMustShareTheGrid) {
   auto [cen, wbd] = pair_of_trajectories();
   wbd.knots[1].time = 0.015;
-  EXPECT_NE(test::message_of([&] { consensus_residuals(cen, wbd); }).find("knot 1 is at t = 0.01 s in CEN but 0.015"),
+  EXPECT_NE(test::message_of([&] {
+              consensus_residuals(cen, wbd);
+            }).find("knot 1 is at t = 0.01 s in CEN but 0.015"),
             std::string::npos);
   wbd.knots.pop_back();
-  EXPECT_NE(test::message_of([&] { consensus_residuals(cen, wbd); }).find("3 knots, WBD has 2"), std::string::npos);
+  EXPECT_NE(test::message_of([&] { consensus_residuals(cen, wbd); }).find("3 knots, WBD has 2"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -20,7 +20,9 @@ const std::string kRobots = std::string(MATO_DEPLOY_DIR) + "/robots";
 constexpr ContactSet kAll = {true, true, true, true};
 constexpr ContactSet kNone = {false, false, false, false};
 
-MotionSpec load(const std::string& name) { return load_motion_spec(kMotions + "/" + name + ".yaml", kRobots); }
+MotionSpec load(const std::string& name) {
+  return load_motion_spec(kMotions + "/" + name + ".yaml", kRobots);
+}
 
 std::vector<fs::path> shipped_specs() {
   std::vector<fs::path> out;
@@ -45,16 +47,23 @@ TEST(ShippedMotions, EverySpecLoadsAndValidates) {
     EXPECT_EQ(spec.robot, a1_file ? "a1" : "mini_cheetah");
     names.insert(spec.name);
   }
-  const std::set<std::string> expected = {"twisting_jump", "zero_g_reorientation", "zero_g_reorientation_a1",
-                                          "trot",          "canter",               "canter_a1",
-                                          "parkour",       "parkour_a1"};
-  for (const auto& name : expected) EXPECT_TRUE(names.count(name)) << "missing deploy/motions/" << name << ".yaml";
+  const std::set<std::string> expected = {"twisting_jump",
+                                          "zero_g_reorientation",
+                                          "zero_g_reorientation_a1",
+                                          "trot",
+                                          "canter",
+                                          "canter_a1",
+                                          "parkour",
+                                          "parkour_a1"};
+  for (const auto& name : expected)
+    EXPECT_TRUE(names.count(name)) << "missing deploy/motions/" << name << ".yaml";
 }
 
 TEST(ShippedMotions, TwistingJumpHasThePapersTiming) {
   const MotionSpec spec = load("twisting_jump");
   EXPECT_DOUBLE_EQ(spec.duration, 1.0);
-  EXPECT_EQ(spec.contacts.phases(), (std::vector<Phase>{{0.0, 0.3, kAll}, {0.3, 0.7, kNone}, {0.7, 1.0, kAll}}));
+  EXPECT_EQ(spec.contacts.phases(),
+            (std::vector<Phase>{{0.0, 0.3, kAll}, {0.3, 0.7, kNone}, {0.7, 1.0, kAll}}));
   EXPECT_DOUBLE_EQ(spec.final.rpy->z(), std::numbers::pi);
   EXPECT_EQ(spec.gravity, Vec3(0.0, 0.0, -9.81));
   EXPECT_FALSE(spec.options.ellipsoid);
@@ -82,7 +91,8 @@ TEST(ShippedMotions, CanterIsARotaryFootfallWithOneFlightPerStride) {
   const MotionSpec a1 = load("canter_a1");
   EXPECT_EQ(mc.contacts, a1.contacts);
   EXPECT_DOUBLE_EQ(mc.duration, 1.0);
-  // Touchdown order within the first full stride (0.4 - 0.9 s): HL, HR, FR, FL, going round the body.
+  // Touchdown order within the first full stride (0.4 - 0.9 s): HL, HR, FR, FL, going round the
+  // body.
   std::vector<std::pair<double, int>> landings;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (double t : mc.contacts.touchdowns(leg)) {
@@ -123,7 +133,8 @@ TEST(ShippedMotions, ParkourLandsOnTheInclinesAcrossTheGap) {
     EXPECT_FALSE(spec.terrain.supported(1.1, 0.0));  // the gap
     ASSERT_EQ(spec.waypoints.size(), 2u);
     for (const Waypoint& w : spec.waypoints) {
-      // A landing: every leg touches down at the waypoint, on an incline, within 1 mm of its surface.
+      // A landing: every leg touches down at the waypoint, on an incline, within 1 mm of its
+      // surface.
       EXPECT_EQ(spec.contacts.contacts(w.time), kAll);
       EXPECT_EQ(spec.contacts.contacts(w.time - 0.01), kNone);
       ASSERT_TRUE(w.pose.feet.has_value());
@@ -132,7 +143,8 @@ TEST(ShippedMotions, ParkourLandsOnTheInclinesAcrossTheGap) {
         const TerrainPoint ground = spec.terrain.at(foot.x(), foot.y());
         EXPECT_TRUE(ground.supported);
         EXPECT_NEAR(foot.z(), ground.height, 1e-3) << leg_name(leg);
-        EXPECT_LT(ground.normal.z(), 1.0 - 1e-6) << "foot " << leg_name(leg) << " is not on an incline";
+        EXPECT_LT(ground.normal.z(), 1.0 - 1e-6)
+            << "foot " << leg_name(leg) << " is not on an incline";
       }
       // The trunk sits one standing height along the incline normal from the feet's centre.
       const Vec3 centre = w.pose.feet->rowwise().mean();

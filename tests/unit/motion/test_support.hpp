@@ -12,8 +12,7 @@
 namespace mato::motion::test {
 
 // The message of the mato::Error the action throws; "" if it throws nothing.
-template <typename Action>
-std::string message_of(Action&& action) {
+template <typename Action> std::string message_of(Action&& action) {
   try {
     action();
   } catch (const Error& e) {

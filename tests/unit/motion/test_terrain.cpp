@@ -13,7 +13,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void expect_vec_near(const Vec3& a, const Vec3& b, double tol = 1e-12) {
-  EXPECT_NEAR((a - b).norm(), 0.0, tol) << "got " << a.transpose() << ", expected " << b.transpose();
+  EXPECT_NEAR((a - b).norm(), 0.0, tol)
+      << "got " << a.transpose() << ", expected " << b.transpose();
 }
 
 TEST(Terrain, FlatGround) {
@@ -41,7 +42,8 @@ TEST(Terrain, RampOfKnownSlope) {
 TEST(Terrain, RampHeadingTurnsTheNormal) {
   const double a = 0.25;
   Terrain t = Terrain::none();
-  t.inclines.push_back(TerrainIncline{{-1.0, 1.0, -1.0, 1.0}, Vec3::Zero(), a, 0.5 * std::numbers::pi});
+  t.inclines.push_back(
+      TerrainIncline{{-1.0, 1.0, -1.0, 1.0}, Vec3::Zero(), a, 0.5 * std::numbers::pi});
   expect_vec_near(t.normal(0.2, 0.3), Vec3(0.0, -std::sin(a), std::cos(a)));
   EXPECT_NEAR(t.height(0.2, 0.3), std::tan(a) * 0.3, 1e-15);  // rises along +y only
 }
@@ -60,7 +62,8 @@ TEST(Terrain, NormalIsPerpendicularToTheSurfaceByFiniteDifferences) {
   EXPECT_GT(n.z(), 0.0);
   EXPECT_NEAR(t.height_gradient(x, y).x(), along_x.z() / (2 * e), 1e-9);
   EXPECT_NEAR(t.height_gradient(x, y).y(), along_y.z() / (2 * e), 1e-9);
-  EXPECT_NEAR(z, 0.3 + std::tan(0.4) * ((0.3 - 0.1) * std::cos(2.2) + (0.7 + 0.2) * std::sin(2.2)), 1e-15);
+  EXPECT_NEAR(z, 0.3 + std::tan(0.4) * ((0.3 - 0.1) * std::cos(2.2) + (0.7 + 0.2) * std::sin(2.2)),
+              1e-15);
 }
 
 TEST(Terrain, BoxTopsAndTheHighestSurfaceWins) {
@@ -101,7 +104,8 @@ TEST(Terrain, FootCenterSitsOneRadiusOffTheSurface) {
   // Distance of the centre from the plane n . (p - origin) = 0 is the radius.
   EXPECT_NEAR(ramp.normal().dot(c - ramp.origin), r, 1e-15);
   EXPECT_NEAR((c - contact).norm(), r, 1e-15);
-  EXPECT_NE(test::message_of([&] { t.foot_center(5.0, 0.0, r); }).find("no support"), std::string::npos);
+  EXPECT_NE(test::message_of([&] { t.foot_center(5.0, 0.0, r); }).find("no support"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -54,7 +54,8 @@ TEST(Trajectory, LinearBetweenKnots) {
     const double time = a.time + alpha * (b.time - a.time);
     const TrajectoryKnot k = interpolate(t, time);
     const auto expect_lerp = [&](const auto& got, const auto& x, const auto& y, const char* what) {
-      EXPECT_LT((got - (x + alpha * (y - x))).cwiseAbs().maxCoeff(), 1e-14) << what << " at alpha " << alpha;
+      EXPECT_LT((got - (x + alpha * (y - x))).cwiseAbs().maxCoeff(), 1e-14)
+          << what << " at alpha " << alpha;
     };
     EXPECT_DOUBLE_EQ(k.time, time);
     expect_lerp(k.q.head<3>(), a.q.head<3>(), b.q.head<3>(), "base position");
@@ -89,7 +90,8 @@ TEST(Trajectory, SlerpTakesTheShortArcWhateverTheQuaternionSign) {
   // Same rotation stored as q and -q: the interpolated orientation must not move.
   t.knots[1].q.segment<4>(3) = -t.knots[0].q.segment<4>(3);
   for (double time : {0.002, 0.005, 0.008}) {
-    EXPECT_NEAR(interpolate(t, time).orientation().angularDistance(t.knots[0].orientation()), 0.0, 1e-12);
+    EXPECT_NEAR(interpolate(t, time).orientation().angularDistance(t.knots[0].orientation()), 0.0,
+                1e-12);
   }
 }
 
@@ -110,14 +112,17 @@ TEST(Trajectory, ChecksNameTheBadKnot) {
   EXPECT_NO_THROW(check_trajectory(sample_trajectory()));
   Trajectory t = sample_trajectory();
   t.knots[2].time = 0.01;
-  EXPECT_NE(message_of([&] { check_trajectory(t); }).find("knot 2: time 0.01 s is not after"), std::string::npos);
+  EXPECT_NE(message_of([&] { check_trajectory(t); }).find("knot 2: time 0.01 s is not after"),
+            std::string::npos);
   t = sample_trajectory();
   t.knots[1].q[5] += 0.1;
-  EXPECT_NE(message_of([&] { check_trajectory(t); }).find("knot 1 (t = 0.01 s): base quaternion"), std::string::npos);
+  EXPECT_NE(message_of([&] { check_trajectory(t); }).find("knot 1 (t = 0.01 s): base quaternion"),
+            std::string::npos);
   t = sample_trajectory();
   t.knots[0].h[4] = std::nan("");
-  EXPECT_NE(message_of([&] { check_trajectory(t); }).find("knot 0 (t = 0 s) holds a non-finite value"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of([&] { check_trajectory(t); }).find("knot 0 (t = 0 s) holds a non-finite value"),
+      std::string::npos);
   EXPECT_NE(message_of([] { interpolate(Trajectory{}, 0.0); }).find("no knots"), std::string::npos);
 }
 

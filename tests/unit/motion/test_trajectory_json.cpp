@@ -25,7 +25,8 @@ Trajectory awkward_trajectory(int knots) {
     TrajectoryKnot k;
     k.time = i / 3.0;
     for (Eigen::Index j = 0; j < k.q.size(); ++j) k.q[j] = value();
-    const Quat orientation = Quat(Eigen::AngleAxisd(0.1 * i + 1.0 / 7.0, Vec3(1.0, -1.0, 0.5).normalized()));
+    const Quat orientation =
+        Quat(Eigen::AngleAxisd(0.1 * i + 1.0 / 7.0, Vec3(1.0, -1.0, 0.5).normalized()));
     k.q.segment<4>(3) << orientation.x(), orientation.y(), orientation.z(), orientation.w();
     for (Eigen::Index j = 0; j < k.v.size(); ++j) k.v[j] = value();
     for (Eigen::Index j = 0; j < k.tau.size(); ++j) k.tau[j] = value();
@@ -55,7 +56,8 @@ TEST(TrajectoryJson, ExtraObjectsSuchAsACheckReportAreIgnored) {
   const Trajectory t = awkward_trajectory(3);
   std::string text = trajectory_to_json(t);
   ASSERT_EQ(text.back(), '}');
-  text.insert(text.size() - 1, R"(,"check":{"verdict":"fail","checks":{"joint_effort":{"worst":30.0}}})");
+  text.insert(text.size() - 1,
+              R"(,"check":{"verdict":"fail","checks":{"joint_effort":{"worst":30.0}}})");
   EXPECT_EQ(trajectory_from_json(text, "memory"), t);
 }
 
@@ -65,12 +67,14 @@ TEST(TrajectoryJson, FileRoundTrip) {
   const std::string path = dir.path() + "/plan.json";
   save_trajectory(t, path);
   EXPECT_EQ(load_trajectory(path), t);
-  EXPECT_NE(message_of([&] { load_trajectory(dir.path() + "/none.json"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(message_of([&] { load_trajectory(dir.path() + "/none.json"); }).find("cannot open"),
+            std::string::npos);
 }
 
 TEST(TrajectoryJson, LayoutIsColumnar) {
   const auto text = trajectory_to_json(awkward_trajectory(2));
-  for (const char* key : {"\"format\":\"mato.trajectory\"", "\"version\":1", "\"time\":[0.0,", "\"contacts\":[[true,true,true,false]"}) {
+  for (const char* key : {"\"format\":\"mato.trajectory\"", "\"version\":1", "\"time\":[0.0,",
+                          "\"contacts\":[[true,true,true,false]"}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
 }
@@ -84,21 +88,31 @@ TEST(TrajectoryJson, BadFilesNameTheField) {
     text.replace(at, from.size(), to);
     return message_of([&] { trajectory_from_json(text, "plan.json"); });
   };
-  EXPECT_NE(error_after("\"tau\":", "\"torque\":").find("plan.json: missing field 'tau'"), std::string::npos);
-  EXPECT_NE(error_after("\"format\":\"mato.trajectory\"", "\"format\":\"other\"").find("'format'"), std::string::npos);
-  EXPECT_NE(error_after("\"version\":1", "\"version\":2").find("version"), std::string::npos);
-  EXPECT_NE(error_after("[true,true,true,false]", "[1,true,true,false]").find("contacts[0][0]: expected true or false"),
+  EXPECT_NE(error_after("\"tau\":", "\"torque\":").find("plan.json: missing field 'tau'"),
             std::string::npos);
-  EXPECT_NE(error_after("\"time\":[0.0,", "\"time\":[\"zero\",").find("time[0]: expected a number"), std::string::npos);
-  EXPECT_NE(error_after("\"time\":[0.0,", "\"time\":[").find("field 'q' has 3 entries, expected 2"), std::string::npos);
-  EXPECT_NE(error_after("\"time\":[0.0,", "\"time\":[0.5,").find("knot 1"), std::string::npos);  // not increasing
-  EXPECT_NE(message_of([] { trajectory_from_json("{\"format\": ", "plan.json"); }).find("plan.json: JSON syntax error"),
+  EXPECT_NE(error_after("\"format\":\"mato.trajectory\"", "\"format\":\"other\"").find("'format'"),
+            std::string::npos);
+  EXPECT_NE(error_after("\"version\":1", "\"version\":2").find("version"), std::string::npos);
+  EXPECT_NE(error_after("[true,true,true,false]", "[1,true,true,false]")
+                .find("contacts[0][0]: expected true or false"),
+            std::string::npos);
+  EXPECT_NE(error_after("\"time\":[0.0,", "\"time\":[\"zero\",").find("time[0]: expected a number"),
+            std::string::npos);
+  EXPECT_NE(error_after("\"time\":[0.0,", "\"time\":[").find("field 'q' has 3 entries, expected 2"),
+            std::string::npos);
+  EXPECT_NE(error_after("\"time\":[0.0,", "\"time\":[0.5,").find("knot 1"),
+            std::string::npos);  // not increasing
+  EXPECT_NE(message_of([] {
+              trajectory_from_json("{\"format\": ", "plan.json");
+            }).find("plan.json: JSON syntax error"),
             std::string::npos);
   // One number short in q of the first knot.
   std::string text = good;
   const auto q = text.find("\"q\":[[") + 6;
   text.erase(q, text.find(',', q) - q + 1);
-  EXPECT_NE(message_of([&] { trajectory_from_json(text, "plan.json"); }).find("q[0]: expected an array of 19 numbers"),
+  EXPECT_NE(message_of([&] {
+              trajectory_from_json(text, "plan.json");
+            }).find("q[0]: expected an array of 19 numbers"),
             std::string::npos);
 }
 

@@ -32,9 +32,7 @@ class IntegratorNode final : public ActionModel, public NodeConstraints {
  public:
   // Running node (nu = 1) with cost u^2 / 2, or terminal node with cost w (x - target)^2 / 2.
   IntegratorNode(bool terminal, std::optional<Row> row, double w = 0.0, double target = 0.0)
-      : ActionModel(std::make_shared<VectorState>(1), terminal ? 0 : 1),
-        row_(row),
-        w_(w),
+      : ActionModel(std::make_shared<VectorState>(1), terminal ? 0 : 1), row_(row), w_(w),
         target_(target) {
     multipliers_.lambda = VecX::Zero(row ? 1 : 0);
     groups_.push_back({row && row->kind == ConstraintKind::Inequality ? "bound" : "goal",
@@ -69,8 +67,8 @@ class IntegratorNode final : public ActionModel, public NodeConstraints {
     if (!row_) return;
     // d(penalty)/dg = s, d2/dg2 = rho where the term is active.
     const double l = multipliers_.lambda[0], rho = multipliers_.penalty;
-    const double s = row_->kind == ConstraintKind::Equality ? l + rho * d.g
-                                                            : std::max(0.0, l + rho * d.g);
+    const double s =
+        row_->kind == ConstraintKind::Equality ? l + rho * d.g : std::max(0.0, l + rho * d.g);
     const double curvature = s == 0.0 && row_->kind == ConstraintKind::Inequality ? 0.0 : rho;
     d.Lx[0] += s * row_->gx;
     d.Lxx(0, 0) += curvature * row_->gx * row_->gx;
@@ -90,8 +88,8 @@ class IntegratorNode final : public ActionModel, public NodeConstraints {
     return {row_->kind == ConstraintKind::Inequality ? std::max(0.0, g) : std::abs(g)};
   }
   void update_multipliers(const ActionData& data) const override {
-    const double next = multipliers_.lambda[0] +
-                        multipliers_.penalty * static_cast<const RowData&>(data).g;
+    const double next =
+        multipliers_.lambda[0] + multipliers_.penalty * static_cast<const RowData&>(data).g;
     multipliers_.lambda[0] = row_->kind == ConstraintKind::Inequality ? std::max(0.0, next) : next;
   }
 
@@ -145,8 +143,8 @@ IntegratorProblem terminal_goal_problem() {
 IntegratorProblem bounded_control_problem(double bound, double w) {
   std::vector<std::shared_ptr<const IntegratorNode>> running;
   for (int t = 0; t < kHorizon; ++t) {
-    running.push_back(std::make_shared<IntegratorNode>(
-        false, Row{ConstraintKind::Inequality, 0.0, 1.0, bound}));
+    running.push_back(
+        std::make_shared<IntegratorNode>(false, Row{ConstraintKind::Inequality, 0.0, 1.0, bound}));
   }
   return {running, std::make_shared<IntegratorNode>(true, std::nullopt, w, 3.0)};
 }

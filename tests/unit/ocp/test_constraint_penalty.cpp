@@ -50,14 +50,25 @@ TEST(ConstraintPenalty, GradientMatchesFiniteDifferencesAndInactiveRowsAreFlat) 
   ASSERT_GT(mu.lambda[1] + mu.penalty * rows.g(x, u)[1], 0.0);
   ASSERT_LT(mu.lambda[3] + mu.penalty * rows.g(x, u)[3], 0.0);
   ActionData out(2, 2, 1);
-  out.Lx.setZero(); out.Lu.setZero(); out.Lxx.setZero(); out.Luu.setZero(); out.Lxu.setZero();
+  out.Lx.setZero();
+  out.Lu.setZero();
+  out.Lxx.setZero();
+  out.Luu.setZero();
+  out.Lxu.setZero();
   add_penalty_derivatives(rows.g(x, u), rows.Gx, rows.Gu, rows.kinds, mu, out);
   const double h = 1e-6;
   for (int i = 0; i < 3; ++i) {
     VecX xp = x, xm = x, up = u, um = u;
-    if (i < 2) { xp[i] += h; xm[i] -= h; } else { up[0] += h; um[0] -= h; }
+    if (i < 2) {
+      xp[i] += h;
+      xm[i] -= h;
+    } else {
+      up[0] += h;
+      um[0] -= h;
+    }
     const double fd = (penalty_value(rows.g(xp, up), rows.kinds, mu) -
-                       penalty_value(rows.g(xm, um), rows.kinds, mu)) / (2.0 * h);
+                       penalty_value(rows.g(xm, um), rows.kinds, mu)) /
+                      (2.0 * h);
     EXPECT_NEAR(i < 2 ? out.Lx[i] : out.Lu[0], fd, 1e-7) << "coordinate " << i;
   }
   // Gauss-Newton: rho G^T G over the three active rows (proximal with its own penalty).

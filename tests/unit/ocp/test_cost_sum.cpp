@@ -83,7 +83,8 @@ TEST(Activation, QuadraticAndBarrierFollowTheirFormulas) {
 
   // Bounds [-1, 1] on each entry, the last one-sided (r >= 0).
   const double inf = std::numeric_limits<double>::infinity();
-  const QuadraticBarrierActivation barrier(VecX::Constant(3, 10.0), (VecX(3) << -1.0, -1.0, 0.0).finished(),
+  const QuadraticBarrierActivation barrier(VecX::Constant(3, 10.0),
+                                           (VecX(3) << -1.0, -1.0, 0.0).finished(),
                                            (VecX(3) << 1.0, 1.0, inf).finished());
   EXPECT_DOUBLE_EQ(barrier.value(r), 0.5 * 10.0 * 1.0);  // only -2 is out, by 1
   barrier.derivatives(d, r);
@@ -101,7 +102,8 @@ TEST(DerivativeCheck, PassesExactJacobiansAndCatchesWrongOnes) {
 
   const ToyResidual wrong(1e-3);
   auto wrong_data = wrong.create_data(&f.shared);
-  const DerivativeCheck bad = check_residual_jacobian(wrong, *wrong_data, f.state, f.x, f.u, f.update);
+  const DerivativeCheck bad =
+      check_residual_jacobian(wrong, *wrong_data, f.state, f.x, f.u, f.update);
   EXPECT_NEAR(bad.x.abs, 1e-3, 1e-7);
   EXPECT_LT(bad.u.abs, 1e-8);
 
@@ -116,7 +118,8 @@ TEST(DerivativeCheck, PassesExactJacobiansAndCatchesWrongOnes) {
   // x1, x2 minus a target: columns [1, 3), Rx = I.
   const CoordinateResidual coordinates(kNx, kNu, 1, 1, (VecX(2) << 0.5, -0.5).finished());
   auto coordinate_data = coordinates.create_data(nullptr);
-  EXPECT_LT(check_residual_jacobian(coordinates, *coordinate_data, f.state, f.x, f.u).worst_rel(), 1e-10);
+  EXPECT_LT(check_residual_jacobian(coordinates, *coordinate_data, f.state, f.x, f.u).worst_rel(),
+            1e-10);
   EXPECT_EQ(coordinate_data->r, (VecX(2) << -1.2, 1.8).finished());
 
   const ControlResidual control(kNx, kNu);
@@ -132,8 +135,8 @@ CostSum toy_costs() {
             std::make_shared<QuadraticActivation>(VecX::Constant(1, 2.0)));
   // |u_i| <= 0.6: the first control is out of bounds, the second inside.
   costs.add("control_bounds", std::make_shared<ControlResidual>(kNx, kNu),
-            std::make_shared<QuadraticBarrierActivation>(VecX::Constant(2, 50.0), VecX::Constant(2, -0.6),
-                                                         VecX::Constant(2, 0.6)));
+            std::make_shared<QuadraticBarrierActivation>(
+                VecX::Constant(2, 50.0), VecX::Constant(2, -0.6), VecX::Constant(2, 0.6)));
   return costs;
 }
 
@@ -143,7 +146,8 @@ TEST(CostSum, ValuesByNameAddUpToTheSum) {
   CostSumData data = costs.create_data(&f.shared);
   f.update(f.x, f.u, false);
   const double total = costs.calc(data, f.x, f.u);
-  const double toy = 0.1 * 0.5 * (3.0 * std::pow(std::sin(0.4) * 0.9, 2) + 0.5 * std::pow(0.49 - 0.65, 2));
+  const double toy =
+      0.1 * 0.5 * (3.0 * std::pow(std::sin(0.4) * 0.9, 2) + 0.5 * std::pow(0.49 - 0.65, 2));
   const double tail = 0.5 * 2.0 * std::pow(-0.7 * 1.3 - 1.0, 2);
   const double bounds = 0.5 * 50.0 * 0.3 * 0.3;
   EXPECT_NEAR(costs.value(data, "toy"), toy, 1e-15);
@@ -170,7 +174,8 @@ TEST(CostSum, GradientAndGaussNewtonHessianAreTheTermsSums) {
     const CostTerm& term = costs.terms()[i];
     const CostTermData& d = data.terms[i];
     MatX R = MatX::Zero(term.residual->nr(), kNx + kNu);
-    R.middleCols(term.residual->x_columns().offset, term.residual->x_columns().size) = d.residual->Rx;
+    R.middleCols(term.residual->x_columns().offset, term.residual->x_columns().size) =
+        d.residual->Rx;
     if (term.residual->uses_u()) R.rightCols(kNu) = d.residual->Ru;
     H += term.weight * R.transpose() * d.activation.Arr.asDiagonal() * R;
   }

@@ -3,8 +3,8 @@
 #include <atomic>
 #include <cmath>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "mato/core/error.hpp"
 #include "mato/ocp/fddp.hpp"
@@ -83,7 +83,8 @@ void solve_kkt(const LqProblem& lq, std::vector<VecX>& xs, std::vector<VecX>& us
 
 double max_difference(const std::vector<VecX>& a, const std::vector<VecX>& b) {
   double m = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a[i] - b[i]).lpNorm<Eigen::Infinity>());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    m = std::max(m, (a[i] - b[i]).lpNorm<Eigen::Infinity>());
   return m;
 }
 
@@ -177,7 +178,8 @@ TEST(Fddp, UnicycleSolutionSatisfiesFirstOrderOptimality) {
   const VecX g = rollout_gradient(*problem, r.us, 1e-6);
   EXPECT_LT(g.lpNorm<Eigen::Infinity>(), 1e-6);
   // The cost decreased monotonically (feasible start: every accepted step is a descent step).
-  for (std::size_t i = 1; i < r.log.size(); ++i) EXPECT_LE(r.log[i].cost, r.log[i - 1].cost + 1e-12);
+  for (std::size_t i = 1; i < r.log.size(); ++i)
+    EXPECT_LE(r.log[i].cost, r.log[i - 1].cost + 1e-12);
 }
 
 // The iteration callback sees every iteration and stops the solve when it says so; the iterate
@@ -216,7 +218,8 @@ struct SwingUp {
 SwingUp pendulum_swing_up(int T) {
   auto running = std::make_shared<PendulumModel>(false);
   auto terminal = std::make_shared<PendulumModel>(true);
-  SwingUp s{make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal), std::vector<VecX>(T + 1)};
+  SwingUp s{make_problem(T, Eigen::Vector2d(0.0, 0.0), running, terminal),
+            std::vector<VecX>(T + 1)};
   for (int t = 0; t <= T; ++t) s.xs[t] = Eigen::Vector2d(M_PI * t / T, M_PI / (T * running->dt));
   return s;
 }
@@ -350,9 +353,10 @@ TEST(Executor, ThreadPoolVisitsEveryIndexOnceAndRethrows) {
     pool.parallel_for(101, [&](int i) { hits[i]++; });
   }
   for (auto& h : hits) EXPECT_EQ(h.load(), 3);
-  EXPECT_THROW(pool.parallel_for(10, [](int i) {
-                 if (i == 7) throw Error("seven");
-               }),
+  EXPECT_THROW(pool.parallel_for(10,
+                                 [](int i) {
+                                   if (i == 7) throw Error("seven");
+                                 }),
                Error);
   // Still usable after an exception.
   std::atomic<int> count{0};
@@ -363,8 +367,8 @@ TEST(Executor, ThreadPoolVisitsEveryIndexOnceAndRethrows) {
 
 // ---- bad input and diverging solves: a status, the last good iterate, never a crash ----
 
-std::unique_ptr<ShootingProblem> faulty_unicycle(std::shared_ptr<FaultyModel>& faulty,
-                                                 std::shared_ptr<FaultyModel>* terminal_out = nullptr) {
+std::unique_ptr<ShootingProblem> faulty_unicycle(
+    std::shared_ptr<FaultyModel>& faulty, std::shared_ptr<FaultyModel>* terminal_out = nullptr) {
   auto inner = std::make_shared<UnicycleModel>(false, 1.0);
   faulty = std::make_shared<FaultyModel>(inner);
   auto terminal = std::make_shared<FaultyModel>(std::make_shared<UnicycleModel>(true, 100.0));
@@ -484,10 +488,12 @@ void expect_same_solve(const ShootingProblem& problem, const FddpOptions& option
     EXPECT_EQ(a.log[i].accepted, b.log[i].accepted) << "iteration " << i + 1;
     EXPECT_EQ(a.log[i].cost, b.log[i].cost) << "iteration " << i + 1;
     if (!a.log[i].accepted || a.log[i].step == 1.0) continue;
-    const long halvings = std::lround(std::log(a.log[i].step) / std::log(options.line_search_factor));
+    const long halvings =
+        std::lround(std::log(a.log[i].step) / std::log(options.line_search_factor));
     if (halvings % 2 == 1) ++second_trials;
   }
-  EXPECT_GT(second_trials, 0) << "no step was taken from the second trial: the swap was not exercised";
+  EXPECT_GT(second_trials, 0)
+      << "no step was taken from the second trial: the swap was not exercised";
   EXPECT_EQ(max_difference(a.xs, b.xs), 0.0);
   EXPECT_EQ(max_difference(a.us, b.us), 0.0);
   ASSERT_EQ(again.log.size(), a.log.size());

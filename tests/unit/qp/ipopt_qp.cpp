@@ -33,7 +33,8 @@ class DenseQp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
     for (Index j = 0; j < n; ++j) {
       x_l[j] = to_ipopt(p_.x_min[j]);
       x_u[j] = to_ipopt(p_.x_max[j]);
@@ -45,7 +46,8 @@ class DenseQp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
     for (Index j = 0; j < n; ++j) x[j] = 0.0;
     return true;
   }
@@ -135,10 +137,12 @@ IpoptOutcome solve_with_ipopt(const Problem& problem, double tolerance) {
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DenseQp(problem, outcome);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   outcome.return_code = static_cast<int>(status);
-  const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  const bool solved =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   outcome.verdict = solved ? IpoptOutcome::Verdict::Solved
-                    : status == Ipopt::Infeasible_Problem_Detected ? IpoptOutcome::Verdict::Infeasible
-                                                                   : IpoptOutcome::Verdict::Other;
+                    : status == Ipopt::Infeasible_Problem_Detected
+                        ? IpoptOutcome::Verdict::Infeasible
+                        : IpoptOutcome::Verdict::Other;
   return outcome;
 }
 

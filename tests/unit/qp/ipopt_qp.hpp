@@ -11,8 +11,8 @@ struct IpoptOutcome {
   // Solved: Solve_Succeeded or Solved_To_Acceptable_Level (return_code tells which).
   enum class Verdict { Solved, Infeasible, Other };
   Verdict verdict = Verdict::Other;
-  int return_code = 0;   // Ipopt::ApplicationReturnStatus
-  VecX x, y, z;          // y, z in the convention of result.hpp
+  int return_code = 0;  // Ipopt::ApplicationReturnStatus
+  VecX x, y, z;         // y, z in the convention of result.hpp
   double objective = 0.0;
 };
 

@@ -29,7 +29,9 @@ double support_term(double w, double lower, double upper) {
 
 }  // namespace
 
-double KktResiduals::max() const { return std::max({stationarity, primal, dual_sign, complementarity}); }
+double KktResiduals::max() const {
+  return std::max({stationarity, primal, dual_sign, complementarity});
+}
 
 KktResiduals kkt_residuals(const Problem& p, const VecX& x, const VecX& y, const VecX& z) {
   KktResiduals r;
@@ -43,7 +45,8 @@ KktResiduals kkt_residuals(const Problem& p, const VecX& x, const VecX& y, const
 }
 
 FarkasCheck farkas_check(const Problem& p, const VecX& y, const VecX& z) {
-  const double scale = std::max(y.size() > 0 ? y.lpNorm<Eigen::Infinity>() : 0.0, z.lpNorm<Eigen::Infinity>());
+  const double scale =
+      std::max(y.size() > 0 ? y.lpNorm<Eigen::Infinity>() : 0.0, z.lpNorm<Eigen::Infinity>());
   FarkasCheck f;
   if (!(scale > 0.0)) {
     f.stationarity = f.support = std::numeric_limits<double>::infinity();

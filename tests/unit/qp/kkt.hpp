@@ -20,7 +20,8 @@ KktResiduals kkt_residuals(const Problem& p, const VecX& x, const VecX& y, const
 // sum_i (u_i y_i+ + l_i y_i-) + sum_j (x_max_j z_j+ + x_min_j z_j-) < 0.
 struct FarkasCheck {
   double stationarity = 0.0;  // max |C'y + z| / max(|y|, |z|)
-  double support = 0.0;       // the sum above divided by max(|y|, |z|); +inf if it uses an infinite bound
+  double support =
+      0.0;  // the sum above divided by max(|y|, |z|); +inf if it uses an infinite bound
 };
 FarkasCheck farkas_check(const Problem& p, const VecX& y, const VecX& z);
 

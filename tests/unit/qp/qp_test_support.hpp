@@ -24,9 +24,10 @@ inline double relative_difference(const VecX& a, const VecX& b) {
 // KKT residuals scaled by the size of the data the terms are made of.
 inline double scaled_kkt_error(const Problem& p, const Result& r) {
   const KktResiduals k = kkt_residuals(p, r.x, r.y, r.z);
-  const double scale = std::max({1.0, p.q.lpNorm<Eigen::Infinity>(), (p.P * r.x).lpNorm<Eigen::Infinity>()});
-  const double multipliers = std::max({1.0, r.y.size() > 0 ? r.y.lpNorm<Eigen::Infinity>() : 0.0,
-                                       r.z.lpNorm<Eigen::Infinity>()});
+  const double scale =
+      std::max({1.0, p.q.lpNorm<Eigen::Infinity>(), (p.P * r.x).lpNorm<Eigen::Infinity>()});
+  const double multipliers = std::max(
+      {1.0, r.y.size() > 0 ? r.y.lpNorm<Eigen::Infinity>() : 0.0, r.z.lpNorm<Eigen::Infinity>()});
   const double size = std::max(1.0, r.x.lpNorm<Eigen::Infinity>());
   return std::max({k.stationarity / scale, k.primal / size, k.dual_sign / multipliers,
                    k.complementarity / (multipliers * size)});

@@ -13,7 +13,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double uniform(Rng& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 MatX gaussian(Rng& rng, int rows, int cols) {
   std::normal_distribution<double> normal;
@@ -40,7 +42,8 @@ Mat3 skew(const Vec3& v) {
 MatX random_spd(Rng& rng, int n, double log10_condition, double scale) {
   const MatX basis = Eigen::HouseholderQR<MatX>(gaussian(rng, n, n)).householderQ();
   VecX eigenvalues(n);
-  for (int i = 0; i < n; ++i) eigenvalues[i] = scale * std::pow(10.0, -uniform(rng, 0.0, log10_condition));
+  for (int i = 0; i < n; ++i)
+    eigenvalues[i] = scale * std::pow(10.0, -uniform(rng, 0.0, log10_condition));
   MatX p = basis * eigenvalues.asDiagonal() * basis.transpose();
   return 0.5 * (p + p.transpose());
 }
@@ -68,8 +71,8 @@ Problem random_feasible_qp(Rng& rng, const RandomQpShape& shape, VecX* feasible_
     }
   }
   const std::vector<int> rows = shuffled_indices(rng, m);
-  const int equalities = std::min(static_cast<int>(std::lround(shape.equality_fraction * m)),
-                                  (n - fixed) / 2);
+  const int equalities =
+      std::min(static_cast<int>(std::lround(shape.equality_fraction * m)), (n - fixed) / 2);
   const int one_sided = static_cast<int>(std::lround(shape.one_sided_fraction * m));
   for (int k = 0; k < m; ++k) {
     const int i = rows[k];
@@ -90,7 +93,8 @@ Problem random_feasible_qp(Rng& rng, const RandomQpShape& shape, VecX* feasible_
 
 Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction contradiction) {
   RandomQpShape s = shape;
-  if (contradiction == Contradiction::EmptyConstantRow) s.fixed_fraction = std::max(s.fixed_fraction, 0.2);
+  if (contradiction == Contradiction::EmptyConstantRow)
+    s.fixed_fraction = std::max(s.fixed_fraction, 0.2);
   VecX x0;
   Problem p = random_feasible_qp(rng, s, &x0);
   const int m = p.num_constraints(), n = p.num_variables();
@@ -105,8 +109,8 @@ Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction
     case Contradiction::OpposedRows: {
       const VecX a = gaussian(rng, n, 1);
       const double t = a.dot(x0), scale = uniform(rng, 0.5, 3.0);
-      set_row(r1, a, t + 1.0, kInf);                  // a'x >= t + 1
-      set_row(r2, -scale * a, -scale * t, kInf);      // a'x <= t
+      set_row(r1, a, t + 1.0, kInf);              // a'x >= t + 1
+      set_row(r2, -scale * a, -scale * t, kInf);  // a'x <= t
       break;
     }
     case Contradiction::SumOfRows: {
@@ -161,9 +165,9 @@ namespace {
 constexpr int kLinear = 0, kAngular = 3, kPosition = 6, kRotation = 9, kJoints = 12,
               kJointRates = 24, kGravity = 36, kStates = 37;
 constexpr double kFriction = 0.6;
-constexpr double kMinNormal = 2.0, kMaxNormal = 150.0;   // N, normal-force row
+constexpr double kMinNormal = 2.0, kMaxNormal = 150.0;          // N, normal-force row
 constexpr double kMaxTangential = 200.0, kMaxVertical = 250.0;  // N, loose variable bounds
-constexpr double kMaxJointAcceleration = 20.0;            // rad/s^2
+constexpr double kMaxJointAcceleration = 20.0;                  // rad/s^2
 
 // Deterministic "noise" in [-1, 1] from integers, so that problem_at(t) is a pure function.
 double hashed_noise(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
@@ -274,7 +278,7 @@ void MpcScenario::problem_at(int tick, Problem& out) const {
       const bool stance = in_stance(tick + k, foot);
       for (int side = 0; side < 2; ++side) {
         const double sign = side == 0 ? 1.0 : -1.0;
-        out.C(r + side, v) = sign;          // +-fx - mu fz <= 0
+        out.C(r + side, v) = sign;  // +-fx - mu fz <= 0
         out.C(r + side, v + 2) = -kFriction;
         out.C(r + 2 + side, v + 1) = sign;  // +-fy - mu fz <= 0
         out.C(r + 2 + side, v + 2) = -kFriction;

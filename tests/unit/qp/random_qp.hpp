@@ -12,12 +12,12 @@ using Rng = std::mt19937_64;
 struct RandomQpShape {
   int n = 20;
   int m = 30;
-  double equality_fraction = 0.1;     // rows with l = u
-  double one_sided_fraction = 0.4;    // rows with one infinite side
-  double bounded_fraction = 0.6;      // variables with finite bounds
-  double fixed_fraction = 0.0;        // variables with x_min = x_max
-  double log10_condition = 3.0;       // eigenvalues of P log-uniform over this many decades
-  double pull = 10.0;                 // size of q relative to P: makes constraints bind
+  double equality_fraction = 0.1;   // rows with l = u
+  double one_sided_fraction = 0.4;  // rows with one infinite side
+  double bounded_fraction = 0.6;    // variables with finite bounds
+  double fixed_fraction = 0.0;      // variables with x_min = x_max
+  double log10_condition = 3.0;     // eigenvalues of P log-uniform over this many decades
+  double pull = 10.0;               // size of q relative to P: makes constraints bind
 };
 
 // Random symmetric matrix with eigenvalues log-uniform in [10^-log10_condition, 1] * scale.
@@ -30,11 +30,11 @@ Problem random_feasible_qp(Rng& rng, const RandomQpShape& shape, VecX* feasible_
 // Provably infeasible variants of random_feasible_qp; each hides a contradiction among
 // otherwise satisfiable constraints.
 enum class Contradiction {
-  OpposedRows,        // a'x >= 1 and (-s a)'x >= 0
-  SumOfRows,          // c1'x >= 1, c2'x >= 1, (c1 + c2)'x <= 1.5
-  BoundsVersusRow,    // 0 <= x_j <= 1 on a subset S, sum_S x_j >= |S| + 1
+  OpposedRows,             // a'x >= 1 and (-s a)'x >= 0
+  SumOfRows,               // c1'x >= 1, c2'x >= 1, (c1 + c2)'x <= 1.5
+  BoundsVersusRow,         // 0 <= x_j <= 1 on a subset S, sum_S x_j >= |S| + 1
   InconsistentEqualities,  // e1'x = b1, e2'x = b2, (e1 + e2)'x = b1 + b2 + 1
-  EmptyConstantRow,   // a row whose every coefficient multiplies a fixed variable, violated
+  EmptyConstantRow,        // a row whose every coefficient multiplies a fixed variable, violated
 };
 Problem random_infeasible_qp(Rng& rng, const RandomQpShape& shape, Contradiction contradiction);
 
@@ -64,7 +64,7 @@ class MpcScenario {
   SwingForces swing_;
   double dt_ = 0.01;
   double mass_ = 9.0;
-  MatX joint_to_base_;   // 3 x 12: base angular rate per joint velocity (transformed CMM part)
+  MatX joint_to_base_;  // 3 x 12: base angular rate per joint velocity (transformed CMM part)
   Mat3 inertia_inverse_;
   std::uint64_t seed_;
 };

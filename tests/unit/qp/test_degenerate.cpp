@@ -40,12 +40,16 @@ double worst_relative_violation(const Problem& p, const VecX& x) {
   const VecX cx = p.C * x;
   for (int i = 0; i < p.num_constraints(); ++i) {
     const double norm = p.C.row(i).norm();
-    if (cx[i] < p.l[i]) worst = std::max(worst, (p.l[i] - cx[i]) / std::max(norm, std::abs(p.l[i])));
-    if (cx[i] > p.u[i]) worst = std::max(worst, (cx[i] - p.u[i]) / std::max(norm, std::abs(p.u[i])));
+    if (cx[i] < p.l[i])
+      worst = std::max(worst, (p.l[i] - cx[i]) / std::max(norm, std::abs(p.l[i])));
+    if (cx[i] > p.u[i])
+      worst = std::max(worst, (cx[i] - p.u[i]) / std::max(norm, std::abs(p.u[i])));
   }
   for (int j = 0; j < p.num_variables(); ++j) {
-    if (x[j] < p.x_min[j]) worst = std::max(worst, (p.x_min[j] - x[j]) / std::max(1.0, std::abs(p.x_min[j])));
-    if (x[j] > p.x_max[j]) worst = std::max(worst, (x[j] - p.x_max[j]) / std::max(1.0, std::abs(p.x_max[j])));
+    if (x[j] < p.x_min[j])
+      worst = std::max(worst, (p.x_min[j] - x[j]) / std::max(1.0, std::abs(p.x_min[j])));
+    if (x[j] > p.x_max[j])
+      worst = std::max(worst, (x[j] - p.x_max[j]) / std::max(1.0, std::abs(p.x_max[j])));
   }
   return worst;
 }
@@ -82,7 +86,8 @@ TEST(QpDegenerate, NearlyDuplicatedRowsStayAccurate) {
     ASSERT_EQ(r.status, Status::Solved) << "#" << k << ": " << describe(r);
     const IpoptOutcome ip = solve_with_ipopt(d);
     ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved);
-    EXPECT_LT(std::abs(r.objective - ip.objective), 1e-8 * (1.0 + std::abs(ip.objective))) << "#" << k;
+    EXPECT_LT(std::abs(r.objective - ip.objective), 1e-8 * (1.0 + std::abs(ip.objective)))
+        << "#" << k;
     // The stopping rule: each row within feasibility_tolerance * max(norm, |bound|).
     EXPECT_LT(worst_relative_violation(d, r.x), Settings{}.feasibility_tolerance) << "#" << k;
   }
@@ -105,7 +110,7 @@ TEST(QpDegenerate, OverdeterminedVertex) {
       if (i % 2 == 0) {  // active at the upper bound: y > 0
         p.u[i] = value;
         y[i] = weight(rng);
-      } else {           // at the lower bound: y < 0
+      } else {  // at the lower bound: y < 0
         p.l[i] = value;
         y[i] = -weight(rng);
       }

@@ -79,7 +79,8 @@ TEST(QpEquality, UnconstrainedIsNewtonStep) {
     const Result r = solve_fresh(p);
     ASSERT_EQ(r.status, Status::Solved);
     EXPECT_LT(relative_difference(r.x, expected), 1e-10);
-    EXPECT_NEAR(r.objective, -0.5 * p.q.dot(p.P.llt().solve(p.q)), 1e-10 * (1.0 + std::abs(r.objective)));
+    EXPECT_NEAR(r.objective, -0.5 * p.q.dot(p.P.llt().solve(p.q)),
+                1e-10 * (1.0 + std::abs(r.objective)));
     EXPECT_EQ(r.iterations, 0);
   }
 }

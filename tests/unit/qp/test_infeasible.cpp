@@ -41,8 +41,9 @@ TEST_P(QpInfeasible, StatusAndCertificateAgreeWithIpopt) {
     EXPECT_NE(ip.verdict, IpoptOutcome::Verdict::Solved) << c.name << " #" << k;
     ipopt_agrees += ip.verdict == IpoptOutcome::Verdict::Infeasible;
   }
-  std::printf("[ qp infeasible ] %-24s certificate |C'y+z| <= %.1e, support <= %.2f; Ipopt infeasible %d/%d\n",
-              c.name, worst_stationarity, worst_support, ipopt_agrees, kProblems);
+  std::printf(
+      "[ qp infeasible ] %-24s certificate |C'y+z| <= %.1e, support <= %.2f; Ipopt infeasible %d/%d\n",
+      c.name, worst_stationarity, worst_support, ipopt_agrees, kProblems);
   // Ipopt's restoration phase occasionally ends in "restoration failed" instead of declaring
   // infeasibility; it must never claim a solution (checked above) and mostly agree.
   EXPECT_GE(ipopt_agrees, kProblems * 4 / 5) << c.name;

@@ -57,23 +57,48 @@ using Kind = InputIssue::Kind;
 INSTANTIATE_TEST_SUITE_P(
     Data, QpInvalidInput,
     ::testing::Values(
-        Case{"NanInP", [](Problem& p) { p.P(2, 1) = p.P(1, 2) = kNan; }, Kind::NotFinite, "P", 2, 1},
+        Case{"NanInP", [](Problem& p) { p.P(2, 1) = p.P(1, 2) = kNan; }, Kind::NotFinite, "P", 2,
+             1},
         Case{"InfInP", [](Problem& p) { p.P(0, 0) = kInf; }, Kind::NotFinite, "P", 0, 0},
         Case{"NanInQ", [](Problem& p) { p.q[1] = kNan; }, Kind::NotFinite, "q", 1, -1},
         Case{"InfInC", [](Problem& p) { p.C(1, 2) = -kInf; }, Kind::NotFinite, "C", 1, 2},
         Case{"NanInL", [](Problem& p) { p.l[0] = kNan; }, Kind::NotFinite, "l", 0, -1},
         Case{"NanInXMax", [](Problem& p) { p.x_max[2] = kNan; }, Kind::NotFinite, "x_max", 2, -1},
         Case{"LAboveU", [](Problem& p) { p.l[0] = 1.5; }, Kind::EmptyInterval, "l", 0, -1},
-        Case{"LIsPlusInf", [](Problem& p) { p.l[1] = kInf; p.u[1] = kInf; }, Kind::EmptyInterval, "l", 1, -1},
+        Case{"LIsPlusInf",
+             [](Problem& p) {
+               p.l[1] = kInf;
+               p.u[1] = kInf;
+             },
+             Kind::EmptyInterval, "l", 1, -1},
         Case{"UIsMinusInf", [](Problem& p) { p.u[1] = -kInf; }, Kind::EmptyInterval, "u", 1, -1},
-        Case{"XMinAboveXMax", [](Problem& p) { p.x_min[0] = 6; }, Kind::EmptyInterval, "x_min", 0, -1},
+        Case{"XMinAboveXMax", [](Problem& p) { p.x_min[0] = 6; }, Kind::EmptyInterval, "x_min", 0,
+             -1},
         Case{"Asymmetric", [](Problem& p) { p.P(2, 0) = 0.1; }, Kind::NotSymmetric, "P", 2, 0},
         Case{"Indefinite", [](Problem& p) { p.P(2, 2) = -1.0; }, Kind::NotConvex, "P", 2, -1},
-        Case{"IndefiniteOffDiagonal", [](Problem& p) { p.P(0, 1) = p.P(1, 0) = 2.0; }, Kind::NotConvex, "P", 1, -1},
-        Case{"WrongQSize", [](Problem& p) { p.q.resize(4); p.q.setZero(); }, Kind::Size, "q", -1, -1},
-        Case{"WrongCSize", [](Problem& p) { p.C.resize(2, 2); p.C.setZero(); }, Kind::Size, "C", -1, -1},
-        Case{"WrongBoundSize", [](Problem& p) { p.u.resize(3); p.u.setZero(); }, Kind::Size, "u", -1, -1}),
-    [](const ::testing::TestParamInfo<Case>& case_info) { return std::string(case_info.param.name); });
+        Case{"IndefiniteOffDiagonal", [](Problem& p) { p.P(0, 1) = p.P(1, 0) = 2.0; },
+             Kind::NotConvex, "P", 1, -1},
+        Case{"WrongQSize",
+             [](Problem& p) {
+               p.q.resize(4);
+               p.q.setZero();
+             },
+             Kind::Size, "q", -1, -1},
+        Case{"WrongCSize",
+             [](Problem& p) {
+               p.C.resize(2, 2);
+               p.C.setZero();
+             },
+             Kind::Size, "C", -1, -1},
+        Case{"WrongBoundSize",
+             [](Problem& p) {
+               p.u.resize(3);
+               p.u.setZero();
+             },
+             Kind::Size, "u", -1, -1}),
+    [](const ::testing::TestParamInfo<Case>& case_info) {
+      return std::string(case_info.param.name);
+    });
 
 TEST(QpInvalidInputSettings, OutOfRangeSettingsAreNamed) {
   const Problem p = valid_problem();

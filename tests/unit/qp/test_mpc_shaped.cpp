@@ -31,8 +31,10 @@ TEST_P(QpMpcShaped, MatchesIpoptAndRespectsContactPhysics) {
     const Result r = solve_fresh(p);
     ASSERT_EQ(r.status, Status::Solved) << "tick " << tick << ": " << describe(r);
     const IpoptOutcome ip = solve_with_ipopt(p);
-    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved) << "tick " << tick << " code " << ip.return_code;
-    const double objective_error = std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective));
+    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved)
+        << "tick " << tick << " code " << ip.return_code;
+    const double objective_error =
+        std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective));
     EXPECT_LT(objective_error, 1e-9) << "tick " << tick;
     EXPECT_LT(relative_difference(r.x, ip.x), 1e-6) << "tick " << tick;
     EXPECT_LT(scaled_kkt_error(p, r), 1e-12) << "tick " << tick;
@@ -54,7 +56,8 @@ TEST_P(QpMpcShaped, MatchesIpoptAndRespectsContactPhysics) {
     }
   }
   std::printf("[ qp mpc ] h=%d swing by %s: objective %.1e  x %.1e  kkt %.1e vs Ipopt\n", c.horizon,
-              c.swing == MpcScenario::SwingForces::Bounds ? "bounds" : "rows", worst_objective, worst_x, worst_kkt);
+              c.swing == MpcScenario::SwingForces::Bounds ? "bounds" : "rows", worst_objective,
+              worst_x, worst_kkt);
 }
 
 INSTANTIATE_TEST_SUITE_P(Horizons, QpMpcShaped,
@@ -64,8 +67,10 @@ INSTANTIATE_TEST_SUITE_P(Horizons, QpMpcShaped,
                                            Case{3, MpcScenario::SwingForces::Rows},
                                            Case{5, MpcScenario::SwingForces::Rows}),
                          [](const ::testing::TestParamInfo<Case>& case_info) {
-                           const bool bounds = case_info.param.swing == MpcScenario::SwingForces::Bounds;
-                           return fmt::format("h{}_{}", case_info.param.horizon, bounds ? "bounds" : "rows");
+                           const bool bounds =
+                               case_info.param.swing == MpcScenario::SwingForces::Bounds;
+                           return fmt::format("h{}_{}", case_info.param.horizon,
+                                              bounds ? "bounds" : "rows");
                          });
 
 TEST(QpMpcShapedSwing, BothWaysOfForcingZeroForceAgree) {

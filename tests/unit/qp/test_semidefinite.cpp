@@ -40,14 +40,16 @@ TEST(QpSemidefinite, MatchesIpoptObjective) {
     EXPECT_GT(r.regularization, 0.0);
     const IpoptOutcome ip = solve_with_ipopt(p);
     ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved);
-    const double error = std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective));
+    const double error =
+        std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective));
     EXPECT_LT(error, 1e-8) << "#" << k << " rank " << rank;
     // The solution may not be unique; optimality is checked through the KKT conditions.
     EXPECT_LT(scaled_kkt_error(p, r), 1e-8) << "#" << k;
     worst = std::max(worst, error);
     ++count;
   }
-  std::printf("[ qp semidefinite ] %d problems (LPs and rank n/2): objective vs Ipopt %.1e\n", count, worst);
+  std::printf("[ qp semidefinite ] %d problems (LPs and rank n/2): objective vs Ipopt %.1e\n",
+              count, worst);
 }
 
 TEST(QpSemidefinite, FreeDirectionWithoutGradient) {

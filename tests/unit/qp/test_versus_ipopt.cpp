@@ -30,14 +30,16 @@ struct Errors {
   int solved = 0;
   void record(const Problem& p, const Result& r, const IpoptOutcome& ip) {
     ++solved;
-    objective = std::max(objective, std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective)));
+    objective = std::max(
+        objective, std::abs(r.objective - ip.objective) / std::max(1.0, std::abs(ip.objective)));
     solution = std::max(solution, relative_difference(r.x, ip.x));
     multipliers = std::max(multipliers, multiplier_difference(p, r, ip));
     kkt = std::max(kkt, scaled_kkt_error(p, r));
   }
   void print(const char* name) const {
-    std::printf("[ qp vs ipopt ] %-28s %3d problems: objective %.1e  x %.1e  multipliers %.1e  kkt %.1e\n",
-                name, solved, objective, solution, multipliers, kkt);
+    std::printf(
+        "[ qp vs ipopt ] %-28s %3d problems: objective %.1e  x %.1e  multipliers %.1e  kkt %.1e\n",
+        name, solved, objective, solution, multipliers, kkt);
   }
 };
 
@@ -48,11 +50,13 @@ void compare_family(const char* name, RandomQpShape shape, int count, std::uint6
     const Problem p = random_feasible_qp(rng, shape);
     const Result r = solve_fresh(p);
     const IpoptOutcome ip = solve_with_ipopt(p);
-    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved) << name << " #" << k << " ipopt code " << ip.return_code;
+    ASSERT_EQ(ip.verdict, IpoptOutcome::Verdict::Solved)
+        << name << " #" << k << " ipopt code " << ip.return_code;
     ASSERT_EQ(r.status, Status::Solved) << name << " #" << k << ": " << describe(r);
     errors.record(p, r, ip);
     // Ipopt stops at tol = 1e-11, so the differences are mostly its own error.
-    EXPECT_LT(std::abs(r.objective - ip.objective), 1e-9 * std::max(1.0, std::abs(ip.objective))) << name << " #" << k;
+    EXPECT_LT(std::abs(r.objective - ip.objective), 1e-9 * std::max(1.0, std::abs(ip.objective)))
+        << name << " #" << k;
     EXPECT_LT(relative_difference(r.x, ip.x), 1e-7) << name << " #" << k;
     EXPECT_LT(scaled_kkt_error(p, r), 1e-12) << name << " #" << k;
     EXPECT_LT(multiplier_difference(p, r, ip), 1e-6) << name << " #" << k;

@@ -63,8 +63,8 @@ TEST(QpWarmStart, PerturbedProblemsSameAnswerFewerIterations) {
     cold_iterations += cold.iterations;
     warm_iterations += warm.iterations;
   }
-  std::printf("[ qp warm start ] 60 perturbed problems: %ld cold iterations, %ld warm\n", cold_iterations,
-              warm_iterations);
+  std::printf("[ qp warm start ] 60 perturbed problems: %ld cold iterations, %ld warm\n",
+              cold_iterations, warm_iterations);
   EXPECT_LT(warm_iterations * 3, cold_iterations);
 }
 
@@ -141,7 +141,8 @@ TEST(QpWarmStart, MpcTicksWithShiftedActiveSet) {
       warm = cold;
     }
   }
-  std::printf("[ qp warm start ] 59 MPC ticks: %ld cold iterations, %ld warm\n", cold_iterations, warm_iterations);
+  std::printf("[ qp warm start ] 59 MPC ticks: %ld cold iterations, %ld warm\n", cold_iterations,
+              warm_iterations);
   EXPECT_LT(warm_iterations * 3, cold_iterations * 2);
 }
 

@@ -35,7 +35,8 @@ TEST(Figure, GnuplotDrawsPngAndSvg) {
   const fs::path dir = fs::path(::testing::TempDir()) / "mato_figure_test";
   fs::create_directories(dir);
   const std::string script = write_gnuplot(sine(), dir.string());
-  const std::string command = "cd '" + dir.string() + "' && gnuplot " + fs::path(script).filename().string();
+  const std::string command =
+      "cd '" + dir.string() + "' && gnuplot " + fs::path(script).filename().string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   ASSERT_TRUE(fs::exists(dir / "sine.png"));
   ASSERT_TRUE(fs::exists(dir / "sine.svg"));
@@ -57,7 +58,8 @@ TEST(Figure, BadSeriesAreNamed) {
     write_gnuplot(f, ::testing::TempDir());
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("series 'reference': 51 x values but 50 y values"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("series 'reference': 51 x values but 50 y values"),
+              std::string::npos)
         << e.what();
   }
   f = sine();

@@ -13,7 +13,8 @@ namespace mato::report {
 namespace {
 
 const model::Robot& robot() {
-  static const model::Robot r = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
+  static const model::Robot r =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
   return r;
 }
 

@@ -18,7 +18,8 @@ namespace mato::report {
 namespace {
 
 const model::Robot& robot() {
-  static const model::Robot r = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
+  static const model::Robot r =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
   return r;
 }
 
@@ -31,9 +32,11 @@ struct Spin {
 Spin spin(double rate, double duration, double plan_yaw_offset = 0.0, double height = 0.3) {
   const model::Model& model = robot().model;
   Spin out;
-  auto state_at = [&](double t, double yaw_offset, motion::ConfigVector& q, motion::VelocityVector& v) {
+  auto state_at = [&](double t, double yaw_offset, motion::ConfigVector& q,
+                      motion::VelocityVector& v) {
     q = motion::neutral_configuration();
-    q.tail<kNumJoints>() = Eigen::Map<const motion::JointVector>(robot().config.standing_joints.data());
+    q.tail<kNumJoints>() =
+        Eigen::Map<const motion::JointVector>(robot().config.standing_joints.data());
     q[2] = height;
     const Quat o = motion::quaternion_from_rpy(Vec3(0, 0, rate * t + yaw_offset));
     q[3] = o.x(), q[4] = o.y(), q[5] = o.z(), q[6] = o.w();
@@ -83,7 +86,8 @@ TEST(FlightMetrics, AngularMomentumOfASpinIsInertiaTimesRate) {
     const VecX q = s.log.samples[i].q;
     const Mat3 inertia = model::composite_inertia_at_com(robot().model, data, q);
     const Vec3 expected = inertia * Vec3(0, 0, rate);
-    EXPECT_LT((series.angular_momentum[i] - expected).norm(), 1e-9 * (1 + expected.norm())) << "sample " << i;
+    EXPECT_LT((series.angular_momentum[i] - expected).norm(), 1e-9 * (1 + expected.norm()))
+        << "sample " << i;
   }
 }
 
@@ -101,8 +105,7 @@ TEST(FlightMetrics, AConstantYawOffsetIsTheWorstYawError) {
 // A robot standing on flat ground (the standing joints, base at 0.3 m) that plans to stand
 // for 1 s with all four feet down, logged from 2 s before the plan to `after` s past its end;
 // `edit(t, sample)` changes what the log shows at plan time t (the plan stays a stand).
-template <typename Edit>
-Spin stand(double after, Edit edit, bool stance = true) {
+template <typename Edit> Spin stand(double after, Edit edit, bool stance = true) {
   Spin s = spin(0.0, 1.0 + after);
   for (FlightSample& sample : s.log.samples) edit(sample.time - 2.0, sample);
   s.plan = spin(0.0, 1.0).plan;
@@ -111,11 +114,14 @@ Spin stand(double after, Edit edit, bool stance = true) {
 }
 
 FlightMetrics judge(const Spin& s, const FlightCriteria& criteria = {}) {
-  return flight_metrics(tracking_series(s.log, s.plan, robot().model, 2.0), s.log, s.plan, 2.0, criteria);
+  return flight_metrics(tracking_series(s.log, s.plan, robot().model, 2.0), s.log, s.plan, 2.0,
+                        criteria);
 }
 
 Quat roll_by(double angle) { return Quat(Eigen::AngleAxisd(angle, Vec3::UnitX())); }
-void set_orientation(FlightSample& s, const Quat& o) { s.q[3] = o.x(), s.q[4] = o.y(), s.q[5] = o.z(), s.q[6] = o.w(); }
+void set_orientation(FlightSample& s, const Quat& o) {
+  s.q[3] = o.x(), s.q[4] = o.y(), s.q[5] = o.z(), s.q[6] = o.w();
+}
 
 TEST(FlightMetrics, AStandThatStaysAtRestPasses) {
   const FlightMetrics m = judge(stand(2.5, [](double, FlightSample&) {}));
@@ -159,14 +165,20 @@ TEST(FlightMetrics, EachWholeLogCriterionFailsOnItsOwn) {
   EXPECT_NEAR(m.min_height_after_end, 0.14, 1e-12);
   EXPECT_NE(m.failure.find("base down"), std::string::npos) << m.failure;
   // A crouch to 0.14 m during the plan is not judged by the height rule.
-  EXPECT_TRUE(judge(stand(2.5, [](double t, FlightSample& s) { if (t > 0.2 && t < 0.3) s.q[2] = 0.14; })).verdict);
+  EXPECT_TRUE(judge(stand(2.5, [](double t, FlightSample& s) {
+                if (t > 0.2 && t < 0.3) s.q[2] = 0.14;
+              })).verdict);
 
   // Still sliding at 0.2 m/s over the last 0.2 s.
-  m = judge(stand(2.5, [](double t, FlightSample& s) { if (t > 3.25) s.v[0] = 0.2; }));
+  m = judge(stand(2.5, [](double t, FlightSample& s) {
+    if (t > 3.25) s.v[0] = 0.2;
+  }));
   EXPECT_FALSE(m.verdict);
   EXPECT_NEAR(m.end_speed, 0.2, 0.01);
   // Spinning in place at 0.5 rad/s at the end.
-  m = judge(stand(2.5, [](double t, FlightSample& s) { if (t > 3.25) s.v[5] = 0.5; }));
+  m = judge(stand(2.5, [](double t, FlightSample& s) {
+    if (t > 3.25) s.v[5] = 0.5;
+  }));
   EXPECT_FALSE(m.verdict);
   EXPECT_NEAR(m.end_omega, 0.5, 0.03);
 
@@ -184,18 +196,25 @@ TEST(FlightMetrics, EachWholeLogCriterionFailsOnItsOwn) {
   m = judge(stand(1.0, [](double, FlightSample&) {}));
   EXPECT_FALSE(m.verdict);
   EXPECT_NE(m.failure.find("ends 1.00 s after"), std::string::npos) << m.failure;
-  EXPECT_TRUE(judge(stand(1.0, [](double, FlightSample&) {}), FlightCriteria{.min_time_after_end = 1.0}).verdict);
+  EXPECT_TRUE(
+      judge(stand(1.0, [](double, FlightSample&) {}), FlightCriteria{.min_time_after_end = 1.0})
+          .verdict);
 }
 
 TEST(FlightMetrics, ZeroGravityIsJudgedAgainstThePlansOwnFinalYaw) {
   // No stance knot in the plan: zero gravity. Upside down and floating is fine there; drifting
   // from the plan's final yaw after its end by more than 5 deg is not.
   auto drift = [](double degrees) {
-    return stand(2.5, [degrees](double t, FlightSample& s) {
-      const double yaw = t > 1.0 ? degrees * std::min(1.0, (t - 1.0) / 2.0) * std::numbers::pi / 180.0 : 0.0;
-      set_orientation(s, Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) * roll_by(std::numbers::pi));
-      s.q[2] = 0.0;
-    }, /*stance=*/false);
+    return stand(
+        2.5,
+        [degrees](double t, FlightSample& s) {
+          const double yaw =
+              t > 1.0 ? degrees * std::min(1.0, (t - 1.0) / 2.0) * std::numbers::pi / 180.0 : 0.0;
+          set_orientation(s,
+                          Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) * roll_by(std::numbers::pi));
+          s.q[2] = 0.0;
+        },
+        /*stance=*/false);
   };
   // The plan itself stands upright; make it upside down like the log, so only the yaw differs.
   auto flipped = [](Spin s) {

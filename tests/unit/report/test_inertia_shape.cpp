@@ -16,13 +16,15 @@ namespace mato::report {
 namespace {
 
 TEST(InertiaShape, EllipsoidOfTheSemiAxesHasTheRobotsPrincipalMoments) {
-  const model::Robot robot = model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
+  const model::Robot robot =
+      model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
   const double mass = model::total_mass(robot.model);
   motion::Trajectory t;
   for (int k = 0; k < 5; ++k) {
     motion::TrajectoryKnot knot;
     knot.time = 0.01 * k;
-    knot.q.tail<kNumJoints>() = Eigen::Map<const motion::JointVector>(robot.config.standing_joints.data());
+    knot.q.tail<kNumJoints>() =
+        Eigen::Map<const motion::JointVector>(robot.config.standing_joints.data());
     knot.q[7 + 1] += 0.2 * k;  // FR hip swings: the inertia changes knot to knot
     knot.q[7 + 5] -= 0.3 * k;  // FL knee
     t.knots.push_back(knot);

@@ -61,7 +61,8 @@ TEST(PlanRecord, FinalResidualsSkipAnIterationThatStoppedAfterCen) {
   consensus::PlanResult result;
   result.status = consensus::PlanStatus::Failed;
   consensus::IterationRecord first, second;
-  first.iteration = 1, first.cen_s = 1.0, first.wbd_s = 0.5, first.wbd_ran = true, first.residuals = {0.1, 0.2, 0.3};
+  first.iteration = 1, first.cen_s = 1.0, first.wbd_s = 0.5, first.wbd_ran = true,
+  first.residuals = {0.1, 0.2, 0.3};
   second.iteration = 2, second.cen_s = 1.0, second.wbd_ran = false;  // residuals stay zero
   result.iterations = {first, second};
   const auto is_first = [](const motion::ConsensusResiduals& r) {
@@ -120,9 +121,11 @@ TEST(PlanRecord, BadFilesAreNamed) {
   };
   EXPECT_NE(message_of("{").find("plans/x.json': not JSON"), std::string::npos);
   EXPECT_NE(message_of(R"({"format": "mato.trajectory"})").find("mato.plan"), std::string::npos);
-  EXPECT_NE(message_of(R"({"format": "mato.plan", "version": 2})").find("version 2"), std::string::npos);
-  EXPECT_NE(message_of(R"({"format": "mato.plan", "version": 1, "motion": "m"})").find("plans/x.json"),
+  EXPECT_NE(message_of(R"({"format": "mato.plan", "version": 2})").find("version 2"),
             std::string::npos);
+  EXPECT_NE(
+      message_of(R"({"format": "mato.plan", "version": 1, "motion": "m"})").find("plans/x.json"),
+      std::string::npos);
   EXPECT_THROW(load_plan_record("/nonexistent/plan.json"), Error);
 }
 

@@ -26,17 +26,24 @@ TEST(TableOne, OursNextToThePapersAndTheSpeedup) {
   rows.push_back({*paper_row("parkour"), failed, std::nullopt});
   const std::string md = table_one_markdown(rows);
   // Every quantity in its own column with its unit; one number format for ours and the paper's.
-  EXPECT_NE(md.find("| motion | run | source | CEN (s) | WBD (s) | CoM (m) | EE (m) | AM (kg m^2/s) | "
-                    "orientation (rad) |"),
+  EXPECT_NE(
+      md.find("| motion | run | source | CEN (s) | WBD (s) | CoM (m) | EE (m) | AM (kg m^2/s) | "
+              "orientation (rad) |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find(
+          "| Twisting jump | alternating (3) | measured | 1.00 | 0.60 | 0.500 | 1.500 | 6.000 | 0.000 |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find(
+          "| Twisting jump | alternating (3) | paper | 45.30 | 5.30 | 0.700 | 1.500 | 6.200 | - |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| Twisting jump | hierarchical (1) | measured | - | - | - | - | - | - |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| Twisting jump | alternating (3) | measured | 1.00 | 0.60 | 0.500 | 1.500 | 6.000 | 0.000 |"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| Twisting jump | alternating (3) | paper | 45.30 | 5.30 | 0.700 | 1.500 | 6.200 | - |"),
-            std::string::npos)
-      << md;
-  EXPECT_NE(md.find("| Twisting jump | hierarchical (1) | measured | - | - | - | - | - | - |"), std::string::npos) << md;
   EXPECT_NE(md.find("failed: CEN: infeasible"), std::string::npos) << md;
   // Only the done motion counts: (45.3 + 5.3) / (1.0 + 0.6) = 31.6.
   ASSERT_TRUE(speedup_over_paper(rows).has_value());
@@ -50,7 +57,8 @@ motion::Trajectory turning(double total_deg, int knots) {
   for (int k = 0; k < knots; ++k) {
     motion::TrajectoryKnot knot;
     knot.time = 0.01 * k;
-    const Quat o = motion::quaternion_from_rpy(Vec3(0, 0, total_deg * std::numbers::pi / 180 * k / (knots - 1)));
+    const Quat o = motion::quaternion_from_rpy(
+        Vec3(0, 0, total_deg * std::numbers::pi / 180 * k / (knots - 1)));
     knot.q.segment<4>(3) << o.x(), o.y(), o.z(), o.w();
     knot.feet(2, 1) = 0.02 * k;
     t.knots.push_back(knot);
@@ -87,7 +95,8 @@ namespace {
 
 TEST(Figures, NoPlansNoSeries) {
   // Nothing to compare: the report lists the figure as not drawn instead of drawing the ground.
-  EXPECT_TRUE(foot_height_figure("feet", {{"alternating", motion::Trajectory{}}}, {1, 2}, 0.0).series.empty());
+  EXPECT_TRUE(foot_height_figure("feet", {{"alternating", motion::Trajectory{}}}, {1, 2}, 0.0)
+                  .series.empty());
   EXPECT_TRUE(tracking_yaw_figure("yaw", {}).series.empty());
 }
 

@@ -99,7 +99,8 @@ TEST(CommandGate, EstopLatchesUntilAnExplicitClearAndAFreshCommand) {
   EXPECT_TRUE(gate.awaiting_command());
   EXPECT_FALSE(gate.armed()) << "the e-stop disarmed";
   ASSERT_TRUE(gate.arm());
-  EXPECT_EQ(gate.update(0.03), MotorMode::Damping) << "a command from before the clear does not count";
+  EXPECT_EQ(gate.update(0.03), MotorMode::Damping)
+      << "a command from before the clear does not count";
   ASSERT_FALSE(gate.offer(valid_command(), 0.04).has_value());
   EXPECT_EQ(gate.update(0.04), MotorMode::Command);
   EXPECT_EQ(gate.estops(), 1u);
@@ -116,13 +117,15 @@ TEST(CommandGate, DisarmedItAppliesNoControllerCommand) {
   EXPECT_FALSE(gate.armed()) << "starts disarmed";
   ASSERT_FALSE(gate.offer(valid_command(0.7), 0.0).has_value());
   EXPECT_EQ(gate.update(0.0), MotorMode::Command);
-  EXPECT_DOUBLE_EQ(gate.command().q_des[0], 0.1) << "disarmed: the initial command holds, not the controller's";
+  EXPECT_DOUBLE_EQ(gate.command().q_des[0], 0.1)
+      << "disarmed: the initial command holds, not the controller's";
   EXPECT_EQ(gate.accepted(), 1u) << "checked and counted all the same";
   ASSERT_TRUE(gate.arm());
   EXPECT_EQ(gate.update(0.01), MotorMode::Command);
   EXPECT_DOUBLE_EQ(gate.command().q_des[0], 0.7) << "armed: the last valid command";
   gate.disarm();
-  EXPECT_EQ(gate.update(0.02), MotorMode::Damping) << "disarmed after driving: damping, not a jump back to initial";
+  EXPECT_EQ(gate.update(0.02), MotorMode::Damping)
+      << "disarmed after driving: damping, not a jump back to initial";
   EXPECT_TRUE(gate.disarmed_after_driving());
   gate.reset(valid_command(0.2));
   EXPECT_EQ(gate.update(0.0), MotorMode::Command) << "a reset holds its spawn pose again";
@@ -176,7 +179,8 @@ TEST(CommandGate, WorldAppliesOnlyWhatPassed) {
   const auto step = [&] {
     world.set_motor_mode(gate.update(world.time()));
     world.set_command(gate.command());
-    const std::pair<VecX, VecX> before{world.state().q.tail(kNumJoints), world.state().v.tail(kNumJoints)};
+    const std::pair<VecX, VecX> before{world.state().q.tail(kNumJoints),
+                                       world.state().v.tail(kNumJoints)};
     world.step();
     return before;
   };
@@ -189,12 +193,14 @@ TEST(CommandGate, WorldAppliesOnlyWhatPassed) {
   bad.q_des[1] = std::numeric_limits<double>::quiet_NaN();
   ASSERT_TRUE(gate.offer(bad, world.time()).has_value());
   const auto before = step();
-  for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR(world.state().tau[j], pd(before, j), 1e-12) << "the last valid command holds";
+  for (int j = 0; j < kNumJoints; ++j)
+    EXPECT_NEAR(world.state().tau[j], pd(before, j), 1e-12) << "the last valid command holds";
   for (int n = 0; n < 60; ++n) step();
   EXPECT_EQ(world.state().motor_mode, MotorMode::Damping);
   const auto damped = step();
   for (int j = 0; j < kNumJoints; ++j)
-    EXPECT_NEAR(world.state().tau[j], -world.drive_limits().damping_kd[j] * damped.second[j], 1e-12);
+    EXPECT_NEAR(world.state().tau[j], -world.drive_limits().damping_kd[j] * damped.second[j],
+                1e-12);
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ EnergyDrift swing_run(const model::Robot& r, bool springs, double h) {
 
   const VecX q_stand = test::standing_q(r, 1.0);
   const VecX kp = (springs ? 0.2 : 0.0) * test::standing_gains(r, false);
-  const JointCommand spring = JointCommand::hold(q_stand.tail(kNumJoints), kp, VecX::Zero(kNumJoints));
+  const JointCommand spring =
+      JointCommand::hold(q_stand.tail(kNumJoints), kp, VecX::Zero(kNumJoints));
   VecX q = q_stand;
   if (!springs) {
     q.tail(kNumJoints).setZero();  // legs straight
@@ -56,7 +57,8 @@ EnergyDrift swing_run(const model::Robot& r, bool springs, double h) {
   };
   const auto model_energy = [&](const SimState& s) {
     const double kinetic = 0.5 * s.v.dot(model::crba(m, data, s.q) * s.v);
-    const double potential = -model::total_mass(m) * m.gravity.dot(model::center_of_mass(m, data, s.q));
+    const double potential =
+        -model::total_mass(m) * m.gravity.dot(model::center_of_mass(m, data, s.q));
     return kinetic + potential + spring_energy(s.q);
   };
   const auto ode_energy = [&]() {
@@ -86,10 +88,11 @@ TEST_P(Conservation, PassiveSwingKeepsItsEnergy) {
   const bool springs = GetParam() == "a1";
   const EnergyDrift at_1khz = swing_run(r, springs, 1e-3);
   const EnergyDrift at_2khz = swing_run(r, springs, 5e-4);
-  std::printf("[ energy %s ] 3 s %s swing, peak kinetic %.4g J: max |E - E0| at 1 kHz %.3g J (model), %.3g J "
-              "(ODE), E(3 s) - E0 %.3g J; at 2 kHz %.3g J (model)\n",
-              GetParam().c_str(), springs ? "spring" : "passive", at_1khz.kinetic_peak, at_1khz.model, at_1khz.ode,
-              at_1khz.final_model, at_2khz.model);
+  std::printf(
+      "[ energy %s ] 3 s %s swing, peak kinetic %.4g J: max |E - E0| at 1 kHz %.3g J (model), %.3g J "
+      "(ODE), E(3 s) - E0 %.3g J; at 2 kHz %.3g J (model)\n",
+      GetParam().c_str(), springs ? "spring" : "passive", at_1khz.kinetic_peak, at_1khz.model,
+      at_1khz.ode, at_1khz.final_model, at_2khz.model);
   ASSERT_GT(at_1khz.kinetic_peak, 0.01) << "the legs did not swing";
   EXPECT_LT(at_1khz.model, 0.05 * at_1khz.kinetic_peak);
   EXPECT_LT(at_1khz.ode, 0.05 * at_1khz.kinetic_peak);
@@ -127,7 +130,8 @@ MomentumDrift zero_gravity_run(const model::Robot& r, double h) {
   for (int n = 0; n < static_cast<int>(std::lround(2.0 / h)); ++n) {
     const double t = n * h;
     VecX target = q0.tail(kNumJoints);
-    for (int j = 0; j < kNumJoints; ++j) target[j] += 0.4 * std::sin(2.0 * M_PI * (1.5 + 0.2 * j) * t);
+    for (int j = 0; j < kNumJoints; ++j)
+      target[j] += 0.4 * std::sin(2.0 * M_PI * (1.5 + 0.2 * j) * t);
     world.set_command(JointCommand::hold(target, kp, kd));
     world.step();
     const SimState& s = world.state();
@@ -147,14 +151,16 @@ TEST_P(Conservation, ZeroGravityMomentumIsConstantWhileLegsMove) {
   const model::Robot& r = test::robot(GetParam());
   const MomentumDrift at_1khz = zero_gravity_run(r, 1e-3);
   const MomentumDrift at_2khz = zero_gravity_run(r, 5e-4);
-  std::printf("[ momentum %s ] |h0| %.4g, 2 s of leg motion (|qd| up to %.3g rad/s): max |h - h0| at 1 kHz "
-              "%.3g (ODE bodies), %.3g (model A(q)v); at 2 kHz %.3g, %.3g\n",
-              GetParam().c_str(), at_1khz.h0, at_1khz.joint_speed, at_1khz.ode, at_1khz.model, at_2khz.ode,
-              at_2khz.model);
+  std::printf(
+      "[ momentum %s ] |h0| %.4g, 2 s of leg motion (|qd| up to %.3g rad/s): max |h - h0| at 1 kHz "
+      "%.3g (ODE bodies), %.3g (model A(q)v); at 2 kHz %.3g, %.3g\n",
+      GetParam().c_str(), at_1khz.h0, at_1khz.joint_speed, at_1khz.ode, at_1khz.model, at_2khz.ode,
+      at_2khz.model);
   ASSERT_GT(at_1khz.joint_speed, 2.0) << "the legs did not move";
   EXPECT_LT(at_1khz.ode, 1e-3 * at_1khz.h0);
   EXPECT_LT(at_1khz.model, 5e-3 * at_1khz.h0);
-  EXPECT_LT(at_2khz.model, 0.7 * at_1khz.model) << "A(q) v does not converge to ODE's momentum with h";
+  EXPECT_LT(at_2khz.model, 0.7 * at_1khz.model)
+      << "A(q) v does not converge to ODE's momentum with h";
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, Conservation, ::testing::Values("mini_cheetah", "a1"));

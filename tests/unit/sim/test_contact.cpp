@@ -44,10 +44,11 @@ TEST_P(Contact, DroppedFromAboveSettlesStandingUnderPd) {
   }
   const SimState& s = world.state();
   const double weight = model::total_mass(r.model) * 9.81;
-  std::printf("[ drop %s ] from %.2f m: lowest base %.3f m, fastest %.2f m/s, rest at %.4f m (standing %.2f), tilt "
-              "%.2g rad, feet carry %.4f of the weight\n",
-              GetParam().c_str(), 0.3, lowest, fastest, s.q[2], stand, roll_pitch_tilt(s.q),
-              s.foot_force.row(2).sum() / weight);
+  std::printf(
+      "[ drop %s ] from %.2f m: lowest base %.3f m, fastest %.2f m/s, rest at %.4f m (standing %.2f), tilt "
+      "%.2g rad, feet carry %.4f of the weight\n",
+      GetParam().c_str(), 0.3, lowest, fastest, s.q[2], stand, roll_pitch_tilt(s.q),
+      s.foot_force.row(2).sum() / weight);
   EXPECT_GT(lowest, 0.5 * stand) << "the legs collapsed on impact";
   EXPECT_LT(fastest, 3.0) << "faster than the 2.4 m/s of a 0.3 m free fall";
   EXPECT_NEAR(s.q[2], stand, 0.04) << "did not come to rest standing";
@@ -56,7 +57,8 @@ TEST_P(Contact, DroppedFromAboveSettlesStandingUnderPd) {
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.foot_contact[leg]) << "leg " << leg;
   EXPECT_FALSE(s.body_contact);
   EXPECT_NEAR(s.foot_force.row(2).sum(), weight, 0.01 * weight);
-  EXPECT_LT(s.foot_force.topRows<2>().rowwise().sum().norm(), 0.01 * weight) << "net horizontal force at rest";
+  EXPECT_LT(s.foot_force.topRows<2>().rowwise().sum().norm(), 0.01 * weight)
+      << "net horizontal force at rest";
 }
 
 TEST_P(Contact, FootSpringsHaveTheConfiguredStiffness) {
@@ -77,7 +79,8 @@ TEST_P(Contact, FootSpringsHaveTheConfiguredStiffness) {
     const double sink = r.config.foot_radius - foot_z;
     const double force = world.state().foot_force(2, leg);
     ASSERT_GT(force, 1.0) << "leg " << leg;
-    EXPECT_NEAR(sink, force / config.contact.stiffness, 2e-3 * force / config.contact.stiffness + 1e-7)
+    EXPECT_NEAR(sink, force / config.contact.stiffness,
+                2e-3 * force / config.contact.stiffness + 1e-7)
         << "leg " << leg;
   }
 }
@@ -139,15 +142,17 @@ TEST_P(Contact, StandsOnAnInclineInsideTheFrictionCone) {
     EXPECT_GT(normal, 0.0);
     worst_ratio = std::max(worst_ratio, tangential / normal);
   }
-  std::printf("[ incline %s ] 15 deg ramp, mu %.2f: base sagged %.2g m in 2 s then moved %.2g m in 1 s, total foot force (%.3g, %.3g, %.4g) N "
-              "vs weight %.4g N, worst |f_t| / f_n %.3f (tan 15 deg = %.3f)\n",
-              GetParam().c_str(), config.contact.friction, (settled - spawn.q.head<3>()).norm(),
-              (s.q.head<3>() - settled).norm(), total.x(),
-              total.y(), total.z(), weight, worst_ratio, std::tan(angle));
+  std::printf(
+      "[ incline %s ] 15 deg ramp, mu %.2f: base sagged %.2g m in 2 s then moved %.2g m in 1 s, total foot force (%.3g, %.3g, %.4g) N "
+      "vs weight %.4g N, worst |f_t| / f_n %.3f (tan 15 deg = %.3f)\n",
+      GetParam().c_str(), config.contact.friction, (settled - spawn.q.head<3>()).norm(),
+      (s.q.head<3>() - settled).norm(), total.x(), total.y(), total.z(), weight, worst_ratio,
+      std::tan(angle));
   EXPECT_LT((settled - spawn.q.head<3>()).norm(), 0.08) << "sagged or slid while settling";
   EXPECT_LT((s.q.head<3>() - settled).norm(), 1e-3) << "creeps down the ramp";
   EXPECT_LT(s.v.norm(), 0.01);
-  EXPECT_LT((total - Vec3(0, 0, weight)).norm(), 0.01 * weight) << "feet do not carry exactly the weight";
+  EXPECT_LT((total - Vec3(0, 0, weight)).norm(), 0.01 * weight)
+      << "feet do not carry exactly the weight";
   EXPECT_LE(worst_ratio, config.contact.friction + 1e-6) << "outside the friction cone";
   EXPECT_GT(worst_ratio, 0.5 * std::tan(angle)) << "friction should hold the robot on the slope";
 }
@@ -185,7 +190,8 @@ TEST_P(Contact, StandsOnABoxAtItsHeight) {
   const SimState& s = world.state();
   EXPECT_NEAR(s.q[2], 0.2 + r.config.standing_base_height, 0.04);
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(s.foot_contact[leg]);
-  EXPECT_NEAR(s.foot_force.row(2).sum(), model::total_mass(r.model) * 9.81, 0.01 * model::total_mass(r.model) * 9.81);
+  EXPECT_NEAR(s.foot_force.row(2).sum(), model::total_mass(r.model) * 9.81,
+              0.01 * model::total_mass(r.model) * 9.81);
 }
 
 TEST_P(Contact, FallsThroughAGapButNotBesideIt) {
@@ -218,12 +224,14 @@ TEST_P(Contact, LimpRobotCollapsesOntoItsTrunkBox) {
   world.set_motor_mode(MotorMode::Off);
   world.step(3000);
   const SimState& s = world.state();
-  const auto box = std::find_if(world.geometry().shapes.begin(), world.geometry().shapes.end(),
-                                [](const CollisionShape& c) { return c.kind == ShapeKind::Box && c.body == 0; });
+  const auto box =
+      std::find_if(world.geometry().shapes.begin(), world.geometry().shapes.end(),
+                   [](const CollisionShape& c) { return c.kind == ShapeKind::Box && c.body == 0; });
   ASSERT_NE(box, world.geometry().shapes.end()) << "the trunk has a collision box in the URDF";
   const double half_height = 0.5 * box->size.z();
-  std::printf("[ limp %s ] base at %.4f m after 3 s (trunk box half height %.3f m), body contact %d\n",
-              GetParam().c_str(), s.q[2], half_height, s.body_contact);
+  std::printf(
+      "[ limp %s ] base at %.4f m after 3 s (trunk box half height %.3f m), body contact %d\n",
+      GetParam().c_str(), s.q[2], half_height, s.body_contact);
   EXPECT_TRUE(s.body_contact);
   EXPECT_GT(s.q[2], half_height - 0.01) << "the trunk sank into the ground";
   EXPECT_LT(s.q[2], 0.6 * r.config.standing_base_height) << "the robot did not collapse";

@@ -12,14 +12,17 @@ namespace mato::sim {
 namespace {
 
 bool bit_identical(const VecX& a, const VecX& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 bool bit_identical(const SimState& a, const SimState& b) {
   return bit_identical(a.q, b.q) && bit_identical(a.v, b.v) && bit_identical(a.tau, b.tau) &&
-         std::memcmp(a.foot_force.data(), b.foot_force.data(), sizeof(double) * 3 * kNumLegs) == 0 &&
+         std::memcmp(a.foot_force.data(), b.foot_force.data(), sizeof(double) * 3 * kNumLegs) ==
+             0 &&
          a.foot_contact == b.foot_contact && a.step == b.step &&
-         std::memcmp(a.imu.linear_acceleration.data(), b.imu.linear_acceleration.data(), sizeof(double) * 3) == 0;
+         std::memcmp(a.imu.linear_acceleration.data(), b.imu.linear_acceleration.data(),
+                     sizeof(double) * 3) == 0;
 }
 
 // Commands that change every 2 ms: random joint targets around the standing pose.
@@ -31,15 +34,17 @@ std::vector<JointCommand> command_sequence(const model::Robot& r, int count) {
   for (int k = 0; k < count; ++k) {
     VecX target = stand;
     for (int j = 0; j < kNumJoints; ++j) target[j] += u(rng);
-    out.push_back(JointCommand::hold(target, test::standing_gains(r, false), test::standing_gains(r, true)));
+    out.push_back(
+        JointCommand::hold(target, test::standing_gains(r, false), test::standing_gains(r, true)));
   }
   return out;
 }
 
 TEST(Determinism, SameCommandsGiveBitIdenticalStates) {
   const model::Robot& r = test::robot("mini_cheetah");
-  const motion::MotionSpec spec = motion::load_motion_spec(std::string(MATO_DEPLOY_DIR) + "/motions/parkour.yaml",
-                                                           std::string(MATO_DEPLOY_DIR) + "/robots");
+  const motion::MotionSpec spec =
+      motion::load_motion_spec(std::string(MATO_DEPLOY_DIR) + "/motions/parkour.yaml",
+                               std::string(MATO_DEPLOY_DIR) + "/robots");
   const SimConfig config;  // everything on: friction motors, armature rows, contacts on the course
   const VecX q0 = test::standing_q(r, r.config.standing_base_height + 0.1);
   const VecX v0 = VecX::Zero(r.model.nv);

@@ -34,7 +34,8 @@ double worst_step_error(const model::Robot& r, double h, double joint_cfm, doubl
     const VecX v0 = VecX::Zero(m.nv);
     VecX tau = VecX::Zero(kNumJoints);
     for (int j = 0; j < kNumJoints; ++j)
-      tau[j] = torque_fraction * m.effort_limit[6 + j] * std::uniform_real_distribution<double>(-1, 1)(rng);
+      tau[j] = torque_fraction * m.effort_limit[6 + j] *
+               std::uniform_real_distribution<double>(-1, 1)(rng);
     world.set_state(q, v0);
     world.set_command(torque_command(tau));
     world.set_motor_mode(MotorMode::Command);
@@ -44,7 +45,8 @@ double worst_step_error(const model::Robot& r, double h, double joint_cfm, doubl
     VecX tau_full = VecX::Zero(m.nv);
     tau_full.tail(kNumJoints) = tau;
     const VecX a_model = model::forward_dynamics(m, data, q, v0, tau_full);
-    worst = std::max(worst, (a_ode - a_model).cwiseAbs().maxCoeff() / (1.0 + a_model.cwiseAbs().maxCoeff()));
+    worst = std::max(
+        worst, (a_ode - a_model).cwiseAbs().maxCoeff() / (1.0 + a_model.cwiseAbs().maxCoeff()));
   }
   return worst;
 }
@@ -62,8 +64,9 @@ TEST_P(Dynamics, OneStepFromRestMatchesForwardDynamics) {
   const model::Robot& r = test::robot(GetParam());
   const double at_defaults = worst_step_error(r, 1e-3, 1e-10, 0.8);
   const double sharp = worst_step_error(r, 1e-4, 1e-14, 0.8);
-  std::printf("[ FD agreement %s ] worst relative error %.3g at the defaults, %.3g at 10 kHz, cfm 1e-14\n",
-              GetParam().c_str(), at_defaults, sharp);
+  std::printf(
+      "[ FD agreement %s ] worst relative error %.3g at the defaults, %.3g at 10 kHz, cfm 1e-14\n",
+      GetParam().c_str(), at_defaults, sharp);
   EXPECT_LT(at_defaults, 2e-5);
   EXPECT_LT(sharp, 5e-8);
   EXPECT_LT(sharp, 0.02 * at_defaults) << "the difference does not converge away with h";
@@ -77,7 +80,8 @@ TEST_P(Dynamics, FreeFallFollowsGravity) {
   World world(r, motion::Terrain::none(), config);
   const VecX q0 = test::standing_q(r, 2.0);
   world.set_state(q0, VecX::Zero(r.model.nv));
-  world.set_command(JointCommand::hold(q0.tail(kNumJoints), test::standing_gains(r, false), test::standing_gains(r, true)));
+  world.set_command(JointCommand::hold(q0.tail(kNumJoints), test::standing_gains(r, false),
+                                       test::standing_gains(r, true)));
   world.set_motor_mode(MotorMode::Command);
   const Vec3 c0 = world.center_of_mass();
   const double g = 9.81;
@@ -105,7 +109,8 @@ TEST_P(Dynamics, GravityChangedMidRunActsFromTheNextStep) {
   World world(r, motion::Terrain::none(), config);
   const VecX q0 = test::standing_q(r, 2.0);
   world.set_state(q0, VecX::Zero(r.model.nv));
-  world.set_command(JointCommand::hold(q0.tail(kNumJoints), test::standing_gains(r, false), test::standing_gains(r, true)));
+  world.set_command(JointCommand::hold(q0.tail(kNumJoints), test::standing_gains(r, false),
+                                       test::standing_gains(r, true)));
   world.set_motor_mode(MotorMode::Command);
   const double h = config.time_step;
   const double mass = model::total_mass(r.model);
@@ -131,10 +136,12 @@ TEST_P(Dynamics, ImuReadsGravityAtRest) {
   VecX q = test::standing_q(r, 1.0);
   q.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX())).coeffs();
   world.set_state(q, VecX::Zero(r.model.nv));
-  world.set_command(JointCommand::hold(q.tail(kNumJoints), test::standing_gains(r, false), test::standing_gains(r, true)));
+  world.set_command(JointCommand::hold(q.tail(kNumJoints), test::standing_gains(r, false),
+                                       test::standing_gains(r, true)));
   world.set_motor_mode(MotorMode::Command);
   world.step(10);
-  const Vec3 expected = Quat(q[6], q[3], q[4], q[5]).toRotationMatrix().transpose() * Vec3(0, 0, 9.81);
+  const Vec3 expected =
+      Quat(q[6], q[3], q[4], q[5]).toRotationMatrix().transpose() * Vec3(0, 0, 9.81);
   EXPECT_LT((world.state().imu.linear_acceleration - expected).norm(), 1e-6);
   EXPECT_LT(world.state().imu.angular_velocity.norm(), 1e-9);
 }

@@ -71,12 +71,14 @@ TEST(Motor, TorqueSpeedLineLimitsOnlyMotoring) {
   EXPECT_DOUBLE_EQ(available_torque(limits, 0, 60.0, 1.0), 10.0);
   EXPECT_DOUBLE_EQ(available_torque(limits, 0, -60.0, -1.0), 10.0);
   EXPECT_DOUBLE_EQ(available_torque(limits, 0, 100.0, 1.0), 0.0);
-  EXPECT_DOUBLE_EQ(available_torque(limits, 0, 60.0, -1.0), 17.0) << "braking keeps the effort limit";
+  EXPECT_DOUBLE_EQ(available_torque(limits, 0, 60.0, -1.0), 17.0)
+      << "braking keeps the effort limit";
   EXPECT_DOUBLE_EQ(available_torque(limits, 2, 40.0, 1.0), 12.0);  // 60 (1 - 40 / 50)
   JointCommand c = JointCommand::zero(kNumJoints);
   c.tau_ff.setConstant(30.0);
   VecX tau(kNumJoints);
-  drive_torques(limits, MotorMode::Command, c, VecX::Zero(kNumJoints), VecX::Constant(kNumJoints, 60.0), tau);
+  drive_torques(limits, MotorMode::Command, c, VecX::Zero(kNumJoints),
+                VecX::Constant(kNumJoints, 60.0), tau);
   EXPECT_DOUBLE_EQ(tau[0], 10.0);
 }
 

@@ -20,7 +20,9 @@ namespace {
 
 const std::string kDeploy = MATO_DEPLOY_DIR;
 
-PerturbationRanges nominal_ranges() { return load_perturbation_ranges(kDeploy + "/perturbations/nominal.yaml"); }
+PerturbationRanges nominal_ranges() {
+  return load_perturbation_ranges(kDeploy + "/perturbations/nominal.yaml");
+}
 
 PerturbationRanges ranges_of(const std::string& yaml) {
   return parse_perturbation_ranges(YamlNode::load_string(yaml, "test"));
@@ -32,7 +34,7 @@ JointCommand stand_command(const model::Robot& r, const VecX& joints) {
 
 // Stands `robot` on flat ground at `ground` for 1.5 s under the YAML PD; returns the world.
 struct Stood {
-  double base_height = 0.0;  // mean over the last 0.2 s
+  double base_height = 0.0;   // mean over the last 0.2 s
   double foot_force_z = 0.0;  // mean total vertical foot force over the last 0.2 s, N
 };
 Stood stand(const model::Robot& robot, double ground, const SimConfig& config = {}) {
@@ -85,14 +87,16 @@ TEST(Perturbation, RangesFileErrorsNameTheField) {
 // mass (the nominal from the URDF through mato::model, the weight from ODE's contact forces).
 TEST(Perturbation, FeetCarryThePerturbedTotalMass) {
   const model::Robot& r = test::robot("mini_cheetah");
-  const Perturbation p = draw_perturbation(ranges_of("total_mass: 0.1\nlink_mass: 0.1\nlink_inertia: 0.2\n"
-                                                     "com_offset: 0.01\narmature: 0.2\n"),
-                                           5, r.model);
+  const Perturbation p =
+      draw_perturbation(ranges_of("total_mass: 0.1\nlink_mass: 0.1\nlink_inertia: 0.2\n"
+                                  "com_offset: 0.01\narmature: 0.2\n"),
+                        5, r.model);
   const double nominal = model::total_mass(r.model);
   const Stood s = stand(perturbed_robot(r, p), 0.0);
   const double measured = s.foot_force_z / 9.81;
-  std::printf("[ perturbation ] total mass: nominal %.4f kg, drawn scale %.4f, feet carry %.4f kg\n", nominal,
-              p.total_mass_scale, measured);
+  std::printf(
+      "[ perturbation ] total mass: nominal %.4f kg, drawn scale %.4f, feet carry %.4f kg\n",
+      nominal, p.total_mass_scale, measured);
   EXPECT_GT(std::abs(p.total_mass_scale - 1.0), 0.01) << "seed 5 should change the mass noticeably";
   EXPECT_NEAR(measured, p.total_mass_scale * nominal, 0.005 * nominal);
 }
@@ -120,8 +124,9 @@ TEST(Perturbation, DrawnFrictionDecidesWhetherTheRobotSlides) {
     world.step(1000);
     speed[k] = world.state().v.x();
   }
-  std::printf("[ perturbation ] 15 deg ramp after 1 s: v_x %.3f m/s with friction 0.2, %.4f m/s with 0.9\n", speed[0],
-              speed[1]);
+  std::printf(
+      "[ perturbation ] 15 deg ramp after 1 s: v_x %.3f m/s with friction 0.2, %.4f m/s with 0.9\n",
+      speed[0], speed[1]);
   EXPECT_LT(speed[0], -0.3);
   EXPECT_GT(speed[1], -0.01);
 }
@@ -137,8 +142,8 @@ TEST(Perturbation, GroundHeightMovesTheRestingBase) {
   const motion::MotionSpec moved = shifted_ground(spec, p.ground_height);
   const Stood nominal = stand(r, 0.0);
   const Stood shifted = stand(r, moved.terrain.height(0.0, 0.0));
-  std::printf("[ perturbation ] ground %+.4f m: base rests at %.5f m vs %.5f m nominal\n", p.ground_height,
-              shifted.base_height, nominal.base_height);
+  std::printf("[ perturbation ] ground %+.4f m: base rests at %.5f m vs %.5f m nominal\n",
+              p.ground_height, shifted.base_height, nominal.base_height);
   EXPECT_NEAR(shifted.base_height - nominal.base_height, p.ground_height, 1e-4);
   // The spawn on the moved spec starts with its feet on the moved ground.
   const SpawnState spawn = spawn_state(r, moved);
@@ -147,7 +152,8 @@ TEST(Perturbation, GroundHeightMovesTheRestingBase) {
   world.set_command(stand_command(r, spawn.q.tail(kNumJoints)));
   world.set_motor_mode(MotorMode::Command);
   world.step(5);
-  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(world.state().foot_contact[leg]) << "leg " << leg;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    EXPECT_TRUE(world.state().foot_contact[leg]) << "leg " << leg;
   EXPECT_NEAR(spawn.q[2] - spawn_state(r, spec).q[2], p.ground_height, 1e-12);
 }
 
@@ -155,8 +161,8 @@ TEST(Perturbation, GroundHeightMovesTheRestingBase) {
 // in the step that starts at the drawn time, and never again.
 TEST(Perturbation, PushChangesTheMomentumByTheImpulseOnce) {
   const model::Robot& r = test::robot("mini_cheetah");
-  const Perturbation p = draw_perturbation(ranges_of("push: {impulse: {min: 1.5, max: 1.5}, time: {min: 0.05, max: 0.05}}"),
-                                           9, r.model);
+  const Perturbation p = draw_perturbation(
+      ranges_of("push: {impulse: {min: 1.5, max: 1.5}, time: {min: 0.05, max: 0.05}}"), 9, r.model);
   World world(r, motion::Terrain::none(), test::ideal_config(Vec3::Zero()));
   const VecX q = test::standing_q(r, 1.0);
   world.set_state(q, VecX::Zero(r.model.nv));
@@ -175,8 +181,9 @@ TEST(Perturbation, PushChangesTheMomentumByTheImpulseOnce) {
   EXPECT_NEAR((momentum[99] - p.push_impulse).norm(), 0.0, 1e-8);
   EXPECT_NEAR(p.push_impulse.norm(), 1.5, 1e-12);
   EXPECT_NEAR(p.push_impulse.z(), 0.0, 1e-15);
-  std::printf("[ perturbation ] push (%.3f, %.3f, 0) N s: momentum after (%.6f, %.6f, %.2g)\n", p.push_impulse.x(),
-              p.push_impulse.y(), momentum[50].x(), momentum[50].y(), momentum[50].z());
+  std::printf("[ perturbation ] push (%.3f, %.3f, 0) N s: momentum after (%.6f, %.6f, %.2g)\n",
+              p.push_impulse.x(), p.push_impulse.y(), momentum[50].x(), momentum[50].y(),
+              momentum[50].z());
 }
 
 // A command reaches the drives round(latency / h) steps late: a feed-forward step shows in the
@@ -198,7 +205,8 @@ TEST(Perturbation, LatencyDelaysTheCommandByWholeSteps) {
       world.step();
       if (first < 0 && world.state().tau[0] > 0.25) first = k;
     }
-    EXPECT_EQ(first, 2 + static_cast<int>(std::lround(latency / world.time_step()))) << "latency " << latency;
+    EXPECT_EQ(first, 2 + static_cast<int>(std::lround(latency / world.time_step())))
+        << "latency " << latency;
   }
 }
 

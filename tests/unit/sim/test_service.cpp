@@ -16,7 +16,8 @@ namespace {
 const std::string kDeploy = MATO_DEPLOY_DIR;
 
 motion::MotionSpec zero_g() {
-  return motion::load_motion_spec(kDeploy + "/motions/zero_g_reorientation.yaml", kDeploy + "/robots");
+  return motion::load_motion_spec(kDeploy + "/motions/zero_g_reorientation.yaml",
+                                  kDeploy + "/robots");
 }
 
 TEST(ServiceConfig, ShippedFileHasTheDefaultsAndKeepsTheMotionsGravity) {
@@ -31,9 +32,10 @@ TEST(ServiceConfig, ShippedFileHasTheDefaultsAndKeepsTheMotionsGravity) {
   EXPECT_DOUBLE_EQ(shipped.sim.time_step, 2.5e-4);
   EXPECT_EQ(shipped.steps_per_command, 8);
   EXPECT_EQ(shipped.publish_every, 4);
-  const ServiceConfig jump = load_service_config(
-      MATO_SERVICE_DIR "/mato-sim.yaml",
-      default_config(motion::load_motion_spec(kDeploy + "/motions/twisting_jump.yaml", kDeploy + "/robots")));
+  const ServiceConfig jump =
+      load_service_config(MATO_SERVICE_DIR "/mato-sim.yaml",
+                          default_config(motion::load_motion_spec(
+                              kDeploy + "/motions/twisting_jump.yaml", kDeploy + "/robots")));
   EXPECT_DOUBLE_EQ(jump.sim.time_step, 1e-3);
   EXPECT_EQ(jump.steps_per_command, 2);
   EXPECT_EQ(jump.publish_every, 1);
@@ -55,9 +57,11 @@ TEST(ServiceConfig, ErrorsNameFileLineAndField) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(error_of("service:\n  clock: fast\n").find("test_sim_service.yaml:2"), std::string::npos);
+  EXPECT_NE(error_of("service:\n  clock: fast\n").find("test_sim_service.yaml:2"),
+            std::string::npos);
   EXPECT_NE(error_of("service:\n  clock: fast\n").find("realtime"), std::string::npos);
-  EXPECT_NE(error_of("service:\n  steps_per_command: 0\n").find("steps_per_command"), std::string::npos);
+  EXPECT_NE(error_of("service:\n  steps_per_command: 0\n").find("steps_per_command"),
+            std::string::npos);
   EXPECT_NE(error_of("servce: {}\n").find("servce"), std::string::npos);
   EXPECT_NE(error_of("sim:\n  contact: {damping: -1}\n").find("damping"), std::string::npos);
   EXPECT_EQ(error_of("service: {clock: lockstep, spawn: air, drop_height: 0.5}\n"), "no error");
@@ -67,7 +71,8 @@ TEST(ServiceConfig, ErrorsNameFileLineAndField) {
 TEST(ServiceConfig, PerturbationSectionResolvesPathsAndSeeds) {
   const std::string dir = std::string(MATO_BINARY_DIR);
   const std::string path = dir + "/test_sim_service_perturbation.yaml";
-  std::ofstream(path) << "perturbation: {ranges: ranges.yaml, seed: 18446744073709551615, record: out/p.json}\n";
+  std::ofstream(path)
+      << "perturbation: {ranges: ranges.yaml, seed: 18446744073709551615, record: out/p.json}\n";
   const ServiceConfig c = load_service_config(path, ServiceConfig{});
   EXPECT_EQ(c.perturbation_ranges, dir + "/ranges.yaml");
   EXPECT_EQ(c.perturbation_record, dir + "/out/p.json");
@@ -94,7 +99,8 @@ TEST(Convert, StateAndCommandCrossUnchanged) {
   s.imu.linear_acceleration = Vec3(0.1, 0.2, 9.7);
   s.step = 1234;
   s.time = 1234 * 0.001;
-  for (int leg = 0; leg < kNumLegs; ++leg) s.foot_force.col(leg) = Vec3(0.5 * leg, -leg, 20.0 + leg);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    s.foot_force.col(leg) = Vec3(0.5 * leg, -leg, 20.0 + leg);
   const dds::RobotStateData back = dds::from_msg([&] {
     mato_msg_RobotState msg = dds::to_msg(robot_state_of(s));
     msg.header.stamp_ns = 1;

@@ -28,7 +28,8 @@ TEST(Spawn, FeetLandOnTheMotionsFootholds) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 foothold = spec.initial.feet->col(leg);
     const Vec3 center = model::frame_placement(r.model, data, r.foot_frames[leg]).translation;
-    EXPECT_LT((center - (foothold + r.config.foot_radius * Vec3::UnitZ())).norm(), 1e-8) << "leg " << leg;
+    EXPECT_LT((center - (foothold + r.config.foot_radius * Vec3::UnitZ())).norm(), 1e-8)
+        << "leg " << leg;
   }
   EXPECT_LT((s.q.head<3>() - *spec.initial.position).norm(), 1e-15);
   EXPECT_EQ(s.v.norm(), 0.0);
@@ -60,7 +61,8 @@ TEST(StateLog, HeaderNamesEveryColumnAndRowsRoundTrip) {
   World world(r, motion::Terrain::flat(), SimConfig{});
   const VecX q0 = test::standing_q(r, r.config.standing_base_height);
   world.set_state(q0, VecX::Zero(r.model.nv));
-  const JointCommand command = JointCommand::hold(q0.tail(kNumJoints), test::standing_gains(r, false), test::standing_gains(r, true));
+  const JointCommand command = JointCommand::hold(
+      q0.tail(kNumJoints), test::standing_gains(r, false), test::standing_gains(r, true));
   world.set_command(command);
   world.set_motor_mode(MotorMode::Command);
   const std::string path = std::string(MATO_BINARY_DIR) + "/test_sim_log.csv";
@@ -89,7 +91,8 @@ TEST(StateLog, HeaderNamesEveryColumnAndRowsRoundTrip) {
   ASSERT_EQ(values.size(), names.size());
   const SimState& s = world.state();
   EXPECT_EQ(values[0], s.time);
-  for (int k = 0; k < 19; ++k) EXPECT_EQ(values[3 + k], s.q[k]) << names[3 + k] << " does not round-trip";
+  for (int k = 0; k < 19; ++k)
+    EXPECT_EQ(values[3 + k], s.q[k]) << names[3 + k] << " does not round-trip";
   for (int k = 0; k < 18; ++k) EXPECT_EQ(values[22 + k], s.v[k]);
   EXPECT_EQ(names[3 + 7], "q_" + r.config.legs[0].joints[0]);
   EXPECT_EQ(values[52], s.foot_contact[0] ? 1.0 : 0.0);
@@ -111,7 +114,8 @@ motors:
   max_kp: [100, 100, 150]
   max_kd: [5, 5, 5]
   torque_speed: {stall_torque: [41.6, 41.6, 64.7], no_load_velocity: [80, 80, 51.4]}
-)", "sim.yaml");
+)",
+                                              "sim.yaml");
   const SimConfig c = parse_sim_config(node);
   EXPECT_DOUBLE_EQ(c.time_step, 0.0005);
   EXPECT_EQ(c.gravity.norm(), 0.0);
@@ -128,7 +132,9 @@ motors:
   // Absent keys keep the defaults given.
   SimConfig defaults;
   defaults.contact.friction = 0.6;
-  EXPECT_DOUBLE_EQ(parse_sim_config(YamlNode::load_string("time_step: 0.002", "x"), defaults).contact.friction, 0.6);
+  EXPECT_DOUBLE_EQ(
+      parse_sim_config(YamlNode::load_string("time_step: 0.002", "x"), defaults).contact.friction,
+      0.6);
 
   const auto error_of = [](const std::string& text) {
     try {
@@ -139,10 +145,12 @@ motors:
     return std::string("no error");
   };
   EXPECT_NE(error_of("contact: {stifness: 1}").find("stifness"), std::string::npos);
-  EXPECT_NE(error_of("contact:\n  stiffness: -5").find("sim.yaml:2"), std::string::npos) << error_of("contact:\n  stiffness: -5");
+  EXPECT_NE(error_of("contact:\n  stiffness: -5").find("sim.yaml:2"), std::string::npos)
+      << error_of("contact:\n  stiffness: -5");
   EXPECT_NE(error_of("motors: {max_kp: [1, 2]}").find("max_kp"), std::string::npos);
   EXPECT_NE(error_of("time_step: 0.5").find("time_step"), std::string::npos);
-  EXPECT_NE(error_of("motors: {torque_speed: {stall_torque: [1, 1, 1]}}").find("no_load_velocity"), std::string::npos);
+  EXPECT_NE(error_of("motors: {torque_speed: {stall_torque: [1, 1, 1]}}").find("no_load_velocity"),
+            std::string::npos);
 }
 
 }  // namespace

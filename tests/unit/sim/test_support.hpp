@@ -62,7 +62,9 @@ inline VecX random_v(const model::Robot& r, std::mt19937& rng, double scale = 1.
 
 inline VecX standing_gains(const model::Robot& r, bool kd) {
   VecX g(kNumJoints);
-  for (int j = 0; j < kNumJoints; ++j) g[j] = kd ? r.config.kd[static_cast<std::size_t>(j % 3)] : r.config.kp[static_cast<std::size_t>(j % 3)];
+  for (int j = 0; j < kNumJoints; ++j)
+    g[j] = kd ? r.config.kd[static_cast<std::size_t>(j % 3)]
+              : r.config.kp[static_cast<std::size_t>(j % 3)];
   return g;
 }
 

@@ -10,8 +10,8 @@
 namespace mato::sim {
 namespace {
 
-void expect_same_surface(const motion::Terrain& terrain, const TerrainSolids& solids, double x0, double x1,
-                         double y0, double y1) {
+void expect_same_surface(const motion::Terrain& terrain, const TerrainSolids& solids, double x0,
+                         double x1, double y0, double y1) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
   int supported = 0;
@@ -30,8 +30,9 @@ void expect_same_surface(const motion::Terrain& terrain, const TerrainSolids& so
 }
 
 TEST(TerrainSolids, ParkourCourseHasTheSpecsSurface) {
-  const motion::MotionSpec spec = motion::load_motion_spec(std::string(MATO_DEPLOY_DIR) + "/motions/parkour.yaml",
-                                                           std::string(MATO_DEPLOY_DIR) + "/robots");
+  const motion::MotionSpec spec =
+      motion::load_motion_spec(std::string(MATO_DEPLOY_DIR) + "/motions/parkour.yaml",
+                               std::string(MATO_DEPLOY_DIR) + "/robots");
   const TerrainSolids solids = terrain_solids(spec.terrain, 1.0, 100.0);
   EXPECT_FALSE(solids.half_space.has_value()) << "the gap needs a tiled ground";
   EXPECT_EQ(solids.prisms.size(), 2u);
@@ -43,8 +44,8 @@ TEST(TerrainSolids, ParkourCourseHasTheSpecsSurface) {
 TEST(TerrainSolids, BoxesInclinesAndOverlappingGaps) {
   motion::Terrain terrain = motion::Terrain::flat(0.1);
   terrain.gaps.push_back({{0.0, 1.0, -1.0, 1.0}});
-  terrain.gaps.push_back({{0.5, 2.0, 0.5, 3.0}});  // overlaps the first
-  terrain.boxes.push_back({{0.2, 0.4, -0.2, 0.2}, 0.3});   // over the gap: still supports
+  terrain.gaps.push_back({{0.5, 2.0, 0.5, 3.0}});            // overlaps the first
+  terrain.boxes.push_back({{0.2, 0.4, -0.2, 0.2}, 0.3});     // over the gap: still supports
   terrain.boxes.push_back({{-1.0, -0.5, -0.5, 0.5}, 0.05});  // below the ground: ground wins
   motion::TerrainIncline ramp;
   ramp.area = {-2.0, -1.2, -1.0, 1.0};

@@ -23,7 +23,8 @@ TEST_P(WorldState, SetStateReadsBackThroughOde) {
     const Quat q_out(s.q[6], s.q[3], s.q[4], s.q[5]);
     EXPECT_NEAR(q_in.angularDistance(q_out), 0.0, 1e-12);
     EXPECT_LT((s.q.head<3>() - q.head<3>()).norm(), 1e-12);
-    EXPECT_LT((s.q.tail(kNumJoints) - q.tail(kNumJoints)).cwiseAbs().maxCoeff(), 1e-12) << "joint angles";
+    EXPECT_LT((s.q.tail(kNumJoints) - q.tail(kNumJoints)).cwiseAbs().maxCoeff(), 1e-12)
+        << "joint angles";
     EXPECT_LT((s.v - v).cwiseAbs().maxCoeff(), 1e-12) << "velocities";
   }
 }
@@ -39,8 +40,9 @@ TEST_P(WorldState, OdeMomentumEqualsCentroidalMap) {
     world.set_state(q, v);
     const Vec6 h_model = model::centroidal_momentum(r.model, data, q, v);
     const Vec6 h_ode = world.centroidal_momentum();
-    EXPECT_LT((h_model - h_ode).norm(), 1e-10 * (1.0 + h_model.norm())) << h_model.transpose() << "\n"
-                                                                       << h_ode.transpose();
+    EXPECT_LT((h_model - h_ode).norm(), 1e-10 * (1.0 + h_model.norm()))
+        << h_model.transpose() << "\n"
+        << h_ode.transpose();
     EXPECT_LT((world.center_of_mass() - model::center_of_mass(r.model, data, q)).norm(), 1e-12);
   }
 }

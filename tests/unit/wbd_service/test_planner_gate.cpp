@@ -11,7 +11,8 @@ namespace {
 
 constexpr Nanoseconds kSecond = 1'000'000'000;
 
-mato_msg_PlannerStatus heartbeat(const std::string& planner, mato_msg_PlannerState state = mato_msg_PLANNER_SERVING) {
+mato_msg_PlannerStatus heartbeat(const std::string& planner,
+                                 mato_msg_PlannerState state = mato_msg_PLANNER_SERVING) {
   mato_msg_PlannerStatus s{};
   dds::assign(s.planner, planner);
   s.state = state;
@@ -19,7 +20,8 @@ mato_msg_PlannerStatus heartbeat(const std::string& planner, mato_msg_PlannerSta
   return s;
 }
 
-PlannerGate::Reference reference(std::uint64_t plan, const std::string& planner, const std::string& participant) {
+PlannerGate::Reference reference(std::uint64_t plan, const std::string& planner,
+                                 const std::string& participant) {
   PlannerGate::Reference r;
   r.sample.data->plan_id = plan;
   r.sample.data->iteration = 1;
@@ -35,8 +37,9 @@ TEST(PlannerGate, ServesOnlyThePlannersOwnParticipant) {
   const PlannerGate::Outcome forged = gate.offer(reference(2, "cen-a", "p2"), 0);
   EXPECT_TRUE(forged.serve.empty());
   ASSERT_EQ(forged.refused.size(), 1u);
-  EXPECT_EQ(forged.refused[0], "a CentroidalReference for plan 2 iteration 1 naming mato-cen 'cen-a' from participant "
-                               "p2..., which does not heartbeat that planner: refused, not answered");
+  EXPECT_EQ(forged.refused[0],
+            "a CentroidalReference for plan 2 iteration 1 naming mato-cen 'cen-a' from participant "
+            "p2..., which does not heartbeat that planner: refused, not answered");
   // Another participant cannot take the name while p1 lives.
   EXPECT_TRUE(gate.heard(heartbeat("cen-a"), "p2", kSecond));
   EXPECT_EQ(gate.offer(reference(3, "", "p1"), 0).refused.size(), 1u);  // no planner named
@@ -56,7 +59,8 @@ TEST(PlannerGate, AReferenceWaitsForItsPlannersHeartbeat) {
   EXPECT_TRUE(bound.refused.empty());
   const PlannerGate::Outcome expired = gate.release(5 * kSecond);
   ASSERT_EQ(expired.refused.size(), 1u);
-  EXPECT_NE(expired.refused[0].find("no heartbeat of that planner from it within 5.0 s"), std::string::npos);
+  EXPECT_NE(expired.refused[0].find("no heartbeat of that planner from it within 5.0 s"),
+            std::string::npos);
   EXPECT_EQ(gate.parked(), 0u);
 }
 

@@ -53,13 +53,17 @@ TEST(WorkerConfig, TheSolverSectionReachesTheConsensusOptions) {
 }
 
 TEST(WorkerConfig, BadSolverEntriesAreNamed) {
-  EXPECT_NE(error_of("robots: .\nsolver:\n  fddp_iterations: 0\n").find("solver.fddp_iterations"), std::string::npos)
+  EXPECT_NE(error_of("robots: .\nsolver:\n  fddp_iterations: 0\n").find("solver.fddp_iterations"),
+            std::string::npos)
       << error_of("robots: .\nsolver:\n  fddp_iterations: 0\n");
-  EXPECT_NE(error_of("robots: .\nsolver:\n  intermediate_fddp_iterations: -1\n").find("intermediate_fddp_iterations"),
+  EXPECT_NE(error_of("robots: .\nsolver:\n  intermediate_fddp_iterations: -1\n")
+                .find("intermediate_fddp_iterations"),
             std::string::npos);
-  EXPECT_NE(error_of("robots: .\nsolver:\n  fddp_iteration: 10\n").find("unknown field 'fddp_iteration'"),
+  EXPECT_NE(
+      error_of("robots: .\nsolver:\n  fddp_iteration: 10\n").find("unknown field 'fddp_iteration'"),
+      std::string::npos);
+  EXPECT_NE(error_of("robots: .\nsolver:\n  warm_start: maybe\n").find("warm_start"),
             std::string::npos);
-  EXPECT_NE(error_of("robots: .\nsolver:\n  warm_start: maybe\n").find("warm_start"), std::string::npos);
   EXPECT_NE(error_of("robots: .\nsolver: 3\n").find("solver"), std::string::npos);
 }
 

@@ -109,8 +109,10 @@ inline CentroidalReference twisting_jump_reference(const model::Robot& robot,
   // Feet offsets in the yaw frame at lift-off and at touchdown.
   const Vec3 c_lift = c0 + Vec3(0, 0, vertical(t_lift)[0]);
   const Vec3 c_land = c0 + Vec3(0, 0, vertical(t_land)[0]);
-  const Eigen::Matrix3d r_lift = Eigen::AngleAxisd(spin(t_lift)[2], Vec3::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d r_land = Eigen::AngleAxisd(spin(t_land)[2], Vec3::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d r_lift =
+      Eigen::AngleAxisd(spin(t_lift)[2], Vec3::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d r_land =
+      Eigen::AngleAxisd(spin(t_land)[2], Vec3::UnitZ()).toRotationMatrix();
   motion::LegVectors landing;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 d = feet0.col(leg) - c0;

@@ -1,11 +1,11 @@
 // Derivatives of the whole-body pieces against finite differences on the state manifold:
 // integrate / difference Jacobians, the centroidal momentum derivatives, and the contact,
 // flight, impulse and terminal action models (dynamics and cost gradients).
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
-#include "mato/model/algorithms.hpp"
 #include "mato/core/error.hpp"
+#include "mato/model/algorithms.hpp"
 #include "mato/wholebody/centroidal_derivatives.hpp"
 #include "mato/wholebody/flight_step.hpp"
 #include "mato/wholebody/semi_implicit_euler.hpp"
@@ -29,21 +29,21 @@ TEST(MultibodyState, IntegrateAndDifferenceJacobiansMatchFiniteDifferences) {
     dx = state->difference(state->neutral(), dx);  // a large tangent vector (rotation ~ 1 rad)
     MatX Jx(36, 36), Jd(36, 36);
     state->integrate_jacobians(x, dx, Jx, Jd);
-    const MatX Jx_fd = test::manifold_jacobian(*state, *state, x,
-                                               [&](const VecX& y) { return state->integrate(y, dx); });
+    const MatX Jx_fd = test::manifold_jacobian(
+        *state, *state, x, [&](const VecX& y) { return state->integrate(y, dx); });
     ocp::VectorState tangent(36);
-    const MatX Jd_fd = test::manifold_jacobian(tangent, *state, dx,
-                                               [&](const VecX& d) { return state->integrate(x, d); });
+    const MatX Jd_fd = test::manifold_jacobian(
+        tangent, *state, dx, [&](const VecX& d) { return state->integrate(x, d); });
     EXPECT_LT(relative_error(Jx, Jx_fd), 1e-7);
     EXPECT_LT(relative_error(Jd, Jd_fd), 1e-7);
 
     const VecX x1 = state->integrate(x, dx);
     MatX J0(36, 36), J1(36, 36);
     state->difference_jacobians(x, x1, J0, J1);
-    const MatX J0_fd = test::manifold_jacobian(*state, tangent, x,
-                                               [&](const VecX& y) { return state->difference(y, x1); });
-    const MatX J1_fd = test::manifold_jacobian(*state, tangent, x1,
-                                               [&](const VecX& y) { return state->difference(x, y); });
+    const MatX J0_fd = test::manifold_jacobian(
+        *state, tangent, x, [&](const VecX& y) { return state->difference(y, x1); });
+    const MatX J1_fd = test::manifold_jacobian(
+        *state, tangent, x1, [&](const VecX& y) { return state->difference(x, y); });
     EXPECT_LT(relative_error(J0, J0_fd), 1e-7);
     EXPECT_LT(relative_error(J1, J1_fd), 1e-7);
   }
@@ -82,7 +82,8 @@ TEST(CentroidalDerivatives, MatchFiniteDifferencesOfTheMomentum) {
 
 // A knot cost with every term active (test_support.hpp).
 KnotCost busy_cost(KnotKind kind, const motion::ContactSet& stance, std::mt19937& rng) {
-  return KnotCost(shared_model(), mini_cheetah().foot_frames, test::busy_cost_settings(kind, stance, rng));
+  return KnotCost(shared_model(), mini_cheetah().foot_frames,
+                  test::busy_cost_settings(kind, stance, rng));
 }
 
 StanceFeet feet_of(const motion::ContactSet& contacts) {
@@ -106,7 +107,7 @@ void check_model(const ocp::ActionModel& model, const VecX& x, const VecX& u, do
   });
   EXPECT_LT(relative_error(data->Fx, Fx_fd), tol) << model.name();
   EXPECT_LT(relative_error(data->Lx, Lx_fd), tol) << model.name() << "\n"
-                                                 << (data->Lx - Lx_fd).transpose();
+                                                  << (data->Lx - Lx_fd).transpose();
   EXPECT_GT(data->Lx.norm(), 1e-3);  // the cost gradient is not trivially zero
   if (model.nu() > 0) {
     // Differences of xnext on the manifold, not of its raw coordinates.

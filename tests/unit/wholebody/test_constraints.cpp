@@ -117,7 +117,8 @@ TEST(KnotConstraints, TouchdownAndClearanceRowsAreSignedSphereDistances) {
   s.terrain = std::make_shared<const motion::Terrain>(ramp);
   const KnotConstraints on_ramp = make(s);
   on_ramp.evaluate(data, *w2, q, v, VecX::Zero(12), VecX::Zero(3));
-  EXPECT_NEAR(w2->g[group(on_ramp, "clearance").offset + 2], depth / 0.1, 1e-9);  // HL is the 3rd swing leg
+  EXPECT_NEAR(w2->g[group(on_ramp, "clearance").offset + 2], depth / 0.1,
+              1e-9);  // HL is the 3rd swing leg
 }
 
 TEST(KnotConstraints, JointAndMotorRowsAreRelativeToTheirLimits) {
@@ -131,8 +132,8 @@ TEST(KnotConstraints, JointAndMotorRowsAreRelativeToTheirLimits) {
   VecX v = VecX::Zero(18);
   v[6 + 1] = -1.1 * m.velocity_limit[6 + 1];  // FR hip 10 % over its speed, backwards
   VecX u = VecX::Zero(12);
-  u[0] = 1.02 * m.effort_limit[6];           // FR abad 2 % over its torque
-  u[1] = -20.0;                              // hip: -20 N m at -49.5 rad/s
+  u[0] = 1.02 * m.effort_limit[6];  // FR abad 2 % over its torque
+  u[1] = -20.0;                     // hip: -20 N m at -49.5 rad/s
   c.evaluate(data, *work, q, v, u, VecX());
   EXPECT_NEAR(work->g[group(c, "joint_position").offset + 2 * 2], 0.05, 1e-12);
   EXPECT_NEAR(work->g[group(c, "joint_velocity").offset + 2 * 1 + 1], 0.1, 1e-12);
@@ -166,7 +167,8 @@ KnotCost quiet_cost(KnotKind kind, const motion::ContactSet& stance) {
 
 // Jacobians of every row against central differences, and the cost's gradient (which now holds
 // the augmented-Lagrangian term, with multipliers and a penalty that make rows active).
-void check_rows(const ocp::ActionModel& model, const KnotConstraints& c, const VecX& x, const VecX& u) {
+void check_rows(const ocp::ActionModel& model, const KnotConstraints& c, const VecX& x,
+                const VecX& u) {
   const ocp::State& state = model.state();
   auto data = model.create_data();
   model.calc(*data, x, u);
@@ -186,11 +188,14 @@ void check_rows(const ocp::ActionModel& model, const KnotConstraints& c, const V
   }
   EXPECT_LT((work.Gx - fd).norm(), 1e-5 * (1.0 + fd.norm())) << model.name();
   for (const ConstraintGroup& g : c.groups()) {
-    const double e = (work.Gx.middleRows(g.offset, g.size) - fd.middleRows(g.offset, g.size)).norm();
+    const double e =
+        (work.Gx.middleRows(g.offset, g.size) - fd.middleRows(g.offset, g.size)).norm();
     if (e > 1e-5 * (1.0 + fd.norm())) {
-      ADD_FAILURE() << model.name() << ": group " << g.name << " Gx off by " << e << "\nq part\n"
-                    << (work.Gx.middleRows(g.offset, g.size) - fd.middleRows(g.offset, g.size)).leftCols(18)
-                    << "\nfd\n" << fd.middleRows(g.offset, g.size).leftCols(18);
+      ADD_FAILURE()
+          << model.name() << ": group " << g.name << " Gx off by " << e << "\nq part\n"
+          << (work.Gx.middleRows(g.offset, g.size) - fd.middleRows(g.offset, g.size)).leftCols(18)
+          << "\nfd\n"
+          << fd.middleRows(g.offset, g.size).leftCols(18);
     }
   }
   if (u.size() > 0) {
@@ -262,7 +267,8 @@ TEST(KnotConstraints, JacobiansMatchFiniteDifferencesThroughTheActionModels) {
   activate(ct, rng);
   const TerminalActionModel terminal(state, quiet_cost(KnotKind::Terminal, hind), ct);
   VecX xt = test::random_state(mini_cheetah(), rng, 0.15);
-  xt.segment<4>(3) = (Eigen::AngleAxisd(0.4, Vec3(1.0, 2.0, -1.0).normalized()) * *st.final_orientation).coeffs();
+  xt.segment<4>(3) =
+      (Eigen::AngleAxisd(0.4, Vec3(1.0, 2.0, -1.0).normalized()) * *st.final_orientation).coeffs();
   check_rows(terminal, ct, xt, VecX());
 }
 
@@ -290,7 +296,8 @@ TEST(KnotConstraints, FinalOrientationRowsAreTheWorldRotationVector) {
 // anchor) moves between solves, and a multiplier would pin the foot to the first one.
 TEST(KnotConstraints, ProximalRowsHaveAFixedPenaltyAndNoMultiplier) {
   const motion::ContactSet stance{true, true, false, false};
-  const KnotConstraints c = make(settings_for(KnotConstraintKind::Running, stance, {true, false, false, false}));
+  const KnotConstraints c =
+      make(settings_for(KnotConstraintKind::Running, stance, {true, false, false, false}));
   const ConstraintGroup& foothold = group(c, "foothold");
   EXPECT_EQ(foothold.kind, ConstraintKind::Proximal);
   EXPECT_EQ(foothold.size, 2);
@@ -316,8 +323,8 @@ TEST(KnotConstraints, ProximalRowsHaveAFixedPenaltyAndNoMultiplier) {
 }
 
 TEST(KnotConstraints, PenaltyAndMultiplierUpdateFollowTheirFormulas) {
-  const KnotConstraints c = make(settings_for(KnotConstraintKind::Impact, {true, false, false, false},
-                                              {true, false, false, false}));
+  const KnotConstraints c = make(settings_for(
+      KnotConstraintKind::Impact, {true, false, false, false}, {true, false, false, false}));
   auto work = c.create_data(0);
   ConstraintMultipliers& mu = c.multipliers();
   mu.penalty = 4.0;

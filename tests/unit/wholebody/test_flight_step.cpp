@@ -1,15 +1,15 @@
 // The momentum-conserving flight step (flight_step.hpp) against conservation laws and a fine
 // RK4 reference of the continuous dynamics (rk4_reference.hpp), next to semi-implicit Euler.
+#include <array>
 #include <cmath>
 #include <iostream>
-#include <array>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "mato/model/centroidal.hpp"
 #include "mato/model/center_of_mass.hpp"
+#include "mato/model/centroidal.hpp"
 #include "mato/model/configuration.hpp"
 #include "mato/model/forward_dynamics.hpp"
 #include "mato/wholebody/flight_step.hpp"
@@ -137,8 +137,8 @@ TEST(FlightStep, BangBangTorquesTurnTheTrunkOnlyAsTheJointPathAllows) {
   }
   EXPECT_GT(runs[0].h_max, 1e-2);
   EXPECT_LT(runs[1].h_max, 1e-10);
-  EXPECT_GT(error[0], 0.1);                // Euler: a turn the joint path cannot give
-  EXPECT_LT(error[1], 0.05 * error[0]);    // conserving: the joint path's own turn
+  EXPECT_GT(error[0], 0.1);              // Euler: a turn the joint path cannot give
+  EXPECT_LT(error[1], 0.05 * error[0]);  // conserving: the joint path's own turn
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ Stand stand_of(const model::Robot& robot, const motion::MotionSpec& spec) {
 
 double smooth(double s) {
   s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);  // quintic: zero velocity and acceleration at the ends
+  return s * s * s *
+         (10.0 - 15.0 * s + 6.0 * s * s);  // quintic: zero velocity and acceleration at the ends
 }
 
 // Trot reference: the CoM glides 0.4 m forward (quintic in time); each foot lands under its hip
@@ -76,7 +77,8 @@ CentroidalReference trot_reference(const model::Robot& robot, const motion::Moti
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const auto& stance = spec.contacts.stance(leg);
       for (std::size_t i = 0; i < stance.size(); ++i) {
-        if (knot.contacts[leg] && t >= stance[i].start - 1e-12) knot.feet.col(leg) = foothold(leg, stance[i]);
+        if (knot.contacts[leg] && t >= stance[i].start - 1e-12)
+          knot.feet.col(leg) = foothold(leg, stance[i]);
         if (!knot.contacts[leg] && i + 1 < stance.size() && t >= stance[i].end - 1e-12 &&
             t < stance[i + 1].start) {
           const double u = (t - stance[i].end) / (stance[i + 1].start - stance[i].end);
@@ -109,7 +111,8 @@ TEST(Trot, ConvergesWithTwoFootStancesAndFiveTouchdowns) {
             << report.solve_seconds << " s, cost " << r.cost << "\n";
   for (const ocp::OuterIterationLog& o : sol.constraints.log) {
     std::cout << "  outer: " << o.fddp_iterations << " FDDP iterations, violation " << o.violation
-              << ", penalty " << o.penalty << ", gaps after, anchors moved " << o.anchor_moved << " m\n";
+              << ", penalty " << o.penalty << ", gaps after, anchors moved " << o.anchor_moved
+              << " m\n";
   }
   for (const ocp::GroupViolation& g : sol.constraints.groups) {
     std::cout << "  " << g.name << " " << g.worst << " at node " << g.node << "\n";
@@ -135,8 +138,8 @@ TEST(Trot, ConvergesWithTwoFootStancesAndFiveTouchdowns) {
       EXPECT_LT((J * sol.knots[k].v).norm(), 1e-8);
     }
   }
-  std::cout << "trot: max CoM error " << com_error << " m, final x "
-            << sol.knots.back().q[0] << " m\n";
+  std::cout << "trot: max CoM error " << com_error << " m, final x " << sol.knots.back().q[0]
+            << " m\n";
   EXPECT_EQ(touchdowns, 5);
   EXPECT_LT(com_error, 0.03);
   EXPECT_NEAR(sol.knots.back().com.x(), ref.knots.back().com.x(), 0.02);
@@ -184,12 +187,13 @@ TEST(ZeroGravity, LimbWavingConservesTheCentroidalMomentum) {
     const MatX A = model::centroidal_momentum_matrix(m, data, q);
     drift = std::max(drift, (A * v).norm());
     joint_share = std::max(joint_share, (A.rightCols(12) * v.tail(12)).norm());
-    if (k + 1 < sol.knots.size()) torque = std::max(torque, sol.knots[k].tau.lpNorm<Eigen::Infinity>());
+    if (k + 1 < sol.knots.size())
+      torque = std::max(torque, sol.knots[k].tau.lpNorm<Eigen::Infinity>());
   }
   std::cout << "zero-g: max |h| " << drift << " (joints' share |A_j vj| up to " << joint_share
             << "), max |tau| " << torque << "\n";
-  EXPECT_GT(torque, 0.05);              // the legs do work
-  EXPECT_GT(joint_share, 1e-2);         // the momentum terms are not trivially zero
+  EXPECT_GT(torque, 0.05);               // the legs do work
+  EXPECT_GT(joint_share, 1e-2);          // the momentum terms are not trivially zero
   EXPECT_LT(drift, 1e-9 * joint_share);  // and they cancel
 }
 

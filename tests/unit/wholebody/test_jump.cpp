@@ -4,13 +4,13 @@
 #include <cmath>
 #include <iostream>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
+#include "jump_reference.hpp"
 #include "mato/model/algorithms.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/wholebody/wholebody_solver.hpp"
-#include "jump_reference.hpp"
 #include "test_support.hpp"
 
 namespace mato::wholebody {
@@ -41,8 +41,8 @@ const JumpRun& jump_run() {
     r.reference = test::twisting_jump_reference(robot, twisting_jump());
     WholeBodyOptions options;
     ocp::ThreadPool pool(2);  // both cores for the derivatives
-    r.solution = solve_wholebody(robot, twisting_jump(), r.reference, options, std::nullopt,
-                                 &pool, &r.report);
+    r.solution = solve_wholebody(robot, twisting_jump(), r.reference, options, std::nullopt, &pool,
+                                 &r.report);
     const ocp::SolveResult& s = r.solution.solver;
     std::cout << "twisting jump: " << to_string(s.status) << " (" << s.message << ") after "
               << s.iterations << " iterations, cost " << s.cost << ", gaps " << s.gap_norm
@@ -73,7 +73,8 @@ TEST(TwistingJump, ConvergesWithItsConstraintsHolding) {
     std::cout << "  outer: " << o.fddp_iterations << " FDDP iterations, violation " << o.violation
               << ", penalty " << o.penalty << ", anchors moved " << o.anchor_moved << " m\n";
   }
-  for (const ocp::GroupViolation& g : c.groups) std::cout << "  " << g.name << " " << g.worst << "\n";
+  for (const ocp::GroupViolation& g : c.groups)
+    std::cout << "  " << g.name << " " << g.worst << "\n";
   EXPECT_TRUE(c.satisfied) << "violation " << c.violation << ", anchors " << c.anchor_moved << " m";
 }
 
@@ -136,17 +137,22 @@ TEST(TwistingJump, IsDynamicallyConsistent) {
     options.baumgarte_velocity = contact.baumgarte_velocity;
     options.baumgarte_position = contact.baumgarte_position;
     options.regularization = contact.regularization;
-    const VecX a = frames.empty() ? model::forward_dynamics(m, data, q, v, tau)
-                                  : model::contact_dynamics(m, data, q, v, tau, frames, options, anchors);
+    const VecX a = frames.empty()
+                       ? model::forward_dynamics(m, data, q, v, tau)
+                       : model::contact_dynamics(m, data, q, v, tau, frames, options, anchors);
     const WholeBodyKnot& next = sol.knots[k + 1];
     if (frames.empty()) {
       const VecX v_next = next.v_before_impact ? *next.v_before_impact : next.v;
       const VecX vj = v.tail(kNumJoints) + dt * a.tail(kNumJoints);
       worst = std::max(worst, (v_next.tail(kNumJoints) - vj).lpNorm<Eigen::Infinity>());
-      worst = std::max(worst, (next.q.tail(kNumJoints) - q.tail(kNumJoints) - dt * vj).lpNorm<Eigen::Infinity>());
+      worst = std::max(
+          worst,
+          (next.q.tail(kNumJoints) - q.tail(kNumJoints) - dt * vj).lpNorm<Eigen::Infinity>());
       Vec6 h = model::centroidal_momentum(m, data, q, v);
       h.head<3>() += dt * model::total_mass(m) * m.gravity;
-      worst = std::max(worst, (model::centroidal_momentum(m, data, next.q, v_next) - h).lpNorm<Eigen::Infinity>());
+      worst = std::max(
+          worst,
+          (model::centroidal_momentum(m, data, next.q, v_next) - h).lpNorm<Eigen::Infinity>());
       ++flight_knots;
       q = next.q;
       v = v_next;
@@ -221,7 +227,8 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
     }
   }
   std::cout << "stance foot drift: take-off " << worst[0] << " m, landing " << worst[1]
-            << " m; fastest stance foot " << worst_speed << " m/s at knot " << worst_speed_knot << "\n";
+            << " m; fastest stance foot " << worst_speed << " m/s at knot " << worst_speed_knot
+            << "\n";
   EXPECT_LT(worst_speed, 0.1);
   EXPECT_EQ(touchdowns, 1);
   EXPECT_EQ(phase, 1);
@@ -231,8 +238,9 @@ TEST(TwistingJump, StanceFeetStayPutAndStopAtTouchdown) {
   EXPECT_LT(worst[1], 1e-2);
   // And the feet end where the reference lands them.
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    EXPECT_LT((sol.knots.back().feet.col(leg) - jump_run().reference.knots.back().feet.col(leg)).norm(),
-              1e-2);
+    EXPECT_LT(
+        (sol.knots.back().feet.col(leg) - jump_run().reference.knots.back().feet.col(leg)).norm(),
+        1e-2);
   }
 }
 

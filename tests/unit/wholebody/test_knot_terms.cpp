@@ -38,10 +38,11 @@ KnotCostSettings busy_settings(KnotKind kind, const motion::ContactSet& stance) 
 // A running trot-pair knot: its contact node gives lambda(x, u), the shared data the kinematics.
 struct Knot {
   std::shared_ptr<const MultibodyState> state = std::make_shared<MultibodyState>(shared_model());
-  ContactActionModel node{state, 0.01,
-                          test::stance_feet_at_stand(mini_cheetah(), kTrotPair, Vec3(0.01, -0.02, 0.005)),
-                          ContactSettings{}, KnotCost(shared_model(), mini_cheetah().foot_frames,
-                                                      busy_settings(KnotKind::Running, kTrotPair))};
+  ContactActionModel node{
+      state, 0.01, test::stance_feet_at_stand(mini_cheetah(), kTrotPair, Vec3(0.01, -0.02, 0.005)),
+      ContactSettings{},
+      KnotCost(shared_model(), mini_cheetah().foot_frames,
+               busy_settings(KnotKind::Running, kTrotPair))};
   std::unique_ptr<ocp::ActionData> node_data = node.create_data();
   model::Data pin{*shared_model()};
   KnotShared shared{*shared_model()};
@@ -82,15 +83,27 @@ std::vector<ResidualCase> residual_cases() {
   const KnotCostSettings s = busy_settings(KnotKind::Running, kTrotPair);
   return {
       {"com", [=] { return std::make_shared<ComResidual>(m, nu, s.target.com); }, 1e-6},
-      {"feet", [=] { return std::make_shared<FeetResidual>(m, mini_cheetah().foot_frames, nu, s.target.feet); }, 1e-6},
-      {"momentum", [=] { return std::make_shared<MomentumResidual>(m, nu, s.target.momentum); }, 1e-6},
+      {"feet",
+       [=] {
+         return std::make_shared<FeetResidual>(m, mini_cheetah().foot_frames, nu, s.target.feet);
+       },
+       1e-6},
+      {"momentum", [=] { return std::make_shared<MomentumResidual>(m, nu, s.target.momentum); },
+       1e-6},
       {"posture", [=] { return std::make_shared<PostureResidual>(m, nu, s.target.posture); }, 1e-6},
       {"velocity", [=] { return velocity_residual(*m, nu, s.target.velocity); }, 1e-6},
       {"joint_position", [=] { return joint_position_residual(*m, nu); }, 1e-6},
       {"control", [=] { return std::make_shared<ocp::ControlResidual>(ndx, nu); }, 1e-6},
       // Through the contact dynamics' derivatives, like the action models' test (2e-5).
-      {"friction", [=] { return std::make_shared<FrictionPyramidResidual>(ndx, nu, kTrotPair, s.normals, s.friction); }, 2e-5},
-      {"contact_force", [=] { return std::make_shared<ContactForceResidual>(ndx, nu, kTrotPair, s.target.forces); }, 2e-5},
+      {"friction",
+       [=] {
+         return std::make_shared<FrictionPyramidResidual>(ndx, nu, kTrotPair, s.normals,
+                                                          s.friction);
+       },
+       2e-5},
+      {"contact_force",
+       [=] { return std::make_shared<ContactForceResidual>(ndx, nu, kTrotPair, s.target.forces); },
+       2e-5},
   };
 }
 
@@ -103,8 +116,8 @@ TEST_P(KnotResidual, JacobianMatchesFiniteDifferences) {
   Knot knot;
   const auto residual = GetParam().make();
   auto data = residual->create_data(&knot.shared);
-  const ocp::DerivativeCheck check =
-      ocp::check_residual_jacobian(*residual, *data, *knot.state, knot.x, knot.u, knot.update(knot.shared));
+  const ocp::DerivativeCheck check = ocp::check_residual_jacobian(
+      *residual, *data, *knot.state, knot.x, knot.u, knot.update(knot.shared));
   EXPECT_LT(check.worst_rel(), GetParam().tolerance)
       << GetParam().name << ": x " << check.x.abs << ", u " << check.u.abs;
   // The residual is not trivially zero, nor its Jacobian.
@@ -124,9 +137,10 @@ std::vector<std::string> term_names(const KnotCost& cost) {
 TEST(KnotCostTerms, EachKnotKindGetsItsTerms) {
   const auto m = shared_model();
   const auto feet = mini_cheetah().foot_frames;
-  EXPECT_EQ(term_names(KnotCost(m, feet, busy_settings(KnotKind::Running, kTrotPair))),
-            (std::vector<std::string>{"com", "feet", "momentum", "posture", "velocity", "joint_limits",
-                                      "torque", "torque_limits", "friction", "contact_force"}));
+  EXPECT_EQ(
+      term_names(KnotCost(m, feet, busy_settings(KnotKind::Running, kTrotPair))),
+      (std::vector<std::string>{"com", "feet", "momentum", "posture", "velocity", "joint_limits",
+                                "torque", "torque_limits", "friction", "contact_force"}));
   // Flight: no forces to weigh. Constraints on (their rows replace the barriers): no barriers.
   KnotCostSettings flight = busy_settings(KnotKind::Running, {});
   flight.weights.joint_limits = flight.weights.torque_limits = flight.weights.friction = 0.0;
@@ -136,8 +150,9 @@ TEST(KnotCostTerms, EachKnotKindGetsItsTerms) {
   EXPECT_EQ(term_names(KnotCost(m, feet, busy_settings(KnotKind::Impact, kTrotPair))),
             (std::vector<std::string>{"feet", "joint_limits"}));
   EXPECT_EQ(KnotCost(m, feet, busy_settings(KnotKind::Impact, kTrotPair)).terms().nu(), 0);
-  EXPECT_EQ(term_names(KnotCost(m, feet, busy_settings(KnotKind::Terminal, kTrotPair))),
-            (std::vector<std::string>{"com", "feet", "momentum", "posture", "velocity", "joint_limits"}));
+  EXPECT_EQ(
+      term_names(KnotCost(m, feet, busy_settings(KnotKind::Terminal, kTrotPair))),
+      (std::vector<std::string>{"com", "feet", "momentum", "posture", "velocity", "joint_limits"}));
 }
 
 TEST(KnotCostTerms, TermValuesAddUpAndTheGradientMatchesFiniteDifferences) {
@@ -157,8 +172,10 @@ TEST(KnotCostTerms, TermValuesAddUpAndTheGradientMatchesFiniteDifferences) {
   EXPECT_NEAR(total, sum, 1e-12 * total);
   // Each term's value is its weight times its activation at its residual.
   const ocp::CostTerm& com = cost.terms().terms()[0];
-  EXPECT_NEAR(cost.terms().value(work->terms, "com"),
-              0.01 * 0.5 * settings.weights.com * (knot.pin.com - settings.target.com).squaredNorm(), 1e-12);
+  EXPECT_NEAR(
+      cost.terms().value(work->terms, "com"),
+      0.01 * 0.5 * settings.weights.com * (knot.pin.com - settings.target.com).squaredNorm(),
+      1e-12);
 
   const ocp::DerivativeCheck check = ocp::check_cost_gradient(
       cost.terms(), work->terms, *knot.state, knot.x, knot.u, knot.update(*work->shared));

@@ -2,11 +2,11 @@
 // and bad input at the whole-body level.
 #include <gtest/gtest.h>
 
+#include "jump_reference.hpp"
 #include "mato/core/error.hpp"
 #include "mato/model/algorithms.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/wholebody/wholebody_solver.hpp"
-#include "jump_reference.hpp"
 #include "test_support.hpp"
 
 namespace mato::wholebody {
@@ -35,7 +35,8 @@ std::string error_of(const std::function<void()>& action) {
 
 TEST(WholeBodyProblem, NodesFollowTheContactSchedule) {
   const model::Robot& robot = test::mini_cheetah();
-  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(),
+                           initial_state(robot, twisting_jump()));
   // 100 knot intervals and one touchdown at t = 0.7 s.
   EXPECT_EQ(p.knot_count(), 101);
   EXPECT_EQ(p.problem().horizon(), 101);
@@ -77,7 +78,8 @@ TEST(CentroidalReference, BadKnotsAreNamed) {
 
   CentroidalReference short_ref = r;
   short_ref.knots.pop_back();
-  EXPECT_NE(error_of([&] { check_reference(short_ref, spec); }).find("100 knots"), std::string::npos);
+  EXPECT_NE(error_of([&] { check_reference(short_ref, spec); }).find("100 knots"),
+            std::string::npos);
 
   CentroidalReference bad = r;
   bad.knots[30].contacts = {true, true, true, true};
@@ -148,10 +150,12 @@ TEST(WholeBodyProblem, RefusesATrackingWeightThatIsNotAWeight) {
   const model::Robot& robot = test::mini_cheetah();
   motion::MotionSpec spec = twisting_jump();  // built in code: no YAML or message check on the way
   spec.options.wholebody_tracking[motion::TrackingTerm::Com] = -1.0;
-  std::string e = error_of([&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
+  std::string e = error_of(
+      [&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
   EXPECT_NE(e.find("'com' is -1"), std::string::npos) << e;
   spec.options.wholebody_tracking[motion::TrackingTerm::Com] = std::nan("");
-  e = error_of([&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
+  e = error_of(
+      [&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
   EXPECT_NE(e.find("'com' is nan"), std::string::npos) << e;
 }
 
@@ -160,8 +164,8 @@ TEST(WholeBodyProblem, RefusesGainsThatOvershoot) {
   WholeBodyProblemSettings settings;
   settings.contact.baumgarte_velocity = 300.0;  // kd dt = 3
   const std::string e = error_of([&] {
-    WholeBodyProblem(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()),
-                     settings);
+    WholeBodyProblem(robot, twisting_jump(), jump_reference(),
+                     initial_state(robot, twisting_jump()), settings);
   });
   EXPECT_NE(e.find("baumgarte_velocity"), std::string::npos) << e;
 }
@@ -179,7 +183,8 @@ TEST(InitialState, PutsTheFeetOnTheSpecsFootholds) {
     const Vec3 hold = spec.initial.feet->col(leg);
     const Vec3 centre = hold + Vec3(0, 0, robot.config.foot_radius);
     EXPECT_LT((model::frame_placement(m, data, robot.foot_frames[leg]).translation - centre).norm(),
-              1e-5) << "leg " << leg;
+              1e-5)
+        << "leg " << leg;
   }
 }
 
@@ -200,7 +205,8 @@ TEST(InitialState, KeepsTheSwingFeetInTheAir) {
       ASSERT_GT(hold.z(), 0.04) << "leg " << leg;
     }
     const Vec3 centre = hold + Vec3(0, 0, robot.config.foot_radius);
-    EXPECT_LT((model::frame_placement(m, data, robot.foot_frames[leg]).translation - centre).norm(), 1e-5)
+    EXPECT_LT((model::frame_placement(m, data, robot.foot_frames[leg]).translation - centre).norm(),
+              1e-5)
         << "leg " << leg;
   }
 }
@@ -210,7 +216,8 @@ TEST(InitialState, KeepsTheSwingFeetInTheAir) {
 // solved with), the swing legs' joints do not move, and the base keeps the spec's velocity.
 TEST(InitialState, HoldsTheStanceFeetStillUnderAMovingBase) {
   const model::Robot& robot = test::mini_cheetah();
-  motion::MotionSpec spec = motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/canter.yaml", MATO_DEPLOY_DIR "/robots");
+  motion::MotionSpec spec =
+      motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/canter.yaml", MATO_DEPLOY_DIR "/robots");
   spec.initial.angular_velocity = Vec3(0.1, -0.2, 0.3);  // a turning base too
   const VecX x0 = initial_state(robot, spec);
   const model::Model& m = robot.model;
@@ -237,8 +244,10 @@ TEST(InitialState, HoldsTheStanceFeetStillUnderAMovingBase) {
 // A straight stance leg cannot move its foot along itself: a base rising at that start is named.
 TEST(InitialState, RefusesAStanceLegThatCannotHoldItsFoot) {
   const model::Robot& robot = test::mini_cheetah();
-  motion::MotionSpec spec = motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/canter.yaml", MATO_DEPLOY_DIR "/robots");
-  motion::JointVector joints = Eigen::Map<const motion::JointVector>(robot.config.standing_joints.data());
+  motion::MotionSpec spec =
+      motion::load_motion_spec(MATO_DEPLOY_DIR "/motions/canter.yaml", MATO_DEPLOY_DIR "/robots");
+  motion::JointVector joints =
+      Eigen::Map<const motion::JointVector>(robot.config.standing_joints.data());
   joints[3 * 2 + 1] = 0.0;  // HR (in stance at t = 0): hip and knee straight, the leg hangs down
   joints[3 * 2 + 2] = 0.0;
   spec.initial.joints = joints;
@@ -251,7 +260,8 @@ TEST(InitialState, RefusesAStanceLegThatCannotHoldItsFoot) {
 
 TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
   const model::Robot& robot = test::mini_cheetah();
-  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(),
+                           initial_state(robot, twisting_jump()));
   WarmStartReport report;
   const ocp::InitialGuess guess = warm_start(p, {}, &report);
   std::cout << "warm start: " << report.iterations << " Ceres iterations, " << report.seconds
@@ -289,11 +299,13 @@ TEST(WarmStart, FitsTheReferenceAndIsKinematicallyConsistent) {
 
 TEST(WholeBodyBadInput, UnevaluableGuessGivesAStatus) {
   const model::Robot& robot = test::mini_cheetah();
-  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(), initial_state(robot, twisting_jump()));
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(),
+                           initial_state(robot, twisting_jump()));
   ocp::InitialGuess guess = standing_guess(p);
   guess.xs[40].segment<4>(3) *= 2.0;  // not a unit quaternion
   WholeBodyOptions options;
-  const WholeBodySolution sol = solve_wholebody(robot, twisting_jump(), jump_reference(), options, guess);
+  const WholeBodySolution sol =
+      solve_wholebody(robot, twisting_jump(), jump_reference(), options, guess);
   EXPECT_EQ(sol.solver.status, ocp::SolveStatus::InvalidInitialGuess);
   EXPECT_NE(sol.solver.message.find("quaternion"), std::string::npos) << sol.solver.message;
 

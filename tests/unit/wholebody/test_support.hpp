@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "mato/model/configuration.hpp"
-#include "mato/model/urdf_loader.hpp"
 #include "mato/model/kinematics.hpp"
+#include "mato/model/urdf_loader.hpp"
 #include "mato/wholebody/knot_cost.hpp"
-#include "mato/wholebody/wholebody_actions.hpp"
 #include "mato/wholebody/multibody_state.hpp"
+#include "mato/wholebody/wholebody_actions.hpp"
 
 namespace mato::wholebody::test {
 
@@ -48,7 +48,8 @@ inline VecX random_state(const model::Robot& robot, std::mt19937& rng, double si
 
 // The stance feet of `contacts` at the robot's stand, each anchored where its foot is there plus
 // `offset` (world).
-inline StanceFeet stance_feet_at_stand(const model::Robot& robot, const motion::ContactSet& contacts,
+inline StanceFeet stance_feet_at_stand(const model::Robot& robot,
+                                       const motion::ContactSet& contacts,
                                        const Vec3& offset = Vec3::Zero()) {
   StanceFeet feet;
   model::Data data(robot.model);
@@ -57,7 +58,8 @@ inline StanceFeet stance_feet_at_stand(const model::Robot& robot, const motion::
     if (!contacts[static_cast<std::size_t>(leg)]) continue;
     feet.legs.push_back(leg);
     feet.frames.push_back(robot.foot_frames[leg]);
-    feet.anchors.push_back(model::frame_placement(robot.model, data, robot.foot_frames[leg]).translation + offset);
+    feet.anchors.push_back(
+        model::frame_placement(robot.model, data, robot.foot_frames[leg]).translation + offset);
   }
   return feet;
 }
@@ -82,7 +84,8 @@ inline KnotCostSettings busy_cost_settings(KnotKind kind, const motion::ContactS
   t.com = Vec3(0.02, -0.01, 0.25);
   for (int i = 0; i < 6; ++i) t.momentum[i] = u(rng);
   for (int leg = 0; leg < kNumLegs; ++leg) t.feet.col(leg) = Vec3(u(rng), u(rng), 0.02);
-  for (int leg = 0; leg < kNumLegs; ++leg) t.forces.col(leg) = 30.0 * Vec3(u(rng), u(rng), 1.0 + u(rng));
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    t.forces.col(leg) = 30.0 * Vec3(u(rng), u(rng), 1.0 + u(rng));
   t.posture = standing_configuration(robot);
   t.posture.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())).coeffs();
   t.velocity = VecX::Constant(robot.model.nv, 0.1);
@@ -92,8 +95,8 @@ inline KnotCostSettings busy_cost_settings(KnotKind kind, const motion::ContactS
 // Central differences on the manifold: column i is [f(x (+) h e_i) (-) f(x (+) -h e_i)] / 2h,
 // both measured from f(x). f maps a state to a point of `out_state`.
 template <typename F>
-MatX manifold_jacobian(const ocp::State& in_state, const ocp::State& out_state, const VecX& x, F&& f,
-                       double h = 1e-6) {
+MatX manifold_jacobian(const ocp::State& in_state, const ocp::State& out_state, const VecX& x,
+                       F&& f, double h = 1e-6) {
   const VecX f0 = f(x);
   MatX J(out_state.ndx(), in_state.ndx());
   VecX dx = VecX::Zero(in_state.ndx());

@@ -22,23 +22,26 @@ namespace {
 void open_pty(FileDescriptor& master, FileDescriptor& slave, std::string& slave_path) {
   master = FileDescriptor(posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
   ensure(master.valid(), "emulated IMU: posix_openpt: {}", std::strerror(errno));
-  ensure(grantpt(master.get()) == 0 && unlockpt(master.get()) == 0, "emulated IMU: grantpt/unlockpt: {}",
-         std::strerror(errno));
+  ensure(grantpt(master.get()) == 0 && unlockpt(master.get()) == 0,
+         "emulated IMU: grantpt/unlockpt: {}", std::strerror(errno));
   char name[128] = {};
-  ensure(ptsname_r(master.get(), name, sizeof(name)) == 0, "emulated IMU: ptsname: {}", std::strerror(errno));
+  ensure(ptsname_r(master.get(), name, sizeof(name)) == 0, "emulated IMU: ptsname: {}",
+         std::strerror(errno));
   slave_path = name;
   slave = FileDescriptor(::open(name, O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
   ensure(slave.valid(), "emulated IMU: cannot open {}: {}", slave_path, std::strerror(errno));
   termios tio{};
   ensure(tcgetattr(slave.get(), &tio) == 0, "emulated IMU: tcgetattr: {}", std::strerror(errno));
   cfmakeraw(&tio);
-  ensure(tcsetattr(slave.get(), TCSANOW, &tio) == 0, "emulated IMU: tcsetattr: {}", std::strerror(errno));
+  ensure(tcsetattr(slave.get(), TCSANOW, &tio) == 0, "emulated IMU: tcsetattr: {}",
+         std::strerror(errno));
 }
 
 VecX spawn_configuration(const model::Robot& robot, double height) {
   VecX q = model::neutral(robot.model);
   q[2] = robot.config.standing_base_height + height;
-  for (int j = 0; j < kNumJoints; ++j) q[7 + j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
+  for (int j = 0; j < kNumJoints; ++j)
+    q[7 + j] = robot.config.standing_joints[static_cast<std::size_t>(j)];
   return q;
 }
 
@@ -46,11 +49,11 @@ VecX spawn_configuration(const model::Robot& robot, double height) {
 
 EmulatedRobot::EmulatedRobot(const model::Robot& robot, EmulatedRobotOptions options)
     : conversion_([&] {
-        ensure(robot.config.spine.has_value(), "robot '{}' has no spine table in its YAML", robot.config.robot);
+        ensure(robot.config.spine.has_value(), "robot '{}' has no spine table in its YAML",
+               robot.config.robot);
         return SpineConversion(*robot.config.spine);
       }()),
-      options_(std::move(options)),
-      world_(robot, options_.terrain, options_.sim) {
+      options_(std::move(options)), world_(robot, options_.terrain, options_.sim) {
   const SpineBoardLimits limits = spine_board_limits(robot.config, options_.wimp_torque);
   boards_ = {SpineBoardEmulator(limits), SpineBoardEmulator(limits)};
   for (std::size_t b = 0; b < board_ends_.size(); ++b) {
@@ -60,9 +63,10 @@ EmulatedRobot::EmulatedRobot(const model::Robot& robot, EmulatedRobotOptions opt
   }
   open_pty(pty_master_, pty_slave_, imu_device_);
   steps_per_cycle_ = static_cast<int>(std::lround(options_.cycle / world_.time_step()));
-  ensure(steps_per_cycle_ >= 1 && std::abs(steps_per_cycle_ * world_.time_step() - options_.cycle) < 1e-9,
-         "emulated robot: cycle {} s is not a whole number of simulator steps of {} s", options_.cycle,
-         world_.time_step());
+  ensure(steps_per_cycle_ >= 1 &&
+             std::abs(steps_per_cycle_ * world_.time_step() - options_.cycle) < 1e-9,
+         "emulated robot: cycle {} s is not a whole number of simulator steps of {} s",
+         options_.cycle, world_.time_step());
   world_.set_state(spawn_configuration(robot, options_.spawn_height), VecX::Zero(robot.model.nv));
   world_.set_motor_mode(sim::MotorMode::Command);
   world_.set_command(sim::JointCommand::zero(kNumJoints));
@@ -108,8 +112,9 @@ void EmulatedRobot::step_cycle() {
     const JointVector qd = s.v.tail<kNumJoints>();
     JointVector tau = JointVector::Zero();
     for (int b = 0; b < kSpineBoards; ++b)
-      conversion_.torques_from_spine(boards_[static_cast<std::size_t>(b)].torques(conversion_.to_spine_state(q, qd, b)),
-                                     b, tau);
+      conversion_.torques_from_spine(
+          boards_[static_cast<std::size_t>(b)].torques(conversion_.to_spine_state(q, qd, b)), b,
+          tau);
     drive.tau_ff = tau;
     world_.set_command(drive);
     world_.step();
@@ -124,7 +129,9 @@ void EmulatedRobot::write_imu() {
   base.linear_acceleration = r.linear_acceleration;
   const auto packet = encode_vn100(to_sensor(base, options_.imu_mounting));
   // A serial line has no back-pressure: if nobody reads, packets are lost, as on the robot.
-  if (::write(pty_master_.get(), packet.data(), packet.size()) != static_cast<ssize_t>(packet.size())) ++imu_dropped_;
+  if (::write(pty_master_.get(), packet.data(), packet.size()) !=
+      static_cast<ssize_t>(packet.size()))
+    ++imu_dropped_;
 }
 
 }  // namespace mato::hardware

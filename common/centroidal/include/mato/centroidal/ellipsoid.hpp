@@ -18,7 +18,8 @@ template <typename T> Vec3T<T> ellipsoid_principal_moments(const Vec3T<T>& e, do
 }
 
 // I_ellip(e, gamma) in the world frame.
-template <typename T> Mat3T<T> ellipsoid_inertia(const Vec3T<T>& e, const Vec3T<T>& gamma, double mass) {
+template <typename T>
+Mat3T<T> ellipsoid_inertia(const Vec3T<T>& e, const Vec3T<T>& gamma, double mass) {
   return congruence(rotation_from_rpy(gamma), ellipsoid_principal_moments(e, mass));
 }
 
@@ -38,7 +39,8 @@ struct EllipsoidFit {
 // rotation `near_frame` is taken, and gamma is the roll-pitch-yaw branch closest to `near_rpy`.
 // Throws mato::Error if the inertia is not symmetric positive definite or breaks the triangle
 // inequality of its principal moments (no solid ellipsoid has it).
-EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass, const Mat3& near_frame = Mat3::Identity(),
+EllipsoidFit fit_ellipsoid(const Mat3& inertia, double mass,
+                           const Mat3& near_frame = Mat3::Identity(),
                            const Vec3& near_rpy = Vec3::Zero());
 
 // rho of eq. (3b) from a CRB inertia: the density of its equimomental ellipsoid.

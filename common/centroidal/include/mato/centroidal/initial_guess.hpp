@@ -15,13 +15,14 @@ namespace mato::centroidal {
 // their kinematic boxes. `ellipsoid`: also e (the initial ellipsoid) and gamma (following
 // the trunk); with the ellipsoid and no contact at all, theta stays at its start (no torque).
 // `box_half_extent`: the kinematic box of the solve (the CoM is kept over the stance feet).
-CentroidalTrajectory guess_from_spec(const CentroidalProblem& problem, bool ellipsoid,
-                                     const Vec3& box_half_extent = ConstraintSettings{}.box_half_extent);
+CentroidalTrajectory guess_from_spec(
+    const CentroidalProblem& problem, bool ellipsoid,
+    const Vec3& box_half_extent = ConstraintSettings{}.box_half_extent);
 
 // The spec guess with the whole-body reference's CoM, momentum and footholds, forces from the
 // reference's momentum rate, and (ellipsoid) e and gamma fitted to its CRB inertia.
-CentroidalTrajectory guess_from_reference(const CentroidalProblem& problem, const WholeBodyReference& reference,
-                                          bool ellipsoid,
-                                          const Vec3& box_half_extent = ConstraintSettings{}.box_half_extent);
+CentroidalTrajectory guess_from_reference(
+    const CentroidalProblem& problem, const WholeBodyReference& reference, bool ellipsoid,
+    const Vec3& box_half_extent = ConstraintSettings{}.box_half_extent);
 
 }  // namespace mato::centroidal

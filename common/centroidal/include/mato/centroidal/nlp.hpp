@@ -98,10 +98,12 @@ class CentroidalNlp {
   void jacobian_values(const double* x, double* values) const;
   const std::vector<int>& hessian_rows() const;
   const std::vector<int>& hessian_cols() const;
-  void hessian_values(const double* x, double objective_factor, const double* lambda, double* values) const;
+  void hessian_values(const double* x, double objective_factor, const double* lambda,
+                      double* values) const;
 
   const ConstraintInfo& constraint_info(int row) const;
-  std::string describe_constraint(int row) const;  // e.g. "kinematic range, FR, z, knot 31 (t = 0.31 s)"
+  std::string describe_constraint(
+      int row) const;  // e.g. "kinematic range, FR, z, knot 31 (t = 0.31 s)"
   std::string describe_variable(int index) const;  // e.g. "f_FR.z, knot 12 (t = 0.12 s)"
 
   // Rows whose variables are all fixed by the spec and which those values violate: the spec

@@ -1,8 +1,8 @@
 #pragma once
 // How to set up and solve the centroidal optimisation (Formulation 1). Defaults are the ones the
 // shipped motions are tuned and tested with (docs/centroidal.md).
-#include <optional>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "mato/core/types.hpp"
@@ -16,21 +16,21 @@ struct HeuristicWeights {
   // int |dp_j/dt|^2 dt over all feet. 0.1 rather than 1: with 1 the swing feet could not follow
   // the WBD's feet between iterations (docs/consensus.md, Table I).
   double foot_velocity = 0.1;
-  double force_rate = 2e-6;              // int |df_j/dt|^2 dt: force smoothness
-  double force = 1e-4;                   // int |f_j|^2 dt: spreads the load over the stance feet
-  double angular_rate = 1e-3;            // int |dtheta/dt|^2 dt
-  double angular_momentum_rate = 1e-3;   // int |dl/dt|^2 dt
-  double ellipsoid_rate = 1e-1;          // int |de/dt|^2 + |dgamma/dt|^2 dt (ellipsoid on)
+  double force_rate = 2e-6;             // int |df_j/dt|^2 dt: force smoothness
+  double force = 1e-4;                  // int |f_j|^2 dt: spreads the load over the stance feet
+  double angular_rate = 1e-3;           // int |dtheta/dt|^2 dt
+  double angular_momentum_rate = 1e-3;  // int |dl/dt|^2 dt
+  double ellipsoid_rate = 1e-1;         // int |de/dt|^2 + |dgamma/dt|^2 dt (ellipsoid on)
 };
 
 // Psi_cen: tracking of a whole-body reference (diagonals of the paper's Q matrices, per knot,
 // times the time step). Used only when a reference is given.
 struct TrackingWeights {
-  Vec3 com = Vec3::Constant(1e3);               // Q_r on r - r_ref
-  Vec3 linear_momentum = Vec3::Constant(1.0);   // Q_k on m dr/dt - k_ref
-  Vec3 angular_momentum = Vec3::Constant(10.0); // Q_l on l - l_ref
-  Vec3 feet = Vec3::Constant(1e4);              // Q_p on p_j - p_j,ref (1e3 left EE residuals 2-4x larger)
-  double inertia = 1e5;                         // Q_I on |I_ellip - I_crb|_F^2 (ellipsoid on)
+  Vec3 com = Vec3::Constant(1e3);                // Q_r on r - r_ref
+  Vec3 linear_momentum = Vec3::Constant(1.0);    // Q_k on m dr/dt - k_ref
+  Vec3 angular_momentum = Vec3::Constant(10.0);  // Q_l on l - l_ref
+  Vec3 feet = Vec3::Constant(1e4);  // Q_p on p_j - p_j,ref (1e3 left EE residuals 2-4x larger)
+  double inertia = 1e5;             // Q_I on |I_ellip - I_crb|_F^2 (ellipsoid on)
 };
 
 // Constraints whose numbers the paper leaves to the user.
@@ -61,7 +61,7 @@ struct SolverSettings {
   // An Ipopt options file read on top of these settings, for experiments ("" = none). Ipopt's
   // own default would read ./ipopt.opt from whatever directory a service runs in.
   std::string options_file;
-  bool adaptive_barrier = true;        // mu_strategy adaptive (else monotone)
+  bool adaptive_barrier = true;  // mu_strategy adaptive (else monotone)
   // Ipopt's derivative checker before iterating, at the starting point itself (no random
   // perturbation of it), with forward differences of step 1e-7 (relative); results in the log.
   enum class DerivativeTest { None, FirstOrder, SecondOrder };
@@ -90,6 +90,7 @@ struct CentroidalOptions {
 
 // `options` with the limits a motion asks for (MotionOptions::kinematic_box,
 // max_normal_force) in place of its own: the motion knows what its maneuver needs.
-CentroidalOptions with_motion_limits(const CentroidalOptions& options, const motion::MotionOptions& motion);
+CentroidalOptions with_motion_limits(const CentroidalOptions& options,
+                                     const motion::MotionOptions& motion);
 
 }  // namespace mato::centroidal

@@ -15,11 +15,12 @@ namespace mato::centroidal {
 // What the centroidal model knows of a robot.
 struct RobotFacts {
   std::string name;
-  double mass = 0.0;                           // kg
-  double foot_radius = 0.0;                    // m
-  Mat3 standing_inertia = Mat3::Identity();    // I_crb about the CoM of the standing robot, base axes
-  Vec3 standing_com = Vec3::Zero();            // its CoM in the base frame
-  motion::LegVectors nominal_feet = motion::LegVectors::Zero();  // its footholds relative to its CoM, base frame
+  double mass = 0.0;                         // kg
+  double foot_radius = 0.0;                  // m
+  Mat3 standing_inertia = Mat3::Identity();  // I_crb about the CoM of the standing robot, base axes
+  Vec3 standing_com = Vec3::Zero();          // its CoM in the base frame
+  motion::LegVectors nominal_feet =
+      motion::LegVectors::Zero();  // its footholds relative to its CoM, base frame
   motion::JointVector standing_joints = motion::JointVector::Zero();
 };
 
@@ -37,18 +38,20 @@ struct KnotTarget {
 struct CentroidalProblem {
   motion::MotionSpec spec;
   RobotFacts robot;
-  int knots = 0;                              // N, t_k = k * time_step, both ends included
-  double time_step = 0.0;                     // s
-  std::vector<motion::ContactSet> contacts;   // per knot, C_j of (3g)-(3k)
-  std::vector<KnotTarget> targets;            // initial (knot 0), waypoints, final (knot N-1), by knot
+  int knots = 0;                             // N, t_k = k * time_step, both ends included
+  double time_step = 0.0;                    // s
+  std::vector<motion::ContactSet> contacts;  // per knot, C_j of (3g)-(3k)
+  std::vector<KnotTarget> targets;  // initial (knot 0), waypoints, final (knot N-1), by knot
   // The initial configuration q0 (initial pose, its joints or the standing joints).
-  Vec3 initial_com = Vec3::Zero();            // world
-  Mat3 initial_inertia = Mat3::Identity();    // I_crb(q0), world, about the CoM
-  EllipsoidFit initial_ellipsoid;             // its equimomental ellipsoid; rho before any reference
-  Mat3 ellipsoid_offset = Mat3::Identity();   // ellipsoid frame in the base frame at q0
+  Vec3 initial_com = Vec3::Zero();           // world
+  Mat3 initial_inertia = Mat3::Identity();   // I_crb(q0), world, about the CoM
+  EllipsoidFit initial_ellipsoid;            // its equimomental ellipsoid; rho before any reference
+  Mat3 ellipsoid_offset = Mat3::Identity();  // ellipsoid frame in the base frame at q0
 
   double time(int knot) const { return knot * time_step; }
-  bool in_contact(int knot, int leg) const { return contacts[static_cast<std::size_t>(knot)][static_cast<std::size_t>(leg)]; }
+  bool in_contact(int knot, int leg) const {
+    return contacts[static_cast<std::size_t>(knot)][static_cast<std::size_t>(leg)];
+  }
   bool ellipsoid_default() const { return spec.options.ellipsoid; }
 };
 

@@ -46,7 +46,8 @@ template <typename T> Vec3T<T> multiply_transposed(const Mat3T<T>& A, const Vec3
 template <typename T> Mat3T<T> congruence(const Mat3T<T>& R, const Vec3T<T>& d) {
   Mat3T<T> out;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = R(i, 0) * d[0] * R(j, 0) + R(i, 1) * d[1] * R(j, 1) + R(i, 2) * d[2] * R(j, 2);
+    for (int j = 0; j < 3; ++j)
+      out(i, j) = R(i, 0) * d[0] * R(j, 0) + R(i, 1) * d[1] * R(j, 1) + R(i, 2) * d[2] * R(j, 2);
   return out;
 }
 

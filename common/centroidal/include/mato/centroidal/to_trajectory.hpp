@@ -10,7 +10,8 @@
 
 namespace mato::centroidal {
 
-motion::Trajectory to_motion_trajectory(const CentroidalTrajectory& trajectory, const CentroidalProblem& problem);
+motion::Trajectory to_motion_trajectory(const CentroidalTrajectory& trajectory,
+                                        const CentroidalProblem& problem);
 
 // The trunk orientation of a knot: R(theta), or R(gamma) offset^T with the ellipsoid.
 Mat3 trunk_rotation(const CentroidalKnot& knot, const CentroidalProblem& problem, bool ellipsoid);

@@ -14,9 +14,9 @@
 namespace mato::check {
 
 struct CheckModel {
-  model::Model model;                               // gravity = spec.gravity
-  model::RobotConfig config;                        // limits, foot radius, joint names
-  std::array<model::FrameIndex, kNumLegs> feet{};   // foot-sphere centre frames, leg order
+  model::Model model;                              // gravity = spec.gravity
+  model::RobotConfig config;                       // limits, foot radius, joint names
+  std::array<model::FrameIndex, kNumLegs> feet{};  // foot-sphere centre frames, leg order
   motion::MotionSpec spec;
   CheckBounds bounds;
   double mass = 0.0;    // kg

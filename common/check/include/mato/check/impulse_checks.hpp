@@ -16,7 +16,7 @@ namespace mato::check {
 struct TouchdownImpulse {
   int knot = 0;
   motion::LegVectors impulses = motion::LegVectors::Zero();  // N s, world; zero for swing feet
-  VecX residual;  // nv, N s
+  VecX residual;                                             // nv, N s
 };
 
 struct ImpulseResults {

@@ -45,6 +45,7 @@ Vec6 flight_base_velocity(const CheckModel& cm, CheckData& data, const motion::T
 
 // Fills data.knots. Throws mato::Error if the trajectory has fewer than 2 knots, times that do
 // not increase, or a knot that is not finite.
-void compute_kinematics(const CheckModel& cm, CheckData& data, const motion::Trajectory& trajectory);
+void compute_kinematics(const CheckModel& cm, CheckData& data,
+                        const motion::Trajectory& trajectory);
 
 }  // namespace mato::check

@@ -43,15 +43,15 @@ enum class Sense { AtMost, AtLeast };  // value <= bound, or value >= bound
 struct CheckResult {
   CheckKind kind = CheckKind::Schedule;
   Sense sense = Sense::AtMost;
-  std::string unit;       // of worst and bound
-  double worst = 0.0;     // value at the worst sample
-  double bound = 0.0;     // bound at the worst sample
-  int knot = -1;          // -1: no sample
-  double time = 0.0;      // s, of that knot
-  std::string where;      // leg, joint or row of the worst sample ("" if none)
-  int samples = 0;        // values judged
-  int violations = 0;     // values past their bound
-  std::string note;       // e.g. why the kind does not apply
+  std::string unit;    // of worst and bound
+  double worst = 0.0;  // value at the worst sample
+  double bound = 0.0;  // bound at the worst sample
+  int knot = -1;       // -1: no sample
+  double time = 0.0;   // s, of that knot
+  std::string where;   // leg, joint or row of the worst sample ("" if none)
+  int samples = 0;     // values judged
+  int violations = 0;  // values past their bound
+  std::string note;    // e.g. why the kind does not apply
 
   bool applies() const { return samples > 0; }
   bool passed() const { return violations == 0; }

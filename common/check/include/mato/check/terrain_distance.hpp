@@ -11,8 +11,8 @@ namespace mato::check {
 
 struct SurfaceDistance {
   bool supported = false;
-  double distance = 0.0;       // m, distance of the centre to the terrain - radius; < 0 = penetration
-  Vec3 normal = Vec3::UnitZ(); // unit, from the nearest terrain point to the centre
+  double distance = 0.0;  // m, distance of the centre to the terrain - radius; < 0 = penetration
+  Vec3 normal = Vec3::UnitZ();  // unit, from the nearest terrain point to the centre
 };
 
 SurfaceDistance sphere_distance(const motion::Terrain& terrain, const Vec3& centre, double radius);

@@ -23,16 +23,16 @@ struct WholeBodyOutcome {
   // (no worker, a dead worker, a timeout, a cancel) or it could not solve at all (it threw, it
   // refused the reference); `reason` says which. The statistics are kept either way.
   bool returned = false;
-  bool usable = false;                        // trajectory and feedback can be used
-  bool cancelled = false;                     // stopped on the plan's cancel flag
-  std::string reason;                         // a whole sentence, "iteration N: ...", when not usable
-  double seconds = 0.0;                       // wall clock of the solve
+  bool usable = false;     // trajectory and feedback can be used
+  bool cancelled = false;  // stopped on the plan's cancel flag
+  std::string reason;      // a whole sentence, "iteration N: ...", when not usable
+  double seconds = 0.0;    // wall clock of the solve
   // FDDP's status when the solve ran here; a remote answer carries only its message.
   ocp::SolveStatus status = ocp::SolveStatus::MaxIterations;
-  std::string message;                        // the solver's own words
+  std::string message;  // the solver's own words
   int solver_iterations = 0;
-  motion::Trajectory trajectory;              // may be present even when not usable
-  centroidal::WholeBodyReference feedback;    // for the next CEN solve; present when usable
+  motion::Trajectory trajectory;            // may be present even when not usable
+  centroidal::WholeBodyReference feedback;  // for the next CEN solve; present when usable
 };
 
 class WholeBodyLevel {
@@ -46,7 +46,7 @@ class WholeBodyLevel {
 struct AlternationSettings {
   centroidal::CentroidalOptions centroidal;
   ConsensusPolicy policy;
-  bool warm_start_centroidal = true;          // CEN of iteration k+1 starts from that of k
+  bool warm_start_centroidal = true;               // CEN of iteration k+1 starts from that of k
   IntermediateCentroidal intermediate_centroidal;  // CEN solves a later iteration continues from
 };
 
@@ -55,12 +55,13 @@ AlternationSettings alternation_settings(const ConsensusOptions& options);
 
 // Runs iterations until the policy stops (Done), a solve fails (Failed) or `cancel` (may be
 // null; read between solves and by the CEN solve after every Ipopt iteration; the whole-body
-// level stops its own solve, see WholeBodyOutcome::cancelled) is set (Cancelled). `progress` (may be empty) is called on the
-// calling thread before each iteration and after each solve. A solver or level exception fails
-// the plan with its message; a bad policy (check_policy) throws mato::Error, and an exception
-// from `progress` is the caller's and propagates.
-PlanResult alternate(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
-                     WholeBodyLevel& wholebody, const ProgressCallback& progress = {},
+// level stops its own solve, see WholeBodyOutcome::cancelled) is set (Cancelled). `progress` (may
+// be empty) is called on the calling thread before each iteration and after each solve. A solver or
+// level exception fails the plan with its message; a bad policy (check_policy) throws mato::Error,
+// and an exception from `progress` is the caller's and propagates.
+PlanResult alternate(const centroidal::CentroidalProblem& problem,
+                     const AlternationSettings& settings, WholeBodyLevel& wholebody,
+                     const ProgressCallback& progress = {},
                      const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace mato::consensus

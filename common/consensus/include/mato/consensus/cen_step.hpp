@@ -11,10 +11,10 @@
 namespace mato::consensus {
 
 struct CenStep {
-  centroidal::CentroidalResult result;        // trajectory, Ipopt statistics, warm start
-  wholebody::CentroidalReference reference;   // for WBD; empty when the result is not usable
-  motion::Trajectory trajectory;              // CEN as a motion::Trajectory (residuals, plots)
-  double seconds = 0.0;                       // wall clock of the whole step
+  centroidal::CentroidalResult result;       // trajectory, Ipopt statistics, warm start
+  wholebody::CentroidalReference reference;  // for WBD; empty when the result is not usable
+  motion::Trajectory trajectory;             // CEN as a motion::Trajectory (residuals, plots)
+  double seconds = 0.0;                      // wall clock of the whole step
 
   // Ipopt converged (Success or Acceptable): only then is the reference sent on.
   bool usable() const { return result.success(); }
@@ -24,7 +24,8 @@ struct CenStep {
 // inertia I_crb(q0), no tracking cost). `previous`: the previous CEN result to warm-start from
 // (nullptr: cold start). Never throws for an unsolvable spec (see result.stats); throws
 // mato::Error for a feedback of the wrong size or with bad numbers.
-CenStep cen_step(const centroidal::CentroidalProblem& problem, const centroidal::CentroidalOptions& options,
+CenStep cen_step(const centroidal::CentroidalProblem& problem,
+                 const centroidal::CentroidalOptions& options,
                  const centroidal::WholeBodyReference* feedback = nullptr,
                  const centroidal::CentroidalResult* previous = nullptr);
 

@@ -13,12 +13,14 @@ namespace mato::consensus {
 
 // CEN solution -> what WBD tracks: CoM, h, trunk orientation, foot-sphere centres, forces,
 // contacts, and the ellipsoid inertia when CEN optimised one (trajectory.ellipsoid).
-wholebody::CentroidalReference wholebody_reference(const centroidal::CentroidalTrajectory& trajectory,
-                                                   const centroidal::CentroidalProblem& problem);
+wholebody::CentroidalReference wholebody_reference(
+    const centroidal::CentroidalTrajectory& trajectory,
+    const centroidal::CentroidalProblem& problem);
 
 // WBD trajectory -> what CEN tracks (centroidal::reference_from_trajectory with the spec's
 // terrain): CoM, momentum, footholds and I_crb(q) per knot.
 centroidal::WholeBodyReference centroidal_feedback(const motion::Trajectory& wholebody_trajectory,
-                                                   const model::Robot& robot, const motion::MotionSpec& spec);
+                                                   const model::Robot& robot,
+                                                   const motion::MotionSpec& spec);
 
 }  // namespace mato::consensus

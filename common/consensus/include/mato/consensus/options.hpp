@@ -21,7 +21,9 @@ struct ConsensusPolicy {
   // fraction of the larger of its last two values (or both are below kNegligibleResidual).
   std::optional<double> relative_change;
 
-  static ConsensusPolicy hierarchical() { return {1, std::nullopt, std::nullopt}; }  // CEN then WBD, once
+  static ConsensusPolicy hierarchical() {
+    return {1, std::nullopt, std::nullopt};
+  }  // CEN then WBD, once
   static ConsensusPolicy fixed(int iterations) { return {iterations, std::nullopt, std::nullopt}; }
   static ConsensusPolicy until(const Tolerances& tolerances, int max_iterations) {
     return {max_iterations, tolerances, std::nullopt};
@@ -46,14 +48,16 @@ inline constexpr double kNegligibleResidual = 1e-6;
 void check_policy(const ConsensusPolicy& policy);
 
 // Every residual moved by at most `relative_change` of the larger of its two values.
-bool settled(const motion::ConsensusResiduals& previous, const motion::ConsensusResiduals& last, double relative_change);
+bool settled(const motion::ConsensusResiduals& previous, const motion::ConsensusResiduals& last,
+             double relative_change);
 
 // Every residual at or below its tolerance.
 bool within(const motion::ConsensusResiduals& residuals, const Tolerances& tolerances);
 
 // Whether another iteration follows `completed` iterations whose last residuals are `last`
 // (and, from the second on, the iteration before's `previous`).
-bool another_iteration(const ConsensusPolicy& policy, int completed, const motion::ConsensusResiduals& last,
+bool another_iteration(const ConsensusPolicy& policy, int completed,
+                       const motion::ConsensusResiduals& last,
                        const motion::ConsensusResiduals* previous = nullptr);
 
 enum class PlannerKind {
@@ -96,7 +100,8 @@ struct IntermediateCentroidal {
 // (never tightens them). Throws mato::Error when an intermediate tolerance is not finite and
 // positive.
 centroidal::CentroidalOptions centroidal_options_for(const centroidal::CentroidalOptions& options,
-                                                     const IntermediateCentroidal& intermediate, bool continued);
+                                                     const IntermediateCentroidal& intermediate,
+                                                     bool continued);
 
 struct ConsensusOptions {
   ConsensusOptions();  // wholebody = consensus_wholebody_options(), the rest as written here

@@ -15,9 +15,10 @@ namespace mato::consensus {
 // mato::Error only for malformed input (a spec for another robot, a bad policy, ...).
 // `progress` (may be empty) is called on the calling thread after every solve. `cancel` (may
 // be null) is read between solves and after every Ipopt and FDDP iteration: once it is true the
-// plan stops with status Cancelled within one solver iteration and keeps what it has. The executor runs WBD's per-knot derivatives (nullptr: serial).
-PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec, const ConsensusOptions& options = {},
-                const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr,
-                ocp::Executor* executor = nullptr);
+// plan stops with status Cancelled within one solver iteration and keeps what it has. The executor
+// runs WBD's per-knot derivatives (nullptr: serial).
+PlanResult plan(const model::Robot& robot, const motion::MotionSpec& spec,
+                const ConsensusOptions& options = {}, const ProgressCallback& progress = {},
+                const std::atomic<bool>* cancel = nullptr, ocp::Executor* executor = nullptr);
 
 }  // namespace mato::consensus

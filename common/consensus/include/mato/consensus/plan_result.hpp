@@ -16,17 +16,17 @@
 namespace mato::consensus {
 
 struct IterationRecord {
-  int iteration = 0;                          // 1-based
-  double cen_s = 0.0;                         // wall clock of the CEN step
-  double wbd_s = 0.0;                         // wall clock of the WBD step (or of the IK fit)
-  motion::ConsensusResiduals residuals;       // CEN against WBD of this iteration (Table I)
+  int iteration = 0;                     // 1-based
+  double cen_s = 0.0;                    // wall clock of the CEN step
+  double wbd_s = 0.0;                    // wall clock of the WBD step (or of the IK fit)
+  motion::ConsensusResiduals residuals;  // CEN against WBD of this iteration (Table I)
   centroidal::SolveStatus cen_status = centroidal::SolveStatus::InvalidProblem;
-  std::string cen_message;                    // Ipopt's reason
+  std::string cen_message;  // Ipopt's reason
   int cen_solver_iterations = 0;
   ocp::SolveStatus wbd_status = ocp::SolveStatus::MaxIterations;
-  std::string wbd_message;                    // FDDP's reason (or the IK fit's)
+  std::string wbd_message;  // FDDP's reason (or the IK fit's)
   int wbd_solver_iterations = 0;
-  bool wbd_ran = false;                       // false when the iteration stopped after CEN
+  bool wbd_ran = false;  // false when the iteration stopped after CEN
 };
 
 // The residuals a plan ends with: those of the last iteration whose WBD ran (zeros if none).
@@ -41,14 +41,12 @@ motion::ConsensusResiduals final_residuals(const Iterations& iterations) {
 }
 
 // Wall clock of each level summed over the iterations (any record with cen_s and wbd_s).
-template <typename Iterations>
-double cen_seconds(const Iterations& iterations) {
+template <typename Iterations> double cen_seconds(const Iterations& iterations) {
   double total = 0.0;
   for (const auto& it : iterations) total += it.cen_s;
   return total;
 }
-template <typename Iterations>
-double wbd_seconds(const Iterations& iterations) {
+template <typename Iterations> double wbd_seconds(const Iterations& iterations) {
   double total = 0.0;
   for (const auto& it : iterations) total += it.wbd_s;
   return total;
@@ -60,11 +58,11 @@ const char* to_string(PlanStatus status);
 struct PlanResult {
   PlannerKind planner = PlannerKind::Consensus;
   PlanStatus status = PlanStatus::Failed;
-  std::string reason;                         // why it failed or stopped; empty when done
-  bool ellipsoid = false;                     // whether CEN optimised the ellipsoid inertia
+  std::string reason;      // why it failed or stopped; empty when done
+  bool ellipsoid = false;  // whether CEN optimised the ellipsoid inertia
   std::vector<IterationRecord> iterations;
-  motion::Trajectory trajectory;              // final whole-body trajectory (the plan)
-  motion::Trajectory centroidal_trajectory;   // final CEN trajectory as a motion::Trajectory
+  motion::Trajectory trajectory;                // final whole-body trajectory (the plan)
+  motion::Trajectory centroidal_trajectory;     // final CEN trajectory as a motion::Trajectory
   centroidal::CentroidalTrajectory centroidal;  // final CEN solution (ellipsoid, forces, ...)
   // Equimomental-ellipsoid semi-axes of the final CEN solution per knot: the decision
   // variables e when the ellipsoid was on, else the fit of the inertia CEN used (I_crb from
@@ -75,7 +73,9 @@ struct PlanResult {
   double cen_seconds() const { return consensus::cen_seconds(iterations); }
   double wbd_seconds() const { return consensus::wbd_seconds(iterations); }
   // consensus::final_residuals of the iterations.
-  motion::ConsensusResiduals final_residuals() const { return consensus::final_residuals(iterations); }
+  motion::ConsensusResiduals final_residuals() const {
+    return consensus::final_residuals(iterations);
+  }
 };
 
 // Reported when an iteration starts (the record holds only its number) and after each half of
@@ -84,7 +84,7 @@ struct Progress {
   enum class Stage { Starting, Centroidal, WholeBody };
   Stage stage = Stage::Starting;
   int max_iterations = 0;
-  double elapsed_s = 0.0;                     // since the iterations started (alternate())
+  double elapsed_s = 0.0;  // since the iterations started (alternate())
   IterationRecord record;
 };
 using ProgressCallback = std::function<void(const Progress&)>;

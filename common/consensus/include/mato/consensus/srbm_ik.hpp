@@ -8,6 +8,7 @@ namespace mato::consensus {
 // Same result shape as wbd_step; solution.solver.status is MaxIterations with 0 FDDP
 // iterations and a message naming the IK fit, the feedback is left empty (no consensus).
 WbdStep ik_step(const model::Robot& robot, const motion::MotionSpec& spec,
-                const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options);
+                const wholebody::CentroidalReference& reference,
+                const wholebody::WholeBodyOptions& options);
 
 }  // namespace mato::consensus

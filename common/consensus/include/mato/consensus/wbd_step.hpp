@@ -8,8 +8,8 @@
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/trajectory.hpp"
-#include "mato/wholebody/centroidal_reference.hpp"
 #include "mato/ocp/executor.hpp"
+#include "mato/wholebody/centroidal_reference.hpp"
 #include "mato/wholebody/solution.hpp"
 #include "mato/wholebody/wholebody_solver.hpp"
 
@@ -17,7 +17,7 @@ namespace mato::consensus {
 
 // Which WBD solve the alternation asks for.
 struct WholeBodyTask {
-  int iteration = 1;       // 1-based; iteration 1 tracks with MotionOptions::first_iteration_tracking
+  int iteration = 1;  // 1-based; iteration 1 tracks with MotionOptions::first_iteration_tracking
   // A later iteration continues from this solve (a fixed-count policy, not its last iteration):
   // it may stop early (ConsensusOptions::intermediate_fddp_iterations), as the iteration's CEN
   // solve did (ConsensusOptions::intermediate_centroidal).
@@ -25,11 +25,11 @@ struct WholeBodyTask {
 };
 
 struct WbdStep {
-  wholebody::WholeBodySolution solution;       // knots, FDDP result (status, xs, us)
-  wholebody::WholeBodyReport report;           // warm-start and FDDP times
-  centroidal::WholeBodyReference feedback;     // for CEN; empty when the solution is not usable
-  motion::Trajectory trajectory;               // the whole-body trajectory
-  double seconds = 0.0;                        // wall clock of the whole step
+  wholebody::WholeBodySolution solution;    // knots, FDDP result (status, xs, us)
+  wholebody::WholeBodyReport report;        // warm-start and FDDP times
+  centroidal::WholeBodyReference feedback;  // for CEN; empty when the solution is not usable
+  motion::Trajectory trajectory;            // the whole-body trajectory
+  double seconds = 0.0;                     // wall clock of the whole step
 
   // The solution can be used: FDDP converged, or stopped on its iteration budget or without
   // further descent with a dynamically feasible last iterate (gaps closed).
@@ -45,8 +45,10 @@ struct WbdStep {
 // serial). Never throws for an unsolvable reference (see solution.solver); throws mato::Error
 // for a reference that does not fit the spec or a robot the spec is not for.
 WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
-                 const wholebody::CentroidalReference& reference, const wholebody::WholeBodyOptions& options,
-                 const wholebody::WholeBodySolution* previous = nullptr, ocp::Executor* executor = nullptr);
+                 const wholebody::CentroidalReference& reference,
+                 const wholebody::WholeBodyOptions& options,
+                 const wholebody::WholeBodySolution* previous = nullptr,
+                 ocp::Executor* executor = nullptr);
 
 // The WBD solve of one alternating iteration as plan() and mato-wbd run it: with the consensus
 // WBD options and the motion's tracking weights of that iteration
@@ -57,8 +59,9 @@ WbdStep wbd_step(const model::Robot& robot, const motion::MotionSpec& spec,
 // budget runs out goes on once more from its iterate, multipliers and penalty with a fresh
 // budget, and the better of the two (rows) is returned.
 WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
-                      const wholebody::CentroidalReference& reference, const ConsensusOptions& options,
-                      const WholeBodyTask& task, const wholebody::WholeBodySolution* previous = nullptr,
+                      const wholebody::CentroidalReference& reference,
+                      const ConsensusOptions& options, const WholeBodyTask& task,
+                      const wholebody::WholeBodySolution* previous = nullptr,
                       ocp::Executor* executor = nullptr);
 
 }  // namespace mato::consensus

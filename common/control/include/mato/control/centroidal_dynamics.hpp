@@ -42,7 +42,7 @@ using Mat6x12 = Eigen::Matrix<double, 6, kNumJoints>;
 
 // Everything of H(q_ref) and G(p_ref, r_ref) that is not a constant.
 struct StepLinearization {
-  Mat6 Ah = Mat6::Zero();      // A~_h = T_b A_b^-1
+  Mat6 Ah = Mat6::Zero();        // A~_h = T_b A_b^-1
   Mat6x12 Aj = Mat6x12::Zero();  // A~_j = T_b A_b^-1 A_j
   Mat6x12 F = Mat6x12::Zero();   // force block of G: [I I I I; [p_j - r]x ...]
   double mass = 0.0;

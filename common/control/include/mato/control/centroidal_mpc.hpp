@@ -29,19 +29,19 @@ struct CentroidalMpcSettings {
   int horizon = 5;          // steps (the paper: 50 ms at 100 Hz)
   double time_step = 0.01;  // s per step
   // Diagonal of Q (per state block) and R (per input block). Chosen; the paper gives none.
-  Vec3 linear_momentum_weight = Vec3::Constant(10.0);      // 1 / (kg m/s)^2
-  Vec3 angular_momentum_weight = Vec3::Constant(100.0);    // 1 / (kg m^2/s)^2
-  Vec3 position_weight = Vec3::Constant(2.0e4);            // 1 / m^2
-  Vec3 orientation_weight = Vec3::Constant(2.0e3);         // 1 / rad^2
+  Vec3 linear_momentum_weight = Vec3::Constant(10.0);                            // 1 / (kg m/s)^2
+  Vec3 angular_momentum_weight = Vec3::Constant(100.0);                          // 1 / (kg m^2/s)^2
+  Vec3 position_weight = Vec3::Constant(2.0e4);                                  // 1 / m^2
+  Vec3 orientation_weight = Vec3::Constant(2.0e3);                               // 1 / rad^2
   std::array<double, kJointsPerLeg> joint_position_weight{400.0, 400.0, 400.0};  // 1 / rad^2
   std::array<double, kJointsPerLeg> joint_velocity_weight{2.0, 2.0, 2.0};        // 1 / (rad/s)^2
   double force_weight = 1.0e-3;               // 1 / N^2, on f - f_ref
   double joint_acceleration_weight = 1.0e-5;  // 1 / (rad/s^2)^2, on a - a_ref
   double friction = 0.6;                      // pyramid coefficient (the plans' default)
   double min_normal_force = 0.0;              // N
-  double max_normal_force = 150.0;            // N, per foot (raised to the plan's force where larger)
-  double max_joint_acceleration = 500.0;      // rad/s^2
-  std::optional<motion::Terrain> terrain;     // contact normals; none = flat, n = z
+  double max_normal_force = 150.0;         // N, per foot (raised to the plan's force where larger)
+  double max_joint_acceleration = 500.0;   // rad/s^2
+  std::optional<motion::Terrain> terrain;  // contact normals; none = flat, n = z
   qp::Settings qp;
 
   CentroidalState state_weights() const;

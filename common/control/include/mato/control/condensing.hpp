@@ -28,19 +28,19 @@ class CentroidalCondenser {
   // u_ref[s]: reference of u[s]. P (24 N square, both triangles) and q (24 N) must be sized.
   void condense(std::span<const StepLinearization> steps, double dt, const CentroidalState& x0,
                 std::span<const CentroidalState> x_ref, std::span<const CentroidalInput> u_ref,
-                const CentroidalState& state_weights, const CentroidalInput& input_weights,
-                MatX& P, VecX& q);
+                const CentroidalState& state_weights, const CentroidalInput& input_weights, MatX& P,
+                VecX& q);
 
   // x[i] (i = 0..N) with every input zero, from the last condense().
   const std::vector<CentroidalState>& free_response() const { return free_; }
 
  private:
   int horizon_;
-  std::vector<Mat6> Sh_;      // S_h(i), i = 0..N
-  std::vector<Mat6x12> Sj_;   // S_j(i)
-  MatX Bq_;                   // 6 N x 24 N: base rows of G~^A (block lower triangular)
-  MatX weighted_;             // 6 x 24 N scratch
-  VecX base_residual_;        // 6 N: Q_b (x_free - x_ref) on the base rows
+  std::vector<Mat6> Sh_;     // S_h(i), i = 0..N
+  std::vector<Mat6x12> Sj_;  // S_j(i)
+  MatX Bq_;                  // 6 N x 24 N: base rows of G~^A (block lower triangular)
+  MatX weighted_;            // 6 x 24 N scratch
+  VecX base_residual_;       // 6 N: Q_b (x_free - x_ref) on the base rows
   std::vector<CentroidalState> free_;
   std::vector<CentroidalState> weighted_error_;  // Q (x_free[i] - x_ref[i - 1]), i = 1..N
 };

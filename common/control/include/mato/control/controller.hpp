@@ -19,8 +19,8 @@ namespace mato::control {
 struct ControlOutput {
   JointCommand command;
   bool ok = true;
-  const char* problem = "";  // why not ok (static text)
-  bool solved = false;       // an MPC was solved in this tick
+  const char* problem = "";                   // why not ok (static text)
+  bool solved = false;                        // an MPC was solved in this tick
   qp::Status qp_status = qp::Status::Solved;  // of the last solve
   int qp_iterations = 0;
   double solve_time = 0.0;  // s, of the last solve (sample + linearize + condense + QP)

@@ -38,7 +38,7 @@ struct MpcSolves {
 
 struct CentroidalMpcControllerSettings {
   CentroidalMpcSettings mpc;
-  double solve_period = 0.01;  // s between re-solves (the paper: 100 Hz)
+  double solve_period = 0.01;                       // s between re-solves (the paper: 100 Hz)
   JointTargets joint_targets = JointTargets::Plan;  // the paper's Fig. 2 reading; see docs
   // Joint PD around the ID feed-forward. Chosen: soft in stance, where the MPC's forces carry
   // the body; the robot's stand gains in swing.
@@ -69,11 +69,11 @@ class CentroidalMpcController final : public Controller {
   TouchdownHandler touchdown_;
   StandReferenceMaker stand_maker_;
   const Plan* plan_ = nullptr;
-  bool standing_ = false;    // the plan is over: the MPC tracks stand_
+  bool standing_ = false;     // the plan is over: the MPC tracks stand_
   bool resolve_now_ = false;  // the reference changed: solve at the next tick
   ReferencePoint stand_;
-  VecX inputs_;           // the last good solution, u[0..N-1]
-  std::vector<CentroidalState> predicted_;  // x[1..N] of that solution
+  VecX inputs_;                                             // the last good solution, u[0..N-1]
+  std::vector<CentroidalState> predicted_;                  // x[1..N] of that solution
   CentroidalState solved_state_ = CentroidalState::Zero();  // x[0] it was solved from
   MpcSolves solves_;
   ReferencePoint ref_, scratch_;
@@ -118,7 +118,8 @@ struct JointPdSettings {
 
 class JointPdController final : public Controller {
  public:
-  JointPdController(const model::Robot& robot, JointPdSettings settings, TouchdownSettings touchdown);
+  JointPdController(const model::Robot& robot, JointPdSettings settings,
+                    TouchdownSettings touchdown);
   const char* name() const override { return "joint_pd"; }
   void start(const Plan& plan) override;
   void compute(double t, const RobotState& state, ControlOutput& out) override;

@@ -87,9 +87,9 @@ class ConvexMpc {
   std::vector<SrbState> free_, x_ref_;  // free response x[1..N], reference x[1..N]
   std::vector<ContactSet> contacts_;
   std::vector<std::array<double, kNumLegs>> planned_normal_;  // the plan's f_z per step and leg
-  SrbState weights_ = SrbState::Zero();  // Q diagonal
-  VecX residual_;                       // 13 N
-  MatX weighted_;                       // 13 x 12 N
+  SrbState weights_ = SrbState::Zero();                       // Q diagonal
+  VecX residual_;                                             // 13 N
+  MatX weighted_;                                             // 13 x 12 N
   ReferencePoint ref_, scratch_;
   qp::Problem problem_;
   qp::Workspace workspace_;

@@ -21,8 +21,8 @@ class InverseDynamics {
   InverseDynamics(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames);
 
   // forces: column j = force on foot j (world); zero for feet off the ground.
-  const JointVector& compute(const ConfigVector& q, const VelocityVector& v, const LegVectors& forces,
-                             const JointVector& joint_acceleration);
+  const JointVector& compute(const ConfigVector& q, const VelocityVector& v,
+                             const LegVectors& forces, const JointVector& joint_acceleration);
 
   const JointVector& torque() const { return torque_; }
   const VelocityVector& acceleration() const { return acceleration_; }  // [dnu_b/dt; a]

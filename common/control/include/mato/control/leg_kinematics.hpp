@@ -46,7 +46,8 @@ struct CartesianGains {
 
 // Foot position and velocity relative to the base, in the base frame, from the leg's joint
 // angles and rates (v_rel = R' J_leg qd_leg).
-void foot_in_base(const LegKinematics& kin, int leg, const JointVector& qd, Vec3& position, Vec3& velocity);
+void foot_in_base(const LegKinematics& kin, int leg, const JointVector& qd, Vec3& position,
+                  Vec3& velocity);
 
 Vec3 swing_torque(const LegKinematics& kin, int leg, const Vec3& p_des, const Vec3& v_des,
                   const Vec3& p, const Vec3& v, const CartesianGains& gains);

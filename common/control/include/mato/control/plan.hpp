@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "mato/control/state_bounds.hpp"
 #include "mato/control/types.hpp"
 #include "mato/model/robot_config.hpp"
 #include "mato/motion/contact_schedule.hpp"
 #include "mato/motion/trajectory.hpp"
-#include "mato/control/state_bounds.hpp"
 
 namespace mato::control {
 
@@ -44,7 +44,8 @@ class Plan {
   // Every knot must be a state the robot can be in (`bounds`: state_bounds.hpp) and the plan
   // no longer than kMaxPlanDuration. Throws mato::Error naming what is wrong.
   Plan(motion::Trajectory trajectory, const model::RobotConfig& robot,
-       std::span<const std::string> joint_names = {}, std::uint64_t id = 0, const StateBounds& bounds = {});
+       std::span<const std::string> joint_names = {}, std::uint64_t id = 0,
+       const StateBounds& bounds = {});
 
   std::uint64_t id() const { return id_; }
   const motion::Trajectory& trajectory() const { return trajectory_; }
@@ -70,9 +71,9 @@ class Plan {
  private:
   std::uint64_t id_;
   motion::Trajectory trajectory_;
-  std::vector<Vec3> rpy_;                    // per knot
-  std::vector<JointVector> joint_rate_;      // per knot: the cubic's joint rates
-  bool secant_rates_ = false;                // every knot's joint rates: the secant into it
+  std::vector<Vec3> rpy_;                // per knot
+  std::vector<JointVector> joint_rate_;  // per knot: the cubic's joint rates
+  bool secant_rates_ = false;            // every knot's joint rates: the secant into it
   std::array<std::vector<motion::Interval>, kNumLegs> stance_;
 };
 

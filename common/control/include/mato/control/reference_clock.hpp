@@ -9,7 +9,7 @@
 namespace mato::control {
 
 struct ReferenceClock {
-  double base = 0.0;                   // base pose, base velocity, momentum, CoM
+  double base = 0.0;                    // base pose, base velocity, momentum, CoM
   std::array<double, kNumLegs> legs{};  // each leg's joints, foot, force and contact flag
 
   static ReferenceClock uniform(double t) { return {t, {t, t, t, t}}; }

@@ -42,7 +42,8 @@ Vec2 support_centroid(const LegVectors& feet, const ContactSet& stance);
 
 class StandReferenceMaker {
  public:
-  StandReferenceMaker(const model::Model& model, std::array<model::FrameIndex, kNumLegs> foot_frames);
+  StandReferenceMaker(const model::Model& model,
+                      std::array<model::FrameIndex, kNumLegs> foot_frames);
 
   // The stand at the end of `plan` for the robot at q. Returns the largest foothold error left
   // by the joints' solution (m; ~0 unless a foothold is out of the leg's reach).

@@ -31,12 +31,13 @@ void validate(const StateBounds& bounds);
 // The first field outside `bounds` as one sentence in RobotState's field names, e.g.
 // "RobotState.joints.position[8] = 3.4 is beyond the limits [-2.7, 2.7] by more than 0.5 rad";
 // nullopt if every field is inside. `state.q` and `state.v` are assumed finite.
-std::optional<std::string> check_state_bounds(const RobotState& state, const model::RobotConfig& robot,
+std::optional<std::string> check_state_bounds(const RobotState& state,
+                                              const model::RobotConfig& robot,
                                               const StateBounds& bounds);
 // The same for a configuration and velocity named `field` (e.g. "Trajectory.knots[12]": a
 // plan's knot must be a state the robot can be in).
 std::optional<std::string> check_state_bounds(const ConfigVector& q, const VelocityVector& v,
-                                              const model::RobotConfig& robot, const StateBounds& bounds,
-                                              std::string_view field);
+                                              const model::RobotConfig& robot,
+                                              const StateBounds& bounds, std::string_view field);
 
 }  // namespace mato::control

@@ -38,7 +38,8 @@ struct JointCommand {
   }
   // The torque the spine would apply at joint state (q, qd), before its clamps.
   JointVector torque_at(const JointVector& q, const JointVector& qd) const {
-    return (kp.array() * (q_des - q).array() + kd.array() * (qd_des - qd).array()).matrix() + tau_ff;
+    return (kp.array() * (q_des - q).array() + kd.array() * (qd_des - qd).array()).matrix() +
+           tau_ff;
   }
 };
 

@@ -17,9 +17,9 @@
 namespace mato {
 
 struct RealtimeOptions {
-  bool lock_memory = true;   // mlockall(MCL_CURRENT | MCL_FUTURE): no page faults mid-cycle
-  int fifo_priority = 0;     // SCHED_FIFO 1..99 for the calling thread; 0 keeps SCHED_OTHER
-  int cpu = -1;              // pin the calling thread to this CPU; -1 leaves it free
+  bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE): no page faults mid-cycle
+  int fifo_priority = 0;    // SCHED_FIFO 1..99 for the calling thread; 0 keeps SCHED_OTHER
+  int cpu = -1;             // pin the calling thread to this CPU; -1 leaves it free
   std::size_t prefault_stack_bytes = 256 * 1024;  // stack touched once after locking
 };
 
@@ -46,10 +46,10 @@ struct LoopStats {
   std::uint64_t missed_deadlines = 0;  // deadlines skipped because of those overruns
   Nanoseconds min_latency = 0;
   Nanoseconds max_latency = 0;
-  double mean_latency = 0.0;           // ns
-  std::uint64_t work_cycles = 0;       // cycles whose work has been measured
+  double mean_latency = 0.0;      // ns
+  std::uint64_t work_cycles = 0;  // cycles whose work has been measured
   Nanoseconds max_work = 0;
-  double mean_work = 0.0;              // ns
+  double mean_work = 0.0;  // ns
 
   // One wake-up (counts a cycle), and the work of a cycle once it ended.
   void add_latency(Nanoseconds latency);

@@ -41,7 +41,9 @@ class YamlNode {
   // Sequence of numbers of an exact length (0 = any length).
   std::vector<double> as_doubles(std::size_t expected_size = 0) const;
 
-  template <typename T> T get(const std::string& key) const { return (*this)[key].template as<T>(); }
+  template <typename T> T get(const std::string& key) const {
+    return (*this)[key].template as<T>();
+  }
   template <typename T> T get_or(const std::string& key, T fallback) const {
     auto child = find(key);
     return child ? child->template as<T>() : fallback;

@@ -39,8 +39,8 @@ struct CentroidalWork {
   bool continued = false;       // a later iteration continues from this solve (it may stop early)
   std::string worker;
   std::string planner;
-  std::uint32_t attempt = 0;    // PlanClaim.attempt: a moved plan starts again from iteration 1
-  SolveStatsData stats;         // of the CEN solve that made the reference
+  std::uint32_t attempt = 0;  // PlanClaim.attempt: a moved plan starts again from iteration 1
+  SolveStatsData stats;       // of the CEN solve that made the reference
   motion::MotionSpec spec;
   wholebody::CentroidalReference reference;
 };
@@ -51,10 +51,10 @@ struct WholeBodyAnswer {
   std::uint32_t iteration = 1;
   std::uint32_t attempt = 0;
   std::string worker;
-  bool declined = false;          // not solved: the worker was busy with another planner's work
+  bool declined = false;  // not solved: the worker was busy with another planner's work
   SolveStatsData stats;
-  bool usable = false;            // false: `reason` says why; `feedback` is empty
-  std::string reason;             // cut to 255 bytes
+  bool usable = false;  // false: `reason` says why; `feedback` is empty
+  std::string reason;   // cut to 255 bytes
   // The whole-body trajectory (may be empty when the solve failed). Its robot and motion names
   // do not travel: from_msg leaves them empty (the receiver knows the spec).
   motion::Trajectory trajectory;

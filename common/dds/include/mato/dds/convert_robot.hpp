@@ -16,9 +16,9 @@ enum class BaseSource { ground_truth, estimated, unknown };
 enum class ForceSource { ground_truth, estimated, none };
 
 struct ImuData {
-  Quat orientation = Quat::Identity();        // body to world
-  Vec3 angular_velocity = Vec3::Zero();       // body frame
-  Vec3 linear_acceleration = Vec3::Zero();    // body frame, includes gravity
+  Quat orientation = Quat::Identity();      // body to world
+  Vec3 angular_velocity = Vec3::Zero();     // body frame
+  Vec3 linear_acceleration = Vec3::Zero();  // body frame, includes gravity
 };
 
 struct RobotStateData {

@@ -48,8 +48,8 @@ class IntruderWatch {
 
   using Callback = std::function<void(const Intruder&)>;
   // `on_intruder` runs on the watch's thread, once per new intruder, after the log line.
-  IntruderWatch(const Participant& participant, std::vector<ExpectedWriters> expected, Callback on_intruder = {},
-                Nanoseconds period = 250'000'000);
+  IntruderWatch(const Participant& participant, std::vector<ExpectedWriters> expected,
+                Callback on_intruder = {}, Nanoseconds period = 250'000'000);
   ~IntruderWatch();
   IntruderWatch(const IntruderWatch&) = delete;
   IntruderWatch& operator=(const IntruderWatch&) = delete;

@@ -18,10 +18,10 @@ namespace mato::dds {
 
 template <typename T> struct MessageTraits;  // specialised for every topic type below
 
-#define MATO_DDS_MESSAGE(Type)                                                     \
-  template <> struct MessageTraits<mato_msg_##Type> {                              \
+#define MATO_DDS_MESSAGE(Type)                                                            \
+  template <> struct MessageTraits<mato_msg_##Type> {                                     \
     static const dds_topic_descriptor_t* descriptor() { return &mato_msg_##Type##_desc; } \
-    static constexpr std::string_view name = #Type;                                \
+    static constexpr std::string_view name = #Type;                                       \
   };
 MATO_DDS_MESSAGE(RobotState)
 MATO_DDS_MESSAGE(JointCommand)
@@ -49,7 +49,9 @@ concept Message = requires {
   { MessageTraits<T>::descriptor() } -> std::same_as<const dds_topic_descriptor_t*>;
 };
 
-template <Message T> const dds_topic_descriptor_t* descriptor_of() { return MessageTraits<T>::descriptor(); }
+template <Message T> const dds_topic_descriptor_t* descriptor_of() {
+  return MessageTraits<T>::descriptor();
+}
 template <Message T> constexpr std::string_view name_of() { return MessageTraits<T>::name; }
 
 }  // namespace mato::dds

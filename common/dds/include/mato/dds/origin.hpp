@@ -12,7 +12,8 @@ namespace mato::dds {
 
 // The participant GUID of the writer `publication` (SampleMeta::publication) matched with
 // `reader`, as 32 hex digits; nullopt when the writer is no longer matched (it left).
-std::optional<std::string> writer_participant(const ReaderBase& reader, dds_instance_handle_t publication);
+std::optional<std::string> writer_participant(const ReaderBase& reader,
+                                              dds_instance_handle_t publication);
 
 // `participant`'s own GUID in the same form: what writer_participant() gives for its writers.
 std::string participant_guid(const Participant& participant);

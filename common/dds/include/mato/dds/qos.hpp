@@ -37,19 +37,22 @@ struct QosProfile {
 namespace profiles {
 // Streams where only the newest value matters (RobotState at 1 kHz): a lost sample is
 // replaced by the next one sooner than a retransmission could arrive.
-inline constexpr QosProfile sensor_data{
-    .name = "sensor_data", .reliability = Reliability::best_effort,
-    .durability = Durability::volatile_, .history_depth = 1};
+inline constexpr QosProfile sensor_data{.name = "sensor_data",
+                                        .reliability = Reliability::best_effort,
+                                        .durability = Durability::volatile_,
+                                        .history_depth = 1};
 // Commands to actuators: delivered reliably, but only the newest counts and a stale one is
 // never replayed to a late joiner.
-inline constexpr QosProfile command{
-    .name = "command", .reliability = Reliability::reliable,
-    .durability = Durability::volatile_, .history_depth = 1};
+inline constexpr QosProfile command{.name = "command",
+                                    .reliability = Reliability::reliable,
+                                    .durability = Durability::volatile_,
+                                    .history_depth = 1};
 // State that a process joining later must still see (plans, trajectories, status, e-stop):
 // the writer keeps the newest sample of every instance and sends it to new readers.
-inline constexpr QosProfile latched{
-    .name = "latched", .reliability = Reliability::reliable,
-    .durability = Durability::transient_local, .history_depth = 1};
+inline constexpr QosProfile latched{.name = "latched",
+                                    .reliability = Reliability::reliable,
+                                    .durability = Durability::transient_local,
+                                    .history_depth = 1};
 }  // namespace profiles
 
 // All named profiles, and lookup by name (for configuration files); an unknown name fails

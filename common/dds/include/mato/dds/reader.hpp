@@ -27,12 +27,10 @@ struct SampleMeta {
   bool instance_alive = true;  // false once the writer disposed or unregistered the instance
 };
 
-template <Message T>
-struct Received {
+template <Message T> struct Received {
   Sample<T> data;
   SampleMeta meta;
 };
-
 
 class ReaderBase {
  public:
@@ -48,7 +46,9 @@ class ReaderBase {
   bool wait_for_data(Nanoseconds timeout) const;
 
   // Samples dropped because validate() found them wrong: by take_valid, and on arrival.
-  std::uint64_t rejected_count() const { return rejected_ + arrival_->rejected.load(std::memory_order_relaxed); }
+  std::uint64_t rejected_count() const {
+    return rejected_ + arrival_->rejected.load(std::memory_order_relaxed);
+  }
 
  protected:
   // Shared with the content filter of Validation::on_arrival (on the heap: its address is the
@@ -72,7 +72,7 @@ class ReaderBase {
 
  private:
   std::string topic_name_;
-  std::unique_ptr<ReaderEvents> events_;  // outlives reader_: listeners point at it
+  std::unique_ptr<ReaderEvents> events_;        // outlives reader_: listeners point at it
   std::unique_ptr<ArrivalRejections> arrival_;  // outlives reader_: its filter points at it
   Entity topic_;
   Entity reader_;
@@ -85,8 +85,7 @@ SampleMeta meta_of(const dds_sample_info_t& info);
 
 template <Message T> class LoanedSamples;
 
-template <Message T>
-class Reader : public ReaderBase {
+template <Message T> class Reader : public ReaderBase {
  public:
   // Validation as the topic says (TopicSpec::validation).
   Reader(const Participant& participant, const TopicSpec<T>& topic, ReaderEvents events = {})
@@ -94,10 +93,11 @@ class Reader : public ReaderBase {
   Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos,
          ReaderEvents events = {})
       : Reader(participant, topic, qos, topic.validation, std::move(events)) {}
-  Reader(const Participant& participant, const TopicSpec<T>& topic, Validation validation, ReaderEvents events = {})
-      : Reader(participant, topic, topic.qos, validation, std::move(events)) {}
-  Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos, Validation validation,
+  Reader(const Participant& participant, const TopicSpec<T>& topic, Validation validation,
          ReaderEvents events = {})
+      : Reader(participant, topic, topic.qos, validation, std::move(events)) {}
+  Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos,
+         Validation validation, ReaderEvents events = {})
       : ReaderBase(participant, descriptor_of<T>(), topic.name, qos, std::move(events),
                    validation == Validation::on_arrival ? &accept_on_arrival : nullptr) {}
 
@@ -148,8 +148,7 @@ class Reader : public ReaderBase {
 
 // Samples lent by the reader's cache: no copy. Every entry is returned to Cyclone when this
 // object is destroyed; references to the data must not outlive it.
-template <Message T>
-class LoanedSamples {
+template <Message T> class LoanedSamples {
  public:
   LoanedSamples(Reader<T>& reader, std::size_t max)
       : reader_(&reader), buffers_(max, nullptr), infos_(max) {
@@ -159,10 +158,8 @@ class LoanedSamples {
     if (reader_ != nullptr && count_ > 0) reader_->return_loan(buffers_.data(), count_);
   }
   LoanedSamples(LoanedSamples&& other) noexcept
-      : reader_(std::exchange(other.reader_, nullptr)),
-        buffers_(std::move(other.buffers_)),
-        infos_(std::move(other.infos_)),
-        count_(std::exchange(other.count_, 0)) {}
+      : reader_(std::exchange(other.reader_, nullptr)), buffers_(std::move(other.buffers_)),
+        infos_(std::move(other.infos_)), count_(std::exchange(other.count_, 0)) {}
   LoanedSamples(const LoanedSamples&) = delete;
   LoanedSamples& operator=(const LoanedSamples&) = delete;
   LoanedSamples& operator=(LoanedSamples&&) = delete;

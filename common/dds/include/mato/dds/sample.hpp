@@ -15,8 +15,7 @@
 
 namespace mato::dds {
 
-template <Message T>
-class Sample {
+template <Message T> class Sample {
  public:
   static_assert(std::is_trivially_copyable_v<T>, "generated C types are plain structs");
 
@@ -50,19 +49,14 @@ class Sample {
 };
 
 // The elements of a generated sequence (dds_sequence_* struct) as a span.
-template <typename Seq>
-auto elements(Seq& seq) {
-  return std::span(seq._buffer, seq._length);
-}
-template <typename Seq>
-auto elements(const Seq& seq) {
+template <typename Seq> auto elements(Seq& seq) { return std::span(seq._buffer, seq._length); }
+template <typename Seq> auto elements(const Seq& seq) {
   return std::span<const std::remove_pointer_t<decltype(seq._buffer)>>(seq._buffer, seq._length);
 }
 
 // Sets the length of a generated sequence, keeping the first elements and zeroing new ones.
 // Only for sequences of fixed-size elements (all of mato's), which need no per-element free.
-template <typename Seq>
-void resize(Seq& seq, std::uint32_t length) {
+template <typename Seq> void resize(Seq& seq, std::uint32_t length) {
   using Element = std::remove_pointer_t<decltype(seq._buffer)>;
   static_assert(std::is_trivially_copyable_v<Element>);
   if (length <= seq._maximum) {
@@ -85,15 +79,14 @@ void resize(Seq& seq, std::uint32_t length) {
 // Copies text into a bounded IDL string (char[N + 1]); fails rather than truncating.
 template <std::size_t N>
 void assign(char (&field)[N], std::string_view text, std::string_view field_name = "string") {
-  ensure(text.size() < N, "{} '{}' is {} characters, at most {} fit", field_name, text,
-         text.size(), N - 1);
+  ensure(text.size() < N, "{} '{}' is {} characters, at most {} fit", field_name, text, text.size(),
+         N - 1);
   std::memcpy(field, text.data(), text.size());
   std::memset(field + text.size(), 0, N - text.size());
 }
 
 // The text of a bounded IDL string (always NUL-terminated within the array when valid).
-template <std::size_t N>
-std::string_view text_of(const char (&field)[N]) {
+template <std::size_t N> std::string_view text_of(const char (&field)[N]) {
   return std::string_view(field, strnlen(field, N));
 }
 

@@ -20,8 +20,7 @@ namespace mato::dds {
 enum class Validation { on_take, on_arrival };
 
 // `validation`: what a Reader of the topic does unless it is told otherwise.
-template <Message T>
-struct TopicSpec {
+template <Message T> struct TopicSpec {
   using Type = T;
   std::string_view name;
   QosProfile qos;

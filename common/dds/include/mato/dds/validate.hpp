@@ -21,7 +21,8 @@ inline constexpr double kQuaternionTolerance = 1e-6;
 // at most 600 s.
 inline constexpr std::uint32_t kMaxPlanAttempt = 1000;
 inline constexpr std::uint32_t kMaxPlannerLoad = 10001;
-inline constexpr double kMaxHeartbeatPeriod = 100.0;  // s, of planners (PlannerStatus) and workers (WorkerStatus)
+inline constexpr double kMaxHeartbeatPeriod =
+    100.0;  // s, of planners (PlannerStatus) and workers (WorkerStatus)
 // Status ranges (docs/dds.md, "Validation"): far outside what a running service reports, far
 // inside what breaks a reader's arithmetic. A counter since start stays exact in a double up
 // to 2^53, 28,000 years of events at 10 kHz; a duration in a status (time into a plan or a
@@ -33,10 +34,13 @@ inline constexpr double kMaxStatusSeconds = 365 * 24 * 3600.0;
 inline constexpr std::int64_t kMaxStatusNs = std::int64_t{365} * 24 * 3600 * 1'000'000'000;
 inline constexpr std::uint32_t kMaxConsensusIterations = mato_msg_MAX_REPORTED_ITERATIONS;
 inline constexpr std::uint32_t kMaxQpIterations = 1'000'000;
-inline constexpr double kMaxStatusDistance = 1e5;   // m: a CoM error (positions are within 1e4 m of the origin)
-inline constexpr double kMaxResidual = 1e12;        // a consensus residual (m, m, kg m^2/s, rad summed over knots)
-inline constexpr double kMaxRealTimeFactor = 1e6;   // mato-sim's sim time over wall time
-inline constexpr double kMaxGravity = 100.0;        // m/s^2: mato-sim's gravity magnitude (SimStatus: each component)
+inline constexpr double kMaxStatusDistance =
+    1e5;  // m: a CoM error (positions are within 1e4 m of the origin)
+inline constexpr double kMaxResidual =
+    1e12;  // a consensus residual (m, m, kg m^2/s, rad summed over knots)
+inline constexpr double kMaxRealTimeFactor = 1e6;  // mato-sim's sim time over wall time
+inline constexpr double kMaxGravity =
+    100.0;  // m/s^2: mato-sim's gravity magnitude (SimStatus: each component)
 
 std::optional<std::string> validate(const mato_msg_RobotState& msg);
 std::optional<std::string> validate(const mato_msg_JointCommand& msg);
@@ -58,8 +62,7 @@ std::optional<std::string> validate(const mato_msg_SimControl& msg);
 std::optional<std::string> validate(const mato_msg_SimStatus& msg);
 
 // Throws mato::Error with validate()'s message.
-template <Message T>
-void ensure_valid(const T& msg) {
+template <Message T> void ensure_valid(const T& msg) {
   if (std::optional<std::string> error = validate(msg)) throw Error(*error);
 }
 

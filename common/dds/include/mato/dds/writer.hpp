@@ -45,8 +45,7 @@ class WriterBase {
 
 template <Message T> class WriterLoan;
 
-template <Message T>
-class Writer : public WriterBase {
+template <Message T> class Writer : public WriterBase {
  public:
   Writer(const Participant& participant, const TopicSpec<T>& topic, WriterEvents events = {})
       : Writer(participant, topic, topic.qos, std::move(events)) {}
@@ -81,8 +80,7 @@ class Writer : public WriterBase {
 };
 
 // A loaned sample: fill it, then write() hands it back to Cyclone.
-template <Message T>
-class WriterLoan {
+template <Message T> class WriterLoan {
  public:
   WriterLoan(dds_entity_t writer, T* sample) : writer_(writer), sample_(sample) {}
   ~WriterLoan() {

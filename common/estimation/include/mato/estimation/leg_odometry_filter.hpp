@@ -23,10 +23,10 @@ namespace mato::estimation {
 
 struct LegOdometryConfig {
   // Process noise densities (chosen): per sqrt(s), so the variance added per step is sigma^2 dt.
-  double acceleration_noise = 0.5;    // m/s^2 / sqrt(Hz): IMU noise and bias on v
-  double position_noise = 0.002;      // m / sqrt(s): model slack on p
-  double stance_foot_noise = 0.002;   // m / sqrt(s): slip of a standing foot
-  double swing_foot_noise = 2.0;      // m / sqrt(s): a foot in the air goes where it likes
+  double acceleration_noise = 0.5;   // m/s^2 / sqrt(Hz): IMU noise and bias on v
+  double position_noise = 0.002;     // m / sqrt(s): model slack on p
+  double stance_foot_noise = 0.002;  // m / sqrt(s): slip of a standing foot
+  double swing_foot_noise = 2.0;     // m / sqrt(s): a foot in the air goes where it likes
   // Measurement noise (chosen): encoder and model errors through 0.4 m legs.
   double kinematic_position_noise = 0.005;  // m
   double kinematic_velocity_noise = 0.05;   // m/s (joint rate noise times leg length)
@@ -37,7 +37,8 @@ struct LegOdometryConfig {
   double foot_radius = 0.0;    // m, foot frame above the ground when standing (robot YAML)
 };
 // A `filter` YAML mapping (docs/gateway.md); absent keys keep `defaults`.
-LegOdometryConfig parse_leg_odometry_config(const YamlNode& node, const LegOdometryConfig& defaults);
+LegOdometryConfig parse_leg_odometry_config(const YamlNode& node,
+                                            const LegOdometryConfig& defaults);
 
 class LegOdometryFilter {
  public:
@@ -51,8 +52,8 @@ class LegOdometryFilter {
 
   // Starts from a known base position and velocity and foot positions (world), with standard
   // deviations `position_sigma` on p and the feet and `velocity_sigma` on v.
-  void reset(const Vec3& position, const Vec3& velocity, const Legs& feet, double position_sigma = 0.01,
-             double velocity_sigma = 0.1);
+  void reset(const Vec3& position, const Vec3& velocity, const Legs& feet,
+             double position_sigma = 0.01, double velocity_sigma = 0.1);
 
   void predict(const Vec3& acceleration_world, double dt, const Trust& trust);
   // foot_offsets: R r_i (world-aligned base-to-foot vectors); leg_velocities: the base velocity

@@ -16,13 +16,13 @@
 namespace mato::estimation {
 
 struct ImuReading {
-  Quat orientation = Quat::Identity();       // base to world (z up); yaw arbitrary
-  Vec3 angular_velocity = Vec3::Zero();      // base frame
-  Vec3 linear_acceleration = Vec3::Zero();   // base frame, specific force (+9.81 up at rest)
+  Quat orientation = Quat::Identity();      // base to world (z up); yaw arbitrary
+  Vec3 angular_velocity = Vec3::Zero();     // base frame
+  Vec3 linear_acceleration = Vec3::Zero();  // base frame, specific force (+9.81 up at rest)
 };
 
 struct EstimatorConfig {
-  LegOdometryConfig filter;   // foot_radius is taken from the robot
+  LegOdometryConfig filter;  // foot_radius is taken from the robot
   ContactConfig contact;
   bool zero_initial_yaw = true;
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);

@@ -22,9 +22,9 @@
 namespace mato::hardware {
 
 struct ImuSample {
-  Quat orientation = Quat::Identity();        // base to world (z up)
-  Vec3 angular_velocity = Vec3::Zero();       // base frame, rad/s
-  Vec3 linear_acceleration = Vec3::Zero();    // base frame, m/s^2, specific force (+9.81 z level)
+  Quat orientation = Quat::Identity();      // base to world (z up)
+  Vec3 angular_velocity = Vec3::Zero();     // base frame, rad/s
+  Vec3 linear_acceleration = Vec3::Zero();  // base frame, m/s^2, specific force (+9.81 z level)
 };
 
 struct ImuMounting {

@@ -37,19 +37,19 @@ enum class LimitPolicy { Clamp, Reject };
 using PerKind = std::array<double, kJointsPerLeg>;
 
 struct SafetyConfig {
-  double command_timeout = 0.020;        // s
-  PerKind damping_kd{1.0, 1.0, 1.0};     // N m s/rad in damping mode (the simulator's value)
+  double command_timeout = 0.020;     // s
+  PerKind damping_kd{1.0, 1.0, 1.0};  // N m s/rad in damping mode (the simulator's value)
   // Operating limits; from_robot fills them from the robot YAML's joint_limits.
   PerKind q_lower{}, q_upper{}, velocity{}, effort{};
   // Chosen: 2.5 x the YAML's standing kp (80) and 4 x its kd (2).
   PerKind max_kp{200.0, 200.0, 200.0};
   PerKind max_kd{8.0, 8.0, 8.0};
   LimitPolicy limit_policy = LimitPolicy::Clamp;
-  double soft_start = 1.0;               // s; 0 disables the ramp
+  double soft_start = 1.0;  // s; 0 disables the ramp
   bool orientation_check = true;
-  double max_roll = 0.5;                 // rad; flips and rolls need this off or widened
+  double max_roll = 0.5;  // rad; flips and rolls need this off or widened
   double max_pitch = 0.5;
-  bool require_orientation = true;       // no IMU -> damping
+  bool require_orientation = true;  // no IMU -> damping
 
   // Defaults above with the limits of `robot` (joint_limits: lower, upper, velocity, effort).
   static SafetyConfig from_robot(const model::RobotConfig& robot);
@@ -67,10 +67,11 @@ const char* to_string(SafetyMode mode);
 namespace fault {
 inline constexpr std::uint32_t kCommandTimeout = 1u << 0;
 inline constexpr std::uint32_t kEStop = 1u << 1;
-inline constexpr std::uint32_t kOrientation = 1u << 2;     // latched roll / pitch trip
+inline constexpr std::uint32_t kOrientation = 1u << 2;  // latched roll / pitch trip
 inline constexpr std::uint32_t kNoJointState = 1u << 3;
 inline constexpr std::uint32_t kNoOrientation = 1u << 4;
-inline constexpr std::uint32_t kCommandRejected = 1u << 5; // an offer since the last cycle was rejected
+inline constexpr std::uint32_t kCommandRejected =
+    1u << 5;  // an offer since the last cycle was rejected
 inline constexpr std::uint32_t kCommandClamped = 1u << 6;  // the command in force was clamped
 inline constexpr std::uint32_t kSoftStart = 1u << 7;       // a torque cap of the ramp is active
 inline constexpr std::uint32_t kNotArmed = 1u << 8;        // not armed: damping
@@ -79,26 +80,26 @@ inline constexpr std::uint32_t kNotArmed = 1u << 8;        // not armed: damping
 std::string describe_faults(std::uint32_t faults);
 
 struct SafetyCounters {
-  std::uint64_t accepted = 0;            // offers accepted (clamped ones included)
+  std::uint64_t accepted = 0;  // offers accepted (clamped ones included)
   std::uint64_t rejected_nonfinite = 0;
-  std::uint64_t rejected_invalid = 0;    // unknown flags, negative gains
-  std::uint64_t rejected_limits = 0;     // LimitPolicy::Reject only
+  std::uint64_t rejected_invalid = 0;  // unknown flags, negative gains
+  std::uint64_t rejected_limits = 0;   // LimitPolicy::Reject only
   std::uint64_t clamped_commands = 0;
   std::uint64_t clamped_values = 0;
-  std::uint64_t timeouts = 0;            // entries into the watchdog's damping
-  std::uint64_t estops = 0;              // e-stop engagements
+  std::uint64_t timeouts = 0;  // entries into the watchdog's damping
+  std::uint64_t estops = 0;    // e-stop engagements
   std::uint64_t orientation_trips = 0;
-  std::uint64_t arms = 0;                // arm() granted
-  std::uint64_t arm_refusals = 0;        // arm() refused (e-stop latched)
+  std::uint64_t arms = 0;          // arm() granted
+  std::uint64_t arm_refusals = 0;  // arm() refused (e-stop latched)
 };
 
 // The measured state at this cycle, as the gateway knows it.
 struct SafetyState {
   JointVector q = JointVector::Zero();
   JointVector qd = JointVector::Zero();
-  bool joints_valid = false;       // a recent good reply from both boards
+  bool joints_valid = false;            // a recent good reply from both boards
   Quat orientation = Quat::Identity();  // base to world
-  bool orientation_valid = false;  // a recent IMU sample
+  bool orientation_valid = false;       // a recent IMU sample
 };
 
 enum class Verdict { Accepted, Clamped, Rejected };

@@ -24,7 +24,7 @@ class SpiTransport {
 struct SpidevOptions {
   std::array<std::string, kSpineBoards> devices{"/dev/spidev2.0", "/dev/spidev2.1"};
   std::uint32_t speed_hz = 6'000'000;
-  std::uint8_t mode = 0;             // SPI mode 0: CPOL 0, CPHA 0
+  std::uint8_t mode = 0;  // SPI mode 0: CPOL 0, CPHA 0
   std::uint8_t bits_per_word = 8;
 };
 

@@ -29,7 +29,8 @@ using BoardTorques = std::array<std::array<double, kLegsPerBoard>, 3>;  // [kind
 
 // The board's joint law for `command` at `state` (spine units), with its clamps and flags.
 // The gateway evaluates it too: the spine reports no torque, so this is the measured effort.
-BoardTorques board_torques(const BoardCommand& command, const BoardJointState& state, const SpineBoardLimits& limits);
+BoardTorques board_torques(const BoardCommand& command, const BoardJointState& state,
+                           const SpineBoardLimits& limits);
 
 class SpineBoardEmulator {
  public:
@@ -40,7 +41,9 @@ class SpineBoardEmulator {
   SpineBuffer transfer(const SpineBuffer& received, const BoardJointState& state);
 
   // Joint torques of the command in force at `state`.
-  BoardTorques torques(const BoardJointState& state) const { return board_torques(command_, state, limits_); }
+  BoardTorques torques(const BoardJointState& state) const {
+    return board_torques(command_, state, limits_);
+  }
 
   const BoardCommand& command() const { return command_; }
   std::uint64_t frames() const { return frames_; }

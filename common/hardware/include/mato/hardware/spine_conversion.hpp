@@ -36,7 +36,9 @@ class SpineConversion {
   // Throws mato::Error naming the entry if a sign is zero or not finite.
   explicit SpineConversion(const model::SpineConfig& config);
 
-  const JointMap& map(int leg, int kind) const { return maps_.at(static_cast<std::size_t>(joint_index(leg, kind))); }
+  const JointMap& map(int leg, int kind) const {
+    return maps_.at(static_cast<std::size_t>(joint_index(leg, kind)));
+  }
 
   // The frame board `board` receives for `command` (float32 rounding happens here).
   BoardCommand to_board(const JointCommand& command, int board) const;
@@ -46,8 +48,8 @@ class SpineConversion {
   // Joint state either way (the emulated spine reads the simulator in model units).
   BoardJointState to_spine_state(const JointVector& q, const JointVector& qd, int board) const;
   // Spine torques of one board ([kind][slot]) to model torques in `tau` (only that board's legs).
-  void torques_from_spine(const std::array<std::array<double, kLegsPerBoard>, 3>& spine_tau, int board,
-                          JointVector& tau) const;
+  void torques_from_spine(const std::array<std::array<double, kLegsPerBoard>, 3>& spine_tau,
+                          int board, JointVector& tau) const;
 
  private:
   std::array<JointMap, kNumJoints> maps_{};

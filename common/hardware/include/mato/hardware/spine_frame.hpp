@@ -47,8 +47,7 @@ struct BoardReply {
 };
 
 // A decoded frame with both checksums, so a caller can report a mismatch exactly.
-template <typename Frame>
-struct Decoded {
+template <typename Frame> struct Decoded {
   Frame frame;
   std::uint32_t received_checksum = 0;
   std::uint32_t computed_checksum = 0;

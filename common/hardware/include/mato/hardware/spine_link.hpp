@@ -8,9 +8,9 @@
 //  * the same bytes for kFrozenReplyCycles exchanges in a row while the commands sent changed
 //    (a board whose SPI slave stopped refreshing its transmit buffer);
 //  * a joint position or velocity outside ReplyBounds (limits plus margins).
+#include <algorithm>
 #include <array>
 #include <cstdint>
-#include <algorithm>
 #include <memory>
 
 #include "mato/hardware/joint_types.hpp"
@@ -52,7 +52,8 @@ struct ReplyBounds {
 
 class SpineLink {
  public:
-  SpineLink(std::unique_ptr<SpiTransport> transport, SpineConversion conversion, ReplyBounds bounds = {});
+  SpineLink(std::unique_ptr<SpiTransport> transport, SpineConversion conversion,
+            ReplyBounds bounds = {});
 
   // Sends `command` to both boards at time `now` (monotonic seconds). Returns true if both
   // replies were good.
@@ -73,7 +74,9 @@ class SpineLink {
   const SpineConversion& conversion() const { return conversion_; }
   // The raw bytes of the last transfer with a board (for bench logging).
   const SpineBuffer& last_sent(int board) const { return tx_.at(static_cast<std::size_t>(board)); }
-  const SpineBuffer& last_received(int board) const { return rx_.at(static_cast<std::size_t>(board)); }
+  const SpineBuffer& last_received(int board) const {
+    return rx_.at(static_cast<std::size_t>(board));
+  }
 
  private:
   std::unique_ptr<SpiTransport> transport_;
@@ -83,7 +86,8 @@ class SpineLink {
   SpineConversion conversion_;
   ReplyBounds bounds_;
   JointMeasurement measurement_;
-  std::array<int, kSpineBoards> same_reply_{};  // identical replies in a row under changing commands
+  std::array<int, kSpineBoards>
+      same_reply_{};  // identical replies in a row under changing commands
   std::array<double, kSpineBoards> last_reply_;
   std::array<std::uint64_t, kSpineBoards> missed_{1, 1};
   std::array<SpineBuffer, kSpineBoards> tx_{}, rx_{};

@@ -26,8 +26,9 @@ inline constexpr std::uint8_t kVn100CommonGroup = 0x01;
 inline constexpr std::uint16_t kVn100Quaternion = 1u << 4;
 inline constexpr std::uint16_t kVn100AngularRate = 1u << 5;
 inline constexpr std::uint16_t kVn100Accel = 1u << 8;
-inline constexpr std::uint16_t kVn100Fields = kVn100Quaternion | kVn100AngularRate | kVn100Accel;  // 0x0130
-inline constexpr std::size_t kVn100PacketBytes = 1 + 1 + 2 + 16 + 12 + 12 + 2;            // 46
+inline constexpr std::uint16_t kVn100Fields =
+    kVn100Quaternion | kVn100AngularRate | kVn100Accel;                         // 0x0130
+inline constexpr std::size_t kVn100PacketBytes = 1 + 1 + 2 + 16 + 12 + 12 + 2;  // 46
 
 // CRC-16/XMODEM of `bytes` (check value: "123456789" -> 0x31C3).
 std::uint16_t crc16_ccitt(std::span<const std::uint8_t> bytes);
@@ -36,15 +37,15 @@ std::uint16_t crc16_ccitt(std::span<const std::uint8_t> bytes);
 struct Vn100Sample {
   Quat orientation = Quat::Identity();  // sensor frame to the local NED frame
   Vec3 angular_rate = Vec3::Zero();     // sensor frame, rad/s
-  Vec3 acceleration = Vec3::Zero();     // sensor frame, m/s^2, specific force (-9.81 on z when level)
+  Vec3 acceleration = Vec3::Zero();  // sensor frame, m/s^2, specific force (-9.81 on z when level)
 };
 
 struct Vn100Counters {
-  std::uint64_t packets = 0;          // good packets with the three fields
+  std::uint64_t packets = 0;  // good packets with the three fields
   std::uint64_t crc_errors = 0;
-  std::uint64_t skipped_bytes = 0;    // bytes dropped while looking for a packet
-  std::uint64_t unsupported = 0;      // a sync byte followed by a group or field we cannot size
-  std::uint64_t missing_fields = 0;   // good packets without quaternion, rate and acceleration
+  std::uint64_t skipped_bytes = 0;   // bytes dropped while looking for a packet
+  std::uint64_t unsupported = 0;     // a sync byte followed by a group or field we cannot size
+  std::uint64_t missing_fields = 0;  // good packets without quaternion, rate and acceleration
 };
 
 class Vn100Parser {

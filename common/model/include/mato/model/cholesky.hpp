@@ -11,10 +11,13 @@ namespace mato::model {
 template <typename S> void cholesky_decompose(const ModelTpl<S>& model, DataTpl<S>& data);
 
 // x <- M^-1 x, using the factorisation.
-template <typename S> void cholesky_solve(const ModelTpl<S>& model, const DataTpl<S>& data, VecRef<S> x);
+template <typename S>
+void cholesky_solve(const ModelTpl<S>& model, const DataTpl<S>& data, VecRef<S> x);
 
 // x <- L^-T x and x <- L^-1 x (the two halves of the solve).
-template <typename S> void cholesky_solve_lt(const ModelTpl<S>& model, const DataTpl<S>& data, VecRef<S> x);
-template <typename S> void cholesky_solve_l(const ModelTpl<S>& model, const DataTpl<S>& data, VecRef<S> x);
+template <typename S>
+void cholesky_solve_lt(const ModelTpl<S>& model, const DataTpl<S>& data, VecRef<S> x);
+template <typename S>
+void cholesky_solve_l(const ModelTpl<S>& model, const DataTpl<S>& data, VecRef<S> x);
 
 }  // namespace mato::model

@@ -14,14 +14,14 @@ template <typename S> struct DataTpl {
   explicit DataTpl(const ModelTpl<S>& model, int max_contacts = 8);
 
   // Kinematics (forward_kinematics, rnea, crba, ...).
-  std::vector<SE3T<S>> liMi;       // body in parent body frame
-  std::vector<SE3T<S>> oMi;        // body in world frame
-  std::vector<SE3T<S>> oMf;        // frames in world (update_frame_placements)
-  std::vector<MotionT<S>> v;       // body twist, local
-  std::vector<MotionT<S>> a;       // body spatial acceleration, local (forward_kinematics)
-  std::vector<MotionT<S>> a_gf;    // a minus gravity, local (rnea: the fictitious-gravity trick)
-  std::vector<ForceT<S>> f;        // body force, local (rnea: subtree totals after the pass)
-  std::vector<InertiaT<S>> Ycrb;   // composite inertia of the subtree, local (crba, ccrba)
+  std::vector<SE3T<S>> liMi;      // body in parent body frame
+  std::vector<SE3T<S>> oMi;       // body in world frame
+  std::vector<SE3T<S>> oMf;       // frames in world (update_frame_placements)
+  std::vector<MotionT<S>> v;      // body twist, local
+  std::vector<MotionT<S>> a;      // body spatial acceleration, local (forward_kinematics)
+  std::vector<MotionT<S>> a_gf;   // a minus gravity, local (rnea: the fictitious-gravity trick)
+  std::vector<ForceT<S>> f;       // body force, local (rnea: subtree totals after the pass)
+  std::vector<InertiaT<S>> Ycrb;  // composite inertia of the subtree, local (crba, ccrba)
 
   // Centre of mass (center_of_mass, com_jacobian).
   S mass = S(0);
@@ -43,10 +43,10 @@ template <typename S> struct DataTpl {
   VecXT<S> ddq;  // forward / contact dynamics
 
   // Centroidal quantities (centroidal_momentum_matrix, ...), [linear; angular] about the CoM.
-  MatXT<S> Ag;                              // 6 x nv
-  Vec6T<S> hg = Vec6T<S>::Zero();           // centroidal momentum
-  Vec6T<S> dAg_v = Vec6T<S>::Zero();        // dA/dt v
-  Mat3T<S> Icrb = Mat3T<S>::Zero();         // composite rigid-body inertia about the CoM, world
+  MatXT<S> Ag;                        // 6 x nv
+  Vec6T<S> hg = Vec6T<S>::Zero();     // centroidal momentum
+  Vec6T<S> dAg_v = Vec6T<S>::Zero();  // dA/dt v
+  Mat3T<S> Icrb = Mat3T<S>::Zero();   // composite rigid-body inertia about the CoM, world
 
   // Tree-sparse factorisation M = L^T D L (cholesky_decompose); L unit lower triangular,
   // stored below the diagonal of L.
@@ -71,8 +71,7 @@ template <typename S> struct DataTpl {
 
 using Data = DataTpl<double>;
 
-template <typename S>
-DataTpl<S>::DataTpl(const ModelTpl<S>& model, int max_contacts_in) {
+template <typename S> DataTpl<S>::DataTpl(const ModelTpl<S>& model, int max_contacts_in) {
   const std::size_t nb = static_cast<std::size_t>(model.nbodies);
   const int nv = model.nv;
   liMi.assign(nb, SE3T<S>::Identity());

@@ -56,14 +56,14 @@ struct DerivativeData {
 
   // ---- workspace (world frame: spatial vectors at the world origin, [linear; angular]) ----
   struct Body {
-    Mat3 rotation;                  // body frame in world
+    Mat3 rotation;  // body frame in world
     Vec3 position;
-    Vec6 v, a;                      // twist and acceleration (a includes -gravity)
-    Mat6 inertia;                   // the body's own spatial inertia
-    Mat6 Ic, Bc;                    // composite inertia and Coriolis matrix of the subtree
-    Vec6 force;                     // composite force F of the subtree
-    Mat6x3 Phic = Mat6x3::Zero();   // composite d(world point forces)/d(rotation)
-    Vec6 delta;                     // scratch
+    Vec6 v, a;                     // twist and acceleration (a includes -gravity)
+    Mat6 inertia;                  // the body's own spatial inertia
+    Mat6 Ic, Bc;                   // composite inertia and Coriolis matrix of the subtree
+    Vec6 force;                    // composite force F of the subtree
+    Mat6x3 Phic = Mat6x3::Zero();  // composite d(world point forces)/d(rotation)
+    Vec6 delta;                    // scratch
   };
   std::vector<Body> bodies;
   std::vector<int> dof_body;  // body whose joint owns velocity dof k (0 for the base)

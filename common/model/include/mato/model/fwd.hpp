@@ -20,8 +20,9 @@ template <typename S> using MatRef = Eigen::Ref<MatXT<std::type_identity_t<S>>>;
 template <typename S> using Scalar = std::type_identity_t<S>;
 
 // Throws mato::Error unless a vector argument has the expected size.
-template <typename S> void check_sizes(const ModelTpl<S>& model, const char* what, Eigen::Index size,
-                                       Eigen::Index expected) {
+template <typename S>
+void check_sizes(const ModelTpl<S>& model, const char* what, Eigen::Index size,
+                 Eigen::Index expected) {
   ensure(size == expected, "model '{}': {} has {} entries, expected {}", model.name, what, size,
          expected);
 }

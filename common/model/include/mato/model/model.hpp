@@ -40,8 +40,8 @@ enum class FrameType {
 
 template <typename S> struct FrameTpl {
   std::string name;
-  BodyIndex body = 0;            // moving body the frame is rigidly attached to
-  SE3T<S> placement;             // frame in the body frame
+  BodyIndex body = 0;  // moving body the frame is rigidly attached to
+  SE3T<S> placement;   // frame in the body frame
   FrameType type = FrameType::Link;
 
   template <typename NewS> FrameTpl<NewS> cast() const {
@@ -56,18 +56,18 @@ template <typename S> struct ModelTpl {
   int nbodies = 1;
 
   // Per body / joint i (index 0 = floating base and its free-flyer joint).
-  std::vector<std::string> body_names;      // URDF link name of the moving body
-  std::vector<std::string> joint_names;     // URDF joint name ("root_joint" for 0)
-  std::vector<BodyIndex> parents;           // parents[0] = -1
+  std::vector<std::string> body_names;   // URDF link name of the moving body
+  std::vector<std::string> joint_names;  // URDF joint name ("root_joint" for 0)
+  std::vector<BodyIndex> parents;        // parents[0] = -1
   std::vector<JointType> joint_types;
-  std::vector<Vec3T<S>> joint_axes;         // unit axis in the joint (= child body) frame
+  std::vector<Vec3T<S>> joint_axes;  // unit axis in the joint (= child body) frame
   std::vector<AxisKind> axis_kinds;
-  std::vector<S> axis_signs;                // +-1 for X/Y/Z kinds
-  std::vector<SE3T<S>> joint_placements;    // joint frame in the parent body frame, q = 0
-  std::vector<InertiaT<S>> inertias;        // body inertia in the body frame, fixed links merged
-  std::vector<int> idx_q;                   // first configuration index of joint i
-  std::vector<int> idx_v;                   // first velocity index of joint i
-  std::vector<BodyIndex> subtree_last;      // last body of the depth-first subtree of i
+  std::vector<S> axis_signs;              // +-1 for X/Y/Z kinds
+  std::vector<SE3T<S>> joint_placements;  // joint frame in the parent body frame, q = 0
+  std::vector<InertiaT<S>> inertias;      // body inertia in the body frame, fixed links merged
+  std::vector<int> idx_q;                 // first configuration index of joint i
+  std::vector<int> idx_v;                 // first velocity index of joint i
+  std::vector<BodyIndex> subtree_last;    // last body of the depth-first subtree of i
 
   // Per velocity dof: parent dof in the tree (-1 for the first base dof). Base dofs form a
   // chain 0..5; a joint's parent dof is the last dof of its parent body.
@@ -125,9 +125,7 @@ template <typename S> BodyIndex ModelTpl<S>::body_of_joint(const std::string& jo
   fail("model '{}': no movable joint named '{}'", name, joint_name);
 }
 
-template <typename S>
-template <typename NewS>
-ModelTpl<NewS> ModelTpl<S>::cast() const {
+template <typename S> template <typename NewS> ModelTpl<NewS> ModelTpl<S>::cast() const {
   ModelTpl<NewS> out;
   out.name = name;
   out.nq = nq;

@@ -25,10 +25,10 @@ struct TorqueSpeedLine {
 };
 
 struct JointLimitConfig {
-  double lower = 0.0;     // rad
-  double upper = 0.0;     // rad
-  double velocity = 0.0;  // rad/s
-  double effort = 0.0;    // N m
+  double lower = 0.0;                           // rad
+  double upper = 0.0;                           // rad
+  double velocity = 0.0;                        // rad/s
+  double effort = 0.0;                          // N m
   std::optional<TorqueSpeedLine> torque_speed;  // absent: only `effort` bounds the torque
 
   // The largest |tau| available at joint speed `speed` (rad/s, either sign):
@@ -38,9 +38,9 @@ struct JointLimitConfig {
 };
 
 struct LegConfig {
-  std::string name;                                  // FR, FL, HR, HL
-  std::array<std::string, kJointsPerLeg> joints;     // URDF joint names: abad, hip, knee
-  std::string foot_frame;                            // URDF link or frame at the foot point
+  std::string name;                               // FR, FL, HR, HL
+  std::array<std::string, kJointsPerLeg> joints;  // URDF joint names: abad, hip, knee
+  std::string foot_frame;                         // URDF link or frame at the foot point
 };
 
 // Spine-board conversions (Mini Cheetah only), per leg index 0..3.
@@ -55,16 +55,16 @@ struct SpineConfig {
 // (mato::sim::SensorNoise): white noise of the given density at the publishing rate, plus a
 // bias drawn once per flight with the given standard deviation. SI units.
 struct ImuSensorConfig {
-  double gyro_noise_density = 0.0;    // rad/s/sqrt(Hz)
-  double gyro_bias = 0.0;             // rad/s, 1 sigma
-  double accel_noise_density = 0.0;   // m/s^2/sqrt(Hz)
-  double accel_bias = 0.0;            // m/s^2, 1 sigma
-  double attitude_error = 0.0;        // rad, roll and pitch of the orientation output, 1 sigma
-  double heading_error = 0.0;         // rad, yaw of the orientation output, 1 sigma
+  double gyro_noise_density = 0.0;   // rad/s/sqrt(Hz)
+  double gyro_bias = 0.0;            // rad/s, 1 sigma
+  double accel_noise_density = 0.0;  // m/s^2/sqrt(Hz)
+  double accel_bias = 0.0;           // m/s^2, 1 sigma
+  double attitude_error = 0.0;       // rad, roll and pitch of the orientation output, 1 sigma
+  double heading_error = 0.0;        // rad, yaw of the orientation output, 1 sigma
 };
 struct EncoderSensorConfig {
-  std::array<double, kJointsPerLeg> resolution{};      // rad at the joint, one count (quantisation)
-  std::array<double, kJointsPerLeg> bias{};            // rad at the joint, 1 sigma (offset per flight)
+  std::array<double, kJointsPerLeg> resolution{};  // rad at the joint, one count (quantisation)
+  std::array<double, kJointsPerLeg> bias{};        // rad at the joint, 1 sigma (offset per flight)
   std::array<double, kJointsPerLeg> velocity_noise{};  // rad/s at the joint, 1 sigma per sample
 };
 struct SensorConfig {
@@ -74,8 +74,8 @@ struct SensorConfig {
 
 struct RobotConfig {
   std::string robot;
-  std::string yaml_path;      // the file this was read from ("" if from a string)
-  std::string urdf_path;      // resolved against the YAML's directory
+  std::string yaml_path;  // the file this was read from ("" if from a string)
+  std::string urdf_path;  // resolved against the YAML's directory
   std::string base_link;
   std::array<LegConfig, kNumLegs> legs;  // THIS order is the joint order in q and v
   double foot_radius = 0.0;

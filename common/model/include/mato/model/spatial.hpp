@@ -23,9 +23,7 @@ template <typename S> double value_of(const S& x) {
 // [w]x such that skew(w) * x = w.cross(x).
 template <typename S> inline Mat3T<S> skew(const Vec3T<S>& w) {
   Mat3T<S> m;
-  m << S(0), -w.z(), w.y(),
-       w.z(), S(0), -w.x(),
-       -w.y(), w.x(), S(0);
+  m << S(0), -w.z(), w.y(), w.z(), S(0), -w.x(), -w.y(), w.x(), S(0);
   return m;
 }
 
@@ -174,7 +172,8 @@ template <typename S> struct InertiaT {
   }
   // Rotational inertia about the frame origin.
   Mat3T<S> rotational_at_origin() const {
-    return rotational + mass * (Mat3T<S>::Identity() * lever.squaredNorm() - lever * lever.transpose());
+    return rotational +
+           mass * (Mat3T<S>::Identity() * lever.squaredNorm() - lever * lever.transpose());
   }
   // The 6x6 matrix mapping a twist to a momentum in the same frame.
   Mat6T<S> matrix() const {

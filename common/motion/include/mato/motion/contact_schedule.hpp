@@ -36,17 +36,20 @@ struct ScheduleIssue {
 
 // Checks 0 <= start < end <= duration, intervals sorted, not overlapping or touching, and (when
 // time_step > 0) every boundary on the knot grid. nullopt when the schedule is valid.
-std::optional<ScheduleIssue> find_schedule_issue(const std::array<std::vector<Interval>, kNumLegs>& stance,
-                                                 double duration, double time_step);
+std::optional<ScheduleIssue> find_schedule_issue(
+    const std::array<std::vector<Interval>, kNumLegs>& stance, double duration, double time_step);
 
 class ContactSchedule {
  public:
   ContactSchedule() = default;
   // Throws mato::Error naming the leg and interval when find_schedule_issue reports a problem.
-  ContactSchedule(std::array<std::vector<Interval>, kNumLegs> stance, double duration, double time_step = 0.0);
+  ContactSchedule(std::array<std::vector<Interval>, kNumLegs> stance, double duration,
+                  double time_step = 0.0);
 
   double duration() const { return duration_; }
-  const std::vector<Interval>& stance(int leg) const { return stance_.at(static_cast<std::size_t>(leg)); }
+  const std::vector<Interval>& stance(int leg) const {
+    return stance_.at(static_cast<std::size_t>(leg));
+  }
   const std::array<std::vector<Interval>, kNumLegs>& stance() const { return stance_; }
 
   // Contact flags at time t (times outside [0, duration] have no contact).
@@ -58,7 +61,8 @@ class ContactSchedule {
 
   // The phases covering [0, duration] in order; consecutive phases differ in their contact set.
   std::vector<Phase> phases() const;
-  // Instants a leg's foot lands (interval starts after t = 0) and leaves (ends before the duration).
+  // Instants a leg's foot lands (interval starts after t = 0) and leaves (ends before the
+  // duration).
   std::vector<double> touchdowns(int leg) const;
   std::vector<double> liftoffs(int leg) const;
   // Knot indices of those instants on a grid of the given time step.

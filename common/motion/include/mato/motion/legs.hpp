@@ -17,12 +17,15 @@ enum class Leg : int { FR = 0, FL = 1, HR = 2, HL = 3 };
 inline constexpr std::array<std::string_view, kNumLegs> kLegNames = {"FR", "FL", "HR", "HL"};
 
 inline constexpr int index(Leg leg) { return static_cast<int>(leg); }
-inline constexpr std::string_view leg_name(int leg) { return kLegNames.at(static_cast<std::size_t>(leg)); }
+inline constexpr std::string_view leg_name(int leg) {
+  return kLegNames.at(static_cast<std::size_t>(leg));
+}
 // The index of "FR", "FL", "HR" or "HL"; nullopt for anything else.
 std::optional<int> leg_index(std::string_view name);
 
-inline constexpr int kConfigSize = 7 + kNumJoints;    // p (3), quaternion x y z w (4), joints
-inline constexpr int kVelocitySize = 6 + kNumJoints;  // v_base (3), omega (3), world frame; joint rates
+inline constexpr int kConfigSize = 7 + kNumJoints;  // p (3), quaternion x y z w (4), joints
+inline constexpr int kVelocitySize =
+    6 + kNumJoints;  // v_base (3), omega (3), world frame; joint rates
 
 using ConfigVector = Eigen::Matrix<double, kConfigSize, 1>;
 using VelocityVector = Eigen::Matrix<double, kVelocitySize, 1>;

@@ -42,7 +42,14 @@ struct Waypoint {
 // contact motions reach consensus by tracking CEN's feet closely, while the zero-g reorientation
 // must leave the WBD free to move its legs off CEN's feet in its first iteration, or it does not
 // turn (MotionOptions::first_iteration_tracking, docs/consensus.md).
-enum class TrackingTerm { Com, LinearMomentum, AngularMomentum, FeetSwing, FeetStance, BaseOrientation };
+enum class TrackingTerm {
+  Com,
+  LinearMomentum,
+  AngularMomentum,
+  FeetSwing,
+  FeetStance,
+  BaseOrientation
+};
 inline constexpr int kNumTrackingTerms = 6;
 static_assert(static_cast<int>(TrackingTerm::BaseOrientation) + 1 == kNumTrackingTerms);
 // YAML and message names: com, linear_momentum, angular_momentum, feet_swing, feet_stance,
@@ -51,7 +58,9 @@ const char* tracking_term_name(TrackingTerm term);
 
 struct WholeBodyTracking {
   std::array<std::optional<double>, kNumTrackingTerms> weights{};  // by TrackingTerm, each >= 0
-  const std::optional<double>& operator[](TrackingTerm t) const { return weights[static_cast<int>(t)]; }
+  const std::optional<double>& operator[](TrackingTerm t) const {
+    return weights[static_cast<int>(t)];
+  }
   std::optional<double>& operator[](TrackingTerm t) { return weights[static_cast<int>(t)]; }
   bool operator==(const WholeBodyTracking&) const = default;
   // These weights with every term `overrides` sets replaced by its weight.
@@ -59,15 +68,15 @@ struct WholeBodyTracking {
 };
 
 struct MotionOptions {
-  bool ellipsoid = false;         // equimomental-ellipsoid inertia variables in CEN (Sec. III-C)
-  double time_step = 0.01;        // s, knot spacing (the paper's universal 0.01 s, Sec. V-A)
-  double friction = 0.6;          // Coulomb coefficient of the friction pyramid (3h)
-  int consensus_iterations = 3;   // alternating CEN-WBD iterations (the paper runs 3)
+  bool ellipsoid = false;        // equimomental-ellipsoid inertia variables in CEN (Sec. III-C)
+  double time_step = 0.01;       // s, knot spacing (the paper's universal 0.01 s, Sec. V-A)
+  double friction = 0.6;         // Coulomb coefficient of the friction pyramid (3h)
+  int consensus_iterations = 3;  // alternating CEN-WBD iterations (the paper runs 3)
   // Limits of the centroidal optimisation when the motion needs others than the planner's
   // defaults (mato::centroidal::ConstraintSettings): the parkour's long hops need a larger
   // kinematic box and more force per foot than a jump in place.
-  std::optional<Vec3> kinematic_box;        // half extents of each foot's range box, base frame, m
-  std::optional<double> max_normal_force;   // per foot, as a multiple of the robot's weight
+  std::optional<Vec3> kinematic_box;       // half extents of each foot's range box, base frame, m
+  std::optional<double> max_normal_force;  // per foot, as a multiple of the robot's weight
   WholeBodyTracking wholebody_tracking;
   // Replaces terms of wholebody_tracking in the first alternating iteration only (and so in a
   // hierarchical plan), whose CEN has no whole-body feedback yet: there CEN's swing feet say
@@ -80,12 +89,12 @@ struct MotionOptions {
 };
 
 struct MotionSpec {
-  std::string name;          // e.g. "twisting_jump"
-  std::string description;   // free text
-  std::string robot;         // e.g. "mini_cheetah"; <robots_dir>/<robot>.yaml
-  double duration = 0.0;     // s, T
+  std::string name;         // e.g. "twisting_jump"
+  std::string description;  // free text
+  std::string robot;        // e.g. "mini_cheetah"; <robots_dir>/<robot>.yaml
+  double duration = 0.0;    // s, T
   ContactSchedule contacts;
-  Pose initial;              // position and rpy always present; velocities default to zero
+  Pose initial;  // position and rpy always present; velocities default to zero
   Pose final;
   std::vector<Waypoint> waypoints;  // sorted by time
   Terrain terrain;
@@ -95,7 +104,9 @@ struct MotionSpec {
   // Knots t_k = k * time_step, k = 0 .. knot_count() - 1 (both ends included).
   int knot_count() const;
   double knot_time(int k) const { return k * options.time_step; }
-  ContactSet contacts_at_knot(int k) const { return contacts.contacts_at_knot(k, options.time_step); }
+  ContactSet contacts_at_knot(int k) const {
+    return contacts.contacts_at_knot(k, options.time_step);
+  }
 
   bool operator==(const MotionSpec&) const = default;
 };

@@ -14,9 +14,9 @@
 namespace mato::motion {
 
 struct ConsensusResiduals {
-  double com = 0.0;  // m: sum_k |r_cen[k] - r_wbd[k]|
-  double ee = 0.0;   // m: sum_k sum_legs |p_j,cen[k] - p_j,wbd[k]|
-  double am = 0.0;   // kg m^2/s: sum_k |l_cen[k] - l_wbd[k]|
+  double com = 0.0;          // m: sum_k |r_cen[k] - r_wbd[k]|
+  double ee = 0.0;           // m: sum_k sum_legs |p_j,cen[k] - p_j,wbd[k]|
+  double am = 0.0;           // kg m^2/s: sum_k |l_cen[k] - l_wbd[k]|
   double orientation = 0.0;  // rad: sum_k angle(R_cen[k]^T R_wbd[k])
 };
 

@@ -17,7 +17,9 @@ namespace mato::motion {
 struct Rectangle {
   double x_min = 0.0, x_max = 0.0;  // m
   double y_min = 0.0, y_max = 0.0;  // m
-  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+  bool contains(double x, double y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
   bool operator==(const Rectangle&) const = default;
 };
 
@@ -29,8 +31,8 @@ struct TerrainBox {
 };
 
 // A plane through `origin` rising at `angle` (rad, |angle| < pi/2) along the horizontal direction
-// `heading` (rad from +x): z = origin.z + tan(angle) * ((x - ox) cos(heading) + (y - oy) sin(heading)).
-// Its normal is (-sin(angle) cos(heading), -sin(angle) sin(heading), cos(angle)).
+// `heading` (rad from +x): z = origin.z + tan(angle) * ((x - ox) cos(heading) + (y - oy)
+// sin(heading)). Its normal is (-sin(angle) cos(heading), -sin(angle) sin(heading), cos(angle)).
 struct TerrainIncline {
   Rectangle area;
   Vec3 origin = Vec3::Zero();  // m

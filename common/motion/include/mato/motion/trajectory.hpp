@@ -18,16 +18,16 @@ inline ConfigVector neutral_configuration() {
 // The state of the robot at one knot. Conventions of DESIGN.md: q = [p, quaternion x y z w,
 // joints], v = [base linear velocity (world), base angular velocity (world), joint rates].
 struct TrajectoryKnot {
-  double time = 0.0;                           // s
-  ConfigVector q = neutral_configuration();    // 19
-  VelocityVector v = VelocityVector::Zero();   // 18
-  JointVector tau = JointVector::Zero();       // 12, N m
-  LegVectors forces = LegVectors::Zero();      // contact force on each foot, world frame, N
-  Vec6 h = Vec6::Zero();                       // centroidal momentum [linear k; angular l] (eq. 2), kg m/s, kg m^2/s
-  Vec3 com = Vec3::Zero();                     // CoM position, world frame, m
-  LegVectors feet = LegVectors::Zero();        // foot frame origins of the robot model (the foot-sphere
-                                               // centres of deploy/robots), world frame, m
-  ContactSet contacts{};                       // stance flags
+  double time = 0.0;                          // s
+  ConfigVector q = neutral_configuration();   // 19
+  VelocityVector v = VelocityVector::Zero();  // 18
+  JointVector tau = JointVector::Zero();      // 12, N m
+  LegVectors forces = LegVectors::Zero();     // contact force on each foot, world frame, N
+  Vec6 h = Vec6::Zero();    // centroidal momentum [linear k; angular l] (eq. 2), kg m/s, kg m^2/s
+  Vec3 com = Vec3::Zero();  // CoM position, world frame, m
+  LegVectors feet = LegVectors::Zero();  // foot frame origins of the robot model (the foot-sphere
+                                         // centres of deploy/robots), world frame, m
+  ContactSet contacts{};                 // stance flags
 
   Quat orientation() const { return Quat(q[6], q[3], q[4], q[5]); }  // Eigen takes w first
   Vec3 angular_momentum() const { return h.tail<3>(); }
@@ -36,8 +36,8 @@ struct TrajectoryKnot {
 };
 
 struct Trajectory {
-  std::string robot;   // robot name, as in MotionSpec
-  std::string motion;  // motion name, as in MotionSpec
+  std::string robot;                  // robot name, as in MotionSpec
+  std::string motion;                 // motion name, as in MotionSpec
   std::vector<TrajectoryKnot> knots;  // strictly increasing times
 
   bool empty() const { return knots.empty(); }

@@ -22,12 +22,12 @@ struct ActionData {
   ActionData(int nx, int ndx, int nu);
   virtual ~ActionData() = default;
 
-  VecX xnext;      // nx
+  VecX xnext;  // nx
   double cost = 0.0;
-  MatX Fx, Fu;     // ndx x ndx, ndx x nu
-  VecX Lx, Lu;     // ndx, nu
-  MatX Lxx, Luu;   // ndx x ndx, nu x nu
-  MatX Lxu;        // ndx x nu
+  MatX Fx, Fu;    // ndx x ndx, ndx x nu
+  VecX Lx, Lu;    // ndx, nu
+  MatX Lxx, Luu;  // ndx x ndx, nu x nu
+  MatX Lxu;       // ndx x nu
 };
 
 class ActionModel {

@@ -26,7 +26,8 @@ void add_penalty_derivatives(const ConstVecRef& g, const Eigen::Ref<const MatX>&
 
 // The largest violation of each group: |g| for equalities and proximal rows, max(0, g) for
 // inequalities.
-std::vector<double> group_violations(const ConstVecRef& g, const std::vector<ConstraintGroup>& groups);
+std::vector<double> group_violations(const ConstVecRef& g,
+                                     const std::vector<ConstraintGroup>& groups);
 
 // lambda <- lambda + rho g (equalities), max(0, lambda + rho g) (inequalities); proximal rows
 // keep lambda = 0.

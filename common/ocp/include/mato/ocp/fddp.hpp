@@ -44,19 +44,19 @@ struct IterationLog;
 
 struct FddpOptions {
   int max_iterations = 100;
-  double stop_tolerance = 1e-9;      // on the expected decrease -g of a full step
-  double gap_tolerance = 1e-9;       // feasible when the sum of gap norms is below this
+  double stop_tolerance = 1e-9;  // on the expected decrease -g of a full step
+  double gap_tolerance = 1e-9;   // feasible when the sum of gap norms is below this
   double initial_regularization = 1e-9;
   double min_regularization = 1e-9;
   double max_regularization = 1e9;
   double regularization_factor = 10.0;
-  double step_decrease_regularization = 0.5;  // accepted step >= this: mu /= factor
-  double step_increase_regularization = 0.01; // accepted step <= this: mu *= factor
-  double line_search_factor = 0.5;            // alpha = 1, f, f^2, ...
+  double step_decrease_regularization = 0.5;   // accepted step >= this: mu /= factor
+  double step_increase_regularization = 0.01;  // accepted step <= this: mu *= factor
+  double line_search_factor = 0.5;             // alpha = 1, f, f^2, ...
   double min_step = 1.0 / 1024.0;
-  double armijo = 0.1;               // accept if decrease >= armijo * predicted decrease
-  double increase_tolerance = 2.0;   // accept if increase <= this * predicted increase
-  double max_cost = 1e15;            // trial points costing more are rejected (blow-up)
+  double armijo = 0.1;              // accept if decrease >= armijo * predicted decrease
+  double increase_tolerance = 2.0;  // accept if increase <= this * predicted increase
+  double max_cost = 1e15;           // trial points costing more are rejected (blow-up)
   // Acceptable stop (like Ipopt's acceptable level): feasible, the last acceptable_iterations
   // accepted steps lowered the cost by less than acceptable_decrease * |cost| together, and the
   // expected decrease of a full step is below acceptable_expected_decrease * |cost|. Off when
@@ -76,24 +76,24 @@ struct FddpOptions {
 };
 
 enum class SolveStatus {
-  Converged,           // feasible and expected decrease below stop_tolerance
-  Acceptable,          // feasible and the cost stalled (acceptable_iterations, _decrease)
-  MaxIterations,       // iteration budget used up (the last iterate is the best so far)
-  NoDescent,           // line search failed with regularization at its maximum
-  NumericalFailure,    // derivatives not finite (or threw) at the current iterate
-  InvalidInitialGuess, // the initial guess cannot be evaluated (throws or not finite)
-  Cancelled            // on_iteration asked to stop
+  Converged,            // feasible and expected decrease below stop_tolerance
+  Acceptable,           // feasible and the cost stalled (acceptable_iterations, _decrease)
+  MaxIterations,        // iteration budget used up (the last iterate is the best so far)
+  NoDescent,            // line search failed with regularization at its maximum
+  NumericalFailure,     // derivatives not finite (or threw) at the current iterate
+  InvalidInitialGuess,  // the initial guess cannot be evaluated (throws or not finite)
+  Cancelled             // on_iteration asked to stop
 };
 const char* to_string(SolveStatus status);
 
 struct IterationLog {
   int iteration = 0;
-  double cost = 0.0;            // after the iteration
-  double gap_norm = 0.0;        // sum over nodes of |f_t| after the iteration
-  double expected_decrease = 0; // -g of the LQ model before the step
-  double step = 0.0;            // accepted alpha, 0 if the line search failed
-  double regularization = 0.0;  // mu used in this iteration's backward pass
-  double seconds = 0.0;         // wall time of the iteration
+  double cost = 0.0;             // after the iteration
+  double gap_norm = 0.0;         // sum over nodes of |f_t| after the iteration
+  double expected_decrease = 0;  // -g of the LQ model before the step
+  double step = 0.0;             // accepted alpha, 0 if the line search failed
+  double regularization = 0.0;   // mu used in this iteration's backward pass
+  double seconds = 0.0;          // wall time of the iteration
   bool accepted = false;
 };
 
@@ -101,19 +101,19 @@ struct SolveTimes {
   // calc_diff of every node; with an executor of several tasks the first Riccati pass of the
   // iteration runs pipelined behind the derivatives and is counted here.
   double derivatives = 0.0;
-  double backward = 0.0;     // Riccati passes (including the expected-improvement rollout)
-  double forward = 0.0;      // nonlinear trial rollouts of the line search
+  double backward = 0.0;  // Riccati passes (including the expected-improvement rollout)
+  double forward = 0.0;   // nonlinear trial rollouts of the line search
   double total = 0.0;
 };
 
 struct SolveResult {
   SolveStatus status = SolveStatus::MaxIterations;
-  std::string message;          // why it stopped, in words
+  std::string message;  // why it stopped, in words
   int iterations = 0;
   double cost = 0.0;
   double gap_norm = 0.0;
   double expected_decrease = 0.0;
-  std::vector<VecX> xs, us;     // the last accepted iterate (or its gap-closing rollout)
+  std::vector<VecX> xs, us;  // the last accepted iterate (or its gap-closing rollout)
   std::vector<IterationLog> log;
   SolveTimes times;
   bool converged() const { return status == SolveStatus::Converged; }
@@ -160,7 +160,7 @@ class FddpSolver {
   bool close_gaps(double& cost);
   // The relative cost drop over the acceptable window when the solve may stop there.
   std::optional<double> stalled(const std::vector<IterationLog>& log, double gap,
-                               double expected_decrease) const;
+                                double expected_decrease) const;
   void log_initial_gaps(double cost, double gap) const;
   double evaluate_gaps(const std::vector<VecX>& xs);
   bool backward_terminal(double mu);
@@ -201,7 +201,7 @@ class FddpSolver {
   FddpOptions options_;
   ProblemData data_;
   std::vector<VecX> xs_, us_, xs_try_, us_try_;
-  std::vector<VecX> fs_;         // defects f_t, t = 0..T (f_0 = x0 (-) xs[0])
+  std::vector<VecX> fs_;  // defects f_t, t = 0..T (f_0 = x0 (-) xs[0])
   std::vector<VecX> Vx_;
   std::vector<MatX> Vxx_;
   std::vector<VecX> k_;
@@ -212,7 +212,7 @@ class FddpSolver {
   VecX vx_next_, Qx_;
   MatX FxTV_, VFu_, Qxx_, Qxu_, Quu_, W_;
   VecX dx_, xi_, xi_next_, zeta_;
-  std::unique_ptr<SecondTrial> second_;  // made on the first solve with several tasks
+  std::unique_ptr<SecondTrial> second_;        // made on the first solve with several tasks
   std::unique_ptr<std::atomic<int>[]> ready_;  // per node: 0 pending, 1 differentiated, 2 failed
 };
 

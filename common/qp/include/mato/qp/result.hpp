@@ -29,7 +29,7 @@ struct ActiveSet {
   std::vector<Side> rows;  // m
   std::vector<Side> vars;  // n
   void resize(int num_variables, int num_constraints);
-  void clear();  // everything Inactive
+  void clear();       // everything Inactive
   int count() const;  // entries that are not Inactive
 };
 
@@ -37,12 +37,12 @@ struct ActiveSet {
 struct InputIssue {
   enum class Kind : std::uint8_t {
     None,
-    Size,            // a dimension disagrees with the workspace or the rest of the problem
-    NotFinite,       // NaN or infinity where a finite number is required
-    EmptyInterval,   // lower bound above upper bound, l = +inf or u = -inf
-    NotSymmetric,    // P(row, col) != P(col, row)
-    NotConvex,       // P is not positive semidefinite (Cholesky pivot at row)
-    BadSetting,      // a Settings field out of range (field names it)
+    Size,           // a dimension disagrees with the workspace or the rest of the problem
+    NotFinite,      // NaN or infinity where a finite number is required
+    EmptyInterval,  // lower bound above upper bound, l = +inf or u = -inf
+    NotSymmetric,   // P(row, col) != P(col, row)
+    NotConvex,      // P is not positive semidefinite (Cholesky pivot at row)
+    BadSetting,     // a Settings field out of range (field names it)
   };
   Kind kind = Kind::None;
   const char* field = "";  // "P", "q", "C", "l", "u", "x_min", "x_max", "settings.<name>"
@@ -54,18 +54,18 @@ struct Result {
   Status status = Status::InvalidInput;
   // Multiplier convention: stationarity reads P x + q + C' y + z = 0, with y_i > 0 only when
   // row i is at its upper bound and y_i < 0 only at its lower bound (same for z and x).
-  VecX x;  // n
-  VecX y;  // m
-  VecX z;  // n
+  VecX x;                  // n
+  VecX y;                  // m
+  VecX z;                  // n
   double objective = 0.0;  // 1/2 x'Px + q'x when solved; NaN otherwise (-inf if unbounded)
   ActiveSet active;
   // Active-set changes (additions + removals) made by the dual iteration. Taking in a
   // warm-start guess is counted separately, and dropping its wrong-signed members not at all.
   int iterations = 0;
-  int warm_start_accepted = 0;   // guessed constraints taken into the initial active set
-  int proximal_iterations = 0;   // > 1 only for semidefinite P
-  double regularization = 0.0;   // delta added to diag(P) (0 when P was definite)
-  InputIssue issue;              // set when status == InvalidInput
+  int warm_start_accepted = 0;  // guessed constraints taken into the initial active set
+  int proximal_iterations = 0;  // > 1 only for semidefinite P
+  double regularization = 0.0;  // delta added to diag(P) (0 when P was definite)
+  InputIssue issue;             // set when status == InvalidInput
 
   Result() = default;
   Result(int num_variables, int num_constraints);

@@ -8,7 +8,7 @@ namespace mato::report {
 
 struct Series {
   std::string title;
-  std::vector<double> x, y;  // same length
+  std::vector<double> x, y;          // same length
   std::string style = "lines lw 2";  // gnuplot 'with' clause, e.g. "lines dt 2 lw 2"
 };
 

@@ -11,8 +11,7 @@
 
 namespace mato::report {
 
-template <typename T>
-using Labelled = std::vector<std::pair<std::string, T>>;
+template <typename T> using Labelled = std::vector<std::pair<std::string, T>>;
 
 // Fig. 4 analog: foot height (z of the trajectory's foot-frame origins, the foot-sphere centres)
 // against time for the given legs, one series per (plan, leg), and the ground as a line.
@@ -20,7 +19,8 @@ Figure foot_height_figure(const std::string& name, const Labelled<motion::Trajec
                           const std::vector<int>& legs, double ground_height);
 
 // Fig. 5 analog: base yaw (deg, unwrapped) against time, one series per trajectory.
-Figure yaw_figure(const std::string& name, const std::string& title, const Labelled<motion::Trajectory>& plans);
+Figure yaw_figure(const std::string& name, const std::string& title,
+                  const Labelled<motion::Trajectory>& plans);
 
 // Fig. 6 analog, left: the equimomental ellipsoid's semi-axes per CEN knot (time = knot * dt).
 Figure semi_axes_figure(const std::string& name, const Labelled<const PlanRecord*>& records);

@@ -10,12 +10,13 @@
 namespace mato::report {
 
 struct FlightSample {
-  double time = 0.0;  // sim time, s
-  motion::ConfigVector q = motion::ConfigVector::Zero();    // in the model's q order
+  double time = 0.0;                                      // sim time, s
+  motion::ConfigVector q = motion::ConfigVector::Zero();  // in the model's q order
   motion::VelocityVector v = motion::VelocityVector::Zero();
   motion::ContactSet contacts{};
-  motion::LegVectors forces = motion::LegVectors::Zero();  // foot contact forces, world, N (column = leg)
-  bool body_contact = false;  // a link other than a foot touches the terrain (a fall)
+  motion::LegVectors forces =
+      motion::LegVectors::Zero();  // foot contact forces, world, N (column = leg)
+  bool body_contact = false;       // a link other than a foot touches the terrain (a fall)
 };
 
 struct FlightLog {

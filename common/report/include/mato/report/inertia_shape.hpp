@@ -12,6 +12,7 @@ namespace mato::report {
 
 // Semi-axes per knot, each knot's principal axes matched to the previous knot's so that a
 // semi-axis does not jump between curves when two principal moments cross.
-std::vector<Vec3> equimomental_semi_axes(const motion::Trajectory& trajectory, const model::Model& model);
+std::vector<Vec3> equimomental_semi_axes(const motion::Trajectory& trajectory,
+                                         const model::Model& model);
 
 }  // namespace mato::report

@@ -5,7 +5,8 @@
 //    "variant": "alternating" | "hierarchical" | ..., "status": "done" | "failed" | "cancelled",
 //    "reason", "ellipsoid", "cen_s", "wbd_s", "residuals": {"com", "ee", "am"},
 //    "iterations": [{"iteration", "cen_s", "wbd_s", "wbd_ran", "residuals"}],
-//    "semi_axes": [N][3], "ellipsoid_rpy": [N][3], "trajectory": {mato.trajectory}, "centroidal_trajectory": {...}}
+//    "semi_axes": [N][3], "ellipsoid_rpy": [N][3], "trajectory": {mato.trajectory},
+//    "centroidal_trajectory": {...}}
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,19 +33,21 @@ struct PlanRecord {
   std::string reason;
   bool ellipsoid = false;
   std::vector<IterationTimes> iterations;
-  std::vector<Vec3> semi_axes;                         // per CEN knot, may be empty
+  std::vector<Vec3> semi_axes;  // per CEN knot, may be empty
   // The ellipsoid's orientation gamma per CEN knot (roll-pitch-yaw of its axes in the world,
   // rad; centroidal::CentroidalKnot::ellipsoid_rpy), as many as semi_axes; empty in records
   // written before it was stored.
   std::vector<Vec3> ellipsoid_rpy;
-  motion::Trajectory trajectory;                       // whole-body plan (empty if failed)
+  motion::Trajectory trajectory;  // whole-body plan (empty if failed)
   std::optional<motion::Trajectory> centroidal_trajectory;
 
   bool done() const { return status == "done"; }
   double cen_seconds() const { return consensus::cen_seconds(iterations); }
   double wbd_seconds() const { return consensus::wbd_seconds(iterations); }
   // consensus::final_residuals: of the last iteration whose WBD ran (zeros if none).
-  motion::ConsensusResiduals final_residuals() const { return consensus::final_residuals(iterations); }
+  motion::ConsensusResiduals final_residuals() const {
+    return consensus::final_residuals(iterations);
+  }
 };
 
 PlanRecord record_of(const consensus::PlanResult& result, const std::string& variant);

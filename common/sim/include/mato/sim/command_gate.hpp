@@ -16,8 +16,8 @@
 // controller command, whatever arrives (commands are still checked and counted, and the last
 // valid one is what the drives follow once armed). Until a controller's command has been
 // applied or an e-stop engaged since the start or the last reset, a disarmed gate applies
-// `initial` (the robot keeps its spawn pose, as before any command); after that, it damps. An e-stop disarms, and
-// arm() is refused while the e-stop is latched.
+// `initial` (the robot keeps its spawn pose, as before any command); after that, it damps. An
+// e-stop disarms, and arm() is refused while the e-stop is latched.
 #include <cstdint>
 #include <optional>
 #include <string>

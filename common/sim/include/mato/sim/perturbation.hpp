@@ -4,11 +4,12 @@
 // (mt19937_64, whose output the C++ standard fixes, turned into numbers by this file's own
 // formulas rather than std's implementation-defined distributions).
 //
-//   const PerturbationRanges ranges = load_perturbation_ranges("deploy/perturbations/nominal.yaml");
-//   const Perturbation p = draw_perturbation(ranges, seed, robot.model);
-//   const model::Robot truth = perturbed_robot(robot, p);     // the ODE world's robot
-//   apply_perturbation(p, config);                            // friction, motor line
-//   const motion::MotionSpec world_spec = shifted_ground(spec, p.ground_height);
+//   const PerturbationRanges ranges =
+//   load_perturbation_ranges("deploy/perturbations/nominal.yaml"); const Perturbation p =
+//   draw_perturbation(ranges, seed, robot.model); const model::Robot truth = perturbed_robot(robot,
+//   p);     // the ODE world's robot apply_perturbation(p, config);                            //
+//   friction, motor line const motion::MotionSpec world_spec = shifted_ground(spec,
+//   p.ground_height);
 //
 // What changes (every knob absent from the file stays nominal):
 //   link masses   m_i' = m_i f_i F M / sum_k(m_k f_k), f_i ~ U[1 - link_mass, 1 + link_mass],
@@ -43,19 +44,19 @@ struct UniformRange {
 
 // Relative knobs are half-widths (0.1 = +-10 %); a zero width or an absent knob is nominal.
 struct PerturbationRanges {
-  double total_mass = 0.0;       // relative
-  double link_mass = 0.0;        // relative
-  double link_inertia = 0.0;     // relative
-  double com_offset = 0.0;       // m, per axis
-  bool friction_set = false;     // false: the configured (plan's) friction
-  UniformRange friction{};       // absolute coefficient
+  double total_mass = 0.0;              // relative
+  double link_mass = 0.0;               // relative
+  double link_inertia = 0.0;            // relative
+  double com_offset = 0.0;              // m, per axis
+  bool friction_set = false;            // false: the configured (plan's) friction
+  UniformRange friction{};              // absolute coefficient
   UniformRange torque_limit{1.0, 1.0};  // factor on the effort limits
-  double armature = 0.0;         // relative
-  double ground_height = 0.0;    // m
-  UniformRange push_impulse{};   // N s, horizontal
-  UniformRange push_time{};      // s of sim time since the last reset
-  UniformRange latency{};        // s
-  double sensor_noise = 0.0;     // factor on the robot YAML's `sensors` levels
+  double armature = 0.0;                // relative
+  double ground_height = 0.0;           // m
+  UniformRange push_impulse{};          // N s, horizontal
+  UniformRange push_time{};             // s of sim time since the last reset
+  UniformRange latency{};               // s
+  double sensor_noise = 0.0;            // factor on the robot YAML's `sensors` levels
 };
 
 // One instance. Per-body vectors are in the Model's body order (0 = trunk), per-joint in q order.
@@ -66,13 +67,13 @@ struct Perturbation {
   std::vector<double> inertia_scale;  // on the rotational inertia about the CoM
   std::vector<Vec3> com_offset;       // m, in the link frame
   bool friction_set = false;
-  double friction = 0.0;              // drawn; without friction_set, whatever the caller records
+  double friction = 0.0;  // drawn; without friction_set, whatever the caller records
   double torque_limit_scale = 1.0;
   std::vector<double> armature_scale;
-  double ground_height = 0.0;         // m
-  Vec3 push_impulse = Vec3::Zero();   // N s, world
-  double push_time = 0.0;             // s; no push when the impulse is zero
-  double latency = 0.0;               // s
+  double ground_height = 0.0;        // m
+  Vec3 push_impulse = Vec3::Zero();  // N s, world
+  double push_time = 0.0;            // s; no push when the impulse is zero
+  double latency = 0.0;              // s
   double sensor_noise = 0.0;
 };
 
@@ -85,7 +86,8 @@ void validate(const PerturbationRanges& ranges);
 PerturbationRanges parse_perturbation_ranges(const YamlNode& node);
 PerturbationRanges load_perturbation_ranges(const std::string& path);
 
-Perturbation draw_perturbation(const PerturbationRanges& ranges, std::uint64_t seed, const model::Model& model);
+Perturbation draw_perturbation(const PerturbationRanges& ranges, std::uint64_t seed,
+                               const model::Model& model);
 // The nominal instance (everything at scale 1, offsets 0) for `model`.
 Perturbation nominal_perturbation(const model::Model& model);
 

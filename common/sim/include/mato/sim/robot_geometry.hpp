@@ -14,18 +14,19 @@ enum class ShapeKind { Box, Sphere, Cylinder };
 
 struct CollisionShape {
   ShapeKind kind = ShapeKind::Box;
-  Vec3 size = Vec3::Zero();  // box: full lengths x y z; sphere: (radius, 0, 0); cylinder: (radius, length, 0), axis z
-  model::BodyIndex body = 0;         // moving body (Model index) the shape is attached to
-  model::SE3 placement;              // shape frame in the body frame
-  std::string link;                  // URDF link it came from
-  int foot = -1;                     // leg index for the feet, -1 otherwise
+  Vec3 size = Vec3::Zero();   // box: full lengths x y z; sphere: (radius, 0, 0); cylinder: (radius,
+                              // length, 0), axis z
+  model::BodyIndex body = 0;  // moving body (Model index) the shape is attached to
+  model::SE3 placement;       // shape frame in the body frame
+  std::string link;           // URDF link it came from
+  int foot = -1;              // leg index for the feet, -1 otherwise
 };
 
 struct JointPhysics {
   double hard_lower = 0.0;  // rad, URDF <limit>
   double hard_upper = 0.0;
-  double damping = 0.0;     // N m s/rad, URDF <dynamics damping>
-  double friction = 0.0;    // N m, URDF <dynamics friction> (Coulomb)
+  double damping = 0.0;   // N m s/rad, URDF <dynamics damping>
+  double friction = 0.0;  // N m, URDF <dynamics friction> (Coulomb)
 };
 
 struct RobotGeometry {

@@ -20,7 +20,8 @@ class SensorNoise {
  public:
   SensorNoise() = default;  // disabled: measure() returns the truth
   // Throws mato::Error if scale > 0 and the robot has no `sensors`, or if sample_period <= 0.
-  SensorNoise(const model::RobotConfig& robot, double scale, double sample_period, std::uint64_t seed);
+  SensorNoise(const model::RobotConfig& robot, double scale, double sample_period,
+              std::uint64_t seed);
 
   bool enabled() const { return enabled_; }
   // The reported state (a copy kept inside; valid until the next call).

@@ -14,10 +14,10 @@ namespace mato::sim {
 using PerJointKind = std::array<double, kJointsPerLeg>;
 
 struct ContactConfig {
-  double friction = 0.8;      // Coulomb coefficient (ODE friction pyramid, dContactApprox1)
-  double stiffness = 5.0e4;   // N/m per contact point: a 9 kg robot on 4 feet sinks 0.44 mm
-  double damping = 300.0;     // N s/m per contact point: damping ratio about 0.45 per foot
-  int max_points = 4;         // contact points per pair of touching geometries
+  double friction = 0.8;     // Coulomb coefficient (ODE friction pyramid, dContactApprox1)
+  double stiffness = 5.0e4;  // N/m per contact point: a 9 kg robot on 4 feet sinks 0.44 mm
+  double damping = 300.0;    // N s/m per contact point: damping ratio about 0.45 per foot
+  int max_points = 4;        // contact points per pair of touching geometries
 };
 
 // Hard joint stops at the URDF's limits (the YAML's operating limits are the planner's).
@@ -36,7 +36,7 @@ struct TorqueSpeedConfig {
 };
 
 struct MotorConfig {
-  double low_torque_limit = 6.0;         // N m, legs in LEG_LOW_TORQUE (robots.md "wimp" mode)
+  double low_torque_limit = 6.0;           // N m, legs in LEG_LOW_TORQUE (robots.md "wimp" mode)
   PerJointKind damping_kd{1.0, 1.0, 1.0};  // N m s/rad, damping mode (e-stop, command timeout)
   // Commands with a gain outside [0, max] are rejected (command_check.hpp).
   PerJointKind max_kp{500.0, 500.0, 500.0};  // N m/rad
@@ -50,11 +50,11 @@ struct TerrainBuildConfig {
 };
 
 struct SimConfig {
-  double time_step = 1.0e-3;              // s, one dWorldStep
-  Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // m/s^2; zero is fine
-  bool fixed_base = false;                // weld the base to the world (tests, hanging robot)
-  bool joint_friction = true;             // URDF <dynamics damping friction> of every joint
-  bool armature = true;                   // the YAML's reflected rotor inertia (see docs/sim.md)
+  double time_step = 1.0e-3;             // s, one dWorldStep
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // m/s^2; zero is fine
+  bool fixed_base = false;               // weld the base to the world (tests, hanging robot)
+  bool joint_friction = true;            // URDF <dynamics damping friction> of every joint
+  bool armature = true;                  // the YAML's reflected rotor inertia (see docs/sim.md)
   // ODE's constraint force mixing on the rigid joint rows (hinges, welds, friction): a numerical
   // regularisation, (m/s)/N; the rows give by cfm * force. ODE's double-precision default.
   double joint_cfm = 1.0e-10;

@@ -23,10 +23,11 @@ struct SimState {
   // q = [p, quaternion x y z w, joints], v = [dp/dt (world), omega (world), joint rates].
   VecX q;
   VecX v;
-  VecX tau;                // N m, joint torques the drives applied during the last step
+  VecX tau;  // N m, joint torques the drives applied during the last step
   MotorMode motor_mode = MotorMode::Off;  // of the last step
   std::array<bool, kNumLegs> foot_contact{};
-  Eigen::Matrix<double, 3, kNumLegs> foot_force = Eigen::Matrix<double, 3, kNumLegs>::Zero();  // N, world, on the robot
+  Eigen::Matrix<double, 3, kNumLegs> foot_force =
+      Eigen::Matrix<double, 3, kNumLegs>::Zero();  // N, world, on the robot
   bool body_contact = false;  // a collision shape other than a foot touches the terrain
   ImuReading imu;
 };

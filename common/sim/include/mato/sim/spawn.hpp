@@ -28,11 +28,13 @@ struct SpawnState {
 };
 
 // Throws mato::Error if a foothold cannot be reached (naming the leg and the residual).
-SpawnState spawn_state(const model::Robot& robot, const motion::MotionSpec& spec, const SpawnOptions& options = {});
+SpawnState spawn_state(const model::Robot& robot, const motion::MotionSpec& spec,
+                       const SpawnOptions& options = {});
 
 // Joint angles (in q, base untouched) that place every foot frame at `foot_centers` (world,
 // column = leg), starting from the joints already in q. Throws if a leg does not converge to
 // 1e-6 m or ends outside the Model's joint limits.
-void solve_feet(const model::Robot& robot, VecX& q, const Eigen::Matrix<double, 3, kNumLegs>& foot_centers);
+void solve_feet(const model::Robot& robot, VecX& q,
+                const Eigen::Matrix<double, 3, kNumLegs>& foot_centers);
 
 }  // namespace mato::sim

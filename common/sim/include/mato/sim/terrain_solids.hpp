@@ -34,9 +34,7 @@ struct TerrainSolids {
   std::optional<double> half_space;  // z <= this everywhere
   std::vector<SolidBox> boxes;
   std::vector<SolidPrism> prisms;
-  int size() const {
-    return (half_space ? 1 : 0) + static_cast<int>(boxes.size() + prisms.size());
-  }
+  int size() const { return (half_space ? 1 : 0) + static_cast<int>(boxes.size() + prisms.size()); }
 };
 
 // depth > 0: how far the solids reach below their surfaces; extent: half-size of the tiled

@@ -14,16 +14,16 @@
 namespace mato::wholebody {
 
 struct CentroidalKnot {
-  double time = 0.0;                                    // s, = k * time_step
-  Vec3 com = Vec3::Zero();                              // r, world, m
-  Vec6 momentum = Vec6::Zero();                         // h = [k (m dr/dt); l about the CoM], world
-  Quat orientation = Quat::Identity();                  // base orientation (CEN's theta), world
-  motion::LegVectors feet = motion::LegVectors::Zero(); // foot-frame origins (the foot-sphere
-                                                        // centres, as in motion::Trajectory), m
+  double time = 0.0;                    // s, = k * time_step
+  Vec3 com = Vec3::Zero();              // r, world, m
+  Vec6 momentum = Vec6::Zero();         // h = [k (m dr/dt); l about the CoM], world
+  Quat orientation = Quat::Identity();  // base orientation (CEN's theta), world
+  motion::LegVectors feet = motion::LegVectors::Zero();    // foot-frame origins (the foot-sphere
+                                                           // centres, as in motion::Trajectory), m
   motion::LegVectors forces = motion::LegVectors::Zero();  // contact forces on the feet, world, N
-  motion::ContactSet contacts{};                        // stance flags
-  std::optional<Mat3> inertia;                          // CEN's ellipsoid inertia (world, about
-                                                        // the CoM) when it optimised one
+  motion::ContactSet contacts{};                           // stance flags
+  std::optional<Mat3> inertia;                             // CEN's ellipsoid inertia (world, about
+                                                           // the CoM) when it optimised one
 };
 
 struct CentroidalReference {

@@ -15,7 +15,8 @@ class ComResidual final : public ocp::Residual {
  public:
   ComResidual(std::shared_ptr<const model::Model> model, int nu, Vec3 target);
   void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
+                 const ConstVecRef& u) const override;
 
  private:
   std::shared_ptr<const model::Model> model_;
@@ -27,7 +28,8 @@ class MomentumResidual final : public ocp::Residual {
  public:
   MomentumResidual(std::shared_ptr<const model::Model> model, int nu, Vec6 target);
   void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
+                 const ConstVecRef& u) const override;
 
  private:
   std::shared_ptr<const model::Model> model_;

@@ -17,7 +17,8 @@ class FeetResidual final : public ocp::Residual {
   FeetResidual(std::shared_ptr<const model::Model> model,
                std::array<model::FrameIndex, kNumLegs> feet, int nu, motion::LegVectors targets);
   void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
+                 const ConstVecRef& u) const override;
 
  private:
   std::shared_ptr<const model::Model> model_;

@@ -10,8 +10,8 @@
 //
 //   a = M^-1 ([0; tau] - b),   vj' = vj + dt aj,   h' = A(q) v + dt [m g; 0]
 //   qm = q (+) (dt / 2) (v + dt a)                      (joints exactly at the step's midpoint)
-//   vm = [base(qm, h + dt/2 [m g; 0], vj'); vj']          base(q, h, vj) = A_b(q)^-1 (h - A_j(q) vj)
-//   q' = q (+) dt vm,   v' = [base(q', h', vj'); vj']
+//   vm = [base(qm, h + dt/2 [m g; 0], vj'); vj']          base(q, h, vj) = A_b(q)^-1 (h - A_j(q)
+//   vj) q' = q (+) dt vm,   v' = [base(q', h', vj'); vj']
 //
 // so A(q') v' = h' holds to round-off at every knot, and the base moves by the midpoint rule of
 // the momentum map (a joint motion that goes back and forth turns the trunk by nothing, as in

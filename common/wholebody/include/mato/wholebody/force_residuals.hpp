@@ -20,7 +20,8 @@ class FrictionPyramidResidual final : public ocp::Residual {
   FrictionPyramidResidual(int ndx, int nu, const motion::ContactSet& stance,
                           const std::array<Vec3, kNumLegs>& normals, double friction);
   void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
+                 const ConstVecRef& u) const override;
 
  private:
   std::vector<Vec3> rows_;  // 5 per stance leg
@@ -32,7 +33,8 @@ class ContactForceResidual final : public ocp::Residual {
   ContactForceResidual(int ndx, int nu, const motion::ContactSet& stance,
                        const motion::LegVectors& targets);
   void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
+                 const ConstVecRef& u) const override;
 
  private:
   VecX target_;  // 3 per stance leg

@@ -29,8 +29,7 @@ class Integrator {
   virtual std::unique_ptr<IntegratorData> create_data(const model::Model& model) const = 0;
   // x' from (q, v) and the acceleration a over a step of dt.
   virtual void step(const model::Model& model, IntegratorData& data, const ConstVecRef& q,
-                    const ConstVecRef& v, const ConstVecRef& a, double dt,
-                    VecRef x_next) const = 0;
+                    const ConstVecRef& v, const ConstVecRef& a, double dt, VecRef x_next) const = 0;
   // The Jacobians of x' in the state tangent (Fx, 2 nv x 2 nv) and the controls (Fu,
   // 2 nv x nu) from those of the acceleration: a_q, a_v (nv x nv), a_u (nv x nu). An
   // integrator may write x' into x_next on the way (the momentum-conserving step does).

@@ -33,7 +33,8 @@
 //
 // Rows are normalised so that one unit is a physically large violation: forces and impulses by
 // the body weight (impulses also by the time step), distances by 0.1 m, foot speeds by
-// 1 m/s, joint quantities by their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or 1 % of a limit.
+// 1 m/s, joint quantities by their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or
+// 1 % of a limit.
 //
 // The augmented-Lagrangian loop of mato::ocp (mato/ocp/augmented_lagrangian.hpp) solves with
 // these rows: the knot's action model adds their Powell-Hestenes-Rockafellar term
@@ -72,20 +73,21 @@ struct KnotConstraintSettings {
   // terrain normals; landing legs (impact knots) and swing legs (running knots).
   motion::ContactSet contacts{};
   motion::ContactSet landing{};  // impact knots: landing legs; running knots: legs landed here
-  motion::ContactSet liftoff{};  // running knots: legs in stance at the knot before, not at this one
+  motion::ContactSet
+      liftoff{};  // running knots: legs in stance at the knot before, not at this one
   std::array<Vec3, kNumLegs> normals{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};
-  double friction = 0.6;        // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
-  double time_step = 0.01;      // s, normalises impulses
-  double body_weight = 1.0;     // N, normalises forces (m |g|, or m 9.81 without gravity)
-  double foot_radius = 0.0;     // m
+  double friction = 0.6;     // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
+  double time_step = 0.01;   // s, normalises impulses
+  double body_weight = 1.0;  // N, normalises forces (m |g|, or m 9.81 without gravity)
+  double foot_radius = 0.0;  // m
   // Swing feet clear the terrain by this much (m, per leg): clearance rows are d >= clearance.
   std::array<double, kNumLegs> clearance{};
-  double stance_speed = 0.05;   // m/s, per velocity component; <= 0: no stance_speed rows
+  double stance_speed = 0.05;  // m/s, per velocity component; <= 0: no stance_speed rows
   // Every inequality is tightened by this (normalised) margin, g + margin <= 0, so that an
   // iterate the solver accepts at a violation up to its tolerance still meets the true bound.
   double margin = 0.0;
   std::shared_ptr<const motion::Terrain> terrain;  // null: no terrain rows
-  std::optional<Quat> final_orientation;  // terminal knot: the base's required orientation
+  std::optional<Quat> final_orientation;           // terminal knot: the base's required orientation
   // The motor's torque-speed line per joint (robot YAML; absent: only the effort bounds tau).
   std::array<std::optional<model::TorqueSpeedLine>, kNumJoints> torque_speed{};
 };
@@ -93,9 +95,9 @@ struct KnotConstraintSettings {
 // Scratch for one evaluation.
 struct KnotConstraintData {
   KnotConstraintData(const model::Model& model, int rows, int nu);
-  VecX g;          // rows
-  MatX Gx, Gu;     // rows x 2 nv, rows x nu
-  MatX point_J;    // 3 x nv
+  VecX g;        // rows
+  MatX Gx, Gu;   // rows x 2 nv, rows x nu
+  MatX point_J;  // 3 x nv
 };
 
 class KnotConstraints {

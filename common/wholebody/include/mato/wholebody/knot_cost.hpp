@@ -73,22 +73,22 @@ struct CostWeights {
 struct KnotTarget {
   Vec3 com = Vec3::Zero();
   Vec6 momentum = Vec6::Zero();
-  motion::LegVectors feet = motion::LegVectors::Zero();  // foot-frame origins
+  motion::LegVectors feet = motion::LegVectors::Zero();    // foot-frame origins
   motion::LegVectors forces = motion::LegVectors::Zero();  // contact forces on the feet, world, N
-  VecX posture;        // nq: the configuration the state regularisation pulls to (its base
-                       // orientation is the reference orientation)
-  VecX velocity;       // nv: the velocity it pulls to (usually zero)
+  VecX posture;   // nq: the configuration the state regularisation pulls to (its base
+                  // orientation is the reference orientation)
+  VecX velocity;  // nv: the velocity it pulls to (usually zero)
 };
 
 enum class KnotKind { Running, Impact, Terminal };
 
 struct KnotCostSettings {
   KnotKind kind = KnotKind::Running;
-  double scale = 1.0;                         // dt for running knots
-  motion::ContactSet stance{};                // legs in contact (running) or landing (impact)
+  double scale = 1.0;           // dt for running knots
+  motion::ContactSet stance{};  // legs in contact (running) or landing (impact)
   // Terrain normal under each stance foot (Eigen leaves a value-initialised Vec3 undefined).
   std::array<Vec3, kNumLegs> normals{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};
-  double friction = 0.6;                      // pyramid coefficient
+  double friction = 0.6;  // pyramid coefficient
   CostWeights weights;
   KnotTarget target;
 };

@@ -17,16 +17,16 @@ namespace mato::wholebody {
 
 struct WholeBodyKnot {
   double time = 0.0;
-  VecX q, v;                    // v after the impact at a touchdown knot
-  VecX tau;                     // joint torques over [t_k, t_k+1) (the last knot repeats the one before)
+  VecX q, v;  // v after the impact at a touchdown knot
+  VecX tau;   // joint torques over [t_k, t_k+1) (the last knot repeats the one before)
   motion::LegVectors forces = motion::LegVectors::Zero();  // contact forces over the step, world
   // Where the contact dynamics held each stance foot over the step (Baumgarte anchors), world.
   motion::LegVectors anchors = motion::LegVectors::Zero();
   motion::ContactSet contacts{};
   Vec3 com = Vec3::Zero();
-  Vec6 h = Vec6::Zero();        // A(q) v = [linear; angular about the CoM]
+  Vec6 h = Vec6::Zero();                                 // A(q) v = [linear; angular about the CoM]
   motion::LegVectors feet = motion::LegVectors::Zero();  // foot-frame origins, world
-  Mat3 inertia = Mat3::Zero();  // I_crb(q), world axes, about the CoM
+  Mat3 inertia = Mat3::Zero();                           // I_crb(q), world axes, about the CoM
   // At a touchdown knot: the velocity before the impact and the impulses (N s) on the feet.
   std::optional<VecX> v_before_impact;
   motion::LegVectors impulses = motion::LegVectors::Zero();
@@ -34,7 +34,7 @@ struct WholeBodyKnot {
 
 struct WholeBodySolution {
   std::vector<WholeBodyKnot> knots;
-  ocp::SolveResult solver;  // status, message, per-iteration log, times, raw xs / us
+  ocp::SolveResult solver;            // status, message, per-iteration log, times, raw xs / us
   ocp::ConstraintReport constraints;  // violations of the problem's constraints (when it has them)
 };
 

@@ -18,7 +18,8 @@ class PostureResidual final : public ocp::Residual {
   PostureResidual(std::shared_ptr<const model::Model> model, int nu, VecX posture);
   std::unique_ptr<ocp::ResidualData> create_data(ocp::SharedData* shared) const override;
   void calc(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
-  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x, const ConstVecRef& u) const override;
+  void calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
+                 const ConstVecRef& u) const override;
 
  private:
   std::shared_ptr<const model::Model> model_;
@@ -26,7 +27,8 @@ class PostureResidual final : public ocp::Residual {
 };
 
 // r = v - target (nv), over the velocity columns.
-std::shared_ptr<const ocp::Residual> velocity_residual(const model::Model& model, int nu, VecX target);
+std::shared_ptr<const ocp::Residual> velocity_residual(const model::Model& model, int nu,
+                                                       VecX target);
 
 // r = the joint angles q_j (nv - 6), over the joint columns of the configuration.
 std::shared_ptr<const ocp::Residual> joint_position_residual(const model::Model& model, int nu);

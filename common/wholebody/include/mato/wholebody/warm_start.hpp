@@ -17,21 +17,21 @@
 #include <string>
 #include <vector>
 
+#include "mato/core/types.hpp"
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/ocp/initial_guess.hpp"
-#include "mato/core/types.hpp"
 #include "mato/wholebody/wholebody_problem.hpp"
 
 namespace mato::wholebody {
 
 struct WarmStartOptions {
   // Residual scales (the cost is the sum of squared scaled residuals).
-  double com = 10.0;           // 1 / m
-  double orientation = 3.0;    // 1 / rad
-  double feet = 10.0;          // 1 / m
-  double posture = 0.1;        // 1 / rad, joints toward the standing pose
-  double smoothness = 1.0;     // on the change of the configuration between knots
+  double com = 10.0;         // 1 / m
+  double orientation = 3.0;  // 1 / rad
+  double feet = 10.0;        // 1 / m
+  double posture = 0.1;      // 1 / rad, joints toward the standing pose
+  double smoothness = 1.0;   // on the change of the configuration between knots
   int max_iterations = 50;
   double function_tolerance = 1e-8;
   int threads = 1;
@@ -43,9 +43,9 @@ struct WarmStartReport {
   double final_cost = 0.0;
   double seconds = 0.0;
   bool converged = false;
-  std::string message;         // Ceres' termination message
-  double max_com_error = 0.0;  // m, fitted CoM against the reference
-  double max_feet_error = 0.0; // m, fitted stance feet against the reference
+  std::string message;          // Ceres' termination message
+  double max_com_error = 0.0;   // m, fitted CoM against the reference
+  double max_feet_error = 0.0;  // m, fitted stance feet against the reference
 };
 
 // x0 = [q; v] from the spec's initial pose: base position and rpy; joints given, or fitted to
@@ -58,6 +58,6 @@ VecX initial_state(const model::Robot& robot, const motion::MotionSpec& spec);
 ocp::InitialGuess standing_guess(const WholeBodyProblem& problem);
 
 ocp::InitialGuess warm_start(const WholeBodyProblem& problem, const WarmStartOptions& options = {},
-                        WarmStartReport* report = nullptr);
+                             WarmStartReport* report = nullptr);
 
 }  // namespace mato::wholebody

@@ -12,7 +12,8 @@
 //  * TerminalActionModel: the cost of the last knot.
 // Derivatives of the dynamics come from mato::model (derivatives.hpp), in the same tangent
 // convention as MultibodyState. Each model owns a KnotCost (knot_cost.hpp, its named cost terms)
-// and, optionally, the knot's KnotConstraints (knot_constraints.hpp), whose augmented-Lagrangian term joins the cost.
+// and, optionally, the knot's KnotConstraints (knot_constraints.hpp), whose augmented-Lagrangian
+// term joins the cost.
 #include <array>
 #include <memory>
 #include <optional>
@@ -50,12 +51,12 @@ struct WholeBodyData : ocp::ActionData {
   model::DerivativeData deriv;
   std::unique_ptr<KnotCostData> cost_work;
   std::unique_ptr<KnotConstraintData> constraint_work;  // when the model has constraints
-  std::unique_ptr<IntegratorData> step;  // the running node's integrator workspace
-  VecX tau;        // nv, generalised force [0; u]
-  VecX a;          // running: acceleration; impulse: v+
-  VecX lambda;     // 3 per contact: forces (running) or impulses
-  MatX lambda_x;   // 3 nc x 2 nv
-  MatX lambda_u;   // 3 nc x nu
+  std::unique_ptr<IntegratorData> step;                 // the running node's integrator workspace
+  VecX tau;                                             // nv, generalised force [0; u]
+  VecX a;                                               // running: acceleration; impulse: v+
+  VecX lambda;    // 3 per contact: forces (running) or impulses
+  MatX lambda_x;  // 3 nc x 2 nv
+  MatX lambda_u;  // 3 nc x nu
 };
 
 // Legs in contact, as frame indices in leg order, with their anchors.

@@ -13,9 +13,9 @@
 
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec.hpp"
+#include "mato/ocp/shooting_problem.hpp"
 #include "mato/wholebody/centroidal_reference.hpp"
 #include "mato/wholebody/knot_cost.hpp"
-#include "mato/ocp/shooting_problem.hpp"
 #include "mato/wholebody/wholebody_actions.hpp"
 
 namespace mato::wholebody {
@@ -66,8 +66,8 @@ enum class NodeKind { Contact, Flight, Impulse };
 
 struct NodeInfo {
   NodeKind kind = NodeKind::Contact;
-  int knot = 0;                    // the knot the node starts from
-  motion::ContactSet contacts{};   // stance legs (running) or legs held by the impulse
+  int knot = 0;                   // the knot the node starts from
+  motion::ContactSet contacts{};  // stance legs (running) or legs held by the impulse
 };
 
 class WholeBodyProblem {
@@ -106,7 +106,8 @@ class WholeBodyProblem {
   double hold_feet_at_touchdown(const std::vector<VecX>& xs);
   // The largest distance (m) between a stance anchor and where that foot touched down in xs.
   double anchor_offset(const std::vector<VecX>& xs) const;
-  // Every contact node's anchors, and putting them back (e.g. those a kept iterate was solved with).
+  // Every contact node's anchors, and putting them back (e.g. those a kept iterate was solved
+  // with).
   std::vector<std::vector<Vec3>> anchors() const;
   void restore_anchors(const std::vector<std::vector<Vec3>>& anchors);
 
@@ -125,7 +126,8 @@ class WholeBodyProblem {
   std::vector<std::shared_ptr<ContactActionModel>> contact_models_;
   std::vector<std::vector<int>> touchdown_knots_;
   // The anchors that would hold the feet at their touchdowns in xs, and their largest offset.
-  std::vector<std::vector<Vec3>> touchdown_anchors(const std::vector<VecX>& xs, double& offset) const;
+  std::vector<std::vector<Vec3>> touchdown_anchors(const std::vector<VecX>& xs,
+                                                   double& offset) const;
   std::unique_ptr<ocp::ShootingProblem> problem_;
 };
 

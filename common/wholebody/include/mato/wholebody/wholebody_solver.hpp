@@ -57,6 +57,7 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
                                   const CentroidalReference& reference,
                                   const WholeBodyOptions& options = {},
                                   const std::optional<ocp::InitialGuess>& guess = std::nullopt,
-                                  ocp::Executor* executor = nullptr, WholeBodyReport* report = nullptr);
+                                  ocp::Executor* executor = nullptr,
+                                  WholeBodyReport* report = nullptr);
 
 }  // namespace mato::wholebody

@@ -26,9 +26,9 @@ namespace mato::hardware {
 struct EmulatedRobotOptions {
   sim::SimConfig sim;
   motion::Terrain terrain = motion::Terrain::flat();
-  double cycle = 0.002;         // s of physics per command cycle (the gateway's period)
-  double spawn_height = 0.0;    // m above the standing height; 0: standing on the ground
-  double wimp_torque = 6.0;     // N m, spine units (robots.md)
+  double cycle = 0.002;       // s of physics per command cycle (the gateway's period)
+  double spawn_height = 0.0;  // m above the standing height; 0: standing on the ground
+  double wimp_torque = 6.0;   // N m, spine units (robots.md)
   ImuMounting imu_mounting;
 };
 

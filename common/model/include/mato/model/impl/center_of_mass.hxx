@@ -30,7 +30,8 @@ template <typename S> void subtree_mass_moments(const ModelTpl<S>& model, DataTp
 }  // namespace detail
 
 template <typename S>
-const Vec3T<S>& center_of_mass(const ModelTpl<S>& model, DataTpl<S>& data, const ConstVecRef<S>& q) {
+const Vec3T<S>& center_of_mass(const ModelTpl<S>& model, DataTpl<S>& data,
+                               const ConstVecRef<S>& q) {
   forward_kinematics(model, data, q);
   detail::subtree_mass_moments(model, data);
   return data.com;

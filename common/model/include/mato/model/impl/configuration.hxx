@@ -12,10 +12,11 @@ template <typename S> QuatT<S> base_quaternion(const ModelTpl<S>& model, const C
   const Eigen::Matrix<S, 4, 1> xyzw = q.template segment<4>(3);
   const S norm = sqrt(xyzw.squaredNorm());
   if (!(abs(norm - S(1)) <= S(kQuaternionTolerance))) {
-    fail("model '{}': base quaternion (x y z w) = ({:.6g}, {:.6g}, {:.6g}, {:.6g}) has norm {:.9g}, "
-         "not 1 within {}",
-         model.name, value_of(xyzw[0]), value_of(xyzw[1]), value_of(xyzw[2]), value_of(xyzw[3]),
-         value_of(norm), kQuaternionTolerance);
+    fail(
+        "model '{}': base quaternion (x y z w) = ({:.6g}, {:.6g}, {:.6g}, {:.6g}) has norm {:.9g}, "
+        "not 1 within {}",
+        model.name, value_of(xyzw[0]), value_of(xyzw[1]), value_of(xyzw[2]), value_of(xyzw[3]),
+        value_of(norm), kQuaternionTolerance);
   }
   return QuatT<S>(xyzw[3] / norm, xyzw[0] / norm, xyzw[1] / norm, xyzw[2] / norm);
 }

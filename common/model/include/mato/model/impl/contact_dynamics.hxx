@@ -65,9 +65,10 @@ void solve_schur(const ModelTpl<S>& model, DataTpl<S>& data, int n, double regul
     S d = A(j, j);
     for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
     if (!(d > S(1e-12) * scale)) {
-      fail("{} (model '{}'): the contact Jacobian is rank deficient (pivot {} at contact {}, "
-           "axis {}), e.g. a straight leg or duplicated contacts; pass a positive regularization",
-           algorithm, model.name, value_of(d), j / 3, j % 3);
+      fail(
+          "{} (model '{}'): the contact Jacobian is rank deficient (pivot {} at contact {}, "
+          "axis {}), e.g. a straight leg or duplicated contacts; pass a positive regularization",
+          algorithm, model.name, value_of(d), j / 3, j % 3);
     }
     A(j, j) = sqrt(d);
     for (int i = j + 1; i < n; ++i) {
@@ -101,7 +102,8 @@ const VecXT<S>& contact_dynamics(const ModelTpl<S>& model, DataTpl<S>& data,
   const bool use_anchors = options.baumgarte_position != 0.0;
   ensure(!use_anchors || anchors.size() == contacts.size(),
          "contact_dynamics: baumgarte_position needs one anchor per contact ({} anchors, {} "
-         "contacts)", anchors.size(), contacts.size());
+         "contacts)",
+         anchors.size(), contacts.size());
   const int nc = static_cast<int>(contacts.size());
   const int n = 3 * nc;
   data.num_contacts = nc;
@@ -120,7 +122,8 @@ const VecXT<S>& contact_dynamics(const ModelTpl<S>& model, DataTpl<S>& data,
     const Mat3T<S>& rb = data.oMi[frame.body].rotation;
     const Mat3T<S> rotation = rb * frame.placement.rotation;
     Vec3T<S> rhs = -(rotation * (acc.linear + vel.angular.cross(vel.linear)) + model.gravity);
-    if (options.baumgarte_velocity != 0.0) rhs -= S(options.baumgarte_velocity) * (rotation * vel.linear);
+    if (options.baumgarte_velocity != 0.0)
+      rhs -= S(options.baumgarte_velocity) * (rotation * vel.linear);
     if (use_anchors) {
       const Vec3T<S> p = data.oMi[frame.body].act(frame.placement.translation);
       rhs -= S(options.baumgarte_position) * (p - anchors[k]);

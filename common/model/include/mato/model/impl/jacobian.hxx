@@ -37,8 +37,8 @@ void frame_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, FrameIndex
   ensure(J.rows() == 6 && J.cols() == model.nv, "frame_jacobian: J is {}x{}, expected 6x{}",
          J.rows(), J.cols(), model.nv);
   const FrameTpl<S>& f = model.frames.at(static_cast<std::size_t>(frame));
-  detail::point_jacobian_rows(model, data, f.body, data.oMi[f.body].act(f.placement.translation),
-                              6, J);
+  detail::point_jacobian_rows(model, data, f.body, data.oMi[f.body].act(f.placement.translation), 6,
+                              J);
 }
 
 template <typename S>
@@ -47,8 +47,8 @@ void frame_point_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, Fram
   ensure(J.rows() == 3 && J.cols() == model.nv, "frame_point_jacobian: J is {}x{}, expected 3x{}",
          J.rows(), J.cols(), model.nv);
   const FrameTpl<S>& f = model.frames.at(static_cast<std::size_t>(frame));
-  detail::point_jacobian_rows(model, data, f.body, data.oMi[f.body].act(f.placement.translation),
-                              3, J);
+  detail::point_jacobian_rows(model, data, f.body, data.oMi[f.body].act(f.placement.translation), 3,
+                              J);
 }
 
 template <typename S>

@@ -84,8 +84,7 @@ template <typename S> SE3T<S> base_placement(const ModelTpl<S>& model, const Con
 }
 
 // World-convention base velocity [dp/dt; omega] -> base twist in the base frame.
-template <typename S>
-MotionT<S> base_twist_local(const SE3T<S>& oM0, const ConstVecRef<S>& v) {
+template <typename S> MotionT<S> base_twist_local(const SE3T<S>& oM0, const ConstVecRef<S>& v) {
   return {oM0.rotation.transpose() * v.template segment<3>(0),
           oM0.rotation.transpose() * v.template segment<3>(3)};
 }
@@ -105,8 +104,7 @@ template <typename S> MotionT<S> base_bias_acceleration_local(const MotionT<S>& 
 }
 
 // True if `ancestor` is `body` or one of its ancestors.
-template <typename S>
-bool supports(const ModelTpl<S>& model, BodyIndex ancestor, BodyIndex body) {
+template <typename S> bool supports(const ModelTpl<S>& model, BodyIndex ancestor, BodyIndex body) {
   return ancestor <= body && body <= model.subtree_last[ancestor];
 }
 

@@ -14,8 +14,8 @@ namespace detail {
 // is a zero velocity, whose products are skipped (gravity terms); an `a` of nullptr is a zero
 // dv/dt. Both are decided at compile time: V and A are ConstVecRef<S> or std::nullptr_t.
 template <typename S, typename V, typename A>
-void rnea_forward(const ModelTpl<S>& model, DataTpl<S>& data, const ConstVecRef<S>& q, const V& v, const A& a,
-                  const Vec3T<S>& gravity) {
+void rnea_forward(const ModelTpl<S>& model, DataTpl<S>& data, const ConstVecRef<S>& q, const V& v,
+                  const A& a, const Vec3T<S>& gravity) {
   constexpr bool kHasVelocity = !std::is_null_pointer_v<V>;
   constexpr bool kHasAcceleration = !std::is_null_pointer_v<A>;
   const SE3T<S> oM0 = base_placement(model, q);
