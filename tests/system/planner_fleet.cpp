@@ -139,14 +139,21 @@ TEST(PlannerFleet, AWorkerBusyWithOnePlannerDeclinesAnother) {
   ASSERT_TRUE(solving && solving->phase == mato_msg_PLAN_PHASE_WHOLEBODY)
       << "the plan never reached its WBD solve";
 
-  // Another planner's reference to the same worker: declined at once, not queued.
+  // Another planner's reference to the same worker: declined at once, not queued. The other
+  // planner heartbeats, as a worker serves only planners it hears (docs/planning.md).
   dds::Participant participant(dds::DomainConfig::from_environment());
   dds::Writer<mato_msg_CentroidalReference> writer(participant, dds::topics::centroidal_reference);
+  dds::Writer<mato_msg_PlannerStatus> heartbeats(participant, dds::topics::planner_status);
+  dds::Sample<mato_msg_PlannerStatus> heartbeat;
+  dds::assign(heartbeat->planner, "cen-b");
+  heartbeat->state = mato_msg_PLANNER_SERVING;
+  heartbeat->heartbeat_period_s = 0.5;
+  heartbeats.publish(heartbeat);
   dds::Sample<mato_msg_CentroidalReference> reference;
   reference->plan_id = 202;
   reference->iteration = 1;
   dds::assign(reference->worker, "wbd-1");
-  dds::assign(reference->planner, "intruder");
+  dds::assign(reference->planner, "cen-b");
   const Nanoseconds sent = monotonic_ns();
   writer.publish(reference);
   EXPECT_TRUE(answers.wait_declined(202, 10)) << "the busy worker did not decline";

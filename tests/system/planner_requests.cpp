@@ -97,16 +97,26 @@ TEST_F(PlannerRequests, AWorkerRefusesAMalformedReferenceWithTheFieldAndGoesOn) 
     knot.contacts = stand.contacts_at_knot(k);
     work.reference.knots.push_back(knot);
   }
+  // A worker serves only the planner whose heartbeat comes from the sender (docs/planning.md),
+  // so this participant heartbeats as one.
+  work.planner = "requests-probe";
   dds::Sample<mato_msg_CentroidalReference> msg = dds::to_msg(work);
   msg->knots._buffer[3].com[1] = std::nan("");
   dds::Participant participant(dds::DomainConfig::from_environment());
   dds::Reader<mato_msg_WholeBodyReference> answers(participant, dds::topics::wholebody_reference);
   dds::Writer<mato_msg_CentroidalReference> references(participant,
                                                        dds::topics::centroidal_reference);
+  dds::Writer<mato_msg_PlannerStatus> heartbeats(participant, dds::topics::planner_status);
+  dds::Sample<mato_msg_PlannerStatus> heartbeat;
+  dds::assign(heartbeat->planner, work.planner);
+  heartbeat->state = mato_msg_PLANNER_SERVING;
+  heartbeat->heartbeat_period_s = 0.5;
+  heartbeats.publish(heartbeat);
   references.publish(msg);
   std::optional<dds::WholeBodyAnswer> answer;
   const Nanoseconds end = monotonic_ns() + 30 * kSecond;
   while (!answer && monotonic_ns() < end) {
+    heartbeats.publish(heartbeat);
     answers.wait_for_data(100'000'000);
     for (auto& r : answers.take_valid(8))
       if (r.meta.instance_alive && r.data->plan_id == 40) answer = dds::from_msg(r.data.get());
