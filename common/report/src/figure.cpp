@@ -51,6 +51,11 @@ std::string write_gnuplot(const Figure& figure, const std::string& dir) {
      << "set xlabel " << quoted(figure.xlabel) << " noenhanced\n"
      << "set ylabel " << quoted(figure.ylabel) << " noenhanced\n"
      << "set key outside right top noenhanced\nset grid\n";
+  if (std::isfinite(figure.ymin) && std::isfinite(figure.ymax)) {
+    ensure(figure.ymin < figure.ymax, "figure '{}': y range [{}, {}] is empty", figure.name,
+           figure.ymin, figure.ymax);
+    gp << fmt::format("set yrange [{:.9g}:{:.9g}]\n", figure.ymin, figure.ymax);
+  }
   for (std::size_t b = 0; b < figure.bands.size(); ++b) {
     const auto& band = figure.bands[b];
     gp << fmt::format(

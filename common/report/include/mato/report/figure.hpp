@@ -1,6 +1,7 @@
 #pragma once
 // A line figure as data, and the gnuplot script that draws it as PNG and SVG. Reports describe
 // what to plot; gnuplot (a Debian package) does the plotting.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Figure {
     std::string label;
   };
   std::vector<Band> bands;
+  // The y axis' range; both NaN (the default) lets gnuplot choose.
+  double ymin = std::numeric_limits<double>::quiet_NaN();
+  double ymax = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Writes <dir>/<name>.dat (one gnuplot data block per series) and <dir>/<name>.gp, which, run
