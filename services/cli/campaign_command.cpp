@@ -12,6 +12,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "campaign_figures.hpp"
 #include "campaign_flight.hpp"
 #include "campaign_table.hpp"
 #include "command.hpp"
@@ -23,6 +24,7 @@
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
 #include "plan_command.hpp"
+#include "report_figures.hpp"
 
 namespace mato::cli {
 namespace {
@@ -37,7 +39,8 @@ mato-mpc (--controller) flies the plan on the lock-step clock, on DDS domain --d
 worker (each of the --workers flies its trials one after another on its own domain). Each flight is judged over its whole log as the demo judges it (report::flight_metrics).
 The plan: --plan FILE (mato plan --out), else planned once here as `mato plan --local` does
 (saved as <out>/plan.json). Writes <out>/campaign.csv and <out>/campaign.md (one row per trial:
-seed, perturbation, verdict, yaw error, worst tracking errors) and <out>/trials/NNN/ (logs, the
+seed, perturbation, verdict, yaw error, worst tracking errors), <out>/figures/ (the pass rate per
+perturbation knob and the final yaw errors, PNG and SVG) and <out>/trials/NNN/ (logs, the
 sim log, the perturbation instance). Prints one TRIAL line per trial and the tally.
 Exit status: 0 when every trial was flown (whatever the verdicts), 1 when one could not be
 flown, 2 for bad arguments or files.)";
@@ -191,8 +194,10 @@ class CampaignCommand final : public Command {
                     trials_, seed_, seed_ + static_cast<std::uint64_t>(trials_) - 1,
                     fs::path(setup.perturbation_file).filename().string());
     campaign::write_markdown(results, title, (out / "campaign.md").string());
+    const std::vector<campaign::TrialPoint> points = campaign::points_of(results);
+    draw_figures(points, out / "figures", spec.name + " with " + controller_);
     std::printf("CAMPAIGN motion=%s controller=%s trials=%d %s; table %s\n", spec.name.c_str(),
-                controller_.c_str(), trials_, campaign::tally(results).c_str(),
+                controller_.c_str(), trials_, campaign::tally(points).c_str(),
                 (out / "campaign.md").string().c_str());
     for (const campaign::TrialResult& r : results)
       if (!r.flown) return 1;
@@ -200,6 +205,24 @@ class CampaignCommand final : public Command {
   }
 
  private:
+  // The figures go beside the tables; a failed drawing loses no trial (the tables are written),
+  // so it is reported and the campaign goes on.
+  static void draw_figures(const std::vector<campaign::TrialPoint>& points, const fs::path& dir,
+                           const std::string& title) {
+    fs::create_directories(dir);
+    int drawn = 0;
+    for (const auto& [figure, caption] : campaign::campaign_figures(points, "campaign", title)) {
+      try {
+        render_figure(figure, dir.string());
+        ++drawn;
+      } catch (const Error& e) {
+        std::fprintf(stderr, "mato campaign: figure %s not drawn: %s\n", figure.name.c_str(),
+                     e.what());
+      }
+    }
+    std::fprintf(stderr, "mato campaign: %d figure(s) in %s\n", drawn, dir.string().c_str());
+  }
+
   motion::Trajectory get_plan(const motion::MotionSpec& spec, const std::string& robots_dir,
                               const fs::path& out) {
     if (!plan_file_.empty()) {

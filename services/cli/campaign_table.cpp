@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
 
 #include <spdlog/fmt/fmt.h>
 #include <nlohmann/json.hpp>
@@ -28,6 +30,26 @@ std::string csv_text(const std::string& text) {
 
 std::string number(double x, int digits) {
   return std::isfinite(x) ? fmt::format("{:.{}f}", x, digits) : "nan";
+}
+
+// The CSV columns the figures need (write_csv writes more).
+const char* kNeeded[] = {"total_mass_scale", "friction", "torque_limit_scale",
+                         "ground_height_mm", "push_Ns",  "latency_ms",
+                         "sensor_noise",     "verdict",  "yaw_error_deg"};
+
+double parse_number(const std::string& text, const std::string& path, int line,
+                    const std::string& column) {
+  if (text == "nan") return kNan;
+  std::size_t used = 0;
+  double x = kNan;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  ensure(used == text.size() && !text.empty(), "{}:{}: column {} is '{}', not a number", path, line,
+         column, text);
+  return x;
 }
 
 }  // namespace
@@ -83,7 +105,7 @@ void write_markdown(const std::vector<TrialResult>& results, const std::string& 
                     const std::string& path) {
   std::ofstream out(path);
   out << "# " << title << "\n\n"
-      << tally(results) << ".\n\n"
+      << tally(points_of(results)) << ".\n\n"
       << "| trial | seed | mass x | mu | torque x | ground mm | push N s @ s | latency ms | verdict | yaw deg (plan) "
          "| yaw err deg | xy err m | min up | worst yaw / CoM / AM err | failure |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -104,14 +126,83 @@ void write_markdown(const std::vector<TrialResult>& results, const std::string& 
   ensure(out.good(), "cannot write '{}'", path);
 }
 
-std::string tally(const std::vector<TrialResult>& results) {
-  int pass = 0, flown = 0;
-  for (const TrialResult& r : results) {
-    pass += r.metrics.verdict ? 1 : 0;
-    flown += r.flown ? 1 : 0;
+TrialPoint point_of(const TrialResult& r) {
+  TrialPoint p;
+  p.perturbation = summarise(r.perturbation_json);
+  p.flown = r.flown;
+  p.pass = r.metrics.verdict;
+  p.yaw_error_deg = r.flown ? r.metrics.yaw_error_deg : kNan;
+  return p;
+}
+
+std::vector<TrialPoint> points_of(const std::vector<TrialResult>& results) {
+  std::vector<TrialPoint> points;
+  for (const TrialResult& r : results) points.push_back(point_of(r));
+  return points;
+}
+
+std::vector<TrialPoint> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  ensure(in.good(), "campaign table '{}' cannot be read", path);
+  std::string header;
+  std::getline(in, header);
+  std::map<std::string, std::size_t> column;
+  {
+    std::stringstream ss(header);
+    std::string name;
+    for (std::size_t i = 0; std::getline(ss, name, ','); ++i) column[name] = i;
   }
-  const double percent = results.empty() ? 0.0 : 100.0 * pass / static_cast<double>(results.size());
-  return fmt::format("{} of {} trials pass ({:.0f} %), {} flown to the end", pass, results.size(),
+  for (const char* name : kNeeded) {
+    ensure(column.count(name) == 1, "{}:1: no column '{}' (not a mato campaign table?)", path,
+           name);
+  }
+  std::vector<TrialPoint> points;
+  std::string row;
+  for (int line = 2; std::getline(in, row); ++line) {
+    if (row.empty()) continue;
+    // Every needed column comes before the quoted failure text, which may hold commas.
+    const std::size_t quote = row.find('"');
+    std::stringstream ss(row.substr(0, quote));
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    const auto cell = [&](const char* name) -> const std::string& {
+      const std::size_t i = column.at(name);
+      ensure(i < cells.size(), "{}:{}: the row has {} cells, column {} is number {}", path, line,
+             cells.size(), name, i + 1);
+      return cells[i];
+    };
+    const auto number = [&](const char* name) {
+      return parse_number(cell(name), path, line, name);
+    };
+    TrialPoint p;
+    PerturbationSummary& s = p.perturbation;
+    s.total_mass_scale = number("total_mass_scale");
+    s.friction = number("friction");
+    s.torque_limit_scale = number("torque_limit_scale");
+    s.ground_height = 1e-3 * number("ground_height_mm");
+    s.push_impulse = number("push_Ns");
+    s.push_time = column.count("push_time_s") ? number("push_time_s") : kNan;
+    s.latency = 1e-3 * number("latency_ms");
+    s.sensor_noise = number("sensor_noise");
+    const std::string& verdict = cell("verdict");
+    ensure(verdict == "pass" || verdict == "fail", "{}:{}: verdict is '{}', not pass or fail", path,
+           line, verdict);
+    p.pass = verdict == "pass";
+    p.yaw_error_deg = number("yaw_error_deg");
+    p.flown = std::isfinite(p.yaw_error_deg);
+    points.push_back(p);
+  }
+  return points;
+}
+
+std::string tally(const std::vector<TrialPoint>& points) {
+  int pass = 0, flown = 0;
+  for (const TrialPoint& p : points) {
+    pass += p.pass ? 1 : 0;
+    flown += p.flown ? 1 : 0;
+  }
+  const double percent = points.empty() ? 0.0 : 100.0 * pass / static_cast<double>(points.size());
+  return fmt::format("{} of {} trials pass ({:.0f} %), {} flown to the end", pass, points.size(),
                      percent, flown);
 }
 

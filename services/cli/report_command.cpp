@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "campaign_figures.hpp"
 #include "command.hpp"
 #include "deploy_dir.hpp"
 #include "mato/consensus/plan.hpp"
@@ -65,6 +66,11 @@ constexpr const char* kNoFlights =
 constexpr const char* kFlightsJudged =
     "Judged over the whole log, from the plan's start to the log's end (report::flight_metrics).";
 
+constexpr const char* kCampaigns =
+    "Perturbed flights of one plan (`mato campaign --out <store>/campaigns/<name>`), each judged over "
+    "its whole log; the figures below give the pass rate per perturbation knob and the final yaw "
+    "errors.";
+
 struct Flight {
   FlightEntry entry;
   report::TrackingSeries series;
@@ -104,6 +110,7 @@ class ReportCommand final : public Command {
     draw_plan_figures();
     draw_flight_figures();
     write_replays();
+    load_campaigns();
     write_pages();
     print_flight_lines();
     if (table_one_empty()) std::printf("report: %s\n", kTableOneEmpty);
@@ -198,12 +205,7 @@ class ReportCommand final : public Command {
       missing_.push_back(caption);
       return;
     }
-    const std::string script = report::write_gnuplot(figure, out_);
-    const std::string command =
-        fmt::format("cd '{}' && gnuplot '{}' 2>&1", out_, fs::path(script).filename().string());
-    const int status = std::system(command.c_str());
-    ensure(status == 0,
-           "report: gnuplot failed on {} (is gnuplot installed? `deploy/mato-dev deps`)", script);
+    render_figure(figure, out_);
     figures_.push_back({figure.name, caption});
   }
 
@@ -329,6 +331,25 @@ class ReportCommand final : public Command {
     }
   }
 
+  // Every <store>/campaigns/<name>/campaign.csv: its tally, and its figures drawn again here.
+  void load_campaigns() {
+    for (const std::string& dir : find_campaigns(store_)) {
+      const std::string name = fs::path(dir).filename().string();
+      const std::vector<campaign::TrialPoint> points =
+          campaign::read_csv((fs::path(dir) / "campaign.csv").string());
+      campaigns_.push_back({name, campaign::tally(points)});
+      for (auto& [figure, caption] :
+           campaign::campaign_figures(points, "campaign_" + name, "campaign " + name))
+        draw(figure, caption);
+    }
+  }
+
+  TextTable campaigns_table() const {
+    TextTable t{{"campaign", "trials"}, {false, false}, {}};
+    for (const auto& [name, tally] : campaigns_) t.rows.push_back({name, tally});
+    return t;
+  }
+
   bool table_one_empty() const {
     for (const auto& row : rows_)
       if (row.alternating || row.hierarchical) return false;
@@ -376,6 +397,10 @@ class ReportCommand final : public Command {
     for (const auto& [page, what] : replays_)
       md << "\n3D replay of " << what << ": " << page << "\n";
     for (const auto& note : no_replays_) md << "\n" << note << "\n";
+    if (!campaigns_.empty())
+      md << "\n## Monte Carlo campaigns\n\n"
+         << kCampaigns << "\n\n"
+         << table_markdown(campaigns_table());
     md << "\n## Figures\n\n";
     for (const auto& [name, caption] : figures_) md << "- " << name << ".svg: " << caption << "\n";
     for (const auto& caption : missing_) md << "- not drawn (no data stored): " << caption << "\n";
@@ -404,6 +429,9 @@ class ReportCommand final : public Command {
       html << "</p>\n";
     }
     for (const auto& note : no_replays_) html << "<p>" << html_escape(note) << "</p>\n";
+    if (!campaigns_.empty())
+      html << "<h2>Monte Carlo campaigns</h2>\n<p>" << text_html(kCampaigns) << "</p>\n"
+           << table_html(campaigns_table());
     html << "<h2>Figures</h2>\n";
     for (const auto& [name, caption] : figures_) {
       html << "<figure><img src=\"" << name << ".svg\" alt=\"" << name << "\"><figcaption>"
@@ -425,8 +453,9 @@ class ReportCommand final : public Command {
   std::vector<Flight> flights_;
   std::vector<std::pair<std::string, std::string>> figures_;
   std::vector<std::string> missing_;
-  std::vector<std::pair<std::string, std::string>> replays_;  // page, what it shows
-  std::vector<std::string> no_replays_;                       // why a flight has none
+  std::vector<std::pair<std::string, std::string>> replays_;    // page, what it shows
+  std::vector<std::string> no_replays_;                         // why a flight has none
+  std::vector<std::pair<std::string, std::string>> campaigns_;  // name, tally
 };
 
 }  // namespace

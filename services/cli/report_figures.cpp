@@ -1,10 +1,23 @@
 #include "report_figures.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 
 #include <fmt/format.h>
 
+#include "mato/core/error.hpp"
+
 namespace mato::cli {
+
+void render_figure(const report::Figure& figure, const std::string& dir) {
+  const std::string script = report::write_gnuplot(figure, dir);
+  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2>&1", dir,
+                                          std::filesystem::path(script).filename().string());
+  const int status = std::system(command.c_str());
+  ensure(status == 0, "gnuplot failed on {} (is gnuplot installed? `deploy/mato-dev deps`)",
+         script);
+}
 
 std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan,
                                                const std::string& label) {

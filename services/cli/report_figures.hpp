@@ -21,6 +21,11 @@ report::Figure reorientation_yaw_figure(const std::string& name, const std::stri
                                         const report::Labelled<motion::Trajectory>& plans,
                                         double target_yaw_deg);
 
+// Writes the figure's gnuplot files into dir (report::write_gnuplot) and runs gnuplot there,
+// which draws <name>.png and <name>.svg. Throws mato::Error naming the script when gnuplot
+// fails (or is not installed).
+void render_figure(const report::Figure& figure, const std::string& dir);
+
 // Intervals [t_a, t_b] of consecutive knots with no foot in contact.
 std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan,
                                                const std::string& label);

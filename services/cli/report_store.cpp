@@ -69,6 +69,17 @@ std::vector<FlightEntry> find_flights(const std::string& store) {
   return flights;
 }
 
+std::vector<std::string> find_campaigns(const std::string& store) {
+  std::vector<std::string> campaigns;
+  const fs::path root = fs::path(store) / "campaigns";
+  if (!fs::is_directory(root)) return campaigns;
+  for (const auto& dir : fs::directory_iterator(root)) {
+    if (fs::is_regular_file(dir.path() / "campaign.csv")) campaigns.push_back(dir.path().string());
+  }
+  std::sort(campaigns.begin(), campaigns.end());
+  return campaigns;
+}
+
 void write_flight_entry(const FlightEntry& e) {
   const nlohmann::json j = {{"motion", e.motion},
                             {"controller", e.controller},

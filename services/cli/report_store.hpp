@@ -5,6 +5,8 @@
 //   <store>/flights/<name>/flight.json           one execution in mato-sim: {"motion",
 //                                               "controller", "robot", "plan_start_s",
 //                                               "plan": "plan.json", "log": "sim.csv"}
+//   <store>/campaigns/<name>/campaign.csv       a Monte Carlo campaign's table (mato campaign
+//                                               --out <store>/campaigns/<name>)
 // `deploy/mato-dev demo` writes flights; `mato plan --store` and `mato report --compute` write
 // plans.
 #include <optional>
@@ -34,5 +36,7 @@ FlightEntry read_flight_entry(const std::string& directory);
 // file for a malformed one.
 std::vector<FlightEntry> find_flights(const std::string& store);
 void write_flight_entry(const FlightEntry& entry);
+// Every <store>/campaigns/* directory that holds a campaign.csv, sorted.
+std::vector<std::string> find_campaigns(const std::string& store);
 
 }  // namespace mato::cli

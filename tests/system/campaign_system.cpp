@@ -79,6 +79,11 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
   EXPECT_NE(lines.back().find("CAMPAIGN motion=twisting_jump"), std::string::npos) << lines.back();
   ASSERT_TRUE(fs::exists(out / "plan.json"));
   ASSERT_TRUE(fs::exists(out / "campaign.md"));
+  // The figures beside the tables: three trials draw every knob over three values.
+  for (const char* figure : {"campaign_pass_by_friction.svg", "campaign_pass_by_latency.svg",
+                             "campaign_yaw_error.svg", "campaign_yaw_error.png"}) {
+    EXPECT_TRUE(fs::exists(out / "figures" / figure)) << figure;
+  }
 
   const model::Robot robot =
       model::load_robot(std::string(MATO_DEPLOY_DIR) + "/robots/mini_cheetah.yaml");
