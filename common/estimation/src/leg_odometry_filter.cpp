@@ -23,7 +23,7 @@ LegOdometryConfig parse_leg_odometry_config(const YamlNode& node,
                                             const LegOdometryConfig& defaults) {
   node.expect_only_keys({"acceleration_noise", "position_noise", "stance_foot_noise",
                          "swing_foot_noise", "kinematic_position_noise", "kinematic_velocity_noise",
-                         "foot_height_noise", "use_foot_height", "ground_height"});
+                         "foot_height_noise", "use_foot_height", "ground_height", "rolling_feet"});
   LegOdometryConfig c = defaults;
   auto positive = [&](const char* key, double& value) {
     value = node.get_or(key, value);
@@ -37,6 +37,7 @@ LegOdometryConfig parse_leg_odometry_config(const YamlNode& node,
   positive("kinematic_velocity_noise", c.kinematic_velocity_noise);
   positive("foot_height_noise", c.foot_height_noise);
   c.use_foot_height = node.get_or("use_foot_height", c.use_foot_height);
+  c.rolling_feet = node.get_or("rolling_feet", c.rolling_feet);
   c.ground_height = node.get_or("ground_height", c.ground_height);
   return c;
 }

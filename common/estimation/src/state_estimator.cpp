@@ -46,7 +46,8 @@ const BaseEstimate& StateEstimator::update(const JointVector& q, const JointVect
     const Vec3 r_world = R * kinematics_.foot(leg);
     offsets[l] = r_world;
     velocities[l] =
-        -(omega_world.cross(r_world) + R * (kinematics_.jacobian(leg) * qd.segment<3>(3 * leg)));
+        standing_foot_base_velocity(kinematics_, leg, R, omega_world, qd.segment<3>(3 * leg),
+                                    config_.filter.rolling_feet ? config_.filter.foot_radius : 0.0);
     trust[l] = contacts_.trust(leg);
   }
 

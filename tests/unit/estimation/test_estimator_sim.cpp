@@ -78,9 +78,11 @@ TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
   // The sim's IMU is exact and its base starts with yaw 0: the orientation is the truth.
   EXPECT_LT(worst_angle, 1e-6);
   EXPECT_GT(fastest, 0.2);  // the motion is not trivially slow
-  EXPECT_LT(rms_v, 0.03);
-  EXPECT_LT(worst_v, 0.1);
-  // Feet on the ground assumption: sinking into the soft contact (< 1 mm) and foot rolling.
+  // With the feet's rolling in the velocity measurement: rms 0.0019, max 0.0057 m/s; as point
+  // feet it was 0.019 / 0.027, so these bounds fail without the rolling.
+  EXPECT_LT(rms_v, 0.005);
+  EXPECT_LT(worst_v, 0.015);
+  // Feet on the ground assumption: sinking into the soft contact (< 1 mm).
   EXPECT_LT(worst_z, 0.005);
   EXPECT_LT(drift.head<2>().norm(), 0.02);
 }

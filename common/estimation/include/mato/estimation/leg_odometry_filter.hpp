@@ -10,7 +10,9 @@
 // that it follows the kinematics instead of dragging the base.
 // Measurements (28), per foot:
 //   p_i - p = R r_i(q)                          (kinematics; trusted in swing and stance)
-//   v = -(omega x R r_i + R J_i(q) qd_i)        (a standing foot does not move)
+//   v = omega_i x (rho z) - (omega x R r_i + R J_i(q) qd_i)
+//                                               (a standing foot sphere of radius rho rolls
+//                                               without slipping: standing_foot_base_velocity)
 //   p_i.z = ground height + foot radius         (a standing foot is on the ground)
 // The last two carry information in proportion to the foot's contact trust (variance / trust)
 // and are left out for a foot with trust 0.
@@ -33,6 +35,11 @@ struct LegOdometryConfig {
   double foot_height_noise = 0.005;         // m
   // The flat-ground assumption of the foot-height measurement; off on uneven terrain.
   bool use_foot_height = true;
+  // Standing feet are spheres of foot_radius that roll without slipping (their centre moves
+  // with the shank's rotation, standing_foot_base_velocity); false: the foot frame stands
+  // still (point feet). Rolling: a 5 s trot in mato-sim (ODE's sphere feet) under-read its
+  // travel by 10-20 % as point feet.
+  bool rolling_feet = true;
   double ground_height = 0.0;  // m, world z of the ground under the feet
   double foot_radius = 0.0;    // m, foot frame above the ground when standing (robot YAML)
 };
