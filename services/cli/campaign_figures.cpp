@@ -12,8 +12,8 @@ namespace mato::cli::campaign {
 
 namespace {
 
-constexpr int kBins = 4;          // per knob: 50 trials give about 12 per bin
-constexpr double kYawBin = 2.0;   // deg
+constexpr int kBins = 4;         // per knob: 50 trials give about 12 per bin
+constexpr double kYawBin = 2.0;  // deg
 
 }  // namespace
 
@@ -46,9 +46,9 @@ std::vector<std::pair<report::Figure, std::string>> campaign_figures(
       }
     }
     if (!(hi > lo)) continue;  // not drawn, or one value: no trend to show
-    report::Figure f = report::pass_rate_figure(
-        fmt::format("{}_pass_by_{}", stem, k.key),
-        fmt::format("{}: pass rate by {}", title, k.label), k.label, outcomes, kBins);
+    report::Figure f = report::pass_rate_figure(fmt::format("{}_pass_by_{}", stem, k.key),
+                                                fmt::format("{}: pass rate by {}", title, k.label),
+                                                k.label, outcomes, kBins);
     if (f.series.empty()) continue;
     out.emplace_back(std::move(f),
                      fmt::format("{}: the share of trials that pass, in {} equal bins of the "
@@ -62,10 +62,9 @@ std::vector<std::pair<report::Figure, std::string>> campaign_figures(
   }
   // Fails that tipped over end anywhere: clip them to +-45 deg so the passes stay readable.
   for (double& e : fail_errors) e = std::clamp(e, -45.0, 45.0);
-  report::Figure h =
-      report::yaw_error_histogram(fmt::format("{}_yaw_error", stem),
-                                  fmt::format("{}: final yaw error", title), pass_errors,
-                                  fail_errors, kYawBin);
+  report::Figure h = report::yaw_error_histogram(fmt::format("{}_yaw_error", stem),
+                                                 fmt::format("{}: final yaw error", title),
+                                                 pass_errors, fail_errors, kYawBin);
   if (!h.series.empty()) {
     out.emplace_back(std::move(h), fmt::format("{}: final yaw error against the plan's, in {:.0f} "
                                                "deg bins (failures beyond 45 deg drawn at 45)",
