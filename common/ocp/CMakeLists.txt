@@ -1,6 +1,7 @@
 # mato::ocp - the generic optimal-control core (docs/ocp.md): state manifold, action model,
-# shooting problem, executor, FDDP, the augmented-Lagrangian outer loop, and the cost vocabulary
-# (residuals, activations, named cost sums, finite-difference checks). Knows no robot.
+# shooting problem, executor, FDDP, the augmented-Lagrangian outer loop, and the cost and
+# constraint vocabulary (residuals, activations, named cost sums and constraint sets,
+# finite-difference checks). Knows no robot.
 mato_add_library(ocp
   SOURCES
     src/state.cpp
@@ -12,6 +13,7 @@ mato_add_library(ocp
     src/activation.cpp
     src/residual.cpp
     src/cost_sum.cpp
+    src/constraint_set.cpp
     src/derivative_check.cpp
     src/augmented_lagrangian.cpp
   DEPS mato::core)

@@ -87,4 +87,25 @@ DerivativeCheck check_cost_gradient(const CostSum& costs, CostSumData& data, con
   return {compare(out.Lx.transpose(), fd_x), compare(out.Lu.transpose(), fd_u)};
 }
 
+DerivativeCheck check_constraint_jacobian(const ConstraintSet& constraints, ConstraintSetData& data,
+                                          const State& state, const ConstVecRef& x,
+                                          const ConstVecRef& u, const SharedUpdate& update,
+                                          double step) {
+  check_point(state, x);
+  ensure(state.ndx() == constraints.ndx() && u.size() == constraints.nu(),
+         "check_constraint_jacobian: a set for ndx {}, nu {} at a point with ndx {}, nu {}",
+         constraints.ndx(), constraints.nu(), state.ndx(), u.size());
+  auto g_at = [&](const ConstVecRef& xi, const ConstVecRef& ui) -> VecX {
+    if (update) update(xi, ui, false);
+    constraints.calc(data, xi, ui);
+    return data.g;
+  };
+  MatX fd_x(constraints.size(), state.ndx()), fd_u(constraints.size(), u.size());
+  central_differences(state, x, u, step, g_at, fd_x, fd_u);
+
+  if (update) update(x, u, true);
+  constraints.calc_diff(data, x, u);
+  return {compare(data.Gx, fd_x), compare(data.Gu, fd_u)};
+}
+
 }  // namespace mato::ocp

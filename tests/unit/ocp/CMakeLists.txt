@@ -17,8 +17,8 @@ mato_add_test(test_ocp_constraint_penalty LABEL ocp
   SOURCES test_constraint_penalty.cpp
   DEPS mato::ocp)
 
-# Residuals, activations and the named cost sum on toy residuals; the finite-difference checker
-# passes exact Jacobians and catches a wrong entry or an undeclared column.
+# Residuals, activations, the named cost sum and the constraint set on toy residuals; the
+# finite-difference checkers pass exact Jacobians and catch a wrong entry or an undeclared column.
 mato_add_test(test_ocp_cost_sum LABEL ocp
   SOURCES test_cost_sum.cpp
   DEPS mato::ocp)

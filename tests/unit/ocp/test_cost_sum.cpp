@@ -2,13 +2,17 @@
 // activations against their formulas, the finite-difference checker (it passes exact
 // Jacobians and fails a wrong entry or an undeclared column), and the cost sum: values by name,
 // their sum, the gradient against central differences and the Gauss-Newton Hessian against the
-// dense sum of the terms' R^T W R.
+// dense sum of the terms' R^T W R. The constraint set on the same residuals: rows stacked by
+// name, each term's Jacobian in its declared columns, the margin on inequalities only, its
+// checker, and the augmented-Lagrangian term equal to the arithmetic of constraint_penalty.hpp.
 #include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
 
 #include "mato/core/error.hpp"
+#include "mato/ocp/constraint_penalty.hpp"
+#include "mato/ocp/constraint_set.hpp"
 #include "mato/ocp/cost_sum.hpp"
 #include "mato/ocp/derivative_check.hpp"
 
@@ -192,6 +196,96 @@ TEST(CostSum, RefusesTermsThatDoNotFit) {
   EXPECT_THROW(costs.add("small", std::make_shared<ControlResidual>(kNx, 1), quadratic), Error);
   EXPECT_THROW(costs.add("short", std::make_shared<TailResidual>(), quadratic), Error);
   EXPECT_THROW(costs.add("negative", std::make_shared<ToyResidual>(), quadratic, -1.0), Error);
+}
+
+TEST(ConstraintSet, StacksItsTermsByNameInTheirDeclaredColumns) {
+  Fixture f;
+  ConstraintSet set(kNx, kNu, 0.25);
+  set.add("toy", std::make_shared<ToyResidual>(), ConstraintKind::Equality);
+  set.add("tail", std::make_shared<TailResidual>(), ConstraintKind::Inequality);
+  ASSERT_EQ(set.size(), 3);
+  ASSERT_EQ(set.groups().size(), 2u);
+  EXPECT_EQ(set.groups()[1].name, "tail");
+  EXPECT_EQ(set.groups()[1].offset, 2);
+  EXPECT_EQ(set.find("tail"), 1);
+  EXPECT_EQ(set.multipliers().lambda.size(), 3);
+  ConstraintSetData data = set.create_data(&f.shared);
+  f.update(f.x, f.u, true);
+  set.calc_diff(data, f.x, f.u);
+  // Equality rows as they are, the inequality tightened by the margin.
+  const double s0 = std::sin(0.4);
+  EXPECT_NEAR(data.g[0], s0 * 0.9, 1e-15);
+  EXPECT_NEAR(data.g[1], 0.49 + 1.3 * -0.5, 1e-15);
+  EXPECT_NEAR(data.g[2], -0.7 * 1.3 - 1.0 + 0.25, 1e-15);
+  // The tail's row has zeros outside its columns [1, 3) and no u columns.
+  EXPECT_EQ(data.Gx(2, 0), 0.0);
+  EXPECT_NEAR(data.Gx(2, 1), 1.3, 1e-15);
+  EXPECT_NEAR(data.Gx(2, 2), -0.7, 1e-15);
+  EXPECT_EQ(data.Gu.row(2).norm(), 0.0);
+  const DerivativeCheck check = check_constraint_jacobian(set, data, f.state, f.x, f.u, f.update);
+  EXPECT_LT(check.worst_rel(), 1e-8);
+  // The penalty and the multiplier update are constraint_penalty.hpp's on the stacked rows.
+  ConstraintMultipliers& mu = set.multipliers();
+  mu.lambda << 0.5, -1.0, 2.0;
+  mu.penalty = 3.0;
+  EXPECT_EQ(set.penalty_value(data), penalty_value(data.g, set.row_kinds(), mu));
+  ActionData out(kNx, kNx, kNu), ref(kNx, kNx, kNu);
+  for (ActionData* a : {&out, &ref}) {
+    a->Lx.setZero();
+    a->Lu.setZero();
+    a->Lxx.setZero();
+    a->Luu.setZero();
+    a->Lxu.setZero();
+  }
+  set.add_penalty_derivatives(data, out);
+  add_penalty_derivatives(data.g, data.Gx, data.Gu, set.row_kinds(), mu, ref);
+  EXPECT_EQ((out.Lx - ref.Lx).norm(), 0.0);
+  EXPECT_EQ((out.Lxu - ref.Lxu).norm(), 0.0);
+  const std::vector<double> v = set.violations(data);
+  EXPECT_NEAR(v[0], std::max(std::abs(data.g[0]), std::abs(data.g[1])), 1e-15);
+  EXPECT_EQ(v[1], std::max(0.0, data.g[2]));
+  const VecX g = data.g;
+  set.update_multipliers(data);
+  EXPECT_NEAR(mu.lambda[0], 0.5 + 3.0 * g[0], 1e-15);
+  EXPECT_NEAR(mu.lambda[2], std::max(0.0, 2.0 + 3.0 * g[2]), 1e-15);
+  // calc alone gives the same rows.
+  const VecX from_diff = data.g;
+  set.calc(data, f.x, f.u);
+  EXPECT_EQ((data.g - from_diff).norm(), 0.0);
+}
+
+TEST(ConstraintSet, CheckerCatchesAWrongEntryAndAnUndeclaredColumn) {
+  Fixture f;
+  ConstraintSet wrong(kNx, kNu);
+  wrong.add("toy", std::make_shared<ToyResidual>(1e-3), ConstraintKind::Inequality);
+  ConstraintSetData d1 = wrong.create_data(&f.shared);
+  EXPECT_GT(check_constraint_jacobian(wrong, d1, f.state, f.x, f.u, f.update).x.abs, 5e-4);
+  ConstraintSet undeclared(kNx, kNu);
+  undeclared.add("tail", std::make_shared<TailResidual>(true), ConstraintKind::Equality);
+  ConstraintSetData d2 = undeclared.create_data(&f.shared);
+  EXPECT_GT(check_constraint_jacobian(undeclared, d2, f.state, f.x, f.u, f.update).x.abs, 0.5);
+}
+
+TEST(ConstraintSet, RefusesTermsThatDoNotFit) {
+  ConstraintSet set(kNx, kNu);
+  set.add("toy", std::make_shared<ToyResidual>(), ConstraintKind::Equality);
+  EXPECT_THROW(set.add("toy", std::make_shared<TailResidual>(), ConstraintKind::Equality), Error);
+  EXPECT_THROW(set.add("none", nullptr, ConstraintKind::Equality), Error);
+  class Empty final : public Residual {
+   public:
+    Empty() : Residual(0, kNx, kNu, {0, 0}, false) {}
+    void calc(ResidualData&, const ConstVecRef&, const ConstVecRef&) const override {}
+    void calc_diff(ResidualData&, const ConstVecRef&, const ConstVecRef&) const override {}
+  };
+  EXPECT_THROW(set.add("empty", std::make_shared<Empty>(), ConstraintKind::Equality), Error);
+  class Wide final : public Residual {
+   public:
+    Wide() : Residual(1, kNx + 1, kNu, {0, 1}, false) {}
+    void calc(ResidualData&, const ConstVecRef&, const ConstVecRef&) const override {}
+    void calc_diff(ResidualData&, const ConstVecRef&, const ConstVecRef&) const override {}
+  };
+  EXPECT_THROW(set.add("wide", std::make_shared<Wide>(), ConstraintKind::Equality), Error);
+  EXPECT_EQ(set.size(), 2);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 #pragma once
-// Central differences on the state manifold against the analytic derivatives of a residual or a
-// cost sum: the check each term's test runs on its own. A perturbation of x is x (+) h e_i
+// Central differences on the state manifold against the analytic derivatives of a residual, a
+// cost sum or a constraint set: the check each term's test runs on its own (a constraint term is
+// a residual, constraint_set.hpp). A perturbation of x is x (+) h e_i
 // (State::integrate), of u is u + h e_j. A residual's Jacobian is compared over every tangent
 // column, so one that depends on a column it did not declare (Residual::x_columns) fails too.
 #include <functional>
 
+#include "mato/ocp/constraint_set.hpp"
 #include "mato/ocp/cost_sum.hpp"
 
 namespace mato::ocp {
@@ -33,5 +35,12 @@ DerivativeCheck check_residual_jacobian(const Residual& residual, ResidualData& 
 DerivativeCheck check_cost_gradient(const CostSum& costs, CostSumData& data, const State& state,
                                     const ConstVecRef& x, const ConstVecRef& u,
                                     const SharedUpdate& update = {}, double step = 1e-6);
+
+// The stacked Jacobians (Gx, Gu) of `constraints` at (x, u) against central differences of its
+// rows g (the margin included, which does not change them).
+DerivativeCheck check_constraint_jacobian(const ConstraintSet& constraints, ConstraintSetData& data,
+                                          const State& state, const ConstVecRef& x,
+                                          const ConstVecRef& u, const SharedUpdate& update = {},
+                                          double step = 1e-6);
 
 }  // namespace mato::ocp
