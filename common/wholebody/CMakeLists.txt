@@ -13,6 +13,16 @@ mato_add_library(wholebody
     src/state_residuals.cpp
     src/force_residuals.cpp
     src/knot_cost.cpp
+    src/friction_constraint.cpp
+    src/clearance_constraint.cpp
+    src/touchdown_constraint.cpp
+    src/foothold_constraint.cpp
+    src/stance_speed_constraint.cpp
+    src/final_orientation_constraint.cpp
+    src/joint_position_constraint.cpp
+    src/joint_velocity_constraint.cpp
+    src/torque_constraint.cpp
+    src/torque_speed_constraint.cpp
     src/knot_constraints.cpp
     src/constrained_wholebody_problem.cpp
     src/semi_implicit_euler.cpp

@@ -7,7 +7,7 @@ namespace mato::wholebody {
 
 namespace {
 
-const KnotConstraintData& work_of(const ocp::ActionData& data) {
+const ocp::ConstraintSetData& work_of(const ocp::ActionData& data) {
   return *static_cast<const WholeBodyData&>(data).constraint_work;
 }
 

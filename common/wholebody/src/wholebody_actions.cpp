@@ -41,27 +41,36 @@ std::shared_ptr<const Integrator> default_integrator(const StanceFeet& contacts,
   return std::make_shared<SemiImplicitEuler>();
 }
 
-void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
-                          int nu) {
-  if (constraints) d.constraint_work = constraints->create_data(nu);
+void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>& constraints) {
+  // The constraint terms read the knot's shared data, which the cost's evaluation fills.
+  if (constraints) d.constraint_work = constraints->create_data(d.cost_work->shared.get());
 }
 
-// The augmented-Lagrangian term of the knot's constraints at the point of the last cost value.
+// The augmented-Lagrangian term of the knot's constraints at the point of the last cost value
+// (whose evaluation computed the knot's kinematics into the shared data).
 double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
-                       const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
+                       const ConstVecRef& x, const ConstVecRef& u,
                        std::span<const Vec3> anchors = {}) {
   if (!constraints) return 0.0;
-  constraints->evaluate(d.pin, *d.constraint_work, q, v, u, d.lambda, anchors);
+  KnotShared& shared = *d.cost_work->shared;
+  shared.anchors = anchors;
+  shared.contact_J = nullptr;
+  shared.contact_dv_dq = nullptr;
+  constraints->evaluate(*d.constraint_work, x, u);
   return constraints->penalty_value(*d.constraint_work);
 }
 
+// The same for the derivatives, after the cost's. contact_derivatives: d.deriv holds the stance
+// feet's Jc and dvc_dq (from the contact dynamics' derivatives or frame_point_derivatives).
 void constraint_derivatives(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
-                            const ConstVecRef& q, const ConstVecRef& v, const ConstVecRef& u,
+                            const ConstVecRef& x, const ConstVecRef& u,
                             std::span<const Vec3> anchors = {}, bool contact_derivatives = false) {
   if (!constraints) return;
-  constraints->evaluate_diff(d.pin, *d.constraint_work, q, v, u, d.lambda, d.lambda_x, d.lambda_u,
-                             anchors, contact_derivatives ? &d.deriv.Jc : nullptr,
-                             contact_derivatives ? &d.deriv.dvc_dq : nullptr);
+  KnotShared& shared = *d.cost_work->shared;
+  shared.anchors = anchors;
+  shared.contact_J = contact_derivatives ? &d.deriv.Jc : nullptr;
+  shared.contact_dv_dq = contact_derivatives ? &d.deriv.dvc_dq : nullptr;
+  constraints->evaluate_diff(*d.constraint_work, x, u);
   constraints->add_penalty_derivatives(*d.constraint_work, d);
 }
 
@@ -108,7 +117,7 @@ std::unique_ptr<ocp::ActionData> ContactActionModel::create_data() const {
   d->lambda_x = MatX::Zero(n, 2 * mstate_->nv());
   d->lambda_u = MatX::Zero(n, nu());
   d->step = integrator_->create_data(mstate_->model());
-  make_constraint_work(*d, constraints_, nu());
+  make_constraint_work(*d, constraints_);
   return d;
 }
 
@@ -148,7 +157,7 @@ void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
   }
   integrator_->step(m, *d.step, q, v, d.a, dt_, d.xnext);
   d.cost = cost_.value(d.pin, *d.cost_work, x, u, d.lambda);
-  d.cost += constraint_cost(d, constraints_, q, v, u, contacts_.anchors);
+  d.cost += constraint_cost(d, constraints_, x, u, contacts_.anchors);
 }
 
 void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
@@ -178,7 +187,7 @@ void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
                                 dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
   cost_.derivatives(d.pin, *d.cost_work, x, u, d.lambda, d.lambda_x, d.lambda_u, d);
   // contact_dynamics_derivatives left the contacts' Jc and dvc_dq in d.deriv.
-  constraint_derivatives(d, constraints_, q, v, u, contacts_.anchors, num_contacts() > 0);
+  constraint_derivatives(d, constraints_, x, u, contacts_.anchors, num_contacts() > 0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -197,7 +206,7 @@ std::unique_ptr<ocp::ActionData> ImpulseActionModel::create_data() const {
   auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0, cost_);
   d->lambda = VecX::Zero(3 * num_contacts());
   d->lambda_x = MatX::Zero(3 * num_contacts(), 2 * mstate_->nv());
-  make_constraint_work(*d, constraints_, 0);
+  make_constraint_work(*d, constraints_);
   return d;
 }
 
@@ -215,7 +224,7 @@ void ImpulseActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
   d.xnext.head(m.nq) = q;
   d.xnext.tail(m.nv) = d.a;
   d.cost = cost_.value(d.pin, *d.cost_work, x, VecX(), d.lambda);
-  d.cost += constraint_cost(d, constraints_, q, v, VecX());
+  d.cost += constraint_cost(d, constraints_, x, VecX());
 }
 
 void ImpulseActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
@@ -239,7 +248,7 @@ void ImpulseActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
     const int n = 3 * num_contacts();
     d.lambda_x.leftCols(nv) = dd.lambda_dq.topRows(n);
     d.lambda_x.rightCols(nv) = dd.lambda_dv.topRows(n);
-    constraint_derivatives(d, constraints_, q, v, VecX());
+    constraint_derivatives(d, constraints_, x, VecX());
   }
 }
 
@@ -252,17 +261,16 @@ TerminalActionModel::TerminalActionModel(std::shared_ptr<const MultibodyState> s
 
 std::unique_ptr<ocp::ActionData> TerminalActionModel::create_data() const {
   auto d = std::make_unique<WholeBodyData>(mstate_->model(), 0, cost_);
-  make_constraint_work(*d, constraints_, 0);
+  make_constraint_work(*d, constraints_);
   return d;
 }
 
 void TerminalActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
                                const ConstVecRef&) const {
   WholeBodyData& d = cast(data);
-  const model::Model& m = mstate_->model();
   d.xnext = x;
   d.cost = cost_.value(d.pin, *d.cost_work, x, VecX(), d.lambda);
-  d.cost += constraint_cost(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX());
+  d.cost += constraint_cost(d, constraints_, x, VecX());
 }
 
 void TerminalActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
@@ -287,8 +295,7 @@ void TerminalActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
       ++c;
     }
   }
-  constraint_derivatives(d, constraints_, x.head(m.nq), x.tail(m.nv), VecX(), {},
-                         motion::count(stance) > 0);
+  constraint_derivatives(d, constraints_, x, VecX(), {}, motion::count(stance) > 0);
 }
 
 }  // namespace mato::wholebody

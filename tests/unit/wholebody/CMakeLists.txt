@@ -36,3 +36,29 @@ mato_add_test(test_wholebody_gaits LABEL wholebody
 mato_add_test(test_wholebody_flight_step LABEL wholebody
   SOURCES test_flight_step.cpp
   DEPS mato::wholebody)
+
+# The knot's constraint terms, each alone against finite differences (ocp::check_residual_jacobian),
+# one ctest per constraint kind (test_wholebody_constraint_<kind>), and KnotConstraints' sets of
+# terms by knot kind (test_wholebody_constraint_set). A filter that selects no test fails.
+add_executable(test_wholebody_constraint_terms test_constraint_terms.cpp)
+target_compile_options(test_wholebody_constraint_terms PRIVATE ${MATO_WARNINGS})
+target_link_libraries(test_wholebody_constraint_terms PRIVATE mato::wholebody mato::motion
+  GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_wholebody_constraint_terms PRIVATE
+  MATO_DEPLOY_DIR="${MATO_DEPLOY_DIR}" MATO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+set(term_test "Kind/ConstraintTerm.JacobianMatchesFiniteDifferences")
+foreach(kind friction impulse_friction clearance touchdown foothold stance_speed
+        final_orientation joint_position joint_velocity torque torque_speed)
+  set(filter "${term_test}/${kind}")
+  if(kind STREQUAL "stance_speed")
+    string(APPEND filter ":${term_test}/stance_speed_terminal")
+  endif()
+  add_test(NAME test_wholebody_constraint_${kind}
+    COMMAND test_wholebody_constraint_terms --gtest_brief=1 --gtest_filter=${filter})
+  set_tests_properties(test_wholebody_constraint_${kind} PROPERTIES LABELS wholebody TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION " 0 tests from ")
+endforeach()
+add_test(NAME test_wholebody_constraint_set
+  COMMAND test_wholebody_constraint_terms --gtest_brief=1 --gtest_filter=KnotConstraintSet.*)
+set_tests_properties(test_wholebody_constraint_set PROPERTIES LABELS wholebody TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION " 0 tests from ")

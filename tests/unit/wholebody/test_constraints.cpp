@@ -1,4 +1,4 @@
-// The knot constraints (knot_constraints.hpp): each group's rows against values computed by hand
+// The knot constraints (knot_constraints.hpp): each term's rows against values computed by hand
 // from the geometry, their Jacobians against finite differences through the action models
 // (forces and impulses depend on the state and the torques), and the augmented-Lagrangian term
 // and multiplier update against their defining formulas.
@@ -50,10 +50,22 @@ KnotConstraints make(const KnotConstraintSettings& s) {
   return KnotConstraints(shared_model(), mini_cheetah().foot_frames, s);
 }
 
+// The rows of c at (q, v, u) with contact forces lambda, the kinematics of q computed into data
+// through the knot's shared data, as the action models do.
+VecX rows_of(const KnotConstraints& c, model::Data& data, const VecX& q, const VecX& v,
+             const VecX& u, const VecX& lambda) {
+  KnotShared shared(*shared_model());
+  VecX x(q.size() + v.size());
+  x << q, v;
+  update_knot_shared(*shared_model(), data, shared, x, lambda);
+  auto work = c.create_data(&shared);
+  c.evaluate(*work, x, u);
+  return work->g;
+}
+
 TEST(KnotConstraints, FrictionRowsAreTheInscribedPyramidInBodyWeights) {
   const motion::ContactSet one{true, false, false, false};
   const KnotConstraints c = make(settings_for(KnotConstraintKind::Running, one));
-  auto work = c.create_data(12);
   model::Data data(*shared_model());
   const VecX q = test::standing_configuration(mini_cheetah());
   model::forward_kinematics(*shared_model(), data, q);
@@ -61,18 +73,18 @@ TEST(KnotConstraints, FrictionRowsAreTheInscribedPyramidInBodyWeights) {
   // f = (10, 0, 10) N: |f_t| / f_n = 1 > mu = 0.6. The inscribed pyramid's x face is
   // f_x - (0.6 / sqrt 2) f_z = 10 - 4.243 = 5.757 N.
   const VecX f = Vec3(10.0, 0.0, 10.0);
-  c.evaluate(data, *work, q, v, u, f);
+  VecX rows = rows_of(c, data, q, v, u, f);
   const ConstraintGroup& g = group(c, "friction");
   ASSERT_EQ(g.size, 5);
   const double w = body_weight();
-  EXPECT_NEAR(work->g[g.offset + 0], -10.0 / w, 1e-12);  // -f_n <= 0
+  EXPECT_NEAR(rows[g.offset + 0], -10.0 / w, 1e-12);  // -f_n <= 0
   const double m = 0.6 / std::sqrt(2.0);
   double worst = -1e9;
-  for (int i = 1; i < 5; ++i) worst = std::max(worst, work->g[g.offset + i]);
+  for (int i = 1; i < 5; ++i) worst = std::max(worst, rows[g.offset + i]);
   EXPECT_NEAR(worst, (10.0 - m * 10.0) / w, 1e-12);
   // A force inside the inscribed pyramid violates nothing.
-  c.evaluate(data, *work, q, v, u, Vec3(2.0, 2.0, 10.0));
-  for (int i = 0; i < 5; ++i) EXPECT_LT(work->g[g.offset + i], 0.0);
+  rows = rows_of(c, data, q, v, u, Vec3(2.0, 2.0, 10.0));
+  for (int i = 0; i < 5; ++i) EXPECT_LT(rows[g.offset + i], 0.0);
 }
 
 TEST(KnotConstraints, TouchdownAndClearanceRowsAreSignedSphereDistances) {
@@ -86,24 +98,22 @@ TEST(KnotConstraints, TouchdownAndClearanceRowsAreSignedSphereDistances) {
   // Impact knot, FR landing: touchdown row = +3 mm / 0.1 m.
   const motion::ContactSet fr{true, false, false, false};
   const KnotConstraints impact = make(settings_for(KnotConstraintKind::Impact, fr, fr));
-  auto w1 = impact.create_data(0);
-  impact.evaluate(data, *w1, q, v, VecX(), VecX::Zero(3));
+  const VecX w1 = rows_of(impact, data, q, v, VecX(), VecX::Zero(3));
   const ConstraintGroup& td = group(impact, "touchdown");
   ASSERT_EQ(td.size, 1);
   EXPECT_EQ(td.kind, ConstraintKind::Equality);
   const Vec3 foot = model::frame_placement(m, data, robot.foot_frames[0]).translation;
-  EXPECT_NEAR(w1->g[td.offset], (foot.z() - robot.config.foot_radius) / 0.1, 1e-12);
+  EXPECT_NEAR(w1[td.offset], (foot.z() - robot.config.foot_radius) / 0.1, 1e-12);
   // The standing pose puts the sphere centres at foot_radius (robot YAML, checked there by
   // forward kinematics to 1e-6 m).
-  EXPECT_NEAR(w1->g[td.offset], 0.003 / 0.1, 1e-4);
+  EXPECT_NEAR(w1[td.offset], 0.003 / 0.1, 1e-4);
   // Running knot, FR in stance: the three swing feet 3 mm clear (rows -0.03); 5 mm into an
   // incline raised under them, they violate by 5 mm along its normal.
   const KnotConstraints running = make(settings_for(KnotConstraintKind::Running, fr));
-  auto w2 = running.create_data(12);
-  running.evaluate(data, *w2, q, v, VecX::Zero(12), VecX::Zero(3));
+  VecX w2 = rows_of(running, data, q, v, VecX::Zero(12), VecX::Zero(3));
   const ConstraintGroup& cl = group(running, "clearance");
   ASSERT_EQ(cl.size, 3);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(w2->g[cl.offset + i], -0.003 / 0.1, 1e-4);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(w2[cl.offset + i], -0.003 / 0.1, 1e-4);
   auto s = settings_for(KnotConstraintKind::Running, fr);
   motion::Terrain ramp = motion::Terrain::flat();
   const double angle = 0.2;
@@ -116,15 +126,14 @@ TEST(KnotConstraints, TouchdownAndClearanceRowsAreSignedSphereDistances) {
       hl.z() - h_at - (robot.config.foot_radius - depth) / std::cos(angle);
   s.terrain = std::make_shared<const motion::Terrain>(ramp);
   const KnotConstraints on_ramp = make(s);
-  on_ramp.evaluate(data, *w2, q, v, VecX::Zero(12), VecX::Zero(3));
-  EXPECT_NEAR(w2->g[group(on_ramp, "clearance").offset + 2], depth / 0.1,
+  w2 = rows_of(on_ramp, data, q, v, VecX::Zero(12), VecX::Zero(3));
+  EXPECT_NEAR(w2[group(on_ramp, "clearance").offset + 2], depth / 0.1,
               1e-9);  // HL is the 3rd swing leg
 }
 
 TEST(KnotConstraints, JointAndMotorRowsAreRelativeToTheirLimits) {
   const model::Model& m = *shared_model();
   const KnotConstraints c = make(settings_for(KnotConstraintKind::Running, {}));
-  auto work = c.create_data(12);
   model::Data data(m);
   VecX q = test::standing_configuration(mini_cheetah());
   q[7 + 2] = m.upper_position_limit[7 + 2] + 0.05;  // FR knee 0.05 rad past its limit
@@ -134,14 +143,14 @@ TEST(KnotConstraints, JointAndMotorRowsAreRelativeToTheirLimits) {
   VecX u = VecX::Zero(12);
   u[0] = 1.02 * m.effort_limit[6];  // FR abad 2 % over its torque
   u[1] = -20.0;                     // hip: -20 N m at -49.5 rad/s
-  c.evaluate(data, *work, q, v, u, VecX());
-  EXPECT_NEAR(work->g[group(c, "joint_position").offset + 2 * 2], 0.05, 1e-12);
-  EXPECT_NEAR(work->g[group(c, "joint_velocity").offset + 2 * 1 + 1], 0.1, 1e-12);
-  EXPECT_NEAR(work->g[group(c, "torque").offset + 0], 0.02, 1e-12);
+  const VecX rows = rows_of(c, data, q, v, u, VecX());
+  EXPECT_NEAR(rows[group(c, "joint_position").offset + 2 * 2], 0.05, 1e-12);
+  EXPECT_NEAR(rows[group(c, "joint_velocity").offset + 2 * 1 + 1], 0.1, 1e-12);
+  EXPECT_NEAR(rows[group(c, "torque").offset + 0], 0.02, 1e-12);
   // |tau| + (40 / 80) |w| = 20 + 24.75 = 44.75 against 40: 11.9 % over the line.
   const ConstraintGroup& ts = group(c, "torque_speed");
   double worst = -1e9;
-  for (int i = 4; i < 8; ++i) worst = std::max(worst, work->g[ts.offset + i]);
+  for (int i = 4; i < 8; ++i) worst = std::max(worst, rows[ts.offset + i]);
   EXPECT_NEAR(worst, (20.0 + 0.5 * 1.1 * m.velocity_limit[7] - 40.0) / 40.0, 1e-12);
 }
 
@@ -287,9 +296,8 @@ TEST(KnotConstraints, FinalOrientationRowsAreTheWorldRotationVector) {
   const model::Model& m = *shared_model();
   model::Data data(m);
   model::forward_kinematics(m, data, q);
-  auto work = c.create_data(0);
-  c.evaluate(data, *work, q, VecX::Zero(m.nv), VecX(), VecX());
-  EXPECT_LT((work->g.segment<3>(g.offset) - 0.4 * axis).norm(), 1e-12);
+  const VecX rows = rows_of(c, data, q, VecX::Zero(m.nv), VecX(), VecX());
+  EXPECT_LT((rows.segment<3>(g.offset) - 0.4 * axis).norm(), 1e-12);
 }
 
 // A proximal row (the foothold) keeps its own fixed penalty and no multiplier: its target (the
@@ -301,8 +309,8 @@ TEST(KnotConstraints, ProximalRowsHaveAFixedPenaltyAndNoMultiplier) {
   const ConstraintGroup& foothold = group(c, "foothold");
   EXPECT_EQ(foothold.kind, ConstraintKind::Proximal);
   EXPECT_EQ(foothold.size, 2);
-  auto work = c.create_data(12);
-  work->g.setConstant(-1.0);  // every inequality inactive at lambda 0
+  auto work = c.create_data(nullptr);  // rows set by hand below
+  work->g.setConstant(-1.0);           // every inequality inactive at lambda 0
   work->g[foothold.offset] = 0.3;
   work->g[foothold.offset + 1] = -0.4;
   ConstraintMultipliers& mu = c.multipliers();
@@ -325,7 +333,7 @@ TEST(KnotConstraints, ProximalRowsHaveAFixedPenaltyAndNoMultiplier) {
 TEST(KnotConstraints, PenaltyAndMultiplierUpdateFollowTheirFormulas) {
   const KnotConstraints c = make(settings_for(
       KnotConstraintKind::Impact, {true, false, false, false}, {true, false, false, false}));
-  auto work = c.create_data(0);
+  auto work = c.create_data(nullptr);  // rows set by hand below
   ConstraintMultipliers& mu = c.multipliers();
   mu.penalty = 4.0;
   work->g.setConstant(-1.0);

@@ -31,6 +31,19 @@
 //   torque_speed      the motor's torque-speed line, |tau| + (stall / no_load) |w| <= stall
 //                     (where the robot YAML gives one)
 //
+// Each group is a constraint term of its own, a residual (mato/ocp/residual.hpp) with its rows,
+// its Jacobian over the tangent columns it declares, and a name, in its own file:
+// friction_constraint.hpp (friction, impulse_friction), clearance_constraint.hpp,
+// touchdown_constraint.hpp, foothold_constraint.hpp, stance_speed_constraint.hpp,
+// final_orientation_constraint.hpp, joint_position_constraint.hpp,
+// joint_velocity_constraint.hpp, torque_constraint.hpp, torque_speed_constraint.hpp. Each is
+// tested alone against finite differences (tests/unit/wholebody/test_constraint_terms.cpp).
+// KnotConstraints registers the knot's terms by name, in the order above, in an
+// ocp::ConstraintSet (mato/ocp/constraint_set.hpp), which stacks their rows, tightens the
+// inequalities by the margin and does the augmented-Lagrangian arithmetic. The terms read the
+// knot's KnotShared (knot_shared.hpp): the kinematics the knot's cost computed for the same
+// state, so a knot evaluates its kinematics once for cost and constraints.
+//
 // Rows are normalised so that one unit is a physically large violation: forces and impulses by
 // the body weight (impulses also by the time step), distances by 0.1 m, foot speeds by
 // 1 m/s, joint quantities by their limit. A row value of 0.01 is then 1 % of body weight, 1 mm, or
@@ -45,18 +58,18 @@
 #include <array>
 #include <memory>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
-#include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
 #include "mato/model/robot_config.hpp"
 #include "mato/motion/legs.hpp"
 #include "mato/motion/terrain.hpp"
 #include "mato/ocp/action_model.hpp"
+#include "mato/ocp/constraint_set.hpp"
 #include "mato/ocp/node_constraints.hpp"
 #include "mato/wholebody/eigen_refs.hpp"
+#include "mato/wholebody/knot_shared.hpp"
 
 namespace mato::wholebody {
 
@@ -92,68 +105,44 @@ struct KnotConstraintSettings {
   std::array<std::optional<model::TorqueSpeedLine>, kNumJoints> torque_speed{};
 };
 
-// Scratch for one evaluation.
-struct KnotConstraintData {
-  KnotConstraintData(const model::Model& model, int rows, int nu);
-  VecX g;        // rows
-  MatX Gx, Gu;   // rows x 2 nv, rows x nu
-  MatX point_J;  // 3 x nv
-};
-
 class KnotConstraints {
  public:
   KnotConstraints(std::shared_ptr<const model::Model> model,
                   std::array<model::FrameIndex, kNumLegs> feet, KnotConstraintSettings settings);
 
-  int size() const { return rows_; }
-  const std::vector<ConstraintGroup>& groups() const { return groups_; }
+  int size() const { return set_.size(); }
+  const std::vector<ConstraintGroup>& groups() const { return set_.groups(); }
   const KnotConstraintSettings& settings() const { return settings_; }
   const std::array<model::FrameIndex, kNumLegs>& feet() const { return feet_; }
+  // The named terms (nu = nv - 6 on running knots, 0 otherwise).
+  const ocp::ConstraintSet& terms() const { return set_; }
   // The multiplier block the solver updates between solves (shared by copies of this object).
-  ConstraintMultipliers& multipliers() const { return *multipliers_; }
-  std::unique_ptr<KnotConstraintData> create_data(int nu) const;
+  ConstraintMultipliers& multipliers() const { return set_.multipliers(); }
+  // A workspace whose terms read `shared`.
+  std::unique_ptr<ocp::ConstraintSetData> create_data(KnotShared* shared) const;
 
-  // g at (q, v, u, lambda). `data` holds the placements of q (forward kinematics done).
-  // lambda: forces or impulses of the contact legs in leg order (3 each); anchors: the contact
-  // dynamics' anchors of those legs (running knots with a foothold group).
-  void evaluate(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
-                const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
-                std::span<const Vec3> anchors = {}) const;
-  // g and its Jacobians over the state tangent (Gx) and the controls (Gu). `data` also holds
-  // what frame_point_jacobian needs. lambda_x, lambda_u: derivatives of lambda. contact_J,
-  // contact_dv_dq (3 per contact x nv): the contact points' Jacobian and d(J v)/dq
-  // (model::DerivativeData::Jc, dvc_dq), needed by knots with stance_speed rows.
-  void evaluate_diff(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
-                     const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
-                     const Eigen::Ref<const MatX>& lambda_x, const Eigen::Ref<const MatX>& lambda_u,
-                     std::span<const Vec3> anchors = {}, const MatX* contact_J = nullptr,
-                     const MatX* contact_dv_dq = nullptr) const;
+  // g at x = [q; v], u, after the knot's shared data was filled at that point (KnotShared:
+  // kinematics, forces or impulses, anchors).
+  void evaluate(ocp::ConstraintSetData& work, const ConstVecRef& x, const ConstVecRef& u) const;
+  // g and its Jacobians Gx (tangent) and Gu, after a derivative update of the shared data (also
+  // the forces' derivatives and, for stance_speed rows, contact_dv_dq).
+  void evaluate_diff(ocp::ConstraintSetData& work, const ConstVecRef& x,
+                     const ConstVecRef& u) const;
 
   // The augmented-Lagrangian term of the rows in work.g (after evaluate).
-  double penalty_value(const KnotConstraintData& work) const;
+  double penalty_value(const ocp::ConstraintSetData& work) const;
   // Adds its gradient and Gauss-Newton Hessian to out (after evaluate_diff).
-  void add_penalty_derivatives(const KnotConstraintData& work, ocp::ActionData& out) const;
+  void add_penalty_derivatives(const ocp::ConstraintSetData& work, ocp::ActionData& out) const;
   // Largest violation of each group at work.g: |g| for equalities, max(0, g) for inequalities.
-  std::vector<double> violations(const KnotConstraintData& work) const;
+  std::vector<double> violations(const ocp::ConstraintSetData& work) const;
   // lambda <- lambda + rho g (equalities), max(0, lambda + rho g) (inequalities).
-  void update_multipliers(const KnotConstraintData& work) const;
+  void update_multipliers(const ocp::ConstraintSetData& work) const;
 
  private:
-  void add_group(const std::string& name, ConstraintKind kind, int size);
-  using MatRefs = Eigen::Ref<const MatX>;
-  template <bool Diff>
-  void compute(const model::Data& data, KnotConstraintData& work, const ConstVecRef& q,
-               const ConstVecRef& v, const ConstVecRef& u, const ConstVecRef& lambda,
-               const MatRefs* lambda_x, const MatRefs* lambda_u, std::span<const Vec3> anchors,
-               const MatX* contact_J, const MatX* contact_dv_dq) const;
-
   std::shared_ptr<const model::Model> model_;
   std::array<model::FrameIndex, kNumLegs> feet_;
   KnotConstraintSettings settings_;
-  std::vector<ConstraintGroup> groups_;
-  std::vector<ConstraintKind> row_kind_;
-  int rows_ = 0;
-  std::shared_ptr<ConstraintMultipliers> multipliers_;
+  ocp::ConstraintSet set_;
 };
 
 }  // namespace mato::wholebody

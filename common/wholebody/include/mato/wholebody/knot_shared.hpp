@@ -1,8 +1,13 @@
 #pragma once
-// What the cost terms of one knot share in an evaluation (an ocp::SharedData, residual.hpp): the
-// kinematics of the knot's state, computed once for all of its residuals, and the contact forces
-// of its stance legs with their derivatives (running knots). The knot cost (knot_cost.hpp) fills
-// it before evaluating the terms; a test of one residual fills it with update_knot_shared.
+// What the cost and constraint terms of one knot share in an evaluation (an ocp::SharedData,
+// residual.hpp): the kinematics of the knot's state, computed once for all of its residuals, the
+// contact forces (or impulses) of its stance legs with their derivatives, and for the constraint
+// terms the contact dynamics' anchors and the stance feet's J and d(J v)/dq. The knot cost
+// (knot_cost.hpp) computes the kinematics before evaluating its terms; the node's action model
+// points the rest at its own workspace, and its constraints (knot_constraints.hpp) are evaluated
+// after the cost on the same data. A test of one residual fills it with update_knot_shared.
+#include <span>
+
 #include "mato/model/data.hpp"
 #include "mato/model/model.hpp"
 #include "mato/ocp/residual.hpp"
@@ -22,6 +27,14 @@ struct KnotShared final : ocp::SharedData {
   const VecX* lambda = nullptr;
   const MatX* lambda_x = nullptr;
   const MatX* lambda_u = nullptr;
+  // The contact dynamics' anchors of the stance legs, in leg order (running knots; the foothold
+  // rows read them).
+  std::span<const Vec3> anchors;
+  // The stance feet's J and d(J v)/dq, 3 rows per stance leg in leg order x nv
+  // (model::DerivativeData::Jc, dvc_dq after the node's derivatives; the stance_speed rows read
+  // them).
+  const MatX* contact_J = nullptr;
+  const MatX* contact_dv_dq = nullptr;
 };
 
 // Points `shared` at pin and the forces and computes the kinematics at x = [q; v] into pin

@@ -50,13 +50,13 @@ struct WholeBodyData : ocp::ActionData {
   model::Data pin;
   model::DerivativeData deriv;
   std::unique_ptr<KnotCostData> cost_work;
-  std::unique_ptr<KnotConstraintData> constraint_work;  // when the model has constraints
-  std::unique_ptr<IntegratorData> step;                 // the running node's integrator workspace
-  VecX tau;                                             // nv, generalised force [0; u]
-  VecX a;                                               // running: acceleration; impulse: v+
-  VecX lambda;    // 3 per contact: forces (running) or impulses
-  MatX lambda_x;  // 3 nc x 2 nv
-  MatX lambda_u;  // 3 nc x nu
+  std::unique_ptr<ocp::ConstraintSetData> constraint_work;  // when the model has constraints
+  std::unique_ptr<IntegratorData> step;  // the running node's integrator workspace
+  VecX tau;                              // nv, generalised force [0; u]
+  VecX a;                                // running: acceleration; impulse: v+
+  VecX lambda;                           // 3 per contact: forces (running) or impulses
+  MatX lambda_x;                         // 3 nc x 2 nv
+  MatX lambda_u;                         // 3 nc x nu
 };
 
 // Legs in contact, as frame indices in leg order, with their anchors.
