@@ -27,27 +27,21 @@ void StanceSpeedConstraint::compute(ocp::ResidualData& data, const ConstVecRef& 
   const KnotShared& s = detail::knot_shared(data, "StanceSpeedConstraint");
   const auto v = x.tail(nv);
   if (Diff) {
-    ensure(s.contact_J && s.contact_dv_dq && s.contact_dv_dq->rows() >= nr() / 2 &&
-               s.contact_dv_dq->cols() == nv,
-           "StanceSpeedConstraint: derivatives without the stance feet's J and d(J v)/dq");
+    ensure(s.contact_dv_dq && s.contact_dv_dq->rows() >= nr() / 2 && s.contact_dv_dq->cols() == nv,
+           "StanceSpeedConstraint: derivatives without the stance feet's d(J v)/dq");
   }
   MatX& J = detail::point_jacobian_scratch(data);
   for (std::size_t c = 0; c < legs_.size(); ++c) {
+    model::frame_point_jacobian(*model_, *s.pin, feet_[static_cast<std::size_t>(legs_[c])], J);
+    const Vec3 speed = J * v / detail::kSpeedUnit;
     const auto row = static_cast<Eigen::Index>(6 * c);
-    Vec3 speed;
-    if (Diff) {
-      speed = s.contact_J->middleRows(static_cast<Eigen::Index>(3 * c), 3) * v / detail::kSpeedUnit;
-    } else {
-      model::frame_point_jacobian(*model_, *s.pin, feet_[static_cast<std::size_t>(legs_[c])], J);
-      speed = J * v / detail::kSpeedUnit;
-    }
     for (int i = 0; i < 3; ++i) {
       data.r[row + i] = speed[i] - band_;
       data.r[row + 3 + i] = -speed[i] - band_;
       if (Diff) {
         const auto dq =
             s.contact_dv_dq->row(static_cast<Eigen::Index>(3 * c) + i) / detail::kSpeedUnit;
-        const auto dv = s.contact_J->row(static_cast<Eigen::Index>(3 * c) + i) / detail::kSpeedUnit;
+        const auto dv = J.row(i) / detail::kSpeedUnit;
         data.Rx.row(row + i).head(nv) = dq;
         data.Rx.row(row + i).tail(nv) = dv;
         data.Rx.row(row + 3 + i).head(nv) = -dq;

@@ -54,21 +54,19 @@ double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& c
   if (!constraints) return 0.0;
   KnotShared& shared = *d.cost_work->shared;
   shared.anchors = anchors;
-  shared.contact_J = nullptr;
   shared.contact_dv_dq = nullptr;
   constraints->evaluate(*d.constraint_work, x, u);
   return constraints->penalty_value(*d.constraint_work);
 }
 
 // The same for the derivatives, after the cost's. contact_derivatives: d.deriv holds the stance
-// feet's Jc and dvc_dq (from the contact dynamics' derivatives or frame_point_derivatives).
+// feet's dvc_dq (from the contact dynamics' derivatives or frame_point_derivatives).
 void constraint_derivatives(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                             const ConstVecRef& x, const ConstVecRef& u,
                             std::span<const Vec3> anchors = {}, bool contact_derivatives = false) {
   if (!constraints) return;
   KnotShared& shared = *d.cost_work->shared;
   shared.anchors = anchors;
-  shared.contact_J = contact_derivatives ? &d.deriv.Jc : nullptr;
   shared.contact_dv_dq = contact_derivatives ? &d.deriv.dvc_dq : nullptr;
   constraints->evaluate_diff(*d.constraint_work, x, u);
   constraints->add_penalty_derivatives(*d.constraint_work, d);

@@ -136,11 +136,9 @@ struct Point {
     }
     if (diff) {
       update_knot_shared(m, pin, shared, xi, lambda, lambda_x, lambda_u);
-      shared.contact_J = &deriv.Jc;
       shared.contact_dv_dq = &deriv.dvc_dq;
     } else {
       update_knot_shared(m, pin, shared, xi, lambda);
-      shared.contact_J = nullptr;
       shared.contact_dv_dq = nullptr;
     }
     shared.anchors = anchors;

@@ -2,7 +2,7 @@
 // What the cost and constraint terms of one knot share in an evaluation (an ocp::SharedData,
 // residual.hpp): the kinematics of the knot's state, computed once for all of its residuals, the
 // contact forces (or impulses) of its stance legs with their derivatives, and for the constraint
-// terms the contact dynamics' anchors and the stance feet's J and d(J v)/dq. The knot cost
+// terms the contact dynamics' anchors and the stance feet's d(J v)/dq. The knot cost
 // (knot_cost.hpp) computes the kinematics before evaluating its terms; the node's action model
 // points the rest at its own workspace, and its constraints (knot_constraints.hpp) are evaluated
 // after the cost on the same data. A test of one residual fills it with update_knot_shared.
@@ -30,10 +30,8 @@ struct KnotShared final : ocp::SharedData {
   // The contact dynamics' anchors of the stance legs, in leg order (running knots; the foothold
   // rows read them).
   std::span<const Vec3> anchors;
-  // The stance feet's J and d(J v)/dq, 3 rows per stance leg in leg order x nv
-  // (model::DerivativeData::Jc, dvc_dq after the node's derivatives; the stance_speed rows read
-  // them).
-  const MatX* contact_J = nullptr;
+  // The stance feet's d(J v)/dq, 3 rows per stance leg in leg order x nv
+  // (model::DerivativeData::dvc_dq after the node's derivatives; the stance_speed rows read it).
   const MatX* contact_dv_dq = nullptr;
 };
 

@@ -4,9 +4,13 @@
 // <= 0 (6 rows per stance leg, leg order: +x, +y, +z, -x, -y, -z). J is the foot frame origin's
 // point Jacobian (model::frame_point_jacobian on KnotShared's kinematics).
 //
-// calc takes J from model::frame_point_jacobian on KnotShared's kinematics; calc_diff takes the
-// value and d(J v)/dv from the stance feet's contact Jacobian KnotShared::contact_J and
-// d(J v)/dq from KnotShared::contact_dv_dq (model::DerivativeData::Jc, dvc_dq).
+// Value and derivative are one function: both compute J v from the same J, and the derivative
+// is d(J v)/dq = KnotShared::contact_dv_dq (model::frame_point_derivatives, which the node's
+// contact derivatives or its own kinematics derivatives leave) and d(J v)/dv = J. Taking the
+// v-columns and the value in calc_diff from the contact dynamics' Jc instead (as the rows once
+// did) differs from calc's J v by rounding only, but it made calc and calc_diff evaluate two
+// computations of the rows; now a term's check against finite differences of calc is a check
+// of what the solver differentiates.
 #include <array>
 #include <memory>
 #include <vector>
