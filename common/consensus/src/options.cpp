@@ -100,4 +100,25 @@ const char* to_string(PlannerKind kind) {
   return "unknown";
 }
 
+const char* to_string(WeightPolicy policy) {
+  switch (policy) {
+    case WeightPolicy::Tuned: return "tuned";
+    case WeightPolicy::Paper: return "paper";
+  }
+  return "unknown";
+}
+
+WeightPolicy weight_policy_from_string(const std::string& name) {
+  if (name == "tuned") return WeightPolicy::Tuned;
+  if (name == "paper") return WeightPolicy::Paper;
+  fail("unknown weight policy '{}' (tuned: the specs' weights, paper: one set for every plan)",
+       name);
+}
+
+motion::WholeBodyTracking tracking_for(const motion::MotionSpec& spec, WeightPolicy policy,
+                                       int iteration) {
+  if (policy == WeightPolicy::Paper) return {};
+  return spec.options.tracking_in_iteration(iteration);
+}
+
 }  // namespace mato::consensus

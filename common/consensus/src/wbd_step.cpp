@@ -62,7 +62,7 @@ WbdStep wbd_iteration(const model::Robot& robot, const motion::MotionSpec& spec,
                       const ConsensusOptions& options, const WholeBodyTask& task,
                       const wholebody::WholeBodySolution* previous, ocp::Executor* executor) {
   motion::MotionSpec tracked = spec;
-  tracked.options.wholebody_tracking = spec.options.tracking_in_iteration(task.iteration);
+  tracked.options.wholebody_tracking = tracking_for(spec, options.weights, task.iteration);
   WbdStep step = wbd_step(robot, tracked, reference, wholebody_options_for(options, task.continued),
                           previous, executor);
   if (step.solution.solver.xs.empty() || step.solution.solver.status == ocp::SolveStatus::Cancelled)

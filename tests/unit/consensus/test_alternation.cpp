@@ -263,6 +263,43 @@ TEST(Alternation, OnlyTheFirstWholeBodySolveTracksWithTheFirstIterationWeights) 
             1e-3 * later.solution.solver.cost);
 }
 
+// The paper-like weight policy: one set of weights for the whole plan. Every iteration's solve
+// (iteration 1, i.e. a hierarchical plan's, and the later ones) is the solve of the same spec
+// with no tracking weights of its own, whatever the spec sets.
+TEST(Alternation, ThePaperWeightPolicyTracksWithTheSameWeightsInEveryIteration) {
+  const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
+  const CenStep cen = cen_step(problem, settings(ConsensusPolicy::fixed(3)).centroidal);
+  ASSERT_TRUE(cen.usable()) << cen.result.stats.reason;
+  motion::MotionSpec staged = jump();
+  staged.options.wholebody_tracking[motion::TrackingTerm::BaseOrientation] = 50.0;
+  staged.options.first_iteration_tracking[motion::TrackingTerm::FeetSwing] = 10.0;
+  motion::MotionSpec plain = jump();
+  plain.options.wholebody_tracking = {};
+  plain.options.first_iteration_tracking = {};
+  ConsensusOptions o = test::options(ConsensusPolicy::fixed(3));
+  o.weights = WeightPolicy::Paper;
+  EXPECT_EQ(tracking_for(staged, WeightPolicy::Paper, 1), motion::WholeBodyTracking{});
+  EXPECT_EQ(tracking_for(staged, WeightPolicy::Paper, 2), motion::WholeBodyTracking{});
+  EXPECT_EQ(tracking_for(staged, WeightPolicy::Tuned, 1), staged.options.tracking_in_iteration(1));
+  const WbdStep first = wbd_iteration(cheetah(), staged, cen.reference, o, {1, false});
+  const WbdStep later = wbd_iteration(cheetah(), staged, cen.reference, o, {2, false});
+  const WbdStep expected = wbd_step(cheetah(), plain, cen.reference, o.wholebody);
+  ASSERT_TRUE(first.usable() && later.usable() && expected.usable());
+  EXPECT_EQ(first.solution.solver.cost, expected.solution.solver.cost);
+  EXPECT_EQ(later.solution.solver.cost, expected.solution.solver.cost);
+  EXPECT_EQ(later.solution.solver.iterations, expected.solution.solver.iterations);
+  // The tuned policy on the same spec solves another problem: the policy is what decides.
+  o.weights = WeightPolicy::Tuned;
+  const WbdStep tuned = wbd_iteration(cheetah(), staged, cen.reference, o, {2, false});
+  ASSERT_TRUE(tuned.usable());
+  EXPECT_GT(std::abs(tuned.solution.solver.cost - expected.solution.solver.cost),
+            1e-3 * expected.solution.solver.cost);
+  EXPECT_EQ(weight_policy_from_string("paper"), WeightPolicy::Paper);
+  EXPECT_EQ(std::string(to_string(WeightPolicy::Tuned)), "tuned");
+  EXPECT_NE(test::message_of([] { weight_policy_from_string("loose"); }).find("'loose'"),
+            std::string::npos);
+}
+
 // The intermediate budget never fails a plan: a continued solve that stops at it with gaps left
 // goes on to the full budget from where it stopped.
 TEST(Alternation, ACappedWholeBodySolveWithGapsLeftGoesOnToTheFullBudget) {

@@ -2,6 +2,7 @@
 // How the alternating CEN-WBD scheme (Fig. 3 of the paper) is run: which planner, how many
 // iterations or until which residuals, and the options of the two solvers.
 #include <optional>
+#include <string>
 
 #include "mato/centroidal/options.hpp"
 #include "mato/motion/motion_spec.hpp"
@@ -60,6 +61,26 @@ bool another_iteration(const ConsensusPolicy& policy, int completed,
                        const motion::ConsensusResiduals& last,
                        const motion::ConsensusResiduals* previous = nullptr);
 
+// Which tracking weights the whole-body solves use (the "Tracking weights" of docs/consensus.md).
+enum class WeightPolicy {
+  // What ships: consensus_wholebody_options() with the terms the spec sets replaced, per
+  // iteration (MotionOptions::tracking_in_iteration: first_iteration_tracking in iteration 1,
+  // wholebody_tracking in every one).
+  Tuned,
+  // The paper's setting: one set of weights for the whole plan, consensus_wholebody_options()
+  // unchanged in every iteration of every motion; the spec's wholebody_tracking and
+  // first_iteration_tracking are ignored. A hierarchical plan and an alternating one then solve
+  // the same whole-body problem in their first iteration.
+  Paper,
+};
+const char* to_string(WeightPolicy policy);
+// "tuned" or "paper"; throws mato::Error naming the choices otherwise.
+WeightPolicy weight_policy_from_string(const std::string& name);
+// The spec's tracking weights that the WBD solve of alternating iteration `iteration` (1-based)
+// applies on top of the planner's: the spec's for Tuned, none for Paper.
+motion::WholeBodyTracking tracking_for(const motion::MotionSpec& spec, WeightPolicy policy,
+                                       int iteration);
+
 enum class PlannerKind {
   // The paper's CEN-WBD alternation. Hybrid inertia (Sec. III-C): the ellipsoid variables are on
   // exactly when the spec asks for inertia shaping (spec.options.ellipsoid, unless
@@ -107,6 +128,7 @@ struct ConsensusOptions {
   ConsensusOptions();  // wholebody = consensus_wholebody_options(), the rest as written here
 
   PlannerKind planner = PlannerKind::Consensus;
+  WeightPolicy weights = WeightPolicy::Tuned;
   ConsensusPolicy policy;
   centroidal::CentroidalOptions centroidal;
   wholebody::WholeBodyOptions wholebody;
