@@ -96,6 +96,7 @@ const char* to_string(PlannerKind kind) {
   switch (kind) {
     case PlannerKind::Consensus: return "consensus";
     case PlannerKind::SrbmIk: return "srbm_ik";
+    case PlannerKind::WbdOnly: return "wbd_only";
   }
   return "unknown";
 }

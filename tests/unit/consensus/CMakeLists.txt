@@ -5,6 +5,7 @@ mato_add_test(test_consensus_reorientation LABEL consensus SOURCES test_reorient
 mato_add_test(test_consensus_srbm_ik LABEL consensus SOURCES test_srbm_ik.cpp DEPS mato::consensus)
 mato_add_test(test_consensus_bad_input LABEL consensus SOURCES test_bad_input.cpp DEPS mato::consensus)
 mato_add_test(test_consensus_alternation LABEL consensus SOURCES test_alternation.cpp DEPS mato::consensus)
+mato_add_test(test_consensus_wbd_only LABEL consensus SOURCES test_wbd_only.cpp DEPS mato::consensus mato::check)
 
 add_executable(consensus_table_one table_one.cpp)
 target_compile_options(consensus_table_one PRIVATE ${MATO_WARNINGS})

@@ -90,6 +90,11 @@ enum class PlannerKind {
   // inertia I_crb(q0) (ellipsoid forced off, no reference), then inverse kinematics (the Ceres
   // fit of mato::wholebody::warm_start) to its trajectory. No DDP, no consensus.
   SrbmIk,
+  // Fig. 4's "only WBD optimization": no CEN solve. The whole-body solver (Formulation 2, from
+  // its Ceres warm start) tracks the spec's own seed (centroidal::guess_from_spec: base poses
+  // interpolated between the spec's targets, ballistic flights, footholds under the hips, the
+  // weight shared among the stance feet) once. Its residuals compare the WBD with that seed.
+  WbdOnly,
 };
 const char* to_string(PlannerKind kind);
 
