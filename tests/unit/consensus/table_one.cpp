@@ -1,10 +1,13 @@
 // consensus_table_one: Table I of the paper reproduced. For each motion, the hierarchical plan
 // (one CEN-WBD iteration) and the alternating one (3 iterations): CEN / WBD solve times and the
 // CoM / EE / AM consensus residuals, side by side with the paper's values. Prints a Markdown
-// table; --json <file> also writes every run (per-iteration records included).
+// table; --json <file> also writes every run (per-iteration records included). --weights picks
+// the whole-body tracking weights (consensus::WeightPolicy: tuned, the specs' own, or paper, one
+// set for every plan; both: a table for each), --wbd-only adds Fig. 4's WBD-only plan.
 //
 //   consensus_table_one [--motions twisting_jump,canter] [--iterations 3] [--threads 2]
-//                       [--json table_one.json] [--dump dir] [--srbm-ik]
+//                       [--weights tuned|paper|both] [--json table_one.json] [--dump dir]
+//                       [--srbm-ik] [--wbd-only]
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +15,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -63,7 +67,7 @@ std::vector<std::string> split(const std::string& list) {
 }
 
 nlohmann::json to_json(const motion::ConsensusResiduals& r) {
-  return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}};
+  return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}, {"orientation", r.orientation}};
 }
 
 nlohmann::json to_json(const consensus::PlanResult& p) {
@@ -109,7 +113,20 @@ std::string cell(double a, double b, int precision) {
   return fmt::format("{:.{}f}, {:.{}f}", a, precision, b, precision);
 }
 std::string cell(const motion::ConsensusResiduals& r) {
-  return fmt::format("{:.2f}, {:.2f}, {:.2f}", r.com, r.ee, r.am);
+  return fmt::format("{:.3f}, {:.3f}, {:.3f}, {:.3f}", r.com, r.ee, r.am, r.orientation);
+}
+std::string paper_cell(const motion::ConsensusResiduals& r) {
+  return fmt::format("{:.2f}, {:.2f}, {:.2f}, -", r.com, r.ee, r.am);
+}
+// Per residual, whether the alternating run ends below the hierarchical one (the paper's claim);
+// "=" when both are round-off (below consensus::kNegligibleResidual).
+std::string lowered(const motion::ConsensusResiduals& hier, const motion::ConsensusResiduals& alt) {
+  const auto one = [](const char* name, double h, double a) {
+    if (std::max(h, a) < consensus::kNegligibleResidual) return fmt::format("{} =", name);
+    return fmt::format("{} {}", name, a < h ? "yes" : "NO");
+  };
+  return one("CoM", hier.com, alt.com) + ", " + one("EE", hier.ee, alt.ee) + ", " +
+         one("AM", hier.am, alt.am) + ", " + one("rot", hier.orientation, alt.orientation);
 }
 
 struct Args;
@@ -122,6 +139,8 @@ struct Args {
   std::string json;
   std::string dump;  // directory for the final trajectories, <motion>_<run>_{wbd,cen}.json
   bool srbm_ik = false;
+  bool wbd_only = false;
+  std::vector<consensus::WeightPolicy> weights{consensus::WeightPolicy::Tuned};
 };
 
 Args parse(int argc, char** argv) {
@@ -138,9 +157,16 @@ Args parse(int argc, char** argv) {
     else if (arg == "--json") a.json = value();
     else if (arg == "--dump") a.dump = value();
     else if (arg == "--srbm-ik") a.srbm_ik = true;
-    else
+    else if (arg == "--wbd-only") a.wbd_only = true;
+    else if (arg == "--weights") {
+      const std::string w = value();
+      a.weights = w == "both"
+                      ? std::vector{consensus::WeightPolicy::Tuned, consensus::WeightPolicy::Paper}
+                      : std::vector{consensus::weight_policy_from_string(w)};
+    } else
       fail(
-          "unknown argument '{}' (--motions a,b --iterations n --threads n --json file --dump dir --srbm-ik)",
+          "unknown argument '{}' (--motions a,b --iterations n --threads n --weights "
+          "tuned|paper|both --json file --dump dir --srbm-ik --wbd-only)",
           arg);
   }
   return a;
@@ -162,8 +188,10 @@ int main(int argc, char** argv) try {
   ocp::ThreadPool pool(args.threads);
   nlohmann::json out = nlohmann::json::object();
   std::string table =
-      "| Motion | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM | Hierarchical |\n"
-      "| --- | --- | --- | --- | --- |\n";
+      "| Motion | weights | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM, rot "
+      "| Hierarchical | alternation lowers |\n"
+      "| --- | --- | --- | --- | --- | --- | --- |\n";
+  std::string extra;  // WBD-only and SRBM+IK rows
   for (const std::string& name : args.motions) {
     const motion::MotionSpec spec =
         motion::load_motion_spec(deploy + "/motions/" + name + ".yaml", deploy + "/robots");
@@ -176,49 +204,69 @@ int main(int argc, char** argv) try {
                    p.stage == consensus::Progress::Stage::Centroidal ? "CEN" : "WBD", r.cen_s,
                    centroidal::to_string(r.cen_status), r.wbd_ran ? "" : "\n");
       if (r.wbd_ran)
-        std::fprintf(stderr, ", wbd %.2f s (%s, %d it), residuals %.3f %.3f %.3f, elapsed %.1f s\n",
-                     r.wbd_s, ocp::to_string(r.wbd_status), r.wbd_solver_iterations,
-                     r.residuals.com, r.residuals.ee, r.residuals.am, p.elapsed_s);
+        std::fprintf(
+            stderr, ", wbd %.2f s (%s, %d it), residuals %.3f %.3f %.3f %.3f, elapsed %.1f s\n",
+            r.wbd_s, ocp::to_string(r.wbd_status), r.wbd_solver_iterations, r.residuals.com,
+            r.residuals.ee, r.residuals.am, r.residuals.orientation, p.elapsed_s);
     };
-    std::map<std::string, consensus::PlanResult> runs;
-    for (const auto& [key, policy] :
-         {std::pair{"hierarchical", consensus::ConsensusPolicy::hierarchical()},
-          std::pair{"alternating", consensus::ConsensusPolicy::fixed(args.iterations)}}) {
-      consensus::ConsensusOptions options = options_for(name);
-      options.policy = policy;
-      std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
-      runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
-      std::fprintf(stderr, "  -> %s %s\n", consensus::to_string(runs[key].status),
-                   runs[key].reason.c_str());
-      out[name][key] = to_json(runs[key]);
-      dump(args, name + "_" + key, runs[key]);
-    }
-    if (args.srbm_ik) {
-      consensus::ConsensusOptions options = options_for(name);
-      options.planner = consensus::PlannerKind::SrbmIk;
-      const consensus::PlanResult p =
-          consensus::plan(robot, spec, options, progress, nullptr, &pool);
-      out[name]["srbm_ik"] = to_json(p);
-      dump(args, name + "_srbm_ik", p);
-    }
-    const consensus::PlanResult& alt = runs["alternating"];
-    const consensus::PlanResult& hier = runs["hierarchical"];
     const auto it = kPaper.find(name);
     const std::string label = it != kPaper.end() ? it->second.label : name;
     const auto mark = [](const consensus::PlanResult& p) {
       return p.done() ? std::string() : " (failed)";
     };
-    table += fmt::format("| {} (mato) | {}{} | {}{} | {} | {} |\n", label,
-                         cell(alt.cen_seconds(), alt.wbd_seconds(), 1), mark(alt),
-                         cell(hier.cen_seconds(), hier.wbd_seconds(), 1), mark(hier),
-                         cell(alt.final_residuals()), cell(hier.final_residuals()));
+    for (const consensus::WeightPolicy weights : args.weights) {
+      const std::string policy = consensus::to_string(weights);
+      std::map<std::string, consensus::PlanResult> runs;
+      for (const auto& [key, iterations] :
+           {std::pair{"hierarchical", 1}, std::pair{"alternating", args.iterations}}) {
+        consensus::ConsensusOptions options = options_for(name);
+        options.policy = iterations == 1 ? consensus::ConsensusPolicy::hierarchical()
+                                         : consensus::ConsensusPolicy::fixed(iterations);
+        options.weights = weights;
+        std::fprintf(stderr, "%s, %s, %s weights:\n", name.c_str(), key, policy.c_str());
+        runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
+        std::fprintf(stderr, "  -> %s %s\n", consensus::to_string(runs[key].status),
+                     runs[key].reason.c_str());
+        out[name][policy][key] = to_json(runs[key]);
+        dump(args, name + "_" + policy + "_" + key, runs[key]);
+      }
+      const consensus::PlanResult& alt = runs["alternating"];
+      const consensus::PlanResult& hier = runs["hierarchical"];
+      table += fmt::format("| {} (mato) | {} | {}{} | {}{} | {} | {} | {} |\n", label, policy,
+                           cell(alt.cen_seconds(), alt.wbd_seconds(), 1), mark(alt),
+                           cell(hier.cen_seconds(), hier.wbd_seconds(), 1), mark(hier),
+                           cell(alt.final_residuals()), cell(hier.final_residuals()),
+                           lowered(hier.final_residuals(), alt.final_residuals()));
+    }
     if (it != kPaper.end()) {
       const PaperRow& p = it->second;
-      table +=
-          fmt::format("| {} (paper) | {} | {} | {} | {} |\n", label, cell(p.alt_cen, p.alt_wbd, 1),
-                      cell(p.hier_cen, p.hier_wbd, 1), cell(p.alt), cell(p.hier));
+      table += fmt::format("| {} (paper) | - | {} | {} | {} | {} | {} |\n", label,
+                           cell(p.alt_cen, p.alt_wbd, 1), cell(p.hier_cen, p.hier_wbd, 1),
+                           paper_cell(p.alt), paper_cell(p.hier),
+                           lowered(p.hier, p.alt).substr(0, lowered(p.hier, p.alt).rfind(',')));
+    }
+    for (const auto& [key, planner, wanted] :
+         {std::tuple{"srbm_ik", consensus::PlannerKind::SrbmIk, args.srbm_ik},
+          std::tuple{"wbd_only", consensus::PlannerKind::WbdOnly, args.wbd_only}}) {
+      if (!wanted) continue;
+      consensus::ConsensusOptions options = options_for(name);
+      options.planner = planner;
+      options.weights = args.weights.back();
+      std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
+      const consensus::PlanResult p =
+          consensus::plan(robot, spec, options, progress, nullptr, &pool);
+      out[name][key] = to_json(p);
+      dump(args, name + "_" + key, p);
+      extra += fmt::format("| {} | {} | {}{} | {} |\n", label, key,
+                           cell(p.cen_seconds(), p.wbd_seconds(), 2), mark(p),
+                           cell(p.final_residuals()));
     }
   }
+  if (!extra.empty())
+    table +=
+        "\n| Motion | planner | CEN, WBD (s) | residuals CoM, EE, AM, rot (WBD-only: "
+        "against the spec's seed) |\n| --- | --- | --- | --- |\n" +
+        extra;
   std::printf("%s", table.c_str());
   if (!args.json.empty()) {
     std::ofstream(args.json) << out.dump(2) << "\n";
