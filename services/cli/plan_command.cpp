@@ -1,5 +1,6 @@
-// `mato plan --motion FILE [--iterations N | --hierarchical] [--out plan.json] [--json] [--local]
-// [--timeout S]`: plans a motion with the planning services over DDS (or in this process with
+// `mato plan --motion FILE [--iterations N | --hierarchical] [--out plan.json] [--json] [--local
+// [--weights tuned|paper] [--planner consensus|srbm_ik|wbd_only]] [--timeout S]`: plans a motion
+// with the planning services over DDS (or in this process with
 // --local), shows the progress, writes the trajectory and prints its Table I row. Several
 // motions (`--motion A B C`) or iteration counts (`--iterations 1 2 3`) are a batch: every
 // motion with every count, sent at once over DDS, waited for together, one row (one JSON line)
@@ -39,7 +40,8 @@ norm of the CEN - WBD error); a plan that is not done prints its reason instead.
 
 --store DIR keeps the plan in the report store DIR (an existing directory; `mato report --store
 DIR` reads it) as plans/<motion>.<variant>.json, the variant from the iteration count:
-hierarchical (1), alternating (3: Table I's), alternating_x<N>, settled (--until-settled). The
+hierarchical (1), alternating (3: Table I's), alternating_x<N>, settled (--until-settled);
+paper_<variant> with --weights paper, srbm_ik or wbd_only with --planner. The
 report's Table I shows the four paper motions' alternating and hierarchical plans as its
 "measured" rows; every other stored plan is listed below it. A plan that the planner did not end
 (no mato-cen, --timeout, --worker-wait, Ctrl-C) is not stored.
@@ -97,6 +99,20 @@ class PlanCommand final : public Command {
         ->check(CLI::Range(1e-6, 1.0))
         ->needs(local)
         ->excludes("--hierarchical");
+    app.add_option("--weights", weights_,
+                   "--local: whole-body tracking weights, tuned (the spec's own, per iteration) or "
+                   "paper (one set for every iteration and motion, docs/consensus.md)")
+        ->check(CLI::IsMember({"tuned", "paper"}))
+        ->needs(local)
+        ->capture_default_str();
+    app.add_option(
+           "--planner", planner_,
+           "--local: consensus (CEN-WBD alternation), srbm_ik (one rigid-body CEN solve and "
+           "IK, Fig. 6-7) or wbd_only (one whole-body solve of the spec's seed, no CEN, "
+           "Fig. 4)")
+        ->check(CLI::IsMember({"consensus", "srbm_ik", "wbd_only"}))
+        ->needs(local)
+        ->capture_default_str();
     app.add_option("--timeout", timeout_s_, "seconds to wait for the plan (DDS)")
         ->check(service::wait_seconds())
         ->capture_default_str();
@@ -153,7 +169,7 @@ class PlanCommand final : public Command {
 
     plan::Outcome outcome;
     if (local_) {
-      outcome = plan::plan_local(spec, robots_dir_, quiet_, settle_);
+      outcome = plan::plan_local(spec, robots_dir_, quiet_, {settle_, weights(), planner()});
     } else {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
       outcome = plan::plan_remote(request, {.plan_id = id,
@@ -164,10 +180,13 @@ class PlanCommand final : public Command {
     }
     plan::check_outcome(outcome, spec, robots_dir_);
     // A settled plan may stop before the spec's count: the row says how many ran.
-    const int iterations =
-        settle_ ? static_cast<int>(outcome.iterations.size()) : spec.options.consensus_iterations;
+    const int iterations = settle_ || planner() != consensus::PlannerKind::Consensus
+                               ? static_cast<int>(outcome.iterations.size())
+                               : spec.options.consensus_iterations;
     store(spec.name, spec.robot,
-          plan::store_variant(spec.options.consensus_iterations, settle_.has_value()), outcome);
+          plan::store_variant(spec.options.consensus_iterations, settle_.has_value(), weights(),
+                              planner()),
+          outcome);
     return report(spec.name, iterations, outcome);
   }
 
@@ -309,8 +328,17 @@ class PlanCommand final : public Command {
     return outcome.done() ? 0 : 1;
   }
 
+  consensus::WeightPolicy weights() const { return consensus::weight_policy_from_string(weights_); }
+  consensus::PlannerKind planner() const {
+    if (planner_ == "srbm_ik") return consensus::PlannerKind::SrbmIk;
+    if (planner_ == "wbd_only") return consensus::PlannerKind::WbdOnly;
+    return consensus::PlannerKind::Consensus;
+  }
+
   std::vector<std::string> motion_paths_;
-  std::string motion_path_;      // the one of a single plan
+  std::string motion_path_;  // the one of a single plan
+  std::string weights_ = "tuned";
+  std::string planner_ = "consensus";
   std::vector<int> iterations_;  // empty: the spec's
   bool hierarchical_ = false;
   std::optional<double> settle_;

@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "mato/check/report.hpp"
+#include "mato/consensus/options.hpp"
 #include "mato/dds/sample.hpp"
 #include "mato/motion/motion_spec.hpp"
 #include "mato/motion/residuals.hpp"
@@ -86,10 +87,16 @@ struct RemotePlan {
   std::uint64_t plan_id = 0;
 };
 std::vector<Outcome> plan_remote(std::vector<RemotePlan>& plans, const RemoteOptions& options);
-// settle: ConsensusPolicy::converged's relative change (stop once the residuals settle, at
-// most the spec's iterations); none: the spec's fixed count.
+// How a --local plan is made.
+struct LocalPlan {
+  // ConsensusPolicy::converged's relative change (stop once the residuals settle, at most the
+  // spec's iterations); none: the spec's fixed count.
+  std::optional<double> settle;
+  consensus::WeightPolicy weights = consensus::WeightPolicy::Tuned;    // --weights
+  consensus::PlannerKind planner = consensus::PlannerKind::Consensus;  // --planner
+};
 Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet,
-                   std::optional<double> settle = std::nullopt);
+                   const LocalPlan& how = {});
 
 // Output.
 double final_yaw_deg(const motion::Trajectory& trajectory);  // unwrapped along the knots
@@ -98,8 +105,11 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
                       bool with_header);
 void write_csv(const motion::Trajectory& trajectory, const std::string& path);
 // The report store's name for a plan of `iterations` alternating iterations (0: unknown):
-// hierarchical (1), alternating (3, Table I's), alternating_x<N>, settled (--until-settled).
-std::string store_variant(int iterations, bool settled);
+// hierarchical (1), alternating (3, Table I's), alternating_x<N>, settled (--until-settled);
+// prefixed paper_ with the paper-like weights; srbm_ik or wbd_only for those planners.
+std::string store_variant(int iterations, bool settled,
+                          consensus::WeightPolicy weights = consensus::WeightPolicy::Tuned,
+                          consensus::PlannerKind planner = consensus::PlannerKind::Consensus);
 // The outcome as a report::PlanRecord of `motion` (mato report's store, report_store.hpp): the
 // planner's own record when it ran here, else one made of the statuses and the trajectory.
 report::PlanRecord plan_record(const std::string& motion, const std::string& robot,

@@ -1,5 +1,6 @@
 // `mato plan --local`: the same alternation as mato-cen + mato-wbd (consensus::plan, default
-// options, the spec's iteration count), in this process, without DDS.
+// options, the spec's iteration count), in this process, without DDS; or, with --planner, the
+// SRBM+IK or WBD-only baseline, and with --weights paper the paper-like weight policy.
 #include <filesystem>
 
 #include "mato/consensus/plan.hpp"
@@ -10,13 +11,15 @@
 namespace mato::cli::plan {
 
 Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir, bool quiet,
-                   std::optional<double> settle) {
+                   const LocalPlan& how) {
   const model::Robot robot =
       model::load_robot((std::filesystem::path(robots_dir) / (spec.robot + ".yaml")).string());
   consensus::ConsensusOptions options;
-  options.policy =
-      settle ? consensus::ConsensusPolicy::converged(*settle, spec.options.consensus_iterations)
-             : consensus::ConsensusPolicy::from_spec(spec);
+  options.policy = how.settle ? consensus::ConsensusPolicy::converged(
+                                    *how.settle, spec.options.consensus_iterations)
+                              : consensus::ConsensusPolicy::from_spec(spec);
+  options.weights = how.weights;
+  options.planner = how.planner;
   ProgressLine line;
   const auto progress = [&](const consensus::Progress& p) {
     if (quiet || p.stage == consensus::Progress::Stage::Starting) return;

@@ -120,11 +120,14 @@ void write_csv(const motion::Trajectory& trajectory, const std::string& path) {
   ensure(out.good(), "error writing '{}'", path);
 }
 
-std::string store_variant(int iterations, bool settled) {
-  if (settled) return "settled";
-  if (iterations == 1) return "hierarchical";
-  if (iterations == 3) return "alternating";
-  return fmt::format("alternating_x{}", iterations);
+std::string store_variant(int iterations, bool settled, consensus::WeightPolicy weights,
+                          consensus::PlannerKind planner) {
+  const std::string prefix = weights == consensus::WeightPolicy::Paper ? "paper_" : "";
+  if (planner != consensus::PlannerKind::Consensus) return prefix + consensus::to_string(planner);
+  if (settled) return prefix + "settled";
+  if (iterations == 1) return prefix + "hierarchical";
+  if (iterations == 3) return prefix + "alternating";
+  return prefix + fmt::format("alternating_x{}", iterations);
 }
 
 report::PlanRecord plan_record(const std::string& motion, const std::string& robot,

@@ -1,7 +1,8 @@
 #pragma once
 // A stored plan: what a report needs of one planner run, as one JSON file. Written by
 // `mato plan --store` and by `mato report` when it computes a missing plan itself.
-//   {"format": "mato.plan", "version": 1, "motion", "robot", "planner": "consensus" | "srbm_ik",
+//   {"format": "mato.plan", "version": 1, "motion", "robot", "planner": "consensus" | "srbm_ik" |
+//   "wbd_only",
 //    "variant": "alternating" | "hierarchical" | ..., "status": "done" | "failed" | "cancelled",
 //    "reason", "ellipsoid", "cen_s", "wbd_s", "residuals": {"com", "ee", "am"},
 //    "iterations": [{"iteration", "cen_s", "wbd_s", "wbd_ran", "residuals"}],
@@ -27,7 +28,7 @@ struct IterationTimes {
 
 struct PlanRecord {
   std::string motion, robot;
-  std::string planner = "consensus";  // consensus | srbm_ik
+  std::string planner = "consensus";  // consensus | srbm_ik | wbd_only
   std::string variant;                // e.g. alternating, hierarchical (free text, for tables)
   std::string status = "failed";      // done | failed | cancelled
   std::string reason;
