@@ -93,10 +93,11 @@ PlanResult plan_wbd_only(const model::Robot& robot, const motion::MotionSpec& sp
       centroidal::with_motion_limits(options.centroidal, spec.options);
   const bool ellipsoid = options.centroidal.ellipsoid.value_or(problem.ellipsoid_default());
   const Stopwatch seed_clock;
-  result.centroidal =
+  // The seed is no CEN solution: result.centroidal (and so the semi-axes) stays empty.
+  const centroidal::CentroidalTrajectory seed =
       centroidal::guess_from_spec(problem, ellipsoid, cen_options.constraints.box_half_extent);
-  result.centroidal_trajectory = centroidal::to_motion_trajectory(result.centroidal, problem);
-  const wholebody::CentroidalReference reference = wholebody_reference(result.centroidal, problem);
+  result.centroidal_trajectory = centroidal::to_motion_trajectory(seed, problem);
+  const wholebody::CentroidalReference reference = wholebody_reference(seed, problem);
   record.cen_s = seed_clock.seconds();
   record.cen_status = centroidal::SolveStatus::Success;
   record.cen_message = "no CEN solve: the spec's seed (centroidal::guess_from_spec)";

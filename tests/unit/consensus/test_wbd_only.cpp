@@ -27,8 +27,9 @@ TEST(WbdOnly, TwistingJumpIsOneWholeBodySolveOfTheSpecsSeed) {
   EXPECT_EQ(r.cen_solver_iterations, 0);  // no Ipopt
   EXPECT_LT(r.cen_s, 0.5);
   EXPECT_TRUE(r.wbd_ran);
-  EXPECT_GT(r.wbd_solver_iterations, 0);  // FDDP ran (unlike SRBM+IK's IK fit)
-  EXPECT_TRUE(p.semi_axes.empty());
+  EXPECT_GT(r.wbd_solver_iterations, 0);    // FDDP ran (unlike SRBM+IK's IK fit)
+  EXPECT_TRUE(p.semi_axes.empty());         // no CEN solution, so no ellipsoid (a report record
+  EXPECT_TRUE(p.centroidal.knots.empty());  // holds as many orientations as semi-axes)
 
   // What it tracked is the spec's seed, rebuilt here from mato::centroidal.
   const centroidal::CentroidalProblem problem = centroidal::make_problem(s, robot);
