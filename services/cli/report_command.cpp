@@ -42,13 +42,23 @@ struct Variant {
   consensus::ConsensusOptions options;
 };
 
+// Table I's runs with both weight policies (tuned: the specs' own, the variants alternating and
+// hierarchical; paper: one set of weights, paper_alternating and paper_hierarchical), SRBM+IK
+// for Fig. 6 and the WBD-only plan for Fig. 4.
 std::vector<Variant> variants_for(const std::string& motion) {
-  consensus::ConsensusOptions alternating, hierarchical, srbm;
+  consensus::ConsensusOptions alternating, hierarchical, srbm, wbd_only;
   alternating.policy = consensus::ConsensusPolicy::fixed(3);
   hierarchical.policy = consensus::ConsensusPolicy::hierarchical();
   srbm.planner = consensus::PlannerKind::SrbmIk;
-  std::vector<Variant> v{{"alternating", alternating}, {"hierarchical", hierarchical}};
+  wbd_only.planner = consensus::PlannerKind::WbdOnly;
+  consensus::ConsensusOptions paper_alternating = alternating, paper_hierarchical = hierarchical;
+  paper_alternating.weights = paper_hierarchical.weights = consensus::WeightPolicy::Paper;
+  std::vector<Variant> v{{"alternating", alternating},
+                         {"hierarchical", hierarchical},
+                         {"paper_alternating", paper_alternating},
+                         {"paper_hierarchical", paper_hierarchical}};
   if (motion == "twisting_jump") v.push_back({"srbm_ik", srbm});
+  if (motion == "canter") v.push_back({"wbd_only", wbd_only});
   return v;
 }
 
@@ -58,6 +68,12 @@ constexpr const char* kTableOneEmpty =
 constexpr const char* kTableOneSources =
     "Rows marked measured are the plans in this store (`mato plan --store`, `mato report --compute`); rows "
     "marked paper are the paper's Table I.";
+constexpr const char* kPaperWeightsTitle = "Table I with the paper-like weights";
+constexpr const char* kPaperWeights =
+    "The table above uses the tuned weights (the specs' own whole-body tracking weights, per "
+    "iteration). Here every plan tracks with one set of weights (consensus::WeightPolicy::Paper: "
+    "the planner's, in every iteration of every motion), so the hierarchical run solves the same "
+    "problem as the first alternating iteration (plans paper_alternating, paper_hierarchical).";
 constexpr const char* kOtherPlans =
     "Measured plans of other motions or iteration counts in this store (`mato plan --store`).";
 constexpr const char* kNoFlights =
@@ -147,13 +163,16 @@ class ReportCommand final : public Command {
     for (const auto& paper : report::paper_table_one()) {
       rows_.push_back(
           {paper, plan(paper.motion, "alternating"), plan(paper.motion, "hierarchical")});
+      paper_rows_.push_back({paper, plan(paper.motion, "paper_alternating"),
+                             plan(paper.motion, "paper_hierarchical")});
     }
     // Whatever else the store holds (`mato plan --store` of any motion and iteration count).
     for (const std::string& path : stored_plan_paths(store_)) {
       report::PlanRecord record = report::load_plan_record(path);
       const bool in_table_one =
           report::paper_row(record.motion).has_value() &&
-          (record.variant == "alternating" || record.variant == "hierarchical");
+          (record.variant == "alternating" || record.variant == "hierarchical" ||
+           record.variant == "paper_alternating" || record.variant == "paper_hierarchical");
       if (!in_table_one) other_plans_.push_back(std::move(record));
     }
   }
@@ -214,19 +233,20 @@ class ReportCommand final : public Command {
     };
     // The specs only when there is something to draw: a store may hold other motions.
     const report::Labelled<motion::Trajectory> canter{
+        {"WBD only", trajectory("canter", "wbd_only")},
         {"one iteration", trajectory("canter", "hierarchical")},
         {"alternating", trajectory("canter", "alternating")}};
     double ground = 0.0, foot_radius = 0.0;
-    if (!canter[0].second.empty() || !canter[1].second.empty()) {
+    if (!canter[0].second.empty() || !canter[1].second.empty() || !canter[2].second.empty()) {
       const motion::MotionSpec spec = load_spec("canter");
       ground = spec.terrain.ground_height;
       foot_radius = load_robot_named(spec.robot).config.foot_radius;
     }
     draw(
         canter_feet_figure("fig4_canter_feet", canter, {1, 2}, ground, foot_radius),
-        "Fig. 4 analog: FL and HR (the paper's RR) foot-sphere centres in the canter, after one CEN-WBD "
-        "iteration and after three (the paper compares WBD alone with the alternation); the line is a "
-        "centre on the ground, shaded: no foot on the ground");
+        "Fig. 4 analog: FL and HR (the paper's RR) foot-sphere centres in the canter, planned by the "
+        "whole-body solver alone (tracking the spec's seed, no CEN), after one CEN-WBD iteration and "
+        "after three; the line is a centre on the ground, shaded: no foot on the ground");
     const report::Labelled<motion::Trajectory> zero_g{
         {"hierarchical plan", trajectory("zero_g_reorientation", "hierarchical")},
         {"alternating plan", trajectory("zero_g_reorientation", "alternating")}};
@@ -248,11 +268,21 @@ class ReportCommand final : public Command {
     draw(
         report::semi_axes_figure("fig6_semi_axes", axes),
         "Fig. 6 analog (left): equimomental ellipsoid semi-axes of the twisting jump, CEN-WBD and SRBM+IK");
-    draw(report::angular_momentum_z_figure("fig6_momentum_z",
-                                           "Twisting jump: centroidal angular momentum z",
-                                           {{"CEN-WBD", trajectory("twisting_jump", "alternating")},
-                                            {"SRBM+IK", trajectory("twisting_jump", "srbm_ik")}}),
-         "Fig. 6 analog (right): centroidal angular momentum about z, CEN-WBD and SRBM+IK");
+    // SRBM+IK's momentum twice: of the IK fit (A(q) v with v differentiated from the fitted q, no
+    // dynamics: it is not conserved in flight) and of the rigid body the fit follows (l = I omega
+    // of the SRBM solve, constant in flight), the one its planner plans with.
+    const motion::Trajectory rigid_body =
+        srbm_plan && srbm_plan->done() && srbm_plan->centroidal_trajectory
+            ? *srbm_plan->centroidal_trajectory
+            : motion::Trajectory{};
+    draw(
+        report::angular_momentum_z_figure(
+            "fig6_momentum_z", "Twisting jump: centroidal angular momentum z",
+            {{"CEN-WBD", trajectory("twisting_jump", "alternating")},
+             {"SRBM+IK (IK fit)", trajectory("twisting_jump", "srbm_ik")},
+             {"SRBM+IK (rigid body)", rigid_body}}),
+        "Fig. 6 analog (right): centroidal angular momentum about z, CEN-WBD (whole-body plan) and "
+        "SRBM+IK (its IK fit, and the single rigid body it fits)");
   }
 
   void draw_flight_figures() {
@@ -366,6 +396,9 @@ class ReportCommand final : public Command {
        << header_markdown(header) << "\n## Table I: solve times and consensus residuals\n\n";
     if (table_one_empty()) md << kTableOneEmpty << "\n\n";
     md << kTableOneSources << "\n\n" << report::table_one_markdown(rows_);
+    md << "\n### " << kPaperWeightsTitle << "\n\n"
+       << kPaperWeights << "\n\n"
+       << report::table_one_markdown(paper_rows_);
     if (!other_plans_.empty())
       md << "\n## Other stored plans\n\n"
          << kOtherPlans << "\n\n"
@@ -390,6 +423,8 @@ class ReportCommand final : public Command {
         << header_html(header) << "<h2>Table I: solve times and consensus residuals</h2>\n";
     if (table_one_empty()) html << "<p>" << text_html(kTableOneEmpty) << "</p>\n";
     html << "<p>" << text_html(kTableOneSources) << "</p>\n" << report::table_one_html(rows_);
+    html << "<h3>" << kPaperWeightsTitle << "</h3>\n<p>" << text_html(kPaperWeights) << "</p>\n"
+         << report::table_one_html(paper_rows_);
     if (!other_plans_.empty())
       html << "<h2>Other stored plans</h2>\n<p>" << text_html(kOtherPlans) << "</p>\n"
            << table_html(other_plans_table());
@@ -421,6 +456,7 @@ class ReportCommand final : public Command {
   std::map<std::string, std::optional<report::PlanRecord>> plans_;
   std::map<std::string, model::Robot> robots_;
   std::vector<report::TableOneRow> rows_;
+  std::vector<report::TableOneRow> paper_rows_;  // the paper-like weight policy
   std::vector<report::PlanRecord> other_plans_;  // stored, not in Table I
   std::vector<Flight> flights_;
   std::vector<std::pair<std::string, std::string>> figures_;

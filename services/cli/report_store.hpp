@@ -1,7 +1,9 @@
 #pragma once
 // The report store: what `mato report` reads (and, with --compute, fills).
 //   <store>/plans/<motion>.<variant>.json       plan records (mato::report::PlanRecord);
-//                                               variants: alternating, hierarchical, srbm_ik
+//                                               variants: alternating, hierarchical,
+//                                               paper_alternating, paper_hierarchical,
+//                                               srbm_ik, wbd_only
 //   <store>/flights/<name>/flight.json           one execution in mato-sim: {"motion",
 //                                               "controller", "robot", "plan_start_s",
 //                                               "plan": "plan.json", "log": "sim.csv"}

@@ -231,6 +231,24 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
                                    " --iterations 2 --local --quiet --store " + store.string());
   ASSERT_EQ(stand.status, 0) << stand.err;
   ASSERT_TRUE(fs::exists(store / "plans" / "cli_stand.alternating_x2.json"));
+  // The baselines and the paper-like weights are stored under their own variants.
+  const CliResult wbd_only =
+      run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) +
+               " --planner wbd_only --local --quiet --store " + store.string());
+  ASSERT_EQ(wbd_only.status, 0) << wbd_only.err;
+  const nlohmann::json wbd_record =
+      nlohmann::json::parse(read_file((store / "plans" / "cli_stand.wbd_only.json").string()));
+  EXPECT_EQ(wbd_record["planner"], "wbd_only");
+  EXPECT_EQ(wbd_record["iterations"].size(), 1u);
+  const CliResult paper = run_mato(
+      "plan --motion twisting_jump --local --hierarchical --quiet "
+      "--weights paper --store " +
+      store.string());
+  ASSERT_EQ(paper.status, 0) << paper.err;
+  ASSERT_TRUE(fs::exists(store / "plans" / "twisting_jump.paper_hierarchical.json"));
+  EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --weights paper").status, 2);
+  EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --local --planner ik").status,
+            2);
 
   const CliResult report = run_mato("report --store " + store.string() + " --deploy " + kDeploy);
   ASSERT_EQ(report.status, 0) << report.err;
@@ -243,6 +261,15 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
       HasSubstr(
           "| Twisting jump | hierarchical (1) | paper | 2.50 | 2.40 | 4.150 | 22.100 | 47.100 | - |"));
   EXPECT_THAT(md, HasSubstr("| Twisting jump | alternating (3) | measured | - |"));  // not planned
+  // The paper-like weights' Table I has its measured row, not the other stored plans.
+  const std::size_t paper_table = md.find("### Table I with the paper-like weights");
+  ASSERT_NE(paper_table, std::string::npos);
+  EXPECT_THAT(
+      md.substr(paper_table),
+      ::testing::ContainsRegex(
+          "\\| Twisting jump \\| hierarchical \\(1\\) \\| measured \\| [0-9]+\\.[0-9]{2} \\|"));
+  EXPECT_THAT(md, HasSubstr("| cli_stand | wbd_only |"));
+  EXPECT_THAT(md, Not(HasSubstr("| twisting_jump | paper_hierarchical |")));
   EXPECT_THAT(md, HasSubstr("## Other stored plans"));
   EXPECT_THAT(
       md, ::testing::ContainsRegex("\\| cli_stand \\| alternating_x2 \\| [0-9]+\\.[0-9]{2} \\|"));
