@@ -68,9 +68,11 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
   const double cen = consensus::cen_seconds(o.iterations),
                wbd = consensus::wbd_seconds(o.iterations);
   const motion::ConsensusResiduals r = consensus::final_residuals(o.iterations);
-  const std::string planner = iterations == 1  ? "hierarchical"
-                              : iterations > 1 ? fmt::format("alternating x{}", iterations)
-                                               : "-";  // a named motion that never ran
+  const bool baseline = o.record && o.record->planner != "consensus";  // srbm_ik, wbd_only
+  const std::string planner = baseline          ? o.record->planner
+                              : iterations == 1 ? "hierarchical"
+                              : iterations > 1  ? fmt::format("alternating x{}", iterations)
+                                                : "-";  // a named motion that never ran
   std::string out;
   // Times to 0.01 s, every residual to 0.001 in its unit (as the report's Table I).
   if (with_header)
