@@ -23,6 +23,12 @@
 #
 # Usage: demo.sh BUILD_DIR [--motion NAME|FILE] [--controller centroidal_mpc|convex_mpc|joint_pd]
 #                          [--iterations N] [--contact ground_truth|estimated|none]
+#                          [--planner consensus|srbm_ik|wbd_only]
+#   --planner: srbm_ik or wbd_only plans the motion with that baseline in this process instead
+#   (`mato plan --local --planner P`, no mato-cen / mato-wbd) and flies the plan file with
+#   `mato execute --plan FILE --force`: the SRBM+IK plan fails mato check (an IK fit has no
+#   dynamics), and the point is to see how the controller copes (the paper's Fig. 7). Its
+#   flight is recorded as controller <controller>+<planner>.
 #   --contact: where mato-mpc's touchdown handler gets contact flags besides its knee-impact
 #   detector: none (the default: the knee detector alone, from the measured joint rates, as on
 #   the Mini Cheetah, which has no foot sensors), its own estimate from the joint torques
@@ -36,13 +42,15 @@ motion=twisting_jump
 controller=centroidal_mpc
 iterations=3
 contact=none
+planner=consensus
 while [ $# -gt 0 ]; do
   case "$1" in
     --motion) motion=$2; shift 2 ;;
     --controller) controller=$2; shift 2 ;;
     --iterations) iterations=$2; shift 2 ;;
     --contact) contact=$2; shift 2 ;;
-    *) echo "demo: unknown option $1 (--motion, --controller, --iterations, --contact)" >&2; exit 2 ;;
+    --planner) planner=$2; shift 2 ;;
+    *) echo "demo: unknown option $1 (--motion, --controller, --iterations, --contact, --planner)" >&2; exit 2 ;;
   esac
 done
 case "$motion" in
@@ -55,6 +63,11 @@ case "$controller" in
   centroidal_mpc|convex_mpc|joint_pd) ;;
   *) echo "demo: unknown controller '$controller' (centroidal_mpc, convex_mpc, joint_pd)" >&2; exit 2 ;;
 esac
+case "$planner" in
+  consensus) label=$controller ;;
+  srbm_ik|wbd_only) label=$controller+$planner ;;
+  *) echo "demo: unknown planner '$planner' (consensus, srbm_ik, wbd_only)" >&2; exit 2 ;;
+esac
 robot=$(sed -n 's/^robot: *\([a-z0-9_]*\).*/\1/p' "$motion_file")
 duration=$(sed -n 's/^duration: *\([0-9.]*\).*/\1/p' "$motion_file")
 robot_yaml=$repo/deploy/robots/$robot.yaml
@@ -62,7 +75,7 @@ robot_yaml=$repo/deploy/robots/$robot.yaml
 export CYCLONEDDS_URI=file://$repo/deploy/dds/loopback.xml
 export MATO_DOMAIN_ID=${MATO_DOMAIN_ID:-42}
 store=$build_dir/demo
-run=$store/flights/$motion.$controller
+run=$store/flights/$motion.$label
 rm -rf "$run"
 mkdir -p "$run"
 bin() { echo "$build_dir/services/$1/$2"; }
@@ -106,18 +119,24 @@ stop_all() {
   return $ok
 }
 
-echo "== mato demo: $motion ($robot) with $controller; DDS loopback profile, domain $MATO_DOMAIN_ID"
+echo "== mato demo: $motion ($robot) with $controller, $planner plan; DDS loopback profile, domain $MATO_DOMAIN_ID"
 echo "   files: $run"
 
-echo "-- planning: mato-cen + mato-wbd, 'mato plan' ($iterations alternating iterations)"
-start mato-cen "$(bin cen mato-cen)" --robots "$repo/deploy/robots" --log-level info
-start mato-wbd "$(bin wbd mato-wbd)" --robots "$repo/deploy/robots" --threads 2 --log-level info
 plan_id=$(( $(date +%s) % 1000000 * 1000 + $$ % 1000 ))
 plan_started=$(date +%s.%N)
-if ! "$mato" plan --motion "$motion_file" --iterations "$iterations" --plan-id "$plan_id" --json \
-    --out "$run/plan.json" --timeout 600 >"$run/plan.jsonl" 2>"$run/plan.progress"; then
+if [ "$planner" = consensus ]; then
+  echo "-- planning: mato-cen + mato-wbd, 'mato plan' ($iterations alternating iterations)"
+  start mato-cen "$(bin cen mato-cen)" --robots "$repo/deploy/robots" --log-level info
+  start mato-wbd "$(bin wbd mato-wbd)" --robots "$repo/deploy/robots" --threads 2 --log-level info
+  plan_command=("$mato" plan --motion "$motion_file" --iterations "$iterations" --plan-id "$plan_id")
+else
+  echo "-- planning: 'mato plan --local --planner $planner' (in this process)"
+  plan_command=("$mato" plan --motion "$motion_file" --local --planner "$planner")
+fi
+if ! "${plan_command[@]}" --json --out "$run/plan.json" --timeout 600 >"$run/plan.jsonl" \
+    2>"$run/plan.progress"; then
   tail -n 3 "$run/plan.progress"
-  echo "RESULT motion=$motion controller=$controller verdict=fail yaw_deg=nan planned_yaw_deg=nan yaw_err=nan xy_err=nan min_up=nan min_height=nan end_speed=nan end_omega=nan after_end=nan plan_s=nan cen_s=nan wbd_s=nan res_com=nan res_ee=nan res_am=nan"
+  echo "RESULT motion=$motion controller=$label verdict=fail yaw_deg=nan planned_yaw_deg=nan yaw_err=nan xy_err=nan min_up=nan min_height=nan end_speed=nan end_omega=nan after_end=nan plan_s=nan cen_s=nan wbd_s=nan res_com=nan res_ee=nan res_am=nan"
   exit 1
 fi
 plan_s=$(awk -v a="$plan_started" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
@@ -155,8 +174,13 @@ control:
   # motion's first state, so a plan that starts moving (the canter at 1 m/s) starts at once.
   supervisor: {ramp_time: 0.5, settle_time: 0.3, flying_start: true}
 EOF
-"$mato" execute --plan-id "$plan_id" --timeout 120 --record "$run" --motion "$motion" \
-  --controller "$controller" --robot "$robot" >"$run/execute.log" 2>&1 &
+if [ "$planner" = consensus ]; then
+  execute_plan=(--plan-id "$plan_id")
+else  # the plan file, published by mato execute (flown even when mato check fails it)
+  execute_plan=(--plan "$run/plan.json" --plan-id "$plan_id" --force)
+fi
+"$mato" execute "${execute_plan[@]}" --timeout 120 --record "$run" --motion "$motion" \
+  --controller "$label" --robot "$robot" >"$run/execute.log" 2>&1 &
 execute_pid=$!
 sim_duration=$(awk -v d="$duration" 'BEGIN { print d + 5.0 }')
 start mato-sim "$(bin sim mato-sim)" --motion "$motion_file" --robot "$robot_yaml" --clock lockstep \
@@ -180,7 +204,7 @@ stop_all || stopped=1
 
 echo "-- report: mato report ($store)"
 "$mato" report --store "$store" --out "$run/report" >"$run/report.log" 2>&1 || { tail -n 5 "$run/report.log"; exit 1; }
-flight=$(grep "^FLIGHT motion=$motion controller=$controller " "$run/report.log" | tail -1 || true)
+flight=$(grep "^FLIGHT motion=$motion controller=$label " "$run/report.log" | tail -1 || true)
 value() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$flight"; }
 fields="yaw_deg planned_yaw_deg yaw_err xy_err min_up min_height end_speed end_omega after_end"
 if [ $execute_status -ne 0 ] || [ -z "$flight" ]; then
@@ -201,7 +225,7 @@ else
   failure=$(sed -n 's/.* failure="\(.*\)"$/\1/p' <<<"$flight")
   if [ "$verdict" = pass ]; then echo "   verdict: pass"; else echo "   verdict: fail ($failure)"; fi
 fi
-echo "   figures (PNG + SVG): $(cd "$run/report" && ls flight_"$motion.$controller"_*.svg 2>/dev/null | tr '\n' ' ')"
+echo "   figures (PNG + SVG): $(cd "$run/report" && ls flight_"$motion.$label"_*.svg 2>/dev/null | tr '\n' ' ')"
 echo "   page: $run/report/index.html; demo took $(elapsed) s"
-echo "RESULT motion=$motion controller=$controller verdict=$verdict${summary} plan_s=$plan_s cen_s=$cen_s wbd_s=$wbd_s res_com=$res_com res_ee=$res_ee res_am=$res_am"
+echo "RESULT motion=$motion controller=$label verdict=$verdict${summary} plan_s=$plan_s cen_s=$cen_s wbd_s=$wbd_s res_com=$res_com res_ee=$res_ee res_am=$res_am"
 [ "$verdict" = pass ] && [ $stopped -eq 0 ]
