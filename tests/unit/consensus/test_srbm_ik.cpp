@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "mato/centroidal/problem.hpp"
+#include "mato/model/algorithms.hpp"
 #include "test_support.hpp"
 
 namespace mato::consensus {
@@ -46,6 +47,41 @@ TEST(SrbmIk, TwistingJumpIsOneRigidBodySolveAndAnIkFit) {
       "SRBM+IK: CEN %.2f s, IK %.2f s, max CoM fit error %.1f mm, peak CEN l_z %.3f, residuals %.2f %.2f %.2f\n",
       p.iterations[0].cen_s, p.iterations[0].wbd_s, 1000 * com, peak_lz, p.final_residuals().com,
       p.final_residuals().ee, p.final_residuals().am);
+  // The inertia residual: CEN's I_crb(q0) turning with its trunk (R I_crb(q0) R^T, the spec
+  // starts level at yaw 0) against the IK fit's I_crb(q) per knot, the latter summed here body
+  // by body (parallel-axis theorem about the whole robot's CoM).
+  model::Data data(robot.model);
+  const auto crb = [&](const VecX& q) {
+    model::forward_kinematics(robot.model, data, q);
+    double mass = 0.0;
+    Vec3 centre = Vec3::Zero();
+    for (std::size_t i = 0; i < robot.model.inertias.size(); ++i) {
+      const auto& body = robot.model.inertias[i];
+      mass += body.mass;
+      centre += body.mass * data.oMi[i].act(body.lever);
+    }
+    centre /= mass;
+    Mat3 inertia = Mat3::Zero();
+    for (std::size_t i = 0; i < robot.model.inertias.size(); ++i) {
+      const auto& body = robot.model.inertias[i];
+      const Mat3& r = data.oMi[i].rotation;
+      const Vec3 d = data.oMi[i].act(body.lever) - centre;
+      inertia += r * body.rotational * r.transpose() +
+                 body.mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+    }
+    return inertia;
+  };
+  EXPECT_LT((crb(p.trajectory.knots[0].q) - problem.initial_inertia).norm(), 1e-6);
+  double inertia = 0.0;
+  for (std::size_t k = 0; k < p.trajectory.size(); ++k) {
+    const Mat3 r = p.centroidal_trajectory.knots[k].orientation().toRotationMatrix();
+    inertia += (r * problem.initial_inertia * r.transpose() - crb(p.trajectory.knots[k].q)).norm();
+  }
+  const double residual = inertia_residual(p.centroidal, p.trajectory, robot);
+  EXPECT_NEAR(residual, inertia, 1e-6 * inertia);
+  EXPECT_GT(residual, 0.01);  // the legs move: a rigid body's inertia is not the robot's
+  std::printf("SRBM+IK inertia residual %.4f kg m^2 over %zu knots\n", residual,
+              p.trajectory.size());
   // 12.5 mm with CEN's former foot-velocity weight 1, 21 mm with 0.1 (its swing feet move faster
   // and the fit trades some CoM for the feet).
   EXPECT_LT(com, 0.03);
