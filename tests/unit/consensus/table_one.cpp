@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -70,7 +71,14 @@ nlohmann::json to_json(const motion::ConsensusResiduals& r) {
   return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}, {"orientation", r.orientation}};
 }
 
-nlohmann::json to_json(const consensus::PlanResult& p) {
+// The inertia residual of the final iteration (consensus::inertia_residual), when both levels
+// have a trajectory (not a WBD-only plan, which has no CEN solution).
+std::optional<double> inertia_of(const consensus::PlanResult& p, const model::Robot& robot) {
+  if (p.centroidal.knots.empty() || p.trajectory.empty()) return std::nullopt;
+  return consensus::inertia_residual(p.centroidal, p.trajectory, robot);
+}
+
+nlohmann::json to_json(const consensus::PlanResult& p, const model::Robot& robot) {
   nlohmann::json iterations = nlohmann::json::array();
   for (const consensus::IterationRecord& r : p.iterations) {
     iterations.push_back({{"iteration", r.iteration},
@@ -106,27 +114,35 @@ nlohmann::json to_json(const consensus::PlanResult& p) {
           {"cen_s", p.cen_seconds()},
           {"wbd_s", p.wbd_seconds()},
           {"residuals", to_json(p.final_residuals())},
+          {"inertia_residual",
+           inertia_of(p, robot) ? nlohmann::json(*inertia_of(p, robot)) : nlohmann::json(nullptr)},
           {"iterations", iterations}};
 }
 
 std::string cell(double a, double b, int precision) {
   return fmt::format("{:.{}f}, {:.{}f}", a, precision, b, precision);
 }
-std::string cell(const motion::ConsensusResiduals& r) {
-  return fmt::format("{:.3f}, {:.3f}, {:.3f}, {:.3f}", r.com, r.ee, r.am, r.orientation);
+std::string cell(const motion::ConsensusResiduals& r, std::optional<double> inertia) {
+  return fmt::format("{:.3f}, {:.3f}, {:.3f}, {:.3f}, {}", r.com, r.ee, r.am, r.orientation,
+                     inertia ? fmt::format("{:.3f}", *inertia) : "-");
 }
 std::string paper_cell(const motion::ConsensusResiduals& r) {
-  return fmt::format("{:.2f}, {:.2f}, {:.2f}, -", r.com, r.ee, r.am);
+  return fmt::format("{:.2f}, {:.2f}, {:.2f}, -, -", r.com, r.ee, r.am);
 }
 // Per residual, whether the alternating run ends below the hierarchical one (the paper's claim);
 // "=" when both are round-off (below consensus::kNegligibleResidual).
-std::string lowered(const motion::ConsensusResiduals& hier, const motion::ConsensusResiduals& alt) {
+std::string lowered(const motion::ConsensusResiduals& hier, const motion::ConsensusResiduals& alt,
+                    std::optional<double> hier_inertia = std::nullopt,
+                    std::optional<double> alt_inertia = std::nullopt) {
   const auto one = [](const char* name, double h, double a) {
     if (std::max(h, a) < consensus::kNegligibleResidual) return fmt::format("{} =", name);
     return fmt::format("{} {}", name, a < h ? "yes" : "NO");
   };
-  return one("CoM", hier.com, alt.com) + ", " + one("EE", hier.ee, alt.ee) + ", " +
-         one("AM", hier.am, alt.am) + ", " + one("rot", hier.orientation, alt.orientation);
+  std::string out = one("CoM", hier.com, alt.com) + ", " + one("EE", hier.ee, alt.ee) + ", " +
+                    one("AM", hier.am, alt.am) + ", " +
+                    one("rot", hier.orientation, alt.orientation);
+  if (hier_inertia && alt_inertia) out += ", " + one("I", *hier_inertia, *alt_inertia);
+  return out;
 }
 
 struct Args;
@@ -188,7 +204,7 @@ int main(int argc, char** argv) try {
   ocp::ThreadPool pool(args.threads);
   nlohmann::json out = nlohmann::json::object();
   std::string table =
-      "| Motion | weights | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM, rot "
+      "| Motion | weights | Solve times CEN, WBD (s) | Hierarchical | Residuals CoM, EE, AM, rot, I "
       "| Hierarchical | alternation lowers |\n"
       "| --- | --- | --- | --- | --- | --- | --- |\n";
   std::string extra;  // WBD-only and SRBM+IK rows
@@ -227,7 +243,7 @@ int main(int argc, char** argv) try {
         runs[key] = consensus::plan(robot, spec, options, progress, nullptr, &pool);
         std::fprintf(stderr, "  -> %s %s\n", consensus::to_string(runs[key].status),
                      runs[key].reason.c_str());
-        out[name][policy][key] = to_json(runs[key]);
+        out[name][policy][key] = to_json(runs[key], robot);
         dump(args, name + "_" + policy + "_" + key, runs[key]);
       }
       const consensus::PlanResult& alt = runs["alternating"];
@@ -235,8 +251,10 @@ int main(int argc, char** argv) try {
       table += fmt::format("| {} (mato) | {} | {}{} | {}{} | {} | {} | {} |\n", label, policy,
                            cell(alt.cen_seconds(), alt.wbd_seconds(), 1), mark(alt),
                            cell(hier.cen_seconds(), hier.wbd_seconds(), 1), mark(hier),
-                           cell(alt.final_residuals()), cell(hier.final_residuals()),
-                           lowered(hier.final_residuals(), alt.final_residuals()));
+                           cell(alt.final_residuals(), inertia_of(alt, robot)),
+                           cell(hier.final_residuals(), inertia_of(hier, robot)),
+                           lowered(hier.final_residuals(), alt.final_residuals(),
+                                   inertia_of(hier, robot), inertia_of(alt, robot)));
     }
     if (it != kPaper.end()) {
       const PaperRow& p = it->second;
@@ -255,16 +273,16 @@ int main(int argc, char** argv) try {
       std::fprintf(stderr, "%s, %s:\n", name.c_str(), key);
       const consensus::PlanResult p =
           consensus::plan(robot, spec, options, progress, nullptr, &pool);
-      out[name][key] = to_json(p);
+      out[name][key] = to_json(p, robot);
       dump(args, name + "_" + key, p);
       extra += fmt::format("| {} | {} | {}{} | {} |\n", label, key,
                            cell(p.cen_seconds(), p.wbd_seconds(), 2), mark(p),
-                           cell(p.final_residuals()));
+                           cell(p.final_residuals(), inertia_of(p, robot)));
     }
   }
   if (!extra.empty())
     table +=
-        "\n| Motion | planner | CEN, WBD (s) | residuals CoM, EE, AM, rot (WBD-only: "
+        "\n| Motion | planner | CEN, WBD (s) | residuals CoM, EE, AM, rot, I (WBD-only: "
         "against the spec's seed) |\n| --- | --- | --- | --- |\n" +
         extra;
   std::printf("%s", table.c_str());
