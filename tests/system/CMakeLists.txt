@@ -223,6 +223,17 @@ foreach(motion twisting_jump canter parkour zero_g_reorientation)
                        FIXTURES_REQUIRED plan_${motion})
 endforeach()
 
+# The paper's claim with one set of weights in both runs (issue 26, WeightPolicy::Paper): the
+# alternating plan's residuals are below the hierarchical one's. The motions whose specs set
+# tracking weights of their own (for the others the policies plan the same); the parkour's
+# orientation residual does not fall (docs/RESULTS.md), so it is not among them.
+foreach(motion canter zero_g_reorientation)
+  add_test(NAME paper_weights_claim_${motion}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_weights_claim.sh $<TARGET_FILE:mato> ${MATO_DEPLOY_DIR}
+            ${motion} ${CMAKE_CURRENT_BINARY_DIR}/paper_weights/${motion})
+  set_tests_properties(paper_weights_claim_${motion} PROPERTIES LABELS "paper;planning" TIMEOUT 120)
+endforeach()
+
 # mato campaign (docs/cli.md): perturbed flights of mato-sim + mato-mpc pairs, one DDS domain
 # each (190..), started by the CLI; the test checks the table against the trials' logs.
 mato_add_system_test(campaign_system 96)  # 74 is fleet_two_host's
