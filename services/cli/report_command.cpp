@@ -118,6 +118,7 @@ class ReportCommand final : public Command {
     write_table_one();
     load_flights();
     draw_plan_figures();
+    draw_convergence_figures();
     draw_flight_figures();
     write_replays();
     write_pages();
@@ -283,6 +284,32 @@ class ReportCommand final : public Command {
              {"SRBM+IK (rigid body)", rigid_body}}),
         "Fig. 6 analog (right): centroidal angular momentum about z, CEN-WBD (whole-body plan) and "
         "SRBM+IK (its IK fit, and the single rigid body it fits)");
+  }
+
+  // Fig. 3's idea: each Table I motion's residuals per iteration, relative to iteration 1, for
+  // the alternating plans of both weight policies (and a --until-settled plan when stored).
+  void draw_convergence_figures() {
+    std::vector<std::pair<std::string, report::PlanRecord>> kept;
+    for (const auto& paper : report::paper_table_one()) {
+      for (const auto& [variant, suffix] :
+           {std::pair{"alternating", ""}, std::pair{"paper_alternating", " (paper-like)"},
+            std::pair{"settled", " (until settled)"}}) {
+        const auto record = plan(paper.motion, variant);
+        if (record && record->done()) kept.push_back({paper.paper_name + suffix, *record});
+      }
+    }
+    report::Labelled<const report::PlanRecord*> plans;
+    for (const auto& [label, record] : kept) plans.push_back({label, &record});
+    static const char* kNames[] = {"com", "ee", "am", "orientation"};
+    static const char* kWhat[] = {"CoM", "EE", "AM", "trunk orientation (not in the paper)"};
+    for (int term = 0; term < 4; ++term) {
+      draw(convergence_figure(fmt::format("fig3_convergence_{}", kNames[term]),
+                              fmt::format("{} residual per alternating iteration", kWhat[term]),
+                              plans, term),
+           fmt::format("Fig. 3 idea, the alternation converging: {} residual of each iteration "
+                       "over the first's, Table I motions, tuned and paper-like weights",
+                       kWhat[term]));
+    }
   }
 
   void draw_flight_figures() {

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "mato/core/error.hpp"
+
 namespace mato::cli {
 
 std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan,
@@ -50,6 +52,35 @@ report::Figure reorientation_yaw_figure(const std::string& name, const std::stri
                       {t0, t1},
                       {target_yaw_deg, target_yaw_deg},
                       "lines dt 2 lc rgb 'gray30' lw 2"});
+  return f;
+}
+
+report::Figure convergence_figure(const std::string& name, const std::string& title,
+                                  const report::Labelled<const report::PlanRecord*>& plans,
+                                  int term) {
+  static const char* kTerms[] = {"CoM", "EE", "AM", "orientation"};
+  ensure(term >= 0 && term < 4, "convergence figure: residual term {} (0..3)", term);
+  report::Figure f;
+  f.name = name;
+  f.title = title;
+  f.xlabel = "alternating iteration";
+  f.ylabel = fmt::format("{} residual / iteration 1's", kTerms[term]);
+  const auto value = [term](const motion::ConsensusResiduals& r) {
+    return term == 0 ? r.com : term == 1 ? r.ee : term == 2 ? r.am : r.orientation;
+  };
+  for (const auto& [label, plan] : plans) {
+    if (!plan) continue;
+    report::Series s{label, {}, {}, "linespoints lw 2 pt 7"};
+    double first = 0.0;
+    for (const report::IterationTimes& it : plan->iterations) {
+      if (!it.wbd_ran) continue;
+      if (s.x.empty()) first = value(it.residuals);
+      if (first < consensus::kNegligibleResidual) break;
+      s.x.push_back(it.iteration);
+      s.y.push_back(value(it.residuals) / first);
+    }
+    if (s.x.size() >= 2) f.series.push_back(std::move(s));
+  }
   return f;
 }
 

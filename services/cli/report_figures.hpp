@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mato/report/figures.hpp"
+#include "mato/report/plan_record.hpp"
 
 namespace mato::cli {
 
@@ -20,6 +21,14 @@ report::Figure canter_feet_figure(const std::string& name,
 report::Figure reorientation_yaw_figure(const std::string& name, const std::string& title,
                                         const report::Labelled<motion::Trajectory>& plans,
                                         double target_yaw_deg);
+
+// Fig. 3's idea, the alternation converging: per plan, one residual (`term`: 0 CoM, 1 EE, 2 AM,
+// 3 orientation) of each iteration whose WBD ran divided by that of the first, against the
+// iteration number. A plan whose first value is round-off (below consensus::kNegligibleResidual,
+// e.g. the zero-g's AM) or that has fewer than two such iterations draws nothing.
+report::Figure convergence_figure(const std::string& name, const std::string& title,
+                                  const report::Labelled<const report::PlanRecord*>& plans,
+                                  int term);
 
 // Intervals [t_a, t_b] of consecutive knots with no foot in contact.
 std::vector<report::Figure::Band> flight_bands(const motion::Trajectory& plan,

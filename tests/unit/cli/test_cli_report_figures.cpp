@@ -61,5 +61,23 @@ TEST(CliReportFigures, TheYawFigureHasTheTargetOverThePlansTime) {
                   .series.empty());
 }
 
+TEST(CliReportFigures, TheConvergenceFigureIsEachResidualOverTheFirstIterations) {
+  report::PlanRecord plan;
+  plan.iterations = {{1, 0.1, 0.2, {2.0, 10.0, 0.0, 4.0}, true},
+                     {2, 0.1, 0.2, {1.0, 5.0, 0.0, 5.0}, true},
+                     {3, 0.1, 0.0, {}, false},  // stopped after its CEN solve: not drawn
+                     {4, 0.1, 0.2, {0.5, 1.0, 0.0, 2.0}, true}};
+  const report::Figure ee = convergence_figure("fig3_ee", "EE", {{"jump", &plan}}, 1);
+  ASSERT_EQ(ee.series.size(), 1u);
+  EXPECT_EQ(ee.series[0].x, (std::vector<double>{1.0, 2.0, 4.0}));
+  EXPECT_EQ(ee.series[0].y, (std::vector<double>{1.0, 0.5, 0.1}));
+  EXPECT_THAT(ee.ylabel, HasSubstr("EE"));
+  const report::Figure rot = convergence_figure("fig3_rot", "rot", {{"jump", &plan}}, 3);
+  EXPECT_EQ(rot.series.at(0).y, (std::vector<double>{1.0, 1.25, 0.5}));
+  // A round-off first value (the zero-g's AM) and a missing plan draw nothing.
+  EXPECT_TRUE(
+      convergence_figure("fig3_am", "AM", {{"jump", &plan}, {"none", nullptr}}, 2).series.empty());
+}
+
 }  // namespace
 }  // namespace mato::cli
