@@ -68,9 +68,11 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
   const double cen = consensus::cen_seconds(o.iterations),
                wbd = consensus::wbd_seconds(o.iterations);
   const motion::ConsensusResiduals r = consensus::final_residuals(o.iterations);
-  const std::string planner = iterations == 1  ? "hierarchical"
-                              : iterations > 1 ? fmt::format("alternating x{}", iterations)
-                                               : "-";  // a named motion that never ran
+  const bool baseline = o.record && o.record->planner != "consensus";  // srbm_ik, wbd_only
+  const std::string planner = baseline          ? o.record->planner
+                              : iterations == 1 ? "hierarchical"
+                              : iterations > 1  ? fmt::format("alternating x{}", iterations)
+                                                : "-";  // a named motion that never ran
   std::string out;
   // Times to 0.01 s, every residual to 0.001 in its unit (as the report's Table I).
   if (with_header)
@@ -120,11 +122,14 @@ void write_csv(const motion::Trajectory& trajectory, const std::string& path) {
   ensure(out.good(), "error writing '{}'", path);
 }
 
-std::string store_variant(int iterations, bool settled) {
-  if (settled) return "settled";
-  if (iterations == 1) return "hierarchical";
-  if (iterations == 3) return "alternating";
-  return fmt::format("alternating_x{}", iterations);
+std::string store_variant(int iterations, bool settled, consensus::WeightPolicy weights,
+                          consensus::PlannerKind planner) {
+  const std::string prefix = weights == consensus::WeightPolicy::Paper ? "paper_" : "";
+  if (planner != consensus::PlannerKind::Consensus) return prefix + consensus::to_string(planner);
+  if (settled) return prefix + "settled";
+  if (iterations == 1) return prefix + "hierarchical";
+  if (iterations == 3) return prefix + "alternating";
+  return prefix + fmt::format("alternating_x{}", iterations);
 }
 
 report::PlanRecord plan_record(const std::string& motion, const std::string& robot,
