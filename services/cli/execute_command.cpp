@@ -238,7 +238,7 @@ class ExecuteCommand final : public Command {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     mato_msg_ExecutionRequest msg = dds::to_msg(dds::ExecutionRequestData{
-        abort_ ? dds::ExecutionCommand::abort : dds::ExecutionCommand::start, plan_id_,
+        abort_ ? dds::ExecutionCommand::Abort : dds::ExecutionCommand::Start, plan_id_,
         "mato execute"});
     writer.publish(msg);
     return true;

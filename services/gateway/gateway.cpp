@@ -112,7 +112,7 @@ Gateway::Gateway(GatewayConfig config)
       conversion_(spine_of(robot_)), board_limits_(hardware::spine_board_limits(robot_.config)),
       safety_(safety_config(config_, robot_)), estimator_(robot_, estimator_config(config_)),
       participant_(config_.dds),
-      command_reader_(participant_, dds::topics::joint_command, dds::Validation::on_arrival),
+      command_reader_(participant_, dds::topics::joint_command, dds::Validation::OnArrival),
       estops_(participant_, config_.estop_file,
               "mato-gateway"),  // throws if the latch cannot be persisted
       arm_requests_(participant_, "mato-gateway"),
@@ -230,20 +230,20 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
   }
   const hardware::JointMeasurement& m = link_->measurement();
   dds::RobotStateData state;
-  state.base_source = dds::BaseSource::unknown;
+  state.base_source = dds::BaseSource::Unknown;
   state.q.tail<kNumJoints>() = m.q;
   state.v.tail<kNumJoints>() = m.qd;
   state.tau = effort;
   state.sim_time =
       to_nanoseconds(std::max(now - loop_start_, 0.0));  // the loop's clock, as mato-sim's
-  state.foot_force_source = dds::ForceSource::none;      // world-frame forces need the orientation
+  state.foot_force_source = dds::ForceSource::None;      // world-frame forces need the orientation
   if (s.orientation_valid) {
     estimation::ImuReading imu;
     imu.orientation = imu_sample_->orientation;
     imu.angular_velocity = imu_sample_->angular_velocity;
     imu.linear_acceleration = imu_sample_->linear_acceleration;
     const estimation::BaseEstimate& e = estimator_.update(m.q, m.qd, effort, imu, dt);
-    state.base_source = dds::BaseSource::estimated;
+    state.base_source = dds::BaseSource::Estimated;
     state.q.head<3>() = e.position;
     state.q.segment<4>(3) = e.orientation.coeffs();
     state.v.head<3>() = e.linear_velocity;
@@ -254,7 +254,7 @@ void Gateway::publish_state(const JointVector& effort, double now, double dt) {
     state.foot_contact = e.contact;
     for (int leg = 0; leg < kNumLegs; ++leg)
       state.foot_force.col(leg) = e.foot_forces[static_cast<std::size_t>(leg)];
-    state.foot_force_source = dds::ForceSource::estimated;
+    state.foot_force_source = dds::ForceSource::Estimated;
     estimate_valid_ = true;
   } else if (estimate_valid_) {
     estimator_.reset();  // IMU lost: start over from the feet when it returns

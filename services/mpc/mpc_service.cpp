@@ -164,7 +164,7 @@ void MpcService::take_states() {
       continue;
     }
     const dds::RobotStateData data = dds::from_msg(msg);
-    if (data.base_source == dds::BaseSource::unknown) {
+    if (data.base_source == dds::BaseSource::Unknown) {
       reject_state("RobotState.base_source is BASE_UNKNOWN: the controller needs the base state",
                    msg.header.seq);
       continue;
@@ -255,7 +255,7 @@ void MpcService::take_execution_requests() {
                  request.plan_id == 0 ? std::string("(any)") : std::to_string(request.plan_id),
                  request.source);
     ExecutionOrder order;
-    order.kind = request.command == dds::ExecutionCommand::start ? ExecutionOrder::Kind::Start
+    order.kind = request.command == dds::ExecutionCommand::Start ? ExecutionOrder::Kind::Start
                                                                  : ExecutionOrder::Kind::Abort;
     order.plan_id = request.plan_id;
     execution_.post(order);

@@ -4,7 +4,7 @@ namespace mato::sim_service {
 
 dds::RobotStateData robot_state_of(const sim::SimState& state) {
   dds::RobotStateData out;
-  out.base_source = dds::BaseSource::ground_truth;
+  out.base_source = dds::BaseSource::GroundTruth;
   out.q = state.q;
   out.v = state.v;
   out.tau = state.tau;
@@ -14,7 +14,7 @@ dds::RobotStateData robot_state_of(const sim::SimState& state) {
   out.foot_contact = state.foot_contact;
   out.sim_time = to_nanoseconds(state.time);
   out.foot_force = state.foot_force;
-  out.foot_force_source = dds::ForceSource::ground_truth;  // what ODE applied
+  out.foot_force_source = dds::ForceSource::GroundTruth;  // what ODE applied
   return out;
 }
 

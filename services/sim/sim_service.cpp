@@ -47,8 +47,8 @@ SimService::SimService(ServiceConfig config, const model::Robot& robot,
       // the keep-last reader and can never displace a good one (docs/sim.md). Lock-step: every
       // sample is a tick of the controller, valid or not, so each is taken and judged.
       command_reader_(participant, dds::topics::joint_command,
-                      config_.clock == ClockMode::LockStep ? dds::Validation::on_take
-                                                           : dds::Validation::on_arrival),
+                      config_.clock == ClockMode::LockStep ? dds::Validation::OnTake
+                                                           : dds::Validation::OnArrival),
       control_reader_(participant, dds::topics::sim_control),
       status_writer_(participant, dds::topics::sim_status),
       estop_(participant, config_.estop_file,

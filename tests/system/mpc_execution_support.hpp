@@ -54,7 +54,7 @@ inline std::string write_execution_config(const std::string& name, const std::st
 inline void request_start(dds::Writer<mato_msg_ExecutionRequest>& requests, std::uint64_t id,
                           const std::string& source) {
   mato_msg_ExecutionRequest r =
-      dds::to_msg(dds::ExecutionRequestData{dds::ExecutionCommand::start, id, source});
+      dds::to_msg(dds::ExecutionRequestData{dds::ExecutionCommand::Start, id, source});
   requests.publish(r);
 }
 

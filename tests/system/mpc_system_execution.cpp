@@ -89,12 +89,12 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
   EXPECT_EQ(status.qp_status, mato_msg_QP_NOT_RUN);
 
   // A start for another plan is not for this one.
-  request(dds::ExecutionCommand::start, kPlan + 1);
+  request(dds::ExecutionCommand::Start, kPlan + 1);
   pump(1.0);
   EXPECT_EQ(c.tracking, 0u);
 
   // The start for it: the commands track plan kPlan, the MPC solves.
-  request(dds::ExecutionCommand::start, kPlan);
+  request(dds::ExecutionCommand::Start, kPlan);
   pump(1.5);
   EXPECT_GT(c.tracking, 100u);
   EXPECT_EQ(c.last_plan_id, kPlan);
@@ -103,7 +103,7 @@ TEST(MpcSystemExecution, PlansStartAndAbortOnRequest) {
   EXPECT_EQ(status.qp_failures, 0u);
 
   // Abort ("any" plan): back to standing, the commands carry no plan.
-  request(dds::ExecutionCommand::abort, 0);
+  request(dds::ExecutionCommand::Abort, 0);
   pump(1.5);
   EXPECT_EQ(c.last_plan_id, 0u);
   EXPECT_EQ(status.mode, mato_msg_CONTROLLER_STANDING) << dds::text_of(status.message);

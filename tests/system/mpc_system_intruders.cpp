@@ -90,7 +90,7 @@ TEST(MpcIntruders, AStrangerAskingForAStartIsNamedTheCliIsNot) {
   Writer<mato_msg_ExecutionRequest> requests(stranger, topics::execution_request);
   const Nanoseconds written = monotonic_ns();
   mato_msg_ExecutionRequest abort =
-      to_msg(ExecutionRequestData{ExecutionCommand::abort, 0, "stranger"});
+      to_msg(ExecutionRequestData{ExecutionCommand::Abort, 0, "stranger"});
   requests.publish(abort);
   ASSERT_TRUE(status.wait_request(5 * kSecond)) << "the stranger's request was not written";
   const auto named =

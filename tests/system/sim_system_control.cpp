@@ -60,7 +60,7 @@ TEST(SimSystemControl, StepPauseResetGravityOverDds) {
   dds::RobotStateData state = f.next();
   const dds::RobotStateData air_spawn = state;
   EXPECT_EQ(state.sim_time, 0);
-  EXPECT_EQ(state.foot_force_source, dds::ForceSource::ground_truth);
+  EXPECT_EQ(state.foot_force_source, dds::ForceSource::GroundTruth);
   EXPECT_EQ(state.foot_force, motion::LegVectors::Zero()) << "spawned in the air";
 
   for (int k = 0; k < 10; ++k) state = f.tick(state, k);

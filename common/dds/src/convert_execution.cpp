@@ -6,12 +6,12 @@
 namespace mato::dds {
 
 const char* to_string(ExecutionCommand command) {
-  return command == ExecutionCommand::start ? "start" : "abort";
+  return command == ExecutionCommand::Start ? "start" : "abort";
 }
 
 mato_msg_ExecutionRequest to_msg(const ExecutionRequestData& request) {
   mato_msg_ExecutionRequest msg{};
-  msg.command = request.command == ExecutionCommand::start ? mato_msg_EXECUTION_START
+  msg.command = request.command == ExecutionCommand::Start ? mato_msg_EXECUTION_START
                                                            : mato_msg_EXECUTION_ABORT;
   msg.plan_id = request.plan_id;
   assign(msg.source, request.source, "ExecutionRequest.source");
@@ -22,7 +22,7 @@ ExecutionRequestData from_msg(const mato_msg_ExecutionRequest& msg) {
   ensure_valid(msg);
   ExecutionRequestData request;
   request.command =
-      msg.command == mato_msg_EXECUTION_START ? ExecutionCommand::start : ExecutionCommand::abort;
+      msg.command == mato_msg_EXECUTION_START ? ExecutionCommand::Start : ExecutionCommand::Abort;
   request.plan_id = msg.plan_id;
   request.source = std::string(text_of(msg.source));
   return request;

@@ -13,8 +13,8 @@ namespace {
 
 static_assert(mato_msg_NUM_JOINTS == kNumJoints && mato_msg_NUM_LEGS == kNumLegs,
               "idl/ and mato::core disagree on the robot's size");
-static_assert(static_cast<int>(BaseSource::unknown) == mato_msg_BASE_UNKNOWN &&
-                  static_cast<int>(ForceSource::none) == mato_msg_FORCE_NONE,
+static_assert(static_cast<int>(BaseSource::Unknown) == mato_msg_BASE_UNKNOWN &&
+                  static_cast<int>(ForceSource::None) == mato_msg_FORCE_NONE,
               "the enums of convert_robot.hpp follow robot.idl's order");
 
 }  // namespace

@@ -48,10 +48,10 @@ QosPtr make_qos(const QosProfile& profile) {
   QosPtr qos(dds_create_qos());
   ensure(qos != nullptr, "QoS profile {}: out of memory", profile.name);
   dds_qset_reliability(qos.get(),
-                       profile.reliability == Reliability::reliable ? DDS_RELIABILITY_RELIABLE
+                       profile.reliability == Reliability::Reliable ? DDS_RELIABILITY_RELIABLE
                                                                     : DDS_RELIABILITY_BEST_EFFORT,
                        profile.max_blocking);
-  dds_qset_durability(qos.get(), profile.durability == Durability::transient_local
+  dds_qset_durability(qos.get(), profile.durability == Durability::TransientLocal
                                      ? DDS_DURABILITY_TRANSIENT_LOCAL
                                      : DDS_DURABILITY_VOLATILE);
   if (profile.history_depth == 0) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);

@@ -119,7 +119,7 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   RobotStateData state;
   state.stamp = 123;
   state.seq = 9;
-  state.base_source = BaseSource::estimated;
+  state.base_source = BaseSource::Estimated;
   for (int i = 0; i < motion::kConfigSize; ++i) state.q[i] = 0.1 * i;
   state.q.segment<4>(3) = Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized())).coeffs();
   for (int i = 0; i < motion::kVelocitySize; ++i) state.v[i] = -0.2 * i;
@@ -131,7 +131,7 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   state.sim_time = 2'500'000'001;
   for (int leg = 0; leg < kNumLegs; ++leg)
     state.foot_force.col(leg) = Vec3(leg, -0.5 * leg, 20.0 + leg);
-  state.foot_force_source = ForceSource::estimated;
+  state.foot_force_source = ForceSource::Estimated;
 
   const mato_msg_RobotState msg = to_msg(state);
   EXPECT_EQ(msg.sim_time_ns, 2'500'000'001);
@@ -147,7 +147,7 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   const RobotStateData back = from_msg(msg);
   EXPECT_EQ(back.stamp, 123);
   EXPECT_EQ(back.seq, 9u);
-  EXPECT_EQ(back.base_source, BaseSource::estimated);
+  EXPECT_EQ(back.base_source, BaseSource::Estimated);
   EXPECT_EQ(back.q, state.q);
   EXPECT_EQ(back.v, state.v);
   EXPECT_EQ(back.tau, state.tau);
@@ -157,7 +157,7 @@ TEST(ConvertRobot, StateRoundTripsAndFollowsTheLayout) {
   EXPECT_EQ(back.foot_contact, state.foot_contact);
   EXPECT_EQ(back.sim_time, state.sim_time);
   EXPECT_EQ(back.foot_force, state.foot_force);
-  EXPECT_EQ(back.foot_force_source, ForceSource::estimated);
+  EXPECT_EQ(back.foot_force_source, ForceSource::Estimated);
 }
 
 TEST(ConvertRobot, BadSimTimeOrFootForceIsRejectedNamingTheField) {

@@ -93,7 +93,7 @@ TEST_F(PubSub, PublishNumbersSamplesFromOne) {
 TEST_F(PubSub, ValidationOnArrivalKeepsTheGoodSampleABadOneWouldDisplace) {
   PrivateTopic topic(topics::joint_command);  // keep-last 1
   Reader<mato_msg_JointCommand> on_take(participant, topic.spec());
-  Reader<mato_msg_JointCommand> on_arrival(participant, topic.spec(), Validation::on_arrival);
+  Reader<mato_msg_JointCommand> on_arrival(participant, topic.spec(), Validation::OnArrival);
   Writer<mato_msg_JointCommand> good(participant, topic.spec());
   Writer<mato_msg_JointCommand> bad(participant, topic.spec());
   ASSERT_TRUE(good.wait_for_readers(2, 5 * kSecond));

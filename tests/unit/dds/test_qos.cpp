@@ -55,8 +55,8 @@ TEST(QosProfiles, AreWhatTheirNamesPromise) {
 }
 
 TEST(QosProfiles, AreFoundByNameAndUnknownNamesAreListed) {
-  EXPECT_EQ(qos_profile("latched").durability, Durability::transient_local);
-  EXPECT_EQ(qos_profile("sensor_data").reliability, Reliability::best_effort);
+  EXPECT_EQ(qos_profile("latched").durability, Durability::TransientLocal);
+  EXPECT_EQ(qos_profile("sensor_data").reliability, Reliability::BestEffort);
   EXPECT_EQ(all_profiles().size(), 3u);
   try {
     qos_profile("latchd");

@@ -111,10 +111,10 @@ TEST(Convert, StateAndCommandCrossUnchanged) {
   EXPECT_EQ(back.v, motion::VelocityVector(s.v));
   EXPECT_EQ(back.tau, motion::JointVector(s.tau));
   EXPECT_EQ(back.foot_contact, s.foot_contact);
-  EXPECT_EQ(back.base_source, dds::BaseSource::ground_truth);
+  EXPECT_EQ(back.base_source, dds::BaseSource::GroundTruth);
   EXPECT_EQ(back.sim_time, 1'234'000'000) << "sim time in whole nanoseconds";
   EXPECT_EQ(back.foot_force, s.foot_force);
-  EXPECT_EQ(back.foot_force_source, dds::ForceSource::ground_truth);
+  EXPECT_EQ(back.foot_force_source, dds::ForceSource::GroundTruth);
 
   dds::JointCommandData c;
   c.q_des.setConstant(0.3);

@@ -7,10 +7,10 @@
 
 namespace mato::dds {
 
-enum class ExecutionCommand { start, abort };
+enum class ExecutionCommand { Start, Abort };
 
 struct ExecutionRequestData {
-  ExecutionCommand command = ExecutionCommand::start;
+  ExecutionCommand command = ExecutionCommand::Start;
   std::uint64_t plan_id = 0;  // 0: whichever plan is waiting (start) or running (abort)
   std::string source;
 };

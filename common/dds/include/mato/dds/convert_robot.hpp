@@ -11,9 +11,9 @@
 
 namespace mato::dds {
 
-enum class BaseSource { ground_truth, estimated, unknown };
+enum class BaseSource { GroundTruth, Estimated, Unknown };
 // Where RobotStateData::foot_force came from (simulator, estimator, nowhere).
-enum class ForceSource { ground_truth, estimated, none };
+enum class ForceSource { GroundTruth, Estimated, None };
 
 struct ImuData {
   Quat orientation = Quat::Identity();      // body to world
@@ -24,7 +24,7 @@ struct ImuData {
 struct RobotStateData {
   Nanoseconds stamp = 0;
   std::uint64_t seq = 0;
-  BaseSource base_source = BaseSource::ground_truth;
+  BaseSource base_source = BaseSource::GroundTruth;
   motion::ConfigVector q = motion::neutral_configuration();
   motion::VelocityVector v = motion::VelocityVector::Zero();
   motion::JointVector tau = motion::JointVector::Zero();  // measured joint torques
@@ -34,7 +34,7 @@ struct RobotStateData {
   // (mato-gateway). Monotonic within a run; header stamps are the wall clock.
   Nanoseconds sim_time = 0;
   motion::LegVectors foot_force = motion::LegVectors::Zero();  // N, world, ground on each foot
-  ForceSource foot_force_source = ForceSource::none;
+  ForceSource foot_force_source = ForceSource::None;
 };
 
 struct JointCommandData {

@@ -13,13 +13,13 @@
 
 namespace mato::dds {
 
-enum class Reliability { best_effort, reliable };
-enum class Durability { volatile_, transient_local };
+enum class Reliability { BestEffort, Reliable };
+enum class Durability { Volatile, TransientLocal };
 
 struct QosProfile {
   std::string_view name;
-  Reliability reliability = Reliability::reliable;
-  Durability durability = Durability::volatile_;
+  Reliability reliability = Reliability::Reliable;
+  Durability durability = Durability::Volatile;
   int history_depth = 1;  // keep-last depth per instance; 0 keeps all
   // Maximum period between samples of an instance; 0 for none. A reader's requested
   // deadline matches only writers that offer one at least as strict (offered <= requested).
@@ -38,20 +38,20 @@ namespace profiles {
 // Streams where only the newest value matters (RobotState at 1 kHz): a lost sample is
 // replaced by the next one sooner than a retransmission could arrive.
 inline constexpr QosProfile sensor_data{.name = "sensor_data",
-                                        .reliability = Reliability::best_effort,
-                                        .durability = Durability::volatile_,
+                                        .reliability = Reliability::BestEffort,
+                                        .durability = Durability::Volatile,
                                         .history_depth = 1};
 // Commands to actuators: delivered reliably, but only the newest counts and a stale one is
 // never replayed to a late joiner.
 inline constexpr QosProfile command{.name = "command",
-                                    .reliability = Reliability::reliable,
-                                    .durability = Durability::volatile_,
+                                    .reliability = Reliability::Reliable,
+                                    .durability = Durability::Volatile,
                                     .history_depth = 1};
 // State that a process joining later must still see (plans, trajectories, status, e-stop):
 // the writer keeps the newest sample of every instance and sends it to new readers.
 inline constexpr QosProfile latched{.name = "latched",
-                                    .reliability = Reliability::reliable,
-                                    .durability = Durability::transient_local,
+                                    .reliability = Reliability::Reliable,
+                                    .durability = Durability::TransientLocal,
                                     .history_depth = 1};
 }  // namespace profiles
 

@@ -51,7 +51,7 @@ class ReaderBase {
   }
 
  protected:
-  // Shared with the content filter of Validation::on_arrival (on the heap: its address is the
+  // Shared with the content filter of Validation::OnArrival (on the heap: its address is the
   // filter's argument and must not move with the reader).
   struct ArrivalRejections {
     std::string topic_name;
@@ -61,7 +61,7 @@ class ReaderBase {
   };
   using ArrivalFilter = bool (*)(const void* sample, void* arrival);
 
-  // `filter` null: no content filter (Validation::on_take).
+  // `filter` null: no content filter (Validation::OnTake).
   ReaderBase(const Participant& participant, const dds_topic_descriptor_t* descriptor,
              std::string_view topic_name, const QosProfile& qos, ReaderEvents events,
              ArrivalFilter filter = nullptr);
@@ -99,7 +99,7 @@ template <Message T> class Reader : public ReaderBase {
   Reader(const Participant& participant, const TopicSpec<T>& topic, const QosProfile& qos,
          Validation validation, ReaderEvents events = {})
       : ReaderBase(participant, descriptor_of<T>(), topic.name, qos, std::move(events),
-                   validation == Validation::on_arrival ? &accept_on_arrival : nullptr) {}
+                   validation == Validation::OnArrival ? &accept_on_arrival : nullptr) {}
 
   // Takes up to `max` samples with data (instance state changes without data are consumed and
   // not returned), oldest first.
@@ -133,7 +133,7 @@ template <Message T> class Reader : public ReaderBase {
  private:
   friend class LoanedSamples<T>;
 
-  // The content filter of Validation::on_arrival: never throws into Cyclone.
+  // The content filter of Validation::OnArrival: never throws into Cyclone.
   static bool accept_on_arrival(const void* sample, void* arrival) {
     try {
       const std::optional<std::string> error = validate(*static_cast<const T*>(sample));

@@ -9,22 +9,22 @@
 namespace mato::dds {
 
 // Where a reader checks samples with validate().
-//  * on_take: every sample enters the reader's history; take_valid() drops the bad ones when
+//  * OnTake: every sample enters the reader's history; take_valid() drops the bad ones when
 //    they are taken. With a keep-last history a bad sample that arrives after a good one has
 //    already displaced it by then.
-//  * on_arrival: validate() runs as a content filter before a sample enters the history (in
+//  * OnArrival: validate() runs as a content filter before a sample enters the history (in
 //    Cyclone's receive thread), so a bad sample never displaces a good one. The filtered ones
 //    are counted in rejected_count() and logged at most once a second.
 // For a reader that acts on the newest sample of a keep-last stream (commands, states, the
 // latched statuses).
-enum class Validation { on_take, on_arrival };
+enum class Validation { OnTake, OnArrival };
 
 // `validation`: what a Reader of the topic does unless it is told otherwise.
 template <Message T> struct TopicSpec {
   using Type = T;
   std::string_view name;
   QosProfile qos;
-  Validation validation = Validation::on_take;
+  Validation validation = Validation::OnTake;
 };
 
 }  // namespace mato::dds
