@@ -1,5 +1,8 @@
 #include "status_lines.hpp"
 
+#include <cstdint>
+#include <string_view>
+
 #include <spdlog/fmt/fmt.h>
 
 #include "mato/dds/sample.hpp"
@@ -11,20 +14,26 @@ template <std::size_t N> const char* name_of(unsigned value, const char* const (
   return value < N ? names[value] : "?";
 }
 
+// The status's intruder fields (dds::IntruderWatch): nothing while there are none, else how
+// many and the newest in words.
+std::string intruders_of(std::uint64_t count, std::string_view newest) {
+  if (count == 0) return "";
+  return fmt::format(" | {} intruder{}, newest: {}", count, count == 1 ? "" : "s", newest);
+}
+
 }  // namespace
 
 std::string status_line(const mato_msg_GatewayStatus& s) {
   static const char* const modes[] = {"disabled", "running", "damping", "estopped", "fault"};
-  return fmt::format("mato-gateway  {}{}, {}: {}", name_of(s.mode, modes),
+  return fmt::format("mato-gateway  {}{}, {}: {}{}", name_of(s.mode, modes),
                      s.stopped ? " (stopped)" : "", s.armed ? "armed" : "NOT ARMED",
-                     dds::text_of(s.message));
+                     dds::text_of(s.message), intruders_of(s.intruders, dds::text_of(s.intruder)));
 }
 
 std::string status_line(const mato_msg_ControllerStatus& s) {
   static const char* const modes[] = {"idle", "standing", "tracking", "damping", "fault"};
-  std::string line = fmt::format("mato-mpc      {}, plan {}: {}", name_of(s.mode, modes), s.plan_id,
-                                 dds::text_of(s.message));
-  return line;
+  return fmt::format("mato-mpc      {}, plan {}: {}{}", name_of(s.mode, modes), s.plan_id,
+                     dds::text_of(s.message), intruders_of(s.intruders, dds::text_of(s.intruder)));
 }
 
 std::string status_line(const mato_msg_SimStatus& s) {

@@ -55,3 +55,7 @@ set_property(TEST test_cli_plan_waits APPEND PROPERTY LABELS planning)
 mato_add_test(test_cli_report_figures LABEL cli
   SOURCES test_cli_report_figures.cpp ${PROJECT_SOURCE_DIR}/services/cli/report_figures.cpp DEPS mato::report)
 target_include_directories(test_cli_report_figures PRIVATE ${PROJECT_SOURCE_DIR}/services/cli)
+# The lines of mato status (services/cli/status_lines.cpp, compiled in; pure formatting).
+mato_add_test(test_cli_status_lines LABEL cli
+  SOURCES test_cli_status_lines.cpp ${PROJECT_SOURCE_DIR}/services/cli/status_lines.cpp DEPS mato::dds)
+target_include_directories(test_cli_status_lines PRIVATE ${PROJECT_SOURCE_DIR}/services/cli)
