@@ -178,7 +178,7 @@ TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot,
       const report::FlightLog log = report::load_flight_log(log_path, robot.model);
       const report::TrackingSeries series =
           report::tracking_series(log, plan, robot.model, r.plan_start);
-      r.metrics = report::flight_metrics(series, log, plan, r.plan_start);
+      r.metrics = report::flight_metrics(series, log, plan);
       r.flown = true;
     }
   } catch (const std::exception& e) {

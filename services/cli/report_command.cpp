@@ -178,7 +178,7 @@ class ReportCommand final : public Command {
       const report::FlightLog log = report::load_flight_log(entry.log_path, robot.model);
       Flight f{
           entry, report::tracking_series(log, trajectory, robot.model, entry.plan_start_s), {}};
-      f.metrics = report::flight_metrics(f.series, log, trajectory, entry.plan_start_s);
+      f.metrics = report::flight_metrics(f.series, log, trajectory);
       flights_.push_back(std::move(f));
     }
   }

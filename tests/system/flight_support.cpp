@@ -253,7 +253,7 @@ Tracking track(const FlightRun& run, const motion::Trajectory& plan) {
   }
   out.final_yaw = n > 0 ? sum / n : 0.0;
   out.final_height = out.samples.empty() ? 0.0 : out.samples.back().height;
-  out.metrics = report::flight_metrics(series, run.log, plan, run.plan_start);
+  out.metrics = report::flight_metrics(series, run.log, plan);
   return out;
 }
 

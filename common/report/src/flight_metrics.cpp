@@ -71,8 +71,7 @@ TrackingSeries tracking_series(const FlightLog& log, const motion::Trajectory& p
 double up_axis_z(const Quat& o) { return o.normalized().toRotationMatrix()(2, 2); }
 
 FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
-                             const motion::Trajectory& plan, double plan_start,
-                             const FlightCriteria& criteria) {
+                             const motion::Trajectory& plan, const FlightCriteria& criteria) {
   ensure(!series.plan_time.empty(), "flight metrics: empty tracking series");
   ensure(series.plan_time.size() <= log.samples.size(),
          "flight metrics: the series is longer than the log");

@@ -67,7 +67,7 @@ TEST(FlightMetrics, YawIsUnwrappedThroughPi) {
   const double rate = 200.0 * std::numbers::pi / 180.0;
   const Spin s = spin(rate, 1.0);
   const TrackingSeries series = tracking_series(s.log, s.plan, robot().model, 2.0);
-  const FlightMetrics m = flight_metrics(series, s.log, s.plan, 2.0);
+  const FlightMetrics m = flight_metrics(series, s.log, s.plan);
   EXPECT_NEAR(m.yaw_change_deg, 200.0, 1e-6);
   EXPECT_NEAR(m.planned_yaw_change_deg, 200.0, 1e-6);
   EXPECT_NEAR(m.max_yaw_error_deg, 0.0, 1e-6);
@@ -94,7 +94,7 @@ TEST(FlightMetrics, AngularMomentumOfASpinIsInertiaTimesRate) {
 TEST(FlightMetrics, AConstantYawOffsetIsTheWorstYawError) {
   const Spin s = spin(1.0, 0.5, 10.0 * std::numbers::pi / 180.0);
   const TrackingSeries series = tracking_series(s.log, s.plan, robot().model, 2.0);
-  const FlightMetrics m = flight_metrics(series, s.log, s.plan, 2.0);
+  const FlightMetrics m = flight_metrics(series, s.log, s.plan);
   EXPECT_NEAR(m.max_yaw_error_deg, 10.0, 1e-6);
   // Turning the robot about the vertical through its base moves the CoM by the base-to-CoM
   // offset's horizontal part times 2 sin(5 deg); the angular momentum only rotates.
@@ -114,7 +114,7 @@ template <typename Edit> Spin stand(double after, Edit edit, bool stance = true)
 }
 
 FlightMetrics judge(const Spin& s, const FlightCriteria& criteria = {}) {
-  return flight_metrics(tracking_series(s.log, s.plan, robot().model, 2.0), s.log, s.plan, 2.0,
+  return flight_metrics(tracking_series(s.log, s.plan, robot().model, 2.0), s.log, s.plan,
                         criteria);
 }
 

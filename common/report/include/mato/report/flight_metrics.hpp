@@ -87,9 +87,10 @@ struct FlightMetrics {
   double max_angular_momentum_error = 0.0;  // kg m^2/s
 };
 
+// `series` is tracking_series of `log` (it starts at the plan's start, so the plan's start is
+// already in it).
 FlightMetrics flight_metrics(const TrackingSeries& series, const FlightLog& log,
-                             const motion::Trajectory& plan, double plan_start,
-                             const FlightCriteria& criteria = {});
+                             const motion::Trajectory& plan, const FlightCriteria& criteria = {});
 
 // z of the base's up axis in the world (1 upright, 0 on its side, -1 on its back).
 double up_axis_z(const Quat& orientation);
