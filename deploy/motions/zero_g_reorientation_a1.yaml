@@ -37,6 +37,7 @@ options:
   # The WBD turns the trunk by moving its legs off CEN's feet: in the first iteration, whose CEN
   # has no whole-body feedback, it tracks CEN's swing feet loosely; from iteration 2 CEN's feet
   # are the WBD's own and the planner's 1e4 holds them together (zero_g_reorientation.yaml).
-  # The A1 turns best at 1e3 here (EE residual 11.6, 84.9 deg); 100 gave 23.1 and 81.7 deg.
+  # The A1 takes 1e3 here: of the weights tried it leaves the lowest EE residual (docs/RESULTS.md,
+  # "Reading the numbers").
   first_iteration_tracking:
     feet_swing: 1000
