@@ -130,8 +130,8 @@ int CenService::run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool
       book_.cancel(*id, "mato-cen is shutting down");
     }
   }
-  // The planner stops at its next check (within kPoll while waiting for a worker); a CEN solve
-  // in progress cannot be interrupted.
+  // The planner stops at its next check: within kPoll while waiting for a worker, after the
+  // Ipopt iteration in progress during a CEN solve (SolverSettings::keep_going).
   for (int i = 0; i < 20 && book_.running(); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   abandoned = solving_.load() && book_.running().has_value();

@@ -39,7 +39,8 @@ class CenService {
   CenService& operator=(const CenService&) = delete;
 
   // Serves until `stop`; returns the exit status. `abandoned` is set when a CEN solve was still
-  // running then (it cannot be interrupted: the caller exits at once rather than wait for it).
+  // running at the end of the shutdown wait (cancelled, it stops after its Ipopt iteration in
+  // progress; the caller exits at once rather than wait longer).
   int run(const dds::SignalStop& stop, SystemdNotifier& notifier, bool& abandoned);
 
  private:

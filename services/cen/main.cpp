@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
     return c;
   });
   if (!config) return mato::service::kExitBadConfig;
-  // An Ipopt solve cannot be interrupted; rather than hold shutdown for a minute, leave now.
+  // Stopping cancels the running plan: a CEN solve stops after its Ipopt iteration in progress
+  // (SolverSettings::keep_going). One still running after the wait is abandoned: leave at once
+  // rather than hold shutdown for it.
   return mato::service::run_stoppable_service<CenService>(command_line.process(), *config);
 }

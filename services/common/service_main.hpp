@@ -69,8 +69,8 @@ int block_user_signals_or_fail(const std::string& process);
 
 // A planning service's whole life: systemd notifications, the participant of config.dds,
 // SIGINT/SIGTERM as the waitset's stop, then Service(config, participant).run(stop, notifier,
-// abandoned). When run had to abandon a solve that cannot be interrupted, the process leaves at
-// once (std::_Exit) rather than hold shutdown for as long as the solve takes.
+// abandoned). When run had to abandon a solve that did not stop within its wait, the process
+// leaves at once (std::_Exit) rather than hold shutdown for as long as the solve takes.
 template <class Service, class Config>
 int run_stoppable_service(const std::string& process, const Config& config) {
   return run_or_fail(process, [&] {
