@@ -73,23 +73,22 @@ enum class PlannerKind {
 const char* to_string(PlannerKind kind);
 
 // The WBD options the consensus runs with: mato::wholebody's defaults with CEN tracked harder.
-// Base orientation 1e3 instead of 10: with 10 the WBD of the canter ends 20 deg off CEN's trunk
-// yaw (feet and momentum tracking win over orientation); with 100 the parkour rolled 47 deg on
-// the first ramp, with 1e3 21 deg. CoM 1e5 instead of 1e4, swing feet 1e4
+// Base orientation 1e3 instead of 10: with less, feet and momentum tracking win over
+// orientation and the WBD's trunk turns away from CEN's. CoM 1e5 instead of 1e4, swing feet 1e4
 // instead of 1e3 and angular momentum 1e3 instead of 1e2: with the lighter weights the twisting
-// jump's EE residual, the canter's AM and the parkour's CoM stayed above the paper's Table I
-// (docs/consensus.md). A motion that needs other weights sets them in its spec
-// (MotionOptions::wholebody_tracking, first_iteration_tracking): the zero-g reorientation tracks
-// CEN's swing feet at 100 (the A1's at 1e3) in its first iteration only, the canter at 3e4 after
-// its first.
+// jump's EE residual, the canter's AM and the parkour's CoM stay above the paper's Table I
+// (docs/consensus.md; the figures in docs/RESULTS.md). A motion that needs other weights sets them
+// in its spec (MotionOptions::wholebody_tracking, first_iteration_tracking): the zero-g
+// reorientation tracks CEN's swing feet at 100 (the A1's at 1e3) in its first iteration only, the
+// canter at 3e4 after its first.
 wholebody::WholeBodyOptions consensus_wholebody_options();
 
 // Ipopt tolerances (tol, constr_viol_tol) of a CEN solve that a later iteration continues from:
 // every iteration but the last of a fixed count, as for the WBD's intermediate_fddp_iterations.
 // Its solution is only the reference the next WBD solve tracks and the warm start of the next
 // CEN solve; the last CEN solve, whose trajectory the residuals and the plan compare, keeps
-// centroidal.solver's 1e-6 / 1e-8. The twisting jump's three CEN solves then take 41 Ipopt
-// iterations instead of 61, with residuals within 8 % (docs/consensus.md).
+// centroidal.solver's 1e-6 / 1e-8. The earlier solves then take fewer Ipopt iterations for
+// residuals within a few percent (docs/consensus.md).
 struct IntermediateCentroidal {
   bool enabled = true;
   double tolerance = 1e-4;             // Ipopt tol (scaled KKT error)

@@ -32,9 +32,9 @@ struct WholeBodyProblemSettings {
   ContactSettings contact;  // its momentum_conserving_flight is set from flight_step
   FlightStep flight_step = FlightStep::MomentumConserving;
   // Joint-velocity weight floor for motions that never touch the ground. With nothing to push
-  // on, the optimiser turns the trunk by whipping the light legs (65-72 rad/s, torques flipping
-  // at the limit every knot), which a simulated or real robot does not reproduce: at 0.1 the
-  // zero-g reorientation flies in mato-sim to 83 deg (79.6 deg 0.5 s later) instead of drifting.
+  // on, the optimiser turns the trunk by whipping the light legs (torques flipping at the limit
+  // every knot), which a simulated or real robot does not reproduce; at 0.1 the zero-g
+  // reorientation flies in mato-sim as planned (docs/wholebody.md, figures in docs/RESULTS.md).
   double contact_free_joint_velocity = 0.1;
   bool impact_nodes = true;  // impulse nodes at touchdowns (else the contact just switches on)
   // Contacts, friction and motor limits as constraints (knot_constraints.hpp), solved by the
