@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Unitree A1, written for mato from the published parameters collected in robots.md (Unitree's
-  public robot description). SI units; every inertia is about the link's centre of mass, in the
+  public robot description; robots.md is kept beside the repository in ../shared/, not in it). SI units; every inertia is about the link's centre of mass, in the
   link frame.
 
   Convention (Unitree's): all link frames parallel to the trunk frame in the zero configuration

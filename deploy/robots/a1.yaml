@@ -1,5 +1,7 @@
 # Unitree A1: everything about the robot that the URDF cannot say (schema agreed with the
-# RobotConfig loader). Sources: robots.md; choices are marked "chosen" with the reason.
+# RobotConfig loader). Sources: robots.md (the project's collection of the robots' published
+# parameters, kept beside the repository in ../shared/, not in it); choices are marked "chosen"
+# with the reason.
 robot: a1
 urdf: a1.urdf
 base_link: trunk

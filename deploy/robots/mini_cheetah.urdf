@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!--
   MIT Mini Cheetah, written for mato from the published parameters collected in
-  robots.md (the robot's own controller model, Katz et al. ICRA 2019). SI units; every
+  robots.md (the robot's own controller model, Katz et al. ICRA 2019; robots.md is kept beside
+  the repository in ../shared/, not in it). SI units; every
   inertia is about the link's centre of mass, in the link frame.
 
   Convention (the robot software's own, so the spine sign/offset table in
