@@ -1,6 +1,7 @@
 // The estimator against the ODE simulator's ground truth: the Mini Cheetah standing on flat
 // ground under joint PD while the controller squats and sways it; the estimator sees only what
-// the gateway would (joint positions, rates and torques, the IMU) at 500 Hz.
+// the gateway would (joint positions, rates and torques, the IMU) at 500 Hz; the feet as
+// rolling spheres (LegOdometryConfig::rolling_feet) and as points.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -15,7 +16,12 @@
 namespace mato::estimation {
 namespace {
 
-TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
+struct Errors {
+  double rms_v = 0.0, worst_v = 0.0, fastest = 0.0, worst_z = 0.0, worst_angle = 0.0, drift = 0.0;
+};
+
+// The squat-and-sway flight, estimated with the feet as rolling spheres or as points.
+Errors squat_and_sway(bool rolling_feet) {
   const model::Robot& robot = test::mini_cheetah();
   sim::World world(robot, motion::Terrain::flat(), sim::SimConfig{});
   VecX q0 = model::neutral(robot.model);
@@ -32,7 +38,9 @@ TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
   world.set_motor_mode(sim::MotorMode::Command);
   world.step(500);  // settle
 
-  StateEstimator estimator(robot, EstimatorConfig{});
+  EstimatorConfig config;
+  config.filter.rolling_feet = rolling_feet;
+  StateEstimator estimator(robot, config);
   const int steps_per_update = static_cast<int>(std::lround(0.002 / world.time_step()));
   const double w = 2.0 * std::numbers::pi * 1.5;
   double sum_v2 = 0.0, worst_v = 0.0, fastest = 0.0, worst_z = 0.0, worst_angle = 0.0;
@@ -70,21 +78,34 @@ TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
     for (int leg = 0; leg < kNumLegs; ++leg)
       EXPECT_TRUE(e.contact[static_cast<std::size_t>(leg)]) << "t " << t;
   }
-  const double rms_v = std::sqrt(sum_v2 / samples);
+  Errors e{std::sqrt(sum_v2 / samples), worst_v, fastest, worst_z, worst_angle,
+           drift.head<2>().norm()};
   std::printf(
-      "[ estimator vs sim ] base speed up to %.3f m/s; velocity error rms %.4f max %.4f m/s, height max error %.4f m, xy drift %.4f m, "
-      "orientation %.1e rad\n",
-      fastest, rms_v, worst_v, worst_z, drift.head<2>().norm(), worst_angle);
-  // The sim's IMU is exact and its base starts with yaw 0: the orientation is the truth.
-  EXPECT_LT(worst_angle, 1e-6);
-  EXPECT_GT(fastest, 0.2);  // the motion is not trivially slow
-  // With the feet's rolling in the velocity measurement: rms 0.0019, max 0.0057 m/s; as point
-  // feet it was 0.019 / 0.027, so these bounds fail without the rolling.
-  EXPECT_LT(rms_v, 0.005);
-  EXPECT_LT(worst_v, 0.015);
-  // Feet on the ground assumption: sinking into the soft contact (< 1 mm).
-  EXPECT_LT(worst_z, 0.005);
-  EXPECT_LT(drift.head<2>().norm(), 0.02);
+      "[ estimator vs sim, %s feet ] base speed up to %.3f m/s; velocity error rms %.4f max %.4f "
+      "m/s, height max error %.4f m, xy drift %.4f m, orientation %.1e rad\n",
+      rolling_feet ? "rolling" : "point", e.fastest, e.rms_v, e.worst_v, e.worst_z, e.drift,
+      e.worst_angle);
+  return e;
+}
+
+TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
+  const Errors rolling = squat_and_sway(true);
+  const Errors point = squat_and_sway(false);
+  for (const Errors& e : {rolling, point}) {
+    // The sim's IMU is exact and its base starts with yaw 0: the orientation is the truth.
+    EXPECT_LT(e.worst_angle, 1e-6);
+    EXPECT_GT(e.fastest, 0.2);  // the motion is not trivially slow
+    // Feet on the ground assumption: sinking into the soft contact (< 1 mm).
+    EXPECT_LT(e.worst_z, 0.005);
+    EXPECT_LT(e.drift, 0.02);
+  }
+  // ODE's sphere feet roll: measured rms 0.0019 / max 0.0057 m/s rolling, 0.019 / 0.027 as
+  // points (the shanks' rotation times the foot radius).
+  EXPECT_LT(rolling.rms_v, 0.005);
+  EXPECT_LT(rolling.worst_v, 0.015);
+  EXPECT_LT(point.rms_v, 0.03);
+  EXPECT_LT(point.worst_v, 0.1);
+  EXPECT_LT(rolling.rms_v, 0.25 * point.rms_v);
 }
 
 }  // namespace

@@ -70,11 +70,9 @@ TEST(StateEstimator, TracksASwayingBaseOverFixedFeet) {
   // The IMU's world yaw is arbitrary: the estimator must take it out.
   const Quat imu_yaw(Eigen::AngleAxisd(0.9, Vec3::UnitZ()));
 
-  // This synthetic world holds the foot frames still (point feet), so the filter is told so;
-  // sphere feet that roll are checked against ODE in test_estimator_sim.
-  EstimatorConfig config;
-  config.filter.rolling_feet = false;
-  StateEstimator estimator(robot, config);
+  // This synthetic world holds the foot frames still (point feet, the default); sphere feet
+  // that roll are checked against ODE in test_estimator_sim.
+  StateEstimator estimator(robot, EstimatorConfig{});
   JointVector q = test::standing_joints();
   double worst_p = 0.0, worst_v = 0.0, worst_angle = 0.0;
   for (int k = 0; k <= 1500; ++k) {

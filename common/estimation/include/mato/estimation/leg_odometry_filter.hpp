@@ -35,11 +35,12 @@ struct LegOdometryConfig {
   double foot_height_noise = 0.005;         // m
   // The flat-ground assumption of the foot-height measurement; off on uneven terrain.
   bool use_foot_height = true;
-  // Standing feet are spheres of foot_radius that roll without slipping (their centre moves
-  // with the shank's rotation, standing_foot_base_velocity); false: the foot frame stands
-  // still (point feet). Rolling: a 5 s trot in mato-sim (ODE's sphere feet) under-read its
-  // travel by 10-20 % as point feet.
-  bool rolling_feet = true;
+  // Standing feet as spheres of foot_radius that roll without slipping (their centre moves
+  // with the shank's rotation, standing_foot_base_velocity) instead of points that stand still.
+  // Rolling is the better model in steady stance (10x smaller velocity error against ODE), but
+  // not yet the default: in closed loop it doubles a trot's campaign pass rate and lowers the
+  // twisting jump's, whose landing feet slide (docs/RESULTS.md, issue 22 campaigns).
+  bool rolling_feet = false;
   double ground_height = 0.0;  // m, world z of the ground under the feet
   double foot_radius = 0.0;    // m, foot frame above the ground when standing (robot YAML)
 };
