@@ -1,5 +1,8 @@
 #include "mato/estimation/leg_odometry_filter.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Cholesky>
 
 #include "mato/core/error.hpp"
@@ -17,13 +20,26 @@ using MeasSquare =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeasurements, kMaxMeasurements>;
 using Gain = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kMaxMeasurements>;
 
+// The variance scale of a standing foot's velocity measurement: 1 up to the gate, then
+// exp((d^2 - gate^2) / gate^2) for a Mahalanobis distance d (continuous at the gate; a foot at
+// twice the gate weighs e^-3 of a good one), capped so that the variance stays finite.
+double slip_variance_scale(const Vec3& innovation, const Mat3& innovation_covariance, double gate) {
+  if (!(gate > 0.0)) return 1.0;
+  const double d2 = innovation.dot(Eigen::LDLT<Mat3>(innovation_covariance).solve(innovation));
+  const double excess = (d2 - gate * gate) / (gate * gate);
+  if (!(excess > 0.0)) return 1.0;
+  constexpr double kMaxScale = 1e8;
+  return std::min(std::exp(excess), kMaxScale);
+}
+
 }  // namespace
 
 LegOdometryConfig parse_leg_odometry_config(const YamlNode& node,
                                             const LegOdometryConfig& defaults) {
   node.expect_only_keys({"acceleration_noise", "position_noise", "stance_foot_noise",
                          "swing_foot_noise", "kinematic_position_noise", "kinematic_velocity_noise",
-                         "foot_height_noise", "use_foot_height", "ground_height", "rolling_feet"});
+                         "foot_height_noise", "use_foot_height", "ground_height", "rolling_feet",
+                         "slip_gate"});
   LegOdometryConfig c = defaults;
   auto positive = [&](const char* key, double& value) {
     value = node.get_or(key, value);
@@ -39,6 +55,9 @@ LegOdometryConfig parse_leg_odometry_config(const YamlNode& node,
   c.use_foot_height = node.get_or("use_foot_height", c.use_foot_height);
   c.rolling_feet = node.get_or("rolling_feet", c.rolling_feet);
   c.ground_height = node.get_or("ground_height", c.ground_height);
+  c.slip_gate = node.get_or("slip_gate", c.slip_gate);
+  if (!(c.slip_gate >= 0.0))
+    node["slip_gate"].fail_here("must be >= 0 (0: no gate), got {}", c.slip_gate);
   return c;
 }
 
@@ -54,6 +73,7 @@ void LegOdometryFilter::reset(const Vec3& position, const Vec3& velocity, const 
   x_.segment<3>(3) = velocity;
   for (int leg = 0; leg < kNumLegs; ++leg)
     x_.segment<3>(6 + 3 * leg) = feet[static_cast<std::size_t>(leg)];
+  slip_scale_.fill(1.0);
   P_.setZero();
   P_.diagonal().setConstant(position_sigma * position_sigma);
   P_.diagonal().segment<3>(3).setConstant(velocity_sigma * velocity_sigma);
@@ -72,7 +92,9 @@ void LegOdometryFilter::predict(const Vec3& acceleration_world, double dt, const
   P_.diagonal().segment<3>(0).array() += c.position_noise * c.position_noise * dt;
   P_.diagonal().segment<3>(3).array() += c.acceleration_noise * c.acceleration_noise * dt;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double t = trust[static_cast<std::size_t>(leg)];
+    // A foot the last correction found slipping counts as less trusted until the next.
+    const auto l = static_cast<std::size_t>(leg);
+    const double t = trust[l] / slip_scale_[l];
     const double sigma2 = c.stance_foot_noise * c.stance_foot_noise +
                           (1.0 - t) * c.swing_foot_noise * c.swing_foot_noise;
     P_.diagonal().segment<3>(6 + 3 * leg).array() += sigma2 * dt;
@@ -95,18 +117,24 @@ void LegOdometryFilter::correct(const Legs& foot_offsets, const Legs& leg_veloci
     z.segment<3>(row) = foot_offsets[static_cast<std::size_t>(leg)];
     r.segment<3>(row).setConstant(c.kinematic_position_noise * c.kinematic_position_noise);
   }
-  // Feet with some trust: the base velocity they imply and their height on the ground.
+  // Feet with some trust: the base velocity they imply and their height on the ground, both
+  // weighted down for a foot whose velocity says it slips.
+  const double velocity_variance = c.kinematic_velocity_noise * c.kinematic_velocity_noise;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double t = trust[static_cast<std::size_t>(leg)];
+    const auto l = static_cast<std::size_t>(leg);
+    const double t = trust[l];
+    slip_scale_[l] = 1.0;
     if (!(t > 0.0)) continue;
+    const Mat3 S = P_.block<3, 3>(3, 3) + (velocity_variance / t) * Mat3::Identity();
+    slip_scale_[l] = slip_variance_scale(leg_velocities[l] - x_.segment<3>(3), S, c.slip_gate);
     H.block<3, 3>(row, 3) = Mat3::Identity();
-    z.segment<3>(row) = leg_velocities[static_cast<std::size_t>(leg)];
-    r.segment<3>(row).setConstant(c.kinematic_velocity_noise * c.kinematic_velocity_noise / t);
+    z.segment<3>(row) = leg_velocities[l];
+    r.segment<3>(row).setConstant(velocity_variance * slip_scale_[l] / t);
     row += 3;
     if (c.use_foot_height) {
       H(row, 6 + 3 * leg + 2) = 1.0;
       z[row] = c.ground_height + c.foot_radius;
-      r[row] = c.foot_height_noise * c.foot_height_noise / t;
+      r[row] = c.foot_height_noise * c.foot_height_noise * slip_scale_[l] / t;
       row += 1;
     }
   }

@@ -1,7 +1,8 @@
 // The estimator against the ODE simulator's ground truth: the Mini Cheetah standing on flat
 // ground under joint PD while the controller squats and sways it; the estimator sees only what
 // the gateway would (joint positions, rates and torques, the IMU) at 500 Hz; the feet as
-// rolling spheres (LegOdometryConfig::rolling_feet) and as points.
+// rolling spheres (LegOdometryConfig::rolling_feet) and as points, with and without the slip
+// gate.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -18,10 +19,11 @@ namespace {
 
 struct Errors {
   double rms_v = 0.0, worst_v = 0.0, fastest = 0.0, worst_z = 0.0, worst_angle = 0.0, drift = 0.0;
+  double gated_share = 0.0;  // share of foot-samples the slip gate weighed down
 };
 
 // The squat-and-sway flight, estimated with the feet as rolling spheres or as points.
-Errors squat_and_sway(bool rolling_feet) {
+Errors squat_and_sway(bool rolling_feet, double slip_gate = 0.0) {
   const model::Robot& robot = test::mini_cheetah();
   sim::World world(robot, motion::Terrain::flat(), sim::SimConfig{});
   VecX q0 = model::neutral(robot.model);
@@ -40,12 +42,13 @@ Errors squat_and_sway(bool rolling_feet) {
 
   EstimatorConfig config;
   config.filter.rolling_feet = rolling_feet;
+  config.filter.slip_gate = slip_gate;
   StateEstimator estimator(robot, config);
   const int steps_per_update = static_cast<int>(std::lround(0.002 / world.time_step()));
   const double w = 2.0 * std::numbers::pi * 1.5;
   double sum_v2 = 0.0, worst_v = 0.0, fastest = 0.0, worst_z = 0.0, worst_angle = 0.0;
   Vec3 p_start = Vec3::Zero(), drift = Vec3::Zero();
-  int samples = 0;
+  int samples = 0, gated = 0;
   for (int k = 0; k < 1500; ++k) {  // 3 s
     const double t = k * 0.002;
     // Squat: hip and knee together (+-3 cm of base height); sway: abad side to side.
@@ -75,16 +78,23 @@ Errors squat_and_sway(bool rolling_feet) {
     worst_angle = std::max(worst_angle, e.orientation.angularDistance(truth));
     drift = (s.q.head<3>() - e.position) - p_start;
     ++samples;
+    for (double scale : estimator.filter().slip_scale()) gated += scale > 1.0 ? 1 : 0;
     for (int leg = 0; leg < kNumLegs; ++leg)
       EXPECT_TRUE(e.contact[static_cast<std::size_t>(leg)]) << "t " << t;
   }
-  Errors e{std::sqrt(sum_v2 / samples), worst_v, fastest, worst_z, worst_angle,
-           drift.head<2>().norm()};
+  Errors e{std::sqrt(sum_v2 / samples),
+           worst_v,
+           fastest,
+           worst_z,
+           worst_angle,
+           drift.head<2>().norm(),
+           static_cast<double>(gated) / (kNumLegs * samples)};
   std::printf(
-      "[ estimator vs sim, %s feet ] base speed up to %.3f m/s; velocity error rms %.4f max %.4f "
-      "m/s, height max error %.4f m, xy drift %.4f m, orientation %.1e rad\n",
-      rolling_feet ? "rolling" : "point", e.fastest, e.rms_v, e.worst_v, e.worst_z, e.drift,
-      e.worst_angle);
+      "[ estimator vs sim, %s feet, slip gate %.0f ] base speed up to %.3f m/s; velocity error "
+      "rms %.4f max %.4f m/s, height max error %.4f m, xy drift %.4f m, orientation %.1e rad, "
+      "gated %.3f of foot-samples\n",
+      rolling_feet ? "rolling" : "point", slip_gate, e.fastest, e.rms_v, e.worst_v, e.worst_z,
+      e.drift, e.worst_angle, e.gated_share);
   return e;
 }
 
@@ -106,6 +116,17 @@ TEST(EstimatorAgainstSimulator, SquattingAndSwayingRobot) {
   EXPECT_LT(point.rms_v, 0.03);
   EXPECT_LT(point.worst_v, 0.1);
   EXPECT_LT(rolling.rms_v, 0.25 * point.rms_v);
+}
+
+// Feet that stand still (ODE's rolling spheres, modelled as such) are not slipping: a 3-sigma
+// slip gate must leave the estimate as it was, however fast the squat.
+TEST(EstimatorAgainstSimulator, SlipGateLeavesStandingFeetAlone) {
+  const Errors plain = squat_and_sway(true);
+  const Errors gated = squat_and_sway(true, 3.0);
+  EXPECT_LT(gated.gated_share, 0.01);
+  EXPECT_LT(gated.rms_v, 1.1 * plain.rms_v);
+  EXPECT_LT(gated.worst_v, 1.1 * plain.worst_v);
+  EXPECT_LT(gated.drift, 0.02);
 }
 
 }  // namespace

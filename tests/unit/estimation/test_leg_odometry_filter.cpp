@@ -102,6 +102,73 @@ TEST(LegOdometryFilter, SwingFootFollowsTheKinematicsAndDoesNotMoveTheBase) {
   EXPECT_LT(filter.velocity().norm(), 0.01);
 }
 
+// A trotting-speed base (0.5 m/s, level) on three standing feet and one that slides along under
+// it (a landing foot skidding): that foot's kinematics say the base stands still. Returns the
+// filter after 0.5 s of exact measurements of that motion.
+LegOdometryFilter run_with_one_foot_sliding(double slip_gate) {
+  LegOdometryConfig config;
+  config.foot_radius = 0.0195;
+  config.slip_gate = slip_gate;
+  LegOdometryFilter filter(config);
+  const Vec3 p0(0, 0, 0.29), v(0.5, 0, 0);
+  const Legs feet0 = square_feet(p0, 0.0195);
+  filter.reset(p0, v, feet0, 0.001, 0.01);
+  const Trust stance = {1, 1, 1, 1};
+  const double dt = 0.002;
+  for (int k = 1; k <= 250; ++k) {
+    const Vec3 p = p0 + v * (k * dt);
+    Legs offsets, velocities;
+    for (std::size_t l = 0; l < 4; ++l) {
+      offsets[l] = feet0[l] - p;
+      velocities[l] = v;  // a standing foot: the base moves at v relative to it
+    }
+    offsets[0] = feet0[0] - p0;    // FR slides with the base
+    velocities[0] = Vec3::Zero();  // so its leg says the base is still
+    filter.predict(Vec3::Zero(), dt, stance);
+    filter.correct(offsets, velocities, stance);
+  }
+  return filter;
+}
+
+TEST(LegOdometryFilter, SlipGateKeepsASlidingFootFromDraggingTheVelocity) {
+  const LegOdometryFilter ungated = run_with_one_foot_sliding(0.0);
+  const LegOdometryFilter gated = run_with_one_foot_sliding(3.0);
+  // Without the gate the sliding foot is one of four equal voices: a quarter of its 0.5 m/s
+  // error ends in the estimate. With it, the estimate stays with the other three feet.
+  EXPECT_GT(ungated.velocity().x(), 0.3);
+  EXPECT_LT(ungated.velocity().x(), 0.45);
+  EXPECT_NEAR(gated.velocity().x(), 0.5, 0.005);
+  EXPECT_NEAR(gated.position().x(), 0.25, 0.005);  // 0.5 s at 0.5 m/s from x = 0
+  EXPECT_GT(gated.slip_scale()[0], 100.0);
+  for (int leg = 1; leg < 4; ++leg) EXPECT_EQ(gated.slip_scale()[leg], 1.0) << leg;
+  for (int leg = 0; leg < 4; ++leg) EXPECT_EQ(ungated.slip_scale()[leg], 1.0) << leg;
+}
+
+TEST(LegOdometryFilter, SlipGateChangesNothingWhenNoFootSlips) {
+  // Exact measurements of a robot at rest: every innovation is tiny, so a gate leaves the
+  // filter bit for bit as without one.
+  auto run = [](double gate) {
+    LegOdometryConfig config;
+    config.foot_radius = 0.0195;
+    config.slip_gate = gate;
+    LegOdometryFilter filter(config);
+    const Vec3 truth(0, 0, 0.29);
+    filter.reset(truth + Vec3(0, 0, 0.01), Vec3(0.02, 0, 0), square_feet(truth, 0.0195), 0.01, 0.1);
+    Legs offsets, velocities;
+    for (std::size_t l = 0; l < 4; ++l) {
+      offsets[l] = square_feet(truth, 0.0195)[l] - truth;
+      velocities[l].setZero();
+    }
+    const Trust trust = {1, 1, 0.5, 1};
+    for (int k = 0; k < 200; ++k) {
+      filter.predict(Vec3::Zero(), 0.002, trust);
+      filter.correct(offsets, velocities, trust);
+    }
+    return filter.state();
+  };
+  EXPECT_EQ(run(0.0), run(3.0));
+}
+
 TEST(LegOdometryFilter, ConfigFromYamlNamesBadFields) {
   const LegOdometryConfig parsed = parse_leg_odometry_config(
       YamlNode::load_string("acceleration_noise: 1.5\nuse_foot_height: false\n", "f.yaml"),
@@ -115,6 +182,17 @@ TEST(LegOdometryFilter, ConfigFromYamlNamesBadFields) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("foot_height_noise"), std::string::npos) << e.what();
   }
+  try {
+    parse_leg_odometry_config(YamlNode::load_string("slip_gate: -2\n", "f.yaml"),
+                              LegOdometryConfig{});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("slip_gate"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(parse_leg_odometry_config(YamlNode::load_string("slip_gate: 3\n", "f.yaml"),
+                                      LegOdometryConfig{})
+                .slip_gate,
+            3.0);
 }
 
 }  // namespace

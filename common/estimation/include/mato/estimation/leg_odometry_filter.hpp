@@ -15,7 +15,15 @@
 //                                               without slipping: standing_foot_base_velocity)
 //   p_i.z = ground height + foot radius         (a standing foot is on the ground)
 // The last two carry information in proportion to the foot's contact trust (variance / trust)
-// and are left out for a foot with trust 0.
+// and are left out for a foot with trust 0. A standing foot that slips (a landing foot sliding,
+// a foot on a low-friction patch) says a velocity the others and the IMU do not: with a slip
+// gate of g standard deviations, a foot whose velocity innovation e has Mahalanobis distance
+// d = sqrt(e^T S^-1 e) > g (S: the predicted velocity covariance plus the measurement's) has
+// its velocity and height variances scaled by exp((d^2 - g^2) / g^2), a soft chi-square gate
+// (continuous at the gate, a foot at 2 g weighs e^-3 of a good one); until the next correction
+// its position state also gets the process noise of a foot with trust / that scale, so that it
+// follows the kinematics as it slides. The prediction's own variance is in S, so when every
+// foot disagrees (the IMU prediction is off) S grows with it and the feet are heard again.
 #include <array>
 
 #include "mato/core/types.hpp"
@@ -41,6 +49,8 @@ struct LegOdometryConfig {
   // not yet the default: in closed loop it doubles a trot's campaign pass rate and lowers the
   // twisting jump's, whose landing feet slide (docs/RESULTS.md, issue 22 campaigns).
   bool rolling_feet = false;
+  // Mahalanobis distance above which a standing foot counts as slipping (0: no gate).
+  double slip_gate = 0.0;
   double ground_height = 0.0;  // m, world z of the ground under the feet
   double foot_radius = 0.0;    // m, foot frame above the ground when standing (robot YAML)
 };
@@ -67,6 +77,8 @@ class LegOdometryFilter {
   // foot_offsets: R r_i (world-aligned base-to-foot vectors); leg_velocities: the base velocity
   // each leg implies if its foot stands still.
   void correct(const Legs& foot_offsets, const Legs& leg_velocities, const Trust& trust);
+  // The variance scale the last correct() gave each foot's velocity (1: not slipping).
+  const std::array<double, kNumLegs>& slip_scale() const { return slip_scale_; }
 
   auto position() const { return x_.segment<3>(0); }
   auto velocity() const { return x_.segment<3>(3); }
@@ -79,6 +91,7 @@ class LegOdometryFilter {
   LegOdometryConfig config_;
   State x_ = State::Zero();
   Covariance P_ = Covariance::Identity();
+  std::array<double, kNumLegs> slip_scale_{1.0, 1.0, 1.0, 1.0};
 };
 
 }  // namespace mato::estimation
