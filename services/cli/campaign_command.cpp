@@ -108,6 +108,9 @@ class CampaignCommand final : public Command {
            "and encoders)")
         ->capture_default_str()
         ->check(CLI::IsMember({"ground_truth", "estimated"}));
+    app.add_option("--mpc-settings", mpc_settings_,
+                   "YAML mapping of further mato-mpc settings for every trial (e.g. estimator: "
+                   "{filter: {slip_gate: 3}}); keys the campaign sets itself are refused");
     app.add_option("--tail", tail_, "s of sim time flown past the plan's end")
         ->capture_default_str()
         ->check(service::seconds_in(0.001, 3600.0));
@@ -141,6 +144,7 @@ class CampaignCommand final : public Command {
     setup.controller = controller_;
     setup.contact = contact_;
     setup.base_state = base_state_;
+    if (!mpc_settings_.empty()) setup.mpc_settings = campaign::read_mpc_settings(mpc_settings_);
     setup.tail = tail_;
     setup.wall_timeout = timeout_;
     setup.sim_executable = find_service(bin_dir_, "sim", "mato-sim");
@@ -243,7 +247,7 @@ class CampaignCommand final : public Command {
   }
 
   std::string motion_, controller_ = "centroidal_mpc", perturbation_, plan_file_, out_, bin_dir_;
-  std::string contact_ = "none", base_state_ = "ground_truth";
+  std::string contact_ = "none", base_state_ = "ground_truth", mpc_settings_;
   int trials_ = 1, workers_ = 1;
   std::uint64_t seed_ = 1;
   std::uint32_t domain_base_ = 100;

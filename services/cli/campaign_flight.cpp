@@ -8,6 +8,7 @@
 
 #include "mato/core/clock.hpp"
 #include "mato/core/error.hpp"
+#include "mato/core/yaml.hpp"
 #include "mato/dds/convert_trajectory.hpp"
 #include "mato/dds/dds.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
@@ -45,6 +46,13 @@ namespace fs = std::filesystem;
 constexpr Nanoseconds kSecond = 1'000'000'000;
 constexpr double kControlPeriod = 0.002;  // mato-mpc at 500 Hz
 
+// The top-level keys write_mpc_config sets.
+const std::vector<std::string> kCampaignMpcKeys = {"robot",          "loop",
+                                                   "start_checks",   "executed_plans_file",
+                                                   "status_rate_hz", "contact_sensing",
+                                                   "base_state",     "gravity",
+                                                   "control"};
+
 std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& spec,
                              const fs::path& dir) {
   const fs::path path = dir / "mato-mpc.yaml";
@@ -67,6 +75,8 @@ std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& s
       // As the demo: the MPC's stand after the plan; flying_start because mato-sim spawns the
       // motion's first state (a plan that starts moving starts at once, docs/control.md).
       << "  supervisor: {ramp_time: 0.5, settle_time: 0.3, flying_start: true}\n";
+  if (!s.mpc_settings.empty())
+    out << "# from mato campaign --mpc-settings\n" << s.mpc_settings << "\n";
   ensure(out.good(), "cannot write '{}'", path.string());
   return path.string();
 }
@@ -79,6 +89,22 @@ std::string read_first_line(const fs::path& path) {
 }
 
 }  // namespace
+
+std::string read_mpc_settings(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  if (!root.is_map()) root.fail_here("--mpc-settings must be a YAML mapping of mato-mpc settings");
+  for (const std::string& key : root.keys())
+    for (const std::string& reserved : kCampaignMpcKeys)
+      if (key == reserved)
+        root[key].fail_here(
+            "'{}' is set by mato campaign itself (its options: --controller, "
+            "--contact, --base-state); leave it out of --mpc-settings",
+            key);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot,
                       const motion::Trajectory& plan, int trial, std::uint64_t seed,

@@ -23,7 +23,10 @@ struct CampaignSetup {
       "none";  // mato-mpc's contact_sensing (the knee detector alone, as on the robot)
   std::string base_state = "ground_truth";  // mato-mpc's base_state: ground_truth | estimated
   std::string sim_executable, mpc_executable;
-  std::string cyclone_config;   // CYCLONEDDS_URI for the children (and this process)
+  std::string cyclone_config;  // CYCLONEDDS_URI for the children (and this process)
+  // Further top-level mato-mpc settings (YAML text of a mapping, e.g. an `estimator:` block),
+  // appended to each trial's mato-mpc.yaml; read_mpc_settings checks it.
+  std::string mpc_settings;
   double tail = 5.0;            // s of sim time past the plan's duration (the demo's)
   double wall_timeout = 300.0;  // s per flight
   std::uint64_t plan_id = 1;
@@ -41,6 +44,11 @@ struct TrialResult {
   report::FlightMetrics metrics;  // metrics.verdict false unless flown
   double wall_seconds = 0.0;
 };
+
+// The YAML mapping in `path` as text for CampaignSetup::mpc_settings. Throws mato::Error naming
+// the file if it is not a mapping or sets a key the campaign writes itself (robot, loop, clock,
+// controller, base state, contact sensing...), since each trial's settings must be the campaign's.
+std::string read_mpc_settings(const std::string& path);
 
 // Runs one trial in `directory` (created): mato-sim.log, mato-mpc.log, mato-mpc.yaml, sim.csv,
 // perturbation.json. Never throws for a failed flight: the result says what went wrong.

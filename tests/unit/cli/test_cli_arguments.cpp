@@ -3,6 +3,7 @@
 // (a misspelt option as unknown, not as the required one it hides; an unknown subcommand by
 // name; a bad value with the value), and `--version` prints the project version and the commit.
 #include <algorithm>
+#include <fstream>
 #include <regex>
 
 #include <gmock/gmock.h>
@@ -150,6 +151,29 @@ TEST(CliArguments, EveryNumericOptionHasARangeNamedWhenRefused) {
                  "--wait: '-1' is not a number from 0.001 to 86400 (s)");
   expect_refused(run_mato("model /dev/null --gravity 0 0 -1e300"),
                  "--gravity: '-1e300' is not a number from -100 to 100 (m/s^2)");
+}
+
+// --mpc-settings is read before anything is planned or flown: a file that is not a mapping, or
+// that sets what the campaign sets itself, is one line naming the file and the key.
+TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  };
+  const std::string list = write("mpc_settings_list.yaml", "- 1\n- 2\n");
+  expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + list),
+                 "must be a YAML mapping of mato-mpc settings");
+  const std::string clash = write("mpc_settings_clash.yaml",
+                                  "estimator: {filter: {slip_gate: 3}}\nbase_state: estimated\n");
+  const CliResult r =
+      run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + clash);
+  expect_refused(r, "'base_state' is set by mato campaign itself");
+  EXPECT_THAT(r.err, HasSubstr("mpc_settings_clash.yaml"));
+  expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + dir +
+                          "/no_such_settings.yaml"),
+                 "no_such_settings.yaml");
 }
 
 }  // namespace
