@@ -44,6 +44,8 @@ estimator:
     foot_height_noise: 0.005
     use_foot_height: true   # off on uneven terrain
     ground_height: 0.0
+    rolling_feet: false     # feet as spheres rolling on the ground instead of points standing
+    slip_gate: 3.0          # sigma; a standing foot further from the prediction is weighed down (0: off)
 emulator:
   spawn_height: 0.0      # m above the standing height (--spine emulated)
 # The e-stop latch, persisted so that a restarted gateway comes up still stopped (docs/gateway.md).

@@ -46,11 +46,14 @@ struct LegOdometryConfig {
   // Standing feet as spheres of foot_radius that roll without slipping (their centre moves
   // with the shank's rotation, standing_foot_base_velocity) instead of points that stand still.
   // Rolling is the better model in steady stance (10x smaller velocity error against ODE), but
-  // not yet the default: in closed loop it doubles a trot's campaign pass rate and lowers the
-  // twisting jump's, whose landing feet slide (docs/RESULTS.md, issue 22 campaigns).
+  // not the default: with the slip gate it lowers the twisting jump's campaign pass rate from 96
+  // to 90 % (its landing feet skid and roll at once) while the trot passes either way, ending
+  // closer to its plan when rolling (docs/RESULTS.md, "The slip gate").
   bool rolling_feet = false;
-  // Mahalanobis distance above which a standing foot counts as slipping (0: no gate).
-  double slip_gate = 0.0;
+  // Mahalanobis distance above which a standing foot counts as slipping (0: no gate). 3: with
+  // the estimator in the loop the gate lifts the twisting jump's campaign from 92 to 96 % and
+  // the trot's from 32 to 100 % (docs/RESULTS.md, "The slip gate").
+  double slip_gate = 3.0;
   double ground_height = 0.0;  // m, world z of the ground under the feet
   double foot_radius = 0.0;    // m, foot frame above the ground when standing (robot YAML)
 };
