@@ -40,7 +40,8 @@ std::string mpc_config(const FlightOptions& o) {
       << "status_rate_hz: 20\n"
       // Touchdowns from the knee-impact detector alone, as on the Mini Cheetah (no foot sensors):
       // never the simulator's contact flags.
-      << "contact_sensing: none\n";
+      << "contact_sensing: none\n"
+      << "base_state: " << o.base_state << "\n";
   if (o.gravity)
     out << "gravity: [" << o.gravity->x() << ", " << o.gravity->y() << ", " << o.gravity->z()
         << "]\n";

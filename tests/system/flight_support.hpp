@@ -39,7 +39,10 @@ struct FlightOptions {
   std::string controller = "centroidal_mpc";  // centroidal_mpc | convex_mpc | joint_pd
   std::string extra_control_yaml;  // more keys under `control:` (indented by 2), e.g. weights
   std::optional<Vec3> gravity;     // mato-mpc's gravity override (zero-g)
-  double tail = 2.5;               // s simulated after the plan's end (the verdict needs >= 2)
+  // mato-mpc's base_state: ground_truth (the sim's base) | estimated (its state estimator on
+  // the IMU and the joints, as on the robot)
+  std::string base_state = "ground_truth";
+  double tail = 2.5;  // s simulated after the plan's end (the verdict needs >= 2)
   std::uint64_t plan_id = 1;
   std::string tag;  // names the files in the build folder
   // The supervisor starts a plan whose first knot moves (the canter at 1 m/s) at once, the sim

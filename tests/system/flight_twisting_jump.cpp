@@ -25,7 +25,7 @@ struct Flown {
 
 // Each controller flies the plan once per binary; the CSV is written as it lands.
 const Flown& flown(const std::string& controller, const std::string& extra = "",
-                   const std::string& tag = "") {
+                   const std::string& tag = "", const std::string& base_state = "ground_truth") {
   static std::map<std::string, Flown> cache;
   const std::string name = tag.empty() ? controller : tag;
   if (auto it = cache.find(name); it != cache.end()) return it->second;
@@ -36,6 +36,7 @@ const Flown& flown(const std::string& controller, const std::string& extra = "",
   o.motion = "twisting_jump";
   o.controller = controller;
   o.extra_control_yaml = extra;
+  o.base_state = base_state;
   o.tail = 2.5;
   o.tag = "twisting_jump_" + name;
   f.run = fly(plan->trajectory, o);
@@ -84,6 +85,16 @@ TEST(FlightTwistingJump, JointTargetsFromThePlanOrFromThePrediction) {
   ASSERT_TRUE(prediction.run.ok) << prediction.run.problem;
   // Both are recorded (fig8_centroidal_mpc_prediction.csv); the default must be the better one.
   EXPECT_LE(plan.tracking.rms_yaw_error, prediction.tracking.rms_yaw_error + 0.5 / kDeg);
+}
+
+// As on the robot: mato-mpc flies on its own state estimate (IMU + leg odometry, slip gate on),
+// not on the simulator's base; the sim's sensors are exact here (the campaigns add the noise).
+TEST(FlightTwistingJump, OnTheStateEstimatorAsOnTheRobot) {
+  const Flown& f = flown("centroidal_mpc", "", "centroidal_mpc_estimated", "estimated");
+  ASSERT_TRUE(f.run.ok) << f.run.problem;
+  ASSERT_FALSE(f.tracking.samples.empty());
+  EXPECT_NEAR(f.tracking.final_yaw * kDeg, 180.0, 15.0);
+  EXPECT_TRUE(f.tracking.metrics.verdict) << verdict_line(f.tracking.metrics);
 }
 
 }  // namespace
