@@ -12,6 +12,7 @@ mato_add_library(ocp
     src/constraint_penalty.cpp
     src/activation.cpp
     src/residual.cpp
+    src/bound_constraint.cpp
     src/cost_sum.cpp
     src/constraint_set.cpp
     src/derivative_check.cpp

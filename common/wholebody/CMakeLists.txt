@@ -19,9 +19,7 @@ mato_add_library(wholebody
     src/foothold_constraint.cpp
     src/stance_speed_constraint.cpp
     src/final_orientation_constraint.cpp
-    src/joint_position_constraint.cpp
-    src/joint_velocity_constraint.cpp
-    src/torque_constraint.cpp
+    src/joint_bounds.cpp
     src/torque_speed_constraint.cpp
     src/knot_constraints.cpp
     src/constrained_wholebody_problem.cpp

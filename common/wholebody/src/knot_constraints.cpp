@@ -7,10 +7,8 @@
 #include "mato/wholebody/final_orientation_constraint.hpp"
 #include "mato/wholebody/foothold_constraint.hpp"
 #include "mato/wholebody/friction_constraint.hpp"
-#include "mato/wholebody/joint_position_constraint.hpp"
-#include "mato/wholebody/joint_velocity_constraint.hpp"
+#include "mato/wholebody/joint_bounds.hpp"
 #include "mato/wholebody/stance_speed_constraint.hpp"
-#include "mato/wholebody/torque_constraint.hpp"
 #include "mato/wholebody/torque_speed_constraint.hpp"
 #include "mato/wholebody/touchdown_constraint.hpp"
 
@@ -98,12 +96,10 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
       }
       break;
   }
-  add("joint_position", std::make_shared<JointPositionConstraint>(model_, nu),
-      ConstraintKind::Inequality);
-  add("joint_velocity", std::make_shared<JointVelocityConstraint>(model_, nu),
-      ConstraintKind::Inequality);
+  add("joint_position", joint_position_bounds(*model_, nu), ConstraintKind::Inequality);
+  add("joint_velocity", joint_velocity_bounds(*model_, nu), ConstraintKind::Inequality);
   if (s.kind == KnotConstraintKind::Running) {
-    add("torque", std::make_shared<TorqueConstraint>(model_), ConstraintKind::Inequality);
+    add("torque", torque_bounds(*model_), ConstraintKind::Inequality);
     add("torque_speed", std::make_shared<TorqueSpeedConstraint>(model_, s.torque_speed),
         ConstraintKind::Inequality);
   }

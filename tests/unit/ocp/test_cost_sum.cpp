@@ -5,12 +5,15 @@
 // dense sum of the terms' R^T W R. The constraint set on the same residuals: rows stacked by
 // name, each term's Jacobian in its declared columns, the margin on inequalities only, its
 // checker, and the augmented-Lagrangian term equal to the arithmetic of constraint_penalty.hpp.
+// The box bound on a state slice and on a control slice: its rows by hand, its Jacobian by the
+// checker, and bad bounds refused.
 #include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
 
 #include "mato/core/error.hpp"
+#include "mato/ocp/bound_constraint.hpp"
 #include "mato/ocp/constraint_penalty.hpp"
 #include "mato/ocp/constraint_set.hpp"
 #include "mato/ocp/cost_sum.hpp"
@@ -129,6 +132,45 @@ TEST(DerivativeCheck, PassesExactJacobiansAndCatchesWrongOnes) {
   const ControlResidual control(kNx, kNu);
   auto control_data = control.create_data(nullptr);
   EXPECT_LT(check_residual_jacobian(control, *control_data, f.state, f.x, f.u).worst_rel(), 1e-10);
+}
+
+// x1, x2 in [-1, 0.5] x [-2, 2] with scales 0.5 and 4 (x = (0.4, -0.7, 1.3)): rows upper, lower
+// per coordinate; u1 in [-0.2, 0.3] (u = (0.9, -0.5)), which it breaks by 0.3.
+TEST(BoundConstraint, RowsAreTheScaledDistancesToEachBound) {
+  Fixture f;
+  using B = BoundConstraint;
+  const B state_bounds(kNx, kNu, B::Slice{B::Over::State, 1, 1}, (VecX(2) << -1.0, -2.0).finished(),
+                       (VecX(2) << 0.5, 2.0).finished(), (VecX(2) << 0.5, 4.0).finished());
+  EXPECT_EQ(state_bounds.nr(), 4);
+  EXPECT_FALSE(state_bounds.uses_u());
+  auto sd = state_bounds.create_data(nullptr);
+  EXPECT_LT(check_residual_jacobian(state_bounds, *sd, f.state, f.x, f.u).worst_rel(), 1e-10);
+  state_bounds.calc(*sd, f.x, f.u);
+  const VecX expected =
+      (VecX(4) << (-0.7 - 0.5) / 0.5, (-1.0 + 0.7) / 0.5, (1.3 - 2.0) / 4.0, (-2.0 - 1.3) / 4.0)
+          .finished();
+  EXPECT_LT((sd->r - expected).lpNorm<Eigen::Infinity>(), 1e-15);
+
+  const B control_bounds(kNx, kNu, B::Slice{B::Over::Control, 1, 0}, VecX::Constant(1, -0.2),
+                         VecX::Constant(1, 0.3), VecX::Constant(1, 0.1));
+  EXPECT_TRUE(control_bounds.uses_u());
+  EXPECT_EQ(control_bounds.x_columns().size, 0);
+  auto cd = control_bounds.create_data(nullptr);
+  EXPECT_LT(check_residual_jacobian(control_bounds, *cd, f.state, f.x, f.u).worst_rel(), 1e-10);
+  control_bounds.calc(*cd, f.x, f.u);
+  EXPECT_NEAR(cd->r[0], (-0.5 - 0.3) / 0.1, 1e-14);
+  EXPECT_NEAR(cd->r[1], (-0.2 + 0.5) / 0.1, 1e-14);
+  EXPECT_EQ(cd->Ru(0, 0), 0.0);  // u0 is not in the slice
+
+  const VecX one = VecX::Ones(1);
+  EXPECT_THROW(B(kNx, kNu, B::Slice{}, one, VecX::Zero(1), one), Error);   // lower > upper
+  EXPECT_THROW(B(kNx, kNu, B::Slice{}, -one, one, VecX::Zero(1)), Error);  // scale 0
+  EXPECT_THROW(B(kNx, kNu, B::Slice{}, -one, one, VecX::Ones(2)), Error);  // sizes
+  EXPECT_THROW(B(kNx, kNu, B::Slice{B::Over::Control, 2, 0}, -one, one, one), Error);  // past nu
+  EXPECT_THROW(B(kNx, kNu, B::Slice{B::Over::State, 0, 3}, -one, one, one), Error);    // past ndx
+  const B past_nx(kNx, kNu, B::Slice{B::Over::State, 3, 0}, -one, one, one);
+  auto pd = past_nx.create_data(nullptr);
+  EXPECT_THROW(past_nx.calc(*pd, f.x, f.u), Error);  // x has no coordinate 3
 }
 
 CostSum toy_costs() {

@@ -22,11 +22,9 @@
 #include "mato/wholebody/final_orientation_constraint.hpp"
 #include "mato/wholebody/foothold_constraint.hpp"
 #include "mato/wholebody/friction_constraint.hpp"
-#include "mato/wholebody/joint_position_constraint.hpp"
-#include "mato/wholebody/joint_velocity_constraint.hpp"
+#include "mato/wholebody/joint_bounds.hpp"
 #include "mato/wholebody/knot_constraints.hpp"
 #include "mato/wholebody/stance_speed_constraint.hpp"
-#include "mato/wholebody/torque_constraint.hpp"
 #include "mato/wholebody/torque_speed_constraint.hpp"
 #include "mato/wholebody/touchdown_constraint.hpp"
 #include "test_support.hpp"
@@ -236,13 +234,11 @@ std::vector<TermCase> term_cases() {
        },
        1e-6},
       {"joint_position", Source::Running, kFrHl,
-       [=](const Point&) { return std::make_shared<JointPositionConstraint>(m, nj); }, nothing,
-       1e-6},
+       [=](const Point&) { return joint_position_bounds(*m, nj); }, nothing, 1e-6},
       {"joint_velocity", Source::Running, kFrHl,
-       [=](const Point&) { return std::make_shared<JointVelocityConstraint>(m, nj); }, nothing,
+       [=](const Point&) { return joint_velocity_bounds(*m, nj); }, nothing, 1e-6},
+      {"torque", Source::Running, kFrHl, [=](const Point&) { return torque_bounds(*m); }, nothing,
        1e-6},
-      {"torque", Source::Running, kFrHl,
-       [=](const Point&) { return std::make_shared<TorqueConstraint>(m); }, nothing, 1e-6},
       // Every joint but the FL knee with a line (a joint without one has no rows).
       {"torque_speed", Source::Running, kFrHl,
        [=](const Point&) {

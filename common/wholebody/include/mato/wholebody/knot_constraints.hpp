@@ -35,14 +35,14 @@
 // its Jacobian over the tangent columns it declares, and a name, in its own file:
 // friction_constraint.hpp (friction, impulse_friction), clearance_constraint.hpp,
 // touchdown_constraint.hpp, foothold_constraint.hpp, stance_speed_constraint.hpp,
-// final_orientation_constraint.hpp, joint_position_constraint.hpp,
-// joint_velocity_constraint.hpp, torque_constraint.hpp, torque_speed_constraint.hpp. Each is
-// tested alone against finite differences (tests/unit/wholebody/test_constraint_terms.cpp).
-// KnotConstraints registers the knot's terms by name, in the order above, in an
-// ocp::ConstraintSet (mato/ocp/constraint_set.hpp), which stacks their rows, tightens the
-// inequalities by the margin and does the augmented-Lagrangian arithmetic. The terms read the
-// knot's KnotShared (knot_shared.hpp): the kinematics the knot's cost computed for the same
-// state, so a knot evaluates its kinematics once for cost and constraints.
+// final_orientation_constraint.hpp, torque_speed_constraint.hpp; joint_position,
+// joint_velocity and torque are box bounds, one class of the OCP core (ocp::BoundConstraint)
+// made by joint_bounds.hpp. Each is tested alone against finite differences
+// (tests/unit/wholebody/test_constraint_terms.cpp). KnotConstraints registers the knot's terms by
+// name, in the order above, in an ocp::ConstraintSet (mato/ocp/constraint_set.hpp), which stacks
+// their rows, tightens the inequalities by the margin and does the augmented-Lagrangian arithmetic.
+// The terms read the knot's KnotShared (knot_shared.hpp): the kinematics the knot's cost computed
+// for the same state, so a knot evaluates its kinematics once for cost and constraints.
 //
 // Rows are normalised so that one unit is a physically large violation: forces and impulses by
 // the body weight (impulses also by the time step), distances by 0.1 m, foot speeds by
