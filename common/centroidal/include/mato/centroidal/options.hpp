@@ -70,12 +70,14 @@ struct SolverSettings {
   // it only with the monotone strategy; the adaptive one chooses its own, so under it the warm
   // solves take the same iterations for any value from 1e-3 to 1e-8.
   double warm_start_mu = 1e-4;
-  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). PORD is
-  // deterministic, so a request gives the same plan in every run; SCOTCH and METIS (Debian's
-  // is SCOTCH's emulation) are faster but randomised, and the alternation amplifies their
-  // run-to-run round-off (docs/centroidal.md, "Ipopt options").
+  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). AMF and PORD
+  // are deterministic, so a request gives the same plan in every run; AMF's factorisations are
+  // the cheaper (CEN CPU time 19-30 % below PORD's on the Table I motions, the same Ipopt
+  // iterations, docs/RESULTS.md). SCOTCH and METIS (Debian's is SCOTCH's emulation) are
+  // randomised, and the alternation amplifies their run-to-run round-off (docs/centroidal.md,
+  // "Ipopt options").
   enum class Ordering { Automatic, Amd, Amf, Scotch, Pord, Metis, Qamd };
-  Ordering ordering = Ordering::Pord;
+  Ordering ordering = Ordering::Amf;
 };
 
 struct CentroidalOptions {
