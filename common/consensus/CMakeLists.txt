@@ -10,5 +10,6 @@ mato_add_library(consensus
     src/srbm_ik.cpp
     src/plan_result.cpp
     src/alternation.cpp
+    src/wbd_only.cpp
     src/plan.cpp
   DEPS mato::core mato::model mato::motion mato::centroidal mato::wholebody)

@@ -451,14 +451,16 @@ void CenService::run_plan(const PlanJob& job) {
         p.iterations.back() = record;
         p.residuals = record.residuals;
         p.progress = 2.0 * iteration / solves;
-        spdlog::info("mato-cen: plan {} iteration {}: residuals CoM {:.3g} EE {:.3g} AM {:.3g}", id,
-                     iteration, record.residuals.com, record.residuals.ee, record.residuals.am);
+        spdlog::info(
+            "mato-cen: plan {} iteration {}: residuals CoM {:.3g} EE {:.3g} AM {:.3g} inertia {:.3g}",
+            id, iteration, record.residuals.com, record.residuals.ee, record.residuals.am,
+            record.residuals.inertia);
         break;
     }
     status_.running(id, p, started);
   };
   const consensus::PlanResult result =
-      consensus::alternate(*problem, settings, wholebody, progress, job.cancel.get());
+      consensus::alternate(*problem, *robot, settings, wholebody, progress, job.cancel.get());
   // The terminal status lists the iterations as the plan ended them: one that stopped during
   // its WBD solve keeps that solve's time, with wbd_ran false.
   p.iterations = result.iterations;

@@ -51,7 +51,7 @@ report's Table I shows the four paper motions' alternating and hierarchical plan
 goes to stderr (only the verdict with --quiet) and its figures into plan.json as an extra
 "check" object; the exit status stays that of the planner. --json prints one JSON line on stdout instead of the table:
   {"status": "done"|"failed"|"cancelled", "reason", "cen_s", "wbd_s",
-   "residuals": {"com", "ee", "am"}, "final_yaw_deg", "iterations": [{"cen_s", "wbd_s", "residuals", "wbd_message"}]}
+   "residuals": {"com", "ee", "am", "orientation", "inertia"}, "final_yaw_deg", "iterations": [{"cen_s", "wbd_s", "residuals", "wbd_message"}]}
 Exit status: 0 when the plan is done, 1 when it failed, was cancelled or timed out, 2 for bad
 arguments or files. Ctrl-C cancels the plan on mato-cen.
 

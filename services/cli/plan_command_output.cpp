@@ -19,7 +19,11 @@ namespace mato::cli::plan {
 namespace {
 
 nlohmann::json residuals_json(const motion::ConsensusResiduals& r) {
-  return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}, {"orientation", r.orientation}};
+  return {{"com", r.com},
+          {"ee", r.ee},
+          {"am", r.am},
+          {"orientation", r.orientation},
+          {"inertia", r.inertia}};
 }
 
 double yaw_of(const motion::TrajectoryKnot& knot) {
@@ -76,11 +80,12 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
   std::string out;
   // Times to 0.01 s, every residual to 0.001 in its unit (as the report's Table I).
   if (with_header)
-    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>13} {:>9}  {}\n", "motion",
+    out += fmt::format("{:<22} {:<16} {:>9} {:>9} {:>9} {:>9} {:>13} {:>9} {:>12}  {}\n", "motion",
                        "planner", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)",
-                       "rot (rad)", "status");
-  out += fmt::format("{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>13.3f} {:>9.3f}  {}",
-                     motion, planner, cen, wbd, r.com, r.ee, r.am, r.orientation, o.status);
+                       "rot (rad)", "I (kg m^2)", "status");
+  out += fmt::format(
+      "{:<22} {:<16} {:>9.2f} {:>9.2f} {:>9.3f} {:>9.3f} {:>13.3f} {:>9.3f} {:>12.3f}  {}", motion,
+      planner, cen, wbd, r.com, r.ee, r.am, r.orientation, r.inertia, o.status);
   return out;
 }
 

@@ -187,8 +187,8 @@ class ReportCommand final : public Command {
 
   TextTable other_plans_table() const {
     TextTable t{{"motion", "variant", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)", "AM (kg m^2/s)",
-                 "orientation (rad)"},
-                {false, false, true, true, true, true, true, true},
+                 "orientation (rad)", "inertia (kg m^2)"},
+                {false, false, true, true, true, true, true, true, true},
                 {}};
     for (const report::PlanRecord& r : other_plans_) {
       std::vector<std::string> row{r.motion, r.variant};
@@ -302,9 +302,10 @@ class ReportCommand final : public Command {
     }
     report::Labelled<const report::PlanRecord*> plans;
     for (const auto& [label, record] : kept) plans.push_back({label, &record});
-    static const char* kNames[] = {"com", "ee", "am", "orientation"};
-    static const char* kWhat[] = {"CoM", "EE", "AM", "trunk orientation (not in the paper)"};
-    for (int term = 0; term < 4; ++term) {
+    static const char* kNames[] = {"com", "ee", "am", "orientation", "inertia"};
+    static const char* kWhat[] = {"CoM", "EE", "AM", "trunk orientation (not in the paper)",
+                                  "inertia (not in the paper)"};
+    for (int term = 0; term < 5; ++term) {
       draw(convergence_figure(fmt::format("fig3_convergence_{}", kNames[term]),
                               fmt::format("{} residual per alternating iteration", kWhat[term]),
                               plans, term),

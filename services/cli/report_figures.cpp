@@ -69,15 +69,19 @@ report::Figure reorientation_yaw_figure(const std::string& name, const std::stri
 report::Figure convergence_figure(const std::string& name, const std::string& title,
                                   const report::Labelled<const report::PlanRecord*>& plans,
                                   int term) {
-  static const char* kTerms[] = {"CoM", "EE", "AM", "orientation"};
-  ensure(term >= 0 && term < 4, "convergence figure: residual term {} (0..3)", term);
+  static const char* kTerms[] = {"CoM", "EE", "AM", "orientation", "inertia"};
+  ensure(term >= 0 && term < 5, "convergence figure: residual term {} (0..4)", term);
   report::Figure f;
   f.name = name;
   f.title = title;
   f.xlabel = "alternating iteration";
   f.ylabel = fmt::format("{} residual / iteration 1's", kTerms[term]);
   const auto value = [term](const motion::ConsensusResiduals& r) {
-    return term == 0 ? r.com : term == 1 ? r.ee : term == 2 ? r.am : r.orientation;
+    return term == 0   ? r.com
+           : term == 1 ? r.ee
+           : term == 2 ? r.am
+           : term == 3 ? r.orientation
+                       : r.inertia;
   };
   for (const auto& [label, plan] : plans) {
     if (!plan) continue;
@@ -86,7 +90,7 @@ report::Figure convergence_figure(const std::string& name, const std::string& ti
     for (const report::IterationTimes& it : plan->iterations) {
       if (!it.wbd_ran) continue;
       if (s.x.empty()) first = value(it.residuals);
-      if (first < consensus::kNegligibleResidual) break;
+      if (!(first >= consensus::kNegligibleResidual)) break;  // NaN: an old record's inertia
       s.x.push_back(it.iteration);
       s.y.push_back(value(it.residuals) / first);
     }

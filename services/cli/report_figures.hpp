@@ -28,9 +28,10 @@ report::Figure reorientation_yaw_figure(const std::string& name, const std::stri
 void render_figure(const report::Figure& figure, const std::string& dir);
 
 // Fig. 3's idea, the alternation converging: per plan, one residual (`term`: 0 CoM, 1 EE, 2 AM,
-// 3 orientation) of each iteration whose WBD ran divided by that of the first, against the
-// iteration number. A plan whose first value is round-off (below consensus::kNegligibleResidual,
-// e.g. the zero-g's AM) or that has fewer than two such iterations draws nothing.
+// 3 orientation, 4 inertia) of each iteration whose WBD ran divided by that of the first, against
+// the iteration number. A plan whose first value is round-off (below
+// consensus::kNegligibleResidual, e.g. the zero-g's AM) or not measured (an old record's inertia),
+// or that has fewer than two such iterations draws nothing.
 report::Figure convergence_figure(const std::string& name, const std::string& title,
                                   const report::Labelled<const report::PlanRecord*>& plans,
                                   int term);

@@ -7,8 +7,9 @@ bounds=$1 motion=$2 plan_txt=$3
 [[ -r $plan_txt ]] || { echo "no plan output at $plan_txt: did plan_check_$motion run?" >&2; exit 1; }
 bound=$(awk -v m="$motion" '$1 == m { print $2, $3, $4, $5 }' "$bounds")
 [[ -n $bound ]] || { echo "no bounds for '$motion' in $bounds" >&2; exit 1; }
-# The row: motion, planner (two words for "alternating xN"), CEN s, WBD s, CoM, EE, AM, rot, status.
-row=$(awk -v m="$motion" '$1 == m && $NF == "done" { print $(NF-4), $(NF-3), $(NF-2), $(NF-1) }' "$plan_txt")
+# The row: motion, planner (two words for "alternating xN"), CEN s, WBD s, CoM, EE, AM, rot, I,
+# status (the inertia residual I is not bounded here).
+row=$(awk -v m="$motion" '$1 == m && $NF == "done" { print $(NF-5), $(NF-4), $(NF-3), $(NF-2) }' "$plan_txt")
 [[ -n $row ]] || { echo "'$motion' has no finished plan in $plan_txt" >&2; exit 1; }
 read -r com ee am rot <<<"$row"
 read -r bcom bee bam brot <<<"$bound"

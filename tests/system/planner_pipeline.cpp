@@ -1,10 +1,11 @@
 // mato-cen + mato-wbd + `mato plan` as separate processes on the loopback profile: the plan
 // that comes over DDS is the plan `mato plan --local` computes in one process (same residuals
-// per iteration, same trajectory, within the solvers' tolerance) for the twisting jump with
-// three alternating iterations (the worker warm-starts iterations 2 and 3 from its previous
-// solution as the in-process planner does), with two workers on the domain of which exactly one
-// answers each iteration, and for the canter, whose tracking weights differ between iteration 1
-// and the later ones (residuals within 1 % there); re-sending a plan id returns that plan again.
+// per iteration, the inertia residual included, same trajectory, within the solvers' tolerance) for
+// the twisting jump with three alternating iterations (the worker warm-starts iterations 2 and 3
+// from its previous solution as the in-process planner does), with two workers on the domain of
+// which exactly one answers each iteration, and for the canter, whose tracking weights differ
+// between iteration 1 and the later ones (residuals within 1 % there); re-sending a plan id returns
+// that plan again.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,8 +77,14 @@ void expect_same_plan(const std::string& motion, const std::vector<std::string>&
   ASSERT_EQ(remote.status, 0) << remote.json.dump();
   EXPECT_EQ(remote.json["status"], "done");
   ASSERT_EQ(remote.json["iterations"].size(), local.json["iterations"].size());
+  // The inertia residual travels in PlanStatus too: measured (finite, not the 0 of a field
+  // left unset) and the same as in-process.
+  const nlohmann::json& inertia = remote.json["residuals"]["inertia"];
+  ASSERT_TRUE(inertia.is_number()) << remote.json.dump();
+  EXPECT_TRUE(std::isfinite(inertia.get<double>()));
+  EXPECT_GT(inertia.get<double>(), 0.0);
   for (std::size_t i = 0; i < local.json["iterations"].size(); ++i)
-    for (const char* q : {"com", "ee", "am"})
+    for (const char* q : {"com", "ee", "am", "inertia"})
       EXPECT_LT(relative(remote.json["iterations"][i]["residuals"][q],
                          local.json["iterations"][i]["residuals"][q]),
                 close.residuals)

@@ -5,6 +5,7 @@
 #include <optional>
 #include <utility>
 
+#include "mato/consensus/residuals.hpp"
 #include "mato/motion/residuals.hpp"
 #include "stopwatch.hpp"
 
@@ -17,11 +18,11 @@ bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(
 // The loop's state: the latest usable results of both levels and the PlanResult being built.
 class Alternation {
  public:
-  Alternation(const centroidal::CentroidalProblem& problem, const AlternationSettings& settings,
-              WholeBodyLevel& wholebody, const ProgressCallback& progress,
-              const std::atomic<bool>* cancel)
-      : problem_(problem), settings_(settings), wholebody_(wholebody), progress_(progress),
-        cancel_(cancel) {}
+  Alternation(const centroidal::CentroidalProblem& problem, const model::Robot& robot,
+              const AlternationSettings& settings, WholeBodyLevel& wholebody,
+              const ProgressCallback& progress, const std::atomic<bool>* cancel)
+      : problem_(problem), robot_(robot), settings_(settings), wholebody_(wholebody),
+        progress_(progress), cancel_(cancel) {}
 
   PlanResult run() {
     check_policy(settings_.policy);
@@ -99,6 +100,8 @@ class Alternation {
     if (!wbd->trajectory.empty()) {
       try {
         record.residuals = motion::consensus_residuals(cen->trajectory, wbd->trajectory);
+        record.residuals.inertia =
+            inertia_residual(cen->result.trajectory, wbd->trajectory, robot_);
       } catch (const std::exception& e) {  // e.g. an answer on another time grid
         return stop(record, PlanStatus::Failed,
                     fmt::format("iteration {}: the whole-body trajectory cannot be "
@@ -158,6 +161,7 @@ class Alternation {
   }
 
   const centroidal::CentroidalProblem& problem_;
+  const model::Robot& robot_;
   const AlternationSettings& settings_;
   WholeBodyLevel& wholebody_;
   const ProgressCallback& progress_;
@@ -183,10 +187,10 @@ AlternationSettings alternation_settings(const ConsensusOptions& options) {
   return s;
 }
 
-PlanResult alternate(const centroidal::CentroidalProblem& problem,
+PlanResult alternate(const centroidal::CentroidalProblem& problem, const model::Robot& robot,
                      const AlternationSettings& settings, WholeBodyLevel& wholebody,
                      const ProgressCallback& progress, const std::atomic<bool>* cancel) {
-  return Alternation(problem, settings, wholebody, progress, cancel).run();
+  return Alternation(problem, robot, settings, wholebody, progress, cancel).run();
 }
 
 }  // namespace mato::consensus

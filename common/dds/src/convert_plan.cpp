@@ -189,11 +189,11 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
 }
 
 mato_msg_Residuals to_msg(const motion::ConsensusResiduals& residuals) {
-  return {residuals.com, residuals.ee, residuals.am, residuals.orientation};
+  return {residuals.com, residuals.ee, residuals.am, residuals.orientation, residuals.inertia};
 }
 
 motion::ConsensusResiduals from_msg(const mato_msg_Residuals& msg) {
-  return {msg.com, msg.ee, msg.am, msg.orientation};
+  return {msg.com, msg.ee, msg.am, msg.orientation, msg.inertia};
 }
 
 }  // namespace mato::dds

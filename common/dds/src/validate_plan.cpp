@@ -104,6 +104,7 @@ void check_residuals(Validator& v, std::string_view name, const mato_msg_Residua
   v.in_range("ee", r.ee, 0.0, kMaxResidual);
   v.in_range("am", r.am, 0.0, kMaxResidual);
   v.in_range("orientation", r.orientation, 0.0, kMaxResidual);
+  v.in_range("inertia", r.inertia, 0.0, kMaxResidual);
 }
 
 }  // namespace

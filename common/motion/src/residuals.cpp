@@ -69,7 +69,8 @@ double orientation_residual(const Trajectory& cen, const Trajectory& wbd) {
 
 ConsensusResiduals consensus_residuals(const Trajectory& cen, const Trajectory& wbd) {
   return ConsensusResiduals{com_residual(cen, wbd), ee_residual(cen, wbd), am_residual(cen, wbd),
-                            orientation_residual(cen, wbd)};
+                            orientation_residual(cen, wbd),
+                            0.0};  // inertia: consensus::inertia_residual's, needs the robot
 }
 
 }  // namespace mato::motion

@@ -1,6 +1,8 @@
 #include "mato/report/plan_record.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -13,14 +15,24 @@ namespace {
 
 using nlohmann::json;
 
+// An inertia residual that was not measured (NaN) is written as null.
 json residuals_json(const motion::ConsensusResiduals& r) {
-  return {{"com", r.com}, {"ee", r.ee}, {"am", r.am}, {"orientation", r.orientation}};
+  return {{"com", r.com},
+          {"ee", r.ee},
+          {"am", r.am},
+          {"orientation", r.orientation},
+          {"inertia", std::isfinite(r.inertia) ? json(r.inertia) : json()}};
 }
 
-// Records written before the orientation residual existed read it as 0.
+// Records written before the orientation residual existed read it as 0; before the inertia
+// residual existed (or with it null), the inertia as NaN: not measured, which no table shows as
+// an agreement.
 motion::ConsensusResiduals residuals_from(const json& j) {
+  const auto inertia = j.find("inertia");
   return {j.at("com").get<double>(), j.at("ee").get<double>(), j.at("am").get<double>(),
-          j.value("orientation", 0.0)};
+          j.value("orientation", 0.0),
+          inertia != j.end() && !inertia->is_null() ? inertia->get<double>()
+                                                    : std::numeric_limits<double>::quiet_NaN()};
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "mato/report/table_one.hpp"
 
 #include <array>
+#include <cmath>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -10,21 +11,24 @@ namespace mato::report {
 namespace {
 
 // One number format for every residual and one for every time, ours and the paper's alike.
-std::string residual(double value) { return fmt::format("{:.3f}", value); }
+// A residual that was not measured (an old record's inertia, NaN) is "-".
+std::string residual(double value) {
+  return std::isfinite(value) ? fmt::format("{:.3f}", value) : "-";
+}
 std::string seconds(double value) { return fmt::format("{:.2f}", value); }
 
-// The cells after motion, run and source: CEN, WBD, CoM, EE, AM, orientation.
-using Cells = std::array<std::string, 6>;
+// The cells after motion, run and source: CEN, WBD, CoM, EE, AM, orientation, inertia.
+using Cells = std::array<std::string, kMeasuredCells>;
 
 }  // namespace
 
-std::array<std::string, 6> measured_cells(const std::optional<PlanRecord>& record) {
-  if (!record) return {"-", "-", "-", "-", "-", "-"};
+Cells measured_cells(const std::optional<PlanRecord>& record) {
+  if (!record) return {"-", "-", "-", "-", "-", "-", "-"};
   if (!record->done()) {
     // The first clause of the reason fits a table cell; the plan record keeps all of it.
     std::string reason = record->reason.substr(0, record->reason.find(';'));
     if (reason.size() > 90) reason = reason.substr(0, 87) + "...";
-    return {"failed: " + reason, "-", "-", "-", "-", "-"};
+    return {"failed: " + reason, "-", "-", "-", "-", "-", "-"};
   }
   const auto r = record->final_residuals();
   return {seconds(record->cen_seconds()),
@@ -32,15 +36,20 @@ std::array<std::string, 6> measured_cells(const std::optional<PlanRecord>& recor
           residual(r.com),
           residual(r.ee),
           residual(r.am),
-          residual(r.orientation)};
+          residual(r.orientation),
+          residual(r.inertia)};
 }
 
 namespace {
 
 Cells paper(const PaperRun& run) {
-  return {seconds(run.cen_s),          seconds(run.wbd_s),
-          residual(run.residuals.com), residual(run.residuals.ee),
-          residual(run.residuals.am),  "-"};  // the paper has no orientation residual
+  return {seconds(run.cen_s),
+          seconds(run.wbd_s),
+          residual(run.residuals.com),
+          residual(run.residuals.ee),
+          residual(run.residuals.am),
+          "-",
+          "-"};  // the paper has no orientation or inertia residual
 }
 
 struct Line {
@@ -61,9 +70,9 @@ std::vector<Line> lines_of(const std::vector<TableOneRow>& rows) {
   return lines;
 }
 
-constexpr std::array<const char*, 9> kHeader = {"motion",  "run",           "source",
-                                                "CEN (s)", "WBD (s)",       "CoM (m)",
-                                                "EE (m)",  "AM (kg m^2/s)", "orientation (rad)"};
+constexpr std::array<const char*, 3 + kMeasuredCells> kHeader = {
+    "motion",  "run",    "source",        "CEN (s)",           "WBD (s)",
+    "CoM (m)", "EE (m)", "AM (kg m^2/s)", "orientation (rad)", "inertia (kg m^2)"};
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -94,7 +103,7 @@ std::optional<double> speedup_over_paper(const std::vector<TableOneRow>& rows) {
 
 std::string table_one_markdown(const std::vector<TableOneRow>& rows) {
   std::string md =
-      fmt::format("| {} |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+      fmt::format("| {} |\n| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
                   fmt::join(kHeader, " | "));
   for (const Line& l : lines_of(rows)) {
     md += fmt::format("| {} | {} | {} | {} |\n", l.motion, l.variant, l.source,

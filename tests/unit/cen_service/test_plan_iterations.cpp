@@ -24,7 +24,7 @@ std::vector<consensus::IterationRecord> through_status(
 TEST(PlanIterations, AWholeBodySolveThatTookTimeButDidNotReturnComparedNothing) {
   consensus::IterationRecord first, second;
   first.iteration = 1, first.cen_s = 1.0, first.wbd_s = 0.5, first.wbd_ran = true;
-  first.residuals = {0.1, 0.2, 0.3, 0.4};
+  first.residuals = {0.1, 0.2, 0.3, 0.4, 0.5};
   second.iteration = 2, second.cen_s = 1.0, second.wbd_s = 0.4, second.wbd_ran = false;
   const std::vector<consensus::IterationRecord> records = {first, second};
 
@@ -44,6 +44,7 @@ TEST(PlanIterations, AWholeBodySolveThatTookTimeButDidNotReturnComparedNothing) 
   EXPECT_EQ(theirs.ee, 0.2);
   EXPECT_EQ(theirs.am, 0.3);
   EXPECT_EQ(theirs.orientation, mine.orientation);
+  EXPECT_EQ(theirs.inertia, 0.5);
 }
 
 // A WBD solve that returned within the clock's resolution (0 s) still compared the two levels.

@@ -81,11 +81,13 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   EXPECT_THAT(r.err, HasSubstr("cli_stand"));  // the Table I row went to stderr
   EXPECT_THAT(r.err, HasSubstr("hierarchical"));
   // Every residual of the row has its unit, and one number format (0.001).
-  EXPECT_THAT(r.err, HasSubstr("CoM (m)    EE (m) AM (kg m^2/s) rot (rad)"));
+  EXPECT_THAT(r.err, HasSubstr("CoM (m)    EE (m) AM (kg m^2/s) rot (rad)   I (kg m^2)"));
   EXPECT_THAT(
       r.err,
       ::testing::ContainsRegex(
-          "hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){4}  done"));
+          "hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){5}  done"));
+  // The inertia residual (CEN's inertia against I_crb(q) of the whole-body knots): measured.
+  EXPECT_GT(j["residuals"]["inertia"].get<double>(), 0.0);
 
   std::ifstream file(out);
   const nlohmann::json trajectory = nlohmann::json::parse(file);

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "report_figures.hpp"
 
 namespace mato::cli {
@@ -63,10 +65,10 @@ TEST(CliReportFigures, TheYawFigureHasTheTargetOverThePlansTime) {
 
 TEST(CliReportFigures, TheConvergenceFigureIsEachResidualOverTheFirstIterations) {
   report::PlanRecord plan;
-  plan.iterations = {{1, 0.1, 0.2, {2.0, 10.0, 0.0, 4.0}, true},
-                     {2, 0.1, 0.2, {1.0, 5.0, 0.0, 5.0}, true},
+  plan.iterations = {{1, 0.1, 0.2, {2.0, 10.0, 0.0, 4.0, 8.0}, true},
+                     {2, 0.1, 0.2, {1.0, 5.0, 0.0, 5.0, 6.0}, true},
                      {3, 0.1, 0.0, {}, false},  // stopped after its CEN solve: not drawn
-                     {4, 0.1, 0.2, {0.5, 1.0, 0.0, 2.0}, true}};
+                     {4, 0.1, 0.2, {0.5, 1.0, 0.0, 2.0, 2.0}, true}};
   const report::Figure ee = convergence_figure("fig3_ee", "EE", {{"jump", &plan}}, 1);
   ASSERT_EQ(ee.series.size(), 1u);
   EXPECT_EQ(ee.series[0].x, (std::vector<double>{1.0, 2.0, 4.0}));
@@ -74,6 +76,14 @@ TEST(CliReportFigures, TheConvergenceFigureIsEachResidualOverTheFirstIterations)
   EXPECT_THAT(ee.ylabel, HasSubstr("EE"));
   const report::Figure rot = convergence_figure("fig3_rot", "rot", {{"jump", &plan}}, 3);
   EXPECT_EQ(rot.series.at(0).y, (std::vector<double>{1.0, 1.25, 0.5}));
+  const report::Figure inertia = convergence_figure("fig3_inertia", "I", {{"jump", &plan}}, 4);
+  EXPECT_EQ(inertia.series.at(0).y, (std::vector<double>{1.0, 0.75, 0.25}));
+  EXPECT_THAT(inertia.ylabel, HasSubstr("inertia"));
+  // An inertia not measured (a record older than the residual reads NaN) draws nothing.
+  report::PlanRecord old = plan;
+  for (report::IterationTimes& it : old.iterations)
+    it.residuals.inertia = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(convergence_figure("fig3_inertia", "I", {{"old", &old}}, 4).series.empty());
   // A round-off first value (the zero-g's AM) and a missing plan draw nothing.
   EXPECT_TRUE(
       convergence_figure("fig3_am", "AM", {{"jump", &plan}, {"none", nullptr}}, 2).series.empty());

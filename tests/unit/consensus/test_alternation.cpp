@@ -46,7 +46,7 @@ AlternationSettings settings(ConsensusPolicy policy) {
 PlanResult run(ScriptedLevel& level, ConsensusPolicy policy = ConsensusPolicy::hierarchical(),
                const std::atomic<bool>* cancel = nullptr) {
   const centroidal::CentroidalProblem problem = centroidal::make_problem(jump(), cheetah());
-  return alternate(problem, settings(policy), level, {}, cancel);
+  return alternate(problem, cheetah(), settings(policy), level, {}, cancel);
 }
 
 void expect_stopped_after_cen(const PlanResult& p, const ScriptedLevel& level) {

@@ -79,6 +79,10 @@ TEST(SrbmIk, TwistingJumpIsOneRigidBodySolveAndAnIkFit) {
   }
   const double residual = inertia_residual(p.centroidal, p.trajectory, robot);
   EXPECT_NEAR(residual, inertia, 1e-6 * inertia);
+  // The plan's own record carries the same residual (alternate() computes it per iteration).
+  ASSERT_EQ(p.iterations.size(), 1u);
+  EXPECT_NEAR(p.iterations[0].residuals.inertia, residual, 1e-9 * residual);
+  EXPECT_NEAR(p.final_residuals().inertia, residual, 1e-9 * residual);
   EXPECT_GT(residual, 0.01);  // the legs move: a rigid body's inertia is not the robot's
   std::printf("SRBM+IK inertia residual %.4f kg m^2 over %zu knots\n", residual,
               p.trajectory.size());

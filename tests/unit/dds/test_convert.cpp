@@ -289,12 +289,15 @@ TEST(ConvertPlan, AScheduleOffTheKnotGridIsRejectedWithItsPlace) {
 }
 
 TEST(ConvertPlan, ResidualsKeepTheirMeaning) {
-  const mato_msg_Residuals msg = to_msg(motion::ConsensusResiduals{0.1, 0.2, 0.3});
+  const mato_msg_Residuals msg = to_msg(motion::ConsensusResiduals{0.1, 0.2, 0.3, 0.4, 0.5});
   EXPECT_EQ(msg.com, 0.1);
   EXPECT_EQ(msg.ee, 0.2);
   EXPECT_EQ(msg.am, 0.3);
+  EXPECT_EQ(msg.orientation, 0.4);
+  EXPECT_EQ(msg.inertia, 0.5);  // kg m^2
   const motion::ConsensusResiduals back = from_msg(msg);
   EXPECT_EQ(back.am, 0.3);
+  EXPECT_EQ(back.inertia, 0.5);
 }
 
 }  // namespace

@@ -282,6 +282,10 @@ TEST(Validate, StatusNumbersOutsideTheirRanges) {
   plan->residuals.am = 1e200;
   EXPECT_EQ(validate(plan.get()), "PlanStatus.residuals.am = 1e+200 is outside [0, 1000000000000]");
   plan->residuals.am = 0.5;
+  plan->residuals.inertia = std::nan("");
+  EXPECT_EQ(validate(plan.get()), "PlanStatus.residuals.inertia is NaN");
+  plan->residuals.inertia = 0.25;
+  EXPECT_EQ(validate(plan.get()), std::nullopt);
   resize(plan->iterations, 1);
   plan->iterations._buffer[0] = {1, 0.1, 1e9, {}, true};
   EXPECT_EQ(validate(plan.get()),

@@ -1,6 +1,7 @@
 // Plan records survive a JSON round trip exactly; bad files are named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "mato/core/error.hpp"
@@ -33,7 +34,8 @@ TEST(PlanRecord, JsonRoundTripIsExact) {
   r.variant = "alternating";
   r.status = "done";
   r.ellipsoid = false;
-  r.iterations = {{1, 1.25, 0.5, {0.1, 0.2, 0.3}}, {2, 0.75, 0.25, {0.01, 0.02, 1.0 / 7.0}}};
+  r.iterations = {{1, 1.25, 0.5, {0.1, 0.2, 0.3, 0.4, 2.5}},
+                  {2, 0.75, 0.25, {0.01, 0.02, 1.0 / 7.0, 0.5, 1.0 / 3.0}}};
   r.semi_axes = {Vec3(0.1, 0.2, 0.3), Vec3(0.11, 0.21, 0.31)};
   r.ellipsoid_rpy = {Vec3(0.01, -0.02, 1.0 / 3.0), Vec3(0.0, 0.05, 3.1)};
   r.trajectory = small_trajectory(1.0);
@@ -47,11 +49,34 @@ TEST(PlanRecord, JsonRoundTripIsExact) {
   EXPECT_DOUBLE_EQ(back.cen_seconds(), 2.0);
   EXPECT_DOUBLE_EQ(back.wbd_seconds(), 0.75);
   EXPECT_EQ(back.final_residuals().ee, 0.02);
+  EXPECT_EQ(back.iterations[0].residuals.inertia, 2.5);
+  EXPECT_EQ(back.final_residuals().inertia, 1.0 / 3.0);
+  EXPECT_EQ(back.final_residuals().orientation, 0.5);
   EXPECT_EQ(back.semi_axes, r.semi_axes);
   EXPECT_EQ(back.ellipsoid_rpy, r.ellipsoid_rpy);
   EXPECT_EQ(back.trajectory, r.trajectory);
   ASSERT_TRUE(back.centroidal_trajectory.has_value());
   EXPECT_EQ(*back.centroidal_trajectory, *r.centroidal_trajectory);
+}
+
+// A record written before the inertia residual existed reads it as not measured (NaN), not as
+// an agreement (0); one written with it not measured says null and reads back the same.
+TEST(PlanRecord, AnInertiaNotRecordedReadsAsNotMeasured) {
+  PlanRecord r;
+  r.motion = "twisting_jump";
+  r.robot = "mini_cheetah";
+  r.status = "done";
+  r.iterations = {{1, 1.0, 0.5, {0.1, 0.2, 0.3, 0.4, std::nan("")}}};
+  const std::string text = plan_record_to_json(r);
+  EXPECT_NE(text.find("\"inertia\":null"), std::string::npos) << text;
+  EXPECT_TRUE(std::isnan(plan_record_from_json(text, "test").final_residuals().inertia));
+  std::string old = text;
+  for (std::size_t at; (at = old.find(",\"inertia\":null")) != std::string::npos;)
+    old.erase(at, std::string(",\"inertia\":null").size());
+  ASSERT_EQ(old.find("inertia"), std::string::npos) << old;
+  const PlanRecord back = plan_record_from_json(old, "old");
+  EXPECT_TRUE(std::isnan(back.final_residuals().inertia));
+  EXPECT_EQ(back.final_residuals().am, 0.3);
 }
 
 // A plan that stopped after the CEN solve of its second iteration: that iteration compared

@@ -1,6 +1,7 @@
 // Table I rows and figure data from hand-made plan records.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "mato/core/error.hpp"
@@ -14,7 +15,8 @@ namespace {
 PlanRecord done(double cen_s, double wbd_s) {
   PlanRecord r;
   r.status = "done";
-  r.iterations = {{1, cen_s / 2, wbd_s / 2, {9, 9, 9}}, {2, cen_s / 2, wbd_s / 2, {0.5, 1.5, 6.0}}};
+  r.iterations = {{1, cen_s / 2, wbd_s / 2, {9, 9, 9, 9, 9}},
+                  {2, cen_s / 2, wbd_s / 2, {0.5, 1.5, 6.0, 0.25, 0.125}}};
   return r;
 }
 
@@ -28,20 +30,21 @@ TEST(TableOne, OursNextToThePapersAndTheSpeedup) {
   // Every quantity in its own column with its unit; one number format for ours and the paper's.
   EXPECT_NE(
       md.find("| motion | run | source | CEN (s) | WBD (s) | CoM (m) | EE (m) | AM (kg m^2/s) | "
-              "orientation (rad) |"),
+              "orientation (rad) | inertia (kg m^2) |"),
       std::string::npos)
       << md;
   EXPECT_NE(
       md.find(
-          "| Twisting jump | alternating (3) | measured | 1.00 | 0.60 | 0.500 | 1.500 | 6.000 | 0.000 |"),
+          "| Twisting jump | alternating (3) | measured | 1.00 | 0.60 | 0.500 | 1.500 | 6.000 | 0.250 | "
+          "0.125 |"),
       std::string::npos)
       << md;
   EXPECT_NE(
       md.find(
-          "| Twisting jump | alternating (3) | paper | 45.30 | 5.30 | 0.700 | 1.500 | 6.200 | - |"),
+          "| Twisting jump | alternating (3) | paper | 45.30 | 5.30 | 0.700 | 1.500 | 6.200 | - | - |"),
       std::string::npos)
       << md;
-  EXPECT_NE(md.find("| Twisting jump | hierarchical (1) | measured | - | - | - | - | - | - |"),
+  EXPECT_NE(md.find("| Twisting jump | hierarchical (1) | measured | - | - | - | - | - | - | - |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("failed: CEN: infeasible"), std::string::npos) << md;
@@ -50,6 +53,12 @@ TEST(TableOne, OursNextToThePapersAndTheSpeedup) {
   EXPECT_NEAR(*speedup_over_paper(rows), 50.6 / 1.6, 1e-12);
   EXPECT_NE(table_one_html(rows).find("<td>failed: CEN: infeasible</td>"), std::string::npos);
   EXPECT_FALSE(paper_row("trot").has_value());
+  EXPECT_NE(table_one_html(rows).find("<th>inertia (kg m^2)</th>"), std::string::npos);
+  // A record older than the inertia residual (NaN) shows "-", not a number.
+  PlanRecord old = done(1.0, 0.6);
+  old.iterations.back().residuals.inertia = std::nan("");
+  EXPECT_EQ(measured_cells(old).back(), "-");
+  EXPECT_EQ(measured_cells(done(1.0, 0.6)).back(), "0.125");
 }
 
 motion::Trajectory turning(double total_deg, int knots) {

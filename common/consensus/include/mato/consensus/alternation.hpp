@@ -12,6 +12,7 @@
 #include "mato/consensus/options.hpp"
 #include "mato/consensus/plan_result.hpp"
 #include "mato/consensus/wbd_step.hpp"
+#include "mato/model/urdf_loader.hpp"
 #include "mato/motion/trajectory.hpp"
 #include "mato/ocp/fddp.hpp"
 
@@ -58,8 +59,9 @@ AlternationSettings alternation_settings(const ConsensusOptions& options);
 // level stops its own solve, see WholeBodyOutcome::cancelled) is set (Cancelled). `progress` (may
 // be empty) is called on the calling thread before each iteration and after each solve. A solver or
 // level exception fails the plan with its message; a bad policy (check_policy) throws mato::Error,
-// and an exception from `progress` is the caller's and propagates.
-PlanResult alternate(const centroidal::CentroidalProblem& problem,
+// and an exception from `progress` is the caller's and propagates. `robot` (the one `problem`
+// was made for) gives each iteration's inertia residual (consensus::inertia_residual).
+PlanResult alternate(const centroidal::CentroidalProblem& problem, const model::Robot& robot,
                      const AlternationSettings& settings, WholeBodyLevel& wholebody,
                      const ProgressCallback& progress = {},
                      const std::atomic<bool>* cancel = nullptr);

@@ -18,6 +18,9 @@ struct ConsensusResiduals {
   double ee = 0.0;           // m: sum_k sum_legs |p_j,cen[k] - p_j,wbd[k]|
   double am = 0.0;           // kg m^2/s: sum_k |l_cen[k] - l_wbd[k]|
   double orientation = 0.0;  // rad: sum_k angle(R_cen[k]^T R_wbd[k])
+  // kg m^2: sum_k |I_cen[k] - I_crb(q_wbd[k])|_F. A Trajectory carries neither CEN's inertia
+  // nor a robot model: consensus_residuals leaves it 0 and consensus::inertia_residual fills it.
+  double inertia = 0.0;
 };
 
 // sum_k |a[k] - b[k]|; the spans must have equal length.
@@ -29,7 +32,7 @@ double com_residual(const Trajectory& cen, const Trajectory& wbd);
 double ee_residual(const Trajectory& cen, const Trajectory& wbd);
 double am_residual(const Trajectory& cen, const Trajectory& wbd);
 double orientation_residual(const Trajectory& cen, const Trajectory& wbd);
-// All four. The trajectories must have the same knot times (mato::Error otherwise).
+// All but the inertia (0). The trajectories must have the same knot times (mato::Error otherwise).
 ConsensusResiduals consensus_residuals(const Trajectory& cen, const Trajectory& wbd);
 
 }  // namespace mato::motion

@@ -4,8 +4,8 @@
 //   {"format": "mato.plan", "version": 1, "motion", "robot", "planner": "consensus" | "srbm_ik" |
 //   "wbd_only",
 //    "variant": "alternating" | "hierarchical" | ..., "status": "done" | "failed" | "cancelled",
-//    "reason", "ellipsoid", "cen_s", "wbd_s", "residuals": {"com", "ee", "am"},
-//    "iterations": [{"iteration", "cen_s", "wbd_s", "wbd_ran", "residuals"}],
+//    "reason", "ellipsoid", "cen_s", "wbd_s", "residuals": {"com", "ee", "am", "orientation",
+//    "inertia"}, "iterations": [{"iteration", "cen_s", "wbd_s", "wbd_ran", "residuals"}],
 //    "semi_axes": [N][3], "ellipsoid_rpy": [N][3], "trajectory": {mato.trajectory},
 //    "centroidal_trajectory": {...}}
 #include <optional>
