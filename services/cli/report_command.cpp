@@ -21,6 +21,7 @@
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
+#include "mato/report/convergence.hpp"
 #include "mato/report/figures.hpp"
 #include "mato/report/flight_log.hpp"
 #include "mato/report/flight_metrics.hpp"
@@ -44,20 +45,27 @@ struct Variant {
 };
 
 // Table I's runs with both weight policies (tuned: the specs' own, the variants alternating and
-// hierarchical; paper: one set of weights, paper_alternating and paper_hierarchical), SRBM+IK
-// for Fig. 6 and the WBD-only plan for Fig. 4.
+// hierarchical; paper: one set of weights, paper_alternating and paper_hierarchical), the runs
+// of the convergence stop with both (settled, paper_settled), SRBM+IK for Fig. 6 and the
+// WBD-only plan for Fig. 4.
 std::vector<Variant> variants_for(const std::string& motion) {
-  consensus::ConsensusOptions alternating, hierarchical, srbm, wbd_only;
+  consensus::ConsensusOptions alternating, hierarchical, settled, srbm, wbd_only;
   alternating.policy = consensus::ConsensusPolicy::fixed(3);
   hierarchical.policy = consensus::ConsensusPolicy::hierarchical();
+  settled.policy =
+      consensus::ConsensusPolicy::converged(report::kSettleRelativeChange, report::kSettleBudget);
   srbm.planner = consensus::PlannerKind::SrbmIk;
   wbd_only.planner = consensus::PlannerKind::WbdOnly;
-  consensus::ConsensusOptions paper_alternating = alternating, paper_hierarchical = hierarchical;
-  paper_alternating.weights = paper_hierarchical.weights = consensus::WeightPolicy::Paper;
+  consensus::ConsensusOptions paper_alternating = alternating, paper_hierarchical = hierarchical,
+                              paper_settled = settled;
+  paper_alternating.weights = paper_hierarchical.weights = paper_settled.weights =
+      consensus::WeightPolicy::Paper;
   std::vector<Variant> v{{"alternating", alternating},
                          {"hierarchical", hierarchical},
                          {"paper_alternating", paper_alternating},
-                         {"paper_hierarchical", paper_hierarchical}};
+                         {"paper_hierarchical", paper_hierarchical},
+                         {"settled", settled},
+                         {"paper_settled", paper_settled}};
   if (motion == "twisting_jump") v.push_back({"srbm_ik", srbm});
   if (motion == "canter") v.push_back({"wbd_only", wbd_only});
   return v;
@@ -75,6 +83,7 @@ constexpr const char* kPaperWeights =
     "iteration). Here every plan tracks with one set of weights (consensus::WeightPolicy::Paper: "
     "the planner's, in every iteration of every motion), so the hierarchical run solves the same "
     "problem as the first alternating iteration (plans paper_alternating, paper_hierarchical).";
+constexpr const char* kConvergenceTitle = "Iterations to converge";
 constexpr const char* kOtherPlans =
     "Measured plans of other motions or iteration counts in this store (`mato plan --store`).";
 constexpr const char* kNoFlights =
@@ -106,7 +115,8 @@ class ReportCommand final : public Command {
     app.add_option("--out", out_, "where the page goes (default <store>/report)");
     app.add_flag(
         "--compute", compute_,
-        "plan whatever Table I and Fig. 6 need and the store lacks, in-process (fills an empty Table I)");
+        "plan whatever Table I, the convergence table and Figs. 4 and 6 need and the store lacks, "
+        "in-process (fills an empty Table I)");
     app.add_option("--deploy", deploy_,
                    "deploy directory with motions/ and robots/ (default: the installed one)");
   }
@@ -180,9 +190,42 @@ class ReportCommand final : public Command {
       const bool in_table_one =
           report::paper_row(record.motion).has_value() &&
           (record.variant == "alternating" || record.variant == "hierarchical" ||
-           record.variant == "paper_alternating" || record.variant == "paper_hierarchical");
+           record.variant == "paper_alternating" || record.variant == "paper_hierarchical" ||
+           record.variant == "settled" || record.variant == "paper_settled");
       if (!in_table_one) other_plans_.push_back(std::move(record));
     }
+  }
+
+  // Per Table I motion and weight policy, the run of the convergence stop (variants settled,
+  // paper_settled): after how many iterations it settled (report::settled_after, the planner's
+  // own test), or that the budget ran out first, and the residuals it stopped with.
+  TextTable convergence_table() {
+    TextTable t{{"motion", "weights", "settled after", "CEN (s)", "WBD (s)", "CoM (m)", "EE (m)",
+                 "AM (kg m^2/s)", "orientation (rad)", "inertia (kg m^2)"},
+                {false, false, true, true, true, true, true, true, true, true},
+                {}};
+    for (const auto& paper : report::paper_table_one()) {
+      for (const auto& [variant, weights] :
+           {std::pair{"settled", "tuned"}, std::pair{"paper_settled", "paper-like"}}) {
+        const auto record = plan(paper.motion, variant);
+        std::string after = "-";
+        if (record && record->done()) {
+          const auto n = report::settled_after(record->iterations, report::kSettleRelativeChange);
+          after =
+              n ? fmt::format("{}", *n) : fmt::format("not within {}", record->iterations.size());
+        }
+        std::vector<std::string> row{paper.paper_name, weights, after};
+        for (std::string& cell : report::measured_cells(record)) row.push_back(std::move(cell));
+        t.rows.push_back(std::move(row));
+      }
+    }
+    return t;
+  }
+
+  bool convergence_empty() {
+    for (const auto& paper : report::paper_table_one())
+      if (plan(paper.motion, "settled") || plan(paper.motion, "paper_settled")) return false;
+    return true;
   }
 
   TextTable other_plans_table() const {
@@ -295,7 +338,8 @@ class ReportCommand final : public Command {
     for (const auto& paper : report::paper_table_one()) {
       for (const auto& [variant, suffix] :
            {std::pair{"alternating", ""}, std::pair{"paper_alternating", " (paper-like)"},
-            std::pair{"settled", " (until settled)"}}) {
+            std::pair{"settled", " (until settled)"},
+            std::pair{"paper_settled", " (paper-like, until settled)"}}) {
         const auto record = plan(paper.motion, variant);
         if (record && record->done()) kept.push_back({paper.paper_name + suffix, *record});
       }
@@ -437,6 +481,19 @@ class ReportCommand final : public Command {
     return t;
   }
 
+  static std::string convergence_text() {
+    return fmt::format(
+        "Each Table I motion planned with the convergence stop (`mato plan --local "
+        "--until-settled {}`, consensus::ConsensusPolicy::converged): alternate until every "
+        "residual (CoM, EE, AM) moved by at most {:.0f} % of the larger of its last two values, at "
+        "most {} iterations (plans settled, paper_settled). \"settled after\" is the iteration "
+        "the stop ended on; \"not within N\": the budget ran out first. With a stop that depends "
+        "on the residuals every solve runs to its full tolerance and budget (no intermediate "
+        "ones). `mato report --compute` plans what is missing.",
+        report::kSettleRelativeChange, 100.0 * report::kSettleRelativeChange,
+        report::kSettleBudget);
+  }
+
   void write_pages() {
     const ReportHeader header = current_report_header();
     const TextTable flights = flights_table();
@@ -448,6 +505,9 @@ class ReportCommand final : public Command {
     md << "\n### " << kPaperWeightsTitle << "\n\n"
        << kPaperWeights << "\n\n"
        << report::table_one_markdown(paper_rows_);
+    const std::string convergence = convergence_text();
+    md << "\n### " << kConvergenceTitle << "\n\n" << convergence << "\n\n";
+    if (!convergence_empty()) md << table_markdown(convergence_table());
     if (!other_plans_.empty())
       md << "\n## Other stored plans\n\n"
          << kOtherPlans << "\n\n"
@@ -478,6 +538,8 @@ class ReportCommand final : public Command {
     html << "<p>" << text_html(kTableOneSources) << "</p>\n" << report::table_one_html(rows_);
     html << "<h3>" << kPaperWeightsTitle << "</h3>\n<p>" << text_html(kPaperWeights) << "</p>\n"
          << report::table_one_html(paper_rows_);
+    html << "<h3>" << kConvergenceTitle << "</h3>\n<p>" << text_html(convergence) << "</p>\n";
+    if (!convergence_empty()) html << table_html(convergence_table());
     if (!other_plans_.empty())
       html << "<h2>Other stored plans</h2>\n<p>" << text_html(kOtherPlans) << "</p>\n"
            << table_html(other_plans_table());

@@ -273,6 +273,10 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
   EXPECT_THAT(md, HasSubstr("| cli_stand | wbd_only |"));
   EXPECT_THAT(md, Not(HasSubstr("| twisting_jump | paper_hierarchical |")));
   EXPECT_THAT(md, HasSubstr("## Other stored plans"));
+  EXPECT_THAT(md, HasSubstr("| inertia (kg m^2) |"));
+  // The convergence stop's table says its tolerance and budget; no settled plan is stored here.
+  EXPECT_THAT(md, HasSubstr("### Iterations to converge"));
+  EXPECT_THAT(md, HasSubstr("at most 5 % of the larger of its last two values, at most 8"));
   EXPECT_THAT(
       md, ::testing::ContainsRegex("\\| cli_stand \\| alternating_x2 \\| [0-9]+\\.[0-9]{2} \\|"));
   const std::string html = read_file((store / "report" / "index.html").string());

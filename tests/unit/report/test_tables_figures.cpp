@@ -6,6 +6,7 @@
 
 #include "mato/core/error.hpp"
 #include "mato/motion/motion_spec.hpp"
+#include "mato/report/convergence.hpp"
 #include "mato/report/figures.hpp"
 #include "mato/report/table_one.hpp"
 
@@ -52,13 +53,13 @@ TEST(TableOne, OursNextToThePapersAndTheSpeedup) {
   ASSERT_TRUE(speedup_over_paper(rows).has_value());
   EXPECT_NEAR(*speedup_over_paper(rows), 50.6 / 1.6, 1e-12);
   EXPECT_NE(table_one_html(rows).find("<td>failed: CEN: infeasible</td>"), std::string::npos);
-  EXPECT_FALSE(paper_row("trot").has_value());
   EXPECT_NE(table_one_html(rows).find("<th>inertia (kg m^2)</th>"), std::string::npos);
   // A record older than the inertia residual (NaN) shows "-", not a number.
   PlanRecord old = done(1.0, 0.6);
   old.iterations.back().residuals.inertia = std::nan("");
   EXPECT_EQ(measured_cells(old).back(), "-");
   EXPECT_EQ(measured_cells(done(1.0, 0.6)).back(), "0.125");
+  EXPECT_FALSE(paper_row("trot").has_value());
 }
 
 motion::Trajectory turning(double total_deg, int knots) {
@@ -107,6 +108,32 @@ TEST(Figures, NoPlansNoSeries) {
   EXPECT_TRUE(foot_height_figure("feet", {{"alternating", motion::Trajectory{}}}, {1, 2}, 0.0)
                   .series.empty());
   EXPECT_TRUE(tracking_yaw_figure("yaw", {}).series.empty());
+}
+
+}  // namespace
+}  // namespace mato::report
+
+namespace mato::report {
+namespace {
+
+// The convergence stop read off a plan's iterations: the first iteration whose CoM, EE and AM
+// each moved by at most the fraction from the iteration before (whose WBD ran).
+TEST(Convergence, SettledAfterIsTheFirstIterationWithinTheRelativeChange) {
+  const std::vector<IterationTimes> iterations = {
+      {1, 1.0, 1.0, {10.0, 10.0, 0.0}, true},
+      {2, 1.0, 1.0, {5.0, 6.0, 0.0}, true},
+      {3, 1.0, 0.0, {}, false},  // stopped after its CEN solve: compared nothing, skipped
+      {4, 1.0, 1.0, {4.9, 5.8, 0.0}, true},  // 2 % and 3.3 % below iteration 2's
+      {5, 1.0, 1.0, {4.89, 5.79, 0.0}, true}};
+  // The AM residual is 0 throughout (below kNegligibleResidual): it never blocks the stop.
+  EXPECT_EQ(settled_after(iterations, 0.05), 4);
+  EXPECT_EQ(settled_after(iterations, 0.025), 5);  // 4's EE moved 3.3 %
+  EXPECT_EQ(settled_after(iterations, 0.6), 2);    // 50 % and 40 %
+  EXPECT_EQ(settled_after(iterations, 0.001), std::nullopt);
+  EXPECT_EQ(settled_after({iterations.front()}, 0.5), std::nullopt);  // one iteration: no change
+  // The same test as the planner's stop (consensus::settled) on each consecutive pair.
+  EXPECT_TRUE(consensus::settled(iterations[1].residuals, iterations[3].residuals, 0.05));
+  EXPECT_FALSE(consensus::settled(iterations[1].residuals, iterations[3].residuals, 0.025));
 }
 
 }  // namespace
