@@ -10,6 +10,7 @@
 #include "mato/centroidal/problem.hpp"
 #include "mato/consensus/alternation.hpp"
 #include "mato/consensus/options.hpp"
+#include "mato/consensus/wbd_only.hpp"
 #include "mato/dds/convert_consensus.hpp"
 #include "mato/dds/origin.hpp"
 #include "mato/dds/plan_wait.hpp"
@@ -168,7 +169,16 @@ void CenService::take_requests() {
                       : "";
     held.client = dds::writer_participant(request_reader_, r.meta.publication).value_or("");
     const RequestLimits limits{config_.max_iterations, config_.max_knots};
-    if (auto over = requested_iterations_over_limit(msg.options.consensus_iterations, limits)) {
+    std::optional<std::string> bad_choice;
+    try {
+      held.choice = service::planner_choice(msg);
+    } catch (const std::exception& e) {
+      bad_choice = fmt::format("invalid request: {}", e.what());
+    }
+    if (bad_choice) {
+      held.refusal = *bad_choice;
+    } else if (auto over =
+                   requested_iterations_over_limit(msg.options.consensus_iterations, limits)) {
       held.refusal = *over;
     } else if (planning::names_a_motion(msg)) {
       try {
@@ -223,7 +233,8 @@ void CenService::take_over(const Fleet::Won& won) {
     status_.publish(id, p);
     return retire(id);
   }
-  switch (book_.admit(id, std::move(*held->spec), held->client, won.attempt, won.note)) {
+  switch (
+      book_.admit(id, std::move(*held->spec), held->client, won.attempt, won.note, held->choice)) {
     case PlanBook::Admission::Queued:
       spdlog::info("mato-cen: plan {} ('{}') queued{}{}", id, held->motion,
                    won.note.empty() ? "" : ": ", won.note);
@@ -367,9 +378,13 @@ void CenService::run_plan(const PlanJob& job) {
   const motion::MotionSpec& spec = job.spec;
   const Nanoseconds started = monotonic_ns();
   consensus::ConsensusOptions options;
+  options.planner = job.choice.planner;
+  options.weights = job.choice.weights;  // applied by the worker (it reads them in the reference)
   options.policy = config_.tolerances ? consensus::ConsensusPolicy::until(
                                             *config_.tolerances, spec.options.consensus_iterations)
                                       : consensus::ConsensusPolicy::from_spec(spec);
+  const bool wbd_only = options.planner == consensus::PlannerKind::WbdOnly;
+  if (wbd_only) options.policy = consensus::ConsensusPolicy::hierarchical();  // one solve
   const consensus::AlternationSettings settings = consensus::alternation_settings(options);
   PlanProgress p;
   p.state = mato_msg_PLAN_RUNNING;
@@ -420,8 +435,11 @@ void CenService::run_plan(const PlanJob& job) {
                    reason.empty() ? "" : ": ", reason);
   };
 
-  spdlog::info("mato-cen: plan {} ('{}', robot '{}', {} iterations, attempt {}) started", id,
-               spec.name, spec.robot, settings.policy.max_iterations, job.attempt);
+  spdlog::info(
+      "mato-cen: plan {} ('{}', robot '{}', planner {}, {} weights, {} iterations, attempt {}) "
+      "started",
+      id, spec.name, spec.robot, consensus::to_string(options.planner),
+      consensus::to_string(options.weights), settings.policy.max_iterations, job.attempt);
   status_.running(id, p, started);
   const model::Robot* robot = nullptr;
   std::optional<centroidal::CentroidalProblem> problem;
@@ -460,7 +478,10 @@ void CenService::run_plan(const PlanJob& job) {
     status_.running(id, p, started);
   };
   const consensus::PlanResult result =
-      consensus::alternate(*problem, *robot, settings, wholebody, progress, job.cancel.get());
+      wbd_only
+          ? consensus::wbd_only(*problem, *robot, settings.centroidal, wholebody, progress,
+                                job.cancel.get())
+          : consensus::alternate(*problem, *robot, settings, wholebody, progress, job.cancel.get());
   // The terminal status lists the iterations as the plan ended them: one that stopped during
   // its WBD solve keeps that solve's time, with wbd_ran false.
   p.iterations = result.iterations;

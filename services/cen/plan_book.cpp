@@ -49,7 +49,8 @@ void PlanBook::release_held(std::uint64_t plan_id) {
 }
 
 PlanBook::Admission PlanBook::admit(std::uint64_t plan_id, motion::MotionSpec spec,
-                                    std::string client, std::uint32_t attempt, std::string note) {
+                                    std::string client, std::uint32_t attempt, std::string note,
+                                    service::PlannerChoice choice) {
   std::lock_guard lock(mutex_);
   if (queue_.size() >= max_queue_) {
     mark_finished(plan_id);
@@ -62,8 +63,15 @@ PlanBook::Admission PlanBook::admit(std::uint64_t plan_id, motion::MotionSpec sp
     return Admission::ClientShareFull;
   }
   stages_[plan_id] = Stage::Queued;
-  queue_.push_back({plan_id, std::move(spec), std::move(client), attempt, std::move(note),
-                    std::make_shared<std::atomic<bool>>(false), std::make_shared<std::string>()});
+  PlanJob job{plan_id,
+              std::move(spec),
+              std::move(client),
+              attempt,
+              std::move(note),
+              std::make_shared<std::atomic<bool>>(false),
+              std::make_shared<std::string>()};
+  job.choice = choice;
+  queue_.push_back(std::move(job));
   changed_.notify_all();
   return Admission::Queued;
 }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "mato/motion/motion_spec.hpp"
+#include "planner_choice.hpp"
 
 namespace mato::cen_service {
 
@@ -32,6 +33,7 @@ struct PlanJob {
   std::shared_ptr<std::string> cancel_reason;  // written before `cancel` is set
   // Set (with `cancel`) when another planner owns the plan now: stop and publish nothing more.
   std::shared_ptr<std::atomic<bool>> lost = std::make_shared<std::atomic<bool>>(false);
+  service::PlannerChoice choice;  // PlanRequest.planner_kind and weights
 };
 
 // A request as heard, before this planner owns it (or while another one does).
@@ -42,6 +44,7 @@ struct HeldRequest {
   std::string client;
   std::optional<motion::MotionSpec> spec;  // nullopt: the request cannot be planned here
   std::string refusal;                     // why not
+  service::PlannerChoice choice;           // the planner and weights it asks for
   std::optional<std::string> cancelled;    // a PlanCancel's reason, heard meanwhile
 };
 
@@ -79,7 +82,7 @@ class PlanBook {
   // Queues a plan this planner owns; QueueFull when max_queue wait, ClientShareFull when
   // client_queue of them are `client`'s (either way it is finished then).
   Admission admit(std::uint64_t plan_id, motion::MotionSpec spec, std::string client,
-                  std::uint32_t attempt, std::string note);
+                  std::uint32_t attempt, std::string note, service::PlannerChoice choice = {});
   // Queued: removed (Dropped). Running: its flag is set (Signalled). Held: the reason is kept
   // for whoever ends up owning it here (Held). Otherwise NotActive.
   Cancellation cancel(std::uint64_t plan_id, const std::string& reason);

@@ -39,6 +39,8 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
   work.stats = {cen.usable(), cs.iterations,           cs.solve_time,
                 cs.objective, cs.constraint_violation, cs.ipopt_message};
   work.spec = job_.spec;
+  work.planner_kind = consensus::to_string(job_.choice.planner);  // what the worker runs
+  work.weights = consensus::to_string(job_.choice.weights);
   work.reference = cen.reference;
   const AnswerBox::Key key{work.plan_id, work.attempt, work.iteration};
 

@@ -1,5 +1,5 @@
-// `mato plan --motion FILE [--iterations N | --hierarchical] [--out plan.json] [--json] [--local
-// [--weights tuned|paper] [--planner consensus|srbm_ik|wbd_only]] [--timeout S]`: plans a motion
+// `mato plan --motion FILE [--iterations N | --hierarchical] [--out plan.json] [--json] [--local]
+// [--weights tuned|paper] [--planner consensus|srbm_ik|wbd_only] [--timeout S]`: plans a motion
 // with the planning services over DDS (or in this process with
 // --local), shows the progress, writes the trajectory and prints its Table I row. Several
 // motions (`--motion A B C`) or iteration counts (`--iterations 1 2 3`) are a batch: every
@@ -25,6 +25,7 @@
 #include "mato/motion/trajectory_json.hpp"
 #include "plan_command.hpp"
 #include "plan_id.hpp"
+#include "planner_choice.hpp"
 #include "report_store.hpp"
 
 namespace mato::cli {
@@ -36,7 +37,12 @@ each whole-body solve to a mato-wbd worker) on the DDS domain of MATO_DOMAIN_ID 
 CYCLONEDDS_URI picks the Cyclone profile), shows the progress on stderr, and once the plan is
 done writes the trajectory and prints its Table I row (CEN and WBD seconds summed over the
 iterations; CoM, EE and AM residuals of the last iteration: the sum over knots of the Euclidean
-norm of the CEN - WBD error); a plan that is not done prints its reason instead. --local runs the same alternation in this process without DDS.
+norm of the CEN - WBD error; the trunk orientation residual, rad, and the inertia residual, kg m^2:
+CEN's inertia against I_crb(q) of the whole-body knots, neither in the paper); a plan that is not
+done prints its reason instead. --local runs the same alternation in this process without DDS.
+--planner and --weights travel in the PlanRequest (planner_kind, weights): mato-cen runs the
+SRBM+IK CEN solve and the WBD-only seed, the mato-wbd worker the IK fit or the whole-body solve
+with those weights.
 
 --store DIR keeps the plan in the report store DIR (an existing directory; `mato report --store
 DIR` reads it) as plans/<motion>.<variant>.json, the variant from the iteration count:
@@ -100,18 +106,15 @@ class PlanCommand final : public Command {
         ->needs(local)
         ->excludes("--hierarchical");
     app.add_option("--weights", weights_,
-                   "--local: whole-body tracking weights, tuned (the spec's own, per iteration) or "
-                   "paper (one set for every iteration and motion, docs/consensus.md)")
+                   "whole-body tracking weights, tuned (the spec's own, per iteration) or paper "
+                   "(one set for every iteration and motion, docs/consensus.md)")
         ->check(CLI::IsMember({"tuned", "paper"}))
-        ->needs(local)
         ->capture_default_str();
     app.add_option(
            "--planner", planner_,
-           "--local: consensus (CEN-WBD alternation), srbm_ik (one rigid-body CEN solve and "
-           "IK, Fig. 6-7) or wbd_only (one whole-body solve of the spec's seed, no CEN, "
-           "Fig. 4)")
+           "consensus (CEN-WBD alternation), srbm_ik (one rigid-body CEN solve and IK, "
+           "Fig. 6-7) or wbd_only (one whole-body solve of the spec's seed, no CEN, Fig. 4)")
         ->check(CLI::IsMember({"consensus", "srbm_ik", "wbd_only"}))
-        ->needs(local)
         ->capture_default_str();
     app.add_option("--timeout", timeout_s_, "seconds to wait for the plan (DDS)")
         ->check(service::wait_seconds())
@@ -172,11 +175,13 @@ class PlanCommand final : public Command {
       outcome = plan::plan_local(spec, robots_dir_, quiet_, {settle_, weights(), planner()});
     } else {
       dds::Sample<mato_msg_PlanRequest> request = dds::to_msg(spec, id);
+      service::set_planner_choice(request.get(), choice());
       outcome = plan::plan_remote(request, {.plan_id = id,
                                             .timeout_s = timeout_s_,
                                             .planner_wait_s = planner_wait_s_,
                                             .worker_wait_s = worker_wait_s_,
                                             .quiet = quiet_});
+      outcome.planner = planner();
     }
     plan::check_outcome(outcome, spec, robots_dir_);
     // A settled plan may stop before the spec's count: the row says how many ran.
@@ -200,16 +205,18 @@ class PlanCommand final : public Command {
     dds::assign(request->motion, motion_path_, "--motion");
     request->options.consensus_iterations =
         requested_iterations(iterations_.empty() ? 0 : iterations_.front());
+    service::set_planner_choice(request.get(), choice());
     if (!quiet_)
       std::fprintf(stderr, "mato plan: motion '%s' by name, plan id %llu over DDS\n",
                    motion_path_.c_str(), static_cast<unsigned long long>(id));
-    const plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id,
-                                                              .timeout_s = timeout_s_,
-                                                              .planner_wait_s = planner_wait_s_,
-                                                              .worker_wait_s = worker_wait_s_,
-                                                              .quiet = quiet_});
+    plan::Outcome outcome = plan::plan_remote(request, {.plan_id = id,
+                                                        .timeout_s = timeout_s_,
+                                                        .planner_wait_s = planner_wait_s_,
+                                                        .worker_wait_s = worker_wait_s_,
+                                                        .quiet = quiet_});
+    outcome.planner = planner();
     const int iterations = static_cast<int>(outcome.iterations.size());
-    store(motion_path_, "", plan::store_variant(iterations, false), outcome);
+    store(motion_path_, "", plan::store_variant(iterations, false, weights(), planner()), outcome);
     return report(motion_path_, iterations, outcome);
   }
 
@@ -252,6 +259,7 @@ class PlanCommand final : public Command {
           dds::assign(request->motion, path, "--motion");
           request->options.consensus_iterations = requested_iterations(count);
         }
+        service::set_planner_choice(request.get(), choice());
         plans.push_back({std::move(request), fresh_plan_id()});
         items.push_back(std::move(item));
       }
@@ -263,12 +271,13 @@ class PlanCommand final : public Command {
                                   .worker_wait_s = worker_wait_s_,
                                   .quiet = quiet_});
     bool all_done = true, header = true;
+    for (plan::Outcome& outcome : outcomes) outcome.planner = planner();
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (items[i].spec) plan::check_outcome(outcomes[i], *items[i].spec, items[i].robots_dir);
       const int iterations = items[i].spec ? items[i].spec->options.consensus_iterations
                                            : static_cast<int>(outcomes[i].iterations.size());
       store(items[i].name, items[i].spec ? items[i].spec->robot : "",
-            plan::store_variant(iterations, false), outcomes[i]);
+            plan::store_variant(iterations, false, weights(), planner()), outcomes[i]);
       all_done = report(items[i].name, iterations, outcomes[i], header) == 0 && all_done;
       header = header && !outcomes[i].done();  // the header goes with the first row
     }
@@ -329,11 +338,8 @@ class PlanCommand final : public Command {
   }
 
   consensus::WeightPolicy weights() const { return consensus::weight_policy_from_string(weights_); }
-  consensus::PlannerKind planner() const {
-    if (planner_ == "srbm_ik") return consensus::PlannerKind::SrbmIk;
-    if (planner_ == "wbd_only") return consensus::PlannerKind::WbdOnly;
-    return consensus::PlannerKind::Consensus;
-  }
+  consensus::PlannerKind planner() const { return consensus::planner_kind_from_string(planner_); }
+  service::PlannerChoice choice() const { return {planner(), weights()}; }
 
   std::vector<std::string> motion_paths_;
   std::string motion_path_;  // the one of a single plan

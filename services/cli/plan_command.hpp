@@ -47,6 +47,8 @@ struct Outcome {
   bool planner_ended = false;
   // The planner's whole result (with the CEN solution's ellipsoid) when it ran in this process.
   std::optional<report::PlanRecord> record;
+  // Which planner made it (--planner; over DDS the one the request asked mato-cen for).
+  consensus::PlannerKind planner = consensus::PlannerKind::Consensus;
   bool done() const { return status == "done"; }
 };
 

@@ -42,6 +42,7 @@ Outcome plan_local(const motion::MotionSpec& spec, const std::string& robots_dir
   if (result.done()) o.trajectory = result.trajectory;
   o.record = report::record_of(result, "");
   o.planner_ended = true;
+  o.planner = result.planner;
   return o;
 }
 

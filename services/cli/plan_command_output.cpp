@@ -72,8 +72,8 @@ std::string table_row(const std::string& motion, int iterations, const Outcome& 
   const double cen = consensus::cen_seconds(o.iterations),
                wbd = consensus::wbd_seconds(o.iterations);
   const motion::ConsensusResiduals r = consensus::final_residuals(o.iterations);
-  const bool baseline = o.record && o.record->planner != "consensus";  // srbm_ik, wbd_only
-  const std::string planner = baseline          ? o.record->planner
+  const bool baseline = o.planner != consensus::PlannerKind::Consensus;  // srbm_ik, wbd_only
+  const std::string planner = baseline          ? consensus::to_string(o.planner)
                               : iterations == 1 ? "hierarchical"
                               : iterations > 1  ? fmt::format("alternating x{}", iterations)
                                                 : "-";  // a named motion that never ran
@@ -143,6 +143,7 @@ report::PlanRecord plan_record(const std::string& motion, const std::string& rob
   if (o.record) {
     r = *o.record;
   } else {  // over DDS: what PlanStatus and the Trajectory carried
+    r.planner = consensus::to_string(o.planner);
     r.status = o.status;
     r.reason = o.reason;
     for (const IterationLine& it : o.iterations)

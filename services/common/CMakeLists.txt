@@ -30,8 +30,9 @@ target_include_directories(mato_planning_service PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(mato_planning_service PUBLIC mato::model mato::motion mato::dds)
 
 # A plan's iterations as PlanStatus carries them, one conversion each way: mato-cen writes them,
-# `mato plan` reads them (plan_iterations.hpp).
-add_library(mato_plan_iterations STATIC plan_iterations.cpp)
+# `mato plan` reads them (plan_iterations.hpp); and the planner and weights a PlanRequest asks
+# for, which `mato plan` writes and mato-cen and mato-wbd read (planner_choice.hpp).
+add_library(mato_plan_iterations STATIC plan_iterations.cpp planner_choice.cpp)
 target_compile_options(mato_plan_iterations PRIVATE ${MATO_WARNINGS})
 target_include_directories(mato_plan_iterations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mato_plan_iterations PUBLIC mato::consensus mato::dds)

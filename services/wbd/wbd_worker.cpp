@@ -6,6 +6,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "mato/consensus/exchange.hpp"
+#include "mato/consensus/srbm_ik.hpp"
 #include "mato/consensus/wbd_step.hpp"
 #include "mato/core/clock.hpp"
 
@@ -138,9 +140,10 @@ void WbdWorker::accept(const mato_msg_CentroidalReference& msg, const std::strin
     decline(msg, planner);
     return;
   }
-  Job job{key, planner, std::nullopt, {}};
+  Job job{key, planner, std::nullopt, {}, {}};
   try {
     job.work = dds::from_msg(msg);
+    job.choice = service::planner_choice(job.work->planner_kind, job.work->weights);
   } catch (const std::exception& e) {
     job.refusal = fmt::format("iteration {}: mato-wbd '{}' refused the centroidal reference: {}",
                               msg.iteration, name_, e.what());
@@ -242,7 +245,7 @@ void WbdWorker::solver_main() {
     }
     dds::WholeBodyAnswer answer;
     if (job.work) {
-      answer = solve(*job.work);
+      answer = solve(*job.work, job.choice);
     } else {
       answer.plan_id = std::get<0>(job.key);
       answer.iteration = std::max<std::uint32_t>(std::get<2>(job.key), 1);
@@ -276,7 +279,8 @@ void WbdWorker::solver_main() {
   }
 }
 
-dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
+dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work,
+                                      const service::PlannerChoice& choice) {
   dds::WholeBodyAnswer answer;
   answer.plan_id = work.plan_id;
   answer.iteration = work.iteration;
@@ -294,12 +298,20 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
     const model::Robot& robot = robots_.get(work.spec.robot);
     const consensus::WholeBodyTask task{static_cast<int>(work.iteration), work.continued};
     consensus::ConsensusOptions options = config_.consensus;  // with the cancel check of this job
+    options.planner = choice.planner;
+    options.weights = choice.weights;
     options.wholebody.fddp.on_iteration = [this](const ocp::IterationLog&) {
       return !cancel_current_.load();
     };
-    consensus::WbdStep step = consensus::wbd_iteration(
-        robot, work.spec, work.reference, options, task,
-        config_.consensus.warm_start_wholebody ? previous : nullptr, pool_.get());
+    const bool ik = choice.planner == consensus::PlannerKind::SrbmIk;
+    consensus::WbdStep step =
+        ik ? consensus::ik_step(robot, work.spec, work.reference, options.wholebody)
+           : consensus::wbd_iteration(robot, work.spec, work.reference, options, task,
+                                      config_.consensus.warm_start_wholebody ? previous : nullptr,
+                                      pool_.get());
+    // The IK fit is the plan itself (plan()'s SRBM+IK): usable whenever it has a trajectory.
+    if (ik && !step.trajectory.empty())
+      step.feedback = consensus::centroidal_feedback(step.trajectory, robot, work.spec);
     const ocp::SolveResult& s = step.solution.solver;
     if (s.status == ocp::SolveStatus::Cancelled) {
       // mato-cen stopped waiting when it heard the same cancel; the answer only closes the job.
@@ -317,7 +329,7 @@ dds::WholeBodyAnswer WbdWorker::solve(const dds::CentroidalWork& work) {
                    step.seconds);
       return answer;
     }
-    answer.usable = step.usable();
+    answer.usable = ik ? !step.trajectory.empty() : step.usable();
     answer.stats = {s.solved(), s.iterations, step.seconds, s.cost, s.gap_norm, s.message};
     if (!answer.usable) answer.reason = step.failure(static_cast<int>(work.iteration));
     answer.trajectory = std::move(step.trajectory);

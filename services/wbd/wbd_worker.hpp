@@ -33,6 +33,7 @@
 #include "mato/dds/convert_consensus.hpp"
 #include "mato/dds/dds.hpp"
 #include "mato/ocp/executor.hpp"
+#include "planner_choice.hpp"
 #include "planner_gate.hpp"
 #include "refusal_log.hpp"
 #include "robot_catalog.hpp"
@@ -62,6 +63,7 @@ class WbdWorker {
     Key key;
     std::string planner;
     std::optional<dds::CentroidalWork> work;
+    service::PlannerChoice choice;  // of work's request
     std::string refusal;
   };
   struct Previous {
@@ -81,7 +83,9 @@ class WbdWorker {
   void decline(const mato_msg_CentroidalReference& msg, const std::string& planner);
   void publish_status(bool stopping = false);
   void solver_main();
-  dds::WholeBodyAnswer solve(const dds::CentroidalWork& work);
+  // The whole-body half the choice asks for: the Formulation 2 solve with its weights, or the
+  // IK fit of SRBM+IK (its feedback made as a WBD solution's, so that the answer is usable).
+  dds::WholeBodyAnswer solve(const dds::CentroidalWork& work, const service::PlannerChoice& choice);
   void publish_answer(const dds::WholeBodyAnswer& answer);
 
   WorkerConfig config_;

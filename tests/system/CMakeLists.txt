@@ -127,6 +127,8 @@ mato_add_planner_test(planner_worker_failure 32 planning)
 # --worker-wait ends at once with the reason (issue 24).
 mato_add_planner_test(planner_no_worker 130 planning)
 mato_add_planner_test(planner_requests 33 planning)
+# --planner and --weights over DDS (issue 26); 214: ids above 232 are not Cyclone's.
+mato_add_planner_test(planner_kinds 214 planning)
 # A cancel during a long WBD solve ends it within 0.5 s (timed: not beside a CPU-bound test).
 mato_add_planner_test(planner_cancel 41 planning)
 set_property(TEST planner_cancel PROPERTY RUN_SERIAL TRUE)

@@ -101,6 +101,15 @@ const char* to_string(PlannerKind kind) {
   return "unknown";
 }
 
+PlannerKind planner_kind_from_string(const std::string& name) {
+  for (PlannerKind kind : {PlannerKind::Consensus, PlannerKind::SrbmIk, PlannerKind::WbdOnly})
+    if (name == to_string(kind)) return kind;
+  fail(
+      "unknown planner '{}' (consensus: the CEN-WBD alternation, srbm_ik: one rigid-body CEN "
+      "solve and IK, wbd_only: one whole-body solve of the spec's seed)",
+      name);
+}
+
 const char* to_string(WeightPolicy policy) {
   switch (policy) {
     case WeightPolicy::Tuned: return "tuned";

@@ -75,6 +75,8 @@ Sample<mato_msg_CentroidalReference> to_msg(const CentroidalWork& work) {
     msg.request = request.get();
     std::memset(&request.get(), 0, sizeof(mato_msg_PlanRequest));
   }
+  assign(msg.request.planner_kind, work.planner_kind, "CentroidalReference.request.planner_kind");
+  assign(msg.request.weights, work.weights, "CentroidalReference.request.weights");
   resize(msg.knots, static_cast<std::uint32_t>(work.reference.knots.size()));
   for (std::size_t i = 0; i < work.reference.knots.size(); ++i) {
     const wholebody::CentroidalKnot& in = work.reference.knots[i];
@@ -114,6 +116,8 @@ CentroidalWork from_msg(const mato_msg_CentroidalReference& msg) {
   } catch (const std::exception& e) {
     fail("CentroidalReference.request: {}", e.what());
   }
+  work.planner_kind = text_of(msg.request.planner_kind);
+  work.weights = text_of(msg.request.weights);
   work.reference.knots.resize(msg.knots._length);
   for (std::uint32_t i = 0; i < msg.knots._length; ++i) {
     const mato_msg_CentroidalKnot& in = msg.knots._buffer[i];

@@ -162,6 +162,8 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
   }
   check_terrain(v, msg.terrain);
   v.finite("gravity", msg.gravity);
+  v.terminated("planner_kind", msg.planner_kind);  // their values: the services' (docs/planning.md)
+  v.terminated("weights", msg.weights);
   return std::move(v).result();
 }
 

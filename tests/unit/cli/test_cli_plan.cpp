@@ -248,7 +248,7 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
       store.string());
   ASSERT_EQ(paper.status, 0) << paper.err;
   ASSERT_TRUE(fs::exists(store / "plans" / "twisting_jump.paper_hierarchical.json"));
-  EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --weights paper").status, 2);
+  EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --weights heavy").status, 2);
   EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --local --planner ik").status,
             2);
 

@@ -97,6 +97,8 @@ enum class PlannerKind {
   WbdOnly,
 };
 const char* to_string(PlannerKind kind);
+// "consensus", "srbm_ik" or "wbd_only"; throws mato::Error naming the choices otherwise.
+PlannerKind planner_kind_from_string(const std::string& name);
 
 // The WBD options the consensus runs with: mato::wholebody's defaults with CEN tracked harder.
 // Base orientation 1e3 instead of 10: with less, feet and momentum tracking win over

@@ -42,6 +42,9 @@ struct CentroidalWork {
   std::uint32_t attempt = 0;  // PlanClaim.attempt: a moved plan starts again from iteration 1
   SolveStatsData stats;       // of the CEN solve that made the reference
   motion::MotionSpec spec;
+  // The request's planner_kind and weights as mato-cen accepted them ("" for the defaults); the
+  // worker parses them (services/common planner_choice).
+  std::string planner_kind, weights;
   wholebody::CentroidalReference reference;
 };
 
