@@ -81,11 +81,13 @@ TEST(CliPlan, LocalPlanWritesTheTrajectoryAndTheJsonLine) {
   EXPECT_THAT(r.err, HasSubstr("cli_stand"));  // the Table I row went to stderr
   EXPECT_THAT(r.err, HasSubstr("hierarchical"));
   // Every residual of the row has its unit, and one number format (0.001).
-  EXPECT_THAT(r.err, HasSubstr("CoM (m)    EE (m) AM (kg m^2/s) rot (rad)"));
+  EXPECT_THAT(r.err, HasSubstr("CoM (m)    EE (m) AM (kg m^2/s) rot (rad)   I (kg m^2)"));
   EXPECT_THAT(
       r.err,
       ::testing::ContainsRegex(
-          "hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){4}  done"));
+          "hierarchical +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9]{2}( +[0-9]+\\.[0-9]{3}){5}  done"));
+  // The inertia residual (CEN's inertia against I_crb(q) of the whole-body knots): measured.
+  EXPECT_GT(j["residuals"]["inertia"].get<double>(), 0.0);
 
   std::ifstream file(out);
   const nlohmann::json trajectory = nlohmann::json::parse(file);
@@ -246,7 +248,7 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
       store.string());
   ASSERT_EQ(paper.status, 0) << paper.err;
   ASSERT_TRUE(fs::exists(store / "plans" / "twisting_jump.paper_hierarchical.json"));
-  EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --weights paper").status, 2);
+  EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --weights heavy").status, 2);
   EXPECT_EQ(run_mato(args_for(stand_motion("[0.0, 0.0, 0.30]")) + " --local --planner ik").status,
             2);
 
@@ -271,6 +273,10 @@ TEST(CliPlan, StoreKeepsThePlanForTheReport) {
   EXPECT_THAT(md, HasSubstr("| cli_stand | wbd_only |"));
   EXPECT_THAT(md, Not(HasSubstr("| twisting_jump | paper_hierarchical |")));
   EXPECT_THAT(md, HasSubstr("## Other stored plans"));
+  EXPECT_THAT(md, HasSubstr("| inertia (kg m^2) |"));
+  // The convergence stop's table says its tolerance and budget; no settled plan is stored here.
+  EXPECT_THAT(md, HasSubstr("### Iterations to converge"));
+  EXPECT_THAT(md, HasSubstr("at most 5 % of the larger of its last two values, at most 8"));
   EXPECT_THAT(
       md, ::testing::ContainsRegex("\\| cli_stand \\| alternating_x2 \\| [0-9]+\\.[0-9]{2} \\|"));
   const std::string html = read_file((store / "report" / "index.html").string());
