@@ -85,10 +85,7 @@ class Alternation {
       result_.iterations.push_back(record);  // the CEN half of it
       return false;
     }
-    record.wbd_s = wbd->seconds;
-    record.wbd_status = wbd->status;
-    record.wbd_message = wbd->message;
-    record.wbd_solver_iterations = wbd->solver_iterations;
+    record_wholebody_stats(*wbd, record);
     if (!wbd->returned) {
       if (wbd->cancelled)
         return stop(
@@ -99,9 +96,7 @@ class Alternation {
     record.wbd_ran = true;
     if (!wbd->trajectory.empty()) {
       try {
-        record.residuals = motion::consensus_residuals(cen->trajectory, wbd->trajectory);
-        record.residuals.inertia =
-            inertia_residual(cen->result.trajectory, wbd->trajectory, robot_);
+        record.residuals = iteration_residuals(*cen, wbd->trajectory, robot_);
       } catch (const std::exception& e) {  // e.g. an answer on another time grid
         return stop(record, PlanStatus::Failed,
                     fmt::format("iteration {}: the whole-body trajectory cannot be "
@@ -173,6 +168,13 @@ class Alternation {
 };
 
 }  // namespace
+
+void record_wholebody_stats(const WholeBodyOutcome& wbd, IterationRecord& record) {
+  record.wbd_s = wbd.seconds;
+  record.wbd_status = wbd.status;
+  record.wbd_message = wbd.message;
+  record.wbd_solver_iterations = wbd.solver_iterations;
+}
 
 AlternationSettings alternation_settings(const ConsensusOptions& options) {
   AlternationSettings s;

@@ -25,4 +25,11 @@ double inertia_residual(const centroidal::CentroidalTrajectory& cen, const motio
   return sum;
 }
 
+motion::ConsensusResiduals iteration_residuals(const CenStep& cen, const motion::Trajectory& wbd,
+                                               const model::Robot& robot) {
+  motion::ConsensusResiduals r = motion::consensus_residuals(cen.trajectory, wbd);
+  r.inertia = inertia_residual(cen.result.trajectory, wbd, robot);
+  return r;
+}
+
 }  // namespace mato::consensus

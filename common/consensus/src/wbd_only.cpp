@@ -62,10 +62,7 @@ PlanResult wbd_only(const centroidal::CentroidalProblem& problem, const model::R
     return stop(PlanStatus::Failed,
                 fmt::format("iteration 1: the whole-body solve threw: {}", e.what()));
   }
-  record.wbd_s = wbd->seconds;
-  record.wbd_status = wbd->status;
-  record.wbd_message = wbd->message;
-  record.wbd_solver_iterations = wbd->solver_iterations;
+  record_wholebody_stats(*wbd, record);
   if (!wbd->returned) {
     if (wbd->cancelled)
       return stop(PlanStatus::Cancelled, "cancelled during the whole-body solve of iteration 1");
@@ -74,8 +71,7 @@ PlanResult wbd_only(const centroidal::CentroidalProblem& problem, const model::R
   record.wbd_ran = true;
   if (!wbd->trajectory.empty()) {
     try {
-      record.residuals = motion::consensus_residuals(seed.trajectory, wbd->trajectory);
-      record.residuals.inertia = inertia_residual(seed.result.trajectory, wbd->trajectory, robot);
+      record.residuals = iteration_residuals(seed, wbd->trajectory, robot);
     } catch (const std::exception& e) {  // e.g. an answer on another time grid
       return stop(PlanStatus::Failed,
                   fmt::format("iteration 1: the whole-body trajectory cannot be compared with "

@@ -36,6 +36,9 @@ struct WholeBodyOutcome {
   centroidal::WholeBodyReference feedback;  // for the next CEN solve; present when usable
 };
 
+// Copies the solve's statistics (time, status, message, iterations) into the iteration's record.
+void record_wholebody_stats(const WholeBodyOutcome& wbd, IterationRecord& record);
+
 class WholeBodyLevel {
  public:
   virtual ~WholeBodyLevel() = default;

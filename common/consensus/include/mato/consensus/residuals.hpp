@@ -22,4 +22,9 @@ motion::ConsensusResiduals residuals(const CenStep& cen, const WbdStep& wbd);
 double inertia_residual(const centroidal::CentroidalTrajectory& cen, const motion::Trajectory& wbd,
                         const model::Robot& robot);
 
+// Every residual of one iteration, Table I's and the inertia, of a whole-body trajectory against
+// the CEN step it tracked. Throws mato::Error when the two are on different time grids.
+motion::ConsensusResiduals iteration_residuals(const CenStep& cen, const motion::Trajectory& wbd,
+                                               const model::Robot& robot);
+
 }  // namespace mato::consensus
