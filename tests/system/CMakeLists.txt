@@ -111,6 +111,8 @@ foreach(test_and_domain "flight_twisting_jump;63" "flight_zero_g;64" "flight_tro
   set_property(TEST ${name} APPEND PROPERTY LABELS control flight)
   set_property(TEST ${name} PROPERTY SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
+# Two canters planned in-process (20-40 s each under ctest -j2) and flown.
+set_tests_properties(flight_canter PROPERTIES TIMEOUT 420)
 
 # mato-cen + mato-wbd + mato plan (docs/planning.md): the tests start the binaries themselves.
 function(mato_add_planner_test name domain labels)
@@ -206,8 +208,8 @@ set_property(TEST cli_system_execute APPEND PROPERTY LABELS cli control)
 
 # Every shipped motion planned and judged by mato check (issue-independent physics: dynamics
 # residual of every knot interval, contacts, friction, impulses, limits).
-foreach(motion twisting_jump canter canter_stop parkour zero_g_reorientation trot trot_walk trot_5s
-               canter_a1 parkour_a1 zero_g_reorientation_a1)
+foreach(motion twisting_jump canter canter_stop canter_from_rest parkour zero_g_reorientation trot
+               trot_walk trot_5s canter_a1 parkour_a1 zero_g_reorientation_a1)
   add_test(NAME plan_check_${motion}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_and_check.sh $<TARGET_FILE:mato> ${MATO_DEPLOY_DIR}
             ${motion} ${CMAKE_CURRENT_BINARY_DIR}/plan_check/${motion})

@@ -139,7 +139,8 @@ TEST_F(PlannerRequests, MotionsCanBeRequestedByName) {
   const std::string reason = failure(30);
   EXPECT_THAT(
       reason,
-      HasSubstr("unknown motion 'moonwalk' (known: canter, canter_a1, canter_stop, parkour"));
+      HasSubstr(
+          "unknown motion 'moonwalk' (known: canter, canter_a1, canter_from_rest, canter_stop, parkour"));
   EXPECT_THAT(reason, HasSubstr("twisting_jump, zero_g_reorientation"));
 
   const CliPlan named =
