@@ -6,6 +6,8 @@
 #include <sstream>
 #include <thread>
 
+#include <yaml-cpp/yaml.h>
+
 #include "mato/core/clock.hpp"
 #include "mato/core/error.hpp"
 #include "mato/core/yaml.hpp"
@@ -47,11 +49,11 @@ constexpr Nanoseconds kSecond = 1'000'000'000;
 constexpr double kControlPeriod = 0.002;  // mato-mpc at 500 Hz
 
 // The top-level keys write_mpc_config sets.
-const std::vector<std::string> kCampaignMpcKeys = {"robot",          "loop",
-                                                   "start_checks",   "executed_plans_file",
-                                                   "status_rate_hz", "contact_sensing",
-                                                   "base_state",     "gravity",
-                                                   "control"};
+// `control:` is written by the campaign too; its keys other than controller and supervisor may
+// come from --mpc-settings (read_mpc_settings).
+const std::vector<std::string> kCampaignMpcKeys = {
+    "robot",           "loop",       "start_checks", "executed_plans_file", "status_rate_hz",
+    "contact_sensing", "base_state", "gravity"};
 
 std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& spec,
                              const fs::path& dir) {
@@ -75,8 +77,13 @@ std::string write_mpc_config(const CampaignSetup& s, const motion::MotionSpec& s
       // As the demo: the MPC's stand after the plan; flying_start because mato-sim spawns the
       // motion's first state (a plan that starts moving starts at once, docs/control.md).
       << "  supervisor: {ramp_time: 0.5, settle_time: 0.3, flying_start: true}\n";
-  if (!s.mpc_settings.empty())
-    out << "# from mato campaign --mpc-settings\n" << s.mpc_settings << "\n";
+  if (!s.mpc_settings.control.empty()) {
+    out << "  # from mato campaign --mpc-settings\n";
+    std::istringstream lines(s.mpc_settings.control);
+    for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+  }
+  if (!s.mpc_settings.top_level.empty())
+    out << "# from mato campaign --mpc-settings\n" << s.mpc_settings.top_level << "\n";
   ensure(out.good(), "cannot write '{}'", path.string());
   return path.string();
 }
@@ -90,7 +97,7 @@ std::string read_first_line(const fs::path& path) {
 
 }  // namespace
 
-std::string read_mpc_settings(const std::string& path) {
+MpcSettingsOverlay read_mpc_settings(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.is_map()) root.fail_here("--mpc-settings must be a YAML mapping of mato-mpc settings");
   for (const std::string& key : root.keys())
@@ -100,10 +107,33 @@ std::string read_mpc_settings(const std::string& path) {
             "'{}' is set by mato campaign itself (its options: --controller, "
             "--contact, --base-state); leave it out of --mpc-settings",
             key);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  if (auto control = root.find("control")) {
+    if (!control->is_map()) control->fail_here("control: must be a mapping of controller settings");
+    for (const std::string& key : control->keys())
+      if (key == "controller" || key == "supervisor")
+        (*control)[key].fail_here(
+            "control.{} is set by mato campaign itself (--controller; the supervisor of every "
+            "trial is the demo's); leave it out of --mpc-settings",
+            key);
+  }
+  // Re-emitted by yaml-cpp: the control block goes under the campaign's own `control:`.
+  YAML::Node yaml = YAML::LoadFile(path);
+  MpcSettingsOverlay overlay;
+  if (yaml["control"] && yaml["control"].size() > 0) {
+    YAML::Emitter control;
+    control << YAML::BeginMap;
+    for (const auto& entry : yaml["control"])
+      control << YAML::Key << entry.first << YAML::Value << entry.second;
+    control << YAML::EndMap;
+    overlay.control = control.c_str();
+  }
+  yaml.remove("control");
+  if (yaml.size() > 0) {
+    YAML::Emitter top;
+    top << yaml;
+    overlay.top_level = top.c_str();
+  }
+  return overlay;
 }
 
 TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot,

@@ -13,6 +13,13 @@
 
 namespace mato::cli::campaign {
 
+// --mpc-settings as YAML text: top-level keys, and keys for under `control:`.
+struct MpcSettingsOverlay {
+  std::string top_level;
+  std::string control;
+  bool empty() const { return top_level.empty() && control.empty(); }
+};
+
 // What every trial shares.
 struct CampaignSetup {
   std::string motion_file;        // the motion spec (the sim's world, spawn, gravity)
@@ -24,9 +31,11 @@ struct CampaignSetup {
   std::string base_state = "ground_truth";  // mato-mpc's base_state: ground_truth | estimated
   std::string sim_executable, mpc_executable;
   std::string cyclone_config;  // CYCLONEDDS_URI for the children (and this process)
-  // Further top-level mato-mpc settings (YAML text of a mapping, e.g. an `estimator:` block),
-  // appended to each trial's mato-mpc.yaml; read_mpc_settings checks it.
-  std::string mpc_settings;
+  // Further mato-mpc settings (read_mpc_settings checks them): top-level keys (YAML text of a
+  // mapping, e.g. an `estimator:` block) appended to each trial's mato-mpc.yaml, and keys under
+  // its `control:` beside the campaign's controller and supervisor (YAML text of a mapping, e.g.
+  // `centroidal_mpc: {foothold: {velocity_gain: 0.17}}`).
+  MpcSettingsOverlay mpc_settings;
   double tail = 5.0;            // s of sim time past the plan's duration (the demo's)
   double wall_timeout = 300.0;  // s per flight
   std::uint64_t plan_id = 1;
@@ -45,10 +54,11 @@ struct TrialResult {
   double wall_seconds = 0.0;
 };
 
-// The YAML mapping in `path` as text for CampaignSetup::mpc_settings. Throws mato::Error naming
+// The YAML mapping in `path`, split for CampaignSetup::mpc_settings. Throws mato::Error naming
 // the file if it is not a mapping or sets a key the campaign writes itself (robot, loop, clock,
-// controller, base state, contact sensing...), since each trial's settings must be the campaign's.
-std::string read_mpc_settings(const std::string& path);
+// base state, contact sensing, control.controller, control.supervisor...), since each trial's
+// settings must be the campaign's.
+MpcSettingsOverlay read_mpc_settings(const std::string& path);
 
 // Runs one trial in `directory` (created): mato-sim.log, mato-mpc.log, mato-mpc.yaml, sim.csv,
 // perturbation.json. Never throws for a failed flight: the result says what went wrong.

@@ -65,10 +65,17 @@ double yaw(const motion::ConfigVector& q) {
 TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
   const fs::path out = fs::path(MATO_BINARY_DIR) / "campaign_system";
   fs::remove_all(out);
-  ChildProcess mato(
-      MATO_CLI_EXECUTABLE,
-      {"campaign", "--motion", "twisting_jump", "--trials", std::to_string(kTrials), "--workers",
-       "2", "--seed", std::to_string(kSeed), "--domain-base", "190", "--out", out.string()});
+  fs::create_directories(out);
+  // --mpc-settings with a top-level key and a controller key, both at their defaults: each
+  // trial's mato-mpc.yaml must carry them where mato-mpc reads them (it refuses a misplaced key,
+  // and then the trial is not flown).
+  const fs::path settings = out / "mpc_settings.yaml";
+  std::ofstream(settings) << "estimator: {filter: {slip_gate: 3}}\n"
+                             "control:\n  centroidal_mpc: {solve_period: 0.01}\n";
+  ChildProcess mato(MATO_CLI_EXECUTABLE,
+                    {"campaign", "--motion", "twisting_jump", "--trials", std::to_string(kTrials),
+                     "--workers", "2", "--seed", std::to_string(kSeed), "--domain-base", "190",
+                     "--out", out.string(), "--mpc-settings", settings.string()});
   std::vector<std::string> lines;
   for (auto line = mato.read_line(170 * kSecond); line; line = mato.read_line(170 * kSecond)) {
     std::printf("%s\n", line->c_str());
@@ -104,6 +111,20 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
     // The instance mato-sim applied was drawn from this trial's seed.
     const fs::path dir =
         out / "trials" / (i < 10 ? "00" + std::to_string(i) : "0" + std::to_string(i));
+    {
+      std::ifstream config(dir / "mato-mpc.yaml");
+      std::stringstream text;
+      text << config.rdbuf();
+      const std::string yaml = text.str();
+      const auto control = yaml.find("\ncontrol:\n");
+      const auto mpc = yaml.find("\n  centroidal_mpc:");
+      const auto estimator = yaml.find("\nestimator:");
+      ASSERT_NE(control, std::string::npos) << yaml;
+      EXPECT_NE(mpc, std::string::npos) << yaml;
+      EXPECT_GT(mpc, control) << yaml;
+      EXPECT_NE(estimator, std::string::npos) << yaml;
+      EXPECT_GT(estimator, mpc) << yaml;
+    }
     std::ifstream record(dir / "perturbation.json");
     const nlohmann::json p = nlohmann::json::parse(record);
     EXPECT_EQ(p["seed"].get<std::uint64_t>(), kSeed + static_cast<std::uint64_t>(i));

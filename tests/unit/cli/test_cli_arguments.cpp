@@ -171,6 +171,16 @@ TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
       run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + clash);
   expect_refused(r, "'base_state' is set by mato campaign itself");
   EXPECT_THAT(r.err, HasSubstr("mpc_settings_clash.yaml"));
+  // Controller settings may go under control:, but not the controller or the supervisor.
+  const std::string controller = write("mpc_settings_controller.yaml",
+                                       "control:\n  centroidal_mpc: {horizon: 10}\n"
+                                       "  controller: joint_pd\n");
+  expect_refused(
+      run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + controller),
+      "control.controller is set by mato campaign itself");
+  const std::string flow = write("mpc_settings_control_list.yaml", "control: [1, 2]\n");
+  expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + flow),
+                 "control: must be a mapping of controller settings");
   expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + dir +
                           "/no_such_settings.yaml"),
                  "no_such_settings.yaml");
