@@ -14,6 +14,7 @@ mato_add_library(wholebody
     src/force_residuals.cpp
     src/knot_cost.cpp
     src/friction_constraint.cpp
+    src/liftoff_ramp_constraint.cpp
     src/clearance_constraint.cpp
     src/touchdown_constraint.cpp
     src/foothold_constraint.cpp

@@ -8,6 +8,7 @@
 #include "mato/wholebody/foothold_constraint.hpp"
 #include "mato/wholebody/friction_constraint.hpp"
 #include "mato/wholebody/joint_bounds.hpp"
+#include "mato/wholebody/liftoff_ramp_constraint.hpp"
 #include "mato/wholebody/stance_speed_constraint.hpp"
 #include "mato/wholebody/torque_speed_constraint.hpp"
 #include "mato/wholebody/touchdown_constraint.hpp"
@@ -65,6 +66,10 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
       add("friction",
           std::make_shared<FrictionConstraint>(ndx, nu, s.contacts, s.normals, s.friction,
                                                s.body_weight),
+          ConstraintKind::Inequality);
+      add("liftoff_ramp",
+          std::make_shared<LiftoffRampConstraint>(ndx, nu, s.contacts, s.normals,
+                                                  s.liftoff_force_cap, s.body_weight),
           ConstraintKind::Inequality);
       // Not at a leg's lift-off knot, whose state ends the stance.
       if (s.terrain) clearance(minus(complement(s.contacts), s.liftoff));

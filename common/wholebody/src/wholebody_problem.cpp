@@ -132,6 +132,15 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     return settings_.swing_clearance *
            std::min(1.0, std::min(since, until) / static_cast<double>(ramp));
   };
+  // The cap on a stance leg's normal force over knot k's step: rate x the time from the step's
+  // start to the leg's lift-off (the first knot of its next swing), none when it stands to the
+  // end. The force is held over the step, so the last step before lift-off gets rate x dt.
+  auto liftoff_force_cap = [&](int k, int leg, double rate) {
+    for (int i = k + 1; i < n_knots; ++i) {
+      if (!spec_.contacts_at_knot(i)[static_cast<std::size_t>(leg)]) return rate * (i - k) * dt;
+    }
+    return kNoCap;
+  };
   auto constraints = [&](int k, KnotConstraintKind kind, const motion::ContactSet& contacts,
                          const motion::ContactSet& landing,
                          const motion::ContactSet& liftoff = {}) -> std::optional<KnotConstraints> {
@@ -146,6 +155,12 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
       c.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
     }
     c.friction = spec_.options.friction;
+    if (kind == KnotConstraintKind::Running && settings_.liftoff_force_rate > 0.0) {
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        if (contacts[static_cast<std::size_t>(leg)])
+          c.liftoff_force_cap[static_cast<std::size_t>(leg)] =
+              liftoff_force_cap(k, leg, settings_.liftoff_force_rate);
+    }
     c.time_step = dt;
     c.body_weight = body_weight;
     c.foot_radius = robot.config.foot_radius;

@@ -24,6 +24,7 @@
 #include "mato/wholebody/friction_constraint.hpp"
 #include "mato/wholebody/joint_bounds.hpp"
 #include "mato/wholebody/knot_constraints.hpp"
+#include "mato/wholebody/liftoff_ramp_constraint.hpp"
 #include "mato/wholebody/stance_speed_constraint.hpp"
 #include "mato/wholebody/torque_speed_constraint.hpp"
 #include "mato/wholebody/touchdown_constraint.hpp"
@@ -184,6 +185,14 @@ std::vector<TermCase> term_cases() {
                                                      body_weight());
        },
        nothing, 2e-5},
+      // FR and HL capped (rows), FL standing on (no row); caps below the forces at the point.
+      {"liftoff_ramp", Source::Running, kFrFlHl,
+       [=](const Point&) {
+         return std::make_shared<LiftoffRampConstraint>(
+             ndx, nj, kFrFlHl, tilted_normals(),
+             std::array<double, kNumLegs>{5.0, kNoCap, kNoCap, 12.0}, body_weight());
+       },
+       nothing, 2e-5},
       {"impulse_friction", Source::Impact, kAll,
        [=](const Point&) {
          return std::make_shared<FrictionConstraint>(ndx, 0, kAll, tilted_normals(), 0.6,
@@ -324,6 +333,34 @@ TEST(KnotConstraintSet, RunningKnotRegistersItsTermsByName) {
   EXPECT_EQ(KnotConstraints(shared_model(), feet, lifting).terms().find("clearance"), -1);
   Point point(Source::Running, kFrFlHl, 37);
   check_set(c, point);
+  // Caps on two stance legs (and one on the swing leg HR, which has no force): one
+  // liftoff_ramp row each, after the friction rows.
+  KnotConstraintSettings capped = s;
+  capped.liftoff_force_cap = {30.0, kNoCap, 10.0, 60.0};
+  const KnotConstraints with_caps(shared_model(), feet, capped);
+  EXPECT_EQ(term_names(with_caps)[1], "liftoff_ramp");
+  EXPECT_EQ(with_caps.groups()[1].size, 2);
+  check_set(with_caps, point);
+}
+
+// The rows against the contact forces themselves: (n . f - cap) / (m g) for each capped leg.
+TEST(LiftoffRampConstraint, RowsAreTheNormalForceAboveItsCap) {
+  Point point(Source::Running, kFrFlHl, 47);
+  point.refresh(point.x, point.u, false);
+  const std::array<double, kNumLegs> caps{5.0, kNoCap, kNoCap, 12.0};
+  const auto normals = tilted_normals();
+  const LiftoffRampConstraint term(2 * shared_model()->nv, shared_model()->nv - 6, kFrFlHl, normals,
+                                   caps, body_weight());
+  ASSERT_EQ(term.nr(), 2);
+  auto data = term.create_data(&point.shared);
+  term.calc(*data, point.x, point.u);
+  // lambda holds FR, FL, HL in leg order: FR is block 0, HL block 2.
+  const Vec3 fr = point.lambda.segment<3>(0), hl = point.lambda.segment<3>(6);
+  EXPECT_NEAR(data->r[0], (normals[0].dot(fr) - 5.0) / body_weight(), 1e-12);
+  EXPECT_NEAR(data->r[1], (normals[3].dot(hl) - 12.0) / body_weight(), 1e-12);
+  EXPECT_THROW(LiftoffRampConstraint(2 * shared_model()->nv, shared_model()->nv - 6, kFrFlHl,
+                                     normals, {-1.0, kNoCap, kNoCap, kNoCap}, body_weight()),
+               Error);
 }
 
 TEST(KnotConstraintSet, ImpactAndTerminalKnotsRegisterTheirTerms) {

@@ -248,6 +248,10 @@ TEST(KnotConstraints, JacobiansMatchFiniteDifferencesThroughTheActionModels) {
     }
     KnotConstraintSettings s = settings_for(KnotConstraintKind::Running, stance, landed);
     for (auto& n : s.normals) n = Vec3(0.1, -0.05, 1.0).normalized();
+    // Lift-off caps on the stance legs: the liftoff_ramp rows through the contact dynamics.
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      if (stance[static_cast<std::size_t>(leg)])
+        s.liftoff_force_cap[static_cast<std::size_t>(leg)] = 10.0 + 15.0 * leg;
     const KnotConstraints c = make(s);
     activate(c, rng);
     const ContactActionModel model(state, 0.01, feet_of(stance), ContactSettings{},

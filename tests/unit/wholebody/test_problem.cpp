@@ -71,6 +71,37 @@ TEST(WholeBodyProblem, NodesFollowTheContactSchedule) {
   EXPECT_EQ(q.problem().horizon(), 100);
 }
 
+// liftoff_force_rate caps each stance foot's normal force by rate x the time to its lift-off:
+// the twisting jump lifts off at knot 30, so knot 29's step gets 50 N and knot 26's 200 N at
+// 5 kN/s; the stance after the landing lasts to the end and has no caps.
+TEST(WholeBodyProblem, LiftoffRampCapsFollowTheTimeToLiftoff) {
+  const model::Robot& robot = test::mini_cheetah();
+  WholeBodyProblemSettings settings;
+  settings.liftoff_force_rate = 5000.0;
+  const WholeBodyProblem p(robot, twisting_jump(), jump_reference(),
+                           initial_state(robot, twisting_jump()), settings);
+  const auto caps_at = [&](int knot) {
+    const auto* node =
+        dynamic_cast<const ContactActionModel*>(&p.problem().running(*p.step_node(knot)));
+    EXPECT_NE(node, nullptr) << "knot " << knot;
+    return node ? node->constraints()->settings().liftoff_force_cap
+                : std::array<double, kNumLegs>{};
+  };
+  for (double cap : caps_at(29)) EXPECT_NEAR(cap, 50.0, 1e-9);
+  for (double cap : caps_at(26)) EXPECT_NEAR(cap, 200.0, 1e-9);
+  for (double cap : caps_at(80)) EXPECT_EQ(cap, kNoCap);
+  const auto* late =
+      dynamic_cast<const ContactActionModel*>(&p.problem().running(*p.step_node(80)));
+  ASSERT_NE(late, nullptr);
+  EXPECT_EQ(late->constraints()->terms().find("liftoff_ramp"), -1);
+  // Off by default: no caps anywhere.
+  const WholeBodyProblem off(robot, twisting_jump(), jump_reference(),
+                             initial_state(robot, twisting_jump()));
+  const auto* first = dynamic_cast<const ContactActionModel*>(&off.problem().running(29));
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->constraints()->terms().find("liftoff_ramp"), -1);
+}
+
 TEST(CentroidalReference, BadKnotsAreNamed) {
   const motion::MotionSpec& spec = twisting_jump();
   CentroidalReference r = jump_reference();

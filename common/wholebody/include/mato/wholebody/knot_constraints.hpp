@@ -4,6 +4,9 @@
 //
 //   friction          running stance feet: the pyramid inscribed in the Coulomb cone,
 //                     |t_i . f| <= (mu / sqrt 2) n . f, and n . f >= 0 (4c-4d)
+//   liftoff_ramp      running stance feet that lift off later: n . f <= rate x (time to the
+//                     lift-off), so a force comes down at a bounded rate before the foot
+//                     leaves the ground (liftoff_ramp_constraint.hpp)
 //   impulse_friction  impact knots: the same on every impulse of the touchdown
 //   touchdown         impact knots: every landing foot sphere on the terrain surface (= 0)
 //   clearance         swing feet at running knots and the terminal knot: the foot sphere never
@@ -33,7 +36,8 @@
 //
 // Each group is a constraint term of its own, a residual (mato/ocp/residual.hpp) with its rows,
 // its Jacobian over the tangent columns it declares, and a name, in its own file:
-// friction_constraint.hpp (friction, impulse_friction), clearance_constraint.hpp,
+// friction_constraint.hpp (friction, impulse_friction), liftoff_ramp_constraint.hpp,
+// clearance_constraint.hpp,
 // touchdown_constraint.hpp, foothold_constraint.hpp, stance_speed_constraint.hpp,
 // final_orientation_constraint.hpp, torque_speed_constraint.hpp; joint_position,
 // joint_velocity and torque are box bounds, one class of the OCP core (ocp::BoundConstraint)
@@ -56,6 +60,7 @@
 // solves (constrained_wholebody_problem.hpp). The multipliers live in a block the constraints
 // share with that loop (multipliers()); it changes only between solves.
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -80,6 +85,8 @@ using ocp::ConstraintMultipliers;
 
 enum class KnotConstraintKind { Running, Impact, Terminal };
 
+inline constexpr double kNoCap = std::numeric_limits<double>::infinity();
+
 struct KnotConstraintSettings {
   KnotConstraintKind kind = KnotConstraintKind::Running;
   // Legs carrying forces (running) or impulses (impact) at this knot, in leg order; their
@@ -89,7 +96,9 @@ struct KnotConstraintSettings {
   motion::ContactSet
       liftoff{};  // running knots: legs in stance at the knot before, not at this one
   std::array<Vec3, kNumLegs> normals{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};
-  double friction = 0.6;     // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
+  double friction = 0.6;  // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
+  // Running knots: each stance leg's normal-force cap before its lift-off, N (+inf: none).
+  std::array<double, kNumLegs> liftoff_force_cap{kNoCap, kNoCap, kNoCap, kNoCap};
   double time_step = 0.01;   // s, normalises impulses
   double body_weight = 1.0;  // N, normalises forces (m |g|, or m 9.81 without gravity)
   double foot_radius = 0.0;  // m

@@ -53,6 +53,9 @@ struct WholeBodyProblemSettings {
   // flies without it, fell (docs/RESULTS.md). mato check judges d >= 0 either way.
   double swing_clearance = 0.0;
   int swing_clearance_ramp = 5;
+  // N/s: a stance foot's normal force before its lift-off stays below this rate times the time
+  // left to the lift-off (the liftoff_ramp rows, liftoff_ramp_constraint.hpp). 0: no rows.
+  double liftoff_force_rate = 0.0;
 };
 
 // `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
