@@ -145,7 +145,7 @@ double StandReferenceMaker::make(const Plan& plan, const ConfigVector& q, Refere
     if (offset.norm() < 1e-5) break;
     out.knot.q.head<2>() += offset;
   }
-  // Clamped to the joint limits the model has. to the joint limits the model has.
+  // Clamped to the joint limits the model has.
   for (int j = 0; j < kNumJoints; ++j) {
     const double lo = model_.lower_position_limit[7 + j], hi = model_.upper_position_limit[7 + j];
     if (std::isfinite(lo) && std::isfinite(hi) && lo < hi)
