@@ -63,22 +63,35 @@ Figure pass_rate_figure(const std::string& name, const std::string& title,
   return f;
 }
 
-std::vector<HistogramBin> histogram(const std::vector<double>& values, double width) {
+std::vector<HistogramBin> histogram(const std::vector<double>& values, double width, int max_bins) {
   ensure(std::isfinite(width) && width > 0.0, "histogram: bin width {} is not > 0", width);
-  double lo = INFINITY, hi = -INFINITY;
+  ensure(max_bins >= 1, "histogram: max_bins {} is not >= 1", max_bins);
+  double min = INFINITY, max = -INFINITY;
   for (double v : values) {
     if (!std::isfinite(v)) continue;
-    lo = std::min(lo, std::floor(v / width));
-    hi = std::max(hi, std::floor(v / width));
+    min = std::min(min, v);
+    max = std::max(max, v);
   }
-  if (lo > hi) return {};
+  if (min > max) return {};
+  // Whole multiples of the width, so that the bins stay aligned on multiples of it.
+  const auto bins_at = [&](double w) { return std::floor(max / w) - std::floor(min / w) + 1.0; };
+  const double base = width;
+  // The factor grows by at least 1 % a step, so that it terminates for any spread.
+  for (double factor = std::ceil(bins_at(base) / max_bins);
+       bins_at(width) > max_bins && std::isfinite(width);
+       factor = std::max(factor + 1.0, std::ceil(1.01 * factor)))
+    width = base * factor;
+  ensure(std::isfinite(width), "histogram: values from {} to {} do not fit in {} bins", min, max,
+         max_bins);
+  const double lo = std::floor(min / width), hi = std::floor(max / width);
   std::vector<HistogramBin> out(static_cast<std::size_t>(hi - lo) + 1);
   for (std::size_t b = 0; b < out.size(); ++b) {
     out[b].from = (lo + static_cast<double>(b)) * width;
     out[b].to = out[b].from + width;
   }
   for (double v : values) {
-    if (std::isfinite(v)) ++out[static_cast<std::size_t>(std::floor(v / width) - lo)].count;
+    if (!std::isfinite(v)) continue;
+    ++out[static_cast<std::size_t>(std::floor(v / width) - lo)].count;
   }
   return out;
 }
@@ -96,7 +109,13 @@ Figure yaw_error_histogram(const std::string& name, const std::string& title,
   all.insert(all.end(), fail_errors.begin(), fail_errors.end());
   const std::vector<HistogramBin> bins = histogram(all, width);
   if (bins.empty()) return f;
-  const double first = std::round(bins.front().from / width);  // the first bin's index
+  width = bins.front().to - bins.front().from;  // as histogram() chose it
+  // Each error's bin, clamped: the width read back from the bins may differ from the one they
+  // were cut with by a rounding error.
+  const auto bin_of = [&](double e) {
+    const double b = std::floor((e - bins.front().from) / width);
+    return static_cast<std::size_t>(std::clamp(b, 0.0, static_cast<double>(bins.size() - 1)));
+  };
   const auto series = [&](const std::vector<double>& errors, const std::string& label,
                           const char* colour) {
     Series s;
@@ -104,7 +123,7 @@ Figure yaw_error_histogram(const std::string& name, const std::string& title,
     s.style = fmt::format("boxes fs transparent solid 0.5 lc rgb '{}'", colour);
     std::vector<int> counts(bins.size(), 0);
     for (double e : errors) {
-      if (std::isfinite(e)) ++counts[static_cast<std::size_t>(std::floor(e / width) - first)];
+      if (std::isfinite(e)) ++counts[bin_of(e)];
     }
     for (std::size_t b = 0; b < bins.size(); ++b) {
       s.x.push_back(0.5 * (bins[b].from + bins[b].to));

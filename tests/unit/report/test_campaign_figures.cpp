@@ -63,6 +63,37 @@ TEST(CampaignFigures, HistogramBinsAlignOnMultiplesOfTheWidth) {
   EXPECT_TRUE(histogram({kNan}, 1.0).empty());
 }
 
+// A diverged flight's yaw error (1e9 deg) must not ask for 5e8 bins: the width grows by a whole
+// factor until at most max_bins cover the values, every value is counted, bins stay aligned.
+TEST(CampaignFigures, HistogramWidensItsBinsForAHugeSpread) {
+  const std::vector<double> values{-3.0, 0.5, 1.2, 1e9};
+  const std::vector<HistogramBin> h = histogram(values, 2.0);
+  ASSERT_FALSE(h.empty());
+  EXPECT_LE(h.size(), static_cast<std::size_t>(kMaxHistogramBins));
+  const double width = h.front().to - h.front().from;
+  EXPECT_GT(width, 2.0);
+  EXPECT_DOUBLE_EQ(std::fmod(width, 2.0), 0.0);             // a whole multiple
+  EXPECT_DOUBLE_EQ(std::fmod(h.front().from, width), 0.0);  // aligned on it
+  EXPECT_LE(h.front().from, -3.0);
+  EXPECT_GT(h.back().to, 1e9);
+  int total = 0;
+  for (const HistogramBin& b : h) total += b.count;
+  EXPECT_EQ(total, 4);
+  // Just past the limit: 11 bins of 1 do not fit in 10, so the width doubles.
+  const std::vector<HistogramBin> few = histogram({0.5, 10.5}, 1.0, 10);
+  ASSERT_EQ(few.size(), 6u);
+  EXPECT_DOUBLE_EQ(few.front().to - few.front().from, 2.0);
+  EXPECT_THROW(histogram({1.0}, 1.0, 0), Error);
+  // The yaw figure over the widened bins still counts every trial.
+  const Figure f = yaw_error_histogram("yaw", "t", {0.5, 1.0}, {1e9}, 2.0);
+  ASSERT_EQ(f.series.size(), 2u);
+  double n = 0.0;
+  for (const Series& s : f.series)
+    for (double y : s.y) n += y;
+  EXPECT_EQ(n, 3.0);
+  EXPECT_LE(f.series[0].x.size(), static_cast<std::size_t>(kMaxHistogramBins));
+}
+
 TEST(CampaignFigures, YawHistogramCountsPassesAndFailuresOverCommonBins) {
   const Figure f = yaw_error_histogram("yaw", "t", {-1.0, 0.5, 0.7, 3.2}, {-9.0, 44.0}, 2.0);
   ASSERT_EQ(f.series.size(), 2u);

@@ -38,11 +38,16 @@ struct HistogramBin {
 };
 
 // Counts the finite values in bins of `width` aligned on multiples of width (a value on a
-// boundary goes to the bin above it). Throws mato::Error for a width that is not > 0.
-std::vector<HistogramBin> histogram(const std::vector<double>& values, double width);
+// boundary goes to the bin above it). Values spread over more than max_bins bins (a diverged
+// flight's yaw error of 1e9 deg) widen the bins by a whole factor until at most max_bins cover
+// them. Throws mato::Error for a width that is not > 0 or max_bins < 1.
+inline constexpr int kMaxHistogramBins = 1000;
+std::vector<HistogramBin> histogram(const std::vector<double>& values, double width,
+                                    int max_bins = kMaxHistogramBins);
 
 // Histogram of the final yaw error (deg) of the passes and of the failures, as boxes over
-// common bins of `width` deg. An empty figure when neither has a finite value.
+// common bins of `width` deg (wider when histogram() widens them). An empty figure when neither has
+// a finite value.
 Figure yaw_error_histogram(const std::string& name, const std::string& title,
                            const std::vector<double>& pass_errors,
                            const std::vector<double>& fail_errors, double width);
