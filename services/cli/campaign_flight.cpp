@@ -116,23 +116,22 @@ MpcSettingsOverlay read_mpc_settings(const std::string& path) {
             "trial is the demo's); leave it out of --mpc-settings",
             key);
   }
-  // Re-emitted by yaml-cpp: the control block goes under the campaign's own `control:`.
+  // Re-emitted by yaml-cpp as block mappings, whatever style the file has (a flow-style root
+  // appended after the campaign's block keys would not parse): the control block goes under the
+  // campaign's own `control:`, the rest after it.
+  const auto block = [&](const YAML::Node& map) {
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    for (const auto& entry : map) out << YAML::Key << entry.first << YAML::Value << entry.second;
+    out << YAML::EndMap;
+    ensure(out.good(), "--mpc-settings '{}': cannot write it back: {}", path, out.GetLastError());
+    return std::string(out.c_str());
+  };
   YAML::Node yaml = YAML::LoadFile(path);
   MpcSettingsOverlay overlay;
-  if (yaml["control"] && yaml["control"].size() > 0) {
-    YAML::Emitter control;
-    control << YAML::BeginMap;
-    for (const auto& entry : yaml["control"])
-      control << YAML::Key << entry.first << YAML::Value << entry.second;
-    control << YAML::EndMap;
-    overlay.control = control.c_str();
-  }
+  if (yaml["control"] && yaml["control"].size() > 0) overlay.control = block(yaml["control"]);
   yaml.remove("control");
-  if (yaml.size() > 0) {
-    YAML::Emitter top;
-    top << yaml;
-    overlay.top_level = top.c_str();
-  }
+  if (yaml.size() > 0) overlay.top_level = block(yaml);
   return overlay;
 }
 

@@ -70,8 +70,9 @@ TEST(CampaignSystem, ThreePerturbedTwistingJumpsGiveConsistentRows) {
   // trial's mato-mpc.yaml must carry them where mato-mpc reads them (it refuses a misplaced key,
   // and then the trial is not flown).
   const fs::path settings = out / "mpc_settings.yaml";
-  std::ofstream(settings) << "estimator: {filter: {slip_gate: 3}}\n"
-                             "control:\n  centroidal_mpc: {solve_period: 0.01}\n";
+  // One flow-style root: both parts are re-emitted as block mappings where they belong.
+  std::ofstream(settings) << "{estimator: {filter: {slip_gate: 3}}, "
+                             "control: {centroidal_mpc: {solve_period: 0.01}}}\n";
   ChildProcess mato(MATO_CLI_EXECUTABLE,
                     {"campaign", "--motion", "twisting_jump", "--trials", std::to_string(kTrials),
                      "--workers", "2", "--seed", std::to_string(kSeed), "--domain-base", "190",
