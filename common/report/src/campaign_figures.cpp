@@ -78,11 +78,11 @@ std::vector<HistogramBin> histogram(const std::vector<double>& values, double wi
   const double base = width;
   // The factor grows by at least 1 % a step, so that it terminates for any spread.
   for (double factor = std::ceil(bins_at(base) / max_bins);
-       bins_at(width) > max_bins && std::isfinite(width);
+       !(bins_at(width) <= max_bins) && std::isfinite(width);
        factor = std::max(factor + 1.0, std::ceil(1.01 * factor)))
     width = base * factor;
-  ensure(std::isfinite(width), "histogram: values from {} to {} do not fit in {} bins", min, max,
-         max_bins);
+  ensure(std::isfinite(width) && bins_at(width) <= max_bins,
+         "histogram: values from {} to {} do not fit in {} bins", min, max, max_bins);
   const double lo = std::floor(min / width), hi = std::floor(max / width);
   std::vector<HistogramBin> out(static_cast<std::size_t>(hi - lo) + 1);
   for (std::size_t b = 0; b < out.size(); ++b) {
@@ -110,10 +110,11 @@ Figure yaw_error_histogram(const std::string& name, const std::string& title,
   const std::vector<HistogramBin> bins = histogram(all, width);
   if (bins.empty()) return f;
   width = bins.front().to - bins.front().from;  // as histogram() chose it
-  // Each error's bin, clamped: the width read back from the bins may differ from the one they
-  // were cut with by a rounding error.
+  // Each error's bin as histogram() counts it, clamped: the width read back from the bins may
+  // differ from the one they were cut with by a rounding error.
+  const double first = std::round(bins.front().from / width);
   const auto bin_of = [&](double e) {
-    const double b = std::floor((e - bins.front().from) / width);
+    const double b = std::floor(e / width) - first;
     return static_cast<std::size_t>(std::clamp(b, 0.0, static_cast<double>(bins.size() - 1)));
   };
   const auto series = [&](const std::vector<double>& errors, const std::string& label,

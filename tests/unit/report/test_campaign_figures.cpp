@@ -84,6 +84,8 @@ TEST(CampaignFigures, HistogramWidensItsBinsForAHugeSpread) {
   ASSERT_EQ(few.size(), 6u);
   EXPECT_DOUBLE_EQ(few.front().to - few.front().from, 2.0);
   EXPECT_THROW(histogram({1.0}, 1.0, 0), Error);
+  // Beyond what any width's bins reach: one clear error, not an overflowed size.
+  EXPECT_THROW(histogram({-1.7e308, 1.7e308}, 0.5), Error);
   // The yaw figure over the widened bins still counts every trial.
   const Figure f = yaw_error_histogram("yaw", "t", {0.5, 1.0}, {1e9}, 2.0);
   ASSERT_EQ(f.series.size(), 2u);

@@ -40,7 +40,9 @@ struct HistogramBin {
 // Counts the finite values in bins of `width` aligned on multiples of width (a value on a
 // boundary goes to the bin above it). Values spread over more than max_bins bins (a diverged
 // flight's yaw error of 1e9 deg) widen the bins by a whole factor until at most max_bins cover
-// them. Throws mato::Error for a width that is not > 0 or max_bins < 1.
+// them. Throws mato::Error for a width that is not > 0, max_bins < 1, or values no whole
+// multiple of the width fits in max_bins bins (finite values beyond 1e307, or one bin for values
+// either side of a multiple of every width).
 inline constexpr int kMaxHistogramBins = 1000;
 std::vector<HistogramBin> histogram(const std::vector<double>& values, double width,
                                     int max_bins = kMaxHistogramBins);
