@@ -29,8 +29,9 @@ LiftoffRampConstraint::LiftoffRampConstraint(int ndx, int nu, const motion::Cont
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const auto l = static_cast<std::size_t>(leg);
     if (!contacts[l]) continue;
+    ensure(caps[l] >= 0.0, "LiftoffRampConstraint: cap of leg {} is {} N, not >= 0 (+inf: none)",
+           leg, caps[l]);
     if (std::isfinite(caps[l])) {
-      ensure(caps[l] >= 0.0, "LiftoffRampConstraint: cap of leg {} is {} N, below 0", leg, caps[l]);
       rows_.push_back({block, normals[l].normalized(), caps[l]});
     }
     ++block;

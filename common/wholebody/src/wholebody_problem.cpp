@@ -90,6 +90,9 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   ensure(contact.regularization >= 0.0 && contact.restitution >= 0.0 && contact.restitution <= 1.0,
          "whole-body problem '{}': contact regularization must be >= 0 and restitution in [0, 1]",
          spec_.name);
+  ensure(std::isfinite(settings_.liftoff_force_rate) && settings_.liftoff_force_rate >= 0.0,
+         "whole-body problem '{}': liftoff_force_rate is {} N/s, must be finite and >= 0 (0: off)",
+         spec_.name, settings_.liftoff_force_rate);
   ContactSettings running_contact = contact;
   bool ever_in_contact = false;
   for (int k = 0; k < n_knots && !ever_in_contact; ++k) {

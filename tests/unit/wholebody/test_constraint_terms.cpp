@@ -5,6 +5,7 @@
 // forces or impulses with their derivatives, anchors, the stance feet's d(J v)/dq) comes from
 // mato::model's dynamics at each perturbed point, not from the action models. CMake runs each
 // kind as its own ctest (test_wholebody_constraint_<kind>).
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <random>
@@ -361,6 +362,10 @@ TEST(LiftoffRampConstraint, RowsAreTheNormalForceAboveItsCap) {
   EXPECT_THROW(LiftoffRampConstraint(2 * shared_model()->nv, shared_model()->nv - 6, kFrFlHl,
                                      normals, {-1.0, kNoCap, kNoCap, kNoCap}, body_weight()),
                Error);
+  EXPECT_THROW(
+      LiftoffRampConstraint(2 * shared_model()->nv, shared_model()->nv - 6, kFrFlHl, normals,
+                            {std::nan(""), kNoCap, kNoCap, kNoCap}, body_weight()),
+      Error);
 }
 
 TEST(KnotConstraintSet, ImpactAndTerminalKnotsRegisterTheirTerms) {

@@ -94,6 +94,13 @@ TEST(WholeBodyProblem, LiftoffRampCapsFollowTheTimeToLiftoff) {
       dynamic_cast<const ContactActionModel*>(&p.problem().running(*p.step_node(80)));
   ASSERT_NE(late, nullptr);
   EXPECT_EQ(late->constraints()->terms().find("liftoff_ramp"), -1);
+  WholeBodyProblemSettings negative;
+  negative.liftoff_force_rate = -1.0;
+  const std::string e = error_of([&] {
+    WholeBodyProblem(robot, twisting_jump(), jump_reference(),
+                     initial_state(robot, twisting_jump()), negative);
+  });
+  EXPECT_NE(e.find("liftoff_force_rate"), std::string::npos) << e;
   // Off by default: no caps anywhere.
   const WholeBodyProblem off(robot, twisting_jump(), jump_reference(),
                              initial_state(robot, twisting_jump()));
