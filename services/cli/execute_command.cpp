@@ -6,10 +6,12 @@
 //
 // The plan's start is taken from the controller's own commands: the first JointCommand that
 // carries the plan id answers the RobotState received just before it, whose sim_time_ns is the
-// sim time of plan time 0 (exact to one control period in lock-step, where state and command
-// alternate). The end is the first command after that without the plan id. A plan the
+// sim time of plan time 0 (exact in lock-step, where state and command alternate: the two
+// topics are matched by their writers' stamps, not by the batches they arrive in). The end is
+// the state before the first command after that without the plan id. A plan the
 // controller rejects (its ControllerStatus says so) ends the wait at once.
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -117,8 +119,14 @@ class ExecuteCommand final : public Command {
     }
     dds::Participant participant(dds::DomainConfig::from_environment());
     dds::SignalStop stop(participant);
-    dds::Reader<mato_msg_JointCommand> commands(participant, dds::topics::joint_command);
-    dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state);
+    // Every sample kept until taken (keep-all on this side; the topics keep one): the start and
+    // the end are single samples, and a reader that keeps the last one misses them whenever
+    // this process is slower than the 500 Hz loop.
+    dds::Reader<mato_msg_JointCommand> commands(
+        participant, dds::topics::joint_command,
+        dds::topics::joint_command.qos.with_history_depth(0));
+    dds::Reader<mato_msg_RobotState> states(participant, dds::topics::robot_state,
+                                            dds::topics::robot_state.qos.with_history_depth(0));
     dds::Reader<mato_msg_ControllerStatus> statuses(participant, dds::topics::controller_status);
     dds::Writer<mato_msg_ExecutionRequest> requests(participant, dds::topics::execution_request);
     std::optional<dds::Writer<mato_msg_Trajectory>>
@@ -140,6 +148,16 @@ class ExecuteCommand final : public Command {
     const Nanoseconds timeout = to_nanoseconds(timeout_s_);
     Nanoseconds deadline = monotonic_ns() + timeout;
     std::optional<std::int64_t> last_state_time, start_time, end_time;
+    struct PendingState {
+      Nanoseconds stamp;
+      std::int64_t sim_time;
+    };
+    struct PendingCommand {
+      Nanoseconds stamp;
+      std::uint64_t plan_id;
+    };
+    std::deque<PendingState> pending_states;
+    std::deque<PendingCommand> pending_commands;
     while (!end_time && !stop.requested()) {
       if (monotonic_ns() > deadline) {
         std::fprintf(stderr, "mato execute: plan %llu %s within %.0f s\n",
@@ -155,10 +173,33 @@ class ExecuteCommand final : public Command {
           return 1;
         }
       }
-      // States before commands: a command answers a state that arrived before it.
-      for (auto& s : states.take_valid(64)) last_state_time = s.data->sim_time_ns;
-      for (auto& c : commands.take_valid(64)) {
-        const bool tracking = c.data->plan_id == plan_id_;
+      // A command answers the last state written before it. Both topics arrive in batches, so
+      // they are put back in the order they were written (their writers' wall-clock stamps, one
+      // host): a command is matched once a later state has arrived (the states before it are in
+      // then), and the end time is the state before the first command without the plan id,
+      // not the last state of whatever batch it came in.
+      for (auto& s : states.take_valid(1024))
+        pending_states.push_back({s.meta.source_timestamp, s.data->sim_time_ns});
+      for (auto& c : commands.take_valid(1024))
+        pending_commands.push_back({c.meta.source_timestamp, c.data->plan_id});
+      // Bounded: without commands (or states) for a long wait, the oldest are matched as they
+      // are rather than kept (4096 is seconds of either topic).
+      constexpr std::size_t kMaxPending = 4096;
+      while (pending_states.size() > kMaxPending && pending_commands.empty()) {
+        last_state_time = pending_states.front().sim_time;
+        pending_states.pop_front();
+      }
+      while (!pending_commands.empty() &&
+             ((!pending_states.empty() &&
+               pending_states.back().stamp > pending_commands.front().stamp) ||
+              pending_commands.size() > kMaxPending)) {
+        const PendingCommand c = pending_commands.front();
+        pending_commands.pop_front();
+        while (!pending_states.empty() && pending_states.front().stamp <= c.stamp) {
+          last_state_time = pending_states.front().sim_time;
+          pending_states.pop_front();
+        }
+        const bool tracking = c.plan_id == plan_id_;
         if (tracking && !start_time) {
           start_time = last_state_time.value_or(0);
           deadline = monotonic_ns() + timeout;

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include <gmock/gmock.h>
+#include <cstdio>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -108,15 +110,17 @@ TEST(CliSystemExecute, APlanFileFliesToItsEndAndIsRecorded) {
                          " --timeout 30 --record " + record.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("verdict: PASS"));
-  // The start and end are the sim times of the states that mato execute had taken when it saw
-  // the first and the last tracking command; it takes both topics in batches, so either may be a
-  // few 1 ms sim steps off the plan's 0.6 s (0.598 s seen in CI).
+  // The start and end are the sim times of the states that the first tracking command and the
+  // first command after it answer, matched by their writers' stamps whatever batches the two
+  // topics arrive in: in lock-step the plan's 0.6 s to one 2 ms control period. (Matched by
+  // batch, as before, it read 0.598 and 0.622 s in CI runs under load.)
   std::smatch tracked;
   ASSERT_TRUE(std::regex_search(
       r.out, tracked,
       std::regex("plan [0-9]+: started at sim time [0-9.]+ s, tracked for ([0-9.]+) s")))
       << r.out;
-  EXPECT_NEAR(std::stod(tracked[1].str()), 0.6, 0.01) << r.out;
+  std::printf("%s\n", tracked[0].str().c_str());
+  EXPECT_NEAR(std::stod(tracked[1].str()), 0.6, 0.0025) << r.out;
   const nlohmann::json flight = nlohmann::json::parse(std::ifstream(record / "flight.json"));
   EXPECT_EQ(flight["motion"], "cli_stand_mini_cheetah");
   EXPECT_EQ(flight["robot"], "mini_cheetah");
