@@ -23,6 +23,14 @@ inline const KnotShared& knot_shared(const ocp::ResidualData& data, const char* 
   return static_cast<const KnotShared&>(*data.shared);
 }
 
+// The Jacobians of row i = w . f of a term linear in one contact force f, the 3 entries of the
+// knot's lambda from `block` x 3, through the force's derivatives d lambda / d(x, u).
+inline void force_row_jacobian(ocp::ResidualData& data, int i, const Vec3& w, const KnotShared& s,
+                               int block, bool uses_u) {
+  data.Rx.row(i).noalias() = w.transpose() * s.lambda_x->middleRows(3 * block, 3);
+  if (uses_u) data.Ru.row(i).noalias() = w.transpose() * s.lambda_u->middleRows(3 * block, 3);
+}
+
 // A term's workspace with room for one foot's 3 x nv point Jacobian.
 struct PointJacobianData final : ocp::ResidualData {
   PointJacobianData(const ocp::Residual& residual, ocp::SharedData* shared_data, int nv)

@@ -38,12 +38,9 @@ void FrictionConstraint::calc_diff(ocp::ResidualData& data, const ConstVecRef& x
   const KnotShared& s = detail::knot_shared(data, "FrictionConstraint");
   ensure(s.lambda_x && (!uses_u() || s.lambda_u),
          "FrictionConstraint: derivatives without the forces' derivatives");
-  for (int i = 0; i < nr(); ++i) {
-    const Vec3& a = rows_[static_cast<std::size_t>(i)];
-    data.Rx.row(i).noalias() = (a.transpose() / unit_) * s.lambda_x->middleRows(3 * (i / 5), 3);
-    if (uses_u())
-      data.Ru.row(i).noalias() = (a.transpose() / unit_) * s.lambda_u->middleRows(3 * (i / 5), 3);
-  }
+  for (int i = 0; i < nr(); ++i)
+    detail::force_row_jacobian(data, i, rows_[static_cast<std::size_t>(i)] / unit_, s, i / 5,
+                               uses_u());
 }
 
 }  // namespace mato::wholebody

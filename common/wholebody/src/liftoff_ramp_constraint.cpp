@@ -58,9 +58,7 @@ void LiftoffRampConstraint::calc_diff(ocp::ResidualData& data, const ConstVecRef
          "LiftoffRampConstraint: derivatives without the forces' derivatives");
   for (int i = 0; i < nr(); ++i) {
     const Row& row = rows_[static_cast<std::size_t>(i)];
-    const auto n = row.normal.transpose() / unit_;
-    data.Rx.row(i).noalias() = n * s.lambda_x->middleRows(3 * row.block, 3);
-    if (uses_u()) data.Ru.row(i).noalias() = n * s.lambda_u->middleRows(3 * row.block, 3);
+    detail::force_row_jacobian(data, i, row.normal / unit_, s, row.block, uses_u());
   }
 }
 
