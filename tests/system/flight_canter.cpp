@@ -11,50 +11,54 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "flight_support.hpp"
 
 namespace mato::test::flight {
 namespace {
 
-TEST(FlightCanter, CantersTwoStridesStopsAndStands) {
-  const OfflinePlan* plan = offline_plan("canter_stop");
-  ASSERT_NE(plan, nullptr);
-  std::printf("canter_stop plan: %s\n", plan->summary.c_str());
+// Plans `motion` here, flies it on the full-centroidal MPC for 2.5 s past its end, writes the
+// tracking CSV and checks the whole-log verdict. Returns the sim time the plan started at
+// (-1 when it could not be flown).
+double fly_and_judge(const std::string& motion, bool flying_start) {
+  const OfflinePlan* plan = offline_plan(motion);
+  if (plan == nullptr) {
+    ADD_FAILURE() << motion << ": no plan";
+    return -1.0;
+  }
+  std::printf("%s plan: %s\n", motion.c_str(), plan->summary.c_str());
   FlightOptions o;
-  o.motion = "canter_stop";
+  o.motion = motion;
   o.tail = 2.5;
-  o.tag = "canter_stop_centroidal_mpc";
-  o.flying_start = true;
+  o.tag = motion + "_centroidal_mpc";
+  o.flying_start = flying_start;
   const FlightRun run = fly(plan->trajectory, o);
-  ASSERT_TRUE(run.ok) << run.problem;
+  if (!run.ok) {
+    ADD_FAILURE() << run.problem;
+    return -1.0;
+  }
   const Tracking t = track(run, plan->trajectory);
-  write_tracking_csv(output_path("canter_stop_centroidal_mpc.csv"), t);
-  ASSERT_FALSE(t.samples.empty());
-  std::printf("canter_stop: %s; plan started at %.3f s; %s\n", verdict_line(t.metrics).c_str(),
-              run.plan_start, run.sim_summary.c_str());
+  write_tracking_csv(output_path(o.tag + ".csv"), t);
+  EXPECT_FALSE(t.samples.empty());
+  std::printf("%s: %s; plan started at %.3f s; %s\n", motion.c_str(),
+              verdict_line(t.metrics).c_str(), run.plan_start, run.sim_summary.c_str());
   EXPECT_TRUE(t.metrics.verdict) << verdict_line(t.metrics);
+  return run.plan_start;
+}
+
+TEST(FlightCanter, CantersTwoStridesStopsAndStands) {
+  const double start = fly_and_judge("canter_stop", true);
+  ASSERT_GE(start, 0.0);
   // The flying start: the plan's time 0 is the first command, not after a settle.
-  EXPECT_LT(run.plan_start, 0.05);
+  EXPECT_LT(start, 0.05);
 }
 
 TEST(FlightCanter, StartsFromAStandCantersAndStops) {
-  const OfflinePlan* plan = offline_plan("canter_from_rest");
-  ASSERT_NE(plan, nullptr);
-  FlightOptions o;
-  o.motion = "canter_from_rest";
-  o.tail = 2.5;
-  o.tag = "canter_from_rest_centroidal_mpc";
-  const FlightRun run = fly(plan->trajectory, o);
-  ASSERT_TRUE(run.ok) << run.problem;
-  const Tracking t = track(run, plan->trajectory);
-  write_tracking_csv(output_path("canter_from_rest_centroidal_mpc.csv"), t);
-  ASSERT_FALSE(t.samples.empty());
-  std::printf("canter_from_rest: %s; plan started at %.3f s; %s\n", verdict_line(t.metrics).c_str(),
-              run.plan_start, run.sim_summary.c_str());
-  EXPECT_TRUE(t.metrics.verdict) << verdict_line(t.metrics);
+  const double start = fly_and_judge("canter_from_rest", false);
+  ASSERT_GE(start, 0.0);
   // From a stand: the plan starts after the supervisor's ramp and settle, not at once.
-  EXPECT_GT(run.plan_start, 0.5);
+  EXPECT_GT(start, 0.5);
 }
 
 }  // namespace
