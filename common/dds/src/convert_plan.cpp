@@ -146,6 +146,10 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   msg.options.has_kinematic_box = spec.options.kinematic_box.has_value();
   if (spec.options.kinematic_box) copy_to(*spec.options.kinematic_box, msg.options.kinematic_box);
   msg.options.max_normal_force = spec.options.max_normal_force.value_or(0.0);
+  msg.options.has_force_rate = spec.options.force_rate.has_value();
+  msg.options.force_rate = spec.options.force_rate.value_or(0.0);
+  msg.options.has_swing_clearance = spec.options.swing_clearance.has_value();
+  msg.options.swing_clearance = spec.options.swing_clearance.value_or(0.0);
   copy_to(spec.options.wholebody_tracking, msg.options.wholebody_tracking);
   copy_to(spec.options.first_iteration_tracking, msg.options.first_iteration_tracking);
   return sample;
@@ -166,6 +170,8 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
     spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
   if (msg.options.max_normal_force > 0.0)
     spec.options.max_normal_force = msg.options.max_normal_force;
+  if (msg.options.has_force_rate) spec.options.force_rate = msg.options.force_rate;
+  if (msg.options.has_swing_clearance) spec.options.swing_clearance = msg.options.swing_clearance;
   spec.options.wholebody_tracking = tracking_of(msg.options.wholebody_tracking);
   spec.options.first_iteration_tracking = tracking_of(msg.options.first_iteration_tracking);
   std::array<std::vector<motion::Interval>, kNumLegs> stance;

@@ -139,6 +139,18 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
     if (v.ok() && msg.options.max_normal_force < 0.0)
       v.fail("max_normal_force", "= {} is negative (0 means the planner's default)",
              msg.options.max_normal_force);
+    v.finite("force_rate", msg.options.force_rate);
+    if (v.ok() && msg.options.force_rate < 0.0)
+      v.fail("force_rate", "= {} N/s is negative (0: none)", msg.options.force_rate);
+    if (v.ok() && !msg.options.has_force_rate && msg.options.force_rate != 0.0)
+      v.fail("force_rate", "= {} but has_force_rate is false: set the flag or send 0",
+             msg.options.force_rate);
+    v.finite("swing_clearance", msg.options.swing_clearance);
+    if (v.ok() && (msg.options.swing_clearance < 0.0 || msg.options.swing_clearance > 0.2))
+      v.fail("swing_clearance", "= {} m is outside [0, 0.2]", msg.options.swing_clearance);
+    if (v.ok() && !msg.options.has_swing_clearance && msg.options.swing_clearance != 0.0)
+      v.fail("swing_clearance", "= {} but has_swing_clearance is false: set the flag or send 0",
+             msg.options.swing_clearance);
     check_tracking(v, "wholebody_tracking", msg.options.wholebody_tracking);
     check_tracking(v, "first_iteration_tracking", msg.options.first_iteration_tracking);
   }

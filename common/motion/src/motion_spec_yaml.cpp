@@ -100,9 +100,9 @@ WholeBodyTracking read_wholebody_tracking(const YamlNode& node) {
 MotionOptions read_options(const std::optional<YamlNode>& node) {
   MotionOptions options;
   if (!node) return options;
-  reject_unknown_keys(
-      *node, {"ellipsoid", "time_step", "friction", "consensus_iterations", "kinematic_box",
-              "max_normal_force", "wholebody_tracking", "first_iteration_tracking"});
+  reject_unknown_keys(*node, {"ellipsoid", "time_step", "friction", "consensus_iterations",
+                              "kinematic_box", "max_normal_force", "force_rate", "swing_clearance",
+                              "wholebody_tracking", "first_iteration_tracking"});
   options.ellipsoid = node->get_or<bool>("ellipsoid", options.ellipsoid);
   if (auto n = node->find("time_step")) options.time_step = read_positive(*n);
   if (auto n = node->find("friction")) options.friction = read_positive(*n);
@@ -119,6 +119,18 @@ MotionOptions read_options(const std::optional<YamlNode>& node) {
     options.kinematic_box = box;
   }
   if (auto n = node->find("max_normal_force")) options.max_normal_force = read_positive(*n);
+  if (auto n = node->find("force_rate")) {
+    const double rate = n->as<double>();
+    if (!std::isfinite(rate) || rate < 0.0)
+      n->fail_here("must be a finite rate >= 0 N/s (0: none), got {}", rate);
+    options.force_rate = rate;
+  }
+  if (auto n = node->find("swing_clearance")) {
+    const double clearance = n->as<double>();
+    if (!std::isfinite(clearance) || clearance < 0.0 || clearance > 0.2)
+      n->fail_here("must be a length in [0, 0.2] m, got {}", clearance);
+    options.swing_clearance = clearance;
+  }
   if (auto n = node->find("wholebody_tracking"))
     options.wholebody_tracking = read_wholebody_tracking(*n);
   if (auto n = node->find("first_iteration_tracking"))

@@ -252,6 +252,8 @@ motion::MotionSpec small_spec() {
   spec.options.wholebody_tracking[motion::TrackingTerm::FeetStance] = 0.0;  // set, and zero
   spec.options.wholebody_tracking[motion::TrackingTerm::BaseOrientation] = 250.0;
   spec.options.first_iteration_tracking[motion::TrackingTerm::FeetSwing] = 100.0;
+  spec.options.force_rate = 0.0;  // set, and zero: off whatever the planner's default
+  spec.options.swing_clearance = 0.015;
   return spec;
 }
 
@@ -273,6 +275,8 @@ TEST(ConvertPlan, CarriesEveryPartOfTheSpec) {
   EXPECT_TRUE(msg->options.first_iteration_tracking.has_weight[3]);  // feet_swing
   EXPECT_EQ(msg->options.first_iteration_tracking.weight[3], 100.0);
   EXPECT_FALSE(msg->options.first_iteration_tracking.has_weight[5]);
+  EXPECT_TRUE(msg->options.has_force_rate);
+  EXPECT_EQ(msg->options.swing_clearance, 0.015);
   EXPECT_TRUE(from_msg(msg.get()) == spec);
 }
 

@@ -177,6 +177,23 @@ TEST(Validate, ChecksThePlanRequest) {
   request = valid_request();
   request->motion[0] = '\0';
   EXPECT_EQ(validate(request.get()), "PlanRequest.motion is empty");
+  request = valid_request();
+  request->options.has_force_rate = true;
+  request->options.force_rate = -3.0;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.force_rate = -3 N/s is negative (0: none)");
+  request->options.force_rate = kNaN;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.force_rate is NaN");
+  request->options.has_force_rate = false;
+  request->options.force_rate = 4000.0;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.force_rate = 4000 but has_force_rate is false: set the flag or "
+            "send 0");
+  request = valid_request();
+  request->options.has_swing_clearance = true;
+  request->options.swing_clearance = 0.3;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.swing_clearance = 0.3 m is outside [0, 0.2]");
   // Both tracking-weight sets are checked alike, and the message names the set.
   for (const auto& [set, name] :
        {std::pair{&mato_msg_PlanOptions::wholebody_tracking, "wholebody_tracking"},

@@ -83,7 +83,8 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
       "description: a test\n"
       "gravity: [0.0, 0.0, -1.62]\n"
       "options: {ellipsoid: true, time_step: 0.02, friction: 0.8, consensus_iterations: 5,\n"
-      "          kinematic_box: [0.2, 0.1, 0.125], max_normal_force: 2.5,\n"
+      "          kinematic_box: [0.2, 0.1, 0.125], max_normal_force: 2.5, force_rate: 4000,\n"
+      "          swing_clearance: 0.02,\n"
       "          wholebody_tracking: {com: 2.0e5, feet_swing: 0, base_orientation: 50},\n"
       "          first_iteration_tracking: {feet_swing: 100}}\n"
       "terrain:\n"
@@ -107,8 +108,8 @@ TEST_F(MotionSpecYaml, EveryFieldIsRead) {
   tracking[TrackingTerm::BaseOrientation] = 50.0;
   WholeBodyTracking first;
   first[TrackingTerm::FeetSwing] = 100.0;
-  EXPECT_EQ(spec.options,
-            (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5, tracking, first}));
+  EXPECT_EQ(spec.options, (MotionOptions{true, 0.02, 0.8, 5, Vec3(0.2, 0.1, 0.125), 2.5, 4000.0,
+                                         0.02, tracking, first}));
   EXPECT_FALSE(spec.options.wholebody_tracking[TrackingTerm::AngularMomentum].has_value());
   // Iteration 1 takes the first-iteration weight where one is set, the others from every
   // iteration's.
@@ -241,6 +242,10 @@ TEST_F(MotionSpecYaml, TimeStepMustDivideTheDuration) {
   expect_error(kValid + "options: {kinematic_box: [0.2, 0.0, 0.1]}\n",
                {"options.kinematic_box", "positive"});
   expect_error(kValid + "options: {max_normal_force: -1}\n", {"options.max_normal_force"});
+  expect_error(kValid + "options: {force_rate: -1}\n", {"options.force_rate", ">= 0 N/s"});
+  expect_error(kValid + "options: {force_rate: .inf}\n", {"options.force_rate", "finite"});
+  expect_error(kValid + "options: {swing_clearance: 0.5}\n",
+               {"options.swing_clearance", "[0, 0.2] m", "0.5"});
   expect_error(kValid + "options: {wholebody_tracking: {feet_swing: -1}}\n",
                {"options.wholebody_tracking.feet_swing", "finite weight >= 0", "-1"});
   expect_error(kValid + "options: {wholebody_tracking: {com: .nan}}\n",

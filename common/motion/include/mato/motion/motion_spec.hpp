@@ -77,6 +77,12 @@ struct MotionOptions {
   // kinematic box and more force per foot than a jump in place.
   std::optional<Vec3> kinematic_box;       // half extents of each foot's range box, base frame, m
   std::optional<double> max_normal_force;  // per foot, as a multiple of the robot's weight
+  // The whole-body plan's bound on how fast a stance force changes, N/s per foot and world axis
+  // (WholeBodyProblemSettings::force_rate; 0: none), in place of the planner's.
+  std::optional<double> force_rate;
+  // Mid-swing clearance of the feet above the terrain in the whole-body plan, m
+  // (WholeBodyProblemSettings::swing_clearance), in place of the planner's.
+  std::optional<double> swing_clearance;
   WholeBodyTracking wholebody_tracking;
   // Replaces terms of wholebody_tracking in the first alternating iteration only (and so in a
   // hierarchical plan), whose CEN has no whole-body feedback yet: there CEN's swing feet say
