@@ -15,6 +15,7 @@ mato_add_library(wholebody
     src/knot_cost.cpp
     src/friction_constraint.cpp
     src/liftoff_ramp_constraint.cpp
+    src/force_step_constraint.cpp
     src/clearance_constraint.cpp
     src/touchdown_constraint.cpp
     src/foothold_constraint.cpp

@@ -109,7 +109,10 @@ SolveResult solve_augmented_lagrangian(ConstrainedProblem& cp, InitialGuess star
   }
   set_penalty(cp, penalty, options.proximal_penalty);
   std::vector<VecX> xs = std::move(start.xs), us = std::move(start.us);
-  if (xs.size() == static_cast<std::size_t>(problem.horizon() + 1)) cp.hold_anchors(xs);
+  if (xs.size() == static_cast<std::size_t>(problem.horizon() + 1) &&
+      us.size() == static_cast<std::size_t>(problem.horizon())) {
+    cp.hold_anchors(xs, us);
+  }
 
   ConstraintReport out;
   SolveResult result;
@@ -146,7 +149,7 @@ SolveResult solve_augmented_lagrangian(ConstrainedProblem& cp, InitialGuess star
     }
     problem.calc(data, xs, us, serial);
     ConstraintReport now = violations_at(cp, data);
-    const double moved = cp.anchor_offset(xs);
+    const double moved = cp.anchor_offset(xs, us);
     out.log.push_back({result.iterations, result.cost, now.violation, penalty, moved});
     now.anchor_moved = moved;
     const bool feasible = result.gap_norm <= std::max(fddp.gap_tolerance, 1e-6);
@@ -163,7 +166,7 @@ SolveResult solve_augmented_lagrangian(ConstrainedProblem& cp, InitialGuess star
     }
     if (now.violation <= options.tolerance && moved <= options.anchor_tolerance && feasible) break;
     if (outer + 1 == options.max_outer_iterations) break;
-    cp.hold_anchors(xs);
+    cp.hold_anchors(xs, us);
     for_each_constrained(cp, data, [](const NodeConstraints& c, const ActionData& d, int) {
       c.update_multipliers(d);
     });

@@ -1,5 +1,7 @@
 #include "mato/wholebody/constrained_wholebody_problem.hpp"
 
+#include <algorithm>
+
 #include "mato/core/error.hpp"
 #include "mato/wholebody/wholebody_actions.hpp"
 
@@ -38,12 +40,16 @@ const ocp::NodeConstraints* ConstrainedWholeBodyProblem::constraints(int node) c
   return rows ? &*rows : nullptr;
 }
 
-void ConstrainedWholeBodyProblem::hold_anchors(const std::vector<VecX>& xs) {
+void ConstrainedWholeBodyProblem::hold_anchors(const std::vector<VecX>& xs,
+                                               const std::vector<VecX>& us) {
   problem_->hold_feet_at_touchdown(xs);
+  problem_->hold_neighbour_forces(xs, us);
 }
 
-double ConstrainedWholeBodyProblem::anchor_offset(const std::vector<VecX>& xs) const {
-  return problem_->anchor_offset(xs);
+double ConstrainedWholeBodyProblem::anchor_offset(const std::vector<VecX>& xs,
+                                                  const std::vector<VecX>& us) const {
+  return std::max(problem_->anchor_offset(xs),
+                  problem_->neighbour_force_offset(xs, us) / problem_->body_weight());
 }
 
 std::vector<VecX> ConstrainedWholeBodyProblem::anchors() const {
@@ -64,7 +70,7 @@ void ConstrainedWholeBodyProblem::restore_anchors(const std::vector<VecX>& ancho
   std::vector<std::vector<Vec3>> per_node;
   per_node.reserve(anchors.size());
   for (const VecX& stacked : anchors) {
-    ensure(stacked.size() % 3 == 0, "restore_anchors: {} entries is not 3 per foot",
+    ensure(stacked.size() % 3 == 0, "restore_anchors: {} entries is not 3 per Vec3",
            stacked.size());
     std::vector<Vec3>& feet = per_node.emplace_back();
     for (Eigen::Index c = 0; c < stacked.size() / 3; ++c) feet.push_back(stacked.segment<3>(3 * c));

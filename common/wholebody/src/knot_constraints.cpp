@@ -6,6 +6,7 @@
 #include "mato/wholebody/clearance_constraint.hpp"
 #include "mato/wholebody/final_orientation_constraint.hpp"
 #include "mato/wholebody/foothold_constraint.hpp"
+#include "mato/wholebody/force_step_constraint.hpp"
 #include "mato/wholebody/friction_constraint.hpp"
 #include "mato/wholebody/joint_bounds.hpp"
 #include "mato/wholebody/liftoff_ramp_constraint.hpp"
@@ -71,6 +72,12 @@ KnotConstraints::KnotConstraints(std::shared_ptr<const model::Model> model,
           std::make_shared<LiftoffRampConstraint>(ndx, nu, s.contacts, s.normals,
                                                   s.liftoff_force_cap, s.body_weight),
           ConstraintKind::Inequality);
+      if (std::isfinite(s.force_step)) {
+        add("force_step",
+            std::make_shared<ForceStepConstraint>(ndx, nu, s.contacts, s.force_step_previous,
+                                                  s.force_step_next, s.force_step, s.body_weight),
+            ConstraintKind::Inequality);
+      }
       // Not at a leg's lift-off knot, whose state ends the stance.
       if (s.terrain) clearance(minus(complement(s.contacts), s.liftoff));
       add("foothold",

@@ -48,12 +48,21 @@ void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>
 
 // The augmented-Lagrangian term of the knot's constraints at the point of the last cost value
 // (whose evaluation computed the knot's kinematics into the shared data).
+// Points the shared data at the stance feet's anchors and neighbour forces (none: not a running
+// node).
+void share_feet(KnotShared& shared, const StanceFeet* feet) {
+  shared.anchors = feet ? std::span<const Vec3>(feet->anchors) : std::span<const Vec3>();
+  shared.previous_forces =
+      feet ? std::span<const Vec3>(feet->previous_forces) : std::span<const Vec3>();
+  shared.next_forces = feet ? std::span<const Vec3>(feet->next_forces) : std::span<const Vec3>();
+}
+
 double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                        const ConstVecRef& x, const ConstVecRef& u,
-                       std::span<const Vec3> anchors = {}) {
+                       const StanceFeet* feet = nullptr) {
   if (!constraints) return 0.0;
   KnotShared& shared = *d.cost_work->shared;
-  shared.anchors = anchors;
+  share_feet(shared, feet);
   shared.contact_dv_dq = nullptr;
   constraints->evaluate(*d.constraint_work, x, u);
   return constraints->penalty_value(*d.constraint_work);
@@ -63,10 +72,10 @@ double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& c
 // feet's dvc_dq (from the contact dynamics' derivatives or frame_point_derivatives).
 void constraint_derivatives(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                             const ConstVecRef& x, const ConstVecRef& u,
-                            std::span<const Vec3> anchors = {}, bool contact_derivatives = false) {
+                            const StanceFeet* feet = nullptr, bool contact_derivatives = false) {
   if (!constraints) return;
   KnotShared& shared = *d.cost_work->shared;
-  shared.anchors = anchors;
+  share_feet(shared, feet);
   shared.contact_dv_dq = contact_derivatives ? &d.deriv.dvc_dq : nullptr;
   constraints->evaluate_diff(*d.constraint_work, x, u);
   constraints->add_penalty_derivatives(*d.constraint_work, d);
@@ -125,12 +134,31 @@ void ContactActionModel::set_anchors(std::vector<Vec3> anchors) {
   contacts_.anchors = std::move(anchors);
 }
 
+void ContactActionModel::set_neighbour_forces(std::vector<Vec3> previous, std::vector<Vec3> next) {
+  ensure(previous.size() == contacts_.frames.size() && next.size() == contacts_.frames.size(),
+         "ContactActionModel: {} previous and {} next forces for {} contacts", previous.size(),
+         next.size(), contacts_.frames.size());
+  contacts_.previous_forces = std::move(previous);
+  contacts_.next_forces = std::move(next);
+}
+
 model::ContactOptions ContactActionModel::options() const {
   model::ContactOptions o;
   o.baumgarte_velocity = settings_.baumgarte_velocity;
   o.baumgarte_position = settings_.baumgarte_position;
   o.regularization = settings_.regularization;
   return o;
+}
+
+VecX ContactActionModel::contact_forces(model::Data& pin, const ConstVecRef& x,
+                                        const ConstVecRef& u) const {
+  if (num_contacts() == 0) return VecX();
+  const model::Model& m = mstate_->model();
+  VecX tau = VecX::Zero(m.nv);
+  tau.tail(m.nv - 6) = u;
+  model::contact_dynamics(m, pin, x.head(m.nq), x.tail(m.nv), tau, contacts_.frames, options(),
+                          contacts_.anchors);
+  return pin.contact_forces();
 }
 
 std::string ContactActionModel::name() const {
@@ -155,7 +183,7 @@ void ContactActionModel::calc(ocp::ActionData& data, const ConstVecRef& x,
   }
   integrator_->step(m, *d.step, q, v, d.a, dt_, d.xnext);
   d.cost = cost_.value(d.pin, *d.cost_work, x, u, d.lambda);
-  d.cost += constraint_cost(d, constraints_, x, u, contacts_.anchors);
+  d.cost += constraint_cost(d, constraints_, x, u, &contacts_);
 }
 
 void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
@@ -185,7 +213,7 @@ void ContactActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
                                 dd.ddq_dtau.rightCols(nj), dt_, d.xnext, d.Fx, d.Fu);
   cost_.derivatives(d.pin, *d.cost_work, x, u, d.lambda, d.lambda_x, d.lambda_u, d);
   // contact_dynamics_derivatives left the contacts' Jc and dvc_dq in d.deriv.
-  constraint_derivatives(d, constraints_, x, u, contacts_.anchors, num_contacts() > 0);
+  constraint_derivatives(d, constraints_, x, u, &contacts_, num_contacts() > 0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -293,7 +321,7 @@ void TerminalActionModel::calc_diff(ocp::ActionData& data, const ConstVecRef& x,
       ++c;
     }
   }
-  constraint_derivatives(d, constraints_, x, VecX(), {}, motion::count(stance) > 0);
+  constraint_derivatives(d, constraints_, x, VecX(), nullptr, motion::count(stance) > 0);
 }
 
 }  // namespace mato::wholebody

@@ -61,6 +61,9 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
     : spec_(spec), reference_(reference), settings_(std::move(settings)), feet_(robot.foot_frames) {
   check_reference(reference_, spec_);
   settings_.weights = with_motion_tracking(settings_.weights, spec_.options.wholebody_tracking);
+  // The whole-body limits a motion sets for itself (MotionOptions).
+  if (spec_.options.force_rate) settings_.force_rate = *spec_.options.force_rate;
+  if (spec_.options.swing_clearance) settings_.swing_clearance = *spec_.options.swing_clearance;
   model::Model m = robot.model;
   m.gravity = spec_.gravity;
   model_ = std::make_shared<const model::Model>(std::move(m));
@@ -93,6 +96,16 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   ensure(std::isfinite(settings_.liftoff_force_rate) && settings_.liftoff_force_rate >= 0.0,
          "whole-body problem '{}': liftoff_force_rate is {} N/s, must be finite and >= 0 (0: off)",
          spec_.name, settings_.liftoff_force_rate);
+  force_rate_ = settings_.force_rate;
+  ensure(std::isfinite(force_rate_) && force_rate_ >= 0.0,
+         "whole-body problem '{}': force_rate is {} N/s, must be finite and >= 0 (0: off)",
+         spec_.name, force_rate_);
+  // The force_step rows bring a force down to zero at a lift-off at their rate too: the
+  // liftoff_ramp rows at the lower of the two rates are exact at the lift-off end.
+  double liftoff_rate = settings_.liftoff_force_rate;
+  if (force_rate_ > 0.0) {
+    liftoff_rate = liftoff_rate > 0.0 ? std::min(liftoff_rate, force_rate_) : force_rate_;
+  }
   ContactSettings running_contact = contact;
   bool ever_in_contact = false;
   for (int k = 0; k < n_knots && !ever_in_contact; ++k) {
@@ -115,6 +128,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   const auto terrain =
       ever_in_contact ? std::make_shared<const motion::Terrain>(spec_.terrain) : nullptr;
   const double body_weight = model::total_mass(*model_) * std::max(spec_.gravity.norm(), 9.81);
+  body_weight_ = body_weight;
   // The clearance a swing foot keeps at knot k: swing_clearance, less near the swing's ends
   // (knots since lift-off, or to touchdown when the leg lands again within the plan).
   const int ramp = std::max(1, settings_.swing_clearance_ramp);
@@ -158,11 +172,28 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
       c.normals[leg] = spec_.terrain.normal(ref.feet(0, leg), ref.feet(1, leg));
     }
     c.friction = spec_.options.friction;
-    if (kind == KnotConstraintKind::Running && settings_.liftoff_force_rate > 0.0) {
+    if (kind == KnotConstraintKind::Running && liftoff_rate > 0.0) {
       for (int leg = 0; leg < kNumLegs; ++leg)
         if (contacts[static_cast<std::size_t>(leg)])
           c.liftoff_force_cap[static_cast<std::size_t>(leg)] =
-              liftoff_force_cap(k, leg, settings_.liftoff_force_rate);
+              liftoff_force_cap(k, leg, liftoff_rate);
+    }
+    if (kind == KnotConstraintKind::Running && force_rate_ > 0.0) {
+      // Neighbours within one stance: a touchdown (of any leg) starts the forces afresh, and the
+      // last knot has no running node (no force) after it.
+      const auto impact_at = [&](int i) {
+        return i > 0 && i < n_knots &&
+               motion::count(
+                   landing_legs(spec_.contacts_at_knot(i - 1), spec_.contacts_at_knot(i))) > 0;
+      };
+      c.force_step = force_rate_ * dt;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const auto l = static_cast<std::size_t>(leg);
+        if (!contacts[l]) continue;
+        c.force_step_previous[l] = k > 0 && !impact_at(k) && spec_.contacts_at_knot(k - 1)[l];
+        c.force_step_next[l] =
+            k + 2 < n_knots && !impact_at(k + 1) && spec_.contacts_at_knot(k + 1)[l];
+      }
     }
     c.time_step = dt;
     c.body_weight = body_weight;
@@ -235,12 +266,19 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
           state_, dt, stance_feet(now, feet_, ref.feet), running_contact, std::move(cost),
           constraints(k, KnotConstraintKind::Running, now, k > 0 ? landing : motion::ContactSet{},
                       landing_legs(now, previous)));
+      contact_of_knot_.push_back(-1);
       if (motion::count(now) > 0) {
         std::vector<int> since;
         for (int leg : node->contacts().legs)
           since.push_back(touchdown[static_cast<std::size_t>(leg)]);
+        if (force_rate_ > 0.0) {
+          const std::vector<Vec3> zero(node->contacts().legs.size(), Vec3::Zero());
+          node->set_neighbour_forces(zero, zero);
+        }
+        contact_of_knot_.back() = static_cast<int>(contact_models_.size());
         contact_models_.push_back(node);
         touchdown_knots_.push_back(std::move(since));
+        contact_knots_.push_back(k);
       }
       running.push_back(std::move(node));
       nodes_.push_back({motion::count(now) > 0 ? NodeKind::Contact : NodeKind::Flight, k, now});
@@ -302,15 +340,101 @@ double WholeBodyProblem::anchor_offset(const std::vector<VecX>& xs) const {
 
 std::vector<std::vector<Vec3>> WholeBodyProblem::anchors() const {
   std::vector<std::vector<Vec3>> out;
-  for (const auto& node : contact_models_) out.push_back(node->contacts().anchors);
+  for (const auto& node : contact_models_) {
+    const StanceFeet& feet = node->contacts();
+    std::vector<Vec3>& all = out.emplace_back(feet.anchors);
+    all.insert(all.end(), feet.previous_forces.begin(), feet.previous_forces.end());
+    all.insert(all.end(), feet.next_forces.begin(), feet.next_forces.end());
+  }
   return out;
 }
 
 void WholeBodyProblem::restore_anchors(const std::vector<std::vector<Vec3>>& anchors) {
   ensure(anchors.size() == contact_models_.size(), "restore_anchors: {} sets for {} contact nodes",
          anchors.size(), contact_models_.size());
-  for (std::size_t i = 0; i < contact_models_.size(); ++i)
-    contact_models_[i]->set_anchors(anchors[i]);
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) {
+    const std::size_t nc = contact_models_[i]->contacts().legs.size();
+    const std::size_t per = force_rate_ > 0.0 ? 3 : 1;
+    ensure(anchors[i].size() == per * nc, "restore_anchors: {} entries for {} contacts of node {}",
+           anchors[i].size(), nc, i);
+    const auto from = [&](std::size_t block) {
+      return std::vector<Vec3>(anchors[i].begin() + static_cast<std::ptrdiff_t>(block * nc),
+                               anchors[i].begin() + static_cast<std::ptrdiff_t>((block + 1) * nc));
+    };
+    contact_models_[i]->set_anchors(from(0));
+    if (per == 3) contact_models_[i]->set_neighbour_forces(from(1), from(2));
+  }
+}
+
+std::vector<std::vector<Vec3>> WholeBodyProblem::stance_forces(const std::vector<VecX>& xs,
+                                                               const std::vector<VecX>& us) const {
+  ensure(static_cast<int>(xs.size()) == problem_->horizon() + 1 &&
+             static_cast<int>(us.size()) == problem_->horizon(),
+         "stance forces: {} states and {} controls for a horizon of {}", xs.size(), us.size(),
+         problem_->horizon());
+  model::Data data(*model_, kNumLegs);
+  std::vector<std::vector<Vec3>> out(contact_models_.size());
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) {
+    const auto node = static_cast<std::size_t>(state_index(contact_knots_[i]));
+    const VecX lambda = contact_models_[i]->contact_forces(data, xs[node], us[node]);
+    for (Eigen::Index c = 0; c < lambda.size() / 3; ++c) out[i].push_back(lambda.segment<3>(3 * c));
+  }
+  return out;
+}
+
+double WholeBodyProblem::neighbour_forces(const std::vector<VecX>& xs, const std::vector<VecX>& us,
+                                          std::vector<std::vector<Vec3>>& previous,
+                                          std::vector<std::vector<Vec3>>& next) const {
+  const std::vector<std::vector<Vec3>> forces = stance_forces(xs, us);
+  // The force of `leg` at the contact node of `knot` (the leg is in stance there).
+  const auto force_at = [&](int knot, int leg) -> const Vec3& {
+    const int i = contact_of_knot_.at(static_cast<std::size_t>(knot));
+    ensure(i >= 0, "neighbour forces: knot {} has no contact node", knot);
+    const std::vector<int>& legs = contact_models_[static_cast<std::size_t>(i)]->contacts().legs;
+    const auto c = std::find(legs.begin(), legs.end(), leg) - legs.begin();
+    ensure(c < static_cast<std::ptrdiff_t>(legs.size()),
+           "neighbour forces: leg {} not in stance "
+           "at knot {}",
+           leg, knot);
+    return forces[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+  };
+  double offset = 0.0;
+  previous.assign(contact_models_.size(), {});
+  next.assign(contact_models_.size(), {});
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) {
+    const StanceFeet& feet = contact_models_[i]->contacts();
+    const KnotConstraints* rows = knot_constraints(*contact_models_[i]);
+    const int k = contact_knots_[i];
+    for (std::size_t c = 0; c < feet.legs.size(); ++c) {
+      const auto leg = static_cast<std::size_t>(feet.legs[c]);
+      Vec3 before = Vec3::Zero(), after = Vec3::Zero();
+      if (rows && rows->settings().force_step_previous[leg]) before = force_at(k - 1, feet.legs[c]);
+      if (rows && rows->settings().force_step_next[leg]) after = force_at(k + 1, feet.legs[c]);
+      offset = std::max({offset, (before - feet.previous_forces[c]).cwiseAbs().maxCoeff(),
+                         (after - feet.next_forces[c]).cwiseAbs().maxCoeff()});
+      previous[i].push_back(before);
+      next[i].push_back(after);
+    }
+  }
+  return offset;
+}
+
+double WholeBodyProblem::hold_neighbour_forces(const std::vector<VecX>& xs,
+                                               const std::vector<VecX>& us) {
+  if (force_rate_ <= 0.0) return 0.0;
+  std::vector<std::vector<Vec3>> previous, next;
+  const double offset = neighbour_forces(xs, us, previous, next);
+  for (std::size_t i = 0; i < contact_models_.size(); ++i) {
+    contact_models_[i]->set_neighbour_forces(std::move(previous[i]), std::move(next[i]));
+  }
+  return offset;
+}
+
+double WholeBodyProblem::neighbour_force_offset(const std::vector<VecX>& xs,
+                                                const std::vector<VecX>& us) const {
+  if (force_rate_ <= 0.0) return 0.0;
+  std::vector<std::vector<Vec3>> previous, next;
+  return neighbour_forces(xs, us, previous, next);
 }
 
 double WholeBodyProblem::hold_feet_at_touchdown(const std::vector<VecX>& xs) {

@@ -47,7 +47,7 @@ WholeBodySolution solve_wholebody(const model::Robot& robot, const motion::Motio
     } else {
       result.message += fmt::format(
           "; constraints {} after {} outer iterations: worst {} {:.2e} at node {}, "
-          "anchors {:.1e} m",
+          "anchors {:.1e} (m; forces in body weights)",
           constraints.satisfied ? "hold" : "VIOLATED", constraints.log.size(),
           worst ? worst->name : "-", worst ? worst->worst : 0.0, worst ? worst->node : -1,
           constraints.anchor_moved);

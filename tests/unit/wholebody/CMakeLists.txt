@@ -47,7 +47,7 @@ target_link_libraries(test_wholebody_constraint_terms PRIVATE mato::wholebody ma
 target_compile_definitions(test_wholebody_constraint_terms PRIVATE
   MATO_DEPLOY_DIR="${MATO_DEPLOY_DIR}" MATO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 set(term_test "Kind/ConstraintTerm.JacobianMatchesFiniteDifferences")
-foreach(kind friction liftoff_ramp impulse_friction clearance touchdown foothold stance_speed
+foreach(kind friction liftoff_ramp force_step impulse_friction clearance touchdown foothold stance_speed
         final_orientation joint_position joint_velocity torque torque_speed)
   set(filter "${term_test}/${kind}")
   if(kind STREQUAL "stance_speed")
@@ -60,6 +60,6 @@ foreach(kind friction liftoff_ramp impulse_friction clearance touchdown foothold
 endforeach()
 add_test(NAME test_wholebody_constraint_set
   COMMAND test_wholebody_constraint_terms --gtest_brief=1
-          --gtest_filter=KnotConstraintSet.*:LiftoffRampConstraint.*)
+          --gtest_filter=KnotConstraintSet.*:LiftoffRampConstraint.*:ForceStepConstraint.*)
 set_tests_properties(test_wholebody_constraint_set PROPERTIES LABELS wholebody TIMEOUT 300
   FAIL_REGULAR_EXPRESSION " 0 tests from ")

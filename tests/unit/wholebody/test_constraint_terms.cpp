@@ -9,7 +9,9 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -22,6 +24,7 @@
 #include "mato/wholebody/clearance_constraint.hpp"
 #include "mato/wholebody/final_orientation_constraint.hpp"
 #include "mato/wholebody/foothold_constraint.hpp"
+#include "mato/wholebody/force_step_constraint.hpp"
 #include "mato/wholebody/friction_constraint.hpp"
 #include "mato/wholebody/joint_bounds.hpp"
 #include "mato/wholebody/knot_constraints.hpp"
@@ -58,6 +61,8 @@ struct Point {
   std::shared_ptr<const MultibodyState> state = std::make_shared<MultibodyState>(shared_model());
   std::vector<model::FrameIndex> frames;
   std::vector<Vec3> anchors;
+  // The neighbour forces of the force_step rows, one per contact (fixed: the previous iterate's).
+  std::vector<Vec3> previous_forces, next_forces;
   model::Data pin{*shared_model(), kNumLegs};
   model::Data scratch{*shared_model(), kNumLegs};
   model::DerivativeData deriv{*shared_model(), kNumLegs};
@@ -82,6 +87,10 @@ struct Point {
     lambda = VecX::Zero(source == Source::Terminal ? 0 : n);
     lambda_x = MatX::Zero(lambda.size(), 2 * m.nv);
     lambda_u = MatX::Zero(lambda.size(), u.size());
+    for (std::size_t c = 0; c < frames.size(); ++c) {
+      previous_forces.emplace_back(1.0 + c, -2.0, 20.0 + 3.0 * c);
+      next_forces.emplace_back(-1.5, 0.5 * c, 25.0 - 2.0 * c);
+    }
   }
 
   int nu() const { return static_cast<int>(u.size()); }
@@ -142,6 +151,8 @@ struct Point {
       shared.contact_dv_dq = nullptr;
     }
     shared.anchors = anchors;
+    shared.previous_forces = previous_forces;
+    shared.next_forces = next_forces;
   }
 
   ocp::SharedUpdate update() {
@@ -192,6 +203,14 @@ std::vector<TermCase> term_cases() {
          return std::make_shared<LiftoffRampConstraint>(
              ndx, nj, kFrFlHl, tilted_normals(),
              std::array<double, kNumLegs>{5.0, kNoCap, kNoCap, 12.0}, body_weight());
+       },
+       nothing, 2e-5},
+      // FR against the knot before, FL against the one after, HL against both.
+      {"force_step", Source::Running, kFrFlHl,
+       [=](const Point&) {
+         return std::make_shared<ForceStepConstraint>(
+             ndx, nj, kFrFlHl, motion::ContactSet{true, false, false, true},
+             motion::ContactSet{false, true, false, true}, 3.0, body_weight());
        },
        nothing, 2e-5},
       {"impulse_friction", Source::Impact, kAll,
@@ -342,6 +361,46 @@ TEST(KnotConstraintSet, RunningKnotRegistersItsTermsByName) {
   EXPECT_EQ(term_names(with_caps)[1], "liftoff_ramp");
   EXPECT_EQ(with_caps.groups()[1].size, 2);
   check_set(with_caps, point);
+  // A force step with neighbours for FR (before) and HL (after): six rows each, after the
+  // lift-off rows.
+  KnotConstraintSettings stepped = capped;
+  stepped.force_step = 4.0;
+  stepped.force_step_previous = {true, false, false, false};
+  stepped.force_step_next = {false, false, false, true};
+  const KnotConstraints with_steps(shared_model(), feet, stepped);
+  EXPECT_EQ(term_names(with_steps)[2], "force_step");
+  EXPECT_EQ(with_steps.groups()[2].size, 12);
+  check_set(with_steps, point);
+}
+
+// The rows against the forces themselves: +-(f - f_neighbour)_i / (m g) - step / (m g), per axis,
+// for each leg and neighbour in order (FR before, FL after, HL before, HL after).
+TEST(ForceStepConstraint, RowsAreTheForceChangeBeyondTheStep) {
+  Point point(Source::Running, kFrFlHl, 53);
+  point.refresh(point.x, point.u, false);
+  const double step = 3.0, w = body_weight();
+  const ForceStepConstraint term(2 * shared_model()->nv, shared_model()->nv - 6, kFrFlHl,
+                                 {true, false, false, true}, {false, true, false, true}, step, w);
+  ASSERT_EQ(term.nr(), 24);
+  auto data = term.create_data(&point.shared);
+  term.calc(*data, point.x, point.u);
+  const std::array<std::pair<int, const Vec3*>, 4> expected{
+      std::pair{0, &point.previous_forces[0]}, std::pair{1, &point.next_forces[1]},
+      std::pair{2, &point.previous_forces[2]}, std::pair{2, &point.next_forces[2]}};
+  int row = 0;
+  for (const auto& [block, neighbour] : expected) {
+    const Vec3 change = point.lambda.segment<3>(3 * block) - *neighbour;
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(data->r[row++], (change[axis] - step) / w, 1e-12) << row;
+      EXPECT_NEAR(data->r[row++], (-change[axis] - step) / w, 1e-12) << row;
+    }
+  }
+  // A neighbour force list that does not match the contacts is one clear error.
+  point.shared.next_forces = std::span<const Vec3>(point.next_forces).first(1);
+  EXPECT_THROW(term.calc(*data, point.x, point.u), Error);
+  EXPECT_THROW(ForceStepConstraint(2 * shared_model()->nv, shared_model()->nv - 6, kFrFlHl,
+                                   {true, false, false, false}, {}, -1.0, w),
+               Error);
 }
 
 // The rows against the contact forces themselves: (n . f - cap) / (m g) for each capped leg.

@@ -6,6 +6,7 @@
 #include "mato/core/error.hpp"
 #include "mato/model/algorithms.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
+#include "mato/wholebody/warm_start.hpp"
 #include "mato/wholebody/wholebody_solver.hpp"
 #include "test_support.hpp"
 
@@ -107,6 +108,69 @@ TEST(WholeBodyProblem, LiftoffRampCapsFollowTheTimeToLiftoff) {
   const auto* first = dynamic_cast<const ContactActionModel*>(&off.problem().running(29));
   ASSERT_NE(first, nullptr);
   EXPECT_EQ(first->constraints()->terms().find("liftoff_ramp"), -1);
+}
+
+// force_rate bounds each stance force's change against the knots before and after in the same
+// stance (force_step rows), never across a touchdown or into the lift-off (the liftoff_ramp rows
+// take the lift-off end at the same rate); the neighbours are the iterate's stance forces.
+TEST(WholeBodyProblem, ForceStepRowsLinkNeighbouringKnotsOfOneStance) {
+  const model::Robot& robot = test::mini_cheetah();
+  motion::MotionSpec spec = twisting_jump();
+  spec.options.force_rate = 4000.0;
+  WholeBodyProblem p(robot, spec, jump_reference(), initial_state(robot, spec));
+  EXPECT_EQ(p.force_rate(), 4000.0);
+  const auto node_at = [&](int knot) {
+    return dynamic_cast<const ContactActionModel*>(&p.problem().running(*p.step_node(knot)));
+  };
+  int landing = 31;
+  while (motion::count(spec.contacts_at_knot(landing)) == 0) ++landing;
+  const motion::ContactSet all{true, true, true, true}, none{};
+  const auto& first = node_at(0)->constraints()->settings();
+  EXPECT_EQ(first.force_step_previous, none);
+  EXPECT_EQ(first.force_step_next, all);
+  EXPECT_NEAR(first.force_step, 40.0, 1e-9);                  // 4 kN/s x 0.01 s
+  const auto& last = node_at(29)->constraints()->settings();  // lift-off at knot 30
+  EXPECT_EQ(last.force_step_previous, all);
+  EXPECT_EQ(last.force_step_next, none);
+  for (double cap : last.liftoff_force_cap) EXPECT_NEAR(cap, 40.0, 1e-9);
+  const auto& landed = node_at(landing)->constraints()->settings();
+  EXPECT_EQ(landed.force_step_previous, none);
+  EXPECT_EQ(landed.force_step_next, all);
+  EXPECT_EQ(node_at(landing + 1)->constraints()->settings().force_step_previous, all);
+  ASSERT_GE(node_at(10)->constraints()->terms().find("force_step"), 0);
+
+  // Held at the standing guess, each node's neighbours are the forces its neighbours compute.
+  const ocp::InitialGuess guess = standing_guess(p);
+  EXPECT_GT(p.neighbour_force_offset(guess.xs, guess.us), 1.0);  // zero before: the weight
+  p.hold_feet_at_touchdown(guess.xs);
+  p.hold_neighbour_forces(guess.xs, guess.us);
+  EXPECT_LT(p.neighbour_force_offset(guess.xs, guess.us), 1e-9);
+  model::Data pin(p.model(), kNumLegs);
+  const int s9 = *p.step_node(9), s11 = *p.step_node(11);
+  const VecX f9 = node_at(9)->contact_forces(pin, guess.xs[static_cast<std::size_t>(s9)],
+                                             guess.us[static_cast<std::size_t>(s9)]);
+  const VecX f11 = node_at(11)->contact_forces(pin, guess.xs[static_cast<std::size_t>(s11)],
+                                               guess.us[static_cast<std::size_t>(s11)]);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_LT((node_at(10)->contacts().previous_forces[static_cast<std::size_t>(c)] -
+               f9.segment<3>(3 * c))
+                  .norm(),
+              1e-9);
+    EXPECT_LT(
+        (node_at(10)->contacts().next_forces[static_cast<std::size_t>(c)] - f11.segment<3>(3 * c))
+            .norm(),
+        1e-9);
+  }
+  // The anchors, neighbour forces included, go out and come back.
+  const auto held = p.anchors();
+  EXPECT_EQ(held.front().size(), 12u);  // 4 feet: anchor, previous, next
+  p.restore_anchors(held);
+  EXPECT_EQ(p.anchors(), held);
+
+  spec.options.force_rate = -5.0;
+  const std::string e = error_of(
+      [&] { WholeBodyProblem(robot, spec, jump_reference(), initial_state(robot, spec)); });
+  EXPECT_NE(e.find("force_rate"), std::string::npos) << e;
 }
 
 TEST(CentroidalReference, BadKnotsAreNamed) {

@@ -80,7 +80,7 @@ ConstraintReport constraint_violations(const ConstrainedProblem& problem,
 // FDDP solve's with the iterations summed; `report` gets the constraint figures. Multipliers of
 // `start` whose layout matches the problem's are taken over with their penalty (at least
 // options.initial_penalty); otherwise every multiplier starts at zero. Anchors are first moved
-// to start.xs when it has one state per node.
+// to (start.xs, start.us) when it has one state per node and one control per running node.
 SolveResult solve_augmented_lagrangian(ConstrainedProblem& problem, InitialGuess start,
                                        const FddpOptions& fddp,
                                        const AugmentedLagrangianOptions& options,

@@ -21,11 +21,14 @@ class ConstrainedProblem {
   // null when the node has none.
   virtual const NodeConstraints* constraints(int node) const = 0;
 
-  // Moves the anchors to where xs puts them. Only between solves: models are read concurrently
-  // during one.
-  virtual void hold_anchors(const std::vector<VecX>& /*xs*/) {}
-  // How far (in the anchors' own unit) the anchors are from where xs puts them.
-  virtual double anchor_offset(const std::vector<VecX>& /*xs*/) const { return 0.0; }
+  // Moves the anchors to where the iterate (xs, us) puts them. Only between solves: models are
+  // read concurrently during one.
+  virtual void hold_anchors(const std::vector<VecX>& /*xs*/, const std::vector<VecX>& /*us*/) {}
+  // How far (in the anchors' own unit) the anchors are from where (xs, us) puts them.
+  virtual double anchor_offset(const std::vector<VecX>& /*xs*/,
+                               const std::vector<VecX>& /*us*/) const {
+    return 0.0;
+  }
   // The anchors, flattened per node in a layout of the problem's choosing, and putting them back.
   virtual std::vector<VecX> anchors() const { return {}; }
   virtual void restore_anchors(const std::vector<VecX>& /*anchors*/) {}

@@ -3,7 +3,10 @@
 // (mato/ocp/constrained_problem.hpp): every node's KnotConstraints are its rows, and the
 // anchors of the foothold's proximal rows are the stance feet's Baumgarte anchors, held where
 // each foot touched down in the iterate (WholeBodyProblem::hold_feet_at_touchdown): contact is a
-// fixed point, never a pull towards a reference foothold. Anchors are in m.
+// fixed point, never a pull towards a reference foothold. With force_step rows the neighbour
+// forces those rows compare against are anchors too, held at the iterate's stance forces
+// (WholeBodyProblem::hold_neighbour_forces). Anchors are in m; forces count in body weights
+// (the rows' unit), so the loop's anchor tolerance of 2e-3 is 2 mm or 0.2 % of body weight.
 #include <optional>
 #include <vector>
 
@@ -37,8 +40,8 @@ class ConstrainedWholeBodyProblem final : public ocp::ConstrainedProblem {
 
   const ocp::ShootingProblem& problem() const override { return problem_->problem(); }
   const ocp::NodeConstraints* constraints(int node) const override;
-  void hold_anchors(const std::vector<VecX>& xs) override;
-  double anchor_offset(const std::vector<VecX>& xs) const override;
+  void hold_anchors(const std::vector<VecX>& xs, const std::vector<VecX>& us) override;
+  double anchor_offset(const std::vector<VecX>& xs, const std::vector<VecX>& us) const override;
   // Per contact node, its anchors stacked (3 per stance foot).
   std::vector<VecX> anchors() const override;
   void restore_anchors(const std::vector<VecX>& anchors) override;

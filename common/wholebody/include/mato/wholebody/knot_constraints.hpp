@@ -7,6 +7,9 @@
 //   liftoff_ramp      running stance feet that lift off later: n . f <= rate x (time to the
 //                     lift-off), so a force comes down at a bounded rate before the foot
 //                     leaves the ground (liftoff_ramp_constraint.hpp)
+//   force_step        running stance feet whose stance goes on from the knot before or to the
+//                     knot after: each world component of f_k within `force_step` (N) of that
+//                     neighbour's force, the previous iterate's (force_step_constraint.hpp)
 //   impulse_friction  impact knots: the same on every impulse of the touchdown
 //   touchdown         impact knots: every landing foot sphere on the terrain surface (= 0)
 //   clearance         swing feet at running knots and the terminal knot: the foot sphere never
@@ -37,6 +40,7 @@
 // Each group is a constraint term of its own, a residual (mato/ocp/residual.hpp) with its rows,
 // its Jacobian over the tangent columns it declares, and a name, in its own file:
 // friction_constraint.hpp (friction, impulse_friction), liftoff_ramp_constraint.hpp,
+// force_step_constraint.hpp,
 // clearance_constraint.hpp,
 // touchdown_constraint.hpp, foothold_constraint.hpp, stance_speed_constraint.hpp,
 // final_orientation_constraint.hpp, torque_speed_constraint.hpp; joint_position,
@@ -57,8 +61,9 @@
 // these rows: the knot's action model adds their Powell-Hestenes-Rockafellar term
 // (mato/ocp/node_constraints.hpp) to its cost, and the loop updates the multipliers between FDDP
 // solves. The foothold rows are proximal: their target, the foothold's anchor, moves between
-// solves (constrained_wholebody_problem.hpp). The multipliers live in a block the constraints
-// share with that loop (multipliers()); it changes only between solves.
+// solves (constrained_wholebody_problem.hpp); so do the force_step rows' neighbour forces. The
+// multipliers live in a block the constraints share with that loop (multipliers()); it changes
+// only between solves.
 #include <array>
 #include <limits>
 #include <memory>
@@ -99,6 +104,12 @@ struct KnotConstraintSettings {
   double friction = 0.6;  // Coulomb coefficient; the pyramid is inscribed (mu / sqrt 2)
   // Running knots: each stance leg's normal-force cap before its lift-off, N (+inf: none).
   std::array<double, kNumLegs> liftoff_force_cap{kNoCap, kNoCap, kNoCap, kNoCap};
+  // Running knots: the largest change of a stance force between neighbouring knots of one stance,
+  // N per world axis (+inf: none), and the legs whose stance continues from the knot before /
+  // to the knot after (the force_step rows).
+  double force_step = kNoCap;
+  motion::ContactSet force_step_previous{};
+  motion::ContactSet force_step_next{};
   double time_step = 0.01;   // s, normalises impulses
   double body_weight = 1.0;  // N, normalises forces (m |g|, or m 9.81 without gravity)
   double foot_radius = 0.0;  // m

@@ -30,6 +30,10 @@ struct KnotShared final : ocp::SharedData {
   // The contact dynamics' anchors of the stance legs, in leg order (running knots; the foothold
   // rows read them).
   std::span<const Vec3> anchors;
+  // The previous iterate's forces of the same legs at the running knots before and after this
+  // one, in leg order (running knots with force_step rows; zero where a leg has no neighbour).
+  std::span<const Vec3> previous_forces;
+  std::span<const Vec3> next_forces;
   // The stance feet's d(J v)/dq, 3 rows per stance leg in leg order x nv
   // (model::DerivativeData::dvc_dq after the node's derivatives; the stance_speed rows read it).
   const MatX* contact_dv_dq = nullptr;

@@ -64,6 +64,10 @@ struct StanceFeet {
   std::vector<int> legs;
   std::vector<model::FrameIndex> frames;
   std::vector<Vec3> anchors;  // Baumgarte position targets (world): where each foot touched down
+  // The previous iterate's force of each contact at the running knots before and after (the
+  // force_step rows read them; empty, or zero for a contact without that neighbour).
+  std::vector<Vec3> previous_forces;
+  std::vector<Vec3> next_forces;
 };
 
 class ContactActionModel final : public ocp::ActionModel {
@@ -90,6 +94,10 @@ class ContactActionModel final : public ocp::ActionModel {
   // Moves the Baumgarte anchors (one per contact). Only between solves: models are read
   // concurrently during one.
   void set_anchors(std::vector<Vec3> anchors);
+  // The contact forces (3 per contact, world, N) at (x, u) alone, computed in `pin`.
+  VecX contact_forces(model::Data& pin, const ConstVecRef& x, const ConstVecRef& u) const;
+  // Moves the neighbour forces of the force_step rows (one each per contact), between solves.
+  void set_neighbour_forces(std::vector<Vec3> previous, std::vector<Vec3> next);
 
  private:
   model::ContactOptions options() const;

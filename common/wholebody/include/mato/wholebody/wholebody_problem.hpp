@@ -50,12 +50,19 @@ struct WholeBodyProblemSettings {
   // lift-off and back to 0 at touchdown over swing_clearance_ramp knots: room for tracking
   // error (the plan's feet otherwise graze edges they pass, d >= 0 only). Off by default: at
   // 2 cm the parkour's front feet cleared the ramp's edge in mato-sim but canter_stop, which
-  // flies without it, fell (docs/RESULTS.md). mato check judges d >= 0 either way.
+  // flies without it, fell (docs/RESULTS.md). mato check judges d >= 0 either way. A motion's
+  // own MotionOptions::swing_clearance takes its place.
   double swing_clearance = 0.0;
   int swing_clearance_ramp = 5;
   // N/s: a stance foot's normal force before its lift-off stays below this rate times the time
   // left to the lift-off (the liftoff_ramp rows, liftoff_ramp_constraint.hpp). 0: no rows.
   double liftoff_force_rate = 0.0;
+  // N/s: a stance foot's force changes by at most this rate times dt per knot within a stance,
+  // per world axis, and comes down to zero at its lift-off at the same rate (the force_step
+  // rows, force_step_constraint.hpp, and liftoff_ramp rows at this rate). A motion's own
+  // MotionOptions::force_rate takes its place. 0: no rows. Off by default: docs/RESULTS.md,
+  // "A force-rate bound".
+  double force_rate = 0.0;
 };
 
 // `weights` with the tracking weights the motion sets (MotionOptions::wholebody_tracking) in
@@ -89,7 +96,8 @@ class WholeBodyProblem {
   const std::array<model::FrameIndex, kNumLegs>& foot_frames() const { return feet_; }
   const motion::MotionSpec& spec() const { return spec_; }
   const CentroidalReference& reference() const { return reference_; }
-  // The settings as given, except weights = with_motion_tracking(given, the spec's tracking).
+  // The settings as given, except weights = with_motion_tracking(given, the spec's tracking)
+  // and the spec's own force_rate and swing_clearance (MotionOptions) where it sets them.
   const WholeBodyProblemSettings& settings() const { return settings_; }
   // The robot's standing configuration (base at the origin, level): the posture target.
   const VecX& standing_configuration() const { return standing_; }
@@ -103,14 +111,25 @@ class WholeBodyProblem {
   // The impulse node arriving at knot k, if k is a touchdown.
   std::optional<int> impulse_node(int knot) const;
 
+  // N/s of the force_step rows (settings().force_rate); 0: none.
+  double force_rate() const { return force_rate_; }
+  double body_weight() const { return body_weight_; }
+
   // Holds every stance foot, through the contact dynamics' Baumgarte position term, at the point
   // where that foot touched down in xs (feet standing at knot 0: where they are in x0). Returns
   // the largest distance (m) an anchor moved. Call between solves only.
   double hold_feet_at_touchdown(const std::vector<VecX>& xs);
   // The largest distance (m) between a stance anchor and where that foot touched down in xs.
   double anchor_offset(const std::vector<VecX>& xs) const;
-  // Every contact node's anchors, and putting them back (e.g. those a kept iterate was solved
-  // with).
+  // With force_step rows: sets each contact node's neighbour forces to the stance forces of
+  // (xs, us) at the knots before and after, and returns the largest change (N). Call between
+  // solves only, after hold_feet_at_touchdown (the forces depend on the anchors).
+  double hold_neighbour_forces(const std::vector<VecX>& xs, const std::vector<VecX>& us);
+  // The largest difference (N) between a neighbour force and that stance force in (xs, us);
+  // 0 without force_step rows.
+  double neighbour_force_offset(const std::vector<VecX>& xs, const std::vector<VecX>& us) const;
+  // Every contact node's anchors, then its previous and next neighbour forces (3 per contact),
+  // and putting them back (e.g. those a kept iterate was solved with).
   std::vector<std::vector<Vec3>> anchors() const;
   void restore_anchors(const std::vector<std::vector<Vec3>>& anchors);
 
@@ -128,6 +147,18 @@ class WholeBodyProblem {
   // which that foot touched down (0: standing from the start).
   std::vector<std::shared_ptr<ContactActionModel>> contact_models_;
   std::vector<std::vector<int>> touchdown_knots_;
+  std::vector<int> contact_knots_;    // the knot of each contact node
+  std::vector<int> contact_of_knot_;  // per knot: its contact node's index, -1 in flight
+  double force_rate_ = 0.0;
+  double body_weight_ = 0.0;  // N (m |g|, or m 9.81 without gravity): the rows' force unit
+  // The stance forces of each contact node at (xs, us), in its contacts' order, and the
+  // neighbour forces they give each contact node (zero where a leg has none), with the largest
+  // difference from the ones it holds.
+  std::vector<std::vector<Vec3>> stance_forces(const std::vector<VecX>& xs,
+                                               const std::vector<VecX>& us) const;
+  double neighbour_forces(const std::vector<VecX>& xs, const std::vector<VecX>& us,
+                          std::vector<std::vector<Vec3>>& previous,
+                          std::vector<std::vector<Vec3>>& next) const;
   // The anchors that would hold the feet at their touchdowns in xs, and their largest offset.
   std::vector<std::vector<Vec3>> touchdown_anchors(const std::vector<VecX>& xs,
                                                    double& offset) const;
