@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "mato/core/error.hpp"
+
 namespace mato::ocp {
 
 namespace {
@@ -109,9 +111,14 @@ SolveResult solve_augmented_lagrangian(ConstrainedProblem& cp, InitialGuess star
   }
   set_penalty(cp, penalty, options.proximal_penalty);
   std::vector<VecX> xs = std::move(start.xs), us = std::move(start.us);
-  if (xs.size() == static_cast<std::size_t>(problem.horizon() + 1) &&
-      us.size() == static_cast<std::size_t>(problem.horizon())) {
-    cp.hold_anchors(xs, us);
+  if (xs.size() == static_cast<std::size_t>(problem.horizon() + 1)) {
+    // A guess the problem cannot evaluate is FDDP's to report (InvalidInitialGuess, naming what
+    // is wrong); the anchors then stay where they were.
+    try {
+      if (us.size() == static_cast<std::size_t>(problem.horizon())) problem.check_sizes(xs, us);
+      cp.hold_anchors(xs, us);
+    } catch (const Error&) {
+    }
   }
 
   ConstraintReport out;

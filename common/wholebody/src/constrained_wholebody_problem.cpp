@@ -43,13 +43,14 @@ const ocp::NodeConstraints* ConstrainedWholeBodyProblem::constraints(int node) c
 void ConstrainedWholeBodyProblem::hold_anchors(const std::vector<VecX>& xs,
                                                const std::vector<VecX>& us) {
   problem_->hold_feet_at_touchdown(xs);
-  problem_->hold_neighbour_forces(xs, us);
+  // The forces need the controls too.
+  if (us.size() + 1 == xs.size()) problem_->hold_neighbour_forces(xs, us);
 }
 
 double ConstrainedWholeBodyProblem::anchor_offset(const std::vector<VecX>& xs,
                                                   const std::vector<VecX>& us) const {
-  return std::max(problem_->anchor_offset(xs),
-                  problem_->neighbour_force_offset(xs, us) / problem_->body_weight());
+  const double forces = us.size() + 1 == xs.size() ? problem_->neighbour_force_offset(xs, us) : 0.0;
+  return std::max(problem_->anchor_offset(xs), forces / problem_->body_weight());
 }
 
 std::vector<VecX> ConstrainedWholeBodyProblem::anchors() const {

@@ -46,8 +46,6 @@ void make_constraint_work(WholeBodyData& d, const std::optional<KnotConstraints>
   if (constraints) d.constraint_work = constraints->create_data(d.cost_work->shared.get());
 }
 
-// The augmented-Lagrangian term of the knot's constraints at the point of the last cost value
-// (whose evaluation computed the knot's kinematics into the shared data).
 // Points the shared data at the stance feet's anchors and neighbour forces (none: not a running
 // node).
 void share_feet(KnotShared& shared, const StanceFeet* feet) {
@@ -57,6 +55,8 @@ void share_feet(KnotShared& shared, const StanceFeet* feet) {
   shared.next_forces = feet ? std::span<const Vec3>(feet->next_forces) : std::span<const Vec3>();
 }
 
+// The augmented-Lagrangian term of the knot's constraints at the point of the last cost value
+// (whose evaluation computed the knot's kinematics into the shared data).
 double constraint_cost(WholeBodyData& d, const std::optional<KnotConstraints>& constraints,
                        const ConstVecRef& x, const ConstVecRef& u,
                        const StanceFeet* feet = nullptr) {
@@ -154,6 +154,10 @@ VecX ContactActionModel::contact_forces(model::Data& pin, const ConstVecRef& x,
                                         const ConstVecRef& u) const {
   if (num_contacts() == 0) return VecX();
   const model::Model& m = mstate_->model();
+  ensure(x.size() == m.nq + m.nv && u.size() == nu(),
+         "ContactActionModel: contact forces at a state of {} and a control of {} entries, "
+         "expected {} and {}",
+         x.size(), u.size(), m.nq + m.nv, nu());
   VecX tau = VecX::Zero(m.nv);
   tau.tail(m.nv - 6) = u;
   model::contact_dynamics(m, pin, x.head(m.nq), x.tail(m.nv), tau, contacts_.frames, options(),

@@ -102,6 +102,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
          spec_.name, force_rate_);
   // The force_step rows bring a force down to zero at a lift-off at their rate too: the
   // liftoff_ramp rows at the lower of the two rates are exact at the lift-off end.
+  force_steps_ = force_rate_ > 0.0 && settings_.constraints;
   double liftoff_rate = settings_.liftoff_force_rate;
   if (force_rate_ > 0.0) {
     liftoff_rate = liftoff_rate > 0.0 ? std::min(liftoff_rate, force_rate_) : force_rate_;
@@ -271,9 +272,22 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
         std::vector<int> since;
         for (int leg : node->contacts().legs)
           since.push_back(touchdown[static_cast<std::size_t>(leg)]);
-        if (force_rate_ > 0.0) {
-          const std::vector<Vec3> zero(node->contacts().legs.size(), Vec3::Zero());
-          node->set_neighbour_forces(zero, zero);
+        if (force_steps_) {
+          // Until an iterate holds them: CEN's forces at the neighbouring knots.
+          const KnotConstraintSettings& rows = node->constraints()->settings();
+          std::vector<Vec3> before, after;
+          for (int leg : node->contacts().legs) {
+            const auto l = static_cast<std::size_t>(leg);
+            before.push_back(
+                rows.force_step_previous[l]
+                    ? Vec3(reference_.knots[static_cast<std::size_t>(k - 1)].forces.col(leg))
+                    : Vec3::Zero());
+            after.push_back(
+                rows.force_step_next[l]
+                    ? Vec3(reference_.knots[static_cast<std::size_t>(k + 1)].forces.col(leg))
+                    : Vec3::Zero());
+          }
+          node->set_neighbour_forces(std::move(before), std::move(after));
         }
         contact_of_knot_.back() = static_cast<int>(contact_models_.size());
         contact_models_.push_back(node);
@@ -354,7 +368,7 @@ void WholeBodyProblem::restore_anchors(const std::vector<std::vector<Vec3>>& anc
          anchors.size(), contact_models_.size());
   for (std::size_t i = 0; i < contact_models_.size(); ++i) {
     const std::size_t nc = contact_models_[i]->contacts().legs.size();
-    const std::size_t per = force_rate_ > 0.0 ? 3 : 1;
+    const std::size_t per = force_steps_ ? 3 : 1;
     ensure(anchors[i].size() == per * nc, "restore_anchors: {} entries for {} contacts of node {}",
            anchors[i].size(), nc, i);
     const auto from = [&](std::size_t block) {
@@ -421,7 +435,7 @@ double WholeBodyProblem::neighbour_forces(const std::vector<VecX>& xs, const std
 
 double WholeBodyProblem::hold_neighbour_forces(const std::vector<VecX>& xs,
                                                const std::vector<VecX>& us) {
-  if (force_rate_ <= 0.0) return 0.0;
+  if (!force_steps_) return 0.0;
   std::vector<std::vector<Vec3>> previous, next;
   const double offset = neighbour_forces(xs, us, previous, next);
   for (std::size_t i = 0; i < contact_models_.size(); ++i) {
@@ -432,7 +446,7 @@ double WholeBodyProblem::hold_neighbour_forces(const std::vector<VecX>& xs,
 
 double WholeBodyProblem::neighbour_force_offset(const std::vector<VecX>& xs,
                                                 const std::vector<VecX>& us) const {
-  if (force_rate_ <= 0.0) return 0.0;
+  if (!force_steps_) return 0.0;
   std::vector<std::vector<Vec3>> previous, next;
   return neighbour_forces(xs, us, previous, next);
 }

@@ -194,6 +194,13 @@ TEST(Validate, ChecksThePlanRequest) {
   request->options.swing_clearance = 0.3;
   EXPECT_EQ(validate(request.get()),
             "PlanRequest.options.swing_clearance = 0.3 m is outside [0, 0.2]");
+  request->options.swing_clearance = kNaN;
+  EXPECT_EQ(validate(request.get()), "PlanRequest.options.swing_clearance is NaN");
+  request->options.has_swing_clearance = false;
+  request->options.swing_clearance = 0.01;
+  EXPECT_EQ(validate(request.get()),
+            "PlanRequest.options.swing_clearance = 0.01 but has_swing_clearance is false: set the "
+            "flag or send 0");
   // Both tracking-weight sets are checked alike, and the message names the set.
   for (const auto& [set, name] :
        {std::pair{&mato_msg_PlanOptions::wholebody_tracking, "wholebody_tracking"},

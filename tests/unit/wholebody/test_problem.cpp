@@ -139,27 +139,35 @@ TEST(WholeBodyProblem, ForceStepRowsLinkNeighbouringKnotsOfOneStance) {
   EXPECT_EQ(node_at(landing + 1)->constraints()->settings().force_step_previous, all);
   ASSERT_GE(node_at(10)->constraints()->terms().find("force_step"), 0);
 
-  // Held at the standing guess, each node's neighbours are the forces its neighbours compute.
-  const ocp::InitialGuess guess = standing_guess(p);
-  EXPECT_GT(p.neighbour_force_offset(guess.xs, guess.us), 1.0);  // zero before: the weight
+  // Before any iterate: CEN's forces at the neighbouring knots.
+  const auto& before = node_at(10)->contacts().previous_forces;
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(before[static_cast<std::size_t>(c)], Vec3(jump_reference().knots[9].forces.col(c)));
+  }
+  // Held at a guess whose torques differ per node, each node's neighbours are the forces its
+  // neighbouring knots compute (in xs at the running node of that knot, after an impulse).
+  ocp::InitialGuess guess = standing_guess(p);
+  for (std::size_t t = 0; t < guess.us.size(); ++t) {
+    guess.us[t] += VecX::LinSpaced(guess.us[t].size(), -1.0, 1.0) * (0.05 * static_cast<double>(t));
+  }
   p.hold_feet_at_touchdown(guess.xs);
   p.hold_neighbour_forces(guess.xs, guess.us);
   EXPECT_LT(p.neighbour_force_offset(guess.xs, guess.us), 1e-9);
   model::Data pin(p.model(), kNumLegs);
-  const int s9 = *p.step_node(9), s11 = *p.step_node(11);
-  const VecX f9 = node_at(9)->contact_forces(pin, guess.xs[static_cast<std::size_t>(s9)],
-                                             guess.us[static_cast<std::size_t>(s9)]);
-  const VecX f11 = node_at(11)->contact_forces(pin, guess.xs[static_cast<std::size_t>(s11)],
-                                               guess.us[static_cast<std::size_t>(s11)]);
+  const auto forces_at = [&](int knot) {
+    const auto s = static_cast<std::size_t>(*p.step_node(knot));
+    return node_at(knot)->contact_forces(pin, guess.xs[s], guess.us[s]);
+  };
+  const VecX f9 = forces_at(9), f11 = forces_at(11), f_landed = forces_at(landing);
+  EXPECT_GT((f9 - f11).norm(), 1e-3);  // a mix-up of the neighbours would show
   for (int c = 0; c < 4; ++c) {
-    EXPECT_LT((node_at(10)->contacts().previous_forces[static_cast<std::size_t>(c)] -
-               f9.segment<3>(3 * c))
-                  .norm(),
-              1e-9);
+    const auto i = static_cast<std::size_t>(c);
+    EXPECT_LT((node_at(10)->contacts().previous_forces[i] - f9.segment<3>(3 * c)).norm(), 1e-9);
+    EXPECT_LT((node_at(10)->contacts().next_forces[i] - f11.segment<3>(3 * c)).norm(), 1e-9);
     EXPECT_LT(
-        (node_at(10)->contacts().next_forces[static_cast<std::size_t>(c)] - f11.segment<3>(3 * c))
-            .norm(),
+        (node_at(landing + 1)->contacts().previous_forces[i] - f_landed.segment<3>(3 * c)).norm(),
         1e-9);
+    EXPECT_EQ(node_at(landing)->contacts().previous_forces[i], Vec3::Zero());  // no neighbour
   }
   // The anchors, neighbour forces included, go out and come back.
   const auto held = p.anchors();

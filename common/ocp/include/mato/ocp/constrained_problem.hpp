@@ -21,8 +21,9 @@ class ConstrainedProblem {
   // null when the node has none.
   virtual const NodeConstraints* constraints(int node) const = 0;
 
-  // Moves the anchors to where the iterate (xs, us) puts them. Only between solves: models are
-  // read concurrently during one.
+  // Moves the anchors to where the iterate (xs, us) puts them; us may be empty (a guess of
+  // states only), and then only anchors that the states alone place move. Only between solves:
+  // models are read concurrently during one.
   virtual void hold_anchors(const std::vector<VecX>& /*xs*/, const std::vector<VecX>& /*us*/) {}
   // How far (in the anchors' own unit) the anchors are from where (xs, us) puts them.
   virtual double anchor_offset(const std::vector<VecX>& /*xs*/,

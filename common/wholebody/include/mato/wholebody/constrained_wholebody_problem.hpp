@@ -42,7 +42,8 @@ class ConstrainedWholeBodyProblem final : public ocp::ConstrainedProblem {
   const ocp::NodeConstraints* constraints(int node) const override;
   void hold_anchors(const std::vector<VecX>& xs, const std::vector<VecX>& us) override;
   double anchor_offset(const std::vector<VecX>& xs, const std::vector<VecX>& us) const override;
-  // Per contact node, its anchors stacked (3 per stance foot).
+  // Per contact node, its anchors stacked: 3 per stance foot, then with force_step rows 3 per
+  // stance foot for the previous and 3 for the next neighbour force.
   std::vector<VecX> anchors() const override;
   void restore_anchors(const std::vector<VecX>& anchors) override;
 

@@ -61,7 +61,7 @@ struct WholeBodyProblemSettings {
   // per world axis, and comes down to zero at its lift-off at the same rate (the force_step
   // rows, force_step_constraint.hpp, and liftoff_ramp rows at this rate). A motion's own
   // MotionOptions::force_rate takes its place. 0: no rows. Off by default: docs/RESULTS.md,
-  // "A force-rate bound".
+  // "A force-rate bound in the whole-body plan".
   double force_rate = 0.0;
 };
 
@@ -150,6 +150,7 @@ class WholeBodyProblem {
   std::vector<int> contact_knots_;    // the knot of each contact node
   std::vector<int> contact_of_knot_;  // per knot: its contact node's index, -1 in flight
   double force_rate_ = 0.0;
+  bool force_steps_ = false;  // force_step rows (a rate and constraints): neighbour anchors
   double body_weight_ = 0.0;  // N (m |g|, or m 9.81 without gravity): the rows' force unit
   // The stance forces of each contact node at (xs, us), in its contacts' order, and the
   // neighbour forces they give each contact node (zero where a leg has none), with the largest
