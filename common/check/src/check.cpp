@@ -56,8 +56,8 @@ CheckReport check_plan(const CheckModel& cm, CheckData& data,
       std::move(con.speed),           std::move(con.distance),    std::move(con.drift),
       std::move(con.landing),         std::move(con.swing),       std::move(frc.cone),
       std::move(frc.normal),          std::move(imp.cone),        std::move(imp.normal),
-      std::move(frc.liftoff),         std::move(jnt.position),    std::move(jnt.velocity),
-      std::move(jnt.effort),          std::move(jnt.torque_speed)};
+      std::move(frc.liftoff),         std::move(frc.step),        std::move(jnt.position),
+      std::move(jnt.velocity),        std::move(jnt.effort),      std::move(jnt.torque_speed)};
   for (std::size_t i = 0; i < report.results.size(); ++i) {
     ensure(static_cast<std::size_t>(report.results[i].kind) == i, "check: results out of order");
   }

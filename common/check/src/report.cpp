@@ -10,11 +10,11 @@ namespace mato::check {
 
 const char* check_name(CheckKind kind) {
   static constexpr std::array<const char*, kNumCheckKinds> kNames = {
-      "schedule",       "integration",      "dynamics_base",   "dynamics_joints",
-      "momentum",       "impulse_residual", "stance_speed",    "stance_distance",
-      "stance_drift",   "landing_distance", "swing_clearance", "friction_cone",
-      "normal_force",   "impulse_cone",     "impulse_normal",  "liftoff_force",
-      "joint_position", "joint_velocity",   "joint_effort",    "torque_speed"};
+      "schedule",         "integration",   "dynamics_base",   "dynamics_joints", "momentum",
+      "impulse_residual", "stance_speed",  "stance_distance", "stance_drift",    "landing_distance",
+      "swing_clearance",  "friction_cone", "normal_force",    "impulse_cone",    "impulse_normal",
+      "liftoff_force",    "force_step",    "joint_position",  "joint_velocity",  "joint_effort",
+      "torque_speed"};
   return kNames.at(static_cast<std::size_t>(kind));
 }
 

@@ -257,6 +257,42 @@ TEST(CheckForces, PullingFootAndLoadedSwingFoot) {
   EXPECT_EQ(results.liftoff.samples, 1);
 }
 
+// With a force_rate in the spec, a stance force's per-axis step between knots is judged against
+// rate x dt (+1 % of the weight); without one the step is only named in the note. The standing
+// plan's forces are constant: every step 0 but the ones put in by hand.
+TEST(CheckForces, ForceStepAgainstTheSpecsRate) {
+  const auto& robot = mini_cheetah();
+  motion::Trajectory plan = standing_plan(robot, 11);
+  plan.knots[4].forces.col(0).x() += 30.0;  // FR: +30 N along x at knot 4, back at knot 5
+  motion::MotionSpec spec = stand_spec(robot, 11);
+  const auto judge = [&](const motion::MotionSpec& s) {
+    CheckResult out = make_result(CheckKind::ForceStep, Sense::AtMost, "N");
+    check_force_steps(make_check_model(robot, s), plan, out);
+    return out;
+  };
+  const CheckResult unjudged = judge(spec);
+  EXPECT_FALSE(unjudged.applies());
+  EXPECT_EQ(unjudged.note, "no force_rate: worst 30 N, knot 4 FR");
+  spec.options.force_rate = 2000.0;  // 20 N per 10 ms step
+  const CheckResult judged = judge(spec);
+  EXPECT_FALSE(judged.passed());
+  EXPECT_EQ(judged.violations, 2);  // up at knot 4, down at knot 5
+  EXPECT_NEAR(judged.worst, 30.0, 1e-9);
+  EXPECT_NEAR(judged.bound, 20.0 + 0.01 * weight(), 1e-9);
+  EXPECT_EQ(judged.where, "FR");
+  spec.options.force_rate = 3000.0;  // 30 N per step: within the 1 % of the weight beyond
+  EXPECT_TRUE(judge(spec).passed());
+  // A lift-off ends the stance at rate x dt too: HL leaves at knot 7 with its standing force.
+  plan.knots[4].forces.col(0).x() -= 30.0;
+  for (std::size_t k = 7; k < plan.size(); ++k) plan.knots[k].contacts[3] = false;
+  spec.options.force_rate = 100.0;  // 1 N per step: HL's ~22 N does not come down in one
+  const CheckResult lifting = judge(spec);
+  EXPECT_EQ(lifting.violations, 1);
+  EXPECT_EQ(lifting.knot, 7);
+  EXPECT_EQ(lifting.where, "HL");
+  EXPECT_NEAR(lifting.worst, plan.knots[6].forces.col(3).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 }  // namespace
 }  // namespace mato::check::test
 

@@ -17,6 +17,9 @@ struct CheckBounds {
   double cone_fraction = 0.01;     // |f_t| - mu f_n <= this * weight (N)
   double normal_fraction = 0.01;   // f_n >= -this * weight (N)
   double liftoff_fraction = 0.01;  // |f| of a swing foot <= this * weight (N); chosen
+  // Per-axis change of a stance force from one knot to the next <= force_rate * dt + this *
+  // weight (N), where the spec sets a force_rate; chosen like the other force fractions.
+  double force_step_fraction = 0.01;
   // Touchdown impulses use the same fractions times the knot's dt (N s).
 };
 

@@ -28,6 +28,7 @@ enum class CheckKind {
   ImpulseCone,      // |Lambda_t| - mu Lambda_n (N s)
   ImpulseNormal,    // Lambda_n (N s), >= bound
   LiftoffForce,     // |f| of a swing foot (N)
+  ForceStep,        // per-axis change of a stance force between knots (N), spec's force_rate
   JointPosition,    // distance outside [lower, upper] (rad)
   JointVelocity,    // |qdot| (rad/s) vs the velocity limit
   JointEffort,      // |tau| (N m) vs effort
