@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mato/core/error.hpp"
+#include "mato/dds/convert_plan.hpp"
 #include "mato/dds/sample.hpp"
 
 namespace mato::planning {
@@ -33,6 +34,8 @@ motion::MotionSpec MotionCatalog::load(const mato_msg_PlanRequest& msg) const {
   if (msg.options.consensus_iterations > 0)
     spec.options.consensus_iterations = static_cast<int>(
         std::min<std::uint32_t>(msg.options.consensus_iterations, std::numeric_limits<int>::max()));
+  // The whole-body limits the request sets for this plan (PlanRequest.options), checked.
+  dds::apply_wholebody_limits(msg.options, spec.options);
   return spec;
 }
 

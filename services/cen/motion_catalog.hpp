@@ -22,8 +22,9 @@ class MotionCatalog {
 
   std::vector<std::string> known() const;
   // The spec of the named request: the file's, with options.consensus_iterations replaced when
-  // the request sets it. Throws mato::Error: "unknown motion 'x' (known: canter, ... in dir)",
-  // or the file's own error.
+  // the request sets it, and the whole-body limits it flags (has_force_rate,
+  // has_swing_clearance). Throws mato::Error: "unknown motion 'x' (known: canter, ... in dir)",
+  // the file's own error, or a bad limit named ("PlanRequest.options.force_rate ...").
   motion::MotionSpec load(const mato_msg_PlanRequest& msg) const;
 
  private:

@@ -155,6 +155,12 @@ Sample<mato_msg_PlanRequest> to_msg(const motion::MotionSpec& spec, std::uint64_
   return sample;
 }
 
+void apply_wholebody_limits(const mato_msg_PlanOptions& msg, motion::MotionOptions& options) {
+  if (std::optional<std::string> error = validate_wholebody_limits(msg)) throw Error(*error);
+  if (msg.has_force_rate) options.force_rate = msg.force_rate;
+  if (msg.has_swing_clearance) options.swing_clearance = msg.swing_clearance;
+}
+
 motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
   ensure_valid(msg);
   motion::MotionSpec spec;
@@ -170,8 +176,7 @@ motion::MotionSpec from_msg(const mato_msg_PlanRequest& msg) {
     spec.options.kinematic_box = vec3_of(msg.options.kinematic_box);
   if (msg.options.max_normal_force > 0.0)
     spec.options.max_normal_force = msg.options.max_normal_force;
-  if (msg.options.has_force_rate) spec.options.force_rate = msg.options.force_rate;
-  if (msg.options.has_swing_clearance) spec.options.swing_clearance = msg.options.swing_clearance;
+  apply_wholebody_limits(msg.options, spec.options);
   spec.options.wholebody_tracking = tracking_of(msg.options.wholebody_tracking);
   spec.options.first_iteration_tracking = tracking_of(msg.options.first_iteration_tracking);
   std::array<std::vector<motion::Interval>, kNumLegs> stance;

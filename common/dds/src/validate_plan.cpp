@@ -98,6 +98,22 @@ void check_tracking(Validator& v, std::string_view name, const mato_msg_Tracking
   }
 }
 
+// The whole-body limits a request may set (also on a motion it names): each with its flag.
+void check_wholebody_limits(Validator& v, const mato_msg_PlanOptions& options) {
+  v.finite("force_rate", options.force_rate);
+  if (v.ok() && options.force_rate < 0.0)
+    v.fail("force_rate", "= {} N/s is negative (0: none)", options.force_rate);
+  if (v.ok() && !options.has_force_rate && options.force_rate != 0.0)
+    v.fail("force_rate", "= {} but has_force_rate is false: set the flag or send 0",
+           options.force_rate);
+  v.finite("swing_clearance", options.swing_clearance);
+  if (v.ok() && (options.swing_clearance < 0.0 || options.swing_clearance > 0.2))
+    v.fail("swing_clearance", "= {} m is outside [0, 0.2]", options.swing_clearance);
+  if (v.ok() && !options.has_swing_clearance && options.swing_clearance != 0.0)
+    v.fail("swing_clearance", "= {} but has_swing_clearance is false: set the flag or send 0",
+           options.swing_clearance);
+}
+
 void check_residuals(Validator& v, std::string_view name, const mato_msg_Residuals& r) {
   auto scope = v.field(name);
   v.in_range("com", r.com, 0.0, kMaxResidual);
@@ -108,6 +124,15 @@ void check_residuals(Validator& v, std::string_view name, const mato_msg_Residua
 }
 
 }  // namespace
+
+std::optional<std::string> validate_wholebody_limits(const mato_msg_PlanOptions& options) {
+  Validator v("PlanRequest");
+  {
+    auto scope = v.field("options");
+    check_wholebody_limits(v, options);
+  }
+  return std::move(v).result();
+}
 
 std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
   Validator v("PlanRequest");
@@ -139,18 +164,7 @@ std::optional<std::string> validate(const mato_msg_PlanRequest& msg) {
     if (v.ok() && msg.options.max_normal_force < 0.0)
       v.fail("max_normal_force", "= {} is negative (0 means the planner's default)",
              msg.options.max_normal_force);
-    v.finite("force_rate", msg.options.force_rate);
-    if (v.ok() && msg.options.force_rate < 0.0)
-      v.fail("force_rate", "= {} N/s is negative (0: none)", msg.options.force_rate);
-    if (v.ok() && !msg.options.has_force_rate && msg.options.force_rate != 0.0)
-      v.fail("force_rate", "= {} but has_force_rate is false: set the flag or send 0",
-             msg.options.force_rate);
-    v.finite("swing_clearance", msg.options.swing_clearance);
-    if (v.ok() && (msg.options.swing_clearance < 0.0 || msg.options.swing_clearance > 0.2))
-      v.fail("swing_clearance", "= {} m is outside [0, 0.2]", msg.options.swing_clearance);
-    if (v.ok() && !msg.options.has_swing_clearance && msg.options.swing_clearance != 0.0)
-      v.fail("swing_clearance", "= {} but has_swing_clearance is false: set the flag or send 0",
-             msg.options.swing_clearance);
+    check_wholebody_limits(v, msg.options);
     check_tracking(v, "wholebody_tracking", msg.options.wholebody_tracking);
     check_tracking(v, "first_iteration_tracking", msg.options.first_iteration_tracking);
   }

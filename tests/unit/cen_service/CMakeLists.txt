@@ -3,6 +3,8 @@ mato_add_test(test_cen_remote_wholebody LABEL planning SOURCES test_remote_whole
   ENV CYCLONEDDS_URI=file://${MATO_DEPLOY_DIR}/dds/loopback.xml MATO_DOMAIN_ID=35 TIMEOUT 120)
 # The planner fleet's claim rule (pure logic).
 mato_add_test(test_cen_claim_ledger LABEL planning SOURCES test_claim_ledger.cpp DEPS mato_cen_service)
+# Motions by name: a named request's iterations and whole-body limits, bad limits refused.
+mato_add_test(test_cen_motion_catalog LABEL planning SOURCES test_motion_catalog.cpp DEPS mato_cen_service)
 # The configuration file and its checks.
 mato_add_test(test_cen_config LABEL planning SOURCES test_cen_config.cpp DEPS mato_cen_service)
 # Quotas: request limits, a client's share of the queue, the config's ranges (pure logic).

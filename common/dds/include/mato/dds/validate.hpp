@@ -47,6 +47,9 @@ std::optional<std::string> validate(const mato_msg_JointCommand& msg);
 std::optional<std::string> validate(const mato_msg_EStop& msg);
 std::optional<std::string> validate(const mato_msg_ArmRequest& msg);
 std::optional<std::string> validate(const mato_msg_PlanRequest& msg);
+// Only the whole-body limits of PlanRequest.options (force_rate, swing_clearance, each with its
+// flag): what a request that names a catalog motion may set on it.
+std::optional<std::string> validate_wholebody_limits(const mato_msg_PlanOptions& options);
 std::optional<std::string> validate(const mato_msg_PlanStatus& msg);
 std::optional<std::string> validate(const mato_msg_Trajectory& msg);
 std::optional<std::string> validate(const mato_msg_CentroidalReference& msg);
