@@ -95,6 +95,17 @@ TEST(MpcSystemCrashStart, AKillAtTheFirstTrackingCommandLeavesThePlanRecorded) {
   EXPECT_FALSE(std::filesystem::exists(record.string() + ".tmp"))
       << "the record was not renamed into place";
 
+  // The first mato-mpc's commands sent between the one that triggered the kill and the kill
+  // itself are still queued in the keep-all reader: they are the dead process's, not the
+  // restarted one's, so they are drained before counting again (they made this test flaky).
+  std::uint64_t stale = 0;
+  const Nanoseconds drained = monotonic_ns() + to_nanoseconds(0.5);
+  while (monotonic_ns() < drained) {
+    for (auto& s : command_reader.take(512)) stale += s.data->plan_id == kPlan ? 1 : 0;
+    command_reader.wait_for_data(2'000'000);
+  }
+  std::cout << "tracking commands of the killed mato-mpc drained: " << stale << "\n";
+
   // The restart after the crash: the latched plan arrives again, its start is refused.
   tracked = 0;
   status = {};
