@@ -23,6 +23,25 @@ inline const KnotShared& knot_shared(const ocp::ResidualData& data, const char* 
   return static_cast<const KnotShared&>(*data.shared);
 }
 
+// The knot's shared data of a term that reads the contact forces (or impulses) of `contacts`
+// legs: one error naming the term when they are missing or of another count.
+inline const KnotShared& knot_forces(const ocp::ResidualData& data, const char* what,
+                                     int contacts) {
+  const KnotShared& s = knot_shared(data, what);
+  ensure(s.lambda && s.lambda->size() == 3 * contacts, "{}: {} force entries for {} contacts", what,
+         s.lambda ? s.lambda->size() : 0, contacts);
+  return s;
+}
+
+// The same for the derivatives: the forces' Jacobians must be there (d/du only if `uses_u`).
+inline const KnotShared& knot_force_derivatives(const ocp::ResidualData& data, const char* what,
+                                                int contacts, bool uses_u) {
+  const KnotShared& s = knot_forces(data, what, contacts);
+  ensure(s.lambda_x && (!uses_u || s.lambda_u), "{}: derivatives without the forces' derivatives",
+         what);
+  return s;
+}
+
 // The Jacobians of row i = w . f of a term linear in one contact force f, the 3 entries of the
 // knot's lambda from `block` x 3, through the force's derivatives d lambda / d(x, u).
 inline void force_row_jacobian(ocp::ResidualData& data, int i, const Vec3& w, const KnotShared& s,

@@ -48,10 +48,7 @@ ForceStepConstraint::ForceStepConstraint(int ndx, int nu, const motion::ContactS
 
 void ForceStepConstraint::calc(ocp::ResidualData& data, const ConstVecRef&,
                                const ConstVecRef&) const {
-  const KnotShared& s = detail::knot_shared(data, "ForceStepConstraint");
-  ensure(s.lambda && s.lambda->size() == 3 * contacts_,
-         "ForceStepConstraint: {} force entries for {} contacts", s.lambda ? s.lambda->size() : 0,
-         contacts_);
+  const KnotShared& s = detail::knot_forces(data, "ForceStepConstraint", contacts_);
   int row = 0;
   for (const Neighbour& n : neighbours_) {
     const Vec3 change =
@@ -66,9 +63,8 @@ void ForceStepConstraint::calc(ocp::ResidualData& data, const ConstVecRef&,
 void ForceStepConstraint::calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
                                     const ConstVecRef& u) const {
   calc(data, x, u);
-  const KnotShared& s = detail::knot_shared(data, "ForceStepConstraint");
-  ensure(s.lambda_x && (!uses_u() || s.lambda_u),
-         "ForceStepConstraint: derivatives without the forces' derivatives");
+  const KnotShared& s =
+      detail::knot_force_derivatives(data, "ForceStepConstraint", contacts_, uses_u());
   int row = 0;
   for (const Neighbour& n : neighbours_) {
     for (int axis = 0; axis < 3; ++axis) {

@@ -22,10 +22,7 @@ FrictionConstraint::FrictionConstraint(int ndx, int nu, const motion::ContactSet
 
 void FrictionConstraint::calc(ocp::ResidualData& data, const ConstVecRef&,
                               const ConstVecRef&) const {
-  const KnotShared& s = detail::knot_shared(data, "FrictionConstraint");
-  ensure(s.lambda && s.lambda->size() == 3 * (nr() / 5),
-         "FrictionConstraint: {} force entries for {} contacts", s.lambda ? s.lambda->size() : 0,
-         nr() / 5);
+  const KnotShared& s = detail::knot_forces(data, "FrictionConstraint", nr() / 5);
   for (int i = 0; i < nr(); ++i) {
     const Vec3 f = s.lambda->segment<3>(3 * (i / 5));
     data.r[i] = rows_[static_cast<std::size_t>(i)].dot(f) / unit_;
@@ -35,9 +32,8 @@ void FrictionConstraint::calc(ocp::ResidualData& data, const ConstVecRef&,
 void FrictionConstraint::calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
                                    const ConstVecRef& u) const {
   calc(data, x, u);
-  const KnotShared& s = detail::knot_shared(data, "FrictionConstraint");
-  ensure(s.lambda_x && (!uses_u() || s.lambda_u),
-         "FrictionConstraint: derivatives without the forces' derivatives");
+  const KnotShared& s =
+      detail::knot_force_derivatives(data, "FrictionConstraint", nr() / 5, uses_u());
   for (int i = 0; i < nr(); ++i)
     detail::force_row_jacobian(data, i, rows_[static_cast<std::size_t>(i)] / unit_, s, i / 5,
                                uses_u());

@@ -40,10 +40,7 @@ LiftoffRampConstraint::LiftoffRampConstraint(int ndx, int nu, const motion::Cont
 
 void LiftoffRampConstraint::calc(ocp::ResidualData& data, const ConstVecRef&,
                                  const ConstVecRef&) const {
-  const KnotShared& s = detail::knot_shared(data, "LiftoffRampConstraint");
-  ensure(s.lambda && s.lambda->size() == 3 * contacts_,
-         "LiftoffRampConstraint: {} force entries for {} contacts", s.lambda ? s.lambda->size() : 0,
-         contacts_);
+  const KnotShared& s = detail::knot_forces(data, "LiftoffRampConstraint", contacts_);
   for (int i = 0; i < nr(); ++i) {
     const Row& row = rows_[static_cast<std::size_t>(i)];
     data.r[i] = (row.normal.dot(s.lambda->segment<3>(3 * row.block)) - row.cap) / unit_;
@@ -53,9 +50,8 @@ void LiftoffRampConstraint::calc(ocp::ResidualData& data, const ConstVecRef&,
 void LiftoffRampConstraint::calc_diff(ocp::ResidualData& data, const ConstVecRef& x,
                                       const ConstVecRef& u) const {
   calc(data, x, u);
-  const KnotShared& s = detail::knot_shared(data, "LiftoffRampConstraint");
-  ensure(s.lambda_x && (!uses_u() || s.lambda_u),
-         "LiftoffRampConstraint: derivatives without the forces' derivatives");
+  const KnotShared& s =
+      detail::knot_force_derivatives(data, "LiftoffRampConstraint", contacts_, uses_u());
   for (int i = 0; i < nr(); ++i) {
     const Row& row = rows_[static_cast<std::size_t>(i)];
     detail::force_row_jacobian(data, i, row.normal / unit_, s, row.block, uses_u());
