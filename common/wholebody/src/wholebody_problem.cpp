@@ -96,16 +96,16 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
   ensure(std::isfinite(settings_.liftoff_force_rate) && settings_.liftoff_force_rate >= 0.0,
          "whole-body problem '{}': liftoff_force_rate is {} N/s, must be finite and >= 0 (0: off)",
          spec_.name, settings_.liftoff_force_rate);
-  force_rate_ = settings_.force_rate;
-  ensure(std::isfinite(force_rate_) && force_rate_ >= 0.0,
+  const double force_rate = settings_.force_rate;
+  ensure(std::isfinite(force_rate) && force_rate >= 0.0,
          "whole-body problem '{}': force_rate is {} N/s, must be finite and >= 0 (0: off)",
-         spec_.name, force_rate_);
+         spec_.name, force_rate);
   // The force_step rows bring a force down to zero at a lift-off at their rate too: the
   // liftoff_ramp rows at the lower of the two rates are exact at the lift-off end.
-  force_steps_ = force_rate_ > 0.0 && settings_.constraints;
+  force_steps_ = force_rate > 0.0 && settings_.constraints;
   double liftoff_rate = settings_.liftoff_force_rate;
-  if (force_rate_ > 0.0) {
-    liftoff_rate = liftoff_rate > 0.0 ? std::min(liftoff_rate, force_rate_) : force_rate_;
+  if (force_rate > 0.0) {
+    liftoff_rate = liftoff_rate > 0.0 ? std::min(liftoff_rate, force_rate) : force_rate;
   }
   ContactSettings running_contact = contact;
   bool ever_in_contact = false;
@@ -179,7 +179,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
           c.liftoff_force_cap[static_cast<std::size_t>(leg)] =
               liftoff_force_cap(k, leg, liftoff_rate);
     }
-    if (kind == KnotConstraintKind::Running && force_rate_ > 0.0) {
+    if (kind == KnotConstraintKind::Running && force_rate > 0.0) {
       // Neighbours within one stance: a touchdown (of any leg) starts the forces afresh, and the
       // last knot has no running node (no force) after it.
       const auto impact_at = [&](int i) {
@@ -187,7 +187,7 @@ WholeBodyProblem::WholeBodyProblem(const model::Robot& robot, const motion::Moti
                motion::count(
                    landing_legs(spec_.contacts_at_knot(i - 1), spec_.contacts_at_knot(i))) > 0;
       };
-      c.force_step = force_rate_ * dt;
+      c.force_step = force_rate * dt;
       for (int leg = 0; leg < kNumLegs; ++leg) {
         const auto l = static_cast<std::size_t>(leg);
         if (!contacts[l]) continue;

@@ -112,7 +112,7 @@ class WholeBodyProblem {
   std::optional<int> impulse_node(int knot) const;
 
   // N/s of the force_step rows (settings().force_rate); 0: none.
-  double force_rate() const { return force_rate_; }
+  double force_rate() const { return settings_.force_rate; }
   double body_weight() const { return body_weight_; }
 
   // Holds every stance foot, through the contact dynamics' Baumgarte position term, at the point
@@ -149,9 +149,8 @@ class WholeBodyProblem {
   std::vector<std::vector<int>> touchdown_knots_;
   std::vector<int> contact_knots_;    // the knot of each contact node
   std::vector<int> contact_of_knot_;  // per knot: its contact node's index, -1 in flight
-  double force_rate_ = 0.0;
-  bool force_steps_ = false;  // force_step rows (a rate and constraints): neighbour anchors
-  double body_weight_ = 0.0;  // N (m |g|, or m 9.81 without gravity): the rows' force unit
+  bool force_steps_ = false;          // force_step rows (a rate and constraints): neighbour anchors
+  double body_weight_ = 0.0;          // N (m |g|, or m 9.81 without gravity): the rows' force unit
   // The stance forces of each contact node at (xs, us), in its contacts' order, and the
   // neighbour forces they give each contact node (zero where a leg has none), with the largest
   // difference from the ones it holds.
