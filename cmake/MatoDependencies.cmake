@@ -21,3 +21,8 @@ if(NOT TARGET mato_urdfdom)
   target_link_libraries(mato_urdfdom INTERFACE ${urdfdom_LIBRARIES})
   set_target_properties(mato_urdfdom PROPERTIES EXPORT_NAME urdfdom)  # in mato's package (MatoInstall.cmake)
 endif()
+
+# SCOTCH, the nested-dissection ordering MUMPS uses under Ipopt (Debian's MUMPS links it):
+# the centroidal solver resets its random state before each solve, so a plan is reproducible.
+find_path(MATO_SCOTCH_INCLUDE_DIR scotch.h PATH_SUFFIXES scotch REQUIRED)
+find_library(MATO_SCOTCH_LIBRARY NAMES scotch REQUIRED)

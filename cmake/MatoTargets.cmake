@@ -43,9 +43,9 @@ function(mato_add_test name)
     set(ARG_TIMEOUT 300)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABEL}" TIMEOUT ${ARG_TIMEOUT})
-  if(ARG_ENV)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ARG_ENV}")
-  endif()
+  # SCOTCH on one thread: the CEN solves of a test order as mato-cen's do (ordering.hpp).
+  set(environment SCOTCH_PTHREAD_NUMBER=1 ${ARG_ENV})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}")
 endfunction()
 
 # mato_add_benchmark(bench_<lib> SOURCES ... DEPS ...): Google Benchmark binary, not a test.

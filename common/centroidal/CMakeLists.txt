@@ -12,7 +12,9 @@ mato_add_library(centroidal
     src/nlp.cpp
     src/ipopt_adapter.cpp
     src/diagnosis.cpp
+    src/ordering.cpp
     src/solve.cpp
     src/to_trajectory.cpp
   DEPS mato::core mato::model mato::motion
-  PRIVATE_DEPS PkgConfig::IPOPT Ceres::ceres)
+  PRIVATE_DEPS PkgConfig::IPOPT Ceres::ceres ${MATO_SCOTCH_LIBRARY})
+target_include_directories(mato_centroidal SYSTEM PRIVATE ${MATO_SCOTCH_INCLUDE_DIR})

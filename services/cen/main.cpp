@@ -6,9 +6,12 @@
 #include "cen_config.hpp"
 #include "cen_service.hpp"
 #include "command_line.hpp"
+#include "mato/centroidal/ordering.hpp"
 #include "service_main.hpp"
 
 int main(int argc, char** argv) {
+  // Before any thread (DDS starts its own): every plan orders its KKT systems reproducibly.
+  mato::centroidal::run_scotch_on_one_thread();
   mato::service::CommandLine command_line(
       "mato-cen: planning front (PlanRequest in; PlanStatus, Trajectory out; WBD on mato-wbd)",
       "mato-cen");

@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "command_line.hpp"
+#include "mato/centroidal/ordering.hpp"
 #include "mato/core/error.hpp"
 #include "mato/core/log.hpp"
 #include "plan_command.hpp"
@@ -34,6 +35,8 @@ std::vector<std::unique_ptr<mato::cli::Command>> make_commands() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any thread: `plan --local` orders its KKT systems reproducibly.
+  mato::centroidal::run_scotch_on_one_thread();
   CLI::App app{"mato: momentum-aware trajectory optimization and MPC for quadrupeds", "mato"};
   app.require_subcommand(1);
   std::string log_level = "info";

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "mato/centroidal/centroidal.hpp"
+#include "mato/centroidal/ordering.hpp"
 #include "mato/model/urdf_loader.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 
@@ -183,6 +184,7 @@ void register_benchmarks() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mato::centroidal::run_scotch_on_one_thread();  // the ordering mato-cen plans with
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   register_benchmarks();

@@ -14,7 +14,9 @@
 #include "ipopt_adapter.hpp"
 #include "mato/centroidal/initial_guess.hpp"
 #include "mato/centroidal/nlp.hpp"
+#include "mato/centroidal/ordering.hpp"
 #include "mato/core/error.hpp"
+#include "scotch_random.hpp"
 
 namespace mato::centroidal {
 namespace {
@@ -100,7 +102,33 @@ int mumps_pivot_order(SolverSettings::Ordering ordering) {
   return 7;
 }
 
-void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
+const char* ordering_name(SolverSettings::Ordering ordering) {
+  using O = SolverSettings::Ordering;
+  switch (ordering) {
+    case O::Amd: return "amd";
+    case O::Amf: return "amf";
+    case O::Scotch: return "scotch";
+    case O::Pord: return "pord";
+    case O::Metis: return "metis";
+    case O::Qamd: return "qamd";
+    case O::Automatic: return "automatic";
+  }
+  return "automatic";
+}
+
+// SCOTCH on several threads orders differently from run to run (ordering.hpp): the
+// deterministic AMF then, so that a request still gives the same plan every time.
+SolverSettings::Ordering reproducible_ordering(SolverSettings::Ordering requested) {
+  if (requested != SolverSettings::Ordering::Scotch || scotch_runs_on_one_thread())
+    return requested;
+  spdlog::warn(
+      "centroidal: SCOTCH_PTHREAD_NUMBER is not 1 in this process, so MUMPS orders with AMF "
+      "instead of SCOTCH (reproducible, slower); call run_scotch_on_one_thread() in main");
+  return SolverSettings::Ordering::Amf;
+}
+
+void set_options(Ipopt::OptionsList& o, const SolverSettings& s, SolverSettings::Ordering ordering,
+                 bool warm) {
   o.SetStringValue("sb", "yes");  // no banner
   o.SetIntegerValue("print_level", s.print_level);
   if (!s.output_file.empty()) {
@@ -116,7 +144,7 @@ void set_options(Ipopt::OptionsList& o, const SolverSettings& s, bool warm) {
   // touching that at every factorisation took a third (twisting jump) to a half (parkour) of the
   // CPU time. 100 % extra is plenty; if MUMPS ever runs short, Ipopt raises it and refactorises.
   o.SetIntegerValue("mumps_mem_percent", 100);
-  o.SetIntegerValue("mumps_pivot_order", mumps_pivot_order(s.ordering));
+  o.SetIntegerValue("mumps_pivot_order", mumps_pivot_order(ordering));
   o.SetStringValue("hessian_approximation", "exact");
   o.SetStringValue("nlp_scaling_method", "user-scaling");
   o.SetIntegerValue("max_iter", s.max_iterations);
@@ -219,11 +247,15 @@ CentroidalResult solve(const CentroidalProblem& problem, const CentroidalOptions
          "centroidal solver: the Ipopt options file '{}' cannot be read",
          options.solver.options_file);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  set_options(*app->Options(), options.solver, duals != nullptr);
+  const SolverSettings::Ordering ordering = reproducible_ordering(options.solver.ordering);
+  stats.ordering = ordering_name(ordering);
+  set_options(*app->Options(), options.solver, ordering, duals != nullptr);
   Ipopt::SmartPtr<detail::IpoptAdapter> adapter = new detail::IpoptAdapter(
       nlp, x0, duals, options.solver.max_wall_time, options.solver.keep_going);
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
+  // MUMPS orders the KKT matrix once per solve, at its first factorisation.
+  if (ordering == SolverSettings::Ordering::Scotch) detail::reset_scotch_random_state();
   Ipopt::ApplicationReturnStatus status = app->Initialize(options.solver.options_file);
   if (status == Ipopt::Solve_Succeeded)
     status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(adapter));

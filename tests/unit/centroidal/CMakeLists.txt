@@ -7,3 +7,4 @@ mato_add_test(test_centroidal_gaits LABEL centroidal SOURCES test_gaits.cpp DEPS
 mato_add_test(test_centroidal_parkour LABEL centroidal SOURCES test_parkour.cpp DEPS mato::centroidal)
 mato_add_test(test_centroidal_reorientation LABEL centroidal SOURCES test_reorientation.cpp DEPS mato::centroidal)
 mato_add_test(test_centroidal_bad_input LABEL centroidal SOURCES test_bad_input.cpp DEPS mato::centroidal)
+mato_add_test(test_centroidal_ordering LABEL centroidal SOURCES test_ordering.cpp DEPS mato::centroidal)

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mato/centroidal/ordering.hpp"
 #include "mato/consensus/consensus.hpp"
 #include "mato/core/error.hpp"
 #include "mato/model/urdf_loader.hpp"
@@ -199,6 +200,7 @@ void dump(const Args& args, const std::string& stem, const consensus::PlanResult
 }  // namespace
 
 int main(int argc, char** argv) try {
+  centroidal::run_scotch_on_one_thread();  // before the thread pool
   const Args args = parse(argc, argv);
   const std::string deploy = MATO_DEPLOY_DIR;
   ocp::ThreadPool pool(args.threads);

@@ -4,6 +4,7 @@
 #include "mato/centroidal/initial_guess.hpp"
 #include "mato/centroidal/nlp.hpp"
 #include "mato/centroidal/options.hpp"
+#include "mato/centroidal/ordering.hpp"
 #include "mato/centroidal/problem.hpp"
 #include "mato/centroidal/reference.hpp"
 #include "mato/centroidal/rotation.hpp"

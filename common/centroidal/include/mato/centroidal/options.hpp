@@ -70,14 +70,14 @@ struct SolverSettings {
   // it only with the monotone strategy; the adaptive one chooses its own, so under it the warm
   // solves take the same iterations for any value from 1e-3 to 1e-8.
   double warm_start_mu = 1e-4;
-  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). AMF and PORD
-  // are deterministic, so a request gives the same plan in every run; AMF's factorisations are
-  // the cheaper (CEN CPU time 19-30 % below PORD's on the Table I motions, the same Ipopt
-  // iterations, docs/RESULTS.md). SCOTCH and METIS (Debian's is SCOTCH's emulation) are
-  // randomised, and the alternation amplifies their run-to-run round-off (docs/centroidal.md,
-  // "Ipopt options").
+  // MUMPS's fill-reducing ordering of the KKT matrix (Ipopt's mumps_pivot_order). SCOTCH's
+  // nested dissection gives the cheapest factorisations (CEN time 25-45 % below AMF's on the
+  // Table I motions, the same Ipopt iterations, docs/RESULTS.md) and is reproducible as solve()
+  // runs it: the generator reset before each solve, on one thread (ordering.hpp; without
+  // SCOTCH_PTHREAD_NUMBER=1 solve() takes AMF instead). AMF and PORD are deterministic by
+  // themselves; METIS is Debian's SCOTCH emulation, randomised like SCOTCH but not reset.
   enum class Ordering { Automatic, Amd, Amf, Scotch, Pord, Metis, Qamd };
-  Ordering ordering = Ordering::Amf;
+  Ordering ordering = Ordering::Scotch;
 };
 
 struct CentroidalOptions {

@@ -63,6 +63,7 @@ struct SolverStats {
   int jacobian_nonzeros = 0;
   int hessian_nonzeros = 0;
   bool warm_started = false;
+  std::string ordering;  // MUMPS's fill-reducing ordering of this solve ("scotch", "amf", ...)
 };
 
 // The NLP point of a solve (same problem, options and reference layout to be reusable).
