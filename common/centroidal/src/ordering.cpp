@@ -1,14 +1,14 @@
 #include "mato/centroidal/ordering.hpp"
 
-#include <cstdlib>
-#include <cstring>
-
-#include "scotch_random.hpp"
-
 // scotch.h needs FILE and the fixed-width integers declared before it.
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
 #include <scotch.h>
+
+#include "scotch_random.hpp"
 
 namespace mato::centroidal {
 

@@ -31,10 +31,8 @@ class ScotchThreads {
     if (had_) value_ = value;
   }
   ~ScotchThreads() {
-    if (had_)
-      ::setenv("SCOTCH_PTHREAD_NUMBER", value_.c_str(), 1);
-    else
-      ::unsetenv("SCOTCH_PTHREAD_NUMBER");
+    if (had_) ::setenv("SCOTCH_PTHREAD_NUMBER", value_.c_str(), 1);
+    else ::unsetenv("SCOTCH_PTHREAD_NUMBER");
   }
 
  private:
@@ -91,8 +89,8 @@ TEST(Ordering, ScotchOnSeveralThreadsFallsBackToAmf) {
   const ScotchThreads restore;
   ::unsetenv("SCOTCH_PTHREAD_NUMBER");
   EXPECT_FALSE(scotch_runs_on_one_thread());
-  const CentroidalResult r = solve(test::problem("twisting_jump"),
-                                   with_ordering(SolverSettings::Ordering::Scotch));
+  const CentroidalResult r =
+      solve(test::problem("twisting_jump"), with_ordering(SolverSettings::Ordering::Scotch));
   ASSERT_TRUE(r.success()) << r.stats.reason;
   EXPECT_EQ(r.stats.ordering, "amf");
   ::setenv("SCOTCH_PTHREAD_NUMBER", "4", 1);
