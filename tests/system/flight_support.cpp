@@ -116,20 +116,15 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
       dds::to_msg(plan, o.plan_id, mini_cheetah().config.joint_order());
   plan_writer.publish(msg);  // latched: mato-mpc gets it when it discovers us
 
-  // A flying start must find the robot in the plan's first state: mato-mpc gets the plan before
-  // mato-sim starts stepping (in lock-step the sim moves only on commands), or a plan that
-  // reaches it late finds the robot already 5 cm on and is refused.
-  std::optional<ChildProcess> mpc;
-  const auto start_mpc = [&] {
-    mpc.emplace(MATO_MPC_EXECUTABLE,
-                std::vector<std::string>{"--config", mpc_config(o), "--log-level", "warn"});
-  };
-  if (o.flying_start) {
-    start_mpc();
-    if (!plan_writer.wait_for_readers(1, 30 * kSecond) ||
-        !plan_writer.wait_for_acks(10 * kSecond)) {
-      run.problem = "mato-mpc did not take the plan within 40 s";
-    }
+  // mato-mpc gets the plan before mato-sim starts stepping (in lock-step the sim moves only on
+  // commands). A flying start must find the robot in the plan's first state, or a plan that
+  // reaches it late finds the robot already 5 cm on and is refused. A start from a stand then
+  // begins when the supervisor's settle ends, not at the sim time the plan's delivery raced to:
+  // canter_from_rest started at 0.800 s here and at 0.814 s under CI's load, and fell there.
+  ChildProcess mpc(MATO_MPC_EXECUTABLE,
+                   std::vector<std::string>{"--config", mpc_config(o), "--log-level", "warn"});
+  if (!plan_writer.wait_for_readers(1, 30 * kSecond) || !plan_writer.wait_for_acks(10 * kSecond)) {
+    run.problem = "mato-mpc did not take the plan within 40 s";
   }
   std::vector<std::string> sim_args{"--motion",    kDeploy + "/motions/" + o.motion + ".yaml",
                                     "--clock",     "lockstep",
@@ -151,7 +146,6 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
   // mato-sim starts disarmed: armed as an operator would, before it applies a command.
   if (const std::string problem = arm_sim(participant); !problem.empty() && run.problem.empty())
     run.problem = "mato-sim: " + problem;
-  if (!mpc) start_mpc();
   const Nanoseconds deadline = monotonic_ns() + 150 * kSecond;
   std::uint64_t last_seq = 0;
   bool finished = !run.problem.empty();  // mato-mpc never took the plan: nothing to fly
@@ -178,8 +172,8 @@ FlightRun fly(const motion::Trajectory& plan, const FlightOptions& o) {
   const auto summary = sim.read_line(20 * kSecond);
   run.sim_summary = summary ? *summary : "(no summary)";
   const auto sim_exit = sim.wait_exit(20 * kSecond);
-  mpc->send_signal(SIGINT);
-  const auto mpc_exit = mpc->wait_exit(20 * kSecond);
+  mpc.send_signal(SIGINT);
+  const auto mpc_exit = mpc.wait_exit(20 * kSecond);
   if (run.problem.empty() && sim_exit != 0) run.problem = "mato-sim did not exit cleanly";
   if (run.problem.empty() && mpc_exit != 0) run.problem = "mato-mpc did not exit cleanly";
   try {
