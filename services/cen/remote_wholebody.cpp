@@ -112,6 +112,7 @@ consensus::WholeBodyOutcome RemoteWholeBody::solve(const consensus::WholeBodyTas
       worker_.clear();
       answer.reset();
     } else {
+      workers_.answered(worker_, job_.plan_id, work.iteration);
       spdlog::info("mato-cen: plan {} iteration {}: WBD {:.2f} s on '{}' (answer after {:.2f} s)",
                    job_.plan_id, iteration, answer->stats.solve_time_s, worker_,
                    to_seconds(monotonic_ns() - sent));

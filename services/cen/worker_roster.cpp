@@ -15,7 +15,10 @@ std::optional<std::string> WorkerRoster::heard(const mato_msg_WorkerStatus& stat
   if (auto why = names_.heard(name, participant,
                               {timeout_, status.state == mato_msg_WORKER_STOPPING}, now))
     return why;
-  names_.find(name)->extra.busy = status.state == mato_msg_WORKER_BUSY;
+  Load& load = names_.find(name)->extra;
+  load.busy = status.state == mato_msg_WORKER_BUSY;
+  load.plan_id = status.plan_id;
+  load.iteration = status.iteration;
   return std::nullopt;
 }
 
@@ -46,6 +49,14 @@ std::optional<std::string> WorkerRoster::pick(const std::string& preferred, std:
 void WorkerRoster::mark_busy(const std::string& worker) {
   std::lock_guard lock(mutex_);
   if (auto* w = names_.find(worker)) w->extra.busy = true;
+}
+
+void WorkerRoster::answered(const std::string& worker, std::uint64_t plan_id,
+                            std::uint32_t iteration) {
+  std::lock_guard lock(mutex_);
+  auto* w = names_.find(worker);
+  if (w && w->extra.busy && w->extra.plan_id == plan_id && w->extra.iteration == iteration)
+    w->extra.busy = false;
 }
 
 std::optional<std::string> WorkerRoster::dead(const std::string& worker, Nanoseconds now) const {

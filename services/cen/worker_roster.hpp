@@ -39,6 +39,11 @@ class WorkerRoster {
                                   Nanoseconds now) const;
   // The worker declined work (it serves another planner): busy until it next says otherwise.
   void mark_busy(const std::string& worker);
+  // The worker's answer to (plan_id, iteration) came: if its last heartbeat said it was busy
+  // with exactly that, it is idle now. Its heartbeat saying so comes on another topic and can
+  // arrive after the plan's next CEN solve; until then pick() would pass the next iteration to
+  // a worker without the warm start (a different plan from the in-process one).
+  void answered(const std::string& worker, std::uint64_t plan_id, std::uint32_t iteration);
   // nullopt while `worker` is alive; otherwise why it is not ("mato-wbd worker 'w' went silent:
   // no heartbeat for 3.2 s, timeout 3.0 s", "... stopped", "... was never heard").
   std::optional<std::string> dead(const std::string& worker, Nanoseconds now) const;
@@ -51,6 +56,9 @@ class WorkerRoster {
  private:
   struct Load {
     bool busy = false;  // its heartbeat says so, or it declined work since
+    // The work its last heartbeat named (the current job's, else the first queued one's).
+    std::uint64_t plan_id = 0;
+    std::uint32_t iteration = 0;
   };
 
   Nanoseconds timeout_;

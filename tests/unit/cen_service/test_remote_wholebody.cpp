@@ -256,5 +256,60 @@ TEST_F(RemoteWholeBodyTest, TheAnswerComesBackAndTheReferencesAreDisposedOf) {
   EXPECT_TRUE(disposed) << "the sent reference was not disposed of";
 }
 
+// The worker's answer arrives before its idle heartbeat (another topic): the plan's next
+// iteration still goes to it, the worker that holds the warm start, not to another idle one.
+TEST_F(RemoteWholeBodyTest, TheNextIterationGoesToTheWorkerThatJustAnswered) {
+  workers_.heard(idle_worker("first-wbd"), kWorkerParticipant, monotonic_ns());
+  workers_.heard(idle_worker("second-wbd"), "fedcba9876543210fedcba9876543210", monotonic_ns());
+  RemoteWholeBody remote = level();
+  std::vector<std::string> served;
+  const auto play_worker = [&](std::uint32_t iteration) {
+    const std::optional<dds::CentroidalWork> sent = receive(iteration);
+    if (!sent) return;
+    served.push_back(sent->worker);
+    // Its heartbeat while solving: busy with exactly this work.
+    mato_msg_WorkerStatus busy = idle_worker(sent->worker.c_str());
+    busy.state = mato_msg_WORKER_BUSY;
+    busy.plan_id = sent->plan_id;
+    busy.iteration = sent->iteration;
+    workers_.heard(
+        busy, sent->worker == "first-wbd" ? kWorkerParticipant : "fedcba9876543210fedcba9876543210",
+        monotonic_ns());
+    dds::WholeBodyAnswer answer;
+    answer.plan_id = sent->plan_id;
+    answer.iteration = sent->iteration;
+    answer.worker = sent->worker;
+    answer.usable = true;
+    answer.trajectory.knots.resize(3);
+    answers_.post(std::move(answer));
+  };
+  for (std::uint32_t iteration = 1; iteration <= 2; ++iteration) {
+    std::thread worker(play_worker, iteration);
+    const consensus::WholeBodyOutcome out =
+        remote.solve({static_cast<int>(iteration), iteration < 2}, cen_step());
+    worker.join();
+    ASSERT_TRUE(out.returned) << out.reason;
+  }
+  ASSERT_EQ(served.size(), 2u);
+  EXPECT_EQ(served[1], served[0]);
+}
+
+// Only the answer to the work the heartbeat named frees a worker: one busy with another plan
+// (or another iteration) stays busy.
+TEST(WorkerRoster, AnAnswerFreesOnlyTheWorkItsHeartbeatNamed) {
+  WorkerRoster roster(to_nanoseconds(60.0));
+  mato_msg_WorkerStatus busy = idle_worker("w");
+  busy.state = mato_msg_WORKER_BUSY;
+  busy.plan_id = 7;
+  busy.iteration = 2;
+  roster.heard(busy, kWorkerParticipant, monotonic_ns());
+  EXPECT_FALSE(roster.pick("w", 7, monotonic_ns()));
+  roster.answered("w", 8, 2);
+  roster.answered("w", 7, 1);
+  EXPECT_FALSE(roster.pick("w", 7, monotonic_ns()));
+  roster.answered("w", 7, 2);
+  EXPECT_EQ(roster.pick("w", 7, monotonic_ns()), "w");
+}
+
 }  // namespace
 }  // namespace mato::cen_service
