@@ -16,7 +16,9 @@ std::optional<std::string> WorkerRoster::heard(const mato_msg_WorkerStatus& stat
                               {timeout_, status.state == mato_msg_WORKER_STOPPING}, now))
     return why;
   Load& load = names_.find(name)->extra;
-  load.busy = status.state == mato_msg_WORKER_BUSY;
+  const bool answered =
+      load.answered == std::make_pair(status.plan_id, static_cast<std::uint32_t>(status.iteration));
+  load.busy = status.state == mato_msg_WORKER_BUSY && !answered;
   load.plan_id = status.plan_id;
   load.iteration = status.iteration;
   return std::nullopt;
@@ -55,8 +57,9 @@ void WorkerRoster::answered(const std::string& worker, std::uint64_t plan_id,
                             std::uint32_t iteration) {
   std::lock_guard lock(mutex_);
   auto* w = names_.find(worker);
-  if (w && w->extra.busy && w->extra.plan_id == plan_id && w->extra.iteration == iteration)
-    w->extra.busy = false;
+  if (!w) return;
+  w->extra.answered = std::make_pair(plan_id, iteration);
+  if (w->extra.plan_id == plan_id && w->extra.iteration == iteration) w->extra.busy = false;
 }
 
 std::optional<std::string> WorkerRoster::dead(const std::string& worker, Nanoseconds now) const {

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "mato/core/clock.hpp"
 #include "mato/dds/messages.hpp"
@@ -40,9 +41,10 @@ class WorkerRoster {
   // The worker declined work (it serves another planner): busy until it next says otherwise.
   void mark_busy(const std::string& worker);
   // The worker's answer to (plan_id, iteration) came: if its last heartbeat said it was busy
-  // with exactly that, it is idle now. Its heartbeat saying so comes on another topic and can
-  // arrive after the plan's next CEN solve; until then pick() would pass the next iteration to
-  // a worker without the warm start (a different plan from the in-process one).
+  // with exactly that, it is idle now, and a heartbeat sent before the answer that still says
+  // so (another topic, no order between them) does not make it busy again. Its heartbeat saying
+  // idle can arrive after the plan's next CEN solve; until then pick() would pass the next
+  // iteration to a worker without the warm start (a different plan from the in-process one).
   void answered(const std::string& worker, std::uint64_t plan_id, std::uint32_t iteration);
   // nullopt while `worker` is alive; otherwise why it is not ("mato-wbd worker 'w' went silent:
   // no heartbeat for 3.2 s, timeout 3.0 s", "... stopped", "... was never heard").
@@ -59,6 +61,8 @@ class WorkerRoster {
     // The work its last heartbeat named (the current job's, else the first queued one's).
     std::uint64_t plan_id = 0;
     std::uint32_t iteration = 0;
+    // The last work whose answer came from it (none yet: nullopt).
+    std::optional<std::pair<std::uint64_t, std::uint32_t>> answered;
   };
 
   Nanoseconds timeout_;

@@ -45,6 +45,7 @@ consensus::CenStep cen_step() {
 
 // The workers here are heartbeats handed to the roster, not DDS peers: any participant GUID.
 const std::string kWorkerParticipant = "0123456789abcdef0123456789abcdef";
+const std::string kOtherWorkerParticipant = "fedcba9876543210fedcba9876543210";
 
 mato_msg_WorkerStatus idle_worker(const char* name) {
   mato_msg_WorkerStatus s{};
@@ -260,7 +261,7 @@ TEST_F(RemoteWholeBodyTest, TheAnswerComesBackAndTheReferencesAreDisposedOf) {
 // iteration still goes to it, the worker that holds the warm start, not to another idle one.
 TEST_F(RemoteWholeBodyTest, TheNextIterationGoesToTheWorkerThatJustAnswered) {
   workers_.heard(idle_worker("first-wbd"), kWorkerParticipant, monotonic_ns());
-  workers_.heard(idle_worker("second-wbd"), "fedcba9876543210fedcba9876543210", monotonic_ns());
+  workers_.heard(idle_worker("second-wbd"), kOtherWorkerParticipant, monotonic_ns());
   RemoteWholeBody remote = level();
   std::vector<std::string> served;
   const auto play_worker = [&](std::uint32_t iteration) {
@@ -272,9 +273,8 @@ TEST_F(RemoteWholeBodyTest, TheNextIterationGoesToTheWorkerThatJustAnswered) {
     busy.state = mato_msg_WORKER_BUSY;
     busy.plan_id = sent->plan_id;
     busy.iteration = sent->iteration;
-    workers_.heard(
-        busy, sent->worker == "first-wbd" ? kWorkerParticipant : "fedcba9876543210fedcba9876543210",
-        monotonic_ns());
+    workers_.heard(busy, sent->worker == "first-wbd" ? kWorkerParticipant : kOtherWorkerParticipant,
+                   monotonic_ns());
     dds::WholeBodyAnswer answer;
     answer.plan_id = sent->plan_id;
     answer.iteration = sent->iteration;
@@ -309,6 +309,13 @@ TEST(WorkerRoster, AnAnswerFreesOnlyTheWorkItsHeartbeatNamed) {
   EXPECT_FALSE(roster.pick("w", 7, monotonic_ns()));
   roster.answered("w", 7, 2);
   EXPECT_EQ(roster.pick("w", 7, monotonic_ns()), "w");
+  // A heartbeat sent before that answer, arriving after it, leaves it idle; one naming new work
+  // makes it busy.
+  roster.heard(busy, kWorkerParticipant, monotonic_ns());
+  EXPECT_EQ(roster.pick("w", 7, monotonic_ns()), "w");
+  busy.iteration = 3;
+  roster.heard(busy, kWorkerParticipant, monotonic_ns());
+  EXPECT_FALSE(roster.pick("w", 7, monotonic_ns()));
 }
 
 }  // namespace
