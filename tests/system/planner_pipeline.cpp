@@ -3,12 +3,12 @@
 // per iteration, the inertia residual included, same trajectory, within the solvers' tolerance) for
 // the twisting jump with three alternating iterations (the worker warm-starts iterations 2 and 3
 // from its previous solution as the in-process planner does), with two workers on the domain of
-// which exactly one answers each iteration, and for the canter, whose tracking weights differ
-// between iteration 1 and the later ones (residuals within 1 % there); re-sending a plan id returns
-// that plan again.
+// which exactly one answers each iteration, and for a stand whose tracking weights differ
+// between iteration 1 and the later ones; re-sending a plan id returns that plan again.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include "mato/motion/trajectory_json.hpp"
@@ -140,17 +140,36 @@ TEST_F(PlannerPipeline, TwistingJumpInThreeIterationsOverDdsIsTheLocalPlan) {
   EXPECT_EQ(workers_used, 1u);  // all by the worker holding the plan's previous solution
 }
 
-// The canter tracks CEN's swing feet at 1e4 in iteration 1 and 3e4 after (its spec's
-// first_iteration_tracking and wholebody_tracking): both travel in the PlanRequest, and the
-// worker applies the iteration's weights as plan() does, or the residuals differ: the staged
-// weights move the canter's EE residual by about 25 %. Loosened from the twisting jump's
-// identity (which holds to 1e-10): with the constrained whole-body solve, plans whose solves end
-// on their budgets (the canter's) or whose iteration-1 feet are loose (the zero-g's) are not
-// reproducible run to run; two local runs and clean-clone CI runs differed by up to 1.6e-3 in
-// the residuals and 0.8 rad/s in joint rates. So: residuals within 1 %, trajectories unchecked.
+// A spec's tracking weights may differ between iteration 1 (first_iteration_tracking) and the
+// later ones (wholebody_tracking), as the canter's and the zero-g's do: both travel in the
+// PlanRequest, and the worker applies the iteration's weights as plan() does. Shown on a stand
+// whose CoM weight is 1 in iteration 1 and 1e4 after, planned in 0.3 s, to the default
+// closeness. (The canter was used here within 1 %: its iteration 2 sometimes went to the other
+// worker, without the warm start, before a worker's answer freed it for the plan's next
+// iteration; since then its DDS and local plans agree to 1e-12 as well.)
+std::string write_staged_stand(const std::string& name, bool staged) {
+  const std::string path = write_stand_motion(name, 2);
+  std::ofstream out(path, std::ios::app);
+  out << "  wholebody_tracking:\n    com: 10000\n";
+  if (staged) out << "  first_iteration_tracking:\n    com: 1\n";
+  return path;
+}
+
 TEST_F(PlannerPipeline, StagedTrackingWeightsTravelWithTheRequest) {
-  expect_same_plan(kDeploy + "/motions/canter.yaml", {"--iterations", "2"},
-                   "planner_pipeline_canter", Closeness{1e-2, -1, -1, -1});
+  const std::string staged = write_staged_stand("planner_pipeline_staged", true);
+  // The staging must matter, or the comparison below could not fail: with the iteration-1
+  // weight the iteration-1 CoM residual is several times the unstaged one.
+  const CliPlan flat =
+      run_mato_plan({"--motion", write_staged_stand("planner_pipeline_flat", false), "--robots",
+                     kRobots, "--local"},
+                    120);
+  const CliPlan local = run_mato_plan({"--motion", staged, "--robots", kRobots, "--local"}, 120);
+  ASSERT_EQ(flat.status, 0) << flat.json.dump();
+  ASSERT_EQ(local.status, 0) << local.json.dump();
+  const double flat_com = flat.json["iterations"][0]["residuals"]["com"].get<double>();
+  const double staged_com = local.json["iterations"][0]["residuals"]["com"].get<double>();
+  EXPECT_GT(staged_com, 2.0 * flat_com);
+  expect_same_plan(staged, {}, "planner_pipeline_staged");
 }
 
 TEST_F(PlannerPipeline, ResendingAPlanIdGivesThatPlanAgain) {
