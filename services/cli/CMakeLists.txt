@@ -11,6 +11,8 @@ target_sources(mato PRIVATE plan_id.cpp plan_command.cpp plan_command_remote.cpp
 target_link_libraries(mato PRIVATE mato::consensus mato::dds mato_plan_iterations)
 # mato campaign: perturbed flights of mato-sim and mato-mpc as child processes.
 target_sources(mato PRIVATE subprocess.cpp campaign_flight.cpp campaign_table.cpp campaign_figures.cpp campaign_command.cpp)
+# The perturbation file is read as mato-sim reads it (its loader, not its ODE world).
+target_link_libraries(mato PRIVATE mato::sim)
 # mato estop / arm / status: the operator's requests and every service's status over DDS.
 target_sources(mato PRIVATE estop_command.cpp arm_command.cpp status_command.cpp status_lines.cpp)
 # mato view: 3D replays in the browser. three.js is Debian's libjs-three, copied next to the

@@ -23,6 +23,7 @@
 #include "mato/motion/motion_catalog.hpp"
 #include "mato/motion/motion_spec_yaml.hpp"
 #include "mato/motion/trajectory_json.hpp"
+#include "mato/sim/perturbation.hpp"
 #include "plan_command.hpp"
 #include "report_figures.hpp"
 
@@ -141,6 +142,9 @@ class CampaignCommand final : public Command {
             .string();
     ensure(fs::is_regular_file(setup.perturbation_file), "perturbation file '{}' does not exist",
            setup.perturbation_file);
+    // Read here as mato-sim reads it, so that a bad file is one error before any trial starts
+    // (each mato-sim would otherwise refuse it in turn).
+    sim::load_perturbation_ranges(setup.perturbation_file);
     setup.controller = controller_;
     setup.contact = contact_;
     setup.base_state = base_state_;

@@ -23,13 +23,17 @@ namespace {
 
 // mato-sim starts disarmed, as the gateway does: the campaign arms each trial's simulator as an
 // operator would (mato arm), an ArmRequest once it reads mato/arm, then its SimStatus saying
-// armed. Throws mato::Error if it does not within `timeout_s`.
-void arm_sim(const dds::Participant& participant, double timeout_s) {
+// armed. Throws mato::Error if it does not within `timeout_s`, or at once when it exits.
+void arm_sim(const dds::Participant& participant, Subprocess& sim, double timeout_s) {
   const Nanoseconds timeout = to_nanoseconds(timeout_s);
   dds::Writer<mato_msg_ArmRequest> writer(participant, dds::topics::arm);
   dds::Reader<mato_msg_SimStatus> statuses(participant, dds::topics::sim_status);
-  if (!writer.wait_for_readers(1, timeout))
-    fail("mato-sim did not appear on mato/arm within {} s", timeout_s);
+  const Nanoseconds appear_by = monotonic_ns() + timeout;
+  while (!writer.wait_for_readers(1, std::min<Nanoseconds>(timeout, 100'000'000))) {
+    if (!sim.running()) fail("mato-sim exited before it was armed (see mato-sim.log)");
+    if (monotonic_ns() > appear_by)
+      fail("mato-sim did not appear on mato/arm within {} s", timeout_s);
+  }
   mato_msg_ArmRequest msg{};
   msg.arm = true;
   dds::assign(msg.source, std::string("mato campaign"), "source");
@@ -40,6 +44,7 @@ void arm_sim(const dds::Participant& participant, double timeout_s) {
     statuses.wait_for_data(50'000'000);
     for (auto& received : statuses.take_valid(16))
       if (received.data->armed) return;
+    if (!sim.running()) fail("mato-sim exited before it was armed (see mato-sim.log)");
   }
   fail("mato-sim did not say armed within {} s", timeout_s);
 }
@@ -195,7 +200,7 @@ TrialResult fly_trial(const CampaignSetup& s, const model::Robot& robot,
                                       "--estop-file",
                                       (dir / "mato-sim.estop").string()};
     Subprocess sim(s.sim_executable, sim_args, env, (dir / "mato-sim.log").string());
-    arm_sim(participant, s.wall_timeout);  // lock-step: nothing steps before mato-mpc commands
+    arm_sim(participant, sim, s.wall_timeout);  // lock-step: nothing steps before mato-mpc commands
     Subprocess mpc(s.mpc_executable,
                    {"--config", write_mpc_config(s, spec, dir), "--log-level", "warn"}, env,
                    (dir / "mato-mpc.log").string());

@@ -186,5 +186,26 @@ TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
                  "no_such_settings.yaml");
 }
 
+// --perturbation is read as mato-sim reads it, before anything is planned or flown: a file that
+// is not a mapping, or names a knob mato-sim does not know, is one error naming the file.
+TEST(CliArguments, CampaignPerturbationFileIsCheckedBeforeAnyFlight) {
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  };
+  const std::string comment = write("perturbation_comment.yaml", "# nothing\n");
+  const CliResult r =
+      run_mato("campaign --motion twisting_jump --trials 1 --perturbation " + comment);
+  expect_refused(r, "perturbation_comment.yaml");
+  EXPECT_THAT(r.err, HasSubstr("mapping"));
+  const std::string unknown = write("perturbation_unknown.yaml", "total_mas: 0.1\n");
+  const CliResult u =
+      run_mato("campaign --motion twisting_jump --trials 1 --perturbation " + unknown);
+  expect_refused(u, "perturbation_unknown.yaml");
+  EXPECT_THAT(u.err, HasSubstr("total_mas"));
+}
+
 }  // namespace
 }  // namespace mato::test
