@@ -153,15 +153,16 @@ TEST(CliArguments, EveryNumericOptionHasARangeNamedWhenRefused) {
                  "--gravity: '-1e300' is not a number from -100 to 100 (m/s^2)");
 }
 
+// A file named `name` in the test's temporary directory holding `text`; its path.
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
 // --mpc-settings is read before anything is planned or flown: a file that is not a mapping, or
 // that sets what the campaign sets itself, is one line naming the file and the key.
 TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
-  const std::string dir = ::testing::TempDir();
-  const auto write = [&](const std::string& name, const std::string& text) {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  };
   const std::string list = write("mpc_settings_list.yaml", "- 1\n- 2\n");
   expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + list),
                  "must be a YAML mapping of mato-mpc settings");
@@ -181,20 +182,14 @@ TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
   const std::string flow = write("mpc_settings_control_list.yaml", "control: [1, 2]\n");
   expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + flow),
                  "control: must be a mapping of controller settings");
-  expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + dir +
-                          "/no_such_settings.yaml"),
+  expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " +
+                          ::testing::TempDir() + "/no_such_settings.yaml"),
                  "no_such_settings.yaml");
 }
 
 // --perturbation is read as mato-sim reads it, before anything is planned or flown: a file that
 // is not a mapping, or names a knob mato-sim does not know, is one error naming the file.
 TEST(CliArguments, CampaignPerturbationFileIsCheckedBeforeAnyFlight) {
-  const std::string dir = ::testing::TempDir();
-  const auto write = [&](const std::string& name, const std::string& text) {
-    const std::string path = dir + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-  };
   const std::string comment = write("perturbation_comment.yaml", "# nothing\n");
   const CliResult r =
       run_mato("campaign --motion twisting_jump --trials 1 --perturbation " + comment);
