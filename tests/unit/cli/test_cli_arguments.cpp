@@ -154,7 +154,7 @@ TEST(CliArguments, EveryNumericOptionHasARangeNamedWhenRefused) {
 }
 
 // A file named `name` in the test's temporary directory holding `text`; its path.
-std::string write(const std::string& name, const std::string& text) {
+std::string write_temp_file(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
   std::ofstream(path) << text;
   return path;
@@ -163,23 +163,23 @@ std::string write(const std::string& name, const std::string& text) {
 // --mpc-settings is read before anything is planned or flown: a file that is not a mapping, or
 // that sets what the campaign sets itself, is one line naming the file and the key.
 TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
-  const std::string list = write("mpc_settings_list.yaml", "- 1\n- 2\n");
+  const std::string list = write_temp_file("mpc_settings_list.yaml", "- 1\n- 2\n");
   expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + list),
                  "must be a YAML mapping of mato-mpc settings");
-  const std::string clash = write("mpc_settings_clash.yaml",
-                                  "estimator: {filter: {slip_gate: 3}}\nbase_state: estimated\n");
+  const std::string clash = write_temp_file(
+      "mpc_settings_clash.yaml", "estimator: {filter: {slip_gate: 3}}\nbase_state: estimated\n");
   const CliResult r =
       run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + clash);
   expect_refused(r, "'base_state' is set by mato campaign itself");
   EXPECT_THAT(r.err, HasSubstr("mpc_settings_clash.yaml"));
   // Controller settings may go under control:, but not the controller or the supervisor.
-  const std::string controller = write("mpc_settings_controller.yaml",
-                                       "control:\n  centroidal_mpc: {horizon: 10}\n"
-                                       "  controller: joint_pd\n");
+  const std::string controller = write_temp_file("mpc_settings_controller.yaml",
+                                                 "control:\n  centroidal_mpc: {horizon: 10}\n"
+                                                 "  controller: joint_pd\n");
   expect_refused(
       run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + controller),
       "control.controller is set by mato campaign itself");
-  const std::string flow = write("mpc_settings_control_list.yaml", "control: [1, 2]\n");
+  const std::string flow = write_temp_file("mpc_settings_control_list.yaml", "control: [1, 2]\n");
   expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " + flow),
                  "control: must be a mapping of controller settings");
   expect_refused(run_mato("campaign --motion twisting_jump --trials 1 --mpc-settings " +
@@ -190,12 +190,12 @@ TEST(CliArguments, CampaignMpcSettingsAreCheckedBeforeAnyFlight) {
 // --perturbation is read as mato-sim reads it, before anything is planned or flown: a file that
 // is not a mapping, or names a knob mato-sim does not know, is one error naming the file.
 TEST(CliArguments, CampaignPerturbationFileIsCheckedBeforeAnyFlight) {
-  const std::string comment = write("perturbation_comment.yaml", "# nothing\n");
+  const std::string comment = write_temp_file("perturbation_comment.yaml", "# nothing\n");
   const CliResult r =
       run_mato("campaign --motion twisting_jump --trials 1 --perturbation " + comment);
   expect_refused(r, "perturbation_comment.yaml");
   EXPECT_THAT(r.err, HasSubstr("mapping"));
-  const std::string unknown = write("perturbation_unknown.yaml", "total_mas: 0.1\n");
+  const std::string unknown = write_temp_file("perturbation_unknown.yaml", "total_mas: 0.1\n");
   const CliResult u =
       run_mato("campaign --motion twisting_jump --trials 1 --perturbation " + unknown);
   expect_refused(u, "perturbation_unknown.yaml");
